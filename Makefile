@@ -1,0 +1,51 @@
+# prtar — the two commands a user needs: `make demo` and `make test`.
+# Each one sets up everything it needs on a fresh machine: Debian packages
+# (when run as root), a virtual environment in .venv, and the package.
+
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+DEMO_OUT ?= demo_out
+DEB_PACKAGES := libegl1 libgl1-mesa-dri libgl1 libllvm19
+LIBLLVM := $(firstword $(wildcard /usr/lib/x86_64-linux-gnu/libLLVM.so.19.1 /usr/lib/llvm-19/lib/libLLVM.so.19.1 /usr/lib/*/libLLVM.so.19.1))
+export DRJIT_LIBLLVM_PATH ?= $(LIBLLVM)
+
+.PHONY: demo test lint pytest system venv bench clean
+
+demo: venv
+	$(VENV)/bin/prtar demo -o $(DEMO_OUT)
+
+test: venv lint pytest
+
+lint: venv
+	$(VENV)/bin/ruff format --check src tests benchmarks
+	$(VENV)/bin/ruff check src tests benchmarks
+
+# pytest exits 5 when it collects no test: that is a failure here, like any non-zero code.
+pytest: venv
+	$(PY) -m pytest -n 2 -q
+
+bench: venv
+	$(PY) benchmarks/run_all.py
+
+# Missing Debian packages, installed only when we are root and apt-get exists.
+system:
+	@missing=""; for p in $(DEB_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    echo "installing Debian packages:$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing >/dev/null; \
+	  else echo "warning: missing Debian packages:$$missing (run as root to install them)"; fi; \
+	fi
+
+venv: system $(VENV)/.stamp-install
+
+$(VENV)/.stamp-install: pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e ".[dev,reference]"
+	touch $@
+
+clean:
+	rm -rf $(VENV) $(DEMO_OUT) .pytest_cache .ruff_cache

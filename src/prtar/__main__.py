@@ -1,0 +1,3 @@
+from prtar.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,48 @@
+"""The ``prtar`` command line.
+
+Each command lives in its own module in this package and defines
+``register(subparsers)``, which adds a sub-parser and sets ``func`` (called with the parsed
+arguments, returning an exit code). Modules are discovered, so adding a command is adding a
+file. Commands parse options and call the library; they hold no math.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import pkgutil
+import sys
+
+from prtar import __version__
+from prtar.errors import PrtarError
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="prtar",
+        description="Photorealistic AR: PRT with SSDF visibility and spherical Gaussian light.",
+    )
+    parser.add_argument("--version", action="version", version=f"prtar {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
+        if info.name.startswith("_"):
+            continue
+        module = importlib.import_module(f"{__name__}.{info.name}")
+        module.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except PrtarError as exc:
+        print(f"prtar {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("prtar: interrupted", file=sys.stderr)
+        return 130

@@ -1,0 +1,18 @@
+"""The one error type users see.
+
+A :class:`PrtarError` is bad input or a missing resource, not a bug: the CLI prints its
+message on one line and exits non-zero, with no traceback. Bugs stay ordinary exceptions.
+"""
+
+from __future__ import annotations
+
+import os
+
+
+class PrtarError(Exception):
+    """Bad input, reported as one line: ``<file>: <problem>`` when a file is involved."""
+
+    def __init__(self, problem: str, path: str | os.PathLike | None = None):
+        self.problem = problem
+        self.path = None if path is None else os.fspath(path)
+        super().__init__(f"{self.path}: {problem}" if self.path else problem)

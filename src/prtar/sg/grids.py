@@ -1,0 +1,142 @@
+"""Direction grids over the sphere shared by every layer: cube maps and equirectangular maps.
+
+World frame: right-handed, **+Z up** (SPEC §6: the marker frame, floor at z = 0).
+
+Cube map (the layout the GPU samples, OpenGL's cube-map convention): faces in the order
++X, −X, +Y, −Y, +Z, −Z; an array ``(6, R, R, ...)`` indexed ``[face, row, col]`` where row
+``i`` is the texture coordinate t = (i + ½)/R and column ``j`` is s = (j + ½)/R, exactly as
+``glTexImage2D`` uploads it. With sc = 2s − 1 and tc = 2t − 1 (OpenGL spec, table 8.19):
+
+    +X: ( 1, −tc, −sc)   −X: (−1, −tc,  sc)   +Y: ( sc,  1,  tc)
+    −Y: ( sc, −1, −tc)   +Z: ( sc, −tc,  1)   −Z: (−sc, −tc, −1)
+
+Flattened, direction index k = (face · R + row) · R + col.
+
+Equirectangular ``(H, W, ...)``: row i has polar angle θ = π (i + ½)/H measured from +Z
+(row 0 is straight up), column j has azimuth φ = 2π (j + ½)/W from +X towards +Y;
+direction = (sin θ cos φ, sin θ sin φ, cos θ).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+FACE_NAMES = ("+X", "-X", "+Y", "-Y", "+Z", "-Z")
+
+
+def _face_directions(face: int, sc: np.ndarray, tc: np.ndarray) -> np.ndarray:
+    one = np.ones_like(sc)
+    return np.stack(
+        [
+            (one, -tc, -sc),
+            (-one, -tc, sc),
+            (sc, one, tc),
+            (sc, -one, -tc),
+            (sc, -tc, one),
+            (-sc, -tc, -one),
+        ][face],
+        axis=-1,
+    )
+
+
+def cube_directions(resolution: int) -> np.ndarray:
+    """Unit direction of every cube-map texel centre.
+
+    resolution : R, texels per face edge
+    returns : (6, R, R, 3) float
+    """
+    r = int(resolution)
+    if r < 1:
+        raise ValueError(f"cube-map resolution must be ≥ 1, got {resolution}")
+    c = (np.arange(r) + 0.5) / r * 2.0 - 1.0
+    tc, sc = np.meshgrid(c, c, indexing="ij")  # [row, col]
+    dirs = np.stack([_face_directions(f, sc, tc) for f in range(6)])
+    return dirs / np.linalg.norm(dirs, axis=-1, keepdims=True)
+
+
+def _area_element(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    return np.arctan2(x * y, np.sqrt(x * x + y * y + 1.0))
+
+
+def cube_solid_angles(resolution: int) -> np.ndarray:
+    """Exact solid angle of every cube-map texel (steradians); they sum to 4π.
+
+    returns : (6, R, R) float
+    """
+    r = int(resolution)
+    edges = np.linspace(-1.0, 1.0, r + 1)
+    y0, x0 = np.meshgrid(edges[:-1], edges[:-1], indexing="ij")
+    y1, x1 = np.meshgrid(edges[1:], edges[1:], indexing="ij")
+    face = (
+        _area_element(x0, y0)
+        - _area_element(x0, y1)
+        - _area_element(x1, y0)
+        + _area_element(x1, y1)
+    )
+    return np.broadcast_to(face, (6, r, r)).copy()
+
+
+def cube_face_coords(directions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Face index and continuous texture coordinates (s, t) ∈ [0, 1] of directions.
+
+    directions : (..., 3) float (need not be unit)
+    returns : face (...) int, s (...) float, t (...) float
+    """
+    d = np.asarray(directions, dtype=float)
+    x, y, z = d[..., 0], d[..., 1], d[..., 2]
+    ax, ay, az = np.abs(x), np.abs(y), np.abs(z)
+    major_x = (ax >= ay) & (ax >= az)
+    major_y = ~major_x & (ay >= az)
+    face = np.where(
+        major_x,
+        np.where(x >= 0, 0, 1),
+        np.where(major_y, np.where(y >= 0, 2, 3), np.where(z >= 0, 4, 5)),
+    )
+    # (sc, tc, |ma|) per face, from the table in the module docstring.
+    sc = np.choose(face, [-z, z, x, x, x, -x])
+    tc = np.choose(face, [-y, -y, z, -z, -y, -y])
+    ma = np.choose(face, [ax, ax, ay, ay, az, az])
+    ma = np.where(ma == 0, 1.0, ma)
+    return face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0)
+
+
+def cube_texel_index(directions: np.ndarray, resolution: int) -> np.ndarray:
+    """Flat index k = (face · R + row) · R + col of the texel containing each direction.
+
+    directions : (..., 3) float  →  (...) int
+    """
+    r = int(resolution)
+    face, s, t = cube_face_coords(directions)
+    col = np.clip((s * r).astype(int), 0, r - 1)
+    row = np.clip((t * r).astype(int), 0, r - 1)
+    return (face * r + row) * r + col
+
+
+def equirect_directions(height: int, width: int) -> np.ndarray:
+    """Unit direction of every equirectangular pixel centre.  returns : (H, W, 3) float"""
+    theta = np.pi * (np.arange(height) + 0.5) / height
+    phi = 2.0 * np.pi * (np.arange(width) + 0.5) / width
+    st, ct = np.sin(theta)[:, None], np.cos(theta)[:, None]
+    return np.stack(
+        np.broadcast_arrays(st * np.cos(phi)[None, :], st * np.sin(phi)[None, :], ct), axis=-1
+    )
+
+
+def equirect_solid_angles(height: int, width: int) -> np.ndarray:
+    """Exact solid angle of every equirectangular pixel; they sum to 4π.  returns : (H, W)"""
+    edges = np.cos(np.pi * np.arange(height + 1) / height)
+    rows = (2.0 * np.pi / width) * (edges[:-1] - edges[1:])
+    return np.broadcast_to(rows[:, None], (height, width)).copy()
+
+
+def equirect_pixel_coords(
+    directions: np.ndarray, height: int, width: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Continuous pixel coordinates (x = column, y = row; pixel centres at integers).
+
+    directions : (..., 3) float unit  →  x (...), y (...) float, for bilinear lookup
+    """
+    d = np.asarray(directions, dtype=float)
+    theta = np.arccos(np.clip(d[..., 2], -1.0, 1.0))
+    phi = np.mod(np.arctan2(d[..., 1], d[..., 0]), 2.0 * np.pi)
+    return phi / (2.0 * np.pi) * width - 0.5, theta / np.pi * height - 0.5

@@ -1,0 +1,45 @@
+import numpy as np
+import pytest
+
+from prtar.sg import grids
+
+
+@pytest.mark.parametrize("r", [1, 4, 17, 32])
+def test_cube_solid_angles_sum_to_sphere(r):
+    # reference: the sphere's area, 4π
+    assert grids.cube_solid_angles(r).sum() == pytest.approx(4 * np.pi, rel=1e-12)
+
+
+def test_cube_solid_angle_matches_projected_area():
+    # reference: for a small texel, Ω ≈ area · cos / dist² at its centre
+    r = 64
+    omega = grids.cube_solid_angles(r)[4]
+    c = (np.arange(r) + 0.5) / r * 2 - 1
+    y, x = np.meshgrid(c, c, indexing="ij")
+    approx = (2 / r) ** 2 / (1 + x**2 + y**2) ** 1.5
+    assert np.allclose(omega, approx, rtol=2e-3)
+
+
+@pytest.mark.parametrize("r", [3, 8, 32])
+def test_cube_texel_index_inverts_directions(r):
+    d = grids.cube_directions(r).reshape(-1, 3)
+    assert np.array_equal(grids.cube_texel_index(d, r), np.arange(6 * r * r))
+
+
+def test_cube_faces_follow_opengl_table():
+    d = grids.cube_directions(2)
+    major = np.argmax(np.abs(d), axis=-1)
+    sign = np.take_along_axis(d, major[..., None], -1)[..., 0] > 0
+    for f in range(6):
+        assert np.all(major[f] == f // 2) and np.all(sign[f] == (f % 2 == 0))
+    # +Z face: row 0 is t near 0, i.e. tc = -1 → y = +1 (OpenGL's flipped t)
+    assert d[4, 0, 0, 1] > 0 and d[4, 0, 0, 0] < 0
+
+
+def test_equirect_round_trip_and_area():
+    h, w = 16, 32
+    d = grids.equirect_directions(h, w)
+    x, y = grids.equirect_pixel_coords(d, h, w)
+    assert np.allclose(x, np.arange(w)[None, :]) and np.allclose(y, np.arange(h)[:, None])
+    assert grids.equirect_solid_angles(h, w).sum() == pytest.approx(4 * np.pi)
+    assert d[0, 0, 2] > 0.99  # row 0 looks up (+Z)

@@ -8,13 +8,13 @@ VENV := .venv
 PY := $(VENV)/bin/python
 DEMO_OUT ?= demo_out
 DEB_PACKAGES := libegl1 libgl1-mesa-dri libgl1 libllvm19
-LIBLLVM := $(firstword $(wildcard /usr/lib/x86_64-linux-gnu/libLLVM.so.19.1 /usr/lib/llvm-19/lib/libLLVM.so.19.1 /usr/lib/*/libLLVM.so.19.1))
-export DRJIT_LIBLLVM_PATH ?= $(LIBLLVM)
+# Mitsuba's LLVM variant needs libLLVM 19; found at recipe time (after `system` may have installed it).
+WITH_LLVM := export DRJIT_LIBLLVM_PATH="$${DRJIT_LIBLLVM_PATH:-$$(ls /usr/lib/x86_64-linux-gnu/libLLVM.so.19.1 /usr/lib/llvm-19/lib/libLLVM.so.19.1 /usr/lib/*/libLLVM.so.19.1 2>/dev/null | head -n 1)}";
 
 .PHONY: demo test lint pytest system venv bench clean
 
 demo: venv
-	$(VENV)/bin/prtar demo -o $(DEMO_OUT)
+	$(WITH_LLVM) $(VENV)/bin/prtar demo -o $(DEMO_OUT)
 
 test: venv lint pytest
 
@@ -24,10 +24,10 @@ lint: venv
 
 # pytest exits 5 when it collects no test: that is a failure here, like any non-zero code.
 pytest: venv
-	$(PY) -m pytest -n 2 -q
+	$(WITH_LLVM) $(PY) -m pytest -n 2 -q
 
 bench: venv
-	$(PY) benchmarks/run_all.py
+	$(WITH_LLVM) $(PY) benchmarks/run_all.py
 
 # Missing Debian packages, installed only when we are root and apt-get exists.
 system:

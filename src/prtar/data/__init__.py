@@ -7,7 +7,7 @@ from pathlib import Path
 _HERE = Path(__file__).resolve().parent
 
 HDRIS = ("city", "studio", "sunset")
-MODELS = ("bunny",)
+MODELS = ("bunny", "suzi")
 
 
 def path(name: str) -> Path:

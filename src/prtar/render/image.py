@@ -1,0 +1,122 @@
+"""Image boundaries: linear light ↔ sRGB, exposure and tone mapping, PNG/EXR files (atomic).
+
+Inside prtar colours are linear RGB float; sRGB appears only here, at file boundaries.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+
+from prtar.errors import PrtarError
+from prtar.fileio import atomic_path
+
+LDR_SUFFIXES = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"}
+
+
+def linear_to_srgb(linear: np.ndarray) -> np.ndarray:
+    """IEC 61966-2-1 transfer function; input clipped to [0, 1].  (...,) → (...,) float"""
+    x = np.clip(np.asarray(linear, dtype=float), 0.0, 1.0)
+    return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
+
+
+def srgb_to_linear(srgb: np.ndarray) -> np.ndarray:
+    """Inverse of :func:`linear_to_srgb`, for values in [0, 1].  (...,) → (...,) float"""
+    x = np.clip(np.asarray(srgb, dtype=float), 0.0, 1.0)
+    return np.where(x <= 0.04045, x / 12.92, np.power((x + 0.055) / 1.055, 2.4))
+
+
+def tonemap(linear: np.ndarray, exposure: float = 0.0, operator: str = "clip") -> np.ndarray:
+    """Scale by 2^exposure (stops), then map to [0, 1]: ``clip`` or ``reinhard`` (x / (1 + x)).
+
+    linear : (..., 3) float  →  (..., 3) float in [0, 1], still linear
+    """
+    x = np.asarray(linear, dtype=float) * (2.0**exposure)
+    if operator == "clip":
+        return np.clip(x, 0.0, 1.0)
+    if operator == "reinhard":
+        x = np.maximum(x, 0.0)
+        return x / (1.0 + x)
+    raise ValueError(f"unknown tone-mapping operator {operator!r} (clip, reinhard)")
+
+
+def to_srgb8(linear: np.ndarray, exposure: float = 0.0, operator: str = "clip") -> np.ndarray:
+    """Linear float image → 8-bit sRGB.  (h, w, c) float → (h, w, c) uint8"""
+    return np.round(linear_to_srgb(tonemap(linear, exposure, operator)) * 255.0).astype(np.uint8)
+
+
+def write_image(
+    path: str | os.PathLike,
+    linear: np.ndarray,
+    alpha: np.ndarray | None = None,
+    exposure: float = 0.0,
+    operator: str = "clip",
+) -> Path:
+    """Write a linear image atomically: ``.exr`` keeps linear float (half), anything OpenCV
+    writes (``.png``, ``.jpg``…) gets exposure, tone mapping and sRGB. Optional ``alpha``
+    (h, w) becomes a fourth channel (PNG/EXR).
+
+    linear : (h, w, 3) float
+    """
+    path = Path(path)
+    linear = np.asarray(linear, dtype=np.float32)
+    if linear.ndim != 3 or linear.shape[2] != 3:
+        raise ValueError(f"image must be (h, w, 3), got {linear.shape}")
+    suffix = path.suffix.lower()
+    if suffix == ".exr":
+        import OpenEXR
+
+        data = linear * np.float32(2.0**exposure)
+        channels = {"RGB": data.astype(np.float16)}
+        if alpha is not None:
+            channels["A"] = np.asarray(alpha, dtype=np.float16)
+        header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
+        with atomic_path(path) as tmp:
+            OpenEXR.File(header, channels).write(str(tmp))
+        return path
+    if suffix not in LDR_SUFFIXES:
+        raise PrtarError(f"unknown image type {suffix!r} (use .png, .jpg or .exr)", path)
+    import cv2
+
+    rgb8 = to_srgb8(linear, exposure, operator)
+    bgr = rgb8[..., ::-1]
+    if alpha is not None and suffix in {".png", ".tif", ".tiff"}:
+        a8 = np.round(np.clip(alpha, 0, 1) * 255).astype(np.uint8)
+        bgr = np.concatenate([bgr, a8[..., None]], axis=-1)
+    with atomic_path(path) as tmp:
+        if not cv2.imwrite(str(tmp), np.ascontiguousarray(bgr)):
+            raise PrtarError("could not write image", path)
+    return path
+
+
+def read_image_linear(path: str | os.PathLike) -> np.ndarray:
+    """Read an image as linear RGB float32 (h, w, 3): EXR as stored, 8/16-bit files as sRGB."""
+    path = Path(path)
+    if not path.is_file():
+        raise PrtarError("no such image file", path)
+    if path.suffix.lower() == ".exr":
+        import OpenEXR
+
+        try:
+            channels = OpenEXR.File(str(path)).channels()
+        except Exception as exc:  # OpenEXR raises plain exceptions on bad files
+            raise PrtarError(f"cannot read EXR: {exc}", path) from None
+        if "RGB" in channels:
+            rgb = channels["RGB"].pixels
+        elif all(c in channels for c in "RGB"):
+            rgb = np.stack([channels[c].pixels for c in "RGB"], axis=-1)
+        else:
+            raise PrtarError(f"EXR has no RGB channels (has {sorted(channels)})", path)
+        return np.asarray(rgb, dtype=np.float32)[..., :3]
+    import cv2
+
+    img = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+    if img is None:
+        raise PrtarError("cannot read image", path)
+    if img.ndim == 2:
+        img = np.repeat(img[..., None], 3, axis=2)
+    scale = 65535.0 if img.dtype == np.uint16 else 255.0
+    rgb = img[..., :3][..., ::-1].astype(float) / scale
+    return srgb_to_linear(rgb).astype(np.float32)

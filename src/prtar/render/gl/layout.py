@@ -1,0 +1,154 @@
+"""Pure array work for the GL renderer: packing for upload, matrices, generated GLSL.
+
+Nothing here touches OpenGL, so it is tested on any machine. Conventions:
+
+- Cube maps follow ``prtar.sg.grids`` (faces +X −X +Y −Y +Z −Z, ``[face, row, col]``), which is
+  exactly the order ``glTexImage2D`` uploads, so a ``(6, R, R, 4)`` array goes up as it is.
+- Render targets hold image row 0 (the top row in OpenCV's y-down pixel frame) at framebuffer
+  row 0, so ``glReadPixels`` returns rows in image order without a flip; the on-screen display
+  pass flips instead. This keeps OpenCV pixel centres (integer coordinates) at GL fragment
+  centres (half-integers): window x = u + ½, window y = v + ½.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def pack_rgba(channels: np.ndarray) -> np.ndarray:
+    """Group channels four at a time for RGBA float textures, zero-padding the last group.
+
+    channels : (c, ...) float  →  (ceil(c / 4), ..., 4) float32
+    """
+    channels = np.asarray(channels, dtype=np.float32)
+    c = channels.shape[0]
+    groups = max(1, -(-c // 4))
+    padded = np.zeros((groups * 4, *channels.shape[1:]), dtype=np.float32)
+    padded[:c] = channels
+    padded = padded.reshape(groups, 4, *channels.shape[1:])
+    return np.ascontiguousarray(np.moveaxis(padded, 1, -1))
+
+
+def cube_maps(values: np.ndarray, resolution: int) -> np.ndarray:
+    """Flat direction-grid values → RGBA cube maps, four channels per map.
+
+    values : (c, 6R²) float (e.g. the SSDF basis)  →  (ceil(c / 4), 6, R, R, 4) float32
+    """
+    values = np.asarray(values, dtype=np.float32)
+    r = int(resolution)
+    if values.ndim != 2 or values.shape[1] != 6 * r * r:
+        raise ValueError(f"values must be (c, {6 * r * r}) for R = {r}, got {values.shape}")
+    return pack_rgba(values.reshape(len(values), 6, r, r))
+
+
+def opencv_to_clip(
+    K: np.ndarray,
+    world_to_camera: np.ndarray,
+    width: int,
+    height: int,
+    near: float,
+    far: float,
+) -> np.ndarray:
+    """World → GL clip matrix for an OpenCV camera, rows in image order (see module docstring).
+
+    With camera coordinates (x, y, z) (OpenCV: x right, y down, z forward) and pixel
+    u = fx x/z + s y/z + cx, v = fy y/z + cy, clip w = z and
+
+        ndc_x = 2 (u + ½) / W − 1,   ndc_y = 2 (v + ½) / H − 1,
+        ndc_z = (f + n)/(f − n) − 2 f n / ((f − n) z)   (−1 at z = n, +1 at z = f).
+
+    K : (3, 3);  world_to_camera : (4, 4)  →  (4, 4) float64, acting on column vectors
+    """
+    K = np.asarray(K, dtype=float)
+    fx, s, cx = K[0]
+    fy, cy = K[1, 1], K[1, 2]
+    w, h = float(width), float(height)
+    projection = np.array(
+        [
+            [2 * fx / w, 2 * s / w, 2 * (cx + 0.5) / w - 1, 0],
+            [0, 2 * fy / h, 2 * (cy + 0.5) / h - 1, 0],
+            [0, 0, (far + near) / (far - near), -2 * far * near / (far - near)],
+            [0, 0, 1, 0],
+        ]
+    )
+    return projection @ np.asarray(world_to_camera, dtype=float)
+
+
+def depth_range(points: np.ndarray, world_to_camera: np.ndarray) -> tuple[float, float]:
+    """Near and far planes (metres) that enclose ``points (n, 3)`` seen from the camera."""
+    points = np.asarray(points, dtype=float)
+    cam = points @ np.asarray(world_to_camera, dtype=float)[:3, :3].T + world_to_camera[:3, 3]
+    z = cam[:, 2]
+    extent = float(np.ptp(points, axis=0).max()) if len(points) else 1.0
+    far = max(float(z.max()), 1e-3) * 1.5 + 1e-3
+    near = max(float(z.min()) * 0.5, far * 1e-5, 1e-4 * max(extent, 1e-3))
+    return near, far
+
+
+def floor_frame(floor_points: np.ndarray, floor_shape: tuple[int, int]) -> dict:
+    """Origin and spacing of the floor receiver grid (row-major, x along columns).
+
+    floor_points : (gy·gx, 3) float on z = 0;  floor_shape : (gy, gx)
+    returns : dict(origin (2,), step (2,) metres, count (gx, gy))
+    """
+    gy, gx = (int(v) for v in floor_shape)
+    points = np.asarray(floor_points, dtype=float).reshape(gy, gx, 3)
+    origin = points[0, 0, :2]
+    step_x = (points[0, -1, 0] - origin[0]) / max(gx - 1, 1)
+    step_y = (points[-1, 0, 1] - origin[1]) / max(gy - 1, 1)
+    return {
+        "origin": origin,
+        "step": np.array([step_x, step_y]),
+        "count": np.array([gx, gy], dtype=float),
+    }
+
+
+# ---- generated GLSL (sampler arrays may only be indexed by constants in GLSL 3.30) ----
+
+
+def glsl_coefficients(groups: int) -> dict[str, str]:
+    """Vertex inputs, varyings and copies for ``groups`` vec4s of PCA coefficients."""
+    return {
+        "//@COEFFICIENT_INPUTS": "\n".join(
+            f"in vec4 in_c{i};\nout vec4 v_c{i};" for i in range(groups)
+        ),
+        "//@COEFFICIENT_COPY": " ".join(f"v_c{i} = in_c{i};" for i in range(groups)),
+        "//@COEFFICIENT_VARYINGS": "\n".join(f"in vec4 v_c{i};" for i in range(groups)),
+    }
+
+
+def glsl_ssdf(name: str, groups: int, coefficient: str) -> str:
+    """``float {name}(vec3 d)``: V^d(d) = mean(d) + Σ_i basis_i(d) · c_i (PCA reconstruction)."""
+    lines = [f"uniform samplerCube {name}_mean;"]
+    lines += [f"uniform samplerCube {name}_basis{i};" for i in range(groups)]
+    lines.append(f"float {name}(vec3 d) {{")
+    lines.append(f"    float v = texture({name}_mean, d).r;")
+    lines += [
+        f"    v += dot(texture({name}_basis{i}, d), {coefficient}{i});" for i in range(groups)
+    ]
+    lines.append("    return v;\n}")
+    return "\n".join(lines)
+
+
+def glsl_prefiltered(log_sharpness: np.ndarray) -> str:
+    """``vec3 prefiltered_mean(vec3 d, float λ)``: the normalised Γ_L, linear in log λ, clamped.
+
+    log_sharpness : (L,) float, the levels' ln λ in the order the cube maps are bound.
+    """
+    log_sharpness = np.asarray(log_sharpness, dtype=float)
+    order = np.argsort(log_sharpness)  # ascending ln λ
+    n = len(order)
+    lines = [f"uniform samplerCube level{i};" for i in range(n)]
+    lines.append("vec3 prefiltered_mean(vec3 d, float sharpness) {")
+    lines.append("    float x = log(sharpness);")
+    lo = order[0]
+    lines.append(f"    if (x <= {log_sharpness[lo]:.9g}) return textureLod(level{lo}, d, 0.0).rgb;")
+    for a, b in zip(order[:-1], order[1:], strict=True):
+        la, lb = log_sharpness[a], log_sharpness[b]
+        lines.append(
+            f"    if (x <= {lb:.9g}) return mix(textureLod(level{a}, d, 0.0).rgb, "
+            f"textureLod(level{b}, d, 0.0).rgb, (x - {la:.9g}) / {lb - la:.9g});"
+        )
+    hi = order[-1]
+    lines.append(f"    return textureLod(level{hi}, d, 0.0).rgb;\n}}")
+    return "\n".join(lines)

@@ -1,0 +1,417 @@
+"""The real-time renderer: SPEC §5 per pixel on the GPU with moderngl (GLSL 3.30 core).
+
+Uploads (once per asset / per light):
+
+- SSDF PCA basis as RGBA32F cube maps, four components each (K ≤ 48 → ≤ 12 maps) plus the
+  mean; per-vertex coefficients as vertex attributes, interpolated per pixel
+  (perspective-correct, i.e. barycentric in 3-D — the reference's interpolation).
+- light lobes as uniforms; the 7 prefiltered levels (normalised mean radiance) as cube maps;
+- the f_h table (normalised visible fraction) as a 2-D R32F texture;
+- material parameters as uniforms and its textures;
+- floor receiver coefficients as a 2-D array texture over the floor grid, floor basis as cube maps.
+
+Per frame: a floor pass writes the shadow ratio, an object pass writes linear colour and
+coverage, both into multisampled float targets that are resolved and read back as numpy
+arrays (``color (h, w, 3)`` premultiplied by ``alpha (h, w)``, ``floor_ratio (h, w)``).
+``display`` draws the sRGB composite into the bound window framebuffer instead.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from prtar.errors import PrtarError
+from prtar.render.gl import layout
+
+SHADER_DIR = Path(__file__).resolve().parent / "shaders"
+GL_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
+#: uniform array size for light lobes (the Light contract allows ≤ 10)
+MAX_LOBES = 16
+
+
+def create_context(backend: str = "egl"):
+    """A headless OpenGL ≥ 3.3 context (Mesa llvmpipe without a GPU); one-line error if none."""
+    try:
+        import moderngl
+    except ImportError as exc:  # pragma: no cover - moderngl is a dependency
+        raise PrtarError("the GL renderer needs moderngl: pip install moderngl") from exc
+    try:
+        ctx = moderngl.create_standalone_context(backend=backend, require=330)
+    except Exception as exc:
+        raise PrtarError(
+            f"cannot create a headless OpenGL 3.3 context ({backend}): "
+            f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__} "
+            "(needs libEGL and Mesa: apt-get install libegl1 libgl1-mesa-dri)"
+        ) from exc
+    return ctx
+
+
+def _source(name: str) -> str:
+    return (SHADER_DIR / name).read_text()
+
+
+def _assemble(body: str, defines: dict[str, object], snippets: dict[str, str]) -> str:
+    header = ["#version 330 core"] + [f"#define {k} {v}" for k, v in defines.items()]
+    for marker, code in snippets.items():
+        body = body.replace(marker, code)
+    return "\n".join(header) + "\n" + body
+
+
+class GLRenderer:
+    """Render an :class:`~prtar.visibility.Asset` lit by a :class:`~prtar.lighting.Light`.
+
+    asset, light, material : the layer contracts (docs/architecture.md)
+    width, height : pixels;  samples : MSAA samples (clamped to what the driver allows)
+    ctx : an existing moderngl context (a window's), else a headless EGL one is made
+    fh_table : the f_h table (``prtar.sg.visibility``); default: the module's standard table
+    """
+
+    def __init__(
+        self,
+        asset,
+        light,
+        material,
+        width: int,
+        height: int,
+        samples: int = 4,
+        ctx=None,
+        fh_table=None,
+    ):
+        if width < 1 or height < 1:
+            raise PrtarError(f"image size must be positive, got {width}x{height}")
+        self.ctx = ctx if ctx is not None else create_context()
+        self.ctx.enable_direct(GL_TEXTURE_CUBE_MAP_SEAMLESS)
+        self.width, self.height = int(width), int(height)
+        self.samples = int(min(max(samples, 0), self.ctx.max_samples))
+        self.asset = asset
+        self._textures = []
+        self._level_sharpness = np.asarray(light.sharpness_levels, dtype=float)
+        self._fh = self._upload_fh(fh_table)
+        self._build_object(asset, material)
+        self._build_floor(asset)
+        self._levels = []
+        self.update_light(light)
+        self._build_targets()
+
+    # ---- uploads -------------------------------------------------------------------------
+
+    def _texture(self, tex):
+        self._textures.append(tex)
+        return tex
+
+    def _cube(self, rgba: np.ndarray):
+        """(6, R, R, 4) or (6, R, R, 3) float → RGBA32F / RGB32F cube map, linear filtering."""
+        import moderngl
+
+        r = rgba.shape[1]
+        tex = self.ctx.texture_cube(
+            (r, r),
+            rgba.shape[-1],
+            np.ascontiguousarray(rgba, dtype=np.float32).tobytes(),
+            dtype="f4",
+        )
+        tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        return self._texture(tex)
+
+    def _upload_fh(self, fh_table):
+        import moderngl
+
+        from prtar.render.gl.fh import fh_texture_data
+
+        data = fh_texture_data(fh_table)
+        n_theta, n_lambda = data["values"].shape
+        # width = n_λ (texture s ↔ λ), height = n_θ (t ↔ θd), as prtar.sg.table prescribes
+        tex = self.ctx.texture((n_lambda, n_theta), 1, data["values"].tobytes(), dtype="f4")
+        tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        tex.repeat_x = tex.repeat_y = False
+        self._texture(tex)
+        data["texture"] = tex
+        return data
+
+    def _bind_fh(self, program, unit: int) -> None:
+        self._fh["texture"].use(unit)
+        program["fh_table"].value = unit
+        program["fh_range"].value = self._fh["range"]
+        program["fh_size"].value = self._fh["size"]
+
+    def _build_object(self, asset, material) -> None:
+        import moderngl
+
+        from prtar.render.gl import materials as glmat
+
+        coefficients = np.asarray(asset.coefficients, dtype=np.float32)
+        n, k = coefficients.shape
+        groups = max(1, -(-k // 4))
+        if groups > 12:
+            raise PrtarError(f"the GL renderer takes K ≤ 48 SSDF components, the asset has {k}")
+        self._mat = glmat.prepare(material, asset)
+        snippets = layout.glsl_coefficients(groups)
+        snippets["//@SSDF"] = layout.glsl_ssdf("ssdf_at", groups, "v_c")
+        log_levels = np.log(self._level_sharpness)
+        snippets["//@PREFILTERED"] = layout.glsl_prefiltered(log_levels)
+        snippets["//@MATERIAL"] = _source(self._mat["shader"])
+        defines = {"MAX_LOBES": MAX_LOBES}
+        common = _source("common.glsl")
+        vert = _assemble(_source("object.vert"), defines, snippets)
+        frag = _assemble(common + _source("object.frag"), defines, snippets)
+        self.object_program = self.ctx.program(vertex_shader=vert, fragment_shader=frag)
+
+        vertices = np.asarray(asset.vertices, dtype=np.float32)
+        normals = np.asarray(asset.normals, dtype=np.float32)
+        uvs = getattr(asset, "uvs", None)
+        uvs = np.zeros((n, 2), np.float32) if uvs is None else np.asarray(uvs, np.float32)
+        packed = np.zeros((n, groups * 4), np.float32)
+        packed[:, :k] = coefficients
+        interleaved = np.hstack([vertices, normals, uvs, packed]).astype(np.float32)
+        self._vbo = self.ctx.buffer(np.ascontiguousarray(interleaved).tobytes())
+        faces = np.ascontiguousarray(asset.faces, dtype=np.int32)
+        self._ibo = self.ctx.buffer(faces.tobytes())
+        names = ["in_position", "in_normal", "in_uv"] + [f"in_c{i}" for i in range(groups)]
+        fmt = "3f 3f 2f " + " ".join(["4f"] * groups)
+        # skip_errors: attributes the compiler dropped (e.g. uv for an untextured material)
+        self.object_vao = self.ctx.vertex_array(
+            self.object_program,
+            [(self._vbo, fmt, *names)],
+            index_buffer=self._ibo,
+            index_element_size=4,
+            skip_errors=True,
+        )
+
+        # SSDF mean and basis cube maps
+        r = int(asset.resolution)
+        mean = layout.cube_maps(np.asarray(asset.ssdf_mean)[None], r)[0]
+        basis = layout.cube_maps(np.asarray(asset.ssdf_basis), r)
+        prog = self.object_program
+        self._object_units = {}
+        unit = 0
+        for name, rgba in [("ssdf_at_mean", mean)] + [
+            (f"ssdf_at_basis{i}", basis[i]) for i in range(groups)
+        ]:
+            tex = self._cube(rgba)
+            self._object_units[name] = (tex, unit)
+            unit += 1
+        self._fh_unit_object = unit
+        unit += 1
+        self._level_units = list(range(unit, unit + len(log_levels)))
+        unit += len(log_levels)
+        self._mat_units = {}
+        for name, data in self._mat["textures"].items():
+            h, w, c = data.shape
+            tex = self.ctx.texture(
+                (w, h), c, np.ascontiguousarray(data, np.float32).tobytes(), dtype="f4"
+            )
+            tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
+            self._texture(tex)
+            self._mat_units[name] = (tex, unit)
+            unit += 1
+        for name, value in self._mat["uniforms"].items():
+            if name in prog:
+                prog[name].value = value
+
+    def _build_floor(self, asset) -> None:
+        import moderngl
+
+        self.has_floor = (
+            getattr(asset, "floor_points", None) is not None
+            and len(getattr(asset, "floor_points", [])) > 0
+        )
+        if not self.has_floor:
+            return
+        coefficients = np.asarray(asset.floor_coefficients, dtype=np.float32)
+        p, kf = coefficients.shape
+        groups = max(1, -(-kf // 4))
+        if groups > 12:
+            raise PrtarError(f"the GL renderer takes ≤ 48 floor SSDF components, got {kf}")
+        frame = layout.floor_frame(asset.floor_points, asset.floor_shape)
+        gx, gy = (int(v) for v in frame["count"])
+        snippets = {
+            "//@FLOOR_SSDF": "vec4 "
+            + ", ".join(f"fc{i}" for i in range(groups))
+            + ";\n"
+            + layout.glsl_ssdf("floor_ssdf_at", groups, "fc"),
+            "//@FLOOR_COEFFICIENTS": " ".join(
+                f"fc{i} = texture(floor_coefficients, vec3(v_grid, {i}.0));" for i in range(groups)
+            ),
+        }
+        defines = {"MAX_LOBES": MAX_LOBES}
+        vert = _assemble(_source("floor.vert"), defines, {})
+        frag = _assemble(_source("common.glsl") + _source("floor.frag"), defines, snippets)
+        self.floor_program = self.ctx.program(vertex_shader=vert, fragment_shader=frag)
+        prog = self.floor_program
+        prog["floor_origin"].value = tuple(float(v) for v in frame["origin"])
+        prog["floor_step"].value = tuple(float(v) for v in frame["step"])
+        prog["floor_count"].value = (float(gx), float(gy))
+        corners = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], np.float32)
+        self._floor_vbo = self.ctx.buffer(corners.tobytes())
+        self.floor_vao = self.ctx.vertex_array(prog, [(self._floor_vbo, "2f", "in_corner")])
+        # coefficients over the grid: (groups, gy, gx, 4) → a 2-D array texture
+        grid = layout.pack_rgba(coefficients.T.reshape(kf, gy, gx))
+        tex = self.ctx.texture_array((gx, gy, groups), 4, grid.tobytes(), dtype="f4")
+        tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        tex.repeat_x = tex.repeat_y = False
+        self._texture(tex)
+        r = int(asset.resolution)
+        mean = layout.cube_maps(np.asarray(asset.floor_ssdf_mean)[None], r)[0]
+        basis = layout.cube_maps(np.asarray(asset.floor_ssdf_basis), r)
+        self._floor_units = {"floor_coefficients": (tex, 0)}
+        unit = 1
+        for name, rgba in [("floor_ssdf_at_mean", mean)] + [
+            (f"floor_ssdf_at_basis{i}", basis[i]) for i in range(groups)
+        ]:
+            self._floor_units[name] = (self._cube(rgba), unit)
+            unit += 1
+        self._fh_unit_floor = unit
+        self._floor_points_bounds = np.asarray(asset.floor_points, dtype=float)
+
+    def _build_targets(self) -> None:
+        ctx, size = self.ctx, (self.width, self.height)
+        s = self.samples
+        self._ms_color = ctx.renderbuffer(size, 4, samples=s, dtype="f4")
+        self._ms_depth = ctx.depth_renderbuffer(size, samples=s)
+        self._ms_object = ctx.framebuffer([self._ms_color], self._ms_depth)
+        self._ms_ratio = ctx.renderbuffer(size, 4, samples=s, dtype="f4")
+        self._ms_floor = ctx.framebuffer([self._ms_ratio])
+        self.color_texture = ctx.texture(size, 4, dtype="f4")
+        self.ratio_texture = ctx.texture(size, 4, dtype="f4")
+        self._object_fbo = ctx.framebuffer([self.color_texture])
+        self._floor_fbo = ctx.framebuffer([self.ratio_texture])
+
+    # ---- light ---------------------------------------------------------------------------
+
+    def update_light(self, light) -> None:
+        """Replace the light: lobes → uniforms, prefiltered levels → cube maps (cheap per frame)."""
+        lobes = light.lobes
+        count = len(lobes)
+        if count > MAX_LOBES:
+            raise PrtarError(f"the GL renderer takes ≤ {MAX_LOBES} light lobes, got {count}")
+        axes = np.zeros((MAX_LOBES, 4), np.float32)
+        amps = np.zeros((MAX_LOBES, 3), np.float32)
+        axes[:count, :3] = lobes.axes
+        axes[:count, 3] = lobes.sharpness
+        amp = np.asarray(lobes.amplitude, dtype=float)
+        amps[:count] = amp if amp.ndim == 2 else amp[:, None]
+        programs = [self.object_program] + ([self.floor_program] if self.has_floor else [])
+        for prog in programs:
+            prog["light_lobes"].write(axes.tobytes())
+            prog["light_amplitude"].write(amps.tobytes())
+            prog["light_count"].value = count
+        levels = [np.asarray(level, dtype=np.float32) for level in light.prefiltered_levels]
+        sharpness = np.asarray(light.sharpness_levels, dtype=float)
+        if len(levels) != len(self._level_units):
+            raise PrtarError(
+                f"light has {len(levels)} prefiltered levels, renderer built for "
+                f"{len(self._level_units)}"
+            )
+        if sharpness.shape != self._level_sharpness.shape or not np.allclose(
+            sharpness, self._level_sharpness
+        ):
+            raise PrtarError("light's sharpness levels differ from the renderer's; rebuild it")
+        if len(self._levels) == len(levels) and all(
+            t.size == (lv.shape[1], lv.shape[1]) for t, lv in zip(self._levels, levels, strict=True)
+        ):
+            for tex, lv in zip(self._levels, levels, strict=True):
+                tex.write(np.ascontiguousarray(lv).tobytes())
+        else:
+            for tex in self._levels:
+                tex.release()
+            self._levels = [self._cube(lv) for lv in levels]
+
+    # ---- frames --------------------------------------------------------------------------
+
+    def _matrices(self, camera) -> np.ndarray:
+        points = np.asarray(self.asset.vertices, dtype=float)
+        if self.has_floor:
+            points = np.vstack([points, self._floor_points_bounds])
+        world_to_camera = np.asarray(camera.world_to_camera, dtype=float)
+        near, far = layout.depth_range(points, world_to_camera)
+        if hasattr(camera, "gl_projection"):
+            # the Camera's documented matrices: rows in image order, pixel centres as OpenCV's
+            return camera.gl_projection(near, far) @ camera.gl_view()
+        return layout.opencv_to_clip(camera.K, world_to_camera, self.width, self.height, near, far)
+
+    def _bind_object(self) -> None:
+        prog = self.object_program
+        for name, (tex, unit) in self._object_units.items():
+            if name in prog:
+                tex.use(unit)
+                prog[name].value = unit
+        self._bind_fh(prog, self._fh_unit_object)
+        for i, (tex, unit) in enumerate(zip(self._levels, self._level_units, strict=True)):
+            if f"level{i}" in prog:
+                tex.use(unit)
+                prog[f"level{i}"].value = unit
+        for name, (tex, unit) in self._mat_units.items():
+            if name in prog:
+                tex.use(unit)
+                prog[name].value = unit
+
+    def _bind_floor(self) -> None:
+        prog = self.floor_program
+        for name, (tex, unit) in self._floor_units.items():
+            if name in prog:
+                tex.use(unit)
+                prog[name].value = unit
+        self._bind_fh(prog, self._fh_unit_floor)
+
+    def draw(self, camera) -> None:
+        """Render into the multisampled targets and resolve them (no read-back)."""
+        import moderngl
+
+        if (camera.width, camera.height) != (self.width, self.height):
+            raise PrtarError(
+                f"camera is {camera.width}x{camera.height}, renderer {self.width}x{self.height}"
+            )
+        ctx = self.ctx
+        clip = self._matrices(camera)
+        matrix = tuple(clip.T.astype(np.float32).ravel())  # GLSL is column-major
+        eye = (
+            -np.asarray(camera.world_to_camera, float)[:3, :3].T
+            @ np.asarray(camera.world_to_camera, float)[:3, 3]
+        )
+        ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
+
+        self._ms_floor.use()
+        self._ms_floor.clear(1.0, 1.0, 1.0, 1.0)
+        if self.has_floor:
+            ctx.disable(moderngl.DEPTH_TEST)
+            self.floor_program["world_to_clip"].value = matrix
+            self._bind_floor()
+            self.floor_vao.render(moderngl.TRIANGLE_STRIP)
+
+        self._ms_object.use()
+        self._ms_object.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        ctx.enable(moderngl.DEPTH_TEST)
+        prog = self.object_program
+        prog["world_to_clip"].value = matrix
+        prog["eye"].value = tuple(float(v) for v in eye)
+        self._bind_object()
+        self.object_vao.render(moderngl.TRIANGLES)
+
+        ctx.copy_framebuffer(self._object_fbo, self._ms_object)
+        ctx.copy_framebuffer(self._floor_fbo, self._ms_floor)
+
+    def render(self, camera) -> dict[str, np.ndarray]:
+        """One frame as numpy arrays (the renderer contract).
+
+        camera : a Camera (``K (3, 3)``, ``world_to_camera (4, 4)``, ``width``, ``height``)
+        returns : dict(color (h, w, 3) float32 linear, premultiplied by alpha,
+                       alpha (h, w) float32, floor_ratio (h, w) float32, 1 = unshadowed)
+        """
+        self.draw(camera)
+        h, w = self.height, self.width
+        rgba = np.frombuffer(self._object_fbo.read(components=4, dtype="f4"), np.float32)
+        rgba = rgba.reshape(h, w, 4)
+        ratio = np.frombuffer(self._floor_fbo.read(components=4, dtype="f4"), np.float32)
+        ratio = ratio.reshape(h, w, 4)[..., 0]
+        return {
+            "color": np.ascontiguousarray(rgba[..., :3]),
+            "alpha": np.ascontiguousarray(rgba[..., 3]),
+            "floor_ratio": np.ascontiguousarray(ratio),
+        }
+
+    def release(self) -> None:
+        for tex in self._textures:
+            tex.release()
+        self._textures = []

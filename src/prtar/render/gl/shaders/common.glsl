@@ -1,0 +1,36 @@
+// Spherical Gaussian helpers shared by the object and floor passes (SPEC §2–§3).
+// G(v; p, λ, μ) = μ exp(λ (v·p − 1)); every exponent is kept ≤ 0, as in prtar.sg.core.
+
+const float PI = 3.14159265358979;
+const float TWO_PI = 6.28318530717959;
+const float COSINE_SHARPNESS = 2.133;   // max(0, cos) ≈ G(·; n, 2.133, 1.170)
+const float COSINE_AMPLITUDE = 1.170;
+
+// Product of two SGs (SPEC §2): u = λ1 p1 + λ2 p2, λm = |u|, μ scale exp(λm − λ1 − λ2).
+void sg_product(vec3 p1, float s1, vec3 p2, float s2,
+                out vec3 axis, out float sharpness, out float scale) {
+    vec3 u = s1 * p1 + s2 * p2;
+    sharpness = length(u);
+    axis = sharpness > 1e-6 * max(1.0, s1 + s2) ? u / sharpness : p1;
+    scale = exp(sharpness - s1 - s2);
+}
+
+// ∫_S² G(·; p, λ, 1) = 2π (1 − e^(−2λ)) / λ.
+float sg_integral(float sharpness) {
+    return sharpness < 1e-6 ? 4.0 * PI : TWO_PI * (1.0 - exp(-2.0 * sharpness)) / sharpness;
+}
+
+// The f_h table (prtar.sg.visibility.FhTable, layout in prtar.sg.table): the visible fraction
+// f_h(θd, λ) / ∫_S² G(·; p, λ, 1) over (asinh-warped θd, ln λ), uploaded with width = n_λ and
+// height = n_θ, sampled at texel centres so GL_LINEAR reproduces the table's bilinear lookup.
+uniform sampler2D fh_table;
+uniform vec4 fh_range;   // (w_lo, w_hi, ln λ_lo, ln λ_hi), w = asinh(θ / ε)
+uniform vec3 fh_size;    // (n_θ, n_λ, ε)
+
+float fh_fraction(float theta_d, float sharpness) {
+    float w = asinh(theta_d / fh_size.z);
+    float x = clamp((w - fh_range.x) / (fh_range.y - fh_range.x), 0.0, 1.0) * (fh_size.x - 1.0);
+    float y = clamp((log(sharpness) - fh_range.z) / (fh_range.w - fh_range.z), 0.0, 1.0)
+              * (fh_size.y - 1.0);
+    return texture(fh_table, vec2((y + 0.5) / fh_size.y, (x + 0.5) / fh_size.x)).r;
+}

@@ -1,0 +1,29 @@
+// Floor pass: the cast-shadow ratio (SPEC §5): lighting of the floor point with the
+// object's occlusion over lighting without it, by the same SG ⊗ SSDF machinery.
+uniform vec4 light_lobes[MAX_LOBES];
+uniform vec3 light_amplitude[MAX_LOBES];
+uniform int light_count;
+uniform sampler2DArray floor_coefficients;   // layer i = coefficients 4i..4i+3 over the grid
+
+in vec2 v_grid;
+out vec4 frag_ratio;
+
+//@FLOOR_SSDF
+
+void main() {
+    //@FLOOR_COEFFICIENTS
+    vec3 up = vec3(0.0, 0.0, 1.0);
+    float shadowed = 0.0;
+    float open = 0.0;
+    for (int j = 0; j < light_count; ++j) {
+        vec3 axis; float sharpness; float scale;
+        sg_product(up, COSINE_SHARPNESS, light_lobes[j].xyz, light_lobes[j].w,
+                   axis, sharpness, scale);
+        float weight = dot(light_amplitude[j], vec3(1.0 / 3.0)) * scale * sg_integral(sharpness);
+        // Without the object the floor point sees its upper hemisphere: θd = π/2 − angle(axis, up).
+        float theta_open = 0.5 * PI - acos(clamp(axis.z, -1.0, 1.0));
+        shadowed += weight * fh_fraction(floor_ssdf_at(axis), sharpness);
+        open += weight * fh_fraction(theta_open, sharpness);
+    }
+    frag_ratio = vec4(open > 0.0 ? clamp(shadowed / open, 0.0, 1.0) : 1.0, 0.0, 0.0, 1.0);
+}

@@ -1,0 +1,19 @@
+// Object pass: world-space vertices (metres, +Z up), per-vertex PCA coefficients of the SSDF.
+uniform mat4 world_to_clip;
+
+in vec3 in_position;
+in vec3 in_normal;
+in vec2 in_uv;
+//@COEFFICIENT_INPUTS
+
+out vec3 v_position;
+out vec3 v_normal;
+out vec2 v_uv;
+
+void main() {
+    v_position = in_position;
+    v_normal = in_normal;
+    v_uv = in_uv;
+    //@COEFFICIENT_COPY
+    gl_Position = world_to_clip * vec4(in_position, 1.0);
+}

@@ -1,0 +1,571 @@
+"""Materials: the contract of ``docs/architecture.md`` over the lobe kernels in ``lobes``.
+
+Every material is ρ(o, i) = a/π + ρ_spec(o, i) with a the diffuse albedo (a white furnace
+returns a) and the specular part given twice: as warped SG lobes over incident directions
+(``specular_lobes``, for the PRT renderers) and analytically (``brdf``, for the ground truth).
+
+    diffuse_albedo(uv (n, 2) | None, count) -> (n, 3)
+    specular_lobes(normals (n, 3), views (n, 3), uv) -> axes (n, k, 3), sharpness (n, k),
+                                                        amplitude (n, k, 3)
+    brdf(normals, views, incident (n, m, 3), uv) -> (n, m, 3)   (diffuse a/π included)
+
+Lobe amplitudes include ks and M_o at the lobe axis, but neither the cosine nor visibility.
+Anisotropic models take keyword ``tangents=(n, 3 | 4)``; without them the tangent is
+horizontal (see ``lobes.tangent_frame``). ``views`` point from the surface to the eye.
+
+For the GL renderer each class gives ``gpu_uniforms()`` (plain floats / tuples / small arrays)
+and ``gpu_textures()`` (linear float32 ``(h, w, c)``, uv as in ``texture``); the formulas the
+shader must mirror are in each class's docstring.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from prtar.errors import PrtarError
+from prtar.materials import lobes
+from prtar.materials.texture import as_float_texture, luminance, perturb_normals, sample_texture
+
+
+def _rgb(value, name: str) -> np.ndarray:
+    """A scalar or 3-vector colour as (3,) float; PrtarError otherwise."""
+    try:
+        v = np.asarray(value, dtype=float).ravel()
+    except (TypeError, ValueError):
+        raise PrtarError(f"{name} must be a number or three numbers, got {value!r}") from None
+    if v.size == 1:
+        v = np.repeat(v, 3)
+    if v.size != 3 or not np.all(np.isfinite(v)) or np.any(v < 0):
+        raise PrtarError(f"{name} must be one or three non-negative numbers, got {value!r}")
+    return v
+
+
+def _positive(value, name: str) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise PrtarError(f"{name} must be a number, got {value!r}") from None
+    if not np.isfinite(v) or v <= 0:
+        raise PrtarError(f"{name} must be positive, got {value!r}")
+    return v
+
+
+def _unit_interval(value, name: str) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise PrtarError(f"{name} must be a number, got {value!r}") from None
+    if not 0.0 <= v <= 1.0:
+        raise PrtarError(f"{name} must be in [0, 1], got {value!r}")
+    return v
+
+
+def _check_normals_views(normals, views):
+    n = lobes.check_directions("normals", normals)
+    o = lobes.check_directions("views", views)
+    if n.shape != o.shape:
+        raise ValueError(f"normals {n.shape} and views {o.shape} must match")
+    return n, o
+
+
+def _need_uv(uv, count: int | None, what: str) -> np.ndarray:
+    if uv is None:
+        raise PrtarError(
+            f"{what} needs texture coordinates and the mesh has none "
+            "(make some with prtar.materials.uv)"
+        )
+    uv = np.asarray(uv, dtype=float)
+    if uv.ndim != 2 or uv.shape[1] != 2 or (count is not None and len(uv) != count):
+        raise ValueError(f"uv must be ({count}, 2), got {uv.shape}")
+    return uv
+
+
+class Material:
+    """Base class: the contract. Subclasses define ``_albedo`` and ``_lobes``/``_specular``."""
+
+    #: Lobes per point returned by ``specular_lobes``.
+    lobe_count: int = 1
+    #: Model name as in ``from_spec``.
+    model: str = ""
+
+    def diffuse_albedo(self, uv: np.ndarray | None, count: int) -> np.ndarray:
+        """Diffuse albedo a per point.  returns : (count, 3) float"""
+        return np.broadcast_to(self._albedo(uv, count), (count, 3)).astype(float)
+
+    def specular_lobes(self, normals, views, uv=None, *, tangents=None):
+        """Warped specular SG lobes over incident directions (see module docstring)."""
+        n, o = _check_normals_views(normals, views)
+        axes, sharp, amp = self._lobes(n, o, uv, tangents)
+        amp = np.asarray(amp, dtype=float)
+        if amp.ndim == 2:
+            amp = amp[..., None]
+        return axes, sharp, np.broadcast_to(amp, (*sharp.shape, 3)).copy()
+
+    def specular_brdf(self, normals, views, incident, uv=None, *, tangents=None):
+        """The analytic specular part alone.  incident : (n, m, 3)  →  (n, m, 3)"""
+        n, o = _check_normals_views(normals, views)
+        i = lobes.check_directions("incident", incident, ndim=3)
+        s = np.asarray(self._specular(n, o, i, uv, tangents), dtype=float)
+        return s[..., None] * np.ones(3) if s.ndim == 2 else s
+
+    def brdf(self, normals, views, incident, uv=None, *, tangents=None):
+        """The analytic BRDF a/π + ρ_spec, 0 where n·i ≤ 0.  returns : (n, m, 3)"""
+        spec = self.specular_brdf(normals, views, incident, uv, tangents=tangents)
+        up = np.sum(np.asarray(incident) * np.asarray(normals)[:, None, :], axis=-1) > 0
+        diffuse = self.diffuse_albedo(uv, len(normals))[:, None, :] / np.pi
+        return spec + np.where(up[..., None], diffuse, 0.0)
+
+    def shading_normals(self, normals, tangents=None, uv=None) -> np.ndarray:
+        """Normals after normal mapping; the geometric normals where the material has none."""
+        return np.asarray(normals, dtype=float)
+
+    def gpu_uniforms(self) -> dict:
+        return {"model": self.model}
+
+    def gpu_textures(self) -> dict:
+        return {}
+
+
+class BlinnPhong(Material):
+    """Blinn-Phong: a = kd, ρs = ks (n+2)/(8π) exp(−n(1 − h·n)) (eqs. 18–19).
+
+    ``normalization="thesis"`` uses eq. 18's (n+2)/(2π) instead (4× brighter; see ``lobes``).
+    One lobe: axis 2(o·n)n − o, sharpness n/(4|n·o|), amplitude ks·M_o.
+    GPU: uniforms kd, ks (vec3), exponent, norm_factor (M_o).
+    """
+
+    model = "blinn-phong"
+
+    def __init__(self, kd=0.6, ks=0.3, exponent=200.0, normalization: str = "energy"):
+        self.kd = _rgb(kd, "kd")
+        self.ks = _rgb(ks, "ks")
+        self.exponent = _positive(exponent, "exponent")
+        lobes.blinn_phong_normalization(1.0, normalization)  # validates the name
+        self.normalization = normalization
+
+    def _albedo(self, uv, count):
+        return self.kd
+
+    def _lobes(self, n, o, uv, tangents):
+        axes, sharp, mo = lobes.blinn_phong_lobes(n, o, self.exponent, self.normalization)
+        return axes, sharp, mo[..., None] * self.ks
+
+    def _specular(self, n, o, i, uv, tangents):
+        s = lobes.blinn_phong_specular(n, o, i, self.exponent, self.normalization)
+        return s[..., None] * self.ks
+
+    def gpu_uniforms(self) -> dict:
+        norm = float(lobes.blinn_phong_normalization(self.exponent, self.normalization))
+        return {
+            "model": self.model,
+            "kd": tuple(self.kd),
+            "ks": tuple(self.ks),
+            "exponent": self.exponent,
+            "norm_factor": norm,
+        }
+
+
+class BlinnPhongSVBRDF(Material):
+    """The thesis's SVBRDF (§4.3): a greyscale texture drives the Blinn-Phong exponent.
+
+    exponent n(uv) = n_min · (n_max / n_min)^lum, lum ∈ [0, 1] the Rec. 709 luminance of the
+    *linear* (not sRGB-decoded) exponent-map texels, bilinearly filtered; so black = n_min
+    (rough), white = n_max (sharp), log-uniform between. kd(uv), ks(uv) from sRGB colour maps
+    (decoded before filtering) times the constant kd, ks; a map left out counts as white.
+    Then exactly :class:`BlinnPhong` per point. GPU: uniforms kd, ks, n_min, n_max,
+    normalization ("energy": M_o = (n+2)/(8π); "thesis": (n+2)/(2π)); textures exponent_map
+    (1 channel linear), kd_map, ks_map (3 channels linear; absent = white).
+    """
+
+    model = "svbrdf"
+
+    def __init__(
+        self,
+        exponent_map: np.ndarray,
+        kd=0.6,
+        ks=0.3,
+        kd_map: np.ndarray | None = None,
+        ks_map: np.ndarray | None = None,
+        n_min: float = 5.0,
+        n_max: float = 1000.0,
+        normalization: str = "energy",
+    ):
+        self.exponent_map = luminance(as_float_texture(exponent_map, srgb=False))[..., None]
+        self.kd = _rgb(kd, "kd")
+        self.ks = _rgb(ks, "ks")
+        self.kd_map = None if kd_map is None else as_float_texture(kd_map, srgb=True)[..., :3]
+        self.ks_map = None if ks_map is None else as_float_texture(ks_map, srgb=True)[..., :3]
+        self.n_min = _positive(n_min, "n_min")
+        self.n_max = _positive(n_max, "n_max")
+        if self.n_max < self.n_min:
+            raise PrtarError(f"n_max ({n_max}) must be ≥ n_min ({n_min})")
+        lobes.blinn_phong_normalization(1.0, normalization)
+        self.normalization = normalization
+
+    def exponent(self, uv) -> np.ndarray:
+        """Per-point exponent n.  uv : (n, 2)  →  (n,)"""
+        lum = np.clip(sample_texture(self.exponent_map, uv)[:, 0], 0.0, 1.0)
+        return self.n_min * (self.n_max / self.n_min) ** lum
+
+    def _colour(self, const, tex, uv):
+        return const if tex is None else sample_texture(tex, uv) * const
+
+    def _albedo(self, uv, count):
+        if self.kd_map is None:
+            return self.kd
+        return self._colour(self.kd, self.kd_map, _need_uv(uv, count, "the kd map"))
+
+    def _lobes(self, n, o, uv, tangents):
+        uv = _need_uv(uv, len(n), "the exponent map")
+        axes, sharp, mo = lobes.blinn_phong_lobes(n, o, self.exponent(uv), self.normalization)
+        ks = np.broadcast_to(self._colour(self.ks, self.ks_map, uv), (len(n), 3))
+        return axes, sharp, mo[..., None] * ks[:, None, :]
+
+    def _specular(self, n, o, i, uv, tangents):
+        uv = _need_uv(uv, len(n), "the exponent map")
+        s = lobes.blinn_phong_specular(n, o, i, self.exponent(uv), self.normalization)
+        ks = np.broadcast_to(self._colour(self.ks, self.ks_map, uv), (len(n), 3))
+        return s[..., None] * ks[:, None, :]
+
+    def gpu_uniforms(self) -> dict:
+        return {
+            "model": self.model,
+            "kd": tuple(self.kd),
+            "ks": tuple(self.ks),
+            "n_min": self.n_min,
+            "n_max": self.n_max,
+            "normalization": self.normalization,
+        }
+
+    def gpu_textures(self) -> dict:
+        out = {"exponent_map": self.exponent_map.astype(np.float32)}
+        for name, tex in (("kd_map", self.kd_map), ("ks_map", self.ks_map)):
+            if tex is not None:
+                out[name] = tex.astype(np.float32)
+        return out
+
+
+class CookTorrance(Material):
+    """Cook-Torrance (eqs. 6–8) with the Gaussian NDF, Schlick Fresnel and V-cavity shadowing.
+
+    D ≈ G(h; n, 2/m², c); M_o = F(o·h) S / (4 (n·i)(n·o)) with c = 1/∫G(h·n)dω_h ("energy",
+    default) or M_o = F S / (π (n·i)(n·o)), c = 1 ("thesis", eq. 7). One lobe; F and S at the
+    lobe axis (h = n, i = 2(o·n)n − o). ks multiplies the specular term (default 1).
+    GPU: kd, ks, f0 (vec3), m, ndf_scale (c), denominator (4 or π).
+    """
+
+    model = "cook-torrance"
+
+    def __init__(self, kd=0.5, m=0.2, f0=0.04, ks=1.0, normalization: str = "energy"):
+        self.kd = _rgb(kd, "kd")
+        self.ks = _rgb(ks, "ks")
+        self.f0 = _rgb(f0, "f0")
+        self.m = _positive(m, "m")
+        lobes.cook_torrance_ndf_scale(self.m, normalization)
+        self.normalization = normalization
+
+    def _albedo(self, uv, count):
+        return self.kd
+
+    def _lobes(self, n, o, uv, tangents):
+        axes, sharp, amp = lobes.cook_torrance_lobes(n, o, self.m, self.f0, self.normalization)
+        return axes, sharp, amp * self.ks
+
+    def _specular(self, n, o, i, uv, tangents):
+        return self.ks * lobes.cook_torrance_specular(n, o, i, self.m, self.f0, self.normalization)
+
+    def gpu_uniforms(self) -> dict:
+        return {
+            "model": self.model,
+            "kd": tuple(self.kd),
+            "ks": tuple(self.ks),
+            "f0": tuple(self.f0),
+            "m": self.m,
+            "ndf_scale": float(lobes.cook_torrance_ndf_scale(self.m, self.normalization)),
+            "denominator": 4.0 if self.normalization == "energy" else float(np.pi),
+        }
+
+
+class MetallicRoughness(Material):
+    """glTF 2.0 metallic-roughness: GGX with Smith (height-correlated) and Schlick Fresnel.
+
+    Per point: base = baseColorFactor.rgb × sRGB-decoded baseColorTexture; metallic =
+    metallicFactor × texture B; roughness = roughnessFactor × texture G (linear texture);
+    F0 = mix(0.04, base, metallic); albedo a = base (1 − metallic) (no (1 − F) diffuse weight).
+    Specular = D_GGX(α = r²) F(o·h) V_Smith with r clamped to [0.1, 1]; lobes: the GGX NDF as a
+    ``lobe_count``-SG mixture from ``lobes.ggx_table`` (lookup: ``lobes.ggx_ndf_lobes``),
+    warped, times F(o·n) · V(n·p_W, n·o, α) at each axis.
+    Normal map: :meth:`shading_normals` (needs tangents, e.g. ``texture.vertex_tangents``).
+    GPU: uniforms base_color (vec4), metallic, roughness, normal_scale, lobe_count and the
+    table (ggx_roughness (N,), ggx_scaled_sharpness (N, k), ggx_scaled_amplitude (N, k));
+    textures base_color (linear RGBA), metallic_roughness (linear RGB), normal (linear RGB).
+    """
+
+    model = "ggx"
+
+    def __init__(
+        self,
+        base_color=(0.8, 0.8, 0.8, 1.0),
+        metallic: float = 0.0,
+        roughness: float = 0.5,
+        base_color_texture: np.ndarray | None = None,
+        metallic_roughness_texture: np.ndarray | None = None,
+        normal_texture: np.ndarray | None = None,
+        normal_scale: float = 1.0,
+        lobe_count: int = 2,
+    ):
+        bc = np.asarray(base_color, dtype=float).ravel()
+        if bc.size == 3:
+            bc = np.append(bc, 1.0)
+        if bc.size == 1:
+            bc = np.array([bc[0], bc[0], bc[0], 1.0])
+        if bc.size != 4 or np.any(bc < 0):
+            raise PrtarError(
+                f"base colour must be 1, 3 or 4 non-negative numbers, got {base_color!r}"
+            )
+        self.base_color = bc
+        self.metallic = _unit_interval(metallic, "metallic")
+        self.roughness = _unit_interval(roughness, "roughness")
+        self.base_color_texture = (
+            None
+            if base_color_texture is None
+            else _rgba(as_float_texture(base_color_texture, True))
+        )
+        self.metallic_roughness_texture = (
+            None
+            if metallic_roughness_texture is None
+            else _rgba(as_float_texture(metallic_roughness_texture, False))[..., :3]
+        )
+        self.normal_texture = (
+            None
+            if normal_texture is None
+            else _rgba(as_float_texture(normal_texture, False))[..., :3]
+        )
+        self.normal_scale = float(normal_scale)
+        lobes.ggx_table(lobe_count)  # validates and warms the table
+        self.lobe_count = lobe_count
+
+    def parameters(self, uv, count: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per-point base colour (n, 3), metallic (n,), roughness (n,)."""
+        base = np.broadcast_to(self.base_color[:3], (count, 3))
+        metal = np.full(count, self.metallic)
+        rough = np.full(count, self.roughness)
+        if self.base_color_texture is not None:
+            base = (
+                base
+                * sample_texture(self.base_color_texture, _need_uv(uv, count, "baseColorTexture"))[
+                    :, :3
+                ]
+            )
+        if self.metallic_roughness_texture is not None:
+            mr = sample_texture(
+                self.metallic_roughness_texture, _need_uv(uv, count, "metallicRoughnessTexture")
+            )
+            metal = metal * mr[:, 2]
+            rough = rough * mr[:, 1]
+        return base, metal, rough
+
+    def _f0(self, base, metal):
+        return lobes.DIELECTRIC_F0 * (1.0 - metal[:, None]) + base * metal[:, None]
+
+    def _albedo(self, uv, count):
+        base, metal, _ = self.parameters(uv, count)
+        return base * (1.0 - metal[:, None])
+
+    def _lobes(self, n, o, uv, tangents):
+        base, metal, rough = self.parameters(uv, len(n))
+        return lobes.ggx_lobes(n, o, rough, self._f0(base, metal), self.lobe_count)
+
+    def _specular(self, n, o, i, uv, tangents):
+        base, metal, rough = self.parameters(uv, len(n))
+        return lobes.ggx_specular(n, o, i, rough, self._f0(base, metal))
+
+    def shading_normals(self, normals, tangents=None, uv=None) -> np.ndarray:
+        """Normal-mapped normals (glTF tangent space); needs ``tangents (n, 4)`` and ``uv``."""
+        if self.normal_texture is None:
+            return np.asarray(normals, dtype=float)
+        if tangents is None:
+            raise PrtarError("the normal map needs tangents (see prtar.materials.texture)")
+        texels = sample_texture(self.normal_texture, _need_uv(uv, len(normals), "normalTexture"))
+        return perturb_normals(normals, tangents, texels, self.normal_scale)
+
+    def gpu_uniforms(self) -> dict:
+        rough, s, a = lobes.ggx_table(self.lobe_count)
+        return {
+            "model": self.model,
+            "base_color": tuple(self.base_color),
+            "metallic": self.metallic,
+            "roughness": self.roughness,
+            "normal_scale": self.normal_scale,
+            "dielectric_f0": lobes.DIELECTRIC_F0,
+            "lobe_count": self.lobe_count,
+            "ggx_roughness": rough.astype(np.float32),
+            "ggx_scaled_sharpness": s.astype(np.float32),
+            "ggx_scaled_amplitude": a.astype(np.float32),
+        }
+
+    def gpu_textures(self) -> dict:
+        out = {}
+        for name, tex in (
+            ("base_color", self.base_color_texture),
+            ("metallic_roughness", self.metallic_roughness_texture),
+            ("normal", self.normal_texture),
+        ):
+            if tex is not None:
+                out[name] = tex.astype(np.float32)
+        return out
+
+
+def _rgba(tex: np.ndarray) -> np.ndarray:
+    """(h, w, c) → (h, w, 4): grey replicated, alpha 1 where missing."""
+    c = tex.shape[-1]
+    if c == 1:
+        tex = np.repeat(tex, 3, axis=-1)
+    elif c == 2:  # grey + alpha
+        tex = np.concatenate([np.repeat(tex[..., :1], 3, -1), tex[..., 1:]], -1)
+    if tex.shape[-1] == 3:
+        tex = np.concatenate([tex, np.ones_like(tex[..., :1])], -1)
+    return tex
+
+
+class _Anisotropic(Material):
+    """Shared part of Ward and Ashikhmin-Shirley: one SG fit per material (local frame)."""
+
+    def _fit(self, ndf, width_x, width_y, max_pairs):
+        axes, sharp, amp, err = lobes.fit_anisotropic_ndf(ndf, width_x, width_y, max_pairs)
+        self.local_lobes = (axes, sharp, amp)
+        self.ndf_fit_error = err
+        self.lobe_count = len(sharp)
+
+    def _albedo(self, uv, count):
+        return self.kd
+
+    def gpu_uniforms(self) -> dict:
+        axes, sharp, amp = self.local_lobes
+        return {
+            "model": self.model,
+            "kd": tuple(self.kd),
+            "ks": tuple(self.ks),
+            "local_axes": axes.astype(np.float32),
+            "local_sharpness": sharp.astype(np.float32),
+            "local_amplitude": amp.astype(np.float32),
+            **self._params(),
+        }
+
+
+class Ward(_Anisotropic):
+    """Ward (1992): ks · exp(−tan²θ_h (cos²φ/αx² + sin²φ/αy²)) / (4π αx αy √((n·i)(n·o))).
+
+    The NDF part is fitted once by 2M+1 isotropic SGs along the wider tangent axis
+    (``lobes.fit_anisotropic_ndf``); per point the local lobes are rotated into (t, b, n),
+    warped, and multiplied by 1/(4π αx αy √((n·p_W)(n·o))). GPU: the local lobes.
+    """
+
+    model = "ward"
+
+    def __init__(self, kd=0.5, ks=0.3, alpha_x=0.3, alpha_y=0.1, max_pairs: int = 4):
+        self.kd, self.ks = _rgb(kd, "kd"), _rgb(ks, "ks")
+        self.alpha_x = _positive(alpha_x, "alpha_x")
+        self.alpha_y = _positive(alpha_y, "alpha_y")
+        ax, ay = self.alpha_x, self.alpha_y
+        self._fit(lambda h: lobes.ward_ndf_local(h, ax, ay), ax, ay, max_pairs)
+
+    def _params(self):
+        return {"alpha_x": self.alpha_x, "alpha_y": self.alpha_y}
+
+    def _lobes(self, n, o, uv, tangents):
+        axes, sharp, amp = lobes.anisotropic_lobes(
+            "ward", self.local_lobes, n, o, self._params(), tangents
+        )
+        return axes, sharp, amp * self.ks
+
+    def _specular(self, n, o, i, uv, tangents):
+        s = lobes.ward_specular(n, o, i, self.alpha_x, self.alpha_y, tangents)
+        return s[..., None] * self.ks
+
+
+class AshikhminShirley(_Anisotropic):
+    """Ashikhmin-Shirley (2000) specular term with Schlick Fresnel (f0 = Rs), Lambertian kd.
+
+    √((nu+1)(nv+1))/(8π) (n·h)^(nu cos²φ + nv sin²φ) F(h·i) / ((h·i) max(n·i, n·o)); the NDF
+    part fitted like :class:`Ward` (widths √(2/nu), √(2/nv)). (The paper's coupled diffuse
+    term is replaced by a/π with a = kd, as every material here.)
+    """
+
+    model = "ashikhmin-shirley"
+
+    def __init__(self, kd=0.5, nu=1000.0, nv=100.0, f0=0.05, ks=1.0, max_pairs: int = 4):
+        self.kd, self.ks, self.f0 = _rgb(kd, "kd"), _rgb(ks, "ks"), _rgb(f0, "f0")
+        self.nu = _positive(nu, "nu")
+        self.nv = _positive(nv, "nv")
+        nu_, nv_ = self.nu, self.nv
+        self._fit(
+            lambda h: lobes.ashikhmin_shirley_ndf_local(h, nu_, nv_),
+            np.sqrt(2.0 / nu_),
+            np.sqrt(2.0 / nv_),
+            max_pairs,
+        )
+
+    def _params(self):
+        return {"nu": self.nu, "nv": self.nv, "f0": self.f0}
+
+    def _lobes(self, n, o, uv, tangents):
+        axes, sharp, amp = lobes.anisotropic_lobes(
+            "ashikhmin-shirley", self.local_lobes, n, o, self._params(), tangents
+        )
+        return axes, sharp, amp * self.ks
+
+    def _specular(self, n, o, i, uv, tangents):
+        return self.ks * lobes.ashikhmin_shirley_specular(
+            n, o, i, self.nu, self.nv, self.f0, tangents
+        )
+
+    def gpu_uniforms(self) -> dict:
+        out = super().gpu_uniforms()
+        out["f0"] = tuple(self.f0)
+        return out
+
+
+class Lafortune(Material):
+    """Lafortune et al. (1997): ks · Σ_j max(0, Cx o_x i_x + Cy o_y i_y + Cz o_z i_z)^n_j.
+
+    Each cosine lobe is one SG over incident directions (``lobes.lafortune_lobes``: axis ŵ,
+    sharpness n_j, amplitude |w|^n_j with w = (Cx o_x, Cy o_y, Cz o_z) in (t, b, n)); no warp.
+    ``lobes`` : (L, 4) rows (Cx, Cy, Cz, n); the default is one Phong-like lobe
+    (−1, −1, 1, 50) scaled to directional albedo ≈ 1 at normal incidence.
+    GPU: kd, ks, lobes (L, 4).
+    """
+
+    model = "lafortune"
+
+    def __init__(self, kd=0.5, ks=0.3, cosine_lobes=None):
+        self.kd, self.ks = _rgb(kd, "kd"), _rgb(ks, "ks")
+        if cosine_lobes is None:
+            e = 50.0
+            c = ((e + 2.0) / (2.0 * np.pi)) ** (1.0 / e)  # ∫ cosⁿ α cos θ ≈ 2π/(n+2)
+            cosine_lobes = [(-c, -c, c, e)]
+        lob = np.atleast_2d(np.asarray(cosine_lobes, dtype=float))
+        if lob.ndim != 2 or lob.shape[1] != 4 or np.any(lob[:, 3] <= 0):
+            raise PrtarError(
+                f"Lafortune lobes must be rows (Cx, Cy, Cz, n > 0), got {cosine_lobes!r}"
+            )
+        self.lobes = lob
+        self.lobe_count = len(lob)
+
+    def _albedo(self, uv, count):
+        return self.kd
+
+    def _lobes(self, n, o, uv, tangents):
+        axes, sharp, amp = lobes.lafortune_lobes(n, o, self.lobes, tangents)
+        return axes, sharp, amp[..., None] * self.ks
+
+    def _specular(self, n, o, i, uv, tangents):
+        return lobes.lafortune_specular(n, o, i, self.lobes, tangents)[..., None] * self.ks
+
+    def gpu_uniforms(self) -> dict:
+        return {
+            "model": self.model,
+            "kd": tuple(self.kd),
+            "ks": tuple(self.ks),
+            "lobes": self.lobes.astype(np.float32),
+        }

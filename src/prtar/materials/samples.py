@@ -1,0 +1,48 @@
+"""A procedural sample SVBRDF, made by code (no committed texture files).
+
+``sample_textures(size)`` gives an exponent map and a kd map on a (size, 2·size) texture
+meant for ``uv.spherical_uv`` (u around the object, v top to bottom):
+
+- exponent map (greyscale, linear): bands of constant value along v — rough (black),
+  medium, sharp (white) — with a soft sinusoidal edge, then a checker of 8 × 4 cells that
+  alternates sharp and rough within the middle band; so one object shows the whole range of
+  ``BlinnPhongSVBRDF``'s n_min … n_max.
+- kd map (sRGB): a warm/cool pair of colours following the same checker, so the eye can tell
+  which cells are which.
+
+The pattern repeats an integer number of times in u (seamless at u = 0 ≡ 1).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def sample_textures(size: int = 128) -> dict[str, np.ndarray]:
+    """returns : {"exponent_map": (size, 2·size) uint8, "kd_map": (size, 2·size, 3) uint8}"""
+    h, w = int(size), 2 * int(size)
+    v = (np.arange(h) + 0.5) / h
+    u = (np.arange(w) + 0.5) / w
+    uu, vv = np.meshgrid(u, v)  # [row, col]
+    # Three horizontal bands (rough top, checker middle, sharp bottom) with soft edges.
+    band = np.clip(0.5 + 0.5 * np.sin(np.pi * (3.0 * vv - 1.0)) * 1.5, 0.0, 1.0)
+    checker = (np.floor(uu * 8) + np.floor(vv * 4)) % 2
+    middle = (vv > 1 / 3) & (vv < 2 / 3)
+    lum = np.where(
+        middle, 0.15 + 0.85 * checker, np.where(vv <= 1 / 3, 0.1 * band, 0.9 + 0.1 * band)
+    )
+    exponent = np.round(255 * np.clip(lum, 0, 1)).astype(np.uint8)
+    warm = np.array([200, 120, 80], dtype=float)
+    cool = np.array([90, 140, 200], dtype=float)
+    kd = np.where(checker[..., None] > 0, warm, cool)
+    return {"exponent_map": exponent, "kd_map": np.round(kd).astype(np.uint8)}
+
+
+def sample_svbrdf(size: int = 128, **kwargs):
+    """The sample as a :class:`~prtar.materials.BlinnPhongSVBRDF` (kwargs: kd, ks, n_min, …)."""
+    from prtar.materials.material import BlinnPhongSVBRDF
+
+    tex = sample_textures(size)
+    kwargs.setdefault("kd", 0.8)
+    kwargs.setdefault("ks", 0.3)
+    return BlinnPhongSVBRDF(tex["exponent_map"], kd_map=tex["kd_map"], **kwargs)

@@ -1,0 +1,88 @@
+import numpy as np
+import pytest
+
+from prtar.errors import PrtarError
+from prtar.materials import texture as tx
+
+EXACT = 1e-12
+
+
+@pytest.fixture
+def tex():
+    # 2 rows × 3 columns, one channel: value = 10·row + col (row 0 is the top of the image).
+    return np.array([[0.0, 1.0, 2.0], [10.0, 11.0, 12.0]])[..., None]
+
+
+def test_texel_centres_return_texels(tex):
+    # reference: glTF uv convention, texel (i, j) centre at ((j+½)/w, (i+½)/h)
+    i, j = np.meshgrid(np.arange(2), np.arange(3), indexing="ij")
+    uv = np.stack([(j.ravel() + 0.5) / 3, (i.ravel() + 0.5) / 2], 1)
+    assert np.allclose(tx.sample_texture(tex, uv)[:, 0], tex[i.ravel(), j.ravel(), 0], atol=EXACT)
+
+
+def test_bilinear_between_texels_and_wrap(tex):
+    # reference: hand-computed averages of neighbouring texels
+    uv = np.array(
+        [
+            [1 / 3, 0.25],  # between columns 0 and 1 of the top row → 0.5
+            [2 / 3, 0.5],  # between texels (0,1),(0,2),(1,1),(1,2) → (1 + 2 + 11 + 12)/4
+            [0.0, 0.25],  # u = 0 blends the last and first columns: (2 + 0)/2 = 1
+            [0.5, 0.0],  # v = 0 blends the top row with the bottom row (wrap): (1 + 11)/2 = 6
+            [1 / 6 + 1.0, 0.25 - 3.0],  # whole-number shifts wrap back to texel (0, 0)
+        ]
+    )
+    expected = [0.5, 6.5, 1.0, 6.0, 0.0]
+    assert np.allclose(tx.sample_texture(tex, uv)[:, 0], expected, atol=1e-9)
+
+
+def test_srgb_round_trip_and_known_values():
+    # reference: IEC 61966-2-1 (0.5 sRGB ≈ 0.21404 linear; 0.04045 is the knee)
+    assert tx.srgb_to_linear(0.5) == pytest.approx(0.2140411, rel=1e-6)
+    assert tx.srgb_to_linear(0.04045) == pytest.approx(0.04045 / 12.92, rel=1e-9)
+    c = np.linspace(0, 1, 101)
+    assert np.allclose(tx.linear_to_srgb(tx.srgb_to_linear(c)), c, atol=1e-9)
+
+
+def test_float_texture_decodes_colour_but_not_alpha():
+    img = np.full((1, 1, 4), 128, np.uint8)
+    out = tx.as_float_texture(img, srgb=True)
+    assert out[0, 0, 0] == pytest.approx(tx.srgb_to_linear(128 / 255), rel=1e-6)
+    assert out[0, 0, 3] == pytest.approx(128 / 255, rel=1e-6)
+    assert tx.as_float_texture(img, srgb=False)[0, 0, 0] == pytest.approx(128 / 255)
+    with pytest.raises(PrtarError):
+        tx.as_float_texture(np.zeros((2, 2, 2, 2)), srgb=False)
+
+
+def test_bad_uv_shape(tex):
+    with pytest.raises(ValueError, match=r"uv must be \(n, 2\)"):
+        tx.sample_texture(tex, np.zeros((3, 3)))
+
+
+def _quad():
+    # a unit square in the z = 0 plane, u along +x, v along −y (v down from the top: y = 1 is v = 0)
+    v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], float)
+    uv = np.array([[0, 1], [1, 1], [1, 0], [0, 0]], float)
+    f = np.array([[0, 1, 2], [0, 2, 3]])
+    n = np.tile([0.0, 0.0, 1.0], (4, 1))
+    return v, f, n, uv
+
+
+def test_tangents_follow_u_and_bitangent_points_up_the_image():
+    v, f, n, uv = _quad()
+    tg = tx.vertex_tangents(v, f, n, uv)
+    assert np.allclose(tg[:, :3], [1, 0, 0], atol=1e-12)
+    # reference: glTF, bitangent = w · n × t must point along −v, here +y
+    b = tg[:, 3:4] * np.cross(n, tg[:, :3])
+    assert np.allclose(b, [0, 1, 0], atol=1e-12)
+
+
+def test_normal_map_flat_and_tilted():
+    v, f, n, uv = _quad()
+    tg = tx.vertex_tangents(v, f, n, uv)
+    flat = np.tile([0.5, 0.5, 1.0], (4, 1))
+    assert np.allclose(tx.perturb_normals(n, tg, flat), n, atol=1e-12)
+    # tangent-space (1, 0, 1)/√2 encoded as (c+1)/2: tilts 45° towards +u = +x
+    tilted = np.tile([1.0, 0.5, 1.0], (4, 1))
+    assert np.allclose(tx.perturb_normals(n, tg, tilted), [2**-0.5, 0, 2**-0.5], atol=1e-12)
+    up = np.tile([0.5, 1.0, 1.0], (4, 1))  # tangent-space +Y = image up = −v = +y here
+    assert np.allclose(tx.perturb_normals(n, tg, up), [0, 2**-0.5, 2**-0.5], atol=1e-12)

@@ -1,30 +1,98 @@
-"""GPU side of ``prtar.materials``: which GLSL snippet shades a material, and its uniforms and
-textures. Each snippet defines ``diffuse_albedo``, ``shading_normal`` and ``specular_lobe``
-exactly as the material's numpy ``diffuse_albedo`` / ``specular_lobes`` do."""
+"""GPU side of ``prtar.materials``: the GLSL snippet that shades a material, its uniforms and
+textures, taken from the material's ``gpu_uniforms()`` / ``gpu_textures()``.
+
+Each snippet (``shaders/material_*.glsl``) defines ``material_setup(uv)``,
+``diffuse_albedo()`` and ``specular_lobe(k, n, o, …)`` exactly as the class's numpy
+``diffuse_albedo`` / ``specular_lobes`` do (the formulas are in the class docstrings and
+``prtar.materials.lobes``). Uniform ``m_<key>`` holds ``gpu_uniforms()[key]``; texture
+``<name>`` is bound to ``m_<name>_map`` with the flag ``m_has_<name>``.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
+from prtar.errors import PrtarError
 
-def prepare(material, asset) -> dict:
-    """→ dict(shader: snippet file name, uniforms: {name: value}, textures: {name: (h, w, c)})"""
-    kd = np.broadcast_to(np.asarray(getattr(material, "kd", 0.8), float), (3,))
-    ks = np.broadcast_to(np.asarray(getattr(material, "ks", 0.04), float), (3,))
-    exponent = float(getattr(material, "exponent", 50.0))
-    return {
-        "shader": "material_blinn_phong.glsl",
-        "uniforms": {
-            "material_kd": tuple(kd),
-            "material_ks": tuple(ks),
-            "material_exponent": exponent,
-            "material_has_albedo_map": 0,
-            "material_has_exponent_map": 0,
-        },
-        # every sampler the snippet declares gets a texture (a 1×1 stand-in when unused), so
-        # no two sampler types ever share a texture unit
-        "textures": {
-            "material_albedo_map": np.ones((1, 1, 3), np.float32),
-            "material_exponent_map": np.ones((1, 1, 1), np.float32),
-        },
-    }
+#: models the GL renderer shades, and their snippet
+SNIPPETS = {
+    "blinn-phong": "material_blinn_phong.glsl",
+    "svbrdf": "material_blinn_phong.glsl",
+    "cook-torrance": "material_cook_torrance.glsl",
+    "ggx": "material_ggx.glsl",
+}
+#: sampler names each snippet declares (every one gets a texture, a 1×1 stand-in if unused,
+#: so no two sampler types ever share a texture unit)
+SAMPLERS = {
+    "material_blinn_phong.glsl": ("exponent_map", "kd_map", "ks_map"),
+    "material_cook_torrance.glsl": (),
+    "material_ggx.glsl": ("base_color", "metallic_roughness"),
+}
+
+
+def _map_name(name: str) -> str:
+    return f"m_{name}" if name.endswith("_map") else f"m_{name}_map"
+
+
+def _flag_name(name: str) -> str:
+    return f"m_has_{name}"
+
+
+def prepare(material) -> dict:
+    """→ dict(shader, defines, uniforms {glsl name: value}, textures {glsl name: (h, w, c)})."""
+    model = getattr(material, "model", None)
+    if model not in SNIPPETS:
+        raise PrtarError(
+            f"the GL renderer does not shade {model or type(material).__name__!r} materials "
+            f"(it does: {', '.join(sorted(SNIPPETS))}); use the reference renderer"
+        )
+    shader = SNIPPETS[model]
+    params = dict(material.gpu_uniforms())
+    textures = {k: np.asarray(v, np.float32) for k, v in material.gpu_textures().items()}
+    defines = {"SPECULAR_LOBES": int(getattr(material, "lobe_count", 1))}
+    uniforms: dict[str, object] = {}
+    if model in ("blinn-phong", "svbrdf"):
+        uniforms["m_kd"] = tuple(params["kd"])
+        uniforms["m_ks"] = tuple(params["ks"])
+        uniforms["m_exponent"] = float(params.get("exponent", 1.0))
+        normalization = params.get("normalization", "energy")
+        if model == "blinn-phong":
+            # norm_factor = (n + 2) / divisor at the material's constant exponent
+            divisor = (params["exponent"] + 2.0) / params["norm_factor"]
+        else:
+            divisor = 8.0 * np.pi if normalization == "energy" else 2.0 * np.pi
+        uniforms["m_norm_divisor"] = float(divisor)
+        uniforms["m_n_min"] = float(params.get("n_min", 1.0))
+        uniforms["m_n_max"] = float(params.get("n_max", 1.0))
+    elif model == "cook-torrance":
+        for key in ("kd", "ks", "f0"):
+            uniforms[f"m_{key}"] = tuple(params[key])
+        for key in ("m", "ndf_scale", "denominator"):
+            uniforms[f"m_{key}"] = float(params[key])
+    elif model == "ggx":
+        rough = np.asarray(params["ggx_roughness"], dtype=float)
+        s = np.asarray(params["ggx_scaled_sharpness"], dtype=np.float32)
+        a = np.asarray(params["ggx_scaled_amplitude"], dtype=np.float32)
+        rows, k = s.shape
+        pad = np.zeros((rows, 3), np.float32)
+        s3, a3 = pad.copy(), pad.copy()
+        s3[:, :k], a3[:, :k] = s, a
+        defines["GGX_ROWS"] = rows
+        defines["SPECULAR_LOBES"] = k
+        uniforms["m_base_color"] = tuple(float(v) for v in params["base_color"])
+        uniforms["m_metallic"] = float(params["metallic"])
+        uniforms["m_roughness"] = float(params["roughness"])
+        uniforms["m_dielectric_f0"] = float(params["dielectric_f0"])
+        uniforms["m_ggx_sharpness"] = s3
+        uniforms["m_ggx_amplitude"] = a3
+        uniforms["m_ggx_range"] = (float(rough[0]), float(rough[-1]))
+    glsl_textures = {}
+    for name in SAMPLERS[shader]:
+        data = textures.get(name)
+        uniforms[_flag_name(name)] = int(data is not None)
+        if data is None:
+            data = np.ones((1, 1, 1), np.float32)
+        elif data.ndim == 2:
+            data = data[..., None]
+        glsl_textures[_map_name(name)] = data
+    return {"shader": shader, "defines": defines, "uniforms": uniforms, "textures": glsl_textures}

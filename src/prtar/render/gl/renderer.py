@@ -66,6 +66,8 @@ class GLRenderer:
     width, height : pixels;  samples : MSAA samples (clamped to what the driver allows)
     ctx : an existing moderngl context (a window's), else a headless EGL one is made
     fh_table : the f_h table (``prtar.sg.visibility``); default: the module's standard table
+    cosine : the diffuse cosine treatment, "sg" or "accurate" (``prtar.render.shading``;
+        default ``shading.DEFAULT_COSINE``)
     """
 
     def __init__(
@@ -78,6 +80,7 @@ class GLRenderer:
         samples: int = 4,
         ctx=None,
         fh_table=None,
+        cosine: str | None = None,
     ):
         if width < 1 or height < 1:
             raise PrtarError(f"image size must be positive, got {width}x{height}")
@@ -88,7 +91,15 @@ class GLRenderer:
         self.asset = asset
         self._textures = []
         self._level_sharpness = np.asarray(light.sharpness_levels, dtype=float)
-        self._fh = self._upload_fh(fh_table)
+        from prtar.render import shading
+
+        self.cosine = shading.DEFAULT_COSINE if cosine is None else cosine
+        if self.cosine not in shading.COSINE_MODES:
+            raise PrtarError(f"cosine must be one of {shading.COSINE_MODES}, got {cosine!r}")
+        from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
+
+        self._fh = self._upload_table(fh_texture_data(fh_table))
+        self._cosine_table = self._upload_table(cosine_texture_data())
         self._build_object(asset, material)
         self._build_floor(asset)
         self._levels = []
@@ -115,58 +126,58 @@ class GLRenderer:
         tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
         return self._texture(tex)
 
-    def _upload_fh(self, fh_table):
+    def _upload_table(self, data: dict) -> dict:
+        """A lobe table (``fh.table_texture_data``) → R32F texture, width n_λ, height n_θ."""
         import moderngl
 
-        from prtar.render.gl.fh import fh_texture_data
-
-        data = fh_texture_data(fh_table)
         n_theta, n_lambda = data["values"].shape
-        # width = n_λ (texture s ↔ λ), height = n_θ (t ↔ θd), as prtar.sg.table prescribes
         tex = self.ctx.texture((n_lambda, n_theta), 1, data["values"].tobytes(), dtype="f4")
         tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
         tex.repeat_x = tex.repeat_y = False
         self._texture(tex)
-        data["texture"] = tex
-        return data
+        return dict(data, texture=tex)
 
-    def _bind_fh(self, program, unit: int) -> None:
-        self._fh["texture"].use(unit)
-        program["fh_table"].value = unit
-        program["fh_range"].value = self._fh["range"]
-        program["fh_size"].value = self._fh["size"]
+    @staticmethod
+    def _bind_table(program, prefix: str, table: dict, unit: int) -> None:
+        if f"{prefix}_table" not in program:
+            return
+        table["texture"].use(unit)
+        program[f"{prefix}_table"].value = unit
+        program[f"{prefix}_range"].value = table["range"]
+        program[f"{prefix}_shape"].value = table["shape"]
 
     def _build_object(self, asset, material) -> None:
         import moderngl
 
         from prtar.render.gl import materials as glmat
+        from prtar.render.reference import asset_mesh
 
         coefficients = np.asarray(asset.coefficients, dtype=np.float32)
         n, k = coefficients.shape
         groups = max(1, -(-k // 4))
         if groups > 12:
             raise PrtarError(f"the GL renderer takes K ≤ 48 SSDF components, the asset has {k}")
-        self._mat = glmat.prepare(material, asset)
+        self._mat = glmat.prepare(material)
         snippets = layout.glsl_coefficients(groups)
         snippets["//@SSDF"] = layout.glsl_ssdf("ssdf_at", groups, "v_c")
         log_levels = np.log(self._level_sharpness)
         snippets["//@PREFILTERED"] = layout.glsl_prefiltered(log_levels)
-        snippets["//@MATERIAL"] = _source(self._mat["shader"])
-        defines = {"MAX_LOBES": MAX_LOBES}
+        snippets["//@MATERIAL"] = _source("material_common.glsl") + _source(self._mat["shader"])
+        defines = {"MAX_LOBES": MAX_LOBES, "COSINE_ACCURATE": int(self.cosine == "accurate")}
+        defines.update(self._mat["defines"])
         common = _source("common.glsl")
         vert = _assemble(_source("object.vert"), defines, snippets)
         frag = _assemble(common + _source("object.frag"), defines, snippets)
         self.object_program = self.ctx.program(vertex_shader=vert, fragment_shader=frag)
 
-        vertices = np.asarray(asset.vertices, dtype=np.float32)
-        normals = np.asarray(asset.normals, dtype=np.float32)
-        uvs = getattr(asset, "uvs", None)
-        uvs = np.zeros((n, 2), np.float32) if uvs is None else np.asarray(uvs, np.float32)
+        vertices, faces, normals, uvs = asset_mesh(asset)  # world frame, as the reference
+        self._world_vertices = vertices
+        uvs = np.zeros((n, 2)) if uvs is None else uvs
         packed = np.zeros((n, groups * 4), np.float32)
         packed[:, :k] = coefficients
         interleaved = np.hstack([vertices, normals, uvs, packed]).astype(np.float32)
         self._vbo = self.ctx.buffer(np.ascontiguousarray(interleaved).tobytes())
-        faces = np.ascontiguousarray(asset.faces, dtype=np.int32)
+        faces = np.ascontiguousarray(faces, dtype=np.int32)
         self._ibo = self.ctx.buffer(faces.tobytes())
         names = ["in_position", "in_normal", "in_uv"] + [f"in_c{i}" for i in range(groups)]
         fmt = "3f 3f 2f " + " ".join(["4f"] * groups)
@@ -193,12 +204,13 @@ class GLRenderer:
             self._object_units[name] = (tex, unit)
             unit += 1
         self._fh_unit_object = unit
-        unit += 1
+        self._cosine_unit = unit + 1
+        unit += 2
         self._level_units = list(range(unit, unit + len(log_levels)))
         unit += len(log_levels)
         self._mat_units = {}
         for name, data in self._mat["textures"].items():
-            h, w, c = data.shape
+            h, w, c = data.shape  # row 0 = the top row (v = 0), GL's t = v (materials.texture)
             tex = self.ctx.texture(
                 (w, h), c, np.ascontiguousarray(data, np.float32).tobytes(), dtype="f4"
             )
@@ -207,7 +219,11 @@ class GLRenderer:
             self._mat_units[name] = (tex, unit)
             unit += 1
         for name, value in self._mat["uniforms"].items():
-            if name in prog:
+            if name not in prog:
+                continue
+            if isinstance(value, np.ndarray):
+                prog[name].write(np.ascontiguousarray(value, np.float32).tobytes())
+            else:
                 prog[name].value = value
 
     def _build_floor(self, asset) -> None:
@@ -272,7 +288,9 @@ class GLRenderer:
         self._ms_depth = ctx.depth_renderbuffer(size, samples=s)
         self._ms_object = ctx.framebuffer([self._ms_color], self._ms_depth)
         self._ms_ratio = ctx.renderbuffer(size, 4, samples=s, dtype="f4")
-        self._ms_floor = ctx.framebuffer([self._ms_ratio])
+        # the floor pass is depth-tested against the object: samples on the object keep 1
+        self._ms_floor = ctx.framebuffer([self._ms_ratio], self._ms_depth)
+        self._ms_floor.depth_mask = False  # neither its clear nor its quad touch the depth
         self.color_texture = ctx.texture(size, 4, dtype="f4")
         self.ratio_texture = ctx.texture(size, 4, dtype="f4")
         self._object_fbo = ctx.framebuffer([self.color_texture])
@@ -321,7 +339,7 @@ class GLRenderer:
     # ---- frames --------------------------------------------------------------------------
 
     def _matrices(self, camera) -> np.ndarray:
-        points = np.asarray(self.asset.vertices, dtype=float)
+        points = self._world_vertices
         if self.has_floor:
             points = np.vstack([points, self._floor_points_bounds])
         world_to_camera = np.asarray(camera.world_to_camera, dtype=float)
@@ -337,7 +355,8 @@ class GLRenderer:
             if name in prog:
                 tex.use(unit)
                 prog[name].value = unit
-        self._bind_fh(prog, self._fh_unit_object)
+        self._bind_table(prog, "fh", self._fh, self._fh_unit_object)
+        self._bind_table(prog, "cosine", self._cosine_table, self._cosine_unit)
         for i, (tex, unit) in enumerate(zip(self._levels, self._level_units, strict=True)):
             if f"level{i}" in prog:
                 tex.use(unit)
@@ -353,7 +372,7 @@ class GLRenderer:
             if name in prog:
                 tex.use(unit)
                 prog[name].value = unit
-        self._bind_fh(prog, self._fh_unit_floor)
+        self._bind_table(prog, "fh", self._fh, self._fh_unit_floor)
 
     def draw(self, camera) -> None:
         """Render into the multisampled targets and resolve them (no read-back)."""
@@ -371,23 +390,22 @@ class GLRenderer:
             @ np.asarray(camera.world_to_camera, float)[:3, 3]
         )
         ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
-
-        self._ms_floor.use()
-        self._ms_floor.clear(1.0, 1.0, 1.0, 1.0)
-        if self.has_floor:
-            ctx.disable(moderngl.DEPTH_TEST)
-            self.floor_program["world_to_clip"].value = matrix
-            self._bind_floor()
-            self.floor_vao.render(moderngl.TRIANGLE_STRIP)
+        ctx.enable(moderngl.DEPTH_TEST)
 
         self._ms_object.use()
         self._ms_object.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-        ctx.enable(moderngl.DEPTH_TEST)
         prog = self.object_program
         prog["world_to_clip"].value = matrix
         prog["eye"].value = tuple(float(v) for v in eye)
         self._bind_object()
         self.object_vao.render(moderngl.TRIANGLES)
+
+        self._ms_floor.use()
+        self._ms_floor.clear(1.0, 1.0, 1.0, 1.0)
+        if self.has_floor:
+            self.floor_program["world_to_clip"].value = matrix
+            self._bind_floor()
+            self.floor_vao.render(moderngl.TRIANGLE_STRIP)
 
         ctx.copy_framebuffer(self._object_fbo, self._ms_object)
         ctx.copy_framebuffer(self._floor_fbo, self._ms_floor)

@@ -20,17 +20,23 @@ float sg_integral(float sharpness) {
     return sharpness < 1e-6 ? 4.0 * PI : TWO_PI * (1.0 - exp(-2.0 * sharpness)) / sharpness;
 }
 
-// The f_h table (prtar.sg.visibility.FhTable, layout in prtar.sg.table): the visible fraction
-// f_h(θd, λ) / ∫_S² G(·; p, λ, 1) over (asinh-warped θd, ln λ), uploaded with width = n_λ and
-// height = n_θ, sampled at texel centres so GL_LINEAR reproduces the table's bilinear lookup.
+// Lobe tables (prtar.sg.table.LobeTable): values over (warped angle θ, ln λ), uploaded with
+// width = n_λ and height = n_θ and sampled at texel centres, so GL_LINEAR reproduces the
+// table's bilinear lookup. Warp w(θ) = asinh(θ / ε) + θ / δ.
+//   range = (w(θ_lo), w(θ_hi), ln λ_lo, ln λ_hi);  shape = (n_θ, n_λ, ε, 1/δ)
+float table_lookup(sampler2D table, vec4 range, vec4 shape, float theta, float sharpness) {
+    float w = asinh(theta / shape.z) + theta * shape.w;
+    float x = clamp((w - range.x) / (range.y - range.x), 0.0, 1.0) * (shape.x - 1.0);
+    float y = clamp((log(sharpness) - range.z) / (range.w - range.z), 0.0, 1.0)
+              * (shape.y - 1.0);
+    return texture(table, vec2((y + 0.5) / shape.y, (x + 0.5) / shape.x)).r;
+}
+
+// The f_h table (prtar.sg.visibility.FhTable): visible fraction F = f_h(θd, λ) / ∫G.
 uniform sampler2D fh_table;
-uniform vec4 fh_range;   // (w_lo, w_hi, ln λ_lo, ln λ_hi), w = asinh(θ / ε)
-uniform vec3 fh_size;    // (n_θ, n_λ, ε)
+uniform vec4 fh_range;
+uniform vec4 fh_shape;
 
 float fh_fraction(float theta_d, float sharpness) {
-    float w = asinh(theta_d / fh_size.z);
-    float x = clamp((w - fh_range.x) / (fh_range.y - fh_range.x), 0.0, 1.0) * (fh_size.x - 1.0);
-    float y = clamp((log(sharpness) - fh_range.z) / (fh_range.w - fh_range.z), 0.0, 1.0)
-              * (fh_size.y - 1.0);
-    return texture(fh_table, vec2((y + 0.5) / fh_size.y, (x + 0.5) / fh_size.x)).r;
+    return table_lookup(fh_table, fh_range, fh_shape, theta_d, sharpness);
 }

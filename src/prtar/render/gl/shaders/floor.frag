@@ -19,11 +19,13 @@ void main() {
         vec3 axis; float sharpness; float scale;
         sg_product(up, COSINE_SHARPNESS, light_lobes[j].xyz, light_lobes[j].w,
                    axis, sharpness, scale);
-        float weight = dot(light_amplitude[j], vec3(1.0 / 3.0)) * scale * sg_integral(sharpness);
-        // Without the object the floor point sees its upper hemisphere: θd = π/2 − angle(axis, up).
-        float theta_open = 0.5 * PI - acos(clamp(axis.z, -1.0, 1.0));
+        // Rec. 709 luminance of the lobe's RGB amplitude (shading.LUMINANCE)
+        float weight = dot(light_amplitude[j], vec3(0.2126, 0.7152, 0.0722)) * COSINE_AMPLITUDE
+                       * scale * sg_integral(sharpness);
+        // Without the object the floor point sees its upper hemisphere: θ = asin(p·ẑ).
+        float theta_open = asin(clamp(axis.z, -1.0, 1.0));
         shadowed += weight * fh_fraction(floor_ssdf_at(axis), sharpness);
         open += weight * fh_fraction(theta_open, sharpness);
     }
-    frag_ratio = vec4(open > 0.0 ? clamp(shadowed / open, 0.0, 1.0) : 1.0, 0.0, 0.0, 1.0);
+    frag_ratio = vec4(open > 0.0 ? shadowed / open : 1.0, 0.0, 0.0, 1.0);
 }

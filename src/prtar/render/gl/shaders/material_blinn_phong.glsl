@@ -1,27 +1,37 @@
-// Blinn-Phong material (SPEC §4, eqs. 18–19): D(h) = exp(−n(1 − h·n)) is one SG in h with
-// λ = n; M_o = (n + 2)/(2π); warped to incident directions (eqs. 34–39):
-//   p_W = 2 (o·n) n − o,  λ_W = n / (4 |n·o|),  μ_W = ks (n + 2)/(2π).
+// prtar.materials.BlinnPhong and BlinnPhongSVBRDF (SPEC §4, eqs. 18–19): one warped SG,
+// axis 2(o·n)n − o, sharpness n_exp/(4|n·o|), amplitude ks·M_o with M_o = (n+2)/(8π)
+// ("energy") or (n+2)/(2π) ("thesis"). SVBRDF: n_exp = n_min (n_max/n_min)^lum(uv).
 #define SPECULAR_LOBES 1
-uniform vec3 material_kd;          // diffuse albedo a (linear RGB)
-uniform vec3 material_ks;          // specular weight
-uniform float material_exponent;   // Blinn-Phong n
-uniform int material_has_albedo_map;
-uniform sampler2D material_albedo_map;     // linear RGB albedo
-uniform int material_has_exponent_map;
-uniform sampler2D material_exponent_map;   // r = n (the thesis's greyscale-driven exponent)
+uniform vec3 m_kd;
+uniform vec3 m_ks;
+uniform float m_exponent;       // BlinnPhong
+uniform float m_norm_divisor;   // 8π (energy) or 2π (thesis)
+uniform float m_n_min;          // SVBRDF
+uniform float m_n_max;
+uniform int m_has_exponent_map;
+uniform int m_has_kd_map;
+uniform int m_has_ks_map;
+uniform sampler2D m_exponent_map;   // linear luminance in r
+uniform sampler2D m_kd_map;         // linear RGB
+uniform sampler2D m_ks_map;
 
-vec3 diffuse_albedo(vec2 uv, vec3 n) {
-    return material_has_albedo_map != 0 ? texture(material_albedo_map, uv).rgb : material_kd;
+float mat_exponent;
+vec3 mat_kd;
+vec3 mat_ks;
+
+void material_setup(vec2 uv) {
+    mat_exponent = m_exponent;
+    if (m_has_exponent_map != 0) {
+        float lum = clamp(texture(m_exponent_map, uv).r, 0.0, 1.0);
+        mat_exponent = m_n_min * pow(m_n_max / m_n_min, lum);
+    }
+    mat_kd = m_has_kd_map != 0 ? m_kd * texture(m_kd_map, uv).rgb : m_kd;
+    mat_ks = m_has_ks_map != 0 ? m_ks * texture(m_ks_map, uv).rgb : m_ks;
 }
 
-vec3 shading_normal(vec2 uv, vec3 n) { return n; }
+vec3 diffuse_albedo() { return mat_kd; }
 
-void specular_lobe(int k, vec3 n, vec3 o, vec2 uv,
-                   out vec3 axis, out float sharpness, out vec3 amplitude) {
-    float exponent = material_has_exponent_map != 0
-        ? texture(material_exponent_map, uv).r : material_exponent;
-    float no = dot(n, o);
-    axis = normalize(2.0 * no * n - o);
-    sharpness = exponent / (4.0 * max(abs(no), 1e-4));
-    amplitude = material_ks * ((exponent + 2.0) / TWO_PI);
+void specular_lobe(int k, vec3 n, vec3 o, out vec3 axis, out float sharpness, out vec3 amplitude) {
+    warp_lobe(o, n, mat_exponent, axis, sharpness);
+    amplitude = mat_ks * ((mat_exponent + 2.0) / m_norm_divisor);
 }

@@ -1,0 +1,15 @@
+// Shared BRDF pieces, mirroring prtar.materials.lobes.
+const float GRAZING_COS = 1e-2;   // lobes.GRAZING_COS
+
+// Half-vector lobe about n warped to incident directions (eqs. 34–39), lobes.warp.
+void warp_lobe(vec3 o, vec3 p, float sharpness_d, out vec3 axis, out float sharpness) {
+    float c = dot(o, p);
+    axis = normalize(2.0 * c * p - o);
+    sharpness = sharpness_d / (4.0 * max(abs(c), GRAZING_COS));
+}
+
+vec3 schlick_fresnel(vec3 f0, float c) {
+    float x = 1.0 - clamp(c, 0.0, 1.0);
+    float x2 = x * x;
+    return f0 + (1.0 - f0) * (x2 * x2 * x);
+}

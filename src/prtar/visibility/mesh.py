@@ -1,0 +1,195 @@
+"""Mesh loading and placement (SPEC §1 offline step 1).
+
+A file (glTF/GLB — Draco-compressed too, through DracoPy —, OBJ, PLY) is read with trimesh,
+every node's geometry is moved by its scene-graph transform and concatenated, and the result
+is placed in the world frame of ``docs/architecture.md``:
+
+- the file's up axis (``up``: glTF's is +Y) is rotated onto world +Z;
+- units: the file's units are taken as metres, times ``scale`` (or rescaled so the object is
+  ``height`` metres tall); the sample bunny is ~1.8 units tall, so ``height=0.2`` makes it a
+  20 cm bunny;
+- with ``place_on_floor`` the lowest point sits at z = 0 and the bounding box is centred on the
+  origin in x and y.
+
+The placement applied is kept as ``source_to_local`` (4×4, file coordinates → the stored
+vertices); the stored vertices are the object's local frame, which the asset's
+``local_to_world`` (identity unless a scene says otherwise) maps to the world.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from prtar.errors import PrtarError
+
+#: Rotations taking a file's up axis onto world +Z (right-handed, proper rotations).
+_UP_TO_Z = {
+    "+Z": np.eye(3),
+    "+Y": np.array([[1.0, 0, 0], [0, 0, -1], [0, 1, 0]]),  # (x, y, z) → (x, −z, y)
+    "-Y": np.array([[1.0, 0, 0], [0, 0, 1], [0, -1, 0]]),
+    "-Z": np.array([[1.0, 0, 0], [0, -1, 0], [0, 0, -1]]),
+    "+X": np.array([[0, 0, -1.0], [0, 1, 0], [1, 0, 0]]),
+    "-X": np.array([[0, 0, 1.0], [0, 1, 0], [-1, 0, 0]]),
+}
+UP_AXES = tuple(_UP_TO_Z)
+
+_TEXTURE_SLOTS = ("baseColorTexture", "metallicRoughnessTexture", "normalTexture")
+
+
+@dataclass
+class Mesh:
+    """A triangle mesh placed in its local frame (metres, +Z up, standing on z = 0).
+
+    vertices : (n, 3) float64, faces : (f, 3) int64, normals : (n, 3) float64 unit,
+    uvs : (n, 2) float64 or None, material : glTF metallic-roughness factors
+    (``baseColorFactor`` (4,) floats in [0, 1], ``metallicFactor``, ``roughnessFactor``),
+    textures : slot name → (h, w, c) uint8, source_to_local : (4, 4) placement applied.
+    """
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    normals: np.ndarray
+    uvs: np.ndarray | None = None
+    material: dict = field(default_factory=dict)
+    textures: dict = field(default_factory=dict)
+    source_to_local: np.ndarray = field(default_factory=lambda: np.eye(4))
+    source: str = ""
+
+    @property
+    def extent(self) -> float:
+        """Bounding-box diagonal (metres): the model's size, for ray offsets."""
+        return float(np.linalg.norm(np.ptp(self.vertices, axis=0)))
+
+
+def _material_of(geometry) -> tuple[dict, dict]:
+    """glTF PBR factors and textures of a trimesh geometry (defaults for plain materials)."""
+    material = {
+        "baseColorFactor": [1.0, 1.0, 1.0, 1.0],
+        "metallicFactor": 1.0,
+        "roughnessFactor": 1.0,
+    }
+    textures: dict[str, np.ndarray] = {}
+    visual = getattr(geometry, "visual", None)
+    mat = getattr(visual, "material", None)
+    if mat is None:
+        return material, textures
+    if hasattr(mat, "baseColorFactor"):  # trimesh PBRMaterial
+        if mat.baseColorFactor is not None:
+            factor = np.asarray(mat.baseColorFactor, dtype=float)
+            if factor.dtype.kind in "ui" or factor.max() > 1.0:
+                factor = factor / 255.0  # trimesh keeps colour factors as uint8
+            material["baseColorFactor"] = [float(v) for v in np.resize(factor, 4)]
+        for key in ("metallicFactor", "roughnessFactor"):
+            value = getattr(mat, key, None)
+            if value is not None:
+                material[key] = float(value)
+        for slot in _TEXTURE_SLOTS:
+            image = getattr(mat, slot, None)
+            if image is not None:
+                textures[slot] = np.ascontiguousarray(np.asarray(image.convert("RGBA")))
+    elif hasattr(mat, "diffuse"):  # OBJ/MTL SimpleMaterial: diffuse colour, no metal
+        material["baseColorFactor"] = [float(v) / 255.0 for v in np.resize(mat.diffuse, 4)]
+        material["metallicFactor"] = 0.0
+        image = getattr(mat, "image", None)
+        if image is not None:
+            textures["baseColorTexture"] = np.ascontiguousarray(np.asarray(image.convert("RGBA")))
+    return material, textures
+
+
+def load_mesh(
+    path: str | os.PathLike,
+    place_on_floor: bool = True,
+    up: str = "+Y",
+    scale: float = 1.0,
+    height: float | None = None,
+) -> Mesh:
+    """Read a mesh file and place it (module docstring). Bad files raise PrtarError.
+
+    up : the file's up axis, one of ``UP_AXES`` (glTF: "+Y")
+    scale : metres per file unit; ignored when ``height`` (metres) is given
+    """
+    import trimesh
+
+    if up not in _UP_TO_Z:
+        raise PrtarError(f"up axis must be one of {', '.join(UP_AXES)}, got {up!r}", path)
+    if not os.path.isfile(path):
+        raise PrtarError("no such file", path)
+    try:
+        scene = trimesh.load(os.fspath(path), force="scene")
+    except Exception as exc:  # trimesh raises many types for unreadable files
+        raise PrtarError(f"cannot read mesh: {exc}".splitlines()[0], path) from None
+
+    parts = []
+    for node in scene.graph.nodes_geometry:
+        transform, name = scene.graph[node]
+        geometry = scene.geometry.get(name)
+        if not isinstance(geometry, trimesh.Trimesh) or len(geometry.faces) == 0:
+            continue
+        parts.append((np.asarray(transform, dtype=float), geometry))
+    if not parts:
+        raise PrtarError("mesh has no triangles", path)
+
+    vertices, faces, normals, uvs = [], [], [], []
+    offset = 0
+    for transform, geometry in parts:
+        v = np.asarray(geometry.vertices, dtype=float)
+        if not np.isfinite(v).all():
+            raise PrtarError("mesh has NaN or infinite vertex coordinates", path)
+        linear = transform[:3, :3]
+        vertices.append(v @ linear.T + transform[:3, 3])
+        nrm = np.asarray(geometry.vertex_normals, dtype=float) @ np.linalg.inv(linear)
+        normals.append(nrm)
+        faces.append(np.asarray(geometry.faces, dtype=np.int64) + offset)
+        uv = getattr(geometry.visual, "uv", None)
+        uvs.append(None if uv is None else np.asarray(uv, dtype=float))
+        offset += len(v)
+    vertices = np.concatenate(vertices)
+    faces = np.concatenate(faces)
+    normals = np.concatenate(normals)
+    uvs = np.concatenate(uvs) if all(u is not None for u in uvs) else None
+    material, textures = _material_of(parts[0][1])
+
+    if faces.min() < 0 or faces.max() >= len(vertices):
+        raise PrtarError("mesh has face indices out of range", path)
+    a, b, c = (vertices[faces[:, i]] for i in range(3))
+    areas = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    size = float(np.linalg.norm(np.ptp(vertices, axis=0)))
+    if not size > 0 or not areas.max() > 1e-12 * size * size:
+        raise PrtarError("mesh is degenerate (all triangles have zero area)", path)
+
+    rotation = _UP_TO_Z[up]
+    if height is not None:
+        if not height > 0:
+            raise PrtarError(f"height must be > 0 metres, got {height}", path)
+        extent_up = np.ptp(vertices @ rotation.T, axis=0)[2]
+        scale = height / extent_up
+    if not scale > 0:
+        raise PrtarError(f"scale must be > 0, got {scale}", path)
+    linear = scale * rotation
+    placed = vertices @ linear.T
+    translation = np.zeros(3)
+    if place_on_floor:
+        lo, hi = placed.min(axis=0), placed.max(axis=0)
+        translation = -np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, lo[2]])
+        placed = placed + translation
+    source_to_local = np.eye(4)
+    source_to_local[:3, :3] = linear
+    source_to_local[:3, 3] = translation
+
+    normals = normals @ rotation.T
+    length = np.linalg.norm(normals, axis=1, keepdims=True)
+    # Unreferenced or degenerate vertices have no normal: point them up (documented fallback).
+    normals = np.where(length > 1e-12, normals / np.where(length > 0, length, 1.0), [0, 0, 1.0])
+    return Mesh(
+        vertices=placed,
+        faces=faces,
+        normals=normals,
+        uvs=uvs,
+        material=material,
+        textures=textures,
+        source_to_local=source_to_local,
+        source=os.fspath(path),
+    )

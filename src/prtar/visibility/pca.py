@@ -1,0 +1,185 @@
+"""PCA of SSDFs: mean + K basis functions over the direction grid (SPEC §1 step 4).
+
+X (n, D) holds one SSDF per row (radians). With μ the column mean and the SVD
+X − μ = U Σ Wᵀ, the basis is the first K rows of Wᵀ and a row's coefficients are
+(x − μ) Wᵀ_K. The SVD is randomized (Halko, Martinsson & Tropp 2011, alg. 4.4: a Gaussian
+sketch of K + OVERSAMPLE columns, POWER_ITERATIONS subspace iterations with QR
+re-orthonormalisation), over row chunks, so X may be float16 and larger than the float32
+working set.
+
+Error measures, over every (row, direction) entry, unweighted (each texel as the GPU
+samples it):
+- RMS angle error: sqrt(mean (x̂ − x)²), radians;
+- sign flips: the share of entries whose reconstructed SSDF has the other sign, i.e.
+  whose reconstructed visibility is wrong.
+
+K by default is the smallest K ≤ MAX_COMPONENTS whose RMS error (from the singular values:
+‖X − μ‖²_F − Σ_{k<K} σ_k², divided by nD) meets the target; the reported error is then
+measured on the data.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Most components kept (SPEC §1: K ≤ 48).
+MAX_COMPONENTS = 48
+#: Default error target: RMS SSDF error (radians) — about one texel pitch at R = 32
+#: (the pitch there is 0.049 rad at a face centre).
+DEFAULT_ERROR_TARGET = 0.05
+OVERSAMPLE = 16
+POWER_ITERATIONS = 1
+#: Rows converted to float32 at a time.
+CHUNK_ROWS = 4096
+
+
+@dataclass
+class PCA:
+    """mean (D,) float32, basis (K, D) float32 orthonormal rows, singular_values (K,),
+    rms_error (radians), sign_flips (share of entries), coefficients (n, K) float32."""
+
+    mean: np.ndarray
+    basis: np.ndarray
+    singular_values: np.ndarray
+    coefficients: np.ndarray
+    rms_error: float
+    sign_flips: float
+
+
+def _chunks(n: int):
+    for start in range(0, n, CHUNK_ROWS):
+        yield slice(start, min(start + CHUNK_ROWS, n))
+
+
+def _moments(x: np.ndarray) -> tuple[np.ndarray, float]:
+    """Column mean (D,) float64 and ‖X − μ‖²_F, in one chunked pass."""
+    total = np.zeros(x.shape[1])
+    square = 0.0
+    for s in _chunks(len(x)):
+        c = x[s].astype(np.float64)
+        total += c.sum(axis=0)
+        square += float(np.einsum("ij,ij->", c, c))
+    mean = total / max(len(x), 1)
+    return mean, max(square - len(x) * float(mean @ mean), 0.0)
+
+
+def _times(x, mean, right):
+    """(X − μ) @ right, chunked.  right : (D, l)  →  (n, l) float32"""
+    out = np.empty((len(x), right.shape[1]), dtype=np.float32)
+    for s in _chunks(len(x)):
+        out[s] = x[s].astype(np.float32, copy=False) @ right
+    out -= mean @ right
+    return out
+
+
+def _transpose_times(x, mean, left):
+    """(X − μ)ᵀ @ left, chunked.  left : (n, l)  →  (D, l) float32"""
+    out = np.zeros((x.shape[1], left.shape[1]), dtype=np.float32)
+    for s in _chunks(len(x)):
+        out += x[s].astype(np.float32, copy=False).T @ left[s]
+    out -= np.outer(mean, left.sum(axis=0))
+    return out
+
+
+def _orthonormalise(y: np.ndarray) -> np.ndarray:
+    """Orthonormal basis of y's columns by Cholesky-QR, twice (CholeskyQR2; LAPACK's
+    Householder QR is ~20× slower on these tall, thin blocks here).  (m, l) → (m, l)"""
+    q = y.astype(np.float64)
+    for _ in range(2):
+        gram = q.T @ q
+        gram += np.eye(len(gram)) * (1e-12 * np.trace(gram) + 1e-300)
+        q = q @ np.linalg.inv(np.linalg.cholesky(gram)).T
+    return q.astype(np.float32)
+
+
+def randomized_svd(x: np.ndarray, mean: np.ndarray, rank: int, seed: int = 0):
+    """Top ``rank`` singular triplets of X − μ (X (n, D) any float dtype, μ (D,)).
+
+    returns : singular values (rank,), right vectors (rank, D) float32 orthonormal rows
+    """
+    n, d = x.shape
+    width = min(rank + OVERSAMPLE, n, d)
+    rng = np.random.default_rng(seed)
+    mean = mean.astype(np.float32)
+    q = _orthonormalise(_times(x, mean, rng.standard_normal((d, width)).astype(np.float32)))
+    for _ in range(POWER_ITERATIONS):
+        z = _orthonormalise(_transpose_times(x, mean, q))
+        q = _orthonormalise(_times(x, mean, z))
+    b = _transpose_times(x, mean, q).T  # (width, D) = Qᵀ (X − μ)
+    # SVD of the thin b through its (width × width) Gram matrix: b bᵀ = U Σ² Uᵀ,
+    # Vᵀ = Σ⁻¹ Uᵀ b (LAPACK's gesdd on the wide b is much slower here).
+    b = b.astype(np.float64)
+    eigenvalues, u = np.linalg.eigh(b @ b.T)
+    order = np.argsort(eigenvalues)[::-1]
+    sigma = np.sqrt(np.maximum(eigenvalues[order], 0.0))
+    k = min(rank, int(np.count_nonzero(sigma > 1e-9 * max(sigma[0], 1e-300))))
+    vt = _orthonormalise((u[:, order[:k]].T @ b / sigma[:k, None]).T).T
+    return sigma[:k], vt
+
+
+def choose_components(
+    singular_values: np.ndarray, total_square: float, entries: int, error_target: float
+) -> int:
+    """Smallest K whose predicted RMS error sqrt((total − Σ_{k<K} σ²)/entries) ≤ target;
+    all of them when none does."""
+    residual = total_square - np.concatenate([[0.0], np.cumsum(singular_values**2)])
+    rms = np.sqrt(np.maximum(residual, 0.0) / max(entries, 1))
+    meets = np.nonzero(rms <= error_target)[0]
+    return int(meets[0]) if len(meets) else len(singular_values)
+
+
+def fit(
+    x: np.ndarray,
+    components: int | None = None,
+    error_target: float = DEFAULT_ERROR_TARGET,
+    seed: int = 0,
+) -> PCA:
+    """PCA of the rows of X (n, D) with K fixed (``components``) or chosen by ``error_target``
+    (RMS radians). Memory: X itself plus O((n + D)(K + OVERSAMPLE)) float32.
+
+    The RMS error is exact without a reconstruction pass: with orthonormal basis rows B and
+    C = (X − μ) Bᵀ, ‖X − μ − C B‖² = ‖X − μ‖² − ‖C‖². Sign flips need the reconstruction,
+    done chunk by chunk together with the projection.
+    """
+    n, d = x.shape
+    if n == 0:
+        raise ValueError("no rows to compress")
+    if components is not None and not 0 <= components <= min(MAX_COMPONENTS, d):
+        raise ValueError(f"components must be in [0, {min(MAX_COMPONENTS, d)}], got {components}")
+    mean, total = _moments(x)
+    rank = MAX_COMPONENTS if components is None else components
+    rank = min(rank, n, d)
+    mean32 = mean.astype(np.float32)
+    if rank > 0:
+        sigma, basis = randomized_svd(x, mean, rank, seed)
+    else:
+        sigma, basis = np.zeros(0), np.zeros((0, d), dtype=np.float32)
+    if components is None:
+        k = choose_components(sigma, total, n * d, error_target)
+        sigma, basis = sigma[:k], basis[:k]
+    basis = np.ascontiguousarray(basis, dtype=np.float32)
+    coefficients = np.empty((n, len(basis)), dtype=np.float32)
+    shift = mean32 @ basis.T
+    flips = 0
+    for s in _chunks(n):
+        original = x[s].astype(np.float32, copy=False)
+        coefficients[s] = original @ basis.T - shift
+        recon = coefficients[s] @ basis
+        recon += mean32
+        flips += int(np.count_nonzero((recon > 0) != (original > 0)))
+    captured = float(np.einsum("ij,ij->", coefficients, coefficients, dtype=np.float64))
+    return PCA(
+        mean=mean32,
+        basis=basis,
+        singular_values=np.asarray(sigma, dtype=float),
+        coefficients=coefficients,
+        rms_error=float(np.sqrt(max(total - captured, 0.0) / (n * d))),
+        sign_flips=flips / (n * d),
+    )
+
+
+def reconstruct(mean: np.ndarray, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+    """mean (D,) + coefficients (m, K) @ basis (K, D)  →  (m, D) float32"""
+    return mean + coefficients @ basis

@@ -1,0 +1,121 @@
+"""Binary visibility by Embree occlusion rays (SPEC §1 offline step 2).
+
+V_x(ω) = 1 when direction ω is open from point x. A direction is *closed* when
+
+- it lies on or below the point's tangent plane (ω·n ≤ 0, when a normal is given),
+- the floor is on and ω points into the lower world hemisphere (ω_z < 0): every point of
+  the object stands at z ≥ 0, so such a ray meets the infinite floor z = 0, or
+- an Embree occlusion ray from the point along ω hits the mesh.
+
+Only the directions the first two rules leave open are ray cast (about a quarter of the
+sphere for a typical vertex). The ray origin is moved off the surface by
+``OFFSET_FRACTION`` × the model's bounding-box diagonal, along the normal when one is given
+(else along the ray), so that a vertex does not hit its own triangles.
+
+embreex's ``run`` holds the GIL (measured: two threads over chunks are slower than one), so
+ray casting runs in the calling thread and :mod:`prtar.visibility.precompute` overlaps it
+with the SSDF kernel, which releases the GIL, on the second core.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+#: Ray origin offset along the normal, as a fraction of the bounding-box diagonal.
+OFFSET_FRACTION = 1e-4
+
+
+class Occluder:
+    """An Embree scene of a triangle mesh, answering "is direction d open from point x".
+
+    vertices : (n, 3) float (metres), faces : (f, 3) int; floor : the plane z = 0 occludes.
+    """
+
+    def __init__(self, vertices: np.ndarray, faces: np.ndarray, floor: bool = True):
+        from embreex import rtcore_scene
+        from embreex.mesh_construction import TriangleMesh
+
+        vertices = np.asarray(vertices, dtype=np.float32)
+        faces = np.asarray(faces, dtype=np.int64)
+        self.scene = rtcore_scene.EmbreeScene()
+        TriangleMesh(self.scene, np.ascontiguousarray(vertices[faces]))
+        self.floor = bool(floor)
+        self.extent = float(np.linalg.norm(np.ptp(vertices, axis=0)))
+        self.offset = OFFSET_FRACTION * self.extent
+        self.rays_cast = 0
+        self.embree_seconds = 0.0  # time inside Embree, for the raw-Embree peer figure
+
+    def cast(self, origins: np.ndarray, directions: np.ndarray) -> np.ndarray:
+        """Raw occlusion query: True where the ray hits the mesh.
+
+        origins, directions : (r, 3) float  →  (r,) bool
+        """
+        if len(origins) == 0:
+            return np.zeros(0, dtype=bool)
+        start = time.perf_counter()
+        hit = self.scene.run(
+            np.ascontiguousarray(origins, dtype=np.float32),
+            np.ascontiguousarray(directions, dtype=np.float32),
+            query="OCCLUDED",
+        )
+        self.embree_seconds += time.perf_counter() - start
+        self.rays_cast += len(origins)
+        return hit != -1  # embreex answers -1 for a ray that reaches infinity
+
+    def visible(
+        self,
+        points: np.ndarray,
+        directions: np.ndarray,
+        normals: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """V(x, ω) for every point and direction (module docstring rules).
+
+        points : (m, 3) float; directions : (d, 3) or (m, d, 3) float unit;
+        normals : (m, 3) float unit or None (no tangent-plane rule, offset along the ray)
+        returns : (m, d) bool, True = open
+        """
+        points = np.asarray(points, dtype=float)
+        if points.ndim != 2 or points.shape[1] != 3:
+            raise ValueError(f"points must be (m, 3), got {points.shape}")
+        directions = np.asarray(directions, dtype=float)
+        shared = directions.ndim == 2
+        if shared and directions.shape[1] != 3:
+            raise ValueError(f"directions must be (d, 3) or (m, d, 3), got {directions.shape}")
+        if not shared and (
+            directions.ndim != 3 or directions.shape[0] != len(points) or directions.shape[2] != 3
+        ):
+            raise ValueError(f"directions must be (d, 3) or (m, d, 3), got {directions.shape}")
+        count = directions.shape[-2]
+        open_ = np.ones((len(points), count), dtype=bool)
+        if normals is not None:
+            normals = np.asarray(normals, dtype=float)
+            if normals.shape != points.shape:
+                raise ValueError(f"normals must be {points.shape}, got {normals.shape}")
+            if shared:
+                open_ &= normals @ directions.T > 0
+            else:
+                open_ &= np.einsum("mdk,mk->md", directions, normals) > 0
+        if self.floor:
+            open_ &= (directions[:, 2] >= 0)[None, :] if shared else directions[..., 2] >= 0
+        pi, di = np.nonzero(open_)
+        # float32 gathers: what Embree takes, and half the memory traffic
+        dirs32 = directions.astype(np.float32, copy=False)
+        ray_dirs = dirs32[di] if shared else dirs32[pi, di]
+        origins = points.astype(np.float32)[pi]
+        if normals is not None:
+            origins += np.float32(self.offset) * normals.astype(np.float32)[pi]
+        else:
+            origins += np.float32(self.offset) * ray_dirs
+        open_[open_] = ~self.cast(origins, ray_dirs)  # boolean order = nonzero order
+        return open_
+
+    def occluded(
+        self,
+        points: np.ndarray,
+        directions: np.ndarray,
+        normals: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """1 − V(x, ω): the complement of :meth:`visible`.  returns : (m, d) bool"""
+        return ~self.visible(points, directions, normals)

@@ -1,0 +1,214 @@
+"""Exact spherical signed distance functions on the cube-map grid (SPEC §1 step 3, eq. 2).
+
+Definition (prtar's precise reading of eq. 2 on a grid of texel centres d_k):
+
+    θ_k   = min { ∠(d_k, d_j) : V(d_j) ≠ V(d_k) }        angle to the nearest texel centre
+                                                          of the other class (radians)
+    h_k   = ½ min { ∠(d_k, d_j) : j ≠ k }                 half the local texel pitch
+    SSDF_k = s_k · min(θ_k − h_k, π),   s_k = +1 if V(d_k) = 1 else −1
+
+The −h_k puts the zero crossing half-way between the two texel centres across a boundary,
+where the true visibility edge lies, instead of at a centre; since θ_k ≥ 2 h_k the magnitude
+stays ≥ h_k > 0, so the sign of the SSDF is exactly the texel's visibility. With no texel of
+the other class (all closed, e.g. under a box) the SSDF is s_k · π.
+
+Algorithm (exact, not approximate): the nearest other-class texel is always a *boundary*
+texel — one with an 8-neighbour (across cube seams too) of the opposite class — because a
+texel whose 8 neighbours are all of its own class has one nearer to any other point. So each
+row's boundary texels are gathered, and every texel takes the max dot product over the
+opposite class's boundary (a vectorised SIMD loop in numba, releasing the GIL). The test
+suite checks this against the brute force over every pair of directions.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from prtar.sg import grids
+
+
+@functools.lru_cache(maxsize=8)
+def cube_neighbours(resolution: int) -> np.ndarray:
+    """The 8 neighbours of every texel, across face seams (flat indices, see ``sg.grids``).
+
+    A neighbour off the face is the texel containing the point one texel step away on the
+    face's plane extended past its edge. returns : (6R², 8) int32 (entries may repeat at
+    the cube's corners)
+    """
+    r = int(resolution)
+    face, row, col = np.meshgrid(np.arange(6), np.arange(r), np.arange(r), indexing="ij")
+    out = np.empty((6, r, r, 8), dtype=np.int32)
+    steps = [(di, dj) for di in (-1, 0, 1) for dj in (-1, 0, 1) if (di, dj) != (0, 0)]
+    for n, (di, dj) in enumerate(steps):
+        i, j = row + di, col + dj
+        inside = (i >= 0) & (i < r) & (j >= 0) & (j < r)
+        flat = (face * r + np.clip(i, 0, r - 1)) * r + np.clip(j, 0, r - 1)
+        tc = (i + 0.5) / r * 2.0 - 1.0
+        sc = (j + 0.5) / r * 2.0 - 1.0
+        off = np.stack([grids._face_directions(f, sc[f], tc[f]) for f in range(6)])
+        out[..., n] = np.where(inside, flat, grids.cube_texel_index(off, r))
+    return out.reshape(6 * r * r, 8)
+
+
+@functools.lru_cache(maxsize=8)
+def half_pitch(resolution: int) -> np.ndarray:
+    """h_k: half the angle from each texel centre to its nearest other texel centre.
+
+    returns : (6R²,) float64 radians
+    """
+    dirs = grids.cube_directions(resolution).reshape(-1, 3)
+    nbr = cube_neighbours(resolution)
+    cos = np.einsum("kd,knd->kn", dirs, dirs[nbr])
+    cos = np.where(nbr == np.arange(len(dirs))[:, None], -1.0, cos)
+    return 0.5 * np.arccos(np.clip(cos.max(axis=1), -1.0, 1.0))
+
+
+def ssdf_brute_force(visibility: np.ndarray, directions: np.ndarray) -> np.ndarray:
+    """The definition, every direction against every other (for tests; O(D²) memory).
+
+    visibility : (m, D) bool, directions : (D, 3) unit  →  (m, D) float64 radians
+    """
+    visibility = np.asarray(visibility, dtype=bool)
+    angle = np.arccos(np.clip(directions @ directions.T, -1.0, 1.0))
+    np.fill_diagonal(angle, np.inf)
+    h = 0.5 * angle.min(axis=1)
+    np.fill_diagonal(angle, 0.0)
+    out = np.empty(visibility.shape)
+    for m, v in enumerate(visibility):  # tests only: a handful of rows on tiny grids
+        other = v[None, :] != v[:, None]
+        theta = np.where(other, angle, np.inf).min(axis=1)
+        out[m] = np.where(v, 1.0, -1.0) * np.minimum(theta - h, np.pi)
+    return out
+
+
+#: Query texels are processed in BLOCK × BLOCK tiles of one face (pruning, below).
+BLOCK = 4
+
+
+@functools.lru_cache(maxsize=8)
+def _blocks(resolution: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Tiles of BLOCK × BLOCK texels: members (nb, BLOCK²) int32 padded with −1, centre
+    (nb, 3) float32 unit, radius (nb,) float32 = max angle from the centre to a member."""
+    r = int(resolution)
+    b = min(BLOCK, r)
+    per = -(-r // b)
+    dirs = grids.cube_directions(r).reshape(-1, 3)
+    members = np.full((6, per, per, b * b), -1, dtype=np.int32)
+    for bi in range(per):
+        for bj in range(per):
+            rows = np.arange(bi * b, min(bi * b + b, r))
+            cols = np.arange(bj * b, min(bj * b + b, r))
+            ii, jj = np.meshgrid(rows, cols, indexing="ij")
+            for f in range(6):
+                flat = ((f * r + ii) * r + jj).ravel()
+                members[f, bi, bj, : len(flat)] = flat
+    members = members.reshape(-1, b * b)
+    valid = members >= 0
+    centre = np.where(valid[..., None], dirs[members], 0.0).sum(axis=1)
+    centre /= np.linalg.norm(centre, axis=1, keepdims=True)
+    cos = np.where(valid, np.einsum("bk,bmk->bm", centre, dirs[members]), 1.0)
+    radius = np.arccos(np.clip(cos.min(axis=1), -1.0, 1.0))
+    return members, centre.astype(np.float32), radius.astype(np.float32)
+
+
+@functools.lru_cache(maxsize=1)
+def _kernel():
+    import numba
+
+    @numba.njit(nogil=True, fastmath=True, cache=True)
+    def max_dot(x, y, z, ox, oy, oz, cnt):  # pragma: no cover - compiled
+        best = np.float32(-2.0)
+        for j in range(cnt):
+            dot = x * ox[j] + y * oy[j] + z * oz[j]
+            if dot > best:
+                best = dot
+        return best
+
+    @numba.njit(nogil=True, fastmath=True, cache=True)
+    def rows(vis, dirs, nbr, h, members, centre, radius, out):  # pragma: no cover - compiled
+        m, d = vis.shape
+        nb, bs = members.shape
+        # boundary texels of each class, structure-of-arrays
+        bnd = np.empty((2, 3, d), dtype=np.float32)
+        count = np.zeros(2, dtype=np.int64)
+        # the candidates kept for one tile
+        cand = np.empty((3, d), dtype=np.float32)
+        slack = np.float32(1e-6)  # float32 rounding: never prune a true nearest
+        for r in range(m):
+            v = vis[r]
+            count[0] = 0
+            count[1] = 0
+            for k in range(d):
+                c = v[k]
+                for n in range(nbr.shape[1]):
+                    if v[nbr[k, n]] != c:
+                        i = count[c]
+                        bnd[c, 0, i] = dirs[k, 0]
+                        bnd[c, 1, i] = dirs[k, 1]
+                        bnd[c, 2, i] = dirs[k, 2]
+                        count[c] = i + 1
+                        break
+            for b in range(nb):
+                for o in range(2):  # o: the class searched, for the tile's texels of 1 − o
+                    need = False
+                    for t in range(bs):
+                        k = members[b, t]
+                        if k >= 0 and v[k] != o:
+                            need = True
+                    if not need:
+                        continue
+                    sign = np.float32(-1.0) if o else np.float32(1.0)
+                    cnt = count[o]
+                    if cnt == 0:
+                        for t in range(bs):
+                            k = members[b, t]
+                            if k >= 0 and v[k] != o:
+                                out[r, k] = sign * np.float32(np.pi)
+                        continue
+                    ox, oy, oz = bnd[o, 0], bnd[o, 1], bnd[o, 2]
+                    cx, cy, cz = centre[b, 0], centre[b, 1], centre[b, 2]
+                    near = min(max(max_dot(cx, cy, cz, ox, oy, oz, cnt), -1.0), 1.0)
+                    # a texel's nearest q has ∠(centre, q) ≤ ∠(centre, nearest) + 2 radius
+                    reach = np.arccos(near) + np.float32(2.0) * radius[b]
+                    floor_cos = np.float32(-2.0) if reach >= np.pi else np.cos(reach) - slack
+                    kept = 0
+                    for j in range(cnt):
+                        if cx * ox[j] + cy * oy[j] + cz * oz[j] >= floor_cos:
+                            cand[0, kept] = ox[j]
+                            cand[1, kept] = oy[j]
+                            cand[2, kept] = oz[j]
+                            kept += 1
+                    for t in range(bs):
+                        k = members[b, t]
+                        if k < 0 or v[k] == o:
+                            continue
+                        best = max_dot(
+                            dirs[k, 0], dirs[k, 1], dirs[k, 2], cand[0], cand[1], cand[2], kept
+                        )
+                        best = min(max(best, np.float32(-1.0)), np.float32(1.0))
+                        theta = np.arccos(best) - h[k]
+                        out[r, k] = sign * min(theta, np.float32(np.pi))
+
+    return rows
+
+
+def ssdf(visibility: np.ndarray, resolution: int, out: np.ndarray | None = None) -> np.ndarray:
+    """Exact SSDF of each row of binary visibility on the cube grid (module docstring).
+
+    visibility : (m, 6R²) bool, True = open  →  (m, 6R²) float32 radians in [−π, π]
+    Releases the GIL while it runs, so it can overlap ray casting in another thread.
+    """
+    r = int(resolution)
+    d = 6 * r * r
+    visibility = np.ascontiguousarray(visibility, dtype=np.uint8)
+    if visibility.ndim != 2 or visibility.shape[1] != d:
+        raise ValueError(f"visibility must be (m, {d}) for R = {r}, got {visibility.shape}")
+    if out is None:
+        out = np.empty(visibility.shape, dtype=np.float32)
+    dirs = np.ascontiguousarray(grids.cube_directions(r).reshape(-1, 3), dtype=np.float32)
+    members, centre, radius = _blocks(r)
+    h = half_pitch(r).astype(np.float32)
+    _kernel()(visibility, dirs, cube_neighbours(r), h, members, centre, radius, out)
+    return out

@@ -1,0 +1,303 @@
+"""One validation run: every renderer on one scene, every pair measured (issue 7).
+
+The AR image is what is compared: ``composite = color + (1 − alpha) · floor_ratio · B``
+(``prtar.render.composite``), where B is Mitsuba's render of the floor and environment without
+the object — the "real background" an AR composite darkens. Mitsuba's own answer is its
+render with the object present (``MitsubaImages.composite``), so every method is judged on the
+object's shading *and* on the shadow it casts.
+
+Regions (from geometry, never from a method's output): ``object`` = Mitsuba's coverage ≥ ½;
+``floor`` = camera rays whose first hit is the floor inside the receiver square
+|x|, |y| ≤ ``floor_half_size`` (and not the object); ``all`` = the union.
+
+Mitsuba's noise floor: the reference is the mean of two independent half-spp renders a, b
+(seeds 0 and 1); since var(a − b) = 4 var(mean − truth), PSNR(mean, truth) ≈ PSNR(a, b) + 6.02
+dB, reported as ``noise_floor_db``: no method can be measured better than that.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from prtar.validate import baselines, metrics
+from prtar.validate import mitsuba_scene as ms
+from prtar.validate.baselines import Rendering
+
+#: Method names, in report order.
+PRTAR_NUMPY = "prtar (numpy)"
+PRTAR_GL = "prtar (GL)"
+GROUND_TRUTH = "ground truth (quadrature)"
+POINT_LIGHTS = "point lights + shadows [13]"
+SH_PRT = "SH PRT order 3 (Sloan 2002)"
+PRTAR_SG_COSINE = "prtar (numpy), single-SG cosine"
+METHODS = (PRTAR_NUMPY, PRTAR_GL, GROUND_TRUTH, POINT_LIGHTS, SH_PRT)
+REFERENCES = ("mitsuba direct", "mitsuba GI")
+
+
+@dataclass
+class Validation:
+    """Everything a report needs. Images are linear float32 (h, w, 3)."""
+
+    composites: dict[str, np.ndarray]
+    renderings: dict[str, Rendering]
+    references: dict[str, ms.MitsubaImages]
+    regions: dict[str, np.ndarray]
+    metrics: list[dict]
+    noise_floor_db: dict[str, float]
+    seconds: dict[str, float]
+    errors: dict[str, str] = field(default_factory=dict)
+    terms: list[dict] = field(default_factory=list)
+    settings: dict = field(default_factory=dict)
+
+
+def default_camera(vertices: np.ndarray, size: int, azimuth=-60.0, elevation=30.0, fov=35.0):
+    """A square camera on an orbit that frames the object's bounding sphere with margin."""
+    from prtar.render.camera import Camera
+
+    v = np.asarray(vertices, dtype=float)
+    lo, hi = v.min(0), v.max(0)
+    centre = 0.5 * (lo + hi)
+    radius = 0.5 * float(np.linalg.norm(hi - lo))
+    distance = 1.25 * radius / np.sin(np.radians(fov) / 2)
+    return Camera.orbit(azimuth, elevation, distance, centre, size, size, fov)
+
+
+def floor_half_size_for(vertices: np.ndarray) -> float:
+    """Receiver square half-size: the object's footprint plus four object heights."""
+    v = np.asarray(vertices, dtype=float)
+    return float(np.abs(v[:, :2]).max() + 4.0 * v[:, 2].max())
+
+
+def regions_for(camera, vertices, faces, alpha_ref: np.ndarray, half_size: float) -> dict:
+    """The comparison regions (module docstring), each (h, w) bool."""
+    from prtar.render.raster import MeshIntersector, floor_hits
+
+    origins, dirs = camera.pixel_rays()
+    hits = MeshIntersector(vertices, faces).intersect(origins, dirs)
+    points, t = floor_hits(origins, dirs)
+    on_floor = np.isfinite(t) & ~(hits.hit & (hits.distance < t))
+    inside = on_floor & (np.abs(points[:, 0]) <= half_size) & (np.abs(points[:, 1]) <= half_size)
+    shape = (camera.height, camera.width)
+    obj = alpha_ref >= 0.5
+    floor = inside.reshape(shape) & (alpha_ref <= 0.0)
+    return {"all": obj | floor | (alpha_ref > 0), "object": obj, "floor": floor}
+
+
+def _mitsuba_pair(camera, v, f, n, env, material, spp, depth, variant):
+    half = max(spp // 2, 1)
+    runs = [
+        ms.render(
+            camera, v, f, n, env, material, spp=half, max_depth=depth, seed=s, variant=variant
+        )
+        for s in (0, 1)
+    ]
+    a, b = runs
+    mean = ms.MitsubaImages(
+        0.5 * (a.composite + b.composite),
+        0.5 * (a.background + b.background),
+        0.5 * (a.alpha + b.alpha),
+        np.ones_like(a.alpha),
+        a.variant,
+        a.seconds + b.seconds,
+    )
+    px = (mean.alpha <= 0) & (mean.background.mean(-1) > 0)
+    mean.floor_ratio[px] = mean.composite[px].mean(-1) / mean.background[px].mean(-1)
+    return mean, a, b
+
+
+def run(
+    asset,
+    light,
+    material,
+    camera,
+    *,
+    spp: int = 256,
+    samples: int = 2,
+    gi: bool = True,
+    methods=METHODS,
+    quadrature=(64, 128),
+    variant: str | None = None,
+    progress=None,
+) -> Validation:
+    """Render ``asset`` under ``light`` with ``material`` by every method and Mitsuba.
+
+    asset : prtar.visibility.Asset;  light : prtar.lighting.Light (``environment`` is the map
+    Mitsuba and the baselines use);  camera : prtar.render.camera.Camera
+    samples : sub-pixel grid per axis for the numpy renderers (s² rays per pixel)
+    progress : optional callable(message) between steps
+    """
+    from prtar.render.reference import asset_mesh
+
+    say = progress or (lambda message: None)
+    v, f, n, uv = asset_mesh(asset)
+    env = np.asarray(light.environment, dtype=np.float32)
+    seconds: dict[str, float] = {}
+    errors: dict[str, str] = {}
+    references = {}
+    noise = {}
+    depths = [("mitsuba direct", ms.DIRECT_DEPTH)] + ([("mitsuba GI", ms.GI_DEPTH)] if gi else [])
+    for name, depth in depths:
+        say(f"Mitsuba: {name} ({spp} spp)")
+        mean, a, b = _mitsuba_pair(camera, v, f, n, env, material, spp, depth, variant)
+        references[name] = mean
+        seconds[name] = mean.seconds
+        noise[name] = a, b
+    direct = references["mitsuba direct"]
+    half = floor_half_size_for(v)
+    regions = regions_for(camera, v, f, direct.alpha, half)
+    noise_floor = {
+        name: metrics.compare(a.composite, b.composite, regions["all"])["psnr_db"] + 6.02
+        for name, (a, b) in noise.items()
+    }
+
+    renderings: dict[str, Rendering] = {}
+    terms_images = {}
+
+    def timed(name, fn):
+        say(f"render: {name}")
+        t0 = time.perf_counter()
+        try:
+            out = fn()
+        except Exception as exc:  # noqa: BLE001 - a failing method is reported, not fatal
+            errors[name] = f"{type(exc).__name__}: {exc}".splitlines()[0]
+            return None
+        seconds[name] = time.perf_counter() - t0
+        if isinstance(out, dict):
+            out = Rendering(out["color"], out["alpha"], out["floor_ratio"], seconds[name])
+            return out
+        out.seconds = seconds[name]
+        return out
+
+    def numpy_prtar(cosine=None):
+        from prtar.render import reference
+
+        kwargs = {} if cosine is None else {"cosine": cosine}
+        out = reference.render(
+            asset, light, material, camera, samples=samples, terms=True, **kwargs
+        )
+        if cosine is None:
+            terms_images[PRTAR_NUMPY] = out
+        return out
+
+    def gl_prtar():
+        from prtar.render.gl.renderer import GLRenderer
+
+        renderer = GLRenderer(asset, light, material, camera.width, camera.height, samples=4)
+        try:
+            return renderer.render(camera)
+        finally:
+            renderer.release()
+
+    def ground_truth():
+        from prtar.render import ground_truth as gt
+
+        out = gt.render(asset, light, material, camera, samples=1, quadrature=quadrature)
+        terms_images[GROUND_TRUTH] = out
+        return out
+
+    table = {
+        PRTAR_NUMPY: numpy_prtar,
+        PRTAR_GL: gl_prtar,
+        GROUND_TRUTH: ground_truth,
+        POINT_LIGHTS: lambda: baselines.point_light_render(
+            camera, v, f, n, uv, material, env, samples=samples
+        ),
+        SH_PRT: lambda: baselines.sh_prt_render(
+            camera,
+            v,
+            f,
+            n,
+            uv,
+            material,
+            env,
+            samples=samples,
+            glossy=_is_glossy(material),
+            floor_half_size=half,
+        ),
+    }
+    for name in methods:
+        r = timed(name, table[name])
+        if r is not None:
+            renderings[name] = r
+    if PRTAR_NUMPY in methods:
+        from prtar.render import shading
+
+        other = "sg" if shading.DEFAULT_COSINE != "sg" else "accurate"
+        label = f"prtar (numpy), cosine={other}"
+        r = timed(label, lambda: numpy_prtar(other))
+        if r is not None:
+            renderings[label] = r
+
+    from prtar.render.composite import composite
+
+    composites = {name: ref.composite for name, ref in references.items()}
+    for name, r in renderings.items():
+        composites[name] = composite(direct.background, r.color, r.alpha, r.floor_ratio)
+
+    rows = []
+    for ref_name in references:
+        ref = composites[ref_name]
+        for name, image in composites.items():
+            if name in references and name == ref_name:
+                continue
+            if name in references and ref_name != "mitsuba direct":
+                continue
+            for region in ("all", "object", "floor"):
+                if not regions[region].any():
+                    continue
+                m = metrics.compare(image, ref, regions[region])
+                rows.append({"method": name, "reference": ref_name, "region": region, **m})
+
+    terms = _term_rows(terms_images, regions["object"])
+    return Validation(
+        composites,
+        renderings,
+        references,
+        regions,
+        rows,
+        noise_floor,
+        seconds,
+        errors,
+        terms,
+        {
+            "spp": spp,
+            "samples": samples,
+            "quadrature": list(quadrature),
+            "floor_half_size": half,
+            "mitsuba_variant": direct.variant,
+        },
+    )
+
+
+def _is_glossy(material) -> bool:
+    ks = getattr(material, "ks", None)
+    if ks is not None:
+        return float(np.max(ks)) > 0
+    return True
+
+
+def _term_rows(terms_images: dict, region: np.ndarray) -> list[dict]:
+    """prtar's diffuse and specular terms against the ground truth's, on the object: which
+    half of SPEC §5 carries the error (linear relative RMSE, premultiplied images)."""
+    rows = []
+    if PRTAR_NUMPY not in terms_images or GROUND_TRUTH not in terms_images:
+        return rows
+    mine, truth = terms_images[PRTAR_NUMPY], terms_images[GROUND_TRUTH]
+    total = np.linalg.norm(truth["color"][region])
+    for term in ("diffuse", "specular"):
+        if term not in mine or term not in truth:
+            continue
+        diff = np.linalg.norm((mine[term] - truth[term])[region])
+        rows.append(
+            {
+                "term": term,
+                "error_over_total": float(diff / max(total, 1e-30)),
+                "term_share_of_total": float(
+                    np.linalg.norm(truth[term][region]) / max(total, 1e-30)
+                ),
+            }
+        )
+    return rows

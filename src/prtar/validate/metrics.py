@@ -1,0 +1,82 @@
+"""Image error metrics for the validation report: PSNR, SSIM (scikit-image), max error.
+
+Images are compared as a viewer sees them: both linear images are scaled by one exposure
+(the one that maps the *reference's* 99th-percentile luminance inside the region to 0.8, so
+no tuning per method), clipped to [0, 1] and sRGB-encoded (IEC 61966-2-1). On that display
+image:
+
+* PSNR = 10 log10(1 / MSE) over the region's pixels (all three channels), in dB;
+* SSIM = scikit-image's ``structural_similarity`` (Gaussian window σ = 1.5, data range 1,
+  per channel), averaged over the region's pixels only;
+* max error = the largest absolute channel difference in the region (display units, 0–1).
+
+Also the linear relative RMS error ‖a − r‖ / ‖r‖ over the region (no clipping or encoding).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: The reference's 99th-percentile luminance inside the region is shown at this display level.
+EXPOSURE_PERCENTILE = 99.0
+EXPOSURE_TARGET = 0.8
+_LUMA = np.array([0.2126, 0.7152, 0.0722])
+
+
+def exposure(reference: np.ndarray, region: np.ndarray) -> float:
+    """Scale factor for both images from the reference (module docstring)."""
+    lum = (np.asarray(reference, dtype=float) @ _LUMA)[region]
+    level = np.percentile(lum, EXPOSURE_PERCENTILE) if lum.size else 0.0
+    return float(EXPOSURE_TARGET / level) if level > 0 else 1.0
+
+
+def display(linear: np.ndarray, scale: float) -> np.ndarray:
+    """linear (h, w, 3) × scale → clipped sRGB display values in [0, 1]."""
+    from prtar.render.image import linear_to_srgb
+
+    return linear_to_srgb(np.asarray(linear, dtype=float) * scale)
+
+
+def compare(image: np.ndarray, reference: np.ndarray, region: np.ndarray) -> dict:
+    """PSNR (dB), SSIM, max error (display units) and linear relative RMSE over ``region``.
+
+    image, reference : (h, w, 3) linear float;  region : (h, w) bool
+    """
+    from skimage.metrics import structural_similarity
+
+    image = np.asarray(image, dtype=float)
+    reference = np.asarray(reference, dtype=float)
+    region = np.asarray(region, dtype=bool)
+    if image.shape != reference.shape or image.shape[:2] != region.shape:
+        raise ValueError(
+            f"image {image.shape}, reference {reference.shape} and region {region.shape} differ"
+        )
+    if not region.any():
+        raise ValueError("empty comparison region")
+    scale = exposure(reference, region)
+    a, r = display(image, scale), display(reference, scale)
+    diff = (a - r)[region]
+    mse = float(np.mean(diff**2))
+    psnr = float("inf") if mse == 0 else float(10.0 * np.log10(1.0 / mse))
+    _, ssim_map = structural_similarity(
+        a, r, data_range=1.0, channel_axis=-1, gaussian_weights=True, sigma=1.5, full=True
+    )
+    lin = (image - reference)[region]
+    return {
+        "psnr_db": psnr,
+        "ssim": float(ssim_map.mean(axis=-1)[region].mean()),
+        "max_error": float(np.abs(diff).max()),
+        "rel_rmse": float(np.linalg.norm(lin) / max(np.linalg.norm(reference[region]), 1e-30)),
+    }
+
+
+def error_image(image: np.ndarray, reference: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """Per-pixel display-space error |a − r| (max over channels) as a heat map (h, w, 3) in
+    [0, 1] (black = 0, white = 0.1 display units or more), grey outside the region."""
+    import matplotlib
+
+    scale = exposure(reference, region)
+    err = np.abs(display(image, scale) - display(reference, scale)).max(axis=-1)
+    rgb = matplotlib.colormaps["inferno"](np.clip(err / 0.1, 0.0, 1.0))[..., :3]
+    rgb[~region] = 0.25 * rgb[~region] + 0.2
+    return rgb

@@ -61,14 +61,20 @@ def mirror(normal: np.ndarray, view: np.ndarray) -> np.ndarray:
     return 2.0 * np.dot(view, normal) * normal - view
 
 
-def lobe_fit_error(material, normal, view, uv=None, tangent=None, width=None) -> float:
-    """Relative L2 error of the SG specular term against the analytic one, both × cos θ_i,
-    over incident directions in the upper hemisphere (all colour channels together):
+def lobe_fit_errors(
+    material, normal, view, uv=None, tangent=None, width=None, rule=None
+) -> tuple[float, float]:
+    """How well the SG specular lobes match the analytic specular term, both × cos θ_i, over
+    incident directions in the upper hemisphere (all colour channels together):
 
-        √( ∫ |ρ*_s cos − ρ_s cos|² di / ∫ |ρ_s cos|² di )
+    relative L2 = √( ∫ |ρ*_s cos − ρ_s cos|² di / ∫ |ρ_s cos|² di )   (the shape)
+    albedo error = ∫ ρ*_s cos di / ∫ ρ_s cos di − 1                   (the energy, signed)
 
     normal, view : (3,) unit;  uv : (2,) or None;  tangent : (3,) / (4,) or None
     width : quadrature width (radians); default 1/√(max lobe sharpness), the sharpest lobe.
+    rule : optional callable(mirror (3,), max sharpness) → (directions, weights) replacing
+    :func:`peak_quadrature` (e.g. ``prtar.sg.quadrature.lobe_quadrature``, for a cross-check)
+    returns : (relative L2, albedo error)
     """
     n = np.asarray(normal, dtype=float)[None]
     o = np.asarray(view, dtype=float)[None]
@@ -77,7 +83,10 @@ def lobe_fit_error(material, normal, view, uv=None, tangent=None, width=None) ->
     axes, sharp, amp = material.specular_lobes(n, o, uvs, tangents=tg)
     if width is None:
         width = 1.0 / np.sqrt(max(float(sharp.max()), 1.0))
-    d, w = peak_quadrature(mirror(n[0], o[0]), width)
+    if rule is None:
+        d, w = peak_quadrature(mirror(n[0], o[0]), width)
+    else:
+        d, w = rule(mirror(n[0], o[0]), float(sharp.max()))
     cos = d @ n[0]
     up = cos > 0
     d, w, cos = d[up], w[up], cos[up]
@@ -85,7 +94,13 @@ def lobe_fit_error(material, normal, view, uv=None, tangent=None, width=None) ->
     exact = material.specular_brdf(n, o, d[None], uvs, tangents=tg)[0] * cos[:, None]
     num = np.sum(w[:, None] * (approx - exact) ** 2)
     den = np.sum(w[:, None] * exact**2)
-    return float(np.sqrt(num / den))
+    albedo = np.sum(w[:, None] * approx) / np.sum(w[:, None] * exact) - 1.0
+    return float(np.sqrt(num / den)), float(albedo)
+
+
+def lobe_fit_error(material, normal, view, uv=None, tangent=None, width=None, rule=None):
+    """The relative L2 part of :func:`lobe_fit_errors`."""
+    return lobe_fit_errors(material, normal, view, uv, tangent, width, rule)[0]
 
 
 def directional_albedo(

@@ -193,3 +193,15 @@ def test_bad_parameters_raise_prtar_error():
         M.MetallicRoughness(metallic=2)
     with pytest.raises(PrtarError):
         M.BlinnPhong(normalization="nope")
+
+
+@pytest.mark.parametrize("name", MATERIALS)
+def test_views_behind_the_surface_have_no_specular(name, rng):
+    mat = MATERIALS[name]()
+    n = np.tile(N, (4, 1))
+    o = core.normalize(np.array([[1.0, 0, -0.01], [0.3, 0.2, -1], [1, 0, 0.2], [0, 0, 1]]))
+    _, _, amp = mat.specular_lobes(n, o)
+    assert np.all(amp[:2] == 0) and np.all(amp[2:].sum(axis=(1, 2)) > 0)
+    i = core.normalize(rng.normal(size=(4, 6, 3)) + [0, 0, 1])
+    spec = mat.specular_brdf(n, o, i)
+    assert np.all(spec[:2] == 0)

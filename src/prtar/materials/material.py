@@ -10,6 +10,7 @@ returns a) and the specular part given twice: as warped SG lobes over incident d
     brdf(normals, views, incident (n, m, 3), uv) -> (n, m, 3)   (diffuse a/π included)
 
 Lobe amplitudes include ks and M_o at the lobe axis, but neither the cosine nor visibility.
+Where n·o ≤ 0 (the view behind the shading normal) the specular part is zero, in both forms.
 Anisotropic models take keyword ``tangents=(n, 3 | 4)``; without them the tangent is
 horizontal (see ``lobes.tangent_frame``). ``views`` point from the surface to the eye.
 
@@ -80,6 +81,16 @@ def _need_uv(uv, count: int | None, what: str) -> np.ndarray:
     return uv
 
 
+def _front(normals: np.ndarray, views: np.ndarray) -> np.ndarray:
+    """1 where the view is in front of the surface (n·o > 0), else 0: (n,).
+
+    A view behind the shading normal (silhouettes of smooth-shaded meshes) has no specular
+    reflection; without this, M_o's 1/(n·o) terms would make huge lobes there. GLSL: multiply
+    the specular lobes by step(0, n·o) with n·o > 0 strict.
+    """
+    return (np.sum(normals * views, axis=-1) > 0.0).astype(float)
+
+
 class Material:
     """Base class: the contract. Subclasses define ``_albedo`` and ``_lobes``/``_specular``."""
 
@@ -99,14 +110,16 @@ class Material:
         amp = np.asarray(amp, dtype=float)
         if amp.ndim == 2:
             amp = amp[..., None]
-        return axes, sharp, np.broadcast_to(amp, (*sharp.shape, 3)).copy()
+        amp = np.broadcast_to(amp, (*sharp.shape, 3)) * _front(n, o)[:, None, None]
+        return axes, sharp, amp
 
     def specular_brdf(self, normals, views, incident, uv=None, *, tangents=None):
         """The analytic specular part alone.  incident : (n, m, 3)  →  (n, m, 3)"""
         n, o = _check_normals_views(normals, views)
         i = lobes.check_directions("incident", incident, ndim=3)
         s = np.asarray(self._specular(n, o, i, uv, tangents), dtype=float)
-        return s[..., None] * np.ones(3) if s.ndim == 2 else s
+        s = s[..., None] * np.ones(3) if s.ndim == 2 else s
+        return s * _front(n, o)[:, None, None]
 
     def brdf(self, normals, views, incident, uv=None, *, tangents=None):
         """The analytic BRDF a/π + ρ_spec, 0 where n·i ≤ 0.  returns : (n, m, 3)"""

@@ -36,3 +36,11 @@ def test_sample_textures_are_seamless_in_u_and_span_the_range():
     n = np.tile([0.0, 0.0, 1.0], (3, 1))
     ax, sharp, amp = mat.specular_lobes(n, n, np.array([[0.1, 0.1], [0.1, 0.5], [0.1, 0.9]]))
     assert sharp[0, 0] < sharp[2, 0]  # rough top, sharp bottom
+
+
+def test_ensure_uv_keeps_existing_and_projects_missing():
+    v = np.array([[1.0, 0, 0], [0, 1, 0], [0, 0, 1]])
+    own = np.array([[0.1, 0.2], [0.3, 0.4], [0.5, 0.6]])
+    assert np.allclose(uv.ensure_uv(v, own), own)
+    assert np.allclose(uv.ensure_uv(v, None), uv.spherical_uv(v))
+    assert samples.sample_svbrdf(16).needs_uv

@@ -50,6 +50,7 @@ __all__ = [
     "from_gltf",
     "from_spec",
     "MODELS",
+    "SPEC_HELP",
 ]
 
 #: Keys each model accepts in a spec; the value says how it is parsed.
@@ -71,6 +72,14 @@ _KEYS = {
     "ashikhmin-shirley": {"nu": "num", "nv": "num", "kd": "rgb", "ks": "rgb", "f0": "rgb"},
     "lafortune": {"kd": "rgb", "ks": "rgb", "lobe": "lobe"},
 }
+#: One-paragraph grammar for a CLI's ``--material`` help.
+SPEC_HELP = (
+    "MODEL[:key=value,...] with MODEL one of blinn-phong (exponent, kd, ks), svbrdf "
+    "(exponent_map=PATH|sample, kd_map, ks_map, kd, ks, n_min, n_max), cook-torrance (m, kd, "
+    "ks, f0), ggx (roughness, metallic, color=r,g,b, lobes), ward (alpha_x, alpha_y, kd, ks), "
+    "ashikhmin-shirley (nu, nv, kd, ks, f0), lafortune (kd, ks, lobe=Cx,Cy,Cz,n ...); "
+    "e.g. blinn-phong:exponent=200,kd=0.6,ks=0.3"
+)
 _ALIASES = {"metallic-roughness": "ggx", "phong": "blinn-phong", "ct": "cook-torrance"}
 MODELS = tuple(_KEYS)
 

@@ -99,6 +99,11 @@ class Material:
     #: Model name as in ``from_spec``.
     model: str = ""
 
+    @property
+    def needs_uv(self) -> bool:
+        """Whether lookups need texture coordinates (a mesh without them: ``uv.ensure_uv``)."""
+        return bool(self.gpu_textures())
+
     def diffuse_albedo(self, uv: np.ndarray | None, count: int) -> np.ndarray:
         """Diffuse albedo a per point.  returns : (count, 3) float"""
         return np.broadcast_to(self._albedo(uv, count), (count, 3)).astype(float)

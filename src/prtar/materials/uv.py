@@ -61,3 +61,15 @@ def project_uv(vertices: np.ndarray, method: str = "spherical", centre=None) -> 
     if method == "cylindrical":
         return cylindrical_uv(vertices, centre)
     raise PrtarError(f"uv projection must be 'spherical' or 'cylindrical', got {method!r}")
+
+
+def ensure_uv(
+    vertices: np.ndarray, uvs: np.ndarray | None, method: str = "spherical", centre=None
+) -> np.ndarray:
+    """The mesh's own uvs when it has them, else a projection (``project_uv``).
+
+    vertices : (n, 3);  uvs : (n, 2) or None  →  (n, 2) float32
+    """
+    if uvs is not None:
+        return np.asarray(uvs, dtype=np.float32)
+    return project_uv(vertices, method, centre)

@@ -1,0 +1,185 @@
+"""Ground truth by brute force: the rendering equation by quadrature over the sphere, with
+*raw* ray-cast visibility at the actual shading points and the analytic BRDF, against the
+light's source environment map — no SG, no SSDF, no PCA (SPEC §5's approximations are what
+this measures).
+
+For a surface point x with normal n and view o, over quadrature directions v_k with solid
+angles w_k (an equirectangular grid, ``quadrature = (H, W)``) and radiance L_k (the
+environment averaged over each quadrature pixel, weighted by solid angle, so ∫ L dω is kept):
+
+    diffuse(x)  = a/π · Σ_k L_k V(x, v_k) max(0, n·v_k) w_k
+    specular(x) = Σ_k (ρ(o, v_k) − a/π) L_k V(x, v_k) max(0, n·v_k) w_k
+
+with V from ``prtar.visibility.raycast.Occluder`` (tangent plane closed, the floor z = 0 closing
+the lower hemisphere, Embree occlusion rays against the mesh) and ρ = ``material.brdf``. A
+floor point's shadow ratio is
+
+    ratio(x) = Σ_k ℓ_k V_obj(x, v_k) max(0, v_k,z) w_k / Σ_k ℓ_k max(0, v_k,z) w_k,
+
+ℓ the Rec. 709 luminance of L_k, V_obj the object's occlusion alone. The ratio is computed
+wherever the floor is seen (the PRT ratio is 1 off its receiver grid; that is part of its
+error). Pixels, samples and outputs are those of ``prtar.render.reference``.
+
+Resolution: a quadrature pixel of the default 64 × 128 grid spans 2.8°, so lobes sharper than
+λ ≈ 400 (a Blinn-Phong exponent of a few hundred) are under-resolved: use a finer grid for
+sharp highlights. Cost: H·W rays per shading point.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from prtar.render import reference
+from prtar.render.camera import Camera
+from prtar.render.shading import LUMINANCE
+from prtar.sg import grids
+
+#: Default quadrature grid (H, W), equirectangular.
+QUADRATURE = (64, 128)
+#: Shading points per batch of ray casts (each casts H·W rays).
+POINTS_PER_BATCH = 64
+
+
+def environment_quadrature(environment: np.ndarray, height: int, width: int):
+    """Directions, solid angles and radiance of the quadrature grid.
+
+    environment : (He, We, 3) equirectangular; (height, width) must divide it evenly, or the
+    map is sampled bilinearly at the grid's pixel centres instead.
+    returns : directions (k, 3), weights (k,) steradians, radiance (k, 3)
+    """
+    from prtar.lighting.envmap import downsample_equirect, sample_equirect
+
+    env = np.asarray(environment, dtype=np.float32)
+    he, we = env.shape[:2]
+    dirs = grids.equirect_directions(height, width)
+    if he % height == 0 and we % width == 0 and he // height == we // width:
+        radiance = downsample_equirect(env, he // height)
+    else:
+        radiance = sample_equirect(env, dirs)
+    weights = grids.equirect_solid_angles(height, width)
+    return dirs.reshape(-1, 3), weights.reshape(-1), np.asarray(radiance, float).reshape(-1, 3)
+
+
+def shade_points(
+    occluder,
+    positions: np.ndarray,
+    normals: np.ndarray,
+    views: np.ndarray,
+    uvs: np.ndarray | None,
+    material,
+    directions: np.ndarray,
+    weights: np.ndarray,
+    radiance: np.ndarray,
+) -> dict[str, np.ndarray]:
+    """Ground-truth diffuse and specular radiance of surface points (module docstring).
+
+    positions, normals, views : (m, 3);  uvs : (m, 2) or None;  directions : (k, 3)
+    returns : dict(diffuse (m, 3), specular (m, 3), color (m, 3))
+    """
+    m = len(positions)
+    out = {key: np.zeros((m, 3)) for key in ("diffuse", "specular", "color")}
+    for start in range(0, m, POINTS_PER_BATCH):
+        sl = slice(start, min(start + POINTS_PER_BATCH, m))
+        n = normals[sl]
+        visible = occluder.visible(positions[sl], directions, n)  # (b, k)
+        cosine = np.maximum(n @ directions.T, 0.0) * visible * weights  # (b, k)
+        uv = None if uvs is None else uvs[sl]
+        albedo = np.asarray(material.diffuse_albedo(uv, len(n)), dtype=float).reshape(-1, 3)
+        irradiance = cosine @ radiance  # (b, 3)
+        out["diffuse"][sl] = albedo / np.pi * irradiance
+        b = len(n)
+        incident = np.broadcast_to(directions, (b, *directions.shape))
+        rho = np.asarray(material.brdf(n, views[sl], incident, uv), dtype=float)  # (b, k, 3)
+        specular = rho - albedo[:, None, :] / np.pi
+        out["specular"][sl] = np.einsum("bk,bkc,kc->bc", cosine, specular, radiance)
+    out["color"] = out["diffuse"] + out["specular"]
+    return out
+
+
+def floor_ratio_points(occluder, points: np.ndarray, directions, weights, radiance):
+    """Ground-truth shadow ratio at floor points (m, 3).  returns : (m,)"""
+    m = len(points)
+    if m == 0:
+        return np.ones(0)
+    luminance = radiance @ LUMINANCE
+    cosine = np.maximum(directions[:, 2], 0.0) * weights * luminance  # (k,)
+    up = np.broadcast_to([0.0, 0.0, 1.0], (m, 3))
+    ratio = np.ones(m)
+    total = cosine.sum()
+    if total <= 0:
+        return ratio
+    for start in range(0, m, POINTS_PER_BATCH):
+        sl = slice(start, min(start + POINTS_PER_BATCH, m))
+        visible = occluder.visible(points[sl], directions, up[sl])
+        ratio[sl] = (visible * cosine).sum(axis=1) / total
+    return ratio
+
+
+def render(
+    asset,
+    light,
+    material,
+    camera: Camera,
+    samples: int = 1,
+    quadrature: tuple[int, int] = QUADRATURE,
+    progress=None,
+) -> dict[str, np.ndarray]:
+    """Ground-truth images of the scene ``prtar.render.reference.render`` draws, term by term.
+
+    returns : dict of float32 images color, diffuse, specular (h, w, 3) premultiplied,
+    alpha (h, w), floor_ratio (h, w)
+    """
+    from prtar.visibility.raycast import Occluder
+
+    scene = reference.Scene.from_asset(asset)
+    occluder = Occluder(scene.vertices, scene.faces, floor=True)
+    dirs, weights, radiance = environment_quadrature(light.environment, *quadrature)
+    h, w = camera.height, camera.width
+    offsets = reference.sample_offsets(samples)
+    v, u = np.meshgrid(np.arange(h), np.arange(w), indexing="ij")
+    centres = np.stack([u.ravel(), v.ravel()], axis=-1).astype(float)
+    pixels = (centres[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
+    pixel_of = np.repeat(np.arange(h * w), len(offsets))
+    origins, directions = camera.pixel_rays(pixels)
+    frag = reference.fragments(scene, origins, directions)
+    keys = ("color", "diffuse", "specular")
+    sums = {k: np.zeros((h * w, 3)) for k in keys}
+    shaded = shade_points(
+        occluder,
+        frag.positions,
+        frag.normals,
+        frag.views,
+        frag.uvs,
+        material,
+        dirs,
+        weights,
+        radiance,
+    )
+    owner = pixel_of[frag.on_object]
+    for k in keys:
+        np.add.at(sums[k], owner, shaded[k])
+    coverage = np.bincount(owner, minlength=h * w).astype(float)
+    ratio = np.ones(len(pixels))
+    ratio[frag.on_floor] = floor_ratio_points(occluder, frag.floor_points, dirs, weights, radiance)
+    ratio_sum = np.bincount(pixel_of, weights=ratio, minlength=h * w)
+    if progress is not None:
+        progress(len(pixels), len(pixels))
+    count = float(len(offsets))
+    out = {k: (sums[k] / count).reshape(h, w, 3).astype(np.float32) for k in keys}
+    out["alpha"] = (coverage / count).reshape(h, w).astype(np.float32)
+    out["floor_ratio"] = (ratio_sum / count).reshape(h, w).astype(np.float32)
+    return out
+
+
+def psnr(estimate: np.ndarray, reference_image: np.ndarray, mask: np.ndarray | None = None):
+    """Peak signal-to-noise ratio (dB) with the reference's maximum as the peak, and the max
+    absolute error, over ``mask`` (all pixels when None).  returns : (psnr, max_error)"""
+    est = np.asarray(estimate, dtype=float)
+    ref = np.asarray(reference_image, dtype=float)
+    if mask is not None:
+        est, ref = est[mask], ref[mask]
+    err = est - ref
+    mse = float(np.mean(err**2)) if err.size else 0.0
+    peak = float(np.max(np.abs(ref))) if ref.size else 0.0
+    value = np.inf if mse == 0 else 10.0 * np.log10(peak**2 / mse) if peak > 0 else -np.inf
+    return value, float(np.max(np.abs(err))) if err.size else 0.0

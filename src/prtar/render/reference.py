@@ -1,0 +1,204 @@
+"""The numpy reference renderer: ``prtar.render.shading`` evaluated at every pixel sample.
+
+Per sample (``samples × samples`` regular sub-pixel positions per pixel, the first at the pixel
+centre when ``samples = 1``): an Embree primary ray (``prtar.render.raster``) gives the
+triangle and barycentrics; position, shading normal (normalised interpolated vertex normal),
+uv and SSDF PCA coefficients are barycentric interpolations of the vertex values
+(perspective-correct, as the GPU's varyings are); the view vector points to the camera
+centre. A sample that misses the object but meets the floor z = 0 gets the floor shadow
+ratio. Per pixel (the average over its samples, as an MSAA resolve does):
+
+- ``color (h, w, 3)`` — linear radiance *premultiplied* by coverage (black where empty),
+- ``alpha (h, w)`` — the fraction of samples on the object,
+- ``floor_ratio (h, w)`` — mean over samples of the floor ratio (1 for samples on the
+  object, off the floor grid or above the horizon),
+
+and with ``terms=True`` also ``diffuse`` and ``specular`` (h, w, 3), premultiplied likewise.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from prtar.render import raster, shading
+from prtar.render.camera import Camera
+
+#: Pixel samples shaded per batch (bounds memory: ~K × lobes × 4 corners × 4 bytes each).
+CHUNK = 8192
+
+
+def asset_mesh(asset) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
+    """World-frame mesh of an asset (``asset.mesh`` or the asset itself holds the arrays).
+
+    returns : vertices (n, 3), faces (f, 3), normals (n, 3) unit, uvs (n, 2) or None
+    """
+    mesh = getattr(asset, "mesh", asset)
+    vertices = np.asarray(mesh.vertices, dtype=float)
+    normals = np.asarray(mesh.normals, dtype=float)
+    local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
+    if not np.allclose(local_to_world, np.eye(4)):
+        linear = local_to_world[:3, :3]
+        vertices = vertices @ linear.T + local_to_world[:3, 3]
+        normals = normals @ np.linalg.inv(linear)
+        normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    uvs = getattr(mesh, "uvs", None)
+    return vertices, np.asarray(mesh.faces), normals, None if uvs is None else np.asarray(uvs)
+
+
+def sample_offsets(samples: int) -> np.ndarray:
+    """Regular sub-pixel offsets (s², 2) in pixels around the centre (0 for s = 1)."""
+    s = int(samples)
+    if s < 1:
+        raise ValueError(f"samples must be ≥ 1, got {samples}")
+    c = (np.arange(s) + 0.5) / s - 0.5
+    dv, du = np.meshgrid(c, c, indexing="ij")
+    return np.stack([du.ravel(), dv.ravel()], axis=-1)
+
+
+@dataclass
+class Scene:
+    """What the renderers precompute once per asset: the Embree scene and the textures."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    normals: np.ndarray
+    uvs: np.ndarray | None
+    coefficients: np.ndarray
+    intersector: raster.MeshIntersector
+    ssdf: shading.SSDFTexture
+    floor_ssdf: shading.SSDFTexture | None
+    asset: object
+
+    @classmethod
+    def from_asset(cls, asset) -> Scene:
+        vertices, faces, normals, uvs = asset_mesh(asset)
+        r = int(asset.resolution)
+        ssdf = shading.SSDFTexture.from_pca(asset.ssdf_mean, asset.ssdf_basis, r)
+        floor = None
+        if getattr(asset, "floor_points", None) is not None and len(asset.floor_points):
+            floor = shading.SSDFTexture.from_pca(asset.floor_ssdf_mean, asset.floor_ssdf_basis, r)
+        return cls(
+            vertices,
+            faces,
+            normals,
+            uvs,
+            np.asarray(asset.coefficients, dtype=np.float32),
+            raster.MeshIntersector(vertices, faces),
+            ssdf,
+            floor,
+            asset,
+        )
+
+
+@dataclass
+class Fragments:
+    """Primary-ray results for a batch of samples: which hit the object, which the floor."""
+
+    on_object: np.ndarray  # (s,) bool
+    positions: np.ndarray  # (m, 3) world points on the object
+    normals: np.ndarray  # (m, 3) unit shading normals
+    views: np.ndarray  # (m, 3) unit, toward the camera
+    uvs: np.ndarray | None  # (m, 2)
+    coefficients: np.ndarray  # (m, K)
+    on_floor: np.ndarray  # (s,) bool (missed the object, met z = 0)
+    floor_points: np.ndarray  # (f, 3)
+
+
+def fragments(scene: Scene, origins: np.ndarray, directions: np.ndarray) -> Fragments:
+    """Primary visibility and interpolated attributes of rays (s, 3)."""
+    hits = scene.intersector.intersect(origins, directions)
+    faces = scene.faces
+    positions = raster.interpolate(scene.vertices, faces, hits)
+    normals = raster.interpolate(scene.normals, faces, hits)
+    length = np.linalg.norm(normals, axis=1, keepdims=True)
+    normals = normals / np.where(length > 0, length, 1.0)
+    views = origins[hits.hit] - positions
+    views /= np.linalg.norm(views, axis=1, keepdims=True)
+    uvs = None if scene.uvs is None else raster.interpolate(scene.uvs, faces, hits)
+    coefficients = raster.interpolate(scene.coefficients, faces, hits)
+    floor_points, t = raster.floor_hits(origins, directions)
+    on_floor = ~hits.hit & np.isfinite(t)
+    return Fragments(
+        hits.hit, positions, normals, views, uvs, coefficients, on_floor, floor_points[on_floor]
+    )
+
+
+def floor_ratio_at(scene: Scene, points: np.ndarray, lobes) -> np.ndarray:
+    """Shadow ratio at floor points (m, 3): 1 off the receiver grid.  returns : (m,)"""
+    ratio = np.ones(len(points))
+    if scene.floor_ssdf is None or len(points) == 0:
+        return ratio
+    a = scene.asset
+    inside, coefficients = shading.floor_grid_coefficients(
+        points, a.floor_points, a.floor_shape, a.floor_coefficients
+    )
+    if inside.any():
+        ratio[inside] = shading.floor_ratio(scene.floor_ssdf, coefficients, lobes)
+    return ratio
+
+
+def render(
+    asset,
+    light,
+    material,
+    camera: Camera,
+    samples: int = 1,
+    cosine: str = shading.DEFAULT_COSINE,
+    terms: bool = False,
+    scene: Scene | None = None,
+    progress=None,
+) -> dict[str, np.ndarray]:
+    """Render ``asset`` lit by ``light`` with ``material`` (module docstring for outputs).
+
+    samples : sub-pixel grid per axis (samples² rays per pixel) for anti-aliased coverage
+    cosine : diffuse cosine treatment, see ``prtar.render.shading``
+    scene : a cached :class:`Scene` of the asset (built when None)
+    progress : optional callable(done, total) after each batch
+    returns : dict of float32 images (color, alpha, floor_ratio[, diffuse, specular])
+    """
+    scene = scene or Scene.from_asset(asset)
+    h, w = camera.height, camera.width
+    offsets = sample_offsets(samples)
+    v, u = np.meshgrid(np.arange(h), np.arange(w), indexing="ij")
+    centres = np.stack([u.ravel(), v.ravel()], axis=-1).astype(float)
+    # sample k of pixel p at index p·S + k
+    pixels = (centres[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
+    pixel_of = np.repeat(np.arange(h * w), len(offsets))
+    n = len(pixels)
+    keys = ("color", "diffuse", "specular") if terms else ("color",)
+    sums = {k: np.zeros((h * w, 3)) for k in keys}
+    coverage = np.zeros(h * w)
+    ratio_sum = np.zeros(h * w)
+    for start in range(0, n, CHUNK):
+        sl = slice(start, min(start + CHUNK, n))
+        origins, directions = camera.pixel_rays(pixels[sl])
+        frag = fragments(scene, origins, directions)
+        owner = pixel_of[sl]
+        ratio = np.ones(len(owner))
+        if frag.on_object.any():
+            shaded = shading.shade(
+                frag.normals,
+                frag.views,
+                frag.uvs,
+                frag.coefficients,
+                scene.ssdf,
+                light,
+                material,
+                cosine,
+            )
+            hit_owner = owner[frag.on_object]
+            for k in keys:
+                np.add.at(sums[k], hit_owner, shaded[k])
+            np.add.at(coverage, hit_owner, 1.0)
+        if frag.on_floor.any():
+            ratio[frag.on_floor] = floor_ratio_at(scene, frag.floor_points, light.lobes)
+        np.add.at(ratio_sum, owner, ratio)
+        if progress is not None:
+            progress(sl.stop, n)
+    count = float(len(offsets))
+    out = {k: (sums[k] / count).reshape(h, w, 3).astype(np.float32) for k in keys}
+    out["alpha"] = (coverage / count).reshape(h, w).astype(np.float32)
+    out["floor_ratio"] = (ratio_sum / count).reshape(h, w).astype(np.float32)
+    return out

@@ -1,0 +1,342 @@
+"""THE DEFINITION of a shaded point (SPEC §5, thesis eqs. 11–17). ``prtar.render.gl`` mirrors
+these functions line by line; the numpy reference renderer is nothing but them, per pixel.
+
+Notation: SG G(v; p, λ, μ) = μ exp(λ (v·p − 1)); the clamped cosine max(0, n·i) ≈
+G(i; n, 2.133, 1.170) (``prtar.sg.COSINE_*``); ⊗ is the SG product (``prtar.sg.product``);
+f_h(θ, λ) = ∫_H exp(λ (v·p − 1)) dv over the hemisphere whose boundary great circle lies at
+signed angle θ from the lobe axis p (SPEC §3), used through the *visible fraction*
+F(θ, λ) = f_h(θ, λ) / ∫_S² G(·; p, λ, 1) (the table ``prtar.sg.visibility`` ships to the GPU).
+
+**SSDF lookup** V^d(p) = mean(p) + Σ_k c_k basis_k(p): the mean and the K basis cube maps
+are sampled bilinearly with seam handling and the per-point coefficients c are dotted in
+(sampling is linear, so this equals sampling the reconstructed SSDF). Seam handling is a
+one-texel border per face (:func:`pad_cube`): border texel = the texel, on whichever face,
+that contains the border texel's centre direction. Along an edge that is exactly what
+``GL_TEXTURE_CUBE_MAP_SEAMLESS`` + ``GL_LINEAR`` fetches (the adjacent face's edge texel);
+at the 8 cube corners GL's choice is implementation-defined, so a bit-faithful GPU port
+uploads the padded faces as a 2-D array texture (layer = face) and samples it at
+((x + ½)/(R + 2), (y + ½)/(R + 2)) with x, y from :func:`cube_lookup_coords`.
+
+**Diffuse** (SPEC §5): for each light lobe L*_j, P_j = G(·; n, 2.133, 1.170) ⊗ L*_j =
+(p_j, λ_j, μ_j); θ_j = V^d(p_j); R_d = Σ_j μ_j f_h(θ_j, λ_j) — the cosine-weighted,
+visibility-masked irradiance. ``cosine="accurate"`` instead keeps the single-SG cosine only
+for the *shadowing*: R_d = Σ_j E_j(n) · f_h(θ_j, λ_j) / f_h(θ⁰_j, λ_j), with E_j(n) the
+accurate unoccluded irradiance of lobe j (``prtar.lighting.fit.lobe_irradiance``, i.e.
+``prtar.sg.cosine``; the operator ``Light.irradiance`` uses) and θ⁰_j = asin(p_j·n) the
+signed angle from p_j to the point's own horizon (what V^d would be with nothing but the
+tangent plane closing the sphere). An unoccluded point then gets exactly E_j; the ratio
+carries the occlusion. Which is the default is set by :data:`DEFAULT_COSINE` from the
+measurements in ``docs/accuracy.md`` (``## Renderer accuracy``).
+
+**Specular**: for each warped BRDF lobe ρ*_k (``material.specular_lobes``: incident-domain
+SGs with ks and M_o(p_W) folded in), Q_k = G(·; n, 2.133, 1.170) ⊗ ρ*_k = (q_k, λ_k, μ_k);
+R_s = Σ_k μ_k · F(V^d(q_k), λ_k) · Γ_L(q_k, λ_k) (``light.specular``): the fraction of the
+lobe that is visible times the lobe's integral against the real environment.
+
+**Colour** = a/π · R_d + R_s (a = diffuse albedo; a white furnace returns a exactly).
+
+**Floor shadow ratio** at a floor point: the floor receivers' PCA coefficients are
+interpolated bilinearly over the floor grid; with P_j = G(·; +Z, 2.133, 1.170) ⊗ L*_j,
+ratio = Σ_j w·μ_j f_h(θ^obj_j, λ_j) / Σ_j w·μ_j f_h(θ^plane_j, λ_j), θ^obj_j from the floor
+SSDF, θ^plane_j = asin(p_j,z) (the floor's own horizon), w·μ the Rec. 709 luminance of the
+RGB amplitude; 1 outside the grid.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from prtar.sg import core as sgc
+
+#: The diffuse cosine treatment used unless a caller picks one: "sg" (the thesis's single
+#: cosine SG throughout) or "accurate" (accurate unoccluded irradiance × SG shadow ratio).
+DEFAULT_COSINE = "accurate"
+COSINE_MODES = ("sg", "accurate")
+
+#: Rec. 709 luminance weights (linear RGB), for the scalar floor ratio.
+LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
+
+
+# --------------------------------------------------------------------------- f_h
+
+
+def visible_fraction(theta: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
+    """F(θ, λ) = f_h(θ, λ) / ∫_S² G(·; p, λ, 1): the table lookup of ``prtar.sg.visibility``.
+
+    theta : (...) radians (signed angle from the lobe axis to the visibility boundary)
+    sharpness : (...) — broadcast together; returns (...) float in [0, 1]
+    """
+    from prtar.sg import visibility
+
+    return visibility.visible_fraction(theta, sharpness)
+
+
+def hemisphere_integral(theta: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
+    """f_h(θ, λ) = F(θ, λ) · ∫_S² G(·; p, λ, 1) = F · 2π (1 − e^(−2λ)) / λ.  (...) → (...)"""
+    sharpness = np.asarray(sharpness, dtype=float)
+    return visible_fraction(theta, sharpness) * (sgc.TWO_PI * sgc._sphere_factor(sharpness))
+
+
+# --------------------------------------------------------------------------- SSDF lookup
+
+
+def pad_cube(cube: np.ndarray) -> np.ndarray:
+    """One-texel border per face from the neighbouring faces (module docstring).
+
+    cube : (6, R, R, ...) float  →  (6, R + 2, R + 2, ...) float32
+    """
+    from prtar.sg import grids
+
+    cube = np.asarray(cube)
+    r = cube.shape[1]
+    if cube.ndim < 3 or cube.shape[:3] != (6, r, r):
+        raise ValueError(f"cube must be (6, R, R, ...), got {cube.shape}")
+    c = (np.arange(-1, r + 1) + 0.5) / r * 2.0 - 1.0
+    tc, sc = np.meshgrid(c, c, indexing="ij")
+    padded = np.empty((6, r + 2, r + 2) + cube.shape[3:], dtype=np.float32)
+    for face in range(6):
+        face_index, s, t = grids.cube_face_coords(grids._face_directions(face, sc, tc))
+        col = np.clip((s * r).astype(int), 0, r - 1)
+        row = np.clip((t * r).astype(int), 0, r - 1)
+        padded[face] = cube[face_index, row, col]
+    padded[:, 1:-1, 1:-1] = cube
+    return padded
+
+
+def cube_lookup_coords(directions: np.ndarray, resolution: int):
+    """Face and continuous padded-texel coordinates of directions (texel centre j ↦ j + 1).
+
+    directions : (...) × 3  →  face (...) int, x (...) float (column), y (...) float (row),
+    both in [½, R + ½]
+    """
+    from prtar.sg import grids
+
+    face, s, t = grids.cube_face_coords(directions)
+    return face, s * resolution + 0.5, t * resolution + 0.5
+
+
+@dataclass
+class SSDFTexture:
+    """The SSDF mean and PCA basis as padded cube maps, channel 0 = mean, 1..K = basis.
+
+    stack : (6, R + 2, R + 2, 1 + K) float32
+    """
+
+    stack: np.ndarray
+
+    @classmethod
+    def from_pca(cls, mean: np.ndarray, basis: np.ndarray, resolution: int) -> SSDFTexture:
+        """mean : (6R²,) radians;  basis : (K, 6R²)."""
+        r = int(resolution)
+        mean = np.asarray(mean, dtype=np.float32).reshape(1, 6 * r * r)
+        basis = np.asarray(basis, dtype=np.float32).reshape(-1, 6 * r * r)
+        channels = np.concatenate([mean, basis], axis=0).T.reshape(6, r, r, -1)
+        return cls(pad_cube(channels))
+
+    @property
+    def resolution(self) -> int:
+        return self.stack.shape[1] - 2
+
+    @property
+    def components(self) -> int:
+        return self.stack.shape[3] - 1
+
+    def sample(self, directions: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+        """V^d at ``directions (m, j, 3)`` for points with PCA ``coefficients (m, K)``.
+
+        returns : (m, j) float radians
+        """
+        directions = np.asarray(directions, dtype=float)
+        coefficients = np.asarray(coefficients, dtype=np.float32)
+        m = directions.shape[0]
+        if coefficients.shape != (m, self.components):
+            raise ValueError(
+                f"coefficients must be ({m}, {self.components}), got {coefficients.shape}"
+            )
+        r = self.resolution
+        face, x, y = cube_lookup_coords(directions, r)
+        x0 = np.clip(np.floor(x).astype(np.intp), 0, r)
+        y0 = np.clip(np.floor(y).astype(np.intp), 0, r)
+        fx, fy = x - x0, y - y0
+        out = np.zeros(directions.shape[:2])
+        for dy, dx, w in (
+            (0, 0, (1 - fx) * (1 - fy)),
+            (0, 1, fx * (1 - fy)),
+            (1, 0, (1 - fx) * fy),
+            (1, 1, fx * fy),
+        ):
+            texels = self.stack[face, y0 + dy, x0 + dx]  # (m, j, 1 + K)
+            value = texels[..., 0] + np.einsum("mjk,mk->mj", texels[..., 1:], coefficients)
+            out += w * value
+        return out
+
+
+# --------------------------------------------------------------------------- terms
+
+
+def _cosine_products(normals: np.ndarray, axes, sharpness, amplitude):
+    """G(·; n, 2.133, 1.170) ⊗ lobes, per point.
+
+    normals : (m, 3);  axes : (j, 3) or (m, j, 3);  sharpness : (j,) or (m, j);
+    amplitude : (j, c) or (m, j, c)  →  axes (m, j, 3), sharpness (m, j), amplitude (m, j, c)
+    """
+    n = np.asarray(normals, dtype=float)[:, None, :]
+    axes = np.asarray(axes, dtype=float)
+    sharpness = np.asarray(sharpness, dtype=float)
+    amplitude = np.asarray(amplitude, dtype=float)
+    if axes.ndim == 2:
+        axes, sharpness, amplitude = axes[None], sharpness[None], amplitude[None]
+    return sgc.product(
+        n,
+        np.full(n.shape[:2], sgc.COSINE_SHARPNESS),
+        np.full(n.shape[:2] + (1,), sgc.COSINE_AMPLITUDE),
+        axes,
+        sharpness,
+        amplitude,
+    )
+
+
+def diffuse_transfer(
+    normals: np.ndarray,
+    ssdf: SSDFTexture,
+    coefficients: np.ndarray,
+    lobes: sgc.SGArray,
+    cosine: str = DEFAULT_COSINE,
+) -> np.ndarray:
+    """R_d: visibility-masked, cosine-weighted irradiance from the SG light (module docstring).
+
+    normals : (m, 3) unit;  coefficients : (m, K);  lobes : the light's L* (RGB amplitudes)
+    returns : (m, 3) float — multiply by a/π for outgoing radiance
+    """
+    if cosine not in COSINE_MODES:
+        raise ValueError(f"cosine must be one of {COSINE_MODES}, got {cosine!r}")
+    normals = np.asarray(normals, dtype=float)
+    amplitude = np.asarray(lobes.amplitude, dtype=float)
+    if amplitude.ndim == 1:
+        amplitude = np.repeat(amplitude[:, None], 3, axis=1)
+    axes, sharpness, amp = _cosine_products(normals, lobes.axes, lobes.sharpness, amplitude)
+    theta = ssdf.sample(axes, coefficients)  # (m, j)
+    occluded = hemisphere_integral(theta, sharpness)  # (m, j)
+    if cosine == "sg":
+        return np.einsum("mj,mjc->mc", occluded, amp)
+    from prtar.lighting.fit import lobe_irradiance
+
+    horizon = np.arcsin(np.clip(np.einsum("mjk,mk->mj", axes, normals), -1.0, 1.0))
+    open_ = hemisphere_integral(horizon, sharpness)
+    ratio = np.where(open_ > 0, occluded / np.where(open_ > 0, open_, 1.0), 0.0)
+    # E_j(n) = ∫ G(v; p_j, λ_j, 1) max(0, n·v) dv, the operator Light.irradiance uses
+    # (prtar.sg.cosine when present): the light's amplitudes were fitted for it.
+    irradiance = lobe_irradiance(normals, lobes.axes, lobes.sharpness)  # (m, j)
+    return np.einsum("mj,jc->mc", ratio * irradiance, amplitude)
+
+
+def specular_radiance(
+    normals: np.ndarray,
+    ssdf: SSDFTexture,
+    coefficients: np.ndarray,
+    lobe_axes: np.ndarray,
+    lobe_sharpness: np.ndarray,
+    lobe_amplitude: np.ndarray,
+    light,
+) -> np.ndarray:
+    """R_s = Σ_k μ_k F(V^d(q_k), λ_k) Γ_L(q_k, λ_k) with Q_k = cosine SG ⊗ ρ*_k.
+
+    normals : (m, 3);  lobe_axes : (m, k, 3);  lobe_sharpness : (m, k);
+    lobe_amplitude : (m, k, 3) (``material.specular_lobes``);  light : has ``specular``
+    returns : (m, 3) float outgoing radiance
+    """
+    m, k = np.shape(lobe_sharpness)
+    if k == 0 or m == 0:
+        return np.zeros((m, 3))
+    axes, sharpness, amp = _cosine_products(normals, lobe_axes, lobe_sharpness, lobe_amplitude)
+    fraction = visible_fraction(ssdf.sample(axes, coefficients), sharpness)  # (m, k)
+    gamma = np.asarray(light.specular(axes.reshape(-1, 3), sharpness.reshape(-1)), dtype=float)
+    return np.einsum("mk,mkc->mc", fraction, amp * gamma.reshape(m, k, 3))
+
+
+def floor_ratio(
+    ssdf: SSDFTexture,
+    coefficients: np.ndarray,
+    lobes: sgc.SGArray,
+) -> np.ndarray:
+    """Shadow ratio of floor points (module docstring); coefficients (m, K_f) interpolated.
+
+    returns : (m,) float, 1 = unshadowed
+    """
+    m = len(coefficients)
+    up = np.broadcast_to([0.0, 0.0, 1.0], (m, 3))
+    amplitude = np.asarray(lobes.amplitude, dtype=float)
+    weight = amplitude @ LUMINANCE if amplitude.ndim == 2 else amplitude  # (j,)
+    axes, sharpness, amp = _cosine_products(up, lobes.axes, lobes.sharpness, weight[:, None])
+    lit = hemisphere_integral(ssdf.sample(axes, coefficients), sharpness) * amp[..., 0]
+    horizon = np.arcsin(np.clip(axes[..., 2], -1.0, 1.0))
+    unoccluded = hemisphere_integral(horizon, sharpness) * amp[..., 0]
+    num, den = lit.sum(axis=1), unoccluded.sum(axis=1)
+    return np.where(den > 0, num / np.where(den > 0, den, 1.0), 1.0)
+
+
+# --------------------------------------------------------------------------- floor grid
+
+
+def floor_grid_coefficients(
+    points: np.ndarray, floor_points: np.ndarray, floor_shape, floor_coefficients: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Bilinear interpolation of the floor receivers' PCA coefficients at floor points.
+
+    The receivers form a regular grid, row-major (gy, gx), x along columns (the layout of
+    ``prtar.render.gl.layout.floor_frame``). Points outside the grid's rectangle get none.
+
+    points : (m, 3) on z = 0;  floor_points : (gy·gx, 3);  floor_coefficients : (gy·gx, K_f)
+    returns : inside (m,) bool, coefficients (inside.sum(), K_f)
+    """
+    gy, gx = (int(v) for v in floor_shape)
+    grid = np.asarray(floor_points, dtype=float).reshape(gy, gx, 3)
+    coeffs = np.asarray(floor_coefficients, dtype=np.float32).reshape(gy, gx, -1)
+    origin = grid[0, 0, :2]
+    step = np.array(
+        [
+            (grid[0, -1, 0] - origin[0]) / max(gx - 1, 1),
+            (grid[-1, 0, 1] - origin[1]) / max(gy - 1, 1),
+        ]
+    )
+    step = np.where(step == 0, 1.0, step)
+    c = (np.asarray(points, dtype=float)[:, :2] - origin) / step  # (col, row)
+    inside = (c[:, 0] >= 0) & (c[:, 0] <= gx - 1) & (c[:, 1] >= 0) & (c[:, 1] <= gy - 1)
+    c = c[inside]
+    i0 = np.clip(np.floor(c[:, 1]).astype(np.intp), 0, max(gy - 2, 0))
+    j0 = np.clip(np.floor(c[:, 0]).astype(np.intp), 0, max(gx - 2, 0))
+    fy, fx = (c[:, 1] - i0)[:, None], (c[:, 0] - j0)[:, None]
+    i1, j1 = np.minimum(i0 + 1, gy - 1), np.minimum(j0 + 1, gx - 1)
+    out = (
+        coeffs[i0, j0] * (1 - fx) * (1 - fy)
+        + coeffs[i0, j1] * fx * (1 - fy)
+        + coeffs[i1, j0] * (1 - fx) * fy
+        + coeffs[i1, j1] * fx * fy
+    )
+    return inside, out
+
+
+def shade(
+    normals: np.ndarray,
+    views: np.ndarray,
+    uvs: np.ndarray | None,
+    coefficients: np.ndarray,
+    ssdf: SSDFTexture,
+    light,
+    material,
+    cosine: str = DEFAULT_COSINE,
+) -> dict[str, np.ndarray]:
+    """Outgoing radiance of object points: colour = a/π · R_d + R_s.
+
+    normals, views : (m, 3) unit (views point toward the camera);  uvs : (m, 2) or None;
+    coefficients : (m, K) interpolated SSDF PCA coefficients
+    returns : dict(color, diffuse, specular) each (m, 3) float
+    """
+    m = len(normals)
+    albedo = np.asarray(material.diffuse_albedo(uvs, m), dtype=float).reshape(m, 3)
+    diffuse = albedo / np.pi * diffuse_transfer(normals, ssdf, coefficients, light.lobes, cosine)
+    axes, sharpness, amplitude = material.specular_lobes(normals, views, uvs)
+    specular = specular_radiance(normals, ssdf, coefficients, axes, sharpness, amplitude, light)
+    return {"color": diffuse + specular, "diffuse": diffuse, "specular": specular}

@@ -1,0 +1,143 @@
+"""Small synthetic scenes with known answers for the renderer tests.
+
+Assets are built with the real visibility pieces (Embree ray casting in
+``prtar.visibility.raycast``, the exact SSDF of ``prtar.visibility.ssdf``, the PCA of
+``prtar.visibility.pca``) at a low cube resolution. The SG light here is an SG world: its
+environment *is* the SG mixture L*, and Γ_L(p, λ) = Σ_j ∫ G(·; p, λ, 1) L*_j is exact (the SG
+inner product), so a PRT-vs-ground-truth difference is the visibility approximation
+(SSDF + PCA + the great-circle model), not the light fit.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from prtar.sg import SGArray, grids, inner_product
+
+
+@dataclass
+class SceneAsset:
+    """The Asset contract's arrays (``docs/architecture.md``), world = local frame."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    normals: np.ndarray
+    uvs: np.ndarray | None
+    resolution: int
+    ssdf_mean: np.ndarray
+    ssdf_basis: np.ndarray
+    coefficients: np.ndarray
+    floor_points: np.ndarray
+    floor_shape: tuple[int, int]
+    floor_ssdf_mean: np.ndarray
+    floor_ssdf_basis: np.ndarray
+    floor_coefficients: np.ndarray
+    local_to_world: np.ndarray = None
+
+    def __post_init__(self):
+        if self.local_to_world is None:
+            self.local_to_world = np.eye(4)
+
+
+def floor_grid(half_size: float, count: int) -> tuple[np.ndarray, tuple[int, int]]:
+    """Receiver points on z = 0, row-major (gy, gx), x along columns.  → (p, 3), shape"""
+    c = np.linspace(-half_size, half_size, count)
+    y, x = np.meshgrid(c, c, indexing="ij")
+    return np.stack([x.ravel(), y.ravel(), np.zeros(x.size)], axis=-1), (count, count)
+
+
+def build_asset(
+    vertices, faces, normals, resolution=16, floor_half_size=0.4, floor_count=41, components=None
+) -> SceneAsset:
+    """Visibility → SSDF → PCA for the vertices and a floor grid (real prtar.visibility)."""
+    from prtar.visibility import pca
+    from prtar.visibility.raycast import Occluder
+    from prtar.visibility.ssdf import ssdf
+
+    r = int(resolution)
+    dirs = grids.cube_directions(r).reshape(-1, 3)
+    occ = Occluder(vertices, faces, floor=True)
+    vis = occ.visible(np.asarray(vertices, float), dirs, np.asarray(normals, float))
+    fit = pca.fit(ssdf(vis, r), components=components, error_target=0.01)
+    points, shape = floor_grid(floor_half_size, floor_count)
+    up = np.broadcast_to([0.0, 0.0, 1.0], points.shape)
+    floor_vis = occ.visible(points, dirs, np.ascontiguousarray(up))
+    floor_fit = pca.fit(ssdf(floor_vis, r), components=components, error_target=0.01)
+    return SceneAsset(
+        np.asarray(vertices, np.float32),
+        np.asarray(faces, np.int32),
+        np.asarray(normals, np.float32),
+        None,
+        r,
+        fit.mean,
+        fit.basis,
+        fit.coefficients,
+        points,
+        shape,
+        floor_fit.mean,
+        floor_fit.basis,
+        floor_fit.coefficients,
+    )
+
+
+def sphere_on_floor(radius=0.1, subdivisions=3, resolution=16, **kw) -> SceneAsset:
+    """An icosphere of ``radius`` metres resting on the floor at the origin."""
+    import trimesh
+
+    mesh = trimesh.creation.icosphere(subdivisions=subdivisions, radius=radius)
+    vertices = np.asarray(mesh.vertices) + [0.0, 0.0, radius]
+    normals = np.asarray(mesh.vertices) / radius
+    return build_asset(vertices, np.asarray(mesh.faces), normals, resolution, **kw)
+
+
+def flat_plate(half_size=0.3, count=9, height=1e-3, resolution=16) -> SceneAsset:
+    """A horizontal square plate just above the floor, facing up: nothing but its tangent
+    plane (and the floor, the same plane) closes any vertex's sphere."""
+    c = np.linspace(-half_size, half_size, count)
+    y, x = np.meshgrid(c, c, indexing="ij")
+    vertices = np.stack([x.ravel(), y.ravel(), np.full(x.size, height)], axis=-1)
+    idx = np.arange(count * count).reshape(count, count)
+    a, b = idx[:-1, :-1].ravel(), idx[:-1, 1:].ravel()
+    c_, d = idx[1:, 1:].ravel(), idx[1:, :-1].ravel()
+    faces = np.concatenate([np.stack([a, b, c_], 1), np.stack([a, c_, d], 1)])
+    normals = np.tile([0.0, 0.0, 1.0], (len(vertices), 1))
+    return build_asset(vertices, faces, normals, resolution, floor_count=5)
+
+
+class SGLight:
+    """An SG world as a Light (the contract's attributes): environment = L* itself."""
+
+    def __init__(self, lobes: SGArray, environment_size=(128, 256)):
+        self.lobes = lobes
+        dirs = grids.equirect_directions(*environment_size)
+        self.environment = lobes.evaluate(dirs.reshape(-1, 3)).reshape(*environment_size, 3)
+
+    def specular(self, directions, sharpness):
+        """Γ_L(p, λ) = Σ_j ∫ G(·; p, λ, 1) L*_j, exact.  (n, 3), (n,) → (n, 3)"""
+        d = np.asarray(directions, float)[:, None, :]
+        s = np.asarray(sharpness, float)[:, None]
+        lobes = self.lobes
+        return inner_product(
+            d, s, np.ones_like(s), lobes.axes[None], lobes.sharpness[None], lobes.amplitude[None]
+        ).sum(axis=1)
+
+    def irradiance(self, normals):
+        from prtar.lighting.fit import sg_irradiance
+
+        return sg_irradiance(self.lobes, normals)
+
+
+def constant_light(radiance=1.0) -> SGLight:
+    """L = ``radiance`` everywhere, as one SG of vanishing sharpness (variation < 1e-6)."""
+    return SGLight(SGArray([[0.0, 0.0, 1.0]], [1e-7], [[radiance] * 3]))
+
+
+def sun_light(azimuth_deg=0.0, elevation_deg=45.0, sharpness=2000.0, power=3.0) -> SGLight:
+    """One sharp SG lobe toward (azimuth, elevation); ``power`` = its integral (W/m² at normal
+    incidence, roughly), plus nothing else."""
+    az, el = np.radians(azimuth_deg), np.radians(elevation_deg)
+    axis = [np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)]
+    amplitude = power * sharpness / (2 * np.pi)
+    return SGLight(SGArray([axis], [sharpness], [[amplitude] * 3]))

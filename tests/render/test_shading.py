@@ -1,0 +1,187 @@
+"""The shading definition: SSDF lookup, floor-grid interpolation, diffuse/specular/floor terms
+against independent references (exact 1-D integrals, sphere quadrature, closed forms)."""
+
+import numpy as np
+import pytest
+
+from prtar.render import shading
+from prtar.sg import SGArray, grids
+from prtar.sg.core import COSINE_AMPLITUDE, COSINE_SHARPNESS
+
+#: float32 texture arithmetic
+TEXEL_TOL = 1e-5
+#: diffuse transfer of an unoccluded point against the exact irradiance (relative): the SSDF
+#: grid (R = 16) and the f_h / cosine tables
+UNOCCLUDED_REL_TOL = 0.01
+#: floor ratio of an open floor: the R = 16 grid SSDF against the analytic horizon asin(p_z)
+FLOOR_OPEN_TOL = 2e-3
+
+
+def _random_pca(rng, r, k):
+    mean = rng.normal(size=6 * r * r)
+    basis = rng.normal(size=(k, 6 * r * r))
+    return mean, basis
+
+
+def test_ssdf_lookup_hits_texel_values_at_texel_centres(rng):
+    r, k = 8, 5
+    mean, basis = _random_pca(rng, r, k)
+    tex = shading.SSDFTexture.from_pca(mean, basis, r)
+    dirs = grids.cube_directions(r).reshape(-1, 3)
+    pick = rng.choice(len(dirs), 40, replace=False)
+    coeffs = rng.normal(size=(40, k))
+    got = tex.sample(dirs[pick][:, None, :], coeffs)[:, 0]
+    # reference: the reconstructed SSDF mean + c·basis at those texels
+    expected = mean[pick] + np.einsum("mk,km->m", coeffs, basis[:, pick])
+    np.testing.assert_allclose(got, expected, atol=1e-4)
+
+
+def test_ssdf_lookup_matches_an_independent_seamless_cube_sampler(rng):
+    envmap = pytest.importorskip("prtar.lighting.envmap")
+    r, k = 8, 3
+    mean, basis = _random_pca(rng, r, k)
+    tex = shading.SSDFTexture.from_pca(mean, basis, r)
+    dirs = rng.normal(size=(500, 3))
+    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
+    coeffs = rng.normal(size=(500, k))
+    got = tex.sample(dirs[:, None, :], coeffs)[:, 0]
+    # reference: prtar.lighting.envmap.sample_cube (its own padding code) on the reconstruction
+    recon = (mean + coeffs @ basis).reshape(500, 6, r, r)
+    cube = np.moveaxis(recon, 0, -1).astype(np.float32)  # (6, R, R, 500)
+    samples = envmap.sample_cube(cube, dirs)  # (500, 500): every direction × every point
+    expected = samples[np.arange(500), np.arange(500)]
+    np.testing.assert_allclose(got, expected, atol=1e-4)
+
+
+def test_ssdf_lookup_is_continuous_across_seams(rng):
+    r = 8
+    smooth = grids.cube_directions(r).reshape(-1, 3) @ np.array([0.3, -0.5, 0.8])
+    tex = shading.SSDFTexture.from_pca(smooth, np.zeros((0, 6 * r * r)), r)
+    # a great circle through edges and near corners, finely sampled
+    t = np.linspace(0, 2 * np.pi, 4001)
+    dirs = np.stack([np.cos(t), np.sin(t) * 0.7, np.sin(t) * 0.7 + 0.05], axis=-1)
+    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
+    values = tex.sample(dirs[:, None, :], np.zeros((len(dirs), 0)))[:, 0]
+    # a linear function sampled bilinearly: steps are bounded by its slope × the step
+    assert np.max(np.abs(np.diff(values))) < 0.01
+    np.testing.assert_allclose(values, dirs @ np.array([0.3, -0.5, 0.8]), atol=0.05)
+
+
+def test_pad_cube_bad_shape():
+    with pytest.raises(ValueError, match=r"\(6, R, R"):
+        shading.pad_cube(np.zeros((5, 4, 4)))
+
+
+def test_floor_grid_interpolation(rng):
+    c = np.linspace(-0.2, 0.2, 5)
+    y, x = np.meshgrid(np.linspace(-0.1, 0.3, 3), c, indexing="ij")
+    points = np.stack([x.ravel(), y.ravel(), np.zeros(x.size)], axis=-1)
+    coeffs = rng.normal(size=(15, 4))
+    inside, got = shading.floor_grid_coefficients(points, points, (3, 5), coeffs)
+    assert inside.all()
+    np.testing.assert_allclose(got, coeffs, atol=TEXEL_TOL)
+    mid = np.array([[-0.1, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, -0.2, 0.0]])
+    inside, got = shading.floor_grid_coefficients(mid, points, (3, 5), coeffs)
+    assert inside.tolist() == [True, False, False]
+    # reference: (−0.1, 0) is midway between grid points (row 0.5, col 1) and (row 0.5, col 2)
+    g = coeffs.reshape(3, 5, 4)
+    expected = (g[0, 1] + g[1, 1]) / 2
+    np.testing.assert_allclose(got[0], expected, atol=TEXEL_TOL)
+
+
+def _open_plate_ssdf(r=16):
+    """SSDF of a point with only its tangent plane (normal +Z) closing the sphere, from the
+    exact grid SSDF of prtar.visibility.ssdf."""
+    from prtar.visibility.ssdf import ssdf
+
+    dirs = grids.cube_directions(r).reshape(-1, 3)
+    vis = (dirs[:, 2] > 0)[None]
+    return shading.SSDFTexture.from_pca(ssdf(vis, r)[0], np.zeros((0, 6 * r * r)), r)
+
+
+@pytest.mark.parametrize("elevation_deg", [90.0, 60.0, 30.0, 10.0])
+@pytest.mark.parametrize("sharpness", [2.0, 50.0, 500.0])
+def test_diffuse_unoccluded_accurate_matches_exact_irradiance(elevation_deg, sharpness):
+    from prtar.sg import cosine
+
+    tex = _open_plate_ssdf()
+    e = np.radians(elevation_deg)
+    axes = np.array([[np.cos(e), 0.0, np.sin(e)]])
+    lobes = SGArray(axes, [sharpness], [[1.0, 2.0, 3.0]])
+    n = np.array([[0.0, 0.0, 1.0]])
+    got = shading.diffuse_transfer(n, tex, np.zeros((1, 0)), lobes, "accurate")
+    # reference: the exact 1-D integral of prtar.sg.cosine
+    exact = cosine.irradiance_exact(n, axes, np.array([sharpness]), np.array([[1.0, 2.0, 3.0]]))
+    np.testing.assert_allclose(got, exact, rtol=UNOCCLUDED_REL_TOL)
+
+
+@pytest.mark.parametrize("elevation_deg", [90.0, 45.0, 10.0])
+def test_diffuse_unoccluded_sg_mode_is_the_hemisphere_integral_of_the_product(elevation_deg):
+    from prtar.sg.quadrature import gauss_sphere
+
+    tex = _open_plate_ssdf()
+    e = np.radians(elevation_deg)
+    axis = np.array([np.cos(e), 0.0, np.sin(e)])
+    lobes = SGArray([axis], [8.0], [[1.0, 1.0, 1.0]])
+    n = np.array([[0.0, 0.0, 1.0]])
+    got = shading.diffuse_transfer(n, tex, np.zeros((1, 0)), lobes, "sg")[0, 0]
+    # reference: ∫_{z>0} G(v; n, 2.133, 1.170) L(v) dv by Gauss product quadrature
+    v, w = gauss_sphere(200, 400)
+    integrand = COSINE_AMPLITUDE * np.exp(COSINE_SHARPNESS * (v[:, 2] - 1))
+    integrand *= np.exp(8.0 * (v @ axis - 1)) * (v[:, 2] > 0)
+    np.testing.assert_allclose(got, np.sum(w * integrand), rtol=UNOCCLUDED_REL_TOL)
+
+
+def test_fully_closed_point_is_black():
+    r = 8
+    closed = np.full(6 * r * r, -np.pi)
+    tex = shading.SSDFTexture.from_pca(closed, np.zeros((0, 6 * r * r)), r)
+    lobes = SGArray([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0]], [3.0, 300.0], [[1.0] * 3, [5.0] * 3])
+    n = np.array([[0.0, 0.0, 1.0], [0.6, 0.0, 0.8]])
+    for mode in shading.COSINE_MODES:
+        got = shading.diffuse_transfer(n, tex, np.zeros((2, 0)), lobes, mode)
+        np.testing.assert_allclose(got, 0.0, atol=1e-9)
+    assert np.allclose(shading.floor_ratio(tex, np.zeros((2, 0)), lobes), 0.0, atol=1e-9)
+
+
+def test_floor_ratio_is_one_without_an_occluder():
+    tex = _open_plate_ssdf()
+    lobes = SGArray([[0.0, 0.6, 0.8], [0.0, 0.0, 1.0]], [200.0, 1.0], [[3.0] * 3, [0.5] * 3])
+    ratio = shading.floor_ratio(tex, np.zeros((4, 0)), lobes)
+    np.testing.assert_allclose(ratio, 1.0, atol=FLOOR_OPEN_TOL)
+
+
+def test_specular_unoccluded_is_the_lobe_against_the_light():
+    from prtar.sg import inner_product, product
+
+    tex = _open_plate_ssdf()
+
+    class Light:  # Γ_L of a single SG light, exact (SG inner product)
+        lobes = SGArray([[0.0, 0.0, 1.0]], [30.0], [[2.0, 2.0, 2.0]])
+
+        def specular(self, d, s):
+            return inner_product(d, s, 1.0, self.lobes.axes, 30.0, self.lobes.amplitude)
+
+    n = np.array([[0.0, 0.0, 1.0]])
+    axes = np.array([[[0.0, 0.0, 1.0]]])
+    sharp, amp = np.array([[100.0]]), np.array([[[0.5, 0.5, 0.5]]])
+    got = shading.specular_radiance(n, tex, np.zeros((1, 0)), axes, sharp, amp, Light())
+    # reference: the product lobe Q = cos ⊗ ρ, fully visible (its axis is the normal, λ ≈ 102:
+    # the hemisphere holds all but e^(−102) of it), integrated against L by the closed form
+    q_axis, q_sharp, q_amp = product(
+        n, COSINE_SHARPNESS, COSINE_AMPLITUDE, axes[0], sharp[0], amp[0]
+    )
+    expected = inner_product(q_axis, q_sharp, q_amp, [[0.0, 0.0, 1.0]], 30.0, [[2.0] * 3])
+    np.testing.assert_allclose(got, expected, rtol=2e-3)
+    # no lobes → no specular
+    none = shading.specular_radiance(
+        n, tex, np.zeros((1, 0)), np.zeros((1, 0, 3)), np.zeros((1, 0)), np.zeros((1, 0, 3)), None
+    )
+    assert none.shape == (1, 3) and not none.any()
+
+
+def test_bad_cosine_mode():
+    tex = _open_plate_ssdf(4)
+    lobes = SGArray([[0.0, 0.0, 1.0]], [1.0], [[1.0] * 3])
+    with pytest.raises(ValueError, match="cosine"):
+        shading.diffuse_transfer(np.array([[0, 0, 1.0]]), tex, np.zeros((1, 0)), lobes, "hill")

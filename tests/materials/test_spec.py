@@ -84,3 +84,15 @@ def test_from_gltf_defaults_and_textures_by_index():
     m = M.from_gltf(mat, {3: tex, 0: np.full((2, 2, 3), 128, np.uint8)})
     assert m.base_color_texture is not None and m.normal_texture is not None
     assert m.normal_scale == 0.5
+
+
+def test_from_gltf_with_the_mesh_loader():
+    # the real bunny through prtar.visibility's loader (the layer before this one)
+    from prtar import data
+    from prtar.visibility.mesh import load_mesh
+
+    mesh = load_mesh(data.path("bunny.glb"))
+    m = M.from_gltf(mesh.material, mesh.textures)
+    # reference: bunny.glb's JSON (baseColorFactor 0.8 grey, roughness 0.5, metallic 0)
+    assert m.roughness == pytest.approx(0.5) and m.metallic == 0
+    assert np.allclose(m.base_color[:3], 0.8, atol=1e-6)

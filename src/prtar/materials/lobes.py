@@ -393,7 +393,8 @@ def ggx_specular(
     clamped to the table's range like the lobes);  f0 : (3,) or (n, 3)  →  (n, m, 3)
     """
     nrm = normals[:, None, :]
-    r = np.clip(np.broadcast_to(np.asarray(roughness, float), (len(normals),)), 0.1, 1.0)
+    r = np.broadcast_to(np.asarray(roughness, float), (len(normals),))
+    r = np.clip(r, GGX_ROUGHNESS_MIN, GGX_ROUGHNESS_MAX)
     alpha = (r * r)[:, None]
     h = _half(views, incident)
     ci = _dot(incident, nrm)
@@ -417,7 +418,8 @@ def ggx_lobes(
     o = np.asarray(views, dtype=float)
     axes_d, sharp_d, amp_d = ggx_ndf_lobes(n, roughness, lobe_count)
     axes, sharp = warp(o, axes_d, sharp_d)
-    r = np.clip(np.broadcast_to(np.asarray(roughness, float), (len(n),)), 0.1, 1.0)
+    r = np.broadcast_to(np.asarray(roughness, float), (len(n),))
+    r = np.clip(r, GGX_ROUGHNESS_MIN, GGX_ROUGHNESS_MAX)
     co = _dot(o, n)[:, None]
     vis = smith_ggx_visibility(_dot(axes, n[:, None, :]), co, (r * r)[:, None])
     f0 = np.asarray(f0, dtype=float)

@@ -118,7 +118,7 @@ def load_mesh(
     if not os.path.isfile(path):
         raise PrtarError("no such file", path)
     try:
-        scene = trimesh.load(os.fspath(path), force="scene")
+        scene = trimesh.load(os.fspath(path), force="scene", process=False)
     except Exception as exc:  # trimesh raises many types for unreadable files
         raise PrtarError(f"cannot read mesh: {exc}".splitlines()[0], path) from None
 

@@ -1,0 +1,74 @@
+import numpy as np
+import pytest
+import trimesh
+
+from prtar import data
+from prtar.errors import PrtarError
+from prtar.visibility import load_mesh
+
+PLACE_TOL = 1e-9
+
+
+def test_bunny_glb_draco_placed_on_floor():
+    m = load_mesh(data.path("bunny.glb"))
+    assert m.vertices.shape == (2826, 3) and m.faces.shape == (5648, 3)
+    lo, hi = m.vertices.min(axis=0), m.vertices.max(axis=0)
+    assert abs(lo[2]) < PLACE_TOL
+    np.testing.assert_allclose((lo[:2] + hi[:2]) / 2, 0, atol=PLACE_TOL)
+    # reference: the file's bounds (trimesh, +Y up): y extent 1.8309 becomes the height
+    assert hi[2] == pytest.approx(1.8309, abs=1e-3)
+    np.testing.assert_allclose(np.linalg.norm(m.normals, axis=1), 1, atol=1e-6)
+    # reference: bunny.glb material (data/README.md): baseColor 0.8 grey, rough 0.5
+    assert m.material["baseColorFactor"][:3] == pytest.approx([0.8, 0.8, 0.8], abs=1e-2)
+    assert m.material["roughnessFactor"] == pytest.approx(0.5)
+    assert m.uvs is None
+
+
+def test_normals_point_outwards_after_rotation():
+    m = load_mesh(data.path("bunny.glb"))
+    centre = m.vertices.mean(axis=0)
+    outward = np.einsum("ij,ij->i", m.vertices - centre, m.normals) > 0
+    assert outward.mean() > 0.8
+
+
+def test_up_axis_scale_and_height(sphere_file, tmp_path):
+    # a marker vertex at file (0, 0, 2) on a box tall along file +Y
+    box = trimesh.creation.box(extents=(1.0, 3.0, 0.5))
+    path = tmp_path / "box.obj"
+    box.export(path)
+    m = load_mesh(path, up="+Y")
+    np.testing.assert_allclose(np.ptp(m.vertices, axis=0), [1.0, 0.5, 3.0], atol=1e-9)
+    m = load_mesh(path, up="+Y", scale=0.1)
+    np.testing.assert_allclose(np.ptp(m.vertices, axis=0), [0.1, 0.05, 0.3], atol=1e-9)
+    m = load_mesh(path, up="+Y", height=0.6)
+    np.testing.assert_allclose(np.ptp(m.vertices, axis=0), [0.2, 0.1, 0.6], atol=1e-9)
+    # the recorded placement maps the file's vertices onto the stored ones
+    src = np.asarray(trimesh.load(path, force="mesh").vertices)
+    placed = src @ m.source_to_local[:3, :3].T + m.source_to_local[:3, 3]
+    np.testing.assert_allclose(np.sort(placed, axis=0), np.sort(m.vertices, axis=0), atol=1e-9)
+    s = load_mesh(sphere_file, up="+Z", place_on_floor=False)
+    np.testing.assert_allclose(s.vertices.mean(axis=0), 0, atol=1e-9)
+
+
+@pytest.mark.parametrize(
+    "content, problem",
+    [
+        ("", "no triangles|cannot read"),
+        ("this is not a mesh\n", "no triangles|cannot read"),
+        ("v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n", "NaN"),
+        ("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", "degenerate"),
+    ],
+)
+def test_bad_meshes_name_the_file(tmp_path, content, problem):
+    path = tmp_path / "bad.obj"
+    path.write_text(content)
+    with pytest.raises(PrtarError, match=problem) as info:
+        load_mesh(path)
+    assert str(path) in str(info.value) and "\n" not in str(info.value)
+
+
+def test_missing_file_and_bad_up(tmp_path):
+    with pytest.raises(PrtarError, match="no such file"):
+        load_mesh(tmp_path / "nothing.glb")
+    with pytest.raises(PrtarError, match="up axis"):
+        load_mesh(data.path("bunny.glb"), up="Y")

@@ -1,0 +1,60 @@
+import numpy as np
+import pytest
+
+from prtar.visibility import pca
+
+#: float32 arithmetic on O(1) data
+FLOAT32_TOL = 1e-4
+
+
+def _low_rank(rng, n=400, d=300, rank=6, noise=0.0):
+    x = rng.normal(size=(n, rank)) @ rng.normal(size=(rank, d)) * 0.3 + rng.normal(size=d)
+    return (x + noise * rng.normal(size=(n, d))).astype(np.float32)
+
+
+def test_exact_low_rank_is_reconstructed(rng):
+    x = _low_rank(rng)
+    fit = pca.fit(x, components=6)
+    recon = pca.reconstruct(fit.mean, fit.basis, fit.coefficients)
+    assert np.abs(recon - x).max() < FLOAT32_TOL
+    np.testing.assert_allclose(fit.basis @ fit.basis.T, np.eye(6), atol=FLOAT32_TOL)
+    assert fit.rms_error < FLOAT32_TOL
+
+
+def test_singular_values_match_lapack(rng):
+    # reference: numpy's full SVD of the centred matrix
+    x = _low_rank(rng, rank=20, noise=0.05)
+    fit = pca.fit(x, components=10)
+    exact = np.linalg.svd(x - x.mean(axis=0), compute_uv=False)[:10]
+    np.testing.assert_allclose(fit.singular_values, exact, rtol=1e-3)
+
+
+def test_reported_errors_equal_direct_measurement(rng):
+    # reference: RMS and sign flips computed directly from the reconstruction
+    x = _low_rank(rng, rank=30, noise=0.1)
+    fit = pca.fit(x, components=8)
+    recon = pca.reconstruct(fit.mean, fit.basis, fit.coefficients)
+    assert fit.rms_error == pytest.approx(np.sqrt(np.mean((recon - x) ** 2)), rel=1e-3)
+    assert fit.sign_flips == pytest.approx(np.mean((recon > 0) != (x > 0)), abs=1e-6)
+
+
+@pytest.mark.parametrize("target", [0.2, 0.08, 0.03])
+def test_error_target_picks_the_smallest_k(rng, target):
+    x = _low_rank(rng, rank=40, noise=0.02)
+    fit = pca.fit(x, error_target=target)
+    k = len(fit.basis)
+    assert k <= pca.MAX_COMPONENTS
+    assert fit.rms_error <= target * 1.01
+    if k > 1:  # one component fewer misses the target
+        fewer = pca.fit(x, components=k - 1)
+        assert fewer.rms_error > target * 0.99
+
+
+def test_float16_storage_and_bad_input(rng):
+    x = _low_rank(rng)
+    fit16 = pca.fit(x.astype(np.float16), components=6)
+    assert fit16.rms_error < 2e-3  # float16 rounding of O(1) values
+    with pytest.raises(ValueError, match="components"):
+        pca.fit(x, components=49)
+    with pytest.raises(ValueError, match="no rows"):
+        pca.fit(np.zeros((0, 10), np.float32))

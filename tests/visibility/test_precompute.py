@@ -1,0 +1,72 @@
+import numpy as np
+import pytest
+
+from prtar.sg import grids
+from prtar.visibility import floor_grid, load_mesh, precompute
+from prtar.visibility.ssdf import ssdf
+
+R = 8
+
+
+@pytest.fixture
+def sphere(sphere_file):
+    return load_mesh(sphere_file, up="+Z")
+
+
+def test_precompute_sphere_against_analytic_visibility(sphere):
+    # reference: a convex vertex sees {d·n > 0} minus the floor, except within a facet angle
+    # of its tangent plane; the SSDF of that analytic mask, PCA-compressed with K = 48,
+    # must match the asset's reconstruction on the directions where the masks agree
+    asset = precompute(sphere, resolution=R, components=48, floor_resolution=8, progress=False)
+    dirs = grids.cube_directions(R).reshape(-1, 3)
+    cos = sphere.normals @ dirs.T
+    analytic = (cos > 0) & (dirs[:, 2] >= 0)[None]
+    got = asset.ssdf()
+    assert got.shape == (len(sphere.vertices), 6 * R * R)
+    clear = np.abs(cos) > 0.3
+    assert np.mean((got > 0)[clear] == analytic[clear]) > 0.995
+    exact = ssdf(analytic, R)
+    assert np.sqrt(np.mean((got - exact)[clear] ** 2)) < 0.1
+    assert asset.info["rms_error_rad"] < 0.05  # K = 48 on 162 vertices: near exact
+
+
+def test_floor_receiver_shadow_under_the_sphere(sphere):
+    asset = precompute(sphere, resolution=R, floor_resolution=9, progress=False)
+    assert asset.floor_shape == (9, 9) and asset.floor_points.shape == (81, 3)
+    assert np.all(asset.floor_points[:, 2] == 0)
+    f = asset.floor_ssdf()
+    dirs = asset.directions
+    up = dirs[:, 2] > 0.99  # straight up
+    centre = np.argmin(np.linalg.norm(asset.floor_points[:, :2], axis=1))
+    corner = 0
+    assert np.all(f[centre, up] < 0)  # under the sphere: the zenith is blocked
+    assert np.all(f[corner, up] > 0)  # the far corner sees the zenith
+    assert np.all(f[:, dirs[:, 2] < -0.2] < 0)  # below the floor: closed
+
+
+def test_chunking_does_not_change_the_result(sphere):
+    a = precompute(sphere, resolution=R, components=10, floor_resolution=4, progress=False)
+    b = precompute(sphere, resolution=R, components=10, floor_resolution=4, chunk=7, progress=False)
+    np.testing.assert_allclose(a.ssdf(), b.ssdf(), atol=1e-4)
+    assert a.info["rays"] == b.info["rays"]
+
+
+def test_error_target_and_no_floor(sphere):
+    asset = precompute(sphere, resolution=R, error_target=0.1, floor=False, progress=False)
+    assert asset.components <= 48 and asset.info["rms_error_rad"] <= 0.1 * 1.01
+    assert len(asset.floor_points) == 0 and asset.floor_ssdf_basis.shape == (0, 6 * R * R)
+    # without the floor a top-hemisphere vertex sees below the horizon too
+    dirs = asset.directions
+    side = np.argmax(sphere.normals[:, 0])
+    assert np.any(asset.ssdf([side])[0][dirs[:, 2] < -0.3] > 0)
+    times = asset.info["timings_s"]
+    assert set(times) >= {"rays", "embree", "ssdf", "pca", "wall"}
+
+
+def test_floor_grid_covers_the_footprint():
+    v = np.array([[-1.0, -0.5, 0], [1.0, 0.5, 2.0]])
+    points, shape = floor_grid(v, extent=2.0, resolution=4)
+    assert shape == (4, 4) and points.shape == (16, 3)
+    # half-size 2 × 1 m = 2 m: cell centres at ±0.5, ±1.5
+    np.testing.assert_allclose(np.unique(points[:, 0]), [-1.5, -0.5, 0.5, 1.5])
+    np.testing.assert_allclose(points.reshape(4, 4, 3)[0, :, 1], -1.5)  # row-major over (y, x)

@@ -71,9 +71,12 @@ class CosineTable(_table.LobeTable):
     ``log_sharpness_range = (ln 0.1, ln 1e5)``.
 
     Measured accuracy of the default table (129 × 96) against :func:`cosine_fraction_exact`
-    at all cell centres (``benchmarks/accuracy_sg.py``): max abs error of the fraction
-    ≈ 3e-4; relative error of the irradiance ≤ 0.2 % wherever the axis is above the plane
-    (β ≥ 0) — see ``docs/accuracy.md``.
+    over 20 000 random (β, λ ∈ [0.1, 1e4]) (``benchmarks/accuracy_sg.py``): max abs error of
+    the fraction 7e-4 (RMS 1.3e-4); relative error of the irradiance ≤ 0.32 % (RMS 0.04 %)
+    wherever the axis is above the plane (β ≥ 0), ≤ 0.4 % at λ = 1e5. Below the plane the
+    irradiance falls to 0 faster than bilinear interpolation follows, so there only the
+    absolute error (relative to the lobe's power ∫G) is small. Compare the single cosine SG:
+    +17 % at normal incidence for sharp lights, 17 % of ∫G max abs error.
     """
 
     @classmethod
@@ -175,6 +178,10 @@ def hill_fraction(cos_angle: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
     clamp(t, 0, 1); result = scale·y + bias. Irradiance = result · 2πμ/λ (note: the
     *approximate* SG integral 2πμ/λ, as in the source). Returned here is that irradiance
     divided by the exact ∫G, to compare with the table's fraction.
+
+    Meant for λ ≳ 1: measured against the exact integral (``docs/accuracy.md``) it is within
+    2.6 % RMS, 21 % max (near grazing) for λ ∈ [1, 1e4] with the axis above the plane, but
+    goes negative for λ = 0.1 (scale = 1 + 2e^(−2λ) − 1/λ < 0).
     returns : (...) float
     """
     t = np.asarray(cos_angle, dtype=float)

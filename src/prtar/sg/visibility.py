@@ -106,9 +106,11 @@ class FhTable(_table.LobeTable):
     layout, the texel-centre convention and the GLSL sampling code are in
     ``prtar.sg.table``. Outside the ranges the lookup clamps (λ < 0.1 uses λ = 0.1, etc.).
 
-    Measured accuracy of the default table (257 × 48, ε = 0.002 rad) against
-    :func:`visible_fraction_exact`, at the centres of all cells and 20 000 random points
-    (``benchmarks/accuracy_sg.py``): max abs error of the fraction ≈ 6e-4, RMS ≈ 1e-4.
+    Measured accuracy of the default table (257 × 96, ε ≈ 0.0018 rad, δ = 0.5 rad) against
+    :func:`visible_fraction_exact` (``benchmarks/accuracy_sg.py``): max abs error of the
+    fraction 7.7e-4 (RMS 1.5e-4) at the centres of all cells, where bilinear error peaks;
+    7.2e-4 (RMS 1.0e-4) at 20 000 random (θd, λ). The largest errors sit near θd ≈ ±π/2 at
+    λ ≈ 3 and near θd ≈ 0 at λ ≈ 1e5.
     """
 
     @classmethod

@@ -1,8 +1,7 @@
 """Small synthetic scenes with known answers for the renderer tests.
 
-Assets are built with the real visibility pieces (Embree ray casting in
-``prtar.visibility.raycast``, the exact SSDF of ``prtar.visibility.ssdf``, the PCA of
-``prtar.visibility.pca``) at a low cube resolution. The SG light here is an SG world: its
+Assets are built by the real offline pipeline (``prtar.visibility.precompute``: Embree ray
+casting, exact SSDF, PCA) at a low cube resolution. The SG light here is an SG world: its
 environment *is* the SG mixture L*, and Γ_L(p, λ) = Σ_j ∫ G(·; p, λ, 1) L*_j is exact (the SG
 inner product), so a PRT-vs-ground-truth difference is the visibility approximation
 (SSDF + PCA + the great-circle model), not the light fit.
@@ -10,79 +9,32 @@ inner product), so a PRT-vs-ground-truth difference is the visibility approximat
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from prtar.sg import SGArray, grids, inner_product
 
 
-@dataclass
-class SceneAsset:
-    """The Asset contract's arrays (``docs/architecture.md``), world = local frame."""
-
-    vertices: np.ndarray
-    faces: np.ndarray
-    normals: np.ndarray
-    uvs: np.ndarray | None
-    resolution: int
-    ssdf_mean: np.ndarray
-    ssdf_basis: np.ndarray
-    coefficients: np.ndarray
-    floor_points: np.ndarray
-    floor_shape: tuple[int, int]
-    floor_ssdf_mean: np.ndarray
-    floor_ssdf_basis: np.ndarray
-    floor_coefficients: np.ndarray
-    local_to_world: np.ndarray = None
-
-    def __post_init__(self):
-        if self.local_to_world is None:
-            self.local_to_world = np.eye(4)
-
-
-def floor_grid(half_size: float, count: int) -> tuple[np.ndarray, tuple[int, int]]:
-    """Receiver points on z = 0, row-major (gy, gx), x along columns.  → (p, 3), shape"""
-    c = np.linspace(-half_size, half_size, count)
-    y, x = np.meshgrid(c, c, indexing="ij")
-    return np.stack([x.ravel(), y.ravel(), np.zeros(x.size)], axis=-1), (count, count)
-
-
 def build_asset(
-    vertices, faces, normals, resolution=16, floor_half_size=0.4, floor_count=41, components=None
-) -> SceneAsset:
-    """Visibility → SSDF → PCA for the vertices and a floor grid (real prtar.visibility)."""
-    from prtar.visibility import pca
-    from prtar.visibility.raycast import Occluder
-    from prtar.visibility.ssdf import ssdf
+    vertices, faces, normals, resolution=16, floor_extent=4.0, floor_count=32, components=None
+):
+    """The real offline pipeline (``prtar.visibility.precompute``) on a placed mesh."""
+    from prtar.visibility import Mesh, precompute
 
-    r = int(resolution)
-    dirs = grids.cube_directions(r).reshape(-1, 3)
-    occ = Occluder(vertices, faces, floor=True)
-    vis = occ.visible(np.asarray(vertices, float), dirs, np.asarray(normals, float))
-    fit = pca.fit(ssdf(vis, r), components=components, error_target=0.01)
-    points, shape = floor_grid(floor_half_size, floor_count)
-    up = np.broadcast_to([0.0, 0.0, 1.0], points.shape)
-    floor_vis = occ.visible(points, dirs, np.ascontiguousarray(up))
-    floor_fit = pca.fit(ssdf(floor_vis, r), components=components, error_target=0.01)
-    return SceneAsset(
-        np.asarray(vertices, np.float32),
-        np.asarray(faces, np.int32),
-        np.asarray(normals, np.float32),
-        None,
-        r,
-        fit.mean,
-        fit.basis,
-        fit.coefficients,
-        points,
-        shape,
-        floor_fit.mean,
-        floor_fit.basis,
-        floor_fit.coefficients,
+    mesh = Mesh(
+        np.asarray(vertices, float), np.asarray(faces, np.int64), np.asarray(normals, float)
+    )
+    return precompute(
+        mesh,
+        resolution=resolution,
+        components=components,
+        error_target=0.01,
+        floor_extent=floor_extent,
+        floor_resolution=floor_count,
+        progress=False,
     )
 
 
-def sphere_on_floor(radius=0.1, subdivisions=3, resolution=16, **kw) -> SceneAsset:
+def sphere_on_floor(radius=0.1, subdivisions=3, resolution=16, **kw):
     """An icosphere of ``radius`` metres resting on the floor at the origin."""
     import trimesh
 
@@ -92,7 +44,7 @@ def sphere_on_floor(radius=0.1, subdivisions=3, resolution=16, **kw) -> SceneAss
     return build_asset(vertices, np.asarray(mesh.faces), normals, resolution, **kw)
 
 
-def flat_plate(half_size=0.3, count=9, height=1e-3, resolution=16) -> SceneAsset:
+def flat_plate(half_size=0.3, count=9, height=1e-3, resolution=16):
     """A horizontal square plate just above the floor, facing up: nothing but its tangent
     plane (and the floor, the same plane) closes any vertex's sphere."""
     c = np.linspace(-half_size, half_size, count)
@@ -103,7 +55,7 @@ def flat_plate(half_size=0.3, count=9, height=1e-3, resolution=16) -> SceneAsset
     c_, d = idx[1:, 1:].ravel(), idx[1:, :-1].ravel()
     faces = np.concatenate([np.stack([a, b, c_], 1), np.stack([a, c_, d], 1)])
     normals = np.tile([0.0, 0.0, 1.0], (len(vertices), 1))
-    return build_asset(vertices, faces, normals, resolution, floor_count=5)
+    return build_asset(vertices, faces, normals, resolution, floor_extent=1.0, floor_count=4)
 
 
 class SGLight:

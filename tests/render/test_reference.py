@@ -1,0 +1,167 @@
+"""The numpy reference renderer on scenes with known answers: a white furnace, a sphere's
+shadow on the floor against its geometry, coverage against the projected silhouette, and the
+PRT images against the brute-force ground truth."""
+
+import numpy as np
+import pytest
+
+from prtar.render import ground_truth, reference, shading
+from prtar.render.camera import Camera
+from prtar.sg import SGArray
+from prtar.sg.core import COSINE_AMPLITUDE, COSINE_SHARPNESS, TWO_PI
+from tests.render import scenes
+
+#: white furnace, relative: the R = 16 grid SSDF of an open point at the normal (≈ π/2) and
+#: the f_h / cosine tables
+FURNACE_REL_TOL = 5e-3
+#: floor-shadow edge position (metres): floor receiver spacing 0.025 m, SSDF texel pitch
+#: ~0.1 rad at R = 16 seen from ~0.15 m
+SHADOW_EDGE_TOL = 0.02
+#: coverage of a sphere against its exact silhouette (relative): icosphere facets (level 3)
+COVERAGE_REL_TOL = 0.02
+
+
+@pytest.fixture(scope="module")
+def sphere():
+    return scenes.sphere_on_floor(radius=0.1, resolution=16, components=16)
+
+
+@pytest.fixture(scope="module")
+def plate():
+    return scenes.flat_plate()
+
+
+def _lambert(albedo):
+    from prtar.materials.material import BlinnPhong
+
+    return BlinnPhong(kd=albedo, ks=0.0)
+
+
+def test_white_furnace_sg_cosine(plate):
+    # A constant environment (one SG of sharpness 1e-7: constant to 2e-7) over an open plate.
+    albedo = np.array([0.8, 0.5, 0.2])
+    cam = Camera.orbit(20.0, 60.0, 1.2, width=40, height=30)
+    out = reference.render(plate, scenes.constant_light(1.0), _lambert(albedo), cam, cosine="sg")
+    covered = out["alpha"] == 1
+    assert covered.sum() > 200
+    # reference: closed form — the cosine SG's integral over the open hemisphere,
+    # 1.170 · 2π/2.133 · (1 − e^(−2.133)) (SPEC §3 f_h(π/2, λ)), times a/π
+    hemisphere = COSINE_AMPLITUDE * TWO_PI / COSINE_SHARPNESS * -np.expm1(-COSINE_SHARPNESS)
+    np.testing.assert_allclose(
+        out["color"][covered],
+        np.broadcast_to(albedo * hemisphere / np.pi, (covered.sum(), 3)),
+        rtol=FURNACE_REL_TOL,
+    )
+
+
+def test_white_furnace_accurate_cosine(plate):
+    # The broadest lobe the tables hold (λ = 0.1, within 18 % of constant): a/π · E exactly.
+    from prtar.sg import cosine
+
+    albedo = np.array([0.8, 0.5, 0.2])
+    light = scenes.SGLight(SGArray([[0.0, 0.0, 1.0]], [0.1], [[1.0, 1.0, 1.0]]))
+    cam = Camera.orbit(20.0, 60.0, 1.2, width=40, height=30)
+    out = reference.render(plate, light, _lambert(albedo), cam, cosine="accurate")
+    covered = out["alpha"] == 1
+    # reference: the exact 1-D irradiance integral (prtar.sg.cosine.irradiance_exact)
+    e = cosine.irradiance_exact(np.array([[0.0, 0.0, 1.0]]), light.lobes.axes, [0.1], [1.0])[0]
+    np.testing.assert_allclose(
+        out["color"][covered],
+        np.broadcast_to(albedo / np.pi * e, (covered.sum(), 3)),
+        rtol=FURNACE_REL_TOL,
+    )
+
+
+def test_sphere_shadow_on_the_floor_matches_geometry(sphere):
+    r, elevation = 0.1, 45.0
+    light = scenes.sun_light(azimuth_deg=0.0, elevation_deg=elevation, sharpness=2000.0)
+    scene = reference.Scene.from_asset(sphere)
+    xs = np.linspace(-0.35, 0.35, 281)
+    line = np.stack([xs, np.zeros_like(xs), np.zeros_like(xs)], axis=1)
+    ratio = reference.floor_ratio_at(scene, line, light.lobes)
+    # reference: geometry — the sphere (centre (0, 0, r)) projected along the light direction
+    # onto z = 0 is an ellipse centred at x = −r cot(e), semi-axes r / sin(e) along x, r along y
+    e = np.radians(elevation)
+    centre, half = -r / np.tan(e), r / np.sin(e)
+    dark = ratio < 0.5
+    edges = xs[np.flatnonzero(np.diff(dark.astype(int)))]
+    assert len(edges) == 2
+    np.testing.assert_allclose(edges, [centre - half, centre + half], atol=SHADOW_EDGE_TOL)
+    inside = np.abs(xs - centre) < 0.7 * half
+    outside = np.abs(xs - centre) > 1.3 * half
+    assert ratio[inside].max() < 0.05 and ratio[outside].min() > 0.97
+    # across: the shadow's half-width at its centre is r
+    ys = np.linspace(-0.2, 0.2, 161)
+    across = np.stack([np.full_like(ys, centre), ys, np.zeros_like(ys)], axis=1)
+    dark = reference.floor_ratio_at(scene, across, light.lobes) < 0.5
+    edges = ys[np.flatnonzero(np.diff(dark.astype(int)))]
+    np.testing.assert_allclose(edges, [-r, r], atol=SHADOW_EDGE_TOL)
+
+
+def test_rendered_floor_ratio_and_coverage(sphere):
+    r = 0.1
+    light = scenes.sun_light(azimuth_deg=0.0, elevation_deg=45.0, sharpness=2000.0)
+    cam = Camera.orbit(-90.0, 50.0, 1.0, target=(0.0, 0.0, r), width=64, height=48, fov_deg=40)
+    out = reference.render(sphere, light, _lambert(0.5), cam, samples=3)
+    # the shadow centre (−r cot 45°, 0, 0) projects into the dark floor; a far corner is lit
+    u, v = np.round(cam.project(np.array([[-r, 0.0, 0.0], [0.3, 0.3, 0.0]]))).astype(int).T
+    assert out["alpha"][v[0], u[0]] == 0 and out["floor_ratio"][v[0], u[0]] < 0.1
+    assert out["floor_ratio"][v[1], u[1]] > 0.99
+    # reference: the silhouette of a sphere at distance D seen head-on is a circle of angular
+    # radius asin(r/D): f · tan(asin(r/D)) pixels
+    radius_px = cam.K[0, 0] * np.tan(np.arcsin(r / 1.0))
+    np.testing.assert_allclose(out["alpha"].sum(), np.pi * radius_px**2, rtol=COVERAGE_REL_TOL)
+    edge = (out["alpha"] > 0) & (out["alpha"] < 1)
+    assert edge.sum() > 10  # supersampling gives fractional coverage on the silhouette
+    np.testing.assert_array_less(out["color"].max(axis=-1), out["alpha"] + 1e-6)  # premultiplied
+
+
+def test_prt_against_ground_truth(sphere):
+    from prtar.materials.material import BlinnPhong
+
+    # An SG world (environment = L*, Γ_L exact), so the difference is the visibility model
+    lobes = SGArray(
+        [[0.5, 0.3, 0.81], [0.0, 0.0, 1.0]], [20.0, 2.0], [[6.0, 5.5, 5.0], [0.3, 0.35, 0.4]]
+    )
+    light = scenes.SGLight(lobes)
+    material = BlinnPhong(kd=0.7, ks=0.2, exponent=20.0)
+    cam = Camera.orbit(30.0, 30.0, 0.8, target=(0.0, 0.0, 0.08), width=36, height=36, fov_deg=35)
+    truth = ground_truth.render(sphere, light, material, cam, quadrature=(48, 96))
+    on_object = truth["alpha"] > 0
+    # Bounds (dB) 2–3 dB under the values measured when this test was written (diffuse 32.1,
+    # specular 31.7, colour 36.0, floor 34.3; the quadrature is converged: 48×96 and 96×192
+    # agree to 88 dB). The bunny under real HDRIs is in docs/accuracy.md.
+    bounds = {"diffuse": 29.0, "specular": 29.0, "color": 33.0}
+    prt = reference.render(sphere, light, material, cam, terms=True, cosine="accurate")
+    np.testing.assert_array_equal(prt["alpha"], truth["alpha"])  # the same primary rays
+    for term, bound in bounds.items():
+        psnr, _ = ground_truth.psnr(prt[term], truth[term], on_object)
+        assert psnr > bound, f"{term}: PSNR {psnr:.1f} dB"
+    psnr, max_error = ground_truth.psnr(prt["floor_ratio"], truth["floor_ratio"], ~on_object)
+    assert psnr > 31.0 and max_error < 0.2, (psnr, max_error)
+    # the default cosine treatment is the better one here (sg: 28.4 dB diffuse)
+    sg = reference.render(sphere, light, material, cam, terms=True, cosine="sg")
+    assert (
+        ground_truth.psnr(sg["diffuse"], truth["diffuse"], on_object)[0]
+        < ground_truth.psnr(prt["diffuse"], truth["diffuse"], on_object)[0]
+    )
+
+
+def test_render_options(plate):
+    cam = Camera.orbit(0.0, 60.0, 1.2, width=8, height=6)
+    with pytest.raises(ValueError, match="samples"):
+        reference.render(plate, scenes.constant_light(), _lambert(0.5), cam, samples=0)
+    with pytest.raises(ValueError, match="cosine"):
+        reference.render(plate, scenes.constant_light(), _lambert(0.5), cam, cosine="x")
+    calls = []
+    out = reference.render(
+        plate, scenes.constant_light(), _lambert(0.5), cam, progress=lambda d, t: calls.append(d)
+    )
+    assert calls[-1] == 48
+    assert {k: v.dtype for k, v in out.items()} == {
+        "color": np.float32,
+        "alpha": np.float32,
+        "floor_ratio": np.float32,
+    }
+    assert out["color"].shape == (6, 8, 3) and out["alpha"].shape == (6, 8)
+    assert shading.DEFAULT_COSINE in shading.COSINE_MODES

@@ -209,7 +209,10 @@ def halfspace_lobe_integral(
     w = 1 gives 2 φ0;  w = v·b (``weight="cosine"``, the clamped cosine max(0, b·v)) gives
     2 φ0 cos θ sin β + 2 sin θ cos β sin φ0. What is left is
     ∫_0^2 e^(−λu) A(u) du, done with :func:`panel_rule` on panels at u = 2^k/λ, at the
-    tangency points u = 1 ∓ cos β (where A has √ ends) and at (1 − cos β) + 2^k/λ.
+    tangency points u = a, 2 − a (a = 1 − cos β, where A has √ ends), at a + 2^k/λ, and at
+    a·(1 + 2^k), 2 − a·(1 + 2^k) (A varies on a u-scale ~ a near the tangency points).
+    Inputs are processed in chunks sorted by (λ, β); panels of zero length in a whole chunk
+    are dropped (exact: they carry no weight).
 
     elevation : β (...) radians in [−π/2, π/2];  sharpness : λ (...) > 0, broadcast
     returns : (...) float
@@ -218,10 +221,12 @@ def halfspace_lobe_integral(
         np.asarray(elevation, dtype=float), np.asarray(sharpness, dtype=float)
     )
     out = np.empty(beta.shape)
-    flat_b, flat_l, flat_o = beta.reshape(-1), lam.reshape(-1), out.reshape(-1)
+    order_in = np.lexsort((beta.reshape(-1), lam.reshape(-1)))
+    flat_b, flat_l = beta.reshape(-1)[order_in], lam.reshape(-1)[order_in]
+    flat_o = np.empty(flat_b.shape)
     steps = 2.0 ** np.arange(-4, 19)
     ratios = 1.0 + 2.0 ** np.arange(-4, 22)
-    chunk = 4096
+    chunk = 2048
     for start in range(0, flat_b.size, chunk):
         b = flat_b[start : start + chunk, None]
         lm = flat_l[start : start + chunk, None]
@@ -243,6 +248,8 @@ def halfspace_lobe_integral(
             axis=-1,
         )
         pts = np.sort(np.clip(pts, 0.0, 2.0), axis=-1)
+        empty = np.all(pts[:, 1:] == pts[:, :-1], axis=0)
+        pts = pts[:, np.concatenate([[True], ~empty])]
         u, wu = panel_rule(pts, order)
         cos_t = 1.0 - u
         sin_t = np.sqrt(np.maximum(0.0, u * (2.0 - u)))
@@ -257,4 +264,5 @@ def halfspace_lobe_integral(
         else:
             raise ValueError(f"weight must be 'one' or 'cosine', got {weight!r}")
         flat_o[start : start + chunk] = np.sum(wu * np.exp(-lm * u) * arc, axis=-1)
+    out.reshape(-1)[order_in] = flat_o
     return out

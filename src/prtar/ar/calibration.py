@@ -1,0 +1,315 @@
+"""Camera calibration from ChArUco board views, saved as OpenCV-compatible YAML.
+
+``cv2.aruco.CharucoDetector`` finds the board's chessboard corners (interpolated from its
+ArUco markers, sub-pixel refined); ``cv2.calibrateCamera`` (pinhole + 5 radial/tangential
+coefficients) or ``cv2.fisheye.calibrate`` (Kannala-Brandt, 4 coefficients) fits the
+intrinsics. The fisheye model cannot represent rays at or beyond 90° from the axis
+(SPEC §6): use it for lenses up to ~160°, not for the 185° lighting camera.
+
+The YAML holds ``camera_matrix``, ``distortion_coefficients``, ``image_width``,
+``image_height``, ``rms`` (pixels), ``model`` ("pinhole" | "fisheye") and ``views``, written
+with ``cv2.FileStorage`` so OpenCV programs read it directly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from prtar.errors import PrtarError
+
+#: Fewest usable board views accepted; and fewest corners for a view to count.
+MIN_VIEWS = 5
+MIN_CORNERS = 8
+
+
+@dataclass(frozen=True)
+class BoardSpec:
+    """A ChArUco board: squares across × down, square and marker sides in metres."""
+
+    cols: int = 7
+    rows: int = 5
+    square: float = 0.04
+    marker: float = 0.03
+    dictionary: str = "4x4_50"
+
+    def board(self):
+        import cv2
+
+        from prtar.ar.markers import dictionary
+
+        return cv2.aruco.CharucoBoard(
+            (self.cols, self.rows), self.square, self.marker, dictionary(self.dictionary)
+        )
+
+    def spec(self) -> str:
+        return f"charuco:{self.cols}x{self.rows},{self.square:g},{self.marker:g},{self.dictionary}"
+
+
+def parse_board(spec: str) -> BoardSpec:
+    """Parse ``charuco:COLSxROWS,SQUARE,MARKER,DICT`` (metres).
+
+    e.g. ``charuco:7x5,0.04,0.03,4x4_50``
+    """
+    text = str(spec).strip()
+    if not text.lower().startswith("charuco:"):
+        raise PrtarError(f"bad board {spec!r}: expected charuco:COLSxROWS,SQUARE,MARKER,DICT")
+    try:
+        size, square, marker, dict_name = text.split(":", 1)[1].split(",")
+        cols, rows = (int(v) for v in size.lower().split("x"))
+        out = BoardSpec(cols, rows, float(square), float(marker), dict_name.strip())
+    except ValueError:
+        raise PrtarError(
+            f"bad board {spec!r}: expected charuco:COLSxROWS,SQUARE,MARKER,DICT"
+        ) from None
+    if cols < 3 or rows < 3 or not 0 < out.marker < out.square:
+        raise PrtarError(f"bad board {spec!r}: need ≥ 3×3 squares and 0 < MARKER < SQUARE")
+    from prtar.ar.markers import dictionary_attribute
+
+    dictionary_attribute(out.dictionary)
+    return out
+
+
+@dataclass
+class Calibration:
+    """Intrinsics: K (3, 3), distortion (k,), image size (w, h) pixels, RMS pixels."""
+
+    camera_matrix: np.ndarray
+    distortion: np.ndarray
+    image_size: tuple[int, int]
+    rms: float = float("nan")
+    model: str = "pinhole"
+    views: int = 0
+
+    def scaled_to(self, width: int, height: int) -> Calibration:
+        """The same lens at another resolution (K scaled about pixel centres)."""
+        w0, h0 = self.image_size
+        if (w0, h0) == (width, height):
+            return self
+        sx, sy = width / w0, height / h0
+        k = self.camera_matrix.copy()
+        k[0, 0] *= sx
+        k[1, 1] *= sy
+        k[0, 2] = (k[0, 2] + 0.5) * sx - 0.5
+        k[1, 2] = (k[1, 2] + 0.5) * sy - 0.5
+        return Calibration(k, self.distortion, (width, height), self.rms, self.model, self.views)
+
+
+def detect_board(image: np.ndarray, spec: BoardSpec, detector=None):
+    """ChArUco corners of one view.
+
+    image : (h, w, 3) RGB or (h, w) grey uint8
+    returns : corners (n, 2) float pixels, ids (n,) int — possibly empty
+    """
+    import cv2
+
+    from prtar.ar.markers import to_gray
+
+    detector = detector or cv2.aruco.CharucoDetector(spec.board())
+    corners, ids, _, _ = detector.detectBoard(to_gray(image, linearize=False))
+    if ids is None or len(ids) == 0:
+        return np.zeros((0, 2)), np.zeros(0, dtype=int)
+    return np.asarray(corners, float).reshape(-1, 2), np.asarray(ids).ravel().astype(int)
+
+
+def calibrate(images, spec: BoardSpec, fisheye: bool = False, progress=None) -> Calibration:
+    """Calibrate from board views (an iterable of images of one size).
+
+    Views with fewer than ``MIN_CORNERS`` corners are skipped; fewer than ``MIN_VIEWS``
+    usable views raise :class:`PrtarError`.
+    """
+    import cv2
+
+    board = spec.board()
+    detector = cv2.aruco.CharucoDetector(board)
+    chess = np.asarray(board.getChessboardCorners(), dtype=np.float64)
+    object_points, image_points, size, seen = [], [], None, 0
+    for image in images:
+        seen += 1
+        h, w = image.shape[:2]
+        if size is None:
+            size = (w, h)
+        elif size != (w, h):
+            raise PrtarError(f"calibration views differ in size: {size} and {(w, h)}")
+        corners, ids = detect_board(image, spec, detector)
+        if len(ids) >= MIN_CORNERS:
+            object_points.append(chess[ids])
+            image_points.append(corners)
+        if progress is not None:
+            progress(seen)
+    if len(object_points) < MIN_VIEWS:
+        raise PrtarError(
+            f"only {len(object_points)} of {seen} views show the board ({spec.spec()}) with "
+            f"≥ {MIN_CORNERS} corners; need ≥ {MIN_VIEWS} views from different angles"
+        )
+    if fisheye:
+        flags = cv2.fisheye.CALIB_RECOMPUTE_EXTRINSIC | cv2.fisheye.CALIB_FIX_SKEW
+        rms, k, d, _, _ = cv2.fisheye.calibrate(
+            [p.reshape(-1, 1, 3) for p in object_points],
+            [p.reshape(-1, 1, 2) for p in image_points],
+            size,
+            np.eye(3),
+            np.zeros(4),
+            flags=flags,
+            criteria=(cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 100, 1e-9),
+        )
+    else:
+        rms, k, d, _, _ = cv2.calibrateCamera(
+            [p.astype(np.float32) for p in object_points],
+            [p.astype(np.float32) for p in image_points],
+            size,
+            None,
+            None,
+        )
+    return Calibration(
+        np.asarray(k, float),
+        np.asarray(d, float).ravel(),
+        size,
+        float(rms),
+        "fisheye" if fisheye else "pinhole",
+        len(object_points),
+    )
+
+
+def save(path, calibration: Calibration) -> None:
+    """Write OpenCV-compatible YAML atomically."""
+    import cv2
+
+    from prtar.fileio import atomic_path
+
+    with atomic_path(path) as tmp:
+        fs = cv2.FileStorage(str(tmp), cv2.FILE_STORAGE_WRITE)
+        fs.write("model", calibration.model)
+        fs.write("image_width", int(calibration.image_size[0]))
+        fs.write("image_height", int(calibration.image_size[1]))
+        fs.write("camera_matrix", np.asarray(calibration.camera_matrix, float))
+        fs.write(
+            "distortion_coefficients", np.asarray(calibration.distortion, float).reshape(1, -1)
+        )
+        fs.write("rms", float(calibration.rms))
+        fs.write("views", int(calibration.views))
+        fs.release()
+
+
+def load(path) -> Calibration:
+    """Read a calibration YAML (this module's, or OpenCV's usual camera_matrix /
+    distortion_coefficients / image_width / image_height keys)."""
+    import os
+
+    import cv2
+
+    if not os.path.isfile(path):
+        raise PrtarError("calibration file not found", path)
+    try:
+        fs = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
+    except cv2.error:
+        raise PrtarError("not an OpenCV YAML/XML calibration file", path) from None
+    if not fs.isOpened():
+        raise PrtarError("not an OpenCV YAML/XML calibration file", path)
+    k = fs.getNode("camera_matrix").mat()
+    d = fs.getNode("distortion_coefficients").mat()
+    w = fs.getNode("image_width").real()
+    h = fs.getNode("image_height").real()
+    model = fs.getNode("model").string() or "pinhole"
+    rms = fs.getNode("rms").real()
+    views = fs.getNode("views").real()
+    fs.release()
+    if k is None or k.shape != (3, 3):
+        raise PrtarError("no 3×3 camera_matrix in the calibration", path)
+    if not (w > 0 and h > 0):
+        raise PrtarError("no image_width / image_height in the calibration", path)
+    d = np.zeros(5) if d is None else np.asarray(d, float).ravel()
+    return Calibration(np.asarray(k, float), d, (int(w), int(h)), float(rms), model, int(views))
+
+
+def board_image(spec: BoardSpec, pixels_per_metre: float = 4000.0, margin: int = 40):
+    """The board to print: (h, w) uint8 with a white margin (print at the stated scale)."""
+    w = int(round(spec.cols * spec.square * pixels_per_metre))
+    h = int(round(spec.rows * spec.square * pixels_per_metre))
+    img = spec.board().generateImage((w, h))
+    return np.pad(img, margin, constant_values=255)
+
+
+def synthetic_views(
+    spec: BoardSpec,
+    camera_matrix: np.ndarray,
+    distortion: np.ndarray | None,
+    size: tuple[int, int],
+    count: int = 12,
+    seed: int = 0,
+    supersample: int = 2,
+    noise: float = 1.0,
+    fisheye: bool = False,
+) -> tuple[list[np.ndarray], np.ndarray]:
+    """Rendered views of a printed board with known intrinsics and poses (ground truth).
+
+    Each output pixel is traced back exactly: supersampled pixel → undistorted normalised
+    ray (``cv2.undistortPoints`` or ``cv2.fisheye.undistortPoints``, iterative) → the
+    board plane through the inverse of the homography [r₁ r₂ t] → the board texture
+    (``cv2.remap``). Box-filtered down, mild noise.
+    returns : images (grey uint8 (h, w)), board_to_camera poses (count, 4, 4) (OpenCV's
+    board frame: origin at the top-left corner, x right, y down)
+    """
+    import cv2
+
+    from prtar.ar.synthetic import look_at
+
+    rng = np.random.default_rng(seed)
+    ppm = 3000.0
+    margin = 0.02
+    texture = board_image(spec, ppm, int(round(margin * ppm))).astype(np.float32) / 255.0
+    width, height = size
+    f = int(supersample)
+    v, u = np.mgrid[0 : height * f, 0 : width * f].astype(np.float64)
+    pix = np.stack([(u + 0.5) / f - 0.5, (v + 0.5) / f - 0.5], axis=-1).reshape(-1, 1, 2)
+    dist = np.zeros(5) if distortion is None else np.asarray(distortion, float)
+    k = np.asarray(camera_matrix, float)
+    if fisheye:  # Kannala-Brandt, 4 coefficients
+        normal = cv2.fisheye.undistortPoints(
+            pix,
+            k,
+            dist[:4],
+            R=np.eye(3),
+            P=np.eye(3),
+            criteria=(cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 40, 1e-10),
+        ).reshape(-1, 2)
+    else:
+        normal = cv2.undistortPoints(
+            pix,
+            k,
+            dist,
+            R=np.eye(3),
+            P=np.eye(3),
+            criteria=(cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 40, 1e-10),
+        ).reshape(-1, 2)
+    rays = np.column_stack([normal, np.ones(len(normal))])
+    centre = np.array([spec.cols * spec.square / 2, spec.rows * spec.square / 2, 0.0])
+    images, poses = [], []
+    texel = np.array([[ppm, 0, margin * ppm - 0.5], [0, ppm, margin * ppm - 0.5], [0, 0, 1]])
+    for _ in range(count):
+        # Camera 0.3–0.45 m from the board centre, 15–50° off its normal.
+        dist_m = rng.uniform(0.3, 0.45)
+        tilt, az = np.radians(rng.uniform(15, 50)), rng.uniform(0, 2 * np.pi)
+        offset = dist_m * np.array(
+            [np.sin(tilt) * np.cos(az), np.sin(tilt) * np.sin(az), -np.cos(tilt)]
+        )
+        aim = centre + np.append(rng.uniform(-0.05, 0.05, 2), 0.0)
+        m = look_at(centre + offset, aim)  # board z points away from the camera side
+        roll = rng.uniform(-0.3, 0.3)
+        c, s = np.cos(roll), np.sin(roll)
+        m[:3] = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ m[:3]
+        plane = m[:3, [0, 1, 3]]
+        board = rays @ np.linalg.inv(plane).T
+        board = board[:, :2] / board[:, 2:]
+        tex = np.column_stack([board, np.ones(len(board))]) @ texel.T
+        mx = tex[:, 0].reshape(height * f, width * f).astype(np.float32)
+        my = tex[:, 1].reshape(height * f, width * f).astype(np.float32)
+        big = cv2.remap(
+            texture, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=0.45
+        )
+        small = cv2.resize(big, (width, height), interpolation=cv2.INTER_AREA)
+        out = small * 255.0 + rng.normal(0.0, noise, small.shape)
+        images.append(np.clip(np.rint(out), 0, 255).astype(np.uint8))
+        poses.append(m)
+    return images, np.array(poses)

@@ -1,0 +1,100 @@
+import numpy as np
+import pytest
+
+from prtar.ar import calibration as cal
+from prtar.errors import PrtarError
+
+# `prtar calibrate` must recover synthetic views' known intrinsics within 1 % (issue 6).
+# Measured over seeds 0–2: pinhole ≤ 0.6 % (20 views, 640×480), fisheye ≤ 0.9 % (16 views,
+# 480×360, ~90° field of view). Rendering is not supersampled here, to keep the test quick.
+MAX_INTRINSIC_ERROR = 0.01
+MAX_RMS_PX = 0.4
+MAX_LENS_PX = 1.0  # found vs. true undistortion over the image (measured 0.64 px, at a corner)
+
+SPEC = cal.BoardSpec(7, 5, 0.04, 0.03, "4x4_50")
+
+
+def _relative_errors(found, truth):
+    f, t = found.camera_matrix, truth
+    return np.abs(
+        [f[0, 0] / t[0, 0] - 1, f[1, 1] / t[1, 1] - 1, f[0, 2] / t[0, 2] - 1, f[1, 2] / t[1, 2] - 1]
+    )
+
+
+def test_pinhole_calibration_recovers_known_intrinsics(tmp_path):
+    # reference: the K and distortion the views were rendered with
+    k = np.array([[620.0, 0, 322.0], [0, 615.0, 236.0], [0, 0, 1]])
+    d = np.array([-0.12, 0.05, 0.001, -0.0005, 0.0])
+    images, _ = cal.synthetic_views(SPEC, k, d, (640, 480), count=20, seed=0, supersample=1)
+    found = cal.calibrate(images, SPEC)
+    assert found.views == 20 and found.rms < MAX_RMS_PX
+    assert np.all(_relative_errors(found, k) < MAX_INTRINSIC_ERROR)
+    # The lens model as a whole: undistorting a grid of pixels (each with its own K) with
+    # the found and the true parameters agrees (k2 and k3 alone trade off, not unique).
+    import cv2
+
+    grid = np.stack(np.meshgrid(np.linspace(20, 620, 16), np.linspace(20, 460, 12)), -1)
+    grid = grid.reshape(-1, 1, 2)
+    ideal = cv2.undistortPoints(grid, k, d, P=k).reshape(-1, 2)
+    f = found.camera_matrix
+    got = cv2.undistortPoints(grid, f, found.distortion, P=f).reshape(-1, 2)
+    assert np.max(np.linalg.norm(got - ideal, axis=1)) < MAX_LENS_PX
+    # round trip through OpenCV YAML
+    path = tmp_path / "calib.yaml"
+    cal.save(path, found)
+    back = cal.load(path)
+    np.testing.assert_allclose(back.camera_matrix, found.camera_matrix)
+    np.testing.assert_allclose(back.distortion, found.distortion)
+    assert back.image_size == (640, 480) and back.rms == pytest.approx(found.rms)
+    assert "camera_matrix" in path.read_text() and "distortion_coefficients" in path.read_text()
+
+
+def test_fisheye_calibration_recovers_known_intrinsics():
+    k = np.array([[250.0, 0, 241.0], [0, 250.0, 178.0], [0, 0, 1]])
+    d = np.array([0.05, -0.01, 0.002, 0.0])
+    images, _ = cal.synthetic_views(
+        SPEC, k, d, (480, 360), count=16, seed=0, fisheye=True, supersample=1
+    )
+    found = cal.calibrate(images, SPEC, fisheye=True)
+    assert found.model == "fisheye" and found.distortion.shape == (4,)
+    assert np.all(_relative_errors(found, k) < MAX_INTRINSIC_ERROR)
+
+
+def test_too_few_views_are_refused_clearly():
+    k = np.array([[310.0, 0, 160.0], [0, 310.0, 120.0], [0, 0, 1]])
+    images, _ = cal.synthetic_views(SPEC, k, None, (320, 240), count=3, seed=2, supersample=1)
+    blank = [np.full((240, 320), 128, np.uint8)] * 4
+    with pytest.raises(PrtarError, match=r"only 3 of 7 views"):
+        cal.calibrate(images + blank, SPEC)
+
+
+def test_parse_board_and_bad_specs():
+    b = cal.parse_board("charuco:9x6,0.025,0.018,5x5_100")
+    assert (b.cols, b.rows, b.square, b.marker, b.dictionary) == (9, 6, 0.025, 0.018, "5x5_100")
+    assert cal.parse_board(b.spec()) == b
+    for bad in (
+        "chess:9x6",
+        "charuco:9x6,0.02",
+        "charuco:9x6,0.02,0.03,4x4_50",
+        "charuco:2x2,0.02,0.01,4x4_50",
+    ):
+        with pytest.raises(PrtarError):
+            cal.parse_board(bad)
+
+
+def test_load_reports_missing_and_bad_files(tmp_path):
+    with pytest.raises(PrtarError, match="not found"):
+        cal.load(tmp_path / "none.yaml")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("%YAML:1.0\n---\nfoo: 1\n")
+    with pytest.raises(PrtarError):
+        cal.load(bad)
+
+
+def test_scaled_calibration_keeps_pixel_centres():
+    c = cal.Calibration(
+        np.array([[600.0, 0, 319.5], [0, 600, 239.5], [0, 0, 1]]), np.zeros(5), (640, 480)
+    )
+    half = c.scaled_to(320, 240)
+    np.testing.assert_allclose(half.camera_matrix[:2, 2], [159.5, 119.5])
+    assert half.camera_matrix[0, 0] == 300.0

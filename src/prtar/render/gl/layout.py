@@ -114,6 +114,7 @@ def glsl_coefficients(groups: int) -> dict[str, str]:
         ),
         "//@COEFFICIENT_COPY": " ".join(f"v_c{i} = in_c{i};" for i in range(groups)),
         "//@COEFFICIENT_VARYINGS": "\n".join(f"in vec4 v_c{i};" for i in range(groups)),
+        "//@COEFFICIENT_ATTRIBUTES": "\n".join(f"in vec4 in_c{i};" for i in range(groups)),
     }
 
 

@@ -66,6 +66,12 @@ class GLRenderer:
     width, height : pixels;  samples : MSAA samples (clamped to what the driver allows)
     ctx : an existing moderngl context (a window's), else a headless EGL one is made
     fh_table : the f_h table (``prtar.sg.visibility``); default: the module's standard table
+    floor_map : the floor ratio is evaluated once per light on a map ``floor_map`` times finer
+        than the receiver grid and looked up per pixel (0: evaluated per pixel, exactly as
+        the reference; costs ~8 lobes × (Kf/4 + 2) fetches per floor pixel every frame)
+    diffuse : "pixel" evaluates R_d per pixel from the interpolated normal and coefficients
+        (the reference's definition); "vertex" evaluates it once per light at the vertices
+        (transform feedback) and interpolates it — the fast path, ~half the pixel work
     cosine : the diffuse cosine treatment, "sg" or "accurate" (``prtar.render.shading``;
         default ``shading.DEFAULT_COSINE``)
     """
@@ -81,6 +87,8 @@ class GLRenderer:
         ctx=None,
         fh_table=None,
         cosine: str | None = None,
+        floor_map: int = 4,
+        diffuse: str = "pixel",
     ):
         if width < 1 or height < 1:
             raise PrtarError(f"image size must be positive, got {width}x{height}")
@@ -89,6 +97,10 @@ class GLRenderer:
         self.width, self.height = int(width), int(height)
         self.samples = int(min(max(samples, 0), self.ctx.max_samples))
         self.asset = asset
+        self.floor_map = max(int(floor_map), 0)
+        if diffuse not in ("pixel", "vertex"):
+            raise PrtarError(f"diffuse must be 'pixel' or 'vertex', got {diffuse!r}")
+        self.diffuse = diffuse
         self._textures = []
         self._level_sharpness = np.asarray(light.sharpness_levels, dtype=float)
         from prtar.render import shading
@@ -163,12 +175,24 @@ class GLRenderer:
         log_levels = np.log(self._level_sharpness)
         snippets["//@PREFILTERED"] = layout.glsl_prefiltered(log_levels)
         snippets["//@MATERIAL"] = _source("material_common.glsl") + _source(self._mat["shader"])
-        defines = {"MAX_LOBES": MAX_LOBES, "COSINE_ACCURATE": int(self.cosine == "accurate")}
+        snippets["//@DIFFUSE"] = _source("diffuse.glsl")
+        defines = {
+            "MAX_LOBES": MAX_LOBES,
+            "COSINE_ACCURATE": int(self.cosine == "accurate"),
+            "DIFFUSE_PER_VERTEX": int(self.diffuse == "vertex"),
+        }
         defines.update(self._mat["defines"])
         common = _source("common.glsl")
         vert = _assemble(_source("object.vert"), defines, snippets)
         frag = _assemble(common + _source("object.frag"), defines, snippets)
         self.object_program = self.ctx.program(vertex_shader=vert, fragment_shader=frag)
+        self.transfer_program = None
+        if self.diffuse == "vertex":
+            tf_snippets = dict(snippets, **{"//@SSDF": layout.glsl_ssdf("ssdf_at", groups, "in_c")})
+            self.transfer_program = self.ctx.program(
+                vertex_shader=_assemble(common + _source("transfer.vert"), defines, tf_snippets),
+                varyings=["out_transfer"],
+            )
 
         vertices, faces, normals, uvs = asset_mesh(asset)  # world frame, as the reference
         self._world_vertices = vertices
@@ -181,14 +205,20 @@ class GLRenderer:
         self._ibo = self.ctx.buffer(faces.tobytes())
         names = ["in_position", "in_normal", "in_uv"] + [f"in_c{i}" for i in range(groups)]
         fmt = "3f 3f 2f " + " ".join(["4f"] * groups)
+        self._transfer = self.ctx.buffer(reserve=n * 12)
         # skip_errors: attributes the compiler dropped (e.g. uv for an untextured material)
         self.object_vao = self.ctx.vertex_array(
             self.object_program,
-            [(self._vbo, fmt, *names)],
+            [(self._vbo, fmt, *names), (self._transfer, "3f", "in_transfer")],
             index_buffer=self._ibo,
             index_element_size=4,
             skip_errors=True,
         )
+        if self.transfer_program is not None:
+            self.transfer_vao = self.ctx.vertex_array(
+                self.transfer_program, [(self._vbo, fmt, *names)], skip_errors=True
+            )
+        self._vertex_count = n
 
         # SSDF mean and basis cube maps
         r = int(asset.resolution)
@@ -227,6 +257,8 @@ class GLRenderer:
                 prog[name].value = value
 
     def _build_floor(self, asset) -> None:
+        """Floor receivers: coefficients as a 2-D array texture over the grid, basis cube maps,
+        and either the per-pixel ratio program or the ratio map (``floor_map``)."""
         import moderngl
 
         self.has_floor = (
@@ -242,26 +274,55 @@ class GLRenderer:
             raise PrtarError(f"the GL renderer takes ≤ 48 floor SSDF components, got {kf}")
         frame = layout.floor_frame(asset.floor_points, asset.floor_shape)
         gx, gy = (int(v) for v in frame["count"])
+        scale = self.floor_map
+        self._map_size = (scale * (gx - 1) + 1, scale * (gy - 1) + 1) if scale else (gx, gy)
         snippets = {
             "//@FLOOR_SSDF": "vec4 "
             + ", ".join(f"fc{i}" for i in range(groups))
             + ";\n"
             + layout.glsl_ssdf("floor_ssdf_at", groups, "fc"),
             "//@FLOOR_COEFFICIENTS": " ".join(
-                f"fc{i} = texture(floor_coefficients, vec3(v_grid, {i}.0));" for i in range(groups)
+                f"fc{i} = texture(floor_coefficients, vec3(grid, {i}.0));" for i in range(groups)
             ),
         }
-        defines = {"MAX_LOBES": MAX_LOBES}
-        vert = _assemble(_source("floor.vert"), defines, {})
+        defines = {"MAX_LOBES": MAX_LOBES, "FLOOR_MAP": int(bool(scale))}
         frag = _assemble(_source("common.glsl") + _source("floor.frag"), defines, snippets)
-        self.floor_program = self.ctx.program(vertex_shader=vert, fragment_shader=frag)
-        prog = self.floor_program
-        prog["floor_origin"].value = tuple(float(v) for v in frame["origin"])
-        prog["floor_step"].value = tuple(float(v) for v in frame["step"])
-        prog["floor_count"].value = (float(gx), float(gy))
+        if scale:
+            vert = _assemble(_source("fullscreen_map.vert"), defines, {})
+        else:
+            vert = _assemble(_source("floor.vert"), defines, {})
+        # the program that evaluates the ratio (per light in map mode, per pixel otherwise)
+        self.floor_ratio_program = self.ctx.program(vertex_shader=vert, fragment_shader=frag)
+        prog = self.floor_ratio_program
         corners = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], np.float32)
         self._floor_vbo = self.ctx.buffer(corners.tobytes())
-        self.floor_vao = self.ctx.vertex_array(prog, [(self._floor_vbo, "2f", "in_corner")])
+        if scale:
+            self._ratio_vao = self.ctx.vertex_array(prog, [])
+            self._ratio_map = self.ctx.texture(self._map_size, 1, dtype="f4")
+            self._ratio_map.filter = (moderngl.LINEAR, moderngl.LINEAR)
+            self._ratio_map.repeat_x = self._ratio_map.repeat_y = False
+            self._texture(self._ratio_map)
+            self._ratio_map_fbo = self.ctx.framebuffer([self._ratio_map])
+            # per frame: the floor quad looks the map up
+            lookup = self.ctx.program(
+                vertex_shader=_assemble(_source("floor.vert"), defines, {}),
+                fragment_shader=_assemble(_source("floor_lookup.frag"), defines, {}),
+            )
+            self.floor_program = lookup
+        else:
+            self.floor_program = prog
+        for q in {id(prog): prog, id(self.floor_program): self.floor_program}.values():
+            for name, value in (
+                ("floor_origin", frame["origin"]),
+                ("floor_step", frame["step"]),
+                ("floor_count", (gx, gy)),
+                ("map_size", self._map_size),
+            ):
+                if name in q:
+                    q[name].value = tuple(float(v) for v in value)
+        self.floor_vao = self.ctx.vertex_array(
+            self.floor_program, [(self._floor_vbo, "2f", "in_corner")]
+        )
         # coefficients over the grid: (groups, gy, gx, 4) → a 2-D array texture
         grid = layout.pack_rgba(coefficients.T.reshape(kf, gy, gx))
         tex = self.ctx.texture_array((gx, gy, groups), 4, grid.tobytes(), dtype="f4")
@@ -280,6 +341,15 @@ class GLRenderer:
             unit += 1
         self._fh_unit_floor = unit
         self._floor_points_bounds = np.asarray(asset.floor_points, dtype=float)
+
+    def _update_ratio_map(self) -> None:
+        """Map mode: evaluate the floor ratio on the map's texels (once per light)."""
+        import moderngl
+
+        self._ratio_map_fbo.use()
+        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
+        self._bind_floor(self.floor_ratio_program)
+        self._ratio_vao.render(moderngl.TRIANGLES, vertices=3)
 
     def _build_targets(self) -> None:
         ctx, size = self.ctx, (self.width, self.height)
@@ -310,8 +380,11 @@ class GLRenderer:
         axes[:count, 3] = lobes.sharpness
         amp = np.asarray(lobes.amplitude, dtype=float)
         amps[:count] = amp if amp.ndim == 2 else amp[:, None]
-        programs = [self.object_program] + ([self.floor_program] if self.has_floor else [])
+        programs = [self.object_program, self.transfer_program]
+        programs += [self.floor_ratio_program] if self.has_floor else []
         for prog in programs:
+            if prog is None or "light_count" not in prog:
+                continue
             prog["light_lobes"].write(axes.tobytes())
             prog["light_amplitude"].write(amps.tobytes())
             prog["light_count"].value = count
@@ -333,8 +406,25 @@ class GLRenderer:
                 tex.write(np.ascontiguousarray(lv).tobytes())
         else:
             for tex in self._levels:
+                self._textures.remove(tex)
                 tex.release()
             self._levels = [self._cube(lv) for lv in levels]
+        if self.has_floor and self.floor_map:
+            self._update_ratio_map()
+        if self.transfer_program is not None:
+            self._update_transfer()
+
+    def _update_transfer(self) -> None:
+        """diffuse="vertex": R_d at every vertex by transform feedback (once per light)."""
+        import moderngl
+
+        # a headless context has no default framebuffer, and a draw (even one that only
+        # captures vertices) needs a complete one bound
+        if not hasattr(self, "_scratch_fbo"):
+            self._scratch_fbo = self.ctx.framebuffer([self.ctx.renderbuffer((1, 1))])
+        self._scratch_fbo.use()
+        self._bind_object(self.transfer_program)
+        self.transfer_vao.transform(self._transfer, moderngl.POINTS, vertices=self._vertex_count)
 
     # ---- frames --------------------------------------------------------------------------
 
@@ -349,8 +439,8 @@ class GLRenderer:
             return camera.gl_projection(near, far) @ camera.gl_view()
         return layout.opencv_to_clip(camera.K, world_to_camera, self.width, self.height, near, far)
 
-    def _bind_object(self) -> None:
-        prog = self.object_program
+    def _bind_object(self, prog=None) -> None:
+        prog = self.object_program if prog is None else prog
         for name, (tex, unit) in self._object_units.items():
             if name in prog:
                 tex.use(unit)
@@ -366,8 +456,7 @@ class GLRenderer:
                 tex.use(unit)
                 prog[name].value = unit
 
-    def _bind_floor(self) -> None:
-        prog = self.floor_program
+    def _bind_floor(self, prog) -> None:
         for name, (tex, unit) in self._floor_units.items():
             if name in prog:
                 tex.use(unit)
@@ -404,7 +493,11 @@ class GLRenderer:
         self._ms_floor.clear(1.0, 1.0, 1.0, 1.0)
         if self.has_floor:
             self.floor_program["world_to_clip"].value = matrix
-            self._bind_floor()
+            if self.floor_map:
+                self._ratio_map.use(0)
+                self.floor_program["floor_ratio_map"].value = 0
+            else:
+                self._bind_floor(self.floor_program)
             self.floor_vao.render(moderngl.TRIANGLE_STRIP)
 
         ctx.copy_framebuffer(self._object_fbo, self._ms_object)

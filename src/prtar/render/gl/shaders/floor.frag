@@ -5,12 +5,21 @@ uniform vec3 light_amplitude[MAX_LOBES];
 uniform int light_count;
 uniform sampler2DArray floor_coefficients;   // layer i = coefficients 4i..4i+3 over the grid
 
+uniform vec2 floor_count;    // (gx, gy)
+uniform vec2 map_size;       // (M, N): ratio-map mode renders texel (j, i) at grid index
+                             // (j (gx − 1)/(M − 1), i (gy − 1)/(N − 1))
 in vec2 v_grid;
 out vec4 frag_ratio;
 
 //@FLOOR_SSDF
 
 void main() {
+#if FLOOR_MAP
+    vec2 grid = ((gl_FragCoord.xy - 0.5) * (floor_count - 1.0) / (map_size - 1.0) + 0.5)
+                / floor_count;
+#else
+    vec2 grid = v_grid;
+#endif
     //@FLOOR_COEFFICIENTS
     vec3 up = vec3(0.0, 0.0, 1.0);
     float shadowed = 0.0;

@@ -15,9 +15,13 @@ the other class (all closed, e.g. under a box) the SSDF is s_k · π.
 Algorithm (exact, not approximate): the nearest other-class texel is always a *boundary*
 texel — one with an 8-neighbour (across cube seams too) of the opposite class — because a
 texel whose 8 neighbours are all of its own class has one nearer to any other point. So each
-row's boundary texels are gathered, and every texel takes the max dot product over the
-opposite class's boundary (a vectorised SIMD loop in numba, releasing the GIL). The test
-suite checks this against the brute force over every pair of directions.
+row's boundary texels are gathered (~270 of 6,144 at R = 32 on the bunny), and each texel
+takes the max dot product over the opposite class's boundary, pruned by two levels of
+tiles: for a tile of centre c and radius ρ whose centre's nearest candidate is at angle δ,
+a texel's nearest lies within δ + 2ρ of c (triangle inequality), so only those candidates
+are kept — super-tiles of 8 × 8 texels filter the whole boundary, 4 × 4 tiles filter the
+super-tile's list, texels scan ~10 candidates. Exact, in numba, releasing the GIL; the
+tests check it against the brute force over every pair of directions.
 """
 
 from __future__ import annotations
@@ -113,6 +117,42 @@ def _blocks(resolution: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return members, centre.astype(np.float32), radius.astype(np.float32)
 
 
+@functools.lru_cache(maxsize=8)
+def _supers(resolution: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Super-tiles of 2 × 2 tiles: member tiles (ns, 4) int32 padded with −1, centre
+    (ns, 3) float32, radius (ns,) float32 (max angle from the centre to a member texel)."""
+    r = int(resolution)
+    b = min(BLOCK, r)
+    per = -(-r // b)
+    sper = -(-per // 2)
+    members = np.full((6, sper, sper, 4), -1, dtype=np.int32)
+    for f in range(6):
+        for bi in range(per):
+            for bj in range(per):
+                slot = (bi % 2) * 2 + bj % 2
+                members[f, bi // 2, bj // 2, slot] = (f * per + bi) * per + bj
+    members = members.reshape(-1, 4)
+    tiles, _, _ = _blocks(r)
+    dirs = grids.cube_directions(r).reshape(-1, 3)
+    texels = np.where(members[..., None] >= 0, tiles[members], -1).reshape(len(members), -1)
+    valid = texels >= 0
+    centre = np.where(valid[..., None], dirs[texels], 0.0).sum(axis=1)
+    centre /= np.linalg.norm(centre, axis=1, keepdims=True)
+    cos = np.where(valid, np.einsum("bk,bmk->bm", centre, dirs[texels]), 1.0)
+    radius = np.arccos(np.clip(cos.min(axis=1), -1.0, 1.0))
+    return members, centre.astype(np.float32), radius.astype(np.float32)
+
+
+@functools.lru_cache(maxsize=8)
+def _directions32(resolution: int) -> np.ndarray:
+    return np.ascontiguousarray(grids.cube_directions(resolution).reshape(-1, 3), np.float32)
+
+
+@functools.lru_cache(maxsize=8)
+def _half_pitch32(resolution: int) -> np.ndarray:
+    return half_pitch(resolution).astype(np.float32)
+
+
 def _kernel():
     from prtar.visibility._ssdf_kernel import rows  # numba: imported only when used
 
@@ -132,8 +172,20 @@ def ssdf(visibility: np.ndarray, resolution: int, out: np.ndarray | None = None)
         raise ValueError(f"visibility must be (m, {d}) for R = {r}, got {visibility.shape}")
     if out is None:
         out = np.empty(visibility.shape, dtype=np.float32)
-    dirs = np.ascontiguousarray(grids.cube_directions(r).reshape(-1, 3), dtype=np.float32)
     members, centre, radius = _blocks(r)
-    h = half_pitch(r).astype(np.float32)
-    _kernel()(visibility, dirs, cube_neighbours(r), h, members, centre, radius, out)
+    h = _half_pitch32(r)
+    supers, s_centre, s_radius = _supers(r)
+    _kernel()(
+        visibility,
+        _directions32(r),
+        cube_neighbours(r),
+        h,
+        members,
+        centre,
+        radius,
+        supers,
+        s_centre,
+        s_radius,
+        out,
+    )
     return out

@@ -1,0 +1,237 @@
+"""``prtar render ASSET --light LIGHT -o out.png``: one picture of an asset in a light.
+
+Parses options and calls the library: ``prtar.render.gl.GLRenderer`` (default where a headless
+OpenGL context can be made) or ``prtar.render.reference`` (numpy), then
+``prtar.render.composite`` over an optional background and ``prtar.render.image`` to write.
+"""
+
+from __future__ import annotations
+
+import sys
+
+from prtar.cli._common import add_command
+from prtar.errors import PrtarError
+
+IMAGE_LIGHT_SUFFIXES = {".exr", ".hdr", ".png", ".jpg", ".jpeg"}
+
+
+def register(sub) -> None:
+    p = add_command(
+        sub,
+        "render",
+        help="render an asset lit by a light (optionally composited over a background)",
+        description=(
+            "Render ASSET (from `prtar precompute`) lit by LIGHT with soft self-shadows and its "
+            "shadow on the floor. Colours are linear inside; PNG/JPG output is tone-mapped "
+            "sRGB, EXR output linear. With --background the object goes over the image and "
+            "the floor's shadow ratio darkens it (in linear light)."
+        ),
+    )
+    p.add_argument("asset", metavar="ASSET", help="asset file (prtar precompute)")
+    p.add_argument(
+        "--light",
+        required=True,
+        metavar="LIGHT",
+        help="light file (prtar light), or an equirectangular HDR/EXR map to light from",
+    )
+    p.add_argument(
+        "-o", "--output", required=True, metavar="OUT", help="image to write (.png/.exr)"
+    )
+    p.add_argument("--size", default="640x480", metavar="WxH", help="image size in pixels")
+    p.add_argument(
+        "--camera",
+        default="orbit:30,25",
+        metavar="orbit:AZ,EL[,DIST]",
+        help="orbit camera around the object: azimuth and elevation in degrees, distance in "
+        "metres (default: framing the object)",
+    )
+    p.add_argument("--fov", type=float, default=40.0, help="vertical field of view (degrees)")
+    p.add_argument("--pose", metavar="POSE.json", help="camera pose (world_to_camera 4×4)")
+    p.add_argument("--calib", metavar="CALIB.yaml", help="OpenCV calibration (camera_matrix)")
+    p.add_argument(
+        "--material",
+        metavar="SPEC",
+        default=None,
+        help="material (default: the asset's glTF material); e.g. blinn-phong:exponent=200,"
+        "kd=0.6,ks=0.3 — see `prtar.materials` for every model",
+    )
+    p.add_argument("--background", metavar="IMG", help="image to composite over (sRGB or EXR)")
+    p.add_argument(
+        "--renderer",
+        choices=("auto", "gl", "numpy"),
+        default="auto",
+        help="auto: OpenGL when a headless context can be made, else the numpy reference",
+    )
+    p.add_argument("--samples", type=int, default=4, help="anti-aliasing samples per pixel")
+    p.add_argument(
+        "--cosine",
+        choices=("accurate", "sg"),
+        default=None,
+        help="diffuse cosine treatment (prtar.render.shading; default: its DEFAULT_COSINE)",
+    )
+    p.add_argument("--exposure", type=float, default=0.0, help="exposure in stops (PNG output)")
+    p.add_argument("--quiet", action="store_true", help="no progress or summary")
+    p.set_defaults(func=run)
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise PrtarError(f"--size must be WxH, e.g. 640x480, got {text!r}") from None
+    if w < 1 or h < 1 or w * h > 8192 * 8192:
+        raise PrtarError(f"--size must be positive and at most 8192×8192, got {text!r}")
+    return w, h
+
+
+def parse_orbit(text: str) -> tuple[float, float, float | None]:
+    if not text.startswith("orbit:"):
+        raise PrtarError(f"--camera must be orbit:AZ,EL[,DIST], got {text!r}")
+    try:
+        values = [float(v) for v in text[len("orbit:") :].split(",")]
+    except ValueError:
+        raise PrtarError(f"--camera must be orbit:AZ,EL[,DIST] (numbers), got {text!r}") from None
+    if len(values) not in (2, 3) or (len(values) == 3 and not values[2] > 0):
+        raise PrtarError(f"--camera must be orbit:AZ,EL[,DIST] with DIST > 0, got {text!r}")
+    return values[0], values[1], values[2] if len(values) == 3 else None
+
+
+def load_light(path: str):
+    """A Light from a light file, or built from an environment map (fit + prefilter)."""
+    from pathlib import Path
+
+    from prtar import lighting
+
+    if not Path(path).is_file():
+        raise PrtarError("no such light file", path)
+    suffix = Path(path).suffix.lower()
+    if suffix in IMAGE_LIGHT_SUFFIXES:
+        build = getattr(lighting, "from_environment", None)
+        if build is None:
+            raise PrtarError("build a light file from this map first (prtar light)", path)
+        from prtar.lighting.envmap import read_environment
+
+        return build(read_environment(path))
+    return lighting.load(path)
+
+
+def _frame_object(asset, azimuth, elevation, distance, width, height, fov):
+    import numpy as np
+
+    from prtar.render.camera import Camera
+    from prtar.render.reference import asset_mesh
+
+    vertices = asset_mesh(asset)[0]
+    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
+    target = (lo + hi) / 2
+    if distance is None:
+        radius = 0.5 * float(np.linalg.norm(hi - lo))
+        half_fov = np.radians(min(fov, fov * width / height)) / 2
+        distance = 1.25 * radius / np.sin(half_fov)
+    return Camera.orbit(azimuth, elevation, distance, target, width, height, fov)
+
+
+def _gl_render(asset, light, material, camera, samples, cosine):
+    """Render with OpenGL; returns None (and why) when it cannot run here."""
+    try:
+        from prtar.render.gl import GLRenderer
+    except ImportError as exc:
+        return None, f"prtar.render.gl unavailable ({exc})"
+    try:
+        renderer = GLRenderer(
+            asset, light, material, camera.width, camera.height, samples=samples, cosine=cosine
+        )
+    except PrtarError as exc:
+        return None, str(exc)
+    try:
+        return renderer.render(camera), None
+    finally:
+        renderer.release()
+
+
+def run(args) -> int:
+    import time
+
+    import numpy as np
+
+    from prtar import visibility
+    from prtar.render import composite, image, reference, shading
+    from prtar.render.camera import Camera
+
+    width, height = parse_size(args.size)
+    if (args.pose is None) != (args.calib is None):
+        raise PrtarError("--pose and --calib go together")
+    if args.samples < 1 or args.samples > 16:
+        raise PrtarError(f"--samples must be in 1..16, got {args.samples}")
+    orbit = None if args.pose else parse_orbit(args.camera)
+    asset = visibility.load(args.asset)
+    light = load_light(args.light)
+    if args.material:
+        from prtar.materials import from_spec
+
+        material = from_spec(args.material)
+    else:
+        from prtar.materials import from_gltf
+
+        material = from_gltf(asset.material, asset.textures)
+    needs_uv = getattr(material, "needs_uv", None)
+    if callable(needs_uv) and needs_uv() and asset.uvs is None:
+        from prtar.materials import uv as uv_
+
+        asset.uvs = uv_.ensure_uv(asset.vertices, None)
+    if args.pose:
+        camera = Camera.from_files(args.pose, args.calib, width, height)
+    else:
+        camera = _frame_object(asset, *orbit, width, height, args.fov)
+    background = None
+    if args.background:
+        background = image.read_image_linear(args.background)
+        if background.shape[:2] != (height, width):
+            import cv2
+
+            background = cv2.resize(background, (width, height), interpolation=cv2.INTER_AREA)
+    cosine = args.cosine or shading.DEFAULT_COSINE
+
+    start = time.perf_counter()
+    out, why = (None, "numpy requested")
+    if args.renderer in ("auto", "gl"):
+        out, why = _gl_render(asset, light, material, camera, args.samples, cosine)
+        if out is None and args.renderer == "gl":
+            raise PrtarError(f"the GL renderer cannot run here: {why}")
+    used = "gl"
+    if out is None:
+        used = "numpy"
+        # the reference supersamples on an s × s grid: the nearest to the requested count
+        grid = max(1, int(round(np.sqrt(args.samples))))
+        if args.quiet:
+            out = reference.render(asset, light, material, camera, samples=grid, cosine=cosine)
+        else:
+            from rich.progress import Progress
+
+            with Progress(transient=True) as bar:
+                task = bar.add_task("numpy reference", total=width * height * grid * grid)
+                out = reference.render(
+                    asset,
+                    light,
+                    material,
+                    camera,
+                    samples=grid,
+                    cosine=cosine,
+                    progress=lambda done, total: bar.update(task, completed=done),
+                )
+    seconds = time.perf_counter() - start
+
+    if background is not None:
+        result = composite(background, out["color"], out["alpha"], out["floor_ratio"])
+        alpha = None
+    else:
+        result, alpha = out["color"], out["alpha"]
+    image.write_image(args.output, result, alpha=alpha, exposure=args.exposure)
+    if not args.quiet:
+        reason = "" if used == "gl" or why is None else f" ({why})"
+        print(
+            f"wrote {args.output}: {width}×{height}, renderer {used}{reason}, "
+            f"{seconds:.2f} s, cosine {cosine}",
+            file=sys.stderr,
+        )
+    return 0

@@ -1,0 +1,164 @@
+"""Regenerate the validation table of docs/validation.md (issue 7).
+
+For each sample model × committed HDRI × material (diffuse, glossy) it runs
+``prtar.validate.compare.run`` (the ``prtar validate`` pipeline), writes every figure to
+``benchmarks/results/validation.json`` and rewrites the table between the markers in
+``docs/validation.md``. Assets are precomputed once into ``--cache``.
+
+    .venv/bin/python benchmarks/validation_table.py --size 512 --spp 256
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+BEGIN = "<!-- validation-table:begin -->"
+END = "<!-- validation-table:end -->"
+
+
+def _asset(model: str, cache: Path, height: float):
+    from prtar import data, visibility
+
+    path = cache / f"{model}_{height:g}.npz"
+    if path.is_file():
+        return visibility.load(path)
+    mesh = visibility.load_mesh(data.path(f"{model}.glb"), height=height)
+    asset = visibility.precompute(mesh, progress=False)
+    cache.mkdir(parents=True, exist_ok=True)
+    asset.save(path)
+    return asset
+
+
+def _pick(rows, method, reference="mitsuba direct", region="all"):
+    for r in rows:
+        if r["method"] == method and r["reference"] == reference and r["region"] == region:
+            return r
+    return None
+
+
+def _psnr(row) -> str:
+    return "—" if row is None else f"{row['psnr_db']:.1f}"
+
+
+def table(results: list[dict]) -> str:
+    from prtar.validate import compare
+
+    cols = [
+        compare.PRTAR_GL,
+        compare.PRTAR_NUMPY,
+        compare.GROUND_TRUTH,
+        compare.POINT_LIGHTS,
+        compare.SH_PRT,
+    ]
+    head = (
+        "| model | HDRI | material | Mitsuba noise floor | "
+        + " | ".join(cols)
+        + " | prtar GL, object only | Mitsuba GI |"
+    )
+    lines = [head, "|" + "---|" * (len(cols) + 6)]
+    for res in results:
+        rows = res["metrics"]
+        cells = []
+        for c in cols:
+            r = _pick(rows, c)
+            cells.append("—" if r is None else f"{r['psnr_db']:.1f} / {r['ssim']:.3f}")
+        obj = _pick(rows, compare.PRTAR_GL, region="object")
+        gi = _pick(rows, "mitsuba GI")
+        lines.append(
+            f"| {res['model']} | {res['hdri']} | {res['material']} | "
+            f"{res['noise_floor_db'].get('mitsuba direct', float('nan')):.1f} | "
+            + " | ".join(cells)
+            + f" | {_psnr(obj)} | {_psnr(gi)} |"
+        )
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--size", type=int, default=512)
+    p.add_argument("--spp", type=int, default=256)
+    p.add_argument("--samples", type=int, default=2)
+    p.add_argument("--quadrature", type=int, nargs=2, default=(32, 64))
+    p.add_argument("--models", nargs="*", default=None)
+    p.add_argument("--hdris", nargs="*", default=None)
+    p.add_argument("--materials", nargs="*", default=("diffuse", "glossy"))
+    p.add_argument("--no-gi", action="store_true")
+    p.add_argument("--skip-truth", action="store_true", help="leave the quadrature truth out")
+    p.add_argument("--cache", type=Path, default=ROOT / "benchmarks" / "results" / "cache")
+    p.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "validation.json")
+    p.add_argument("--doc", type=Path, default=ROOT / "docs" / "validation.md")
+    p.add_argument("--report-dir", type=Path, default=None, help="also write HTML reports here")
+    args = p.parse_args(argv)
+
+    from prtar import data
+    from prtar.cli.validate import load_light, material_for
+    from prtar.fileio import atomic_write_bytes
+    from prtar.validate import compare, report
+
+    models = args.models or list(data.MODELS)
+    hdris = args.hdris or list(data.HDRIS)
+    methods = [m for m in compare.METHODS if not (args.skip_truth and m == compare.GROUND_TRUTH)]
+    results = []
+    t_all = time.perf_counter()
+    for model in models:
+        asset = _asset(model, args.cache, 0.2)
+        camera = compare.default_camera(asset.vertices, args.size)
+        for hdri in hdris:
+            light = load_light(hdri)
+            for mat_name in args.materials:
+                t0 = time.perf_counter()
+                res = compare.run(
+                    asset,
+                    light,
+                    material_for(mat_name, asset.material),
+                    camera,
+                    spp=args.spp,
+                    samples=args.samples,
+                    gi=not args.no_gi,
+                    methods=methods,
+                    quadrature=tuple(args.quadrature),
+                )
+                summary = report.summary(res)
+                summary.update(model=model, hdri=hdri, material=mat_name)
+                results.append(summary)
+                if args.report_dir:
+                    report.write(res, args.report_dir / f"{model}_{hdri}_{mat_name}")
+                print(
+                    f"{model} {hdri} {mat_name}: {time.perf_counter() - t0:.0f} s "
+                    f"errors={res.errors}",
+                    file=sys.stderr,
+                )
+    meta = {
+        "command": "benchmarks/validation_table.py " + " ".join(argv or sys.argv[1:]),
+        "size": args.size,
+        "spp": args.spp,
+        "machine": {
+            "python": platform.python_version(),
+            "platform": platform.platform(),
+            "processor": platform.processor(),
+        },
+        "wall_s": time.perf_counter() - t_all,
+        "numpy": np.__version__,
+    }
+    atomic_write_bytes(args.out, json.dumps({"meta": meta, "results": results}, indent=1).encode())
+    text = args.doc.read_text(encoding="utf-8") if args.doc.is_file() else f"{BEGIN}\n{END}\n"
+    if BEGIN in text and END in text:
+        a, rest = text.split(BEGIN, 1)
+        _, b = rest.split(END, 1)
+        note = f"\n_{meta['command']} — {args.size}×{args.size}, {args.spp} spp_\n\n"
+        text = a + BEGIN + note + table(results) + "\n" + END + b
+        atomic_write_bytes(args.doc, text.encode("utf-8"))
+    print(table(results))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,170 @@
+"""``prtar validate``: prtar against Mitsuba 3 and the older methods, as an HTML report."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from prtar.cli._common import add_command
+
+MATERIALS = ("diffuse", "glossy", "model")
+MESH_SUFFIXES = {".glb", ".gltf", ".obj", ".ply", ".stl", ".off"}
+
+
+def register(sub) -> None:
+    p = add_command(
+        sub,
+        "validate",
+        "compare prtar with a Mitsuba 3 path tracer and the SH / point-light baselines",
+        description=(
+            "Render one scene with prtar (numpy reference and GL), the brute-force ground "
+            "truth, Mitsuba 3 (direct lighting and full GI) and two baselines (point lights "
+            "with shadows; order-3 SH PRT), and write REPORT/index.html with the images, "
+            "error images and PSNR / SSIM / max error per pair (and metrics.json). Needs the "
+            "reference extra: pip install 'prtar[reference]'."
+        ),
+    )
+    p.add_argument(
+        "scene",
+        metavar="SCENE_OR_ASSET",
+        help="an asset file (prtar precompute), a mesh file, or a sample model name (bunny, suzi)",
+    )
+    p.add_argument(
+        "--light",
+        required=True,
+        help="a light file, an environment map (EXR/HDR), or a sample HDRI name "
+        "(city, studio, sunset)",
+    )
+    p.add_argument("--spp", type=int, default=256, help="Mitsuba samples per pixel")
+    p.add_argument("--size", type=int, default=512, help="image width and height (pixels)")
+    p.add_argument(
+        "--material",
+        choices=MATERIALS,
+        default="diffuse",
+        help="diffuse: Lambert, albedo 0.8; glossy: glTF GGX dielectric, base 0.8, "
+        "roughness 0.3; model: the mesh's own glTF material",
+    )
+    p.add_argument(
+        "--height", type=float, default=0.2, help="object height (metres) when given a mesh"
+    )
+    p.add_argument(
+        "--samples", type=int, default=2, help="sub-pixel grid per axis of the numpy renderers"
+    )
+    p.add_argument(
+        "--quadrature",
+        type=int,
+        nargs=2,
+        default=(32, 64),
+        metavar=("H", "W"),
+        help="ground-truth quadrature grid (H·W rays per shading point)",
+    )
+    p.add_argument("--no-gi", action="store_true", help="skip Mitsuba's global-illumination run")
+    p.add_argument(
+        "--skip",
+        nargs="*",
+        default=[],
+        choices=("gl", "numpy", "truth", "points", "sh"),
+        help="methods to leave out",
+    )
+    p.add_argument("--variant", default=None, help="Mitsuba variant (default: llvm_ad_rgb)")
+    p.add_argument("-o", "--output", required=True, help="report folder")
+    p.set_defaults(func=run)
+
+
+def material_for(choice: str, mesh_material: dict | None):
+    """The named validation material (prtar.materials classes)."""
+    from prtar.materials.material import BlinnPhong, MetallicRoughness
+
+    if choice == "diffuse":
+        return BlinnPhong(kd=0.8, ks=0.0)
+    if choice == "glossy":
+        return MetallicRoughness(base_color=(0.8, 0.8, 0.8), metallic=0.0, roughness=0.3)
+    m = mesh_material or {}
+    return MetallicRoughness(
+        base_color=m.get("baseColorFactor", (1.0, 1.0, 1.0, 1.0)),
+        metallic=m.get("metallicFactor", 1.0),
+        roughness=m.get("roughnessFactor", 1.0),
+    )
+
+
+def load_scene(arg: str, height: float, progress=None):
+    """An Asset from an asset file, a mesh file or a sample model name."""
+    from prtar import data, visibility
+    from prtar.errors import PrtarError
+
+    path = Path(arg)
+    if not path.exists() and arg in data.MODELS:
+        path = data.path(f"{arg}.glb")
+    if not path.is_file():
+        raise PrtarError("no such asset, mesh or sample model", arg)
+    if path.suffix.lower() in MESH_SUFFIXES:
+        mesh = visibility.load_mesh(path, height=height)
+        return visibility.precompute(mesh, progress=progress is not None)
+    return visibility.load(path)
+
+
+def load_light(arg: str):
+    """A Light from a light file, an environment map, or a sample HDRI name."""
+    from prtar import data, lighting
+    from prtar.errors import PrtarError
+
+    path = Path(arg)
+    if not path.exists() and arg in data.HDRIS:
+        path = data.path(f"{arg}.exr")
+    if not path.is_file():
+        raise PrtarError("no such light file, environment map or sample HDRI", arg)
+    if path.suffix.lower() in {".exr", ".hdr", ".png", ".jpg", ".jpeg"}:
+        from prtar.lighting.envmap import read_environment
+
+        return lighting.from_environment(read_environment(path))
+    return lighting.load(path)
+
+
+def run(args) -> int:
+    from rich.console import Console
+
+    from prtar.errors import PrtarError
+    from prtar.validate import compare, report
+    from prtar.validate.mitsuba_scene import load_mitsuba
+
+    if args.size < 8 or args.spp < 2:
+        raise PrtarError(f"need --size ≥ 8 and --spp ≥ 2, got {args.size} and {args.spp}")
+    console = Console(stderr=True)
+    load_mitsuba(args.variant)  # fail early, with the install hint, before any precompute
+    with console.status("loading the scene and the light") as status:
+        asset = load_scene(args.scene, args.height)
+        light = load_light(args.light)
+        material = material_for(args.material, getattr(asset, "material", None))
+        camera = compare.default_camera(asset.vertices, args.size)
+        skip = {
+            "gl": compare.PRTAR_GL,
+            "numpy": compare.PRTAR_NUMPY,
+            "truth": compare.GROUND_TRUTH,
+            "points": compare.POINT_LIGHTS,
+            "sh": compare.SH_PRT,
+        }
+        methods = [m for m in compare.METHODS if m not in {skip[s] for s in args.skip}]
+        result = compare.run(
+            asset,
+            light,
+            material,
+            camera,
+            spp=args.spp,
+            samples=args.samples,
+            gi=not args.no_gi,
+            methods=methods,
+            quadrature=tuple(args.quadrature),
+            variant=args.variant,
+            progress=lambda message: status.update(message),
+        )
+    title = f"prtar validate: {os.path.basename(args.scene)} under {args.light}, {args.material}"
+    index = report.write(result, args.output, title)
+    for name, problem in result.errors.items():
+        console.print(f"[yellow]{name} failed:[/] {problem}")
+    for row in result.metrics:
+        if row["reference"] == "mitsuba direct" and row["region"] == "all":
+            console.print(
+                f"{row['method']:<40} PSNR {row['psnr_db']:6.2f} dB  SSIM {row['ssim']:.4f}"
+            )
+    console.print(f"report: {index}")
+    return 0

@@ -1,0 +1,266 @@
+"""The scene file (TOML): what to track, what to draw, where, lit by what.
+
+Frames (SPEC §6): marker m, world w, object local l, fisheye camera f, user camera c.
+``marker_to_camera`` (M_cm) comes from tracking each frame; the file gives
+``local_to_world`` (M_lw), ``world_to_marker`` (M_wm) and ``fisheye_to_marker`` (M_fm), 4×4
+row-major, metres. The asset is drawn with
+
+    local_to_camera = M_cm · M_wm · M_lw
+
+and the light is taken into the asset's local frame with
+``fisheye_to_local = (M_wm · M_lw)⁻¹ · M_fm``. The asset's floor receiver (its cast shadow)
+is the plane z = 0 of the local frame, so M_wm · M_lw must keep that plane on the marker's:
+a turn about +Z and a shift along the floor only (checked on load).
+
+Relative paths are relative to the scene file. ``TEMPLATE`` is the commented file
+``prtar init-scene`` writes.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from prtar.ar.markers import DEFAULT_REFINEMENT, REFINEMENTS, MarkerTarget
+from prtar.ar.pose import HOLD_FRAMES
+from prtar.errors import PrtarError
+
+LIGHT_KINDS = ("environment", "image", "bracketed", "video", "camera")
+#: Largest departure (metres, radians) of M_wm · M_lw from a floor-preserving transform.
+FLOOR_TOLERANCE = 1e-6
+
+TEMPLATE = """\
+# prtar scene file (TOML). Paths are relative to this file; lengths in metres.
+# Frames (SPEC §6): marker m, world w, object local l, fisheye camera f, user camera c.
+
+[marker]
+# Dictionary: 4x4_50 … 7x7_1000, aruco_original, apriltag_36h11, …  (print one: prtar board)
+dictionary = "4x4_50"
+id = 0
+size = 0.15              # side of the black square, metres
+# grid = [3, 2]          # a cv2.aruco GridBoard instead: columns, rows (id = its first id)
+# separation = 0.01      # gap between grid markers, metres
+refinement = "subpix"    # corner refinement: none | subpix | contour | apriltag
+hold_frames = 5          # frames to keep the last pose when the marker is lost
+
+[camera]
+calibration = "calib.yaml"   # the user camera, from `prtar calibrate`
+exposure = 1.0               # display-linear value = scene radiance × exposure
+
+[transforms]
+# 4×4, row-major, column vectors. local_to_world places the object (M_lw); world_to_marker
+# (M_wm) relates your world to the marker; together they may only turn about +Z and slide
+# along the floor (the precomputed cast shadow lies on the floor z = 0).
+local_to_world = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+world_to_marker = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+# fisheye_to_marker (M_fm): the upward fisheye's OpenCV frame (z = optical axis) in marker
+# coordinates. Identity = lens pointing straight up, its image x along the marker's +X.
+fisheye_to_marker = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+
+[asset]
+path = "bunny.prtar"     # from `prtar precompute`
+
+[material]
+# Overrides of the asset's glTF metallic-roughness factors (delete to keep the asset's).
+# base_color = [0.8, 0.8, 0.8]
+# roughness = 0.5
+# metallic = 0.0
+
+[light]
+# kind: environment (an equirectangular HDR map in the marker frame, +Z up)
+#     | image (one fisheye photo) | bracketed (fisheye photos at several exposures, merged
+#       to radiance with Debevec's method) | video (a fisheye video, the light follows it)
+#     | camera (a live fisheye camera device)
+kind = "image"
+path = "fisheye.jpg"
+# images = ["fisheye_1-250.jpg", "fisheye_1-60.jpg", "fisheye_1-15.jpg"]   # bracketed
+# exposure_times = [0.004, 0.0167, 0.0667]                               # seconds
+# device = 1                                                             # camera
+lobes = 8                # SG lobes in the diffuse light fit (≤ 10)
+
+[light.lens]
+# The fisheye lens, mapped by the angle θ from its axis (cv2.fisheye cannot describe 185°).
+model = "equidistant"    # r = f·θ
+fov_deg = 185.0          # full field of view across the image circle
+# centre = [959.5, 539.5]  # image-circle centre, pixels (default: the image centre)
+# radius = 540.0           # image-circle radius, pixels (default: half the shorter side)
+"""
+
+
+@dataclass
+class LightSource:
+    """Where the light comes from (``kind`` in ``LIGHT_KINDS``) and the fisheye lens."""
+
+    kind: str = "environment"
+    path: Path | None = None
+    images: list[Path] = field(default_factory=list)
+    exposure_times: list[float] = field(default_factory=list)
+    device: int | None = None
+    lobes: int = 8
+    lens: dict = field(default_factory=lambda: {"model": "equidistant", "fov_deg": 185.0})
+
+
+@dataclass
+class Scene:
+    """A parsed scene file (module docstring for the frames)."""
+
+    target: MarkerTarget = field(default_factory=MarkerTarget)
+    refinement: str = DEFAULT_REFINEMENT
+    hold_frames: int = HOLD_FRAMES
+    calibration: Path | None = None
+    exposure: float = 1.0
+    local_to_world: np.ndarray = field(default_factory=lambda: np.eye(4))
+    world_to_marker: np.ndarray = field(default_factory=lambda: np.eye(4))
+    fisheye_to_marker: np.ndarray = field(default_factory=lambda: np.eye(4))
+    asset: Path | None = None
+    material: dict = field(default_factory=dict)
+    light: LightSource = field(default_factory=LightSource)
+    path: Path | None = None
+
+    @property
+    def local_to_marker(self) -> np.ndarray:
+        return self.world_to_marker @ self.local_to_world
+
+    def local_to_camera(self, marker_to_camera: np.ndarray) -> np.ndarray:
+        """M_cm · M_wm · M_lw (4, 4): the renderer's ``world_to_camera`` for the asset."""
+        return np.asarray(marker_to_camera, float) @ self.local_to_marker
+
+    @property
+    def fisheye_to_local(self) -> np.ndarray:
+        """(M_wm · M_lw)⁻¹ · M_fm (4, 4): the light's frame change into the asset's frame."""
+        return np.linalg.inv(self.local_to_marker) @ self.fisheye_to_marker
+
+
+def write_template(path) -> None:
+    """Write the commented template (atomically); refuses to overwrite an existing file."""
+    from prtar.fileio import atomic_write_bytes
+
+    path = Path(path)
+    if path.exists():
+        raise PrtarError("exists; not overwriting it (remove it first)", path)
+    atomic_write_bytes(path, TEMPLATE.encode())
+
+
+def _matrix(value, name: str, path) -> np.ndarray:
+    try:
+        m = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise PrtarError(f"[transforms] {name} must be a 4×4 array of numbers", path) from None
+    if m.shape != (4, 4) or not np.all(np.isfinite(m)):
+        raise PrtarError(f"[transforms] {name} must be a 4×4 array of numbers", path)
+    r = m[:3, :3]
+    if not np.allclose(m[3], [0, 0, 0, 1]) or not np.allclose(r @ r.T, np.eye(3), atol=1e-6):
+        raise PrtarError(f"[transforms] {name} must be rigid (a rotation and a shift)", path)
+    if np.linalg.det(r) < 0:
+        raise PrtarError(f"[transforms] {name} is a reflection, not a rotation", path)
+    return m
+
+
+def _resolve(base: Path, value, what: str, path) -> Path:
+    if not isinstance(value, str) or not value:
+        raise PrtarError(f"{what} must be a path string", path)
+    p = Path(value).expanduser()
+    return p if p.is_absolute() else base / p
+
+
+def load(path) -> Scene:
+    """Parse and check a scene file. Missing sections take the template's defaults."""
+    path = Path(path)
+    if not path.is_file():
+        raise PrtarError("scene file not found (prtar init-scene writes a template)", path)
+    try:
+        doc = tomllib.loads(path.read_text())
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise PrtarError(f"not valid TOML: {exc}", path) from None
+    base = path.parent
+    known = {"marker", "camera", "transforms", "asset", "material", "light"}
+    unknown = sorted(set(doc) - known)
+    if unknown:
+        raise PrtarError(f"unknown section(s) {unknown}; known: {sorted(known)}", path)
+    m = doc.get("marker", {})
+    grid = m.get("grid")
+    try:
+        target = MarkerTarget(
+            str(m.get("dictionary", "4x4_50")),
+            int(m.get("id", 0)),
+            float(m.get("size", 0.15)),
+            None if grid is None else (int(grid[0]), int(grid[1])),
+            float(m.get("separation", 0.0)),
+        )
+    except PrtarError as exc:
+        raise PrtarError(f"[marker] {exc}", path) from None
+    except (TypeError, ValueError, IndexError) as exc:
+        raise PrtarError(f"[marker] {exc}", path) from None
+    refinement = str(m.get("refinement", DEFAULT_REFINEMENT))
+    if refinement not in REFINEMENTS:
+        raise PrtarError(f"[marker] refinement must be one of {sorted(REFINEMENTS)}", path)
+    cam = doc.get("camera", {})
+    calibration = cam.get("calibration")
+    scene = Scene(
+        target=target,
+        refinement=refinement,
+        hold_frames=int(m.get("hold_frames", HOLD_FRAMES)),
+        calibration=None
+        if calibration is None
+        else _resolve(base, calibration, "[camera] calibration", path),
+        exposure=float(cam.get("exposure", 1.0)),
+        path=path,
+    )
+    if not scene.exposure > 0:
+        raise PrtarError("[camera] exposure must be > 0", path)
+    t = doc.get("transforms", {})
+    for name in ("local_to_world", "world_to_marker", "fisheye_to_marker"):
+        if name in t:
+            setattr(scene, name, _matrix(t[name], name, path))
+    extra = sorted(set(t) - {"local_to_world", "world_to_marker", "fisheye_to_marker"})
+    if extra:
+        raise PrtarError(f"[transforms] unknown key(s) {extra}", path)
+    lm = scene.local_to_marker
+    if abs(lm[2, 3]) > FLOOR_TOLERANCE or not np.allclose(lm[:3, 2], [0, 0, 1], atol=1e-6):
+        raise PrtarError(
+            "[transforms] world_to_marker · local_to_world must keep the floor z = 0 "
+            "(turn about +Z and slide along the floor only)",
+            path,
+        )
+    a = doc.get("asset", {})
+    if "path" in a:
+        scene.asset = _resolve(base, a["path"], "[asset] path", path)
+    scene.material = dict(doc.get("material", {}))
+    scene.light = _light(doc.get("light", {}), base, path)
+    return scene
+
+
+def _light(d: dict, base: Path, path) -> LightSource:
+    kind = str(d.get("kind", "environment"))
+    if kind not in LIGHT_KINDS:
+        raise PrtarError(f"[light] kind must be one of {list(LIGHT_KINDS)}, got {kind!r}", path)
+    src = LightSource(kind=kind, lobes=int(d.get("lobes", 8)))
+    if not 1 <= src.lobes <= 10:
+        raise PrtarError("[light] lobes must be 1 … 10", path)
+    lens = dict(d.get("lens", {}))
+    src.lens = {"model": "equidistant", "fov_deg": 185.0, **lens}
+    fov = float(src.lens["fov_deg"])
+    if not 0 < fov <= 360 or not math.isfinite(fov):
+        raise PrtarError("[light.lens] fov_deg must be in (0, 360]", path)
+    if kind in ("environment", "image", "video"):
+        if "path" not in d:
+            raise PrtarError(f"[light] kind = {kind!r} needs a path", path)
+        src.path = _resolve(base, d["path"], "[light] path", path)
+    elif kind == "bracketed":
+        images = d.get("images", [])
+        times = d.get("exposure_times", [])
+        if len(images) < 2 or len(images) != len(times):
+            raise PrtarError(
+                "[light] bracketed needs ≥ 2 images and one exposure time (s) for each", path
+            )
+        src.images = [_resolve(base, p, "[light] images", path) for p in images]
+        src.exposure_times = [float(t) for t in times]
+        if min(src.exposure_times) <= 0:
+            raise PrtarError("[light] exposure_times must be > 0 seconds", path)
+    elif kind == "camera":
+        src.device = int(d.get("device", 1))
+    return src

@@ -1,0 +1,19 @@
+"""``prtar init-scene``: write a commented scene-file template."""
+
+from __future__ import annotations
+
+from prtar.cli._common import add_command
+
+
+def register(sub) -> None:
+    p = add_command(sub, "init-scene", "write a commented scene file (TOML) template")
+    p.add_argument("output", nargs="?", default="scene.toml", help="the scene file to write")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from prtar.ar import scene
+
+    scene.write_template(args.output)
+    print(f"wrote {args.output}: edit the marker, calibration, asset and light, then `prtar ar`")
+    return 0

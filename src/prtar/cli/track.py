@@ -1,0 +1,71 @@
+"""``prtar track``: the marker pose per frame, for checking tracking on its own."""
+
+from __future__ import annotations
+
+from prtar.cli._common import add_command
+
+
+def register(sub) -> None:
+    p = add_command(
+        sub,
+        "track",
+        "print the marker pose per frame of a video or image",
+        "Detect the marker (cv2.aruco.ArucoDetector), solve IPPE PnP with the planar "
+        "ambiguity rule, One-Euro filter the pose, and print per frame the rotation vector "
+        "(radians), translation (metres) and reprojection error (pixels).",
+    )
+    p.add_argument("input", help="a video, an image, or a folder of images")
+    p.add_argument("--calib", required=True, help="camera calibration YAML (prtar calibrate)")
+    p.add_argument("--marker", default="4x4_50:0:0.15", help="DICT:ID:SIZE (metres)")
+    p.add_argument(
+        "--refinement",
+        default=None,
+        choices=["none", "subpix", "contour", "apriltag"],
+        help="corner refinement (default: the measured best, subpix)",
+    )
+    p.add_argument("--raw", action="store_true", help="no temporal filter")
+    p.add_argument("--json", action="store_true", help="print JSON (one list of frames)")
+    p.add_argument("-o", "--output", help="also write the JSON here")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    import json
+    import sys
+
+    from rich.progress import Progress
+
+    from prtar.ar import calibration, markers
+    from prtar.ar.pose import MarkerTracker
+    from prtar.ar.video import FrameSource, track_records, write_json
+
+    target = markers.parse_target(args.marker)
+    calib = calibration.load(args.calib)
+    source = FrameSource(args.input)
+
+    def make_tracker(width, height):
+        c = calib.scaled_to(width, height)
+        return MarkerTracker(
+            target, c.camera_matrix, c.distortion, args.refinement, filtered=not args.raw
+        )
+
+    with Progress(transient=True, disable=args.json) as bar:
+        task = bar.add_task("tracking", total=len(source) or None)
+        records = track_records(
+            source, make_tracker, progress=lambda n: bar.update(task, completed=n)
+        )
+    if args.output:
+        write_json(args.output, records)
+    if args.json:
+        json.dump(records, sys.stdout, indent=1)
+        print()
+    else:
+        print(f"{'frame':>5} {'status':8} {'tx':>8} {'ty':>8} {'tz':>8} {'err px':>7}")
+        for r in records:
+            t = r["tvec"] or [float("nan")] * 3
+            e = r["reprojection_error_px"]
+            print(
+                f"{r['frame']:5d} {r['status']:8} {t[0]:8.4f} {t[1]:8.4f} {t[2]:8.4f} "
+                f"{'' if e is None else f'{e:7.3f}'}"
+            )
+    return 0

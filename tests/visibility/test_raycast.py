@@ -89,3 +89,19 @@ def test_bad_shapes(box_mesh):
         occ.visible(np.zeros((3, 3)), np.zeros((2, 5, 3)))
     with pytest.raises(ValueError, match="normals"):
         occ.visible(np.zeros((3, 3)), DIRS, np.zeros((2, 3)))
+
+
+def test_bounding_sphere_culling_changes_nothing():
+    # reference: the same query with culling off (every direction ray cast)
+    sphere = trimesh.creation.icosphere(subdivisions=2, radius=0.3)
+    v = np.asarray(sphere.vertices) + [0.1, 0, 0.3]
+    rng = np.random.default_rng(7)
+    points = np.column_stack([rng.uniform(-2, 2, (40, 2)), np.zeros(40)])
+    up = np.broadcast_to([0.0, 0, 1], points.shape)
+    dirs = grids.cube_directions(12).reshape(-1, 3)
+    culled = Occluder(v, sphere.faces)
+    plain = Occluder(v, sphere.faces)
+    plain.cull = False
+    a, b = culled.visible(points, dirs, up), plain.visible(points, dirs, up)
+    assert np.array_equal(a, b) and (~a & (dirs[:, 2] > 0)).any()
+    assert culled.rays_cast < plain.rays_cast / 3

@@ -143,13 +143,18 @@ def precompute(
         def advance(count):
             bar.advance(task, count)
 
+        t = time.perf_counter()
         vertex_ssdf, t_vertex = visibility_ssdf(
             occluder, mesh.vertices, mesh.normals, resolution, chunk, advance
         )
+        t_vertex["wall"] = time.perf_counter() - t
+        vertex_embree, vertex_rays = occluder.embree_seconds, occluder.rays_cast
         bar.update(task, description="floor")
+        t = time.perf_counter()
         floor_ssdf, t_floor = visibility_ssdf(
             occluder, floor_points, up, resolution, chunk, advance
         )
+        t_floor["wall"] = time.perf_counter() - t
     rays_cast = occluder.rays_cast
 
     t = time.perf_counter()
@@ -181,6 +186,7 @@ def precompute(
         "floor_rms_error_rad": floor_fit.rms_error,
         "floor_sign_flips": floor_fit.sign_flips,
         "rays": int(rays_cast),
+        "vertex_rays": int(vertex_rays),
         "directions_total": int((n + p) * d),
         "timings_s": {
             "rays": t_vertex["rays"] + t_floor["rays"],
@@ -189,6 +195,9 @@ def precompute(
             "pca": t_pca,
             "wall": time.perf_counter() - wall,
         },
+        # the same split for the two passes (a pass's wall = its rays + the last SSDF chunk)
+        "vertex_timings_s": {**t_vertex, "embree": vertex_embree},
+        "floor_timings_s": {**t_floor, "embree": occluder.embree_seconds - vertex_embree},
     }
     return Asset(
         vertices=mesh.vertices.astype(np.float32),

@@ -8,9 +8,11 @@ V_x(ω) = 1 when direction ω is open from point x. A direction is *closed* when
 - an Embree occlusion ray from the point along ω hits the mesh.
 
 Only the directions the first two rules leave open are ray cast (about a quarter of the
-sphere for a typical vertex). The ray origin is moved off the surface by
-``OFFSET_FRACTION`` × the model's bounding-box diagonal, along the normal when one is given
-(else along the ray), so that a vertex does not hit its own triangles.
+sphere for a typical vertex), and for a point outside the mesh's bounding sphere only those
+in the cone towards the sphere (the floor receiver points far from the object). The ray
+origin is moved off the surface by ``OFFSET_FRACTION`` × the model's bounding-box diagonal,
+along the normal when one is given (else along the ray), so that a vertex does not hit its
+own triangles.
 
 embreex's ``run`` holds the GIL (measured: two threads over chunks are slower than one), so
 ray casting runs in the calling thread and :mod:`prtar.visibility.precompute` overlaps it
@@ -44,6 +46,11 @@ class Occluder:
         self.floor = bool(floor)
         self.extent = float(np.linalg.norm(np.ptp(vertices, axis=0)))
         self.offset = OFFSET_FRACTION * self.extent
+        # bounding sphere (bounding-box centre, inflated by the offset) for cone culling
+        lo, hi = vertices.min(axis=0).astype(float), vertices.max(axis=0).astype(float)
+        self.centre = (lo + hi) / 2
+        self.radius = 0.5 * self.extent * (1 + 1e-3) + 2 * self.offset
+        self.cull = True
         self.rays_cast = 0
         self.embree_seconds = 0.0  # time inside Embree, for the raw-Embree peer figure
 
@@ -99,7 +106,25 @@ class Occluder:
                 open_ &= np.einsum("mdk,mk->md", directions, normals) > 0
         if self.floor:
             open_ &= (directions[:, 2] >= 0)[None, :] if shared else directions[..., 2] >= 0
-        pi, di = np.nonzero(open_)
+        if self.cull:
+            # outside the bounding sphere, only directions in the cone towards it can hit
+            to_centre = self.centre - points
+            dist = np.linalg.norm(to_centre, axis=1)
+            outside = dist > self.radius
+            if outside.any():
+                cos_cone = np.sqrt(1.0 - (self.radius / np.maximum(dist, self.radius)) ** 2)
+                axis = to_centre / np.maximum(dist, 1e-300)[:, None]
+                if shared:
+                    toward = axis @ directions.T
+                else:
+                    toward = np.einsum("mdk,mk->md", directions, axis)
+                miss = outside[:, None] & (toward < cos_cone[:, None])
+                cast = open_ & ~miss
+            else:
+                cast = open_
+        else:
+            cast = open_
+        pi, di = np.nonzero(cast)
         # float32 gathers: what Embree takes, and half the memory traffic
         dirs32 = directions.astype(np.float32, copy=False)
         ray_dirs = dirs32[di] if shared else dirs32[pi, di]
@@ -108,7 +133,7 @@ class Occluder:
             origins += np.float32(self.offset) * normals.astype(np.float32)[pi]
         else:
             origins += np.float32(self.offset) * ray_dirs
-        open_[open_] = ~self.cast(origins, ray_dirs)  # boolean order = nonzero order
+        open_[cast] = ~self.cast(origins, ray_dirs)  # boolean order = nonzero order
         return open_
 
     def occluded(

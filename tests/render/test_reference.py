@@ -165,3 +165,27 @@ def test_render_options(plate):
     }
     assert out["color"].shape == (6, 8, 3) and out["alpha"].shape == (6, 8)
     assert shading.DEFAULT_COSINE in shading.COSINE_MODES
+
+
+def test_placing_the_asset_equals_moving_camera_and_light(sphere):
+    import copy
+
+    from prtar.materials.material import BlinnPhong
+
+    # an asset turned 90° about +Z and moved, against the same scene seen from its own frame
+    c, s = 0.0, 1.0
+    local_to_world = np.array(
+        [[c, -s, 0.0, 0.05], [s, c, 0.0, 0.02], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
+    )
+    placed = copy.copy(sphere)
+    placed.local_to_world = local_to_world
+    lobes = SGArray([[0.6, 0.0, 0.8], [0.0, 0.0, 1.0]], [300.0, 2.0], [[40.0] * 3, [0.3] * 3])
+    material = BlinnPhong(kd=0.6, ks=0.3, exponent=30.0)
+    cam = Camera.orbit(10.0, 35.0, 0.9, target=(0.05, 0.02, 0.1), width=40, height=30)
+    world = reference.render(placed, scenes.SGLight(lobes), material, cam, terms=True)
+    local_cam = Camera(cam.K, cam.world_to_camera @ local_to_world, cam.width, cam.height)
+    local_light = scenes.SGLight(lobes.rotated(local_to_world[:3, :3].T))
+    local = reference.render(sphere, local_light, material, local_cam, terms=True)
+    for key in ("color", "alpha", "floor_ratio"):
+        np.testing.assert_allclose(world[key], local[key], atol=2e-3, err_msg=key)
+    assert world["floor_ratio"].min() < 0.2  # the shadow is in the picture

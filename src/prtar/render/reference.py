@@ -79,6 +79,14 @@ class Scene:
         floor = None
         if getattr(asset, "floor_points", None) is not None and len(asset.floor_points):
             floor = shading.SSDFTexture.from_pca(asset.floor_ssdf_mean, asset.floor_ssdf_basis, r)
+        local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
+        if not np.allclose(local_to_world, np.eye(4)):
+            # SSDFs and floor receivers live in the local frame: rotate lookups into it
+            linear = local_to_world[:3, :3]
+            rotation = linear / np.cbrt(np.linalg.det(linear))
+            for texture in (ssdf, floor):
+                if texture is not None:
+                    texture.world_to_local = rotation.T
         return cls(
             vertices,
             faces,
@@ -131,6 +139,10 @@ def floor_ratio_at(scene: Scene, points: np.ndarray, lobes) -> np.ndarray:
     if scene.floor_ssdf is None or len(points) == 0:
         return ratio
     a = scene.asset
+    local_to_world = np.asarray(getattr(a, "local_to_world", np.eye(4)), dtype=float)
+    if not np.allclose(local_to_world, np.eye(4)):
+        world_to_local = np.linalg.inv(local_to_world)
+        points = points @ world_to_local[:3, :3].T + world_to_local[:3, 3]
     inside, coefficients = shading.floor_grid_coefficients(
         points, a.floor_points, a.floor_shape, a.floor_coefficients
     )

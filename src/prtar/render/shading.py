@@ -122,9 +122,12 @@ class SSDFTexture:
     """The SSDF mean and PCA basis as padded cube maps, channel 0 = mean, 1..K = basis.
 
     stack : (6, R + 2, R + 2, 1 + K) float32
+    world_to_local : (3, 3) rotation applied to world directions before the lookup, for an
+    asset whose ``local_to_world`` rotates it (its SSDFs are in the local frame); None = I
     """
 
     stack: np.ndarray
+    world_to_local: np.ndarray | None = None
 
     @classmethod
     def from_pca(cls, mean: np.ndarray, basis: np.ndarray, resolution: int) -> SSDFTexture:
@@ -149,6 +152,8 @@ class SSDFTexture:
         returns : (m, j) float radians
         """
         directions = np.asarray(directions, dtype=float)
+        if self.world_to_local is not None:
+            directions = directions @ self.world_to_local.T
         coefficients = np.asarray(coefficients, dtype=np.float32)
         m = directions.shape[0]
         if coefficients.shape != (m, self.components):

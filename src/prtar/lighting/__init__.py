@@ -1,0 +1,114 @@
+"""Environment lighting (SPEC §1 run time 1–3, §6, §7): maps and fisheye frames in, a
+:class:`Light` out — the diffuse SG mixture and the prefiltered specular levels.
+
+Modules: ``envmap`` (EXR/HDR/PNG I/O, equirect ↔ cube resampling), ``fisheye`` (lens models,
+fisheye ↔ environment), ``hdr`` (bracketed exposures → radiance), ``sh`` (real spherical
+harmonics, SH-L2 irradiance), ``fit`` (the SG fit), ``prefilter`` (Γ_L levels), ``light``
+(the Light and its file).
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from prtar.lighting.envmap import read_environment, read_image, write_environment
+from prtar.lighting.fisheye import (
+    Lens,
+    detect_circle,
+    environment_to_fisheye,
+    fisheye_to_environment,
+    load_lens,
+)
+from prtar.lighting.hdr import merge_exposures
+from prtar.lighting.light import Light, from_environment, load
+
+
+def from_file(
+    path: str | os.PathLike,
+    fisheye: bool = False,
+    lens: str | Lens = "equidistant",
+    fov: float = 185.0,
+    center: tuple[float, float] | None = None,
+    radius: float | None = None,
+    detect: bool = False,
+    fisheye_to_marker: np.ndarray | None = None,
+    floor_albedo: float | None = None,
+    exposures: list[tuple[str | os.PathLike, float]] | None = None,
+    lobes: int = 8,
+    previous: Light | None = None,
+) -> Light:
+    """Build a Light from an equirect map, a fisheye image, or bracketed fisheye exposures.
+
+    exposures : [(path, seconds), …] 8-bit images merged to HDR (then ``path`` is ignored);
+    detect : find the image circle (else ``center``/``radius`` or the image's inscribed circle)
+    """
+    source: dict = {"input": os.fspath(path)}
+    if exposures:
+        import cv2
+
+        images = []
+        for p, _ in exposures:
+            im = cv2.imread(os.fspath(p), cv2.IMREAD_COLOR)
+            if im is None:
+                from prtar.errors import PrtarError
+
+                raise PrtarError("cannot decode exposure image", p)
+            images.append(im[..., ::-1])
+        image, saturated = merge_exposures(images, [t for _, t in exposures])
+        source.update(
+            {
+                "exposures": [[os.fspath(p), float(t)] for p, t in exposures],
+                "saturated_pixels": int(saturated.sum()),
+            }
+        )
+        fisheye = True
+    else:
+        image = read_image(path)
+    if fisheye:
+        if detect:
+            cx, cy, radius = detect_circle(image)
+            center = (cx, cy)
+        lens_obj = load_lens(lens) if isinstance(lens, str) else lens
+        env = fisheye_to_environment(
+            image, lens_obj, fov, center, radius, fisheye_to_marker, floor_albedo
+        )
+        source.update(
+            {
+                "fisheye": True,
+                "lens": lens_obj.model if isinstance(lens, Lens) else str(lens),
+                "fov_degrees": float(fov),
+                "center": None if center is None else [float(c) for c in center],
+                "radius": None if radius is None else float(radius),
+                "floor_albedo": floor_albedo,
+            }
+        )
+    else:
+        env = image
+        if env.shape[1] != 2 * env.shape[0]:
+            from prtar.errors import PrtarError
+
+            raise PrtarError(
+                f"an equirectangular map must be twice as wide as high, got "
+                f"{env.shape[1]}×{env.shape[0]} (a fisheye image needs --fisheye)",
+                path,
+            )
+    return from_environment(env, lobes=lobes, previous=previous, source=source)
+
+
+__all__ = [
+    "Lens",
+    "Light",
+    "detect_circle",
+    "environment_to_fisheye",
+    "fisheye_to_environment",
+    "from_environment",
+    "from_file",
+    "load",
+    "load_lens",
+    "merge_exposures",
+    "read_environment",
+    "read_image",
+    "write_environment",
+]

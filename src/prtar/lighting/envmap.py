@@ -1,0 +1,285 @@
+"""Environment maps: file I/O, validation, and resampling between the shared grids.
+
+Frames and layouts are those of :mod:`prtar.sg.grids` (world +Z up; equirectangular row 0
+is straight up, azimuth from +X towards +Y; cube maps ``(6, R, R, 3)`` in OpenGL face order).
+Everything here is linear RGB ``float32``; sRGB only at the PNG/JPEG boundary.
+
+Negative radiance. Lossy EXR compression (the DWAB sample maps) rings around bright lamps
+and leaves a few negative pixels (studio.exr: 0.5 % of its energy). Such ringing is clamped
+to zero; a map whose negative energy exceeds :data:`NEGATIVE_ENERGY_LIMIT` of its positive
+energy is not radiance and is rejected, as are NaN and Inf.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+
+from prtar.errors import PrtarError
+from prtar.fileio import atomic_path
+from prtar.sg import grids
+
+#: Largest (negative energy / positive energy) accepted and clamped as compression ringing.
+NEGATIVE_ENERGY_LIMIT = 0.01
+
+_LDR_SUFFIXES = {".png", ".jpg", ".jpeg"}
+
+
+def srgb_to_linear(values: np.ndarray) -> np.ndarray:
+    """IEC 61966-2-1 sRGB decoding of values in [0, 1]  →  linear, same shape."""
+    v = np.asarray(values, dtype=np.float32)
+    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4).astype(np.float32)
+
+
+def linear_to_srgb(values: np.ndarray) -> np.ndarray:
+    """sRGB encoding of linear values (clipped to [0, 1])  →  [0, 1], same shape."""
+    v = np.clip(np.asarray(values, dtype=np.float32), 0.0, 1.0)
+    return np.where(v <= 0.0031308, v * 12.92, 1.055 * v ** (1 / 2.4) - 0.055).astype(np.float32)
+
+
+def validate_radiance(image: np.ndarray, path: str | os.PathLike | None = None) -> np.ndarray:
+    """Check an ``(H, W, 3)`` radiance image; return it as float32 with ringing clamped.
+
+    Raises PrtarError (naming ``path``) for a wrong shape, zero size, NaN/Inf, or negative
+    energy beyond :data:`NEGATIVE_ENERGY_LIMIT`.
+    """
+    image = np.asarray(image)
+    if image.ndim != 3 or image.shape[2] != 3:
+        raise PrtarError(f"expected an RGB image (H, W, 3), got shape {image.shape}", path)
+    if image.shape[0] == 0 or image.shape[1] == 0:
+        raise PrtarError("image has zero size", path)
+    image = image.astype(np.float32, copy=False)
+    if not np.all(np.isfinite(image)):
+        raise PrtarError(f"{int(np.sum(~np.isfinite(image)))} NaN/Inf radiance values", path)
+    negative = image < 0
+    if negative.any():
+        positive = float(image[~negative].sum())
+        ratio = float(-image[negative].sum()) / max(positive, 1e-30)
+        if ratio > NEGATIVE_ENERGY_LIMIT:
+            raise PrtarError(
+                f"negative radiance ({ratio:.1%} of the positive energy); not a radiance map",
+                path,
+            )
+        image = np.maximum(image, 0.0)
+    return image
+
+
+def _read_exr(path: Path) -> np.ndarray:
+    import OpenEXR
+
+    try:
+        with OpenEXR.File(str(path)) as f:
+            channels = {k: v.pixels for k, v in f.channels().items()}
+    except Exception as exc:  # the binding raises plain RuntimeError/OSError on bad files
+        raise PrtarError(f"cannot read OpenEXR file ({exc})", path) from None
+    if "RGB" in channels:
+        rgb = channels["RGB"]
+    elif "RGBA" in channels:
+        rgb = channels["RGBA"][..., :3]
+    elif all(c in channels for c in "RGB"):
+        rgb = np.stack([channels[c] for c in "RGB"], axis=-1)
+    elif "Y" in channels:
+        rgb = np.repeat(channels["Y"][..., None], 3, axis=-1)
+    else:
+        raise PrtarError(f"no RGB or Y channels (has {sorted(channels)})", path)
+    return np.asarray(rgb, dtype=np.float32)
+
+
+def _read_cv2(path: Path) -> np.ndarray:
+    import cv2
+
+    flags = cv2.IMREAD_ANYDEPTH | cv2.IMREAD_COLOR
+    image = cv2.imread(str(path), flags)
+    if image is None:
+        raise PrtarError("cannot decode image", path)
+    rgb = image[..., ::-1]
+    if path.suffix.lower() in _LDR_SUFFIXES:
+        scale = 65535.0 if rgb.dtype == np.uint16 else 255.0
+        return srgb_to_linear(rgb.astype(np.float32) / scale)
+    return np.ascontiguousarray(rgb, dtype=np.float32)
+
+
+def read_image(path: str | os.PathLike) -> np.ndarray:
+    """Read a linear-light RGB image: OpenEXR (any compression), Radiance .hdr, PNG/JPEG (sRGB).
+
+    returns : (H, W, 3) float32, validated by :func:`validate_radiance`
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise PrtarError("no such file", path)
+    suffix = path.suffix.lower()
+    if suffix == ".exr":
+        image = _read_exr(path)
+    elif suffix in {".hdr", ".pic"} | _LDR_SUFFIXES:
+        image = _read_cv2(path)
+    else:
+        raise PrtarError(f"unsupported image type {suffix!r} (use .exr, .hdr, .png, .jpg)", path)
+    return validate_radiance(image, path)
+
+
+def read_environment(path: str | os.PathLike) -> np.ndarray:
+    """Read an equirectangular environment map (width = 2 × height).
+
+    returns : (H, W, 3) float32 linear radiance, layout of :mod:`prtar.sg.grids`
+    """
+    env = read_image(path)
+    if env.shape[1] != 2 * env.shape[0]:
+        raise PrtarError(
+            f"an equirectangular map must be twice as wide as high, got {env.shape[1]}×"
+            f"{env.shape[0]}",
+            path,
+        )
+    return env
+
+
+def write_environment(path: str | os.PathLike, env: np.ndarray) -> None:
+    """Write ``env (H, W, 3)`` as a float32 ZIP-compressed OpenEXR, atomically."""
+    import OpenEXR
+
+    env = np.ascontiguousarray(env, dtype=np.float32)
+    if env.ndim != 3 or env.shape[2] != 3:
+        raise ValueError(f"env must be (H, W, 3), got {env.shape}")
+    header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
+    with atomic_path(path) as tmp:
+        with OpenEXR.File(header, {"RGB": env}) as f:
+            f.write(str(tmp))
+
+
+# --------------------------------------------------------------------------- resampling
+
+
+def downsample_equirect(env: np.ndarray, factor: int) -> np.ndarray:
+    """Average ``factor × factor`` blocks weighted by solid angle (preserves ∫ L dω).
+
+    env : (H, W, C) with H, W divisible by ``factor``  →  (H/f, W/f, C) float32
+    """
+    env = np.asarray(env, dtype=np.float32)
+    f = int(factor)
+    if f == 1:
+        return env
+    h, w = env.shape[:2]
+    if h % f or w % f:
+        raise ValueError(f"equirect {h}×{w} is not divisible by {f}")
+    weights = grids.equirect_solid_angles(h, 1)[:, 0].astype(np.float32)  # (H,)
+    blocks = env.reshape(h // f, f, w // f, f, -1)
+    wb = weights.reshape(h // f, f)[:, :, None, None, None]
+    norm = weights.reshape(h // f, f).sum(axis=1)[:, None, None] * f
+    return ((blocks * wb).sum(axis=(1, 3)) / norm).astype(np.float32)
+
+
+def _pad_equirect(env: np.ndarray) -> np.ndarray:
+    """Pad by one pixel: wrap in azimuth, continue over the poles (row −1 = row 0 turned 180°)."""
+    w = env.shape[1]
+    rows = np.concatenate(
+        [np.roll(env[:1], w // 2, axis=1), env, np.roll(env[-1:], w // 2, axis=1)], axis=0
+    )
+    return np.concatenate([rows[:, -1:], rows, rows[:, :1]], axis=1)
+
+
+def sample_equirect(env: np.ndarray, directions: np.ndarray) -> np.ndarray:
+    """Bilinear lookup of an equirectangular map (wrapping in azimuth, across the poles).
+
+    env : (H, W, C) float;  directions : (..., 3) unit  →  (..., C) float32
+    """
+    import cv2
+
+    env = np.asarray(env, dtype=np.float32)
+    h, w = env.shape[:2]
+    d = np.asarray(directions, dtype=float)
+    shape = d.shape[:-1]
+    x, y = grids.equirect_pixel_coords(d.reshape(-1, 3), h, w)
+    padded = _pad_equirect(env)
+    n = x.size
+    cols = 1024 if n > 1024 else max(n, 1)
+    rows = -(-n // cols)
+    mx = np.zeros(rows * cols, np.float32)
+    my = np.zeros(rows * cols, np.float32)
+    mx[:n] = x + 1.0
+    my[:n] = y + 1.0
+    out = cv2.remap(
+        padded,
+        mx.reshape(rows, cols),
+        my.reshape(rows, cols),
+        interpolation=cv2.INTER_LINEAR,
+        borderMode=cv2.BORDER_REPLICATE,
+    )
+    channels = env.shape[2] if env.ndim == 3 else 1
+    return out.reshape(rows * cols, channels)[:n].reshape(*shape, channels)
+
+
+def resample_equirect(env: np.ndarray, height: int) -> np.ndarray:
+    """Resample an equirect map to ``(height, 2·height, C)``: solid-angle averaging by 2 while
+    that stays at or above ``height``, then bilinear.  →  float32"""
+    env = np.asarray(env, dtype=np.float32)
+    h = int(height)
+    while env.shape[0] >= 2 * h and env.shape[0] % 2 == 0 and env.shape[1] % 2 == 0:
+        env = downsample_equirect(env, 2)
+    if env.shape[:2] == (h, 2 * h):
+        return env
+    return sample_equirect(env, grids.equirect_directions(h, 2 * h))
+
+
+def equirect_to_cube(env: np.ndarray, resolution: int) -> np.ndarray:
+    """Resample an equirectangular map to a cube map (area-averaged down, then bilinear).
+
+    env : (H, W, C)  →  (6, R, R, C) float32
+    """
+    env = np.asarray(env, dtype=np.float32)
+    r = int(resolution)
+    # A cube texel at a face centre spans 2/R rad; the equirect pixel 2π/W. Average the
+    # source down while its pixels stay at most that size, so bilinear lookup does not alias.
+    while env.shape[1] >= 8 * r and env.shape[0] % 2 == 0 and env.shape[1] % 2 == 0:
+        env = downsample_equirect(env, 2)
+    return sample_equirect(env, grids.cube_directions(r))
+
+
+def _pad_cube(cube: np.ndarray) -> np.ndarray:
+    """(6, R, R, C) → (6, R+2, R+2, C): each face gets a one-texel border from its neighbours."""
+    r = cube.shape[1]
+    c = (np.arange(-1, r + 1) + 0.5) / r * 2.0 - 1.0
+    tc, sc = np.meshgrid(c, c, indexing="ij")
+    padded = np.empty((6, r + 2, r + 2) + cube.shape[3:], dtype=np.float32)
+    for face in range(6):
+        d = grids._face_directions(face, sc, tc)
+        f, s, t = grids.cube_face_coords(d)
+        col = np.clip((s * r).astype(int), 0, r - 1)
+        row = np.clip((t * r).astype(int), 0, r - 1)
+        padded[face] = cube[f, row, col]
+    padded[:, 1:-1, 1:-1] = cube
+    return padded
+
+
+def sample_cube(cube: np.ndarray, directions: np.ndarray, padded: np.ndarray | None = None):
+    """Bilinear lookup of a cube map, filtering across face edges (seamless, like the GPU).
+
+    cube : (6, R, R, C);  directions : (..., 3)  →  (..., C) float32.
+    ``padded`` may pass a cached :func:`_pad_cube` of ``cube``.
+    """
+    cube = np.asarray(cube, dtype=np.float32)
+    r = cube.shape[1]
+    if padded is None:
+        padded = _pad_cube(cube)
+    d = np.asarray(directions, dtype=float)
+    shape = d.shape[:-1]
+    face, s, t = grids.cube_face_coords(d.reshape(-1, 3))
+    x = s * r + 0.5  # padded coordinates: texel centre j sits at x = j + 1
+    y = t * r + 0.5
+    x0 = np.clip(np.floor(x).astype(int), 0, r)
+    y0 = np.clip(np.floor(y).astype(int), 0, r)
+    fx = (x - x0)[:, None].astype(np.float32)
+    fy = (y - y0)[:, None].astype(np.float32)
+    p = padded
+    out = (
+        p[face, y0, x0] * (1 - fx) * (1 - fy)
+        + p[face, y0, x0 + 1] * fx * (1 - fy)
+        + p[face, y0 + 1, x0] * (1 - fx) * fy
+        + p[face, y0 + 1, x0 + 1] * fx * fy
+    )
+    return out.reshape(*shape, cube.shape[3] if cube.ndim == 4 else 1)
+
+
+def cube_to_equirect(cube: np.ndarray, height: int, width: int) -> np.ndarray:
+    """Resample a cube map ``(6, R, R, C)`` to an equirectangular map ``(H, W, C)`` (bilinear)."""
+    return sample_cube(cube, grids.equirect_directions(height, width))

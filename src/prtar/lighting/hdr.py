@@ -1,0 +1,43 @@
+"""HDR radiance from bracketed 8-bit exposures (SPEC §6): OpenCV's Debevec response
+calibration + Debevec merge. (``MergeMertens`` is exposure fusion, not radiance — not used.)
+
+Pixels saturated in every exposure (a lamp, the sun) have no measured radiance, only a lower
+bound; they are flagged so callers can report or treat them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from prtar.errors import PrtarError
+
+#: 8-bit value at or above which a channel counts as saturated.
+SATURATION_LEVEL = 250
+
+
+def merge_exposures(
+    images: list[np.ndarray], times: list[float], samples: int = 70
+) -> tuple[np.ndarray, np.ndarray]:
+    """Merge bracketed exposures into linear radiance (relative units).
+
+    images : k × (h, w, 3) uint8 RGB, the same scene;  times : k exposure times, seconds
+    returns : radiance (h, w, 3) float32 RGB, saturated (h, w) bool — saturated in every
+    exposure
+    """
+    import cv2
+
+    if len(images) != len(times) or len(images) < 2:
+        raise PrtarError(f"need ≥ 2 exposures with one time each, got {len(images)}/{len(times)}")
+    shapes = {np.shape(im) for im in images}
+    if len(shapes) != 1:
+        raise PrtarError(f"exposures differ in size: {sorted(shapes)}")
+    if any(np.asarray(im).dtype != np.uint8 for im in images):
+        raise PrtarError("exposures must be 8-bit images")
+    t = np.asarray(times, dtype=np.float32)
+    if np.any(~np.isfinite(t)) or np.any(t <= 0):
+        raise PrtarError(f"exposure times must be positive seconds, got {list(times)}")
+    bgr = [np.ascontiguousarray(np.asarray(im)[..., ::-1]) for im in images]
+    response = cv2.createCalibrateDebevec(samples=samples).process(bgr, t)
+    radiance = cv2.createMergeDebevec().process(bgr, t, response)[..., ::-1]
+    saturated = np.all([np.asarray(im).max(axis=2) >= SATURATION_LEVEL for im in images], axis=0)
+    return np.ascontiguousarray(radiance, dtype=np.float32), saturated

@@ -1,0 +1,175 @@
+"""The ``Light``: the diffuse SG mixture L* and the prefiltered specular levels Γ̄ (contract in
+docs/architecture.md), built from an environment map and kept in one versioned file.
+
+File format (``.npz``, no pickles): a ``manifest`` entry holding JSON
+``{"format": "prtar-light", "version": 1, "lobes": n, "sharpness_levels": [...],
+"level_resolutions": [...], "source": {...}}`` and the arrays ``lobe_axes (n, 3)``,
+``lobe_sharpness (n,)``, ``lobe_amplitude (n, 3)``, ``level_<l> (6, R_l, R_l, 3)`` float32
+and ``environment (H, 2H, 3)`` float32 (the working-resolution source, for ground truth).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import zipfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from prtar.errors import PrtarError
+from prtar.fileio import atomic_path
+from prtar.lighting import fit as _fit
+from prtar.lighting import prefilter as _prefilter
+from prtar.lighting.envmap import resample_equirect, validate_radiance
+from prtar.sg.core import SGArray
+
+FORMAT = "prtar-light"
+VERSION = 1
+#: Working resolution of the map (rows; columns twice that): the fit and prefilter run on it.
+WORKING_HEIGHT = 256
+
+
+@dataclass
+class Light:
+    """Diffuse SG lobes + normalised prefiltered cube maps + the source map (world frame, +Z up).
+
+    lobes : SGArray, ≤ 10 lobes, amplitude (n, 3)
+    prefiltered_levels : list of (6, R_l, R_l, 3) float32 — Γ_L(p, λ_l) / ∫G(·; p, λ_l, 1)
+    sharpness_levels : (7,) float — 21000 … 5
+    environment : (H, 2H, 3) float32 equirect
+    source : dict of metadata (input file, lens, timings, fit error)
+    """
+
+    lobes: SGArray
+    prefiltered_levels: list[np.ndarray]
+    sharpness_levels: np.ndarray = field(default_factory=lambda: _prefilter.SHARPNESS_LEVELS)
+    environment: np.ndarray | None = None
+    source: dict = field(default_factory=dict)
+    _padded: list[np.ndarray] | None = field(default=None, repr=False, compare=False)
+
+    def irradiance(self, normals: np.ndarray) -> np.ndarray:
+        """∫ L*(v) max(0, n·v) dv from the SG fit.  normals (n, 3) unit → (n, 3)"""
+        normals = np.asarray(normals, dtype=float)
+        if normals.ndim != 2 or normals.shape[1] != 3:
+            raise ValueError(f"normals must be (n, 3), got {normals.shape}")
+        return _fit.sg_irradiance(self.lobes, normals)
+
+    def specular(self, directions: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
+        """Γ_L(p, λ) = ∫ G(v; p, λ, 1) L(v) dv from the prefiltered levels.
+
+        directions : (n, 3) unit;  sharpness : (n,) or scalar  →  (n, 3) float;
+        bilinear in direction, linear in ln λ, clamped to the level range.
+        """
+        directions = np.asarray(directions, dtype=float)
+        if directions.ndim != 2 or directions.shape[1] != 3:
+            raise ValueError(f"directions must be (n, 3), got {directions.shape}")
+        if self._padded is None:
+            self._padded = _prefilter.pad_levels(self.prefiltered_levels)
+        return _prefilter.specular(
+            self.prefiltered_levels, directions, sharpness, self.sharpness_levels, self._padded
+        )
+
+    def save(self, path: str | os.PathLike) -> None:
+        """Write the light file atomically (format in the module docstring)."""
+        amp = np.asarray(self.lobes.amplitude, dtype=np.float64)
+        if amp.ndim == 1:
+            amp = np.repeat(amp[:, None], 3, axis=1)
+        manifest = {
+            "format": FORMAT,
+            "version": VERSION,
+            "lobes": len(self.lobes),
+            "sharpness_levels": [float(s) for s in self.sharpness_levels],
+            "level_resolutions": [int(level.shape[1]) for level in self.prefiltered_levels],
+            "source": self.source,
+        }
+        arrays = {
+            "manifest": np.array(json.dumps(manifest)),
+            "lobe_axes": self.lobes.axes,
+            "lobe_sharpness": self.lobes.sharpness,
+            "lobe_amplitude": amp,
+        }
+        for i, level in enumerate(self.prefiltered_levels):
+            arrays[f"level_{i}"] = np.asarray(level, dtype=np.float32)
+        if self.environment is not None:
+            arrays["environment"] = np.asarray(self.environment, dtype=np.float32)
+        with atomic_path(path) as tmp:
+            with open(tmp, "wb") as f:
+                np.savez_compressed(f, **arrays)
+
+
+def load(path: str | os.PathLike) -> Light:
+    """Read a light file written by :meth:`Light.save`; PrtarError if it is not one."""
+    path = Path(path)
+    if not path.is_file():
+        raise PrtarError("no such light file", path)
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            manifest = json.loads(str(data["manifest"]))
+            if manifest.get("format") != FORMAT:
+                raise PrtarError(
+                    f"not a prtar light file (format {manifest.get('format')!r})", path
+                )
+            if manifest.get("version") != VERSION:
+                raise PrtarError(
+                    f"light file version {manifest.get('version')} is not supported "
+                    f"(this prtar reads version {VERSION})",
+                    path,
+                )
+            levels_s = np.asarray(manifest["sharpness_levels"], dtype=float)
+            levels = [data[f"level_{i}"].astype(np.float32) for i in range(len(levels_s))]
+            lobes = SGArray(data["lobe_axes"], data["lobe_sharpness"], data["lobe_amplitude"])
+            env = data["environment"].astype(np.float32) if "environment" in data else None
+            source = manifest.get("source", {})
+    except PrtarError:
+        raise
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile, json.JSONDecodeError) as exc:
+        raise PrtarError(f"corrupt light file ({type(exc).__name__}: {exc})", path) from None
+    for level in levels:
+        if level.ndim != 4 or level.shape[0] != 6 or level.shape[3] != 3:
+            raise PrtarError(f"corrupt light file (level shape {level.shape})", path)
+    return Light(lobes, levels, levels_s, env, source)
+
+
+def working_environment(env: np.ndarray) -> np.ndarray:
+    """The map at the working resolution: (256, 512, 3), or the largest power-of-two height
+    below a smaller map's (at least 16)."""
+    env = validate_radiance(env)
+    h = env.shape[0]
+    target = WORKING_HEIGHT
+    while target > h and target > 16:
+        target //= 2
+    return resample_equirect(env, target)
+
+
+def from_environment(
+    env: np.ndarray,
+    lobes: int = _fit.DEFAULT_LOBES,
+    previous: Light | SGArray | None = None,
+    source: dict | None = None,
+) -> Light:
+    """Fit the diffuse lobes and prefilter the specular levels of an equirect map.
+
+    env : (H, 2H, 3) linear radiance, world frame;  previous : an earlier Light (or its lobes)
+    for a warm start of the fit (a live feed).
+    """
+    import time
+
+    env = working_environment(env)
+    start = time.perf_counter()
+    prev = previous.lobes if isinstance(previous, Light) else previous
+    result = _fit.fit_sg(env, lobes=lobes, previous=prev)
+    fitted = time.perf_counter()
+    levels = _prefilter.prefilter(env)
+    done = time.perf_counter()
+    meta = dict(source or {})
+    meta.update(
+        {
+            "working_resolution": [int(env.shape[0]), int(env.shape[1])],
+            "fit_iterations": result.iterations,
+            "fit_seconds": round(fitted - start, 4),
+            "prefilter_seconds": round(done - fitted, 4),
+        }
+    )
+    return Light(result.lobes, levels, _prefilter.SHARPNESS_LEVELS.copy(), env, meta)

@@ -1,0 +1,101 @@
+"""Real spherical harmonics: basis, projection, and irradiance (Ramamoorthi & Hanrahan 2001).
+
+Convention (Sloan's "order"): ``order`` = number of bands, so order n has n² coefficients,
+l = 0 … n − 1, index l² + l + m. "SH-L2" in SPEC §8 (9 coefficients) is ``order=3``.
+
+    Y_l0 = K_l0 P_l(cos θ),   Y_lm = √2 K_lm cos(mφ) P_l^m(cos θ),
+    Y_l,−m = √2 K_lm sin(mφ) P_l^m(cos θ),   K_lm = √((2l+1)/(4π) · (l−m)!/(l+m)!)
+
+with the associated Legendre functions *without* the Condon–Shortley phase (so Y_11 ∝ +x,
+Y_1,−1 ∝ +y, Y_10 ∝ +z). θ, φ are taken from +Z and +X as in :mod:`prtar.sg.grids`; the basis
+is orthonormal over the sphere in any case.
+
+Irradiance: E(n) = ∫ L(v) max(0, n·v) dv = Σ_lm Â_l L_lm Y_lm(n), with the clamped-cosine's
+zonal coefficients Â_0 = π, Â_1 = 2π/3, Â_2 = π/4, Â_l = 0 for odd l > 1 and, for even l,
+Â_l = 2π (−1)^(l/2 − 1) / ((l + 2)(l − 1)) · l! / (2^l ((l/2)!)²)   (Ramamoorthi & Hanrahan 2001).
+"""
+
+from __future__ import annotations
+
+from math import factorial, pi, sqrt
+
+import numpy as np
+
+
+def sh_basis(directions: np.ndarray, order: int) -> np.ndarray:
+    """Real SH basis functions at unit ``directions (n, 3)``  →  (n, order²) float."""
+    d = np.asarray(directions, dtype=float)
+    if d.ndim != 2 or d.shape[1] != 3:
+        raise ValueError(f"directions must be (n, 3), got {d.shape}")
+    order = int(order)
+    if order < 1:
+        raise ValueError(f"order must be ≥ 1, got {order}")
+    x, y, z = d[:, 0], d[:, 1], np.clip(d[:, 2], -1.0, 1.0)
+    phi = np.arctan2(y, x)
+    sin_theta = np.sqrt(np.maximum(0.0, 1.0 - z * z))
+    out = np.empty((len(d), order * order))
+    # P_m^m = (2m − 1)!! sin^m θ (no Condon–Shortley phase), then upward recurrence in l.
+    pmm = np.ones_like(z)
+    for m in range(order):
+        if m > 0:
+            pmm = pmm * (2 * m - 1) * sin_theta
+        p_prev, p = np.zeros_like(z), pmm
+        for l in range(m, order):
+            if l == m + 1:
+                p_prev, p = p, z * (2 * m + 1) * pmm
+            elif l > m + 1:
+                p_prev, p = p, ((2 * l - 1) * z * p - (l + m - 1) * p_prev) / (l - m)
+            k = sqrt((2 * l + 1) / (4 * pi) * factorial(l - m) / factorial(l + m))
+            if m == 0:
+                out[:, l * l + l] = k * p
+            else:
+                out[:, l * l + l + m] = sqrt(2.0) * k * np.cos(m * phi) * p
+                out[:, l * l + l - m] = sqrt(2.0) * k * np.sin(m * phi) * p
+    return out
+
+
+def project(
+    values: np.ndarray, directions: np.ndarray, weights: np.ndarray, order: int
+) -> np.ndarray:
+    """SH coefficients L_lm = Σ_k w_k L(v_k) Y_lm(v_k) (quadrature with solid-angle weights).
+
+    values : (n,) or (n, c);  directions : (n, 3);  weights : (n,) steradians
+    returns : (order²,) or (order², c)
+    """
+    basis = sh_basis(directions, order)
+    return (basis * np.asarray(weights, dtype=float)[:, None]).T @ np.asarray(values, dtype=float)
+
+
+def cosine_zonal(order: int) -> np.ndarray:
+    """Â_l of max(0, cos θ) for l = 0 … order − 1 (module docstring).  →  (order,) float"""
+    out = np.zeros(int(order))
+    for l in range(int(order)):
+        if l == 0:
+            out[l] = pi
+        elif l == 1:
+            out[l] = 2.0 * pi / 3.0
+        elif l % 2 == 0:
+            half = l // 2
+            out[l] = (
+                2.0
+                * pi
+                * (-1) ** (half - 1)
+                / ((l + 2) * (l - 1))
+                * factorial(l)
+                / (2**l * factorial(half) ** 2)
+            )
+    return out
+
+
+def irradiance(coefficients: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """E(n) = Σ Â_l L_lm Y_lm(n) from SH radiance coefficients ``(order², c)`` at ``normals (n, 3)``.
+
+    returns : (n,) or (n, c)
+    """
+    coefficients = np.asarray(coefficients, dtype=float)
+    order = int(round(sqrt(coefficients.shape[0])))
+    if order * order != coefficients.shape[0]:
+        raise ValueError(f"coefficient count must be a square, got {coefficients.shape[0]}")
+    zonal = np.repeat(cosine_zonal(order), 2 * np.arange(order) + 1)
+    scaled = coefficients * (zonal if coefficients.ndim == 1 else zonal[:, None])
+    return sh_basis(normals, order) @ scaled

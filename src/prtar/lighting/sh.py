@@ -88,7 +88,7 @@ def cosine_zonal(order: int) -> np.ndarray:
 
 
 def irradiance(coefficients: np.ndarray, normals: np.ndarray) -> np.ndarray:
-    """E(n) = Σ Â_l L_lm Y_lm(n) from SH radiance coefficients ``(order², c)`` at ``normals (n, 3)``.
+    """E(n) = Σ Â_l L_lm Y_lm(n) from SH radiance ``(order², c)`` at ``normals (n, 3)``.
 
     returns : (n,) or (n, c)
     """

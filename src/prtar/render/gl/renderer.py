@@ -403,7 +403,8 @@ class GLRenderer:
             t.size == (lv.shape[1], lv.shape[1]) for t, lv in zip(self._levels, levels, strict=True)
         ):
             for tex, lv in zip(self._levels, levels, strict=True):
-                tex.write(np.ascontiguousarray(lv).tobytes())
+                for face in range(6):
+                    tex.write(face, np.ascontiguousarray(lv[face]).tobytes())
         else:
             for tex in self._levels:
                 self._textures.remove(tex)

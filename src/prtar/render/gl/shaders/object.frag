@@ -31,6 +31,8 @@ void main() {
     vec3 diffuse = diffuse_transfer(n);
 #endif
 
+    // no specular where the view is behind the shading normal (materials' _front: n·o > 0)
+    float front = dot(n, o) > 0.0 ? 1.0 : 0.0;
     vec3 specular = vec3(0.0);
     for (int k = 0; k < SPECULAR_LOBES; ++k) {
         vec3 lobe_axis; float lobe_sharpness; vec3 lobe_amplitude;
@@ -41,5 +43,5 @@ void main() {
         vec3 gamma = prefiltered_mean(axis, sharpness) * sg_integral(sharpness);
         specular += lobe_amplitude * (COSINE_AMPLITUDE * scale * fraction) * gamma;
     }
-    frag_color = vec4(diffuse_albedo() / PI * diffuse + specular, 1.0);
+    frag_color = vec4(diffuse_albedo() / PI * diffuse + front * specular, 1.0);
 }

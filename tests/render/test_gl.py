@@ -1,0 +1,291 @@
+"""The OpenGL renderer against the numpy reference renderer (the definition) on the same scene.
+
+Scenes are built by the real offline pipeline (``tests/render/scenes.py``: Embree, exact SSDF,
+PCA); the light is the real SG fit and prefiltered levels of a sample HDRI. Both renderers get
+the same asset, light, material and camera; we compare pixels covered by the object in both
+(colour) and floor pixels (shadow ratio). Headless EGL works on this machine and in CI (Mesa
+llvmpipe), so these tests run; they skip, with the reason, only where no GL context can be made.
+"""
+
+import numpy as np
+import pytest
+
+from prtar.errors import PrtarError
+from prtar.render import reference
+from prtar.render.camera import Camera
+from prtar.render.gl import layout
+
+#: Per-pixel GL vs reference, covered pixels: mean abs error / mean colour. Sources of
+#: difference: float32 vs float64 arithmetic, GPU bilinear weights quantised to 8 bits (the
+#: f_h / cosine tables and the cube maps), and GL's implementation-defined cube-corner texels.
+#: Measured ~1e-4 on these scenes.
+REL_MEAN_TOL = 2e-3
+#: ... and the largest single-pixel difference / mean colour (a few seam/corner pixels).
+REL_MAX_TOL = 0.05
+#: Covered pixels (alpha = 1 in both) whose coverage disagrees: rasteriser tie-breaking on
+#: edges vs Embree's watertight ray test; share of all covered pixels.
+ALPHA_MISMATCH_TOL = 0.01
+#: Floor ratio evaluated per pixel (floor_map=0): max abs difference (measured ~1e-5).
+FLOOR_EXACT_TOL = 1e-3
+#: Floor ratio from the per-light ratio map (floor_map=4): bilinear of the ratio instead of
+#: the ratio of bilinear coefficients; mean / max abs difference over floor pixels.
+FLOOR_MAP_MEAN_TOL = 2e-3
+FLOOR_MAP_MAX_TOL = 0.1
+#: diffuse="vertex" (R_d interpolated from vertices): mean abs error / mean colour.
+VERTEX_REL_MEAN_TOL = 0.03
+#: MSAA 4× vs the reference's 2×2 supersampling: mean coverage over the image (relative).
+COVERAGE_REL_TOL = 0.02
+
+SIZE = (96, 72)
+
+
+def _context_or_skip():
+    from prtar.render.gl import create_context
+
+    try:
+        return create_context()
+    except PrtarError as exc:
+        pytest.skip(f"no OpenGL context: {exc}")
+
+
+@pytest.fixture(scope="module")
+def ctx():
+    ctx = _context_or_skip()
+    yield ctx
+    ctx.release()
+
+
+@pytest.fixture(scope="module")
+def scene():
+    """Two spheres on the floor (the small one shadows the big one and the floor), with uvs."""
+    import trimesh
+
+    from prtar.materials.uv import spherical_uv
+    from prtar.visibility import Mesh, precompute
+
+    big = trimesh.creation.icosphere(subdivisions=3, radius=0.1)
+    small = trimesh.creation.icosphere(subdivisions=2, radius=0.05)
+    vertices = np.vstack(
+        [np.asarray(big.vertices) + [0, 0, 0.1], np.asarray(small.vertices) + [0.13, 0.06, 0.05]]
+    )
+    normals = np.vstack([np.asarray(big.vertices) / 0.1, np.asarray(small.vertices) / 0.05])
+    faces = np.vstack([big.faces, np.asarray(small.faces) + len(big.vertices)])
+    uvs = spherical_uv(vertices)
+    mesh = Mesh(vertices, faces.astype(np.int64), normals, uvs)
+    asset = precompute(mesh, resolution=16, floor_extent=2.5, floor_resolution=24, progress=False)
+    return asset
+
+
+@pytest.fixture(scope="module")
+def light():
+    """The real lighting pipeline on the city HDRI (downsampled): SG fit + prefiltered levels."""
+    from prtar import data
+    from prtar.lighting import envmap, fit, prefilter
+
+    env = envmap.read_environment(data.path("city.exr"))
+    env = envmap.downsample_equirect(env, 4)
+    return _EnvironmentLight(env, fit.fit_sg(env).lobes, prefilter.prefilter(env))
+
+
+class _EnvironmentLight:
+    """The Light contract's attributes, filled by the real ``prtar.lighting`` functions."""
+
+    def __init__(self, environment, lobes, levels):
+        from prtar.lighting import prefilter
+
+        self.environment = environment
+        self.lobes = lobes
+        self.sharpness_levels = prefilter.SHARPNESS_LEVELS
+        self.prefiltered_levels = levels
+        self._padded = prefilter.pad_levels(levels)
+
+    def specular(self, directions, sharpness):
+        from prtar.lighting import prefilter
+
+        return prefilter.specular(
+            self.prefiltered_levels, directions, sharpness, self.sharpness_levels, self._padded
+        )
+
+
+@pytest.fixture(scope="module")
+def camera(scene):
+    lo, hi = scene.vertices.min(axis=0), scene.vertices.max(axis=0)
+    return Camera.orbit(35, 30, 0.7, target=(lo + hi) / 2, width=SIZE[0], height=SIZE[1])
+
+
+def _materials():
+    from prtar.materials import BlinnPhong, CookTorrance, MetallicRoughness
+    from prtar.materials.samples import sample_svbrdf
+
+    return {
+        "blinn-phong": BlinnPhong(kd=0.6, ks=0.3, exponent=200.0),
+        "svbrdf": sample_svbrdf(32),
+        "cook-torrance": CookTorrance(kd=0.5, m=0.2),
+        "ggx": MetallicRoughness(base_color=(0.8, 0.6, 0.4, 1.0), metallic=0.3, roughness=0.4),
+    }
+
+
+def _render_gl(ctx, scene, light, material, camera, **kw):
+    from prtar.render.gl import GLRenderer
+
+    renderer = GLRenderer(
+        scene, light, material, camera.width, camera.height, ctx=ctx, **{"samples": 0, **kw}
+    )
+    try:
+        return renderer.render(camera)
+    finally:
+        renderer.release()
+
+
+def _colour_errors(ref, gl):
+    both = (ref["alpha"] == 1) & (gl["alpha"] == 1)
+    assert both.sum() > 500, "the object must cover a good part of the image"
+    diff = np.abs(ref["color"] - gl["color"])[both]
+    mean = float(ref["color"][both].mean())
+    assert mean > 1e-3
+    return both, diff.mean() / mean, diff.max() / mean
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("model", ["blinn-phong", "svbrdf", "cook-torrance", "ggx"])
+def test_matches_reference_per_pixel(ctx, scene, light, camera, model):
+    material = _materials()[model]
+    # reference: prtar.render.reference (numpy, Embree primary rays, one sample per pixel)
+    ref = reference.render(scene, light, material, camera, samples=1)
+    gl = _render_gl(ctx, scene, light, material, camera, floor_map=0)
+    both, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL, (model, rel_mean)
+    assert rel_max < REL_MAX_TOL, (model, rel_max)
+    covered = (ref["alpha"] == 1) | (gl["alpha"] == 1)
+    assert (ref["alpha"] != gl["alpha"])[covered].mean() < ALPHA_MISMATCH_TOL
+    floor = (ref["alpha"] == 0) & (gl["alpha"] == 0)
+    assert np.abs(ref["floor_ratio"] - gl["floor_ratio"])[floor].max() < FLOOR_EXACT_TOL
+    assert ref["floor_ratio"][floor].min() < 0.8, "the scene must cast a floor shadow"
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("cosine", ["sg", "accurate"])
+def test_matches_reference_both_cosine_modes(ctx, scene, light, camera, cosine):
+    material = _materials()["ggx"]
+    ref = reference.render(scene, light, material, camera, samples=1, cosine=cosine)
+    gl = _render_gl(ctx, scene, light, material, camera, cosine=cosine)
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL, (cosine, rel_mean, rel_max)
+
+
+@pytest.mark.gl
+def test_fast_paths_stay_close(ctx, scene, light, camera):
+    """floor_map (ratio map per light) and diffuse="vertex" against the per-pixel reference."""
+    material = _materials()["blinn-phong"]
+    ref = reference.render(scene, light, material, camera, samples=1)
+    gl = _render_gl(ctx, scene, light, material, camera, floor_map=4, diffuse="vertex")
+    _, rel_mean, _ = _colour_errors(ref, gl)
+    assert rel_mean < VERTEX_REL_MEAN_TOL
+    floor = (ref["alpha"] == 0) & (gl["alpha"] == 0)
+    diff = np.abs(ref["floor_ratio"] - gl["floor_ratio"])[floor]
+    assert diff.mean() < FLOOR_MAP_MEAN_TOL and diff.max() < FLOOR_MAP_MAX_TOL
+
+
+@pytest.mark.gl
+def test_msaa_coverage(ctx, scene, light, camera):
+    material = _materials()["blinn-phong"]
+    # reference: 2 × 2 regular supersampling (4 samples, as 4× MSAA; positions differ)
+    ref = reference.render(scene, light, material, camera, samples=2)
+    gl = _render_gl(ctx, scene, light, material, camera, samples=4)
+    edge = (gl["alpha"] > 0) & (gl["alpha"] < 1)
+    assert edge.sum() > 20, "MSAA must give fractional coverage on edges"
+    assert abs(gl["alpha"].mean() / ref["alpha"].mean() - 1) < COVERAGE_REL_TOL
+    # colour is premultiplied: wherever alpha is 0 it is black
+    assert np.all(gl["color"][gl["alpha"] == 0] == 0)
+    inside = (gl["alpha"] == 1) & (ref["alpha"] == 1)
+    diff = np.abs(gl["color"] - ref["color"])[inside].mean() / ref["color"][inside].mean()
+    # inside, the reference averages 4 sub-pixel shadings, MSAA shades once per pixel
+    assert diff < VERTEX_REL_MEAN_TOL
+
+
+@pytest.mark.gl
+def test_update_light_equals_rebuild(ctx, scene, light, camera):
+    from prtar.render.gl import GLRenderer
+    from prtar.sg import SGArray
+
+    material = _materials()["ggx"]
+    other = _EnvironmentLight(
+        light.environment[:, ::-1],
+        SGArray(light.lobes.axes * [-1, 1, 1], light.lobes.sharpness, light.lobes.amplitude),
+        [level[::-1] for level in light.prefiltered_levels],
+    )
+    renderer = GLRenderer(scene, light, material, *SIZE, samples=0, ctx=ctx)
+    first = renderer.render(camera)
+    renderer.update_light(other)
+    updated = renderer.render(camera)
+    renderer.release()
+    rebuilt = _render_gl(ctx, scene, other, material, camera)
+    assert np.abs(updated["color"] - first["color"]).max() > 1e-3, "the light must matter"
+    np.testing.assert_allclose(updated["color"], rebuilt["color"], atol=1e-6)
+    np.testing.assert_allclose(updated["floor_ratio"], rebuilt["floor_ratio"], atol=1e-6)
+
+
+@pytest.mark.gl
+def test_bad_input(ctx, scene, light, camera):
+    from prtar.materials import Ward
+    from prtar.render.gl import GLRenderer
+
+    with pytest.raises(PrtarError, match="does not shade"):
+        GLRenderer(scene, light, Ward(), *SIZE, ctx=ctx)
+    renderer = GLRenderer(scene, light, _materials()["ggx"], *SIZE, samples=0, ctx=ctx)
+    with pytest.raises(PrtarError, match="camera is"):
+        renderer.render(Camera(camera.K, camera.world_to_camera, SIZE[0] + 1, SIZE[1]))
+    renderer.release()
+    with pytest.raises(PrtarError, match="diffuse"):
+        GLRenderer(scene, light, _materials()["ggx"], *SIZE, ctx=ctx, diffuse="corner")
+
+
+# ---- layout (no GL needed) -----------------------------------------------------------------
+
+
+def test_pack_rgba_groups_of_four():
+    channels = np.arange(6 * 5, dtype=float).reshape(6, 5)
+    packed = layout.pack_rgba(channels)
+    assert packed.shape == (2, 5, 4)
+    np.testing.assert_array_equal(packed[0].T, channels[:4])
+    np.testing.assert_array_equal(packed[1, :, :2].T, channels[4:])
+    assert np.all(packed[1, :, 2:] == 0)
+
+
+def test_cube_maps_follow_the_grid_layout():
+    from prtar.sg import grids
+
+    r = 3
+    dirs = grids.cube_directions(r).reshape(-1, 3)
+    maps = layout.cube_maps(dirs.T, r)  # channels x, y, z
+    assert maps.shape == (1, 6, r, r, 4)
+    np.testing.assert_allclose(maps[0, ..., :3], grids.cube_directions(r), atol=1e-7)
+    with pytest.raises(ValueError, match="values must be"):
+        layout.cube_maps(np.zeros((2, 10)), r)
+
+
+def test_clip_matrix_matches_camera(camera):
+    """layout.opencv_to_clip and Camera.gl_projection · gl_view are the same map, and a world
+    point lands at window x = u + ½, y = v + ½ (reference: Camera.project)."""
+    near, far = 0.05, 5.0
+    clip = layout.opencv_to_clip(
+        camera.K, camera.world_to_camera, camera.width, camera.height, near, far
+    )
+    point = np.array([[0.02, -0.03, 0.12]])
+    h = clip @ np.append(point[0], 1.0)
+    ndc = h[:3] / h[3]
+    window = (ndc[:2] + 1) / 2 * [camera.width, camera.height]
+    np.testing.assert_allclose(window, camera.project(point)[0] + 0.5, atol=1e-9)
+    g = camera.gl_projection(near, far) @ camera.gl_view() @ np.append(point[0], 1.0)
+    np.testing.assert_allclose(g[:3] / g[3], ndc, atol=1e-9)
+
+
+def test_floor_frame():
+    from prtar.visibility import floor_grid
+
+    points, shape = floor_grid(np.array([[-1.0, -0.5, 0], [1.0, 0.5, 1.0]]), 2.0, 8)
+    frame = layout.floor_frame(points, shape)
+    gy, gx = shape
+    grid = points.reshape(gy, gx, 3)
+    np.testing.assert_allclose(frame["origin"], grid[0, 0, :2])
+    np.testing.assert_allclose(frame["origin"] + frame["step"] * [gx - 1, gy - 1], grid[-1, -1, :2])

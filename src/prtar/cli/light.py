@@ -1,0 +1,138 @@
+"""``prtar light``: environment map or fisheye frame(s) → a light file (SG lobes + prefiltered
+specular levels), with a summary and an optional preview picture."""
+
+from __future__ import annotations
+
+from prtar.cli._common import add_command
+
+
+def register(sub) -> None:
+    p = add_command(
+        sub,
+        "light",
+        help="build a light file from an HDR environment map or an upward fisheye image",
+        description=(
+            "Fit the diffuse SG light and prefilter the specular levels of an environment map "
+            "(EXR, HDR, PNG/JPEG as sRGB; equirectangular, +Z up) or of a circular fisheye image "
+            "(--fisheye), or of bracketed 8-bit fisheye exposures (several INPUTs with "
+            "--exposures). Prints the lobes, the time and the irradiance error against "
+            "brute-force quadrature of the map, beside order-2 spherical harmonics."
+        ),
+    )
+    p.add_argument("input", nargs="+", metavar="INPUT", help="map or fisheye image(s)")
+    p.add_argument("-o", "--output", required=True, metavar="OUT", help="light file (.npz)")
+    p.add_argument("--fisheye", action="store_true", help="INPUT is a circular fisheye image")
+    p.add_argument(
+        "--lens",
+        default="equidistant",
+        help="equidistant | equisolid | stereographic | an OpenCV calib .yaml with K and D",
+    )
+    p.add_argument("--fov", type=float, default=185.0, help="fisheye field of view, degrees")
+    p.add_argument(
+        "--center", type=float, nargs=2, metavar=("X", "Y"), help="image-circle centre, px"
+    )
+    p.add_argument("--radius", type=float, help="image-circle radius, px")
+    p.add_argument(
+        "--detect-circle", action="store_true", help="find the image circle (threshold + contour)"
+    )
+    p.add_argument(
+        "--rotation",
+        type=float,
+        nargs="+",
+        metavar="R",
+        help="fisheye→marker rotation: 3 angles in degrees (x, y, z; R = Rz Ry Rx) or 9 "
+        "numbers, a row-major 3×3 matrix (default: identity, camera looks along +Z)",
+    )
+    p.add_argument(
+        "--floor-albedo",
+        type=float,
+        metavar="A",
+        help="fill the unseen lower hemisphere with a diffuse floor of this albedo "
+        "(default: black)",
+    )
+    p.add_argument(
+        "--exposures",
+        type=float,
+        nargs="+",
+        metavar="SECONDS",
+        help="exposure time of each INPUT: merge them to HDR (Debevec)",
+    )
+    p.add_argument("--lobes", type=int, default=8, help="number of diffuse SG lobes (1–10)")
+    p.add_argument("--preview", metavar="PNG", help="write map | SG reconstruction | irradiance")
+    p.set_defaults(func=run)
+
+
+def rotation_matrix(values: list[float] | None):
+    """3 angles (degrees, R = Rz Ry Rx) or 9 row-major numbers → (3, 3); None → None."""
+    import numpy as np
+
+    from prtar.errors import PrtarError
+
+    if values is None:
+        return None
+    if len(values) == 9:
+        return np.asarray(values, dtype=float).reshape(3, 3)
+    if len(values) != 3:
+        raise PrtarError(f"--rotation takes 3 angles or 9 numbers, got {len(values)}")
+    x, y, z = np.radians(values)
+    rx = np.array([[1, 0, 0], [0, np.cos(x), -np.sin(x)], [0, np.sin(x), np.cos(x)]])
+    ry = np.array([[np.cos(y), 0, np.sin(y)], [0, 1, 0], [-np.sin(y), 0, np.cos(y)]])
+    rz = np.array([[np.cos(z), -np.sin(z), 0], [np.sin(z), np.cos(z), 0], [0, 0, 1]])
+    return rz @ ry @ rx
+
+
+def run(args) -> int:
+    import time
+
+    from rich.console import Console
+
+    from prtar import lighting
+    from prtar.errors import PrtarError
+    from prtar.lighting import report
+
+    console = Console(stderr=True)
+    if not 1 <= args.lobes <= 10:
+        raise PrtarError(f"--lobes must be 1 … 10, got {args.lobes}")
+    exposures = None
+    if args.exposures:
+        if len(args.exposures) != len(args.input):
+            raise PrtarError(f"{len(args.input)} INPUTs but {len(args.exposures)} exposure times")
+        exposures = list(zip(args.input, args.exposures, strict=True))
+    elif len(args.input) != 1:
+        raise PrtarError("several INPUTs need --exposures (one time each)")
+    start = time.perf_counter()
+    with console.status("building the light (fit + prefilter)…"):
+        light = lighting.from_file(
+            args.input[0],
+            fisheye=args.fisheye,
+            lens=args.lens,
+            fov=args.fov,
+            center=None if args.center is None else tuple(args.center),
+            radius=args.radius,
+            detect=args.detect_circle,
+            fisheye_to_marker=rotation_matrix(args.rotation),
+            floor_albedo=args.floor_albedo,
+            exposures=exposures,
+            lobes=args.lobes,
+        )
+        elapsed = time.perf_counter() - start
+        errors = report.irradiance_errors(light)
+        light.source.update({k: round(v, 5) for k, v in errors.items()})
+        light.save(args.output)
+        if args.preview:
+            report.write_preview(args.preview, light)
+    print(
+        f"{args.output}: {len(light.lobes)} SG lobes, 7 prefiltered levels "
+        f"(cube {', '.join(str(level.shape[1]) for level in light.prefiltered_levels)}), "
+        f"{elapsed:.2f} s (fit {light.source['fit_seconds']:.2f} s, "
+        f"prefilter {light.source['prefilter_seconds']:.2f} s)"
+    )
+    print(
+        f"irradiance error (relative RMS over {report.CHECK_NORMALS} normals vs brute force): "
+        f"SG {errors['irradiance_error_sg']:.2%}, SH-L2 {errors['irradiance_error_sh2']:.2%}"
+    )
+    if "saturated_pixels" in light.source:
+        print(f"saturated in every exposure: {light.source['saturated_pixels']} pixels")
+    if args.preview:
+        print(f"preview: {args.preview}")
+    return 0

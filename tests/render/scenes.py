@@ -1,17 +1,18 @@
 """Small synthetic scenes with known answers for the renderer tests.
 
 Assets are built by the real offline pipeline (``prtar.visibility.precompute``: Embree ray
-casting, exact SSDF, PCA) at a low cube resolution. The SG light here is an SG world: its
-environment *is* the SG mixture L*, and Γ_L(p, λ) = Σ_j ∫ G(·; p, λ, 1) L*_j is exact (the SG
-inner product), so a PRT-vs-ground-truth difference is the visibility approximation
-(SSDF + PCA + the great-circle model), not the light fit.
+casting, exact SSDF, PCA) at a low cube resolution. Lights are real ``prtar.lighting.Light``s
+of an SG world: the environment *is* the SG mixture L* (so the diffuse lobes are exact, not
+fitted) and Γ_L comes from the real prefilter of that map; a PRT-vs-ground-truth difference
+is then the visibility approximation (SSDF + PCA + the great-circle model) and the BRDF lobes,
+not the light fit.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from prtar.sg import SGArray, grids, inner_product
+from prtar.sg import SGArray, grids
 
 
 def build_asset(
@@ -58,38 +59,26 @@ def flat_plate(half_size=0.3, count=9, height=1e-3, resolution=16):
     return build_asset(vertices, faces, normals, resolution, floor_extent=1.0, floor_count=4)
 
 
-class SGLight:
-    """An SG world as a Light (the contract's attributes): environment = L* itself."""
+def sg_world(lobes: SGArray, environment_size=(128, 256)):
+    """A real :class:`prtar.lighting.Light` whose environment *is* the SG mixture ``lobes``:
+    L* is known exactly (no fit), the specular levels are the real prefilter of that map."""
+    from prtar.lighting import Light
+    from prtar.lighting.prefilter import SHARPNESS_LEVELS, prefilter
 
-    def __init__(self, lobes: SGArray, environment_size=(128, 256)):
-        self.lobes = lobes
-        dirs = grids.equirect_directions(*environment_size)
-        self.environment = lobes.evaluate(dirs.reshape(-1, 3)).reshape(*environment_size, 3)
-
-    def specular(self, directions, sharpness):
-        """Γ_L(p, λ) = Σ_j ∫ G(·; p, λ, 1) L*_j, exact.  (n, 3), (n,) → (n, 3)"""
-        d = np.asarray(directions, float)[:, None, :]
-        s = np.asarray(sharpness, float)[:, None]
-        lobes = self.lobes
-        return inner_product(
-            d, s, np.ones_like(s), lobes.axes[None], lobes.sharpness[None], lobes.amplitude[None]
-        ).sum(axis=1)
-
-    def irradiance(self, normals):
-        from prtar.lighting.fit import sg_irradiance
-
-        return sg_irradiance(self.lobes, normals)
+    dirs = grids.equirect_directions(*environment_size)
+    env = lobes.evaluate(dirs.reshape(-1, 3)).reshape(*environment_size, 3).astype(np.float32)
+    return Light(lobes, prefilter(env), SHARPNESS_LEVELS.copy(), env, {"input": "sg world"})
 
 
-def constant_light(radiance=1.0) -> SGLight:
+def constant_light(radiance=1.0):
     """L = ``radiance`` everywhere, as one SG of vanishing sharpness (variation < 1e-6)."""
-    return SGLight(SGArray([[0.0, 0.0, 1.0]], [1e-7], [[radiance] * 3]))
+    return sg_world(SGArray([[0.0, 0.0, 1.0]], [1e-7], [[radiance] * 3]))
 
 
-def sun_light(azimuth_deg=0.0, elevation_deg=45.0, sharpness=2000.0, power=3.0) -> SGLight:
+def sun_light(azimuth_deg=0.0, elevation_deg=45.0, sharpness=2000.0, power=3.0):
     """One sharp SG lobe toward (azimuth, elevation); ``power`` = its integral (W/m² at normal
     incidence, roughly), plus nothing else."""
     az, el = np.radians(azimuth_deg), np.radians(elevation_deg)
     axis = [np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)]
     amplitude = power * sharpness / (2 * np.pi)
-    return SGLight(SGArray([axis], [sharpness], [[amplitude] * 3]))
+    return sg_world(SGArray([axis], [sharpness], [[amplitude] * 3]))

@@ -59,7 +59,7 @@ def test_white_furnace_accurate_cosine(plate):
     from prtar.sg import cosine
 
     albedo = np.array([0.8, 0.5, 0.2])
-    light = scenes.SGLight(SGArray([[0.0, 0.0, 1.0]], [0.1], [[1.0, 1.0, 1.0]]))
+    light = scenes.sg_world(SGArray([[0.0, 0.0, 1.0]], [0.1], [[1.0, 1.0, 1.0]]))
     cam = Camera.orbit(20.0, 60.0, 1.2, width=40, height=30)
     out = reference.render(plate, light, _lambert(albedo), cam, cosine="accurate")
     covered = out["alpha"] == 1
@@ -123,7 +123,7 @@ def test_prt_against_ground_truth(sphere):
     lobes = SGArray(
         [[0.5, 0.3, 0.81], [0.0, 0.0, 1.0]], [20.0, 2.0], [[6.0, 5.5, 5.0], [0.3, 0.35, 0.4]]
     )
-    light = scenes.SGLight(lobes)
+    light = scenes.sg_world(lobes)
     material = BlinnPhong(kd=0.7, ks=0.2, exponent=20.0)
     cam = Camera.orbit(30.0, 30.0, 0.8, target=(0.0, 0.0, 0.08), width=36, height=36, fov_deg=35)
     truth = ground_truth.render(sphere, light, material, cam, quadrature=(48, 96))
@@ -182,9 +182,9 @@ def test_placing_the_asset_equals_moving_camera_and_light(sphere):
     lobes = SGArray([[0.6, 0.0, 0.8], [0.0, 0.0, 1.0]], [300.0, 2.0], [[40.0] * 3, [0.3] * 3])
     material = BlinnPhong(kd=0.6, ks=0.3, exponent=30.0)
     cam = Camera.orbit(10.0, 35.0, 0.9, target=(0.05, 0.02, 0.1), width=40, height=30)
-    world = reference.render(placed, scenes.SGLight(lobes), material, cam, terms=True)
+    world = reference.render(placed, scenes.sg_world(lobes), material, cam, terms=True)
     local_cam = Camera(cam.K, cam.world_to_camera @ local_to_world, cam.width, cam.height)
-    local_light = scenes.SGLight(lobes.rotated(local_to_world[:3, :3].T))
+    local_light = scenes.sg_world(lobes.rotated(local_to_world[:3, :3].T))
     local = reference.render(sphere, local_light, material, local_cam, terms=True)
     for key in ("color", "alpha", "floor_ratio"):
         np.testing.assert_allclose(world[key], local[key], atol=2e-3, err_msg=key)

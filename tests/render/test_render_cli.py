@@ -16,14 +16,12 @@ def asset_file(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def light_file(tmp_path_factory):
-    lighting = pytest.importorskip("prtar.lighting")
-    if not hasattr(lighting, "from_environment"):
-        pytest.skip("prtar.lighting has no Light yet")
-    from prtar import data
+    from prtar import data, lighting
+    from prtar.lighting.envmap import downsample_equirect
 
-    path = tmp_path_factory.mktemp("render") / "city.light"
-    env = lighting.read_environment(data.path("city.exr"))
-    lighting.from_environment(env).save(path)
+    path = tmp_path_factory.mktemp("render") / "city.npz"
+    env = downsample_equirect(lighting.read_environment(data.path("city.exr")), 4)  # 64 × 128
+    lighting.from_environment(env, lobes=4).save(path)
     return path
 
 

@@ -84,26 +84,30 @@ def visibility_ssdf(
     """SSDFs of points seen through the occluder: rays here, SSDF kernel in a worker thread.
 
     points, normals : (m, 3) float  →  (m, 6R²) float32 (float16 if big) radians,
-    timings {"rays", "ssdf"} (seconds spent in each; they overlap in wall time)
+    timings {"rays", "ssdf"} (seconds spent in each; they overlap in wall time) and their
+    CPU seconds {"rays_cpu", "ssdf_cpu"} (each stage's own thread: what a loaded machine
+    does not inflate)
     """
     directions = grids.cube_directions(resolution).reshape(-1, 3)
     small = len(points) * len(directions) * 4 <= FLOAT32_LIMIT_BYTES
     out = np.empty((len(points), len(directions)), dtype=np.float32 if small else np.float16)
-    timing = {"rays": 0.0, "ssdf": 0.0}
+    timing = {"rays": 0.0, "ssdf": 0.0, "rays_cpu": 0.0, "ssdf_cpu": 0.0}
 
     def job(vis, start):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.thread_time()
         out[start : start + len(vis)] = ssdf_of(vis, resolution)
         timing["ssdf"] += time.perf_counter() - t
+        timing["ssdf_cpu"] += time.thread_time() - c
         return len(vis)
 
     with ThreadPoolExecutor(max_workers=1) as pool:
         pending = []
         for start in range(0, len(points), chunk):
             stop = min(start + chunk, len(points))
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.thread_time()
             vis = occluder.visible(points[start:stop], directions, normals[start:stop])
             timing["rays"] += time.perf_counter() - t
+            timing["rays_cpu"] += time.thread_time() - c
             pending.append(pool.submit(job, vis, start))
             while len(pending) > 1:  # at most one chunk waits: bounded memory
                 done = pending.pop(0).result()
@@ -157,7 +161,7 @@ def precompute(
         t_floor["wall"] = time.perf_counter() - t
     rays_cast = occluder.rays_cast
 
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.process_time()
     fit = pca_.fit(vertex_ssdf, components, error_target)
     d = 6 * resolution**2
     if p:
@@ -171,7 +175,7 @@ def precompute(
             0.0,
             0.0,
         )
-    t_pca = time.perf_counter() - t
+    t_pca, c_pca = time.perf_counter() - t, time.process_time() - c
 
     info = {
         "source": mesh.source,
@@ -194,6 +198,9 @@ def precompute(
             "ssdf": t_vertex["ssdf"] + t_floor["ssdf"],
             "pca": t_pca,
             "wall": time.perf_counter() - wall,
+            "rays_cpu": t_vertex["rays_cpu"] + t_floor["rays_cpu"],
+            "ssdf_cpu": t_vertex["ssdf_cpu"] + t_floor["ssdf_cpu"],
+            "pca_cpu": c_pca,
         },
         # the same split for the two passes (a pass's wall = its rays + the last SSDF chunk)
         "vertex_timings_s": {**t_vertex, "embree": vertex_embree},

@@ -70,3 +70,15 @@ def test_floor_grid_covers_the_footprint():
     # half-size 2 × 1 m = 2 m: cell centres at ±0.5, ±1.5
     np.testing.assert_allclose(np.unique(points[:, 0]), [-1.5, -0.5, 0.5, 1.5])
     np.testing.assert_allclose(points.reshape(4, 4, 3)[0, :, 1], -1.5)  # row-major over (y, x)
+
+
+def test_float16_storage_for_big_meshes_agrees(sphere, monkeypatch):
+    # reference: the float32 path; float16 keeps angles to ~1e-3 rad
+    import importlib
+
+    module = importlib.import_module("prtar.visibility.precompute")  # not the function
+
+    a = precompute(sphere, resolution=R, components=20, floor_resolution=4, progress=False)
+    monkeypatch.setattr(module, "FLOAT32_LIMIT_BYTES", 0)
+    b = precompute(sphere, resolution=R, components=20, floor_resolution=4, progress=False)
+    assert np.abs(a.ssdf() - b.ssdf()).max() < 5e-3

@@ -14,6 +14,7 @@ import argparse
 import json
 import platform
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -92,7 +93,17 @@ def main(argv=None) -> int:
     p.add_argument("--materials", nargs="*", default=("diffuse", "glossy"))
     p.add_argument("--no-gi", action="store_true")
     p.add_argument("--skip-truth", action="store_true", help="leave the quadrature truth out")
-    p.add_argument("--cache", type=Path, default=ROOT / "benchmarks" / "results" / "cache")
+    p.add_argument(
+        "--cache",
+        type=Path,
+        default=Path(tempfile.gettempdir()) / "prtar_validation_cache",
+        help="assets and Mitsuba renders are kept here between runs",
+    )
+    p.add_argument(
+        "--mitsuba-only",
+        action="store_true",
+        help="only fill the cache with Mitsuba's renders (no table)",
+    )
     p.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "validation.json")
     p.add_argument("--doc", type=Path, default=ROOT / "docs" / "validation.md")
     p.add_argument("--report-dir", type=Path, default=None, help="also write HTML reports here")
@@ -112,7 +123,14 @@ def main(argv=None) -> int:
         asset = _asset(model, args.cache, 0.2)
         camera = compare.default_camera(asset.vertices, args.size)
         for hdri in hdris:
-            light = load_light(hdri)
+            if args.mitsuba_only:
+                from types import SimpleNamespace
+
+                from prtar.lighting.envmap import read_environment
+
+                light = SimpleNamespace(environment=read_environment(data.path(f"{hdri}.exr")))
+            else:
+                light = load_light(hdri)
             for mat_name in args.materials:
                 t0 = time.perf_counter()
                 res = compare.run(
@@ -123,8 +141,9 @@ def main(argv=None) -> int:
                     spp=args.spp,
                     samples=args.samples,
                     gi=not args.no_gi,
-                    methods=methods,
+                    methods=[] if args.mitsuba_only else methods,
                     quadrature=tuple(args.quadrature),
+                    cache=args.cache,
                 )
                 summary = report.summary(res)
                 summary.update(model=model, hdri=hdri, material=mat_name)
@@ -136,6 +155,8 @@ def main(argv=None) -> int:
                     f"errors={res.errors}",
                     file=sys.stderr,
                 )
+    if args.mitsuba_only:
+        return 0
     meta = {
         "command": "benchmarks/validation_table.py " + " ".join(argv or sys.argv[1:]),
         "size": args.size,

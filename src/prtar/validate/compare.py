@@ -86,14 +86,62 @@ def regions_for(camera, vertices, faces, alpha_ref: np.ndarray, half_size: float
     return {"all": obj | floor | (alpha_ref > 0), "object": obj, "floor": floor}
 
 
-def _mitsuba_pair(camera, v, f, n, env, material, spp, depth, variant):
-    half = max(spp // 2, 1)
-    runs = [
-        ms.render(
-            camera, v, f, n, env, material, spp=half, max_depth=depth, seed=s, variant=variant
-        )
-        for s in (0, 1)
-    ]
+def _cache_key(camera, v, f, env, material, spp, depth) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    for a in (v, f, env, camera.K, camera.world_to_camera):
+        h.update(np.ascontiguousarray(a).tobytes())
+    h.update(repr((camera.width, camera.height, spp, depth)).encode())
+    h.update(repr(sorted(ms.bsdf_dict(material).items())).encode())
+    return h.hexdigest()[:24]
+
+
+def _mitsuba_pair(camera, v, f, n, env, material, spp, depth, variant, cache=None):
+    """Two half-spp Mitsuba renders (seeds 0, 1) and their mean; cached as .npz when asked."""
+    from pathlib import Path
+
+    path = None
+    if cache is not None:
+        path = Path(cache) / f"mitsuba_{_cache_key(camera, v, f, env, material, spp, depth)}.npz"
+    runs = []
+    if path is not None and path.is_file():
+        with np.load(path) as z:
+            for s in (0, 1):
+                runs.append(
+                    ms.MitsubaImages(
+                        z[f"composite{s}"],
+                        z[f"background{s}"],
+                        z[f"alpha{s}"],
+                        z[f"floor_ratio{s}"],
+                        str(z["variant"]),
+                        float(z[f"seconds{s}"]),
+                    )
+                )
+    else:
+        half = max(spp // 2, 1)
+        runs = [
+            ms.render(
+                camera, v, f, n, env, material, spp=half, max_depth=depth, seed=s, variant=variant
+            )
+            for s in (0, 1)
+        ]
+        if path is not None:
+            from prtar.fileio import atomic_path
+
+            arrays = {"variant": np.array(runs[0].variant)}
+            for s, r in enumerate(runs):
+                arrays.update(
+                    {
+                        f"composite{s}": r.composite,
+                        f"background{s}": r.background,
+                        f"alpha{s}": r.alpha,
+                        f"floor_ratio{s}": r.floor_ratio,
+                        f"seconds{s}": np.array(r.seconds),
+                    }
+                )
+            with atomic_path(path) as tmp:
+                np.savez_compressed(tmp, **arrays)
     a, b = runs
     mean = ms.MitsubaImages(
         0.5 * (a.composite + b.composite),
@@ -121,6 +169,7 @@ def run(
     quadrature=(64, 128),
     variant: str | None = None,
     progress=None,
+    cache=None,
 ) -> Validation:
     """Render ``asset`` under ``light`` with ``material`` by every method and Mitsuba.
 
@@ -128,6 +177,7 @@ def run(
     Mitsuba and the baselines use);  camera : prtar.render.camera.Camera
     samples : sub-pixel grid per axis for the numpy renderers (s² rays per pixel)
     progress : optional callable(message) between steps
+    cache : a folder to keep Mitsuba's renders in (keyed by every input), or None
     """
     from prtar.render.reference import asset_mesh
 
@@ -141,7 +191,7 @@ def run(
     depths = [("mitsuba direct", ms.DIRECT_DEPTH)] + ([("mitsuba GI", ms.GI_DEPTH)] if gi else [])
     for name, depth in depths:
         say(f"Mitsuba: {name} ({spp} spp)")
-        mean, a, b = _mitsuba_pair(camera, v, f, n, env, material, spp, depth, variant)
+        mean, a, b = _mitsuba_pair(camera, v, f, n, env, material, spp, depth, variant, cache)
         references[name] = mean
         seconds[name] = mean.seconds
         noise[name] = a, b

@@ -1,0 +1,69 @@
+"""``prtar validate`` end to end on a tiny scene, and its one-line errors."""
+
+import json
+
+import numpy as np
+import pytest
+
+from prtar.cli import main
+
+pytest.importorskip("mitsuba", reason="Mitsuba 3 not installed (pip install 'prtar[reference]')")
+
+
+def test_bad_size_is_a_one_line_error(capsys):
+    assert main(["validate", "bunny", "--light", "city", "--size", "4", "-o", "x"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "--size" in err and "\n" not in err
+
+
+def test_missing_scene_is_a_one_line_error(tmp_path, capsys):
+    rc = main(["validate", str(tmp_path / "nope.npz"), "--light", "city", "-o", str(tmp_path)])
+    assert rc == 2
+    assert "no such asset" in capsys.readouterr().err
+
+
+def test_validate_writes_the_report(tmp_path):
+    from prtar.lighting import Light
+    from prtar.lighting.prefilter import SHARPNESS_LEVELS, prefilter
+    from prtar.sg import SGArray, grids
+    from tests.render import scenes
+
+    asset = scenes.sphere_on_floor(radius=0.1, subdivisions=2, resolution=8)
+    asset_path = tmp_path / "sphere.npz"
+    asset.save(asset_path)
+    # An SG world (a soft sun towards +X and up, a dim sky) saved as a light file: the SG fit
+    # of a map is the lighting layer's business and slow; its lobes here are exact.
+    lobes = SGArray([[0.6, 0.0, 0.8], [0.0, 0.0, 1.0]], [60.0, 1.0], [[20.0] * 3, [0.3] * 3])
+    env = lobes.evaluate(grids.equirect_directions(32, 64).reshape(-1, 3)).reshape(32, 64, 3)
+    env = env.astype(np.float32)
+    light_path = tmp_path / "sky.light"
+    Light(lobes, prefilter(env), SHARPNESS_LEVELS.copy(), env, {}).save(light_path)
+    out = tmp_path / "report"
+    rc = main(
+        [
+            "validate",
+            str(asset_path),
+            "--light",
+            str(light_path),
+            "--size",
+            "24",
+            "--spp",
+            "8",
+            "--no-gi",
+            "--skip",
+            "gl",
+            "truth",
+            "-o",
+            str(out),
+        ]
+    )
+    assert rc == 0
+    data = json.loads((out / "metrics.json").read_text())
+    methods = {r["method"] for r in data["metrics"]}
+    assert {
+        "prtar (numpy)",
+        "SH PRT order 3 (Sloan 2002)",
+        "point lights + shadows [13]",
+    } <= methods
+    assert not data["errors"]
+    assert (out / "index.html").is_file() and (out / "mitsuba_direct.png").is_file()

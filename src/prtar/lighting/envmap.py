@@ -244,10 +244,27 @@ def _pad_cube(cube: np.ndarray) -> np.ndarray:
     for face in range(6):
         d = grids._face_directions(face, sc, tc)
         f, s, t = grids.cube_face_coords(d)
-        col = np.clip((s * r).astype(int), 0, r - 1)
-        row = np.clip((t * r).astype(int), 0, r - 1)
-        padded[face] = cube[f, row, col]
+        # bilinear inside the neighbouring face (clamped to its texel centres)
+        x = np.clip(s * r - 0.5, 0.0, r - 1.0)
+        y = np.clip(t * r - 0.5, 0.0, r - 1.0)
+        x0 = np.minimum(np.floor(x).astype(int), r - 2) if r > 1 else np.zeros_like(x, int)
+        y0 = np.minimum(np.floor(y).astype(int), r - 2) if r > 1 else np.zeros_like(y, int)
+        x1, y1 = np.minimum(x0 + 1, r - 1), np.minimum(y0 + 1, r - 1)
+        fx, fy = (x - x0)[..., None], (y - y0)[..., None]
+        padded[face] = (
+            cube[f, y0, x0] * (1 - fx) * (1 - fy)
+            + cube[f, y0, x1] * fx * (1 - fy)
+            + cube[f, y1, x0] * (1 - fx) * fy
+            + cube[f, y1, x1] * fx * fy
+        )
     padded[:, 1:-1, 1:-1] = cube
+    # Three faces meet at a cube corner; its pad texel has no single source. Use the mean of
+    # the three texels around the corner (the face's own and the two edge pads), like
+    # seamless GPU filtering, so lookups near corners stay second-order accurate.
+    for row, col, dr, dc in ((0, 0, 1, 1), (0, -1, 1, -1), (-1, 0, -1, 1), (-1, -1, -1, -1)):
+        padded[:, row, col] = (
+            padded[:, row + dr, col] + padded[:, row, col + dc] + padded[:, row + dr, col + dc]
+        ) / 3.0
     return padded
 
 

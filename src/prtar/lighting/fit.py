@@ -42,12 +42,14 @@ FIT_HEIGHT = 32
 #: Number of normals for the irradiance term of the loss.
 IRRADIANCE_NORMALS = 256
 #: Weight β of the irradiance term against the radiance term.
-IRRADIANCE_WEIGHT = 10.0
+IRRADIANCE_WEIGHT = 30.0
 #: Weight of the irradiance rows in the final amplitude solve.
-POLISH_IRRADIANCE_WEIGHT = 50.0
+POLISH_IRRADIANCE_WEIGHT = 30.0
 #: Sharpness bounds of fitted lobes (the upper one ~ a lobe of 2 fit-grid pixels).
 MIN_SHARPNESS = 0.3
 MAX_SHARPNESS = 150.0
+#: Smallest angle (radians) between greedy initial axes.
+SUPPRESSION_RADIUS = np.radians(20.0)
 #: Iteration caps for a cold fit and a warm start.
 COLD_ITERATIONS = 150
 WARM_ITERATIONS = 25
@@ -175,14 +177,17 @@ def initial_lobes(problem: FitProblem, n: int) -> np.ndarray:
     """Greedy start from the brightest regions of the residual → packed x (7n,)."""
     residual = problem.radiance.copy()
     dirs, wts = problem.directions, problem.weights
+    blocked = np.zeros(len(dirs), dtype=bool)
     x = np.zeros((n, 7))
     for j in range(n):
-        lum = residual.mean(axis=1)
+        lum = np.where(blocked, 0.0, residual.mean(axis=1))
         k = int(np.argmax(lum))
         peak = lum[k]
         if peak <= 0:
-            x[j] = [0.0, 0.0, 1.0, np.log(MIN_SHARPNESS), 0.0, 0.0, 0.0]
-            continue
+            blocked[:] = False  # every direction taken: allow overlapping lobes
+            lum = residual.mean(axis=1)
+            k = int(np.argmax(lum))
+            peak = max(lum[k], 1e-6)
         # Half-maximum region near the peak → λ = 2π ln 2 / Ω (an SG's half-max solid angle).
         near = (dirs @ dirs[k] > 0.5) & (lum > 0.5 * peak)
         omega = float(np.sum(wts[near]))
@@ -193,6 +198,9 @@ def initial_lobes(problem: FitProblem, n: int) -> np.ndarray:
         x[j, 4:] = amp / _power_factor(sharp)[0]
         lobe = np.exp(sharp * (dirs @ dirs[k] - 1.0))[:, None] * amp
         residual = np.maximum(residual - lobe, 0.0)
+        # Non-maximum suppression: the next lobe starts outside this one's core.
+        radius = max(SUPPRESSION_RADIUS, 2.0 / np.sqrt(sharp))
+        blocked |= dirs @ dirs[k] > np.cos(radius)
     return x.reshape(-1)
 
 

@@ -7,6 +7,8 @@ the same asset, light, material and camera; we compare pixels covered by the obj
 llvmpipe), so these tests run; they skip, with the reason, only where no GL context can be made.
 """
 
+import functools
+
 import numpy as np
 import pytest
 
@@ -18,21 +20,28 @@ from prtar.render.gl import layout
 #: Per-pixel GL vs reference, covered pixels: mean abs error / mean colour. Sources of
 #: difference: float32 vs float64 arithmetic, GPU bilinear weights quantised to 8 bits (the
 #: f_h / cosine tables and the cube maps), and GL's implementation-defined cube-corner texels.
-#: Measured ~1e-4 on these scenes.
-REL_MEAN_TOL = 2e-3
-#: ... and the largest single-pixel difference / mean colour (a few seam/corner pixels).
-REL_MAX_TOL = 0.05
+#: Measured ≤ 1.1e-4 on this scene over 4 materials × 2 cosine modes
+#: (benchmarks/accuracy_gl.py, docs/accuracy.md).
+REL_MEAN_TOL = 1e-3
+#: ... and the largest single-pixel difference / mean colour (a few seam/corner pixels;
+#: measured ≤ 9.6e-3).
+REL_MAX_TOL = 0.03
 #: Covered pixels (alpha = 1 in both) whose coverage disagrees: rasteriser tie-breaking on
 #: edges vs Embree's watertight ray test; share of all covered pixels.
 ALPHA_MISMATCH_TOL = 0.01
 #: Floor ratio evaluated per pixel (floor_map=0): max abs difference (measured ~1e-5).
 FLOOR_EXACT_TOL = 1e-3
-#: Floor ratio from the per-light ratio map (floor_map=4): bilinear of the ratio instead of
-#: the ratio of bilinear coefficients; mean / max abs difference over floor pixels.
-FLOOR_MAP_MEAN_TOL = 2e-3
-FLOOR_MAP_MAX_TOL = 0.1
-#: diffuse="vertex" (R_d interpolated from vertices): mean abs error / mean colour.
-VERTEX_REL_MEAN_TOL = 0.03
+#: Floor ratio from the per-light ratio map (floor_map=8): bilinear of the ratio instead of
+#: the ratio of bilinear coefficients; mean / max abs difference over floor pixels, the max
+#: on the sun's sharp shadow edge (measured 1e-4 / 0.037; at floor_map=4: 3e-4 / 0.11).
+FLOOR_MAP_MEAN_TOL = 1e-3
+FLOOR_MAP_MAX_TOL = 0.06
+#: diffuse="vertex" (R_d interpolated from vertices): mean abs error / mean colour
+#: (measured ≤ 3.1e-3).
+VERTEX_REL_MEAN_TOL = 0.01
+#: MSAA (one shading per pixel) vs the reference's mean of 2 × 2 sub-pixel shadings, on
+#: pixels fully covered in both: mean abs error / mean colour.
+MSAA_INSIDE_REL_TOL = 0.02
 #: MSAA 4× vs the reference's 2×2 supersampling: mean coverage over the image (relative).
 COVERAGE_REL_TOL = 0.02
 
@@ -57,7 +66,13 @@ def ctx():
 
 @pytest.fixture(scope="module")
 def scene():
-    """Two spheres on the floor (the small one shadows the big one and the floor), with uvs."""
+    return _scene()
+
+
+@functools.cache
+def _scene():
+    """Two spheres on the floor (the small one shadows the big one and the floor), with uvs;
+    cached so that every test module of the session shares one precompute."""
     import trimesh
 
     from prtar.materials.uv import spherical_uv
@@ -78,13 +93,27 @@ def scene():
 
 @pytest.fixture(scope="module")
 def light():
-    """The real lighting pipeline on the city HDRI (downsampled): SG fit + prefiltered levels."""
-    from prtar import data
-    from prtar.lighting import envmap, fit, prefilter
+    return _light()
 
-    env = envmap.read_environment(data.path("city.exr"))
-    env = envmap.downsample_equirect(env, 4)
-    return _EnvironmentLight(env, fit.fit_sg(env).lobes, prefilter.prefilter(env))
+
+@functools.cache
+def _light():
+    """The city HDRI (downsampled) prefiltered by the real ``prtar.lighting.prefilter`` for the
+    specular term, and a fixed SG mixture (a sun, a sky, a warm bounce) for the diffuse one —
+    chosen, not fitted (the L-BFGS-B fit costs seconds here, and GL vs reference needs the
+    same light in both, not a faithful one)."""
+    from prtar import data
+    from prtar.lighting import envmap, prefilter
+    from prtar.sg import SGArray
+
+    env = envmap.downsample_equirect(envmap.read_environment(data.path("city.exr")), 4)
+    axes = np.array([[0.4, 0.3, 0.87], [0.0, 0.0, 1.0], [-0.6, 0.2, 0.3], [0.1, -0.9, 0.4]])
+    lobes = SGArray(
+        axes / np.linalg.norm(axes, axis=1, keepdims=True),
+        [400.0, 2.0, 6.0, 30.0],
+        [[60.0, 55.0, 45.0], [0.5, 0.6, 0.8], [0.3, 0.2, 0.1], [2.0, 2.0, 2.2]],
+    )
+    return _EnvironmentLight(env, lobes, prefilter.prefilter(env))
 
 
 class _EnvironmentLight:
@@ -178,7 +207,7 @@ def test_fast_paths_stay_close(ctx, scene, light, camera):
     """floor_map (ratio map per light) and diffuse="vertex" against the per-pixel reference."""
     material = _materials()["blinn-phong"]
     ref = reference.render(scene, light, material, camera, samples=1)
-    gl = _render_gl(ctx, scene, light, material, camera, floor_map=4, diffuse="vertex")
+    gl = _render_gl(ctx, scene, light, material, camera, floor_map=8, diffuse="vertex")
     _, rel_mean, _ = _colour_errors(ref, gl)
     assert rel_mean < VERTEX_REL_MEAN_TOL
     floor = (ref["alpha"] == 0) & (gl["alpha"] == 0)
@@ -200,7 +229,7 @@ def test_msaa_coverage(ctx, scene, light, camera):
     inside = (gl["alpha"] == 1) & (ref["alpha"] == 1)
     diff = np.abs(gl["color"] - ref["color"])[inside].mean() / ref["color"][inside].mean()
     # inside, the reference averages 4 sub-pixel shadings, MSAA shades once per pixel
-    assert diff < VERTEX_REL_MEAN_TOL
+    assert diff < MSAA_INSIDE_REL_TOL
 
 
 @pytest.mark.gl

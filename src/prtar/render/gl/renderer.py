@@ -87,7 +87,7 @@ class GLRenderer:
         ctx=None,
         fh_table=None,
         cosine: str | None = None,
-        floor_map: int = 4,
+        floor_map: int = 8,
         diffuse: str = "pixel",
     ):
         if width < 1 or height < 1:
@@ -522,6 +522,40 @@ class GLRenderer:
             "alpha": np.ascontiguousarray(rgba[..., 3]),
             "floor_ratio": np.ascontiguousarray(ratio),
         }
+
+    def display(
+        self, viewport: tuple[int, int, int, int], background=(0.5, 0.5, 0.5), exposure=1.0
+    ):
+        """Draw the last frame's sRGB composite into the bound framebuffer (a window's).
+
+        out = background × floor_ratio × (1 − α) + colour (premultiplied), linear, × exposure,
+        then sRGB-encoded (the rule of ``prtar.render.composite``).
+        viewport : (x, y, width, height) pixels of the target;  background : linear RGB
+        """
+        import moderngl
+
+        if not hasattr(self, "_display_program"):
+            self._display_program = self.ctx.program(
+                vertex_shader=_assemble(_source("fullscreen.vert"), {}, {}),
+                fragment_shader=_assemble(_source("display.frag"), {}, {}),
+            )
+            self._display_vao = self.ctx.vertex_array(self._display_program, [])
+        prog = self._display_program
+        self.ctx.viewport = viewport
+        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
+        self.color_texture.use(0)
+        self.ratio_texture.use(1)
+        prog["color_alpha"].value = 0
+        prog["floor_ratio"].value = 1
+        prog["background"].value = tuple(float(v) for v in background)
+        prog["exposure"].value = float(exposure)
+        self._display_vao.render(moderngl.TRIANGLES, vertices=3)
+
+    @property
+    def software(self) -> bool:
+        """Whether the context is a CPU rasteriser (Mesa llvmpipe/softpipe), not a GPU."""
+        name = self.ctx.info.get("GL_RENDERER", "").lower()
+        return any(k in name for k in ("llvmpipe", "softpipe", "swrast", "software"))
 
     def release(self) -> None:
         for tex in self._textures:

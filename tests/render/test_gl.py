@@ -1,7 +1,8 @@
 """The OpenGL renderer against the numpy reference renderer (the definition) on the same scene.
 
 Scenes are built by the real offline pipeline (``tests/render/scenes.py``: Embree, exact SSDF,
-PCA); the light is the real SG fit and prefiltered levels of a sample HDRI. Both renderers get
+PCA); the light is a ``prtar.lighting.Light`` with the real prefiltered levels of a sample
+HDRI. Both renderers get
 the same asset, light, material and camera; we compare pixels covered by the object in both
 (colour) and floor pixels (shadow ratio). Headless EGL works on this machine and in CI (Mesa
 llvmpipe), so these tests run; they skip, with the reason, only where no GL context can be made.
@@ -103,7 +104,7 @@ def _light():
     chosen, not fitted (the L-BFGS-B fit costs seconds here, and GL vs reference needs the
     same light in both, not a faithful one)."""
     from prtar import data
-    from prtar.lighting import envmap, prefilter
+    from prtar.lighting import Light, envmap, prefilter
     from prtar.sg import SGArray
 
     env = envmap.downsample_equirect(envmap.read_environment(data.path("city.exr")), 4)
@@ -113,27 +114,7 @@ def _light():
         [400.0, 2.0, 6.0, 30.0],
         [[60.0, 55.0, 45.0], [0.5, 0.6, 0.8], [0.3, 0.2, 0.1], [2.0, 2.0, 2.2]],
     )
-    return _EnvironmentLight(env, lobes, prefilter.prefilter(env))
-
-
-class _EnvironmentLight:
-    """The Light contract's attributes, filled by the real ``prtar.lighting`` functions."""
-
-    def __init__(self, environment, lobes, levels):
-        from prtar.lighting import prefilter
-
-        self.environment = environment
-        self.lobes = lobes
-        self.sharpness_levels = prefilter.SHARPNESS_LEVELS
-        self.prefiltered_levels = levels
-        self._padded = prefilter.pad_levels(levels)
-
-    def specular(self, directions, sharpness):
-        from prtar.lighting import prefilter
-
-        return prefilter.specular(
-            self.prefiltered_levels, directions, sharpness, self.sharpness_levels, self._padded
-        )
+    return Light(lobes, prefilter.prefilter(env), environment=env)
 
 
 @pytest.fixture(scope="module")
@@ -238,10 +219,12 @@ def test_update_light_equals_rebuild(ctx, scene, light, camera):
     from prtar.sg import SGArray
 
     material = _materials()["ggx"]
-    other = _EnvironmentLight(
-        light.environment[:, ::-1],
+    from prtar.lighting import Light
+
+    other = Light(
         SGArray(light.lobes.axes * [-1, 1, 1], light.lobes.sharpness, light.lobes.amplitude),
-        [level[::-1] for level in light.prefiltered_levels],
+        [level[::-1].copy() for level in light.prefiltered_levels],
+        environment=light.environment[:, ::-1].copy(),
     )
     renderer = GLRenderer(scene, light, material, *SIZE, samples=0, ctx=ctx)
     first = renderer.render(camera)

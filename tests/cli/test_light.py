@@ -1,0 +1,45 @@
+import numpy as np
+
+from prtar import data
+from prtar.cli import main
+from prtar.lighting import envmap, load
+
+
+def test_light_on_a_sample_map(tmp_path, capsys):
+    out = tmp_path / "city.npz"
+    preview = tmp_path / "city.png"
+    assert (
+        main(["light", str(data.path("city.exr")), "-o", str(out), "--preview", str(preview)]) == 0
+    )
+    text = capsys.readouterr().out
+    assert "8 SG lobes" in text and "SH-L2" in text
+    light = load(out)
+    assert len(light.lobes) == 8
+    # the summary's claim, re-checked from the file: SG beats SH-L2 on irradiance
+    assert light.source["irradiance_error_sg"] <= light.source["irradiance_error_sh2"]
+    import cv2
+
+    assert cv2.imread(str(preview)).shape[1] > 3 * cv2.imread(str(preview)).shape[0]
+
+
+def test_light_on_a_fisheye_frame(tmp_path, capsys):
+    from prtar.lighting import environment_to_fisheye
+
+    env = envmap.resample_equirect(envmap.read_environment(data.path("studio.exr")), 64)
+    frame = tmp_path / "frame.exr"
+    envmap.write_environment(frame, environment_to_fisheye(env, size=(320, 240)))
+    args = ["light", str(frame), "-o", str(tmp_path / "f.npz"), "--fisheye", "--lobes", "5"]
+    assert main([*args, "--rotation", "0", "0", "30", "--floor-albedo", "0.2"]) == 0
+    assert "5 SG lobes" in capsys.readouterr().out
+
+
+def test_light_fails_cleanly(tmp_path, capsys):
+    bad = tmp_path / "bad.exr"
+    bad.write_bytes(data.path("city.exr").read_bytes()[:1000])
+    assert main(["light", str(bad), "-o", str(tmp_path / "x.npz")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()[-1]
+    assert err.startswith("prtar light: error:") and str(bad) in err
+    assert not (tmp_path / "x.npz").exists()
+    nan = tmp_path / "nan.exr"
+    envmap.write_environment(nan, np.full((8, 16, 3), np.nan, np.float32))
+    assert main(["light", str(nan), "-o", str(tmp_path / "x.npz")]) == 2

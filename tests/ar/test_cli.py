@@ -7,25 +7,11 @@ import numpy as np
 import pytest
 
 from prtar.ar import calibration, markers
-from prtar.ar.video import FrameSource, VideoWriter
+from prtar.ar.video import FrameSource
 from prtar.cli import main
 
 # mp4v compression moves corners a little: pose from the video vs. truth (measured ~2 mm).
 MAX_VIDEO_TRANSLATION_MM = 10.0
-
-
-@pytest.fixture(scope="module")
-def sequence_video(sequence, tmp_path_factory):
-    d = tmp_path_factory.mktemp("video")
-    path = d / "seq.mp4"
-    with VideoWriter(path, 30.0, sequence.size) as w:
-        for f in sequence.frames:
-            w.write(f)
-    calib = d / "calib.yaml"
-    calibration.save(
-        calib, calibration.Calibration(sequence.camera_matrix, np.zeros(5), sequence.size)
-    )
-    return path, calib
 
 
 def test_board_and_marker_print_files_are_detectable(tmp_path):

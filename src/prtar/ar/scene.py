@@ -29,7 +29,7 @@ from prtar.ar.markers import DEFAULT_REFINEMENT, REFINEMENTS, MarkerTarget
 from prtar.ar.pose import HOLD_FRAMES
 from prtar.errors import PrtarError
 
-LIGHT_KINDS = ("environment", "image", "bracketed", "video", "camera")
+LIGHT_KINDS = ("environment", "image", "bracketed", "video", "camera", "light")
 #: Largest departure (metres, radians) of M_wm · M_lw from a floor-preserving transform.
 FLOOR_TOLERANCE = 1e-6
 
@@ -75,6 +75,7 @@ path = "bunny.prtar"     # from `prtar precompute`
 #     | image (one fisheye photo) | bracketed (fisheye photos at several exposures, merged
 #       to radiance with Debevec's method) | video (a fisheye video, the light follows it)
 #     | camera (a live fisheye camera device)
+#     | light (a saved prtar light file, already in the marker frame; no fit at start-up)
 kind = "image"
 path = "fisheye.jpg"
 # images = ["fisheye_1-250.jpg", "fisheye_1-60.jpg", "fisheye_1-15.jpg"]   # bracketed
@@ -246,7 +247,7 @@ def _light(d: dict, base: Path, path) -> LightSource:
     fov = float(src.lens["fov_deg"])
     if not 0 < fov <= 360 or not math.isfinite(fov):
         raise PrtarError("[light.lens] fov_deg must be in (0, 360]", path)
-    if kind in ("environment", "image", "video"):
+    if kind in ("environment", "image", "video", "light"):
         if "path" not in d:
             raise PrtarError(f"[light] kind = {kind!r} needs a path", path)
         src.path = _resolve(base, d["path"], "[light] path", path)

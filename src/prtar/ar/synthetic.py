@@ -62,24 +62,8 @@ def load_environment(name_or_path: str = "city") -> np.ndarray:
     from prtar import data
 
     path = data.path(f"{name_or_path}.exr") if name_or_path in data.HDRIS else name_or_path
-    try:
-        from prtar.lighting import read_environment  # the lighting layer's reader, if present
-    except ImportError:
-        import OpenEXR
+    from prtar.lighting.envmap import read_environment
 
-        from prtar.errors import PrtarError
-
-        try:
-            with OpenEXR.File(str(path)) as f:
-                channels = f.channels()
-                rgb = (
-                    channels["RGB"].pixels
-                    if "RGB" in channels
-                    else np.stack([channels[c].pixels for c in "RGB"], axis=-1)
-                )
-        except Exception as exc:  # OpenEXR raises plain exceptions on bad files
-            raise PrtarError(f"cannot read environment map: {exc}", path) from None
-        return np.ascontiguousarray(rgb, dtype=np.float32)
     return np.asarray(read_environment(path), dtype=np.float32)
 
 

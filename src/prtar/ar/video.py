@@ -212,3 +212,174 @@ def track_records(source: FrameSource, make_tracker, progress=None) -> list[dict
             source.name,
         )
     return records
+
+
+def load_material(scene, asset):
+    """The asset's glTF material with the scene's ``[material]`` overrides applied.
+
+    Keys: base_color [r, g, b] (linear), roughness, metallic — glTF metallic-roughness factors.
+    """
+    from prtar.materials import from_gltf
+
+    material = dict(asset.material or {})
+    pbr = dict(material.get("pbrMetallicRoughness", material))
+    over = dict(scene.material)
+    known = {
+        "base_color": "baseColorFactor",
+        "roughness": "roughnessFactor",
+        "metallic": "metallicFactor",
+    }
+    unknown = sorted(set(over) - set(known))
+    if unknown:
+        raise PrtarError(f"[material] unknown key(s) {unknown}; known: {sorted(known)}", scene.path)
+    for key, gltf in known.items():
+        if key in over:
+            value = over[key]
+            if key == "base_color":
+                value = [float(v) for v in value] + [1.0] * (4 - len(value))
+            pbr[gltf] = value
+    material = {k: v for k, v in material.items() if k not in known.values()}
+    material["pbrMetallicRoughness"] = pbr
+    return from_gltf(material, asset.textures)
+
+
+def run_ar(
+    scene,
+    video,
+    output,
+    fisheye: str | None = None,
+    poses_path=None,
+    renderer: str = "auto",
+    progress=None,
+    on_frame=None,
+) -> dict:
+    """``prtar ar``: track the marker in ``video``, draw the asset lit by the scene's light,
+    write the composite video to ``output`` (atomically). Returns a summary dict (counts,
+    timings, and under "light" the last Light used).
+
+    progress : optional callable(done, total);  on_frame : optional callable(index, input
+    rgb, composite rgb, status) — e.g. to keep stills
+    """
+    import time
+
+    from prtar import visibility
+    from prtar.ar import calibration
+    from prtar.ar.compose import Compositor
+    from prtar.ar.lightsource import build_light
+    from prtar.ar.pose import MarkerTracker
+
+    if scene.calibration is None:
+        raise PrtarError("[camera] calibration is not set", scene.path)
+    if scene.asset is None:
+        raise PrtarError("[asset] path is not set", scene.path)
+    calib = calibration.load(scene.calibration)
+    asset = visibility.load(scene.asset)
+    material = load_material(scene, asset)
+    source = FrameSource(video)
+    start = time.perf_counter()
+    light, feed = build_light(scene, fisheye)
+    light_s = time.perf_counter() - start
+    compositor = tracker = None
+    records, counts = [], {"tracked": 0, "held": 0, "lost": 0}
+    render_s = 0.0
+    size = None
+    try:
+        with _LazyWriter(output, source.fps) as writer:
+            for i, t, rgb in source:
+                if tracker is None:
+                    size = (rgb.shape[1], rgb.shape[0])
+                    c = calib.scaled_to(*size)
+                    tracker = MarkerTracker(
+                        scene.target,
+                        c.camera_matrix,
+                        c.distortion,
+                        scene.refinement,
+                        scene.hold_frames,
+                    )
+                r = tracker.update(rgb, t)
+                if compositor is None and r.marker_to_camera is not None:
+                    # made at the first pose: no GL start-up for a video without the marker
+                    compositor = Compositor(
+                        asset,
+                        material,
+                        light,
+                        size[0],
+                        size[1],
+                        c.camera_matrix,
+                        scene.exposure,
+                        renderer,
+                    )
+                if feed is not None:
+                    new = feed.step()
+                    if new is not None:
+                        light = new
+                        if compositor is not None:
+                            compositor.update_light(new)
+                counts[r.status] += 1
+                pose = (
+                    None
+                    if r.marker_to_camera is None
+                    else scene.local_to_camera(r.marker_to_camera)
+                )
+                t0 = time.perf_counter()
+                out = rgb if compositor is None else compositor.frame(rgb, pose)
+                render_s += time.perf_counter() - t0
+                writer.write(out)
+                if on_frame is not None:
+                    on_frame(i, rgb, out, r.status)
+                records.append(
+                    {
+                        "frame": i,
+                        "time_s": round(float(t), 6),
+                        "status": r.status,
+                        "marker_to_camera": None
+                        if r.marker_to_camera is None
+                        else r.marker_to_camera.round(7).tolist(),
+                        "reprojection_error_px": None
+                        if r.status != "tracked"
+                        else round(float(r.reprojection_error), 5),
+                    }
+                )
+                if progress is not None:
+                    progress(i + 1, len(source))
+            if counts["tracked"] == 0:
+                raise PrtarError(
+                    f"marker {scene.target.spec()} not found in any of {len(records)} frame(s)",
+                    source.name,
+                )
+    finally:
+        if compositor is not None:
+            compositor.release()
+        source.close()
+    if poses_path is not None:
+        write_json(poses_path, records)
+    return {
+        "frames": len(records),
+        **counts,
+        "renderer": None if compositor is None else compositor.name,
+        "why_not_gl": None if compositor is None else compositor.why_not_gl,
+        "light_seconds": round(light_s, 3),
+        "light": light,
+        "render_seconds_per_frame": round(render_s / max(len(records), 1), 4),
+        "size": size,
+    }
+
+
+class _LazyWriter:
+    """A :class:`VideoWriter` opened at the first frame (when the size is known)."""
+
+    def __init__(self, path, fps):
+        self.path, self.fps, self._w = path, fps, None
+
+    def __enter__(self):
+        return self
+
+    def write(self, rgb):
+        if self._w is None:
+            self._w = VideoWriter(self.path, self.fps, (rgb.shape[1], rgb.shape[0])).__enter__()
+        self._w.write(rgb)
+
+    def __exit__(self, *exc):
+        if self._w is not None:
+            return self._w.__exit__(*exc)
+        return False

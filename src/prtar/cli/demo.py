@@ -1,0 +1,26 @@
+"""``prtar demo``: the whole pipeline from the embedded data, with an HTML report."""
+
+from __future__ import annotations
+
+from prtar.cli._common import add_command
+
+
+def register(sub) -> None:
+    p = add_command(
+        sub,
+        "demo",
+        "run the whole pipeline on the embedded sample data and write an HTML report",
+        "Precompute the bunny, light it from a synthetic fisheye view of a sample HDRI, "
+        "composite it into a synthetic marker video, and write the video, stills and "
+        "report.html (opens offline).",
+    )
+    p.add_argument("-o", "--output", default="demo_out", help="output folder")
+    p.add_argument("--short", action="store_true", help="a short sequence (for a quick check)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from prtar.ar import demo
+
+    demo.run(args.output, frames=(16, 6, 10) if args.short else None)
+    return 0

@@ -1,0 +1,153 @@
+"""``prtar ar`` end to end: a real video in, tracking, the real renderer, a video out."""
+
+import json
+
+import cv2
+import numpy as np
+import pytest
+
+from prtar.ar import compose, scene
+from prtar.ar.video import FrameSource, VideoWriter, run_ar
+from prtar.cli import main
+from prtar.errors import PrtarError
+
+SPHERE_RADIUS = 0.04
+# mp4v round trip of an unchanged frame: mean |difference| in 8-bit levels (measured ~1).
+MAX_CODEC_LEVELS = 4.0
+# the sphere's centre pixel must change by at least this much where it is drawn
+MIN_DRAWN_LEVELS = 30.0
+
+
+@pytest.fixture(scope="module")
+def ar_inputs(sequence, sequence_video, tmp_path_factory):
+    """A sphere asset (real precompute, low resolution), a small sky map, a scene file and
+    a short clip: 6 tracked frames then the pan where the marker is lost."""
+    import trimesh
+
+    from prtar.lighting.envmap import write_environment
+    from prtar.sg import grids
+    from prtar.visibility import Mesh, precompute
+
+    d = tmp_path_factory.mktemp("ar")
+    ico = trimesh.creation.icosphere(subdivisions=2, radius=SPHERE_RADIUS)
+    mesh = Mesh(
+        np.asarray(ico.vertices) + [0, 0, SPHERE_RADIUS],
+        np.asarray(ico.faces),
+        np.asarray(ico.vertices) / SPHERE_RADIUS,
+    )
+    precompute(mesh, resolution=8, floor_extent=0.3, floor_resolution=8, progress=False).save(
+        d / "sphere.prtar"
+    )
+    dirs = grids.equirect_directions(32, 64)
+    sky = (
+        0.5
+        + 0.5 * np.maximum(dirs[..., 2:], 0)
+        + 20.0 * (dirs @ [0.3, 0.2, 0.93] > 0.97)[..., None]
+    )
+    write_environment(d / "sky.exr", np.repeat(sky, 3, axis=2).astype(np.float32))
+    _, calib = sequence_video
+    (d / "scene.toml").write_text(f"""
+[marker]
+dictionary = "4x4_50"
+id = 0
+size = 0.15
+[camera]
+calibration = "{calib}"
+exposure = {sequence.exposure}
+[asset]
+path = "sphere.prtar"
+[light]
+kind = "environment"
+path = "sky.exr"
+lobes = 3
+""")
+    lost = np.flatnonzero(~sequence.marker_visible)
+    keep = list(range(3)) + list(range(lost[0] - 1, lost[0] + 7))
+    clip = d / "clip.mp4"
+    with VideoWriter(clip, 30.0, sequence.size) as w:
+        for i in keep:
+            w.write(sequence.frames[i])
+    short = d / "short.mp4"
+    with VideoWriter(short, 30.0, sequence.size) as w:
+        w.write(sequence.frames[0])
+    (d / "scene_light.toml").write_text(
+        (d / "scene.toml")
+        .read_text()
+        .replace('"environment"', '"light"')
+        .replace("sky.exr", "sky.light")
+    )
+    return d, clip, keep, short
+
+
+def _read(path):
+    return [rgb for _, _, rgb in FrameSource(path)]
+
+
+def test_ar_draws_the_object_where_the_marker_is(sequence, ar_inputs):
+    d, clip, keep, _ = ar_inputs
+    out, poses = d / "out.mp4", d / "poses.json"
+    summary = run_ar(scene.load(d / "scene.toml"), clip, out, poses_path=poses)
+    summary["light"].save(d / "sky.light")  # for the command tests: no second fit
+    assert summary["frames"] == len(keep)
+    before, after = _read(clip), _read(out)
+    assert len(after) == len(keep)
+    records = json.loads(poses.read_text())
+    k = sequence.camera_matrix
+    for rec, i, a, b in zip(records, keep, before, after, strict=True):
+        diff = np.abs(a.astype(float) - b.astype(float))
+        if rec["status"] == "lost":
+            assert diff.mean() < MAX_CODEC_LEVELS  # nothing drawn
+            continue
+        if rec["status"] == "held":  # drawn at the last pose: somewhere, not at the truth
+            assert diff.max() > MIN_DRAWN_LEVELS
+            continue
+        # reference: the sphere's centre projected with the TRUE pose
+        truth = sequence.marker_to_camera[i]
+        c = truth[:3, :3] @ [0, 0, SPHERE_RADIUS] + truth[:3, 3]
+        u, v = (k @ c)[:2] / c[2]
+        patch = diff[int(v) - 2 : int(v) + 3, int(u) - 2 : int(u) + 3]
+        assert patch.mean() > MIN_DRAWN_LEVELS, (i, rec["status"])
+    statuses = [r["status"] for r in records]
+    assert statuses[:4] == ["tracked"] * 4 and "held" in statuses and "lost" in statuses
+
+
+def test_ar_command_and_clean_failures(ar_inputs, tmp_path, capsys):
+    d, _, _, short = ar_inputs
+    out = tmp_path / "o.mp4"
+    assert (
+        main(["ar", "--scene", str(d / "scene.toml"), "--video", str(short), "-o", str(out)]) == 0
+    )
+    assert "frames" in capsys.readouterr().out and out.is_file()
+    blank = tmp_path / "blank.mp4"
+    with VideoWriter(blank, 30.0, (320, 240)) as w:
+        for _ in range(3):
+            w.write(np.full((240, 320, 3), 90, np.uint8))
+    none = tmp_path / "none.mp4"
+    cases = [
+        (blank, "not found in any of 3 frame"),
+        (tmp_path / "missing.mp4", "file not found"),
+    ]
+    for video, message in cases:
+        assert (
+            main(["ar", "--scene", str(d / "scene.toml"), "--video", str(video), "-o", str(none)])
+            == 2
+        )
+        err = capsys.readouterr().err
+        assert message in err and err.count("\n") == 1, err
+        assert not none.exists()  # nothing half-written
+
+
+def test_compositor_leaves_frames_without_a_pose_alone():
+    rgb = np.random.default_rng(0).integers(0, 256, (4, 5, 3)).astype(np.uint8)
+    c = compose.Compositor.__new__(compose.Compositor)  # no renderer needed for this path
+    assert c.frame(rgb, None) is rgb
+    np.testing.assert_array_equal(compose.linear_to_srgb8(compose.srgb8_to_linear(rgb)), rgb)
+
+
+def test_scene_without_calibration_or_asset_is_refused(tmp_path, ar_inputs):
+    _, clip, _, _ = ar_inputs
+    p = tmp_path / "s.toml"
+    p.write_text("[light]\nkind = 'environment'\npath = 'x.exr'\n")
+    with pytest.raises(PrtarError, match="calibration"):
+        run_ar(scene.load(p), clip, tmp_path / "o.mp4")
+    _ = cv2  # OpenCV reads/writes every video here

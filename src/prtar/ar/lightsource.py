@@ -1,9 +1,9 @@
 """The scene's light source → a ``prtar.lighting.Light`` in the asset's local frame.
 
 Kinds (``prtar.ar.scene.LIGHT_KINDS``): an equirectangular map in the marker frame; one
-fisheye image; bracketed fisheye images merged to radiance (``cv2.createCalibrateDebevec``
-+ ``cv2.createMergeDebevec``; never ``MergeMertens``, which is exposure fusion, not
-radiance — SPEC §6); a fisheye video or camera, whose light follows the frames with a
+fisheye image; bracketed fisheye images merged to radiance (Debevec, in
+``prtar.lighting.hdr``; never ``MergeMertens``, which is exposure fusion, not radiance —
+SPEC §6); a saved light file; a fisheye video or camera, whose light follows the frames with a
 warm-started SG fit (``LightFeed``).
 
 Fisheye pixels are mapped to directions by the lens in the scene's ``[light.lens]``
@@ -21,8 +21,6 @@ from prtar.errors import PrtarError
 
 #: Albedo assumed for the floor when filling the directions the upward fisheye cannot see.
 FLOOR_FILL_ALBEDO = 0.3
-#: 8-bit value from which a pixel counts as saturated in an exposure.
-SATURATED = 250
 
 
 def rotate_environment(env: np.ndarray, rotation: np.ndarray) -> np.ndarray:
@@ -69,31 +67,29 @@ def read_fisheye(path: Path) -> np.ndarray:
 
 
 def merge_bracketed(paths: list[Path], exposure_times: list[float]) -> np.ndarray:
-    """Radiance (relative, linear) from bracketed 8-bit exposures (Debevec).
+    """Radiance (relative, linear) from bracketed 8-bit exposures (Debevec merge of
+    ``prtar.lighting.hdr``). Pixels saturated in every exposure (a lamp, the sun) have only
+    a lower bound: they are reported on stderr and kept at the merge's value."""
+    import sys
 
-    Pixels saturated in every exposure (a lamp, the sun) cannot be measured: they are
-    reported and set to the brightest exposure-corrected estimate available.
-    """
     import cv2
+
+    from prtar.lighting.hdr import merge_exposures
 
     images = []
     for p in paths:
         img = cv2.imread(str(p), cv2.IMREAD_COLOR)
         if img is None:
             raise PrtarError("cannot read image", p)
-        images.append(img)
-    if len({im.shape for im in images}) != 1:
-        raise PrtarError("bracketed images differ in size", paths[0])
-    times = np.asarray(exposure_times, np.float32)
-    response = cv2.createCalibrateDebevec().process(images, times)
-    hdr = cv2.createMergeDebevec().process(images, times, response)
-    shortest = images[int(np.argmin(times))]
-    saturated = np.all(shortest >= SATURATED, axis=2)
+        images.append(cv2.cvtColor(img, cv2.COLOR_BGR2RGB))
+    radiance, saturated = merge_exposures(images, exposure_times)
     if saturated.any():
-        # Flag it: the merge cannot know how bright these are. Keep them at the brightest
-        # measurable value rather than an arbitrary extrapolation.
-        hdr[saturated] = np.max(hdr[~saturated], axis=0) if (~saturated).any() else 1.0
-    return cv2.cvtColor(hdr, cv2.COLOR_BGR2RGB).astype(np.float32)
+        print(
+            f"prtar: warning: {int(saturated.sum())} fisheye pixels are saturated in every "
+            "exposure (their radiance is a lower bound); add a shorter exposure",
+            file=sys.stderr,
+        )
+    return radiance
 
 
 def initial_environment(scene, fisheye: str | None = None) -> tuple[np.ndarray, object]:

@@ -162,11 +162,18 @@ def downsample_equirect(env: np.ndarray, factor: int) -> np.ndarray:
     h, w = env.shape[:2]
     if h % f or w % f:
         raise ValueError(f"equirect {h}×{w} is not divisible by {f}")
+    import cv2
+
     weights = grids.equirect_solid_angles(h, 1)[:, 0].astype(np.float32)  # (H,)
-    blocks = env.reshape(h // f, f, w // f, f, -1)
-    wb = weights.reshape(h // f, f)[:, :, None, None, None]
-    norm = weights.reshape(h // f, f).sum(axis=1)[:, None, None] * f
-    return ((blocks * wb).sum(axis=(1, 3)) / norm).astype(np.float32)
+    weighted = env * weights.reshape(h, 1, *([1] * (env.ndim - 2)))
+    # INTER_AREA with an integer factor is the exact block mean
+    mean = cv2.resize(weighted, (w // f, h // f), interpolation=cv2.INTER_AREA)
+    norm = weights.reshape(h // f, f).mean(axis=1)
+    return (
+        (mean.reshape(h // f, w // f, -1) / norm[:, None, None])
+        .reshape((h // f, w // f) + env.shape[2:])
+        .astype(np.float32)
+    )
 
 
 def _pad_equirect(env: np.ndarray) -> np.ndarray:

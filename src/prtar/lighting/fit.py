@@ -29,6 +29,7 @@ operator the renderer uses, not only for the grid quadrature.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import fmin_l_bfgs_b, nnls
@@ -115,19 +116,32 @@ class FitProblem:
     scale: float  # radiance was divided by this (mean radiance) for conditioning
 
 
+@lru_cache(maxsize=4)
+def _fit_geometry(h: int, w: int):
+    """Directions, solid angles, normals and the cosine matrix of a fit grid (cached)."""
+    dirs = grids.equirect_directions(h, w).reshape(-1, 3)
+    wts = grids.equirect_solid_angles(h, w).reshape(-1)
+    normals = fibonacci_directions(IRRADIANCE_NORMALS)
+    cosine = np.maximum(normals @ dirs.T, 0.0) * wts[None, :]
+    return dirs, wts, normals, cosine
+
+
 def prepare(env: np.ndarray, fit_height: int = FIT_HEIGHT) -> FitProblem:
     """Downsample ``env (H, W, 3)`` to the fit grid and build the loss matrices."""
     env = np.asarray(env, dtype=np.float32)
-    while env.shape[0] > fit_height and env.shape[0] % 2 == 0 and env.shape[1] % 2 == 0:
-        env = downsample_equirect(env, 2)
+    factor = 1
+    while (
+        env.shape[0] // factor > fit_height
+        and env.shape[0] % (2 * factor) == 0
+        and env.shape[1] % (2 * factor) == 0
+    ):
+        factor *= 2
+    env = downsample_equirect(env, factor)  # one pass
     h, w = env.shape[:2]
-    dirs = grids.equirect_directions(h, w).reshape(-1, 3)
-    wts = grids.equirect_solid_angles(h, w).reshape(-1)
+    dirs, wts, normals, cosine = _fit_geometry(h, w)
     radiance = env.reshape(-1, 3).astype(float)
     scale = float(np.sum(radiance * wts[:, None]) / (4 * np.pi * 3)) or 1.0
     radiance = radiance / scale
-    normals = fibonacci_directions(IRRADIANCE_NORMALS)
-    cosine = np.maximum(normals @ dirs.T, 0.0) * wts[None, :]
     return FitProblem(dirs, wts, radiance, normals, cosine, cosine @ radiance, scale)
 
 

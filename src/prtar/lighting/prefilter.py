@@ -71,7 +71,7 @@ def _kernel_spectra(
     """Fourier coefficients of k_ij for target rows i (of ``height``) and the source rows j
     (of ``source_height``) in the band around each, weighted by w_j.
 
-    returns : spectra (H, B, W/2 + 1) float32 (zero where j is off the band or grid),
+    returns : spectra (H, B, W/2 + 1) float64 (zero where j is off the band or grid),
               rows (H, B) int (source row j), phase (W/2 + 1,) complex (half-pixel shift
               between the source and target azimuth grids)
     """
@@ -82,12 +82,19 @@ def _kernel_spectra(
     # |θ_j − θ_i| ≤ Δ is necessary for the kernel to reach KERNEL_CUTOFF anywhere on a row.
     one_minus_cos = -np.log(KERNEL_CUTOFF) / sharpness
     delta = np.pi if one_minus_cos >= 2.0 else float(np.arccos(1.0 - one_minus_cos))
-    first = np.searchsorted(theta_s, theta_t - delta - 1e-12)
-    last = np.searchsorted(theta_s, theta_t + delta + 1e-12)
-    band = int(np.max(last - first))
-    rows = first[:, None] + np.arange(band)[None, :]
-    valid = rows < last[:, None]
-    rows = np.minimum(rows, hs - 1)
+    if h == hs:
+        # Same grid: row j = i + b − b0, so band b is the source shifted by b − b0 (a slice).
+        b0 = min(hs - 1, int(np.ceil(delta / (np.pi / hs))))
+        rows = np.arange(h)[:, None] + np.arange(-b0, b0 + 1)[None, :]
+        valid = (rows >= 0) & (rows < hs)
+        rows = np.clip(rows, 0, hs - 1)
+    else:
+        first = np.searchsorted(theta_s, theta_t - delta - 1e-12)
+        last = np.searchsorted(theta_s, theta_t + delta + 1e-12)
+        band = int(np.max(last - first))
+        rows = first[:, None] + np.arange(band)[None, :]
+        valid = rows < last[:, None]
+        rows = np.minimum(rows, hs - 1)
     ti, tj = theta_t[:, None], theta_s[rows]
     psi = 2.0 * np.pi * np.arange(ws) / ws  # azimuth differences on the source grid
     exponent = sharpness * (
@@ -104,7 +111,7 @@ def _kernel_spectra(
     f = np.arange(w // 2 + 1)
     # Source columns sit at φ_m = 2π(m + ½)/Ws, target columns at 2π(n + ½)/W.
     phase = np.exp(1j * np.pi * f * (1.0 / w - 1.0 / ws)) * (w / ws)
-    return spectra.astype(np.float32), rows, phase
+    return spectra, rows, phase
 
 
 @lru_cache(maxsize=8)
@@ -114,8 +121,30 @@ def _dense_spectra(sharpness: float, height: int, source_height: int) -> np.ndar
     h, _, nf = spectra.shape
     dense = np.zeros((nf, h, source_height), dtype=np.float32)
     target = np.broadcast_to(np.arange(h)[:, None], rows.shape)
-    np.add.at(dense, (slice(None), target, rows), np.moveaxis(spectra, 2, 0))
+    np.add.at(dense, (slice(None), target, rows), np.moveaxis(spectra, 2, 0).astype(np.float32))
     return dense
+
+
+#: Target rows per block of the block-banded product (sharp levels).
+BLOCK_ROWS = 16
+
+
+@lru_cache(maxsize=8)
+def _block_spectra(sharpness: float, height: int) -> tuple[np.ndarray, int]:
+    """Same-grid band spectra as dense blocks (k, nf, T, T + 2 b0) float64 (cached), b0."""
+    spectra, _, _ = _kernel_spectra(sharpness, height, height)
+    h, band, nf = spectra.shape
+    b0 = band // 2
+    t = min(BLOCK_ROWS, h)
+    k = -(-h // t)
+    blocks = np.zeros((k, nf, t, t + 2 * b0))
+    padded = np.zeros((k * t, band, nf))
+    padded[:h] = spectra
+    local = np.arange(t)[:, None]
+    cols = local + np.arange(band)[None, :]  # window column of (target t, band b)
+    for i in range(k):
+        blocks[i][:, local, cols] = padded[i * t : (i + 1) * t].transpose(2, 0, 1)
+    return blocks, b0
 
 
 def _source_spectrum(env: np.ndarray) -> np.ndarray:
@@ -151,6 +180,19 @@ def prefilter_level(
         pairs = np.ascontiguousarray(np.moveaxis(source, 1, 0), dtype=np.complex64)
         pairs = pairs.view(np.float32)  # (nf, Hs, 6): re/im interleaved
         acc = np.moveaxis(np.matmul(dense, pairs).view(np.complex64), 0, 1)  # (H, nf, 3)
+    elif h == hs:
+        # Same grid, narrow band: block-banded matmuls. Target rows in blocks of BLOCK_ROWS
+        # read a window of BLOCK_ROWS + 2 b0 source rows (zero-padded at the poles); complex
+        # values travel as interleaved float64 pairs (float64: see _source_spectrum).
+        blocks, b0 = _block_spectra(float(sharpness), h)  # (k, nf, T, T + 2 b0)
+        k, _, t, width = blocks.shape
+        pairs = np.zeros((k * t + 2 * b0, nf, 6))
+        pairs[b0 : b0 + hs] = np.ascontiguousarray(source).view(np.float64)
+        start = np.arange(k)[:, None] * t + np.arange(width)[None, :]  # (k, width)
+        windows = pairs[start].transpose(0, 2, 1, 3)  # (k, nf, width, 6)
+        acc = np.matmul(blocks, windows)  # (k, nf, T, 6)
+        acc = np.ascontiguousarray(acc.transpose(0, 2, 1, 3)).reshape(k * t, nf, 6)[:h]
+        acc = acc.view(complex)
     else:
         acc = np.zeros((h, nf, 3), dtype=complex)
         for b in range(spectra.shape[1]):

@@ -51,6 +51,38 @@ def light_of(name: str):
     return lighting.from_environment(lighting.read_environment(data.path(f"{name}.exr")))
 
 
+def sg_world_of(light, height: int):
+    """The same light with its environment replaced by the fitted SG mixture L* itself: a
+    ground truth against it has no light-fit error, only the visibility model's."""
+    from prtar.lighting import Light
+    from prtar.lighting.prefilter import SHARPNESS_LEVELS, prefilter
+    from prtar.sg import grids
+
+    dirs = grids.equirect_directions(height, 2 * height).reshape(-1, 3)
+    env = light.lobes.evaluate(dirs).reshape(height, 2 * height, 3).astype(np.float32)
+    return Light(light.lobes, prefilter(env), SHARPNESS_LEVELS.copy(), env)
+
+
+def print_table(rows) -> None:
+    """The markdown table of docs/accuracy.md from the result rows."""
+
+    def cell(r, key):
+        if key not in r:
+            return "—"
+        return f"{r[key]['psnr_db']:.1f} dB / {r[key]['max_error']:.3g}"
+
+    print(
+        "| HDRI | material | cosine | truth | diffuse PSNR / max | specular PSNR / max "
+        "| colour PSNR / max | floor ratio PSNR / max |"
+    )
+    print("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        cells = " | ".join(cell(r, k) for k in ("diffuse", "specular", "color", "floor_ratio"))
+        print(
+            f"| {r['hdri']} | {r['material']} | {r['cosine']} | {r.get('truth', 'map')} | {cells} |"
+        )
+
+
 def main(argv=None) -> int:
     from prtar.materials import from_spec
     from prtar.render import ground_truth, reference
@@ -65,7 +97,11 @@ def main(argv=None) -> int:
     p.add_argument("--cache", default=tempfile.gettempdir(), help="folder for the bunny asset")
     p.add_argument("--hdri", nargs="*", default=["city", "studio", "sunset"])
     p.add_argument("-o", "--output", default=str(HERE / "results" / "render_accuracy.json"))
+    p.add_argument("--table", action="store_true", help="only print the table of --output")
     args = p.parse_args(argv)
+    if args.table:
+        print_table(json.loads(Path(args.output).read_text())["rows"])
+        return 0
 
     asset = bunny_asset(args.resolution, Path(args.cache))
     camera = Camera.orbit(
@@ -91,6 +127,7 @@ def main(argv=None) -> int:
                     "hdri": hdri,
                     "material": label,
                     "cosine": cosine,
+                    "truth": "map",
                     "seconds_prt": t_prt,
                     "seconds_truth": t_truth,
                 }
@@ -103,6 +140,29 @@ def main(argv=None) -> int:
                         "max_error": err,
                         "peak": float(truth[term][on_object].max()),
                     }
+                psnr, err = ground_truth.psnr(prt["floor_ratio"], truth["floor_ratio"], on_floor)
+                row["floor_ratio"] = {"psnr_db": psnr, "max_error": err}
+                rows.append(row)
+                print(json.dumps(row), file=sys.stderr, flush=True)
+            if label == "diffuse":
+                # against the SG world: the visibility model's error alone
+                world = sg_world_of(light, 2 * args.quadrature)
+                truth = ground_truth.render(
+                    asset,
+                    world,
+                    material,
+                    camera,
+                    quadrature=(args.quadrature, 2 * args.quadrature),
+                )
+                prt = reference.render(asset, world, material, camera, terms=True)
+                row = {"hdri": hdri, "material": label, "cosine": "accurate", "truth": "SG world"}
+                psnr, err = ground_truth.psnr(prt["diffuse"], truth["diffuse"], on_object)
+                row["diffuse"] = {
+                    "psnr_db": psnr,
+                    "max_error": err,
+                    "peak": float(truth["diffuse"][on_object].max()),
+                }
+                row["color"] = row["diffuse"]
                 psnr, err = ground_truth.psnr(prt["floor_ratio"], truth["floor_ratio"], on_floor)
                 row["floor_ratio"] = {"psnr_db": psnr, "max_error": err}
                 rows.append(row)
@@ -126,22 +186,7 @@ def main(argv=None) -> int:
     out = Path(args.output)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=1))
-    print(
-        "| HDRI | material | cosine | diffuse PSNR / max | specular PSNR / max | colour PSNR / max "
-        "| floor ratio PSNR / max |"
-    )
-    print("|---|---|---|---|---|---|---|")
-    for r in rows:
-
-        def cell(key, r=r):
-            if key not in r:
-                return "—"
-            return f"{r[key]['psnr_db']:.1f} dB / {r[key]['max_error']:.3g}"
-
-        print(
-            f"| {r['hdri']} | {r['material']} | {r['cosine']} | {cell('diffuse')} | "
-            f"{cell('specular')} | {cell('color')} | {cell('floor_ratio')} |"
-        )
+    print_table(rows)
     return 0
 
 

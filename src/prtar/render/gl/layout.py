@@ -131,25 +131,27 @@ def glsl_ssdf(name: str, groups: int, coefficient: str) -> str:
     return "\n".join(lines)
 
 
-def glsl_prefiltered(log_sharpness: np.ndarray) -> str:
-    """``vec3 prefiltered_mean(vec3 d, float λ)``: the normalised Γ_L, linear in log λ, clamped.
+def level_layers(levels, sharpness: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The prefiltered levels as one 2-D array texture, seam-padded like the CPU lookup.
 
-    log_sharpness : (L,) float, the levels' ln λ in the order the cube maps are bound.
+    Each level's faces get the one-texel border of ``prtar.lighting.prefilter.pad_levels``
+    (so hardware bilinear filtering inside a layer is exactly ``envmap.sample_cube``) and are
+    stored in layers ``6 i + face`` of a (6L, P, P, 4) stack, level i = the i-th *smallest*
+    sharpness, P = max R_l + 2; a level of resolution R uses the top-left (R + 2)² texels.
+
+    levels : list of (6, R_l, R_l, 3);  sharpness : (L,)
+    returns : stack (6L, P, P, 4) float32, order (L,) (stack level i = input level order[i]),
+              resolution (L,) R per stack level
     """
-    log_sharpness = np.asarray(log_sharpness, dtype=float)
-    order = np.argsort(log_sharpness)  # ascending ln λ
-    n = len(order)
-    lines = [f"uniform samplerCube level{i};" for i in range(n)]
-    lines.append("vec3 prefiltered_mean(vec3 d, float sharpness) {")
-    lines.append("    float x = log(sharpness);")
-    lo = order[0]
-    lines.append(f"    if (x <= {log_sharpness[lo]:.9g}) return textureLod(level{lo}, d, 0.0).rgb;")
-    for a, b in zip(order[:-1], order[1:], strict=True):
-        la, lb = log_sharpness[a], log_sharpness[b]
-        lines.append(
-            f"    if (x <= {lb:.9g}) return mix(textureLod(level{a}, d, 0.0).rgb, "
-            f"textureLod(level{b}, d, 0.0).rgb, (x - {la:.9g}) / {lb - la:.9g});"
-        )
-    hi = order[-1]
-    lines.append(f"    return textureLod(level{hi}, d, 0.0).rgb;\n}}")
-    return "\n".join(lines)
+    from prtar.lighting.prefilter import pad_levels
+
+    sharpness = np.asarray(sharpness, dtype=float)
+    order = np.argsort(sharpness)
+    padded = pad_levels([np.asarray(levels[i], dtype=np.float32) for i in order])
+    size = max(p.shape[1] for p in padded)
+    stack = np.zeros((6 * len(padded), size, size, 4), np.float32)
+    for i, p in enumerate(padded):
+        n = p.shape[1]
+        stack[6 * i : 6 * i + 6, :n, :n, : p.shape[-1]] = p
+    resolution = np.array([p.shape[1] - 2 for p in padded], dtype=float)
+    return stack, order, resolution

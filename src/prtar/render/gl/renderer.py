@@ -97,6 +97,8 @@ class GLRenderer:
         self.width, self.height = int(width), int(height)
         self.samples = int(min(max(samples, 0), self.ctx.max_samples))
         self.asset = asset
+        #: draw depth first, then shade only visible fragments (saves the overdraw's shading)
+        self.depth_prepass = True
         self.floor_map = max(int(floor_map), 0)
         if diffuse not in ("pixel", "vertex"):
             raise PrtarError(f"diffuse must be 'pixel' or 'vertex', got {diffuse!r}")
@@ -114,7 +116,7 @@ class GLRenderer:
         self._cosine_table = self._upload_table(cosine_texture_data())
         self._build_object(asset, material)
         self._build_floor(asset)
-        self._levels = []
+        self._levels = None
         self.update_light(light)
         self._build_targets()
 
@@ -172,12 +174,12 @@ class GLRenderer:
         self._mat = glmat.prepare(material)
         snippets = layout.glsl_coefficients(groups)
         snippets["//@SSDF"] = layout.glsl_ssdf("ssdf_at", groups, "v_c")
-        log_levels = np.log(self._level_sharpness)
-        snippets["//@PREFILTERED"] = layout.glsl_prefiltered(log_levels)
+        snippets["//@PREFILTERED"] = _source("prefiltered.glsl")
         snippets["//@MATERIAL"] = _source("material_common.glsl") + _source(self._mat["shader"])
         snippets["//@DIFFUSE"] = _source("diffuse.glsl")
         defines = {
             "MAX_LOBES": MAX_LOBES,
+            "LEVELS": len(self._level_sharpness),
             "COSINE_ACCURATE": int(self.cosine == "accurate"),
             "DIFFUSE_PER_VERTEX": int(self.diffuse == "vertex"),
         }
@@ -219,6 +221,18 @@ class GLRenderer:
                 self.transfer_program, [(self._vbo, fmt, *names)], skip_errors=True
             )
         self._vertex_count = n
+        self._depth_program = self.ctx.program(
+            vertex_shader="#version 330 core\nuniform mat4 world_to_clip;\nin vec3 in_position;\n"
+            "void main() { gl_Position = world_to_clip * vec4(in_position, 1.0); }",
+            fragment_shader="#version 330 core\nout vec4 c;\nvoid main() { c = vec4(0.0); }",
+        )
+        self._depth_vao = self.ctx.vertex_array(
+            self._depth_program,
+            [(self._vbo, fmt, *names)],
+            index_buffer=self._ibo,
+            index_element_size=4,
+            skip_errors=True,
+        )
 
         # SSDF mean and basis cube maps
         r = int(asset.resolution)
@@ -236,8 +250,8 @@ class GLRenderer:
         self._fh_unit_object = unit
         self._cosine_unit = unit + 1
         unit += 2
-        self._level_units = list(range(unit, unit + len(log_levels)))
-        unit += len(log_levels)
+        self._level_unit = unit
+        unit += 1
         self._mat_units = {}
         for name, data in self._mat["textures"].items():
             h, w, c = data.shape  # row 0 = the top row (v = 0), GL's t = v (materials.texture)
@@ -388,28 +402,33 @@ class GLRenderer:
             prog["light_lobes"].write(axes.tobytes())
             prog["light_amplitude"].write(amps.tobytes())
             prog["light_count"].value = count
-        levels = [np.asarray(level, dtype=np.float32) for level in light.prefiltered_levels]
+        levels = list(light.prefiltered_levels)
         sharpness = np.asarray(light.sharpness_levels, dtype=float)
-        if len(levels) != len(self._level_units):
-            raise PrtarError(
-                f"light has {len(levels)} prefiltered levels, renderer built for "
-                f"{len(self._level_units)}"
-            )
         if sharpness.shape != self._level_sharpness.shape or not np.allclose(
             sharpness, self._level_sharpness
         ):
             raise PrtarError("light's sharpness levels differ from the renderer's; rebuild it")
-        if len(self._levels) == len(levels) and all(
-            t.size == (lv.shape[1], lv.shape[1]) for t, lv in zip(self._levels, levels, strict=True)
-        ):
-            for tex, lv in zip(self._levels, levels, strict=True):
-                for face in range(6):
-                    tex.write(face, np.ascontiguousarray(lv[face]).tobytes())
+        if len(levels) != len(sharpness):
+            raise PrtarError(f"light has {len(levels)} prefiltered levels for {len(sharpness)}")
+        stack, order, resolution = layout.level_layers(levels, sharpness)
+        prog = self.object_program
+        if "level_log_sharpness" in prog:
+            prog["level_log_sharpness"].write(np.log(sharpness[order]).astype(np.float32).tobytes())
+            prog["level_resolution"].write(resolution.astype(np.float32).tobytes())
+            prog["level_padded_size"].value = float(stack.shape[1])
+        size = (stack.shape[2], stack.shape[1], stack.shape[0])
+        if self._levels is not None and self._levels.size == size:
+            self._levels.write(stack.tobytes())
         else:
-            for tex in self._levels:
-                self._textures.remove(tex)
-                tex.release()
-            self._levels = [self._cube(lv) for lv in levels]
+            import moderngl
+
+            if self._levels is not None:
+                self._textures.remove(self._levels)
+                self._levels.release()
+            self._levels = self.ctx.texture_array(size, 4, stack.tobytes(), dtype="f4")
+            self._levels.filter = (moderngl.LINEAR, moderngl.LINEAR)
+            self._levels.repeat_x = self._levels.repeat_y = False
+            self._texture(self._levels)
         if self.has_floor and self.floor_map:
             self._update_ratio_map()
         if self.transfer_program is not None:
@@ -448,10 +467,9 @@ class GLRenderer:
                 prog[name].value = unit
         self._bind_table(prog, "fh", self._fh, self._fh_unit_object)
         self._bind_table(prog, "cosine", self._cosine_table, self._cosine_unit)
-        for i, (tex, unit) in enumerate(zip(self._levels, self._level_units, strict=True)):
-            if f"level{i}" in prog:
-                tex.use(unit)
-                prog[f"level{i}"].value = unit
+        if "prefiltered_levels" in prog:
+            self._levels.use(self._level_unit)
+            prog["prefiltered_levels"].value = self._level_unit
         for name, (tex, unit) in self._mat_units.items():
             if name in prog:
                 tex.use(unit)
@@ -484,11 +502,19 @@ class GLRenderer:
 
         self._ms_object.use()
         self._ms_object.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        if self.depth_prepass:
+            # depth only first, then shade each visible sample once (no overdraw shading)
+            self._ms_object.color_mask = (False, False, False, False)
+            self._depth_program["world_to_clip"].value = matrix
+            self._depth_vao.render(moderngl.TRIANGLES)
+            self._ms_object.color_mask = (True, True, True, True)
+            ctx.depth_func = "<="
         prog = self.object_program
         prog["world_to_clip"].value = matrix
         prog["eye"].value = tuple(float(v) for v in eye)
         self._bind_object()
         self.object_vao.render(moderngl.TRIANGLES)
+        ctx.depth_func = "<"
 
         self._ms_floor.use()
         self._ms_floor.clear(1.0, 1.0, 1.0, 1.0)

@@ -29,7 +29,7 @@ float table_lookup(sampler2D table, vec4 range, vec4 shape, float theta, float s
     float x = clamp((w - range.x) / (range.y - range.x), 0.0, 1.0) * (shape.x - 1.0);
     float y = clamp((log(sharpness) - range.z) / (range.w - range.z), 0.0, 1.0)
               * (shape.y - 1.0);
-    return texture(table, vec2((y + 0.5) / shape.y, (x + 0.5) / shape.x)).r;
+    return textureLod(table, vec2((y + 0.5) / shape.y, (x + 0.5) / shape.x), 0.0).r;
 }
 
 // The f_h table (prtar.sg.visibility.FhTable): visible fraction F = f_h(θd, λ) / ∫G.

@@ -146,6 +146,7 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
             marker_id=target.marker_id,
             size=target.size,
             exposure=seq.exposure,
+            **MATERIAL,
         ).encode(),
     )
     write_json(

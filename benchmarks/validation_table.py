@@ -21,18 +21,21 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
+#: PCA components of the SSDF/PCA ablation asset (the contract's maximum).
+PCA_ABLATION_K = 48
 BEGIN = "<!-- validation-table:begin -->"
 END = "<!-- validation-table:end -->"
 
 
-def _asset(model: str, cache: Path, height: float):
+def _asset(model: str, cache: Path, height: float, components: int | None = None):
     from prtar import data, visibility
 
-    path = cache / f"{model}_{height:g}.npz"
+    suffix = "" if components is None else f"_k{components}"
+    path = cache / f"{model}_{height:g}{suffix}.npz"
     if path.is_file():
         return visibility.load(path)
     mesh = visibility.load_mesh(data.path(f"{model}.glb"), height=height)
-    asset = visibility.precompute(mesh, progress=False)
+    asset = visibility.precompute(mesh, components=components, progress=False)
     cache.mkdir(parents=True, exist_ok=True)
     asset.save(path)
     return asset
@@ -100,6 +103,11 @@ def main(argv=None) -> int:
         help="assets and Mitsuba renders are kept here between runs",
     )
     p.add_argument(
+        "--pca-ablation",
+        action="store_true",
+        help=f"also render prtar with a {PCA_ABLATION_K}-component SSDF PCA per model",
+    )
+    p.add_argument(
         "--mitsuba-only",
         action="store_true",
         help="only fill the cache with Mitsuba's renders (no table)",
@@ -122,6 +130,11 @@ def main(argv=None) -> int:
     for model in models:
         asset = _asset(model, args.cache, 0.2)
         camera = compare.default_camera(asset.vertices, args.size)
+        variants = {}
+        if args.pca_ablation and not args.mitsuba_only:
+            variants[f"prtar (numpy), K = {PCA_ABLATION_K}"] = _asset(
+                model, args.cache, 0.2, PCA_ABLATION_K
+            )
         for hdri in hdris:
             if args.mitsuba_only:
                 from types import SimpleNamespace
@@ -130,7 +143,12 @@ def main(argv=None) -> int:
 
                 light = SimpleNamespace(environment=read_environment(data.path(f"{hdri}.exr")))
             else:
-                light = load_light(hdri)
+                light_path = args.cache / f"{hdri}.light"
+                if light_path.is_file():
+                    light = load_light(str(light_path))
+                else:
+                    light = load_light(hdri)
+                    light.save(light_path)
             for mat_name in args.materials:
                 t0 = time.perf_counter()
                 res = compare.run(
@@ -144,6 +162,7 @@ def main(argv=None) -> int:
                     methods=[] if args.mitsuba_only else methods,
                     quadrature=tuple(args.quadrature),
                     cache=args.cache,
+                    variants=variants,
                 )
                 summary = report.summary(res)
                 summary.update(model=model, hdri=hdri, material=mat_name)

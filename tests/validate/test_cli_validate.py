@@ -2,7 +2,6 @@
 
 import json
 
-import numpy as np
 import pytest
 
 from prtar.cli import main
@@ -23,21 +22,18 @@ def test_missing_scene_is_a_one_line_error(tmp_path, capsys):
 
 
 def test_validate_writes_the_report(tmp_path):
-    from prtar.lighting import Light
-    from prtar.lighting.prefilter import SHARPNESS_LEVELS, prefilter
-    from prtar.sg import SGArray, grids
-    from tests.render import scenes
+    from tests.validate import scenes
 
-    asset = scenes.sphere_on_floor(radius=0.1, subdivisions=2, resolution=8)
+    asset = scenes.sphere_asset(radius=0.1, subdivisions=2, resolution=8)
     asset_path = tmp_path / "sphere.npz"
     asset.save(asset_path)
     # An SG world (a soft sun towards +X and up, a dim sky) saved as a light file: the SG fit
     # of a map is the lighting layer's business and slow; its lobes here are exact.
-    lobes = SGArray([[0.6, 0.0, 0.8], [0.0, 0.0, 1.0]], [60.0, 1.0], [[20.0] * 3, [0.3] * 3])
-    env = lobes.evaluate(grids.equirect_directions(32, 64).reshape(-1, 3)).reshape(32, 64, 3)
-    env = env.astype(np.float32)
+    light = scenes.sg_world(
+        [[0.6, 0.0, 0.8], [0.0, 0.0, 1.0]], [60.0, 1.0], [[20.0] * 3, [0.3] * 3]
+    )
     light_path = tmp_path / "sky.light"
-    Light(lobes, prefilter(env), SHARPNESS_LEVELS.copy(), env, {}).save(light_path)
+    light.save(light_path)
     out = tmp_path / "report"
     rc = main(
         [

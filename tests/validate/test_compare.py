@@ -11,9 +11,8 @@ import pytest
 pytest.importorskip("mitsuba", reason="Mitsuba 3 not installed (pip install 'prtar[reference]')")
 
 from prtar.cli.validate import material_for  # noqa: E402
-from prtar.sg import SGArray  # noqa: E402
 from prtar.validate import compare, report  # noqa: E402
-from tests.render import scenes  # noqa: E402
+from tests.validate import scenes  # noqa: E402
 
 #: Measured on this scene (48 × 48, 64 spp, llvm_ad_rgb, seeds 0/1): prtar numpy 34.3 dB vs
 #: Mitsuba direct on object + floor (noise floor 44.7 dB); bound 1.8 dB below, for other
@@ -25,12 +24,11 @@ LEAD_DB = 1.0
 
 @pytest.fixture(scope="module")
 def validation():
-    asset = scenes.sphere_on_floor(radius=0.1, subdivisions=3, resolution=16)
+    asset = scenes.sphere_asset(radius=0.1, subdivisions=3, resolution=16)
     az, el = np.radians(30.0), np.radians(40.0)
     sun = [np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)]
-    light = scenes.SGLight(
-        SGArray([sun, [0.0, 0.0, 1.0]], [150.0, 1.0], [[40.0, 38.0, 35.0], [0.3, 0.35, 0.4]]),
-        environment_size=(128, 256),
+    light = scenes.sg_world(
+        [sun, [0.0, 0.0, 1.0]], [150.0, 1.0], [[40.0, 38.0, 35.0], [0.3, 0.35, 0.4]], (128, 256)
     )
     camera = compare.default_camera(asset.vertices, 48)
     return compare.run(

@@ -7,6 +7,9 @@ render with the object present (``MitsubaImages.composite``), so every method is
 object's shading *and* on the shadow it casts.
 
 Regions (from geometry, never from a method's output): ``object`` = Mitsuba's coverage ≥ ½;
+``interior`` = fully covered pixels eroded by one pixel (shading without silhouette
+anti-aliasing, which differs between the renderers: 2×2 samples, 4× MSAA, 1 sample for the
+quadrature truth, a box filter in Mitsuba);
 ``floor`` = camera rays whose first hit is the floor inside the receiver square
 |x|, |y| ≤ ``floor_half_size`` (and not the object); ``all`` = the union.
 
@@ -81,9 +84,18 @@ def regions_for(camera, vertices, faces, alpha_ref: np.ndarray, half_size: float
     on_floor = np.isfinite(t) & ~(hits.hit & (hits.distance < t))
     inside = on_floor & (np.abs(points[:, 0]) <= half_size) & (np.abs(points[:, 1]) <= half_size)
     shape = (camera.height, camera.width)
+    from scipy.ndimage import binary_erosion
+
     obj = alpha_ref >= 0.5
     floor = inside.reshape(shape) & (alpha_ref <= 0.0)
-    return {"all": obj | floor | (alpha_ref > 0), "object": obj, "floor": floor}
+    # Fully covered pixels one pixel away from any edge: shading alone, no anti-aliasing.
+    interior = binary_erosion(alpha_ref >= 1.0, iterations=1)
+    return {
+        "all": obj | floor | (alpha_ref > 0),
+        "object": obj,
+        "interior": interior,
+        "floor": floor,
+    }
 
 
 def _cache_key(camera, v, f, env, material, spp, depth) -> str:
@@ -170,6 +182,7 @@ def run(
     variant: str | None = None,
     progress=None,
     cache=None,
+    variants: dict | None = None,
 ) -> Validation:
     """Render ``asset`` under ``light`` with ``material`` by every method and Mitsuba.
 
@@ -178,6 +191,8 @@ def run(
     samples : sub-pixel grid per axis for the numpy renderers (s² rays per pixel)
     progress : optional callable(message) between steps
     cache : a folder to keep Mitsuba's renders in (keyed by every input), or None
+    variants : {label: asset} more assets of the same mesh (e.g. more PCA components) that
+        the numpy renderer also draws — the SSDF/PCA ablation
     """
     from prtar.render.reference import asset_mesh
 
@@ -225,12 +240,7 @@ def run(
         from prtar.render import reference
 
         kwargs = {} if cosine is None else {"cosine": cosine}
-        out = reference.render(
-            asset, light, material, camera, samples=samples, terms=True, **kwargs
-        )
-        if cosine is None:
-            terms_images[PRTAR_NUMPY] = out
-        return out
+        return reference.render(asset, light, material, camera, samples=samples, **kwargs)
 
     def gl_prtar():
         from prtar.render.gl.renderer import GLRenderer
@@ -246,6 +256,12 @@ def run(
 
         out = gt.render(asset, light, material, camera, samples=1, quadrature=quadrature)
         terms_images[GROUND_TRUTH] = out
+        if PRTAR_NUMPY in methods:  # the same single centre sample per pixel, term by term
+            from prtar.render import reference
+
+            terms_images[PRTAR_NUMPY] = reference.render(
+                asset, light, material, camera, samples=1, terms=True
+            )
         return out
 
     table = {
@@ -281,6 +297,16 @@ def run(
         if r is not None:
             renderings[label] = r
 
+    for label, other_asset in (variants or {}).items():
+        from prtar.render import reference
+
+        r = timed(
+            label,
+            lambda a=other_asset: reference.render(a, light, material, camera, samples=samples),
+        )
+        if r is not None:
+            renderings[label] = r
+
     from prtar.render.composite import composite
 
     composites = {name: ref.composite for name, ref in references.items()}
@@ -295,7 +321,7 @@ def run(
                 continue
             if name in references and ref_name != "mitsuba direct":
                 continue
-            for region in ("all", "object", "floor"):
+            for region in ("all", "object", "interior", "floor"):
                 if not regions[region].any():
                     continue
                 m = metrics.compare(image, ref, regions[region])

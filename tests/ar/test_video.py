@@ -142,6 +142,14 @@ def test_compositor_leaves_frames_without_a_pose_alone():
     c = compose.Compositor.__new__(compose.Compositor)  # no renderer needed for this path
     assert c.frame(rgb, None) is rgb
     np.testing.assert_array_equal(compose.linear_to_srgb8(compose.srgb8_to_linear(rgb)), rgb)
+    every = np.arange(256, dtype=np.uint8)
+    np.testing.assert_array_equal(compose.linear_to_srgb8(compose.srgb8_to_linear(every)), every)
+    # reference: the IEC 61966-2-1 formula, rounded (the table is within one level)
+    from prtar.ar.synthetic import srgb_encode
+
+    x = np.random.default_rng(1).random(100_000).astype(np.float32)
+    exact = np.rint(srgb_encode(x) * 255.0)
+    assert np.max(np.abs(compose.linear_to_srgb8(x).astype(float) - exact)) <= 1.0
 
 
 def test_scene_without_calibration_or_asset_is_refused(tmp_path, ar_inputs):

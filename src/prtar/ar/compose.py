@@ -13,18 +13,34 @@ import numpy as np
 from prtar.errors import PrtarError
 
 
-def srgb8_to_linear(rgb: np.ndarray) -> np.ndarray:
-    """(h, w, 3) uint8 sRGB → float32 linear [0, 1]."""
-    from prtar.ar.synthetic import srgb_decode
+def _tables() -> tuple[np.ndarray, np.ndarray]:
+    from prtar.ar.synthetic import srgb_decode, srgb_encode
 
-    return srgb_decode(np.asarray(rgb, np.float32) / np.float32(255.0)).astype(np.float32)
+    decode = srgb_decode(np.arange(256, dtype=np.float32) / 255.0).astype(np.float32)
+    levels = (np.arange(ENCODE_LEVELS, dtype=np.float32) + 0.5) / ENCODE_LEVELS
+    encode = np.clip(np.rint(srgb_encode(levels) * 255.0), 0, 255).astype(np.uint8)
+    return decode, encode
+
+
+#: Linear [0, 1] is quantised to this many levels before the sRGB table: the step,
+#: 1/4096, is below one 8-bit sRGB level everywhere (12.92/4096 · 255 ≈ 0.8 at black).
+ENCODE_LEVELS = 4096
+_DECODE, _ENCODE = _tables()
+
+
+def srgb8_to_linear(rgb: np.ndarray) -> np.ndarray:
+    """(h, w, 3) uint8 sRGB → float32 linear [0, 1] (exact, a 256-entry table)."""
+    rgb = np.asarray(rgb)
+    if rgb.dtype != np.uint8:
+        raise ValueError(f"expected uint8 sRGB, got {rgb.dtype}")
+    return _DECODE[rgb]
 
 
 def linear_to_srgb8(linear: np.ndarray) -> np.ndarray:
-    """float linear (h, w, 3) → uint8 sRGB (clipped to [0, 1] first)."""
-    from prtar.ar.synthetic import srgb_encode
-
-    return np.clip(np.rint(srgb_encode(linear) * 255.0), 0, 255).astype(np.uint8)
+    """float linear (h, w, 3) → uint8 sRGB (clipped to [0, 1]; via a 4096-level table)."""
+    x = np.asarray(linear, dtype=np.float32) * np.float32(ENCODE_LEVELS)
+    index = np.clip(x, 0, ENCODE_LEVELS - 1).astype(np.int32)
+    return _ENCODE[index]
 
 
 class Compositor:

@@ -197,16 +197,22 @@ def test_fast_paths_stay_close(ctx, scene, light, camera):
 
 
 @pytest.mark.gl
-def test_msaa_coverage(ctx, scene, light, camera):
+@pytest.mark.parametrize("antialias", ["msaa", "coverage"])
+def test_antialiasing(ctx, scene, light, camera, antialias):
     material = _materials()["blinn-phong"]
     # reference: 2 × 2 regular supersampling (4 samples, as 4× MSAA; positions differ)
     ref = reference.render(scene, light, material, camera, samples=2)
-    gl = _render_gl(ctx, scene, light, material, camera, samples=4)
+    gl = _render_gl(ctx, scene, light, material, camera, samples=4, antialias=antialias)
     edge = (gl["alpha"] > 0) & (gl["alpha"] < 1)
     assert edge.sum() > 20, "MSAA must give fractional coverage on edges"
     assert abs(gl["alpha"].mean() / ref["alpha"].mean() - 1) < COVERAGE_REL_TOL
     # colour is premultiplied: wherever alpha is 0 it is black
     assert np.all(gl["color"][gl["alpha"] == 0] == 0)
+    # edge pixels carry the object's colour × coverage (no dark fringe, no halo): the image's
+    # total premultiplied colour matches the supersampled reference's
+    assert abs(gl["color"].sum() / ref["color"].sum() - 1) < COVERAGE_REL_TOL
+    floor_edge = np.abs(gl["floor_ratio"] - ref["floor_ratio"])
+    assert floor_edge.mean() < FLOOR_MAP_MEAN_TOL * 5
     inside = (gl["alpha"] == 1) & (ref["alpha"] == 1)
     diff = np.abs(gl["color"] - ref["color"])[inside].mean() / ref["color"][inside].mean()
     # inside, the reference averages 4 sub-pixel shadings, MSAA shades once per pixel

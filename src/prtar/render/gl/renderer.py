@@ -72,6 +72,10 @@ class GLRenderer:
     diffuse : "pixel" evaluates R_d per pixel from the interpolated normal and coefficients
         (the reference's definition); "vertex" evaluates it once per light at the vertices
         (transform feedback) and interpolates it — the fast path, ~half the pixel work
+    antialias : with samples > 1: "msaa" (GL multisampling of everything) or "coverage"
+        (shade once per pixel centre, multisample the coverage and the floor, combine as a
+        one-shading-per-pixel MSAA resolve would); "auto": coverage on a software rasteriser
+        (llvmpipe shades every sample under MSAA, ~4× the work), msaa on a GPU
     cosine : the diffuse cosine treatment, "sg" or "accurate" (``prtar.render.shading``;
         default ``shading.DEFAULT_COSINE``)
     """
@@ -89,6 +93,7 @@ class GLRenderer:
         cosine: str | None = None,
         floor_map: int = 8,
         diffuse: str = "pixel",
+        antialias: str = "auto",
     ):
         if width < 1 or height < 1:
             raise PrtarError(f"image size must be positive, got {width}x{height}")
@@ -96,6 +101,13 @@ class GLRenderer:
         self.ctx.enable_direct(GL_TEXTURE_CUBE_MAP_SEAMLESS)
         self.width, self.height = int(width), int(height)
         self.samples = int(min(max(samples, 0), self.ctx.max_samples))
+        if antialias not in ("auto", "msaa", "coverage"):
+            raise PrtarError(f"antialias must be auto, msaa or coverage, got {antialias!r}")
+        if antialias == "auto":
+            antialias = "coverage" if self.software else "msaa"
+        #: coverage AA: shade once per pixel, multisample only the coverage (and the floor)
+        self.coverage_aa = antialias == "coverage" and self.samples > 1
+        self.antialias = antialias if self.samples > 1 else "none"
         self.asset = asset
         #: draw depth first, then shade only visible fragments (saves the overdraw's shading)
         self.depth_prepass = True
@@ -224,7 +236,7 @@ class GLRenderer:
         self._depth_program = self.ctx.program(
             vertex_shader="#version 330 core\nuniform mat4 world_to_clip;\nin vec3 in_position;\n"
             "void main() { gl_Position = world_to_clip * vec4(in_position, 1.0); }",
-            fragment_shader="#version 330 core\nout vec4 c;\nvoid main() { c = vec4(0.0); }",
+            fragment_shader="#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }",
         )
         self._depth_vao = self.ctx.vertex_array(
             self._depth_program,
@@ -368,8 +380,25 @@ class GLRenderer:
     def _build_targets(self) -> None:
         ctx, size = self.ctx, (self.width, self.height)
         s = self.samples
-        self._ms_color = ctx.renderbuffer(size, 4, samples=s, dtype="f4")
         self._ms_depth = ctx.depth_renderbuffer(size, samples=s)
+        if self.coverage_aa:
+            # shading once per pixel centre; coverage (and the floor) multisampled
+            import moderngl
+
+            self._shade_texture = ctx.texture(size, 4, dtype="f4")
+            self._shade_fbo = ctx.framebuffer([self._shade_texture], ctx.depth_renderbuffer(size))
+            self._ms_color = ctx.renderbuffer(size, 4, samples=s, dtype="f1")
+            self._cover_texture = ctx.texture(size, 4, dtype="f1")
+            self._cover_fbo = ctx.framebuffer([self._cover_texture])
+            for tex in (self._shade_texture, self._cover_texture):
+                tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+            self._coverage_program = ctx.program(
+                vertex_shader=_assemble(_source("fullscreen.vert"), {}, {}),
+                fragment_shader=_assemble(_source("coverage.frag"), {}, {}),
+            )
+            self._coverage_vao = ctx.vertex_array(self._coverage_program, [])
+        else:
+            self._ms_color = ctx.renderbuffer(size, 4, samples=s, dtype="f4")
         self._ms_object = ctx.framebuffer([self._ms_color], self._ms_depth)
         self._ms_ratio = ctx.renderbuffer(size, 4, samples=s, dtype="f4")
         # the floor pass is depth-tested against the object: samples on the object keep 1
@@ -500,14 +529,21 @@ class GLRenderer:
         ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
         ctx.enable(moderngl.DEPTH_TEST)
 
-        self._ms_object.use()
-        self._ms_object.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-        if self.depth_prepass:
-            # depth only first, then shade each visible sample once (no overdraw shading)
-            self._ms_object.color_mask = (False, False, False, False)
+        target = self._shade_fbo if self.coverage_aa else self._ms_object
+        if self.coverage_aa:
+            # multisampled coverage: depth + α = 1 per covered sample, a trivial shader
+            self._ms_object.use()
+            self._ms_object.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
             self._depth_program["world_to_clip"].value = matrix
             self._depth_vao.render(moderngl.TRIANGLES)
-            self._ms_object.color_mask = (True, True, True, True)
+        target.use()
+        target.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        if self.depth_prepass:
+            # depth only first, then shade each visible sample once (no overdraw shading)
+            target.color_mask = (False, False, False, False)
+            self._depth_program["world_to_clip"].value = matrix
+            self._depth_vao.render(moderngl.TRIANGLES)
+            target.color_mask = (True, True, True, True)
             ctx.depth_func = "<="
         prog = self.object_program
         prog["world_to_clip"].value = matrix
@@ -527,8 +563,18 @@ class GLRenderer:
                 self._bind_floor(self.floor_program)
             self.floor_vao.render(moderngl.TRIANGLE_STRIP)
 
-        ctx.copy_framebuffer(self._object_fbo, self._ms_object)
         ctx.copy_framebuffer(self._floor_fbo, self._ms_floor)
+        if self.coverage_aa:
+            ctx.copy_framebuffer(self._cover_fbo, self._ms_object)
+            self._object_fbo.use()
+            ctx.disable(moderngl.DEPTH_TEST)
+            self._shade_texture.use(0)
+            self._cover_texture.use(1)
+            self._coverage_program["shade"].value = 0
+            self._coverage_program["cover"].value = 1
+            self._coverage_vao.render(moderngl.TRIANGLES, vertices=3)
+        else:
+            ctx.copy_framebuffer(self._object_fbo, self._ms_object)
 
     def render(self, camera) -> dict[str, np.ndarray]:
         """One frame as numpy arrays (the renderer contract).

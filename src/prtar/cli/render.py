@@ -13,6 +13,8 @@ from prtar.cli._common import add_command
 from prtar.errors import PrtarError
 
 IMAGE_LIGHT_SUFFIXES = {".exr", ".hdr", ".png", ".jpg", ".jpeg"}
+#: Linear radiance of the ``--background plain`` backdrop (sRGB ≈ 0.8).
+PLAIN_GREY = 0.6
 
 
 def register(sub) -> None:
@@ -55,7 +57,13 @@ def register(sub) -> None:
         help="material (default: the asset's glTF material); e.g. blinn-phong:exponent=200,"
         "kd=0.6,ks=0.3 — see `prtar.materials` for every model",
     )
-    p.add_argument("--background", metavar="IMG", help="image to composite over (sRGB or EXR)")
+    p.add_argument(
+        "--background",
+        metavar="IMG|plain|none",
+        default="plain",
+        help="image to composite over (sRGB or EXR); plain: a uniform light-grey floor/backdrop "
+        "(shows the floor shadow); none: the object alone with alpha (PNG/EXR), no floor",
+    )
     p.add_argument(
         "--renderer",
         choices=("auto", "gl", "numpy"),
@@ -184,7 +192,9 @@ def run(args) -> int:
     else:
         camera = _frame_object(asset, *orbit, width, height, args.fov)
     background = None
-    if args.background:
+    if args.background == "plain":
+        background = np.full((height, width, 3), PLAIN_GREY, np.float32)
+    elif args.background != "none":
         background = image.read_image_linear(args.background)
         if background.shape[:2] != (height, width):
             import cv2

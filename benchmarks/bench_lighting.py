@@ -157,29 +157,39 @@ def bench_prefilter(envs: dict, rng) -> dict:
     return out
 
 
-def bench_fisheye_update(env: np.ndarray) -> dict:
+def bench_fisheye_update(env: np.ndarray, working_height: int) -> dict:
     frame = fisheye.environment_to_fisheye(env, size=(1024, 768))
     to_fisheye = timeit(lambda: fisheye.environment_to_fisheye(env, size=(1024, 768)))
-    first = light.from_environment(fisheye.fisheye_to_environment(frame))
+    first = light.from_environment(
+        fisheye.fisheye_to_environment(frame, height=working_height),
+        working_height=working_height,
+    )
     frames = [np.roll(frame, k, axis=1) * (1 + 0.01 * k) for k in range(1, 4)]
     state = {"light": first, "k": 0}
 
     def update():
         f = frames[state["k"] % len(frames)]
         state["k"] += 1
-        env_m = fisheye.fisheye_to_environment(f)
-        state["light"] = light.from_environment(env_m, previous=state["light"])
+        env_m = fisheye.fisheye_to_environment(f, height=working_height)
+        state["light"] = light.from_environment(
+            env_m, previous=state["light"], working_height=working_height
+        )
 
     parts = {
-        "convert": timeit(lambda: fisheye.fisheye_to_environment(frame)),
+        "convert": timeit(lambda: fisheye.fisheye_to_environment(frame, height=working_height)),
         "warm_fit": timeit(lambda: fit.fit_sg(first.environment * 1.01, previous=first.lobes)),
         "prefilter": timeit(lambda: prefilter.prefilter(first.environment), repeat=5),
     }
+    n = fit.fibonacci_directions(1000)
     return {
         "frame": [768, 1024],
+        "working_height": working_height,
         "environment_to_fisheye_1024x768": to_fisheye,
         "whole_update": timeit(update, repeat=7),
         "parts": parts,
+        "irradiance_error_after_updates": fit.relative_rms(
+            state["light"].irradiance(n), fit.map_irradiance(state["light"].environment, n)
+        ),
     }
 
 
@@ -220,7 +230,9 @@ def main() -> int:
         "cosine_table_build_s": table_s,
         "fit": bench_fit(envs),
         "prefilter": bench_prefilter(envs, rng),
-        "fisheye_update": bench_fisheye_update(envs["city"]),
+        "fisheye_update": {
+            f"working_height_{h}": bench_fisheye_update(envs["city"], h) for h in (256, 128)
+        },
     }
     results["machine_end"] = machine()
     with atomic_path(OUT) as tmp:
@@ -239,8 +251,8 @@ def main() -> int:
             f"{r['cold_first_call_s']:.2f} s), brute force ≈ "
             f"{r['baseline_brute_force_extrapolated_s']:.0f} s; max rel error {worst:.2%}"
         )
-    u = results["fisheye_update"]
-    print(f"fisheye update: {u['whole_update']['median_s'] * 1e3:.0f} ms per frame")
+    for key, u in results["fisheye_update"].items():
+        print(f"fisheye update ({key}): {u['whole_update']['median_s'] * 1e3:.0f} ms per frame")
     print(f"wrote {OUT}")
     return 0
 

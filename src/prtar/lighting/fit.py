@@ -52,8 +52,8 @@ MAX_SHARPNESS = 150.0
 #: Smallest angle (radians) between greedy initial axes.
 SUPPRESSION_RADIUS = np.radians(20.0)
 #: Iteration caps for a cold fit and a warm start.
-COLD_ITERATIONS = 150
-WARM_ITERATIONS = 25
+COLD_ITERATIONS = 100
+WARM_ITERATIONS = 10
 DEFAULT_LOBES = 8
 MAX_LOBES = 10
 

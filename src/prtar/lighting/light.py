@@ -132,12 +132,12 @@ def load(path: str | os.PathLike) -> Light:
     return Light(lobes, levels, levels_s, env, source)
 
 
-def working_environment(env: np.ndarray) -> np.ndarray:
-    """The map at the working resolution: (256, 512, 3), or the largest power-of-two height
-    below a smaller map's (at least 16)."""
+def working_environment(env: np.ndarray, height: int = WORKING_HEIGHT) -> np.ndarray:
+    """The map at the working resolution: (height, 2·height, 3), or the largest power-of-two
+    height below a smaller map's (at least 16)."""
     env = validate_radiance(env)
     h = env.shape[0]
-    target = WORKING_HEIGHT
+    target = int(height)
     while target > h and target > 16:
         target //= 2
     return resample_equirect(env, target)
@@ -148,15 +148,18 @@ def from_environment(
     lobes: int = _fit.DEFAULT_LOBES,
     previous: Light | SGArray | None = None,
     source: dict | None = None,
+    working_height: int = WORKING_HEIGHT,
 ) -> Light:
     """Fit the diffuse lobes and prefilter the specular levels of an equirect map.
 
     env : (H, 2H, 3) linear radiance, world frame;  previous : an earlier Light (or its lobes)
-    for a warm start of the fit (a live feed).
+    for a warm start of the fit (a live feed);  working_height : rows of the map the fit and
+    prefilter run on (256; 128 quarters the prefilter's cost for a live feed, at the price of
+    1.4° instead of 0.7° detail in the sharpest specular levels)
     """
     import time
 
-    env = working_environment(env)
+    env = working_environment(env, working_height)
     start = time.perf_counter()
     prev = previous.lobes if isinstance(previous, Light) else previous
     result = _fit.fit_sg(env, lobes=lobes, previous=prev)

@@ -3,9 +3,11 @@
 X (n, D) holds one SSDF per row (radians). With μ the column mean and the SVD
 X − μ = U Σ Wᵀ, the basis is the first K rows of Wᵀ and a row's coefficients are
 (x − μ) Wᵀ_K. The SVD is randomized (Halko, Martinsson & Tropp 2011, alg. 4.4: a Gaussian
-sketch of K + OVERSAMPLE columns, POWER_ITERATIONS subspace iterations with QR
-re-orthonormalisation), over row chunks, so X may be float16 and larger than the float32
-working set.
+sketch of K + OVERSAMPLE columns, then subspace iterations re-orthonormalised by
+CholeskyQR2), over row chunks, so X may be float16 and larger than the float32 working set.
+Subspace iterations: none while K ≤ FAST_COMPONENTS, one above — measured on the bunny's
+SSDFs, skipping the iteration leaves the K = 12 error unchanged (0.04825 vs 0.04824 rad) and
+halves the PCA time, but costs 4.5 % at K = 48 (0.0168 vs 0.0161 rad).
 
 Error measures, over every (row, direction) entry, unweighted (each texel as the GPU
 samples it):
@@ -31,6 +33,8 @@ MAX_COMPONENTS = 48
 DEFAULT_ERROR_TARGET = 0.05
 OVERSAMPLE = 16
 POWER_ITERATIONS = 1
+#: Up to this K the sketch is used without a subspace iteration (module docstring).
+FAST_COMPONENTS = 24
 #: Rows converted to float32 at a time.
 CHUNK_ROWS = 4096
 
@@ -58,7 +62,7 @@ def _moments(x: np.ndarray) -> tuple[np.ndarray, float]:
     total = np.zeros(x.shape[1])
     square = 0.0
     for s in _chunks(len(x)):
-        c = x[s].astype(np.float64)
+        c = x[s].astype(np.float64)  # float64: the RMS error is a difference of such sums
         total += c.sum(axis=0)
         square += float(np.einsum("ij,ij->", c, c))
     mean = total / max(len(x), 1)
@@ -94,7 +98,9 @@ def _orthonormalise(y: np.ndarray) -> np.ndarray:
     return q.astype(np.float32)
 
 
-def randomized_svd(x: np.ndarray, mean: np.ndarray, rank: int, seed: int = 0):
+def randomized_svd(
+    x: np.ndarray, mean: np.ndarray, rank: int, seed: int = 0, iterations: int = POWER_ITERATIONS
+):
     """Top ``rank`` singular triplets of X − μ (X (n, D) any float dtype, μ (D,)).
 
     returns : singular values (rank,), right vectors (rank, D) float32 orthonormal rows
@@ -104,7 +110,7 @@ def randomized_svd(x: np.ndarray, mean: np.ndarray, rank: int, seed: int = 0):
     rng = np.random.default_rng(seed)
     mean = mean.astype(np.float32)
     q = _orthonormalise(_times(x, mean, rng.standard_normal((d, width)).astype(np.float32)))
-    for _ in range(POWER_ITERATIONS):
+    for _ in range(iterations):
         z = _orthonormalise(_transpose_times(x, mean, q))
         q = _orthonormalise(_times(x, mean, z))
     b = _transpose_times(x, mean, q).T  # (width, D) = Qᵀ (X − μ)
@@ -153,11 +159,15 @@ def fit(
     rank = min(rank, n, d)
     mean32 = mean.astype(np.float32)
     if rank > 0:
-        sigma, basis = randomized_svd(x, mean, rank, seed)
+        fast = components is None or components <= FAST_COMPONENTS
+        sigma, basis = randomized_svd(x, mean, rank, seed, 0 if fast else POWER_ITERATIONS)
     else:
         sigma, basis = np.zeros(0), np.zeros((0, d), dtype=np.float32)
     if components is None:
         k = choose_components(sigma, total, n * d, error_target)
+        if k > FAST_COMPONENTS:  # a large K: refine with a subspace iteration
+            sigma, basis = randomized_svd(x, mean, rank, seed, POWER_ITERATIONS)
+            k = choose_components(sigma, total, n * d, error_target)
         sigma, basis = sigma[:k], basis[:k]
     basis = np.ascontiguousarray(basis, dtype=np.float32)
     coefficients = np.empty((n, len(basis)), dtype=np.float32)

@@ -84,3 +84,18 @@ def test_generate_refuses_a_bad_environment(tmp_path):
     bad.write_bytes(b"not an exr")
     with pytest.raises(PrtarError):
         synthetic.load_environment(str(bad))
+
+
+def test_fisheye_view_sees_the_sequence_sky(sequence):
+    # reference: the equidistant lens maps the zenith to the image centre and 90° from the
+    # axis to 90/92.5 of the circle's radius; compare with the HDRI's own pixels there.
+    from prtar.lighting.envmap import sample_equirect
+
+    fe = synthetic.fisheye_view(sequence, size=257)
+    env = sequence.environment
+    centre = fe[128, 128]
+    np.testing.assert_allclose(centre, sample_equirect(env, np.array([[0.0, 0, 1]]))[0], rtol=0.05)
+    r = 128.5 * 90 / 92.5  # the horizon ring, pixels from the centre
+    ring = fe[128, int(round(128 + r))]  # +x in the image = marker +X
+    np.testing.assert_allclose(ring, sample_equirect(env, np.array([[1.0, 0, 0]]))[0], rtol=0.1)
+    assert np.all(fe[0, 0] == 0)  # outside the image circle

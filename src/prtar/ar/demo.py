@@ -88,7 +88,6 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     from prtar.ar.video import VideoWriter, run_ar, write_image, write_json
     from prtar.fileio import atomic_write_bytes
     from prtar.lighting.envmap import write_environment
-    from prtar.lighting.fisheye import environment_to_fisheye
 
     console = console or Console()
     out = Path(out_dir)
@@ -110,7 +109,7 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     # 2. the synthetic fisheye
     t = step(f"render the 185° fisheye view of the '{HDRI}' HDRI")
     env = synthetic.load_environment(HDRI)
-    fisheye = environment_to_fisheye(env, size=(FISHEYE_SIZE, FISHEYE_SIZE))
+    fisheye = synthetic.fisheye_view(env, FISHEYE_SIZE)
     write_environment(out / "fisheye.exr", fisheye)
     timings["fisheye_s"] = time.perf_counter() - t
 

@@ -410,3 +410,19 @@ def render_frame(
         small = cv2.GaussianBlur(small, (0, 0), blur)
     out = srgb_encode(small) * 255.0 + rng.normal(0.0, noise, small.shape)
     return np.clip(np.rint(out), 0, 255).astype(np.uint8)
+
+
+def fisheye_view(
+    sequence_or_environment, size: int = 640, fov: float = 185.0, fisheye_to_marker=None
+) -> np.ndarray:
+    """The matching upward fisheye photo (equidistant, ``fov`` degrees): what a room camera
+    at the marker would see of the same light (``prtar.lighting.environment_to_fisheye``).
+
+    returns : (size, size, 3) float32 linear radiance (0 outside the image circle)
+    """
+    from prtar.lighting.fisheye import environment_to_fisheye
+
+    env = getattr(sequence_or_environment, "environment", sequence_or_environment)
+    return environment_to_fisheye(
+        env, fov=fov, fisheye_to_marker=fisheye_to_marker, size=(int(size), int(size))
+    )

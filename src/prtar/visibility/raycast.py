@@ -95,11 +95,14 @@ class Occluder:
         ):
             raise ValueError(f"directions must be (d, 3) or (m, d, 3), got {directions.shape}")
         count = directions.shape[-2]
-        open_ = np.ones((len(points), count), dtype=bool)
         if normals is not None:
             normals = np.asarray(normals, dtype=float)
             if normals.shape != points.shape:
                 raise ValueError(f"normals must be {points.shape}, got {normals.shape}")
+        if shared:
+            return self._visible_shared(points, directions, normals)
+        open_ = np.ones((len(points), count), dtype=bool)
+        if normals is not None:
             if shared:
                 open_ &= normals @ directions.T > 0
             else:
@@ -134,6 +137,41 @@ class Occluder:
         else:
             origins += np.float32(self.offset) * ray_dirs
         open_[cast] = ~self.cast(origins, ray_dirs)  # boolean order = nonzero order
+        return open_
+
+    def _visible_shared(self, points, directions, normals) -> np.ndarray:
+        """The (d, 3) case in one compiled pass (``_ray_kernel``); same answer."""
+        from prtar.visibility._ray_kernel import select_rays
+
+        m, d = len(points), len(directions)
+        open_ = np.empty((m, d), dtype=bool)
+        block = max(1, min(m, (1 << 20) // max(d, 1)))  # ≤ ~1M candidate rays at a time
+        origins = np.empty((block * d, 3), dtype=np.float32)
+        ray_dirs = np.empty((block * d, 3), dtype=np.float32)
+        index = np.empty(block * d, dtype=np.int64)
+        use_normals = normals is not None
+        points = np.ascontiguousarray(points)
+        normals = np.ascontiguousarray(normals) if use_normals else np.zeros((m, 3))
+        directions = np.ascontiguousarray(directions)
+        for start in range(0, m, block):
+            part = open_[start : start + block]
+            count = select_rays(
+                points[start : start + block],
+                normals[start : start + block],
+                use_normals,
+                directions,
+                self.floor,
+                self.cull,
+                self.centre,
+                float(self.radius),
+                float(self.offset),
+                part,
+                origins,
+                ray_dirs,
+                index,
+            )
+            hit = self.cast(origins[:count], ray_dirs[:count])
+            part.reshape(-1)[index[:count]] = ~hit
         return open_
 
     def occluded(

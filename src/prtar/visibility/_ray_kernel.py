@@ -1,0 +1,67 @@
+"""Compiled ray selection for :meth:`prtar.visibility.raycast.Occluder.visible` (numba).
+
+One pass over (point, direction) pairs applies the tangent-plane, floor and
+bounding-sphere-cone rules and writes the rays left to cast as float32 arrays, which the
+numpy version built with several full-size temporaries (measured: as much CPU as Embree).
+"""
+
+import numba
+import numpy as np
+
+
+@numba.njit(nogil=True, cache=True)
+def select_rays(
+    points,
+    normals,
+    use_normals,
+    dirs,
+    floor,
+    cull,
+    centre,
+    radius,
+    offset,
+    open_,
+    origins,
+    ray_dirs,
+    index,
+):  # pragma: no cover - compiled
+    """open_ (m, d) bool ← the rules' answer; rays to cast → origins, ray_dirs (cap, 3)
+    float32 and their flat index into open_; returns the count."""
+    m, d = open_.shape
+    count = 0
+    for i in range(m):
+        px, py, pz = points[i, 0], points[i, 1], points[i, 2]
+        nx, ny, nz = 0.0, 0.0, 0.0
+        if use_normals:
+            nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
+        ax, ay, az = centre[0] - px, centre[1] - py, centre[2] - pz
+        dist = np.sqrt(ax * ax + ay * ay + az * az)
+        outside = cull and dist > radius
+        cos_cone = 0.0
+        if outside:
+            cos_cone = np.sqrt(1.0 - (radius / dist) ** 2)
+            ax, ay, az = ax / dist, ay / dist, az / dist
+        if use_normals:
+            ox, oy, oz = px + offset * nx, py + offset * ny, pz + offset * nz
+        for j in range(d):
+            dx, dy, dz = dirs[j, 0], dirs[j, 1], dirs[j, 2]
+            if use_normals and dx * nx + dy * ny + dz * nz <= 0.0:
+                open_[i, j] = False
+                continue
+            if floor and dz < 0.0:
+                open_[i, j] = False
+                continue
+            open_[i, j] = True
+            if outside and dx * ax + dy * ay + dz * az < cos_cone:
+                continue  # misses the bounding sphere: open without a ray
+            if not use_normals:
+                ox, oy, oz = px + offset * dx, py + offset * dy, pz + offset * dz
+            origins[count, 0] = ox
+            origins[count, 1] = oy
+            origins[count, 2] = oz
+            ray_dirs[count, 0] = dx
+            ray_dirs[count, 1] = dy
+            ray_dirs[count, 2] = dz
+            index[count] = i * d + j
+            count += 1
+    return count

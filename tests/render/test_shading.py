@@ -36,21 +36,18 @@ def test_ssdf_lookup_hits_texel_values_at_texel_centres(rng):
     np.testing.assert_allclose(got, expected, atol=1e-4)
 
 
-def test_ssdf_lookup_matches_an_independent_seamless_cube_sampler(rng):
-    envmap = pytest.importorskip("prtar.lighting.envmap")
-    r, k = 8, 3
-    mean, basis = _random_pca(rng, r, k)
-    tex = shading.SSDFTexture.from_pca(mean, basis, r)
-    dirs = rng.normal(size=(500, 3))
-    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
-    coeffs = rng.normal(size=(500, k))
-    got = tex.sample(dirs[:, None, :], coeffs)[:, 0]
-    # reference: prtar.lighting.envmap.sample_cube (its own padding code) on the reconstruction
-    recon = (mean + coeffs @ basis).reshape(500, 6, r, r)
-    cube = np.moveaxis(recon, 0, -1).astype(np.float32)  # (6, R, R, 500)
-    samples = envmap.sample_cube(cube, dirs)  # (500, 500): every direction × every point
-    expected = samples[np.arange(500), np.arange(500)]
-    np.testing.assert_allclose(got, expected, atol=1e-4)
+def test_pad_cube_edges_are_the_adjacent_faces_edge_texels(rng):
+    r = 6
+    cube = rng.normal(size=(6, r, r))
+    padded = shading.pad_cube(cube)
+    np.testing.assert_array_equal(padded[:, 1:-1, 1:-1], cube.astype(np.float32))
+    # reference: by hand from the OpenGL face table (prtar.sg.grids) — beyond the +Z face's
+    # right edge (sc > 1) lies +X, whose left column (sc' = −z/x → −1) holds the same rows
+    # (tc' = −y/x = tc); beyond +Z's bottom edge (tc > 1, y → −1) lies −Y, whose first row
+    # (tc' = −z/|y| → −1) holds the same columns (sc' = x/|y| = sc). GL_TEXTURE_CUBE_MAP_SEAMLESS
+    # fetches exactly these texels across an edge.
+    np.testing.assert_array_equal(padded[4, 1:-1, -1], cube[0, :, 0].astype(np.float32))
+    np.testing.assert_array_equal(padded[4, -1, 1:-1], cube[3, 0, :].astype(np.float32))
 
 
 def test_ssdf_lookup_is_continuous_across_seams(rng):

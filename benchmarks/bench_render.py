@@ -8,10 +8,12 @@ levels). Material: the asset's glTF material (GGX, 2 lobes). Camera: an orbit fr
 object (it covers ~10–15 % of the image, the floor shadow region most of the rest).
 
 Settings per size (640×480, 1280×720):
-- ``default``: ``GLRenderer(...)`` as constructed with no options — 4× MSAA, diffuse per pixel
-  (exactly the reference's definition), floor ratio map 8× the receiver grid;
-- ``no-msaa``: the same with ``samples=0``;
-- ``fast``: ``samples=0, diffuse="vertex"`` (R_d from the vertices).
+- ``default``: ``GLRenderer(...)`` with no options — 4 samples of anti-aliasing (``antialias=
+  "auto"``: coverage AA on a software rasteriser, MSAA on a GPU), diffuse per pixel (exactly
+  the reference's definition), floor ratio map 8× the receiver grid, depth pre-pass;
+- ``no-aa``: the same with ``samples=0``;
+- ``fast``: ``diffuse="vertex"`` (R_d evaluated at the vertices once per light, interpolated);
+- ``fast-no-aa``: both.
 Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames of
 ``render(camera)`` (draw + resolve + read back as numpy) and of ``draw(camera)`` + ``finish``
 (what a window pays), wall time and process CPU time (all llvmpipe threads; on a shared
@@ -39,8 +41,9 @@ sys.path.insert(0, str(HERE))
 SIZES = ((640, 480), (1280, 720))
 SETTINGS = {
     "default": {},
-    "no-msaa": {"samples": 0},
-    "fast": {"samples": 0, "diffuse": "vertex"},
+    "no-aa": {"samples": 0},
+    "fast": {"diffuse": "vertex"},
+    "fast-no-aa": {"samples": 0, "diffuse": "vertex"},
 }
 
 
@@ -153,6 +156,7 @@ def main(argv=None) -> int:
                     "size": [width, height],
                     "setting": name,
                     "samples": r.samples,
+                    "antialias": r.antialias,
                     "diffuse": r.diffuse,
                     "floor_map": r.floor_map,
                     "render": _time(lambda i, r=r: r.render(camera(i)), ctx, frames),

@@ -386,7 +386,8 @@ class GLRenderer:
             import moderngl
 
             self._shade_texture = ctx.texture(size, 4, dtype="f4")
-            self._shade_fbo = ctx.framebuffer([self._shade_texture], ctx.depth_renderbuffer(size))
+            self._shade_depth = ctx.depth_renderbuffer(size)
+            self._shade_fbo = ctx.framebuffer([self._shade_texture], self._shade_depth)
             self._ms_color = ctx.renderbuffer(size, 4, samples=s, dtype="f1")
             self._cover_texture = ctx.texture(size, 4, dtype="f1")
             self._cover_fbo = ctx.framebuffer([self._cover_texture])
@@ -400,14 +401,17 @@ class GLRenderer:
         else:
             self._ms_color = ctx.renderbuffer(size, 4, samples=s, dtype="f4")
         self._ms_object = ctx.framebuffer([self._ms_color], self._ms_depth)
-        self._ms_ratio = ctx.renderbuffer(size, 4, samples=s, dtype="f4")
-        # the floor pass is depth-tested against the object: samples on the object keep 1
-        self._ms_floor = ctx.framebuffer([self._ms_ratio], self._ms_depth)
-        self._ms_floor.depth_mask = False  # neither its clear nor its quad touch the depth
         self.color_texture = ctx.texture(size, 4, dtype="f4")
         self.ratio_texture = ctx.texture(size, 4, dtype="f4")
         self._object_fbo = ctx.framebuffer([self.color_texture])
         self._floor_fbo = ctx.framebuffer([self.ratio_texture])
+        # the floor pass is depth-tested against the object: samples on the object keep 1
+        if self.coverage_aa:  # one floor sample per pixel centre, as the shading
+            self._ms_floor = ctx.framebuffer([self.ratio_texture], self._shade_depth)
+        else:
+            self._ms_ratio = ctx.renderbuffer(size, 4, samples=s, dtype="f4")
+            self._ms_floor = ctx.framebuffer([self._ms_ratio], self._ms_depth)
+        self._ms_floor.depth_mask = False  # neither its clear nor its quad touch the depth
 
     # ---- light ---------------------------------------------------------------------------
 
@@ -563,7 +567,8 @@ class GLRenderer:
                 self._bind_floor(self.floor_program)
             self.floor_vao.render(moderngl.TRIANGLE_STRIP)
 
-        ctx.copy_framebuffer(self._floor_fbo, self._ms_floor)
+        if not self.coverage_aa:
+            ctx.copy_framebuffer(self._floor_fbo, self._ms_floor)
         if self.coverage_aa:
             ctx.copy_framebuffer(self._cover_fbo, self._ms_object)
             self._object_fbo.use()

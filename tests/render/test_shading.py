@@ -48,6 +48,9 @@ def test_pad_cube_edges_are_the_adjacent_faces_edge_texels(rng):
     # fetches exactly these texels across an edge.
     np.testing.assert_array_equal(padded[4, 1:-1, -1], cube[0, :, 0].astype(np.float32))
     np.testing.assert_array_equal(padded[4, -1, 1:-1], cube[3, 0, :].astype(np.float32))
+    # a corner pad is the mean of the three texels around it
+    expected = (cube[4, -1, -1] + padded[4, -1, -2] + padded[4, -2, -1]) / 3
+    np.testing.assert_allclose(padded[4, -1, -1], expected, rtol=1e-6)
 
 
 def test_ssdf_lookup_is_continuous_across_seams(rng):

@@ -13,9 +13,10 @@ are sampled bilinearly with seam handling and the per-point coefficients c are d
 one-texel border per face (:func:`pad_cube`): border texel = the texel, on whichever face,
 that contains the border texel's centre direction. Along an edge that is exactly what
 ``GL_TEXTURE_CUBE_MAP_SEAMLESS`` + ``GL_LINEAR`` fetches (the adjacent face's edge texel);
-at the 8 cube corners GL's choice is implementation-defined, so a bit-faithful GPU port
-uploads the padded faces as a 2-D array texture (layer = face) and samples it at
-((x + ½)/(R + 2), (y + ½)/(R + 2)) with x, y from :func:`cube_lookup_coords`.
+each of the 24 corner pads is the mean of the three texels around it (Mesa's seamless rule;
+GL leaves corners implementation-defined, so a bit-faithful GPU port may instead upload the
+padded faces as a 2-D array texture, layer = face, sampled at ((x + ½)/(R + 2),
+(y + ½)/(R + 2)) with x, y from :func:`cube_lookup_coords`).
 
 **Diffuse** (SPEC §5): for each light lobe L*_j, P_j = G(·; n, 2.133, 1.170) ⊗ L*_j =
 (p_j, λ_j, μ_j); θ_j = V^d(p_j); R_d = Σ_j μ_j f_h(θ_j, λ_j) — the cosine-weighted,
@@ -102,6 +103,13 @@ def pad_cube(cube: np.ndarray) -> np.ndarray:
         row = np.clip((t * r).astype(int), 0, r - 1)
         padded[face] = cube[face_index, row, col]
     padded[:, 1:-1, 1:-1] = cube
+    # Three faces meet at a cube corner, so the corner pad has no texel of its own: it is the
+    # mean of the three texels around it (the face's corner texel and the two edge pads) —
+    # the rule Mesa's seamless filtering uses and prtar.lighting.envmap's padding too.
+    for row, col, dr, dc in ((0, 0, 1, 1), (0, -1, 1, -1), (-1, 0, -1, 1), (-1, -1, -1, -1)):
+        padded[:, row, col] = (
+            padded[:, row + dr, col] + padded[:, row, col + dc] + padded[:, row + dr, col + dc]
+        ) / 3.0
     return padded
 
 

@@ -77,7 +77,13 @@ def register(sub) -> None:
         default=None,
         help="diffuse cosine treatment (prtar.render.shading; default: its DEFAULT_COSINE)",
     )
-    p.add_argument("--exposure", type=float, default=0.0, help="exposure in stops (PNG output)")
+    p.add_argument("--exposure", type=float, default=0.0, help="exposure in stops")
+    p.add_argument(
+        "--tonemap",
+        choices=("clip", "reinhard"),
+        default="clip",
+        help="mapping of linear light to [0, 1] for PNG/JPG output",
+    )
     p.add_argument("--quiet", action="store_true", help="no progress or summary")
     p.set_defaults(func=run)
 
@@ -236,7 +242,9 @@ def run(args) -> int:
         alpha = None
     else:
         result, alpha = out["color"], out["alpha"]
-    image.write_image(args.output, result, alpha=alpha, exposure=args.exposure)
+    image.write_image(
+        args.output, result, alpha=alpha, exposure=args.exposure, operator=args.tonemap
+    )
     if not args.quiet:
         reason = "" if used == "gl" or why is None else f" ({why})"
         print(

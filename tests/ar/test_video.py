@@ -38,13 +38,18 @@ def ar_inputs(sequence, sequence_video, tmp_path_factory):
     precompute(mesh, resolution=8, floor_extent=0.3, floor_resolution=8, progress=False).save(
         d / "sphere.prtar"
     )
-    dirs = grids.equirect_directions(32, 64)
-    sky = (
-        0.5
-        + 0.5 * np.maximum(dirs[..., 2:], 0)
-        + 20.0 * (dirs @ [0.3, 0.2, 0.93] > 0.97)[..., None]
-    )
-    write_environment(d / "sky.exr", np.repeat(sky, 3, axis=2).astype(np.float32))
+    # The light: an SG world (a sky lobe and a sun lobe) as a real Light file — its
+    # prefiltered levels from the real prefilter of that map, no fit needed (fast).
+    from prtar.lighting import prefilter
+    from prtar.lighting.light import Light
+    from prtar.sg import SGArray, evaluate
+
+    lobes = SGArray([[0, 0, 1.0], [0.3, 0.2, 0.93]], [1.0, 300.0], [[1.0] * 3, [40.0] * 3])
+    dirs = grids.equirect_directions(32, 64).reshape(-1, 3)
+    sky = evaluate(dirs, lobes.axes, lobes.sharpness, lobes.amplitude).reshape(32, 64, 3)
+    sky = sky.astype(np.float32)
+    Light(lobes, prefilter.prefilter(sky), environment=sky).save(d / "sky.light")
+    write_environment(d / "sky.exr", sky)
     _, calib = sequence_video
     (d / "scene.toml").write_text(f"""
 [marker]
@@ -57,9 +62,8 @@ exposure = {sequence.exposure}
 [asset]
 path = "sphere.prtar"
 [light]
-kind = "environment"
-path = "sky.exr"
-lobes = 3
+kind = "light"
+path = "sky.light"
 """)
     lost = np.flatnonzero(~sequence.marker_visible)
     keep = list(range(3)) + list(range(lost[0] - 1, lost[0] + 7))
@@ -70,12 +74,6 @@ lobes = 3
     short = d / "short.mp4"
     with VideoWriter(short, 30.0, sequence.size) as w:
         w.write(sequence.frames[0])
-    (d / "scene_light.toml").write_text(
-        (d / "scene.toml")
-        .read_text()
-        .replace('"environment"', '"light"')
-        .replace("sky.exr", "sky.light")
-    )
     return d, clip, keep, short
 
 
@@ -87,7 +85,6 @@ def test_ar_draws_the_object_where_the_marker_is(sequence, ar_inputs):
     d, clip, keep, _ = ar_inputs
     out, poses = d / "out.mp4", d / "poses.json"
     summary = run_ar(scene.load(d / "scene.toml"), clip, out, poses_path=poses)
-    summary["light"].save(d / "sky.light")  # for the command tests: no second fit
     assert summary["frames"] == len(keep)
     before, after = _read(clip), _read(out)
     assert len(after) == len(keep)

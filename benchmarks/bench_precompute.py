@@ -187,10 +187,13 @@ def child(case: str, repeats: int) -> dict:
     m = summary["median"]
     summary["beyond_rays_wall_s"] = m["wall_s"] - m["rays_s"]
     summary["beyond_rays_share_of_rays"] = summary["beyond_rays_wall_s"] / m["rays_s"]
-    # CPU seconds of each stage on its own thread; on two free cores the SSDF hides behind
-    # the rays, so the wall estimate is max(rays, SSDF) + PCA + write
+    # CPU seconds of each stage's own threads; on two free cores the ray thread and the SSDF
+    # workers share the two cores (the ray thread is one thread), so the wall estimate is
+    # max(rays, (rays + SSDF) / 2) + PCA + write
     summary["two_free_cores_estimate_s"] = (
-        max(m["rays_cpu_s"], m["ssdf_cpu_s"]) + m["pca_cpu_s"] + m["write_s"]
+        max(m["rays_cpu_s"], (m["rays_cpu_s"] + m["ssdf_cpu_s"]) / 2)
+        + m["pca_cpu_s"]
+        + m["write_s"]
     )
     summary["beyond_rays_cpu_share"] = (m["ssdf_cpu_s"] + m["pca_cpu_s"] + m["write_s"]) / m[
         "rays_cpu_s"

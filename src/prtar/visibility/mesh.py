@@ -78,8 +78,9 @@ def _material_of(geometry) -> tuple[dict, dict]:
         return material, textures
     if hasattr(mat, "baseColorFactor"):  # trimesh PBRMaterial
         if mat.baseColorFactor is not None:
-            factor = np.asarray(mat.baseColorFactor, dtype=float)
-            if factor.dtype.kind in "ui" or factor.max() > 1.0:
+            raw = np.asarray(mat.baseColorFactor)
+            factor = raw.astype(float)
+            if raw.dtype.kind in "ui" or factor.max() > 1.0:
                 factor = factor / 255.0  # trimesh keeps colour factors as uint8
             material["baseColorFactor"] = [float(v) for v in np.resize(factor, 4)]
         for key in ("metallicFactor", "roughnessFactor"):

@@ -1,15 +1,16 @@
 """The offline pipeline: mesh → visibility → SSDF → PCA → :class:`Asset` (SPEC §1 steps 2–6).
 
 Points (the vertices, then the floor receiver grid) are processed in chunks: Embree ray
-casting in the calling thread (embreex holds the GIL), the SSDF of the previous chunk in a
-worker thread at the same time (the numba kernel releases the GIL), so the two use both
-cores. SSDFs are kept as float32, or beyond 1 GiB as float16 (angles to ~1e-3 rad, well
-under the 0.049 rad texel pitch at R = 32: 12 KiB per point, 1.2 GB for 100k vertices) —
-the only O(n · 6R²) memory.
+casting in the calling thread (embreex holds the GIL), the SSDFs of earlier chunks in
+worker threads at the same time (the numba kernel releases the GIL), so both cores work.
+SSDFs are kept as float32, or beyond 1 GiB as float16 (angles to ~1e-3 rad, well under the
+0.049 rad texel pitch at R = 32: 12 KiB per point, 1.2 GB for 100k vertices) — the only
+O(n · 6R²) memory.
 """
 
 from __future__ import annotations
 
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
@@ -28,6 +29,10 @@ FLOOR_EXTENT = 2.0
 FLOOR_RESOLUTION = 64
 #: SSDFs are kept as float32 up to this many bytes, as float16 beyond.
 FLOAT32_LIMIT_BYTES = 1 << 30
+#: SSDF worker threads beside the ray-casting thread. Two: the SSDF costs more CPU than the
+#: rays (measured 1.7× on the 5,734-vertex bunny), so on two cores the second worker takes
+#: the time the ray thread leaves (the kernel releases the GIL; Embree's calls do not).
+SSDF_WORKERS = 2
 #: Points per chunk (bounded memory: a chunk holds chunk × 6R² bools and float32s).
 CHUNK = 256
 
@@ -52,6 +57,7 @@ def floor_grid(
 
 
 def _progress(enabled: bool, total: int):
+    from rich.console import Console
     from rich.progress import (
         BarColumn,
         MofNCompleteColumn,
@@ -70,6 +76,7 @@ def _progress(enabled: bool, total: int):
         TimeRemainingColumn(),
         disable=not enabled,
         transient=False,
+        console=Console(stderr=True),  # stdout keeps the summary
     )
 
 
@@ -93,14 +100,17 @@ def visibility_ssdf(
     out = np.empty((len(points), len(directions)), dtype=np.float32 if small else np.float16)
     timing = {"rays": 0.0, "ssdf": 0.0, "rays_cpu": 0.0, "ssdf_cpu": 0.0}
 
+    lock = threading.Lock()
+
     def job(vis, start):
         t, c = time.perf_counter(), time.thread_time()
         out[start : start + len(vis)] = ssdf_of(vis, resolution)
-        timing["ssdf"] += time.perf_counter() - t
-        timing["ssdf_cpu"] += time.thread_time() - c
+        with lock:  # summed over the workers
+            timing["ssdf"] += time.perf_counter() - t
+            timing["ssdf_cpu"] += time.thread_time() - c
         return len(vis)
 
-    with ThreadPoolExecutor(max_workers=1) as pool:
+    with ThreadPoolExecutor(max_workers=SSDF_WORKERS) as pool:
         pending = []
         for start in range(0, len(points), chunk):
             stop = min(start + chunk, len(points))
@@ -109,7 +119,7 @@ def visibility_ssdf(
             timing["rays"] += time.perf_counter() - t
             timing["rays_cpu"] += time.thread_time() - c
             pending.append(pool.submit(job, vis, start))
-            while len(pending) > 1:  # at most one chunk waits: bounded memory
+            while len(pending) > SSDF_WORKERS:  # bounded memory: few chunks in flight
                 done = pending.pop(0).result()
                 if on_chunk:
                     on_chunk(done)

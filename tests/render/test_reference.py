@@ -189,3 +189,42 @@ def test_placing_the_asset_equals_moving_camera_and_light(sphere):
     for key in ("color", "alpha", "floor_ratio"):
         np.testing.assert_allclose(world[key], local[key], atol=2e-3, err_msg=key)
     assert world["floor_ratio"].min() < 0.2  # the shadow is in the picture
+
+
+def test_normal_map_tilts_the_shading_normal(plate):
+    import copy
+
+    from prtar.materials.material import MetallicRoughness
+
+    # a plate with uvs (u along +x, v along −y: tangent +x, bitangent +y) and a uniform
+    # tangent-space normal map tilted by 30° toward +x: it must shade like a plate whose
+    # normals are tilted so, lit by one lobe from the +x side
+    textured = copy.copy(plate)
+    xy = np.asarray(plate.vertices)[:, :2]
+    textured.uvs = np.stack([xy[:, 0] + 0.5, 0.5 - xy[:, 1]], axis=1).astype(np.float32)
+    tilt = np.radians(30.0)
+    texel = (np.array([np.sin(tilt), 0.0, np.cos(tilt)]) * 0.5 + 0.5) * 255
+    normal_map = np.broadcast_to(np.round(texel).astype(np.uint8), (4, 4, 3)).copy()
+    lobes = SGArray([[0.6, 0.0, 0.8]], [10.0], [[2.0, 2.0, 2.0]])
+    light = scenes.sg_world(lobes)
+    cam = Camera.orbit(0.0, 70.0, 1.0, width=24, height=18)
+    flat = MetallicRoughness(base_color=0.8, metallic=0.0, roughness=1.0)
+    mapped = MetallicRoughness(
+        base_color=0.8, metallic=0.0, roughness=1.0, normal_texture=normal_map
+    )
+    out = reference.render(textured, light, mapped, cam, terms=True)
+    covered = out["alpha"] == 1
+    scene = reference.Scene.from_asset(textured)
+    # reference: the same SSDF (tangent plane z = 0) with the tilted normal put in directly
+    texel_normal = (np.round(texel) / 255 - 0.5) * 2
+    n = texel_normal / np.linalg.norm(texel_normal)
+    expected = (
+        0.8
+        / np.pi
+        * shading.diffuse_transfer(n[None], scene.ssdf, scene.coefficients[:1], lobes)[0]
+    )
+    np.testing.assert_allclose(
+        out["diffuse"][covered], np.broadcast_to(expected, (covered.sum(), 3)), rtol=1e-3
+    )
+    plain = reference.render(textured, light, flat, cam, terms=True)
+    assert out["diffuse"][covered].mean() > 1.05 * plain["diffuse"][covered].mean()

@@ -70,18 +70,22 @@ def shade_points(
     directions: np.ndarray,
     weights: np.ndarray,
     radiance: np.ndarray,
+    shading_normals: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
     """Ground-truth diffuse and specular radiance of surface points (module docstring).
 
-    positions, normals, views : (m, 3);  uvs : (m, 2) or None;  directions : (k, 3)
+    positions, normals, views : (m, 3);  uvs : (m, 2) or None;  directions : (k, 3);
+    shading_normals : (m, 3) normal-mapped normals for the cosine and the BRDF (the
+    geometric ``normals`` still close the tangent plane); None = ``normals``
     returns : dict(diffuse (m, 3), specular (m, 3), color (m, 3))
     """
     m = len(positions)
+    shading_normals = normals if shading_normals is None else shading_normals
     out = {key: np.zeros((m, 3)) for key in ("diffuse", "specular", "color")}
     for start in range(0, m, POINTS_PER_BATCH):
         sl = slice(start, min(start + POINTS_PER_BATCH, m))
-        n = normals[sl]
-        visible = occluder.visible(positions[sl], directions, n)  # (b, k)
+        visible = occluder.visible(positions[sl], directions, normals[sl])  # (b, k)
+        n = shading_normals[sl]
         cosine = np.maximum(n @ directions.T, 0.0) * visible * weights  # (b, k)
         uv = None if uvs is None else uvs[sl]
         albedo = np.asarray(material.diffuse_albedo(uv, len(n)), dtype=float).reshape(-1, 3)
@@ -144,6 +148,9 @@ def render(
     frag = reference.fragments(scene, origins, directions)
     keys = ("color", "diffuse", "specular")
     sums = {k: np.zeros((h * w, 3)) for k in keys}
+    mapped = None
+    if frag.tangents is not None and getattr(material, "normal_texture", None) is not None:
+        mapped = material.shading_normals(frag.normals, frag.tangents, frag.uvs)
     shaded = shade_points(
         occluder,
         frag.positions,
@@ -154,6 +161,7 @@ def render(
         dirs,
         weights,
         radiance,
+        mapped,
     )
     owner = pixel_of[frag.on_object]
     for k in keys:

@@ -2,8 +2,10 @@
 
 Per sample (``samples × samples`` regular sub-pixel positions per pixel, the first at the pixel
 centre when ``samples = 1``): an Embree primary ray (``prtar.render.raster``) gives the
-triangle and barycentrics; position, shading normal (normalised interpolated vertex normal),
-uv and SSDF PCA coefficients are barycentric interpolations of the vertex values
+triangle and barycentrics; position, shading normal (normalised interpolated vertex normal,
+then the material's normal map if it has one, with glTF tangents from
+``prtar.materials.texture.vertex_tangents``), uv and SSDF PCA coefficients are barycentric
+interpolations of the vertex values
 (perspective-correct, as the GPU's varyings are); the view vector points to the camera
 centre. A sample that misses the object but meets the floor z = 0 gets the floor shadow
 ratio. Per pixel (the average over its samples, as an MSAA resolve does):
@@ -65,6 +67,7 @@ class Scene:
     faces: np.ndarray
     normals: np.ndarray
     uvs: np.ndarray | None
+    tangents: np.ndarray | None  # (n, 4) glTF tangents (xyz, handedness) when uvs exist
     coefficients: np.ndarray
     intersector: raster.MeshIntersector
     ssdf: shading.SSDFTexture
@@ -87,11 +90,17 @@ class Scene:
             for texture in (ssdf, floor):
                 if texture is not None:
                     texture.world_to_local = rotation.T
+        tangents = None
+        if uvs is not None:
+            from prtar.materials.texture import vertex_tangents
+
+            tangents = vertex_tangents(vertices, faces, normals, uvs)
         return cls(
             vertices,
             faces,
             normals,
             uvs,
+            tangents,
             np.asarray(asset.coefficients, dtype=np.float32),
             raster.MeshIntersector(vertices, faces),
             ssdf,
@@ -109,6 +118,7 @@ class Fragments:
     normals: np.ndarray  # (m, 3) unit shading normals
     views: np.ndarray  # (m, 3) unit, toward the camera
     uvs: np.ndarray | None  # (m, 2)
+    tangents: np.ndarray | None  # (m, 4)
     coefficients: np.ndarray  # (m, K)
     on_floor: np.ndarray  # (s,) bool (missed the object, met z = 0)
     floor_points: np.ndarray  # (f, 3)
@@ -125,11 +135,24 @@ def fragments(scene: Scene, origins: np.ndarray, directions: np.ndarray) -> Frag
     views = origins[hits.hit] - positions
     views /= np.linalg.norm(views, axis=1, keepdims=True)
     uvs = None if scene.uvs is None else raster.interpolate(scene.uvs, faces, hits)
+    tangents = None
+    if scene.tangents is not None:
+        # xyz interpolated then re-orthonormalised by the normal map; handedness of vertex 0
+        tangents = raster.interpolate(scene.tangents, faces, hits)
+        tangents[:, 3] = np.where(tangents[:, 3] < 0, -1.0, 1.0)
     coefficients = raster.interpolate(scene.coefficients, faces, hits)
     floor_points, t = raster.floor_hits(origins, directions)
     on_floor = ~hits.hit & np.isfinite(t)
     return Fragments(
-        hits.hit, positions, normals, views, uvs, coefficients, on_floor, floor_points[on_floor]
+        hits.hit,
+        positions,
+        normals,
+        views,
+        uvs,
+        tangents,
+        coefficients,
+        on_floor,
+        floor_points[on_floor],
     )
 
 
@@ -199,6 +222,7 @@ def render(
                 light,
                 material,
                 cosine,
+                frag.tangents,
             )
             hit_owner = owner[frag.on_object]
             for k in keys:

@@ -340,14 +340,19 @@ def shade(
     light,
     material,
     cosine: str = DEFAULT_COSINE,
+    tangents: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
     """Outgoing radiance of object points: colour = a/π · R_d + R_s.
 
     normals, views : (m, 3) unit (views point toward the camera);  uvs : (m, 2) or None;
-    coefficients : (m, K) interpolated SSDF PCA coefficients
+    coefficients : (m, K) interpolated SSDF PCA coefficients;  tangents : (m, 4) glTF
+    tangents or None — with them a material's normal map (``material.shading_normals``)
+    perturbs the normals first (visibility stays the vertex SSDF's)
     returns : dict(color, diffuse, specular) each (m, 3) float
     """
     m = len(normals)
+    if tangents is not None and getattr(material, "normal_texture", None) is not None:
+        normals = material.shading_normals(normals, tangents, uvs)
     albedo = np.asarray(material.diffuse_albedo(uvs, m), dtype=float).reshape(m, 3)
     diffuse = albedo / np.pi * diffuse_transfer(normals, ssdf, coefficients, light.lobes, cosine)
     axes, sharpness, amplitude = material.specular_lobes(normals, views, uvs)

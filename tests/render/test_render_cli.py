@@ -112,3 +112,13 @@ def test_render_missing_asset(tmp_path, capsys):
     code = main(["render", str(tmp_path / "no.npz"), "--light", "x", "-o", str(tmp_path / "y.png")])
     assert code == 2
     assert "no.npz" in capsys.readouterr().err
+
+
+def test_render_refuses_a_mesh_with_a_hint(tmp_path, capsys):
+    from prtar import data
+
+    code = main(
+        ["render", str(data.path("bunny.glb")), "--light", "x", "-o", str(tmp_path / "y.png")]
+    )
+    assert code == 2
+    assert "prtar precompute" in capsys.readouterr().err

@@ -13,6 +13,7 @@ from prtar.cli._common import add_command
 from prtar.errors import PrtarError
 
 IMAGE_LIGHT_SUFFIXES = {".exr", ".hdr", ".png", ".jpg", ".jpeg"}
+MESH_SUFFIXES = {".glb", ".gltf", ".obj", ".ply", ".stl", ".off"}
 #: Linear radiance of the ``--background plain`` backdrop (sRGB ≈ 0.8).
 PLAIN_GREY = 0.6
 
@@ -165,6 +166,7 @@ def _gl_render(asset, light, material, camera, samples, cosine):
 
 def run(args) -> int:
     import time
+    from pathlib import Path
 
     import numpy as np
 
@@ -178,13 +180,19 @@ def run(args) -> int:
     if args.samples < 1 or args.samples > 16:
         raise PrtarError(f"--samples must be in 1..16, got {args.samples}")
     orbit = None if args.pose else parse_orbit(args.camera)
-    asset = visibility.load(args.asset)
-    light = load_light(args.light)
+    material = None
     if args.material:
         from prtar.materials import from_spec
 
         material = from_spec(args.material)
-    else:
+    if Path(args.asset).suffix.lower() in MESH_SUFFIXES:
+        raise PrtarError(
+            f"this is a mesh; make an asset first: prtar precompute {args.asset} -o ASSET.npz",
+            args.asset,
+        )
+    asset = visibility.load(args.asset)
+    light = load_light(args.light)
+    if material is None:
         from prtar.materials import from_gltf
 
         material = from_gltf(asset.material, asset.textures)

@@ -156,3 +156,37 @@ def test_scene_without_calibration_or_asset_is_refused(tmp_path, ar_inputs):
     with pytest.raises(PrtarError, match="calibration"):
         run_ar(scene.load(p), clip, tmp_path / "o.mp4")
     _ = cv2  # OpenCV reads/writes every video here
+
+
+def test_numpy_fallback_draws_the_same_object_as_gl(sequence, ar_inputs):
+    # The two renderers are compared in detail by tests/render; here: the compositor's
+    # fallback path draws the sphere where the GL path does, on a small frame.
+    from prtar import visibility
+    from prtar.ar.video import load_material
+    from prtar.lighting.light import load
+
+    d = ar_inputs[0]
+    sc = scene.load(d / "scene.toml")
+    asset = visibility.load(d / "sphere.prtar")
+    material = load_material(sc, asset)
+    light = load(d / "sky.light")
+    k = sequence.camera_matrix.copy()
+    k[:2] /= 8.0  # 80 × 60 pixels
+    k[:2, 2] = [39.5, 29.5]
+    frame = cv2.resize(sequence.frames[0], (80, 60), interpolation=cv2.INTER_AREA)
+    pose = sequence.marker_to_camera[0]
+    outs = {}
+    for name in ("numpy", "gl"):
+        try:
+            c = compose.Compositor(asset, material, light, 80, 60, k, sc.exposure, name, 1)
+        except PrtarError as exc:
+            pytest.skip(f"no GL here: {exc}")
+        assert c.name == name
+        outs[name] = c.render(pose)
+        drawn = c.frame(frame, pose)
+        c.release()
+        inside = outs[name]["alpha"] > 0.5
+        assert np.abs(drawn.astype(float) - frame)[inside].mean() > MIN_DRAWN_LEVELS / 3
+    a, b = outs["numpy"]["alpha"], outs["gl"]["alpha"]
+    assert (a > 0.5).sum() > 20
+    assert np.mean((a > 0.5) != (b > 0.5)) < 0.02  # the same silhouette

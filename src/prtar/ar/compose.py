@@ -78,8 +78,7 @@ class Compositor:
                 self._gl = GLRenderer(
                     asset, light, material, self.width, self.height, samples=samples, ctx=ctx
                 )
-            except (ImportError, PrtarError, RuntimeError, Exception) as exc:  # noqa: B014
-                # moderngl raises plain Exceptions when no context can be made
+            except Exception as exc:  # moderngl raises plain Exceptions without a context
                 self.why_not_gl = f"{type(exc).__name__}: {exc}".splitlines()[0]
                 if renderer == "gl":
                     raise PrtarError(

@@ -136,7 +136,9 @@ def render(
     from prtar.visibility.raycast import Occluder
 
     scene = reference.Scene.from_asset(asset)
-    occluder = Occluder(scene.vertices, scene.faces, floor=True)
+    # the floor closes the lower hemisphere unless the asset was precomputed without one
+    has_floor = bool((getattr(asset, "info", None) or {}).get("floor", True))
+    occluder = Occluder(scene.vertices, scene.faces, floor=has_floor)
     dirs, weights, radiance = environment_quadrature(light.environment, *quadrature)
     h, w = camera.height, camera.width
     offsets = reference.sample_offsets(samples)
@@ -168,7 +170,10 @@ def render(
         np.add.at(sums[k], owner, shaded[k])
     coverage = np.bincount(owner, minlength=h * w).astype(float)
     ratio = np.ones(len(pixels))
-    ratio[frag.on_floor] = floor_ratio_points(occluder, frag.floor_points, dirs, weights, radiance)
+    if has_floor:
+        ratio[frag.on_floor] = floor_ratio_points(
+            occluder, frag.floor_points, dirs, weights, radiance
+        )
     ratio_sum = np.bincount(pixel_of, weights=ratio, minlength=h * w)
     if progress is not None:
         progress(len(pixels), len(pixels))

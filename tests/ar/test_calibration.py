@@ -49,7 +49,7 @@ def test_pinhole_calibration_recovers_known_intrinsics(tmp_path):
     assert "camera_matrix" in path.read_text() and "distortion_coefficients" in path.read_text()
 
 
-def test_fisheye_calibration_recovers_known_intrinsics():
+def test_fisheye_calibration_recovers_known_intrinsics(tmp_path):
     k = np.array([[250.0, 0, 241.0], [0, 250.0, 178.0], [0, 0, 1]])
     d = np.array([0.05, -0.01, 0.002, 0.0])
     images, _ = cal.synthetic_views(
@@ -58,6 +58,14 @@ def test_fisheye_calibration_recovers_known_intrinsics():
     found = cal.calibrate(images, SPEC, fisheye=True)
     assert found.model == "fisheye" and found.distortion.shape == (4,)
     assert np.all(_relative_errors(found, k) < MAX_INTRINSIC_ERROR)
+    # the lighting layer reads it as a calibrated lens
+    from prtar.lighting.fisheye import load_lens
+
+    path = tmp_path / "fisheye.yaml"
+    cal.save(path, found)
+    lens = load_lens(str(path))
+    assert lens.model == "calibrated"
+    np.testing.assert_allclose(lens.D, found.distortion)
 
 
 def test_too_few_views_are_refused_clearly():

@@ -8,7 +8,8 @@ intrinsics. The fisheye model cannot represent rays at or beyond 90° from the a
 
 The YAML holds ``camera_matrix``, ``distortion_coefficients``, ``image_width``,
 ``image_height``, ``rms`` (pixels), ``model`` ("pinhole" | "fisheye") and ``views``, written
-with ``cv2.FileStorage`` so OpenCV programs read it directly.
+with ``cv2.FileStorage`` so OpenCV programs read it directly; a fisheye calibration also
+carries ``K`` and ``D``, the keys ``prtar.lighting.fisheye.load_lens`` reads.
 """
 
 from __future__ import annotations
@@ -187,6 +188,9 @@ def save(path, calibration: Calibration) -> None:
         fs.write(
             "distortion_coefficients", np.asarray(calibration.distortion, float).reshape(1, -1)
         )
+        if calibration.model == "fisheye":  # the keys prtar.lighting.fisheye.load_lens reads
+            fs.write("K", np.asarray(calibration.camera_matrix, float))
+            fs.write("D", np.asarray(calibration.distortion, float).reshape(-1, 1))
         fs.write("rms", float(calibration.rms))
         fs.write("views", int(calibration.views))
         fs.release()

@@ -27,8 +27,10 @@ BUNNY_HEIGHT = 0.13
 RESOLUTION = 32
 FISHEYE_SIZE = 640
 STILLS = (8, 20, 40)
-#: Camera path: orbit, still, pan away and back (frames).
+#: Camera path: orbit, still, pan away and back (frames); a shorter one when only the numpy
+#: renderer can run (~5 s a frame on 2 cores instead of ~0.1–0.4 s with OpenGL).
 FRAMES = (40, 12, 20)
+FRAMES_NUMPY = (12, 4, 8)
 #: The demo bunny is clay-coloured (the glTF's 0.8 grey looks flat under a white lamp).
 MATERIAL = {"base_color": [0.62, 0.5, 0.42], "roughness": 0.45, "metallic": 0.0}
 
@@ -116,7 +118,12 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     # 3. the synthetic user-camera sequence
     t = step("render the synthetic marker sequence (known poses)")
     target = markers.parse_target(MARKER)
-    poses, segments = synthetic.trajectory(*(frames or FRAMES))
+    gl = _gl_available()
+    if gl is not True:
+        console.print(
+            f"  no OpenGL context here ({gl}): the numpy renderer draws a shorter sequence"
+        )
+    poses, segments = synthetic.trajectory(*(frames or (FRAMES if gl is True else FRAMES_NUMPY)))
     with Progress(
         TextColumn("{task.description}"),
         BarColumn(),
@@ -173,6 +180,7 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
             poses_path=out / "poses.json",
             progress=lambda done, total: bar.update(task, completed=done),
             on_frame=keep,
+            samples=4 if gl is True else 1,
         )
     timings["ar_s"] = time.perf_counter() - t
     light = summary.pop("light")
@@ -225,6 +233,17 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
         f"[bold green]done[/bold green] in {timings['total_s']:.1f} s → {out / 'report.html'}"
     )
     return report
+
+
+def _gl_available():
+    """True when a headless OpenGL context can be made here, else the reason (a string)."""
+    try:
+        from prtar.render.gl import create_context
+
+        create_context().release()
+        return True
+    except Exception as exc:  # moderngl raises plain Exceptions
+        return f"{type(exc).__name__}: {exc}".splitlines()[0]
 
 
 def _html(report: dict) -> str:

@@ -252,6 +252,7 @@ def run_ar(
     renderer: str = "auto",
     progress=None,
     on_frame=None,
+    samples: int = 4,
 ) -> dict:
     """``prtar ar``: track the marker in ``video``, draw the asset lit by the scene's light,
     write the composite video to ``output`` (atomically). Returns a summary dict (counts,
@@ -308,6 +309,7 @@ def run_ar(
                         c.camera_matrix,
                         scene.exposure,
                         renderer,
+                        samples,
                     )
                 if feed is not None:
                     new = feed.step()

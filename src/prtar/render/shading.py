@@ -26,8 +26,9 @@ accurate unoccluded irradiance of lobe j (``prtar.lighting.fit.lobe_irradiance``
 ``prtar.sg.cosine``; the operator ``Light.irradiance`` uses) and θ⁰_j = asin(p_j·n) the
 signed angle from p_j to the point's own horizon (what V^d would be with nothing but the
 tangent plane closing the sphere). An unoccluded point then gets exactly E_j; the ratio
-carries the occlusion. Which is the default is set by :data:`DEFAULT_COSINE` from the
-measurements in ``docs/accuracy.md`` (``## Renderer accuracy``).
+carries the occlusion. :data:`DEFAULT_COSINE` = "accurate", from the measurements in
+``docs/accuracy.md`` (``## Renderer accuracy``: +3.5–5.5 dB on the diffuse term of the bunny
+under every sample HDRI against the brute-force ground truth).
 
 **Specular**: for each warped BRDF lobe ρ*_k (``material.specular_lobes``: incident-domain
 SGs with ks and M_o(p_W) folded in), Q_k = G(·; n, 2.133, 1.170) ⊗ ρ*_k = (q_k, λ_k, μ_k);
@@ -35,6 +36,9 @@ R_s = Σ_k μ_k · F(V^d(q_k), λ_k) · Γ_L(q_k, λ_k) (``light.specular``): th
 lobe that is visible times the lobe's integral against the real environment.
 
 **Colour** = a/π · R_d + R_s (a = diffuse albedo; a white furnace returns a exactly).
+The normal n is the normalised interpolated vertex normal, then the material's normal map
+(glTF tangent space, ``material.shading_normals``) where it has one; the SSDF stays the
+vertices' (computed with their geometric tangent planes).
 
 **Floor shadow ratio** at a floor point: the floor receivers' PCA coefficients are
 interpolated bilinearly over the floor grid; with P_j = G(·; +Z, 2.133, 1.170) ⊗ L*_j,

@@ -572,14 +572,32 @@ class GLRenderer:
         if self.coverage_aa:
             ctx.copy_framebuffer(self._cover_fbo, self._ms_object)
             self._object_fbo.use()
+            self._object_fbo.clear(0.0, 0.0, 0.0, 0.0)
             ctx.disable(moderngl.DEPTH_TEST)
             self._shade_texture.use(0)
             self._cover_texture.use(1)
             self._coverage_program["shade"].value = 0
             self._coverage_program["cover"].value = 1
+            # only where the object can be: its projected bounding box (+ 2 px)
+            self._object_fbo.scissor = self._object_box(clip)
+            self._object_fbo.use()  # (moderngl applies a framebuffer's scissor on use)
             self._coverage_vao.render(moderngl.TRIANGLES, vertices=3)
+            self._object_fbo.scissor = None
+            self._object_fbo.use()
         else:
             ctx.copy_framebuffer(self._object_fbo, self._ms_object)
+
+    def _object_box(self, clip: np.ndarray) -> tuple[int, int, int, int]:
+        """Framebuffer rectangle (x, y, w, h) holding the object's projection (or all)."""
+        h = np.c_[self._world_vertices, np.ones(len(self._world_vertices))] @ clip.T
+        if np.any(h[:, 3] <= 1e-9):
+            return (0, 0, self.width, self.height)
+        ndc = h[:, :2] / h[:, 3:]
+        lo = np.floor((ndc.min(axis=0) + 1) / 2 * [self.width, self.height]) - 2
+        hi = np.ceil((ndc.max(axis=0) + 1) / 2 * [self.width, self.height]) + 2
+        lo = np.clip(lo, 0, [self.width, self.height]).astype(int)
+        hi = np.clip(hi, 0, [self.width, self.height]).astype(int)
+        return (int(lo[0]), int(lo[1]), int(max(hi[0] - lo[0], 0)), int(max(hi[1] - lo[1], 0)))
 
     def render(self, camera) -> dict[str, np.ndarray]:
         """One frame as numpy arrays (the renderer contract).

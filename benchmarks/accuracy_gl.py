@@ -1,0 +1,113 @@
+"""GL renderer vs the numpy reference renderer (the definition): the table in docs/accuracy.md.
+
+Scene: the sample bunny precomputed at R = 16 (the real pipeline), lit by
+``prtar.lighting.from_environment`` of the city HDRI, seen by an orbit camera at 320×240.
+For each material (Blinn-Phong, the sample SVBRDF, Cook-Torrance, glTF GGX) and cosine mode,
+and each GL setting, on pixels covered in both images: mean abs error / mean colour, max abs
+error / mean colour, PSNR (peak = the reference's max); and on floor pixels the floor ratio's
+mean and max abs error.
+
+Usage: .venv/bin/python benchmarks/accuracy_gl.py [--json benchmarks/results/accuracy_gl.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+
+SETTINGS = {
+    "per pixel (floor_map=0)": {"samples": 0, "floor_map": 0},
+    "default floor map (8×)": {"samples": 0},
+    "diffuse per vertex": {"samples": 0, "diffuse": "vertex"},
+}
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", default=str(HERE / "results" / "accuracy_gl.json"))
+    args = parser.parse_args(argv)
+
+    from prtar import data
+    from prtar.lighting import from_environment, read_environment
+    from prtar.materials import BlinnPhong, CookTorrance, MetallicRoughness, uv
+    from prtar.materials.samples import sample_svbrdf
+    from prtar.render import reference
+    from prtar.render.camera import Camera
+    from prtar.render.gl import GLRenderer, create_context
+    from prtar.visibility import load_mesh, precompute
+
+    ctx = create_context()
+    mesh = load_mesh(data.path("bunny.glb"))
+    mesh.uvs = uv.ensure_uv(mesh.vertices, None)
+    asset = precompute(mesh, resolution=16, progress=False)
+    light = from_environment(read_environment(data.path("city.exr")))
+    lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
+    camera = Camera.orbit(30, 25, 2.4 * float(np.max(hi - lo)), (lo + hi) / 2, 320, 240)
+    materials = {
+        "blinn-phong": BlinnPhong(kd=0.6, ks=0.3, exponent=200.0),
+        "svbrdf": sample_svbrdf(64),
+        "cook-torrance": CookTorrance(kd=0.5, m=0.2),
+        "ggx": MetallicRoughness(base_color=(0.8, 0.6, 0.4, 1.0), metallic=0.3, roughness=0.4),
+    }
+    rows = []
+    for model, material in materials.items():
+        for cosine in ("sg", "accurate"):
+            ref = reference.render(asset, light, material, camera, samples=1, cosine=cosine)
+            for setting, options in SETTINGS.items():
+                renderer = GLRenderer(
+                    asset, light, material, 320, 240, ctx=ctx, cosine=cosine, **options
+                )
+                gl = renderer.render(camera)
+                renderer.release()
+                both = (ref["alpha"] == 1) & (gl["alpha"] == 1)
+                diff = np.abs(ref["color"] - gl["color"])[both]
+                mean = float(ref["color"][both].mean())
+                peak = float(ref["color"][both].max())
+                mse = float(np.mean(diff**2))
+                floor = (ref["alpha"] == 0) & (gl["alpha"] == 0)
+                fdiff = np.abs(ref["floor_ratio"] - gl["floor_ratio"])[floor]
+                rows.append(
+                    {
+                        "material": model,
+                        "cosine": cosine,
+                        "setting": setting,
+                        "pixels": int(both.sum()),
+                        "rel_mean_abs": float(diff.mean() / mean),
+                        "rel_max_abs": float(diff.max() / mean),
+                        "psnr_db": float(10 * np.log10(peak**2 / max(mse, 1e-30))),
+                        "floor_mean_abs": float(fdiff.mean()),
+                        "floor_max_abs": float(fdiff.max()),
+                        "alpha_mismatch": float(
+                            (ref["alpha"] != gl["alpha"])[
+                                (ref["alpha"] > 0) | (gl["alpha"] > 0)
+                            ].mean()
+                        ),
+                    }
+                )
+    print(
+        "| material | cosine | setting | rel. mean abs | rel. max abs | PSNR dB "
+        "| floor mean abs | floor max abs |"
+    )
+    print("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(
+            f"| {r['material']} | {r['cosine']} | {r['setting']} | {r['rel_mean_abs']:.1e} "
+            f"| {r['rel_max_abs']:.1e} | {r['psnr_db']:.1f} | {r['floor_mean_abs']:.1e} "
+            f"| {r['floor_max_abs']:.1e} |"
+        )
+    out = Path(args.json)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    from prtar.fileio import atomic_write_bytes
+
+    atomic_write_bytes(out, json.dumps({"rows": rows}, indent=2).encode())
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

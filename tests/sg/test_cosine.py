@@ -155,3 +155,21 @@ def test_bad_input_names_shapes():
         cos.irradiance(n, n, [1.0, 1.0], [1.0])
     with pytest.raises(ValueError, match="sharpness must be > 0"):
         cos.cosine_fraction_exact(0.0, 0.0)
+
+
+def test_lobes_wider_than_the_table_use_the_series():
+    # reference: exact 1-D integral (irradiance_exact) and, for λ → 0, the constant light's π
+    from prtar.sg import cosine
+
+    normals = np.array([[0.0, 0.0, 1.0]] * 3)
+    axes = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 0.6, -0.8]])
+    for lam in (1e-7, 1e-3, 0.05, 0.099):
+        sharpness = np.full(3, lam)
+        got = np.diag(cosine.irradiance_per_lobe(normals, axes, sharpness, np.ones(3)))
+        want = [
+            cosine.irradiance_exact(n[None], a[None], [lam], [1.0])[0]
+            for n, a in zip(normals, axes, strict=True)
+        ]
+        assert np.allclose(got, want, rtol=2e-4)
+    constant = cosine.irradiance(normals[:1], axes[:1], np.array([1e-9]), np.array([1.0]))
+    assert constant[0] == pytest.approx(np.pi, rel=1e-6)

@@ -143,7 +143,27 @@ def irradiance_per_lobe(
     normals, axes, sharpness, amplitude = _check(normals, axes, sharpness, amplitude)
     table = default_table() if table is None else table
     beta = np.arcsin(np.clip(normals @ axes.T, -1.0, 1.0))  # (m, n)
-    return _per_lobe(table.lookup(beta, sharpness[None]), sharpness, amplitude)
+    fraction = table.lookup(beta, sharpness[None])
+    wide = sharpness < np.exp(table.log_sharpness_range[0])
+    if np.any(wide):
+        fraction[:, wide] = _wide_lobe_fraction(beta[:, wide], sharpness[wide])
+    return _per_lobe(fraction, sharpness, amplitude)
+
+
+def _wide_lobe_fraction(beta: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
+    """E/∫G for lobes wider than the table (λ below its range), by a series in λ.
+
+    e^(λ(v·p − 1)) = e^(−λ) Σ (λ v·p)^k / k!, and with c = n·p = sin β the cosine-weighted
+    moments are ∫ max(0, n·v) dv = π, ∫ (v·p) max(0, n·v) dv = 2π c / 3 and
+    ∫ (v·p)² max(0, n·v) dv = π (1 + c²) / 4, so
+    E ≈ e^(−λ) [π + λ 2π c / 3 + λ² π (1 + c²) / 8]; the next term is below λ³ π / 6
+    (relative error < 2e-4 at λ = 0.1). Clamping λ to the table instead would give a
+    near-constant light 6.7 % too much irradiance.
+    """
+    c = np.sin(beta)
+    lam = np.broadcast_to(sharpness, beta.shape)
+    e = np.exp(-lam) * (np.pi + lam * TWO_PI * c / 3.0 + lam**2 * np.pi * (1.0 + c * c) / 8.0)
+    return e / _sphere(lam)
 
 
 def irradiance(

@@ -43,3 +43,24 @@ def test_light_fails_cleanly(tmp_path, capsys):
     nan = tmp_path / "nan.exr"
     envmap.write_environment(nan, np.full((8, 16, 3), np.nan, np.float32))
     assert main(["light", str(nan), "-o", str(tmp_path / "x.npz")]) == 2
+
+
+def test_light_from_bracketed_fisheye_exposures(tmp_path, capsys):
+    import cv2
+
+    from prtar.lighting import environment_to_fisheye
+
+    env = envmap.resample_equirect(envmap.read_environment(data.path("city.exr")), 64)
+    frame = environment_to_fisheye(env, size=(320, 240))
+    times = [1 / 16, 1 / 4, 1.0]
+    paths = []
+    for i, t in enumerate(times):
+        ldr = (np.clip(frame * t, 0, 1) ** (1 / 2.2) * 255).astype(np.uint8)
+        paths.append(str(tmp_path / f"e{i}.png"))
+        cv2.imwrite(paths[-1], ldr[..., ::-1])
+    out = tmp_path / "hdr.npz"
+    args = ["light", *paths, "-o", str(out), "--exposures", *map(str, times), "--detect-circle"]
+    assert main(args) == 0
+    assert "saturated in every exposure" in capsys.readouterr().out
+    assert load(out).source["exposures"][2][1] == 1.0
+    assert main(["light", *paths, "-o", str(out), "--exposures", "0.1"]) == 2

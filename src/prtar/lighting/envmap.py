@@ -12,7 +12,9 @@ energy is not radiance and is rejected, as are NaN and Inf.
 
 from __future__ import annotations
 
+import contextlib
 import os
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -66,11 +68,34 @@ def validate_radiance(image: np.ndarray, path: str | os.PathLike | None = None) 
     return image
 
 
+@contextlib.contextmanager
+def _quiet_c_output():
+    """Silence C-level stdout/stderr (OpenEXR prints its own warnings before raising); the
+    error is reported once, as a PrtarError."""
+    fds = []
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+            fds.append(stream.fileno())
+        except (AttributeError, OSError, ValueError):
+            pass  # not a real file (pytest capture): nothing to silence
+    saved = [os.dup(fd) for fd in fds]
+    try:
+        with open(os.devnull, "w") as null:
+            for fd in fds:
+                os.dup2(null.fileno(), fd)
+            yield
+    finally:
+        for fd, old in zip(fds, saved, strict=True):
+            os.dup2(old, fd)
+            os.close(old)
+
+
 def _read_exr(path: Path) -> np.ndarray:
     import OpenEXR
 
     try:
-        with OpenEXR.File(str(path)) as f:
+        with _quiet_c_output(), OpenEXR.File(str(path)) as f:
             channels = {k: v.pixels for k, v in f.channels().items()}
     except Exception as exc:  # the binding raises plain RuntimeError/OSError on bad files
         raise PrtarError(f"cannot read OpenEXR file ({exc})", path) from None

@@ -36,7 +36,8 @@ from scipy.optimize import fmin_l_bfgs_b, nnls
 
 from prtar.lighting.envmap import downsample_equirect
 from prtar.sg import grids
-from prtar.sg.core import SGArray, inner_product
+from prtar.sg.core import SGArray
+from prtar.sg.cosine import irradiance_per_lobe
 
 #: Fit grid height (width is twice this); 32 → 5.6° pixels, 2,048 directions.
 FIT_HEIGHT = 32
@@ -85,21 +86,12 @@ def map_irradiance(env: np.ndarray, normals: np.ndarray, chunk: int = 256) -> np
 def lobe_irradiance(normals: np.ndarray, axes: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
     """Irradiance of unit-amplitude SG lobes: ∫ G(v; p_j, λ_j, 1) max(0, n_i·v) dv.
 
-    Uses ``prtar.sg.cosine.irradiance`` when present, otherwise the single cosine lobe
-    G(·; n, 2.133, 1.170) inner product (SPEC §2).
+    By ``prtar.sg.cosine`` (the exact SG × clamped-cosine integral, tabulated; SPEC §8).
     normals : (m, 3);  axes : (j, 3);  sharpness : (j,)  →  (m, j) float
     """
     normals = np.asarray(normals, dtype=float)
     axes = np.asarray(axes, dtype=float)
     sharpness = np.asarray(sharpness, dtype=float)
-    try:
-        from prtar.sg.cosine import irradiance_per_lobe
-    except ImportError:
-        from prtar.sg.core import COSINE_AMPLITUDE, COSINE_SHARPNESS
-
-        return inner_product(
-            axes[None], sharpness[None], 1.0, normals[:, None], COSINE_SHARPNESS, COSINE_AMPLITUDE
-        )
     return irradiance_per_lobe(normals, axes, sharpness, np.ones_like(sharpness))
 
 

@@ -25,6 +25,11 @@ HDRI = "studio"
 MARKER = "4x4_50:0:0.15"
 BUNNY_HEIGHT = 0.13
 RESOLUTION = 32
+#: Floor receiver grid: half-width in object sizes, and points across. Wider than the
+#: precompute's default so the lamp's long soft shadow fades out inside the grid (the ratio
+#: jumps to 1 at the grid's edge: at the default extent, a ~3 % step shows as a faint square).
+FLOOR_EXTENT = 4.0
+FLOOR_POINTS = 96
 FISHEYE_SIZE = 640
 STILLS = (8, 20, 40)
 #: Camera path: orbit, still, pan away and back (frames); a shorter one when only the numpy
@@ -104,7 +109,13 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     # 1. visibility precompute
     t = step(f"precompute the bunny's visibility (cube map {RESOLUTION}², floor receiver)")
     mesh = visibility.load_mesh(data.path("bunny.glb"), height=BUNNY_HEIGHT)
-    asset = visibility.precompute(mesh, resolution=RESOLUTION, progress=True)
+    asset = visibility.precompute(
+        mesh,
+        resolution=RESOLUTION,
+        floor_extent=FLOOR_EXTENT,
+        floor_resolution=FLOOR_POINTS,
+        progress=True,
+    )
     asset.save(out / "bunny.prtar")
     timings["precompute_s"] = time.perf_counter() - t
 

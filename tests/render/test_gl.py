@@ -2,10 +2,10 @@
 
 Scenes are built by the real offline pipeline (``tests/render/scenes.py``: Embree, exact SSDF,
 PCA); the light is a ``prtar.lighting.Light`` with the real prefiltered levels of a sample
-HDRI. Both renderers get
-the same asset, light, material and camera; we compare pixels covered by the object in both
-(colour) and floor pixels (shadow ratio). Headless EGL works on this machine and in CI (Mesa
-llvmpipe), so these tests run; they skip, with the reason, only where no GL context can be made.
+HDRI. Both renderers get the same asset, light, material and camera; we compare pixels
+covered by the object in both (colour) and floor pixels (shadow ratio). Headless EGL works on
+this machine and in CI (Mesa llvmpipe), so these tests run; they skip, with the reason, only
+where no GL context can be made.
 """
 
 import functools
@@ -307,3 +307,19 @@ def test_floor_frame():
     grid = points.reshape(gy, gx, 3)
     np.testing.assert_allclose(frame["origin"], grid[0, 0, :2])
     np.testing.assert_allclose(frame["origin"] + frame["step"] * [gx - 1, gy - 1], grid[-1, -1, :2])
+
+
+def test_level_layers_hold_the_padded_levels():
+    from prtar.lighting.prefilter import pad_levels
+
+    rng = np.random.default_rng(3)
+    levels = [rng.random((6, r, r, 3)).astype(np.float32) for r in (4, 2, 3)]
+    sharpness = np.array([100.0, 5.0, 20.0])
+    stack, order, resolution = layout.level_layers(levels, sharpness)
+    np.testing.assert_array_equal(order, [1, 2, 0])  # ascending sharpness
+    np.testing.assert_array_equal(resolution, [2, 3, 4])
+    assert stack.shape == (18, 6, 6, 4)
+    for i, index in enumerate(order):
+        padded = pad_levels([levels[index]])[0]
+        n = padded.shape[1]
+        np.testing.assert_array_equal(stack[6 * i : 6 * i + 6, :n, :n, :3], padded)

@@ -1,19 +1,26 @@
-"""The real-time renderer: SPEC §5 per pixel on the GPU with moderngl (GLSL 3.30 core).
+"""The real-time renderer: SPEC §5 per pixel with moderngl (GLSL 3.30 core), mirroring
+``prtar.render.shading`` (the definition the numpy reference renderer evaluates).
 
 Uploads (once per asset / per light):
 
-- SSDF PCA basis as RGBA32F cube maps, four components each (K ≤ 48 → ≤ 12 maps) plus the
-  mean; per-vertex coefficients as vertex attributes, interpolated per pixel
-  (perspective-correct, i.e. barycentric in 3-D — the reference's interpolation).
-- light lobes as uniforms; the 7 prefiltered levels (normalised mean radiance) as cube maps;
-- the f_h table (normalised visible fraction) as a 2-D R32F texture;
-- material parameters as uniforms and its textures;
-- floor receiver coefficients as a 2-D array texture over the floor grid, floor basis as cube maps.
+- SSDF PCA basis as RGBA32F cube maps (seamless), four components each (K ≤ 48 → ≤ 12 maps)
+  plus the mean; per-vertex coefficients as vertex attributes, interpolated per pixel
+  (perspective-correct, i.e. barycentric in 3-D, as the reference interpolates);
+- light lobes as uniforms; the 7 prefiltered levels (normalised mean radiance) as one
+  seam-padded 2-D array texture (``layout.level_layers``: 2 fetches per lookup, no branches);
+- the f_h table and the cosine table as 2-D R32F textures (``prtar.sg.table`` layout);
+- material parameters as uniforms, its textures as 2-D textures (``materials.py``);
+- floor receiver coefficients as a 2-D array texture over the floor grid, the floor SSDF
+  basis as cube maps; with ``floor_map`` the ratio itself is evaluated once per light on a
+  map finer than the grid.
 
-Per frame: a floor pass writes the shadow ratio, an object pass writes linear colour and
-coverage, both into multisampled float targets that are resolved and read back as numpy
-arrays (``color (h, w, 3)`` premultiplied by ``alpha (h, w)``, ``floor_ratio (h, w)``).
-``display`` draws the sRGB composite into the bound window framebuffer instead.
+Per frame: a depth pre-pass, the object pass (linear colour; diffuse per pixel, or per vertex
+by transform feedback once per light), the floor pass (shadow ratio, depth-tested against the
+object), anti-aliasing (MSAA, or coverage AA: one shading per pixel + multisampled coverage),
+then read back as numpy arrays: ``color (h, w, 3)`` premultiplied by ``alpha (h, w)``,
+``floor_ratio (h, w)`` (1 = unshadowed, and wherever no floor is seen). ``display`` draws the
+sRGB composite into a window's framebuffer instead. Rows come out in image order (row 0 at
+the top, OpenCV's convention; ``Camera.gl_projection``).
 """
 
 from __future__ import annotations

@@ -53,6 +53,8 @@ def _psnr(row) -> str:
 
 
 def table(results: list[dict]) -> str:
+    """Two markdown tables: every method on object + floor (PSNR / SSIM), and PSNR on the
+    object's interior (no silhouettes) with the ablations."""
     from prtar.validate import compare
 
     cols = [
@@ -63,26 +65,49 @@ def table(results: list[dict]) -> str:
         compare.SH_PRT,
     ]
     head = (
-        "| model | HDRI | material | Mitsuba noise floor | "
-        + " | ".join(cols)
-        + " | prtar GL, object only | Mitsuba GI |"
+        "| model | HDRI | material | Mitsuba noise floor | " + " | ".join(cols) + " | Mitsuba GI |"
     )
-    lines = [head, "|" + "---|" * (len(cols) + 6)]
+    lines = [head, "|" + "---|" * (len(cols) + 5)]
     for res in results:
         rows = res["metrics"]
         cells = []
         for c in cols:
             r = _pick(rows, c)
             cells.append("—" if r is None else f"{r['psnr_db']:.1f} / {r['ssim']:.3f}")
-        obj = _pick(rows, compare.PRTAR_GL, region="object")
-        gi = _pick(rows, "mitsuba GI")
         lines.append(
             f"| {res['model']} | {res['hdri']} | {res['material']} | "
             f"{res['noise_floor_db'].get('mitsuba direct', float('nan')):.1f} | "
             + " | ".join(cells)
-            + f" | {_psnr(obj)} | {_psnr(gi)} |"
+            + f" | {_psnr(_pick(rows, 'mitsuba GI'))} |"
+        )
+    ablations = sorted(
+        {r["method"] for res in results for r in res["metrics"]}
+        - set(cols)
+        - {"mitsuba GI", "mitsuba direct"}
+    )
+    icols = cols + ablations
+    lines += [
+        "",
+        "PSNR (dB) on the object's interior (fully covered pixels, one pixel in from every "
+        "edge) against Mitsuba direct, with the ablations:",
+        "",
+        "| model | HDRI | material | " + " | ".join(icols) + " | diffuse term err | "
+        "specular term err |",
+        "|" + "---|" * (len(icols) + 5),
+    ]
+    for res in results:
+        rows = res["metrics"]
+        terms = {t["term"]: t["error_over_total"] for t in res.get("terms", [])}
+        lines.append(
+            f"| {res['model']} | {res['hdri']} | {res['material']} | "
+            + " | ".join(_psnr(_pick(rows, c, region="interior")) for c in icols)
+            + f" | {_pct(terms.get('diffuse'))} | {_pct(terms.get('specular'))} |"
         )
     return "\n".join(lines)
+
+
+def _pct(x) -> str:
+    return "—" if x is None else f"{100 * x:.1f} %"
 
 
 def main(argv=None) -> int:
@@ -96,6 +121,13 @@ def main(argv=None) -> int:
     p.add_argument("--materials", nargs="*", default=("diffuse", "glossy"))
     p.add_argument("--no-gi", action="store_true")
     p.add_argument("--skip-truth", action="store_true", help="leave the quadrature truth out")
+    p.add_argument(
+        "--only",
+        nargs="+",
+        default=None,
+        choices=("gl", "numpy", "truth", "points", "sh"),
+        help="render only these methods (to refresh them; merge with --combine)",
+    )
     p.add_argument(
         "--cache",
         type=Path,
@@ -115,16 +147,31 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "validation.json")
     p.add_argument("--doc", type=Path, default=ROOT / "docs" / "validation.md")
     p.add_argument("--report-dir", type=Path, default=None, help="also write HTML reports here")
+    p.add_argument(
+        "--combine",
+        nargs="+",
+        type=Path,
+        default=None,
+        help="no rendering: merge these earlier JSON outputs into --out and the table",
+    )
     args = p.parse_args(argv)
+    if args.combine:
+        parts = [json.loads(path.read_text()) for path in args.combine]
+        meta = {"combined": [part["meta"] for part in parts]}
+        _write(args, meta, _merge([r for part in parts for r in part["results"]]))
+        return 0
 
     from prtar import data
     from prtar.cli.validate import load_light, material_for
-    from prtar.fileio import atomic_write_bytes
     from prtar.validate import compare, report
 
     models = args.models or list(data.MODELS)
     hdris = args.hdris or list(data.HDRIS)
     methods = [m for m in compare.METHODS if not (args.skip_truth and m == compare.GROUND_TRUTH)]
+    if args.only:
+        from prtar.cli.validate import METHOD_NAMES
+
+        methods = [METHOD_NAMES[m] for m in args.only]
     results = []
     t_all = time.perf_counter()
     for model in models:
@@ -188,16 +235,48 @@ def main(argv=None) -> int:
         "wall_s": time.perf_counter() - t_all,
         "numpy": np.__version__,
     }
+    _write(args, meta, results)
+    return 0
+
+
+def _merge(results: list[dict]) -> list[dict]:
+    """Results of the same scene merged in order; a later run's rows replace earlier ones."""
+    merged: dict[tuple, dict] = {}
+    for res in results:
+        key = (res["model"], res["hdri"], res["material"])
+        if key not in merged:
+            merged[key] = json.loads(json.dumps(res))
+            continue
+        old = merged[key]
+        new_keys = {(r["method"], r["reference"], r["region"]) for r in res["metrics"]}
+        old["metrics"] = [
+            r for r in old["metrics"] if (r["method"], r["reference"], r["region"]) not in new_keys
+        ] + res["metrics"]
+        old["seconds"].update(res["seconds"])
+        old["errors"] = {k: v for k, v in old["errors"].items() if k not in res["seconds"]}
+        old["errors"].update(res["errors"])
+        if res.get("terms"):
+            old["terms"] = res["terms"]
+    return list(merged.values())
+
+
+def _write(args, meta: dict, results: list[dict]) -> None:
+    from prtar.fileio import atomic_write_bytes
+
     atomic_write_bytes(args.out, json.dumps({"meta": meta, "results": results}, indent=1).encode())
     text = args.doc.read_text(encoding="utf-8") if args.doc.is_file() else f"{BEGIN}\n{END}\n"
     if BEGIN in text and END in text:
         a, rest = text.split(BEGIN, 1)
         _, b = rest.split(END, 1)
-        note = f"\n_{meta['command']} — {args.size}×{args.size}, {args.spp} spp_\n\n"
-        text = a + BEGIN + note + table(results) + "\n" + END + b
+        runs = meta.get("combined", [meta])
+        note = "".join(
+            f"\n_`{m['command']}` — {m['size']}×{m['size']}, {m['spp']} spp, "
+            f"{m['wall_s'] / 60:.0f} min_\n"
+            for m in runs
+        )
+        text = a + BEGIN + note + "\n" + table(results) + "\n" + END + b
         atomic_write_bytes(args.doc, text.encode("utf-8"))
     print(table(results))
-    return 0
 
 
 if __name__ == "__main__":

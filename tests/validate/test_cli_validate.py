@@ -63,3 +63,10 @@ def test_validate_writes_the_report(tmp_path):
     } <= methods
     assert not data["errors"]
     assert (out / "index.html").is_file() and (out / "mitsuba_direct.png").is_file()
+
+
+def test_method_names_cover_the_compare_methods():
+    from prtar.cli.validate import METHOD_NAMES
+    from prtar.validate import compare
+
+    assert set(METHOD_NAMES.values()) == set(compare.METHODS)

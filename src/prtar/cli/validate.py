@@ -8,6 +8,14 @@ from pathlib import Path
 from prtar.cli._common import add_command
 
 MATERIALS = ("diffuse", "glossy", "model")
+#: --skip / --only names of the methods (``prtar.validate.compare``).
+METHOD_NAMES = {
+    "gl": "prtar (GL)",
+    "numpy": "prtar (numpy)",
+    "truth": "ground truth (quadrature)",
+    "points": "point lights + shadows [13]",
+    "sh": "SH PRT order 3 (Sloan 2002)",
+}
 MESH_SUFFIXES = {".glb", ".gltf", ".obj", ".ply", ".stl", ".off"}
 
 
@@ -136,14 +144,8 @@ def run(args) -> int:
         light = load_light(args.light)
         material = material_for(args.material, getattr(asset, "material", None))
         camera = compare.default_camera(asset.vertices, args.size)
-        skip = {
-            "gl": compare.PRTAR_GL,
-            "numpy": compare.PRTAR_NUMPY,
-            "truth": compare.GROUND_TRUTH,
-            "points": compare.POINT_LIGHTS,
-            "sh": compare.SH_PRT,
-        }
-        methods = [m for m in compare.METHODS if m not in {skip[s] for s in args.skip}]
+        skipped = {METHOD_NAMES[s] for s in args.skip}
+        methods = [m for m in compare.METHODS if m not in skipped]
         result = compare.run(
             asset,
             light,

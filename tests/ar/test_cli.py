@@ -28,6 +28,10 @@ def test_board_and_marker_print_files_are_detectable(tmp_path):
     assert list(ids) == [3]
     # 0.1 m at 150 dpi = 590.6 px for the marker itself
     assert img.shape[0] == pytest.approx(591 + 2 * (591 // 4), abs=1)
+    out = tmp_path / "grid.png"
+    assert main(["board", "-o", str(out), "--marker", "4x4_50:grid:3x2:0.04:0.01:4"]) == 0
+    _, ids = markers.detect(cv2.imread(str(out)), markers.make_detector("4x4_50"))
+    assert sorted(ids) == [4, 5, 6, 7, 8, 9]
 
 
 def test_init_scene_writes_a_loadable_template(tmp_path, capsys):

@@ -229,8 +229,8 @@ def load(path) -> Calibration:
 
 def board_image(spec: BoardSpec, pixels_per_metre: float = 4000.0, margin: int = 40):
     """The board to print: (h, w) uint8 with a white margin (print at the stated scale)."""
-    w = int(round(spec.cols * spec.square * pixels_per_metre))
-    h = int(round(spec.rows * spec.square * pixels_per_metre))
+    square = int(round(spec.square * pixels_per_metre))  # whole pixels per square
+    w, h = spec.cols * square, spec.rows * square
     img = spec.board().generateImage((w, h))
     return np.pad(img, margin, constant_values=255)
 

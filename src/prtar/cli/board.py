@@ -40,8 +40,9 @@ def run(args) -> int:
             what = f"marker {t.spec()}: {px} px = {t.size * 1000:g} mm at {args.dpi:g} dpi"
         else:
             c, r = t.grid
-            w = int(round((c * t.size + (c - 1) * t.separation) * ppm))
-            h = int(round((r * t.size + (r - 1) * t.separation) * ppm))
+            # whole pixels per marker and per gap, so OpenCV's layout fits exactly
+            m, gap = int(round(t.size * ppm)), int(round(t.separation * ppm))
+            w, h = c * m + (c - 1) * gap, r * m + (r - 1) * gap
             img = np.pad(t.board().generateImage((w, h)), 40, constant_values=255)
             what = f"grid board {t.spec()} at {args.dpi:g} dpi"
     else:

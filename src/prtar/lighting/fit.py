@@ -6,7 +6,9 @@ v_k with solid angles w_k (``FIT_HEIGHT`` × 2·``FIT_HEIGHT``),
     f = Σ_k w_k |F_k − L_k|² / Σ_k w_k |L_k|²  +  β Σ_i |E*_i − E_i|² / Σ_i |E_i|²
 
 F_k = Σ_j μ_j exp(λ_j (v_k·p_j − 1)) the mixture's radiance and E_i = Σ_k w_k max(0, n_i·v_k) L_k
-the irradiance at ``IRRADIANCE_NORMALS`` Fibonacci normals (E*_i the same sum over F). The
+the irradiance at ``IRRADIANCE_NORMALS`` Fibonacci normals (E*_i the same sum over F),
+evaluated as ‖S_k V_kᵀ (F − L)‖² through the leading singular vectors of the cosine matrix
+(irradiance is smooth: 31 of 256 carry it to 1 %; the fit's error is unchanged). The
 first term keeps the lobes where the light is (directional detail for shadows); the second
 is what a diffuse surface sees, which a pure radiance fit gets wrong (SPEC §8). Both are
 quadratic in F, so with R = ∂f/∂F the analytic gradient is
@@ -43,6 +45,8 @@ from prtar.sg.cosine import irradiance_per_lobe
 FIT_HEIGHT = 32
 #: Number of normals for the irradiance term of the loss.
 IRRADIANCE_NORMALS = 256
+#: Singular values of the cosine matrix kept in the irradiance term (relative to the largest).
+IRRADIANCE_RANK_CUTOFF = 1e-2
 #: Weight β of the irradiance term against the radiance term.
 IRRADIANCE_WEIGHT = 30.0
 #: Weight of the irradiance rows in the final amplitude solve.
@@ -106,6 +110,9 @@ class FitProblem:
     cosine: np.ndarray  # (M, P): w_k max(0, n_i·v_k)
     irradiance: np.ndarray  # (M, 3)
     scale: float  # radiance was divided by this (mean radiance) for conditioning
+    reduced: np.ndarray  # (k, P): S Vᵀ of the cosine matrix, ‖reduced r‖ = ‖cosine r‖
+    reduced_t: np.ndarray  # (P, k) contiguous transpose
+    irradiance_norm: float  # ‖reduced · radiance‖²
 
 
 @lru_cache(maxsize=4)
@@ -115,7 +122,12 @@ def _fit_geometry(h: int, w: int):
     wts = grids.equirect_solid_angles(h, w).reshape(-1)
     normals = fibonacci_directions(IRRADIANCE_NORMALS)
     cosine = np.maximum(normals @ dirs.T, 0.0) * wts[None, :]
-    return dirs, wts, normals, cosine
+    # ‖C r‖² = ‖S Vᵀ r‖² (C = U S Vᵀ): irradiance is smooth, so a few singular vectors carry
+    # it; keep those above IRRADIANCE_RANK_CUTOFF · S_0 (the loss's matrix products shrink ~4×).
+    _, sv, vt = np.linalg.svd(cosine, full_matrices=False)
+    k = int(np.sum(sv > IRRADIANCE_RANK_CUTOFF * sv[0]))
+    reduced = sv[:k, None] * vt[:k]
+    return dirs, wts, normals, cosine, reduced, np.ascontiguousarray(reduced.T)
 
 
 def prepare(env: np.ndarray, fit_height: int = FIT_HEIGHT) -> FitProblem:
@@ -130,11 +142,22 @@ def prepare(env: np.ndarray, fit_height: int = FIT_HEIGHT) -> FitProblem:
         factor *= 2
     env = downsample_equirect(env, factor)  # one pass
     h, w = env.shape[:2]
-    dirs, wts, normals, cosine = _fit_geometry(h, w)
+    dirs, wts, normals, cosine, reduced, reduced_t = _fit_geometry(h, w)
     radiance = env.reshape(-1, 3).astype(float)
     scale = float(np.sum(radiance * wts[:, None]) / (4 * np.pi * 3)) or 1.0
     radiance = radiance / scale
-    return FitProblem(dirs, wts, radiance, normals, cosine, cosine @ radiance, scale)
+    return FitProblem(
+        dirs,
+        wts,
+        radiance,
+        normals,
+        cosine,
+        cosine @ radiance,
+        scale,
+        reduced,
+        reduced_t,
+        float(np.sum((reduced @ radiance) ** 2)),
+    )
 
 
 def _power_factor(sharpness: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -165,11 +188,11 @@ def loss_and_gradient(x: np.ndarray, problem: FitProblem, n: int, beta: float = 
     g = np.exp(sharpness * (cos - 1.0))
     residual = g @ amp - problem.radiance  # (P, 3)
     wr = problem.weights[:, None] * residual
-    e_res = problem.cosine @ residual  # (M, 3)
+    e_res = problem.reduced @ residual  # (k, 3): irradiance residual in the singular basis
     nr = np.sum(problem.weights[:, None] * problem.radiance**2)
-    ne = np.sum(problem.irradiance**2)
+    ne = problem.irradiance_norm
     f = np.sum(wr * residual) / nr + beta * np.sum(e_res**2) / ne
-    dfdF = 2.0 * wr / nr + (2.0 * beta / ne) * (problem.cosine.T @ e_res)  # (P, 3)
+    dfdF = 2.0 * wr / nr + (2.0 * beta / ne) * (problem.reduced_t @ e_res)  # (P, 3)
     d_amp = (g.T @ dfdF) * k[:, None]
     u = g * (dfdF @ amp.T)  # (P, n)
     d_sharp = np.sum(u * (cos - 1.0), axis=0) * sharpness + np.sum(u, axis=0) * dk

@@ -289,6 +289,7 @@ Everything here is made from the embedded sample data by <code>prtar demo</code>
 {first} (synthetic camera, known pose)</figcaption></figure>
 <figure><img src="composite_{first:03d}.png" alt="composite"><figcaption>composite
 </figcaption></figure>
+<video src="composite.mp4" controls loop muted width="640"></video>
 <p>Video: <a href="composite.mp4">composite.mp4</a> (input: <a href="input.mp4">input.mp4</a>).
 The marker was tracked in {ar["tracked"]} of {ar["frames"]} frames (held {ar["held"]},
 not drawn in {ar["lost"]}: the camera pans away); mean translation error

@@ -1,8 +1,9 @@
 """Frame sources and sinks (images, folders, videos, camera devices), and the offline AR loop.
 
 Frames inside prtar are RGB uint8 (OpenCV's BGR stays at this boundary). Video is read with
-``cv2.VideoCapture`` and written with ``cv2.VideoWriter`` (mp4v) to a temporary file that is
-renamed into place when complete (``prtar.fileio.atomic_path``).
+``cv2.VideoCapture`` and written as H.264 through imageio-ffmpeg (or ``cv2.VideoWriter``
+mp4v where that is missing) to a temporary file that is renamed into place when complete
+(``prtar.fileio.atomic_path``).
 """
 
 from __future__ import annotations
@@ -116,37 +117,76 @@ class FrameSource:
 
 
 class VideoWriter:
-    """mp4 (mp4v) writer that appears at ``path`` only when closed without error."""
+    """mp4 writer that appears at ``path`` only when closed without error.
+
+    H.264 (yuv420p, plays in browsers) through imageio-ffmpeg's bundled ffmpeg when it is
+    there and the size is even; otherwise OpenCV's ``mp4v`` (MPEG-4 part 2).
+    """
 
     def __init__(self, path, fps: float, size: tuple[int, int]):
         self.path, self.fps, self.size = Path(path), float(fps), tuple(int(s) for s in size)
         self._writer = None
+        self._ffmpeg = None
         self._ctx = None
+        self.codec = None
 
     def __enter__(self):
-        import cv2
-
         from prtar.fileio import atomic_path
 
         self._ctx = atomic_path(self.path)
         tmp = self._ctx.__enter__()
+        try:
+            self._open(tmp)
+        except BaseException as exc:
+            self._ctx.__exit__(type(exc), exc, None)
+            raise
+        return self
+
+    def _open(self, tmp) -> None:
+        import cv2
+
+        w, h = self.size
+        if w % 2 == 0 and h % 2 == 0:
+            try:
+                import imageio_ffmpeg
+
+                gen = imageio_ffmpeg.write_frames(
+                    str(tmp),
+                    (w, h),
+                    fps=self.fps,
+                    codec="libx264",
+                    pix_fmt_out="yuv420p",
+                    quality=8,
+                    macro_block_size=2,
+                    ffmpeg_log_level="error",
+                )
+                gen.send(None)
+                self._ffmpeg, self.codec = gen, "h264"
+                return
+            except Exception:  # no bundled ffmpeg / no libx264: OpenCV below
+                self._ffmpeg = None
         self._writer = cv2.VideoWriter(
             str(tmp), cv2.VideoWriter_fourcc(*"mp4v"), self.fps, self.size
         )
         if not self._writer.isOpened():
-            self._ctx.__exit__(PrtarError, None, None)
             raise PrtarError("cannot open a video writer (mp4v) here", self.path)
-        return self
+        self.codec = "mp4v"
 
     def write(self, rgb: np.ndarray) -> None:
         import cv2
 
         if rgb.shape[1::-1] != self.size:
             raise ValueError(f"frame size {rgb.shape[1::-1]} ≠ video size {self.size}")
-        self._writer.write(cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
+        if self._ffmpeg is not None:
+            self._ffmpeg.send(np.ascontiguousarray(rgb, dtype=np.uint8))
+        else:
+            self._writer.write(cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
 
     def __exit__(self, *exc):
-        self._writer.release()
+        if self._ffmpeg is not None:
+            self._ffmpeg.close()
+        if self._writer is not None:
+            self._writer.release()
         return self._ctx.__exit__(*exc)
 
 

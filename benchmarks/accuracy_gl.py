@@ -22,7 +22,7 @@ HERE = Path(__file__).resolve().parent
 
 SETTINGS = {
     "per pixel (floor_map=0)": {"samples": 0, "floor_map": 0},
-    "default floor map (8×)": {"samples": 0},
+    "default floor map (4×)": {"samples": 0},
     "diffuse per vertex": {"samples": 0, "diffuse": "vertex"},
 }
 

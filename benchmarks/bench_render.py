@@ -10,7 +10,7 @@ object (it covers ~10–15 % of the image, the floor shadow region most of the r
 Settings per size (640×480, 1280×720):
 - ``default``: ``GLRenderer(...)`` with no options — 4 samples of anti-aliasing (``antialias=
   "auto"``: coverage AA on a software rasteriser, MSAA on a GPU), diffuse per pixel (exactly
-  the reference's definition), floor ratio map 8× the receiver grid, depth pre-pass;
+  the reference's definition), floor ratio map 4× the receiver grid, depth pre-pass;
 - ``no-aa``: the same with ``samples=0``;
 - ``fast``: ``diffuse="vertex"`` (R_d evaluated at the vertices once per light, interpolated);
 - ``fast-no-aa``: both.

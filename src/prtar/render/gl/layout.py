@@ -131,27 +131,74 @@ def glsl_ssdf(name: str, groups: int, coefficient: str) -> str:
     return "\n".join(lines)
 
 
-def level_layers(levels, sharpness: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def pad_cube_border(cube: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """``prtar.lighting.envmap._pad_cube`` (the CPU lookup's seam padding), computing only
+    the one-texel border instead of resampling every texel: same formula, ~4R instead of R²
+    lookups per face, so a live light's update stays cheap.
+
+    cube : (6, R, R, C)  →  (6, R + 2, R + 2, C) float32 (written into ``out`` if given)
+    """
+    from prtar.sg import grids
+
+    cube = np.asarray(cube, dtype=np.float32)
+    r = cube.shape[1]
+    n = r + 2
+    padded = np.empty((6, n, n, cube.shape[3]), np.float32) if out is None else out
+    padded[:, 1:-1, 1:-1] = cube
+    ring = np.concatenate(
+        [
+            np.stack([np.zeros(n, int), np.arange(n)], 1),
+            np.stack([np.full(n, n - 1), np.arange(n)], 1),
+            np.stack([np.arange(1, n - 1), np.zeros(n - 2, int)], 1),
+            np.stack([np.arange(1, n - 1), np.full(n - 2, n - 1)], 1),
+        ]
+    )  # (row, col) of the border texels
+    c = (ring - 1 + 0.5) / r * 2.0 - 1.0
+    tc, sc = c[:, 0], c[:, 1]
+    for face in range(6):
+        f, s, t = grids.cube_face_coords(grids._face_directions(face, sc, tc))
+        x = np.clip(s * r - 0.5, 0.0, r - 1.0)
+        y = np.clip(t * r - 0.5, 0.0, r - 1.0)
+        x0 = np.minimum(np.floor(x).astype(int), r - 2) if r > 1 else np.zeros_like(x, int)
+        y0 = np.minimum(np.floor(y).astype(int), r - 2) if r > 1 else np.zeros_like(y, int)
+        x1, y1 = np.minimum(x0 + 1, r - 1), np.minimum(y0 + 1, r - 1)
+        fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+        padded[face, ring[:, 0], ring[:, 1]] = (
+            cube[f, y0, x0] * (1 - fx) * (1 - fy)
+            + cube[f, y0, x1] * fx * (1 - fy)
+            + cube[f, y1, x0] * (1 - fx) * fy
+            + cube[f, y1, x1] * fx * fy
+        )
+    for row, col, dr, dc in ((0, 0, 1, 1), (0, -1, 1, -1), (-1, 0, -1, 1), (-1, -1, -1, -1)):
+        padded[:, row, col] = (
+            padded[:, row + dr, col] + padded[:, row, col + dc] + padded[:, row + dr, col + dc]
+        ) / 3.0
+    return padded
+
+
+def level_layers(
+    levels, sharpness: np.ndarray, out: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The prefiltered levels as one 2-D array texture, seam-padded like the CPU lookup.
 
     Each level's faces get the one-texel border of ``prtar.lighting.prefilter.pad_levels``
-    (so hardware bilinear filtering inside a layer is exactly ``envmap.sample_cube``) and are
-    stored in layers ``6 i + face`` of a (6L, P, P, 4) stack, level i = the i-th *smallest*
-    sharpness, P = max R_l + 2; a level of resolution R uses the top-left (R + 2)² texels.
+    (:func:`pad_cube_border`, so hardware bilinear filtering inside a layer is exactly
+    ``envmap.sample_cube``) and are stored in layers ``6 i + face`` of a (6L, P, P, 4) stack,
+    level i = the i-th *smallest* sharpness, P = max R_l + 2; a level of resolution R uses the
+    top-left (R + 2)² texels.
 
-    levels : list of (6, R_l, R_l, 3);  sharpness : (L,)
+    levels : list of (6, R_l, R_l, 3);  sharpness : (L,);  out : a stack to reuse
     returns : stack (6L, P, P, 4) float32, order (L,) (stack level i = input level order[i]),
               resolution (L,) R per stack level
     """
-    from prtar.lighting.prefilter import pad_levels
-
     sharpness = np.asarray(sharpness, dtype=float)
     order = np.argsort(sharpness)
-    padded = pad_levels([np.asarray(levels[i], dtype=np.float32) for i in order])
-    size = max(p.shape[1] for p in padded)
-    stack = np.zeros((6 * len(padded), size, size, 4), np.float32)
-    for i, p in enumerate(padded):
-        n = p.shape[1]
-        stack[6 * i : 6 * i + 6, :n, :n, : p.shape[-1]] = p
-    resolution = np.array([p.shape[1] - 2 for p in padded], dtype=float)
+    resolution = np.array([np.shape(levels[i])[1] for i in order], dtype=float)
+    size = int(resolution.max()) + 2
+    shape = (6 * len(order), size, size, 4)
+    stack = out if out is not None and out.shape == shape else np.zeros(shape, np.float32)
+    for k, index in enumerate(order):
+        level = np.asarray(levels[index], dtype=np.float32)
+        n = level.shape[1] + 2
+        stack[6 * k : 6 * k + 6, :n, :n, : level.shape[-1]] = pad_cube_border(level)
     return stack, order, resolution

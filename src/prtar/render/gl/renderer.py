@@ -98,7 +98,7 @@ class GLRenderer:
         ctx=None,
         fh_table=None,
         cosine: str | None = None,
-        floor_map: int = 8,
+        floor_map: int = 4,
         diffuse: str = "pixel",
         antialias: str = "auto",
     ):
@@ -450,7 +450,10 @@ class GLRenderer:
             raise PrtarError("light's sharpness levels differ from the renderer's; rebuild it")
         if len(levels) != len(sharpness):
             raise PrtarError(f"light has {len(levels)} prefiltered levels for {len(sharpness)}")
-        stack, order, resolution = layout.level_layers(levels, sharpness)
+        stack, order, resolution = layout.level_layers(
+            levels, sharpness, getattr(self, "_level_stack", None)
+        )
+        self._level_stack = stack
         prog = self.object_program
         if "level_log_sharpness" in prog:
             prog["level_log_sharpness"].write(np.log(sharpness[order]).astype(np.float32).tobytes())

@@ -133,6 +133,8 @@ def _hemisphere(rng, n):
 #: roughness 0.3: measured 0.032 (seed 0, 20 000 pairs; Fresnel and Smith differences, see
 #: ``bsdf_dict``), bound set 25 % above.
 GGX_MAPPING_L1 = 0.04
+#: The same for a GGX metal (base 0.9, metallic 1, roughness 0.3): measured 0.022.
+METAL_MAPPING_L1 = 0.03
 
 
 def test_bsdf_mapping_against_prtar_brdf(mi):
@@ -146,8 +148,14 @@ def test_bsdf_mapping_against_prtar_brdf(mi):
     got = _mitsuba_brdf(mi, lambert, views, incident)
     want = lambert.brdf(normals, views, incident[:, None])[:, 0]
     assert np.allclose(got, want, rtol=1e-5)
-    glossy = MetallicRoughness(base_color=(0.8, 0.8, 0.8), roughness=0.3)
-    got = _mitsuba_brdf(mi, glossy, views, incident)
-    want = glossy.brdf(normals, views, incident[:, None])[:, 0]
     w = (views[:, 2] * incident[:, 2])[:, None]
-    assert (np.abs(got - want) * w).sum() / (want * w).sum() < GGX_MAPPING_L1
+    for material, bound in (
+        (MetallicRoughness(base_color=(0.8, 0.8, 0.8), roughness=0.3), GGX_MAPPING_L1),
+        (
+            MetallicRoughness(base_color=(0.9, 0.9, 0.9), metallic=1.0, roughness=0.3),
+            METAL_MAPPING_L1,
+        ),
+    ):
+        got = _mitsuba_brdf(mi, material, views, incident)
+        want = material.brdf(normals, views, incident[:, None])[:, 0]
+        assert (np.abs(got - want) * w).sum() / (want * w).sum() < bound

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from prtar.cli._common import add_command
 
-MATERIALS = ("diffuse", "glossy", "model")
+MATERIALS = ("diffuse", "glossy", "metal", "model")
 #: --skip / --only names of the methods (``prtar.validate.compare``).
 METHOD_NAMES = {
     "gl": "prtar (GL)",
@@ -50,7 +50,8 @@ def register(sub) -> None:
         choices=MATERIALS,
         default="diffuse",
         help="diffuse: Lambert, albedo 0.8; glossy: glTF GGX dielectric, base 0.8, "
-        "roughness 0.3; model: the mesh's own glTF material",
+        "roughness 0.3; metal: glTF GGX metal, base 0.9, roughness 0.3; model: the mesh's "
+        "own glTF material",
     )
     p.add_argument(
         "--height", type=float, default=0.2, help="object height (metres) when given a mesh"
@@ -87,6 +88,8 @@ def material_for(choice: str, mesh_material: dict | None):
         return BlinnPhong(kd=0.8, ks=0.0)
     if choice == "glossy":
         return MetallicRoughness(base_color=(0.8, 0.8, 0.8), metallic=0.0, roughness=0.3)
+    if choice == "metal":
+        return MetallicRoughness(base_color=(0.9, 0.9, 0.9), metallic=1.0, roughness=0.3)
     m = mesh_material or {}
     return MetallicRoughness(
         base_color=m.get("baseColorFactor", (1.0, 1.0, 1.0, 1.0)),

@@ -129,9 +129,13 @@ def run(args) -> int:
         )
     table.add_row(
         "time (s)",
-        f"rays {times['rays']:.2f} (Embree {times['embree']:.2f}) / SSDF {times['ssdf']:.2f} "
-        f"(overlapped) / PCA {times['pca']:.2f} / write {write:.2f}; "
-        f"total {times['wall'] + write:.2f}",
+        f"rays {times['rays']:.2f} (Embree {times['embree']:.2f}) / SSDF "
+        f"{times['ssdf']:.2f} (worker threads, overlapping the rays) / PCA {times['pca']:.2f} / "
+        f"write {write:.2f}; total {times['wall'] + write:.2f}",
+    )
+    table.add_row(
+        "CPU (s)",
+        f"rays {times['rays_cpu']:.2f} / SSDF {times['ssdf_cpu']:.2f} / PCA {times['pca_cpu']:.2f}",
     )
     console.print(table)
     return 0

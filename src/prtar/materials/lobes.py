@@ -35,6 +35,7 @@ import functools
 
 import numpy as np
 
+from prtar.cache import cached_arrays
 from prtar.errors import PrtarError
 
 #: Smallest cosine used in M_o denominators (at lobe axes and for the view).
@@ -351,14 +352,19 @@ def ggx_table(lobe_count: int = 2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         3: ([8.0, 2.0, 0.4], [0.6, 0.3, 0.03]),
     }
     s0, a0 = starts[lobe_count]
-    p = np.log(np.concatenate([s0, a0]))
-    s_rows, a_rows = [], []
-    for r in rough:
-        p = _ggx_fit_one(r * r, p)
-        k = lobe_count
-        s_rows.append(np.exp(p[:k]))
-        a_rows.append(np.exp(p[k:]))
-    return rough, np.array(s_rows), np.array(a_rows)
+
+    def fit() -> dict[str, np.ndarray]:
+        p = np.log(np.concatenate([s0, a0]))
+        s_rows, a_rows = [], []
+        for r in rough:
+            p = _ggx_fit_one(r * r, p)
+            s_rows.append(np.exp(p[:lobe_count]))
+            a_rows.append(np.exp(p[lobe_count:]))
+        return {"sharpness": np.array(s_rows), "amplitude": np.array(a_rows)}
+
+    # The fit takes seconds; it is kept on disk (prtar.cache), keyed by this module's source.
+    table = cached_arrays("ggx", (lobe_count, rough.tolist()), fit, (__name__,))
+    return rough, table["sharpness"], table["amplitude"]
 
 
 def ggx_ndf_lobes(

@@ -29,16 +29,11 @@ texel centres ``s = (y + 0.5) / n_lambda``, ``t = (x + 0.5) / n_theta``. In GLSL
 
 from __future__ import annotations
 
-import hashlib
-import inspect
-import os
-import sys
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
-from prtar.fileio import atomic_path
+from prtar.cache import cached_arrays
 
 
 @dataclass(frozen=True)
@@ -157,15 +152,24 @@ def build(
 ) -> LobeTable:
     """Tabulate ``function(theta (n_theta, 1), sharpness (1, n_lambda)) -> (n_theta, n_lambda)``.
 
-    Tables cost seconds to build, so the values are cached on disk (see :func:`_cached`).
+    Tables cost seconds to build, so the values are cached on disk (``prtar.cache``).
     """
     theta = node_angles(n_theta, theta_range, warp_width, warp_linear)
     sharpness = np.exp(np.linspace(*log_sharpness_range, int(n_lambda)))
-    values = _cached(
-        function,
-        (n_theta, n_lambda, theta_range, log_sharpness_range, warp_width, warp_linear),
-        lambda: function(theta[:, None], sharpness[None, :]),
-    )
+    values = cached_arrays(
+        "table",
+        (
+            function.__qualname__,
+            n_theta,
+            n_lambda,
+            theta_range,
+            log_sharpness_range,
+            warp_width,
+            warp_linear,
+        ),
+        lambda: {"values": function(theta[:, None], sharpness[None, :]).astype(np.float32)},
+        (function.__module__, "prtar.sg.quadrature", __name__),
+    )["values"]
     return LobeTable(
         values.astype(np.float32),
         (float(theta_range[0]), float(theta_range[1])),
@@ -173,42 +177,3 @@ def build(
         float(warp_width),
         float(warp_linear),
     )
-
-
-def _cache_dir() -> Path | None:
-    """``$PRTAR_CACHE``, else ``$XDG_CACHE_HOME/prtar`` (default ``~/.cache/prtar``).
-
-    ``PRTAR_CACHE=off`` disables the cache."""
-    root = os.environ.get("PRTAR_CACHE")
-    if root == "off":
-        return None
-    if root:
-        return Path(root)
-    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "prtar"
-
-
-def _cached(function, parameters: tuple, compute) -> np.ndarray:
-    """``compute()``, memoised on disk under a key of the parameters and of the source code of
-    ``function``'s module and of the quadrature it integrates with, so that a change to either
-    rebuilds the table. An unreadable or unwritable cache is ignored (the table is computed)."""
-    from prtar.sg import quadrature
-
-    source = inspect.getsource(sys.modules[function.__module__]) + inspect.getsource(quadrature)
-    key = hashlib.sha256(
-        repr((function.__qualname__, parameters)).encode() + source.encode()
-    ).hexdigest()[:24]
-    folder = _cache_dir()
-    path = None if folder is None else folder / f"table-{key}.npy"
-    if path is not None and path.is_file():
-        try:
-            return np.load(path)
-        except (OSError, ValueError):
-            pass
-    values = np.asarray(compute(), dtype=np.float32)
-    if path is not None:
-        try:
-            with atomic_path(path) as tmp:
-                np.save(tmp, values)
-        except OSError:
-            pass
-    return values

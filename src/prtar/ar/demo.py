@@ -28,8 +28,6 @@ RESOLUTION = 32
 #: Floor receiver grid: half-width in object sizes, and points across. Wider than the
 #: precompute's default so the lamp's long soft shadow fades out inside the grid (the ratio
 #: jumps to 1 at the grid's edge: at the default extent, a ~3 % step shows as a faint square).
-FLOOR_EXTENT = 4.0
-FLOOR_POINTS = 96
 FISHEYE_SIZE = 640
 STILLS = (8, 20, 40)
 #: Camera path: orbit, still, pan away and back (frames); a shorter one when only the numpy
@@ -112,8 +110,6 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     asset = visibility.precompute(
         mesh,
         resolution=RESOLUTION,
-        floor_extent=FLOOR_EXTENT,
-        floor_resolution=FLOOR_POINTS,
         progress=True,
     )
     asset.save(out / "bunny.prtar")

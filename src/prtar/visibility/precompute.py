@@ -24,9 +24,11 @@ from prtar.visibility.raycast import Occluder
 from prtar.visibility.ssdf import ssdf as ssdf_of
 
 #: Default floor receiver: a square grid FLOOR_EXTENT × the footprint's larger half-size
-#: on each side of its centre, FLOOR_RESOLUTION points a side.
-FLOOR_EXTENT = 2.0
-FLOOR_RESOLUTION = 64
+#: on each side of its centre, FLOOR_RESOLUTION points a side. At extent 2 the bunny's shadow
+#: under the sample HDRIs still had a ratio of 0.85–0.98 at the grid's edge, where it jumps to
+#: 1 (a visible rectangle in composites); at 4 it has faded out.
+FLOOR_EXTENT = 4.0
+FLOOR_RESOLUTION = 96
 #: SSDFs are kept as float32 up to this many bytes, as float16 beyond.
 FLOAT32_LIMIT_BYTES = 1 << 30
 #: SSDF worker threads beside the ray-casting thread. Two: the SSDF costs more CPU than the

@@ -20,3 +20,13 @@ def test_python_dash_m_runs():
         [sys.executable, "-m", "prtar", "--version"], capture_output=True, text=True, check=True
     )
     assert out.stdout.startswith("prtar ")
+
+
+def test_precompute_cli_defaults_are_the_library_defaults():
+    import importlib
+
+    library = importlib.import_module("prtar.visibility.precompute")
+
+    args = build_parser().parse_args(["precompute", "model.glb", "-o", "out.prtar"])
+    assert args.floor_extent == library.FLOOR_EXTENT
+    assert args.floor_resolution == library.FLOOR_RESOLUTION

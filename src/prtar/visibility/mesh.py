@@ -75,6 +75,8 @@ def _material_of(geometry) -> tuple[dict, dict]:
     visual = getattr(geometry, "visual", None)
     mat = getattr(visual, "material", None)
     if mat is None:
+        # No material at all (a bare PLY/OBJ): grey clay, not glTF's default rough black metal.
+        material.update(baseColorFactor=[0.8, 0.8, 0.8, 1.0], metallicFactor=0.0)
         return material, textures
     if hasattr(mat, "baseColorFactor"):  # trimesh PBRMaterial
         if mat.baseColorFactor is not None:

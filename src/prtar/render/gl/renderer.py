@@ -663,6 +663,12 @@ class GLRenderer:
         return any(k in name for k in ("llvmpipe", "softpipe", "swrast", "software"))
 
     def release(self) -> None:
+        """Free every GL object this renderer made (textures, buffers, programs, targets);
+        the context itself stays (it may be a window's, or shared)."""
         for tex in self._textures:
             tex.release()
         self._textures = []
+        for name, value in list(vars(self).items()):
+            if name != "ctx" and type(value).__module__.startswith("moderngl"):
+                value.release()
+                setattr(self, name, None)

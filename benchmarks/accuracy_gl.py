@@ -2,7 +2,8 @@
 
 Scene: the sample bunny precomputed at R = 16 (the real pipeline), lit by
 ``prtar.lighting.from_environment`` of the city HDRI, seen by an orbit camera at 320×240.
-For each material (Blinn-Phong, the sample SVBRDF, Cook-Torrance, glTF GGX) and cosine mode,
+For each material (Blinn-Phong, the sample SVBRDF, Cook-Torrance, glTF GGX, Ward,
+Ashikhmin-Shirley, Lafortune) and cosine mode,
 and each GL setting, on pixels covered in both images: mean abs error / mean colour, max abs
 error / mean colour, PSNR (peak = the reference's max); and on floor pixels the floor ratio's
 mean and max abs error.
@@ -34,7 +35,15 @@ def main(argv=None) -> int:
 
     from prtar import data
     from prtar.lighting import from_environment, read_environment
-    from prtar.materials import BlinnPhong, CookTorrance, MetallicRoughness, uv
+    from prtar.materials import (
+        AshikhminShirley,
+        BlinnPhong,
+        CookTorrance,
+        Lafortune,
+        MetallicRoughness,
+        Ward,
+        uv,
+    )
     from prtar.materials.samples import sample_svbrdf
     from prtar.render import reference
     from prtar.render.camera import Camera
@@ -53,6 +62,9 @@ def main(argv=None) -> int:
         "svbrdf": sample_svbrdf(64),
         "cook-torrance": CookTorrance(kd=0.5, m=0.2),
         "ggx": MetallicRoughness(base_color=(0.8, 0.6, 0.4, 1.0), metallic=0.3, roughness=0.4),
+        "ward": Ward(kd=0.4, ks=0.3, alpha_x=0.3, alpha_y=0.1),
+        "ashikhmin-shirley": AshikhminShirley(kd=0.4, nu=200.0, nv=20.0),
+        "lafortune": Lafortune(kd=0.4, ks=0.3),
     }
     rows = []
     for model, material in materials.items():

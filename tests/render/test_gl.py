@@ -123,8 +123,16 @@ def camera(scene):
     return Camera.orbit(35, 30, 0.7, target=(lo + hi) / 2, width=SIZE[0], height=SIZE[1])
 
 
+@functools.cache
 def _materials():
-    from prtar.materials import BlinnPhong, CookTorrance, MetallicRoughness
+    from prtar.materials import (
+        AshikhminShirley,
+        BlinnPhong,
+        CookTorrance,
+        Lafortune,
+        MetallicRoughness,
+        Ward,
+    )
     from prtar.materials.samples import sample_svbrdf
 
     return {
@@ -132,6 +140,9 @@ def _materials():
         "svbrdf": sample_svbrdf(32),
         "cook-torrance": CookTorrance(kd=0.5, m=0.2),
         "ggx": MetallicRoughness(base_color=(0.8, 0.6, 0.4, 1.0), metallic=0.3, roughness=0.4),
+        "ward": Ward(kd=0.4, ks=0.3, alpha_x=0.3, alpha_y=0.1),
+        "ashikhmin-shirley": AshikhminShirley(kd=0.4, nu=200.0, nv=20.0),
+        "lafortune": Lafortune(kd=0.4, ks=0.3),
     }
 
 
@@ -157,7 +168,10 @@ def _colour_errors(ref, gl):
 
 
 @pytest.mark.gl
-@pytest.mark.parametrize("model", ["blinn-phong", "svbrdf", "cook-torrance", "ggx"])
+@pytest.mark.parametrize(
+    "model",
+    ["blinn-phong", "svbrdf", "cook-torrance", "ggx", "ward", "ashikhmin-shirley", "lafortune"],
+)
 def test_matches_reference_per_pixel(ctx, scene, light, camera, model):
     material = _materials()[model]
     # reference: prtar.render.reference (numpy, Embree primary rays, one sample per pixel)
@@ -245,11 +259,11 @@ def test_update_light_equals_rebuild(ctx, scene, light, camera):
 
 @pytest.mark.gl
 def test_bad_input(ctx, scene, light, camera):
-    from prtar.materials import Ward
+    from prtar.materials import Material
     from prtar.render.gl import GLRenderer
 
     with pytest.raises(PrtarError, match="does not shade"):
-        GLRenderer(scene, light, Ward(), *SIZE, ctx=ctx)
+        GLRenderer(scene, light, Material(), *SIZE, ctx=ctx)
     renderer = GLRenderer(scene, light, _materials()["ggx"], *SIZE, samples=0, ctx=ctx)
     with pytest.raises(PrtarError, match="camera is"):
         renderer.render(Camera(camera.K, camera.world_to_camera, SIZE[0] + 1, SIZE[1]))

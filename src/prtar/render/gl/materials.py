@@ -20,6 +20,9 @@ SNIPPETS = {
     "svbrdf": "material_blinn_phong.glsl",
     "cook-torrance": "material_cook_torrance.glsl",
     "ggx": "material_ggx.glsl",
+    "ward": "material_anisotropic.glsl",
+    "ashikhmin-shirley": "material_anisotropic.glsl",
+    "lafortune": "material_lafortune.glsl",
 }
 #: sampler names each snippet declares (every one gets a texture, a 1×1 stand-in if unused,
 #: so no two sampler types ever share a texture unit)
@@ -27,6 +30,8 @@ SAMPLERS = {
     "material_blinn_phong.glsl": ("exponent_map", "kd_map", "ks_map"),
     "material_cook_torrance.glsl": (),
     "material_ggx.glsl": ("base_color", "metallic_roughness"),
+    "material_anisotropic.glsl": (),
+    "material_lafortune.glsl": (),
 }
 
 
@@ -86,6 +91,22 @@ def prepare(material) -> dict:
         uniforms["m_ggx_sharpness"] = s3
         uniforms["m_ggx_amplitude"] = a3
         uniforms["m_ggx_range"] = (float(rough[0]), float(rough[-1]))
+    elif model in ("ward", "ashikhmin-shirley"):
+        uniforms["m_kd"] = tuple(params["kd"])
+        uniforms["m_ks"] = tuple(params["ks"])
+        uniforms["m_local_axes"] = np.asarray(params["local_axes"], np.float32)
+        uniforms["m_local_sharpness"] = np.asarray(params["local_sharpness"], np.float32)
+        uniforms["m_local_amplitude"] = np.asarray(params["local_amplitude"], np.float32)
+        defines["SPECULAR_LOBES"] = len(params["local_sharpness"])
+        uniforms["m_ashikhmin"] = int(model == "ashikhmin-shirley")
+        for key in ("alpha_x", "alpha_y", "nu", "nv"):
+            uniforms[f"m_{key}"] = float(params.get(key, 1.0))
+        uniforms["m_f0"] = tuple(params.get("f0", (0.0, 0.0, 0.0)))
+    elif model == "lafortune":
+        uniforms["m_kd"] = tuple(params["kd"])
+        uniforms["m_ks"] = tuple(params["ks"])
+        uniforms["m_lobes"] = np.asarray(params["lobes"], np.float32).reshape(-1, 4)
+        defines["SPECULAR_LOBES"] = len(uniforms["m_lobes"])
     glsl_textures = {}
     for name in SAMPLERS[shader]:
         data = textures.get(name)

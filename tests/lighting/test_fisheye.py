@@ -75,6 +75,19 @@ def test_calibrated_lens_from_yaml(tmp_path):
         fisheye.load_lens(tmp_path / "missing.yaml")
 
 
+def test_calibrated_lens_under_calibration_names(tmp_path):
+    # the names `prtar calibrate --fisheye` writes (OpenCV's calibration samples)
+    import cv2
+
+    path = tmp_path / "fisheye.yaml"
+    fs = cv2.FileStorage(str(path), cv2.FILE_STORAGE_WRITE)
+    fs.write("camera_matrix", np.array([[70.0, 0, 160], [0, 71.0, 120], [0, 0, 1]]))
+    fs.write("distortion_coefficients", np.array([[0.01], [-0.002], [0.0], [0.0]]))
+    fs.release()
+    lens = fisheye.load_lens(path)
+    assert lens.K == (70.0, 71.0, 160.0, 120.0) and lens.D == (0.01, -0.002, 0.0, 0.0)
+
+
 def test_detect_circle():
     image = fisheye.environment_to_fisheye(
         _map(), "equidistant", 185.0, center=(170.0, 110.0), radius=95.0, size=(320, 240)

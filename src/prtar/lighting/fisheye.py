@@ -83,7 +83,8 @@ class Lens:
 
 
 def load_lens(spec: str | os.PathLike) -> Lens:
-    """A lens from a model name or an OpenCV YAML/XML with K (3×3) and D (4×1) (cv2.FileStorage)."""
+    """A lens from a model name or an OpenCV YAML/XML (cv2.FileStorage) with K (3×3) and D (4×1),
+    also read under the names camera_matrix and distortion_coefficients."""
     name = str(spec)
     if name in LENS_MODELS:
         return Lens(name)
@@ -94,13 +95,21 @@ def load_lens(spec: str | os.PathLike) -> Lens:
 
     try:
         fs = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
+        # `prtar calibrate --fisheye` and OpenCV's samples write camera_matrix /
+        # distortion_coefficients; cv2.fisheye users often write K / D. Accept both.
         k = fs.getNode("K").mat()
+        if k is None:
+            k = fs.getNode("camera_matrix").mat()
         d = fs.getNode("D").mat()
+        if d is None:
+            d = fs.getNode("distortion_coefficients").mat()
         fs.release()
     except cv2.error as exc:
         raise PrtarError(f"cannot read calibration ({exc.msg.strip()})", path) from None
     if k is None or d is None or k.shape != (3, 3) or d.size != 4:
-        raise PrtarError("calibration needs K (3×3) and D (4 coefficients)", path)
+        raise PrtarError(
+            "calibration needs K or camera_matrix (3×3) and D or distortion_coefficients (4)", path
+        )
     d = d.reshape(-1)
     return Lens("calibrated", (k[0, 0], k[1, 1], k[0, 2], k[1, 2]), tuple(float(x) for x in d))
 

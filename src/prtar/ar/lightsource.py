@@ -134,7 +134,7 @@ class LightFeed:
     def step(self):
         """Advance one user frame; returns a new Light or None when unchanged."""
         from prtar.ar.compose import srgb8_to_linear
-        from prtar.lighting.light import from_environment
+        from prtar.lighting.light import LIVE_WORKING_HEIGHT, from_environment
 
         self._count += 1
         if self.feed is None or self._count % self.every:
@@ -145,7 +145,11 @@ class LightFeed:
             return None
         env = fisheye_environment(srgb8_to_linear(frame), self.scene)
         self.light = from_environment(
-            env, lobes=self.scene.light.lobes, previous=self.light, source={"kind": "feed"}
+            env,
+            lobes=self.scene.light.lobes,
+            previous=self.light,
+            working_height=LIVE_WORKING_HEIGHT,
+            source={"kind": "feed"},
         )
         return self.light
 

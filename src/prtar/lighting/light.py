@@ -29,6 +29,10 @@ FORMAT = "prtar-light"
 VERSION = 1
 #: Working resolution of the map (rows; columns twice that): the fit and prefilter run on it.
 WORKING_HEIGHT = 256
+#: Working rows for a live fisheye feed: the whole per-frame update (convert + warm fit +
+#: prefilter) then fits in 100 ms on 2 cores (docs/benchmarks.md, "Lighting"), at the cost of
+#: 1.4° instead of 0.7° detail in the two sharpest specular levels.
+LIVE_WORKING_HEIGHT = 128
 
 
 @dataclass

@@ -21,7 +21,7 @@ from prtar.render.gl import layout
 #: Per-pixel GL vs reference, covered pixels: mean abs error / mean colour. Sources of
 #: difference: float32 vs float64 arithmetic, GPU bilinear weights quantised to 8 bits (the
 #: f_h / cosine tables and the cube maps), and GL's implementation-defined cube-corner texels.
-#: Measured ≤ 1.1e-4 on this scene over 4 materials × 2 cosine modes
+#: Measured ≤ 1.1e-4 on this scene over 7 materials × 2 cosine modes
 #: (benchmarks/accuracy_gl.py, docs/accuracy.md).
 REL_MEAN_TOL = 1e-3
 #: ... and the largest single-pixel difference / mean colour (a few seam/corner pixels;

@@ -98,7 +98,7 @@ def material_for(choice: str, mesh_material: dict | None):
     )
 
 
-def load_scene(arg: str, height: float, progress=None):
+def load_scene(arg: str, height: float, progress: bool = False):
     """An Asset from an asset file, a mesh file or a sample model name."""
     from prtar import data, visibility
     from prtar.errors import PrtarError
@@ -110,7 +110,7 @@ def load_scene(arg: str, height: float, progress=None):
         raise PrtarError("no such asset, mesh or sample model", arg)
     if path.suffix.lower() in MESH_SUFFIXES:
         mesh = visibility.load_mesh(path, height=height)
-        return visibility.precompute(mesh, progress=progress is not None)
+        return visibility.precompute(mesh, progress=progress)
     return visibility.load(path)
 
 
@@ -142,8 +142,8 @@ def run(args) -> int:
         raise PrtarError(f"need --size ≥ 8 and --spp ≥ 2, got {args.size} and {args.spp}")
     console = Console(stderr=True)
     load_mitsuba(args.variant)  # fail early, with the install hint, before any precompute
-    with console.status("loading the scene and the light") as status:
-        asset = load_scene(args.scene, args.height)
+    asset = load_scene(args.scene, args.height, progress=True)  # precompute shows its progress
+    with console.status("loading the light (a map is fitted and prefiltered)") as status:
         light = load_light(args.light)
         material = material_for(args.material, getattr(asset, "material", None))
         camera = compare.default_camera(asset.vertices, args.size)

@@ -13,13 +13,12 @@ hemisphere) and the largest disagreement is reported.
 
 from __future__ import annotations
 
-import json
-import platform
 import time
 from pathlib import Path
 
 import numpy as np
 
+import _common
 from prtar import materials as M
 from prtar.materials import lobes
 from prtar.materials import quadrature as q
@@ -128,14 +127,9 @@ def main() -> None:
         "ggx_ndf": ggx,
         "blinn_phong_albedo": alb,
         "seconds": time.time() - t0,
-        "machine": {
-            "python": platform.python_version(),
-            "numpy": np.__version__,
-            "processor": platform.processor() or platform.machine(),
-        },
+        "machine": _common.machine(),
     }
-    (HERE / "results").mkdir(exist_ok=True)
-    (HERE / "results" / "accuracy_brdf.json").write_text(json.dumps(out, indent=1))
+    _common.write_json("accuracy_brdf.json", out)
 
     head = " | ".join(f"θo = {d}°" for d in VIEWS_DEG)
     print(f"| model | lobes | {head} |")

@@ -14,10 +14,11 @@ Usage: .venv/bin/python benchmarks/accuracy_gl.py [--json benchmarks/results/acc
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 import numpy as np
+
+import _common
 
 HERE = Path(__file__).resolve().parent
 
@@ -112,11 +113,7 @@ def main(argv=None) -> int:
             f"| {r['rel_max_abs']:.1e} | {r['psnr_db']:.1f} | {r['floor_mean_abs']:.1e} "
             f"| {r['floor_max_abs']:.1e} |"
         )
-    out = Path(args.json)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    from prtar.fileio import atomic_write_bytes
-
-    atomic_write_bytes(out, json.dumps({"rows": rows}, indent=2).encode())
+    out = _common.write_json(args.json, {"rows": rows}, indent=2)
     print(f"wrote {out}")
     return 0
 

@@ -18,17 +18,15 @@ import os
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import json  # noqa: E402
-from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
+import _common  # noqa: E402
 from prtar import data  # noqa: E402
-from prtar.fileio import atomic_path  # noqa: E402
 from prtar.lighting import envmap, fisheye, fit, prefilter, sh  # noqa: E402
 from prtar.sg import grids  # noqa: E402
 
-OUT = Path(__file__).resolve().parent / "results" / "accuracy_lighting.json"
+OUT = _common.RESULTS / "accuracy_lighting.json"
 
 
 def main() -> int:
@@ -89,8 +87,7 @@ def main() -> int:
                 "lookup_max_rel": float(rel_v.max()),
             }
         results["prefilter"][name] = per_level
-    with atomic_path(OUT) as tmp:
-        tmp.write_text(json.dumps(results, indent=2))
+    _common.write_json(OUT, results, indent=2)
     for name, r in results["irradiance"].items():
         print(f"irradiance {name}: SG-8 {r['sg8']:.2%}  SH-L2 {r['sh2']:.2%}")
     for lens, r in results["fisheye_round_trip"].items():

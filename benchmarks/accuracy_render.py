@@ -18,13 +18,14 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
+
+import _common
 
 HERE = Path(__file__).resolve().parent
 MATERIALS = {
@@ -176,16 +177,10 @@ def main(argv=None) -> int:
             "components": int(asset.ssdf_basis.shape[0]),
             "floor_components": int(asset.floor_ssdf_basis.shape[0]),
         },
-        "machine": {
-            "python": platform.python_version(),
-            "cpu": platform.processor(),
-            "numpy": np.__version__,
-        },
+        "machine": _common.machine(),
         "rows": rows,
     }
-    out = Path(args.output)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=1))
+    _common.write_json(args.output, result)
     print_table(rows)
     return 0
 

@@ -11,24 +11,19 @@ scipy.integrate.quad for the 1-D cosine-lobe error. Fixed seed; about a minute.
 
 from __future__ import annotations
 
-import json
-import platform
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
-import scipy
 from scipy import integrate
 
-from prtar.fileio import atomic_path
+import _common
 from prtar.sg import core
 from prtar.sg import cosine as cos
 from prtar.sg import quadrature as q
 from prtar.sg import table as tbl
 from prtar.sg import visibility as vis
 
-OUT = Path(__file__).resolve().parent / "results" / "accuracy_sg.json"
+OUT = _common.RESULTS / "accuracy_sg.json"
 LAMBDAS = [0.1, 1.0, 10.0, 100.0, 1e3, 1e4, 1e5]
 
 
@@ -286,16 +281,12 @@ def main() -> int:
         "thesis_sigmoid": sigmoid_errors(rng),
         "closed_forms": closed_form_errors(rng),
     }
-    results["metadata"] = {
-        "command": ".venv/bin/python benchmarks/accuracy_sg.py",
-        "python": sys.version.split()[0],
-        "numpy": np.__version__,
-        "scipy": scipy.__version__,
-        "platform": platform.platform(),
-        "seconds": round(time.time() - t0, 1),
-    }
-    with atomic_path(OUT) as tmp:
-        tmp.write_text(json.dumps(results, indent=2, default=str))
+    results["metadata"] = _common.machine(
+        "scipy",
+        command=".venv/bin/python benchmarks/accuracy_sg.py",
+        seconds=round(time.time() - t0, 1),
+    )
+    _common.write_json(OUT, results, indent=2, default=str)
     print(markdown(results))
     return 0
 

@@ -12,10 +12,10 @@ Usage: .venv/bin/python benchmarks/accuracy_visibility.py [--out FILE.json]
 from __future__ import annotations
 
 import argparse
-import json
-from pathlib import Path
 
 import numpy as np
+
+import _common
 
 KS = (1, 2, 4, 8, 12, 16, 24, 32, 48)
 R = 32
@@ -71,9 +71,7 @@ def main() -> int:
     f16 = np.abs(vertex.astype(np.float16).astype(np.float32) - vertex).max()
     result["float16_storage_max_abs_rad"] = float(f16)
     print(f"fast SSDF vs brute force: max |Δ| {worst:.2e} rad; float16 storage {f16:.2e} rad")
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=1))
+    out = _common.write_json(args.out, result)
     print(f"wrote {out}")
     return 0
 

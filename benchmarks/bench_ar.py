@@ -17,15 +17,14 @@ Writes benchmarks/results/ar.json with machine metadata.
 from __future__ import annotations
 
 import json
-import os
-import platform
 import statistics
 import time
-from pathlib import Path
 
 import numpy as np
 
-OUT = Path(__file__).resolve().parent / "results" / "ar.json"
+import _common
+
+OUT = _common.RESULTS / "ar.json"
 
 
 def per_frame(f, frames, passes: int = 5, warmup: int = 1) -> dict:
@@ -52,21 +51,13 @@ def main() -> None:
 
     from prtar.ar import compose, markers, synthetic
     from prtar.ar.pose import MarkerTracker
-    from prtar.fileio import atomic_write_bytes
     from prtar.render.composite import composite
 
     poses, segments = synthetic.trajectory(24, 8, 8)
     seq = synthetic.generate("city", poses=poses, segments=segments, seed=1)
     frames = seq.frames
     result = {
-        "machine": {
-            "python": platform.python_version(),
-            "platform": platform.platform(),
-            "cpus": os.cpu_count(),
-            "opencv": cv2.__version__,
-            "numpy": np.__version__,
-            "load_average": os.getloadavg(),
-        },
+        "machine": _common.machine("cv2"),
         "frame_size": list(seq.size),
     }
 
@@ -92,8 +83,7 @@ def main() -> None:
         result["gl_frame"] = _gl_frame(seq, frames[:8])
     except Exception as exc:  # no GL here: say so in the JSON
         result["gl_frame"] = {"skipped": f"{type(exc).__name__}: {exc}".splitlines()[0]}
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write_bytes(OUT, (json.dumps(result, indent=1) + "\n").encode())
+    _common.write_json(OUT, result)
     print(json.dumps(result, indent=1))
 
 

@@ -24,36 +24,16 @@ import os
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-import json  # noqa: E402
-import platform  # noqa: E402
-import statistics  # noqa: E402
 import time  # noqa: E402
-from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
+import _common  # noqa: E402
 from prtar import data  # noqa: E402
-from prtar.fileio import atomic_path  # noqa: E402
 from prtar.lighting import envmap, fisheye, fit, light, prefilter, sh  # noqa: E402
 from prtar.sg import grids  # noqa: E402
 
-OUT = Path(__file__).resolve().parent / "results" / "lighting.json"
-
-
-def timeit(f, repeat: int = 7, warmup: int = 2) -> dict:
-    for _ in range(warmup):
-        f()
-    runs = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        f()
-        runs.append(time.perf_counter() - t)
-    return {
-        "median_s": statistics.median(runs),
-        "min_s": min(runs),
-        "max_s": max(runs),
-        "repeat": repeat,
-    }
+OUT = _common.RESULTS / "lighting.json"
 
 
 def sh2_error(env, normals, reference):
@@ -79,8 +59,8 @@ def bench_fit(envs: dict) -> dict:
         numeric = fit.fit_sg(env, numerical_gradient=True)
         numeric_s = time.perf_counter() - t
         out[name] = {
-            "cold": timeit(lambda env=env: fit.fit_sg(env), repeat=5),
-            "warm": timeit(lambda f=following, c=cold: fit.fit_sg(f, previous=c.lobes)),
+            "cold": _common.timeit(lambda env=env: fit.fit_sg(env), repeat=5),
+            "warm": _common.timeit(lambda f=following, c=cold: fit.fit_sg(f, previous=c.lobes)),
             "baseline_numerical_gradient": {
                 "seconds": numeric_s,
                 "evaluations": numeric.evaluations,
@@ -115,7 +95,7 @@ def bench_prefilter(envs: dict, rng) -> dict:
         t = time.perf_counter()
         levels = prefilter.prefilter(env)
         cold_s = time.perf_counter() - t
-        warm = timeit(lambda env=env: prefilter.prefilter(env), repeat=5)
+        warm = _common.timeit(lambda env=env: prefilter.prefilter(env), repeat=5)
         texels = sum(6 * level.shape[1] ** 2 for level in levels)
         # Brute force: every source pixel for each output texel, timed on a sample.
         sample = rng.normal(size=(256, 3))
@@ -159,7 +139,7 @@ def bench_prefilter(envs: dict, rng) -> dict:
 
 def bench_fisheye_update(env: np.ndarray, working_height: int) -> dict:
     frame = fisheye.environment_to_fisheye(env, size=(1024, 768))
-    to_fisheye = timeit(lambda: fisheye.environment_to_fisheye(env, size=(1024, 768)))
+    to_fisheye = _common.timeit(lambda: fisheye.environment_to_fisheye(env, size=(1024, 768)))
     first = light.from_environment(
         fisheye.fisheye_to_environment(frame, height=working_height),
         working_height=working_height,
@@ -176,16 +156,20 @@ def bench_fisheye_update(env: np.ndarray, working_height: int) -> dict:
         )
 
     parts = {
-        "convert": timeit(lambda: fisheye.fisheye_to_environment(frame, height=working_height)),
-        "warm_fit": timeit(lambda: fit.fit_sg(first.environment * 1.01, previous=first.lobes)),
-        "prefilter": timeit(lambda: prefilter.prefilter(first.environment), repeat=5),
+        "convert": _common.timeit(
+            lambda: fisheye.fisheye_to_environment(frame, height=working_height)
+        ),
+        "warm_fit": _common.timeit(
+            lambda: fit.fit_sg(first.environment * 1.01, previous=first.lobes)
+        ),
+        "prefilter": _common.timeit(lambda: prefilter.prefilter(first.environment), repeat=5),
     }
     n = fit.fibonacci_directions(1000)
     return {
         "frame": [768, 1024],
         "working_height": working_height,
         "environment_to_fisheye_1024x768": to_fisheye,
-        "whole_update": timeit(update, repeat=7),
+        "whole_update": _common.timeit(update, repeat=7),
         "parts": parts,
         "irradiance_error_after_updates": fit.relative_rms(
             state["light"].irradiance(n), fit.map_irradiance(state["light"].environment, n)
@@ -194,27 +178,7 @@ def bench_fisheye_update(env: np.ndarray, working_height: int) -> dict:
 
 
 def machine() -> dict:
-    import cv2
-    import scipy
-
-    cpu = platform.processor()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return {
-        "cpu": cpu,
-        "cores": os.cpu_count(),
-        "load_average": os.getloadavg(),
-        "python": platform.python_version(),
-        "numpy": np.__version__,
-        "scipy": scipy.__version__,
-        "opencv": cv2.__version__,
-        "openblas_threads": os.environ.get("OPENBLAS_NUM_THREADS"),
-    }
+    return _common.machine("scipy", "cv2", openblas_threads=os.environ.get("OPENBLAS_NUM_THREADS"))
 
 
 def main() -> int:
@@ -235,8 +199,7 @@ def main() -> int:
         },
     }
     results["machine_end"] = machine()
-    with atomic_path(OUT) as tmp:
-        tmp.write_text(json.dumps(results, indent=2))
+    _common.write_json(OUT, results, indent=2)
     for name, r in results["fit"].items():
         print(
             f"fit {name}: cold {r['cold']['median_s'] * 1e3:.0f} ms, warm "

@@ -21,7 +21,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import resource
 import statistics
 import subprocess
@@ -31,6 +30,8 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+import _common
 
 CASES = ("bunny", "remesh5734", "big")
 RESOLUTION = 32
@@ -203,28 +204,8 @@ def child(case: str, repeats: int) -> dict:
 
 def machine() -> dict:
     import embreex
-    import numba
-    import scipy
 
-    cpu = "unknown"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return {
-        "cpu": cpu,
-        "cores": os.cpu_count(),
-        "platform": platform.platform(),
-        "python": platform.python_version(),
-        "numpy": np.__version__,
-        "scipy": scipy.__version__,
-        "numba": numba.__version__,
-        "embreex": getattr(embreex, "__version__", "?"),
-        "loadavg_start": os.getloadavg(),
-    }
+    return _common.machine("scipy", "numba", embreex=getattr(embreex, "__version__", "?"))
 
 
 def main() -> int:
@@ -263,10 +244,8 @@ def main() -> int:
             f"peak {summary['peak_rss_mb']:.0f} MB",
             flush=True,
         )
-    result["machine"]["loadavg_end"] = os.getloadavg()
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=1))
+    result["machine"]["load_average_end"] = os.getloadavg()
+    out = _common.write_json(args.out, result)
     print(f"wrote {out}")
     return 0
 

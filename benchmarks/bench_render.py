@@ -26,9 +26,7 @@ Usage: .venv/bin/python benchmarks/bench_render.py [--json OUT] [--frames 15] [-
 from __future__ import annotations
 
 import argparse
-import json
 import os
-import platform
 import sys
 import time
 from pathlib import Path
@@ -37,6 +35,8 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
+
+import _common  # noqa: E402
 
 SIZES = ((640, 480), (1280, 720))
 SETTINGS = {
@@ -82,29 +82,15 @@ def build(case: str):
 
 
 def metadata(ctx) -> dict:
-    import moderngl
-
-    try:
-        cpu = next(
-            line.split(":", 1)[1].strip()
-            for line in open("/proc/cpuinfo", encoding="utf-8")
-            if line.startswith("model name")
-        )
-    except (OSError, StopIteration):
-        cpu = platform.processor()
-    return {
-        "python": platform.python_version(),
-        "platform": platform.platform(),
-        "cpu": cpu,
-        "cores": os.cpu_count(),
-        "load_average_start": os.getloadavg(),
-        "numpy": np.__version__,
-        "moderngl": moderngl.__version__,
-        "gl_renderer": ctx.info.get("GL_RENDERER"),
-        "gl_version": ctx.info.get("GL_VERSION"),
-        "LP_NUM_THREADS": os.environ.get("LP_NUM_THREADS"),
-        "note": "shared machine: other processes were running (see load averages)",
-    }
+    meta = _common.machine(
+        "moderngl",
+        gl_renderer=ctx.info.get("GL_RENDERER"),
+        gl_version=ctx.info.get("GL_VERSION"),
+        LP_NUM_THREADS=os.environ.get("LP_NUM_THREADS"),
+        note="shared machine: other processes were running (see load averages)",
+    )
+    meta["load_average_start"] = meta.pop("load_average")
+    return meta
 
 
 def main(argv=None) -> int:
@@ -190,11 +176,7 @@ def main(argv=None) -> int:
         print(f"  numpy reference 640x480: {np.median(times):.2f} s per frame", flush=True)
         result["cases"].append(entry)
     result["machine"]["load_average_end"] = os.getloadavg()
-    out = Path(args.json)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    from prtar.fileio import atomic_write_bytes
-
-    atomic_write_bytes(out, json.dumps(result, indent=2).encode())
+    out = _common.write_json(args.json, result, indent=2)
     print(f"wrote {out}")
     return 0
 

@@ -14,37 +14,14 @@ under any renderer built on ray casting. Writes benchmarks/results/render_numpy.
 from __future__ import annotations
 
 import argparse
-import json
-import os
-import platform
-import statistics
 import tempfile
-import time
 from pathlib import Path
 
-import numpy as np
+import _common
 
-from prtar.fileio import atomic_path
-
-OUT = Path(__file__).resolve().parent / "results" / "render_numpy.json"
+OUT = _common.RESULTS / "render_numpy.json"
 MODELS = {"bunny": 0.2, "suzi": 0.2}  # model → height in metres
 SIZES = ((640, 480), (1280, 720))
-
-
-def timeit(f, repeat: int, warmup: int = 1) -> dict:
-    for _ in range(warmup):
-        f()
-    runs = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        f()
-        runs.append(time.perf_counter() - t)
-    return {
-        "median_s": statistics.median(runs),
-        "min_s": min(runs),
-        "max_s": max(runs),
-        "repeat": repeat,
-    }
 
 
 def asset_of(name: str, cache: Path):
@@ -92,30 +69,24 @@ def main(argv=None) -> int:
                     )
 
             key = f"{name} {width}x{height}"
-            results[f"{key}, primary rays only (baseline)"] = timeit(primary, args.repeat)
+            results[f"{key}, primary rays only (baseline)"] = _common.timeit(
+                primary, args.repeat, warmup=1
+            )
             for label, material in materials.items():
-                r = timeit(
+                r = _common.timeit(
                     lambda m=material, c=camera, a=asset, sc=scene: reference.render(
                         a, light, m, c, scene=sc
                     ),
                     args.repeat,
+                    warmup=1,
                 )
                 covered = reference.render(asset, light, material, camera, scene=scene)["alpha"]
                 r["object_pixels"] = int((covered > 0).sum())
                 r["fps"] = 1.0 / r["median_s"]
                 results[f"{key}, full frame, {label} material"] = r
                 print(key, label, f"{r['median_s']:.2f} s", flush=True)
-    meta = {
-        "python": platform.python_version(),
-        "numpy": np.__version__,
-        "cpu": platform.processor() or platform.machine(),
-        "cores": os.cpu_count(),
-        "load_average": os.getloadavg(),
-        "lobes": len(light.lobes),
-    }
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    with atomic_path(OUT) as tmp:
-        tmp.write_text(json.dumps({"machine": meta, "results": results}, indent=1))
+    meta = _common.machine(lobes=len(light.lobes))
+    _common.write_json(OUT, {"machine": meta, "results": results})
     for k, v in results.items():
         print(f"| {k} | {v['median_s'] * 1000:.0f} ms |")
     return 0

@@ -13,37 +13,16 @@ Writes benchmarks/results/sg.json with machine metadata.
 
 from __future__ import annotations
 
-import json
 import os
-import platform
-import statistics
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
-from prtar.fileio import atomic_path
+import _common
 from prtar.sg import cosine as cos
 from prtar.sg import visibility as vis
 
-OUT = Path(__file__).resolve().parent / "results" / "sg.json"
-
-
-def timeit(f, repeat: int = 7, warmup: int = 2) -> dict:
-    for _ in range(warmup):
-        f()
-    runs = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        f()
-        runs.append(time.perf_counter() - t)
-    return {
-        "median_s": statistics.median(runs),
-        "min_s": min(runs),
-        "max_s": max(runs),
-        "repeat": repeat,
-    }
+OUT = _common.RESULTS / "sg.json"
 
 
 def main() -> int:
@@ -72,7 +51,7 @@ def main() -> int:
         ("irradiance, table (accurate)", cos.irradiance),
         ("irradiance, Hill's fit", cos.irradiance_hill),
     ):
-        r = timeit(lambda f=f: f(normals, axes, lam, amp))
+        r = _common.timeit(lambda f=f: f(normals, axes, lam, amp))
         r["pairs"] = pairs
         r["ns_per_pair"] = 1e9 * r["median_s"] / pairs
         results[f"{name}, {m} normals x {n} RGB lobes"] = r
@@ -80,26 +59,21 @@ def main() -> int:
     k = 1_000_000
     theta = rng.uniform(-np.pi, np.pi, k)
     sharp = np.exp(rng.uniform(np.log(0.1), np.log(1e5), k))
-    r = timeit(lambda: vis.visible_fraction(theta, sharp))
+    r = _common.timeit(lambda: vis.visible_fraction(theta, sharp))
     r["ns_per_point"] = 1e9 * r["median_s"] / k
     results[f"visible fraction, table lookup, {k} points"] = r
     k2 = 2_000
-    r = timeit(lambda: vis.visible_fraction_exact(theta[:k2], sharp[:k2]), repeat=3, warmup=1)
+    r = _common.timeit(
+        lambda: vis.visible_fraction_exact(theta[:k2], sharp[:k2]), repeat=3, warmup=1
+    )
     r["ns_per_point"] = 1e9 * r["median_s"] / k2
     results[f"visible fraction, exact 1-D integral, {k2} points"] = r
 
-    results["metadata"] = {
-        "command": ".venv/bin/python benchmarks/bench_sg.py",
-        "python": sys.version.split()[0],
-        "numpy": np.__version__,
-        "platform": platform.platform(),
-        "processor": platform.processor(),
-        "cpu_count": os.cpu_count(),
-        "load_average": os.getloadavg(),
-        "note": "shared machine, loaded by other jobs while measuring",
-    }
-    with atomic_path(OUT) as tmp:
-        tmp.write_text(json.dumps(results, indent=2))
+    results["metadata"] = _common.machine(
+        command=".venv/bin/python benchmarks/bench_sg.py",
+        note="shared machine, loaded by other jobs while measuring",
+    )
+    _common.write_json(OUT, results, indent=2)
     for key, r in results.items():
         if key == "metadata":
             continue

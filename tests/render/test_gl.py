@@ -272,6 +272,19 @@ def test_bad_input(ctx, scene, light, camera):
         GLRenderer(scene, light, _materials()["ggx"], *SIZE, ctx=ctx, diffuse="corner")
 
 
+@pytest.mark.gl
+def test_auto_diffuse_follows_the_rasteriser(ctx, scene, light):
+    from prtar.render.gl import GLRenderer
+
+    renderer = GLRenderer(
+        scene, light, _materials()["ggx"], *SIZE, samples=0, ctx=ctx, diffuse="auto"
+    )
+    try:
+        assert renderer.diffuse == ("vertex" if renderer.software else "pixel")
+    finally:
+        renderer.release()
+
+
 # ---- layout (no GL needed) -----------------------------------------------------------------
 
 

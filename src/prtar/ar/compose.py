@@ -61,6 +61,7 @@ class Compositor:
         renderer: str = "auto",
         samples: int = 4,
         ctx=None,
+        diffuse: str = "pixel",
     ):
         self.asset, self.material, self.light = asset, material, light
         self.width, self.height = int(width), int(height)
@@ -76,7 +77,14 @@ class Compositor:
                 from prtar.render.gl import GLRenderer
 
                 self._gl = GLRenderer(
-                    asset, light, material, self.width, self.height, samples=samples, ctx=ctx
+                    asset,
+                    light,
+                    material,
+                    self.width,
+                    self.height,
+                    samples=samples,
+                    ctx=ctx,
+                    diffuse=diffuse,
                 )
             except Exception as exc:  # moderngl raises plain Exceptions without a context
                 self.why_not_gl = f"{type(exc).__name__}: {exc}".splitlines()[0]

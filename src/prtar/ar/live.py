@@ -88,8 +88,18 @@ def run_live(scene, camera: int = 0, fisheye_camera: int | None = None, max_fram
     tracker = MarkerTracker(
         scene.target, calib.camera_matrix, calib.distortion, scene.refinement, scene.hold_frames
     )
+    # Real time first: per-vertex diffuse on a software rasteriser (GLRenderer's "auto").
     compositor = Compositor(
-        asset, material, light, w, h, calib.camera_matrix, scene.exposure, "gl", ctx=ctx
+        asset,
+        material,
+        light,
+        w,
+        h,
+        calib.camera_matrix,
+        scene.exposure,
+        "gl",
+        ctx=ctx,
+        diffuse="auto",
     )
     program = ctx.program(vertex_shader=_VERTEX, fragment_shader=_FRAGMENT)
     quad = ctx.buffer(np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32).tobytes())

@@ -130,10 +130,10 @@ def run(args) -> int:
             k in ctx.info.get("GL_RENDERER", "").lower() for k in ("llvmpipe", "softpipe")
         )
         samples = args.samples if args.samples is not None else (0 if software else 4)
-        diffuse = args.diffuse if args.diffuse != "auto" else ("vertex" if software else "pixel")
         renderer = GLRenderer(
-            asset, light, material, width, height, samples=samples, ctx=ctx, diffuse=diffuse
+            asset, light, material, width, height, samples=samples, ctx=ctx, diffuse=args.diffuse
         )
+        diffuse = renderer.diffuse
         framing = _frame_object(asset, 30.0, 25.0, None, width, height, args.fov)
         eye = framing.centre  # the framing orbit camera sits at the right distance
         lo = np.asarray(asset.vertices).min(axis=0)

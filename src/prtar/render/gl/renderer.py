@@ -79,6 +79,9 @@ class GLRenderer:
     diffuse : "pixel" evaluates R_d per pixel from the interpolated normal and coefficients
         (the reference's definition); "vertex" evaluates it once per light at the vertices
         (transform feedback) and interpolates it — the fast path, ~half the pixel work
+        (0.4–0.5 % mean error against the reference, docs/accuracy.md); "auto": vertex on a
+        software rasteriser (llvmpipe), pixel on a GPU — what the real-time paths
+        (``prtar view``, ``prtar live``) use
     antialias : with samples > 1: "msaa" (GL multisampling of everything) or "coverage"
         (shade once per pixel centre, multisample the coverage and the floor, combine as a
         one-shading-per-pixel MSAA resolve would); "auto": coverage on a software rasteriser
@@ -119,8 +122,10 @@ class GLRenderer:
         #: draw depth first, then shade only visible fragments (saves the overdraw's shading)
         self.depth_prepass = True
         self.floor_map = max(int(floor_map), 0)
-        if diffuse not in ("pixel", "vertex"):
-            raise PrtarError(f"diffuse must be 'pixel' or 'vertex', got {diffuse!r}")
+        if diffuse not in ("pixel", "vertex", "auto"):
+            raise PrtarError(f"diffuse must be 'pixel', 'vertex' or 'auto', got {diffuse!r}")
+        if diffuse == "auto":
+            diffuse = "vertex" if self.software else "pixel"
         self.diffuse = diffuse
         self._textures = []
         self._level_sharpness = np.asarray(light.sharpness_levels, dtype=float)

@@ -81,7 +81,7 @@ def visible_fraction(theta: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
 def hemisphere_integral(theta: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
     """f_h(θ, λ) = F(θ, λ) · ∫_S² G(·; p, λ, 1) = F · 2π (1 − e^(−2λ)) / λ.  (...) → (...)"""
     sharpness = np.asarray(sharpness, dtype=float)
-    return visible_fraction(theta, sharpness) * (sgc.TWO_PI * sgc._sphere_factor(sharpness))
+    return visible_fraction(theta, sharpness) * sgc.unit_integral(sharpness)
 
 
 # --------------------------------------------------------------------------- SSDF lookup

@@ -17,6 +17,7 @@ import numpy as np
 from prtar.tol import ZERO_NORM
 
 TWO_PI = 2.0 * np.pi
+HALF_PI = 0.5 * np.pi
 
 #: max(0, cos θ) ≈ G(·; n, 2.133, 1.170) — the single-lobe cosine fit used by the thesis
 #: (Wang et al. 2009). About 18 % relative L2 error; see ``prtar.sg.cosine`` for better.
@@ -70,6 +71,11 @@ def integral(sharpness: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
     sharpness = np.asarray(sharpness, dtype=float)
     factor = TWO_PI * _sphere_factor(sharpness)
     return np.asarray(amplitude, dtype=float) * _amp(amplitude, factor)
+
+
+def unit_integral(sharpness: np.ndarray) -> np.ndarray:
+    """∫G for unit amplitude: 2π/λ (1 − e^(−2λ)), finite as λ → 0.  (...) → (...)"""
+    return TWO_PI * _sphere_factor(sharpness)
 
 
 def _sphere_factor(sharpness: np.ndarray) -> np.ndarray:

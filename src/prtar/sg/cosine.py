@@ -31,22 +31,16 @@ from functools import lru_cache
 import numpy as np
 
 from prtar.sg import table as _table
-from prtar.sg.core import integral
+from prtar.sg.core import HALF_PI, TWO_PI, integral
+from prtar.sg.core import unit_integral as _sphere
 from prtar.sg.quadrature import halfspace_lobe_integral
 from prtar.tol import MAX_SHARPNESS, MIN_SHARPNESS
-
-HALF_PI = 0.5 * np.pi
-TWO_PI = 2.0 * np.pi
 
 #: Default table layout (rows β, columns ln λ), chosen by measurement (CosineTable).
 COSINE_TABLE_SHAPE = (129, 96)
 #: ε and δ of the β warp asinh(β/ε) + β/δ (radians); see ``prtar.sg.table``.
 COSINE_WARP_WIDTH = 0.004
 COSINE_WARP_LINEAR = 0.5
-
-
-def _sphere(sharpness: np.ndarray) -> np.ndarray:
-    return integral(sharpness, np.ones_like(sharpness))
 
 
 def cosine_fraction_exact(elevation: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
@@ -87,16 +81,14 @@ class CosineTable(_table.LobeTable):
         warp_linear: float = COSINE_WARP_LINEAR,
         sharpness_range: tuple[float, float] = (MIN_SHARPNESS, MAX_SHARPNESS),
     ) -> CosineTable:
-        t = _table.build(
+        return cls.tabulate(
             cosine_fraction_exact,
-            shape[0],
-            shape[1],
+            shape,
             (-HALF_PI, HALF_PI),
-            (float(np.log(sharpness_range[0])), float(np.log(sharpness_range[1]))),
+            sharpness_range,
             warp_width,
             warp_linear,
         )
-        return cls(t.values, t.theta_range, t.log_sharpness_range, t.warp_width, t.warp_linear)
 
 
 @lru_cache(maxsize=1)

@@ -56,6 +56,28 @@ class LobeTable:
             raise ValueError(f"values must be (n_theta ≥ 2, n_lambda ≥ 2), got {v.shape}")
         object.__setattr__(self, "values", v)
 
+    @classmethod
+    def tabulate(
+        cls,
+        function,
+        shape: tuple[int, int],
+        theta_range: tuple[float, float],
+        sharpness_range: tuple[float, float],
+        warp_width: float,
+        warp_linear: float = np.inf,
+    ):
+        """:func:`build` over ln λ ∈ [ln λ_lo, ln λ_hi] of ``sharpness_range``, as ``cls``."""
+        t = build(
+            function,
+            shape[0],
+            shape[1],
+            theta_range,
+            (float(np.log(sharpness_range[0])), float(np.log(sharpness_range[1]))),
+            warp_width,
+            warp_linear,
+        )
+        return cls(t.values, t.theta_range, t.log_sharpness_range, t.warp_width, t.warp_linear)
+
     @property
     def shape(self) -> tuple[int, int]:
         return self.values.shape

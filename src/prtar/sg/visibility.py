@@ -44,12 +44,10 @@ from functools import lru_cache
 import numpy as np
 
 from prtar.sg import table as _table
-from prtar.sg.core import _amp, integral
+from prtar.sg.core import HALF_PI, TWO_PI, _amp
+from prtar.sg.core import unit_integral as _sphere
 from prtar.sg.quadrature import halfspace_lobe_integral
 from prtar.tol import MAX_SHARPNESS, MIN_SHARPNESS
-
-TWO_PI = 2.0 * np.pi
-HALF_PI = 0.5 * np.pi
 
 #: Default table layout (rows θd, columns ln λ). Chosen by measurement so the bilinear
 #: lookup's max abs error in the visible fraction is ≤ 1e-3 (see FhTable).
@@ -59,11 +57,6 @@ FH_TABLE_SHAPE = (257, 96)
 FH_WARP_WIDTH = 0.002
 #: δ of the θd warp (radians): caps the node spacing far from θd = 0.
 FH_WARP_LINEAR = 0.5
-
-
-def _sphere(sharpness: np.ndarray) -> np.ndarray:
-    """∫G for unit amplitude: 2π/λ (1 − e^(−2λ))."""
-    return integral(sharpness, np.ones_like(sharpness))
 
 
 def fh_exact(theta_d: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
@@ -123,16 +116,9 @@ class FhTable(_table.LobeTable):
     ) -> FhTable:
         """Tabulate :func:`visible_fraction_exact` (a few seconds for the default shape)."""
         eps = _table.matched_warp_width(shape[0], np.pi, HALF_PI, warp_width, warp_linear)
-        t = _table.build(
-            visible_fraction_exact,
-            shape[0],
-            shape[1],
-            (-np.pi, np.pi),
-            (float(np.log(sharpness_range[0])), float(np.log(sharpness_range[1]))),
-            eps,
-            warp_linear,
+        return cls.tabulate(
+            visible_fraction_exact, shape, (-np.pi, np.pi), sharpness_range, eps, warp_linear
         )
-        return cls(t.values, t.theta_range, t.log_sharpness_range, t.warp_width, t.warp_linear)
 
 
 @lru_cache(maxsize=1)

@@ -9,10 +9,19 @@ from __future__ import annotations
 
 import sys
 
-from prtar.cli._common import add_command
+from prtar.cli._common import (
+    add_asset_and_light,
+    add_command,
+    add_material,
+    add_size,
+    asset_material,
+    frame_object,
+    load_light,
+    parse_material,
+    parse_size,
+)
 from prtar.errors import PrtarError
 
-IMAGE_LIGHT_SUFFIXES = {".exr", ".hdr", ".png", ".jpg", ".jpeg"}
 MESH_SUFFIXES = {".glb", ".gltf", ".obj", ".ply", ".stl", ".off"}
 #: Linear radiance of the ``--background plain`` backdrop (sRGB ≈ 0.8).
 PLAIN_GREY = 0.6
@@ -30,17 +39,11 @@ def register(sub) -> None:
             "the floor's shadow ratio darkens it (in linear light)."
         ),
     )
-    p.add_argument("asset", metavar="ASSET", help="asset file (prtar precompute)")
-    p.add_argument(
-        "--light",
-        required=True,
-        metavar="LIGHT",
-        help="light file (prtar light), or an equirectangular HDR/EXR map to light from",
-    )
+    add_asset_and_light(p)
     p.add_argument(
         "-o", "--output", required=True, metavar="OUT", help="image to write (.png/.exr)"
     )
-    p.add_argument("--size", default="640x480", metavar="WxH", help="image size in pixels")
+    add_size(p, "640x480")
     p.add_argument(
         "--camera",
         default="orbit:30,25",
@@ -51,11 +54,9 @@ def register(sub) -> None:
     p.add_argument("--fov", type=float, default=40.0, help="vertical field of view (degrees)")
     p.add_argument("--pose", metavar="POSE.json", help="camera pose (world_to_camera 4×4)")
     p.add_argument("--calib", metavar="CALIB.yaml", help="OpenCV calibration (camera_matrix)")
-    p.add_argument(
-        "--material",
-        metavar="SPEC",
-        default=None,
-        help="material (default: the asset's glTF material); e.g. blinn-phong:exponent=200,"
+    add_material(
+        p,
+        "material (default: the asset's glTF material); e.g. blinn-phong:exponent=200,"
         "kd=0.6,ks=0.3 — see `prtar.materials` for every model",
     )
     p.add_argument(
@@ -89,16 +90,6 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
-def parse_size(text: str) -> tuple[int, int]:
-    try:
-        w, h = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise PrtarError(f"--size must be WxH, e.g. 640x480, got {text!r}") from None
-    if w < 1 or h < 1 or w * h > 8192 * 8192:
-        raise PrtarError(f"--size must be positive and at most 8192×8192, got {text!r}")
-    return w, h
-
-
 def parse_orbit(text: str) -> tuple[float, float, float | None]:
     if not text.startswith("orbit:"):
         raise PrtarError(f"--camera must be orbit:AZ,EL[,DIST], got {text!r}")
@@ -109,41 +100,6 @@ def parse_orbit(text: str) -> tuple[float, float, float | None]:
     if len(values) not in (2, 3) or (len(values) == 3 and not values[2] > 0):
         raise PrtarError(f"--camera must be orbit:AZ,EL[,DIST] with DIST > 0, got {text!r}")
     return values[0], values[1], values[2] if len(values) == 3 else None
-
-
-def load_light(path: str):
-    """A Light from a light file, or built from an environment map (fit + prefilter)."""
-    from pathlib import Path
-
-    from prtar import lighting
-
-    if not Path(path).is_file():
-        raise PrtarError("no such light file", path)
-    suffix = Path(path).suffix.lower()
-    if suffix in IMAGE_LIGHT_SUFFIXES:
-        build = getattr(lighting, "from_environment", None)
-        if build is None:
-            raise PrtarError("build a light file from this map first (prtar light)", path)
-        from prtar.lighting.envmap import read_environment
-
-        return build(read_environment(path))
-    return lighting.load(path)
-
-
-def _frame_object(asset, azimuth, elevation, distance, width, height, fov):
-    import numpy as np
-
-    from prtar.render.camera import Camera
-    from prtar.render.reference import asset_mesh
-
-    vertices = asset_mesh(asset)[0]
-    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
-    target = (lo + hi) / 2
-    if distance is None:
-        radius = 0.5 * float(np.linalg.norm(hi - lo))
-        half_fov = np.radians(min(fov, fov * width / height)) / 2
-        distance = 1.25 * radius / np.sin(half_fov)
-    return Camera.orbit(azimuth, elevation, distance, target, width, height, fov)
 
 
 def _gl_render(asset, light, material, camera, samples, cosine):
@@ -180,11 +136,7 @@ def run(args) -> int:
     if args.samples < 1 or args.samples > 16:
         raise PrtarError(f"--samples must be in 1..16, got {args.samples}")
     orbit = None if args.pose else parse_orbit(args.camera)
-    material = None
-    if args.material:
-        from prtar.materials import from_spec
-
-        material = from_spec(args.material)
+    material = parse_material(args.material)
     if Path(args.asset).suffix.lower() in MESH_SUFFIXES:
         raise PrtarError(
             f"this is a mesh; make an asset first: prtar precompute {args.asset} -o ASSET.npz",
@@ -192,10 +144,7 @@ def run(args) -> int:
         )
     asset = visibility.load(args.asset)
     light = load_light(args.light)
-    if material is None:
-        from prtar.materials import from_gltf
-
-        material = from_gltf(asset.material, asset.textures)
+    material = asset_material(asset, material)
     needs_uv = getattr(material, "needs_uv", None)
     if callable(needs_uv) and needs_uv() and asset.uvs is None:
         from prtar.materials import uv as uv_
@@ -204,7 +153,7 @@ def run(args) -> int:
     if args.pose:
         camera = Camera.from_files(args.pose, args.calib, width, height)
     else:
-        camera = _frame_object(asset, *orbit, width, height, args.fov)
+        camera = frame_object(asset, *orbit, width, height, args.fov)
     background = None
     if args.background == "plain":
         background = np.full((height, width, 3), PLAIN_GREY, np.float32)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import os
 import sys
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_asset_and_light, add_command, add_material, add_size
 from prtar.errors import PrtarError
 
 
@@ -25,20 +25,9 @@ def register(sub) -> None:
             "orbit, scroll to zoom, Esc or Q to quit. Needs a display."
         ),
     )
-    p.add_argument("asset", metavar="ASSET", help="asset file (prtar precompute)")
-    p.add_argument(
-        "--light",
-        required=True,
-        metavar="LIGHT",
-        help="light file (prtar light), or an equirectangular HDR/EXR map to light from",
-    )
-    p.add_argument(
-        "--material",
-        metavar="SPEC",
-        default=None,
-        help="material (default: the asset's glTF material), as in `prtar render`",
-    )
-    p.add_argument("--size", default="960x720", metavar="WxH", help="window size in pixels")
+    add_asset_and_light(p)
+    add_material(p, "material (default: the asset's glTF material), as in `prtar render`")
+    add_size(p, "960x720", "window")
     p.add_argument("--fov", type=float, default=40.0, help="vertical field of view (degrees)")
     p.add_argument(
         "--samples",
@@ -97,7 +86,13 @@ def _open_window(width: int, height: int):
 def run(args) -> int:
     import time
 
-    from prtar.cli.render import _frame_object, load_light, parse_size
+    from prtar.cli._common import (
+        asset_material,
+        frame_object,
+        load_light,
+        parse_material,
+        parse_size,
+    )
 
     width, height = parse_size(args.size)
     try:
@@ -117,14 +112,7 @@ def run(args) -> int:
 
         asset = visibility.load(args.asset)
         light = load_light(args.light)
-        if args.material:
-            from prtar.materials import from_spec
-
-            material = from_spec(args.material)
-        else:
-            from prtar.materials import from_gltf
-
-            material = from_gltf(asset.material, asset.textures)
+        material = asset_material(asset, parse_material(args.material))
         ctx = moderngl.create_context(require=330)
         software = any(
             k in ctx.info.get("GL_RENDERER", "").lower() for k in ("llvmpipe", "softpipe")
@@ -134,7 +122,7 @@ def run(args) -> int:
             asset, light, material, width, height, samples=samples, ctx=ctx, diffuse=args.diffuse
         )
         diffuse = renderer.diffuse
-        framing = _frame_object(asset, 30.0, 25.0, None, width, height, args.fov)
+        framing = frame_object(asset, 30.0, 25.0, None, width, height, args.fov)
         eye = framing.centre  # the framing orbit camera sits at the right distance
         lo = np.asarray(asset.vertices).min(axis=0)
         hi = np.asarray(asset.vertices).max(axis=0)

@@ -74,3 +74,27 @@ def test_neighbour_table_is_symmetric_and_adjacent():
 def test_bad_shape():
     with pytest.raises(ValueError, match=r"\(m, 384\)"):
         S.ssdf(np.zeros((2, 100), bool), 8)
+
+
+@pytest.mark.parametrize("resolution", [1, 2, 3, 5, 8])
+def test_template_matches_brute_force(rng, resolution):
+    # reference: the definition over every pair of directions; rows like a floor point's
+    # (upper hemisphere less blobs touching the horizon), the template itself, sparse and
+    # dense noise around it (the latter over the kernel's redo limit), and constants
+    dirs = grids.cube_directions(resolution).reshape(-1, 3)
+    up = dirs[:, 2] > 0
+    rows = [up]
+    for _ in range(12):
+        c = rng.normal(size=3)
+        c[2] = abs(c[2]) * 0.2
+        c /= np.linalg.norm(c)
+        rows.append(up & ~(dirs @ c > rng.uniform(0.6, 0.99)))
+        rows.append(up ^ (rng.random(len(dirs)) < rng.uniform(0.01, 0.5)))
+    vis = np.concatenate([np.array(rows), _masks(rng, dirs, 3)])
+    slow = S.ssdf_brute_force(vis, dirs)
+    np.testing.assert_allclose(S.ssdf(vis, resolution, template=up), slow, atol=ANGLE_TOL, rtol=0)
+    # a one-class template is ignored (no nearest other class): the general kernel
+    flat = S.ssdf(vis, resolution, template=np.ones(len(dirs), bool))
+    np.testing.assert_allclose(flat, slow, atol=ANGLE_TOL, rtol=0)
+    with pytest.raises(ValueError, match="template"):
+        S.ssdf(vis, resolution, template=up[:-1])

@@ -164,3 +164,184 @@ def rows(
                         best = min(max(best, np.float32(-1.0)), np.float32(1.0))
                         theta = np.arccos(best) - h[k]
                         out[r, k] = sign * min(theta, np.float32(np.pi))
+
+
+@numba.njit(nogil=True, fastmath=True, cache=True)
+def rows_template(
+    vis,
+    tmpl,
+    t_out,
+    t_theta,
+    t_near,
+    limit,
+    dirs,
+    nbr,
+    h,
+    tiles,
+    tile_of,
+    tile_centre,
+    tile_radius,
+    out,
+    rest,
+):  # pragma: no cover - compiled
+    """Exact SSDF of rows that differ from a template row in few texels (module
+    :mod:`prtar.visibility.ssdf`, "Template"). t_out (D,) the template's SSDF, t_theta (D,)
+    its angle to the nearest other-class texel, t_near (D,) that texel. A row needing more
+    than ``limit`` texels done from scratch is left to :func:`rows`: rest[r] = 1."""
+    m, d = vis.shape
+    bs = tiles.shape[1]
+    nb = tiles.shape[0]
+    # changed-set boundaries by template class, and the whole row's boundaries (for F)
+    cb = np.empty((2, 3, d), dtype=np.float32)
+    ccount = np.zeros(2, dtype=np.int64)
+    bnd = np.empty((2, 3, d), dtype=np.float32)
+    count = np.zeros(2, dtype=np.int64)
+    redo = np.empty(d, dtype=np.int64)
+    fmark = np.zeros(d, dtype=np.uint8)
+    tile_has = np.zeros(nb, dtype=np.uint8)
+    dots = np.empty(d, dtype=np.float32)
+    lx, ly, lz = np.empty(d, np.float32), np.empty(d, np.float32), np.empty(d, np.float32)
+    for r in range(m):
+        v = vis[r]
+        changed = 0
+        for k in range(d):
+            if v[k] != tmpl[k]:
+                changed += 1
+        if changed == 0:
+            for k in range(d):
+                out[r, k] = t_out[k]
+            continue
+        # F: texels that changed, or whose template-nearest texel changed
+        nf = 0
+        for k in range(d):
+            j = t_near[k]
+            if v[k] != tmpl[k] or v[j] != tmpl[j]:
+                if nf < limit:
+                    redo[nf] = k
+                nf += 1
+        if nf > limit:
+            rest[r] = 1
+            continue
+        # boundaries of S_c = {changed, template class c} (an 8-neighbour outside S_c)
+        ccount[0] = 0
+        ccount[1] = 0
+        for k in range(d):
+            c = tmpl[k]
+            if v[k] == c:
+                continue
+            for n in range(nbr.shape[1]):
+                j = nbr[k, n]
+                if tmpl[j] != c or v[j] == tmpl[j]:
+                    i = ccount[c]
+                    cb[c, 0, i] = dirs[k, 0]
+                    cb[c, 1, i] = dirs[k, 1]
+                    cb[c, 2, i] = dirs[k, 2]
+                    ccount[c] = i + 1
+                    break
+        # unchanged texels whose template-nearest is unchanged: min(θ_T, ∠ to S_c)
+        for b in range(nb):
+            for c in range(2):
+                hit = False
+                worst = np.float32(0.0)
+                for t in range(bs):
+                    k = tiles[b, t]
+                    if k >= 0 and tmpl[k] == c:
+                        hit = True
+                        out[r, k] = t_out[k]
+                        if t_theta[k] > worst:
+                            worst = t_theta[k]
+                cnt = ccount[c]
+                if not hit or cnt == 0:
+                    continue
+                cx, cy, cz = tile_centre[b, 0], tile_centre[b, 1], tile_centre[b, 2]
+                best = np.float32(-2.0)
+                for j in range(cnt):
+                    dd = cx * cb[c, 0, j] + cy * cb[c, 1, j] + cz * cb[c, 2, j]
+                    dots[j] = dd
+                    if dd > best:
+                        best = dd
+                best = min(max(best, np.float32(-1.0)), np.float32(1.0))
+                near = np.arccos(best)
+                rho = tile_radius[b]
+                if near - rho > worst + np.float32(1e-5):  # no texel here gets nearer
+                    continue
+                reach = near + np.float32(2.0) * rho
+                threshold = np.float32(-2.0)
+                if reach < np.float32(np.pi):
+                    threshold = np.cos(reach) - np.float32(1e-6)
+                kept = 0
+                for j in range(cnt):
+                    if dots[j] >= threshold:
+                        lx[kept] = cb[c, 0, j]
+                        ly[kept] = cb[c, 1, j]
+                        lz[kept] = cb[c, 2, j]
+                        kept += 1
+                sign = np.float32(1.0) if c else np.float32(-1.0)
+                for t in range(bs):
+                    k = tiles[b, t]
+                    if k < 0 or tmpl[k] != c:
+                        continue
+                    bd = max_dot(dirs[k, 0], dirs[k, 1], dirs[k, 2], lx, ly, lz, kept)
+                    bd = min(max(bd, np.float32(-1.0)), np.float32(1.0))
+                    theta = min(np.arccos(bd), t_theta[k]) - h[k]
+                    out[r, k] = sign * min(theta, np.float32(np.pi))
+        # F texels from scratch against the whole row's boundary of the other class, pruned
+        # per tile (as in rows)
+        count[0] = 0
+        count[1] = 0
+        for k in range(d):
+            c = v[k]
+            for n in range(nbr.shape[1]):
+                if v[nbr[k, n]] != c:
+                    i = count[c]
+                    bnd[c, 0, i] = dirs[k, 0]
+                    bnd[c, 1, i] = dirs[k, 1]
+                    bnd[c, 2, i] = dirs[k, 2]
+                    count[c] = i + 1
+                    break
+        for f in range(nf):
+            fmark[redo[f]] = 1
+            tile_has[tile_of[redo[f]]] = 1
+        for b in range(nb):
+            if not tile_has[b]:
+                continue
+            tile_has[b] = 0
+            for o in range(2):  # o: the class searched, for F texels of class 1 − o
+                need = False
+                for t in range(bs):
+                    k = tiles[b, t]
+                    if k >= 0 and fmark[k] and v[k] != o:
+                        need = True
+                if not need:
+                    continue
+                sign = np.float32(-1.0) if o else np.float32(1.0)
+                cnt = count[o]
+                if cnt == 0:
+                    for t in range(bs):
+                        k = tiles[b, t]
+                        if k >= 0 and fmark[k] and v[k] != o:
+                            out[r, k] = sign * np.float32(np.pi)
+                    continue
+                kept = _near_and_filter(
+                    tile_centre[b, 0],
+                    tile_centre[b, 1],
+                    tile_centre[b, 2],
+                    tile_radius[b],
+                    bnd[o, 0],
+                    bnd[o, 1],
+                    bnd[o, 2],
+                    cnt,
+                    dots,
+                    lx,
+                    ly,
+                    lz,
+                )
+                for t in range(bs):
+                    k = tiles[b, t]
+                    if k < 0 or not fmark[k] or v[k] == o:
+                        continue
+                    bd = max_dot(dirs[k, 0], dirs[k, 1], dirs[k, 2], lx, ly, lz, kept)
+                    bd = min(max(bd, np.float32(-1.0)), np.float32(1.0))
+                    out[r, k] = sign * min(np.arccos(bd) - h[k], np.float32(np.pi))
+        for f in range(nf):
+            fmark[redo[f]] = 0

@@ -89,10 +89,12 @@ def visibility_ssdf(
     resolution: int,
     chunk: int = CHUNK,
     on_chunk=None,
+    template: np.ndarray | None = None,
 ) -> tuple[np.ndarray, dict]:
     """SSDFs of points seen through the occluder: rays here, SSDF kernel in a worker thread.
 
     points, normals : (m, 3) float  →  (m, 6R²) float32 (float16 if big) radians,
+    template : (6R²,) bool, a visibility row the rows are near (speed only, see ``ssdf``);
     timings {"rays", "ssdf"} (seconds spent in each; they overlap in wall time) and their
     CPU seconds {"rays_cpu", "ssdf_cpu"} (each stage's own thread: what a loaded machine
     does not inflate)
@@ -106,7 +108,7 @@ def visibility_ssdf(
 
     def job(vis, start):
         t, c = time.perf_counter(), time.thread_time()
-        out[start : start + len(vis)] = ssdf_of(vis, resolution)
+        out[start : start + len(vis)] = ssdf_of(vis, resolution, template=template)
         with lock:  # summed over the workers
             timing["ssdf"] += time.perf_counter() - t
             timing["ssdf_cpu"] += time.thread_time() - c
@@ -167,8 +169,10 @@ def precompute(
         vertex_embree, vertex_rays = occluder.embree_seconds, occluder.rays_cast
         bar.update(task, description="floor")
         t = time.perf_counter()
+        # a floor point sees the open upper hemisphere less the object's blob
+        above = grids.cube_directions(resolution).reshape(-1, 3)[:, 2] > 0
         floor_ssdf, t_floor = visibility_ssdf(
-            occluder, floor_points, up, resolution, chunk, advance
+            occluder, floor_points, up, resolution, chunk, advance, template=above
         )
         t_floor["wall"] = time.perf_counter() - t
     rays_cast = occluder.rays_cast

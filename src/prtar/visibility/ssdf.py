@@ -22,6 +22,15 @@ a texel's nearest lies within δ + 2ρ of c (triangle inequality), so only those
 are kept — super-tiles of 8 × 8 texels filter the whole boundary, 4 × 4 tiles filter the
 super-tile's list, texels scan ~10 candidates. Exact, in numba, releasing the GIL; the
 tests check it against the brute force over every pair of directions.
+
+Template (rows near a known row, e.g. floor points: the upper hemisphere less a small
+occluded blob): with a template row T whose nearest other-class texel n_T(k) and angle
+θ_T(k) are known, and C the texels where a row V differs from T, a texel k ∉ C whose
+n_T(k) ∉ C has θ_k = min(θ_T(k), ∠(k, S)) with S = C ∩ {T = T_k} (its other class in V is
+T's other class less C, which still holds n_T(k), plus S). So only S's boundary is
+searched, tile by tile (a tile whose lower bound exceeds its θ_T is skipped), and the few
+texels in C or with n_T(k) ∈ C are done from scratch against V's boundary. Still exact;
+a row with more than 1/4 of its texels to redo goes through the general kernel.
 """
 
 from __future__ import annotations
@@ -153,16 +162,52 @@ def _half_pitch32(resolution: int) -> np.ndarray:
     return half_pitch(resolution).astype(np.float32)
 
 
+@functools.lru_cache(maxsize=8)
+def _tile_of(resolution: int) -> np.ndarray:
+    """The tile of each texel.  returns : (6R²,) int64"""
+    members = _blocks(resolution)[0]
+    out = np.empty(6 * resolution**2, dtype=np.int64)
+    rows, slots = np.nonzero(members >= 0)
+    out[members[rows, slots]] = rows
+    return out
+
+
+@functools.lru_cache(maxsize=8)
+def _template(template_bytes: bytes, resolution: int):
+    """The template row's SSDF (D,) float32, θ_T (D,) float32, n_T (D,) int64 (brute force
+    over every pair of directions, in row blocks)."""
+    r = int(resolution)
+    t = np.frombuffer(template_bytes, dtype=np.uint8).astype(bool)
+    dirs = grids.cube_directions(r).reshape(-1, 3)
+    near = np.empty(len(dirs), dtype=np.int64)
+    best = np.empty(len(dirs))
+    for s in range(0, len(dirs), 512):
+        dots = dirs[s : s + 512] @ dirs.T
+        dots[t[s : s + 512, None] == t[None, :]] = -np.inf
+        near[s : s + 512] = dots.argmax(axis=1)
+        best[s : s + 512] = dots.max(axis=1)
+    theta = np.arccos(np.clip(best, -1.0, 1.0))
+    out = np.where(t, 1.0, -1.0) * np.minimum(theta - half_pitch(r), np.pi)
+    return t.view(np.uint8), out.astype(np.float32), theta.astype(np.float32), near
+
+
 def _kernel():
     from prtar.visibility._ssdf_kernel import rows  # numba: imported only when used
 
     return rows
 
 
-def ssdf(visibility: np.ndarray, resolution: int, out: np.ndarray | None = None) -> np.ndarray:
+def ssdf(
+    visibility: np.ndarray,
+    resolution: int,
+    out: np.ndarray | None = None,
+    template: np.ndarray | None = None,
+) -> np.ndarray:
     """Exact SSDF of each row of binary visibility on the cube grid (module docstring).
 
     visibility : (m, 6R²) bool, True = open  →  (m, 6R²) float32 radians in [−π, π]
+    template : (6R²,) bool or None — a row the rows are expected to be near (a hint for
+    speed only: the result is the same)
     Releases the GIL while it runs, so it can overlap ray casting in another thread.
     """
     r = int(resolution)
@@ -174,6 +219,36 @@ def ssdf(visibility: np.ndarray, resolution: int, out: np.ndarray | None = None)
         out = np.empty(visibility.shape, dtype=np.float32)
     members, centre, radius = _blocks(r)
     h = _half_pitch32(r)
+    if template is not None:
+        template = np.ascontiguousarray(template, dtype=np.uint8).ravel()
+        if template.shape != (d,):
+            raise ValueError(f"template must be ({d},) for R = {r}, got {template.shape}")
+        if 0 < int(template.sum()) < d:  # a one-class template has no nearest other class
+            from prtar.visibility._ssdf_kernel import rows_template
+
+            tmpl, t_out, t_theta, t_near = _template(template.tobytes(), r)
+            rest = np.zeros(len(visibility), dtype=np.uint8)
+            rows_template(
+                visibility,
+                tmpl,
+                t_out,
+                t_theta,
+                t_near,
+                d // 4,
+                _directions32(r),
+                cube_neighbours(r),
+                h,
+                members,
+                _tile_of(r),
+                centre,
+                radius,
+                out,
+                rest,
+            )
+            redo = np.nonzero(rest)[0]
+            if len(redo):
+                out[redo] = ssdf(visibility[redo], r)
+            return out
     supers, s_centre, s_radius = _supers(r)
     _kernel()(
         visibility,

@@ -141,11 +141,7 @@ def render(
     occluder = Occluder(scene.vertices, scene.faces, floor=has_floor)
     dirs, weights, radiance = environment_quadrature(light.environment, *quadrature)
     h, w = camera.height, camera.width
-    offsets = reference.sample_offsets(samples)
-    v, u = np.meshgrid(np.arange(h), np.arange(w), indexing="ij")
-    centres = np.stack([u.ravel(), v.ravel()], axis=-1).astype(float)
-    pixels = (centres[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
-    pixel_of = np.repeat(np.arange(h * w), len(offsets))
+    pixels, pixel_of = reference.sample_pixels(w, h, samples)
     origins, directions = camera.pixel_rays(pixels)
     frag = reference.fragments(scene, origins, directions)
     keys = ("color", "diffuse", "specular")
@@ -177,11 +173,7 @@ def render(
     ratio_sum = np.bincount(pixel_of, weights=ratio, minlength=h * w)
     if progress is not None:
         progress(len(pixels), len(pixels))
-    count = float(len(offsets))
-    out = {k: (sums[k] / count).reshape(h, w, 3).astype(np.float32) for k in keys}
-    out["alpha"] = (coverage / count).reshape(h, w).astype(np.float32)
-    out["floor_ratio"] = (ratio_sum / count).reshape(h, w).astype(np.float32)
-    return out
+    return reference.resolve(sums, coverage, ratio_sum, float(int(samples) ** 2), w, h)
 
 
 def psnr(estimate: np.ndarray, reference_image: np.ndarray, mask: np.ndarray | None = None):

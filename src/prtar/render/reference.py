@@ -59,6 +59,30 @@ def sample_offsets(samples: int) -> np.ndarray:
     return np.stack([du.ravel(), dv.ravel()], axis=-1)
 
 
+def sample_pixels(width: int, height: int, samples: int) -> tuple[np.ndarray, np.ndarray]:
+    """Every sub-pixel sample of an image: positions (h·w·s², 2) in pixels and the pixel
+    (row-major index) each belongs to (h·w·s²,); sample k of pixel p is at index p·s² + k."""
+    offsets = sample_offsets(samples)
+    v, u = np.meshgrid(np.arange(height), np.arange(width), indexing="ij")
+    centres = np.stack([u.ravel(), v.ravel()], axis=-1).astype(float)
+    pixels = (centres[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
+    return pixels, np.repeat(np.arange(height * width), len(offsets))
+
+
+def resolve(
+    sums: dict, coverage: np.ndarray, ratio_sum: np.ndarray, count: float, width: int, height: int
+) -> dict[str, np.ndarray]:
+    """Per-pixel sums over ``count`` samples → the renderers' float32 images.
+
+    sums : name → (h·w, 3) summed premultiplied colour;  coverage, ratio_sum : (h·w,)
+    returns : each name (h, w, 3), alpha (h, w), floor_ratio (h, w)
+    """
+    out = {k: (v / count).reshape(height, width, 3).astype(np.float32) for k, v in sums.items()}
+    out["alpha"] = (coverage / count).reshape(height, width).astype(np.float32)
+    out["floor_ratio"] = (ratio_sum / count).reshape(height, width).astype(np.float32)
+    return out
+
+
 @dataclass
 class Scene:
     """What the renderers precompute once per asset: the Embree scene and the textures."""
@@ -195,12 +219,7 @@ def render(
     """
     scene = scene or Scene.from_asset(asset)
     h, w = camera.height, camera.width
-    offsets = sample_offsets(samples)
-    v, u = np.meshgrid(np.arange(h), np.arange(w), indexing="ij")
-    centres = np.stack([u.ravel(), v.ravel()], axis=-1).astype(float)
-    # sample k of pixel p at index p·S + k
-    pixels = (centres[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
-    pixel_of = np.repeat(np.arange(h * w), len(offsets))
+    pixels, pixel_of = sample_pixels(w, h, samples)
     n = len(pixels)
     keys = ("color", "diffuse", "specular") if terms else ("color",)
     sums = {k: np.zeros((h * w, 3)) for k in keys}
@@ -233,8 +252,4 @@ def render(
         np.add.at(ratio_sum, owner, ratio)
         if progress is not None:
             progress(sl.stop, n)
-    count = float(len(offsets))
-    out = {k: (sums[k] / count).reshape(h, w, 3).astype(np.float32) for k in keys}
-    out["alpha"] = (coverage / count).reshape(h, w).astype(np.float32)
-    out["floor_ratio"] = (ratio_sum / count).reshape(h, w).astype(np.float32)
-    return out
+    return resolve(sums, coverage, ratio_sum, float(int(samples) ** 2), w, h)

@@ -35,8 +35,8 @@ OVERSAMPLE = 16
 POWER_ITERATIONS = 1
 #: Up to this K the sketch is used without a subspace iteration (module docstring).
 FAST_COMPONENTS = 24
-#: Rows converted to float32 at a time.
-CHUNK_ROWS = 4096
+#: Rows converted to float32 at a time (256: a chunk stays in cache; 4096 was 1.5× slower).
+CHUNK_ROWS = 256
 
 
 @dataclass

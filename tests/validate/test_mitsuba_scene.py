@@ -49,28 +49,25 @@ def test_envmap_eval_matches_prtar_lookup(mi):
         assert np.abs(got - want).max() < LOOKUP_TOL
 
 
-def test_envmap_one_bright_pixel_lights_the_right_side(mi):
-    # reference: a single bright texel at θ = 60°, φ = 45°: a diffuse sphere's brightest
-    # point faces it (independent of the lookup test's interpolation detail).
-    h, w = 32, 64
-    env = np.full((h, w, 3), 1e-3, np.float32)
-    i, j = int(h / 3), int(w / 8)
-    env[i, j] = 1e3
-    light_dir = grids.equirect_directions(h, w)[i, j]
-    cam = Camera.orbit(0.0, 0.0, 4.0, width=1, height=1)  # unused, size only
+def test_envmap_sampling_heads_for_the_one_bright_texel(mi):
+    # reference: a single texel a million times brighter than the rest at θ = 60°, φ = 45°
+    # (prtar's grid): Mitsuba's importance sampling from the origin must pick its direction,
+    # independently of the lookup test's interpolation detail.
     import drjit as dr
 
+    h, w = 32, 64
+    env = np.full((h, w, 3), 1e-3, np.float32)
+    i, j = h // 3, w // 8
+    env[i, j] = 1e3
+    light_dir = grids.equirect_directions(h, w)[i, j]
     emitter = mi.load_dict(ms.envmap_dict(mi, env))
-    # Importance-sample the emitter from the origin: samples must head for the bright texel.
     n = 4096
     ref = dr.zeros(mi.Interaction3f, n)
-    sampler = np.random.default_rng(2).uniform(size=(n, 2)).astype(np.float32)
-    ds, weight = emitter.sample_direction(ref, mi.Point2f(sampler[:, 0], sampler[:, 1]))
+    u = np.random.default_rng(2).uniform(size=(n, 2)).astype(np.float32)
+    ds, _ = emitter.sample_direction(ref, mi.Point2f(u[:, 0], u[:, 1]))
     d = np.asarray(ds.d)
     d = d.T if d.shape[0] == 3 else d
-    assert cam.width == 1
-    cosines = d @ light_dir
-    assert np.median(cosines) > np.cos(np.radians(8.0))
+    assert np.median(d @ light_dir) > np.cos(np.radians(8.0))
 
 
 def test_camera_projects_like_opencv(mi):

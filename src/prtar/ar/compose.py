@@ -14,11 +14,11 @@ from prtar.errors import PrtarError
 
 
 def _tables() -> tuple[np.ndarray, np.ndarray]:
-    from prtar.ar.synthetic import srgb_decode, srgb_encode
+    from prtar.color import linear_to_srgb, srgb_to_linear
 
-    decode = srgb_decode(np.arange(256, dtype=np.float32) / 255.0).astype(np.float32)
+    decode = srgb_to_linear(np.arange(256, dtype=np.float32) / 255.0, np.float32, clip=False)
     levels = (np.arange(ENCODE_LEVELS, dtype=np.float32) + 0.5) / ENCODE_LEVELS
-    encode = np.clip(np.rint(srgb_encode(levels) * 255.0), 0, 255).astype(np.uint8)
+    encode = np.clip(np.rint(linear_to_srgb(levels, np.float32) * 255.0), 0, 255).astype(np.uint8)
     return decode, encode
 
 

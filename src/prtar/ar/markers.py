@@ -172,8 +172,9 @@ def make_detector(dictionary_name: str, refinement: str = DEFAULT_REFINEMENT):
 #: Decode 8-bit sRGB to linear 8-bit grey: corner refinement on gamma-encoded edges is
 #: pulled towards the dark side (measured on the synthetic sequence, docs/accuracy.md).
 def _srgb_to_linear_table() -> np.ndarray:
-    v = np.arange(256) / 255.0
-    linear = np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)
+    from prtar.color import srgb_to_linear
+
+    linear = srgb_to_linear(np.arange(256) / 255.0)
     return np.clip(np.rint(255.0 * linear), 0, 255).astype(np.uint8)
 
 

@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from prtar import color
 from prtar.ar.markers import MarkerTarget, marker_image
 from prtar.sg import grids
 
@@ -47,14 +48,12 @@ def default_camera_matrix(width: int = WIDTH, height: int = HEIGHT, focal: float
 
 def srgb_encode(linear: np.ndarray) -> np.ndarray:
     """Linear [0, 1] → sRGB [0, 1] (IEC 61966-2-1), clipped."""
-    x = np.clip(np.asarray(linear, dtype=np.float32), 0.0, 1.0)
-    return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1.0 / 2.4) - 0.055)
+    return color.linear_to_srgb(linear, np.float32)
 
 
 def srgb_decode(encoded: np.ndarray) -> np.ndarray:
     """sRGB [0, 1] → linear [0, 1]."""
-    x = np.asarray(encoded, dtype=np.float32)
-    return np.where(x <= 0.04045, x / 12.92, np.power((x + 0.055) / 1.055, 2.4))
+    return color.srgb_to_linear(encoded, np.float32, clip=False)
 
 
 def load_environment(name_or_path: str = "city") -> np.ndarray:

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from prtar import color
 from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
 from prtar.sg import grids
@@ -31,14 +32,12 @@ _LDR_SUFFIXES = {".png", ".jpg", ".jpeg"}
 
 def srgb_to_linear(values: np.ndarray) -> np.ndarray:
     """IEC 61966-2-1 sRGB decoding of values in [0, 1]  →  linear, same shape."""
-    v = np.asarray(values, dtype=np.float32)
-    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4).astype(np.float32)
+    return color.srgb_to_linear(values, np.float32, clip=False)
 
 
 def linear_to_srgb(values: np.ndarray) -> np.ndarray:
     """sRGB encoding of linear values (clipped to [0, 1])  →  [0, 1], same shape."""
-    v = np.clip(np.asarray(values, dtype=np.float32), 0.0, 1.0)
-    return np.where(v <= 0.0031308, v * 12.92, 1.055 * v ** (1 / 2.4) - 0.055).astype(np.float32)
+    return color.linear_to_srgb(values, np.float32)
 
 
 def validate_radiance(image: np.ndarray, path: str | os.PathLike | None = None) -> np.ndarray:

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from prtar import color
 from prtar.errors import PrtarError
 
 #: Rec. 709 luminance weights (applied to linear values).
@@ -24,14 +25,12 @@ LUMINANCE_WEIGHTS = np.array([0.2126, 0.7152, 0.0722])
 
 def srgb_to_linear(c: np.ndarray) -> np.ndarray:
     """IEC 61966-2-1 sRGB decoding of values in [0, 1]: (...) → (...) float."""
-    c = np.asarray(c, dtype=float)
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    return color.srgb_to_linear(c, clip=False)
 
 
 def linear_to_srgb(c: np.ndarray) -> np.ndarray:
     """Inverse of :func:`srgb_to_linear` (values clipped to [0, 1] first)."""
-    c = np.clip(np.asarray(c, dtype=float), 0.0, 1.0)
-    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1.0 / 2.4) - 0.055)
+    return color.linear_to_srgb(c)
 
 
 def as_float_texture(texture: np.ndarray, srgb: bool) -> np.ndarray:

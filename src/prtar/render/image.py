@@ -10,22 +10,14 @@ from pathlib import Path
 
 import numpy as np
 
+from prtar.color import linear_to_srgb, srgb_to_linear
 from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
 
 LDR_SUFFIXES = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"}
 
 
-def linear_to_srgb(linear: np.ndarray) -> np.ndarray:
-    """IEC 61966-2-1 transfer function; input clipped to [0, 1].  (...,) → (...,) float"""
-    x = np.clip(np.asarray(linear, dtype=float), 0.0, 1.0)
-    return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
-
-
-def srgb_to_linear(srgb: np.ndarray) -> np.ndarray:
-    """Inverse of :func:`linear_to_srgb`, for values in [0, 1].  (...,) → (...,) float"""
-    x = np.clip(np.asarray(srgb, dtype=float), 0.0, 1.0)
-    return np.where(x <= 0.04045, x / 12.92, np.power((x + 0.055) / 1.055, 2.4))
+__all__ = ["linear_to_srgb", "srgb_to_linear"]  # prtar.color's, float64, clipped (re-exported)
 
 
 def tonemap(linear: np.ndarray, exposure: float = 0.0, operator: str = "clip") -> np.ndarray:

@@ -146,7 +146,8 @@ def precompute(
     progress: bool = True,
 ) -> Asset:
     """Build the asset of a placed mesh. ``asset.info`` holds the figures and the timing
-    split (seconds: rays, ssdf, pca — ssdf overlaps rays — and wall)."""
+    split (seconds: rays, ssdf, pca — ssdf overlaps rays, the floor's PCA the vertex pass;
+    pca_tail is the wall time after the last ray — and wall)."""
     wall = time.perf_counter()
     occluder = Occluder(mesh.vertices, mesh.faces, floor=floor)
     if floor:
@@ -155,43 +156,60 @@ def precompute(
         floor_points, floor_shape = np.zeros((0, 3)), (0, 0)
     up = np.broadcast_to([0.0, 0.0, 1.0], floor_points.shape)
     n, p = len(mesh.vertices), len(floor_points)
-    with _progress(progress, n + p) as bar:
-        task = bar.add_task("vertices", total=n + p)
+    d = 6 * resolution**2
+
+    def timed_fit(x):
+        t, c = time.perf_counter(), time.thread_time()  # BLAS single-threaded: this thread
+        return (
+            pca_.fit(x, components, error_target),
+            time.perf_counter() - t,
+            time.thread_time() - c,
+        )
+
+    # the floor pass first: its PCA runs in a worker while the vertices' rays are cast, so only
+    # the vertices' PCA is left after the last ray
+    with _progress(progress, n + p) as bar, ThreadPoolExecutor(max_workers=1) as pca_pool:
+        task = bar.add_task("floor" if p else "vertices", total=n + p)
 
         def advance(count):
             bar.advance(task, count)
 
+        floor_job = None
+        t_floor = {"rays": 0.0, "ssdf": 0.0, "rays_cpu": 0.0, "ssdf_cpu": 0.0, "wall": 0.0}
+        if p:
+            t = time.perf_counter()
+            # a floor point sees the open upper hemisphere less the object's blob
+            above = grids.cube_directions(resolution).reshape(-1, 3)[:, 2] > 0
+            floor_ssdf, t_floor = visibility_ssdf(
+                occluder, floor_points, up, resolution, chunk, advance, template=above
+            )
+            t_floor["wall"] = time.perf_counter() - t
+            floor_job = pca_pool.submit(timed_fit, floor_ssdf)
+        floor_embree, floor_rays = occluder.embree_seconds, occluder.rays_cast
+        bar.update(task, description="vertices")
         t = time.perf_counter()
         vertex_ssdf, t_vertex = visibility_ssdf(
             occluder, mesh.vertices, mesh.normals, resolution, chunk, advance
         )
         t_vertex["wall"] = time.perf_counter() - t
-        vertex_embree, vertex_rays = occluder.embree_seconds, occluder.rays_cast
-        bar.update(task, description="floor")
-        t = time.perf_counter()
-        # a floor point sees the open upper hemisphere less the object's blob
-        above = grids.cube_directions(resolution).reshape(-1, 3)[:, 2] > 0
-        floor_ssdf, t_floor = visibility_ssdf(
-            occluder, floor_points, up, resolution, chunk, advance, template=above
-        )
-        t_floor["wall"] = time.perf_counter() - t
+        t_last = time.perf_counter()
+        fit, t_pca, c_pca = timed_fit(vertex_ssdf)
+        if floor_job is not None:
+            floor_fit, t_pca_floor, c_pca_floor = floor_job.result()
+        else:
+            floor_fit = pca_.PCA(
+                np.zeros(d, np.float32),
+                np.zeros((0, d), np.float32),
+                np.zeros(0),
+                np.zeros((0, 0), np.float32),
+                0.0,
+                0.0,
+            )
+            t_pca_floor = c_pca_floor = 0.0
+        t_tail = time.perf_counter() - t_last
     rays_cast = occluder.rays_cast
-
-    t, c = time.perf_counter(), time.process_time()
-    fit = pca_.fit(vertex_ssdf, components, error_target)
-    d = 6 * resolution**2
-    if p:
-        floor_fit = pca_.fit(floor_ssdf, components, error_target)
-    else:
-        floor_fit = pca_.PCA(
-            np.zeros(d, np.float32),
-            np.zeros((0, d), np.float32),
-            np.zeros(0),
-            np.zeros((0, 0), np.float32),
-            0.0,
-            0.0,
-        )
-    t_pca, c_pca = time.perf_counter() - t, time.process_time() - c
+    vertex_rays = rays_cast - floor_rays
+    vertex_embree = occluder.embree_seconds - floor_embree
 
     info = {
         "source": mesh.source,
@@ -212,15 +230,22 @@ def precompute(
             "rays": t_vertex["rays"] + t_floor["rays"],
             "embree": occluder.embree_seconds,
             "ssdf": t_vertex["ssdf"] + t_floor["ssdf"],
-            "pca": t_pca,
+            "pca": t_pca + t_pca_floor,
+            "pca_tail": t_tail,
             "wall": time.perf_counter() - wall,
             "rays_cpu": t_vertex["rays_cpu"] + t_floor["rays_cpu"],
             "ssdf_cpu": t_vertex["ssdf_cpu"] + t_floor["ssdf_cpu"],
-            "pca_cpu": c_pca,
+            "pca_cpu": c_pca + c_pca_floor,
         },
-        # the same split for the two passes (a pass's wall = its rays + the last SSDF chunk)
-        "vertex_timings_s": {**t_vertex, "embree": vertex_embree},
-        "floor_timings_s": {**t_floor, "embree": occluder.embree_seconds - vertex_embree},
+        # the same split for the two passes (a pass's wall = its rays + the last SSDF chunk;
+        # the floor pass runs first, its PCA beside the vertex pass)
+        "vertex_timings_s": {**t_vertex, "embree": vertex_embree, "pca": t_pca, "pca_cpu": c_pca},
+        "floor_timings_s": {
+            **t_floor,
+            "embree": floor_embree,
+            "pca": t_pca_floor,
+            "pca_cpu": c_pca_floor,
+        },
     }
     return Asset(
         vertices=mesh.vertices.astype(np.float32),

@@ -43,3 +43,29 @@ def test_equirect_round_trip_and_area():
     assert np.allclose(x, np.arange(w)[None, :]) and np.allclose(y, np.arange(h)[:, None])
     assert grids.equirect_solid_angles(h, w).sum() == pytest.approx(4 * np.pi)
     assert d[0, 0, 2] > 0.99  # row 0 looks up (+Z)
+
+
+@pytest.mark.parametrize("r", [1, 3, 8])
+def test_cube_border_lands_on_the_neighbouring_faces(r):
+    ring, face, s, t = grids.cube_border(r)
+    n = r + 2
+    # every border texel of the padded face once, and nothing inside
+    assert len({tuple(x) for x in ring}) == len(ring) == 4 * n - 4
+    assert np.all(
+        (ring[:, 0] == 0) | (ring[:, 0] == n - 1) | (ring[:, 1] == 0) | (ring[:, 1] == n - 1)
+    )
+    # reference: the OpenGL face table (module docstring) — a direction one texel beyond a
+    # face's edge has a different major axis, so it never falls on the face itself; and it
+    # sits within half a texel of the neighbour's edge (s or t within 1/(2R) of 0 or 1)
+    for f in range(6):
+        assert np.all(face[f] != f)
+        near_edge = np.minimum(np.minimum(s[f], 1 - s[f]), np.minimum(t[f], 1 - t[f]))
+        assert np.all(near_edge <= 0.5 / r + 1e-12)
+
+
+def test_average_cube_corners():
+    rng = np.random.default_rng(0)
+    padded = rng.random((6, 5, 5))
+    expected = (padded[:, 1, 0] + padded[:, 0, 1] + padded[:, 1, 1]) / 3
+    grids.average_cube_corners(padded)
+    np.testing.assert_allclose(padded[:, 0, 0], expected)

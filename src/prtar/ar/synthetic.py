@@ -279,28 +279,10 @@ def generate(
     shade = np.append(e / np.pi * exposure, 1.0).astype(np.float32)
     floor *= shade
     paper_rgba *= shade
+    scene = FloorScene(env, exposure, floor, floor_s, paper_rgba, paper_s)
     frames, visible = [], []
     for i, pose in enumerate(poses):
-        frames.append(
-            render_frame(
-                pose,
-                k,
-                width,
-                height,
-                env,
-                e,
-                exposure,
-                floor,
-                floor_s,
-                extent,
-                paper_rgba,
-                paper_s,
-                supersample,
-                blur,
-                noise,
-                rng,
-            )
-        )
+        frames.append(render_frame(pose, k, width, height, scene, supersample, blur, noise, rng))
         visible.append(_corners_visible(target, pose, k, width, height))
         if progress is not None:
             progress(i + 1, len(poses))
@@ -343,26 +325,31 @@ def supersampled_matrix(camera_matrix: np.ndarray, factor: int) -> np.ndarray:
     return m
 
 
+@dataclass(frozen=True)
+class FloorScene:
+    """What every frame of a sequence shares (textures premultiplied by E/π · exposure).
+
+    environment : (H, W, 3) linear;  exposure : display-linear per unit radiance;
+    floor : (h, w, 4) RGBA floor texture, floor_s : (3, 3) its texture → floor map;
+    paper : (h', w', 4) RGBA marker sheet, paper_s : (3, 3) its texture → floor map
+    """
+
+    environment: np.ndarray
+    exposure: float
+    floor: np.ndarray
+    floor_s: np.ndarray
+    paper: np.ndarray
+    paper_s: np.ndarray
+
+
 def render_frame(
-    pose,
-    k,
-    width,
-    height,
-    env,
-    irradiance,
-    exposure,
-    floor,
-    floor_s,
-    extent,
-    paper_rgba,
-    paper_s,
-    supersample,
-    blur,
-    noise,
-    rng,
+    pose, k, width, height, scene: FloorScene, supersample, blur, noise, rng
 ) -> np.ndarray:
     """One sRGB uint8 frame (h, w, 3) of the floor seen with ``pose`` (marker_to_camera)."""
     import cv2
+
+    env, exposure = scene.environment, scene.exposure
+    floor, floor_s, paper_rgba, paper_s = scene.floor, scene.floor_s, scene.paper, scene.paper_s
 
     f = int(supersample)
     kss = supersampled_matrix(k, f)

@@ -266,37 +266,39 @@ def equirect_to_cube(env: np.ndarray, resolution: int) -> np.ndarray:
     return sample_equirect(env, grids.cube_directions(r))
 
 
-def _pad_cube(cube: np.ndarray) -> np.ndarray:
-    """(6, R, R, C) → (6, R+2, R+2, C): each face gets a one-texel border from its neighbours."""
+def _pad_cube(cube: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """(6, R, R, C) → (6, R+2, R+2, C) float32: each face gets a one-texel border from its
+    neighbours, so :func:`sample_cube` filters across face edges (written into ``out`` if given).
+
+    A border texel is the *bilinear* value, inside the neighbouring face (clamped to its texel
+    centres), at the border texel's centre direction: the prefiltered light is smooth, and
+    this keeps lookups near a seam second-order accurate. ``prtar.render.shading.pad_cube``
+    (the SSDF basis) differs on purpose: it copies the neighbour's containing texel, which is
+    what GL's seamless cube sampling fetches. Both share the face adjacency
+    (``prtar.sg.grids.cube_border``) and the corner rule (``grids.average_cube_corners``).
+    """
+    cube = np.asarray(cube, dtype=np.float32)
     r = cube.shape[1]
-    c = (np.arange(-1, r + 1) + 0.5) / r * 2.0 - 1.0
-    tc, sc = np.meshgrid(c, c, indexing="ij")
-    padded = np.empty((6, r + 2, r + 2) + cube.shape[3:], dtype=np.float32)
+    n = r + 2
+    padded = np.empty((6, n, n) + cube.shape[3:], np.float32) if out is None else out
+    padded[:, 1:-1, 1:-1] = cube
+    ring, faces, ss, ts = grids.cube_border(r)
     for face in range(6):
-        d = grids._face_directions(face, sc, tc)
-        f, s, t = grids.cube_face_coords(d)
+        f, s, t = faces[face], ss[face], ts[face]
         # bilinear inside the neighbouring face (clamped to its texel centres)
         x = np.clip(s * r - 0.5, 0.0, r - 1.0)
         y = np.clip(t * r - 0.5, 0.0, r - 1.0)
         x0 = np.minimum(np.floor(x).astype(int), r - 2) if r > 1 else np.zeros_like(x, int)
         y0 = np.minimum(np.floor(y).astype(int), r - 2) if r > 1 else np.zeros_like(y, int)
         x1, y1 = np.minimum(x0 + 1, r - 1), np.minimum(y0 + 1, r - 1)
-        fx, fy = (x - x0)[..., None], (y - y0)[..., None]
-        padded[face] = (
+        fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+        padded[face, ring[:, 0], ring[:, 1]] = (
             cube[f, y0, x0] * (1 - fx) * (1 - fy)
             + cube[f, y0, x1] * fx * (1 - fy)
             + cube[f, y1, x0] * (1 - fx) * fy
             + cube[f, y1, x1] * fx * fy
         )
-    padded[:, 1:-1, 1:-1] = cube
-    # Three faces meet at a cube corner; its pad texel has no single source. Use the mean of
-    # the three texels around the corner (the face's own and the two edge pads), like
-    # seamless GPU filtering, so lookups near corners stay second-order accurate.
-    for row, col, dr, dc in ((0, 0, 1, 1), (0, -1, 1, -1), (-1, 0, -1, 1), (-1, -1, -1, -1)):
-        padded[:, row, col] = (
-            padded[:, row + dr, col] + padded[:, row, col + dc] + padded[:, row + dr, col + dc]
-        ) / 3.0
-    return padded
+    return grids.average_cube_corners(padded)
 
 
 def sample_cube(cube: np.ndarray, directions: np.ndarray, padded: np.ndarray | None = None):

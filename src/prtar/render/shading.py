@@ -98,23 +98,17 @@ def pad_cube(cube: np.ndarray) -> np.ndarray:
     r = cube.shape[1]
     if cube.ndim < 3 or cube.shape[:3] != (6, r, r):
         raise ValueError(f"cube must be (6, R, R, ...), got {cube.shape}")
-    c = (np.arange(-1, r + 1) + 0.5) / r * 2.0 - 1.0
-    tc, sc = np.meshgrid(c, c, indexing="ij")
     padded = np.empty((6, r + 2, r + 2) + cube.shape[3:], dtype=np.float32)
-    for face in range(6):
-        face_index, s, t = grids.cube_face_coords(grids._face_directions(face, sc, tc))
-        col = np.clip((s * r).astype(int), 0, r - 1)
-        row = np.clip((t * r).astype(int), 0, r - 1)
-        padded[face] = cube[face_index, row, col]
     padded[:, 1:-1, 1:-1] = cube
-    # Three faces meet at a cube corner, so the corner pad has no texel of its own: it is the
-    # mean of the three texels around it (the face's corner texel and the two edge pads) —
-    # the rule Mesa's seamless filtering uses and prtar.lighting.envmap's padding too.
-    for row, col, dr, dc in ((0, 0, 1, 1), (0, -1, 1, -1), (-1, 0, -1, 1), (-1, -1, -1, -1)):
-        padded[:, row, col] = (
-            padded[:, row + dr, col] + padded[:, row, col + dc] + padded[:, row + dr, col + dc]
-        ) / 3.0
-    return padded
+    ring, faces, s, t = grids.cube_border(r)
+    # the neighbour's texel that contains the border texel's centre direction (not bilinear
+    # as prtar.lighting.envmap pads the light: GL's seamless cube sampling fetches this texel)
+    col = np.clip((s * r).astype(int), 0, r - 1)
+    row = np.clip((t * r).astype(int), 0, r - 1)
+    padded[:, ring[:, 0], ring[:, 1]] = cube[faces, row, col]
+    # a corner pad is the mean of the three texels around it (Mesa's seamless rule; the same
+    # as prtar.lighting.envmap's padding)
+    return grids.average_cube_corners(padded)
 
 
 def cube_lookup_coords(directions: np.ndarray, resolution: int):

@@ -100,6 +100,49 @@ def cube_face_coords(directions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np
     return face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0)
 
 
+def cube_border(resolution: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Where the one-texel border of each face, padded to (R + 2)², falls on the cube.
+
+    The face adjacency that seam padding needs: border texel (row, col) of the padded face
+    has centre direction ``_face_directions(face, sc, tc)`` with sc, tc one texel beyond
+    [−1, 1], which lies on a neighbouring face. How a padding reads that neighbour (bilinear
+    in ``prtar.lighting.envmap``, the containing texel in ``prtar.render.shading``) is the
+    caller's choice.
+
+    returns : ring (m, 2) int (row, col) in the padded face, m = 4R + 4, corners included;
+    face (6, m) int, s (6, m), t (6, m) float: :func:`cube_face_coords` of each border
+    texel's direction, per padded face
+    """
+    r = int(resolution)
+    n = r + 2
+    ring = np.concatenate(
+        [
+            np.stack([np.zeros(n, int), np.arange(n)], 1),
+            np.stack([np.full(n, n - 1), np.arange(n)], 1),
+            np.stack([np.arange(1, n - 1), np.zeros(n - 2, int)], 1),
+            np.stack([np.arange(1, n - 1), np.full(n - 2, n - 1)], 1),
+        ]
+    )
+    c = (ring - 1 + 0.5) / r * 2.0 - 1.0
+    tc, sc = c[:, 0], c[:, 1]
+    face, s, t = cube_face_coords(np.stack([_face_directions(f, sc, tc) for f in range(6)]))
+    return ring, face, s, t
+
+
+def average_cube_corners(padded: np.ndarray) -> np.ndarray:
+    """Set each face's four corner pads, in place, to the mean of the three texels around it.
+
+    Three faces meet at a cube corner, so a corner pad has no single source texel; the mean
+    of the face's own corner texel and the two edge pads beside it is the rule Mesa's
+    seamless filtering uses. padded : (6, R + 2, R + 2, ...)  →  the same array
+    """
+    for row, col, dr, dc in ((0, 0, 1, 1), (0, -1, 1, -1), (-1, 0, -1, 1), (-1, -1, -1, -1)):
+        padded[:, row, col] = (
+            padded[:, row + dr, col] + padded[:, row, col + dc] + padded[:, row + dr, col + dc]
+        ) / 3.0
+    return padded
+
+
 def cube_texel_index(directions: np.ndarray, resolution: int) -> np.ndarray:
     """Flat index k = (face · R + row) · R + col of the texel containing each direction.
 

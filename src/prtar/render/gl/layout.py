@@ -132,48 +132,14 @@ def glsl_ssdf(name: str, groups: int, coefficient: str) -> str:
 
 
 def pad_cube_border(cube: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
-    """``prtar.lighting.envmap._pad_cube`` (the CPU lookup's seam padding), computing only
-    the one-texel border instead of resampling every texel: same formula, ~4R instead of R²
-    lookups per face, so a live light's update stays cheap.
+    """``prtar.lighting.envmap._pad_cube`` (the CPU lookup's seam padding), which computes
+    only the one-texel border (~4R lookups per face), so a live light's update stays cheap.
 
     cube : (6, R, R, C)  →  (6, R + 2, R + 2, C) float32 (written into ``out`` if given)
     """
-    from prtar.sg import grids
+    from prtar.lighting.envmap import _pad_cube
 
-    cube = np.asarray(cube, dtype=np.float32)
-    r = cube.shape[1]
-    n = r + 2
-    padded = np.empty((6, n, n, cube.shape[3]), np.float32) if out is None else out
-    padded[:, 1:-1, 1:-1] = cube
-    ring = np.concatenate(
-        [
-            np.stack([np.zeros(n, int), np.arange(n)], 1),
-            np.stack([np.full(n, n - 1), np.arange(n)], 1),
-            np.stack([np.arange(1, n - 1), np.zeros(n - 2, int)], 1),
-            np.stack([np.arange(1, n - 1), np.full(n - 2, n - 1)], 1),
-        ]
-    )  # (row, col) of the border texels
-    c = (ring - 1 + 0.5) / r * 2.0 - 1.0
-    tc, sc = c[:, 0], c[:, 1]
-    for face in range(6):
-        f, s, t = grids.cube_face_coords(grids._face_directions(face, sc, tc))
-        x = np.clip(s * r - 0.5, 0.0, r - 1.0)
-        y = np.clip(t * r - 0.5, 0.0, r - 1.0)
-        x0 = np.minimum(np.floor(x).astype(int), r - 2) if r > 1 else np.zeros_like(x, int)
-        y0 = np.minimum(np.floor(y).astype(int), r - 2) if r > 1 else np.zeros_like(y, int)
-        x1, y1 = np.minimum(x0 + 1, r - 1), np.minimum(y0 + 1, r - 1)
-        fx, fy = (x - x0)[:, None], (y - y0)[:, None]
-        padded[face, ring[:, 0], ring[:, 1]] = (
-            cube[f, y0, x0] * (1 - fx) * (1 - fy)
-            + cube[f, y0, x1] * fx * (1 - fy)
-            + cube[f, y1, x0] * (1 - fx) * fy
-            + cube[f, y1, x1] * fx * fy
-        )
-    for row, col, dr, dc in ((0, 0, 1, 1), (0, -1, 1, -1), (-1, 0, -1, 1), (-1, -1, -1, -1)):
-        padded[:, row, col] = (
-            padded[:, row + dr, col] + padded[:, row, col + dc] + padded[:, row + dr, col + dc]
-        ) / 3.0
-    return padded
+    return _pad_cube(cube, out)
 
 
 def level_layers(

@@ -6,6 +6,10 @@ Gauss-Legendre on breakpoints 0, w, 2w, 4w, … , π (w the lobe's angular width
 by the periodic trapezoid rule (spectrally accurate). Weights are sin θ' dθ' dφ', so
 Σ weights = 4π to rounding, and an SG of sharpness λ ≤ 1/w² integrates to ~1e-10.
 Used by the tests and by ``benchmarks/accuracy_brdf.py``.
+
+Kept separate from ``prtar.sg.quadrature.lobe_quadrature`` on purpose (a different rule:
+panels in θ' with a plain Gauss rule, not in u = 1 − cos θ with end clustering) so that the
+two can cross-check each other (``accuracy_brdf.py`` reports their max difference).
 """
 
 from __future__ import annotations

@@ -30,6 +30,21 @@ def max_dot(x, y, z, ox, oy, oz, cnt):  # pragma: no cover - compiled
 
 
 @numba.njit(nogil=True, fastmath=True, cache=True)
+def tile_max_dot(tx, ty, tz, ox, oy, oz, cnt, best):  # pragma: no cover - compiled
+    """best[t] = max_j (tx, ty, tz)[t]·(ox, oy, oz)[j] over j < cnt, for every texel t of a
+    tile at once (−2 when cnt = 0): the inner loop runs over the tile's texels, with no
+    reduction chain, so LLVM vectorises it (SIMD across texels)."""
+    bs = tx.shape[0]
+    for t in range(bs):
+        best[t] = np.float32(-2.0)
+    for j in range(cnt):
+        qx, qy, qz = ox[j], oy[j], oz[j]
+        for t in range(bs):
+            dd = tx[t] * qx + ty[t] * qy + tz[t] * qz
+            best[t] = dd if dd > best[t] else best[t]
+
+
+@numba.njit(nogil=True, fastmath=True, cache=True)
 def _near_and_filter(cx, cy, cz, radius, sx, sy, sz, cnt, dots, tx, ty, tz):
     """Dots of the centre to the cnt points (s*), then keep in t* those that can be the
     nearest of a texel within ``radius`` of the centre; returns the count kept."""
@@ -59,7 +74,18 @@ def _near_and_filter(cx, cy, cz, radius, sx, sy, sz, cnt, dots, tx, ty, tz):
 
 @numba.njit(nogil=True, fastmath=True, cache=True)
 def rows(
-    vis, dirs, nbr, h, tiles, tile_centre, tile_radius, supers, super_centre, super_radius, out
+    vis,
+    dirs,
+    nbr,
+    h,
+    tiles,
+    tile_dirs,
+    tile_centre,
+    tile_radius,
+    supers,
+    super_centre,
+    super_radius,
+    out,
 ):  # pragma: no cover - compiled
     """Two-level pruned exact SSDF: super-tiles filter each class's boundary, tiles filter
     the super-tile's list, texels take the max dot over the tile's list."""
@@ -69,6 +95,7 @@ def rows(
     bnd = np.empty((2, 3, d), dtype=np.float32)
     count = np.zeros(2, dtype=np.int64)
     dots = np.empty(d, dtype=np.float32)
+    tbest = np.empty(bs, dtype=np.float32)
     # 1-D views made once: slicing inside the loops costs a reference count per call
     l1x, l1y, l1z = np.empty(d, np.float32), np.empty(d, np.float32), np.empty(d, np.float32)
     l2x, l2y, l2z = np.empty(d, np.float32), np.empty(d, np.float32), np.empty(d, np.float32)
@@ -156,12 +183,14 @@ def rows(
                         l2y,
                         l2z,
                     )
+                    tile_max_dot(
+                        tile_dirs[b, 0], tile_dirs[b, 1], tile_dirs[b, 2], l2x, l2y, l2z, n2, tbest
+                    )
                     for t in range(bs):
                         k = tiles[b, t]
                         if k < 0 or v[k] == o:
                             continue
-                        best = max_dot(dirs[k, 0], dirs[k, 1], dirs[k, 2], l2x, l2y, l2z, n2)
-                        best = min(max(best, np.float32(-1.0)), np.float32(1.0))
+                        best = min(max(tbest[t], np.float32(-1.0)), np.float32(1.0))
                         theta = np.arccos(best) - h[k]
                         out[r, k] = sign * min(theta, np.float32(np.pi))
 
@@ -178,6 +207,7 @@ def rows_template(
     nbr,
     h,
     tiles,
+    tile_dirs,
     tile_of,
     tile_centre,
     tile_radius,
@@ -200,6 +230,7 @@ def rows_template(
     fmark = np.zeros(d, dtype=np.uint8)
     tile_has = np.zeros(nb, dtype=np.uint8)
     dots = np.empty(d, dtype=np.float32)
+    tbest = np.empty(bs, dtype=np.float32)
     lx, ly, lz = np.empty(d, np.float32), np.empty(d, np.float32), np.empty(d, np.float32)
     for r in range(m):
         v = vis[r]
@@ -277,12 +308,14 @@ def rows_template(
                         lz[kept] = cb[c, 2, j]
                         kept += 1
                 sign = np.float32(1.0) if c else np.float32(-1.0)
+                tile_max_dot(
+                    tile_dirs[b, 0], tile_dirs[b, 1], tile_dirs[b, 2], lx, ly, lz, kept, tbest
+                )
                 for t in range(bs):
                     k = tiles[b, t]
                     if k < 0 or tmpl[k] != c:
                         continue
-                    bd = max_dot(dirs[k, 0], dirs[k, 1], dirs[k, 2], lx, ly, lz, kept)
-                    bd = min(max(bd, np.float32(-1.0)), np.float32(1.0))
+                    bd = min(max(tbest[t], np.float32(-1.0)), np.float32(1.0))
                     theta = min(np.arccos(bd), t_theta[k]) - h[k]
                     out[r, k] = sign * min(theta, np.float32(np.pi))
         # F texels from scratch against the whole row's boundary of the other class, pruned
@@ -336,12 +369,14 @@ def rows_template(
                     ly,
                     lz,
                 )
+                tile_max_dot(
+                    tile_dirs[b, 0], tile_dirs[b, 1], tile_dirs[b, 2], lx, ly, lz, kept, tbest
+                )
                 for t in range(bs):
                     k = tiles[b, t]
                     if k < 0 or not fmark[k] or v[k] == o:
                         continue
-                    bd = max_dot(dirs[k, 0], dirs[k, 1], dirs[k, 2], lx, ly, lz, kept)
-                    bd = min(max(bd, np.float32(-1.0)), np.float32(1.0))
+                    bd = min(max(tbest[t], np.float32(-1.0)), np.float32(1.0))
                     out[r, k] = sign * min(np.arccos(bd) - h[k], np.float32(np.pi))
         for f in range(nf):
             fmark[redo[f]] = 0

@@ -174,21 +174,32 @@ def _tile_of(resolution: int) -> np.ndarray:
 
 @functools.lru_cache(maxsize=8)
 def _template(template_bytes: bytes, resolution: int):
-    """The template row's SSDF (D,) float32, θ_T (D,) float32, n_T (D,) int64 (brute force
-    over every pair of directions, in row blocks)."""
+    """The template row's SSDF (D,) float32, θ_T (D,) float32, n_T (D,) int64 (brute force:
+    each class's directions against the other class's)."""
     r = int(resolution)
     t = np.frombuffer(template_bytes, dtype=np.uint8).astype(bool)
     dirs = grids.cube_directions(r).reshape(-1, 3)
     near = np.empty(len(dirs), dtype=np.int64)
     best = np.empty(len(dirs))
-    for s in range(0, len(dirs), 512):
-        dots = dirs[s : s + 512] @ dirs.T
-        dots[t[s : s + 512, None] == t[None, :]] = -np.inf
-        near[s : s + 512] = dots.argmax(axis=1)
-        best[s : s + 512] = dots.max(axis=1)
+    for mine in (t, ~t):
+        rows, others = np.nonzero(mine)[0], np.nonzero(~mine)[0]
+        for s in range(0, len(rows), 1024):
+            dots = dirs[rows[s : s + 1024]] @ dirs[others].T
+            j = dots.argmax(axis=1)
+            near[rows[s : s + 1024]] = others[j]
+            best[rows[s : s + 1024]] = dots[np.arange(len(j)), j]
     theta = np.arccos(np.clip(best, -1.0, 1.0))
     out = np.where(t, 1.0, -1.0) * np.minimum(theta - half_pitch(r), np.pi)
     return t.view(np.uint8), out.astype(np.float32), theta.astype(np.float32), near
+
+
+@functools.lru_cache(maxsize=8)
+def _tile_dirs(resolution: int) -> np.ndarray:
+    """Each tile's texel directions, by axis: (nb, 3, BLOCK²) float32 (0 where padded)."""
+    members = _blocks(resolution)[0]
+    dirs = _directions32(resolution)
+    out = np.where(members[..., None] >= 0, dirs[members], 0.0).astype(np.float32)
+    return np.ascontiguousarray(out.transpose(0, 2, 1))
 
 
 def _kernel():
@@ -239,6 +250,7 @@ def ssdf(
                 cube_neighbours(r),
                 h,
                 members,
+                _tile_dirs(r),
                 _tile_of(r),
                 centre,
                 radius,
@@ -256,6 +268,7 @@ def ssdf(
         cube_neighbours(r),
         h,
         members,
+        _tile_dirs(r),
         centre,
         radius,
         supers,

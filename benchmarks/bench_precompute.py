@@ -7,10 +7,11 @@ Cases (each in its own child process, so its peak memory is its own):
 - ``big``: the bunny subdivided three times (180k vertices) and simplified to ~100k.
 
 Per case: a warm-up precompute on a 64-vertex submesh (loads the numba kernel from its disk
-cache), then the median of ``--repeats`` full precomputes (floor receiver 64 × 64 on) with
-the stage split (rays / SSDF / PCA / write), the process CPU time, and the peer: the raw
-Embree time for the same rays, cast by one bare ``EmbreeScene.run`` per 2M rays with the
-arrays prepared outside the timer. Peak memory: ``resource.getrusage`` of the child.
+cache), then the median of ``--repeats`` full precomputes (the default floor receiver: 96 × 96
+points, extent 4; floor pass first, its PCA beside the vertex pass) with the stage split
+(rays / SSDF / PCA / write), the process CPU time, and the peer: the raw Embree time for the
+same rays, cast by one bare ``EmbreeScene.run`` per 256 points with the arrays prepared
+outside the timer. Peak memory: ``resource.getrusage`` of the child.
 
 Usage: .venv/bin/python benchmarks/bench_precompute.py [--cases bunny,remesh5734,big]
        [--repeats 3] [--out benchmarks/results/precompute.json]
@@ -171,6 +172,7 @@ def child(case: str, repeats: int) -> dict:
                 "embree_s",
                 "ssdf_s",
                 "pca_s",
+                "pca_tail_s",
                 "write_s",
                 "rays_cpu_s",
                 "ssdf_cpu_s",
@@ -188,13 +190,17 @@ def child(case: str, repeats: int) -> dict:
     m = summary["median"]
     summary["beyond_rays_wall_s"] = m["wall_s"] - m["rays_s"]
     summary["beyond_rays_share_of_rays"] = summary["beyond_rays_wall_s"] / m["rays_s"]
-    # CPU seconds of each stage's own threads; on two free cores the ray thread and the SSDF
-    # workers share the two cores (the ray thread is one thread), so the wall estimate is
-    # max(rays, (rays + SSDF) / 2) + PCA + write
+    # CPU seconds of each stage's own threads; on two free cores the ray thread, the SSDF
+    # workers and the floor's PCA (beside the vertex pass) share the two cores (the ray
+    # thread is one thread), then the vertices' PCA and the write follow: the wall estimate
+    # is max(rays, (rays + SSDF + floor PCA) / 2) + vertex PCA + write
+    pca_v = summary["median_vertex_pass"]["pca_cpu"]
+    pca_f = summary["median_floor_pass"]["pca_cpu"]
     summary["two_free_cores_estimate_s"] = (
-        max(m["rays_cpu_s"], (m["rays_cpu_s"] + m["ssdf_cpu_s"]) / 2)
-        + m["pca_cpu_s"]
-        + m["write_s"]
+        max(m["rays_cpu_s"], (m["rays_cpu_s"] + m["ssdf_cpu_s"] + pca_f) / 2) + pca_v + m["write_s"]
+    )
+    summary["two_free_cores_beyond_rays_share"] = (
+        summary["two_free_cores_estimate_s"] / m["rays_cpu_s"] - 1.0
     )
     summary["beyond_rays_cpu_share"] = (m["ssdf_cpu_s"] + m["pca_cpu_s"] + m["write_s"]) / m[
         "rays_cpu_s"
@@ -238,7 +244,8 @@ def main() -> int:
             f"{case}: {summary['vertices']:,} vertices, wall {m['wall_s']:.2f} s "
             f"(rays {m['rays_s']:.2f}, Embree {m['embree_s']:.2f}, raw-Embree peer "
             f"{summary['peer_raw_embree_s']:.2f}; SSDF {m['ssdf_s']:.2f} overlapped; "
-            f"PCA {m['pca_s']:.2f}; write {m['write_s']:.2f}); CPU {m['cpu_s']:.2f} s "
+            f"PCA {m['pca_s']:.2f}, after the last ray {m['pca_tail_s']:.2f}; "
+            f"write {m['write_s']:.2f}); CPU {m['cpu_s']:.2f} s "
             f"(rays {m['rays_cpu_s']:.2f}, SSDF {m['ssdf_cpu_s']:.2f}, PCA {m['pca_cpu_s']:.2f}; "
             f"2-free-core estimate {summary['two_free_cores_estimate_s']:.2f} s); "
             f"peak {summary['peak_rss_mb']:.0f} MB",

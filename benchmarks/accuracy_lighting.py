@@ -36,13 +36,7 @@ def main() -> int:
     results = {"irradiance": {}, "fisheye_round_trip": {}, "prefilter": {}}
     for name, env in envs.items():
         ref = fit.map_irradiance(env, normals)
-        h, w = env.shape[:2]
-        c = sh.project(
-            env.reshape(-1, 3),
-            grids.equirect_directions(h, w).reshape(-1, 3),
-            grids.equirect_solid_angles(h, w).reshape(-1),
-            3,
-        )
+        c = sh.project_equirect(env, 3)
         lobes = fit.fit_sg(env).lobes
         results["irradiance"][name] = {
             "sg8": fit.relative_rms(fit.sg_irradiance(lobes, normals), ref),

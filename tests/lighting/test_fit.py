@@ -18,13 +18,7 @@ def _small(name, height=64):
 
 
 def _sh2_error(env, normals, reference):
-    h, w = env.shape[:2]
-    c = sh.project(
-        env.reshape(-1, 3),
-        grids.equirect_directions(h, w).reshape(-1, 3),
-        grids.equirect_solid_angles(h, w).reshape(-1),
-        3,
-    )
+    c = sh.project_equirect(env, 3)
     return fit.relative_rms(sh.irradiance(c, normals), reference)
 
 

@@ -26,13 +26,7 @@ def irradiance_errors(light, normals: int = CHECK_NORMALS) -> dict[str, float]:
     env = resample_equirect(light.environment, min(CHECK_HEIGHT, light.environment.shape[0]))
     n = fit.fibonacci_directions(normals)
     reference = fit.map_irradiance(env, n)
-    h, w = env.shape[:2]
-    coeffs = sh.project(
-        env.reshape(-1, 3),
-        grids.equirect_directions(h, w).reshape(-1, 3),
-        grids.equirect_solid_angles(h, w).reshape(-1),
-        3,
-    )
+    coeffs = sh.project_equirect(env, 3)
     return {
         "irradiance_error_sg": fit.relative_rms(light.irradiance(n), reference),
         "irradiance_error_sh2": fit.relative_rms(sh.irradiance(coeffs, n), reference),

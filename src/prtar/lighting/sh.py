@@ -66,6 +66,22 @@ def project(
     return (basis * np.asarray(weights, dtype=float)[:, None]).T @ np.asarray(values, dtype=float)
 
 
+def project_equirect(env: np.ndarray, order: int) -> np.ndarray:
+    """:func:`project` of an equirectangular map over all its pixels (``prtar.sg.grids``).
+
+    env : (H, W, c)  →  (order², c)
+    """
+    from prtar.sg import grids
+
+    h, w = env.shape[:2]
+    return project(
+        env.reshape(h * w, -1),
+        grids.equirect_directions(h, w).reshape(-1, 3),
+        grids.equirect_solid_angles(h, w).reshape(-1),
+        order,
+    )
+
+
 def cosine_zonal(order: int) -> np.ndarray:
     """Â_l of max(0, cos θ) for l = 0 … order − 1 (module docstring).  →  (order,) float"""
     out = np.zeros(int(order))

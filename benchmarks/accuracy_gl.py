@@ -36,16 +36,8 @@ def main(argv=None) -> int:
 
     from prtar import data
     from prtar.lighting import from_environment, read_environment
-    from prtar.materials import (
-        AshikhminShirley,
-        BlinnPhong,
-        CookTorrance,
-        Lafortune,
-        MetallicRoughness,
-        Ward,
-        uv,
-    )
-    from prtar.materials.samples import sample_svbrdf
+    from prtar.materials import uv
+    from prtar.materials.samples import one_of_each
     from prtar.render import reference
     from prtar.render.camera import Camera
     from prtar.render.gl import GLRenderer, create_context
@@ -58,15 +50,7 @@ def main(argv=None) -> int:
     light = from_environment(read_environment(data.path("city.exr")))
     lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
     camera = Camera.orbit(30, 25, 2.4 * float(np.max(hi - lo)), (lo + hi) / 2, 320, 240)
-    materials = {
-        "blinn-phong": BlinnPhong(kd=0.6, ks=0.3, exponent=200.0),
-        "svbrdf": sample_svbrdf(64),
-        "cook-torrance": CookTorrance(kd=0.5, m=0.2),
-        "ggx": MetallicRoughness(base_color=(0.8, 0.6, 0.4, 1.0), metallic=0.3, roughness=0.4),
-        "ward": Ward(kd=0.4, ks=0.3, alpha_x=0.3, alpha_y=0.1),
-        "ashikhmin-shirley": AshikhminShirley(kd=0.4, nu=200.0, nv=20.0),
-        "lafortune": Lafortune(kd=0.4, ks=0.3),
-    }
+    materials = one_of_each(64)
     rows = []
     for model, material in materials.items():
         for cosine in ("sg", "accurate"):

@@ -125,25 +125,9 @@ def camera(scene):
 
 @functools.cache
 def _materials():
-    from prtar.materials import (
-        AshikhminShirley,
-        BlinnPhong,
-        CookTorrance,
-        Lafortune,
-        MetallicRoughness,
-        Ward,
-    )
-    from prtar.materials.samples import sample_svbrdf
+    from prtar.materials.samples import one_of_each
 
-    return {
-        "blinn-phong": BlinnPhong(kd=0.6, ks=0.3, exponent=200.0),
-        "svbrdf": sample_svbrdf(32),
-        "cook-torrance": CookTorrance(kd=0.5, m=0.2),
-        "ggx": MetallicRoughness(base_color=(0.8, 0.6, 0.4, 1.0), metallic=0.3, roughness=0.4),
-        "ward": Ward(kd=0.4, ks=0.3, alpha_x=0.3, alpha_y=0.1),
-        "ashikhmin-shirley": AshikhminShirley(kd=0.4, nu=200.0, nv=20.0),
-        "lafortune": Lafortune(kd=0.4, ks=0.3),
-    }
+    return one_of_each(32)
 
 
 def _render_gl(ctx, scene, light, material, camera, **kw):

@@ -46,3 +46,26 @@ def sample_svbrdf(size: int = 128, **kwargs):
     kwargs.setdefault("kd", 0.8)
     kwargs.setdefault("ks", 0.3)
     return BlinnPhongSVBRDF(tex["exponent_map"], kd_map=tex["kd_map"], **kwargs)
+
+
+def one_of_each(svbrdf_size: int = 32) -> dict:
+    """One material of every model, with the parameters the GL-vs-reference checks use
+    (``tests/render/test_gl.py``, ``benchmarks/accuracy_gl.py``): name → material."""
+    from prtar.materials.material import (
+        AshikhminShirley,
+        BlinnPhong,
+        CookTorrance,
+        Lafortune,
+        MetallicRoughness,
+        Ward,
+    )
+
+    return {
+        "blinn-phong": BlinnPhong(kd=0.6, ks=0.3, exponent=200.0),
+        "svbrdf": sample_svbrdf(svbrdf_size),
+        "cook-torrance": CookTorrance(kd=0.5, m=0.2),
+        "ggx": MetallicRoughness(base_color=(0.8, 0.6, 0.4, 1.0), metallic=0.3, roughness=0.4),
+        "ward": Ward(kd=0.4, ks=0.3, alpha_x=0.3, alpha_y=0.1),
+        "ashikhmin-shirley": AshikhminShirley(kd=0.4, nu=200.0, nv=20.0),
+        "lafortune": Lafortune(kd=0.4, ks=0.3),
+    }

@@ -17,8 +17,6 @@ Writes benchmarks/results/ar.json with machine metadata.
 from __future__ import annotations
 
 import json
-import statistics
-import time
 
 import numpy as np
 
@@ -28,19 +26,13 @@ OUT = _common.RESULTS / "ar.json"
 
 
 def per_frame(f, frames, passes: int = 5, warmup: int = 1) -> dict:
-    for _ in range(warmup):
-        for fr in frames:
-            f(fr)
-    runs = []
-    for _ in range(passes):
-        t = time.perf_counter()
-        for fr in frames:
-            f(fr)
-        runs.append((time.perf_counter() - t) / len(frames))
+    """``_common.timeit`` of whole passes over ``frames``, per frame in milliseconds."""
+    r = _common.timeit(lambda: [f(fr) for fr in frames], repeat=passes, warmup=warmup)
+    ms = 1e3 / len(frames)
     return {
-        "median_ms": 1e3 * statistics.median(runs),
-        "min_ms": 1e3 * min(runs),
-        "max_ms": 1e3 * max(runs),
+        "median_ms": ms * r["median_s"],
+        "min_ms": ms * r["min_s"],
+        "max_ms": ms * r["max_s"],
         "passes": passes,
         "frames": len(frames),
     }

@@ -185,3 +185,14 @@ def test_bad_cosine_mode():
     lobes = SGArray([[0.0, 0.0, 1.0]], [1.0], [[1.0] * 3])
     with pytest.raises(ValueError, match="cosine"):
         shading.diffuse_transfer(np.array([[0, 0, 1.0]]), tex, np.zeros((1, 0)), lobes, "hill")
+
+
+def test_floor_edge_weight_fades_the_shadow_at_the_grid_border():
+    # reference: smoothstep t²(3 − 2t) of the distance to the nearest border / FLOOR_FADE
+    shape = (11, 21)  # (gy, gx): columns 0..20, rows 0..10
+    coords = np.array([[0.0, 5.0], [20.0, 5.0], [10.0, 0.0], [10.0, 5.0], [1.25, 5.0]])
+    w = shading.floor_edge_weight(coords, shape, fade=0.125)
+    t = (1.25 / 20) / 0.125
+    np.testing.assert_allclose(w, [0.0, 0.0, 0.0, 1.0, t * t * (3 - 2 * t)])
+    ramp = shading.floor_edge_weight(np.c_[np.linspace(0, 10, 41), np.full(41, 5.0)], shape)
+    assert np.all(np.diff(ramp) >= 0) and ramp[-1] == 1.0

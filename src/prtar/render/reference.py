@@ -194,7 +194,9 @@ def floor_ratio_at(scene: Scene, points: np.ndarray, lobes) -> np.ndarray:
         points, a.floor_points, a.floor_shape, a.floor_coefficients
     )
     if inside.any():
-        ratio[inside] = shading.floor_ratio(scene.floor_ssdf, coefficients, lobes)
+        shadow = 1.0 - shading.floor_ratio(scene.floor_ssdf, coefficients, lobes)
+        coords = shading.floor_grid_coords(points[inside], a.floor_points, a.floor_shape)
+        ratio[inside] = 1.0 - shading.floor_edge_weight(coords, a.floor_shape) * shadow
     return ratio
 
 

@@ -44,7 +44,9 @@ vertices' (computed with their geometric tangent planes).
 interpolated bilinearly over the floor grid; with P_j = G(·; +Z, 2.133, 1.170) ⊗ L*_j,
 ratio = Σ_j w·μ_j f_h(θ^obj_j, λ_j) / Σ_j w·μ_j f_h(θ^plane_j, λ_j), θ^obj_j from the floor
 SSDF, θ^plane_j = asin(p_j,z) (the floor's own horizon), w·μ the Rec. 709 luminance of the
-RGB amplitude; 1 outside the grid.
+RGB amplitude; 1 outside the grid. Over the grid's outer FLOOR_FADE of its width on each
+side the ratio fades to 1 (smoothstep), so the receiver grid's edge does not show as a step;
+the grid is sized so the shadow has mostly faded there already (``prtar.visibility``).
 """
 
 from __future__ import annotations
@@ -59,6 +61,12 @@ from prtar.sg import core as sgc
 #: cosine SG throughout) or "accurate" (accurate unoccluded irradiance × SG shadow ratio).
 DEFAULT_COSINE = "accurate"
 COSINE_MODES = ("sg", "accurate")
+#: Width of the floor ratio's fade to 1 at the receiver grid's border, as a fraction of the
+#: grid's width on each side (GLSL: floor.frag). Why a fade and not a larger grid: the SSDF
+#: model over-darkens far floor points that see the object as a small blob (it takes
+#: everything beyond the nearest occluded direction as occluded), so a grid 2× wider scored
+#: 0.4–1 dB *lower* against Mitsuba on 5 of 6 scenes (docs/validation.md).
+FLOOR_FADE = 0.125
 
 #: Rec. 709 luminance weights (linear RGB), for the scalar floor ratio.
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
@@ -291,6 +299,36 @@ def floor_ratio(
 # --------------------------------------------------------------------------- floor grid
 
 
+def floor_grid_coords(points: np.ndarray, floor_points: np.ndarray, floor_shape) -> np.ndarray:
+    """Continuous (column, row) grid index of floor points (grid points at integers).
+
+    points : (m, 3) on z = 0;  floor_points : (gy·gx, 3) row-major  →  (m, 2) float
+    """
+    gy, gx = (int(v) for v in floor_shape)
+    grid = np.asarray(floor_points, dtype=float).reshape(gy, gx, 3)
+    origin = grid[0, 0, :2]
+    step = np.array(
+        [
+            (grid[0, -1, 0] - origin[0]) / max(gx - 1, 1),
+            (grid[-1, 0, 1] - origin[1]) / max(gy - 1, 1),
+        ]
+    )
+    step = np.where(step == 0, 1.0, step)
+    return (np.asarray(points, dtype=float)[:, :2] - origin) / step
+
+
+def floor_edge_weight(coords: np.ndarray, floor_shape, fade: float = FLOOR_FADE) -> np.ndarray:
+    """How much of the shadow to keep near the grid's border: 0 on it, 1 from ``fade`` of the
+    width inwards, smoothstep between (GLSL: floor.frag's ``floor_edge_weight``).
+
+    coords : (m, 2) (column, row) grid index  →  (m,) float in [0, 1]
+    """
+    gy, gx = (int(v) for v in floor_shape)
+    u = np.asarray(coords, dtype=float) / np.maximum([gx - 1, gy - 1], 1)
+    edge = np.clip(np.minimum(u, 1.0 - u).min(axis=1) / fade, 0.0, 1.0)
+    return edge * edge * (3.0 - 2.0 * edge)
+
+
 def floor_grid_coefficients(
     points: np.ndarray, floor_points: np.ndarray, floor_shape, floor_coefficients: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -303,17 +341,8 @@ def floor_grid_coefficients(
     returns : inside (m,) bool, coefficients (inside.sum(), K_f)
     """
     gy, gx = (int(v) for v in floor_shape)
-    grid = np.asarray(floor_points, dtype=float).reshape(gy, gx, 3)
     coeffs = np.asarray(floor_coefficients, dtype=np.float32).reshape(gy, gx, -1)
-    origin = grid[0, 0, :2]
-    step = np.array(
-        [
-            (grid[0, -1, 0] - origin[0]) / max(gx - 1, 1),
-            (grid[-1, 0, 1] - origin[1]) / max(gy - 1, 1),
-        ]
-    )
-    step = np.where(step == 0, 1.0, step)
-    c = (np.asarray(points, dtype=float)[:, :2] - origin) / step  # (col, row)
+    c = floor_grid_coords(points, floor_points, floor_shape)
     inside = (c[:, 0] >= 0) & (c[:, 0] <= gx - 1) & (c[:, 1] >= 0) & (c[:, 1] <= gy - 1)
     c = c[inside]
     i0 = np.clip(np.floor(c[:, 1]).astype(np.intp), 0, max(gy - 2, 0))

@@ -323,7 +323,13 @@ class GLRenderer:
                 f"fc{i} = texture(floor_coefficients, vec3(grid, {i}.0));" for i in range(groups)
             ),
         }
-        defines = {"MAX_LOBES": MAX_LOBES, "FLOOR_MAP": int(bool(scale))}
+        from prtar.render.shading import FLOOR_FADE
+
+        defines = {
+            "MAX_LOBES": MAX_LOBES,
+            "FLOOR_MAP": int(bool(scale)),
+            "FLOOR_FADE": repr(float(FLOOR_FADE)),
+        }
         frag = _assemble(_source("common.glsl") + _source("floor.frag"), defines, snippets)
         if scale:
             vert = _assemble(_source("fullscreen_map.vert"), defines, {})

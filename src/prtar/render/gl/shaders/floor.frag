@@ -36,5 +36,10 @@ void main() {
         shadowed += weight * fh_fraction(floor_ssdf_at(axis), sharpness);
         open += weight * fh_fraction(theta_open, sharpness);
     }
-    frag_ratio = vec4(open > 0.0 ? shadowed / open : 1.0, 0.0, 0.0, 1.0);
+    float ratio = open > 0.0 ? shadowed / open : 1.0;
+    // Fade to 1 over the grid's outer FLOOR_FADE on each side (shading.floor_edge_weight).
+    vec2 u = (grid * floor_count - 0.5) / max(floor_count - 1.0, vec2(1.0));
+    vec2 e2 = min(u, 1.0 - u);
+    float keep = smoothstep(0.0, FLOOR_FADE, min(e2.x, e2.y));
+    frag_ratio = vec4(1.0 - keep * (1.0 - ratio), 0.0, 0.0, 1.0);
 }

@@ -39,7 +39,7 @@ def register(sub) -> None:
     p.add_argument(
         "--floor-extent",
         type=float,
-        default=4.0,  # = prtar.visibility.precompute.FLOOR_EXTENT (tested)
+        default=3.0,  # = prtar.visibility.precompute.FLOOR_EXTENT (tested)
         help="floor receiver half-size, in units of the footprint's larger half-size",
     )
     p.add_argument(

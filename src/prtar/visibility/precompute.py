@@ -24,10 +24,12 @@ from prtar.visibility.raycast import Occluder
 from prtar.visibility.ssdf import ssdf as ssdf_of
 
 #: Default floor receiver: a square grid FLOOR_EXTENT × the footprint's larger half-size
-#: on each side of its centre, FLOOR_RESOLUTION points a side. At extent 2 the bunny's shadow
-#: under the sample HDRIs still had a ratio of 0.85–0.98 at the grid's edge, where it jumps to
-#: 1 (a visible rectangle in composites); at 4 it has faded out.
-FLOOR_EXTENT = 4.0
+#: on each side of its centre, FLOOR_RESOLUTION points a side (the renderers fade the ratio to
+#: 1 over its outer eighth). Measured against Mitsuba (256², prtar validate): extent 2 (64²)
+#: cuts the studio lamps' long shadows (bunny 21.7 dB with the fade), extent 4 shows the SSDF
+#: model's over-darkening of far floor points (suzi/city 34.8 dB); extent 3 at 96² (the
+#: same spacing as 2 at 64²) gives 24.6 and 35.4 dB.
+FLOOR_EXTENT = 3.0
 FLOOR_RESOLUTION = 96
 #: SSDFs are kept as float32 up to this many bytes, as float16 beyond.
 FLOAT32_LIMIT_BYTES = 1 << 30

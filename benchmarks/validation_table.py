@@ -260,6 +260,13 @@ def _merge(results: list[dict]) -> list[dict]:
     return list(merged.values())
 
 
+def _runs(meta: dict) -> list[dict]:
+    """The runs behind a table: a combined table's parts, themselves perhaps combined."""
+    if "combined" not in meta:
+        return [meta]
+    return [run for part in meta["combined"] for run in _runs(part)]
+
+
 def _write(args, meta: dict, results: list[dict]) -> None:
     from prtar.fileio import atomic_write_bytes
 
@@ -268,7 +275,7 @@ def _write(args, meta: dict, results: list[dict]) -> None:
     if BEGIN in text and END in text:
         a, rest = text.split(BEGIN, 1)
         _, b = rest.split(END, 1)
-        runs = meta.get("combined", [meta])
+        runs = _runs(meta)
         note = "".join(
             f"\n_`{m['command']}` — {m['size']}×{m['size']}, {m['spp']} spp, "
             f"{m['wall_s'] / 60:.0f} min_\n"

@@ -57,16 +57,28 @@ def _chunks(n: int):
         yield slice(start, min(start + CHUNK_ROWS, n))
 
 
-def _moments(x: np.ndarray) -> tuple[np.ndarray, float]:
-    """Column mean (D,) float64 and ‖X − μ‖²_F, in one chunked pass."""
+def _moments(x: np.ndarray, right: np.ndarray | None = None):
+    """Column mean (D,) float64 and ‖X − μ‖²_F, in one chunked pass; with ``right`` (D, l)
+    also (X − μ) @ right (n, l) float32 in the same pass (one conversion of X's rows fewer)."""
     total = np.zeros(x.shape[1])
     square = 0.0
+    product = None if right is None else np.empty((len(x), right.shape[1]), dtype=np.float32)
     for s in _chunks(len(x)):
-        c = x[s].astype(np.float64)  # float64: the RMS error is a difference of such sums
+        c = x[s].astype(np.float32, copy=False)
+        if product is not None:
+            product[s] = c @ right
+        c = c.astype(np.float64)  # float64: the RMS error is a difference of such sums
         total += c.sum(axis=0)
         square += float(np.einsum("ij,ij->", c, c))
     mean = total / max(len(x), 1)
-    return mean, max(square - len(x) * float(mean @ mean), 0.0)
+    if product is not None:
+        product -= mean.astype(np.float32) @ right
+    return mean, max(square - len(x) * float(mean @ mean), 0.0), product
+
+
+def _sketch_matrix(d: int, width: int, seed: int) -> np.ndarray:
+    """The Gaussian test matrix (D, width) float32 of a seed."""
+    return np.random.default_rng(seed).standard_normal((d, width)).astype(np.float32)
 
 
 def _times(x, mean, right):
@@ -99,17 +111,25 @@ def _orthonormalise(y: np.ndarray) -> np.ndarray:
 
 
 def randomized_svd(
-    x: np.ndarray, mean: np.ndarray, rank: int, seed: int = 0, iterations: int = POWER_ITERATIONS
+    x: np.ndarray,
+    mean: np.ndarray,
+    rank: int,
+    seed: int = 0,
+    iterations: int = POWER_ITERATIONS,
+    sketch: np.ndarray | None = None,
 ):
     """Top ``rank`` singular triplets of X − μ (X (n, D) any float dtype, μ (D,)).
 
+    sketch : (n, width) float32 (X − μ) Ω for this seed's Ω (``_sketch_matrix``), if already
+    made (``_moments``), width = min(rank + OVERSAMPLE, n, D)
     returns : singular values (rank,), right vectors (rank, D) float32 orthonormal rows
     """
     n, d = x.shape
     width = min(rank + OVERSAMPLE, n, d)
-    rng = np.random.default_rng(seed)
     mean = mean.astype(np.float32)
-    q = _orthonormalise(_times(x, mean, rng.standard_normal((d, width)).astype(np.float32)))
+    if sketch is None:
+        sketch = _times(x, mean, _sketch_matrix(d, width, seed))
+    q = _orthonormalise(sketch)
     for _ in range(iterations):
         z = _orthonormalise(_transpose_times(x, mean, q))
         q = _orthonormalise(_times(x, mean, z))
@@ -154,19 +174,22 @@ def fit(
         raise ValueError("no rows to compress")
     if components is not None and not 0 <= components <= min(MAX_COMPONENTS, d):
         raise ValueError(f"components must be in [0, {min(MAX_COMPONENTS, d)}], got {components}")
-    mean, total = _moments(x)
     rank = MAX_COMPONENTS if components is None else components
     rank = min(rank, n, d)
+    omega = _sketch_matrix(d, min(rank + OVERSAMPLE, n, d), seed) if rank > 0 else None
+    mean, total, sketch = _moments(x, omega)
     mean32 = mean.astype(np.float32)
     if rank > 0:
         fast = components is None or components <= FAST_COMPONENTS
-        sigma, basis = randomized_svd(x, mean, rank, seed, 0 if fast else POWER_ITERATIONS)
+        sigma, basis = randomized_svd(
+            x, mean, rank, seed, 0 if fast else POWER_ITERATIONS, sketch=sketch
+        )
     else:
         sigma, basis = np.zeros(0), np.zeros((0, d), dtype=np.float32)
     if components is None:
         k = choose_components(sigma, total, n * d, error_target)
         if k > FAST_COMPONENTS:  # a large K: refine with a subspace iteration
-            sigma, basis = randomized_svd(x, mean, rank, seed, POWER_ITERATIONS)
+            sigma, basis = randomized_svd(x, mean, rank, seed, POWER_ITERATIONS, sketch=sketch)
             k = choose_components(sigma, total, n * d, error_target)
         sigma, basis = sigma[:k], basis[:k]
     basis = np.ascontiguousarray(basis, dtype=np.float32)

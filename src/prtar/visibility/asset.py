@@ -208,6 +208,8 @@ def load(path: str | os.PathLike) -> Asset:
     """Read an asset written by :meth:`Asset.save`, checking it (module docstring)."""
     if not os.path.isfile(path):
         raise PrtarError("no such asset file", path)
+    if not zipfile.is_zipfile(path):  # np.load would guess "pickled data" for any other bytes
+        raise PrtarError("not a prtar asset (not an .npz archive)", path)
     try:
         archive = np.load(path, allow_pickle=False)
     except (OSError, ValueError, zipfile.BadZipFile) as exc:

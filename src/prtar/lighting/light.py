@@ -108,6 +108,8 @@ def load(path: str | os.PathLike) -> Light:
     path = Path(path)
     if not path.is_file():
         raise PrtarError("no such light file", path)
+    if not zipfile.is_zipfile(path):  # np.load would guess "pickled data" for any other bytes
+        raise PrtarError("not a prtar light file (not an .npz archive)", path)
     try:
         with np.load(path, allow_pickle=False) as data:
             manifest = json.loads(str(data["manifest"]))

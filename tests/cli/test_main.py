@@ -30,3 +30,23 @@ def test_precompute_cli_defaults_are_the_library_defaults():
     args = build_parser().parse_args(["precompute", "model.glb", "-o", "out.prtar"])
     assert args.floor_extent == library.FLOOR_EXTENT
     assert args.floor_resolution == library.FLOOR_RESOLUTION
+
+
+def test_a_textured_material_gets_uvs_on_an_asset_without_them():
+    # reference: prtar.materials.uv.ensure_uv, the documented projection
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from prtar.cli._common import asset_material
+    from prtar.materials import from_spec
+    from prtar.materials import uv as uv_
+
+    vertices = np.random.default_rng(0).normal(size=(50, 3))
+    asset = SimpleNamespace(vertices=vertices, uvs=None)
+    material = asset_material(asset, from_spec("svbrdf"))
+    assert material.needs_uv
+    np.testing.assert_array_equal(asset.uvs, uv_.ensure_uv(vertices, None))
+    plain = SimpleNamespace(vertices=vertices, uvs=None)
+    asset_material(plain, from_spec("blinn-phong:exponent=50,kd=0.5,ks=0.2"))
+    assert plain.uvs is None

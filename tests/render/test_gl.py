@@ -257,6 +257,18 @@ def test_bad_input(ctx, scene, light, camera):
 
 
 @pytest.mark.gl
+def test_textured_material_without_uvs_is_refused_like_the_reference(ctx, scene, light):
+    from prtar.materials.samples import sample_svbrdf
+    from prtar.render.gl import GLRenderer
+
+    import dataclasses
+
+    bare = dataclasses.replace(scene, uvs=None)  # the same mesh without texture coordinates
+    with pytest.raises(PrtarError, match="needs texture coordinates"):
+        GLRenderer(bare, light, sample_svbrdf(16), *SIZE, samples=0, ctx=ctx)
+
+
+@pytest.mark.gl
 def test_auto_diffuse_follows_the_rasteriser(ctx, scene, light):
     from prtar.render.gl import GLRenderer
 

@@ -61,12 +61,21 @@ def parse_material(spec: str | None):
 
 
 def asset_material(asset, material=None):
-    """``material``, else the asset's glTF material (``prtar.materials.from_gltf``)."""
-    if material is not None:
-        return material
-    from prtar.materials import from_gltf
+    """``material``, else the asset's glTF material (``prtar.materials.from_gltf``).
 
-    return from_gltf(asset.material, asset.textures)
+    A textured material on an asset without texture coordinates gets the documented
+    projection (``prtar.materials.uv.ensure_uv``) written into ``asset.uvs``, so that every
+    renderer sees the same texture layout.
+    """
+    if material is None:
+        from prtar.materials import from_gltf
+
+        material = from_gltf(asset.material, asset.textures)
+    if material.needs_uv and asset.uvs is None:
+        from prtar.materials import uv as uv_
+
+        asset.uvs = uv_.ensure_uv(asset.vertices, None)
+    return material
 
 
 #: Suffixes of light files given as an environment map (fit and prefilter on the fly).

@@ -145,11 +145,6 @@ def run(args) -> int:
     asset = visibility.load(args.asset)
     light = load_light(args.light)
     material = asset_material(asset, material)
-    needs_uv = getattr(material, "needs_uv", None)
-    if callable(needs_uv) and needs_uv() and asset.uvs is None:
-        from prtar.materials import uv as uv_
-
-        asset.uvs = uv_.ensure_uv(asset.vertices, None)
     if args.pose:
         camera = Camera.from_files(args.pose, args.calib, width, height)
     else:

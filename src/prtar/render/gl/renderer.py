@@ -222,6 +222,11 @@ class GLRenderer:
 
         vertices, faces, normals, uvs = asset_mesh(asset)  # world frame, as the reference
         self._world_vertices = vertices
+        if uvs is None and material.needs_uv:  # as the reference refuses it, not flat
+            raise PrtarError(
+                f"{type(material).__name__} needs texture coordinates and the mesh has "
+                "none (make some with prtar.materials.uv)"
+            )
         uvs = np.zeros((n, 2)) if uvs is None else uvs
         packed = np.zeros((n, groups * 4), np.float32)
         packed[:, :k] = coefficients

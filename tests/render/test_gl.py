@@ -258,10 +258,10 @@ def test_bad_input(ctx, scene, light, camera):
 
 @pytest.mark.gl
 def test_textured_material_without_uvs_is_refused_like_the_reference(ctx, scene, light):
+    import dataclasses
+
     from prtar.materials.samples import sample_svbrdf
     from prtar.render.gl import GLRenderer
-
-    import dataclasses
 
     bare = dataclasses.replace(scene, uvs=None)  # the same mesh without texture coordinates
     with pytest.raises(PrtarError, match="needs texture coordinates"):

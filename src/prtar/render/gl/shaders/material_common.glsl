@@ -13,3 +13,10 @@ vec3 schlick_fresnel(vec3 f0, float c) {
     float x2 = x * x;
     return f0 + (1.0 - f0) * (x2 * x2 * x);
 }
+
+// The tangent frame of prtar.materials.lobes.tangent_frame (anisotropic and Lafortune lobes).
+void tangent_frame(vec3 n, out vec3 t, out vec3 b) {
+    vec3 ref = abs(n.z) < 0.99 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
+    t = normalize(cross(ref, n));
+    b = cross(n, t);
+}

@@ -9,12 +9,6 @@ void material_setup(vec2 uv) {}
 
 vec3 diffuse_albedo() { return m_kd; }
 
-void tangent_frame(vec3 n, out vec3 t, out vec3 b) {
-    vec3 ref = abs(n.z) < 0.99 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
-    t = normalize(cross(ref, n));
-    b = cross(n, t);
-}
-
 void specular_lobe(int k, vec3 n, vec3 o, out vec3 axis, out float sharpness, out vec3 amplitude) {
     vec3 t; vec3 b;
     tangent_frame(n, t, b);

@@ -73,6 +73,26 @@ def _near_and_filter(cx, cy, cz, radius, sx, sy, sz, cnt, dots, tx, ty, tz):
 
 
 @numba.njit(nogil=True, fastmath=True, cache=True)
+def gather_boundary(v, nbr, dirs, bnd, count):  # pragma: no cover - compiled
+    """Boundary texels of one visibility row: those with a neighbour of the other class.
+
+    Their directions go to ``bnd[class, xyz, :count[class]]``, per class (0 occluded, 1 open).
+    """
+    count[0] = 0
+    count[1] = 0
+    for k in range(v.shape[0]):
+        c = v[k]
+        for n in range(nbr.shape[1]):
+            if v[nbr[k, n]] != c:
+                i = count[c]
+                bnd[c, 0, i] = dirs[k, 0]
+                bnd[c, 1, i] = dirs[k, 1]
+                bnd[c, 2, i] = dirs[k, 2]
+                count[c] = i + 1
+                break
+
+
+@numba.njit(nogil=True, fastmath=True, cache=True)
 def rows(
     vis,
     dirs,
@@ -103,18 +123,7 @@ def rows(
     b1x, b1y, b1z = bnd[1, 0], bnd[1, 1], bnd[1, 2]
     for r in range(m):
         v = vis[r]
-        count[0] = 0
-        count[1] = 0
-        for k in range(d):
-            c = v[k]
-            for n in range(nbr.shape[1]):
-                if v[nbr[k, n]] != c:
-                    i = count[c]
-                    bnd[c, 0, i] = dirs[k, 0]
-                    bnd[c, 1, i] = dirs[k, 1]
-                    bnd[c, 2, i] = dirs[k, 2]
-                    count[c] = i + 1
-                    break
+        gather_boundary(v, nbr, dirs, bnd, count)
         for s in range(ns):
             for o in range(2):  # o: the class searched, for the texels of class 1 − o
                 need = False
@@ -320,18 +329,7 @@ def rows_template(
                     out[r, k] = sign * min(theta, np.float32(np.pi))
         # F texels from scratch against the whole row's boundary of the other class, pruned
         # per tile (as in rows)
-        count[0] = 0
-        count[1] = 0
-        for k in range(d):
-            c = v[k]
-            for n in range(nbr.shape[1]):
-                if v[nbr[k, n]] != c:
-                    i = count[c]
-                    bnd[c, 0, i] = dirs[k, 0]
-                    bnd[c, 1, i] = dirs[k, 1]
-                    bnd[c, 2, i] = dirs[k, 2]
-                    count[c] = i + 1
-                    break
+        gather_boundary(v, nbr, dirs, bnd, count)
         for f in range(nf):
             fmark[redo[f]] = 1
             tile_has[tile_of[redo[f]]] = 1

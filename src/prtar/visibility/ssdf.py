@@ -118,12 +118,20 @@ def _blocks(resolution: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
                 flat = ((f * r + ii) * r + jj).ravel()
                 members[f, bi, bj, : len(flat)] = flat
     members = members.reshape(-1, b * b)
-    valid = members >= 0
-    centre = np.where(valid[..., None], dirs[members], 0.0).sum(axis=1)
+    centre, radius = _bounding_cap(dirs, members)
+    return members, centre, radius
+
+
+def _bounding_cap(dirs: np.ndarray, texels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A cap holding each group of texels: centre (g, 3) float32 (the normalised mean
+    direction) and radius (g,) float32 (the largest angle to a member), from texel indices
+    (g, k) padded with −1.  dirs : (6R², 3)"""
+    valid = texels >= 0
+    centre = np.where(valid[..., None], dirs[texels], 0.0).sum(axis=1)
     centre /= np.linalg.norm(centre, axis=1, keepdims=True)
-    cos = np.where(valid, np.einsum("bk,bmk->bm", centre, dirs[members]), 1.0)
+    cos = np.where(valid, np.einsum("bk,bmk->bm", centre, dirs[texels]), 1.0)
     radius = np.arccos(np.clip(cos.min(axis=1), -1.0, 1.0))
-    return members, centre.astype(np.float32), radius.astype(np.float32)
+    return centre.astype(np.float32), radius.astype(np.float32)
 
 
 @functools.lru_cache(maxsize=8)
@@ -144,12 +152,8 @@ def _supers(resolution: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     tiles, _, _ = _blocks(r)
     dirs = grids.cube_directions(r).reshape(-1, 3)
     texels = np.where(members[..., None] >= 0, tiles[members], -1).reshape(len(members), -1)
-    valid = texels >= 0
-    centre = np.where(valid[..., None], dirs[texels], 0.0).sum(axis=1)
-    centre /= np.linalg.norm(centre, axis=1, keepdims=True)
-    cos = np.where(valid, np.einsum("bk,bmk->bm", centre, dirs[texels]), 1.0)
-    radius = np.arccos(np.clip(cos.min(axis=1), -1.0, 1.0))
-    return members, centre.astype(np.float32), radius.astype(np.float32)
+    centre, radius = _bounding_cap(dirs, texels)
+    return members, centre, radius
 
 
 @functools.lru_cache(maxsize=8)

@@ -63,10 +63,28 @@ def test_bad_files(tmp_path, case):
     assert str(path) in str(err.value) and "\n" not in str(err.value)
 
 
-def test_ringing_is_clamped():
+def test_ringing_is_clamped_with_one_warning():
+    from prtar.errors import PrtarWarning
+
     env = np.ones((4, 8, 3), np.float32)
-    env[0, 0, 0] = -0.1  # 0.1 / 96 of the energy: compression ringing, not an error
-    assert envmap.validate_radiance(env).min() == 0.0
+    env[0, 0, 0] = -2.0  # 2 / 95 = 2.1 % of the positive energy, as studio-like DWAB ringing
+    with pytest.warns(PrtarWarning, match=r"2\.105% of the positive energy") as record:
+        assert envmap.validate_radiance(env, "ring.exr").min() == 0.0
+    assert len(record) == 1 and "ring.exr" in str(record[0].message)
+
+
+@pytest.mark.parametrize(
+    ("case", "message"),
+    [("black", "holds no light"), ("negative", "holds no light"), ("mostly", "energy is negative")],
+)
+def test_what_is_not_radiance_is_refused(case, message):
+    env = {"black": np.zeros((4, 8, 3)), "negative": -np.ones((4, 8, 3))}.get(case)
+    if env is None:
+        env = -np.ones((4, 8, 3))
+        env[:, :2] = 1.0  # a quarter positive: three quarters of the energy negative
+    with pytest.raises(PrtarError, match=message) as err:
+        envmap.validate_radiance(env, "x.exr")
+    assert str(err.value).startswith("x.exr: ") and "\n" not in str(err.value)
 
 
 def test_downsample_preserves_energy(rng):

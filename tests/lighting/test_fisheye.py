@@ -38,8 +38,10 @@ def test_lens_projection_geometry():
     # A single bright texel at a known direction lands where r = f θ puts it (equidistant).
     env = np.zeros((64, 128, 3), np.float32)
     env[16, 0] = 1000.0
-    theta = np.pi * 16.5 / 64  # row 16 centre; azimuth φ = π/128 (column 0 centre)
-    phi = np.pi / 128
+    theta = np.pi * 16.5 / 64  # row 16 centre
+    # column 0 centre, u = 1/256: Blender's equirect puts it at azimuth φ = π − 2πu from +X
+    # towards +Y (the image centre looks along +X)
+    phi = np.pi - 2 * np.pi / 256
     size = (401, 401)
     image = fisheye.environment_to_fisheye(env, "equidistant", 180.0, size=size)
     y, x = np.unravel_index(np.argmax(image.sum(axis=2)), image.shape[:2])
@@ -107,3 +109,24 @@ def test_floor_fill():
     np.testing.assert_allclose(env[lower], 0.4, rtol=0.02)
     black = fisheye.fisheye_to_environment(image, "equidistant", 180.0, height=64)
     assert np.all(black[lower] == 0)
+
+
+def test_a_sun_in_the_fisheye_lights_from_its_azimuth():
+    # reference: the equidistant lens by hand — a sun drawn at angle θ = 50° from the axis and
+    # azimuth φ = 120° (image x along the fisheye frame's +X, image y along +Y) must become
+    # the light's brightest lobe at that direction, through the equirect map in between.
+    from prtar.lighting import from_environment
+
+    size, fov = 401, 180.0
+    f = 200.5 / np.radians(fov / 2)
+    theta, phi = np.radians(50.0), np.radians(120.0)
+    image = np.full((size, size, 3), 0.05, np.float32)
+    x = 200 + f * theta * np.cos(phi)
+    y = 200 + f * theta * np.sin(phi)
+    v, u = np.mgrid[0:size, 0:size]
+    image[(u - x) ** 2 + (v - y) ** 2 <= 4.0**2] = 500.0
+    env = fisheye.fisheye_to_environment(image, "equidistant", fov, height=64)
+    light = from_environment(env)
+    brightest = light.lobes.axes[np.argmax(light.lobes.amplitude.sum(-1))]
+    sun = np.array([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)])
+    assert brightest @ sun > np.cos(np.radians(5.0))

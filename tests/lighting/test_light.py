@@ -55,6 +55,13 @@ def test_bad_light_files(small_light, tmp_path):
     np.savez(tmp_path / "v99.npz", **arrays)
     with pytest.raises(PrtarError, match="version 99"):
         light.load(tmp_path / "v99.npz")
+    # a version-1 file read its HDRI mirrored: refused, with what to do about it
+    manifest["version"] = 1
+    arrays["manifest"] = np.array(json.dumps(manifest))
+    np.savez(tmp_path / "v1.npz", **arrays)
+    with pytest.raises(PrtarError, match="run `prtar light` again") as err:
+        light.load(tmp_path / "v1.npz")
+    assert "\n" not in str(err.value)
     (tmp_path / "corrupt.npz").write_bytes(path.read_bytes()[:500])
     with pytest.raises(PrtarError, match="corrupt"):
         light.load(tmp_path / "corrupt.npz")

@@ -45,6 +45,22 @@ def test_equirect_round_trip_and_area():
     assert d[0, 0, 2] > 0.99  # row 0 looks up (+Z)
 
 
+def test_equirect_follows_blender():
+    # reference: Cycles' direction_to_equirectangular (kernel/geom/..., Blender 4):
+    # u = −atan2(d_y, d_x)/2π + ½, v = atan2(d_z, hypot(d_x, d_y))/π + ½ (v = 1 at the top).
+    h, w = 16, 32
+    d = grids.equirect_directions(h, w)
+    u_cycles = np.mod(-np.arctan2(d[..., 1], d[..., 0]) / (2 * np.pi) + 0.5, 1.0)
+    v_cycles = np.arctan2(d[..., 2], np.hypot(d[..., 0], d[..., 1])) / np.pi + 0.5
+    assert np.allclose(u_cycles, ((np.arange(w) + 0.5) / w)[None, :])
+    assert np.allclose(v_cycles, 1.0 - ((np.arange(h) + 0.5) / h)[:, None])
+    # the image centre looks along +X, u = ¼ along +Y (not mirrored: u = ¾ is −Y)
+    centre = grids.equirect_direction(np.pi / 2, 0.5)
+    quarter = grids.equirect_direction(np.pi / 2, 0.25)
+    assert np.allclose(centre, [1, 0, 0]) and np.allclose(quarter, [0, 1, 0])
+    assert np.allclose(grids.equirect_direction(np.pi / 2, 0.75), [0, -1, 0])
+
+
 @pytest.mark.parametrize("r", [1, 3, 8])
 def test_cube_border_lands_on_the_neighbouring_faces(r):
     ring, face, s, t = grids.cube_border(r)

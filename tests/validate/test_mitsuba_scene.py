@@ -70,6 +70,46 @@ def test_envmap_sampling_heads_for_the_one_bright_texel(mi):
     assert np.median(d @ light_dir) > np.cos(np.radians(8.0))
 
 
+def test_unmodified_file_reads_the_same_in_mitsuba(mi, tmp_path):
+    # reference: Mitsuba's own envmap loading the EXR file as written (no resampling, no
+    # mirrored columns), rotated only by ENV_TO_WORLD: a lamp in the file must light from the
+    # direction prtar reads for it, and not from its mirror image.
+    import drjit as dr
+
+    from prtar.lighting.envmap import read_environment, write_environment
+
+    h, w = 32, 64
+    env = np.full((h, w, 3), 1e-3, np.float32)
+    i, j = 10, 13  # θ ≈ 59°, u ≈ 0.21: a lamp towards +Y, off the symmetry planes
+    env[i, j] = 1e3
+    path = tmp_path / "lamp.exr"
+    write_environment(path, env)
+    lamp = grids.equirect_directions(h, w)[i, j]
+    mirrored = lamp * np.array([1.0, -1.0, 1.0])
+    assert np.argmax(read_environment(path).sum(-1)) == i * w + j
+    emitter = mi.load_dict(
+        {
+            "type": "envmap",
+            "filename": str(path),
+            "to_world": mi.ScalarTransform4f(ms.ENV_TO_WORLD.tolist()),
+        }
+    )
+    n = 4096
+    u = np.random.default_rng(3).uniform(size=(n, 2)).astype(np.float32)
+    ds, _ = emitter.sample_direction(dr.zeros(mi.Interaction3f, n), mi.Point2f(u[:, 0], u[:, 1]))
+    d = np.asarray(ds.d)
+    d = d.T if d.shape[0] == 3 else d
+    # a texel is 5.6° wide; Mitsuba puts its rows' centres on the row edges (half a row off)
+    assert np.median(d @ lamp) > np.cos(np.radians(8.0))
+    assert np.median(d @ mirrored) < np.cos(np.radians(30.0))
+    # and prtar's lighting fit, from the same file, puts its brightest lobe there too
+    from prtar.lighting import from_environment
+
+    light = from_environment(read_environment(path))
+    brightest = light.lobes.axes[np.argmax(light.lobes.amplitude.sum(-1))]
+    assert brightest @ lamp > np.cos(np.radians(8.0))
+
+
 def test_camera_projects_like_opencv(mi):
     # reference: Camera.project (OpenCV K, pixel centres at integers) of a small emitter's
     # centre vs the centroid of its image in Mitsuba.

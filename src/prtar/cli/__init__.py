@@ -33,6 +33,23 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _warnings_on_one_line(command: str | None) -> None:
+    """Show prtar's own warnings as ``prtar CMD: warning: …`` (no source line, no category)."""
+    import warnings
+
+    from prtar.errors import PrtarWarning
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        if issubclass(category, PrtarWarning):
+            print(f"prtar {command}: warning: {message}", file=file or sys.stderr)
+        else:
+            default(message, category, filename, lineno, file, line)
+
+    default = warnings.showwarning
+    warnings.showwarning = show
+    warnings.simplefilter("always", PrtarWarning)
+
+
 def main(argv: list[str] | None = None) -> int:
     # A bad input is reported once, by prtar, on one line: keep OpenCV's and FFmpeg's own
     # warnings about the same file or camera off the terminal (set before cv2 loads).
@@ -40,6 +57,7 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")
     parser = build_parser()
     args = parser.parse_args(argv)
+    _warnings_on_one_line(args.command)
     if not getattr(args, "func", None):
         parser.print_help()
         return 2

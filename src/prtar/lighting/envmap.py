@@ -4,10 +4,11 @@ Frames and layouts are those of :mod:`prtar.sg.grids` (world +Z up; equirectangu
 is straight up, azimuth from +X towards +Y; cube maps ``(6, R, R, 3)`` in OpenGL face order).
 Everything here is linear RGB ``float32``; sRGB only at the PNG/JPEG boundary.
 
-Negative radiance. Lossy EXR compression (the DWAB sample maps) rings around bright lamps
-and leaves a few negative pixels (studio.exr: 0.5 % of its energy). Such ringing is clamped
-to zero; a map whose negative energy exceeds :data:`NEGATIVE_ENERGY_LIMIT` of its positive
-energy is not radiance and is rejected, as are NaN and Inf.
+Negative radiance. Lossy EXR compression (Poly Haven's DWAB and PIZ files) rings around
+bright lamps and leaves negative pixels: 0.004–2.2 % of the positive energy on the maps
+tried. Such ringing is clamped to zero with one warning giving the clamped energy. Only what
+is clearly not radiance is refused: a map whose energy is mostly negative
+(:data:`NEGATIVE_ENERGY_LIMIT`), an all-black map, NaN and Inf.
 """
 
 from __future__ import annotations
@@ -20,12 +21,15 @@ from pathlib import Path
 import numpy as np
 
 from prtar import color
-from prtar.errors import PrtarError
+from prtar.errors import PrtarError, warn
 from prtar.fileio import atomic_path
 from prtar.sg import grids
 
-#: Largest (negative energy / positive energy) accepted and clamped as compression ringing.
-NEGATIVE_ENERGY_LIMIT = 0.01
+#: Largest share of a map's absolute energy that may be negative and still be clamped as
+#: compression ringing (the worst real HDRI measured rings at 2.2 % of its positive energy).
+NEGATIVE_ENERGY_LIMIT = 0.5
+#: Below this share nothing is said (float noise in an exact file).
+NEGATIVE_ENERGY_QUIET = 1e-6
 
 _LDR_SUFFIXES = {".png", ".jpg", ".jpeg"}
 
@@ -43,8 +47,9 @@ def linear_to_srgb(values: np.ndarray) -> np.ndarray:
 def validate_radiance(image: np.ndarray, path: str | os.PathLike | None = None) -> np.ndarray:
     """Check an ``(H, W, 3)`` radiance image; return it as float32 with ringing clamped.
 
-    Raises PrtarError (naming ``path``) for a wrong shape, zero size, NaN/Inf, or negative
-    energy beyond :data:`NEGATIVE_ENERGY_LIMIT`.
+    Raises PrtarError (naming ``path``) for a wrong shape, zero size, NaN/Inf, a map with no
+    positive radiance, or a map whose energy is mostly negative; warns (one line, with the
+    clamped share) when it clamps ringing.
     """
     image = np.asarray(image)
     if image.ndim != 3 or image.shape[2] != 3:
@@ -55,12 +60,23 @@ def validate_radiance(image: np.ndarray, path: str | os.PathLike | None = None) 
     if not np.all(np.isfinite(image)):
         raise PrtarError(f"{int(np.sum(~np.isfinite(image)))} NaN/Inf radiance values", path)
     negative = image < 0
+    positive = float(np.sum(image, where=~negative, dtype=np.float64))
+    if not positive > 0.0:
+        raise PrtarError(
+            "the map holds no light (all pixels black or negative); not a radiance map", path
+        )
     if negative.any():
-        positive = float(image[~negative].sum())
-        ratio = float(-image[negative].sum()) / max(positive, 1e-30)
-        if ratio > NEGATIVE_ENERGY_LIMIT:
+        clamped = float(-np.sum(image, where=negative, dtype=np.float64))
+        if clamped / (clamped + positive) > NEGATIVE_ENERGY_LIMIT:
             raise PrtarError(
-                f"negative radiance ({ratio:.1%} of the positive energy); not a radiance map",
+                f"most of the energy is negative ({clamped / (clamped + positive):.0%} of the "
+                "absolute energy); not a radiance map",
+                path,
+            )
+        if clamped / positive > NEGATIVE_ENERGY_QUIET:
+            warn(
+                f"clamped negative radiance (compression ringing) to zero: "
+                f"{clamped / positive:.3%} of the positive energy",
                 path,
             )
         image = np.maximum(image, 0.0)

@@ -2,7 +2,7 @@
 docs/architecture.md), built from an environment map and kept in one versioned file.
 
 File format (``.npz``, no pickles): a ``manifest`` entry holding JSON
-``{"format": "prtar-light", "version": 1, "lobes": n, "sharpness_levels": [...],
+``{"format": "prtar-light", "version": 2, "lobes": n, "sharpness_levels": [...],
 "level_resolutions": [...], "source": {...}}`` and the arrays ``lobe_axes (n, 3)``,
 ``lobe_sharpness (n,)``, ``lobe_amplitude (n, 3)``, ``level_<l> (6, R_l, R_l, 3)`` float32
 and ``environment (H, 2H, 3)`` float32 (the working-resolution source, for ground truth).
@@ -26,7 +26,9 @@ from prtar.lighting.envmap import resample_equirect, validate_radiance
 from prtar.sg.core import SGArray
 
 FORMAT = "prtar-light"
-VERSION = 1
+#: 2: equirectangular maps read in Blender's orientation (version 1 read them mirrored, so its
+#: lobes and levels light the object from the mirror image of the room).
+VERSION = 2
 #: Working resolution of the map (rows; columns twice that): the fit and prefilter run on it.
 WORKING_HEIGHT = 256
 #: Working rows for a live fisheye feed: the whole per-frame update (convert + warm fit +
@@ -117,9 +119,17 @@ def load(path: str | os.PathLike) -> Light:
                 raise PrtarError(
                     f"not a prtar light file (format {manifest.get('format')!r})", path
                 )
-            if manifest.get("version") != VERSION:
+            version = manifest.get("version")
+            if isinstance(version, int) and version < VERSION:
                 raise PrtarError(
-                    f"light file version {manifest.get('version')} is not supported "
+                    f"light file version {version} is from an older prtar (this one reads "
+                    f"version {VERSION}; version 1 read HDRIs mirrored): run `prtar light` "
+                    "again on its source",
+                    path,
+                )
+            if version != VERSION:
+                raise PrtarError(
+                    f"light file version {version} is not supported "
                     f"(this prtar reads version {VERSION})",
                     path,
                 )

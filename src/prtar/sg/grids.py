@@ -12,9 +12,16 @@ Cube map (the layout the GPU samples, OpenGL's cube-map convention): faces in th
 
 Flattened, direction index k = (face · R + row) · R + col.
 
-Equirectangular ``(H, W, ...)``: row i has polar angle θ = π (i + ½)/H measured from +Z
-(row 0 is straight up), column j has azimuth φ = 2π (j + ½)/W from +X towards +Y;
-direction = (sin θ cos φ, sin θ sin φ, cos θ).
+Equirectangular ``(H, W, ...)``: Blender's (Cycles') convention, the one Poly Haven's HDRIs
+are made in and Mitsuba 3's ``envmap`` shares up to a rotation (``docs/architecture.md``,
+"Frames"). Row i has polar angle θ = π (i + ½)/H measured from +Z (row 0 is straight up);
+column j has u = (j + ½)/W and direction
+
+    (−sin θ cos 2πu, sin θ sin 2πu, cos θ),
+
+so the image centre (u = ½) looks along +X and u = ¼ along +Y: the azimuth from +X towards
++Y is φ = π − 2πu. (φ = 2πu instead would mirror every HDRI, and its shadows would fall on
+the wrong side of the object.)
 """
 
 from __future__ import annotations
@@ -158,10 +165,20 @@ def cube_texel_index(directions: np.ndarray, resolution: int) -> np.ndarray:
 def equirect_directions(height: int, width: int) -> np.ndarray:
     """Unit direction of every equirectangular pixel centre.  returns : (H, W, 3) float"""
     theta = np.pi * (np.arange(height) + 0.5) / height
-    phi = 2.0 * np.pi * (np.arange(width) + 0.5) / width
-    st, ct = np.sin(theta)[:, None], np.cos(theta)[:, None]
+    u = (np.arange(width) + 0.5) / width
+    return equirect_direction(theta[:, None], u[None, :])
+
+
+def equirect_direction(theta: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """The direction at polar angle ``theta`` (radians from +Z) and horizontal image
+    coordinate ``u`` ∈ [0, 1) of an equirectangular map (the module's convention).
+
+    theta, u : broadcastable float arrays  →  (..., 3) float unit
+    """
+    theta, u = np.broadcast_arrays(np.asarray(theta, float), np.asarray(u, float))
+    st = np.sin(theta)
     return np.stack(
-        np.broadcast_arrays(st * np.cos(phi)[None, :], st * np.sin(phi)[None, :], ct), axis=-1
+        [-st * np.cos(2.0 * np.pi * u), st * np.sin(2.0 * np.pi * u), np.cos(theta)], axis=-1
     )
 
 
@@ -181,5 +198,6 @@ def equirect_pixel_coords(
     """
     d = np.asarray(directions, dtype=float)
     theta = np.arccos(np.clip(d[..., 2], -1.0, 1.0))
-    phi = np.mod(np.arctan2(d[..., 1], d[..., 0]), 2.0 * np.pi)
-    return phi / (2.0 * np.pi) * width - 0.5, theta / np.pi * height - 0.5
+    # u = ½ − φ/2π with φ = atan2(y, x): the inverse of equirect_direction
+    u = np.mod(0.5 - np.arctan2(d[..., 1], d[..., 0]) / (2.0 * np.pi), 1.0)
+    return u * width - 0.5, theta / np.pi * height - 0.5

@@ -6,23 +6,23 @@ needs Debian's ``libllvm19`` and ``DRJIT_LIBLLVM_PATH``) and falls back to ``sca
 
 Conventions matched (each one verified in ``tests/validate/test_mitsuba_scene.py``):
 
-* **Environment map.** prtar's equirectangular map (``prtar.sg.grids``): row i at polar angle
-  θ = π(i + ½)/H from +Z, column j at azimuth φ = 2π(j + ½)/W from +X towards +Y, looked up
-  bilinearly with ``prtar.lighting.envmap.sample_equirect``. Mitsuba's ``envmap`` looks a
-  world direction d up at local v = M⁻¹ d (M = ``to_world``) with
-  u = atan2(v_x, −v_z)/2π (column centres at (j + ½)/W, as prtar) and
-  θ = acos(v_y) mapped to rows with the *first and last rows on the poles*
-  (row = θ/π · (H_m − 1)). So the exported bitmap is prtar's map resampled at
-  θ_k = kπ/(2H), k = 0 … 2H (H_m = 2H + 1 rows: every prtar row centre and every row edge,
-  so Mitsuba's bilinear interpolation reproduces prtar's exactly), with its columns
-  mirrored (u → 1 − u), and
+* **Environment map.** prtar's equirectangular map is Blender's (``prtar.sg.grids``): row i
+  at polar angle θ = π(i + ½)/H from +Z, column j at u = (j + ½)/W with direction
+  (−sin θ cos 2πu, sin θ sin 2πu, cos θ), looked up bilinearly with
+  ``prtar.lighting.envmap.sample_equirect``. Mitsuba's ``envmap`` looks a world direction d up
+  at local v = M⁻¹ d (M = ``to_world``) with u = atan2(v_x, −v_z)/2π (column centres at
+  (j + ½)/W, as prtar) and θ = acos(v_y) mapped to rows with the *first and last rows on the
+  poles* (row = θ/π · (H_m − 1)). Mitsuba's local direction for (u, θ) is
+  (sin θ sin 2πu, cos θ, −sin θ cos 2πu), and prtar's world direction for the same (u, θ) is
+  (v_z, v_x, v_y), so
 
-      M = [[0, 0, −1], [−1, 0, 0], [0, 1, 0]]   (a rotation: det = +1)
+      M = [[0, 0, 1], [1, 0, 0], [0, 1, 0]]   (a rotation: det = +1, no mirroring)
 
-  Derivation: Mitsuba's local direction for (u', θ) is
-  (sin θ sin 2πu', cos θ, −sin θ cos 2πu'); with u' = 1 − φ/2π that is
-  (−sin θ sin φ, cos θ, −sin θ cos φ), and world = (sin θ cos φ, sin θ sin φ, cos θ)
-  = (−v_z, −v_x, v_y).
+  and a Poly Haven file reads the same way in both (``tests/validate/test_mitsuba_scene.py``
+  loads the unmodified file in Mitsuba). Only the rows differ: for an exact match the exported
+  bitmap is prtar's map resampled at θ_k = kπ/(2H), k = 0 … 2H (H_m = 2H + 1 rows: every prtar
+  row centre and every row edge, so Mitsuba's bilinear interpolation reproduces prtar's
+  exactly), with the columns as they are.
 * **Camera.** prtar's OpenCV camera (x right, y down, z forward; pixel centres at
   integers) → Mitsuba ``perspective`` (looks along local +z, local +x is image *left*,
   +y image *up*): ``to_world = camera_to_world · diag(−1, −1, 1, 1)``, horizontal field of
@@ -45,7 +45,7 @@ from prtar.errors import PrtarError
 
 #: Mitsuba envmap local frame → prtar world (see the module docstring).
 ENV_TO_WORLD = np.array(
-    [[0.0, 0.0, -1.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
+    [[0.0, 0.0, 1.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
 )
 #: OpenCV camera frame → Mitsuba camera frame (x left, y up, z forward).
 OPENCV_TO_MITSUBA_CAMERA = np.diag([-1.0, -1.0, 1.0, 1.0])
@@ -106,6 +106,7 @@ def envmap_bitmap(environment: np.ndarray) -> np.ndarray:
     environment : (H, W, 3) float, prtar layout  →  (2H + 1, W, 3) float32
     """
     from prtar.lighting.envmap import sample_equirect
+    from prtar.sg.grids import equirect_direction
 
     env = np.asarray(environment, dtype=np.float32)
     if env.ndim != 3 or env.shape[2] != 3:
@@ -115,13 +116,8 @@ def envmap_bitmap(environment: np.ndarray) -> np.ndarray:
     # At the poles prtar's lookup still depends on φ (the pad row is row 0 turned by 180°):
     # take the limit θ → 0⁺ (π⁻) along each column rather than the φ-less pole direction.
     theta[0], theta[-1] = 1e-7, np.pi - 1e-7
-    phi = 2.0 * np.pi * (np.arange(w) + 0.5) / w
-    st, ct = np.sin(theta)[:, None], np.cos(theta)[:, None]
-    dirs = np.stack(
-        np.broadcast_arrays(st * np.cos(phi)[None, :], st * np.sin(phi)[None, :], ct), axis=-1
-    )
-    resampled = sample_equirect(env, dirs)
-    return np.ascontiguousarray(resampled[:, ::-1], dtype=np.float32)
+    dirs = equirect_direction(theta[:, None], ((np.arange(w) + 0.5) / w)[None, :])
+    return np.ascontiguousarray(sample_equirect(env, dirs), dtype=np.float32)
 
 
 def envmap_dict(mi, environment: np.ndarray) -> dict:

@@ -168,3 +168,18 @@ def level_layers(
         n = level.shape[1] + 2
         stack[6 * k : 6 * k + 6, :n, :n, : level.shape[-1]] = pad_cube_border(level)
     return stack, order, resolution
+
+
+def object_box(
+    points: np.ndarray, world_to_clip: np.ndarray, width: int, height: int, margin: int = 2
+) -> tuple[int, int, int, int]:
+    """Framebuffer rectangle (x, y, w, h) pixels holding the projection of ``points (n, 3)``
+    (world, metres) plus ``margin`` pixels; the whole image if a point is behind the camera."""
+    h = np.c_[points, np.ones(len(points))] @ np.asarray(world_to_clip, dtype=float).T
+    if np.any(h[:, 3] <= 1e-9):
+        return (0, 0, int(width), int(height))
+    ndc = h[:, :2] / h[:, 3:]
+    size = np.array([width, height])
+    lo = np.clip(np.floor((ndc.min(axis=0) + 1) / 2 * size) - margin, 0, size).astype(int)
+    hi = np.clip(np.ceil((ndc.max(axis=0) + 1) / 2 * size) + margin, 0, size).astype(int)
+    return (int(lo[0]), int(lo[1]), int(max(hi[0] - lo[0], 0)), int(max(hi[1] - lo[1], 0)))

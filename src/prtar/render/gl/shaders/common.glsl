@@ -1,4 +1,4 @@
-// Spherical Gaussian helpers shared by the object and floor passes (SPEC §2–§3).
+// Spherical Gaussian helpers shared by the object and floor passes (prtar.sg).
 // G(v; p, λ, μ) = μ exp(λ (v·p − 1)); every exponent is kept ≤ 0, as in prtar.sg.core.
 
 const float PI = 3.14159265358979;
@@ -6,7 +6,7 @@ const float TWO_PI = 6.28318530717959;
 const float COSINE_SHARPNESS = 2.133;   // max(0, cos) ≈ G(·; n, 2.133, 1.170)
 const float COSINE_AMPLITUDE = 1.170;
 
-// Product of two SGs (SPEC §2): u = λ1 p1 + λ2 p2, λm = |u|, μ scale exp(λm − λ1 − λ2).
+// Product of two SGs (prtar.sg.core): u = λ1 p1 + λ2 p2, λm = |u|, μ scale exp(λm − λ1 − λ2).
 void sg_product(vec3 p1, float s1, vec3 p2, float s2,
                 out vec3 axis, out float sharpness, out float scale) {
     vec3 u = s1 * p1 + s2 * p2;

@@ -1,4 +1,4 @@
-// Display pass: composite in linear light, then encode sRGB (prtar.ar's rule, SPEC §6):
+// Display pass: composite in linear light, then encode sRGB (prtar.render.composite):
 //   out = background × floor_ratio × (1 − α) + color   (color is premultiplied by α).
 // The render targets hold image row 0 at texture row 0 (see GLRenderer).
 uniform sampler2D color_alpha;     // resolved object colour (premultiplied, linear) and α

@@ -1,4 +1,4 @@
-// Floor pass: the cast-shadow ratio (SPEC §5): lighting of the floor point with the
+// Floor pass: the cast-shadow ratio (prtar.render.shading): lighting of the floor point with the
 // object's occlusion over lighting without it, by the same SG ⊗ SSDF machinery.
 uniform vec4 light_lobes[MAX_LOBES];
 uniform vec3 light_amplitude[MAX_LOBES];

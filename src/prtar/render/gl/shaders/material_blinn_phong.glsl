@@ -1,4 +1,4 @@
-// prtar.materials.BlinnPhong and BlinnPhongSVBRDF (SPEC §4, eqs. 18–19): one warped SG,
+// prtar.materials.BlinnPhong and BlinnPhongSVBRDF (eqs. 18–19 of the thesis): one warped SG,
 // axis 2(o·n)n − o, sharpness n_exp/(4|n·o|), amplitude ks·M_o with M_o = (n+2)/(8π)
 // ("energy") or (n+2)/(2π) ("thesis"). SVBRDF: n_exp = n_min (n_max/n_min)^lum(uv).
 #define SPECULAR_LOBES 1

@@ -1,4 +1,4 @@
-// Object pass: per-pixel PRT shading (SPEC §5), mirroring prtar.render.shading line by line.
+// Object pass: per-pixel PRT shading, mirroring prtar.render.shading line by line.
 //   colour = a/π · R_d + R_s,   R_d: diffuse.glsl
 //   R_s = Σ_k μ_k F(V^d(q_k), λ_k) Γ_L(q_k, λ_k),  (q_k, λ_k, μ_k) = cos ⊗ ρ*_k
 // with F the visible fraction (the f_h table) and Γ_L = prefiltered mean × ∫G.

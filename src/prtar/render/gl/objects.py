@@ -1,0 +1,190 @@
+"""The object pass: the mesh, its SSDF and material on the GPU, and the draws that shade it.
+
+Uploads: the SSDF PCA basis as RGBA32F cube maps (four components each, K ≤ 48 → ≤ 12 maps)
+plus the mean; per-vertex coefficients as vertex attributes, interpolated per pixel
+(perspective-correct, i.e. barycentric in 3-D, as the reference interpolates); the f_h and
+cosine tables (``prtar.sg.table`` layout); the material's uniforms and textures
+(``materials.py``). Draws: depth only (pre-pass, coverage) and the shading
+(``object.frag``, mirroring ``prtar.render.shading``); with ``diffuse="vertex"`` R_d is
+evaluated once per light at the vertices by transform feedback (``transfer.vert``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from prtar.errors import PrtarError
+from prtar.render.gl import layout, shaders
+from prtar.render.gl import materials as glmat
+from prtar.render.gl.light import MAX_LOBES
+from prtar.render.gl.resources import TextureUnits, set_uniforms
+
+#: most SSDF components a pass takes (12 RGBA cube maps)
+MAX_GROUPS = 12
+
+
+def coefficient_groups(k: int, what: str = "SSDF") -> int:
+    """vec4 groups for ``k`` PCA components; ``PrtarError`` beyond :data:`MAX_GROUPS`."""
+    groups = max(1, -(-k // 4))
+    if groups > MAX_GROUPS:
+        raise PrtarError(f"the GL renderer takes K ≤ {4 * MAX_GROUPS} {what} components, got {k}")
+    return groups
+
+
+def table_uniforms(prefix: str, data: dict) -> dict[str, object]:
+    """A lobe table's ``{prefix}_range`` / ``{prefix}_shape`` uniforms (``common.glsl``)."""
+    return {f"{prefix}_range": data["range"], f"{prefix}_shape": data["shape"]}
+
+
+def ssdf_textures(units: TextureUnits, resources, name: str, mean, basis, resolution) -> None:
+    """Upload an SSDF mean (6R²,) and basis (K, 6R²) as the cube maps of ``glsl_ssdf(name)``."""
+    r = int(resolution)
+    units.add(f"{name}_mean", resources.cube(layout.cube_maps(np.asarray(mean)[None], r)[0]))
+    for i, rgba in enumerate(layout.cube_maps(np.asarray(basis), r)):
+        units.add(f"{name}_basis{i}", resources.cube(rgba))
+
+
+def object_sources(
+    prepared: dict,
+    groups: int,
+    level_count: int,
+    cosine: str = "sg",
+    diffuse: str = "pixel",
+    target: str = "gl330",
+) -> dict:
+    """The object and transfer programs' sources for one material and asset layout.
+
+    prepared : ``materials.prepare(material)``;  groups : vec4s of SSDF coefficients;
+    level_count : prefiltered levels;  cosine : "sg" | "accurate";  diffuse : "pixel" |
+    "vertex";  target : ``shaders.TARGETS``
+    returns : dict(object={vertex, fragment}, transfer={vertex}, defines)
+    """
+    defines = {
+        "MAX_LOBES": MAX_LOBES,
+        "LEVELS": int(level_count),
+        "COSINE_ACCURATE": int(cosine == "accurate"),
+        "DIFFUSE_PER_VERTEX": int(diffuse == "vertex"),
+        **prepared["defines"],
+    }
+    shader = prepared["shader"]
+    transfer = shaders.object_snippets(shader, groups, coefficient="in_c")
+    return {
+        "object": shaders.assemble(
+            "object", target, defines, shaders.object_snippets(shader, groups)
+        ),
+        "transfer": shaders.assemble("transfer", target, defines, transfer),
+        "defines": defines,
+    }
+
+
+class ObjectPass:
+    """asset, material : the layer contracts;  tables : {"fh": ..., "cosine": ...} texture
+    data (``fh.table_texture_data``);  cosine : "sg" | "accurate";  diffuse : "pixel" |
+    "vertex";  level_count : the light's number of prefiltered levels."""
+
+    def __init__(self, resources, asset, material, tables, cosine, diffuse, level_count):
+        from prtar.render.reference import asset_mesh
+
+        self.resources = resources
+        self.diffuse = diffuse
+        coefficients = np.asarray(asset.coefficients, dtype=np.float32)
+        n, k = coefficients.shape
+        groups = coefficient_groups(k)
+        mat = glmat.prepare(material)
+        sources = object_sources(mat, groups, level_count, cosine, diffuse)
+        self.defines = sources["defines"]
+        self.program = resources.program(sources["object"])
+        self.transfer_program = None
+        if diffuse == "vertex":
+            self.transfer_program = resources.program(
+                sources["transfer"], varyings=["out_transfer"]
+            )
+        self.depth_program = resources.program(shaders.assemble("depth"))
+
+        vertices, faces, normals, uvs = asset_mesh(asset)  # world frame, as the reference
+        self.world_vertices = vertices
+        if uvs is None and material.needs_uv:  # as the reference refuses it, not flat
+            raise PrtarError(
+                f"{type(material).__name__} needs texture coordinates and the mesh has "
+                "none (make some with prtar.materials.uv)"
+            )
+        uvs = np.zeros((n, 2)) if uvs is None else uvs
+        packed = np.zeros((n, groups * 4), np.float32)
+        packed[:, :k] = coefficients
+        interleaved = np.hstack([vertices, normals, uvs, packed]).astype(np.float32)
+        vbo = resources.buffer(interleaved)
+        ibo = resources.buffer(np.asarray(faces, dtype=np.int32))
+        attributes = (
+            vbo,
+            "3f 3f 2f " + " ".join(["4f"] * groups),
+            "in_position",
+            "in_normal",
+            "in_uv",
+            *[f"in_c{i}" for i in range(groups)],
+        )
+        self.transfer = resources.buffer(reserve=n * 12)  # R_d per vertex (diffuse="vertex")
+        self.vao = resources.vertex_array(
+            self.program, [attributes, (self.transfer, "3f", "in_transfer")], ibo
+        )
+        self.depth_vao = resources.vertex_array(self.depth_program, [attributes], ibo)
+        if self.transfer_program is not None:
+            self.transfer_vao = resources.vertex_array(self.transfer_program, [attributes])
+        self.vertex_count = n
+
+        self.units = TextureUnits()
+        ssdf_textures(
+            self.units, resources, "ssdf_at", asset.ssdf_mean, asset.ssdf_basis, asset.resolution
+        )
+        self.units.add("fh_table", resources.table(tables["fh"]["values"]))
+        self.units.add("cosine_table", resources.table(tables["cosine"]["values"]))
+        for name, data in mat["textures"].items():
+            self.units.add(name, resources.image(data))
+        self.uniforms = {
+            **table_uniforms("fh", tables["fh"]),
+            **table_uniforms("cosine", tables["cosine"]),
+            **mat["uniforms"],
+        }
+        for prog in self.programs:
+            set_uniforms(prog, self.uniforms)
+
+    @property
+    def programs(self) -> list:
+        return [p for p in (self.program, self.transfer_program) if p is not None]
+
+    def update_light(self, light_uniforms: dict, levels_texture) -> None:
+        """New light: its uniforms into both programs, its levels texture bound by name;
+        ``diffuse="vertex"``: R_d at every vertex again (transform feedback)."""
+        self.units.add("prefiltered_levels", levels_texture)
+        for prog in self.programs:
+            set_uniforms(prog, light_uniforms)
+        if self.transfer_program is not None:
+            self._update_transfer()
+
+    def _update_transfer(self) -> None:
+        import moderngl
+
+        # a headless context has no default framebuffer, and a draw (even one that only
+        # captures vertices) needs a complete one bound
+        if getattr(self, "_scratch_fbo", None) is None:
+            self._scratch_fbo = self.resources.framebuffer(
+                [self.resources.renderbuffer((1, 1), dtype="f1")]
+            )
+        self._scratch_fbo.use()
+        self.units.bind(self.transfer_program)
+        self.transfer_vao.transform(self.transfer, moderngl.POINTS, vertices=self.vertex_count)
+
+    def draw_depth(self, matrix) -> None:
+        """Depth (and α = 1 in a colour target) of the mesh; ``matrix`` world → clip."""
+        import moderngl
+
+        self.depth_program["world_to_clip"].value = matrix
+        self.depth_vao.render(moderngl.TRIANGLES)
+
+    def draw(self, matrix, eye) -> None:
+        """The shaded mesh; ``matrix`` world → clip (16 floats, column-major), ``eye`` (3,)."""
+        import moderngl
+
+        self.program["world_to_clip"].value = matrix
+        self.program["eye"].value = tuple(float(v) for v in eye)
+        self.units.bind(self.program)
+        self.vao.render(moderngl.TRIANGLES)

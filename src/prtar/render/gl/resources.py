@@ -1,0 +1,156 @@
+"""GL objects of one renderer and the texture units of each pass, named, not counted by hand.
+
+- :class:`Resources` makes every texture, buffer, program, vertex array and framebuffer
+  through one place and releases them all (in reverse order) when the renderer is released.
+- :class:`TextureUnits` is one pass's sampler table: ``add(name, texture)`` gives the sampler
+  uniform ``name`` the next free unit; ``bind(program)`` binds each texture the program
+  declares to its unit and points the uniform at it. Every sampler of a pass has its own
+  unit, so no two sampler types ever share one within a draw.
+- :func:`set_uniforms` writes a dict of values (numpy arrays as raw float32 bytes) into the
+  uniforms a program declares, skipping those the compiler dropped.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+GL_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
+
+
+class Resources:
+    """Factory and owner of one renderer's GL objects (moderngl context ``ctx``)."""
+
+    def __init__(self, ctx):
+        self.ctx = ctx
+        self._owned = []
+
+    @property
+    def objects(self) -> tuple:
+        """The GL objects owned now, oldest first."""
+        return tuple(self._owned)
+
+    def keep(self, obj):
+        """Own ``obj`` (released by :meth:`release`); returns it."""
+        self._owned.append(obj)
+        return obj
+
+    def drop(self, obj) -> None:
+        """Release one owned object now (a texture replaced by a larger one)."""
+        self._owned.remove(obj)
+        obj.release()
+
+    def release(self) -> None:
+        for obj in reversed(self._owned):
+            obj.release()
+        self._owned = []
+
+    # ---- programs and buffers ------------------------------------------------------------
+
+    def program(self, sources: dict[str, str], varyings=()):
+        """A program from :func:`prtar.render.gl.shaders.assemble`'s output."""
+        return self.keep(
+            self.ctx.program(
+                vertex_shader=sources["vertex"],
+                fragment_shader=sources.get("fragment"),
+                varyings=list(varyings),
+            )
+        )
+
+    def buffer(self, data: np.ndarray | None = None, reserve: int = 0):
+        if data is None:
+            return self.keep(self.ctx.buffer(reserve=reserve))
+        return self.keep(self.ctx.buffer(np.ascontiguousarray(data).tobytes()))
+
+    def vertex_array(self, program, content, index_buffer=None):
+        # skip_errors: attributes the compiler dropped (e.g. uv for an untextured material)
+        return self.keep(
+            self.ctx.vertex_array(
+                program,
+                content,
+                index_buffer=index_buffer,
+                index_element_size=4,
+                skip_errors=True,
+            )
+        )
+
+    def framebuffer(self, color, depth=None):
+        return self.keep(self.ctx.framebuffer(color, depth))
+
+    def renderbuffer(self, size, components=4, samples=0, dtype="f4"):
+        return self.keep(self.ctx.renderbuffer(size, components, samples=samples, dtype=dtype))
+
+    def depth_renderbuffer(self, size, samples=0):
+        return self.keep(self.ctx.depth_renderbuffer(size, samples=samples))
+
+    # ---- textures (float32, linear filtering unless nearest) -----------------------------
+
+    def _filtered(self, tex, nearest=False, clamp=True):
+        import moderngl
+
+        f = moderngl.NEAREST if nearest else moderngl.LINEAR
+        tex.filter = (f, f)
+        if clamp:
+            tex.repeat_x = tex.repeat_y = False
+        return self.keep(tex)
+
+    def texture(self, size, components, data=None, nearest=False, clamp=True, dtype="f4"):
+        """A 2-D texture of ``size (w, h)``; ``data`` float32 rows in image order."""
+        raw = None if data is None else np.ascontiguousarray(data, np.float32).tobytes()
+        tex = self.ctx.texture(size, components, raw, dtype=dtype)
+        return self._filtered(tex, nearest, clamp)
+
+    def image(self, data: np.ndarray):
+        """(h, w, c) float → a 2-D texture, row 0 = texture row 0 (``t = v``), repeating."""
+        h, w, c = data.shape
+        return self.texture((w, h), c, data, clamp=False)
+
+    def table(self, values: np.ndarray):
+        """A lobe table (n_θ, n_λ) float → R32F, width n_λ, height n_θ (``prtar.sg.table``)."""
+        n_theta, n_lambda = values.shape
+        return self.texture((n_lambda, n_theta), 1, values)
+
+    def cube(self, data: np.ndarray):
+        """(6, R, R, c) float (``prtar.sg.grids`` layout) → a cube map, seamless filtering."""
+        r = data.shape[1]
+        raw = np.ascontiguousarray(data, np.float32).tobytes()
+        tex = self.ctx.texture_cube((r, r), data.shape[-1], raw, dtype="f4")
+        return self._filtered(tex, clamp=False)
+
+    def array(self, data: np.ndarray):
+        """(layers, h, w, c) float → a 2-D array texture."""
+        layers, h, w, c = data.shape
+        raw = np.ascontiguousarray(data, np.float32).tobytes()
+        return self._filtered(self.ctx.texture_array((w, h, layers), c, raw, dtype="f4"))
+
+
+class TextureUnits:
+    """One pass's samplers: uniform name → (texture, unit), units given out in order."""
+
+    def __init__(self):
+        self._units: dict[str, tuple[object, int]] = {}
+
+    def add(self, name: str, texture) -> None:
+        """Give sampler ``name`` a unit (its own, kept if the texture is replaced)."""
+        unit = self._units[name][1] if name in self._units else len(self._units)
+        self._units[name] = (texture, unit)
+
+    def bind(self, program) -> None:
+        """Bind every texture ``program`` declares a sampler for, and set the samplers."""
+        for name, (texture, unit) in self._units.items():
+            if name in program:
+                texture.use(unit)
+                program[name].value = unit
+
+
+def set_uniforms(program, values: dict[str, object]) -> None:
+    """Write ``values`` into ``program``'s uniforms; names it lacks are skipped.
+
+    values : name → a number, a tuple, or a numpy array (written as float32 bytes)
+    """
+    for name, value in values.items():
+        if name not in program:
+            continue
+        if isinstance(value, np.ndarray):
+            program[name].write(np.ascontiguousarray(value, np.float32).tobytes())
+        else:
+            program[name].value = value

@@ -1,0 +1,154 @@
+"""Shader modules and their assembly: one set of GLSL sources for desktop GL 3.30 core and for
+GLSL ES 3.00 (WebGL2, e.g. a three.js ``RawShaderMaterial``).
+
+The sources in ``shaders/`` are written in the common subset of the two languages (explicit
+``float()`` conversions, no sampler arrays, no implicit int → float). A *program* is a vertex
+and (except transform-feedback-only ones) a fragment stage, each a list of module files;
+``//@NAME`` markers in them are filled with *snippets* (generated GLSL: the PCA coefficient
+inputs, the SSDF reconstruction, the material). :func:`assemble` puts a header in front:
+
+- ``"gl330"``: ``#version 330 core``, then the ``defines``;
+- ``"es300"``: ``#version 300 es``, the ``defines``, then ``precision highp`` for float, int
+  and every sampler type the modules use (ES gives ``sampler2DArray`` no default precision,
+  and a fragment shader no default float precision).
+
+Example (what the web viewer generates from)::
+
+    from prtar.render.gl import shaders
+    snippets = shaders.object_snippets("material_ggx.glsl", groups=3)
+    src = shaders.assemble("object", "es300", defines={...}, snippets=snippets)
+    src["vertex"], src["fragment"]
+
+The defines each program needs are listed in :data:`DEFINES`; ``GLRenderer`` fills them
+from the asset, light and material (``prtar.render.gl.objects``, ``prtar.render.gl.floor``).
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from pathlib import Path
+
+from prtar.render.gl import layout
+
+SHADER_DIR = Path(__file__).resolve().parent / "shaders"
+
+#: the languages :func:`assemble` writes
+TARGETS = ("gl330", "es300")
+
+#: program → stage → module files, concatenated in order
+PROGRAMS: dict[str, dict[str, tuple[str, ...]]] = {
+    # object pass: per-pixel PRT shading (needs object_snippets)
+    "object": {
+        "vertex": ("object.vert",),
+        "fragment": ("common.glsl", "object.frag"),
+    },
+    # per-vertex diffuse transfer, captured by transform feedback (object_snippets with
+    # coefficient="in_c"); no fragment stage
+    "transfer": {"vertex": ("common.glsl", "transfer.vert")},
+    # depth pre-pass and multisampled coverage
+    "depth": {"vertex": ("depth.vert",), "fragment": ("depth.frag",)},
+    # floor shadow ratio per pixel (FLOOR_MAP 0) on the floor quad (needs floor_snippets)
+    "floor": {"vertex": ("floor.vert",), "fragment": ("common.glsl", "floor.frag")},
+    # the same ratio evaluated once per light on the ratio map's texels (FLOOR_MAP 1)
+    "floor_map": {
+        "vertex": ("fullscreen_map.vert",),
+        "fragment": ("common.glsl", "floor.frag"),
+    },
+    # per frame in map mode: the floor quad looks the ratio map up
+    "floor_lookup": {"vertex": ("floor.vert",), "fragment": ("floor_lookup.frag",)},
+    # coverage AA resolve: one shading per pixel × multisampled coverage
+    "coverage": {"vertex": ("fullscreen.vert",), "fragment": ("coverage.frag",)},
+    # the sRGB composite into a window
+    "display": {"vertex": ("fullscreen.vert",), "fragment": ("display.frag",)},
+}
+
+#: the defines each program's modules read (``#if`` / array sizes)
+DEFINES: dict[str, tuple[str, ...]] = {
+    "object": (
+        "MAX_LOBES",
+        "LEVELS",
+        "COSINE_ACCURATE",
+        "DIFFUSE_PER_VERTEX",
+        "SPECULAR_LOBES",
+        "GGX_ROWS",  # ggx only
+    ),
+    "transfer": ("MAX_LOBES", "LEVELS", "COSINE_ACCURATE", "DIFFUSE_PER_VERTEX"),
+    "floor": ("MAX_LOBES", "FLOOR_MAP", "FLOOR_FADE"),
+    "floor_map": ("MAX_LOBES", "FLOOR_MAP", "FLOOR_FADE"),
+    "floor_lookup": (),
+    "depth": (),
+    "coverage": (),
+    "display": (),
+}
+
+_PRECISION_TYPES = ("float", "int", "sampler2D", "sampler2DArray", "samplerCube")
+
+
+@cache
+def source(name: str) -> str:
+    """The text of one module in ``shaders/``."""
+    return (SHADER_DIR / name).read_text()
+
+
+def header(target: str, defines: dict[str, object] | None = None) -> str:
+    """The lines before a stage's modules: version, defines, (ES) default precisions."""
+    if target not in TARGETS:
+        raise ValueError(f"target must be one of {TARGETS}, got {target!r}")
+    lines = ["#version 330 core" if target == "gl330" else "#version 300 es"]
+    lines += [f"#define {k} {v}" for k, v in (defines or {}).items()]
+    if target == "es300":
+        lines += [f"precision highp {t};" for t in _PRECISION_TYPES]
+    return "\n".join(lines) + "\n"
+
+
+def assemble(
+    program: str,
+    target: str = "gl330",
+    defines: dict[str, object] | None = None,
+    snippets: dict[str, str] | None = None,
+) -> dict[str, str]:
+    """The complete sources of one program for one language.
+
+    program : a key of :data:`PROGRAMS`;  target : "gl330" or "es300"
+    defines : name → value, written as ``#define name value`` after the version line
+    snippets : ``//@MARKER`` → GLSL text substituted into the modules
+    returns : dict stage ("vertex", "fragment") → source text
+    """
+    if program not in PROGRAMS:
+        raise ValueError(f"program must be one of {sorted(PROGRAMS)}, got {program!r}")
+    top = header(target, defines)
+    out = {}
+    for stage, modules in PROGRAMS[program].items():
+        body = "".join(source(m) for m in modules)
+        for marker, code in (snippets or {}).items():
+            body = body.replace(marker, code)
+        out[stage] = top + body
+    return out
+
+
+def object_snippets(material_shader: str, groups: int, coefficient: str = "v_c") -> dict:
+    """Snippets of the object and transfer programs.
+
+    material_shader : the material's module (``prtar.render.gl.materials.SNIPPETS``)
+    groups : vec4s of SSDF PCA coefficients (K ≤ 4·groups);  coefficient : the SSDF
+        reconstruction's coefficient variables, ``v_c`` (fragment varyings) or ``in_c``
+        (vertex attributes, the transfer program)
+    """
+    snippets = layout.glsl_coefficients(groups)
+    snippets["//@SSDF"] = layout.glsl_ssdf("ssdf_at", groups, coefficient)
+    snippets["//@PREFILTERED"] = source("prefiltered.glsl")
+    snippets["//@MATERIAL"] = source("material_common.glsl") + source(material_shader)
+    snippets["//@DIFFUSE"] = source("diffuse.glsl")
+    return snippets
+
+
+def floor_snippets(groups: int) -> dict:
+    """Snippets of the floor programs: the floor SSDF over ``groups`` vec4s of coefficients
+    fetched from the grid's array texture."""
+    declare = "vec4 " + ", ".join(f"fc{i}" for i in range(groups)) + ";\n"
+    return {
+        "//@FLOOR_SSDF": declare + layout.glsl_ssdf("floor_ssdf_at", groups, "fc"),
+        "//@FLOOR_COEFFICIENTS": " ".join(
+            f"fc{i} = texture(floor_coefficients, vec3(grid, {i}.0));" for i in range(groups)
+        ),
+    }

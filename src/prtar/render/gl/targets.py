@@ -1,0 +1,87 @@
+"""Render targets and the two anti-aliasing schemes, each ending in the same two textures.
+
+Both leave ``color_texture`` (object colour premultiplied by α, linear, RGBA32F) and
+``ratio_texture`` (floor shadow ratio in r) resolved to one value per pixel, read back by
+``object_fbo`` / ``floor_fbo``; rows in image order (``layout`` module docstring).
+
+- :class:`MsaaTargets`: everything multisampled (``samples`` ≤ 1: plain targets), resolved by
+  a blit. On a GPU the hardware shades once per pixel per triangle; llvmpipe shades every
+  sample (~4× the work).
+- :class:`CoverageTargets`: the object shaded once per pixel centre into a plain target, its
+  coverage (depth + α = 1, a trivial shader) multisampled, the floor one sample per pixel
+  centre depth-tested against the shading; ``coverage.frag`` combines shading × coverage as
+  a one-shading-per-pixel MSAA resolve would, inside the object's projected box.
+
+Each has ``coverage`` (the multisampled coverage target, or None), ``shade`` (where the
+object is shaded), ``floor`` (where the floor ratio is drawn) and ``resolve(box)``.
+"""
+
+from __future__ import annotations
+
+from prtar.render.gl import shaders
+from prtar.render.gl.resources import TextureUnits
+
+
+class MsaaTargets:
+    def __init__(self, resources, size: tuple[int, int], samples: int):
+        self.ctx = resources.ctx
+        depth = resources.depth_renderbuffer(size, samples=samples)
+        self.coverage = None
+        self.shade = resources.framebuffer(
+            [resources.renderbuffer(size, 4, samples=samples)], depth
+        )
+        # the floor pass is depth-tested against the object: samples on the object keep 1
+        self.floor = resources.framebuffer(
+            [resources.renderbuffer(size, 4, samples=samples)], depth
+        )
+        self.floor.depth_mask = False  # neither its clear nor its quad touch the depth
+        self.color_texture = resources.texture(size, 4, clamp=False)
+        self.ratio_texture = resources.texture(size, 4, clamp=False)
+        self.object_fbo = resources.framebuffer([self.color_texture])
+        self.floor_fbo = resources.framebuffer([self.ratio_texture])
+
+    def resolve(self, box=None) -> None:
+        """Multisampled → one value per pixel (``box`` unused: the blit is the whole image)."""
+        self.ctx.copy_framebuffer(self.floor_fbo, self.floor)
+        self.ctx.copy_framebuffer(self.object_fbo, self.shade)
+
+
+class CoverageTargets:
+    def __init__(self, resources, size: tuple[int, int], samples: int):
+        self.ctx = resources.ctx
+        self.shade_texture = resources.texture(size, 4, nearest=True, clamp=False)
+        shade_depth = resources.depth_renderbuffer(size)
+        self.shade = resources.framebuffer([self.shade_texture], shade_depth)
+        self.coverage = resources.framebuffer(
+            [resources.renderbuffer(size, 4, samples=samples, dtype="f1")],
+            resources.depth_renderbuffer(size, samples=samples),
+        )
+        self.cover_texture = resources.texture(size, 4, nearest=True, clamp=False, dtype="f1")
+        self.cover_fbo = resources.framebuffer([self.cover_texture])
+        self.color_texture = resources.texture(size, 4, clamp=False)
+        self.ratio_texture = resources.texture(size, 4, clamp=False)
+        self.object_fbo = resources.framebuffer([self.color_texture])
+        self.floor_fbo = resources.framebuffer([self.ratio_texture])
+        # one floor sample per pixel centre, as the shading, tested against its depth
+        self.floor = resources.framebuffer([self.ratio_texture], shade_depth)
+        self.floor.depth_mask = False
+        self.program = resources.program(shaders.assemble("coverage"))
+        self.vao = resources.vertex_array(self.program, [])
+        self.units = TextureUnits()
+        self.units.add("shade", self.shade_texture)
+        self.units.add("cover", self.cover_texture)
+
+    def resolve(self, box: tuple[int, int, int, int]) -> None:
+        """Shading × coverage into ``color_texture``, only inside ``box`` (x, y, w, h) pixels."""
+        import moderngl
+
+        self.ctx.copy_framebuffer(self.cover_fbo, self.coverage)
+        self.object_fbo.use()
+        self.object_fbo.clear(0.0, 0.0, 0.0, 0.0)
+        self.ctx.disable(moderngl.DEPTH_TEST)
+        self.units.bind(self.program)
+        self.object_fbo.scissor = box
+        self.object_fbo.use()  # (moderngl applies a framebuffer's scissor on use)
+        self.vao.render(moderngl.TRIANGLES, vertices=3)
+        self.object_fbo.scissor = None
+        self.object_fbo.use()

@@ -1,0 +1,119 @@
+"""``prtar.render.gl.shaders``: one set of GLSL sources, assembled for desktop GL 3.30 core and
+for GLSL ES 3.00 (WebGL2). The ES output is checked by a real compiler, Khronos' reference
+front end ``glslangValidator`` (Debian ``glslang-tools``, installed by ``make``)."""
+
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from prtar.render.gl import shaders
+
+GLSLANG = shutil.which("glslangValidator")
+#: prefiltered levels, as every Light has (prtar.lighting.prefilter)
+LEVELS = 7
+
+
+def _every_program(target: str) -> dict[str, dict[str, str]]:
+    """Every program the GL renderer compiles, for every material model and option."""
+    from prtar.materials.samples import one_of_each
+    from prtar.render.gl import materials as glmat
+    from prtar.render.gl.floor import floor_sources
+    from prtar.render.gl.objects import object_sources
+
+    programs = {}
+    for model, material in one_of_each(8).items():
+        prepared = glmat.prepare(material)
+        for cosine in ("sg", "accurate"):
+            # K = 48 SSDF components, the most a pass takes
+            sources = object_sources(prepared, 12, LEVELS, cosine, "vertex", target)
+            programs[f"object-{model}-{cosine}"] = sources["object"]
+            programs[f"transfer-{model}-{cosine}"] = sources["transfer"]
+    for floor_map in (0, 4):
+        sources = floor_sources(3, floor_map, target)
+        programs[f"floor-ratio-{floor_map}"] = sources["ratio"]
+        programs[f"floor-lookup-{floor_map}"] = sources["lookup"]
+    for name in ("depth", "coverage", "display"):
+        programs[name] = shaders.assemble(name, target)
+    return programs
+
+
+def _body(text: str) -> str:
+    lines = text.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("//"))
+    return "\n".join(lines[start:])
+
+
+def test_both_targets_share_the_sources():
+    defines = {"FLOOR_MAP": 1, "FLOOR_FADE": "0.25", "MAX_LOBES": 16}
+    snippets = shaders.floor_snippets(2)
+    desktop = shaders.assemble("floor_map", "gl330", defines, snippets)
+    es = shaders.assemble("floor_map", "es300", defines, snippets)
+    assert set(desktop) == set(es) == {"vertex", "fragment"}
+    for stage in desktop:
+        assert desktop[stage].startswith("#version 330 core\n#define FLOOR_MAP 1\n")
+        assert es[stage].startswith("#version 300 es\n#define FLOOR_MAP 1\n")
+        assert "precision highp sampler2DArray;" in es[stage]
+        assert "precision" not in desktop[stage]
+        # the same modules after the header, snippets filled in
+        assert _body(desktop[stage]) == _body(es[stage])
+        assert "//@" not in desktop[stage]
+    assert "floor_ssdf_at_basis1" in desktop["fragment"]
+    assert set(shaders.assemble("transfer")) == {"vertex"}  # transform feedback only
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="target must be"):
+        shaders.assemble("object", "gles2")
+    with pytest.raises(ValueError, match="program must be"):
+        shaders.assemble("teapot")
+
+
+@pytest.mark.parametrize("target", shaders.TARGETS)
+def test_every_program_compiles(tmp_path, target):
+    if GLSLANG is None:
+        pytest.skip("glslangValidator not found (Debian glslang-tools; `make` installs it)")
+    paths = []
+    for name, stages in _every_program(target).items():
+        for stage, text in stages.items():
+            paths.append(tmp_path / f"{name}.{'vert' if stage == 'vertex' else 'frag'}")
+            paths[-1].write_text(text)
+    assert len(paths) > 30
+    # one run for all files: it names each file and exits non-zero if any fails
+    out = subprocess.run([GLSLANG, *map(str, paths)], capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout[-4000:]
+
+
+def test_glslang_rejects_what_es_forbids(tmp_path):
+    """The check above can fail: the validator refuses ES code without a float precision
+    and an implicit int → float, both legal in desktop GLSL 3.30."""
+    if GLSLANG is None:
+        pytest.skip("glslangValidator not found (Debian glslang-tools; `make` installs it)")
+    body = "out vec4 c;\nvoid main() { float x = 1; c = vec4(x); }\n"
+    for version, ok in (("330 core", True), ("300 es", False)):
+        path = tmp_path / f"t{version[:3]}.frag"
+        path.write_text(f"#version {version}\n{body}")
+        out = subprocess.run([GLSLANG, str(path)], capture_output=True, text=True)
+        assert (out.returncode == 0) == ok, out.stdout
+
+
+@pytest.mark.gl
+def test_context_manager_releases_every_gl_object():
+    """``with GLRenderer(...) as r`` releases every GL object the renderer made."""
+    from prtar.render.camera import Camera
+    from prtar.render.gl import GLRenderer
+    from tests.render.test_gl import _context_or_skip, _light, _materials, _scene
+
+    ctx = _context_or_skip()
+    scene, light = _scene(), _light()
+    lo, hi = scene.vertices.min(axis=0), scene.vertices.max(axis=0)
+    camera = Camera.orbit(35, 30, 0.7, target=(lo + hi) / 2, width=48, height=36)
+    with GLRenderer(scene, light, _materials()["ggx"], 48, 36, ctx=ctx) as renderer:
+        out = renderer.render(camera)
+        owned = renderer.resources.objects
+    assert out["alpha"].max() == 1.0 and np.isfinite(out["color"]).all()
+    assert len(owned) > 20
+    assert all(type(obj.mglo).__name__ == "InvalidObject" for obj in owned)
+    assert renderer.resources.objects == ()
+    ctx.release()

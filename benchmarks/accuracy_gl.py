@@ -23,8 +23,7 @@ import _common
 HERE = Path(__file__).resolve().parent
 
 SETTINGS = {
-    "per pixel (floor_map=0)": {"samples": 0, "floor_map": 0},
-    "default floor map (4×)": {"samples": 0},
+    "per pixel": {"samples": 0},
     "diffuse per vertex": {"samples": 0, "diffuse": "vertex"},
 }
 

@@ -175,7 +175,7 @@ def main(argv=None) -> int:
         "asset": {
             "resolution": asset.resolution,
             "components": int(asset.ssdf_basis.shape[0]),
-            "floor_components": int(asset.floor_ssdf_basis.shape[0]),
+            "floor_runs": int(len(asset.floor_runs)),
         },
         "machine": _common.machine(),
         "rows": rows,

@@ -10,7 +10,7 @@ object (it covers ~10–15 % of the image, the floor shadow region most of the r
 Settings per size (640×480, 1280×720):
 - ``default``: ``GLRenderer(...)`` with no options — 4 samples of anti-aliasing (``antialias=
   "auto"``: coverage AA on a software rasteriser, MSAA on a GPU), diffuse per pixel (exactly
-  the reference's definition), floor ratio map 4× the receiver grid, depth pre-pass;
+  the reference's definition), the exact floor ratio grid per light, depth pre-pass;
 - ``no-aa``: the same with ``samples=0``;
 - ``fast``: ``diffuse="vertex"`` (R_d evaluated at the vertices once per light, interpolated);
 - ``fast-no-aa``: both.
@@ -125,7 +125,7 @@ def main(argv=None) -> int:
             "case": case,
             "vertices": int(len(asset.vertices)),
             "components": int(asset.coefficients.shape[1]),
-            "floor_components": int(asset.floor_coefficients.shape[1]),
+            "floor_runs": int(len(asset.floor_runs)),
             "floor_grid": list(asset.floor_shape),
             "precompute_seconds": round(seconds, 1),
             "runs": [],
@@ -144,7 +144,6 @@ def main(argv=None) -> int:
                     "samples": r.samples,
                     "antialias": r.antialias,
                     "diffuse": r.diffuse,
-                    "floor_map": r.floor_map,
                     "render": _time(lambda i, r=r: r.render(camera(i)), ctx, frames),
                     "draw": _time(lambda i, r=r: r.draw(camera(i)), ctx, frames),
                     "update_light": _time(lambda i, r=r: r.update_light(light), ctx, 5, 1),

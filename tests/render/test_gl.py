@@ -30,13 +30,11 @@ REL_MAX_TOL = 0.03
 #: Covered pixels (alpha = 1 in both) whose coverage disagrees: rasteriser tie-breaking on
 #: edges vs Embree's watertight ray test; share of all covered pixels.
 ALPHA_MISMATCH_TOL = 0.01
-#: Floor ratio evaluated per pixel (floor_map=0): max abs difference (measured ~1e-5).
-FLOOR_EXACT_TOL = 1e-3
-#: Floor ratio from the per-light ratio map (floor_map=8): bilinear of the ratio instead of
-#: the ratio of bilinear coefficients; mean / max abs difference over floor pixels, the max
-#: on the sun's sharp shadow edge (measured 1e-4 / 0.037; at floor_map=4: 3e-4 / 0.11).
-FLOOR_MAP_MEAN_TOL = 1e-3
-FLOOR_MAP_MAX_TOL = 0.06
+#: Floor ratio: the same receiver grid interpolated by the texture unit (8-bit sub-texel
+#: weights) instead of float64: max abs difference over floor pixels.
+FLOOR_EXACT_TOL = 1e-2
+#: ... and its mean (what the 8-bit weights leave on the sharp shadow edges).
+FLOOR_MEAN_TOL = 1e-3
 #: diffuse="vertex" (R_d interpolated from vertices): mean abs error / mean colour
 #: (measured ≤ 3.1e-3).
 VERTEX_REL_MEAN_TOL = 0.01
@@ -160,14 +158,16 @@ def test_matches_reference_per_pixel(ctx, scene, light, camera, model):
     material = _materials()[model]
     # reference: prtar.render.reference (numpy, Embree primary rays, one sample per pixel)
     ref = reference.render(scene, light, material, camera, samples=1)
-    gl = _render_gl(ctx, scene, light, material, camera, floor_map=0)
+    gl = _render_gl(ctx, scene, light, material, camera)
     both, rel_mean, rel_max = _colour_errors(ref, gl)
     assert rel_mean < REL_MEAN_TOL, (model, rel_mean)
     assert rel_max < REL_MAX_TOL, (model, rel_max)
     covered = (ref["alpha"] == 1) | (gl["alpha"] == 1)
     assert (ref["alpha"] != gl["alpha"])[covered].mean() < ALPHA_MISMATCH_TOL
     floor = (ref["alpha"] == 0) & (gl["alpha"] == 0)
-    assert np.abs(ref["floor_ratio"] - gl["floor_ratio"])[floor].max() < FLOOR_EXACT_TOL
+    assert gl["floor_ratio"].shape == ref["floor_ratio"].shape == (*floor.shape, 3)
+    diff = np.abs(ref["floor_ratio"] - gl["floor_ratio"])[floor]
+    assert diff.max() < FLOOR_EXACT_TOL and diff.mean() < FLOOR_MEAN_TOL
     assert ref["floor_ratio"][floor].min() < 0.8, "the scene must cast a floor shadow"
 
 
@@ -183,15 +183,12 @@ def test_matches_reference_both_cosine_modes(ctx, scene, light, camera, cosine):
 
 @pytest.mark.gl
 def test_fast_paths_stay_close(ctx, scene, light, camera):
-    """floor_map (ratio map per light) and diffuse="vertex" against the per-pixel reference."""
+    """diffuse="vertex" against the per-pixel reference."""
     material = _materials()["blinn-phong"]
     ref = reference.render(scene, light, material, camera, samples=1)
-    gl = _render_gl(ctx, scene, light, material, camera, floor_map=8, diffuse="vertex")
+    gl = _render_gl(ctx, scene, light, material, camera, diffuse="vertex")
     _, rel_mean, _ = _colour_errors(ref, gl)
     assert rel_mean < VERTEX_REL_MEAN_TOL
-    floor = (ref["alpha"] == 0) & (gl["alpha"] == 0)
-    diff = np.abs(ref["floor_ratio"] - gl["floor_ratio"])[floor]
-    assert diff.mean() < FLOOR_MAP_MEAN_TOL and diff.max() < FLOOR_MAP_MAX_TOL
 
 
 @pytest.mark.gl
@@ -210,7 +207,7 @@ def test_antialiasing(ctx, scene, light, camera, antialias):
     # total premultiplied colour matches the supersampled reference's
     assert abs(gl["color"].sum() / ref["color"].sum() - 1) < COVERAGE_REL_TOL
     floor_edge = np.abs(gl["floor_ratio"] - ref["floor_ratio"])
-    assert floor_edge.mean() < FLOOR_MAP_MEAN_TOL * 5
+    assert floor_edge.mean() < FLOOR_MEAN_TOL * 5
     inside = (gl["alpha"] == 1) & (ref["alpha"] == 1)
     diff = np.abs(gl["color"] - ref["color"])[inside].mean() / ref["color"][inside].mean()
     # inside, the reference averages 4 sub-pixel shadings, MSAA shades once per pixel

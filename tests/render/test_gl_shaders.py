@@ -30,10 +30,7 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
             sources = object_sources(prepared, 12, LEVELS, cosine, "vertex", target)
             programs[f"object-{model}-{cosine}"] = sources["object"]
             programs[f"transfer-{model}-{cosine}"] = sources["transfer"]
-    for floor_map in (0, 4):
-        sources = floor_sources(3, floor_map, target)
-        programs[f"floor-ratio-{floor_map}"] = sources["ratio"]
-        programs[f"floor-lookup-{floor_map}"] = sources["lookup"]
+    programs["floor"] = floor_sources(target)
     for name in ("depth", "coverage", "display"):
         programs[name] = shaders.assemble(name, target)
     return programs
@@ -46,20 +43,19 @@ def _body(text: str) -> str:
 
 
 def test_both_targets_share_the_sources():
-    defines = {"FLOOR_MAP": 1, "FLOOR_FADE": "0.25", "MAX_LOBES": 16}
-    snippets = shaders.floor_snippets(2)
-    desktop = shaders.assemble("floor_map", "gl330", defines, snippets)
-    es = shaders.assemble("floor_map", "es300", defines, snippets)
+    defines = {"FLOOR_FADE": "0.25"}
+    desktop = shaders.assemble("floor", "gl330", defines)
+    es = shaders.assemble("floor", "es300", defines)
     assert set(desktop) == set(es) == {"vertex", "fragment"}
     for stage in desktop:
-        assert desktop[stage].startswith("#version 330 core\n#define FLOOR_MAP 1\n")
-        assert es[stage].startswith("#version 300 es\n#define FLOOR_MAP 1\n")
+        assert desktop[stage].startswith("#version 330 core\n#define FLOOR_FADE 0.25\n")
+        assert es[stage].startswith("#version 300 es\n#define FLOOR_FADE 0.25\n")
         assert "precision highp sampler2DArray;" in es[stage]
         assert "precision" not in desktop[stage]
         # the same modules after the header, snippets filled in
         assert _body(desktop[stage]) == _body(es[stage])
         assert "//@" not in desktop[stage]
-    assert "floor_ssdf_at_basis1" in desktop["fragment"]
+    assert "floor_ratio_grid" in desktop["fragment"]
     assert set(shaders.assemble("transfer")) == {"vertex"}  # transform feedback only
 
 

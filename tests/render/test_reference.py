@@ -72,13 +72,23 @@ def test_white_furnace_accurate_cosine(plate):
     )
 
 
-def test_sphere_shadow_on_the_floor_matches_geometry(sphere):
+@pytest.fixture(scope="module")
+def sphere_fine():
+    """The sphere at the default direction grid (R = 32): the floor's exact occlusion is as
+    sharp as the grid, and R = 16's 5.6° texels blur a sun's shadow edge by ~1 cm at 0.2 m."""
+    return scenes.sphere_on_floor(radius=0.1, resolution=32, components=16)
+
+
+def test_sphere_shadow_on_the_floor_matches_geometry(sphere_fine):
     r, elevation = 0.1, 45.0
     light = scenes.sun_light(azimuth_deg=0.0, elevation_deg=elevation, sharpness=2000.0)
-    scene = reference.Scene.from_asset(sphere)
+    scene = reference.Scene.from_asset(sphere_fine)
     xs = np.linspace(-0.35, 0.35, 281)
     line = np.stack([xs, np.zeros_like(xs), np.zeros_like(xs)], axis=1)
-    ratio = reference.floor_ratio_at(scene, line, light.lobes)
+    ratio = reference.floor_ratio_at(scene, line, light)
+    assert ratio.shape == (len(line), 3)
+    np.testing.assert_allclose(ratio, ratio[:, :1].repeat(3, 1), atol=1e-6)  # white light
+    ratio = ratio[:, 0]
     # reference: geometry — the sphere (centre (0, 0, r)) projected along the light direction
     # onto z = 0 is an ellipse centred at x = −r cot(e), semi-axes r / sin(e) along x, r along y
     e = np.radians(elevation)
@@ -93,7 +103,7 @@ def test_sphere_shadow_on_the_floor_matches_geometry(sphere):
     # across: the shadow's half-width at its centre is r
     ys = np.linspace(-0.2, 0.2, 161)
     across = np.stack([np.full_like(ys, centre), ys, np.zeros_like(ys)], axis=1)
-    dark = reference.floor_ratio_at(scene, across, light.lobes) < 0.5
+    dark = reference.floor_ratio_at(scene, across, light)[:, 0] < 0.5
     edges = ys[np.flatnonzero(np.diff(dark.astype(int)))]
     np.testing.assert_allclose(edges, [-r, r], atol=SHADOW_EDGE_TOL)
 
@@ -105,8 +115,8 @@ def test_rendered_floor_ratio_and_coverage(sphere):
     out = reference.render(sphere, light, _lambert(0.5), cam, samples=3)
     # the shadow centre (−r cot 45°, 0, 0) projects into the dark floor; a far corner is lit
     u, v = np.round(cam.project(np.array([[-r, 0.0, 0.0], [0.3, 0.3, 0.0]]))).astype(int).T
-    assert out["alpha"][v[0], u[0]] == 0 and out["floor_ratio"][v[0], u[0]] < 0.1
-    assert out["floor_ratio"][v[1], u[1]] > 0.99
+    assert out["alpha"][v[0], u[0]] == 0 and out["floor_ratio"][v[0], u[0]].max() < 0.1
+    assert out["floor_ratio"][v[1], u[1]].min() > 0.99
     # reference: the silhouette of a sphere at distance D seen head-on is a circle of angular
     # radius asin(r/D): f · tan(asin(r/D)) pixels
     radius_px = cam.K[0, 0] * np.tan(np.arcsin(r / 1.0))
@@ -188,7 +198,8 @@ def test_placing_the_asset_equals_moving_camera_and_light(sphere):
     local = reference.render(sphere, local_light, material, local_cam, terms=True)
     for key in ("color", "alpha", "floor_ratio"):
         np.testing.assert_allclose(world[key], local[key], atol=2e-3, err_msg=key)
-    assert world["floor_ratio"].min() < 0.2  # the shadow is in the picture
+    # the shadow is in the picture (under the lamp the broad sky still lights ~20 %)
+    assert world["floor_ratio"].min() < 0.3
 
 
 def test_normal_map_tilts_the_shading_normal(plate):

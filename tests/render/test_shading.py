@@ -13,8 +13,6 @@ TEXEL_TOL = 1e-5
 #: diffuse transfer of an unoccluded point against the exact irradiance (relative): the SSDF
 #: grid (R = 16) and the f_h / cosine tables
 UNOCCLUDED_REL_TOL = 0.01
-#: floor ratio of an open floor: the R = 16 grid SSDF against the analytic horizon asin(p_z)
-FLOOR_OPEN_TOL = 2e-3
 
 
 def _random_pca(rng, r, k):
@@ -77,11 +75,11 @@ def test_floor_grid_interpolation(rng):
     y, x = np.meshgrid(np.linspace(-0.1, 0.3, 3), c, indexing="ij")
     points = np.stack([x.ravel(), y.ravel(), np.zeros(x.size)], axis=-1)
     coeffs = rng.normal(size=(15, 4))
-    inside, got = shading.floor_grid_coefficients(points, points, (3, 5), coeffs)
+    inside, got = shading.floor_grid_interpolate(points, points, (3, 5), coeffs)
     assert inside.all()
     np.testing.assert_allclose(got, coeffs, atol=TEXEL_TOL)
     mid = np.array([[-0.1, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, -0.2, 0.0]])
-    inside, got = shading.floor_grid_coefficients(mid, points, (3, 5), coeffs)
+    inside, got = shading.floor_grid_interpolate(mid, points, (3, 5), coeffs)
     assert inside.tolist() == [True, False, False]
     # reference: (−0.1, 0) is midway between grid points (row 0.5, col 1) and (row 0.5, col 2)
     g = coeffs.reshape(3, 5, 4)
@@ -141,14 +139,25 @@ def test_fully_closed_point_is_black():
     for mode in shading.COSINE_MODES:
         got = shading.diffuse_transfer(n, tex, np.zeros((2, 0)), lobes, mode)
         np.testing.assert_allclose(got, 0.0, atol=1e-9)
-    assert np.allclose(shading.floor_ratio(tex, np.zeros((2, 0)), lobes), 0.0, atol=1e-9)
 
 
-def test_floor_ratio_is_one_without_an_occluder():
-    tex = _open_plate_ssdf()
-    lobes = SGArray([[0.0, 0.6, 0.8], [0.0, 0.0, 1.0]], [200.0, 1.0], [[3.0] * 3, [0.5] * 3])
-    ratio = shading.floor_ratio(tex, np.zeros((4, 0)), lobes)
-    np.testing.assert_allclose(ratio, 1.0, atol=FLOOR_OPEN_TOL)
+def test_floor_ratio_grid_of_an_sg_light_without_a_map():
+    # reference: with nothing blocked the ratio is 1, with the whole upper hemisphere blocked
+    # 0, for a Light that has only its SG lobes (no environment map)
+    from types import SimpleNamespace
+
+    r = 8
+    lobes = SGArray([[0.0, 0.6, 0.8], [0.0, 0.0, 1.0]], [200.0, 1.0], [[3.0, 1, 1], [0.5] * 3])
+    light = SimpleNamespace(lobes=lobes, environment=None)
+    d = 6 * r * r
+    open_asset = SimpleNamespace(
+        resolution=r, floor_run_indptr=np.array([0, 0]), floor_runs=np.zeros((0, 2), int)
+    )
+    np.testing.assert_allclose(shading.floor_ratio_grid(open_asset, light), 1.0)
+    closed = SimpleNamespace(
+        resolution=r, floor_run_indptr=np.array([0, 1]), floor_runs=np.array([[0, d]])
+    )
+    np.testing.assert_allclose(shading.floor_ratio_grid(closed, light), 0.0, atol=1e-6)
 
 
 def test_specular_unoccluded_is_the_lobe_against_the_light():

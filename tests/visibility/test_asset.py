@@ -34,7 +34,8 @@ def test_round_trip(small_asset, tmp_path):
         "ssdf_basis",
         "coefficients",
         "floor_points",
-        "floor_coefficients",
+        "floor_run_indptr",
+        "floor_runs",
         "local_to_world",
     ):
         np.testing.assert_array_equal(getattr(back, name), getattr(small_asset, name))
@@ -44,7 +45,7 @@ def test_round_trip(small_asset, tmp_path):
         back.textures["baseColorTexture"], small_asset.textures["baseColorTexture"]
     )
     np.testing.assert_allclose(back.ssdf([0, 3]), small_asset.ssdf([0, 3]))
-    np.testing.assert_allclose(back.floor_ssdf([1]), small_asset.floor_ssdf([1]))
+    np.testing.assert_array_equal(back.floor_visibility([1]), small_asset.floor_visibility([1]))
     assert back.info["rays"] == small_asset.info["rays"]
 
 

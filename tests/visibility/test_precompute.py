@@ -34,14 +34,22 @@ def test_floor_receiver_shadow_under_the_sphere(sphere):
     asset = precompute(sphere, resolution=R, floor_resolution=9, progress=False)
     assert asset.floor_shape == (9, 9) and asset.floor_points.shape == (81, 3)
     assert np.all(asset.floor_points[:, 2] == 0)
-    f = asset.floor_ssdf()
+    f = asset.floor_visibility()
     dirs = asset.directions
     up = dirs[:, 2] > 0.99  # straight up
     centre = np.argmin(np.linalg.norm(asset.floor_points[:, :2], axis=1))
     corner = 0
-    assert np.all(f[centre, up] < 0)  # under the sphere: the zenith is blocked
-    assert np.all(f[corner, up] > 0)  # the far corner sees the zenith
-    assert np.all(f[:, dirs[:, 2] < -0.2] < 0)  # below the floor: closed
+    assert not f[centre, up].any()  # under the sphere: the zenith is blocked
+    assert f[corner, up].all()  # the far corner sees the zenith
+    assert not f[:, dirs[:, 2] < 0].any()  # below the floor: closed
+    # reference: a fresh Embree ray cast of the receivers (the storage is lossless)
+    from prtar.visibility.raycast import Occluder
+
+    occluder = Occluder(sphere.vertices, sphere.faces)
+    up_normals = np.broadcast_to([0.0, 0.0, 1.0], asset.floor_points.shape)
+    np.testing.assert_array_equal(
+        f, occluder.visible(asset.floor_points.astype(float), dirs, up_normals)
+    )
 
 
 def test_chunking_does_not_change_the_result(sphere):
@@ -54,7 +62,7 @@ def test_chunking_does_not_change_the_result(sphere):
 def test_error_target_and_no_floor(sphere):
     asset = precompute(sphere, resolution=R, error_target=0.1, floor=False, progress=False)
     assert asset.components <= 48 and asset.info["rms_error_rad"] <= 0.1 * 1.01
-    assert len(asset.floor_points) == 0 and asset.floor_ssdf_basis.shape == (0, 6 * R * R)
+    assert len(asset.floor_points) == 0 and len(asset.floor_runs) == 0
     # without the floor a top-hemisphere vertex sees below the horizon too
     dirs = asset.directions
     side = np.argmax(sphere.normals[:, 0])

@@ -71,8 +71,7 @@ def run(args) -> int:
             "floor",
             f"{gy}×{gx} points over x [{fp[:, 0].min():.3g}, "
             f"{fp[:, 0].max():.3g}], y [{fp[:, 1].min():.3g}, {fp[:, 1].max():.3g}] m; "
-            f"Kf = {asset.floor_ssdf_basis.shape[0]}, RMS "
-            f"{info.get('floor_rms_error_rad', 0):.4f} rad",
+            f"exact occlusion, {len(asset.floor_runs):,} runs of blocked directions",
         )
     else:
         table.add_row("floor", "none (precomputed with --no-floor)")
@@ -103,7 +102,27 @@ def run(args) -> int:
         if not 0 <= i < count:
             raise PrtarError(f"--floor-point must be in [0, {max(count - 1, 0)}], got {i}")
         point, normal = asset.floor_points[i : i + 1], np.array([[0.0, 0.0, 1.0]])
-        approx = asset.floor_ssdf([i])[0]
+        stored = asset.floor_visibility([i])[0]
+        vis = occluder.visible(point, dirs, normal)
+        differ = np.count_nonzero(stored != vis[0])
+        console.print(
+            f"{what} {i} at {np.round(point[0].astype(float), 4).tolist()} m: "
+            f"open {100 * vis.mean():.1f} % of directions, the object blocks "
+            f"{np.count_nonzero(~stored & (dirs[:, 2] > 0))} of the upper hemisphere's; "
+            f"stored occlusion differs from a fresh ray cast in {differ} directions"
+        )
+        if args.png:
+            plot_vertex(
+                args.png,
+                asset.resolution,
+                [
+                    ("visibility (ray cast; white = open)", vis[0].astype(float), "vis"),
+                    ("stored occlusion (white = open)", stored.astype(float), "vis"),
+                ],
+                f"{what} {i} of {args.asset}",
+            )
+            console.print(f"wrote {args.png}")
+        return 0
     vis = occluder.visible(point, dirs, normal)
     exact = ssdf(vis, asset.resolution)[0]
     flips = np.count_nonzero((approx > 0) != vis[0])

@@ -126,9 +126,8 @@ def run(args) -> int:
         gy, gx = asset.floor_shape
         table.add_row(
             "floor",
-            f"{gy}×{gx} points, Kf = {asset.floor_ssdf_basis.shape[0]}, "
-            f"RMS {info['floor_rms_error_rad']:.4f} rad, "
-            f"flips {100 * info['floor_sign_flips']:.2f} %",
+            f"{gy}×{gx} points, exact occlusion ({len(asset.floor_runs):,} runs of blocked "
+            "directions)",
         )
     table.add_row(
         "time (s)",

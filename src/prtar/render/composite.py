@@ -2,7 +2,7 @@
 
 The renderers return ``color`` *premultiplied* by coverage (the object's linear radiance over
 a black background, as an MSAA resolve gives it), ``alpha`` the coverage and ``floor_ratio``
-the floor's shadow ratio (1 = unshadowed, 1 also wherever no floor is seen). The real
+the floor's shadow ratio, RGB or grey (1 = unshadowed, 1 also wherever no floor is seen). The real
 background is darkened by the ratio (multiplicative blending) and the object goes over it:
 
     out = color + (1 − alpha) · floor_ratio · background
@@ -22,7 +22,7 @@ def composite(
     """Object over a shadowed background, all linear.
 
     background_linear : (h, w, 3) float;  color : (h, w, 3) float, premultiplied
-    alpha : (h, w) float in [0, 1];  floor_ratio : (h, w) float ≥ 0
+    alpha : (h, w) float in [0, 1];  floor_ratio : (h, w, 3) or (h, w) float ≥ 0
     returns : (h, w, 3) float32
     """
     bg = np.asarray(background_linear, dtype=np.float32)
@@ -34,8 +34,11 @@ def composite(
         raise ValueError(f"color must be (h, w, 3), got {color.shape}")
     if bg.shape != (h, w, 3):
         raise ValueError(f"background must be {(h, w, 3)} like color, got {bg.shape}")
-    if alpha.shape != (h, w) or ratio.shape != (h, w):
+    if alpha.shape != (h, w) or ratio.shape not in {(h, w), (h, w, 3)}:
         raise ValueError(
-            f"alpha and floor_ratio must be {(h, w)}, got {alpha.shape} and {ratio.shape}"
+            f"alpha must be {(h, w)} and floor_ratio {(h, w)} or {(h, w, 3)}, got "
+            f"{alpha.shape} and {ratio.shape}"
         )
-    return color + ((1.0 - alpha) * ratio)[..., None] * bg
+    if ratio.ndim == 2:
+        ratio = ratio[..., None]
+    return color + (1.0 - alpha)[..., None] * ratio * bg

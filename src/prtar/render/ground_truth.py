@@ -12,11 +12,11 @@ environment averaged over each quadrature pixel, weighted by solid angle, so ∫
 
 with V from ``prtar.visibility.raycast.Occluder`` (tangent plane closed, the floor z = 0 closing
 the lower hemisphere, Embree occlusion rays against the mesh) and ρ = ``material.brdf``. A
-floor point's shadow ratio is
+floor point's shadow ratio is, per colour channel,
 
-    ratio(x) = Σ_k ℓ_k V_obj(x, v_k) max(0, v_k,z) w_k / Σ_k ℓ_k max(0, v_k,z) w_k,
+    ratio(x) = Σ_k L_k V_obj(x, v_k) max(0, v_k,z) w_k / Σ_k L_k max(0, v_k,z) w_k,
 
-ℓ the Rec. 709 luminance of L_k, V_obj the object's occlusion alone. The ratio is computed
+V_obj the object's occlusion alone. The ratio is computed
 wherever the floor is seen (the PRT ratio is 1 off its receiver grid; that is part of its
 error). Pixels, samples and outputs are those of ``prtar.render.reference``.
 
@@ -31,7 +31,6 @@ import numpy as np
 
 from prtar.render import reference
 from prtar.render.camera import Camera
-from prtar.render.shading import LUMINANCE
 from prtar.sg import grids
 
 #: Default quadrature grid (H, W), equirectangular.
@@ -101,21 +100,19 @@ def shade_points(
 
 
 def floor_ratio_points(occluder, points: np.ndarray, directions, weights, radiance):
-    """Ground-truth shadow ratio at floor points (m, 3).  returns : (m,)"""
+    """Ground-truth RGB shadow ratio at floor points (m, 3).  returns : (m, 3)"""
     m = len(points)
     if m == 0:
-        return np.ones(0)
-    luminance = radiance @ LUMINANCE
-    cosine = np.maximum(directions[:, 2], 0.0) * weights * luminance  # (k,)
+        return np.ones((0, 3))
+    cosine = (np.maximum(directions[:, 2], 0.0) * weights)[:, None] * radiance  # (k, 3)
     up = np.broadcast_to([0.0, 0.0, 1.0], (m, 3))
-    ratio = np.ones(m)
-    total = cosine.sum()
-    if total <= 0:
-        return ratio
+    ratio = np.ones((m, 3))
+    total = cosine.sum(axis=0)
+    lit = total > 0
     for start in range(0, m, POINTS_PER_BATCH):
         sl = slice(start, min(start + POINTS_PER_BATCH, m))
-        visible = occluder.visible(points[sl], directions, up[sl])
-        ratio[sl] = (visible * cosine).sum(axis=1) / total
+        visible = occluder.visible(points[sl], directions, up[sl]).astype(np.float64)
+        ratio[sl, lit] = (visible @ cosine)[:, lit] / total[lit]
     return ratio
 
 
@@ -131,7 +128,7 @@ def render(
     """Ground-truth images of the scene ``prtar.render.reference.render`` draws, term by term.
 
     returns : dict of float32 images color, diffuse, specular (h, w, 3) premultiplied,
-    alpha (h, w), floor_ratio (h, w)
+    alpha (h, w), floor_ratio (h, w, 3)
     """
     from prtar.visibility.raycast import Occluder
 
@@ -165,12 +162,14 @@ def render(
     for k in keys:
         np.add.at(sums[k], owner, shaded[k])
     coverage = np.bincount(owner, minlength=h * w).astype(float)
-    ratio = np.ones(len(pixels))
+    ratio = np.ones((len(pixels), 3))
     if has_floor:
         ratio[frag.on_floor] = floor_ratio_points(
             occluder, frag.floor_points, dirs, weights, radiance
         )
-    ratio_sum = np.bincount(pixel_of, weights=ratio, minlength=h * w)
+    ratio_sum = np.stack(
+        [np.bincount(pixel_of, weights=ratio[:, c], minlength=h * w) for c in range(3)], axis=1
+    )
     if progress is not None:
         progress(len(pixels), len(pixels))
     return reference.resolve(sums, coverage, ratio_sum, float(int(samples) ** 2), w, h)

@@ -12,15 +12,15 @@ ratio. Per pixel (the average over its samples, as an MSAA resolve does):
 
 - ``color (h, w, 3)`` — linear radiance *premultiplied* by coverage (black where empty),
 - ``alpha (h, w)`` — the fraction of samples on the object,
-- ``floor_ratio (h, w)`` — mean over samples of the floor ratio (1 for samples on the
-  object, off the floor grid or above the horizon),
+- ``floor_ratio (h, w, 3)`` — mean over samples of the RGB floor ratio (1 for samples on
+  the object, off the floor grid or above the horizon),
 
 and with ``terms=True`` also ``diffuse`` and ``specular`` (h, w, 3), premultiplied likewise.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -74,12 +74,14 @@ def resolve(
 ) -> dict[str, np.ndarray]:
     """Per-pixel sums over ``count`` samples → the renderers' float32 images.
 
-    sums : name → (h·w, 3) summed premultiplied colour;  coverage, ratio_sum : (h·w,)
-    returns : each name (h, w, 3), alpha (h, w), floor_ratio (h, w)
+    sums : name → (h·w, 3) summed premultiplied colour;  coverage : (h·w,);
+    ratio_sum : (h·w,) or (h·w, 3)
+    returns : each name (h, w, 3), alpha (h, w), floor_ratio (h, w) or (h, w, 3)
     """
     out = {k: (v / count).reshape(height, width, 3).astype(np.float32) for k, v in sums.items()}
     out["alpha"] = (coverage / count).reshape(height, width).astype(np.float32)
-    out["floor_ratio"] = (ratio_sum / count).reshape(height, width).astype(np.float32)
+    ratio = (ratio_sum / count).reshape(height, width, *np.shape(ratio_sum)[1:])
+    out["floor_ratio"] = ratio.astype(np.float32)
     return out
 
 
@@ -95,25 +97,33 @@ class Scene:
     coefficients: np.ndarray
     intersector: raster.MeshIntersector
     ssdf: shading.SSDFTexture
-    floor_ssdf: shading.SSDFTexture | None
+    has_floor: bool  # the asset has floor receivers
+    world_to_local: np.ndarray  # (3, 3) rotation: receivers and SSDFs live in the local frame
     asset: object
+    _floor_cache: list = field(default_factory=list, repr=False)  # [(light, ratio grid)]
+
+    def floor_ratios(self, light) -> np.ndarray:
+        """The receivers' RGB ratio for ``light`` (computed once per light).  (gy·gx, 3)"""
+        if not self._floor_cache or self._floor_cache[0][0] is not light:
+            grid = shading.floor_ratio_grid(self.asset, light, self.world_to_local)
+            self._floor_cache[:] = [(light, grid)]
+        return self._floor_cache[0][1]
 
     @classmethod
     def from_asset(cls, asset) -> Scene:
         vertices, faces, normals, uvs = asset_mesh(asset)
         r = int(asset.resolution)
         ssdf = shading.SSDFTexture.from_pca(asset.ssdf_mean, asset.ssdf_basis, r)
-        floor = None
-        if getattr(asset, "floor_points", None) is not None and len(asset.floor_points):
-            floor = shading.SSDFTexture.from_pca(asset.floor_ssdf_mean, asset.floor_ssdf_basis, r)
+        has_floor = getattr(asset, "floor_points", None) is not None and bool(
+            len(asset.floor_points)
+        )
         local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
+        world_to_local = np.eye(3)
         if not np.allclose(local_to_world, np.eye(4)):
             # SSDFs and floor receivers live in the local frame: rotate lookups into it
             linear = local_to_world[:3, :3]
-            rotation = linear / np.cbrt(np.linalg.det(linear))
-            for texture in (ssdf, floor):
-                if texture is not None:
-                    texture.world_to_local = rotation.T
+            world_to_local = (linear / np.cbrt(np.linalg.det(linear))).T
+            ssdf.world_to_local = world_to_local
         tangents = None
         if uvs is not None:
             from prtar.materials.texture import vertex_tangents
@@ -128,7 +138,8 @@ class Scene:
             np.asarray(asset.coefficients, dtype=np.float32),
             raster.MeshIntersector(vertices, faces),
             ssdf,
-            floor,
+            has_floor,
+            world_to_local,
             asset,
         )
 
@@ -180,23 +191,23 @@ def fragments(scene: Scene, origins: np.ndarray, directions: np.ndarray) -> Frag
     )
 
 
-def floor_ratio_at(scene: Scene, points: np.ndarray, lobes) -> np.ndarray:
-    """Shadow ratio at floor points (m, 3): 1 off the receiver grid.  returns : (m,)"""
-    ratio = np.ones(len(points))
-    if scene.floor_ssdf is None or len(points) == 0:
+def floor_ratio_at(scene: Scene, points: np.ndarray, light) -> np.ndarray:
+    """RGB shadow ratio at floor points (m, 3): 1 off the receiver grid.  returns : (m, 3)"""
+    ratio = np.ones((len(points), 3))
+    if not scene.has_floor or len(points) == 0:
         return ratio
     a = scene.asset
     local_to_world = np.asarray(getattr(a, "local_to_world", np.eye(4)), dtype=float)
     if not np.allclose(local_to_world, np.eye(4)):
         world_to_local = np.linalg.inv(local_to_world)
         points = points @ world_to_local[:3, :3].T + world_to_local[:3, 3]
-    inside, coefficients = shading.floor_grid_coefficients(
-        points, a.floor_points, a.floor_shape, a.floor_coefficients
+    inside, values = shading.floor_grid_interpolate(
+        points, a.floor_points, a.floor_shape, scene.floor_ratios(light)
     )
     if inside.any():
-        shadow = 1.0 - shading.floor_ratio(scene.floor_ssdf, coefficients, lobes)
         coords = shading.floor_grid_coords(points[inside], a.floor_points, a.floor_shape)
-        ratio[inside] = 1.0 - shading.floor_edge_weight(coords, a.floor_shape) * shadow
+        weight = shading.floor_edge_weight(coords, a.floor_shape)[:, None]
+        ratio[inside] = 1.0 - weight * (1.0 - values)
     return ratio
 
 
@@ -226,13 +237,13 @@ def render(
     keys = ("color", "diffuse", "specular") if terms else ("color",)
     sums = {k: np.zeros((h * w, 3)) for k in keys}
     coverage = np.zeros(h * w)
-    ratio_sum = np.zeros(h * w)
+    ratio_sum = np.zeros((h * w, 3))
     for start in range(0, n, CHUNK):
         sl = slice(start, min(start + CHUNK, n))
         origins, directions = camera.pixel_rays(pixels[sl])
         frag = fragments(scene, origins, directions)
         owner = pixel_of[sl]
-        ratio = np.ones(len(owner))
+        ratio = np.ones((len(owner), 3))
         if frag.on_object.any():
             shaded = shading.shade(
                 frag.normals,
@@ -250,7 +261,7 @@ def render(
                 np.add.at(sums[k], hit_owner, shaded[k])
             np.add.at(coverage, hit_owner, 1.0)
         if frag.on_floor.any():
-            ratio[frag.on_floor] = floor_ratio_at(scene, frag.floor_points, light.lobes)
+            ratio[frag.on_floor] = floor_ratio_at(scene, frag.floor_points, light)
         np.add.at(ratio_sum, owner, ratio)
         if progress is not None:
             progress(sl.stop, n)

@@ -40,13 +40,15 @@ The normal n is the normalised interpolated vertex normal, then the material's n
 (glTF tangent space, ``material.shading_normals``) where it has one; the SSDF stays the
 vertices' (computed with their geometric tangent planes).
 
-**Floor shadow ratio** at a floor point: the floor receivers' PCA coefficients are
-interpolated bilinearly over the floor grid; with P_j = G(·; +Z, 2.133, 1.170) ⊗ L*_j,
-ratio = Σ_j w·μ_j f_h(θ^obj_j, λ_j) / Σ_j w·μ_j f_h(θ^plane_j, λ_j), θ^obj_j from the floor
-SSDF, θ^plane_j = asin(p_j,z) (the floor's own horizon), w·μ the Rec. 709 luminance of the
-RGB amplitude; 1 outside the grid. Over the grid's outer FLOOR_FADE of its width on each
-side the ratio fades to 1 (smoothstep), so the receiver grid's edge does not show as a step;
-the grid is sized so the shadow has mostly faded there already (``prtar.visibility``).
+**Floor shadow ratio** (RGB) at a floor point: exact on the asset's direction grid, from the
+receivers' ray-cast occlusion (``prtar.visibility.floor``): per light, each receiver's
+ratio = ∫ L V ω_z / ∫ L ω_z over the upper hemisphere with L the light's own environment map
+(not its SG fit), so separate lamps cast separate shadows and coloured light casts coloured
+shadows (:func:`floor_ratio_grid`); per pixel the (gy, gx, 3) grid is interpolated bilinearly
+(:func:`floor_grid_interpolate`), 1 outside it. Over the grid's outer FLOOR_FADE of its width
+on each side the ratio fades to 1 (smoothstep), so the receiver grid's edge does not show as
+a step; the grid is sized so the shadow has mostly faded there already
+(``prtar.visibility``).
 """
 
 from __future__ import annotations
@@ -62,10 +64,8 @@ from prtar.sg import core as sgc
 DEFAULT_COSINE = "accurate"
 COSINE_MODES = ("sg", "accurate")
 #: Width of the floor ratio's fade to 1 at the receiver grid's border, as a fraction of the
-#: grid's width on each side (GLSL: floor.frag). Why a fade and not a larger grid: the SSDF
-#: model over-darkens far floor points that see the object as a small blob (it takes
-#: everything beyond the nearest occluded direction as occluded), so a grid 2× wider scored
-#: 0.4–1 dB *lower* against Mitsuba on 5 of 6 scenes (docs/validation.md).
+#: grid's width on each side (GLSL: floor.frag): a shadow longer than the grid fades out
+#: instead of stopping at a visible edge.
 FLOOR_FADE = 0.125
 
 #: Rec. 709 luminance weights (linear RGB), for the scalar floor ratio.
@@ -275,25 +275,47 @@ def specular_radiance(
     return np.einsum("mk,mkc->mc", fraction, amp * gamma.reshape(m, k, 3))
 
 
-def floor_ratio(
-    ssdf: SSDFTexture,
-    coefficients: np.ndarray,
-    lobes: sgc.SGArray,
-) -> np.ndarray:
-    """Shadow ratio of floor points (module docstring); coefficients (m, K_f) interpolated.
+def floor_light_weights(light, resolution: int, world_to_local: np.ndarray | None = None):
+    """The light a floor point receives from each grid direction, unoccluded: L ω_z dΩ.
 
-    returns : (m,) float, 1 = unshadowed
+    light : a Light (its ``environment`` map; its SG lobes when it has none);
+    world_to_local : (3, 3) rotation of the asset's frame (receivers live in the local frame)
+    returns : (6R², 3) float64 (``prtar.visibility.floor.floor_light_weights``)
     """
-    m = len(coefficients)
-    up = np.broadcast_to([0.0, 0.0, 1.0], (m, 3))
-    amplitude = np.asarray(lobes.amplitude, dtype=float)
-    weight = amplitude @ LUMINANCE if amplitude.ndim == 2 else amplitude  # (j,)
-    axes, sharpness, amp = _cosine_products(up, lobes.axes, lobes.sharpness, weight[:, None])
-    lit = hemisphere_integral(ssdf.sample(axes, coefficients), sharpness) * amp[..., 0]
-    horizon = np.arcsin(np.clip(axes[..., 2], -1.0, 1.0))
-    unoccluded = hemisphere_integral(horizon, sharpness) * amp[..., 0]
-    num, den = lit.sum(axis=1), unoccluded.sum(axis=1)
-    return np.where(den > 0, num / np.where(den > 0, den, 1.0), 1.0)
+    from prtar.lighting.envmap import equirect_to_cube, sample_cube
+    from prtar.sg import grids
+    from prtar.visibility import floor
+
+    r = int(resolution)
+    env = getattr(light, "environment", None)
+    if env is None:
+        # the SG mixture itself, averaged over 4 × 4 samples a texel (a lobe narrower than a
+        # texel still lands in the texels it covers)
+        s = 4
+        local = grids.cube_directions(r * s).reshape(-1, 3)
+        world = local if world_to_local is None else local @ np.asarray(world_to_local)
+        fine = light.lobes.evaluate(world).reshape(6, r, s, r, s, -1)
+        area = grids.cube_solid_angles(r * s).reshape(6, r, s, r, s, 1)
+        cube = (fine * area).sum(axis=(2, 4)) / area.sum(axis=(2, 4))
+    else:
+        cube = equirect_to_cube(env, r)  # area-averaged: a lamp keeps its energy
+        if world_to_local is not None and not np.allclose(world_to_local, np.eye(3)):
+            local = grids.cube_directions(r).reshape(-1, 3)
+            cube = sample_cube(cube, local @ np.asarray(world_to_local)).reshape(6, r, r, -1)
+    if cube.shape[-1] == 1:
+        cube = np.repeat(cube, 3, axis=-1)
+    return floor.floor_light_weights(cube, r)
+
+
+def floor_ratio_grid(asset, light, world_to_local: np.ndarray | None = None) -> np.ndarray:
+    """The RGB shadow ratio at every floor receiver for one light (module docstring).
+
+    returns : (gy·gx, 3) float32, 1 = unshadowed
+    """
+    from prtar.visibility import floor
+
+    weights = floor_light_weights(light, asset.resolution, world_to_local)
+    return floor.floor_shadow_ratio(asset.floor_run_indptr, asset.floor_runs, weights)
 
 
 # --------------------------------------------------------------------------- floor grid
@@ -329,19 +351,19 @@ def floor_edge_weight(coords: np.ndarray, floor_shape, fade: float = FLOOR_FADE)
     return edge * edge * (3.0 - 2.0 * edge)
 
 
-def floor_grid_coefficients(
-    points: np.ndarray, floor_points: np.ndarray, floor_shape, floor_coefficients: np.ndarray
+def floor_grid_interpolate(
+    points: np.ndarray, floor_points: np.ndarray, floor_shape, values: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Bilinear interpolation of the floor receivers' PCA coefficients at floor points.
+    """Bilinear interpolation of per-receiver values at floor points.
 
     The receivers form a regular grid, row-major (gy, gx), x along columns (the layout of
     ``prtar.render.gl.layout.floor_frame``). Points outside the grid's rectangle get none.
 
-    points : (m, 3) on z = 0;  floor_points : (gy·gx, 3);  floor_coefficients : (gy·gx, K_f)
-    returns : inside (m,) bool, coefficients (inside.sum(), K_f)
+    points : (m, 3) on z = 0;  floor_points : (gy·gx, 3);  values : (gy·gx, c)
+    returns : inside (m,) bool, values (inside.sum(), c)
     """
     gy, gx = (int(v) for v in floor_shape)
-    coeffs = np.asarray(floor_coefficients, dtype=np.float32).reshape(gy, gx, -1)
+    coeffs = np.asarray(values, dtype=np.float32).reshape(gy, gx, -1)
     c = floor_grid_coords(points, floor_points, floor_shape)
     inside = (c[:, 0] >= 0) & (c[:, 0] <= gx - 1) & (c[:, 1] >= 0) & (c[:, 1] <= gy - 1)
     c = c[inside]

@@ -159,12 +159,11 @@ def _mitsuba_pair(camera, v, f, n, env, material, spp, depth, variant, cache=Non
         0.5 * (a.composite + b.composite),
         0.5 * (a.background + b.background),
         0.5 * (a.alpha + b.alpha),
-        np.ones_like(a.alpha),
+        None,
         a.variant,
         a.seconds + b.seconds,
     )
-    px = (mean.alpha <= 0) & (mean.background.mean(-1) > 0)
-    mean.floor_ratio[px] = mean.composite[px].mean(-1) / mean.background[px].mean(-1)
+    mean.floor_ratio = ms.floor_ratio_of(mean.composite, mean.background, mean.alpha)
     return mean, a, b
 
 
@@ -215,6 +214,12 @@ def run(
     regions = regions_for(camera, v, f, direct.alpha, half)
     noise_floor = {
         name: metrics.compare(a.composite, b.composite, regions["all"])["psnr_db"] + 6.02
+        for name, (a, b) in noise.items()
+    }
+    # the floor ratio's own noise: two independent half-spp ratios a, b differ by a − b, whose
+    # spread is 2× that of their mean's error (a + b)/2 − truth, hence MAE(a, b) / 2
+    ratio_noise = {
+        name: (metrics.floor_ratio_mae(a.floor_ratio, b.floor_ratio, regions["floor"]) / 2.0)
         for name, (a, b) in noise.items()
     }
 
@@ -325,6 +330,14 @@ def run(
                 if not regions[region].any():
                     continue
                 m = metrics.compare(image, ref, regions[region])
+                if region == "floor":
+                    mine = renderings[name].floor_ratio if name in renderings else None
+                    if name in references:
+                        mine = references[name].floor_ratio
+                    m["floor_ratio_mae_rgb"] = metrics.floor_ratio_mae(
+                        mine, references[ref_name].floor_ratio, regions["floor"]
+                    ).tolist()
+                    m["floor_ratio_noise_mae_rgb"] = ratio_noise[ref_name].tolist()
                 rows.append({"method": name, "reference": ref_name, "region": region, **m})
 
     terms = _term_rows(terms_images, regions["object"])

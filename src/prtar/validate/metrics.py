@@ -80,3 +80,20 @@ def error_image(image: np.ndarray, reference: np.ndarray, region: np.ndarray) ->
     rgb = matplotlib.colormaps["inferno"](np.clip(err / 0.1, 0.0, 1.0))[..., :3]
     rgb[~region] = 0.25 * rgb[~region] + 0.2
     return rgb
+
+
+def floor_ratio_mae(ratio: np.ndarray, reference: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """Mean absolute error of a floor shadow ratio per colour channel over a region.
+
+    ratio, reference : (h, w, 3) or (h, w) (grey: the same in every channel);
+    region : (h, w) bool  →  (3,) float (NaN where the region is empty)
+    """
+    r = np.asarray(ratio, dtype=float)
+    q = np.asarray(reference, dtype=float)
+    r = r[..., None] if r.ndim == 2 else r
+    q = q[..., None] if q.ndim == 2 else q
+    diff = np.abs(np.broadcast_to(r, q.shape[:2] + (3,)) - np.broadcast_to(q, q.shape[:2] + (3,)))
+    region = np.asarray(region, dtype=bool)
+    if not region.any():
+        return np.full(3, np.nan)
+    return diff[region].mean(axis=0)

@@ -129,6 +129,18 @@ def envmap_dict(mi, environment: np.ndarray) -> dict:
     }
 
 
+def floor_ratio_of(composite: np.ndarray, background: np.ndarray, alpha: np.ndarray):
+    """The RGB shadow ratio composite / background where the floor is seen (alpha = 0 and
+    the background lit in every channel), 1 elsewhere.
+
+    composite, background : (h, w, 3);  alpha : (h, w)  →  (h, w, 3) float32
+    """
+    ratio = np.ones(composite.shape, np.float32)
+    floor_px = (alpha <= 0.0) & (background > 0).all(axis=-1)
+    ratio[floor_px] = composite[floor_px] / background[floor_px]
+    return ratio
+
+
 # --------------------------------------------------------------------------- camera
 
 
@@ -336,10 +348,7 @@ def render(
     composite = scene(True, True, max_depth, False)[..., :3]
     background = scene(False, True, max_depth, False)[..., :3]
     alpha = scene(True, False, 1, True)[..., 3]
-    lum = background.mean(axis=-1)
-    floor_ratio = np.ones_like(alpha)
-    floor_px = (alpha <= 0.0) & (lum > 0)
-    floor_ratio[floor_px] = composite[floor_px].mean(axis=-1) / lum[floor_px]
+    floor_ratio = floor_ratio_of(composite, background, alpha)
     return MitsubaImages(
         composite, background, alpha, floor_ratio, mi.variant(), time.perf_counter() - t0
     )

@@ -1,14 +1,21 @@
-"""The asset file: mesh + SSDF basis + per-vertex coefficients + floor SSDFs (SPEC §1 step 6).
+"""The asset file: mesh + SSDF basis + per-vertex coefficients + the floor receivers' occlusion
+(``docs/method.md``, the offline steps).
 
 Format: one NumPy ``.npz`` archive (zip, no pickles) holding
 
-- ``manifest``: a uint8 array of UTF-8 JSON — ``{"format": "prtar-asset", "version": 1,
-  "resolution": R, "directions": 6R², "components": K, "floor_components": Kf,
+- ``manifest``: a uint8 array of UTF-8 JSON — ``{"format": "prtar-asset", "version": 3,
+  "resolution": R, "directions": 6R², "components": K, "floor_runs": r,
   "vertices": n, "faces": f, "floor_points": p, "floor_shape": [gy, gx], "material": {...},
   "textures": [slot, ...], "has_uvs": bool, "info": {...}}`` (``info``: source file,
   placement, error figures, timings — free-form, for people);
 - the arrays of the contract in ``docs/architecture.md`` under their own names, textures as
   ``texture_<slot>``.
+
+The floor receivers' occlusion (``prtar.visibility.floor``) is kept losslessly as runs of
+blocked direction indices: ``floor_run_indptr (p + 1,) int64`` (receiver i owns runs
+``indptr[i]:indptr[i + 1]``) and ``floor_runs (r, 2)`` ``[start, stop)`` (uint16 while
+6R² < 65,536, else uint32). Version 3 replaced the floor SSDFs of earlier versions with it;
+older assets are refused with what to do.
 
 All SSDF values are radians. Writing is atomic; :func:`load` checks the format, the version
 and every array's shape and dtype and says exactly what is wrong.
@@ -27,7 +34,7 @@ from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
 
 FORMAT = "prtar-asset"
-VERSION = 1
+VERSION = 3
 
 
 @dataclass
@@ -37,8 +44,9 @@ class Asset:
     vertices (n, 3) float32 metres on the floor z = 0, faces (f, 3) int32, normals (n, 3)
     float32, uvs (n, 2) float32 | None, material dict, textures {slot: (h, w, c) uint8},
     local_to_world (4, 4), resolution R, ssdf_mean (6R²,), ssdf_basis (K, 6R²),
-    coefficients (n, K), floor_points (p, 3), floor_shape (gy, gx), floor_ssdf_mean (6R²,),
-    floor_ssdf_basis (Kf, 6R²), floor_coefficients (p, Kf) — SSDFs in radians, float32.
+    coefficients (n, K), floor_points (p, 3), floor_shape (gy, gx), floor_run_indptr
+    (p + 1,) int64 and floor_runs (r, 2) int — the upper-hemisphere directions the object
+    blocks from each floor point (``prtar.visibility.floor``) — SSDFs in radians, float32.
     """
 
     vertices: np.ndarray
@@ -54,9 +62,8 @@ class Asset:
     coefficients: np.ndarray
     floor_points: np.ndarray
     floor_shape: tuple[int, int]
-    floor_ssdf_mean: np.ndarray
-    floor_ssdf_basis: np.ndarray
-    floor_coefficients: np.ndarray
+    floor_run_indptr: np.ndarray
+    floor_runs: np.ndarray
     info: dict = field(default_factory=dict)
 
     @property
@@ -74,9 +81,20 @@ class Asset:
         """Reconstructed SSDF of vertices ``indices``.  →  (m, 6R²) float32 radians"""
         return self.ssdf_mean + self.coefficients[indices] @ self.ssdf_basis
 
-    def floor_ssdf(self, indices=slice(None)) -> np.ndarray:
-        """Reconstructed SSDF of floor points ``indices``.  →  (m, 6R²) float32 radians"""
-        return self.floor_ssdf_mean + self.floor_coefficients[indices] @ self.floor_ssdf_basis
+    def floor_visibility(self, indices=slice(None)) -> np.ndarray:
+        """Binary visibility of floor points ``indices`` (1 = open; below the floor closed).
+
+        →  (m, 6R²) bool
+        """
+        from prtar.visibility.floor import runs_to_mask, upper_directions
+
+        rows = np.atleast_1d(np.arange(len(self.floor_points))[indices])
+        ptr = self.floor_run_indptr
+        runs = [self.floor_runs[ptr[i] : ptr[i + 1]] for i in rows]
+        sub_ptr = np.concatenate([[0], np.cumsum([len(r) for r in runs])]).astype(np.int64)
+        sub_runs = np.concatenate(runs) if runs else np.zeros((0, 2), np.int64)
+        blocked = runs_to_mask(sub_ptr, sub_runs, 6 * int(self.resolution) ** 2)
+        return upper_directions(self.resolution)[None, :] & ~blocked
 
     def _arrays(self) -> dict[str, np.ndarray]:
         arrays = {
@@ -88,9 +106,10 @@ class Asset:
             "ssdf_basis": np.asarray(self.ssdf_basis, np.float32),
             "coefficients": np.asarray(self.coefficients, np.float32),
             "floor_points": np.asarray(self.floor_points, np.float32),
-            "floor_ssdf_mean": np.asarray(self.floor_ssdf_mean, np.float32),
-            "floor_ssdf_basis": np.asarray(self.floor_ssdf_basis, np.float32),
-            "floor_coefficients": np.asarray(self.floor_coefficients, np.float32),
+            "floor_run_indptr": np.asarray(self.floor_run_indptr, np.int64),
+            "floor_runs": np.asarray(
+                self.floor_runs, _index_dtype(6 * int(self.resolution) ** 2)
+            ).reshape(-1, 2),
         }
         if self.uvs is not None:
             arrays["uvs"] = np.asarray(self.uvs, np.float32)
@@ -105,7 +124,7 @@ class Asset:
             "resolution": int(self.resolution),
             "directions": 6 * int(self.resolution) ** 2,
             "components": self.components,
-            "floor_components": int(self.floor_ssdf_basis.shape[0]),
+            "floor_runs": int(len(self.floor_runs)),
             "vertices": int(len(self.vertices)),
             "faces": int(len(self.faces)),
             "floor_points": int(len(self.floor_points)),
@@ -125,6 +144,10 @@ class Asset:
             np.savez(f, manifest=np.frombuffer(manifest, dtype=np.uint8), **arrays)
 
 
+def _index_dtype(directions: int) -> str:
+    return "uint16" if directions < 1 << 16 else "uint32"
+
+
 def _json_default(value):
     if isinstance(value, np.ndarray):
         return value.tolist()
@@ -136,7 +159,7 @@ def _json_default(value):
 def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], str]]:
     """Array name → (shape, dtype kind+size) that the manifest implies."""
     n, f, p = manifest["vertices"], manifest["faces"], manifest["floor_points"]
-    d, k, kf = manifest["directions"], manifest["components"], manifest["floor_components"]
+    d, k, r = manifest["directions"], manifest["components"], manifest["floor_runs"]
     out = {
         "vertices": ((n, 3), "float32"),
         "faces": ((f, 3), "int32"),
@@ -146,9 +169,8 @@ def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], str]]:
         "ssdf_basis": ((k, d), "float32"),
         "coefficients": ((n, k), "float32"),
         "floor_points": ((p, 3), "float32"),
-        "floor_ssdf_mean": ((d,), "float32"),
-        "floor_ssdf_basis": ((kf, d), "float32"),
-        "floor_coefficients": ((p, kf), "float32"),
+        "floor_run_indptr": ((p + 1,), "int64"),
+        "floor_runs": ((r, 2), _index_dtype(d)),
     }
     if manifest["has_uvs"]:
         out["uvs"] = ((n, 2), "float32")
@@ -193,7 +215,7 @@ _REQUIRED_KEYS = (
     "resolution",
     "directions",
     "components",
-    "floor_components",
+    "floor_runs",
     "vertices",
     "faces",
     "floor_points",
@@ -202,6 +224,22 @@ _REQUIRED_KEYS = (
     "material",
     "textures",
 )
+
+
+def _floor_runs(manifest: dict, arrays: dict, path) -> np.ndarray:
+    """The floor runs as int64, after checking they index what they claim to."""
+    indptr, runs = arrays["floor_run_indptr"], arrays["floor_runs"].astype(np.int64)
+    bad = (
+        len(indptr) == 0
+        or indptr[0] != 0
+        or indptr[-1] != len(runs)
+        or np.any(np.diff(indptr) < 0)
+        or (len(runs) and (runs.min() < 0 or runs.max() > manifest["directions"]))
+        or np.any(runs[:, 1] <= runs[:, 0])
+    )
+    if bad:
+        raise PrtarError("floor_runs is corrupt (runs and their index disagree)", path)
+    return runs
 
 
 def load(path: str | os.PathLike) -> Asset:
@@ -227,6 +265,13 @@ def load(path: str | os.PathLike) -> Asset:
         raise PrtarError(f"asset manifest is not valid JSON: {exc}", path) from None
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
         raise PrtarError(f"not a prtar asset (format is not {FORMAT!r})", path)
+    if isinstance(manifest.get("version"), int) and manifest["version"] < VERSION:
+        raise PrtarError(
+            f"asset format version {manifest['version']} is from an older prtar (its floor "
+            f"shadows were SSDFs; this prtar reads version {VERSION}): run `prtar precompute` "
+            "again",
+            path,
+        )
     if manifest.get("version") != VERSION:
         raise PrtarError(
             f"asset format version {manifest.get('version')!r} is not supported "
@@ -251,8 +296,7 @@ def load(path: str | os.PathLike) -> Asset:
         coefficients=arrays["coefficients"],
         floor_points=arrays["floor_points"],
         floor_shape=tuple(manifest["floor_shape"]),
-        floor_ssdf_mean=arrays["floor_ssdf_mean"],
-        floor_ssdf_basis=arrays["floor_ssdf_basis"],
-        floor_coefficients=arrays["floor_coefficients"],
+        floor_run_indptr=arrays["floor_run_indptr"],
+        floor_runs=_floor_runs(manifest, arrays, path),
         info=manifest.get("info", {}),
     )

@@ -1,6 +1,8 @@
-"""The offline pipeline: mesh → visibility → SSDF → PCA → :class:`Asset` (SPEC §1 steps 2–6).
+"""The offline pipeline: mesh → visibility → SSDF → PCA → :class:`Asset` (``docs/method.md``).
 
-Points (the vertices, then the floor receiver grid) are processed in chunks: Embree ray
+The floor receiver grid is ray cast first and kept as its exact occlusion
+(``prtar.visibility.floor``: runs of blocked directions, no SSDF). The vertices are processed
+in chunks: Embree ray
 casting in the calling thread (embreex holds the GIL), the SSDFs of earlier chunks in
 worker threads at the same time (the numba kernel releases the GIL), so both cores work.
 SSDFs are kept as float32, or beyond 1 GiB as float16 (angles to ~1e-3 rad, well under the
@@ -19,16 +21,16 @@ import numpy as np
 from prtar.sg import grids
 from prtar.visibility import pca as pca_
 from prtar.visibility.asset import Asset
+from prtar.visibility.floor import floor_occlusion
 from prtar.visibility.mesh import Mesh
 from prtar.visibility.raycast import Occluder
 from prtar.visibility.ssdf import ssdf as ssdf_of
 
 #: Default floor receiver: a square grid FLOOR_EXTENT × the footprint's larger half-size
 #: on each side of its centre, FLOOR_RESOLUTION points a side (the renderers fade the ratio to
-#: 1 over its outer eighth). Measured against Mitsuba (256², prtar validate): extent 2 (64²)
-#: cuts the studio lamps' long shadows (bunny 21.7 dB with the fade), extent 4 shows the SSDF
-#: model's over-darkening of far floor points (suzi/city 34.8 dB); extent 3 at 96² (the
-#: same spacing as 2 at 64²) gives 24.6 and 35.4 dB.
+#: 1 over its outer eighth). Measured against Mitsuba (256², prtar validate) with the floor
+#: SSDFs of asset version 1: extent 2 (64²) cut the studio lamps' long shadows, extent 3 at
+#: 96² (the same spacing) kept them.
 FLOOR_EXTENT = 3.0
 FLOOR_RESOLUTION = 96
 #: SSDFs are kept as float32 up to this many bytes, as float16 beyond.
@@ -148,45 +150,30 @@ def precompute(
     progress: bool = True,
 ) -> Asset:
     """Build the asset of a placed mesh. ``asset.info`` holds the figures and the timing
-    split (seconds: rays, ssdf, pca — ssdf overlaps rays, the floor's PCA the vertex pass;
-    pca_tail is the wall time after the last ray — and wall)."""
+    split (seconds: rays, ssdf, pca — ssdf overlaps rays; pca_tail is the wall time after
+    the last ray — and wall)."""
     wall = time.perf_counter()
     occluder = Occluder(mesh.vertices, mesh.faces, floor=floor)
     if floor:
         floor_points, floor_shape = floor_grid(mesh.vertices, floor_extent, floor_resolution)
     else:
         floor_points, floor_shape = np.zeros((0, 3)), (0, 0)
-    up = np.broadcast_to([0.0, 0.0, 1.0], floor_points.shape)
     n, p = len(mesh.vertices), len(floor_points)
     d = 6 * resolution**2
 
-    def timed_fit(x):
-        t, c = time.perf_counter(), time.thread_time()  # BLAS single-threaded: this thread
-        return (
-            pca_.fit(x, components, error_target),
-            time.perf_counter() - t,
-            time.thread_time() - c,
-        )
-
-    # the floor pass first: its PCA runs in a worker while the vertices' rays are cast, so only
-    # the vertices' PCA is left after the last ray
-    with _progress(progress, n + p) as bar, ThreadPoolExecutor(max_workers=1) as pca_pool:
+    with _progress(progress, n + p) as bar:
         task = bar.add_task("floor" if p else "vertices", total=n + p)
 
         def advance(count):
             bar.advance(task, count)
 
-        floor_job = None
-        t_floor = {"rays": 0.0, "ssdf": 0.0, "rays_cpu": 0.0, "ssdf_cpu": 0.0, "wall": 0.0}
-        if p:
-            t = time.perf_counter()
-            # a floor point sees the open upper hemisphere less the object's blob
-            above = grids.cube_directions(resolution).reshape(-1, 3)[:, 2] > 0
-            floor_ssdf, t_floor = visibility_ssdf(
-                occluder, floor_points, up, resolution, chunk, advance, template=above
-            )
-            t_floor["wall"] = time.perf_counter() - t
-            floor_job = pca_pool.submit(timed_fit, floor_ssdf)
+        t = time.perf_counter()
+        c = time.thread_time()
+        floor_indptr, floor_runs = floor_occlusion(
+            occluder, floor_points, resolution, 4 * chunk, advance
+        )
+        t_floor = {"rays": time.perf_counter() - t, "rays_cpu": time.thread_time() - c}
+        t_floor["wall"] = t_floor["rays"]
         floor_embree, floor_rays = occluder.embree_seconds, occluder.rays_cast
         bar.update(task, description="vertices")
         t = time.perf_counter()
@@ -195,19 +182,9 @@ def precompute(
         )
         t_vertex["wall"] = time.perf_counter() - t
         t_last = time.perf_counter()
-        fit, t_pca, c_pca = timed_fit(vertex_ssdf)
-        if floor_job is not None:
-            floor_fit, t_pca_floor, c_pca_floor = floor_job.result()
-        else:
-            floor_fit = pca_.PCA(
-                np.zeros(d, np.float32),
-                np.zeros((0, d), np.float32),
-                np.zeros(0),
-                np.zeros((0, 0), np.float32),
-                0.0,
-                0.0,
-            )
-            t_pca_floor = c_pca_floor = 0.0
+        c = time.thread_time()  # BLAS single-threaded: this thread
+        fit = pca_.fit(vertex_ssdf, components, error_target)
+        t_pca, c_pca = time.perf_counter() - t_last, time.thread_time() - c
         t_tail = time.perf_counter() - t_last
     rays_cast = occluder.rays_cast
     vertex_rays = rays_cast - floor_rays
@@ -223,31 +200,25 @@ def precompute(
         "components_forced": components,
         "rms_error_rad": fit.rms_error,
         "sign_flips": fit.sign_flips,
-        "floor_rms_error_rad": floor_fit.rms_error,
-        "floor_sign_flips": floor_fit.sign_flips,
+        "floor_runs": int(len(floor_runs)),
         "rays": int(rays_cast),
         "vertex_rays": int(vertex_rays),
         "directions_total": int((n + p) * d),
         "timings_s": {
             "rays": t_vertex["rays"] + t_floor["rays"],
             "embree": occluder.embree_seconds,
-            "ssdf": t_vertex["ssdf"] + t_floor["ssdf"],
-            "pca": t_pca + t_pca_floor,
+            "ssdf": t_vertex["ssdf"],
+            "pca": t_pca,
             "pca_tail": t_tail,
             "wall": time.perf_counter() - wall,
             "rays_cpu": t_vertex["rays_cpu"] + t_floor["rays_cpu"],
-            "ssdf_cpu": t_vertex["ssdf_cpu"] + t_floor["ssdf_cpu"],
-            "pca_cpu": c_pca + c_pca_floor,
+            "ssdf_cpu": t_vertex["ssdf_cpu"],
+            "pca_cpu": c_pca,
         },
-        # the same split for the two passes (a pass's wall = its rays + the last SSDF chunk;
-        # the floor pass runs first, its PCA beside the vertex pass)
+        # the same split for the two passes (the vertex pass's wall = its rays + the last
+        # SSDF chunk; the floor pass is rays only)
         "vertex_timings_s": {**t_vertex, "embree": vertex_embree, "pca": t_pca, "pca_cpu": c_pca},
-        "floor_timings_s": {
-            **t_floor,
-            "embree": floor_embree,
-            "pca": t_pca_floor,
-            "pca_cpu": c_pca_floor,
-        },
+        "floor_timings_s": {**t_floor, "embree": floor_embree},
     }
     return Asset(
         vertices=mesh.vertices.astype(np.float32),
@@ -263,8 +234,7 @@ def precompute(
         coefficients=fit.coefficients,
         floor_points=floor_points.astype(np.float32),
         floor_shape=floor_shape,
-        floor_ssdf_mean=floor_fit.mean,
-        floor_ssdf_basis=floor_fit.basis,
-        floor_coefficients=floor_fit.coefficients,
+        floor_run_indptr=floor_indptr,
+        floor_runs=floor_runs,
         info=info,
     )

@@ -6,7 +6,7 @@ and its named texture units (``resources.TextureUnits``), and every GL object go
 ``resources.Resources``, released by :meth:`GLRenderer.release` (or leaving a ``with`` block):
 
 - ``objects.ObjectPass`` — the mesh, SSDF, tables and material; depth and shading draws;
-- ``floor.FloorPass`` — the floor receivers' shadow ratio (per pixel or a per-light map);
+- ``floor.FloorPass`` — the floor's RGB shadow ratio (the receivers' grid, once per light);
 - ``light.LightUpload`` — the light's lobes (uniforms) and prefiltered levels (a texture);
 - ``targets.MsaaTargets`` / ``targets.CoverageTargets`` — render targets and anti-aliasing;
 - ``display.DisplayPass`` — the sRGB composite into a window.
@@ -14,7 +14,7 @@ and its named texture units (``resources.TextureUnits``), and every GL object go
 The GLSL comes from ``shaders.assemble`` (desktop 3.30 here; the same sources give GLSL ES
 3.00). Per frame: a depth pre-pass, the object pass (linear colour), the floor pass (shadow
 ratio, depth-tested against the object), the anti-aliasing resolve, then read back as numpy
-arrays: ``color (h, w, 3)`` premultiplied by ``alpha (h, w)``, ``floor_ratio (h, w)`` (1 =
+arrays: ``color (h, w, 3)`` premultiplied by ``alpha (h, w)``, ``floor_ratio (h, w, 3)`` (1 =
 unshadowed, and wherever no floor is seen). Rows come out in image order (row 0 at the top,
 OpenCV's convention; ``Camera.gl_projection``).
 """
@@ -59,9 +59,6 @@ class GLRenderer:
     width, height : pixels;  samples : MSAA samples (clamped to what the driver allows)
     ctx : an existing moderngl context (a window's), else a headless EGL one is made
     fh_table : the f_h table (``prtar.sg.visibility``); default: the module's standard table
-    floor_map : the floor ratio is evaluated once per light on a map ``floor_map`` times finer
-        than the receiver grid and looked up per pixel (0: evaluated per pixel, exactly as
-        the reference; costs ~8 lobes × (Kf/4 + 2) fetches per floor pixel every frame)
     diffuse : "pixel" evaluates R_d per pixel from the interpolated normal and coefficients
         (the reference's definition); "vertex" evaluates it once per light at the vertices
         (transform feedback) and interpolates it — the fast path, ~half the pixel work
@@ -89,7 +86,6 @@ class GLRenderer:
         ctx=None,
         fh_table=None,
         cosine: str | None = None,
-        floor_map: int = 4,
         diffuse: str = "pixel",
         antialias: str = "auto",
     ):
@@ -125,7 +121,6 @@ class GLRenderer:
         self.asset = asset
         #: draw depth first, then shade only visible fragments (saves the overdraw's shading)
         self.depth_prepass = True
-        self.floor_map = max(int(floor_map), 0)
         try:
             fh = fh_texture_data(fh_table)
             self.light = LightUpload(self.resources, light.sharpness_levels)
@@ -140,9 +135,7 @@ class GLRenderer:
                 len(self.light.sharpness),
             )
             self.has_floor = has_floor(asset)
-            self.floor = (
-                FloorPass(self.resources, asset, fh, self.floor_map) if self.has_floor else None
-            )
+            self.floor = FloorPass(self.resources, asset) if self.has_floor else None
             size = (self.width, self.height)
             make = CoverageTargets if self.coverage_aa else MsaaTargets
             self.targets = make(self.resources, size, self.samples)
@@ -175,7 +168,7 @@ class GLRenderer:
 
     @property
     def ratio_texture(self):
-        """The resolved floor shadow ratio (r) of the last frame."""
+        """The resolved RGB floor shadow ratio of the last frame."""
         return self.targets.ratio_texture
 
     def update_light(self, light) -> None:
@@ -183,7 +176,7 @@ class GLRenderer:
         uniforms = self.light.update(light)
         self.objects.update_light(uniforms, self.light.texture)
         if self.has_floor:
-            self.floor.update_light(uniforms)
+            self.floor.update_light(light)
 
     # ---- frames --------------------------------------------------------------------------
 
@@ -243,14 +236,14 @@ class GLRenderer:
 
         camera : a Camera (``K (3, 3)``, ``world_to_camera (4, 4)``, ``width``, ``height``)
         returns : dict(color (h, w, 3) float32 linear, premultiplied by alpha,
-                       alpha (h, w) float32, floor_ratio (h, w) float32, 1 = unshadowed)
+                       alpha (h, w) float32, floor_ratio (h, w, 3) float32, 1 = unshadowed)
         """
         self.draw(camera)
         h, w = self.height, self.width
         rgba = np.frombuffer(self.targets.object_fbo.read(components=4, dtype="f4"), np.float32)
         rgba = rgba.reshape(h, w, 4)
         ratio = np.frombuffer(self.targets.floor_fbo.read(components=4, dtype="f4"), np.float32)
-        ratio = ratio.reshape(h, w, 4)[..., 0]
+        ratio = ratio.reshape(h, w, 4)[..., :3]
         return {
             "color": np.ascontiguousarray(rgba[..., :3]),
             "alpha": np.ascontiguousarray(rgba[..., 3]),

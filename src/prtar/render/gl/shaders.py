@@ -47,15 +47,8 @@ PROGRAMS: dict[str, dict[str, tuple[str, ...]]] = {
     "transfer": {"vertex": ("common.glsl", "transfer.vert")},
     # depth pre-pass and multisampled coverage
     "depth": {"vertex": ("depth.vert",), "fragment": ("depth.frag",)},
-    # floor shadow ratio per pixel (FLOOR_MAP 0) on the floor quad (needs floor_snippets)
-    "floor": {"vertex": ("floor.vert",), "fragment": ("common.glsl", "floor.frag")},
-    # the same ratio evaluated once per light on the ratio map's texels (FLOOR_MAP 1)
-    "floor_map": {
-        "vertex": ("fullscreen_map.vert",),
-        "fragment": ("common.glsl", "floor.frag"),
-    },
-    # per frame in map mode: the floor quad looks the ratio map up
-    "floor_lookup": {"vertex": ("floor.vert",), "fragment": ("floor_lookup.frag",)},
+    # the floor quad: the per-light RGB ratio grid looked up bilinearly
+    "floor": {"vertex": ("floor.vert",), "fragment": ("floor.frag",)},
     # coverage AA resolve: one shading per pixel × multisampled coverage
     "coverage": {"vertex": ("fullscreen.vert",), "fragment": ("coverage.frag",)},
     # the sRGB composite into a window
@@ -73,9 +66,7 @@ DEFINES: dict[str, tuple[str, ...]] = {
         "GGX_ROWS",  # ggx only
     ),
     "transfer": ("MAX_LOBES", "LEVELS", "COSINE_ACCURATE", "DIFFUSE_PER_VERTEX"),
-    "floor": ("MAX_LOBES", "FLOOR_MAP", "FLOOR_FADE"),
-    "floor_map": ("MAX_LOBES", "FLOOR_MAP", "FLOOR_FADE"),
-    "floor_lookup": (),
+    "floor": ("FLOOR_FADE",),
     "depth": (),
     "coverage": (),
     "display": (),
@@ -140,15 +131,3 @@ def object_snippets(material_shader: str, groups: int, coefficient: str = "v_c")
     snippets["//@MATERIAL"] = source("material_common.glsl") + source(material_shader)
     snippets["//@DIFFUSE"] = source("diffuse.glsl")
     return snippets
-
-
-def floor_snippets(groups: int) -> dict:
-    """Snippets of the floor programs: the floor SSDF over ``groups`` vec4s of coefficients
-    fetched from the grid's array texture."""
-    declare = "vec4 " + ", ".join(f"fc{i}" for i in range(groups)) + ";\n"
-    return {
-        "//@FLOOR_SSDF": declare + layout.glsl_ssdf("floor_ssdf_at", groups, "fc"),
-        "//@FLOOR_COEFFICIENTS": " ".join(
-            f"fc{i} = texture(floor_coefficients, vec3(grid, {i}.0));" for i in range(groups)
-        ),
-    }

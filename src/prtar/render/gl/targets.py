@@ -1,7 +1,7 @@
 """Render targets and the two anti-aliasing schemes, each ending in the same two textures.
 
 Both leave ``color_texture`` (object colour premultiplied by α, linear, RGBA32F) and
-``ratio_texture`` (floor shadow ratio in r) resolved to one value per pixel, read back by
+``ratio_texture`` (RGB floor shadow ratio) resolved to one value per pixel, read back by
 ``object_fbo`` / ``floor_fbo``; rows in image order (``layout`` module docstring).
 
 - :class:`MsaaTargets`: everything multisampled (``samples`` ≤ 1: plain targets), resolved by

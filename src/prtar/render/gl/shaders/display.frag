@@ -2,7 +2,7 @@
 //   out = background × floor_ratio × (1 − α) + color   (color is premultiplied by α).
 // The render targets hold image row 0 at texture row 0 (see GLRenderer).
 uniform sampler2D color_alpha;     // resolved object colour (premultiplied, linear) and α
-uniform sampler2D floor_ratio;     // resolved floor shadow ratio
+uniform sampler2D floor_ratio;     // resolved RGB floor shadow ratio
 uniform vec3 background;           // linear RGB behind everything
 uniform float exposure;            // linear scale before encoding
 
@@ -17,7 +17,7 @@ vec3 linear_to_srgb(vec3 c) {
 void main() {
     vec2 st = v_uv;   // fullscreen.vert already puts v = 0 at the window's top
     vec4 object = texture(color_alpha, st);
-    float ratio = texture(floor_ratio, st).r;
+    vec3 ratio = texture(floor_ratio, st).rgb;
     vec3 linear = background * ratio * (1.0 - object.a) + object.rgb;
     frag_color = vec4(linear_to_srgb(exposure * linear), 1.0);
 }

@@ -5,14 +5,11 @@ uniform vec2 floor_step;     // spacing of the grid along x (columns) and y (row
 uniform vec2 floor_count;    // (gx, gy)
 
 in vec2 in_corner;           // (0..1, 0..1) over the grid's extent
-uniform vec2 map_size;       // (M, N) texels of the floor ratio map (map mode)
 out vec2 v_grid;             // texture coordinate with texel centres on grid points
-out vec2 v_map;              // ratio-map coordinate: texel centres j ↔ index j (gx − 1)/(M − 1)
 
 void main() {
     vec2 index = in_corner * (floor_count - 1.0);
     vec2 xy = floor_origin + index * floor_step;
     v_grid = (index + 0.5) / floor_count;
-    v_map = (index * (map_size - 1.0) / (floor_count - 1.0) + 0.5) / map_size;
     gl_Position = world_to_clip * vec4(xy, 0.0, 1.0);
 }

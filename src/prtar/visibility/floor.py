@@ -1,0 +1,130 @@
+"""The floor receiver: the object's occlusion seen from a grid of points on the floor z = 0.
+
+The floor's shadow ratio depends only on the light (the floor is a plane, its normal +Z):
+
+    ratio(x) = ∫_{ω_z > 0} L(ω) V_x(ω) ω_z dω / ∫_{ω_z > 0} L(ω) ω_z dω      (RGB)
+
+(``docs/method.md``, "The floor's shadow"). It is computed exactly, on the asset's direction
+grid, from the binary visibility itself rather than from an SSDF: the SSDF model assumes the
+visibility boundary is a great circle, which over-darkens far floor points that see the
+object as a small blob and merges the shadows of separate lamps. For a receiver the
+visibility is almost everywhere 1 (the object covers a small solid angle), so the asset keeps
+only the *occluded* upper-hemisphere directions of each receiver, losslessly, as runs of
+consecutive direction indices (the grid's flat order, ``prtar.sg.grids``): the object's blob
+crosses a few dozen texel rows, so a receiver needs a few dozen ``[start, stop)`` pairs where
+a bit mask would need 3R² bits. Per light update the renderers form the light's
+cosine-weighted radiance per direction T(ω) = L(ω) ω_z dΩ(ω) (:func:`floor_light_weights`)
+and its running sum C, and then
+
+    ratio = 1 − Σ_runs (C[stop] − C[start]) / Σ_ω T(ω)                      (p, 3)
+
+(:func:`floor_shadow_ratio`: a few milliseconds), then look the (gy, gx, 3) ratio grid up per
+pixel.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from prtar.sg import grids
+
+
+def upper_directions(resolution: int) -> np.ndarray:
+    """Which directions of the cube grid lie above the floor (ω_z > 0).  →  (6R²,) bool"""
+    return grids.cube_directions(resolution).reshape(-1, 3)[:, 2] > 0
+
+
+def occlusion_runs(visible: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The occluded upper directions of receivers, as runs of direction indices.
+
+    visible : (m, 6R²) bool, True = open (``Occluder.visible`` with normal +Z);
+    upper : (6R²,) bool (:func:`upper_directions`)
+    returns : counts (m,) int64 runs per receiver, runs (r, 2) int64 ``[start, stop)``
+    """
+    blocked = ~np.asarray(visible, dtype=bool) & np.asarray(upper, dtype=bool)[None, :]
+    m, d = blocked.shape
+    edges = np.diff(blocked.astype(np.int8), axis=1, prepend=0, append=0)  # (m, d + 1)
+    rows, starts = np.nonzero(edges == 1)
+    _, stops = np.nonzero(edges == -1)  # row-major order: pairs up with the starts
+    counts = np.bincount(rows, minlength=m).astype(np.int64)
+    return counts, np.stack([starts, stops], axis=1).astype(np.int64)
+
+
+def runs_to_mask(indptr: np.ndarray, runs: np.ndarray, directions: int) -> np.ndarray:
+    """Expand receivers' runs to a dense mask (tests, inspection).
+
+    indptr : (m + 1,) int;  runs : (r, 2) int  →  (m, directions) bool, True = blocked
+    """
+    m = len(indptr) - 1
+    delta = np.zeros((m, directions + 1), np.int32)
+    owner = np.repeat(np.arange(m), np.diff(indptr))
+    np.add.at(delta, (owner, runs[:, 0]), 1)
+    np.add.at(delta, (owner, runs[:, 1]), -1)
+    return np.cumsum(delta, axis=1)[:, :directions] > 0
+
+
+def floor_occlusion(
+    occluder, points: np.ndarray, resolution: int, chunk: int = 1024, on_chunk=None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Ray-cast occlusion of floor receiver points by the object, as runs.
+
+    occluder : ``prtar.visibility.raycast.Occluder``;  points : (p, 3) float on z = 0
+    returns : indptr (p + 1,) int64, runs (r, 2) int64 (see :func:`occlusion_runs`)
+    """
+    directions = grids.cube_directions(resolution).reshape(-1, 3)
+    upper = directions[:, 2] > 0
+    points = np.asarray(points, dtype=float)
+    up = np.broadcast_to([0.0, 0.0, 1.0], points.shape)
+    counts, runs = [np.zeros(0, np.int64)], [np.zeros((0, 2), np.int64)]
+    for start in range(0, len(points), chunk):
+        stop = min(start + chunk, len(points))
+        vis = occluder.visible(points[start:stop], directions, up[start:stop])
+        c, r = occlusion_runs(vis, upper)
+        counts.append(c)
+        runs.append(r)
+        if on_chunk:
+            on_chunk(stop - start)
+    indptr = np.concatenate([[0], np.cumsum(np.concatenate(counts))]).astype(np.int64)
+    return indptr, np.concatenate(runs)
+
+
+def floor_light_weights(environment: np.ndarray, resolution: int) -> np.ndarray:
+    """T(ω) = L(ω) max(0, ω_z) dΩ(ω) on the cube grid: the light a floor point would receive
+    from each direction with nothing in the way.
+
+    environment : (H, 2H, 3) float equirect radiance (``Light.environment``), or (6, R, R, 3)
+    a cube map already at ``resolution``  →  (6R², 3) float64
+    """
+    env = np.asarray(environment, dtype=np.float32)
+    if env.ndim == 4:
+        cube = env
+    else:
+        from prtar.lighting.envmap import equirect_to_cube
+
+        cube = equirect_to_cube(env, resolution)
+    if cube.shape[:3] != (6, resolution, resolution):
+        raise ValueError(f"cube must be (6, {resolution}, {resolution}, 3), got {cube.shape}")
+    directions = grids.cube_directions(resolution).reshape(-1, 3)
+    weight = np.maximum(directions[:, 2], 0.0) * grids.cube_solid_angles(resolution).reshape(-1)
+    return cube.reshape(-1, cube.shape[-1]).astype(np.float64) * weight[:, None]
+
+
+def floor_shadow_ratio(indptr: np.ndarray, runs: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """The RGB shadow ratio of every receiver (module docstring).
+
+    indptr : (p + 1,) int;  runs : (r, 2) int;  weights : (6R², c) from
+    :func:`floor_light_weights`  →  (p, c) float32 in [0, 1], 1 = unshadowed (and under a
+    black sky)
+    """
+    weights = np.asarray(weights, dtype=np.float64)
+    total = weights.sum(axis=0)
+    running = np.concatenate([np.zeros((1, weights.shape[1])), np.cumsum(weights, axis=0)])
+    runs = np.asarray(runs, dtype=np.intp)
+    per_run = running[runs[:, 1]] - running[runs[:, 0]]  # (r, c)
+    # each receiver's runs are consecutive: difference of the running sum over runs
+    over_runs = np.concatenate([np.zeros((1, weights.shape[1])), np.cumsum(per_run, axis=0)])
+    indptr = np.asarray(indptr, dtype=np.intp)
+    blocked = over_runs[indptr[1:]] - over_runs[indptr[:-1]]
+    safe = np.where(total > 0, total, 1.0)
+    ratio = np.where(total > 0, 1.0 - blocked / safe, 1.0)
+    return np.clip(ratio, 0.0, 1.0).astype(np.float32)

@@ -318,15 +318,22 @@ def test_clip_matrix_matches_camera(camera):
     np.testing.assert_allclose(g[:3] / g[3], ndc, atol=1e-9)
 
 
-def test_floor_frame():
+def test_floor_mesh_is_the_receiver_grid():
+    from prtar.render.gl.floor import floor_mesh
     from prtar.visibility import floor_grid
 
     points, shape = floor_grid(np.array([[-1.0, -0.5, 0], [1.0, 0.5, 1.0]]), 2.0, 8)
-    frame = layout.floor_frame(points, shape)
+    xy, index, triangles = floor_mesh(points, shape)
     gy, gx = shape
-    grid = points.reshape(gy, gx, 3)
-    np.testing.assert_allclose(frame["origin"], grid[0, 0, :2])
-    np.testing.assert_allclose(frame["origin"] + frame["step"] * [gx - 1, gy - 1], grid[-1, -1, :2])
+    np.testing.assert_array_equal(xy, points[:, :2].astype(np.float32))
+    # each vertex's index is its place in the row-major grid
+    np.testing.assert_array_equal(index[:, 0] + gx * index[:, 1], np.arange(gx * gy))
+    # two triangles a cell, covering the grid's rectangle exactly once (areas add up)
+    tri = xy[triangles.reshape(-1, 3)].astype(float)
+    area = 0.5 * np.abs(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])).sum()
+    span = xy.max(0) - xy.min(0)
+    assert len(tri) == 2 * (gx - 1) * (gy - 1)
+    assert area == pytest.approx(span[0] * span[1])
 
 
 def test_level_layers_hold_the_padded_levels():

@@ -74,9 +74,18 @@ def test_white_furnace_accurate_cosine(plate):
 
 @pytest.fixture(scope="module")
 def sphere_fine():
-    """The sphere at the default direction grid (R = 32): the floor's exact occlusion is as
-    sharp as the grid, and R = 16's 5.6° texels blur a sun's shadow edge by ~1 cm at 0.2 m."""
-    return scenes.sphere_on_floor(radius=0.1, resolution=32, components=16)
+    """The sphere at the default direction grid (R = 32) and floor receiver grid: the floor's
+    exact occlusion is as sharp as the grid, and R = 16's 5.6° texels blur a sun's shadow edge
+    by ~1 cm at 0.2 m."""
+    from prtar.visibility.precompute import FLOOR_EXTENT, FLOOR_RESOLUTION
+
+    return scenes.sphere_on_floor(
+        radius=0.1,
+        resolution=32,
+        components=16,
+        floor_extent=FLOOR_EXTENT,
+        floor_count=FLOOR_RESOLUTION,
+    )
 
 
 def test_sphere_shadow_on_the_floor_matches_geometry(sphere_fine):
@@ -239,3 +248,31 @@ def test_normal_map_tilts_the_shading_normal(plate):
     )
     plain = reference.render(textured, light, flat, cam, terms=True)
     assert out["diffuse"][covered].mean() > 1.05 * plain["diffuse"][covered].mean()
+
+
+#: Floor ratio against the brute-force ground truth on points between the receivers: the
+#: bilinear interpolation between receivers and the R = 32 direction grid against a 64 × 128
+#: quadrature, 400 points around a sphere under sunset (measured MAE 6.2e-4, max 6.8e-3)
+FLOOR_RATIO_MAE_TOL = 2e-3
+
+
+def test_floor_ratio_against_brute_force(sphere_fine):
+    # reference: prtar.render.ground_truth.floor_ratio_points — Embree rays from each point
+    # over a 64 × 128 quadrature of the map, per colour channel, no grid and no interpolation
+    from prtar import data
+    from prtar.lighting import from_environment, read_environment
+    from prtar.render import ground_truth
+    from prtar.visibility.raycast import Occluder
+
+    light = from_environment(read_environment(data.path("sunset.exr")), working_height=64)
+    scene = reference.Scene.from_asset(sphere_fine)
+    rng = np.random.default_rng(5)
+    radius = rng.uniform(0.1, 0.5, 400)
+    angle = rng.uniform(0, 2 * np.pi, 400)
+    points = np.stack([radius * np.cos(angle), radius * np.sin(angle), 0 * radius], axis=1)
+    got = reference.floor_ratio_at(scene, points, light)
+    dirs, weights, radiance = ground_truth.environment_quadrature(light.environment, 64, 128)
+    occluder = Occluder(sphere_fine.vertices, sphere_fine.faces)
+    want = ground_truth.floor_ratio_points(occluder, points, dirs, weights, radiance)
+    assert want.min() < 0.5, "the points must include the shadow"
+    assert np.abs(got - want).mean() < FLOOR_RATIO_MAE_TOL

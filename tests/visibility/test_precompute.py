@@ -73,11 +73,22 @@ def test_error_target_and_no_floor(sphere):
 
 def test_floor_grid_covers_the_footprint():
     v = np.array([[-1.0, -0.5, 0], [1.0, 0.5, 2.0]])
-    points, shape = floor_grid(v, extent=2.0, resolution=4)
+    points, shape = floor_grid(v, extent=2.0, resolution=4, linear_share=1.0)
     assert shape == (4, 4) and points.shape == (16, 3)
     # half-size 2 × 1 m = 2 m: cell centres at ±0.5, ±1.5
     np.testing.assert_allclose(np.unique(points[:, 0]), [-1.5, -0.5, 0.5, 1.5])
     np.testing.assert_allclose(points.reshape(4, 4, 3)[0, :, 1], -1.5)  # row-major over (y, x)
+
+
+def test_floor_grid_is_fine_near_the_object_and_coarse_far():
+    # reference: t = s (a + (1 − a)|s|) at the cell centres s = ±1/8, ±3/8, … of 8 cells
+    v = np.array([[-1.0, -1.0, 0], [1.0, 1.0, 1.0]])
+    points, shape = floor_grid(v, extent=4.0, resolution=8, linear_share=0.25)
+    xs = points.reshape(8, 8, 3)[0, :, 0]
+    s = (np.arange(8) + 0.5) / 8 * 2 - 1
+    np.testing.assert_allclose(xs, 4.0 * s * (0.25 + 0.75 * np.abs(s)))
+    steps = np.diff(xs)
+    assert steps[3] < steps[2] < steps[1] < steps[0]  # spacing grows away from the centre
 
 
 def test_float16_storage_for_big_meshes_agrees(sphere, monkeypatch):

@@ -39,13 +39,13 @@ def register(sub) -> None:
     p.add_argument(
         "--floor-extent",
         type=float,
-        default=3.0,  # = prtar.visibility.precompute.FLOOR_EXTENT (tested)
+        default=12.0,  # = prtar.visibility.precompute.FLOOR_EXTENT (tested)
         help="floor receiver half-size, in units of the footprint's larger half-size",
     )
     p.add_argument(
         "--floor-resolution",
         type=int,
-        default=96,  # = FLOOR_RESOLUTION (tested)
+        default=128,  # = FLOOR_RESOLUTION (tested)
         help="floor receiver points per side",
     )
     p.add_argument(

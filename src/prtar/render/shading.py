@@ -64,9 +64,10 @@ from prtar.sg import core as sgc
 DEFAULT_COSINE = "accurate"
 COSINE_MODES = ("sg", "accurate")
 #: Width of the floor ratio's fade to 1 at the receiver grid's border, as a fraction of the
-#: grid's width on each side (GLSL: floor.frag): a shadow longer than the grid fades out
-#: instead of stopping at a visible edge.
-FLOOR_FADE = 0.125
+#: grid's index range on each side (GLSL: floor.frag): a shadow longer than the grid fades
+#: out instead of stopping at a visible edge. On the default grid (``prtar.visibility``) the
+#: outer 1/16 of the index is the outer 21 % of its extent.
+FLOOR_FADE = 0.0625
 
 #: Rec. 709 luminance weights (linear RGB), for the scalar floor ratio.
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
@@ -322,21 +323,30 @@ def floor_ratio_grid(asset, light, world_to_local: np.ndarray | None = None) -> 
 
 
 def floor_grid_coords(points: np.ndarray, floor_points: np.ndarray, floor_shape) -> np.ndarray:
-    """Continuous (column, row) grid index of floor points (grid points at integers).
+    """Continuous (column, row) grid index of floor points (grid points at integers), on a
+    rectilinear grid (any increasing spacing per axis: ``prtar.visibility.floor_grid``):
+    piecewise linear in position between receivers, extrapolated from the edge cells.
 
     points : (m, 3) on z = 0;  floor_points : (gy·gx, 3) row-major  →  (m, 2) float
     """
     gy, gx = (int(v) for v in floor_shape)
     grid = np.asarray(floor_points, dtype=float).reshape(gy, gx, 3)
-    origin = grid[0, 0, :2]
-    step = np.array(
-        [
-            (grid[0, -1, 0] - origin[0]) / max(gx - 1, 1),
-            (grid[-1, 0, 1] - origin[1]) / max(gy - 1, 1),
-        ]
+    p = np.asarray(points, dtype=float)
+    return np.stack(
+        [_axis_index(p[:, 0], grid[0, :, 0]), _axis_index(p[:, 1], grid[:, 0, 1])], axis=1
     )
-    step = np.where(step == 0, 1.0, step)
-    return (np.asarray(points, dtype=float)[:, :2] - origin) / step
+
+
+def _axis_index(x: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """Continuous index of ``x`` among increasing ``positions`` (linear beyond the ends)."""
+    g = len(positions)
+    if g < 2:
+        return np.zeros_like(x)
+    index = np.interp(x, positions, np.arange(g, dtype=float))
+    below, above = x < positions[0], x > positions[-1]
+    index[below] = (x[below] - positions[0]) / (positions[1] - positions[0])
+    index[above] = g - 1 + (x[above] - positions[-1]) / (positions[-1] - positions[-2])
+    return index
 
 
 def floor_edge_weight(coords: np.ndarray, floor_shape, fade: float = FLOOR_FADE) -> np.ndarray:
@@ -356,8 +366,9 @@ def floor_grid_interpolate(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Bilinear interpolation of per-receiver values at floor points.
 
-    The receivers form a regular grid, row-major (gy, gx), x along columns (the layout of
-    ``prtar.render.gl.layout.floor_frame``). Points outside the grid's rectangle get none.
+    The receivers form a rectilinear grid, row-major (gy, gx), x along columns
+    (:func:`floor_grid_coords`; the GL floor mesh interpolates the same way). Points outside
+    the grid's rectangle get none.
 
     points : (m, 3) on z = 0;  floor_points : (gy·gx, 3);  values : (gy·gx, c)
     returns : inside (m,) bool, values (inside.sum(), c)

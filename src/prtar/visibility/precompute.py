@@ -26,13 +26,23 @@ from prtar.visibility.mesh import Mesh
 from prtar.visibility.raycast import Occluder
 from prtar.visibility.ssdf import ssdf as ssdf_of
 
-#: Default floor receiver: a square grid FLOOR_EXTENT × the footprint's larger half-size
-#: on each side of its centre, FLOOR_RESOLUTION points a side (the renderers fade the ratio to
-#: 1 over its outer eighth). Measured against Mitsuba (256², prtar validate) with the floor
-#: SSDFs of asset version 1: extent 2 (64²) cut the studio lamps' long shadows, extent 3 at
-#: 96² (the same spacing) kept them.
-FLOOR_EXTENT = 3.0
-FLOOR_RESOLUTION = 96
+#: Default floor receiver: a square grid reaching FLOOR_EXTENT × the footprint's larger
+#: half-size from its centre, FLOOR_RESOLUTION points a side, spaced finely near the object
+#: and coarsely far from it (:func:`floor_grid`; the renderers fade the ratio to 1 at its
+#: edge). Measured against Mitsuba direct (bunny, 192², 256 spp, prtar validate; floor-ratio
+#: MAE in red, studio / sunset / city): a uniform 96² grid of extent 3 cut the low sunset
+#: sun's long shadow (0.0072 / 0.0124 / 0.0020); extent 12, which keeps the fade beyond the
+#: 4 object heights the validation's floor region covers, at 96² and a = 0.25 blurred the
+#: studio lamps' mid-range shadows (0.0089 / 0.0027 / 0.0019); at 128², a = 1/3:
+#: 0.0066 / 0.0026 / 0.0018 (Mitsuba's own noise 0.0008 / 0.0022 / 0.0015), for twice the
+#: floor pass's rays.
+FLOOR_EXTENT = 12.0
+FLOOR_RESOLUTION = 128
+#: Share of the grid's half-size that the spacing at its centre stands for: positions
+#: t = s (a + (1 − a)|s|) for uniform s ∈ [−1, 1], so the spacing near the object is
+#: a × extent / resolution × 2 (a = 1/3 at extent 12 and 128²: the 3/96 × 2 of the uniform
+#: extent-3 grid it replaced) and grows 5× to the edge, where shadows are soft.
+FLOOR_LINEAR_SHARE = 1.0 / 3.0
 #: SSDFs are kept as float32 up to this many bytes, as float16 beyond.
 FLOAT32_LIMIT_BYTES = 1 << 30
 #: SSDF worker threads beside the ray-casting thread. Two: the SSDF costs more CPU than the
@@ -44,19 +54,28 @@ CHUNK = 256
 
 
 def floor_grid(
-    vertices: np.ndarray, extent: float = FLOOR_EXTENT, resolution: int = FLOOR_RESOLUTION
+    vertices: np.ndarray,
+    extent: float = FLOOR_EXTENT,
+    resolution: int = FLOOR_RESOLUTION,
+    linear_share: float = FLOOR_LINEAR_SHARE,
 ) -> tuple[np.ndarray, tuple[int, int]]:
-    """Floor receiver points on z = 0 around the footprint (cell centres of a square grid).
+    """Floor receiver points on z = 0 around the footprint (a rectilinear square grid).
 
     vertices : (n, 3) float metres  →  points (g², 3) float, row-major over (y, x); shape (g, g)
     The square is centred on the footprint's bounding box and reaches ``extent`` × its larger
-    half-size from the centre on each side.
+    half-size from the centre on each side. Along each axis the points sit at
+    t = s (a + (1 − a)|s|) of the half-size for the cell centres s of a uniform grid over
+    [−1, 1] (a = ``linear_share``; 1 gives a uniform grid): fine near the object, coarse far.
     """
     lo, hi = vertices[:, :2].min(axis=0), vertices[:, :2].max(axis=0)
     centre = (lo + hi) / 2
     half = extent * float(np.max(hi - lo)) / 2
     g = int(resolution)
-    c = (np.arange(g) + 0.5) / g * 2.0 - 1.0
+    a = float(linear_share)
+    if not 0.0 < a <= 1.0:
+        raise ValueError(f"linear_share must be in (0, 1], got {linear_share}")
+    s = (np.arange(g) + 0.5) / g * 2.0 - 1.0
+    c = s * (a + (1.0 - a) * np.abs(s))
     y, x = np.meshgrid(centre[1] + half * c, centre[0] + half * c, indexing="ij")
     points = np.stack([x.ravel(), y.ravel(), np.zeros(g * g)], axis=1)
     return points, (g, g)

@@ -2,15 +2,18 @@
 
 Per light, the receivers' exact RGB ratio (``prtar.render.shading.floor_ratio_grid``: one pass
 over the asset's runs of blocked directions, a few milliseconds) is uploaded as a (gy, gx)
-RGB texture; per frame the floor quad samples it bilinearly — the reference's interpolation —
-and fades it to 1 over the grid's outer edge. No SSDF or lobe work per pixel.
+RGB texture; per frame the floor is drawn as the receivers' own mesh (the grid is rectilinear,
+finer near the object: ``prtar.visibility.floor_grid``), each vertex carrying its grid index,
+so the interpolated index is the reference's piecewise-linear one and the texture unit's
+bilinear fetch its interpolation; the ratio fades to 1 over the grid's outer edge. No SSDF or
+lobe work per pixel.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from prtar.render.gl import layout, shaders
+from prtar.render.gl import shaders
 from prtar.render.gl.resources import TextureUnits, set_uniforms
 
 
@@ -34,21 +37,19 @@ class FloorPass:
     def __init__(self, resources, asset):
         self.resources = resources
         self.asset = asset
-        frame = layout.floor_frame(asset.floor_points, asset.floor_shape)
-        self.count = gx, gy = tuple(int(v) for v in frame["count"])
+        gy, gx = (int(v) for v in asset.floor_shape)
+        self.count = (gx, gy)
         self.program = resources.program(floor_sources())
-        corners = np.array([[0, 0], [1, 0], [0, 1], [1, 1]], np.float32)
+        xy, index, triangles = floor_mesh(asset.floor_points, asset.floor_shape)
         self.vao = resources.vertex_array(
-            self.program, [(resources.buffer(corners), "2f", "in_corner")]
-        )
-        set_uniforms(
             self.program,
-            {
-                "floor_origin": tuple(float(v) for v in frame["origin"]),
-                "floor_step": tuple(float(v) for v in frame["step"]),
-                "floor_count": (float(gx), float(gy)),
-            },
+            [
+                (resources.buffer(xy), "2f", "in_position"),
+                (resources.buffer(index), "2f", "in_index"),
+            ],
+            resources.buffer(triangles),
         )
+        set_uniforms(self.program, {"floor_count": (float(gx), float(gy))})
         self.ratio = resources.texture((gx, gy), 3)
         self.units = TextureUnits()
         self.units.add("floor_ratio_grid", self.ratio)
@@ -77,4 +78,16 @@ class FloorPass:
 
         self.program["world_to_clip"].value = matrix
         self.units.bind(self.program)
-        self.vao.render(moderngl.TRIANGLE_STRIP)
+        self.vao.render(moderngl.TRIANGLES)
+
+
+def floor_mesh(floor_points: np.ndarray, floor_shape) -> tuple[np.ndarray, ...]:
+    """The receivers as a triangle mesh: positions (gy·gx, 2) float32 metres, grid index
+    (gy·gx, 2) float32 (column, row), triangles (2 (gy − 1)(gx − 1) · 3,) uint32."""
+    gy, gx = (int(v) for v in floor_shape)
+    points = np.asarray(floor_points, dtype=np.float32).reshape(gy * gx, 3)
+    rows, cols = np.meshgrid(np.arange(gy), np.arange(gx), indexing="ij")
+    index = np.stack([cols.ravel(), rows.ravel()], axis=1).astype(np.float32)
+    k = (rows[:-1, :-1] * gx + cols[:-1, :-1]).ravel()
+    quads = np.stack([k, k + 1, k + gx + 1, k, k + gx + 1, k + gx], axis=1)
+    return points[:, :2].copy(), index, quads.astype(np.uint32).ravel()

@@ -85,24 +85,6 @@ def depth_range(points: np.ndarray, world_to_camera: np.ndarray) -> tuple[float,
     return near, far
 
 
-def floor_frame(floor_points: np.ndarray, floor_shape: tuple[int, int]) -> dict:
-    """Origin and spacing of the floor receiver grid (row-major, x along columns).
-
-    floor_points : (gy·gx, 3) float on z = 0;  floor_shape : (gy, gx)
-    returns : dict(origin (2,), step (2,) metres, count (gx, gy))
-    """
-    gy, gx = (int(v) for v in floor_shape)
-    points = np.asarray(floor_points, dtype=float).reshape(gy, gx, 3)
-    origin = points[0, 0, :2]
-    step_x = (points[0, -1, 0] - origin[0]) / max(gx - 1, 1)
-    step_y = (points[-1, 0, 1] - origin[1]) / max(gy - 1, 1)
-    return {
-        "origin": origin,
-        "step": np.array([step_x, step_y]),
-        "count": np.array([gx, gy], dtype=float),
-    }
-
-
 # ---- generated GLSL (sampler arrays may only be indexed by constants in GLSL 3.30) ----
 
 

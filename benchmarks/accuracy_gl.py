@@ -1,19 +1,33 @@
-"""GL renderer vs the numpy reference renderer (the definition): the table in docs/accuracy.md.
+"""GL renderer vs the numpy reference renderer: the tables in docs/accuracy.md.
 
-Scene: the sample bunny precomputed at R = 16 (the real pipeline), lit by
-``prtar.lighting.from_environment`` of the city HDRI, seen by an orbit camera at 320×240.
-For each material (Blinn-Phong, the sample SVBRDF, Cook-Torrance, glTF GGX, Ward,
-Ashikhmin-Shirley, Lafortune) and cosine mode,
-and each GL setting, on pixels covered in both images: mean abs error / mean colour, max abs
-error / mean colour, PSNR (peak = the reference's max); and on floor pixels the floor ratio's
-mean and max abs error.
+Three parts (``--part``, default all):
 
-Usage: .venv/bin/python benchmarks/accuracy_gl.py [--json benchmarks/results/accuracy_gl.json]
+- ``per-pixel``: one sample per pixel in both (``samples=0`` in GL, the definition). Scene:
+  the sample bunny precomputed at R = 16, lit by ``prtar.lighting.from_environment`` of the
+  city HDRI, orbit camera at 320×240; each material (Blinn-Phong, the sample SVBRDF,
+  Cook-Torrance, glTF GGX, Ward, Ashikhmin-Shirley, Lafortune), cosine mode and GL setting.
+- ``supersampled``: GL's default output (4 samples: coverage AA on llvmpipe, with geometric
+  specular AA) and its variants against the reference at ``samples=4`` (4 × 4 shadings per
+  pixel, no specular AA): the sample bunny (default precompute), studio (small lamps) and
+  sunset (sky) HDRIs, two views, 256×192, Lambert 0.8, Blinn-Phong n = 200, GGX metal
+  roughness 0.1 and 0.3.
+- ``temporal``: a slow orbit of 60 frames (0.25° a frame) at 160×120: mean frame-to-frame
+  change of the object's interior pixels, relative to their RMS colour, for each GL setting
+  and for the supersampled reference.
+
+Errors (``prtar.validate.metrics.pixel_errors``), over *interior* pixels (covered in both and
+≥ 2 px from the silhouette, ``metrics.interior``) and, for the supersampled part, also over
+all pixels covered in both: relative RMS ‖a − r‖/‖r‖, the mean of the worst 1 % of the
+per-pixel errors ‖a_p − r_p‖ / RMS(r), and the bias Σa/Σr − 1 (the mean error).
+
+Usage: .venv/bin/python benchmarks/accuracy_gl.py [--part per-pixel|supersampled|temporal]
+       [--json benchmarks/results/accuracy_gl.json]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 
 import numpy as np
@@ -27,40 +41,61 @@ SETTINGS = {
     "default floor map (4×)": {"samples": 0},
     "diffuse per vertex": {"samples": 0, "diffuse": "vertex"},
 }
+#: GL settings against the supersampled reference ("default" = no options)
+AA_SETTINGS = {
+    "default (coverage + specular AA)": {},
+    "coverage AA, specular AA off": {"specular_aa": False},
+    "per-sample shading (4×)": {"antialias": "sample"},
+}
+AA_MATERIALS = {
+    "lambert 0.8": "blinn-phong:kd=0.8,ks=0",
+    "blinn-phong n=200": "blinn-phong:kd=0.2,ks=0.8,exponent=200",
+    "ggx metal r=0.1": "ggx:roughness=0.1,metallic=1,color=0.9,0.9,0.9",
+    "ggx metal r=0.3": "ggx:roughness=0.3,metallic=1,color=0.9,0.9,0.9",
+}
+AA_VIEWS = {"front": (30.0, 25.0), "back": (200.0, 15.0)}
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", default=str(HERE / "results" / "accuracy_gl.json"))
-    args = parser.parse_args(argv)
+def _bunny(**kw):
+    from prtar import data
+    from prtar.visibility import load_mesh, precompute
 
+    return precompute(load_mesh(data.path("bunny.glb")), progress=False, **kw)
+
+
+def _orbit(asset, azimuth, elevation, width, height):
+    from prtar.render.camera import Camera
+
+    lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
+    return Camera.orbit(
+        azimuth, elevation, 2.4 * float(np.max(hi - lo)), (lo + hi) / 2, width, height
+    )
+
+
+def per_pixel(ctx) -> list[dict]:
     from prtar import data
     from prtar.lighting import from_environment, read_environment
     from prtar.materials import uv
     from prtar.materials.samples import one_of_each
     from prtar.render import reference
-    from prtar.render.camera import Camera
-    from prtar.render.gl import GLRenderer, create_context
+    from prtar.render.gl import GLRenderer
+    from prtar.validate.metrics import pixel_errors
     from prtar.visibility import load_mesh, precompute
 
-    ctx = create_context()
     mesh = load_mesh(data.path("bunny.glb"))
     mesh.uvs = uv.ensure_uv(mesh.vertices, None)
     asset = precompute(mesh, resolution=16, progress=False)
     light = from_environment(read_environment(data.path("city.exr")))
-    lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
-    camera = Camera.orbit(30, 25, 2.4 * float(np.max(hi - lo)), (lo + hi) / 2, 320, 240)
-    materials = one_of_each(64)
+    camera = _orbit(asset, 30, 25, 320, 240)
     rows = []
-    for model, material in materials.items():
+    for model, material in one_of_each(64).items():
         for cosine in ("sg", "accurate"):
             ref = reference.render(asset, light, material, camera, samples=1, cosine=cosine)
             for setting, options in SETTINGS.items():
-                renderer = GLRenderer(
+                with GLRenderer(
                     asset, light, material, 320, 240, ctx=ctx, cosine=cosine, **options
-                )
-                gl = renderer.render(camera)
-                renderer.release()
+                ) as renderer:
+                    gl = renderer.render(camera)
                 both = (ref["alpha"] == 1) & (gl["alpha"] == 1)
                 diff = np.abs(ref["color"] - gl["color"])[both]
                 mean = float(ref["color"][both].mean())
@@ -68,6 +103,7 @@ def main(argv=None) -> int:
                 mse = float(np.mean(diff**2))
                 floor = (ref["alpha"] == 0) & (gl["alpha"] == 0)
                 fdiff = np.abs(ref["floor_ratio"] - gl["floor_ratio"])[floor]
+                errors = pixel_errors(gl["color"], ref["color"], both)
                 rows.append(
                     {
                         "material": model,
@@ -76,6 +112,8 @@ def main(argv=None) -> int:
                         "pixels": int(both.sum()),
                         "rel_mean_abs": float(diff.mean() / mean),
                         "rel_max_abs": float(diff.max() / mean),
+                        "rel_rms": errors["rel_rms"],
+                        "worst_1pct": errors["worst_1pct"],
                         "psnr_db": float(10 * np.log10(peak**2 / max(mse, 1e-30))),
                         "floor_mean_abs": float(fdiff.mean()),
                         "floor_max_abs": float(fdiff.max()),
@@ -87,17 +125,120 @@ def main(argv=None) -> int:
                     }
                 )
     print(
-        "| material | cosine | setting | rel. mean abs | rel. max abs | PSNR dB "
-        "| floor mean abs | floor max abs |"
+        "| material | cosine | setting | rel. mean abs | rel. max abs | rel. RMS | worst 1 % "
+        "| PSNR dB | floor mean abs | floor max abs |"
     )
-    print("|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(
             f"| {r['material']} | {r['cosine']} | {r['setting']} | {r['rel_mean_abs']:.1e} "
-            f"| {r['rel_max_abs']:.1e} | {r['psnr_db']:.1f} | {r['floor_mean_abs']:.1e} "
-            f"| {r['floor_max_abs']:.1e} |"
+            f"| {r['rel_max_abs']:.1e} | {r['rel_rms']:.1e} | {r['worst_1pct']:.1e} "
+            f"| {r['psnr_db']:.1f} | {r['floor_mean_abs']:.1e} | {r['floor_max_abs']:.1e} |"
         )
-    out = _common.write_json(args.json, {"rows": rows}, indent=2)
+    return rows
+
+
+def supersampled(ctx, width=256, height=192) -> list[dict]:
+    from prtar import data
+    from prtar.errors import PrtarError
+    from prtar.lighting import from_environment, read_environment
+    from prtar.materials import from_spec
+    from prtar.render import reference
+    from prtar.render.gl import GLRenderer
+    from prtar.validate.metrics import interior, pixel_errors
+
+    asset = _bunny()
+    rows = []
+    for hdri in ("studio", "sunset"):
+        light = from_environment(read_environment(data.path(f"{hdri}.exr")))
+        for view, (az, el) in AA_VIEWS.items():
+            camera = _orbit(asset, az, el, width, height)
+            for name, spec in AA_MATERIALS.items():
+                material = from_spec(spec)
+                ref = reference.render(asset, light, material, camera, samples=4)
+                for setting, options in AA_SETTINGS.items():
+                    try:
+                        with GLRenderer(
+                            asset, light, material, width, height, ctx=ctx, **options
+                        ) as renderer:
+                            gl = renderer.render(camera)
+                    except PrtarError as exc:  # per-sample shading missing on this driver
+                        print(f"skipped {setting}: {exc}")
+                        continue
+                    inside = interior(ref["alpha"], gl["alpha"])
+                    covered = interior(ref["alpha"], gl["alpha"], margin=0)
+                    e = pixel_errors(gl["color"], ref["color"], inside)
+                    c = pixel_errors(gl["color"], ref["color"], covered)
+                    row = {"hdri": hdri, "view": view, "material": name, "setting": setting}
+                    row.update({f"interior_{k}": v for k, v in e.items()})
+                    row.update({f"covered_{k}": v for k, v in c.items()})
+                    rows.append(row)
+                    print(
+                        f"| {hdri} | {view} | {name} | {setting} | {100 * e['rel_rms']:.2f} % "
+                        f"| {100 * e['worst_1pct']:.1f} % | {100 * e['bias']:+.2f} % "
+                        f"| {100 * c['rel_rms']:.2f} % | {100 * c['worst_1pct']:.1f} % |",
+                        flush=True,
+                    )
+    return rows
+
+
+def temporal(ctx, width=160, height=120, frames=60, step_deg=0.25) -> list[dict]:
+    """Mean |frame_t − frame_{t−1}| over the object's interior, / its RMS colour."""
+    from prtar import data
+    from prtar.lighting import from_environment, read_environment
+    from prtar.materials import from_spec
+    from prtar.render import reference
+    from prtar.render.gl import GLRenderer
+    from prtar.validate.metrics import interior
+
+    asset = _bunny()
+    light = from_environment(read_environment(data.path("studio.exr")))
+    cameras = [_orbit(asset, 30.0 + step_deg * i, 25.0, width, height) for i in range(frames)]
+    rows = []
+    for name in ("blinn-phong n=200", "ggx metal r=0.3"):
+        material = from_spec(AA_MATERIALS[name])
+        sequences = {}
+        for setting, options in AA_SETTINGS.items():
+            with GLRenderer(asset, light, material, width, height, ctx=ctx, **options) as r:
+                sequences[setting] = [r.render(c) for c in cameras]
+        sequences["reference, 4 × 4 supersampled"] = [
+            reference.render(asset, light, material, c, samples=4) for c in cameras
+        ]
+        for setting, seq in sequences.items():
+            changes = []
+            for a, b in zip(seq[:-1], seq[1:], strict=True):
+                inside = interior(a["alpha"], b["alpha"])
+                scale = np.sqrt(np.mean(np.sum(b["color"][inside] ** 2, axis=-1)))
+                step = np.linalg.norm(b["color"] - a["color"], axis=-1)[inside]
+                changes.append(float(step.mean() / scale))
+            rows.append(
+                {"material": name, "setting": setting, "mean_change": float(np.mean(changes))}
+            )
+            print(f"| {name} | {setting} | {100 * rows[-1]['mean_change']:.2f} % |", flush=True)
+    return rows
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", default=str(HERE / "results" / "accuracy_gl.json"))
+    parser.add_argument(
+        "--part", choices=("all", "per-pixel", "supersampled", "temporal"), default="all"
+    )
+    args = parser.parse_args(argv)
+
+    from prtar.render.gl import create_context
+
+    ctx = create_context()
+    path = Path(args.json)
+    result = json.loads(path.read_text()) if path.exists() else {}
+    result["machine"] = _common.machine("moderngl", renderer=ctx.info["GL_RENDERER"])
+    if args.part in ("all", "per-pixel"):
+        result["rows"] = per_pixel(ctx)
+    if args.part in ("all", "supersampled"):
+        result["supersampled"] = supersampled(ctx)
+    if args.part in ("all", "temporal"):
+        result["temporal"] = temporal(ctx)
+    out = _common.write_json(args.json, result, indent=2)
     print(f"wrote {out}")
     return 0
 

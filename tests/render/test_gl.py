@@ -46,6 +46,17 @@ MSAA_INSIDE_REL_TOL = 0.02
 #: MSAA 4× vs the reference's 2×2 supersampling: mean coverage over the image (relative).
 COVERAGE_REL_TOL = 0.02
 
+#: Specular AA on both sides, one sample per pixel: mean / max abs error / mean colour. The
+#: max is GL's dFdx/dFdy (differences across the 2 × 2 pixel quad) against the reference's
+#: central differences of the same interpolant (measured 1.3e-4 / 1.5e-2 over 3 materials).
+AA_REL_MEAN_TOL = 1e-3
+AA_REL_MAX_TOL = 0.05
+#: GL's default 4-sample output against the 4 × 4 supersampled reference, the bumpy bunny
+#: (R = 8) at 96 × 72 under studio, interior pixels (prtar.validate.metrics): relative RMS
+#: (measured, Blinn-Phong n = 200: 19.8 % with specular AA, 37.6 % without; per-sample
+#: shading 7.3 %) — a small, coarse case, see docs/accuracy.md for the full-size figures.
+SUPERSAMPLED_REL_RMS_TOL = 0.25
+
 SIZE = (96, 72)
 
 
@@ -279,6 +290,73 @@ def test_auto_diffuse_follows_the_rasteriser(ctx, scene, light):
         assert renderer.diffuse == ("vertex" if renderer.software else "pixel")
     finally:
         renderer.release()
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("model", ["blinn-phong", "ggx", "ward"])
+def test_specular_aa_matches_reference(ctx, scene, light, camera, model):
+    material = _materials()[model]
+    # reference: prtar.render.reference with the same widening (shading.widen_lobes)
+    ref = reference.render(scene, light, material, camera, samples=1, specular_aa=True)
+    plain = reference.render(scene, light, material, camera, samples=1)
+    gl = _render_gl(ctx, scene, light, material, camera, specular_aa=True, floor_map=0)
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < AA_REL_MEAN_TOL and rel_max < AA_REL_MAX_TOL, (model, rel_mean, rel_max)
+    # ... and the widening matters here (the test can tell it from no widening)
+    _, aa_mean, _ = _colour_errors(ref, plain)
+    assert aa_mean > 5 * rel_mean
+
+
+@pytest.mark.gl
+def test_specular_aa_is_on_where_one_shading_stands_for_a_pixel(ctx, scene, light):
+    from prtar.render.gl import GLRenderer
+
+    material = _materials()["ggx"]
+    for options, expected in (
+        ({"samples": 0}, False),
+        ({"samples": 4}, True),
+        ({"samples": 4, "antialias": "msaa"}, True),
+        ({"samples": 4, "specular_aa": False}, False),
+    ):
+        with GLRenderer(scene, light, material, *SIZE, ctx=ctx, **options) as renderer:
+            assert renderer.specular_aa is expected, options
+
+
+@functools.cache
+def _bunny_studio():
+    from prtar import data
+    from prtar.lighting import from_environment, read_environment
+    from prtar.visibility import load_mesh, precompute
+
+    asset = precompute(load_mesh(data.path("bunny.glb")), resolution=8, progress=False)
+    return asset, from_environment(read_environment(data.path("studio.exr")))
+
+
+@pytest.mark.gl
+def test_default_output_approaches_the_supersampled_reference(ctx):
+    from prtar.materials import from_spec
+    from prtar.render.gl import GLRenderer
+    from prtar.validate.metrics import interior, pixel_errors
+
+    asset, light = _bunny_studio()
+    lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
+    camera = Camera.orbit(200, 15, 2.4 * float(np.max(hi - lo)), (lo + hi) / 2, 96, 72)
+    material = from_spec("blinn-phong:kd=0.2,ks=0.8,exponent=200")
+    # reference: the numpy renderer at 4 × 4 shadings per pixel, no widening
+    ref = reference.render(asset, light, material, camera, samples=4)
+    errors = {}
+    settings = [("default", {}), ("off", {"specular_aa": False})]
+    if "GL_ARB_gpu_shader5" in ctx.extensions:
+        settings.append(("sample", {"antialias": "sample"}))  # shading every sample
+    for name, options in settings:
+        with GLRenderer(asset, light, material, 96, 72, ctx=ctx, **options) as renderer:
+            gl = renderer.render(camera)
+        region = interior(ref["alpha"], gl["alpha"])
+        assert region.sum() > 300
+        errors[name] = pixel_errors(gl["color"], ref["color"], region)["rel_rms"]
+    assert errors["default"] < SUPERSAMPLED_REL_RMS_TOL, errors
+    assert errors["default"] < 0.7 * errors["off"], errors
+    assert errors.get("sample", 0.0) < 0.6 * errors["default"], errors
 
 
 # ---- layout (no GL needed) -----------------------------------------------------------------

@@ -30,6 +30,11 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
             sources = object_sources(prepared, 12, LEVELS, cosine, "vertex", target)
             programs[f"object-{model}-{cosine}"] = sources["object"]
             programs[f"transfer-{model}-{cosine}"] = sources["transfer"]
+        # specular anti-aliasing (both targets). Per-sample shading (GL_ARB_gpu_shader5's
+        # `sample` qualifier) is desktop-only and beyond glslang's partial support of that
+        # extension: Mesa compiles it in tests/render/test_gl.py.
+        aa = object_sources(prepared, 12, LEVELS, "accurate", "pixel", target, specular_aa=True)
+        programs[f"object-{model}-specular-aa"] = aa["object"]
     for floor_map in (0, 4):
         sources = floor_sources(3, floor_map, target)
         programs[f"floor-ratio-{floor_map}"] = sources["ratio"]

@@ -228,3 +228,72 @@ def test_normal_map_tilts_the_shading_normal(plate):
     )
     plain = reference.render(textured, light, flat, cam, terms=True)
     assert out["diffuse"][covered].mean() > 1.05 * plain["diffuse"][covered].mean()
+
+
+#: specular AA's normal derivatives on the icosphere (level 3) against the exact sphere's:
+#: median relative error of |∂n/∂x|² + |∂n/∂y|² over hit pixels (facet-linear normals; measured
+#: in the test's own output when it fails).
+NORMAL_DERIVATIVE_REL_TOL = 0.15
+
+
+def test_plane_barycentric_is_embree_inside_triangles(sphere):
+    from prtar.render import raster
+
+    scene = reference.Scene.from_asset(sphere)
+    camera = Camera.orbit(20, 30, 0.6, target=(0, 0, 0.1), width=32, height=24)
+    origins, directions = camera.pixel_rays()
+    hits = scene.intersector.intersect(origins, directions)
+    sel = hits.hit
+    assert sel.sum() > 50
+    # reference: Embree's own barycentrics of the hits
+    bary = raster.plane_barycentric(
+        scene.vertices, scene.faces, hits.triangle[sel], origins[sel], directions[sel]
+    )
+    np.testing.assert_allclose(bary, hits.barycentric[sel], atol=1e-4)
+
+
+def test_normal_derivatives_match_the_exact_sphere(sphere):
+    scene = reference.Scene.from_asset(sphere)
+    centre, radius = np.array([0.0, 0.0, 0.1]), 0.1
+    camera = Camera.orbit(20, 30, 0.6, target=centre, width=64, height=48)
+    pixels = reference.sample_pixels(64, 48, 1)[0]
+    origins, directions = camera.pixel_rays(pixels)
+    hits = scene.intersector.intersect(origins, directions)
+    dx, dy = reference.normal_derivatives(scene, hits, camera, pixels, 1.0)
+    got = np.sum(dx**2, axis=1) + np.sum(dy**2, axis=1)
+
+    # reference: the exact sphere, rays at ±½ pixel met analytically, n = (p − c) / R
+    def exact_normal(offset):
+        o, d = camera.pixel_rays(pixels[hits.hit] + offset)
+        oc = o - centre
+        bq = np.einsum("mc,mc->m", oc, d)
+        t = -bq - np.sqrt(np.maximum(bq**2 - np.einsum("mc,mc->m", oc, oc) + radius**2, 0))
+        return (o + t[:, None] * d - centre) / radius
+
+    ex = exact_normal(np.array([0.5, 0])) - exact_normal(np.array([-0.5, 0]))
+    ey = exact_normal(np.array([0, 0.5])) - exact_normal(np.array([0, -0.5]))
+    want = np.sum(ex**2, axis=1) + np.sum(ey**2, axis=1)
+    # away from the rim, where both blow up
+    front = np.abs(np.einsum("mc,mc->m", -directions[hits.hit], exact_normal(np.zeros(2)))) > 0.5
+    rel = np.abs(got - want)[front] / want[front]
+    assert front.sum() > 200
+    assert np.median(rel) < NORMAL_DERIVATIVE_REL_TOL, np.median(rel)
+
+
+def test_specular_aa_option_moves_one_sample_towards_supersampling(sphere):
+    from prtar.materials.material import BlinnPhong
+
+    light = scenes.sun_light(azimuth_deg=20.0, elevation_deg=40.0)
+    material = BlinnPhong(kd=0.1, ks=0.9, exponent=2000.0)
+    camera = Camera.orbit(20, 30, 0.6, target=(0, 0, 0.1), width=48, height=36)
+    plain = reference.render(sphere, light, material, camera)
+    wide = reference.render(sphere, light, material, camera, specular_aa=True)
+    # reference: 4 × 4 supersampling without the widening
+    ref = reference.render(sphere, light, material, camera, samples=4)
+    on = (plain["alpha"] == 1) & (ref["alpha"] == 1)
+    error = {
+        k: np.linalg.norm((v["color"] - ref["color"])[on])
+        for k, v in [("plain", plain), ("wide", wide)]
+    }
+    # measured: 0.56 of the plain error
+    assert error["wide"] < 0.7 * error["plain"], error

@@ -196,3 +196,57 @@ def test_floor_edge_weight_fades_the_shadow_at_the_grid_border():
     np.testing.assert_allclose(w, [0.0, 0.0, 0.0, 1.0, t * t * (3 - 2 * t)])
     ramp = shading.floor_edge_weight(np.c_[np.linspace(0, 10, 41), np.full(41, 5.0)], shape)
     assert np.all(np.diff(ramp) >= 0) and ramp[-1] == 1.0
+
+
+#: widen_lobes vs the brute-force average of the warped lobe over Gaussian-spread normals,
+#: relative L2 over the lobe's neighbourhood (measured 0.044 at 30° incidence, where the warp's
+#: anisotropy, which one isotropic SG cannot hold, is the residual; unwidened: 0.84).
+WIDEN_L2_TOL = 0.08
+
+
+def test_widened_lobe_is_the_average_over_spread_normals():
+    # reference: Gauss-Hermite quadrature (40 × 40) over normal offsets δ ~ N(0, σ² I₂) of
+    # the Blinn-Phong half-vector lobe warped per normal (eqs. 34–39)
+    sharpness_d, variance = 400.0, 0.004
+    n, t, b = np.eye(3)[2], np.eye(3)[0], np.eye(3)[1]
+    o = np.array([np.sin(np.radians(30)), 0.0, np.cos(np.radians(30))])
+
+    def warped(normals):
+        c = normals @ o
+        axis = 2 * c[:, None] * normals - o
+        return axis / np.linalg.norm(axis, axis=1, keepdims=True), sharpness_d / (4 * c)
+
+    x, w = np.polynomial.hermite_e.hermegauss(40)
+    x, w = x * np.sqrt(variance), w / w.sum()
+    dx, dy = (v.ravel()[:, None] for v in np.meshgrid(x, x))
+    normals = n + dx * t + dy * b
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    axes, sharp = warped(normals)
+    axis0, sharp0 = warped(n[None])
+    u = np.cross(axis0[0], b)
+    g = np.linspace(-0.35, 0.35, 61)
+    gu, gv = (v.ravel()[:, None] for v in np.meshgrid(g, g))
+    dirs = axis0[0] + gu * u + gv * b
+    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
+    weights = np.outer(w, w).ravel()[:, None]
+    brute = (weights * np.exp(sharp[:, None] * (axes @ dirs.T - 1))).sum(axis=0)
+
+    s, a = shading.widen_lobes(
+        o[None], axis0[None], sharp0[None], np.ones((1, 1, 3)), np.array([variance])
+    )
+    model = a[0, 0, 0] * np.exp(s[0, 0] * (dirs @ axis0[0] - 1))
+    assert np.linalg.norm(model - brute) / np.linalg.norm(brute) < WIDEN_L2_TOL
+    # no spread: the lobes unchanged
+    s0, a0 = shading.widen_lobes(
+        o[None], axis0[None], sharp0[None], np.ones((1, 1, 3)), np.array([0.0])
+    )
+    np.testing.assert_allclose(s0, sharp0[None])
+    np.testing.assert_allclose(a0, 1.0)
+
+
+def test_normal_variance_is_clamped():
+    dx = np.array([[0.3, 0.0, 0.0], [30.0, 0.0, 0.0]])
+    dy = np.array([[0.0, 0.4, 0.0], [0.0, 0.0, 0.0]])
+    var = shading.normal_variance(dx, dy)
+    assert var[0] == pytest.approx(shading.SPECULAR_AA_VARIANCE * 0.25)
+    assert var[1] == shading.SPECULAR_AA_THRESHOLD

@@ -96,3 +96,32 @@ def interpolate(values: np.ndarray, faces: np.ndarray, hits: Hits) -> np.ndarray
     out = bary[:, 0, None] * values[corners[:, 0]]
     out = out + bary[:, 1, None] * values[corners[:, 1]]
     return out + bary[:, 2, None] * values[corners[:, 2]]
+
+
+def plane_barycentric(
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    triangle: np.ndarray,
+    origins: np.ndarray,
+    directions: np.ndarray,
+) -> np.ndarray:
+    """Barycentrics where rays meet the *plane* of given triangles, extrapolated outside them
+    (what a rasteriser's perspective-correct interpolants give a helper pixel of the quad).
+
+    vertices : (n, 3);  faces : (f, 3);  triangle : (m,) int;  origins, directions : (m, 3)
+    returns : (m, 3) float weights of v0, v1, v2 (NaN where a ray is parallel to the plane)
+    """
+    corners = np.asarray(vertices, dtype=float)[np.asarray(faces)[triangle]]  # (m, 3, 3)
+    v0 = corners[:, 0]
+    e1, e2 = corners[:, 1] - v0, corners[:, 2] - v0
+    d = np.asarray(directions, dtype=float)
+    # Möller–Trumbore without the inside test: o + t d = v0 + u e1 + v e2
+    p = np.cross(d, e2)
+    det = np.einsum("mc,mc->m", e1, p)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = np.where(np.abs(det) > 0, 1.0 / det, np.nan)
+        s = np.asarray(origins, dtype=float) - v0
+        u = np.einsum("mc,mc->m", s, p) * inv
+        q = np.cross(s, e1)
+        v = np.einsum("mc,mc->m", d, q) * inv
+    return np.stack([1.0 - u - v, u, v], axis=-1)

@@ -146,10 +146,47 @@ class Fragments:
     coefficients: np.ndarray  # (m, K)
     on_floor: np.ndarray  # (s,) bool (missed the object, met z = 0)
     floor_points: np.ndarray  # (f, 3)
+    normal_variance: np.ndarray | None = None  # (m,) σ² for specular AA
 
 
-def fragments(scene: Scene, origins: np.ndarray, directions: np.ndarray) -> Fragments:
-    """Primary visibility and interpolated attributes of rays (s, 3)."""
+def normal_derivatives(
+    scene: Scene, hits: raster.Hits, camera: Camera, pixels: np.ndarray, step: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """∂n/∂x, ∂n/∂y of the normalised interpolated normal at the hits, per ``step`` pixels:
+    central differences of the hit triangle's interpolant (rays ± step/2 met with its plane),
+    as GL's ``dFdx``/``dFdy`` difference the triangle's varyings over one pixel.
+
+    pixels : (s, 2) the rays' image points;  returns : two (m, 3) for the m hitting rays
+    """
+    sel = hits.hit
+    triangle = hits.triangle[sel]
+    corners = np.asarray(scene.faces)[triangle]
+    normals = np.asarray(scene.normals, dtype=float)
+
+    def normal_at(offset):
+        o, d = camera.pixel_rays(pixels[sel] + offset)
+        bary = raster.plane_barycentric(scene.vertices, scene.faces, triangle, o, d)
+        n = np.einsum("mi,mic->mc", bary, normals[corners])
+        length = np.linalg.norm(n, axis=1, keepdims=True)
+        return n / np.where(length > 0, length, 1.0)
+
+    h = 0.5 * float(step)
+    dx = normal_at(np.array([h, 0.0])) - normal_at(np.array([-h, 0.0]))
+    dy = normal_at(np.array([0.0, h])) - normal_at(np.array([0.0, -h]))
+    return np.nan_to_num(dx), np.nan_to_num(dy)
+
+
+def fragments(
+    scene: Scene,
+    origins: np.ndarray,
+    directions: np.ndarray,
+    camera: Camera | None = None,
+    pixels: np.ndarray | None = None,
+    aa_step: float | None = None,
+) -> Fragments:
+    """Primary visibility and interpolated attributes of rays (s, 3); with ``camera``,
+    ``pixels`` (s, 2) and ``aa_step`` (pixels per sample) also the normal variance of
+    specular anti-aliasing (``shading.normal_variance``)."""
     hits = scene.intersector.intersect(origins, directions)
     faces = scene.faces
     positions = raster.interpolate(scene.vertices, faces, hits)
@@ -167,6 +204,10 @@ def fragments(scene: Scene, origins: np.ndarray, directions: np.ndarray) -> Frag
     coefficients = raster.interpolate(scene.coefficients, faces, hits)
     floor_points, t = raster.floor_hits(origins, directions)
     on_floor = ~hits.hit & np.isfinite(t)
+    variance = None
+    if aa_step is not None:
+        dx, dy = normal_derivatives(scene, hits, camera, pixels, aa_step)
+        variance = shading.normal_variance(dx, dy)
     return Fragments(
         hits.hit,
         positions,
@@ -177,6 +218,7 @@ def fragments(scene: Scene, origins: np.ndarray, directions: np.ndarray) -> Frag
         coefficients,
         on_floor,
         floor_points[on_floor],
+        variance,
     )
 
 
@@ -210,10 +252,14 @@ def render(
     terms: bool = False,
     scene: Scene | None = None,
     progress=None,
+    specular_aa: bool = False,
 ) -> dict[str, np.ndarray]:
     """Render ``asset`` lit by ``light`` with ``material`` (module docstring for outputs).
 
     samples : sub-pixel grid per axis (samples² rays per pixel) for anti-aliased coverage
+    specular_aa : widen each BRDF lobe by the normal's spread over one sample's footprint
+        (1/samples pixel; ``prtar.render.shading``, "Specular anti-aliasing") — what the GL
+        renderer does by default when it anti-aliases
     cosine : diffuse cosine treatment, see ``prtar.render.shading``
     scene : a cached :class:`Scene` of the asset (built when None)
     progress : optional callable(done, total) after each batch
@@ -230,7 +276,10 @@ def render(
     for start in range(0, n, CHUNK):
         sl = slice(start, min(start + CHUNK, n))
         origins, directions = camera.pixel_rays(pixels[sl])
-        frag = fragments(scene, origins, directions)
+        if specular_aa:
+            frag = fragments(scene, origins, directions, camera, pixels[sl], 1.0 / int(samples))
+        else:
+            frag = fragments(scene, origins, directions)
         owner = pixel_of[sl]
         ratio = np.ones(len(owner))
         if frag.on_object.any():
@@ -244,6 +293,7 @@ def render(
                 material,
                 cosine,
                 frag.tangents,
+                frag.normal_variance,
             )
             hit_owner = owner[frag.on_object]
             for k in keys:

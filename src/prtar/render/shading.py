@@ -35,6 +35,21 @@ SGs with ks and M_o(p_W) folded in), Q_k = G(·; n, 2.133, 1.170) ⊗ ρ*_k = (q
 R_s = Σ_k μ_k · F(V^d(q_k), λ_k) · Γ_L(q_k, λ_k) (``light.specular``): the fraction of the
 lobe that is visible times the lobe's integral against the real environment.
 
+**Specular anti-aliasing** (optional, ``normal_variance``): one shading sample stands for a
+pixel if each BRDF lobe is widened by the spread of the normal over the pixel (geometric
+specular AA: Kaplanyan et al. 2016, "Stable specular highlights"; Tokuyoshi & Kaplanyan
+2019; Filament's ``specularAntiAliasingVariance``/``Threshold``). In SG form it is exact
+algebra: averaging a half-vector lobe G(h; p, λ_D, μ) over normals spread as a normalised
+SG-like Gaussian of per-axis variance σ² gives, for large λ, the lobe of sharpness
+1/λ'_D = 1/λ_D + σ² and amplitude μ λ'_D/λ_D (the integral is kept). After the warp
+(λ_W = λ_D / (4 |c|), c = o·p_D, and 2c² − 1 = o·p_W gives c from the warped axis alone) the
+same reads 1/λ'_W = 1/λ_W + 4 |c| σ², applied to every material's incident-domain lobes
+(:func:`widen_lobes`). The normal's spread comes from its screen-space derivatives (GLSL
+``dFdx``/``dFdy`` of the normalised interpolated normal; the reference differentiates the
+same interpolant on the hit triangle's plane): σ² = min(SPECULAR_AA_VARIANCE ·
+(|∂n/∂x|² + |∂n/∂y|²), SPECULAR_AA_THRESHOLD), derivatives per pixel (per sub-pixel step
+in a supersampled reference).
+
 **Colour** = a/π · R_d + R_s (a = diffuse albedo; a white furnace returns a exactly).
 The normal n is the normalised interpolated vertex normal, then the material's normal map
 (glTF tangent space, ``material.shading_normals``) where it has one; the SSDF stays the
@@ -67,6 +82,15 @@ COSINE_MODES = ("sg", "accurate")
 #: everything beyond the nearest occluded direction as occluded), so a grid 2× wider scored
 #: 0.4–1 dB *lower* against Mitsuba on 5 of 6 scenes (docs/validation.md).
 FLOOR_FADE = 0.125
+
+#: Specular AA (module docstring): σ² = SPECULAR_AA_VARIANCE · (|∂n/∂x|² + |∂n/∂y|²). A
+#: normal varying linearly over a box pixel has total variance (|∂n/∂x|² + |∂n/∂y|²)/12,
+#: i.e. 1/24 per axis; the value here is the one measured best against the 4 × 4
+#: supersampled reference (benchmarks/accuracy_gl.py, docs/accuracy.md).
+SPECULAR_AA_VARIANCE = 1.0 / 24.0
+#: ... clamped to this per-axis variance (rad²), so a triangle seen edge-on (huge
+#: derivatives) cannot flatten a lobe into a uniform one (Filament clamps likewise).
+SPECULAR_AA_THRESHOLD = 0.1
 
 #: Rec. 709 luminance weights (linear RGB), for the scalar floor ratio.
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
@@ -251,6 +275,38 @@ def diffuse_transfer(
     return np.einsum("mj,jc->mc", ratio * irradiance, amplitude)
 
 
+def normal_variance(dn_dx: np.ndarray, dn_dy: np.ndarray) -> np.ndarray:
+    """σ², the per-axis variance (rad²) of the normal over a pixel (module docstring).
+
+    dn_dx, dn_dy : (m, 3) derivatives of the unit normal per pixel step  →  (m,) float
+    """
+    spread = np.sum(np.square(dn_dx), axis=-1) + np.sum(np.square(dn_dy), axis=-1)
+    return np.minimum(SPECULAR_AA_VARIANCE * spread, SPECULAR_AA_THRESHOLD)
+
+
+def widen_lobes(
+    views: np.ndarray,
+    axes: np.ndarray,
+    sharpness: np.ndarray,
+    amplitude: np.ndarray,
+    variance: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Incident-domain BRDF lobes widened by a normal variance, their integral kept.
+
+    1/λ' = 1/λ + 4 |c| σ², μ' = μ λ'/λ, |c| = max(√((1 + o·p)/2), GRAZING_COS) (module
+    docstring). views : (m, 3);  axes : (m, k, 3);  sharpness : (m, k);  amplitude :
+    (m, k, 3);  variance : (m,) σ²  →  sharpness (m, k), amplitude (m, k, 3)
+    """
+    from prtar.materials.lobes import GRAZING_COS
+
+    cos_o = np.einsum("mc,mkc->mk", np.asarray(views, dtype=float), axes)
+    c = np.maximum(np.sqrt(np.clip(0.5 * (1.0 + cos_o), 0.0, 1.0)), GRAZING_COS)
+    sharpness = np.asarray(sharpness, dtype=float)
+    widened = sharpness / (1.0 + sharpness * 4.0 * c * np.asarray(variance)[:, None])
+    scale = widened / np.where(sharpness > 0, sharpness, 1.0)
+    return widened, np.asarray(amplitude, dtype=float) * scale[..., None]
+
+
 def specular_radiance(
     normals: np.ndarray,
     ssdf: SSDFTexture,
@@ -368,13 +424,15 @@ def shade(
     material,
     cosine: str = DEFAULT_COSINE,
     tangents: np.ndarray | None = None,
+    normal_variance: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
     """Outgoing radiance of object points: colour = a/π · R_d + R_s.
 
     normals, views : (m, 3) unit (views point toward the camera);  uvs : (m, 2) or None;
     coefficients : (m, K) interpolated SSDF PCA coefficients;  tangents : (m, 4) glTF
     tangents or None — with them a material's normal map (``material.shading_normals``)
-    perturbs the normals first (visibility stays the vertex SSDF's)
+    perturbs the normals first (visibility stays the vertex SSDF's);  normal_variance : (m,)
+    σ² for specular anti-aliasing (:func:`normal_variance`), or None (off)
     returns : dict(color, diffuse, specular) each (m, 3) float
     """
     m = len(normals)
@@ -383,5 +441,7 @@ def shade(
     albedo = np.asarray(material.diffuse_albedo(uvs, m), dtype=float).reshape(m, 3)
     diffuse = albedo / np.pi * diffuse_transfer(normals, ssdf, coefficients, light.lobes, cosine)
     axes, sharpness, amplitude = material.specular_lobes(normals, views, uvs)
+    if normal_variance is not None:
+        sharpness, amplitude = widen_lobes(views, axes, sharpness, amplitude, normal_variance)
     specular = specular_radiance(normals, ssdf, coefficients, axes, sharpness, amplitude, light)
     return {"color": diffuse + specular, "diffuse": diffuse, "specular": specular}

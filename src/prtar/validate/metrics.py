@@ -80,3 +80,47 @@ def error_image(image: np.ndarray, reference: np.ndarray, region: np.ndarray) ->
     rgb = matplotlib.colormaps["inferno"](np.clip(err / 0.1, 0.0, 1.0))[..., :3]
     rgb[~region] = 0.25 * rgb[~region] + 0.2
     return rgb
+
+
+#: the share of pixels :func:`pixel_errors` calls the worst
+WORST_SHARE = 0.01
+
+
+def interior(*alphas: np.ndarray, margin: int = 2) -> np.ndarray:
+    """Pixels fully covered in every image and at least ``margin`` pixels from any pixel
+    that is not (the silhouette and its anti-aliased rim excluded).
+
+    alphas : (h, w) coverage in [0, 1]  →  (h, w) bool
+    """
+    from scipy.ndimage import binary_erosion
+
+    covered = np.logical_and.reduce([np.asarray(a) >= 1.0 for a in alphas])
+    if margin <= 0:
+        return covered
+    size = 2 * int(margin) + 1
+    return binary_erosion(covered, np.ones((size, size), bool), border_value=0)
+
+
+def pixel_errors(image: np.ndarray, reference: np.ndarray, region: np.ndarray) -> dict:
+    """Linear-light errors per pixel over ``region``, relative to the reference's RMS colour
+    s = ‖r‖ / √N (N pixels): e_p = ‖a_p − r_p‖ / s (RGB norm).
+
+    image, reference : (h, w, 3);  region : (h, w) bool
+    returns : dict(rel_rms = √mean e_p² (= ‖a − r‖ / ‖r‖), worst_1pct = mean e_p over the
+              WORST_SHARE largest, p99 = 99th percentile of e_p, bias = Σa / Σr − 1 (the
+              mean error), pixels)
+    """
+    a = np.asarray(image, dtype=float)[region]
+    r = np.asarray(reference, dtype=float)[region]
+    if len(r) == 0:
+        raise ValueError("empty comparison region")
+    scale = np.sqrt(np.mean(np.sum(r**2, axis=-1)))
+    e = np.sort(np.linalg.norm(a - r, axis=-1)) / max(scale, 1e-30)
+    worst = e[min(int(np.floor((1.0 - WORST_SHARE) * len(e))), len(e) - 1) :]
+    return {
+        "rel_rms": float(np.sqrt(np.mean(e**2))),
+        "worst_1pct": float(worst.mean()),
+        "p99": float(np.percentile(e, 99)),
+        "bias": float(a.sum() / max(r.sum(), 1e-30) - 1.0),
+        "pixels": int(len(e)),
+    }

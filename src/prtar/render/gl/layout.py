@@ -110,10 +110,11 @@ def glsl_coefficients(groups: int) -> dict[str, str]:
     """Vertex inputs, varyings and copies for ``groups`` vec4s of PCA coefficients."""
     return {
         "//@COEFFICIENT_INPUTS": "\n".join(
-            f"in vec4 in_c{i};\nout vec4 v_c{i};" for i in range(groups)
+            f"in vec4 in_c{i};\nPER_SAMPLE out vec4 v_c{i};" for i in range(groups)
         ),
         "//@COEFFICIENT_COPY": " ".join(f"v_c{i} = in_c{i};" for i in range(groups)),
-        "//@COEFFICIENT_VARYINGS": "\n".join(f"in vec4 v_c{i};" for i in range(groups)),
+        # PER_SAMPLE: the object program's interpolation qualifier (object_options.glsl)
+        "//@COEFFICIENT_VARYINGS": "\n".join(f"PER_SAMPLE in vec4 v_c{i};" for i in range(groups)),
         "//@COEFFICIENT_ATTRIBUTES": "\n".join(f"in vec4 in_c{i};" for i in range(groups)),
     }
 

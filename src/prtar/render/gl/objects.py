@@ -51,12 +51,15 @@ def object_sources(
     cosine: str = "sg",
     diffuse: str = "pixel",
     target: str = "gl330",
+    specular_aa: bool = False,
+    sample_shading: bool = False,
 ) -> dict:
     """The object and transfer programs' sources for one material and asset layout.
 
     prepared : ``materials.prepare(material)``;  groups : vec4s of SSDF coefficients;
     level_count : prefiltered levels;  cosine : "sg" | "accurate";  diffuse : "pixel" |
-    "vertex";  target : ``shaders.TARGETS``
+    "vertex";  target : ``shaders.TARGETS``;  specular_aa : widen the lobes by the normal's
+    spread over the pixel;  sample_shading : shade every sample (desktop only)
     returns : dict(object={vertex, fragment}, transfer={vertex}, defines)
     """
     defines = {
@@ -64,13 +67,16 @@ def object_sources(
         "LEVELS": int(level_count),
         "COSINE_ACCURATE": int(cosine == "accurate"),
         "DIFFUSE_PER_VERTEX": int(diffuse == "vertex"),
+        "SPECULAR_AA": int(bool(specular_aa)),
+        "SAMPLE_SHADING": int(bool(sample_shading)),
         **prepared["defines"],
     }
     shader = prepared["shader"]
     transfer = shaders.object_snippets(shader, groups, coefficient="in_c")
+    extensions = ("GL_ARB_gpu_shader5",) if sample_shading else ()
     return {
         "object": shaders.assemble(
-            "object", target, defines, shaders.object_snippets(shader, groups)
+            "object", target, defines, shaders.object_snippets(shader, groups), extensions
         ),
         "transfer": shaders.assemble("transfer", target, defines, transfer),
         "defines": defines,
@@ -80,9 +86,21 @@ def object_sources(
 class ObjectPass:
     """asset, material : the layer contracts;  tables : {"fh": ..., "cosine": ...} texture
     data (``fh.table_texture_data``);  cosine : "sg" | "accurate";  diffuse : "pixel" |
-    "vertex";  level_count : the light's number of prefiltered levels."""
+    "vertex";  level_count : the light's number of prefiltered levels;  specular_aa,
+    sample_shading : as ``object_sources``."""
 
-    def __init__(self, resources, asset, material, tables, cosine, diffuse, level_count):
+    def __init__(
+        self,
+        resources,
+        asset,
+        material,
+        tables,
+        cosine,
+        diffuse,
+        level_count,
+        specular_aa=False,
+        sample_shading=False,
+    ):
         from prtar.render.reference import asset_mesh
 
         self.resources = resources
@@ -91,7 +109,15 @@ class ObjectPass:
         n, k = coefficients.shape
         groups = coefficient_groups(k)
         mat = glmat.prepare(material)
-        sources = object_sources(mat, groups, level_count, cosine, diffuse)
+        sources = object_sources(
+            mat,
+            groups,
+            level_count,
+            cosine,
+            diffuse,
+            specular_aa=specular_aa,
+            sample_shading=sample_shading,
+        )
         self.defines = sources["defines"]
         self.program = resources.program(sources["object"])
         self.transfer_program = None
@@ -139,7 +165,11 @@ class ObjectPass:
         self.units.add("cosine_table", resources.table(tables["cosine"]["values"]))
         for name, data in mat["textures"].items():
             self.units.add(name, resources.image(data))
+        from prtar.render.shading import SPECULAR_AA_THRESHOLD, SPECULAR_AA_VARIANCE
+
         self.uniforms = {
+            "specular_aa_variance": SPECULAR_AA_VARIANCE,
+            "specular_aa_threshold": SPECULAR_AA_THRESHOLD,
             **table_uniforms("fh", tables["fh"]),
             **table_uniforms("cosine", tables["cosine"]),
             **mat["uniforms"],

@@ -71,7 +71,13 @@ class GLRenderer:
     antialias : with samples > 1: "msaa" (GL multisampling of everything) or "coverage"
         (shade once per pixel centre, multisample the coverage and the floor, combine as a
         one-shading-per-pixel MSAA resolve would); "auto": coverage on a software rasteriser
-        (llvmpipe shades every sample under MSAA, ~4× the work), msaa on a GPU
+        (llvmpipe shades every sample under MSAA, ~4× the work), msaa on a GPU; "sample":
+        MSAA with the object shaded at every sample (per-sample interpolation, needs
+        GL_ARB_gpu_shader5): the exact supersampling, at samples × the shading cost
+    specular_aa : widen each BRDF lobe by the normal's spread over the pixel (geometric
+        specular anti-aliasing, ``prtar.render.shading``), so that one shading per pixel
+        stands for the pixel's footprint; None (default): on whenever the pixel is shaded
+        once but anti-aliased (samples > 1 with "msaa" or "coverage"), off otherwise
     cosine : the diffuse cosine treatment, "sg" or "accurate" (``prtar.render.shading``;
         default ``shading.DEFAULT_COSINE``)
 
@@ -92,6 +98,7 @@ class GLRenderer:
         floor_map: int = 4,
         diffuse: str = "pixel",
         antialias: str = "auto",
+        specular_aa: bool | None = None,
     ):
         from prtar.render import shading
         from prtar.render.gl.display import DisplayPass
@@ -102,8 +109,8 @@ class GLRenderer:
 
         if width < 1 or height < 1:
             raise PrtarError(f"image size must be positive, got {width}x{height}")
-        if antialias not in ("auto", "msaa", "coverage"):
-            raise PrtarError(f"antialias must be auto, msaa or coverage, got {antialias!r}")
+        if antialias not in ("auto", "msaa", "coverage", "sample"):
+            raise PrtarError(f"antialias must be auto, msaa, coverage or sample, got {antialias!r}")
         if diffuse not in ("pixel", "vertex", "auto"):
             raise PrtarError(f"diffuse must be 'pixel', 'vertex' or 'auto', got {diffuse!r}")
         self.cosine = shading.DEFAULT_COSINE if cosine is None else cosine
@@ -119,6 +126,16 @@ class GLRenderer:
         #: coverage AA: shade once per pixel, multisample only the coverage (and the floor)
         self.coverage_aa = antialias == "coverage" and self.samples > 1
         self.antialias = antialias if self.samples > 1 else "none"
+        sample_shading = self.antialias == "sample"
+        if sample_shading and "GL_ARB_gpu_shader5" not in self.ctx.extensions:
+            raise PrtarError(
+                "antialias='sample' needs per-sample shading (GL_ARB_gpu_shader5), "
+                f"which {self.ctx.info.get('GL_RENDERER', 'this driver')} lacks"
+            )
+        if specular_aa is None:
+            specular_aa = self.antialias in ("msaa", "coverage")
+        #: lobes widened by the normal's spread over the pixel (geometric specular AA)
+        self.specular_aa = bool(specular_aa)
         if diffuse == "auto":
             diffuse = "vertex" if self.software else "pixel"
         self.diffuse = diffuse
@@ -138,6 +155,8 @@ class GLRenderer:
                 self.cosine,
                 self.diffuse,
                 len(self.light.sharpness),
+                specular_aa=self.specular_aa,
+                sample_shading=sample_shading,
             )
             self.has_floor = has_floor(asset)
             self.floor = (

@@ -39,8 +39,8 @@ TARGETS = ("gl330", "es300")
 PROGRAMS: dict[str, dict[str, tuple[str, ...]]] = {
     # object pass: per-pixel PRT shading (needs object_snippets)
     "object": {
-        "vertex": ("object.vert",),
-        "fragment": ("common.glsl", "object.frag"),
+        "vertex": ("object_options.glsl", "object.vert"),
+        "fragment": ("object_options.glsl", "common.glsl", "object.frag"),
     },
     # per-vertex diffuse transfer, captured by transform feedback (object_snippets with
     # coefficient="in_c"); no fragment stage
@@ -69,6 +69,8 @@ DEFINES: dict[str, tuple[str, ...]] = {
         "LEVELS",
         "COSINE_ACCURATE",
         "DIFFUSE_PER_VERTEX",
+        "SPECULAR_AA",  # 0 unless given
+        "SAMPLE_SHADING",  # 0 unless given; 1 needs GL_ARB_gpu_shader5 (desktop)
         "SPECULAR_LOBES",
         "GGX_ROWS",  # ggx only
     ),
@@ -90,11 +92,14 @@ def source(name: str) -> str:
     return (SHADER_DIR / name).read_text()
 
 
-def header(target: str, defines: dict[str, object] | None = None) -> str:
-    """The lines before a stage's modules: version, defines, (ES) default precisions."""
+def header(
+    target: str, defines: dict[str, object] | None = None, extensions: tuple[str, ...] = ()
+) -> str:
+    """The lines before a stage's modules: version, extensions, defines, (ES) precisions."""
     if target not in TARGETS:
         raise ValueError(f"target must be one of {TARGETS}, got {target!r}")
     lines = ["#version 330 core" if target == "gl330" else "#version 300 es"]
+    lines += [f"#extension {name} : require" for name in extensions]
     lines += [f"#define {k} {v}" for k, v in (defines or {}).items()]
     if target == "es300":
         lines += [f"precision highp {t};" for t in _PRECISION_TYPES]
@@ -106,17 +111,19 @@ def assemble(
     target: str = "gl330",
     defines: dict[str, object] | None = None,
     snippets: dict[str, str] | None = None,
+    extensions: tuple[str, ...] = (),
 ) -> dict[str, str]:
     """The complete sources of one program for one language.
 
     program : a key of :data:`PROGRAMS`;  target : "gl330" or "es300"
     defines : name → value, written as ``#define name value`` after the version line
     snippets : ``//@MARKER`` → GLSL text substituted into the modules
+    extensions : GLSL extensions the program requires (``#extension … : require``)
     returns : dict stage ("vertex", "fragment") → source text
     """
     if program not in PROGRAMS:
         raise ValueError(f"program must be one of {sorted(PROGRAMS)}, got {program!r}")
-    top = header(target, defines)
+    top = header(target, defines, extensions)
     out = {}
     for stage, modules in PROGRAMS[program].items():
         body = "".join(source(m) for m in modules)

@@ -4,13 +4,17 @@
 // with F the visible fraction (the f_h table) and Γ_L = prefiltered mean × ∫G.
 // DIFFUSE_PER_VERTEX: R_d comes interpolated from the vertices (computed once per light by
 // transfer.vert) instead of being evaluated here — the fast path, not the reference's.
+// SPECULAR_AA: each BRDF lobe widened by the normal's spread over the pixel (geometric
+// specular anti-aliasing, prtar.render.shading.normal_variance / widen_lobes).
+// SAMPLE_SHADING: inputs interpolated, and the shader run, per sample (desktop GL with
+// GL_ARB_gpu_shader5; the exact anti-aliasing where the budget allows).
 
 uniform vec3 eye;                         // camera centre, world (metres)
 
-in vec3 v_position;
-in vec3 v_normal;
-in vec2 v_uv;
-in vec3 v_transfer;
+PER_SAMPLE in vec3 v_position;
+PER_SAMPLE in vec3 v_normal;
+PER_SAMPLE in vec2 v_uv;
+PER_SAMPLE in vec3 v_transfer;
 //@COEFFICIENT_VARYINGS
 
 out vec4 frag_color;
@@ -20,9 +24,32 @@ out vec4 frag_color;
 //@PREFILTERED
 //@MATERIAL
 
+#if SPECULAR_AA
+uniform float specular_aa_variance;    // shading.SPECULAR_AA_VARIANCE
+uniform float specular_aa_threshold;   // shading.SPECULAR_AA_THRESHOLD
+
+// shading.normal_variance: σ² (rad², per axis) of the normal over the pixel
+float normal_variance(vec3 n) {
+    vec3 dx = dFdx(n);
+    vec3 dy = dFdy(n);
+    return min(specular_aa_variance * (dot(dx, dx) + dot(dy, dy)), specular_aa_threshold);
+}
+
+// shading.widen_lobes: 1/λ' = 1/λ + 4|c|σ², μ' = μ λ'/λ, |c| from the warped axis
+void widen_lobe(vec3 o, vec3 axis, float variance, inout float sharpness, inout vec3 amplitude) {
+    float c = max(sqrt(clamp(0.5 * (1.0 + dot(o, axis)), 0.0, 1.0)), GRAZING_COS);
+    float widened = sharpness / (1.0 + sharpness * 4.0 * c * variance);
+    amplitude *= sharpness > 0.0 ? widened / sharpness : 1.0;
+    sharpness = widened;
+}
+#endif
+
 void main() {
     vec3 n = normalize(v_normal);
     vec3 o = normalize(eye - v_position);
+#if SPECULAR_AA
+    float variance = normal_variance(n);   // derivatives in uniform control flow
+#endif
     material_setup(v_uv);
 
 #if DIFFUSE_PER_VERTEX
@@ -37,6 +64,9 @@ void main() {
     for (int k = 0; k < SPECULAR_LOBES; ++k) {
         vec3 lobe_axis; float lobe_sharpness; vec3 lobe_amplitude;
         specular_lobe(k, n, o, lobe_axis, lobe_sharpness, lobe_amplitude);
+#if SPECULAR_AA
+        widen_lobe(o, lobe_axis, variance, lobe_sharpness, lobe_amplitude);
+#endif
         vec3 axis; float sharpness; float scale;
         sg_product(n, COSINE_SHARPNESS, lobe_axis, lobe_sharpness, axis, sharpness, scale);
         float fraction = fh_fraction(ssdf_at(axis), sharpness);

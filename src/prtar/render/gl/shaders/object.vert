@@ -8,10 +8,10 @@ in vec2 in_uv;
 in vec3 in_transfer;
 //@COEFFICIENT_INPUTS
 
-out vec3 v_position;
-out vec3 v_normal;
-out vec2 v_uv;
-out vec3 v_transfer;
+PER_SAMPLE out vec3 v_position;
+PER_SAMPLE out vec3 v_normal;
+PER_SAMPLE out vec2 v_uv;
+PER_SAMPLE out vec3 v_transfer;
 
 void main() {
     v_position = in_position;

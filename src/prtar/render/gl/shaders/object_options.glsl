@@ -1,0 +1,14 @@
+// Options of the object program that default to off (object.vert and object.frag).
+// SAMPLE_SHADING: varyings qualified `sample` (GL_ARB_gpu_shader5): interpolated at, and the
+// fragment shader run for, every sample.
+#ifndef SAMPLE_SHADING
+#define SAMPLE_SHADING 0
+#endif
+#ifndef SPECULAR_AA
+#define SPECULAR_AA 0
+#endif
+#if SAMPLE_SHADING
+#define PER_SAMPLE sample
+#else
+#define PER_SAMPLE
+#endif

@@ -11,9 +11,10 @@ Three parts (``--part``, default all):
   pixel, no specular AA): the sample bunny (default precompute), studio (small lamps) and
   sunset (sky) HDRIs, two views, 256×192, Lambert 0.8, Blinn-Phong n = 200, GGX metal
   roughness 0.1 and 0.3.
-- ``temporal``: a slow orbit of 60 frames (0.25° a frame) at 160×120: mean frame-to-frame
-  change of the object's interior pixels, relative to their RMS colour, for each GL setting
-  and for the supersampled reference.
+- ``temporal``: a slow orbit of 60 frames (0.25° a frame) at 160×120 under studio: mean
+  frame-to-frame change of the object's interior pixels, relative to their RMS colour, and
+  the mean over the 1 % of pixels that change most (where sparkle shows), for each GL
+  setting and for the supersampled reference.
 
 Errors (``prtar.validate.metrics.pixel_errors``), over *interior* pixels (covered in both and
 ≥ 2 px from the silhouette, ``metrics.interior``) and, for the supersampled part, also over
@@ -205,16 +206,26 @@ def temporal(ctx, width=160, height=120, frames=60, step_deg=0.25) -> list[dict]
             reference.render(asset, light, material, c, samples=4) for c in cameras
         ]
         for setting, seq in sequences.items():
-            changes = []
+            changes, worst = [], []
             for a, b in zip(seq[:-1], seq[1:], strict=True):
                 inside = interior(a["alpha"], b["alpha"])
                 scale = np.sqrt(np.mean(np.sum(b["color"][inside] ** 2, axis=-1)))
-                step = np.linalg.norm(b["color"] - a["color"], axis=-1)[inside]
-                changes.append(float(step.mean() / scale))
+                step = np.sort(np.linalg.norm(b["color"] - a["color"], axis=-1)[inside]) / scale
+                changes.append(float(step.mean()))
+                worst.append(float(step[int(0.99 * len(step)) :].mean()))  # the flicker
             rows.append(
-                {"material": name, "setting": setting, "mean_change": float(np.mean(changes))}
+                {
+                    "material": name,
+                    "setting": setting,
+                    "mean_change": float(np.mean(changes)),
+                    "worst_1pct_change": float(np.mean(worst)),
+                }
             )
-            print(f"| {name} | {setting} | {100 * rows[-1]['mean_change']:.2f} % |", flush=True)
+            print(
+                f"| {name} | {setting} | {100 * rows[-1]['mean_change']:.2f} % "
+                f"| {100 * rows[-1]['worst_1pct_change']:.1f} % |",
+                flush=True,
+            )
     return rows
 
 

@@ -13,7 +13,10 @@ Settings per size (640×480, 1280×720):
   the reference's definition), floor ratio map 4× the receiver grid, depth pre-pass;
 - ``no-aa``: the same with ``samples=0``;
 - ``fast``: ``diffuse="vertex"`` (R_d evaluated at the vertices once per light, interpolated);
-- ``fast-no-aa``: both.
+- ``fast-no-aa``: both;
+- ``no-specular-aa``: ``default`` without the geometric specular anti-aliasing
+  (``specular_aa=False``), to price it;
+- ``sample``: ``antialias="sample"``, the object shaded at every one of the 4 samples.
 Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames of
 ``render(camera)`` (draw + resolve + read back as numpy) and of ``draw(camera)`` + ``finish``
 (what a window pays), wall time and process CPU time (all llvmpipe threads; on a shared
@@ -44,6 +47,8 @@ SETTINGS = {
     "no-aa": {"samples": 0},
     "fast": {"diffuse": "vertex"},
     "fast-no-aa": {"samples": 0, "diffuse": "vertex"},
+    "no-specular-aa": {"specular_aa": False},
+    "sample": {"antialias": "sample"},
 }
 
 
@@ -144,6 +149,7 @@ def main(argv=None) -> int:
                     "samples": r.samples,
                     "antialias": r.antialias,
                     "diffuse": r.diffuse,
+                    "specular_aa": r.specular_aa,
                     "floor_map": r.floor_map,
                     "render": _time(lambda i, r=r: r.render(camera(i)), ctx, frames),
                     "draw": _time(lambda i, r=r: r.draw(camera(i)), ctx, frames),
@@ -154,7 +160,7 @@ def main(argv=None) -> int:
                 renderer.release()
                 entry["runs"].append(run)
                 print(
-                    f"  {width}x{height} {name:8s} render {run['render']['fps_wall']:6.1f} fps "
+                    f"  {width}x{height} {name:14s} render {run['render']['fps_wall']:6.1f} fps "
                     f"(wall {run['render']['wall']['median_ms']:.1f} ms, "
                     f"cpu {run['render']['cpu']['median_ms']:.1f} ms); "
                     f"draw {run['draw']['fps_wall']:.1f} fps",

@@ -88,8 +88,13 @@ FLOOR_FADE = 0.125
 #: i.e. 1/24 per axis; the value here is the one measured best against the 4 × 4
 #: supersampled reference (benchmarks/accuracy_gl.py, docs/accuracy.md).
 SPECULAR_AA_VARIANCE = 1.0 / 24.0
+#: (Measured against the 4 × 4 supersampled reference on the bunny at 256 × 192, 5 cases of
+#: studio/sunset × Blinn-Phong n = 200 / GGX metal r = 0.1, 0.3, pixels ≥ 1 px from the
+#: silhouette: 1/24, the box-pixel value, was best on 4; on the fifth, Blinn-Phong under
+#: studio, 1/64 … 1/8 gave 10.5 / 9.4 / 7.9 / 7.1 / 6.8 / 7.3 / 9.1 % relative RMS.)
 #: ... clamped to this per-axis variance (rad²), so a triangle seen edge-on (huge
-#: derivatives) cannot flatten a lobe into a uniform one (Filament clamps likewise).
+#: derivatives) cannot flatten a lobe into a uniform one (Filament clamps likewise); 0.01–0.1
+#: give the same figures within 0.01 %, 0.003 starts to cut real spread (7.1 → 10.4 %).
 SPECULAR_AA_THRESHOLD = 0.1
 
 #: Rec. 709 luminance weights (linear RGB), for the scalar floor ratio.

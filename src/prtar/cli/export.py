@@ -1,0 +1,101 @@
+"""``prtar export ASSET --light L [--light L2 …] -o site/``: the asset as a static web page.
+
+Parses options and calls ``prtar.web.export_site``; the page is described in ``docs/web.md``.
+"""
+
+from __future__ import annotations
+
+import sys
+
+from prtar.cli._common import add_command, add_material, asset_material, load_light
+from prtar.errors import PrtarError
+
+
+def register(sub) -> None:
+    p = add_command(
+        sub,
+        "export",
+        help="write a static web page (three.js, WebGL2) showing an asset in its lights",
+        description=(
+            "Write a self-contained folder (index.html, the JS bundle, the asset as glTF 2.0 "
+            "binary with its SSDF coefficients, textures, lights) that any static server "
+            "shows: `python -m http.server -d SITE`. The page draws what `prtar render` draws; "
+            "it takes ?camera=orbit:AZ,EL[,DIST]&size=WxH&background=plain|none|photo&light=NAME."
+        ),
+    )
+    p.add_argument("asset", metavar="ASSET", help="asset file (prtar precompute)")
+    p.add_argument(
+        "--light",
+        action="append",
+        required=True,
+        metavar="LIGHT",
+        help="light file (prtar light) or an equirectangular HDR/EXR map; repeat for more "
+        "lights (the page offers each)",
+    )
+    add_material(
+        p,
+        "material (default: the asset's glTF material); the page's sliders edit base colour, "
+        "roughness and metallic of a ggx material",
+    )
+    p.add_argument("--background", metavar="IMG", help="photo to composite over (optional)")
+    p.add_argument(
+        "--cosine",
+        choices=("accurate", "sg"),
+        default=None,
+        help="diffuse cosine treatment (prtar.render.shading; default: its DEFAULT_COSINE)",
+    )
+    p.add_argument("-o", "--output", required=True, metavar="SITE", help="folder to write")
+    p.add_argument("--quiet", action="store_true", help="no summary")
+    p.set_defaults(func=run)
+
+
+def _light_name(path: str, taken: set[str]) -> str:
+    import re
+    from pathlib import Path
+
+    base = re.sub(r"[^A-Za-z0-9_-]+", "-", Path(path).stem).strip("-") or "light"
+    name, i = base, 2
+    while name in taken:
+        name, i = f"{base}-{i}", i + 1
+    return name
+
+
+def run(args) -> int:
+    import time
+    from pathlib import Path
+
+    from prtar import visibility, web
+    from prtar.cli._common import parse_material
+    from prtar.cli.render import MESH_SUFFIXES, PLAIN_GREY
+
+    if Path(args.asset).suffix.lower() in MESH_SUFFIXES:
+        raise PrtarError(
+            f"this is a mesh; make an asset first: prtar precompute {args.asset} -o ASSET",
+            args.asset,
+        )
+    material = parse_material(args.material)
+    asset = visibility.load(args.asset)
+    material = asset_material(asset, material)
+    lights = {}
+    for path in args.light:
+        lights[_light_name(path, set(lights))] = load_light(path)
+    start = time.perf_counter()
+    report = web.export_site(
+        asset,
+        lights,
+        material,
+        args.output,
+        background=args.background,
+        cosine=args.cosine,
+        plain_grey=PLAIN_GREY,
+    )
+    seconds = time.perf_counter() - start
+    if not args.quiet:
+        sizes = ", ".join(f"{k} {v / 1e6:.2f} MB" for k, v in report["files"].items())
+        print(
+            f"wrote {args.output}: {report['total'] / 1e6:.2f} MB in {len(report['files'])} "
+            f"files ({sizes}), {report['vertices']} vertices, K = {report['components']}, "
+            f"{seconds:.2f} s",
+            file=sys.stderr,
+        )
+    return 0

@@ -1,0 +1,254 @@
+"""``export_site``: an asset, its lights and a material as a static web page (``docs/web.md``).
+
+The folder it writes works from any static server (``python -m http.server``)::
+
+    index.html          the page (``prtar/web/static``, built from ``web/`` by esbuild)
+    prtar-viewer.js     the bundle: three.js and the viewer
+    asset.glb           the mesh, SSDF coefficients as ``_SSDF0``… (``prtar.web.gltf``)
+    asset.prtw          textures: SSDF mean and basis cube maps, floor coefficients (2-D array
+                        over the receiver grid) and floor SSDF cube maps, the f_h and cosine
+                        tables, the material's textures (``prtar.web.container``)
+    scene.json          shaders (GLSL ES 3.00, ``prtar.web.shaders``), the material's
+                        uniforms, the floor frame, the framing, the list of lights
+    lights/NAME.prtw    one per light: the lobes (JSON header) and the prefiltered levels
+                        (seam-padded cube maps); the page's drop zone takes these files
+    background.*        the photo to composite over, when one is given
+
+Everything is written under a temporary folder beside the output, which then replaces it
+whole (no half-written site).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from prtar.errors import PrtarError
+from prtar.render.gl import layout
+from prtar.render.gl import materials as glmat
+from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
+from prtar.render.gl.renderer import MAX_LOBES
+from prtar.web import container, gltf, shaders
+
+FORMAT = "prtar-web"
+VERSION = 1
+LIGHT_FORMAT = "prtar-web-light"
+#: half floats (IEEE binary16, WebGL2's filterable HALF_FLOAT) for the prefiltered levels
+#: when every value fits: half the download of float32 for ≤ 2⁻¹¹ relative rounding
+HALF_MAX = 65000.0
+STATIC_FILES = ("index.html", "prtar-viewer.js")
+
+
+def light_container(light, name: str) -> tuple[dict, dict]:
+    """A light as the page's light file: header (lobes, levels) and textures.
+
+    The levels go in ascending sharpness (``layout.level_layers``'s order), each seam-padded
+    (``layout.pad_cube_border``, as the GL renderer uploads them): texture ``level{i}`` is
+    (6, R_i + 2, R_i + 2, 3). The page stacks them into one 2-D array texture.
+    """
+    lobes = light.lobes
+    count = len(lobes)
+    if count > MAX_LOBES:
+        raise PrtarError(f"light {name!r} has {count} lobes; the viewer takes ≤ {MAX_LOBES}")
+    amplitude = np.asarray(lobes.amplitude, dtype=float)
+    amplitude = amplitude if amplitude.ndim == 2 else np.repeat(amplitude[:, None], 3, axis=1)
+    sharpness = np.asarray(light.sharpness_levels, dtype=float)
+    order = np.argsort(sharpness)
+    padded = [layout.pad_cube_border(np.asarray(light.prefiltered_levels[i])) for i in order]
+    half = all(float(np.abs(p).max(initial=0.0)) < HALF_MAX for p in padded)
+    dtype = np.float16 if half else np.float32
+    textures = {f"level{i}": ("cube", p.astype(dtype)) for i, p in enumerate(padded)}
+    meta = {
+        "format": LIGHT_FORMAT,
+        "version": VERSION,
+        "name": name,
+        "lobes": {
+            "axes": np.asarray(lobes.axes, float).round(7).tolist(),
+            "sharpness": np.asarray(lobes.sharpness, float).round(7).tolist(),
+            "amplitude": amplitude.round(7).tolist(),
+        },
+        "sharpness_levels": sharpness[order].tolist(),
+        "level_resolution": [int(np.shape(light.prefiltered_levels[i])[1]) for i in order],
+    }
+    return meta, textures
+
+
+def _table(data: dict) -> tuple[dict, tuple[str, np.ndarray]]:
+    values = np.asarray(data["values"], np.float32)
+    return (
+        {"range": list(data["range"]), "shape": list(data["shape"])},
+        ("2d", values[..., None]),
+    )
+
+
+def asset_container(asset, prepared_material: dict) -> tuple[dict, dict]:
+    """The asset's textures (SSDF and floor cube maps, floor coefficients, lobe tables,
+    material maps) and the header entries the page needs to bind them."""
+    r = int(asset.resolution)
+    mean = layout.cube_maps(np.asarray(asset.ssdf_mean)[None], r)[0]
+    basis = layout.cube_maps(np.asarray(asset.ssdf_basis), r)
+    textures = {"ssdf_at_mean": ("cube", mean)}
+    textures.update({f"ssdf_at_basis{i}": ("cube", b) for i, b in enumerate(basis)})
+    meta = {}
+    meta["fh"], textures["fh_table"] = _table(fh_texture_data())
+    meta["cosine"], textures["cosine_table"] = _table(cosine_texture_data())
+    if _has_floor(asset):
+        coefficients = np.asarray(asset.floor_coefficients, dtype=np.float32)
+        kf = coefficients.shape[1]
+        frame = layout.floor_frame(asset.floor_points, asset.floor_shape)
+        gx, gy = (int(v) for v in frame["count"])
+        grid = layout.pack_rgba(coefficients.T.reshape(kf, gy, gx))  # (groups, gy, gx, 4)
+        textures["floor_coefficients"] = ("array", grid)
+        fmean = layout.cube_maps(np.asarray(asset.floor_ssdf_mean)[None], r)[0]
+        fbasis = layout.cube_maps(np.asarray(asset.floor_ssdf_basis), r)
+        textures["floor_ssdf_at_mean"] = ("cube", fmean)
+        textures.update({f"floor_ssdf_at_basis{i}": ("cube", b) for i, b in enumerate(fbasis)})
+        scale = shaders.FLOOR_MAP_SCALE
+        meta["floor"] = {
+            "origin": frame["origin"].tolist(),
+            "step": frame["step"].tolist(),
+            "count": [gx, gy],
+            "map_size": [scale * (gx - 1) + 1, scale * (gy - 1) + 1],
+            "points_min": np.asarray(asset.floor_points).min(axis=0).tolist(),
+            "points_max": np.asarray(asset.floor_points).max(axis=0).tolist(),
+        }
+    for name, data in prepared_material["textures"].items():
+        textures[name] = ("2d", np.asarray(data, np.float32))
+    return meta, textures
+
+
+def _has_floor(asset) -> bool:
+    points = getattr(asset, "floor_points", None)
+    return points is not None and len(points) > 0
+
+
+def _static_dir() -> Path:
+    return Path(str(resources.files("prtar.web") / "static"))
+
+
+def export_site(
+    asset,
+    lights: dict,
+    material,
+    out_dir: str | os.PathLike,
+    background: str | os.PathLike | None = None,
+    cosine: str | None = None,
+    plain_grey: float = 0.6,
+) -> dict:
+    """Write the static site for ``asset`` lit by ``lights`` (name → Light) in ``material``.
+
+    background : an image file copied beside the page as the default composite backdrop
+    cosine : the diffuse cosine treatment (default ``prtar.render.shading.DEFAULT_COSINE``)
+    plain_grey : linear radiance of the page's ``background=plain`` backdrop (`prtar render`'s)
+    returns : dict(files {name: bytes}, total bytes, vertices, components)
+    """
+    from prtar.render import shading
+    from prtar.render.reference import asset_mesh
+
+    if not lights:
+        raise PrtarError("export needs at least one light")
+    cosine = shading.DEFAULT_COSINE if cosine is None else cosine
+    if cosine not in shading.COSINE_MODES:
+        raise PrtarError(f"cosine must be one of {shading.COSINE_MODES}, got {cosine!r}")
+    static = _static_dir()
+    missing = [f for f in STATIC_FILES if not (static / f).is_file()]
+    if missing:
+        raise PrtarError(
+            f"the viewer bundle is missing ({', '.join(missing)}); build it with `make web`",
+            static,
+        )
+    coefficients = np.asarray(asset.coefficients)
+    if coefficients.shape[1] > 48:
+        raise PrtarError(
+            f"the viewer takes K ≤ 48 SSDF components, the asset has {coefficients.shape[1]}"
+        )
+    prepared = glmat.prepare(material)
+    vertices, faces, normals, uvs = asset_mesh(asset)
+    if uvs is None and material.needs_uv:
+        raise PrtarError(
+            f"{type(material).__name__} needs texture coordinates and the mesh has none"
+        )
+    levels = {len(light.sharpness_levels) for light in lights.values()}
+    if len(levels) != 1:
+        raise PrtarError("the lights have different numbers of prefiltered levels")
+    has_floor = _has_floor(asset)
+    programs = shaders.programs(
+        coefficients.shape[1],
+        np.asarray(asset.floor_coefficients).shape[1] if has_floor else None,
+        prepared,
+        levels.pop(),
+        cosine,
+    )
+    out_dir = Path(out_dir)
+    if out_dir.exists() and not out_dir.is_dir():
+        raise PrtarError("output exists and is not a folder", out_dir)
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
+    umask = os.umask(0)  # mkdtemp makes the folder private (0700); a site is for serving
+    os.umask(umask)
+    os.chmod(tmp, 0o777 & ~umask)
+    try:
+        for name in STATIC_FILES:
+            shutil.copyfile(static / name, tmp / name)
+        (tmp / "asset.glb").write_bytes(gltf.asset_glb(vertices, faces, normals, uvs, coefficients))
+        meta, textures = asset_container(asset, prepared)
+        (tmp / "asset.prtw").write_bytes(container.pack({"format": FORMAT}, textures))
+        (tmp / "lights").mkdir()
+        light_names = []
+        for name, light in lights.items():
+            lmeta, ltex = light_container(light, name)
+            (tmp / "lights" / f"{name}.prtw").write_bytes(container.pack(lmeta, ltex))
+            light_names.append(name)
+        background_name = None
+        if background is not None:
+            background = Path(background)
+            if not background.is_file():
+                raise PrtarError("no such background image", background)
+            background_name = "background" + background.suffix.lower()
+            shutil.copyfile(background, tmp / background_name)
+        lo, hi = vertices.min(axis=0), vertices.max(axis=0)
+        scene = {
+            "format": FORMAT,
+            "version": VERSION,
+            "programs": programs,
+            "material": {
+                "model": material.model,
+                "uniforms": shaders.material_uniforms(prepared),
+                "textures": sorted(prepared["textures"]),
+            },
+            "ssdf_groups": int(-(-coefficients.shape[1] // 4)),
+            "tables": {"fh": meta["fh"], "cosine": meta["cosine"]},
+            "floor": meta.get("floor"),
+            "bounds": {"min": lo.tolist(), "max": hi.tolist()},
+            "lights": light_names,
+            "background": background_name,
+            "cosine": cosine,
+            "fov_deg": 40.0,
+            "plain_grey": float(plain_grey),
+        }
+        (tmp / "scene.json").write_text(json.dumps(scene, indent=1))
+        files = {
+            str(p.relative_to(tmp)): p.stat().st_size for p in sorted(tmp.rglob("*")) if p.is_file()
+        }
+        if out_dir.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.old.", dir=out_dir.parent))
+            os.replace(out_dir, old / "site")
+            os.replace(tmp, out_dir)
+            shutil.rmtree(old)
+        else:
+            os.replace(tmp, out_dir)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return {
+        "files": files,
+        "total": sum(files.values()),
+        "vertices": len(vertices),
+        "components": int(coefficients.shape[1]),
+    }

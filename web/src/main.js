@@ -1,0 +1,422 @@
+// prtar's web viewer: the PRT object of `prtar export` drawn by three.js (WebGL2) with the GL
+// renderer's own shaders (GLSL ES 3.00 from prtar/render/gl/shaders, in scene.json).
+//
+// Passes, as prtar.render.gl.GLRenderer draws them:
+//   once per light: the floor shadow ratio on a map finer than the receiver grid (floor_ratio);
+//   per frame: the object (linear colour, premultiplied, 4× MSAA) into one target, the floor
+//   ratio into another (depth-tested against the object: object samples keep 1), then the
+//   display pass composites over the background and encodes sRGB (display.frag).
+// Rows: like the GL renderer, targets hold image row 0 at texture row 0 (the projection's y is
+// flipped), and display.frag's fullscreen.vert flips back for the canvas.
+import * as THREE from "three";
+import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { parseContainer } from "./container.js";
+import { arrayTexture, cubeTexture, dataTexture, levelStack } from "./textures.js";
+import { parseQuery } from "./query.js";
+import { buildUI } from "./ui.js";
+import { startXR, xrSupported } from "./xr.js";
+
+THREE.ColorManagement.enabled = false; // prtar's values are linear already: no conversions
+
+const MAX_LOBES = 16;
+const DEPTH_PROGRAM = {
+  vertex: "uniform mat4 world_to_clip;\nin vec3 in_position;\n" +
+    "void main() { gl_Position = world_to_clip * vec4(in_position, 1.0); }",
+  fragment: "precision highp float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }",
+};
+
+function material(program, uniforms, extra = {}) {
+  const strip = (s) => s.replace(/^#version[^\n]*\n/, "");
+  return new THREE.RawShaderMaterial({
+    glslVersion: THREE.GLSL3,
+    vertexShader: strip(program.vertex),
+    fragmentShader: strip(program.fragment),
+    uniforms,
+    side: THREE.DoubleSide,
+    ...extra,
+  });
+}
+
+function fullscreenMesh(mat) {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setDrawRange(0, 3); // one triangle from gl_VertexID (fullscreen.vert)
+  const mesh = new THREE.Mesh(geometry, mat);
+  mesh.frustumCulled = false;
+  return mesh;
+}
+
+async function fetchBuffer(url) {
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`${url}: ${response.status} ${response.statusText}`);
+  return response.arrayBuffer();
+}
+
+// prtar.cli._common.frame_object + prtar.render.camera.Camera.orbit (degrees, metres)
+export function orbitEye(scene, azimuth, elevation, distance, width, height) {
+  const lo = new THREE.Vector3(...scene.bounds.min);
+  const hi = new THREE.Vector3(...scene.bounds.max);
+  const target = lo.clone().add(hi).multiplyScalar(0.5);
+  if (distance == null) {
+    const radius = 0.5 * hi.distanceTo(lo);
+    const fov = scene.fov_deg;
+    const half = THREE.MathUtils.degToRad(Math.min(fov, (fov * width) / height)) / 2;
+    distance = (1.25 * radius) / Math.sin(half);
+  }
+  const az = THREE.MathUtils.degToRad(azimuth);
+  const el = THREE.MathUtils.degToRad(elevation);
+  const eye = new THREE.Vector3(
+    Math.cos(el) * Math.cos(az), Math.cos(el) * Math.sin(az), Math.sin(el),
+  ).multiplyScalar(distance).add(target);
+  return { eye, target };
+}
+
+class Viewer {
+  constructor(scene, assetTextures, geometry, options) {
+    this.scene = scene;
+    this.options = options;
+    // drawing-buffer pixels (CSS size × pixel ratio); the targets match them 1:1
+    this.width = Math.round(options.width * options.pixelRatio);
+    this.height = Math.round(options.height * options.pixelRatio);
+    const canvas = document.getElementById("view");
+    this.canvas = canvas;
+    this.renderer = new THREE.WebGLRenderer({
+      canvas, antialias: false, alpha: true, preserveDrawingBuffer: true,
+    });
+    this.renderer.setPixelRatio(options.pixelRatio);
+    this.renderer.setSize(options.width, options.height, options.fixedSize);
+    this.renderer.autoClear = false;
+    if (!this.renderer.capabilities.isWebGL2) throw new Error("WebGL2 is needed");
+    const gl = this.renderer.getContext();
+    for (const ext of ["EXT_color_buffer_float", "OES_texture_float_linear"]) {
+      if (!gl.getExtension(ext)) throw new Error(`the browser's WebGL2 lacks ${ext}`);
+    }
+    this.camera = new THREE.PerspectiveCamera(scene.fov_deg, this.width / this.height, 0.01, 10);
+    this.camera.up.set(0, 0, 1);
+
+    const t = (name) => assetTextures[name];
+    const table = (name) => ({
+      [`${name}_table`]: { value: dataTexture(t(`${name}_table`)) },
+      [`${name}_range`]: { value: new THREE.Vector4(...scene.tables[name].range) },
+      [`${name}_shape`]: { value: new THREE.Vector4(...scene.tables[name].shape) },
+    });
+    // light uniforms, shared (the same objects) by the object and floor ratio programs
+    this.light = {
+      light_lobes: { value: new Float32Array(4 * MAX_LOBES) },
+      light_amplitude: { value: new Float32Array(3 * MAX_LOBES) },
+      light_count: { value: 0 },
+    };
+    const fh = table("fh");
+    this.worldToClip = { value: new THREE.Matrix4() };
+
+    // object pass
+    const objectUniforms = {
+      ...this.light, ...fh, ...table("cosine"),
+      world_to_clip: this.worldToClip,
+      eye: { value: new THREE.Vector3() },
+      ssdf_at_mean: { value: cubeTexture(t("ssdf_at_mean")) },
+      prefiltered_levels: { value: null },
+      level_log_sharpness: { value: new Float32Array(7) },
+      level_resolution: { value: new Float32Array(7) },
+      level_padded_size: { value: 1 },
+    };
+    for (let i = 0; i < scene.ssdf_groups; i++) {
+      objectUniforms[`ssdf_at_basis${i}`] = { value: cubeTexture(t(`ssdf_at_basis${i}`)) };
+    }
+    for (const [name, value] of Object.entries(scene.material.uniforms)) {
+      objectUniforms[name] = { value: Array.isArray(value) ? uniformVector(value) : value };
+    }
+    for (const name of scene.material.textures) {
+      objectUniforms[name] = { value: dataTexture(t(name)) };
+    }
+    this.objectUniforms = objectUniforms;
+    this.objectMaterial = material(scene.programs.object, objectUniforms);
+    this.object = new THREE.Mesh(geometry, this.objectMaterial);
+    this.object.frustumCulled = false;
+    this.objectScene = new THREE.Scene().add(this.object);
+
+    // floor: the ratio map (per light) and the quad that looks it up (per frame)
+    this.floorScene = new THREE.Scene();
+    // depth only (the GL renderer's depth program): floor samples behind the object keep 1
+    const depthOnly = new THREE.Mesh(geometry, material(DEPTH_PROGRAM, {
+      world_to_clip: this.worldToClip }, { colorWrite: false }));
+    depthOnly.frustumCulled = false;
+    depthOnly.renderOrder = 0;
+    this.floorScene.add(depthOnly);
+    if (scene.floor) {
+      const f = scene.floor;
+      const [mx, my] = f.map_size;
+      this.ratioMap = new THREE.WebGLRenderTarget(mx, my, {
+        type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false,
+        minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, generateMipmaps: false,
+      });
+      const frame = {
+        floor_origin: { value: new THREE.Vector2(...f.origin) },
+        floor_step: { value: new THREE.Vector2(...f.step) },
+        floor_count: { value: new THREE.Vector2(...f.count) },
+        map_size: { value: new THREE.Vector2(mx, my) },
+      };
+      const ratioUniforms = {
+        ...this.light, ...fh, ...frame,
+        floor_coefficients: { value: arrayTexture(t("floor_coefficients")) },
+        floor_ssdf_at_mean: { value: cubeTexture(t("floor_ssdf_at_mean")) },
+      };
+      for (let i = 0; t(`floor_ssdf_at_basis${i}`); i++) {
+        ratioUniforms[`floor_ssdf_at_basis${i}`] = {
+          value: cubeTexture(t(`floor_ssdf_at_basis${i}`)),
+        };
+      }
+      this.ratioScene = new THREE.Scene().add(
+        fullscreenMesh(material(scene.programs.floor_ratio, ratioUniforms)));
+      const quad = new THREE.BufferGeometry();
+      quad.setAttribute("in_corner", new THREE.BufferAttribute(
+        new Float32Array([0, 0, 1, 0, 0, 1, 1, 1]), 2));
+      quad.setIndex([0, 1, 2, 2, 1, 3]);
+      const floor = new THREE.Mesh(quad, material(scene.programs.floor, {
+        ...frame, world_to_clip: this.worldToClip,
+        floor_ratio_map: { value: this.ratioMap.texture },
+      }));
+      floor.frustumCulled = false;
+      floor.renderOrder = 1;
+      this.floorScene.add(floor);
+    }
+
+    // targets (4× MSAA, float) and the display pass
+    const target = () => new THREE.WebGLRenderTarget(this.width, this.height, {
+      type: THREE.FloatType, format: THREE.RGBAFormat, samples: 4, depthBuffer: true,
+      minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, generateMipmaps: false,
+    });
+    this.objectTarget = target();
+    this.ratioTarget = target();
+    this.display = {
+      color_alpha: { value: this.objectTarget.texture },
+      floor_ratio: { value: this.ratioTarget.texture },
+      background: { value: new THREE.Vector3() },
+      exposure: { value: 1.0 },
+    };
+    const displayProgram = options.background === "photo" && scene.programs.display_photo
+      ? scene.programs.display_photo : scene.programs.display;
+    if (options.photo) this.display.background_map = { value: options.photo };
+    this.displayScene = new THREE.Scene().add(fullscreenMesh(material(displayProgram,
+      this.display, { depthTest: false, depthWrite: false })));
+    this.setBackground(options.background);
+    this.dummyCamera = new THREE.Camera();
+  }
+
+  setBackground(mode) {
+    this.backgroundMode = mode;
+    const grey = this.scene.plain_grey;
+    this.display.background.value.set(...(mode === "none" ? [0, 0, 0] : [grey, grey, grey]));
+    this.floorVisible = mode !== "none";
+  }
+
+  setLight(light) {
+    const { header } = light;
+    const lobes = header.lobes;
+    const count = lobes.sharpness.length;
+    if (count > MAX_LOBES) throw new Error(`${header.name}: ${count} lobes > ${MAX_LOBES}`);
+    const levels = header.sharpness_levels.length;
+    if (levels !== this.objectUniforms.level_log_sharpness.value.length) {
+      throw new Error(`${header.name}: ${levels} prefiltered levels, the page was made for 7`);
+    }
+    const axes = this.light.light_lobes.value.fill(0);
+    const amp = this.light.light_amplitude.value.fill(0);
+    for (let j = 0; j < count; j++) {
+      axes.set([...lobes.axes[j], lobes.sharpness[j]], 4 * j);
+      amp.set(lobes.amplitude[j], 3 * j);
+    }
+    this.light.light_count.value = count;
+    const { texture, size } = levelStack(light);
+    const old = this.objectUniforms.prefiltered_levels.value;
+    this.objectUniforms.prefiltered_levels.value = texture;
+    if (old) old.dispose();
+    this.objectUniforms.level_log_sharpness.value.set(header.sharpness_levels.map(Math.log));
+    this.objectUniforms.level_resolution.value.set(header.level_resolution);
+    this.objectUniforms.level_padded_size.value = size;
+    this.lightName = header.name;
+    if (this.ratioScene) {
+      this.renderer.setRenderTarget(this.ratioMap);
+      this.renderer.render(this.ratioScene, this.dummyCamera);
+      this.renderer.setRenderTarget(null);
+    }
+  }
+
+  setMaterial(name, value) {
+    const u = this.objectUniforms[name];
+    if (!u) return;
+    if (u.value && u.value.isVector4) u.value.set(...value);
+    else u.value = value;
+  }
+
+  setOrbit(azimuth, elevation, distance) {
+    const { eye, target } = orbitEye(this.scene, azimuth, elevation, distance,
+                                     this.width, this.height);
+    this.camera.position.copy(eye);
+    this.target = target;
+    this.camera.lookAt(target);
+  }
+
+  // prtar.render.gl.layout.depth_range over the object's and the floor grid's bounds
+  depthRange() {
+    const view = this.camera.matrixWorldInverse;
+    const lo = this.scene.bounds.min.slice();
+    const hi = this.scene.bounds.max.slice();
+    if (this.scene.floor) {
+      for (let k = 0; k < 3; k++) {
+        lo[k] = Math.min(lo[k], this.scene.floor.points_min[k]);
+        hi[k] = Math.max(hi[k], this.scene.floor.points_max[k]);
+      }
+    }
+    let zmin = Infinity;
+    let zmax = -Infinity;
+    const p = new THREE.Vector3();
+    for (let i = 0; i < 8; i++) {
+      p.set(i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]);
+      const z = -p.applyMatrix4(view).z;
+      zmin = Math.min(zmin, z);
+      zmax = Math.max(zmax, z);
+    }
+    const extent = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    const far = Math.max(zmax, 1e-3) * 1.5 + 1e-3;
+    const near = Math.max(zmin * 0.5, far * 1e-5, 1e-4 * Math.max(extent, 1e-3));
+    return [near, far];
+  }
+
+  render() {
+    const camera = this.camera;
+    camera.updateMatrixWorld();
+    const [near, far] = this.depthRange();
+    camera.near = near;
+    camera.far = far;
+    camera.updateProjectionMatrix();
+    // the GL renderer's rows-in-image-order projection: y flipped (prtar.render.camera)
+    const flip = new THREE.Matrix4().makeScale(1, -1, 1);
+    this.worldToClip.value.copy(flip).multiply(camera.projectionMatrix)
+      .multiply(camera.matrixWorldInverse);
+    this.objectUniforms.eye.value.copy(camera.position);
+    const r = this.renderer;
+    r.setRenderTarget(this.objectTarget);
+    r.setClearColor(0x000000, 0);
+    r.clear(true, true, false);
+    r.render(this.objectScene, camera);
+    r.setRenderTarget(this.ratioTarget);
+    r.setClearColor(0xffffff, 1);
+    r.clear(true, true, false);
+    if (this.floorVisible) r.render(this.floorScene, camera);
+    r.setRenderTarget(null);
+    r.setClearColor(0x000000, 0);
+    r.clear(true, true, false);
+    r.render(this.displayScene, this.dummyCamera);
+  }
+}
+
+function uniformVector(values) {
+  if (values.length === 4) return new THREE.Vector4(...values);
+  if (values.length === 3) return new THREE.Vector3(...values);
+  if (values.length === 2) return new THREE.Vector2(...values);
+  return new Float32Array(values);
+}
+
+async function loadGeometry(url, groups) {
+  const gltf = await new GLTFLoader().parseAsync(await fetchBuffer(url), "");
+  let mesh = null;
+  gltf.scene.traverse((o) => { if (o.isMesh && !mesh) mesh = o; });
+  if (!mesh) throw new Error(`${url}: no mesh`);
+  const src = mesh.geometry;
+  const geometry = new THREE.BufferGeometry();
+  const count = src.attributes.position.count;
+  geometry.setAttribute("in_position", src.attributes.position);
+  geometry.setAttribute("in_normal", src.attributes.normal);
+  geometry.setAttribute("in_uv", src.attributes.uv ||
+    new THREE.BufferAttribute(new Float32Array(2 * count), 2));
+  for (let i = 0; i < groups; i++) {
+    const a = src.attributes[`_ssdf${i}`];
+    if (!a) throw new Error(`${url}: no _SSDF${i} attribute`);
+    geometry.setAttribute(`in_c${i}`, a);
+  }
+  geometry.setIndex(src.index);
+  return geometry;
+}
+
+async function loadLight(url) {
+  const light = parseContainer(await fetchBuffer(url), url);
+  if (light.header.format !== "prtar-web-light") throw new Error(`${url}: not a prtar light`);
+  return light;
+}
+
+function loadImage(url) {
+  return new Promise((resolve, reject) => {
+    new THREE.TextureLoader().load(url, (tex) => {
+      tex.colorSpace = THREE.SRGBColorSpace; // decoded to linear by the sampler
+      tex.flipY = false; // row 0 (the photo's top) at t = 0, as the targets hold image rows
+      tex.needsUpdate = true;
+      resolve(tex);
+    }, undefined, () => reject(new Error(`${url}: cannot load the background photo`)));
+  });
+}
+
+async function main() {
+  const status = document.getElementById("status");
+  const t0 = performance.now();
+  try {
+    const scene = await (await fetch("scene.json")).json();
+    const query = parseQuery(window.location.search, scene);
+    const [assetBuffer, geometry] = await Promise.all([
+      fetchBuffer("asset.prtw"), loadGeometry("asset.glb", scene.ssdf_groups)]);
+    const asset = parseContainer(assetBuffer, "asset.prtw");
+    const lights = {};
+    const first = query.light || scene.lights[0];
+    lights[first] = await loadLight(`lights/${first}.prtw`);
+    const photo = scene.background ? await loadImage(scene.background) : null;
+    const viewer = new Viewer(scene, asset.textures, geometry, { ...query, photo });
+    viewer.setLight(lights[first]);
+    viewer.setOrbit(...query.orbit);
+    const controls = new OrbitControls(viewer.camera, viewer.canvas);
+    controls.target.copy(viewer.target);
+    controls.update();
+    controls.addEventListener("change", () => viewer.render());
+    viewer.render();
+    const loadSeconds = (performance.now() - t0) / 1000;
+    window.prtar = {
+      viewer,
+      loadSeconds,
+      pixels: () => viewer.canvas.toDataURL("image/png"),
+      fps: (seconds = 3) => measureFps(viewer, seconds),
+      setLight: async (name) => {
+        lights[name] = lights[name] || await loadLight(`lights/${name}.prtw`);
+        viewer.setLight(lights[name]);
+        viewer.render();
+      },
+    };
+    if (!query.bare) {
+      buildUI(viewer, scene, lights, { loadLight, parseContainer, xrSupported, startXR });
+    }
+    status.textContent = `${scene.lights.length} light(s), loaded in ${loadSeconds.toFixed(2)} s`;
+    document.body.dataset.ready = "1";
+  } catch (error) {
+    status.textContent = `error: ${error.message}`;
+    document.body.dataset.ready = "error";
+    console.error(error);
+  }
+}
+
+// requestAnimationFrame timing: frames drawn (each a full render) over `seconds`
+function measureFps(viewer, seconds) {
+  return new Promise((resolve) => {
+    const times = [];
+    const step = (now) => {
+      viewer.camera.position.applyAxisAngle(new THREE.Vector3(0, 0, 1), 0.01);
+      viewer.camera.lookAt(viewer.target);
+      viewer.render();
+      times.push(now);
+      if (now - times[0] < seconds * 1000) requestAnimationFrame(step);
+      else {
+        const dt = (times[times.length - 1] - times[0]) / 1000;
+        resolve({ frames: times.length - 1, seconds: dt, fps: (times.length - 1) / dt });
+      }
+    };
+    requestAnimationFrame(step);
+  });
+}
+
+main();

@@ -1,0 +1,51 @@
+// The page's query, the grammar of `prtar render`:
+//   ?camera=orbit:AZ,EL[,DIST]&size=WxH&background=plain|none|photo&light=NAME&ui=0
+export function parseQuery(search, scene) {
+  const q = new URLSearchParams(search);
+  const out = { orbit: [30, 25, null], background: scene.background ? "photo" : "plain" };
+  const camera = q.get("camera");
+  if (camera !== null) {
+    const m = /^orbit:(.*)$/.exec(camera);
+    const values = m ? m[1].split(",").map(Number) : [];
+    if (!m || ![2, 3].includes(values.length) || values.some((v) => !Number.isFinite(v)) ||
+        (values.length === 3 && !(values[2] > 0))) {
+      throw new Error(`camera must be orbit:AZ,EL[,DIST] with DIST > 0, got ${camera}`);
+    }
+    out.orbit = [values[0], values[1], values.length === 3 ? values[2] : null];
+  }
+  const size = q.get("size");
+  if (size !== null) {
+    const m = /^(\d+)x(\d+)$/i.exec(size);
+    if (!m || +m[1] < 1 || +m[2] < 1 || +m[1] * +m[2] > 8192 * 8192) {
+      throw new Error(`size must be WxH, e.g. 640x480, got ${size}`);
+    }
+    out.width = +m[1];
+    out.height = +m[2];
+    out.fixedSize = true;
+    out.pixelRatio = 1; // WxH canvas pixels, as `prtar render --size`
+  } else {
+    out.width = window.innerWidth;
+    out.height = window.innerHeight;
+    out.fixedSize = true;
+    out.pixelRatio = window.devicePixelRatio || 1;
+  }
+  const background = q.get("background");
+  if (background !== null) {
+    if (!["plain", "none", "photo"].includes(background)) {
+      throw new Error(`background must be plain, none or photo, got ${background}`);
+    }
+    if (background === "photo" && !scene.background) {
+      throw new Error("background=photo: the site was exported without --background");
+    }
+    out.background = background;
+  }
+  const light = q.get("light");
+  if (light !== null) {
+    if (!scene.lights.includes(light)) {
+      throw new Error(`light ${light} is not one of ${scene.lights.join(", ")}`);
+    }
+    out.light = light;
+  }
+  out.bare = q.get("ui") === "0";
+  return out;
+}

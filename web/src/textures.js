@@ -1,0 +1,104 @@
+// three.js textures from prtar web container entries (layouts in prtar.web.container).
+import * as THREE from "three";
+
+function typeOf(entry) {
+  return entry.dtype === "float16" ? THREE.HalfFloatType : THREE.FloatType;
+}
+
+function linear(texture) {
+  texture.minFilter = THREE.LinearFilter;
+  texture.magFilter = THREE.LinearFilter;
+  texture.wrapS = THREE.ClampToEdgeWrapping;
+  texture.wrapT = THREE.ClampToEdgeWrapping;
+  texture.generateMipmaps = false;
+  texture.flipY = false;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+// (..., C) with C in 1..4 → RGBA (three.js has no RGB float format); 1 channel stays red.
+function toRGBA(data, channels) {
+  if (channels === 4 || channels === 1) return data;
+  const n = data.length / channels;
+  const out = new data.constructor(n * 4);
+  const one = data instanceof Uint16Array ? 0x3c00 : 1.0;
+  for (let i = 0; i < n; i++) {
+    for (let c = 0; c < channels; c++) out[4 * i + c] = data[channels * i + c];
+    out[4 * i + 3] = one;
+  }
+  return out;
+}
+
+function formatOf(channels) {
+  return channels === 1 ? THREE.RedFormat : THREE.RGBAFormat;
+}
+
+// cube: (6, R, R, C), faces +X −X +Y −Y +Z −Z, row 0 first (texImage2D's order)
+export function cubeTexture(entry) {
+  const [, r, , c] = entry.shape;
+  const data = toRGBA(entry.data, c);
+  const per = data.length / 6;
+  const faces = [];
+  for (let f = 0; f < 6; f++) {
+    const face = new THREE.DataTexture(
+      data.subarray(f * per, (f + 1) * per), r, r, formatOf(c), typeOf(entry));
+    faces.push(face);
+  }
+  const cube = new THREE.CubeTexture(faces);
+  cube.format = formatOf(c);
+  cube.type = typeOf(entry);
+  return linear(cube);
+}
+
+// 2d: (H, W, C), row 0 at t = 0
+export function dataTexture(entry) {
+  const [h, w, c] = entry.shape;
+  return linear(new THREE.DataTexture(toRGBA(entry.data, c), w, h, formatOf(c), typeOf(entry)));
+}
+
+// array: (D, H, W, C), layer 0 first
+export function arrayTexture(entry) {
+  const [d, h, w, c] = entry.shape;
+  const tex = new THREE.DataArrayTexture(toRGBA(entry.data, c), w, h, d);
+  tex.format = formatOf(c);
+  tex.type = typeOf(entry);
+  return linear(tex);
+}
+
+export function textureOf(entry) {
+  if (entry.kind === "cube") return cubeTexture(entry);
+  if (entry.kind === "array") return arrayTexture(entry);
+  return dataTexture(entry);
+}
+
+// The prefiltered levels (ascending λ, each (6, R+2, R+2, 3) seam-padded) as one 2-D array
+// texture of 6L layers, P = max R + 2, level i's faces in layers 6i … 6i + 5 at the top-left
+// corner: prtar.render.gl.layout.level_layers, which the shader prefiltered.glsl reads.
+export function levelStack(light) {
+  const names = Object.keys(light.textures).filter((n) => n.startsWith("level"));
+  const count = names.length;
+  const levels = [];
+  for (let i = 0; i < count; i++) levels.push(light.textures[`level${i}`]);
+  const size = Math.max(...levels.map((e) => e.shape[1]));
+  const half = levels[0].dtype === "float16";
+  const stack = half ? new Uint16Array(6 * count * size * size * 4)
+                     : new Float32Array(6 * count * size * size * 4);
+  levels.forEach((entry, i) => {
+    const n = entry.shape[1];
+    const c = entry.shape[3];
+    for (let f = 0; f < 6; f++) {
+      const layer = 6 * i + f;
+      for (let row = 0; row < n; row++) {
+        for (let col = 0; col < n; col++) {
+          const src = ((f * n + row) * n + col) * c;
+          const dst = ((layer * size + row) * size + col) * 4;
+          for (let k = 0; k < c; k++) stack[dst + k] = entry.data[src + k];
+        }
+      }
+    }
+  });
+  const tex = new THREE.DataArrayTexture(stack, size, size, 6 * count);
+  tex.format = THREE.RGBAFormat;
+  tex.type = half ? THREE.HalfFloatType : THREE.FloatType;
+  return { texture: linear(tex), size };
+}

@@ -9,3 +9,7 @@ ZERO_NORM = 1e-12
 MAX_SHARPNESS = 1e5
 #: Smallest SG sharpness tabulated (f_h table, SPEC §3).
 MIN_SHARPNESS = 0.1
+#: Least PSNR (dB, 8-bit sRGB, whole image) of the web page's canvas against `prtar render`'s
+#: GL PNG at the same camera: the page runs the same shaders, so what remains is the
+#: anti-aliasing (4× MSAA there, coverage AA on llvmpipe) and 8-bit rounding (docs/web.md).
+WEB_PSNR_DB = 40.0

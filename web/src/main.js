@@ -138,11 +138,7 @@ class Viewer {
     // floor: the ratio map (per light) and the quad that looks it up (per frame)
     this.floorScene = new THREE.Scene();
     // depth only (the GL renderer's depth program): floor samples behind the object keep 1
-    const depthOnly = new THREE.Mesh(geometry, material(DEPTH_PROGRAM, {
-      world_to_clip: this.worldToClip }, { colorWrite: false }));
-    depthOnly.frustumCulled = false;
-    depthOnly.renderOrder = 0;
-    this.floorScene.add(depthOnly);
+    this.floorScene.add(this.depthMesh(geometry, false));
     if (scene.floor) {
       const f = scene.floor;
       const [mx, my] = f.map_size;
@@ -181,13 +177,29 @@ class Viewer {
       this.floorScene.add(floor);
     }
 
-    // targets (4× MSAA, float) and the display pass
-    const target = () => new THREE.WebGLRenderTarget(this.width, this.height, {
-      type: THREE.FloatType, format: THREE.RGBAFormat, samples: 4, depthBuffer: true,
-      minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, generateMipmaps: false,
-    });
-    this.objectTarget = target();
-    this.ratioTarget = target();
+    // targets and anti-aliasing, as GLRenderer's antialias: "msaa" (4× MSAA of everything)
+    // or "coverage" (the object shaded once per pixel centre, its coverage 4× multisampled,
+    // combined by coverage.frag; the floor at the pixel centre); "auto": coverage on a
+    // software rasteriser (SwiftShader shades every sample under MSAA), msaa on a GPU
+    this.antialias = options.antialias === "auto"
+      ? (softwareRenderer(gl) ? "coverage" : "msaa") : options.antialias;
+    const target = (samples, type = THREE.FloatType) => new THREE.WebGLRenderTarget(
+      this.width, this.height, {
+        type, format: THREE.RGBAFormat, samples, depthBuffer: true,
+        minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, generateMipmaps: false,
+      });
+    const coverage = this.antialias === "coverage";
+    this.objectTarget = target(coverage ? 0 : 4);
+    this.ratioTarget = target(coverage ? 0 : 4);
+    if (coverage) {
+      this.shadeTarget = target(0);
+      this.coverTarget = target(4, THREE.UnsignedByteType);
+      this.coverScene = new THREE.Scene().add(this.depthMesh(geometry, true));
+      this.combineScene = new THREE.Scene().add(fullscreenMesh(material(scene.programs.coverage, {
+        shade: { value: this.shadeTarget.texture },
+        cover: { value: this.coverTarget.texture },
+      }, { depthTest: false, depthWrite: false })));
+    }
     this.display = {
       color_alpha: { value: this.objectTarget.texture },
       floor_ratio: { value: this.ratioTarget.texture },
@@ -201,6 +213,14 @@ class Viewer {
       this.display, { depthTest: false, depthWrite: false })));
     this.setBackground(options.background);
     this.dummyCamera = new THREE.Camera();
+  }
+
+  depthMesh(geometry, color) {
+    const mesh = new THREE.Mesh(geometry, material(DEPTH_PROGRAM, {
+      world_to_clip: this.worldToClip }, { colorWrite: color }));
+    mesh.frustumCulled = false;
+    mesh.renderOrder = 0;
+    return mesh;
   }
 
   setBackground(mode) {
@@ -295,10 +315,19 @@ class Viewer {
       .multiply(camera.matrixWorldInverse);
     this.objectUniforms.eye.value.copy(camera.position);
     const r = this.renderer;
-    r.setRenderTarget(this.objectTarget);
-    r.setClearColor(0x000000, 0);
-    r.clear(true, true, false);
-    r.render(this.objectScene, camera);
+    const pass = (target, scene, clear, alpha) => {
+      r.setRenderTarget(target);
+      r.setClearColor(clear, alpha);
+      r.clear(true, true, false);
+      if (scene) r.render(scene, camera);
+    };
+    if (this.antialias === "coverage") {
+      pass(this.coverTarget, this.coverScene, 0x000000, 0);
+      pass(this.shadeTarget, this.objectScene, 0x000000, 0);
+      pass(this.objectTarget, this.combineScene, 0x000000, 0);
+    } else {
+      pass(this.objectTarget, this.objectScene, 0x000000, 0);
+    }
     r.setRenderTarget(this.ratioTarget);
     r.setClearColor(0xffffff, 1);
     r.clear(true, true, false);
@@ -308,6 +337,13 @@ class Viewer {
     r.clear(true, true, false);
     r.render(this.displayScene, this.dummyCamera);
   }
+}
+
+// Mesa's or ANGLE's CPU rasterisers (prtar.render.gl.GLRenderer.software)
+function softwareRenderer(gl) {
+  const info = gl.getExtension("WEBGL_debug_renderer_info");
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  return /swiftshader|llvmpipe|softpipe|software/i.test(name);
 }
 
 function uniformVector(values) {

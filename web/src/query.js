@@ -1,5 +1,6 @@
 // The page's query, the grammar of `prtar render`:
-//   ?camera=orbit:AZ,EL[,DIST]&size=WxH&background=plain|none|photo&light=NAME&ui=0
+//   ?camera=orbit:AZ,EL[,DIST]&size=WxH&background=plain|none|photo&light=NAME
+//   &antialias=auto|msaa|coverage&ui=0
 export function parseQuery(search, scene) {
   const q = new URLSearchParams(search);
   const out = { orbit: [30, 25, null], background: scene.background ? "photo" : "plain" };
@@ -45,6 +46,10 @@ export function parseQuery(search, scene) {
       throw new Error(`light ${light} is not one of ${scene.lights.join(", ")}`);
     }
     out.light = light;
+  }
+  out.antialias = q.get("antialias") || "auto";
+  if (!["auto", "msaa", "coverage"].includes(out.antialias)) {
+    throw new Error(`antialias must be auto, msaa or coverage, got ${out.antialias}`);
   }
   out.bare = q.get("ui") === "0";
   return out;

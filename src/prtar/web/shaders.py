@@ -11,6 +11,8 @@ core``). The page compiles them as three.js ``RawShaderMaterial``\\ s:
 - ``floor_ratio``: fullscreen_map.vert + common/floor.frag with ``FLOOR_MAP`` — the floor's
   shadow ratio, once per light, on a map ``FLOOR_MAP_SCALE`` times finer than the grid;
 - ``floor``: floor.vert + floor_lookup.frag — the floor quad looking that map up;
+- ``coverage``: fullscreen.vert + coverage.frag — coverage anti-aliasing (one shading per
+  pixel, multisampled coverage), what the GL renderer does on a software rasteriser;
 - ``display``: fullscreen.vert + display.frag — composite and sRGB encoding.
 """
 
@@ -91,10 +93,11 @@ def floor_programs(groups: int) -> dict[str, dict[str, str]]:
     }
 
 
-def display_program() -> dict[str, str]:
+def fullscreen_program(fragment: str) -> dict[str, str]:
+    """A fullscreen pass: fullscreen.vert + ``fragment`` (display.frag, coverage.frag)."""
     return {
         "vertex": assemble_es(_source("fullscreen.vert"), {}, {}),
-        "fragment": assemble_es(_source("display.frag"), {}, {}),
+        "fragment": assemble_es(_source(fragment), {}, {}),
     }
 
 
@@ -123,7 +126,8 @@ def programs(
     }
     if floor_coefficient_count is not None:
         out.update(floor_programs(_groups(floor_coefficient_count)))
-    out["display"] = display_program()
+    out["display"] = fullscreen_program("display.frag")
+    out["coverage"] = fullscreen_program("coverage.frag")
     return out
 
 

@@ -1,0 +1,173 @@
+"""The exported page in a real browser (Debian's headless Chromium, SwiftShader WebGL2,
+driven by playwright from a loopback http.server): it draws what `prtar render` draws.
+
+Reference: the GL renderer's PNG from the real `prtar render` command at the same camera,
+size and material (an independent pipeline around the same shader sources: moderngl on
+Mesa, coverage anti-aliasing, CPU compositing and sRGB encoding). A failing comparison
+writes both images and their difference beside the test's temporary files.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from prtar import tol
+from prtar.cli import main
+
+pytestmark = [pytest.mark.gl, pytest.mark.slow]
+
+SIZE = "240x180"
+
+
+def psnr(a: np.ndarray, b: np.ndarray) -> float:
+    """PSNR (dB) of two 8-bit images over all pixels and channels."""
+    mse = np.mean((a.astype(float) - b.astype(float)) ** 2)
+    return float("inf") if mse == 0 else float(10 * np.log10(255.0**2 / mse))
+
+
+def gl_png(web_files, tmp_path, camera, background="plain", light="studio", material=None):
+    """`prtar render` with the GL renderer → (h, w, 3) uint8 RGB."""
+    import cv2
+
+    out = tmp_path / f"gl_{camera.replace(':', '_').replace(',', '_')}_{background}.png"
+    args = [
+        "render",
+        str(web_files["asset"]),
+        "--light",
+        str(web_files["lights"][light]),
+        "-o",
+        str(out),
+        "--camera",
+        camera,
+        "--size",
+        SIZE,
+        "--background",
+        background,
+        "--renderer",
+        "gl",
+        "--quiet",
+    ]
+    if material:
+        args += ["--material", material]
+    assert main(args) == 0
+    return cv2.imread(str(out), cv2.IMREAD_COLOR)[..., ::-1].copy()
+
+
+def open_page(browser, server, query):
+    from prtar.web.browser import Page
+
+    page = Page(browser, f"{server}/index.html?{query}")
+    assert page.ready, page.console_errors
+    return page
+
+
+def compare(page_rgb, gl_rgb, tmp_path, name):
+    import cv2
+
+    value = psnr(page_rgb, gl_rgb)
+    if value < tol.WEB_PSNR_DB:
+        diff = np.clip(np.abs(page_rgb.astype(int) - gl_rgb.astype(int)) * 8, 0, 255)
+        for tag, img in (("page", page_rgb), ("gl", gl_rgb), ("diff", diff.astype(np.uint8))):
+            cv2.imwrite(str(tmp_path / f"{name}_{tag}.png"), img[..., ::-1])
+    return value
+
+
+@pytest.mark.parametrize(
+    "camera,background",
+    [("orbit:30,25", "plain"), ("orbit:200,40,0.6", "plain"), ("orbit:120,15", "none")],
+)
+def test_page_draws_what_prtar_render_draws(
+    web_files, browser, server, tmp_path, camera, background
+):
+    page = open_page(browser, server, f"camera={camera}&size={SIZE}&background={background}")
+    try:
+        shown = page.pixels()
+        assert shown.shape == (180, 240, 3)
+        assert page.console_errors == []
+    finally:
+        page.close()
+    value = compare(shown, gl_png(web_files, tmp_path, camera, background), tmp_path, "view")
+    assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+
+
+def test_sliders_apply_the_material_live(web_files, browser, server, tmp_path):
+    """Moving the sliders re-renders at once, and the result is `prtar render` with that
+    material (the slider values go to the same uniforms the GL renderer sets)."""
+    camera = "orbit:60,20"
+    page = open_page(browser, server, f"camera={camera}&size={SIZE}")
+    try:
+        before = page.pixels()
+        page.page.fill("#roughness", "0.2")
+        page.page.fill("#metallic", "1")
+        page.page.fill("#base_color", "#d8a040")  # sRGB-ish hex, decoded with γ 2.2
+        after = page.pixels()
+        colour = page.evaluate("window.prtar.viewer.objectUniforms.m_base_color.value.toArray()")
+        assert page.console_errors == []
+    finally:
+        page.close()
+    assert psnr(before, after) < 30  # the object changed visibly
+    spec = "ggx:roughness=0.2,metallic=1,color=" + ",".join(f"{c:.6f}" for c in colour[:3])
+    reference = gl_png(web_files, tmp_path, camera, material=spec)
+    value = compare(after, reference, tmp_path, "sliders")
+    assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+
+
+def test_light_chooser_and_drop_zone(web_files, browser, server, tmp_path):
+    """The chooser offers every exported light; a light file given to the drop zone's file
+    input (the same handler as a drop) is added and lights the object."""
+    camera = "orbit:30,25"
+    page = open_page(browser, server, f"camera={camera}&size={SIZE}")
+    try:
+        options = page.evaluate("[...document.querySelectorAll('#light option')].map(o => o.value)")
+        assert options == ["studio", "city"]
+        page.page.select_option("#light", "city")
+        page.page.wait_for_function("window.prtar.viewer.lightName === 'city'")
+        city = page.pixels()
+        page.page.set_input_files("#light_file", str(web_files["site"] / "lights" / "studio.prtw"))
+        page.page.wait_for_function("window.prtar.viewer.lightName === 'studio'")
+        studio = page.pixels()
+        bad = web_files["root"] / "bad.prtw"
+        bad.write_bytes(b"not a light")
+        page.page.set_input_files("#light_file", str(bad))
+        page.page.wait_for_function("document.querySelector('.message').textContent !== ''")
+        message = page.evaluate("document.querySelector('.message').textContent")
+        assert page.console_errors == []
+    finally:
+        page.close()
+    assert "not a prtar web file" in message
+    value = compare(city, gl_png(web_files, tmp_path, camera, light="city"), tmp_path, "city")
+    assert value >= tol.WEB_PSNR_DB, f"city: {value:.1f} dB"
+    value = compare(studio, gl_png(web_files, tmp_path, camera), tmp_path, "studio")
+    assert value >= tol.WEB_PSNR_DB, f"dropped studio: {value:.1f} dB"
+
+
+@pytest.mark.parametrize(
+    "query,message",
+    [
+        ("camera=orbit:30", "camera must be orbit:AZ,EL[,DIST]"),
+        ("size=12", "size must be WxH"),
+        ("background=photo", "exported without --background"),
+        ("light=nowhere", "light nowhere is not one of studio, city"),
+    ],
+)
+def test_bad_query_says_what_is_wrong(browser, server, query, message):
+    from prtar.web.browser import Page
+
+    page = Page(browser, f"{server}/index.html?{query}")
+    try:
+        assert not page.ready
+        assert message in page.evaluate("document.getElementById('status').textContent")
+    finally:
+        page.close()
+
+
+def test_webxr_is_offered_only_where_supported(browser, server):
+    """Headless Chromium has no XR device: the page says so instead of offering a button."""
+    page = open_page(browser, server, f"size={SIZE}")
+    try:
+        page.page.wait_for_selector(".note")
+        assert "not offered" in page.evaluate("document.querySelector('.note').textContent")
+        assert page.evaluate("document.getElementById('xr')") is None
+    finally:
+        page.close()

@@ -7,11 +7,11 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 DEMO_OUT ?= demo_out
-DEB_PACKAGES := libegl1 libgl1-mesa-dri libgl1 libllvm19
+DEB_PACKAGES := libegl1 libgl1-mesa-dri libgl1 libllvm19 chromium-headless-shell
 # Mitsuba's LLVM variant needs libLLVM 19; found at recipe time (after `system` may have installed it).
 WITH_LLVM := export DRJIT_LIBLLVM_PATH="$${DRJIT_LIBLLVM_PATH:-$$(ls /usr/lib/x86_64-linux-gnu/libLLVM.so.19.1 /usr/lib/llvm-19/lib/libLLVM.so.19.1 /usr/lib/*/libLLVM.so.19.1 2>/dev/null | head -n 1)}";
 
-.PHONY: demo test lint pytest system venv bench clean
+.PHONY: demo test lint pytest system venv bench clean web
 
 demo: venv
 	$(WITH_LLVM) $(VENV)/bin/prtar demo -o $(DEMO_OUT)
@@ -39,7 +39,20 @@ system:
 	  else echo "warning: missing Debian packages:$$missing (run as root to install them)"; fi; \
 	fi
 
-venv: system $(VENV)/.stamp-install
+venv: system web $(VENV)/.stamp-install
+
+# The web viewer's bundle (three.js from npm + web/src, by esbuild), kept as package data so
+# that pip users need no npm; rebuilt here when npm is present (the lockfile pins every
+# package), else the committed bundle is used.
+WEB_BUNDLE := src/prtar/web/static/prtar-viewer.js
+WEB_SOURCES := $(wildcard web/src/*) web/build.mjs web/package.json web/package-lock.json
+
+web: $(WEB_BUNDLE)
+
+$(WEB_BUNDLE): $(WEB_SOURCES)
+	@if command -v npm >/dev/null && command -v node >/dev/null; then \
+	  cd web && { [ node_modules/.package-lock.json -nt package-lock.json ] || npm ci --no-audit --no-fund --loglevel=error; } && node build.mjs; \
+	else echo "warning: npm not found: using the committed web viewer bundle"; fi
 
 $(VENV)/.stamp-install: pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -48,4 +61,4 @@ $(VENV)/.stamp-install: pyproject.toml
 	touch $@
 
 clean:
-	rm -rf $(VENV) $(DEMO_OUT) .pytest_cache .ruff_cache
+	rm -rf $(VENV) $(DEMO_OUT) .pytest_cache .ruff_cache web/node_modules

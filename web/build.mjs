@@ -3,7 +3,9 @@
 import { build } from "esbuild";
 import { copyFileSync, mkdirSync } from "node:fs";
 
-const out = new URL("../src/prtar/web/static/", import.meta.url).pathname;
+// node build.mjs [OUT_DIR]: another folder (the bundle freshness test) instead of the package's
+const out = process.argv[2] ? `${process.argv[2].replace(/\/$/, "")}/`
+  : new URL("../src/prtar/web/static/", import.meta.url).pathname;
 mkdirSync(out, { recursive: true });
 await build({
   entryPoints: [new URL("src/main.js", import.meta.url).pathname],

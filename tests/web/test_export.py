@@ -1,0 +1,145 @@
+"""``prtar export``: the site's files, read back by independent readers (trimesh for the
+glTF, the container's own layout for the textures), and its one-line errors."""
+
+from __future__ import annotations
+
+import io
+import json
+
+import numpy as np
+import pytest
+
+from prtar.cli import main
+from prtar.web import container
+
+
+def test_site_has_every_file(web_files):
+    site = web_files["site"]
+    for name in (
+        "index.html",
+        "prtar-viewer.js",
+        "asset.glb",
+        "asset.prtw",
+        "scene.json",
+        "lights/studio.prtw",
+        "lights/city.prtw",
+    ):
+        assert (site / name).is_file(), name
+    scene = json.loads((site / "scene.json").read_text())
+    assert scene["lights"] == ["studio", "city"]
+    assert set(scene["programs"]) == {"object", "floor_ratio", "floor", "display", "coverage"}
+    for program in scene["programs"].values():
+        for source in program.values():
+            assert source.startswith("#version 300 es\n")
+            assert "precision highp float;" in source
+            assert "//@" not in source  # every snippet marker was filled
+
+
+def test_glb_carries_the_coefficients_in_the_world_frame(web_files):
+    """trimesh reads the glTF back: positions, normals and the _SSDF attributes are the
+    asset's arrays; the node rotates +Z up to glTF's +Y up."""
+    import trimesh
+
+    from prtar import visibility
+    from prtar.render.reference import asset_mesh
+
+    asset = visibility.load(web_files["asset"])
+    vertices, faces, normals, _ = asset_mesh(asset)
+    scene = trimesh.load(
+        io.BytesIO((web_files["site"] / "asset.glb").read_bytes()),
+        file_type="glb",
+        process=False,
+    )
+    ((name, mesh),) = scene.geometry.items()
+    np.testing.assert_allclose(mesh.vertices, vertices, atol=1e-7)
+    np.testing.assert_array_equal(mesh.faces, faces)
+    k = asset.coefficients.shape[1]
+    groups = [mesh.vertex_attributes[f"_SSDF{i}"] for i in range(-(-k // 4))]
+    packed = np.concatenate(groups, axis=1)
+    np.testing.assert_array_equal(packed[:, :k], asset.coefficients)
+    assert np.all(packed[:, k:] == 0)
+    transform, _ = scene.graph[scene.graph.nodes_geometry[0]]
+    np.testing.assert_allclose(transform[:3, :3] @ [0, 0, 1], [0, 1, 0], atol=1e-12)
+
+
+def test_textures_are_the_gl_renderers_uploads(web_files):
+    """The asset container holds exactly what GLRenderer uploads (layout.cube_maps of the
+    SSDF basis, the floor grid, the f_h table), and the light holds its padded levels."""
+    from prtar import lighting, visibility
+    from prtar.render.gl import layout
+    from prtar.render.gl.fh import fh_texture_data
+
+    asset = visibility.load(web_files["asset"])
+    header, textures = container.read(web_files["site"] / "asset.prtw")
+    basis = layout.cube_maps(asset.ssdf_basis, asset.resolution)
+    for i, b in enumerate(basis):
+        np.testing.assert_array_equal(textures[f"ssdf_at_basis{i}"], b)
+    np.testing.assert_array_equal(textures["fh_table"][..., 0], fh_texture_data()["values"])
+    gy, gx = asset.floor_shape
+    assert textures["floor_coefficients"].shape[1:3] == (gy, gx)
+
+    light = lighting.load(web_files["lights"]["studio"])
+    lheader, ltex = container.read(web_files["site"] / "lights" / "studio.prtw")
+    assert lheader["sharpness_levels"] == sorted(light.sharpness_levels)
+    stack, order, resolution = layout.level_layers(light.prefiltered_levels, light.sharpness_levels)
+    for i in range(len(order)):
+        n = int(resolution[i]) + 2
+        level = ltex[f"level{i}"].astype(np.float32)
+        # float16 storage: within half precision of the float32 stack the GL renderer uses
+        np.testing.assert_allclose(
+            level, stack[6 * i : 6 * i + 6, :n, :n, :3], rtol=2**-10, atol=1e-6
+        )
+    np.testing.assert_allclose(lheader["lobes"]["sharpness"], light.lobes.sharpness, rtol=1e-6)
+
+
+def test_container_round_trip_and_bad_files(tmp_path):
+    from prtar.errors import PrtarError
+
+    rng = np.random.default_rng(3)
+    cube = rng.normal(size=(6, 5, 5, 4)).astype(np.float32)
+    flat = rng.normal(size=(3, 7, 1)).astype(np.float16)
+    data = container.pack({"note": "x"}, {"c": ("cube", cube), "t": ("2d", flat)})
+    header, textures = container.unpack(data)
+    assert header["note"] == "x"
+    np.testing.assert_array_equal(textures["c"], cube)
+    np.testing.assert_array_equal(textures["t"], flat)
+    with pytest.raises(PrtarError, match="no PRTW header"):
+        container.unpack(b"not a container")
+    with pytest.raises(PrtarError, match="truncated"):
+        container.unpack(data[:-8])
+    with pytest.raises(ValueError, match="cube must be"):
+        container.pack({}, {"c": ("cube", cube[:5])})
+
+
+def test_export_bad_input_is_one_line_and_writes_nothing(web_files, tmp_path, capsys):
+    from prtar import data
+
+    asset, light = str(web_files["asset"]), str(web_files["lights"]["city"])
+    cases = [
+        ([str(data.path("bunny.glb")), "--light", light], "make an asset first"),
+        ([asset, "--light", str(tmp_path / "none.light")], "no such light file"),
+        (
+            [asset, "--light", light, "--background", str(tmp_path / "no.jpg")],
+            "no such background image",
+        ),
+    ]
+    for args, message in cases:
+        out = tmp_path / "site"
+        assert main(["export", *args, "-o", str(out), "--quiet"]) == 2
+        err = capsys.readouterr().err.strip()
+        assert message in err and len(err.splitlines()) == 1, err
+        assert not out.exists()
+        assert list(tmp_path.glob(".site*")) == []  # no temporary folder left behind
+    (tmp_path / "file").write_text("x")
+    assert main(["export", asset, "--light", light, "-o", str(tmp_path / "file")]) == 2
+    assert "not a folder" in capsys.readouterr().err
+
+
+def test_export_replaces_an_old_site_whole(web_files, tmp_path):
+    asset, light = str(web_files["asset"]), str(web_files["lights"]["city"])
+    out = tmp_path / "site"
+    out.mkdir()
+    (out / "stale.txt").write_text("old")
+    assert main(["export", asset, "--light", light, "-o", str(out), "--quiet"]) == 0
+    assert not (out / "stale.txt").exists()
+    assert json.loads((out / "scene.json").read_text())["lights"] == ["city"]

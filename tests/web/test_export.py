@@ -27,7 +27,14 @@ def test_site_has_every_file(web_files):
         assert (site / name).is_file(), name
     scene = json.loads((site / "scene.json").read_text())
     assert scene["lights"] == ["studio", "city"]
-    assert set(scene["programs"]) == {"object", "floor_ratio", "floor", "display", "coverage"}
+    assert set(scene["programs"]) == {
+        "object",
+        "floor_map",
+        "floor_lookup",
+        "depth",
+        "coverage",
+        "display",
+    }
     for program in scene["programs"].values():
         for source in program.values():
             assert source.startswith("#version 300 es\n")

@@ -20,11 +20,6 @@ import { startXR, xrSupported } from "./xr.js";
 THREE.ColorManagement.enabled = false; // prtar's values are linear already: no conversions
 
 const MAX_LOBES = 16;
-const DEPTH_PROGRAM = {
-  vertex: "uniform mat4 world_to_clip;\nin vec3 in_position;\n" +
-    "void main() { gl_Position = world_to_clip * vec4(in_position, 1.0); }",
-  fragment: "precision highp float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }",
-};
 
 function material(program, uniforms, extra = {}) {
   const strip = (s) => s.replace(/^#version[^\n]*\n/, "");
@@ -163,12 +158,12 @@ class Viewer {
         };
       }
       this.ratioScene = new THREE.Scene().add(
-        fullscreenMesh(material(scene.programs.floor_ratio, ratioUniforms)));
+        fullscreenMesh(material(scene.programs.floor_map, ratioUniforms)));
       const quad = new THREE.BufferGeometry();
       quad.setAttribute("in_corner", new THREE.BufferAttribute(
         new Float32Array([0, 0, 1, 0, 0, 1, 1, 1]), 2));
       quad.setIndex([0, 1, 2, 2, 1, 3]);
-      const floor = new THREE.Mesh(quad, material(scene.programs.floor, {
+      const floor = new THREE.Mesh(quad, material(scene.programs.floor_lookup, {
         ...frame, world_to_clip: this.worldToClip,
         floor_ratio_map: { value: this.ratioMap.texture },
       }));
@@ -216,7 +211,7 @@ class Viewer {
   }
 
   depthMesh(geometry, color) {
-    const mesh = new THREE.Mesh(geometry, material(DEPTH_PROGRAM, {
+    const mesh = new THREE.Mesh(geometry, material(this.scene.programs.depth, {
       world_to_clip: this.worldToClip }, { colorWrite: color }));
     mesh.frustumCulled = false;
     mesh.renderOrder = 0;

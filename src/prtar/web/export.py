@@ -33,7 +33,8 @@ from prtar.errors import PrtarError
 from prtar.render.gl import layout
 from prtar.render.gl import materials as glmat
 from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
-from prtar.render.gl.renderer import MAX_LOBES
+from prtar.render.gl.floor import has_floor
+from prtar.render.gl.light import MAX_LOBES
 from prtar.web import container, gltf, shaders
 
 FORMAT = "prtar-web"
@@ -98,7 +99,7 @@ def asset_container(asset, prepared_material: dict) -> tuple[dict, dict]:
     meta = {}
     meta["fh"], textures["fh_table"] = _table(fh_texture_data())
     meta["cosine"], textures["cosine_table"] = _table(cosine_texture_data())
-    if _has_floor(asset):
+    if has_floor(asset):
         coefficients = np.asarray(asset.floor_coefficients, dtype=np.float32)
         kf = coefficients.shape[1]
         frame = layout.floor_frame(asset.floor_points, asset.floor_shape)
@@ -121,11 +122,6 @@ def asset_container(asset, prepared_material: dict) -> tuple[dict, dict]:
     for name, data in prepared_material["textures"].items():
         textures[name] = ("2d", np.asarray(data, np.float32))
     return meta, textures
-
-
-def _has_floor(asset) -> bool:
-    points = getattr(asset, "floor_points", None)
-    return points is not None and len(points) > 0
 
 
 def _static_dir() -> Path:
@@ -164,10 +160,6 @@ def export_site(
             static,
         )
     coefficients = np.asarray(asset.coefficients)
-    if coefficients.shape[1] > 48:
-        raise PrtarError(
-            f"the viewer takes K ≤ 48 SSDF components, the asset has {coefficients.shape[1]}"
-        )
     prepared = glmat.prepare(material)
     vertices, faces, normals, uvs = asset_mesh(asset)
     if uvs is None and material.needs_uv:
@@ -177,10 +169,10 @@ def export_site(
     levels = {len(light.sharpness_levels) for light in lights.values()}
     if len(levels) != 1:
         raise PrtarError("the lights have different numbers of prefiltered levels")
-    has_floor = _has_floor(asset)
+    floor = has_floor(asset)
     programs = shaders.programs(
         coefficients.shape[1],
-        np.asarray(asset.floor_coefficients).shape[1] if has_floor else None,
+        np.asarray(asset.floor_coefficients).shape[1] if floor else None,
         prepared,
         levels.pop(),
         cosine,

@@ -36,6 +36,7 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
         programs[f"floor-lookup-{floor_map}"] = sources["lookup"]
     for name in ("depth", "coverage", "display"):
         programs[name] = shaders.assemble(name, target)
+    programs["display-photo"] = shaders.assemble("display", target, {"BACKGROUND_MAP": 1})
     return programs
 
 

@@ -9,6 +9,8 @@ writes both images and their difference beside the test's temporary files.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -30,7 +32,8 @@ def gl_png(web_files, tmp_path, camera, background="plain", light="studio", mate
     """`prtar render` with the GL renderer → (h, w, 3) uint8 RGB."""
     import cv2
 
-    out = tmp_path / f"gl_{camera.replace(':', '_').replace(',', '_')}_{background}.png"
+    tag = camera.replace(":", "_").replace(",", "_") + "_" + Path(background).stem
+    out = tmp_path / f"gl_{tag}_{light}.png"
     args = [
         "render",
         str(web_files["asset"]),
@@ -171,3 +174,47 @@ def test_webxr_is_offered_only_where_supported(browser, server):
         assert page.evaluate("document.getElementById('xr')") is None
     finally:
         page.close()
+
+
+def test_composite_over_a_photo(web_files, browser, tmp_path):
+    """An exported background photo: the page composites over it (display.frag with its
+    background map) as `prtar render --background PHOTO` does."""
+    import cv2
+
+    from prtar.web.browser import Page, serve
+
+    h, w = 180, 240
+    y, x = np.mgrid[0:h, 0:w]
+    photo = np.stack([x * 255 // w, y * 255 // h, (x + y) * 127 // (w + h) + 60], -1)
+    path = tmp_path / "photo.png"
+    cv2.imwrite(str(path), photo.astype(np.uint8)[..., ::-1])
+    site = tmp_path / "site"
+    asset, light = str(web_files["asset"]), str(web_files["lights"]["studio"])
+    assert (
+        main(
+            [
+                "export",
+                asset,
+                "--light",
+                light,
+                "--background",
+                str(path),
+                "-o",
+                str(site),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    camera = "orbit:30,25"
+    with serve(site) as url:
+        page = Page(browser, f"{url}/index.html?camera={camera}&size={SIZE}")
+        try:
+            assert page.ready, page.console_errors
+            shown = page.pixels()
+            assert page.console_errors == []
+        finally:
+            page.close()
+    reference = gl_png(web_files, tmp_path, camera, background=str(path))
+    value = compare(shown, reference, tmp_path, "photo")
+    assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"

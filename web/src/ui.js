@@ -66,6 +66,16 @@ export function buildUI(viewer, scene, lights, api) {
     panel.append(el("div", { text: `material: ${scene.material.model} (no sliders)` }));
   }
 
+  // exposure (stops), display.frag's linear scale before encoding
+  const stops = el("output", { text: "0.0" });
+  const exposure = el("input", { type: "range", id: "exposure", min: -4, max: 4, step: 0.1, value: 0 });
+  exposure.addEventListener("input", () => {
+    viewer.display.exposure.value = Math.pow(2, +exposure.value);
+    stops.textContent = (+exposure.value).toFixed(1);
+    viewer.render();
+  });
+  panel.append(row("exposure", el("span", {}, exposure, stops)));
+
   // background
   const background = el("select", { id: "background" });
   for (const mode of ["plain", ...(scene.background ? ["photo"] : []), "none"]) {

@@ -13,7 +13,7 @@ three.js ``RawShaderMaterial``\\ s:
 - ``depth``: depth only (the floor pass's occlusion by the object) and coverage;
 - ``coverage``: coverage anti-aliasing (one shading per pixel, multisampled coverage), what
   the GL renderer does on a software rasteriser;
-- ``display``: composite and sRGB encoding.
+- ``display``: composite and sRGB encoding; ``display_photo`` the same over a photo.
 """
 
 from __future__ import annotations
@@ -55,6 +55,7 @@ def programs(
         out["floor_lookup"] = floor["lookup"]
     for name in ("depth", "coverage", "display"):
         out[name] = shaders.assemble(name, "es300")
+    out["display_photo"] = shaders.assemble("display", "es300", {"BACKGROUND_MAP": 1})
     return out
 
 

@@ -78,7 +78,7 @@ DEFINES: dict[str, tuple[str, ...]] = {
     "floor_lookup": (),
     "depth": (),
     "coverage": (),
-    "display": (),
+    "display": ("BACKGROUND_MAP",),  # optional: a photo texture instead of a colour
 }
 
 _PRECISION_TYPES = ("float", "int", "sampler2D", "sampler2DArray", "samplerCube")

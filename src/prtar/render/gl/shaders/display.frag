@@ -4,6 +4,11 @@
 uniform sampler2D color_alpha;     // resolved object colour (premultiplied, linear) and α
 uniform sampler2D floor_ratio;     // resolved floor shadow ratio
 uniform vec3 background;           // linear RGB behind everything
+#ifdef BACKGROUND_MAP
+// a photo instead (the web viewer's composite): linear RGB (an sRGB texture decodes on
+// sampling), its top row at t = 0 like the targets' image rows
+uniform sampler2D background_map;
+#endif
 uniform float exposure;            // linear scale before encoding
 
 in vec2 v_uv;
@@ -18,6 +23,11 @@ void main() {
     vec2 st = v_uv;   // fullscreen.vert already puts v = 0 at the window's top
     vec4 object = texture(color_alpha, st);
     float ratio = texture(floor_ratio, st).r;
-    vec3 linear = background * ratio * (1.0 - object.a) + object.rgb;
+#ifdef BACKGROUND_MAP
+    vec3 back = texture(background_map, st).rgb;
+#else
+    vec3 back = background;
+#endif
+    vec3 linear = back * ratio * (1.0 - object.a) + object.rgb;
     frag_color = vec4(linear_to_srgb(exposure * linear), 1.0);
 }

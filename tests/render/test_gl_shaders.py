@@ -37,6 +37,7 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
     for name in ("depth", "coverage", "display"):
         programs[name] = shaders.assemble(name, target)
     programs["display-photo"] = shaders.assemble("display", target, {"BACKGROUND_MAP": 1})
+    programs["display-passthrough"] = shaders.assemble("display", target, {"PASSTHROUGH": 1})
     return programs
 
 

@@ -34,6 +34,8 @@ def test_site_has_every_file(web_files):
         "depth",
         "coverage",
         "display",
+        "display_photo",
+        "display_passthrough",
     }
     for program in scene["programs"].values():
         for source in program.values():

@@ -73,6 +73,8 @@ class Viewer {
     // drawing-buffer pixels (CSS size × pixel ratio); the targets match them 1:1
     this.width = Math.round(options.width * options.pixelRatio);
     this.height = Math.round(options.height * options.pixelRatio);
+    this.canvasWidth = this.width;
+    this.canvasHeight = this.height;
     const canvas = document.getElementById("view");
     this.canvas = canvas;
     this.renderer = new THREE.WebGLRenderer({
@@ -206,6 +208,10 @@ class Viewer {
     if (options.photo) this.display.background_map = { value: options.photo };
     this.displayScene = new THREE.Scene().add(fullscreenMesh(material(displayProgram,
       this.display, { depthTest: false, depthWrite: false })));
+    this.xrDisplayScene = new THREE.Scene().add(fullscreenMesh(material(
+      scene.programs.display_passthrough, this.display,
+      { depthTest: false, depthWrite: false, transparent: true,
+        blending: THREE.NoBlending })));
     this.setBackground(options.background);
     this.dummyCamera = new THREE.Camera();
   }
@@ -304,12 +310,24 @@ class Viewer {
     camera.near = near;
     camera.far = far;
     camera.updateProjectionMatrix();
+    this.passes(camera.projectionMatrix, camera.matrixWorldInverse, camera.position);
+    const r = this.renderer;
+    r.setRenderTarget(null);
+    r.setClearColor(0x000000, 0);
+    r.clear(true, true, false);
+    r.render(this.displayScene, this.dummyCamera);
+  }
+
+  // The offscreen passes for a camera: projection and world → eye (4×4, three.js/OpenGL
+  // conventions), eye position (world, metres). The targets end up holding the object
+  // (premultiplied linear colour, coverage) and the floor ratio, image row 0 first.
+  passes(projection, worldToEye, eye) {
     // the GL renderer's rows-in-image-order projection: y flipped (prtar.render.camera)
     const flip = new THREE.Matrix4().makeScale(1, -1, 1);
-    this.worldToClip.value.copy(flip).multiply(camera.projectionMatrix)
-      .multiply(camera.matrixWorldInverse);
-    this.objectUniforms.eye.value.copy(camera.position);
+    this.worldToClip.value.copy(flip).multiply(projection).multiply(worldToEye);
+    this.objectUniforms.eye.value.copy(eye);
     const r = this.renderer;
+    const camera = this.dummyCamera; // the shaders take world_to_clip, not three's matrices
     const pass = (target, scene, clear, alpha) => {
       r.setRenderTarget(target);
       r.setClearColor(clear, alpha);
@@ -323,14 +341,30 @@ class Viewer {
     } else {
       pass(this.objectTarget, this.objectScene, 0x000000, 0);
     }
-    r.setRenderTarget(this.ratioTarget);
-    r.setClearColor(0xffffff, 1);
-    r.clear(true, true, false);
-    if (this.floorVisible) r.render(this.floorScene, camera);
-    r.setRenderTarget(null);
-    r.setClearColor(0x000000, 0);
-    r.clear(true, true, false);
-    r.render(this.displayScene, this.dummyCamera);
+    pass(this.ratioTarget, this.floorVisible ? this.floorScene : null, 0xffffff, 1);
+  }
+
+  setSize(width, height) {
+    if (width === this.width && height === this.height) return;
+    this.width = width;
+    this.height = height;
+    for (const t of [this.objectTarget, this.ratioTarget, this.shadeTarget, this.coverTarget]) {
+      if (t) t.setSize(width, height);
+    }
+  }
+
+  // One WebXR frame (xr.js): the object placed by `objectToView` (its frame, prtar's world,
+  // → the XR view), the camera feed seen through where nothing covers it: display.frag's
+  // PASSTHROUGH output, α = 1 − ratio (1 − coverage), so the shadow darkens the feed.
+  renderXR(projection, objectToView, eye, width, height) {
+    const r = this.renderer;
+    const xrTarget = r.getRenderTarget();
+    this.setSize(width, height);
+    r.xr.enabled = false; // offscreen passes: no per-eye camera substitution
+    this.passes(projection, objectToView, eye);
+    r.xr.enabled = true;
+    r.setRenderTarget(xrTarget);
+    r.render(this.xrDisplayScene, this.dummyCamera);
   }
 }
 

@@ -33,7 +33,7 @@ export async function startXR(viewer) {
       placed = true;
     }
   });
-  viewer.setBackground("ar");
+  viewer.setBackground("plain"); // the floor pass on: its ratio becomes the feed's α
   renderer.setAnimationLoop((time, frame) => {
     if (!frame) return;
     const refSpace = renderer.xr.getReferenceSpace();
@@ -47,12 +47,14 @@ export async function startXR(viewer) {
     const toView = new THREE.Matrix4().fromArray(view.transform.inverse.matrix).multiply(placement);
     const projection = new THREE.Matrix4().fromArray(view.projectionMatrix);
     const eye = new THREE.Vector3(0, 0, 0).applyMatrix4(new THREE.Matrix4().copy(toView).invert());
-    viewer.renderXR(projection, toView, eye);
+    const layer = session.renderState.baseLayer;
+    const viewport = layer.getViewport(view);
+    viewer.renderXR(projection, toView, eye, viewport.width, viewport.height);
   });
   session.addEventListener("end", () => {
     renderer.setAnimationLoop(null);
     renderer.xr.enabled = false;
-    viewer.setBackground("plain");
+    viewer.setSize(viewer.canvasWidth, viewer.canvasHeight);
     viewer.render();
   });
 }

@@ -13,7 +13,8 @@ three.js ``RawShaderMaterial``\\ s:
 - ``depth``: depth only (the floor pass's occlusion by the object) and coverage;
 - ``coverage``: coverage anti-aliasing (one shading per pixel, multisampled coverage), what
   the GL renderer does on a software rasteriser;
-- ``display``: composite and sRGB encoding; ``display_photo`` the same over a photo.
+- ``display``: composite and sRGB encoding; ``display_photo`` the same over a photo;
+  ``display_passthrough`` for WebXR immersive-ar (the camera feed behind, through α).
 """
 
 from __future__ import annotations
@@ -56,6 +57,7 @@ def programs(
     for name in ("depth", "coverage", "display"):
         out[name] = shaders.assemble(name, "es300")
     out["display_photo"] = shaders.assemble("display", "es300", {"BACKGROUND_MAP": 1})
+    out["display_passthrough"] = shaders.assemble("display", "es300", {"PASSTHROUGH": 1})
     return out
 
 

@@ -78,7 +78,8 @@ DEFINES: dict[str, tuple[str, ...]] = {
     "floor_lookup": (),
     "depth": (),
     "coverage": (),
-    "display": ("BACKGROUND_MAP",),  # optional: a photo texture instead of a colour
+    # optional: a photo texture instead of a colour; a passthrough (WebXR) output
+    "display": ("BACKGROUND_MAP", "PASSTHROUGH"),
 }
 
 _PRECISION_TYPES = ("float", "int", "sampler2D", "sampler2DArray", "samplerCube")

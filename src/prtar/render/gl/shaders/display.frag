@@ -29,5 +29,12 @@ void main() {
     vec3 back = background;
 #endif
     vec3 linear = back * ratio * (1.0 - object.a) + object.rgb;
+#ifdef PASSTHROUGH
+    // the background is seen through instead (a WebXR passthrough layer, premultiplied):
+    // the object's colour, α = 1 − ratio (1 − α_object), so the feed comes out as
+    // colour + (1 − α_object) · ratio · feed, the composite above
+    frag_color = vec4(linear_to_srgb(exposure * object.rgb), 1.0 - ratio * (1.0 - object.a));
+#else
     frag_color = vec4(linear_to_srgb(exposure * linear), 1.0);
+#endif
 }

@@ -1,0 +1,169 @@
+"""The web viewer (``prtar export``): site size, export time, page load time and fps in a real
+browser, with the desktop GL renderer's fps at the same size and settings as the baseline,
+measured in the same run.
+
+Models (the visibility benchmark's, ``bench_precompute.make_mesh``), precomputed at R = 32:
+``bunny`` (2,826 vertices) and ``big`` (the bunny subdivided and simplified to ~100k
+vertices; its asset is made once and kept, ``--big-asset``). Light: the city HDRI through
+``prtar.lighting.from_environment`` (8 SG lobes + 7 prefiltered levels). Material: the
+asset's glTF material (GGX).
+
+Browser: Debian's chromium-headless-shell, WebGL2 on SwiftShader (the CPU: this machine has
+no GPU), via playwright from a loopback http.server (``prtar.web.browser``).
+
+- ``load_s``: from the page's script start to its first frame drawn (fetching and parsing
+  the glTF and the textures, uploads, shader compilation, the floor ratio map), read from
+  the page (``window.prtar.loadSeconds``), each load in a fresh browser context (cold
+  cache); median of ``--loads``;
+- ``fps``: ``requestAnimationFrame`` timing on the page (``window.prtar.fps``): every frame
+  a full render (object, coverage, floor, display) as the camera orbits 0.57° per frame;
+  1 s of warm-up, then the median of ``--runs`` runs of ``--seconds`` each, at 640×480, with
+  ``antialias=auto`` (coverage AA on a software rasteriser, as the GL renderer's auto) and
+  ``msaa``;
+- baseline: ``GLRenderer`` (moderngl on Mesa llvmpipe) with its defaults at 640×480,
+  ``draw`` + ``finish`` per frame (no read-back, as the page), median of 15 frames after 3.
+
+Usage: .venv/bin/python benchmarks/bench_web.py [--json OUT] [--quick] [--big-asset PATH]
+(``--quick``: bunny only, 1 load, 1 run of 2 s).
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import _common  # noqa: E402
+
+SIZE = (640, 480)
+CAMERA = "orbit:30,25"
+
+
+def make_asset(case: str, path: Path) -> Path:
+    """The case's asset at R = 32 (made once; the big one takes ~1–2 min and ~2 GB)."""
+    if path.is_file():
+        return path
+    from bench_precompute import RESOLUTION, make_mesh
+    from prtar.visibility import precompute
+
+    precompute(make_mesh(case), resolution=RESOLUTION, progress=False).save(path)
+    return path
+
+
+def gl_baseline(asset, light, material) -> dict:
+    from prtar.cli._common import frame_object
+    from prtar.render.gl import GLRenderer
+
+    w, h = SIZE
+    camera = frame_object(asset, 30.0, 25.0, None, w, h, 40.0)
+    with GLRenderer(asset, light, material, w, h) as renderer:
+
+        def frame():
+            renderer.draw(camera)
+            renderer.ctx.finish()
+
+        timing = _common.timeit(frame, repeat=15, warmup=3)
+        return {"fps": 1.0 / timing["median_s"], **timing, "antialias": renderer.antialias}
+
+
+def page_figures(browser, url: str, loads: int, runs: int, seconds: float) -> dict:
+    from prtar.web.browser import Page
+
+    w, h = SIZE
+    load = []
+    for _ in range(loads):
+        page = Page(browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0")
+        assert page.ready, page.console_errors
+        load.append(page.evaluate("window.prtar.loadSeconds"))
+        page.close()
+    out = {"load_s": statistics.median(load), "load_runs_s": load}
+    for antialias in ("auto", "msaa"):
+        page = Page(
+            browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0&antialias={antialias}"
+        )
+        assert page.ready, page.console_errors
+        page.evaluate("window.prtar.fps(1)")  # warm-up
+        results = [page.evaluate(f"window.prtar.fps({seconds})") for _ in range(runs)]
+        fps = [r["fps"] for r in results]
+        out[f"fps_{antialias}"] = {
+            "median": statistics.median(fps),
+            "min": min(fps),
+            "max": max(fps),
+            "frames": [r["frames"] for r in results],
+            "mode": page.evaluate("window.prtar.viewer.antialias"),
+        }
+        assert page.console_errors == [], page.console_errors
+        page.close()
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", default="web.json")
+    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--big-asset", default=str(Path(tempfile.gettempdir()) / "big.prtar"))
+    args = parser.parse_args()
+    loads, runs, seconds = (1, 1, 2.0) if args.quick else (3, 3, 3.0)
+
+    from prtar import data, lighting, visibility, web
+    from prtar.cli._common import asset_material
+    from prtar.lighting.envmap import read_environment
+    from prtar.web.browser import chromium, chromium_path, serve
+
+    light = lighting.from_environment(read_environment(data.path("city.exr")))
+    cases = {"bunny": Path(tempfile.gettempdir()) / "bench_web_bunny.prtar"}
+    if not args.quick:
+        cases["big"] = Path(args.big_asset)
+    results = {}
+    with chromium() as browser, tempfile.TemporaryDirectory() as tmp:
+        version = browser.version
+        for case, path in cases.items():
+            asset = visibility.load(make_asset(case, path))
+            material = asset_material(asset)
+            site = Path(tmp) / case
+            t = time.perf_counter()
+            report = web.export_site(asset, {"city": light}, material, site)
+            export_s = time.perf_counter() - t
+            with serve(site) as url:
+                figures = page_figures(browser, url, loads, runs, seconds)
+            results[case] = {
+                "vertices": report["vertices"],
+                "components": report["components"],
+                "site_bytes": report["total"],
+                "files_bytes": report["files"],
+                "export_s": export_s,
+                **figures,
+                "baseline_gl": gl_baseline(asset, light, material),
+            }
+            r = results[case]
+            print(
+                f"{case}: {r['vertices']} vertices, site {r['site_bytes'] / 1e6:.2f} MB, "
+                f"export {export_s:.2f} s, load {r['load_s']:.2f} s, page "
+                f"{r['fps_auto']['median']:.1f} fps ({r['fps_auto']['mode']}) / "
+                f"{r['fps_msaa']['median']:.1f} fps (msaa), GL "
+                f"{r['baseline_gl']['fps']:.1f} fps ({r['baseline_gl']['antialias']})",
+                flush=True,
+            )
+    from importlib.metadata import version as package_version
+
+    meta = _common.machine(
+        "moderngl",
+        playwright=package_version("playwright"),
+        chromium=version,
+        chromium_path=chromium_path(),
+        size=list(SIZE),
+        camera=CAMERA,
+    )
+    out = _common.write_json(args.json, {"machine": meta, "cases": results})
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

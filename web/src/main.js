@@ -81,7 +81,7 @@ class Viewer {
       canvas, antialias: false, alpha: true, preserveDrawingBuffer: true,
     });
     this.renderer.setPixelRatio(options.pixelRatio);
-    this.renderer.setSize(options.width, options.height, options.fixedSize);
+    this.renderer.setSize(options.width, options.height);
     this.renderer.autoClear = false;
     if (!this.renderer.capabilities.isWebGL2) throw new Error("WebGL2 is needed");
     const gl = this.renderer.getContext();
@@ -440,6 +440,17 @@ async function main() {
     controls.target.copy(viewer.target);
     controls.update();
     controls.addEventListener("change", () => viewer.render());
+    if (!query.fixedSize) {
+      window.addEventListener("resize", () => {
+        const ratio = query.pixelRatio;
+        viewer.renderer.setSize(window.innerWidth, window.innerHeight);
+        viewer.canvasWidth = Math.round(window.innerWidth * ratio);
+        viewer.canvasHeight = Math.round(window.innerHeight * ratio);
+        viewer.setSize(viewer.canvasWidth, viewer.canvasHeight);
+        viewer.camera.aspect = viewer.width / viewer.height;
+        viewer.render();
+      });
+    }
     viewer.render();
     const loadSeconds = (performance.now() - t0) / 1000;
     window.prtar = {

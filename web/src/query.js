@@ -27,7 +27,7 @@ export function parseQuery(search, scene) {
   } else {
     out.width = window.innerWidth;
     out.height = window.innerHeight;
-    out.fixedSize = true;
+    out.fixedSize = false; // follows the window
     out.pixelRatio = window.devicePixelRatio || 1;
   }
   const background = q.get("background");

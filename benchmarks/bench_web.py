@@ -15,6 +15,8 @@ no GPU), via playwright from a loopback http.server (``prtar.web.browser``).
   the glTF and the textures, uploads, shader compilation, the floor ratio map), read from
   the page (``window.prtar.loadSeconds``), each load in a fresh browser context (cold
   cache); median of ``--loads``;
+- ``navigation_to_first_frame_s``: the same from the navigation's start (the HTML and the
+  bundle too);
 - ``fps``: ``requestAnimationFrame`` timing on the page (``window.prtar.fps``): every frame
   a full render (object, coverage, floor, display) as the camera orbits 0.57° per frame;
   1 s of warm-up, then the median of ``--runs`` runs of ``--seconds`` each, at 640×480, with
@@ -76,13 +78,18 @@ def page_figures(browser, url: str, loads: int, runs: int, seconds: float) -> di
     from prtar.web.browser import Page
 
     w, h = SIZE
-    load = []
+    load, ready = [], []
     for _ in range(loads):
         page = Page(browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0")
         assert page.ready, page.console_errors
         load.append(page.evaluate("window.prtar.loadSeconds"))
+        ready.append(page.evaluate("window.prtar.readySeconds"))
         page.close()
-    out = {"load_s": statistics.median(load), "load_runs_s": load}
+    out = {
+        "load_s": statistics.median(load),
+        "load_runs_s": load,
+        "navigation_to_first_frame_s": statistics.median(ready),
+    }
     for antialias in ("auto", "msaa"):
         page = Page(
             browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0&antialias={antialias}"

@@ -152,3 +152,22 @@ def test_export_replaces_an_old_site_whole(web_files, tmp_path):
     assert main(["export", asset, "--light", light, "-o", str(out), "--quiet"]) == 0
     assert not (out / "stale.txt").exists()
     assert json.loads((out / "scene.json").read_text())["lights"] == ["city"]
+
+
+def test_demo_writes_the_web_page_and_links_it(web_files, tmp_path):
+    """`prtar demo`'s step 6: the demo's asset and light exported beside the report, which
+    links it (the page itself is tested in test_browser)."""
+    from prtar import lighting, visibility
+    from prtar.ar import demo
+
+    asset = visibility.load(web_files["asset"])
+    light = lighting.load(web_files["lights"]["city"])
+    web = demo._web_page(tmp_path / "web", asset, light)
+    assert web["bytes"] == sum(
+        p.stat().st_size for p in (tmp_path / "web").rglob("*") if p.is_file()
+    )
+    scene = json.loads((tmp_path / "web" / "scene.json").read_text())
+    assert scene["lights"] == ["fisheye"]
+    assert scene["material"]["uniforms"]["m_roughness"] == pytest.approx(demo.MATERIAL["roughness"])
+    assert 'href="web/index.html"' in demo._web_paragraph(web)
+    assert demo._web_paragraph(None) == ""

@@ -456,6 +456,8 @@ async function main() {
     window.prtar = {
       viewer,
       loadSeconds,
+      // from the navigation's start (the page, the bundle and all of the above)
+      readySeconds: performance.now() / 1000,
       pixels: () => viewer.canvas.toDataURL("image/png"),
       fps: (seconds = 3) => measureFps(viewer, seconds),
       setLight: async (name) => {

@@ -8,6 +8,8 @@
 4. Run ``prtar ar`` on those inputs (``prtar.ar.video.run_ar``): light from the fisheye
    (fisheye → environment → SG fit + prefilter), track, render, composite.
 5. Write stills and ``report.html`` (relative image paths; opens offline).
+6. Write the same bunny in the same light as a web page (``prtar.web.export_site``) in
+   ``web/``, linked from the report.
 """
 
 from __future__ import annotations
@@ -206,6 +208,11 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     write_image(out / "environment.png", _srgb8(env, seq.exposure))
     write_image(out / "sg_light.png", _srgb8(lobe_image(light.lobes), seq.exposure))
     timings["report_s"] = time.perf_counter() - t
+
+    # 6. the same bunny and light as a web page (prtar export; docs/web.md)
+    t = step("web page: prtar export of the bunny in the fisheye's light")
+    web = _web_page(out / "web", asset, light)
+    timings["web_s"] = time.perf_counter() - t
     timings["total_s"] = time.perf_counter() - wall
     tracked = json.loads((out / "poses.json").read_text())
     errors_mm = [
@@ -233,6 +240,7 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
             "processor": platform.processor() or platform.machine(),
         },
         "stills": sorted(stills),
+        "web": web,
     }
     write_json(out / "report.json", report)
     atomic_write_bytes(out / "report.html", _html(report).encode())
@@ -240,6 +248,27 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
         f"[bold green]done[/bold green] in {timings['total_s']:.1f} s → {out / 'report.html'}"
     )
     return report
+
+
+def _web_page(site, asset, light) -> dict | None:
+    """``prtar export`` of the demo's asset and light in the demo's material into ``site``;
+    None (and no page) where the viewer bundle is missing."""
+    from prtar.errors import PrtarError
+    from prtar.materials import from_gltf
+    from prtar.web import export_site
+
+    material = from_gltf(
+        {
+            "baseColorFactor": list(MATERIAL["base_color"]) + [1.0],
+            "roughnessFactor": MATERIAL["roughness"],
+            "metallicFactor": MATERIAL["metallic"],
+        }
+    )
+    try:
+        report = export_site(asset, {"fisheye": light}, material, site)
+    except PrtarError:
+        return None
+    return {"bytes": report["total"], "files": len(report["files"])}
 
 
 def _gl_available():
@@ -251,6 +280,18 @@ def _gl_available():
         return True
     except Exception as exc:  # moderngl raises plain Exceptions
         return f"{type(exc).__name__}: {exc}".splitlines()[0]
+
+
+def _web_paragraph(web: dict | None) -> str:
+    if not web:
+        return ""
+    return (
+        '<h2>In the browser</h2>\n<p><a href="web/index.html">The same bunny in the same light '
+        "as a web page</a> (three.js, WebGL2; orbit it, edit its material, switch the "
+        f"background), {web['bytes'] / 1e6:.1f} MB in {web['files']} files. It needs a "
+        "web server, not a file URL: <code>python -m http.server -d web</code> in this "
+        "folder, then open http://localhost:8000/.</p>"
+    )
 
 
 def _html(report: dict) -> str:
@@ -297,6 +338,7 @@ equidistant)</figcaption></figure>
 ({HDRI})</figcaption></figure>
 <figure><img src="sg_light.png" alt="SG light"><figcaption>the fitted SG light
 ({light["lobes"]} lobes)</figcaption></figure>
+{_web_paragraph(report.get("web"))}
 <h2>Stills</h2>
 {stills}
 <h2>Timings (seconds)</h2>

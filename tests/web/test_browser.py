@@ -218,3 +218,24 @@ def test_composite_over_a_photo(web_files, browser, tmp_path):
     reference = gl_png(web_files, tmp_path, camera, background=str(path))
     value = compare(shown, reference, tmp_path, "photo")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+
+
+def test_floor_ratio_is_the_desktop_one(web_files, browser, server):
+    """The page's receiver ratios (floor.js from the asset's runs and the light's weights)
+    are prtar.render.shading.floor_ratio_grid's, for both exported lights."""
+    from prtar import lighting, visibility
+    from prtar.render import shading
+
+    asset = visibility.load(web_files["asset"])
+    page = open_page(browser, server, f"size={SIZE}&ui=0")
+    try:
+        for name in ("studio", "city"):
+            page.evaluate(f"window.prtar.setLight('{name}')")
+            shown = np.array(page.evaluate("Array.from(window.prtar.viewer.floorRatio)"))
+            light = lighting.load(web_files["lights"][name])
+            reference = shading.floor_ratio_grid(asset, light).ravel()
+            np.testing.assert_allclose(shown, reference, atol=1e-6)
+            assert reference.min() < 0.9  # the bunny shadows some receivers
+        assert page.console_errors == []
+    finally:
+        page.close()

@@ -29,8 +29,7 @@ def test_site_has_every_file(web_files):
     assert scene["lights"] == ["studio", "city"]
     assert set(scene["programs"]) == {
         "object",
-        "floor_map",
-        "floor_lookup",
+        "floor",
         "depth",
         "coverage",
         "display",
@@ -73,7 +72,8 @@ def test_glb_carries_the_coefficients_in_the_world_frame(web_files):
 
 def test_textures_are_the_gl_renderers_uploads(web_files):
     """The asset container holds exactly what GLRenderer uploads (layout.cube_maps of the
-    SSDF basis, the floor grid, the f_h table), and the light holds its padded levels."""
+    SSDF basis, the f_h table) and the asset's floor occlusion runs; the light holds its
+    padded levels and the floor weights the GL renderer sums (shading.floor_light_weights)."""
     from prtar import lighting, visibility
     from prtar.render.gl import layout
     from prtar.render.gl.fh import fh_texture_data
@@ -84,8 +84,9 @@ def test_textures_are_the_gl_renderers_uploads(web_files):
     for i, b in enumerate(basis):
         np.testing.assert_array_equal(textures[f"ssdf_at_basis{i}"], b)
     np.testing.assert_array_equal(textures["fh_table"][..., 0], fh_texture_data()["values"])
-    gy, gx = asset.floor_shape
-    assert textures["floor_coefficients"].shape[1:3] == (gy, gx)
+    np.testing.assert_array_equal(textures["floor_run_indptr"], asset.floor_run_indptr)
+    np.testing.assert_array_equal(textures["floor_runs"], asset.floor_runs)
+    assert header["format"] == "prtar-web"
 
     light = lighting.load(web_files["lights"]["studio"])
     lheader, ltex = container.read(web_files["site"] / "lights" / "studio.prtw")
@@ -99,6 +100,12 @@ def test_textures_are_the_gl_renderers_uploads(web_files):
             level, stack[6 * i : 6 * i + 6, :n, :n, :3], rtol=2**-10, atol=1e-6
         )
     np.testing.assert_allclose(lheader["lobes"]["sharpness"], light.lobes.sharpness, rtol=1e-6)
+    from prtar.render import shading
+
+    assert lheader["floor_resolution"] == asset.resolution
+    np.testing.assert_allclose(
+        ltex["floor_weights"], shading.floor_light_weights(light, asset.resolution), rtol=1e-6
+    )
 
 
 def test_container_round_trip_and_bad_files(tmp_path):

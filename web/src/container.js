@@ -21,10 +21,9 @@ export function parseContainer(buffer, where = "file") {
     if (start + entry.length > buffer.byteLength) {
       throw new Error(`${where}: truncated (texture ${name})`);
     }
-    const data =
-      entry.dtype === "float16"
-        ? new Uint16Array(buffer, start, entry.length / 2)
-        : new Float32Array(buffer, start, entry.length / 4);
+    const Type = { float16: Uint16Array, float32: Float32Array, int32: Int32Array }[entry.dtype];
+    if (!Type) throw new Error(`${where}: texture ${name} has dtype ${entry.dtype}`);
+    const data = new Type(buffer, start, entry.length / Type.BYTES_PER_ELEMENT);
     textures[name] = { ...entry, data };
   }
   return { header, textures };

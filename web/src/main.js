@@ -2,7 +2,7 @@
 // renderer's own shaders (GLSL ES 3.00 from prtar/render/gl/shaders, in scene.json).
 //
 // Passes, as prtar.render.gl.GLRenderer draws them:
-//   once per light: the floor shadow ratio on a map finer than the receiver grid (floor_ratio);
+//   once per light: the floor receivers' RGB shadow ratio (floor.js) into the grid texture;
 //   per frame: the object (linear colour, premultiplied, 4× MSAA) into one target, the floor
 //   ratio into another (depth-tested against the object: object samples keep 1), then the
 //   display pass composites over the background and encodes sRGB (display.frag).
@@ -12,7 +12,8 @@ import * as THREE from "three";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { parseContainer } from "./container.js";
-import { arrayTexture, cubeTexture, dataTexture, levelStack } from "./textures.js";
+import { floorShadowRatio } from "./floor.js";
+import { cubeTexture, dataTexture, levelStack } from "./textures.js";
 import { parseQuery } from "./query.js";
 import { buildUI } from "./ui.js";
 import { startXR, xrSupported } from "./xr.js";
@@ -97,7 +98,7 @@ class Viewer {
       [`${name}_range`]: { value: new THREE.Vector4(...scene.tables[name].range) },
       [`${name}_shape`]: { value: new THREE.Vector4(...scene.tables[name].shape) },
     });
-    // light uniforms, shared (the same objects) by the object and floor ratio programs
+    // light uniforms
     this.light = {
       light_lobes: { value: new Float32Array(4 * MAX_LOBES) },
       light_amplitude: { value: new Float32Array(3 * MAX_LOBES) },
@@ -132,42 +133,29 @@ class Viewer {
     this.object.frustumCulled = false;
     this.objectScene = new THREE.Scene().add(this.object);
 
-    // floor: the ratio map (per light) and the quad that looks it up (per frame)
+    // floor: the quad looking the receivers' RGB ratio grid up (floor.frag); the grid is
+    // recomputed per light from the asset's occlusion runs (floor.js)
     this.floorScene = new THREE.Scene();
     // depth only (the GL renderer's depth program): floor samples behind the object keep 1
     this.floorScene.add(this.depthMesh(geometry, false));
     if (scene.floor) {
       const f = scene.floor;
-      const [mx, my] = f.map_size;
-      this.ratioMap = new THREE.WebGLRenderTarget(mx, my, {
-        type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false,
-        minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, generateMipmaps: false,
-      });
-      const frame = {
-        floor_origin: { value: new THREE.Vector2(...f.origin) },
-        floor_step: { value: new THREE.Vector2(...f.step) },
-        floor_count: { value: new THREE.Vector2(...f.count) },
-        map_size: { value: new THREE.Vector2(mx, my) },
-      };
-      const ratioUniforms = {
-        ...this.light, ...fh, ...frame,
-        floor_coefficients: { value: arrayTexture(t("floor_coefficients")) },
-        floor_ssdf_at_mean: { value: cubeTexture(t("floor_ssdf_at_mean")) },
-      };
-      for (let i = 0; t(`floor_ssdf_at_basis${i}`); i++) {
-        ratioUniforms[`floor_ssdf_at_basis${i}`] = {
-          value: cubeTexture(t(`floor_ssdf_at_basis${i}`)),
-        };
-      }
-      this.ratioScene = new THREE.Scene().add(
-        fullscreenMesh(material(scene.programs.floor_map, ratioUniforms)));
+      const [gx, gy] = f.count;
+      this.floorRuns = { indptr: t("floor_run_indptr").data, runs: t("floor_runs").data };
+      this.floorGrid = new THREE.DataTexture(new Float32Array(4 * gx * gy), gx, gy,
+                                             THREE.RGBAFormat, THREE.FloatType);
+      this.floorGrid.minFilter = this.floorGrid.magFilter = THREE.LinearFilter;
+      this.floorGrid.generateMipmaps = false;
       const quad = new THREE.BufferGeometry();
       quad.setAttribute("in_corner", new THREE.BufferAttribute(
         new Float32Array([0, 0, 1, 0, 0, 1, 1, 1]), 2));
       quad.setIndex([0, 1, 2, 2, 1, 3]);
-      const floor = new THREE.Mesh(quad, material(scene.programs.floor_lookup, {
-        ...frame, world_to_clip: this.worldToClip,
-        floor_ratio_map: { value: this.ratioMap.texture },
+      const floor = new THREE.Mesh(quad, material(scene.programs.floor, {
+        world_to_clip: this.worldToClip,
+        floor_origin: { value: new THREE.Vector2(...f.origin) },
+        floor_step: { value: new THREE.Vector2(...f.step) },
+        floor_count: { value: new THREE.Vector2(gx, gy) },
+        floor_ratio_grid: { value: this.floorGrid },
       }));
       floor.frustumCulled = false;
       floor.renderOrder = 1;
@@ -240,6 +228,13 @@ class Viewer {
     if (levels !== this.objectUniforms.level_log_sharpness.value.length) {
       throw new Error(`${header.name}: ${levels} prefiltered levels, the page was made for 7`);
     }
+    if (this.floorRuns) {
+      const r = header.floor_resolution;
+      if (!light.textures.floor_weights || r !== this.scene.floor.resolution) {
+        throw new Error(`${header.name}: its floor weights are for a direction grid of R = ${r}, ` +
+          `this asset's is R = ${this.scene.floor.resolution}; export the light with this asset`);
+      }
+    }
     const axes = this.light.light_lobes.value.fill(0);
     const amp = this.light.light_amplitude.value.fill(0);
     for (let j = 0; j < count; j++) {
@@ -255,11 +250,21 @@ class Viewer {
     this.objectUniforms.level_resolution.value.set(header.level_resolution);
     this.objectUniforms.level_padded_size.value = size;
     this.lightName = header.name;
-    if (this.ratioScene) {
-      this.renderer.setRenderTarget(this.ratioMap);
-      this.renderer.render(this.ratioScene, this.dummyCamera);
-      this.renderer.setRenderTarget(null);
+    if (this.floorRuns) this.updateFloor(light);
+  }
+
+  // The receivers' ratio for this light (floor.js) into the grid texture (gx, gy), row j =
+  // grid row j, as prtar.render.gl.floor.FloorPass.update_light writes it.
+  updateFloor(light) {
+    const weights = light.textures.floor_weights.data;
+    const ratio = floorShadowRatio(this.floorRuns.indptr, this.floorRuns.runs, weights);
+    this.floorRatio = ratio;
+    const data = this.floorGrid.image.data;
+    for (let k = 0; k < ratio.length / 3; k++) {
+      data.set(ratio.subarray(3 * k, 3 * k + 3), 4 * k);
+      data[4 * k + 3] = 1;
     }
+    this.floorGrid.needsUpdate = true;
   }
 
   setMaterial(name, value) {

@@ -75,7 +75,7 @@ export function textureOf(entry) {
 // texture of 6L layers, P = max R + 2, level i's faces in layers 6i … 6i + 5 at the top-left
 // corner: prtar.render.gl.layout.level_layers, which the shader prefiltered.glsl reads.
 export function levelStack(light) {
-  const names = Object.keys(light.textures).filter((n) => n.startsWith("level"));
+  const names = Object.keys(light.textures).filter((n) => /^level\d+$/.test(n));
   const count = names.length;
   const levels = [];
   for (let i = 0; i < count; i++) levels.push(light.textures[`level${i}`]);

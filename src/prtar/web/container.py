@@ -10,13 +10,14 @@ base64. Layout, all little-endian:
     then         the texture bytes; each texture starts at a multiple of 4 from here
 
 The header's ``"textures"`` maps a name to ``{"kind", "shape", "dtype", "offset", "length"}``
-with ``offset`` counted from the end of the header, ``dtype`` ``"float32"`` or ``"float16"``
-(IEEE half, what WebGL2's ``HALF_FLOAT`` uploads) and ``kind``:
+with ``offset`` counted from the end of the header, ``dtype`` ``"float32"``, ``"float16"``
+(IEEE half, what WebGL2's ``HALF_FLOAT`` uploads) or ``"int32"``, and ``kind``:
 
 - ``"cube"``: shape (6, R, R, C), faces +X −X +Y −Y +Z −Z (``prtar.sg.grids``, the order
   ``texImage2D`` uploads), row 0 of a face first;
 - ``"2d"``: shape (H, W, C), row 0 first (uploaded at t = 0, as the GL renderer does);
-- ``"array"``: shape (D, H, W, C), layer 0 first.
+- ``"array"``: shape (D, H, W, C), layer 0 first;
+- ``"data"``: any shape, C order (not a texture: e.g. the floor receivers' occlusion runs).
 
 Every other header key is the writer's (lobes, frames, …).
 """
@@ -34,8 +35,8 @@ from prtar.fileio import atomic_write_bytes
 
 MAGIC = b"PRTW"
 VERSION = 1
-KINDS = {"cube": 4, "2d": 3, "array": 4}
-DTYPES = {"float32": np.float32, "float16": np.float16}
+KINDS = {"cube": 4, "2d": 3, "array": 4, "data": None}
+DTYPES = {"float32": np.float32, "float16": np.float16, "int32": np.int32}
 
 
 def pack(meta: dict, textures: dict[str, tuple[str, np.ndarray]]) -> bytes:
@@ -46,11 +47,16 @@ def pack(meta: dict, textures: dict[str, tuple[str, np.ndarray]]) -> bytes:
     entries, chunks, offset = {}, [], 0
     for name, (kind, array) in textures.items():
         array = np.asarray(array)
-        if kind not in KINDS or array.ndim != KINDS[kind]:
+        if kind not in KINDS or KINDS[kind] not in (None, array.ndim):
             raise ValueError(f"texture {name!r}: kind {kind!r} needs {KINDS.get(kind)}-D data")
         if kind == "cube" and (array.shape[0] != 6 or array.shape[1] != array.shape[2]):
             raise ValueError(f"texture {name!r}: cube must be (6, R, R, C), got {array.shape}")
-        dtype = "float16" if array.dtype == np.float16 else "float32"
+        if array.dtype == np.float16:
+            dtype = "float16"
+        elif np.issubdtype(array.dtype, np.integer):
+            dtype = "int32"
+        else:
+            dtype = "float32"
         raw = np.ascontiguousarray(array, dtype=np.dtype(DTYPES[dtype]).newbyteorder("<"))
         blob = raw.tobytes()
         entries[name] = {

@@ -5,13 +5,14 @@ The folder it writes works from any static server (``python -m http.server``)::
     index.html          the page (``prtar/web/static``, built from ``web/`` by esbuild)
     prtar-viewer.js     the bundle: three.js and the viewer
     asset.glb           the mesh, SSDF coefficients as ``_SSDF0``… (``prtar.web.gltf``)
-    asset.prtw          textures: SSDF mean and basis cube maps, floor coefficients (2-D array
-                        over the receiver grid) and floor SSDF cube maps, the f_h and cosine
-                        tables, the material's textures (``prtar.web.container``)
+    asset.prtw          textures: SSDF mean and basis cube maps, the f_h and cosine tables,
+                        the material's textures; the floor receivers' occlusion as runs of
+                        blocked directions (``prtar.visibility.floor``) (``prtar.web.container``)
     scene.json          shaders (GLSL ES 3.00, ``prtar.web.shaders``), the material's
                         uniforms, the floor frame, the framing, the list of lights
-    lights/NAME.prtw    one per light: the lobes (JSON header) and the prefiltered levels
-                        (seam-padded cube maps); the page's drop zone takes these files
+    lights/NAME.prtw    one per light: the lobes (JSON header), the prefiltered levels
+                        (seam-padded cube maps) and the floor weights T(ω) = L ω_z dΩ on the
+                        asset's direction grid; the page's drop zone takes these files
     background.*        the photo to composite over, when one is given
 
 Everything is written under a temporary folder beside the output, which then replaces it
@@ -46,12 +47,14 @@ HALF_MAX = 65000.0
 STATIC_FILES = ("index.html", "prtar-viewer.js")
 
 
-def light_container(light, name: str) -> tuple[dict, dict]:
+def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
     """A light as the page's light file: header (lobes, levels) and textures.
 
     The levels go in ascending sharpness (``layout.level_layers``'s order), each seam-padded
     (``layout.pad_cube_border``, as the GL renderer uploads them): texture ``level{i}`` is
-    (6, R_i + 2, R_i + 2, 3). The page stacks them into one 2-D array texture.
+    (6, R_i + 2, R_i + 2, 3). The page stacks them into one 2-D array texture. With an asset
+    that has floor receivers, ``floor_weights`` (6R², 3) is ``shading.floor_light_weights``
+    on its direction grid (R = the asset's resolution), what the floor ratio sums over.
     """
     lobes = light.lobes
     count = len(lobes)
@@ -65,6 +68,13 @@ def light_container(light, name: str) -> tuple[dict, dict]:
     half = all(float(np.abs(p).max(initial=0.0)) < HALF_MAX for p in padded)
     dtype = np.float16 if half else np.float32
     textures = {f"level{i}": ("cube", p.astype(dtype)) for i, p in enumerate(padded)}
+    floor_resolution = None
+    if asset is not None and has_floor(asset):
+        from prtar.render import shading
+
+        floor_resolution = int(asset.resolution)
+        weights = shading.floor_light_weights(light, floor_resolution, _world_to_local(asset))
+        textures["floor_weights"] = ("data", np.asarray(weights, np.float32))
     meta = {
         "format": LIGHT_FORMAT,
         "version": VERSION,
@@ -76,6 +86,7 @@ def light_container(light, name: str) -> tuple[dict, dict]:
         },
         "sharpness_levels": sharpness[order].tolist(),
         "level_resolution": [int(np.shape(light.prefiltered_levels[i])[1]) for i in order],
+        "floor_resolution": floor_resolution,
     }
     return meta, textures
 
@@ -89,8 +100,8 @@ def _table(data: dict) -> tuple[dict, tuple[str, np.ndarray]]:
 
 
 def asset_container(asset, prepared_material: dict) -> tuple[dict, dict]:
-    """The asset's textures (SSDF and floor cube maps, floor coefficients, lobe tables,
-    material maps) and the header entries the page needs to bind them."""
+    """The asset's textures (SSDF cube maps, lobe tables, material maps), its floor
+    receivers' occlusion runs, and the header entries the page needs to bind them."""
     r = int(asset.resolution)
     mean = layout.cube_maps(np.asarray(asset.ssdf_mean)[None], r)[0]
     basis = layout.cube_maps(np.asarray(asset.ssdf_basis), r)
@@ -100,28 +111,29 @@ def asset_container(asset, prepared_material: dict) -> tuple[dict, dict]:
     meta["fh"], textures["fh_table"] = _table(fh_texture_data())
     meta["cosine"], textures["cosine_table"] = _table(cosine_texture_data())
     if has_floor(asset):
-        coefficients = np.asarray(asset.floor_coefficients, dtype=np.float32)
-        kf = coefficients.shape[1]
         frame = layout.floor_frame(asset.floor_points, asset.floor_shape)
         gx, gy = (int(v) for v in frame["count"])
-        grid = layout.pack_rgba(coefficients.T.reshape(kf, gy, gx))  # (groups, gy, gx, 4)
-        textures["floor_coefficients"] = ("array", grid)
-        fmean = layout.cube_maps(np.asarray(asset.floor_ssdf_mean)[None], r)[0]
-        fbasis = layout.cube_maps(np.asarray(asset.floor_ssdf_basis), r)
-        textures["floor_ssdf_at_mean"] = ("cube", fmean)
-        textures.update({f"floor_ssdf_at_basis{i}": ("cube", b) for i, b in enumerate(fbasis)})
-        scale = shaders.FLOOR_MAP_SCALE
+        textures["floor_run_indptr"] = ("data", np.asarray(asset.floor_run_indptr, np.int32))
+        textures["floor_runs"] = ("data", np.asarray(asset.floor_runs, np.int32))
         meta["floor"] = {
             "origin": frame["origin"].tolist(),
             "step": frame["step"].tolist(),
             "count": [gx, gy],
-            "map_size": [scale * (gx - 1) + 1, scale * (gy - 1) + 1],
+            "resolution": r,
             "points_min": np.asarray(asset.floor_points).min(axis=0).tolist(),
             "points_max": np.asarray(asset.floor_points).max(axis=0).tolist(),
         }
     for name, data in prepared_material["textures"].items():
         textures[name] = ("2d", np.asarray(data, np.float32))
     return meta, textures
+
+
+def _world_to_local(asset) -> np.ndarray:
+    """The rotation from the world into the asset's frame, where its receivers' directions
+    live (as ``prtar.render.gl.floor.FloorPass`` computes it)."""
+    local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
+    linear = local_to_world[:3, :3]
+    return (linear / np.cbrt(np.linalg.det(linear))).T
 
 
 def _static_dir() -> Path:
@@ -172,7 +184,7 @@ def export_site(
     floor = has_floor(asset)
     programs = shaders.programs(
         coefficients.shape[1],
-        np.asarray(asset.floor_coefficients).shape[1] if floor else None,
+        floor,
         prepared,
         levels.pop(),
         cosine,
@@ -194,7 +206,7 @@ def export_site(
         (tmp / "lights").mkdir()
         light_names = []
         for name, light in lights.items():
-            lmeta, ltex = light_container(light, name)
+            lmeta, ltex = light_container(light, name, asset)
             (tmp / "lights" / f"{name}.prtw").write_bytes(container.pack(lmeta, ltex))
             light_names.append(name)
         background_name = None

@@ -8,8 +8,8 @@ es`` and precision qualifiers: ``prtar.render.gl.shaders``). The page compiles t
 three.js ``RawShaderMaterial``\\ s:
 
 - ``object``: per-pixel PRT shading (diffuse per pixel, as ``prtar render`` draws);
-- ``floor_map``: the floor's shadow ratio, once per light, on a map :data:`FLOOR_MAP_SCALE`
-  times finer than the receiver grid; ``floor_lookup``: the floor quad looking it up;
+- ``floor``: the floor quad looking the per-light RGB ratio grid up (the page computes the
+  grid from the asset's occlusion runs and the light's floor weights, ``web/src/floor.js``);
 - ``depth``: depth only (the floor pass's occlusion by the object) and coverage;
 - ``coverage``: coverage anti-aliasing (one shading per pixel, multisampled coverage), what
   the GL renderer does on a software rasteriser;
@@ -25,35 +25,25 @@ from prtar.render.gl import shaders
 from prtar.render.gl.floor import floor_sources
 from prtar.render.gl.objects import coefficient_groups, object_sources
 
-#: the GL renderer's default floor map scale (GLRenderer's ``floor_map``), which `prtar
-#: render` uses; the page evaluates the same map
-FLOOR_MAP_SCALE = 4
-
 
 def programs(
     coefficient_count: int,
-    floor_coefficient_count: int | None,
+    with_floor: bool,
     prepared_material: dict,
     levels: int,
     cosine: str,
 ) -> dict[str, dict[str, str]]:
     """Every program the page compiles: name → {vertex, fragment} GLSL ES 3.00 sources.
 
-    coefficient_count : K of the asset;  floor_coefficient_count : Kf, None without a floor
+    coefficient_count : K of the asset;  with_floor : whether it has floor receivers
     prepared_material : ``prtar.render.gl.materials.prepare(material)``
     levels : the light's number of prefiltered levels;  cosine : "sg" | "accurate"
     """
     groups = coefficient_groups(int(coefficient_count))
     objects = object_sources(prepared_material, groups, levels, cosine, "pixel", "es300")
     out = {"object": objects["object"]}
-    if floor_coefficient_count is not None:
-        floor = floor_sources(
-            coefficient_groups(int(floor_coefficient_count), "floor SSDF"),
-            FLOOR_MAP_SCALE,
-            "es300",
-        )
-        out["floor_map"] = floor["ratio"]
-        out["floor_lookup"] = floor["lookup"]
+    if with_floor:
+        out["floor"] = floor_sources("es300")
     for name in ("depth", "coverage", "display"):
         out[name] = shaders.assemble(name, "es300")
     out["display_photo"] = shaders.assemble("display", "es300", {"BACKGROUND_MAP": 1})

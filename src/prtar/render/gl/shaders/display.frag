@@ -2,7 +2,7 @@
 //   out = background × floor_ratio × (1 − α) + color   (color is premultiplied by α).
 // The render targets hold image row 0 at texture row 0 (see GLRenderer).
 uniform sampler2D color_alpha;     // resolved object colour (premultiplied, linear) and α
-uniform sampler2D floor_ratio;     // resolved floor shadow ratio
+uniform sampler2D floor_ratio;     // resolved RGB floor shadow ratio
 uniform vec3 background;           // linear RGB behind everything
 #ifdef BACKGROUND_MAP
 // a photo instead (the web viewer's composite): linear RGB (an sRGB texture decodes on
@@ -22,7 +22,7 @@ vec3 linear_to_srgb(vec3 c) {
 void main() {
     vec2 st = v_uv;   // fullscreen.vert already puts v = 0 at the window's top
     vec4 object = texture(color_alpha, st);
-    float ratio = texture(floor_ratio, st).r;
+    vec3 ratio = texture(floor_ratio, st).rgb;
 #ifdef BACKGROUND_MAP
     vec3 back = texture(background_map, st).rgb;
 #else
@@ -32,8 +32,10 @@ void main() {
 #ifdef PASSTHROUGH
     // the background is seen through instead (a WebXR passthrough layer, premultiplied):
     // the object's colour, α = 1 − ratio (1 − α_object), so the feed comes out as
-    // colour + (1 − α_object) · ratio · feed, the composite above
-    frag_color = vec4(linear_to_srgb(exposure * object.rgb), 1.0 - ratio * (1.0 - object.a));
+    // colour + (1 − α_object) · ratio · feed, the composite above — with one α for the three
+    // channels, the ratio's Rec. 709 luminance (a coloured shadow cannot tint the feed)
+    float grey = dot(ratio, vec3(0.2126, 0.7152, 0.0722));
+    frag_color = vec4(linear_to_srgb(exposure * object.rgb), 1.0 - grey * (1.0 - object.a));
 #else
     frag_color = vec4(linear_to_srgb(exposure * linear), 1.0);
 #endif

@@ -3,9 +3,10 @@
 //
 // Passes, as prtar.render.gl.GLRenderer draws them:
 //   once per light: the floor receivers' RGB shadow ratio (floor.js) into the grid texture;
-//   per frame: the object (linear colour, premultiplied, 4× MSAA) into one target, the floor
-//   ratio into another (depth-tested against the object: object samples keep 1), then the
-//   display pass composites over the background and encodes sRGB (display.frag).
+//   per frame: the object (linear colour, premultiplied; 4 samples of coverage AA or MSAA)
+//   into one target, the floor ratio into another (depth-tested against the object: object
+//   samples keep 1), then the display pass composites over the background and encodes sRGB
+//   (display.frag).
 // Rows: like the GL renderer, targets hold image row 0 at texture row 0 (the projection's y is
 // flipped), and display.frag's fullscreen.vert flips back for the canvas.
 import * as THREE from "three";
@@ -114,8 +115,8 @@ class Viewer {
       eye: { value: new THREE.Vector3() },
       ssdf_at_mean: { value: cubeTexture(t("ssdf_at_mean")) },
       prefiltered_levels: { value: null },
-      level_log_sharpness: { value: new Float32Array(7) },
-      level_resolution: { value: new Float32Array(7) },
+      level_log_sharpness: { value: new Float32Array(scene.levels) },
+      level_resolution: { value: new Float32Array(scene.levels) },
       level_padded_size: { value: 1 },
     };
     for (let i = 0; i < scene.ssdf_groups; i++) {
@@ -226,7 +227,8 @@ class Viewer {
     if (count > MAX_LOBES) throw new Error(`${header.name}: ${count} lobes > ${MAX_LOBES}`);
     const levels = header.sharpness_levels.length;
     if (levels !== this.objectUniforms.level_log_sharpness.value.length) {
-      throw new Error(`${header.name}: ${levels} prefiltered levels, the page was made for 7`);
+      throw new Error(`${header.name}: ${levels} prefiltered levels, the page was made for ` +
+        `${this.scene.levels}`);
     }
     if (this.floorRuns) {
       const r = header.floor_resolution;

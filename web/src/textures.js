@@ -56,21 +56,6 @@ export function dataTexture(entry) {
   return linear(new THREE.DataTexture(toRGBA(entry.data, c), w, h, formatOf(c), typeOf(entry)));
 }
 
-// array: (D, H, W, C), layer 0 first
-export function arrayTexture(entry) {
-  const [d, h, w, c] = entry.shape;
-  const tex = new THREE.DataArrayTexture(toRGBA(entry.data, c), w, h, d);
-  tex.format = formatOf(c);
-  tex.type = typeOf(entry);
-  return linear(tex);
-}
-
-export function textureOf(entry) {
-  if (entry.kind === "cube") return cubeTexture(entry);
-  if (entry.kind === "array") return arrayTexture(entry);
-  return dataTexture(entry);
-}
-
 // The prefiltered levels (ascending λ, each (6, R+2, R+2, 3) seam-padded) as one 2-D array
 // texture of 6L layers, P = max R + 2, level i's faces in layers 6i … 6i + 5 at the top-left
 // corner: prtar.render.gl.layout.level_layers, which the shader prefiltered.glsl reads.

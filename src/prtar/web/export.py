@@ -182,13 +182,8 @@ def export_site(
     if len(levels) != 1:
         raise PrtarError("the lights have different numbers of prefiltered levels")
     floor = has_floor(asset)
-    programs = shaders.programs(
-        coefficients.shape[1],
-        floor,
-        prepared,
-        levels.pop(),
-        cosine,
-    )
+    level_count = levels.pop()
+    programs = shaders.programs(coefficients.shape[1], floor, prepared, level_count, cosine)
     out_dir = Path(out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise PrtarError("output exists and is not a folder", out_dir)
@@ -227,6 +222,7 @@ def export_site(
                 "textures": sorted(prepared["textures"]),
             },
             "ssdf_groups": int(-(-coefficients.shape[1] // 4)),
+            "levels": int(level_count),
             "tables": {"fh": meta["fh"], "cosine": meta["cosine"]},
             "floor": meta.get("floor"),
             "bounds": {"min": lo.tolist(), "max": hi.tolist()},

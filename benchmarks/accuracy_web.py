@@ -92,6 +92,8 @@ def main() -> int:
                         f"&background={background}&light={light}&ui=0"
                         f"&antialias={antialias}",
                     )
+                    status = page.evaluate("document.getElementById('status').textContent")
+                    assert page.ready, status
                     shown = page.pixels().astype(float)
                     errors = page.console_errors
                     mode = page.evaluate("window.prtar.viewer.antialias")

@@ -81,7 +81,7 @@ def page_figures(browser, url: str, loads: int, runs: int, seconds: float) -> di
     load, ready = [], []
     for _ in range(loads):
         page = Page(browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0")
-        assert page.ready, page.console_errors
+        assert page.ready, page.evaluate("document.getElementById('status').textContent")
         load.append(page.evaluate("window.prtar.loadSeconds"))
         ready.append(page.evaluate("window.prtar.readySeconds"))
         page.close()
@@ -94,7 +94,7 @@ def page_figures(browser, url: str, loads: int, runs: int, seconds: float) -> di
         page = Page(
             browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0&antialias={antialias}"
         )
-        assert page.ready, page.console_errors
+        assert page.ready, page.evaluate("document.getElementById('status').textContent")
         page.evaluate("window.prtar.fps(1)")  # warm-up
         results = [page.evaluate(f"window.prtar.fps({seconds})") for _ in range(runs)]
         fps = [r["fps"] for r in results]

@@ -38,6 +38,8 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
     programs["floor"] = floor_sources(target)
     for name in ("depth", "coverage", "display"):
         programs[name] = shaders.assemble(name, target)
+    programs["display-photo"] = shaders.assemble("display", target, {"BACKGROUND_MAP": 1})
+    programs["display-passthrough"] = shaders.assemble("display", target, {"PASSTHROUGH": 1})
     return programs
 
 

@@ -71,7 +71,8 @@ DEFINES: dict[str, tuple[str, ...]] = {
     "floor": ("FLOOR_FADE",),
     "depth": (),
     "coverage": (),
-    "display": (),
+    # optional: a photo texture instead of a colour; a passthrough (WebXR) output
+    "display": ("BACKGROUND_MAP", "PASSTHROUGH"),
 }
 
 _PRECISION_TYPES = ("float", "int", "sampler2D", "sampler2DArray", "samplerCube")

@@ -1,0 +1,66 @@
+"""The web viewer's shaders: GLSL ES 3.00 of the GL renderer's own programs.
+
+Every program the page runs is one the desktop renderer (``prtar.render.gl``) runs, made by
+the same functions from the same files in ``prtar/render/gl/shaders/`` — the object pass by
+``objects.object_sources``, the floor by ``floor.floor_sources``, the rest by
+``shaders.assemble`` — with the target ``"es300"`` instead of ``"gl330"`` (``#version 300
+es`` and precision qualifiers: ``prtar.render.gl.shaders``). The page compiles them as
+three.js ``RawShaderMaterial``\\ s:
+
+- ``object``: per-pixel PRT shading (diffuse per pixel, as ``prtar render`` draws);
+- ``floor``: the floor quad looking the per-light RGB ratio grid up (the page computes the
+  grid from the asset's occlusion runs and the light's floor weights, ``web/src/floor.js``);
+- ``depth``: depth only (the floor pass's occlusion by the object) and coverage;
+- ``coverage``: coverage anti-aliasing (one shading per pixel, multisampled coverage), what
+  the GL renderer does on a software rasteriser;
+- ``display``: composite and sRGB encoding; ``display_photo`` the same over a photo;
+  ``display_passthrough`` for WebXR immersive-ar (the camera feed behind, through α).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from prtar.render.gl import shaders
+from prtar.render.gl.floor import floor_sources
+from prtar.render.gl.objects import coefficient_groups, object_sources
+
+
+def programs(
+    coefficient_count: int,
+    with_floor: bool,
+    prepared_material: dict,
+    levels: int,
+    cosine: str,
+) -> dict[str, dict[str, str]]:
+    """Every program the page compiles: name → {vertex, fragment} GLSL ES 3.00 sources.
+
+    coefficient_count : K of the asset;  with_floor : whether it has floor receivers
+    prepared_material : ``prtar.render.gl.materials.prepare(material)``
+    levels : the light's number of prefiltered levels;  cosine : "sg" | "accurate"
+    """
+    groups = coefficient_groups(int(coefficient_count))
+    objects = object_sources(prepared_material, groups, levels, cosine, "pixel", "es300")
+    out = {"object": objects["object"]}
+    if with_floor:
+        out["floor"] = floor_sources("es300")
+    for name in ("depth", "coverage", "display"):
+        out[name] = shaders.assemble(name, "es300")
+    out["display_photo"] = shaders.assemble("display", "es300", {"BACKGROUND_MAP": 1})
+    out["display_passthrough"] = shaders.assemble("display", "es300", {"PASSTHROUGH": 1})
+    return out
+
+
+def material_uniforms(prepared_material: dict) -> dict[str, object]:
+    """The prepared material's uniforms as JSON values (arrays flattened to lists)."""
+    out = {}
+    for name, value in prepared_material["uniforms"].items():
+        if isinstance(value, np.ndarray):
+            out[name] = [float(v) for v in np.asarray(value, np.float32).ravel()]
+        elif isinstance(value, tuple | list):
+            out[name] = [float(v) for v in value]
+        elif isinstance(value, int | np.integer) and not isinstance(value, bool):
+            out[name] = int(value)
+        else:
+            out[name] = float(value)
+    return out

@@ -134,8 +134,9 @@ class Viewer {
     this.object.frustumCulled = false;
     this.objectScene = new THREE.Scene().add(this.object);
 
-    // floor: the quad looking the receivers' RGB ratio grid up (floor.frag); the grid is
-    // recomputed per light from the asset's occlusion runs (floor.js)
+    // floor: the receivers' own mesh (a rectilinear grid, finer near the object) looking the
+    // receivers' RGB ratio grid up (floor.vert/floor.frag); the grid is recomputed per light
+    // from the asset's occlusion runs (floor.js)
     this.floorScene = new THREE.Scene();
     // depth only (the GL renderer's depth program): floor samples behind the object keep 1
     this.floorScene.add(this.depthMesh(geometry, false));
@@ -147,14 +148,12 @@ class Viewer {
                                              THREE.RGBAFormat, THREE.FloatType);
       this.floorGrid.minFilter = this.floorGrid.magFilter = THREE.LinearFilter;
       this.floorGrid.generateMipmaps = false;
-      const quad = new THREE.BufferGeometry();
-      quad.setAttribute("in_corner", new THREE.BufferAttribute(
-        new Float32Array([0, 0, 1, 0, 0, 1, 1, 1]), 2));
-      quad.setIndex([0, 1, 2, 2, 1, 3]);
-      const floor = new THREE.Mesh(quad, material(scene.programs.floor, {
+      const mesh = new THREE.BufferGeometry();
+      mesh.setAttribute("in_position", new THREE.BufferAttribute(t("floor_xy").data, 2));
+      mesh.setAttribute("in_index", new THREE.BufferAttribute(t("floor_index").data, 2));
+      mesh.setIndex(new THREE.BufferAttribute(new Uint32Array(t("floor_triangles").data), 1));
+      const floor = new THREE.Mesh(mesh, material(scene.programs.floor, {
         world_to_clip: this.worldToClip,
-        floor_origin: { value: new THREE.Vector2(...f.origin) },
-        floor_step: { value: new THREE.Vector2(...f.step) },
         floor_count: { value: new THREE.Vector2(gx, gy) },
         floor_ratio_grid: { value: this.floorGrid },
       }));

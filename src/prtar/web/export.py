@@ -34,7 +34,7 @@ from prtar.errors import PrtarError
 from prtar.render.gl import layout
 from prtar.render.gl import materials as glmat
 from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
-from prtar.render.gl.floor import has_floor
+from prtar.render.gl.floor import floor_mesh, has_floor
 from prtar.render.gl.light import MAX_LOBES
 from prtar.web import container, gltf, shaders
 
@@ -111,13 +111,15 @@ def asset_container(asset, prepared_material: dict) -> tuple[dict, dict]:
     meta["fh"], textures["fh_table"] = _table(fh_texture_data())
     meta["cosine"], textures["cosine_table"] = _table(cosine_texture_data())
     if has_floor(asset):
-        frame = layout.floor_frame(asset.floor_points, asset.floor_shape)
-        gx, gy = (int(v) for v in frame["count"])
+        gy, gx = (int(v) for v in asset.floor_shape)
         textures["floor_run_indptr"] = ("data", np.asarray(asset.floor_run_indptr, np.int32))
         textures["floor_runs"] = ("data", np.asarray(asset.floor_runs, np.int32))
+        # the receivers' own mesh, as the GL floor pass draws it (a rectilinear grid)
+        xy, index, triangles = floor_mesh(asset.floor_points, asset.floor_shape)
+        textures["floor_xy"] = ("data", xy)
+        textures["floor_index"] = ("data", index)
+        textures["floor_triangles"] = ("data", triangles.astype(np.int32))
         meta["floor"] = {
-            "origin": frame["origin"].tolist(),
-            "step": frame["step"].tolist(),
             "count": [gx, gy],
             "resolution": r,
             "points_min": np.asarray(asset.floor_points).min(axis=0).tolist(),
@@ -134,6 +136,16 @@ def _world_to_local(asset) -> np.ndarray:
     local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
     linear = local_to_world[:3, :3]
     return (linear / np.cbrt(np.linalg.det(linear))).T
+
+
+def _specular_aa_uniforms() -> dict[str, float]:
+    """The specular anti-aliasing constants the object program reads (as GLRenderer sets)."""
+    from prtar.render.shading import SPECULAR_AA_THRESHOLD, SPECULAR_AA_VARIANCE
+
+    return {
+        "specular_aa_variance": float(SPECULAR_AA_VARIANCE),
+        "specular_aa_threshold": float(SPECULAR_AA_THRESHOLD),
+    }
 
 
 def _static_dir() -> Path:
@@ -218,7 +230,7 @@ def export_site(
             "programs": programs,
             "material": {
                 "model": material.model,
-                "uniforms": shaders.material_uniforms(prepared),
+                "uniforms": {**shaders.material_uniforms(prepared), **_specular_aa_uniforms()},
                 "textures": sorted(prepared["textures"]),
             },
             "ssdf_groups": int(-(-coefficients.shape[1] // 4)),

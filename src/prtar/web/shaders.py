@@ -40,7 +40,10 @@ def programs(
     levels : the light's number of prefiltered levels;  cosine : "sg" | "accurate"
     """
     groups = coefficient_groups(int(coefficient_count))
-    objects = object_sources(prepared_material, groups, levels, cosine, "pixel", "es300")
+    # the page always anti-aliases (4 samples), so it widens the lobes as GLRenderer does then
+    objects = object_sources(
+        prepared_material, groups, levels, cosine, "pixel", "es300", specular_aa=True
+    )
     out = {"object": objects["object"]}
     if with_floor:
         out["floor"] = floor_sources("es300")

@@ -23,7 +23,8 @@ Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames o
 machine the CPU time is the steadier figure). The camera orbits 2° per frame.
 
 Usage: .venv/bin/python benchmarks/bench_render.py [--json OUT] [--frames 15] [--quick]
-(``--quick``: bunny only, 640×480, 5 frames).
+[--settings default,no-specular-aa] (``--quick``: bunny only, 640×480, 5 frames unless
+``--frames`` says; ``--settings``: a comma-separated subset).
 """
 
 from __future__ import annotations
@@ -101,7 +102,8 @@ def metadata(ctx) -> dict:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", default=str(HERE / "results" / "render.json"))
-    parser.add_argument("--frames", type=int, default=15)
+    parser.add_argument("--frames", type=int, default=None)
+    parser.add_argument("--settings", default=",".join(SETTINGS))
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--reference-frames", type=int, default=2)
     args = parser.parse_args(argv)
@@ -115,7 +117,11 @@ def main(argv=None) -> int:
 
     ctx = create_context()
     result = {"benchmark": "render", "machine": metadata(ctx), "cases": []}
-    frames = 5 if args.quick else args.frames
+    frames = args.frames or (5 if args.quick else 15)
+    unknown = set(args.settings.split(",")) - set(SETTINGS)
+    if unknown:
+        parser.error(f"unknown settings {sorted(unknown)}; known: {', '.join(SETTINGS)}")
+    settings = {name: SETTINGS[name] for name in args.settings.split(",")}
     cases = ("bunny",) if args.quick else ("bunny", "remesh5734")
     sizes = SIZES[:1] if args.quick else SIZES
     start = time.perf_counter()
@@ -141,7 +147,7 @@ def main(argv=None) -> int:
             def camera(i, width=width, height=height, size=size, centre=centre):
                 return Camera.orbit(30 + 2 * i, 25, 2.4 * size, centre, width, height)
 
-            for name, options in SETTINGS.items():
+            for name, options in settings.items():
                 r = GLRenderer(asset, light, material, width, height, ctx=ctx, **options)
                 run = {
                     "size": [width, height],

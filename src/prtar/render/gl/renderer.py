@@ -145,7 +145,7 @@ class GLRenderer:
         self.floor_map = max(int(floor_map), 0)
         try:
             fh = fh_texture_data(fh_table)
-            self.light = LightUpload(self.resources, light.sharpness_levels)
+            self.light_upload = LightUpload(self.resources, light.sharpness_levels)
             tables = {"fh": fh, "cosine": cosine_texture_data()}
             self.objects = ObjectPass(
                 self.resources,
@@ -154,7 +154,7 @@ class GLRenderer:
                 tables,
                 self.cosine,
                 self.diffuse,
-                len(self.light.sharpness),
+                len(self.light_upload.sharpness),
                 specular_aa=self.specular_aa,
                 sample_shading=sample_shading,
             )
@@ -199,8 +199,8 @@ class GLRenderer:
 
     def update_light(self, light) -> None:
         """Replace the light: lobes → uniforms, prefiltered levels → a texture (cheap per frame)."""
-        uniforms = self.light.update(light)
-        self.objects.update_light(uniforms, self.light.texture)
+        uniforms = self.light_upload.update(light)
+        self.objects.update_light(uniforms, self.light_upload.texture)
         if self.has_floor:
             self.floor.update_light(uniforms)
 

@@ -1,8 +1,14 @@
 """Shared fixtures. Tests check numbers against independent references (quadrature,
 brute force, ray tracing, synthetic scenes with known answers)."""
 
-import numpy as np
-import pytest
+import os
+
+# One OpenBLAS thread, as the command line uses (prtar.cli.main): prtar's many small products
+# are slower with more on this 2-core machine. Set before numpy loads.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
 
 
 @pytest.fixture

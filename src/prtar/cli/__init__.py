@@ -33,21 +33,119 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class _Signals:
+    """SIGINT and SIGTERM during a command: stop it, leave every earlier output as it was.
+
+    The first signal marks the run cancelled (``prtar.fileio.request_cancel``: no pending
+    result is renamed into place from then on) and raises ``KeyboardInterrupt``, so that
+    ``finally`` blocks run (temporary files go, an ffmpeg child gets its stdin closed). A
+    library may swallow that exception (trimesh's optional imports catch ``BaseException``,
+    which made Ctrl-C in a command's first ~2 s do nothing): a watchdog raises it again every
+    half second until the command is gone. A second signal removes what is pending and exits
+    at once.
+    """
+
+    def __init__(self):
+        self.signum = None
+        self._previous = {}
+        self._watchdog = None
+        self._simulated = False
+
+    def __enter__(self):
+        import signal
+        import threading
+
+        from prtar import fileio
+
+        fileio.clear_cancel()
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def _handle(self, signum, frame):
+        import threading
+
+        from prtar import fileio
+
+        fileio.request_cancel()
+        if self._simulated:  # the watchdog's repeat of the first signal
+            self._simulated = False
+            raise KeyboardInterrupt
+        if self.signum is not None:  # the second signal: no more waiting
+            fileio.remove_pending()
+            os._exit(128 + signum)
+        self.signum = signum
+        self._watchdog = threading.Thread(target=self._repeat, daemon=True)
+        self._watchdog.start()
+        raise KeyboardInterrupt
+
+    def _repeat(self):
+        import _thread
+        import time
+
+        while self._watchdog is not None:
+            time.sleep(0.5)
+            if self._watchdog is not None:
+                self._simulated = True
+                _thread.interrupt_main()
+
+    def __exit__(self, *exc):
+        import signal
+
+        from prtar import fileio
+
+        self._watchdog = None
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+        fileio.remove_pending()
+        return False
+
+
+def _quiet_stdout() -> None:
+    """After a closed pipe (``prtar track … | head``), send what is left to /dev/null."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+
+
 def main(argv: list[str] | None = None) -> int:
     # A bad input is reported once, by prtar, on one line: keep OpenCV's and FFmpeg's own
     # warnings about the same file or camera off the terminal (set before cv2 loads).
     os.environ.setdefault("OPENCV_LOG_LEVEL", "ERROR")
     os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")
+    # OpenBLAS's worker threads make prtar's many small products (the SG fit, shading chunks)
+    # up to 13× slower on 2 cores (`prtar light city.exr`: fit 3.2 s with 2 threads, 0.25 s
+    # with 1) and gain nothing on its large ones (the PCA: 2.5 s vs 2.2 s). One thread for
+    # the command line, unless the user says otherwise; it takes effect only if numpy is not
+    # loaded yet, so a program importing prtar as a library keeps its own setting.
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    from prtar.cli._common import check_outputs
+
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
+    signals = _Signals()
     try:
-        return int(args.func(args) or 0)
+        with signals:
+            check_outputs(args)
+            code = int(args.func(args) or 0)
+            from prtar import fileio
+
+            fileio.check_cancelled()  # a swallowed Ctrl-C still ends the run as interrupted
+            return code
     except PrtarError as exc:
         print(f"prtar {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("prtar: interrupted", file=sys.stderr)
-        return 130
+        sig = signals.signum
+        name = "terminated" if sig is not None and sig != 2 else "interrupted"
+        print(f"prtar {args.command}: {name}; no output written", file=sys.stderr)
+        return 128 + (sig or 2)
+    except BrokenPipeError:
+        _quiet_stdout()
+        return 141

@@ -3,6 +3,26 @@
 from __future__ import annotations
 
 import argparse
+import math
+import os
+import tempfile
+from pathlib import Path
+
+from prtar import suffixes
+from prtar.errors import PrtarError
+
+#: What each kind of output may be called (None: any name). Checked before any work starts.
+OUTPUT_SUFFIXES: dict[str, frozenset[str] | None] = {
+    "image": suffixes.LDR_IMAGE - {".webp"} | {".exr"},  # prtar.render.image.write_image
+    "png": frozenset({".png"}),
+    "board": frozenset({".png", ".pdf"}),
+    "video": suffixes.VIDEO | suffixes.LDR_IMAGE,  # an image when the input is one image
+    "json": frozenset({".json"}),
+    "calibration": suffixes.CALIBRATION,
+    "toml": frozenset({".toml"}),
+    "file": None,  # light files and assets: binary archives under any name
+    "folder": None,
+}
 
 
 def add_command(
@@ -15,6 +35,101 @@ def add_command(
         description=description or help,
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
+
+
+def declare_outputs(p: argparse.ArgumentParser, **kinds: str) -> None:
+    """Name the parser's outputs (dest → a kind of :data:`OUTPUT_SUFFIXES`), so that
+    :func:`check_outputs` checks them before the command does any work."""
+    for kind in kinds.values():
+        if kind not in OUTPUT_SUFFIXES:
+            raise ValueError(f"unknown output kind {kind!r}")
+    labels = {}
+    for action in p._actions:
+        if action.dest in kinds:
+            labels[action.dest] = (
+                action.option_strings[0]
+                if action.option_strings
+                else (action.metavar or action.dest).upper()
+            )
+    p.set_defaults(_outputs={dest: (kind, labels[dest]) for dest, kind in kinds.items()})
+
+
+def check_output(path: str | os.PathLike, kind: str = "file", option: str = "-o") -> Path:
+    """PrtarError (one line naming the path and the option) unless ``path`` can be written.
+
+    Refused before any work: a name that is a folder (or, for ``kind="folder"``, a file), a
+    suffix the writer does not know, a parent that is a file, a folder we may not write in.
+    """
+    text = os.fspath(path)
+    path = Path(path)
+    if not text or (text.endswith(("/", os.sep)) and kind != "folder"):
+        raise PrtarError(f"{option}: give a file name, not a folder", text)
+    allowed = OUTPUT_SUFFIXES[kind]
+    if kind == "folder":
+        if path.exists() and not path.is_dir():
+            raise PrtarError(f"{option}: this is a file; the output is a folder", path)
+    else:
+        if path.is_dir():
+            raise PrtarError(f"{option}: this is a folder; give a file name", path)
+        if allowed is not None and suffixes.suffix(path) not in allowed:
+            got = f"unknown extension {path.suffix!r}" if path.suffix else "no extension"
+            raise PrtarError(f"{option}: {got} (use {', '.join(sorted(allowed))})", path)
+    parent = path.absolute().parent
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise PrtarError(f"{option}: {parent} is a file, not a folder", path)
+    try:  # the real test (os.access says yes to root on a read-only file system)
+        fd, probe = tempfile.mkstemp(prefix=".prtar-probe.", dir=parent)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        why = exc.strerror or type(exc).__name__
+        raise PrtarError(f"{option}: cannot write in {parent} ({why.lower()})", path) from None
+    return path
+
+
+def check_outputs(args: argparse.Namespace) -> None:
+    """:func:`check_output` for every output :func:`declare_outputs` named and that was given."""
+    for dest, (kind, option) in getattr(args, "_outputs", {}).items():
+        value = getattr(args, dest, None)
+        if value:
+            check_output(value, kind, option)
+
+
+def check_input(path: str | os.PathLike, what: str = "file", option: str | None = None) -> Path:
+    """PrtarError unless ``path`` is an existing file: "no such WHAT" or "a folder, not a WHAT"."""
+    path = Path(path)
+    where = f"{option}: " if option else ""
+    if path.is_dir():
+        raise PrtarError(f"{where}this is a folder, not a {what}", path)
+    if not path.is_file():
+        raise PrtarError(f"{where}no such {what}", path)
+    return path
+
+
+def finite(
+    value: float,
+    option: str,
+    low: float | None = None,
+    high: float | None = None,
+    low_open: bool = True,
+) -> float:
+    """``value`` if it is a finite number in (low, high], else PrtarError naming ``option``."""
+    v = float(value)
+    bad = not math.isfinite(v)
+    if low is not None:
+        bad = bad or (v <= low if low_open else v < low)
+    if high is not None:
+        bad = bad or v > high
+    if bad:
+        lo = "" if low is None else (f"> {low:g}" if low_open else f"≥ {low:g}")
+        hi = "" if high is None else f"≤ {high:g}"
+        span = " and ".join(t for t in (lo, hi) if t)
+        raise PrtarError(
+            f"{option} must be a finite number{' ' + span if span else ''}, got {value}"
+        )
+    return v
 
 
 def add_asset_and_light(p: argparse.ArgumentParser) -> None:

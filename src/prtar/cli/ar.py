@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, declare_outputs
 
 
 def register(sub) -> None:
@@ -25,6 +25,7 @@ def register(sub) -> None:
         default="auto",
         help="auto: OpenGL where a headless context works, else numpy",
     )
+    declare_outputs(p, output="video", poses="json")
     p.set_defaults(func=run)
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, declare_outputs
 
 
 def register(sub) -> None:
@@ -22,6 +22,7 @@ def register(sub) -> None:
     )
     g.add_argument("--marker", help="a single marker DICT:ID:SIZE instead (e.g. 4x4_50:0:0.15)")
     p.add_argument("--dpi", type=float, default=300.0, help="print resolution")
+    declare_outputs(p, output="board")
     p.set_defaults(func=run)
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, declare_outputs
 
 
 def register(sub) -> None:
@@ -23,6 +23,7 @@ def register(sub) -> None:
     )
     p.add_argument("--fisheye", action="store_true", help="Kannala-Brandt fisheye model")
     p.add_argument("--step", type=int, default=1, help="use every STEP-th video frame")
+    declare_outputs(p, output="calibration")
     p.set_defaults(func=run)
 
 

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, declare_outputs
 
 
 def register(sub) -> None:
     p = add_command(sub, "init-scene", "write a commented scene file (TOML) template")
     p.add_argument("output", nargs="?", default="scene.toml", help="the scene file to write")
+    declare_outputs(p, output="toml")
     p.set_defaults(func=run)
 
 

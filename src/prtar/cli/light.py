@@ -3,7 +3,7 @@ specular levels), with a summary and an optional preview picture."""
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, declare_outputs
 
 
 def register(sub) -> None:
@@ -59,6 +59,7 @@ def register(sub) -> None:
     )
     p.add_argument("--lobes", type=int, default=8, help="number of diffuse SG lobes (1–10)")
     p.add_argument("--preview", metavar="PNG", help="write map | SG reconstruction | irradiance")
+    declare_outputs(p, output="file", preview="png")
     p.set_defaults(func=run)
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, declare_outputs
 
 
 def register(sub) -> None:
@@ -70,6 +70,7 @@ def register(sub) -> None:
         help="keep the file's position instead of standing the object on z = 0, centred",
     )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    declare_outputs(p, output="file")
     p.set_defaults(func=run)
 
 

@@ -15,6 +15,7 @@ from prtar.cli._common import (
     add_material,
     add_size,
     asset_material,
+    declare_outputs,
     frame_object,
     load_light,
     parse_material,
@@ -87,6 +88,7 @@ def register(sub) -> None:
         help="mapping of linear light to [0, 1] for PNG/JPG output",
     )
     p.add_argument("--quiet", action="store_true", help="no progress or summary")
+    declare_outputs(p, output="image")
     p.set_defaults(func=run)
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, declare_outputs
 
 
 def register(sub) -> None:
@@ -26,6 +26,7 @@ def register(sub) -> None:
     p.add_argument("--raw", action="store_true", help="no temporal filter")
     p.add_argument("--json", action="store_true", help="print JSON (one list of frames)")
     p.add_argument("-o", "--output", help="also write the JSON here")
+    declare_outputs(p, output="json")
     p.set_defaults(func=run)
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, declare_outputs
 
 MATERIALS = ("diffuse", "glossy", "metal", "model")
 #: --skip / --only names of the methods (``prtar.validate.compare``).
@@ -77,6 +77,7 @@ def register(sub) -> None:
     )
     p.add_argument("--variant", default=None, help="Mitsuba variant (default: llvm_ad_rgb)")
     p.add_argument("-o", "--output", required=True, help="report folder")
+    declare_outputs(p, output="folder")
     p.set_defaults(func=run)
 
 

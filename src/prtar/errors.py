@@ -16,3 +16,8 @@ class PrtarError(Exception):
         self.problem = problem
         self.path = None if path is None else os.fspath(path)
         super().__init__(f"{self.path}: {problem}" if self.path else problem)
+
+
+class PrtarWarning(UserWarning):
+    """Input that works but deserves a look (a poor calibration, a truncated video): the CLI
+    prints it as one line, ``prtar COMMAND: warning: …``."""

@@ -91,7 +91,7 @@ def test_parse_board_and_bad_specs():
 
 
 def test_load_reports_missing_and_bad_files(tmp_path):
-    with pytest.raises(PrtarError, match="not found"):
+    with pytest.raises(PrtarError, match="no such calibration file"):
         cal.load(tmp_path / "none.yaml")
     bad = tmp_path / "bad.yaml"
     bad.write_text("%YAML:1.0\n---\nfoo: 1\n")
@@ -106,3 +106,123 @@ def test_scaled_calibration_keeps_pixel_centres():
     half = c.scaled_to(320, 240)
     np.testing.assert_allclose(half.camera_matrix[:2, 2], [159.5, 119.5])
     assert half.camera_matrix[0, 0] == 300.0
+
+
+# reference for the reader tests: the K and distortion written into each file by hand
+K_TRUE = np.array([[500.0, 0, 319.5], [0, 510.0, 239.5], [0, 0, 1]])
+D_TRUE = np.array([-0.1, 0.01, 0.001, -0.002, 0.0])
+
+
+def _write_storage(path, k_key, d_key, size=True):
+    import cv2
+
+    fs = cv2.FileStorage(str(path), cv2.FILE_STORAGE_WRITE)
+    if size:
+        fs.write("image_width", 640)
+        fs.write("image_height", 480)
+    fs.write(k_key, K_TRUE)
+    fs.write(d_key, D_TRUE.reshape(1, -1))
+    fs.release()
+
+
+ROS_CAMERA_INFO = """image_width: 640
+image_height: 480
+camera_name: narrow_stereo
+camera_matrix:
+  rows: 3
+  cols: 3
+  data: [500.0, 0.0, 319.5, 0.0, 510.0, 239.5, 0.0, 0.0, 1.0]
+distortion_model: plumb_bob
+distortion_coefficients:
+  rows: 1
+  cols: 5
+  data: [-0.1, 0.01, 0.001, -0.002, 0.0]
+rectification_matrix:
+  rows: 3
+  cols: 3
+  data: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+"""
+
+
+@pytest.mark.parametrize(
+    "keys",
+    [
+        ("camera_matrix", "distortion_coefficients"),
+        ("cameraMatrix", "distCoeffs"),
+        ("K", "D"),
+    ],
+)
+@pytest.mark.parametrize("suffix", [".yaml", ".xml"])
+def test_every_opencv_layout_reads_the_same(tmp_path, keys, suffix):
+    path = tmp_path / f"calib{suffix}"
+    _write_storage(path, *keys)
+    c = cal.read(path)
+    np.testing.assert_array_equal(c.camera_matrix, K_TRUE)
+    np.testing.assert_array_equal(c.distortion, D_TRUE)
+    assert c.image_size == (640, 480) and c.model == "pinhole"
+
+
+def test_ros_camera_info(tmp_path):
+    path = tmp_path / "camera_info.yaml"
+    path.write_text(ROS_CAMERA_INFO)
+    c = cal.read(path)
+    np.testing.assert_array_equal(c.camera_matrix, K_TRUE)
+    np.testing.assert_array_equal(c.distortion, D_TRUE)
+    assert c.image_size == (640, 480) and c.model == "pinhole"
+    path.write_text(
+        ROS_CAMERA_INFO.replace("plumb_bob", "equidistant")
+        .replace("cols: 5", "cols: 4")
+        .replace("-0.002, 0.0]", "-0.002]")
+    )
+    c = cal.read(path)
+    assert c.model == "fisheye" and c.distortion.size == 4
+
+
+def test_no_image_size_takes_the_images(tmp_path):
+    path = tmp_path / "calib.yaml"
+    _write_storage(path, "K", "D", size=False)
+    c = cal.read(path)
+    assert c.image_size is None
+    at = c.scaled_to(1280, 720)  # whatever the command sees
+    assert at.image_size == (1280, 720)
+    np.testing.assert_array_equal(at.camera_matrix, K_TRUE)
+
+
+def test_aspect_mismatch_names_both_sizes(tmp_path):
+    path = tmp_path / "calib.yaml"
+    _write_storage(path, "camera_matrix", "distortion_coefficients")
+    c = cal.read(path)
+    with pytest.raises(PrtarError, match="640×480.*1280×720") as info:
+        c.scaled_to(1280, 720)
+    assert str(path) in str(info.value)
+    assert c.scaled_to(1280, 960).image_size == (1280, 960)  # same aspect: scaled
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["", "foo: [1, 2\n::", "%YAML:1.0\n---\nfoo: 1\n", "camera_matrix: [1, 2, 3]\n"],
+)
+def test_bad_files_are_one_line(tmp_path, text):
+    path = tmp_path / "calib.yaml"
+    path.write_text(text)
+    with pytest.raises(PrtarError) as info:
+        cal.read(path)
+    assert "\n" not in str(info.value) and str(path) in str(info.value)
+    with pytest.raises(PrtarError, match="folder"):
+        cal.read(tmp_path)
+
+
+def test_poor_calibrations_warn(tmp_path):
+    from prtar.errors import PrtarWarning
+
+    good = cal.Calibration(K_TRUE, D_TRUE, (640, 480), rms=0.3)
+    assert good.problems() == []
+    assert "RMS 1.80 px" in cal.Calibration(K_TRUE, D_TRUE, (640, 480), rms=1.8).problems()[0]
+    # k3 = -5: r_d = r (1 - 0.1 r² + 0.01 r⁴ - 5 r⁶) peaks at r ≈ 0.52, inside the corner
+    # (r = 0.8 at 640×480, f = 500): the model folds back there.
+    wild = cal.Calibration(K_TRUE, np.array([-0.1, 0.01, 0, 0, -5.0]), (640, 480), rms=0.3)
+    assert "folds back" in wild.problems()[0] and "k3 = -5" in wild.problems()[0]
+    path = tmp_path / "wild.yaml"
+    cal.save(path, wild)
+    with pytest.warns(PrtarWarning, match="folds back"):
+        cal.load(path)

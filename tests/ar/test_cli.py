@@ -90,7 +90,7 @@ def test_track_fails_cleanly_on_bad_inputs(tmp_path, sequence_video, capsys):
         ([str(blank), "--calib", str(calib)], "not found in any of 1 frame"),
         ([str(bad), "--calib", str(calib)], "cannot read video"),
         ([str(tmp_path / "none.mp4"), "--calib", str(calib)], "file not found"),
-        ([str(blank), "--calib", str(tmp_path / "none.yaml")], "calibration file not found"),
+        ([str(blank), "--calib", str(tmp_path / "none.yaml")], "no such calibration file"),
         ([str(blank), "--calib", str(calib), "--marker", "4x4_50"], "bad marker"),
     ]
     for argv, message in cases:

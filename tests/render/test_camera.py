@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from prtar.errors import PrtarError
-from prtar.render.camera import Camera, look_at, scale_intrinsics
+from prtar.render.camera import Camera, look_at, read_pose, scale_intrinsics
 
 #: float64 round trips of projections and rays (pixels / unit vectors)
 PIXEL_TOL = 1e-9
@@ -82,43 +82,28 @@ def test_resize_keeps_the_image_geometry():
     np.testing.assert_allclose(K2, cam.K, atol=1e-12)
 
 
-def test_from_files(tmp_path):
-    import cv2
-
+def test_read_pose(tmp_path):
     cam = _camera()
     pose = tmp_path / "pose.json"
     pose.write_text(json.dumps({"world_to_camera": cam.world_to_camera.tolist()}))
-    calib = tmp_path / "calib.yaml"
-    fs = cv2.FileStorage(str(calib), cv2.FILE_STORAGE_WRITE)
-    fs.write("image_width", 640)
-    fs.write("image_height", 480)
-    fs.write("camera_matrix", cam.K)
-    fs.write("distortion_coefficients", np.array([[0.1, -0.01, 0.0, 0.0, 0.0]]))
-    fs.release()
-    loaded = Camera.from_files(pose, calib)
-    np.testing.assert_allclose(loaded.K, cam.K)
-    np.testing.assert_allclose(loaded.world_to_camera, cam.world_to_camera)
-    assert (loaded.width, loaded.height) == (640, 480)
-    np.testing.assert_allclose(loaded.distortion, [0.1, -0.01, 0, 0, 0])
-    small = Camera.from_files(pose, calib, 320, 240)
-    np.testing.assert_allclose(small.K, cam.resized(320, 240).K)
+    np.testing.assert_allclose(read_pose(pose), cam.world_to_camera)
+    pose.write_text(json.dumps({"camera_to_world": cam.camera_to_world.tolist()}))
+    np.testing.assert_allclose(read_pose(pose), cam.world_to_camera, atol=1e-12)
 
 
-def test_from_files_bad_input(tmp_path):
+def test_read_pose_bad_input(tmp_path):
     pose = tmp_path / "pose.json"
     pose.write_text("{not json")
-    calib = tmp_path / "calib.yaml"
-    calib.write_text("%YAML:1.0\n---\nfoo: 1\n")
     with pytest.raises(PrtarError, match="pose"):
-        Camera.from_files(pose, calib)
-    pose.write_text(json.dumps({"world_to_camera": np.eye(4).tolist()}))
-    with pytest.raises(PrtarError, match="camera_matrix"):
-        Camera.from_files(pose, calib, 64, 48)
-    with pytest.raises(PrtarError, match="no such"):
-        Camera.from_files(pose, tmp_path / "missing.yaml")
+        read_pose(pose)
     pose.write_text(json.dumps({"world_to_camera": [[1, 2], [3, 4]]}))
     with pytest.raises(PrtarError, match="4×4"):
-        Camera.from_files(pose, calib)
+        read_pose(pose)
+    pose.write_text(json.dumps({"camera": 1}))
+    with pytest.raises(PrtarError, match="world_to_camera"):
+        read_pose(pose)
+    with pytest.raises(PrtarError, match="folder"):
+        read_pose(tmp_path)
 
 
 def test_bad_shapes():

@@ -43,7 +43,7 @@ def test_precompute_then_inspect(sphere_file, tmp_path, capsys):
 def test_errors_are_one_line_exit_2(tmp_path, capsys):
     assert main(["precompute", str(tmp_path / "none.glb"), "-o", str(tmp_path / "a.npz")]) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "no such file" in err
+    assert err.count("\n") == 1 and "no such mesh file" in err
     bad = tmp_path / "bad.npz"
     bad.write_bytes(b"garbage")
     assert main(["inspect", str(bad)]) == 2

@@ -68,7 +68,7 @@ def test_bad_meshes_name_the_file(tmp_path, content, problem):
 
 
 def test_missing_file_and_bad_up(tmp_path):
-    with pytest.raises(PrtarError, match="no such file"):
+    with pytest.raises(PrtarError, match="no such mesh file"):
         load_mesh(tmp_path / "nothing.glb")
     with pytest.raises(PrtarError, match="up axis"):
         load_mesh(data.path("bunny.glb"), up="Y")

@@ -19,7 +19,9 @@ from prtar.errors import PrtarError
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    from prtar.cli._common import OneLineParser
+
+    parser = OneLineParser(
         prog="prtar",
         description="Photorealistic AR: PRT with SSDF visibility and spherical Gaussian light.",
     )
@@ -130,6 +132,18 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 2
     signals = _Signals()
+    import warnings
+
+    from prtar.errors import PrtarWarning
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        if issubclass(category, PrtarWarning):
+            print(f"prtar {args.command}: warning: {message}", file=sys.stderr)
+        else:
+            previous_show(message, category, filename, lineno, file, line)
+
+    previous_show = warnings.showwarning
+    warnings.showwarning = show
     try:
         with signals:
             check_outputs(args)
@@ -149,3 +163,5 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:
         _quiet_stdout()
         return 141
+    finally:
+        warnings.showwarning = previous_show

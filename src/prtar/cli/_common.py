@@ -25,6 +25,32 @@ OUTPUT_SUFFIXES: dict[str, frozenset[str] | None] = {
 }
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """An argument parser whose mistakes are one line on stderr and exit 2, like prtar's own
+    errors: ``prtar COMMAND: error: …``."""
+
+    def error(self, message: str):
+        import sys
+
+        sys.stderr.write(f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+        raise SystemExit(2)
+
+
+class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Shows "(default: X)" once, and not on flags (``store_true``/``store_false``) or where
+    there is no default or the help already says it."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if (
+            "default" in text.lower()
+            or action.default in (None, argparse.SUPPRESS, [], ())
+            or isinstance(action, (argparse._StoreTrueAction, argparse._StoreFalseAction))
+        ):
+            return text
+        return super()._get_help_string(action)
+
+
 def add_command(
     sub, name: str, help: str, description: str | None = None
 ) -> argparse.ArgumentParser:
@@ -33,7 +59,7 @@ def add_command(
         name,
         help=help,
         description=description or help,
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=DefaultsHelpFormatter,
     )
 
 
@@ -193,28 +219,119 @@ def asset_material(asset, material=None):
     return material
 
 
-#: Suffixes of light files given as an environment map (fit and prefilter on the fly).
-IMAGE_LIGHT_SUFFIXES = {".exr", ".hdr", ".png", ".jpg", ".jpeg"}
+def archive_format(path: str | os.PathLike) -> str | None:
+    """The ``format`` a prtar archive's manifest names (``"prtar-asset"``, ``"prtar-light"``),
+    or None when ``path`` is no such archive. Reads only the manifest."""
+    import json
+    import zipfile
+
+    import numpy as np
+
+    if not zipfile.is_zipfile(path):
+        return None
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            raw = data["manifest"] if "manifest" in data.files else None
+            if raw is None:
+                return None
+            text = raw.tobytes().decode() if raw.dtype == np.uint8 else str(raw)
+        manifest = json.loads(text)
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile, UnicodeDecodeError):
+        return None
+    return manifest.get("format") if isinstance(manifest, dict) else None
 
 
-def load_light(path: str):
-    """A Light from a light file, or built from an environment map (fit + prefilter)."""
-    from pathlib import Path
+def load_asset(path: str, option: str = "ASSET"):
+    """An Asset from an asset file; a mesh, a light file or a folder is named as such."""
+    from prtar import visibility
+
+    check_input(path, "asset file", option)
+    if suffixes.is_mesh(path):
+        raise PrtarError(
+            f"{option} is a mesh; make an asset first: prtar precompute {path} -o ASSET.prtar",
+            path,
+        )
+    if archive_format(path) == "prtar-light":
+        raise PrtarError(f"{option} is a light file (prtar light), not an asset", path)
+    return visibility.load(path)
+
+
+def load_light(path: str, option: str = "--light"):
+    """A Light from a light file, or built from an environment map (fit + prefilter).
+
+    A light whose lobes or levels are not finite is refused: it would render NaN pixels.
+    """
+    import numpy as np
 
     from prtar import lighting
-    from prtar.errors import PrtarError
 
-    if not Path(path).is_file():
-        raise PrtarError("no such light file", path)
-    suffix = Path(path).suffix.lower()
-    if suffix in IMAGE_LIGHT_SUFFIXES:
-        build = getattr(lighting, "from_environment", None)
-        if build is None:
-            raise PrtarError("build a light file from this map first (prtar light)", path)
+    check_input(path, "light file", option)
+    if suffixes.is_image(path):
         from prtar.lighting.envmap import read_environment
 
-        return build(read_environment(path))
-    return lighting.load(path)
+        light = lighting.from_environment(read_environment(path))
+    else:
+        if archive_format(path) == "prtar-asset":
+            raise PrtarError(f"{option} is an asset (prtar precompute), not a light file", path)
+        light = lighting.load(path)
+    arrays = [light.lobes.axes, light.lobes.sharpness, light.lobes.amplitude]
+    arrays += list(light.prefiltered_levels)
+    if not all(np.all(np.isfinite(a)) for a in arrays):
+        raise PrtarError("light file holds NaN or infinite values (lobes or levels)", path)
+    return light
+
+
+def check_exposure(stops: float, option: str = "--exposure") -> float:
+    """Exposure in stops: finite and within ±64 (2^64 already saturates any image)."""
+    v = finite(stops, option)
+    if abs(v) > 64:
+        raise PrtarError(f"{option} must be within ±64 stops, got {stops}")
+    return v
+
+
+def check_fov(degrees: float, option: str = "--fov") -> float:
+    """A pinhole camera's vertical field of view: degrees in (0, 180)."""
+    v = finite(degrees, option, 0.0)
+    if not v < 180:
+        raise PrtarError(f"{option} must be in (0, 180) degrees, got {degrees}")
+    return v
+
+
+def parse_marker(spec: str, option: str = "--marker"):
+    """``prtar.ar.markers.parse_target`` with the sizes checked: finite and positive metres,
+    a grid of at least 1×1 markers."""
+    from prtar.ar import markers
+
+    target = markers.parse_target(spec)
+    finite(target.size, f"{option} marker size (metres)", 0.0)
+    if target.grid is not None:
+        cols, rows = target.grid
+        if cols < 1 or rows < 1:
+            raise PrtarError(f"{option}: a grid needs at least 1×1 markers, got {cols}x{rows}")
+        finite(target.separation, f"{option} grid separation (metres)", 0.0, low_open=False)
+    count = len(markers.dictionary(target.dictionary).bytesList)
+    if not (0 <= target.ids.min() and target.ids.max() < count):
+        raise PrtarError(
+            f"{option}: marker id {target.ids.max()} is not in {target.dictionary} "
+            f"(ids 0 … {count - 1})"
+        )
+    return target
+
+
+def warn_if_truncated(source, frames_read: int) -> None:
+    """Warn (one line) when a video decoded fewer frames than its header promised."""
+    import warnings
+
+    from prtar.errors import PrtarWarning
+
+    promised = len(source)
+    if getattr(source, "_cap", None) is not None and promised and frames_read < promised:
+        warnings.warn(
+            f"{source.name}: the video says {promised} frames but only {frames_read} could be "
+            "decoded (truncated or damaged file?)",
+            PrtarWarning,
+            stacklevel=2,
+        )
 
 
 def frame_object(asset, azimuth, elevation, distance, width, height, fov):

@@ -3,7 +3,7 @@ specular levels), with a summary and an optional preview picture."""
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, declare_outputs
+from prtar.cli._common import add_command, check_input, declare_outputs, finite
 
 
 def register(sub) -> None:
@@ -71,8 +71,13 @@ def rotation_matrix(values: list[float] | None):
 
     if values is None:
         return None
+    if not np.all(np.isfinite(values)):
+        raise PrtarError(f"--rotation must be finite numbers, got {values}")
     if len(values) == 9:
-        return np.asarray(values, dtype=float).reshape(3, 3)
+        r = np.asarray(values, dtype=float).reshape(3, 3)
+        if not (np.allclose(r @ r.T, np.eye(3), atol=1e-4) and np.linalg.det(r) > 0):
+            raise PrtarError("--rotation's 9 numbers are not a rotation (orthonormal, det +1)")
+        return r
     if len(values) != 3:
         raise PrtarError(f"--rotation takes 3 angles or 9 numbers, got {len(values)}")
     x, y, z = np.radians(values)
@@ -80,6 +85,26 @@ def rotation_matrix(values: list[float] | None):
     ry = np.array([[np.cos(y), 0, np.sin(y)], [0, 1, 0], [-np.sin(y), 0, np.cos(y)]])
     rz = np.array([[np.cos(z), -np.sin(z), 0], [np.sin(z), np.cos(z), 0], [0, 0, 1]])
     return rz @ ry @ rx
+
+
+def check_light_options(args) -> None:
+    """The fisheye and HDR options: finite, in range, the inputs there (before any work)."""
+    from prtar.errors import PrtarError
+
+    for path in args.input:
+        check_input(path, "image", "INPUT")
+    finite(args.fov, "--fov (degrees)", 0.0, 360.0)
+    if args.radius is not None:
+        finite(args.radius, "--radius (pixels)", 0.0)
+    if args.center is not None:
+        for v in args.center:
+            finite(v, "--center (pixels)")
+    if args.floor_albedo is not None:
+        finite(args.floor_albedo, "--floor-albedo", 0.0, 1.0, low_open=False)
+    for t in args.exposures or ():
+        finite(t, "--exposures (seconds)", 0.0)
+    if not args.fisheye and (args.radius is not None or args.center is not None):
+        raise PrtarError("--center and --radius describe a fisheye image: add --fisheye")
 
 
 def run(args) -> int:
@@ -94,6 +119,7 @@ def run(args) -> int:
     console = Console(stderr=True)
     if not 1 <= args.lobes <= 10:
         raise PrtarError(f"--lobes must be 1 … 10, got {args.lobes}")
+    check_light_options(args)
     exposures = None
     if args.exposures:
         if len(args.exposures) != len(args.input):

@@ -74,6 +74,22 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
+def memory_needed(points: int, resolution: int) -> int:
+    """Bytes the SSDF matrix of ``points`` points on the 6R² grid takes (float32), the part
+    of a precompute that grows with both: a lower bound on its peak memory."""
+    return 4 * int(points) * 6 * int(resolution) ** 2
+
+
+def physical_memory() -> int:
+    """This machine's memory in bytes (0 where the OS does not say)."""
+    import os
+
+    try:
+        return os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return 0
+
+
 def run(args) -> int:
     import time
 
@@ -94,6 +110,15 @@ def run(args) -> int:
     mesh = load_mesh(
         args.model, place_on_floor=args.place, up=args.up, scale=args.scale, height=args.height
     )
+    points = len(mesh.vertices) + (args.floor_resolution**2 if args.floor else 0)
+    need = memory_needed(points, args.resolution)
+    have = physical_memory()
+    if have and need > 0.8 * have:
+        raise PrtarError(
+            f"--resolution {args.resolution} needs about {need / 2**30:,.1f} GiB "
+            f"({points:,} points × {6 * args.resolution**2:,} directions × 4 bytes); this "
+            f"machine has {have / 2**30:.1f} GiB: lower --resolution or --floor-resolution"
+        )
     asset = precompute(
         mesh,
         resolution=args.resolution,

@@ -13,17 +13,19 @@ from prtar.cli._common import (
     add_asset_and_light,
     add_command,
     add_material,
-    add_size,
     asset_material,
+    check_exposure,
+    check_fov,
     declare_outputs,
     frame_object,
+    load_asset,
     load_light,
     parse_material,
     parse_size,
 )
 from prtar.errors import PrtarError
 
-MESH_SUFFIXES = {".glb", ".gltf", ".obj", ".ply", ".stl", ".off"}
+DEFAULT_SIZE = "640x480"
 #: Linear radiance of the ``--background plain`` backdrop (sRGB ≈ 0.8).
 PLAIN_GREY = 0.6
 
@@ -44,7 +46,12 @@ def register(sub) -> None:
     p.add_argument(
         "-o", "--output", required=True, metavar="OUT", help="image to write (.png/.exr)"
     )
-    add_size(p, "640x480")
+    p.add_argument(
+        "--size",
+        default=None,
+        metavar="WxH",
+        help=f"image size in pixels (default: the calibration's with --calib, else {DEFAULT_SIZE})",
+    )
     p.add_argument(
         "--camera",
         default="orbit:30,25",
@@ -124,31 +131,35 @@ def _gl_render(asset, light, material, camera, samples, cosine):
 
 def run(args) -> int:
     import time
-    from pathlib import Path
 
     import numpy as np
 
-    from prtar import visibility
     from prtar.render import composite, image, reference, shading
     from prtar.render.camera import Camera
 
-    width, height = parse_size(args.size)
+    width, height = parse_size(args.size or DEFAULT_SIZE)
+    check_fov(args.fov)
+    check_exposure(args.exposure)
     if (args.pose is None) != (args.calib is None):
         raise PrtarError("--pose and --calib go together")
     if args.samples < 1 or args.samples > 16:
         raise PrtarError(f"--samples must be in 1..16, got {args.samples}")
     orbit = None if args.pose else parse_orbit(args.camera)
     material = parse_material(args.material)
-    if Path(args.asset).suffix.lower() in MESH_SUFFIXES:
-        raise PrtarError(
-            f"this is a mesh; make an asset first: prtar precompute {args.asset} -o ASSET.npz",
-            args.asset,
-        )
-    asset = visibility.load(args.asset)
+    asset = load_asset(args.asset)
     light = load_light(args.light)
     material = asset_material(asset, material)
     if args.pose:
-        camera = Camera.from_files(args.pose, args.calib, width, height)
+        from prtar.ar import calibration
+        from prtar.render.camera import read_pose
+
+        calib = calibration.load(args.calib)
+        if args.size is None and calib.image_size is None:
+            raise PrtarError("--size WxH is needed: the calibration has no image size", args.calib)
+        if args.size is None:
+            width, height = calib.image_size
+        calib = calib.scaled_to(width, height)
+        camera = Camera(calib.camera_matrix, read_pose(args.pose), width, height, calib.distortion)
     else:
         camera = frame_object(asset, *orbit, width, height, args.fov)
     background = None

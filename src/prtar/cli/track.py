@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, declare_outputs
+from prtar.cli._common import add_command, declare_outputs, parse_marker, warn_if_truncated
 
 
 def register(sub) -> None:
@@ -36,11 +36,11 @@ def run(args) -> int:
 
     from rich.progress import Progress
 
-    from prtar.ar import calibration, markers
+    from prtar.ar import calibration
     from prtar.ar.pose import MarkerTracker
     from prtar.ar.video import FrameSource, track_records, write_json
 
-    target = markers.parse_target(args.marker)
+    target = parse_marker(args.marker)
     calib = calibration.load(args.calib)
     source = FrameSource(args.input)
 
@@ -55,6 +55,7 @@ def run(args) -> int:
         records = track_records(
             source, make_tracker, progress=lambda n: bar.update(task, completed=n)
         )
+    warn_if_truncated(source, len(records))
     if args.output:
         write_json(args.output, records)
     if args.json:

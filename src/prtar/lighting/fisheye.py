@@ -83,34 +83,27 @@ class Lens:
 
 
 def load_lens(spec: str | os.PathLike) -> Lens:
-    """A lens from a model name or an OpenCV YAML/XML (cv2.FileStorage) with K (3×3) and D (4×1),
-    also read under the names camera_matrix and distortion_coefficients."""
+    """A lens from a model name or a calibration file (``prtar.ar.calibration.read``: OpenCV
+    YAML/XML with K / D or camera_matrix / distortion_coefficients, or ROS camera_info with
+    the ``equidistant`` model), whose 4 Kannala-Brandt coefficients drive the θ polynomial."""
     name = str(spec)
     if name in LENS_MODELS:
         return Lens(name)
     path = Path(name)
-    if not path.is_file():
+    if not path.exists() and path.suffix.lower() not in {".yaml", ".yml", ".xml", ".json"}:
         raise PrtarError(f"unknown lens {name!r}: use {', '.join(LENS_MODELS)} or a calib .yaml")
-    import cv2
+    # The one calibration reader; imported here, at the call, because prtar.ar sits above
+    # prtar.lighting (it reads files only and pulls nothing else of prtar.ar in).
+    from prtar.ar.calibration import read
 
-    try:
-        fs = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
-        # `prtar calibrate --fisheye` and OpenCV's samples write camera_matrix /
-        # distortion_coefficients; cv2.fisheye users often write K / D. Accept both.
-        k = fs.getNode("K").mat()
-        if k is None:
-            k = fs.getNode("camera_matrix").mat()
-        d = fs.getNode("D").mat()
-        if d is None:
-            d = fs.getNode("distortion_coefficients").mat()
-        fs.release()
-    except cv2.error as exc:
-        raise PrtarError(f"cannot read calibration ({exc.msg.strip()})", path) from None
-    if k is None or d is None or k.shape != (3, 3) or d.size != 4:
+    calibration = read(path)
+    k, d = calibration.camera_matrix, calibration.distortion
+    if d.size != 4:
         raise PrtarError(
-            "calibration needs K or camera_matrix (3×3) and D or distortion_coefficients (4)", path
+            f"a fisheye lens needs the 4 Kannala-Brandt coefficients (prtar calibrate "
+            f"--fisheye); this calibration has {d.size}",
+            path,
         )
-    d = d.reshape(-1)
     return Lens("calibrated", (k[0, 0], k[1, 1], k[0, 2], k[1, 2]), tuple(float(x) for x in d))
 
 

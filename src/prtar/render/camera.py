@@ -122,80 +122,6 @@ class Camera:
         )
         return cls(intrinsics_from_fov(width, height, fov_deg), look_at(eye, target), width, height)
 
-    @classmethod
-    def from_files(
-        cls,
-        pose_path: str | os.PathLike,
-        calib_path: str | os.PathLike,
-        width: int | None = None,
-        height: int | None = None,
-    ) -> Camera:
-        """Camera from a pose JSON and an OpenCV calibration YAML.
-
-        pose.json: ``{"world_to_camera": 4×4}`` (or ``"marker_to_camera"``, the same thing since
-        world = marker frame; or ``"camera_to_world"``, inverted).
-        calib.yaml (``cv2.FileStorage``): ``camera_matrix`` or ``K`` (3×3), optional
-        ``distortion_coefficients`` / ``dist_coeffs`` / ``D``, optional ``image_width`` and
-        ``image_height``. ``width``/``height`` given here rescale K to that size.
-        """
-        import cv2
-
-        try:
-            pose = json.loads(open(pose_path, encoding="utf-8").read())
-        except (OSError, ValueError) as exc:
-            raise PrtarError(f"cannot read pose: {exc}", pose_path) from None
-        if not isinstance(pose, dict):
-            raise PrtarError("pose must be a JSON object", pose_path)
-        try:
-            if "world_to_camera" in pose:
-                w2c = np.asarray(pose["world_to_camera"], dtype=float)
-            elif "marker_to_camera" in pose:
-                w2c = np.asarray(pose["marker_to_camera"], dtype=float)
-            elif "camera_to_world" in pose:
-                w2c = np.linalg.inv(np.asarray(pose["camera_to_world"], dtype=float))
-            else:
-                raise PrtarError(
-                    "pose needs world_to_camera, marker_to_camera or camera_to_world", pose_path
-                )
-        except (TypeError, ValueError, np.linalg.LinAlgError):
-            raise PrtarError("pose matrix must be a 4×4 array of numbers", pose_path) from None
-        if w2c.shape != (4, 4) or not np.all(np.isfinite(w2c)):
-            raise PrtarError(f"pose matrix must be finite 4×4, got shape {w2c.shape}", pose_path)
-
-        if not os.path.isfile(calib_path):
-            raise PrtarError("no such calibration file", calib_path)
-        fs = cv2.FileStorage(os.fspath(calib_path), cv2.FILE_STORAGE_READ)
-        if not fs.isOpened():
-            raise PrtarError("cannot read calibration (OpenCV YAML expected)", calib_path)
-        try:
-
-            def read(*names):
-                for name in names:
-                    node = fs.getNode(name)
-                    if not node.empty():
-                        return node
-                return None
-
-            k_node = read("camera_matrix", "K", "cameraMatrix")
-            if k_node is None or k_node.mat() is None:
-                raise PrtarError("calibration has no camera_matrix (or K)", calib_path)
-            K = np.asarray(k_node.mat(), dtype=float)
-            d_node = read("distortion_coefficients", "dist_coeffs", "distCoeffs", "D")
-            dist = np.zeros(5) if d_node is None or d_node.mat() is None else d_node.mat()
-            w_node, h_node = read("image_width"), read("image_height")
-            calib_size = (int(w_node.real()), int(h_node.real())) if w_node and h_node else None
-        finally:
-            fs.release()
-        if K.shape != (3, 3):
-            raise PrtarError(f"camera_matrix must be 3×3, got {K.shape}", calib_path)
-        if width is None or height is None:
-            if calib_size is None:
-                raise PrtarError("give the image size (calibration has no image_width)", calib_path)
-            width, height = calib_size
-        elif calib_size is not None and calib_size != (width, height):
-            K = scale_intrinsics(K, calib_size, (width, height))
-        return cls(K, w2c, width, height, np.asarray(dist, dtype=float).ravel())
-
     # -- geometry ----------------------------------------------------------------------------
 
     @property
@@ -281,3 +207,36 @@ def scale_intrinsics(K: np.ndarray, size_from: tuple[int, int], size_to: tuple[i
     K[0, 2] = (K[0, 2] + 0.5) * sx - 0.5
     K[1, 2] = (K[1, 2] + 0.5) * sy - 0.5
     return K
+
+
+def read_pose(path: str | os.PathLike) -> np.ndarray:
+    """``world_to_camera`` (4, 4) from a pose JSON: ``{"world_to_camera": 4×4}`` (or
+    ``"marker_to_camera"``, the same thing since world = marker frame; or
+    ``"camera_to_world"``, inverted). PrtarError on one line for anything else.
+
+    The intrinsics come from a calibration file (``prtar.ar.calibration.read``).
+    """
+    if os.path.isdir(path):
+        raise PrtarError("this is a folder, not a pose file", path)
+    try:
+        pose = json.loads(open(path, encoding="utf-8").read())
+    except (OSError, ValueError) as exc:
+        raise PrtarError(f"cannot read pose: {exc}", path) from None
+    if not isinstance(pose, dict):
+        raise PrtarError("pose must be a JSON object", path)
+    try:
+        if "world_to_camera" in pose:
+            w2c = np.asarray(pose["world_to_camera"], dtype=float)
+        elif "marker_to_camera" in pose:
+            w2c = np.asarray(pose["marker_to_camera"], dtype=float)
+        elif "camera_to_world" in pose:
+            w2c = np.linalg.inv(np.asarray(pose["camera_to_world"], dtype=float))
+        else:
+            raise PrtarError(
+                "pose needs world_to_camera, marker_to_camera or camera_to_world", path
+            )
+    except (TypeError, ValueError, np.linalg.LinAlgError):
+        raise PrtarError("pose matrix must be a 4×4 array of numbers", path) from None
+    if w2c.shape != (4, 4) or not np.all(np.isfinite(w2c)):
+        raise PrtarError(f"pose matrix must be finite 4×4, got shape {w2c.shape}", path)
+    return w2c

@@ -36,6 +36,24 @@ _UP_TO_Z = {
 }
 UP_AXES = tuple(_UP_TO_Z)
 
+#: Mesh formats that are text (checked to be text before trimesh guesses an encoding).
+_TEXT_FORMATS = {".obj", ".off", ".gltf"}
+#: The placed object's bounding-box diagonal must lie in this range (metres): outside it a
+#: unit mistake (--scale, --height) is more likely than a real object, and float32 vertices
+#: lose the precision the ray offsets need.
+MIN_SIZE, MAX_SIZE = 1e-4, 1e4
+
+
+def _check_placement(scale, height, path) -> None:
+    """``scale`` (metres per file unit) and ``height`` (metres, or None) finite and > 0."""
+    import math
+
+    if height is not None and not (math.isfinite(height) and height > 0):
+        raise PrtarError(f"--height must be a finite number > 0 metres, got {height}", path)
+    if not (math.isfinite(scale) and scale > 0):
+        raise PrtarError(f"--scale must be a finite number > 0, got {scale}", path)
+
+
 _TEXTURE_SLOTS = ("baseColorTexture", "metallicRoughnessTexture", "normalTexture")
 
 
@@ -118,8 +136,22 @@ def load_mesh(
 
     if up not in _UP_TO_Z:
         raise PrtarError(f"up axis must be one of {', '.join(UP_AXES)}, got {up!r}", path)
+    if os.path.isdir(path):
+        raise PrtarError("this is a folder, not a mesh file", path)
     if not os.path.isfile(path):
-        raise PrtarError("no such file", path)
+        raise PrtarError("no such mesh file", path)
+    _check_placement(scale, height, path)
+    kind = os.path.splitext(os.fspath(path))[1].lower()
+    if kind in _TEXT_FORMATS:
+        # trimesh guesses the encoding of non-UTF-8 text with an optional package, and says
+        # "No module named 'charset_normalizer'" for a file that is simply not a mesh.
+        with open(path, "rb") as f:
+            head = f.read(1 << 16)
+        try:
+            head.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            if exc.start < len(head) - 4:  # not a multi-byte character cut at the end
+                raise PrtarError(f"not a mesh: a {kind} file is text, this is not", path) from None
     try:
         scene = trimesh.load(os.fspath(path), force="scene", process=False)
     except Exception as exc:  # trimesh raises many types for unreadable files
@@ -165,14 +197,20 @@ def load_mesh(
 
     rotation = _UP_TO_Z[up]
     if height is not None:
-        if not height > 0:
-            raise PrtarError(f"height must be > 0 metres, got {height}", path)
         extent_up = np.ptp(vertices @ rotation.T, axis=0)[2]
+        if not extent_up > 0:
+            raise PrtarError("mesh is flat along its up axis: give --scale, not --height", path)
         scale = height / extent_up
-    if not scale > 0:
-        raise PrtarError(f"scale must be > 0, got {scale}", path)
     linear = scale * rotation
-    placed = vertices @ linear.T
+    with np.errstate(over="ignore", invalid="ignore"):
+        placed = vertices @ linear.T
+        placed_size = float(np.linalg.norm(np.ptp(placed, axis=0)))
+    if not MIN_SIZE <= placed_size <= MAX_SIZE:
+        raise PrtarError(
+            f"the placed object would be {placed_size:.3g} m across; prtar takes "
+            f"{MIN_SIZE:g} … {MAX_SIZE:g} m (check --scale / --height: metres per file unit)",
+            path,
+        )
     translation = np.zeros(3)
     if place_on_floor:
         lo, hi = placed.min(axis=0), placed.max(axis=0)

@@ -26,8 +26,8 @@ def test_board_and_marker_print_files_are_detectable(tmp_path):
     img = cv2.imread(str(out))
     _, ids = markers.detect(img, markers.make_detector("apriltag_36h11"))
     assert list(ids) == [3]
-    # 0.1 m at 150 dpi = 590.6 px for the marker itself
-    assert img.shape[0] == pytest.approx(591 + 2 * (591 // 4), abs=1)
+    # 0.1 m at 150 dpi = 590.6 px for the marker itself (the caption band adds height)
+    assert img.shape[1] == pytest.approx(591 + 2 * (591 // 4), abs=1)
     out = tmp_path / "grid.png"
     assert main(["board", "-o", str(out), "--marker", "4x4_50:grid:3x2:0.04:0.01:4"]) == 0
     _, ids = markers.detect(cv2.imread(str(out)), markers.make_detector("4x4_50"))

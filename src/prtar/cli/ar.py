@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, declare_outputs
+from prtar.cli._common import add_command, check_input, declare_outputs
 
 
 def register(sub) -> None:
@@ -29,12 +29,30 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
+def check_ar_inputs(args) -> None:
+    """Before any work: the inputs exist, and an image output goes with a one-image input
+    (an mp4 for a video: an image output once kept only the last of its frames)."""
+    from prtar import suffixes
+    from prtar.errors import PrtarError
+
+    check_input(args.scene, "scene file", "--scene")
+    if not str(args.video).isdigit():
+        check_input(args.video, "video or image", "--video")
+    if args.fisheye is not None and not str(args.fisheye).isdigit():
+        check_input(args.fisheye, "fisheye image or video", "--fisheye")
+    if suffixes.suffix(args.output) in suffixes.LDR_IMAGE and not suffixes.is_image(args.video):
+        raise PrtarError(
+            f"-o is an image but --video {args.video} is a video: write an .mp4", args.output
+        )
+
+
 def run(args) -> int:
     from rich.progress import Progress
 
     from prtar.ar import scene as scene_
     from prtar.ar.video import run_ar
 
+    check_ar_inputs(args)
     scene = scene_.load(args.scene)
     with Progress() as bar:
         task = bar.add_task("compositing", total=None)

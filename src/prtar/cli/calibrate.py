@@ -32,10 +32,13 @@ def run(args) -> int:
 
     from prtar.ar import calibration
     from prtar.ar.video import FrameSource
+    from prtar.errors import PrtarError
 
+    if args.step < 1:
+        raise PrtarError(f"--step must be ≥ 1, got {args.step}")
     spec = calibration.parse_board(args.board)
     source = FrameSource(args.inputs if len(args.inputs) > 1 else args.inputs[0])
-    step = max(int(args.step), 1)
+    step = int(args.step)
     frames = (rgb for i, _, rgb in source if i % step == 0)
     with Progress(transient=True) as bar:
         task = bar.add_task("detecting the board", total=(len(source) // step) or None)

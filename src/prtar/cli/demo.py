@@ -22,6 +22,11 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from prtar.ar import demo
+    from prtar.fileio import atomic_folder
 
-    demo.run(args.output, frames=(16, 6, 10) if args.short else None)
+    # Built beside the output and swapped in when complete: an interrupted run leaves the
+    # earlier folder whole, never a mix of two runs.
+    with atomic_folder(args.output) as folder:
+        demo.run(folder, frames=(16, 6, 10) if args.short else None)
+    print(f"report: {args.output}/report.html")
     return 0

@@ -37,12 +37,17 @@ def run(args) -> int:
     from rich.console import Console
     from rich.table import Table
 
+    from prtar.cli._common import load_asset
     from prtar.errors import PrtarError
-    from prtar.visibility import Occluder, load
+    from prtar.visibility import Occluder
     from prtar.visibility.figures import plot_vertex
     from prtar.visibility.ssdf import ssdf
 
-    asset = load(args.asset)
+    if args.png and args.vertex is None and args.floor_point is None:
+        raise PrtarError("--png needs --vertex I or --floor-point J")
+    if args.vertex is not None and args.floor_point is not None:
+        raise PrtarError("give --vertex or --floor-point, not both")
+    asset = load_asset(args.asset)
     info = asset.info
     console = Console()
     table = Table(title=f"prtar asset {args.asset}", show_header=False)
@@ -86,21 +91,19 @@ def run(args) -> int:
     console.print(table)
 
     if args.vertex is None and args.floor_point is None:
-        if args.png:
-            raise PrtarError("--png needs --vertex I or --floor-point J")
         return 0
-    if args.vertex is not None and args.floor_point is not None:
-        raise PrtarError("give --vertex or --floor-point, not both")
     occluder = Occluder(asset.vertices, asset.faces, floor=bool(info.get("floor", True)))
     dirs = asset.directions
     if args.vertex is not None:
         i, count, what = args.vertex, len(asset.vertices), "vertex"
+        components = f"K = {asset.components}"
         if not 0 <= i < count:
             raise PrtarError(f"--vertex must be in [0, {count - 1}], got {i}")
         point, normal = asset.vertices[i : i + 1], asset.normals[i : i + 1]
         approx = asset.ssdf([i])[0]
     else:
         i, count, what = args.floor_point, len(asset.floor_points), "floor point"
+        components = f"Kf = {asset.floor_ssdf_basis.shape[0]}"
         if not 0 <= i < count:
             raise PrtarError(f"--floor-point must be in [0, {max(count - 1, 0)}], got {i}")
         point, normal = asset.floor_points[i : i + 1], np.array([[0.0, 0.0, 1.0]])
@@ -123,7 +126,7 @@ def run(args) -> int:
             [
                 ("visibility (ray cast; white = open)", vis[0].astype(float), "vis"),
                 ("exact SSDF", exact, "ssdf"),
-                (f"PCA SSDF (K = {asset.components})", approx, "ssdf"),
+                (f"PCA SSDF ({components})", approx, "ssdf"),
                 ("PCA sign (white = open)", (approx > 0).astype(float), "vis"),
             ],
             f"{what} {i} of {args.asset}",

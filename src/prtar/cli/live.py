@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, check_input
 
 
 def register(sub) -> None:
@@ -28,6 +28,12 @@ def register(sub) -> None:
 def run(args) -> int:
     from prtar.ar import scene as scene_
     from prtar.ar.live import run_live
+    from prtar.errors import PrtarError
+
+    for option, index in (("--camera", args.camera), ("--fisheye-camera", args.fisheye_camera)):
+        if index is not None and index < 0:
+            raise PrtarError(f"{option} must be a device index ≥ 0, got {index}")
+    check_input(args.scene, "scene file", "--scene")
 
     fps = run_live(scene_.load(args.scene), args.camera, args.fisheye_camera)
     print(f"mean {fps:.1f} fps")

@@ -16,6 +16,7 @@ from prtar.cli._common import (
     asset_material,
     check_exposure,
     check_fov,
+    check_input,
     declare_outputs,
     frame_object,
     load_asset,
@@ -166,6 +167,7 @@ def run(args) -> int:
     if args.background == "plain":
         background = np.full((height, width, 3), PLAIN_GREY, np.float32)
     elif args.background != "none":
+        check_input(args.background, "background image", "--background")
         background = image.read_image_linear(args.background)
         if background.shape[:2] != (height, width):
             import cv2

@@ -5,7 +5,10 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from prtar.cli._common import add_command, declare_outputs
+from prtar import suffixes
+from prtar.cli import _common
+from prtar.cli._common import add_command, declare_outputs, finite, load_asset
+from prtar.errors import PrtarError
 
 MATERIALS = ("diffuse", "glossy", "metal", "model")
 #: --skip / --only names of the methods (``prtar.validate.compare``).
@@ -16,7 +19,6 @@ METHOD_NAMES = {
     "points": "point lights + shadows [13]",
     "sh": "SH PRT order 3 (Sloan 2002)",
 }
-MESH_SUFFIXES = {".glb", ".gltf", ".obj", ".ply", ".stl", ".off"}
 
 
 def register(sub) -> None:
@@ -102,45 +104,47 @@ def material_for(choice: str, mesh_material: dict | None):
 def load_scene(arg: str, height: float, progress: bool = False):
     """An Asset from an asset file, a mesh file or a sample model name."""
     from prtar import data, visibility
-    from prtar.errors import PrtarError
 
     path = Path(arg)
     if not path.exists() and arg in data.MODELS:
         path = data.path(f"{arg}.glb")
-    if not path.is_file():
+    if not path.exists():
         raise PrtarError("no such asset, mesh or sample model", arg)
-    if path.suffix.lower() in MESH_SUFFIXES:
+    if suffixes.is_mesh(path):
         mesh = visibility.load_mesh(path, height=height)
         return visibility.precompute(mesh, progress=progress)
-    return visibility.load(path)
+    return load_asset(str(path), "SCENE_OR_ASSET")
 
 
 def load_light(arg: str):
     """A Light from a light file, an environment map, or a sample HDRI name."""
-    from prtar import data, lighting
-    from prtar.errors import PrtarError
+    from prtar import data
 
     path = Path(arg)
     if not path.exists() and arg in data.HDRIS:
         path = data.path(f"{arg}.exr")
-    if not path.is_file():
+    if not path.exists():
         raise PrtarError("no such light file, environment map or sample HDRI", arg)
-    if path.suffix.lower() in {".exr", ".hdr", ".png", ".jpg", ".jpeg"}:
-        from prtar.lighting.envmap import read_environment
-
-        return lighting.from_environment(read_environment(path))
-    return lighting.load(path)
+    return _common.load_light(str(path))
 
 
 def run(args) -> int:
     from rich.console import Console
 
-    from prtar.errors import PrtarError
     from prtar.validate import compare, report
     from prtar.validate.mitsuba_scene import load_mitsuba
 
     if args.size < 8 or args.spp < 2:
         raise PrtarError(f"need --size ≥ 8 and --spp ≥ 2, got {args.size} and {args.spp}")
+    if args.size > 4096:
+        raise PrtarError(f"--size must be at most 4096, got {args.size}")
+    if not 1 <= args.samples <= 16:
+        raise PrtarError(f"--samples must be in 1..16, got {args.samples}")
+    if min(args.quadrature) < 2:
+        raise PrtarError(
+            f"--quadrature H W must both be ≥ 2, got {' '.join(map(str, args.quadrature))}"
+        )
+    finite(args.height, "--height (metres)", 0.0)
     console = Console(stderr=True)
     load_mitsuba(args.variant)  # fail early, with the install hint, before any precompute
     asset = load_scene(args.scene, args.height, progress=True)  # precompute shows its progress
@@ -166,11 +170,14 @@ def run(args) -> int:
     title = f"prtar validate: {os.path.basename(args.scene)} under {args.light}, {args.material}"
     index = report.write(result, args.output, title)
     for name, problem in result.errors.items():
-        console.print(f"[yellow]{name} failed:[/] {problem}")
+        console.print(f"[red]{name} failed:[/] {problem}")
     for row in result.metrics:
         if row["reference"] == "mitsuba direct" and row["region"] == "all":
             console.print(
                 f"{row['method']:<40} PSNR {row['psnr_db']:6.2f} dB  SSIM {row['ssim']:.4f}"
             )
     console.print(f"report: {index}")
+    if result.errors:  # a report whose methods failed is no validation: say so in the status
+        console.print(f"[red]{len(result.errors)} method(s) failed; see the report[/]")
+        return 1
     return 0

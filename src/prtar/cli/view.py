@@ -10,7 +10,7 @@ from __future__ import annotations
 import os
 import sys
 
-from prtar.cli._common import add_asset_and_light, add_command, add_material, add_size
+from prtar.cli._common import add_asset_and_light, add_command, add_material, add_size, finite
 from prtar.errors import PrtarError
 
 
@@ -88,15 +88,22 @@ def run(args) -> int:
 
     from prtar.cli._common import (
         asset_material,
+        check_exposure,
+        check_fov,
         frame_object,
+        load_asset,
         load_light,
         parse_material,
         parse_size,
     )
 
     width, height = parse_size(args.size)
+    check_fov(args.fov)
+    check_exposure(args.exposure)
+    if args.frames < 0:
+        raise PrtarError(f"--frames must be ≥ 0, got {args.frames}")
     try:
-        background = float(args.background)
+        background = finite(float(args.background), "--background", 0.0, low_open=False)
     except ValueError:
         raise PrtarError(f"--background must be a number, got {args.background!r}") from None
     if args.samples is not None and not 0 <= args.samples <= 16:
@@ -106,11 +113,10 @@ def run(args) -> int:
         import moderngl
         import numpy as np
 
-        from prtar import visibility
         from prtar.render.camera import Camera
         from prtar.render.gl import GLRenderer
 
-        asset = visibility.load(args.asset)
+        asset = load_asset(args.asset)
         light = load_light(args.light)
         material = asset_material(asset, parse_material(args.material))
         ctx = moderngl.create_context(require=330)

@@ -60,6 +60,15 @@ class _Signals:
         from prtar import fileio
 
         fileio.clear_cancel()
+        # Raised inside a weakref or __del__ callback, the KeyboardInterrupt is "ignored" with
+        # a traceback on stderr: keep it quiet (the watchdog raises it again in real code).
+        self._unraisable = sys.unraisablehook
+
+        def unraisable(info):
+            if not (issubclass(info.exc_type, KeyboardInterrupt) and fileio.cancelled()):
+                self._unraisable(info)
+
+        sys.unraisablehook = unraisable
         if threading.current_thread() is threading.main_thread():
             for sig in (signal.SIGINT, signal.SIGTERM):
                 self._previous[sig] = signal.signal(sig, self._handle)
@@ -100,6 +109,7 @@ class _Signals:
         self._watchdog = None
         for sig, handler in self._previous.items():
             signal.signal(sig, handler)
+        sys.unraisablehook = self._unraisable
         fileio.remove_pending()
         return False
 
@@ -124,41 +134,44 @@ def main(argv: list[str] | None = None) -> int:
     # the command line, unless the user says otherwise; it takes effect only if numpy is not
     # loaded yet, so a program importing prtar as a library keeps its own setting.
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-    from prtar.cli._common import check_outputs
-
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if not getattr(args, "func", None):
-        parser.print_help()
-        return 2
-    signals = _Signals()
     import warnings
 
+    from prtar.cli._common import check_outputs
     from prtar.errors import PrtarWarning
+
+    command = "prtar"
 
     def show(message, category, filename, lineno, file=None, line=None):
         if issubclass(category, PrtarWarning):
-            print(f"prtar {args.command}: warning: {message}", file=sys.stderr)
+            print(f"{command}: warning: {message}", file=sys.stderr)
         else:
             previous_show(message, category, filename, lineno, file, line)
 
     previous_show = warnings.showwarning
     warnings.showwarning = show
+    signals = _Signals()
     try:
-        with signals:
+        with signals:  # from the start: the imports of the command modules take a second
+            parser = build_parser()
+            args = parser.parse_args(argv)
+            if not getattr(args, "func", None):
+                parser.print_help()
+                return 2
+            command = f"prtar {args.command}"
             check_outputs(args)
             code = int(args.func(args) or 0)
             from prtar import fileio
 
             fileio.check_cancelled()  # a swallowed Ctrl-C still ends the run as interrupted
+            sys.stdout.flush()  # a closed pipe shows here, not in the interpreter's last flush
             return code
     except PrtarError as exc:
-        print(f"prtar {args.command}: error: {exc}", file=sys.stderr)
+        print(f"{command}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         sig = signals.signum
         name = "terminated" if sig is not None and sig != 2 else "interrupted"
-        print(f"prtar {args.command}: {name}; no output written", file=sys.stderr)
+        print(f"{command}: {name}; no output written", file=sys.stderr)
         return 128 + (sig or 2)
     except BrokenPipeError:
         _quiet_stdout()

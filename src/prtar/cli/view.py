@@ -108,6 +108,9 @@ def run(args) -> int:
         raise PrtarError(f"--background must be a number, got {args.background!r}") from None
     if args.samples is not None and not 0 <= args.samples <= 16:
         raise PrtarError(f"--samples must be in 0..16, got {args.samples}")
+    asset = load_asset(args.asset)  # bad files are reported before a window opens
+    light = load_light(args.light)
+    material = asset_material(asset, parse_material(args.material))
     glfw, window = _open_window(width, height)
     try:
         import moderngl
@@ -116,9 +119,6 @@ def run(args) -> int:
         from prtar.render.camera import Camera
         from prtar.render.gl import GLRenderer
 
-        asset = load_asset(args.asset)
-        light = load_light(args.light)
-        material = asset_material(asset, parse_material(args.material))
         ctx = moderngl.create_context(require=330)
         software = any(
             k in ctx.info.get("GL_RENDERER", "").lower() for k in ("llvmpipe", "softpipe")

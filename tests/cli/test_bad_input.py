@@ -1,0 +1,459 @@
+"""Every command × every kind of bad input: exit 2, one line on stderr naming the file or the
+option and the problem, no traceback, and the earlier output as it was (no temporary files).
+
+The inputs are real files made here: a small box precomputed into an asset, a light fitted
+to a constant map, a calibration, an image; the bad ones are missing files, folders, random
+bytes, out-of-range numbers, and outputs that cannot be written.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from prtar.cli import main
+
+OLD = b"the earlier output\n"
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory):
+    """Good inputs (and garbage twins) shared by the matrix."""
+    import cv2
+    import trimesh
+
+    from prtar import lighting, visibility
+    from prtar.ar import calibration
+    from prtar.lighting.envmap import write_environment
+    from prtar.sg import SGArray
+
+    d = tmp_path_factory.mktemp("inputs")
+    box = trimesh.creation.box((0.1, 0.1, 0.1))
+    box.export(d / "box.ply")
+    mesh = visibility.load_mesh(d / "box.ply", up="+Z")
+    asset = visibility.precompute(mesh, resolution=4, floor_resolution=4, components=2)
+    asset.save(d / "asset.prtar")
+    env = np.ones((16, 32, 3), np.float32)
+    write_environment(d / "env.exr", env)
+    light = lighting.from_environment(env)
+    light.save(d / "room.light")
+    amplitude = np.array(light.lobes.amplitude, dtype=float)
+    amplitude[0] = np.nan
+    light.lobes = SGArray(light.lobes.axes, light.lobes.sharpness, amplitude)
+    light.save(d / "nan.light")
+    calibration.save(
+        d / "calib.yaml",
+        calibration.Calibration(
+            np.array([[60.0, 0, 31.5], [0, 60, 23.5], [0, 0, 1]]), np.zeros(5), (64, 48)
+        ),
+    )
+    cv2.imwrite(str(d / "image.png"), np.full((48, 64, 3), 128, np.uint8))
+    cv2.imwrite(str(d / "wide.png"), np.full((36, 64, 3), 128, np.uint8))  # 16:9
+    (d / "views").mkdir()
+    cv2.imwrite(str(d / "views" / "v0.png"), np.full((48, 64, 3), 128, np.uint8))
+    main(["init-scene", str(d / "scene.toml")])  # names bunny.prtar, calib.yaml, fisheye.jpg
+    (d / "bunny.prtar").write_bytes((d / "asset.prtar").read_bytes())
+    cv2.imwrite(str(d / "fisheye.jpg"), np.full((64, 64, 3), 200, np.uint8))
+    rng = np.random.default_rng(0)
+    for name in (
+        "garbage.glb",
+        "garbage.obj",
+        "garbage.prtar",
+        "garbage.light",
+        "garbage.yaml",
+        "garbage.png",
+        "garbage.exr",
+        "garbage.mp4",
+        "garbage.toml",
+        "garbage.json",
+    ):
+        (d / name).write_bytes(rng.integers(0, 256, 4096, dtype=np.uint8).tobytes())
+    (d / "afolder").mkdir()
+    return d
+
+
+def _run(argv, capsys, out: Path | None = None, folder_out: bool = False):
+    """Run prtar in-process; check the contract; return stderr."""
+    parent = out.parent if out is not None else None
+    if out is not None and parent.is_dir():
+        if folder_out:
+            out.mkdir(exist_ok=True)
+            (out / "old.txt").write_bytes(OLD)
+        elif not out.exists():
+            out.write_bytes(OLD)
+        before = sorted(p.name for p in parent.iterdir())
+    try:
+        code = main([str(a) for a in argv])
+    except SystemExit as exc:  # argparse's own mistakes (one line too: OneLineParser)
+        code = exc.code
+    err = capsys.readouterr().err
+    assert code == 2, (argv, code, err)
+    assert err.count("\n") == 1 and err.startswith("prtar "), err
+    assert "Traceback" not in err
+    if out is not None and parent.is_dir():
+        assert sorted(p.name for p in parent.iterdir()) == before, "temporary file left"
+        if folder_out:
+            assert (out / "old.txt").read_bytes() == OLD
+        elif out.is_file():
+            assert out.read_bytes() == OLD
+    return err
+
+
+# -- outputs that cannot be written, checked before any work ------------------------------
+
+#: command → (argv with OUT where the output goes, the output's suffix, kind)
+OUTPUT_COMMANDS = {
+    "precompute": (["precompute", "{d}/box.ply", "--up", "+Z", "-o", "OUT"], ".prtar", "file"),
+    "light": (["light", "{d}/env.exr", "-o", "OUT"], ".light", "file"),
+    "light --preview": (
+        ["light", "{d}/env.exr", "-o", "{o}/l.light", "--preview", "OUT"],
+        ".png",
+        "png",
+    ),
+    "render": (
+        ["render", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT"],
+        ".png",
+        "image",
+    ),
+    "inspect": (["inspect", "{d}/asset.prtar", "--vertex", "0", "--png", "OUT"], ".png", "png"),
+    "board": (["board", "-o", "OUT"], ".png", "board"),
+    "calibrate": (["calibrate", "{d}/views", "-o", "OUT"], ".yaml", "calibration"),
+    "track": (
+        ["track", "{d}/image.png", "--calib", "{d}/calib.yaml", "-o", "OUT"],
+        ".json",
+        "json",
+    ),
+    "ar": (
+        ["ar", "--scene", "{d}/scene.toml", "--video", "{d}/image.png", "-o", "OUT"],
+        ".mp4",
+        "video",
+    ),
+    "ar --poses": (
+        [
+            "ar",
+            "--scene",
+            "{d}/scene.toml",
+            "--video",
+            "{d}/image.png",
+            "-o",
+            "{o}/a.mp4",
+            "--poses",
+            "OUT",
+        ],
+        ".json",
+        "json",
+    ),
+    "init-scene": (["init-scene", "OUT"], ".toml", "toml"),
+    "validate": (
+        ["validate", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT"],
+        "",
+        "folder",
+    ),
+    "demo": (["demo", "-o", "OUT"], "", "folder"),
+}
+
+
+def _unwritable_folder(tmp_path) -> Path:
+    """A folder this process cannot create files in (root ignores modes: use /sys)."""
+    if os.geteuid() == 0:
+        return Path("/sys")
+    d = tmp_path / "readonly"
+    d.mkdir()
+    d.chmod(0o500)
+    return d
+
+
+def _fill(argv, d, o, out):
+    return [
+        str(a).replace("{d}", str(d)).replace("{o}", str(o)) if a != "OUT" else out for a in argv
+    ]
+
+
+@pytest.mark.parametrize("command", sorted(OUTPUT_COMMANDS))
+@pytest.mark.parametrize("problem", ["unwritable", "parent is a file", "is a folder", "extension"])
+def test_bad_outputs_are_refused_before_any_work(files, tmp_path, capsys, command, problem):
+    argv, suffix, kind = OUTPUT_COMMANDS[command]
+    if problem == "unwritable":
+        out = _unwritable_folder(tmp_path) / f"sub/out{suffix}"
+        expect = "cannot write in"
+    elif problem == "parent is a file":
+        (tmp_path / "plain").write_bytes(b"x")
+        out = tmp_path / "plain" / f"out{suffix}"
+        expect = "is a file, not a folder"
+    elif problem == "is a folder":
+        if kind == "folder":
+            out = tmp_path / "plain.txt"  # a file where a folder belongs
+            out.write_bytes(OLD)
+            expect = "this is a file"
+        else:
+            out = tmp_path / f"folder{suffix}"
+            out.mkdir()
+            expect = "this is a folder"
+    else:
+        if kind in ("file", "folder"):
+            pytest.skip(f"{command} writes any name")  # binary archives, folders
+        out = tmp_path / "out.xyz"
+        expect = "unknown extension '.xyz'"
+    start = time.perf_counter()
+    err = _run(_fill(argv, files, tmp_path, out), capsys)
+    assert expect in err and str(out) in err, err
+    assert time.perf_counter() - start < 5.0  # refused at the door, not after the work
+
+
+@pytest.mark.parametrize("command", ["render", "track", "board", "calibrate"])
+def test_an_output_without_extension_is_refused(files, tmp_path, capsys, command):
+    # it once became ".out.XXXX" and OpenCV took the random part for the format
+    argv, _, _ = OUTPUT_COMMANDS[command]
+    out = tmp_path / "out"
+    err = _run(_fill(argv, files, tmp_path, out), capsys)
+    assert "no extension" in err
+
+
+# -- inputs: missing, a folder, random bytes ------------------------------------------------
+
+#: (argv with IN where the input goes, the garbage file standing in for it, what the line says)
+INPUTS = [
+    (["precompute", "IN", "-o", "{o}/a.prtar"], "garbage.glb", "mesh"),
+    (["precompute", "IN", "-o", "{o}/a.prtar"], "garbage.obj", "mesh"),
+    (["light", "IN", "-o", "{o}/a.light"], "garbage.exr", ""),
+    (["light", "IN", "-o", "{o}/a.light"], "garbage.png", ""),
+    (
+        ["light", "{d}/image.png", "--fisheye", "--lens", "IN", "-o", "{o}/a.light"],
+        "garbage.yaml",
+        "calibration",
+    ),
+    (["render", "IN", "--light", "{d}/room.light", "-o", "{o}/a.png"], "garbage.prtar", "asset"),
+    (["render", "{d}/asset.prtar", "--light", "IN", "-o", "{o}/a.png"], "garbage.light", "light"),
+    (
+        [
+            "render",
+            "{d}/asset.prtar",
+            "--light",
+            "{d}/room.light",
+            "--background",
+            "IN",
+            "-o",
+            "{o}/a.png",
+        ],
+        "garbage.png",
+        "image",
+    ),
+    (
+        [
+            "render",
+            "{d}/asset.prtar",
+            "--light",
+            "{d}/room.light",
+            "--pose",
+            "{d}/calib.yaml",
+            "--calib",
+            "IN",
+            "-o",
+            "{o}/a.png",
+        ],
+        "garbage.yaml",
+        "calibration",
+    ),
+    (["inspect", "IN"], "garbage.prtar", "asset"),
+    (["track", "IN", "--calib", "{d}/calib.yaml", "-o", "{o}/a.json"], "garbage.mp4", "video"),
+    (
+        ["track", "{d}/image.png", "--calib", "IN", "-o", "{o}/a.json"],
+        "garbage.yaml",
+        "calibration",
+    ),
+    (["calibrate", "IN", "-o", "{o}/a.yaml"], "garbage.png", "image"),
+    (
+        ["ar", "--scene", "IN", "--video", "{d}/image.png", "-o", "{o}/a.mp4"],
+        "garbage.toml",
+        "toml",
+    ),
+    (
+        ["ar", "--scene", "{d}/scene.toml", "--video", "IN", "-o", "{o}/a.mp4"],
+        "garbage.mp4",
+        "video",
+    ),
+    (["validate", "IN", "--light", "{d}/room.light", "-o", "{o}/rep"], "garbage.prtar", "asset"),
+    (["view", "IN", "--light", "{d}/room.light"], "garbage.prtar", "asset"),
+    (["live", "--scene", "IN"], "garbage.toml", "toml"),
+]
+
+
+def _output_of(argv, o):
+    for a in argv:
+        if "{o}/" in a:
+            return Path(a.replace("{o}", str(o)))
+    return None
+
+
+@pytest.mark.parametrize(
+    "argv,garbage,what", INPUTS, ids=lambda v: v if isinstance(v, str) else None
+)
+@pytest.mark.parametrize("problem", ["missing", "folder", "garbage"])
+def test_bad_inputs_are_one_line(files, tmp_path, capsys, argv, garbage, what, problem):
+    if problem == "missing":
+        path = files / f"none{Path(garbage).suffix}"
+    elif problem == "folder":
+        path = files / "afolder"
+    else:
+        path = files / garbage
+    filled = [a.replace("{d}", str(files)).replace("{o}", str(tmp_path)) for a in argv]
+    filled = [str(path) if a == "IN" else a for a in filled]
+    out = _output_of(argv, tmp_path)
+    err = _run(filled, capsys, out, folder_out=out is not None and out.suffix == "")
+    assert str(path) in err, err
+    if problem == "missing":
+        assert "no such" in err or "not found" in err, err
+    elif problem == "folder":
+        assert "folder" in err or "no images" in err, err
+    if what and problem == "garbage":
+        assert what in err.lower(), err
+
+
+# -- options out of range, and the runs that once exited 0 with wrong output ---------------
+
+OPTIONS = [
+    (["light", "{d}/image.png", "--fisheye", "--fov", "400"], "--fov"),
+    (["light", "{d}/image.png", "--fisheye", "--fov", "0"], "--fov"),
+    (["light", "{d}/image.png", "--fisheye", "--fov", "nan"], "--fov"),
+    (["light", "{d}/image.png", "--fisheye", "--radius", "0"], "--radius"),
+    (["light", "{d}/image.png", "--fisheye", "--radius", "-50"], "--radius"),
+    (["light", "{d}/image.png", "--fisheye", "--lens", "{d}/missing.yaml"], "no such calibration"),
+    (
+        [
+            "light",
+            "{d}/image.png",
+            "--fisheye",
+            "--rotation",
+            "1",
+            "2",
+            "3",
+            "4",
+            "5",
+            "6",
+            "7",
+            "8",
+            "9",
+        ],
+        "--rotation",
+    ),
+    (["light", "{d}/env.exr", "--lobes", "0"], "--lobes"),
+    (["precompute", "{d}/box.ply", "--scale", "inf"], "--scale"),
+    (["precompute", "{d}/box.ply", "--scale", "-1"], "--scale"),
+    (["precompute", "{d}/box.ply", "--height", "1e300"], "m across"),
+    (["precompute", "{d}/box.ply", "--resolution", "100000"], "GiB"),
+    (["precompute", "{d}/box.ply", "--resolution", "0"], "--resolution"),
+    (["render", "{d}/asset.prtar", "--light", "{d}/nan.light"], "NaN"),
+    (["render", "{d}/asset.prtar", "--light", "{d}/asset.prtar"], "is an asset"),
+    (["render", "{d}/room.light", "--light", "{d}/room.light"], "is a light file"),
+    (["render", "{d}/box.ply", "--light", "{d}/room.light"], "is a mesh"),
+    (["render", "{d}/asset.prtar", "--light", "{d}/room.light", "--exposure", "1e6"], "--exposure"),
+    (["render", "{d}/asset.prtar", "--light", "{d}/room.light", "--fov", "0"], "--fov"),
+    (["render", "{d}/asset.prtar", "--light", "{d}/room.light", "--fov", "nan"], "--fov"),
+    (["render", "{d}/asset.prtar", "--light", "{d}/room.light", "--size", "0x0"], "--size"),
+    (["render", "{d}/asset.prtar", "--light", "{d}/room.light", "--camera", "orbit:1"], "--camera"),
+    (["render", "{d}/asset.prtar", "--light", "{d}/room.light", "--fov", "abc"], "--fov"),
+    (["view", "{d}/asset.prtar", "--light", "{d}/room.light", "--exposure", "inf"], "--exposure"),
+    (["board", "--dpi", "0"], "--dpi"),
+    (["board", "--marker", "4x4_50:0:100"], "px"),
+    (["board", "--marker", "4x4_50:0:inf"], "marker size"),
+    (["board", "--marker", "4x4_50:grid:0x0:0.05:0.01"], "1×1"),
+    (["board", "--marker", "4x4_50:99:0.1"], "marker id 99"),
+    (["board", "--board", "charuco:2x2,0.04,0.03,4x4_50"], "bad board"),
+    (
+        ["track", "{d}/image.png", "--calib", "{d}/calib.yaml", "--marker", "4x4_50:0:inf"],
+        "marker size",
+    ),
+    (["track", "{d}/wide.png", "--calib", "{d}/calib.yaml"], "64×48"),  # 16:9 with a 4:3 calib
+    (["calibrate", "{d}/views", "--step", "0"], "--step"),
+    (
+        ["validate", "{d}/asset.prtar", "--light", "{d}/room.light", "--quadrature", "0", "0"],
+        "--quadrature",
+    ),
+    (["validate", "{d}/asset.prtar", "--light", "{d}/room.light", "--samples", "0"], "--samples"),
+    (["validate", "{d}/asset.prtar", "--light", "{d}/room.light", "--height", "nan"], "--height"),
+    (["ar", "--scene", "{d}/scene.toml", "--video", "{d}/garbage.mp4"], "is a video"),
+    (["live", "--scene", "{d}/scene.toml", "--camera", "-1"], "--camera"),
+    (["inspect", "{d}/asset.prtar", "--vertex", "99999"], "--vertex"),
+    (["inspect", "{d}/asset.prtar", "--png", "{o}/x.png"], "--png"),
+]
+
+#: the output each command of OPTIONS writes (left as it was)
+OPTION_OUTPUTS = {
+    "light": ["-o", "{o}/out.light"],
+    "precompute": ["-o", "{o}/out.prtar"],
+    "render": ["-o", "{o}/out.png"],
+    "board": ["-o", "{o}/out.png"],
+    "track": ["-o", "{o}/out.json"],
+    "calibrate": ["-o", "{o}/out.yaml"],
+    "validate": ["-o", "{o}/report"],
+    "ar": ["-o", "{o}/out.png"],
+}
+
+
+@pytest.mark.parametrize("argv,expect", OPTIONS, ids=lambda v: v if isinstance(v, str) else None)
+def test_bad_options_are_one_line(files, tmp_path, capsys, argv, expect):
+    extra = OPTION_OUTPUTS.get(argv[0], [])
+    filled = [a.replace("{d}", str(files)).replace("{o}", str(tmp_path)) for a in argv + extra]
+    out = Path(filled[-1]) if extra else None
+    err = _run(filled, capsys, out, folder_out=argv[0] == "validate")
+    assert expect in err, err
+
+
+# -- signals: Ctrl-C and SIGTERM leave the earlier output and no temporary file -------------
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "sig,after", [(signal.SIGINT, 0.3), (signal.SIGINT, 1.5), (signal.SIGTERM, 2.5)]
+)
+def test_a_signal_leaves_the_earlier_output(tmp_path, sig, after):
+    from prtar import data
+
+    out = tmp_path / "bunny.prtar"
+    out.write_bytes(OLD)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "prtar",
+            "precompute",
+            str(data.path("bunny.glb")),
+            "-o",
+            str(out),
+            "--quiet",
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(after)  # 0.3 s: inside trimesh's import, which once swallowed Ctrl-C
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 128 + sig, err
+    assert err.strip().endswith("no output written") and "Traceback" not in err
+    assert out.read_bytes() == OLD
+    assert [p.name for p in tmp_path.iterdir()] == ["bunny.prtar"]
+
+
+def test_a_closed_pipe_is_quiet(tmp_path):
+    # `prtar track … | head -1`: the reader goes away before prtar prints; no BrokenPipeError
+    read, write = os.pipe()
+    os.close(read)
+    try:
+        proc = subprocess.run(
+            [sys.executable, "-m", "prtar", "board", "-o", str(tmp_path / "b.png")],
+            stdout=write,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=60,
+        )
+    finally:
+        os.close(write)
+    assert proc.returncode == 141 and proc.stderr == "", proc.stderr

@@ -409,35 +409,43 @@ def test_bad_options_are_one_line(files, tmp_path, capsys, argv, expect):
 # -- signals: Ctrl-C and SIGTERM leave the earlier output and no temporary file -------------
 
 
+def _wait_until_loaded(pid: int, library: str, timeout: float = 60.0) -> None:
+    """Wait until process ``pid`` has mapped a shared library whose path holds ``library``."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            if library in Path(f"/proc/{pid}/maps").read_text():
+                return
+        except OSError:
+            pass
+        time.sleep(0.01)
+    raise AssertionError(f"{library} never loaded in process {pid}")
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize(
-    "sig,after", [(signal.SIGINT, 0.3), (signal.SIGINT, 1.5), (signal.SIGTERM, 2.5)]
+    "sig,after", [(signal.SIGINT, 0.0), (signal.SIGINT, 1.0), (signal.SIGTERM, 2.0)]
 )
 def test_a_signal_leaves_the_earlier_output(tmp_path, sig, after):
     from prtar import data
 
     out = tmp_path / "bunny.prtar"
     out.write_bytes(OLD)
+    argv = ["precompute", str(data.path("bunny.glb")), "-o", str(out), "--quiet"]
     proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "prtar",
-            "precompute",
-            str(data.path("bunny.glb")),
-            "-o",
-            str(out),
-            "--quiet",
-        ],
+        [sys.executable, "-m", "prtar", *argv],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
         text=True,
     )
-    time.sleep(after)  # 0.3 s: inside trimesh's import, which once swallowed Ctrl-C
+    # numpy loads when the command starts its work, then trimesh, whose import once
+    # swallowed Ctrl-C (after = 0: right then); later, the ray casting or the PCA
+    _wait_until_loaded(proc.pid, "_multiarray_umath")
+    time.sleep(after)
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 128 + sig, err
-    assert err.strip().endswith("no output written") and "Traceback" not in err
+    assert err.strip().endswith("no output written") and "Traceback" not in err, err
     assert out.read_bytes() == OLD
     assert [p.name for p in tmp_path.iterdir()] == ["bunny.prtar"]
 

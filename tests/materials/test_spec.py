@@ -23,7 +23,7 @@ def test_other_models_parse():
     assert isinstance(M.from_spec("ward:alpha_x=0.2,alpha_y=0.1"), M.Ward)
     assert isinstance(M.from_spec("ashikhmin-shirley:nu=100,nv=10"), M.AshikhminShirley)
     laf = M.from_spec("lafortune:kd=0.4,lobe=-1,-1,1,30,lobe=0,0,1,5")
-    assert laf.lobes.shape == (2, 4) and laf.lobes[1, 3] == 5
+    assert laf.cosine_lobes.shape == (2, 4) and laf.cosine_lobes[1, 3] == 5
 
 
 def test_svbrdf_sample_and_files(tmp_path):

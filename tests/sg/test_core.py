@@ -200,3 +200,11 @@ def test_sgarray_checks_shapes():
         core.normalize(np.zeros(3))
     with pytest.raises(ValueError, match=r"directions must be \(m, 3\)"):
         core.evaluate(np.zeros(3), np.eye(3), [1, 1, 1], [1, 1, 1])
+
+
+def test_rgb_amplitude_repeats_a_grey_lobe():
+    grey = core.SGArray(np.eye(3)[:2], [1.0, 2.0], [0.5, 2.0])
+    np.testing.assert_array_equal(grey.rgb_amplitude(), [[0.5] * 3, [2.0] * 3])
+    colour = np.array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]])
+    rgb = core.SGArray(np.eye(3)[:2], [1.0, 2.0], colour)
+    np.testing.assert_array_equal(rgb.rgb_amplitude(), colour)

@@ -99,8 +99,9 @@ def initial_environment(scene, fisheye: str | None = None) -> tuple[np.ndarray, 
     src = scene.light
     kind, path = src.kind, src.path
     if fisheye is not None:  # --fisheye on the command line overrides the scene
-        suffix = Path(fisheye).suffix.lower()
-        kind = "image" if suffix in {".jpg", ".jpeg", ".png", ".exr", ".hdr", ".tif"} else "video"
+        from prtar.suffixes import is_image
+
+        kind = "image" if is_image(fisheye) else "video"  # a .tiff once became a "video"
         path = Path(fisheye)
     if kind == "environment":
         from prtar.lighting.envmap import read_environment

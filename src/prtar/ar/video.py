@@ -15,8 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from prtar.errors import PrtarError
-
-IMAGE_SUFFIXES = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp"}
+from prtar.suffixes import LDR_IMAGE as IMAGE_SUFFIXES  # frames OpenCV reads
 
 
 class FrameSource:

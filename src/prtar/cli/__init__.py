@@ -52,6 +52,11 @@ class _Signals:
         self._previous = {}
         self._watchdog = None
         self._simulated = False
+        self._closing = False
+        import threading
+
+        self._stop = threading.Event()
+        self._lock = threading.Lock()
 
     def __enter__(self):
         import signal
@@ -80,6 +85,8 @@ class _Signals:
         from prtar import fileio
 
         fileio.request_cancel()
+        if self._closing:  # the command is over; a late repeat has nothing left to stop
+            return
         if self._simulated:  # the watchdog's repeat of the first signal
             self._simulated = False
             raise KeyboardInterrupt
@@ -93,11 +100,11 @@ class _Signals:
 
     def _repeat(self):
         import _thread
-        import time
 
-        while self._watchdog is not None:
-            time.sleep(0.5)
-            if self._watchdog is not None:
+        while not self._stop.wait(0.5):
+            with self._lock:
+                if self._stop.is_set():
+                    return
                 self._simulated = True
                 _thread.interrupt_main()
 
@@ -106,7 +113,11 @@ class _Signals:
 
         from prtar import fileio
 
-        self._watchdog = None
+        with self._lock:
+            self._stop.set()
+            self._closing = True
+        if self._watchdog is not None:
+            self._watchdog.join()
         for sig, handler in self._previous.items():
             signal.signal(sig, handler)
         sys.unraisablehook = self._unraisable

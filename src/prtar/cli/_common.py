@@ -13,7 +13,7 @@ from prtar.errors import PrtarError
 
 #: What each kind of output may be called (None: any name). Checked before any work starts.
 OUTPUT_SUFFIXES: dict[str, frozenset[str] | None] = {
-    "image": suffixes.LDR_IMAGE - {".webp"} | {".exr"},  # prtar.render.image.write_image
+    "image": suffixes.LDR_IMAGE | {".exr"},  # prtar.render.image.write_image
     "png": frozenset({".png"}),
     "board": frozenset({".png", ".pdf"}),
     "video": suffixes.VIDEO | suffixes.LDR_IMAGE,  # an image when the input is one image
@@ -202,21 +202,10 @@ def parse_material(spec: str | None):
 
 
 def asset_material(asset, material=None):
-    """``material``, else the asset's glTF material (``prtar.materials.from_gltf``).
+    """``prtar.materials.for_asset``: ``material``, else the asset's glTF material."""
+    from prtar.materials import for_asset
 
-    A textured material on an asset without texture coordinates gets the documented
-    projection (``prtar.materials.uv.ensure_uv``) written into ``asset.uvs``, so that every
-    renderer sees the same texture layout.
-    """
-    if material is None:
-        from prtar.materials import from_gltf
-
-        material = from_gltf(asset.material, asset.textures)
-    if material.needs_uv and asset.uvs is None:
-        from prtar.materials import uv as uv_
-
-        asset.uvs = uv_.ensure_uv(asset.vertices, None)
-    return material
+    return for_asset(asset, material)
 
 
 def archive_format(path: str | os.PathLike) -> str | None:
@@ -267,9 +256,7 @@ def load_light(path: str, option: str = "--light"):
 
     check_input(path, "light file", option)
     if suffixes.is_image(path):
-        from prtar.lighting.envmap import read_environment
-
-        light = lighting.from_environment(read_environment(path))
+        light = lighting.from_environment(path)
     else:
         if archive_format(path) == "prtar-asset":
             raise PrtarError(f"{option} is an asset (prtar precompute), not a light file", path)
@@ -335,17 +322,7 @@ def warn_if_truncated(source, frames_read: int) -> None:
 
 
 def frame_object(asset, azimuth, elevation, distance, width, height, fov):
-    """An orbit Camera around the asset's bounding-box centre; ``distance`` None frames it."""
-    import numpy as np
+    """``prtar.render.picture.frame``: an orbit Camera framing the asset."""
+    from prtar.render.picture import frame
 
-    from prtar.render.camera import Camera
-    from prtar.render.reference import asset_mesh
-
-    vertices = asset_mesh(asset)[0]
-    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
-    target = (lo + hi) / 2
-    if distance is None:
-        radius = 0.5 * float(np.linalg.norm(hi - lo))
-        half_fov = np.radians(min(fov, fov * width / height)) / 2
-        distance = 1.25 * radius / np.sin(half_fov)
-    return Camera.orbit(azimuth, elevation, distance, target, width, height, fov)
+    return frame(asset, azimuth, elevation, distance, width, height, fov)

@@ -7,6 +7,7 @@ OpenGL context can be made) or ``prtar.render.reference`` (numpy), then
 
 from __future__ import annotations
 
+import contextlib
 import sys
 
 from prtar.cli._common import (
@@ -27,8 +28,6 @@ from prtar.cli._common import (
 from prtar.errors import PrtarError
 
 DEFAULT_SIZE = "640x480"
-#: Linear radiance of the ``--background plain`` backdrop (sRGB ≈ 0.8).
-PLAIN_GREY = 0.6
 
 
 def register(sub) -> None:
@@ -112,31 +111,11 @@ def parse_orbit(text: str) -> tuple[float, float, float | None]:
     return values[0], values[1], values[2] if len(values) == 3 else None
 
 
-def _gl_render(asset, light, material, camera, samples, cosine):
-    """Render with OpenGL; returns None (and why) when it cannot run here."""
-    try:
-        from prtar.render.gl import GLRenderer
-    except ImportError as exc:
-        return None, f"prtar.render.gl unavailable ({exc})"
-    try:
-        renderer = GLRenderer(
-            asset, light, material, camera.width, camera.height, samples=samples, cosine=cosine
-        )
-    except PrtarError as exc:
-        return None, str(exc)
-    try:
-        return renderer.render(camera), None
-    finally:
-        renderer.release()
-
-
 def run(args) -> int:
-    import time
 
-    import numpy as np
-
-    from prtar.render import composite, image, reference, shading
+    from prtar.render import image, shading
     from prtar.render.camera import Camera
+    from prtar.render.picture import picture
 
     width, height = parse_size(args.size or DEFAULT_SIZE)
     check_fov(args.fov)
@@ -165,58 +144,39 @@ def run(args) -> int:
         camera = frame_object(asset, *orbit, width, height, args.fov)
     background = None
     if args.background == "plain":
-        background = np.full((height, width, 3), PLAIN_GREY, np.float32)
+        background = "plain"
     elif args.background != "none":
         check_input(args.background, "background image", "--background")
         background = image.read_image_linear(args.background)
-        if background.shape[:2] != (height, width):
-            import cv2
-
-            background = cv2.resize(background, (width, height), interpolation=cv2.INTER_AREA)
     cosine = args.cosine or shading.DEFAULT_COSINE
-
-    start = time.perf_counter()
-    out, why = (None, "numpy requested")
-    if args.renderer in ("auto", "gl"):
-        out, why = _gl_render(asset, light, material, camera, args.samples, cosine)
-        if out is None and args.renderer == "gl":
-            raise PrtarError(f"the GL renderer cannot run here: {why}")
-    used = "gl"
-    if out is None:
-        used = "numpy"
-        # the reference supersamples on an s × s grid: the nearest to the requested count
-        grid = max(1, int(round(np.sqrt(args.samples))))
-        if args.quiet:
-            out = reference.render(asset, light, material, camera, samples=grid, cosine=cosine)
-        else:
+    with contextlib.ExitStack() as stack:
+        progress = None
+        if not args.quiet:
             from rich.progress import Progress
 
-            with Progress(transient=True) as bar:
-                task = bar.add_task("numpy reference", total=width * height * grid * grid)
-                out = reference.render(
-                    asset,
-                    light,
-                    material,
-                    camera,
-                    samples=grid,
-                    cosine=cosine,
-                    progress=lambda done, total: bar.update(task, completed=done),
-                )
-    seconds = time.perf_counter() - start
-
-    if background is not None:
-        result = composite(background, out["color"], out["alpha"], out["floor_ratio"])
-        alpha = None
-    else:
-        result, alpha = out["color"], out["alpha"]
+            bar = stack.enter_context(Progress(transient=True))
+            task = bar.add_task("numpy reference", total=None)
+            progress = lambda done, total: bar.update(task, completed=done, total=total)  # noqa: E731
+        pic = picture(
+            asset,
+            light,
+            material,
+            camera,
+            background=background,
+            renderer=args.renderer,
+            samples=args.samples,
+            cosine=cosine,
+            progress=progress,
+        )
+    alpha = pic.alpha if background is None else None
     image.write_image(
-        args.output, result, alpha=alpha, exposure=args.exposure, operator=args.tonemap
+        args.output, pic.image, alpha=alpha, exposure=args.exposure, operator=args.tonemap
     )
     if not args.quiet:
-        reason = "" if used == "gl" or why is None else f" ({why})"
+        reason = f" ({pic.why_not_gl})" if pic.why_not_gl else ""
         print(
-            f"wrote {args.output}: {width}×{height}, renderer {used}{reason}, "
-            f"{seconds:.2f} s, cosine {cosine}",
+            f"wrote {args.output}: {width}×{height}, renderer {pic.renderer}{reason}, "
+            f"{pic.seconds:.2f} s, cosine {cosine}",
             file=sys.stderr,
         )
     return 0

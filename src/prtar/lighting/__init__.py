@@ -22,7 +22,21 @@ from prtar.lighting.fisheye import (
     load_lens,
 )
 from prtar.lighting.hdr import merge_exposures
-from prtar.lighting.light import Light, from_environment, load
+from prtar.lighting.light import Light, load
+from prtar.lighting.light import from_environment as _from_map
+
+
+def from_environment(env, *args, **kwargs) -> Light:
+    """The Light of an equirectangular environment map (marker frame, +Z up): the diffuse SG
+    fit and the prefiltered specular levels.
+
+    env : (H, W, 3) float linear radiance, or the path of an EXR/HDR/PNG/JPEG map
+    (``read_environment``); the other arguments are ``prtar.lighting.light.from_environment``'s.
+    """
+    if isinstance(env, (str, os.PathLike)):
+        kwargs.setdefault("source", {"input": os.fspath(env)})
+        env = read_environment(env)
+    return _from_map(env, *args, **kwargs)
 
 
 def from_file(

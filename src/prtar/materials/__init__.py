@@ -47,6 +47,7 @@ __all__ = [
     "Material",
     "MetallicRoughness",
     "Ward",
+    "for_asset",
     "from_gltf",
     "from_spec",
     "MODELS",
@@ -255,3 +256,19 @@ def from_gltf(material: dict | None, textures: dict | None = None) -> MetallicRo
         normal_texture=normal,
         normal_scale=float((normal_info or {}).get("scale", 1.0)),
     )
+
+
+def for_asset(asset, material: Material | None = None) -> Material:
+    """``material``, else the asset's own glTF material (:func:`from_gltf`).
+
+    A textured material on an asset without texture coordinates gets the documented
+    projection (``prtar.materials.uv.ensure_uv``) written into ``asset.uvs``, so that every
+    renderer sees the same texture layout.
+    """
+    if material is None:
+        material = from_gltf(asset.material, asset.textures)
+    if material.needs_uv and asset.uvs is None:
+        from prtar.materials import uv as uv_
+
+        asset.uvs = uv_.ensure_uv(asset.vertices, None)
+    return material

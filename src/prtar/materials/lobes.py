@@ -224,8 +224,14 @@ def cook_torrance_ndf_scale(m: np.ndarray, normalization: str = "energy") -> np.
     raise PrtarError(f"normalization must be 'energy' or 'thesis', got {normalization!r}")
 
 
-def _ct_denominator(normalization: str) -> float:
-    return 4.0 if normalization == "energy" else np.pi
+def cook_torrance_denominator(normalization: str) -> float:
+    """The constant in M_o = F S / (c (n·i)(n·o)): 4 ("energy", the microfacet form) or π
+    ("thesis", eq. 7). The one definition, for the analytic BRDF, its lobes and the GPU."""
+    if normalization == "energy":
+        return 4.0
+    if normalization == "thesis":
+        return float(np.pi)
+    raise PrtarError(f"normalization must be 'energy' or 'thesis', got {normalization!r}")
 
 
 def cook_torrance_specular(
@@ -250,7 +256,7 @@ def cook_torrance_specular(
     ci = _dot(incident, n)
     co = _dot(views, normals)[:, None]
     oh = _dot(h, views[:, None, :])
-    s = vcavity_over_cosines(nh, ci, co, oh) / _ct_denominator(normalization)
+    s = vcavity_over_cosines(nh, ci, co, oh) / cook_torrance_denominator(normalization)
     out = schlick_fresnel(f0, oh) * (d * s)[..., None]
     return np.where((ci > 0.0)[..., None], out, 0.0)
 
@@ -274,7 +280,7 @@ def _cook_torrance_mo(n, o, h, i, f0, normalization):
     """M_o at lobe axes.  n, h, i : (n, k, 3);  o : (n, 3)  →  (n, k, 3)"""
     oh = _dot(h, o[:, None, :])
     s = vcavity_over_cosines(_dot(n, h), _dot(n, i), _dot(n, o[:, None, :]), oh)
-    return schlick_fresnel(f0, oh) * (s / _ct_denominator(normalization))[..., None]
+    return schlick_fresnel(f0, oh) * (s / cook_torrance_denominator(normalization))[..., None]
 
 
 # ------------------------------------------------------------------------------- GGX
@@ -379,7 +385,7 @@ def ggx_ndf_lobes(
     """
     n = np.asarray(normals, dtype=float)
     rough, s_tab, a_tab = ggx_table(lobe_count)
-    r = np.clip(np.broadcast_to(np.asarray(roughness, dtype=float), (len(n),)), rough[0], rough[-1])
+    r = ggx_roughness(roughness, len(n))  # the table spans the same range
     x = (r - rough[0]) / (rough[-1] - rough[0]) * (len(rough) - 1)
     i = np.minimum(np.floor(x).astype(int), len(rough) - 2)
     f = (x - i)[:, None]
@@ -388,6 +394,19 @@ def ggx_ndf_lobes(
     alpha2 = (r * r)[:, None] ** 2
     axes = np.broadcast_to(n[:, None, :], (len(n), lobe_count, 3))
     return axes, s / alpha2, a / (np.pi * alpha2)
+
+
+def ggx_roughness(roughness, count: int) -> np.ndarray:
+    """Per-point GGX roughness clamped to the table's range ``[GGX_ROUGHNESS_MIN,
+    GGX_ROUGHNESS_MAX]``.  roughness : scalar or (count,)  →  (count,)"""
+    r = np.broadcast_to(np.asarray(roughness, dtype=float), (count,))
+    return np.clip(r, GGX_ROUGHNESS_MIN, GGX_ROUGHNESS_MAX)
+
+
+def _f0_per_point(f0) -> np.ndarray:
+    """f0 (3,) or (n, 3) shaped to broadcast against (n, k, 3)."""
+    f0 = np.asarray(f0, dtype=float)
+    return f0[:, None, :] if f0.ndim == 2 else f0
 
 
 def ggx_specular(
@@ -399,15 +418,13 @@ def ggx_specular(
     clamped to the table's range like the lobes);  f0 : (3,) or (n, 3)  →  (n, m, 3)
     """
     nrm = normals[:, None, :]
-    r = np.broadcast_to(np.asarray(roughness, float), (len(normals),))
-    r = np.clip(r, GGX_ROUGHNESS_MIN, GGX_ROUGHNESS_MAX)
+    r = ggx_roughness(roughness, len(normals))
     alpha = (r * r)[:, None]
     h = _half(views, incident)
     ci = _dot(incident, nrm)
     co = _dot(views, normals)[:, None]
     oh = _dot(h, views[:, None, :])
-    f0 = np.asarray(f0, dtype=float)
-    f0 = f0[:, None, :] if f0.ndim == 2 else f0
+    f0 = _f0_per_point(f0)
     dv = ggx_ndf(_dot(h, nrm), alpha) * smith_ggx_visibility(ci, co, alpha)
     out = schlick_fresnel(f0, oh) * dv[..., None]
     return np.where((ci > 0.0)[..., None], out, 0.0)
@@ -424,12 +441,10 @@ def ggx_lobes(
     o = np.asarray(views, dtype=float)
     axes_d, sharp_d, amp_d = ggx_ndf_lobes(n, roughness, lobe_count)
     axes, sharp = warp(o, axes_d, sharp_d)
-    r = np.broadcast_to(np.asarray(roughness, float), (len(n),))
-    r = np.clip(r, GGX_ROUGHNESS_MIN, GGX_ROUGHNESS_MAX)
+    r = ggx_roughness(roughness, len(n))
     co = _dot(o, n)[:, None]
     vis = smith_ggx_visibility(_dot(axes, n[:, None, :]), co, (r * r)[:, None])
-    f0 = np.asarray(f0, dtype=float)
-    f0 = f0[:, None, :] if f0.ndim == 2 else f0
+    f0 = _f0_per_point(f0)
     fres = schlick_fresnel(f0, np.broadcast_to(co, vis.shape))
     return axes, sharp, fres * (amp_d * vis)[..., None]
 
@@ -512,6 +527,17 @@ def fit_anisotropic_ndf(
     return axes, sh, amp, float(err)
 
 
+def ward_mo(alpha_x: float, alpha_y: float, ci: np.ndarray, co: np.ndarray) -> np.ndarray:
+    """Ward's M_o = 1 / (4π αx αy √((n·i)(n·o))), cosines already clamped above 0."""
+    return 1.0 / (4 * np.pi * alpha_x * alpha_y * np.sqrt(ci * co))
+
+
+def ashikhmin_shirley_mo(nu: float, nv: float, hi, ci, co) -> np.ndarray:
+    """Ashikhmin-Shirley's M_o without Fresnel: √((nu+1)(nv+1)) / (8π (h·i) max(n·i, n·o)),
+    cosines already clamped above 0."""
+    return np.sqrt((nu + 1) * (nv + 1)) / (8 * np.pi * hi * np.maximum(ci, co))
+
+
 def ward_specular(normals, views, incident, alpha_x, alpha_y, tangents=None) -> np.ndarray:
     """Analytic Ward: exp(−tan²θ_h(cos²φ/αx² + sin²φ/αy²)) / (4π αx αy √((n·i)(n·o))).
 
@@ -521,7 +547,7 @@ def ward_specular(normals, views, incident, alpha_x, alpha_y, tangents=None) -> 
     h = to_local(_half(views, incident), t, b, n)
     ci = _dot(incident, n[:, None])
     co = np.maximum(_dot(views, n), GRAZING_COS)[:, None]
-    mo = 1.0 / (4 * np.pi * alpha_x * alpha_y * np.sqrt(np.maximum(ci, 1e-12) * co))
+    mo = ward_mo(alpha_x, alpha_y, np.maximum(ci, 1e-12), co)
     return np.where(ci > 0.0, mo * ward_ndf_local(h, alpha_x, alpha_y), 0.0)
 
 
@@ -537,7 +563,7 @@ def ashikhmin_shirley_specular(normals, views, incident, nu, nv, f0, tangents=No
     ci = _dot(incident, n[:, None])
     co = np.maximum(_dot(views, n), GRAZING_COS)[:, None]
     hi = np.maximum(_dot(hw, incident), 1e-6)
-    mo = np.sqrt((nu + 1) * (nv + 1)) / (8 * np.pi * hi * np.maximum(ci, co))
+    mo = ashikhmin_shirley_mo(nu, nv, hi, ci, co)
     out = schlick_fresnel(f0, hi) * (mo * ashikhmin_shirley_ndf_local(h, nu, nv))[..., None]
     return np.where((ci > 0.0)[..., None], out, 0.0)
 
@@ -565,14 +591,11 @@ def anisotropic_lobes(
     co = np.maximum(_dot(o, n), GRAZING_COS)[:, None]
     if model == "ward":
         ax, ay = params["alpha_x"], params["alpha_y"]
-        mo = (1.0 / (4 * np.pi * ax * ay * np.sqrt(ci * co)))[..., None] * np.ones(3)
+        mo = ward_mo(ax, ay, ci, co)[..., None] * np.ones(3)
     elif model == "ashikhmin-shirley":
         nu, nv = params["nu"], params["nv"]
         hi = np.maximum(_dot(axes_d, o[:, None, :]), GRAZING_COS)
-        mo = (
-            schlick_fresnel(params["f0"], hi)
-            * (np.sqrt((nu + 1) * (nv + 1)) / (8 * np.pi * hi * np.maximum(ci, co)))[..., None]
-        )
+        mo = schlick_fresnel(params["f0"], hi) * ashikhmin_shirley_mo(nu, nv, hi, ci, co)[..., None]
     else:
         raise PrtarError(f"unknown anisotropic model {model!r}")
     return axes, np.array(sharp), amp_local[None, :, None] * mo

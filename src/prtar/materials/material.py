@@ -279,7 +279,7 @@ class CookTorrance(Material):
         self.ks = _rgb(ks, "ks")
         self.f0 = _rgb(f0, "f0")
         self.m = _positive(m, "m")
-        lobes.cook_torrance_ndf_scale(self.m, normalization)
+        lobes.cook_torrance_ndf_scale(self.m, normalization)  # checks the name
         self.normalization = normalization
 
     def _albedo(self, uv, count):
@@ -300,7 +300,7 @@ class CookTorrance(Material):
             "f0": tuple(self.f0),
             "m": self.m,
             "ndf_scale": float(lobes.cook_torrance_ndf_scale(self.m, self.normalization)),
-            "denominator": 4.0 if self.normalization == "energy" else float(np.pi),
+            "denominator": lobes.cook_torrance_denominator(self.normalization),
         }
 
 
@@ -549,7 +549,7 @@ class Lafortune(Material):
 
     Each cosine lobe is one SG over incident directions (``lobes.lafortune_lobes``: axis ŵ,
     sharpness n_j, amplitude |w|^n_j with w = (Cx o_x, Cy o_y, Cz o_z) in (t, b, n)); no warp.
-    ``lobes`` : (L, 4) rows (Cx, Cy, Cz, n); the default is one Phong-like lobe
+    ``cosine_lobes`` : (L, 4) rows (Cx, Cy, Cz, n); the default is one Phong-like lobe
     (−1, −1, 1, 50) scaled to directional albedo ≈ 1 at normal incidence.
     GPU: kd, ks, lobes (L, 4).
     """
@@ -567,23 +567,23 @@ class Lafortune(Material):
             raise PrtarError(
                 f"Lafortune lobes must be rows (Cx, Cy, Cz, n > 0), got {cosine_lobes!r}"
             )
-        self.lobes = lob
+        self.cosine_lobes = lob  # not `lobes`: that is the module of BRDF terms
         self.lobe_count = len(lob)
 
     def _albedo(self, uv, count):
         return self.kd
 
     def _lobes(self, n, o, uv, tangents):
-        axes, sharp, amp = lobes.lafortune_lobes(n, o, self.lobes, tangents)
+        axes, sharp, amp = lobes.lafortune_lobes(n, o, self.cosine_lobes, tangents)
         return axes, sharp, amp[..., None] * self.ks
 
     def _specular(self, n, o, i, uv, tangents):
-        return lobes.lafortune_specular(n, o, i, self.lobes, tangents)[..., None] * self.ks
+        return lobes.lafortune_specular(n, o, i, self.cosine_lobes, tangents)[..., None] * self.ks
 
     def gpu_uniforms(self) -> dict:
         return {
             "model": self.model,
             "kd": tuple(self.kd),
             "ks": tuple(self.ks),
-            "lobes": self.lobes.astype(np.float32),
+            "lobes": self.cosine_lobes.astype(np.float32),
         }

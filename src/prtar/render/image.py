@@ -13,9 +13,7 @@ import numpy as np
 from prtar.color import linear_to_srgb, srgb_to_linear
 from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
-
-LDR_SUFFIXES = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"}
-
+from prtar.suffixes import LDR_IMAGE as LDR_SUFFIXES  # what OpenCV writes
 
 __all__ = ["linear_to_srgb", "srgb_to_linear"]  # prtar.color's, float64, clipped (re-exported)
 

@@ -232,9 +232,7 @@ def diffuse_transfer(
     if cosine not in COSINE_MODES:
         raise ValueError(f"cosine must be one of {COSINE_MODES}, got {cosine!r}")
     normals = np.asarray(normals, dtype=float)
-    amplitude = np.asarray(lobes.amplitude, dtype=float)
-    if amplitude.ndim == 1:
-        amplitude = np.repeat(amplitude[:, None], 3, axis=1)
+    amplitude = lobes.rgb_amplitude()
     axes, sharpness, amp = _cosine_products(normals, lobes.axes, lobes.sharpness, amplitude)
     theta = ssdf.sample(axes, coefficients)  # (m, j)
     occluded = hemisphere_integral(theta, sharpness)  # (m, j)

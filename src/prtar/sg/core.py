@@ -190,6 +190,13 @@ class SGArray:
     def __len__(self) -> int:
         return len(self.axes)
 
+    def rgb_amplitude(self) -> np.ndarray:
+        """The amplitudes as RGB, (n, 3) float: a scalar (grey) lobe is repeated into all
+        three channels. The one place that broadcast is written."""
+        if self.amplitude.ndim == 1:
+            return np.repeat(self.amplitude[:, None], 3, axis=1)
+        return self.amplitude
+
     def evaluate(self, directions: np.ndarray) -> np.ndarray:
         return evaluate(directions, self.axes, self.sharpness, self.amplitude)
 

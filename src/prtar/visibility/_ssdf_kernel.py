@@ -5,31 +5,6 @@ import numpy as np
 
 
 @numba.njit(nogil=True, fastmath=True, cache=True)
-def max_dot(x, y, z, ox, oy, oz, cnt):  # pragma: no cover - compiled
-    """max_j (x, y, z)·(ox, oy, oz)[j] over j < cnt (−2 when cnt = 0). Four independent
-    running maxima: LLVM does not vectorise this reduction, so break its dependency chain
-    (measured 2× faster than one accumulator)."""
-    b0 = b1 = b2 = b3 = np.float32(-2.0)
-    j = 0
-    while j + 4 <= cnt:
-        d0 = x * ox[j] + y * oy[j] + z * oz[j]
-        d1 = x * ox[j + 1] + y * oy[j + 1] + z * oz[j + 1]
-        d2 = x * ox[j + 2] + y * oy[j + 2] + z * oz[j + 2]
-        d3 = x * ox[j + 3] + y * oy[j + 3] + z * oz[j + 3]
-        b0 = d0 if d0 > b0 else b0
-        b1 = d1 if d1 > b1 else b1
-        b2 = d2 if d2 > b2 else b2
-        b3 = d3 if d3 > b3 else b3
-        j += 4
-    best = max(max(b0, b1), max(b2, b3))
-    while j < cnt:
-        d = x * ox[j] + y * oy[j] + z * oz[j]
-        best = d if d > best else best
-        j += 1
-    return best
-
-
-@numba.njit(nogil=True, fastmath=True, cache=True)
 def tile_max_dot(tx, ty, tz, ox, oy, oz, cnt, best):  # pragma: no cover - compiled
     """best[t] = max_j (tx, ty, tz)[t]·(ox, oy, oz)[j] over j < cnt, for every texel t of a
     tile at once (−2 when cnt = 0): the inner loop runs over the tile's texels, with no

@@ -1,0 +1,151 @@
+"""One call from an asset, a light, a material and a camera to a composited picture.
+
+:func:`picture` is what ``prtar render`` does, as a function: the real-time GL renderer where a
+headless OpenGL context can be made (else the numpy reference, which defines the result), the
+object over a background darkened by its floor shadow (``prtar.render.composite``), all in
+linear light. Write it with ``prtar.render.image.write_image``.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from prtar.errors import PrtarError
+from prtar.render.camera import Camera
+
+#: Linear radiance of the plain backdrop (``background="plain"``; sRGB ≈ 0.8).
+PLAIN_GREY = 0.6
+
+
+@dataclass
+class Picture:
+    """image : (h, w, 3) float32 linear (composited; the object alone when there was no
+    background), alpha : (h, w) float32 coverage, renderer : "gl" | "numpy",
+    why_not_gl : why GL was not used (None when it was), seconds : render time."""
+
+    image: np.ndarray
+    alpha: np.ndarray
+    renderer: str
+    why_not_gl: str | None
+    seconds: float
+
+
+def frame(
+    asset,
+    azimuth: float = 30.0,
+    elevation: float = 25.0,
+    distance: float | None = None,
+    width: int = 640,
+    height: int = 480,
+    fov: float = 40.0,
+) -> Camera:
+    """An orbit camera (degrees; metres) around the asset's bounding-box centre; ``distance``
+    None frames the whole object in the field of view (``fov`` vertical, degrees)."""
+    from prtar.render.reference import asset_mesh
+
+    vertices = asset_mesh(asset)[0]
+    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
+    target = (lo + hi) / 2
+    if distance is None:
+        radius = 0.5 * float(np.linalg.norm(hi - lo))
+        half_fov = np.radians(min(fov, fov * width / height)) / 2
+        distance = 1.25 * radius / np.sin(half_fov)
+    return Camera.orbit(azimuth, elevation, distance, target, width, height, fov)
+
+
+def _gl(asset, light, material, camera, samples, cosine):
+    """Render with OpenGL; (None, why) when it cannot run here."""
+    try:
+        from prtar.render.gl import GLRenderer
+    except ImportError as exc:
+        return None, f"prtar.render.gl unavailable ({exc})"
+    try:
+        renderer = GLRenderer(
+            asset, light, material, camera.width, camera.height, samples=samples, cosine=cosine
+        )
+    except PrtarError as exc:
+        return None, str(exc)
+    try:
+        return renderer.render(camera), None
+    finally:
+        renderer.release()
+
+
+def picture(
+    asset,
+    light,
+    material=None,
+    camera: Camera | None = None,
+    *,
+    background="plain",
+    renderer: str = "auto",
+    samples: int = 4,
+    cosine: str | None = None,
+    progress=None,
+) -> Picture:
+    """Render and composite in one call.
+
+    asset : an ``Asset`` or the path of an asset file
+    light : a ``Light``, a light file, or an environment map (path or (H, W, 3) array)
+    material : a ``prtar.materials`` material, a ``--material`` spec string, or None (the
+      asset's own glTF material)
+    camera : a ``Camera``, or None for :func:`frame` at 640×480
+    background : "plain" (a light-grey floor and backdrop that shows the shadow), None (the
+      object alone, with alpha), or a linear (h, w, 3) image resized to the camera
+    renderer : "auto" (GL where it runs, else numpy), "gl" or "numpy"
+    samples : anti-aliasing samples per pixel (the numpy renderer uses the nearest s × s grid)
+    progress : callable(done, total) for the numpy renderer
+    """
+    from prtar import lighting, materials, visibility
+    from prtar.render import composite, reference, shading
+
+    if isinstance(asset, (str, os.PathLike)):
+        asset = visibility.load(asset)
+    if isinstance(light, (str, os.PathLike)):
+        from prtar.suffixes import is_image
+
+        light = lighting.from_environment(light) if is_image(light) else lighting.load(light)
+    elif isinstance(light, np.ndarray):
+        light = lighting.from_environment(light)
+    if isinstance(material, str):
+        material = materials.from_spec(material)
+    material = materials.for_asset(asset, material)
+    camera = camera or frame(asset)
+    if renderer not in ("auto", "gl", "numpy"):
+        raise ValueError(f"renderer must be auto, gl or numpy, got {renderer!r}")
+    cosine = cosine or shading.DEFAULT_COSINE
+    start = time.perf_counter()
+    out, why = None, "numpy requested"
+    if renderer in ("auto", "gl"):
+        out, why = _gl(asset, light, material, camera, samples, cosine)
+        if out is None and renderer == "gl":
+            raise PrtarError(f"the GL renderer cannot run here: {why}")
+    used = "gl" if out is not None else "numpy"
+    if out is None:
+        grid = max(1, int(round(np.sqrt(samples))))
+        out = reference.render(
+            asset, light, material, camera, samples=grid, cosine=cosine, progress=progress
+        )
+    seconds = time.perf_counter() - start
+    h, w = camera.height, camera.width
+    if background is None:
+        image = out["color"]
+    else:
+        if isinstance(background, str):
+            if background != "plain":
+                raise ValueError(
+                    f"background must be 'plain', None or an image, got {background!r}"
+                )
+            bg = np.full((h, w, 3), PLAIN_GREY, np.float32)
+        else:
+            bg = np.asarray(background, dtype=np.float32)
+            if bg.shape[:2] != (h, w):
+                import cv2
+
+                bg = cv2.resize(bg, (w, h), interpolation=cv2.INTER_AREA)
+        image = composite(bg, out["color"], out["alpha"], out["floor_ratio"])
+    return Picture(image, out["alpha"], used, None if used == "gl" else why, seconds)

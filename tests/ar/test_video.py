@@ -122,7 +122,7 @@ def test_ar_command_and_clean_failures(ar_inputs, tmp_path, capsys):
     none = tmp_path / "none.mp4"
     cases = [
         (blank, "not found in any of 3 frame"),
-        (tmp_path / "missing.mp4", "file not found"),
+        (tmp_path / "missing.mp4", "no such video"),
     ]
     for video, message in cases:
         assert (

@@ -72,3 +72,35 @@ def test_missing_file_and_bad_up(tmp_path):
         load_mesh(tmp_path / "nothing.glb")
     with pytest.raises(PrtarError, match="up axis"):
         load_mesh(data.path("bunny.glb"), up="Y")
+
+
+def test_a_file_with_two_materials_warns(tmp_path):
+    # reference: a GLB made here from two boxes, a red dielectric and a blue metal
+    import trimesh
+    from trimesh.visual.material import PBRMaterial
+
+    from prtar.errors import PrtarWarning
+
+    scene = trimesh.Scene()
+    for name, colour, metal, dx in (
+        ("red", (255, 0, 0, 255), 0.0, 0.0),
+        ("blue", (0, 0, 255, 255), 1.0, 0.3),
+    ):
+        box = trimesh.creation.box((0.1, 0.1, 0.1))
+        box.apply_translation((dx, 0, 0))
+        box.visual = trimesh.visual.TextureVisuals(
+            material=PBRMaterial(baseColorFactor=colour, metallicFactor=metal, roughnessFactor=0.5)
+        )
+        scene.add_geometry(box, geom_name=name)
+    path = tmp_path / "two.glb"
+    scene.export(path)
+    with pytest.warns(PrtarWarning, match="different materials"):
+        mesh = load_mesh(path)
+    assert mesh.material["baseColorFactor"][:3] in ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0])
+    one = tmp_path / "one.glb"
+    trimesh.Scene(trimesh.creation.box((0.1, 0.1, 0.1))).export(one)
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", PrtarWarning)
+        load_mesh(one)

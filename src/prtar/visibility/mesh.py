@@ -120,6 +120,29 @@ def _material_of(geometry) -> tuple[dict, dict]:
     return material, textures
 
 
+def _warn_if_materials_differ(parts, material: dict, textures: dict, path) -> None:
+    """An asset carries one material: say so when the file's parts have several (they all
+    render with the first part's), instead of drawing a red box as blue metal in silence."""
+    import warnings
+
+    from prtar.errors import PrtarWarning
+
+    others = 0
+    for _, geometry in parts[1:]:
+        m, t = _material_of(geometry)
+        same_textures = sorted(t) == sorted(textures) and all(
+            t[k].shape == textures[k].shape and np.array_equal(t[k], textures[k]) for k in t
+        )
+        others += not (m == material and same_textures)
+    if others:
+        warnings.warn(
+            f"{path}: {len(parts)} parts with {others + 1} or more different materials; an "
+            "asset keeps one, so every part renders with the first part's (or pass --material)",
+            PrtarWarning,
+            stacklevel=3,
+        )
+
+
 def load_mesh(
     path: str | os.PathLike,
     place_on_floor: bool = True,
@@ -186,6 +209,7 @@ def load_mesh(
     normals = np.concatenate(normals)
     uvs = np.concatenate(uvs) if all(u is not None for u in uvs) else None
     material, textures = _material_of(parts[0][1])
+    _warn_if_materials_differ(parts, material, textures, path)
 
     if faces.min() < 0 or faces.max() >= len(vertices):
         raise PrtarError("mesh has face indices out of range", path)

@@ -48,7 +48,7 @@ def test_grid_target_is_centred_with_z_up():
     pts = g.object_points()
     allp = np.concatenate(list(pts.values()))
     np.testing.assert_allclose(allp.mean(axis=0), 0.0, atol=1e-7)  # float32 board
-    # marker 0 is printed top-left: negative x, positive y, corners in SPEC order
+    # marker 0 is printed top-left: negative x, positive y, corners in docs/method.md §6 order
     p0 = pts[0]
     assert p0[:, 0].mean() < 0 and p0[:, 1].mean() > 0
     np.testing.assert_allclose(p0[1] - p0[0], [0.04, 0, 0], atol=1e-7)  # TL → TR: +x

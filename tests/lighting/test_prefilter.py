@@ -54,7 +54,7 @@ def test_specular_of_an_sg_light_matches_closed_form(rng):
     p /= np.linalg.norm(p, axis=1, keepdims=True)
     for lam in pf.SHARPNESS_LEVELS:
         got = pf.specular(levels, p, lam)
-        # reference: SG inner product (SPEC §2), prtar.sg.core
+        # reference: SG inner product (docs/method.md §2), prtar.sg.core
         ref = inner_product(p, lam, 1.0, axis, lam_l, mu)
         assert np.abs(got - ref).max() <= LOOKUP_PEAK_TOLERANCE * ref.max(), lam
         m = ref > 0.01 * ref.max()

@@ -16,7 +16,7 @@ def test_weights_cover_the_sphere(width):
 
 @pytest.mark.parametrize("sharpness", [1.0, 100.0, 1e4])
 def test_sg_integral_matches_closed_form(sharpness):
-    # reference: ∫ G = 2π/λ (1 − e^(−2λ)) (SPEC §2), lobe axis off the quadrature centre
+    # reference: ∫ G = 2π/λ (1 − e^(−2λ)) (docs/method.md §2), lobe axis off the quadrature centre
     axis = core.normalize(np.array([0.1, 0.05, 1.0]))
     d, w = q.peak_quadrature(np.array([0.0, 0.0, 1.0]), 1 / np.sqrt(sharpness))
     val = np.sum(w * np.exp(sharpness * (d @ axis - 1)))

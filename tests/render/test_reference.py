@@ -45,7 +45,7 @@ def test_white_furnace_sg_cosine(plate):
     covered = out["alpha"] == 1
     assert covered.sum() > 200
     # reference: closed form — the cosine SG's integral over the open hemisphere,
-    # 1.170 · 2π/2.133 · (1 − e^(−2.133)) (SPEC §3 f_h(π/2, λ)), times a/π
+    # 1.170 · 2π/2.133 · (1 − e^(−2.133)) (docs/method.md §3 f_h(π/2, λ)), times a/π
     hemisphere = COSINE_AMPLITUDE * TWO_PI / COSINE_SHARPNESS * -np.expm1(-COSINE_SHARPNESS)
     np.testing.assert_allclose(
         out["color"][covered],

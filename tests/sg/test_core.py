@@ -86,7 +86,7 @@ def test_inner_product_vs_quadrature(rng):
 
 
 def test_cosine_lobe_relative_l2_error():
-    # SPEC §8: the single cosine SG has ~18 % relative L2 error against max(0, cos).
+    # docs/method.md §8: the single cosine SG has ~18 % relative L2 error against max(0, cos).
     # reference: both are functions of t = n·v only, so ∫_S² f = 2π ∫_{-1}^{1} f(t) dt (quad)
     def lobe(t):
         return core.COSINE_AMPLITUDE * np.exp(core.COSINE_SHARPNESS * (t - 1))

@@ -103,8 +103,9 @@ def test_accurate_beats_single_cosine_sg(rng):
 
 
 def test_single_cosine_sg_overshoots_sharp_light_at_normal_incidence():
-    # SPEC §8: ~17 % at normal incidence. reference: for parallel axes the SG inner product
-    # is 1.170 · 2π/(λ + 2.133) (1 − e^(−2(λ + 2.133))), the exact E = 2π/λ (1 − (1 − e^(−λ))/λ)
+    # docs/method.md §8: ~17 % at normal incidence. reference: for parallel axes the SG inner
+    # product is 1.170 · 2π/(λ + 2.133) (1 − e^(−2(λ + 2.133))), the exact
+    # E = 2π/λ (1 − (1 − e^(−λ))/λ)
     lam = 1e4
     n = np.array([[0.0, 0.0, 1.0]])
     ratio = (

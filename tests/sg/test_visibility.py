@@ -74,7 +74,7 @@ def test_fh_exact_brute_force_fibonacci():
 @pytest.mark.parametrize("sharpness", SHARPNESS)
 def test_fh_identities(sharpness):
     lam = sharpness
-    # reference: closed forms (module docstring; SPEC §3 with the sign of eq. 31 fixed)
+    # reference: closed forms (module docstring; docs/method.md §3 with the sign of eq. 31 fixed)
     hemi = 2 * np.pi / lam * -np.expm1(-lam)
     assert vis.fh_exact(np.pi / 2, lam) == pytest.approx(hemi, rel=1e-9)
     assert vis.fh_exact(np.pi, lam) == pytest.approx(sphere(lam), rel=1e-12)

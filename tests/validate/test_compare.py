@@ -2,7 +2,7 @@
 
 Scene: a 0.1 m sphere on the floor under an SG world (a soft sun, λ = 150, 40° up, plus a
 dim sky lobe), so prtar's light is exact and its error is the visibility and cosine
-approximations (SPEC §3, §5); Mitsuba sees the same world as a 128 × 256 envmap.
+approximations (docs/method.md §3, §5); Mitsuba sees the same world as a 128 × 256 envmap.
 """
 
 import numpy as np

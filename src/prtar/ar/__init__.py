@@ -1,5 +1,5 @@
 """AR: camera calibration, marker detection and pose, scene files, compositing, video and
-live loops, and the synthetic ground-truth sequence (SPEC §1 run time 4–5, §5, §6).
+live loops, and the synthetic ground-truth sequence (docs/method.md §1 run time 4–5, §5, §6).
 
 Modules: ``markers`` (dictionaries, targets, ``ArucoDetector``), ``pose`` (IPPE PnP, the
 two-fold ambiguity, One-Euro filter, lost-marker policy, ``MarkerTracker``),

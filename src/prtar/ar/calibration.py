@@ -4,7 +4,7 @@
 ArUco markers, sub-pixel refined); ``cv2.calibrateCamera`` (pinhole + 5 radial/tangential
 coefficients) or ``cv2.fisheye.calibrate`` (Kannala-Brandt, 4 coefficients) fits the
 intrinsics. The fisheye model cannot represent rays at or beyond 90° from the axis
-(SPEC §6): use it for lenses up to ~160°, not for the 185° lighting camera.
+(docs/method.md §6): use it for lenses up to ~160°, not for the 185° lighting camera.
 
 The YAML holds ``camera_matrix``, ``distortion_coefficients``, ``image_width``,
 ``image_height``, ``rms`` (pixels), ``model`` ("pinhole" | "fisheye") and ``views``, written

@@ -1,4 +1,4 @@
-"""Environment lighting (SPEC §1 run time 1–3, §6, §7): maps and fisheye frames in, a
+"""Environment lighting (docs/method.md §1 run time 1–3, §6, §7): maps and fisheye frames in, a
 :class:`Light` out — the diffuse SG mixture and the prefiltered specular levels.
 
 Modules: ``envmap`` (EXR/HDR/PNG I/O, equirect ↔ cube resampling), ``fisheye`` (lens models,

@@ -1,4 +1,4 @@
-"""Upward fisheye image ↔ environment map in the marker frame (SPEC §1 run-time step 1, §6).
+"""Upward fisheye image ↔ environment map in the marker frame (docs/method.md §1 run time 1, §6).
 
 Fisheye camera frame: OpenCV (x right, y down in the image, z along the optical axis). A ray
 d_f at angle θ from the axis and azimuth φ = atan2(d_f,y, d_f,x) lands at image offset
@@ -9,8 +9,8 @@ r(θ)·(cos φ, sin φ) from the circle centre, with r from the lens model:
     stereographic  r = 2 f tan(θ/2)
     calibrated     r = θ (1 + k1 θ² + k2 θ⁴ + k3 θ⁶ + k4 θ⁸), then u = fx r cos φ + cx,
                    v = fy r sin φ + cy  (Kannala–Brandt, OpenCV's ``cv2.fisheye`` form, K, D
-                   from a YAML). ``cv2.fisheye`` itself rejects rays at ≥ 90° (SPEC §6), so
-                   θ is mapped directly here, which is valid for a 185° lens.
+                   from a YAML). ``cv2.fisheye`` itself rejects rays at ≥ 90° (docs/method.md §6),
+                   so θ is mapped directly here, which is valid for a 185° lens.
 
 For the first three, f follows from the image circle: radius = r(fov/2). Marker-frame
 directions are d_m = R d_f with R the rotation part of ``fisheye_to_marker`` (the thesis's

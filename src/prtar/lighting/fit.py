@@ -1,6 +1,6 @@
 """Diffuse light: fit an SG mixture L*(v) = Σ_j G(v; p_j, λ_j, μ_j) to an environment map.
 
-The fit (SPEC §1 run-time step 2, §8) minimises, over a downsampled equirectangular grid
+The fit (docs/method.md §1 run-time step 2, §8) minimises, over a downsampled equirectangular grid
 v_k with solid angles w_k (``FIT_HEIGHT`` × 2·``FIT_HEIGHT``),
 
     f = Σ_k w_k |F_k − L_k|² / Σ_k w_k |L_k|²  +  β Σ_i |E*_i − E_i|² / Σ_i |E_i|²
@@ -10,7 +10,7 @@ the irradiance at ``IRRADIANCE_NORMALS`` Fibonacci normals (E*_i the same sum ov
 evaluated as ‖S_k V_kᵀ (F − L)‖² through the leading singular vectors of the cosine matrix
 (irradiance is smooth: 31 of 256 carry it to 1 %; the fit's error is unchanged). The
 first term keeps the lobes where the light is (directional detail for shadows); the second
-is what a diffuse surface sees, which a pure radiance fit gets wrong (SPEC §8). Both are
+is what a diffuse surface sees, which a pure radiance fit gets wrong (docs/method.md §8). Both are
 quadratic in F, so with R = ∂f/∂F the analytic gradient is
 
     ∂f/∂μ_j = Σ_k g_kj R_k,   ∂f/∂λ_j = Σ_k g_kj (R_k·μ_j)(v_k·p_j − 1),
@@ -90,7 +90,7 @@ def map_irradiance(env: np.ndarray, normals: np.ndarray, chunk: int = 256) -> np
 def lobe_irradiance(normals: np.ndarray, axes: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
     """Irradiance of unit-amplitude SG lobes: ∫ G(v; p_j, λ_j, 1) max(0, n_i·v) dv.
 
-    By ``prtar.sg.cosine`` (the exact SG × clamped-cosine integral, tabulated; SPEC §8).
+    By ``prtar.sg.cosine`` (the exact SG × clamped-cosine integral, tabulated; docs/method.md §8).
     normals : (m, 3);  axes : (j, 3);  sharpness : (j,)  →  (m, j) float
     """
     normals = np.asarray(normals, dtype=float)
@@ -331,5 +331,6 @@ def sg_irradiance(lobes: SGArray, normals: np.ndarray) -> np.ndarray:
 
 
 def relative_rms(estimate: np.ndarray, reference: np.ndarray) -> float:
-    """‖estimate − reference‖ / ‖reference‖ over all entries (the SPEC §8 irradiance error)."""
+    """‖estimate − reference‖ / ‖reference‖ over all entries (the irradiance error of
+    docs/method.md §8)."""
     return float(np.sqrt(np.sum((estimate - reference) ** 2) / np.sum(reference**2)))

@@ -1,4 +1,4 @@
-"""HDR radiance from bracketed 8-bit exposures (SPEC §6): OpenCV's Debevec response
+"""HDR radiance from bracketed 8-bit exposures (docs/method.md §6): OpenCV's Debevec response
 calibration + Debevec merge. (``MergeMertens`` is exposure fusion, not radiance — not used.)
 
 Pixels saturated in every exposure (a lamp, the sun) have no measured radiance, only a lower

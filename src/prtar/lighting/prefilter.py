@@ -1,4 +1,4 @@
-"""Specular light: the environment prefiltered by SG kernels (thesis eqs. 9–10, SPEC §1 step 3).
+"""Specular light: the environment prefiltered by SG kernels (eqs. 9–10, docs/method.md §1).
 
     Γ_L(p, λ) = ∫ G(v; p, λ, 1) L(v) dv,   λ ∈ SHARPNESS_LEVELS = {21000, …, 5}
 

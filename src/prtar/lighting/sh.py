@@ -1,7 +1,7 @@
 """Real spherical harmonics: basis, projection, and irradiance (Ramamoorthi & Hanrahan 2001).
 
 Convention (Sloan's "order"): ``order`` = number of bands, so order n has n² coefficients,
-l = 0 … n − 1, index l² + l + m. "SH-L2" in SPEC §8 (9 coefficients) is ``order=3``.
+l = 0 … n − 1, index l² + l + m. "SH-L2" in docs/method.md §8 (9 coefficients) is ``order=3``.
 
     Y_l0 = K_l0 P_l(cos θ),   Y_lm = √2 K_lm cos(mφ) P_l^m(cos θ),
     Y_l,−m = √2 K_lm sin(mφ) P_l^m(cos θ),   K_lm = √((2l+1)/(4π) · (l−m)!/(l+m)!)

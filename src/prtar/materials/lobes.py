@@ -1,4 +1,4 @@
-"""BRDF specular terms as SG lobes (SPEC §4, thesis eqs. 4–8, 18–19, 34–39): pure functions.
+"""BRDF specular terms as SG lobes (docs/method.md §4, eqs. 4–8, 18–19, 34–39): pure functions.
 
 Every model is written ρs(o, i) = M_o(i) D(h), h = (o + i)/|o + i|. D is represented by SG lobes
 in the *half-vector* domain, ``D(h) ≈ Σ_j G(h; p_j, λ_j, μ_j)``; each lobe is then *warped* to

@@ -1,4 +1,4 @@
-"""Renderers: Asset + Light + Material + Camera → linear-light images (SPEC §5).
+"""Renderers: Asset + Light + Material + Camera → linear-light images (docs/method.md §5).
 
 - ``camera`` — the OpenCV pinhole camera shared by all renderers, with its GL matrices.
 - ``raster`` — primary visibility (Embree rays: triangle id + barycentrics; floor hits).

@@ -1,4 +1,4 @@
-"""AR compositing in linear light (SPEC §5 cast shadow, thesis eqs. 16–17).
+"""AR compositing in linear light (docs/method.md §5 cast shadow, thesis eqs. 16–17).
 
 The renderers return ``color`` *premultiplied* by coverage (the object's linear radiance over
 a black background, as an MSAA resolve gives it), ``alpha`` the coverage and ``floor_ratio``

@@ -1,6 +1,6 @@
 """Ground truth by brute force: the rendering equation by quadrature over the sphere, with
 *raw* ray-cast visibility at the actual shading points and the analytic BRDF, against the
-light's source environment map — no SG, no SSDF, no PCA (SPEC §5's approximations are what
+light's source environment map — no SG, no SSDF, no PCA (docs/method.md §5's approximations are what
 this measures).
 
 For a surface point x with normal n and view o, over quadrature directions v_k with solid

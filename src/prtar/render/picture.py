@@ -69,10 +69,8 @@ def _gl(asset, light, material, camera, samples, cosine):
         )
     except PrtarError as exc:
         return None, str(exc)
-    try:
+    with renderer:
         return renderer.render(camera), None
-    finally:
-        renderer.release()
 
 
 def picture(

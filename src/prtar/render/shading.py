@@ -1,10 +1,10 @@
-"""THE DEFINITION of a shaded point (SPEC §5, thesis eqs. 11–17). ``prtar.render.gl`` mirrors
-these functions line by line; the numpy reference renderer is nothing but them, per pixel.
+"""THE DEFINITION of a shaded point (docs/method.md §5, thesis eqs. 11–17). ``prtar.render.gl``
+mirrors these functions line by line; the numpy reference renderer is nothing but them, per pixel.
 
 Notation: SG G(v; p, λ, μ) = μ exp(λ (v·p − 1)); the clamped cosine max(0, n·i) ≈
 G(i; n, 2.133, 1.170) (``prtar.sg.COSINE_*``); ⊗ is the SG product (``prtar.sg.product``);
 f_h(θ, λ) = ∫_H exp(λ (v·p − 1)) dv over the hemisphere whose boundary great circle lies at
-signed angle θ from the lobe axis p (SPEC §3), used through the *visible fraction*
+signed angle θ from the lobe axis p (docs/method.md §3), used through the *visible fraction*
 F(θ, λ) = f_h(θ, λ) / ∫_S² G(·; p, λ, 1) (the table ``prtar.sg.visibility`` ships to the GPU).
 
 **SSDF lookup** V^d(p) = mean(p) + Σ_k c_k basis_k(p): the mean and the K basis cube maps
@@ -18,7 +18,7 @@ GL leaves corners implementation-defined, so a bit-faithful GPU port may instead
 padded faces as a 2-D array texture, layer = face, sampled at ((x + ½)/(R + 2),
 (y + ½)/(R + 2)) with x, y from :func:`cube_lookup_coords`).
 
-**Diffuse** (SPEC §5): for each light lobe L*_j, P_j = G(·; n, 2.133, 1.170) ⊗ L*_j =
+**Diffuse** (docs/method.md §5): for each light lobe L*_j, P_j = G(·; n, 2.133, 1.170) ⊗ L*_j =
 (p_j, λ_j, μ_j); θ_j = V^d(p_j); R_d = Σ_j μ_j f_h(θ_j, λ_j) — the cosine-weighted,
 visibility-masked irradiance. ``cosine="accurate"`` instead keeps the single-SG cosine only
 for the *shadowing*: R_d = Σ_j E_j(n) · f_h(θ_j, λ_j) / f_h(θ⁰_j, λ_j), with E_j(n) the

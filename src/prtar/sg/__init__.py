@@ -1,4 +1,4 @@
-"""Spherical Gaussian algebra and the SG–visibility integrals (SPEC §2–§3).
+"""Spherical Gaussian algebra and the SG–visibility integrals (docs/method.md §2–§3).
 
 Modules: ``core`` (evaluate, integral, product, inner product, cosine lobe, rotation),
 ``grids`` (cube-map and equirectangular direction grids with solid angles),

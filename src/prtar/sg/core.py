@@ -1,4 +1,4 @@
-"""Spherical Gaussian algebra (SPEC §2), vectorised over lobes.
+"""Spherical Gaussian algebra (docs/method.md §2), vectorised over lobes.
 
     G(v; p, λ, μ) = μ · exp(λ (v·p − 1))
 
@@ -94,7 +94,7 @@ def product(
     sharpness2: np.ndarray,
     amplitude2: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Product of two SGs, itself an SG (SPEC §2, thesis eqs. 23–25, eq. 24 corrected).
+    """Product of two SGs, itself an SG (docs/method.md §2, thesis eqs. 23–25, eq. 24 corrected).
 
     u = λ1 p1 + λ2 p2, λm = |u|, pm = u / λm, μm = μ1 μ2 exp(λm − λ1 − λ2) (exponent ≤ 0).
     Where λm = 0 (equal sharpness, anti-parallel axes) the product is the constant

@@ -1,4 +1,4 @@
-"""Irradiance from SG lights: Σ_j ∫ G_j(v) max(0, n·v) dv, accurately (SPEC §8).
+"""Irradiance from SG lights: Σ_j ∫ G_j(v) max(0, n·v) dv, accurately (docs/method.md §8).
 
 The single cosine SG of the thesis, G(·; n, 2.133, 1.170) (``prtar.sg.core.cosine_lobe``
 then ``inner_product``), overshoots the irradiance of a sharp light by 17 % at normal

@@ -1,6 +1,6 @@
 """Direction grids over the sphere shared by every layer: cube maps and equirectangular maps.
 
-World frame: right-handed, **+Z up** (SPEC §6: the marker frame, floor at z = 0).
+World frame: right-handed, **+Z up** (docs/method.md §6: the marker frame, floor at z = 0).
 
 Cube map (the layout the GPU samples, OpenGL's cube-map convention): faces in the order
 +X, −X, +Y, −Y, +Z, −Z; an array ``(6, R, R, ...)`` indexed ``[face, row, col]`` where row

@@ -1,4 +1,4 @@
-"""The SG–visibility integrals of SPEC §3 (thesis eqs. 26–31): f_h, its table, G ⊗ V.
+"""The SG–visibility integrals of docs/method.md §3 (thesis eqs. 26–31): f_h, its table, G ⊗ V.
 
 Model: near the lobe axis p the visibility boundary is a great circle at signed angular
 distance θd = V^d(p) (the SSDF at p, radians, > 0 when p is visible) from p. Then

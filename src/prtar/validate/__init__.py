@@ -1,4 +1,4 @@
-"""Ground-truth validation (SPEC §7, issue 7): prtar against Mitsuba 3 and the older methods.
+"""Ground-truth validation (docs/method.md §7): prtar against Mitsuba 3 and the older methods.
 
 Modules: ``mitsuba_scene`` (a prtar scene as a Mitsuba 3 scene: mesh, envmap, BSDF, camera,
 floor receiver), ``baselines`` (local illumination with point lights and shadow rays;

@@ -357,7 +357,7 @@ def _is_glossy(material) -> bool:
 
 def _term_rows(terms_images: dict, region: np.ndarray) -> list[dict]:
     """prtar's diffuse and specular terms against the ground truth's, on the object: which
-    half of SPEC §5 carries the error (linear relative RMSE, premultiplied images)."""
+    half of docs/method.md §5 carries the error (linear relative RMSE, premultiplied images)."""
     rows = []
     if PRTAR_NUMPY not in terms_images or GROUND_TRUTH not in terms_images:
         return rows

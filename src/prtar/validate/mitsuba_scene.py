@@ -1,4 +1,4 @@
-"""A prtar scene exported to Mitsuba 3 (the independent path tracer of SPEC §7's validation).
+"""A prtar scene exported to Mitsuba 3 (the independent path tracer; docs/method.md §7).
 
 Everything here builds ``mi.load_dict`` dictionaries from plain prtar arrays; nothing in
 prtar imports Mitsuba at module level. :func:`load_mitsuba` picks ``llvm_ad_rgb`` (vectorised,

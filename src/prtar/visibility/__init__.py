@@ -1,4 +1,4 @@
-"""Visibility precompute (SPEC §1 offline, §3): mesh → Embree visibility → SSDF → PCA → asset.
+"""Visibility precompute (docs/method.md §1, §3): mesh → Embree visibility → SSDF → PCA → asset.
 
 Modules: ``mesh`` (loading and placement), ``raycast`` (Embree occlusion: "is direction d
 open from point x"), ``ssdf`` (exact SSDF on the cube grid), ``pca`` (randomized-SVD PCA and

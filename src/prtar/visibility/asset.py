@@ -1,4 +1,4 @@
-"""The asset file: mesh + SSDF basis + per-vertex coefficients + floor SSDFs (SPEC §1 step 6).
+"""The asset file: mesh + SSDF basis + per-vertex coefficients + floor SSDFs (docs/method.md §1).
 
 Format: one NumPy ``.npz`` archive (zip, no pickles) holding
 

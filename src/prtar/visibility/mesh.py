@@ -1,4 +1,4 @@
-"""Mesh loading and placement (SPEC §1 offline step 1).
+"""Mesh loading and placement (docs/method.md §1 offline step 1).
 
 A file (glTF/GLB — Draco-compressed too, through DracoPy —, OBJ, PLY) is read with trimesh,
 every node's geometry is moved by its scene-graph transform and concatenated, and the result

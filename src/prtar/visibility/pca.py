@@ -1,4 +1,4 @@
-"""PCA of SSDFs: mean + K basis functions over the direction grid (SPEC §1 step 4).
+"""PCA of SSDFs: mean + K basis functions over the direction grid (docs/method.md §1 step 4).
 
 X (n, D) holds one SSDF per row (radians). With μ the column mean and the SVD
 X − μ = U Σ Wᵀ, the basis is the first K rows of Wᵀ and a row's coefficients are
@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-#: Most components kept (SPEC §1: K ≤ 48).
+#: Most components kept (docs/method.md §1: K ≤ 48).
 MAX_COMPONENTS = 48
 #: Default error target: RMS SSDF error (radians) — about one texel pitch at R = 32
 #: (the pitch there is 0.049 rad at a face centre).

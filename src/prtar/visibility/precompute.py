@@ -1,4 +1,4 @@
-"""The offline pipeline: mesh → visibility → SSDF → PCA → :class:`Asset` (SPEC §1 steps 2–6).
+"""The offline pipeline: mesh → visibility → SSDF → PCA → :class:`Asset` (docs/method.md §1).
 
 Points (the vertices, then the floor receiver grid) are processed in chunks: Embree ray
 casting in the calling thread (embreex holds the GIL), the SSDFs of earlier chunks in

@@ -1,4 +1,4 @@
-"""Binary visibility by Embree occlusion rays (SPEC §1 offline step 2).
+"""Binary visibility by Embree occlusion rays (docs/method.md §1 offline step 2).
 
 V_x(ω) = 1 when direction ω is open from point x. A direction is *closed* when
 

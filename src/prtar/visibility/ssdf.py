@@ -1,4 +1,4 @@
-"""Exact spherical signed distance functions on the cube-map grid (SPEC §1 step 3, eq. 2).
+"""Exact spherical signed distance functions on the cube-map grid (docs/method.md §1 step 3, eq. 2).
 
 Definition (prtar's precise reading of eq. 2 on a grid of texel centres d_k):
 

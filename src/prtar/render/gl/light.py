@@ -30,8 +30,7 @@ def lobe_uniforms(lobes) -> dict[str, object]:
     amps = np.zeros((MAX_LOBES, 3), np.float32)
     axes[:count, :3] = lobes.axes
     axes[:count, 3] = lobes.sharpness
-    amp = np.asarray(lobes.amplitude, dtype=float)
-    amps[:count] = amp if amp.ndim == 2 else amp[:, None]
+    amps[:count] = lobes.rgb_amplitude()
     return {"light_lobes": axes, "light_amplitude": amps, "light_count": count}
 
 

@@ -42,6 +42,9 @@ def files(tmp_path_factory):
     asset.save(d / "asset.prtar")
     env = np.ones((16, 32, 3), np.float32)
     write_environment(d / "env.exr", env)
+    write_environment(d / "huge.exr", np.full((16, 32, 3), 3e38, np.float32))
+    for name in ("black1.jpg", "black2.jpg"):
+        cv2.imwrite(str(d / name), np.zeros((48, 64, 3), np.uint8))
     light = lighting.from_environment(env)
     light.save(d / "room.light")
     amplitude = np.array(light.lobes.amplitude, dtype=float)
@@ -319,6 +322,13 @@ def test_bad_inputs_are_one_line(files, tmp_path, capsys, argv, garbage, what, p
 # -- options out of range, and the runs that once exited 0 with wrong output ---------------
 
 OPTIONS = [
+    (["light", "{d}/huge.exr"], "beyond"),  # once a traceback from the fit
+    (["render", "{d}/asset.prtar", "--light", "{d}/huge.exr"], "beyond"),
+    # two black exposures once merged into a bright light, exit 0
+    (
+        ["light", "{d}/black1.jpg", "{d}/black2.jpg", "--exposures", "0.1", "0.01", "--fisheye"],
+        "black",
+    ),
     (["light", "{d}/image.png", "--fisheye", "--fov", "400"], "--fov"),
     (["light", "{d}/image.png", "--fisheye", "--fov", "0"], "--fov"),
     (["light", "{d}/image.png", "--fisheye", "--fov", "nan"], "--fov"),
@@ -465,3 +475,29 @@ def test_a_closed_pipe_is_quiet(tmp_path):
     finally:
         os.close(write)
     assert proc.returncode == 141 and proc.stderr == "", proc.stderr
+
+
+def test_a_truncated_video_warns(tmp_path, capsys):
+    # reference: an MJPG AVI of 20 frames of a marker, cut in half: its header still says 20
+    import cv2
+
+    from prtar.ar import calibration, markers
+
+    frame = np.full((480, 640), 200, np.uint8)
+    frame[140:340, 220:420] = markers.marker_image("4x4_50", 0, 200)
+    writer = cv2.VideoWriter(
+        str(tmp_path / "full.avi"), cv2.VideoWriter_fourcc(*"MJPG"), 30, (640, 480)
+    )
+    for _ in range(20):
+        writer.write(cv2.cvtColor(frame, cv2.COLOR_GRAY2BGR))
+    writer.release()
+    data = (tmp_path / "full.avi").read_bytes()
+    (tmp_path / "cut.avi").write_bytes(data[: len(data) // 2])
+    k = np.array([[500.0, 0, 319.5], [0, 500, 239.5], [0, 0, 1]])
+    calibration.save(tmp_path / "c.yaml", calibration.Calibration(k, np.zeros(5), (640, 480)))
+    argv = ["track", "--calib", str(tmp_path / "c.yaml"), "--marker", "4x4_50:0:0.1"]
+    assert main([*argv, str(tmp_path / "full.avi")]) == 0
+    assert "warning" not in capsys.readouterr().err
+    assert main([*argv, str(tmp_path / "cut.avi")]) == 0
+    warnings = [line for line in capsys.readouterr().err.splitlines() if "warning" in line]
+    assert len(warnings) == 1 and "says 20 frames but only" in warnings[0], warnings

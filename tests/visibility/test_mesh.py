@@ -104,3 +104,17 @@ def test_a_file_with_two_materials_warns(tmp_path):
     with warnings.catch_warnings():
         warnings.simplefilter("error", PrtarWarning)
         load_mesh(one)
+
+
+def test_the_files_own_normals_and_split_vertices_are_kept(tmp_path):
+    # reference: a box written with 36 unshared vertices carrying their face normals (hard
+    # edges); smoothing them would turn each corner normal diagonal
+    box = trimesh.creation.box((0.1, 0.1, 0.1))
+    box.unmerge_vertices()
+    normals = box.face_normals.repeat(3, axis=0)
+    flat = trimesh.Trimesh(box.vertices, box.faces, vertex_normals=normals, process=False)
+    flat.export(tmp_path / "flat.glb", include_normals=True)
+    mesh = load_mesh(tmp_path / "flat.glb")
+    assert len(mesh.vertices) == 36
+    # +Y up in the file becomes +Z: every normal still along one axis
+    np.testing.assert_allclose(np.abs(mesh.normals).max(axis=1), 1.0, atol=1e-6)

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, check_input, declare_outputs
+from prtar.cli._common import add_command, check_input, declare_outputs, warn_if_truncated
+from prtar.suffixes import is_image as suffixes_is_image
 
 
 def register(sub) -> None:
@@ -66,6 +67,12 @@ def run(args) -> int:
             progress=lambda done, total: bar.update(task, completed=done, total=total or None),
         )
     summary.pop("light")
+    if not suffixes_is_image(args.video) and not str(args.video).isdigit():
+        from prtar.ar.video import FrameSource
+
+        source = FrameSource(args.video)
+        warn_if_truncated(source, summary["frames"])
+        source.close()
     why = f" ({summary['why_not_gl']})" if summary["why_not_gl"] else ""
     print(
         f"wrote {args.output}: {summary['frames']} frames, marker tracked in "

@@ -61,7 +61,12 @@ def register(sub) -> None:
     )
     p.add_argument("--fov", type=float, default=40.0, help="vertical field of view (degrees)")
     p.add_argument("--pose", metavar="POSE.json", help="camera pose (world_to_camera 4×4)")
-    p.add_argument("--calib", metavar="CALIB.yaml", help="OpenCV calibration (camera_matrix)")
+    p.add_argument(
+        "--calib",
+        metavar="CALIB.yaml",
+        help="camera calibration: OpenCV YAML/XML (camera_matrix, cameraMatrix or K) or ROS "
+        "camera_info",
+    )
     add_material(
         p,
         "material (default: the asset's glTF material); e.g. blinn-phong:exponent=200,"

@@ -15,7 +15,12 @@ def register(sub) -> None:
         "(radians), translation (metres) and reprojection error (pixels).",
     )
     p.add_argument("input", help="a video, an image, or a folder of images")
-    p.add_argument("--calib", required=True, help="camera calibration YAML (prtar calibrate)")
+    p.add_argument(
+        "--calib",
+        required=True,
+        help="camera calibration (prtar calibrate; any OpenCV YAML/XML with camera_matrix, "
+        "cameraMatrix or K, or ROS camera_info); no image size: the video's",
+    )
     p.add_argument("--marker", default="4x4_50:0:0.15", help="DICT:ID:SIZE (metres)")
     p.add_argument(
         "--refinement",

@@ -35,8 +35,29 @@ def from_environment(env, *args, **kwargs) -> Light:
     """
     if isinstance(env, (str, os.PathLike)):
         kwargs.setdefault("source", {"input": os.fspath(env)})
-        env = read_environment(env)
+        env = check_radiance_range(read_environment(env), env)
+    else:
+        env = check_radiance_range(env)
     return _from_map(env, *args, **kwargs)
+
+
+#: Radiance above this (in any unit) is no photograph: float32 sums over a map of it overflow
+#: in the fit (an EXR of 3e38 once ended in a traceback). The sun is ~1e9 in W/(m² sr).
+MAX_RADIANCE = 1e20
+
+
+def check_radiance_range(env, path=None):
+    """``env`` unchanged, or PrtarError when its largest value is beyond :data:`MAX_RADIANCE`."""
+    from prtar.errors import PrtarError
+
+    peak = float(np.nanmax(np.abs(env))) if np.size(env) else 0.0
+    if peak > MAX_RADIANCE:
+        raise PrtarError(
+            f"radiance up to {peak:.3g} is beyond {MAX_RADIANCE:g}: not a photographed map "
+            "(a corrupt file, or wrong units)",
+            path,
+        )
+    return env
 
 
 def from_file(
@@ -70,6 +91,14 @@ def from_file(
 
                 raise PrtarError("cannot decode exposure image", p)
             images.append(im[..., ::-1])
+        if all(int(im.max()) == 0 for im in images):
+            from prtar.errors import PrtarError
+
+            # Debevec's merge has no light to calibrate on and once returned a bright map
+            raise PrtarError(
+                f"all {len(images)} exposures are black: no light to merge (lens cap on?)",
+                exposures[0][0],
+            )
         image, saturated = merge_exposures(images, [t for _, t in exposures])
         source.update(
             {
@@ -79,7 +108,7 @@ def from_file(
         )
         fisheye = True
     else:
-        image = read_image(path)
+        image = check_radiance_range(read_image(path), path)
     if fisheye:
         if detect:
             cx, cy, radius = detect_circle(image)

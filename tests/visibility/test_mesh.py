@@ -118,3 +118,46 @@ def test_the_files_own_normals_and_split_vertices_are_kept(tmp_path):
     assert len(mesh.vertices) == 36
     # +Y up in the file becomes +Z: every normal still along one axis
     np.testing.assert_allclose(np.abs(mesh.normals).max(axis=1), 1.0, atol=1e-6)
+
+
+def _glb_with_texture_transform(path, uv, transform):
+    """A textured box GLB (trimesh's writer) with ``transform`` added to its material."""
+    import json
+    import struct
+
+    from PIL import Image
+    from trimesh.visual.material import PBRMaterial
+
+    box = trimesh.creation.box((0.1, 0.1, 0.1))
+    box.unmerge_vertices()
+    image = Image.fromarray(np.full((4, 4, 3), 128, np.uint8))
+    material = PBRMaterial(name="paint", baseColorTexture=image)
+    box.visual = trimesh.visual.TextureVisuals(uv=uv, material=material)
+    raw = box.export(file_type="glb")
+    length, _ = struct.unpack_from("<II", raw, 12)
+    doc = json.loads(raw[20 : 20 + length])
+    texture = doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]
+    texture["extensions"] = {"KHR_texture_transform": transform}
+    doc["extensionsUsed"] = ["KHR_texture_transform"]
+    text = json.dumps(doc).encode()
+    text += b" " * (-len(text) % 4)
+    rest = raw[20 + length :]
+    body = struct.pack("<II", len(text), 0x4E4F534A) + text + rest
+    path.write_bytes(struct.pack("<III", 0x46546C67, 2, 12 + len(body)) + body)
+
+
+def test_khr_texture_transform_moves_the_uvs(tmp_path):
+    # reference: the extension's formula written out per coordinate, in glTF's texture space
+    # (v down; trimesh hands out v_up = 1 − v)
+    uv = np.random.default_rng(0).uniform(0, 1, (36, 2))
+    u, v = uv[:, 0], 1.0 - uv[:, 1]
+    path = tmp_path / "moved.glb"
+    _glb_with_texture_transform(path, uv, {"offset": [0.25, 0.5], "scale": [2.0, 3.0]})
+    got = load_mesh(path).uvs
+    np.testing.assert_allclose(got[:, 0], 2.0 * u + 0.25, atol=1e-6)
+    np.testing.assert_allclose(1.0 - got[:, 1], 3.0 * v + 0.5, atol=1e-6)
+    _glb_with_texture_transform(path, uv, {"rotation": np.pi / 2})
+    got = load_mesh(path).uvs
+    # rotation r: u' = cos r u + sin r v, v' = −sin r u + cos r v
+    np.testing.assert_allclose(got[:, 0], v, atol=1e-6)
+    np.testing.assert_allclose(1.0 - got[:, 1], -u, atol=1e-6)

@@ -120,6 +120,78 @@ def _material_of(geometry) -> tuple[dict, dict]:
     return material, textures
 
 
+def texture_transforms(path) -> dict[str, np.ndarray]:
+    """glTF material name → the (3, 3) ``KHR_texture_transform`` of its base-colour texture
+    (trimesh ignores the extension). Only the glTF JSON is read.
+
+    Per the extension: uv' = T R S uv with T the offset, R = [[cos r, sin r], [−sin r, cos r]]
+    the rotation r (radians) and S the scale, in glTF's texture space (v down). Materials whose
+    textures disagree on the transform warn and use the base colour's.
+    """
+    import json
+    import struct
+    import warnings
+
+    from prtar.errors import PrtarWarning
+
+    raw = open(path, "rb").read()
+    try:
+        if raw[:4] == b"glTF":
+            length, kind = struct.unpack_from("<II", raw, 12)
+            doc = json.loads(raw[20 : 20 + length]) if kind == 0x4E4F534A else {}
+        else:
+            doc = json.loads(raw)
+    except (ValueError, struct.error):
+        return {}
+    out = {}
+    for i, material in enumerate(doc.get("materials", []) if isinstance(doc, dict) else []):
+        pbr = material.get("pbrMetallicRoughness", {})
+        slots = [pbr.get("baseColorTexture"), pbr.get("metallicRoughnessTexture")]
+        slots += [material.get(k) for k in ("normalTexture", "occlusionTexture", "emissiveTexture")]
+        found = [
+            (t or {}).get("extensions", {}).get("KHR_texture_transform")
+            for t in slots
+            if t is not None
+        ]
+        if not found or found[0] is None:
+            continue
+        if any(f != found[0] for f in found):
+            warnings.warn(
+                f"{path}: material {material.get('name', i)!r} has different texture "
+                "transforms per texture; using the base colour's for all",
+                PrtarWarning,
+                stacklevel=3,
+            )
+        if "name" not in material:  # trimesh names geometry's materials by the glTF name
+            warnings.warn(
+                f"{path}: unnamed material {i} has a KHR_texture_transform prtar cannot match "
+                "to its parts; it is not applied",
+                PrtarWarning,
+                stacklevel=3,
+            )
+            continue
+        t = found[0]
+        (ox, oy), r, (sx, sy) = (
+            t.get("offset", (0, 0)),
+            t.get("rotation", 0.0),
+            t.get("scale", (1, 1)),
+        )
+        c, s_ = np.cos(r), np.sin(r)
+        matrix = np.array([[1, 0, ox], [0, 1, oy], [0, 0, 1.0]])
+        matrix = matrix @ np.array([[c, s_, 0], [-s_, c, 0], [0, 0, 1.0]])
+        matrix = matrix @ np.diag([sx, sy, 1.0])
+        out[material["name"]] = matrix
+    return out
+
+
+def apply_texture_transform(uv: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """Texture coordinates (n, 2) as trimesh gives them (v up, v = 1 − v_glTF) through a glTF
+    texture transform (3, 3), back in trimesh's convention."""
+    gl = np.column_stack([uv[:, 0], 1.0 - uv[:, 1], np.ones(len(uv))])
+    moved = gl @ matrix.T
+    return np.column_stack([moved[:, 0], 1.0 - moved[:, 1]])
+
+
 def _warn_if_materials_differ(parts, material: dict, textures: dict, path) -> None:
     """An asset carries one material: say so when the file's parts have several (they all
     render with the first part's), instead of drawing a red box as blue metal in silence."""
@@ -190,6 +262,7 @@ def load_mesh(
     if not parts:
         raise PrtarError("mesh has no triangles", path)
 
+    transforms = texture_transforms(path) if kind in (".glb", ".gltf") else {}
     vertices, faces, normals, uvs = [], [], [], []
     offset = 0
     for transform, geometry in parts:
@@ -202,7 +275,12 @@ def load_mesh(
         normals.append(nrm)
         faces.append(np.asarray(geometry.faces, dtype=np.int64) + offset)
         uv = getattr(geometry.visual, "uv", None)
-        uvs.append(None if uv is None else np.asarray(uv, dtype=float))
+        if uv is not None:
+            uv = np.asarray(uv, dtype=float)
+            name = getattr(getattr(geometry.visual, "material", None), "name", None)
+            if name in transforms:
+                uv = apply_texture_transform(uv, transforms[name])
+        uvs.append(uv)
         offset += len(v)
     vertices = np.concatenate(vertices)
     faces = np.concatenate(faces)

@@ -87,8 +87,8 @@ class MarkerTarget:
     separation: float = 0.0
 
     def __post_init__(self):
-        if not self.size > 0:
-            raise PrtarError(f"marker size must be > 0 metres, got {self.size}")
+        if not 0 < self.size < float("inf"):  # inf once read as "marker not found"
+            raise PrtarError(f"marker size must be a finite number > 0 metres, got {self.size}")
         dictionary_attribute(self.dictionary)
 
     @property

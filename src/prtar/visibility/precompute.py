@@ -171,10 +171,13 @@ def precompute(
     # the floor pass first: its PCA runs in a worker while the vertices' rays are cast, so only
     # the vertices' PCA is left after the last ray
     with _progress(progress, n + p) as bar, ThreadPoolExecutor(max_workers=1) as pca_pool:
-        task = bar.add_task("floor" if p else "vertices", total=n + p)
+        # one bar per pass, so that floor points are not counted as vertices
+        tasks = {"floor": bar.add_task("floor points", total=p)} if p else {}
+        tasks["vertices"] = bar.add_task("vertices", total=n)
+        current = ["floor" if p else "vertices"]
 
         def advance(count):
-            bar.advance(task, count)
+            bar.advance(tasks[current[0]], count)
 
         floor_job = None
         t_floor = {"rays": 0.0, "ssdf": 0.0, "rays_cpu": 0.0, "ssdf_cpu": 0.0, "wall": 0.0}
@@ -188,7 +191,7 @@ def precompute(
             t_floor["wall"] = time.perf_counter() - t
             floor_job = pca_pool.submit(timed_fit, floor_ssdf)
         floor_embree, floor_rays = occluder.embree_seconds, occluder.rays_cast
-        bar.update(task, description="vertices")
+        current[0] = "vertices"
         t = time.perf_counter()
         vertex_ssdf, t_vertex = visibility_ssdf(
             occluder, mesh.vertices, mesh.normals, resolution, chunk, advance

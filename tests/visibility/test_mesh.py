@@ -153,11 +153,46 @@ def test_khr_texture_transform_moves_the_uvs(tmp_path):
     u, v = uv[:, 0], 1.0 - uv[:, 1]
     path = tmp_path / "moved.glb"
     _glb_with_texture_transform(path, uv, {"offset": [0.25, 0.5], "scale": [2.0, 3.0]})
-    got = load_mesh(path).uvs
+    got = load_mesh(path).uvs  # glTF convention, as the file stores them
     np.testing.assert_allclose(got[:, 0], 2.0 * u + 0.25, atol=1e-6)
-    np.testing.assert_allclose(1.0 - got[:, 1], 3.0 * v + 0.5, atol=1e-6)
+    np.testing.assert_allclose(got[:, 1], 3.0 * v + 0.5, atol=1e-6)
     _glb_with_texture_transform(path, uv, {"rotation": np.pi / 2})
     got = load_mesh(path).uvs
     # rotation r: u' = cos r u + sin r v, v' = −sin r u + cos r v
     np.testing.assert_allclose(got[:, 0], v, atol=1e-6)
-    np.testing.assert_allclose(1.0 - got[:, 1], -u, atol=1e-6)
+    np.testing.assert_allclose(got[:, 1], -u, atol=1e-6)
+
+
+def test_textures_are_not_upside_down(tmp_path):
+    # reference: a texture red in its top half, blue below, and a glTF texture coordinate
+    # v = 0.25 written in the file (glTF: v runs down from the top row) — that is red
+    import json
+    import struct
+
+    from PIL import Image
+    from trimesh.visual.material import PBRMaterial
+
+    from prtar.materials import from_gltf
+
+    texture = np.zeros((8, 8, 3), np.uint8)
+    texture[:4] = (255, 0, 0)
+    texture[4:] = (0, 0, 255)
+    box = trimesh.creation.box((0.1, 0.1, 0.1))
+    box.unmerge_vertices()
+    uv = np.tile([0.5, 0.75], (len(box.vertices), 1))  # trimesh's v up
+    material = PBRMaterial(name="p", baseColorTexture=Image.fromarray(texture))
+    box.visual = trimesh.visual.TextureVisuals(uv=uv, material=material)
+    raw = box.export(file_type="glb")
+    length, _ = struct.unpack_from("<II", raw, 12)
+    doc = json.loads(raw[20 : 20 + length])
+    accessor = doc["accessors"][doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"]]
+    view = doc["bufferViews"][accessor["bufferView"]]
+    start = 20 + length + 8 + view.get("byteOffset", 0) + accessor.get("byteOffset", 0)
+    in_file = np.frombuffer(raw[start : start + 8], np.float32)
+    np.testing.assert_allclose(in_file, [0.5, 0.25])  # what the file says
+    path = tmp_path / "redblue.glb"
+    path.write_bytes(raw)
+    mesh = load_mesh(path)
+    np.testing.assert_allclose(mesh.uvs[0], in_file, atol=1e-6)
+    base, _, _ = from_gltf(mesh.material, mesh.textures).parameters(mesh.uvs[:1], 1)
+    np.testing.assert_allclose(base[0], [1.0, 0.0, 0.0], atol=1e-6)

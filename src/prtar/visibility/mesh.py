@@ -185,11 +185,8 @@ def texture_transforms(path) -> dict[str, np.ndarray]:
 
 
 def apply_texture_transform(uv: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """Texture coordinates (n, 2) as trimesh gives them (v up, v = 1 − v_glTF) through a glTF
-    texture transform (3, 3), back in trimesh's convention."""
-    gl = np.column_stack([uv[:, 0], 1.0 - uv[:, 1], np.ones(len(uv))])
-    moved = gl @ matrix.T
-    return np.column_stack([moved[:, 0], 1.0 - moved[:, 1]])
+    """Texture coordinates (n, 2), glTF convention, through a glTF texture transform (3, 3)."""
+    return np.column_stack([uv, np.ones(len(uv))]) @ matrix.T[:, :2]
 
 
 def _warn_if_materials_differ(parts, material: dict, textures: dict, path) -> None:
@@ -276,7 +273,10 @@ def load_mesh(
         faces.append(np.asarray(geometry.faces, dtype=np.int64) + offset)
         uv = getattr(geometry.visual, "uv", None)
         if uv is not None:
-            uv = np.asarray(uv, dtype=float)
+            # trimesh turns every format's uvs to v up (origin bottom-left); prtar's textures
+            # are looked up in glTF's convention, v down from the top row
+            # (prtar.materials.texture.sample_texture): turn them back, as the file has them.
+            uv = np.asarray(uv, dtype=float) * [1.0, -1.0] + [0.0, 1.0]
             name = getattr(getattr(geometry.visual, "material", None), "name", None)
             if name in transforms:
                 uv = apply_texture_transform(uv, transforms[name])

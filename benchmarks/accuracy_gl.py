@@ -32,12 +32,18 @@ SETTINGS = {
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", default=str(HERE / "results" / "accuracy_gl.json"))
+    parser.add_argument(
+        "--materials",
+        nargs="+",
+        default=None,
+        help="only these (one_of_each's names, or ggx-normal-map: glTF GGX with a normal map)",
+    )
     args = parser.parse_args(argv)
 
     from prtar import data
     from prtar.lighting import from_environment, read_environment
     from prtar.materials import uv
-    from prtar.materials.samples import one_of_each
+    from prtar.materials.samples import normal_mapped_ggx, one_of_each
     from prtar.render import reference
     from prtar.render.camera import Camera
     from prtar.render.gl import GLRenderer, create_context
@@ -50,7 +56,11 @@ def main(argv=None) -> int:
     light = from_environment(read_environment(data.path("city.exr")))
     lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
     camera = Camera.orbit(30, 25, 2.4 * float(np.max(hi - lo)), (lo + hi) / 2, 320, 240)
-    materials = one_of_each(64)
+    materials = {**one_of_each(64), "ggx-normal-map": normal_mapped_ggx()}
+    if args.materials:
+        materials = {k: materials[k] for k in args.materials}
+    else:
+        materials.pop("ggx-normal-map")  # the table of docs/accuracy.md: the seven models
     rows = []
     for model, material in materials.items():
         for cosine in ("sg", "accurate"):

@@ -172,6 +172,28 @@ def test_matches_reference_per_pixel(ctx, scene, light, camera, model):
 
 
 @pytest.mark.gl
+def test_normal_map_matches_reference(ctx, scene, light, camera):
+    # the GL object pass perturbs the normal like material.shading_normals (it once ignored
+    # the map: only the numpy path used it)
+    from prtar.materials import MetallicRoughness
+    from prtar.materials.samples import normal_mapped_ggx
+
+    flat = MetallicRoughness(base_color=(0.7, 0.6, 0.5), metallic=0.0, roughness=0.35)
+    bumpy = normal_mapped_ggx()
+    # reference: prtar.render.reference with the same material (glTF tangents of
+    # prtar.materials.texture.vertex_tangents, interpolated per pixel)
+    ref = reference.render(scene, light, bumpy, camera, samples=1)
+    gl = _render_gl(ctx, scene, light, bumpy, camera, floor_map=0, diffuse="pixel")
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL, rel_mean
+    assert rel_max < REL_MAX_TOL, rel_max
+    # and the map matters: against the flat material the picture moves far beyond that
+    plain = _render_gl(ctx, scene, light, flat, camera, floor_map=0, diffuse="pixel")
+    _, moved, _ = _colour_errors(gl, plain)
+    assert moved > 20 * REL_MEAN_TOL, moved
+
+
+@pytest.mark.gl
 @pytest.mark.parametrize("cosine", ["sg", "accurate"])
 def test_matches_reference_both_cosine_modes(ctx, scene, light, camera, cosine):
     material = _materials()["ggx"]

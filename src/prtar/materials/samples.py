@@ -69,3 +69,29 @@ def one_of_each(svbrdf_size: int = 32) -> dict:
         "ashikhmin-shirley": AshikhminShirley(kd=0.4, nu=200.0, nv=20.0),
         "lafortune": Lafortune(kd=0.4, ks=0.3),
     }
+
+
+def bumpy_normal_map(size: int = 64) -> np.ndarray:
+    """A tangent-space normal map of a sinusoidal bump field, glTF-encoded.
+
+    returns : (size, size, 3) uint8, texel = round(255 (n / 2 + ½)) with n the unit normal of
+    slopes (0.6 cos 12πx, 0.6 sin 8πy) — 6 × 4 bumps over the texture.
+    """
+    y, x = np.mgrid[0:size, 0:size] / size
+    dx = 0.6 * np.cos(2 * np.pi * 6 * x)
+    dy = 0.6 * np.sin(2 * np.pi * 4 * y)
+    n = np.stack([-dx, -dy, np.ones_like(dx)], -1)
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    return np.round((n * 0.5 + 0.5) * 255).astype(np.uint8)
+
+
+def normal_mapped_ggx(size: int = 64):
+    """glTF GGX (base 0.7, 0.6, 0.5; roughness 0.35) with :func:`bumpy_normal_map`."""
+    from prtar.materials.material import MetallicRoughness
+
+    return MetallicRoughness(
+        base_color=(0.7, 0.6, 0.5),
+        metallic=0.0,
+        roughness=0.35,
+        normal_texture=bumpy_normal_map(size),
+    )

@@ -108,6 +108,14 @@ def prepare(material) -> dict:
         uniforms["m_lobes"] = np.asarray(params["lobes"], np.float32).reshape(-1, 4)
         defines["SPECULAR_LOBES"] = len(uniforms["m_lobes"])
     glsl_textures = {}
+    # a glTF normal map (MetallicRoughness): material_common.glsl's perturb_normal, the
+    # GLSL of prtar.materials.texture.perturb_normals, on the interpolated glTF tangents
+    normal_map = getattr(material, "normal_texture", None)
+    defines["NORMAL_MAP"] = int(normal_map is not None)
+    if normal_map is not None:
+        uniforms["m_normal_scale"] = float(material.normal_scale)
+        data = np.asarray(normal_map, np.float32)
+        glsl_textures["m_normal_map"] = data[..., None] if data.ndim == 2 else data
     for name in SAMPLERS[shader]:
         data = textures.get(name)
         uniforms[_flag_name(name)] = int(data is not None)

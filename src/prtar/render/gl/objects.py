@@ -108,18 +108,26 @@ class ObjectPass:
                 f"{type(material).__name__} needs texture coordinates and the mesh has "
                 "none (make some with prtar.materials.uv)"
             )
+        tangents = np.zeros((n, 4))
+        if self.defines.get("NORMAL_MAP"):
+            if uvs is None:
+                raise PrtarError("the normal map needs texture coordinates; the mesh has none")
+            from prtar.materials.texture import vertex_tangents
+
+            tangents = vertex_tangents(vertices, faces, normals, uvs)  # as the reference
         uvs = np.zeros((n, 2)) if uvs is None else uvs
         packed = np.zeros((n, groups * 4), np.float32)
         packed[:, :k] = coefficients
-        interleaved = np.hstack([vertices, normals, uvs, packed]).astype(np.float32)
+        interleaved = np.hstack([vertices, normals, uvs, tangents, packed]).astype(np.float32)
         vbo = resources.buffer(interleaved)
         ibo = resources.buffer(np.asarray(faces, dtype=np.int32))
         attributes = (
             vbo,
-            "3f 3f 2f " + " ".join(["4f"] * groups),
+            "3f 3f 2f 4f " + " ".join(["4f"] * groups),
             "in_position",
             "in_normal",
             "in_uv",
+            "in_tangent",
             *[f"in_c{i}" for i in range(groups)],
         )
         self.transfer = resources.buffer(reserve=n * 12)  # R_d per vertex (diffuse="vertex")

@@ -66,8 +66,8 @@ class GLRenderer:
         (the reference's definition); "vertex" evaluates it once per light at the vertices
         (transform feedback) and interpolates it — the fast path, ~half the pixel work
         (0.4–0.5 % mean error against the reference, docs/accuracy.md); "auto": vertex on a
-        software rasteriser (llvmpipe), pixel on a GPU — what the real-time paths
-        (``prtar view``, ``prtar live``) use
+        software rasteriser (llvmpipe), pixel on a GPU or for a normal-mapped material — what
+        the real-time paths (``prtar view``, ``prtar live``) use
     antialias : with samples > 1: "msaa" (GL multisampling of everything) or "coverage"
         (shade once per pixel centre, multisample the coverage and the floor, combine as a
         one-shading-per-pixel MSAA resolve would); "auto": coverage on a software rasteriser
@@ -120,7 +120,10 @@ class GLRenderer:
         self.coverage_aa = antialias == "coverage" and self.samples > 1
         self.antialias = antialias if self.samples > 1 else "none"
         if diffuse == "auto":
-            diffuse = "vertex" if self.software else "pixel"
+            # vertex R_d cannot follow a normal map (22 % off on the bumpy GGX sample,
+            # benchmarks/accuracy_gl.py --materials ggx-normal-map): per pixel then
+            normal_map = getattr(material, "normal_texture", None) is not None
+            diffuse = "vertex" if self.software and not normal_map else "pixel"
         self.diffuse = diffuse
         self.asset = asset
         #: draw depth first, then shade only visible fragments (saves the overdraw's shading)

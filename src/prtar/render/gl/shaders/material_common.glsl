@@ -20,3 +20,18 @@ void tangent_frame(vec3 n, out vec3 t, out vec3 b) {
     t = normalize(cross(ref, n));
     b = cross(n, t);
 }
+
+#if NORMAL_MAP
+// prtar.materials.texture.perturb_normals: tangent-space normal map (glTF normalTexture),
+// c = 2·texel − 1, x and y times the scale; t re-orthogonalised against n, b = w · n × t.
+uniform sampler2D m_normal_map;   // linear RGB in [0, 1]
+uniform float m_normal_scale;
+
+vec3 perturb_normal(vec3 n, vec4 tangent, vec2 uv) {
+    vec3 c = 2.0 * texture(m_normal_map, uv).rgb - 1.0;
+    vec3 t = normalize(tangent.xyz - n * dot(tangent.xyz, n));
+    float w = tangent.w < 0.0 ? -1.0 : 1.0;
+    vec3 b = w * cross(n, t);
+    return normalize(t * (m_normal_scale * c.x) + b * (m_normal_scale * c.y) + n * c.z);
+}
+#endif

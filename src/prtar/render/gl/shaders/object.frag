@@ -10,6 +10,7 @@ uniform vec3 eye;                         // camera centre, world (metres)
 in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
+in vec4 v_tangent;
 in vec3 v_transfer;
 //@COEFFICIENT_VARYINGS
 
@@ -22,6 +23,9 @@ out vec4 frag_color;
 
 void main() {
     vec3 n = normalize(v_normal);
+#if NORMAL_MAP
+    n = perturb_normal(n, v_tangent, v_uv);   // the reference's material.shading_normals
+#endif
     vec3 o = normalize(eye - v_position);
     material_setup(v_uv);
 

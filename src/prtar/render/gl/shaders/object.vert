@@ -5,18 +5,21 @@ uniform mat4 world_to_clip;
 in vec3 in_position;
 in vec3 in_normal;
 in vec2 in_uv;
+in vec4 in_tangent;   // glTF tangent (xyz, handedness w); zeros without a normal map
 in vec3 in_transfer;
 //@COEFFICIENT_INPUTS
 
 out vec3 v_position;
 out vec3 v_normal;
 out vec2 v_uv;
+out vec4 v_tangent;
 out vec3 v_transfer;
 
 void main() {
     v_position = in_position;
     v_normal = in_normal;
     v_uv = in_uv;
+    v_tangent = in_tangent;
 #if DIFFUSE_PER_VERTEX
     v_transfer = in_transfer;
 #else

@@ -205,3 +205,25 @@ def test_views_behind_the_surface_have_no_specular(name, rng):
     i = core.normalize(rng.normal(size=(4, 6, 3)) + [0, 0, 1])
     spec = mat.specular_brdf(n, o, i)
     assert np.all(spec[:2] == 0)
+
+
+#: float32 texture decoding vs float64 sRGB: relative error of one float32 rounding step
+FLOAT32_TEXTURE_RTOL = 1e-6
+
+
+def test_gltf_emission_is_factor_times_the_decoded_texture():
+    # reference: glTF 2.0 — emitted radiance = emissiveFactor × sRGB-decoded emissiveTexture
+    from prtar.color import srgb_to_linear
+    from prtar.materials import from_gltf
+
+    texture = np.zeros((2, 2, 3), np.uint8)
+    texture[0, 0] = (255, 128, 0)
+    texture[1, 1] = (10, 200, 90)
+    material = from_gltf({"emissiveFactor": [2.0, 1.0, 0.5]}, {"emissiveTexture": texture})
+    uv = np.array([[0.25, 0.25], [0.75, 0.75]])  # the texel centres (0, 0) and (1, 1)
+    expected = np.array([2.0, 1.0, 0.5]) * srgb_to_linear(texture[[0, 1], [0, 1]] / 255.0)
+    # textures are decoded to float32 (prtar.materials.texture.as_float_texture)
+    np.testing.assert_allclose(material.emission(uv, 2), expected, rtol=FLOAT32_TEXTURE_RTOL)
+    # no factor: nothing is emitted (glTF's default emissiveFactor is 0)
+    assert not from_gltf({}, {"emissiveTexture": texture}).emission(uv, 2).any()
+    assert not M.MetallicRoughness().emission(None, 3).any()

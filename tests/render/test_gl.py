@@ -368,3 +368,27 @@ def test_level_layers_hold_the_padded_levels():
         padded = pad_levels([levels[index]])[0]
         n = padded.shape[1]
         np.testing.assert_array_equal(stack[6 * i : 6 * i + 6, :n, :n, :3], padded)
+
+
+@pytest.mark.gl
+def test_emission_matches_reference(ctx, scene, light, camera):
+    # glTF emission in the GL object pass, as material.emission in the reference
+    from prtar.materials import MetallicRoughness
+
+    checker = np.zeros((8, 8, 3), np.uint8)
+    checker[::2, ::2] = checker[1::2, 1::2] = (255, 180, 60)
+    glowing = MetallicRoughness(
+        base_color=(0.5, 0.5, 0.5),
+        roughness=0.5,
+        emissive_factor=(3.0, 2.0, 1.0),
+        emissive_texture=checker,
+    )
+    ref = reference.render(scene, light, glowing, camera, samples=1)
+    gl = _render_gl(ctx, scene, light, glowing, camera, floor_map=0, diffuse="pixel")
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL, rel_mean
+    assert rel_max < REL_MAX_TOL, rel_max
+    dark = MetallicRoughness(base_color=(0.5, 0.5, 0.5), roughness=0.5)
+    plain = _render_gl(ctx, scene, light, dark, camera, floor_map=0, diffuse="pixel")
+    _, moved, _ = _colour_errors(gl, plain)
+    assert moved > 20 * REL_MEAN_TOL, moved

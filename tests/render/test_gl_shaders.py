@@ -23,7 +23,13 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
     from prtar.render.gl.objects import object_sources
 
     programs = {}
-    for model, material in one_of_each(8).items():
+    from prtar.materials.samples import normal_mapped_ggx
+
+    materials = one_of_each(8)
+    textured = normal_mapped_ggx(8)
+    textured.emissive_factor = np.array([1.0, 0.5, 0.2])  # normal map and emission on
+    materials["ggx-normal-emissive"] = textured
+    for model, material in materials.items():
         prepared = glmat.prepare(material)
         for cosine in ("sg", "accurate"):
             # K = 48 SSDF components, the most a pass takes

@@ -196,3 +196,27 @@ def test_textures_are_not_upside_down(tmp_path):
     np.testing.assert_allclose(mesh.uvs[0], in_file, atol=1e-6)
     base, _, _ = from_gltf(mesh.material, mesh.textures).parameters(mesh.uvs[:1], 1)
     np.testing.assert_allclose(base[0], [1.0, 0.0, 0.0], atol=1e-6)
+
+
+def test_emissive_and_occlusion_are_read(tmp_path):
+    # reference: the factors and images written into the GLB here
+    from PIL import Image
+    from trimesh.visual.material import PBRMaterial
+
+    glow = np.full((4, 4, 3), (200, 100, 0), np.uint8)
+    ao = np.full((4, 4, 3), 90, np.uint8)
+    box = trimesh.creation.box((0.1, 0.1, 0.1))
+    box.unmerge_vertices()
+    material = PBRMaterial(
+        name="lamp",
+        emissiveFactor=[1.0, 0.5, 0.25],
+        emissiveTexture=Image.fromarray(glow),
+        occlusionTexture=Image.fromarray(ao),
+    )
+    uv = np.full((len(box.vertices), 2), 0.5)
+    box.visual = trimesh.visual.TextureVisuals(uv=uv, material=material)
+    box.export(tmp_path / "lamp.glb")
+    mesh = load_mesh(tmp_path / "lamp.glb")
+    np.testing.assert_allclose(mesh.material["emissiveFactor"], [1.0, 0.5, 0.25])
+    np.testing.assert_array_equal(mesh.textures["emissiveTexture"][0, 0, :3], (200, 100, 0))
+    assert mesh.textures["occlusionTexture"][0, 0, 0] == 90  # kept, not applied (mesh.py)

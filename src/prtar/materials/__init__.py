@@ -205,6 +205,7 @@ def _texture_for(textures: dict, slot: str, info) -> np.ndarray | None:
             "metallic_roughness",
         ),
         "normalTexture": ("normalTexture", "normal"),
+        "emissiveTexture": ("emissiveTexture", "emissive"),
     }[slot]
     for name in names:
         if name in textures:
@@ -225,7 +226,9 @@ def from_gltf(material: dict | None, textures: dict | None = None) -> MetallicRo
     default material.
     textures : images (h, w, c) uint8 keyed by slot name (``baseColorTexture`` /
     ``baseColor``, ``metallicRoughnessTexture`` / ``metallicRoughness``, ``normalTexture`` /
-    ``normal``) or by the glTF texture index the slot refers to.
+    ``normal``, ``emissiveTexture`` / ``emissive``) or by the glTF texture index the slot
+    refers to. ``emissiveFactor`` (linear RGB) times the sRGB emissive texture is emitted
+    radiance (glTF: an emissive texture alone emits nothing, its factor defaults to 0).
     """
     material = dict(material or {})
     pbr = dict(material.get("pbrMetallicRoughness", {}))
@@ -255,6 +258,8 @@ def from_gltf(material: dict | None, textures: dict | None = None) -> MetallicRo
         ),
         normal_texture=normal,
         normal_scale=float((normal_info or {}).get("scale", 1.0)),
+        emissive_factor=material.get("emissiveFactor", (0.0, 0.0, 0.0)),
+        emissive_texture=_texture_for(textures, "emissiveTexture", material.get("emissiveTexture")),
     )
 
 

@@ -108,6 +108,11 @@ class Material:
         """Diffuse albedo a per point.  returns : (count, 3) float"""
         return np.broadcast_to(self._albedo(uv, count), (count, 3)).astype(float)
 
+    def emission(self, uv: np.ndarray | None, count: int) -> np.ndarray:
+        """Emitted radiance per point (glTF emissive), added to the reflected light.
+        returns : (count, 3) float; zeros for materials that do not emit"""
+        return np.zeros((count, 3))
+
     def specular_lobes(self, normals, views, uv=None, *, tangents=None):
         """Warped specular SG lobes over incident directions (see module docstring)."""
         n, o = _check_normals_views(normals, views)
@@ -331,6 +336,8 @@ class MetallicRoughness(Material):
         normal_texture: np.ndarray | None = None,
         normal_scale: float = 1.0,
         lobe_count: int = 2,
+        emissive_factor=(0.0, 0.0, 0.0),
+        emissive_texture: np.ndarray | None = None,
     ):
         bc = np.asarray(base_color, dtype=float).ravel()
         if bc.size == 3:
@@ -360,6 +367,12 @@ class MetallicRoughness(Material):
             else _rgba(as_float_texture(normal_texture, False))[..., :3]
         )
         self.normal_scale = float(normal_scale)
+        self.emissive_factor = _rgb(emissive_factor, "emissive factor")
+        self.emissive_texture = (
+            None
+            if emissive_texture is None or not np.any(self.emissive_factor > 0)
+            else _rgba(as_float_texture(emissive_texture, True))[..., :3]
+        )
         lobes.ggx_table(lobe_count)  # validates and warms the table
         self.lobe_count = lobe_count
 
@@ -398,6 +411,14 @@ class MetallicRoughness(Material):
         base, metal, rough = self.parameters(uv, len(n))
         return lobes.ggx_specular(n, o, i, rough, self._f0(base, metal))
 
+    def emission(self, uv, count: int) -> np.ndarray:
+        """emissiveFactor × the sRGB-decoded emissiveTexture (glTF 2.0).  → (count, 3)"""
+        out = np.broadcast_to(self.emissive_factor, (count, 3)).astype(float)
+        if self.emissive_texture is not None:
+            texels = sample_texture(self.emissive_texture, _need_uv(uv, count, "emissiveTexture"))
+            out = out * texels[:, :3]
+        return out
+
     def shading_normals(self, normals, tangents=None, uv=None) -> np.ndarray:
         """Normal-mapped normals (glTF tangent space); needs ``tangents (n, 4)`` and ``uv``."""
         if self.normal_texture is None:
@@ -415,6 +436,7 @@ class MetallicRoughness(Material):
             "metallic": self.metallic,
             "roughness": self.roughness,
             "normal_scale": self.normal_scale,
+            "emissive_factor": tuple(self.emissive_factor),
             "dielectric_f0": lobes.DIELECTRIC_F0,
             "lobe_count": self.lobe_count,
             "ggx_roughness": rough.astype(np.float32),
@@ -428,6 +450,7 @@ class MetallicRoughness(Material):
             ("base_color", self.base_color_texture),
             ("metallic_roughness", self.metallic_roughness_texture),
             ("normal", self.normal_texture),
+            ("emissive", self.emissive_texture),
         ):
             if tex is not None:
                 out[name] = tex.astype(np.float32)

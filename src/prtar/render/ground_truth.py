@@ -96,7 +96,9 @@ def shade_points(
         rho = np.asarray(material.brdf(n, views[sl], incident, uv), dtype=float)  # (b, k, 3)
         specular = rho - albedo[:, None, :] / np.pi
         out["specular"][sl] = np.einsum("bk,bkc,kc->bc", cosine, specular, radiance)
-    out["color"] = out["diffuse"] + out["specular"]
+    # glTF emission: radiance leaving the surface by itself, in neither diffuse nor specular
+    emitted = np.asarray(material.emission(uvs, m), dtype=float).reshape(m, 3)
+    out["color"] = out["diffuse"] + out["specular"] + emitted
     return out
 
 

@@ -367,7 +367,8 @@ def shade(
     cosine: str = DEFAULT_COSINE,
     tangents: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
-    """Outgoing radiance of object points: colour = a/π · R_d + R_s.
+    """Outgoing radiance of object points: colour = a/π · R_d + R_s (+ the material's
+    emission).
 
     normals, views : (m, 3) unit (views point toward the camera);  uvs : (m, 2) or None;
     coefficients : (m, K) interpolated SSDF PCA coefficients;  tangents : (m, 4) glTF
@@ -382,4 +383,6 @@ def shade(
     diffuse = albedo / np.pi * diffuse_transfer(normals, ssdf, coefficients, light.lobes, cosine)
     axes, sharpness, amplitude = material.specular_lobes(normals, views, uvs)
     specular = specular_radiance(normals, ssdf, coefficients, axes, sharpness, amplitude, light)
-    return {"color": diffuse + specular, "diffuse": diffuse, "specular": specular}
+    # glTF emission (material.emission): the surface's own radiance, unshadowed and unlit
+    emitted = np.asarray(material.emission(uvs, m), dtype=float).reshape(m, 3)
+    return {"color": diffuse + specular + emitted, "diffuse": diffuse, "specular": specular}

@@ -54,7 +54,16 @@ def _check_placement(scale, height, path) -> None:
         raise PrtarError(f"--scale must be a finite number > 0, got {scale}", path)
 
 
-_TEXTURE_SLOTS = ("baseColorTexture", "metallicRoughnessTexture", "normalTexture")
+#: glTF texture slots kept with the asset. occlusionTexture is read and kept but not applied:
+#: it is baked ambient occlusion, which the SSDF visibility already accounts for (applying
+#: both would darken creases twice).
+_TEXTURE_SLOTS = (
+    "baseColorTexture",
+    "metallicRoughnessTexture",
+    "normalTexture",
+    "occlusionTexture",
+    "emissiveTexture",
+)
 
 
 @dataclass
@@ -107,6 +116,9 @@ def _material_of(geometry) -> tuple[dict, dict]:
             value = getattr(mat, key, None)
             if value is not None:
                 material[key] = float(value)
+        emissive = getattr(mat, "emissiveFactor", None)
+        if emissive is not None and np.any(np.asarray(emissive, dtype=float) > 0):
+            material["emissiveFactor"] = [float(v) for v in np.resize(emissive, 3)]
         for slot in _TEXTURE_SLOTS:
             image = getattr(mat, slot, None)
             if image is not None:

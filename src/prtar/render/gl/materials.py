@@ -116,6 +116,15 @@ def prepare(material) -> dict:
         uniforms["m_normal_scale"] = float(material.normal_scale)
         data = np.asarray(normal_map, np.float32)
         glsl_textures["m_normal_map"] = data[..., None] if data.ndim == 2 else data
+    # glTF emission (MetallicRoughness): material_common.glsl's material_emission
+    emissive = np.asarray(params.get("emissive_factor", (0.0, 0.0, 0.0)), dtype=float)
+    defines["EMISSIVE"] = int(bool(np.any(emissive > 0)))
+    if defines["EMISSIVE"]:
+        uniforms["m_emissive_factor"] = tuple(float(v) for v in emissive)
+        data = textures.get("emissive")
+        uniforms["m_has_emissive"] = int(data is not None)
+        data = np.ones((1, 1, 3), np.float32) if data is None else data
+        glsl_textures["m_emissive_map"] = data[..., None] if data.ndim == 2 else data
     for name in SAMPLERS[shader]:
         data = textures.get(name)
         uniforms[_flag_name(name)] = int(data is not None)

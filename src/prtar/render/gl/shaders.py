@@ -71,8 +71,17 @@ DEFINES: dict[str, tuple[str, ...]] = {
         "DIFFUSE_PER_VERTEX",
         "SPECULAR_LOBES",
         "GGX_ROWS",  # ggx only
+        "NORMAL_MAP",  # a glTF normal map (material_common.glsl)
+        "EMISSIVE",  # glTF emission (material_common.glsl)
     ),
-    "transfer": ("MAX_LOBES", "LEVELS", "COSINE_ACCURATE", "DIFFUSE_PER_VERTEX"),
+    "transfer": (
+        "MAX_LOBES",
+        "LEVELS",
+        "COSINE_ACCURATE",
+        "DIFFUSE_PER_VERTEX",
+        "NORMAL_MAP",
+        "EMISSIVE",
+    ),
     "floor": ("MAX_LOBES", "FLOOR_MAP", "FLOOR_FADE"),
     "floor_map": ("MAX_LOBES", "FLOOR_MAP", "FLOOR_FADE"),
     "floor_lookup": (),

@@ -35,3 +35,16 @@ vec3 perturb_normal(vec3 n, vec4 tangent, vec2 uv) {
     return normalize(t * (m_normal_scale * c.x) + b * (m_normal_scale * c.y) + n * c.z);
 }
 #endif
+
+#if EMISSIVE
+// prtar.materials.MetallicRoughness.emission: emissiveFactor × the sRGB-decoded texture.
+uniform vec3 m_emissive_factor;
+uniform int m_has_emissive;
+uniform sampler2D m_emissive_map;   // linear RGB
+
+vec3 material_emission(vec2 uv) {
+    vec3 e = m_emissive_factor;
+    if (m_has_emissive != 0) e *= texture(m_emissive_map, uv).rgb;
+    return e;
+}
+#endif

@@ -47,5 +47,9 @@ void main() {
         vec3 gamma = prefiltered_mean(axis, sharpness) * sg_integral(sharpness);
         specular += lobe_amplitude * (COSINE_AMPLITUDE * scale * fraction) * gamma;
     }
-    frag_color = vec4(diffuse_albedo() / PI * diffuse + front * specular, 1.0);
+    vec3 colour = diffuse_albedo() / PI * diffuse + front * specular;
+#if EMISSIVE
+    colour += material_emission(v_uv);   // the reference's material.emission
+#endif
+    frag_color = vec4(colour, 1.0);
 }

@@ -50,3 +50,20 @@ def test_a_textured_material_gets_uvs_on_an_asset_without_them():
     plain = SimpleNamespace(vertices=vertices, uvs=None)
     asset_material(plain, from_spec("blinn-phong:exponent=50,kd=0.5,ks=0.2"))
     assert plain.uvs is None
+
+
+def test_help_shows_each_default_once_and_none_on_flags(capsys):
+    import re
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    for name in sub.choices:
+        try:
+            main([name, "--help"])
+        except SystemExit:
+            pass
+        text = " ".join(capsys.readouterr().out.split())
+        assert "(default: True)" not in text and "(default: False)" not in text, name
+        # one option's help, from its flag to the next: "default:" at most once
+        for option in re.split(r" (?=--?[a-z])", text):
+            assert option.count("default:") <= 1, (name, option)

@@ -501,3 +501,48 @@ def test_a_truncated_video_warns(tmp_path, capsys):
     assert main([*argv, str(tmp_path / "cut.avi")]) == 0
     warnings = [line for line in capsys.readouterr().err.splitlines() if "warning" in line]
     assert len(warnings) == 1 and "says 20 frames but only" in warnings[0], warnings
+
+
+def _processes_naming(text: str) -> list[int]:
+    """Pids whose command line holds ``text`` (Linux /proc)."""
+    found = []
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                if text in (d / "cmdline").read_bytes().decode(errors="replace"):
+                    found.append(int(d.name))
+            except OSError:
+                pass
+    return found
+
+
+@pytest.mark.slow
+def test_sigterm_in_ar_leaves_no_ffmpeg_and_no_partial_video(files, tmp_path):
+    # `prtar ar` writes through an ffmpeg child into a hidden temporary file; SIGTERM once
+    # left the file and an orphan ffmpeg that kept writing it
+    import cv2
+
+    video = tmp_path / "in.avi"
+    writer = cv2.VideoWriter(str(video), cv2.VideoWriter_fourcc(*"MJPG"), 30, (64, 48))
+    for i in range(3000):
+        writer.write(np.full((48, 64, 3), i % 200, np.uint8))
+    writer.release()
+    out = tmp_path / "out.mp4"
+    out.write_bytes(OLD)
+    argv = ["ar", "--scene", str(files / "scene.toml"), "--video", str(video), "-o", str(out)]
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "prtar", *argv], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE
+    )
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None:
+        if any(p.name.startswith(".out.") for p in tmp_path.iterdir()):
+            break
+        time.sleep(0.05)
+    assert proc.poll() is None, proc.stderr.read().decode()
+    time.sleep(0.5)  # frames are flowing into the encoder
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 128 + signal.SIGTERM, err
+    assert out.read_bytes() == OLD
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["in.avi", "out.mp4"]
+    assert _processes_naming(f"{tmp_path}/.out.") == []  # no encoder left behind

@@ -72,11 +72,11 @@ def _orbit(asset, azimuth, elevation, width, height):
     )
 
 
-def per_pixel(ctx) -> list[dict]:
+def per_pixel(ctx, names=None) -> list[dict]:
     from prtar import data
     from prtar.lighting import from_environment, read_environment
     from prtar.materials import uv
-    from prtar.materials.samples import one_of_each
+    from prtar.materials.samples import normal_mapped_ggx, one_of_each
     from prtar.render import reference
     from prtar.render.gl import GLRenderer
     from prtar.validate.metrics import pixel_errors
@@ -88,7 +88,12 @@ def per_pixel(ctx) -> list[dict]:
     light = from_environment(read_environment(data.path("city.exr")))
     camera = _orbit(asset, 30, 25, 320, 240)
     rows = []
-    for model, material in one_of_each(64).items():
+    materials = {**one_of_each(64), "ggx-normal-map": normal_mapped_ggx()}
+    if names:
+        materials = {k: materials[k] for k in names}
+    else:
+        materials.pop("ggx-normal-map")  # the table of docs/accuracy.md: the seven models
+    for model, material in materials.items():
         for cosine in ("sg", "accurate"):
             ref = reference.render(asset, light, material, camera, samples=1, cosine=cosine)
             for setting, options in SETTINGS.items():
@@ -234,6 +239,13 @@ def main(argv=None) -> int:
     parser.add_argument(
         "--part", choices=("all", "per-pixel", "supersampled", "temporal"), default="all"
     )
+    parser.add_argument(
+        "--materials",
+        nargs="+",
+        default=None,
+        help="per-pixel part: only these (one_of_each's names, or ggx-normal-map: glTF GGX "
+        "with a normal map)",
+    )
     args = parser.parse_args(argv)
 
     from prtar.render.gl import create_context
@@ -243,7 +255,7 @@ def main(argv=None) -> int:
     result = json.loads(path.read_text()) if path.exists() else {}
     result["machine"] = _common.machine("moderngl", renderer=ctx.info["GL_RENDERER"])
     if args.part in ("all", "per-pixel"):
-        result["rows"] = per_pixel(ctx)
+        result["rows"] = per_pixel(ctx, args.materials)
     if args.part in ("all", "supersampled"):
         result["supersampled"] = supersampled(ctx)
     if args.part in ("all", "temporal"):

@@ -3,6 +3,52 @@
 from __future__ import annotations
 
 import argparse
+import math
+import os
+import tempfile
+from pathlib import Path
+
+from prtar import suffixes
+from prtar.errors import PrtarError
+
+#: What each kind of output may be called (None: any name). Checked before any work starts.
+OUTPUT_SUFFIXES: dict[str, frozenset[str] | None] = {
+    "image": suffixes.LDR_IMAGE | {".exr"},  # prtar.render.image.write_image
+    "png": frozenset({".png"}),
+    "board": frozenset({".png", ".pdf"}),
+    "video": suffixes.VIDEO | suffixes.LDR_IMAGE,  # an image when the input is one image
+    "json": frozenset({".json"}),
+    "calibration": suffixes.CALIBRATION,
+    "toml": frozenset({".toml"}),
+    "file": None,  # light files and assets: binary archives under any name
+    "folder": None,
+}
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """An argument parser whose mistakes are one line on stderr and exit 2, like prtar's own
+    errors: ``prtar COMMAND: error: …``."""
+
+    def error(self, message: str):
+        import sys
+
+        sys.stderr.write(f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+        raise SystemExit(2)
+
+
+class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Shows "(default: X)" once, and not on flags (``store_true``/``store_false``) or where
+    there is no default or the help already says it."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if (
+            "default" in text.lower()
+            or action.default in (None, argparse.SUPPRESS, [], ())
+            or isinstance(action, (argparse._StoreTrueAction, argparse._StoreFalseAction))
+        ):
+            return text
+        return super()._get_help_string(action)
 
 
 def add_command(
@@ -13,8 +59,103 @@ def add_command(
         name,
         help=help,
         description=description or help,
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=DefaultsHelpFormatter,
     )
+
+
+def declare_outputs(p: argparse.ArgumentParser, **kinds: str) -> None:
+    """Name the parser's outputs (dest → a kind of :data:`OUTPUT_SUFFIXES`), so that
+    :func:`check_outputs` checks them before the command does any work."""
+    for kind in kinds.values():
+        if kind not in OUTPUT_SUFFIXES:
+            raise ValueError(f"unknown output kind {kind!r}")
+    labels = {}
+    for action in p._actions:
+        if action.dest in kinds:
+            labels[action.dest] = (
+                action.option_strings[0]
+                if action.option_strings
+                else (action.metavar or action.dest).upper()
+            )
+    p.set_defaults(_outputs={dest: (kind, labels[dest]) for dest, kind in kinds.items()})
+
+
+def check_output(path: str | os.PathLike, kind: str = "file", option: str = "-o") -> Path:
+    """PrtarError (one line naming the path and the option) unless ``path`` can be written.
+
+    Refused before any work: a name that is a folder (or, for ``kind="folder"``, a file), a
+    suffix the writer does not know, a parent that is a file, a folder we may not write in.
+    """
+    text = os.fspath(path)
+    path = Path(path)
+    if not text or (text.endswith(("/", os.sep)) and kind != "folder"):
+        raise PrtarError(f"{option}: give a file name, not a folder", text)
+    allowed = OUTPUT_SUFFIXES[kind]
+    if kind == "folder":
+        if path.exists() and not path.is_dir():
+            raise PrtarError(f"{option}: this is a file; the output is a folder", path)
+    else:
+        if path.is_dir():
+            raise PrtarError(f"{option}: this is a folder; give a file name", path)
+        if allowed is not None and suffixes.suffix(path) not in allowed:
+            got = f"unknown extension {path.suffix!r}" if path.suffix else "no extension"
+            raise PrtarError(f"{option}: {got} (use {', '.join(sorted(allowed))})", path)
+    parent = path.absolute().parent
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise PrtarError(f"{option}: {parent} is a file, not a folder", path)
+    try:  # the real test (os.access says yes to root on a read-only file system)
+        fd, probe = tempfile.mkstemp(prefix=".prtar-probe.", dir=parent)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        why = exc.strerror or type(exc).__name__
+        raise PrtarError(f"{option}: cannot write in {parent} ({why.lower()})", path) from None
+    return path
+
+
+def check_outputs(args: argparse.Namespace) -> None:
+    """:func:`check_output` for every output :func:`declare_outputs` named and that was given."""
+    for dest, (kind, option) in getattr(args, "_outputs", {}).items():
+        value = getattr(args, dest, None)
+        if value:
+            check_output(value, kind, option)
+
+
+def check_input(path: str | os.PathLike, what: str = "file", option: str | None = None) -> Path:
+    """PrtarError unless ``path`` is an existing file: "no such WHAT" or "a folder, not a WHAT"."""
+    path = Path(path)
+    where = f"{option}: " if option else ""
+    if path.is_dir():
+        raise PrtarError(f"{where}this is a folder, not a {what}", path)
+    if not path.is_file():
+        raise PrtarError(f"{where}no such {what}", path)
+    return path
+
+
+def finite(
+    value: float,
+    option: str,
+    low: float | None = None,
+    high: float | None = None,
+    low_open: bool = True,
+) -> float:
+    """``value`` if it is a finite number in (low, high], else PrtarError naming ``option``."""
+    v = float(value)
+    bad = not math.isfinite(v)
+    if low is not None:
+        bad = bad or (v <= low if low_open else v < low)
+    if high is not None:
+        bad = bad or v > high
+    if bad:
+        lo = "" if low is None else (f"> {low:g}" if low_open else f"≥ {low:g}")
+        hi = "" if high is None else f"≤ {high:g}"
+        span = " and ".join(t for t in (lo, hi) if t)
+        raise PrtarError(
+            f"{option} must be a finite number{' ' + span if span else ''}, got {value}"
+        )
+    return v
 
 
 def add_asset_and_light(p: argparse.ArgumentParser) -> None:
@@ -61,59 +202,127 @@ def parse_material(spec: str | None):
 
 
 def asset_material(asset, material=None):
-    """``material``, else the asset's glTF material (``prtar.materials.from_gltf``).
+    """``prtar.materials.for_asset``: ``material``, else the asset's glTF material."""
+    from prtar.materials import for_asset
 
-    A textured material on an asset without texture coordinates gets the documented
-    projection (``prtar.materials.uv.ensure_uv``) written into ``asset.uvs``, so that every
-    renderer sees the same texture layout.
+    return for_asset(asset, material)
+
+
+def archive_format(path: str | os.PathLike) -> str | None:
+    """The ``format`` a prtar archive's manifest names (``"prtar-asset"``, ``"prtar-light"``),
+    or None when ``path`` is no such archive. Reads only the manifest."""
+    import json
+    import zipfile
+
+    import numpy as np
+
+    if not zipfile.is_zipfile(path):
+        return None
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            raw = data["manifest"] if "manifest" in data.files else None
+            if raw is None:
+                return None
+            text = raw.tobytes().decode() if raw.dtype == np.uint8 else str(raw)
+        manifest = json.loads(text)
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile, UnicodeDecodeError):
+        return None
+    return manifest.get("format") if isinstance(manifest, dict) else None
+
+
+def load_asset(path: str, option: str = "ASSET"):
+    """An Asset from an asset file; a mesh, a light file or a folder is named as such."""
+    from prtar import visibility
+
+    check_input(path, "asset file", option)
+    if suffixes.is_mesh(path):
+        raise PrtarError(
+            f"{option} is a mesh; make an asset first: prtar precompute {path} -o ASSET.prtar",
+            path,
+        )
+    if archive_format(path) == "prtar-light":
+        raise PrtarError(f"{option} is a light file (prtar light), not an asset", path)
+    return visibility.load(path)
+
+
+def load_light(path: str, option: str = "--light"):
+    """A Light from a light file, or built from an environment map (fit + prefilter).
+
+    A light whose lobes or levels are not finite is refused: it would render NaN pixels.
     """
-    if material is None:
-        from prtar.materials import from_gltf
-
-        material = from_gltf(asset.material, asset.textures)
-    if material.needs_uv and asset.uvs is None:
-        from prtar.materials import uv as uv_
-
-        asset.uvs = uv_.ensure_uv(asset.vertices, None)
-    return material
-
-
-#: Suffixes of light files given as an environment map (fit and prefilter on the fly).
-IMAGE_LIGHT_SUFFIXES = {".exr", ".hdr", ".png", ".jpg", ".jpeg"}
-
-
-def load_light(path: str):
-    """A Light from a light file, or built from an environment map (fit + prefilter)."""
-    from pathlib import Path
+    import numpy as np
 
     from prtar import lighting
-    from prtar.errors import PrtarError
 
-    if not Path(path).is_file():
-        raise PrtarError("no such light file", path)
-    suffix = Path(path).suffix.lower()
-    if suffix in IMAGE_LIGHT_SUFFIXES:
-        build = getattr(lighting, "from_environment", None)
-        if build is None:
-            raise PrtarError("build a light file from this map first (prtar light)", path)
-        from prtar.lighting.envmap import read_environment
+    check_input(path, "light file", option)
+    if suffixes.is_image(path):
+        light = lighting.from_environment(path)
+    else:
+        if archive_format(path) == "prtar-asset":
+            raise PrtarError(f"{option} is an asset (prtar precompute), not a light file", path)
+        light = lighting.load(path)
+    arrays = [light.lobes.axes, light.lobes.sharpness, light.lobes.amplitude]
+    arrays += list(light.prefiltered_levels)
+    if not all(np.all(np.isfinite(a)) for a in arrays):
+        raise PrtarError("light file holds NaN or infinite values (lobes or levels)", path)
+    return light
 
-        return build(read_environment(path))
-    return lighting.load(path)
+
+def check_exposure(stops: float, option: str = "--exposure") -> float:
+    """Exposure in stops: finite and within ±64 (2^64 already saturates any image)."""
+    v = finite(stops, option)
+    if abs(v) > 64:
+        raise PrtarError(f"{option} must be within ±64 stops, got {stops}")
+    return v
+
+
+def check_fov(degrees: float, option: str = "--fov") -> float:
+    """A pinhole camera's vertical field of view: degrees in (0, 180)."""
+    v = finite(degrees, option, 0.0)
+    if not v < 180:
+        raise PrtarError(f"{option} must be in (0, 180) degrees, got {degrees}")
+    return v
+
+
+def parse_marker(spec: str, option: str = "--marker"):
+    """``prtar.ar.markers.parse_target`` with the sizes checked: finite and positive metres,
+    a grid of at least 1×1 markers."""
+    from prtar.ar import markers
+
+    target = markers.parse_target(spec)
+    finite(target.size, f"{option} marker size (metres)", 0.0)
+    if target.grid is not None:
+        cols, rows = target.grid
+        if cols < 1 or rows < 1:
+            raise PrtarError(f"{option}: a grid needs at least 1×1 markers, got {cols}x{rows}")
+        finite(target.separation, f"{option} grid separation (metres)", 0.0, low_open=False)
+    count = len(markers.dictionary(target.dictionary).bytesList)
+    if not (0 <= target.ids.min() and target.ids.max() < count):
+        raise PrtarError(
+            f"{option}: marker id {target.ids.max()} is not in {target.dictionary} "
+            f"(ids 0 … {count - 1})"
+        )
+    return target
+
+
+def warn_if_truncated(source, frames_read: int) -> None:
+    """Warn (one line) when a video decoded fewer frames than its header promised."""
+    import warnings
+
+    from prtar.errors import PrtarWarning
+
+    promised = len(source)
+    if getattr(source, "_cap", None) is not None and promised and frames_read < promised:
+        warnings.warn(
+            f"{source.name}: the video says {promised} frames but only {frames_read} could be "
+            "decoded (truncated or damaged file?)",
+            PrtarWarning,
+            stacklevel=2,
+        )
 
 
 def frame_object(asset, azimuth, elevation, distance, width, height, fov):
-    """An orbit Camera around the asset's bounding-box centre; ``distance`` None frames it."""
-    import numpy as np
+    """``prtar.render.picture.frame``: an orbit Camera framing the asset."""
+    from prtar.render.picture import frame
 
-    from prtar.render.camera import Camera
-    from prtar.render.reference import asset_mesh
-
-    vertices = asset_mesh(asset)[0]
-    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
-    target = (lo + hi) / 2
-    if distance is None:
-        radius = 0.5 * float(np.linalg.norm(hi - lo))
-        half_fov = np.radians(min(fov, fov * width / height)) / 2
-        distance = 1.25 * radius / np.sin(half_fov)
-    return Camera.orbit(azimuth, elevation, distance, target, width, height, fov)
+    return frame(asset, azimuth, elevation, distance, width, height, fov)

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, check_input, declare_outputs, warn_if_truncated
+from prtar.suffixes import is_image as suffixes_is_image
 
 
 def register(sub) -> None:
@@ -25,7 +26,25 @@ def register(sub) -> None:
         default="auto",
         help="auto: OpenGL where a headless context works, else numpy",
     )
+    declare_outputs(p, output="video", poses="json")
     p.set_defaults(func=run)
+
+
+def check_ar_inputs(args) -> None:
+    """Before any work: the inputs exist, and an image output goes with a one-image input
+    (an mp4 for a video: an image output once kept only the last of its frames)."""
+    from prtar import suffixes
+    from prtar.errors import PrtarError
+
+    check_input(args.scene, "scene file", "--scene")
+    if not str(args.video).isdigit():
+        check_input(args.video, "video or image", "--video")
+    if args.fisheye is not None and not str(args.fisheye).isdigit():
+        check_input(args.fisheye, "fisheye image or video", "--fisheye")
+    if suffixes.suffix(args.output) in suffixes.LDR_IMAGE and not suffixes.is_image(args.video):
+        raise PrtarError(
+            f"-o is an image but --video {args.video} is a video: write an .mp4", args.output
+        )
 
 
 def run(args) -> int:
@@ -34,6 +53,7 @@ def run(args) -> int:
     from prtar.ar import scene as scene_
     from prtar.ar.video import run_ar
 
+    check_ar_inputs(args)
     scene = scene_.load(args.scene)
     with Progress() as bar:
         task = bar.add_task("compositing", total=None)
@@ -47,6 +67,12 @@ def run(args) -> int:
             progress=lambda done, total: bar.update(task, completed=done, total=total or None),
         )
     summary.pop("light")
+    if not suffixes_is_image(args.video) and not str(args.video).isdigit():
+        from prtar.ar.video import FrameSource
+
+        source = FrameSource(args.video)
+        warn_if_truncated(source, summary["frames"])
+        source.close()
     why = f" ({summary['why_not_gl']})" if summary["why_not_gl"] else ""
     print(
         f"wrote {args.output}: {summary['frames']} frames, marker tracked in "

@@ -62,13 +62,12 @@ def _light_name(path: str, taken: set[str]) -> str:
 
 def run(args) -> int:
     import time
-    from pathlib import Path
 
-    from prtar import visibility, web
+    from prtar import suffixes, visibility, web
     from prtar.cli._common import parse_material
-    from prtar.cli.render import MESH_SUFFIXES, PLAIN_GREY
+    from prtar.render.picture import PLAIN_GREY
 
-    if Path(args.asset).suffix.lower() in MESH_SUFFIXES:
+    if suffixes.is_mesh(args.asset):
         raise PrtarError(
             f"this is a mesh; make an asset first: prtar precompute {args.asset} -o ASSET",
             args.asset,

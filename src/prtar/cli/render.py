@@ -7,24 +7,27 @@ OpenGL context can be made) or ``prtar.render.reference`` (numpy), then
 
 from __future__ import annotations
 
+import contextlib
 import sys
 
 from prtar.cli._common import (
     add_asset_and_light,
     add_command,
     add_material,
-    add_size,
     asset_material,
+    check_exposure,
+    check_fov,
+    check_input,
+    declare_outputs,
     frame_object,
+    load_asset,
     load_light,
     parse_material,
     parse_size,
 )
 from prtar.errors import PrtarError
 
-MESH_SUFFIXES = {".glb", ".gltf", ".obj", ".ply", ".stl", ".off"}
-#: Linear radiance of the ``--background plain`` backdrop (sRGB ≈ 0.8).
-PLAIN_GREY = 0.6
+DEFAULT_SIZE = "640x480"
 
 
 def register(sub) -> None:
@@ -43,7 +46,12 @@ def register(sub) -> None:
     p.add_argument(
         "-o", "--output", required=True, metavar="OUT", help="image to write (.png/.exr)"
     )
-    add_size(p, "640x480")
+    p.add_argument(
+        "--size",
+        default=None,
+        metavar="WxH",
+        help=f"image size in pixels (default: the calibration's with --calib, else {DEFAULT_SIZE})",
+    )
     p.add_argument(
         "--camera",
         default="orbit:30,25",
@@ -53,7 +61,12 @@ def register(sub) -> None:
     )
     p.add_argument("--fov", type=float, default=40.0, help="vertical field of view (degrees)")
     p.add_argument("--pose", metavar="POSE.json", help="camera pose (world_to_camera 4×4)")
-    p.add_argument("--calib", metavar="CALIB.yaml", help="OpenCV calibration (camera_matrix)")
+    p.add_argument(
+        "--calib",
+        metavar="CALIB.yaml",
+        help="camera calibration: OpenCV YAML/XML (camera_matrix, cameraMatrix or K) or ROS "
+        "camera_info",
+    )
     add_material(
         p,
         "material (default: the asset's glTF material); e.g. blinn-phong:exponent=200,"
@@ -87,6 +100,7 @@ def register(sub) -> None:
         help="mapping of linear light to [0, 1] for PNG/JPG output",
     )
     p.add_argument("--quiet", action="store_true", help="no progress or summary")
+    declare_outputs(p, output="image")
     p.set_defaults(func=run)
 
 
@@ -102,106 +116,72 @@ def parse_orbit(text: str) -> tuple[float, float, float | None]:
     return values[0], values[1], values[2] if len(values) == 3 else None
 
 
-def _gl_render(asset, light, material, camera, samples, cosine):
-    """Render with OpenGL; returns None (and why) when it cannot run here."""
-    try:
-        from prtar.render.gl import GLRenderer
-    except ImportError as exc:
-        return None, f"prtar.render.gl unavailable ({exc})"
-    try:
-        renderer = GLRenderer(
-            asset, light, material, camera.width, camera.height, samples=samples, cosine=cosine
-        )
-    except PrtarError as exc:
-        return None, str(exc)
-    try:
-        return renderer.render(camera), None
-    finally:
-        renderer.release()
-
-
 def run(args) -> int:
-    import time
-    from pathlib import Path
 
-    import numpy as np
-
-    from prtar import visibility
-    from prtar.render import composite, image, reference, shading
+    from prtar.render import image, shading
     from prtar.render.camera import Camera
+    from prtar.render.picture import picture
 
-    width, height = parse_size(args.size)
+    width, height = parse_size(args.size or DEFAULT_SIZE)
+    check_fov(args.fov)
+    check_exposure(args.exposure)
     if (args.pose is None) != (args.calib is None):
         raise PrtarError("--pose and --calib go together")
     if args.samples < 1 or args.samples > 16:
         raise PrtarError(f"--samples must be in 1..16, got {args.samples}")
     orbit = None if args.pose else parse_orbit(args.camera)
     material = parse_material(args.material)
-    if Path(args.asset).suffix.lower() in MESH_SUFFIXES:
-        raise PrtarError(
-            f"this is a mesh; make an asset first: prtar precompute {args.asset} -o ASSET.npz",
-            args.asset,
-        )
-    asset = visibility.load(args.asset)
+    asset = load_asset(args.asset)
     light = load_light(args.light)
     material = asset_material(asset, material)
     if args.pose:
-        camera = Camera.from_files(args.pose, args.calib, width, height)
+        from prtar.ar import calibration
+        from prtar.render.camera import read_pose
+
+        calib = calibration.load(args.calib)
+        if args.size is None and calib.image_size is None:
+            raise PrtarError("--size WxH is needed: the calibration has no image size", args.calib)
+        if args.size is None:
+            width, height = calib.image_size
+        calib = calib.scaled_to(width, height)
+        camera = Camera(calib.camera_matrix, read_pose(args.pose), width, height, calib.distortion)
     else:
         camera = frame_object(asset, *orbit, width, height, args.fov)
     background = None
     if args.background == "plain":
-        background = np.full((height, width, 3), PLAIN_GREY, np.float32)
+        background = "plain"
     elif args.background != "none":
+        check_input(args.background, "background image", "--background")
         background = image.read_image_linear(args.background)
-        if background.shape[:2] != (height, width):
-            import cv2
-
-            background = cv2.resize(background, (width, height), interpolation=cv2.INTER_AREA)
     cosine = args.cosine or shading.DEFAULT_COSINE
-
-    start = time.perf_counter()
-    out, why = (None, "numpy requested")
-    if args.renderer in ("auto", "gl"):
-        out, why = _gl_render(asset, light, material, camera, args.samples, cosine)
-        if out is None and args.renderer == "gl":
-            raise PrtarError(f"the GL renderer cannot run here: {why}")
-    used = "gl"
-    if out is None:
-        used = "numpy"
-        # the reference supersamples on an s × s grid: the nearest to the requested count
-        grid = max(1, int(round(np.sqrt(args.samples))))
-        if args.quiet:
-            out = reference.render(asset, light, material, camera, samples=grid, cosine=cosine)
-        else:
+    with contextlib.ExitStack() as stack:
+        progress = None
+        if not args.quiet:
             from rich.progress import Progress
 
-            with Progress(transient=True) as bar:
-                task = bar.add_task("numpy reference", total=width * height * grid * grid)
-                out = reference.render(
-                    asset,
-                    light,
-                    material,
-                    camera,
-                    samples=grid,
-                    cosine=cosine,
-                    progress=lambda done, total: bar.update(task, completed=done),
-                )
-    seconds = time.perf_counter() - start
-
-    if background is not None:
-        result = composite(background, out["color"], out["alpha"], out["floor_ratio"])
-        alpha = None
-    else:
-        result, alpha = out["color"], out["alpha"]
+            bar = stack.enter_context(Progress(transient=True))
+            task = bar.add_task("numpy reference", total=None)
+            progress = lambda done, total: bar.update(task, completed=done, total=total)  # noqa: E731
+        pic = picture(
+            asset,
+            light,
+            material,
+            camera,
+            background=background,
+            renderer=args.renderer,
+            samples=args.samples,
+            cosine=cosine,
+            progress=progress,
+        )
+    alpha = pic.alpha if background is None else None
     image.write_image(
-        args.output, result, alpha=alpha, exposure=args.exposure, operator=args.tonemap
+        args.output, pic.image, alpha=alpha, exposure=args.exposure, operator=args.tonemap
     )
     if not args.quiet:
-        reason = "" if used == "gl" or why is None else f" ({why})"
+        reason = f" ({pic.why_not_gl})" if pic.why_not_gl else ""
         print(
-            f"wrote {args.output}: {width}×{height}, renderer {used}{reason}, "
-            f"{seconds:.2f} s, cosine {cosine}",
+            f"wrote {args.output}: {width}×{height}, renderer {pic.renderer}{reason}, "
+            f"{pic.seconds:.2f} s, cosine {cosine}",
             file=sys.stderr,
         )
     return 0

@@ -47,6 +47,7 @@ __all__ = [
     "Material",
     "MetallicRoughness",
     "Ward",
+    "for_asset",
     "from_gltf",
     "from_spec",
     "MODELS",
@@ -204,6 +205,7 @@ def _texture_for(textures: dict, slot: str, info) -> np.ndarray | None:
             "metallic_roughness",
         ),
         "normalTexture": ("normalTexture", "normal"),
+        "emissiveTexture": ("emissiveTexture", "emissive"),
     }[slot]
     for name in names:
         if name in textures:
@@ -224,7 +226,9 @@ def from_gltf(material: dict | None, textures: dict | None = None) -> MetallicRo
     default material.
     textures : images (h, w, c) uint8 keyed by slot name (``baseColorTexture`` /
     ``baseColor``, ``metallicRoughnessTexture`` / ``metallicRoughness``, ``normalTexture`` /
-    ``normal``) or by the glTF texture index the slot refers to.
+    ``normal``, ``emissiveTexture`` / ``emissive``) or by the glTF texture index the slot
+    refers to. ``emissiveFactor`` (linear RGB) times the sRGB emissive texture is emitted
+    radiance (glTF: an emissive texture alone emits nothing, its factor defaults to 0).
     """
     material = dict(material or {})
     pbr = dict(material.get("pbrMetallicRoughness", {}))
@@ -254,4 +258,22 @@ def from_gltf(material: dict | None, textures: dict | None = None) -> MetallicRo
         ),
         normal_texture=normal,
         normal_scale=float((normal_info or {}).get("scale", 1.0)),
+        emissive_factor=material.get("emissiveFactor", (0.0, 0.0, 0.0)),
+        emissive_texture=_texture_for(textures, "emissiveTexture", material.get("emissiveTexture")),
     )
+
+
+def for_asset(asset, material: Material | None = None) -> Material:
+    """``material``, else the asset's own glTF material (:func:`from_gltf`).
+
+    A textured material on an asset without texture coordinates gets the documented
+    projection (``prtar.materials.uv.ensure_uv``) written into ``asset.uvs``, so that every
+    renderer sees the same texture layout.
+    """
+    if material is None:
+        material = from_gltf(asset.material, asset.textures)
+    if material.needs_uv and asset.uvs is None:
+        from prtar.materials import uv as uv_
+
+        asset.uvs = uv_.ensure_uv(asset.vertices, None)
+    return material

@@ -1,6 +1,6 @@
 """Ground truth by brute force: the rendering equation by quadrature over the sphere, with
 *raw* ray-cast visibility at the actual shading points and the analytic BRDF, against the
-light's source environment map — no SG, no SSDF, no PCA (SPEC §5's approximations are what
+light's source environment map — no SG, no SSDF, no PCA (docs/method.md §5's approximations are what
 this measures).
 
 For a surface point x with normal n and view o, over quadrature directions v_k with solid
@@ -95,7 +95,9 @@ def shade_points(
         rho = np.asarray(material.brdf(n, views[sl], incident, uv), dtype=float)  # (b, k, 3)
         specular = rho - albedo[:, None, :] / np.pi
         out["specular"][sl] = np.einsum("bk,bkc,kc->bc", cosine, specular, radiance)
-    out["color"] = out["diffuse"] + out["specular"]
+    # glTF emission: radiance leaving the surface by itself, in neither diffuse nor specular
+    emitted = np.asarray(material.emission(uvs, m), dtype=float).reshape(m, 3)
+    out["color"] = out["diffuse"] + out["specular"] + emitted
     return out
 
 

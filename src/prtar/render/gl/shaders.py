@@ -66,8 +66,17 @@ DEFINES: dict[str, tuple[str, ...]] = {
         "SAMPLE_SHADING",  # 0 unless given; 1 needs GL_ARB_gpu_shader5 (desktop)
         "SPECULAR_LOBES",
         "GGX_ROWS",  # ggx only
+        "NORMAL_MAP",  # a glTF normal map (material_common.glsl)
+        "EMISSIVE",  # glTF emission (material_common.glsl)
     ),
-    "transfer": ("MAX_LOBES", "LEVELS", "COSINE_ACCURATE", "DIFFUSE_PER_VERTEX"),
+    "transfer": (
+        "MAX_LOBES",
+        "LEVELS",
+        "COSINE_ACCURATE",
+        "DIFFUSE_PER_VERTEX",
+        "NORMAL_MAP",
+        "EMISSIVE",
+    ),
     "floor": ("FLOOR_FADE",),
     "depth": (),
     "coverage": (),

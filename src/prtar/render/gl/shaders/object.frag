@@ -14,6 +14,7 @@ uniform vec3 eye;                         // camera centre, world (metres)
 PER_SAMPLE in vec3 v_position;
 PER_SAMPLE in vec3 v_normal;
 PER_SAMPLE in vec2 v_uv;
+PER_SAMPLE in vec4 v_tangent;
 PER_SAMPLE in vec3 v_transfer;
 //@COEFFICIENT_VARYINGS
 
@@ -46,6 +47,9 @@ void widen_lobe(vec3 o, vec3 axis, float variance, inout float sharpness, inout 
 
 void main() {
     vec3 n = normalize(v_normal);
+#if NORMAL_MAP
+    n = perturb_normal(n, v_tangent, v_uv);   // the reference's material.shading_normals
+#endif
     vec3 o = normalize(eye - v_position);
 #if SPECULAR_AA
     float variance = normal_variance(n);   // derivatives in uniform control flow
@@ -73,5 +77,9 @@ void main() {
         vec3 gamma = prefiltered_mean(axis, sharpness) * sg_integral(sharpness);
         specular += lobe_amplitude * (COSINE_AMPLITUDE * scale * fraction) * gamma;
     }
-    frag_color = vec4(diffuse_albedo() / PI * diffuse + front * specular, 1.0);
+    vec3 colour = diffuse_albedo() / PI * diffuse + front * specular;
+#if EMISSIVE
+    colour += material_emission(v_uv);   // the reference's material.emission
+#endif
+    frag_color = vec4(colour, 1.0);
 }

@@ -43,18 +43,19 @@ class _Signals:
     ``finally`` blocks run (temporary files go, an ffmpeg child gets its stdin closed). A
     library may swallow that exception (trimesh's optional imports catch ``BaseException``,
     which made Ctrl-C in a command's first ~2 s do nothing): a watchdog raises it again every
-    half second until the command is gone. A second signal removes what is pending and exits
-    at once.
+    half second until the command is gone — an exception set on the main thread
+    (``PyThreadState_SetAsyncExc``), not a simulated signal, so that one still pending when the
+    command ends can be withdrawn. A second signal removes what is pending and exits at once.
     """
 
     def __init__(self):
         self.signum = None
         self._previous = {}
         self._watchdog = None
-        self._simulated = False
         self._closing = False
         import threading
 
+        self._main = threading.main_thread().ident
         self._stop = threading.Event()
         self._lock = threading.Lock()
 
@@ -85,11 +86,8 @@ class _Signals:
         from prtar import fileio
 
         fileio.request_cancel()
-        if self._closing:  # the command is over; a late repeat has nothing left to stop
+        if self._closing:  # the command is over; nothing left to stop
             return
-        if self._simulated:  # the watchdog's repeat of the first signal
-            self._simulated = False
-            raise KeyboardInterrupt
         if self.signum is not None:  # the second signal: no more waiting
             fileio.remove_pending()
             os._exit(128 + signum)
@@ -98,15 +96,20 @@ class _Signals:
         self._watchdog.start()
         raise KeyboardInterrupt
 
-    def _repeat(self):
-        import _thread
+    def _raise_in_main(self, exc) -> None:
+        """Set (``exc``) or withdraw (None) an exception pending on the main thread."""
+        import ctypes
 
+        ctypes.pythonapi.PyThreadState_SetAsyncExc(
+            ctypes.c_ulong(self._main), None if exc is None else ctypes.py_object(exc)
+        )
+
+    def _repeat(self):
         while not self._stop.wait(0.5):
             with self._lock:
                 if self._stop.is_set():
                     return
-                self._simulated = True
-                _thread.interrupt_main()
+                self._raise_in_main(KeyboardInterrupt)
 
     def __exit__(self, *exc):
         import signal
@@ -116,12 +119,16 @@ class _Signals:
         with self._lock:
             self._stop.set()
             self._closing = True
-        if self._watchdog is not None:
-            self._watchdog.join()
-        for sig, handler in self._previous.items():
-            signal.signal(sig, handler)
-        sys.unraisablehook = self._unraisable
-        fileio.remove_pending()
+        try:
+            if self._watchdog is not None:
+                self._watchdog.join()  # a repeat set just before may be raised here: finally
+        finally:
+            if self._watchdog is not None:
+                self._raise_in_main(None)  # a repeat not yet raised is withdrawn
+            for sig, handler in self._previous.items():
+                signal.signal(sig, handler)
+            sys.unraisablehook = self._unraisable
+            fileio.remove_pending()
         return False
 
 
@@ -187,5 +194,13 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:
         _quiet_stdout()
         return 141
+    except Exception:
+        if signals.signum is None:
+            raise  # a bug: the traceback is for the developers
+        # Interrupted inside a library's import: trimesh keeps the KeyboardInterrupt as an
+        # "ExceptionWrapper" module that then fails on use. The signal, not a bug, ended it.
+        name = "terminated" if signals.signum != 2 else "interrupted"
+        print(f"{command}: {name}; no output written", file=sys.stderr)
+        return 128 + signals.signum
     finally:
         warnings.showwarning = previous_show

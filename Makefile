@@ -44,7 +44,7 @@ venv: system $(VENV)/.stamp-install
 $(VENV)/.stamp-install: pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e ".[dev,reference]"
+	$(PY) -m pip install -q -e ".[dev,reference,cluster]"
 	touch $@
 
 clean:

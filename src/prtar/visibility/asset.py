@@ -2,7 +2,7 @@
 
 Format: one NumPy ``.npz`` archive (zip, no pickles) holding
 
-- ``manifest``: a uint8 array of UTF-8 JSON — ``{"format": "prtar-asset", "version": 1,
+- ``manifest``: a uint8 array of UTF-8 JSON — ``{"format": "prtar-asset", "version": 2,
   "resolution": R, "directions": 6R², "components": K, "floor_components": Kf,
   "vertices": n, "faces": f, "floor_points": p, "floor_shape": [gy, gx], "material": {...},
   "textures": [slot, ...], "has_uvs": bool, "info": {...}}`` (``info``: source file,
@@ -12,6 +12,12 @@ Format: one NumPy ``.npz`` archive (zip, no pickles) holding
 
 All SSDF values are radians. Writing is atomic; :func:`load` checks the format, the version
 and every array's shape and dtype and says exactly what is wrong.
+
+Version 2 (this one) lets the per-point PCA coefficients be float16 where that still meets
+the precompute's error target (``prtar.visibility.pca.storage_dtype``: half the size of the
+biggest arrays of a large asset); version 1 files (all float32) are still read. The arrays and
+their shapes are one table, :data:`ARRAYS`: a new field is one row there plus its dataclass
+field.
 """
 
 from __future__ import annotations
@@ -27,7 +33,27 @@ from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
 
 FORMAT = "prtar-asset"
-VERSION = 1
+VERSION = 2
+#: Versions this prtar reads (1: every SSDF array float32).
+READABLE_VERSIONS = (1, 2)
+
+#: name → (shape in the manifest's counts: n vertices, f faces, p floor points, d directions,
+#: k / kf components; dtypes accepted, the first is the one written unless the array is
+#: already of another accepted dtype). "uvs" is there only when the manifest has_uvs.
+ARRAYS: dict[str, tuple[tuple[str | int, ...], tuple[str, ...]]] = {
+    "vertices": (("n", 3), ("float32",)),
+    "faces": (("f", 3), ("int32",)),
+    "normals": (("n", 3), ("float32",)),
+    "uvs": (("n", 2), ("float32",)),
+    "local_to_world": ((4, 4), ("float64",)),
+    "ssdf_mean": (("d",), ("float32",)),
+    "ssdf_basis": (("k", "d"), ("float32",)),
+    "coefficients": (("n", "k"), ("float32", "float16")),
+    "floor_points": (("p", 3), ("float32",)),
+    "floor_ssdf_mean": (("d",), ("float32",)),
+    "floor_ssdf_basis": (("kf", "d"), ("float32",)),
+    "floor_coefficients": (("p", "kf"), ("float32", "float16")),
+}
 
 
 @dataclass
@@ -38,7 +64,8 @@ class Asset:
     float32, uvs (n, 2) float32 | None, material dict, textures {slot: (h, w, c) uint8},
     local_to_world (4, 4), resolution R, ssdf_mean (6R²,), ssdf_basis (K, 6R²),
     coefficients (n, K), floor_points (p, 3), floor_shape (gy, gx), floor_ssdf_mean (6R²,),
-    floor_ssdf_basis (Kf, 6R²), floor_coefficients (p, Kf) — SSDFs in radians, float32.
+    floor_ssdf_basis (Kf, 6R²), floor_coefficients (p, Kf) — SSDFs in radians, float32
+    (the two coefficient arrays float16 where they meet the error target: ``ARRAYS``).
     """
 
     vertices: np.ndarray
@@ -79,21 +106,14 @@ class Asset:
         return self.floor_ssdf_mean + self.floor_coefficients[indices] @ self.floor_ssdf_basis
 
     def _arrays(self) -> dict[str, np.ndarray]:
-        arrays = {
-            "vertices": np.asarray(self.vertices, np.float32),
-            "faces": np.asarray(self.faces, np.int32),
-            "normals": np.asarray(self.normals, np.float32),
-            "local_to_world": np.asarray(self.local_to_world, np.float64),
-            "ssdf_mean": np.asarray(self.ssdf_mean, np.float32),
-            "ssdf_basis": np.asarray(self.ssdf_basis, np.float32),
-            "coefficients": np.asarray(self.coefficients, np.float32),
-            "floor_points": np.asarray(self.floor_points, np.float32),
-            "floor_ssdf_mean": np.asarray(self.floor_ssdf_mean, np.float32),
-            "floor_ssdf_basis": np.asarray(self.floor_ssdf_basis, np.float32),
-            "floor_coefficients": np.asarray(self.floor_coefficients, np.float32),
-        }
-        if self.uvs is not None:
-            arrays["uvs"] = np.asarray(self.uvs, np.float32)
+        arrays = {}
+        for name, (_, dtypes) in ARRAYS.items():
+            value = getattr(self, name)
+            if value is None:  # uvs
+                continue
+            value = np.asarray(value)
+            keep = value.dtype.name in dtypes
+            arrays[name] = value if keep else np.asarray(value, dtypes[0])
         for slot, image in self.textures.items():
             arrays[f"texture_{slot}"] = np.asarray(image, np.uint8)
         return arrays
@@ -133,25 +153,25 @@ def _json_default(value):
     raise TypeError(f"cannot store {type(value).__name__} in the manifest")
 
 
-def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], str]]:
-    """Array name → (shape, dtype kind+size) that the manifest implies."""
-    n, f, p = manifest["vertices"], manifest["faces"], manifest["floor_points"]
-    d, k, kf = manifest["directions"], manifest["components"], manifest["floor_components"]
-    out = {
-        "vertices": ((n, 3), "float32"),
-        "faces": ((f, 3), "int32"),
-        "normals": ((n, 3), "float32"),
-        "local_to_world": ((4, 4), "float64"),
-        "ssdf_mean": ((d,), "float32"),
-        "ssdf_basis": ((k, d), "float32"),
-        "coefficients": ((n, k), "float32"),
-        "floor_points": ((p, 3), "float32"),
-        "floor_ssdf_mean": ((d,), "float32"),
-        "floor_ssdf_basis": ((kf, d), "float32"),
-        "floor_coefficients": ((p, kf), "float32"),
+def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], tuple[str, ...]]]:
+    """Array name → (shape, accepted dtypes) that the manifest implies (``ARRAYS``)."""
+    counts = {
+        "n": manifest["vertices"],
+        "f": manifest["faces"],
+        "p": manifest["floor_points"],
+        "d": manifest["directions"],
+        "k": manifest["components"],
+        "kf": manifest["floor_components"],
     }
-    if manifest["has_uvs"]:
-        out["uvs"] = ((n, 2), "float32")
+    version = manifest.get("version", VERSION)
+    out = {}
+    for name, (shape, dtypes) in ARRAYS.items():
+        if name == "uvs" and not manifest["has_uvs"]:
+            continue
+        out[name] = (
+            tuple(counts[s] if isinstance(s, str) else s for s in shape),
+            dtypes[:1] if version == 1 else dtypes,
+        )
     return out
 
 
@@ -167,14 +187,14 @@ def _check_shapes(manifest: dict, arrays: dict, path) -> None:
         raise PrtarError(
             f"floor_shape {gy}×{gx} does not match {manifest['floor_points']} floor points", path
         )
-    for name, (shape, dtype) in _expected(manifest).items():
+    for name, (shape, dtypes) in _expected(manifest).items():
         if name not in arrays:
             raise PrtarError(f"asset has no array {name!r}", path)
         a = arrays[name]
         if tuple(a.shape) != shape:
             raise PrtarError(f"{name} has shape {tuple(a.shape)}, expected {shape}", path)
-        if a.dtype != np.dtype(dtype):
-            raise PrtarError(f"{name} has dtype {a.dtype}, expected {dtype}", path)
+        if a.dtype.name not in dtypes:
+            raise PrtarError(f"{name} has dtype {a.dtype}, expected {' or '.join(dtypes)}", path)
     for slot in manifest["textures"]:
         a = arrays.get(f"texture_{slot}")
         if a is None:
@@ -227,10 +247,11 @@ def load(path: str | os.PathLike) -> Asset:
         raise PrtarError(f"asset manifest is not valid JSON: {exc}", path) from None
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
         raise PrtarError(f"not a prtar asset (format is not {FORMAT!r})", path)
-    if manifest.get("version") != VERSION:
+    if manifest.get("version") not in READABLE_VERSIONS:
         raise PrtarError(
             f"asset format version {manifest.get('version')!r} is not supported "
-            f"(this prtar reads version {VERSION}); run `prtar precompute` again",
+            f"(this prtar reads versions {', '.join(map(str, READABLE_VERSIONS))}); "
+            "run `prtar precompute` again",
             path,
         )
     missing = [k for k in _REQUIRED_KEYS if k not in manifest]
@@ -238,21 +259,10 @@ def load(path: str | os.PathLike) -> Asset:
         raise PrtarError(f"asset manifest lacks {', '.join(missing)}", path)
     _check_shapes(manifest, arrays, path)
     return Asset(
-        vertices=arrays["vertices"],
-        faces=arrays["faces"],
-        normals=arrays["normals"],
-        uvs=arrays.get("uvs"),
+        **{name: arrays.get(name) for name in ARRAYS},
         material=manifest["material"],
         textures={slot: arrays[f"texture_{slot}"] for slot in manifest["textures"]},
-        local_to_world=arrays["local_to_world"],
         resolution=int(manifest["resolution"]),
-        ssdf_mean=arrays["ssdf_mean"],
-        ssdf_basis=arrays["ssdf_basis"],
-        coefficients=arrays["coefficients"],
-        floor_points=arrays["floor_points"],
         floor_shape=tuple(manifest["floor_shape"]),
-        floor_ssdf_mean=arrays["floor_ssdf_mean"],
-        floor_ssdf_basis=arrays["floor_ssdf_basis"],
-        floor_coefficients=arrays["floor_coefficients"],
         info=manifest.get("info", {}),
     )

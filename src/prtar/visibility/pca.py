@@ -9,6 +9,10 @@ Subspace iterations: none while K ≤ FAST_COMPONENTS, one above — measured on
 SSDFs, skipping the iteration leaves the K = 12 error unchanged (0.04825 vs 0.04824 rad) and
 halves the PCA time, but costs 4.5 % at K = 48 (0.0168 vs 0.0161 rad).
 
+X is any (n, D) float array, or anything with ``shape`` and row slices ``x[a:b]`` (an
+out-of-core :class:`prtar.visibility.store.RowStore`): every pass over X reads CHUNK_ROWS
+rows at a time.
+
 Error measures, over every (row, direction) entry, unweighted (each texel as the GPU
 samples it):
 - RMS angle error: sqrt(mean (x̂ − x)²), radians;
@@ -22,7 +26,7 @@ measured on the data.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -37,6 +41,8 @@ POWER_ITERATIONS = 1
 FAST_COMPONENTS = 24
 #: Rows converted to float32 at a time (256: a chunk stays in cache; 4096 was 1.5× slower).
 CHUNK_ROWS = 256
+#: Rows of the thin (n, l) blocks orthonormalised at a time (float64 copies of this many).
+ORTHO_ROWS = 1 << 14
 
 
 @dataclass
@@ -101,13 +107,24 @@ def _transpose_times(x, mean, left):
 
 def _orthonormalise(y: np.ndarray) -> np.ndarray:
     """Orthonormal basis of y's columns by Cholesky-QR, twice (CholeskyQR2; LAPACK's
-    Householder QR is ~20× slower on these tall, thin blocks here).  (m, l) → (m, l)"""
-    q = y.astype(np.float64)
+    Householder QR is ~20× slower on these tall, thin blocks here).  (m, l) → (m, l) float32
+
+    The Gram matrices are summed in float64 over row blocks and the triangular solve applied
+    block by block, so beside the float32 result only a block is held in float64 (the (n, l)
+    blocks of 1.5M vertices are 0.4 GB in float32, docs/scaling.md).
+    """
+    q = np.array(y, dtype=np.float32)
+    blocks = [slice(s, min(s + ORTHO_ROWS, len(q))) for s in range(0, len(q), ORTHO_ROWS)]
     for _ in range(2):
-        gram = q.T @ q
+        gram = np.zeros((q.shape[1], q.shape[1]))
+        for s in blocks:
+            c = q[s].astype(np.float64)
+            gram += c.T @ c
         gram += np.eye(len(gram)) * (1e-12 * np.trace(gram) + 1e-300)
-        q = q @ np.linalg.inv(np.linalg.cholesky(gram)).T
-    return q.astype(np.float32)
+        solve = np.linalg.inv(np.linalg.cholesky(gram)).T
+        for s in blocks:
+            q[s] = q[s].astype(np.float64) @ solve
+    return q
 
 
 def randomized_svd(
@@ -211,6 +228,31 @@ def fit(
         rms_error=float(np.sqrt(max(total - captured, 0.0) / (n * d))),
         sign_flips=flips / (n * d),
     )
+
+
+def compact(fit_: PCA, error_target: float) -> PCA:
+    """The fit with float16 coefficients where they still meet ``error_target`` (RMS radians),
+    else the fit unchanged.
+
+    The rounding error ΔC lies in the span of the orthonormal basis rows and the PCA residual
+    is orthogonal to it, so the error with float16 coefficients is exactly
+    sqrt(rms² + ‖ΔC‖²_F / (nD)) — no pass over X. (Sign flips stay those of the float32
+    coefficients.) Half the size of the asset's largest arrays: docs/scaling.md.
+    """
+    c = fit_.coefficients
+    if c.size == 0 or fit_.rms_error > error_target:
+        return fit_
+    half = c.astype(np.float16)
+    if not np.all(np.isfinite(half)):
+        return fit_
+    rounding = 0.0
+    for s in _chunks(len(c)):
+        delta = half[s].astype(np.float64) - c[s]
+        rounding += float(np.einsum("ij,ij->", delta, delta))
+    rms = float(np.sqrt(fit_.rms_error**2 + rounding / (len(c) * fit_.basis.shape[1])))
+    if rms > error_target:
+        return fit_
+    return replace(fit_, coefficients=half, rms_error=rms)
 
 
 def reconstruct(mean: np.ndarray, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:

@@ -5,7 +5,11 @@ casting in the calling thread (embreex holds the GIL), the SSDFs of earlier chun
 worker threads at the same time (the numba kernel releases the GIL), so both cores work.
 SSDFs are kept as float32, or beyond 1 GiB as float16 (angles to ~1e-3 rad, well under the
 0.049 rad texel pitch at R = 32: 12 KiB per point, 1.2 GB for 100k vertices) — the only
-O(n · 6R²) memory.
+O(n · 6R²) memory. Under a memory budget (``memory``) rows that would take more than a
+quarter of it stream to chunk files on disk instead (:mod:`prtar.visibility.store`) and the
+PCA reads them back chunk by chunk; with a Dask client (``client``) the chunks are computed
+and compressed on the cluster's workers (:mod:`prtar.visibility.cluster`). What runs where,
+and the measured curves: docs/scaling.md.
 """
 
 from __future__ import annotations
@@ -13,11 +17,13 @@ from __future__ import annotations
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
+from contextlib import nullcontext as _null
 
 import numpy as np
 
 from prtar.sg import grids
 from prtar.visibility import pca as pca_
+from prtar.visibility import store
 from prtar.visibility.asset import Asset
 from prtar.visibility.mesh import Mesh
 from prtar.visibility.raycast import Occluder
@@ -92,25 +98,34 @@ def visibility_ssdf(
     chunk: int = CHUNK,
     on_chunk=None,
     template: np.ndarray | None = None,
+    out=None,
 ) -> tuple[np.ndarray, dict]:
     """SSDFs of points seen through the occluder: rays here, SSDF kernel in a worker thread.
 
     points, normals : (m, 3) float  →  (m, 6R²) float32 (float16 if big) radians,
+    or written into ``out`` (an (m, 6R²) array or a :class:`~prtar.visibility.store.RowStore`),
+    which is returned,
     template : (6R²,) bool, a visibility row the rows are near (speed only, see ``ssdf``);
     timings {"rays", "ssdf"} (seconds spent in each; they overlap in wall time) and their
     CPU seconds {"rays_cpu", "ssdf_cpu"} (each stage's own thread: what a loaded machine
     does not inflate)
     """
     directions = grids.cube_directions(resolution).reshape(-1, 3)
-    small = len(points) * len(directions) * 4 <= FLOAT32_LIMIT_BYTES
-    out = np.empty((len(points), len(directions)), dtype=np.float32 if small else np.float16)
+    if out is None:
+        dtype = store.plan(len(points), len(directions), None, FLOAT32_LIMIT_BYTES).dtype
+        out = np.empty((len(points), len(directions)), dtype=dtype)
+    put = out.write if isinstance(out, store.RowStore) else None
     timing = {"rays": 0.0, "ssdf": 0.0, "rays_cpu": 0.0, "ssdf_cpu": 0.0}
 
     lock = threading.Lock()
 
     def job(vis, start):
         t, c = time.perf_counter(), time.thread_time()
-        out[start : start + len(vis)] = ssdf_of(vis, resolution, template=template)
+        rows = ssdf_of(vis, resolution, template=template)
+        if put is None:
+            out[start : start + len(vis)] = rows
+        else:
+            put(start, rows)
         with lock:  # summed over the workers
             timing["ssdf"] += time.perf_counter() - t
             timing["ssdf_cpu"] += time.thread_time() - c
@@ -136,6 +151,111 @@ def visibility_ssdf(
     return out, timing
 
 
+def _no_fit(d: int) -> pca_.PCA:
+    """The PCA of no rows (no floor receiver)."""
+    return pca_.PCA(
+        np.zeros(d, np.float32),
+        np.zeros((0, d), np.float32),
+        np.zeros(0),
+        np.zeros((0, 0), np.float32),
+        0.0,
+        0.0,
+    )
+
+
+def _timed_fit(x, components, error_target):
+    t, c = time.perf_counter(), time.thread_time()  # BLAS single-threaded: this thread
+    return (
+        pca_.fit(x, components, error_target),
+        time.perf_counter() - t,
+        time.thread_time() - c,
+    )
+
+
+def _rows(n: int, d: int, memory: int | None, scratch: str | None):
+    """Where n SSDF rows go under the budget: an array, or a RowStore (closed by the caller)."""
+    holding = store.plan(n, d, memory, FLOAT32_LIMIT_BYTES)
+    if holding.out_of_core:
+        return store.RowStore(n, d, holding.dtype, holding.rows_per_file, scratch)
+    return np.empty((n, d), dtype=holding.dtype)
+
+
+def _close(rows) -> None:
+    if isinstance(rows, store.RowStore):
+        rows.close()
+
+
+def _passes_local(
+    occluder,
+    mesh,
+    floor_points,
+    up,
+    resolution,
+    components,
+    error_target,
+    chunk,
+    advance,
+    describe,
+    memory,
+    scratch,
+):
+    """The vertex and floor passes and their PCAs in this process (module docstring).
+
+    returns : vertex fit, floor fit, timings (see ``precompute``), rows_info
+    """
+    n, p = len(mesh.vertices), len(floor_points)
+    d = 6 * resolution**2
+    # the floor pass first: its PCA runs in a worker while the vertices' rays are cast, so only
+    # the vertices' PCA is left after the last ray
+    with ThreadPoolExecutor(max_workers=1) as pca_pool:
+        floor_job = None
+        t_floor = {"rays": 0.0, "ssdf": 0.0, "rays_cpu": 0.0, "ssdf_cpu": 0.0, "wall": 0.0}
+        floor_rows = None
+        if p:
+            t = time.perf_counter()
+            # a floor point sees the open upper hemisphere less the object's blob
+            above = grids.cube_directions(resolution).reshape(-1, 3)[:, 2] > 0
+            floor_rows = _rows(p, d, memory, scratch)
+            _, t_floor = visibility_ssdf(
+                occluder, floor_points, up, resolution, chunk, advance, above, floor_rows
+            )
+            t_floor["wall"] = time.perf_counter() - t
+            floor_job = pca_pool.submit(_timed_fit, floor_rows, components, error_target)
+        floor_embree, floor_rays = occluder.embree_seconds, occluder.rays_cast
+        describe("vertices")
+        t = time.perf_counter()
+        vertex_rows = _rows(n, d, memory, scratch)
+        try:
+            _, t_vertex = visibility_ssdf(
+                occluder, mesh.vertices, mesh.normals, resolution, chunk, advance, out=vertex_rows
+            )
+            t_vertex["wall"] = time.perf_counter() - t
+            t_last = time.perf_counter()
+            fit, t_pca, c_pca = _timed_fit(vertex_rows, components, error_target)
+        finally:
+            _close(vertex_rows)
+        if floor_job is not None:
+            floor_fit, t_pca_floor, c_pca_floor = floor_job.result()
+            _close(floor_rows)
+        else:
+            floor_fit = _no_fit(d)
+            t_pca_floor = c_pca_floor = 0.0
+        t_tail = time.perf_counter() - t_last
+    t_vertex.update(
+        embree=occluder.embree_seconds - floor_embree,
+        rays_cast=occluder.rays_cast - floor_rays,
+        pca=t_pca,
+        pca_cpu=c_pca,
+    )
+    t_floor.update(embree=floor_embree, rays_cast=floor_rays, pca=t_pca_floor, pca_cpu=c_pca_floor)
+    rows_info = {
+        "out_of_core": isinstance(vertex_rows, store.RowStore),
+        "ssdf_dtype": str(vertex_rows.dtype),
+        "chunk_files": vertex_rows.files if isinstance(vertex_rows, store.RowStore) else 0,
+    }
+    return fit, floor_fit, t_vertex, t_floor, t_tail, rows_info
+
+
 def precompute(
     mesh: Mesh,
     resolution: int = 32,
@@ -145,13 +265,24 @@ def precompute(
     floor_extent: float = FLOOR_EXTENT,
     floor_resolution: int = FLOOR_RESOLUTION,
     chunk: int = CHUNK,
-    progress: bool = True,
+    progress=True,
+    memory: int | None = None,
+    scratch: str | None = None,
+    client=None,
 ) -> Asset:
     """Build the asset of a placed mesh. ``asset.info`` holds the figures and the timing
     split (seconds: rays, ssdf, pca — ssdf overlaps rays, the floor's PCA the vertex pass;
-    pca_tail is the wall time after the last ray — and wall)."""
+    pca_tail is the wall time after the last ray — and wall).
+
+    progress : True (a progress bar on stderr), False, or a callable ``(points_done)``
+    called as points finish (a batch's shared display);
+    memory : budget in bytes for the SSDF rows (None: all in memory, as before): rows that
+    would take more than ``store.IN_MEMORY_SHARE`` of it go to chunk files in ``scratch``
+    (a folder; default the system's temporary folder), removed at the end;
+    client : a ``distributed.Client``: the passes and PCAs run on its cluster
+    (:mod:`prtar.visibility.cluster`); ``memory`` and ``scratch`` are then the workers' own.
+    """
     wall = time.perf_counter()
-    occluder = Occluder(mesh.vertices, mesh.faces, floor=floor)
     if floor:
         floor_points, floor_shape = floor_grid(mesh.vertices, floor_extent, floor_resolution)
     else:
@@ -160,58 +291,57 @@ def precompute(
     n, p = len(mesh.vertices), len(floor_points)
     d = 6 * resolution**2
 
-    def timed_fit(x):
-        t, c = time.perf_counter(), time.thread_time()  # BLAS single-threaded: this thread
-        return (
-            pca_.fit(x, components, error_target),
-            time.perf_counter() - t,
-            time.thread_time() - c,
-        )
+    bar = _progress(progress is True, n + p) if not callable(progress) else None
+    with bar if bar is not None else _null():
+        if bar is not None:
+            task = bar.add_task("floor" if p else "vertices", total=n + p)
 
-    # the floor pass first: its PCA runs in a worker while the vertices' rays are cast, so only
-    # the vertices' PCA is left after the last ray
-    with _progress(progress, n + p) as bar, ThreadPoolExecutor(max_workers=1) as pca_pool:
-        task = bar.add_task("floor" if p else "vertices", total=n + p)
+            def advance(count):
+                bar.advance(task, count)
 
-        def advance(count):
-            bar.advance(task, count)
-
-        floor_job = None
-        t_floor = {"rays": 0.0, "ssdf": 0.0, "rays_cpu": 0.0, "ssdf_cpu": 0.0, "wall": 0.0}
-        if p:
-            t = time.perf_counter()
-            # a floor point sees the open upper hemisphere less the object's blob
-            above = grids.cube_directions(resolution).reshape(-1, 3)[:, 2] > 0
-            floor_ssdf, t_floor = visibility_ssdf(
-                occluder, floor_points, up, resolution, chunk, advance, template=above
-            )
-            t_floor["wall"] = time.perf_counter() - t
-            floor_job = pca_pool.submit(timed_fit, floor_ssdf)
-        floor_embree, floor_rays = occluder.embree_seconds, occluder.rays_cast
-        bar.update(task, description="vertices")
-        t = time.perf_counter()
-        vertex_ssdf, t_vertex = visibility_ssdf(
-            occluder, mesh.vertices, mesh.normals, resolution, chunk, advance
-        )
-        t_vertex["wall"] = time.perf_counter() - t
-        t_last = time.perf_counter()
-        fit, t_pca, c_pca = timed_fit(vertex_ssdf)
-        if floor_job is not None:
-            floor_fit, t_pca_floor, c_pca_floor = floor_job.result()
+            def describe(text):
+                bar.update(task, description=text)
         else:
-            floor_fit = pca_.PCA(
-                np.zeros(d, np.float32),
-                np.zeros((0, d), np.float32),
-                np.zeros(0),
-                np.zeros((0, 0), np.float32),
-                0.0,
-                0.0,
+            advance = progress if callable(progress) else None
+
+            def describe(text):
+                pass
+
+        if client is None:
+            occluder = Occluder(mesh.vertices, mesh.faces, floor=floor)
+            fit, floor_fit, t_vertex, t_floor, t_tail, rows_info = _passes_local(
+                occluder,
+                mesh,
+                floor_points,
+                up,
+                resolution,
+                components,
+                error_target,
+                chunk,
+                advance,
+                describe,
+                memory,
+                scratch,
             )
-            t_pca_floor = c_pca_floor = 0.0
-        t_tail = time.perf_counter() - t_last
-    rays_cast = occluder.rays_cast
-    vertex_rays = rays_cast - floor_rays
-    vertex_embree = occluder.embree_seconds - floor_embree
+        else:
+            from prtar.visibility import cluster
+
+            fit, floor_fit, t_vertex, t_floor, t_tail, rows_info = cluster.passes(
+                client,
+                mesh,
+                floor,
+                floor_points,
+                resolution,
+                components,
+                error_target,
+                advance,
+                describe,
+            )
+    if not p:
+        floor_fit = _no_fit(d)
+    # float16 coefficients where they still meet the target (pca.compact)
+    fit = pca_.compact(fit, error_target)
+    floor_fit = pca_.compact(floor_fit, error_target)
 
     info = {
         "source": mesh.source,
@@ -225,29 +355,28 @@ def precompute(
         "sign_flips": fit.sign_flips,
         "floor_rms_error_rad": floor_fit.rms_error,
         "floor_sign_flips": floor_fit.sign_flips,
-        "rays": int(rays_cast),
-        "vertex_rays": int(vertex_rays),
+        "coefficient_dtype": str(fit.coefficients.dtype),
+        "floor_coefficient_dtype": str(floor_fit.coefficients.dtype),
+        "memory_budget_bytes": memory,
+        **rows_info,
+        "rays": int(t_vertex["rays_cast"] + t_floor["rays_cast"]),
+        "vertex_rays": int(t_vertex["rays_cast"]),
         "directions_total": int((n + p) * d),
         "timings_s": {
             "rays": t_vertex["rays"] + t_floor["rays"],
-            "embree": occluder.embree_seconds,
+            "embree": t_vertex["embree"] + t_floor["embree"],
             "ssdf": t_vertex["ssdf"] + t_floor["ssdf"],
-            "pca": t_pca + t_pca_floor,
+            "pca": t_vertex["pca"] + t_floor["pca"],
             "pca_tail": t_tail,
             "wall": time.perf_counter() - wall,
             "rays_cpu": t_vertex["rays_cpu"] + t_floor["rays_cpu"],
             "ssdf_cpu": t_vertex["ssdf_cpu"] + t_floor["ssdf_cpu"],
-            "pca_cpu": c_pca + c_pca_floor,
+            "pca_cpu": t_vertex["pca_cpu"] + t_floor["pca_cpu"],
         },
         # the same split for the two passes (a pass's wall = its rays + the last SSDF chunk;
         # the floor pass runs first, its PCA beside the vertex pass)
-        "vertex_timings_s": {**t_vertex, "embree": vertex_embree, "pca": t_pca, "pca_cpu": c_pca},
-        "floor_timings_s": {
-            **t_floor,
-            "embree": floor_embree,
-            "pca": t_pca_floor,
-            "pca_cpu": c_pca_floor,
-        },
+        "vertex_timings_s": {k: v for k, v in t_vertex.items() if k != "rays_cast"},
+        "floor_timings_s": {k: v for k, v in t_floor.items() if k != "rays_cast"},
     }
     return Asset(
         vertices=mesh.vertices.astype(np.float32),

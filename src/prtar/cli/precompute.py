@@ -1,6 +1,18 @@
-"""``prtar precompute MODEL -o ASSET``: visibility → SSDF → PCA, in one asset file."""
+"""``prtar precompute MODEL... -o ASSET|FOLDER``: visibility → SSDF → PCA, one asset per model.
+
+One model and ``-o file``: that asset. Several models (or ``-o`` an existing folder, or one
+ending in ``/``): ``FOLDER/<model stem>.prtar`` each, one progress display over them all; a
+model that fails is reported by name and the others go on (exit 2 at the end); an output that
+is complete and current (its manifest records the same model file digest, the same options
+and this asset version) is skipped unless ``--force``. ``--memory``, ``--cluster`` and
+``--workers`` choose where the work runs (docs/scaling.md).
+"""
 
 from __future__ import annotations
+
+import hashlib
+import os
+import time
 
 from prtar.cli._common import add_command
 
@@ -11,8 +23,16 @@ def register(sub) -> None:
         "precompute",
         help="precompute a model's SSDF visibility (ray casting, SSDF, PCA) into an asset",
     )
-    p.add_argument("model", metavar="MODEL", help="mesh file: GLB/glTF (Draco too), OBJ, PLY")
-    p.add_argument("-o", "--output", metavar="ASSET", required=True, help="asset file to write")
+    p.add_argument(
+        "model", metavar="MODEL", nargs="+", help="mesh file(s): GLB/glTF (Draco too), OBJ, PLY"
+    )
+    p.add_argument(
+        "-o",
+        "--output",
+        metavar="ASSET|FOLDER",
+        required=True,
+        help="asset file to write; with several models a folder (MODEL stem + .prtar)",
+    )
     p.add_argument(
         "--resolution", type=int, default=32, help="cube-map texels per face edge R (6R² dirs)"
     )
@@ -69,18 +89,59 @@ def register(sub) -> None:
         action="store_false",
         help="keep the file's position instead of standing the object on z = 0, centred",
     )
+    p.add_argument(
+        "--memory",
+        default=None,
+        metavar="SIZE",
+        help="memory budget (e.g. 4GB): SSDF rows beyond a quarter of it stream to disk; "
+        "with --workers, the workers' total; default: all in memory",
+    )
+    p.add_argument(
+        "--scratch",
+        default=None,
+        metavar="DIR",
+        help="folder for the out-of-core SSDF chunk files (default: the temporary folder)",
+    )
+    where = p.add_mutually_exclusive_group()
+    where.add_argument(
+        "--cluster",
+        default=None,
+        metavar="tcp://HOST:PORT",
+        help="run on the workers of this Dask scheduler",
+    )
+    where.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        metavar="N",
+        help="run on a local Dask cluster of N worker processes",
+    )
+    p.add_argument(
+        "--force", action="store_true", help="recompute outputs that are complete and current"
+    )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
 
 
-def run(args) -> int:
-    import time
+#: Options that change an asset (recorded in its info, compared to skip current outputs).
+RESULT_OPTIONS = (
+    "resolution",
+    "components",
+    "error_target",
+    "floor",
+    "floor_extent",
+    "floor_resolution",
+    "up",
+    "scale",
+    "height",
+    "place",
+)
+SUFFIX = ".prtar"
 
-    from rich.console import Console
-    from rich.table import Table
 
+def _check(args):
     from prtar.errors import PrtarError
-    from prtar.visibility import load_mesh, pca, precompute
+    from prtar.visibility import pca, store
 
     if args.resolution < 1:
         raise PrtarError(f"--resolution must be ≥ 1, got {args.resolution}")
@@ -90,9 +151,74 @@ def run(args) -> int:
         raise PrtarError(f"--error-target must be > 0 radians, got {args.error_target}")
     if args.floor_resolution < 1 or not args.floor_extent > 0:
         raise PrtarError("--floor-resolution must be ≥ 1 and --floor-extent > 0")
-    mesh = load_mesh(
-        args.model, place_on_floor=args.place, up=args.up, scale=args.scale, height=args.height
+    if args.workers is not None and args.workers < 1:
+        raise PrtarError(f"--workers must be ≥ 1, got {args.workers}")
+    memory = None
+    if args.memory is not None:
+        try:
+            memory = store.parse_bytes(args.memory)
+        except ValueError as exc:
+            raise PrtarError(f"--memory: {exc}") from None
+        if memory < 1_000_000:
+            raise PrtarError(f"--memory must be at least 1MB, got {args.memory}")
+    if args.scratch is not None and not os.path.isdir(args.scratch):
+        raise PrtarError("--scratch is not a folder", args.scratch)
+    return memory
+
+
+def outputs(models: list[str], output: str) -> list[str]:
+    """The asset path of each model: ``output`` itself for one model unless it is a folder
+    (existing, or ending in a separator), else ``output/<stem>.prtar``."""
+    from prtar.errors import PrtarError
+
+    folder = len(models) > 1 or os.path.isdir(output) or output.endswith(os.sep)
+    if not folder:
+        return [output]
+    stems = [os.path.splitext(os.path.basename(m))[0] for m in models]
+    twice = sorted({s for s in stems if stems.count(s) > 1})
+    if twice:
+        raise PrtarError(f"two models would write {twice[0]}{SUFFIX}: rename one", output)
+    return [os.path.join(output, s + SUFFIX) for s in stems]
+
+
+def file_digest(path: str) -> str:
+    """sha256 of a file's bytes (the model an asset was made from)."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def is_current(output: str, digest: str, options: dict) -> bool:
+    """The asset at ``output`` is whole, of this format version, and was made from a model
+    with this digest and these options."""
+    from prtar.errors import PrtarError
+    from prtar.visibility import asset
+
+    if not os.path.isfile(output):
+        return False
+    try:
+        manifest = asset.read_manifest(output)
+    except PrtarError:
+        return False
+    info = manifest.get("info", {})
+    return (
+        manifest["version"] == asset.VERSION
+        and info.get("model_sha256") == digest
+        and info.get("options") == options
     )
+
+
+def _one(args, model, output, memory, client, advance, total):
+    """Load, precompute and write one model's asset; ``total(points)`` is told the points
+    to come once the mesh is loaded.  →  (asset, seconds to write)"""
+    from prtar.visibility import load_mesh, precompute
+
+    mesh = load_mesh(
+        model, place_on_floor=args.place, up=args.up, scale=args.scale, height=args.height
+    )
+    total(len(mesh.vertices) + (args.floor_resolution**2 if args.floor else 0))
     asset = precompute(
         mesh,
         resolution=args.resolution,
@@ -101,14 +227,117 @@ def run(args) -> int:
         floor=args.floor,
         floor_extent=args.floor_extent,
         floor_resolution=args.floor_resolution,
-        progress=not args.quiet,
+        progress=advance,
+        memory=None if client is not None else memory,
+        scratch=args.scratch,
+        client=client,
     )
+    asset.info["model_sha256"] = args.digests[model]
+    asset.info["options"] = {k: getattr(args, k) for k in RESULT_OPTIONS}
     t = time.perf_counter()
-    asset.save(args.output)
-    write = time.perf_counter() - t
-    info, times = asset.info, asset.info["timings_s"]
+    asset.save(output)
+    return asset, time.perf_counter() - t
+
+
+def _progress(enabled: bool):
+    from rich.console import Console
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    return Progress(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TextColumn("ETA"),
+        TimeRemainingColumn(),
+        disable=not enabled,
+        console=Console(stderr=True),  # stdout keeps the summary
+    )
+
+
+def run(args) -> int:
+    import sys
+
+    from rich.console import Console
+
+    from prtar.errors import PrtarError
+    from prtar.visibility import cluster
+
+    memory = _check(args)
+    paths = outputs(args.model, args.output)
+    options = {k: getattr(args, k) for k in RESULT_OPTIONS}
+    batch = len(paths) > 1 or paths[0] != args.output
+    if batch:
+        os.makedirs(args.output, exist_ok=True)
+    args.digests = {}
+    todo, skipped, failed = [], [], []
+    for model, output in zip(args.model, paths, strict=True):
+        if not os.path.isfile(model):
+            if not batch:
+                raise PrtarError("no such file", model)
+            failed.append((model, "no such file"))
+            continue
+        args.digests[model] = file_digest(model)
+        if not args.force and is_current(output, args.digests[model], options):
+            skipped.append((model, output))
+        else:
+            todo.append((model, output))
     console = Console(stderr=False)
-    table = Table(title=f"prtar precompute → {args.output}", show_header=False)
+    for model, output in skipped:
+        console.print(f"{model}: {output} is current, skipped (--force recomputes)")
+    done = []
+    with (
+        cluster.connect(args.cluster, args.workers, memory) as client,
+        _progress(not args.quiet) as bar,
+    ):
+        models = bar.add_task("models", total=len(todo)) if batch else None
+        for model, output in todo:
+            points = bar.add_task(f"{os.path.basename(model)}", total=None)
+
+            def advance(count, points=points):
+                bar.advance(points, count)
+
+            def total(count, points=points):
+                bar.update(points, total=count)
+
+            try:
+                asset, write = _one(args, model, output, memory, client, advance, total)
+            except PrtarError as exc:
+                if not batch:
+                    raise
+                failed.append((model, exc.problem if exc.path == model else str(exc)))
+            except Exception as exc:  # a bug on one model: reported by name, the rest go on
+                if not batch:
+                    raise
+                failed.append((model, f"{type(exc).__name__}: {exc} (a bug: please report it)"))
+            else:
+                done.append((model, output, asset, write))
+            bar.remove_task(points)
+            if models is not None:
+                bar.advance(models)
+    for _model, output, asset, write in done:
+        _summary(console, args, output, asset, write)
+    for model, problem in failed:
+        print(f"prtar precompute: {model}: {problem}", file=sys.stderr)
+    if batch:
+        console.print(
+            f"{len(done)} computed, {len(skipped)} current (skipped), {len(failed)} failed"
+        )
+    return 2 if failed else 0
+
+
+def _summary(console, args, output, asset, write) -> None:
+    from rich.table import Table
+
+    info, times = asset.info, asset.info["timings_s"]
+    table = Table(title=f"prtar precompute → {output}", show_header=False)
     table.add_row("vertices", f"{len(asset.vertices):,} ({len(asset.faces):,} triangles)")
     lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
     table.add_row("size", " × ".join(f"{v:.3g}" for v in hi - lo) + " m (x × y × z)")
@@ -120,7 +349,9 @@ def run(args) -> int:
         + (" (forced)" if args.components is not None else f" (target {args.error_target} rad)"),
     )
     table.add_row(
-        "error", f"RMS {info['rms_error_rad']:.4f} rad, sign flips {100 * info['sign_flips']:.2f} %"
+        "error",
+        f"RMS {info['rms_error_rad']:.4f} rad, sign flips {100 * info['sign_flips']:.2f} %, "
+        f"coefficients {info['coefficient_dtype']}",
     )
     if len(asset.floor_points):
         gy, gx = asset.floor_shape
@@ -130,6 +361,14 @@ def run(args) -> int:
             f"RMS {info['floor_rms_error_rad']:.4f} rad, "
             f"flips {100 * info['floor_sign_flips']:.2f} %",
         )
+    where = (
+        f"{info['workers']} Dask workers"
+        if "workers" in info
+        else ("out of core, " + f"{info['chunk_files']} chunk files")
+        if info["out_of_core"]
+        else "in memory"
+    )
+    table.add_row("ran", f"{where}; SSDF rows {info['ssdf_dtype']}")
     table.add_row(
         "time (s)",
         f"rays {times['rays']:.2f} (Embree {times['embree']:.2f}) / SSDF "
@@ -141,4 +380,3 @@ def run(args) -> int:
         f"rays {times['rays_cpu']:.2f} / SSDF {times['ssdf_cpu']:.2f} / PCA {times['pca_cpu']:.2f}",
     )
     console.print(table)
-    return 0

@@ -224,25 +224,37 @@ _REQUIRED_KEYS = (
 )
 
 
-def load(path: str | os.PathLike) -> Asset:
-    """Read an asset written by :meth:`Asset.save`, checking it (module docstring)."""
+def read_manifest(path: str | os.PathLike) -> dict:
+    """The manifest of an asset file without reading its arrays, checked like :func:`load`'s
+    (format, version, required keys) and the archive's member list against the arrays it
+    implies (a batch's "is this output complete and current" test)."""
+    _check_archive(path)
+    try:
+        with zipfile.ZipFile(path) as z:
+            names = {n.removesuffix(".npy") for n in z.namelist()}
+            if "manifest" not in names:
+                raise PrtarError("not a prtar asset (no manifest)", path)
+            with z.open("manifest.npy") as f:
+                blob = np.lib.format.read_array(f, allow_pickle=False)
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
+        raise PrtarError(f"asset archive is corrupt: {exc}", path) from None
+    manifest = _parse_manifest(blob, path)
+    wanted = set(_expected(manifest)) | {f"texture_{t}" for t in manifest["textures"]}
+    if wanted - names:
+        raise PrtarError(f"asset has no array {sorted(wanted - names)[0]!r}", path)
+    return manifest
+
+
+def _check_archive(path) -> None:
     if not os.path.isfile(path):
         raise PrtarError("no such asset file", path)
     if not zipfile.is_zipfile(path):  # np.load would guess "pickled data" for any other bytes
         raise PrtarError("not a prtar asset (not an .npz archive)", path)
+
+
+def _parse_manifest(blob: np.ndarray, path) -> dict:
     try:
-        archive = np.load(path, allow_pickle=False)
-    except (OSError, ValueError, zipfile.BadZipFile) as exc:
-        raise PrtarError(f"not a prtar asset (unreadable archive: {exc})", path) from None
-    with archive:
-        try:
-            arrays = {name: archive[name] for name in archive.files}
-        except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
-            raise PrtarError(f"asset archive is corrupt: {exc}", path) from None
-    if "manifest" not in arrays:
-        raise PrtarError("not a prtar asset (no manifest)", path)
-    try:
-        manifest = json.loads(arrays.pop("manifest").tobytes().decode())
+        manifest = json.loads(blob.tobytes().decode())
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise PrtarError(f"asset manifest is not valid JSON: {exc}", path) from None
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
@@ -257,6 +269,24 @@ def load(path: str | os.PathLike) -> Asset:
     missing = [k for k in _REQUIRED_KEYS if k not in manifest]
     if missing:
         raise PrtarError(f"asset manifest lacks {', '.join(missing)}", path)
+    return manifest
+
+
+def load(path: str | os.PathLike) -> Asset:
+    """Read an asset written by :meth:`Asset.save`, checking it (module docstring)."""
+    _check_archive(path)
+    try:
+        archive = np.load(path, allow_pickle=False)
+    except (OSError, ValueError, zipfile.BadZipFile) as exc:
+        raise PrtarError(f"not a prtar asset (unreadable archive: {exc})", path) from None
+    with archive:
+        try:
+            arrays = {name: archive[name] for name in archive.files}
+        except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
+            raise PrtarError(f"asset archive is corrupt: {exc}", path) from None
+    if "manifest" not in arrays:
+        raise PrtarError("not a prtar asset (no manifest)", path)
+    manifest = _parse_manifest(arrays.pop("manifest"), path)
     _check_shapes(manifest, arrays, path)
     return Asset(
         **{name: arrays.get(name) for name in ARRAYS},

@@ -39,6 +39,18 @@ RESOLUTION = 32
 
 
 def make_mesh(case: str):
+    from prtar import data
+    from prtar.visibility import load_mesh
+
+    if case == "bunny":
+        return load_mesh(data.path("bunny.glb"))
+    return remeshed_bunny(5734 if case == "remesh5734" else 100_000, f"bunny {case}")
+
+
+def remeshed_bunny(target: int, source: str | None = None):
+    """The sample bunny subdivided until it has at least ``target`` vertices, then simplified
+    with fast-simplification to about ``target`` (a closed mesh: ~2 faces per vertex), standing
+    on z = 0.  →  a placed :class:`prtar.visibility.Mesh`"""
     import fast_simplification
     import trimesh
 
@@ -46,29 +58,24 @@ def make_mesh(case: str):
     from prtar.visibility import Mesh, load_mesh
 
     bunny = load_mesh(data.path("bunny.glb"))
-    if case == "bunny":
-        return bunny
     tm = trimesh.Trimesh(bunny.vertices, bunny.faces, process=False)
-    if case == "remesh5734":
+    while len(tm.vertices) < target:
         tm = tm.subdivide()
-        target = 5734
-    else:
-        tm = tm.subdivide().subdivide().subdivide()
-        target = 100_000
-    # a closed mesh has ~2 faces per vertex: aim at 2·target faces, then correct once
-    reduction = 1.0 - 2 * target / len(tm.faces)
-    for _ in range(2):
-        verts, faces = fast_simplification.simplify(
-            tm.vertices.astype(np.float32), tm.faces.astype(np.int32), reduction
-        )
-        kept = len(np.unique(faces))
-        reduction = 1.0 - (1.0 - reduction) * target / kept
-    tm = trimesh.Trimesh(verts, faces, process=False)
-    tm.remove_unreferenced_vertices()
+    if len(tm.vertices) > 1.02 * target:
+        # aim at 2·target faces, then correct once
+        reduction = 1.0 - 2 * target / len(tm.faces)
+        for _ in range(2):
+            verts, faces = fast_simplification.simplify(
+                tm.vertices.astype(np.float32), tm.faces.astype(np.int32), reduction
+            )
+            kept = len(np.unique(faces))
+            reduction = 1.0 - (1.0 - reduction) * target / kept
+        tm = trimesh.Trimesh(verts, faces, process=False)
+        tm.remove_unreferenced_vertices()
     v = np.asarray(tm.vertices, dtype=float)
     v[:, 2] -= v[:, 2].min()  # simplification may move the lowest point: back onto z = 0
     normals = np.asarray(tm.vertex_normals, dtype=float)
-    return Mesh(v, np.asarray(tm.faces), normals, source=f"bunny {case}")
+    return Mesh(v, np.asarray(tm.faces), normals, source=source or f"bunny ~{target} vertices")
 
 
 def raw_embree_seconds(mesh, floor_points) -> tuple[float, int]:

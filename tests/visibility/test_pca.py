@@ -62,3 +62,19 @@ def test_float16_storage_and_bad_input(rng):
         pca.fit(x, components=49)
     with pytest.raises(ValueError, match="no rows"):
         pca.fit(np.zeros((0, 10), np.float32))
+
+
+def test_compact_coefficients_report_their_true_error(rng):
+    # reference: the RMS error measured directly on the reconstruction from the float16
+    # coefficients; compact keeps float16 only where that meets the target
+    x = _low_rank(rng) * 40  # exact rank 6, large coefficients: the rounding is the error
+    fit = pca.fit(x, components=6)
+    half = pca.compact(fit, error_target=1.0)
+    assert half.coefficients.dtype == np.float16
+    recon = pca.reconstruct(half.mean, half.basis, half.coefficients.astype(np.float32))
+    assert half.rms_error == pytest.approx(np.sqrt(np.mean((recon - x) ** 2)), rel=1e-3)
+    assert half.rms_error > fit.rms_error
+    # a target between the two errors keeps float32
+    between = (fit.rms_error + half.rms_error) / 2
+    assert pca.compact(fit, between).coefficients.dtype == np.float32
+    assert pca.compact(fit, fit.rms_error / 2) is fit  # already over the target: unchanged

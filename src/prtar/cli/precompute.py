@@ -93,14 +93,14 @@ def register(sub) -> None:
         "--memory",
         default=None,
         metavar="SIZE",
-        help="memory budget (e.g. 4GB): SSDF rows beyond a quarter of it stream to disk; "
-        "with --workers, the workers' total; default: all in memory",
+        help="memory budget, e.g. 4GB (None: all in memory): SSDF rows beyond a quarter of "
+        "it stream to disk; with --workers, the workers' total",
     )
     p.add_argument(
         "--scratch",
         default=None,
         metavar="DIR",
-        help="folder for the out-of-core SSDF chunk files (default: the temporary folder)",
+        help="folder for the out-of-core SSDF chunk files (None: the temporary folder)",
     )
     where = p.add_mutually_exclusive_group()
     where.add_argument(

@@ -194,6 +194,13 @@ def child_json(*argv: str) -> dict:
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
+def two_free_cores(run: dict) -> float:
+    """Wall estimate on two idle cores from a run's CPU seconds: the ray thread (one core)
+    beside the SSDF threads, then the PCA tail: max(rays, (rays + SSDF) / 2) + PCA."""
+    t = run["timings_s"]
+    return max(t["rays_cpu"], (t["rays_cpu"] + t["ssdf_cpu"]) / 2) + t["pca_cpu"]
+
+
 def plot(result: dict, path: str) -> None:
     import matplotlib
 
@@ -207,12 +214,21 @@ def plot(result: dict, path: str) -> None:
         n = [r["vertices"] for r in runs]
         axes[0].loglog(n, [r["wall_s"] for r in runs], "o-", label="--memory 4GB")
         axes[0].loglog(n, [r["ray_floor_s"] for r in runs], "k--", label="ray floor (4 M rays/s)")
+        axes[0].loglog(
+            n, [two_free_cores(r) for r in runs], "^-.", label="2 free cores (from CPU seconds)"
+        )
         axes[1].semilogx(n, [r["peak_tree_rss_mb"] / 1e3 for r in runs], "o-", label="--memory 4GB")
     if base:
         nb = [r["vertices"] for r in base]
-        axes[0].loglog(nb, [r["wall_s"] for r in base], "s:", label="in memory (no budget)")
+        axes[0].loglog(
+            nb, [r["wall_s"] for r in base], "s:", color="C2", label="in memory (no budget)"
+        )
         axes[1].semilogx(
-            nb, [r["peak_tree_rss_mb"] / 1e3 for r in base], "s:", label="in memory (no budget)"
+            nb,
+            [r["peak_tree_rss_mb"] / 1e3 for r in base],
+            "s:",
+            color="C2",
+            label="in memory (no budget)",
         )
     axes[1].axhline(4.5, color="r", lw=0.8, label="goal 4.5 GB")
     axes[0].set(
@@ -234,6 +250,7 @@ def plot(result: dict, path: str) -> None:
                 va="bottom",
                 fontsize=8,
             )
+        axes[2].set_ylim(0, 1.2 * max(r["wall_s"] for r in workers))
         axes[2].set(
             ylabel="wall time (s)",
             title=f"{workers[0]['vertices']:,} vertices: local vs Dask workers",

@@ -3,7 +3,9 @@
 Modules: ``mesh`` (loading and placement), ``raycast`` (Embree occlusion: "is direction d
 open from point x"), ``ssdf`` (exact SSDF on the cube grid), ``pca`` (randomized-SVD PCA and
 its error figures), ``precompute`` (the chunked pipeline and the floor receiver grid),
-``asset`` (the versioned asset file).
+``store`` (out-of-core SSDF rows in chunk files, memory budgets), ``cluster`` (the same
+pipeline on a Dask cluster), ``asset`` (the versioned asset file). docs/scaling.md says what
+runs where.
 """
 
 from prtar.visibility.asset import Asset, load

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import logging
 import time
 
 import numpy as np
@@ -69,6 +70,7 @@ def connect(
             processes=True,
             memory_limit=limit,
             dashboard_address=None,
+            silence_logs=logging.ERROR,  # its shutdown warnings are not the user's business
         ) as local,
         Client(local) as client,
     ):

@@ -70,3 +70,30 @@ def test_out_of_core_precompute_equals_the_in_memory_one(tmp_path):
     np.testing.assert_allclose(a.floor_ssdf(), b.floor_ssdf(), atol=1e-5)
     assert b.info["rms_error_rad"] == pytest.approx(a.info["rms_error_rad"], rel=1e-6)
     assert [p.name for p in tmp_path.iterdir()] == ["sphere3.ply"]  # chunk files removed
+
+
+def test_a_failed_precompute_leaves_no_chunk_files(tmp_path, monkeypatch):
+    import trimesh
+
+    from prtar.visibility import pca
+
+    path = tmp_path / "sphere.ply"
+    trimesh.creation.icosphere(subdivisions=2, radius=0.5).export(path)
+    mesh = load_mesh(path, up="+Z")
+    scratch = tmp_path / "scratch"
+    scratch.mkdir()
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("PCA failed")
+
+    monkeypatch.setattr(pca, "fit", broken)
+    with pytest.raises(RuntimeError, match="PCA failed"):
+        precompute(
+            mesh,
+            resolution=8,
+            floor_resolution=6,
+            progress=False,
+            memory=50_000,
+            scratch=str(scratch),
+        )
+    assert list(scratch.iterdir()) == []

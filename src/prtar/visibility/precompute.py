@@ -17,6 +17,7 @@ from __future__ import annotations
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
+from contextlib import ExitStack
 from contextlib import nullcontext as _null
 
 import numpy as np
@@ -207,7 +208,8 @@ def _passes_local(
     d = 6 * resolution**2
     # the floor pass first: its PCA runs in a worker while the vertices' rays are cast, so only
     # the vertices' PCA is left after the last ray
-    with ThreadPoolExecutor(max_workers=1) as pca_pool:
+    # the pool exits first (its floor PCA done), then the chunk files go, even on an error
+    with ExitStack() as cleanup, ThreadPoolExecutor(max_workers=1) as pca_pool:
         floor_job = None
         t_floor = {"rays": 0.0, "ssdf": 0.0, "rays_cpu": 0.0, "ssdf_cpu": 0.0, "wall": 0.0}
         floor_rows = None
@@ -216,6 +218,7 @@ def _passes_local(
             # a floor point sees the open upper hemisphere less the object's blob
             above = grids.cube_directions(resolution).reshape(-1, 3)[:, 2] > 0
             floor_rows = _rows(p, d, memory, scratch)
+            cleanup.callback(_close, floor_rows)
             _, t_floor = visibility_ssdf(
                 occluder, floor_points, up, resolution, chunk, advance, above, floor_rows
             )
@@ -225,18 +228,16 @@ def _passes_local(
         describe("vertices")
         t = time.perf_counter()
         vertex_rows = _rows(n, d, memory, scratch)
-        try:
-            _, t_vertex = visibility_ssdf(
-                occluder, mesh.vertices, mesh.normals, resolution, chunk, advance, out=vertex_rows
-            )
-            t_vertex["wall"] = time.perf_counter() - t
-            t_last = time.perf_counter()
-            fit, t_pca, c_pca = _timed_fit(vertex_rows, components, error_target)
-        finally:
-            _close(vertex_rows)
+        cleanup.callback(_close, vertex_rows)
+        _, t_vertex = visibility_ssdf(
+            occluder, mesh.vertices, mesh.normals, resolution, chunk, advance, out=vertex_rows
+        )
+        t_vertex["wall"] = time.perf_counter() - t
+        t_last = time.perf_counter()
+        fit, t_pca, c_pca = _timed_fit(vertex_rows, components, error_target)
+        _close(vertex_rows)  # its files go now, not after the floor's PCA
         if floor_job is not None:
             floor_fit, t_pca_floor, c_pca_floor = floor_job.result()
-            _close(floor_rows)
         else:
             floor_fit = _no_fit(d)
             t_pca_floor = c_pca_floor = 0.0

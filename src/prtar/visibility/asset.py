@@ -19,6 +19,11 @@ older assets are refused with what to do.
 
 All SSDF values are radians. Writing is atomic; :func:`load` checks the format, the version
 and every array's shape and dtype and says exactly what is wrong.
+
+The per-vertex PCA coefficients are float16 where that still meets the precompute's error
+target (``prtar.visibility.pca.compact``: half the size of the biggest array of a large
+asset). The arrays and their shapes are one table, :data:`ARRAYS`: a new field is one row
+there plus its dataclass field.
 """
 
 from __future__ import annotations
@@ -35,6 +40,27 @@ from prtar.fileio import atomic_path
 
 FORMAT = "prtar-asset"
 VERSION = 3
+#: Versions this prtar reads. 1 and 2 kept the floor receivers as SSDFs (their shadows
+#: merged lamps and over-darkened far from the object): refused, with what to do.
+READABLE_VERSIONS = (3,)
+
+#: name → (shape in the manifest's counts: n vertices, f faces, p floor points, p1 = p + 1,
+#: d directions, k components, r floor runs; dtypes accepted, the first is the one written
+#: unless the array is already of another accepted dtype — the floor runs are written as
+#: :func:`_index_dtype` says). "uvs" is there only when the manifest has_uvs.
+ARRAYS: dict[str, tuple[tuple[str | int, ...], tuple[str, ...]]] = {
+    "vertices": (("n", 3), ("float32",)),
+    "faces": (("f", 3), ("int32",)),
+    "normals": (("n", 3), ("float32",)),
+    "uvs": (("n", 2), ("float32",)),
+    "local_to_world": ((4, 4), ("float64",)),
+    "ssdf_mean": (("d",), ("float32",)),
+    "ssdf_basis": (("k", "d"), ("float32",)),
+    "coefficients": (("n", "k"), ("float32", "float16")),
+    "floor_points": (("p", 3), ("float32",)),
+    "floor_run_indptr": (("p1",), ("int64",)),
+    "floor_runs": (("r", 2), ("uint16", "uint32")),
+}
 
 
 @dataclass
@@ -46,7 +72,8 @@ class Asset:
     local_to_world (4, 4), resolution R, ssdf_mean (6R²,), ssdf_basis (K, 6R²),
     coefficients (n, K), floor_points (p, 3), floor_shape (gy, gx), floor_run_indptr
     (p + 1,) int64 and floor_runs (r, 2) int — the upper-hemisphere directions the object
-    blocks from each floor point (``prtar.visibility.floor``) — SSDFs in radians, float32.
+    blocks from each floor point (``prtar.visibility.floor``) — SSDFs in radians, float32
+    (the coefficients float16 where they meet the error target: ``ARRAYS``).
     """
 
     vertices: np.ndarray
@@ -97,22 +124,16 @@ class Asset:
         return upper_directions(self.resolution)[None, :] & ~blocked
 
     def _arrays(self) -> dict[str, np.ndarray]:
-        arrays = {
-            "vertices": np.asarray(self.vertices, np.float32),
-            "faces": np.asarray(self.faces, np.int32),
-            "normals": np.asarray(self.normals, np.float32),
-            "local_to_world": np.asarray(self.local_to_world, np.float64),
-            "ssdf_mean": np.asarray(self.ssdf_mean, np.float32),
-            "ssdf_basis": np.asarray(self.ssdf_basis, np.float32),
-            "coefficients": np.asarray(self.coefficients, np.float32),
-            "floor_points": np.asarray(self.floor_points, np.float32),
-            "floor_run_indptr": np.asarray(self.floor_run_indptr, np.int64),
-            "floor_runs": np.asarray(
-                self.floor_runs, _index_dtype(6 * int(self.resolution) ** 2)
-            ).reshape(-1, 2),
-        }
-        if self.uvs is not None:
-            arrays["uvs"] = np.asarray(self.uvs, np.float32)
+        arrays = {}
+        for name, (_, dtypes) in ARRAYS.items():
+            value = getattr(self, name)
+            if value is None:  # uvs
+                continue
+            value = np.asarray(value)
+            keep = value.dtype.name in dtypes
+            arrays[name] = value if keep else np.asarray(value, dtypes[0])
+        d = 6 * int(self.resolution) ** 2
+        arrays["floor_runs"] = np.asarray(self.floor_runs, _index_dtype(d)).reshape(-1, 2)
         for slot, image in self.textures.items():
             arrays[f"texture_{slot}"] = np.asarray(image, np.uint8)
         return arrays
@@ -156,24 +177,25 @@ def _json_default(value):
     raise TypeError(f"cannot store {type(value).__name__} in the manifest")
 
 
-def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], str]]:
-    """Array name → (shape, dtype kind+size) that the manifest implies."""
-    n, f, p = manifest["vertices"], manifest["faces"], manifest["floor_points"]
-    d, k, r = manifest["directions"], manifest["components"], manifest["floor_runs"]
-    out = {
-        "vertices": ((n, 3), "float32"),
-        "faces": ((f, 3), "int32"),
-        "normals": ((n, 3), "float32"),
-        "local_to_world": ((4, 4), "float64"),
-        "ssdf_mean": ((d,), "float32"),
-        "ssdf_basis": ((k, d), "float32"),
-        "coefficients": ((n, k), "float32"),
-        "floor_points": ((p, 3), "float32"),
-        "floor_run_indptr": ((p + 1,), "int64"),
-        "floor_runs": ((r, 2), _index_dtype(d)),
+def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], tuple[str, ...]]]:
+    """Array name → (shape, accepted dtypes) that the manifest implies (``ARRAYS``)."""
+    counts = {
+        "n": manifest["vertices"],
+        "f": manifest["faces"],
+        "p": manifest["floor_points"],
+        "d": manifest["directions"],
+        "k": manifest["components"],
+        "p1": manifest["floor_points"] + 1,
+        "r": manifest["floor_runs"],
     }
-    if manifest["has_uvs"]:
-        out["uvs"] = ((n, 2), "float32")
+    out = {}
+    for name, (shape, dtypes) in ARRAYS.items():
+        if name == "uvs" and not manifest["has_uvs"]:
+            continue
+        out[name] = (
+            tuple(counts[s] if isinstance(s, str) else s for s in shape),
+            dtypes,
+        )
     return out
 
 
@@ -189,14 +211,14 @@ def _check_shapes(manifest: dict, arrays: dict, path) -> None:
         raise PrtarError(
             f"floor_shape {gy}×{gx} does not match {manifest['floor_points']} floor points", path
         )
-    for name, (shape, dtype) in _expected(manifest).items():
+    for name, (shape, dtypes) in _expected(manifest).items():
         if name not in arrays:
             raise PrtarError(f"asset has no array {name!r}", path)
         a = arrays[name]
         if tuple(a.shape) != shape:
             raise PrtarError(f"{name} has shape {tuple(a.shape)}, expected {shape}", path)
-        if a.dtype != np.dtype(dtype):
-            raise PrtarError(f"{name} has dtype {a.dtype}, expected {dtype}", path)
+        if a.dtype.name not in dtypes:
+            raise PrtarError(f"{name} has dtype {a.dtype}, expected {' or '.join(dtypes)}", path)
     for slot in manifest["textures"]:
         a = arrays.get(f"texture_{slot}")
         if a is None:
@@ -226,6 +248,61 @@ _REQUIRED_KEYS = (
 )
 
 
+def read_manifest(path: str | os.PathLike) -> dict:
+    """The manifest of an asset file without reading its arrays, checked like :func:`load`'s
+    (format, version, required keys) and the archive's member list against the arrays it
+    implies (a batch's "is this output complete and current" test)."""
+    _check_archive(path)
+    try:
+        with zipfile.ZipFile(path) as z:
+            names = {n.removesuffix(".npy") for n in z.namelist()}
+            if "manifest" not in names:
+                raise PrtarError("not a prtar asset (no manifest)", path)
+            with z.open("manifest.npy") as f:
+                blob = np.lib.format.read_array(f, allow_pickle=False)
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
+        raise PrtarError(f"asset archive is corrupt: {exc}", path) from None
+    manifest = _parse_manifest(blob, path)
+    wanted = set(_expected(manifest)) | {f"texture_{t}" for t in manifest["textures"]}
+    if wanted - names:
+        raise PrtarError(f"asset has no array {sorted(wanted - names)[0]!r}", path)
+    return manifest
+
+
+def _check_archive(path) -> None:
+    if not os.path.isfile(path):
+        raise PrtarError("no such asset file", path)
+    if not zipfile.is_zipfile(path):  # np.load would guess "pickled data" for any other bytes
+        raise PrtarError("not a prtar asset (not an .npz archive)", path)
+
+
+def _parse_manifest(blob: np.ndarray, path) -> dict:
+    try:
+        manifest = json.loads(blob.tobytes().decode())
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise PrtarError(f"asset manifest is not valid JSON: {exc}", path) from None
+    if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
+        raise PrtarError(f"not a prtar asset (format is not {FORMAT!r})", path)
+    version = manifest.get("version")
+    if isinstance(version, int) and version < min(READABLE_VERSIONS):
+        raise PrtarError(
+            f"asset format version {version} is from an older prtar (its floor shadows were "
+            f"SSDFs; this prtar reads version {VERSION}): run `prtar precompute` again",
+            path,
+        )
+    if version not in READABLE_VERSIONS:
+        raise PrtarError(
+            f"asset format version {manifest.get('version')!r} is not supported "
+            f"(this prtar reads versions {', '.join(map(str, READABLE_VERSIONS))}); "
+            "run `prtar precompute` again",
+            path,
+        )
+    missing = [k for k in _REQUIRED_KEYS if k not in manifest]
+    if missing:
+        raise PrtarError(f"asset manifest lacks {', '.join(missing)}", path)
+    return manifest
+
+
 def _floor_runs(manifest: dict, arrays: dict, path) -> np.ndarray:
     """The floor runs as int64, after checking they index what they claim to."""
     indptr, runs = arrays["floor_run_indptr"], arrays["floor_runs"].astype(np.int64)
@@ -244,10 +321,7 @@ def _floor_runs(manifest: dict, arrays: dict, path) -> np.ndarray:
 
 def load(path: str | os.PathLike) -> Asset:
     """Read an asset written by :meth:`Asset.save`, checking it (module docstring)."""
-    if not os.path.isfile(path):
-        raise PrtarError("no such asset file", path)
-    if not zipfile.is_zipfile(path):  # np.load would guess "pickled data" for any other bytes
-        raise PrtarError("not a prtar asset (not an .npz archive)", path)
+    _check_archive(path)
     try:
         archive = np.load(path, allow_pickle=False)
     except (OSError, ValueError, zipfile.BadZipFile) as exc:
@@ -259,44 +333,14 @@ def load(path: str | os.PathLike) -> Asset:
             raise PrtarError(f"asset archive is corrupt: {exc}", path) from None
     if "manifest" not in arrays:
         raise PrtarError("not a prtar asset (no manifest)", path)
-    try:
-        manifest = json.loads(arrays.pop("manifest").tobytes().decode())
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise PrtarError(f"asset manifest is not valid JSON: {exc}", path) from None
-    if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
-        raise PrtarError(f"not a prtar asset (format is not {FORMAT!r})", path)
-    if isinstance(manifest.get("version"), int) and manifest["version"] < VERSION:
-        raise PrtarError(
-            f"asset format version {manifest['version']} is from an older prtar (its floor "
-            f"shadows were SSDFs; this prtar reads version {VERSION}): run `prtar precompute` "
-            "again",
-            path,
-        )
-    if manifest.get("version") != VERSION:
-        raise PrtarError(
-            f"asset format version {manifest.get('version')!r} is not supported "
-            f"(this prtar reads version {VERSION}); run `prtar precompute` again",
-            path,
-        )
-    missing = [k for k in _REQUIRED_KEYS if k not in manifest]
-    if missing:
-        raise PrtarError(f"asset manifest lacks {', '.join(missing)}", path)
+    manifest = _parse_manifest(arrays.pop("manifest"), path)
     _check_shapes(manifest, arrays, path)
+    arrays["floor_runs"] = _floor_runs(manifest, arrays, path)
     return Asset(
-        vertices=arrays["vertices"],
-        faces=arrays["faces"],
-        normals=arrays["normals"],
-        uvs=arrays.get("uvs"),
+        **{name: arrays.get(name) for name in ARRAYS},
         material=manifest["material"],
         textures={slot: arrays[f"texture_{slot}"] for slot in manifest["textures"]},
-        local_to_world=arrays["local_to_world"],
         resolution=int(manifest["resolution"]),
-        ssdf_mean=arrays["ssdf_mean"],
-        ssdf_basis=arrays["ssdf_basis"],
-        coefficients=arrays["coefficients"],
-        floor_points=arrays["floor_points"],
         floor_shape=tuple(manifest["floor_shape"]),
-        floor_run_indptr=arrays["floor_run_indptr"],
-        floor_runs=_floor_runs(manifest, arrays, path),
         info=manifest.get("info", {}),
     )

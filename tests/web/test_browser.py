@@ -239,3 +239,44 @@ def test_floor_ratio_is_the_desktop_one(web_files, browser, server):
         assert page.console_errors == []
     finally:
         page.close()
+
+
+def test_asset_without_floor(web_files, browser, tmp_path):
+    """An asset precomputed without floor receivers: no floor program, the page draws the
+    object alone over the backdrop, as `prtar render` does."""
+    from prtar import data
+    from prtar.web.browser import Page, serve
+
+    asset = tmp_path / "nofloor.prtar"
+    assert (
+        main(
+            [
+                "precompute",
+                str(data.path("bunny.glb")),
+                "-o",
+                str(asset),
+                "--height",
+                "0.2",
+                "--resolution",
+                "8",
+                "--no-floor",
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    site = tmp_path / "site"
+    light = str(web_files["lights"]["city"])
+    assert main(["export", str(asset), "--light", light, "-o", str(site), "--quiet"]) == 0
+    camera = "orbit:30,25"
+    with serve(site) as url:
+        page = Page(browser, f"{url}/index.html?camera={camera}&size={SIZE}&ui=0")
+        try:
+            assert page.ready, page.console_errors
+            shown = page.pixels()
+            assert page.console_errors == []
+        finally:
+            page.close()
+    reference = {**web_files, "asset": asset}
+    value = compare(shown, gl_png(reference, tmp_path, camera, light="city"), tmp_path, "nofloor")
+    assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"

@@ -18,7 +18,10 @@ no GPU), via playwright from a loopback http.server (``prtar.web.browser``).
 - ``navigation_to_first_frame_s``: the same from the navigation's start (the HTML and the
   bundle too);
 - ``fps``: ``requestAnimationFrame`` timing on the page (``window.prtar.fps``): every frame
-  a full render (object, coverage, floor, display) as the camera orbits 0.57° per frame;
+  a full render (object, coverage, floor, display) and a one-pixel read of the canvas (so
+  that each frame is drawn before the next is timed: without it the browser queues frames
+  faster than SwiftShader draws them — a first run counted ~27 frames in 3 s on the 100k
+  asset, the next ones 2) as the camera orbits 0.57° per frame;
   1 s of warm-up, then the median of ``--runs`` runs of ``--seconds`` each, at 640×480, with
   ``antialias=auto`` (coverage AA on a software rasteriser, as the GL renderer's auto) and
   ``msaa``;

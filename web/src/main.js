@@ -132,8 +132,12 @@ class Viewer {
     this.objectMaterial = material(scene.programs.object, objectUniforms);
     this.object = new THREE.Mesh(geometry, this.objectMaterial);
     this.object.frustumCulled = false;
+    // depth first, then shade only the visible fragments (GLRenderer's depth pre-pass: the
+    // object shader is the frame's cost, and overdraw would run it for hidden fragments)
+    this.object.renderOrder = 1;
     this.objectScene = new THREE.Scene().add(this.object);
 
+    this.objectScene.add(this.depthMesh(geometry, false));
     // floor: the quad looking the receivers' RGB ratio grid up (floor.frag); the grid is
     // recomputed per light from the asset's occlusion runs (floor.js)
     this.floorScene = new THREE.Scene();
@@ -485,14 +489,20 @@ async function main() {
   }
 }
 
-// requestAnimationFrame timing: frames drawn (each a full render) over `seconds`
+// requestAnimationFrame timing: frames drawn (each a full render) over `seconds`. Each frame
+// ends with a one-pixel read of the canvas, which waits for the GPU (process) to finish it:
+// without it the browser queues frames faster than a software rasteriser draws them, and the
+// count measures the queue, not the drawing.
 function measureFps(viewer, seconds) {
+  const gl = viewer.renderer.getContext();
+  const pixel = new Uint8Array(4);
   return new Promise((resolve) => {
     const times = [];
     const step = (now) => {
       viewer.camera.position.applyAxisAngle(new THREE.Vector3(0, 0, 1), 0.01);
       viewer.camera.lookAt(viewer.target);
       viewer.render();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
       times.push(now);
       if (now - times[0] < seconds * 1000) requestAnimationFrame(step);
       else {

@@ -13,14 +13,18 @@ Settings per size (640×480, 1280×720):
   the reference's definition), the exact floor ratio grid per light, depth pre-pass;
 - ``no-aa``: the same with ``samples=0``;
 - ``fast``: ``diffuse="vertex"`` (R_d evaluated at the vertices once per light, interpolated);
-- ``fast-no-aa``: both.
+- ``fast-no-aa``: both;
+- ``no-specular-aa``: ``default`` without the geometric specular anti-aliasing
+  (``specular_aa=False``), to price it;
+- ``sample``: ``antialias="sample"``, the object shaded at every one of the 4 samples.
 Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames of
 ``render(camera)`` (draw + resolve + read back as numpy) and of ``draw(camera)`` + ``finish``
 (what a window pays), wall time and process CPU time (all llvmpipe threads; on a shared
 machine the CPU time is the steadier figure). The camera orbits 2° per frame.
 
 Usage: .venv/bin/python benchmarks/bench_render.py [--json OUT] [--frames 15] [--quick]
-(``--quick``: bunny only, 640×480, 5 frames).
+[--settings default,no-specular-aa] (``--quick``: bunny only, 640×480, 5 frames unless
+``--frames`` says; ``--settings``: a comma-separated subset).
 """
 
 from __future__ import annotations
@@ -44,6 +48,8 @@ SETTINGS = {
     "no-aa": {"samples": 0},
     "fast": {"diffuse": "vertex"},
     "fast-no-aa": {"samples": 0, "diffuse": "vertex"},
+    "no-specular-aa": {"specular_aa": False},
+    "sample": {"antialias": "sample"},
 }
 
 
@@ -96,7 +102,8 @@ def metadata(ctx) -> dict:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", default=str(HERE / "results" / "render.json"))
-    parser.add_argument("--frames", type=int, default=15)
+    parser.add_argument("--frames", type=int, default=None)
+    parser.add_argument("--settings", default=",".join(SETTINGS))
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--reference-frames", type=int, default=2)
     args = parser.parse_args(argv)
@@ -110,7 +117,11 @@ def main(argv=None) -> int:
 
     ctx = create_context()
     result = {"benchmark": "render", "machine": metadata(ctx), "cases": []}
-    frames = 5 if args.quick else args.frames
+    frames = args.frames or (5 if args.quick else 15)
+    unknown = set(args.settings.split(",")) - set(SETTINGS)
+    if unknown:
+        parser.error(f"unknown settings {sorted(unknown)}; known: {', '.join(SETTINGS)}")
+    settings = {name: SETTINGS[name] for name in args.settings.split(",")}
     cases = ("bunny",) if args.quick else ("bunny", "remesh5734")
     sizes = SIZES[:1] if args.quick else SIZES
     start = time.perf_counter()
@@ -136,7 +147,7 @@ def main(argv=None) -> int:
             def camera(i, width=width, height=height, size=size, centre=centre):
                 return Camera.orbit(30 + 2 * i, 25, 2.4 * size, centre, width, height)
 
-            for name, options in SETTINGS.items():
+            for name, options in settings.items():
                 r = GLRenderer(asset, light, material, width, height, ctx=ctx, **options)
                 run = {
                     "size": [width, height],
@@ -144,6 +155,7 @@ def main(argv=None) -> int:
                     "samples": r.samples,
                     "antialias": r.antialias,
                     "diffuse": r.diffuse,
+                    "specular_aa": r.specular_aa,
                     "render": _time(lambda i, r=r: r.render(camera(i)), ctx, frames),
                     "draw": _time(lambda i, r=r: r.draw(camera(i)), ctx, frames),
                     "update_light": _time(lambda i, r=r: r.update_light(light), ctx, 5, 1),
@@ -153,7 +165,7 @@ def main(argv=None) -> int:
                 renderer.release()
                 entry["runs"].append(run)
                 print(
-                    f"  {width}x{height} {name:8s} render {run['render']['fps_wall']:6.1f} fps "
+                    f"  {width}x{height} {name:14s} render {run['render']['fps_wall']:6.1f} fps "
                     f"(wall {run['render']['wall']['median_ms']:.1f} ms, "
                     f"cpu {run['render']['cpu']['median_ms']:.1f} ms); "
                     f"draw {run['draw']['fps_wall']:.1f} fps",

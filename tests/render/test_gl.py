@@ -44,6 +44,19 @@ MSAA_INSIDE_REL_TOL = 0.02
 #: MSAA 4× vs the reference's 2×2 supersampling: mean coverage over the image (relative).
 COVERAGE_REL_TOL = 0.02
 
+#: Specular AA on both sides, one sample per pixel: mean / max abs error / mean colour. The
+#: max is GL's dFdx/dFdy (differences across the 2 × 2 pixel quad) against the reference's
+#: central differences of the same interpolant (measured 1.3e-4 / 1.5e-2 over 3 materials).
+AA_REL_MEAN_TOL = 1e-3
+AA_REL_MAX_TOL = 0.05
+#: GL's default 4-sample output against the 4 × 4 supersampled reference, the bumpy bunny
+#: (R = 8) at 96 × 72 under studio, interior pixels (prtar.validate.metrics): relative RMS
+#: (measured, Blinn-Phong n = 200, from azimuth 340° — the view that, with the studio map now
+#: read as Blender does, faces its lamps as azimuth 200° did when it was read mirrored:
+#: 21.5 % with specular AA, 46.2 % without, 28.9 % shading each of 4 samples) — a small,
+#: coarse case, see docs/accuracy.md for the full-size figures.
+SUPERSAMPLED_REL_RMS_TOL = 0.25
+
 SIZE = (96, 72)
 
 
@@ -278,6 +291,75 @@ def test_auto_diffuse_follows_the_rasteriser(ctx, scene, light):
         renderer.release()
 
 
+@pytest.mark.gl
+@pytest.mark.parametrize("model", ["blinn-phong", "ggx", "ward"])
+def test_specular_aa_matches_reference(ctx, scene, light, camera, model):
+    material = _materials()[model]
+    # reference: prtar.render.reference with the same widening (shading.widen_lobes)
+    ref = reference.render(scene, light, material, camera, samples=1, specular_aa=True)
+    plain = reference.render(scene, light, material, camera, samples=1)
+    gl = _render_gl(ctx, scene, light, material, camera, specular_aa=True)
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < AA_REL_MEAN_TOL and rel_max < AA_REL_MAX_TOL, (model, rel_mean, rel_max)
+    # ... and the widening matters here (the test can tell it from no widening)
+    _, aa_mean, _ = _colour_errors(ref, plain)
+    assert aa_mean > 5 * rel_mean
+
+
+@pytest.mark.gl
+def test_specular_aa_is_on_where_one_shading_stands_for_a_pixel(ctx, scene, light):
+    from prtar.render.gl import GLRenderer
+
+    material = _materials()["ggx"]
+    for options, expected in (
+        ({"samples": 0}, False),
+        ({"samples": 4}, True),
+        ({"samples": 4, "antialias": "msaa"}, True),
+        ({"samples": 4, "specular_aa": False}, False),
+    ):
+        with GLRenderer(scene, light, material, *SIZE, ctx=ctx, **options) as renderer:
+            assert renderer.specular_aa is expected, options
+
+
+@functools.cache
+def _bunny_studio():
+    from prtar import data
+    from prtar.lighting import from_environment, read_environment
+    from prtar.visibility import load_mesh, precompute
+
+    asset = precompute(load_mesh(data.path("bunny.glb")), resolution=8, progress=False)
+    return asset, from_environment(read_environment(data.path("studio.exr")))
+
+
+@pytest.mark.gl
+def test_default_output_approaches_the_supersampled_reference(ctx):
+    from prtar.materials import from_spec
+    from prtar.render.gl import GLRenderer
+    from prtar.validate.metrics import interior, pixel_errors
+
+    asset, light = _bunny_studio()
+    lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
+    camera = Camera.orbit(340, 15, 2.4 * float(np.max(hi - lo)), (lo + hi) / 2, 96, 72)
+    material = from_spec("blinn-phong:kd=0.2,ks=0.8,exponent=200")
+    # reference: the numpy renderer at 4 × 4 shadings per pixel, no widening
+    ref = reference.render(asset, light, material, camera, samples=4)
+    errors = {}
+    settings = [("default", {}), ("off", {"specular_aa": False})]
+    if "GL_ARB_gpu_shader5" in ctx.extensions:
+        settings.append(("sample", {"antialias": "sample"}))  # shading every sample
+    for name, options in settings:
+        with GLRenderer(asset, light, material, 96, 72, ctx=ctx, **options) as renderer:
+            gl = renderer.render(camera)
+        region = interior(ref["alpha"], gl["alpha"])
+        assert region.sum() > 300
+        errors[name] = pixel_errors(gl["color"], ref["color"], region)["rel_rms"]
+    assert errors["default"] < SUPERSAMPLED_REL_RMS_TOL, errors
+    assert errors["default"] < 0.7 * errors["off"], errors
+    # shading every sample beats shading once (how much against the widening depends on the
+    # view: 25 % vs 40 % from 200°, 29 % vs 22 % from 340°)
+    assert errors.get("sample", 0.0) < errors["off"], errors
+
+
 # ---- layout (no GL needed) -----------------------------------------------------------------
 
 
@@ -318,15 +400,22 @@ def test_clip_matrix_matches_camera(camera):
     np.testing.assert_allclose(g[:3] / g[3], ndc, atol=1e-9)
 
 
-def test_floor_frame():
+def test_floor_mesh_is_the_receiver_grid():
+    from prtar.render.gl.floor import floor_mesh
     from prtar.visibility import floor_grid
 
     points, shape = floor_grid(np.array([[-1.0, -0.5, 0], [1.0, 0.5, 1.0]]), 2.0, 8)
-    frame = layout.floor_frame(points, shape)
+    xy, index, triangles = floor_mesh(points, shape)
     gy, gx = shape
-    grid = points.reshape(gy, gx, 3)
-    np.testing.assert_allclose(frame["origin"], grid[0, 0, :2])
-    np.testing.assert_allclose(frame["origin"] + frame["step"] * [gx - 1, gy - 1], grid[-1, -1, :2])
+    np.testing.assert_array_equal(xy, points[:, :2].astype(np.float32))
+    # each vertex's index is its place in the row-major grid
+    np.testing.assert_array_equal(index[:, 0] + gx * index[:, 1], np.arange(gx * gy))
+    # two triangles a cell, covering the grid's rectangle exactly once (areas add up)
+    tri = xy[triangles.reshape(-1, 3)].astype(float)
+    area = 0.5 * np.abs(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])).sum()
+    span = xy.max(0) - xy.min(0)
+    assert len(tri) == 2 * (gx - 1) * (gy - 1)
+    assert area == pytest.approx(span[0] * span[1])
 
 
 def test_level_layers_hold_the_padded_levels():

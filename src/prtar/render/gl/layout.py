@@ -85,24 +85,6 @@ def depth_range(points: np.ndarray, world_to_camera: np.ndarray) -> tuple[float,
     return near, far
 
 
-def floor_frame(floor_points: np.ndarray, floor_shape: tuple[int, int]) -> dict:
-    """Origin and spacing of the floor receiver grid (row-major, x along columns).
-
-    floor_points : (gy·gx, 3) float on z = 0;  floor_shape : (gy, gx)
-    returns : dict(origin (2,), step (2,) metres, count (gx, gy))
-    """
-    gy, gx = (int(v) for v in floor_shape)
-    points = np.asarray(floor_points, dtype=float).reshape(gy, gx, 3)
-    origin = points[0, 0, :2]
-    step_x = (points[0, -1, 0] - origin[0]) / max(gx - 1, 1)
-    step_y = (points[-1, 0, 1] - origin[1]) / max(gy - 1, 1)
-    return {
-        "origin": origin,
-        "step": np.array([step_x, step_y]),
-        "count": np.array([gx, gy], dtype=float),
-    }
-
-
 # ---- generated GLSL (sampler arrays may only be indexed by constants in GLSL 3.30) ----
 
 
@@ -110,10 +92,11 @@ def glsl_coefficients(groups: int) -> dict[str, str]:
     """Vertex inputs, varyings and copies for ``groups`` vec4s of PCA coefficients."""
     return {
         "//@COEFFICIENT_INPUTS": "\n".join(
-            f"in vec4 in_c{i};\nout vec4 v_c{i};" for i in range(groups)
+            f"in vec4 in_c{i};\nPER_SAMPLE out vec4 v_c{i};" for i in range(groups)
         ),
         "//@COEFFICIENT_COPY": " ".join(f"v_c{i} = in_c{i};" for i in range(groups)),
-        "//@COEFFICIENT_VARYINGS": "\n".join(f"in vec4 v_c{i};" for i in range(groups)),
+        # PER_SAMPLE: the object program's interpolation qualifier (object_options.glsl)
+        "//@COEFFICIENT_VARYINGS": "\n".join(f"PER_SAMPLE in vec4 v_c{i};" for i in range(groups)),
         "//@COEFFICIENT_ATTRIBUTES": "\n".join(f"in vec4 in_c{i};" for i in range(groups)),
     }
 

@@ -57,7 +57,7 @@ $(WEB_BUNDLE): $(WEB_SOURCES)
 $(VENV)/.stamp-install: pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e ".[dev,reference]"
+	$(PY) -m pip install -q -e ".[dev,reference,bench]"
 	touch $@
 
 clean:

@@ -2,8 +2,6 @@
 
 A :class:`PrtarError` is bad input or a missing resource, not a bug: the CLI prints its
 message on one line and exits non-zero, with no traceback. Bugs stay ordinary exceptions.
-A :class:`PrtarWarning` is input that prtar accepted after repairing it (say, clamped
-compression ringing): :func:`warn` issues it, and the CLI prints it on one line.
 """
 
 from __future__ import annotations
@@ -22,10 +20,11 @@ class PrtarError(Exception):
 
 
 class PrtarWarning(UserWarning):
-    """Input accepted after a repair the user should know of: one line, like an error."""
+    """Input that works but deserves a look (a poor calibration, a truncated video): the CLI
+    prints it as one line, ``prtar COMMAND: warning: …``."""
 
 
 def warn(problem: str, path: str | os.PathLike | None = None) -> None:
-    """Issue a :class:`PrtarWarning` reading ``<file>: <problem>`` (the caller's caller)."""
+    """Issue a :class:`PrtarWarning` reading ``<file>: <problem>`` (at the caller's caller)."""
     message = f"{os.fspath(path)}: {problem}" if path is not None else problem
     warnings.warn(message, PrtarWarning, stacklevel=3)

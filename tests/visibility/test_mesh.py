@@ -68,7 +68,155 @@ def test_bad_meshes_name_the_file(tmp_path, content, problem):
 
 
 def test_missing_file_and_bad_up(tmp_path):
-    with pytest.raises(PrtarError, match="no such file"):
+    with pytest.raises(PrtarError, match="no such mesh file"):
         load_mesh(tmp_path / "nothing.glb")
     with pytest.raises(PrtarError, match="up axis"):
         load_mesh(data.path("bunny.glb"), up="Y")
+
+
+def test_a_file_with_two_materials_warns(tmp_path):
+    # reference: a GLB made here from two boxes, a red dielectric and a blue metal
+    import trimesh
+    from trimesh.visual.material import PBRMaterial
+
+    from prtar.errors import PrtarWarning
+
+    scene = trimesh.Scene()
+    for name, colour, metal, dx in (
+        ("red", (255, 0, 0, 255), 0.0, 0.0),
+        ("blue", (0, 0, 255, 255), 1.0, 0.3),
+    ):
+        box = trimesh.creation.box((0.1, 0.1, 0.1))
+        box.apply_translation((dx, 0, 0))
+        box.visual = trimesh.visual.TextureVisuals(
+            material=PBRMaterial(baseColorFactor=colour, metallicFactor=metal, roughnessFactor=0.5)
+        )
+        scene.add_geometry(box, geom_name=name)
+    path = tmp_path / "two.glb"
+    scene.export(path)
+    with pytest.warns(PrtarWarning, match="different materials"):
+        mesh = load_mesh(path)
+    assert mesh.material["baseColorFactor"][:3] in ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0])
+    one = tmp_path / "one.glb"
+    trimesh.Scene(trimesh.creation.box((0.1, 0.1, 0.1))).export(one)
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", PrtarWarning)
+        load_mesh(one)
+
+
+def test_the_files_own_normals_and_split_vertices_are_kept(tmp_path):
+    # reference: a box written with 36 unshared vertices carrying their face normals (hard
+    # edges); smoothing them would turn each corner normal diagonal
+    box = trimesh.creation.box((0.1, 0.1, 0.1))
+    box.unmerge_vertices()
+    normals = box.face_normals.repeat(3, axis=0)
+    flat = trimesh.Trimesh(box.vertices, box.faces, vertex_normals=normals, process=False)
+    flat.export(tmp_path / "flat.glb", include_normals=True)
+    mesh = load_mesh(tmp_path / "flat.glb")
+    assert len(mesh.vertices) == 36
+    # +Y up in the file becomes +Z: every normal still along one axis
+    np.testing.assert_allclose(np.abs(mesh.normals).max(axis=1), 1.0, atol=1e-6)
+
+
+def _glb_with_texture_transform(path, uv, transform):
+    """A textured box GLB (trimesh's writer) with ``transform`` added to its material."""
+    import json
+    import struct
+
+    from PIL import Image
+    from trimesh.visual.material import PBRMaterial
+
+    box = trimesh.creation.box((0.1, 0.1, 0.1))
+    box.unmerge_vertices()
+    image = Image.fromarray(np.full((4, 4, 3), 128, np.uint8))
+    material = PBRMaterial(name="paint", baseColorTexture=image)
+    box.visual = trimesh.visual.TextureVisuals(uv=uv, material=material)
+    raw = box.export(file_type="glb")
+    length, _ = struct.unpack_from("<II", raw, 12)
+    doc = json.loads(raw[20 : 20 + length])
+    texture = doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]
+    texture["extensions"] = {"KHR_texture_transform": transform}
+    doc["extensionsUsed"] = ["KHR_texture_transform"]
+    text = json.dumps(doc).encode()
+    text += b" " * (-len(text) % 4)
+    rest = raw[20 + length :]
+    body = struct.pack("<II", len(text), 0x4E4F534A) + text + rest
+    path.write_bytes(struct.pack("<III", 0x46546C67, 2, 12 + len(body)) + body)
+
+
+def test_khr_texture_transform_moves_the_uvs(tmp_path):
+    # reference: the extension's formula written out per coordinate, in glTF's texture space
+    # (v down; trimesh hands out v_up = 1 − v)
+    uv = np.random.default_rng(0).uniform(0, 1, (36, 2))
+    u, v = uv[:, 0], 1.0 - uv[:, 1]
+    path = tmp_path / "moved.glb"
+    _glb_with_texture_transform(path, uv, {"offset": [0.25, 0.5], "scale": [2.0, 3.0]})
+    got = load_mesh(path).uvs  # glTF convention, as the file stores them
+    np.testing.assert_allclose(got[:, 0], 2.0 * u + 0.25, atol=1e-6)
+    np.testing.assert_allclose(got[:, 1], 3.0 * v + 0.5, atol=1e-6)
+    _glb_with_texture_transform(path, uv, {"rotation": np.pi / 2})
+    got = load_mesh(path).uvs
+    # rotation r: u' = cos r u + sin r v, v' = −sin r u + cos r v
+    np.testing.assert_allclose(got[:, 0], v, atol=1e-6)
+    np.testing.assert_allclose(got[:, 1], -u, atol=1e-6)
+
+
+def test_textures_are_not_upside_down(tmp_path):
+    # reference: a texture red in its top half, blue below, and a glTF texture coordinate
+    # v = 0.25 written in the file (glTF: v runs down from the top row) — that is red
+    import json
+    import struct
+
+    from PIL import Image
+    from trimesh.visual.material import PBRMaterial
+
+    from prtar.materials import from_gltf
+
+    texture = np.zeros((8, 8, 3), np.uint8)
+    texture[:4] = (255, 0, 0)
+    texture[4:] = (0, 0, 255)
+    box = trimesh.creation.box((0.1, 0.1, 0.1))
+    box.unmerge_vertices()
+    uv = np.tile([0.5, 0.75], (len(box.vertices), 1))  # trimesh's v up
+    material = PBRMaterial(name="p", baseColorTexture=Image.fromarray(texture))
+    box.visual = trimesh.visual.TextureVisuals(uv=uv, material=material)
+    raw = box.export(file_type="glb")
+    length, _ = struct.unpack_from("<II", raw, 12)
+    doc = json.loads(raw[20 : 20 + length])
+    accessor = doc["accessors"][doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"]]
+    view = doc["bufferViews"][accessor["bufferView"]]
+    start = 20 + length + 8 + view.get("byteOffset", 0) + accessor.get("byteOffset", 0)
+    in_file = np.frombuffer(raw[start : start + 8], np.float32)
+    np.testing.assert_allclose(in_file, [0.5, 0.25])  # what the file says
+    path = tmp_path / "redblue.glb"
+    path.write_bytes(raw)
+    mesh = load_mesh(path)
+    np.testing.assert_allclose(mesh.uvs[0], in_file, atol=1e-6)
+    base, _, _ = from_gltf(mesh.material, mesh.textures).parameters(mesh.uvs[:1], 1)
+    np.testing.assert_allclose(base[0], [1.0, 0.0, 0.0], atol=1e-6)
+
+
+def test_emissive_and_occlusion_are_read(tmp_path):
+    # reference: the factors and images written into the GLB here
+    from PIL import Image
+    from trimesh.visual.material import PBRMaterial
+
+    glow = np.full((4, 4, 3), (200, 100, 0), np.uint8)
+    ao = np.full((4, 4, 3), 90, np.uint8)
+    box = trimesh.creation.box((0.1, 0.1, 0.1))
+    box.unmerge_vertices()
+    material = PBRMaterial(
+        name="lamp",
+        emissiveFactor=[1.0, 0.5, 0.25],
+        emissiveTexture=Image.fromarray(glow),
+        occlusionTexture=Image.fromarray(ao),
+    )
+    uv = np.full((len(box.vertices), 2), 0.5)
+    box.visual = trimesh.visual.TextureVisuals(uv=uv, material=material)
+    box.export(tmp_path / "lamp.glb")
+    mesh = load_mesh(tmp_path / "lamp.glb")
+    np.testing.assert_allclose(mesh.material["emissiveFactor"], [1.0, 0.5, 0.25])
+    np.testing.assert_array_equal(mesh.textures["emissiveTexture"][0, 0, :3], (200, 100, 0))
+    assert mesh.textures["occlusionTexture"][0, 0, 0] == 90  # kept, not applied (mesh.py)

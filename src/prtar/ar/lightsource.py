@@ -3,8 +3,8 @@
 Kinds (``prtar.ar.scene.LIGHT_KINDS``): an equirectangular map in the marker frame; one
 fisheye image; bracketed fisheye images merged to radiance (Debevec, in
 ``prtar.lighting.hdr``; never ``MergeMertens``, which is exposure fusion, not radiance —
-SPEC §6); a saved light file; a fisheye video or camera, whose light follows the frames with a
-warm-started SG fit (``LightFeed``).
+docs/method.md §6); a saved light file; a fisheye video or camera, whose light follows the
+frames with a warm-started SG fit (``LightFeed``).
 
 Fisheye pixels are mapped to directions by the lens in the scene's ``[light.lens]``
 (``prtar.lighting.fisheye``) with ``fisheye_to_local`` = (M_wm · M_lw)⁻¹ · M_fm, so the
@@ -99,8 +99,9 @@ def initial_environment(scene, fisheye: str | None = None) -> tuple[np.ndarray, 
     src = scene.light
     kind, path = src.kind, src.path
     if fisheye is not None:  # --fisheye on the command line overrides the scene
-        suffix = Path(fisheye).suffix.lower()
-        kind = "image" if suffix in {".jpg", ".jpeg", ".png", ".exr", ".hdr", ".tif"} else "video"
+        from prtar.suffixes import is_image
+
+        kind = "image" if is_image(fisheye) else "video"  # a .tiff once became a "video"
         path = Path(fisheye)
     if kind == "environment":
         from prtar.lighting.envmap import read_environment

@@ -19,7 +19,9 @@ from prtar.errors import PrtarError
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    from prtar.cli._common import OneLineParser
+
+    parser = OneLineParser(
         prog="prtar",
         description="Photorealistic AR: PRT with SSDF visibility and spherical Gaussian light.",
     )
@@ -33,21 +35,110 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _warnings_on_one_line(command: str | None) -> None:
-    """Show prtar's own warnings as ``prtar CMD: warning: …`` (no source line, no category)."""
-    import warnings
+class _Signals:
+    """SIGINT and SIGTERM during a command: stop it, leave every earlier output as it was.
 
-    from prtar.errors import PrtarWarning
+    The first signal marks the run cancelled (``prtar.fileio.request_cancel``: no pending
+    result is renamed into place from then on) and raises ``KeyboardInterrupt``, so that
+    ``finally`` blocks run (temporary files go, an ffmpeg child gets its stdin closed). A
+    library may swallow that exception (trimesh's optional imports catch ``BaseException``,
+    which made Ctrl-C in a command's first ~2 s do nothing): a watchdog raises it again every
+    half second until the command is gone — an exception set on the main thread
+    (``PyThreadState_SetAsyncExc``), not a simulated signal, so that one still pending when the
+    command ends can be withdrawn. A second signal removes what is pending and exits at once.
+    """
 
-    def show(message, category, filename, lineno, file=None, line=None):
-        if issubclass(category, PrtarWarning):
-            print(f"prtar {command}: warning: {message}", file=file or sys.stderr)
-        else:
-            default(message, category, filename, lineno, file, line)
+    def __init__(self):
+        self.signum = None
+        self._previous = {}
+        self._watchdog = None
+        self._closing = False
+        import threading
 
-    default = warnings.showwarning
-    warnings.showwarning = show
-    warnings.simplefilter("always", PrtarWarning)
+        self._main = threading.main_thread().ident
+        self._stop = threading.Event()
+        self._lock = threading.Lock()
+
+    def __enter__(self):
+        import signal
+        import threading
+
+        from prtar import fileio
+
+        fileio.clear_cancel()
+        # Raised inside a weakref or __del__ callback, the KeyboardInterrupt is "ignored" with
+        # a traceback on stderr: keep it quiet (the watchdog raises it again in real code).
+        self._unraisable = sys.unraisablehook
+
+        def unraisable(info):
+            if not (issubclass(info.exc_type, KeyboardInterrupt) and fileio.cancelled()):
+                self._unraisable(info)
+
+        sys.unraisablehook = unraisable
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def _handle(self, signum, frame):
+        import threading
+
+        from prtar import fileio
+
+        fileio.request_cancel()
+        if self._closing:  # the command is over; nothing left to stop
+            return
+        if self.signum is not None:  # the second signal: no more waiting
+            fileio.remove_pending()
+            os._exit(128 + signum)
+        self.signum = signum
+        self._watchdog = threading.Thread(target=self._repeat, daemon=True)
+        self._watchdog.start()
+        raise KeyboardInterrupt
+
+    def _raise_in_main(self, exc) -> None:
+        """Set (``exc``) or withdraw (None) an exception pending on the main thread."""
+        import ctypes
+
+        ctypes.pythonapi.PyThreadState_SetAsyncExc(
+            ctypes.c_ulong(self._main), None if exc is None else ctypes.py_object(exc)
+        )
+
+    def _repeat(self):
+        while not self._stop.wait(0.5):
+            with self._lock:
+                if self._stop.is_set():
+                    return
+                self._raise_in_main(KeyboardInterrupt)
+
+    def __exit__(self, *exc):
+        import signal
+
+        from prtar import fileio
+
+        with self._lock:
+            self._stop.set()
+            self._closing = True
+        try:
+            if self._watchdog is not None:
+                self._watchdog.join()  # a repeat set just before may be raised here: finally
+        finally:
+            if self._watchdog is not None:
+                self._raise_in_main(None)  # a repeat not yet raised is withdrawn
+            for sig, handler in self._previous.items():
+                signal.signal(sig, handler)
+            sys.unraisablehook = self._unraisable
+            fileio.remove_pending()
+        return False
+
+
+def _quiet_stdout() -> None:
+    """After a closed pipe (``prtar track … | head``), send what is left to /dev/null."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -55,17 +146,61 @@ def main(argv: list[str] | None = None) -> int:
     # warnings about the same file or camera off the terminal (set before cv2 loads).
     os.environ.setdefault("OPENCV_LOG_LEVEL", "ERROR")
     os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    _warnings_on_one_line(args.command)
-    if not getattr(args, "func", None):
-        parser.print_help()
-        return 2
+    # OpenBLAS's worker threads make prtar's many small products (the SG fit, shading chunks)
+    # up to 13× slower on 2 cores (`prtar light city.exr`: fit 3.2 s with 2 threads, 0.25 s
+    # with 1) and gain nothing on its large ones (the PCA: 2.5 s vs 2.2 s). One thread for
+    # the command line, unless the user says otherwise; it takes effect only if numpy is not
+    # loaded yet, so a program importing prtar as a library keeps its own setting.
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    import warnings
+
+    from prtar.cli._common import check_outputs
+    from prtar.errors import PrtarWarning
+
+    command = "prtar"
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        if issubclass(category, PrtarWarning):
+            print(f"{command}: warning: {message}", file=sys.stderr)
+        else:
+            previous_show(message, category, filename, lineno, file, line)
+
+    previous_show = warnings.showwarning
+    warnings.showwarning = show
+    signals = _Signals()
     try:
-        return int(args.func(args) or 0)
+        with signals:  # from the start: the imports of the command modules take a second
+            parser = build_parser()
+            args = parser.parse_args(argv)
+            if not getattr(args, "func", None):
+                parser.print_help()
+                return 2
+            command = f"prtar {args.command}"
+            check_outputs(args)
+            code = int(args.func(args) or 0)
+            from prtar import fileio
+
+            fileio.check_cancelled()  # a swallowed Ctrl-C still ends the run as interrupted
+            sys.stdout.flush()  # a closed pipe shows here, not in the interpreter's last flush
+            return code
     except PrtarError as exc:
-        print(f"prtar {args.command}: error: {exc}", file=sys.stderr)
+        print(f"{command}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("prtar: interrupted", file=sys.stderr)
-        return 130
+        sig = signals.signum
+        name = "terminated" if sig is not None and sig != 2 else "interrupted"
+        print(f"{command}: {name}; no output written", file=sys.stderr)
+        return 128 + (sig or 2)
+    except BrokenPipeError:
+        _quiet_stdout()
+        return 141
+    except Exception:
+        if signals.signum is None:
+            raise  # a bug: the traceback is for the developers
+        # Interrupted inside a library's import: trimesh keeps the KeyboardInterrupt as an
+        # "ExceptionWrapper" module that then fails on use. The signal, not a bug, ended it.
+        name = "terminated" if signals.signum != 2 else "interrupted"
+        print(f"{command}: {name}; no output written", file=sys.stderr)
+        return 128 + signals.signum
+    finally:
+        warnings.showwarning = previous_show

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, declare_outputs
 
 
 def register(sub) -> None:
@@ -16,11 +16,17 @@ def register(sub) -> None:
     )
     p.add_argument("-o", "--output", default="demo_out", help="output folder")
     p.add_argument("--short", action="store_true", help="a short sequence (for a quick check)")
+    declare_outputs(p, output="folder")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
     from prtar.ar import demo
+    from prtar.fileio import atomic_folder
 
-    demo.run(args.output, frames=(16, 6, 10) if args.short else None)
+    # Built beside the output and swapped in when complete: an interrupted run leaves the
+    # earlier folder whole, never a mix of two runs.
+    with atomic_folder(args.output) as folder:
+        demo.run(folder, frames=(16, 6, 10) if args.short else None)
+    print(f"report: {args.output}/report.html")
     return 0

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, declare_outputs, parse_marker, warn_if_truncated
 
 
 def register(sub) -> None:
@@ -15,7 +15,12 @@ def register(sub) -> None:
         "(radians), translation (metres) and reprojection error (pixels).",
     )
     p.add_argument("input", help="a video, an image, or a folder of images")
-    p.add_argument("--calib", required=True, help="camera calibration YAML (prtar calibrate)")
+    p.add_argument(
+        "--calib",
+        required=True,
+        help="camera calibration (prtar calibrate; any OpenCV YAML/XML with camera_matrix, "
+        "cameraMatrix or K, or ROS camera_info); no image size: the video's",
+    )
     p.add_argument("--marker", default="4x4_50:0:0.15", help="DICT:ID:SIZE (metres)")
     p.add_argument(
         "--refinement",
@@ -26,6 +31,7 @@ def register(sub) -> None:
     p.add_argument("--raw", action="store_true", help="no temporal filter")
     p.add_argument("--json", action="store_true", help="print JSON (one list of frames)")
     p.add_argument("-o", "--output", help="also write the JSON here")
+    declare_outputs(p, output="json")
     p.set_defaults(func=run)
 
 
@@ -35,11 +41,11 @@ def run(args) -> int:
 
     from rich.progress import Progress
 
-    from prtar.ar import calibration, markers
+    from prtar.ar import calibration
     from prtar.ar.pose import MarkerTracker
     from prtar.ar.video import FrameSource, track_records, write_json
 
-    target = markers.parse_target(args.marker)
+    target = parse_marker(args.marker)
     calib = calibration.load(args.calib)
     source = FrameSource(args.input)
 
@@ -54,6 +60,7 @@ def run(args) -> int:
         records = track_records(
             source, make_tracker, progress=lambda n: bar.update(task, completed=n)
         )
+    warn_if_truncated(source, len(records))
     if args.output:
         write_json(args.output, records)
     if args.json:

@@ -1,10 +1,10 @@
-"""THE DEFINITION of a shaded point (SPEC §5, thesis eqs. 11–17). ``prtar.render.gl`` mirrors
-these functions line by line; the numpy reference renderer is nothing but them, per pixel.
+"""THE DEFINITION of a shaded point (docs/method.md §5, thesis eqs. 11–17). ``prtar.render.gl``
+mirrors these functions line by line; the numpy reference renderer is nothing but them, per pixel.
 
 Notation: SG G(v; p, λ, μ) = μ exp(λ (v·p − 1)); the clamped cosine max(0, n·i) ≈
 G(i; n, 2.133, 1.170) (``prtar.sg.COSINE_*``); ⊗ is the SG product (``prtar.sg.product``);
 f_h(θ, λ) = ∫_H exp(λ (v·p − 1)) dv over the hemisphere whose boundary great circle lies at
-signed angle θ from the lobe axis p (SPEC §3), used through the *visible fraction*
+signed angle θ from the lobe axis p (docs/method.md §3), used through the *visible fraction*
 F(θ, λ) = f_h(θ, λ) / ∫_S² G(·; p, λ, 1) (the table ``prtar.sg.visibility`` ships to the GPU).
 
 **SSDF lookup** V^d(p) = mean(p) + Σ_k c_k basis_k(p): the mean and the K basis cube maps
@@ -18,7 +18,7 @@ GL leaves corners implementation-defined, so a bit-faithful GPU port may instead
 padded faces as a 2-D array texture, layer = face, sampled at ((x + ½)/(R + 2),
 (y + ½)/(R + 2)) with x, y from :func:`cube_lookup_coords`).
 
-**Diffuse** (SPEC §5): for each light lobe L*_j, P_j = G(·; n, 2.133, 1.170) ⊗ L*_j =
+**Diffuse** (docs/method.md §5): for each light lobe L*_j, P_j = G(·; n, 2.133, 1.170) ⊗ L*_j =
 (p_j, λ_j, μ_j); θ_j = V^d(p_j); R_d = Σ_j μ_j f_h(θ_j, λ_j) — the cosine-weighted,
 visibility-masked irradiance. ``cosine="accurate"`` instead keeps the single-SG cosine only
 for the *shadowing*: R_d = Σ_j E_j(n) · f_h(θ_j, λ_j) / f_h(θ⁰_j, λ_j), with E_j(n) the
@@ -262,9 +262,7 @@ def diffuse_transfer(
     if cosine not in COSINE_MODES:
         raise ValueError(f"cosine must be one of {COSINE_MODES}, got {cosine!r}")
     normals = np.asarray(normals, dtype=float)
-    amplitude = np.asarray(lobes.amplitude, dtype=float)
-    if amplitude.ndim == 1:
-        amplitude = np.repeat(amplitude[:, None], 3, axis=1)
+    amplitude = lobes.rgb_amplitude()
     axes, sharpness, amp = _cosine_products(normals, lobes.axes, lobes.sharpness, amplitude)
     theta = ssdf.sample(axes, coefficients)  # (m, j)
     occluded = hemisphere_integral(theta, sharpness)  # (m, j)
@@ -464,7 +462,8 @@ def shade(
     tangents: np.ndarray | None = None,
     normal_variance: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
-    """Outgoing radiance of object points: colour = a/π · R_d + R_s.
+    """Outgoing radiance of object points: colour = a/π · R_d + R_s (+ the material's
+    emission).
 
     normals, views : (m, 3) unit (views point toward the camera);  uvs : (m, 2) or None;
     coefficients : (m, K) interpolated SSDF PCA coefficients;  tangents : (m, 4) glTF
@@ -482,4 +481,6 @@ def shade(
     if normal_variance is not None:
         sharpness, amplitude = widen_lobes(views, axes, sharpness, amplitude, normal_variance)
     specular = specular_radiance(normals, ssdf, coefficients, axes, sharpness, amplitude, light)
-    return {"color": diffuse + specular, "diffuse": diffuse, "specular": specular}
+    # glTF emission (material.emission): the surface's own radiance, unshadowed and unlit
+    emitted = np.asarray(material.emission(uvs, m), dtype=float).reshape(m, 3)
+    return {"color": diffuse + specular + emitted, "diffuse": diffuse, "specular": specular}

@@ -1,4 +1,4 @@
-"""Mesh loading and placement (SPEC §1 offline step 1).
+"""Mesh loading and placement (docs/method.md §1 offline step 1).
 
 A file (glTF/GLB — Draco-compressed too, through DracoPy —, OBJ, PLY) is read with trimesh,
 every node's geometry is moved by its scene-graph transform and concatenated, and the result
@@ -36,7 +36,34 @@ _UP_TO_Z = {
 }
 UP_AXES = tuple(_UP_TO_Z)
 
-_TEXTURE_SLOTS = ("baseColorTexture", "metallicRoughnessTexture", "normalTexture")
+#: Mesh formats that are text (checked to be text before trimesh guesses an encoding).
+_TEXT_FORMATS = {".obj", ".off", ".gltf"}
+#: The placed object's bounding-box diagonal must lie in this range (metres): outside it a
+#: unit mistake (--scale, --height) is more likely than a real object, and float32 vertices
+#: lose the precision the ray offsets need.
+MIN_SIZE, MAX_SIZE = 1e-4, 1e4
+
+
+def _check_placement(scale, height, path) -> None:
+    """``scale`` (metres per file unit) and ``height`` (metres, or None) finite and > 0."""
+    import math
+
+    if height is not None and not (math.isfinite(height) and height > 0):
+        raise PrtarError(f"--height must be a finite number > 0 metres, got {height}", path)
+    if not (math.isfinite(scale) and scale > 0):
+        raise PrtarError(f"--scale must be a finite number > 0, got {scale}", path)
+
+
+#: glTF texture slots kept with the asset. occlusionTexture is read and kept but not applied:
+#: it is baked ambient occlusion, which the SSDF visibility already accounts for (applying
+#: both would darken creases twice).
+_TEXTURE_SLOTS = (
+    "baseColorTexture",
+    "metallicRoughnessTexture",
+    "normalTexture",
+    "occlusionTexture",
+    "emissiveTexture",
+)
 
 
 @dataclass
@@ -89,6 +116,9 @@ def _material_of(geometry) -> tuple[dict, dict]:
             value = getattr(mat, key, None)
             if value is not None:
                 material[key] = float(value)
+        emissive = getattr(mat, "emissiveFactor", None)
+        if emissive is not None and np.any(np.asarray(emissive, dtype=float) > 0):
+            material["emissiveFactor"] = [float(v) for v in np.resize(emissive, 3)]
         for slot in _TEXTURE_SLOTS:
             image = getattr(mat, slot, None)
             if image is not None:
@@ -100,6 +130,98 @@ def _material_of(geometry) -> tuple[dict, dict]:
         if image is not None:
             textures["baseColorTexture"] = np.ascontiguousarray(np.asarray(image.convert("RGBA")))
     return material, textures
+
+
+def texture_transforms(path) -> dict[str, np.ndarray]:
+    """glTF material name → the (3, 3) ``KHR_texture_transform`` of its base-colour texture
+    (trimesh ignores the extension). Only the glTF JSON is read.
+
+    Per the extension: uv' = T R S uv with T the offset, R = [[cos r, sin r], [−sin r, cos r]]
+    the rotation r (radians) and S the scale, in glTF's texture space (v down). Materials whose
+    textures disagree on the transform warn and use the base colour's.
+    """
+    import json
+    import struct
+    import warnings
+
+    from prtar.errors import PrtarWarning
+
+    raw = open(path, "rb").read()
+    try:
+        if raw[:4] == b"glTF":
+            length, kind = struct.unpack_from("<II", raw, 12)
+            doc = json.loads(raw[20 : 20 + length]) if kind == 0x4E4F534A else {}
+        else:
+            doc = json.loads(raw)
+    except (ValueError, struct.error):
+        return {}
+    out = {}
+    for i, material in enumerate(doc.get("materials", []) if isinstance(doc, dict) else []):
+        pbr = material.get("pbrMetallicRoughness", {})
+        slots = [pbr.get("baseColorTexture"), pbr.get("metallicRoughnessTexture")]
+        slots += [material.get(k) for k in ("normalTexture", "occlusionTexture", "emissiveTexture")]
+        found = [
+            (t or {}).get("extensions", {}).get("KHR_texture_transform")
+            for t in slots
+            if t is not None
+        ]
+        if not found or found[0] is None:
+            continue
+        if any(f != found[0] for f in found):
+            warnings.warn(
+                f"{path}: material {material.get('name', i)!r} has different texture "
+                "transforms per texture; using the base colour's for all",
+                PrtarWarning,
+                stacklevel=3,
+            )
+        if "name" not in material:  # trimesh names geometry's materials by the glTF name
+            warnings.warn(
+                f"{path}: unnamed material {i} has a KHR_texture_transform prtar cannot match "
+                "to its parts; it is not applied",
+                PrtarWarning,
+                stacklevel=3,
+            )
+            continue
+        t = found[0]
+        (ox, oy), r, (sx, sy) = (
+            t.get("offset", (0, 0)),
+            t.get("rotation", 0.0),
+            t.get("scale", (1, 1)),
+        )
+        c, s_ = np.cos(r), np.sin(r)
+        matrix = np.array([[1, 0, ox], [0, 1, oy], [0, 0, 1.0]])
+        matrix = matrix @ np.array([[c, s_, 0], [-s_, c, 0], [0, 0, 1.0]])
+        matrix = matrix @ np.diag([sx, sy, 1.0])
+        out[material["name"]] = matrix
+    return out
+
+
+def apply_texture_transform(uv: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """Texture coordinates (n, 2), glTF convention, through a glTF texture transform (3, 3)."""
+    return np.column_stack([uv, np.ones(len(uv))]) @ matrix.T[:, :2]
+
+
+def _warn_if_materials_differ(parts, material: dict, textures: dict, path) -> None:
+    """An asset carries one material: say so when the file's parts have several (they all
+    render with the first part's), instead of drawing a red box as blue metal in silence."""
+    import warnings
+
+    from prtar.errors import PrtarWarning
+
+    others = 0
+    for _, geometry in parts[1:]:
+        m, t = _material_of(geometry)
+        same_textures = sorted(t) == sorted(textures) and all(
+            t[k].shape == textures[k].shape and np.array_equal(t[k], textures[k]) for k in t
+        )
+        others += not (m == material and same_textures)
+    if others:
+        warnings.warn(
+            f"{path}: {len(parts)} parts with {others + 1} or more different materials; an "
+            "asset keeps one, so every part renders with the first part's (or pass --material)",
+            PrtarWarning,
+            stacklevel=3,
+        )
 
 
 def load_mesh(
@@ -118,8 +240,22 @@ def load_mesh(
 
     if up not in _UP_TO_Z:
         raise PrtarError(f"up axis must be one of {', '.join(UP_AXES)}, got {up!r}", path)
+    if os.path.isdir(path):
+        raise PrtarError("this is a folder, not a mesh file", path)
     if not os.path.isfile(path):
-        raise PrtarError("no such file", path)
+        raise PrtarError("no such mesh file", path)
+    _check_placement(scale, height, path)
+    kind = os.path.splitext(os.fspath(path))[1].lower()
+    if kind in _TEXT_FORMATS:
+        # trimesh guesses the encoding of non-UTF-8 text with an optional package, and says
+        # "No module named 'charset_normalizer'" for a file that is simply not a mesh.
+        with open(path, "rb") as f:
+            head = f.read(1 << 16)
+        try:
+            head.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            if exc.start < len(head) - 4:  # not a multi-byte character cut at the end
+                raise PrtarError(f"not a mesh: a {kind} file is text, this is not", path) from None
     try:
         scene = trimesh.load(os.fspath(path), force="scene", process=False)
     except Exception as exc:  # trimesh raises many types for unreadable files
@@ -135,6 +271,7 @@ def load_mesh(
     if not parts:
         raise PrtarError("mesh has no triangles", path)
 
+    transforms = texture_transforms(path) if kind in (".glb", ".gltf") else {}
     vertices, faces, normals, uvs = [], [], [], []
     offset = 0
     for transform, geometry in parts:
@@ -147,13 +284,22 @@ def load_mesh(
         normals.append(nrm)
         faces.append(np.asarray(geometry.faces, dtype=np.int64) + offset)
         uv = getattr(geometry.visual, "uv", None)
-        uvs.append(None if uv is None else np.asarray(uv, dtype=float))
+        if uv is not None:
+            # trimesh turns every format's uvs to v up (origin bottom-left); prtar's textures
+            # are looked up in glTF's convention, v down from the top row
+            # (prtar.materials.texture.sample_texture): turn them back, as the file has them.
+            uv = np.asarray(uv, dtype=float) * [1.0, -1.0] + [0.0, 1.0]
+            name = getattr(getattr(geometry.visual, "material", None), "name", None)
+            if name in transforms:
+                uv = apply_texture_transform(uv, transforms[name])
+        uvs.append(uv)
         offset += len(v)
     vertices = np.concatenate(vertices)
     faces = np.concatenate(faces)
     normals = np.concatenate(normals)
     uvs = np.concatenate(uvs) if all(u is not None for u in uvs) else None
     material, textures = _material_of(parts[0][1])
+    _warn_if_materials_differ(parts, material, textures, path)
 
     if faces.min() < 0 or faces.max() >= len(vertices):
         raise PrtarError("mesh has face indices out of range", path)
@@ -165,14 +311,20 @@ def load_mesh(
 
     rotation = _UP_TO_Z[up]
     if height is not None:
-        if not height > 0:
-            raise PrtarError(f"height must be > 0 metres, got {height}", path)
         extent_up = np.ptp(vertices @ rotation.T, axis=0)[2]
+        if not extent_up > 0:
+            raise PrtarError("mesh is flat along its up axis: give --scale, not --height", path)
         scale = height / extent_up
-    if not scale > 0:
-        raise PrtarError(f"scale must be > 0, got {scale}", path)
     linear = scale * rotation
-    placed = vertices @ linear.T
+    with np.errstate(over="ignore", invalid="ignore"):
+        placed = vertices @ linear.T
+        placed_size = float(np.linalg.norm(np.ptp(placed, axis=0)))
+    if not MIN_SIZE <= placed_size <= MAX_SIZE:
+        raise PrtarError(
+            f"the placed object would be {placed_size:.3g} m across; prtar takes "
+            f"{MIN_SIZE:g} … {MAX_SIZE:g} m (check --scale / --height: metres per file unit)",
+            path,
+        )
     translation = np.zeros(3)
     if place_on_floor:
         lo, hi = placed.min(axis=0), placed.max(axis=0)

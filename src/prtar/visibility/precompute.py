@@ -181,10 +181,13 @@ def precompute(
     d = 6 * resolution**2
 
     with _progress(progress, n + p) as bar:
-        task = bar.add_task("floor" if p else "vertices", total=n + p)
+        # one bar per pass, so that floor points are not counted as vertices
+        tasks = {"floor": bar.add_task("floor points", total=p)} if p else {}
+        tasks["vertices"] = bar.add_task("vertices", total=n)
+        current = ["floor" if p else "vertices"]
 
         def advance(count):
-            bar.advance(task, count)
+            bar.advance(tasks[current[0]], count)
 
         t = time.perf_counter()
         c = time.thread_time()
@@ -194,7 +197,7 @@ def precompute(
         t_floor = {"rays": time.perf_counter() - t, "rays_cpu": time.thread_time() - c}
         t_floor["wall"] = t_floor["rays"]
         floor_embree, floor_rays = occluder.embree_seconds, occluder.rays_cast
-        bar.update(task, description="vertices")
+        current[0] = "vertices"
         t = time.perf_counter()
         vertex_ssdf, t_vertex = visibility_ssdf(
             occluder, mesh.vertices, mesh.normals, resolution, chunk, advance

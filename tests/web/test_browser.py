@@ -280,3 +280,38 @@ def test_asset_without_floor(web_files, browser, tmp_path):
     reference = {**web_files, "asset": asset}
     value = compare(shown, gl_png(reference, tmp_path, camera, light="city"), tmp_path, "nofloor")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+
+
+def test_normal_mapped_material(web_files, browser, tmp_path):
+    """A glTF normal map (the sample bumpy GGX): the export carries the GL renderer's
+    tangents, and the page draws what GLRenderer draws with that material."""
+    from prtar import lighting, visibility, web
+    from prtar.cli._common import asset_material, frame_object
+    from prtar.render.picture import PLAIN_GREY
+    from prtar.materials import samples
+    from prtar.render import composite
+    from prtar.render.gl import GLRenderer
+    from prtar.render.image import to_srgb8
+    from prtar.web.browser import Page, serve
+
+    asset = visibility.load(web_files["asset"])
+    material = asset_material(asset, samples.normal_mapped_ggx())  # projects uvs
+    light = lighting.load(web_files["lights"]["studio"])
+    site = tmp_path / "site"
+    web.export_site(asset, {"studio": light}, material, site, plain_grey=PLAIN_GREY)
+    w, h = (int(v) for v in SIZE.split("x"))
+    camera = frame_object(asset, 60.0, 20.0, None, w, h, 40.0)
+    with GLRenderer(asset, light, material, w, h) as renderer:
+        out = renderer.render(camera)
+    background = np.full((h, w, 3), PLAIN_GREY, np.float32)
+    reference = to_srgb8(composite(background, out["color"], out["alpha"], out["floor_ratio"]))
+    with serve(site) as url:
+        page = Page(browser, f"{url}/index.html?camera=orbit:60,20&size={SIZE}&ui=0")
+        try:
+            assert page.ready, page.console_errors
+            shown = page.pixels()
+            assert page.console_errors == []
+        finally:
+            page.close()
+    value = compare(shown, reference, tmp_path, "normal_map")
+    assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"

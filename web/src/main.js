@@ -404,6 +404,10 @@ async function loadGeometry(url, groups) {
   geometry.setAttribute("in_normal", src.attributes.normal);
   geometry.setAttribute("in_uv", src.attributes.uv ||
     new THREE.BufferAttribute(new Float32Array(2 * count), 2));
+  // a normal-mapped material's tangents (glTF TANGENT convention), zero otherwise as in
+  // GLRenderer's vertex buffer
+  geometry.setAttribute("in_tangent", src.attributes._tangent ||
+    new THREE.BufferAttribute(new Float32Array(4 * count), 4));
   for (let i = 0; i < groups; i++) {
     const a = src.attributes[`_ssdf${i}`];
     if (!a) throw new Error(`${url}: no _SSDF${i} attribute`);

@@ -207,7 +207,15 @@ def export_site(
     try:
         for name in STATIC_FILES:
             shutil.copyfile(static / name, tmp / name)
-        (tmp / "asset.glb").write_bytes(gltf.asset_glb(vertices, faces, normals, uvs, coefficients))
+        tangents = None
+        if prepared["defines"].get("NORMAL_MAP"):
+            if uvs is None:
+                raise PrtarError("the normal map needs texture coordinates; the mesh has none")
+            from prtar.materials.texture import vertex_tangents
+
+            tangents = vertex_tangents(vertices, faces, normals, uvs)  # as GLRenderer's
+        glb = gltf.asset_glb(vertices, faces, normals, uvs, coefficients, tangents)
+        (tmp / "asset.glb").write_bytes(glb)
         meta, textures = asset_container(asset, prepared)
         (tmp / "asset.prtw").write_bytes(container.pack({"format": FORMAT}, textures))
         (tmp / "lights").mkdir()

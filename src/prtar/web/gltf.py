@@ -38,11 +38,15 @@ def asset_glb(
     normals: np.ndarray,
     uvs: np.ndarray | None,
     coefficients: np.ndarray,
+    tangents: np.ndarray | None = None,
 ) -> bytes:
     """glTF 2.0 binary of a mesh with its SSDF coefficients.
 
     vertices, normals : (n, 3) float, world frame;  faces : (f, 3) int;  uvs : (n, 2) | None
     coefficients : (n, K) float (radians, the asset's PCA coefficients)
+    tangents : (n, 4) float | None — for a normal-mapped material, the tangents the GL
+        renderer uses (``prtar.materials.texture.vertex_tangents``, glTF's TANGENT
+        convention), written as ``_TANGENT`` (trimesh writes application attributes only)
     """
     import trimesh
 
@@ -51,6 +55,8 @@ def asset_glb(
     if np.shape(coefficients)[0] != n:
         raise ValueError(f"coefficients must be ({n}, K), got {np.shape(coefficients)}")
     attributes = {f"_SSDF{i}": g for i, g in enumerate(coefficient_groups(coefficients))}
+    if tangents is not None:
+        attributes["_TANGENT"] = np.asarray(tangents, dtype=np.float32)
     mesh = trimesh.Trimesh(
         vertices=vertices,
         faces=np.asarray(faces, dtype=np.int64),

@@ -287,11 +287,11 @@ def test_normal_mapped_material(web_files, browser, tmp_path):
     tangents, and the page draws what GLRenderer draws with that material."""
     from prtar import lighting, visibility, web
     from prtar.cli._common import asset_material, frame_object
-    from prtar.render.picture import PLAIN_GREY
     from prtar.materials import samples
     from prtar.render import composite
     from prtar.render.gl import GLRenderer
     from prtar.render.image import to_srgb8
+    from prtar.render.picture import PLAIN_GREY
     from prtar.web.browser import Page, serve
 
     asset = visibility.load(web_files["asset"])

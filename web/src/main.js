@@ -132,8 +132,12 @@ class Viewer {
     this.objectMaterial = material(scene.programs.object, objectUniforms);
     this.object = new THREE.Mesh(geometry, this.objectMaterial);
     this.object.frustumCulled = false;
+    // depth first, then shade only the visible fragments (GLRenderer's depth pre-pass: the
+    // object shader is the frame's cost, and overdraw would run it for hidden fragments)
+    this.object.renderOrder = 1;
     this.objectScene = new THREE.Scene().add(this.object);
 
+    this.objectScene.add(this.depthMesh(geometry, false));
     // floor: the receivers' own mesh (a rectilinear grid, finer near the object) looking the
     // receivers' RGB ratio grid up (floor.vert/floor.frag); the grid is recomputed per light
     // from the asset's occlusion runs (floor.js)
@@ -400,6 +404,10 @@ async function loadGeometry(url, groups) {
   geometry.setAttribute("in_normal", src.attributes.normal);
   geometry.setAttribute("in_uv", src.attributes.uv ||
     new THREE.BufferAttribute(new Float32Array(2 * count), 2));
+  // a normal-mapped material's tangents (glTF TANGENT convention), zero otherwise as in
+  // GLRenderer's vertex buffer
+  geometry.setAttribute("in_tangent", src.attributes._tangent ||
+    new THREE.BufferAttribute(new Float32Array(4 * count), 4));
   for (let i = 0; i < groups; i++) {
     const a = src.attributes[`_ssdf${i}`];
     if (!a) throw new Error(`${url}: no _SSDF${i} attribute`);
@@ -484,14 +492,20 @@ async function main() {
   }
 }
 
-// requestAnimationFrame timing: frames drawn (each a full render) over `seconds`
+// requestAnimationFrame timing: frames drawn (each a full render) over `seconds`. Each frame
+// ends with a one-pixel read of the canvas, which waits for the GPU (process) to finish it:
+// without it the browser queues frames faster than a software rasteriser draws them, and the
+// count measures the queue, not the drawing.
 function measureFps(viewer, seconds) {
+  const gl = viewer.renderer.getContext();
+  const pixel = new Uint8Array(4);
   return new Promise((resolve) => {
     const times = [];
     const step = (now) => {
       viewer.camera.position.applyAxisAngle(new THREE.Vector3(0, 0, 1), 0.01);
       viewer.camera.lookAt(viewer.target);
       viewer.render();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
       times.push(now);
       if (now - times[0] < seconds * 1000) requestAnimationFrame(step);
       else {

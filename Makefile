@@ -7,7 +7,7 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 DEMO_OUT ?= demo_out
-DEB_PACKAGES := libegl1 libgl1-mesa-dri libgl1 libllvm19
+DEB_PACKAGES := libegl1 libgl1-mesa-dri libgl1 libllvm19 xvfb xdotool x11-apps
 # Mitsuba's LLVM variant needs libLLVM 19; found at recipe time (after `system` may have installed it).
 WITH_LLVM := export DRJIT_LIBLLVM_PATH="$${DRJIT_LIBLLVM_PATH:-$$(ls /usr/lib/x86_64-linux-gnu/libLLVM.so.19.1 /usr/lib/llvm-19/lib/libLLVM.so.19.1 /usr/lib/*/libLLVM.so.19.1 2>/dev/null | head -n 1)}";
 

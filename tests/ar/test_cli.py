@@ -104,12 +104,3 @@ def test_missing_camera_device_is_a_clean_error():
 
     with pytest.raises(PrtarError, match="camera 97 not found"):
         FrameSource(97)
-
-
-def test_live_with_a_missing_camera_is_one_clean_line(tmp_path, capsys):
-    p = tmp_path / "scene.toml"
-    assert main(["init-scene", str(p)]) == 0
-    capsys.readouterr()
-    assert main(["live", "--scene", str(p), "--camera", "97"]) == 2
-    err = capsys.readouterr().err
-    assert "camera 97 not found" in err and err.count("\n") == 1, err

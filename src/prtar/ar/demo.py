@@ -90,7 +90,8 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
 
     from prtar import data, visibility
     from prtar.ar import calibration, markers, scene, synthetic
-    from prtar.ar.video import VideoWriter, run_ar, write_image, write_json
+    from prtar.ar.session import run_ar
+    from prtar.ar.video import VideoWriter, write_image, write_json
     from prtar.fileio import atomic_write_bytes
     from prtar.lighting.envmap import write_environment
 

@@ -4,7 +4,7 @@ Kinds (``prtar.ar.scene.LIGHT_KINDS``): an equirectangular map in the marker fra
 fisheye image; bracketed fisheye images merged to radiance (Debevec, in
 ``prtar.lighting.hdr``; never ``MergeMertens``, which is exposure fusion, not radiance —
 SPEC §6); a saved light file; a fisheye video or camera, whose light follows the frames with a
-warm-started SG fit (``LightFeed``).
+warm-started SG fit on its own thread (``LightFeed``).
 
 Fisheye pixels are mapped to directions by the lens in the scene's ``[light.lens]``
 (``prtar.lighting.fisheye``) with ``fisheye_to_local`` = (M_wm · M_lw)⁻¹ · M_fm, so the
@@ -13,6 +13,7 @@ map arrives directly in the frame the asset was precomputed in.
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -92,16 +93,24 @@ def merge_bracketed(paths: list[Path], exposure_times: list[float]) -> np.ndarra
     return radiance
 
 
-def initial_environment(scene, fisheye: str | None = None) -> tuple[np.ndarray, object]:
-    """The first environment map (local frame) and, for video/camera light, a frame feed."""
+#: Fisheye-image suffixes read as one still (anything else: a video, device or stream).
+STILL_SUFFIXES = {".jpg", ".jpeg", ".png", ".exr", ".hdr", ".tif", ".tiff"}
+
+
+def initial_environment(scene, fisheye=None) -> tuple[np.ndarray, object]:
+    """The first environment map (local frame) and, for video/camera light, the open
+    ``FrameSource`` of fisheye frames (else None).
+
+    fisheye : overrides the scene's light — a still (by suffix), or a video file, device
+        index, folder, URL or GStreamer pipeline (``prtar.ar.video.source_kind``)
+    """
     from prtar.ar.video import FrameSource
 
     src = scene.light
     kind, path = src.kind, src.path
     if fisheye is not None:  # --fisheye on the command line overrides the scene
-        suffix = Path(fisheye).suffix.lower()
-        kind = "image" if suffix in {".jpg", ".jpeg", ".png", ".exr", ".hdr", ".tif"} else "video"
-        path = Path(fisheye)
+        still = Path(str(fisheye)).suffix.lower() in STILL_SUFFIXES
+        kind, path = ("image", Path(fisheye)) if still else ("video", fisheye)
     if kind == "environment":
         from prtar.lighting.envmap import read_environment
 
@@ -123,39 +132,112 @@ def initial_environment(scene, fisheye: str | None = None) -> tuple[np.ndarray, 
 
 
 class LightFeed:
-    """A light that follows a fisheye video/camera: every ``every`` user frames the next
-    fisheye frame is mapped and the SG fit re-run, warm-started from the last lobes."""
+    """A light that follows a fisheye video/camera, updated beside the frame loop.
 
-    def __init__(self, feed, scene, light, every: int = 1):
+    A worker thread maps the fisheye frame nearest the loop's time (a file: the frame whose
+    timestamp reaches it; a device: the newest) to an environment map and re-runs the SG fit
+    and prefilter, warm-started from the last lobes (``prtar.lighting.from_environment`` at
+    ``LIVE_WORKING_HEIGHT``). The loop never waits for it: :meth:`poll` hands over a whole
+    new ``Light`` when one is ready, else None. ``threaded=False`` does the same work
+    inside :meth:`poll` (one fisheye frame per call), for tests and for measuring it.
+    """
+
+    def __init__(self, feed, scene, light, threaded: bool = True):
         self.feed, self.scene, self.light = feed, scene, light
-        self.every = max(int(every), 1)
-        self._count = 0
+        self.updates = 0
+        self.update_s = 0.0
+        self.enabled = True
+        self._fisheye_time = 0.0  # timestamp of the fisheye frame behind self.light
+        self._wanted = 0.0
+        self._ready = None
+        self._error: BaseException | None = None
+        self._lock = threading.Lock()
+        self._wake = threading.Event()
+        self._stop = threading.Event()
+        self._thread = None
+        if threaded:
+            self._thread = threading.Thread(target=self._run, name="prtar-light", daemon=True)
+            self._thread.start()
 
-    def step(self):
-        """Advance one user frame; returns a new Light or None when unchanged."""
+    def _next_frame(self):
+        """The fisheye frame for the wanted time; None when the feed has ended."""
+        if self.feed is None:
+            return None
+        while True:
+            frame = self.feed.read()
+            if frame is None:
+                self.feed = None  # the fisheye video ended: keep the last light
+                return None
+            self._fisheye_time += 1.0 / self.feed.fps
+            if self.feed.live or self._fisheye_time >= self._wanted:
+                return frame
+
+    def _update(self, frame):
+        import time
+
         from prtar.ar.compose import srgb8_to_linear
         from prtar.lighting.light import LIVE_WORKING_HEIGHT, from_environment
 
-        self._count += 1
-        if self.feed is None or self._count % self.every:
-            return None
-        frame = self.feed.read()
-        if frame is None:  # the fisheye video ended: keep the last light
-            self.feed = None
-            return None
+        t0 = time.perf_counter()
         env = fisheye_environment(srgb8_to_linear(frame), self.scene)
-        self.light = from_environment(
+        light = from_environment(
             env,
             lobes=self.scene.light.lobes,
             previous=self.light,
             working_height=LIVE_WORKING_HEIGHT,
             source={"kind": "feed"},
         )
-        return self.light
+        self.update_s += time.perf_counter() - t0
+        self.updates += 1
+        return light
+
+    def _run(self) -> None:
+        try:
+            while not self._stop.is_set():
+                self._wake.wait(0.5)
+                self._wake.clear()
+                if self._stop.is_set() or not self.enabled:
+                    continue
+                frame = self._next_frame()
+                if frame is None:
+                    if self.feed is None:
+                        return
+                    continue
+                light = self._update(frame)
+                with self._lock:
+                    self.light = self._ready = light
+        except BaseException as exc:  # raised in the loop's thread at the next poll
+            self._error = exc
+
+    def poll(self, time_s: float):
+        """The loop is at ``time_s`` seconds: a new whole Light when one is ready, else None."""
+        if self._error is not None:
+            raise self._error
+        self._wanted = float(time_s)
+        if self._thread is None:
+            if not self.enabled:
+                return None
+            frame = self._next_frame()
+            if frame is None:
+                return None
+            self.light = self._update(frame)
+            return self.light
+        with self._lock:
+            ready, self._ready = self._ready, None
+        self._wake.set()
+        return ready
+
+    def close(self) -> None:
+        self._stop.set()
+        self._wake.set()
+        if self._thread is not None:
+            self._thread.join(timeout=10)
+        if self.feed is not None:
+            self.feed.close()
 
 
-def build_light(scene, fisheye: str | None = None):
-    """(Light, LightFeed | None) for a scene."""
+def build_light(scene, fisheye=None, threaded: bool = True):
+    """(Light, LightFeed | None) for a scene; ``fisheye`` as in :func:`initial_environment`."""
     from prtar.lighting.light import from_environment
 
     if scene.light.kind == "light" and fisheye is None:
@@ -171,4 +253,4 @@ def build_light(scene, fisheye: str | None = None):
 
     env, feed = initial_environment(scene, fisheye)
     light = from_environment(env, lobes=scene.light.lobes, source={"kind": scene.light.kind})
-    return light, (LightFeed(feed, scene, light) if feed is not None else None)
+    return light, (LightFeed(feed, scene, light, threaded) if feed is not None else None)

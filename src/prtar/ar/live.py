@@ -1,37 +1,51 @@
-"""``prtar live``: the composite in a window, from a camera, as frames arrive.
+"""``prtar live``: the AR session in a window, as frames arrive.
 
-The user camera (``cv2.VideoCapture(index)``) feeds the tracker; the object is rendered by
-``prtar.render.gl.GLRenderer`` on the *window's* OpenGL context (glfw) and composited on
-the CPU in linear light (``prtar.ar.compose``); the result is drawn as a texture. The window
-title shows the frame rate and the tracking state. A fisheye camera (``--fisheye-camera``)
-updates the light as its frames arrive (warm-started SG fit, ``LightFeed``).
-Esc or q closes the window.
+The same :class:`prtar.ar.session.ARSession` as ``prtar ar``; only the source and the sink
+differ. The source is any ``prtar.ar.video.FrameSource`` (a device index, a video file, an
+image folder, a URL or GStreamer pipeline), decoded on its own thread (a live device drops
+stale frames, so latency stays one frame). The sink is a glfw window: the object is
+rendered on the window's OpenGL context and composited in a GL pass
+(``prtar.ar.compose.GLComposite``), and the window shows that target directly: no read-back
+unless the composite is recorded (``record``) or a snapshot is taken.
+
+Keys: q / Esc quit, space pause, s snapshot (PNG of the window), h the cast shadow on/off,
+l the light update on/off. An overlay shows the frame rate, the latency (frame decoded →
+shown) and the tracking state; the window title says the same.
 """
 
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import numpy as np
 
 from prtar.errors import PrtarError
 
 _VERTEX = """
-#version 330
-in vec2 pos;
+#version 330 core
+uniform vec4 rect;   // x0, y0, x1, y1 in clip space
 out vec2 uv;
-void main() { uv = vec2(0.5 * (pos.x + 1.0), 0.5 * (1.0 - pos.y)); gl_Position = vec4(pos, 0, 1); }
+void main() {
+    vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
+    uv = vec2(corner.x, 1.0 - corner.y);
+    gl_Position = vec4(mix(rect.xy, rect.zw, corner), 0.0, 1.0);
+}
 """
 _FRAGMENT = """
-#version 330
-uniform sampler2D frame;
+#version 330 core
+uniform sampler2D image;   // texel row 0 = the image's top row
+uniform float opacity;
 in vec2 uv;
 out vec4 color;
-void main() { color = vec4(texture(frame, uv).rgb, 1.0); }
+void main() { vec4 c = texture(image, uv); color = vec4(c.rgb, c.a * opacity); }
 """
+#: Overlay text box (pixels) and how often its text is redrawn (seconds).
+OVERLAY_SIZE = (360, 22)
+OVERLAY_PERIOD = 0.25
 
 
-def open_window(width: int, height: int, title: str):
+def open_window(width: int, height: int, title: str, visible: bool = True):
     """A glfw window with a current OpenGL 3.3 core context; PrtarError when impossible."""
     try:
         import glfw
@@ -43,6 +57,7 @@ def open_window(width: int, height: int, title: str):
     glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
     glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
     glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, True)
+    glfw.window_hint(glfw.VISIBLE, bool(visible))
     window = glfw.create_window(width, height, title, None, None)
     if not window:
         glfw.terminate()
@@ -52,95 +67,244 @@ def open_window(width: int, height: int, title: str):
     return glfw, window
 
 
-def run_live(scene, camera: int = 0, fisheye_camera: int | None = None, max_frames=None):
-    """Run the live loop until the window closes (or ``max_frames``). Returns mean fps."""
-    import moderngl
+def overlay_image(text: str, size: tuple[int, int] = OVERLAY_SIZE) -> np.ndarray:
+    """White text on a half-transparent black box.  returns (h, w, 4) uint8 RGBA"""
+    import cv2
 
-    from prtar import visibility
-    from prtar.ar import calibration
-    from prtar.ar.compose import Compositor
-    from prtar.ar.lightsource import LightFeed, build_light, fisheye_environment
-    from prtar.ar.pose import MarkerTracker
-    from prtar.ar.video import FrameSource, load_material
+    w, h = size
+    img = np.zeros((h, w, 4), np.uint8)
+    img[..., 3] = 150
+    cv2.putText(img, text, (6, h - 7), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255, 255), 1)
+    return img
 
-    if scene.calibration is None or scene.asset is None:
-        raise PrtarError("the scene needs [camera] calibration and [asset] path", scene.path)
-    source = FrameSource(int(camera))  # PrtarError "camera N not found" first, before a window
-    first = source.read()
-    h, w = first.shape[:2]
-    calib = calibration.load(scene.calibration).scaled_to(w, h)
-    asset = visibility.load(scene.asset)
-    material = load_material(scene, asset)
-    if fisheye_camera is not None:
-        from prtar.ar.compose import srgb8_to_linear
-        from prtar.lighting.light import from_environment
 
-        feed = FrameSource(int(fisheye_camera))
-        env = fisheye_environment(srgb8_to_linear(feed.read()), scene)
-        light = from_environment(env, lobes=scene.light.lobes)
-        feed = LightFeed(feed, scene, light, every=15)
-    else:
-        light, feed = build_light(scene)
-        if feed is not None:
-            feed.every = 15
-    glfw, window = open_window(w, h, "prtar live")
-    ctx = moderngl.create_context()
-    tracker = MarkerTracker(
-        scene.target, calib.camera_matrix, calib.distortion, scene.refinement, scene.hold_frames
-    )
-    # Real time first: per-vertex diffuse on a software rasteriser (GLRenderer's "auto").
-    compositor = Compositor(
-        asset,
-        material,
-        light,
-        w,
-        h,
-        calib.camera_matrix,
-        scene.exposure,
-        "gl",
-        ctx=ctx,
-        diffuse="auto",
-    )
-    program = ctx.program(vertex_shader=_VERTEX, fragment_shader=_FRAGMENT)
-    quad = ctx.buffer(np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32).tobytes())
-    vao = ctx.vertex_array(program, [(quad, "2f", "pos")])
-    texture = ctx.texture((w, h), 3)
-    frames, start, last = 0, time.perf_counter(), time.perf_counter()
-    rgb = first
+class Window:
+    """The live sink: shows a GL texture (the composite) and the overlay; handles keys."""
+
+    def __init__(self, width: int, height: int, title: str = "prtar live"):
+        import moderngl
+
+        self.glfw, self.handle = open_window(width, height, title)
+        self.ctx = moderngl.create_context()
+        self.width, self.height = width, height
+        self.title = title
+        self.program = self.ctx.program(vertex_shader=_VERTEX, fragment_shader=_FRAGMENT)
+        self.vao = self.ctx.vertex_array(self.program, [])
+        self.frame = self.ctx.texture((width, height), 3, alignment=1)
+        self.overlay = self.ctx.texture(OVERLAY_SIZE, 4)
+        self.keys: list[str] = []
+        names = {
+            self.glfw.KEY_ESCAPE: "quit",
+            self.glfw.KEY_Q: "quit",
+            self.glfw.KEY_SPACE: "pause",
+            self.glfw.KEY_P: "pause",
+            self.glfw.KEY_S: "snapshot",
+            self.glfw.KEY_H: "shadow",
+            self.glfw.KEY_L: "light",
+        }
+
+        def on_key(_window, key, _scancode, action, _mods):
+            if action == self.glfw.PRESS and key in names:
+                self.keys.append(names[key])
+
+        self._on_key = on_key  # keep a reference: glfw holds only a weak one
+        self.glfw.set_key_callback(self.handle, on_key)
+
+    @property
+    def closed(self) -> bool:
+        return bool(self.glfw.window_should_close(self.handle))
+
+    def show(self, texture=None, rgb=None, text: str | None = None, snapshot: bool = False):
+        """Draw ``texture`` (or upload ``rgb``) full-window, the overlay, and swap.
+
+        snapshot : also return what was drawn, (h, w, 3) uint8 RGB top row first, read from
+        the window's back buffer before the swap (glReadPixels)
+        """
+        import moderngl
+
+        if texture is None:
+            self.frame.write(np.ascontiguousarray(rgb, dtype=np.uint8))
+            texture = self.frame
+        self.ctx.screen.use()
+        fw, fh = self.glfw.get_framebuffer_size(self.handle)
+        self.ctx.viewport = (0, 0, fw, fh)
+        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
+        texture.use(0)
+        self.program["image"].value = 0
+        self.program["opacity"].value = 1.0
+        # both the uploaded frame and the composite target hold image row 0 at texel row 0
+        self.program["rect"].value = (-1.0, -1.0, 1.0, 1.0)
+        self.vao.render(moderngl.TRIANGLE_STRIP, vertices=4)
+        if text is not None:
+            self.overlay.write(overlay_image(text))
+        ow, oh = OVERLAY_SIZE
+        self.ctx.enable(moderngl.BLEND)
+        self.ctx.blend_func = moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA
+        self.overlay.use(0)
+        x1, y0 = -1.0 + 2.0 * ow / fw, 1.0 - 2.0 * oh / fh
+        self.program["rect"].value = (-1.0, y0, x1, 1.0)
+        self.vao.render(moderngl.TRIANGLE_STRIP, vertices=4)
+        self.ctx.disable(moderngl.BLEND)
+        shot = None
+        if snapshot:
+            data = self.ctx.screen.read(viewport=(0, 0, fw, fh), components=3, alignment=1)
+            shot = np.frombuffer(data, np.uint8).reshape(fh, fw, 3)[::-1].copy()
+        self.glfw.swap_buffers(self.handle)
+        return shot
+
+    def poll(self) -> list[str]:
+        """Pending key actions (quit, pause, snapshot, shadow, light)."""
+        self.glfw.poll_events()
+        keys, self.keys = self.keys, []
+        if self.closed:
+            keys.append("quit")
+        return keys
+
+    def set_title(self, text: str) -> None:
+        self.glfw.set_window_title(self.handle, text)
+
+    def close(self) -> None:
+        for obj in (self.vao, self.program, self.frame, self.overlay):
+            obj.release()
+        self.glfw.destroy_window(self.handle)
+        self.glfw.terminate()
+
+
+def run_live(
+    scene,
+    camera="0",
+    fisheye_camera=None,
+    max_frames: int | None = None,
+    record=None,
+    poses_path=None,
+    snapshot_dir=".",
+    renderer: str = "gl",
+) -> dict:
+    """Run the live loop until the window closes, q/Esc, the source ends or ``max_frames``.
+
+    camera, fisheye_camera : device index, video file, image folder, URL or pipeline
+    record : write the composite as an mp4 here (encoded on its own thread)
+    poses_path : write the per-frame records as JSON here
+    Returns the session summary (frames, fps, median stage timings, snapshots written).
+    """
+    from prtar.ar.session import ARSession
+    from prtar.ar.video import FrameSource, ThreadedSource, ThreadedWriter, write_json
+
+    source = FrameSource(camera)  # a bad camera fails here, before any window or loading
+    reader = ThreadedSource(source)
+    window = session = None
+    snapshots: list[str] = []
     try:
-        while not glfw.window_should_close(window):
-            if rgb is None:
-                break
-            now = time.perf_counter()
-            r = tracker.update(rgb, now - start)
-            if feed is not None:
-                new = feed.step()
-                if new is not None:
-                    compositor.update_light(new)
-            pose = None if r.marker_to_camera is None else scene.local_to_camera(r.marker_to_camera)
-            out = compositor.frame(rgb, pose)
-            ctx.screen.use()
-            fw, fh = glfw.get_framebuffer_size(window)
-            ctx.viewport = (0, 0, fw, fh)
-            texture.write(np.ascontiguousarray(out).tobytes())
-            texture.use(0)
-            vao.render(moderngl.TRIANGLE_STRIP)
-            glfw.swap_buffers(window)
-            glfw.poll_events()
-            for key in (glfw.KEY_ESCAPE, glfw.KEY_Q):
-                if glfw.get_key(window, key) == glfw.PRESS:
-                    glfw.set_window_should_close(window, True)
-            frames += 1
-            if now - last > 0.5:
-                fps = frames / (now - start)
-                glfw.set_window_title(window, f"prtar live — {fps:.1f} fps — marker {r.status}")
-                last = now
-            if max_frames is not None and frames >= max_frames:
-                break
-            rgb = source.read()
+        frames = iter(reader)
+        first = next(frames, None)
+        if first is None:
+            raise PrtarError("the camera gives no frames", source.name)
+        h, w = first[2].shape[:2]
+        window = Window(w, h, "prtar live")
+        session = ARSession(scene, fisheye_camera, renderer, ctx=window.ctx, diffuse="auto")
+        session.start(w, h)
+        session.make_compositor()  # GL start-up now, on the window's context
+        gl_composite = session.compositor.composite_texture is not None
+        sink = ThreadedWriter(record, source.fps) if record is not None else None
+        if sink is not None:
+            sink.__enter__()
+        start = last_title = time.perf_counter()
+        shown, paused, item, text = 0, False, first, ""
+        shown_texture = shown_rgb = None
+        latency = []
+        try:
+            while item is not None:
+                snapshot = False
+                for key in window.poll():
+                    if key == "quit":
+                        item = None
+                    elif key == "pause":
+                        paused = not paused
+                    elif key == "shadow":
+                        session.shadow = not session.shadow
+                    elif key == "light":
+                        session.light_updates = not session.light_updates
+                    elif key == "snapshot":
+                        snapshot = True
+                if item is None:
+                    break
+                if paused and shown:
+                    shot = window.show(shown_texture, shown_rgb, text, snapshot)
+                    _save_snapshot(shot, snapshot_dir, snapshots)
+                    time.sleep(0.02)
+                    continue
+                i, t, rgb, decode_s = item
+                arrived = time.perf_counter()
+                shown_texture, shown_rgb = _live_frame(session, gl_composite, i, t, rgb, decode_s)
+                if sink is not None:
+                    t0 = time.perf_counter()
+                    sink.write(shown_rgb if shown_rgb is not None else session.compositor.read())
+                    session.timings[-1]["sink"] = time.perf_counter() - t0
+                now = time.perf_counter()
+                if now - last_title > OVERLAY_PERIOD or shown == 0:
+                    fps = shown / max(now - start, 1e-9)
+                    lat = 1e3 * _median(latency[-30:]) if latency else 0.0
+                    status = session.records[-1]["status"]
+                    text = f"{fps:5.1f} fps  {lat:5.1f} ms  frame {i}  marker {status}"
+                    window.set_title(f"prtar live - {text}")
+                    last_title = now
+                shot = window.show(shown_texture, shown_rgb, text, snapshot)
+                _save_snapshot(shot, snapshot_dir, snapshots)
+                latency.append(time.perf_counter() - arrived + decode_s)
+                session.timings[-1]["loop"] = time.perf_counter() - arrived
+                shown += 1
+                if max_frames is not None and shown >= max_frames:
+                    break
+                item = next(frames, None)
+        finally:
+            if sink is not None:
+                sink.__exit__(None, None, None)
+        wall = time.perf_counter() - start
+        if poses_path is not None:
+            write_json(poses_path, session.records)
+        summary = session.summary(wall)
+        summary.pop("light")
+        summary["snapshots"] = snapshots
+        summary["latency_median_ms"] = round(1e3 * _median(latency), 2) if latency else None
+        return summary
     finally:
-        compositor.release()
-        source.close()
-        glfw.destroy_window(window)
-        glfw.terminate()
-    return frames / max(time.perf_counter() - start, 1e-9)
+        if session is not None:
+            session.close()
+        reader.close()
+        if window is not None:
+            window.close()
+
+
+def _median(values) -> float:
+    import statistics
+
+    return float(statistics.median(values))
+
+
+def _save_snapshot(shot, folder, snapshots: list) -> None:
+    from prtar.ar.video import write_image
+
+    if shot is not None:
+        path = Path(folder) / f"snapshot_{len(snapshots):03d}.png"
+        write_image(path, shot)
+        snapshots.append(str(path))
+
+
+def _live_frame(session, gl_composite: bool, i, t, rgb, decode_s):
+    """One frame through the session: (texture to show | None, rgb to show | None)."""
+    from prtar.ar.session import STAGES
+
+    timing = dict.fromkeys(STAGES, 0.0)
+    timing["decode"] = decode_s
+    pose, exposure, _ = session.track(i, t, rgb, timing)
+    session.timings.append(timing)
+    if pose is None:
+        return None, rgb
+    c = session.compositor
+    if gl_composite:
+        c.draw(rgb, pose, exposure, session.shadow)
+        timing.update(render=c.timings["render"], composite=c.timings["composite"])
+        return c.composite_texture, None
+    out = c.frame(rgb, pose, exposure, session.shadow)
+    timing.update(c.timings)
+    return None, out

@@ -46,10 +46,13 @@ size = 0.15              # side of the black square, metres
 # separation = 0.01      # gap between grid markers, metres
 refinement = "subpix"    # corner refinement: none | subpix | contour | apriltag
 hold_frames = 5          # frames to keep the last pose when the marker is lost
+paper_albedo = 0.8       # albedo of the white paper around the marker (exposure = "auto")
 
 [camera]
 calibration = "calib.yaml"   # the user camera, from `prtar calibrate`
-exposure = 1.0               # display-linear value = scene radiance × exposure
+# display-linear value = scene radiance × exposure. "auto": measured every frame on the
+# marker's white paper (scale and white balance); a number (or [r, g, b]) fixes it.
+exposure = "auto"
 
 [transforms]
 # 4×4, row-major, column vectors. local_to_world places the object (M_lw); world_to_marker
@@ -113,7 +116,10 @@ class Scene:
     refinement: str = DEFAULT_REFINEMENT
     hold_frames: int = HOLD_FRAMES
     calibration: Path | None = None
-    exposure: float = 1.0
+    #: the manual exposure (scalar or (3,)), or the starting value when ``auto_exposure``
+    exposure: float | np.ndarray = 1.0
+    auto_exposure: bool = False
+    paper_albedo: float = 0.8
     local_to_world: np.ndarray = field(default_factory=lambda: np.eye(4))
     world_to_marker: np.ndarray = field(default_factory=lambda: np.eye(4))
     fisheye_to_marker: np.ndarray = field(default_factory=lambda: np.eye(4))
@@ -208,11 +214,12 @@ def load(path) -> Scene:
         calibration=None
         if calibration is None
         else _resolve(base, calibration, "[camera] calibration", path),
-        exposure=float(cam.get("exposure", 1.0)),
         path=path,
     )
-    if not scene.exposure > 0:
-        raise PrtarError("[camera] exposure must be > 0", path)
+    scene.exposure, scene.auto_exposure = _exposure(cam.get("exposure", 1.0), path)
+    scene.paper_albedo = float(m.get("paper_albedo", 0.8))
+    if not 0 < scene.paper_albedo <= 1:
+        raise PrtarError("[marker] paper_albedo must be in (0, 1]", path)
     t = doc.get("transforms", {})
     for name in ("local_to_world", "world_to_marker", "fisheye_to_marker"):
         if name in t:
@@ -233,6 +240,21 @@ def load(path) -> Scene:
     scene.material = dict(doc.get("material", {}))
     scene.light = _light(doc.get("light", {}), base, path)
     return scene
+
+
+def _exposure(value, path) -> tuple[float | np.ndarray, bool]:
+    """``[camera] exposure``: "auto", a number, or [r, g, b] (all > 0)."""
+    if isinstance(value, str):
+        if value != "auto":
+            raise PrtarError(f"[camera] exposure must be 'auto' or a number, got {value!r}", path)
+        return 1.0, True
+    try:
+        e = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise PrtarError("[camera] exposure must be 'auto', a number or [r, g, b]", path) from None
+    if e.shape not in ((), (3,)) or not np.all(np.isfinite(e)) or not np.all(e > 0):
+        raise PrtarError("[camera] exposure must be > 0 (a number or [r, g, b])", path)
+    return (float(e) if e.shape == () else e), False
 
 
 def _light(d: dict, base: Path, path) -> LightSource:

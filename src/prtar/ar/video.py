@@ -1,14 +1,19 @@
-"""Frame sources and sinks (images, folders, videos, camera devices), and the offline AR loop.
+"""Frame I/O below the AR loop: sources (images, folders, videos, camera devices, URLs and
+GStreamer pipelines) and sinks (mp4 files, images, JSON), each optionally on its own thread.
 
 Frames inside prtar are RGB uint8 (OpenCV's BGR stays at this boundary). Video is read with
 ``cv2.VideoCapture`` and written as H.264 through imageio-ffmpeg (or ``cv2.VideoWriter``
 mp4v where that is missing) to a temporary file that is renamed into place when complete
-(``prtar.fileio.atomic_path``).
+(``prtar.fileio.atomic_path``). Nothing here knows about markers, light or rendering: the
+loop (``prtar.ar.session``) and the light feed (``prtar.ar.lightsource``) both read from here.
 """
 
 from __future__ import annotations
 
 import os
+import queue
+import threading
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -17,90 +22,128 @@ import numpy as np
 from prtar.errors import PrtarError
 
 IMAGE_SUFFIXES = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp"}
+#: Frames decoded ahead by :class:`ThreadedSource` (and queued by :class:`ThreadedWriter`):
+#: enough to ride out a slow frame, few enough that memory stays flat (4 × 0.9 MB at 640×480).
+QUEUE_DEPTH = 4
+
+
+def source_kind(source) -> str:
+    """What a ``--camera``/``--video`` argument names: "device" (an index), "stream" (a URL
+    or a GStreamer pipeline), "files" (a list), "folder", "image" or "video"."""
+    if isinstance(source, (list, tuple)):
+        return "files"
+    if isinstance(source, (int, np.integer)):
+        return "device"
+    text = str(source).strip()
+    if text.lstrip("+-").isdigit():
+        return "device"
+    if "://" in text or "!" in text:
+        return "stream"
+    p = Path(text)
+    if p.is_dir():
+        return "folder"
+    return "image" if p.suffix.lower() in IMAGE_SUFFIXES else "video"
+
+
+def check_device_index(index) -> int:
+    """A camera index, checked before OpenCV sees it (``cv2.VideoCapture(-1)`` crashes in
+    some builds, and a missing V4L2 node makes it print warnings then hang or fail)."""
+    try:
+        index = int(index)
+    except (TypeError, ValueError):
+        raise PrtarError(f"camera index must be an integer, got {index!r}") from None
+    if index < 0:
+        raise PrtarError(f"camera index must be ≥ 0, got {index}")
+    if os.name == "posix" and Path("/dev").is_dir() and not Path(f"/dev/video{index}").exists():
+        raise PrtarError(f"camera {index} not found (no /dev/video{index})")
+    return index
 
 
 class FrameSource:
-    """Frames from an image, a list or folder of images, a video file, or a device index.
+    """Frames from an image, a list or folder of images, a video file, a device index, or a
+    URL / GStreamer pipeline that OpenCV opens (:func:`source_kind`).
 
-    ``len()`` is the frame count when known (0 for a live device); iterate for
-    ``(index, timestamp_seconds, rgb (h, w, 3) uint8)``.
+    ``len()`` is the frame count when known (0 for a device or a stream); iterate for
+    ``(index, timestamp_seconds, rgb (h, w, 3) uint8)``, or call :meth:`read`.
     """
+
+    live = False
 
     def __init__(self, source, fps: float | None = None):
         import cv2
 
         self._cap = None
+        self._first = None
         self._files: list[Path] = []
+        self._next_file = 0
+        self._count = 0
+        self._fps_given = fps
         self.fps = fps or 30.0
         self.name = str(source)
-        if isinstance(source, (list, tuple)):
+        kind = source_kind(source)
+        if kind == "files":
             self._files = [Path(s) for s in source]
-        elif isinstance(source, int) or (isinstance(source, str) and source.isdigit()):
-            self._open_device(int(source))
+        elif kind == "device":
+            index = check_device_index(source)
+            self._open(cv2.VideoCapture(index), f"camera {index} not found or gives no frames")
+            self.live = True
             return
+        elif kind == "stream":
+            text = str(source).strip()
+            cap = (
+                cv2.VideoCapture(text, cv2.CAP_GSTREAMER) if "!" in text else cv2.VideoCapture(text)
+            )
+            self._open(cap, "cannot open this stream (URL or GStreamer pipeline)", source)
+            self.live = True
+            return
+        elif kind == "folder":
+            p = Path(source)
+            self._files = sorted(q for q in p.iterdir() if q.suffix.lower() in IMAGE_SUFFIXES)
+            if not self._files:
+                raise PrtarError("no images in this folder", p)
+        elif not Path(source).exists():
+            raise PrtarError("file not found", source)
+        elif kind == "image":
+            self._files = [Path(source)]
         else:
             p = Path(source)
-            if p.is_dir():
-                self._files = sorted(q for q in p.iterdir() if q.suffix.lower() in IMAGE_SUFFIXES)
-                if not self._files:
-                    raise PrtarError("no images in this folder", p)
-            elif not p.exists():
-                raise PrtarError("file not found", p)
-            elif p.suffix.lower() in IMAGE_SUFFIXES:
-                self._files = [p]
-            else:
-                cap = cv2.VideoCapture(str(p))
-                ok, first = cap.read() if cap.isOpened() else (False, None)
-                if not ok:
-                    cap.release()
-                    raise PrtarError("cannot read video (not a video, or no decodable frame)", p)
-                self._cap = cap
-                self._first = first
-                self.fps = fps or (cap.get(cv2.CAP_PROP_FPS) or 30.0)
-                self._count = int(cap.get(cv2.CAP_PROP_FRAME_COUNT) or 0)
-                return
+            self._open(
+                cv2.VideoCapture(str(p)),
+                "cannot read video (not a video, or no decodable frame)",
+                p,
+            )
+            self._count = int(self._cap.get(cv2.CAP_PROP_FRAME_COUNT) or 0)
+            return
         for f in self._files:
             if not f.is_file():
                 raise PrtarError("file not found", f)
 
-    def _open_device(self, index: int) -> None:
+    def _open(self, cap, message: str, path=None) -> None:
         import cv2
 
-        cap = cv2.VideoCapture(index)
         ok, first = cap.read() if cap.isOpened() else (False, None)
         if not ok:
             cap.release()
-            raise PrtarError(f"camera {index} not found or gives no frames")
-        self._cap, self._first, self._count, self.live = cap, first, 0, True
-        self.fps = cap.get(cv2.CAP_PROP_FPS) or self.fps
-
-    live = False
+            raise PrtarError(message, path)
+        self._cap, self._first = cap, first
+        self.fps = self._fps_given or cap.get(cv2.CAP_PROP_FPS) or 30.0
 
     def __len__(self) -> int:
         return len(self._files) if self._cap is None else self._count
 
-    def __iter__(self) -> Iterator[tuple[int, float, np.ndarray]]:
+    def read(self) -> np.ndarray | None:
+        """The next frame (RGB uint8), or None at the end."""
         import cv2
 
         if self._cap is None:
-            for i, f in enumerate(self._files):
-                img = cv2.imread(str(f), cv2.IMREAD_COLOR)
-                if img is None:
-                    raise PrtarError("cannot read image", f)
-                yield i, i / self.fps, cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
-            return
-        frame, i = self._first, 0
-        while frame is not None:
-            yield i, i / self.fps, cv2.cvtColor(frame, cv2.COLOR_BGR2RGB)
-            i += 1
-            ok, frame = self._cap.read()
-            if not ok:
-                frame = None
-
-    def read(self) -> np.ndarray | None:
-        """Next live frame (RGB) or None (devices and videos)."""
-        import cv2
-
+            if self._next_file >= len(self._files):
+                return None
+            f = self._files[self._next_file]
+            self._next_file += 1
+            img = cv2.imread(str(f), cv2.IMREAD_COLOR)
+            if img is None:
+                raise PrtarError("cannot read image", f)
+            return cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
         if self._first is not None:
             frame, self._first = self._first, None
         else:
@@ -109,11 +152,83 @@ class FrameSource:
                 return None
         return cv2.cvtColor(frame, cv2.COLOR_BGR2RGB)
 
-    _first = None
+    def __iter__(self) -> Iterator[tuple[int, float, np.ndarray]]:
+        i = 0
+        while (rgb := self.read()) is not None:
+            yield i, i / self.fps, rgb
+            i += 1
 
     def close(self) -> None:
         if self._cap is not None:
             self._cap.release()
+            self._cap = None
+
+
+class ThreadedSource:
+    """A :class:`FrameSource` decoded on its own thread, at most ``depth`` frames ahead.
+
+    For a file every frame arrives (frames in = frames out). For a live device or stream
+    (``drop=True``) a full queue drops its oldest frame, so the loop always gets the newest
+    and latency stays one frame. Iterate for ``(index, timestamp_s, rgb, decode_s)``; a
+    decoding error is raised in the reading thread.
+    """
+
+    def __init__(self, source: FrameSource, depth: int = QUEUE_DEPTH, drop: bool | None = None):
+        self.source = source
+        self.fps, self.name, self.live = source.fps, source.name, source.live
+        self.drop = source.live if drop is None else bool(drop)
+        self._queue: queue.Queue = queue.Queue(maxsize=max(int(depth), 1))
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name="prtar-decode", daemon=True)
+        self._thread.start()
+
+    def __len__(self) -> int:
+        return len(self.source)
+
+    def _put(self, item) -> bool:
+        while not self._stop.is_set():
+            try:
+                self._queue.put(item, timeout=0.1)
+                return True
+            except queue.Full:
+                if self.drop:
+                    try:
+                        self._queue.get_nowait()
+                    except queue.Empty:
+                        pass
+        return False
+
+    def _run(self) -> None:
+        i, start = 0, time.perf_counter()
+        try:
+            while not self._stop.is_set():
+                t0 = time.perf_counter()
+                rgb = self.source.read()
+                decode_s = time.perf_counter() - t0
+                if rgb is None:
+                    break
+                stamp = (t0 - start) if self.live else i / self.fps
+                if not self._put((i, stamp, rgb, decode_s)):
+                    return
+                i += 1
+        except BaseException as exc:  # handed to the reader, raised there
+            self._put(exc)
+            return
+        self._put(None)
+
+    def __iter__(self):
+        while True:
+            item = self._queue.get()
+            if item is None:
+                return
+            if isinstance(item, BaseException):
+                raise item
+            yield item
+
+    def close(self) -> None:
+        self._stop.set()
+        self._thread.join(timeout=5)
+        self.source.close()
 
 
 class VideoWriter:
@@ -190,6 +305,56 @@ class VideoWriter:
         return self._ctx.__exit__(*exc)
 
 
+class ThreadedWriter:
+    """Encode frames on their own thread (a :class:`VideoWriter`, opened at the first frame
+    when the size is known). ``write`` queues at most ``depth`` frames and then waits, so
+    memory stays flat; an encoding error is raised at the next ``write`` or at exit. The
+    file appears at ``path`` only when the whole video is written without error."""
+
+    def __init__(self, path, fps: float, depth: int = QUEUE_DEPTH):
+        self.path, self.fps = path, fps
+        self.encode_s = 0.0
+        self._queue: queue.Queue = queue.Queue(maxsize=max(int(depth), 1))
+        self._error: BaseException | None = None
+        self._writer: VideoWriter | None = None
+        self._thread = threading.Thread(target=self._run, name="prtar-encode", daemon=True)
+
+    def __enter__(self):
+        self._thread.start()
+        return self
+
+    def _run(self) -> None:
+        while (rgb := self._queue.get()) is not None:
+            if self._error is not None:
+                continue  # drain: the caller sees the error
+            try:
+                t0 = time.perf_counter()
+                if self._writer is None:
+                    size = (rgb.shape[1], rgb.shape[0])
+                    self._writer = VideoWriter(self.path, self.fps, size).__enter__()
+                self._writer.write(rgb)
+                self.encode_s += time.perf_counter() - t0
+            except BaseException as exc:
+                self._error = exc
+
+    def write(self, rgb: np.ndarray) -> None:
+        if self._error is not None:
+            raise self._error
+        self._queue.put(rgb)
+
+    def __exit__(self, exc_type, exc, tb):
+        self._queue.put(None)
+        self._thread.join()
+        if exc_type is None and self._error is not None:
+            exc_type, exc, tb = type(self._error), self._error, None
+            if self._writer is not None:
+                self._writer.__exit__(exc_type, exc, tb)
+            raise self._error
+        if self._writer is not None:
+            return self._writer.__exit__(exc_type, exc, tb)
+        return False
+
+
 def write_image(path, rgb: np.ndarray) -> None:
     """Write an RGB uint8 image (PNG/JPEG by suffix) atomically."""
     import cv2
@@ -207,221 +372,3 @@ def write_json(path, obj) -> None:
     from prtar.fileio import atomic_write_bytes
 
     atomic_write_bytes(path, (json.dumps(obj, indent=1) + os.linesep).encode())
-
-
-def track_records(source: FrameSource, make_tracker, progress=None) -> list[dict]:
-    """Track every frame of ``source``; per-frame JSON-ready records.
-
-    make_tracker : callable(width, height) → a ``MarkerTracker``, called at the first frame
-    (so the calibration can be scaled to the video's size).
-
-    Each record: frame, time_s, status (tracked | held | lost), rvec (Rodrigues, radians),
-    tvec (metres), marker_to_camera (4×4) of the drawn (filtered) pose or null,
-    reprojection_error_px of this frame's PnP (null when not seen), ambiguous.
-    Raises :class:`PrtarError` when the marker is seen in no frame at all.
-    """
-    from prtar.ar.pose import rotation_vector
-
-    records, seen, tracker = [], 0, None
-    for i, t, rgb in source:
-        if tracker is None:
-            tracker = make_tracker(rgb.shape[1], rgb.shape[0])
-        r = tracker.update(rgb, t)
-        seen += r.status == "tracked"
-        pose = r.marker_to_camera
-        records.append(
-            {
-                "frame": i,
-                "time_s": round(float(t), 6),
-                "status": r.status,
-                "rvec": None if pose is None else rotation_vector(pose).round(7).tolist(),
-                "tvec": None if pose is None else pose[:3, 3].round(7).tolist(),
-                "marker_to_camera": None if pose is None else pose.round(7).tolist(),
-                "reprojection_error_px": None
-                if r.status != "tracked"
-                else round(float(r.reprojection_error), 5),
-                "ambiguous": bool(r.ambiguous),
-            }
-        )
-        if progress is not None:
-            progress(i + 1)
-    if not seen:
-        what = "the marker" if tracker is None else f"marker {tracker.target.spec()}"
-        raise PrtarError(
-            f"{what} not found in any of {len(records)} frame(s)",
-            source.name,
-        )
-    return records
-
-
-def load_material(scene, asset):
-    """The asset's glTF material with the scene's ``[material]`` overrides applied.
-
-    Keys: base_color [r, g, b] (linear), roughness, metallic — glTF metallic-roughness factors.
-    """
-    from prtar.materials import from_gltf
-
-    material = dict(asset.material or {})
-    pbr = dict(material.get("pbrMetallicRoughness", material))
-    over = dict(scene.material)
-    known = {
-        "base_color": "baseColorFactor",
-        "roughness": "roughnessFactor",
-        "metallic": "metallicFactor",
-    }
-    unknown = sorted(set(over) - set(known))
-    if unknown:
-        raise PrtarError(f"[material] unknown key(s) {unknown}; known: {sorted(known)}", scene.path)
-    for key, gltf in known.items():
-        if key in over:
-            value = over[key]
-            if key == "base_color":
-                value = [float(v) for v in value] + [1.0] * (4 - len(value))
-            pbr[gltf] = value
-    material = {k: v for k, v in material.items() if k not in known.values()}
-    material["pbrMetallicRoughness"] = pbr
-    return from_gltf(material, asset.textures)
-
-
-def run_ar(
-    scene,
-    video,
-    output,
-    fisheye: str | None = None,
-    poses_path=None,
-    renderer: str = "auto",
-    progress=None,
-    on_frame=None,
-    samples: int = 4,
-) -> dict:
-    """``prtar ar``: track the marker in ``video``, draw the asset lit by the scene's light,
-    write the composite video to ``output`` (atomically). Returns a summary dict (counts,
-    timings, and under "light" the last Light used).
-
-    progress : optional callable(done, total);  on_frame : optional callable(index, input
-    rgb, composite rgb, status) — e.g. to keep stills
-    """
-    import time
-
-    from prtar import visibility
-    from prtar.ar import calibration
-    from prtar.ar.compose import Compositor
-    from prtar.ar.lightsource import build_light
-    from prtar.ar.pose import MarkerTracker
-
-    if scene.calibration is None:
-        raise PrtarError("[camera] calibration is not set", scene.path)
-    if scene.asset is None:
-        raise PrtarError("[asset] path is not set", scene.path)
-    calib = calibration.load(scene.calibration)
-    asset = visibility.load(scene.asset)
-    material = load_material(scene, asset)
-    source = FrameSource(video)
-    start = time.perf_counter()
-    light, feed = build_light(scene, fisheye)
-    light_s = time.perf_counter() - start
-    compositor = tracker = None
-    records, counts = [], {"tracked": 0, "held": 0, "lost": 0}
-    render_s = 0.0
-    size = None
-    try:
-        with _LazyWriter(output, source.fps) as writer:
-            for i, t, rgb in source:
-                if tracker is None:
-                    size = (rgb.shape[1], rgb.shape[0])
-                    c = calib.scaled_to(*size)
-                    tracker = MarkerTracker(
-                        scene.target,
-                        c.camera_matrix,
-                        c.distortion,
-                        scene.refinement,
-                        scene.hold_frames,
-                    )
-                r = tracker.update(rgb, t)
-                if compositor is None and r.marker_to_camera is not None:
-                    # made at the first pose: no GL start-up for a video without the marker
-                    compositor = Compositor(
-                        asset,
-                        material,
-                        light,
-                        size[0],
-                        size[1],
-                        c.camera_matrix,
-                        scene.exposure,
-                        renderer,
-                        samples,
-                    )
-                if feed is not None:
-                    new = feed.step()
-                    if new is not None:
-                        light = new
-                        if compositor is not None:
-                            compositor.update_light(new)
-                counts[r.status] += 1
-                pose = (
-                    None
-                    if r.marker_to_camera is None
-                    else scene.local_to_camera(r.marker_to_camera)
-                )
-                t0 = time.perf_counter()
-                out = rgb if compositor is None else compositor.frame(rgb, pose)
-                render_s += time.perf_counter() - t0
-                writer.write(out)
-                if on_frame is not None:
-                    on_frame(i, rgb, out, r.status)
-                records.append(
-                    {
-                        "frame": i,
-                        "time_s": round(float(t), 6),
-                        "status": r.status,
-                        "marker_to_camera": None
-                        if r.marker_to_camera is None
-                        else r.marker_to_camera.round(7).tolist(),
-                        "reprojection_error_px": None
-                        if r.status != "tracked"
-                        else round(float(r.reprojection_error), 5),
-                    }
-                )
-                if progress is not None:
-                    progress(i + 1, len(source))
-            if counts["tracked"] == 0:
-                raise PrtarError(
-                    f"marker {scene.target.spec()} not found in any of {len(records)} frame(s)",
-                    source.name,
-                )
-    finally:
-        if compositor is not None:
-            compositor.release()
-        source.close()
-    if poses_path is not None:
-        write_json(poses_path, records)
-    return {
-        "frames": len(records),
-        **counts,
-        "renderer": None if compositor is None else compositor.name,
-        "why_not_gl": None if compositor is None else compositor.why_not_gl,
-        "light_seconds": round(light_s, 3),
-        "light": light,
-        "render_seconds_per_frame": round(render_s / max(len(records), 1), 4),
-        "size": size,
-    }
-
-
-class _LazyWriter:
-    """A :class:`VideoWriter` opened at the first frame (when the size is known)."""
-
-    def __init__(self, path, fps):
-        self.path, self.fps, self._w = path, fps, None
-
-    def __enter__(self):
-        return self
-
-    def write(self, rgb):
-        if self._w is None:
-            self._w = VideoWriter(self.path, self.fps, (rgb.shape[1], rgb.shape[0])).__enter__()
-        self._w.write(rgb)
-
-    def __exit__(self, *exc):
-        if self._w is not None:
-            return self._w.__exit__(*exc)
-        return False

@@ -32,7 +32,7 @@ def run(args) -> int:
     from rich.progress import Progress
 
     from prtar.ar import scene as scene_
-    from prtar.ar.video import run_ar
+    from prtar.ar.session import run_ar
 
     scene = scene_.load(args.scene)
     with Progress() as bar:

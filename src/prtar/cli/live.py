@@ -1,4 +1,4 @@
-"""``prtar live``: the composite in a window from a live camera, with an fps readout."""
+"""``prtar live``: the AR session in a window, from a camera (or a video, folder or stream)."""
 
 from __future__ import annotations
 
@@ -9,19 +9,24 @@ def register(sub) -> None:
     p = add_command(
         sub,
         "live",
-        "show the composite live from a camera in a window (fps in the title)",
-        "Open the user camera, track the marker, render the scene's object with the GL "
-        "renderer on the window's context and show the composite (Esc or q quits). With "
-        "--fisheye-camera the light follows a live upward fisheye camera.",
+        "show the composite live from a camera in a window, with an fps/latency overlay",
+        "Open the user camera, track the marker, render the scene's object on the window's "
+        "OpenGL context and show the composite. CAMERA may be a device index, a video file, "
+        "an image folder, or a URL / GStreamer pipeline that OpenCV opens. Keys: q or Esc "
+        "quit, space pause, s snapshot (snapshot_NNN.png), h shadow on/off, l light update "
+        "on/off. With --fisheye-camera the light follows an upward fisheye camera.",
     )
     p.add_argument("--scene", required=True, help="scene file (prtar init-scene)")
-    p.add_argument("--camera", type=int, default=0, help="user camera device index")
+    p.add_argument("--camera", default="0", help="user camera: index, video, folder or URL")
     p.add_argument(
         "--fisheye-camera",
-        type=int,
         default=None,
-        help="fisheye camera device index (default: the scene's light)",
+        help="fisheye camera (index, video, folder or URL; default: the scene's light)",
     )
+    p.add_argument("--record", help="also write the composite as an mp4 here")
+    p.add_argument("--poses", help="write the per-frame poses as JSON here")
+    p.add_argument("--max-frames", type=int, default=None, help="stop after N frames")
+    p.add_argument("--snapshots", default=".", help="folder for the s key's snapshots")
     p.set_defaults(func=run)
 
 
@@ -29,6 +34,17 @@ def run(args) -> int:
     from prtar.ar import scene as scene_
     from prtar.ar.live import run_live
 
-    fps = run_live(scene_.load(args.scene), args.camera, args.fisheye_camera)
-    print(f"mean {fps:.1f} fps")
+    summary = run_live(
+        scene_.load(args.scene),
+        args.camera,
+        args.fisheye_camera,
+        args.max_frames,
+        args.record,
+        args.poses,
+        args.snapshots,
+    )
+    print(
+        f"{summary['frames']} frames, {summary['fps']:.1f} fps, latency "
+        f"{summary['latency_median_ms']} ms (median); marker tracked in {summary['tracked']}"
+    )
     return 0

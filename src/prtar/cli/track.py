@@ -37,7 +37,8 @@ def run(args) -> int:
 
     from prtar.ar import calibration, markers
     from prtar.ar.pose import MarkerTracker
-    from prtar.ar.video import FrameSource, track_records, write_json
+    from prtar.ar.session import track_records
+    from prtar.ar.video import FrameSource, write_json
 
     target = markers.parse_target(args.marker)
     calib = calibration.load(args.calib)

@@ -1,0 +1,374 @@
+"""One AR session for files and devices: source → tracker → light feed → renderer →
+compositor → sink.
+
+``prtar ar`` (a video in, an mp4 out), ``prtar live`` (a camera in, a window out) and the
+demo run the same :class:`ARSession`; they differ only in their source and sink. Frame I/O
+is below it (``prtar.ar.video``), the light that follows a fisheye camera beside it
+(``prtar.ar.lightsource.LightFeed``, on its own thread), the exposure measured on the
+marker's paper inside it (``prtar.ar.exposure``). Per-frame records and the "marker not
+found" rule are here, once, for ``prtar track`` too.
+
+Stage timings (seconds, per frame): decode (on the decoding thread), track, light (taking
+over a new light), exposure, render, readback, composite, sink (handing the frame to the
+encoding thread or the window), and loop (the whole frame on the loop's thread).
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+import numpy as np
+
+from prtar.errors import PrtarError
+
+STAGES = (
+    "decode",
+    "track",
+    "light",
+    "exposure",
+    "render",
+    "readback",
+    "composite",
+    "sink",
+    "loop",
+)
+
+
+def frame_record(index: int, time_s: float, result, exposure=None) -> dict:
+    """The JSON-ready record of one tracked frame.
+
+    result : a ``prtar.ar.pose.TrackResult``. Keys: frame, time_s, status (tracked | held |
+    lost), rvec (Rodrigues, radians), tvec (metres), marker_to_camera (4×4) of the drawn
+    (filtered) pose or null, reprojection_error_px of this frame's PnP (null when not
+    seen), ambiguous, and exposure (3,) when measured.
+    """
+    from prtar.ar.pose import rotation_vector
+
+    pose = result.marker_to_camera
+    record = {
+        "frame": int(index),
+        "time_s": round(float(time_s), 6),
+        "status": result.status,
+        "rvec": None if pose is None else rotation_vector(pose).round(7).tolist(),
+        "tvec": None if pose is None else pose[:3, 3].round(7).tolist(),
+        "marker_to_camera": None if pose is None else pose.round(7).tolist(),
+        "reprojection_error_px": None
+        if result.status != "tracked"
+        else round(float(result.reprojection_error), 5),
+        "ambiguous": bool(result.ambiguous),
+    }
+    if exposure is not None:
+        record["exposure"] = np.asarray(exposure, float).round(7).tolist()
+    return record
+
+
+def require_marker(records: list[dict], target, source_name) -> None:
+    """PrtarError when the marker was tracked in none of the frames."""
+    if not any(r["status"] == "tracked" for r in records):
+        what = "the marker" if target is None else f"marker {target.spec()}"
+        raise PrtarError(f"{what} not found in any of {len(records)} frame(s)", source_name)
+
+
+def track_records(source, make_tracker, progress=None) -> list[dict]:
+    """Track every frame of ``source`` (``prtar track``); per-frame :func:`frame_record`.
+
+    make_tracker : callable(width, height) → a ``MarkerTracker``, called at the first frame
+    (so the calibration can be scaled to the video's size).
+    Raises :class:`PrtarError` when the marker is seen in no frame at all.
+    """
+    records, tracker = [], None
+    for i, t, rgb in source:
+        if tracker is None:
+            tracker = make_tracker(rgb.shape[1], rgb.shape[0])
+        records.append(frame_record(i, t, tracker.update(rgb, t)))
+        if progress is not None:
+            progress(i + 1)
+    require_marker(records, None if tracker is None else tracker.target, source.name)
+    return records
+
+
+def load_material(scene, asset):
+    """The asset's glTF material with the scene's ``[material]`` overrides applied.
+
+    Keys: base_color [r, g, b] (linear), roughness, metallic — glTF metallic-roughness factors.
+    """
+    from prtar.materials import from_gltf
+
+    material = dict(asset.material or {})
+    pbr = dict(material.get("pbrMetallicRoughness", material))
+    over = dict(scene.material)
+    known = {
+        "base_color": "baseColorFactor",
+        "roughness": "roughnessFactor",
+        "metallic": "metallicFactor",
+    }
+    unknown = sorted(set(over) - set(known))
+    if unknown:
+        raise PrtarError(f"[material] unknown key(s) {unknown}; known: {sorted(known)}", scene.path)
+    for key, gltf in known.items():
+        if key in over:
+            value = over[key]
+            if key == "base_color":
+                value = [float(v) for v in value] + [1.0] * (4 - len(value))
+            pbr[gltf] = value
+    material = {k: v for k, v in material.items() if k not in known.values()}
+    material["pbrMetallicRoughness"] = pbr
+    return from_gltf(material, asset.textures)
+
+
+class ARSession:
+    """The AR frame loop's state: tracker, light (and its feed), exposure, compositor.
+
+    scene : a ``prtar.ar.scene.Scene``;  fisheye : overrides the scene's light (a still, a
+    video, a device index or a stream; ``prtar.ar.lightsource.initial_environment``)
+    renderer, samples : as ``prtar.ar.compose.Compositor``;  ctx : a window's GL context
+    compositor_options : further ``Compositor`` keywords (``gl_composite``, GL options)
+    Toggles: ``shadow`` (the cast shadow on the floor), ``light_updates`` (the feed).
+    """
+
+    def __init__(
+        self,
+        scene,
+        fisheye=None,
+        renderer: str = "auto",
+        samples: int = 4,
+        ctx=None,
+        diffuse: str = "pixel",
+        threaded_light: bool = True,
+        compositor_options: dict | None = None,
+    ):
+        from prtar import visibility
+        from prtar.ar import calibration
+        from prtar.ar.lightsource import build_light
+
+        if scene.calibration is None:
+            raise PrtarError("[camera] calibration is not set", scene.path)
+        if scene.asset is None:
+            raise PrtarError("[asset] path is not set", scene.path)
+        self.scene = scene
+        self.calibration = calibration.load(scene.calibration)
+        self.asset = visibility.load(scene.asset)
+        self.material = load_material(scene, self.asset)
+        t0 = time.perf_counter()
+        self.light, self.feed = build_light(scene, fisheye, threaded=threaded_light)
+        self.light_seconds = time.perf_counter() - t0
+        self.renderer, self.samples, self.ctx, self.diffuse = renderer, samples, ctx, diffuse
+        self.compositor_options = dict(compositor_options or {})
+        self.shadow = True
+        self.light_updates = True
+        self.tracker = self.compositor = self.exposure = None
+        self.size = None
+        self.counts = {"tracked": 0, "held": 0, "lost": 0}
+        self.records: list[dict] = []
+        self.timings: list[dict] = []
+
+    def start(self, width: int, height: int) -> None:
+        """Set up for frames of this size (the calibration is scaled to it)."""
+        from prtar.ar.exposure import ExposureTracker
+        from prtar.ar.pose import MarkerTracker
+
+        self.size = (int(width), int(height))
+        c = self.calibration.scaled_to(*self.size)
+        self.camera_matrix, self.distortion = c.camera_matrix, c.distortion
+        s = self.scene
+        self.tracker = MarkerTracker(
+            s.target, c.camera_matrix, c.distortion, s.refinement, s.hold_frames
+        )
+        if s.auto_exposure:
+            self.exposure = ExposureTracker(s.target, self.light, s.paper_albedo, s.exposure)
+
+    def make_compositor(self):
+        """The compositor (GL start-up); made at the first pose, or at once for a window."""
+        from prtar.ar.compose import Compositor
+
+        if self.compositor is None:
+            self.compositor = Compositor(
+                self.asset,
+                self.material,
+                self.light,
+                *self.size,
+                self.camera_matrix,
+                self.scene.exposure,
+                self.renderer,
+                self.samples,
+                ctx=self.ctx,
+                diffuse=self.diffuse,
+                distortion=self.distortion,
+                **self.compositor_options,
+            )
+        return self.compositor
+
+    def track(self, index: int, time_s: float, rgb: np.ndarray, timing: dict):
+        """Track, take over a new light, measure the exposure: (local_to_camera | None,
+        exposure (3,), TrackResult). Appends this frame's record."""
+        if self.tracker is None:
+            self.start(rgb.shape[1], rgb.shape[0])
+        t0 = time.perf_counter()
+        r = self.tracker.update(rgb, time_s)
+        t1 = time.perf_counter()
+        if self.feed is not None and self.light_updates:
+            new = self.feed.poll(time_s)
+            if new is not None:
+                self.light = new
+                if self.compositor is not None:
+                    self.compositor.update_light(new)
+                if self.exposure is not None:
+                    self.exposure.set_light(new)
+        t2 = time.perf_counter()
+        exposure = np.broadcast_to(np.asarray(self.scene.exposure, float), (3,))
+        if self.exposure is not None:
+            seen = r.marker_to_camera if r.status == "tracked" else None
+            exposure = self.exposure.update(rgb, seen, self.camera_matrix, self.distortion)
+        timing.update(track=t1 - t0, light=t2 - t1, exposure=time.perf_counter() - t2)
+        self.counts[r.status] += 1
+        self.records.append(
+            frame_record(index, time_s, r, exposure if self.exposure is not None else None)
+        )
+        pose = (
+            None if r.marker_to_camera is None else self.scene.local_to_camera(r.marker_to_camera)
+        )
+        return pose, exposure, r
+
+    def process(self, index: int, time_s: float, rgb: np.ndarray, decode_s: float = 0.0):
+        """One frame through tracker, light, exposure, renderer and compositor.
+
+        returns : (composite (h, w, 3) uint8, TrackResult, timing dict)
+        """
+        timing = dict.fromkeys(STAGES, 0.0)
+        timing["decode"] = decode_s
+        t0 = time.perf_counter()
+        pose, exposure, r = self.track(index, time_s, rgb, timing)
+        if pose is not None:
+            out = self.make_compositor().frame(rgb, pose, exposure, self.shadow)
+            timing.update(self.compositor.timings)
+        else:
+            out = rgb
+        timing["loop"] = time.perf_counter() - t0
+        self.timings.append(timing)
+        return out, r, timing
+
+    def run(self, source, sink, on_frame=None, progress=None) -> dict:
+        """Every frame of ``source`` (iterating ``(index, t, rgb[, decode_s])``) through
+        :meth:`process` into ``sink.write``; frames in = frames out. Returns the summary."""
+        wall = time.perf_counter()
+        first_frame_s = None
+        for item in source:
+            i, t, rgb = item[:3]
+            out, r, timing = self.process(i, t, rgb, item[3] if len(item) > 3 else 0.0)
+            t0 = time.perf_counter()
+            sink.write(out)
+            timing["sink"] = time.perf_counter() - t0
+            timing["loop"] += timing["sink"]
+            if first_frame_s is None:
+                first_frame_s = time.perf_counter() - wall
+            if on_frame is not None:
+                on_frame(i, rgb, out, r.status)
+            if progress is not None:
+                progress(i + 1, len(source))
+        require_marker(self.records, self.scene.target, source.name)
+        return self.summary(time.perf_counter() - wall, first_frame_s)
+
+    def summary(self, wall_s: float, first_frame_s: float | None = None) -> dict:
+        """Counts, timings (median per stage, ms) and the last Light used."""
+        n = len(self.records)
+        stages = {
+            k: round(1e3 * statistics.median(t[k] for t in self.timings), 3)
+            for k in STAGES
+            if self.timings
+        }
+        render = sum(t["render"] + t["readback"] + t["composite"] for t in self.timings)
+        return {
+            "frames": n,
+            **self.counts,
+            "renderer": None if self.compositor is None else self.compositor.name,
+            "why_not_gl": None if self.compositor is None else self.compositor.why_not_gl,
+            "light_seconds": round(self.light_seconds, 3),
+            "light_updates": 0 if self.feed is None else self.feed.updates,
+            "light": self.light,
+            "render_seconds_per_frame": round(render / max(n, 1), 4),
+            "stage_median_ms": stages,
+            "wall_seconds": round(wall_s, 3),
+            "first_frame_seconds": None if first_frame_s is None else round(first_frame_s, 3),
+            "fps": round(n / max(wall_s, 1e-9), 2),
+            "size": self.size,
+        }
+
+    def close(self) -> None:
+        if self.compositor is not None:
+            self.compositor.release()
+            self.compositor = None
+        if self.feed is not None:
+            self.feed.close()
+
+
+def run_ar(
+    scene,
+    video,
+    output,
+    fisheye=None,
+    poses_path=None,
+    renderer: str = "auto",
+    progress=None,
+    on_frame=None,
+    samples: int = 4,
+    threads: bool = True,
+    compositor_options: dict | None = None,
+) -> dict:
+    """``prtar ar``: track the marker in ``video``, draw the asset lit by the scene's light,
+    write the composite video to ``output`` (atomically). Returns the session's summary
+    (counts, timings, and under "light" the last Light used).
+
+    threads : decode, encode and the light feed on their own threads (False: all inline,
+        for measuring what the threads save)
+    progress : optional callable(done, total);  on_frame : optional callable(index, input
+    rgb, composite rgb, status) — e.g. to keep stills
+    """
+    from prtar.ar.video import FrameSource, ThreadedSource, ThreadedWriter, write_json
+
+    source = FrameSource(video)  # a missing/bad video fails before any loading
+    session = ARSession(
+        scene,
+        fisheye,
+        renderer,
+        samples,
+        threaded_light=threads,
+        compositor_options=compositor_options,
+    )
+    reader = ThreadedSource(source) if threads else source
+    try:
+        sink = ThreadedWriter(output, source.fps) if threads else _InlineWriter(output, source.fps)
+        with sink:
+            summary = session.run(reader, sink, on_frame, progress)
+    finally:
+        session.close()
+        if threads:
+            reader.close()
+        else:
+            source.close()
+    if poses_path is not None:
+        write_json(poses_path, session.records)
+    return summary
+
+
+class _InlineWriter:
+    """A :class:`~prtar.ar.video.VideoWriter` on the loop's thread, opened at the first
+    frame (the baseline ``ThreadedWriter`` is measured against)."""
+
+    def __init__(self, path, fps):
+        self.path, self.fps, self._w = path, fps, None
+
+    def __enter__(self):
+        return self
+
+    def write(self, rgb):
+        from prtar.ar.video import VideoWriter
+
+        if self._w is None:
+            self._w = VideoWriter(self.path, self.fps, (rgb.shape[1], rgb.shape[0])).__enter__()
+        self._w.write(rgb)
+
+    def __exit__(self, *exc):
+        if self._w is not None:
+            return self._w.__exit__(*exc)
+        return False

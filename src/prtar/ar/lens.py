@@ -3,8 +3,8 @@
 The renderers are pinhole (``prtar.render.camera``). A camera with OpenCV distortion
 coefficients D shows the world point whose pinhole pixel is p_u at the distorted pixel
 p_d = K · distort(K⁻¹ p_u). The compositor needs the inverse, per output pixel: which
-pinhole pixel it shows, p_u = K · undistort(K⁻¹ p_d) (``cv2.undistortPointsIter``, iterated
-to 1e-10). Barrel distortion (k1 < 0) sends the image corners outside the pinhole frame, so
+pinhole pixel it shows, p_u = K · undistort(K⁻¹ p_d) (``cv2.undistortImagePoints``,
+iterated to 1e-10). Barrel distortion (k1 < 0) sends the image corners outside the pinhole frame, so
 the render is made on a larger *canvas*: the pinhole image with margins, its principal
 point moved by the left and top margins. The map is made once per camera.
 """
@@ -61,7 +61,7 @@ def lens_map(camera_matrix: np.ndarray, distortion, width: int, height: int) -> 
     v, u = np.mgrid[0:height, 0:width].astype(np.float64)
     pts = np.stack([u.ravel(), v.ravel()], axis=-1).reshape(-1, 1, 2)
     criteria = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 100, 1e-10)
-    und = cv2.undistortPointsIter(pts, k, np.asarray(distortion, float), None, k, criteria)
+    und = cv2.undistortImagePoints(pts, k, np.asarray(distortion, float), criteria=criteria)
     und = und.reshape(height, width, 2)
     lo = np.floor(und.reshape(-1, 2).min(axis=0)) - CANVAS_MARGIN
     hi = np.ceil(und.reshape(-1, 2).max(axis=0)) + CANVAS_MARGIN

@@ -19,8 +19,9 @@ How a frame is made (all vectorised, no per-pixel Python):
   on an upward normal, E = ∫ L(ω) max(0, ω_z) dω, summed exactly over the equirectangular
   pixels (``prtar.sg.grids.equirect_solid_angles``). Pixels whose ray misses the floor
   patch (above the horizon, or beyond its edge) show the HDRI itself.
-* ``exposure`` scales radiance to display-linear; then a mild lens blur, sRGB encoding and
-  sensor noise, quantised to 8 bits.
+* ``exposure`` scales radiance to display-linear, times the frame's camera ``gains`` (an
+  exposure and white-balance change, :func:`exposure_change`); then a mild lens blur, sRGB
+  encoding and sensor noise, quantised to 8 bits.
 """
 
 from __future__ import annotations
@@ -167,6 +168,8 @@ class SyntheticSequence:
     marker_visible : (n,) bool — all four marker corners inside the image by ≥ 4 px
     target : the marker;  environment : (H, W, 3) float32 HDRI in the world frame
     irradiance : (3,) E on the floor;  exposure : radiance → display-linear factor
+    gains : (n, 3) the camera's per-frame gain on top of ``exposure`` (exposure and white
+    balance; ones when it never changes): frame i shows radiance × exposure × gains[i]
     """
 
     frames: list
@@ -181,6 +184,7 @@ class SyntheticSequence:
     irradiance: np.ndarray
     exposure: float
     floor_albedo_mean: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    gains: np.ndarray | None = None
 
     @property
     def size(self) -> tuple[int, int]:
@@ -204,6 +208,16 @@ def look_at(camera_centre: np.ndarray, target: np.ndarray) -> np.ndarray:
     m[:3, :3] = np.stack([x, y, z])
     m[:3, 3] = -m[:3, :3] @ c
     return m
+
+
+def exposure_change(
+    count: int, at: int, stops: float = 1.0, white_balance=(1.0, 1.0, 1.0)
+) -> np.ndarray:
+    """Per-frame camera gains (count, 3): ones, then from frame ``at`` on 2^stops times the
+    per-channel ``white_balance`` (e.g. a camera that re-exposes and re-balances)."""
+    gains = np.ones((int(count), 3))
+    gains[int(at) :] = 2.0 ** float(stops) * np.asarray(white_balance, float)
+    return gains
 
 
 def trajectory(n_orbit: int = 48, n_still: int = 16, n_away: int = 24):
@@ -248,6 +262,7 @@ def generate(
     blur: float = 0.6,
     seed: int = 0,
     progress=None,
+    gains: np.ndarray | None = None,
 ) -> SyntheticSequence:
     """Render the ground-truth marker sequence.
 
@@ -255,7 +270,8 @@ def generate(
     camera_matrix : (3, 3), default :func:`default_camera_matrix`
     poses : (n, 4, 4) marker_to_camera, default :func:`trajectory`
     noise : sensor noise σ in 8-bit sRGB levels;  blur : lens blur σ in pixels
-    progress : optional callable(i, n)
+    progress : optional callable(i, n);  gains : (n, 3) per-frame camera gains
+    (:func:`exposure_change`), default ones
     """
     target = target or MarkerTarget()
     env = load_environment(environment) if isinstance(environment, str) else environment
@@ -266,6 +282,9 @@ def generate(
     if segments is None:
         segments = np.array(["orbit"] * len(poses))
     rng = np.random.default_rng(seed)
+    gains = np.ones((len(poses), 3)) if gains is None else np.asarray(gains, float)
+    if gains.shape != (len(poses), 3) or not np.all(gains > 0):
+        raise ValueError(f"gains must be ({len(poses)}, 3) and > 0, got {gains.shape}")
     e = upward_irradiance(env)
     extent = 2.0
     floor = floor_texture(extent)  # read-only, cached; the concatenation copies
@@ -282,7 +301,9 @@ def generate(
     scene = FloorScene(env, exposure, floor, floor_s, paper_rgba, paper_s)
     frames, visible = [], []
     for i, pose in enumerate(poses):
-        frames.append(render_frame(pose, k, width, height, scene, supersample, blur, noise, rng))
+        frames.append(
+            render_frame(pose, k, width, height, scene, supersample, blur, noise, rng, gains[i])
+        )
         visible.append(_corners_visible(target, pose, k, width, height))
         if progress is not None:
             progress(i + 1, len(poses))
@@ -299,6 +320,7 @@ def generate(
         irradiance=e,
         exposure=exposure,
         floor_albedo_mean=floor[..., :3].reshape(-1, 3).mean(axis=0) / shade[:3],
+        gains=gains,
     )
 
 
@@ -343,9 +365,10 @@ class FloorScene:
 
 
 def render_frame(
-    pose, k, width, height, scene: FloorScene, supersample, blur, noise, rng
+    pose, k, width, height, scene: FloorScene, supersample, blur, noise, rng, gain=None
 ) -> np.ndarray:
-    """One sRGB uint8 frame (h, w, 3) of the floor seen with ``pose`` (marker_to_camera)."""
+    """One sRGB uint8 frame (h, w, 3) of the floor seen with ``pose`` (marker_to_camera);
+    ``gain`` (3,): the camera's exposure × white balance on top of ``scene.exposure``."""
     import cv2
 
     env, exposure = scene.environment, scene.exposure
@@ -392,6 +415,8 @@ def render_frame(
         )
         display = display * coverage + sky * np.float32(exposure) * (1.0 - coverage)
     small = cv2.resize(display, (width, height), interpolation=cv2.INTER_AREA)
+    if gain is not None:
+        small *= np.asarray(gain, np.float32)
     if blur > 0:
         small = cv2.GaussianBlur(small, (0, 0), blur)
     out = srgb_encode(small) * 255.0 + rng.normal(0.0, noise, small.shape)

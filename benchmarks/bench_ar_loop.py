@@ -1,0 +1,147 @@
+"""The whole AR loop, per stage (docs/benchmarks.md, "AR loop").
+
+    .venv/bin/python benchmarks/bench_ar_loop.py [--frames 72] [--size 640x480]
+
+``prtar ar`` (``prtar.ar.session.run_ar``) on the demo's inputs: the bunny (R = 32, 13 cm)
+lit from a synthetic fisheye view of the studio HDRI, a synthetic 640×480 marker sequence
+written as mp4 (the demo's orbit / still / pan path), GL renderer with 4× coverage AA. Each
+variant runs the whole file once untimed (warm-up: kernels cached, shaders compiled by the
+driver), then ``--passes`` times; per pass: frames per second end to end (first frame read →
+last frame encoded, the file closed), first-frame latency, and the median over all frames of
+each stage (decode, track, light, exposure, render, readback, composite, sink, loop).
+
+Variants, one lever at a time, all timed in the same run:
+- ``inline_numpy``: decode and encode on the loop's thread, float read-back of the resolved
+  targets and the composite in numpy (the loop before this benchmark; the baseline);
+- ``threads_numpy``: decode and encode on their own threads;
+- ``threads_gl``: and the composite as a GL pass, one 8-bit read-back (the default);
+- ``threads_gl_no_aa``: the same without anti-aliasing (for reference; AA stays on by default).
+Writes benchmarks/results/ar_loop.json with machine metadata.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+import _common
+
+OUT = _common.RESULTS / "ar_loop.json"
+
+VARIANTS = {
+    "inline_numpy": {"threads": False, "compositor_options": {"gl_composite": False}},
+    "threads_numpy": {"threads": True, "compositor_options": {"gl_composite": False}},
+    "threads_gl": {"threads": True, "compositor_options": {}},
+    "threads_gl_no_aa": {"threads": True, "compositor_options": {}, "samples": 0},
+}
+
+
+def make_inputs(folder: Path, frames: int, size: tuple[int, int]) -> Path:
+    """The demo's inputs (bunny, fisheye, video, calibration, scene) in ``folder``."""
+    import numpy as np
+
+    from prtar import data, visibility
+    from prtar.ar import calibration, demo, markers, synthetic
+    from prtar.ar.video import VideoWriter
+    from prtar.fileio import atomic_write_bytes
+    from prtar.lighting.envmap import write_environment
+
+    mesh = visibility.load_mesh(data.path("bunny.glb"), height=demo.BUNNY_HEIGHT)
+    visibility.precompute(mesh, resolution=demo.RESOLUTION, progress=False).save(
+        folder / "bunny.prtar"
+    )
+    env = synthetic.load_environment(demo.HDRI)
+    write_environment(folder / "fisheye.exr", synthetic.fisheye_view(env, demo.FISHEYE_SIZE))
+    target = markers.parse_target(demo.MARKER)
+    n = (frames * 40 // 72, frames * 12 // 72, frames - frames * 40 // 72 - frames * 12 // 72)
+    poses, segments = synthetic.trajectory(*n)
+    w, h = size
+    k = synthetic.default_camera_matrix(w, h, synthetic.FOCAL * w / synthetic.WIDTH)
+    seq = synthetic.generate(
+        env, target, w, h, camera_matrix=k, poses=poses, segments=segments, seed=1
+    )
+    with VideoWriter(folder / "input.mp4", 30.0, seq.size) as writer:
+        for f in seq.frames:
+            writer.write(f)
+    calibration.save(
+        folder / "calib.yaml", calibration.Calibration(seq.camera_matrix, np.zeros(5), seq.size)
+    )
+    text = demo.SCENE_TEXT.format(
+        dictionary=target.dictionary,
+        marker_id=target.marker_id,
+        size=target.size,
+        exposure=seq.exposure,
+        **demo.MATERIAL,
+    )
+    atomic_write_bytes(folder / "scene.toml", text.encode())
+    return folder / "scene.toml"
+
+
+def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: dict) -> dict:
+    from prtar.ar import scene as scene_
+    from prtar.ar.session import run_ar
+
+    runs = []
+    for k in range(passes + 1):  # the first pass is the warm-up
+        sc = scene_.load(scene_path)
+        t0 = time.perf_counter()
+        summary = run_ar(sc, video, out, **options)
+        wall = time.perf_counter() - t0
+        summary.pop("light")
+        summary["command_wall_s"] = round(wall, 3)
+        if k:
+            runs.append(summary)
+    fps = [r["fps"] for r in runs]
+    stages = {
+        s: statistics.median(r["stage_median_ms"][s] for r in runs)
+        for s in runs[0]["stage_median_ms"]
+    }
+    return {
+        "fps_median": statistics.median(fps),
+        "fps_runs": fps,
+        "first_frame_s_median": statistics.median(r["first_frame_seconds"] for r in runs),
+        "light_s_median": statistics.median(r["light_seconds"] for r in runs),
+        "command_wall_s_median": statistics.median(r["command_wall_s"] for r in runs),
+        "stage_median_ms": stages,
+        "frames": runs[0]["frames"],
+        "tracked": runs[0]["tracked"],
+        "renderer": runs[0]["renderer"],
+        "passes": passes,
+    }
+
+
+def main() -> None:
+    from prtar.cli._common import parse_size
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--frames", type=int, default=72)
+    ap.add_argument("--size", default="640x480")
+    ap.add_argument("--passes", type=int, default=3)
+    ap.add_argument("--variants", nargs="*", default=list(VARIANTS))
+    args = ap.parse_args()
+    size = parse_size(args.size)
+    result = {
+        "machine": _common.machine("cv2", "moderngl"),
+        "frames": args.frames,
+        "size": list(size),
+    }
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        t0 = time.perf_counter()
+        scene_path = make_inputs(folder, args.frames, size)
+        result["inputs_s"] = round(time.perf_counter() - t0, 2)
+        for name in args.variants:
+            result[name] = run_variant(
+                scene_path, folder / "input.mp4", folder / "out.mp4", args.passes, VARIANTS[name]
+            )
+            print(name, json.dumps(result[name]), flush=True)
+    result["machine"]["load_average_after"] = list(__import__("os").getloadavg())
+    _common.write_json(OUT, result)
+
+
+if __name__ == "__main__":
+    main()

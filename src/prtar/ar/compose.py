@@ -88,8 +88,9 @@ void main() {
 
 class GLComposite:
     """The composite as a GL pass on the renderer's context: upload the frame (0.9 MB at
-    640×480), composite into an RGBA8 target, read back RGB once (or show the target's
-    ``texture`` in a window without reading it at all)."""
+    640×480), composite into an RGBA8 target inside ``box`` only (where the object and its
+    floor are; elsewhere the output is the frame itself), read back that box once (or show
+    the target's ``texture`` in a window without reading it at all)."""
 
     def __init__(self, ctx, width: int, height: int, lens=None):
         import moderngl
@@ -111,12 +112,18 @@ class GLComposite:
         else:
             self.program["canvas"].value = (float(self.width), float(self.height))
         self.program["use_lens"].value = self.lens is not None
+        self.box = None
 
-    def draw(self, rgb: np.ndarray, color_alpha, floor_ratio, exposure, shadow=True) -> None:
-        """Composite into ``self.texture`` (no read-back)."""
+    def draw(
+        self, rgb: np.ndarray, color_alpha, floor_ratio, exposure, shadow=True, box=None
+    ) -> None:
+        """Composite into ``self.texture`` inside ``box`` (x, y, w, h) pixels of the output
+        (None: all of it), no read-back."""
         import moderngl
 
         self.frame.write(np.ascontiguousarray(rgb, dtype=np.uint8))
+        self.box = (0, 0, self.width, self.height) if box is None else tuple(box)
+        self.fbo.scissor = self.box
         self.fbo.use()
         self.ctx.viewport = (0, 0, self.width, self.height)
         self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
@@ -131,10 +138,15 @@ class GLComposite:
         prog["shadow"].value = bool(shadow)
         self.vao.render(moderngl.TRIANGLES, vertices=3)
 
-    def read(self) -> np.ndarray:
-        """The last composite as (h, w, 3) uint8 RGB, image row 0 first."""
-        data = self.fbo.read(components=3, alignment=1)
-        return np.frombuffer(data, np.uint8).reshape(self.height, self.width, 3)
+    def read(self, rgb: np.ndarray) -> np.ndarray:
+        """The last composite as (h, w, 3) uint8 RGB, image row 0 first: ``rgb`` (the frame
+        it was drawn on) with the box read back into it."""
+        x, y, w, h = self.box
+        out = np.array(rgb, dtype=np.uint8, copy=True)
+        if w > 0 and h > 0:
+            data = self.fbo.read(viewport=self.box, components=3, alignment=1)
+            out[y : y + h, x : x + w] = np.frombuffer(data, np.uint8).reshape(h, w, 3)
+        return out
 
     def release(self) -> None:
         for obj in (self.vao, self.program, self.frame, self.texture, self.fbo, self.lens):
@@ -246,16 +258,42 @@ class Compositor:
         if self._composite is None:
             raise PrtarError("draw() needs the GL renderer with gl_composite")
         t0 = time.perf_counter()
-        self._gl.draw(self._camera(local_to_camera))
+        box = self._output_box(self._gl.draw(self._camera(local_to_camera), bounded=True))
         t1 = time.perf_counter()
         e = self.exposure if exposure is None else exposure
-        self._composite.draw(rgb, self._gl.color_texture, self._gl.ratio_texture, e, shadow)
+        textures = (self._gl.color_texture, self._gl.ratio_texture)
+        self._composite.draw(rgb, *textures, e, shadow, box)
         self.timings["render"] = t1 - t0
         self.timings["composite"] = time.perf_counter() - t1
 
-    def read(self) -> np.ndarray:
-        """The last :meth:`draw`'s composite as (h, w, 3) uint8 RGB (one read-back)."""
-        return self._composite.read()
+    def _output_box(self, render_box):
+        """The output rectangle (x, y, w, h) showing the render's ``render_box`` (canvas
+        pixels): the same without a lens; through the lens map otherwise."""
+        if render_box is None or self.lens is None:
+            return render_box
+        x, y, w, h = render_box
+        m = self.lens.map
+        inside = (m[..., 0] >= x - 1) & (m[..., 0] <= x + w) & (m[..., 1] >= y - 1)
+        inside &= m[..., 1] <= y + h
+        rows, cols = np.flatnonzero(inside.any(axis=1)), np.flatnonzero(inside.any(axis=0))
+        if len(rows) == 0:
+            return (0, 0, 0, 0)
+        return (
+            int(cols[0]),
+            int(rows[0]),
+            int(cols[-1] - cols[0] + 1),
+            int(rows[-1] - rows[0] + 1),
+        )
+
+    def read(self, rgb: np.ndarray) -> np.ndarray:
+        """The last :meth:`draw`'s composite on ``rgb`` as (h, w, 3) uint8 (one read-back
+        of the drawn box)."""
+        return self._composite.read(rgb)
+
+    @property
+    def composite_box(self):
+        """The output rectangle (x, y, w, h) the last :meth:`draw` composited."""
+        return None if self._composite is None else self._composite.box
 
     @property
     def composite_texture(self):
@@ -286,7 +324,7 @@ class Compositor:
         if self._composite is not None:
             self.draw(rgb, local_to_camera, e, shadow)
             t0 = time.perf_counter()
-            out = self._composite.read()
+            out = self._composite.read(rgb)
             self.timings["readback"] = time.perf_counter() - t0
             return out
         t0 = time.perf_counter()

@@ -24,11 +24,12 @@ from prtar.errors import PrtarError
 
 _VERTEX = """
 #version 330 core
-uniform vec4 rect;   // x0, y0, x1, y1 in clip space
+uniform vec4 rect;      // x0, y0, x1, y1 in clip space
+uniform vec4 uv_rect;   // u0, v0, u1, v1 of the texture shown there (v0: the top)
 out vec2 uv;
 void main() {
     vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
-    uv = vec2(corner.x, 1.0 - corner.y);
+    uv = mix(uv_rect.xy, uv_rect.zw, vec2(corner.x, 1.0 - corner.y));
     gl_Position = vec4(mix(rect.xy, rect.zw, corner), 0.0, 1.0);
 }
 """
@@ -114,27 +115,27 @@ class Window:
     def closed(self) -> bool:
         return bool(self.glfw.window_should_close(self.handle))
 
-    def show(self, texture=None, rgb=None, text: str | None = None, snapshot: bool = False):
-        """Draw ``texture`` (or upload ``rgb``) full-window, the overlay, and swap.
+    def show(self, rgb, texture=None, box=None, text: str | None = None, snapshot=False):
+        """Draw the frame ``rgb`` full-window, ``texture`` (the composite) over it inside
+        ``box`` (x, y, w, h) image pixels (None: all of it), the overlay, and swap.
 
         snapshot : also return what was drawn, (h, w, 3) uint8 RGB top row first, read from
         the window's back buffer before the swap (glReadPixels)
         """
         import moderngl
 
-        if texture is None:
-            self.frame.write(np.ascontiguousarray(rgb, dtype=np.uint8))
-            texture = self.frame
         self.ctx.screen.use()
         fw, fh = self.glfw.get_framebuffer_size(self.handle)
         self.ctx.viewport = (0, 0, fw, fh)
         self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
-        texture.use(0)
         self.program["image"].value = 0
         self.program["opacity"].value = 1.0
-        # both the uploaded frame and the composite target hold image row 0 at texel row 0
-        self.program["rect"].value = (-1.0, -1.0, 1.0, 1.0)
-        self.vao.render(moderngl.TRIANGLE_STRIP, vertices=4)
+        # the uploaded frame and the composite target both hold image row 0 at texel row 0
+        if texture is None or box is not None:
+            self.frame.write(np.ascontiguousarray(rgb, dtype=np.uint8))
+            self._quad(self.frame, (0, 0, self.width, self.height))
+        if texture is not None:
+            self._quad(texture, (0, 0, self.width, self.height) if box is None else box)
         if text is not None:
             self.overlay.write(overlay_image(text))
         ow, oh = OVERLAY_SIZE
@@ -143,6 +144,7 @@ class Window:
         self.overlay.use(0)
         x1, y0 = -1.0 + 2.0 * ow / fw, 1.0 - 2.0 * oh / fh
         self.program["rect"].value = (-1.0, y0, x1, 1.0)
+        self.program["uv_rect"].value = (0.0, 0.0, 1.0, 1.0)
         self.vao.render(moderngl.TRIANGLE_STRIP, vertices=4)
         self.ctx.disable(moderngl.BLEND)
         shot = None
@@ -151,6 +153,23 @@ class Window:
             shot = np.frombuffer(data, np.uint8).reshape(fh, fw, 3)[::-1].copy()
         self.glfw.swap_buffers(self.handle)
         return shot
+
+    def _quad(self, texture, box) -> None:
+        """``texture``'s pixels ``box`` (x, y, w, h; image rows from the top) at the same
+        place of the window."""
+        import moderngl
+
+        x, y, w, h = box
+        W, H = self.width, self.height
+        texture.use(0)
+        self.program["uv_rect"].value = (x / W, y / H, (x + w) / W, (y + h) / H)
+        self.program["rect"].value = (
+            2.0 * x / W - 1.0,
+            1.0 - 2.0 * (y + h) / H,
+            2.0 * (x + w) / W - 1.0,
+            1.0 - 2.0 * y / H,
+        )
+        self.vao.render(moderngl.TRIANGLE_STRIP, vertices=4)
 
     def poll(self) -> list[str]:
         """Pending key actions (quit, pause, snapshot, shadow, light)."""
@@ -209,8 +228,8 @@ def run_live(
         if sink is not None:
             sink.__enter__()
         start = last_title = time.perf_counter()
-        shown, paused, item, text = 0, False, first, ""
-        shown_texture = shown_rgb = None
+        count, paused, item, text = 0, False, first, ""
+        shown = None
         latency = []
         try:
             while item is not None:
@@ -228,32 +247,32 @@ def run_live(
                         snapshot = True
                 if item is None:
                     break
-                if paused and shown:
-                    shot = window.show(shown_texture, shown_rgb, text, snapshot)
+                if paused and shown is not None:
+                    shot = window.show(*shown, text=text, snapshot=snapshot)
                     _save_snapshot(shot, snapshot_dir, snapshots)
                     time.sleep(0.02)
                     continue
                 i, t, rgb, decode_s = item
                 arrived = time.perf_counter()
-                shown_texture, shown_rgb = _live_frame(session, gl_composite, i, t, rgb, decode_s)
+                shown = _live_frame(session, gl_composite, i, t, rgb, decode_s)
                 if sink is not None:
                     t0 = time.perf_counter()
-                    sink.write(shown_rgb if shown_rgb is not None else session.compositor.read())
+                    sink.write(shown[0] if shown[1] is None else session.compositor.read(rgb))
                     session.timings[-1]["sink"] = time.perf_counter() - t0
                 now = time.perf_counter()
-                if now - last_title > OVERLAY_PERIOD or shown == 0:
-                    fps = shown / max(now - start, 1e-9)
+                if now - last_title > OVERLAY_PERIOD or count == 0:
+                    fps = count / max(now - start, 1e-9)
                     lat = 1e3 * _median(latency[-30:]) if latency else 0.0
                     status = session.records[-1]["status"]
                     text = f"{fps:5.1f} fps  {lat:5.1f} ms  frame {i}  marker {status}"
                     window.set_title(f"prtar live - {text}")
                     last_title = now
-                shot = window.show(shown_texture, shown_rgb, text, snapshot)
+                shot = window.show(*shown, text=text, snapshot=snapshot)
                 _save_snapshot(shot, snapshot_dir, snapshots)
                 latency.append(time.perf_counter() - arrived + decode_s)
                 session.timings[-1]["loop"] = time.perf_counter() - arrived
-                shown += 1
-                if max_frames is not None and shown >= max_frames:
+                count += 1
+                if max_frames is not None and count >= max_frames:
                     break
                 item = next(frames, None)
         finally:
@@ -291,7 +310,8 @@ def _save_snapshot(shot, folder, snapshots: list) -> None:
 
 
 def _live_frame(session, gl_composite: bool, i, t, rgb, decode_s):
-    """One frame through the session: (texture to show | None, rgb to show | None)."""
+    """One frame through the session: (frame rgb, composite texture | None, its box | None)
+    — what :meth:`Window.show` draws."""
     from prtar.ar.session import STAGES
 
     timing = dict.fromkeys(STAGES, 0.0)
@@ -299,12 +319,12 @@ def _live_frame(session, gl_composite: bool, i, t, rgb, decode_s):
     pose, exposure, _ = session.track(i, t, rgb, timing)
     session.timings.append(timing)
     if pose is None:
-        return None, rgb
+        return rgb, None, None
     c = session.compositor
     if gl_composite:
         c.draw(rgb, pose, exposure, session.shadow)
         timing.update(render=c.timings["render"], composite=c.timings["composite"])
-        return c.composite_texture, None
+        return rgb, c.composite_texture, c.composite_box
     out = c.frame(rgb, pose, exposure, session.shadow)
     timing.update(c.timings)
-    return None, out
+    return out, None, None

@@ -156,6 +156,10 @@ class GLRenderer:
         points = self.objects.world_vertices
         #: what the depth range must enclose: the object and the floor receivers
         self._depth_points = np.vstack([points, self.floor.points]) if self.has_floor else points
+        #: what a bounded frame must enclose: the corners of the points' bounding box
+        lo, hi = self._depth_points.min(axis=0), self._depth_points.max(axis=0)
+        self._bounds = np.array([[(lo, hi)[i][0], (lo, hi)[j][1], (lo, hi)[k][2]]
+                                 for i in (0, 1) for j in (0, 1) for k in (0, 1)])  # fmt: skip
 
     def __enter__(self) -> GLRenderer:
         return self
@@ -196,8 +200,15 @@ class GLRenderer:
             return camera.gl_projection(near, far) @ camera.gl_view()
         return layout.opencv_to_clip(camera.K, world_to_camera, self.width, self.height, near, far)
 
-    def draw(self, camera) -> None:
-        """Render into the targets and resolve them (no read-back)."""
+    def draw(self, camera, bounded: bool = False):
+        """Render into the targets and resolve them (no read-back).
+
+        bounded : clear, draw and resolve only inside the projected bounds of the object and
+            the floor receivers (GL scissor; the AR case, where they cover a small part of the
+            frame): ``color_texture`` and ``ratio_texture`` are then valid only inside it —
+            outside it a consumer takes colour 0, α 0, ratio 1.
+        returns : that box (x, y, w, h) framebuffer pixels (= image columns, rows), or None
+        """
         import moderngl
 
         if (camera.width, camera.height) != (self.width, self.height):
@@ -206,6 +217,10 @@ class GLRenderer:
             )
         ctx, targets = self.ctx, self.targets
         clip = self._clip(camera)
+        frame_box = (
+            layout.object_box(self._bounds, clip, self.width, self.height) if bounded else None
+        )
+        targets.limit(frame_box)
         matrix = tuple(clip.T.astype(np.float32).ravel())  # GLSL is column-major
         world_to_camera = np.asarray(camera.world_to_camera, float)
         eye = -world_to_camera[:3, :3].T @ world_to_camera[:3, 3]
@@ -237,6 +252,8 @@ class GLRenderer:
             # only where the object can be: its projected bounding box (+ 2 px)
             box = layout.object_box(self.objects.world_vertices, clip, self.width, self.height)
         targets.resolve(box)
+        targets.limit(None)
+        return frame_box
 
     def render(self, camera) -> dict[str, np.ndarray]:
         """One frame as numpy arrays (the renderer contract).

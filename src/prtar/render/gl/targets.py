@@ -13,7 +13,10 @@ Both leave ``color_texture`` (object colour premultiplied by α, linear, RGBA32F
   a one-shading-per-pixel MSAA resolve would, inside the object's projected box.
 
 Each has ``coverage`` (the multisampled coverage target, or None), ``shade`` (where the
-object is shaded), ``floor`` (where the floor ratio is drawn) and ``resolve(box)``.
+object is shaded), ``floor`` (where the floor ratio is drawn), ``resolve(box)`` and
+``limit(box)``: clears, draws and resolves only inside a rectangle (GL scissor) — for a
+frame where the object and floor cover a small part of the image (the AR case); the
+resolved textures are then valid only inside it.
 """
 
 from __future__ import annotations
@@ -39,6 +42,12 @@ class MsaaTargets:
         self.ratio_texture = resources.texture(size, 4, clamp=False)
         self.object_fbo = resources.framebuffer([self.color_texture])
         self.floor_fbo = resources.framebuffer([self.ratio_texture])
+        self.framebuffers = (self.shade, self.floor, self.object_fbo, self.floor_fbo)
+        self.frame_box = None
+
+    def limit(self, box) -> None:
+        """Scissor every target to ``box`` (x, y, w, h) pixels, or None for the whole image."""
+        _limit(self, box)
 
     def resolve(self, box=None) -> None:
         """Multisampled → one value per pixel (``box`` unused: the blit is the whole image)."""
@@ -70,6 +79,19 @@ class CoverageTargets:
         self.units = TextureUnits()
         self.units.add("shade", self.shade_texture)
         self.units.add("cover", self.cover_texture)
+        self.framebuffers = (
+            self.shade,
+            self.coverage,
+            self.cover_fbo,
+            self.object_fbo,
+            self.floor_fbo,
+            self.floor,
+        )
+        self.frame_box = None
+
+    def limit(self, box) -> None:
+        """Scissor every target to ``box`` (x, y, w, h) pixels, or None for the whole image."""
+        _limit(self, box)
 
     def resolve(self, box: tuple[int, int, int, int]) -> None:
         """Shading × coverage into ``color_texture``, only inside ``box`` (x, y, w, h) pixels."""
@@ -83,5 +105,12 @@ class CoverageTargets:
         self.object_fbo.scissor = box
         self.object_fbo.use()  # (moderngl applies a framebuffer's scissor on use)
         self.vao.render(moderngl.TRIANGLES, vertices=3)
-        self.object_fbo.scissor = None
+        self.object_fbo.scissor = self.frame_box
         self.object_fbo.use()
+
+
+def _limit(targets, box) -> None:
+    # a framebuffer's scissor applies on use(); the clears and blits honour it too
+    targets.frame_box = None if box is None else tuple(int(v) for v in box)
+    for fbo in targets.framebuffers:
+        fbo.scissor = targets.frame_box

@@ -46,7 +46,9 @@ size = {size}
 
 [camera]
 calibration = "calib.yaml"
-exposure = {exposure:.6f}   # the synthetic camera's exposure (radiance → display-linear)
+# measured every frame on the marker's white paper; the synthetic camera's true value is
+# {exposure:.6f} (radiance → display-linear)
+exposure = "auto"
 
 [asset]
 path = "bunny.prtar"
@@ -214,8 +216,15 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
         for r, truth in zip(tracked, seq.marker_to_camera, strict=True)
         if r["status"] == "tracked"
     ]
+    measured = [r["exposure"] for r in tracked if r.get("exposure") is not None]
     report = {
         "timings_s": {k: round(v, 2) for k, v in timings.items()},
+        "exposure": {
+            "true": round(float(seq.exposure), 5),
+            "measured_median_rgb": np.median(measured, axis=0).round(5).tolist()
+            if measured
+            else None,
+        },
         "ar": summary,
         "light": light_info,
         "tracking": {

@@ -2,8 +2,8 @@
 
 Kinds (``prtar.ar.scene.LIGHT_KINDS``): an equirectangular map in the marker frame; one
 fisheye image; bracketed fisheye images merged to radiance (Debevec, in
-``prtar.lighting.hdr``; never ``MergeMertens``, which is exposure fusion, not radiance —
-SPEC §6); a saved light file; a fisheye video or camera, whose light follows the frames with a
+``prtar.lighting.hdr``; never ``MergeMertens``, which is exposure fusion, not radiance);
+a saved light file; a fisheye video or camera, whose light follows the frames with a
 warm-started SG fit on its own thread (``LightFeed``).
 
 Fisheye pixels are mapped to directions by the lens in the scene's ``[light.lens]``

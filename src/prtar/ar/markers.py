@@ -1,13 +1,14 @@
 """Square fiducial markers: dictionaries, targets (one marker or a grid board), detection.
 
-The marker frame (SPEC §6, the world frame when ``world_to_marker`` is the identity) has its
-origin at the marker's centre, +X to the right and +Y up as the marker is printed, +Z out of
-the paper (up, off the floor). Its corners, in OpenCV's detection order (top-left, top-right,
-bottom-right, bottom-left as printed), are the object points ``SOLVEPNP_IPPE_SQUARE``
-requires, in this order: (−s/2, s/2, 0), (s/2, s/2, 0), (s/2, −s/2, 0), (−s/2, −s/2, 0).
+The marker frame (docs/architecture.md; the world frame when ``world_to_marker`` is the
+identity) has its origin at the marker's centre, +X to the right and +Y up as the marker is
+printed, +Z out of the paper (up, off the floor). Its corners, in OpenCV's detection order
+(top-left, top-right, bottom-right, bottom-left as printed), are the object points
+``SOLVEPNP_IPPE_SQUARE`` requires, in this order: (−s/2, s/2, 0), (s/2, s/2, 0),
+(s/2, −s/2, 0), (−s/2, −s/2, 0).
 
 OpenCV 5.x: only ``cv2.aruco.ArucoDetector(...).detectMarkers`` exists (the free functions
-are gone). Corner refinement is a choice with measurable consequences (SPEC §6); the default
+are gone). Corner refinement is a choice with measurable consequences; the default
 here, ``DEFAULT_REFINEMENT``, is the one measured best on the synthetic sequence (see
 ``docs/accuracy.md``, section AR).
 """
@@ -60,7 +61,8 @@ def dictionary(name: str):
 
 
 def square_object_points(size: float) -> np.ndarray:
-    """Corners of a square marker of side ``size`` metres in the SPEC §6 order.
+    """Corners of a square marker of side ``size`` metres in the order
+    ``SOLVEPNP_IPPE_SQUARE`` requires: (−s/2, s/2), (s/2, s/2), (s/2, −s/2), (−s/2, −s/2).
 
     returns : (4, 3) float64
     """
@@ -97,7 +99,8 @@ class MarkerTarget:
         return np.arange(self.marker_id, self.marker_id + count)
 
     def object_points(self) -> dict[int, np.ndarray]:
-        """Each member marker's corners in the target (marker) frame, SPEC §6 order.
+        """Each member marker's corners in the target (marker) frame, in the order of
+        :func:`square_object_points`.
 
         A grid board is centred, +Y up, +Z up (OpenCV's board frame has y down and z into
         the board; it is turned 180° about x).  returns : {id: (4, 3) float64}

@@ -4,7 +4,7 @@ Conventions (docs/architecture.md): OpenCV camera (x right, y down, z forward);
 ``marker_to_camera`` is the thesis's M_cm, a 4×4 array mapping marker-frame column vectors
 (metres) into the camera frame.
 
-The two-fold ambiguity (SPEC §6): a planar square seen nearly head-on has two poses that
+The two-fold ambiguity (docs/accuracy.md): a planar square seen nearly head-on has two poses that
 reproject almost equally well; ``cv2.solvePnPGeneric`` with ``SOLVEPNP_IPPE_SQUARE``
 returns both, with their RMS reprojection errors. :func:`choose_pose` takes the better one
 when their errors differ by a wide margin (ratio < ``AMBIGUITY_RATIO``), and otherwise — the
@@ -74,8 +74,9 @@ def solve_pnp(
 ) -> list[PoseCandidate]:
     """All PnP solutions, best (lowest RMS error) first.
 
-    object_points : (4, 3) SPEC §6 order for ``square`` (``SOLVEPNP_IPPE_SQUARE``), else
-    (n, 3) coplanar on z = 0 (``SOLVEPNP_IPPE``);  image_points : (n, 2) pixels
+    object_points : (4, 3) in the order of ``markers.square_object_points`` for ``square``
+    (``SOLVEPNP_IPPE_SQUARE``), else (n, 3) coplanar on z = 0 (``SOLVEPNP_IPPE``)
+    image_points : (n, 2) pixels
     camera_matrix : (3, 3);  distortion : OpenCV coefficients or None
     """
     import cv2

@@ -1,6 +1,6 @@
 """The scene file (TOML): what to track, what to draw, where, lit by what.
 
-Frames (SPEC §6): marker m, world w, object local l, fisheye camera f, user camera c.
+Frames (docs/architecture.md): marker m, world w, object local l, fisheye camera f, user camera c.
 ``marker_to_camera`` (M_cm) comes from tracking each frame; the file gives
 ``local_to_world`` (M_lw), ``world_to_marker`` (M_wm) and ``fisheye_to_marker`` (M_fm), 4×4
 row-major, metres. The asset is drawn with
@@ -35,7 +35,7 @@ FLOOR_TOLERANCE = 1e-6
 
 TEMPLATE = """\
 # prtar scene file (TOML). Paths are relative to this file; lengths in metres.
-# Frames (SPEC §6): marker m, world w, object local l, fisheye camera f, user camera c.
+# Frames (docs/architecture.md): marker m, world w, object local l, fisheye camera f, user camera c.
 
 [marker]
 # Dictionary: 4x4_50 … 7x7_1000, aruco_original, apriltag_36h11, …  (print one: prtar board)

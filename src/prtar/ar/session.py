@@ -314,6 +314,7 @@ def run_ar(
     samples: int = 4,
     threads: bool = True,
     compositor_options: dict | None = None,
+    diffuse: str = "auto",
 ) -> dict:
     """``prtar ar``: track the marker in ``video``, draw the asset lit by the scene's light,
     write the composite video to ``output`` (atomically). Returns the session's summary
@@ -321,6 +322,8 @@ def run_ar(
 
     threads : decode, encode and the light feed on their own threads (False: all inline,
         for measuring what the threads save)
+    diffuse : the GL renderer's diffuse mode ("auto": per vertex on llvmpipe, per pixel on a
+        GPU; ``prtar.render.gl.GLRenderer``)
     progress : optional callable(done, total);  on_frame : optional callable(index, input
     rgb, composite rgb, status) — e.g. to keep stills
     """
@@ -332,6 +335,7 @@ def run_ar(
         fisheye,
         renderer,
         samples,
+        diffuse=diffuse,
         threaded_light=threads,
         compositor_options=compositor_options,
     )

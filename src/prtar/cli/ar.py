@@ -20,6 +20,13 @@ def register(sub) -> None:
     p.add_argument("--fisheye", help="fisheye image or video overriding the scene's light")
     p.add_argument("--poses", help="write the per-frame poses as JSON here")
     p.add_argument(
+        "--diffuse",
+        choices=("auto", "pixel", "vertex"),
+        default="auto",
+        help="diffuse transfer: auto = per vertex on a CPU rasteriser (llvmpipe), per pixel "
+        "on a GPU; pixel = the reference's definition",
+    )
+    p.add_argument(
         "--renderer",
         choices=("auto", "gl", "numpy"),
         default="auto",
@@ -44,6 +51,7 @@ def run(args) -> int:
             args.fisheye,
             args.poses,
             args.renderer,
+            diffuse=args.diffuse,
             progress=lambda done, total: bar.update(task, completed=done, total=total or None),
         )
     summary.pop("light")
@@ -51,6 +59,7 @@ def run(args) -> int:
     print(
         f"wrote {args.output}: {summary['frames']} frames, marker tracked in "
         f"{summary['tracked']}, held {summary['held']}, lost {summary['lost']}; renderer "
-        f"{summary['renderer']}{why}, {summary['render_seconds_per_frame'] * 1e3:.1f} ms/frame"
+        f"{summary['renderer']}{why}; {summary['fps']:.1f} fps end to end, first frame after "
+        f"{summary['first_frame_seconds']} s"
     )
     return 0

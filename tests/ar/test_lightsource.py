@@ -38,3 +38,50 @@ def test_lens_arguments_from_the_scene(tmp_path):
     }
     with pytest.raises(PrtarError, match="not found"):
         lightsource.build_light(s)  # f.jpg does not exist
+
+
+@pytest.mark.parametrize("threaded", [True, False])
+def test_light_feed_follows_a_fisheye_video(tmp_path, threaded):
+    """Three fisheye frames of a light from +X, then three from −X: the feed's light ends
+    where the last frame's own fit is (reference: the same fit of that frame alone)."""
+    import time
+
+    from prtar.ar.compose import linear_to_srgb8, srgb8_to_linear
+    from prtar.ar.video import FrameSource, VideoWriter
+    from prtar.lighting.fisheye import environment_to_fisheye
+    from prtar.lighting.light import LIVE_WORKING_HEIGHT, from_environment
+
+    video = tmp_path / "fisheye.mp4"
+    frames = []
+    for axis in [[0.8, 0, 0.6]] * 3 + [[-0.8, 0, 0.6]] * 3:
+        env = 0.05 + 0.5 * _blob(np.array(axis))
+        fish = environment_to_fisheye(env, fov=185.0, size=(128, 128))
+        frames.append(linear_to_srgb8(fish))
+    with VideoWriter(video, 30.0, (128, 128)) as w:
+        for f in frames:
+            w.write(f)
+    p = tmp_path / "s.toml"
+    p.write_text(f"[light]\nkind = 'video'\npath = '{video}'\nlobes = 4\n")
+    s = scene.load(p)
+    light, feed = lightsource.build_light(s, threaded=threaded)
+    assert feed is not None
+    seen = 0
+    for k in range(200):
+        seen += feed.poll(k / 30.0) is not None
+        if feed.feed is None and (threaded is False or not feed._thread.is_alive()):
+            break
+        time.sleep(0.02 if threaded else 0)
+    seen += feed.poll(10.0) is not None
+    feed.close()
+    assert seen >= 1 and feed.updates >= 1
+    last = list(FrameSource(video))[-1][2]
+    env = lightsource.fisheye_environment(srgb8_to_linear(last), s)
+    reference = from_environment(env, lobes=4, working_height=LIVE_WORKING_HEIGHT)
+    up = np.array([[0.0, 0, 1], [-0.8, 0, 0.6], [0.8, 0, 0.6]])
+    got, want = feed.light.irradiance(up), reference.irradiance(up)
+    # a warm-started fit against a cold one of the same map: the irradiance agrees closely
+    np.testing.assert_allclose(got, want, rtol=0.03)
+    first = from_environment(
+        lightsource.fisheye_environment(srgb8_to_linear(frames[0]), s), lobes=4
+    ).irradiance(up)
+    assert got[1, 0] > 1.3 * first[1, 0]  # the light moved to −X (measured ×1.5)

@@ -160,17 +160,21 @@ class LightFeed:
             self._thread.start()
 
     def _next_frame(self):
-        """The fisheye frame for the wanted time; None when the feed has ended."""
+        """The fisheye frame for the wanted time (a file: the first whose timestamp reaches
+        it, or its last frame); None when the feed has ended."""
         if self.feed is None:
             return None
+        skipped = None
         while True:
             frame = self.feed.read()
-            if frame is None:
-                self.feed = None  # the fisheye video ended: keep the last light
-                return None
+            if frame is None:  # the fisheye video ended: keep the last light
+                self.feed.close()
+                self.feed = None
+                return skipped
             self._fisheye_time += 1.0 / self.feed.fps
             if self.feed.live or self._fisheye_time >= self._wanted:
                 return frame
+            skipped = frame
 
     def _update(self, frame):
         import time
@@ -200,9 +204,7 @@ class LightFeed:
                     continue
                 frame = self._next_frame()
                 if frame is None:
-                    if self.feed is None:
-                        return
-                    continue
+                    return  # the feed has ended
                 light = self._update(frame)
                 with self._lock:
                     self.light = self._ready = light

@@ -6,16 +6,23 @@
 lit from a synthetic fisheye view of the studio HDRI, a synthetic 640×480 marker sequence
 written as mp4 (the demo's orbit / still / pan path), GL renderer with 4× coverage AA. Each
 variant runs the whole file once untimed (warm-up: kernels cached, shaders compiled by the
-driver), then ``--passes`` times; per pass: frames per second end to end (first frame read →
-last frame encoded, the file closed), first-frame latency, and the median over all frames of
-each stage (decode, track, light, exposure, render, readback, composite, sink, loop).
+driver), then ``--passes`` times; per pass: frames per second end to end (``fps``: every
+frame of the file, first read → last handed to the encoder), ``drawn_fps`` (1000 / the
+median loop time of the frames where the object is drawn), first-frame latency, and the
+median of each stage over the drawn frames (decode, track, light, exposure, render,
+readback, composite, sink, loop).
 
-Variants, one lever at a time, all timed in the same run:
-- ``inline_numpy``: decode and encode on the loop's thread, float read-back of the resolved
-  targets and the composite in numpy (the loop before this benchmark; the baseline);
-- ``threads_numpy``: decode and encode on their own threads;
-- ``threads_gl``: and the composite as a GL pass, one 8-bit read-back (the default);
-- ``threads_gl_no_aa``: the same without anti-aliasing (for reference; AA stays on by default).
+Variants, one lever added at a time, all timed in the same run:
+- ``baseline``: per-pixel diffuse, decode and encode on the loop's thread, float read-back
+  of the whole resolved targets, composite in numpy (the loop before issue 11);
+- ``vertex``: + per-vertex diffuse (``diffuse="auto"`` on llvmpipe, what ``prtar live`` uses);
+- ``threads``: + decode and encode on their own threads;
+- ``gl_composite``: + the composite as a GL pass, one 8-bit read-back of the whole frame;
+- ``bounded``: + render, composite and read back only inside the object's and floor's
+  projected bounds (scissor) — the ``prtar ar`` default;
+- ``bounded_no_aa``: the default without anti-aliasing (for reference; AA stays on);
+- ``bounded_feed``: the default with the light following a fisheye *video* (the HDRI turning
+  1° a frame, 8-bit): the fit runs on its own thread, the loop pays the swap (``light``).
 Writes benchmarks/results/ar_loop.json with machine metadata.
 """
 
@@ -33,10 +40,17 @@ import _common
 OUT = _common.RESULTS / "ar_loop.json"
 
 VARIANTS = {
-    "inline_numpy": {"threads": False, "compositor_options": {"gl_composite": False}},
-    "threads_numpy": {"threads": True, "compositor_options": {"gl_composite": False}},
-    "threads_gl": {"threads": True, "compositor_options": {}},
-    "threads_gl_no_aa": {"threads": True, "compositor_options": {}, "samples": 0},
+    "baseline": {
+        "threads": False,
+        "diffuse": "pixel",
+        "compositor_options": {"gl_composite": False},
+    },
+    "vertex": {"threads": False, "compositor_options": {"gl_composite": False}},
+    "threads": {"compositor_options": {"gl_composite": False}},
+    "gl_composite": {"compositor_options": {"bounded": False}},
+    "bounded": {},
+    "bounded_no_aa": {"samples": 0},
+    "bounded_feed": {"scene": "scene_feed.toml"},
 }
 
 
@@ -78,6 +92,21 @@ def make_inputs(folder: Path, frames: int, size: tuple[int, int]) -> Path:
         **demo.MATERIAL,
     )
     atomic_write_bytes(folder / "scene.toml", text.encode())
+    # a fisheye video of the same room turning 1° a frame, for the light-feed variant
+    from prtar.ar.compose import linear_to_srgb8
+    from prtar.ar.lightsource import rotate_environment
+
+    with VideoWriter(folder / "fisheye.mp4", 30.0, (320, 320)) as writer:
+        for i in range(len(seq)):
+            a = np.radians(i)
+            turn = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+            view = synthetic.fisheye_view(rotate_environment(env, turn), 320)
+            writer.write(linear_to_srgb8(view * seq.exposure))
+    feed = text.replace(
+        'kind = "image"\npath = "fisheye.exr"', 'kind = "video"\npath = "fisheye.mp4"'
+    )
+    assert feed != text
+    atomic_write_bytes(folder / "scene_feed.toml", feed.encode())
     return folder / "scene.toml"
 
 
@@ -85,6 +114,8 @@ def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: 
     from prtar.ar import scene as scene_
     from prtar.ar.session import run_ar
 
+    options = dict(options)
+    scene_path = scene_path.parent / options.pop("scene", scene_path.name)
     runs = []
     for k in range(passes + 1):  # the first pass is the warm-up
         sc = scene_.load(scene_path)
@@ -96,6 +127,7 @@ def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: 
         if k:
             runs.append(summary)
     fps = [r["fps"] for r in runs]
+    drawn = [r["drawn_fps"] for r in runs]
     stages = {
         s: statistics.median(r["stage_median_ms"][s] for r in runs)
         for s in runs[0]["stage_median_ms"]
@@ -103,8 +135,12 @@ def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: 
     return {
         "fps_median": statistics.median(fps),
         "fps_runs": fps,
+        "drawn_fps_median": statistics.median(drawn),
+        "drawn_frames": runs[0]["drawn_frames"],
         "first_frame_s_median": statistics.median(r["first_frame_seconds"] for r in runs),
         "light_s_median": statistics.median(r["light_seconds"] for r in runs),
+        "light_updates": [r["light_updates"] for r in runs],
+        "light_max_ms": max(r["light_max_ms"] for r in runs),
         "command_wall_s_median": statistics.median(r["command_wall_s"] for r in runs),
         "stage_median_ms": stages,
         "frames": runs[0]["frames"],
@@ -120,7 +156,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=72)
     ap.add_argument("--size", default="640x480")
-    ap.add_argument("--passes", type=int, default=3)
+    ap.add_argument("--passes", type=int, default=2)
     ap.add_argument("--variants", nargs="*", default=list(VARIANTS))
     args = ap.parse_args()
     size = parse_size(args.size)

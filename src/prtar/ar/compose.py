@@ -163,6 +163,8 @@ class Compositor:
         larger canvas and warped into the distorted image (``prtar.ar.lens``)
     gl_composite : with the GL renderer, composite in a GL pass and read back the 8-bit
         result once, instead of reading the float targets and compositing in numpy
+    bounded : with ``gl_composite``, render, composite and read back only inside the
+        projected bounds of the object and its floor (``GLRenderer.draw(bounded=True)``)
     ``timings`` holds the last frame's render / readback / composite seconds.
     """
 
@@ -181,6 +183,7 @@ class Compositor:
         diffuse: str = "pixel",
         distortion=None,
         gl_composite: bool = True,
+        bounded: bool = True,
         **gl_options,
     ):
         from prtar.ar import lens as lens_
@@ -190,6 +193,7 @@ class Compositor:
         self.camera_matrix = np.asarray(camera_matrix, float)
         self.exposure = np.broadcast_to(np.asarray(exposure, float), (3,)).copy()
         self.samples = int(samples)
+        self.bounded = bool(bounded)
         self.lens = (
             lens_.lens_map(self.camera_matrix, distortion, self.width, self.height)
             if lens_.has_distortion(distortion)
@@ -258,7 +262,8 @@ class Compositor:
         if self._composite is None:
             raise PrtarError("draw() needs the GL renderer with gl_composite")
         t0 = time.perf_counter()
-        box = self._output_box(self._gl.draw(self._camera(local_to_camera), bounded=True))
+        camera = self._camera(local_to_camera)
+        box = self._output_box(self._gl.draw(camera, bounded=self.bounded))
         t1 = time.perf_counter()
         e = self.exposure if exposure is None else exposure
         textures = (self._gl.color_texture, self._gl.ratio_texture)

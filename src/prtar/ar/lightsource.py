@@ -93,6 +93,11 @@ def merge_bracketed(paths: list[Path], exposure_times: list[float]) -> np.ndarra
     return radiance
 
 
+#: Least wall time (seconds) between two light updates from a live fisheye camera: the
+#: update (~31 ms fit + prefilter at the live working size, docs/benchmarks.md) shares the
+#: two cores with the frame loop; the room's light changes slower than 5 Hz.
+LIVE_LIGHT_PERIOD = 0.2
+
 #: Fisheye-image suffixes read as one still (anything else: a video, device or stream).
 STILL_SUFFIXES = {".jpg", ".jpeg", ".png", ".exr", ".hdr", ".tif", ".tiff"}
 
@@ -196,10 +201,16 @@ class LightFeed:
         return light
 
     def _run(self) -> None:
+        import time
+
+        last = -np.inf
         try:
             while not self._stop.is_set():
                 self._wake.wait(0.5)
                 self._wake.clear()
+                if self.feed is not None and self.feed.live:
+                    time.sleep(max(0.0, last + LIVE_LIGHT_PERIOD - time.perf_counter()))
+                    last = time.perf_counter()
                 if self._stop.is_set() or not self.enabled:
                     continue
                 frame = self._next_frame()

@@ -270,14 +270,18 @@ class ARSession:
         return self.summary(time.perf_counter() - wall, first_frame_s)
 
     def summary(self, wall_s: float, first_frame_s: float | None = None) -> dict:
-        """Counts, timings (median per stage, ms) and the last Light used."""
+        """Counts, timings and the last Light used. ``stage_median_ms``: the median of each
+        stage over the frames where the object was drawn (``drawn_frames`` of them; decode
+        and track over all frames), and ``drawn_fps`` = 1000 / their median loop time."""
         n = len(self.records)
-        stages = {
-            k: round(1e3 * statistics.median(t[k] for t in self.timings), 3)
-            for k in STAGES
-            if self.timings
-        }
+        drawn = [t for t in self.timings if t["render"] > 0] or self.timings
+        stages = {}
+        for k in STAGES:
+            pool = self.timings if k in ("decode", "track") else drawn
+            if pool:
+                stages[k] = round(1e3 * statistics.median(t[k] for t in pool), 3)
         render = sum(t["render"] + t["readback"] + t["composite"] for t in self.timings)
+        loop = stages.get("loop")
         return {
             "frames": n,
             **self.counts,
@@ -285,9 +289,12 @@ class ARSession:
             "why_not_gl": None if self.compositor is None else self.compositor.why_not_gl,
             "light_seconds": round(self.light_seconds, 3),
             "light_updates": 0 if self.feed is None else self.feed.updates,
+            "light_max_ms": round(1e3 * max((t["light"] for t in self.timings), default=0), 3),
             "light": self.light,
             "render_seconds_per_frame": round(render / max(n, 1), 4),
             "stage_median_ms": stages,
+            "drawn_frames": sum(1 for t in self.timings if t["render"] > 0),
+            "drawn_fps": round(1e3 / loop, 2) if loop else None,
             "wall_seconds": round(wall_s, 3),
             "first_frame_seconds": None if first_frame_s is None else round(first_frame_s, 3),
             "fps": round(n / max(wall_s, 1e-9), 2),

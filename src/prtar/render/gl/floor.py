@@ -15,6 +15,12 @@ from prtar.render.gl.light import MAX_LOBES
 from prtar.render.gl.objects import coefficient_groups, ssdf_textures, table_uniforms
 from prtar.render.gl.resources import TextureUnits, set_uniforms
 
+#: Map mode: floor-ratio map texels above 1 − this count as unshadowed when bounding where the
+#: shadow can be (``FloorPass.shadow_corners``). Outside those bounds a bounded frame takes
+#: ratio 1: an error ≤ 0.2 % of the background's linear value, under half an 8-bit sRGB
+#: level everywhere above 0.25 % grey.
+SHADOW_BOUND = 2e-3
+
 
 def has_floor(asset) -> bool:
     """Whether the asset carries floor receivers."""
@@ -71,6 +77,10 @@ class FloorPass:
         self.vao = resources.vertex_array(
             self.program, [(resources.buffer(corners), "2f", "in_corner")]
         )
+        self._frame, self._map_size = frame, map_size
+        #: (k, 3) world points (z = 0) whose bounding box holds every floor point with a ratio
+        #: below 1 − SHADOW_BOUND for the current light (map mode; else the grid's corners)
+        self.shadow_corners = _grid_corners(frame, (0, gx - 1), (0, gy - 1))
         self.uniforms = {
             "floor_origin": tuple(float(v) for v in frame["origin"]),
             "floor_step": tuple(float(v) for v in frame["step"]),
@@ -112,6 +122,22 @@ class FloorPass:
             self.resources.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
             self.units.bind(self.ratio_program)
             self.ratio_vao.render(moderngl.TRIANGLES, vertices=3)
+            self.shadow_corners = self._shadow_corners()
+
+    def _shadow_corners(self) -> np.ndarray:
+        """Bounds of the map's shadowed texels (ratio < 1 − SHADOW_BOUND), as grid corners."""
+        m, n = self._map_size
+        ratio = np.frombuffer(self.ratio_map.read(), np.float32).reshape(n, m)
+        rows = np.flatnonzero((ratio < 1.0 - SHADOW_BOUND).any(axis=1))
+        cols = np.flatnonzero((ratio < 1.0 - SHADOW_BOUND).any(axis=0))
+        if len(rows) == 0:
+            return np.zeros((0, 3))
+        gx, gy = (int(v) for v in self._frame["count"])
+        # texel k ↔ grid index k (g − 1)/(M − 1); one texel of margin each side
+        sx, sy = (gx - 1) / max(m - 1, 1), (gy - 1) / max(n - 1, 1)
+        x = (max(cols[0] - 1, 0) * sx, min(cols[-1] + 1, m - 1) * sx)
+        y = (max(rows[0] - 1, 0) * sy, min(rows[-1] + 1, n - 1) * sy)
+        return _grid_corners(self._frame, x, y)
 
     def draw(self, matrix) -> None:
         """The floor quad into the bound target (depth-tested against the object)."""
@@ -120,3 +146,10 @@ class FloorPass:
         self.program["world_to_clip"].value = matrix
         (self.lookup_units if self.floor_map else self.units).bind(self.program)
         self.vao.render(moderngl.TRIANGLE_STRIP)
+
+
+def _grid_corners(frame: dict, x: tuple[float, float], y: tuple[float, float]) -> np.ndarray:
+    """World corners (4, 3), z = 0, of the grid-index rectangle ``x`` × ``y``."""
+    origin, step = np.asarray(frame["origin"], float), np.asarray(frame["step"], float)
+    index = np.array([[x[0], y[0]], [x[1], y[0]], [x[0], y[1]], [x[1], y[1]]])
+    return np.c_[origin + index * step, np.zeros(4)]

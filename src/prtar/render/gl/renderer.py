@@ -156,8 +156,8 @@ class GLRenderer:
         points = self.objects.world_vertices
         #: what the depth range must enclose: the object and the floor receivers
         self._depth_points = np.vstack([points, self.floor.points]) if self.has_floor else points
-        #: what a bounded frame must enclose: the corners of the points' bounding box
-        lo, hi = self._depth_points.min(axis=0), self._depth_points.max(axis=0)
+        #: what a bounded frame must enclose: the corners of the object's bounding box
+        lo, hi = points.min(axis=0), points.max(axis=0)
         self._bounds = np.array([[(lo, hi)[i][0], (lo, hi)[j][1], (lo, hi)[k][2]]
                                  for i in (0, 1) for j in (0, 1) for k in (0, 1)])  # fmt: skip
 
@@ -217,9 +217,14 @@ class GLRenderer:
             )
         ctx, targets = self.ctx, self.targets
         clip = self._clip(camera)
-        frame_box = (
-            layout.object_box(self._bounds, clip, self.width, self.height) if bounded else None
-        )
+        frame_box = None
+        if bounded:
+            # the object, and the part of the floor the light can shadow (map mode: measured
+            # on the ratio map once per light; else the whole receiver grid)
+            points = self._bounds
+            if self.has_floor:
+                points = np.vstack([points, self.floor.shadow_corners])
+            frame_box = layout.object_box(points, clip, self.width, self.height)
         targets.limit(frame_box)
         matrix = tuple(clip.T.astype(np.float32).ravel())  # GLSL is column-major
         world_to_camera = np.asarray(camera.world_to_camera, float)

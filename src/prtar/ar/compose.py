@@ -63,6 +63,7 @@ uniform sampler2D floor_ratio;  // floor shadow ratio (canvas size)
 uniform sampler2D lens;         // canvas pixel shown at each output pixel (use_lens)
 uniform bool use_lens;
 uniform vec2 canvas;            // canvas size, pixels
+uniform vec4 object_rect;       // canvas pixels x0, y0, x1, y1 where color_alpha is valid
 uniform vec3 exposure;          // radiance -> display-linear, per channel
 uniform bool shadow;            // darken the background by the floor ratio
 out vec4 frag_color;
@@ -77,9 +78,19 @@ vec3 linear_to_srgb(vec3 c) {
 void main() {
     ivec2 ij = ivec2(gl_FragCoord.xy);
     vec3 background = srgb_to_linear(texelFetch(frame, ij, 0).rgb);
-    vec2 st = use_lens ? (texelFetch(lens, ij, 0).xy + 0.5) / canvas : gl_FragCoord.xy / canvas;
-    vec4 object = texture(color_alpha, st);
-    float ratio = shadow ? texture(floor_ratio, st).r : 1.0;
+    // the canvas position shown here; without a lens the texel itself (no filtering)
+    vec2 p = use_lens ? texelFetch(lens, ij, 0).xy + 0.5 : gl_FragCoord.xy;
+    bool on_object = all(greaterThanEqual(p, object_rect.xy - 1.0))
+                     && all(lessThanEqual(p, object_rect.zw + 1.0));
+    vec4 object = vec4(0.0);
+    float ratio = 1.0;
+    if (use_lens) {
+        if (on_object) object = texture(color_alpha, p / canvas);
+        if (shadow) ratio = texture(floor_ratio, p / canvas).r;
+    } else {
+        if (on_object) object = texelFetch(color_alpha, ij, 0);
+        if (shadow) ratio = texelFetch(floor_ratio, ij, 0).r;
+    }
     vec3 linear = exposure * object.rgb + (1.0 - object.a) * ratio * background;
     frag_color = vec4(linear_to_srgb(linear), 1.0);
 }
@@ -115,10 +126,18 @@ class GLComposite:
         self.box = None
 
     def draw(
-        self, rgb: np.ndarray, color_alpha, floor_ratio, exposure, shadow=True, box=None
+        self,
+        rgb: np.ndarray,
+        color_alpha,
+        floor_ratio,
+        exposure,
+        shadow=True,
+        box=None,
+        object_box=None,
     ) -> None:
         """Composite into ``self.texture`` inside ``box`` (x, y, w, h) pixels of the output
-        (None: all of it), no read-back."""
+        (None: all of it), no read-back. ``object_box`` (x, y, w, h) canvas pixels: where
+        ``color_alpha`` is valid (None: everywhere)."""
         import moderngl
 
         self.frame.write(np.ascontiguousarray(rgb, dtype=np.uint8))
@@ -136,6 +155,8 @@ class GLComposite:
             prog[name].value = unit
         prog["exposure"].value = tuple(float(e) for e in np.broadcast_to(exposure, (3,)))
         prog["shadow"].value = bool(shadow)
+        x, y, w, h = (0, 0, *prog["canvas"].value) if object_box is None else object_box
+        prog["object_rect"].value = (float(x), float(y), float(x + w), float(y + h))
         self.vao.render(moderngl.TRIANGLES, vertices=3)
 
     def read(self, rgb: np.ndarray) -> np.ndarray:
@@ -263,11 +284,13 @@ class Compositor:
             raise PrtarError("draw() needs the GL renderer with gl_composite")
         t0 = time.perf_counter()
         camera = self._camera(local_to_camera)
-        box = self._output_box(self._gl.draw(camera, bounded=self.bounded))
+        boxes = self._gl.draw(camera, bounded=self.bounded)
+        frame_box, object_box = (None, None) if boxes is None else boxes
         t1 = time.perf_counter()
         e = self.exposure if exposure is None else exposure
         textures = (self._gl.color_texture, self._gl.ratio_texture)
-        self._composite.draw(rgb, *textures, e, shadow, box)
+        box = self._output_box(frame_box)
+        self._composite.draw(rgb, *textures, e, shadow, box, object_box)
         self.timings["render"] = t1 - t0
         self.timings["composite"] = time.perf_counter() - t1
 

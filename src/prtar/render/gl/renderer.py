@@ -203,11 +203,13 @@ class GLRenderer:
     def draw(self, camera, bounded: bool = False):
         """Render into the targets and resolve them (no read-back).
 
-        bounded : clear, draw and resolve only inside the projected bounds of the object and
-            the floor receivers (GL scissor; the AR case, where they cover a small part of the
-            frame): ``color_texture`` and ``ratio_texture`` are then valid only inside it —
-            outside it a consumer takes colour 0, α 0, ratio 1.
-        returns : that box (x, y, w, h) framebuffer pixels (= image columns, rows), or None
+        bounded : clear, draw and resolve only inside the projected bounds of the object (its
+            targets) and of the object with the floor it can shadow (the floor's; GL scissor,
+            the AR case where they cover part of the frame): ``color_texture`` is then valid
+            only inside the object box, ``ratio_texture`` inside the frame box — outside them
+            a consumer takes colour 0, α 0, ratio 1.
+        returns : (frame box, object box), each (x, y, w, h) framebuffer pixels (= image
+            columns, rows), when bounded; else None
         """
         import moderngl
 
@@ -217,15 +219,18 @@ class GLRenderer:
             )
         ctx, targets = self.ctx, self.targets
         clip = self._clip(camera)
-        frame_box = None
+        frame_box = object_box = None
+        if bounded or targets.coverage is not None:
+            # only where the object can be: its projected bounding box (+ 2 px)
+            object_box = layout.object_box(self._bounds, clip, self.width, self.height)
         if bounded:
-            # the object, and the part of the floor the light can shadow (map mode: measured
-            # on the ratio map once per light; else the whole receiver grid)
+            # and the part of the floor the light can shadow (map mode: measured on the ratio
+            # map once per light; else the whole receiver grid)
             points = self._bounds
             if self.has_floor:
                 points = np.vstack([points, self.floor.shadow_corners])
             frame_box = layout.object_box(points, clip, self.width, self.height)
-        targets.limit(frame_box)
+            targets.limit(frame_box, object_box)
         matrix = tuple(clip.T.astype(np.float32).ravel())  # GLSL is column-major
         world_to_camera = np.asarray(camera.world_to_camera, float)
         eye = -world_to_camera[:3, :3].T @ world_to_camera[:3, 3]
@@ -237,8 +242,7 @@ class GLRenderer:
             targets.coverage.use()
             targets.coverage.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
             self.objects.draw_depth(matrix)
-        targets.shade.use()
-        targets.shade.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        targets.clear_shade()
         if self.depth_prepass:
             # depth only first, then shade each visible sample once (no overdraw shading)
             targets.shade.color_mask = (False, False, False, False)
@@ -252,13 +256,9 @@ class GLRenderer:
         targets.floor.clear(1.0, 1.0, 1.0, 1.0)
         if self.has_floor:
             self.floor.draw(matrix)
-        box = None
-        if targets.coverage is not None:
-            # only where the object can be: its projected bounding box (+ 2 px)
-            box = layout.object_box(self.objects.world_vertices, clip, self.width, self.height)
-        targets.resolve(box)
+        targets.resolve(object_box)
         targets.limit(None)
-        return frame_box
+        return None if frame_box is None else (frame_box, object_box)
 
     def render(self, camera) -> dict[str, np.ndarray]:
         """One frame as numpy arrays (the renderer contract).

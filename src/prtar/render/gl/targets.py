@@ -14,9 +14,11 @@ Both leave ``color_texture`` (object colour premultiplied by α, linear, RGBA32F
 
 Each has ``coverage`` (the multisampled coverage target, or None), ``shade`` (where the
 object is shaded), ``floor`` (where the floor ratio is drawn), ``resolve(box)`` and
-``limit(box)``: clears, draws and resolves only inside a rectangle (GL scissor) — for a
-frame where the object and floor cover a small part of the image (the AR case); the
-resolved textures are then valid only inside it.
+``limit(frame_box, object_box)``: clears, draws and resolves only inside rectangles (GL
+scissor) — the object's targets inside its own box, the floor's inside the frame box (object
+and shadow) — for a frame where they cover a small part of the image (the AR case); the
+resolved textures are then valid only inside those boxes. ``clear_shade()`` clears the
+shading target, its depth (which the floor pass tests against) over the whole frame box.
 """
 
 from __future__ import annotations
@@ -42,12 +44,17 @@ class MsaaTargets:
         self.ratio_texture = resources.texture(size, 4, clamp=False)
         self.object_fbo = resources.framebuffer([self.color_texture])
         self.floor_fbo = resources.framebuffer([self.ratio_texture])
-        self.framebuffers = (self.shade, self.floor, self.object_fbo, self.floor_fbo)
-        self.frame_box = None
+        self.object_framebuffers = (self.shade, self.object_fbo)
+        self.floor_framebuffers = (self.floor, self.floor_fbo)
+        self.frame_box = self.object_box = None
 
-    def limit(self, box) -> None:
-        """Scissor every target to ``box`` (x, y, w, h) pixels, or None for the whole image."""
-        _limit(self, box)
+    def limit(self, frame_box, object_box=None) -> None:
+        """Scissor the floor's targets to ``frame_box`` and the object's to ``object_box``
+        (x, y, w, h) pixels (default: the frame box); None: the whole image."""
+        _limit(self, frame_box, object_box)
+
+    def clear_shade(self) -> None:
+        _clear_shade(self)
 
     def resolve(self, box=None) -> None:
         """Multisampled → one value per pixel (``box`` unused: the blit is the whole image)."""
@@ -79,19 +86,17 @@ class CoverageTargets:
         self.units = TextureUnits()
         self.units.add("shade", self.shade_texture)
         self.units.add("cover", self.cover_texture)
-        self.framebuffers = (
-            self.shade,
-            self.coverage,
-            self.cover_fbo,
-            self.object_fbo,
-            self.floor_fbo,
-            self.floor,
-        )
-        self.frame_box = None
+        self.object_framebuffers = (self.shade, self.coverage, self.cover_fbo, self.object_fbo)
+        self.floor_framebuffers = (self.floor, self.floor_fbo)
+        self.frame_box = self.object_box = None
 
-    def limit(self, box) -> None:
-        """Scissor every target to ``box`` (x, y, w, h) pixels, or None for the whole image."""
-        _limit(self, box)
+    def limit(self, frame_box, object_box=None) -> None:
+        """Scissor the floor's targets to ``frame_box`` and the object's to ``object_box``
+        (x, y, w, h) pixels (default: the frame box); None: the whole image."""
+        _limit(self, frame_box, object_box)
+
+    def clear_shade(self) -> None:
+        _clear_shade(self)
 
     def resolve(self, box: tuple[int, int, int, int]) -> None:
         """Shading × coverage into ``color_texture``, only inside ``box`` (x, y, w, h) pixels."""
@@ -105,12 +110,30 @@ class CoverageTargets:
         self.object_fbo.scissor = box
         self.object_fbo.use()  # (moderngl applies a framebuffer's scissor on use)
         self.vao.render(moderngl.TRIANGLES, vertices=3)
-        self.object_fbo.scissor = self.frame_box
+        self.object_fbo.scissor = self.object_box
         self.object_fbo.use()
 
 
-def _limit(targets, box) -> None:
+def _limit(targets, frame_box, object_box) -> None:
     # a framebuffer's scissor applies on use(); the clears and blits honour it too
-    targets.frame_box = None if box is None else tuple(int(v) for v in box)
-    for fbo in targets.framebuffers:
+    targets.frame_box = None if frame_box is None else tuple(int(v) for v in frame_box)
+    object_box = frame_box if object_box is None else object_box
+    targets.object_box = None if object_box is None else tuple(int(v) for v in object_box)
+    for fbo in targets.object_framebuffers:
+        fbo.scissor = targets.object_box
+    for fbo in targets.floor_framebuffers:
         fbo.scissor = targets.frame_box
+
+
+def _clear_shade(targets) -> None:
+    shade = targets.shade
+    if targets.object_box != targets.frame_box:
+        # the floor is depth-tested against this depth over the whole frame box
+        shade.scissor = targets.frame_box
+        shade.use()
+        shade.color_mask = (False, False, False, False)
+        shade.clear(depth=1.0)
+        shade.color_mask = (True, True, True, True)
+        shade.scissor = targets.object_box
+    shade.use()
+    shade.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)

@@ -1,6 +1,7 @@
 """The whole AR loop, per stage (docs/benchmarks.md, "AR loop").
 
-    .venv/bin/python benchmarks/bench_ar_loop.py [--frames 72] [--size 640x480]
+    .venv/bin/python benchmarks/bench_ar_loop.py [--frames 72] [--size 640x480] [--passes 2]
+        [--variants baseline vertex ...] [--json OUT]
 
 ``prtar ar`` (``prtar.ar.session.run_ar``) on the demo's inputs: the bunny (R = 32, 13 cm)
 lit from a synthetic fisheye view of the studio HDRI, a synthetic 640×480 marker sequence
@@ -10,7 +11,8 @@ driver), then ``--passes`` times; per pass: frames per second end to end (``fps`
 frame of the file, first read → last handed to the encoder), ``drawn_fps`` (1000 / the
 median loop time of the frames where the object is drawn), first-frame latency, and the
 median of each stage over the drawn frames (decode, track, light, exposure, render,
-readback, composite, sink, loop).
+readback, composite, sink, loop), and the process CPU time per frame (all threads, the
+steadier figure on a shared machine).
 
 Variants, one lever added at a time, all timed in the same run:
 - ``baseline``: per-pixel diffuse, decode and encode on the loop's thread, float read-back
@@ -22,7 +24,10 @@ Variants, one lever added at a time, all timed in the same run:
   projected bounds (scissor) — the ``prtar ar`` default;
 - ``bounded_no_aa``: the default without anti-aliasing (for reference; AA stays on);
 - ``bounded_feed``: the default with the light following a fisheye *video* (the HDRI turning
-  1° a frame, 8-bit): the fit runs on its own thread, the loop pays the swap (``light``).
+  1° a frame, 8-bit): the fit runs on its own thread, the loop pays the swap (``light``);
+- ``bounded_lens``: the default with a k1 = −0.3 calibration (the cost of rendering the
+  larger undistorted canvas and warping it in the composite pass; the frames themselves are
+  not distorted, so tracking is slightly off — only the time is read here).
 Writes benchmarks/results/ar_loop.json with machine metadata.
 """
 
@@ -51,6 +56,7 @@ VARIANTS = {
     "bounded": {},
     "bounded_no_aa": {"samples": 0},
     "bounded_feed": {"scene": "scene_feed.toml"},
+    "bounded_lens": {"scene": "scene_lens.toml"},
 }
 
 
@@ -107,6 +113,13 @@ def make_inputs(folder: Path, frames: int, size: tuple[int, int]) -> Path:
     )
     assert feed != text
     atomic_write_bytes(folder / "scene_feed.toml", feed.encode())
+    calibration.save(
+        folder / "calib_lens.yaml",
+        calibration.Calibration(seq.camera_matrix, np.array([-0.3, 0, 0, 0, 0.0]), seq.size),
+    )
+    lens = text.replace('calibration = "calib.yaml"', 'calibration = "calib_lens.yaml"')
+    assert lens != text
+    atomic_write_bytes(folder / "scene_lens.toml", lens.encode())
     return folder / "scene.toml"
 
 
@@ -119,9 +132,11 @@ def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: 
     runs = []
     for k in range(passes + 1):  # the first pass is the warm-up
         sc = scene_.load(scene_path)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         summary = run_ar(sc, video, out, **options)
         wall = time.perf_counter() - t0
+        # process CPU time: every thread (llvmpipe's, decode, encode, light), start-up too
+        summary["cpu_ms_per_frame"] = round(1e3 * (time.process_time() - c0) / summary["frames"], 2)
         summary.pop("light")
         summary["command_wall_s"] = round(wall, 3)
         if k:
@@ -142,6 +157,7 @@ def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: 
         "light_updates": [r["light_updates"] for r in runs],
         "light_max_ms": max(r["light_max_ms"] for r in runs),
         "command_wall_s_median": statistics.median(r["command_wall_s"] for r in runs),
+        "cpu_ms_per_frame_median": statistics.median(r["cpu_ms_per_frame"] for r in runs),
         "stage_median_ms": stages,
         "frames": runs[0]["frames"],
         "tracked": runs[0]["tracked"],
@@ -158,6 +174,7 @@ def main() -> None:
     ap.add_argument("--size", default="640x480")
     ap.add_argument("--passes", type=int, default=2)
     ap.add_argument("--variants", nargs="*", default=list(VARIANTS))
+    ap.add_argument("--json", default=str(OUT), help="output JSON")
     args = ap.parse_args()
     size = parse_size(args.size)
     result = {
@@ -176,7 +193,7 @@ def main() -> None:
             )
             print(name, json.dumps(result[name]), flush=True)
     result["machine"]["load_average_after"] = list(__import__("os").getloadavg())
-    _common.write_json(OUT, result)
+    _common.write_json(args.json, result)
 
 
 if __name__ == "__main__":

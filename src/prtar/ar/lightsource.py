@@ -93,10 +93,12 @@ def merge_bracketed(paths: list[Path], exposure_times: list[float]) -> np.ndarra
     return radiance
 
 
-#: Least wall time (seconds) between two light updates from a live fisheye camera: the
-#: update (~31 ms fit + prefilter at the live working size, docs/benchmarks.md) shares the
-#: two cores with the frame loop; the room's light changes slower than 5 Hz.
-LIVE_LIGHT_PERIOD = 0.2
+#: Least time (seconds, the loop's clock: video time for a file, wall time for a device)
+#: between two light updates from a fisheye feed. Each update costs the fit on the light's
+#: thread (~31 ms at the live working size) and, on the loop's thread, the swap into the
+#: renderer (levels upload + floor ratio map: 0.25–1.3 s on the loaded 2-core llvmpipe
+#: machine, docs/benchmarks.md "AR loop"); a room's light changes slower than 2 Hz.
+LIGHT_PERIOD = 0.5
 
 #: Fisheye-image suffixes read as one still (anything else: a video, device or stream).
 STILL_SUFFIXES = {".jpg", ".jpeg", ".png", ".exr", ".hdr", ".tif", ".tiff"}
@@ -139,16 +141,19 @@ def initial_environment(scene, fisheye=None) -> tuple[np.ndarray, object]:
 class LightFeed:
     """A light that follows a fisheye video/camera, updated beside the frame loop.
 
-    A worker thread maps the fisheye frame nearest the loop's time (a file: the frame whose
-    timestamp reaches it; a device: the newest) to an environment map and re-runs the SG fit
-    and prefilter, warm-started from the last lobes (``prtar.lighting.from_environment`` at
-    ``LIVE_WORKING_HEIGHT``). The loop never waits for it: :meth:`poll` hands over a whole
-    new ``Light`` when one is ready, else None. ``threaded=False`` does the same work
-    inside :meth:`poll` (one fisheye frame per call), for tests and for measuring it.
+    Every ``period`` seconds of the loop's clock a worker thread maps the fisheye frame
+    nearest the loop's time (a file: the frame whose timestamp reaches it; a device: the
+    newest) to an environment map and re-runs the SG fit and prefilter, warm-started from the
+    last lobes (``prtar.lighting.from_environment`` at ``LIVE_WORKING_HEIGHT``). The loop
+    never waits for the fit: :meth:`poll` hands over a whole new ``Light`` when one is
+    ready, else None (the renderer's swap of it still runs on the loop's thread).
+    ``threaded=False`` does the same work inside :meth:`poll`, for tests and measuring it.
     """
 
-    def __init__(self, feed, scene, light, threaded: bool = True):
+    def __init__(self, feed, scene, light, threaded: bool = True, period: float = LIGHT_PERIOD):
         self.feed, self.scene, self.light = feed, scene, light
+        self.period = float(period)
+        self._asked = -np.inf  # loop time of the last request
         self.updates = 0
         self.update_s = 0.0
         self.enabled = True
@@ -201,16 +206,11 @@ class LightFeed:
         return light
 
     def _run(self) -> None:
-        import time
-
-        last = -np.inf
         try:
             while not self._stop.is_set():
-                self._wake.wait(0.5)
+                if not self._wake.wait(0.5):
+                    continue
                 self._wake.clear()
-                if self.feed is not None and self.feed.live:
-                    time.sleep(max(0.0, last + LIVE_LIGHT_PERIOD - time.perf_counter()))
-                    last = time.perf_counter()
                 if self._stop.is_set() or not self.enabled:
                     continue
                 frame = self._next_frame()
@@ -226,8 +226,12 @@ class LightFeed:
         """The loop is at ``time_s`` seconds: a new whole Light when one is ready, else None."""
         if self._error is not None:
             raise self._error
-        self._wanted = float(time_s)
+        due = time_s >= self._asked + self.period
+        if due:
+            self._asked = self._wanted = float(time_s)
         if self._thread is None:
+            if not due:
+                return None
             if not self.enabled:
                 return None
             frame = self._next_frame()
@@ -237,7 +241,8 @@ class LightFeed:
             return self.light
         with self._lock:
             ready, self._ready = self._ready, None
-        self._wake.set()
+        if due:
+            self._wake.set()
         return ready
 
     def close(self) -> None:

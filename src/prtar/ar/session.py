@@ -248,10 +248,13 @@ class ARSession:
         self.timings.append(timing)
         return out, r, timing
 
-    def run(self, source, sink, on_frame=None, progress=None) -> dict:
+    def run(self, source, sink, on_frame=None, progress=None, started=None) -> dict:
         """Every frame of ``source`` (iterating ``(index, t, rgb[, decode_s])``) through
-        :meth:`process` into ``sink.write``; frames in = frames out. Returns the summary."""
+        :meth:`process` into ``sink.write``; frames in = frames out. Returns the summary;
+        its ``first_frame_seconds`` counts from ``started`` (a ``perf_counter`` time, e.g.
+        before loading the session; default: this call)."""
         wall = time.perf_counter()
+        started = wall if started is None else started
         first_frame_s = None
         for item in source:
             i, t, rgb = item[:3]
@@ -261,7 +264,7 @@ class ARSession:
             timing["sink"] = time.perf_counter() - t0
             timing["loop"] += timing["sink"]
             if first_frame_s is None:
-                first_frame_s = time.perf_counter() - wall
+                first_frame_s = time.perf_counter() - started
             if on_frame is not None:
                 on_frame(i, rgb, out, r.status)
             if progress is not None:
@@ -296,6 +299,7 @@ class ARSession:
             "drawn_frames": sum(1 for t in self.timings if t["render"] > 0),
             "drawn_fps": round(1e3 / loop, 2) if loop else None,
             "wall_seconds": round(wall_s, 3),
+            # from the command's start (loading, light, GL start-up) to the first frame out
             "first_frame_seconds": None if first_frame_s is None else round(first_frame_s, 3),
             "fps": round(n / max(wall_s, 1e-9), 2),
             "size": self.size,
@@ -336,6 +340,7 @@ def run_ar(
     """
     from prtar.ar.video import FrameSource, ThreadedSource, ThreadedWriter, write_json
 
+    started = time.perf_counter()
     source = FrameSource(video)  # a missing/bad video fails before any loading
     session = ARSession(
         scene,
@@ -350,7 +355,7 @@ def run_ar(
     try:
         sink = ThreadedWriter(output, source.fps) if threads else _InlineWriter(output, source.fps)
         with sink:
-            summary = session.run(reader, sink, on_frame, progress)
+            summary = session.run(reader, sink, on_frame, progress, started)
     finally:
         session.close()
         if threads:

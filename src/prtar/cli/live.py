@@ -33,6 +33,10 @@ def register(sub) -> None:
 def run(args) -> int:
     from prtar.ar import scene as scene_
     from prtar.ar.live import run_live
+    from prtar.errors import PrtarError
+
+    if args.max_frames is not None and args.max_frames < 1:
+        raise PrtarError(f"--max-frames must be ≥ 1, got {args.max_frames}")
 
     summary = run_live(
         scene_.load(args.scene),

@@ -132,3 +132,51 @@ def test_numpy_fallback_draws_the_same_object_as_gl(sequence, ar_inputs):
     a, b = outs["numpy"]["alpha"], outs["gl"]["alpha"]
     assert (a > 0.5).sum() > 20
     assert np.mean((a > 0.5) != (b > 0.5)) < 0.02  # the same silhouette
+
+
+def test_sources_are_recognised_and_bad_indices_refused(tmp_path):
+    from prtar.ar.video import check_device_index, source_kind
+
+    (tmp_path / "a.png").write_bytes(b"")
+    assert source_kind(0) == "device" and source_kind("3") == "device"
+    assert source_kind("rtsp://host/stream") == "stream"
+    assert source_kind("videotestsrc ! appsink") == "stream"
+    assert source_kind(str(tmp_path)) == "folder" and source_kind(["a.png"]) == "files"
+    assert source_kind(str(tmp_path / "a.png")) == "image"
+    assert source_kind(str(tmp_path / "clip.mp4")) == "video"
+    for bad, message in [(-1, "≥ 0"), ("x", "integer"), (97, "camera 97 not found")]:
+        with pytest.raises(PrtarError, match=message):
+            check_device_index(bad)
+
+
+def test_threaded_source_and_writer_keep_every_frame_in_order(tmp_path):
+    from prtar.ar.video import ThreadedSource, ThreadedWriter
+
+    frames = [np.full((48, 64, 3), 10 * i, np.uint8) for i in range(12)]
+    for i, f in enumerate(frames):
+        cv2.imwrite(str(tmp_path / f"f{i:02d}.png"), f)
+    reader = ThreadedSource(FrameSource(tmp_path), depth=2)
+    got = list(reader)
+    reader.close()
+    assert [g[0] for g in got] == list(range(12))  # frames in = frames out, in order
+    for (i, t, rgb, decode_s), f in zip(got, frames, strict=True):
+        np.testing.assert_array_equal(rgb, f)
+        assert t == pytest.approx(i / 30.0) and decode_s >= 0  # a file's own clock
+    out = tmp_path / "out.mp4"
+    with ThreadedWriter(out, 30.0, depth=2) as w:
+        for f in frames:
+            w.write(f)
+    assert len(_read(out)) == 12
+    # an error in the loop leaves nothing half-written
+    broken = tmp_path / "broken.mp4"
+    with pytest.raises(RuntimeError), ThreadedWriter(broken, 30.0) as w:
+        w.write(frames[0])
+        raise RuntimeError("the loop failed")
+    assert not broken.exists()
+    # an error while encoding reaches the loop (a frame of another size)
+    with pytest.raises(ValueError, match="frame size"), ThreadedWriter(broken, 30.0) as w:
+        w.write(frames[0])
+        w.write(np.zeros((10, 10, 3), np.uint8))
+        for f in frames:
+            w.write(f)
+    assert not broken.exists()

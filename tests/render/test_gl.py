@@ -346,3 +346,40 @@ def test_level_layers_hold_the_padded_levels():
         padded = pad_levels([levels[index]])[0]
         n = padded.shape[1]
         np.testing.assert_array_equal(stack[6 * i : 6 * i + 6, :n, :n, :3], padded)
+
+
+@pytest.mark.parametrize("antialias", ["coverage", "msaa"])
+def test_bounded_draw_matches_the_whole_frame_inside_its_boxes(
+    ctx, scene, light, camera, antialias
+):
+    """``draw(camera, bounded=True)`` (the AR path): inside the object box the colour, inside
+    the frame box the floor ratio equal a whole-frame draw; outside the frame box the ratio
+    a consumer takes (1) is within ``floor.SHADOW_BOUND`` of the whole frame's."""
+    from prtar.render.gl import GLRenderer
+    from prtar.render.gl.floor import SHADOW_BOUND
+
+    material = next(iter(_materials().values()))
+    r = GLRenderer(scene, light, material, *SIZE, ctx=ctx, samples=4, antialias=antialias)
+    try:
+        full = r.render(camera)
+        # dirty the targets first: a bounded frame must not rely on earlier clears
+        other = Camera.orbit(100, 50, 0.9, target=(0, 0, 0.1), width=SIZE[0], height=SIZE[1])
+        r.render(other)
+        (fx, fy, fw, fh), (ox, oy, ow, oh) = r.draw(camera, bounded=True)
+        h, w = SIZE[1], SIZE[0]
+        rgba = np.frombuffer(r.color_texture.read(), np.float32).reshape(h, w, 4)
+        ratio = np.frombuffer(r.ratio_texture.read(), np.float32).reshape(h, w, 4)[..., 0]
+    finally:
+        r.release()
+    assert 0 < ow * oh < fw * fh <= w * h
+    obj = (slice(oy, oy + oh), slice(ox, ox + ow))
+    np.testing.assert_array_equal(rgba[obj][..., :3], full["color"][obj])
+    np.testing.assert_array_equal(rgba[obj][..., 3], full["alpha"][obj])
+    outside_object = np.ones((h, w), bool)
+    outside_object[obj] = False
+    assert full["alpha"][outside_object].max() == 0.0  # the object box holds the object
+    frame = (slice(fy, fy + fh), slice(fx, fx + fw))
+    np.testing.assert_array_equal(ratio[frame], full["floor_ratio"][frame])
+    outside = np.ones((h, w), bool)
+    outside[frame] = False
+    assert np.all(full["floor_ratio"][outside] >= 1.0 - SHADOW_BOUND)

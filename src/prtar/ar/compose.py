@@ -254,10 +254,15 @@ class Compositor:
             self._composite = GLComposite(self._gl.ctx, self.width, self.height, self.lens)
         self.name = "gl" if self._gl is not None else "numpy"
 
-    def update_light(self, light) -> None:
+    def prepare_light(self, light):
+        """The CPU half of a light swap (``GLRenderer.prepare_light``; any thread), or None."""
+        return None if self._gl is None else self._gl.prepare_light(light)
+
+    def update_light(self, light, prepared=None) -> None:
+        """Swap in ``light`` (``prepared``: its :meth:`prepare_light`, made beforehand)."""
         self.light = light
         if self._gl is not None:
-            self._gl.update_light(light)
+            self._gl.update_light(light, prepared)
 
     def _camera(self, local_to_camera):
         from prtar.render.camera import Camera

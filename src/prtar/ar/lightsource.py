@@ -153,6 +153,10 @@ class LightFeed:
     def __init__(self, feed, scene, light, threaded: bool = True, period: float = LIGHT_PERIOD):
         self.feed, self.scene, self.light = feed, scene, light
         self.period = float(period)
+        #: optional callable(Light) → the renderer's CPU half of a swap (packing the levels),
+        #: run on the worker thread after each fit (``Compositor.prepare_light``)
+        self.prepare = None
+        self._prepared = (None, None)
         self._asked = -np.inf  # loop time of the last request
         self.updates = 0
         self.update_s = 0.0
@@ -217,8 +221,11 @@ class LightFeed:
                 if frame is None:
                     return  # the feed has ended
                 light = self._update(frame)
+                prepare = self.prepare
+                prepared = None if prepare is None else prepare(light)
                 with self._lock:
                     self.light = self._ready = light
+                    self._prepared = (light, prepared)
         except BaseException as exc:  # raised in the loop's thread at the next poll
             self._error = exc
 
@@ -244,6 +251,12 @@ class LightFeed:
         if due:
             self._wake.set()
         return ready
+
+    def prepared(self, light):
+        """What :attr:`prepare` made for ``light`` on the worker thread, or None."""
+        with self._lock:
+            done, prepared = self._prepared
+        return prepared if done is light else None
 
     def close(self) -> None:
         self._stop.set()

@@ -197,6 +197,8 @@ class ARSession:
                 distortion=self.distortion,
                 **self.compositor_options,
             )
+            if self.feed is not None:  # pack each new light's levels on the feed's thread
+                self.feed.prepare = self.compositor.prepare_light
         return self.compositor
 
     def track(self, index: int, time_s: float, rgb: np.ndarray, timing: dict):
@@ -212,7 +214,7 @@ class ARSession:
             if new is not None:
                 self.light = new
                 if self.compositor is not None:
-                    self.compositor.update_light(new)
+                    self.compositor.update_light(new, self.feed.prepared(new))
                 if self.exposure is not None:
                     self.exposure.set_light(new)
         t2 = time.perf_counter()

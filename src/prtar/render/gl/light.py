@@ -46,10 +46,11 @@ class LightUpload:
         self.resources = resources
         self.sharpness = np.asarray(sharpness_levels, dtype=float)
         self.texture = None
-        self._stack = None
 
-    def update(self, light) -> dict[str, object]:
-        """Upload ``light``'s levels; returns every light uniform (lobes and level indexing)."""
+    def prepare(self, light) -> dict[str, object]:
+        """Everything :meth:`update` uploads, packed on the CPU (no GL: any thread may call
+        it, e.g. a light feed's worker while the loop renders): the light uniforms and
+        ``"stack"``, the levels' array texture data."""
         uniforms = lobe_uniforms(light.lobes)
         levels = list(light.prefiltered_levels)
         sharpness = np.asarray(light.sharpness_levels, dtype=float)
@@ -57,11 +58,17 @@ class LightUpload:
             raise PrtarError("light's sharpness levels differ from the renderer's; rebuild it")
         if len(levels) != len(sharpness):
             raise PrtarError(f"light has {len(levels)} prefiltered levels for {len(sharpness)}")
-        stack, order, resolution = layout.level_layers(levels, sharpness, self._stack)
-        self._stack = stack
+        stack, order, resolution = layout.level_layers(levels, sharpness)
         uniforms["level_log_sharpness"] = np.log(sharpness[order]).astype(np.float32)
         uniforms["level_resolution"] = resolution.astype(np.float32)
         uniforms["level_padded_size"] = float(stack.shape[1])
+        return {"uniforms": uniforms, "stack": stack}
+
+    def update(self, light, prepared: dict | None = None) -> dict[str, object]:
+        """Upload ``light``'s levels (``prepared``: its :meth:`prepare`, made beforehand);
+        returns every light uniform (lobes and level indexing)."""
+        prepared = self.prepare(light) if prepared is None else prepared
+        stack = prepared["stack"]
         size = (stack.shape[2], stack.shape[1], stack.shape[0])
         if self.texture is not None and self.texture.size == size:
             self.texture.write(stack.tobytes())
@@ -69,4 +76,4 @@ class LightUpload:
             if self.texture is not None:
                 self.resources.drop(self.texture)
             self.texture = self.resources.array(stack)
-        return uniforms
+        return dict(prepared["uniforms"])

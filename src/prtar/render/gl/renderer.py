@@ -182,9 +182,16 @@ class GLRenderer:
         """The resolved floor shadow ratio (r) of the last frame."""
         return self.targets.ratio_texture
 
-    def update_light(self, light) -> None:
-        """Replace the light: lobes → uniforms, prefiltered levels → a texture (cheap per frame)."""
-        uniforms = self.light.update(light)
+    def prepare_light(self, light) -> dict:
+        """The CPU half of :meth:`update_light` (packing the levels; no GL, any thread)."""
+        return self.light.prepare(light)
+
+    def update_light(self, light, prepared: dict | None = None) -> None:
+        """Replace the light: lobes → uniforms, prefiltered levels → a texture (cheap per frame).
+
+        prepared : :meth:`prepare_light` of this light, made beforehand (e.g. on another thread)
+        """
+        uniforms = self.light.update(light, prepared)
         self.objects.update_light(uniforms, self.light.texture)
         if self.has_floor:
             self.floor.update_light(uniforms)

@@ -7,74 +7,16 @@ import numpy as np
 import pytest
 
 from prtar.ar import compose, scene
-from prtar.ar.video import FrameSource, VideoWriter, run_ar
+from prtar.ar.session import run_ar
+from prtar.ar.video import FrameSource, VideoWriter
 from prtar.cli import main
 from prtar.errors import PrtarError
+from tests.ar.conftest import SPHERE_RADIUS
 
-SPHERE_RADIUS = 0.04
 # mp4v round trip of an unchanged frame: mean |difference| in 8-bit levels (measured ~1).
 MAX_CODEC_LEVELS = 4.0
 # the sphere's centre pixel must change by at least this much where it is drawn
 MIN_DRAWN_LEVELS = 30.0
-
-
-@pytest.fixture(scope="module")
-def ar_inputs(sequence, sequence_video, tmp_path_factory):
-    """A sphere asset (real precompute, low resolution), a small sky map, a scene file and
-    a short clip: 6 tracked frames then the pan where the marker is lost."""
-    import trimesh
-
-    from prtar.lighting.envmap import write_environment
-    from prtar.sg import grids
-    from prtar.visibility import Mesh, precompute
-
-    d = tmp_path_factory.mktemp("ar")
-    ico = trimesh.creation.icosphere(subdivisions=2, radius=SPHERE_RADIUS)
-    mesh = Mesh(
-        np.asarray(ico.vertices) + [0, 0, SPHERE_RADIUS],
-        np.asarray(ico.faces),
-        np.asarray(ico.vertices) / SPHERE_RADIUS,
-    )
-    precompute(mesh, resolution=8, floor_extent=0.3, floor_resolution=8, progress=False).save(
-        d / "sphere.prtar"
-    )
-    # The light: an SG world (a sky lobe and a sun lobe) as a real Light file — its
-    # prefiltered levels from the real prefilter of that map, no fit needed (fast).
-    from prtar.lighting import prefilter
-    from prtar.lighting.light import Light
-    from prtar.sg import SGArray, evaluate
-
-    lobes = SGArray([[0, 0, 1.0], [0.3, 0.2, 0.93]], [1.0, 300.0], [[1.0] * 3, [40.0] * 3])
-    dirs = grids.equirect_directions(32, 64).reshape(-1, 3)
-    sky = evaluate(dirs, lobes.axes, lobes.sharpness, lobes.amplitude).reshape(32, 64, 3)
-    sky = sky.astype(np.float32)
-    Light(lobes, prefilter.prefilter(sky), environment=sky).save(d / "sky.light")
-    write_environment(d / "sky.exr", sky)
-    _, calib = sequence_video
-    (d / "scene.toml").write_text(f"""
-[marker]
-dictionary = "4x4_50"
-id = 0
-size = 0.15
-[camera]
-calibration = "{calib}"
-exposure = {sequence.exposure}
-[asset]
-path = "sphere.prtar"
-[light]
-kind = "light"
-path = "sky.light"
-""")
-    lost = np.flatnonzero(~sequence.marker_visible)
-    keep = list(range(3)) + list(range(lost[0] - 1, lost[0] + 7))
-    clip = d / "clip.mp4"
-    with VideoWriter(clip, 30.0, sequence.size) as w:
-        for i in keep:
-            w.write(sequence.frames[i])
-    short = d / "short.mp4"
-    with VideoWriter(short, 30.0, sequence.size) as w:
-        w.write(sequence.frames[0])
-    return d, clip, keep, short
 
 
 def _read(path):
@@ -162,7 +104,7 @@ def test_numpy_fallback_draws_the_same_object_as_gl(sequence, ar_inputs):
     # The two renderers are compared in detail by tests/render; here: the compositor's
     # fallback path draws the sphere where the GL path does, on a small frame.
     from prtar import visibility
-    from prtar.ar.video import load_material
+    from prtar.ar.session import load_material
     from prtar.lighting.light import load
 
     d = ar_inputs[0]
@@ -190,3 +132,51 @@ def test_numpy_fallback_draws_the_same_object_as_gl(sequence, ar_inputs):
     a, b = outs["numpy"]["alpha"], outs["gl"]["alpha"]
     assert (a > 0.5).sum() > 20
     assert np.mean((a > 0.5) != (b > 0.5)) < 0.02  # the same silhouette
+
+
+def test_sources_are_recognised_and_bad_indices_refused(tmp_path):
+    from prtar.ar.video import check_device_index, source_kind
+
+    (tmp_path / "a.png").write_bytes(b"")
+    assert source_kind(0) == "device" and source_kind("3") == "device"
+    assert source_kind("rtsp://host/stream") == "stream"
+    assert source_kind("videotestsrc ! appsink") == "stream"
+    assert source_kind(str(tmp_path)) == "folder" and source_kind(["a.png"]) == "files"
+    assert source_kind(str(tmp_path / "a.png")) == "image"
+    assert source_kind(str(tmp_path / "clip.mp4")) == "video"
+    for bad, message in [(-1, "≥ 0"), ("x", "integer"), (97, "camera 97 not found")]:
+        with pytest.raises(PrtarError, match=message):
+            check_device_index(bad)
+
+
+def test_threaded_source_and_writer_keep_every_frame_in_order(tmp_path):
+    from prtar.ar.video import ThreadedSource, ThreadedWriter
+
+    frames = [np.full((48, 64, 3), 10 * i, np.uint8) for i in range(12)]
+    for i, f in enumerate(frames):
+        cv2.imwrite(str(tmp_path / f"f{i:02d}.png"), f)
+    reader = ThreadedSource(FrameSource(tmp_path), depth=2)
+    got = list(reader)
+    reader.close()
+    assert [g[0] for g in got] == list(range(12))  # frames in = frames out, in order
+    for (i, t, rgb, decode_s), f in zip(got, frames, strict=True):
+        np.testing.assert_array_equal(rgb, f)
+        assert t == pytest.approx(i / 30.0) and decode_s >= 0  # a file's own clock
+    out = tmp_path / "out.mp4"
+    with ThreadedWriter(out, 30.0, depth=2) as w:
+        for f in frames:
+            w.write(f)
+    assert len(_read(out)) == 12
+    # an error in the loop leaves nothing half-written
+    broken = tmp_path / "broken.mp4"
+    with pytest.raises(RuntimeError), ThreadedWriter(broken, 30.0) as w:
+        w.write(frames[0])
+        raise RuntimeError("the loop failed")
+    assert not broken.exists()
+    # an error while encoding reaches the loop (a frame of another size)
+    with pytest.raises(ValueError, match="frame size"), ThreadedWriter(broken, 30.0) as w:
+        w.write(frames[0])
+        w.write(np.zeros((10, 10, 3), np.uint8))
+        for f in frames:
+            w.write(f)
+    assert not broken.exists()

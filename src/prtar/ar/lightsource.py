@@ -2,9 +2,9 @@
 
 Kinds (``prtar.ar.scene.LIGHT_KINDS``): an equirectangular map in the marker frame; one
 fisheye image; bracketed fisheye images merged to radiance (Debevec, in
-``prtar.lighting.hdr``; never ``MergeMertens``, which is exposure fusion, not radiance —
-docs/method.md §6); a saved light file; a fisheye video or camera, whose light follows the
-frames with a warm-started SG fit (``LightFeed``).
+``prtar.lighting.hdr``; never ``MergeMertens``, which is exposure fusion, not radiance);
+a saved light file; a fisheye video or camera, whose light follows the frames with a
+warm-started SG fit on its own thread (``LightFeed``).
 
 Fisheye pixels are mapped to directions by the lens in the scene's ``[light.lens]``
 (``prtar.lighting.fisheye``) with ``fisheye_to_local`` = (M_wm · M_lw)⁻¹ · M_fm, so the
@@ -13,6 +13,7 @@ map arrives directly in the frame the asset was precomputed in.
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -92,8 +93,21 @@ def merge_bracketed(paths: list[Path], exposure_times: list[float]) -> np.ndarra
     return radiance
 
 
-def initial_environment(scene, fisheye: str | None = None) -> tuple[np.ndarray, object]:
-    """The first environment map (local frame) and, for video/camera light, a frame feed."""
+#: Least time (seconds, the loop's clock: video time for a file, wall time for a device)
+#: between two light updates from a fisheye feed. Each update costs the fit on the light's
+#: thread (~31 ms at the live working size) and, on the loop's thread, the swap into the
+#: renderer (levels upload + floor ratio map: 0.25–1.3 s on the loaded 2-core llvmpipe
+#: machine, docs/benchmarks.md "AR loop"); a room's light changes slower than 2 Hz.
+LIGHT_PERIOD = 0.5
+
+
+def initial_environment(scene, fisheye=None) -> tuple[np.ndarray, object]:
+    """The first environment map (local frame) and, for video/camera light, the open
+    ``FrameSource`` of fisheye frames (else None).
+
+    fisheye : overrides the scene's light — a still (by suffix), or a video file, device
+        index, folder, URL or GStreamer pipeline (``prtar.ar.video.source_kind``)
+    """
     from prtar.ar.video import FrameSource
 
     src = scene.light
@@ -124,39 +138,136 @@ def initial_environment(scene, fisheye: str | None = None) -> tuple[np.ndarray, 
 
 
 class LightFeed:
-    """A light that follows a fisheye video/camera: every ``every`` user frames the next
-    fisheye frame is mapped and the SG fit re-run, warm-started from the last lobes."""
+    """A light that follows a fisheye video/camera, updated beside the frame loop.
 
-    def __init__(self, feed, scene, light, every: int = 1):
+    Every ``period`` seconds of the loop's clock a worker thread maps the fisheye frame
+    nearest the loop's time (a file: the frame whose timestamp reaches it; a device: the
+    newest) to an environment map and re-runs the SG fit and prefilter, warm-started from the
+    last lobes (``prtar.lighting.from_environment`` at ``LIVE_WORKING_HEIGHT``). The loop
+    never waits for the fit: :meth:`poll` hands over a whole new ``Light`` when one is
+    ready, else None (the renderer's swap of it still runs on the loop's thread).
+    ``threaded=False`` does the same work inside :meth:`poll`, for tests and measuring it.
+    """
+
+    def __init__(self, feed, scene, light, threaded: bool = True, period: float = LIGHT_PERIOD):
         self.feed, self.scene, self.light = feed, scene, light
-        self.every = max(int(every), 1)
-        self._count = 0
+        self.period = float(period)
+        #: optional callable(Light) → the renderer's CPU half of a swap (packing the levels),
+        #: run on the worker thread after each fit (``Compositor.prepare_light``)
+        self.prepare = None
+        self._prepared = (None, None)
+        self._asked = -np.inf  # loop time of the last request
+        self.updates = 0
+        self.update_s = 0.0
+        self.enabled = True
+        self._fisheye_time = 0.0  # timestamp of the fisheye frame behind self.light
+        self._wanted = 0.0
+        self._ready = None
+        self._error: BaseException | None = None
+        self._lock = threading.Lock()
+        self._wake = threading.Event()
+        self._stop = threading.Event()
+        self._thread = None
+        if threaded:
+            self._thread = threading.Thread(target=self._run, name="prtar-light", daemon=True)
+            self._thread.start()
 
-    def step(self):
-        """Advance one user frame; returns a new Light or None when unchanged."""
+    def _next_frame(self):
+        """The fisheye frame for the wanted time (a file: the first whose timestamp reaches
+        it, or its last frame); None when the feed has ended."""
+        if self.feed is None:
+            return None
+        skipped = None
+        while True:
+            frame = self.feed.read()
+            if frame is None:  # the fisheye video ended: keep the last light
+                self.feed.close()
+                self.feed = None
+                return skipped
+            self._fisheye_time += 1.0 / self.feed.fps
+            if self.feed.live or self._fisheye_time >= self._wanted:
+                return frame
+            skipped = frame
+
+    def _update(self, frame):
+        import time
+
         from prtar.ar.compose import srgb8_to_linear
         from prtar.lighting.light import LIVE_WORKING_HEIGHT, from_environment
 
-        self._count += 1
-        if self.feed is None or self._count % self.every:
-            return None
-        frame = self.feed.read()
-        if frame is None:  # the fisheye video ended: keep the last light
-            self.feed = None
-            return None
+        t0 = time.perf_counter()
         env = fisheye_environment(srgb8_to_linear(frame), self.scene)
-        self.light = from_environment(
+        light = from_environment(
             env,
             lobes=self.scene.light.lobes,
             previous=self.light,
             working_height=LIVE_WORKING_HEIGHT,
             source={"kind": "feed"},
         )
-        return self.light
+        self.update_s += time.perf_counter() - t0
+        self.updates += 1
+        return light
+
+    def _run(self) -> None:
+        try:
+            while not self._stop.is_set():
+                if not self._wake.wait(0.5):
+                    continue
+                self._wake.clear()
+                if self._stop.is_set() or not self.enabled:
+                    continue
+                frame = self._next_frame()
+                if frame is None:
+                    return  # the feed has ended
+                light = self._update(frame)
+                prepare = self.prepare
+                prepared = None if prepare is None else prepare(light)
+                with self._lock:
+                    self.light = self._ready = light
+                    self._prepared = (light, prepared)
+        except BaseException as exc:  # raised in the loop's thread at the next poll
+            self._error = exc
+
+    def poll(self, time_s: float):
+        """The loop is at ``time_s`` seconds: a new whole Light when one is ready, else None."""
+        if self._error is not None:
+            raise self._error
+        due = time_s >= self._asked + self.period
+        if due:
+            self._asked = self._wanted = float(time_s)
+        if self._thread is None:
+            if not due:
+                return None
+            if not self.enabled:
+                return None
+            frame = self._next_frame()
+            if frame is None:
+                return None
+            self.light = self._update(frame)
+            return self.light
+        with self._lock:
+            ready, self._ready = self._ready, None
+        if due:
+            self._wake.set()
+        return ready
+
+    def prepared(self, light):
+        """What :attr:`prepare` made for ``light`` on the worker thread, or None."""
+        with self._lock:
+            done, prepared = self._prepared
+        return prepared if done is light else None
+
+    def close(self) -> None:
+        self._stop.set()
+        self._wake.set()
+        if self._thread is not None:
+            self._thread.join(timeout=10)
+        if self.feed is not None:
+            self.feed.close()
 
 
-def build_light(scene, fisheye: str | None = None):
-    """(Light, LightFeed | None) for a scene."""
+def build_light(scene, fisheye=None, threaded: bool = True):
+    """(Light, LightFeed | None) for a scene; ``fisheye`` as in :func:`initial_environment`."""
     from prtar.lighting.light import from_environment
 
     if scene.light.kind == "light" and fisheye is None:
@@ -172,4 +283,4 @@ def build_light(scene, fisheye: str | None = None):
 
     env, feed = initial_environment(scene, fisheye)
     light = from_environment(env, lobes=scene.light.lobes, source={"kind": scene.light.kind})
-    return light, (LightFeed(feed, scene, light) if feed is not None else None)
+    return light, (LightFeed(feed, scene, light, threaded) if feed is not None else None)

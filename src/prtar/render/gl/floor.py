@@ -16,6 +16,12 @@ import numpy as np
 from prtar.render.gl import shaders
 from prtar.render.gl.resources import TextureUnits, set_uniforms
 
+#: Receivers whose ratio is above 1 − this in every channel count as unshadowed when
+#: bounding where the shadow can be (``FloorPass.shadow_corners``). Outside those bounds a
+#: bounded frame takes ratio 1: an error ≤ 0.2 % of the background's linear value, under half
+#: an 8-bit sRGB level everywhere above 0.25 % grey.
+SHADOW_BOUND = 2e-3
+
 
 def has_floor(asset) -> bool:
     """Whether the asset carries floor receivers."""
@@ -51,6 +57,9 @@ class FloorPass:
         )
         set_uniforms(self.program, {"floor_count": (float(gx), float(gy))})
         self.ratio = resources.texture((gx, gy), 3)
+        #: (k, 3) world points (z = 0) whose bounding box holds every floor point with a ratio
+        #: below 1 − SHADOW_BOUND for the current light (set by :meth:`update_light`)
+        self.shadow_corners = _grid_corners(asset.floor_points, asset.floor_shape, None)
         self.units = TextureUnits()
         self.units.add("floor_ratio_grid", self.ratio)
         local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
@@ -70,7 +79,12 @@ class FloorPass:
         if ratio is None:
             ratio = shading.floor_ratio_grid(self.asset, light, self.world_to_local)
         gx, gy = self.count
-        self.ratio.write(np.ascontiguousarray(ratio, np.float32).reshape(gy, gx, 3).tobytes())
+        grid = np.ascontiguousarray(ratio, np.float32).reshape(gy, gx, 3)
+        self.ratio.write(grid.tobytes())
+        shadowed = (grid < 1.0 - SHADOW_BOUND).any(axis=2)
+        self.shadow_corners = _grid_corners(
+            self.asset.floor_points, self.asset.floor_shape, shadowed
+        )
 
     def draw(self, matrix) -> None:
         """The floor quad into the bound target (depth-tested against the object)."""
@@ -91,3 +105,21 @@ def floor_mesh(floor_points: np.ndarray, floor_shape) -> tuple[np.ndarray, ...]:
     k = (rows[:-1, :-1] * gx + cols[:-1, :-1]).ravel()
     quads = np.stack([k, k + 1, k + gx + 1, k, k + gx + 1, k + gx], axis=1)
     return points[:, :2].copy(), index, quads.astype(np.uint32).ravel()
+
+
+def _grid_corners(floor_points, floor_shape, shadowed) -> np.ndarray:
+    """World corners (4, 3), z = 0, of the receivers' rectangle that holds every shadowed
+    receiver (``shadowed`` (gy, gx) bool) with one receiver of margin; the whole grid when
+    ``shadowed`` is None; none (0, 3) when nothing is shadowed."""
+    gy, gx = (int(v) for v in floor_shape)
+    grid = np.asarray(floor_points, dtype=float).reshape(gy, gx, 3)
+    if shadowed is None:
+        i, j = (0, gy - 1), (0, gx - 1)
+    else:
+        rows, cols = np.flatnonzero(shadowed.any(axis=1)), np.flatnonzero(shadowed.any(axis=0))
+        if len(rows) == 0:
+            return np.zeros((0, 3))
+        i = (max(rows[0] - 1, 0), min(rows[-1] + 1, gy - 1))
+        j = (max(cols[0] - 1, 0), min(cols[-1] + 1, gx - 1))
+    corners = [grid[i[0], j[0]], grid[i[0], j[1]], grid[i[1], j[0]], grid[i[1], j[1]]]
+    return np.array([[c[0], c[1], 0.0] for c in corners])

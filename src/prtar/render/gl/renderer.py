@@ -171,6 +171,10 @@ class GLRenderer:
         points = self.objects.world_vertices
         #: what the depth range must enclose: the object and the floor receivers
         self._depth_points = np.vstack([points, self.floor.points]) if self.has_floor else points
+        #: what a bounded frame must enclose: the corners of the object's bounding box
+        lo, hi = points.min(axis=0), points.max(axis=0)
+        self._bounds = np.array([[(lo, hi)[i][0], (lo, hi)[j][1], (lo, hi)[k][2]]
+                                 for i in (0, 1) for j in (0, 1) for k in (0, 1)])  # fmt: skip
 
     def __enter__(self) -> GLRenderer:
         return self
@@ -193,12 +197,27 @@ class GLRenderer:
         """The resolved RGB floor shadow ratio of the last frame."""
         return self.targets.ratio_texture
 
-    def update_light(self, light) -> None:
-        """Replace the light: lobes → uniforms, prefiltered levels → a texture (cheap per frame)."""
-        uniforms = self.light_upload.update(light)
+    def prepare_light(self, light) -> dict:
+        """The CPU half of :meth:`update_light` (packing the levels, the floor receivers'
+        ratio grid; no GL, any thread)."""
+        prepared = self.light_upload.prepare(light)
+        if self.has_floor:
+            from prtar.render import shading
+
+            prepared["floor_ratio"] = shading.floor_ratio_grid(
+                self.asset, light, self.floor.world_to_local
+            )
+        return prepared
+
+    def update_light(self, light, prepared: dict | None = None) -> None:
+        """Replace the light: lobes → uniforms, prefiltered levels → a texture (cheap per frame).
+
+        prepared : :meth:`prepare_light` of this light, made beforehand (e.g. on another thread)
+        """
+        uniforms = self.light_upload.update(light, prepared)
         self.objects.update_light(uniforms, self.light_upload.texture)
         if self.has_floor:
-            self.floor.update_light(light)
+            self.floor.update_light(light, (prepared or {}).get("floor_ratio"))
 
     # ---- frames --------------------------------------------------------------------------
 
@@ -211,8 +230,17 @@ class GLRenderer:
             return camera.gl_projection(near, far) @ camera.gl_view()
         return layout.opencv_to_clip(camera.K, world_to_camera, self.width, self.height, near, far)
 
-    def draw(self, camera) -> None:
-        """Render into the targets and resolve them (no read-back)."""
+    def draw(self, camera, bounded: bool = False):
+        """Render into the targets and resolve them (no read-back).
+
+        bounded : clear, draw and resolve only inside the projected bounds of the object (its
+            targets) and of the object with the floor it can shadow (the floor's; GL scissor,
+            the AR case where they cover part of the frame): ``color_texture`` is then valid
+            only inside the object box, ``ratio_texture`` inside the frame box — outside them
+            a consumer takes colour 0, α 0, ratio 1.
+        returns : (frame box, object box), each (x, y, w, h) framebuffer pixels (= image
+            columns, rows), when bounded; else None
+        """
         import moderngl
 
         if (camera.width, camera.height) != (self.width, self.height):
@@ -221,6 +249,18 @@ class GLRenderer:
             )
         ctx, targets = self.ctx, self.targets
         clip = self._clip(camera)
+        frame_box = object_box = None
+        if bounded or targets.coverage is not None:
+            # only where the object can be: its projected bounding box (+ 2 px)
+            object_box = layout.object_box(self._bounds, clip, self.width, self.height)
+        if bounded:
+            # and the part of the floor the light can shadow (map mode: measured on the ratio
+            # map once per light; else the whole receiver grid)
+            points = self._bounds
+            if self.has_floor:
+                points = np.vstack([points, self.floor.shadow_corners])
+            frame_box = layout.object_box(points, clip, self.width, self.height)
+            targets.limit(frame_box, object_box)
         matrix = tuple(clip.T.astype(np.float32).ravel())  # GLSL is column-major
         world_to_camera = np.asarray(camera.world_to_camera, float)
         eye = -world_to_camera[:3, :3].T @ world_to_camera[:3, 3]
@@ -232,8 +272,7 @@ class GLRenderer:
             targets.coverage.use()
             targets.coverage.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
             self.objects.draw_depth(matrix)
-        targets.shade.use()
-        targets.shade.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        targets.clear_shade()
         if self.depth_prepass:
             # depth only first, then shade each visible sample once (no overdraw shading)
             targets.shade.color_mask = (False, False, False, False)
@@ -247,11 +286,9 @@ class GLRenderer:
         targets.floor.clear(1.0, 1.0, 1.0, 1.0)
         if self.has_floor:
             self.floor.draw(matrix)
-        box = None
-        if targets.coverage is not None:
-            # only where the object can be: its projected bounding box (+ 2 px)
-            box = layout.object_box(self.objects.world_vertices, clip, self.width, self.height)
-        targets.resolve(box)
+        targets.resolve(object_box)
+        targets.limit(None)
+        return None if frame_box is None else (frame_box, object_box)
 
     def render(self, camera) -> dict[str, np.ndarray]:
         """One frame as numpy arrays (the renderer contract).

@@ -1,0 +1,200 @@
+"""The whole AR loop, per stage (docs/benchmarks.md, "AR loop").
+
+    .venv/bin/python benchmarks/bench_ar_loop.py [--frames 72] [--size 640x480] [--passes 2]
+        [--variants baseline vertex ...] [--json OUT]
+
+``prtar ar`` (``prtar.ar.session.run_ar``) on the demo's inputs: the bunny (R = 32, 13 cm)
+lit from a synthetic fisheye view of the studio HDRI, a synthetic 640×480 marker sequence
+written as mp4 (the demo's orbit / still / pan path), GL renderer with 4× coverage AA. Each
+variant runs the whole file once untimed (warm-up: kernels cached, shaders compiled by the
+driver), then ``--passes`` times; per pass: frames per second end to end (``fps``: every
+frame of the file, first read → last handed to the encoder), ``drawn_fps`` (1000 / the
+median loop time of the frames where the object is drawn), first-frame latency, and the
+median of each stage over the drawn frames (decode, track, light, exposure, render,
+readback, composite, sink, loop), and the process CPU time per frame (all threads, the
+steadier figure on a shared machine).
+
+Variants, one lever added at a time, all timed in the same run:
+- ``baseline``: per-pixel diffuse, decode and encode on the loop's thread, float read-back
+  of the whole resolved targets, composite in numpy (the loop before issue 11);
+- ``vertex``: + per-vertex diffuse (``diffuse="auto"`` on llvmpipe, what ``prtar live`` uses);
+- ``threads``: + decode and encode on their own threads;
+- ``gl_composite``: + the composite as a GL pass, one 8-bit read-back of the whole frame;
+- ``bounded``: + render, composite and read back only inside the object's and floor's
+  projected bounds (scissor) — the ``prtar ar`` default;
+- ``bounded_no_aa``: the default without anti-aliasing (for reference; AA stays on);
+- ``bounded_feed``: the default with the light following a fisheye *video* (the HDRI turning
+  1° a frame, 8-bit): the fit runs on its own thread, the loop pays the swap (``light``);
+- ``bounded_lens``: the default with a k1 = −0.3 calibration (the cost of rendering the
+  larger undistorted canvas and warping it in the composite pass; the frames themselves are
+  not distorted, so tracking is slightly off — only the time is read here).
+Writes benchmarks/results/ar_loop.json with machine metadata.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+import _common
+
+OUT = _common.RESULTS / "ar_loop.json"
+
+VARIANTS = {
+    "baseline": {
+        "threads": False,
+        "diffuse": "pixel",
+        "compositor_options": {"gl_composite": False},
+    },
+    "vertex": {"threads": False, "compositor_options": {"gl_composite": False}},
+    "threads": {"compositor_options": {"gl_composite": False}},
+    "gl_composite": {"compositor_options": {"bounded": False}},
+    "bounded": {},
+    "bounded_no_aa": {"samples": 0},
+    "bounded_feed": {"scene": "scene_feed.toml"},
+    "bounded_lens": {"scene": "scene_lens.toml"},
+}
+
+
+def make_inputs(folder: Path, frames: int, size: tuple[int, int]) -> Path:
+    """The demo's inputs (bunny, fisheye, video, calibration, scene) in ``folder``."""
+    import numpy as np
+
+    from prtar import data, visibility
+    from prtar.ar import calibration, demo, markers, synthetic
+    from prtar.ar.video import VideoWriter
+    from prtar.fileio import atomic_write_bytes
+    from prtar.lighting.envmap import write_environment
+
+    mesh = visibility.load_mesh(data.path("bunny.glb"), height=demo.BUNNY_HEIGHT)
+    visibility.precompute(mesh, resolution=demo.RESOLUTION, progress=False).save(
+        folder / "bunny.prtar"
+    )
+    env = synthetic.load_environment(demo.HDRI)
+    write_environment(folder / "fisheye.exr", synthetic.fisheye_view(env, demo.FISHEYE_SIZE))
+    target = markers.parse_target(demo.MARKER)
+    n = (frames * 40 // 72, frames * 12 // 72, frames - frames * 40 // 72 - frames * 12 // 72)
+    poses, segments = synthetic.trajectory(*n)
+    w, h = size
+    k = synthetic.default_camera_matrix(w, h, synthetic.FOCAL * w / synthetic.WIDTH)
+    seq = synthetic.generate(
+        env, target, w, h, camera_matrix=k, poses=poses, segments=segments, seed=1
+    )
+    with VideoWriter(folder / "input.mp4", 30.0, seq.size) as writer:
+        for f in seq.frames:
+            writer.write(f)
+    calibration.save(
+        folder / "calib.yaml", calibration.Calibration(seq.camera_matrix, np.zeros(5), seq.size)
+    )
+    text = demo.SCENE_TEXT.format(
+        dictionary=target.dictionary,
+        marker_id=target.marker_id,
+        size=target.size,
+        exposure=seq.exposure,
+        **demo.MATERIAL,
+    )
+    atomic_write_bytes(folder / "scene.toml", text.encode())
+    # a fisheye video of the same room turning 1° a frame, for the light-feed variant
+    from prtar.ar.compose import linear_to_srgb8
+    from prtar.ar.lightsource import rotate_environment
+
+    with VideoWriter(folder / "fisheye.mp4", 30.0, (320, 320)) as writer:
+        for i in range(len(seq)):
+            a = np.radians(i)
+            turn = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+            view = synthetic.fisheye_view(rotate_environment(env, turn), 320)
+            writer.write(linear_to_srgb8(view * seq.exposure))
+    feed = text.replace(
+        'kind = "image"\npath = "fisheye.exr"', 'kind = "video"\npath = "fisheye.mp4"'
+    )
+    assert feed != text
+    atomic_write_bytes(folder / "scene_feed.toml", feed.encode())
+    calibration.save(
+        folder / "calib_lens.yaml",
+        calibration.Calibration(seq.camera_matrix, np.array([-0.3, 0, 0, 0, 0.0]), seq.size),
+    )
+    lens = text.replace('calibration = "calib.yaml"', 'calibration = "calib_lens.yaml"')
+    assert lens != text
+    atomic_write_bytes(folder / "scene_lens.toml", lens.encode())
+    return folder / "scene.toml"
+
+
+def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: dict) -> dict:
+    from prtar.ar import scene as scene_
+    from prtar.ar.session import run_ar
+
+    options = dict(options)
+    scene_path = scene_path.parent / options.pop("scene", scene_path.name)
+    runs = []
+    for k in range(passes + 1):  # the first pass is the warm-up
+        sc = scene_.load(scene_path)
+        t0, c0 = time.perf_counter(), time.process_time()
+        summary = run_ar(sc, video, out, **options)
+        wall = time.perf_counter() - t0
+        # process CPU time: every thread (llvmpipe's, decode, encode, light), start-up too
+        summary["cpu_ms_per_frame"] = round(1e3 * (time.process_time() - c0) / summary["frames"], 2)
+        summary.pop("light")
+        summary["command_wall_s"] = round(wall, 3)
+        if k:
+            runs.append(summary)
+    fps = [r["fps"] for r in runs]
+    drawn = [r["drawn_fps"] for r in runs]
+    stages = {
+        s: statistics.median(r["stage_median_ms"][s] for r in runs)
+        for s in runs[0]["stage_median_ms"]
+    }
+    return {
+        "fps_median": statistics.median(fps),
+        "fps_runs": fps,
+        "drawn_fps_median": statistics.median(drawn),
+        "drawn_frames": runs[0]["drawn_frames"],
+        "first_frame_s_median": statistics.median(r["first_frame_seconds"] for r in runs),
+        "light_s_median": statistics.median(r["light_seconds"] for r in runs),
+        "light_updates": [r["light_updates"] for r in runs],
+        "light_max_ms": max(r["light_max_ms"] for r in runs),
+        "command_wall_s_median": statistics.median(r["command_wall_s"] for r in runs),
+        "cpu_ms_per_frame_median": statistics.median(r["cpu_ms_per_frame"] for r in runs),
+        "stage_median_ms": stages,
+        "frames": runs[0]["frames"],
+        "tracked": runs[0]["tracked"],
+        "renderer": runs[0]["renderer"],
+        "passes": passes,
+    }
+
+
+def main() -> None:
+    from prtar.cli._common import parse_size
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--frames", type=int, default=72)
+    ap.add_argument("--size", default="640x480")
+    ap.add_argument("--passes", type=int, default=2)
+    ap.add_argument("--variants", nargs="*", default=list(VARIANTS))
+    ap.add_argument("--json", default=str(OUT), help="output JSON")
+    args = ap.parse_args()
+    size = parse_size(args.size)
+    result = {
+        "machine": _common.machine("cv2", "moderngl"),
+        "frames": args.frames,
+        "size": list(size),
+    }
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        t0 = time.perf_counter()
+        scene_path = make_inputs(folder, args.frames, size)
+        result["inputs_s"] = round(time.perf_counter() - t0, 2)
+        for name in args.variants:
+            result[name] = run_variant(
+                scene_path, folder / "input.mp4", folder / "out.mp4", args.passes, VARIANTS[name]
+            )
+            print(name, json.dumps(result[name]), flush=True)
+    result["machine"]["load_average_after"] = list(__import__("os").getloadavg())
+    _common.write_json(args.json, result)
+
+
+if __name__ == "__main__":
+    main()

@@ -254,9 +254,8 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     }
     write_json(out / "report.json", report)
     atomic_write_bytes(out / "report.html", _html(report).encode())
-    console.print(
-        f"[bold green]done[/bold green] in {timings['total_s']:.1f} s → {out / 'report.html'}"
-    )
+    # (no path here: ``out`` may be the temporary folder the CLI renames into place)
+    console.print(f"[bold green]done[/bold green] in {timings['total_s']:.1f} s")
     return report
 
 

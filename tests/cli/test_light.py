@@ -12,11 +12,14 @@ def test_light_on_a_sample_map(tmp_path, capsys):
         main(["light", str(data.path("city.exr")), "-o", str(out), "--preview", str(preview)]) == 0
     )
     text = capsys.readouterr().out
-    assert "8 SG lobes" in text and "SH-L2" in text
     light = load(out)
-    assert len(light.lobes) == 8
-    # the summary's claim, re-checked from the file: SG beats SH-L2 on irradiance
+    assert f"{len(light.lobes)} SG lobes" in text and "SH-L2" in text
+    assert 1 <= len(light.lobes) <= 16  # the count chosen by fit error
+    # the summary's claim, re-checked from the file: SG beats SH-L2 on irradiance, and the
+    # SH residual only helps
     assert light.source["irradiance_error_sg"] <= light.source["irradiance_error_sh2"]
+    assert light.source["irradiance_error_hybrid"] <= light.source["irradiance_error_sg"]
+    assert light.residual_sh is not None and light.residual_sh.shape == (9, 3)
     import cv2
 
     assert cv2.imread(str(preview)).shape[1] > 3 * cv2.imread(str(preview)).shape[0]

@@ -1,4 +1,5 @@
 import numpy as np
+import pytest
 from scipy.special import eval_legendre
 
 from prtar.lighting import fit, sh
@@ -6,6 +7,8 @@ from prtar.sg import grids
 
 # reference: Gauss–Legendre(cos θ) × uniform-φ product rule, exact for these polynomials
 QUADRATURE_TOLERANCE = 1e-10
+# closed-form SG projection vs a 1024×2048 pixel quadrature (its own error ~1e-4 of the largest)
+SG_PROJECTION_TOLERANCE = 2e-3
 
 
 def _gauss_grid(n=24):
@@ -56,3 +59,21 @@ def test_irradiance_of_constant_and_linear_light():
     got = sh.irradiance(sh.project(light, d, wt, 3), n)
     # reference: E(n) = π + (2π/3) a·n (Funk–Hecke, exact)
     np.testing.assert_allclose(got, np.pi + 2 * np.pi / 3 * n @ a, rtol=2e-3)
+
+
+@pytest.mark.parametrize("sharpness", [0.5, 5.0, 200.0])
+def test_sg_coefficients_match_quadrature(sharpness):
+    from prtar.sg import grids
+
+    axes = np.array([[0.3, -0.5, 0.81], [-0.9, 0.1, -0.42]])
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    lam = np.array([sharpness, 2.0 * sharpness])
+    amp = np.array([[1.0, 0.5, 0.2], [0.3, 0.3, 0.9]])
+    closed = sh.sg_coefficients(axes, lam, amp, 3)
+    # reference: pixel quadrature of the evaluated mixture on a 1024×2048 map
+    d = grids.equirect_directions(1024, 2048).reshape(-1, 3)
+    w = grids.equirect_solid_angles(1024, 2048).reshape(-1)
+    values = np.exp(lam[None, :] * (d @ axes.T - 1.0)) @ amp
+    quadrature = sh.project(values, d, w, 3)
+    scale = np.abs(quadrature).max()
+    np.testing.assert_allclose(closed, quadrature, atol=SG_PROJECTION_TOLERANCE * scale)

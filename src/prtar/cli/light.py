@@ -57,7 +57,13 @@ def register(sub) -> None:
         metavar="SECONDS",
         help="exposure time of each INPUT: merge them to HDR (Debevec)",
     )
-    p.add_argument("--lobes", type=int, default=8, help="number of diffuse SG lobes (1–10)")
+    p.add_argument(
+        "--lobes",
+        type=int,
+        default=None,
+        help="number of diffuse SG lobes (1–16); default: chosen by fit error (lamps get "
+        "sharp lobes of their own; up to 16)",
+    )
     p.add_argument("--preview", metavar="PNG", help="write map | SG reconstruction | irradiance")
     p.set_defaults(func=run)
 
@@ -91,8 +97,10 @@ def run(args) -> int:
     from prtar.lighting import report
 
     console = Console(stderr=True)
-    if not 1 <= args.lobes <= 10:
-        raise PrtarError(f"--lobes must be 1 … 10, got {args.lobes}")
+    from prtar.lighting.fit import MAX_LOBES
+
+    if args.lobes is not None and not 1 <= args.lobes <= MAX_LOBES:
+        raise PrtarError(f"--lobes must be 1 … {MAX_LOBES}, got {args.lobes}")
     exposures = None
     if args.exposures:
         if len(args.exposures) != len(args.input):
@@ -129,7 +137,9 @@ def run(args) -> int:
     )
     print(
         f"irradiance error (relative RMS over {report.CHECK_NORMALS} normals vs brute force): "
-        f"SG {errors['irradiance_error_sg']:.2%}, SH-L2 {errors['irradiance_error_sh2']:.2%}"
+        f"SG {errors['irradiance_error_sg']:.2%} ({light.source.get('lamp_lobes', 0)} of the "
+        f"lobes on lamps), SG + SH residual {errors['irradiance_error_hybrid']:.2%}, SH-L2 "
+        f"{errors['irradiance_error_sh2']:.2%}"
     )
     if "saturated_pixels" in light.source:
         print(f"saturated in every exposure: {light.source['saturated_pixels']} pixels")

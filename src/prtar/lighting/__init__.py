@@ -36,7 +36,7 @@ def from_file(
     fisheye_to_marker: np.ndarray | None = None,
     floor_albedo: float | None = None,
     exposures: list[tuple[str | os.PathLike, float]] | None = None,
-    lobes: int = 8,
+    lobes: int | None = None,
     previous: Light | None = None,
 ) -> Light:
     """Build a Light from an equirect map, a fisheye image, or bracketed fisheye exposures.

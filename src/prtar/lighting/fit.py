@@ -26,6 +26,27 @@ Finally the amplitudes are re-solved with non-negative least squares (scipy ``nn
 linear in μ given axes and sharpness) using the *analytic* SG irradiance that
 :meth:`prtar.lighting.Light.irradiance` evaluates, so the stored light is optimal for the
 operator the renderer uses, not only for the grid quadrature.
+
+**Lamps** (:func:`detect_lamps`). A lamp or the sun covers a few pixels of the working map,
+far below the fit grid's 5.6° cells, so a lobe fitted on that grid comes out too wide (its
+shadow blurs) and carries the lamp's power poorly. Bright compact sources are therefore taken
+out of the map first, at the working resolution: connected regions brighter than
+``LAMP_CONTRAST`` × the map's mean luminance, smaller than ``LAMP_MAX_SOLID_ANGLE`` and
+carrying at least ``LAMP_MIN_POWER`` of the map's power. Each becomes one SG whose axis is
+the region's excess-power centroid, whose power ∫G is the region's excess power over its
+local background (the mean of a ring of pixels around it) and whose sharpness follows from
+its measured extent: for an SG, E_G[1 − v·p] = 1/λ (λ ≫ 1), so λ = 1 / (E_w[1 − v·p] + δ²/12)
+with weights w the excess radiance and δ the pixel's angular size (a one-pixel lamp is as
+sharp as the grid can tell). The lamp's pixels are replaced by the background, and the
+smooth lobes are fitted (above) to what is left; the final amplitude solve re-solves only
+the smooth lobes, on top of the lamps' fixed irradiance.
+
+**Lobe count by fit error** (``lobes=None``, the default): smooth lobes are added
+``GROW_STEP`` at a time, each new one seeded at the brightest part of the residual and the
+whole mixture refitted from the previous one (warm), until the mixture's irradiance error
+on the fit grid is at most ``SH_ERROR_FRACTION`` × that of order-2 SH (9 coefficients,
+projected from the same grid: SPEC §8's yardstick) or below ``ERROR_FLOOR``, or the mixture
+has ``MAX_LOBES`` lobes (what the GL renderer's uniform arrays hold).
 """
 
 from __future__ import annotations
@@ -59,8 +80,29 @@ SUPPRESSION_RADIUS = np.radians(20.0)
 #: Iteration caps for a cold fit and a warm start.
 COLD_ITERATIONS = 100
 WARM_ITERATIONS = 10
+#: Lobe count of a fixed-count fit (``lobes=8``, the thesis's 48 parameters) — no longer the
+#: default, which picks the count by fit error (module docstring).
 DEFAULT_LOBES = 8
-MAX_LOBES = 10
+#: Most lobes in a light: the GL renderer's uniform arrays (``prtar.render.gl``, MAX_LOBES).
+MAX_LOBES = 16
+#: Adaptive count: first smooth lobes, lobes added per step, and the stopping rule — the
+#: mixture's irradiance error ≤ SH_ERROR_FRACTION × order-2 SH's on the same grid, or
+#: ≤ ERROR_FLOOR (relative RMS at IRRADIANCE_NORMALS normals).
+START_LOBES = 4
+GROW_STEP = 2
+GROW_ITERATIONS = 40
+SH_ERROR_FRACTION = 0.5
+ERROR_FLOOR = 0.003
+#: Lamp detection (module docstring): contrast over the map's mean luminance, the largest
+#: solid angle (steradians; 0.06 sr ≈ a cap of 8° radius), the least share of the map's
+#: power, the most lamps, and the sharpness range of a lamp lobe.
+LAMP_CONTRAST = 20.0
+LAMP_MAX_SOLID_ANGLE = 0.06
+LAMP_MIN_POWER = 0.02
+MAX_LAMPS = 6
+LAMP_SHARPNESS = (50.0, 1.0e4)
+#: Rec. 709 luminance weights (linear RGB).
+LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
 
 
 def fibonacci_directions(n: int) -> np.ndarray:
@@ -270,57 +312,200 @@ def polish_amplitudes(
     return amp
 
 
+def _empty_lobes() -> SGArray:
+    return SGArray(np.zeros((0, 3)), np.zeros(0), np.zeros((0, 3)))
+
+
+def detect_lamps(
+    env: np.ndarray, max_lamps: int = MAX_LAMPS, contrast: float = LAMP_CONTRAST
+) -> tuple[SGArray, np.ndarray]:
+    """Bright compact sources of a map as sharp SG lobes, and the map without them.
+
+    env : (H, 2H, 3) equirect radiance  →  lamps (SGArray, k ≤ ``max_lamps`` lobes, RGB
+    amplitude in radiance units, brightest first), the map (H, 2H, 3) float32 with each
+    lamp's pixels set to its local background (module docstring, "Lamps").
+    """
+    from scipy import ndimage
+
+    from prtar.sg.core import unit_integral
+
+    env = np.asarray(env, dtype=np.float32)
+    h, w = env.shape[:2]
+    omega = grids.equirect_solid_angles(h, w)
+    lum = env.astype(float) @ LUMINANCE
+    total = float(np.sum(lum * omega))
+    if total <= 0 or max_lamps < 1:
+        return _empty_lobes(), env
+    bright = lum > contrast * total / (4.0 * np.pi)
+    if not bright.any():
+        return _empty_lobes(), env
+    # a lamp on the map's seam must not split in two: put an unlit column at the seam
+    shift = int(np.argmin(bright.sum(axis=0)))
+    bright_r = np.roll(bright, -shift, axis=1)
+    labels, count = ndimage.label(bright_r)
+    dirs = np.roll(grids.equirect_directions(h, w), -shift, axis=1)
+    omega_r = np.roll(omega, -shift, axis=1)
+    env_r = np.roll(env, -shift, axis=1).astype(float)
+    theta = np.pi * (np.arange(h) + 0.5) / h
+    # E[1 − cos] of a uniform pixel about its centre: (δ_row² + δ_col²) / 24
+    pixel_spread = ((np.pi / h) ** 2 * (1.0 + np.sin(theta) ** 2) / 24.0)[:, None]
+    pixel_spread = np.broadcast_to(pixel_spread, (h, w))
+    candidates = []
+    for index, region in enumerate(ndimage.find_objects(labels), start=1):
+        r0, r1 = max(region[0].start - 2, 0), min(region[0].stop + 2, h)
+        c0, c1 = max(region[1].start - 2, 0), min(region[1].stop + 2, w)
+        box = (slice(r0, r1), slice(c0, c1))
+        mask = labels[box] == index
+        solid = float(np.sum(omega_r[box][mask]))
+        if solid > LAMP_MAX_SOLID_ANGLE:
+            continue  # a broad bright area (sky, window): the smooth lobes' job
+        ring = ndimage.binary_dilation(mask, iterations=2) & ~bright_r[box]
+        wr = omega_r[box][ring]
+        background = (
+            (env_r[box][ring] * wr[:, None]).sum(axis=0) / wr.sum() if wr.sum() > 0 else 0.0
+        )
+        excess = np.maximum(env_r[box][mask] - background, 0.0)  # (m, 3)
+        wts = (excess @ LUMINANCE) * omega_r[box][mask]
+        if wts.sum() < LAMP_MIN_POWER * total:
+            continue
+        d = dirs[box][mask]
+        axis = (wts[:, None] * d).sum(axis=0)
+        axis /= np.linalg.norm(axis)
+        spread = (wts * (1.0 - d @ axis + pixel_spread[box][mask])).sum() / wts.sum()
+        sharpness = float(np.clip(1.0 / max(spread, 1e-12), *LAMP_SHARPNESS))
+        power = (excess * omega_r[box][mask][:, None]).sum(axis=0)  # (3,) ∫ excess dω
+        candidates.append((float(wts.sum()), axis, sharpness, power, box, mask, background))
+    candidates.sort(key=lambda c: -c[0])
+    candidates = candidates[: int(max_lamps)]
+    if not candidates:
+        return _empty_lobes(), env
+    smooth = env_r.copy()
+    for _, _, _, _, box, mask, background in candidates:
+        smooth[box][mask] = background
+    axes = np.array([c[1] for c in candidates])
+    sharp = np.array([c[2] for c in candidates])
+    amp = np.array([c[3] for c in candidates]) / unit_integral(sharp)[:, None]
+    smooth = np.roll(smooth, shift, axis=1).astype(np.float32)
+    return SGArray(axes, sharp, amp), smooth
+
+
 @dataclass
 class FitResult:
     lobes: SGArray  # axes (n, 3), sharpness (n,), amplitude (n, 3), in radiance units
     loss: float
     iterations: int
     evaluations: int
+    lamps: int = 0  # the first ``lamps`` lobes are detected lamps (module docstring)
+    irradiance_error: float = float("nan")  # relative RMS on the fit grid (stopping rule)
+    sh2_error: float = float("nan")  # order-2 SH's on the same grid
 
 
-def fit_sg(
-    env: np.ndarray,
-    lobes: int = DEFAULT_LOBES,
-    previous: SGArray | None = None,
-    problem: FitProblem | None = None,
-    max_iterations: int | None = None,
-    numerical_gradient: bool = False,
-) -> FitResult:
-    """Fit ``lobes`` SGs to an equirectangular map ``env (H, W, 3)``.
+def _sh2_grid_error(problem: FitProblem) -> float:
+    """Order-2 SH irradiance error on the fit grid (the adaptive count's yardstick)."""
+    from prtar.lighting import sh
 
-    previous : lobes of an earlier fit for a warm start (its lobe count wins).
-    problem : a prepared :class:`FitProblem` (skips the downsampling).
-    numerical_gradient : use L-BFGS-B's finite differences instead (the benchmark baseline).
-    """
-    if problem is None:
-        problem = prepare(env)
-    if previous is not None and len(previous) > 0:
-        n = len(previous)
-        x0 = _pack(previous, problem.scale)
-        iterations = WARM_ITERATIONS if max_iterations is None else max_iterations
-    else:
-        n = int(lobes)
-        if not 1 <= n <= MAX_LOBES:
-            raise ValueError(f"lobes must be 1 … {MAX_LOBES}, got {n}")
-        x0 = initial_lobes(problem, n)
-        iterations = COLD_ITERATIONS if max_iterations is None else max_iterations
+    c = sh.project(problem.radiance, problem.directions, problem.weights, 3)
+    return relative_rms(sh.irradiance(c, problem.normals), problem.irradiance)
+
+
+def _run(problem, n, x0, iterations, numerical_gradient):
     if numerical_gradient:
-        x, f, info = fmin_l_bfgs_b(
+        return fmin_l_bfgs_b(
             lambda v: loss_and_gradient(v, problem, n)[0],
             x0,
             approx_grad=True,
             bounds=_bounds(n),
             maxiter=iterations,
         )
-    else:
-        x, f, info = fmin_l_bfgs_b(
-            loss_and_gradient, x0, args=(problem, n), bounds=_bounds(n), maxiter=iterations
-        )
-    _, _, axes, sharpness, *_ = _unpack(x, n)
-    amp = polish_amplitudes(problem, axes, sharpness, POLISH_IRRADIANCE_WEIGHT)
-    return FitResult(
-        SGArray(axes, sharpness, amp * problem.scale), float(f), info["nit"], info["funcalls"]
+    return fmin_l_bfgs_b(
+        loss_and_gradient, x0, args=(problem, n), bounds=_bounds(n), maxiter=iterations
     )
+
+
+def fit_sg(
+    env: np.ndarray,
+    lobes: int | None = None,
+    previous: SGArray | None = None,
+    problem: FitProblem | None = None,
+    max_iterations: int | None = None,
+    numerical_gradient: bool = False,
+    lamps: bool = True,
+    previous_lamps: int = 0,
+    max_lobes: int = MAX_LOBES,
+) -> FitResult:
+    """Fit an SG mixture to an equirectangular map ``env (H, W, 3)`` (module docstring).
+
+    lobes : a fixed total lobe count (1 … ``MAX_LOBES``); None picks it by fit error, up to
+    ``max_lobes``.  lamps : take bright compact sources out first as sharp lobes.
+    previous : lobes of an earlier fit for a warm start (its smooth-lobe count wins; lamps are
+    detected afresh), whose first ``previous_lamps`` lobes were lamps.
+    problem : a prepared :class:`FitProblem` (skips the downsampling and the lamps).
+    numerical_gradient : use L-BFGS-B's finite differences instead (the benchmark baseline).
+    """
+    if lobes is not None and not 1 <= int(lobes) <= MAX_LOBES:
+        raise ValueError(f"lobes must be 1 … {MAX_LOBES}, got {lobes}")
+    max_lobes = int(lobes) if lobes is not None else min(int(max_lobes), MAX_LOBES)
+    lamp_lobes = _empty_lobes()
+    if problem is None:
+        env = np.asarray(env, dtype=np.float32)
+        smooth = env
+        if lamps:
+            lamp_lobes, smooth = detect_lamps(env, max_lamps=min(MAX_LAMPS, max_lobes - 1))
+        problem = prepare(smooth)
+        full = prepare(env) if len(lamp_lobes) else problem
+    else:
+        full = problem
+    n_lamps = len(lamp_lobes)
+    lamp_irradiance = sg_irradiance(lamp_lobes, full.normals) / full.scale if n_lamps else 0.0
+    sh2 = _sh2_grid_error(full)
+
+    def finish(x, n):
+        _, _, axes, sharpness, *_ = _unpack(x, n)
+        amp = polish_amplitudes(problem, axes, sharpness, POLISH_IRRADIANCE_WEIGHT)
+        smooth_lobes = SGArray(axes, sharpness, amp * problem.scale)
+        e = sg_irradiance(smooth_lobes, full.normals) / full.scale + lamp_irradiance
+        return smooth_lobes, relative_rms(e, full.irradiance)
+
+    warm = previous is not None and len(previous) > int(previous_lamps)
+    if warm:
+        k = int(previous_lamps)
+        prev = SGArray(
+            previous.axes[k:], previous.sharpness[k:], np.asarray(previous.amplitude)[k:]
+        )
+        n = len(prev)
+        x0 = _pack(prev, problem.scale)
+        iterations = WARM_ITERATIONS if max_iterations is None else max_iterations
+    else:
+        n = max_lobes - n_lamps if lobes is not None else min(START_LOBES, max_lobes - n_lamps)
+        n = max(n, 1)
+        x0 = initial_lobes(problem, n)
+        iterations = COLD_ITERATIONS if max_iterations is None else max_iterations
+    x, f, info = _run(problem, n, x0, iterations, numerical_gradient)
+    nit, calls = info["nit"], info["funcalls"]
+    smooth_lobes, error = finish(x, n)
+    target = max(SH_ERROR_FRACTION * sh2, ERROR_FLOOR)
+    while lobes is None and not warm and error > target and n_lamps + n < max_lobes:
+        k = min(GROW_STEP, max_lobes - n_lamps - n)
+        _, _, axes, sharpness, amp, *_ = _unpack(x, n)
+        fitted = np.exp(sharpness[None, :] * (problem.directions @ axes.T - 1.0)) @ amp
+        residual = FitProblem(**{**problem.__dict__, "radiance": problem.radiance - fitted})
+        seeds = initial_lobes(residual, k)
+        n += k
+        grow_iterations = GROW_ITERATIONS if max_iterations is None else max_iterations
+        x, f, info = _run(
+            problem, n, np.concatenate([x, seeds]), grow_iterations, numerical_gradient
+        )
+        nit, calls = nit + info["nit"], calls + info["funcalls"]
+        smooth_lobes, error = finish(x, n)
+    if n_lamps:
+        all_lobes = SGArray(
+            np.concatenate([lamp_lobes.axes, smooth_lobes.axes]),
+            np.concatenate([lamp_lobes.sharpness, smooth_lobes.sharpness]),
+            np.concatenate([lamp_lobes.amplitude, smooth_lobes.amplitude]),
+        )
+    else:
+        all_lobes = smooth_lobes
+    return FitResult(all_lobes, float(f), nit, calls, n_lamps, error, sh2)
 
 
 def sg_irradiance(lobes: SGArray, normals: np.ndarray) -> np.ndarray:

@@ -4,8 +4,11 @@ docs/architecture.md), built from an environment map and kept in one versioned f
 File format (``.npz``, no pickles): a ``manifest`` entry holding JSON
 ``{"format": "prtar-light", "version": 2, "lobes": n, "sharpness_levels": [...],
 "level_resolutions": [...], "source": {...}}`` and the arrays ``lobe_axes (n, 3)``,
-``lobe_sharpness (n,)``, ``lobe_amplitude (n, 3)``, ``level_<l> (6, R_l, R_l, 3)`` float32
-and ``environment (H, 2H, 3)`` float32 (the working-resolution source, for ground truth).
+``lobe_sharpness (n,)``, ``lobe_amplitude (n, 3)``, ``level_<l> (6, R_l, R_l, 3)`` float32,
+``environment (H, 2H, 3)`` float32 (the working-resolution source, for ground truth) and,
+when present, ``residual_sh (9, 3)``: the order-3 SH projection (l ≤ 2, ``prtar.lighting.sh``)
+of what the lobes leave, L − L*, for the hybrid diffuse term (``prtar.render.shading``). A
+file without it (written before the hybrid) is read as a lobes-only light.
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ import json
 import os
 import zipfile
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +26,9 @@ from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
 from prtar.lighting import fit as _fit
 from prtar.lighting import prefilter as _prefilter
+from prtar.lighting import sh as _sh
 from prtar.lighting.envmap import resample_equirect, validate_radiance
+from prtar.sg import grids
 from prtar.sg.core import SGArray
 
 FORMAT = "prtar-light"
@@ -35,17 +41,43 @@ WORKING_HEIGHT = 256
 #: prefilter) then fits in 100 ms on 2 cores (docs/benchmarks.md, "Lighting"), at the cost of
 #: 1.4° instead of 0.7° detail in the two sharpest specular levels.
 LIVE_WORKING_HEIGHT = 128
+#: SH order of the residual light (3 bands, 9 coefficients: order-2 SH in SPEC §8's terms).
+RESIDUAL_SH_ORDER = 3
+
+
+@lru_cache(maxsize=4)
+def _equirect_sh_weights(h: int, w: int) -> np.ndarray:
+    """(H·W, 9) solid angle × SH basis of an equirect grid: projection is one product."""
+    d = grids.equirect_directions(h, w).reshape(-1, 3)
+    wts = grids.equirect_solid_angles(h, w).reshape(-1, 1)
+    return np.ascontiguousarray(_sh.sh_basis(d, RESIDUAL_SH_ORDER) * wts)
+
+
+def residual_sh(env: np.ndarray, lobes: SGArray) -> np.ndarray:
+    """SH coefficients of L − L*: the map's projection less the lobes' closed-form one.
+
+    env : (H, 2H, 3) equirect;  lobes : the SG light (RGB amplitudes)  →  (9, 3) float
+    """
+    h, w = env.shape[:2]
+    mapped = _equirect_sh_weights(h, w).T @ np.asarray(env, dtype=float).reshape(-1, 3)
+    amp = np.asarray(lobes.amplitude, dtype=float)
+    amp = np.repeat(amp[:, None], 3, axis=1) if amp.ndim == 1 else amp
+    if len(lobes) == 0:
+        return mapped
+    return mapped - _sh.sg_coefficients(lobes.axes, lobes.sharpness, amp, RESIDUAL_SH_ORDER)
 
 
 @dataclass
 class Light:
     """Diffuse SG lobes + normalised prefiltered cube maps + the source map (world frame, +Z up).
 
-    lobes : SGArray, ≤ 10 lobes, amplitude (n, 3)
+    lobes : SGArray, ≤ 16 lobes (``prtar.lighting.fit.MAX_LOBES``), amplitude (n, 3)
     prefiltered_levels : list of (6, R_l, R_l, 3) float32 — Γ_L(p, λ_l) / ∫G(·; p, λ_l, 1)
     sharpness_levels : (7,) float — 21000 … 5
     environment : (H, 2H, 3) float32 equirect
-    source : dict of metadata (input file, lens, timings, fit error)
+    source : dict of metadata (input file, lens, timings, fit error; ``lamp_lobes``: the
+    first so many lobes are detected lamps, ``prtar.lighting.fit.detect_lamps``)
+    residual_sh : (9, 3) float or None — SH of L − L* (module docstring)
     """
 
     lobes: SGArray
@@ -53,14 +85,19 @@ class Light:
     sharpness_levels: np.ndarray = field(default_factory=lambda: _prefilter.SHARPNESS_LEVELS)
     environment: np.ndarray | None = None
     source: dict = field(default_factory=dict)
+    residual_sh: np.ndarray | None = None
     _padded: list[np.ndarray] | None = field(default=None, repr=False, compare=False)
 
-    def irradiance(self, normals: np.ndarray) -> np.ndarray:
-        """∫ L*(v) max(0, n·v) dv from the SG fit.  normals (n, 3) unit → (n, 3)"""
+    def irradiance(self, normals: np.ndarray, hybrid: bool = True) -> np.ndarray:
+        """∫ L(v) max(0, n·v) dv: the SG fit's, plus (``hybrid``, when the light has it) the
+        order-3 SH irradiance of the residual L − L*.  normals (n, 3) unit → (n, 3)"""
         normals = np.asarray(normals, dtype=float)
         if normals.ndim != 2 or normals.shape[1] != 3:
             raise ValueError(f"normals must be (n, 3), got {normals.shape}")
-        return _fit.sg_irradiance(self.lobes, normals)
+        e = _fit.sg_irradiance(self.lobes, normals)
+        if hybrid and self.residual_sh is not None:
+            e = e + _sh.irradiance(self.residual_sh, normals)
+        return e
 
     def specular(self, directions: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
         """Γ_L(p, λ) = ∫ G(v; p, λ, 1) L(v) dv from the prefiltered levels.
@@ -100,6 +137,8 @@ class Light:
             arrays[f"level_{i}"] = np.asarray(level, dtype=np.float32)
         if self.environment is not None:
             arrays["environment"] = np.asarray(self.environment, dtype=np.float32)
+        if self.residual_sh is not None:
+            arrays["residual_sh"] = np.asarray(self.residual_sh, dtype=np.float64)
         with atomic_path(path) as tmp:
             with open(tmp, "wb") as f:
                 np.savez_compressed(f, **arrays)
@@ -137,6 +176,7 @@ def load(path: str | os.PathLike) -> Light:
             levels = [data[f"level_{i}"].astype(np.float32) for i in range(len(levels_s))]
             lobes = SGArray(data["lobe_axes"], data["lobe_sharpness"], data["lobe_amplitude"])
             env = data["environment"].astype(np.float32) if "environment" in data else None
+            residual = data["residual_sh"].astype(float) if "residual_sh" in data else None
             source = manifest.get("source", {})
     except PrtarError:
         raise
@@ -145,7 +185,9 @@ def load(path: str | os.PathLike) -> Light:
     for level in levels:
         if level.ndim != 4 or level.shape[0] != 6 or level.shape[3] != 3:
             raise PrtarError(f"corrupt light file (level shape {level.shape})", path)
-    return Light(lobes, levels, levels_s, env, source)
+    if residual is not None and residual.shape != (RESIDUAL_SH_ORDER**2, 3):
+        raise PrtarError(f"corrupt light file (residual_sh shape {residual.shape})", path)
+    return Light(lobes, levels, levels_s, env, source, residual)
 
 
 def working_environment(env: np.ndarray, height: int = WORKING_HEIGHT) -> np.ndarray:
@@ -161,14 +203,15 @@ def working_environment(env: np.ndarray, height: int = WORKING_HEIGHT) -> np.nda
 
 def from_environment(
     env: np.ndarray,
-    lobes: int = _fit.DEFAULT_LOBES,
+    lobes: int | None = None,
     previous: Light | SGArray | None = None,
     source: dict | None = None,
     working_height: int = WORKING_HEIGHT,
 ) -> Light:
     """Fit the diffuse lobes and prefilter the specular levels of an equirect map.
 
-    env : (H, 2H, 3) linear radiance, world frame;  previous : an earlier Light (or its lobes)
+    env : (H, 2H, 3) linear radiance, world frame;  lobes : a fixed lobe count, or None to
+    choose it by fit error (``prtar.lighting.fit``);  previous : an earlier Light (or its lobes)
     for a warm start of the fit (a live feed);  working_height : rows of the map the fit and
     prefilter run on (256; 128 quarters the prefilter's cost for a live feed, at the price of
     1.4° instead of 0.7° detail in the sharpest specular levels)
@@ -178,7 +221,9 @@ def from_environment(
     env = working_environment(env, working_height)
     start = time.perf_counter()
     prev = previous.lobes if isinstance(previous, Light) else previous
-    result = _fit.fit_sg(env, lobes=lobes, previous=prev)
+    prev_lamps = int(previous.source.get("lamp_lobes", 0)) if isinstance(previous, Light) else 0
+    result = _fit.fit_sg(env, lobes=lobes, previous=prev, previous_lamps=prev_lamps)
+    residual = residual_sh(env, result.lobes)
     fitted = time.perf_counter()
     levels = _prefilter.prefilter(env)
     done = time.perf_counter()
@@ -187,8 +232,12 @@ def from_environment(
         {
             "working_resolution": [int(env.shape[0]), int(env.shape[1])],
             "fit_iterations": result.iterations,
+            "lobes": len(result.lobes),
+            "lamp_lobes": result.lamps,
+            "fit_irradiance_error": round(result.irradiance_error, 5),
+            "sh2_irradiance_error": round(result.sh2_error, 5),
             "fit_seconds": round(fitted - start, 4),
             "prefilter_seconds": round(done - fitted, 4),
         }
     )
-    return Light(result.lobes, levels, _prefilter.SHARPNESS_LEVELS.copy(), env, meta)
+    return Light(result.lobes, levels, _prefilter.SHARPNESS_LEVELS.copy(), env, meta, residual)

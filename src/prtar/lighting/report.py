@@ -19,7 +19,9 @@ CHECK_HEIGHT = 128
 
 
 def irradiance_errors(light, normals: int = CHECK_NORMALS) -> dict[str, float]:
-    """Relative RMS irradiance error of the SG fit and of SH-L2 projection of the same map.
+    """Relative RMS irradiance error of the SG lobes alone, of the lobes + the SH residual
+    (the hybrid the renderer shades with; equal to the lobes' for a light without a residual)
+    and of SH-L2 projection of the same map.
 
     Reference: Σ_k w_k max(0, n·v_k) L_k over every pixel of the map (CHECK_HEIGHT rows).
     """
@@ -28,7 +30,8 @@ def irradiance_errors(light, normals: int = CHECK_NORMALS) -> dict[str, float]:
     reference = fit.map_irradiance(env, n)
     coeffs = sh.project_equirect(env, 3)
     return {
-        "irradiance_error_sg": fit.relative_rms(light.irradiance(n), reference),
+        "irradiance_error_sg": fit.relative_rms(light.irradiance(n, hybrid=False), reference),
+        "irradiance_error_hybrid": fit.relative_rms(light.irradiance(n), reference),
         "irradiance_error_sh2": fit.relative_rms(sh.irradiance(coeffs, n), reference),
     }
 

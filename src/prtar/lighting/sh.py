@@ -115,3 +115,32 @@ def irradiance(coefficients: np.ndarray, normals: np.ndarray) -> np.ndarray:
     zonal = np.repeat(cosine_zonal(order), 2 * np.arange(order) + 1)
     scaled = coefficients * (zonal if coefficients.ndim == 1 else zonal[:, None])
     return sh_basis(normals, order) @ scaled
+
+
+def sg_coefficients(
+    axes: np.ndarray, sharpness: np.ndarray, amplitude: np.ndarray, order: int = 3
+) -> np.ndarray:
+    """SH projection of an SG mixture Σ_j μ_j exp(λ_j (v·p_j − 1)), in closed form (order ≤ 3).
+
+    A zonal function f(v·p) has coefficients 2π ∫₋₁¹ f(t) P_l(t) dt · Y_lm(p) (Funk–Hecke);
+    for the SG, with e = e^(−2λ):
+    I_0 = (1 − e)/λ,  I_1 = 1/λ − 1/λ² + e (1/λ + 1/λ²),
+    I_2 = (3 J_2 − I_0)/2,  J_2 = ∫ t² e^(λ(t−1)) dt = 1/λ − 2/λ² + 2/λ³ − e (1/λ + 2/λ² + 2/λ³).
+
+    axes : (j, 3) unit;  sharpness : (j,);  amplitude : (j,) or (j, c)  →  (order², c) or
+    (order²,)
+    """
+    order = int(order)
+    if not 1 <= order <= 3:
+        raise ValueError(f"order must be 1 … 3, got {order}")
+    axes = np.asarray(axes, dtype=float).reshape(-1, 3)
+    lam = np.asarray(sharpness, dtype=float).reshape(-1)
+    amplitude = np.asarray(amplitude, dtype=float)
+    e = np.exp(-2.0 * lam)
+    i0 = -np.expm1(-2.0 * lam) / lam
+    i1 = 1 / lam - 1 / lam**2 + e * (1 / lam + 1 / lam**2)
+    j2 = 1 / lam - 2 / lam**2 + 2 / lam**3 - e * (1 / lam + 2 / lam**2 + 2 / lam**3)
+    zonal = np.stack([i0, i1, 0.5 * (3.0 * j2 - i0)], axis=1)[:, :order]  # (j, order)
+    per_band = np.repeat(zonal, 2 * np.arange(order) + 1, axis=1)  # (j, order²)
+    weights = 2.0 * pi * per_band * sh_basis(axes, order)  # (j, order²)
+    return weights.T @ amplitude

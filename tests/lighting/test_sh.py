@@ -77,3 +77,19 @@ def test_sg_coefficients_match_quadrature(sharpness):
     quadrature = sh.project(values, d, w, 3)
     scale = np.abs(quadrature).max()
     np.testing.assert_allclose(closed, quadrature, atol=SG_PROJECTION_TOLERANCE * scale)
+
+
+def test_rotation_matrix_rotates_a_projection():
+    from scipy.spatial.transform import Rotation
+
+    rotation = Rotation.from_euler("xyz", [20, -35, 70], degrees=True).as_matrix()
+    d, w = _gauss_grid(24)
+    f = np.exp(3.0 * (d @ np.array([0.6, 0.0, 0.8]) - 1.0)) + d[:, 0] ** 2  # band-limited-ish
+    c = sh.project(f, d, w, 3)
+    # reference: projection of the rotated function f(Rᵀ ω) by the same quadrature
+    f_rotated = np.exp(3.0 * ((d @ rotation) @ np.array([0.6, 0.0, 0.8]) - 1.0)) + (
+        (d @ rotation)[:, 0] ** 2
+    )
+    np.testing.assert_allclose(
+        sh.rotation_matrix(rotation, 3) @ c, sh.project(f_rotated, d, w, 3), atol=1e-8
+    )

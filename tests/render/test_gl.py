@@ -102,9 +102,11 @@ def _light():
     """The city HDRI (downsampled) prefiltered by the real ``prtar.lighting.prefilter`` for the
     specular term, and a fixed SG mixture (a sun, a sky, a warm bounce) for the diffuse one —
     chosen, not fitted (the L-BFGS-B fit costs seconds here, and GL vs reference needs the
-    same light in both, not a faithful one)."""
+    same light in both, not a faithful one); with the SH residual of the map beyond those
+    lobes, so the hybrid diffuse term is compared too."""
     from prtar import data
     from prtar.lighting import Light, envmap, prefilter
+    from prtar.lighting.light import residual_sh
     from prtar.sg import SGArray
 
     env = envmap.downsample_equirect(envmap.read_environment(data.path("city.exr")), 4)
@@ -114,7 +116,9 @@ def _light():
         [400.0, 2.0, 6.0, 30.0],
         [[60.0, 55.0, 45.0], [0.5, 0.6, 0.8], [0.3, 0.2, 0.1], [2.0, 2.0, 2.2]],
     )
-    return Light(lobes, prefilter.prefilter(env), environment=env)
+    return Light(
+        lobes, prefilter.prefilter(env), environment=env, residual_sh=residual_sh(env, lobes)
+    )
 
 
 @pytest.fixture(scope="module")

@@ -19,6 +19,10 @@ FURNACE_REL_TOL = 5e-3
 SHADOW_EDGE_TOL = 0.02
 #: coverage of a sphere against its exact silhouette (relative): icosphere facets (level 3)
 COVERAGE_REL_TOL = 0.02
+#: The hybrid diffuse term on the sphere under sunset with 2 lobes (dB against quadrature):
+#: measured 30.6 (lobes only 29.0, order-3 SH PRT 22.7); bounds under those.
+HYBRID_PSNR_DB = 29.5
+HYBRID_GAIN_DB = 1.0
 
 
 @pytest.fixture(scope="module")
@@ -228,3 +232,35 @@ def test_normal_map_tilts_the_shading_normal(plate):
     )
     plain = reference.render(textured, light, flat, cam, terms=True)
     assert out["diffuse"][covered].mean() > 1.05 * plain["diffuse"][covered].mean()
+
+
+def test_hybrid_against_ground_truth(sphere):
+    from prtar import data
+    from prtar.lighting import Light, envmap, from_environment
+    from prtar.lighting.light import residual_sh
+
+    # A real sky with deliberately few lobes (2), so much of the light is left to the residual
+    env = envmap.resample_equirect(envmap.read_environment(data.path("sunset.exr")), 64)
+    light = from_environment(env, lobes=2)
+    material = _lambert(0.8)
+    cam = Camera.orbit(30.0, 30.0, 0.8, target=(0.0, 0.0, 0.08), width=36, height=36, fov_deg=35)
+    # reference: brute-force quadrature (ray-cast visibility, the map itself, 32 × 64)
+    truth = ground_truth.render(sphere, light, material, cam, quadrature=(32, 64))
+    on_object = truth["alpha"] > 0
+
+    def psnr(light_, **kw):
+        out = reference.render(sphere, light_, material, cam, terms=True, **kw)
+        return ground_truth.psnr(out["diffuse"], truth["diffuse"], on_object)[0]
+
+    hybrid = psnr(light)
+    lobes_only = psnr(light, hybrid=False)
+    # no lobes at all: the hybrid term alone is order-3 SH PRT (interpolated transfer vectors)
+    empty = SGArray(np.zeros((0, 3)), np.zeros(0), np.zeros((0, 3)))
+    sh_only = Light(
+        empty, light.prefiltered_levels, environment=env, residual_sh=residual_sh(env, empty)
+    )
+    sh_prt = psnr(sh_only)
+    # measured when written: hybrid 30.6 dB, lobes only 29.0, SH PRT 22.7
+    assert hybrid > HYBRID_PSNR_DB
+    assert hybrid > lobes_only + HYBRID_GAIN_DB
+    assert hybrid > sh_prt + HYBRID_GAIN_DB

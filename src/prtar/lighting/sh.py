@@ -144,3 +144,19 @@ def sg_coefficients(
     per_band = np.repeat(zonal, 2 * np.arange(order) + 1, axis=1)  # (j, order²)
     weights = 2.0 * pi * per_band * sh_basis(axes, order)  # (j, order²)
     return weights.T @ amplitude
+
+
+def rotation_matrix(rotation: np.ndarray, order: int) -> np.ndarray:
+    """D (order², order²) with c' = D c: the coefficients of f(Rᵀ ω) from those of f(ω).
+
+    c'_j = ∫ f(Rᵀω) Y_j(ω) dω = ∫ f(u) Y_j(R u) du, and each band spans a rotation-invariant
+    space, so Y(R u) = Y(u) M exactly and D = Mᵀ; M is solved from the basis at 4·order²
+    Fibonacci directions (least squares, well posed).
+    rotation : (3, 3) proper rotation R
+    """
+    from prtar.lighting.fit import fibonacci_directions
+
+    rotation = np.asarray(rotation, dtype=float)[:3, :3]
+    d = fibonacci_directions(4 * int(order) ** 2)
+    dt, *_ = np.linalg.lstsq(sh_basis(d, order), sh_basis(d @ rotation.T, order), rcond=None)
+    return dt.T

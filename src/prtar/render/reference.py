@@ -49,6 +49,27 @@ def asset_mesh(asset) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | 
     return vertices, np.asarray(mesh.faces), normals, None if uvs is None else np.asarray(uvs)
 
 
+def world_sh_transfer(asset) -> np.ndarray | None:
+    """The asset's SH transfer vectors (``prtar.visibility.transfer``) in the world frame.
+
+    They are projections in the local frame; an asset whose ``local_to_world`` rotates it gets
+    them rotated band by band (``prtar.lighting.sh.rotation_matrix``).  →  (n, 9) float32 | None
+    """
+    sh_transfer = getattr(asset, "sh_transfer", None)
+    if sh_transfer is None:
+        return None
+    sh_transfer = np.asarray(sh_transfer, dtype=np.float32)
+    local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
+    if np.allclose(local_to_world, np.eye(4)):
+        return sh_transfer
+    from prtar.lighting.sh import rotation_matrix
+
+    linear = local_to_world[:3, :3]
+    rotation = linear / np.cbrt(np.linalg.det(linear))
+    order = int(round(np.sqrt(sh_transfer.shape[1])))
+    return (sh_transfer @ rotation_matrix(rotation, order).T).astype(np.float32)
+
+
 def sample_offsets(samples: int) -> np.ndarray:
     """Regular sub-pixel offsets (s², 2) in pixels around the centre (0 for s = 1)."""
     s = int(samples)
@@ -93,6 +114,7 @@ class Scene:
     uvs: np.ndarray | None
     tangents: np.ndarray | None  # (n, 4) glTF tangents (xyz, handedness) when uvs exist
     coefficients: np.ndarray
+    sh_transfer: np.ndarray | None  # (n, 9) per-vertex SH transfer (hybrid) or None
     intersector: raster.MeshIntersector
     ssdf: shading.SSDFTexture
     floor_ssdf: shading.SSDFTexture | None
@@ -119,6 +141,7 @@ class Scene:
             from prtar.materials.texture import vertex_tangents
 
             tangents = vertex_tangents(vertices, faces, normals, uvs)
+        sh_transfer = world_sh_transfer(asset)
         return cls(
             vertices,
             faces,
@@ -126,6 +149,7 @@ class Scene:
             uvs,
             tangents,
             np.asarray(asset.coefficients, dtype=np.float32),
+            sh_transfer,
             raster.MeshIntersector(vertices, faces),
             ssdf,
             floor,
@@ -144,6 +168,7 @@ class Fragments:
     uvs: np.ndarray | None  # (m, 2)
     tangents: np.ndarray | None  # (m, 4)
     coefficients: np.ndarray  # (m, K)
+    sh_transfer: np.ndarray | None  # (m, 9)
     on_floor: np.ndarray  # (s,) bool (missed the object, met z = 0)
     floor_points: np.ndarray  # (f, 3)
 
@@ -165,6 +190,9 @@ def fragments(scene: Scene, origins: np.ndarray, directions: np.ndarray) -> Frag
         tangents = raster.interpolate(scene.tangents, faces, hits)
         tangents[:, 3] = np.where(tangents[:, 3] < 0, -1.0, 1.0)
     coefficients = raster.interpolate(scene.coefficients, faces, hits)
+    sh_transfer = None
+    if scene.sh_transfer is not None:
+        sh_transfer = raster.interpolate(scene.sh_transfer, faces, hits)
     floor_points, t = raster.floor_hits(origins, directions)
     on_floor = ~hits.hit & np.isfinite(t)
     return Fragments(
@@ -175,6 +203,7 @@ def fragments(scene: Scene, origins: np.ndarray, directions: np.ndarray) -> Frag
         uvs,
         tangents,
         coefficients,
+        sh_transfer,
         on_floor,
         floor_points[on_floor],
     )
@@ -210,6 +239,7 @@ def render(
     terms: bool = False,
     scene: Scene | None = None,
     progress=None,
+    hybrid: bool = shading.DEFAULT_HYBRID,
 ) -> dict[str, np.ndarray]:
     """Render ``asset`` lit by ``light`` with ``material`` (module docstring for outputs).
 
@@ -217,6 +247,8 @@ def render(
     cosine : diffuse cosine treatment, see ``prtar.render.shading``
     scene : a cached :class:`Scene` of the asset (built when None)
     progress : optional callable(done, total) after each batch
+    hybrid : add the light's SH residual through the asset's SH transfer vectors when both
+    have them (``prtar.render.shading``)
     returns : dict of float32 images (color, alpha, floor_ratio[, diffuse, specular])
     """
     scene = scene or Scene.from_asset(asset)
@@ -244,6 +276,7 @@ def render(
                 material,
                 cosine,
                 frag.tangents,
+                frag.sh_transfer if hybrid else None,
             )
             hit_owner = owner[frag.on_object]
             for k in keys:

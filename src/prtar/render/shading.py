@@ -30,6 +30,15 @@ carries the occlusion. :data:`DEFAULT_COSINE` = "accurate", from the measurement
 ``docs/accuracy.md`` (``## Renderer accuracy``: +3.5–5.5 dB on the diffuse term of the bunny
 under every sample HDRI against the brute-force ground truth).
 
+**Hybrid diffuse** (when the light carries ``residual_sh`` and the asset ``sh_transfer``):
+the SG lobes L* do not hold all of the light; what they leave, R = L − L*, is smooth (the
+lamps and the bright regions are in the lobes) and is shaded the low-frequency PRT way
+(Sloan 2002): R_d += t · R_lm, with t the point's order-3 SH transfer vector
+∫ V max(0, n·ω) Y dω (``prtar.visibility.transfer``, from ray-cast visibility, interpolated
+like the SSDF coefficients) and R_lm the residual's SH coefficients
+(``prtar.lighting.light.residual_sh``). With no lobes at all this *is* order-3 SH PRT, so it
+can only add to the SG term what that method would get right. :data:`DEFAULT_HYBRID` = True.
+
 **Specular**: for each warped BRDF lobe ρ*_k (``material.specular_lobes``: incident-domain
 SGs with ks and M_o(p_W) folded in), Q_k = G(·; n, 2.133, 1.170) ⊗ ρ*_k = (q_k, λ_k, μ_k);
 R_s = Σ_k μ_k · F(V^d(q_k), λ_k) · Γ_L(q_k, λ_k) (``light.specular``): the fraction of the
@@ -61,6 +70,9 @@ from prtar.sg import core as sgc
 #: cosine SG throughout) or "accurate" (accurate unoccluded irradiance × SG shadow ratio).
 DEFAULT_COSINE = "accurate"
 COSINE_MODES = ("sg", "accurate")
+#: Shade the light's SH residual through the asset's SH transfer vectors (module docstring)
+#: when both are there.
+DEFAULT_HYBRID = True
 #: Width of the floor ratio's fade to 1 at the receiver grid's border, as a fraction of the
 #: grid's width on each side (GLSL: floor.frag). Why a fade and not a larger grid: the SSDF
 #: model over-darkens far floor points that see the object as a small blob (it takes
@@ -223,12 +235,19 @@ def diffuse_transfer(
     coefficients: np.ndarray,
     lobes: sgc.SGArray,
     cosine: str = DEFAULT_COSINE,
+    sh_transfer: np.ndarray | None = None,
+    residual_sh: np.ndarray | None = None,
 ) -> np.ndarray:
-    """R_d: visibility-masked, cosine-weighted irradiance from the SG light (module docstring).
+    """R_d: visibility-masked, cosine-weighted irradiance from the SG light (module docstring),
+    plus the hybrid term t · R_lm when ``sh_transfer (m, 9)`` and ``residual_sh (9, 3)`` are
+    given.
 
     normals : (m, 3) unit;  coefficients : (m, K);  lobes : the light's L* (RGB amplitudes)
     returns : (m, 3) float — multiply by a/π for outgoing radiance
     """
+    residual = 0.0
+    if sh_transfer is not None and residual_sh is not None:
+        residual = residual_transfer(sh_transfer, residual_sh)
     if cosine not in COSINE_MODES:
         raise ValueError(f"cosine must be one of {COSINE_MODES}, got {cosine!r}")
     normals = np.asarray(normals, dtype=float)
@@ -239,7 +258,7 @@ def diffuse_transfer(
     theta = ssdf.sample(axes, coefficients)  # (m, j)
     occluded = hemisphere_integral(theta, sharpness)  # (m, j)
     if cosine == "sg":
-        return np.einsum("mj,mjc->mc", occluded, amp)
+        return np.einsum("mj,mjc->mc", occluded, amp) + residual
     from prtar.lighting.fit import lobe_irradiance
 
     horizon = np.arcsin(np.clip(np.einsum("mjk,mk->mj", axes, normals), -1.0, 1.0))
@@ -248,7 +267,20 @@ def diffuse_transfer(
     # E_j(n) = ∫ G(v; p_j, λ_j, 1) max(0, n·v) dv, the operator Light.irradiance uses
     # (prtar.sg.cosine when present): the light's amplitudes were fitted for it.
     irradiance = lobe_irradiance(normals, lobes.axes, lobes.sharpness)  # (m, j)
-    return np.einsum("mj,jc->mc", ratio * irradiance, amplitude)
+    return np.einsum("mj,jc->mc", ratio * irradiance, amplitude) + residual
+
+
+def residual_transfer(sh_transfer: np.ndarray, residual_sh: np.ndarray) -> np.ndarray:
+    """The hybrid term t · R_lm (module docstring).
+
+    sh_transfer : (m, c) transfer vectors;  residual_sh : (c', 3) with c' ≥ c (a longer
+    residual is truncated to the asset's order)  →  (m, 3) float
+    """
+    t = np.asarray(sh_transfer, dtype=float)
+    r = np.asarray(residual_sh, dtype=float)
+    if r.shape[0] < t.shape[1]:
+        raise ValueError(f"residual_sh has {r.shape[0]} coefficients for {t.shape[1]}")
+    return t @ r[: t.shape[1]]
 
 
 def specular_radiance(
@@ -368,20 +400,26 @@ def shade(
     material,
     cosine: str = DEFAULT_COSINE,
     tangents: np.ndarray | None = None,
+    sh_transfer: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
     """Outgoing radiance of object points: colour = a/π · R_d + R_s.
 
     normals, views : (m, 3) unit (views point toward the camera);  uvs : (m, 2) or None;
     coefficients : (m, K) interpolated SSDF PCA coefficients;  tangents : (m, 4) glTF
     tangents or None — with them a material's normal map (``material.shading_normals``)
-    perturbs the normals first (visibility stays the vertex SSDF's)
+    perturbs the normals first (visibility stays the vertex SSDF's);  sh_transfer : (m, 9)
+    interpolated SH transfer vectors or None (no hybrid term)
     returns : dict(color, diffuse, specular) each (m, 3) float
     """
     m = len(normals)
     if tangents is not None and getattr(material, "normal_texture", None) is not None:
         normals = material.shading_normals(normals, tangents, uvs)
     albedo = np.asarray(material.diffuse_albedo(uvs, m), dtype=float).reshape(m, 3)
-    diffuse = albedo / np.pi * diffuse_transfer(normals, ssdf, coefficients, light.lobes, cosine)
+    residual = getattr(light, "residual_sh", None)
+    transfer = diffuse_transfer(
+        normals, ssdf, coefficients, light.lobes, cosine, sh_transfer, residual
+    )
+    diffuse = albedo / np.pi * transfer
     axes, sharpness, amplitude = material.specular_lobes(normals, views, uvs)
     specular = specular_radiance(normals, ssdf, coefficients, axes, sharpness, amplitude, light)
     return {"color": diffuse + specular, "diffuse": diffuse, "specular": specular}

@@ -2,15 +2,19 @@
 
 Format: one NumPy ``.npz`` archive (zip, no pickles) holding
 
-- ``manifest``: a uint8 array of UTF-8 JSON — ``{"format": "prtar-asset", "version": 1,
+- ``manifest``: a uint8 array of UTF-8 JSON — ``{"format": "prtar-asset", "version": 2,
   "resolution": R, "directions": 6R², "components": K, "floor_components": Kf,
   "vertices": n, "faces": f, "floor_points": p, "floor_shape": [gy, gx], "material": {...},
-  "textures": [slot, ...], "has_uvs": bool, "info": {...}}`` (``info``: source file,
-  placement, error figures, timings — free-form, for people);
+  "textures": [slot, ...], "has_uvs": bool, "sh_order": 3, "info": {...}}`` (``info``:
+  source file, placement, error figures, timings — free-form, for people);
 - the arrays of the contract in ``docs/architecture.md`` under their own names, textures as
   ``texture_<slot>``.
 
-All SSDF values are radians. Writing is atomic; :func:`load` checks the format, the version
+Version 2 added ``sh_transfer (n, sh_order²)``: each vertex's order-3 SH diffuse transfer
+vector t_lm = ∫ V(ω) max(0, n·ω) Y_lm(ω) dω from its ray-cast visibility
+(``prtar.visibility.transfer``), for the hybrid diffuse term that shades what the SG lobes
+leave of the light (``prtar.render.shading``); ``sh_order`` 0 = none. All SSDF values are
+radians. Writing is atomic; :func:`load` checks the format, the version
 and every array's shape and dtype and says exactly what is wrong.
 """
 
@@ -27,7 +31,8 @@ from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
 
 FORMAT = "prtar-asset"
-VERSION = 1
+#: 2: per-vertex SH transfer vectors (``sh_transfer``) beside the SSDF.
+VERSION = 2
 
 
 @dataclass
@@ -58,6 +63,14 @@ class Asset:
     floor_ssdf_basis: np.ndarray
     floor_coefficients: np.ndarray
     info: dict = field(default_factory=dict)
+    sh_transfer: np.ndarray | None = None
+
+    @property
+    def sh_order(self) -> int:
+        """SH order (bands) of ``sh_transfer``; 0 when the asset has none."""
+        if self.sh_transfer is None:
+            return 0
+        return int(round(np.sqrt(np.shape(self.sh_transfer)[1])))
 
     @property
     def directions(self) -> np.ndarray:
@@ -94,6 +107,8 @@ class Asset:
         }
         if self.uvs is not None:
             arrays["uvs"] = np.asarray(self.uvs, np.float32)
+        if self.sh_transfer is not None:
+            arrays["sh_transfer"] = np.asarray(self.sh_transfer, np.float32)
         for slot, image in self.textures.items():
             arrays[f"texture_{slot}"] = np.asarray(image, np.uint8)
         return arrays
@@ -111,6 +126,7 @@ class Asset:
             "floor_points": int(len(self.floor_points)),
             "floor_shape": [int(s) for s in self.floor_shape],
             "has_uvs": self.uvs is not None,
+            "sh_order": self.sh_order,
             "material": self.material,
             "textures": sorted(self.textures),
             "info": self.info,
@@ -152,6 +168,8 @@ def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], str]]:
     }
     if manifest["has_uvs"]:
         out["uvs"] = ((n, 2), "float32")
+    if manifest.get("sh_order", 0):
+        out["sh_transfer"] = ((n, manifest["sh_order"] ** 2), "float32")
     return out
 
 
@@ -255,4 +273,5 @@ def load(path: str | os.PathLike) -> Asset:
         floor_ssdf_basis=arrays["floor_ssdf_basis"],
         floor_coefficients=arrays["floor_coefficients"],
         info=manifest.get("info", {}),
+        sh_transfer=arrays.get("sh_transfer"),
     )

@@ -22,6 +22,7 @@ from prtar.visibility.asset import Asset
 from prtar.visibility.mesh import Mesh
 from prtar.visibility.raycast import Occluder
 from prtar.visibility.ssdf import ssdf as ssdf_of
+from prtar.visibility.transfer import sh_transfer
 
 #: Default floor receiver: a square grid FLOOR_EXTENT × the footprint's larger half-size
 #: on each side of its centre, FLOOR_RESOLUTION points a side (the renderers fade the ratio to
@@ -196,6 +197,9 @@ def precompute(
         t_vertex["wall"] = time.perf_counter() - t
         t_last = time.perf_counter()
         fit, t_pca, c_pca = timed_fit(vertex_ssdf)
+        t = time.perf_counter()
+        transfer = sh_transfer(vertex_ssdf, mesh.normals, resolution)
+        t_transfer = time.perf_counter() - t
         if floor_job is not None:
             floor_fit, t_pca_floor, c_pca_floor = floor_job.result()
         else:
@@ -234,6 +238,7 @@ def precompute(
             "ssdf": t_vertex["ssdf"] + t_floor["ssdf"],
             "pca": t_pca + t_pca_floor,
             "pca_tail": t_tail,
+            "sh_transfer": t_transfer,
             "wall": time.perf_counter() - wall,
             "rays_cpu": t_vertex["rays_cpu"] + t_floor["rays_cpu"],
             "ssdf_cpu": t_vertex["ssdf_cpu"] + t_floor["ssdf_cpu"],
@@ -267,4 +272,5 @@ def precompute(
         floor_ssdf_basis=floor_fit.basis,
         floor_coefficients=floor_fit.coefficients,
         info=info,
+        sh_transfer=transfer,
     )

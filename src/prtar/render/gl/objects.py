@@ -6,7 +6,10 @@ plus the mean; per-vertex coefficients as vertex attributes, interpolated per pi
 cosine tables (``prtar.sg.table`` layout); the material's uniforms and textures
 (``materials.py``). Draws: depth only (pre-pass, coverage) and the shading
 (``object.frag``, mirroring ``prtar.render.shading``); with ``diffuse="vertex"`` R_d is
-evaluated once per light at the vertices by transform feedback (``transfer.vert``).
+evaluated once per light at the vertices by transform feedback (``transfer.vert``). The hybrid
+diffuse term t · R_lm (``prtar.render.shading``) is linear in the per-vertex transfer vectors,
+so it is evaluated per light at the vertices on the CPU (n × 9 × 3 products) and interpolated
+like them (``in_residual``): the same value the reference gets by interpolating t.
 """
 
 from __future__ import annotations
@@ -123,8 +126,18 @@ class ObjectPass:
             *[f"in_c{i}" for i in range(groups)],
         )
         self.transfer = resources.buffer(reserve=n * 12)  # R_d per vertex (diffuse="vertex")
+        from prtar.render.reference import world_sh_transfer
+
+        self.sh_transfer = world_sh_transfer(asset)  # (n, 9) or None
+        self.residual = resources.buffer(np.zeros((n, 3), np.float32))  # t · R_lm per vertex
         self.vao = resources.vertex_array(
-            self.program, [attributes, (self.transfer, "3f", "in_transfer")], ibo
+            self.program,
+            [
+                attributes,
+                (self.transfer, "3f", "in_transfer"),
+                (self.residual, "3f", "in_residual"),
+            ],
+            ibo,
         )
         self.depth_vao = resources.vertex_array(self.depth_program, [attributes], ibo)
         if self.transfer_program is not None:
@@ -151,9 +164,19 @@ class ObjectPass:
     def programs(self) -> list:
         return [p for p in (self.program, self.transfer_program) if p is not None]
 
-    def update_light(self, light_uniforms: dict, levels_texture) -> None:
+    def update_light(
+        self, light_uniforms: dict, levels_texture, residual_sh: np.ndarray | None = None
+    ) -> None:
         """New light: its uniforms into both programs, its levels texture bound by name;
-        ``diffuse="vertex"``: R_d at every vertex again (transform feedback)."""
+        ``diffuse="vertex"``: R_d at every vertex again (transform feedback); the hybrid term
+        from ``residual_sh (9, 3)`` (None: no term) at every vertex."""
+        from prtar.render.shading import DEFAULT_HYBRID, residual_transfer
+
+        if DEFAULT_HYBRID and residual_sh is not None and self.sh_transfer is not None:
+            values = residual_transfer(self.sh_transfer, residual_sh)
+        else:
+            values = np.zeros((self.vertex_count, 3))
+        self.residual.write(np.ascontiguousarray(values, dtype=np.float32).tobytes())
         self.units.add("prefiltered_levels", levels_texture)
         for prog in self.programs:
             set_uniforms(prog, light_uniforms)

@@ -181,7 +181,7 @@ class GLRenderer:
     def update_light(self, light) -> None:
         """Replace the light: lobes → uniforms, prefiltered levels → a texture (cheap per frame)."""
         uniforms = self.light.update(light)
-        self.objects.update_light(uniforms, self.light.texture)
+        self.objects.update_light(uniforms, self.light.texture, getattr(light, "residual_sh", None))
         if self.has_floor:
             self.floor.update_light(uniforms)
 

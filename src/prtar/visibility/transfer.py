@@ -1,0 +1,46 @@
+"""SH diffuse transfer vectors from visibility (Sloan, Kautz & Snyder 2002), kept in the asset.
+
+    t_lm(x) = ∫ V_x(ω) max(0, n_x·ω) Y_lm(ω) dω ≈ Σ_d w_d V_x(d) max(0, n_x·d) Y_lm(d)
+
+over the asset's cube-map direction grid d with solid angles w_d (``prtar.sg.grids``), V_x the
+ray-cast visibility — read from the sign of the exact (not PCA-compressed) SSDF: positive
+where the direction is open (docs/architecture.md). The hybrid diffuse term then shades the
+part of the light the SG lobes leave, R, exactly through this visibility:
+∫ R V max(0, n·ω) dω ≈ t · R_lm (``prtar.render.shading``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from prtar.lighting.sh import sh_basis
+from prtar.sg import grids
+
+#: SH order (bands) of the stored vectors: 3 bands, 9 coefficients.
+ORDER = 3
+
+
+def sh_transfer(
+    ssdf: np.ndarray, normals: np.ndarray, resolution: int, order: int = ORDER, chunk: int = 1024
+) -> np.ndarray:
+    """Transfer vectors of points from their SSDFs.
+
+    ssdf : (n, 6R²) float radians (> 0 = visible);  normals : (n, 3) unit
+    returns : (n, order²) float32
+    """
+    ssdf = np.asarray(ssdf)
+    normals = np.asarray(normals, dtype=np.float32)
+    dirs = grids.cube_directions(resolution).reshape(-1, 3).astype(np.float32)
+    if ssdf.ndim != 2 or ssdf.shape[1] != len(dirs):
+        raise ValueError(f"ssdf must be (n, {len(dirs)}), got {ssdf.shape}")
+    if normals.shape != (len(ssdf), 3):
+        raise ValueError(f"normals must be ({len(ssdf)}, 3), got {normals.shape}")
+    weighted = (sh_basis(dirs, order) * grids.cube_solid_angles(resolution).reshape(-1, 1)).astype(
+        np.float32
+    )
+    out = np.empty((len(ssdf), order * order), np.float32)
+    for start in range(0, len(ssdf), chunk):
+        sl = slice(start, start + chunk)
+        cos = np.maximum(normals[sl] @ dirs.T, 0.0) * (ssdf[sl] > 0)
+        out[sl] = cos @ weighted
+    return out

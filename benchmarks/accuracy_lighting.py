@@ -3,8 +3,11 @@
     .venv/bin/python benchmarks/accuracy_lighting.py
 
 - Diffuse light: relative RMS irradiance error at 2,000 Fibonacci normals against brute-force
-  quadrature of each 512×256 sample map (every pixel), for the 8-lobe SG fit and for order-2
-  SH (Ramamoorthi & Hanrahan) projected from the same map.
+  quadrature of each 512×256 map (every pixel) — the 18 HDRIs of ``@pmndrs/assets``, fetched
+  by ``_hdris.fetch`` (npm) — for the light ``prtar light`` makes (lobe count by fit error,
+  lamps as sharp lobes), the same with its SH residual (the hybrid the renderer shades), the
+  old fixed 8-lobe fit without lamp detection, and order-2 SH (Ramamoorthi & Hanrahan)
+  projected from the same map.
 - Fisheye round trip: the map → a 1024×768 185° fisheye frame (each lens model, a 20°
   tilt) → back to a 256-row map; error over the directions the lens covers.
 - Specular prefilter: level values at their grid directions, and lookups (cube map, bilinear)
@@ -22,8 +25,10 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 import _common  # noqa: E402
+from _hdris import KINDS, fetch  # noqa: E402
 from prtar import data  # noqa: E402
 from prtar.lighting import envmap, fisheye, fit, prefilter, sh  # noqa: E402
+from prtar.lighting.light import from_environment  # noqa: E402
 from prtar.sg import grids  # noqa: E402
 
 OUT = _common.RESULTS / "accuracy_lighting.json"
@@ -31,17 +36,29 @@ OUT = _common.RESULTS / "accuracy_lighting.json"
 
 def main() -> int:
     rng = np.random.default_rng(5)
+    import warnings
+
     envs = {n: envmap.read_environment(data.path(f"{n}.exr")) for n in data.HDRIS}
     normals = fit.fibonacci_directions(2000)
     results = {"irradiance": {}, "fisheye_round_trip": {}, "prefilter": {}}
-    for name, env in envs.items():
+    for name, path in fetch().items():
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # the ringing clamp's note
+            env = envmap.read_environment(path)
         ref = fit.map_irradiance(env, normals)
         c = sh.project_equirect(env, 3)
-        lobes = fit.fit_sg(env).lobes
+        light = from_environment(env)
+        fixed = fit.fit_sg(env, lobes=8, lamps=False).lobes
         results["irradiance"][name] = {
-            "sg8": fit.relative_rms(fit.sg_irradiance(lobes, normals), ref),
+            "kind": KINDS.get(name, ""),
+            "sg": fit.relative_rms(light.irradiance(normals, hybrid=False), ref),
+            "hybrid": fit.relative_rms(light.irradiance(normals), ref),
+            "sg8_fixed": fit.relative_rms(fit.sg_irradiance(fixed, normals), ref),
             "sh2": fit.relative_rms(sh.irradiance(c, normals), ref),
-            "sg8_max_sharpness": float(lobes.sharpness.max()),
+            "lobes": len(light.lobes),
+            "lamp_lobes": light.source["lamp_lobes"],
+            "max_sharpness": float(light.lobes.sharpness.max()),
+            "fit_seconds": light.source["fit_seconds"],
         }
     tilt = np.radians(20.0)
     rot = np.array([[1, 0, 0], [0, np.cos(tilt), -np.sin(tilt)], [0, np.sin(tilt), np.cos(tilt)]])
@@ -82,8 +99,13 @@ def main() -> int:
             }
         results["prefilter"][name] = per_level
     _common.write_json(OUT, results, indent=2)
+    print("| HDRI | kind | lobes (lamps) | SG | SG + SH residual | SG-8 fixed, no lamps | SH-L2 |")
+    print("|---|---|---|---|---|---|---|")
     for name, r in results["irradiance"].items():
-        print(f"irradiance {name}: SG-8 {r['sg8']:.2%}  SH-L2 {r['sh2']:.2%}")
+        print(
+            f"| {name} | {r['kind']} | {r['lobes']} ({r['lamp_lobes']}) | {r['sg']:.2%} | "
+            f"{r['hybrid']:.2%} | {r['sg8_fixed']:.2%} | {r['sh2']:.2%} |"
+        )
     for lens, r in results["fisheye_round_trip"].items():
         print(
             f"fisheye {lens}: mean |err|/mean {r['mean_abs_over_mean']:.2%}, "

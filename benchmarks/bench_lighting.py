@@ -4,13 +4,15 @@
 
 On the 512×256 sample HDRIs and a 1024×768 synthetic fisheye frame, with warm-up and the
 median of several runs, baselines timed in the same run:
-- SG fit (8 lobes): cold (greedy start) and warm (previous fit, next frame), against the same
-  L-BFGS-B with numerical (finite-difference) gradients — the thesis took 27.9 s;
+- SG fit (lobe count by fit error, lamps as sharp lobes): cold (greedy start, growing) and
+  warm (previous fit, next frame); the fixed 8-lobe fit without lamps it replaced; and that
+  fixed fit by L-BFGS-B with numerical (finite-difference) gradients — the thesis took 27.9 s;
 - prefilter of all 7 levels: with the kernel spectra cached (a live feed) and cold (first
   call builds them), against brute-force convolution (every source pixel for every output
   texel), timed on a sample of texels and extrapolated to all of them — the thesis: 1,931 s;
   plus the accuracy against that brute force;
-- the whole update from one fisheye frame: fisheye → environment, warm fit, prefilter.
+- the whole update from one fisheye frame (city, studio): fisheye → environment, warm fit with
+  lamp detection, the SH residual, prefilter.
 Writes benchmarks/results/lighting.json with machine metadata.
 
 BLAS threads are pinned to 1 (set before numpy loads): on this shared 2-core machine
@@ -48,13 +50,20 @@ def bench_fit(envs: dict) -> dict:
         reference = fit.map_irradiance(env, normals)
         cold = fit.fit_sg(env)
         following = np.roll(env, 1, axis=1) * 1.01  # the next frame: turned 0.7°, 1 % brighter
-        warm = fit.fit_sg(following, previous=cold.lobes)
+        warm = fit.fit_sg(following, previous=cold.lobes, previous_lamps=cold.lamps)
         t = time.perf_counter()
-        numeric = fit.fit_sg(env, numerical_gradient=True)
+        numeric = fit.fit_sg(env, lobes=8, lamps=False, numerical_gradient=True)
         numeric_s = time.perf_counter() - t
         out[name] = {
             "cold": _common.timeit(lambda env=env: fit.fit_sg(env), repeat=5),
-            "warm": _common.timeit(lambda f=following, c=cold: fit.fit_sg(f, previous=c.lobes)),
+            "warm": _common.timeit(
+                lambda f=following, c=cold: fit.fit_sg(f, previous=c.lobes, previous_lamps=c.lamps)
+            ),
+            "lobes": len(cold.lobes),
+            "lamp_lobes": cold.lamps,
+            "fixed_8_no_lamps": _common.timeit(
+                lambda env=env: fit.fit_sg(env, lobes=8, lamps=False), repeat=5
+            ),
             "baseline_numerical_gradient": {
                 "seconds": numeric_s,
                 "evaluations": numeric.evaluations,
@@ -154,7 +163,11 @@ def bench_fisheye_update(env: np.ndarray, working_height: int) -> dict:
             lambda: fisheye.fisheye_to_environment(frame, height=working_height)
         ),
         "warm_fit": _common.timeit(
-            lambda: fit.fit_sg(first.environment * 1.01, previous=first.lobes)
+            lambda: fit.fit_sg(
+                first.environment * 1.01,
+                previous=first.lobes,
+                previous_lamps=first.source["lamp_lobes"],
+            )
         ),
         "prefilter": _common.timeit(lambda: prefilter.prefilter(first.environment), repeat=5),
     }
@@ -189,7 +202,9 @@ def main() -> int:
         "fit": bench_fit(envs),
         "prefilter": bench_prefilter(envs, rng),
         "fisheye_update": {
-            f"working_height_{h}": bench_fisheye_update(envs["city"], h) for h in (256, 128)
+            f"{name}_working_height_{h}": bench_fisheye_update(envs[name], h)
+            for name in ("city", "studio")
+            for h in (256, 128)
         },
     }
     results["machine_end"] = machine()

@@ -3,8 +3,8 @@ time per frame as the baseline, measured in the same run.
 
 Models (the visibility benchmark's, ``bench_precompute.make_mesh``), precomputed at R = 32:
 ``bunny`` (2,826 vertices) and ``remesh5734`` (the bunny subdivided and simplified to 5,734).
-Light: ``prtar.lighting.from_environment`` of the city HDRI (8 SG lobes + 7 prefiltered
-levels). Material: the asset's glTF material (GGX, 2 lobes). Camera: an orbit framing the
+Light: ``prtar.lighting.from_environment`` of an HDRI (``--hdri``, default city; lobe count
+chosen by fit error unless ``--lobes`` fixes it) + 7 prefiltered levels. Material: the asset's glTF material (GGX, 2 lobes). Camera: an orbit framing the
 object (it covers ~10–15 % of the image, the floor shadow region most of the rest).
 
 Settings per size (640×480, 1280×720):
@@ -20,6 +20,7 @@ Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames o
 machine the CPU time is the steadier figure). The camera orbits 2° per frame.
 
 Usage: .venv/bin/python benchmarks/bench_render.py [--json OUT] [--frames 15] [--quick]
+[--hdri city] [--lobes N]
 (``--quick``: bunny only, 640×480, 5 frames).
 """
 
@@ -99,6 +100,8 @@ def main(argv=None) -> int:
     parser.add_argument("--frames", type=int, default=15)
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--reference-frames", type=int, default=2)
+    parser.add_argument("--hdri", default="city", help="a committed sample HDRI")
+    parser.add_argument("--lobes", type=int, default=None, help="fixed lobe count")
     args = parser.parse_args(argv)
 
     from prtar import data
@@ -114,8 +117,15 @@ def main(argv=None) -> int:
     cases = ("bunny",) if args.quick else ("bunny", "remesh5734")
     sizes = SIZES[:1] if args.quick else SIZES
     start = time.perf_counter()
-    light = from_environment(read_environment(data.path("city.exr")))
+    light = from_environment(read_environment(data.path(f"{args.hdri}.exr")), lobes=args.lobes)
     result["light_seconds"] = round(time.perf_counter() - start, 2)
+    result["light"] = {
+        "hdri": args.hdri,
+        "lobes": len(light.lobes),
+        "lamp_lobes": light.source.get("lamp_lobes", 0),
+        "hybrid": light.residual_sh is not None,
+    }
+    print(f"light: {args.hdri}, {len(light.lobes)} lobes", flush=True)
     for case in cases:
         asset, seconds = build(case)
         material = from_gltf(asset.material, asset.textures)

@@ -1,9 +1,11 @@
-"""Regenerate the validation table of docs/validation.md (issue 7).
+"""Regenerate the validation table of docs/validation.md (issues 7 and 10).
 
-For each sample model × committed HDRI × material (diffuse, glossy) it runs
+For each sample model × HDRI × material (diffuse, glossy) it runs
 ``prtar.validate.compare.run`` (the ``prtar validate`` pipeline), writes every figure to
 ``benchmarks/results/validation.json`` and rewrites the table between the markers in
-``docs/validation.md``. Assets are precomputed once into ``--cache``.
+``docs/validation.md``. Assets are precomputed once into ``--cache``. HDRIs are the committed
+samples (``prtar.data.HDRIS``) or, by name, any map of the ``@pmndrs/assets`` package, fetched
+with npm into its own cache by ``benchmarks/_hdris.py`` (``--hdris all``: every one of them).
 
     .venv/bin/python benchmarks/validation_table.py --size 512 --spp 256
 """
@@ -167,6 +169,14 @@ def main(argv=None) -> int:
 
     models = args.models or list(data.MODELS)
     hdris = args.hdris or list(data.HDRIS)
+    hdri_files = {name: data.path(f"{name}.exr") for name in data.HDRIS}
+    if any(h not in hdri_files for h in hdris):
+        from _hdris import fetch
+
+        fetched = fetch()
+        hdri_files = {**fetched, **hdri_files}
+        if hdris == ["all"]:
+            hdris = list(fetched)
     methods = [m for m in compare.METHODS if not (args.skip_truth and m == compare.GROUND_TRUTH)]
     if args.only:
         from prtar.cli.validate import METHOD_NAMES
@@ -188,13 +198,13 @@ def main(argv=None) -> int:
 
                 from prtar.lighting.envmap import read_environment
 
-                light = SimpleNamespace(environment=read_environment(data.path(f"{hdri}.exr")))
+                light = SimpleNamespace(environment=read_environment(hdri_files[hdri]))
             else:
                 light_path = args.cache / f"{hdri}.light"
                 if light_path.is_file():
                     light = load_light(str(light_path))
                 else:
-                    light = load_light(hdri)
+                    light = load_light(str(hdri_files[hdri]))
                     light.save(light_path)
             for mat_name in args.materials:
                 t0 = time.perf_counter()

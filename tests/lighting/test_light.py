@@ -9,6 +9,9 @@ from prtar.errors import PrtarError
 from prtar.lighting import envmap, fit, light, prefilter
 from prtar.sg.core import SGArray
 
+# a light cut to a lobe budget: its hybrid irradiance error may grow by at most this much
+BUDGET_IRRADIANCE_SLACK = 0.01
+
 
 @pytest.fixture(scope="module")
 def small_light():
@@ -84,3 +87,22 @@ def test_from_fisheye_file(tmp_path):
     assert lt.source["fisheye"] and lt.environment.shape[1] == 2 * lt.environment.shape[0]
     with pytest.raises(PrtarError, match="--fisheye"):
         lighting.from_file(tmp_path / "fe.exr")
+
+
+def test_lobe_budget_keeps_lamps_and_energy():
+    env = envmap.resample_equirect(envmap.read_environment(data.path("studio.exr")), 64)
+    light = lighting.from_environment(env)
+    lamps = light.source["lamp_lobes"]
+    budget = max(lamps + 1, len(light.lobes) - 3)
+    limited = light.limited(budget)
+    assert len(limited.lobes) == budget
+    np.testing.assert_array_equal(limited.lobes.axes[:lamps], light.lobes.axes[:lamps])
+    # the hybrid irradiance barely changes: the dropped lobes live on in the SH residual
+    # (reference: the full light's own hybrid irradiance; brute force below)
+    n = fit.fibonacci_directions(300)
+    reference = fit.map_irradiance(env, n)
+    full = fit.relative_rms(light.irradiance(n), reference)
+    cut = fit.relative_rms(limited.irradiance(n), reference)
+    lobes_only = fit.relative_rms(limited.irradiance(n, hybrid=False), reference)
+    assert cut < lobes_only and cut < full + BUDGET_IRRADIANCE_SLACK
+    assert light.limited(len(light.lobes)) is light

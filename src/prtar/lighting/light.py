@@ -45,6 +45,16 @@ LIVE_WORKING_HEIGHT = 128
 RESIDUAL_SH_ORDER = 3
 
 
+def _sg_power(lobes: SGArray) -> np.ndarray:
+    """∫ G of each lobe, per channel.  →  (n, 3)"""
+    from prtar.sg.core import unit_integral
+
+    return (
+        np.asarray(lobes.amplitude, dtype=float).reshape(len(lobes), -1)
+        * unit_integral(lobes.sharpness)[:, None]
+    )
+
+
 @lru_cache(maxsize=4)
 def _equirect_sh_weights(h: int, w: int) -> np.ndarray:
     """(H·W, 9) solid angle × SH basis of an equirect grid: projection is one product."""
@@ -98,6 +108,41 @@ class Light:
         if hybrid and self.residual_sh is not None:
             e = e + _sh.irradiance(self.residual_sh, normals)
         return e
+
+    def limited(self, max_lobes: int) -> Light:
+        """This light with at most ``max_lobes`` lobes, for a renderer's frame budget.
+
+        Keeps the lamps (the first ``source["lamp_lobes"]``) and the most powerful other
+        lobes; a dropped lobe's closed-form SH projection moves into ``residual_sh``, so its
+        energy and low-frequency shape stay in the hybrid diffuse term (only its sharp detail
+        is lost). A light without a residual, or within the budget, comes back as it is.
+        """
+        n = len(self.lobes)
+        if n <= max_lobes or self.residual_sh is None:
+            return self
+        max_lobes = max(int(max_lobes), 0)
+        lamps = min(int(self.source.get("lamp_lobes", 0)), max_lobes)
+        amp = np.asarray(self.lobes.amplitude, dtype=float)
+        amp = np.repeat(amp[:, None], 3, axis=1) if amp.ndim == 1 else amp
+        power = _sg_power(self.lobes).sum(axis=1)
+        rest = np.arange(lamps, n)
+        rest = rest[np.argsort(-power[rest], kind="stable")]
+        keep = np.sort(np.concatenate([np.arange(lamps), rest[: max_lobes - lamps]])).astype(int)
+        drop = np.setdiff1d(np.arange(n), keep)
+        moved = _sh.sg_coefficients(
+            self.lobes.axes[drop], self.lobes.sharpness[drop], amp[drop], RESIDUAL_SH_ORDER
+        )
+        lobes = SGArray(self.lobes.axes[keep], self.lobes.sharpness[keep], amp[keep])
+        source = {**self.source, "lamp_lobes": lamps, "lobes_dropped_for_budget": int(len(drop))}
+        return Light(
+            lobes,
+            self.prefiltered_levels,
+            self.sharpness_levels,
+            self.environment,
+            source,
+            self.residual_sh + moved,
+            self._padded,
+        )
 
     def specular(self, directions: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
         """Γ_L(p, λ) = ∫ G(v; p, λ, 1) L(v) dv from the prefiltered levels.

@@ -4,7 +4,8 @@ time per frame as the baseline, measured in the same run.
 Models (the visibility benchmark's, ``bench_precompute.make_mesh``), precomputed at R = 32:
 ``bunny`` (2,826 vertices) and ``remesh5734`` (the bunny subdivided and simplified to 5,734).
 Light: ``prtar.lighting.from_environment`` of an HDRI (``--hdri``, default city; lobe count
-chosen by fit error unless ``--lobes`` fixes it) + 7 prefiltered levels. Material: the asset's glTF material (GGX, 2 lobes). Camera: an orbit framing the
+chosen by fit error unless ``--lobes`` fixes it) + 7 prefiltered levels. Material: the asset's
+glTF material (GGX, 2 lobes). Camera: an orbit framing the
 object (it covers ~10–15 % of the image, the floor shadow region most of the rest).
 
 Settings per size (640×480, 1280×720):

@@ -350,3 +350,16 @@ def test_level_layers_hold_the_padded_levels():
         padded = pad_levels([levels[index]])[0]
         n = padded.shape[1]
         np.testing.assert_array_equal(stack[6 * i : 6 * i + 6, :n, :n, :3], padded)
+
+
+@pytest.mark.gl
+def test_lobe_budget_matches_the_limited_light(ctx, scene, light, camera):
+    material = _materials()["blinn-phong"]
+    budget = len(light.lobes) - 2
+    # reference: the numpy renderer under the light cut to the same budget
+    ref = reference.render(scene, light.limited(budget), material, camera, samples=1)
+    gl = _render_gl(ctx, scene, light, material, camera, floor_map=0, max_lobes=budget)
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL
+    full = _render_gl(ctx, scene, light, material, camera, floor_map=0)
+    assert np.abs(full["color"] - gl["color"]).max() > 1e-3, "the budget must change the image"

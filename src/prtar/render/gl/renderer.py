@@ -74,6 +74,9 @@ class GLRenderer:
         (llvmpipe shades every sample under MSAA, ~4× the work), msaa on a GPU
     cosine : the diffuse cosine treatment, "sg" or "accurate" (``prtar.render.shading``;
         default ``shading.DEFAULT_COSINE``)
+    max_lobes : a frame budget in light lobes: each light is cut to it by
+        ``Light.limited`` (lamps kept, the weakest other lobes moved into the SH residual);
+        None = every lobe (docs/benchmarks.md, "Real-time renderer", for the cost per lobe)
 
     A context manager: ``with GLRenderer(...) as r:`` releases its GL objects on leaving.
     """
@@ -92,6 +95,7 @@ class GLRenderer:
         floor_map: int = 4,
         diffuse: str = "pixel",
         antialias: str = "auto",
+        max_lobes: int | None = None,
     ):
         from prtar.render import shading
         from prtar.render.gl.display import DisplayPass
@@ -123,6 +127,7 @@ class GLRenderer:
             diffuse = "vertex" if self.software else "pixel"
         self.diffuse = diffuse
         self.asset = asset
+        self.max_lobes = max_lobes
         #: draw depth first, then shade only visible fragments (saves the overdraw's shading)
         self.depth_prepass = True
         self.floor_map = max(int(floor_map), 0)
@@ -180,6 +185,8 @@ class GLRenderer:
 
     def update_light(self, light) -> None:
         """Replace the light: lobes → uniforms, prefiltered levels → a texture (cheap per frame)."""
+        if self.max_lobes is not None and hasattr(light, "limited"):
+            light = light.limited(self.max_lobes)
         uniforms = self.light.update(light)
         self.objects.update_light(uniforms, self.light.texture, getattr(light, "residual_sh", None))
         if self.has_floor:

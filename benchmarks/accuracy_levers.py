@@ -4,8 +4,9 @@
 
 For the bunny (diffuse, Lambert 0.8) under each HDRI, the numpy reference renderer with one
 thing changed at a time — the hybrid SH term off, the SSDF PCA's K (by error target and fixed),
-the cube resolution R, the cosine treatment, the old light (8 lobes, no lamps) — scored as the
-validation table scores (display PSNR vs Mitsuba direct, ``all`` and ``interior`` regions),
+the cube resolution R, the cosine treatment, the old light (8 lobes, no lamps; at K by error
+and K = 48) — scored as the validation table scores (display PSNR vs Mitsuba direct, ``all``,
+``interior`` and ``floor`` regions),
 with order-3 SH PRT and the quadrature truth beside them. Mitsuba's renders come from
 ``--cache`` (shared with ``validation_table.py`` at the same size and spp). Writes
 benchmarks/results/accuracy_levers.json.
@@ -99,14 +100,17 @@ def main(argv=None) -> int:
             gi=False,
             methods=[compare.PRTAR_NUMPY],
             cache=args.cache,
+            variants={"K = 48": assets["K = 48"][0]},
         )
+        renamed = {
+            compare.PRTAR_NUMPY: "prtar (numpy), old light: 8 lobes, no lamps, no hybrid",
+            "K = 48": "prtar (numpy), old light, K = 48",
+        }
         table = {}
         for r in res.metrics + [
-            {**m, "method": "prtar (numpy), old light: 8 lobes, no lamps, no hybrid"}
-            for m in old.metrics
-            if m["method"] == compare.PRTAR_NUMPY
+            {**m, "method": renamed[m["method"]]} for m in old.metrics if m["method"] in renamed
         ]:
-            if r["reference"] == "mitsuba direct" and r["region"] in ("all", "interior"):
+            if r["reference"] == "mitsuba direct" and r["region"] in ("all", "interior", "floor"):
                 table.setdefault(r["method"], {})[r["region"]] = round(r["psnr_db"], 2)
         rows[hdri] = {
             "lobes": len(light.lobes),

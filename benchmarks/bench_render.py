@@ -21,7 +21,7 @@ Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames o
 machine the CPU time is the steadier figure). The camera orbits 2° per frame.
 
 Usage: .venv/bin/python benchmarks/bench_render.py [--json OUT] [--frames 15] [--quick]
-[--hdri city] [--lobes N]
+[--hdri city] [--lobes N] [--components K] [--settings default fast ...]
 (``--quick``: bunny only, 640×480, 5 frames).
 """
 
@@ -74,12 +74,12 @@ def _time(fn, ctx, frames: int, warmup: int = 3) -> dict:
     return out
 
 
-def build(case: str):
+def build(case: str, components: int | None = None):
     from bench_precompute import make_mesh
     from prtar.visibility import precompute
 
     start = time.perf_counter()
-    asset = precompute(make_mesh(case), resolution=32, progress=False)
+    asset = precompute(make_mesh(case), resolution=32, components=components, progress=False)
     return asset, time.perf_counter() - start
 
 
@@ -103,6 +103,10 @@ def main(argv=None) -> int:
     parser.add_argument("--reference-frames", type=int, default=2)
     parser.add_argument("--hdri", default="city", help="a committed sample HDRI")
     parser.add_argument("--lobes", type=int, default=None, help="fixed lobe count")
+    parser.add_argument("--components", type=int, default=None, help="fixed SSDF PCA K")
+    parser.add_argument(
+        "--settings", nargs="+", default=list(SETTINGS), choices=list(SETTINGS), help="subset"
+    )
     args = parser.parse_args(argv)
 
     from prtar import data
@@ -128,7 +132,7 @@ def main(argv=None) -> int:
     }
     print(f"light: {args.hdri}, {len(light.lobes)} lobes", flush=True)
     for case in cases:
-        asset, seconds = build(case)
+        asset, seconds = build(case, args.components)
         material = from_gltf(asset.material, asset.textures)
         lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
         centre, size = (lo + hi) / 2, float(np.max(hi - lo))
@@ -147,7 +151,8 @@ def main(argv=None) -> int:
             def camera(i, width=width, height=height, size=size, centre=centre):
                 return Camera.orbit(30 + 2 * i, 25, 2.4 * size, centre, width, height)
 
-            for name, options in SETTINGS.items():
+            for name in args.settings:
+                options = SETTINGS[name]
                 r = GLRenderer(asset, light, material, width, height, ctx=ctx, **options)
                 run = {
                     "size": [width, height],

@@ -363,3 +363,28 @@ def test_lobe_budget_matches_the_limited_light(ctx, scene, light, camera):
     assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL
     full = _render_gl(ctx, scene, light, material, camera, floor_map=0)
     assert np.abs(full["color"] - gl["color"]).max() > 1e-3, "the budget must change the image"
+
+
+@pytest.mark.gl
+def test_largest_k_fits_the_vertex_inputs(ctx, light, camera):
+    # K = 48 takes 12 vec4 inputs; with position, normal, uv and the per-vertex transfer that
+    # is the 16 GL 3.3 guarantees (the hybrid term shares the transfer attribute)
+    import dataclasses
+
+    scene = _scene()
+    k = 48
+    rng = np.random.default_rng(3)
+    basis = np.zeros((k, scene.ssdf_basis.shape[1]), np.float32)
+    basis[: scene.components] = scene.ssdf_basis
+    coefficients = np.zeros((len(scene.vertices), k), np.float32)
+    coefficients[:, : scene.components] = scene.coefficients
+    coefficients[:, scene.components :] = rng.normal(
+        size=(len(scene.vertices), k - scene.components)
+    )
+    wide = dataclasses.replace(scene, ssdf_basis=basis, coefficients=coefficients)
+    material = _materials()["blinn-phong"]
+    # reference: the same asset (zero extra basis functions: the same SSDFs) in numpy
+    ref = reference.render(wide, light, material, camera, samples=1)
+    gl = _render_gl(ctx, wide, light, material, camera, floor_map=0)
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL

@@ -9,7 +9,8 @@ cosine tables (``prtar.sg.table`` layout); the material's uniforms and textures
 evaluated once per light at the vertices by transform feedback (``transfer.vert``). The hybrid
 diffuse term t · R_lm (``prtar.render.shading``) is linear in the per-vertex transfer vectors,
 so it is evaluated per light at the vertices on the CPU (n × 9 × 3 products) and interpolated
-like them (``in_residual``): the same value the reference gets by interpolating t.
+like them — the same value the reference gets by interpolating t — in the ``in_transfer``
+attribute (with ``diffuse="vertex"`` added to the R_d the transform feedback wrote there).
 """
 
 from __future__ import annotations
@@ -129,15 +130,8 @@ class ObjectPass:
         from prtar.render.reference import world_sh_transfer
 
         self.sh_transfer = world_sh_transfer(asset)  # (n, 9) or None
-        self.residual = resources.buffer(np.zeros((n, 3), np.float32))  # t · R_lm per vertex
         self.vao = resources.vertex_array(
-            self.program,
-            [
-                attributes,
-                (self.transfer, "3f", "in_transfer"),
-                (self.residual, "3f", "in_residual"),
-            ],
-            ibo,
+            self.program, [attributes, (self.transfer, "3f", "in_transfer")], ibo
         )
         self.depth_vao = resources.vertex_array(self.depth_program, [attributes], ibo)
         if self.transfer_program is not None:
@@ -172,16 +166,21 @@ class ObjectPass:
         from ``residual_sh (9, 3)`` (None: no term) at every vertex."""
         from prtar.render.shading import DEFAULT_HYBRID, residual_transfer
 
+        residual = None
         if DEFAULT_HYBRID and residual_sh is not None and self.sh_transfer is not None:
-            values = residual_transfer(self.sh_transfer, residual_sh)
-        else:
-            values = np.zeros((self.vertex_count, 3))
-        self.residual.write(np.ascontiguousarray(values, dtype=np.float32).tobytes())
+            residual = residual_transfer(self.sh_transfer, residual_sh).astype(np.float32)
         self.units.add("prefiltered_levels", levels_texture)
         for prog in self.programs:
             set_uniforms(prog, light_uniforms)
         if self.transfer_program is not None:
             self._update_transfer()
+            if residual is not None:
+                written = np.frombuffer(self.transfer.read(), np.float32).reshape(-1, 3)
+                self.transfer.write((written + residual).tobytes())
+        else:
+            if residual is None:
+                residual = np.zeros((self.vertex_count, 3), np.float32)
+            self.transfer.write(np.ascontiguousarray(residual).tobytes())
 
     def _update_transfer(self) -> None:
         import moderngl

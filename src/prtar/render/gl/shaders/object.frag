@@ -1,6 +1,6 @@
 // Object pass: per-pixel PRT shading, mirroring prtar.render.shading line by line.
 //   colour = a/π · (R_d + t · R_lm) + R_s,   R_d: diffuse.glsl; t · R_lm: the hybrid term,
-//   per vertex (objects.py), interpolated
+//   per vertex (objects.py), interpolated in v_transfer
 //   R_s = Σ_k μ_k F(V^d(q_k), λ_k) Γ_L(q_k, λ_k),  (q_k, λ_k, μ_k) = cos ⊗ ρ*_k
 // with F the visible fraction (the f_h table) and Γ_L = prefiltered mean × ∫G.
 // DIFFUSE_PER_VERTEX: R_d comes interpolated from the vertices (computed once per light by
@@ -12,7 +12,6 @@ in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
 in vec3 v_transfer;
-in vec3 v_residual;
 //@COEFFICIENT_VARYINGS
 
 out vec4 frag_color;
@@ -28,11 +27,10 @@ void main() {
     material_setup(v_uv);
 
 #if DIFFUSE_PER_VERTEX
-    vec3 diffuse = v_transfer;
+    vec3 diffuse = v_transfer;  // R_d + t · R_lm at the vertices
 #else
-    vec3 diffuse = diffuse_transfer(n);
+    vec3 diffuse = diffuse_transfer(n) + v_transfer;  // v_transfer = t · R_lm
 #endif
-    diffuse += v_residual;
 
     // no specular where the view is behind the shading normal (materials' _front: n·o > 0)
     float front = dot(n, o) > 0.0 ? 1.0 : 0.0;

@@ -3,12 +3,12 @@
     .venv/bin/python benchmarks/accuracy_levers.py [--size 128] [--spp 64] [--hdris city studio]
 
 For the bunny (diffuse, Lambert 0.8) under each HDRI, the numpy reference renderer with one
-thing changed at a time — the hybrid SH term off, the SSDF PCA's K (by error target and fixed),
-the cube resolution R, the cosine treatment, the old light (8 lobes, no lamps; at K by error
-and K = 48) — scored as the validation table scores (display PSNR vs Mitsuba direct, ``all``,
-``interior`` and ``floor`` regions),
-with order-3 SH PRT and the quadrature truth beside them. Mitsuba's renders come from
-``--cache`` (shared with ``validation_table.py`` at the same size and spp). Writes
+thing changed at a time — the hybrid SH term off, the SSDF PCA's K (the old error target and
+fixed K), the cube resolution R, the cosine treatment, the old light (8 lobes, no lamps; at
+the default K and at the old K = 12) — scored as the validation table scores (display PSNR vs
+Mitsuba direct, ``all``, ``interior`` and ``floor`` regions), with order-3 SH PRT and the
+quadrature truth beside them. Mitsuba's renders come from ``--cache`` (shared with
+``validation_table.py`` at the same size and spp). Writes
 benchmarks/results/accuracy_levers.json.
 """
 
@@ -58,9 +58,9 @@ def main(argv=None) -> int:
     base, base_s = build()
     assets = {
         "no hybrid term": (dataclasses.replace(base, sh_transfer=None), 0.0),
+        "error target 0.05 rad (the old default, K = 12)": build(error_target=0.05),
         "K = 24": build(components=24),
-        "K = 48": build(components=48),
-        "error target 0.03 rad": build(error_target=0.03),
+        "K = 32": build(components=32),
         "R = 48": build(resolution=48),
     }
     info = {
@@ -100,11 +100,11 @@ def main(argv=None) -> int:
             gi=False,
             methods=[compare.PRTAR_NUMPY],
             cache=args.cache,
-            variants={"K = 48": assets["K = 48"][0]},
+            variants={"K = 12": assets["error target 0.05 rad (the old default, K = 12)"][0]},
         )
         renamed = {
             compare.PRTAR_NUMPY: "prtar (numpy), old light: 8 lobes, no lamps, no hybrid",
-            "K = 48": "prtar (numpy), old light, K = 48",
+            "K = 12": "prtar (numpy), old light, K = 12 (before issue 10)",
         }
         table = {}
         for r in res.metrics + [

@@ -30,11 +30,11 @@ import numpy as np
 MAX_COMPONENTS = 48
 #: Default error target: RMS SSDF error (radians), a third of the texel pitch at R = 32
 #: (0.049 rad at a face centre). Measured against Mitsuba (benchmarks/accuracy_levers.py,
-#: bunny diffuse, 128², docs/validation.md "Levers"): the old 0.05 (K = 12 on the bunny and
-#: Suzanne) left 5 dB under the studio's lamps; K = 24 / 32 / 48 (RMS 0.029 / 0.023 / 0.016 rad)
-#: gave +2.7 / +3.8 / +5.2 dB there and −1.3 / −1.2 / −0.8 dB under the overcast city. This
-#: target gives K = 48 on both sample models; the GL cost is 4× the SSDF fetches
-#: (docs/benchmarks.md, "Real-time renderer").
+#: bunny diffuse, 128²; docs/validation.md, "Levers"): from the old 0.05 (K = 12 on both
+#: sample models), K = 24 / 32 / 48 (RMS 0.029 / 0.023 / 0.016 rad) gain +1.0 / +2.3 / +3.2 dB
+#: on the object's interior under the studio's lamps (+2.6 / +3.8 / +3.6 dB object + floor)
+#: and lose 0.4 / 0.7 / 0.7 dB there under the overcast city. This target gives K = 48 on both
+#: models; the GL cost is 4× the SSDF fetches (docs/benchmarks.md, "Real-time renderer").
 DEFAULT_ERROR_TARGET = 0.016
 OVERSAMPLE = 16
 POWER_ITERATIONS = 1

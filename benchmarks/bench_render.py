@@ -21,7 +21,7 @@ Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames o
 machine the CPU time is the steadier figure). The camera orbits 2° per frame.
 
 Usage: .venv/bin/python benchmarks/bench_render.py [--json OUT] [--frames 15] [--quick]
-[--hdri city] [--lobes N] [--components K] [--settings default fast ...]
+[--hdri city] [--lobes N] [--components K] [--max-components K] [--settings default ...]
 (``--quick``: bunny only, 640×480, 5 frames).
 """
 
@@ -105,6 +105,9 @@ def main(argv=None) -> int:
     parser.add_argument("--lobes", type=int, default=None, help="fixed lobe count")
     parser.add_argument("--components", type=int, default=None, help="fixed SSDF PCA K")
     parser.add_argument(
+        "--max-components", type=int, default=None, help="GLRenderer's component budget"
+    )
+    parser.add_argument(
         "--settings", nargs="+", default=list(SETTINGS), choices=list(SETTINGS), help="subset"
     )
     args = parser.parse_args(argv)
@@ -153,7 +156,16 @@ def main(argv=None) -> int:
 
             for name in args.settings:
                 options = SETTINGS[name]
-                r = GLRenderer(asset, light, material, width, height, ctx=ctx, **options)
+                r = GLRenderer(
+                    asset,
+                    light,
+                    material,
+                    width,
+                    height,
+                    ctx=ctx,
+                    max_components=args.max_components,
+                    **options,
+                )
                 run = {
                     "size": [width, height],
                     "setting": name,
@@ -161,6 +173,7 @@ def main(argv=None) -> int:
                     "antialias": r.antialias,
                     "diffuse": r.diffuse,
                     "floor_map": r.floor_map,
+                    "max_components": args.max_components,
                     "render": _time(lambda i, r=r: r.render(camera(i)), ctx, frames),
                     "draw": _time(lambda i, r=r: r.draw(camera(i)), ctx, frames),
                     "update_light": _time(lambda i, r=r: r.update_light(light), ctx, 5, 1),

@@ -388,3 +388,18 @@ def test_largest_k_fits_the_vertex_inputs(ctx, light, camera):
     gl = _render_gl(ctx, wide, light, material, camera, floor_map=0)
     _, rel_mean, rel_max = _colour_errors(ref, gl)
     assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL
+
+
+@pytest.mark.gl
+def test_component_budget_matches_the_truncated_asset(ctx, scene, light, camera):
+    material = _materials()["blinn-phong"]
+    k = max(scene.components // 2, 1)
+    # reference: the numpy renderer on the asset cut to its first k components
+    ref = reference.render(
+        reference.truncated_components(scene, k), light, material, camera, samples=1
+    )
+    gl = _render_gl(ctx, scene, light, material, camera, floor_map=0, max_components=k)
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL
+    full = _render_gl(ctx, scene, light, material, camera, floor_map=0)
+    assert np.abs(full["color"] - gl["color"]).max() > 1e-3, "the budget must change the image"

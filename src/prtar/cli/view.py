@@ -13,6 +13,11 @@ import sys
 from prtar.cli._common import add_asset_and_light, add_command, add_material, add_size
 from prtar.errors import PrtarError
 
+#: SSDF components ``prtar view`` draws on a software rasteriser (llvmpipe), as a frame
+#: budget: at K = 48 (the precompute's default on the sample models) the view's frame costs
+#: twice the CPU of K = 12 (docs/benchmarks.md, "Real-time renderer").
+SOFTWARE_COMPONENTS = 24
+
 
 def register(sub) -> None:
     p = add_command(
@@ -41,6 +46,13 @@ def register(sub) -> None:
         default="auto",
         help="diffuse transfer per pixel (exact) or per vertex (fast); auto: per vertex on a "
         "software rasteriser",
+    )
+    p.add_argument(
+        "--max-components",
+        type=int,
+        default=None,
+        help=f"draw only the first K SSDF PCA components (default: {SOFTWARE_COMPONENTS} on a "
+        "software rasteriser, all on a GPU)",
     )
     p.add_argument("--exposure", type=float, default=0.0, help="exposure in stops")
     p.add_argument(
@@ -118,8 +130,19 @@ def run(args) -> int:
             k in ctx.info.get("GL_RENDERER", "").lower() for k in ("llvmpipe", "softpipe")
         )
         samples = args.samples if args.samples is not None else (0 if software else 4)
+        components = args.max_components
+        if components is None and software:
+            components = SOFTWARE_COMPONENTS
         renderer = GLRenderer(
-            asset, light, material, width, height, samples=samples, ctx=ctx, diffuse=args.diffuse
+            asset,
+            light,
+            material,
+            width,
+            height,
+            samples=samples,
+            ctx=ctx,
+            diffuse=args.diffuse,
+            max_components=components,
         )
         diffuse = renderer.diffuse
         framing = frame_object(asset, 30.0, 25.0, None, width, height, args.fov)

@@ -70,6 +70,19 @@ def world_sh_transfer(asset) -> np.ndarray | None:
     return (sh_transfer @ rotation_matrix(rotation, order).T).astype(np.float32)
 
 
+def truncated_components(asset, components: int):
+    """The asset with only its first ``components`` SSDF PCA components (a smaller PCA: they
+    are ordered by variance) — what ``GLRenderer(max_components=…)`` draws."""
+    import dataclasses
+
+    k = max(int(components), 0)
+    return dataclasses.replace(
+        asset,
+        ssdf_basis=np.asarray(asset.ssdf_basis)[:k],
+        coefficients=np.asarray(asset.coefficients)[:, :k],
+    )
+
+
 def sample_offsets(samples: int) -> np.ndarray:
     """Regular sub-pixel offsets (s², 2) in pixels around the centre (0 for s = 1)."""
     s = int(samples)

@@ -84,14 +84,21 @@ def object_sources(
 class ObjectPass:
     """asset, material : the layer contracts;  tables : {"fh": ..., "cosine": ...} texture
     data (``fh.table_texture_data``);  cosine : "sg" | "accurate";  diffuse : "pixel" |
-    "vertex";  level_count : the light's number of prefiltered levels."""
+    "vertex";  level_count : the light's number of prefiltered levels;  components : draw with
+    only the first so many SSDF PCA components (None: all)."""
 
-    def __init__(self, resources, asset, material, tables, cosine, diffuse, level_count):
+    def __init__(
+        self, resources, asset, material, tables, cosine, diffuse, level_count, components=None
+    ):
         from prtar.render.reference import asset_mesh
 
         self.resources = resources
         self.diffuse = diffuse
-        coefficients = np.asarray(asset.coefficients, dtype=np.float32)
+        # a budget of SSDF components: PCA orders them by variance, so the first ones are
+        # the best smaller PCA (the reference renders ``truncated_components(asset, k)``)
+        keep = None if components is None else max(int(components), 0)
+        coefficients = np.asarray(asset.coefficients, dtype=np.float32)[:, :keep]
+        basis = np.asarray(asset.ssdf_basis)[:keep]
         n, k = coefficients.shape
         groups = coefficient_groups(k)
         mat = glmat.prepare(material)
@@ -139,9 +146,7 @@ class ObjectPass:
         self.vertex_count = n
 
         self.units = TextureUnits()
-        ssdf_textures(
-            self.units, resources, "ssdf_at", asset.ssdf_mean, asset.ssdf_basis, asset.resolution
-        )
+        ssdf_textures(self.units, resources, "ssdf_at", asset.ssdf_mean, basis, asset.resolution)
         self.units.add("fh_table", resources.table(tables["fh"]["values"]))
         self.units.add("cosine_table", resources.table(tables["cosine"]["values"]))
         for name, data in mat["textures"].items():

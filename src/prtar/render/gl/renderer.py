@@ -77,6 +77,10 @@ class GLRenderer:
     max_lobes : a frame budget in light lobes: each light is cut to it by
         ``Light.limited`` (lamps kept, the weakest other lobes moved into the SH residual);
         None = every lobe (docs/benchmarks.md, "Real-time renderer", for the cost per lobe)
+    max_components : a frame budget in SSDF PCA components: only the first so many are drawn
+        (the best smaller PCA; ``prtar.render.reference.truncated_components`` is the same
+        asset for the reference); None = all. Each 4 components cost one more cube-map fetch
+        per lobe per pixel.
 
     A context manager: ``with GLRenderer(...) as r:`` releases its GL objects on leaving.
     """
@@ -96,6 +100,7 @@ class GLRenderer:
         diffuse: str = "pixel",
         antialias: str = "auto",
         max_lobes: int | None = None,
+        max_components: int | None = None,
     ):
         from prtar.render import shading
         from prtar.render.gl.display import DisplayPass
@@ -143,6 +148,7 @@ class GLRenderer:
                 self.cosine,
                 self.diffuse,
                 len(self.light.sharpness),
+                max_components,
             )
             self.has_floor = has_floor(asset)
             self.floor = (

@@ -45,7 +45,7 @@ the smooth lobes, on top of the lamps' fixed irradiance.
 ``GROW_STEP`` at a time, each new one seeded at the brightest part of the residual and the
 whole mixture refitted from the previous one (warm), until the mixture's irradiance error
 on the fit grid is at most ``SH_ERROR_FRACTION`` × that of order-2 SH (9 coefficients,
-projected from the same grid: SPEC §8's yardstick) or below ``ERROR_FLOOR``, or the mixture
+projected from the same grid: docs/accuracy.md's yardstick) or below ``ERROR_FLOOR``, or the mixture
 has ``MAX_LOBES`` lobes (what the GL renderer's uniform arrays hold).
 """
 

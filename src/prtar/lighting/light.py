@@ -41,7 +41,7 @@ WORKING_HEIGHT = 256
 #: prefilter) then fits in 100 ms on 2 cores (docs/benchmarks.md, "Lighting"), at the cost of
 #: 1.4° instead of 0.7° detail in the two sharpest specular levels.
 LIVE_WORKING_HEIGHT = 128
-#: SH order of the residual light (3 bands, 9 coefficients: order-2 SH in SPEC §8's terms).
+#: SH order of the residual light (3 bands, 9 coefficients: "order-2 SH" in docs/accuracy.md).
 RESIDUAL_SH_ORDER = 3
 
 

@@ -25,19 +25,29 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 #: PCA components of the SSDF/PCA ablation asset (the contract's maximum).
 PCA_ABLATION_K = 48
+#: The label of prtar as it was before issue 10 (``--before``).
+BEFORE = "prtar (numpy), before issue 10"
 BEGIN = "<!-- validation-table:begin -->"
 END = "<!-- validation-table:end -->"
 
 
-def _asset(model: str, cache: Path, height: float, components: int | None = None):
+def _asset(
+    model: str,
+    cache: Path,
+    height: float,
+    components: int | None = None,
+    error_target: float | None = None,
+):
     from prtar import data, visibility
 
     suffix = "" if components is None else f"_k{components}"
+    suffix += "" if error_target is None else f"_e{error_target:g}"
     path = cache / f"{model}_{height:g}{suffix}.npz"
     if path.is_file():
         return visibility.load(path)
     mesh = visibility.load_mesh(data.path(f"{model}.glb"), height=height)
-    asset = visibility.precompute(mesh, components=components, progress=False)
+    kw = {} if error_target is None else {"error_target": error_target}
+    asset = visibility.precompute(mesh, components=components, progress=False, **kw)
     cache.mkdir(parents=True, exist_ok=True)
     asset.save(path)
     return asset
@@ -66,6 +76,8 @@ def table(results: list[dict]) -> str:
         compare.POINT_LIGHTS,
         compare.SH_PRT,
     ]
+    if any(r["method"] == BEFORE for res in results for r in res["metrics"]):
+        cols.insert(2, BEFORE)
     head = (
         "| model | HDRI | material | Mitsuba noise floor | " + " | ".join(cols) + " | Mitsuba GI |"
     )
@@ -142,6 +154,12 @@ def main(argv=None) -> int:
         help=f"also render prtar with a {PCA_ABLATION_K}-component SSDF PCA per model",
     )
     p.add_argument(
+        "--before",
+        action="store_true",
+        help=f"also render prtar as it was before issue 10 ({BEFORE}): K = 12 (error target "
+        "0.05 rad), 8 lobes without lamp detection, no SH residual",
+    )
+    p.add_argument(
         "--mitsuba-only",
         action="store_true",
         help="only fill the cache with Mitsuba's renders (no table)",
@@ -192,6 +210,13 @@ def main(argv=None) -> int:
             variants[f"prtar (numpy), K = {PCA_ABLATION_K}"] = _asset(
                 model, args.cache, 0.2, PCA_ABLATION_K
             )
+        before_asset = None
+        if args.before and not args.mitsuba_only:
+            import dataclasses
+
+            before_asset = dataclasses.replace(
+                _asset(model, args.cache, 0.2, error_target=0.05), sh_transfer=None
+            )
         for hdri in hdris:
             if args.mitsuba_only:
                 from types import SimpleNamespace
@@ -206,6 +231,18 @@ def main(argv=None) -> int:
                 else:
                     light = load_light(str(hdri_files[hdri]))
                     light.save(light_path)
+            scene_variants = dict(variants)
+            if before_asset is not None:
+                from prtar.lighting import fit as fit_
+
+                old = dataclasses.replace(
+                    light,
+                    lobes=fit_.fit_sg(light.environment, lobes=8, lamps=False).lobes,
+                    residual_sh=None,
+                    source={},
+                    _padded=None,
+                )
+                scene_variants[BEFORE] = (before_asset, old)
             for mat_name in args.materials:
                 t0 = time.perf_counter()
                 res = compare.run(
@@ -219,7 +256,7 @@ def main(argv=None) -> int:
                     methods=[] if args.mitsuba_only else methods,
                     quadrature=tuple(args.quadrature),
                     cache=args.cache,
-                    variants=variants,
+                    variants=scene_variants,
                 )
                 summary = report.summary(res)
                 summary.update(model=model, hdri=hdri, material=mat_name)

@@ -191,8 +191,9 @@ def run(
     samples : sub-pixel grid per axis for the numpy renderers (s² rays per pixel)
     progress : optional callable(message) between steps
     cache : a folder to keep Mitsuba's renders in (keyed by every input), or None
-    variants : {label: asset} more assets of the same mesh (e.g. more PCA components) that
-        the numpy renderer also draws — the SSDF/PCA ablation
+    variants : {label: asset or (asset, light)} more assets of the same mesh (e.g. more PCA
+        components), optionally with their own light, that the numpy renderer also draws —
+        the ablations
     """
     from prtar.render.reference import asset_mesh
 
@@ -297,12 +298,15 @@ def run(
         if r is not None:
             renderings[label] = r
 
-    for label, other_asset in (variants or {}).items():
+    for label, other in (variants or {}).items():
         from prtar.render import reference
 
+        other_asset, other_light = other if isinstance(other, tuple) else (other, light)
         r = timed(
             label,
-            lambda a=other_asset: reference.render(a, light, material, camera, samples=samples),
+            lambda a=other_asset, lt=other_light: reference.render(
+                a, lt, material, camera, samples=samples
+            ),
         )
         if r is not None:
             renderings[label] = r

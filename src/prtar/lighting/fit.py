@@ -83,7 +83,7 @@ WARM_ITERATIONS = 10
 #: Lobe count of a fixed-count fit (``lobes=8``, the thesis's 48 parameters) — no longer the
 #: default, which picks the count by fit error (module docstring).
 DEFAULT_LOBES = 8
-#: Most lobes in a light: the GL renderer's uniform arrays (``prtar.render.gl``, MAX_LOBES).
+#: Most lobes in a light; the GL renderer sizes its uniform arrays by it (``prtar.render.gl``).
 MAX_LOBES = 16
 #: Adaptive count: first smooth lobes, lobes added per step, and the stopping rule — the
 #: mixture's irradiance error ≤ SH_ERROR_FRACTION × order-2 SH's on the same grid, or

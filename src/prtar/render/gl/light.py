@@ -10,10 +10,11 @@ from __future__ import annotations
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.lighting import fit as _fit
 from prtar.render.gl import layout
 
-#: uniform array size for light lobes (the Light contract allows ≤ 10)
-MAX_LOBES = 16
+#: uniform array size for light lobes: the most a Light has (``prtar.lighting.fit.MAX_LOBES``)
+MAX_LOBES = _fit.MAX_LOBES
 
 
 def lobe_uniforms(lobes) -> dict[str, object]:

@@ -3,8 +3,9 @@ time per frame as the baseline, measured in the same run.
 
 Models (the visibility benchmark's, ``bench_precompute.make_mesh``), precomputed at R = 32:
 ``bunny`` (2,826 vertices) and ``remesh5734`` (the bunny subdivided and simplified to 5,734).
-Light: ``prtar.lighting.from_environment`` of the city HDRI (8 SG lobes + 7 prefiltered
-levels). Material: the asset's glTF material (GGX, 2 lobes). Camera: an orbit framing the
+Light: ``prtar.lighting.from_environment`` of an HDRI (``--hdri``, default city; lobe count
+chosen by fit error unless ``--lobes`` fixes it) + 7 prefiltered levels. Material: the asset's
+glTF material (GGX, 2 lobes). Camera: an orbit framing the
 object (it covers ~10–15 % of the image, the floor shadow region most of the rest).
 
 Settings per size (640×480, 1280×720):
@@ -23,8 +24,9 @@ Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames o
 machine the CPU time is the steadier figure). The camera orbits 2° per frame.
 
 Usage: .venv/bin/python benchmarks/bench_render.py [--json OUT] [--frames 15] [--quick]
-[--settings default,no-specular-aa] (``--quick``: bunny only, 640×480, 5 frames unless
-``--frames`` says; ``--settings``: a comma-separated subset).
+[--hdri city] [--lobes N] [--components K] [--max-components K]
+[--settings default,no-specular-aa] (a comma-separated subset)
+(``--quick``: bunny only, 640×480, 5 frames).
 """
 
 from __future__ import annotations
@@ -78,12 +80,12 @@ def _time(fn, ctx, frames: int, warmup: int = 3) -> dict:
     return out
 
 
-def build(case: str):
+def build(case: str, components: int | None = None):
     from bench_precompute import make_mesh
     from prtar.visibility import precompute
 
     start = time.perf_counter()
-    asset = precompute(make_mesh(case), resolution=32, progress=False)
+    asset = precompute(make_mesh(case), resolution=32, components=components, progress=False)
     return asset, time.perf_counter() - start
 
 
@@ -106,6 +108,12 @@ def main(argv=None) -> int:
     parser.add_argument("--settings", default=",".join(SETTINGS))
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--reference-frames", type=int, default=2)
+    parser.add_argument("--hdri", default="city", help="a committed sample HDRI")
+    parser.add_argument("--lobes", type=int, default=None, help="fixed lobe count")
+    parser.add_argument("--components", type=int, default=None, help="fixed SSDF PCA K")
+    parser.add_argument(
+        "--max-components", type=int, default=None, help="GLRenderer's component budget"
+    )
     args = parser.parse_args(argv)
 
     from prtar import data
@@ -125,10 +133,17 @@ def main(argv=None) -> int:
     cases = ("bunny",) if args.quick else ("bunny", "remesh5734")
     sizes = SIZES[:1] if args.quick else SIZES
     start = time.perf_counter()
-    light = from_environment(read_environment(data.path("city.exr")))
+    light = from_environment(read_environment(data.path(f"{args.hdri}.exr")), lobes=args.lobes)
     result["light_seconds"] = round(time.perf_counter() - start, 2)
+    result["light"] = {
+        "hdri": args.hdri,
+        "lobes": len(light.lobes),
+        "lamp_lobes": light.source.get("lamp_lobes", 0),
+        "hybrid": light.residual_sh is not None,
+    }
+    print(f"light: {args.hdri}, {len(light.lobes)} lobes", flush=True)
     for case in cases:
-        asset, seconds = build(case)
+        asset, seconds = build(case, args.components)
         material = from_gltf(asset.material, asset.textures)
         lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
         centre, size = (lo + hi) / 2, float(np.max(hi - lo))
@@ -148,7 +163,16 @@ def main(argv=None) -> int:
                 return Camera.orbit(30 + 2 * i, 25, 2.4 * size, centre, width, height)
 
             for name, options in settings.items():
-                r = GLRenderer(asset, light, material, width, height, ctx=ctx, **options)
+                r = GLRenderer(
+                    asset,
+                    light,
+                    material,
+                    width,
+                    height,
+                    ctx=ctx,
+                    max_components=args.max_components,
+                    **options,
+                )
                 run = {
                     "size": [width, height],
                     "setting": name,
@@ -156,6 +180,7 @@ def main(argv=None) -> int:
                     "antialias": r.antialias,
                     "diffuse": r.diffuse,
                     "specular_aa": r.specular_aa,
+                    "max_components": args.max_components,
                     "render": _time(lambda i, r=r: r.render(camera(i)), ctx, frames),
                     "draw": _time(lambda i, r=r: r.draw(camera(i)), ctx, frames),
                     "update_light": _time(lambda i, r=r: r.update_light(light), ctx, 5, 1),

@@ -113,9 +113,11 @@ def _light():
     """The city HDRI (downsampled) prefiltered by the real ``prtar.lighting.prefilter`` for the
     specular term, and a fixed SG mixture (a sun, a sky, a warm bounce) for the diffuse one —
     chosen, not fitted (the L-BFGS-B fit costs seconds here, and GL vs reference needs the
-    same light in both, not a faithful one)."""
+    same light in both, not a faithful one); with the SH residual of the map beyond those
+    lobes, so the hybrid diffuse term is compared too."""
     from prtar import data
     from prtar.lighting import Light, envmap, prefilter
+    from prtar.lighting.light import residual_sh
     from prtar.sg import SGArray
 
     env = envmap.downsample_equirect(envmap.read_environment(data.path("city.exr")), 4)
@@ -125,7 +127,9 @@ def _light():
         [400.0, 2.0, 6.0, 30.0],
         [[60.0, 55.0, 45.0], [0.5, 0.6, 0.8], [0.3, 0.2, 0.1], [2.0, 2.0, 2.2]],
     )
-    return Light(lobes, prefilter.prefilter(env), environment=env)
+    return Light(
+        lobes, prefilter.prefilter(env), environment=env, residual_sh=residual_sh(env, lobes)
+    )
 
 
 @pytest.fixture(scope="module")
@@ -516,3 +520,56 @@ def test_bounded_draw_matches_the_whole_frame_inside_its_boxes(
     outside = np.ones((h, w), bool)
     outside[frame] = False
     assert np.all(full["floor_ratio"][outside] >= 1.0 - SHADOW_BOUND)
+
+
+@pytest.mark.gl
+def test_lobe_budget_matches_the_limited_light(ctx, scene, light, camera):
+    material = _materials()["blinn-phong"]
+    budget = len(light.lobes) - 2
+    # reference: the numpy renderer under the light cut to the same budget
+    ref = reference.render(scene, light.limited(budget), material, camera, samples=1)
+    gl = _render_gl(ctx, scene, light, material, camera, max_lobes=budget)
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL
+    full = _render_gl(ctx, scene, light, material, camera)
+    assert np.abs(full["color"] - gl["color"]).max() > 1e-3, "the budget must change the image"
+
+
+@pytest.mark.gl
+def test_largest_k_fits_the_vertex_inputs(ctx, light, camera):
+    # K = 48 takes 12 vec4 inputs; with position, normal, uv and the per-vertex transfer that
+    # is the 16 GL 3.3 guarantees (the hybrid term shares the transfer attribute)
+    import dataclasses
+
+    scene = _scene()
+    k = 48
+    rng = np.random.default_rng(3)
+    basis = np.zeros((k, scene.ssdf_basis.shape[1]), np.float32)
+    basis[: scene.components] = scene.ssdf_basis
+    coefficients = np.zeros((len(scene.vertices), k), np.float32)
+    coefficients[:, : scene.components] = scene.coefficients
+    coefficients[:, scene.components :] = rng.normal(
+        size=(len(scene.vertices), k - scene.components)
+    )
+    wide = dataclasses.replace(scene, ssdf_basis=basis, coefficients=coefficients)
+    material = _materials()["blinn-phong"]
+    # reference: the same asset (zero extra basis functions: the same SSDFs) in numpy
+    ref = reference.render(wide, light, material, camera, samples=1)
+    gl = _render_gl(ctx, wide, light, material, camera)
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL
+
+
+@pytest.mark.gl
+def test_component_budget_matches_the_truncated_asset(ctx, scene, light, camera):
+    material = _materials()["blinn-phong"]
+    k = max(scene.components // 2, 1)
+    # reference: the numpy renderer on the asset cut to its first k components
+    ref = reference.render(
+        reference.truncated_components(scene, k), light, material, camera, samples=1
+    )
+    gl = _render_gl(ctx, scene, light, material, camera, max_components=k)
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL
+    full = _render_gl(ctx, scene, light, material, camera)
+    assert np.abs(full["color"] - gl["color"]).max() > 1e-3, "the budget must change the image"

@@ -95,7 +95,10 @@ def sphere3(tmp_path_factory):
 def test_cluster_precompute_matches_the_local_one(scheduler, sphere3):
     # reference: the local path on the same mesh; 642 vertices in tasks of 200 (4 tasks
     # over the two workers), floor 6 × 6
-    kw = dict(resolution=8, floor_resolution=6, progress=False)
+    # error target 0.05 rad (K ≈ 12): dask's randomized SVD draws another sketch than the local
+    # one, and at the 0.016 rad default (K = 48) their poorly determined tail components
+    # differ by up to 0.058 rad (measured) while both meet the target
+    kw = dict(resolution=8, floor_resolution=6, progress=False, error_target=0.05)
     local = precompute(sphere3, **kw)
     old = cluster.TASK_POINTS
     cluster.TASK_POINTS = 200
@@ -107,6 +110,7 @@ def test_cluster_precompute_matches_the_local_one(scheduler, sphere3):
         cluster.TASK_POINTS = old
     assert len(workers) == 2 and remote.info["workers"] == 2
     assert remote.info["rays"] == local.info["rays"]  # the same rays cast, split over workers
+    assert remote.components == local.components, (remote.components, local.components)
     assert np.abs(remote.ssdf() - local.ssdf()).max() <= CLUSTER_SSDF_TOLERANCE
     assert abs(remote.info["rms_error_rad"] - local.info["rms_error_rad"]) < 1e-3
     assert remote.floor_shape == local.floor_shape

@@ -49,6 +49,40 @@ def asset_mesh(asset) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | 
     return vertices, np.asarray(mesh.faces), normals, None if uvs is None else np.asarray(uvs)
 
 
+def world_sh_transfer(asset) -> np.ndarray | None:
+    """The asset's SH transfer vectors (``prtar.visibility.transfer``) in the world frame.
+
+    They are projections in the local frame; an asset whose ``local_to_world`` rotates it gets
+    them rotated band by band (``prtar.lighting.sh.rotation_matrix``).  →  (n, 9) float32 | None
+    """
+    sh_transfer = getattr(asset, "sh_transfer", None)
+    if sh_transfer is None:
+        return None
+    sh_transfer = np.asarray(sh_transfer, dtype=np.float32)
+    local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
+    if np.allclose(local_to_world, np.eye(4)):
+        return sh_transfer
+    from prtar.lighting.sh import rotation_matrix
+
+    linear = local_to_world[:3, :3]
+    rotation = linear / np.cbrt(np.linalg.det(linear))
+    order = int(round(np.sqrt(sh_transfer.shape[1])))
+    return (sh_transfer @ rotation_matrix(rotation, order).T).astype(np.float32)
+
+
+def truncated_components(asset, components: int):
+    """The asset with only its first ``components`` SSDF PCA components (a smaller PCA: they
+    are ordered by variance) — what ``GLRenderer(max_components=…)`` draws."""
+    import dataclasses
+
+    k = max(int(components), 0)
+    return dataclasses.replace(
+        asset,
+        ssdf_basis=np.asarray(asset.ssdf_basis)[:k],
+        coefficients=np.asarray(asset.coefficients)[:, :k],
+    )
+
+
 def sample_offsets(samples: int) -> np.ndarray:
     """Regular sub-pixel offsets (s², 2) in pixels around the centre (0 for s = 1)."""
     s = int(samples)
@@ -95,6 +129,7 @@ class Scene:
     uvs: np.ndarray | None
     tangents: np.ndarray | None  # (n, 4) glTF tangents (xyz, handedness) when uvs exist
     coefficients: np.ndarray
+    sh_transfer: np.ndarray | None  # (n, 9) per-vertex SH transfer (hybrid) or None
     intersector: raster.MeshIntersector
     ssdf: shading.SSDFTexture
     has_floor: bool  # the asset has floor receivers
@@ -129,6 +164,7 @@ class Scene:
             from prtar.materials.texture import vertex_tangents
 
             tangents = vertex_tangents(vertices, faces, normals, uvs)
+        sh_transfer = world_sh_transfer(asset)
         return cls(
             vertices,
             faces,
@@ -136,6 +172,7 @@ class Scene:
             uvs,
             tangents,
             np.asarray(asset.coefficients, dtype=np.float32),
+            sh_transfer,
             raster.MeshIntersector(vertices, faces),
             ssdf,
             has_floor,
@@ -155,6 +192,7 @@ class Fragments:
     uvs: np.ndarray | None  # (m, 2)
     tangents: np.ndarray | None  # (m, 4)
     coefficients: np.ndarray  # (m, K)
+    sh_transfer: np.ndarray | None  # (m, 9)
     on_floor: np.ndarray  # (s,) bool (missed the object, met z = 0)
     floor_points: np.ndarray  # (f, 3)
     normal_variance: np.ndarray | None = None  # (m,) σ² for specular AA
@@ -213,6 +251,9 @@ def fragments(
         tangents = raster.interpolate(scene.tangents, faces, hits)
         tangents[:, 3] = np.where(tangents[:, 3] < 0, -1.0, 1.0)
     coefficients = raster.interpolate(scene.coefficients, faces, hits)
+    sh_transfer = None
+    if scene.sh_transfer is not None:
+        sh_transfer = raster.interpolate(scene.sh_transfer, faces, hits)
     floor_points, t = raster.floor_hits(origins, directions)
     on_floor = ~hits.hit & np.isfinite(t)
     variance = None
@@ -227,6 +268,7 @@ def fragments(
         uvs,
         tangents,
         coefficients,
+        sh_transfer,
         on_floor,
         floor_points[on_floor],
         variance,
@@ -264,6 +306,7 @@ def render(
     scene: Scene | None = None,
     progress=None,
     specular_aa: bool = False,
+    hybrid: bool = shading.DEFAULT_HYBRID,
 ) -> dict[str, np.ndarray]:
     """Render ``asset`` lit by ``light`` with ``material`` (module docstring for outputs).
 
@@ -274,6 +317,8 @@ def render(
     cosine : diffuse cosine treatment, see ``prtar.render.shading``
     scene : a cached :class:`Scene` of the asset (built when None)
     progress : optional callable(done, total) after each batch
+    hybrid : add the light's SH residual through the asset's SH transfer vectors when both
+    have them (``prtar.render.shading``)
     returns : dict of float32 images (color, alpha, floor_ratio[, diffuse, specular])
     """
     scene = scene or Scene.from_asset(asset)
@@ -305,6 +350,7 @@ def render(
                 cosine,
                 frag.tangents,
                 frag.normal_variance,
+                frag.sh_transfer if hybrid else None,
             )
             hit_owner = owner[frag.on_object]
             for k in keys:

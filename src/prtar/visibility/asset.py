@@ -6,8 +6,8 @@ Format: one NumPy ``.npz`` archive (zip, no pickles) holding
 - ``manifest``: a uint8 array of UTF-8 JSON — ``{"format": "prtar-asset", "version": 3,
   "resolution": R, "directions": 6R², "components": K, "floor_runs": r,
   "vertices": n, "faces": f, "floor_points": p, "floor_shape": [gy, gx], "material": {...},
-  "textures": [slot, ...], "has_uvs": bool, "info": {...}}`` (``info``: source file,
-  placement, error figures, timings — free-form, for people);
+  "textures": [slot, ...], "has_uvs": bool, "sh_order": 3, "info": {...}}`` (``info``:
+  source file, placement, error figures, timings — free-form, for people);
 - the arrays of the contract in ``docs/architecture.md`` under their own names, textures as
   ``texture_<slot>``.
 
@@ -15,7 +15,10 @@ The floor receivers' occlusion (``prtar.visibility.floor``) is kept losslessly a
 blocked direction indices: ``floor_run_indptr (p + 1,) int64`` (receiver i owns runs
 ``indptr[i]:indptr[i + 1]``) and ``floor_runs (r, 2)`` ``[start, stop)`` (uint16 while
 6R² < 65,536, else uint32). Version 3 replaced the floor SSDFs of earlier versions with it;
-older assets are refused with what to do.
+older assets are refused with what to do. ``sh_transfer (n, sh_order²)`` (``sh_order`` 0 =
+none) holds each vertex's order-3 SH diffuse transfer vector t_lm = ∫ V(ω) max(0, n·ω)
+Y_lm(ω) dω from its ray-cast visibility (``prtar.visibility.transfer``), for the hybrid
+diffuse term that shades what the SG lobes leave of the light (``prtar.render.shading``).
 
 All SSDF values are radians. Writing is atomic; :func:`load` checks the format, the version
 and every array's shape and dtype and says exactly what is wrong.
@@ -45,7 +48,8 @@ VERSION = 3
 READABLE_VERSIONS = (3,)
 
 #: name → (shape in the manifest's counts: n vertices, f faces, p floor points, p1 = p + 1,
-#: d directions, k components, r floor runs; dtypes accepted, the first is the one written
+#: d directions, k components, r floor runs, t = sh_order²; dtypes accepted, the first is the
+#: one written
 #: unless the array is already of another accepted dtype — the floor runs are written as
 #: :func:`_index_dtype` says). "uvs" is there only when the manifest has_uvs.
 ARRAYS: dict[str, tuple[tuple[str | int, ...], tuple[str, ...]]] = {
@@ -60,6 +64,7 @@ ARRAYS: dict[str, tuple[tuple[str | int, ...], tuple[str, ...]]] = {
     "floor_points": (("p", 3), ("float32",)),
     "floor_run_indptr": (("p1",), ("int64",)),
     "floor_runs": (("r", 2), ("uint16", "uint32")),
+    "sh_transfer": (("n", "t"), ("float32",)),
 }
 
 
@@ -92,6 +97,14 @@ class Asset:
     floor_run_indptr: np.ndarray
     floor_runs: np.ndarray
     info: dict = field(default_factory=dict)
+    sh_transfer: np.ndarray | None = None
+
+    @property
+    def sh_order(self) -> int:
+        """SH order (bands) of ``sh_transfer``; 0 when the asset has none."""
+        if self.sh_transfer is None:
+            return 0
+        return int(round(np.sqrt(np.shape(self.sh_transfer)[1])))
 
     @property
     def directions(self) -> np.ndarray:
@@ -127,7 +140,7 @@ class Asset:
         arrays = {}
         for name, (_, dtypes) in ARRAYS.items():
             value = getattr(self, name)
-            if value is None:  # uvs
+            if value is None:  # uvs, sh_transfer
                 continue
             value = np.asarray(value)
             keep = value.dtype.name in dtypes
@@ -151,6 +164,7 @@ class Asset:
             "floor_points": int(len(self.floor_points)),
             "floor_shape": [int(s) for s in self.floor_shape],
             "has_uvs": self.uvs is not None,
+            "sh_order": self.sh_order,
             "material": self.material,
             "textures": sorted(self.textures),
             "info": self.info,
@@ -187,10 +201,13 @@ def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], tuple[str, ...
         "k": manifest["components"],
         "p1": manifest["floor_points"] + 1,
         "r": manifest["floor_runs"],
+        "t": manifest.get("sh_order", 0) ** 2,
     }
     out = {}
     for name, (shape, dtypes) in ARRAYS.items():
         if name == "uvs" and not manifest["has_uvs"]:
+            continue
+        if name == "sh_transfer" and not manifest.get("sh_order", 0):
             continue
         out[name] = (
             tuple(counts[s] if isinstance(s, str) else s for s in shape),

@@ -32,6 +32,7 @@ from prtar.visibility.floor import floor_occlusion
 from prtar.visibility.mesh import Mesh
 from prtar.visibility.raycast import Occluder
 from prtar.visibility.ssdf import ssdf as ssdf_of
+from prtar.visibility.transfer import sh_transfer
 
 #: Default floor receiver: a square grid reaching FLOOR_EXTENT × the footprint's larger
 #: half-size from its centre, FLOOR_RESOLUTION points a side, spaced finely near the object
@@ -208,7 +209,8 @@ def _passes_local(
 ):
     """The vertex pass and its PCA in this process (module docstring).
 
-    returns : vertex fit, timings (see ``precompute``), wall seconds after the last ray,
+    returns : vertex fit, SH transfer vectors (n, 9) (``prtar.visibility.transfer``, from
+    the exact SSDF rows), timings (see ``precompute``), wall seconds after the last ray,
     rows_info
     """
     n = len(mesh.vertices)
@@ -224,19 +226,23 @@ def _passes_local(
         t_vertex["wall"] = time.perf_counter() - t
         t_last = time.perf_counter()
         fit, t_pca, c_pca = _timed_fit(vertex_rows, components, error_target)
+        t = time.perf_counter()
+        transfer = sh_transfer(vertex_rows, mesh.normals, resolution)
+        t_transfer = time.perf_counter() - t
         t_tail = time.perf_counter() - t_last
     t_vertex.update(
         embree=occluder.embree_seconds - embree0,
         rays_cast=occluder.rays_cast - rays0,
         pca=t_pca,
         pca_cpu=c_pca,
+        sh_transfer=t_transfer,
     )
     rows_info = {
         "out_of_core": isinstance(vertex_rows, store.RowStore),
         "ssdf_dtype": str(vertex_rows.dtype),
         "chunk_files": vertex_rows.files if isinstance(vertex_rows, store.RowStore) else 0,
     }
-    return fit, t_vertex, t_tail, rows_info
+    return fit, transfer, t_vertex, t_tail, rows_info
 
 
 def precompute(
@@ -299,7 +305,7 @@ def precompute(
         )
         current[0] = "vertices"
         if client is None:
-            fit, t_vertex, t_tail, rows_info = _passes_local(
+            fit, transfer, t_vertex, t_tail, rows_info = _passes_local(
                 occluder,
                 mesh,
                 resolution,
@@ -316,6 +322,9 @@ def precompute(
             fit, t_vertex, t_tail, rows_info = cluster.passes(
                 client, mesh, floor, resolution, components, error_target, advance
             )
+            # the rows stay on the workers: no SH transfer (no hybrid term) for such an asset
+            transfer = None
+            t_vertex["sh_transfer"] = 0.0
     # float16 coefficients where they still meet the target (pca.compact)
     fit = pca_.compact(fit, error_target)
 
@@ -342,6 +351,7 @@ def precompute(
             "ssdf": t_vertex["ssdf"],
             "pca": t_vertex["pca"],
             "pca_tail": t_tail,
+            "sh_transfer": t_vertex["sh_transfer"],
             "wall": time.perf_counter() - wall,
             "rays_cpu": t_vertex["rays_cpu"] + t_floor["rays_cpu"],
             "ssdf_cpu": t_vertex["ssdf_cpu"],
@@ -369,4 +379,5 @@ def precompute(
         floor_run_indptr=floor_indptr,
         floor_runs=floor_runs,
         info=info,
+        sh_transfer=transfer,
     )

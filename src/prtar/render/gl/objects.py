@@ -6,7 +6,11 @@ plus the mean; per-vertex coefficients as vertex attributes, interpolated per pi
 cosine tables (``prtar.sg.table`` layout); the material's uniforms and textures
 (``materials.py``). Draws: depth only (pre-pass, coverage) and the shading
 (``object.frag``, mirroring ``prtar.render.shading``); with ``diffuse="vertex"`` R_d is
-evaluated once per light at the vertices by transform feedback (``transfer.vert``).
+evaluated once per light at the vertices by transform feedback (``transfer.vert``). The hybrid
+diffuse term t · R_lm (``prtar.render.shading``) is linear in the per-vertex transfer vectors,
+so it is evaluated per light at the vertices on the CPU (n × 9 × 3 products) and interpolated
+like them — the same value the reference gets by interpolating t — in the ``in_transfer``
+attribute (with ``diffuse="vertex"`` added to the R_d the transform feedback wrote there).
 """
 
 from __future__ import annotations
@@ -21,6 +25,9 @@ from prtar.render.gl.resources import TextureUnits, set_uniforms
 
 #: most SSDF components a pass takes (12 RGBA cube maps)
 MAX_GROUPS = 12
+#: most SSDF components a normal-mapped material's pass draws: its tangent takes the 16th
+#: vertex input (the first 44 of a K = 48 asset: PCA orders them by variance)
+NORMAL_MAP_MAX_COMPONENTS = 44
 
 
 def coefficient_groups(k: int, what: str = "SSDF") -> int:
@@ -87,7 +94,8 @@ class ObjectPass:
     """asset, material : the layer contracts;  tables : {"fh": ..., "cosine": ...} texture
     data (``fh.table_texture_data``);  cosine : "sg" | "accurate";  diffuse : "pixel" |
     "vertex";  level_count : the light's number of prefiltered levels;  specular_aa,
-    sample_shading : as ``object_sources``."""
+    sample_shading : as ``object_sources``;  components : draw with only the first so many
+    SSDF PCA components (None: all)."""
 
     def __init__(
         self,
@@ -100,15 +108,24 @@ class ObjectPass:
         level_count,
         specular_aa=False,
         sample_shading=False,
+        components=None,
     ):
         from prtar.render.reference import asset_mesh
 
         self.resources = resources
         self.diffuse = diffuse
-        coefficients = np.asarray(asset.coefficients, dtype=np.float32)
+        # a budget of SSDF components: PCA orders them by variance, so the first ones are
+        # the best smaller PCA (the reference renders ``truncated_components(asset, k)``)
+        keep = None if components is None else max(int(components), 0)
+        mat = glmat.prepare(material)
+        if mat["defines"].get("NORMAL_MAP"):
+            # GL 3.3 guarantees 16 vertex inputs: position, normal, uv, transfer and the
+            # tangent leave 11 vec4s of coefficients (K ≤ 44) to a normal-mapped material
+            keep = min(NORMAL_MAP_MAX_COMPONENTS, keep if keep is not None else 10**9)
+        coefficients = np.asarray(asset.coefficients, dtype=np.float32)[:, :keep]
+        basis = np.asarray(asset.ssdf_basis)[:keep]
         n, k = coefficients.shape
         groups = coefficient_groups(k)
-        mat = glmat.prepare(material)
         sources = object_sources(
             mat,
             groups,
@@ -157,6 +174,9 @@ class ObjectPass:
             *[f"in_c{i}" for i in range(groups)],
         )
         self.transfer = resources.buffer(reserve=n * 12)  # R_d per vertex (diffuse="vertex")
+        from prtar.render.reference import world_sh_transfer
+
+        self.sh_transfer = world_sh_transfer(asset)  # (n, 9) or None
         self.vao = resources.vertex_array(
             self.program, [attributes, (self.transfer, "3f", "in_transfer")], ibo
         )
@@ -166,9 +186,7 @@ class ObjectPass:
         self.vertex_count = n
 
         self.units = TextureUnits()
-        ssdf_textures(
-            self.units, resources, "ssdf_at", asset.ssdf_mean, asset.ssdf_basis, asset.resolution
-        )
+        ssdf_textures(self.units, resources, "ssdf_at", asset.ssdf_mean, basis, asset.resolution)
         self.units.add("fh_table", resources.table(tables["fh"]["values"]))
         self.units.add("cosine_table", resources.table(tables["cosine"]["values"]))
         for name, data in mat["textures"].items():
@@ -189,14 +207,29 @@ class ObjectPass:
     def programs(self) -> list:
         return [p for p in (self.program, self.transfer_program) if p is not None]
 
-    def update_light(self, light_uniforms: dict, levels_texture) -> None:
+    def update_light(
+        self, light_uniforms: dict, levels_texture, residual_sh: np.ndarray | None = None
+    ) -> None:
         """New light: its uniforms into both programs, its levels texture bound by name;
-        ``diffuse="vertex"``: R_d at every vertex again (transform feedback)."""
+        ``diffuse="vertex"``: R_d at every vertex again (transform feedback); the hybrid term
+        from ``residual_sh (9, 3)`` (None: no term) at every vertex."""
+        from prtar.render.shading import DEFAULT_HYBRID, residual_transfer
+
+        residual = None
+        if DEFAULT_HYBRID and residual_sh is not None and self.sh_transfer is not None:
+            residual = residual_transfer(self.sh_transfer, residual_sh).astype(np.float32)
         self.units.add("prefiltered_levels", levels_texture)
         for prog in self.programs:
             set_uniforms(prog, light_uniforms)
         if self.transfer_program is not None:
             self._update_transfer()
+            if residual is not None:
+                written = np.frombuffer(self.transfer.read(), np.float32).reshape(-1, 3)
+                self.transfer.write((written + residual).tobytes())
+        else:
+            if residual is None:
+                residual = np.zeros((self.vertex_count, 3), np.float32)
+            self.transfer.write(np.ascontiguousarray(residual).tobytes())
 
     def _update_transfer(self) -> None:
         import moderngl

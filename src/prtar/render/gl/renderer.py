@@ -77,6 +77,13 @@ class GLRenderer:
         once but anti-aliased (samples > 1 with "msaa" or "coverage"), off otherwise
     cosine : the diffuse cosine treatment, "sg" or "accurate" (``prtar.render.shading``;
         default ``shading.DEFAULT_COSINE``)
+    max_lobes : a frame budget in light lobes: each light is cut to it by
+        ``Light.limited`` (lamps kept, the weakest other lobes moved into the SH residual);
+        None = every lobe (docs/benchmarks.md, "Real-time renderer", for the cost per lobe)
+    max_components : a frame budget in SSDF PCA components: only the first so many are drawn
+        (the best smaller PCA; ``prtar.render.reference.truncated_components`` is the same
+        asset for the reference); None = all. Each 4 components cost one more cube-map fetch
+        per lobe per pixel.
 
     A context manager: ``with GLRenderer(...) as r:`` releases its GL objects on leaving.
     """
@@ -95,6 +102,8 @@ class GLRenderer:
         diffuse: str = "pixel",
         antialias: str = "auto",
         specular_aa: bool | None = None,
+        max_lobes: int | None = None,
+        max_components: int | None = None,
     ):
         from prtar.render import shading
         from prtar.render.gl.display import DisplayPass
@@ -139,6 +148,7 @@ class GLRenderer:
             diffuse = "vertex" if self.software and not normal_map else "pixel"
         self.diffuse = diffuse
         self.asset = asset
+        self.max_lobes = max_lobes
         #: draw depth first, then shade only visible fragments (saves the overdraw's shading)
         self.depth_prepass = True
         try:
@@ -155,6 +165,7 @@ class GLRenderer:
                 len(self.light_upload.sharpness),
                 specular_aa=self.specular_aa,
                 sample_shading=sample_shading,
+                components=max_components,
             )
             self.has_floor = has_floor(asset)
             self.floor = FloorPass(self.resources, asset) if self.has_floor else None
@@ -197,9 +208,16 @@ class GLRenderer:
         """The resolved RGB floor shadow ratio of the last frame."""
         return self.targets.ratio_texture
 
+    def _within_budget(self, light):
+        """``light`` cut to ``max_lobes`` (its lamps kept, the rest into its SH residual)."""
+        if self.max_lobes is not None and hasattr(light, "limited"):
+            return light.limited(self.max_lobes)
+        return light
+
     def prepare_light(self, light) -> dict:
         """The CPU half of :meth:`update_light` (packing the levels, the floor receivers'
         ratio grid; no GL, any thread)."""
+        light = self._within_budget(light)
         prepared = self.light_upload.prepare(light)
         if self.has_floor:
             from prtar.render import shading
@@ -214,8 +232,11 @@ class GLRenderer:
 
         prepared : :meth:`prepare_light` of this light, made beforehand (e.g. on another thread)
         """
+        light = self._within_budget(light)
         uniforms = self.light_upload.update(light, prepared)
-        self.objects.update_light(uniforms, self.light_upload.texture)
+        self.objects.update_light(
+            uniforms, self.light_upload.texture, getattr(light, "residual_sh", None)
+        )
         if self.has_floor:
             self.floor.update_light(light, (prepared or {}).get("floor_ratio"))
 

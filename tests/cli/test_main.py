@@ -25,11 +25,14 @@ def test_python_dash_m_runs():
 def test_precompute_cli_defaults_are_the_library_defaults():
     import importlib
 
+    from prtar.visibility.pca import DEFAULT_ERROR_TARGET
+
     library = importlib.import_module("prtar.visibility.precompute")
 
     args = build_parser().parse_args(["precompute", "model.glb", "-o", "out.prtar"])
     assert args.floor_extent == library.FLOOR_EXTENT
     assert args.floor_resolution == library.FLOOR_RESOLUTION
+    assert args.error_target == DEFAULT_ERROR_TARGET
 
 
 def test_a_textured_material_gets_uvs_on_an_asset_without_them():

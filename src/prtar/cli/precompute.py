@@ -46,7 +46,7 @@ def register(sub) -> None:
     p.add_argument(
         "--error-target",
         type=float,
-        default=0.05,
+        default=0.016,  # = prtar.visibility.pca.DEFAULT_ERROR_TARGET (tested)
         metavar="RAD",
         help="RMS SSDF reconstruction error (radians) that picks K",
     )

@@ -183,8 +183,15 @@ def export_site(
             f"the viewer bundle is missing ({', '.join(missing)}); build it with `make web`",
             static,
         )
-    coefficients = np.asarray(asset.coefficients)
     prepared = glmat.prepare(material)
+    if prepared["defines"].get("NORMAL_MAP"):
+        # as the GL object pass: the tangent takes the 16th vertex input, 11 vec4s are left
+        from prtar.render.gl.objects import NORMAL_MAP_MAX_COMPONENTS
+        from prtar.render.reference import truncated_components
+
+        if np.shape(asset.coefficients)[1] > NORMAL_MAP_MAX_COMPONENTS:
+            asset = truncated_components(asset, NORMAL_MAP_MAX_COMPONENTS)
+    coefficients = np.asarray(asset.coefficients)
     vertices, faces, normals, uvs = asset_mesh(asset)
     if uvs is None and material.needs_uv:
         raise PrtarError(

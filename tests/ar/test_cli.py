@@ -104,3 +104,24 @@ def test_missing_camera_device_is_a_clean_error():
 
     with pytest.raises(PrtarError, match="camera 97 not found"):
         FrameSource(97)
+
+
+def test_ar_batch_names_the_failing_video_and_finishes_the_rest(ar_inputs, tmp_path, capsys):
+    # several videos into a folder (issue 14's batches): one progress display, a video that
+    # fails is named and the rest are written, exit 2 at the end; a rerun skips the current
+    d, clip, _, short = ar_inputs
+    broken = tmp_path / "broken.mp4"
+    broken.write_bytes(b"not a video at all")
+    out = tmp_path / "composites"
+    argv = ["ar", "--scene", str(d / "scene.toml"), "--video", str(clip), str(short), str(broken)]
+    assert main([*argv, "-o", str(out)]) == 2
+    captured = capsys.readouterr()
+    assert "broken.mp4" in captured.err and "clip.mp4" not in captured.err
+    assert "2 composited, 0 current (skipped), 1 failed" in captured.out
+    assert sorted(p.name for p in out.iterdir()) == ["clip.mp4", "short.mp4"]
+    assert main([*argv, "-o", str(out)]) == 2
+    assert "0 composited, 2 current (skipped), 1 failed" in capsys.readouterr().out
+    # one video and an existing folder without the final / is refused, as before
+    single = ["ar", "--scene", str(d / "scene.toml"), "--video", str(clip), "-o", str(out)]
+    assert main(single) == 2
+    assert "this is a folder" in capsys.readouterr().err

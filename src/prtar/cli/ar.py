@@ -1,8 +1,17 @@
-"""``prtar ar``: composite the scene's object into a video at the marker's pose."""
+"""``prtar ar``: composite the scene's object into a video at the marker's pose.
+
+Several videos (or ``-o`` ending in ``/``) are a batch: each ``--video V`` goes to
+``OUTPUT/<stem of V>.mp4`` (its poses to ``POSES/<stem>.json`` when ``--poses`` names a
+folder), under one progress display; a video that fails is named and the rest finish (exit 2
+at the end); an output newer than its video, the scene file and the fisheye input is current
+and skipped unless ``--force``.
+"""
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, check_input, declare_outputs, warn_if_truncated
+import os
+
+from prtar.cli._common import add_command, check_input, check_output, warn_if_truncated
 from prtar.suffixes import is_image as suffixes_is_image
 
 
@@ -16,10 +25,21 @@ def register(sub) -> None:
         "an mp4. A fisheye video updates the light as its frames arrive.",
     )
     p.add_argument("--scene", required=True, help="scene file (prtar init-scene)")
-    p.add_argument("--video", required=True, help="the user camera's video (or an image)")
-    p.add_argument("-o", "--output", required=True, help="output video (.mp4)")
+    p.add_argument(
+        "--video",
+        required=True,
+        nargs="+",
+        help="the user camera's video (or an image); several: a batch into the -o folder",
+    )
+    p.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        help="output video (.mp4); for a batch, a folder (several videos, or a name ending in /)",
+    )
     p.add_argument("--fisheye", help="fisheye image or video overriding the scene's light")
-    p.add_argument("--poses", help="write the per-frame poses as JSON here")
+    p.add_argument("--poses", help="write the per-frame poses as JSON here (a folder for a batch)")
+    p.add_argument("--force", action="store_true", help="a batch: redo current outputs too")
     p.add_argument(
         "--diffuse",
         choices=("auto", "pixel", "vertex"),
@@ -33,7 +53,7 @@ def register(sub) -> None:
         default="auto",
         help="auto: OpenGL where a headless context works, else numpy",
     )
-    declare_outputs(p, output="video", poses="json")
+    # outputs are checked in run(), before any work: a file, or a folder for a batch
     p.set_defaults(func=run)
 
 
@@ -54,7 +74,8 @@ def check_ar_inputs(args) -> None:
         )
 
 
-def run(args) -> int:
+def _one(args, bar=None) -> dict:
+    """One video through the AR session; the summary (PrtarError on bad input)."""
     from rich.progress import Progress
 
     from prtar.ar import scene as scene_
@@ -62,8 +83,8 @@ def run(args) -> int:
 
     check_ar_inputs(args)
     scene = scene_.load(args.scene)
-    with Progress() as bar:
-        task = bar.add_task("compositing", total=None)
+    with Progress() if bar is None else _kept(bar) as shown:
+        task = shown.add_task(f"compositing {os.path.basename(str(args.video))}", total=None)
         summary = run_ar(
             scene,
             args.video,
@@ -72,8 +93,10 @@ def run(args) -> int:
             args.poses,
             args.renderer,
             diffuse=args.diffuse,
-            progress=lambda done, total: bar.update(task, completed=done, total=total or None),
+            progress=lambda done, total: shown.update(task, completed=done, total=total or None),
         )
+        if bar is not None:
+            shown.remove_task(task)
     summary.pop("light")
     if not suffixes_is_image(args.video) and not str(args.video).isdigit():
         from prtar.ar.video import FrameSource
@@ -88,4 +111,79 @@ def run(args) -> int:
         f"{summary['renderer']}{why}; {summary['fps']:.1f} fps end to end, first frame after "
         f"{summary['first_frame_seconds']} s"
     )
-    return 0
+    return summary
+
+
+class _kept:
+    """A batch's shared Progress, entered by each video without being stopped by it."""
+
+    def __init__(self, bar):
+        self.bar = bar
+
+    def __enter__(self):
+        return self.bar
+
+    def __exit__(self, *exc):
+        return False
+
+
+def run(args) -> int:
+    from prtar.errors import PrtarError
+
+    videos = list(args.video)
+    if len(videos) == 1 and not str(args.output).endswith(("/", os.sep)):
+        args.video = videos[0]
+        check_output(args.output, "video", "-o")
+        if args.poses:
+            check_output(args.poses, "json", "--poses")
+        _one(args)
+        return 0
+    check_output(args.output, "folder", "-o")
+    if args.poses:
+        check_output(args.poses, "folder", "--poses")
+    stems = [os.path.splitext(os.path.basename(str(v)))[0] for v in videos]
+    twice = sorted({s for s in stems if stems.count(s) > 1})
+    if twice:
+        raise PrtarError(f"two videos would write {twice[0]}.mp4: rename one", args.output)
+    return _batch(args, videos, stems)
+
+
+def _current(output: str, inputs: list[str]) -> bool:
+    """An output that exists, is not empty, and is newer than every input file."""
+    if not os.path.isfile(output) or os.path.getsize(output) == 0:
+        return False
+    newest = max((os.path.getmtime(p) for p in inputs if p and os.path.isfile(p)), default=0.0)
+    return os.path.getmtime(output) >= newest
+
+
+def _batch(args, videos: list[str], stems: list[str]) -> int:
+    import copy
+    import sys
+
+    from rich.progress import Progress
+
+    from prtar.errors import PrtarError
+
+    os.makedirs(args.output, exist_ok=True)
+    if args.poses:
+        os.makedirs(args.poses, exist_ok=True)
+    done, skipped, failed = [], [], []
+    with Progress() as bar:
+        overall = bar.add_task("videos", total=len(videos))
+        for video, stem in zip(videos, stems, strict=True):
+            one = copy.copy(args)
+            one.video = video
+            one.output = os.path.join(args.output, stem + ".mp4")
+            one.poses = os.path.join(args.poses, stem + ".json") if args.poses else None
+            if not args.force and _current(one.output, [video, args.scene, args.fisheye]):
+                skipped.append(video)
+            else:
+                try:
+                    _one(one, bar)
+                    done.append(video)
+                except PrtarError as exc:
+                    failed.append(video)
+                    print(f"prtar ar: error: {exc}", file=sys.stderr)
+            bar.advance(overall)
+    print(f"{len(done)} composited, {len(skipped)} current (skipped), {len(failed)} failed")
+    return 2 if failed else 0

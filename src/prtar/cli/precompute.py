@@ -272,29 +272,10 @@ def _one(args, model, output, memory, client, advance, total):
 
 
 def _progress(enabled: bool):
-    from rich.console import Console
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
+    """The batch's one display: no label, on a terminal only."""
+    from prtar.visibility.precompute import progress_display
 
-    console = Console(stderr=True)  # stdout keeps the summary
-    # on a terminal only: a log (or a failed run's one-line error) gets no frozen bar
-    enabled = enabled and console.is_terminal
-    return Progress(
-        TextColumn("[bold]{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TimeElapsedColumn(),
-        TextColumn("ETA"),
-        TimeRemainingColumn(),
-        disable=not enabled,
-        console=console,
-    )
+    return progress_display(enabled, label="", terminal_only=True)
 
 
 def run(args) -> int:

@@ -49,6 +49,15 @@ def asset_mesh(asset) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | 
     return vertices, np.asarray(mesh.faces), normals, None if uvs is None else np.asarray(uvs)
 
 
+def world_to_local_rotation(asset) -> np.ndarray:
+    """The rotation (3, 3) from the world into the asset's own frame, where its SSDFs, floor
+    receivers and SH transfer vectors live: ``local_to_world``'s linear part less its uniform
+    scale, transposed (the identity for an asset that is not placed)."""
+    local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
+    linear = local_to_world[:3, :3]
+    return (linear / np.cbrt(np.linalg.det(linear))).T
+
+
 def world_sh_transfer(asset) -> np.ndarray | None:
     """The asset's SH transfer vectors (``prtar.visibility.transfer``) in the world frame.
 
@@ -64,8 +73,7 @@ def world_sh_transfer(asset) -> np.ndarray | None:
         return sh_transfer
     from prtar.lighting.sh import rotation_matrix
 
-    linear = local_to_world[:3, :3]
-    rotation = linear / np.cbrt(np.linalg.det(linear))
+    rotation = world_to_local_rotation(asset).T
     order = int(round(np.sqrt(sh_transfer.shape[1])))
     return (sh_transfer @ rotation_matrix(rotation, order).T).astype(np.float32)
 
@@ -153,11 +161,9 @@ class Scene:
             len(asset.floor_points)
         )
         local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
-        world_to_local = np.eye(3)
+        world_to_local = world_to_local_rotation(asset)
         if not np.allclose(local_to_world, np.eye(4)):
             # SSDFs and floor receivers live in the local frame: rotate lookups into it
-            linear = local_to_world[:3, :3]
-            world_to_local = (linear / np.cbrt(np.linalg.det(linear))).T
             ssdf.world_to_local = world_to_local
         tangents = None
         if uvs is not None:

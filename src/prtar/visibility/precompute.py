@@ -89,7 +89,12 @@ def floor_grid(
     return points, (g, g)
 
 
-def _progress(enabled: bool, total: int):
+def progress_display(enabled: bool, label: str = "visibility", terminal_only: bool = False):
+    """The rich progress display of precompute runs (stderr: stdout keeps the summaries).
+
+    label : a bold word before each task's description;  terminal_only : show it only when
+    stderr is a terminal (a log, or a failed run's one-line error, then gets no frozen bar)
+    """
     from rich.console import Console
     from rich.progress import (
         BarColumn,
@@ -100,8 +105,12 @@ def _progress(enabled: bool, total: int):
         TimeRemainingColumn,
     )
 
+    console = Console(stderr=True)
+    enabled = enabled and (console.is_terminal or not terminal_only)
     return Progress(
-        TextColumn("[bold]visibility[/] {task.description}"),
+        TextColumn(
+            f"[bold]{label}[/] {{task.description}}" if label else "[bold]{task.description}"
+        ),
         BarColumn(),
         MofNCompleteColumn(),
         TimeElapsedColumn(),
@@ -109,7 +118,7 @@ def _progress(enabled: bool, total: int):
         TimeRemainingColumn(),
         disable=not enabled,
         transient=False,
-        console=Console(stderr=True),  # stdout keeps the summary
+        console=console,
     )
 
 
@@ -279,7 +288,7 @@ def precompute(
     n, p = len(mesh.vertices), len(floor_points)
     d = 6 * resolution**2
 
-    bar = _progress(progress is True, n + p) if not callable(progress) else None
+    bar = progress_display(progress is True) if not callable(progress) else None
     with bar if bar is not None else _null():
         if bar is not None:
             # one bar per pass, so that floor points are not counted as vertices

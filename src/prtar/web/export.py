@@ -60,8 +60,7 @@ def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
     count = len(lobes)
     if count > MAX_LOBES:
         raise PrtarError(f"light {name!r} has {count} lobes; the viewer takes ≤ {MAX_LOBES}")
-    amplitude = np.asarray(lobes.amplitude, dtype=float)
-    amplitude = amplitude if amplitude.ndim == 2 else np.repeat(amplitude[:, None], 3, axis=1)
+    amplitude = np.asarray(lobes.rgb_amplitude(), dtype=float)
     sharpness = np.asarray(light.sharpness_levels, dtype=float)
     order = np.argsort(sharpness)
     padded = [layout.pad_cube_border(np.asarray(light.prefiltered_levels[i])) for i in order]
@@ -71,9 +70,12 @@ def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
     floor_resolution = None
     if asset is not None and has_floor(asset):
         from prtar.render import shading
+        from prtar.render.reference import world_to_local_rotation
 
         floor_resolution = int(asset.resolution)
-        weights = shading.floor_light_weights(light, floor_resolution, _world_to_local(asset))
+        weights = shading.floor_light_weights(
+            light, floor_resolution, world_to_local_rotation(asset)
+        )
         textures["floor_weights"] = ("data", np.asarray(weights, np.float32))
     meta = {
         "format": LIGHT_FORMAT,
@@ -128,14 +130,6 @@ def asset_container(asset, prepared_material: dict) -> tuple[dict, dict]:
     for name, data in prepared_material["textures"].items():
         textures[name] = ("2d", np.asarray(data, np.float32))
     return meta, textures
-
-
-def _world_to_local(asset) -> np.ndarray:
-    """The rotation from the world into the asset's frame, where its receivers' directions
-    live (as ``prtar.render.gl.floor.FloorPass`` computes it)."""
-    local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
-    linear = local_to_world[:3, :3]
-    return (linear / np.cbrt(np.linalg.det(linear))).T
 
 
 def _specular_aa_uniforms() -> dict[str, float]:

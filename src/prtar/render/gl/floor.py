@@ -62,9 +62,9 @@ class FloorPass:
         self.shadow_corners = _grid_corners(asset.floor_points, asset.floor_shape, None)
         self.units = TextureUnits()
         self.units.add("floor_ratio_grid", self.ratio)
-        local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
-        linear = local_to_world[:3, :3]
-        self.world_to_local = (linear / np.cbrt(np.linalg.det(linear))).T
+        from prtar.render.reference import world_to_local_rotation
+
+        self.world_to_local = world_to_local_rotation(asset)
         #: the receivers (for the depth range)
         self.points = np.asarray(asset.floor_points, dtype=float)
 

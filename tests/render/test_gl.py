@@ -525,9 +525,10 @@ def test_bounded_draw_matches_the_whole_frame_inside_its_boxes(
 @pytest.mark.gl
 def test_lobe_budget_matches_the_limited_light(ctx, scene, light, camera):
     material = _materials()["blinn-phong"]
-    budget = len(light.lobes) - 2
-    # reference: the numpy renderer under the light cut to the same budget
-    ref = reference.render(scene, light.limited(budget), material, camera, samples=1)
+    # one lobe fewer than the renderers shade after the hybrid split (prtar.render.hybrid)
+    budget = len(reference.Scene.from_asset(scene).hybrid_light(light).lobes) - 1
+    # reference: the numpy renderer with the light cut to the same budget
+    ref = reference.render(scene, light, material, camera, samples=1, max_lobes=budget)
     gl = _render_gl(ctx, scene, light, material, camera, max_lobes=budget)
     _, rel_mean, rel_max = _colour_errors(ref, gl)
     assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL

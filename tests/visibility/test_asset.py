@@ -37,6 +37,8 @@ def test_round_trip(small_asset, tmp_path):
         "floor_run_indptr",
         "floor_runs",
         "local_to_world",
+        "visibility_sample",
+        "visibility_sample_bits",
     ):
         np.testing.assert_array_equal(getattr(back, name), getattr(small_asset, name))
     assert back.floor_shape == small_asset.floor_shape

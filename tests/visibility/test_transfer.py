@@ -44,6 +44,14 @@ def test_matches_ray_cast_transfer():
     open_ = transfer.sh_transfer(np.ones((len(vertices), 6 * 16 * 16)), asset.normals, 16)
     assert np.all(asset.sh_transfer[:, 0] <= open_[:, 0] + RAYCAST_TOLERANCE)
     assert np.mean(asset.sh_transfer[:, 0] < 0.9 * open_[:, 0]) > 0.2
+    # the visibility sample the renderers fit the hybrid split to (prtar.render.hybrid): the
+    # exact rows of its vertices, as a fresh ray cast over the grid sees them
+    index = asset.visibility_sample
+    assert len(index) == min(transfer.SAMPLE_VERTICES, len(vertices))
+    assert np.all(np.diff(index) > 0) and index[0] == 0 and index[-1] == len(vertices) - 1
+    fresh = occluder.visible(vertices[index], grids.cube_directions(16).reshape(-1, 3),
+                             normals[index])  # fmt: skip
+    np.testing.assert_array_equal(asset.sample_visibility(), fresh)
 
 
 def test_bad_shapes():

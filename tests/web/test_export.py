@@ -99,8 +99,18 @@ def test_textures_are_the_gl_renderers_uploads(web_files):
         np.testing.assert_allclose(
             level, stack[6 * i : 6 * i + 6, :n, :n, :3], rtol=2**-10, atol=1e-6
         )
-    np.testing.assert_allclose(lheader["lobes"]["sharpness"], light.lobes.sharpness, rtol=1e-6)
-    from prtar.render import shading
+    # the lobes and the per-vertex hybrid term of the light as the GL renderer shades it on
+    # this asset (its split between the SSDF and the SH transfer, prtar.render.hybrid)
+    from prtar.render import hybrid, reference, shading
+
+    shaded = hybrid.hybrid_light(light, hybrid.HybridSample.from_asset(asset))
+    np.testing.assert_allclose(lheader["lobes"]["sharpness"], shaded.lobes.sharpness, rtol=1e-6)
+    np.testing.assert_allclose(
+        np.asarray(lheader["lobes"]["amplitude"]), shaded.lobes.rgb_amplitude(), rtol=1e-5
+    )
+    expected = shading.residual_transfer(reference.world_sh_transfer(asset), shaded.residual_sh)
+    assert lheader["vertices"] == len(asset.vertices)
+    np.testing.assert_allclose(ltex["residual"], expected, rtol=1e-5, atol=1e-6)
 
     assert lheader["floor_resolution"] == asset.resolution
     np.testing.assert_allclose(

@@ -247,6 +247,7 @@ class Viewer {
       amp.set(lobes.amplitude[j], 3 * j);
     }
     this.light.light_count.value = count;
+    this.setResidual(light);
     const { texture, size } = levelStack(light);
     const old = this.objectUniforms.prefiltered_levels.value;
     this.objectUniforms.prefiltered_levels.value = texture;
@@ -256,6 +257,23 @@ class Viewer {
     this.objectUniforms.level_padded_size.value = size;
     this.lightName = header.name;
     if (this.floorRuns) this.updateFloor(light);
+  }
+
+  // The hybrid diffuse term t · R_lm at every vertex (prtar.web.export.light_container's
+  // "residual", the GL renderer's in_transfer attribute); zero for a light without one.
+  setResidual(light) {
+    const geometry = this.object.geometry;
+    const count = geometry.attributes.in_position.count;
+    const residual = light.textures.residual;
+    let data = new Float32Array(3 * count);
+    if (residual) {
+      if (light.header.vertices !== count) {
+        throw new Error(`${light.header.name}: its hybrid term is for ${light.header.vertices} ` +
+          `vertices, this asset has ${count}; export the light with this asset`);
+      }
+      data = residual.data;
+    }
+    geometry.setAttribute("in_transfer", new THREE.BufferAttribute(data, 3));
   }
 
   // The receivers' ratio for this light (floor.js) into the grid texture (gx, gy), row j =

@@ -43,6 +43,8 @@ WORKING_HEIGHT = 256
 LIVE_WORKING_HEIGHT = 128
 #: SH order of the residual light (3 bands, 9 coefficients: "order-2 SH" in docs/accuracy.md).
 RESIDUAL_SH_ORDER = 3
+#: A lobe moved to the residual by at least 1 − this share leaves the lobe list (``split``).
+MOVED_WHOLE = 1e-6
 
 
 def _sg_power(lobes: SGArray) -> np.ndarray:
@@ -122,25 +124,49 @@ class Light:
             return self
         max_lobes = max(int(max_lobes), 0)
         lamps = min(int(self.source.get("lamp_lobes", 0)), max_lobes)
-        amp = np.asarray(self.lobes.amplitude, dtype=float)
-        amp = np.repeat(amp[:, None], 3, axis=1) if amp.ndim == 1 else amp
         power = _sg_power(self.lobes).sum(axis=1)
         rest = np.arange(lamps, n)
         rest = rest[np.argsort(-power[rest], kind="stable")]
-        keep = np.sort(np.concatenate([np.arange(lamps), rest[: max_lobes - lamps]])).astype(int)
-        drop = np.setdiff1d(np.arange(n), keep)
-        moved = _sh.sg_coefficients(
-            self.lobes.axes[drop], self.lobes.sharpness[drop], amp[drop], RESIDUAL_SH_ORDER
+        keep = np.concatenate([np.arange(lamps), rest[: max_lobes - lamps]]).astype(int)
+        moved = np.ones(n)
+        moved[keep] = 0.0
+        light = self.split(moved)
+        light.source["lobes_dropped_for_budget"] = int(n - len(keep))
+        return light
+
+    def split(self, moved: np.ndarray) -> Light:
+        """This light with the share ``moved[j]`` of lobe j shaded through the SH residual.
+
+        moved : (n,) in [0, 1] — lobe j keeps amplitude (1 − moved[j]) as a lobe and adds
+        moved[j] × its closed-form SH projection to ``residual_sh`` (the light's total is
+        unchanged to order 3). A lobe moved whole leaves the lobe list (the lamps' count
+        follows). Needs a residual (a light without one comes back as it is).
+        """
+        moved = np.clip(np.asarray(moved, dtype=float).reshape(-1), 0.0, 1.0)
+        n = len(self.lobes)
+        if moved.shape != (n,):
+            raise ValueError(f"moved must be ({n},), got {moved.shape}")
+        if self.residual_sh is None or not moved.any():
+            return self
+        amp = np.asarray(self.lobes.amplitude, dtype=float)
+        amp = np.repeat(amp[:, None], 3, axis=1) if amp.ndim == 1 else amp
+        shifted = _sh.sg_coefficients(
+            self.lobes.axes, self.lobes.sharpness, amp * moved[:, None], RESIDUAL_SH_ORDER
         )
-        lobes = SGArray(self.lobes.axes[keep], self.lobes.sharpness[keep], amp[keep])
-        source = {**self.source, "lamp_lobes": lamps, "lobes_dropped_for_budget": int(len(drop))}
+        keep = moved < 1.0 - MOVED_WHOLE
+        lamps = int(np.count_nonzero(keep[: int(self.source.get("lamp_lobes", 0))]))
+        lobes = SGArray(
+            self.lobes.axes[keep],
+            self.lobes.sharpness[keep],
+            (amp * (1.0 - moved[:, None]))[keep],
+        )
         return Light(
             lobes,
             self.prefiltered_levels,
             self.sharpness_levels,
             self.environment,
-            source,
-            self.residual_sh + moved,
+            {**self.source, "lamp_lobes": lamps},
+            self.residual_sh + shifted,
             self._padded,
         )
 

@@ -144,6 +144,7 @@ class Scene:
     world_to_local: np.ndarray  # (3, 3) rotation: receivers and SSDFs live in the local frame
     asset: object
     _floor_cache: list = field(default_factory=list, repr=False)  # [(light, ratio grid)]
+    _hybrid_cache: list = field(default_factory=list, repr=False)  # [(light, cosine, split)]
 
     def floor_ratios(self, light) -> np.ndarray:
         """The receivers' RGB ratio for ``light`` (computed once per light).  (gy·gx, 3)"""
@@ -151,6 +152,19 @@ class Scene:
             grid = shading.floor_ratio_grid(self.asset, light, self.world_to_local)
             self._floor_cache[:] = [(light, grid)]
         return self._floor_cache[0][1]
+
+    def hybrid_light(self, light, cosine: str = shading.DEFAULT_COSINE, max_lobes=None):
+        """``light`` as the renderers shade it on this asset (``prtar.render.hybrid``:
+        split between the SSDF and the SH transfer, then cut to ``max_lobes``; once per
+        light)."""
+        from prtar.render import hybrid
+
+        cached = self._hybrid_cache
+        key = (cosine, max_lobes)
+        if not cached or cached[0][0] is not light or cached[0][1] != key:
+            sample = hybrid.HybridSample.from_asset(self.asset, self.ssdf)
+            cached[:] = [(light, key, hybrid.hybrid_light(light, sample, cosine, max_lobes))]
+        return cached[0][2]
 
     @classmethod
     def from_asset(cls, asset) -> Scene:
@@ -313,6 +327,7 @@ def render(
     progress=None,
     specular_aa: bool = False,
     hybrid: bool = shading.DEFAULT_HYBRID,
+    max_lobes: int | None = None,
 ) -> dict[str, np.ndarray]:
     """Render ``asset`` lit by ``light`` with ``material`` (module docstring for outputs).
 
@@ -324,10 +339,17 @@ def render(
     scene : a cached :class:`Scene` of the asset (built when None)
     progress : optional callable(done, total) after each batch
     hybrid : add the light's SH residual through the asset's SH transfer vectors when both
-    have them (``prtar.render.shading``)
+    have them (``prtar.render.shading``), with each lobe's share between the SSDF and the SH
+    fitted to the asset's visibility sample (``prtar.render.hybrid``)
+    max_lobes : the light cut to this many lobes after the split (``Light.limited``), as
+    ``GLRenderer(max_lobes=…)`` does
     returns : dict of float32 images (color, alpha, floor_ratio[, diffuse, specular])
     """
     scene = scene or Scene.from_asset(asset)
+    if hybrid:
+        light = scene.hybrid_light(light, cosine, max_lobes)
+    elif max_lobes is not None:
+        light = light.limited(max_lobes)
     h, w = camera.height, camera.width
     pixels, pixel_of = sample_pixels(w, h, samples)
     n = len(pixels)

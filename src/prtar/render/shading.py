@@ -259,6 +259,39 @@ def _cosine_products(normals: np.ndarray, axes, sharpness, amplitude):
     )
 
 
+def lobe_terms(
+    normals: np.ndarray,
+    ssdf: SSDFTexture,
+    coefficients: np.ndarray,
+    lobes: sgc.SGArray,
+    cosine: str = DEFAULT_COSINE,
+) -> np.ndarray:
+    """Each SG lobe's visibility-masked, cosine-weighted irradiance (module docstring), apart.
+
+    normals : (m, 3) unit;  coefficients : (m, K);  lobes : the light's L* (RGB amplitudes)
+    returns : (m, j, 3) float — :func:`diffuse_transfer` is their sum over j (plus the hybrid
+    term)
+    """
+    if cosine not in COSINE_MODES:
+        raise ValueError(f"cosine must be one of {COSINE_MODES}, got {cosine!r}")
+    normals = np.asarray(normals, dtype=float)
+    amplitude = lobes.rgb_amplitude()
+    axes, sharpness, amp = _cosine_products(normals, lobes.axes, lobes.sharpness, amplitude)
+    theta = ssdf.sample(axes, coefficients)  # (m, j)
+    occluded = hemisphere_integral(theta, sharpness)  # (m, j)
+    if cosine == "sg":
+        return occluded[..., None] * amp
+    from prtar.lighting.fit import lobe_irradiance
+
+    horizon = np.arcsin(np.clip(np.einsum("mjk,mk->mj", axes, normals), -1.0, 1.0))
+    open_ = hemisphere_integral(horizon, sharpness)
+    ratio = np.where(open_ > 0, occluded / np.where(open_ > 0, open_, 1.0), 0.0)
+    # E_j(n) = ∫ G(v; p_j, λ_j, 1) max(0, n·v) dv, the operator Light.irradiance uses
+    # (prtar.sg.cosine when present): the light's amplitudes were fitted for it.
+    irradiance = lobe_irradiance(normals, lobes.axes, lobes.sharpness)  # (m, j)
+    return (ratio * irradiance)[..., None] * amplitude[None]
+
+
 def diffuse_transfer(
     normals: np.ndarray,
     ssdf: SSDFTexture,
@@ -278,24 +311,7 @@ def diffuse_transfer(
     residual = 0.0
     if sh_transfer is not None and residual_sh is not None:
         residual = residual_transfer(sh_transfer, residual_sh)
-    if cosine not in COSINE_MODES:
-        raise ValueError(f"cosine must be one of {COSINE_MODES}, got {cosine!r}")
-    normals = np.asarray(normals, dtype=float)
-    amplitude = lobes.rgb_amplitude()
-    axes, sharpness, amp = _cosine_products(normals, lobes.axes, lobes.sharpness, amplitude)
-    theta = ssdf.sample(axes, coefficients)  # (m, j)
-    occluded = hemisphere_integral(theta, sharpness)  # (m, j)
-    if cosine == "sg":
-        return np.einsum("mj,mjc->mc", occluded, amp) + residual
-    from prtar.lighting.fit import lobe_irradiance
-
-    horizon = np.arcsin(np.clip(np.einsum("mjk,mk->mj", axes, normals), -1.0, 1.0))
-    open_ = hemisphere_integral(horizon, sharpness)
-    ratio = np.where(open_ > 0, occluded / np.where(open_ > 0, open_, 1.0), 0.0)
-    # E_j(n) = ∫ G(v; p_j, λ_j, 1) max(0, n·v) dv, the operator Light.irradiance uses
-    # (prtar.sg.cosine when present): the light's amplitudes were fitted for it.
-    irradiance = lobe_irradiance(normals, lobes.axes, lobes.sharpness)  # (m, j)
-    return np.einsum("mj,jc->mc", ratio * irradiance, amplitude) + residual
+    return lobe_terms(normals, ssdf, coefficients, lobes, cosine).sum(axis=1) + residual
 
 
 def residual_transfer(sh_transfer: np.ndarray, residual_sh: np.ndarray) -> np.ndarray:

@@ -19,6 +19,11 @@ older assets are refused with what to do. ``sh_transfer (n, sh_order²)`` (``sh_
 none) holds each vertex's order-3 SH diffuse transfer vector t_lm = ∫ V(ω) max(0, n·ω)
 Y_lm(ω) dω from its ray-cast visibility (``prtar.visibility.transfer``), for the hybrid
 diffuse term that shades what the SG lobes leave of the light (``prtar.render.shading``).
+``visibility_sample (s,) int32`` (manifest ``visibility_sample`` = s, 0 or absent = none)
+names up to 512 vertices whose exact ray-cast visibility ``visibility_sample_bits (s,
+⌈6R²/8⌉) uint8`` (``np.packbits`` of each row, 1 = open) the asset keeps: the renderers fit
+the per-lobe split between the SSDF and the SH transfer against it (``prtar.render.hybrid``).
+An asset without them (written before) is read as before: every lobe through the SSDF.
 
 All SSDF values are radians. Writing is atomic; :func:`load` checks the format, the version
 and every array's shape and dtype and says exactly what is wrong.
@@ -65,6 +70,8 @@ ARRAYS: dict[str, tuple[tuple[str | int, ...], tuple[str, ...]]] = {
     "floor_run_indptr": (("p1",), ("int64",)),
     "floor_runs": (("r", 2), ("uint16", "uint32")),
     "sh_transfer": (("n", "t"), ("float32",)),
+    "visibility_sample": (("s",), ("int32",)),
+    "visibility_sample_bits": (("s", "b"), ("uint8",)),
 }
 
 
@@ -98,6 +105,8 @@ class Asset:
     floor_runs: np.ndarray
     info: dict = field(default_factory=dict)
     sh_transfer: np.ndarray | None = None
+    visibility_sample: np.ndarray | None = None
+    visibility_sample_bits: np.ndarray | None = None
 
     @property
     def sh_order(self) -> int:
@@ -116,6 +125,14 @@ class Asset:
     @property
     def components(self) -> int:
         return int(self.ssdf_basis.shape[0])
+
+    def sample_visibility(self) -> np.ndarray | None:
+        """Exact ray-cast visibility of the sample vertices ``visibility_sample`` (1 = open),
+        or None when the asset keeps none.  →  (s, 6R²) bool"""
+        if self.visibility_sample is None or self.visibility_sample_bits is None:
+            return None
+        d = 6 * int(self.resolution) ** 2
+        return np.unpackbits(self.visibility_sample_bits, axis=1, count=d).astype(bool)
 
     def ssdf(self, indices=slice(None)) -> np.ndarray:
         """Reconstructed SSDF of vertices ``indices``.  →  (m, 6R²) float32 radians"""
@@ -140,7 +157,7 @@ class Asset:
         arrays = {}
         for name, (_, dtypes) in ARRAYS.items():
             value = getattr(self, name)
-            if value is None:  # uvs, sh_transfer
+            if value is None:  # uvs, sh_transfer, visibility_sample*
                 continue
             value = np.asarray(value)
             keep = value.dtype.name in dtypes
@@ -165,6 +182,9 @@ class Asset:
             "floor_shape": [int(s) for s in self.floor_shape],
             "has_uvs": self.uvs is not None,
             "sh_order": self.sh_order,
+            "visibility_sample": 0
+            if self.visibility_sample is None
+            else int(len(self.visibility_sample)),
             "material": self.material,
             "textures": sorted(self.textures),
             "info": self.info,
@@ -202,12 +222,16 @@ def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], tuple[str, ...
         "p1": manifest["floor_points"] + 1,
         "r": manifest["floor_runs"],
         "t": manifest.get("sh_order", 0) ** 2,
+        "s": manifest.get("visibility_sample", 0),
+        "b": (manifest["directions"] + 7) // 8,
     }
     out = {}
     for name, (shape, dtypes) in ARRAYS.items():
         if name == "uvs" and not manifest["has_uvs"]:
             continue
         if name == "sh_transfer" and not manifest.get("sh_order", 0):
+            continue
+        if name.startswith("visibility_sample") and not manifest.get("visibility_sample", 0):
             continue
         out[name] = (
             tuple(counts[s] if isinstance(s, str) else s for s in shape),

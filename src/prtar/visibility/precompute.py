@@ -32,7 +32,7 @@ from prtar.visibility.floor import floor_occlusion
 from prtar.visibility.mesh import Mesh
 from prtar.visibility.raycast import Occluder
 from prtar.visibility.ssdf import ssdf as ssdf_of
-from prtar.visibility.transfer import sh_transfer
+from prtar.visibility.transfer import sh_transfer, visibility_sample
 
 #: Default floor receiver: a square grid reaching FLOOR_EXTENT × the footprint's larger
 #: half-size from its centre, FLOOR_RESOLUTION points a side, spaced finely near the object
@@ -218,9 +218,9 @@ def _passes_local(
 ):
     """The vertex pass and its PCA in this process (module docstring).
 
-    returns : vertex fit, SH transfer vectors (n, 9) (``prtar.visibility.transfer``, from
-    the exact SSDF rows), timings (see ``precompute``), wall seconds after the last ray,
-    rows_info
+    returns : vertex fit, (SH transfer vectors (n, 9), the visibility sample: indices, bits)
+    (``prtar.visibility.transfer``, both from the exact SSDF rows), timings (see
+    ``precompute``), wall seconds after the last ray, rows_info
     """
     n = len(mesh.vertices)
     d = 6 * resolution**2
@@ -237,6 +237,7 @@ def _passes_local(
         fit, t_pca, c_pca = _timed_fit(vertex_rows, components, error_target)
         t = time.perf_counter()
         transfer = sh_transfer(vertex_rows, mesh.normals, resolution)
+        sample = visibility_sample(vertex_rows)
         t_transfer = time.perf_counter() - t
         t_tail = time.perf_counter() - t_last
     t_vertex.update(
@@ -251,7 +252,7 @@ def _passes_local(
         "ssdf_dtype": str(vertex_rows.dtype),
         "chunk_files": vertex_rows.files if isinstance(vertex_rows, store.RowStore) else 0,
     }
-    return fit, transfer, t_vertex, t_tail, rows_info
+    return fit, (transfer, sample), t_vertex, t_tail, rows_info
 
 
 def precompute(
@@ -314,7 +315,7 @@ def precompute(
         )
         current[0] = "vertices"
         if client is None:
-            fit, transfer, t_vertex, t_tail, rows_info = _passes_local(
+            fit, (transfer, sample), t_vertex, t_tail, rows_info = _passes_local(
                 occluder,
                 mesh,
                 resolution,
@@ -332,7 +333,7 @@ def precompute(
                 client, mesh, floor, resolution, components, error_target, advance
             )
             # the rows stay on the workers: no SH transfer (no hybrid term) for such an asset
-            transfer = None
+            transfer, sample = None, (None, None)
             t_vertex["sh_transfer"] = 0.0
     # float16 coefficients where they still meet the target (pca.compact)
     fit = pca_.compact(fit, error_target)
@@ -389,4 +390,6 @@ def precompute(
         floor_runs=floor_runs,
         info=info,
         sh_transfer=transfer,
+        visibility_sample=sample[0],
+        visibility_sample_bits=sample[1],
     )

@@ -46,3 +46,23 @@ def sh_transfer(
         cos = np.maximum(normals[sl] @ dirs.T, 0.0) * (ssdf[sl] > 0)
         out[sl] = cos @ weighted
     return out
+
+
+#: Vertices whose exact visibility an asset keeps for the renderers' hybrid split
+#: (``prtar.render.hybrid``): 512 rows of 6R² bits, 393 KB at R = 32.
+SAMPLE_VERTICES = 512
+
+
+def visibility_sample(ssdf, count: int = SAMPLE_VERTICES) -> tuple[np.ndarray, np.ndarray]:
+    """Up to ``count`` vertices spread evenly over the vertex order, and their exact
+    visibility as packed bits.
+
+    ssdf : (n, D) float radians (> 0 = visible), an array or a
+    ``prtar.visibility.store.RowStore``  →  indices (s,) int32, bits (s, ⌈D/8⌉) uint8
+    """
+    n = int(ssdf.shape[0])
+    if n == 0:
+        return np.zeros(0, np.int32), np.zeros((0, (int(ssdf.shape[1]) + 7) // 8), np.uint8)
+    indices = np.unique(np.linspace(0, n - 1, min(int(count), n)).round().astype(np.int64))
+    rows = np.concatenate([np.asarray(ssdf[i : i + 1]) > 0 for i in indices])
+    return indices.astype(np.int32), np.packbits(rows, axis=1)

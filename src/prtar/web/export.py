@@ -54,8 +54,22 @@ def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
     (``layout.pad_cube_border``, as the GL renderer uploads them): texture ``level{i}`` is
     (6, R_i + 2, R_i + 2, 3). The page stacks them into one 2-D array texture. With an asset
     that has floor receivers, ``floor_weights`` (6R², 3) is ``shading.floor_light_weights``
-    on its direction grid (R = the asset's resolution), what the floor ratio sums over.
+    on its direction grid (R = the asset's resolution), what the floor ratio sums over. With
+    an asset, the light is split between the SSDF and the SH transfer as the desktop
+    renderers split it (``prtar.render.hybrid``), and texture ``residual`` (n, 3) holds the
+    hybrid diffuse term t · R_lm at each of its vertices (the GL renderer's ``in_transfer``
+    attribute; header ``vertices`` = n).
     """
+    residual = None
+    if asset is not None:
+        from prtar.render import hybrid
+        from prtar.render.reference import world_sh_transfer
+        from prtar.render.shading import residual_transfer
+
+        light = hybrid.hybrid_light(light, hybrid.HybridSample.from_asset(asset))
+        transfer = world_sh_transfer(asset)
+        if transfer is not None and getattr(light, "residual_sh", None) is not None:
+            residual = residual_transfer(transfer, light.residual_sh).astype(np.float32)
     lobes = light.lobes
     count = len(lobes)
     if count > MAX_LOBES:
@@ -77,6 +91,8 @@ def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
             light, floor_resolution, world_to_local_rotation(asset)
         )
         textures["floor_weights"] = ("data", np.asarray(weights, np.float32))
+    if residual is not None:
+        textures["residual"] = ("data", residual)
     meta = {
         "format": LIGHT_FORMAT,
         "version": VERSION,
@@ -89,6 +105,7 @@ def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
         "sharpness_levels": sharpness[order].tolist(),
         "level_resolution": [int(np.shape(light.prefiltered_levels[i])[1]) for i in order],
         "floor_resolution": floor_resolution,
+        "vertices": None if residual is None else int(len(residual)),
     }
     return meta, textures
 

@@ -381,3 +381,17 @@ def test_hybrid_against_ground_truth(sphere):
     assert hybrid > HYBRID_PSNR_DB
     assert hybrid > lobes_only + HYBRID_GAIN_DB
     assert hybrid > sh_prt + HYBRID_GAIN_DB
+
+
+def test_silhouette_pixels_keep_the_floors_own_ratio():
+    # 4 samples per pixel: pixel 0 half on the object (ratio_sum counts its object samples as
+    # 1) over floor samples of ratio 0.2; pixel 1 all floor at 0.5; pixel 2 all object. The
+    # composite's (1 − α) · ratio · background needs the floor samples' own mean there
+    # (0.2), as a path tracer's pixel holds it: α · object + (1 − α) · 0.2 · background.
+    from prtar.render.reference import resolve
+
+    coverage = np.array([2.0, 0.0, 4.0])
+    ratio_sum = np.array([[2 + 2 * 0.2] * 3, [4 * 0.5] * 3, [4.0] * 3])
+    out = resolve({"color": np.zeros((3, 3))}, coverage, ratio_sum, 4.0, 3, 1)
+    np.testing.assert_allclose(out["floor_ratio"][0], [[0.2] * 3, [0.5] * 3, [1.0] * 3])
+    np.testing.assert_allclose(out["alpha"][0], [0.5, 0.0, 1.0])

@@ -122,7 +122,17 @@ def resolve(
     """
     out = {k: (v / count).reshape(height, width, 3).astype(np.float32) for k, v in sums.items()}
     out["alpha"] = (coverage / count).reshape(height, width).astype(np.float32)
-    ratio = (ratio_sum / count).reshape(height, width, *np.shape(ratio_sum)[1:])
+    # the mean over the samples *not* on the object (each object sample added 1): what the
+    # composite's (1 − α) · ratio · background needs at a silhouette; 1 where none is
+    ratio_sum = np.asarray(ratio_sum, dtype=float)
+    rest = count - np.asarray(coverage, dtype=float)
+    if ratio_sum.ndim == 2:
+        rest = rest[:, None]
+        covered = np.asarray(coverage, dtype=float)[:, None]
+    else:
+        covered = np.asarray(coverage, dtype=float)
+    ratio = np.where(rest > 0.5, (ratio_sum - covered) / np.maximum(rest, 1.0), 1.0)
+    ratio = ratio.reshape(height, width, *np.shape(ratio_sum)[1:])
     out["floor_ratio"] = ratio.astype(np.float32)
     return out
 

@@ -6,8 +6,8 @@ For the city and studio maps seen through a synthetic 1024×768 185° fisheye fr
 128-row working map → ``from_environment(previous=...)`` (lamp detection, warm SG fit, SH
 residual, prefilter), as ``prtar live`` runs it, for the lobe count chosen by fit error and for
 a fixed 8; then, on the renderer's worker thread, the light's hybrid split for the bunny
-(``prtar.render.hybrid``: the SSDF/SH shares fitted to its 512-vertex visibility sample). Median of 9 updates (after 2 warm-up ones) of wall time and of this process's CPU
-time: BLAS is pinned to one thread, so on a machine loaded by others the CPU time is what the
+(``prtar.render.hybrid``: the SSDF/SH shares fitted to its 512-vertex visibility sample).
+Median of 9 updates (after 2 warm-up ones) of wall time and of this process's CPU time: BLAS is pinned to one thread, so on a machine loaded by others the CPU time is what the
 update costs when the 2 cores are free. Writes benchmarks/results/light_update.json.
 """
 
@@ -73,7 +73,7 @@ def main() -> int:
                 wall.append(time.perf_counter() - w)
             lt = state["light"]
             split_cpu, split_wall = [], []
-            for i in range(9):
+            for _ in range(9):
                 c, w = time.process_time(), time.perf_counter()
                 hybrid.hybrid_light(lt, sample)
                 split_cpu.append(time.process_time() - c)

@@ -7,8 +7,9 @@ For the city and studio maps seen through a synthetic 1024×768 185° fisheye fr
 residual, prefilter), as ``prtar live`` runs it, for the lobe count chosen by fit error and for
 a fixed 8; then, on the renderer's worker thread, the light's hybrid split for the bunny
 (``prtar.render.hybrid``: the SSDF/SH shares fitted to its 512-vertex visibility sample).
-Median of 9 updates (after 2 warm-up ones) of wall time and of this process's CPU time: BLAS is pinned to one thread, so on a machine loaded by others the CPU time is what the
-update costs when the 2 cores are free. Writes benchmarks/results/light_update.json.
+Median of 9 updates (after 2 warm-up ones) of wall time and of this process's CPU time: BLAS
+is pinned to one thread, so on a machine loaded by others the CPU time is what the update
+costs when the 2 cores are free. Writes benchmarks/results/light_update.json.
 """
 
 from __future__ import annotations

@@ -35,6 +35,10 @@ ALPHA_MISMATCH_TOL = 0.01
 FLOOR_EXACT_TOL = 1e-2
 #: ... and its mean (what the 8-bit weights leave on the sharp shadow edges).
 FLOOR_MEAN_TOL = 1e-3
+#: Floor ratio at silhouette pixels over the shadow, GL (one floor sample at the pixel centre,
+#: behind the object too) vs the 2 × 2 reference's mean over its samples off the object: mean
+#: and mean |·| measured 0.010 / 0.011 (0.30 when the floor was depth-tested, object samples 1).
+SILHOUETTE_RATIO_TOL = 0.05
 #: diffuse="vertex" (R_d interpolated from vertices): mean abs error / mean colour
 #: (measured ≤ 3.1e-3).
 VERTEX_REL_MEAN_TOL = 0.01
@@ -247,6 +251,13 @@ def test_antialiasing(ctx, scene, light, camera, antialias):
     assert abs(gl["color"].sum() / ref["color"].sum() - 1) < COVERAGE_REL_TOL
     floor_edge = np.abs(gl["floor_ratio"] - ref["floor_ratio"])
     assert floor_edge.mean() < FLOOR_MEAN_TOL * 5
+    # at the silhouette the ratio is the floor's own (the reference: the mean over the
+    # samples off the object), not pulled toward 1 by the samples the object covers
+    sil = (gl["alpha"] > 0) & (gl["alpha"] < 1) & (ref["alpha"] > 0) & (ref["alpha"] < 1)
+    shadowed = sil & (ref["floor_ratio"].mean(-1) < 0.9)
+    assert shadowed.sum() > 5, "the scene must have silhouette pixels over its shadow"
+    diff = (gl["floor_ratio"] - ref["floor_ratio"])[shadowed]
+    assert abs(diff.mean()) < SILHOUETTE_RATIO_TOL and np.abs(diff).mean() < SILHOUETTE_RATIO_TOL
     inside = (gl["alpha"] == 1) & (ref["alpha"] == 1)
     diff = np.abs(gl["color"] - ref["color"])[inside].mean() / ref["color"][inside].mean()
     # inside, the reference averages 4 sub-pixel shadings, MSAA shades once per pixel
@@ -516,6 +527,9 @@ def test_bounded_draw_matches_the_whole_frame_inside_its_boxes(
     outside_object[obj] = False
     assert full["alpha"][outside_object].max() == 0.0  # the object box holds the object
     frame = (slice(fy, fy + fh), slice(fx, fx + fw))
+    # render() reports 1 where the object covers the whole pixel (no floor seen there); the
+    # texture holds the floor behind it, which the composite's (1 − α) weighs by 0
+    ratio = np.where(rgba[..., 3:4] >= 1.0, np.float32(1.0), ratio)
     np.testing.assert_array_equal(ratio[frame], full["floor_ratio"][frame])
     outside = np.ones((h, w), bool)
     outside[frame] = False

@@ -4,8 +4,8 @@
 // Passes, as prtar.render.gl.GLRenderer draws them:
 //   once per light: the floor receivers' RGB shadow ratio (floor.js) into the grid texture;
 //   per frame: the object (linear colour, premultiplied; 4 samples of coverage AA or MSAA)
-//   into one target, the floor ratio into another (depth-tested against the object: object
-//   samples keep 1), then the display pass composites over the background and encodes sRGB
+//   into one target, the floor ratio into another (behind the object too: a silhouette
+//   pixel's ratio is the floor's own), then the display pass composites over the background and encodes sRGB
 //   (display.frag).
 // Rows: like the GL renderer, targets hold image row 0 at texture row 0 (the projection's y is
 // flipped), and display.frag's fullscreen.vert flips back for the canvas.
@@ -142,8 +142,6 @@ class Viewer {
     // receivers' RGB ratio grid up (floor.vert/floor.frag); the grid is recomputed per light
     // from the asset's occlusion runs (floor.js)
     this.floorScene = new THREE.Scene();
-    // depth only (the GL renderer's depth program): floor samples behind the object keep 1
-    this.floorScene.add(this.depthMesh(geometry, false));
     if (scene.floor) {
       const f = scene.floor;
       const [gx, gy] = f.count;

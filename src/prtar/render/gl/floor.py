@@ -87,7 +87,8 @@ class FloorPass:
         )
 
     def draw(self, matrix) -> None:
-        """The floor quad into the bound target (depth-tested against the object)."""
+        """The receivers' mesh into the bound target (the caller turns the depth test off: the
+        floor's ratio is wanted behind the object's silhouette too)."""
         import moderngl
 
         self.program["world_to_clip"].value = matrix

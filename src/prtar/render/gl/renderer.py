@@ -13,9 +13,12 @@ and its named texture units (``resources.TextureUnits``), and every GL object go
 
 The GLSL comes from ``shaders.assemble`` (desktop 3.30 here; the same sources give GLSL ES
 3.00). Per frame: a depth pre-pass, the object pass (linear colour), the floor pass (shadow
-ratio, depth-tested against the object), the anti-aliasing resolve, then read back as numpy
-arrays: ``color (h, w, 3)`` premultiplied by ``alpha (h, w)``, ``floor_ratio (h, w, 3)`` (1 =
-unshadowed, and wherever no floor is seen). Rows come out in image order (row 0 at the top,
+ratio, *not* depth-tested against the object: at a silhouette pixel the composite's
+(1 − α) · ratio · background needs the floor's own ratio there, not 1 for the samples the
+object covers — the numpy reference's ``resolve`` likewise), the anti-aliasing resolve, then
+read back as numpy arrays: ``color (h, w, 3)`` premultiplied by ``alpha (h, w)``,
+``floor_ratio (h, w, 3)`` (1 = unshadowed, and wherever no floor is seen: α = 1 included).
+Rows come out in image order (row 0 at the top,
 OpenCV's convention; ``Camera.gl_projection``).
 """
 
@@ -326,7 +329,10 @@ class GLRenderer:
         targets.floor.use()
         targets.floor.clear(1.0, 1.0, 1.0, 1.0)
         if self.has_floor:
+            # the floor behind the object too: a silhouette pixel's ratio is the floor's own
+            ctx.disable(moderngl.DEPTH_TEST)
             self.floor.draw(matrix)
+            ctx.enable(moderngl.DEPTH_TEST)
         targets.resolve(object_box)
         targets.limit(None)
         return None if frame_box is None else (frame_box, object_box)
@@ -344,6 +350,8 @@ class GLRenderer:
         rgba = rgba.reshape(h, w, 4)
         ratio = np.frombuffer(self.targets.floor_fbo.read(components=4, dtype="f4"), np.float32)
         ratio = ratio.reshape(h, w, 4)[..., :3]
+        # no floor seen where the object covers the whole pixel: 1 (the contract)
+        ratio = np.where((rgba[..., 3] >= 1.0)[..., None], np.float32(1.0), ratio)
         return {
             "color": np.ascontiguousarray(rgba[..., :3]),
             "alpha": np.ascontiguousarray(rgba[..., 3]),

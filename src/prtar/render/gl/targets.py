@@ -9,7 +9,7 @@ Both leave ``color_texture`` (object colour premultiplied by α, linear, RGBA32F
   sample (~4× the work).
 - :class:`CoverageTargets`: the object shaded once per pixel centre into a plain target, its
   coverage (depth + α = 1, a trivial shader) multisampled, the floor one sample per pixel
-  centre depth-tested against the shading; ``coverage.frag`` combines shading × coverage as
+  centre (behind the object too); ``coverage.frag`` combines shading × coverage as
   a one-shading-per-pixel MSAA resolve would, inside the object's projected box.
 
 Each has ``coverage`` (the multisampled coverage target, or None), ``shade`` (where the
@@ -35,7 +35,7 @@ class MsaaTargets:
         self.shade = resources.framebuffer(
             [resources.renderbuffer(size, 4, samples=samples)], depth
         )
-        # the floor pass is depth-tested against the object: samples on the object keep 1
+        # the floor pass draws behind the object too (GLRenderer.draw): no depth test
         self.floor = resources.framebuffer(
             [resources.renderbuffer(size, 4, samples=samples)], depth
         )
@@ -128,7 +128,7 @@ def _limit(targets, frame_box, object_box) -> None:
 def _clear_shade(targets) -> None:
     shade = targets.shade
     if targets.object_box != targets.frame_box:
-        # the floor is depth-tested against this depth over the whole frame box
+        # the object's depth over the whole frame box (the floor pass does not test it)
         shade.scissor = targets.frame_box
         shade.use()
         shade.color_mask = (False, False, False, False)

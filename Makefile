@@ -54,10 +54,11 @@ $(WEB_BUNDLE): $(WEB_SOURCES)
 	  cd web && { [ node_modules/.package-lock.json -nt package-lock.json ] || npm ci --no-audit --no-fund --loglevel=error; } && node build.mjs; \
 	else echo "warning: npm not found: using the committed web viewer bundle"; fi
 
-$(VENV)/.stamp-install: pyproject.toml
+# build-constraints.txt pins what source-only dependencies need to build (pymikktspace: Cython)
+$(VENV)/.stamp-install: pyproject.toml build-constraints.txt
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e ".[dev,reference,bench,cluster]"
+	$(PY) -m pip install -q --build-constraint build-constraints.txt -e ".[dev,reference,bench,cluster]"
 	touch $@
 
 clean:

@@ -69,16 +69,66 @@ def _quad():
 
 def test_tangents_follow_u_and_bitangent_points_up_the_image():
     v, f, n, uv = _quad()
-    tg = tx.vertex_tangents(v, f, n, uv)
-    assert np.allclose(tg[:, :3], [1, 0, 0], atol=1e-12)
+    tg = tx.corner_tangents(v, f, n, uv).reshape(-1, 4)  # MikkTSpace, float32 inside
+    assert np.allclose(tg[:, :3], [1, 0, 0], atol=1e-6)
     # reference: glTF, bitangent = w · n × t must point along −v, here +y
-    b = tg[:, 3:4] * np.cross(n, tg[:, :3])
-    assert np.allclose(b, [0, 1, 0], atol=1e-12)
+    b = tg[:, 3:4] * np.cross(n[f.reshape(-1)], tg[:, :3])
+    assert np.allclose(b, [0, 1, 0], atol=1e-6)
+    # the uvs mirrored in u: the tangent turns round and the handedness with it
+    mirrored = tx.corner_tangents(v, f, n, uv * [-1, 1]).reshape(-1, 4)
+    assert np.allclose(mirrored[:, :3], [-1, 0, 0], atol=1e-6)
+    b = mirrored[:, 3:4] * np.cross(n[f.reshape(-1)], mirrored[:, :3])
+    assert np.allclose(b, [0, 1, 0], atol=1e-6)
+
+
+def test_a_files_own_tangents_are_used_as_they_are():
+    v, f, n, uv = _quad()
+    own = np.tile([0.0, 1.0, 0.0, -1.0], (4, 1))  # not what MikkTSpace would give
+    np.testing.assert_array_equal(tx.corner_tangents(v, f, n, uv, own), own[f])
+
+
+def test_mikktspace_on_a_curved_mesh_against_the_uv_gradient():
+    # reference: on a sphere with (longitude, latitude) uvs ∂p/∂u is the east direction and
+    # ∂p/∂(−v) the north one, analytically; MikkTSpace's tangent must follow east and its
+    # bitangent north, to its angular resolution
+    import trimesh
+
+    sphere = trimesh.creation.uv_sphere(radius=1.0, count=[24, 48])
+    p = np.asarray(sphere.vertices)
+    keep = np.abs(p[:, 2]) < 0.9  # away from the poles and the faces that touch them
+    faces = np.asarray(sphere.faces)
+    faces = faces[keep[faces].all(axis=1)]
+    lon = np.arctan2(p[:, 1], p[:, 0])
+    uvs = np.column_stack([lon / (2 * np.pi), 0.5 - np.arcsin(np.clip(p[:, 2], -1, 1)) / np.pi])
+    corners = faces.reshape(-1)
+    # the seam at lon = ±π: keep the faces that do not straddle it
+    faces = faces[np.ptp(uvs[faces][..., 0], axis=1) < 0.5]
+    corners = faces.reshape(-1)
+    tg = tx.corner_tangents(p, faces, p, uvs).reshape(-1, 4)
+    east = np.column_stack([-np.sin(lon), np.cos(lon), np.zeros_like(lon)])[corners]
+    north = np.cross(p[corners], east)
+    assert np.median(np.sum(tg[:, :3] * east, axis=1)) > 0.999
+    b = tg[:, 3:4] * np.cross(p[corners], tg[:, :3])
+    assert np.min(np.sum(b * north, axis=1)) > 0.95
+
+
+def test_split_corners_splits_only_where_corners_disagree():
+    f = np.array([[0, 1, 2], [0, 2, 3]])
+    same = np.tile([1.0, 0, 0, 1], (2, 3, 1))
+    source, values, faces = tx.split_corners(f, same)
+    assert sorted(source) == [0, 1, 2, 3]
+    np.testing.assert_array_equal(source[faces], f)
+    differ = same.copy()
+    differ[1, :, 3] = -1.0  # the second face mirrored: vertices 0 and 2 appear twice
+    source, values, faces = tx.split_corners(f, differ)
+    assert sorted(source) == [0, 0, 1, 2, 2, 3]
+    np.testing.assert_array_equal(source[faces], f)
+    np.testing.assert_array_equal(values[faces], differ)
 
 
 def test_normal_map_flat_and_tilted():
     v, f, n, uv = _quad()
-    tg = tx.vertex_tangents(v, f, n, uv)
+    tg = np.tile([1.0, 0.0, 0.0, 1.0], (4, 1))  # +u = +x, bitangent +y (the test above)
     flat = np.tile([0.5, 0.5, 1.0], (4, 1))
     assert np.allclose(tx.perturb_normals(n, tg, flat), n, atol=1e-12)
     # tangent-space (1, 0, 1)/√2 encoded as (c+1)/2: tilts 45° towards +u = +x

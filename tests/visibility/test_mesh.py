@@ -74,36 +74,83 @@ def test_missing_file_and_bad_up(tmp_path):
         load_mesh(data.path("bunny.glb"), up="Y")
 
 
-def test_a_file_with_two_materials_warns(tmp_path):
+def test_a_file_with_two_materials_keeps_each_parts_material(tmp_path):
     # reference: a GLB made here from two boxes, a red dielectric and a blue metal
-    import trimesh
-    from trimesh.visual.material import PBRMaterial
-
-    from prtar.errors import PrtarWarning
-
-    scene = trimesh.Scene()
-    for name, colour, metal, dx in (
-        ("red", (255, 0, 0, 255), 0.0, 0.0),
-        ("blue", (0, 0, 255, 255), 1.0, 0.3),
-    ):
-        box = trimesh.creation.box((0.1, 0.1, 0.1))
-        box.apply_translation((dx, 0, 0))
-        box.visual = trimesh.visual.TextureVisuals(
-            material=PBRMaterial(baseColorFactor=colour, metallicFactor=metal, roughnessFactor=0.5)
-        )
-        scene.add_geometry(box, geom_name=name)
-    path = tmp_path / "two.glb"
-    scene.export(path)
-    with pytest.warns(PrtarWarning, match="different materials"):
-        mesh = load_mesh(path)
-    assert mesh.material["baseColorFactor"][:3] in ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0])
-    one = tmp_path / "one.glb"
-    trimesh.Scene(trimesh.creation.box((0.1, 0.1, 0.1))).export(one)
+    # (tests/two_boxes.py), their factors as two_boxes wrote them (8-bit colours)
     import warnings
 
+    from prtar.errors import PrtarWarning
+    from tests import two_boxes
+
+    path = tmp_path / "two.glb"
+    two_boxes.write(path)
     with warnings.catch_warnings():
-        warnings.simplefilter("error", PrtarWarning)
-        load_mesh(one)
+        warnings.simplefilter("error", PrtarWarning)  # nothing to warn about any more
+        mesh = load_mesh(path)
+    assert sorted(p.name for p in mesh.parts) == sorted(two_boxes.BOXES)
+    for part in mesh.parts:
+        colour, metal, rough = two_boxes.BOXES[part.name]
+        np.testing.assert_allclose(part.material["baseColorFactor"], colour, atol=0.5 / 255)
+        assert part.material["metallicFactor"] == metal
+        # its faces and vertices: a contiguous block, every face inside its own vertices
+        faces = mesh.faces[part.faces[0] : part.faces[1]]
+        assert len(faces) == 12
+        assert faces.min() >= part.vertices[0] and faces.max() < part.vertices[1]
+    assert mesh.material == mesh.parts[0].material  # the first part's, for one-material code
+
+
+def test_a_gltf_tangent_attribute_is_kept(tmp_path):
+    # reference: a quad written with a TANGENT that MikkTSpace would not give (−y, w = −1)
+    import json
+    import struct
+
+    v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], np.float32)
+    n = np.tile(np.float32([0, 0, 1]), (4, 1))
+    t = np.tile(np.float32([0, -1, 0, -1]), (4, 1))
+    uv = np.array([[0, 1], [1, 1], [1, 0], [0, 0]], np.float32)
+    idx = np.array([0, 1, 2, 0, 2, 3], np.uint16)
+    blobs = [v.tobytes(), n.tobytes(), t.tobytes(), uv.tobytes(), idx.tobytes()]
+    offsets = np.cumsum([0] + [len(b) for b in blobs])
+    binary = b"".join(blobs)
+    binary += b"\0" * (-len(binary) % 4)
+    kinds = [("VEC3", 5126, 4), ("VEC3", 5126, 4), ("VEC4", 5126, 4), ("VEC2", 5126, 4)]
+    accessors = [
+        {"bufferView": i, "componentType": c, "count": cnt, "type": k}
+        for i, ((k, c, _), cnt) in enumerate(zip(kinds, [4, 4, 4, 4], strict=True))
+    ]
+    accessors[0].update(min=[0, 0, 0], max=[1, 1, 0])
+    accessors.append({"bufferView": 4, "componentType": 5123, "count": 6, "type": "SCALAR"})
+    doc = {
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [
+            {
+                "primitives": [
+                    {
+                        "attributes": {"POSITION": 0, "NORMAL": 1, "TANGENT": 2, "TEXCOORD_0": 3},
+                        "indices": 4,
+                    }
+                ]
+            }
+        ],
+        "buffers": [{"byteLength": len(binary)}],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": int(o), "byteLength": len(b)}
+            for o, b in zip(offsets, blobs, strict=False)
+        ],
+        "accessors": accessors,
+    }
+    text = json.dumps(doc).encode()
+    text += b" " * (-len(text) % 4)
+    body = struct.pack("<II", len(text), 0x4E4F534A) + text
+    body += struct.pack("<II", len(binary), 0x004E4942) + binary
+    path = tmp_path / "tangent.glb"
+    path.write_bytes(struct.pack("<III", 0x46546C67, 2, 12 + len(body)) + body)
+    mesh = load_mesh(path, up="+Z", place_on_floor=False)
+    assert mesh.tangents is not None
+    np.testing.assert_allclose(mesh.tangents, t, atol=1e-6)
 
 
 def test_the_files_own_normals_and_split_vertices_are_kept(tmp_path):

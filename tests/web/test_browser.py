@@ -315,3 +315,48 @@ def test_normal_mapped_material(web_files, browser, tmp_path):
             page.close()
     value = compare(shown, reference, tmp_path, "normal_map")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+
+
+def test_an_asset_of_two_parts(web_files, browser, tmp_path):
+    """A two-material asset (tests/two_boxes.py): one draw per part on the page, each with its
+    own program and material, drawing what GLRenderer draws with the same parts."""
+    import json
+
+    from prtar import lighting, visibility, web
+    from prtar.cli._common import asset_material, frame_object
+    from prtar.render import composite
+    from prtar.render.gl import GLRenderer
+    from prtar.render.image import to_srgb8
+    from prtar.render.picture import PLAIN_GREY
+    from prtar.web.browser import Page, serve
+    from tests.render.test_parts import _asset_file
+
+    folder = tmp_path / "asset"
+    folder.mkdir()
+    asset = visibility.load(_asset_file(str(folder)))
+    material = asset_material(asset)  # a Parts: each box its own
+    light = lighting.load(web_files["lights"]["studio"])
+    site = tmp_path / "site"
+    web.export_site(asset, {"studio": light}, material, site, plain_grey=PLAIN_GREY)
+    scene = json.loads((site / "scene.json").read_text())
+    assert [p["program"] for p in scene["parts"]] == ["object", "object_1"]
+    assert [p["name"] for p in scene["parts"]] == [p.name for p in asset.parts]
+    assert [p["count"] for p in scene["parts"]] == [36, 36]  # 12 triangles each
+    colours = [p["material"]["uniforms"]["m_base_color"][:3] for p in scene["parts"]]
+    assert colours[0] != colours[1]
+    w, h = (int(v) for v in SIZE.split("x"))
+    camera = frame_object(asset, -70.0, 25.0, None, w, h, 40.0)
+    with GLRenderer(asset, light, material, w, h) as renderer:
+        out = renderer.render(camera)
+    background = np.full((h, w, 3), PLAIN_GREY, np.float32)
+    reference = to_srgb8(composite(background, out["color"], out["alpha"], out["floor_ratio"]))
+    with serve(site) as url:
+        page = Page(browser, f"{url}/index.html?camera=orbit:-70,25&size={SIZE}&ui=0")
+        try:
+            assert page.ready, page.console_errors
+            shown = page.pixels()
+            assert page.console_errors == []
+        finally:
+            page.close()
+    value = compare(shown, reference, tmp_path, "parts")
+    assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"

@@ -122,15 +122,29 @@ class Viewer {
     for (let i = 0; i < scene.ssdf_groups; i++) {
       objectUniforms[`ssdf_at_basis${i}`] = { value: cubeTexture(t(`ssdf_at_basis${i}`)) };
     }
-    for (const [name, value] of Object.entries(scene.material.uniforms)) {
-      objectUniforms[name] = { value: Array.isArray(value) ? uniformVector(value) : value };
-    }
-    for (const name of scene.material.textures) {
-      objectUniforms[name] = { value: dataTexture(t(name)) };
-    }
-    this.objectUniforms = objectUniforms;
-    this.objectMaterial = material(scene.programs.object, objectUniforms);
-    this.object = new THREE.Mesh(geometry, this.objectMaterial);
+    // one draw per part (prtar.materials.Parts): the light, tables and SSDF uniforms shared
+    // (the same {value} objects), each part its own program, material uniforms and textures
+    const parts = scene.parts || [{ first: 0, count: Infinity, program: "object",
+                                    material: scene.material }];
+    this.partUniforms = parts.map((part) => {
+      const uniforms = { ...objectUniforms };
+      for (const [name, value] of Object.entries(part.material.uniforms)) {
+        uniforms[name] = { value: Array.isArray(value) ? uniformVector(value) : value };
+      }
+      const keys = part.material.texture_keys || {};
+      for (const name of part.material.textures) {
+        uniforms[name] = { value: dataTexture(t(keys[name] || name)) };
+      }
+      return uniforms;
+    });
+    this.objectUniforms = this.partUniforms[0];
+    const materials = parts.map((part, i) => material(scene.programs[part.program],
+                                                      this.partUniforms[i]));
+    // groups: only a mesh with an array of materials draws by them (the depth passes, with
+    // one material, draw the whole geometry)
+    if (parts.length > 1) parts.forEach((part, i) => geometry.addGroup(part.first, part.count, i));
+    this.objectMaterial = materials[0];
+    this.object = new THREE.Mesh(geometry, parts.length > 1 ? materials : materials[0]);
     this.object.frustumCulled = false;
     // depth first, then shade only the visible fragments (GLRenderer's depth pre-pass: the
     // object shader is the frame's cost, and overdraw would run it for hidden fragments)

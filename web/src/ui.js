@@ -1,5 +1,6 @@
 // The page's controls: a chooser for every exported light, material sliders (base colour,
-// roughness, metallic: uniforms of the ggx material snippet, applied live), the background
+// roughness, metallic: uniforms of the ggx material snippet, applied live; none for an asset
+// of several parts, each with its own material), the background
 // (plain, photo, none), a drop zone for another exported light file, and WebXR where offered.
 function el(tag, attrs = {}, ...children) {
   const node = document.createElement(tag);
@@ -43,7 +44,10 @@ export function buildUI(viewer, scene, lights, api) {
 
   // material sliders (ggx: glTF metallic-roughness)
   const u = scene.material.uniforms;
-  if (scene.material.model === "ggx") {
+  const parts = (scene.parts || []).length;
+  if (parts > 1) {
+    panel.append(el("div", { text: `material: ${parts} parts, each its own (no sliders)` }));
+  } else if (scene.material.model === "ggx") {
     const colour = el("input", { type: "color", id: "base_color", value: toHex(u.m_base_color.slice(0, 3)) });
     colour.addEventListener("input", () => {
       viewer.setMaterial("m_base_color", [...fromHex(colour.value), 1]);

@@ -60,10 +60,16 @@ def run(args) -> int:
     table.add_row(
         "size", " × ".join(f"{v:.3g}" for v in hi - lo) + f" m; z from {lo[2]:.3g} to {hi[2]:.3g}"
     )
-    table.add_row("material", json.dumps(asset.material))
-    table.add_row(
-        "textures", ", ".join(f"{k} {v.shape}" for k, v in asset.textures.items()) or "none"
-    )
+    for i, part in enumerate(asset.parts):
+        # one row pair per part (a multi-material file keeps each part's material)
+        label = "" if len(asset.parts) == 1 else f" {i} {part.name!r}"
+        if len(asset.parts) > 1:
+            table.add_row(f"part{label}", f"faces {part.faces[0]}–{part.faces[1]}")
+        table.add_row(f"material{label}", json.dumps(part.material))
+        table.add_row(
+            f"textures{label}",
+            ", ".join(f"{k} {v.shape}" for k, v in part.textures.items()) or "none",
+        )
     table.add_row("grid", f"cube map R = {asset.resolution}, {asset.directions.shape[0]:,} dirs")
     table.add_row(
         "SSDF PCA",

@@ -83,9 +83,21 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
-def material_for(choice: str, mesh_material: dict | None):
-    """The named validation material (prtar.materials classes)."""
+def material_for(choice: str, mesh_material: dict | None, asset=None):
+    """The named validation material (prtar.materials classes); "model" of an ``asset`` of
+    several parts: each part's own glTF factors (``prtar.materials.Parts``)."""
     from prtar.materials.material import BlinnPhong, MetallicRoughness
+
+    parts = list(getattr(asset, "parts", None) or [])
+    if choice not in ("diffuse", "glossy", "metal") and len(parts) > 1:
+        from prtar.materials import Parts
+
+        return Parts(
+            tuple(material_for(choice, p.material) for p in parts),
+            [p.faces for p in parts],
+            [p.vertices for p in parts],
+            tuple(p.name for p in parts),
+        )
 
     if choice == "diffuse":
         return BlinnPhong(kd=0.8, ks=0.0)
@@ -150,7 +162,7 @@ def run(args) -> int:
     asset = load_scene(args.scene, args.height, progress=True)  # precompute shows its progress
     with console.status("loading the light (a map is fitted and prefiltered)") as status:
         light = load_light(args.light)
-        material = material_for(args.material, getattr(asset, "material", None))
+        material = material_for(args.material, getattr(asset, "material", None), asset)
         camera = compare.default_camera(asset.vertices, args.size)
         skipped = {METHOD_NAMES[s] for s in args.skip}
         methods = [m for m in compare.METHODS if m not in skipped]

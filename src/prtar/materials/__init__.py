@@ -17,7 +17,9 @@ the GGX SG table), ``material`` (the ``Material`` classes of the contract in
     lafortune:kd=0.5,lobe=-1,-1,1,50[,lobe=...]
 
 Values are comma separated; a bare number after a colour key continues it (``color=r,g,b``).
-``from_gltf`` builds a :class:`MetallicRoughness` from a glTF material dict and its textures.
+``from_gltf`` builds a :class:`MetallicRoughness` from a glTF material dict and its textures;
+``for_asset`` gives an asset's own material, a :class:`Parts` (``parts``: one material per
+part) when it has several parts.
 """
 
 from __future__ import annotations
@@ -37,6 +39,7 @@ from prtar.materials.material import (
     MetallicRoughness,
     Ward,
 )
+from prtar.materials.parts import Parts
 
 __all__ = [
     "AshikhminShirley",
@@ -46,6 +49,7 @@ __all__ = [
     "Lafortune",
     "Material",
     "MetallicRoughness",
+    "Parts",
     "Ward",
     "for_asset",
     "from_gltf",
@@ -263,15 +267,19 @@ def from_gltf(material: dict | None, textures: dict | None = None) -> MetallicRo
     )
 
 
-def for_asset(asset, material: Material | None = None) -> Material:
-    """``material``, else the asset's own glTF material (:func:`from_gltf`).
+def for_asset(asset, material: Material | None = None) -> Material | Parts:
+    """``material`` (for every part), else the asset's own glTF material (:func:`from_gltf`),
+    or for an asset of several parts its :class:`Parts` (each part's own material,
+    ``prtar.materials.parts``).
 
     A textured material on an asset without texture coordinates gets the documented
     projection (``prtar.materials.uv.ensure_uv``) written into ``asset.uvs``, so that every
     renderer sees the same texture layout.
     """
     if material is None:
-        material = from_gltf(asset.material, asset.textures)
+        from prtar.materials.parts import of_asset
+
+        material = of_asset(asset) or from_gltf(asset.material, asset.textures)
     if material.needs_uv and asset.uvs is None:
         from prtar.materials import uv as uv_
 

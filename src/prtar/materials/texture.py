@@ -100,49 +100,65 @@ def luminance(rgb: np.ndarray) -> np.ndarray:
     raise ValueError(f"need 1 or ≥ 3 channels, got {rgb.shape}")
 
 
-def vertex_tangents(
-    vertices: np.ndarray, faces: np.ndarray, normals: np.ndarray, uvs: np.ndarray
+def corner_tangents(
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    normals: np.ndarray,
+    uvs: np.ndarray,
+    tangents: np.ndarray | None = None,
 ) -> np.ndarray:
-    """Per-vertex tangents (with handedness) from texture coordinates, glTF convention.
+    """Tangents (with handedness) at every face corner, glTF 2.0's convention: the file's
+    ``TANGENT`` when it has one, else MikkTSpace (Mikkelsen 2008, through ``pymikktspace``),
+    which glTF names for files without.
 
     vertices : (n, 3) float;  faces : (f, 3) int;  normals : (n, 3) float unit;  uvs : (n, 2)
-    returns : (n, 4) float — xyz unit tangent along +u, orthogonal to the normal, and w = ±1
-    so that ``bitangent = w · cross(normal, tangent)`` points along −v (up in the image),
-    glTF's tangent-space +Y. Face contributions are summed area-weighted (Lengyel's method);
-    vertices whose faces have degenerate uvs get an arbitrary tangent.
+    glTF convention (v down);  tangents : (n, 4) the file's TANGENT or None
+    returns : (f, 3, 4) float — xyz unit tangent along +u, w = ±1 so that
+    ``bitangent = w · cross(normal, tangent)`` points along −v (up in the image), glTF's
+    tangent-space +Y. Corners, not vertices: MikkTSpace may give one vertex different
+    tangents in different faces (a mirrored uv seam); :func:`split_corners` turns them into
+    per-vertex attributes for a GPU.
+
+    MikkTSpace is run on the unindexed corners (its own welding decides which corners share a
+    tangent, as the reference implementation requires) with texture coordinates v up
+    (t = 1 − v), the frame it and Blender's glTF exporter use: its bitangent ∂p/∂t is then
+    ∂p/∂(−v), the image-up direction glTF's normal maps encode as +Y.
     """
-    v = np.asarray(vertices, dtype=float)
     f = np.asarray(faces, dtype=np.int64)
-    n = np.asarray(normals, dtype=float)
-    t = np.asarray(uvs, dtype=float)
-    e1 = v[f[:, 1]] - v[f[:, 0]]
-    e2 = v[f[:, 2]] - v[f[:, 0]]
-    d1 = t[f[:, 1]] - t[f[:, 0]]
-    d2 = t[f[:, 2]] - t[f[:, 0]]
-    det = d1[:, 0] * d2[:, 1] - d2[:, 0] * d1[:, 1]
-    sign = np.where(det < 0, -1.0, 1.0)
-    # Solve [e1 e2] = [dp/du dp/dv] [d1 d2] for dp/du and dp/dv, scaled by |det| (area weight).
-    dpdu = (e1 * d2[:, 1:2] - e2 * d1[:, 1:2]) * sign[:, None]
-    dpdv = (e2 * d1[:, 0:1] - e1 * d2[:, 0:1]) * sign[:, None]
-    tan = np.zeros_like(v)
-    bit = np.zeros_like(v)
-    for k in range(3):
-        np.add.at(tan, f[:, k], dpdu)
-        np.add.at(bit, f[:, k], dpdv)
-    tan -= n * np.sum(tan * n, axis=1, keepdims=True)
-    norm = np.linalg.norm(tan, axis=1, keepdims=True)
-    fallback = _any_perpendicular(n)
-    tan = np.where(norm > 1e-12, tan / np.where(norm > 1e-12, norm, 1.0), fallback)
-    # glTF +Y is image-up = −v, so handedness compares cross(n, t) with −dp/dv.
-    w = np.where(np.sum(np.cross(n, tan) * -bit, axis=1) < 0.0, -1.0, 1.0)
-    return np.concatenate([tan, w[:, None]], axis=1)
+    if tangents is not None:
+        return np.asarray(tangents, dtype=float)[f]
+    import array
+
+    import mikktspace
+
+    corners = f.reshape(-1)
+    position = np.ascontiguousarray(np.asarray(vertices, float)[corners], np.float32).ravel()
+    normal = np.ascontiguousarray(np.asarray(normals, float)[corners], np.float32).ravel()
+    uv = np.asarray(uvs, dtype=float)[corners] * [1.0, -1.0] + [0.0, 1.0]
+    uv = np.ascontiguousarray(uv, np.float32).ravel()
+    out = mikktspace.gen_default(array.array("i", range(len(corners))), position, normal, uv)
+    if out is None:  # pragma: no cover - MikkTSpace fails only on allocation failure
+        raise PrtarError("MikkTSpace could not compute tangents for this mesh")
+    result = np.frombuffer(out, dtype=np.float32).reshape(len(f), 3, 4).astype(float)
+    result[..., 3] = np.where(result[..., 3] < 0, -1.0, 1.0)
+    return result
 
 
-def _any_perpendicular(n: np.ndarray) -> np.ndarray:
-    """A unit vector perpendicular to each unit ``n`` (n, 3)."""
-    ref = np.where(np.abs(n[:, 2:3]) < 0.9, [[0.0, 0.0, 1.0]], [[1.0, 0.0, 0.0]])
-    p = np.cross(ref, n)
-    return p / np.linalg.norm(p, axis=1, keepdims=True)
+def split_corners(
+    faces: np.ndarray, corner_values: np.ndarray, decimals: int = 6
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per-corner values as per-vertex attributes: a vertex whose corners disagree (to
+    ``decimals``) is split into one vertex per distinct value.
+
+    faces : (f, 3) int;  corner_values : (f, 3, c) float (e.g. :func:`corner_tangents`)
+    returns : source (m,) int64 — the original vertex of each new vertex, m ≥ the vertices
+    used —, values (m, c), faces (f, 3) int64 indexing the new vertices
+    """
+    f = np.asarray(faces, dtype=np.int64)
+    values = np.asarray(corner_values, dtype=float).reshape(f.size, -1)
+    key = np.column_stack([f.reshape(-1, 1).astype(float), np.round(values, decimals)])
+    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    return f.reshape(-1)[first], values[first], inverse.reshape(f.shape)
 
 
 def perturb_normals(
@@ -151,7 +167,7 @@ def perturb_normals(
     """Shading normals from a tangent-space normal map (glTF ``normalTexture``).
 
     normals : (n, 3) unit;  tangents : (n, 4) (xyz, handedness w) as from
-    :func:`vertex_tangents` (a glTF TANGENT attribute has the same meaning)
+    :func:`corner_tangents` (glTF's TANGENT convention)
     normal_texels : (n, 3) float in [0, 1], the *linear* sampled normal-map values
     scale : glTF ``normalTexture.scale`` (multiplies the tangent-space x and y)
     returns : (n, 3) unit:  normalize(t·x + b·y + n·z) with (x, y, z) = (2c − 1)·(s, s, 1),

@@ -134,7 +134,8 @@ def render(
     """
     from prtar.visibility.raycast import Occluder
 
-    scene = reference.Scene.from_asset(asset)
+    scene = reference.Scene.from_asset(asset, material)
+    scene.ensure_tangents(material)
     # the floor closes the lower hemisphere unless the asset was precomputed without one
     has_floor = bool((getattr(asset, "info", None) or {}).get("floor", True))
     occluder = Occluder(scene.vertices, scene.faces, floor=has_floor)
@@ -145,21 +146,26 @@ def render(
     frag = reference.fragments(scene, origins, directions)
     keys = ("color", "diffuse", "specular")
     sums = {k: np.zeros((h * w, 3)) for k in keys}
-    mapped = None
-    if frag.tangents is not None and getattr(material, "normal_texture", None) is not None:
-        mapped = material.shading_normals(frag.normals, frag.tangents, frag.uvs)
-    shaded = shade_points(
-        occluder,
-        frag.positions,
-        frag.normals,
-        frag.views,
-        frag.uvs,
-        material,
-        dirs,
-        weights,
-        radiance,
-        mapped,
-    )
+    shaded = {k: np.zeros((len(frag.normals), 3)) for k in keys}
+    for rows, mat in reference.by_part(scene, frag, material):  # each part its own material
+        uvs = None if frag.uvs is None else frag.uvs[rows]
+        mapped = None
+        if frag.tangents is not None and getattr(mat, "normal_texture", None) is not None:
+            mapped = mat.shading_normals(frag.normals[rows], frag.tangents[rows], uvs)
+        part = shade_points(
+            occluder,
+            frag.positions[rows],
+            frag.normals[rows],
+            frag.views[rows],
+            uvs,
+            mat,
+            dirs,
+            weights,
+            radiance,
+            mapped,
+        )
+        for k in keys:
+            shaded[k][rows] = part[k]
     owner = pixel_of[frag.on_object]
     for k in keys:
         np.add.at(sums[k], owner, shaded[k])

@@ -3,12 +3,13 @@
 Per sample (``samples × samples`` regular sub-pixel positions per pixel, the first at the pixel
 centre when ``samples = 1``): an Embree primary ray (``prtar.render.raster``) gives the
 triangle and barycentrics; position, shading normal (normalised interpolated vertex normal,
-then the material's normal map if it has one, with glTF tangents from
-``prtar.materials.texture.vertex_tangents``), uv and SSDF PCA coefficients are barycentric
-interpolations of the vertex values
+then the material's normal map if it has one, with glTF tangents — the file's, else
+MikkTSpace's, per face corner: ``prtar.materials.texture.corner_tangents``), uv and SSDF PCA
+coefficients are barycentric interpolations of the vertex values
 (perspective-correct, as the GPU's varyings are); the view vector points to the camera
-centre. A sample that misses the object but meets the floor z = 0 gets the floor shadow
-ratio. Per pixel (the average over its samples, as an MSAA resolve does):
+centre. Each part of the asset is shaded with its own material (``prtar.materials.parts``:
+the triangle hit says which). A sample that misses the object but meets the floor z = 0 gets
+the floor shadow ratio. Per pixel (the average over its samples, as an MSAA resolve does):
 
 - ``color (h, w, 3)`` — linear radiance *premultiplied* by coverage (black where empty),
 - ``alpha (h, w)`` — the fraction of samples on the object,
@@ -47,6 +48,24 @@ def asset_mesh(asset) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | 
         normals /= np.linalg.norm(normals, axis=1, keepdims=True)
     uvs = getattr(mesh, "uvs", None)
     return vertices, np.asarray(mesh.faces), normals, None if uvs is None else np.asarray(uvs)
+
+
+def asset_tangents(asset, vertices, faces, normals, uvs) -> np.ndarray:
+    """World-frame tangents at every face corner (``prtar.materials.texture.corner_tangents``:
+    the asset's own glTF TANGENT, rotated with it, else MikkTSpace on the world mesh).
+
+    vertices, faces, normals, uvs : :func:`asset_mesh`'s  →  (f, 3, 4) float
+    """
+    from prtar.materials.texture import corner_tangents
+
+    own = getattr(asset, "tangents", None)
+    if own is not None:
+        own = np.asarray(own, dtype=float)
+        linear = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)[:3, :3]
+        xyz = own[:, :3] @ linear.T
+        xyz /= np.maximum(np.linalg.norm(xyz, axis=1, keepdims=True), 1e-12)
+        own = np.column_stack([xyz, own[:, 3]])
+    return corner_tangents(vertices, faces, normals, uvs, own)
 
 
 def world_to_local_rotation(asset) -> np.ndarray:
@@ -135,7 +154,7 @@ class Scene:
     faces: np.ndarray
     normals: np.ndarray
     uvs: np.ndarray | None
-    tangents: np.ndarray | None  # (n, 4) glTF tangents (xyz, handedness) when uvs exist
+    tangents: np.ndarray | None  # (3f, 4) glTF tangents per face corner, when normal mapped
     coefficients: np.ndarray
     sh_transfer: np.ndarray | None  # (n, 9) per-vertex SH transfer (hybrid) or None
     intersector: raster.MeshIntersector
@@ -143,6 +162,7 @@ class Scene:
     has_floor: bool  # the asset has floor receivers
     world_to_local: np.ndarray  # (3, 3) rotation: receivers and SSDFs live in the local frame
     asset: object
+    face_parts: np.ndarray | None = None  # (f,) the part of each face (None: one part)
     _floor_cache: list = field(default_factory=list, repr=False)  # [(light, ratio grid)]
 
     def floor_ratios(self, light) -> np.ndarray:
@@ -152,8 +172,20 @@ class Scene:
             self._floor_cache[:] = [(light, grid)]
         return self._floor_cache[0][1]
 
+    def ensure_tangents(self, material) -> None:
+        """Compute the corner tangents (once) when ``material`` has a normal map."""
+        from prtar.materials.parts import has_normal_map
+
+        if self.tangents is None and self.uvs is not None and has_normal_map(material):
+            tangents = asset_tangents(self.asset, self.vertices, self.faces, self.normals, self.uvs)
+            self.tangents = tangents.reshape(-1, 4)
+
     @classmethod
-    def from_asset(cls, asset) -> Scene:
+    def from_asset(cls, asset, material=None) -> Scene:
+        """The scene of ``asset``, its faces assigned to ``material``'s parts (None: the
+        asset's own, ``prtar.materials.for_asset``); tangents: :meth:`ensure_tangents`."""
+        from prtar.materials.parts import face_parts
+
         vertices, faces, normals, uvs = asset_mesh(asset)
         r = int(asset.resolution)
         ssdf = shading.SSDFTexture.from_pca(asset.ssdf_mean, asset.ssdf_basis, r)
@@ -165,11 +197,11 @@ class Scene:
         if not np.allclose(local_to_world, np.eye(4)):
             # SSDFs and floor receivers live in the local frame: rotate lookups into it
             ssdf.world_to_local = world_to_local
-        tangents = None
-        if uvs is not None:
-            from prtar.materials.texture import vertex_tangents
+        if material is None:
+            from prtar.materials import for_asset
 
-            tangents = vertex_tangents(vertices, faces, normals, uvs)
+            material = for_asset(asset)
+        tangents = None
         sh_transfer = world_sh_transfer(asset)
         return cls(
             vertices,
@@ -184,6 +216,7 @@ class Scene:
             has_floor,
             world_to_local,
             asset,
+            face_parts(material, len(faces)),
         )
 
 
@@ -199,6 +232,7 @@ class Fragments:
     tangents: np.ndarray | None  # (m, 4)
     coefficients: np.ndarray  # (m, K)
     sh_transfer: np.ndarray | None  # (m, 9)
+    triangles: np.ndarray  # (m,) the face each hit is on
     on_floor: np.ndarray  # (s,) bool (missed the object, met z = 0)
     floor_points: np.ndarray  # (f, 3)
     normal_variance: np.ndarray | None = None  # (m,) σ² for specular AA
@@ -253,8 +287,9 @@ def fragments(
     uvs = None if scene.uvs is None else raster.interpolate(scene.uvs, faces, hits)
     tangents = None
     if scene.tangents is not None:
-        # xyz interpolated then re-orthonormalised by the normal map; handedness of vertex 0
-        tangents = raster.interpolate(scene.tangents, faces, hits)
+        # per corner: xyz interpolated then re-orthonormalised by the normal map
+        corners = np.arange(3 * len(faces)).reshape(-1, 3)
+        tangents = raster.interpolate(scene.tangents, corners, hits)
         tangents[:, 3] = np.where(tangents[:, 3] < 0, -1.0, 1.0)
     coefficients = raster.interpolate(scene.coefficients, faces, hits)
     sh_transfer = None
@@ -275,6 +310,7 @@ def fragments(
         tangents,
         coefficients,
         sh_transfer,
+        np.asarray(hits.triangle)[hits.hit],
         on_floor,
         floor_points[on_floor],
         variance,
@@ -299,6 +335,50 @@ def floor_ratio_at(scene: Scene, points: np.ndarray, light) -> np.ndarray:
         weight = shading.floor_edge_weight(coords, a.floor_shape)[:, None]
         ratio[inside] = 1.0 - weight * (1.0 - values)
     return ratio
+
+
+def _take(values, rows):
+    return None if values is None else values[rows]
+
+
+def by_part(scene: Scene, frag: Fragments, material):
+    """``(rows, Material)`` per part with hits: which of ``frag``'s hits are on each part
+    (``prtar.materials.parts.each``; a plain material: every hit)."""
+    from prtar.materials.parts import each
+
+    pieces = each(material, len(scene.faces))
+    if len(pieces) == 1:
+        return [(slice(None), pieces[0][2])]
+    part = scene.face_parts[frag.triangles]
+    out = []
+    for i, (_, _, mat) in enumerate(pieces):
+        rows = np.flatnonzero(part == i)
+        if len(rows):
+            out.append((rows, mat))
+    return out
+
+
+def shade_parts(scene: Scene, frag: Fragments, light, material, cosine, hybrid) -> dict:
+    """``shading.shade`` of every hit with its part's material.  →  each (m, 3)"""
+    m = len(frag.normals)
+    out = {k: np.zeros((m, 3)) for k in ("color", "diffuse", "specular")}
+    for rows, mat in by_part(scene, frag, material):
+        shaded = shading.shade(
+            frag.normals[rows],
+            frag.views[rows],
+            _take(frag.uvs, rows),
+            frag.coefficients[rows],
+            scene.ssdf,
+            light,
+            mat,
+            cosine,
+            _take(frag.tangents, rows),
+            _take(frag.normal_variance, rows),
+            _take(frag.sh_transfer, rows) if hybrid else None,
+        )
+        for k in out:
+            out[k][rows] = shaded[k]
+    return out
 
 
 def render(
@@ -327,7 +407,12 @@ def render(
     have them (``prtar.render.shading``)
     returns : dict of float32 images (color, alpha, floor_ratio[, diffuse, specular])
     """
-    scene = scene or Scene.from_asset(asset)
+    scene = scene or Scene.from_asset(asset, material)
+    scene.ensure_tangents(material)
+    if scene.face_parts is None or len(scene.face_parts) != len(scene.faces):
+        from prtar.materials.parts import face_parts
+
+        scene.face_parts = face_parts(material, len(scene.faces))
     h, w = camera.height, camera.width
     pixels, pixel_of = sample_pixels(w, h, samples)
     n = len(pixels)
@@ -345,19 +430,7 @@ def render(
         owner = pixel_of[sl]
         ratio = np.ones((len(owner), 3))
         if frag.on_object.any():
-            shaded = shading.shade(
-                frag.normals,
-                frag.views,
-                frag.uvs,
-                frag.coefficients,
-                scene.ssdf,
-                light,
-                material,
-                cosine,
-                frag.tangents,
-                frag.normal_variance,
-                frag.sh_transfer if hybrid else None,
-            )
+            shaded = shade_parts(scene, frag, light, material, cosine, hybrid)
             hit_owner = owner[frag.on_object]
             for k in keys:
                 np.add.at(sums[k], hit_owner, shaded[k])

@@ -105,7 +105,7 @@ def _cache_key(camera, v, f, env, material, spp, depth) -> str:
     for a in (v, f, env, camera.K, camera.world_to_camera):
         h.update(np.ascontiguousarray(a).tobytes())
     h.update(repr((camera.width, camera.height, spp, depth)).encode())
-    h.update(repr(sorted(ms.bsdf_dict(material).items())).encode())
+    h.update(repr([sorted(s["bsdf"].items()) for s in ms.part_shapes(v, f, v, material)]).encode())
     return h.hexdigest()[:24]
 
 
@@ -290,7 +290,12 @@ def run(
             floor_half_size=half,
         ),
     }
+    from prtar.materials import Parts
+
     for name in methods:
+        if isinstance(material, Parts) and name in (POINT_LIGHTS, SH_PRT):
+            errors[name] = f"the baselines take one material; this asset has {len(material)} parts"
+            continue
         r = timed(name, table[name])
         if r is not None:
             renderings[name] = r

@@ -258,13 +258,50 @@ def bsdf_dict(material) -> dict:
 # --------------------------------------------------------------------------- geometry
 
 
-def mesh_object(mi, vertices: np.ndarray, faces: np.ndarray, normals: np.ndarray, bsdf: dict):
+def part_shapes(vertices: np.ndarray, faces: np.ndarray, normals: np.ndarray, material):
+    """One Mitsuba shape per part of ``material`` (a ``prtar.materials.Parts``: each part its
+    own BSDF; a plain material: one shape), as plain arrays.
+
+    vertices (n, 3), faces (f, 3), normals (n, 3): the placed mesh, world frame
+    returns : list of dict(name, vertices (m, 3), faces (g, 3) indexing them, normals (m, 3),
+    bsdf :func:`bsdf_dict`)
+    """
+    from prtar.materials.parts import Parts, each
+
+    faces = np.asarray(faces)
+    names = material.names if isinstance(material, Parts) else ()
+    out = []
+    for i, (first, stop, mat) in enumerate(each(material, len(faces))):
+        mine = faces[first:stop]
+        used, local = np.unique(mine, return_inverse=True)
+        name = names[i] if i < len(names) and names[i] else f"part_{i}"
+        out.append(
+            {
+                "name": f"prtar_object_{i}" if len(names) else "prtar_object",
+                "part": name,
+                "vertices": np.asarray(vertices)[used],
+                "faces": local.reshape(mine.shape),
+                "normals": np.asarray(normals)[used],
+                "bsdf": bsdf_dict(mat),
+            }
+        )
+    return out
+
+
+def mesh_object(
+    mi,
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    normals: np.ndarray,
+    bsdf: dict,
+    name: str = "prtar_object",
+):
     """A Mitsuba mesh with prtar's vertices (n, 3), faces (f, 3) and vertex normals (n, 3)."""
     vertices = np.asarray(vertices, dtype=np.float32)
     faces = np.asarray(faces)
     props = mi.Properties()
     props["bsdf"] = mi.load_dict(bsdf)
-    mesh = mi.Mesh("prtar_object", len(vertices), len(faces), props=props, has_vertex_normals=True)
+    mesh = mi.Mesh(name, len(vertices), len(faces), props=props, has_vertex_normals=True)
     params = mi.traverse(mesh)
     params["vertex_positions"] = vertices.ravel()
     params["faces"] = faces.astype(np.uint32).ravel()
@@ -322,13 +359,15 @@ def render(
 
     camera : prtar.render.camera.Camera (K, world_to_camera, width, height)
     vertices (n, 3), faces (f, 3), normals (n, 3): the placed mesh, world frame, metres
-    environment : (H, W, 3) prtar equirect;  material : see :func:`bsdf_dict`
+    environment : (H, W, 3) prtar equirect;  material : see :func:`bsdf_dict`, or a
+        ``prtar.materials.Parts`` (one shape and BSDF per part, :func:`part_shapes`)
     """
     import time
 
     mi = load_mitsuba(variant)
     t0 = time.perf_counter()
     emitter = envmap_dict(mi, environment)
+    shapes = part_shapes(vertices, faces, normals, material)
 
     def scene(with_object: bool, with_floor: bool, depth: int, hide: bool) -> np.ndarray:
         d = {
@@ -340,7 +379,10 @@ def render(
             "light": emitter,
         }
         if with_object:
-            d["object"] = mesh_object(mi, vertices, faces, normals, bsdf_dict(material))
+            for s in shapes:
+                d[s["name"]] = mesh_object(
+                    mi, s["vertices"], s["faces"], s["normals"], s["bsdf"], s["name"]
+                )
         if with_floor:
             d["floor"] = floor_dict(mi, floor_half_size, floor_albedo)
         return np.asarray(mi.render(mi.load_dict(d)), dtype=np.float32)

@@ -3,13 +3,20 @@
 
 Format: one NumPy ``.npz`` archive (zip, no pickles) holding
 
-- ``manifest``: a uint8 array of UTF-8 JSON — ``{"format": "prtar-asset", "version": 3,
+- ``manifest``: a uint8 array of UTF-8 JSON — ``{"format": "prtar-asset", "version": 4,
   "resolution": R, "directions": 6R², "components": K, "floor_runs": r,
-  "vertices": n, "faces": f, "floor_points": p, "floor_shape": [gy, gx], "material": {...},
-  "textures": [slot, ...], "has_uvs": bool, "sh_order": 3, "info": {...}}`` (``info``:
-  source file, placement, error figures, timings — free-form, for people);
-- the arrays of the contract in ``docs/architecture.md`` under their own names, textures as
-  ``texture_<slot>``.
+  "vertices": n, "faces": f, "floor_points": p, "floor_shape": [gy, gx], "parts": [{"name":
+  str, "faces": [start, stop], "vertices": [start, stop], "material": {...}, "textures":
+  [slot, ...]}, ...], "has_uvs": bool, "has_tangents": bool, "sh_order": 3, "info": {...}}``
+  (``info``: source file, placement, error figures, timings — free-form, for people);
+- the arrays of the contract in ``docs/architecture.md`` under their own names, part i's
+  textures as ``texture_<i>_<slot>``.
+
+Parts (version 4): each part of the source file (a glTF primitive) keeps its glTF material and
+textures; its faces and vertices are contiguous ranges that together cover the mesh in
+order (``prtar.visibility.mesh.Part``). ``tangents (n, 4)`` is the file's glTF ``TANGENT``
+where it has one (``has_tangents``). A version 3 asset (one material, ``"material"`` and
+``"textures"`` in its manifest, textures as ``texture_<slot>``) is read as one part.
 
 The floor receivers' occlusion (``prtar.visibility.floor``) is kept losslessly as runs of
 blocked direction indices: ``floor_run_indptr (p + 1,) int64`` (receiver i owns runs
@@ -40,23 +47,27 @@ import numpy as np
 
 from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
+from prtar.visibility.mesh import Part, _FirstPart, whole
 
 FORMAT = "prtar-asset"
-VERSION = 3
+VERSION = 4
 #: Versions this prtar reads. 1 and 2 kept the floor receivers as SSDFs (their shadows
-#: merged lamps and over-darkened far from the object): refused, with what to do.
-READABLE_VERSIONS = (3,)
+#: merged lamps and over-darkened far from the object): refused, with what to do. 3 had one
+#: material for the whole mesh: read as one part.
+READABLE_VERSIONS = (3, 4)
 
 #: name → (shape in the manifest's counts: n vertices, f faces, p floor points, p1 = p + 1,
 #: d directions, k components, r floor runs, t = sh_order²; dtypes accepted, the first is the
 #: one written
 #: unless the array is already of another accepted dtype — the floor runs are written as
-#: :func:`_index_dtype` says). "uvs" is there only when the manifest has_uvs.
+#: :func:`_index_dtype` says). "uvs" is there only when the manifest has_uvs, "tangents"
+#: only when it has_tangents.
 ARRAYS: dict[str, tuple[tuple[str | int, ...], tuple[str, ...]]] = {
     "vertices": (("n", 3), ("float32",)),
     "faces": (("f", 3), ("int32",)),
     "normals": (("n", 3), ("float32",)),
     "uvs": (("n", 2), ("float32",)),
+    "tangents": (("n", 4), ("float32",)),
     "local_to_world": ((4, 4), ("float64",)),
     "ssdf_mean": (("d",), ("float32",)),
     "ssdf_basis": (("k", "d"), ("float32",)),
@@ -69,24 +80,25 @@ ARRAYS: dict[str, tuple[tuple[str | int, ...], tuple[str, ...]]] = {
 
 
 @dataclass
-class Asset:
+class Asset(_FirstPart):
     """Everything the renderers need about one object (contract: ``docs/architecture.md``).
 
     vertices (n, 3) float32 metres on the floor z = 0, faces (f, 3) int32, normals (n, 3)
-    float32, uvs (n, 2) float32 | None, material dict, textures {slot: (h, w, c) uint8},
-    local_to_world (4, 4), resolution R, ssdf_mean (6R²,), ssdf_basis (K, 6R²),
-    coefficients (n, K), floor_points (p, 3), floor_shape (gy, gx), floor_run_indptr
-    (p + 1,) int64 and floor_runs (r, 2) int — the upper-hemisphere directions the object
-    blocks from each floor point (``prtar.visibility.floor``) — SSDFs in radians, float32
-    (the coefficients float16 where they meet the error target: ``ARRAYS``).
+    float32, uvs (n, 2) float32 | None, parts [``Part``: name, face and vertex ranges, glTF
+    material dict, textures {slot: (h, w, c) uint8}] (``material`` and ``textures`` are the
+    first part's), tangents (n, 4) float32 | None (the file's glTF TANGENT), local_to_world
+    (4, 4), resolution R, ssdf_mean (6R²,), ssdf_basis (K, 6R²), coefficients (n, K),
+    floor_points (p, 3), floor_shape (gy, gx), floor_run_indptr (p + 1,) int64 and
+    floor_runs (r, 2) int — the upper-hemisphere directions the object blocks from each floor
+    point (``prtar.visibility.floor``) — SSDFs in radians, float32 (the coefficients float16
+    where they meet the error target: ``ARRAYS``).
     """
 
     vertices: np.ndarray
     faces: np.ndarray
     normals: np.ndarray
     uvs: np.ndarray | None
-    material: dict
-    textures: dict
+    parts: list
     local_to_world: np.ndarray
     resolution: int
     ssdf_mean: np.ndarray
@@ -98,6 +110,7 @@ class Asset:
     floor_runs: np.ndarray
     info: dict = field(default_factory=dict)
     sh_transfer: np.ndarray | None = None
+    tangents: np.ndarray | None = None
 
     @property
     def sh_order(self) -> int:
@@ -140,15 +153,16 @@ class Asset:
         arrays = {}
         for name, (_, dtypes) in ARRAYS.items():
             value = getattr(self, name)
-            if value is None:  # uvs, sh_transfer
+            if value is None:  # uvs, sh_transfer, tangents
                 continue
             value = np.asarray(value)
             keep = value.dtype.name in dtypes
             arrays[name] = value if keep else np.asarray(value, dtypes[0])
         d = 6 * int(self.resolution) ** 2
         arrays["floor_runs"] = np.asarray(self.floor_runs, _index_dtype(d)).reshape(-1, 2)
-        for slot, image in self.textures.items():
-            arrays[f"texture_{slot}"] = np.asarray(image, np.uint8)
+        for i, part in enumerate(self.parts):
+            for slot, image in part.textures.items():
+                arrays[f"texture_{i}_{slot}"] = np.asarray(image, np.uint8)
         return arrays
 
     def manifest(self) -> dict:
@@ -164,9 +178,18 @@ class Asset:
             "floor_points": int(len(self.floor_points)),
             "floor_shape": [int(s) for s in self.floor_shape],
             "has_uvs": self.uvs is not None,
+            "has_tangents": self.tangents is not None,
             "sh_order": self.sh_order,
-            "material": self.material,
-            "textures": sorted(self.textures),
+            "parts": [
+                {
+                    "name": part.name,
+                    "faces": [int(v) for v in part.faces],
+                    "vertices": [int(v) for v in part.vertices],
+                    "material": part.material,
+                    "textures": sorted(part.textures),
+                }
+                for part in self.parts
+            ],
             "info": self.info,
         }
 
@@ -207,6 +230,8 @@ def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], tuple[str, ...
     for name, (shape, dtypes) in ARRAYS.items():
         if name == "uvs" and not manifest["has_uvs"]:
             continue
+        if name == "tangents" and not manifest.get("has_tangents", False):
+            continue
         if name == "sh_transfer" and not manifest.get("sh_order", 0):
             continue
         out[name] = (
@@ -236,18 +261,64 @@ def _check_shapes(manifest: dict, arrays: dict, path) -> None:
             raise PrtarError(f"{name} has shape {tuple(a.shape)}, expected {shape}", path)
         if a.dtype.name not in dtypes:
             raise PrtarError(f"{name} has dtype {a.dtype}, expected {' or '.join(dtypes)}", path)
-    for slot in manifest["textures"]:
-        a = arrays.get(f"texture_{slot}")
+    for name in _texture_names(manifest):
+        a = arrays.get(name)
         if a is None:
-            raise PrtarError(f"asset has no array 'texture_{slot}'", path)
+            raise PrtarError(f"asset has no array {name!r}", path)
         if a.dtype != np.uint8 or a.ndim != 3:
-            raise PrtarError(
-                f"texture_{slot} must be (h, w, c) uint8, got {a.shape} {a.dtype}", path
-            )
+            raise PrtarError(f"{name} must be (h, w, c) uint8, got {a.shape} {a.dtype}", path)
+    _check_parts(manifest, path)
     if len(arrays["faces"]) and (
         arrays["faces"].min() < 0 or arrays["faces"].max() >= manifest["vertices"]
     ):
         raise PrtarError("faces index vertices out of range", path)
+
+
+def _texture_names(manifest: dict) -> list[str]:
+    """The texture arrays a manifest implies: ``texture_<i>_<slot>`` (v4), ``texture_<slot>``
+    (v3)."""
+    if "parts" not in manifest:
+        return [f"texture_{slot}" for slot in manifest["textures"]]
+    return [f"texture_{i}_{s}" for i, p in enumerate(manifest["parts"]) for s in p["textures"]]
+
+
+def _check_parts(manifest: dict, path) -> None:
+    """The parts' face and vertex ranges: contiguous, in order, covering the mesh."""
+    if "parts" not in manifest:
+        return
+    parts = manifest["parts"]
+    ok = isinstance(parts, list) and len(parts) > 0
+    for key, total in (("faces", manifest["faces"]), ("vertices", manifest["vertices"])):
+        if not ok:
+            break
+        try:
+            ranges = [(int(p[key][0]), int(p[key][1])) for p in parts]
+            ok = all(isinstance(p["material"], dict) for p in parts)
+        except (KeyError, TypeError, IndexError, ValueError):
+            ok = False
+            break
+        stops = [0] + [b for _, b in ranges]
+        ok = ok and all(a == s and b >= a for (a, b), s in zip(ranges, stops, strict=False))
+        ok = ok and stops[-1] == total
+    if not ok:
+        raise PrtarError("the parts table is corrupt (ranges must cover the mesh in order)", path)
+
+
+def _parts(manifest: dict, arrays: dict) -> list[Part]:
+    """The manifest's parts with their textures (a v3 asset: one part)."""
+    if "parts" not in manifest:
+        textures = {slot: arrays[f"texture_{slot}"] for slot in manifest["textures"]}
+        return [whole(manifest["faces"], manifest["vertices"], manifest["material"], textures)]
+    return [
+        Part(
+            str(p.get("name", "")),
+            tuple(p["faces"]),
+            tuple(p["vertices"]),
+            dict(p["material"]),
+            {slot: arrays[f"texture_{i}_{slot}"] for slot in p["textures"]},
+        )
+        for i, p in enumerate(manifest["parts"])
+    ]
 
 
 _REQUIRED_KEYS = (
@@ -260,9 +331,9 @@ _REQUIRED_KEYS = (
     "floor_points",
     "floor_shape",
     "has_uvs",
-    "material",
-    "textures",
 )
+#: what each version's manifest holds beyond :data:`_REQUIRED_KEYS`
+_VERSION_KEYS = {3: ("material", "textures"), 4: ("parts",)}
 
 
 def read_manifest(path: str | os.PathLike) -> dict:
@@ -280,7 +351,7 @@ def read_manifest(path: str | os.PathLike) -> dict:
     except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
         raise PrtarError(f"asset archive is corrupt: {exc}", path) from None
     manifest = _parse_manifest(blob, path)
-    wanted = set(_expected(manifest)) | {f"texture_{t}" for t in manifest["textures"]}
+    wanted = set(_expected(manifest)) | set(_texture_names(manifest))
     if wanted - names:
         raise PrtarError(f"asset has no array {sorted(wanted - names)[0]!r}", path)
     return manifest
@@ -314,7 +385,7 @@ def _parse_manifest(blob: np.ndarray, path) -> dict:
             "run `prtar precompute` again",
             path,
         )
-    missing = [k for k in _REQUIRED_KEYS if k not in manifest]
+    missing = [k for k in _REQUIRED_KEYS + _VERSION_KEYS[version] if k not in manifest]
     if missing:
         raise PrtarError(f"asset manifest lacks {', '.join(missing)}", path)
     return manifest
@@ -355,8 +426,7 @@ def load(path: str | os.PathLike) -> Asset:
     arrays["floor_runs"] = _floor_runs(manifest, arrays, path)
     return Asset(
         **{name: arrays.get(name) for name in ARRAYS},
-        material=manifest["material"],
-        textures={slot: arrays[f"texture_{slot}"] for slot in manifest["textures"]},
+        parts=_parts(manifest, arrays),
         resolution=int(manifest["resolution"]),
         floor_shape=tuple(manifest["floor_shape"]),
         info=manifest.get("info", {}),

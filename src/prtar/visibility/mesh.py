@@ -11,6 +11,14 @@ is placed in the world frame of ``docs/architecture.md``:
 - with ``place_on_floor`` the lowest point sits at z = 0 and the bounding box is centred on the
   origin in x and y.
 
+Parts: every node's geometry (a glTF primitive, an OBJ/PLY object) is one :class:`Part` with its
+own material and textures, and its vertices and faces a contiguous range of the concatenated
+arrays (``Mesh.parts``); the renderers shade each part with its own material
+(``docs/architecture.md``, "Parts"). The file's vertex normals are kept as they are (split
+vertices stay split: hard edges stay hard), and so is a glTF ``TANGENT`` attribute
+(``Mesh.tangents``) where every part has one; without it the renderers compute MikkTSpace
+tangents (``prtar.materials.texture.corner_tangents``), glTF's convention.
+
 The placement applied is kept as ``source_to_local`` (4×4, file coordinates → the stored
 vertices); the stored vertices are the object's local frame, which the asset's
 ``local_to_world`` (identity unless a scene says otherwise) maps to the world.
@@ -67,23 +75,68 @@ _TEXTURE_SLOTS = (
 
 
 @dataclass
-class Mesh:
+class Part:
+    """One part of an object: faces ``faces[0]:faces[1]`` and vertices
+    ``vertices[0]:vertices[1]`` of the whole mesh, with its glTF metallic-roughness material
+    (``baseColorFactor`` (4,) floats in [0, 1], ``metallicFactor``, ``roughnessFactor``,
+    ``emissiveFactor``, ``normalTexture`` info) and textures (slot name → (h, w, c) uint8)."""
+
+    name: str
+    faces: tuple[int, int]
+    vertices: tuple[int, int]
+    material: dict = field(default_factory=dict)
+    textures: dict = field(default_factory=dict)
+
+
+def whole(faces: int, vertices: int, material: dict, textures: dict, name: str = "") -> Part:
+    """One part covering a whole mesh of ``faces`` faces and ``vertices`` vertices."""
+    return Part(name, (0, int(faces)), (0, int(vertices)), dict(material), dict(textures))
+
+
+class _FirstPart:
+    """``material`` and ``textures`` of an object with parts: the first part's (what a
+    caller that knows one material gets; the renderers use every part's)."""
+
+    @property
+    def material(self) -> dict:
+        return self.parts[0].material
+
+    @material.setter
+    def material(self, value: dict) -> None:
+        self.parts[0].material = dict(value)
+
+    @property
+    def textures(self) -> dict:
+        return self.parts[0].textures
+
+    @textures.setter
+    def textures(self, value: dict) -> None:
+        self.parts[0].textures = dict(value)
+
+
+@dataclass
+class Mesh(_FirstPart):
     """A triangle mesh placed in its local frame (metres, +Z up, standing on z = 0).
 
     vertices : (n, 3) float64, faces : (f, 3) int64, normals : (n, 3) float64 unit,
-    uvs : (n, 2) float64 or None, material : glTF metallic-roughness factors
-    (``baseColorFactor`` (4,) floats in [0, 1], ``metallicFactor``, ``roughnessFactor``),
-    textures : slot name → (h, w, c) uint8, source_to_local : (4, 4) placement applied.
+    uvs : (n, 2) float64 or None, parts : the :class:`Part` list (contiguous vertex and face
+    ranges in order, covering everything), tangents : (n, 4) float64 glTF ``TANGENT`` (xyz,
+    handedness w) or None, source_to_local : (4, 4) placement applied. ``material`` and
+    ``textures`` are the first part's.
     """
 
     vertices: np.ndarray
     faces: np.ndarray
     normals: np.ndarray
     uvs: np.ndarray | None = None
-    material: dict = field(default_factory=dict)
-    textures: dict = field(default_factory=dict)
+    parts: list = field(default_factory=list)
+    tangents: np.ndarray | None = None
     source_to_local: np.ndarray = field(default_factory=lambda: np.eye(4))
     source: str = ""
+
+    def __post_init__(self):
+        if not self.parts:
+            self.parts = [whole(len(self.faces), len(self.vertices), {}, {})]
 
     @property
     def extent(self) -> float:
@@ -201,27 +254,70 @@ def apply_texture_transform(uv: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     return np.column_stack([uv, np.ones(len(uv))]) @ matrix.T[:, :2]
 
 
-def _warn_if_materials_differ(parts, material: dict, textures: dict, path) -> None:
-    """An asset carries one material: say so when the file's parts have several (they all
-    render with the first part's), instead of drawing a red box as blue metal in silence."""
-    import warnings
+#: the name a glTF ``TANGENT`` attribute is read under: trimesh keeps only attributes whose
+#: names start with "_", so :func:`_load_scene` renames it in the file's JSON before reading
+_TANGENT_ATTRIBUTE = "_PRTAR_TANGENT"
 
-    from prtar.errors import PrtarWarning
 
-    others = 0
-    for _, geometry in parts[1:]:
-        m, t = _material_of(geometry)
-        same_textures = sorted(t) == sorted(textures) and all(
-            t[k].shape == textures[k].shape and np.array_equal(t[k], textures[k]) for k in t
-        )
-        others += not (m == material and same_textures)
-    if others:
-        warnings.warn(
-            f"{path}: {len(parts)} parts with {others + 1} or more different materials; an "
-            "asset keeps one, so every part renders with the first part's (or pass --material)",
-            PrtarWarning,
-            stacklevel=3,
-        )
+def _load_scene(path, kind: str):
+    """trimesh's scene of a mesh file, a glTF's ``TANGENT`` attributes kept (renamed to
+    :data:`_TANGENT_ATTRIBUTE`: trimesh drops TANGENT). Draco-compressed primitives keep
+    their attribute names (the extension maps them itself): their tangents are recomputed."""
+    import json
+    import struct
+
+    import trimesh
+
+    if kind == ".glb":
+        with open(path, "rb") as f:
+            raw = f.read()
+        if raw[:4] == b"glTF" and len(raw) >= 20:
+            length, chunk = struct.unpack_from("<II", raw, 12)
+            if chunk == 0x4E4F534A:
+                doc = json.loads(raw[20 : 20 + length])
+                if _rename_tangents(doc):
+                    text = json.dumps(doc).encode()
+                    text += b" " * (-len(text) % 4)
+                    rest = raw[20 + length :]
+                    body = struct.pack("<II", len(text), 0x4E4F534A) + text + rest
+                    header = struct.pack("<III", 0x46546C67, 2, 12 + len(body))
+                    stream = trimesh.util.wrap_as_stream(header + body)
+                    return trimesh.load(stream, file_type="glb", force="scene", process=False)
+    return trimesh.load(os.fspath(path), force="scene", process=False)
+
+
+def _rename_tangents(doc) -> bool:
+    """Rename every non-Draco primitive's TANGENT attribute in a glTF document (in place)."""
+    renamed = False
+    for mesh in doc.get("meshes", []) if isinstance(doc, dict) else []:
+        for primitive in mesh.get("primitives", []):
+            attributes = primitive.get("attributes", {})
+            draco = "KHR_draco_mesh_compression" in primitive.get("extensions", {})
+            if "TANGENT" in attributes and not draco:
+                attributes[_TANGENT_ATTRIBUTE] = attributes.pop("TANGENT")
+                renamed = True
+    return renamed
+
+
+def _part_name(geometry, index: int) -> str:
+    """A part's name: its material's, else its geometry's, else its index."""
+    material = getattr(getattr(geometry, "visual", None), "material", None)
+    for name in (getattr(material, "name", None), geometry.metadata.get("name")):
+        if isinstance(name, str) and name:
+            return name
+    return f"part {index}"
+
+
+def _join_uvs(uvs: list, table: list) -> np.ndarray | None:
+    """The parts' uvs concatenated; a part without uvs gets zeros (its material has no
+    texture, so they are never looked up); None when no part has any."""
+    if all(u is None for u in uvs):
+        return None
+    out = []
+    for uv, part in zip(uvs, table, strict=True):
+        count = part.vertices[1] - part.vertices[0]
+        out.append(np.zeros((count, 2)) if uv is None else np.asarray(uv, dtype=float))
+    return np.concatenate(out)
 
 
 def load_mesh(
@@ -257,7 +353,7 @@ def load_mesh(
             if exc.start < len(head) - 4:  # not a multi-byte character cut at the end
                 raise PrtarError(f"not a mesh: a {kind} file is text, this is not", path) from None
     try:
-        scene = trimesh.load(os.fspath(path), force="scene", process=False)
+        scene = _load_scene(path, kind)
     except Exception as exc:  # trimesh raises many types for unreadable files
         raise PrtarError(f"cannot read mesh: {exc}".splitlines()[0], path) from None
 
@@ -272,16 +368,35 @@ def load_mesh(
         raise PrtarError("mesh has no triangles", path)
 
     transforms = texture_transforms(path) if kind in (".glb", ".gltf") else {}
-    vertices, faces, normals, uvs = [], [], [], []
-    offset = 0
-    for transform, geometry in parts:
+    vertices, faces, normals, uvs, tangents, table = [], [], [], [], [], []
+    offset = face_offset = 0
+    for index, (transform, geometry) in enumerate(parts):
         v = np.asarray(geometry.vertices, dtype=float)
         if not np.isfinite(v).all():
             raise PrtarError("mesh has NaN or infinite vertex coordinates", path)
         linear = transform[:3, :3]
         vertices.append(v @ linear.T + transform[:3, 3])
+        # the file's own normals (trimesh keeps a glTF NORMAL as it is; it computes them only
+        # for a file without), moved as normals are: by the inverse transpose
         nrm = np.asarray(geometry.vertex_normals, dtype=float) @ np.linalg.inv(linear)
         normals.append(nrm)
+        tangent = getattr(geometry, "vertex_attributes", {}).get(_TANGENT_ATTRIBUTE)
+        if tangent is not None and np.shape(tangent) == (len(v), 4):
+            tangent = np.asarray(tangent, dtype=float)
+            tangent = np.column_stack([tangent[:, :3] @ linear.T, tangent[:, 3]])
+        else:
+            tangent = None
+        tangents.append(tangent)
+        material, textures = _material_of(geometry)
+        table.append(
+            Part(
+                _part_name(geometry, index),
+                (face_offset, face_offset + len(geometry.faces)),
+                (offset, offset + len(v)),
+                material,
+                textures,
+            )
+        )
         faces.append(np.asarray(geometry.faces, dtype=np.int64) + offset)
         uv = getattr(geometry.visual, "uv", None)
         if uv is not None:
@@ -294,12 +409,12 @@ def load_mesh(
                 uv = apply_texture_transform(uv, transforms[name])
         uvs.append(uv)
         offset += len(v)
+        face_offset += len(geometry.faces)
     vertices = np.concatenate(vertices)
     faces = np.concatenate(faces)
     normals = np.concatenate(normals)
-    uvs = np.concatenate(uvs) if all(u is not None for u in uvs) else None
-    material, textures = _material_of(parts[0][1])
-    _warn_if_materials_differ(parts, material, textures, path)
+    uvs = _join_uvs(uvs, table)
+    tangents = np.concatenate(tangents) if all(t is not None for t in tangents) else None
 
     if faces.min() < 0 or faces.max() >= len(vertices):
         raise PrtarError("mesh has face indices out of range", path)
@@ -338,13 +453,17 @@ def load_mesh(
     length = np.linalg.norm(normals, axis=1, keepdims=True)
     # Unreferenced or degenerate vertices have no normal: point them up (documented fallback).
     normals = np.where(length > 1e-12, normals / np.where(length > 0, length, 1.0), [0, 0, 1.0])
+    if tangents is not None:  # directions, moved with the vertices (then made unit)
+        xyz = tangents[:, :3] @ rotation.T
+        xyz /= np.maximum(np.linalg.norm(xyz, axis=1, keepdims=True), 1e-12)
+        tangents = np.column_stack([xyz, np.where(tangents[:, 3] < 0, -1.0, 1.0)])
     return Mesh(
         vertices=placed,
         faces=faces,
         normals=normals,
         uvs=uvs,
-        material=material,
-        textures=textures,
+        parts=table,
+        tangents=tangents,
         source_to_local=source_to_local,
         source=os.fspath(path),
     )

@@ -16,6 +16,7 @@ and the measured curves: docs/scaling.md.
 
 from __future__ import annotations
 
+import dataclasses
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -376,8 +377,8 @@ def precompute(
         faces=mesh.faces.astype(np.int32),
         normals=mesh.normals.astype(np.float32),
         uvs=None if mesh.uvs is None else mesh.uvs.astype(np.float32),
-        material=dict(mesh.material),
-        textures=dict(mesh.textures),
+        parts=[dataclasses.replace(part) for part in mesh.parts],
+        tangents=None if mesh.tangents is None else mesh.tangents.astype(np.float32),
         local_to_world=np.eye(4),
         resolution=int(resolution),
         ssdf_mean=fit.mean,

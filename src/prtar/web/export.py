@@ -101,9 +101,26 @@ def _table(data: dict) -> tuple[dict, tuple[str, np.ndarray]]:
     )
 
 
-def asset_container(asset, prepared_material: dict) -> tuple[dict, dict]:
-    """The asset's textures (SSDF cube maps, lobe tables, material maps), its floor
-    receivers' occlusion runs, and the header entries the page needs to bind them."""
+def texture_key(part: int, name: str) -> str:
+    """The container name of part ``part``'s material texture ``name`` (part 0: ``name``)."""
+    return name if part == 0 else f"part{part}/{name}"
+
+
+def _material_entry(material, prepared: dict, part: int) -> dict:
+    """scene.json's entry of one part's material: model, uniforms, and its textures as
+    sampler uniform → container texture name."""
+    return {
+        "model": material.model,
+        "uniforms": {**shaders.material_uniforms(prepared), **_specular_aa_uniforms()},
+        "textures": sorted(prepared["textures"]),
+        "texture_keys": {n: texture_key(part, n) for n in sorted(prepared["textures"])},
+    }
+
+
+def asset_container(asset, prepared_material: dict | list) -> tuple[dict, dict]:
+    """The asset's textures (SSDF cube maps, lobe tables, material maps — a list of prepared
+    materials: each part's, named by :func:`texture_key`), its floor receivers' occlusion
+    runs, and the header entries the page needs to bind them."""
     r = int(asset.resolution)
     mean = layout.cube_maps(np.asarray(asset.ssdf_mean)[None], r)[0]
     basis = layout.cube_maps(np.asarray(asset.ssdf_basis), r)
@@ -127,8 +144,10 @@ def asset_container(asset, prepared_material: dict) -> tuple[dict, dict]:
             "points_min": np.asarray(asset.floor_points).min(axis=0).tolist(),
             "points_max": np.asarray(asset.floor_points).max(axis=0).tolist(),
         }
-    for name, data in prepared_material["textures"].items():
-        textures[name] = ("2d", np.asarray(data, np.float32))
+    prepared = prepared_material if isinstance(prepared_material, list) else [prepared_material]
+    for i, mat in enumerate(prepared):
+        for name, data in mat["textures"].items():
+            textures[texture_key(i, name)] = ("2d", np.asarray(data, np.float32))
     return meta, textures
 
 
@@ -177,8 +196,13 @@ def export_site(
             f"the viewer bundle is missing ({', '.join(missing)}); build it with `make web`",
             static,
         )
-    prepared = glmat.prepare(material)
-    if prepared["defines"].get("NORMAL_MAP"):
+    from prtar.materials.parts import Parts, each
+
+    pieces = each(material, len(asset.faces))
+    prepared_parts = [glmat.prepare(m) for _, _, m in pieces]
+    prepared = prepared_parts[0]
+    normal_mapped = any(p["defines"].get("NORMAL_MAP") for p in prepared_parts)
+    if normal_mapped:
         # as the GL object pass: the tangent takes the 16th vertex input, 11 vec4s are left
         from prtar.render.gl.objects import NORMAL_MAP_MAX_COMPONENTS
         from prtar.render.reference import truncated_components
@@ -187,16 +211,15 @@ def export_site(
             asset = truncated_components(asset, NORMAL_MAP_MAX_COMPONENTS)
     coefficients = np.asarray(asset.coefficients)
     vertices, faces, normals, uvs = asset_mesh(asset)
-    if uvs is None and material.needs_uv:
-        raise PrtarError(
-            f"{type(material).__name__} needs texture coordinates and the mesh has none"
-        )
+    for _, _, m in pieces:
+        if uvs is None and m.needs_uv:
+            raise PrtarError(f"{type(m).__name__} needs texture coordinates and the mesh has none")
     levels = {len(light.sharpness_levels) for light in lights.values()}
     if len(levels) != 1:
         raise PrtarError("the lights have different numbers of prefiltered levels")
     floor = has_floor(asset)
     level_count = levels.pop()
-    programs = shaders.programs(coefficients.shape[1], floor, prepared, level_count, cosine)
+    programs = shaders.programs(coefficients.shape[1], floor, prepared_parts, level_count, cosine)
     out_dir = Path(out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise PrtarError("output exists and is not a folder", out_dir)
@@ -208,16 +231,19 @@ def export_site(
     try:
         for name in STATIC_FILES:
             shutil.copyfile(static / name, tmp / name)
-        tangents = None
-        if prepared["defines"].get("NORMAL_MAP"):
-            if uvs is None:
-                raise PrtarError("the normal map needs texture coordinates; the mesh has none")
-            from prtar.materials.texture import vertex_tangents
+        from prtar.render.gl.objects import upload_mesh
 
-            tangents = vertex_tangents(vertices, faces, normals, uvs)  # as GLRenderer's
-        glb = gltf.asset_glb(vertices, faces, normals, uvs, coefficients, tangents)
+        mesh = upload_mesh(asset, normal_mapped)  # as GLRenderer's vertex buffer
+        glb = gltf.asset_glb(
+            mesh["vertices"],
+            mesh["faces"],
+            mesh["normals"],
+            mesh["uvs"],
+            coefficients[mesh["source"]],
+            mesh["tangents"] if normal_mapped else None,
+        )
         (tmp / "asset.glb").write_bytes(glb)
-        meta, textures = asset_container(asset, prepared)
+        meta, textures = asset_container(asset, prepared_parts)
         (tmp / "asset.prtw").write_bytes(container.pack({"format": FORMAT}, textures))
         (tmp / "lights").mkdir()
         light_names = []
@@ -233,15 +259,24 @@ def export_site(
             background_name = "background" + background.suffix.lower()
             shutil.copyfile(background, tmp / background_name)
         lo, hi = vertices.min(axis=0), vertices.max(axis=0)
+        names = material.names if isinstance(material, Parts) else ()
         scene = {
             "format": FORMAT,
             "version": VERSION,
             "programs": programs,
-            "material": {
-                "model": material.model,
-                "uniforms": {**shaders.material_uniforms(prepared), **_specular_aa_uniforms()},
-                "textures": sorted(prepared["textures"]),
-            },
+            "material": _material_entry(pieces[0][2], prepared, 0),
+            # one draw per part: indices [first, first + count) of asset.glb's one primitive
+            # (its faces in the parts' order), with its own program and material
+            "parts": [
+                {
+                    "name": names[i] if i < len(names) else "",
+                    "first": 3 * first,
+                    "count": 3 * (stop - first),
+                    "program": shaders.object_program(i),
+                    "material": _material_entry(m, prepared_parts[i], i),
+                }
+                for i, (first, stop, m) in enumerate(pieces)
+            ],
             "ssdf_groups": int(-(-coefficients.shape[1] // 4)),
             "levels": int(level_count),
             "tables": {"fh": meta["fh"], "cosine": meta["cosine"]},

@@ -45,8 +45,9 @@ def asset_glb(
     vertices, normals : (n, 3) float, world frame;  faces : (f, 3) int;  uvs : (n, 2) | None
     coefficients : (n, K) float (radians, the asset's PCA coefficients)
     tangents : (n, 4) float | None — for a normal-mapped material, the tangents the GL
-        renderer uses (``prtar.materials.texture.vertex_tangents``, glTF's TANGENT
-        convention), written as ``_TANGENT`` (trimesh writes application attributes only)
+        renderer uses (``prtar.render.gl.objects.upload_mesh``: MikkTSpace or the file's,
+        glTF's TANGENT convention), written as ``_TANGENT`` (trimesh writes application
+        attributes only)
     """
     import trimesh
 

@@ -29,22 +29,24 @@ from prtar.render.gl.objects import coefficient_groups, object_sources
 def programs(
     coefficient_count: int,
     with_floor: bool,
-    prepared_material: dict,
+    prepared_material: dict | list,
     levels: int,
     cosine: str,
 ) -> dict[str, dict[str, str]]:
     """Every program the page compiles: name → {vertex, fragment} GLSL ES 3.00 sources.
 
     coefficient_count : K of the asset;  with_floor : whether it has floor receivers
-    prepared_material : ``prtar.render.gl.materials.prepare(material)``
+    prepared_material : ``prtar.render.gl.materials.prepare(material)``, or a list of them, one
+        per part: the first part's object program is ``object``, part i's ``object_i``
     levels : the light's number of prefiltered levels;  cosine : "sg" | "accurate"
     """
     groups = coefficient_groups(int(coefficient_count))
-    # the page always anti-aliases (4 samples), so it widens the lobes as GLRenderer does then
-    objects = object_sources(
-        prepared_material, groups, levels, cosine, "pixel", "es300", specular_aa=True
-    )
-    out = {"object": objects["object"]}
+    prepared = prepared_material if isinstance(prepared_material, list) else [prepared_material]
+    out = {}
+    for i, mat in enumerate(prepared):
+        # the page always anti-aliases (4 samples): it widens the lobes as GLRenderer does then
+        objects = object_sources(mat, groups, levels, cosine, "pixel", "es300", specular_aa=True)
+        out[object_program(i)] = objects["object"]
     if with_floor:
         out["floor"] = floor_sources("es300")
     for name in ("depth", "coverage", "display"):
@@ -52,6 +54,11 @@ def programs(
     out["display_photo"] = shaders.assemble("display", "es300", {"BACKGROUND_MAP": 1})
     out["display_passthrough"] = shaders.assemble("display", "es300", {"PASSTHROUGH": 1})
     return out
+
+
+def object_program(part: int) -> str:
+    """The name of part ``part``'s object program in :func:`programs`."""
+    return "object" if part == 0 else f"object_{part}"
 
 
 def material_uniforms(prepared_material: dict) -> dict[str, object]:

@@ -90,12 +90,51 @@ def object_sources(
     }
 
 
+def upload_mesh(asset, normal_mapped: bool) -> dict:
+    """The mesh as the GPU draws it (the GL object pass, the web page): world frame
+    (``reference.asset_mesh``), and with ``normal_mapped`` the corner tangents of
+    ``reference.asset_tangents`` as per-vertex attributes, vertices split where their corners
+    disagree (``prtar.materials.texture.split_corners``).
+
+    returns : dict(source (m,) int — each vertex's vertex in the asset —, vertices (m, 3),
+    normals (m, 3), uvs (m, 2) | None, tangents (m, 4) (zeros without a normal map),
+    faces (f, 3) indexing them)
+    """
+    from prtar.render.reference import asset_mesh, asset_tangents
+
+    vertices, faces, normals, uvs = asset_mesh(asset)
+    source = np.arange(len(vertices))
+    tangents = np.zeros((len(vertices), 4))
+    if normal_mapped:
+        if uvs is None:
+            raise PrtarError("the normal map needs texture coordinates; the mesh has none")
+        from prtar.materials.texture import split_corners
+
+        corners = asset_tangents(asset, vertices, faces, normals, uvs)  # as the reference
+        source, tangents, faces = split_corners(faces, corners)
+    return {
+        "source": source,
+        "vertices": vertices[source],
+        "normals": normals[source],
+        "uvs": None if uvs is None else uvs[source],
+        "tangents": tangents,
+        "faces": np.asarray(faces),
+    }
+
+
 class ObjectPass:
-    """asset, material : the layer contracts;  tables : {"fh": ..., "cosine": ...} texture
-    data (``fh.table_texture_data``);  cosine : "sg" | "accurate";  diffuse : "pixel" |
-    "vertex";  level_count : the light's number of prefiltered levels;  specular_aa,
-    sample_shading : as ``object_sources``;  components : draw with only the first so many
-    SSDF PCA components (None: all)."""
+    """asset, material : the layer contracts (a ``prtar.materials.Parts``: one draw per part,
+    each with its own material's program, uniforms and textures);  tables : {"fh": ...,
+    "cosine": ...} texture data (``fh.table_texture_data``);  cosine : "sg" | "accurate";
+    diffuse : "pixel" | "vertex";  level_count : the light's number of prefiltered levels;
+    specular_aa, sample_shading : as ``object_sources``;  components : draw with only the
+    first so many SSDF PCA components (None: all).
+
+    The parts share one vertex buffer (position, normal, uv, tangent, coefficients) and one
+    index buffer; part i draws its own range of it. A normal-mapped part needs tangents per
+    face corner (``prtar.materials.texture.corner_tangents``); vertices whose corners
+    disagree are split for the upload (``texture.split_corners``), so the GPU interpolates
+    what the reference interpolates."""
 
     def __init__(
         self,
@@ -110,15 +149,19 @@ class ObjectPass:
         sample_shading=False,
         components=None,
     ):
-        from prtar.render.reference import asset_mesh
+        from prtar.materials.parts import each
+        from prtar.render.reference import asset_mesh, world_sh_transfer
 
         self.resources = resources
         self.diffuse = diffuse
+        vertices, faces, normals, uvs = asset_mesh(asset)  # world frame, as the reference
+        pieces = each(material, len(faces))
+        prepared = [glmat.prepare(m) for _, _, m in pieces]
+        normal_mapped = any(p["defines"].get("NORMAL_MAP") for p in prepared)
         # a budget of SSDF components: PCA orders them by variance, so the first ones are
         # the best smaller PCA (the reference renders ``truncated_components(asset, k)``)
         keep = None if components is None else max(int(components), 0)
-        mat = glmat.prepare(material)
-        if mat["defines"].get("NORMAL_MAP"):
+        if normal_mapped:
             # GL 3.3 guarantees 16 vertex inputs: position, normal, uv, transfer and the
             # tangent leave 11 vec4s of coefficients (K ≤ 44) to a normal-mapped material
             keep = min(NORMAL_MAP_MAX_COMPONENTS, keep if keep is not None else 10**9)
@@ -126,42 +169,21 @@ class ObjectPass:
         basis = np.asarray(asset.ssdf_basis)[:keep]
         n, k = coefficients.shape
         groups = coefficient_groups(k)
-        sources = object_sources(
-            mat,
-            groups,
-            level_count,
-            cosine,
-            diffuse,
-            specular_aa=specular_aa,
-            sample_shading=sample_shading,
-        )
-        self.defines = sources["defines"]
-        self.program = resources.program(sources["object"])
-        self.transfer_program = None
-        if diffuse == "vertex":
-            self.transfer_program = resources.program(
-                sources["transfer"], varyings=["out_transfer"]
-            )
-        self.depth_program = resources.program(shaders.assemble("depth"))
-
-        vertices, faces, normals, uvs = asset_mesh(asset)  # world frame, as the reference
         self.world_vertices = vertices
-        if uvs is None and material.needs_uv:  # as the reference refuses it, not flat
-            raise PrtarError(
-                f"{type(material).__name__} needs texture coordinates and the mesh has "
-                "none (make some with prtar.materials.uv)"
-            )
-        tangents = np.zeros((n, 4))
-        if self.defines.get("NORMAL_MAP"):
-            if uvs is None:
-                raise PrtarError("the normal map needs texture coordinates; the mesh has none")
-            from prtar.materials.texture import vertex_tangents
-
-            tangents = vertex_tangents(vertices, faces, normals, uvs)  # as the reference
-        uvs = np.zeros((n, 2)) if uvs is None else uvs
+        for _, _, m in pieces:
+            if uvs is None and m.needs_uv:  # as the reference refuses it, not flat
+                raise PrtarError(
+                    f"{type(m).__name__} needs texture coordinates and the mesh has "
+                    "none (make some with prtar.materials.uv)"
+                )
+        mesh = upload_mesh(asset, normal_mapped)
+        source, faces = mesh["source"], mesh["faces"]
+        uvs = np.zeros((len(source), 2)) if mesh["uvs"] is None else mesh["uvs"]
         packed = np.zeros((n, groups * 4), np.float32)
         packed[:, :k] = coefficients
-        interleaved = np.hstack([vertices, normals, uvs, tangents, packed]).astype(np.float32)
+        interleaved = np.hstack(
+            [mesh["vertices"], mesh["normals"], uvs, mesh["tangents"], packed[source]]
+        ).astype(np.float32)
         vbo = resources.buffer(interleaved)
         ibo = resources.buffer(np.asarray(faces, dtype=np.int32))
         attributes = (
@@ -173,44 +195,69 @@ class ObjectPass:
             "in_tangent",
             *[f"in_c{i}" for i in range(groups)],
         )
-        self.transfer = resources.buffer(reserve=n * 12)  # R_d per vertex (diffuse="vertex")
-        from prtar.render.reference import world_sh_transfer
+        self.vertex_count = len(source)
+        self.transfer = resources.buffer(reserve=self.vertex_count * 12)  # R_d per vertex
+        sh_transfer = world_sh_transfer(asset)  # (n, 9) or None
+        self.sh_transfer = None if sh_transfer is None else sh_transfer[source]
 
-        self.sh_transfer = world_sh_transfer(asset)  # (n, 9) or None
-        self.vao = resources.vertex_array(
-            self.program, [attributes, (self.transfer, "3f", "in_transfer")], ibo
-        )
+        self.depth_program = resources.program(shaders.assemble("depth"))
         self.depth_vao = resources.vertex_array(self.depth_program, [attributes], ibo)
-        if self.transfer_program is not None:
-            self.transfer_vao = resources.vertex_array(self.transfer_program, [attributes])
-        self.vertex_count = n
-
-        self.units = TextureUnits()
+        self.units = TextureUnits()  # the passes' shared textures (also in each part's)
         ssdf_textures(self.units, resources, "ssdf_at", asset.ssdf_mean, basis, asset.resolution)
         self.units.add("fh_table", resources.table(tables["fh"]["values"]))
         self.units.add("cosine_table", resources.table(tables["cosine"]["values"]))
-        for name, data in mat["textures"].items():
-            self.units.add(name, resources.image(data))
         from prtar.render.shading import SPECULAR_AA_THRESHOLD, SPECULAR_AA_VARIANCE
 
-        self.uniforms = {
+        shared = {
             "specular_aa_variance": SPECULAR_AA_VARIANCE,
             "specular_aa_threshold": SPECULAR_AA_THRESHOLD,
             **table_uniforms("fh", tables["fh"]),
             **table_uniforms("cosine", tables["cosine"]),
-            **mat["uniforms"],
         }
-        for prog in self.programs:
-            set_uniforms(prog, self.uniforms)
+        #: one draw per part: (first index, index count, program, vertex array, units)
+        self.draws = []
+        for (first, stop, _), mat in zip(pieces, prepared, strict=True):
+            sources = object_sources(
+                mat,
+                groups,
+                level_count,
+                cosine,
+                diffuse,
+                specular_aa=specular_aa,
+                sample_shading=sample_shading,
+            )
+            program = resources.program(sources["object"])
+            vao = resources.vertex_array(
+                program, [attributes, (self.transfer, "3f", "in_transfer")], ibo
+            )
+            units = TextureUnits()
+            for name, (texture, _) in self.units.items():
+                units.add(name, texture)
+            for name, data in mat["textures"].items():
+                units.add(name, resources.image(data))
+            set_uniforms(program, {**shared, **mat["uniforms"]})
+            self.draws.append((3 * first, 3 * (stop - first), program, vao, units))
+            if first == 0:
+                self.defines = sources["defines"]
+                transfer_sources = sources["transfer"]
+        self.program = self.draws[0][2]
+        self.transfer_program = None
+        if diffuse == "vertex":
+            # R_d does not depend on the material: one capture over every part's vertices
+            self.transfer_program = resources.program(transfer_sources, varyings=["out_transfer"])
+            self.transfer_vao = resources.vertex_array(self.transfer_program, [attributes])
+            set_uniforms(self.transfer_program, shared)
 
     @property
     def programs(self) -> list:
-        return [p for p in (self.program, self.transfer_program) if p is not None]
+        return [d[2] for d in self.draws] + (
+            [] if self.transfer_program is None else [self.transfer_program]
+        )
 
     def update_light(
         self, light_uniforms: dict, levels_texture, residual_sh: np.ndarray | None = None
     ) -> None:
-        """New light: its uniforms into both programs, its levels texture bound by name;
+        """New light: its uniforms into every program, its levels texture bound by name;
         ``diffuse="vertex"``: R_d at every vertex again (transform feedback); the hybrid term
         from ``residual_sh (9, 3)`` (None: no term) at every vertex."""
         from prtar.render.shading import DEFAULT_HYBRID, residual_transfer
@@ -219,6 +266,8 @@ class ObjectPass:
         if DEFAULT_HYBRID and residual_sh is not None and self.sh_transfer is not None:
             residual = residual_transfer(self.sh_transfer, residual_sh).astype(np.float32)
         self.units.add("prefiltered_levels", levels_texture)
+        for *_, units in self.draws:
+            units.add("prefiltered_levels", levels_texture)
         for prog in self.programs:
             set_uniforms(prog, light_uniforms)
         if self.transfer_program is not None:
@@ -252,10 +301,13 @@ class ObjectPass:
         self.depth_vao.render(moderngl.TRIANGLES)
 
     def draw(self, matrix, eye) -> None:
-        """The shaded mesh; ``matrix`` world → clip (16 floats, column-major), ``eye`` (3,)."""
+        """The shaded mesh, part by part; ``matrix`` world → clip (16 floats, column-major),
+        ``eye`` (3,)."""
         import moderngl
 
-        self.program["world_to_clip"].value = matrix
-        self.program["eye"].value = tuple(float(v) for v in eye)
-        self.units.bind(self.program)
-        self.vao.render(moderngl.TRIANGLES)
+        eye = tuple(float(v) for v in eye)
+        for first, count, program, vao, units in self.draws:
+            program["world_to_clip"].value = matrix
+            program["eye"].value = eye
+            units.bind(program)
+            vao.render(moderngl.TRIANGLES, vertices=count, first=first)

@@ -5,7 +5,8 @@ mirroring ``prtar.render.shading`` (the definition the numpy reference renderer 
 and its named texture units (``resources.TextureUnits``), and every GL object goes through one
 ``resources.Resources``, released by :meth:`GLRenderer.release` (or leaving a ``with`` block):
 
-- ``objects.ObjectPass`` — the mesh, SSDF, tables and material; depth and shading draws;
+- ``objects.ObjectPass`` — the mesh, SSDF, tables and material (one draw per part of a
+  ``prtar.materials.Parts``); depth and shading draws;
 - ``floor.FloorPass`` — the floor's RGB shadow ratio (the receivers' grid, once per light);
 - ``light.LightUpload`` — the light's lobes (uniforms) and prefiltered levels (a texture);
 - ``targets.MsaaTargets`` / ``targets.CoverageTargets`` — render targets and anti-aliasing;
@@ -144,7 +145,9 @@ class GLRenderer:
         if diffuse == "auto":
             # vertex R_d cannot follow a normal map (22 % off on the bumpy GGX sample,
             # benchmarks/accuracy_gl.py --materials ggx-normal-map): per pixel then
-            normal_map = getattr(material, "normal_texture", None) is not None
+            from prtar.materials.parts import has_normal_map
+
+            normal_map = has_normal_map(material)
             diffuse = "vertex" if self.software and not normal_map else "pixel"
         self.diffuse = diffuse
         self.asset = asset

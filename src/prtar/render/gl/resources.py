@@ -134,6 +134,10 @@ class TextureUnits:
         unit = self._units[name][1] if name in self._units else len(self._units)
         self._units[name] = (texture, unit)
 
+    def items(self):
+        """(name, (texture, unit)) in the order the units were given."""
+        return self._units.items()
+
     def bind(self, program) -> None:
         """Bind every texture ``program`` declares a sampler for, and set the samplers."""
         for name, (texture, unit) in self._units.items():

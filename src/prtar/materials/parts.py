@@ -1,0 +1,112 @@
+"""One material per part of an object: what an asset made from a multi-material file renders
+with (``docs/architecture.md``, "Parts").
+
+An asset's parts (``prtar.visibility.mesh.Part``) are contiguous face and vertex ranges, each
+with its own glTF material. :class:`Parts` holds a :class:`~prtar.materials.Material` per
+part and those ranges; every renderer shades part i's faces with ``materials[i]``
+(:func:`each` gives the pairs for a plain material too: it covers every face). A single
+material given by the user (``--material``) overrides every part: it is passed as itself.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from prtar.errors import PrtarError
+
+
+@dataclass(frozen=True)
+class Parts:
+    """materials : one Material per part;  faces, vertices : (p, 2) int ``[start, stop)``
+    ranges of the asset's faces and vertices (contiguous, in order);  names : (p,) str."""
+
+    materials: tuple
+    faces: np.ndarray
+    vertices: np.ndarray
+    names: tuple = ()
+
+    def __post_init__(self):
+        faces = np.asarray(self.faces, dtype=np.int64).reshape(-1, 2)
+        vertices = np.asarray(self.vertices, dtype=np.int64).reshape(-1, 2)
+        if not (len(self.materials) == len(faces) == len(vertices)) or not len(faces):
+            raise PrtarError(
+                f"parts need one material and one face and vertex range each, got "
+                f"{len(self.materials)} materials, {len(faces)} and {len(vertices)} ranges"
+            )
+        object.__setattr__(self, "faces", faces)
+        object.__setattr__(self, "vertices", vertices)
+        object.__setattr__(self, "materials", tuple(self.materials))
+
+    def __len__(self) -> int:
+        return len(self.materials)
+
+    @property
+    def needs_uv(self) -> bool:
+        """Whether any part's material looks up a texture."""
+        return any(m.needs_uv for m in self.materials)
+
+    @property
+    def normal_texture(self):
+        """The first part's normal map that exists, else None (for "is any part normal
+        mapped" tests written for one material)."""
+        return next((m.normal_texture for m in self.materials if has_normal_map(m)), None)
+
+    @property
+    def model(self) -> str:
+        return "parts"
+
+
+def has_normal_map(material) -> bool:
+    """Whether a material (or any part of a :class:`Parts`) has a glTF normal map."""
+    if isinstance(material, Parts):
+        return any(has_normal_map(m) for m in material.materials)
+    return getattr(material, "normal_texture", None) is not None
+
+
+def each(material, face_count: int) -> list[tuple[int, int, object]]:
+    """``(first face, stop face, Material)`` per part; a plain material covers all faces."""
+    if isinstance(material, Parts):
+        if int(material.faces[-1, 1]) != int(face_count):
+            raise PrtarError(
+                f"the parts cover {int(material.faces[-1, 1])} faces, the mesh has {face_count}"
+            )
+        return [
+            (int(a), int(b), m)
+            for (a, b), m in zip(material.faces, material.materials, strict=True)
+        ]
+    return [(0, int(face_count), material)]
+
+
+def face_parts(material, face_count: int) -> np.ndarray:
+    """The part index of every face.  →  (f,) int64 (zeros for a plain material)"""
+    out = np.zeros(int(face_count), dtype=np.int64)
+    for i, (a, b, _) in enumerate(each(material, face_count)):
+        out[a:b] = i
+    return out
+
+
+def vertex_parts(material, vertex_count: int) -> np.ndarray:
+    """The part index of every vertex.  →  (n,) int64 (zeros for a plain material)"""
+    out = np.zeros(int(vertex_count), dtype=np.int64)
+    if isinstance(material, Parts):
+        for i, (a, b) in enumerate(material.vertices):
+            out[a:b] = i
+    return out
+
+
+def of_asset(asset) -> Parts | None:
+    """The asset's own materials per part (``prtar.materials.from_gltf`` of each part's glTF
+    material and textures); None for an asset of one part."""
+    from prtar.materials import from_gltf
+
+    parts = list(getattr(asset, "parts", None) or [])
+    if len(parts) < 2:
+        return None
+    return Parts(
+        tuple(from_gltf(p.material, p.textures) for p in parts),
+        [p.faces for p in parts],
+        [p.vertices for p in parts],
+        tuple(p.name for p in parts),
+    )

@@ -232,3 +232,45 @@ def test_mitsuba_renders_each_box_in_its_own_colour(asset, camera):
         assert mine.sum() > 100
         r, b = out.composite[mine][:, 0].mean(), out.composite[mine][:, 2].mean()
         assert (r > 2 * b) if part.name == "red_dielectric" else (b > 2 * r), (part.name, r, b)
+
+
+@pytest.mark.gl
+def test_a_mirrored_uv_seam_flips_the_tangent_in_numpy_and_gl():
+    # reference: geometry. A plate whose uvs are mirrored at x = 0 (u = |x|): MikkTSpace's
+    # tangent (+u) is +x on the right half and −x on the left, so a normal map tilted toward
+    # +u tilts the normals away from x = 0 on both sides; under a light from +x the right
+    # half is brighter than the left. The seam's vertices have two tangents: GL must split
+    # them (texture.split_corners) to draw what the reference draws.
+    import copy
+
+    from prtar.materials import MetallicRoughness
+    from prtar.render.gl import GLRenderer
+    from prtar.sg import SGArray
+    from tests.render import scenes
+
+    plate = copy.copy(scenes.flat_plate(count=8 + 1))
+    xy = np.asarray(plate.vertices)[:, :2]
+    plate.uvs = np.stack([np.abs(xy[:, 0]) + 0.1, 0.5 - xy[:, 1]], axis=1).astype(np.float32)
+    tilt = np.radians(30.0)
+    texel = np.round((np.array([np.sin(tilt), 0.0, np.cos(tilt)]) * 0.5 + 0.5) * 255)
+    mapped = MetallicRoughness(
+        base_color=0.8,
+        metallic=0.0,
+        roughness=1.0,
+        normal_texture=np.broadcast_to(texel.astype(np.uint8), (4, 4, 3)).copy(),
+    )
+    light = scenes.sg_world(SGArray([[0.8, 0.0, 0.6]], [8.0], [[2.0, 2.0, 2.0]]))
+    camera = Camera.orbit(-90.0, 60.0, 1.0, width=64, height=48)
+    ref = reference.render(plate, light, mapped, camera)
+    x = (np.arange(camera.width) - camera.K[0, 2]) / camera.K[0, 0]  # image x ~ world x here
+    covered = ref["alpha"] == 1
+    right = covered & (x[None, :] > 0.05)
+    left = covered & (x[None, :] < -0.05)
+    assert ref["color"][right].mean() > 1.2 * ref["color"][left].mean()
+    ctx = _context_or_skip()
+    with GLRenderer(plate, light, mapped, camera.width, camera.height, samples=0, ctx=ctx) as r:
+        assert r.objects.vertex_count > len(plate.vertices)  # the seam column, split
+        gl = r.render(camera)
+    ctx.release()
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL, (rel_mean, rel_max)

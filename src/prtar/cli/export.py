@@ -34,8 +34,8 @@ def register(sub) -> None:
     )
     add_material(
         p,
-        "material (default: the asset's glTF material); the page's sliders edit base colour, "
-        "roughness and metallic of a ggx material",
+        "material for every part (default: each part's own glTF material); the page's sliders "
+        "edit base colour, roughness and metallic of a ggx material of one part",
     )
     p.add_argument("--background", metavar="IMG", help="photo to composite over (optional)")
     p.add_argument(

@@ -69,8 +69,8 @@ def register(sub) -> None:
     )
     add_material(
         p,
-        "material (default: the asset's glTF material); e.g. blinn-phong:exponent=200,"
-        "kd=0.6,ks=0.3 — see `prtar.materials` for every model",
+        "material for every part (default: each part's own glTF material); e.g. "
+        "blinn-phong:exponent=200,kd=0.6,ks=0.3 — see `prtar.materials` for every model",
     )
     p.add_argument(
         "--background",

@@ -31,7 +31,9 @@ def register(sub) -> None:
         ),
     )
     add_asset_and_light(p)
-    add_material(p, "material (default: the asset's glTF material), as in `prtar render`")
+    add_material(
+        p, "material for every part (default: each part's own glTF material), as in `prtar render`"
+    )
     add_size(p, "960x720", "window")
     p.add_argument("--fov", type=float, default=40.0, help="vertical field of view (degrees)")
     p.add_argument(

@@ -274,3 +274,17 @@ def test_a_mirrored_uv_seam_flips_the_tangent_in_numpy_and_gl():
     ctx.release()
     _, rel_mean, rel_max = _colour_errors(ref, gl)
     assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL, (rel_mean, rel_max)
+
+
+def test_factor_overrides_apply_to_every_part_and_keep_the_rest(asset):
+    # what an AR scene's [material] overrides do to each part (prtar.materials.parts)
+    from prtar.materials.parts import with_factors
+
+    same = with_factors(asset, {})
+    assert isinstance(same, Parts)
+    for a, b in zip(same.materials, for_asset(asset).materials, strict=True):
+        assert np.allclose(a.base_color, b.base_color) and a.metallic == b.metallic
+    rough = with_factors(asset, {"roughnessFactor": 0.9})
+    assert [m.roughness for m in rough.materials] == [0.9, 0.9]
+    # the colours stay each part's own
+    assert not np.allclose(rough.materials[0].base_color, rough.materials[1].base_color)

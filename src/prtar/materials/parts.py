@@ -110,3 +110,32 @@ def of_asset(asset) -> Parts | None:
         [p.vertices for p in parts],
         tuple(p.name for p in parts),
     )
+
+
+def with_factors(asset, factors: dict):
+    """The asset's own material per part (:func:`of_asset`, or its one material) with glTF
+    ``pbrMetallicRoughness`` factors replaced in every part (``{"baseColorFactor": [r, g,
+    b, a], "roughnessFactor": r, "metallicFactor": m}``, any subset) — an AR scene's
+    ``[material]`` overrides applied to each part, its textures kept.
+
+    returns : a ``MetallicRoughness`` (one part) or a :class:`Parts`
+    """
+    from prtar.materials import from_gltf
+
+    def one(material: dict, textures: dict):
+        material = dict(material or {})
+        pbr = dict(material.get("pbrMetallicRoughness", material))
+        pbr.update(factors)
+        material = {k: v for k, v in material.items() if k not in factors}
+        material["pbrMetallicRoughness"] = pbr
+        return from_gltf(material, textures)
+
+    parts = list(getattr(asset, "parts", None) or [])
+    if len(parts) < 2:
+        return one(asset.material, asset.textures)
+    return Parts(
+        tuple(one(p.material, p.textures) for p in parts),
+        [p.faces for p in parts],
+        [p.vertices for p in parts],
+        tuple(p.name for p in parts),
+    )

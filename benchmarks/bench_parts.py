@@ -52,6 +52,8 @@ def main(argv=None) -> int:
     p.add_argument("--repeat", type=int, default=7)
     args = p.parse_args(argv)
 
+    from tests import two_boxes
+
     from prtar import data
     from prtar.lighting import from_environment
     from prtar.lighting.envmap import downsample_equirect, read_environment
@@ -61,7 +63,6 @@ def main(argv=None) -> int:
     from prtar.render.camera import Camera
     from prtar.render.gl import GLRenderer
     from prtar.visibility import load_mesh, precompute
-    from tests import two_boxes
 
     light = from_environment(downsample_equirect(read_environment(data.path("city.exr")), 2))
     result = {"machine": _common.machine("moderngl", "mikktspace")}

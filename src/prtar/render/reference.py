@@ -164,6 +164,7 @@ class Scene:
     asset: object
     face_parts: np.ndarray | None = None  # (f,) the part of each face (None: one part)
     _floor_cache: list = field(default_factory=list, repr=False)  # [(light, ratio grid)]
+    _hybrid_cache: list = field(default_factory=list, repr=False)  # [(light, cosine, split)]
 
     def floor_ratios(self, light) -> np.ndarray:
         """The receivers' RGB ratio for ``light`` (computed once per light).  (gy·gx, 3)"""
@@ -179,6 +180,19 @@ class Scene:
         if self.tangents is None and self.uvs is not None and has_normal_map(material):
             tangents = asset_tangents(self.asset, self.vertices, self.faces, self.normals, self.uvs)
             self.tangents = tangents.reshape(-1, 4)
+
+    def hybrid_light(self, light, cosine: str = shading.DEFAULT_COSINE, max_lobes=None):
+        """``light`` as the renderers shade it on this asset (``prtar.render.hybrid``:
+        split between the SSDF and the SH transfer, then cut to ``max_lobes``; once per
+        light)."""
+        from prtar.render import hybrid
+
+        cached = self._hybrid_cache
+        key = (cosine, max_lobes)
+        if not cached or cached[0][0] is not light or cached[0][1] != key:
+            sample = hybrid.HybridSample.from_asset(self.asset, self.ssdf)
+            cached[:] = [(light, key, hybrid.hybrid_light(light, sample, cosine, max_lobes))]
+        return cached[0][2]
 
     @classmethod
     def from_asset(cls, asset, material=None) -> Scene:
@@ -393,6 +407,7 @@ def render(
     progress=None,
     specular_aa: bool = False,
     hybrid: bool = shading.DEFAULT_HYBRID,
+    max_lobes: int | None = None,
 ) -> dict[str, np.ndarray]:
     """Render ``asset`` lit by ``light`` with ``material`` (module docstring for outputs).
 
@@ -404,7 +419,10 @@ def render(
     scene : a cached :class:`Scene` of the asset (built when None)
     progress : optional callable(done, total) after each batch
     hybrid : add the light's SH residual through the asset's SH transfer vectors when both
-    have them (``prtar.render.shading``)
+    have them (``prtar.render.shading``), with each lobe's share between the SSDF and the SH
+    fitted to the asset's visibility sample (``prtar.render.hybrid``)
+    max_lobes : the light cut to this many lobes after the split (``Light.limited``), as
+    ``GLRenderer(max_lobes=…)`` does
     returns : dict of float32 images (color, alpha, floor_ratio[, diffuse, specular])
     """
     scene = scene or Scene.from_asset(asset, material)
@@ -413,6 +431,10 @@ def render(
         from prtar.materials.parts import face_parts
 
         scene.face_parts = face_parts(material, len(scene.faces))
+    if hybrid:
+        light = scene.hybrid_light(light, cosine, max_lobes)
+    elif max_lobes is not None:
+        light = light.limited(max_lobes)
     h, w = camera.height, camera.width
     pixels, pixel_of = sample_pixels(w, h, samples)
     n = len(pixels)

@@ -47,15 +47,35 @@ HALF_MAX = 65000.0
 STATIC_FILES = ("index.html", "prtar-viewer.js")
 
 
-def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
+def light_container(
+    light, name: str, asset=None, vertex_source: np.ndarray | None = None
+) -> tuple[dict, dict]:
     """A light as the page's light file: header (lobes, levels) and textures.
 
     The levels go in ascending sharpness (``layout.level_layers``'s order), each seam-padded
     (``layout.pad_cube_border``, as the GL renderer uploads them): texture ``level{i}`` is
     (6, R_i + 2, R_i + 2, 3). The page stacks them into one 2-D array texture. With an asset
     that has floor receivers, ``floor_weights`` (6R², 3) is ``shading.floor_light_weights``
-    on its direction grid (R = the asset's resolution), what the floor ratio sums over.
+    on its direction grid (R = the asset's resolution), what the floor ratio sums over. With
+    an asset, the light is split between the SSDF and the SH transfer as the desktop
+    renderers split it (``prtar.render.hybrid``), and texture ``residual`` (n, 3) holds the
+    hybrid diffuse term t · R_lm at each of its vertices (the GL renderer's ``in_transfer``
+    attribute; header ``vertices`` = n). ``vertex_source (m,)``: the asset vertex of each
+    vertex the page draws (``prtar.render.gl.objects.upload_mesh``'s ``source``: a normal map
+    splits vertices), the residual then given for those m.
     """
+    residual = None
+    if asset is not None:
+        from prtar.render import hybrid
+        from prtar.render.reference import world_sh_transfer
+        from prtar.render.shading import residual_transfer
+
+        light = hybrid.hybrid_light(light, hybrid.HybridSample.from_asset(asset))
+        transfer = world_sh_transfer(asset)
+        if transfer is not None and getattr(light, "residual_sh", None) is not None:
+            residual = residual_transfer(transfer, light.residual_sh).astype(np.float32)
+            if vertex_source is not None:
+                residual = np.ascontiguousarray(residual[vertex_source])
     lobes = light.lobes
     count = len(lobes)
     if count > MAX_LOBES:
@@ -77,6 +97,8 @@ def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
             light, floor_resolution, world_to_local_rotation(asset)
         )
         textures["floor_weights"] = ("data", np.asarray(weights, np.float32))
+    if residual is not None:
+        textures["residual"] = ("data", residual)
     meta = {
         "format": LIGHT_FORMAT,
         "version": VERSION,
@@ -89,6 +111,7 @@ def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
         "sharpness_levels": sharpness[order].tolist(),
         "level_resolution": [int(np.shape(light.prefiltered_levels[i])[1]) for i in order],
         "floor_resolution": floor_resolution,
+        "vertices": None if residual is None else int(len(residual)),
     }
     return meta, textures
 
@@ -248,7 +271,7 @@ def export_site(
         (tmp / "lights").mkdir()
         light_names = []
         for name, light in lights.items():
-            lmeta, ltex = light_container(light, name, asset)
+            lmeta, ltex = light_container(light, name, asset, mesh["source"])
             (tmp / "lights" / f"{name}.prtw").write_bytes(container.pack(lmeta, ltex))
             light_names.append(name)
         background_name = None

@@ -288,3 +288,16 @@ def test_factor_overrides_apply_to_every_part_and_keep_the_rest(asset):
     assert [m.roughness for m in rough.materials] == [0.9, 0.9]
     # the colours stay each part's own
     assert not np.allclose(rough.materials[0].base_color, rough.materials[1].base_color)
+
+
+def test_validate_takes_each_parts_own_factors(asset):
+    # `prtar validate --material model`: each part's glTF factors (the Mitsuba scene then
+    # has one BSDF per part); the named materials stay one material for all
+    from prtar.cli.validate import material_for
+
+    own = material_for("model", asset.material, asset)
+    assert isinstance(own, Parts) and len(own) == 2
+    for part, material in zip(asset.parts, own.materials, strict=True):
+        assert np.allclose(material.base_color, part.material["baseColorFactor"])
+        assert material.metallic == part.material["metallicFactor"]
+    assert not isinstance(material_for("glossy", asset.material, asset), Parts)

@@ -59,13 +59,26 @@ _COMPOSITE_FRAGMENT = """
 #version 330 core
 uniform sampler2D frame;        // camera frame, sRGB 8-bit, texel row 0 = image row 0
 uniform sampler2D color_alpha;  // object: premultiplied linear colour, α (canvas size)
-uniform sampler2D floor_ratio;  // floor shadow ratio (canvas size)
+uniform sampler2D floor_ratio;  // floor shadow ratio (canvas size; not floor_in_pass)
 uniform sampler2D lens;         // canvas pixel shown at each output pixel (use_lens)
 uniform bool use_lens;
+uniform bool frame_srgb;        // the frame texture decodes sRGB itself (GL_SRGB8)
 uniform vec2 canvas;            // canvas size, pixels
 uniform vec4 object_rect;       // canvas pixels x0, y0, x1, y1 where color_alpha is valid
 uniform vec3 exposure;          // radiance -> display-linear, per channel
 uniform bool shadow;            // darken the background by the floor ratio
+// floor_in_pass: the floor ratio looked up here (FloorLookup) instead of a floor pass
+uniform bool floor_in_pass;
+uniform mat3 pixel_to_floor;    // canvas pixel (OpenCV u, v, 1) -> world floor (x, y, 1) ~
+uniform sampler2D floor_axis;   // (n, 1) RG: grid column of x, grid row of y (linear)
+uniform vec4 floor_extent;      // x0, y0, x1, y1: the first and last receivers (metres)
+uniform float floor_axis_size;  // n
+uniform sampler2D floor_ratio_grid;  // (gx, gy) RGB, texel centres on the grid points
+uniform vec2 floor_count;       // (gx, gy)
+uniform float floor_fade;       // prtar.render.shading.FLOOR_FADE
+uniform sampler2D centre_hit;   // a = 1 where the pixel centre hit the object (coverage AA)
+uniform bool centre_rule;       // coverage AA: no floor where the centre hit the object;
+                                // else (MSAA) the floor on the samples off the object only
 out vec4 frag_color;
 
 vec3 srgb_to_linear(vec3 c) {
@@ -75,9 +88,27 @@ vec3 linear_to_srgb(vec3 c) {
     c = clamp(c, 0.0, 1.0);
     return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
 }
+// The floor pass's ratio (floor.vert/floor.frag: the receivers' grid index, piecewise linear
+// in position per axis as prtar.render.shading.floor_grid_coords, the grid's bilinear
+// fetch, the fade to 1 at its edge) where the canvas pixel's ray meets z = 0; 1 off the grid.
+float floor_ratio_at(vec2 p) {
+    vec3 h = pixel_to_floor * vec3(p - 0.5, 1.0);
+    if (h.z <= 0.0) return 1.0;  // the ray meets the floor's plane behind the camera
+    vec2 t = (h.xy / h.z - floor_extent.xy) / (floor_extent.zw - floor_extent.xy);
+    if (any(lessThan(t, vec2(0.0))) || any(greaterThan(t, vec2(1.0)))) return 1.0;
+    vec2 s = (t * (floor_axis_size - 1.0) + 0.5) / floor_axis_size;
+    vec2 index = vec2(texture(floor_axis, vec2(s.x, 0.5)).r,
+                      texture(floor_axis, vec2(s.y, 0.5)).g);
+    float ratio = texture(floor_ratio_grid, (index + 0.5) / floor_count).r;
+    vec2 u = index / max(floor_count - 1.0, vec2(1.0));
+    vec2 e2 = min(u, 1.0 - u);
+    float keep = smoothstep(0.0, floor_fade, min(e2.x, e2.y));
+    return 1.0 - keep * (1.0 - ratio);
+}
 void main() {
     ivec2 ij = ivec2(gl_FragCoord.xy);
-    vec3 background = srgb_to_linear(texelFetch(frame, ij, 0).rgb);
+    vec3 texel = texelFetch(frame, ij, 0).rgb;
+    vec3 background = frame_srgb ? texel : srgb_to_linear(texel);
     // the canvas position shown here; without a lens the texel itself (no filtering)
     vec2 p = use_lens ? texelFetch(lens, ij, 0).xy + 0.5 : gl_FragCoord.xy;
     bool on_object = all(greaterThanEqual(p, object_rect.xy - 1.0))
@@ -86,10 +117,16 @@ void main() {
     float ratio = 1.0;
     if (use_lens) {
         if (on_object) object = texture(color_alpha, p / canvas);
-        if (shadow) ratio = texture(floor_ratio, p / canvas).r;
+        if (shadow && !floor_in_pass) ratio = texture(floor_ratio, p / canvas).r;
     } else {
         if (on_object) object = texelFetch(color_alpha, ij, 0);
-        if (shadow) ratio = texelFetch(floor_ratio, ij, 0).r;
+        if (shadow && !floor_in_pass) ratio = texelFetch(floor_ratio, ij, 0).r;
+    }
+    if (shadow && floor_in_pass) {
+        // as the floor pass's depth test against the object would leave it
+        bool hit = centre_rule && on_object && texelFetch(centre_hit, ivec2(p), 0).a > 0.0;
+        if (!hit) ratio = floor_ratio_at(p);
+        if (!centre_rule) ratio = object.a + (1.0 - object.a) * ratio;
     }
     vec3 linear = exposure * object.rgb + (1.0 - object.a) * ratio * background;
     frag_color = vec4(linear_to_srgb(linear), 1.0);
@@ -97,13 +134,95 @@ void main() {
 """
 
 
+#: Samples of the floor's per-axis index tables (``FloorLookup``): the position → grid index
+#: map is piecewise linear between receivers; sampled this finely and interpolated linearly
+#: it stays within 2e-3 of a grid cell of the floor pass's exact one on the default 128² grid
+#: (measured 1.9e-3; 3.7e-3 at 1024 samples; tests/ar/test_compose.py). The demo's bunny
+#: composites with it and with the floor pass: 92 dB PSNR, at most 1 level apart (24 frames).
+FLOOR_AXIS_SAMPLES = 2048
+GL_SRGB8 = 0x8C41
+
+
+def floor_axis_tables(floor_points: np.ndarray, floor_shape, samples: int = FLOOR_AXIS_SAMPLES):
+    """The receivers' grid index along each axis, sampled uniformly between the first and
+    the last receiver (``prtar.render.shading.floor_grid_coords``, the reference's map).
+
+    floor_points : (gy·gx, 3) row-major;  returns : lo (2,), hi (2,) metres (x, y of the first
+    and last receivers), index (samples, 2) float: column at x = lo + t (hi − lo) in [:, 0],
+    row at that y in [:, 1], t = 0 … 1
+    """
+    from prtar.render.shading import floor_grid_coords
+
+    points = np.asarray(floor_points, dtype=float)
+    gy, gx = (int(v) for v in floor_shape)
+    grid = points.reshape(gy, gx, 3)
+    lo, hi = grid[0, 0, :2], grid[-1, -1, :2]
+    t = np.linspace(0.0, 1.0, int(samples))
+    at = np.zeros((len(t), 3))
+    at[:, :2] = lo + t[:, None] * (hi - lo)
+    return lo, hi, floor_grid_coords(at, points, floor_shape)
+
+
+class FloorLookup:
+    """The floor ratio looked up in the composite pass instead of drawn by a floor pass.
+
+    The floor pass draws the receivers' own mesh (2 (g − 1)² triangles, 32k for the default
+    128² grid), and on llvmpipe its triangle setup, not its pixels, is most of its cost. Here
+    each composite pixel's ray is cut with z = 0 (a homography per frame) and the receivers'
+    grid index found from two per-axis tables (``prtar.render.shading.floor_grid_coords``
+    sampled ``FLOOR_AXIS_SAMPLES`` times), then the same ratio grid texture is read.
+
+    ctx : the renderer's context;  floor : its ``prtar.render.gl.floor.FloorPass``
+    """
+
+    def __init__(self, ctx, floor):
+        import moderngl
+
+        from prtar.render.shading import FLOOR_FADE
+
+        gy, gx = (int(v) for v in floor.asset.floor_shape)
+        n = FLOOR_AXIS_SAMPLES
+        lo, hi, index = floor_axis_tables(floor.asset.floor_points, floor.asset.floor_shape, n)
+        self.axis = ctx.texture((n, 1), 2, index.astype(np.float32).tobytes(), dtype="f4")
+        self.axis.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        self.axis.repeat_x = self.axis.repeat_y = False
+        self.ratio = floor.ratio
+        self.uniforms = {
+            "floor_extent": (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1])),
+            "floor_axis_size": float(n),
+            "floor_count": (float(gx), float(gy)),
+            "floor_fade": float(FLOOR_FADE),
+        }
+
+    @staticmethod
+    def pixel_to_floor(camera_matrix, world_to_camera) -> np.ndarray:
+        """(3, 3): OpenCV pixel (u, v, 1) → world floor point (x, y, 1) up to scale, positive
+        in the third coordinate in front of the camera. A floor point (x, y, 0) is seen at
+        K [r1 r2 t] (x, y, 1)ᵀ, whose third coordinate is its depth."""
+        m = np.asarray(world_to_camera, dtype=float)[:3][:, [0, 1, 3]]
+        return np.linalg.inv(np.asarray(camera_matrix, dtype=float) @ m)
+
+    def release(self) -> None:
+        self.axis.release()
+
+
 class GLComposite:
     """The composite as a GL pass on the renderer's context: upload the frame (0.9 MB at
     640×480), composite into an RGBA8 target inside ``box`` only (where the object and its
     floor are; elsewhere the output is the frame itself), read back that box once (or show
-    the target's ``texture`` in a window without reading it at all)."""
+    the target's ``texture`` in a window without reading it at all).
 
-    def __init__(self, ctx, width: int, height: int, lens=None):
+    lens : a ``prtar.ar.lens`` map (render on a larger undistorted canvas, warp here)
+    floor : a :class:`FloorLookup` (the floor ratio computed here, no floor pass), or None
+    centre_hit : with ``floor``, coverage AA's centre-hit texture (no floor where the pixel
+        centre hit the object, as the floor pass's depth test); None: MSAA's rule (the floor
+        on the samples off the object)
+    frame_srgb : upload the frame as GL_SRGB8 (the sampler decodes it) instead of decoding
+        it in the shader
+    """
+
+    def __init__(self, ctx, width: int, height: int, lens=None, floor=None, centre_hit=None,
+                 frame_srgb: bool = True):  # fmt: skip
         import moderngl
 
         self.ctx, self.width, self.height = ctx, int(width), int(height)
@@ -111,7 +230,13 @@ class GLComposite:
             vertex_shader=_COMPOSITE_VERTEX, fragment_shader=_COMPOSITE_FRAGMENT
         )
         self.vao = ctx.vertex_array(self.program, [])
-        self.frame = ctx.texture((self.width, self.height), 3, alignment=1)
+        self.frame_srgb = bool(frame_srgb)
+        self.frame = ctx.texture(
+            (self.width, self.height),
+            3,
+            alignment=1,
+            internal_format=GL_SRGB8 if self.frame_srgb else None,
+        )
         self.frame.filter = (moderngl.NEAREST, moderngl.NEAREST)
         self.texture = ctx.texture((self.width, self.height), 4)
         self.fbo = ctx.framebuffer([self.texture])
@@ -123,6 +248,13 @@ class GLComposite:
         else:
             self.program["canvas"].value = (float(self.width), float(self.height))
         self.program["use_lens"].value = self.lens is not None
+        self.program["frame_srgb"].value = self.frame_srgb
+        self.floor, self.centre_hit = floor, centre_hit
+        self.program["floor_in_pass"].value = floor is not None
+        if floor is not None:
+            for name, value in floor.uniforms.items():
+                self.program[name].value = value
+            self.program["centre_rule"].value = centre_hit is not None
         self.box = None
 
     def draw(
@@ -134,10 +266,13 @@ class GLComposite:
         shadow=True,
         box=None,
         object_box=None,
+        pixel_to_floor=None,
     ) -> None:
         """Composite into ``self.texture`` inside ``box`` (x, y, w, h) pixels of the output
         (None: all of it), no read-back. ``object_box`` (x, y, w, h) canvas pixels: where
-        ``color_alpha`` is valid (None: everywhere)."""
+        ``color_alpha`` is valid (None: everywhere). ``floor_ratio``: the renderer's ratio
+        target (unused with a :class:`FloorLookup`, which takes ``pixel_to_floor`` (3, 3)
+        instead: :meth:`FloorLookup.pixel_to_floor` of the canvas camera)."""
         import moderngl
 
         self.frame.write(np.ascontiguousarray(rgb, dtype=np.uint8))
@@ -147,10 +282,18 @@ class GLComposite:
         self.ctx.viewport = (0, 0, self.width, self.height)
         self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
         prog = self.program
-        for unit, (name, tex) in enumerate(
-            [("frame", self.frame), ("color_alpha", color_alpha), ("floor_ratio", floor_ratio)]
-            + ([("lens", self.lens)] if self.lens is not None else [])
-        ):
+        textures = [("frame", self.frame), ("color_alpha", color_alpha)]
+        if self.floor is None:
+            textures.append(("floor_ratio", floor_ratio))
+        else:
+            textures += [("floor_axis", self.floor.axis), ("floor_ratio_grid", self.floor.ratio)]
+            if self.centre_hit is not None:
+                textures.append(("centre_hit", self.centre_hit))
+            m = np.asarray(pixel_to_floor, dtype=np.float32)
+            prog["pixel_to_floor"].write(np.ascontiguousarray(m.T).tobytes())  # column-major
+        if self.lens is not None:
+            textures.append(("lens", self.lens))
+        for unit, (name, tex) in enumerate(textures):
             tex.use(unit)
             prog[name].value = unit
         prog["exposure"].value = tuple(float(e) for e in np.broadcast_to(exposure, (3,)))
@@ -170,7 +313,8 @@ class GLComposite:
         return out
 
     def release(self) -> None:
-        for obj in (self.vao, self.program, self.frame, self.texture, self.fbo, self.lens):
+        for obj in (self.vao, self.program, self.frame, self.texture, self.fbo, self.lens,
+                    self.floor):  # fmt: skip
             if obj is not None:
                 obj.release()
 
@@ -186,6 +330,9 @@ class Compositor:
         result once, instead of reading the float targets and compositing in numpy
     bounded : with ``gl_composite``, render, composite and read back only inside the
         projected bounds of the object and its floor (``GLRenderer.draw(bounded=True)``)
+    floor_lookup : with ``gl_composite``, the floor ratio computed in the composite pass
+        (:class:`FloorLookup`) instead of by the renderer's floor pass
+    frame_srgb : with ``gl_composite``, the frame uploaded as sRGB (decoded by the sampler)
     ``timings`` holds the last frame's render / readback / composite seconds.
     """
 
@@ -205,6 +352,8 @@ class Compositor:
         distortion=None,
         gl_composite: bool = True,
         bounded: bool = True,
+        floor_lookup: bool = True,
+        frame_srgb: bool = True,
         **gl_options,
     ):
         from prtar.ar import lens as lens_
@@ -250,8 +399,22 @@ class Compositor:
                     raise PrtarError(
                         f"the GL renderer cannot run here: {self.why_not_gl}"
                     ) from None
+        self._floor = None
         if self._gl is not None and gl_composite:
-            self._composite = GLComposite(self._gl.ctx, self.width, self.height, self.lens)
+            centre_hit = None
+            if floor_lookup and self._gl.has_floor:
+                self._floor = FloorLookup(self._gl.ctx, self._gl.floor)
+                if self._gl.coverage_aa:
+                    centre_hit = self._gl.targets.shade_texture
+            self._composite = GLComposite(
+                self._gl.ctx,
+                self.width,
+                self.height,
+                self.lens,
+                self._floor,
+                centre_hit,
+                frame_srgb,
+            )
         self.name = "gl" if self._gl is not None else "numpy"
 
     def prepare_light(self, light):
@@ -289,13 +452,16 @@ class Compositor:
             raise PrtarError("draw() needs the GL renderer with gl_composite")
         t0 = time.perf_counter()
         camera = self._camera(local_to_camera)
-        boxes = self._gl.draw(camera, bounded=self.bounded)
+        boxes = self._gl.draw(camera, bounded=self.bounded, floor=self._floor is None)
         frame_box, object_box = (None, None) if boxes is None else boxes
         t1 = time.perf_counter()
         e = self.exposure if exposure is None else exposure
         textures = (self._gl.color_texture, self._gl.ratio_texture)
         box = self._output_box(frame_box)
-        self._composite.draw(rgb, *textures, e, shadow, box, object_box)
+        to_floor = None
+        if self._floor is not None:
+            to_floor = FloorLookup.pixel_to_floor(self.render_matrix, local_to_camera)
+        self._composite.draw(rgb, *textures, e, shadow, box, object_box, to_floor)
         self.timings["render"] = t1 - t0
         self.timings["composite"] = time.perf_counter() - t1
 

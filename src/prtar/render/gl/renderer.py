@@ -251,7 +251,7 @@ class GLRenderer:
             return camera.gl_projection(near, far) @ camera.gl_view()
         return layout.opencv_to_clip(camera.K, world_to_camera, self.width, self.height, near, far)
 
-    def draw(self, camera, bounded: bool = False):
+    def draw(self, camera, bounded: bool = False, floor: bool = True):
         """Render into the targets and resolve them (no read-back).
 
         bounded : clear, draw and resolve only inside the projected bounds of the object (its
@@ -259,6 +259,8 @@ class GLRenderer:
             the AR case where they cover part of the frame): ``color_texture`` is then valid
             only inside the object box, ``ratio_texture`` inside the frame box — outside them
             a consumer takes colour 0, α 0, ratio 1.
+        floor : False skips the floor pass (``ratio_texture`` is then stale): for a consumer
+            that looks the ratio up itself (``prtar.ar.compose.FloorLookup``)
         returns : (frame box, object box), each (x, y, w, h) framebuffer pixels (= image
             columns, rows), when bounded; else None
         """
@@ -281,7 +283,8 @@ class GLRenderer:
             if self.has_floor:
                 points = np.vstack([points, self.floor.shadow_corners])
             frame_box = layout.object_box(points, clip, self.width, self.height)
-            targets.limit(frame_box, object_box)
+            # without the floor pass nothing is drawn outside the object box
+            targets.limit(frame_box if floor else object_box, object_box)
         matrix = tuple(clip.T.astype(np.float32).ravel())  # GLSL is column-major
         world_to_camera = np.asarray(camera.world_to_camera, float)
         eye = -world_to_camera[:3, :3].T @ world_to_camera[:3, 3]
@@ -303,10 +306,11 @@ class GLRenderer:
         self.objects.draw(matrix, eye)
         ctx.depth_func = "<"
 
-        targets.floor.use()
-        targets.floor.clear(1.0, 1.0, 1.0, 1.0)
-        if self.has_floor:
-            self.floor.draw(matrix)
+        if floor:
+            targets.floor.use()
+            targets.floor.clear(1.0, 1.0, 1.0, 1.0)
+            if self.has_floor:
+                self.floor.draw(matrix)
         targets.resolve(object_box)
         targets.limit(None)
         return None if frame_box is None else (frame_box, object_box)

@@ -125,3 +125,15 @@ def test_ar_batch_names_the_failing_video_and_finishes_the_rest(ar_inputs, tmp_p
     single = ["ar", "--scene", str(d / "scene.toml"), "--video", str(clip), "-o", str(out)]
     assert main(single) == 2
     assert "this is a folder" in capsys.readouterr().err
+
+
+def test_ar_max_components_is_a_budget_or_a_clean_error(ar_inputs, tmp_path, capsys):
+    d, clip, _, short = ar_inputs
+    argv = ["ar", "--scene", str(d / "scene.toml"), "--video", str(short)]
+    out = tmp_path / "k0.mp4"
+    assert main([*argv, "-o", str(out), "--max-components", "0"]) == 2
+    err = capsys.readouterr().err
+    assert "--max-components must be ≥ 1" in err and "Traceback" not in err
+    assert not out.exists()
+    assert main([*argv, "-o", str(tmp_path / "k4.mp4"), "--max-components", "4"]) == 0
+    assert (tmp_path / "k4.mp4").stat().st_size > 0

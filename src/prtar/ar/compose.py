@@ -62,7 +62,6 @@ uniform sampler2D color_alpha;  // object: premultiplied linear colour, α (canv
 uniform sampler2D floor_ratio;  // floor shadow ratio (canvas size; not floor_in_pass)
 uniform sampler2D lens;         // canvas pixel shown at each output pixel (use_lens)
 uniform bool use_lens;
-uniform bool frame_srgb;        // the frame texture decodes sRGB itself (GL_SRGB8)
 uniform vec2 canvas;            // canvas size, pixels
 uniform vec4 object_rect;       // canvas pixels x0, y0, x1, y1 where color_alpha is valid
 uniform vec3 exposure;          // radiance -> display-linear, per channel
@@ -107,8 +106,7 @@ float floor_ratio_at(vec2 p) {
 }
 void main() {
     ivec2 ij = ivec2(gl_FragCoord.xy);
-    vec3 texel = texelFetch(frame, ij, 0).rgb;
-    vec3 background = frame_srgb ? texel : srgb_to_linear(texel);
+    vec3 background = srgb_to_linear(texelFetch(frame, ij, 0).rgb);
     // the canvas position shown here; without a lens the texel itself (no filtering)
     vec2 p = use_lens ? texelFetch(lens, ij, 0).xy + 0.5 : gl_FragCoord.xy;
     bool on_object = all(greaterThanEqual(p, object_rect.xy - 1.0))
@@ -140,7 +138,6 @@ void main() {
 #: (measured 1.9e-3; 3.7e-3 at 1024 samples; tests/ar/test_compose.py). The demo's bunny
 #: composites with it and with the floor pass: 92 dB PSNR, at most 1 level apart (24 frames).
 FLOOR_AXIS_SAMPLES = 2048
-GL_SRGB8 = 0x8C41
 
 
 def floor_axis_tables(floor_points: np.ndarray, floor_shape, samples: int = FLOOR_AXIS_SAMPLES):
@@ -161,6 +158,14 @@ def floor_axis_tables(floor_points: np.ndarray, floor_shape, samples: int = FLOO
     at = np.zeros((len(t), 3))
     at[:, :2] = lo + t[:, None] * (hi - lo)
     return lo, hi, floor_grid_coords(at, points, floor_shape)
+
+
+#: SSDF components ``prtar ar``/``live`` draw on a CPU rasteriser (llvmpipe): a frame budget.
+#: On the demo's bunny (K = 48, 640×480) the object pass took 21.7 / 13.2 / 11.5 / 9.6 ms at
+#: K = 48 / 32 / 24 / 16 (load ~4), and the composite's object pixels scored 45.4 / 39.5 /
+#: 34.4 / 34.9 dB PSNR against K = 48 at K = 40 / 32 / 24 / 16: 32 keeps most of the saving
+#: at the smallest cost (docs/benchmarks.md, "AR loop"). A GPU draws them all.
+SOFTWARE_COMPONENTS = 32
 
 
 class FloorLookup:
@@ -217,26 +222,19 @@ class GLComposite:
     centre_hit : with ``floor``, coverage AA's centre-hit texture (no floor where the pixel
         centre hit the object, as the floor pass's depth test); None: MSAA's rule (the floor
         on the samples off the object)
-    frame_srgb : upload the frame as GL_SRGB8 (the sampler decodes it) instead of decoding
-        it in the shader
     """
 
-    def __init__(self, ctx, width: int, height: int, lens=None, floor=None, centre_hit=None,
-                 frame_srgb: bool = True):  # fmt: skip
+    def __init__(self, ctx, width: int, height: int, lens=None, floor=None, centre_hit=None):
         import moderngl
+
+        from prtar.render.gl.resources import set_uniforms
 
         self.ctx, self.width, self.height = ctx, int(width), int(height)
         self.program = ctx.program(
             vertex_shader=_COMPOSITE_VERTEX, fragment_shader=_COMPOSITE_FRAGMENT
         )
         self.vao = ctx.vertex_array(self.program, [])
-        self.frame_srgb = bool(frame_srgb)
-        self.frame = ctx.texture(
-            (self.width, self.height),
-            3,
-            alignment=1,
-            internal_format=GL_SRGB8 if self.frame_srgb else None,
-        )
+        self.frame = ctx.texture((self.width, self.height), 3, alignment=1)
         self.frame.filter = (moderngl.NEAREST, moderngl.NEAREST)
         self.texture = ctx.texture((self.width, self.height), 4)
         self.fbo = ctx.framebuffer([self.texture])
@@ -248,13 +246,10 @@ class GLComposite:
         else:
             self.program["canvas"].value = (float(self.width), float(self.height))
         self.program["use_lens"].value = self.lens is not None
-        self.program["frame_srgb"].value = self.frame_srgb
         self.floor, self.centre_hit = floor, centre_hit
         self.program["floor_in_pass"].value = floor is not None
         if floor is not None:
-            for name, value in floor.uniforms.items():
-                self.program[name].value = value
-            self.program["centre_rule"].value = centre_hit is not None
+            set_uniforms(self.program, {**floor.uniforms, "centre_rule": centre_hit is not None})
         self.box = None
 
     def draw(
@@ -275,6 +270,8 @@ class GLComposite:
         instead: :meth:`FloorLookup.pixel_to_floor` of the canvas camera)."""
         import moderngl
 
+        from prtar.render.gl.resources import set_uniforms
+
         self.frame.write(np.ascontiguousarray(rgb, dtype=np.uint8))
         self.box = (0, 0, self.width, self.height) if box is None else tuple(box)
         self.fbo.scissor = self.box
@@ -289,13 +286,13 @@ class GLComposite:
             textures += [("floor_axis", self.floor.axis), ("floor_ratio_grid", self.floor.ratio)]
             if self.centre_hit is not None:
                 textures.append(("centre_hit", self.centre_hit))
-            m = np.asarray(pixel_to_floor, dtype=np.float32)
-            prog["pixel_to_floor"].write(np.ascontiguousarray(m.T).tobytes())  # column-major
+            # GLSL matrices are column-major
+            set_uniforms(prog, {"pixel_to_floor": np.asarray(pixel_to_floor, dtype=float).T})
         if self.lens is not None:
             textures.append(("lens", self.lens))
         for unit, (name, tex) in enumerate(textures):
             tex.use(unit)
-            prog[name].value = unit
+            set_uniforms(prog, {name: unit})
         prog["exposure"].value = tuple(float(e) for e in np.broadcast_to(exposure, (3,)))
         prog["shadow"].value = bool(shadow)
         x, y, w, h = (0, 0, *prog["canvas"].value) if object_box is None else object_box
@@ -332,7 +329,9 @@ class Compositor:
         projected bounds of the object and its floor (``GLRenderer.draw(bounded=True)``)
     floor_lookup : with ``gl_composite``, the floor ratio computed in the composite pass
         (:class:`FloorLookup`) instead of by the renderer's floor pass
-    frame_srgb : with ``gl_composite``, the frame uploaded as sRGB (decoded by the sampler)
+    max_components : the GL renderer's frame budget in SSDF components
+        (``GLRenderer(max_components=…)``); "auto": :data:`SOFTWARE_COMPONENTS` on a CPU
+        rasteriser (llvmpipe), all of them on a GPU; None: all
     ``timings`` holds the last frame's render / readback / composite seconds.
     """
 
@@ -353,7 +352,7 @@ class Compositor:
         gl_composite: bool = True,
         bounded: bool = True,
         floor_lookup: bool = True,
-        frame_srgb: bool = True,
+        max_components="auto",
         **gl_options,
     ):
         from prtar.ar import lens as lens_
@@ -382,7 +381,12 @@ class Compositor:
         if renderer in ("auto", "gl"):
             try:
                 from prtar.render.gl import GLRenderer
+                from prtar.render.gl.renderer import create_context, is_software
 
+                ctx = create_context() if ctx is None else ctx
+                components = max_components
+                if components == "auto":
+                    components = SOFTWARE_COMPONENTS if is_software(ctx) else None
                 self._gl = GLRenderer(
                     asset,
                     light,
@@ -391,6 +395,7 @@ class Compositor:
                     samples=samples,
                     ctx=ctx,
                     diffuse=diffuse,
+                    max_components=components,
                     **gl_options,
                 )
             except Exception as exc:  # moderngl raises plain Exceptions without a context
@@ -413,7 +418,6 @@ class Compositor:
                 self.lens,
                 self._floor,
                 centre_hit,
-                frame_srgb,
             )
         self.name = "gl" if self._gl is not None else "numpy"
 

@@ -198,12 +198,14 @@ def run_live(
     poses_path=None,
     snapshot_dir=".",
     renderer: str = "gl",
+    compositor_options: dict | None = None,
 ) -> dict:
     """Run the live loop until the window closes, q/Esc, the source ends or ``max_frames``.
 
     camera, fisheye_camera : device index, video file, image folder, URL or pipeline
     record : write the composite as an mp4 here (encoded on its own thread)
     poses_path : write the per-frame records as JSON here
+    compositor_options : ``prtar.ar.compose.Compositor`` keywords (e.g. ``max_components``)
     Returns the session summary (frames, fps, median stage timings, snapshots written).
     """
     from prtar.ar.session import ARSession
@@ -220,7 +222,14 @@ def run_live(
             raise PrtarError("the camera gives no frames", source.name)
         h, w = first[2].shape[:2]
         window = Window(w, h, "prtar live")
-        session = ARSession(scene, fisheye_camera, renderer, ctx=window.ctx, diffuse="auto")
+        session = ARSession(
+            scene,
+            fisheye_camera,
+            renderer,
+            ctx=window.ctx,
+            diffuse="auto",
+            compositor_options=compositor_options,
+        )
         session.start(w, h)
         session.make_compositor()  # GL start-up now, on the window's context
         gl_composite = session.compositor.composite_texture is not None

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 
+from prtar.ar.compose import SOFTWARE_COMPONENTS
 from prtar.cli._common import add_command, check_input, check_output, warn_if_truncated
 from prtar.suffixes import is_image as suffixes_is_image
 
@@ -48,6 +49,13 @@ def register(sub) -> None:
         "on a GPU; pixel = the reference's definition",
     )
     p.add_argument(
+        "--max-components",
+        type=int,
+        default=None,
+        help="draw only the first K SSDF PCA components, a frame budget (default: "
+        f"{SOFTWARE_COMPONENTS} on a CPU rasteriser such as llvmpipe, all on a GPU)",
+    )
+    p.add_argument(
         "--renderer",
         choices=("auto", "gl", "numpy"),
         default="auto",
@@ -55,6 +63,17 @@ def register(sub) -> None:
     )
     # outputs are checked in run(), before any work: a file, or a folder for a batch
     p.set_defaults(func=run)
+
+
+def components_option(max_components: int | None) -> dict:
+    """The compositor's ``max_components`` from ``--max-components`` (None: "auto")."""
+    from prtar.errors import PrtarError
+
+    if max_components is None:
+        return {}
+    if max_components < 1:
+        raise PrtarError(f"--max-components must be ≥ 1, got {max_components}")
+    return {"max_components": int(max_components)}
 
 
 def check_ar_inputs(args) -> None:
@@ -93,6 +112,7 @@ def _one(args, bar=None) -> dict:
             args.poses,
             args.renderer,
             diffuse=args.diffuse,
+            compositor_options=components_option(args.max_components),
             progress=lambda done, total: shown.update(task, completed=done, total=total or None),
         )
         if bar is not None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from prtar.ar.compose import SOFTWARE_COMPONENTS
 from prtar.cli._common import add_command, check_input
 
 
@@ -27,6 +28,13 @@ def register(sub) -> None:
     p.add_argument("--poses", help="write the per-frame poses as JSON here")
     p.add_argument("--max-frames", type=int, default=None, help="stop after N frames")
     p.add_argument("--snapshots", default=".", help="folder for the s key's snapshots")
+    p.add_argument(
+        "--max-components",
+        type=int,
+        default=None,
+        help="draw only the first K SSDF PCA components, a frame budget (default: "
+        f"{SOFTWARE_COMPONENTS} on a CPU rasteriser such as llvmpipe, all on a GPU)",
+    )
     p.set_defaults(func=run)
 
 
@@ -47,6 +55,9 @@ def run(args) -> int:
             except PrtarError as exc:
                 raise PrtarError(f"{option}: {exc.problem}") from None
 
+    from prtar.cli.ar import components_option
+
+    options = components_option(args.max_components)  # before the window opens
     summary = run_live(
         scene,
         args.camera,
@@ -55,6 +66,7 @@ def run(args) -> int:
         args.record,
         args.poses,
         args.snapshots,
+        compositor_options=options,
     )
     print(
         f"{summary['frames']} frames, {summary['fps']:.1f} fps, latency "

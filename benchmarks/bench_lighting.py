@@ -92,12 +92,18 @@ def bench_fit(envs: dict) -> dict:
 def bench_prefilter(envs: dict, rng) -> dict:
     out = {}
     for name, env in envs.items():
-        prefilter._kernel_spectra.cache_clear()
-        prefilter._dense_spectra.cache_clear()
+        # cold: the kernels built, not read from the process's or the disk's cache
+        prefilter._level_kernels.cache_clear()
         prefilter._cube_maps.cache_clear()
+        saved = os.environ.get("PRTAR_CACHE")
+        os.environ["PRTAR_CACHE"] = "off"
         t = time.perf_counter()
         levels = prefilter.prefilter(env)
         cold_s = time.perf_counter() - t
+        if saved is None:
+            del os.environ["PRTAR_CACHE"]
+        else:
+            os.environ["PRTAR_CACHE"] = saved
         warm = _common.timeit(lambda env=env: prefilter.prefilter(env), repeat=5)
         texels = sum(6 * level.shape[1] ** 2 for level in levels)
         # Brute force: every source pixel for each output texel, timed on a sample.

@@ -82,3 +82,21 @@ def test_level_resolutions_follow_kernel_width():
     sizes = [level.shape[1] for level in levels]
     assert sizes == sorted(sizes, reverse=True) and sizes[-1] < sizes[0]
     assert all(level.shape[0] == 6 and level.shape[3] == 3 for level in levels)
+
+
+def test_level_kernels_from_the_disk_cache_give_the_same_levels(tmp_path, monkeypatch):
+    # a fresh process reads the kernels prtar.cache kept (docs/benchmarks.md, "AR loop"):
+    # the levels must be bit for bit those of kernels built in the process
+    from prtar.lighting import prefilter
+
+    rng = np.random.default_rng(2)
+    env = rng.random((32, 64, 3)).astype(np.float32) + 0.1
+    monkeypatch.setenv("PRTAR_CACHE", str(tmp_path))
+    prefilter._level_kernels.cache_clear()
+    built = prefilter.prefilter(env)
+    assert len(list(tmp_path.glob("prefilter-*.npz"))) == len(prefilter.SHARPNESS_LEVELS)
+    prefilter._level_kernels.cache_clear()
+    read = prefilter.prefilter(env)  # every level from disk now
+    for a, b in zip(built, read, strict=True):
+        np.testing.assert_array_equal(a, b)
+    prefilter._level_kernels.cache_clear()

@@ -19,9 +19,10 @@ a function of the azimuth difference only, so each target row is a sum over sour
 Locality makes it cheap: only rows with |θ_j − θ_i| ≤ Δ where e^(λ(cos Δ − 1)) ≥ KERNEL_CUTOFF
 contribute (a few rows for sharp λ), and wide kernels run on a solid-angle-averaged source of
 matching resolution (pixel ≤ σ / ``PIXELS_PER_SIGMA`` with σ = 1/√λ). The kernel spectra
-depend only on (λ, grid) and are cached, so a live feed pays only the source FFTs and the
-band sums. The normaliser Σ_j w_j Σ_m k_ij(φ_m) (the DC term) makes the result a weighted
-mean, so a constant map is reproduced exactly (white furnace). Each level is then resampled
+depend only on (λ, grid) and are cached (``_level_kernels``: in the process and on disk), so
+a live feed pays only the source FFTs and the band sums. The normaliser Σ_j w_j Σ_m k_ij(φ_m)
+(the DC term) makes the result a weighted mean, so a constant map is reproduced exactly
+(white furnace). Each level is then resampled
 (bilinear) to a cube map of resolution ≈ its grid's; lookups are bilinear in direction
 (seamless across faces) and linear in ln λ, clamped to the level range.
 
@@ -64,7 +65,6 @@ def cube_resolution(height: int) -> int:
     return max(8, int(np.ceil(2.0 * height / np.pi / 8.0)) * 8)
 
 
-@lru_cache(maxsize=32)
 def _kernel_spectra(
     sharpness: float, height: int, source_height: int
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -114,10 +114,9 @@ def _kernel_spectra(
     return spectra, rows, phase
 
 
-@lru_cache(maxsize=8)
-def _dense_spectra(sharpness: float, height: int, source_height: int) -> np.ndarray:
-    """The band spectra scattered into a dense (nf, H, Hs) float32 matrix (cached)."""
-    spectra, rows, _ = _kernel_spectra(sharpness, height, source_height)
+def _dense_spectra(spectra: np.ndarray, rows: np.ndarray, source_height: int) -> np.ndarray:
+    """The band spectra (``_kernel_spectra``) scattered into a dense (nf, H, Hs) float32
+    matrix."""
     h, _, nf = spectra.shape
     dense = np.zeros((nf, h, source_height), dtype=np.float32)
     target = np.broadcast_to(np.arange(h)[:, None], rows.shape)
@@ -129,10 +128,9 @@ def _dense_spectra(sharpness: float, height: int, source_height: int) -> np.ndar
 BLOCK_ROWS = 16
 
 
-@lru_cache(maxsize=8)
-def _block_spectra(sharpness: float, height: int) -> tuple[np.ndarray, int]:
-    """Same-grid band spectra as dense blocks (k, nf, T, T + 2 b0) float64 (cached), b0."""
-    spectra, _, _ = _kernel_spectra(sharpness, height, height)
+def _block_spectra(spectra: np.ndarray) -> tuple[np.ndarray, int]:
+    """Same-grid band spectra (``_kernel_spectra``) as dense blocks (k, nf, T, T + 2 b0)
+    float64, and b0."""
     h, band, nf = spectra.shape
     b0 = band // 2
     t = min(BLOCK_ROWS, h)
@@ -145,6 +143,44 @@ def _block_spectra(sharpness: float, height: int) -> tuple[np.ndarray, int]:
     for i in range(k):
         blocks[i][:, local, cols] = padded[i * t : (i + 1) * t].transpose(2, 0, 1)
     return blocks, b0
+
+
+def _compute_level_kernels(sharpness: float, height: int, source_height: int) -> dict:
+    spectra, rows, phase = _kernel_spectra(sharpness, height, source_height)
+    out = {
+        "phase": phase,
+        # the normaliser Σ_j w_j Σ_m k_ij(φ_m) is the zero-frequency term of the spectra
+        "denominator": spectra[:, :, 0].sum(axis=1, dtype=float),
+    }
+    if spectra.shape[1] * 3 >= source_height:
+        out["dense"] = _dense_spectra(spectra, rows, source_height)
+    elif height == source_height:
+        out["blocks"], b0 = _block_spectra(spectra)
+        out["b0"] = np.array(b0)
+    else:
+        out["spectra"], out["rows"] = spectra, rows
+    return out
+
+
+@lru_cache(maxsize=16)
+def _level_kernels(sharpness: float, height: int, source_height: int) -> dict:
+    """What :func:`prefilter_level` needs for one level and grid, built from
+    :func:`_kernel_spectra`: the phase shift and the normaliser, and either the dense kernel
+    matrix (wide bands), the block-banded one (narrow bands on the source's grid) or the band
+    spectra themselves. They depend only on (λ, grid), so they are kept in the process and
+    on disk (``prtar.cache``): a fresh ``prtar ar`` or ``prtar light`` reads them instead of
+    building them (1–2.5 s on 2 cores; 116 MB for the 7 levels of a 256-row working map, 14 MB
+    at the live feed's 128 rows, docs/benchmarks.md "AR loop").
+    """
+    from prtar.cache import cached_arrays
+
+    parameters = (float(sharpness), int(height), int(source_height), KERNEL_CUTOFF, BLOCK_ROWS)
+    return cached_arrays(
+        "prefilter",
+        parameters,
+        lambda: _compute_level_kernels(float(sharpness), int(height), int(source_height)),
+        (__name__, "prtar.sg.grids"),
+    )
 
 
 def _source_spectrum(env: np.ndarray) -> np.ndarray:
@@ -169,22 +205,23 @@ def prefilter_level(
 
     hs = env.shape[0]
     h = hs if height is None else int(height)
-    spectra, rows, phase = _kernel_spectra(float(sharpness), h, hs)
-    nf = spectra.shape[2]
+    kernels = _level_kernels(float(sharpness), h, hs)
+    phase = kernels["phase"]
+    nf = len(phase)
     if spectrum is None:
         spectrum = _source_spectrum(env)
     source = spectrum[:, :nf] * phase[None, :, None]  # (Hs, nf, 3)
-    if spectra.shape[1] * 3 >= hs:
+    if "dense" in kernels:
         # Wide band: one batched real matmul over frequencies with the dense kernel matrix.
-        dense = _dense_spectra(float(sharpness), h, hs)  # (nf, H, Hs)
+        dense = kernels["dense"]  # (nf, H, Hs)
         pairs = np.ascontiguousarray(np.moveaxis(source, 1, 0), dtype=np.complex64)
         pairs = pairs.view(np.float32)  # (nf, Hs, 6): re/im interleaved
         acc = np.moveaxis(np.matmul(dense, pairs).view(np.complex64), 0, 1)  # (H, nf, 3)
-    elif h == hs:
+    elif "blocks" in kernels:
         # Same grid, narrow band: block-banded matmuls. Target rows in blocks of BLOCK_ROWS
         # read a window of BLOCK_ROWS + 2 b0 source rows (zero-padded at the poles); complex
         # values travel as interleaved float64 pairs (float64: see _source_spectrum).
-        blocks, b0 = _block_spectra(float(sharpness), h)  # (k, nf, T, T + 2 b0)
+        blocks, b0 = kernels["blocks"], int(kernels["b0"])  # (k, nf, T, T + 2 b0)
         k, _, t, width = blocks.shape
         pairs = np.zeros((k * t + 2 * b0, nf, 6))
         pairs[b0 : b0 + hs] = np.ascontiguousarray(source).view(np.float64)
@@ -194,13 +231,12 @@ def prefilter_level(
         acc = np.ascontiguousarray(acc.transpose(0, 2, 1, 3)).reshape(k * t, nf, 6)[:h]
         acc = acc.view(complex)
     else:
+        spectra, rows = kernels["spectra"], kernels["rows"]
         acc = np.zeros((h, nf, 3), dtype=complex)
         for b in range(spectra.shape[1]):
             acc += spectra[:, b, :, None] * source[rows[:, b]]
     numerator = scipy.fft.irfft(acc, n=2 * h, axis=1)
-    # The normaliser Σ_j w_j Σ_m k_ij(φ_m) is the zero-frequency term of the spectra.
-    denominator = spectra[:, :, 0].sum(axis=1, dtype=float)
-    return (numerator / denominator[:, None, None]).astype(np.float32)
+    return (numerator / kernels["denominator"][:, None, None]).astype(np.float32)
 
 
 @lru_cache(maxsize=16)

@@ -21,13 +21,20 @@ Variants, one lever added at a time, all timed in the same run:
 - ``threads``: + decode and encode on their own threads;
 - ``gl_composite``: + the composite as a GL pass, one 8-bit read-back of the whole frame;
 - ``bounded``: + render, composite and read back only inside the object's and floor's
-  projected bounds (scissor) — the ``prtar ar`` default;
-- ``bounded_no_aa``: the default without anti-aliasing (for reference; AA stays on);
-- ``bounded_feed``: the default with the light following a fisheye *video* (the HDRI turning
+  projected bounds (scissor);
+- ``floor_lookup``: + the floor ratio looked up in the composite pass instead of drawn by the
+  floor pass (``prtar.ar.compose.FloorLookup``);
+- ``budget``: + the SSDF component budget on llvmpipe (``compose.SOFTWARE_COMPONENTS``) —
+  the ``prtar ar`` default; ``budget_k24``, ``budget_k16``: smaller budgets;
+- ``budget_no_aa``: the default without anti-aliasing (for reference; AA stays on);
+- ``budget_feed``: the default with the light following a fisheye *video* (the HDRI turning
   1° a frame, 8-bit): the fit runs on its own thread, the loop pays the swap (``light``);
-- ``bounded_lens``: the default with a k1 = −0.3 calibration (the cost of rendering the
+- ``budget_lens``: the default with a k1 = −0.3 calibration (the cost of rendering the
   larger undistorted canvas and warping it in the composite pass; the frames themselves are
   not distorted, so tracking is slightly off — only the time is read here).
+Each variant's ``first_frame_s``: in this process, every table and kernel cached. ``--fresh``
+adds ``prtar ar`` run as a new process (the command line, twice: the second with every disk
+cache warm), its "first frame after" (from the command's start, imports included).
 Writes benchmarks/results/ar_loop.json with machine metadata.
 """
 
@@ -35,28 +42,43 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import re
 import statistics
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
 
-import _common
+# as the command line does (prtar.cli.main): OpenBLAS's threads thrash the fit's small
+# products on 2 cores (set before numpy loads)
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import _common  # noqa: E402
 
 OUT = _common.RESULTS / "ar_loop.json"
 
+#: the levers after ``bounded`` switched off, for the variants before them
+_ALL_K = {"max_components": None}
+_BEFORE_LOOKUP = {"floor_lookup": False, **_ALL_K}
 VARIANTS = {
     "baseline": {
         "threads": False,
         "diffuse": "pixel",
-        "compositor_options": {"gl_composite": False},
+        "compositor_options": {"gl_composite": False, **_ALL_K},
     },
-    "vertex": {"threads": False, "compositor_options": {"gl_composite": False}},
-    "threads": {"compositor_options": {"gl_composite": False}},
-    "gl_composite": {"compositor_options": {"bounded": False}},
-    "bounded": {},
-    "bounded_no_aa": {"samples": 0},
-    "bounded_feed": {"scene": "scene_feed.toml"},
-    "bounded_lens": {"scene": "scene_lens.toml"},
+    "vertex": {"threads": False, "compositor_options": {"gl_composite": False, **_ALL_K}},
+    "threads": {"compositor_options": {"gl_composite": False, **_ALL_K}},
+    "gl_composite": {"compositor_options": {"bounded": False, **_BEFORE_LOOKUP}},
+    "bounded": {"compositor_options": _BEFORE_LOOKUP},
+    "floor_lookup": {"compositor_options": _ALL_K},
+    "budget": {},
+    "budget_k24": {"compositor_options": {"max_components": 24}},
+    "budget_k16": {"compositor_options": {"max_components": 16}},
+    "budget_no_aa": {"samples": 0},
+    "budget_feed": {"scene": "scene_feed.toml"},
+    "budget_lens": {"scene": "scene_lens.toml"},
 }
 
 
@@ -166,6 +188,24 @@ def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: 
     }
 
 
+def fresh_process(scene_path: Path, video: Path, out: Path, runs: int = 2) -> dict:
+    """``prtar ar`` as new processes (``runs`` of them, one after another): each one's "first
+    frame after" (from the command's start) and its whole wall time."""
+    prtar = Path(sys.executable).with_name("prtar")
+    first, wall = [], []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        done = subprocess.run(
+            [str(prtar), "ar", "--scene", str(scene_path), "--video", str(video), "-o", str(out)],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        wall.append(round(time.perf_counter() - t0, 3))
+        first.append(float(re.search(r"first frame after ([0-9.]+) s", done.stdout).group(1)))
+    return {"first_frame_s": first, "command_wall_s": wall}
+
+
 def main() -> None:
     from prtar.cli._common import parse_size
 
@@ -175,6 +215,7 @@ def main() -> None:
     ap.add_argument("--passes", type=int, default=2)
     ap.add_argument("--variants", nargs="*", default=list(VARIANTS))
     ap.add_argument("--json", default=str(OUT), help="output JSON")
+    ap.add_argument("--fresh", action="store_true", help="also time prtar ar as new processes")
     args = ap.parse_args()
     size = parse_size(args.size)
     result = {
@@ -187,6 +228,11 @@ def main() -> None:
         t0 = time.perf_counter()
         scene_path = make_inputs(folder, args.frames, size)
         result["inputs_s"] = round(time.perf_counter() - t0, 2)
+        if args.fresh:
+            result["fresh_process"] = fresh_process(
+                scene_path, folder / "input.mp4", folder / "fresh.mp4"
+            )
+            print("fresh_process", json.dumps(result["fresh_process"]), flush=True)
         for name in args.variants:
             result[name] = run_variant(
                 scene_path, folder / "input.mp4", folder / "out.mp4", args.passes, VARIANTS[name]

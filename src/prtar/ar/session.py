@@ -328,6 +328,7 @@ def run_ar(
     threads: bool = True,
     compositor_options: dict | None = None,
     diffuse: str = "auto",
+    started: float | None = None,
 ) -> dict:
     """``prtar ar``: track the marker in ``video``, draw the asset lit by the scene's light,
     write the composite video to ``output`` (atomically). Returns the session's summary
@@ -339,10 +340,12 @@ def run_ar(
         GPU; ``prtar.render.gl.GLRenderer``)
     progress : optional callable(done, total);  on_frame : optional callable(index, input
     rgb, composite rgb, status) — e.g. to keep stills
+    started : a ``time.perf_counter`` time the summary's ``first_frame_seconds`` counts
+        from (default: this call; ``prtar ar`` gives the command's start)
     """
     from prtar.ar.video import FrameSource, ThreadedSource, ThreadedWriter, write_json
 
-    started = time.perf_counter()
+    started = time.perf_counter() if started is None else started
     source = FrameSource(video)  # a missing/bad video fails before any loading
     session = ARSession(
         scene,

@@ -13,9 +13,14 @@ import importlib
 import os
 import pkgutil
 import sys
+import time
 
 from prtar import __version__
 from prtar.errors import PrtarError
+
+#: When the command line started (``time.perf_counter``): a command's "first frame after"
+#: counts from here, the command modules' imports included.
+STARTED = time.perf_counter()
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -93,7 +93,7 @@ def check_ar_inputs(args) -> None:
         )
 
 
-def _one(args, bar=None) -> dict:
+def _one(args, bar=None, started=None) -> dict:
     """One video through the AR session; the summary (PrtarError on bad input)."""
     from rich.progress import Progress
 
@@ -113,6 +113,7 @@ def _one(args, bar=None) -> dict:
             args.renderer,
             diffuse=args.diffuse,
             compositor_options=components_option(args.max_components),
+            started=started,
             progress=lambda done, total: shown.update(task, completed=done, total=total or None),
         )
         if bar is not None:
@@ -156,7 +157,9 @@ def run(args) -> int:
         check_output(args.output, "video", "-o")
         if args.poses:
             check_output(args.poses, "json", "--poses")
-        _one(args)
+        from prtar.cli import STARTED
+
+        _one(args, started=STARTED)  # its first frame counted from the command's start
         return 0
     check_output(args.output, "folder", "-o")
     if args.poses:

@@ -31,6 +31,17 @@ def cache_dir() -> Path | None:
     return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "prtar"
 
 
+def entry_path(
+    name: str, parameters: object, modules: Iterable[str], suffix: str = ".npz"
+) -> Path | None:
+    """The file of one entry (None when the cache is off): ``name-KEY{suffix}``, the key a
+    hash of ``repr(parameters)`` and the source of ``modules`` (as :func:`cached_arrays`)."""
+    source = "".join(inspect.getsource(sys.modules[m]) for m in sorted(set(modules)))
+    key = hashlib.sha256((repr(parameters) + source).encode()).hexdigest()[:24]
+    folder = cache_dir()
+    return None if folder is None else folder / f"{name}-{key}{suffix}"
+
+
 def cached_arrays(
     name: str,
     parameters: object,
@@ -42,10 +53,7 @@ def cached_arrays(
     name : a readable prefix for the file;  parameters : anything with a stable ``repr``;
     modules : names of the modules whose source the values depend on.
     """
-    source = "".join(inspect.getsource(sys.modules[m]) for m in sorted(set(modules)))
-    key = hashlib.sha256((repr(parameters) + source).encode()).hexdigest()[:24]
-    folder = cache_dir()
-    path = None if folder is None else folder / f"{name}-{key}.npz"
+    path = entry_path(name, parameters, modules)
     if path is not None and path.is_file():
         try:
             with np.load(path) as data:

@@ -85,3 +85,28 @@ def test_light_feed_follows_a_fisheye_video(tmp_path, threaded):
         lightsource.fisheye_environment(srgb8_to_linear(frames[0]), s), lobes=4
     ).irradiance(up)
     assert got[1, 0] > 1.3 * first[1, 0]  # the light moved to −X (measured ×1.5)
+
+
+def test_a_still_light_is_kept_on_disk_and_read_back_whole(tmp_path, monkeypatch):
+    # a new process with the same map gets the same Light from prtar.cache, no fit
+    from prtar.lighting import fit
+
+    monkeypatch.setenv("PRTAR_CACHE", str(tmp_path / "cache"))
+    env = 0.05 + 0.5 * _blob(np.array([0.6, 0.0, 0.8]))
+    built = lightsource.cached_light(env, 4, {"kind": "environment"})
+    assert "cache" not in built.source
+    assert len(list((tmp_path / "cache").glob("light-*.light"))) == 1
+
+    def no_fit(*args, **kwargs):
+        raise AssertionError("the cached light was fitted again")
+
+    monkeypatch.setattr(fit, "fit_sg", no_fit)
+    read = lightsource.cached_light(env, 4, {"kind": "environment"})
+    assert read.source["cache"].endswith(".light")
+    np.testing.assert_array_equal(read.lobes.axes, built.lobes.axes)
+    np.testing.assert_array_equal(read.lobes.amplitude, built.lobes.amplitude)
+    for a, b in zip(read.prefiltered_levels, built.prefiltered_levels, strict=True):
+        np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(read.residual_sh, built.residual_sh)
+    with pytest.raises(AssertionError, match="fitted again"):  # another map is fitted
+        lightsource.cached_light(env * 2, 4, {"kind": "environment"})

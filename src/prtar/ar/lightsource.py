@@ -282,5 +282,55 @@ def build_light(scene, fisheye=None, threaded: bool = True):
         return load(scene.light.path), None
 
     env, feed = initial_environment(scene, fisheye)
-    light = from_environment(env, lobes=scene.light.lobes, source={"kind": scene.light.kind})
-    return light, (LightFeed(feed, scene, light, threaded) if feed is not None else None)
+    source = {"kind": scene.light.kind}
+    if feed is not None:  # a feed's first frame is new every run
+        light = from_environment(env, lobes=scene.light.lobes, source=source)
+        return light, LightFeed(feed, scene, light, threaded)
+    return cached_light(env, scene.light.lobes, source), None
+
+
+#: The modules a Light from an environment map is computed by (``prtar.cache`` keys on their
+#: source, so an edit to the fit or the prefilter builds the light again).
+LIGHT_MODULES = (
+    "prtar.lighting.light",
+    "prtar.lighting.fit",
+    "prtar.lighting.prefilter",
+    "prtar.lighting.sh",
+    "prtar.lighting.envmap",
+    "prtar.sg.core",
+    "prtar.sg.grids",
+)
+
+
+def cached_light(env: np.ndarray, lobes: int | None, source: dict):
+    """``prtar.lighting.from_environment(env, lobes, source=source)``, kept on disk
+    (``prtar.cache``, keyed by the map's bytes and the lighting code): a scene whose light
+    is a still image, map or bracket set gets the same Light in a new process without the fit
+    and the prefilter (0.3–1 s of the first frame on 2 cores, docs/benchmarks.md "AR loop").
+
+    env : (H, 2H, 3) float32 equirect, the asset's local frame
+    """
+    import hashlib
+
+    from prtar.cache import entry_path
+    from prtar.lighting.light import from_environment, load
+
+    env = np.ascontiguousarray(env, dtype=np.float32)
+    digest = hashlib.sha256(env.tobytes()).hexdigest()
+    parameters = (env.shape, digest, lobes, sorted(source.items()))
+    path = entry_path("light", parameters, LIGHT_MODULES, ".light")
+    if path is not None and path.is_file():
+        try:
+            light = load(path)
+            light.source = {**light.source, "cache": str(path)}
+            return light
+        except PrtarError:
+            pass  # an unreadable entry: build it again
+    light = from_environment(env, lobes=lobes, source=source)
+    if path is not None:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            light.save(path)
+        except OSError:
+            pass
+    return light

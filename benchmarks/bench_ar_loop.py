@@ -24,8 +24,10 @@ Variants, one lever added at a time, all timed in the same run:
   projected bounds (scissor);
 - ``floor_lookup``: + the floor ratio looked up in the composite pass instead of drawn by the
   floor pass (``prtar.ar.compose.FloorLookup``);
-- ``budget``: + the SSDF component budget on llvmpipe (``compose.SOFTWARE_COMPONENTS``) —
-  the ``prtar ar`` default; ``budget_k24``, ``budget_k16``: smaller budgets;
+- ``budget``: + the SSDF component budget on llvmpipe (``compose.SOFTWARE_COMPONENTS``);
+- ``preset``: + libx264 at ``video.ENCODE_PRESET`` instead of ffmpeg's default (medium) —
+  the ``prtar ar`` default; from here on every variant has it; ``budget_k24``,
+  ``budget_k16``: smaller budgets;
 - ``budget_no_aa``: the default without anti-aliasing (for reference; AA stays on);
 - ``budget_feed``: the default with the light following a fisheye *video* (the HDRI turning
   1° a frame, 8-bit): the fit runs on its own thread, the loop pays the swap (``light``);
@@ -62,18 +64,25 @@ OUT = _common.RESULTS / "ar_loop.json"
 #: the levers after ``bounded`` switched off, for the variants before them
 _ALL_K = {"max_components": None}
 _BEFORE_LOOKUP = {"floor_lookup": False, **_ALL_K}
+_MEDIUM = {"encode_preset": "medium"}  # ffmpeg's default preset, before prtar chose one
 VARIANTS = {
     "baseline": {
         "threads": False,
         "diffuse": "pixel",
         "compositor_options": {"gl_composite": False, **_ALL_K},
+        **_MEDIUM,
     },
-    "vertex": {"threads": False, "compositor_options": {"gl_composite": False, **_ALL_K}},
-    "threads": {"compositor_options": {"gl_composite": False, **_ALL_K}},
-    "gl_composite": {"compositor_options": {"bounded": False, **_BEFORE_LOOKUP}},
-    "bounded": {"compositor_options": _BEFORE_LOOKUP},
-    "floor_lookup": {"compositor_options": _ALL_K},
-    "budget": {},
+    "vertex": {
+        "threads": False,
+        "compositor_options": {"gl_composite": False, **_ALL_K},
+        **_MEDIUM,
+    },
+    "threads": {"compositor_options": {"gl_composite": False, **_ALL_K}, **_MEDIUM},
+    "gl_composite": {"compositor_options": {"bounded": False, **_BEFORE_LOOKUP}, **_MEDIUM},
+    "bounded": {"compositor_options": _BEFORE_LOOKUP, **_MEDIUM},
+    "floor_lookup": {"compositor_options": _ALL_K, **_MEDIUM},
+    "budget": {**_MEDIUM},
+    "preset": {},
     "budget_k24": {"compositor_options": {"max_components": 24}},
     "budget_k16": {"compositor_options": {"max_components": 16}},
     "budget_no_aa": {"samples": 0},
@@ -147,18 +156,28 @@ def make_inputs(folder: Path, frames: int, size: tuple[int, int]) -> Path:
 
 def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: dict) -> dict:
     from prtar.ar import scene as scene_
+    from prtar.ar import video as video_
     from prtar.ar.session import run_ar
 
     options = dict(options)
     scene_path = scene_path.parent / options.pop("scene", scene_path.name)
+    preset = options.pop("encode_preset", video_.ENCODE_PRESET)
     runs = []
     for k in range(passes + 1):  # the first pass is the warm-up
         sc = scene_.load(scene_path)
-        t0, c0 = time.perf_counter(), time.process_time()
-        summary = run_ar(sc, video, out, **options)
+        kept, video_.ENCODE_PRESET = video_.ENCODE_PRESET, preset
+        t0, c0, e0 = time.perf_counter(), time.process_time(), os.times()
+        try:
+            summary = run_ar(sc, video, out, **options)
+        finally:
+            video_.ENCODE_PRESET = kept
         wall = time.perf_counter() - t0
-        # process CPU time: every thread (llvmpipe's, decode, encode, light), start-up too
+        e1 = os.times()
+        # process CPU time: every thread (llvmpipe's, decode, encode, light), start-up too;
+        # the encoder's ffmpeg is a child process, counted apart
         summary["cpu_ms_per_frame"] = round(1e3 * (time.process_time() - c0) / summary["frames"], 2)
+        child = e1.children_user + e1.children_system - e0.children_user - e0.children_system
+        summary["encoder_cpu_ms_per_frame"] = round(1e3 * child / summary["frames"], 2)
         summary.pop("light")
         summary["command_wall_s"] = round(wall, 3)
         if k:
@@ -180,6 +199,9 @@ def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: 
         "light_max_ms": max(r["light_max_ms"] for r in runs),
         "command_wall_s_median": statistics.median(r["command_wall_s"] for r in runs),
         "cpu_ms_per_frame_median": statistics.median(r["cpu_ms_per_frame"] for r in runs),
+        "encoder_cpu_ms_per_frame_median": statistics.median(
+            r["encoder_cpu_ms_per_frame"] for r in runs
+        ),
         "stage_median_ms": stages,
         "frames": runs[0]["frames"],
         "tracked": runs[0]["tracked"],

@@ -133,3 +133,26 @@ def test_pose_filter_passes_a_constant_pose_and_keeps_rotations_proper():
     flipped = pose.copy()  # same rotation reached through −q must not swing the filter
     out = f(flipped, 11 / 30.0)
     np.testing.assert_allclose(np.linalg.det(out[:3, :3]), 1.0, atol=1e-9)
+
+
+#: Corners found in the search box around the last frame's marker against the whole frame's
+#: (the same detector on the same pixels: measured 0 px on the synthetic sequence)
+REGION_CORNER_PX = 1e-3
+
+
+def test_search_box_finds_the_whole_frames_corners(sequence):
+    from prtar.ar.pose import MarkerTracker
+
+    trackers = {
+        region: MarkerTracker(sequence.target, sequence.camera_matrix, region=region)
+        for region in (True, False)
+    }
+    boxed = 0
+    for i, (frame, t) in enumerate(zip(sequence.frames, sequence.timestamps, strict=True)):
+        boxed += trackers[True]._search_box(frame.shape) is not None
+        a, b = (trackers[r].update(frame, t) for r in (True, False))
+        assert a.status == b.status, i
+        if a.status == "tracked":
+            assert np.abs(a.corners - b.corners).max() <= REGION_CORNER_PX, i
+            np.testing.assert_allclose(a.marker_to_camera, b.marker_to_camera, atol=1e-6)
+    assert boxed > len(sequence.frames) // 2  # the box was used on most frames

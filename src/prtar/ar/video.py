@@ -231,11 +231,21 @@ class ThreadedSource:
         self.source.close()
 
 
+#: libx264's preset for every mp4 prtar writes. The encoder is ffmpeg's own process, so its
+#: CPU is not the loop's, but it shares the two cores: the demo's 72 frames at 640×480 took
+#: 40.1 / 15.1 / 9.4 / 4.4 ms of CPU a frame at medium (ffmpeg's default) / veryfast /
+#: superfast / ultrafast, for 43.07 / 42.46 / 43.00 / 42.53 dB PSNR against the frames
+#: and 2.3 / 2.2 / 3.7 / 3.7 MB (load ~12; docs/benchmarks.md, "AR loop"): superfast keeps
+#: medium's quality at a quarter of its CPU, for a 1.6× larger file.
+ENCODE_PRESET = "superfast"
+
+
 class VideoWriter:
     """mp4 writer that appears at ``path`` only when closed without error.
 
     H.264 (yuv420p, plays in browsers) through imageio-ffmpeg's bundled ffmpeg when it is
-    there and the size is even; otherwise OpenCV's ``mp4v`` (MPEG-4 part 2).
+    there and the size is even (libx264 at :data:`ENCODE_PRESET`); otherwise OpenCV's
+    ``mp4v`` (MPEG-4 part 2).
     """
 
     def __init__(self, path, fps: float, size: tuple[int, int]):
@@ -274,6 +284,7 @@ class VideoWriter:
                     quality=8,
                     macro_block_size=2,
                     ffmpeg_log_level="error",
+                    output_params=["-preset", ENCODE_PRESET],
                 )
                 gen.send(None)
                 self._ffmpeg, self.codec = gen, "h264"

@@ -1,7 +1,7 @@
 """The whole AR loop, per stage (docs/benchmarks.md, "AR loop").
 
     .venv/bin/python benchmarks/bench_ar_loop.py [--frames 72] [--size 640x480] [--passes 2]
-        [--variants baseline vertex ...] [--json OUT]
+        [--variants baseline vertex ...] [--fresh] [--inputs DIR] [--json OUT]
 
 ``prtar ar`` (``prtar.ar.session.run_ar``) on the demo's inputs: the bunny (R = 32, 13 cm)
 lit from a synthetic fisheye view of the studio HDRI, a synthetic 640×480 marker sequence
@@ -238,6 +238,11 @@ def main() -> None:
     ap.add_argument("--variants", nargs="*", default=list(VARIANTS))
     ap.add_argument("--json", default=str(OUT), help="output JSON")
     ap.add_argument("--fresh", action="store_true", help="also time prtar ar as new processes")
+    ap.add_argument(
+        "--inputs",
+        help="a folder for the inputs: made there when it has no scene.toml, else reused "
+        "(another process, e.g. under LP_NUM_THREADS=1, times the same files)",
+    )
     args = ap.parse_args()
     size = parse_size(args.size)
     result = {
@@ -245,10 +250,15 @@ def main() -> None:
         "frames": args.frames,
         "size": list(size),
     }
+    result["lp_num_threads"] = os.environ.get("LP_NUM_THREADS")
     with tempfile.TemporaryDirectory() as tmp:
-        folder = Path(tmp)
+        folder = Path(tmp) if args.inputs is None else Path(args.inputs)
+        folder.mkdir(parents=True, exist_ok=True)
         t0 = time.perf_counter()
-        scene_path = make_inputs(folder, args.frames, size)
+        if (folder / "scene.toml").is_file():
+            scene_path = folder / "scene.toml"
+        else:
+            scene_path = make_inputs(folder, args.frames, size)
         result["inputs_s"] = round(time.perf_counter() - t0, 2)
         if args.fresh:
             result["fresh_process"] = fresh_process(

@@ -228,6 +228,52 @@ def fresh_process(scene_path: Path, video: Path, out: Path, runs: int = 2) -> di
     return {"first_frame_s": first, "command_wall_s": wall}
 
 
+def floor_pass_cost(scene_path: Path, video: Path, frame: int = 24, repeat: int = 20) -> dict:
+    """The renderer's floor pass (the receivers' mesh, ``FloorPass.draw``) on one frame of
+    the video, into a full-size, a half-size (a quarter of the pixels: the "reduced
+    resolution" lever) and a 1/20-size viewport (next to no pixels: its triangle setup):
+    the fastest of ``repeat`` draws each, ms, with ``finish`` around each."""
+    import moderngl
+    import numpy as np
+
+    from prtar.ar import scene as scene_
+    from prtar.ar.session import ARSession
+    from prtar.ar.video import FrameSource
+
+    frames = [f[2] for f in FrameSource(video)]
+    session = ARSession(scene_.load(scene_path), diffuse="auto")
+    try:
+        for i in range(frame + 1):
+            session.process(i, i / 30.0, frames[i])
+        comp = session.compositor
+        gl, pose = comp._gl, session.scene.local_to_camera(session.tracker._last)
+        clip = gl._clip(comp._camera(pose))
+        matrix = tuple(clip.T.astype(np.float32).ravel())
+        target = gl.targets.floor
+        target.scissor = None
+        w, h = gl.width, gl.height
+        out = {"triangles": int(gl.floor.vao.vertices) // 3}
+        for name, (vw, vh) in {
+            "full": (w, h),
+            "half": (w // 2, h // 2),
+            "tiny": (w // 20, h // 20),
+        }.items():
+            times = []
+            for _ in range(repeat):
+                target.use()
+                gl.ctx.viewport = (0, 0, vw, vh)
+                gl.ctx.disable(moderngl.DEPTH_TEST)
+                gl.ctx.finish()
+                t0 = time.perf_counter()
+                gl.floor.draw(matrix)
+                gl.ctx.finish()
+                times.append(time.perf_counter() - t0)
+            out[f"{name}_ms"] = round(1e3 * min(times), 3)
+        return out
+    finally:
+        session.close()
+
+
 def main() -> None:
     from prtar.cli._common import parse_size
 
@@ -238,6 +284,7 @@ def main() -> None:
     ap.add_argument("--variants", nargs="*", default=list(VARIANTS))
     ap.add_argument("--json", default=str(OUT), help="output JSON")
     ap.add_argument("--fresh", action="store_true", help="also time prtar ar as new processes")
+    ap.add_argument("--floor-pass", action="store_true", help="also time the floor pass")
     ap.add_argument(
         "--inputs",
         help="a folder for the inputs: made there when it has no scene.toml, else reused "
@@ -260,6 +307,9 @@ def main() -> None:
         else:
             scene_path = make_inputs(folder, args.frames, size)
         result["inputs_s"] = round(time.perf_counter() - t0, 2)
+        if args.floor_pass:
+            result["floor_pass"] = floor_pass_cost(scene_path, folder / "input.mp4")
+            print("floor_pass", json.dumps(result["floor_pass"]), flush=True)
         if args.fresh:
             result["fresh_process"] = fresh_process(
                 scene_path, folder / "input.mp4", folder / "fresh.mp4"

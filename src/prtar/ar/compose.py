@@ -136,7 +136,8 @@ void main() {
 #: map is piecewise linear between receivers; sampled this finely and interpolated linearly
 #: it stays within 2e-3 of a grid cell of the floor pass's exact one on the default 128² grid
 #: (measured 1.9e-3; 3.7e-3 at 1024 samples; tests/ar/test_compose.py). The demo's bunny
-#: composites with it and with the floor pass: 92 dB PSNR, at most 1 level apart (24 frames).
+#: composites with it and with the floor pass: 83.8 dB PSNR over the pixels they change, at
+#: most 1 level apart (24 frames, benchmarks/accuracy_ar_loop.py).
 FLOOR_AXIS_SAMPLES = 2048
 
 
@@ -161,10 +162,11 @@ def floor_axis_tables(floor_points: np.ndarray, floor_shape, samples: int = FLOO
 
 
 #: SSDF components ``prtar ar``/``live`` draw on a CPU rasteriser (llvmpipe): a frame budget.
-#: On the demo's bunny (K = 48, 640×480) the object pass took 21.7 / 13.2 / 11.5 / 9.6 ms at
-#: K = 48 / 32 / 24 / 16 (load ~4), and the composite's object pixels scored 45.4 / 39.5 /
-#: 34.4 / 34.9 dB PSNR against K = 48 at K = 40 / 32 / 24 / 16: 32 keeps most of the saving
-#: at the smallest cost (docs/benchmarks.md, "AR loop"). A GPU draws them all.
+#: On the demo's bunny (K = 48, 640×480) the loop's CPU was 62.4 / 55.3 / 52.5 / 53.1 ms a
+#: frame at K = 48 / 32 / 24 / 16 (one run, load 6–8, benchmarks/bench_ar_loop.py), and the
+#: object's pixels scored 45.4 / 39.5 / 34.4 / 34.9 / 31.2 dB PSNR against K = 48 at K = 40 /
+#: 32 / 24 / 16 / 12 (benchmarks/accuracy_ar_loop.py): 32 takes most of the saving at the
+#: smallest cost (docs/benchmarks.md, "AR loop"). A GPU draws them all.
 SOFTWARE_COMPONENTS = 32
 
 

@@ -233,10 +233,10 @@ class ThreadedSource:
 
 #: libx264's preset for every mp4 prtar writes. The encoder is ffmpeg's own process, so its
 #: CPU is not the loop's, but it shares the two cores: the demo's 72 frames at 640×480 took
-#: 40.1 / 15.1 / 9.4 / 4.4 ms of CPU a frame at medium (ffmpeg's default) / veryfast /
-#: superfast / ultrafast, for 43.07 / 42.46 / 43.00 / 42.53 dB PSNR against the frames
-#: and 2.3 / 2.2 / 3.7 / 3.7 MB (load ~12; docs/benchmarks.md, "AR loop"): superfast keeps
-#: medium's quality at a quarter of its CPU, for a 1.6× larger file.
+#: 38.1 / 12.4 / 9.4 / 4.4 ms of CPU a frame at medium (ffmpeg's default) / veryfast /
+#: superfast / ultrafast, for 43.07 / 42.46 / 43.00 / 42.53 dB PSNR against the frames sent
+#: and 2.4 / 2.3 / 3.8 / 3.9 MB (load ~11, benchmarks/accuracy_ar_loop.py; docs/benchmarks.md
+#: "AR loop"): superfast keeps medium's quality at a quarter of its CPU, for 1.6× the file.
 ENCODE_PRESET = "superfast"
 
 

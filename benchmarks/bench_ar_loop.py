@@ -274,6 +274,39 @@ def floor_pass_cost(scene_path: Path, video: Path, frame: int = 24, repeat: int 
         session.close()
 
 
+def tracker_cost(scene_path: Path, video: Path, passes: int = 3) -> dict:
+    """``MarkerTracker.update`` over the video's frames (decoded beforehand), searching near
+    the last corners (``region``) or the whole frame: median and fastest ms per frame, the
+    two interleaved pass by pass."""
+    from prtar.ar import calibration
+    from prtar.ar import scene as scene_
+    from prtar.ar.pose import MarkerTracker
+    from prtar.ar.video import FrameSource
+
+    sc = scene_.load(scene_path)
+    c = calibration.load(sc.calibration)
+    frames = [f[2] for f in FrameSource(video)]
+    times = {True: [], False: []}
+    for _ in range(passes):
+        for region in (True, False):
+            tracker = MarkerTracker(
+                sc.target, c.camera_matrix, c.distortion, sc.refinement, sc.hold_frames,
+                region=region,
+            )  # fmt: skip
+            for i, frame in enumerate(frames):
+                t0 = time.perf_counter()
+                tracker.update(frame, i / 30.0)
+                times[region].append(time.perf_counter() - t0)
+    return {
+        ("region" if r else "whole_frame"): {
+            "median_ms": round(1e3 * statistics.median(t), 3),
+            "min_ms": round(1e3 * min(t), 3),
+            "frames": len(t),
+        }
+        for r, t in times.items()
+    }
+
+
 def main() -> None:
     from prtar.cli._common import parse_size
 
@@ -285,6 +318,7 @@ def main() -> None:
     ap.add_argument("--json", default=str(OUT), help="output JSON")
     ap.add_argument("--fresh", action="store_true", help="also time prtar ar as new processes")
     ap.add_argument("--floor-pass", action="store_true", help="also time the floor pass")
+    ap.add_argument("--tracker", action="store_true", help="also time the marker search")
     ap.add_argument(
         "--inputs",
         help="a folder for the inputs: made there when it has no scene.toml, else reused "
@@ -310,6 +344,9 @@ def main() -> None:
         if args.floor_pass:
             result["floor_pass"] = floor_pass_cost(scene_path, folder / "input.mp4")
             print("floor_pass", json.dumps(result["floor_pass"]), flush=True)
+        if args.tracker:
+            result["tracker"] = tracker_cost(scene_path, folder / "input.mp4")
+            print("tracker", json.dumps(result["tracker"]), flush=True)
         if args.fresh:
             result["fresh_process"] = fresh_process(
                 scene_path, folder / "input.mp4", folder / "fresh.mp4"

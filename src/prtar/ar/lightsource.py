@@ -297,8 +297,12 @@ LIGHT_MODULES = (
     "prtar.lighting.prefilter",
     "prtar.lighting.sh",
     "prtar.lighting.envmap",
+    "prtar.color",
     "prtar.sg.core",
+    "prtar.sg.cosine",
     "prtar.sg.grids",
+    "prtar.sg.quadrature",
+    "prtar.sg.table",
 )
 
 

@@ -573,3 +573,22 @@ def test_component_budget_matches_the_truncated_asset(ctx, scene, light, camera)
     assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL
     full = _render_gl(ctx, scene, light, material, camera)
     assert np.abs(full["color"] - gl["color"]).max() > 1e-3, "the budget must change the image"
+
+
+def test_hull_vertices_keep_every_cameras_depth_range():
+    # reference: the depth range over all the points (what the renderer used per frame)
+    from prtar.ar.pose import pose_matrix
+    from prtar.render.gl import layout
+    from prtar.visibility import floor_grid
+
+    rng = np.random.default_rng(4)
+    blob = rng.normal(size=(3000, 3)) * [0.03, 0.02, 0.04] + [0, 0, 0.05]
+    floor, _ = floor_grid(blob, 12.0, 64)
+    points = np.vstack([blob, floor])
+    hull = layout.hull_vertices(points)
+    assert len(hull) < len(points) // 100
+    for _ in range(100):
+        m = pose_matrix(rng.normal(size=3), np.array([0.0, 0.0, 0.6]) + 0.1 * rng.normal(size=3))
+        assert layout.depth_range(hull, m) == layout.depth_range(points, m)
+    flat = floor  # all on z = 0: no volume, every point kept
+    assert len(layout.hull_vertices(flat)) == len(flat)

@@ -74,6 +74,21 @@ def opencv_to_clip(
     return projection @ np.asarray(world_to_camera, dtype=float)
 
 
+def hull_vertices(points: np.ndarray) -> np.ndarray:
+    """The points of ``points (n, 3)`` on their convex hull, (m, 3): a linear function (a
+    camera's depth) and each axis's range take the same extremes on them as on all points.
+    All the points when they do not span a volume."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    points = np.asarray(points, dtype=float)
+    if len(points) < 5:
+        return points
+    try:
+        return points[ConvexHull(points).vertices]
+    except (QhullError, ValueError):  # flat or degenerate: keep them all
+        return points
+
+
 def depth_range(points: np.ndarray, world_to_camera: np.ndarray) -> tuple[float, float]:
     """Near and far planes (metres) that enclose ``points (n, 3)`` seen from the camera."""
     points = np.asarray(points, dtype=float)

@@ -180,8 +180,11 @@ class GLRenderer:
             self.resources.release()
             raise
         points = self.objects.world_vertices
-        #: what the depth range must enclose: the object and the floor receivers
-        self._depth_points = np.vstack([points, self.floor.points]) if self.has_floor else points
+        #: what the depth range must enclose: the object and the floor receivers, as the
+        #: vertices of their convex hull (the same extremes for every camera, ~100× fewer
+        #: points: the per-frame depth range was 3.6 ms of numpy on the loop at load ~8)
+        enclosed = np.vstack([points, self.floor.points]) if self.has_floor else points
+        self._depth_points = layout.hull_vertices(enclosed)
         #: what a bounded frame must enclose: the corners of the object's bounding box
         lo, hi = points.min(axis=0), points.max(axis=0)
         self._bounds = np.array([[(lo, hi)[i][0], (lo, hi)[j][1], (lo, hi)[k][2]]

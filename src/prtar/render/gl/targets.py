@@ -104,7 +104,9 @@ class CoverageTargets:
 
         self.ctx.copy_framebuffer(self.cover_fbo, self.coverage)
         self.object_fbo.use()
-        self.object_fbo.clear(0.0, 0.0, 0.0, 0.0)
+        if box is None or self.object_box is None or tuple(box) != self.object_box:
+            # the pass writes only inside box; the rest of the target must read 0
+            self.object_fbo.clear(0.0, 0.0, 0.0, 0.0)
         self.ctx.disable(moderngl.DEPTH_TEST)
         self.units.bind(self.program)
         self.object_fbo.scissor = box

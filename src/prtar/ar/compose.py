@@ -75,9 +75,6 @@ uniform float floor_axis_size;  // n
 uniform sampler2D floor_ratio_grid;  // (gx, gy) RGB, texel centres on the grid points
 uniform vec2 floor_count;       // (gx, gy)
 uniform float floor_fade;       // prtar.render.shading.FLOOR_FADE
-uniform sampler2D centre_hit;   // a = 1 where the pixel centre hit the object (coverage AA)
-uniform bool centre_rule;       // coverage AA: no floor where the centre hit the object;
-                                // else (MSAA) the floor on the samples off the object only
 out vec4 frag_color;
 
 vec3 srgb_to_linear(vec3 c) {
@@ -120,12 +117,8 @@ void main() {
         if (on_object) object = texelFetch(color_alpha, ij, 0);
         if (shadow && !floor_in_pass) ratio = texelFetch(floor_ratio, ij, 0).r;
     }
-    if (shadow && floor_in_pass) {
-        // as the floor pass's depth test against the object would leave it
-        bool hit = centre_rule && on_object && texelFetch(centre_hit, ivec2(p), 0).a > 0.0;
-        if (!hit) ratio = floor_ratio_at(p);
-        if (!centre_rule) ratio = object.a + (1.0 - object.a) * ratio;
-    }
+    // the floor's own ratio behind the object's silhouette too, as the floor pass draws it
+    if (shadow && floor_in_pass) ratio = floor_ratio_at(p);
     vec3 linear = exposure * object.rgb + (1.0 - object.a) * ratio * background;
     frag_color = vec4(linear_to_srgb(linear), 1.0);
 }
@@ -221,12 +214,9 @@ class GLComposite:
 
     lens : a ``prtar.ar.lens`` map (render on a larger undistorted canvas, warp here)
     floor : a :class:`FloorLookup` (the floor ratio computed here, no floor pass), or None
-    centre_hit : with ``floor``, coverage AA's centre-hit texture (no floor where the pixel
-        centre hit the object, as the floor pass's depth test); None: MSAA's rule (the floor
-        on the samples off the object)
     """
 
-    def __init__(self, ctx, width: int, height: int, lens=None, floor=None, centre_hit=None):
+    def __init__(self, ctx, width: int, height: int, lens=None, floor=None):
         import moderngl
 
         from prtar.render.gl.resources import set_uniforms
@@ -248,10 +238,10 @@ class GLComposite:
         else:
             self.program["canvas"].value = (float(self.width), float(self.height))
         self.program["use_lens"].value = self.lens is not None
-        self.floor, self.centre_hit = floor, centre_hit
+        self.floor = floor
         self.program["floor_in_pass"].value = floor is not None
         if floor is not None:
-            set_uniforms(self.program, {**floor.uniforms, "centre_rule": centre_hit is not None})
+            set_uniforms(self.program, floor.uniforms)
         self.box = None
 
     def draw(
@@ -286,8 +276,6 @@ class GLComposite:
             textures.append(("floor_ratio", floor_ratio))
         else:
             textures += [("floor_axis", self.floor.axis), ("floor_ratio_grid", self.floor.ratio)]
-            if self.centre_hit is not None:
-                textures.append(("centre_hit", self.centre_hit))
             # GLSL matrices are column-major
             set_uniforms(prog, {"pixel_to_floor": np.asarray(pixel_to_floor, dtype=float).T})
         if self.lens is not None:
@@ -408,18 +396,10 @@ class Compositor:
                     ) from None
         self._floor = None
         if self._gl is not None and gl_composite:
-            centre_hit = None
             if floor_lookup and self._gl.has_floor:
                 self._floor = FloorLookup(self._gl.ctx, self._gl.floor)
-                if self._gl.coverage_aa:
-                    centre_hit = self._gl.targets.shade_texture
             self._composite = GLComposite(
-                self._gl.ctx,
-                self.width,
-                self.height,
-                self.lens,
-                self._floor,
-                centre_hit,
+                self._gl.ctx, self.width, self.height, self.lens, self._floor
             )
         self.name = "gl" if self._gl is not None else "numpy"
 

@@ -13,9 +13,12 @@ and its named texture units (``resources.TextureUnits``), and every GL object go
 
 The GLSL comes from ``shaders.assemble`` (desktop 3.30 here; the same sources give GLSL ES
 3.00). Per frame: a depth pre-pass, the object pass (linear colour), the floor pass (shadow
-ratio, depth-tested against the object), the anti-aliasing resolve, then read back as numpy
-arrays: ``color (h, w, 3)`` premultiplied by ``alpha (h, w)``, ``floor_ratio (h, w, 3)`` (1 =
-unshadowed, and wherever no floor is seen). Rows come out in image order (row 0 at the top,
+ratio, *not* depth-tested against the object: at a silhouette pixel the composite's
+(1 − α) · ratio · background needs the floor's own ratio there, not 1 for the samples the
+object covers — the numpy reference's ``resolve`` likewise), the anti-aliasing resolve, then
+read back as numpy arrays: ``color (h, w, 3)`` premultiplied by ``alpha (h, w)``,
+``floor_ratio (h, w, 3)`` (1 = unshadowed, and wherever no floor is seen: α = 1 included).
+Rows come out in image order (row 0 at the top,
 OpenCV's convention; ``Camera.gl_projection``).
 """
 
@@ -149,6 +152,14 @@ class GLRenderer:
         self.diffuse = diffuse
         self.asset = asset
         self.max_lobes = max_lobes
+        # the hybrid split's sample sees the SSDF the object pass draws (max_components)
+        self._sample_asset = asset
+        if max_components is not None:
+            from prtar.render.reference import truncated_components
+
+            self._sample_asset = truncated_components(asset, max_components)
+        self._hybrid_sample: list | None = None
+        self._split: tuple | None = None
         #: draw depth first, then shade only visible fragments (saves the overdraw's shading)
         self.depth_prepass = True
         try:
@@ -212,10 +223,22 @@ class GLRenderer:
         return self.targets.ratio_texture
 
     def _within_budget(self, light):
-        """``light`` cut to ``max_lobes`` (its lamps kept, the rest into its SH residual)."""
-        if self.max_lobes is not None and hasattr(light, "limited"):
-            return light.limited(self.max_lobes)
-        return light
+        """``light`` split between the SSDF and the SH transfer for this asset
+        (``prtar.render.hybrid``, as the numpy renderer does), then cut to ``max_lobes``
+        (its lamps kept, the rest into its SH residual). Once per light."""
+        from prtar.render import hybrid, shading
+
+        cached = self._split
+        if cached is not None and cached[0] is light:
+            return cached[1]
+        sample = None
+        if shading.DEFAULT_HYBRID and hasattr(light, "split"):
+            if self._hybrid_sample is None:
+                self._hybrid_sample = [hybrid.HybridSample.from_asset(self._sample_asset)]
+            sample = self._hybrid_sample[0]
+        out = hybrid.hybrid_light(light, sample, self.cosine, self.max_lobes)
+        self._split = (light, out)
+        return out
 
     def prepare_light(self, light) -> dict:
         """The CPU half of :meth:`update_light` (packing the levels, the floor receivers'
@@ -313,7 +336,10 @@ class GLRenderer:
             targets.floor.use()
             targets.floor.clear(1.0, 1.0, 1.0, 1.0)
             if self.has_floor:
+                # the floor behind the object too: a silhouette pixel's ratio is the floor's own
+                ctx.disable(moderngl.DEPTH_TEST)
                 self.floor.draw(matrix)
+                ctx.enable(moderngl.DEPTH_TEST)
         targets.resolve(object_box)
         targets.limit(None)
         return None if frame_box is None else (frame_box, object_box)
@@ -331,6 +357,8 @@ class GLRenderer:
         rgba = rgba.reshape(h, w, 4)
         ratio = np.frombuffer(self.targets.floor_fbo.read(components=4, dtype="f4"), np.float32)
         ratio = ratio.reshape(h, w, 4)[..., :3]
+        # no floor seen where the object covers the whole pixel: 1 (the contract)
+        ratio = np.where((rgba[..., 3] >= 1.0)[..., None], np.float32(1.0), ratio)
         return {
             "color": np.ascontiguousarray(rgba[..., :3]),
             "alpha": np.ascontiguousarray(rgba[..., 3]),

@@ -59,13 +59,22 @@ _COMPOSITE_FRAGMENT = """
 #version 330 core
 uniform sampler2D frame;        // camera frame, sRGB 8-bit, texel row 0 = image row 0
 uniform sampler2D color_alpha;  // object: premultiplied linear colour, α (canvas size)
-uniform sampler2D floor_ratio;  // floor shadow ratio (canvas size)
+uniform sampler2D floor_ratio;  // floor shadow ratio (canvas size; not floor_in_pass)
 uniform sampler2D lens;         // canvas pixel shown at each output pixel (use_lens)
 uniform bool use_lens;
 uniform vec2 canvas;            // canvas size, pixels
 uniform vec4 object_rect;       // canvas pixels x0, y0, x1, y1 where color_alpha is valid
 uniform vec3 exposure;          // radiance -> display-linear, per channel
 uniform bool shadow;            // darken the background by the floor ratio
+// floor_in_pass: the floor ratio looked up here (FloorLookup) instead of a floor pass
+uniform bool floor_in_pass;
+uniform mat3 pixel_to_floor;    // canvas pixel (OpenCV u, v, 1) -> world floor (x, y, 1) ~
+uniform sampler2D floor_axis;   // (n, 1) RG: grid column of x, grid row of y (linear)
+uniform vec4 floor_extent;      // x0, y0, x1, y1: the first and last receivers (metres)
+uniform float floor_axis_size;  // n
+uniform sampler2D floor_ratio_grid;  // (gx, gy) RGB, texel centres on the grid points
+uniform vec2 floor_count;       // (gx, gy)
+uniform float floor_fade;       // prtar.render.shading.FLOOR_FADE
 out vec4 frag_color;
 
 vec3 srgb_to_linear(vec3 c) {
@@ -74,6 +83,23 @@ vec3 srgb_to_linear(vec3 c) {
 vec3 linear_to_srgb(vec3 c) {
     c = clamp(c, 0.0, 1.0);
     return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+}
+// The floor pass's ratio (floor.vert/floor.frag: the receivers' grid index, piecewise linear
+// in position per axis as prtar.render.shading.floor_grid_coords, the grid's bilinear
+// fetch, the fade to 1 at its edge) where the canvas pixel's ray meets z = 0; 1 off the grid.
+float floor_ratio_at(vec2 p) {
+    vec3 h = pixel_to_floor * vec3(p - 0.5, 1.0);
+    if (h.z <= 0.0) return 1.0;  // the ray meets the floor's plane behind the camera
+    vec2 t = (h.xy / h.z - floor_extent.xy) / (floor_extent.zw - floor_extent.xy);
+    if (any(lessThan(t, vec2(0.0))) || any(greaterThan(t, vec2(1.0)))) return 1.0;
+    vec2 s = (t * (floor_axis_size - 1.0) + 0.5) / floor_axis_size;
+    vec2 index = vec2(texture(floor_axis, vec2(s.x, 0.5)).r,
+                      texture(floor_axis, vec2(s.y, 0.5)).g);
+    float ratio = texture(floor_ratio_grid, (index + 0.5) / floor_count).r;
+    vec2 u = index / max(floor_count - 1.0, vec2(1.0));
+    vec2 e2 = min(u, 1.0 - u);
+    float keep = smoothstep(0.0, floor_fade, min(e2.x, e2.y));
+    return 1.0 - keep * (1.0 - ratio);
 }
 void main() {
     ivec2 ij = ivec2(gl_FragCoord.xy);
@@ -86,25 +112,114 @@ void main() {
     float ratio = 1.0;
     if (use_lens) {
         if (on_object) object = texture(color_alpha, p / canvas);
-        if (shadow) ratio = texture(floor_ratio, p / canvas).r;
+        if (shadow && !floor_in_pass) ratio = texture(floor_ratio, p / canvas).r;
     } else {
         if (on_object) object = texelFetch(color_alpha, ij, 0);
-        if (shadow) ratio = texelFetch(floor_ratio, ij, 0).r;
+        if (shadow && !floor_in_pass) ratio = texelFetch(floor_ratio, ij, 0).r;
     }
+    // the floor's own ratio behind the object's silhouette too, as the floor pass draws it
+    if (shadow && floor_in_pass) ratio = floor_ratio_at(p);
     vec3 linear = exposure * object.rgb + (1.0 - object.a) * ratio * background;
     frag_color = vec4(linear_to_srgb(linear), 1.0);
 }
 """
 
 
+#: Samples of the floor's per-axis index tables (``FloorLookup``): the position → grid index
+#: map is piecewise linear between receivers; sampled this finely and interpolated linearly
+#: it stays within 2e-3 of a grid cell of the floor pass's exact one on the default 128² grid
+#: (measured 1.9e-3; 3.7e-3 at 1024 samples; tests/ar/test_compose.py). The demo's bunny
+#: composites with it and with the floor pass: 83.8 dB PSNR over the pixels they change, at
+#: most 1 level apart (24 frames, benchmarks/accuracy_ar_loop.py).
+FLOOR_AXIS_SAMPLES = 2048
+
+
+def floor_axis_tables(floor_points: np.ndarray, floor_shape, samples: int = FLOOR_AXIS_SAMPLES):
+    """The receivers' grid index along each axis, sampled uniformly between the first and
+    the last receiver (``prtar.render.shading.floor_grid_coords``, the reference's map).
+
+    floor_points : (gy·gx, 3) row-major;  returns : lo (2,), hi (2,) metres (x, y of the first
+    and last receivers), index (samples, 2) float: column at x = lo + t (hi − lo) in [:, 0],
+    row at that y in [:, 1], t = 0 … 1
+    """
+    from prtar.render.shading import floor_grid_coords
+
+    points = np.asarray(floor_points, dtype=float)
+    gy, gx = (int(v) for v in floor_shape)
+    grid = points.reshape(gy, gx, 3)
+    lo, hi = grid[0, 0, :2], grid[-1, -1, :2]
+    t = np.linspace(0.0, 1.0, int(samples))
+    at = np.zeros((len(t), 3))
+    at[:, :2] = lo + t[:, None] * (hi - lo)
+    return lo, hi, floor_grid_coords(at, points, floor_shape)
+
+
+#: SSDF components ``prtar ar``/``live`` draw on a CPU rasteriser (llvmpipe): a frame budget.
+#: On the demo's bunny (K = 48, 640×480) the loop's CPU was 62.4 / 55.3 / 52.5 / 53.1 ms a
+#: frame at K = 48 / 32 / 24 / 16 (one run, load 6–8, benchmarks/bench_ar_loop.py), and the
+#: object's pixels scored 45.4 / 39.5 / 34.4 / 34.9 / 31.2 dB PSNR against K = 48 at K = 40 /
+#: 32 / 24 / 16 / 12 (benchmarks/accuracy_ar_loop.py): 32 takes most of the saving at the
+#: smallest cost (docs/benchmarks.md, "AR loop"). A GPU draws them all.
+SOFTWARE_COMPONENTS = 32
+
+
+class FloorLookup:
+    """The floor ratio looked up in the composite pass instead of drawn by a floor pass.
+
+    The floor pass draws the receivers' own mesh (2 (g − 1)² triangles, 32k for the default
+    128² grid), and on llvmpipe its triangle setup, not its pixels, is most of its cost. Here
+    each composite pixel's ray is cut with z = 0 (a homography per frame) and the receivers'
+    grid index found from two per-axis tables (``prtar.render.shading.floor_grid_coords``
+    sampled ``FLOOR_AXIS_SAMPLES`` times), then the same ratio grid texture is read.
+
+    ctx : the renderer's context;  floor : its ``prtar.render.gl.floor.FloorPass``
+    """
+
+    def __init__(self, ctx, floor):
+        import moderngl
+
+        from prtar.render.shading import FLOOR_FADE
+
+        gy, gx = (int(v) for v in floor.asset.floor_shape)
+        n = FLOOR_AXIS_SAMPLES
+        lo, hi, index = floor_axis_tables(floor.asset.floor_points, floor.asset.floor_shape, n)
+        self.axis = ctx.texture((n, 1), 2, index.astype(np.float32).tobytes(), dtype="f4")
+        self.axis.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        self.axis.repeat_x = self.axis.repeat_y = False
+        self.ratio = floor.ratio
+        self.uniforms = {
+            "floor_extent": (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1])),
+            "floor_axis_size": float(n),
+            "floor_count": (float(gx), float(gy)),
+            "floor_fade": float(FLOOR_FADE),
+        }
+
+    @staticmethod
+    def pixel_to_floor(camera_matrix, world_to_camera) -> np.ndarray:
+        """(3, 3): OpenCV pixel (u, v, 1) → world floor point (x, y, 1) up to scale, positive
+        in the third coordinate in front of the camera. A floor point (x, y, 0) is seen at
+        K [r1 r2 t] (x, y, 1)ᵀ, whose third coordinate is its depth."""
+        m = np.asarray(world_to_camera, dtype=float)[:3][:, [0, 1, 3]]
+        return np.linalg.inv(np.asarray(camera_matrix, dtype=float) @ m)
+
+    def release(self) -> None:
+        self.axis.release()
+
+
 class GLComposite:
     """The composite as a GL pass on the renderer's context: upload the frame (0.9 MB at
     640×480), composite into an RGBA8 target inside ``box`` only (where the object and its
     floor are; elsewhere the output is the frame itself), read back that box once (or show
-    the target's ``texture`` in a window without reading it at all)."""
+    the target's ``texture`` in a window without reading it at all).
 
-    def __init__(self, ctx, width: int, height: int, lens=None):
+    lens : a ``prtar.ar.lens`` map (render on a larger undistorted canvas, warp here)
+    floor : a :class:`FloorLookup` (the floor ratio computed here, no floor pass), or None
+    """
+
+    def __init__(self, ctx, width: int, height: int, lens=None, floor=None):
         import moderngl
+
+        from prtar.render.gl.resources import set_uniforms
 
         self.ctx, self.width, self.height = ctx, int(width), int(height)
         self.program = ctx.program(
@@ -123,6 +238,10 @@ class GLComposite:
         else:
             self.program["canvas"].value = (float(self.width), float(self.height))
         self.program["use_lens"].value = self.lens is not None
+        self.floor = floor
+        self.program["floor_in_pass"].value = floor is not None
+        if floor is not None:
+            set_uniforms(self.program, floor.uniforms)
         self.box = None
 
     def draw(
@@ -134,11 +253,16 @@ class GLComposite:
         shadow=True,
         box=None,
         object_box=None,
+        pixel_to_floor=None,
     ) -> None:
         """Composite into ``self.texture`` inside ``box`` (x, y, w, h) pixels of the output
         (None: all of it), no read-back. ``object_box`` (x, y, w, h) canvas pixels: where
-        ``color_alpha`` is valid (None: everywhere)."""
+        ``color_alpha`` is valid (None: everywhere). ``floor_ratio``: the renderer's ratio
+        target (unused with a :class:`FloorLookup`, which takes ``pixel_to_floor`` (3, 3)
+        instead: :meth:`FloorLookup.pixel_to_floor` of the canvas camera)."""
         import moderngl
+
+        from prtar.render.gl.resources import set_uniforms
 
         self.frame.write(np.ascontiguousarray(rgb, dtype=np.uint8))
         self.box = (0, 0, self.width, self.height) if box is None else tuple(box)
@@ -147,12 +271,18 @@ class GLComposite:
         self.ctx.viewport = (0, 0, self.width, self.height)
         self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
         prog = self.program
-        for unit, (name, tex) in enumerate(
-            [("frame", self.frame), ("color_alpha", color_alpha), ("floor_ratio", floor_ratio)]
-            + ([("lens", self.lens)] if self.lens is not None else [])
-        ):
+        textures = [("frame", self.frame), ("color_alpha", color_alpha)]
+        if self.floor is None:
+            textures.append(("floor_ratio", floor_ratio))
+        else:
+            textures += [("floor_axis", self.floor.axis), ("floor_ratio_grid", self.floor.ratio)]
+            # GLSL matrices are column-major
+            set_uniforms(prog, {"pixel_to_floor": np.asarray(pixel_to_floor, dtype=float).T})
+        if self.lens is not None:
+            textures.append(("lens", self.lens))
+        for unit, (name, tex) in enumerate(textures):
             tex.use(unit)
-            prog[name].value = unit
+            set_uniforms(prog, {name: unit})
         prog["exposure"].value = tuple(float(e) for e in np.broadcast_to(exposure, (3,)))
         prog["shadow"].value = bool(shadow)
         x, y, w, h = (0, 0, *prog["canvas"].value) if object_box is None else object_box
@@ -170,7 +300,8 @@ class GLComposite:
         return out
 
     def release(self) -> None:
-        for obj in (self.vao, self.program, self.frame, self.texture, self.fbo, self.lens):
+        for obj in (self.vao, self.program, self.frame, self.texture, self.fbo, self.lens,
+                    self.floor):  # fmt: skip
             if obj is not None:
                 obj.release()
 
@@ -186,6 +317,11 @@ class Compositor:
         result once, instead of reading the float targets and compositing in numpy
     bounded : with ``gl_composite``, render, composite and read back only inside the
         projected bounds of the object and its floor (``GLRenderer.draw(bounded=True)``)
+    floor_lookup : with ``gl_composite``, the floor ratio computed in the composite pass
+        (:class:`FloorLookup`) instead of by the renderer's floor pass
+    max_components : the GL renderer's frame budget in SSDF components
+        (``GLRenderer(max_components=…)``); "auto": :data:`SOFTWARE_COMPONENTS` on a CPU
+        rasteriser (llvmpipe), all of them on a GPU; None: all
     ``timings`` holds the last frame's render / readback / composite seconds.
     """
 
@@ -205,6 +341,8 @@ class Compositor:
         distortion=None,
         gl_composite: bool = True,
         bounded: bool = True,
+        floor_lookup: bool = True,
+        max_components="auto",
         **gl_options,
     ):
         from prtar.ar import lens as lens_
@@ -233,7 +371,12 @@ class Compositor:
         if renderer in ("auto", "gl"):
             try:
                 from prtar.render.gl import GLRenderer
+                from prtar.render.gl.renderer import create_context, is_software
 
+                ctx = create_context() if ctx is None else ctx
+                components = max_components
+                if components == "auto":
+                    components = SOFTWARE_COMPONENTS if is_software(ctx) else None
                 self._gl = GLRenderer(
                     asset,
                     light,
@@ -242,6 +385,7 @@ class Compositor:
                     samples=samples,
                     ctx=ctx,
                     diffuse=diffuse,
+                    max_components=components,
                     **gl_options,
                 )
             except Exception as exc:  # moderngl raises plain Exceptions without a context
@@ -250,8 +394,13 @@ class Compositor:
                     raise PrtarError(
                         f"the GL renderer cannot run here: {self.why_not_gl}"
                     ) from None
+        self._floor = None
         if self._gl is not None and gl_composite:
-            self._composite = GLComposite(self._gl.ctx, self.width, self.height, self.lens)
+            if floor_lookup and self._gl.has_floor:
+                self._floor = FloorLookup(self._gl.ctx, self._gl.floor)
+            self._composite = GLComposite(
+                self._gl.ctx, self.width, self.height, self.lens, self._floor
+            )
         self.name = "gl" if self._gl is not None else "numpy"
 
     def prepare_light(self, light):
@@ -289,13 +438,16 @@ class Compositor:
             raise PrtarError("draw() needs the GL renderer with gl_composite")
         t0 = time.perf_counter()
         camera = self._camera(local_to_camera)
-        boxes = self._gl.draw(camera, bounded=self.bounded)
+        boxes = self._gl.draw(camera, bounded=self.bounded, floor=self._floor is None)
         frame_box, object_box = (None, None) if boxes is None else boxes
         t1 = time.perf_counter()
         e = self.exposure if exposure is None else exposure
         textures = (self._gl.color_texture, self._gl.ratio_texture)
         box = self._output_box(frame_box)
-        self._composite.draw(rgb, *textures, e, shadow, box, object_box)
+        to_floor = None
+        if self._floor is not None:
+            to_floor = FloorLookup.pixel_to_floor(self.render_matrix, local_to_camera)
+        self._composite.draw(rgb, *textures, e, shadow, box, object_box, to_floor)
         self.timings["render"] = t1 - t0
         self.timings["composite"] = time.perf_counter() - t1
 

@@ -194,8 +194,11 @@ class GLRenderer:
             self.resources.release()
             raise
         points = self.objects.world_vertices
-        #: what the depth range must enclose: the object and the floor receivers
-        self._depth_points = np.vstack([points, self.floor.points]) if self.has_floor else points
+        #: what the depth range must enclose: the object and the floor receivers, as the
+        #: vertices of their convex hull (the same extremes for every camera, ~100× fewer
+        #: points: the per-frame depth range was 3.6 ms of numpy on the loop at load ~8)
+        enclosed = np.vstack([points, self.floor.points]) if self.has_floor else points
+        self._depth_points = layout.hull_vertices(enclosed)
         #: what a bounded frame must enclose: the corners of the object's bounding box
         lo, hi = points.min(axis=0), points.max(axis=0)
         self._bounds = np.array([[(lo, hi)[i][0], (lo, hi)[j][1], (lo, hi)[k][2]]
@@ -277,7 +280,7 @@ class GLRenderer:
             return camera.gl_projection(near, far) @ camera.gl_view()
         return layout.opencv_to_clip(camera.K, world_to_camera, self.width, self.height, near, far)
 
-    def draw(self, camera, bounded: bool = False):
+    def draw(self, camera, bounded: bool = False, floor: bool = True):
         """Render into the targets and resolve them (no read-back).
 
         bounded : clear, draw and resolve only inside the projected bounds of the object (its
@@ -285,6 +288,8 @@ class GLRenderer:
             the AR case where they cover part of the frame): ``color_texture`` is then valid
             only inside the object box, ``ratio_texture`` inside the frame box — outside them
             a consumer takes colour 0, α 0, ratio 1.
+        floor : False skips the floor pass (``ratio_texture`` is then stale): for a consumer
+            that looks the ratio up itself (``prtar.ar.compose.FloorLookup``)
         returns : (frame box, object box), each (x, y, w, h) framebuffer pixels (= image
             columns, rows), when bounded; else None
         """
@@ -307,7 +312,8 @@ class GLRenderer:
             if self.has_floor:
                 points = np.vstack([points, self.floor.shadow_corners])
             frame_box = layout.object_box(points, clip, self.width, self.height)
-            targets.limit(frame_box, object_box)
+            # without the floor pass nothing is drawn outside the object box
+            targets.limit(frame_box if floor else object_box, object_box)
         matrix = tuple(clip.T.astype(np.float32).ravel())  # GLSL is column-major
         world_to_camera = np.asarray(camera.world_to_camera, float)
         eye = -world_to_camera[:3, :3].T @ world_to_camera[:3, 3]
@@ -329,13 +335,14 @@ class GLRenderer:
         self.objects.draw(matrix, eye)
         ctx.depth_func = "<"
 
-        targets.floor.use()
-        targets.floor.clear(1.0, 1.0, 1.0, 1.0)
-        if self.has_floor:
-            # the floor behind the object too: a silhouette pixel's ratio is the floor's own
-            ctx.disable(moderngl.DEPTH_TEST)
-            self.floor.draw(matrix)
-            ctx.enable(moderngl.DEPTH_TEST)
+        if floor:
+            targets.floor.use()
+            targets.floor.clear(1.0, 1.0, 1.0, 1.0)
+            if self.has_floor:
+                # the floor behind the object too: a silhouette pixel's ratio is the floor's own
+                ctx.disable(moderngl.DEPTH_TEST)
+                self.floor.draw(matrix)
+                ctx.enable(moderngl.DEPTH_TEST)
         targets.resolve(object_box)
         targets.limit(None)
         return None if frame_box is None else (frame_box, object_box)

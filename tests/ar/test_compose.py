@@ -6,6 +6,8 @@ import pytest
 from prtar.ar import compose, scene
 from prtar.errors import PrtarError
 
+from .conftest import SPHERE_RADIUS
+
 # GL encodes sRGB with the exact formula and rounds to 8 bits; numpy goes through a
 # 4096-level table: the two differ by at most one level (measured max 1)
 MAX_LEVELS = 1
@@ -77,3 +79,58 @@ def test_pixel_to_floor_inverts_the_projection():
     h = compose.FloorLookup.pixel_to_floor(k, world_to_camera) @ np.array([*uv, 1.0])
     assert h[2] > 0  # in front of the camera
     np.testing.assert_allclose(h[:2] / h[2], x[:2], atol=1e-9)
+
+
+@pytest.mark.gl
+def test_coloured_light_casts_a_coloured_shadow_in_the_composite(sequence, ar_inputs):
+    # a blue sky and a warm sun: the sun's shadow on the floor keeps the sky's blue, so the
+    # background is darkened more in red than in blue there — by the renderer's own RGB floor
+    # ratio (prtar.render.shading.floor_ratio_grid), in the GL composite pass and the numpy one
+    import trimesh
+
+    from prtar import visibility
+    from prtar.ar.session import load_material
+    from prtar.lighting import prefilter
+    from prtar.lighting.light import Light
+    from prtar.render import reference
+    from prtar.sg import SGArray, evaluate, grids
+
+    sc = scene.load(ar_inputs[0] / "scene.toml")
+    # the AR fixture's sphere, with receivers reaching past its shadow (default extent)
+    ico = trimesh.creation.icosphere(subdivisions=2, radius=SPHERE_RADIUS)
+    mesh = visibility.Mesh(
+        np.asarray(ico.vertices) + [0, 0, SPHERE_RADIUS],
+        np.asarray(ico.faces),
+        np.asarray(ico.vertices) / SPHERE_RADIUS,
+    )
+    asset = visibility.precompute(mesh, resolution=8, floor_resolution=32, progress=False)
+    sun = np.array([0.75, 0.35, 0.56]) / np.linalg.norm([0.75, 0.35, 0.56])
+    lobes = SGArray([[0, 0, 1.0], sun], [1.0, 100.0], [[0.05, 0.2, 1.5], [80, 30, 3]])
+    # a map fine enough to hold the sun (the floor ratio integrates the map, not the lobes)
+    dirs = grids.equirect_directions(128, 256).reshape(-1, 3)
+    sky = evaluate(dirs, lobes.axes, lobes.sharpness, lobes.amplitude).reshape(128, 256, 3)
+    light = Light(lobes, prefilter.prefilter(sky.astype(np.float32)), environment=sky)
+    grey = np.full_like(sequence.frames[0], 160)
+    pose = sequence.marker_to_camera[0]
+    for gl_composite in (True, False):
+        try:
+            c = compose.Compositor(
+                asset, load_material(sc, asset), light, *sequence.size,
+                sequence.camera_matrix, 1.0, "gl", 4, gl_composite=gl_composite,
+            )  # fmt: skip
+        except PrtarError as exc:
+            pytest.skip(f"no GL here: {exc}")
+        out = c.frame(grey, pose, np.ones(3), True)
+        off_object = c.render(pose)["alpha"] == 0
+        c_camera = c._camera(pose)
+        c.release()
+        ratio = compose.srgb8_to_linear(out) / compose.srgb8_to_linear(grey)
+        shadow = off_object & (ratio.mean(-1) < 0.8)
+        assert shadow.sum() > 50, "the sun must cast a shadow on the floor"
+        red, blue = ratio[shadow][:, 0].mean(), ratio[shadow][:, 2].mean()
+        # the renderer's own RGB ratio there (numpy reference, same camera)
+        ref = reference.render(asset, light, load_material(sc, asset), c_camera, samples=1)
+        expected = ref["floor_ratio"][shadow].mean(0)
+        # 8-bit output over a shadow the numpy reference samples at pixel centres too
+        np.testing.assert_allclose([red, blue], expected[[0, 2]], atol=0.03)
+        assert blue > red + 0.1, (gl_composite, red, blue)

@@ -301,3 +301,23 @@ def test_validate_takes_each_parts_own_factors(asset):
         assert np.allclose(material.base_color, part.material["baseColorFactor"])
         assert material.metallic == part.material["metallicFactor"]
     assert not isinstance(material_for("glossy", asset.material, asset), Parts)
+
+
+def test_an_ar_scene_keeps_each_parts_material_and_applies_its_overrides_to_all(asset):
+    # prtar ar / live (prtar.ar.session.load_material): the scene's [material] keys override
+    # every part; without them each part keeps the material two_boxes.write gave it
+    from types import SimpleNamespace
+
+    from prtar.ar.session import load_material
+    from prtar.materials.parts import Parts
+
+    own = load_material(SimpleNamespace(material={}, path="scene.toml"), asset)
+    assert isinstance(own, Parts) and len(own.materials) == 2
+    names = [p.name for p in asset.parts]
+    for name, material in zip(names, own.materials, strict=True):
+        colour, metallic, roughness = two_boxes.BOXES[name]
+        assert material.metallic == pytest.approx(metallic)
+        assert material.roughness == pytest.approx(roughness)
+    over = load_material(SimpleNamespace(material={"roughness": 0.9}, path="s.toml"), asset)
+    assert [m.roughness for m in over.materials] == pytest.approx([0.9, 0.9])
+    assert [m.metallic for m in over.materials] == [m.metallic for m in own.materials]

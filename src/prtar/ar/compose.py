@@ -87,19 +87,20 @@ vec3 linear_to_srgb(vec3 c) {
 // The floor pass's ratio (floor.vert/floor.frag: the receivers' grid index, piecewise linear
 // in position per axis as prtar.render.shading.floor_grid_coords, the grid's bilinear
 // fetch, the fade to 1 at its edge) where the canvas pixel's ray meets z = 0; 1 off the grid.
-float floor_ratio_at(vec2 p) {
+// RGB: coloured light casts coloured shadows.
+vec3 floor_ratio_at(vec2 p) {
     vec3 h = pixel_to_floor * vec3(p - 0.5, 1.0);
-    if (h.z <= 0.0) return 1.0;  // the ray meets the floor's plane behind the camera
+    if (h.z <= 0.0) return vec3(1.0);  // the ray meets the floor's plane behind the camera
     vec2 t = (h.xy / h.z - floor_extent.xy) / (floor_extent.zw - floor_extent.xy);
-    if (any(lessThan(t, vec2(0.0))) || any(greaterThan(t, vec2(1.0)))) return 1.0;
+    if (any(lessThan(t, vec2(0.0))) || any(greaterThan(t, vec2(1.0)))) return vec3(1.0);
     vec2 s = (t * (floor_axis_size - 1.0) + 0.5) / floor_axis_size;
     vec2 index = vec2(texture(floor_axis, vec2(s.x, 0.5)).r,
                       texture(floor_axis, vec2(s.y, 0.5)).g);
-    float ratio = texture(floor_ratio_grid, (index + 0.5) / floor_count).r;
+    vec3 ratio = texture(floor_ratio_grid, (index + 0.5) / floor_count).rgb;
     vec2 u = index / max(floor_count - 1.0, vec2(1.0));
     vec2 e2 = min(u, 1.0 - u);
     float keep = smoothstep(0.0, floor_fade, min(e2.x, e2.y));
-    return 1.0 - keep * (1.0 - ratio);
+    return vec3(1.0) - keep * (vec3(1.0) - ratio);
 }
 void main() {
     ivec2 ij = ivec2(gl_FragCoord.xy);
@@ -109,13 +110,13 @@ void main() {
     bool on_object = all(greaterThanEqual(p, object_rect.xy - 1.0))
                      && all(lessThanEqual(p, object_rect.zw + 1.0));
     vec4 object = vec4(0.0);
-    float ratio = 1.0;
+    vec3 ratio = vec3(1.0);
     if (use_lens) {
         if (on_object) object = texture(color_alpha, p / canvas);
-        if (shadow && !floor_in_pass) ratio = texture(floor_ratio, p / canvas).r;
+        if (shadow && !floor_in_pass) ratio = texture(floor_ratio, p / canvas).rgb;
     } else {
         if (on_object) object = texelFetch(color_alpha, ij, 0);
-        if (shadow && !floor_in_pass) ratio = texelFetch(floor_ratio, ij, 0).r;
+        if (shadow && !floor_in_pass) ratio = texelFetch(floor_ratio, ij, 0).rgb;
     }
     // the floor's own ratio behind the object's silhouette too, as the floor pass draws it
     if (shadow && floor_in_pass) ratio = floor_ratio_at(p);
@@ -541,7 +542,8 @@ class Compositor:
         w, h = self.render_size
         rgba = np.frombuffer(self._gl.color_texture.read(), np.float32).reshape(h, w, 4)
         ratio = np.frombuffer(self._gl.ratio_texture.read(), np.float32).reshape(h, w, 4)
-        return {"color": rgba[..., :3], "alpha": rgba[..., 3], "floor_ratio": ratio[..., 0]}
+        # RGB: coloured light casts coloured shadows
+        return {"color": rgba[..., :3], "alpha": rgba[..., 3], "floor_ratio": ratio[..., :3]}
 
     def release(self) -> None:
         if self._composite is not None:

@@ -49,7 +49,7 @@ class LensMap:
             self.map[..., 1],
             cv2.INTER_LINEAR,
             borderMode=cv2.BORDER_CONSTANT,
-            borderValue=border,
+            borderValue=(border,) * 4,  # every channel (a bare float fills only the first)
         )
 
 

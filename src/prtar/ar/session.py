@@ -89,14 +89,13 @@ def track_records(source, make_tracker, progress=None) -> list[dict]:
 
 
 def load_material(scene, asset):
-    """The asset's glTF material with the scene's ``[material]`` overrides applied.
+    """The asset's glTF material — each part's own, for an asset of several — with the
+    scene's ``[material]`` overrides applied to every part (``prtar.materials.parts``).
 
     Keys: base_color [r, g, b] (linear), roughness, metallic — glTF metallic-roughness factors.
     """
-    from prtar.materials import from_gltf
+    from prtar.materials.parts import with_factors
 
-    material = dict(asset.material or {})
-    pbr = dict(material.get("pbrMetallicRoughness", material))
     over = dict(scene.material)
     known = {
         "base_color": "baseColorFactor",
@@ -106,15 +105,14 @@ def load_material(scene, asset):
     unknown = sorted(set(over) - set(known))
     if unknown:
         raise PrtarError(f"[material] unknown key(s) {unknown}; known: {sorted(known)}", scene.path)
+    factors = {}
     for key, gltf in known.items():
         if key in over:
             value = over[key]
             if key == "base_color":
                 value = [float(v) for v in value] + [1.0] * (4 - len(value))
-            pbr[gltf] = value
-    material = {k: v for k, v in material.items() if k not in known.values()}
-    material["pbrMetallicRoughness"] = pbr
-    return from_gltf(material, asset.textures)
+            factors[gltf] = value
+    return with_factors(asset, factors)
 
 
 class ARSession:

@@ -58,7 +58,7 @@ $(WEB_BUNDLE): $(WEB_SOURCES)
 $(VENV)/.stamp-install: pyproject.toml build-constraints.txt
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q --build-constraint build-constraints.txt -e ".[dev,reference,bench,cluster]"
+	$(PY) -m pip install -q --build-constraint build-constraints.txt -e ".[dev,reference,bench,cluster,normalmaps]"
 	touch $@
 
 clean:

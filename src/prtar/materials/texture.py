@@ -129,7 +129,14 @@ def corner_tangents(
         return np.asarray(tangents, dtype=float)[f]
     import array
 
-    import mikktspace
+    try:
+        import mikktspace
+    except ImportError:
+        raise PrtarError(
+            "a normal map without the file's TANGENT needs MikkTSpace tangents: "
+            "pip install --build-constraint build-constraints.txt 'prtar[normalmaps]' "
+            "(or `make`)"
+        ) from None
 
     corners = f.reshape(-1)
     position = np.ascontiguousarray(np.asarray(vertices, float)[corners], np.float32).ravel()

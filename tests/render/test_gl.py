@@ -56,6 +56,11 @@ AA_REL_MAX_TOL = 0.05
 #: 21.5 % with specular AA, 46.2 % without, 28.9 % shading each of 4 samples) — a small,
 #: coarse case, see docs/accuracy.md for the full-size figures.
 SUPERSAMPLED_REL_RMS_TOL = 0.25
+#: The same for Lambert from azimuth 200° at 128 × 96 (legs and ears in front of the body):
+#: relative RMS over interior pixels (measured 3.9 % with the resolve's occlusion
+#: edges, 5.9 % with the centre's shading for every sample; R = 8 is coarse: 1.0–1.5 % at
+#: full size, docs/accuracy.md).
+OCCLUSION_EDGE_REL_RMS_TOL = 0.05
 
 SIZE = (96, 72)
 
@@ -384,6 +389,33 @@ def test_default_output_approaches_the_supersampled_reference(ctx):
     # shading every sample beats shading once (how much against the widening depends on the
     # view: 25 % vs 40 % from 200°, 29 % vs 22 % from 340°)
     assert errors.get("sample", 0.0) < errors["off"], errors
+
+
+@pytest.mark.gl
+def test_coverage_resolve_shades_each_surface_at_occlusion_edges(ctx):
+    """Where a part passes in front of another inside the object (a leg before the body), the
+    samples behind take the other surface's shading (coverage.frag, OCCLUSION_EDGES), as the
+    supersampled reference averages both surfaces."""
+    from prtar.materials import from_spec
+    from prtar.render.gl import GLRenderer
+    from prtar.validate.metrics import interior, pixel_errors
+
+    asset, light = _bunny_studio()
+    lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
+    camera = Camera.orbit(200, 15, 2.4 * float(np.max(hi - lo)), (lo + hi) / 2, 128, 96)
+    material = from_spec("blinn-phong:kd=0.8,ks=0")
+    # reference: the numpy renderer at 4 × 4 shadings per pixel
+    ref = reference.render(asset, light, material, camera, samples=4)
+    errors = {}
+    # one sample per pixel is what the resolve gave inside the object before: the centre's
+    # shading for every sample
+    for name, options in (("default", {}), ("centre", {"samples": 0})):
+        with GLRenderer(asset, light, material, 128, 96, ctx=ctx, **options) as renderer:
+            gl = renderer.render(camera)
+        region = interior(ref["alpha"], gl["alpha"])
+        errors[name] = pixel_errors(gl["color"], ref["color"], region)["rel_rms"]
+    assert errors["default"] < OCCLUSION_EDGE_REL_RMS_TOL, errors
+    assert errors["default"] < 0.8 * errors["centre"], errors
 
 
 # ---- layout (no GL needed) -----------------------------------------------------------------

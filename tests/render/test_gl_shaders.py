@@ -44,6 +44,11 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
     programs["floor"] = floor_sources(target)
     for name in ("depth", "coverage", "display"):
         programs[name] = shaders.assemble(name, target)
+    if target == "gl330":
+        # the desktop resolve with occlusion edges reads the multisampled depth (sampler2DMS,
+        # which GLSL ES 3.00 lacks; the web page keeps the plain resolve)
+        edges = {"OCCLUSION_EDGES": 1, "COVER_SAMPLES": 4}
+        programs["coverage-occlusion-edges"] = shaders.assemble("coverage", target, edges)
     programs["display-photo"] = shaders.assemble("display", target, {"BACKGROUND_MAP": 1})
     programs["display-passthrough"] = shaders.assemble("display", target, {"PASSTHROUGH": 1})
     return programs

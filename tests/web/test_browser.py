@@ -28,6 +28,15 @@ def psnr(a: np.ndarray, b: np.ndarray) -> float:
     return float("inf") if mse == 0 else float(10 * np.log10(255.0**2 / mse))
 
 
+@pytest.fixture(autouse=True)
+def plain_coverage_resolve(monkeypatch):
+    """The page's coverage resolve has no occlusion edges (WebGL2 cannot read a multisampled
+    depth; coverage.frag): the GL renderer is compared with the same resolve."""
+    from prtar.render.gl.targets import CoverageTargets
+
+    monkeypatch.setattr(CoverageTargets, "occlusion_edges", False)
+
+
 def gl_png(web_files, tmp_path, camera, background="plain", light="studio", material=None):
     """`prtar render` with the GL renderer → (h, w, 3) uint8 RGB."""
     import cv2

@@ -82,6 +82,17 @@ class Resources:
     def depth_renderbuffer(self, size, samples=0):
         return self.keep(self.ctx.depth_renderbuffer(size, samples=samples))
 
+    def depth_texture(self, size, samples=0):
+        """A depth attachment a shader can read (``texelFetch``: window depth, 1 = cleared):
+        no comparison, nearest; multisampled (``sampler2DMS``) with ``samples`` > 1."""
+        import moderngl
+
+        tex = self.ctx.depth_texture(size, samples=samples)
+        if samples <= 1:
+            tex.compare_func = ""
+            tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        return self.keep(tex)
+
     # ---- textures (float32, linear filtering unless nearest) -----------------------------
 
     def _filtered(self, tex, nearest=False, clamp=True):

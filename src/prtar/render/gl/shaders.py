@@ -79,7 +79,7 @@ DEFINES: dict[str, tuple[str, ...]] = {
     ),
     "floor": ("FLOOR_FADE",),
     "depth": (),
-    "coverage": (),
+    "coverage": ("OCCLUSION_EDGES", "COVER_SAMPLES"),  # 0 unless given; 1 needs sampler2DMS
     # optional: a photo texture instead of a colour; a passthrough (WebXR) output
     "display": ("BACKGROUND_MAP", "PASSTHROUGH"),
 }

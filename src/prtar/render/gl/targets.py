@@ -8,9 +8,12 @@ Both leave ``color_texture`` (object colour premultiplied by α, linear, RGBA32F
   a blit. On a GPU the hardware shades once per pixel per triangle; llvmpipe shades every
   sample (~4× the work).
 - :class:`CoverageTargets`: the object shaded once per pixel centre into a plain target, its
-  coverage (depth + α = 1, a trivial shader) multisampled, the floor one sample per pixel
-  centre depth-tested against the shading; ``coverage.frag`` combines shading × coverage as
-  a one-shading-per-pixel MSAA resolve would, inside the object's projected box.
+  depth multisampled (a depth-only pass), the floor one sample per pixel centre depth-tested
+  against the shading; ``coverage.frag`` combines them as an MSAA resolve with one shading
+  per pixel and surface would, inside the object's projected box: each covered sample takes
+  its pixel's shading, or, where its depth puts it on another surface (an occlusion edge
+  inside the object, or the silhouette), the shading of the neighbouring pixel centre
+  nearest it in depth.
 
 Each has ``coverage`` (the multisampled coverage target, or None), ``shade`` (where the
 object is shaded), ``floor`` (where the floor ratio is drawn), ``resolve(box)`` and
@@ -25,6 +28,13 @@ from __future__ import annotations
 
 from prtar.render.gl import shaders
 from prtar.render.gl.resources import TextureUnits
+
+#: coverage.frag: a sample whose depth is within SAME_SURFACE × the pixel's depth slope
+#: (|∂z/∂x| + |∂z/∂y|, window depth per pixel) of its pixel centre's is on the centre's surface;
+#: the 4× pattern's samples lie ≤ 0.375 px from the centre per axis, so a plane stays within
+#: 0.375 of it. Farther, the sample is on another surface (an occlusion edge inside the
+#: object) and takes the shading of the neighbouring centre nearest it in depth.
+SAME_SURFACE = 1.0
 
 
 class MsaaTargets:
@@ -63,17 +73,20 @@ class MsaaTargets:
 
 
 class CoverageTargets:
+    #: the resolve's occlusion edges (coverage.frag, OCCLUSION_EDGES); False gives the web
+    #: page's resolve (WebGL2 cannot read a multisampled depth), for comparisons with it
+    occlusion_edges = True
+
     def __init__(self, resources, size: tuple[int, int], samples: int):
         self.ctx = resources.ctx
         self.shade_texture = resources.texture(size, 4, nearest=True, clamp=False)
-        shade_depth = resources.depth_renderbuffer(size)
+        # the shading's depth, read back by coverage.frag (which surface each centre is on)
+        shade_depth = resources.depth_texture(size)
         self.shade = resources.framebuffer([self.shade_texture], shade_depth)
-        self.coverage = resources.framebuffer(
-            [resources.renderbuffer(size, 4, samples=samples, dtype="f1")],
-            resources.depth_renderbuffer(size, samples=samples),
-        )
-        self.cover_texture = resources.texture(size, 4, nearest=True, clamp=False, dtype="f1")
-        self.cover_fbo = resources.framebuffer([self.cover_texture])
+        # multisampled depth only: a sample is covered where it is < 1, and its depth says
+        # which surface it is on (coverage.frag, OCCLUSION_EDGES)
+        cover_depth = resources.depth_texture(size, samples=samples)
+        self.coverage = resources.framebuffer([], cover_depth)
         self.color_texture = resources.texture(size, 4, clamp=False)
         self.ratio_texture = resources.texture(size, 4, clamp=False)
         self.object_fbo = resources.framebuffer([self.color_texture])
@@ -81,12 +94,26 @@ class CoverageTargets:
         # one floor sample per pixel centre, as the shading, tested against its depth
         self.floor = resources.framebuffer([self.ratio_texture], shade_depth)
         self.floor.depth_mask = False
-        self.program = resources.program(shaders.assemble("coverage"))
-        self.vao = resources.vertex_array(self.program, [])
         self.units = TextureUnits()
         self.units.add("shade", self.shade_texture)
-        self.units.add("cover", self.cover_texture)
-        self.object_framebuffers = (self.shade, self.coverage, self.cover_fbo, self.object_fbo)
+        if self.occlusion_edges:
+            defines = {"OCCLUSION_EDGES": 1, "COVER_SAMPLES": int(samples)}
+            self.program = resources.program(shaders.assemble("coverage", defines=defines))
+            self.program["same_surface"].value = SAME_SURFACE
+            self.units.add("shade_depth", shade_depth)
+            self.units.add("cover_depth", cover_depth)
+            self.cover_fbo = None
+        else:
+            # the plain resolve reads the resolved coverage (α = 1 per covered sample)
+            self.coverage = resources.framebuffer(
+                [resources.renderbuffer(size, 4, samples=samples, dtype="f1")], cover_depth
+            )
+            cover = resources.texture(size, 4, nearest=True, clamp=False, dtype="f1")
+            self.cover_fbo = resources.framebuffer([cover])
+            self.program = resources.program(shaders.assemble("coverage"))
+            self.units.add("cover", cover)
+        self.vao = resources.vertex_array(self.program, [])
+        self.object_framebuffers = (self.shade, self.coverage, self.object_fbo)
         self.floor_framebuffers = (self.floor, self.floor_fbo)
         self.frame_box = self.object_box = None
 
@@ -102,7 +129,8 @@ class CoverageTargets:
         """Shading × coverage into ``color_texture``, only inside ``box`` (x, y, w, h) pixels."""
         import moderngl
 
-        self.ctx.copy_framebuffer(self.cover_fbo, self.coverage)
+        if self.cover_fbo is not None:
+            self.ctx.copy_framebuffer(self.cover_fbo, self.coverage)
         self.object_fbo.use()
         self.object_fbo.clear(0.0, 0.0, 0.0, 0.0)
         self.ctx.disable(moderngl.DEPTH_TEST)

@@ -201,7 +201,7 @@ class Fragments:
     sh_transfer: np.ndarray | None  # (m, 9)
     on_floor: np.ndarray  # (s,) bool (missed the object, met z = 0)
     floor_points: np.ndarray  # (f, 3)
-    normal_variance: np.ndarray | None = None  # (m,) σ² for specular AA
+    normal_derivatives: tuple | None = None  # ∂n/∂x, ∂n/∂y (m, 3) each, for specular AA
 
 
 def normal_derivatives(
@@ -240,8 +240,8 @@ def fragments(
     aa_step: float | None = None,
 ) -> Fragments:
     """Primary visibility and interpolated attributes of rays (s, 3); with ``camera``,
-    ``pixels`` (s, 2) and ``aa_step`` (pixels per sample) also the normal variance of
-    specular anti-aliasing (``shading.normal_variance``)."""
+    ``pixels`` (s, 2) and ``aa_step`` (pixels per sample) also the normal's derivatives per
+    sample step, for specular anti-aliasing (``shading.shade``)."""
     hits = scene.intersector.intersect(origins, directions)
     faces = scene.faces
     positions = raster.interpolate(scene.vertices, faces, hits)
@@ -262,10 +262,9 @@ def fragments(
         sh_transfer = raster.interpolate(scene.sh_transfer, faces, hits)
     floor_points, t = raster.floor_hits(origins, directions)
     on_floor = ~hits.hit & np.isfinite(t)
-    variance = None
+    derivatives = None
     if aa_step is not None:
-        dx, dy = normal_derivatives(scene, hits, camera, pixels, aa_step)
-        variance = shading.normal_variance(dx, dy)
+        derivatives = normal_derivatives(scene, hits, camera, pixels, aa_step)
     return Fragments(
         hits.hit,
         positions,
@@ -277,7 +276,7 @@ def fragments(
         sh_transfer,
         on_floor,
         floor_points[on_floor],
-        variance,
+        derivatives,
     )
 
 
@@ -355,7 +354,7 @@ def render(
                 material,
                 cosine,
                 frag.tangents,
-                frag.normal_variance,
+                frag.normal_derivatives,
                 frag.sh_transfer if hybrid else None,
             )
             hit_owner = owner[frag.on_object]

@@ -57,7 +57,12 @@ same reads 1/λ'_W = 1/λ_W + 4 |c| σ², applied to every material's incident-d
 ``dFdx``/``dFdy`` of the normalised interpolated normal; the reference differentiates the
 same interpolant on the hit triangle's plane): σ² = min(SPECULAR_AA_VARIANCE ·
 (|∂n/∂x|² + |∂n/∂y|²), SPECULAR_AA_THRESHOLD), derivatives per pixel (per sub-pixel step
-in a supersampled reference).
+in a supersampled reference). One Gaussian stands badly for a box of normals wider than the
+lobe (a studio lamp's highlight smaller than a pixel on a toe or an ear's rim: the Gaussian's
+peak is too high and its tails too long), so the specular term is taken at
+SPECULAR_AA_TAPS normals n + a ∂n/∂x + b ∂n/∂y, the centres of the pixel's four quarters,
+each lobe widened by its quarter's σ²/4, and averaged (:func:`specular_aa_taps`); the
+diffuse term stays at the centre (docs/accuracy.md, "Anti-aliasing", has the measurements).
 
 **Colour** = a/π · R_d + R_s (a = diffuse albedo; a white furnace returns a exactly).
 The normal n is the normalised interpolated vertex normal, then the material's normal map
@@ -109,6 +114,16 @@ SPECULAR_AA_VARIANCE = 1.0 / 24.0
 #: derivatives) cannot flatten a lobe into a uniform one (Filament clamps likewise); 0.01–0.1
 #: give the same figures within 0.01 %, 0.003 starts to cut real spread (7.1 → 10.4 %).
 SPECULAR_AA_THRESHOLD = 0.1
+
+#: Specular AA taps: offsets (a, b) in pixels of the normals n + a ∂n/∂x + b ∂n/∂y the
+#: specular term is averaged over, each with the variance σ²/4 of its quarter pixel (module
+#: docstring). Measured against the 4 × 4 supersampled reference (benchmarks/accuracy_aa.py,
+#: bunny at 256 × 192, 7 cases of studio/sunset × Blinn-Phong n = 200 / GGX metal r = 0.1,
+#: 0.3): one widened tap 6.6–16.4 % relative RMS, these four 4.4–10.4 %; the 16 true
+#: sub-sample normals (no widening) 0.9–1.7 %, which says the normal's spread is the whole
+#: error; the quarters' normals extrapolated from one triangle's derivative miss where
+#: triangles are smaller than a pixel.
+SPECULAR_AA_TAPS = ((-0.25, -0.25), (0.25, -0.25), (-0.25, 0.25), (0.25, 0.25))
 
 #: Rec. 709 luminance weights (linear RGB), for the scalar floor ratio.
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
@@ -320,6 +335,19 @@ def normal_variance(dn_dx: np.ndarray, dn_dy: np.ndarray) -> np.ndarray:
     return np.minimum(SPECULAR_AA_VARIANCE * spread, SPECULAR_AA_THRESHOLD)
 
 
+def specular_aa_taps(normals: np.ndarray, dn_dx: np.ndarray, dn_dy: np.ndarray) -> np.ndarray:
+    """The normals the specular term is averaged over (SPECULAR_AA_TAPS, module docstring).
+
+    normals, dn_dx, dn_dy : (m, 3)  →  (t, m, 3) unit normals, t = len(SPECULAR_AA_TAPS)
+    """
+    n = np.asarray(normals, dtype=float)
+    taps = np.stack(
+        [n + a * np.asarray(dn_dx) + b * np.asarray(dn_dy) for a, b in SPECULAR_AA_TAPS]
+    )
+    length = np.linalg.norm(taps, axis=-1, keepdims=True)
+    return taps / np.where(length > 0, length, 1.0)
+
+
 def widen_lobes(
     views: np.ndarray,
     axes: np.ndarray,
@@ -492,7 +520,7 @@ def shade(
     material,
     cosine: str = DEFAULT_COSINE,
     tangents: np.ndarray | None = None,
-    normal_variance: np.ndarray | None = None,
+    normal_derivatives: tuple[np.ndarray, np.ndarray] | None = None,
     sh_transfer: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
     """Outgoing radiance of object points: colour = a/π · R_d + R_s (+ the material's
@@ -501,8 +529,9 @@ def shade(
     normals, views : (m, 3) unit (views point toward the camera);  uvs : (m, 2) or None;
     coefficients : (m, K) interpolated SSDF PCA coefficients;  tangents : (m, 4) glTF
     tangents or None — with them a material's normal map (``material.shading_normals``)
-    perturbs the normals first (visibility stays the vertex SSDF's);  normal_variance : (m,)
-    σ² for specular anti-aliasing (:func:`normal_variance`), or None (off);  sh_transfer :
+    perturbs the normals first (visibility stays the vertex SSDF's);  normal_derivatives :
+    ∂n/∂x, ∂n/∂y (m, 3) each per pixel step, for specular anti-aliasing (module docstring:
+    :func:`normal_variance`, :func:`specular_aa_taps`), or None (off);  sh_transfer :
     (m, 9) interpolated SH transfer vectors or None (no hybrid term)
     returns : dict(color, diffuse, specular) each (m, 3) float
     """
@@ -515,10 +544,20 @@ def shade(
         normals, ssdf, coefficients, light.lobes, cosine, sh_transfer, residual
     )
     diffuse = albedo / np.pi * transfer
-    axes, sharpness, amplitude = material.specular_lobes(normals, views, uvs)
-    if normal_variance is not None:
-        sharpness, amplitude = widen_lobes(views, axes, sharpness, amplitude, normal_variance)
-    specular = specular_radiance(normals, ssdf, coefficients, axes, sharpness, amplitude, light)
+    if normal_derivatives is None:
+        axes, sharpness, amplitude = material.specular_lobes(normals, views, uvs)
+        specular = specular_radiance(normals, ssdf, coefficients, axes, sharpness, amplitude, light)
+    else:
+        dn_dx, dn_dy = normal_derivatives
+        variance = normal_variance(dn_dx, dn_dy) / len(SPECULAR_AA_TAPS)  # a quarter's
+        specular = np.zeros((m, 3))
+        for tap in specular_aa_taps(normals, dn_dx, dn_dy):
+            axes, sharpness, amplitude = material.specular_lobes(tap, views, uvs)
+            sharpness, amplitude = widen_lobes(views, axes, sharpness, amplitude, variance)
+            specular += specular_radiance(
+                tap, ssdf, coefficients, axes, sharpness, amplitude, light
+            )
+        specular /= len(SPECULAR_AA_TAPS)
     # glTF emission (material.emission): the surface's own radiance, unshadowed and unlit
     emitted = np.asarray(material.emission(uvs, m), dtype=float).reshape(m, 3)
     return {"color": diffuse + specular + emitted, "diffuse": diffuse, "specular": specular}

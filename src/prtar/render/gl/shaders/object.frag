@@ -5,8 +5,9 @@
 // with F the visible fraction (the f_h table) and Γ_L = prefiltered mean × ∫G.
 // DIFFUSE_PER_VERTEX: R_d comes interpolated from the vertices (computed once per light by
 // transfer.vert) instead of being evaluated here — the fast path, not the reference's.
-// SPECULAR_AA: each BRDF lobe widened by the normal's spread over the pixel (geometric
-// specular anti-aliasing, prtar.render.shading.normal_variance / widen_lobes).
+// SPECULAR_AA: the specular term averaged over four normals across the pixel, each BRDF lobe
+// widened by the normal's spread over a quarter pixel (geometric specular anti-aliasing,
+// prtar.render.shading.normal_variance / specular_aa_taps / widen_lobes).
 // SAMPLE_SHADING: inputs interpolated, and the shader run, per sample (desktop GL with
 // GL_ARB_gpu_shader5; the exact anti-aliasing where the budget allows).
 
@@ -33,9 +34,7 @@ uniform float specular_aa_variance;    // shading.SPECULAR_AA_VARIANCE
 uniform float specular_aa_threshold;   // shading.SPECULAR_AA_THRESHOLD
 
 // shading.normal_variance: σ² (rad², per axis) of the normal over the pixel
-float normal_variance(vec3 n) {
-    vec3 dx = dFdx(n);
-    vec3 dy = dFdy(n);
+float normal_variance(vec3 dx, vec3 dy) {
     return min(specular_aa_variance * (dot(dx, dx) + dot(dy, dy)), specular_aa_threshold);
 }
 
@@ -48,25 +47,9 @@ void widen_lobe(vec3 o, vec3 axis, float variance, inout float sharpness, inout 
 }
 #endif
 
-void main() {
-    vec3 n = normalize(v_normal);
-#if NORMAL_MAP
-    n = perturb_normal(n, v_tangent, v_uv);   // the reference's material.shading_normals
-#endif
-    vec3 o = normalize(eye - v_position);
-#if SPECULAR_AA
-    float variance = normal_variance(n);   // derivatives in uniform control flow
-#endif
-    material_setup(v_uv);
-
-#if DIFFUSE_PER_VERTEX
-    vec3 diffuse = v_transfer;  // R_d + t · R_lm at the vertices
-#else
-    vec3 diffuse = diffuse_transfer(n) + v_transfer;  // v_transfer = t · R_lm
-#endif
-
-    // no specular where the view is behind the shading normal (materials' _front: n·o > 0)
-    float front = dot(n, o) > 0.0 ? 1.0 : 0.0;
+// R_s at shading normal n (shading.specular_radiance), each lobe widened by `variance`
+// under SPECULAR_AA; none where the view is behind n (materials' _front: n·o > 0)
+vec3 specular_at(vec3 n, vec3 o, float variance) {
     vec3 specular = vec3(0.0);
     for (int k = 0; k < SPECULAR_LOBES; ++k) {
         vec3 lobe_axis; float lobe_sharpness; vec3 lobe_amplitude;
@@ -80,7 +63,41 @@ void main() {
         vec3 gamma = prefiltered_mean(axis, sharpness) * sg_integral(sharpness);
         specular += lobe_amplitude * (COSINE_AMPLITUDE * scale * fraction) * gamma;
     }
-    vec3 colour = diffuse_albedo() / PI * diffuse + front * specular;
+    return dot(n, o) > 0.0 ? specular : vec3(0.0);
+}
+
+void main() {
+    vec3 n = normalize(v_normal);
+#if NORMAL_MAP
+    n = perturb_normal(n, v_tangent, v_uv);   // the reference's material.shading_normals
+#endif
+    vec3 o = normalize(eye - v_position);
+#if SPECULAR_AA
+    vec3 dndx = dFdx(n);   // derivatives in uniform control flow
+    vec3 dndy = dFdy(n);
+#endif
+    material_setup(v_uv);
+
+#if DIFFUSE_PER_VERTEX
+    vec3 diffuse = v_transfer;  // R_d + t · R_lm at the vertices
+#else
+    vec3 diffuse = diffuse_transfer(n) + v_transfer;  // v_transfer = t · R_lm
+#endif
+
+#if SPECULAR_AA
+    // shading.specular_aa_taps: the mean over the centres of the pixel's four quarters
+    // (offsets ±¼ pixel, shading.SPECULAR_AA_TAPS), each lobe widened by its quarter's σ²/4
+    float variance = 0.25 * normal_variance(dndx, dndy);
+    vec3 specular = vec3(0.0);
+    for (int t = 0; t < 4; ++t) {
+        float a = (t == 0 || t == 2) ? -0.25 : 0.25;
+        float b = t < 2 ? -0.25 : 0.25;
+        specular += 0.25 * specular_at(normalize(n + a * dndx + b * dndy), o, variance);
+    }
+#else
+    vec3 specular = specular_at(n, o, 0.0);
+#endif
+    vec3 colour = diffuse_albedo() / PI * diffuse + specular;
 #if EMISSIVE
     colour += material_emission(v_uv);   // the reference's material.emission
 #endif

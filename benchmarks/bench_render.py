@@ -16,7 +16,10 @@ Settings per size (640×480, 1280×720):
 - ``fast``: ``diffuse="vertex"`` (R_d evaluated at the vertices once per light, interpolated);
 - ``fast-no-aa``: both;
 - ``no-specular-aa``: ``default`` without the geometric specular anti-aliasing
-  (``specular_aa=False``), to price it;
+  (``specular_aa=False``: no widening, no taps), to price it;
+- ``plain-coverage``: ``no-specular-aa`` with the coverage resolve of before issue 15's
+  occlusion edges (``targets.CoverageTargets.occlusion_edges = False``, the web page's):
+  coverage AA as it was before issue 15;
 - ``sample``: ``antialias="sample"``, the object shaded at every one of the 4 samples.
 Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames of
 ``render(camera)`` (draw + resolve + read back as numpy) and of ``draw(camera)`` + ``finish``
@@ -51,6 +54,7 @@ SETTINGS = {
     "fast": {"diffuse": "vertex"},
     "fast-no-aa": {"samples": 0, "diffuse": "vertex"},
     "no-specular-aa": {"specular_aa": False},
+    "plain-coverage": {"specular_aa": False, "occlusion_edges": False},
     "sample": {"antialias": "sample"},
 }
 
@@ -122,6 +126,7 @@ def main(argv=None) -> int:
     from prtar.render import reference
     from prtar.render.camera import Camera
     from prtar.render.gl import GLRenderer, create_context
+    from prtar.render.gl.targets import CoverageTargets
 
     ctx = create_context()
     result = {"benchmark": "render", "machine": metadata(ctx), "cases": []}
@@ -163,6 +168,8 @@ def main(argv=None) -> int:
                 return Camera.orbit(30 + 2 * i, 25, 2.4 * size, centre, width, height)
 
             for name, options in settings.items():
+                options = dict(options)
+                CoverageTargets.occlusion_edges = options.pop("occlusion_edges", True)
                 r = GLRenderer(
                     asset,
                     light,
@@ -173,6 +180,7 @@ def main(argv=None) -> int:
                     max_components=args.max_components,
                     **options,
                 )
+                CoverageTargets.occlusion_edges = True
                 run = {
                     "size": [width, height],
                     "setting": name,

@@ -259,3 +259,60 @@ def test_normal_variance_is_clamped():
     var = shading.normal_variance(dx, dy)
     assert var[0] == pytest.approx(shading.SPECULAR_AA_VARIANCE * 0.25)
     assert var[1] == shading.SPECULAR_AA_THRESHOLD
+
+
+def test_specular_aa_taps_are_the_quarter_pixel_normals():
+    # reference: a normal field linear over the pixel, n(x, y) = n0 + x ∂n/∂x + y ∂n/∂y,
+    # evaluated at the centres (±¼, ±¼) of the pixel's quarters and normalised
+    n0 = np.array([[0.0, 0.0, 1.0]])
+    dx, dy = np.array([[0.2, 0.0, 0.0]]), np.array([[0.0, -0.1, 0.05]])
+    taps = shading.specular_aa_taps(n0, dx, dy)
+    assert taps.shape == (4, 1, 3)
+    for tap, (a, b) in zip(taps, shading.SPECULAR_AA_TAPS, strict=True):
+        want = n0 + a * dx + b * dy
+        np.testing.assert_allclose(tap, want / np.linalg.norm(want), atol=1e-12)
+    # no spread: every tap is the normal itself
+    np.testing.assert_allclose(shading.specular_aa_taps(n0, 0 * dx, 0 * dy), [n0] * 4)
+
+
+#: 4 widened taps vs 1 widened lobe, against the brute-force mean over a box of normals whose
+#: reflections span ~10 widths of the warped lobe (a highlight smaller than the pixel):
+#: measured, the taps' RMS error over 9 light directions is 0.35 of the one lobe's (0.02 for a
+#: lobe 10× wider, spanning ~3 widths)
+TAPS_GAIN_TOL = 0.6
+
+
+def test_taps_stand_for_a_box_of_normals_wider_than_the_lobe():
+    # reference: the warped Blinn-Phong lobe toward one light direction, averaged over a
+    # 64 × 64 grid of normals spanning the pixel's box n0 + x ∂n/∂x + y ∂n/∂y, |x|, |y| ≤ ½
+    sharpness_d = 20000.0  # warped: λ_W = 5000, σ_W ≈ 0.014 rad
+    o = np.array([0.0, 0.0, 1.0])
+    n0 = np.array([0.0, 0.0, 1.0])
+    dn = 0.07  # rad per pixel: reflections over the box span 2 dn = 0.14 rad
+    dx, dy = np.array([dn, 0.0, 0.0]), np.array([0.0, dn, 0.0])
+
+    def lobe(normals, light, variance):
+        c = normals @ o
+        axis = 2 * c[:, None] * normals - o
+        axis /= np.linalg.norm(axis, axis=1, keepdims=True)
+        sharp, amp = shading.widen_lobes(
+            np.repeat(o[None], len(normals), 0), axis[:, None], (sharpness_d / (4 * c))[:, None],
+            np.ones((len(normals), 1, 3)), np.full(len(normals), variance),
+        )  # fmt: skip
+        return amp[:, 0, 0] * np.exp(sharp[:, 0] * (axis @ light - 1))
+
+    g = (np.arange(64) + 0.5) / 64 - 0.5
+    gx, gy = (v.ravel()[:, None] for v in np.meshgrid(g, g))
+    box = n0 + gx * dx + gy * dy
+    box /= np.linalg.norm(box, axis=1, keepdims=True)
+    variance = shading.normal_variance(dx[None], dy[None])[0]
+    taps = shading.specular_aa_taps(n0[None], dx[None], dy[None])[:, 0]
+    errors = {"one": [], "taps": []}
+    for s in np.linspace(-0.1, 0.1, 9):  # light directions across the footprint
+        light = np.array([s, 0.3 * s, 1.0])
+        light /= np.linalg.norm(light)
+        truth = lobe(box, light, 0.0).mean()
+        errors["one"].append(lobe(n0[None], light, variance)[0] - truth)
+        errors["taps"].append(lobe(taps, light, variance / 4).mean() - truth)
+    one, four = (np.linalg.norm(errors[k]) for k in ("one", "taps"))
+    assert four < TAPS_GAIN_TOL * one, (four, one)

@@ -172,7 +172,8 @@ def specular_rows(ctx, asset, lights) -> list[dict]:
         rows.append(row)
         print(
             f"| {hdri} | {view} | {name} | "
-            + " | ".join(f"{100 * row[k]:.2f} %" for k in SPECULAR_COLUMNS),
+            + " | ".join(f"{100 * row[k]:.2f} %" for k in SPECULAR_COLUMNS)
+            + " |",
             flush=True,
         )
     return rows

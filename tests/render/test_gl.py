@@ -46,7 +46,8 @@ COVERAGE_REL_TOL = 0.02
 
 #: Specular AA on both sides, one sample per pixel: mean / max abs error / mean colour. The
 #: max is GL's dFdx/dFdy (differences across the 2 × 2 pixel quad) against the reference's
-#: central differences of the same interpolant (measured 1.3e-4 / 1.5e-2 over 3 materials).
+#: own quad differences of the same interpolant (measured with the taps: 6e-5–1.4e-4 /
+#: 6e-3–4.6e-2 over 3 materials; GGX, two lobes at four taps, is the closest to the bound).
 AA_REL_MEAN_TOL = 1e-3
 AA_REL_MAX_TOL = 0.05
 #: GL's default 4-sample output against the 4 × 4 supersampled reference, the bumpy bunny

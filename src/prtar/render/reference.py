@@ -207,9 +207,12 @@ class Fragments:
 def normal_derivatives(
     scene: Scene, hits: raster.Hits, camera: Camera, pixels: np.ndarray, step: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """∂n/∂x, ∂n/∂y of the normalised interpolated normal at the hits, per ``step`` pixels:
-    central differences of the hit triangle's interpolant (rays ± step/2 met with its plane),
-    as GL's ``dFdx``/``dFdy`` difference the triangle's varyings over one pixel.
+    """∂n/∂x, ∂n/∂y of the normalised interpolated normal at the hits, per ``step`` pixels, as
+    GL's ``dFdx``/``dFdy`` take them: differences across the 2 × 2 quad of samples (on the grid
+    of ``step``) that the sample belongs to — the quad's top row for x, its left column for y,
+    one value for all four ("coarse", what llvmpipe computes; measured against it on the
+    bunny: half the per-pixel difference of central differences) — of the hit triangle's
+    interpolant (rays met with its plane, as a GPU's helper invocations extrapolate it).
 
     pixels : (s, 2) the rays' image points;  returns : two (m, 3) for the m hitting rays
     """
@@ -218,16 +221,21 @@ def normal_derivatives(
     corners = np.asarray(scene.faces)[triangle]
     normals = np.asarray(scene.normals, dtype=float)
 
-    def normal_at(offset):
-        o, d = camera.pixel_rays(pixels[sel] + offset)
+    def normal_at(points):
+        o, d = camera.pixel_rays(points)
         bary = raster.plane_barycentric(scene.vertices, scene.faces, triangle, o, d)
         n = np.einsum("mi,mic->mc", bary, normals[corners])
         length = np.linalg.norm(n, axis=1, keepdims=True)
         return n / np.where(length > 0, length, 1.0)
 
-    h = 0.5 * float(step)
-    dx = normal_at(np.array([h, 0.0])) - normal_at(np.array([-h, 0.0]))
-    dy = normal_at(np.array([0.0, h])) - normal_at(np.array([0.0, -h]))
+    step = float(step)
+    # sample (column, row) on the grid of `step` (centres at (j + ½) step − ½), its quad's
+    # top-left sample
+    index = np.round((pixels[sel] + 0.5) / step - 0.5)
+    corner = (index - np.mod(index, 2) + 0.5) * step - 0.5
+    origin = normal_at(corner)
+    dx = normal_at(corner + np.array([step, 0.0])) - origin
+    dy = normal_at(corner + np.array([0.0, step])) - origin
     return np.nan_to_num(dx), np.nan_to_num(dy)
 
 

@@ -20,6 +20,8 @@ Settings per size (640×480, 1280×720):
 - ``plain-coverage``: ``no-specular-aa`` with the coverage resolve of before issue 15's
   occlusion edges (``targets.CoverageTargets.occlusion_edges = False``, the web page's):
   coverage AA as it was before issue 15;
+- ``fast-no-specular-aa``: ``fast`` without specular AA (its price where the diffuse term is
+  cheap, as in ``prtar ar`` on llvmpipe);
 - ``sample``: ``antialias="sample"``, the object shaded at every one of the 4 samples.
 Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames of
 ``render(camera)`` (draw + resolve + read back as numpy) and of ``draw(camera)`` + ``finish``
@@ -55,6 +57,7 @@ SETTINGS = {
     "fast-no-aa": {"samples": 0, "diffuse": "vertex"},
     "no-specular-aa": {"specular_aa": False},
     "plain-coverage": {"specular_aa": False, "occlusion_edges": False},
+    "fast-no-specular-aa": {"diffuse": "vertex", "specular_aa": False},
     "sample": {"antialias": "sample"},
 }
 

@@ -55,7 +55,8 @@ SG-like Gaussian of per-axis variance σ² gives, for large λ, the lobe of shar
 same reads 1/λ'_W = 1/λ_W + 4 |c| σ², applied to every material's incident-domain lobes
 (:func:`widen_lobes`). The normal's spread comes from its screen-space derivatives (GLSL
 ``dFdx``/``dFdy`` of the normalised interpolated normal; the reference differentiates the
-same interpolant on the hit triangle's plane): σ² = min(SPECULAR_AA_VARIANCE ·
+same interpolant on the hit triangle's plane across the 2 × 2 pixel quad, as GL does,
+``reference.normal_derivatives``): σ² = min(SPECULAR_AA_VARIANCE ·
 (|∂n/∂x|² + |∂n/∂y|²), SPECULAR_AA_THRESHOLD), derivatives per pixel (per sub-pixel step
 in a supersampled reference). One Gaussian stands badly for a box of normals wider than the
 lobe (a studio lamp's highlight smaller than a pixel on a toe or an ear's rim: the Gaussian's
@@ -104,7 +105,9 @@ FLOOR_FADE = 0.0625
 #: Specular AA (module docstring): σ² = SPECULAR_AA_VARIANCE · (|∂n/∂x|² + |∂n/∂y|²). A
 #: normal varying linearly over a box pixel has total variance (|∂n/∂x|² + |∂n/∂y|²)/12,
 #: i.e. 1/24 per axis; the value here is the one measured best against the 4 × 4
-#: supersampled reference (benchmarks/accuracy_gl.py, docs/accuracy.md).
+#: supersampled reference (benchmarks/accuracy_gl.py, docs/accuracy.md), with one widened
+#: lobe per pixel, before the taps; 0.5× and 2× of it were worse again on 5 of 5 cases when
+#: re-measured on today's scene (docs/accuracy.md, "Anti-aliasing").
 SPECULAR_AA_VARIANCE = 1.0 / 24.0
 #: (Measured against the 4 × 4 supersampled reference on the bunny at 256 × 192, 5 cases of
 #: studio/sunset × Blinn-Phong n = 200 / GGX metal r = 0.1, 0.3, pixels ≥ 1 px from the
@@ -118,11 +121,11 @@ SPECULAR_AA_THRESHOLD = 0.1
 #: Specular AA taps: offsets (a, b) in pixels of the normals n + a ∂n/∂x + b ∂n/∂y the
 #: specular term is averaged over, each with the variance σ²/4 of its quarter pixel (module
 #: docstring). Measured against the 4 × 4 supersampled reference (benchmarks/accuracy_aa.py,
-#: bunny at 256 × 192, 7 cases of studio/sunset × Blinn-Phong n = 200 / GGX metal r = 0.1,
-#: 0.3): one widened tap 6.6–16.4 % relative RMS, these four 4.4–10.4 %; the 16 true
-#: sub-sample normals (no widening) 0.9–1.7 %, which says the normal's spread is the whole
-#: error; the quarters' normals extrapolated from one triangle's derivative miss where
-#: triangles are smaller than a pixel.
+#: bunny at 256 × 192, 12 cases of studio/sunset × 2 views × Blinn-Phong n = 200 / GGX metal
+#: r = 0.1, 0.3): one widened lobe 2.6–50 % relative RMS, these four taps 1.8–24 % (4–57 %
+#: less); the 16 true sub-sample normals (no widening) 0.4–8.5 %, which says the normal's
+#: spread is the whole error; the quarters' normals extrapolated from one triangle's
+#: derivative miss where triangles are smaller than a pixel.
 SPECULAR_AA_TAPS = ((-0.25, -0.25), (0.25, -0.25), (-0.25, 0.25), (0.25, 0.25))
 
 #: Rec. 709 luminance weights (linear RGB), for the scalar floor ratio.

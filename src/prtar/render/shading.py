@@ -63,6 +63,8 @@ lobe (a studio lamp's highlight smaller than a pixel on a toe or an ear's rim: t
 peak is too high and its tails too long), so the specular term is taken at
 SPECULAR_AA_TAPS normals n + a ∂n/∂x + b ∂n/∂y, the centres of the pixel's four quarters,
 each lobe widened by its quarter's σ²/4, and averaged (:func:`specular_aa_taps`); the
+taps share the centre lobes' SSDF value V^d (a lookup is most of a lobe's cost: four of
+them doubled a frame on the fast path, for a fifth to a third of the taps' gain), and the
 diffuse term stays at the centre (docs/accuracy.md, "Anti-aliasing", has the measurements).
 
 **Colour** = a/π · R_d + R_s (a = diffuse albedo; a white furnace returns a exactly).
@@ -382,20 +384,32 @@ def specular_radiance(
     lobe_sharpness: np.ndarray,
     lobe_amplitude: np.ndarray,
     light,
+    theta: np.ndarray | None = None,
 ) -> np.ndarray:
     """R_s = Σ_k μ_k F(V^d(q_k), λ_k) Γ_L(q_k, λ_k) with Q_k = cosine SG ⊗ ρ*_k.
 
     normals : (m, 3);  lobe_axes : (m, k, 3);  lobe_sharpness : (m, k);
-    lobe_amplitude : (m, k, 3) (``material.specular_lobes``);  light : has ``specular``
+    lobe_amplitude : (m, k, 3) (``material.specular_lobes``);  light : has ``specular``;
+    theta : (m, k) V^d to use instead of looking it up at q_k (:func:`lobe_ssdf`; the specular
+    AA taps share their centre's)
     returns : (m, 3) float outgoing radiance
     """
     m, k = np.shape(lobe_sharpness)
     if k == 0 or m == 0:
         return np.zeros((m, 3))
     axes, sharpness, amp = _cosine_products(normals, lobe_axes, lobe_sharpness, lobe_amplitude)
-    fraction = visible_fraction(ssdf.sample(axes, coefficients), sharpness)  # (m, k)
+    if theta is None:
+        theta = ssdf.sample(axes, coefficients)
+    fraction = visible_fraction(theta, sharpness)  # (m, k)
     gamma = np.asarray(light.specular(axes.reshape(-1, 3), sharpness.reshape(-1)), dtype=float)
     return np.einsum("mk,mkc->mc", fraction, amp * gamma.reshape(m, k, 3))
+
+
+def lobe_ssdf(normals, ssdf: SSDFTexture, coefficients, lobe_axes, lobe_sharpness, lobe_amplitude):
+    """V^d(q_k) at the product axes q_k of cosine SG ⊗ ρ*_k (what :func:`specular_radiance`
+    looks up).  normals : (m, 3);  lobes as there  →  (m, k) radians"""
+    axes, _, _ = _cosine_products(normals, lobe_axes, lobe_sharpness, lobe_amplitude)
+    return ssdf.sample(axes, coefficients)
 
 
 def floor_light_weights(light, resolution: int, world_to_local: np.ndarray | None = None):
@@ -553,12 +567,16 @@ def shade(
     else:
         dn_dx, dn_dy = normal_derivatives
         variance = normal_variance(dn_dx, dn_dy) / len(SPECULAR_AA_TAPS)  # a quarter's
+        # the taps share the centre lobes' V^d (one SSDF lookup per lobe, not four)
+        theta = lobe_ssdf(
+            normals, ssdf, coefficients, *material.specular_lobes(normals, views, uvs)
+        )
         specular = np.zeros((m, 3))
         for tap in specular_aa_taps(normals, dn_dx, dn_dy):
             axes, sharpness, amplitude = material.specular_lobes(tap, views, uvs)
             sharpness, amplitude = widen_lobes(views, axes, sharpness, amplitude, variance)
             specular += specular_radiance(
-                tap, ssdf, coefficients, axes, sharpness, amplitude, light
+                tap, ssdf, coefficients, axes, sharpness, amplitude, light, theta
             )
         specular /= len(SPECULAR_AA_TAPS)
     # glTF emission (material.emission): the surface's own radiance, unshadowed and unlit

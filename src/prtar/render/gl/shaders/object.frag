@@ -47,6 +47,12 @@ void widen_lobe(vec3 o, vec3 axis, float variance, inout float sharpness, inout 
 }
 #endif
 
+#if SPECULAR_AA
+// V^d of each lobe looked up once, at the centre normal's lobes (shading.shade: the taps
+// share it; a lookup is most of a lobe's texture fetches)
+float tap_theta[SPECULAR_LOBES];
+#endif
+
 // R_s at shading normal n (shading.specular_radiance), each lobe widened by `variance`
 // under SPECULAR_AA; none where the view is behind n (materials' _front: n·o > 0)
 vec3 specular_at(vec3 n, vec3 o, float variance) {
@@ -59,7 +65,11 @@ vec3 specular_at(vec3 n, vec3 o, float variance) {
 #endif
         vec3 axis; float sharpness; float scale;
         sg_product(n, COSINE_SHARPNESS, lobe_axis, lobe_sharpness, axis, sharpness, scale);
+#if SPECULAR_AA
+        float fraction = fh_fraction(tap_theta[k], sharpness);
+#else
         float fraction = fh_fraction(ssdf_at(axis), sharpness);
+#endif
         vec3 gamma = prefiltered_mean(axis, sharpness) * sg_integral(sharpness);
         specular += lobe_amplitude * (COSINE_AMPLITUDE * scale * fraction) * gamma;
     }
@@ -88,6 +98,13 @@ void main() {
     // shading.specular_aa_taps: the mean over the centres of the pixel's four quarters
     // (offsets ±¼ pixel, shading.SPECULAR_AA_TAPS), each lobe widened by its quarter's σ²/4
     float variance = 0.25 * normal_variance(dndx, dndy);
+    for (int k = 0; k < SPECULAR_LOBES; ++k) {
+        vec3 lobe_axis; float lobe_sharpness; vec3 lobe_amplitude;
+        specular_lobe(k, n, o, lobe_axis, lobe_sharpness, lobe_amplitude);
+        vec3 axis; float sharpness; float scale;
+        sg_product(n, COSINE_SHARPNESS, lobe_axis, lobe_sharpness, axis, sharpness, scale);
+        tap_theta[k] = ssdf_at(axis);
+    }
     vec3 specular = vec3(0.0);
     for (int t = 0; t < 4; ++t) {
         float a = (t == 0 || t == 2) ? -0.25 : 0.25;

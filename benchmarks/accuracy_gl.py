@@ -44,6 +44,7 @@ SETTINGS = {
 #: GL settings against the supersampled reference ("default" = no options)
 AA_SETTINGS = {
     "default (coverage + specular AA)": {},
+    "specular AA full (each tap its own visibility)": {"specular_aa": "full"},
     "coverage AA, specular AA off": {"specular_aa": False},
     "per-sample shading (4×)": {"antialias": "sample"},
 }

@@ -22,6 +22,8 @@ Settings per size (640×480, 1280×720):
   coverage AA as it was before issue 15;
 - ``fast-no-specular-aa``: ``fast`` without specular AA (its price where the diffuse term is
   cheap, as in ``prtar ar`` on llvmpipe);
+- ``full-taps``, ``fast-full-taps``: ``specular_aa="full"`` (each specular AA tap looks its
+  own visibility up) on the default and the fast path;
 - ``sample``: ``antialias="sample"``, the object shaded at every one of the 4 samples.
 Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames of
 ``render(camera)`` (draw + resolve + read back as numpy) and of ``draw(camera)`` + ``finish``
@@ -58,6 +60,8 @@ SETTINGS = {
     "no-specular-aa": {"specular_aa": False},
     "plain-coverage": {"specular_aa": False, "occlusion_edges": False},
     "fast-no-specular-aa": {"diffuse": "vertex", "specular_aa": False},
+    "full-taps": {"specular_aa": "full"},
+    "fast-full-taps": {"diffuse": "vertex", "specular_aa": "full"},
     "sample": {"antialias": "sample"},
 }
 

@@ -46,8 +46,9 @@ COVERAGE_REL_TOL = 0.02
 
 #: Specular AA on both sides, one sample per pixel: mean / max abs error / mean colour. The
 #: max is GL's dFdx/dFdy (differences across the 2 × 2 pixel quad) against the reference's
-#: own quad differences of the same interpolant (measured with the taps: 6e-5–1.4e-4 /
-#: 6e-3–4.6e-2 over 3 materials; GGX, two lobes at four taps, is the closest to the bound).
+#: own quad differences of the same interpolant (measured with the taps: 5e-5–7e-5 /
+#: 1.2e-3–9.3e-3 over 3 materials; specular_aa="full", GGX: 1.4e-4 / 4.6e-2, the closest to
+#: the bound — each tap's own SSDF lookup moves with the derivative).
 AA_REL_MEAN_TOL = 1e-3
 AA_REL_MAX_TOL = 0.05
 #: GL's default 4-sample output against the 4 × 4 supersampled reference, the bumpy bunny
@@ -296,6 +297,8 @@ def test_bad_input(ctx, scene, light, camera):
     renderer.release()
     with pytest.raises(PrtarError, match="diffuse"):
         GLRenderer(scene, light, _materials()["ggx"], *SIZE, ctx=ctx, diffuse="corner")
+    with pytest.raises(PrtarError, match="specular_aa must be"):
+        GLRenderer(scene, light, _materials()["ggx"], *SIZE, ctx=ctx, specular_aa="exact")
 
 
 @pytest.mark.gl
@@ -324,13 +327,15 @@ def test_auto_diffuse_follows_the_rasteriser(ctx, scene, light):
 
 
 @pytest.mark.gl
-@pytest.mark.parametrize("model", ["blinn-phong", "ggx", "ward"])
-def test_specular_aa_matches_reference(ctx, scene, light, camera, model):
+@pytest.mark.parametrize(
+    "model,mode", [("blinn-phong", True), ("ggx", True), ("ward", True), ("ggx", "full")]
+)
+def test_specular_aa_matches_reference(ctx, scene, light, camera, model, mode):
     material = _materials()[model]
-    # reference: prtar.render.reference with the same widening (shading.widen_lobes)
-    ref = reference.render(scene, light, material, camera, samples=1, specular_aa=True)
+    # reference: prtar.render.reference with the same taps and widening (shading.shade)
+    ref = reference.render(scene, light, material, camera, samples=1, specular_aa=mode)
     plain = reference.render(scene, light, material, camera, samples=1)
-    gl = _render_gl(ctx, scene, light, material, camera, specular_aa=True)
+    gl = _render_gl(ctx, scene, light, material, camera, specular_aa=mode)
     _, rel_mean, rel_max = _colour_errors(ref, gl)
     assert rel_mean < AA_REL_MEAN_TOL and rel_max < AA_REL_MAX_TOL, (model, rel_mean, rel_max)
     # ... and the widening matters here (the test can tell it from no widening)

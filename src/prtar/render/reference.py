@@ -324,9 +324,11 @@ def render(
     """Render ``asset`` lit by ``light`` with ``material`` (module docstring for outputs).
 
     samples : sub-pixel grid per axis (samples² rays per pixel) for anti-aliased coverage
-    specular_aa : widen each BRDF lobe by the normal's spread over one sample's footprint
-        (1/samples pixel; ``prtar.render.shading``, "Specular anti-aliasing") — what the GL
-        renderer does by default when it anti-aliases
+    specular_aa : specular anti-aliasing over one sample's footprint (1/samples pixel;
+        ``prtar.render.shading``, "Specular anti-aliasing": four taps, lobes widened, sharing
+        the centre's visibility lookup) — what the GL renderer does by default when it
+        anti-aliases; "full": each tap looks its own visibility up (``GLRenderer``'s
+        ``specular_aa="full"``)
     cosine : diffuse cosine treatment, see ``prtar.render.shading``
     scene : a cached :class:`Scene` of the asset (built when None)
     progress : optional callable(done, total) after each batch
@@ -364,6 +366,7 @@ def render(
                 frag.tangents,
                 frag.normal_derivatives,
                 frag.sh_transfer if hybrid else None,
+                shared_visibility=specular_aa != "full",
             )
             hit_owner = owner[frag.on_object]
             for k in keys:

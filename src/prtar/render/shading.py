@@ -539,6 +539,7 @@ def shade(
     tangents: np.ndarray | None = None,
     normal_derivatives: tuple[np.ndarray, np.ndarray] | None = None,
     sh_transfer: np.ndarray | None = None,
+    shared_visibility: bool = True,
 ) -> dict[str, np.ndarray]:
     """Outgoing radiance of object points: colour = a/π · R_d + R_s (+ the material's
     emission).
@@ -548,7 +549,9 @@ def shade(
     tangents or None — with them a material's normal map (``material.shading_normals``)
     perturbs the normals first (visibility stays the vertex SSDF's);  normal_derivatives :
     ∂n/∂x, ∂n/∂y (m, 3) each per pixel step, for specular anti-aliasing (module docstring:
-    :func:`normal_variance`, :func:`specular_aa_taps`), or None (off);  sh_transfer :
+    :func:`normal_variance`, :func:`specular_aa_taps`), or None (off);  shared_visibility :
+    the taps share the centre lobes' V^d (default), or False: each tap looks its own up
+    (``specular_aa="full"``, ~2× the frame on llvmpipe's fast path);  sh_transfer :
     (m, 9) interpolated SH transfer vectors or None (no hybrid term)
     returns : dict(color, diffuse, specular) each (m, 3) float
     """
@@ -568,9 +571,10 @@ def shade(
         dn_dx, dn_dy = normal_derivatives
         variance = normal_variance(dn_dx, dn_dy) / len(SPECULAR_AA_TAPS)  # a quarter's
         # the taps share the centre lobes' V^d (one SSDF lookup per lobe, not four)
-        theta = lobe_ssdf(
-            normals, ssdf, coefficients, *material.specular_lobes(normals, views, uvs)
-        )
+        theta = None
+        if shared_visibility:
+            lobes = material.specular_lobes(normals, views, uvs)
+            theta = lobe_ssdf(normals, ssdf, coefficients, *lobes)
         specular = np.zeros((m, 3))
         for tap in specular_aa_taps(normals, dn_dx, dn_dy):
             axes, sharpness, amplitude = material.specular_lobes(tap, views, uvs)

@@ -58,14 +58,15 @@ def object_sources(
     cosine: str = "sg",
     diffuse: str = "pixel",
     target: str = "gl330",
-    specular_aa: bool = False,
+    specular_aa: bool | str = False,
     sample_shading: bool = False,
 ) -> dict:
     """The object and transfer programs' sources for one material and asset layout.
 
     prepared : ``materials.prepare(material)``;  groups : vec4s of SSDF coefficients;
     level_count : prefiltered levels;  cosine : "sg" | "accurate";  diffuse : "pixel" |
-    "vertex";  target : ``shaders.TARGETS``;  specular_aa : widen the lobes by the normal's
+    "vertex";  target : ``shaders.TARGETS``;  specular_aa : (True, or "full": each tap its
+    own SSDF lookup) specular AA, the lobes widened by the normal's
     spread over the pixel;  sample_shading : shade every sample (desktop only)
     returns : dict(object={vertex, fragment}, transfer={vertex}, defines)
     """
@@ -75,6 +76,7 @@ def object_sources(
         "COSINE_ACCURATE": int(cosine == "accurate"),
         "DIFFUSE_PER_VERTEX": int(diffuse == "vertex"),
         "SPECULAR_AA": int(bool(specular_aa)),
+        "SPECULAR_AA_SHARED": int(specular_aa != "full"),
         "SAMPLE_SHADING": int(bool(sample_shading)),
         **prepared["defines"],
     }

@@ -73,8 +73,11 @@ class GLRenderer:
         GL_ARB_gpu_shader5): the exact supersampling, at samples × the shading cost
     specular_aa : widen each BRDF lobe by the normal's spread over the pixel (geometric
         specular anti-aliasing, ``prtar.render.shading``), so that one shading per pixel
-        stands for the pixel's footprint; None (default): on whenever the pixel is shaded
-        once but anti-aliased (samples > 1 with "msaa" or "coverage"), off otherwise
+        stands for the pixel's footprint (four taps of the specular term across the pixel,
+        sharing the centre's visibility lookup); "full": each tap looks its own up (closer
+        to the supersampled reference, ~2× the frame on llvmpipe's fast path,
+        docs/accuracy.md and docs/benchmarks.md); None (default): on whenever the pixel is
+        shaded once but anti-aliased (samples > 1 with "msaa" or "coverage"), off otherwise
     cosine : the diffuse cosine treatment, "sg" or "accurate" (``prtar.render.shading``;
         default ``shading.DEFAULT_COSINE``)
     max_lobes : a frame budget in light lobes: each light is cut to it by
@@ -101,7 +104,7 @@ class GLRenderer:
         cosine: str | None = None,
         diffuse: str = "pixel",
         antialias: str = "auto",
-        specular_aa: bool | None = None,
+        specular_aa: bool | str | None = None,
         max_lobes: int | None = None,
         max_components: int | None = None,
     ):
@@ -139,8 +142,12 @@ class GLRenderer:
             )
         if specular_aa is None:
             specular_aa = self.antialias in ("msaa", "coverage")
+        if specular_aa not in (True, False, "full"):
+            raise PrtarError(f"specular_aa must be True, False or 'full', got {specular_aa!r}")
         #: lobes widened by the normal's spread over the pixel (geometric specular AA)
         self.specular_aa = bool(specular_aa)
+        #: "full": each specular AA tap looks its own visibility up
+        self.specular_aa_full = specular_aa == "full"
         if diffuse == "auto":
             # vertex R_d cannot follow a normal map (22 % off on the bumpy GGX sample,
             # benchmarks/accuracy_gl.py --materials ggx-normal-map): per pixel then
@@ -163,7 +170,7 @@ class GLRenderer:
                 self.cosine,
                 self.diffuse,
                 len(self.light_upload.sharpness),
-                specular_aa=self.specular_aa,
+                specular_aa="full" if self.specular_aa_full else self.specular_aa,
                 sample_shading=sample_shading,
                 components=max_components,
             )

@@ -63,6 +63,7 @@ DEFINES: dict[str, tuple[str, ...]] = {
         "COSINE_ACCURATE",
         "DIFFUSE_PER_VERTEX",
         "SPECULAR_AA",  # 0 unless given
+        "SPECULAR_AA_SHARED",  # 1 unless given: the taps share the centre's SSDF lookup
         "SAMPLE_SHADING",  # 0 unless given; 1 needs GL_ARB_gpu_shader5 (desktop)
         "SPECULAR_LOBES",
         "GGX_ROWS",  # ggx only

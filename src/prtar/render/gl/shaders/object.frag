@@ -47,7 +47,7 @@ void widen_lobe(vec3 o, vec3 axis, float variance, inout float sharpness, inout 
 }
 #endif
 
-#if SPECULAR_AA
+#if SPECULAR_AA && SPECULAR_AA_SHARED
 // V^d of each lobe looked up once, at the centre normal's lobes (shading.shade: the taps
 // share it; a lookup is most of a lobe's texture fetches)
 float tap_theta[SPECULAR_LOBES];
@@ -65,7 +65,7 @@ vec3 specular_at(vec3 n, vec3 o, float variance) {
 #endif
         vec3 axis; float sharpness; float scale;
         sg_product(n, COSINE_SHARPNESS, lobe_axis, lobe_sharpness, axis, sharpness, scale);
-#if SPECULAR_AA
+#if SPECULAR_AA && SPECULAR_AA_SHARED
         float fraction = fh_fraction(tap_theta[k], sharpness);
 #else
         float fraction = fh_fraction(ssdf_at(axis), sharpness);
@@ -98,6 +98,7 @@ void main() {
     // shading.specular_aa_taps: the mean over the centres of the pixel's four quarters
     // (offsets ±¼ pixel, shading.SPECULAR_AA_TAPS), each lobe widened by its quarter's σ²/4
     float variance = 0.25 * normal_variance(dndx, dndy);
+#if SPECULAR_AA_SHARED
     for (int k = 0; k < SPECULAR_LOBES; ++k) {
         vec3 lobe_axis; float lobe_sharpness; vec3 lobe_amplitude;
         specular_lobe(k, n, o, lobe_axis, lobe_sharpness, lobe_amplitude);
@@ -105,6 +106,7 @@ void main() {
         sg_product(n, COSINE_SHARPNESS, lobe_axis, lobe_sharpness, axis, sharpness, scale);
         tap_theta[k] = ssdf_at(axis);
     }
+#endif
     vec3 specular = vec3(0.0);
     for (int t = 0; t < 4; ++t) {
         float a = (t == 0 || t == 2) ? -0.25 : 0.25;

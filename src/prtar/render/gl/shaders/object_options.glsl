@@ -7,6 +7,11 @@
 #ifndef SPECULAR_AA
 #define SPECULAR_AA 0
 #endif
+// SPECULAR_AA_SHARED: the specular AA taps share the centre lobes' SSDF lookup (1, the
+// default) or each looks its own up (0: specular_aa="full")
+#ifndef SPECULAR_AA_SHARED
+#define SPECULAR_AA_SHARED 1
+#endif
 #if SAMPLE_SHADING
 #define PER_SAMPLE sample
 #else

@@ -18,7 +18,8 @@ Specular cases (Blinn-Phong n = 200, GGX metal r = 0.1, 0.3):
   interpolation between levels the limit?);
 - ``16 true normals``: the specular term averaged over the 16 sub-sample normals (not
   widened), everything else at the centre (is the normal's spread all of the error?);
-- ``4 taps``: today's default (``shading.specular_aa_taps``).
+- ``4 taps``: today's default (``shading.specular_aa_taps``, the taps sharing the centre's
+  SSDF lookup); ``4 taps, full``: each tap its own (``specular_aa="full"``).
 
 Lambert cases: the share of the centre shading's squared error on *occlusion-edge* pixels
 (two of the pixel's 4 × 4 sub-samples, side by side, hit triangles that share no vertex:
@@ -149,6 +150,10 @@ def specular_rows(ctx, asset, lights) -> list[dict]:
                 camera, hit, _shade(frag, scene, light, material,
                                     normal_derivatives=frag.normal_derivatives)["color"]
             ),
+            "4 taps, full": _image(
+                camera, hit, _shade(frag, scene, light, material, shared_visibility=False,
+                                    normal_derivatives=frag.normal_derivatives)["color"]
+            ),
         }  # fmt: skip
         dense_tap = _image(
             camera,
@@ -188,6 +193,7 @@ SPECULAR_COLUMNS = (
     "7 vs 13 levels (r4)",
     "16 true normals",
     "4 taps",
+    "4 taps, full",
 )
 
 

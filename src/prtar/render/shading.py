@@ -124,10 +124,11 @@ SPECULAR_AA_THRESHOLD = 0.1
 #: specular term is averaged over, each with the variance σ²/4 of its quarter pixel (module
 #: docstring). Measured against the 4 × 4 supersampled reference (benchmarks/accuracy_aa.py,
 #: bunny at 256 × 192, 12 cases of studio/sunset × 2 views × Blinn-Phong n = 200 / GGX metal
-#: r = 0.1, 0.3): one widened lobe 2.6–50 % relative RMS, these four taps 1.8–24 % (4–57 %
-#: less); the 16 true sub-sample normals (no widening) 0.4–8.5 %, which says the normal's
-#: spread is the whole error; the quarters' normals extrapolated from one triangle's
-#: derivative miss where triangles are smaller than a pixel.
+#: r = 0.1, 0.3): one widened lobe 2.6–50 % relative RMS; these four taps sharing the centre's
+#: SSDF lookup 2.5–26 % (studio −14 to −52 %, sunset +2 to −42 %), each with its own 1.8–24 %
+#: (4–57 % less); the 16 true sub-sample normals (no widening) 0.4–8.5 %, which says the
+#: normal's spread is the whole error; the quarters' normals extrapolated from one
+#: triangle's derivative miss where triangles are smaller than a pixel.
 SPECULAR_AA_TAPS = ((-0.25, -0.25), (0.25, -0.25), (-0.25, 0.25), (0.25, 0.25))
 
 #: Rec. 709 luminance weights (linear RGB), for the scalar floor ratio.

@@ -6,6 +6,8 @@ import pytest
 from prtar.ar import compose, scene
 from prtar.errors import PrtarError
 
+from .conftest import SPHERE_RADIUS
+
 # GL encodes sRGB with the exact formula and rounds to 8 bits; numpy goes through a
 # 4096-level table: the two differ by at most one level (measured max 1)
 MAX_LEVELS = 1
@@ -39,3 +41,96 @@ def test_gl_composite_pass_matches_the_numpy_composite(sequence, ar_inputs):
         assert np.abs(a - b).max() <= MAX_LEVELS
     drawn = np.abs(out[True][0] - sequence.frames[0]).max(axis=2) > 30
     assert drawn.sum() > 500  # the sphere is there
+
+
+#: FloorLookup's per-axis tables interpolated linearly against the exact piecewise-linear
+#: index map, in grid cells (compose.FLOOR_AXIS_SAMPLES's promise; measured 1.9e-3)
+AXIS_INDEX_TOL = 3e-3
+
+
+def test_floor_axis_tables_follow_the_receivers_index_map():
+    from prtar.render.shading import floor_grid_coords
+    from prtar.visibility import floor_grid
+
+    # the default receiver grid (128², extent 12, fine near the object) of a 13 cm object
+    points, shape = floor_grid(np.array([[-0.05, -0.04, 0.0], [0.06, 0.05, 0.13]]))
+    lo, hi, index = compose.floor_axis_tables(points, shape)
+    n = len(index)
+    rng = np.random.default_rng(5)
+    at = np.zeros((4000, 3))
+    at[:, :2] = lo + rng.random((4000, 2)) * (hi - lo)
+    # reference: the reference renderer's own map (prtar.render.shading.floor_grid_coords)
+    exact = floor_grid_coords(at, points, shape)
+    t = (at[:, :2] - lo) / (hi - lo) * (n - 1)
+    got = np.stack([np.interp(t[:, k], np.arange(n), index[:, k]) for k in (0, 1)], axis=1)
+    assert np.abs(got - exact).max() < AXIS_INDEX_TOL
+    assert exact.min() >= 0 and exact.max() <= shape[0] - 1
+
+
+def test_pixel_to_floor_inverts_the_projection():
+    # reference: a floor point projected with K [R | t] comes back from its pixel
+    from prtar.ar.pose import pose_matrix
+
+    k = np.array([[500.0, 0, 320], [0, 500, 240], [0, 0, 1]])
+    world_to_camera = pose_matrix(np.array([2.2, 0.1, 0.3]), np.array([0.02, -0.01, 0.5]))
+    x = np.array([0.03, -0.04, 0.0, 1.0])
+    c = world_to_camera @ x
+    uv = (k @ c[:3])[:2] / c[2]
+    h = compose.FloorLookup.pixel_to_floor(k, world_to_camera) @ np.array([*uv, 1.0])
+    assert h[2] > 0  # in front of the camera
+    np.testing.assert_allclose(h[:2] / h[2], x[:2], atol=1e-9)
+
+
+@pytest.mark.gl
+def test_coloured_light_casts_a_coloured_shadow_in_the_composite(sequence, ar_inputs):
+    # a blue sky and a warm sun: the sun's shadow on the floor keeps the sky's blue, so the
+    # background is darkened more in red than in blue there — by the renderer's own RGB floor
+    # ratio (prtar.render.shading.floor_ratio_grid), in the GL composite pass and the numpy one
+    import trimesh
+
+    from prtar import visibility
+    from prtar.ar.session import load_material
+    from prtar.lighting import prefilter
+    from prtar.lighting.light import Light
+    from prtar.render import reference
+    from prtar.sg import SGArray, evaluate, grids
+
+    sc = scene.load(ar_inputs[0] / "scene.toml")
+    # the AR fixture's sphere, with receivers reaching past its shadow (default extent)
+    ico = trimesh.creation.icosphere(subdivisions=2, radius=SPHERE_RADIUS)
+    mesh = visibility.Mesh(
+        np.asarray(ico.vertices) + [0, 0, SPHERE_RADIUS],
+        np.asarray(ico.faces),
+        np.asarray(ico.vertices) / SPHERE_RADIUS,
+    )
+    asset = visibility.precompute(mesh, resolution=8, floor_resolution=32, progress=False)
+    sun = np.array([0.75, 0.35, 0.56]) / np.linalg.norm([0.75, 0.35, 0.56])
+    lobes = SGArray([[0, 0, 1.0], sun], [1.0, 100.0], [[0.05, 0.2, 1.5], [80, 30, 3]])
+    # a map fine enough to hold the sun (the floor ratio integrates the map, not the lobes)
+    dirs = grids.equirect_directions(128, 256).reshape(-1, 3)
+    sky = evaluate(dirs, lobes.axes, lobes.sharpness, lobes.amplitude).reshape(128, 256, 3)
+    light = Light(lobes, prefilter.prefilter(sky.astype(np.float32)), environment=sky)
+    grey = np.full_like(sequence.frames[0], 160)
+    pose = sequence.marker_to_camera[0]
+    for gl_composite in (True, False):
+        try:
+            c = compose.Compositor(
+                asset, load_material(sc, asset), light, *sequence.size,
+                sequence.camera_matrix, 1.0, "gl", 4, gl_composite=gl_composite,
+            )  # fmt: skip
+        except PrtarError as exc:
+            pytest.skip(f"no GL here: {exc}")
+        out = c.frame(grey, pose, np.ones(3), True)
+        off_object = c.render(pose)["alpha"] == 0
+        c_camera = c._camera(pose)
+        c.release()
+        ratio = compose.srgb8_to_linear(out) / compose.srgb8_to_linear(grey)
+        shadow = off_object & (ratio.mean(-1) < 0.8)
+        assert shadow.sum() > 50, "the sun must cast a shadow on the floor"
+        red, blue = ratio[shadow][:, 0].mean(), ratio[shadow][:, 2].mean()
+        # the renderer's own RGB ratio there (numpy reference, same camera)
+        ref = reference.render(asset, light, load_material(sc, asset), c_camera, samples=1)
+        expected = ref["floor_ratio"][shadow].mean(0)
+        # 8-bit output over a shadow the numpy reference samples at pixel centres too
+        np.testing.assert_allclose([red, blue], expected[[0, 2]], atol=0.03)
+        assert blue > red + 0.1, (gl_composite, red, blue)

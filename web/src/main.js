@@ -4,8 +4,8 @@
 // Passes, as prtar.render.gl.GLRenderer draws them:
 //   once per light: the floor receivers' RGB shadow ratio (floor.js) into the grid texture;
 //   per frame: the object (linear colour, premultiplied; 4 samples of coverage AA or MSAA)
-//   into one target, the floor ratio into another (depth-tested against the object: object
-//   samples keep 1), then the display pass composites over the background and encodes sRGB
+//   into one target, the floor ratio into another (behind the object too: a silhouette
+//   pixel's ratio is the floor's own), then the display pass composites over the background and encodes sRGB
 //   (display.frag).
 // Rows: like the GL renderer, targets hold image row 0 at texture row 0 (the projection's y is
 // flipped), and display.frag's fullscreen.vert flips back for the canvas.
@@ -122,15 +122,29 @@ class Viewer {
     for (let i = 0; i < scene.ssdf_groups; i++) {
       objectUniforms[`ssdf_at_basis${i}`] = { value: cubeTexture(t(`ssdf_at_basis${i}`)) };
     }
-    for (const [name, value] of Object.entries(scene.material.uniforms)) {
-      objectUniforms[name] = { value: Array.isArray(value) ? uniformVector(value) : value };
-    }
-    for (const name of scene.material.textures) {
-      objectUniforms[name] = { value: dataTexture(t(name)) };
-    }
-    this.objectUniforms = objectUniforms;
-    this.objectMaterial = material(scene.programs.object, objectUniforms);
-    this.object = new THREE.Mesh(geometry, this.objectMaterial);
+    // one draw per part (prtar.materials.Parts): the light, tables and SSDF uniforms shared
+    // (the same {value} objects), each part its own program, material uniforms and textures
+    const parts = scene.parts || [{ first: 0, count: Infinity, program: "object",
+                                    material: scene.material }];
+    this.partUniforms = parts.map((part) => {
+      const uniforms = { ...objectUniforms };
+      for (const [name, value] of Object.entries(part.material.uniforms)) {
+        uniforms[name] = { value: Array.isArray(value) ? uniformVector(value) : value };
+      }
+      const keys = part.material.texture_keys || {};
+      for (const name of part.material.textures) {
+        uniforms[name] = { value: dataTexture(t(keys[name] || name)) };
+      }
+      return uniforms;
+    });
+    this.objectUniforms = this.partUniforms[0];
+    const materials = parts.map((part, i) => material(scene.programs[part.program],
+                                                      this.partUniforms[i]));
+    // groups: only a mesh with an array of materials draws by them (the depth passes, with
+    // one material, draw the whole geometry)
+    if (parts.length > 1) parts.forEach((part, i) => geometry.addGroup(part.first, part.count, i));
+    this.objectMaterial = materials[0];
+    this.object = new THREE.Mesh(geometry, parts.length > 1 ? materials : materials[0]);
     this.object.frustumCulled = false;
     // depth first, then shade only the visible fragments (GLRenderer's depth pre-pass: the
     // object shader is the frame's cost, and overdraw would run it for hidden fragments)
@@ -142,8 +156,6 @@ class Viewer {
     // receivers' RGB ratio grid up (floor.vert/floor.frag); the grid is recomputed per light
     // from the asset's occlusion runs (floor.js)
     this.floorScene = new THREE.Scene();
-    // depth only (the GL renderer's depth program): floor samples behind the object keep 1
-    this.floorScene.add(this.depthMesh(geometry, false));
     if (scene.floor) {
       const f = scene.floor;
       const [gx, gy] = f.count;
@@ -247,6 +259,7 @@ class Viewer {
       amp.set(lobes.amplitude[j], 3 * j);
     }
     this.light.light_count.value = count;
+    this.setResidual(light);
     const { texture, size } = levelStack(light);
     const old = this.objectUniforms.prefiltered_levels.value;
     this.objectUniforms.prefiltered_levels.value = texture;
@@ -256,6 +269,23 @@ class Viewer {
     this.objectUniforms.level_padded_size.value = size;
     this.lightName = header.name;
     if (this.floorRuns) this.updateFloor(light);
+  }
+
+  // The hybrid diffuse term t · R_lm at every vertex (prtar.web.export.light_container's
+  // "residual", the GL renderer's in_transfer attribute); zero for a light without one.
+  setResidual(light) {
+    const geometry = this.object.geometry;
+    const count = geometry.attributes.in_position.count;
+    const residual = light.textures.residual;
+    let data = new Float32Array(3 * count);
+    if (residual) {
+      if (light.header.vertices !== count) {
+        throw new Error(`${light.header.name}: its hybrid term is for ${light.header.vertices} ` +
+          `vertices, this asset has ${count}; export the light with this asset`);
+      }
+      data = residual.data;
+    }
+    geometry.setAttribute("in_transfer", new THREE.BufferAttribute(data, 3));
   }
 
   // The receivers' ratio for this light (floor.js) into the grid texture (gx, gy), row j =

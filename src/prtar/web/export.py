@@ -47,15 +47,35 @@ HALF_MAX = 65000.0
 STATIC_FILES = ("index.html", "prtar-viewer.js")
 
 
-def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
+def light_container(
+    light, name: str, asset=None, vertex_source: np.ndarray | None = None
+) -> tuple[dict, dict]:
     """A light as the page's light file: header (lobes, levels) and textures.
 
     The levels go in ascending sharpness (``layout.level_layers``'s order), each seam-padded
     (``layout.pad_cube_border``, as the GL renderer uploads them): texture ``level{i}`` is
     (6, R_i + 2, R_i + 2, 3). The page stacks them into one 2-D array texture. With an asset
     that has floor receivers, ``floor_weights`` (6R², 3) is ``shading.floor_light_weights``
-    on its direction grid (R = the asset's resolution), what the floor ratio sums over.
+    on its direction grid (R = the asset's resolution), what the floor ratio sums over. With
+    an asset, the light is split between the SSDF and the SH transfer as the desktop
+    renderers split it (``prtar.render.hybrid``), and texture ``residual`` (n, 3) holds the
+    hybrid diffuse term t · R_lm at each of its vertices (the GL renderer's ``in_transfer``
+    attribute; header ``vertices`` = n). ``vertex_source (m,)``: the asset vertex of each
+    vertex the page draws (``prtar.render.gl.objects.upload_mesh``'s ``source``: a normal map
+    splits vertices), the residual then given for those m.
     """
+    residual = None
+    if asset is not None:
+        from prtar.render import hybrid
+        from prtar.render.reference import world_sh_transfer
+        from prtar.render.shading import residual_transfer
+
+        light = hybrid.hybrid_light(light, hybrid.HybridSample.from_asset(asset))
+        transfer = world_sh_transfer(asset)
+        if transfer is not None and getattr(light, "residual_sh", None) is not None:
+            residual = residual_transfer(transfer, light.residual_sh).astype(np.float32)
+            if vertex_source is not None:
+                residual = np.ascontiguousarray(residual[vertex_source])
     lobes = light.lobes
     count = len(lobes)
     if count > MAX_LOBES:
@@ -77,6 +97,8 @@ def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
             light, floor_resolution, world_to_local_rotation(asset)
         )
         textures["floor_weights"] = ("data", np.asarray(weights, np.float32))
+    if residual is not None:
+        textures["residual"] = ("data", residual)
     meta = {
         "format": LIGHT_FORMAT,
         "version": VERSION,
@@ -89,6 +111,7 @@ def light_container(light, name: str, asset=None) -> tuple[dict, dict]:
         "sharpness_levels": sharpness[order].tolist(),
         "level_resolution": [int(np.shape(light.prefiltered_levels[i])[1]) for i in order],
         "floor_resolution": floor_resolution,
+        "vertices": None if residual is None else int(len(residual)),
     }
     return meta, textures
 
@@ -101,9 +124,26 @@ def _table(data: dict) -> tuple[dict, tuple[str, np.ndarray]]:
     )
 
 
-def asset_container(asset, prepared_material: dict) -> tuple[dict, dict]:
-    """The asset's textures (SSDF cube maps, lobe tables, material maps), its floor
-    receivers' occlusion runs, and the header entries the page needs to bind them."""
+def texture_key(part: int, name: str) -> str:
+    """The container name of part ``part``'s material texture ``name`` (part 0: ``name``)."""
+    return name if part == 0 else f"part{part}/{name}"
+
+
+def _material_entry(material, prepared: dict, part: int) -> dict:
+    """scene.json's entry of one part's material: model, uniforms, and its textures as
+    sampler uniform → container texture name."""
+    return {
+        "model": material.model,
+        "uniforms": {**shaders.material_uniforms(prepared), **_specular_aa_uniforms()},
+        "textures": sorted(prepared["textures"]),
+        "texture_keys": {n: texture_key(part, n) for n in sorted(prepared["textures"])},
+    }
+
+
+def asset_container(asset, prepared_material: dict | list) -> tuple[dict, dict]:
+    """The asset's textures (SSDF cube maps, lobe tables, material maps — a list of prepared
+    materials: each part's, named by :func:`texture_key`), its floor receivers' occlusion
+    runs, and the header entries the page needs to bind them."""
     r = int(asset.resolution)
     mean = layout.cube_maps(np.asarray(asset.ssdf_mean)[None], r)[0]
     basis = layout.cube_maps(np.asarray(asset.ssdf_basis), r)
@@ -127,8 +167,10 @@ def asset_container(asset, prepared_material: dict) -> tuple[dict, dict]:
             "points_min": np.asarray(asset.floor_points).min(axis=0).tolist(),
             "points_max": np.asarray(asset.floor_points).max(axis=0).tolist(),
         }
-    for name, data in prepared_material["textures"].items():
-        textures[name] = ("2d", np.asarray(data, np.float32))
+    prepared = prepared_material if isinstance(prepared_material, list) else [prepared_material]
+    for i, mat in enumerate(prepared):
+        for name, data in mat["textures"].items():
+            textures[texture_key(i, name)] = ("2d", np.asarray(data, np.float32))
     return meta, textures
 
 
@@ -177,8 +219,13 @@ def export_site(
             f"the viewer bundle is missing ({', '.join(missing)}); build it with `make web`",
             static,
         )
-    prepared = glmat.prepare(material)
-    if prepared["defines"].get("NORMAL_MAP"):
+    from prtar.materials.parts import Parts, each
+
+    pieces = each(material, len(asset.faces))
+    prepared_parts = [glmat.prepare(m) for _, _, m in pieces]
+    prepared = prepared_parts[0]
+    normal_mapped = any(p["defines"].get("NORMAL_MAP") for p in prepared_parts)
+    if normal_mapped:
         # as the GL object pass: the tangent takes the 16th vertex input, 11 vec4s are left
         from prtar.render.gl.objects import NORMAL_MAP_MAX_COMPONENTS
         from prtar.render.reference import truncated_components
@@ -187,16 +234,15 @@ def export_site(
             asset = truncated_components(asset, NORMAL_MAP_MAX_COMPONENTS)
     coefficients = np.asarray(asset.coefficients)
     vertices, faces, normals, uvs = asset_mesh(asset)
-    if uvs is None and material.needs_uv:
-        raise PrtarError(
-            f"{type(material).__name__} needs texture coordinates and the mesh has none"
-        )
+    for _, _, m in pieces:
+        if uvs is None and m.needs_uv:
+            raise PrtarError(f"{type(m).__name__} needs texture coordinates and the mesh has none")
     levels = {len(light.sharpness_levels) for light in lights.values()}
     if len(levels) != 1:
         raise PrtarError("the lights have different numbers of prefiltered levels")
     floor = has_floor(asset)
     level_count = levels.pop()
-    programs = shaders.programs(coefficients.shape[1], floor, prepared, level_count, cosine)
+    programs = shaders.programs(coefficients.shape[1], floor, prepared_parts, level_count, cosine)
     out_dir = Path(out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise PrtarError("output exists and is not a folder", out_dir)
@@ -208,21 +254,24 @@ def export_site(
     try:
         for name in STATIC_FILES:
             shutil.copyfile(static / name, tmp / name)
-        tangents = None
-        if prepared["defines"].get("NORMAL_MAP"):
-            if uvs is None:
-                raise PrtarError("the normal map needs texture coordinates; the mesh has none")
-            from prtar.materials.texture import vertex_tangents
+        from prtar.render.gl.objects import upload_mesh
 
-            tangents = vertex_tangents(vertices, faces, normals, uvs)  # as GLRenderer's
-        glb = gltf.asset_glb(vertices, faces, normals, uvs, coefficients, tangents)
+        mesh = upload_mesh(asset, normal_mapped)  # as GLRenderer's vertex buffer
+        glb = gltf.asset_glb(
+            mesh["vertices"],
+            mesh["faces"],
+            mesh["normals"],
+            mesh["uvs"],
+            coefficients[mesh["source"]],
+            mesh["tangents"] if normal_mapped else None,
+        )
         (tmp / "asset.glb").write_bytes(glb)
-        meta, textures = asset_container(asset, prepared)
+        meta, textures = asset_container(asset, prepared_parts)
         (tmp / "asset.prtw").write_bytes(container.pack({"format": FORMAT}, textures))
         (tmp / "lights").mkdir()
         light_names = []
         for name, light in lights.items():
-            lmeta, ltex = light_container(light, name, asset)
+            lmeta, ltex = light_container(light, name, asset, mesh["source"])
             (tmp / "lights" / f"{name}.prtw").write_bytes(container.pack(lmeta, ltex))
             light_names.append(name)
         background_name = None
@@ -233,15 +282,24 @@ def export_site(
             background_name = "background" + background.suffix.lower()
             shutil.copyfile(background, tmp / background_name)
         lo, hi = vertices.min(axis=0), vertices.max(axis=0)
+        names = material.names if isinstance(material, Parts) else ()
         scene = {
             "format": FORMAT,
             "version": VERSION,
             "programs": programs,
-            "material": {
-                "model": material.model,
-                "uniforms": {**shaders.material_uniforms(prepared), **_specular_aa_uniforms()},
-                "textures": sorted(prepared["textures"]),
-            },
+            "material": _material_entry(pieces[0][2], prepared, 0),
+            # one draw per part: indices [first, first + count) of asset.glb's one primitive
+            # (its faces in the parts' order), with its own program and material
+            "parts": [
+                {
+                    "name": names[i] if i < len(names) else "",
+                    "first": 3 * first,
+                    "count": 3 * (stop - first),
+                    "program": shaders.object_program(i),
+                    "material": _material_entry(m, prepared_parts[i], i),
+                }
+                for i, (first, stop, m) in enumerate(pieces)
+            ],
             "ssdf_groups": int(-(-coefficients.shape[1] // 4)),
             "levels": int(level_count),
             "tables": {"fh": meta["fh"], "cosine": meta["cosine"]},

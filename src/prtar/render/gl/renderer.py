@@ -5,7 +5,8 @@ mirroring ``prtar.render.shading`` (the definition the numpy reference renderer 
 and its named texture units (``resources.TextureUnits``), and every GL object goes through one
 ``resources.Resources``, released by :meth:`GLRenderer.release` (or leaving a ``with`` block):
 
-- ``objects.ObjectPass`` — the mesh, SSDF, tables and material; depth and shading draws;
+- ``objects.ObjectPass`` — the mesh, SSDF, tables and material (one draw per part of a
+  ``prtar.materials.Parts``); depth and shading draws;
 - ``floor.FloorPass`` — the floor's RGB shadow ratio (the receivers' grid, once per light);
 - ``light.LightUpload`` — the light's lobes (uniforms) and prefiltered levels (a texture);
 - ``targets.MsaaTargets`` / ``targets.CoverageTargets`` — render targets and anti-aliasing;
@@ -13,9 +14,12 @@ and its named texture units (``resources.TextureUnits``), and every GL object go
 
 The GLSL comes from ``shaders.assemble`` (desktop 3.30 here; the same sources give GLSL ES
 3.00). Per frame: a depth pre-pass, the object pass (linear colour), the floor pass (shadow
-ratio, depth-tested against the object), the anti-aliasing resolve, then read back as numpy
-arrays: ``color (h, w, 3)`` premultiplied by ``alpha (h, w)``, ``floor_ratio (h, w, 3)`` (1 =
-unshadowed, and wherever no floor is seen). Rows come out in image order (row 0 at the top,
+ratio, *not* depth-tested against the object: at a silhouette pixel the composite's
+(1 − α) · ratio · background needs the floor's own ratio there, not 1 for the samples the
+object covers — the numpy reference's ``resolve`` likewise), the anti-aliasing resolve, then
+read back as numpy arrays: ``color (h, w, 3)`` premultiplied by ``alpha (h, w)``,
+``floor_ratio (h, w, 3)`` (1 = unshadowed, and wherever no floor is seen: α = 1 included).
+Rows come out in image order (row 0 at the top,
 OpenCV's convention; ``Camera.gl_projection``).
 """
 
@@ -151,11 +155,21 @@ class GLRenderer:
         if diffuse == "auto":
             # vertex R_d cannot follow a normal map (22 % off on the bumpy GGX sample,
             # benchmarks/accuracy_gl.py --materials ggx-normal-map): per pixel then
-            normal_map = getattr(material, "normal_texture", None) is not None
+            from prtar.materials.parts import has_normal_map
+
+            normal_map = has_normal_map(material)
             diffuse = "vertex" if self.software and not normal_map else "pixel"
         self.diffuse = diffuse
         self.asset = asset
         self.max_lobes = max_lobes
+        # the hybrid split's sample sees the SSDF the object pass draws (max_components)
+        self._sample_asset = asset
+        if max_components is not None:
+            from prtar.render.reference import truncated_components
+
+            self._sample_asset = truncated_components(asset, max_components)
+        self._hybrid_sample: list | None = None
+        self._split: tuple | None = None
         #: draw depth first, then shade only visible fragments (saves the overdraw's shading)
         self.depth_prepass = True
         try:
@@ -187,8 +201,11 @@ class GLRenderer:
             self.resources.release()
             raise
         points = self.objects.world_vertices
-        #: what the depth range must enclose: the object and the floor receivers
-        self._depth_points = np.vstack([points, self.floor.points]) if self.has_floor else points
+        #: what the depth range must enclose: the object and the floor receivers, as the
+        #: vertices of their convex hull (the same extremes for every camera, ~100× fewer
+        #: points: the per-frame depth range was 3.6 ms of numpy on the loop at load ~8)
+        enclosed = np.vstack([points, self.floor.points]) if self.has_floor else points
+        self._depth_points = layout.hull_vertices(enclosed)
         #: what a bounded frame must enclose: the corners of the object's bounding box
         lo, hi = points.min(axis=0), points.max(axis=0)
         self._bounds = np.array([[(lo, hi)[i][0], (lo, hi)[j][1], (lo, hi)[k][2]]
@@ -216,10 +233,22 @@ class GLRenderer:
         return self.targets.ratio_texture
 
     def _within_budget(self, light):
-        """``light`` cut to ``max_lobes`` (its lamps kept, the rest into its SH residual)."""
-        if self.max_lobes is not None and hasattr(light, "limited"):
-            return light.limited(self.max_lobes)
-        return light
+        """``light`` split between the SSDF and the SH transfer for this asset
+        (``prtar.render.hybrid``, as the numpy renderer does), then cut to ``max_lobes``
+        (its lamps kept, the rest into its SH residual). Once per light."""
+        from prtar.render import hybrid, shading
+
+        cached = self._split
+        if cached is not None and cached[0] is light:
+            return cached[1]
+        sample = None
+        if shading.DEFAULT_HYBRID and hasattr(light, "split"):
+            if self._hybrid_sample is None:
+                self._hybrid_sample = [hybrid.HybridSample.from_asset(self._sample_asset)]
+            sample = self._hybrid_sample[0]
+        out = hybrid.hybrid_light(light, sample, self.cosine, self.max_lobes)
+        self._split = (light, out)
+        return out
 
     def prepare_light(self, light) -> dict:
         """The CPU half of :meth:`update_light` (packing the levels, the floor receivers'
@@ -258,7 +287,7 @@ class GLRenderer:
             return camera.gl_projection(near, far) @ camera.gl_view()
         return layout.opencv_to_clip(camera.K, world_to_camera, self.width, self.height, near, far)
 
-    def draw(self, camera, bounded: bool = False):
+    def draw(self, camera, bounded: bool = False, floor: bool = True):
         """Render into the targets and resolve them (no read-back).
 
         bounded : clear, draw and resolve only inside the projected bounds of the object (its
@@ -266,6 +295,8 @@ class GLRenderer:
             the AR case where they cover part of the frame): ``color_texture`` is then valid
             only inside the object box, ``ratio_texture`` inside the frame box — outside them
             a consumer takes colour 0, α 0, ratio 1.
+        floor : False skips the floor pass (``ratio_texture`` is then stale): for a consumer
+            that looks the ratio up itself (``prtar.ar.compose.FloorLookup``)
         returns : (frame box, object box), each (x, y, w, h) framebuffer pixels (= image
             columns, rows), when bounded; else None
         """
@@ -288,7 +319,8 @@ class GLRenderer:
             if self.has_floor:
                 points = np.vstack([points, self.floor.shadow_corners])
             frame_box = layout.object_box(points, clip, self.width, self.height)
-            targets.limit(frame_box, object_box)
+            # without the floor pass nothing is drawn outside the object box
+            targets.limit(frame_box if floor else object_box, object_box)
         matrix = tuple(clip.T.astype(np.float32).ravel())  # GLSL is column-major
         world_to_camera = np.asarray(camera.world_to_camera, float)
         eye = -world_to_camera[:3, :3].T @ world_to_camera[:3, 3]
@@ -310,10 +342,14 @@ class GLRenderer:
         self.objects.draw(matrix, eye)
         ctx.depth_func = "<"
 
-        targets.floor.use()
-        targets.floor.clear(1.0, 1.0, 1.0, 1.0)
-        if self.has_floor:
-            self.floor.draw(matrix)
+        if floor:
+            targets.floor.use()
+            targets.floor.clear(1.0, 1.0, 1.0, 1.0)
+            if self.has_floor:
+                # the floor behind the object too: a silhouette pixel's ratio is the floor's own
+                ctx.disable(moderngl.DEPTH_TEST)
+                self.floor.draw(matrix)
+                ctx.enable(moderngl.DEPTH_TEST)
         targets.resolve(object_box)
         targets.limit(None)
         return None if frame_box is None else (frame_box, object_box)
@@ -331,6 +367,8 @@ class GLRenderer:
         rgba = rgba.reshape(h, w, 4)
         ratio = np.frombuffer(self.targets.floor_fbo.read(components=4, dtype="f4"), np.float32)
         ratio = ratio.reshape(h, w, 4)[..., :3]
+        # no floor seen where the object covers the whole pixel: 1 (the contract)
+        ratio = np.where((rgba[..., 3] >= 1.0)[..., None], np.float32(1.0), ratio)
         return {
             "color": np.ascontiguousarray(rgba[..., :3]),
             "alpha": np.ascontiguousarray(rgba[..., 3]),

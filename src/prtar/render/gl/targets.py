@@ -8,12 +8,12 @@ Both leave ``color_texture`` (object colour premultiplied by α, linear, RGBA32F
   a blit. On a GPU the hardware shades once per pixel per triangle; llvmpipe shades every
   sample (~4× the work).
 - :class:`CoverageTargets`: the object shaded once per pixel centre into a plain target, its
-  depth multisampled (a depth-only pass), the floor one sample per pixel centre depth-tested
-  against the shading; ``coverage.frag`` combines them as an MSAA resolve with one shading
-  per pixel and surface would, inside the object's projected box: each covered sample takes
-  its pixel's shading, or, where its depth puts it on another surface (an occlusion edge
-  inside the object, or the silhouette), the shading of the neighbouring pixel centre
-  nearest it in depth.
+  depth multisampled (a depth-only pass), the floor one sample per pixel centre (behind the
+  object too); ``coverage.frag`` combines them as an MSAA resolve with one shading per pixel
+  and surface would, inside the object's projected box: each covered sample takes its
+  pixel's shading, or, where its depth puts it on another surface (an occlusion edge inside
+  the object, or the silhouette), the shading of the neighbouring pixel centre nearest it in
+  depth.
 
 Each has ``coverage`` (the multisampled coverage target, or None), ``shade`` (where the
 object is shaded), ``floor`` (where the floor ratio is drawn), ``resolve(box)`` and
@@ -45,7 +45,7 @@ class MsaaTargets:
         self.shade = resources.framebuffer(
             [resources.renderbuffer(size, 4, samples=samples)], depth
         )
-        # the floor pass is depth-tested against the object: samples on the object keep 1
+        # the floor pass draws behind the object too (GLRenderer.draw): no depth test
         self.floor = resources.framebuffer(
             [resources.renderbuffer(size, 4, samples=samples)], depth
         )
@@ -132,7 +132,9 @@ class CoverageTargets:
         if self.cover_fbo is not None:
             self.ctx.copy_framebuffer(self.cover_fbo, self.coverage)
         self.object_fbo.use()
-        self.object_fbo.clear(0.0, 0.0, 0.0, 0.0)
+        if box is None or self.object_box is None or tuple(box) != self.object_box:
+            # the pass writes only inside box; the rest of the target must read 0
+            self.object_fbo.clear(0.0, 0.0, 0.0, 0.0)
         self.ctx.disable(moderngl.DEPTH_TEST)
         self.units.bind(self.program)
         self.object_fbo.scissor = box
@@ -156,7 +158,7 @@ def _limit(targets, frame_box, object_box) -> None:
 def _clear_shade(targets) -> None:
     shade = targets.shade
     if targets.object_box != targets.frame_box:
-        # the floor is depth-tested against this depth over the whole frame box
+        # the object's depth over the whole frame box (the floor pass does not test it)
         shade.scissor = targets.frame_box
         shade.use()
         shade.color_mask = (False, False, False, False)

@@ -50,9 +50,10 @@ COVERAGE_REL_TOL = 0.02
 
 #: Specular AA on both sides, one sample per pixel: mean / max abs error / mean colour. The
 #: max is GL's dFdx/dFdy (differences across the 2 × 2 pixel quad) against the reference's
-#: own quad differences of the same interpolant (measured with the taps: 5e-5–7e-5 /
-#: 1.2e-3–9.3e-3 over 3 materials; specular_aa="full", GGX: 1.4e-4 / 4.6e-2, the closest to
-#: the bound — each tap's own SSDF lookup moves with the derivative).
+#: own quad differences of the same interpolant (measured with the taps: 4.5e-5–6.7e-5 /
+#: 1.2e-3–9.4e-3 over 3 materials; specular_aa="full", GGX: 1.4e-4 / 4.6e-2, the closest to
+#: the bound — each tap's own SSDF lookup moves with the derivative; "lobe", GGX: 4.8e-5 /
+#: 5.8e-3).
 AA_REL_MEAN_TOL = 1e-3
 AA_REL_MAX_TOL = 0.05
 #: GL's default 4-sample output against the 4 × 4 supersampled reference, the bumpy bunny
@@ -339,7 +340,8 @@ def test_auto_diffuse_follows_the_rasteriser(ctx, scene, light):
 
 @pytest.mark.gl
 @pytest.mark.parametrize(
-    "model,mode", [("blinn-phong", True), ("ggx", True), ("ward", True), ("ggx", "full")]
+    "model,mode",
+    [("blinn-phong", True), ("ggx", True), ("ward", True), ("ggx", "full"), ("ggx", "lobe")],
 )
 def test_specular_aa_matches_reference(ctx, scene, light, camera, model, mode):
     material = _materials()[model]

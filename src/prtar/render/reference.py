@@ -390,7 +390,14 @@ def by_part(scene: Scene, frag: Fragments, material):
 
 
 def shade_parts(
-    scene: Scene, frag: Fragments, light, material, cosine, hybrid, shared_visibility=True
+    scene: Scene,
+    frag: Fragments,
+    light,
+    material,
+    cosine,
+    hybrid,
+    shared_visibility=True,
+    taps=shading.SPECULAR_AA_TAPS,
 ) -> dict:
     """``shading.shade`` of every hit with its part's material (``shared_visibility`` as
     there).  →  each (m, 3)"""
@@ -412,6 +419,7 @@ def shade_parts(
             else tuple(d[rows] for d in frag.normal_derivatives),
             _take(frag.sh_transfer, rows) if hybrid else None,
             shared_visibility=shared_visibility,
+            taps=taps,
         )
         for k in out:
             out[k][rows] = shaded[k]
@@ -438,8 +446,8 @@ def render(
     specular_aa : specular anti-aliasing over one sample's footprint (1/samples pixel;
         ``prtar.render.shading``, "Specular anti-aliasing": four taps, lobes widened, sharing
         the centre's visibility lookup) — what the GL renderer does by default when it
-        anti-aliases; "full": each tap looks its own visibility up (``GLRenderer``'s
-        ``specular_aa="full"``)
+        anti-aliases; "full": each tap looks its own visibility up, "lobe": one lobe widened
+        by the whole footprint's spread (``GLRenderer``'s ``specular_aa`` of the same names)
     cosine : diffuse cosine treatment, see ``prtar.render.shading``
     scene : a cached :class:`Scene` of the asset (built when None)
     progress : optional callable(done, total) after each batch
@@ -477,8 +485,9 @@ def render(
         owner = pixel_of[sl]
         ratio = np.ones((len(owner), 3))
         if frag.on_object.any():
+            taps = ((0.0, 0.0),) if specular_aa == "lobe" else shading.SPECULAR_AA_TAPS
             shaded = shade_parts(
-                scene, frag, light, material, cosine, hybrid, specular_aa != "full"
+                scene, frag, light, material, cosine, hybrid, specular_aa != "full", taps
             )
             hit_owner = owner[frag.on_object]
             for k in keys:

@@ -357,15 +357,16 @@ def normal_variance(dn_dx: np.ndarray, dn_dy: np.ndarray) -> np.ndarray:
     return np.minimum(SPECULAR_AA_VARIANCE * spread, SPECULAR_AA_THRESHOLD)
 
 
-def specular_aa_taps(normals: np.ndarray, dn_dx: np.ndarray, dn_dy: np.ndarray) -> np.ndarray:
+def specular_aa_taps(
+    normals: np.ndarray, dn_dx: np.ndarray, dn_dy: np.ndarray, offsets=SPECULAR_AA_TAPS
+) -> np.ndarray:
     """The normals the specular term is averaged over (SPECULAR_AA_TAPS, module docstring).
 
-    normals, dn_dx, dn_dy : (m, 3)  →  (t, m, 3) unit normals, t = len(SPECULAR_AA_TAPS)
+    normals, dn_dx, dn_dy : (m, 3)  →  (t, m, 3) unit normals, t = len(offsets)
     """
     n = np.asarray(normals, dtype=float)
-    taps = np.stack(
-        [n + a * np.asarray(dn_dx) + b * np.asarray(dn_dy) for a, b in SPECULAR_AA_TAPS]
-    )
+    dx, dy = np.asarray(dn_dx), np.asarray(dn_dy)
+    taps = np.stack([n + a * dx + b * dy for a, b in offsets])
     length = np.linalg.norm(taps, axis=-1, keepdims=True)
     return taps / np.where(length > 0, length, 1.0)
 
@@ -557,6 +558,7 @@ def shade(
     normal_derivatives: tuple[np.ndarray, np.ndarray] | None = None,
     sh_transfer: np.ndarray | None = None,
     shared_visibility: bool = True,
+    taps=SPECULAR_AA_TAPS,
 ) -> dict[str, np.ndarray]:
     """Outgoing radiance of object points: colour = a/π · R_d + R_s (+ the material's
     emission).
@@ -568,7 +570,9 @@ def shade(
     ∂n/∂x, ∂n/∂y (m, 3) each per pixel step, for specular anti-aliasing (module docstring:
     :func:`normal_variance`, :func:`specular_aa_taps`), or None (off);  shared_visibility :
     the taps share the centre lobes' V^d (default), or False: each tap looks its own up
-    (``specular_aa="full"``, ~2× the frame on llvmpipe's fast path);  sh_transfer :
+    (``specular_aa="full"``, ~2× the frame on llvmpipe's fast path);  taps : the tap offsets
+    (``((0, 0),)``: one lobe widened by the whole pixel's spread, ``specular_aa="lobe"``);
+    sh_transfer :
     (m, 9) interpolated SH transfer vectors or None (no hybrid term)
     returns : dict(color, diffuse, specular) each (m, 3) float
     """
@@ -586,20 +590,20 @@ def shade(
         specular = specular_radiance(normals, ssdf, coefficients, axes, sharpness, amplitude, light)
     else:
         dn_dx, dn_dy = normal_derivatives
-        variance = normal_variance(dn_dx, dn_dy) / len(SPECULAR_AA_TAPS)  # a quarter's
+        variance = normal_variance(dn_dx, dn_dy) / len(taps)  # a tap's share of the pixel
         # the taps share the centre lobes' V^d (one SSDF lookup per lobe, not four)
         theta = None
         if shared_visibility:
             lobes = material.specular_lobes(normals, views, uvs)
             theta = lobe_ssdf(normals, ssdf, coefficients, *lobes)
         specular = np.zeros((m, 3))
-        for tap in specular_aa_taps(normals, dn_dx, dn_dy):
+        for tap in specular_aa_taps(normals, dn_dx, dn_dy, taps):
             axes, sharpness, amplitude = material.specular_lobes(tap, views, uvs)
             sharpness, amplitude = widen_lobes(views, axes, sharpness, amplitude, variance)
             specular += specular_radiance(
                 tap, ssdf, coefficients, axes, sharpness, amplitude, light, theta
             )
-        specular /= len(SPECULAR_AA_TAPS)
+        specular /= len(taps)
     # glTF emission (material.emission): the surface's own radiance, unshadowed and unlit
     emitted = np.asarray(material.emission(uvs, m), dtype=float).reshape(m, 3)
     return {"color": diffuse + specular + emitted, "diffuse": diffuse, "specular": specular}

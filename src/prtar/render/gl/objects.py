@@ -61,6 +61,8 @@ def object_sources(
     specular_aa: bool | str = False,
     sample_shading: bool = False,
 ) -> dict:
+    from prtar.render.shading import SPECULAR_AA_TAPS
+
     """The object and transfer programs' sources for one material and asset layout.
 
     prepared : ``materials.prepare(material)``;  groups : vec4s of SSDF coefficients;
@@ -77,6 +79,7 @@ def object_sources(
         "DIFFUSE_PER_VERTEX": int(diffuse == "vertex"),
         "SPECULAR_AA": int(bool(specular_aa)),
         "SPECULAR_AA_SHARED": int(specular_aa != "full"),
+        "SPECULAR_AA_TAP_COUNT": 1 if specular_aa == "lobe" else len(SPECULAR_AA_TAPS),
         "SAMPLE_SHADING": int(bool(sample_shading)),
         **prepared["defines"],
     }

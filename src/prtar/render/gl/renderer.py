@@ -80,8 +80,10 @@ class GLRenderer:
         stands for the pixel's footprint (four taps of the specular term across the pixel,
         sharing the centre's visibility lookup); "full": each tap looks its own up (closer
         to the supersampled reference, ~2× the frame on llvmpipe's fast path,
-        docs/accuracy.md and docs/benchmarks.md); None (default): on whenever the pixel is
-        shaded once but anti-aliased (samples > 1 with "msaa" or "coverage"), off otherwise
+        docs/accuracy.md and docs/benchmarks.md); "lobe": one lobe widened by the whole
+        pixel's spread (issue 15's first form: the cheapest, farther from the reference);
+        None (default): on whenever the pixel is shaded once but anti-aliased (samples > 1
+        with "msaa" or "coverage"), off otherwise
     cosine : the diffuse cosine treatment, "sg" or "accurate" (``prtar.render.shading``;
         default ``shading.DEFAULT_COSINE``)
     max_lobes : a frame budget in light lobes: each light is cut to it by
@@ -146,12 +148,16 @@ class GLRenderer:
             )
         if specular_aa is None:
             specular_aa = self.antialias in ("msaa", "coverage")
-        if specular_aa not in (True, False, "full"):
-            raise PrtarError(f"specular_aa must be True, False or 'full', got {specular_aa!r}")
+        if specular_aa not in (True, False, "full", "lobe"):
+            raise PrtarError(
+                f"specular_aa must be True, False, 'full' or 'lobe', got {specular_aa!r}"
+            )
         #: lobes widened by the normal's spread over the pixel (geometric specular AA)
         self.specular_aa = bool(specular_aa)
-        #: "full": each specular AA tap looks its own visibility up
-        self.specular_aa_full = specular_aa == "full"
+        #: the variant: "taps" (True), "full" or "lobe" (None: off)
+        self.specular_aa_mode = (
+            None if not specular_aa else ("taps" if specular_aa is True else specular_aa)
+        )
         if diffuse == "auto":
             # vertex R_d cannot follow a normal map (22 % off on the bumpy GGX sample,
             # benchmarks/accuracy_gl.py --materials ggx-normal-map): per pixel then
@@ -184,7 +190,9 @@ class GLRenderer:
                 self.cosine,
                 self.diffuse,
                 len(self.light_upload.sharpness),
-                specular_aa="full" if self.specular_aa_full else self.specular_aa,
+                specular_aa={"taps": True, None: False}.get(
+                    self.specular_aa_mode, self.specular_aa_mode
+                ),
                 sample_shading=sample_shading,
                 components=max_components,
             )

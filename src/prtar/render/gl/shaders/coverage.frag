@@ -27,23 +27,34 @@ float centre_depth(ivec2 q, ivec2 last) {
 
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
-    ivec2 last = textureSize(shade, 0) - 1;
-    float zc = centre_depth(p, last);
-    // the surface's depth change over one pixel, from the nearer neighbour on each axis (an
-    // edge on one side does not count; both sides off the surface: every sample is its own)
-    float sx = min(abs(zc - centre_depth(p - ivec2(1, 0), last)),
-                   abs(centre_depth(p + ivec2(1, 0), last) - zc));
-    float sy = min(abs(zc - centre_depth(p - ivec2(0, 1), last)),
-                   abs(centre_depth(p + ivec2(0, 1), last) - zc));
-    float tolerance = same_surface * (sx + sy) + 1e-6;
-    vec3 own = texelFetch(shade, p, 0).rgb;
-    vec3 sum = vec3(0.0);
+    float z[COVER_SAMPLES];
     int covered = 0;
     for (int i = 0; i < COVER_SAMPLES; ++i) {
-        float z = texelFetch(cover_depth, p, i).r;
-        if (z >= 1.0) continue;
-        covered += 1;
-        if (zc < 1.0 && abs(z - zc) <= tolerance) {
+        z[i] = texelFetch(cover_depth, p, i).r;
+        covered += z[i] < 1.0 ? 1 : 0;
+    }
+    if (covered == 0) {   // most of the object's box: nothing to resolve
+        frag_color = vec4(0.0);
+        return;
+    }
+    ivec2 last = textureSize(shade, 0) - 1;
+    float zc = centre_depth(p, last);
+    float tolerance = -1.0;   // the centre missed: every covered sample looks for its surface
+    if (zc < 1.0) {
+        // the surface's depth change over one pixel, from the nearer neighbour on each axis
+        // (an edge on one side does not count; both sides off the surface: every sample is
+        // its own)
+        float sx = min(abs(zc - centre_depth(p - ivec2(1, 0), last)),
+                       abs(centre_depth(p + ivec2(1, 0), last) - zc));
+        float sy = min(abs(zc - centre_depth(p - ivec2(0, 1), last)),
+                       abs(centre_depth(p + ivec2(0, 1), last) - zc));
+        tolerance = same_surface * (sx + sy) + 1e-6;
+    }
+    vec3 own = texelFetch(shade, p, 0).rgb;
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < COVER_SAMPLES; ++i) {
+        if (z[i] >= 1.0) continue;
+        if (abs(z[i] - zc) <= tolerance) {
             sum += own;
             continue;
         }
@@ -53,8 +64,8 @@ void main() {
             for (int dx = -1; dx <= 1; ++dx) {
                 ivec2 q = clamp(p + ivec2(dx, dy), ivec2(0), last);
                 float zq = texelFetch(shade_depth, q, 0).r;
-                if (zq < 1.0 && abs(zq - z) < best) {
-                    best = abs(zq - z);
+                if (zq < 1.0 && abs(zq - z[i]) < best) {
+                    best = abs(zq - z[i]);
                     colour = texelFetch(shade, q, 0).rgb;
                 }
             }

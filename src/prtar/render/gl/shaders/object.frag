@@ -97,7 +97,7 @@ void main() {
 #if SPECULAR_AA
     // shading.specular_aa_taps: the mean over the centres of the pixel's four quarters
     // (offsets ±¼ pixel, shading.SPECULAR_AA_TAPS), each lobe widened by its quarter's σ²/4
-    float variance = 0.25 * normal_variance(dndx, dndy);
+    float variance = normal_variance(dndx, dndy) / float(SPECULAR_AA_TAP_COUNT);
 #if SPECULAR_AA_SHARED
     for (int k = 0; k < SPECULAR_LOBES; ++k) {
         vec3 lobe_axis; float lobe_sharpness; vec3 lobe_amplitude;
@@ -108,10 +108,12 @@ void main() {
     }
 #endif
     vec3 specular = vec3(0.0);
-    for (int t = 0; t < 4; ++t) {
-        float a = (t == 0 || t == 2) ? -0.25 : 0.25;
-        float b = t < 2 ? -0.25 : 0.25;
-        specular += 0.25 * specular_at(normalize(n + a * dndx + b * dndy), o, variance);
+    for (int t = 0; t < SPECULAR_AA_TAP_COUNT; ++t) {
+        // 4 taps: (∓¼, −¼), (∓¼, +¼); 1 tap ("lobe"): the centre itself
+        float a = SPECULAR_AA_TAP_COUNT == 1 ? 0.0 : ((t == 0 || t == 2) ? -0.25 : 0.25);
+        float b = SPECULAR_AA_TAP_COUNT == 1 ? 0.0 : (t < 2 ? -0.25 : 0.25);
+        vec3 tap = normalize(n + a * dndx + b * dndy);
+        specular += specular_at(tap, o, variance) / float(SPECULAR_AA_TAP_COUNT);
     }
 #else
     vec3 specular = specular_at(n, o, 0.0);

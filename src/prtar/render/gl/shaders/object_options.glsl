@@ -12,6 +12,11 @@
 #ifndef SPECULAR_AA_SHARED
 #define SPECULAR_AA_SHARED 1
 #endif
+// SPECULAR_AA_TAP_COUNT: 4 taps across the pixel, or 1 (specular_aa="lobe": one lobe widened
+// by the whole pixel's spread, the cheapest)
+#ifndef SPECULAR_AA_TAP_COUNT
+#define SPECULAR_AA_TAP_COUNT 4
+#endif
 #if SAMPLE_SHADING
 #define PER_SAMPLE sample
 #else

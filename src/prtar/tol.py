@@ -12,7 +12,4 @@ MIN_SHARPNESS = 0.1
 #: Least PSNR (dB, 8-bit sRGB, whole image) of the web page's canvas against `prtar render`'s
 #: GL PNG at the same camera: the page runs the same shaders, so what remains is the
 #: anti-aliasing (4× MSAA there, coverage AA on llvmpipe) and 8-bit rounding (docs/web.md).
-#: The closest view (orbit:120,15 over black) measured 40.01 dB before the specular AA taps
-#: and 39.99 dB with them (91 % of its squared difference on the silhouette ring, where the
-#: two rasterisers' samples differ), hence 39.5.
-WEB_PSNR_DB = 39.5
+WEB_PSNR_DB = 40.0

@@ -16,7 +16,14 @@ Settings per size (640×480, 1280×720):
 - ``fast``: ``diffuse="vertex"`` (R_d evaluated at the vertices once per light, interpolated);
 - ``fast-no-aa``: both;
 - ``no-specular-aa``: ``default`` without the geometric specular anti-aliasing
-  (``specular_aa=False``), to price it;
+  (``specular_aa=False``: no widening, no taps), to price it;
+- ``plain-coverage``: ``no-specular-aa`` with the coverage resolve of before issue 15's
+  occlusion edges (``targets.CoverageTargets.occlusion_edges = False``, the web page's):
+  coverage AA as it was before issue 15;
+- ``fast-no-specular-aa``: ``fast`` without specular AA (its price where the diffuse term is
+  cheap, as in ``prtar ar`` on llvmpipe);
+- ``full-taps``, ``fast-full-taps``: ``specular_aa="full"`` (each specular AA tap looks its
+  own visibility up) on the default and the fast path;
 - ``sample``: ``antialias="sample"``, the object shaded at every one of the 4 samples.
 Each: 3 warm-up frames, then the median (and quartiles) of ``--frames`` frames of
 ``render(camera)`` (draw + resolve + read back as numpy) and of ``draw(camera)`` + ``finish``
@@ -51,6 +58,10 @@ SETTINGS = {
     "fast": {"diffuse": "vertex"},
     "fast-no-aa": {"samples": 0, "diffuse": "vertex"},
     "no-specular-aa": {"specular_aa": False},
+    "plain-coverage": {"specular_aa": False, "occlusion_edges": False},
+    "fast-no-specular-aa": {"diffuse": "vertex", "specular_aa": False},
+    "full-taps": {"specular_aa": "full"},
+    "fast-full-taps": {"diffuse": "vertex", "specular_aa": "full"},
     "sample": {"antialias": "sample"},
 }
 
@@ -122,6 +133,7 @@ def main(argv=None) -> int:
     from prtar.render import reference
     from prtar.render.camera import Camera
     from prtar.render.gl import GLRenderer, create_context
+    from prtar.render.gl.targets import CoverageTargets
 
     ctx = create_context()
     result = {"benchmark": "render", "machine": metadata(ctx), "cases": []}
@@ -163,6 +175,8 @@ def main(argv=None) -> int:
                 return Camera.orbit(30 + 2 * i, 25, 2.4 * size, centre, width, height)
 
             for name, options in settings.items():
+                options = dict(options)
+                CoverageTargets.occlusion_edges = options.pop("occlusion_edges", True)
                 r = GLRenderer(
                     asset,
                     light,
@@ -173,6 +187,7 @@ def main(argv=None) -> int:
                     max_components=args.max_components,
                     **options,
                 )
+                CoverageTargets.occlusion_edges = True
                 run = {
                     "size": [width, height],
                     "setting": name,

@@ -50,7 +50,10 @@ COVERAGE_REL_TOL = 0.02
 
 #: Specular AA on both sides, one sample per pixel: mean / max abs error / mean colour. The
 #: max is GL's dFdx/dFdy (differences across the 2 × 2 pixel quad) against the reference's
-#: central differences of the same interpolant (measured 1.3e-4 / 1.5e-2 over 3 materials).
+#: own quad differences of the same interpolant (measured with the taps: 4.5e-5–6.7e-5 /
+#: 1.2e-3–9.4e-3 over 3 materials; specular_aa="full", GGX: 1.4e-4 / 4.6e-2, the closest to
+#: the bound — each tap's own SSDF lookup moves with the derivative; "lobe", GGX: 4.8e-5 /
+#: 5.8e-3).
 AA_REL_MEAN_TOL = 1e-3
 AA_REL_MAX_TOL = 0.05
 #: GL's default 4-sample output against the 4 × 4 supersampled reference, the bumpy bunny
@@ -60,6 +63,11 @@ AA_REL_MAX_TOL = 0.05
 #: 21.5 % with specular AA, 46.2 % without, 28.9 % shading each of 4 samples) — a small,
 #: coarse case, see docs/accuracy.md for the full-size figures.
 SUPERSAMPLED_REL_RMS_TOL = 0.25
+#: The same for Lambert from azimuth 200° at 128 × 96 (legs and ears in front of the body):
+#: relative RMS over interior pixels (measured 3.9 % with the resolve's occlusion
+#: edges, 5.9 % with the centre's shading for every sample; R = 8 is coarse: 1.0–1.5 % at
+#: full size, docs/accuracy.md).
+OCCLUSION_EDGE_REL_RMS_TOL = 0.05
 
 SIZE = (96, 72)
 
@@ -301,6 +309,8 @@ def test_bad_input(ctx, scene, light, camera):
     renderer.release()
     with pytest.raises(PrtarError, match="diffuse"):
         GLRenderer(scene, light, _materials()["ggx"], *SIZE, ctx=ctx, diffuse="corner")
+    with pytest.raises(PrtarError, match="specular_aa must be"):
+        GLRenderer(scene, light, _materials()["ggx"], *SIZE, ctx=ctx, specular_aa="exact")
 
 
 @pytest.mark.gl
@@ -329,13 +339,16 @@ def test_auto_diffuse_follows_the_rasteriser(ctx, scene, light):
 
 
 @pytest.mark.gl
-@pytest.mark.parametrize("model", ["blinn-phong", "ggx", "ward"])
-def test_specular_aa_matches_reference(ctx, scene, light, camera, model):
+@pytest.mark.parametrize(
+    "model,mode",
+    [("blinn-phong", True), ("ggx", True), ("ward", True), ("ggx", "full"), ("ggx", "lobe")],
+)
+def test_specular_aa_matches_reference(ctx, scene, light, camera, model, mode):
     material = _materials()[model]
-    # reference: prtar.render.reference with the same widening (shading.widen_lobes)
-    ref = reference.render(scene, light, material, camera, samples=1, specular_aa=True)
+    # reference: prtar.render.reference with the same taps and widening (shading.shade)
+    ref = reference.render(scene, light, material, camera, samples=1, specular_aa=mode)
     plain = reference.render(scene, light, material, camera, samples=1)
-    gl = _render_gl(ctx, scene, light, material, camera, specular_aa=True)
+    gl = _render_gl(ctx, scene, light, material, camera, specular_aa=mode)
     _, rel_mean, rel_max = _colour_errors(ref, gl)
     assert rel_mean < AA_REL_MEAN_TOL and rel_max < AA_REL_MAX_TOL, (model, rel_mean, rel_max)
     # ... and the widening matters here (the test can tell it from no widening)
@@ -395,6 +408,33 @@ def test_default_output_approaches_the_supersampled_reference(ctx):
     # shading every sample beats shading once (how much against the widening depends on the
     # view: 25 % vs 40 % from 200°, 29 % vs 22 % from 340°)
     assert errors.get("sample", 0.0) < errors["off"], errors
+
+
+@pytest.mark.gl
+def test_coverage_resolve_shades_each_surface_at_occlusion_edges(ctx):
+    """Where a part passes in front of another inside the object (a leg before the body), the
+    samples behind take the other surface's shading (coverage.frag, OCCLUSION_EDGES), as the
+    supersampled reference averages both surfaces."""
+    from prtar.materials import from_spec
+    from prtar.render.gl import GLRenderer
+    from prtar.validate.metrics import interior, pixel_errors
+
+    asset, light = _bunny_studio()
+    lo, hi = asset.vertices.min(axis=0), asset.vertices.max(axis=0)
+    camera = Camera.orbit(200, 15, 2.4 * float(np.max(hi - lo)), (lo + hi) / 2, 128, 96)
+    material = from_spec("blinn-phong:kd=0.8,ks=0")
+    # reference: the numpy renderer at 4 × 4 shadings per pixel
+    ref = reference.render(asset, light, material, camera, samples=4)
+    errors = {}
+    # one sample per pixel is what the resolve gave inside the object before: the centre's
+    # shading for every sample
+    for name, options in (("default", {}), ("centre", {"samples": 0})):
+        with GLRenderer(asset, light, material, 128, 96, ctx=ctx, **options) as renderer:
+            gl = renderer.render(camera)
+        region = interior(ref["alpha"], gl["alpha"])
+        errors[name] = pixel_errors(gl["color"], ref["color"], region)["rel_rms"]
+    assert errors["default"] < OCCLUSION_EDGE_REL_RMS_TOL, errors
+    assert errors["default"] < 0.8 * errors["centre"], errors
 
 
 # ---- layout (no GL needed) -----------------------------------------------------------------

@@ -259,15 +259,18 @@ class Fragments:
     triangles: np.ndarray  # (m,) the face each hit is on
     on_floor: np.ndarray  # (s,) bool (missed the object, met z = 0)
     floor_points: np.ndarray  # (f, 3)
-    normal_variance: np.ndarray | None = None  # (m,) σ² for specular AA
+    normal_derivatives: tuple | None = None  # ∂n/∂x, ∂n/∂y (m, 3) each, for specular AA
 
 
 def normal_derivatives(
     scene: Scene, hits: raster.Hits, camera: Camera, pixels: np.ndarray, step: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """∂n/∂x, ∂n/∂y of the normalised interpolated normal at the hits, per ``step`` pixels:
-    central differences of the hit triangle's interpolant (rays ± step/2 met with its plane),
-    as GL's ``dFdx``/``dFdy`` difference the triangle's varyings over one pixel.
+    """∂n/∂x, ∂n/∂y of the normalised interpolated normal at the hits, per ``step`` pixels, as
+    GL's ``dFdx``/``dFdy`` take them: differences across the 2 × 2 quad of samples (on the grid
+    of ``step``) that the sample belongs to — the quad's top row for x, its left column for y,
+    one value for all four ("coarse", what llvmpipe computes; measured against it on the
+    bunny: half the per-pixel difference of central differences) — of the hit triangle's
+    interpolant (rays met with its plane, as a GPU's helper invocations extrapolate it).
 
     pixels : (s, 2) the rays' image points;  returns : two (m, 3) for the m hitting rays
     """
@@ -276,16 +279,21 @@ def normal_derivatives(
     corners = np.asarray(scene.faces)[triangle]
     normals = np.asarray(scene.normals, dtype=float)
 
-    def normal_at(offset):
-        o, d = camera.pixel_rays(pixels[sel] + offset)
+    def normal_at(points):
+        o, d = camera.pixel_rays(points)
         bary = raster.plane_barycentric(scene.vertices, scene.faces, triangle, o, d)
         n = np.einsum("mi,mic->mc", bary, normals[corners])
         length = np.linalg.norm(n, axis=1, keepdims=True)
         return n / np.where(length > 0, length, 1.0)
 
-    h = 0.5 * float(step)
-    dx = normal_at(np.array([h, 0.0])) - normal_at(np.array([-h, 0.0]))
-    dy = normal_at(np.array([0.0, h])) - normal_at(np.array([0.0, -h]))
+    step = float(step)
+    # sample (column, row) on the grid of `step` (centres at (j + ½) step − ½), its quad's
+    # top-left sample
+    index = np.round((pixels[sel] + 0.5) / step - 0.5)
+    corner = (index - np.mod(index, 2) + 0.5) * step - 0.5
+    origin = normal_at(corner)
+    dx = normal_at(corner + np.array([step, 0.0])) - origin
+    dy = normal_at(corner + np.array([0.0, step])) - origin
     return np.nan_to_num(dx), np.nan_to_num(dy)
 
 
@@ -298,8 +306,8 @@ def fragments(
     aa_step: float | None = None,
 ) -> Fragments:
     """Primary visibility and interpolated attributes of rays (s, 3); with ``camera``,
-    ``pixels`` (s, 2) and ``aa_step`` (pixels per sample) also the normal variance of
-    specular anti-aliasing (``shading.normal_variance``)."""
+    ``pixels`` (s, 2) and ``aa_step`` (pixels per sample) also the normal's derivatives per
+    sample step, for specular anti-aliasing (``shading.shade``)."""
     hits = scene.intersector.intersect(origins, directions)
     faces = scene.faces
     positions = raster.interpolate(scene.vertices, faces, hits)
@@ -321,10 +329,9 @@ def fragments(
         sh_transfer = raster.interpolate(scene.sh_transfer, faces, hits)
     floor_points, t = raster.floor_hits(origins, directions)
     on_floor = ~hits.hit & np.isfinite(t)
-    variance = None
+    derivatives = None
     if aa_step is not None:
-        dx, dy = normal_derivatives(scene, hits, camera, pixels, aa_step)
-        variance = shading.normal_variance(dx, dy)
+        derivatives = normal_derivatives(scene, hits, camera, pixels, aa_step)
     return Fragments(
         hits.hit,
         positions,
@@ -337,7 +344,7 @@ def fragments(
         np.asarray(hits.triangle)[hits.hit],
         on_floor,
         floor_points[on_floor],
-        variance,
+        derivatives,
     )
 
 
@@ -382,8 +389,18 @@ def by_part(scene: Scene, frag: Fragments, material):
     return out
 
 
-def shade_parts(scene: Scene, frag: Fragments, light, material, cosine, hybrid) -> dict:
-    """``shading.shade`` of every hit with its part's material.  →  each (m, 3)"""
+def shade_parts(
+    scene: Scene,
+    frag: Fragments,
+    light,
+    material,
+    cosine,
+    hybrid,
+    shared_visibility=True,
+    taps=shading.SPECULAR_AA_TAPS,
+) -> dict:
+    """``shading.shade`` of every hit with its part's material (``shared_visibility`` as
+    there).  →  each (m, 3)"""
     m = len(frag.normals)
     out = {k: np.zeros((m, 3)) for k in ("color", "diffuse", "specular")}
     for rows, mat in by_part(scene, frag, material):
@@ -397,8 +414,12 @@ def shade_parts(scene: Scene, frag: Fragments, light, material, cosine, hybrid) 
             mat,
             cosine,
             _take(frag.tangents, rows),
-            _take(frag.normal_variance, rows),
+            None
+            if frag.normal_derivatives is None
+            else tuple(d[rows] for d in frag.normal_derivatives),
             _take(frag.sh_transfer, rows) if hybrid else None,
+            shared_visibility=shared_visibility,
+            taps=taps,
         )
         for k in out:
             out[k][rows] = shaded[k]
@@ -415,16 +436,18 @@ def render(
     terms: bool = False,
     scene: Scene | None = None,
     progress=None,
-    specular_aa: bool = False,
+    specular_aa: bool | str = False,
     hybrid: bool = shading.DEFAULT_HYBRID,
     max_lobes: int | None = None,
 ) -> dict[str, np.ndarray]:
     """Render ``asset`` lit by ``light`` with ``material`` (module docstring for outputs).
 
     samples : sub-pixel grid per axis (samples² rays per pixel) for anti-aliased coverage
-    specular_aa : widen each BRDF lobe by the normal's spread over one sample's footprint
-        (1/samples pixel; ``prtar.render.shading``, "Specular anti-aliasing") — what the GL
-        renderer does by default when it anti-aliases
+    specular_aa : specular anti-aliasing over one sample's footprint (1/samples pixel;
+        ``prtar.render.shading``, "Specular anti-aliasing": four taps, lobes widened, sharing
+        the centre's visibility lookup) — what the GL renderer does by default when it
+        anti-aliases; "full": each tap looks its own visibility up, "lobe": one lobe widened
+        by the whole footprint's spread (``GLRenderer``'s ``specular_aa`` of the same names)
     cosine : diffuse cosine treatment, see ``prtar.render.shading``
     scene : a cached :class:`Scene` of the asset (built when None)
     progress : optional callable(done, total) after each batch
@@ -462,7 +485,10 @@ def render(
         owner = pixel_of[sl]
         ratio = np.ones((len(owner), 3))
         if frag.on_object.any():
-            shaded = shade_parts(scene, frag, light, material, cosine, hybrid)
+            taps = ((0.0, 0.0),) if specular_aa == "lobe" else shading.SPECULAR_AA_TAPS
+            shaded = shade_parts(
+                scene, frag, light, material, cosine, hybrid, specular_aa != "full", taps
+            )
             hit_owner = owner[frag.on_object]
             for k in keys:
                 np.add.at(sums[k], hit_owner, shaded[k])

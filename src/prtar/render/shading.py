@@ -55,9 +55,17 @@ SG-like Gaussian of per-axis variance σ² gives, for large λ, the lobe of shar
 same reads 1/λ'_W = 1/λ_W + 4 |c| σ², applied to every material's incident-domain lobes
 (:func:`widen_lobes`). The normal's spread comes from its screen-space derivatives (GLSL
 ``dFdx``/``dFdy`` of the normalised interpolated normal; the reference differentiates the
-same interpolant on the hit triangle's plane): σ² = min(SPECULAR_AA_VARIANCE ·
+same interpolant on the hit triangle's plane across the 2 × 2 pixel quad, as GL does,
+``reference.normal_derivatives``): σ² = min(SPECULAR_AA_VARIANCE ·
 (|∂n/∂x|² + |∂n/∂y|²), SPECULAR_AA_THRESHOLD), derivatives per pixel (per sub-pixel step
-in a supersampled reference).
+in a supersampled reference). One Gaussian stands badly for a box of normals wider than the
+lobe (a studio lamp's highlight smaller than a pixel on a toe or an ear's rim: the Gaussian's
+peak is too high and its tails too long), so the specular term is taken at
+SPECULAR_AA_TAPS normals n + a ∂n/∂x + b ∂n/∂y, the centres of the pixel's four quarters,
+each lobe widened by its quarter's σ²/4, and averaged (:func:`specular_aa_taps`); the
+taps share the centre lobes' SSDF value V^d (a lookup is most of a lobe's cost: four of
+them doubled a frame on the fast path, for a fifth to a third of the taps' gain), and the
+diffuse term stays at the centre (docs/accuracy.md, "Anti-aliasing", has the measurements).
 
 **Colour** = a/π · R_d + R_s (a = diffuse albedo; a white furnace returns a exactly).
 The normal n is the normalised interpolated vertex normal, then the material's normal map
@@ -99,7 +107,9 @@ FLOOR_FADE = 0.0625
 #: Specular AA (module docstring): σ² = SPECULAR_AA_VARIANCE · (|∂n/∂x|² + |∂n/∂y|²). A
 #: normal varying linearly over a box pixel has total variance (|∂n/∂x|² + |∂n/∂y|²)/12,
 #: i.e. 1/24 per axis; the value here is the one measured best against the 4 × 4
-#: supersampled reference (benchmarks/accuracy_gl.py, docs/accuracy.md).
+#: supersampled reference (benchmarks/accuracy_gl.py, docs/accuracy.md), with one widened
+#: lobe per pixel, before the taps; 0.5× and 2× of it were worse again on 5 of 5 cases when
+#: re-measured on today's scene (docs/accuracy.md, "Anti-aliasing").
 SPECULAR_AA_VARIANCE = 1.0 / 24.0
 #: (Measured against the 4 × 4 supersampled reference on the bunny at 256 × 192, 5 cases of
 #: studio/sunset × Blinn-Phong n = 200 / GGX metal r = 0.1, 0.3, pixels ≥ 1 px from the
@@ -109,6 +119,17 @@ SPECULAR_AA_VARIANCE = 1.0 / 24.0
 #: derivatives) cannot flatten a lobe into a uniform one (Filament clamps likewise); 0.01–0.1
 #: give the same figures within 0.01 %, 0.003 starts to cut real spread (7.1 → 10.4 %).
 SPECULAR_AA_THRESHOLD = 0.1
+
+#: Specular AA taps: offsets (a, b) in pixels of the normals n + a ∂n/∂x + b ∂n/∂y the
+#: specular term is averaged over, each with the variance σ²/4 of its quarter pixel (module
+#: docstring). Measured against the 4 × 4 supersampled reference (benchmarks/accuracy_aa.py,
+#: bunny at 256 × 192, 12 cases of studio/sunset × 2 views × Blinn-Phong n = 200 / GGX metal
+#: r = 0.1, 0.3): one widened lobe 2.6–50 % relative RMS; these four taps sharing the centre's
+#: SSDF lookup 2.5–26 % (studio −14 to −52 %, sunset +2 to −42 %), each with its own 1.8–24 %
+#: (4–57 % less); the 16 true sub-sample normals (no widening) 0.4–8.5 %, which says the
+#: normal's spread is the whole error; the quarters' normals extrapolated from one
+#: triangle's derivative miss where triangles are smaller than a pixel.
+SPECULAR_AA_TAPS = ((-0.25, -0.25), (0.25, -0.25), (-0.25, 0.25), (0.25, 0.25))
 
 #: Rec. 709 luminance weights (linear RGB), for the scalar floor ratio.
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
@@ -336,6 +357,20 @@ def normal_variance(dn_dx: np.ndarray, dn_dy: np.ndarray) -> np.ndarray:
     return np.minimum(SPECULAR_AA_VARIANCE * spread, SPECULAR_AA_THRESHOLD)
 
 
+def specular_aa_taps(
+    normals: np.ndarray, dn_dx: np.ndarray, dn_dy: np.ndarray, offsets=SPECULAR_AA_TAPS
+) -> np.ndarray:
+    """The normals the specular term is averaged over (SPECULAR_AA_TAPS, module docstring).
+
+    normals, dn_dx, dn_dy : (m, 3)  →  (t, m, 3) unit normals, t = len(offsets)
+    """
+    n = np.asarray(normals, dtype=float)
+    dx, dy = np.asarray(dn_dx), np.asarray(dn_dy)
+    taps = np.stack([n + a * dx + b * dy for a, b in offsets])
+    length = np.linalg.norm(taps, axis=-1, keepdims=True)
+    return taps / np.where(length > 0, length, 1.0)
+
+
 def widen_lobes(
     views: np.ndarray,
     axes: np.ndarray,
@@ -367,20 +402,32 @@ def specular_radiance(
     lobe_sharpness: np.ndarray,
     lobe_amplitude: np.ndarray,
     light,
+    theta: np.ndarray | None = None,
 ) -> np.ndarray:
     """R_s = Σ_k μ_k F(V^d(q_k), λ_k) Γ_L(q_k, λ_k) with Q_k = cosine SG ⊗ ρ*_k.
 
     normals : (m, 3);  lobe_axes : (m, k, 3);  lobe_sharpness : (m, k);
-    lobe_amplitude : (m, k, 3) (``material.specular_lobes``);  light : has ``specular``
+    lobe_amplitude : (m, k, 3) (``material.specular_lobes``);  light : has ``specular``;
+    theta : (m, k) V^d to use instead of looking it up at q_k (:func:`lobe_ssdf`; the specular
+    AA taps share their centre's)
     returns : (m, 3) float outgoing radiance
     """
     m, k = np.shape(lobe_sharpness)
     if k == 0 or m == 0:
         return np.zeros((m, 3))
     axes, sharpness, amp = _cosine_products(normals, lobe_axes, lobe_sharpness, lobe_amplitude)
-    fraction = visible_fraction(ssdf.sample(axes, coefficients), sharpness)  # (m, k)
+    if theta is None:
+        theta = ssdf.sample(axes, coefficients)
+    fraction = visible_fraction(theta, sharpness)  # (m, k)
     gamma = np.asarray(light.specular(axes.reshape(-1, 3), sharpness.reshape(-1)), dtype=float)
     return np.einsum("mk,mkc->mc", fraction, amp * gamma.reshape(m, k, 3))
+
+
+def lobe_ssdf(normals, ssdf: SSDFTexture, coefficients, lobe_axes, lobe_sharpness, lobe_amplitude):
+    """V^d(q_k) at the product axes q_k of cosine SG ⊗ ρ*_k (what :func:`specular_radiance`
+    looks up).  normals : (m, 3);  lobes as there  →  (m, k) radians"""
+    axes, _, _ = _cosine_products(normals, lobe_axes, lobe_sharpness, lobe_amplitude)
+    return ssdf.sample(axes, coefficients)
 
 
 def floor_light_weights(light, resolution: int, world_to_local: np.ndarray | None = None):
@@ -508,8 +555,10 @@ def shade(
     material,
     cosine: str = DEFAULT_COSINE,
     tangents: np.ndarray | None = None,
-    normal_variance: np.ndarray | None = None,
+    normal_derivatives: tuple[np.ndarray, np.ndarray] | None = None,
     sh_transfer: np.ndarray | None = None,
+    shared_visibility: bool = True,
+    taps=SPECULAR_AA_TAPS,
 ) -> dict[str, np.ndarray]:
     """Outgoing radiance of object points: colour = a/π · R_d + R_s (+ the material's
     emission).
@@ -517,8 +566,13 @@ def shade(
     normals, views : (m, 3) unit (views point toward the camera);  uvs : (m, 2) or None;
     coefficients : (m, K) interpolated SSDF PCA coefficients;  tangents : (m, 4) glTF
     tangents or None — with them a material's normal map (``material.shading_normals``)
-    perturbs the normals first (visibility stays the vertex SSDF's);  normal_variance : (m,)
-    σ² for specular anti-aliasing (:func:`normal_variance`), or None (off);  sh_transfer :
+    perturbs the normals first (visibility stays the vertex SSDF's);  normal_derivatives :
+    ∂n/∂x, ∂n/∂y (m, 3) each per pixel step, for specular anti-aliasing (module docstring:
+    :func:`normal_variance`, :func:`specular_aa_taps`), or None (off);  shared_visibility :
+    the taps share the centre lobes' V^d (default), or False: each tap looks its own up
+    (``specular_aa="full"``, ~2× the frame on llvmpipe's fast path);  taps : the tap offsets
+    (``((0, 0),)``: one lobe widened by the whole pixel's spread, ``specular_aa="lobe"``);
+    sh_transfer :
     (m, 9) interpolated SH transfer vectors or None (no hybrid term)
     returns : dict(color, diffuse, specular) each (m, 3) float
     """
@@ -531,10 +585,25 @@ def shade(
         normals, ssdf, coefficients, light.lobes, cosine, sh_transfer, residual
     )
     diffuse = albedo / np.pi * transfer
-    axes, sharpness, amplitude = material.specular_lobes(normals, views, uvs)
-    if normal_variance is not None:
-        sharpness, amplitude = widen_lobes(views, axes, sharpness, amplitude, normal_variance)
-    specular = specular_radiance(normals, ssdf, coefficients, axes, sharpness, amplitude, light)
+    if normal_derivatives is None:
+        axes, sharpness, amplitude = material.specular_lobes(normals, views, uvs)
+        specular = specular_radiance(normals, ssdf, coefficients, axes, sharpness, amplitude, light)
+    else:
+        dn_dx, dn_dy = normal_derivatives
+        variance = normal_variance(dn_dx, dn_dy) / len(taps)  # a tap's share of the pixel
+        # the taps share the centre lobes' V^d (one SSDF lookup per lobe, not four)
+        theta = None
+        if shared_visibility:
+            lobes = material.specular_lobes(normals, views, uvs)
+            theta = lobe_ssdf(normals, ssdf, coefficients, *lobes)
+        specular = np.zeros((m, 3))
+        for tap in specular_aa_taps(normals, dn_dx, dn_dy, taps):
+            axes, sharpness, amplitude = material.specular_lobes(tap, views, uvs)
+            sharpness, amplitude = widen_lobes(views, axes, sharpness, amplitude, variance)
+            specular += specular_radiance(
+                tap, ssdf, coefficients, axes, sharpness, amplitude, light, theta
+            )
+        specular /= len(taps)
     # glTF emission (material.emission): the surface's own radiance, unshadowed and unlit
     emitted = np.asarray(material.emission(uvs, m), dtype=float).reshape(m, 3)
     return {"color": diffuse + specular + emitted, "diffuse": diffuse, "specular": specular}

@@ -77,8 +77,13 @@ class GLRenderer:
         GL_ARB_gpu_shader5): the exact supersampling, at samples × the shading cost
     specular_aa : widen each BRDF lobe by the normal's spread over the pixel (geometric
         specular anti-aliasing, ``prtar.render.shading``), so that one shading per pixel
-        stands for the pixel's footprint; None (default): on whenever the pixel is shaded
-        once but anti-aliased (samples > 1 with "msaa" or "coverage"), off otherwise
+        stands for the pixel's footprint (four taps of the specular term across the pixel,
+        sharing the centre's visibility lookup); "full": each tap looks its own up (closer
+        to the supersampled reference, ~2× the frame on llvmpipe's fast path,
+        docs/accuracy.md and docs/benchmarks.md); "lobe": one lobe widened by the whole
+        pixel's spread (issue 15's first form: the cheapest, farther from the reference);
+        None (default): on whenever the pixel is shaded once but anti-aliased (samples > 1
+        with "msaa" or "coverage"), off otherwise
     cosine : the diffuse cosine treatment, "sg" or "accurate" (``prtar.render.shading``;
         default ``shading.DEFAULT_COSINE``)
     max_lobes : a frame budget in light lobes: each light is cut to it by
@@ -105,7 +110,7 @@ class GLRenderer:
         cosine: str | None = None,
         diffuse: str = "pixel",
         antialias: str = "auto",
-        specular_aa: bool | None = None,
+        specular_aa: bool | str | None = None,
         max_lobes: int | None = None,
         max_components: int | None = None,
     ):
@@ -143,8 +148,16 @@ class GLRenderer:
             )
         if specular_aa is None:
             specular_aa = self.antialias in ("msaa", "coverage")
+        if specular_aa not in (True, False, "full", "lobe"):
+            raise PrtarError(
+                f"specular_aa must be True, False, 'full' or 'lobe', got {specular_aa!r}"
+            )
         #: lobes widened by the normal's spread over the pixel (geometric specular AA)
         self.specular_aa = bool(specular_aa)
+        #: the variant: "taps" (True), "full" or "lobe" (None: off)
+        self.specular_aa_mode = (
+            None if not specular_aa else ("taps" if specular_aa is True else specular_aa)
+        )
         if diffuse == "auto":
             # vertex R_d cannot follow a normal map (22 % off on the bumpy GGX sample,
             # benchmarks/accuracy_gl.py --materials ggx-normal-map): per pixel then
@@ -177,7 +190,9 @@ class GLRenderer:
                 self.cosine,
                 self.diffuse,
                 len(self.light_upload.sharpness),
-                specular_aa=self.specular_aa,
+                specular_aa={"taps": True, None: False}.get(
+                    self.specular_aa_mode, self.specular_aa_mode
+                ),
                 sample_shading=sample_shading,
                 components=max_components,
             )

@@ -63,6 +63,8 @@ DEFINES: dict[str, tuple[str, ...]] = {
         "COSINE_ACCURATE",
         "DIFFUSE_PER_VERTEX",
         "SPECULAR_AA",  # 0 unless given
+        "SPECULAR_AA_SHARED",  # 1 unless given: the taps share the centre's SSDF lookup
+        "SPECULAR_AA_TAP_COUNT",  # 4 unless given; 1: one widened lobe
         "SAMPLE_SHADING",  # 0 unless given; 1 needs GL_ARB_gpu_shader5 (desktop)
         "SPECULAR_LOBES",
         "GGX_ROWS",  # ggx only
@@ -79,7 +81,7 @@ DEFINES: dict[str, tuple[str, ...]] = {
     ),
     "floor": ("FLOOR_FADE",),
     "depth": (),
-    "coverage": (),
+    "coverage": ("OCCLUSION_EDGES", "COVER_SAMPLES"),  # 0 unless given; 1 needs sampler2DMS
     # optional: a photo texture instead of a colour; a passthrough (WebXR) output
     "display": ("BACKGROUND_MAP", "PASSTHROUGH"),
 }

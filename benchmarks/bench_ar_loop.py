@@ -83,6 +83,10 @@ VARIANTS = {
     "floor_lookup": {"compositor_options": _ALL_K, **_MEDIUM},
     "budget": {**_MEDIUM},
     "preset": {},
+    # the GL renderer's own anti-aliasing defaults (four specular taps, the occlusion-edge
+    # resolve) instead of the loop's SOFTWARE_AA on llvmpipe: what they cost the loop
+    "preset_full_aa": {"compositor_options": {"specular_aa": True, "occlusion_edges": True}},
+    "superfast": {"encode_preset": "superfast"},  # the default before ultrafast
     "budget_k24": {"compositor_options": {"max_components": 24}},
     "budget_k16": {"compositor_options": {"max_components": 16}},
     "budget_no_aa": {"samples": 0},

@@ -162,6 +162,13 @@ def floor_axis_tables(floor_points: np.ndarray, floor_shape, samples: int = FLOO
 #: 32 / 24 / 16 / 12 (benchmarks/accuracy_ar_loop.py): 32 takes most of the saving at the
 #: smallest cost (docs/benchmarks.md, "AR loop"). A GPU draws them all.
 SOFTWARE_COMPONENTS = 32
+#: The anti-aliasing ``prtar ar`` / ``prtar live`` use on a CPU rasteriser, unless given: still
+#: coverage AA and geometric specular AA, but one widened lobe instead of the four specular
+#: taps and the plain coverage resolve instead of the occlusion-edge one (the GL renderer's
+#: defaults elsewhere): 27.7 against 24.6 fps end to end on the quiet 2-core machine, the
+#: first pass of issue 15's accuracy (docs/benchmarks.md, "AR loop"; docs/accuracy.md). On a
+#: GPU the renderer's defaults.
+SOFTWARE_AA = {"specular_aa": "lobe", "occlusion_edges": False}
 
 
 class FloorLookup:
@@ -378,6 +385,9 @@ class Compositor:
                 components = max_components
                 if components == "auto":
                     components = SOFTWARE_COMPONENTS if is_software(ctx) else None
+                if is_software(ctx) and samples > 1:
+                    # the camera-rate anti-aliasing on a CPU rasteriser (SOFTWARE_AA)
+                    gl_options = {**SOFTWARE_AA, **gl_options}
                 self._gl = GLRenderer(
                     asset,
                     light,

@@ -236,8 +236,10 @@ class ThreadedSource:
 #: 38.1 / 12.4 / 9.4 / 4.4 ms of CPU a frame at medium (ffmpeg's default) / veryfast /
 #: superfast / ultrafast, for 43.07 / 42.46 / 43.00 / 42.53 dB PSNR against the frames sent
 #: and 2.4 / 2.3 / 3.8 / 3.9 MB (load ~11, benchmarks/accuracy_ar_loop.py; docs/benchmarks.md
-#: "AR loop"): superfast keeps medium's quality at a quarter of its CPU, for 1.6× the file.
-ENCODE_PRESET = "superfast"
+#: "AR loop"): ultrafast is within 0.5 dB of medium at an eighth of its CPU (1.6× the file),
+#: and the 5 ms a frame it saves over superfast is what brings ``prtar ar`` near 30 fps on
+#: two cores (quiet machine: 28.2 against 25.3 fps, benchmarks/bench_ar_loop.py).
+ENCODE_PRESET = "ultrafast"
 
 
 class VideoWriter:

@@ -93,6 +93,9 @@ class GLRenderer:
         (the best smaller PCA; ``prtar.render.reference.truncated_components`` is the same
         asset for the reference); None = all. Each 4 components cost one more cube-map fetch
         per lobe per pixel.
+    occlusion_edges : with "coverage", resolve the object's own occlusion edges (each covered
+        sample takes the shading of the pixel centre on the surface its depth puts it on;
+        ``targets.CoverageTargets``); None = on. False: the plain resolve (the web page's).
 
     A context manager: ``with GLRenderer(...) as r:`` releases its GL objects on leaving.
     """
@@ -113,6 +116,7 @@ class GLRenderer:
         specular_aa: bool | str | None = None,
         max_lobes: int | None = None,
         max_components: int | None = None,
+        occlusion_edges: bool | None = None,
     ):
         from prtar.render import shading
         from prtar.render.gl.display import DisplayPass
@@ -200,7 +204,8 @@ class GLRenderer:
             self.floor = FloorPass(self.resources, asset) if self.has_floor else None
             size = (self.width, self.height)
             make = CoverageTargets if self.coverage_aa else MsaaTargets
-            self.targets = make(self.resources, size, self.samples)
+            edges = {} if occlusion_edges is None else {"occlusion_edges": occlusion_edges}
+            self.targets = make(self.resources, size, self.samples, **edges)
             self.display_pass = DisplayPass(
                 self.resources, self.targets.color_texture, self.targets.ratio_texture
             )

@@ -38,7 +38,8 @@ SAME_SURFACE = 1.0
 
 
 class MsaaTargets:
-    def __init__(self, resources, size: tuple[int, int], samples: int):
+    def __init__(self, resources, size: tuple[int, int], samples: int, occlusion_edges=None):
+        # occlusion_edges: unused (the blit resolves every sample's own shading)
         self.ctx = resources.ctx
         depth = resources.depth_renderbuffer(size, samples=samples)
         self.coverage = None
@@ -77,7 +78,11 @@ class CoverageTargets:
     #: page's resolve (WebGL2 cannot read a multisampled depth), for comparisons with it
     occlusion_edges = True
 
-    def __init__(self, resources, size: tuple[int, int], samples: int):
+    def __init__(
+        self, resources, size: tuple[int, int], samples: int, occlusion_edges: bool | None = None
+    ):
+        if occlusion_edges is not None:
+            self.occlusion_edges = bool(occlusion_edges)
         self.ctx = resources.ctx
         self.shade_texture = resources.texture(size, 4, nearest=True, clamp=False)
         # the shading's depth, read back by coverage.frag (which surface each centre is on)

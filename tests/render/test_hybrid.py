@@ -18,7 +18,7 @@ from prtar.visibility.raycast import Occluder
 from .scenes import build_asset, sg_world
 
 #: exact_irradiance (each map pixel seen through its R = 16 grid texel's visibility) vs a ray
-#: per quadrature direction (64 × 128), relative RMS over the sample vertices: measured 1.8 %.
+#: per quadrature direction (64 × 128), relative RMS over the sample vertices: measured 2.1 %.
 EXACT_IRRADIANCE_TOLERANCE = 0.03
 #: Light.split(ones) keeps the unoccluded irradiance up to the lobes' SH truncation (bands
 #: ≥ 3 of the cosine are 0 or ≤ 4 % of band 0): measured 0.064 % of the mean here.

@@ -55,7 +55,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import fmin_l_bfgs_b, nnls
 
 from prtar.lighting.envmap import downsample_equirect
 from prtar.sg import grids
@@ -310,6 +309,22 @@ def polish_amplitudes(
         )
         amp[:, c], _ = nnls(a, b)
     return amp
+
+
+# scipy.optimize is imported where a fit runs, not with the module: its import (0.25 s) is a
+# quarter of a new ``prtar ar`` process's first frame, which a cached light does not fit.
+def nnls(a, b):
+    """``scipy.optimize.nnls``."""
+    from scipy.optimize import nnls as _nnls
+
+    return _nnls(a, b)
+
+
+def fmin_l_bfgs_b(*args, **kwargs):
+    """``scipy.optimize.fmin_l_bfgs_b``."""
+    from scipy.optimize import fmin_l_bfgs_b as _fmin
+
+    return _fmin(*args, **kwargs)
 
 
 def _empty_lobes() -> SGArray:

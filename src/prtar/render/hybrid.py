@@ -91,16 +91,21 @@ class HybridSample:
         )
 
 
-#: Rows of the equirect grid the exact irradiance is summed over, per cube-face texel row:
-#: its pixels (≈ 2.8° at R = 32) are about the direction grid's texels.
-MAP_ROWS_PER_TEXEL = 2
+#: Rows of the equirect grid the exact irradiance is summed over, per cube-face texel row: its
+#: pixels (≈ 5.6° at R = 32) average the map (lamps' energy kept) and see the visibility of the
+#: grid direction they fall in. 2 (pixels ≈ the texels) gave the same shares to within the
+#: bunny's per-vertex error (3.31 / 6.58 / 3.25 / 5.74 % vs 3.31 / 6.56 / 3.24 / 5.82 % under
+#: city / studio / sunset / sky) for 4× the sample's matrix (its build is the first frame's
+#: cost in ``prtar ar``).
+MAP_ROWS_PER_TEXEL = 1
 
 
 def map_transfer(sample: HybridSample) -> np.ndarray:
-    """V_i(d_p) max(0, n_i·d_p) ω_p over the pixels p of a 2R-row equirect grid, each pixel
+    """V_i(d_p) max(0, n_i·d_p) ω_p over the pixels p of an equirect grid of
+    MAP_ROWS_PER_TEXEL · R rows, each pixel
     seen through the visibility of the grid direction it falls in (once per sample).
 
-    returns : (s, 2R · 4R) float32
+    returns : (s, m · 2m) float32, m = MAP_ROWS_PER_TEXEL · R
     """
     from prtar.sg import grids
 

@@ -169,6 +169,19 @@ def add_asset_and_light(p: argparse.ArgumentParser) -> None:
     )
 
 
+def add_component_budget(p: argparse.ArgumentParser) -> None:
+    """``--max-components`` of the AR commands (``prtar.ar.compose.SOFTWARE_COMPONENTS``)."""
+    from prtar.ar.compose import SOFTWARE_COMPONENTS
+
+    p.add_argument(
+        "--max-components",
+        type=int,
+        default=None,
+        help="draw only the first K SSDF PCA components, a frame budget (default: "
+        f"{SOFTWARE_COMPONENTS} on a CPU rasteriser such as llvmpipe, all on a GPU)",
+    )
+
+
 def add_material(p: argparse.ArgumentParser, help: str) -> None:
     """``--material SPEC`` (``prtar.materials.from_spec``; default: the asset's own)."""
     p.add_argument("--material", metavar="SPEC", default=None, help=help)

@@ -11,8 +11,13 @@ from __future__ import annotations
 
 import os
 
-from prtar.ar.compose import SOFTWARE_COMPONENTS
-from prtar.cli._common import add_command, check_input, check_output, warn_if_truncated
+from prtar.cli._common import (
+    add_command,
+    add_component_budget,
+    check_input,
+    check_output,
+    warn_if_truncated,
+)
 from prtar.suffixes import is_image as suffixes_is_image
 
 
@@ -48,13 +53,7 @@ def register(sub) -> None:
         help="diffuse transfer: auto = per vertex on a CPU rasteriser (llvmpipe), per pixel "
         "on a GPU; pixel = the reference's definition",
     )
-    p.add_argument(
-        "--max-components",
-        type=int,
-        default=None,
-        help="draw only the first K SSDF PCA components, a frame budget (default: "
-        f"{SOFTWARE_COMPONENTS} on a CPU rasteriser such as llvmpipe, all on a GPU)",
-    )
+    add_component_budget(p)
     p.add_argument(
         "--renderer",
         choices=("auto", "gl", "numpy"),

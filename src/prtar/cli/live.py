@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.ar.compose import SOFTWARE_COMPONENTS
-from prtar.cli._common import add_command, check_input
+from prtar.cli._common import add_command, add_component_budget, check_input
 
 
 def register(sub) -> None:
@@ -28,13 +27,7 @@ def register(sub) -> None:
     p.add_argument("--poses", help="write the per-frame poses as JSON here")
     p.add_argument("--max-frames", type=int, default=None, help="stop after N frames")
     p.add_argument("--snapshots", default=".", help="folder for the s key's snapshots")
-    p.add_argument(
-        "--max-components",
-        type=int,
-        default=None,
-        help="draw only the first K SSDF PCA components, a frame budget (default: "
-        f"{SOFTWARE_COMPONENTS} on a CPU rasteriser such as llvmpipe, all on a GPU)",
-    )
+    add_component_budget(p)
     p.set_defaults(func=run)
 
 

@@ -117,6 +117,18 @@ class _Signals:
                 self._raise_in_main(KeyboardInterrupt)
 
     def __exit__(self, *exc):
+        # The watchdog's repeated KeyboardInterrupt can land anywhere in here, even before the
+        # stop below is set; one landing there used to abort this method, leave the watchdog
+        # running and kill the process at exit by SIGINT (exit −2 after a SIGTERM). Each step
+        # is idempotent: start again until it has run through.
+        while True:
+            try:
+                self._shut_down()
+                return False
+            except KeyboardInterrupt:
+                continue
+
+    def _shut_down(self) -> None:
         import signal
 
         from prtar import fileio
@@ -134,7 +146,6 @@ class _Signals:
                 signal.signal(sig, handler)
             sys.unraisablehook = self._unraisable
             fileio.remove_pending()
-        return False
 
 
 def _quiet_stdout() -> None:

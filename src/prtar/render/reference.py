@@ -144,12 +144,8 @@ def resolve(
     # the mean over the samples *not* on the object (each object sample added 1): what the
     # composite's (1 − α) · ratio · background needs at a silhouette; 1 where none is
     ratio_sum = np.asarray(ratio_sum, dtype=float)
-    rest = count - np.asarray(coverage, dtype=float)
-    if ratio_sum.ndim == 2:
-        rest = rest[:, None]
-        covered = np.asarray(coverage, dtype=float)[:, None]
-    else:
-        covered = np.asarray(coverage, dtype=float)
+    covered = np.asarray(coverage, dtype=float).reshape(-1, *[1] * (ratio_sum.ndim - 1))
+    rest = count - covered
     ratio = np.where(rest > 0.5, (ratio_sum - covered) / np.maximum(rest, 1.0), 1.0)
     ratio = ratio.reshape(height, width, *np.shape(ratio_sum)[1:])
     out["floor_ratio"] = ratio.astype(np.float32)
@@ -174,7 +170,8 @@ class Scene:
     asset: object
     face_parts: np.ndarray | None = None  # (f,) the part of each face (None: one part)
     _floor_cache: list = field(default_factory=list, repr=False)  # [(light, ratio grid)]
-    _hybrid_cache: list = field(default_factory=list, repr=False)  # [(light, cosine, split)]
+    _hybrid_cache: list = field(default_factory=list, repr=False)  # [(light, key, split)]
+    _hybrid_sample: list = field(default_factory=list, repr=False)  # [HybridSample | None]
 
     def floor_ratios(self, light) -> np.ndarray:
         """The receivers' RGB ratio for ``light`` (computed once per light).  (gy·gx, 3)"""
@@ -200,7 +197,9 @@ class Scene:
         cached = self._hybrid_cache
         key = (cosine, max_lobes)
         if not cached or cached[0][0] is not light or cached[0][1] != key:
-            sample = hybrid.HybridSample.from_asset(self.asset, self.ssdf)
+            if not self._hybrid_sample:  # once per asset: its map transfer is the costly part
+                self._hybrid_sample.append(hybrid.HybridSample.from_asset(self.asset, self.ssdf))
+            sample = self._hybrid_sample[0]
             cached[:] = [(light, key, hybrid.hybrid_light(light, sample, cosine, max_lobes))]
         return cached[0][2]
 

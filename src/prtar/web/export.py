@@ -48,7 +48,7 @@ STATIC_FILES = ("index.html", "prtar-viewer.js")
 
 
 def light_container(
-    light, name: str, asset=None, vertex_source: np.ndarray | None = None
+    light, name: str, asset=None, vertex_source: np.ndarray | None = None, sample=None
 ) -> tuple[dict, dict]:
     """A light as the page's light file: header (lobes, levels) and textures.
 
@@ -62,7 +62,8 @@ def light_container(
     hybrid diffuse term t · R_lm at each of its vertices (the GL renderer's ``in_transfer``
     attribute; header ``vertices`` = n). ``vertex_source (m,)``: the asset vertex of each
     vertex the page draws (``prtar.render.gl.objects.upload_mesh``'s ``source``: a normal map
-    splits vertices), the residual then given for those m.
+    splits vertices), the residual then given for those m. ``sample``: the asset's
+    ``hybrid.HybridSample`` when the caller has it (one per asset, for several lights).
     """
     residual = None
     if asset is not None:
@@ -70,7 +71,9 @@ def light_container(
         from prtar.render.reference import world_sh_transfer
         from prtar.render.shading import residual_transfer
 
-        light = hybrid.hybrid_light(light, hybrid.HybridSample.from_asset(asset))
+        if sample is None:
+            sample = hybrid.HybridSample.from_asset(asset)
+        light = hybrid.hybrid_light(light, sample)
         transfer = world_sh_transfer(asset)
         if transfer is not None and getattr(light, "residual_sh", None) is not None:
             residual = residual_transfer(transfer, light.residual_sh).astype(np.float32)
@@ -270,8 +273,11 @@ def export_site(
         (tmp / "asset.prtw").write_bytes(container.pack({"format": FORMAT}, textures))
         (tmp / "lights").mkdir()
         light_names = []
+        from prtar.render.hybrid import HybridSample
+
+        sample = HybridSample.from_asset(asset)  # once for every light
         for name, light in lights.items():
-            lmeta, ltex = light_container(light, name, asset, mesh["source"])
+            lmeta, ltex = light_container(light, name, asset, mesh["source"], sample)
             (tmp / "lights" / f"{name}.prtw").write_bytes(container.pack(lmeta, ltex))
             light_names.append(name)
         background_name = None

@@ -204,8 +204,7 @@ class GLRenderer:
             self.floor = FloorPass(self.resources, asset) if self.has_floor else None
             size = (self.width, self.height)
             make = CoverageTargets if self.coverage_aa else MsaaTargets
-            edges = {} if occlusion_edges is None else {"occlusion_edges": occlusion_edges}
-            self.targets = make(self.resources, size, self.samples, **edges)
+            self.targets = make(self.resources, size, self.samples, occlusion_edges)
             self.display_pass = DisplayPass(
                 self.resources, self.targets.color_texture, self.targets.ratio_texture
             )

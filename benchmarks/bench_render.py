@@ -15,12 +15,14 @@ Settings per size (640×480, 1280×720):
 - ``no-aa``: the same with ``samples=0``;
 - ``fast``: ``diffuse="vertex"`` (R_d evaluated at the vertices once per light, interpolated);
 - ``fast-no-aa``: both;
-- ``no-specular-aa``: ``default`` without the geometric specular anti-aliasing
+- ``no-refine``, ``fast-no-refine``: ``default`` / ``fast`` without the adaptive
+  supersampling (``refine=False``), to price it;
+- ``no-specular-aa``: ``no-refine`` without the geometric specular anti-aliasing
   (``specular_aa=False``: no widening, no taps), to price it;
 - ``plain-coverage``: ``no-specular-aa`` with the coverage resolve of before issue 15's
   occlusion edges (``targets.CoverageTargets.occlusion_edges = False``, the web page's):
   coverage AA as it was before issue 15;
-- ``fast-no-specular-aa``: ``fast`` without specular AA (its price where the diffuse term is
+- ``fast-no-specular-aa``: ``fast-no-refine`` without specular AA (its price where the diffuse term is
   cheap, as in ``prtar ar`` on llvmpipe);
 - ``full-taps``, ``fast-full-taps``: ``specular_aa="full"`` (each specular AA tap looks its
   own visibility up) on the default and the fast path;
@@ -57,9 +59,11 @@ SETTINGS = {
     "no-aa": {"samples": 0},
     "fast": {"diffuse": "vertex"},
     "fast-no-aa": {"samples": 0, "diffuse": "vertex"},
-    "no-specular-aa": {"specular_aa": False},
-    "plain-coverage": {"specular_aa": False, "occlusion_edges": False},
-    "fast-no-specular-aa": {"diffuse": "vertex", "specular_aa": False},
+    "no-refine": {"refine": False},
+    "fast-no-refine": {"diffuse": "vertex", "refine": False},
+    "no-specular-aa": {"specular_aa": False, "refine": False},
+    "plain-coverage": {"specular_aa": False, "occlusion_edges": False, "refine": False},
+    "fast-no-specular-aa": {"diffuse": "vertex", "specular_aa": False, "refine": False},
     "full-taps": {"specular_aa": "full"},
     "fast-full-taps": {"diffuse": "vertex", "specular_aa": "full"},
     "sample": {"antialias": "sample"},

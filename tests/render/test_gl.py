@@ -60,9 +60,12 @@ AA_REL_MAX_TOL = 0.05
 #: (R = 8) at 96 × 72 under studio, interior pixels (prtar.validate.metrics): relative RMS
 #: (measured, Blinn-Phong n = 200, from azimuth 340° — the view that, with the studio map now
 #: read as Blender does, faces its lamps as azimuth 200° did when it was read mirrored:
-#: 21.5 % with specular AA, 46.2 % without, 28.9 % shading each of 4 samples) — a small,
-#: coarse case, see docs/accuracy.md for the full-size figures.
-SUPERSAMPLED_REL_RMS_TOL = 0.25
+#: 0.55 % with the adaptive supersampling; without it 21.5 % with specular AA, 46.2 % with
+#: neither, 28.9 % shading each of 4 samples) — a small, coarse case, see docs/accuracy.md for
+#: the full-size figures.
+SUPERSAMPLED_REL_RMS_TOL = 0.02
+#: ... and without the refinement (specular AA alone)
+SPECULAR_AA_REL_RMS_TOL = 0.25
 #: The same for Lambert from azimuth 200° at 128 × 96 (legs and ears in front of the body):
 #: relative RMS over interior pixels (measured 3.9 % with the resolve's occlusion
 #: edges, 5.9 % with the centre's shading for every sample; R = 8 is coarse: 1.0–1.5 % at
@@ -394,7 +397,11 @@ def test_default_output_approaches_the_supersampled_reference(ctx):
     # reference: the numpy renderer at 4 × 4 shadings per pixel, no widening
     ref = reference.render(asset, light, material, camera, samples=4)
     errors = {}
-    settings = [("default", {}), ("off", {"specular_aa": False})]
+    settings = [
+        ("default", {}),
+        ("specular AA", {"refine": False}),
+        ("off", {"specular_aa": False, "refine": False}),
+    ]
     if "GL_ARB_gpu_shader5" in ctx.extensions:
         settings.append(("sample", {"antialias": "sample"}))  # shading every sample
     for name, options in settings:
@@ -404,10 +411,94 @@ def test_default_output_approaches_the_supersampled_reference(ctx):
         assert region.sum() > 300
         errors[name] = pixel_errors(gl["color"], ref["color"], region)["rel_rms"]
     assert errors["default"] < SUPERSAMPLED_REL_RMS_TOL, errors
-    assert errors["default"] < 0.7 * errors["off"], errors
+    assert errors["specular AA"] < SPECULAR_AA_REL_RMS_TOL, errors
+    assert errors["specular AA"] < 0.7 * errors["off"], errors
     # shading every sample beats shading once (how much against the widening depends on the
     # view: 25 % vs 40 % from 200°, 29 % vs 22 % from 340°)
     assert errors.get("sample", 0.0) < errors["off"], errors
+
+
+@pytest.mark.gl
+def test_refining_every_pixel_is_the_supersampled_reference(ctx, scene, light, camera):
+    """With a threshold of ~0 every pixel the object touches is refined: GL's 4 × 4 fine
+    shadings sit at the reference's ``samples=4`` positions (``layout.tile_clip``), so colour
+    and coverage equal the numpy reference's supersampling, silhouettes included."""
+    from prtar.materials import from_spec
+    from prtar.render.gl import GLRenderer
+
+    material = from_spec("blinn-phong:kd=0.2,ks=0.8,exponent=200")
+    ref = reference.render(scene, light, material, camera, samples=4)
+    with GLRenderer(scene, light, material, *SIZE, ctx=ctx, refine=1e-9) as r:
+        gl = r.render(camera)
+        mask = np.frombuffer(r.refinement.mask_texture.read(), np.uint8).reshape(SIZE[::-1])
+    touched = (ref["alpha"] > 0) | (gl["alpha"] > 0)
+    assert (mask[touched] > 0).mean() > 0.99  # every pixel the object touches refined
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL, (rel_mean, rel_max)
+    # silhouettes too: premultiplied colour and α of the 16 sub-samples
+    scale = float(ref["color"][ref["alpha"] == 1].mean())
+    rim = touched & ((ref["alpha"] < 1) | (gl["alpha"] < 1))
+    assert rim.sum() > 50
+    assert np.abs(gl["color"] - ref["color"])[rim].mean() / scale < REL_MEAN_TOL * 10
+    # a sub-sample on a triangle edge may go either way (rasteriser vs Embree): one in 16
+    alpha_off = np.abs(gl["alpha"] - ref["alpha"])[touched] > 1 / 16 + 1e-6
+    assert alpha_off.mean() < ALPHA_MISMATCH_TOL
+
+
+@pytest.mark.gl
+def test_refinement_changes_only_the_pixels_it_refines_and_tiles_alike(
+    ctx, scene, light, camera, monkeypatch
+):
+    """Pixels below the threshold keep the first resolve's colour exactly; a fine target too
+    small for the object's box (tiles of 8 pixels) gives the frame one large target gives,
+    to the GL-vs-reference tolerances."""
+    from prtar.materials import from_spec
+    from prtar.render.gl import GLRenderer, refine
+
+    material = from_spec("ggx:roughness=0.1,metallic=1,color=0.9,0.9,0.9")
+    with GLRenderer(scene, light, material, *SIZE, ctx=ctx, refine=False) as r:
+        plain = r.render(camera)
+    with GLRenderer(scene, light, material, *SIZE, ctx=ctx) as r:
+        refined = r.render(camera)
+        mask = np.frombuffer(r.refinement.mask_texture.read(), np.uint8).reshape(SIZE[::-1]) > 0
+        assert r.refinement.tile_pixels == SIZE  # one tile
+    covered = plain["alpha"] > 0
+    assert 0.01 < mask[covered].mean() < 0.9, mask[covered].mean()
+    np.testing.assert_array_equal(refined["color"][~mask], plain["color"][~mask])
+    np.testing.assert_array_equal(refined["alpha"][~mask], plain["alpha"][~mask])
+    assert np.abs(refined["color"][mask] - plain["color"][mask]).max() > 0.01
+    monkeypatch.setattr(refine, "MAX_TILE", 32)
+    with GLRenderer(scene, light, material, *SIZE, ctx=ctx) as r:
+        tiled = r.render(camera)
+        assert r.refinement.tile_pixels == (8, 8)
+    # another world → clip matrix moves the interpolants by float32 rounding, which the 8-bit
+    # texture weights can turn into a texel's step (REL_MEAN_TOL, REL_MAX_TOL)
+    _, rel_mean, rel_max = _colour_errors(refined, tiled)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL, (rel_mean, rel_max)
+    assert np.abs(tiled["alpha"] - refined["alpha"]).max() <= 1 / 16
+
+
+@pytest.mark.gl
+def test_refine_option(ctx, scene, light):
+    from prtar.render.gl import GLRenderer, refine
+
+    material = next(iter(_materials().values()))
+    for options, expected in (
+        ({}, refine.THRESHOLD),  # anti-aliased, one shading per pixel
+        ({"samples": 0}, 0.0),
+        ({"antialias": "sample"}, 0.0),  # every sample shaded already
+        ({"refine": True, "samples": 0}, refine.THRESHOLD),
+        ({"refine": 0.3}, 0.3),
+        ({"refine": False}, 0.0),
+    ):
+        if options.get("antialias") == "sample" and "GL_ARB_gpu_shader5" not in ctx.extensions:
+            continue
+        with GLRenderer(scene, light, material, *SIZE, ctx=ctx, **options) as r:
+            assert r.refine == expected, options
+            assert (r.refinement is not None) == (expected > 0)
+    for bad in (-1.0, "yes", float("nan")):
+        with pytest.raises(PrtarError, match="refine"):
+            GLRenderer(scene, light, material, *SIZE, ctx=ctx, refine=bad)
 
 
 @pytest.mark.gl
@@ -475,6 +566,34 @@ def test_clip_matrix_matches_camera(camera):
     np.testing.assert_allclose(window, camera.project(point)[0] + 0.5, atol=1e-9)
     g = camera.gl_projection(near, far) @ camera.gl_view() @ np.append(point[0], 1.0)
     np.testing.assert_allclose(g[:3] / g[3], ndc, atol=1e-9)
+
+
+def test_tile_clip_puts_fine_texels_at_the_sub_pixel_grid(camera):
+    """A point at image position (u, v) (pixels, OpenCV) lands in the fine target of a tile at
+    f · (u − x0, v − y0): texel centres are the reference's ``sample_offsets(f)``."""
+    clip = layout.opencv_to_clip(camera.K, camera.world_to_camera, *SIZE, 0.1, 5.0)
+    rng = np.random.default_rng(3)
+    points = rng.normal(camera.target if hasattr(camera, "target") else 0, 0.05, (20, 3))
+    h = np.c_[points, np.ones(20)] @ clip.T
+    pixel = ((h[:, :2] / h[:, 3:]) + 1) / 2 * np.array(SIZE) - 0.5  # window − ½ = u, v
+    box, f = (10, 7, 30, 20), 4
+    h2 = np.c_[points, np.ones(20)] @ layout.tile_clip(clip, box, *SIZE).T
+    fine = ((h2[:, :2] / h2[:, 3:]) + 1) / 2 * np.array([f * box[2], f * box[3]])  # texels
+    np.testing.assert_allclose(fine, f * (pixel + 0.5 - np.array(box[:2])), atol=1e-9)
+    np.testing.assert_allclose(h2[:, 2:], h[:, 2:])  # the same depth
+
+
+def test_tiles_cover_the_box_once():
+    box = (3, 5, 37, 22)
+    tiles = layout.tiles(box, 4, 64)
+    cover = np.zeros((40, 50), int)
+    for x, y, w, h in tiles:
+        assert 0 < w <= 16 and 0 < h <= 16
+        cover[y : y + h, x : x + w] += 1
+    expected = np.zeros_like(cover)
+    expected[5:27, 3:40] = 1
+    np.testing.assert_array_equal(cover, expected)
+    assert layout.tiles((0, 0, 0, 5), 4, 64) == []
 
 
 def test_floor_mesh_is_the_receiver_grid():

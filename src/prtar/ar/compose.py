@@ -166,9 +166,10 @@ SOFTWARE_COMPONENTS = 32
 #: coverage AA and geometric specular AA, but one widened lobe instead of the four specular
 #: taps and the plain coverage resolve instead of the occlusion-edge one (the GL renderer's
 #: defaults elsewhere): 27.7 against 24.6 fps end to end on the quiet 2-core machine, the
-#: first pass of issue 15's accuracy (docs/benchmarks.md, "AR loop"; docs/accuracy.md). On a
-#: GPU the renderer's defaults.
-SOFTWARE_AA = {"specular_aa": "lobe", "occlusion_edges": False}
+#: first pass of issue 15's accuracy (docs/benchmarks.md, "AR loop"; docs/accuracy.md), and no
+#: adaptive supersampling (``refine``: 16 shadings per refined pixel, which a CPU cannot pay at
+#: camera rate). On a GPU the renderer's defaults.
+SOFTWARE_AA = {"specular_aa": "lobe", "occlusion_edges": False, "refine": False}
 
 
 class FloorLookup:

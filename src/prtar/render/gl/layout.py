@@ -181,3 +181,33 @@ def object_box(
     lo = np.clip(np.floor((ndc.min(axis=0) + 1) / 2 * size) - margin, 0, size).astype(int)
     hi = np.clip(np.ceil((ndc.max(axis=0) + 1) / 2 * size) + margin, 0, size).astype(int)
     return (int(lo[0]), int(lo[1]), int(max(hi[0] - lo[0], 0)), int(max(hi[1] - lo[1], 0)))
+
+
+def tile_clip(clip: np.ndarray, box, width: int, height: int) -> np.ndarray:
+    """World → clip of the same camera for a viewport showing only ``box`` of the image.
+
+    clip : (4, 4) world → clip of the whole ``width`` × ``height`` image;  box : (x, y, w, h)
+    framebuffer pixels. The returned matrix maps ``box`` onto the whole viewport, so a target
+    of ``f·w`` × ``f·h`` texels puts its texel centres at the image positions
+    ``x + (i + ½)/f``, ``y + (j + ½)/f`` (an ``f × f`` regular grid in each pixel, the
+    reference's ``sample_offsets(f)``).  →  (4, 4) float64
+    """
+    x, y, w, h = (float(v) for v in box)
+    cx, hx = (2.0 * x + w) / width - 1.0, w / width
+    cy, hy = (2.0 * y + h) / height - 1.0, h / height
+    crop = np.array(
+        [[1 / hx, 0, 0, -cx / hx], [0, 1 / hy, 0, -cy / hy], [0, 0, 1, 0], [0, 0, 0, 1]]
+    )
+    return crop @ np.asarray(clip, dtype=float)
+
+
+def tiles(box, factor: int, most: int) -> list[tuple[int, int, int, int]]:
+    """``box`` (x, y, w, h) pixels cut into tiles of at most ``most // factor`` pixels a side
+    (row-major, covering it exactly once)."""
+    x, y, w, h = (int(v) for v in box)
+    step = max(1, int(most) // int(factor))
+    return [
+        (x + i, y + j, min(step, w - i), min(step, h - j))
+        for j in range(0, h, step)
+        for i in range(0, w, step)
+    ]

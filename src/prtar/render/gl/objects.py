@@ -219,43 +219,73 @@ class ObjectPass:
             **table_uniforms("fh", tables["fh"]),
             **table_uniforms("cosine", tables["cosine"]),
         }
+        #: each part's (first face, stop face, prepared material)
+        self._parts = [(a, b, m) for (a, b, _), m in zip(pieces, prepared, strict=True)]
+        self._build = {
+            "groups": groups,
+            "level_count": level_count,
+            "cosine": cosine,
+            "diffuse": diffuse,
+            "attributes": attributes,
+            "ibo": ibo,
+            "shared": shared,
+        }
+        self._light = None  # the last update_light's (uniforms, levels texture)
+        #: the draws of each shader variant: (specular_aa, sample_shading) → one draw per part
+        self._variants = {}
+        self.variant = (specular_aa, sample_shading)
         #: one draw per part: (first index, index count, program, vertex array, units)
-        self.draws = []
-        for (first, stop, _), mat in zip(pieces, prepared, strict=True):
-            sources = object_sources(
-                mat,
-                groups,
-                level_count,
-                cosine,
-                diffuse,
-                specular_aa=specular_aa,
-                sample_shading=sample_shading,
-            )
-            program = resources.program(sources["object"])
-            vao = resources.vertex_array(
-                program, [attributes, (self.transfer, "3f", "in_transfer")], ibo
-            )
-            units = TextureUnits()
-            for name, (texture, _) in self.units.items():
-                units.add(name, texture)
-            for name, data in mat["textures"].items():
-                units.add(name, resources.image(data))
-            set_uniforms(program, {**shared, **mat["uniforms"]})
-            self.draws.append((3 * first, 3 * (stop - first), program, vao, units))
-            if first == 0:
-                self.defines = sources["defines"]
-                transfer_sources = sources["transfer"]
+        self.draws = self._draws(self.variant)
         self.program = self.draws[0][2]
         self.transfer_program = None
         if diffuse == "vertex":
+            transfer_sources = object_sources(
+                self._parts[0][2], groups, level_count, cosine, diffuse
+            )["transfer"]
             # R_d does not depend on the material: one capture over every part's vertices
             self.transfer_program = resources.program(transfer_sources, varyings=["out_transfer"])
             self.transfer_vao = resources.vertex_array(self.transfer_program, [attributes])
             set_uniforms(self.transfer_program, shared)
 
+    def _draws(self, variant: tuple) -> list:
+        """The draws of one shader variant (specular_aa, sample_shading), made once."""
+        if variant in self._variants:
+            return self._variants[variant]
+        specular_aa, sample_shading = variant
+        b = self._build
+        draws = []
+        for first, stop, mat in self._parts:
+            sources = object_sources(
+                mat,
+                b["groups"],
+                b["level_count"],
+                b["cosine"],
+                b["diffuse"],
+                specular_aa=specular_aa,
+                sample_shading=sample_shading,
+            )
+            program = self.resources.program(sources["object"])
+            vao = self.resources.vertex_array(
+                program, [b["attributes"], (self.transfer, "3f", "in_transfer")], b["ibo"]
+            )
+            units = TextureUnits()
+            for name, (texture, _) in self.units.items():
+                units.add(name, texture)
+            for name, data in mat["textures"].items():
+                units.add(name, self.resources.image(data))
+            set_uniforms(program, {**b["shared"], **mat["uniforms"]})
+            if self._light is not None:
+                set_uniforms(program, self._light[0])
+                units.add("prefiltered_levels", self._light[1])
+            draws.append((3 * first, 3 * (stop - first), program, vao, units))
+            if first == 0 and variant == self.variant:
+                self.defines = sources["defines"]
+        self._variants[variant] = draws
+        return draws
+
     @property
     def programs(self) -> list:
-        return [d[2] for d in self.draws] + (
+        return [d[2] for draws in self._variants.values() for d in draws] + (
             [] if self.transfer_program is None else [self.transfer_program]
         )
 
@@ -270,9 +300,11 @@ class ObjectPass:
         residual = None
         if DEFAULT_HYBRID and residual_sh is not None and self.sh_transfer is not None:
             residual = residual_transfer(self.sh_transfer, residual_sh).astype(np.float32)
+        self._light = (light_uniforms, levels_texture)
         self.units.add("prefiltered_levels", levels_texture)
-        for *_, units in self.draws:
-            units.add("prefiltered_levels", levels_texture)
+        for draws in self._variants.values():
+            for *_, units in draws:
+                units.add("prefiltered_levels", levels_texture)
         for prog in self.programs:
             set_uniforms(prog, light_uniforms)
         if self.transfer_program is not None:
@@ -305,13 +337,17 @@ class ObjectPass:
         self.depth_program["world_to_clip"].value = matrix
         self.depth_vao.render(moderngl.TRIANGLES)
 
-    def draw(self, matrix, eye) -> None:
+    def draw(self, matrix, eye, specular_aa=None) -> None:
         """The shaded mesh, part by part; ``matrix`` world → clip (16 floats, column-major),
-        ``eye`` (3,)."""
+        ``eye`` (3,); ``specular_aa``: another shader variant's setting than the pass's
+        (``object_sources``; e.g. False for the refinement's plain sub-pixel shading)."""
         import moderngl
 
         eye = tuple(float(v) for v in eye)
-        for first, count, program, vao, units in self.draws:
+        draws = self.draws
+        if specular_aa is not None and specular_aa != self.variant[0]:
+            draws = self._draws((specular_aa, self.variant[1]))
+        for first, count, program, vao, units in draws:
             program["world_to_clip"].value = matrix
             program["eye"].value = eye
             units.bind(program)

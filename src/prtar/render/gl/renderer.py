@@ -10,6 +10,7 @@ and its named texture units (``resources.TextureUnits``), and every GL object go
 - ``floor.FloorPass`` — the floor's RGB shadow ratio (the receivers' grid, once per light);
 - ``light.LightUpload`` — the light's lobes (uniforms) and prefiltered levels (a texture);
 - ``targets.MsaaTargets`` / ``targets.CoverageTargets`` — render targets and anti-aliasing;
+- ``refine.RefinePass`` — adaptive supersampling of the pixels one shading misses;
 - ``display.DisplayPass`` — the sRGB composite into a window.
 
 The GLSL comes from ``shaders.assemble`` (desktop 3.30 here; the same sources give GLSL ES
@@ -117,12 +118,14 @@ class GLRenderer:
         max_lobes: int | None = None,
         max_components: int | None = None,
         occlusion_edges: bool | None = None,
+        refine: bool | float | None = None,
     ):
         from prtar.render import shading
         from prtar.render.gl.display import DisplayPass
         from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
         from prtar.render.gl.floor import FloorPass, has_floor
         from prtar.render.gl.objects import ObjectPass
+        from prtar.render.gl.refine import THRESHOLD, RefinePass
         from prtar.render.gl.targets import CoverageTargets, MsaaTargets
 
         if width < 1 or height < 1:
@@ -158,6 +161,14 @@ class GLRenderer:
             )
         #: lobes widened by the normal's spread over the pixel (geometric specular AA)
         self.specular_aa = bool(specular_aa)
+        if refine is None:
+            refine = self.antialias in ("msaa", "coverage")
+        if isinstance(refine, bool):
+            refine = THRESHOLD if refine else 0.0
+        if not isinstance(refine, int | float) or not refine >= 0:
+            raise PrtarError(f"refine must be a threshold ≥ 0, True or False, got {refine!r}")
+        #: the adaptive supersampling's threshold (0: off; ``refine.RefinePass``)
+        self.refine = float(refine)
         #: the variant: "taps" (True), "full" or "lobe" (None: off)
         self.specular_aa_mode = (
             None if not specular_aa else ("taps" if specular_aa is True else specular_aa)
@@ -205,8 +216,13 @@ class GLRenderer:
             size = (self.width, self.height)
             make = CoverageTargets if self.coverage_aa else MsaaTargets
             self.targets = make(self.resources, size, self.samples, occlusion_edges)
+            self.refinement = None
+            if self.refine > 0:
+                self.refinement = RefinePass(
+                    self.resources, size, self.targets.color_texture, self.refine
+                )
             self.display_pass = DisplayPass(
-                self.resources, self.targets.color_texture, self.targets.ratio_texture
+                self.resources, self.color_texture, self.targets.ratio_texture
             )
             self.update_light(light)
         except BaseException:
@@ -237,7 +253,16 @@ class GLRenderer:
     @property
     def color_texture(self):
         """The resolved object colour (premultiplied, linear) and α of the last frame."""
+        if self.refinement is not None:
+            return self.refinement.color_texture
         return self.targets.color_texture
+
+    @property
+    def object_fbo(self):
+        """The framebuffer reading :attr:`color_texture` back."""
+        if self.refinement is not None:
+            return self.refinement.object_fbo
+        return self.targets.object_fbo
 
     @property
     def ratio_texture(self):
@@ -321,7 +346,7 @@ class GLRenderer:
         ctx, targets = self.ctx, self.targets
         clip = self._clip(camera)
         frame_box = object_box = None
-        if bounded or targets.coverage is not None:
+        if bounded or targets.coverage is not None or self.refinement is not None:
             # only where the object can be: its projected bounding box (+ 2 px)
             object_box = layout.object_box(self._bounds, clip, self.width, self.height)
         if bounded:
@@ -364,6 +389,13 @@ class GLRenderer:
                 ctx.enable(moderngl.DEPTH_TEST)
         targets.resolve(object_box)
         targets.limit(None)
+        if self.refinement is not None:
+            self.refinement.refine(
+                clip,
+                object_box,
+                self.objects.draw_depth,
+                lambda m: self.objects.draw(m, eye, specular_aa=False),
+            )
         return None if frame_box is None else (frame_box, object_box)
 
     def render(self, camera) -> dict[str, np.ndarray]:
@@ -375,7 +407,7 @@ class GLRenderer:
         """
         self.draw(camera)
         h, w = self.height, self.width
-        rgba = np.frombuffer(self.targets.object_fbo.read(components=4, dtype="f4"), np.float32)
+        rgba = np.frombuffer(self.object_fbo.read(components=4, dtype="f4"), np.float32)
         rgba = rgba.reshape(h, w, 4)
         ratio = np.frombuffer(self.targets.floor_fbo.read(components=4, dtype="f4"), np.float32)
         ratio = ratio.reshape(h, w, 4)[..., :3]

@@ -1,0 +1,165 @@
+"""Adaptive supersampling: the pixels that one shading cannot stand for, shaded again.
+
+One shading per pixel — even with its lobes widened by the normal's spread (specular AA) and
+its coverage multisampled — misses wherever the shading changes faster than the pixel:
+a lamp's highlight on triangles smaller than the pixel, a rim where one part of the object
+passes in front of another, the silhouette. Those pixels are few (a few to 30 % of the
+object's) but hold nearly all of the error against the supersampled reference
+(docs/accuracy.md, "Anti-aliasing"). :class:`RefinePass` finds them and shades them again
+on a regular ``FACTOR × FACTOR`` grid, exactly the reference's ``samples=FACTOR`` positions
+(``layout.tile_clip``), without specular AA (the sub-samples are the footprint):
+
+1. statistics: the RMS colour of the object's pixels (a mipmapped |c|², no read-back);
+2. the mask: a pixel whose resolved colour differs from one of its 8 neighbours' by more than
+   ``threshold`` × that RMS (the contrast test of adaptive supersampling, Mitchell 1987);
+3. per tile of the object's box: a fine target ``FACTOR`` × the tile, cleared by a pass that
+   writes its depth: 0 where the pixel is not refined (the object's fine draws are depth-rejected there) and 1 where it is;
+   the object drawn into it (depth, then shading);
+4. the resolve: a refined pixel takes the mean of its fine texels (α their covered share),
+   the others the first resolve's colour.
+
+The cost is the fine draw over the refined share of the box: ``FACTOR²`` × that share of a
+frame's shading, plus the rasterisation of the rejected texels (docs/benchmarks.md).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from prtar.render.gl import layout, shaders
+from prtar.render.gl.resources import TextureUnits
+
+#: sub-samples per axis of a refined pixel (4 × 4: the supersampled reference's samples=4)
+FACTOR = 4
+#: a pixel is refined where its colour differs from a neighbour's by more than THRESHOLD ×
+#: the RMS colour of the object's pixels. Chosen on the bunny's 16 anti-aliasing cases
+#: (benchmarks/accuracy_gl.py --part supersampled): 0.6 brings every case within the goals
+#: (≤ 1 % diffuse, ≤ 5 % glossy) with 3–30 % of the object's pixels refined.
+THRESHOLD = 0.6
+#: the largest fine target per axis (texels): larger boxes are refined tile by tile
+MAX_TILE = 2048
+
+
+class RefinePass:
+    """resources : the renderer's ``Resources``;  size : (w, h) pixels;  color_texture : the
+    first resolve (``targets``), premultiplied;  threshold, factor, max_tile : as the module's
+    constants. Leaves ``color_texture`` (read back by ``object_fbo``) and ``mask_texture``
+    (r = 1 where refined) valid inside the box of the last :meth:`refine`."""
+
+    def __init__(
+        self,
+        resources,
+        size: tuple[int, int],
+        color_texture,
+        threshold: float = THRESHOLD,
+        factor: int = FACTOR,
+        max_tile: int | None = None,
+    ):
+        self.ctx = resources.ctx
+        self.size = (int(size[0]), int(size[1]))
+        self.threshold = float(threshold)
+        self.factor = int(factor)
+        self.first = color_texture
+        w, h = self.size
+        self.stats_texture = resources.texture(self.size, 2, nearest=True)
+        self.stats_fbo = resources.framebuffer([self.stats_texture])
+        #: the mipmap level that is 1 × 1
+        self.top_level = int(np.floor(np.log2(max(w, h))))
+        self.mask_texture = resources.texture(self.size, 1, nearest=True, dtype="f1")
+        self.mask_fbo = resources.framebuffer([self.mask_texture])
+        self.color_texture = resources.texture(self.size, 4, clamp=False)
+        self.object_fbo = resources.framebuffer([self.color_texture])
+        most = max(self.factor, int(MAX_TILE if max_tile is None else max_tile))
+        #: the fine target: at most ``max_tile`` texels a side, no larger than the image needs
+        self.fine_size = (min(self.factor * w, most), min(self.factor * h, most))
+        self.tile_pixels = (self.fine_size[0] // self.factor, self.fine_size[1] // self.factor)
+        self.fine_texture = resources.texture(self.fine_size, 4, nearest=True)
+        self.fine_fbo = resources.framebuffer(
+            [self.fine_texture], resources.depth_renderbuffer(self.fine_size)
+        )
+        defines = {"FACTOR": self.factor}
+        self.programs = {
+            stage: resources.program(shaders.assemble("refine", defines={**defines, "STAGE": i}))
+            for i, stage in enumerate(("stats", "mask", "depth", "resolve"), start=1)
+        }
+        self.programs["mask"]["threshold"].value = self.threshold
+        self.programs["mask"]["top_level"].value = float(self.top_level)
+        self.vaos = {k: resources.vertex_array(p, []) for k, p in self.programs.items()}
+        self.units = {
+            "stats": _units(color=color_texture),
+            "mask": _units(color=color_texture, stats=self.stats_texture),
+            "depth": _units(mask=self.mask_texture),
+            "resolve": _units(color=color_texture, mask=self.mask_texture, fine=self.fine_texture),
+        }
+
+    def _pass(self, stage: str, fbo, box) -> None:
+        import moderngl
+
+        fbo.scissor = None if box is None else tuple(int(v) for v in box)
+        fbo.use()
+        self.units[stage].bind(self.programs[stage])
+        self.vaos[stage].render(moderngl.TRIANGLES, vertices=3)
+        fbo.scissor = None
+
+    def refine(self, clip: np.ndarray, box, draw_depth, draw_shading) -> None:
+        """Refine the frame inside ``box`` (x, y, w, h) pixels (None: the whole image).
+
+        clip : (4, 4) world → clip of the frame;  draw_depth(matrix), draw_shading(matrix) :
+        draw the object's depth / its plain shading (no specular AA) with a world → clip
+        matrix (16 floats, column-major) into the bound framebuffer
+        """
+        import moderngl
+
+        ctx = self.ctx
+        w, h = self.size
+        box = (0, 0, w, h) if box is None else tuple(int(v) for v in box)
+        ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
+        self.stats_fbo.scissor = None
+        self.stats_fbo.clear(0.0, 0.0, 0.0, 0.0)  # outside the box: nothing
+        self.object_fbo.scissor = None
+        self.object_fbo.clear(0.0, 0.0, 0.0, 0.0)
+        if box[2] <= 0 or box[3] <= 0:
+            return
+        self._pass("stats", self.stats_fbo, box)
+        self.stats_texture.build_mipmaps()
+        self._pass("mask", self.mask_fbo, box)
+        for tile in layout.tiles(box, self.factor, min(self.fine_size)):
+            self._fine_tile(clip, tile, draw_depth, draw_shading)
+            self.programs["resolve"]["origin"].value = tile[:2]
+            ctx.disable(moderngl.DEPTH_TEST)
+            self._pass("resolve", self.object_fbo, tile)
+
+    def _fine_tile(self, clip, tile, draw_depth, draw_shading) -> None:
+        import moderngl
+
+        ctx, fbo, f = self.ctx, self.fine_fbo, self.factor
+        viewport = (0, 0, f * tile[2], f * tile[3])
+        fbo.viewport = viewport
+        fbo.scissor = viewport
+        fbo.use()
+        # the mask into the depth: 0 (the object's draws rejected) where not refined; the
+        # colour cleared to 0 by the same pass (a texel the object misses reads α = 0)
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.depth_func = "1"  # always: write every texel's depth
+        self.programs["depth"]["origin"].value = tile[:2]
+        self.units["depth"].bind(self.programs["depth"])
+        self.vaos["depth"].render(moderngl.TRIANGLES, vertices=3)
+        matrix = tuple(
+            layout.tile_clip(clip, tile, *self.size).T.astype(np.float32).ravel()
+        )  # GLSL is column-major
+        ctx.depth_func = "<"
+        fbo.color_mask = (False, False, False, False)
+        draw_depth(matrix)
+        fbo.color_mask = (True, True, True, True)
+        ctx.depth_func = "<="
+        draw_shading(matrix)
+        ctx.depth_func = "<"
+        fbo.scissor = None
+        fbo.viewport = (0, 0, *self.fine_size)
+
+
+def _units(**textures) -> TextureUnits:
+    units = TextureUnits()
+    for name, texture in textures.items():
+        units.add(name, texture)
+    return units

@@ -22,8 +22,8 @@ Settings per size (640×480, 1280×720):
 - ``plain-coverage``: ``no-specular-aa`` with the coverage resolve of before issue 15's
   occlusion edges (``targets.CoverageTargets.occlusion_edges = False``, the web page's):
   coverage AA as it was before issue 15;
-- ``fast-no-specular-aa``: ``fast-no-refine`` without specular AA (its price where the diffuse term is
-  cheap, as in ``prtar ar`` on llvmpipe);
+- ``fast-no-specular-aa``: ``fast-no-refine`` without specular AA (its price where the
+  diffuse term is cheap, as in ``prtar ar`` on llvmpipe);
 - ``full-taps``, ``fast-full-taps``: ``specular_aa="full"`` (each specular AA tap looks its
   own visibility up) on the default and the fast path;
 - ``sample``: ``antialias="sample"``, the object shaded at every one of the 4 samples.

@@ -13,8 +13,8 @@ on a regular ``FACTOR × FACTOR`` grid, exactly the reference's ``samples=FACTOR
 2. the mask: a pixel whose resolved colour differs from one of its 8 neighbours' by more than
    ``threshold`` × that RMS (the contrast test of adaptive supersampling, Mitchell 1987);
 3. per tile of the object's box: a fine target ``FACTOR`` × the tile, cleared by a pass that
-   writes its depth: 0 where the pixel is not refined (the object's fine draws are depth-rejected there) and 1 where it is;
-   the object drawn into it (depth, then shading);
+   writes its depth: 0 where the pixel is not refined (the object's fine draws are
+   depth-rejected there) and 1 where it is; then the object drawn into it (depth, shading);
 4. the resolve: a refined pixel takes the mean of its fine texels (α their covered share),
    the others the first resolve's colour.
 

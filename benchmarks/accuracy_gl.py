@@ -7,10 +7,11 @@ Three parts (``--part``, default all):
   city HDRI, orbit camera at 320×240; each material (Blinn-Phong, the sample SVBRDF,
   Cook-Torrance, glTF GGX, Ward, Ashikhmin-Shirley, Lafortune), cosine mode and GL setting.
 - ``supersampled``: GL's default output (4 samples: coverage AA on llvmpipe, with geometric
-  specular AA) and its variants against the reference at ``samples=4`` (4 × 4 shadings per
-  pixel, no specular AA): the sample bunny (default precompute), studio (small lamps) and
-  sunset (sky) HDRIs, two views, 256×192, Lambert 0.8, Blinn-Phong n = 200, GGX metal
-  roughness 0.1 and 0.3.
+  specular AA and the adaptive supersampling, ``prtar.render.gl.refine``; each row gives the
+  share of the object's pixels refined) and its variants against the reference at
+  ``samples=4`` (4 × 4 shadings per pixel, no specular AA): the sample bunny (default
+  precompute), studio (small lamps) and sunset (sky) HDRIs, two views, 256×192, Lambert
+  0.8, Blinn-Phong n = 200, GGX metal roughness 0.1 and 0.3.
 - ``temporal``: a slow orbit of 60 frames (0.25° a frame) at 160×120 under studio: mean
   frame-to-frame change of the object's interior pixels, relative to their RMS colour, and
   the mean over the 1 % of pixels that change most (where sparkle shows), for each GL
@@ -43,9 +44,13 @@ SETTINGS = {
 }
 #: GL settings against the supersampled reference ("default" = no options)
 AA_SETTINGS = {
-    "default (coverage + specular AA)": {},
-    "specular AA full (each tap its own visibility)": {"specular_aa": "full"},
-    "coverage AA, specular AA off": {"specular_aa": False},
+    "default (coverage + specular AA + refinement)": {},
+    "no refinement (coverage + specular AA)": {"refine": False},
+    "no refinement, specular AA full (each tap its own visibility)": {
+        "specular_aa": "full",
+        "refine": False,
+    },
+    "coverage AA, specular AA off, no refinement": {"specular_aa": False, "refine": False},
     "per-sample shading (4×)": {"antialias": "sample"},
 }
 AA_MATERIALS = {
@@ -144,6 +149,14 @@ def per_pixel(ctx, names=None) -> list[dict]:
     return rows
 
 
+def _refined(renderer) -> np.ndarray:
+    """(h, w) bool: the pixels the last frame refined (``refine.RefinePass``'s mask)."""
+    shape = (renderer.height, renderer.width)
+    if renderer.refinement is None:
+        return np.zeros(shape, bool)
+    return np.frombuffer(renderer.refinement.mask_texture.read(), np.uint8).reshape(shape) > 0
+
+
 def supersampled(ctx, width=256, height=192) -> list[dict]:
     from prtar import data
     from prtar.errors import PrtarError
@@ -168,6 +181,7 @@ def supersampled(ctx, width=256, height=192) -> list[dict]:
                             asset, light, material, width, height, ctx=ctx, **options
                         ) as renderer:
                             gl = renderer.render(camera)
+                            refined = _refined(renderer)
                     except PrtarError as exc:  # per-sample shading missing on this driver
                         print(f"skipped {setting}: {exc}")
                         continue
@@ -176,13 +190,16 @@ def supersampled(ctx, width=256, height=192) -> list[dict]:
                     e = pixel_errors(gl["color"], ref["color"], inside)
                     c = pixel_errors(gl["color"], ref["color"], covered)
                     row = {"hdri": hdri, "view": view, "material": name, "setting": setting}
+                    # the share of the object's pixels refined (α > 0 in GL)
+                    row["refined_share"] = float(refined[gl["alpha"] > 0].mean())
                     row.update({f"interior_{k}": v for k, v in e.items()})
                     row.update({f"covered_{k}": v for k, v in c.items()})
                     rows.append(row)
                     print(
                         f"| {hdri} | {view} | {name} | {setting} | {100 * e['rel_rms']:.2f} % "
                         f"| {100 * e['worst_1pct']:.1f} % | {100 * e['bias']:+.2f} % "
-                        f"| {100 * c['rel_rms']:.2f} % | {100 * c['worst_1pct']:.1f} % |",
+                        f"| {100 * c['rel_rms']:.2f} % | {100 * c['worst_1pct']:.1f} % "
+                        f"| {100 * row['refined_share']:.0f} % |",
                         flush=True,
                     )
     return rows

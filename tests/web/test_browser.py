@@ -31,10 +31,13 @@ def psnr(a: np.ndarray, b: np.ndarray) -> float:
 @pytest.fixture(autouse=True)
 def plain_coverage_resolve(monkeypatch):
     """The page's coverage resolve has no occlusion edges (WebGL2 cannot read a multisampled
-    depth; coverage.frag): the GL renderer is compared with the same resolve."""
+    depth; coverage.frag) and no adaptive supersampling (``prtar.render.gl.refine``): the GL
+    renderer is compared with the same resolve (a threshold of 0 turns its default off)."""
+    from prtar.render.gl import refine
     from prtar.render.gl.targets import CoverageTargets
 
     monkeypatch.setattr(CoverageTargets, "occlusion_edges", False)
+    monkeypatch.setattr(refine, "THRESHOLD", 0.0)
 
 
 def gl_png(web_files, tmp_path, camera, background="plain", light="studio", material=None):

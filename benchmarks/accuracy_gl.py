@@ -12,6 +12,10 @@ Three parts (``--part``, default all):
   ``samples=4`` (4 × 4 shadings per pixel, no specular AA): the sample bunny (default
   precompute), studio (small lamps) and sunset (sky) HDRIs, two views, 256×192, Lambert
   0.8, Blinn-Phong n = 200, GGX metal roughness 0.1 and 0.3.
+- ``held-out``: the same check on cases the refinement's threshold was not chosen on: the
+  bunny and Suzanne (``prtar.data``), the workshop (lamps) and forest (sun through trees)
+  maps of ``benchmarks/_hdris.py``, views from azimuth 110° / elevation 20° and 300° / 5°;
+  the default, no refinement, and neither specular AA nor refinement.
 - ``temporal``: a slow orbit of 60 frames (0.25° a frame) at 160×120 under studio: mean
   frame-to-frame change of the object's interior pixels, relative to their RMS colour, and
   the mean over the 1 % of pixels that change most (where sparkle shows), for each GL
@@ -22,7 +26,8 @@ Errors (``prtar.validate.metrics.pixel_errors``), over *interior* pixels (covere
 all pixels covered in both: relative RMS ‖a − r‖/‖r‖, the mean of the worst 1 % of the
 per-pixel errors ‖a_p − r_p‖ / RMS(r), and the bias Σa/Σr − 1 (the mean error).
 
-Usage: .venv/bin/python benchmarks/accuracy_gl.py [--part per-pixel|supersampled|temporal]
+Usage: .venv/bin/python benchmarks/accuracy_gl.py
+       [--part per-pixel|supersampled|held-out|temporal]
        [--json benchmarks/results/accuracy_gl.json]
 """
 
@@ -157,52 +162,99 @@ def _refined(renderer) -> np.ndarray:
     return np.frombuffer(renderer.refinement.mask_texture.read(), np.uint8).reshape(shape) > 0
 
 
-def supersampled(ctx, width=256, height=192) -> list[dict]:
-    from prtar import data
+def _aa_rows(ctx, cases, settings, width, height) -> list[dict]:
+    """GL settings against the 4 × 4 reference for each of ``cases``: (labels dict, asset,
+    light, camera); one row per case × material × setting."""
     from prtar.errors import PrtarError
-    from prtar.lighting import from_environment, read_environment
     from prtar.materials import from_spec
     from prtar.render import reference
     from prtar.render.gl import GLRenderer
     from prtar.validate.metrics import interior, pixel_errors
 
-    asset = _bunny()
     rows = []
-    for hdri in ("studio", "sunset"):
-        light = from_environment(read_environment(data.path(f"{hdri}.exr")))
-        for view, (az, el) in AA_VIEWS.items():
-            camera = _orbit(asset, az, el, width, height)
-            for name, spec in AA_MATERIALS.items():
-                material = from_spec(spec)
-                ref = reference.render(asset, light, material, camera, samples=4)
-                for setting, options in AA_SETTINGS.items():
-                    try:
-                        with GLRenderer(
-                            asset, light, material, width, height, ctx=ctx, **options
-                        ) as renderer:
-                            gl = renderer.render(camera)
-                            refined = _refined(renderer)
-                    except PrtarError as exc:  # per-sample shading missing on this driver
-                        print(f"skipped {setting}: {exc}")
-                        continue
-                    inside = interior(ref["alpha"], gl["alpha"])
-                    covered = interior(ref["alpha"], gl["alpha"], margin=0)
-                    e = pixel_errors(gl["color"], ref["color"], inside)
-                    c = pixel_errors(gl["color"], ref["color"], covered)
-                    row = {"hdri": hdri, "view": view, "material": name, "setting": setting}
-                    # the share of the object's pixels refined (α > 0 in GL)
-                    row["refined_share"] = float(refined[gl["alpha"] > 0].mean())
-                    row.update({f"interior_{k}": v for k, v in e.items()})
-                    row.update({f"covered_{k}": v for k, v in c.items()})
-                    rows.append(row)
-                    print(
-                        f"| {hdri} | {view} | {name} | {setting} | {100 * e['rel_rms']:.2f} % "
-                        f"| {100 * e['worst_1pct']:.1f} % | {100 * e['bias']:+.2f} % "
-                        f"| {100 * c['rel_rms']:.2f} % | {100 * c['worst_1pct']:.1f} % "
-                        f"| {100 * row['refined_share']:.0f} % |",
-                        flush=True,
-                    )
+    for labels, asset, light, camera in cases:
+        for name, spec in AA_MATERIALS.items():
+            material = from_spec(spec)
+            ref = reference.render(asset, light, material, camera, samples=4)
+            for setting, options in settings.items():
+                try:
+                    with GLRenderer(
+                        asset, light, material, width, height, ctx=ctx, **options
+                    ) as renderer:
+                        gl = renderer.render(camera)
+                        refined = _refined(renderer)
+                except PrtarError as exc:  # per-sample shading missing on this driver
+                    print(f"skipped {setting}: {exc}")
+                    continue
+                inside = interior(ref["alpha"], gl["alpha"])
+                covered = interior(ref["alpha"], gl["alpha"], margin=0)
+                e = pixel_errors(gl["color"], ref["color"], inside)
+                c = pixel_errors(gl["color"], ref["color"], covered)
+                row = {**labels, "material": name, "setting": setting}
+                # the share of the object's pixels refined (α > 0 in GL)
+                row["refined_share"] = float(refined[gl["alpha"] > 0].mean())
+                row.update({f"interior_{k}": v for k, v in e.items()})
+                row.update({f"covered_{k}": v for k, v in c.items()})
+                rows.append(row)
+                print(
+                    f"| {' | '.join(str(v) for v in labels.values())} | {name} | {setting} "
+                    f"| {100 * e['rel_rms']:.2f} % | {100 * e['worst_1pct']:.1f} % "
+                    f"| {100 * e['bias']:+.2f} % | {100 * c['rel_rms']:.2f} % "
+                    f"| {100 * c['worst_1pct']:.1f} % | {100 * row['refined_share']:.0f} % |",
+                    flush=True,
+                )
     return rows
+
+
+def supersampled(ctx, width=256, height=192) -> list[dict]:
+    from prtar import data
+    from prtar.lighting import from_environment, read_environment
+
+    asset = _bunny()
+
+    def cases():
+        for hdri in ("studio", "sunset"):
+            light = from_environment(read_environment(data.path(f"{hdri}.exr")))
+            for view, (az, el) in AA_VIEWS.items():
+                camera = _orbit(asset, az, el, width, height)
+                yield {"hdri": hdri, "view": view}, asset, light, camera
+
+    return _aa_rows(ctx, cases(), AA_SETTINGS, width, height)
+
+
+#: the held-out check of the refinement's threshold (chosen on ``supersampled``'s cases):
+#: other models, maps and views
+HELD_OUT_MODELS = ("bunny", "suzi")
+HELD_OUT_HDRIS = {"workshop": "lamps", "forest": "sun through trees"}
+HELD_OUT_VIEWS = {"side": (110.0, 20.0), "rear-low": (300.0, 5.0)}
+HELD_OUT_SETTINGS = {
+    k: AA_SETTINGS[k]
+    for k in (
+        "default (coverage + specular AA + refinement)",
+        "no refinement (coverage + specular AA)",
+        "coverage AA, specular AA off, no refinement",
+    )
+}
+
+
+def held_out(ctx, width=256, height=192) -> list[dict]:
+    from _hdris import fetch
+    from prtar import data
+    from prtar.lighting import from_environment, read_environment
+    from prtar.visibility import load_mesh, precompute
+
+    maps = fetch()
+
+    def cases():
+        for model in HELD_OUT_MODELS:
+            asset = precompute(load_mesh(data.path(f"{model}.glb")), progress=False)
+            for hdri in HELD_OUT_HDRIS:
+                light = from_environment(read_environment(maps[hdri]))
+                for view, (az, el) in HELD_OUT_VIEWS.items():
+                    camera = _orbit(asset, az, el, width, height)
+                    yield {"model": model, "hdri": hdri, "view": view}, asset, light, camera
+
+    return _aa_rows(ctx, cases(), HELD_OUT_SETTINGS, width, height)
 
 
 def temporal(ctx, width=160, height=120, frames=60, step_deg=0.25) -> list[dict]:
@@ -255,7 +307,9 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", default=str(HERE / "results" / "accuracy_gl.json"))
     parser.add_argument(
-        "--part", choices=("all", "per-pixel", "supersampled", "temporal"), default="all"
+        "--part",
+        choices=("all", "per-pixel", "supersampled", "held-out", "temporal"),
+        default="all",
     )
     parser.add_argument(
         "--materials",
@@ -276,6 +330,8 @@ def main(argv=None) -> int:
         result["rows"] = per_pixel(ctx, args.materials)
     if args.part in ("all", "supersampled"):
         result["supersampled"] = supersampled(ctx)
+    if args.part in ("all", "held-out"):
+        result["held_out"] = held_out(ctx)
     if args.part in ("all", "temporal"):
         result["temporal"] = temporal(ctx)
     out = _common.write_json(args.json, result, indent=2)

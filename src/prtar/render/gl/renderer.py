@@ -17,11 +17,11 @@ The GLSL comes from ``shaders.assemble`` (desktop 3.30 here; the same sources gi
 3.00). Per frame: a depth pre-pass, the object pass (linear colour), the floor pass (shadow
 ratio, *not* depth-tested against the object: at a silhouette pixel the composite's
 (1 − α) · ratio · background needs the floor's own ratio there, not 1 for the samples the
-object covers — the numpy reference's ``resolve`` likewise), the anti-aliasing resolve, then
-read back as numpy arrays: ``color (h, w, 3)`` premultiplied by ``alpha (h, w)``,
-``floor_ratio (h, w, 3)`` (1 = unshadowed, and wherever no floor is seen: α = 1 included).
-Rows come out in image order (row 0 at the top,
-OpenCV's convention; ``Camera.gl_projection``).
+object covers — the numpy reference's ``resolve`` likewise), the anti-aliasing resolve, the
+refinement of the pixels one shading misses (``refine``, when on), then read back as numpy
+arrays: ``color (h, w, 3)`` premultiplied by ``alpha (h, w)``, ``floor_ratio (h, w, 3)``
+(1 = unshadowed, and wherever no floor is seen: α = 1 included). Rows come out in image
+order (row 0 at the top, OpenCV's convention; ``Camera.gl_projection``).
 """
 
 from __future__ import annotations

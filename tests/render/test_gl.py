@@ -67,9 +67,9 @@ SUPERSAMPLED_REL_RMS_TOL = 0.02
 #: ... and without the refinement (specular AA alone)
 SPECULAR_AA_REL_RMS_TOL = 0.25
 #: The same for Lambert from azimuth 200° at 128 × 96 (legs and ears in front of the body):
-#: relative RMS over interior pixels (measured 3.9 % with the resolve's occlusion
-#: edges, 5.9 % with the centre's shading for every sample; R = 8 is coarse: 1.0–1.5 % at
-#: full size, docs/accuracy.md).
+#: relative RMS over interior pixels (measured 3.9 % with the resolve's occlusion edges and
+#: no refinement, 5.9 % with the centre's shading for every sample; R = 8 is coarse: 1.0–1.5 %
+#: at full size, docs/accuracy.md).
 OCCLUSION_EDGE_REL_RMS_TOL = 0.05
 
 SIZE = (96, 72)
@@ -516,16 +516,30 @@ def test_coverage_resolve_shades_each_surface_at_occlusion_edges(ctx):
     material = from_spec("blinn-phong:kd=0.8,ks=0")
     # reference: the numpy renderer at 4 × 4 shadings per pixel
     ref = reference.render(asset, light, material, camera, samples=4)
-    errors = {}
+    errors, shares = {}, {}
     # one sample per pixel is what the resolve gave inside the object before: the centre's
-    # shading for every sample
-    for name, options in (("default", {}), ("centre", {"samples": 0})):
+    # shading for every sample; "depth test": the refinement with its contrast test off
+    # (a threshold no colour reaches), so only occlusion edges found by depth are refined
+    settings = (
+        ("resolve", {"refine": False}),
+        ("centre", {"samples": 0}),
+        ("depth test", {"refine": 1e6}),
+    )
+    for name, options in settings:
         with GLRenderer(asset, light, material, 128, 96, ctx=ctx, **options) as renderer:
             gl = renderer.render(camera)
+            if renderer.refinement is not None:
+                mask = renderer.refinement.mask_texture.read()
+                shares[name] = np.frombuffer(mask, np.uint8).reshape(96, 128)[gl["alpha"] > 0]
         region = interior(ref["alpha"], gl["alpha"])
         errors[name] = pixel_errors(gl["color"], ref["color"], region)["rel_rms"]
-    assert errors["default"] < OCCLUSION_EDGE_REL_RMS_TOL, errors
-    assert errors["default"] < 0.8 * errors["centre"], errors
+    assert errors["resolve"] < OCCLUSION_EDGE_REL_RMS_TOL, errors
+    assert errors["resolve"] < 0.8 * errors["centre"], errors
+    # the refinement's depth test finds the same edges and shades them exactly, on part of
+    # the object's pixels (measured: 2.2 % from 3.9 %, refining 27 % of this small, coarse
+    # bunny's pixels)
+    assert errors["depth test"] < 0.7 * errors["resolve"], errors
+    assert 0.02 < (shares["depth test"] > 0).mean() < 0.5
 
 
 # ---- layout (no GL needed) -----------------------------------------------------------------

@@ -11,7 +11,8 @@ on a regular ``FACTOR × FACTOR`` grid, exactly the reference's ``samples=FACTOR
 
 1. statistics: the RMS colour of the object's pixels (a mipmapped |c|², no read-back);
 2. the mask: a pixel whose resolved colour differs from one of its 8 neighbours' by more than
-   ``threshold`` × that RMS (the contrast test of adaptive supersampling, Mitchell 1987);
+   ``threshold`` × that RMS (the contrast test of adaptive supersampling, Mitchell 1987), or
+   whose neighbourhood holds an occlusion edge (the pixel centres' depths, ``SAME_SURFACE``);
 3. per tile of the object's box: a fine target ``FACTOR`` × the tile, cleared by a pass that
    writes its depth: 0 where the pixel is not refined (the object's fine draws are
    depth-rejected there) and 1 where it is; then the object drawn into it (depth, shading);
@@ -36,15 +37,24 @@ FACTOR = 4
 #: (benchmarks/accuracy_gl.py --part supersampled): 0.6 brings every case within the goals
 #: (≤ 1 % diffuse, ≤ 5 % glossy) with 3–30 % of the object's pixels refined.
 THRESHOLD = 0.6
+#: ... or where a neighbour's pixel centre is on another surface: their window depths differ
+#: by more than SAME_SURFACE × the depth change over a pixel (the smaller of the two pixels'
+#: slopes, each from its nearer neighbour per axis) — an occlusion edge where two surfaces of
+#: alike colour meet, as Suzanne's brows before its eye sockets, whose diffuse shading the
+#: contrast test alone left at 1.9 % (benchmarks/accuracy_gl.py --part held-out); 4 takes it
+#: to 0.98 % (and 8 leaves 1.40 %). 0: no depth test.
+SAME_SURFACE = 4.0
 #: the largest fine target per axis (texels): larger boxes are refined tile by tile
 MAX_TILE = 2048
 
 
 class RefinePass:
     """resources : the renderer's ``Resources``;  size : (w, h) pixels;  color_texture : the
-    first resolve (``targets``), premultiplied;  threshold, factor, max_tile : as the module's
-    constants. Leaves ``color_texture`` (read back by ``object_fbo``) and ``mask_texture``
-    (r = 1 where refined) valid inside the box of the last :meth:`refine`."""
+    first resolve (``targets``), premultiplied;  depth_texture : the window depth at the pixel
+    centres (``CoverageTargets.depth_texture``), or None: drawn here (one depth pass);
+    threshold, factor, max_tile, same_surface : as the module's constants. Leaves
+    ``color_texture`` (read back by ``object_fbo``) and ``mask_texture`` (r = 1 where refined)
+    valid inside the box of the last :meth:`refine`."""
 
     def __init__(
         self,
@@ -52,8 +62,10 @@ class RefinePass:
         size: tuple[int, int],
         color_texture,
         threshold: float = THRESHOLD,
+        depth_texture=None,
         factor: int = FACTOR,
         max_tile: int | None = None,
+        same_surface: float | None = None,
     ):
         self.ctx = resources.ctx
         self.size = (int(size[0]), int(size[1]))
@@ -65,6 +77,11 @@ class RefinePass:
         self.stats_fbo = resources.framebuffer([self.stats_texture])
         #: the mipmap level that is 1 × 1
         self.top_level = int(np.floor(np.log2(max(w, h))))
+        #: the centres' depth: the renderer's, or drawn by :meth:`refine` into ``depth_fbo``
+        self.depth_fbo = None
+        if depth_texture is None:
+            depth_texture = resources.depth_texture(self.size)
+            self.depth_fbo = resources.framebuffer([], depth_texture)
         self.mask_texture = resources.texture(self.size, 1, nearest=True, dtype="f1")
         self.mask_fbo = resources.framebuffer([self.mask_texture])
         self.color_texture = resources.texture(self.size, 4, clamp=False)
@@ -84,10 +101,13 @@ class RefinePass:
         }
         self.programs["mask"]["threshold"].value = self.threshold
         self.programs["mask"]["top_level"].value = float(self.top_level)
+        self.programs["mask"]["same_surface"].value = float(
+            SAME_SURFACE if same_surface is None else same_surface
+        )
         self.vaos = {k: resources.vertex_array(p, []) for k, p in self.programs.items()}
         self.units = {
             "stats": _units(color=color_texture),
-            "mask": _units(color=color_texture, stats=self.stats_texture),
+            "mask": _units(color=color_texture, stats=self.stats_texture, depth=depth_texture),
             "depth": _units(mask=self.mask_texture),
             "resolve": _units(color=color_texture, mask=self.mask_texture, fine=self.fine_texture),
         }
@@ -120,6 +140,13 @@ class RefinePass:
         self.object_fbo.clear(0.0, 0.0, 0.0, 0.0)
         if box[2] <= 0 or box[3] <= 0:
             return
+        if self.depth_fbo is not None:
+            self.depth_fbo.scissor = None
+            self.depth_fbo.use()
+            self.depth_fbo.clear(depth=1.0)
+            ctx.enable(moderngl.DEPTH_TEST)
+            draw_depth(tuple(np.asarray(clip, np.float32).T.ravel()))
+            ctx.disable(moderngl.DEPTH_TEST)
         self._pass("stats", self.stats_fbo, box)
         self.stats_texture.build_mipmaps()
         self._pass("mask", self.mask_fbo, box)

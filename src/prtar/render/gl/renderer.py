@@ -219,7 +219,11 @@ class GLRenderer:
             self.refinement = None
             if self.refine > 0:
                 self.refinement = RefinePass(
-                    self.resources, size, self.targets.color_texture, self.refine
+                    self.resources,
+                    size,
+                    self.targets.color_texture,
+                    self.refine,
+                    self.targets.depth_texture,
                 )
             self.display_pass = DisplayPass(
                 self.resources, self.color_texture, self.targets.ratio_texture

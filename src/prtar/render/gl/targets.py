@@ -43,6 +43,7 @@ class MsaaTargets:
         self.ctx = resources.ctx
         depth = resources.depth_renderbuffer(size, samples=samples)
         self.coverage = None
+        self.depth_texture = None  # multisampled renderbuffers only (refine draws its own)
         self.shade = resources.framebuffer(
             [resources.renderbuffer(size, 4, samples=samples)], depth
         )
@@ -88,6 +89,8 @@ class CoverageTargets:
         # the shading's depth, read back by coverage.frag (which surface each centre is on)
         shade_depth = resources.depth_texture(size)
         self.shade = resources.framebuffer([self.shade_texture], shade_depth)
+        #: the window depth at the pixel centres (1 where the centre missed the object)
+        self.depth_texture = shade_depth
         # multisampled depth only: a sample is covered where it is < 1, and its depth says
         # which surface it is on (coverage.frag, OCCLUSION_EDGES)
         cover_depth = resources.depth_texture(size, samples=samples)

@@ -2,7 +2,10 @@
 // on an f × f grid. Four stages of full-screen passes (STAGE):
 //   1 stats   (pixels): r = |c|², g = 1 where covered — mipmapped to the object's RMS colour
 //   2 mask    (pixels): r = 1 where the resolved colour differs from a neighbour's by more
-//                       than threshold × that RMS (a highlight, an occlusion edge, the rim)
+//                       than threshold × that RMS (a highlight, an occlusion edge, the rim),
+//                       or where a neighbour's centre lies on another surface (its depth off
+//                       the pixel's plane by more than same_surface × the slope: an
+//                       occlusion edge, however alike the two surfaces' colours)
 //   3 depth   (texels of the fine tile): window depth 1 where the pixel is refined, 0 where
 //                       not, so that the object's fine draw is depth-rejected there; colour 0
 //   4 resolve (pixels): refined: the mean of its f × f fine texels (premultiplied, α = the
@@ -20,6 +23,40 @@ uniform sampler2D color;
 uniform sampler2D stats;   // STAGE 1's output, mipmapped
 uniform float top_level;   // its 1 × 1 level
 uniform float threshold;   // refine.THRESHOLD
+uniform sampler2D depth;   // window depth at the pixel centres (1 = the centre missed)
+uniform float same_surface;   // refine.SAME_SURFACE (0: no depth test)
+
+float depth_at(ivec2 q, ivec2 last) {
+    return texelFetch(depth, clamp(q, ivec2(0), last), 0).r;
+}
+
+// whether a neighbour's centre is on another surface than p's (both on the object; the
+// silhouette is left to the contrast test and the coverage samples): the pair's depth difference against the surface's depth change over one pixel, from the nearer
+// neighbour on each axis, the smaller of the two pixels' (so the test is symmetric: the
+// pixels on both sides of an edge are marked)
+bool edge_at(ivec2 p, ivec2 last) {
+    float z[25];   // the 5 × 5 neighbourhood's depths, row-major around p
+    for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 5; ++i) z[5 * j + i] = depth_at(p + ivec2(i - 2, j - 2), last);
+    vec2 slope[9];   // (sx, sy) of the 3 × 3 pixels
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) {
+            int c = 5 * (j + 1) + (i + 1);
+            slope[3 * j + i] = vec2(min(abs(z[c] - z[c - 1]), abs(z[c + 1] - z[c])),
+                                    min(abs(z[c] - z[c - 5]), abs(z[c + 5] - z[c])));
+        }
+    float zp = z[12];
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) {
+            float q = z[5 * (j + 1) + (i + 1)];
+            if (q >= 1.0 || zp >= 1.0) continue;
+            vec2 s = min(slope[4], slope[3 * j + i]);
+            float tolerance = same_surface * (float(abs(i - 1)) * s.x + float(abs(j - 1)) * s.y);
+            if (abs(q - zp) > tolerance + 1e-6) return true;
+        }
+    return false;
+}
+
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     ivec2 last = textureSize(color, 0) - 1;
@@ -32,7 +69,8 @@ void main() {
             vec3 d = texelFetch(color, clamp(p + ivec2(dx, dy), ivec2(0), last), 0).rgb - c;
             most = max(most, dot(d, d));
         }
-    frag_color = vec4(most > limit ? 1.0 : 0.0);
+    bool edge = same_surface > 0.0 && edge_at(p, last);
+    frag_color = vec4(most > limit || edge ? 1.0 : 0.0);
 }
 #elif STAGE == 3
 uniform sampler2D mask;    // STAGE 2's output

@@ -9,7 +9,8 @@ shader mirrors), so the terms can be swapped one at a time:
 
 Specular cases (Blinn-Phong n = 200, GGX metal r = 0.1, 0.3):
 
-- ``gl``: GL's default output (coverage AA, specular AA);
+- ``gl``: GL's one-shading-per-pixel output (coverage AA, specular AA: the default without
+  its refinement, ``refine=False``, which shades the pixels this analysis is about again);
 - ``r4 vs r8``: the reference's own error against 8 × 8 shadings per pixel;
 - ``1 tap``: one lobe per pixel widened by σ² from the derivatives (specular AA before the
   taps); ``1 tap, true σ²``: the same with σ² measured from the 16 sub-sample normals of the
@@ -123,8 +124,8 @@ def specular_rows(ctx, asset, lights) -> list[dict]:
         r4 = reference.render(asset, light, material, camera, samples=4, scene=scene)
         r8 = reference.render(asset, light, material, camera, samples=8, scene=scene)
         r4_dense = reference.render(asset, dense, material, camera, samples=4, scene=scene)
-        with GLRenderer(asset, light, material, WIDTH, HEIGHT, ctx=ctx) as renderer:
-            gl = renderer.render(camera)
+        with GLRenderer(asset, light, material, WIDTH, HEIGHT, ctx=ctx, refine=False) as r:
+            gl = r.render(camera)
         frag = _centre(scene, camera)
         hit = frag.on_object
         base = _shade(frag, scene, light, material)  # centre, no widening
@@ -232,8 +233,8 @@ def diffuse_rows(ctx, asset, lights) -> list[dict]:
             camera = _orbit(asset, az, el, WIDTH, HEIGHT)
             r4 = reference.render(asset, light, material, camera, samples=4, scene=scene)
             centre = reference.render(asset, light, material, camera, samples=1, scene=scene)
-            with GLRenderer(asset, light, material, WIDTH, HEIGHT, ctx=ctx) as renderer:
-                gl = renderer.render(camera)
+            with GLRenderer(asset, light, material, WIDTH, HEIGHT, ctx=ctx, refine=False) as r:
+                gl = r.render(camera)
             region = interior(r4["alpha"], centre["alpha"], gl["alpha"])
             edge = occlusion_edges(scene, camera) & region
             square = np.sum((centre["color"] - r4["color"]) ** 2, axis=-1)

@@ -419,16 +419,19 @@ def test_default_output_approaches_the_supersampled_reference(ctx):
 
 
 @pytest.mark.gl
-def test_refining_every_pixel_is_the_supersampled_reference(ctx, scene, light, camera):
+@pytest.mark.parametrize("antialias", ["coverage", "msaa"])
+def test_refining_every_pixel_is_the_supersampled_reference(ctx, scene, light, camera, antialias):
     """With a threshold of ~0 every pixel the object touches is refined: GL's 4 × 4 fine
     shadings sit at the reference's ``samples=4`` positions (``layout.tile_clip``), so colour
-    and coverage equal the numpy reference's supersampling, silhouettes included."""
+    and coverage equal the numpy reference's supersampling, silhouettes included — after
+    either anti-aliasing (with MSAA's renderbuffers the refinement draws its own depth)."""
     from prtar.materials import from_spec
     from prtar.render.gl import GLRenderer
 
     material = from_spec("blinn-phong:kd=0.2,ks=0.8,exponent=200")
     ref = reference.render(scene, light, material, camera, samples=4)
-    with GLRenderer(scene, light, material, *SIZE, ctx=ctx, refine=1e-9) as r:
+    with GLRenderer(scene, light, material, *SIZE, ctx=ctx, refine=1e-9, antialias=antialias) as r:
+        assert (r.refinement.depth_fbo is None) == (antialias == "coverage")
         gl = r.render(camera)
         mask = np.frombuffer(r.refinement.mask_texture.read(), np.uint8).reshape(SIZE[::-1])
     touched = (ref["alpha"] > 0) | (gl["alpha"] > 0)

@@ -69,8 +69,11 @@ void main() {
             vec3 d = texelFetch(color, clamp(p + ivec2(dx, dy), ivec2(0), last), 0).rgb - c;
             most = max(most, dot(d, d));
         }
-    bool edge = same_surface > 0.0 && edge_at(p, last);
-    frag_color = vec4(most > limit || edge ? 1.0 : 0.0);
+    // the depth test only where the contrast test has not decided and the centre is on
+    // the object (most of the box is neither: it is the costlier test, 25 fetches)
+    bool refine = most > limit;
+    if (!refine && same_surface > 0.0 && depth_at(p, last) < 1.0) refine = edge_at(p, last);
+    frag_color = vec4(refine ? 1.0 : 0.0);
 }
 #elif STAGE == 3
 uniform sampler2D mask;    // STAGE 2's output

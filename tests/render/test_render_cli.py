@@ -89,6 +89,8 @@ def test_render_numpy_png_and_composite(asset_file, light_file, tmp_path, capsys
         (["--camera", "pinhole:1,2"], "--camera"),
         (["--pose", "p.json"], "--pose and --calib"),
         (["--samples", "0"], "--samples"),
+        (["--refine", "-1"], "--refine"),
+        (["--refine", "nan"], "--refine"),
     ],
 )
 def test_render_bad_options(asset_file, tmp_path, capsys, extra, message):
@@ -122,3 +124,28 @@ def test_render_refuses_a_mesh_with_a_hint(tmp_path, capsys):
     )
     assert code == 2
     assert "prtar precompute" in capsys.readouterr().err
+
+
+@pytest.mark.gl
+def test_render_gl_refine_option(asset_file, light_file, tmp_path):
+    """``--refine 0`` turns the GL renderer's adaptive supersampling off; by default (and with
+    a threshold) the frame differs from it only on the pixels it refined (the sphere's rim and
+    highlight), with the same mean colour."""
+    from prtar.render.gl import create_context
+    from prtar.render.image import read_image_linear
+
+    try:
+        create_context().release()
+    except Exception as exc:  # pragma: no cover - no EGL here
+        pytest.skip(f"no GL context: {exc}")
+    images = {}
+    for name, extra in (("default", []), ("off", ["--refine", "0"]), ("t", ["--refine", "0.3"])):
+        out = tmp_path / f"{name}.exr"
+        args = ["render", str(asset_file), "--light", str(light_file), "-o", str(out)]
+        args += ["--size", "64x48", "--renderer", "gl", "--camera", "orbit:30,30,0.9"]
+        assert main([*args, "--quiet", *extra]) == 0
+        images[name] = read_image_linear(out)
+    for name in ("default", "t"):
+        changed = np.abs(images[name] - images["off"]).max(axis=-1) > 1e-6
+        assert 0 < changed.mean() < 0.5, (name, changed.mean())
+        np.testing.assert_allclose(images[name].mean(), images["off"].mean(), rtol=0.02)

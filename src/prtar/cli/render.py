@@ -87,6 +87,16 @@ def register(sub) -> None:
     )
     p.add_argument("--samples", type=int, default=4, help="anti-aliasing samples per pixel")
     p.add_argument(
+        "--refine",
+        type=float,
+        default=None,
+        metavar="T",
+        help="GL: shade again on a 4×4 grid each pixel whose colour differs from a "
+        "neighbour's by more than T × the object's RMS colour, or that holds an occlusion "
+        "edge (default: prtar.render.gl.refine.THRESHOLD; 0: off, about 1.7× the frame rate "
+        "on a CPU rasteriser). The numpy renderer supersamples every pixel",
+    )
+    p.add_argument(
         "--cosine",
         choices=("accurate", "sg"),
         default=None,
@@ -129,6 +139,8 @@ def run(args) -> int:
         raise PrtarError("--pose and --calib go together")
     if args.samples < 1 or args.samples > 16:
         raise PrtarError(f"--samples must be in 1..16, got {args.samples}")
+    if args.refine is not None and not (0.0 <= args.refine < float("inf")):
+        raise PrtarError(f"--refine must be a number ≥ 0, got {args.refine}")
     orbit = None if args.pose else parse_orbit(args.camera)
     material = parse_material(args.material)
     asset = load_asset(args.asset)
@@ -172,6 +184,7 @@ def run(args) -> int:
             samples=args.samples,
             cosine=cosine,
             progress=progress,
+            refine=args.refine,
         )
     alpha = pic.alpha if background is None else None
     image.write_image(

@@ -57,7 +57,7 @@ def frame(
     return Camera.orbit(azimuth, elevation, distance, target, width, height, fov)
 
 
-def _gl(asset, light, material, camera, samples, cosine):
+def _gl(asset, light, material, camera, samples, cosine, refine=None):
     """Render with OpenGL; (None, why) when it cannot run here."""
     try:
         from prtar.render.gl import GLRenderer
@@ -65,7 +65,14 @@ def _gl(asset, light, material, camera, samples, cosine):
         return None, f"prtar.render.gl unavailable ({exc})"
     try:
         renderer = GLRenderer(
-            asset, light, material, camera.width, camera.height, samples=samples, cosine=cosine
+            asset,
+            light,
+            material,
+            camera.width,
+            camera.height,
+            samples=samples,
+            cosine=cosine,
+            refine=refine,
         )
     except PrtarError as exc:
         return None, str(exc)
@@ -84,6 +91,7 @@ def picture(
     samples: int = 4,
     cosine: str | None = None,
     progress=None,
+    refine: float | bool | None = None,
 ) -> Picture:
     """Render and composite in one call.
 
@@ -97,6 +105,8 @@ def picture(
     renderer : "auto" (GL where it runs, else numpy), "gl" or "numpy"
     samples : anti-aliasing samples per pixel (the numpy renderer uses the nearest s × s grid)
     progress : callable(done, total) for the numpy renderer
+    refine : the GL renderer's adaptive supersampling (``GLRenderer(refine=...)``; None: its
+      default); the numpy renderer supersamples every pixel
     """
     from prtar import lighting, materials, visibility
     from prtar.render import composite, reference, shading
@@ -119,7 +129,7 @@ def picture(
     start = time.perf_counter()
     out, why = None, "numpy requested"
     if renderer in ("auto", "gl"):
-        out, why = _gl(asset, light, material, camera, samples, cosine)
+        out, why = _gl(asset, light, material, camera, samples, cosine, refine)
         if out is None and renderer == "gl":
             raise PrtarError(f"the GL renderer cannot run here: {why}")
     used = "gl" if out is not None else "numpy"

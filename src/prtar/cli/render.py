@@ -85,6 +85,8 @@ def register(sub) -> None:
         default="auto",
         help="auto: OpenGL when a headless context can be made, else the numpy reference",
     )
+    from prtar.render.gl.refine import THRESHOLD as REFINE_THRESHOLD
+
     p.add_argument("--samples", type=int, default=4, help="anti-aliasing samples per pixel")
     p.add_argument(
         "--refine",
@@ -93,8 +95,8 @@ def register(sub) -> None:
         metavar="T",
         help="GL: shade again on a 4×4 grid each pixel whose colour differs from a "
         "neighbour's by more than T × the object's RMS colour, or that holds an occlusion "
-        "edge (default: prtar.render.gl.refine.THRESHOLD; 0: off, about 1.7× the frame rate "
-        "on a CPU rasteriser). The numpy renderer supersamples every pixel",
+        f"edge (default {REFINE_THRESHOLD}; 0: off, about 1.7× the frame rate on a CPU "
+        "rasteriser). The numpy renderer supersamples every pixel",
     )
     p.add_argument(
         "--cosine",

@@ -49,6 +49,9 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
         # which GLSL ES 3.00 lacks; the web page keeps the plain resolve)
         edges = {"OCCLUSION_EDGES": 1, "COVER_SAMPLES": 4}
         programs["coverage-occlusion-edges"] = shaders.assemble("coverage", target, edges)
+    for stage in (1, 2, 3, 4):  # the adaptive supersampling's four passes (refine.py)
+        defines = {"STAGE": stage, "FACTOR": 4}
+        programs[f"refine-{stage}"] = shaders.assemble("refine", target, defines)
     programs["display-photo"] = shaders.assemble("display", target, {"BACKGROUND_MAP": 1})
     programs["display-passthrough"] = shaders.assemble("display", target, {"PASSTHROUGH": 1})
     return programs

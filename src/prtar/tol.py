@@ -13,3 +13,9 @@ MIN_SHARPNESS = 0.1
 #: GL PNG at the same camera: the page runs the same shaders, so what remains is the
 #: anti-aliasing (4× MSAA there, coverage AA on llvmpipe) and 8-bit rounding (docs/web.md).
 WEB_PSNR_DB = 40.0
+#: Least gain (dB, the same PSNR) of the page's adaptive supersampling against `prtar
+#: render`'s default, which refines too, over the page without it (``?refine=0``), on a
+#: glossy metal (GGX, roughness 0.1) under the studio's lamps at 240×180, orbit:60,20:
+#: measured 2026-12-16 at 20.1 dB (53.6 against 33.5 dB; tests/web/test_browser.py,
+#: docs/web.md); half of it still says the page refines the pixels the desktop does.
+WEB_REFINE_GAIN_DB = 10.0

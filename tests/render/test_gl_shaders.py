@@ -44,6 +44,10 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
     programs["floor"] = floor_sources(target)
     for name in ("depth", "coverage", "display"):
         programs[name] = shaders.assemble(name, target)
+    # the adaptive supersampling's four stages (the web page compiles them too)
+    for stage in range(1, 5):
+        refine = shaders.assemble("refine", target, {"FACTOR": 4, "STAGE": stage})
+        programs[f"refine-{stage}"] = refine
     if target == "gl330":
         # the desktop resolve with occlusion edges reads the multisampled depth (sampler2DMS,
         # which GLSL ES 3.00 lacks; the web page keeps the plain resolve)

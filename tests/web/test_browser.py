@@ -31,21 +31,21 @@ def psnr(a: np.ndarray, b: np.ndarray) -> float:
 @pytest.fixture(autouse=True)
 def plain_coverage_resolve(monkeypatch):
     """The page's coverage resolve has no occlusion edges (WebGL2 cannot read a multisampled
-    depth; coverage.frag) and no adaptive supersampling (``prtar.render.gl.refine``): the GL
-    renderer is compared with the same resolve (a threshold of 0 turns its default off)."""
-    from prtar.render.gl import refine
+    depth; coverage.frag): the GL renderer is compared with the same resolve. Both refine
+    (``prtar.render.gl.refine``, the page's ``web/src/refine.js``) with their defaults."""
     from prtar.render.gl.targets import CoverageTargets
 
     monkeypatch.setattr(CoverageTargets, "occlusion_edges", False)
-    monkeypatch.setattr(refine, "THRESHOLD", 0.0)
 
 
-def gl_png(web_files, tmp_path, camera, background="plain", light="studio", material=None):
-    """`prtar render` with the GL renderer → (h, w, 3) uint8 RGB."""
+def gl_png(
+    web_files, tmp_path, camera, background="plain", light="studio", material=None, refine=None
+):
+    """`prtar render` with the GL renderer → (h, w, 3) uint8 RGB (``refine``: its --refine)."""
     import cv2
 
     tag = camera.replace(":", "_").replace(",", "_") + "_" + Path(background).stem
-    out = tmp_path / f"gl_{tag}_{light}.png"
+    out = tmp_path / f"gl_{tag}_{light}_{refine}.png"
     args = [
         "render",
         str(web_files["asset"]),
@@ -65,6 +65,8 @@ def gl_png(web_files, tmp_path, camera, background="plain", light="studio", mate
     ]
     if material:
         args += ["--material", material]
+    if refine is not None:
+        args += ["--refine", str(refine)]
     assert main(args) == 0
     return cv2.imread(str(out), cv2.IMREAD_COLOR)[..., ::-1].copy()
 
@@ -128,6 +130,38 @@ def test_sliders_apply_the_material_live(web_files, browser, server, tmp_path):
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
 
 
+def test_refinement_takes_the_page_to_prtar_render(web_files, browser, server, tmp_path):
+    """A glossy metal under the studio's lamps, where one shading per pixel aliases: the
+    page's adaptive supersampling (on by default) draws what `prtar render`'s does, far closer
+    than the page without it (``?refine=0``), which in turn is `prtar render --refine 0`."""
+    camera = "orbit:60,20"
+    shown = {}
+    for query in ("", "&refine=0"):
+        page = open_page(browser, server, f"camera={camera}&size={SIZE}&ui=0{query}")
+        try:
+            page.evaluate("window.prtar.viewer.setMaterial('m_roughness', 0.1)")
+            page.evaluate("window.prtar.viewer.setMaterial('m_metallic', 1.0)")
+            page.evaluate("window.prtar.viewer.render()")
+            shown[query] = page.pixels()
+            refining = page.evaluate("window.prtar.viewer.refinement !== null")
+            colour = page.evaluate(
+                "window.prtar.viewer.objectUniforms.m_base_color.value.toArray()"
+            )
+            assert page.console_errors == []
+        finally:
+            page.close()
+        assert refining == (query == "")
+    spec = "ggx:roughness=0.1,metallic=1,color=" + ",".join(f"{c:.6f}" for c in colour[:3])
+    desktop = gl_png(web_files, tmp_path, camera, material=spec)
+    refined = compare(shown[""], desktop, tmp_path, "refined")
+    plain = psnr(shown["&refine=0"], desktop)
+    assert refined >= tol.WEB_PSNR_DB, f"{refined:.1f} dB (images in {tmp_path})"
+    assert refined - plain >= tol.WEB_REFINE_GAIN_DB, f"{refined:.1f} against {plain:.1f} dB"
+    off = gl_png(web_files, tmp_path, camera, material=spec, refine=0)
+    value = compare(shown["&refine=0"], off, tmp_path, "unrefined")
+    assert value >= tol.WEB_PSNR_DB, f"?refine=0 against --refine 0: {value:.1f} dB"
+
+
 def test_light_chooser_and_drop_zone(web_files, browser, server, tmp_path):
     """The chooser offers every exported light; a light file given to the drop zone's file
     input (the same handler as a drop) is added and lights the object."""
@@ -164,6 +198,7 @@ def test_light_chooser_and_drop_zone(web_files, browser, server, tmp_path):
         ("size=12", "size must be WxH"),
         ("background=photo", "exported without --background"),
         ("light=nowhere", "light nowhere is not one of studio, city"),
+        ("refine=-1", "refine must be a number ≥ 0 (0: off), got -1"),
     ],
 )
 def test_bad_query_says_what_is_wrong(browser, server, query, message):
@@ -352,6 +387,7 @@ def test_an_asset_of_two_parts(web_files, browser, tmp_path):
     web.export_site(asset, {"studio": light}, material, site, plain_grey=PLAIN_GREY)
     scene = json.loads((site / "scene.json").read_text())
     assert [p["program"] for p in scene["parts"]] == ["object", "object_1"]
+    assert [p["plain_program"] for p in scene["parts"]] == ["object_plain", "object_plain_1"]
     assert [p["name"] for p in scene["parts"]] == [p.name for p in asset.parts]
     assert [p["count"] for p in scene["parts"]] == [36, 36]  # 12 triangles each
     colours = [p["material"]["uniforms"]["m_base_color"][:3] for p in scene["parts"]]

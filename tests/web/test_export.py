@@ -29,13 +29,31 @@ def test_site_has_every_file(web_files):
     assert scene["lights"] == ["studio", "city"]
     assert set(scene["programs"]) == {
         "object",
+        "object_plain",
         "floor",
         "depth",
         "coverage",
+        "refine_stats",
+        "refine_mask",
+        "refine_depth",
+        "refine_resolve",
         "display",
         "display_photo",
         "display_passthrough",
     }
+    # the refinement's sub-pixel shading: the object program without specular AA
+    assert "#define SPECULAR_AA 1\n" in scene["programs"]["object"]["fragment"]
+    assert "#define SPECULAR_AA 0\n" in scene["programs"]["object_plain"]["fragment"]
+    # its constants are the desktop renderer's
+    from prtar.render.gl import refine
+
+    assert scene["refine"] == {
+        "threshold": refine.THRESHOLD,
+        "same_surface": refine.SAME_SURFACE,
+        "factor": refine.FACTOR,
+        "max_tile": refine.MAX_TILE,
+    }
+    assert [p["plain_program"] for p in scene["parts"]] == ["object_plain"]
     for program in scene["programs"].values():
         for source in program.values():
             assert source.startswith("#version 300 es\n")

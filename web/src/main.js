@@ -5,14 +5,17 @@
 //   once per light: the floor receivers' RGB shadow ratio (floor.js) into the grid texture;
 //   per frame: the object (linear colour, premultiplied; 4 samples of coverage AA or MSAA)
 //   into one target, the floor ratio into another (behind the object too: a silhouette
-//   pixel's ratio is the floor's own), then the display pass composites over the background and encodes sRGB
-//   (display.frag).
+//   pixel's ratio is the floor's own), the adaptive supersampling of the pixels one shading
+//   misses (refine.js, on unless ?refine=0), then the display pass composites over the
+//   background and encodes sRGB (display.frag).
 // Rows: like the GL renderer, targets hold image row 0 at texture row 0 (the projection's y is
 // flipped), and display.frag's fullscreen.vert flips back for the canvas.
 import * as THREE from "three";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { parseContainer } from "./container.js";
+import { fullscreenMaterial, fullscreenMesh, material } from "./passes.js";
+import { objectBox, RefinePass } from "./refine.js";
 import { floorShadowRatio } from "./floor.js";
 import { cubeTexture, dataTexture, levelStack } from "./textures.js";
 import { parseQuery } from "./query.js";
@@ -22,26 +25,6 @@ import { startXR, xrSupported } from "./xr.js";
 THREE.ColorManagement.enabled = false; // prtar's values are linear already: no conversions
 
 const MAX_LOBES = 16;
-
-function material(program, uniforms, extra = {}) {
-  const strip = (s) => s.replace(/^#version[^\n]*\n/, "");
-  return new THREE.RawShaderMaterial({
-    glslVersion: THREE.GLSL3,
-    vertexShader: strip(program.vertex),
-    fragmentShader: strip(program.fragment),
-    uniforms,
-    side: THREE.DoubleSide,
-    ...extra,
-  });
-}
-
-function fullscreenMesh(mat) {
-  const geometry = new THREE.BufferGeometry();
-  geometry.setDrawRange(0, 3); // one triangle from gl_VertexID (fullscreen.vert)
-  const mesh = new THREE.Mesh(geometry, mat);
-  mesh.frustumCulled = false;
-  return mesh;
-}
 
 async function fetchBuffer(url) {
   const response = await fetch(url);
@@ -140,6 +123,10 @@ class Viewer {
     this.objectUniforms = this.partUniforms[0];
     const materials = parts.map((part, i) => material(scene.programs[part.program],
                                                       this.partUniforms[i]));
+    // the refinement's sub-pixel shading: each part's program without specular AA, the same
+    // uniforms
+    const plainMaterials = parts.map((part, i) => material(
+      scene.programs[part.plain_program || "object_plain"], this.partUniforms[i]));
     // groups: only a mesh with an array of materials draws by them (the depth passes, with
     // one material, draw the whole geometry)
     if (parts.length > 1) parts.forEach((part, i) => geometry.addGroup(part.first, part.count, i));
@@ -184,25 +171,52 @@ class Viewer {
     // software rasteriser (SwiftShader shades every sample under MSAA), msaa on a GPU
     this.antialias = options.antialias === "auto"
       ? (softwareRenderer(gl) ? "coverage" : "msaa") : options.antialias;
-    const target = (samples, type = THREE.FloatType) => new THREE.WebGLRenderTarget(
-      this.width, this.height, {
-        type, format: THREE.RGBAFormat, samples, depthBuffer: true,
+    const target = (samples, type = THREE.FloatType, depthTexture = null) =>
+      new THREE.WebGLRenderTarget(this.width, this.height, {
+        type, format: THREE.RGBAFormat, samples, depthBuffer: true, depthTexture,
         minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, generateMipmaps: false,
       });
+    // the window depth at the pixel centres, for the refinement's occlusion-edge test (24 bits,
+    // as the desktop's depth textures)
+    const centreDepth = () => new THREE.DepthTexture(this.width, this.height,
+                                                     THREE.UnsignedIntType);
     const coverage = this.antialias === "coverage";
+    const refine = options.refine > 0;
     this.objectTarget = target(coverage ? 0 : 4);
     this.ratioTarget = target(coverage ? 0 : 4);
     if (coverage) {
-      this.shadeTarget = target(0);
+      // the shading's own depth is the centres' (GLRenderer: CoverageTargets.depth_texture)
+      this.shadeTarget = target(0, THREE.FloatType, refine ? centreDepth() : null);
       this.coverTarget = target(4, THREE.UnsignedByteType);
       this.coverScene = new THREE.Scene().add(this.depthMesh(geometry, true));
-      this.combineScene = new THREE.Scene().add(fullscreenMesh(material(scene.programs.coverage, {
-        shade: { value: this.shadeTarget.texture },
-        cover: { value: this.coverTarget.texture },
-      }, { depthTest: false, depthWrite: false })));
+      this.combineScene = new THREE.Scene().add(fullscreenMesh(fullscreenMaterial(
+        scene.programs.coverage, {
+          shade: { value: this.shadeTarget.texture },
+          cover: { value: this.coverTarget.texture },
+        })));
+    } else if (refine) {
+      // MSAA: the centres' depth drawn by a pass of its own (RefinePass's depth_fbo)
+      this.centreTarget = target(0, THREE.UnsignedByteType, centreDepth());
+      this.centreScene = new THREE.Scene().add(this.depthMesh(geometry, false));
+    }
+    this.refinement = null;
+    if (refine) {
+      const fineObject = new THREE.Mesh(geometry, parts.length > 1 ? plainMaterials
+                                                                   : plainMaterials[0]);
+      fineObject.frustumCulled = false;
+      fineObject.renderOrder = 1;
+      const depth = (coverage ? this.shadeTarget : this.centreTarget).depthTexture;
+      this.refinement = new RefinePass(
+        this.renderer, scene.programs, { ...scene.refine, threshold: options.refine },
+        this.width, this.height, this.objectTarget.texture, depth,
+        [this.depthMesh(geometry, false), fineObject], this.worldToClip);
+      // the corners of the object's bounding box (GLRenderer._bounds)
+      const { min, max } = scene.bounds;
+      this.corners = [0, 1, 2, 3, 4, 5, 6, 7].map((i) => new THREE.Vector3(
+        (i & 1 ? max : min)[0], (i & 2 ? max : min)[1], (i & 4 ? max : min)[2]));
     }
     this.display = {
-      color_alpha: { value: this.objectTarget.texture },
+      color_alpha: { value: this.refinement ? this.refinement.texture : this.objectTarget.texture },
       floor_ratio: { value: this.ratioTarget.texture },
       background: { value: new THREE.Vector3() },
       exposure: { value: 1.0 },
@@ -210,12 +224,11 @@ class Viewer {
     const displayProgram = options.background === "photo" && scene.programs.display_photo
       ? scene.programs.display_photo : scene.programs.display;
     if (options.photo) this.display.background_map = { value: options.photo };
-    this.displayScene = new THREE.Scene().add(fullscreenMesh(material(displayProgram,
-      this.display, { depthTest: false, depthWrite: false })));
-    this.xrDisplayScene = new THREE.Scene().add(fullscreenMesh(material(
+    this.displayScene = new THREE.Scene().add(fullscreenMesh(fullscreenMaterial(displayProgram,
+      this.display)));
+    this.xrDisplayScene = new THREE.Scene().add(fullscreenMesh(fullscreenMaterial(
       scene.programs.display_passthrough, this.display,
-      { depthTest: false, depthWrite: false, transparent: true,
-        blending: THREE.NoBlending })));
+      { transparent: true, blending: THREE.NoBlending })));
     this.setBackground(options.background);
     this.dummyCamera = new THREE.Camera();
   }
@@ -382,15 +395,22 @@ class Viewer {
       pass(this.objectTarget, this.objectScene, 0x000000, 0);
     }
     pass(this.ratioTarget, this.floorVisible ? this.floorScene : null, 0xffffff, 1);
+    if (this.refinement) {
+      if (this.centreTarget) pass(this.centreTarget, this.centreScene, 0x000000, 0);
+      const clip = this.worldToClip.value.clone();
+      this.refinement.refine(clip, objectBox(this.corners, clip, this.width, this.height));
+    }
   }
 
   setSize(width, height) {
     if (width === this.width && height === this.height) return;
     this.width = width;
     this.height = height;
-    for (const t of [this.objectTarget, this.ratioTarget, this.shadeTarget, this.coverTarget]) {
+    for (const t of [this.objectTarget, this.ratioTarget, this.shadeTarget, this.coverTarget,
+                     this.centreTarget]) {
       if (t) t.setSize(width, height);
     }
+    if (this.refinement) this.refinement.setSize(width, height);
   }
 
   // One WebXR frame (xr.js): the object placed by `objectToView` (its frame, prtar's world,

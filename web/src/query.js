@@ -1,6 +1,6 @@
 // The page's query, the grammar of `prtar render`:
 //   ?camera=orbit:AZ,EL[,DIST]&size=WxH&background=plain|none|photo&light=NAME
-//   &antialias=auto|msaa|coverage&ui=0
+//   &antialias=auto|msaa|coverage&refine=T&ui=0
 export function parseQuery(search, scene) {
   const q = new URLSearchParams(search);
   const out = { orbit: [30, 25, null], background: scene.background ? "photo" : "plain" };
@@ -50,6 +50,15 @@ export function parseQuery(search, scene) {
   out.antialias = q.get("antialias") || "auto";
   if (!["auto", "msaa", "coverage"].includes(out.antialias)) {
     throw new Error(`antialias must be auto, msaa or coverage, got ${out.antialias}`);
+  }
+  // prtar render --refine T: the adaptive supersampling's threshold (0: off)
+  const refine = q.get("refine");
+  out.refine = scene.refine.threshold;
+  if (refine !== null) {
+    if (!/^\d+(\.\d*)?$|^\.\d+$/.test(refine)) {
+      throw new Error(`refine must be a number ≥ 0 (0: off), got ${refine}`);
+    }
+    out.refine = +refine;
   }
   out.bare = q.get("ui") === "0";
   return out;

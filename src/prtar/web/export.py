@@ -302,6 +302,7 @@ def export_site(
                     "first": 3 * first,
                     "count": 3 * (stop - first),
                     "program": shaders.object_program(i),
+                    "plain_program": shaders.object_program(i, plain=True),
                     "material": _material_entry(m, prepared_parts[i], i),
                 }
                 for i, (first, stop, m) in enumerate(pieces)
@@ -316,6 +317,8 @@ def export_site(
             "cosine": cosine,
             "fov_deg": 40.0,
             "plain_grey": float(plain_grey),
+            # the adaptive supersampling's constants (the page's default; ?refine=T)
+            "refine": shaders.refine_settings(),
         }
         (tmp / "scene.json").write_text(json.dumps(scene, indent=1))
         files = {

@@ -7,12 +7,16 @@ the same functions from the same files in ``prtar/render/gl/shaders/`` — the o
 es`` and precision qualifiers: ``prtar.render.gl.shaders``). The page compiles them as
 three.js ``RawShaderMaterial``\\ s:
 
-- ``object``: per-pixel PRT shading (diffuse per pixel, as ``prtar render`` draws);
+- ``object``: per-pixel PRT shading (diffuse per pixel, as ``prtar render`` draws), its lobes
+  widened by the normal's spread over the pixel (specular AA);
+- ``object_plain``: the same without specular AA, the refinement's sub-pixel shading;
 - ``floor``: the floor quad looking the per-light RGB ratio grid up (the page computes the
   grid from the asset's occlusion runs and the light's floor weights, ``web/src/floor.js``);
 - ``depth``: depth only (the floor pass's occlusion by the object) and coverage;
 - ``coverage``: coverage anti-aliasing (one shading per pixel, multisampled coverage), what
   the GL renderer does on a software rasteriser;
+- ``refine_stats``, ``refine_mask``, ``refine_depth``, ``refine_resolve``: the adaptive
+  supersampling's four stages (``prtar.render.gl.refine``, ``refine.frag``);
 - ``display``: composite and sRGB encoding; ``display_photo`` the same over a photo;
   ``display_passthrough`` for WebXR immersive-ar (the camera feed behind, through α).
 """
@@ -21,9 +25,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from prtar.render.gl import shaders
+from prtar.render.gl import refine, shaders
 from prtar.render.gl.floor import floor_sources
 from prtar.render.gl.objects import coefficient_groups, object_sources
+
+#: refine.frag's STAGE 1, 2, 3, 4, as ``refine.RefinePass`` names them
+REFINE_STAGES = ("stats", "mask", "depth", "resolve")
 
 
 def programs(
@@ -47,18 +54,37 @@ def programs(
         # the page always anti-aliases (4 samples): it widens the lobes as GLRenderer does then
         objects = object_sources(mat, groups, levels, cosine, "pixel", "es300", specular_aa=True)
         out[object_program(i)] = objects["object"]
+        # the refinement's sub-samples are the footprint: no specular AA (RefinePass.refine)
+        plain = object_sources(mat, groups, levels, cosine, "pixel", "es300", specular_aa=False)
+        out[object_program(i, plain=True)] = plain["object"]
     if with_floor:
         out["floor"] = floor_sources("es300")
     for name in ("depth", "coverage", "display"):
         out[name] = shaders.assemble(name, "es300")
+    factor = {"FACTOR": refine.FACTOR}
+    for i, stage in enumerate(REFINE_STAGES, start=1):
+        out[f"refine_{stage}"] = shaders.assemble("refine", "es300", {**factor, "STAGE": i})
     out["display_photo"] = shaders.assemble("display", "es300", {"BACKGROUND_MAP": 1})
     out["display_passthrough"] = shaders.assemble("display", "es300", {"PASSTHROUGH": 1})
     return out
 
 
-def object_program(part: int) -> str:
-    """The name of part ``part``'s object program in :func:`programs`."""
-    return "object" if part == 0 else f"object_{part}"
+def object_program(part: int, plain: bool = False) -> str:
+    """The name of part ``part``'s object program in :func:`programs` (``plain``: the one
+    without specular AA)."""
+    name = "object_plain" if plain else "object"
+    return name if part == 0 else f"{name}_{part}"
+
+
+def refine_settings() -> dict[str, float | int]:
+    """The refinement's constants as the page reads them (``scene.json`` ``refine``): the
+    desktop renderer's own (``prtar.render.gl.refine``), so both refine the same pixels."""
+    return {
+        "threshold": float(refine.THRESHOLD),
+        "same_surface": float(refine.SAME_SURFACE),
+        "factor": int(refine.FACTOR),
+        "max_tile": int(refine.MAX_TILE),
+    }
 
 
 def material_uniforms(prepared_material: dict) -> dict[str, object]:

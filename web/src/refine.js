@@ -1,0 +1,180 @@
+// Adaptive supersampling, as the desktop renderer does it (prtar.render.gl.refine.RefinePass,
+// the same refine.frag stages, the same constants from scene.json's `refine`): the pixels one
+// shading cannot stand for, shaded again on a FACTOR × FACTOR grid.
+//   1 stats:   |c|² and coverage of the first resolve, mipmapped to the object's RMS colour
+//              (RG32F: filterable and renderable with OES_texture_float_linear and
+//              EXT_color_buffer_float, which the page requires);
+//   2 mask:    contrast > threshold × that RMS, or an occlusion edge by the pixel centres'
+//              depth (a DepthTexture of the single-sample target they were drawn into);
+//   3 per tile of the object's box: a fine target FACTOR × the tile, its depth set to 0
+//              where the pixel is not refined and 1 where it is, then the object's depth and
+//              its plain shading (no specular AA) drawn with the tile's cropped projection;
+//   4 resolve: a refined pixel = the mean of its FACTOR² fine texels, the others keep the
+//              first resolve.
+import * as THREE from "three";
+import { fullscreenMaterial, fullscreenMesh } from "./passes.js";
+
+// prtar.render.gl.layout.object_box: the framebuffer rectangle [x, y, w, h] (pixels) holding
+// the projection of `points` (world, metres; Vector3s) by `clip` (Matrix4, world → clip) plus
+// `margin` pixels; the whole image if a point is behind the camera.
+export function objectBox(points, clip, width, height, margin = 2) {
+  const lo = [Infinity, Infinity];
+  const hi = [-Infinity, -Infinity];
+  const h = new THREE.Vector4();
+  for (const p of points) {
+    h.set(p.x, p.y, p.z, 1).applyMatrix4(clip);
+    if (h.w <= 1e-9) return [0, 0, width, height];
+    const ndc = [h.x / h.w, h.y / h.w];
+    for (let k = 0; k < 2; k++) {
+      lo[k] = Math.min(lo[k], ndc[k]);
+      hi[k] = Math.max(hi[k], ndc[k]);
+    }
+  }
+  const size = [width, height];
+  const clamp = (v, k) => Math.min(Math.max(v, 0), size[k]);
+  const a = [0, 1].map((k) => clamp(Math.floor(((lo[k] + 1) / 2) * size[k]) - margin, k));
+  const b = [0, 1].map((k) => clamp(Math.ceil(((hi[k] + 1) / 2) * size[k]) + margin, k));
+  return [a[0], a[1], Math.max(b[0] - a[0], 0), Math.max(b[1] - a[1], 0)];
+}
+
+// prtar.render.gl.layout.tile_clip: world → clip of the same camera for a viewport showing
+// only `box` [x, y, w, h] of the width × height image (texel centres of an f·w × f·h target at
+// x + (i + ½)/f, y + (j + ½)/f: the reference's sample positions).
+export function tileClip(clip, box, width, height) {
+  const [x, y, w, h] = box;
+  const cx = (2 * x + w) / width - 1;
+  const hx = w / width;
+  const cy = (2 * y + h) / height - 1;
+  const hy = h / height;
+  const crop = new THREE.Matrix4().set(
+    1 / hx, 0, 0, -cx / hx,
+    0, 1 / hy, 0, -cy / hy,
+    0, 0, 1, 0,
+    0, 0, 0, 1,
+  );
+  return crop.multiply(clip);
+}
+
+// prtar.render.gl.layout.tiles: `box` cut into tiles of at most floor(most / factor) pixels a
+// side, row-major, covering it once.
+export function tiles(box, factor, most) {
+  const [x, y, w, h] = box;
+  const step = Math.max(1, Math.floor(most / factor));
+  const out = [];
+  for (let j = 0; j < h; j += step) {
+    for (let i = 0; i < w; i += step) {
+      out.push([x + i, y + j, Math.min(step, w - i), Math.min(step, h - j)]);
+    }
+  }
+  return out;
+}
+
+function target(width, height, options) {
+  return new THREE.WebGLRenderTarget(width, height, {
+    type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false,
+    minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, generateMipmaps: false,
+    ...options,
+  });
+}
+
+export class RefinePass {
+  // renderer : the THREE.WebGLRenderer;  programs : scene.json's programs (refine_*);
+  // settings : scene.json's refine ({threshold, same_surface, factor, max_tile}), threshold
+  // > 0;  width, height : pixels;  first : the first resolve's texture (premultiplied);
+  // depth : the pixel centres' window depth (a DepthTexture; 1 where the centre missed);
+  // fineMeshes : what the fine draw renders, in order (renderOrder ≥ 0): the object's depth
+  // and its plain shading, taking their world → clip matrix from `worldToClip` ({value}).
+  // `texture` then holds the refined colour (premultiplied, α), valid everywhere.
+  constructor(renderer, programs, settings, width, height, first, depth, fineMeshes, worldToClip) {
+    this.renderer = renderer;
+    this.factor = settings.factor;
+    this.maxTile = settings.max_tile;
+    this.worldToClip = worldToClip;
+    this.stats = target(width, height, {
+      format: THREE.RGFormat, minFilter: THREE.LinearMipmapLinearFilter,
+      magFilter: THREE.LinearFilter, generateMipmaps: true,
+    });
+    this.mask = target(width, height, { format: THREE.RedFormat, type: THREE.UnsignedByteType });
+    this.output = target(width, height);
+    this.fine = target(1, 1, { depthBuffer: true });
+    this.uniforms = {
+      color: { value: first },
+      stats: { value: this.stats.texture },
+      depth: { value: depth },
+      mask: { value: this.mask.texture },
+      fine: { value: this.fine.texture },
+      top_level: { value: 0 },
+      threshold: { value: settings.threshold },
+      same_surface: { value: settings.same_surface },
+      origin: { value: new THREE.Vector2() },
+    };
+    const scene = (name, extra) => new THREE.Scene().add(
+      fullscreenMesh(fullscreenMaterial(programs[`refine_${name}`], this.uniforms, extra)));
+    this.statsScene = scene("stats");
+    this.maskScene = scene("mask");
+    this.resolveScene = scene("resolve");
+    // stage 3 writes every texel's depth (0: not refined, the object's draws rejected)
+    const depthStage = fullscreenMesh(fullscreenMaterial(programs.refine_depth, this.uniforms,
+      { depthTest: true, depthWrite: true, depthFunc: THREE.AlwaysDepth }));
+    depthStage.renderOrder = -1;
+    this.fineScene = new THREE.Scene().add(depthStage, ...fineMeshes);
+    this.camera = new THREE.Camera(); // the programs take their matrices as uniforms
+    this.setSize(width, height);
+  }
+
+  setSize(width, height) {
+    this.width = width;
+    this.height = height;
+    for (const t of [this.stats, this.mask, this.output]) t.setSize(width, height);
+    // the mipmap level that is 1 × 1
+    this.uniforms.top_level.value = Math.floor(Math.log2(Math.max(width, height)));
+    const most = Math.max(this.factor, this.maxTile);
+    this.fineSize = [Math.min(this.factor * width, most), Math.min(this.factor * height, most)];
+    this.fine.setSize(...this.fineSize);
+  }
+
+  get texture() {
+    return this.output.texture;
+  }
+
+  // Render `scene` into `target`, inside `box` [x, y, w, h] (null: all of it)
+  pass(target, scene, box) {
+    target.scissorTest = box !== null;
+    if (box) target.scissor.set(...box);
+    this.renderer.setRenderTarget(target);
+    this.renderer.render(scene, this.camera);
+    target.scissorTest = false;
+  }
+
+  clear(target) {
+    const r = this.renderer;
+    target.scissorTest = false;
+    r.setRenderTarget(target);
+    r.setClearColor(0x000000, 0);
+    r.clear(true, true, false);
+  }
+
+  // Refine the frame inside `box` [x, y, w, h] (the object's, objectBox); clip : the frame's
+  // world → clip (Matrix4), what worldToClip holds on entry and again on return.
+  refine(clip, box) {
+    this.clear(this.stats); // outside the box: nothing
+    this.clear(this.output);
+    if (box[2] <= 0 || box[3] <= 0) return;
+    this.pass(this.stats, this.statsScene, box); // its mipmaps built by three after the draw
+    this.pass(this.mask, this.maskScene, box);
+    const f = this.factor;
+    for (const tile of tiles(box, f, Math.min(...this.fineSize))) {
+      this.uniforms.origin.value.set(tile[0], tile[1]);
+      const viewport = [0, 0, f * tile[2], f * tile[3]];
+      this.fine.viewport.set(...viewport);
+      this.worldToClip.value.copy(tileClip(clip, tile, this.width, this.height));
+      this.pass(this.fine, this.fineScene, viewport);
+      this.pass(this.output, this.resolveScene, tile);
+    }
+    this.worldToClip.value.copy(clip);
+  }
+
+  dispose() {
+    for (const t of [this.stats, this.mask, this.output, this.fine]) t.dispose();
+  }
+}

@@ -19,3 +19,9 @@ WEB_PSNR_DB = 40.0
 #: measured 2026-12-16 at 20.1 dB (53.6 against 33.5 dB; tests/web/test_browser.py,
 #: docs/web.md); half of it still says the page refines the pixels the desktop does.
 WEB_REFINE_GAIN_DB = 10.0
+#: Least share of the pixels either refines that both the page and ``GLRenderer`` refine
+#: (intersection over union of the two masks), 240×180, the studio light: measured
+#: 2026-12-16 at 0.955 (orbit:30,25) and 0.974 (orbit:200,40); the rest are pixels at the
+#: threshold whose first resolves differ by a rounding (the two mipmapped RMS estimates agree
+#: to 0.1 %: 14.535 on SwiftShader, 14.521 on llvmpipe, orbit:30,25).
+WEB_REFINE_MASK_AGREEMENT = 0.9

@@ -162,6 +162,44 @@ def test_refinement_takes_the_page_to_prtar_render(web_files, browser, server, t
     assert value >= tol.WEB_PSNR_DB, f"?refine=0 against --refine 0: {value:.1f} dB"
 
 
+#: the page's refinement mask (an R8 target) read back as (h, w) bytes, row 0 = image row 0
+READ_MASK = """() => {
+  const v = window.prtar.viewer;
+  const t = v.refinement.mask;
+  const out = new Uint8Array(t.width * t.height);
+  v.renderer.readRenderTargetPixels(t, 0, 0, t.width, t.height, out);
+  return Array.from(out);
+}"""
+
+
+@pytest.mark.parametrize("camera", [(30.0, 25.0), (200.0, 40.0)])
+def test_page_refines_the_pixels_the_desktop_refines(web_files, browser, server, camera):
+    """The page's refinement mask (contrast against the object's RMS colour from a mipmapped
+    float target, occlusion edges from a DepthTexture of the centres' depth) against
+    ``GLRenderer``'s (``RefinePass.mask_texture``) at the same camera: they agree but for a
+    few pixels where the two first resolves differ by a rounding."""
+    from prtar import lighting, visibility
+    from prtar.cli._common import asset_material, frame_object
+    from prtar.render.gl import GLRenderer
+
+    w, h = (int(v) for v in SIZE.split("x"))
+    page = open_page(browser, server, f"camera=orbit:{camera[0]},{camera[1]}&size={SIZE}&ui=0")
+    try:
+        shown = np.array(page.evaluate(READ_MASK), np.uint8).reshape(h, w) > 127
+        assert page.console_errors == []
+    finally:
+        page.close()
+    asset = visibility.load(web_files["asset"])
+    light = lighting.load(web_files["lights"]["studio"])
+    view = frame_object(asset, *camera, None, w, h, 40.0)
+    with GLRenderer(asset, light, asset_material(asset), w, h, occlusion_edges=False) as r:
+        r.render(view)
+        desktop = np.frombuffer(r.refinement.mask_texture.read(), np.uint8).reshape(h, w) > 0
+    assert desktop.sum() > 300  # the view has highlights and edges to refine
+    agreement = (shown & desktop).sum() / (shown | desktop).sum()
+    assert agreement >= tol.WEB_REFINE_MASK_AGREEMENT, f"{agreement:.3f}"
+
+
 def test_light_chooser_and_drop_zone(web_files, browser, server, tmp_path):
     """The chooser offers every exported light; a light file given to the drop zone's file
     input (the same handler as a drop) is added and lights the object."""

@@ -1,12 +1,15 @@
 """How closely the web page draws what `prtar render` draws: PSNR (8-bit sRGB, whole image)
 and the share of pixels off by more than 2 and 8 levels, page canvas vs the GL renderer's
-PNG, at several cameras, lights and backgrounds, for both of the page's anti-aliasing modes.
+PNG, at several cameras, lights and backgrounds, for both of the page's anti-aliasing modes,
+each with its adaptive supersampling (the default, ``web/src/refine.js``) and without
+(``refine=0``, what the page drew before it had one).
 
 Asset: the bunny precomputed at R = 32 (``bench_precompute.make_mesh("bunny")``, floor
 receiver), lights from the city and studio HDRIs (``prtar.lighting.from_environment``),
 the asset's glTF material. Page: Debian's chromium-headless-shell, SwiftShader WebGL2
 (``prtar.web.browser``). Reference: ``prtar render --renderer gl`` (moderngl on llvmpipe,
-its defaults: 4 samples, coverage AA on a software rasteriser).
+its defaults: 4 samples, coverage AA with occlusion edges on a software rasteriser, specular
+AA, the refinement).
 
 Usage: .venv/bin/python benchmarks/accuracy_web.py [--json OUT] [--size 640x480]
 """
@@ -25,6 +28,8 @@ sys.path.insert(0, str(HERE))
 
 import _common  # noqa: E402
 
+#: the page's variants: (antialias, refine query or "" for the default)
+VARIANTS = [("auto", ""), ("auto", "&refine=0"), ("msaa", ""), ("msaa", "&refine=0")]
 VIEWS = [
     ("orbit:30,25", "plain", "studio"),
     ("orbit:200,40,0.6", "plain", "studio"),
@@ -85,18 +90,19 @@ def main() -> int:
                     == 0
                 )
                 gl = cv2.imread(str(out), cv2.IMREAD_COLOR)[..., ::-1].astype(float)
-                for antialias in ("auto", "msaa"):
+                for antialias, refine in VARIANTS:
                     page = Page(
                         browser,
                         f"{url}/index.html?camera={camera}&size={args.size}"
                         f"&background={background}&light={light}&ui=0"
-                        f"&antialias={antialias}",
+                        f"&antialias={antialias}{refine}",
                     )
                     status = page.evaluate("document.getElementById('status').textContent")
                     assert page.ready, status
                     shown = page.pixels().astype(float)
                     errors = page.console_errors
                     mode = page.evaluate("window.prtar.viewer.antialias")
+                    refined = page.evaluate("window.prtar.viewer.refinement !== null")
                     page.close()
                     mse = np.mean((shown - gl) ** 2)
                     off = np.abs(shown - gl).max(axis=-1)
@@ -106,6 +112,7 @@ def main() -> int:
                             "background": background,
                             "light": light,
                             "antialias": mode,
+                            "refine": refined,
                             "psnr_db": round(float(10 * np.log10(255.0**2 / mse)), 2)
                             if mse
                             else None,

@@ -18,18 +18,19 @@ no GPU), via playwright from a loopback http.server (``prtar.web.browser``).
 - ``navigation_to_first_frame_s``: the same from the navigation's start (the HTML and the
   bundle too);
 - ``fps``: ``requestAnimationFrame`` timing on the page (``window.prtar.fps``): every frame
-  a full render (object, coverage, floor, display) and a one-pixel read of the canvas (so
-  that each frame is drawn before the next is timed: without it the browser queues frames
-  faster than SwiftShader draws them — a first run counted ~27 frames in 3 s on the 100k
-  asset, the next ones 2) as the camera orbits 0.57° per frame;
+  a full render (object, coverage, floor, the refinement, display) and a one-pixel read of
+  the canvas (so that each frame is drawn before the next is timed: without it the browser
+  queues frames faster than SwiftShader draws them — a first run counted ~27 frames in 3 s
+  on the 100k asset, the next ones 2) as the camera orbits 0.57° per frame;
   1 s of warm-up, then the median of ``--runs`` runs of ``--seconds`` each, at 640×480, with
   ``antialias=auto`` (coverage AA on a software rasteriser, as the GL renderer's auto) and
-  ``msaa``;
-- baseline: ``GLRenderer`` (moderngl on Mesa llvmpipe) with its defaults at 640×480,
-  ``draw`` + ``finish`` per frame (no read-back, as the page), median of 15 frames after 3.
+  ``msaa``, each with the adaptive supersampling (the default) and without (``refine=0``);
+- baseline: ``GLRenderer`` (moderngl on Mesa llvmpipe) at 640×480 with its defaults and with
+  ``refine=False``, ``draw`` + ``finish`` per frame (no read-back, as the page), median of
+  15 frames after 3.
 
 Usage: .venv/bin/python benchmarks/bench_web.py [--json OUT] [--quick] [--big-asset PATH]
-(``--quick``: bunny only, 1 load, 1 run of 2 s).
+[--models bunny,big] (``--quick``: bunny only, 1 load, 1 run of 2 s).
 """
 
 from __future__ import annotations
@@ -48,6 +49,13 @@ import _common  # noqa: E402
 
 SIZE = (640, 480)
 CAMERA = "orbit:30,25"
+#: the page's variants timed: name → query
+VARIANTS = {
+    "auto": "antialias=auto",
+    "auto_no_refine": "antialias=auto&refine=0",
+    "msaa": "antialias=msaa",
+    "msaa_no_refine": "antialias=msaa&refine=0",
+}
 
 
 def make_asset(case: str, path: Path) -> Path:
@@ -61,13 +69,13 @@ def make_asset(case: str, path: Path) -> Path:
     return path
 
 
-def gl_baseline(asset, light, material) -> dict:
+def gl_baseline(asset, light, material, refine=None) -> dict:
     from prtar.cli._common import frame_object
     from prtar.render.gl import GLRenderer
 
     w, h = SIZE
     camera = frame_object(asset, 30.0, 25.0, None, w, h, 40.0)
-    with GLRenderer(asset, light, material, w, h) as renderer:
+    with GLRenderer(asset, light, material, w, h, refine=refine) as renderer:
 
         def frame():
             renderer.draw(camera)
@@ -93,20 +101,19 @@ def page_figures(browser, url: str, loads: int, runs: int, seconds: float) -> di
         "load_runs_s": load,
         "navigation_to_first_frame_s": statistics.median(ready),
     }
-    for antialias in ("auto", "msaa"):
-        page = Page(
-            browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0&antialias={antialias}"
-        )
+    for variant, query in VARIANTS.items():
+        page = Page(browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0&{query}")
         assert page.ready, page.evaluate("document.getElementById('status').textContent")
         page.evaluate("window.prtar.fps(1)")  # warm-up
         results = [page.evaluate(f"window.prtar.fps({seconds})") for _ in range(runs)]
         fps = [r["fps"] for r in results]
-        out[f"fps_{antialias}"] = {
+        out[f"fps_{variant}"] = {
             "median": statistics.median(fps),
             "min": min(fps),
             "max": max(fps),
             "frames": [r["frames"] for r in results],
             "mode": page.evaluate("window.prtar.viewer.antialias"),
+            "refine": page.evaluate("window.prtar.viewer.refinement !== null"),
         }
         assert page.console_errors == [], page.console_errors
         page.close()
@@ -118,6 +125,7 @@ def main() -> int:
     parser.add_argument("--json", default="web.json")
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--big-asset", default=str(Path(tempfile.gettempdir()) / "big.prtar"))
+    parser.add_argument("--models", default="bunny,big", help="comma-separated: bunny, big")
     args = parser.parse_args()
     loads, runs, seconds = (1, 1, 2.0) if args.quick else (3, 3, 3.0)
 
@@ -127,9 +135,10 @@ def main() -> int:
     from prtar.web.browser import chromium, chromium_path, serve
 
     light = lighting.from_environment(read_environment(data.path("city.exr")))
-    cases = {"bunny": Path(tempfile.gettempdir()) / "bench_web_bunny.prtar"}
-    if not args.quick:
-        cases["big"] = Path(args.big_asset)
+    paths = {"bunny": Path(tempfile.gettempdir()) / "bench_web_bunny.prtar"}
+    paths["big"] = Path(args.big_asset)
+    models = ["bunny"] if args.quick else args.models.split(",")
+    cases = {m: paths[m] for m in models}
     results = {}
     with chromium() as browser, tempfile.TemporaryDirectory() as tmp:
         version = browser.version
@@ -150,14 +159,15 @@ def main() -> int:
                 "export_s": export_s,
                 **figures,
                 "baseline_gl": gl_baseline(asset, light, material),
+                "baseline_gl_no_refine": gl_baseline(asset, light, material, refine=False),
             }
             r = results[case]
             print(
                 f"{case}: {r['vertices']} vertices, site {r['site_bytes'] / 1e6:.2f} MB, "
                 f"export {export_s:.2f} s, load {r['load_s']:.2f} s, page "
-                f"{r['fps_auto']['median']:.1f} fps ({r['fps_auto']['mode']}) / "
-                f"{r['fps_msaa']['median']:.1f} fps (msaa), GL "
-                f"{r['baseline_gl']['fps']:.1f} fps ({r['baseline_gl']['antialias']})",
+                + ", ".join(f"{k} {r[f'fps_{k}']['median']:.1f}" for k in VARIANTS)
+                + f" fps; GL {r['baseline_gl']['fps']:.1f} fps ({r['baseline_gl']['antialias']}),"
+                f" without the refinement {r['baseline_gl_no_refine']['fps']:.1f}",
                 flush=True,
             )
     from importlib.metadata import version as package_version

@@ -200,6 +200,23 @@ def test_page_refines_the_pixels_the_desktop_refines(web_files, browser, server,
     assert agreement >= tol.WEB_REFINE_MASK_AGREEMENT, f"{agreement:.3f}"
 
 
+def test_sparse_and_dense_fine_draws_agree(browser, server):
+    """On a software rasteriser the page scissors the refinement's fine draw to the blocks of
+    refined pixels (``RefinePass.sparse``, read back from the mask); the whole tile's draw,
+    which a GPU runs, shades the same texels: the two pictures are equal to the byte."""
+    page = open_page(browser, server, f"camera=orbit:200,40&size={SIZE}&ui=0")
+    try:
+        assert page.evaluate("window.prtar.viewer.refinement.sparse") is True  # SwiftShader
+        sparse = page.pixels()
+        page.evaluate("window.prtar.viewer.refinement.sparse = false")
+        page.evaluate("window.prtar.viewer.render()")
+        dense = page.pixels()
+        assert page.console_errors == []
+    finally:
+        page.close()
+    np.testing.assert_array_equal(sparse, dense)
+
+
 def test_light_chooser_and_drop_zone(web_files, browser, server, tmp_path):
     """The chooser offers every exported light; a light file given to the drop zone's file
     input (the same handler as a drop) is added and lights the object."""

@@ -209,7 +209,7 @@ class Viewer {
       this.refinement = new RefinePass(
         this.renderer, scene.programs, { ...scene.refine, threshold: options.refine },
         this.width, this.height, this.objectTarget.texture, depth,
-        [this.depthMesh(geometry, false), fineObject], this.worldToClip);
+        [this.depthMesh(geometry, false), fineObject], this.worldToClip, softwareRenderer(gl));
       // the corners of the object's bounding box (GLRenderer._bounds)
       const { min, max } = scene.bounds;
       this.corners = [0, 1, 2, 3, 4, 5, 6, 7].map((i) => new THREE.Vector3(

@@ -11,6 +11,12 @@
 //              its plain shading (no specular AA) drawn with the tile's cropped projection;
 //   4 resolve: a refined pixel = the mean of its FACTOR² fine texels, the others keep the
 //              first resolve.
+// On a software rasteriser (SwiftShader) the fine draw's depth rejection saves nothing: it
+// shades every fragment it rasterises, rejected or discarded (measured: a 480 × 480-pixel
+// tile of the bunny took 1.13–1.18 s with no pixel refined and with all of them, against
+// 36 ms for its depth alone). There (`sparse`) the mask is read back and the fine draw is
+// scissored to the runs of BLOCK × BLOCK-pixel blocks that hold a refined pixel: the same
+// texels shaded, the same picture, a fraction of the rasterised area.
 import * as THREE from "three";
 import { fullscreenMaterial, fullscreenMesh } from "./passes.js";
 
@@ -69,6 +75,42 @@ export function tiles(box, factor, most) {
   return out;
 }
 
+// pixels a side of the blocks a sparse fine draw is cut into: one draw of the mesh per run
+// of blocks, so smaller blocks shade less but draw more. The bunny at 640×480, orbit:30,25,
+// city (benchmarks/bench_web.py's view), SwiftShader, a frame: 853 / 689 / 661 / 754 ms
+// with blocks of 16 / 8 / 4 / 2 pixels, 1,582 ms dense, 229 ms without the refinement
+// (2026-12-16); 8 for fewer draws of a larger mesh at nearly 4's time.
+export const BLOCK = 8;
+
+// The blocks of `box` [x, y, w, h] holding a pixel of `mask` (bytes, rows of `box` `stride`
+// bytes apart, > 127: refined), merged along each row of blocks into rectangles [x, y, w, h]
+// (pixels)
+export function refinedRuns(mask, box, stride, block = BLOCK) {
+  const [x0, y0, w, h] = box;
+  const out = [];
+  for (let by = 0; by < h; by += block) {
+    const bh = Math.min(block, h - by);
+    let start = -1;
+    for (let bx = 0; bx <= w; bx += block) {
+      let hit = false;
+      if (bx < w) {
+        const bw = Math.min(block, w - bx);
+        for (let j = by; j < by + bh && !hit; j++) {
+          for (let i = bx; i < bx + bw; i++) {
+            if (mask[j * stride + i] > 127) { hit = true; break; }
+          }
+        }
+      }
+      if (hit && start < 0) start = bx;
+      if (!hit && start >= 0) {
+        out.push([x0 + start, y0 + by, Math.min(bx, w) - start, bh]);
+        start = -1;
+      }
+    }
+  }
+  return out;
+}
+
 function target(width, height, options) {
   return new THREE.WebGLRenderTarget(width, height, {
     type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false,
@@ -84,9 +126,13 @@ export class RefinePass {
   // depth : the pixel centres' window depth (a DepthTexture; 1 where the centre missed);
   // fineMeshes : what the fine draw renders, in order (renderOrder ≥ 0): the object's depth
   // and its plain shading, taking their world → clip matrix from `worldToClip` ({value}).
+  // sparse : scissor the fine draw to the blocks the mask refines (a software rasteriser).
   // `texture` then holds the refined colour (premultiplied, α), valid everywhere.
-  constructor(renderer, programs, settings, width, height, first, depth, fineMeshes, worldToClip) {
+  constructor(renderer, programs, settings, width, height, first, depth, fineMeshes, worldToClip,
+              sparse = false) {
     this.renderer = renderer;
+    this.sparse = sparse;
+    this.block = BLOCK;
     this.factor = settings.factor;
     this.maxTile = settings.max_tile;
     this.worldToClip = worldToClip;
@@ -162,19 +208,35 @@ export class RefinePass {
     if (box[2] <= 0 || box[3] <= 0) return;
     this.pass(this.stats, this.statsScene, box); // its mipmaps built by three after the draw
     this.pass(this.mask, this.maskScene, box);
+    let runs = null;
+    if (this.sparse) {
+      // one byte a pixel, rows padded to WebGL's default pack alignment of 4
+      const stride = 4 * Math.ceil(box[2] / 4);
+      const mask = new Uint8Array(stride * box[3]);
+      this.renderer.readRenderTargetPixels(this.mask, ...box, mask);
+      runs = refinedRuns(mask, box, stride, this.block);
+    }
     const f = this.factor;
     for (const tile of tiles(box, f, Math.min(...this.fineSize))) {
       this.uniforms.origin.value.set(tile[0], tile[1]);
       const viewport = [0, 0, f * tile[2], f * tile[3]];
       this.fine.viewport.set(...viewport);
       this.worldToClip.value.copy(tileClip(clip, tile, this.width, this.height));
-      this.pass(this.fine, this.fineScene, viewport);
+      if (runs === null) this.pass(this.fine, this.fineScene, viewport);
+      else {
+        // the runs inside this tile, in its fine texels
+        for (const [x, y, w, h] of runs) {
+          const x0 = Math.max(x, tile[0]);
+          const y0 = Math.max(y, tile[1]);
+          const x1 = Math.min(x + w, tile[0] + tile[2]);
+          const y1 = Math.min(y + h, tile[1] + tile[3]);
+          if (x1 <= x0 || y1 <= y0) continue;
+          const rect = [f * (x0 - tile[0]), f * (y0 - tile[1]), f * (x1 - x0), f * (y1 - y0)];
+          this.pass(this.fine, this.fineScene, rect);
+        }
+      }
       this.pass(this.output, this.resolveScene, tile);
     }
     this.worldToClip.value.copy(clip);
-  }
-
-  dispose() {
-    for (const t of [this.stats, this.mask, this.output, this.fine]) t.dispose();
   }
 }

@@ -9,7 +9,8 @@ The folder it writes works from any static server (``python -m http.server``)::
                         the material's textures; the floor receivers' occlusion as runs of
                         blocked directions (``prtar.visibility.floor``) (``prtar.web.container``)
     scene.json          shaders (GLSL ES 3.00, ``prtar.web.shaders``), the material's
-                        uniforms, the floor frame, the framing, the list of lights
+                        uniforms, the floor frame, the framing, the list of lights, the
+                        adaptive supersampling's constants (``prtar.render.gl.refine``)
     lights/NAME.prtw    one per light: the lobes (JSON header), the prefiltered levels
                         (seam-padded cube maps) and the floor weights T(ω) = L ω_z dΩ on the
                         asset's direction grid; the page's drop zone takes these files

@@ -22,6 +22,7 @@ WEB_REFINE_GAIN_DB = 10.0
 #: Least share of the pixels either refines that both the page and ``GLRenderer`` refine
 #: (intersection over union of the two masks), 240×180, the studio light: measured
 #: 2026-12-16 at 0.955 (orbit:30,25) and 0.974 (orbit:200,40); the rest are pixels at the
-#: threshold whose first resolves differ by a rounding (the two mipmapped RMS estimates agree
-#: to 0.1 %: 14.535 on SwiftShader, 14.521 on llvmpipe, orbit:30,25).
+#: threshold whose first resolves differ by a rounding (the two mipmaps' 1 × 1 levels give the
+#: object's mean |c|² to 0.1 % of each other: 14.535 on SwiftShader, 14.521 on llvmpipe,
+#: orbit:30,25).
 WEB_REFINE_MASK_AGREEMENT = 0.9

@@ -12,7 +12,7 @@
 //   4 resolve: a refined pixel = the mean of its FACTOR² fine texels, the others keep the
 //              first resolve.
 // On a software rasteriser (SwiftShader) the fine draw's depth rejection saves nothing: it
-// shades every fragment it rasterises, rejected or discarded (measured: a 480 × 480-pixel
+// shades every fragment it rasterises, rejected or discarded (measured: a 512 × 480-pixel
 // tile of the bunny took 1.13–1.18 s with no pixel refined and with all of them, against
 // 36 ms for its depth alone). There (`sparse`) the mask is read back and the fine draw is
 // scissored to the runs of BLOCK × BLOCK-pixel blocks that hold a refined pixel: the same

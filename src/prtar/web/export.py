@@ -9,7 +9,8 @@ The folder it writes works from any static server (``python -m http.server``)::
                         the material's textures; the floor receivers' occlusion as runs of
                         blocked directions (``prtar.visibility.floor``) (``prtar.web.container``)
     scene.json          shaders (GLSL ES 3.00, ``prtar.web.shaders``), the material's
-                        uniforms, the floor frame, the framing, the list of lights
+                        uniforms, the floor frame, the framing, the list of lights, the
+                        adaptive supersampling's constants (``prtar.render.gl.refine``)
     lights/NAME.prtw    one per light: the lobes (JSON header), the prefiltered levels
                         (seam-padded cube maps) and the floor weights T(ω) = L ω_z dΩ on the
                         asset's direction grid; the page's drop zone takes these files
@@ -302,6 +303,7 @@ def export_site(
                     "first": 3 * first,
                     "count": 3 * (stop - first),
                     "program": shaders.object_program(i),
+                    "plain_program": shaders.object_program(i, plain=True),
                     "material": _material_entry(m, prepared_parts[i], i),
                 }
                 for i, (first, stop, m) in enumerate(pieces)
@@ -316,6 +318,8 @@ def export_site(
             "cosine": cosine,
             "fov_deg": 40.0,
             "plain_grey": float(plain_grey),
+            # the adaptive supersampling's constants (the page's default; ?refine=T)
+            "refine": shaders.refine_settings(),
         }
         (tmp / "scene.json").write_text(json.dumps(scene, indent=1))
         files = {

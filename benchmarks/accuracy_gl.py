@@ -12,10 +12,12 @@ Three parts (``--part``, default all):
   ``samples=4`` (4 × 4 shadings per pixel, no specular AA): the sample bunny (default
   precompute), studio (small lamps) and sunset (sky) HDRIs, two views, 256×192, Lambert
   0.8, Blinn-Phong n = 200, GGX metal roughness 0.1 and 0.3.
-- ``held-out``: the same check on cases the refinement's threshold was not chosen on: the
+- ``tuning``: the same check on a second set the refinement's thresholds were chosen on: the
   bunny and Suzanne (``prtar.data``), the workshop (lamps) and forest (sun through trees)
   maps of ``benchmarks/_hdris.py``, views from azimuth 110° / elevation 20° and 300° / 5°;
   the default, no refinement, and neither specular AA nor refinement.
+- ``held-out``: the same on cases nothing was chosen on: both models, the lab (ceiling
+  lamps) and dawn (low sun) maps, views from 45° / 40° and 250° / 30°.
 - ``temporal``: a slow orbit of 60 frames (0.25° a frame) at 160×120 under studio: mean
   frame-to-frame change of the object's interior pixels, relative to their RMS colour, and
   the mean over the 1 % of pixels that change most (where sparkle shows), for each GL
@@ -27,7 +29,7 @@ all pixels covered in both: relative RMS ‖a − r‖/‖r‖, the mean of the 
 per-pixel errors ‖a_p − r_p‖ / RMS(r), and the bias Σa/Σr − 1 (the mean error).
 
 Usage: .venv/bin/python benchmarks/accuracy_gl.py
-       [--part per-pixel|supersampled|held-out|temporal]
+       [--part per-pixel|supersampled|tuning|held-out|temporal]
        [--json benchmarks/results/accuracy_gl.json]
 """
 
@@ -222,12 +224,20 @@ def supersampled(ctx, width=256, height=192) -> list[dict]:
     return _aa_rows(ctx, cases(), AA_SETTINGS, width, height)
 
 
-#: the held-out check of the refinement's threshold (chosen on ``supersampled``'s cases):
-#: other models, maps and views
-HELD_OUT_MODELS = ("bunny", "suzi")
-HELD_OUT_HDRIS = {"workshop": "lamps", "forest": "sun through trees"}
-HELD_OUT_VIEWS = {"side": (110.0, 20.0), "rear-low": (300.0, 5.0)}
-HELD_OUT_SETTINGS = {
+#: a second set the refinement's thresholds were chosen on (after ``supersampled``'s): other
+#: models, maps and views
+TUNING_CASES = {
+    "models": ("bunny", "suzi"),
+    "hdris": ("workshop", "forest"),  # lamps; sun through trees
+    "views": {"side": (110.0, 20.0), "rear-low": (300.0, 5.0)},
+}
+#: the check on cases nothing was chosen on
+HELD_OUT_CASES = {
+    "models": ("bunny", "suzi"),
+    "hdris": ("lab", "dawn"),  # ceiling lamps; a sky at dawn, low sun
+    "views": {"high": (45.0, 40.0), "behind": (250.0, 30.0)},
+}
+OTHER_SETTINGS = {
     k: AA_SETTINGS[k]
     for k in (
         "default (coverage + specular AA + refinement)",
@@ -237,7 +247,9 @@ HELD_OUT_SETTINGS = {
 }
 
 
-def held_out(ctx, width=256, height=192) -> list[dict]:
+def other_cases(ctx, cases, width=256, height=192) -> list[dict]:
+    """``OTHER_SETTINGS`` against the 4 × 4 reference on ``cases`` (``TUNING_CASES`` or
+    ``HELD_OUT_CASES``): every model × map × view × material."""
     from _hdris import fetch
     from prtar import data
     from prtar.lighting import from_environment, read_environment
@@ -245,16 +257,16 @@ def held_out(ctx, width=256, height=192) -> list[dict]:
 
     maps = fetch()
 
-    def cases():
-        for model in HELD_OUT_MODELS:
+    def each():
+        for model in cases["models"]:
             asset = precompute(load_mesh(data.path(f"{model}.glb")), progress=False)
-            for hdri in HELD_OUT_HDRIS:
+            for hdri in cases["hdris"]:
                 light = from_environment(read_environment(maps[hdri]))
-                for view, (az, el) in HELD_OUT_VIEWS.items():
+                for view, (az, el) in cases["views"].items():
                     camera = _orbit(asset, az, el, width, height)
                     yield {"model": model, "hdri": hdri, "view": view}, asset, light, camera
 
-    return _aa_rows(ctx, cases(), HELD_OUT_SETTINGS, width, height)
+    return _aa_rows(ctx, each(), OTHER_SETTINGS, width, height)
 
 
 def temporal(ctx, width=160, height=120, frames=60, step_deg=0.25) -> list[dict]:
@@ -308,7 +320,7 @@ def main(argv=None) -> int:
     parser.add_argument("--json", default=str(HERE / "results" / "accuracy_gl.json"))
     parser.add_argument(
         "--part",
-        choices=("all", "per-pixel", "supersampled", "held-out", "temporal"),
+        choices=("all", "per-pixel", "supersampled", "tuning", "held-out", "temporal"),
         default="all",
     )
     parser.add_argument(
@@ -330,8 +342,10 @@ def main(argv=None) -> int:
         result["rows"] = per_pixel(ctx, args.materials)
     if args.part in ("all", "supersampled"):
         result["supersampled"] = supersampled(ctx)
+    if args.part in ("all", "tuning"):
+        result["tuning"] = other_cases(ctx, TUNING_CASES)
     if args.part in ("all", "held-out"):
-        result["held_out"] = held_out(ctx)
+        result["held_out"] = other_cases(ctx, HELD_OUT_CASES)
     if args.part in ("all", "temporal"):
         result["temporal"] = temporal(ctx)
     out = _common.write_json(args.json, result, indent=2)

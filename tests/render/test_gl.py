@@ -464,9 +464,13 @@ def test_refinement_changes_only_the_pixels_it_refines_and_tiles_alike(
     with GLRenderer(scene, light, material, *SIZE, ctx=ctx) as r:
         refined = r.render(camera)
         mask = np.frombuffer(r.refinement.mask_texture.read(), np.uint8).reshape(SIZE[::-1]) > 0
+        totals = np.frombuffer(r.refinement.total_texture.read(), np.float32)
         assert r.refinement.tile_pixels == SIZE  # one tile
     covered = plain["alpha"] > 0
     assert 0.01 < mask[covered].mean() < 0.9, mask[covered].mean()
+    # the statistics are exact: (Σ|c|², N covered) of the first resolve, summed in numpy
+    expected = [np.sum(plain["color"].astype(float) ** 2), covered.sum()]
+    np.testing.assert_allclose(totals, expected, rtol=1e-5)
     np.testing.assert_array_equal(refined["color"][~mask], plain["color"][~mask])
     np.testing.assert_array_equal(refined["alpha"][~mask], plain["alpha"][~mask])
     assert np.abs(refined["color"][mask] - plain["color"][mask]).max() > 0.01

@@ -19,6 +19,7 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
     """Every program the GL renderer compiles, for every material model and option."""
     from prtar.materials.samples import one_of_each
     from prtar.render.gl import materials as glmat
+    from prtar.render.gl import refine
     from prtar.render.gl.floor import floor_sources
     from prtar.render.gl.objects import object_sources
 
@@ -44,18 +45,16 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
     programs["floor"] = floor_sources(target)
     for name in ("depth", "coverage", "display"):
         programs[name] = shaders.assemble(name, target)
-    # the adaptive supersampling's four stages (the web page compiles them too)
-    for stage in range(1, 5):
-        refine = shaders.assemble("refine", target, {"FACTOR": 4, "STAGE": stage})
-        programs[f"refine-{stage}"] = refine
+    # the adaptive supersampling's stages (the web page compiles them too)
+    for stage in refine.STAGES:
+        programs[f"refine-{stage}"] = shaders.assemble(
+            "refine", target, refine.stage_defines(stage)
+        )
     if target == "gl330":
         # the desktop resolve with occlusion edges reads the multisampled depth (sampler2DMS,
         # which GLSL ES 3.00 lacks; the web page keeps the plain resolve)
         edges = {"OCCLUSION_EDGES": 1, "COVER_SAMPLES": 4}
         programs["coverage-occlusion-edges"] = shaders.assemble("coverage", target, edges)
-    for stage in (1, 2, 3, 4):  # the adaptive supersampling's four passes (refine.py)
-        defines = {"STAGE": stage, "FACTOR": 4}
-        programs[f"refine-{stage}"] = shaders.assemble("refine", target, defines)
     programs["display-photo"] = shaders.assemble("display", target, {"BACKGROUND_MAP": 1})
     programs["display-passthrough"] = shaders.assemble("display", target, {"PASSTHROUGH": 1})
     return programs

@@ -174,8 +174,8 @@ READ_MASK = """() => {
 
 @pytest.mark.parametrize("camera", [(30.0, 25.0), (200.0, 40.0)])
 def test_page_refines_the_pixels_the_desktop_refines(web_files, browser, server, camera):
-    """The page's refinement mask (contrast against the object's RMS colour from a mipmapped
-    float target, occlusion edges from a DepthTexture of the centres' depth) against
+    """The page's refinement mask (contrast against the object's RMS colour, summed exactly
+    in two passes, occlusion edges from a DepthTexture of the centres' depth) against
     ``GLRenderer``'s (``RefinePass.mask_texture``) at the same camera: they agree but for a
     few pixels where the two first resolves differ by a rounding."""
     from prtar import lighting, visibility

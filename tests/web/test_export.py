@@ -37,6 +37,7 @@ def test_site_has_every_file(web_files):
         "refine_mask",
         "refine_depth",
         "refine_resolve",
+        "refine_total",
         "display",
         "display_photo",
         "display_passthrough",
@@ -52,6 +53,7 @@ def test_site_has_every_file(web_files):
         "same_surface": refine.SAME_SURFACE,
         "factor": refine.FACTOR,
         "max_tile": refine.MAX_TILE,
+        "stats_block": refine.STATS_BLOCK,
     }
     assert [p["plain_program"] for p in scene["parts"]] == ["object_plain"]
     for program in scene["programs"].values():

@@ -1,9 +1,10 @@
 // Adaptive supersampling, as the desktop renderer does it (prtar.render.gl.refine.RefinePass,
 // the same refine.frag stages, the same constants from scene.json's `refine`): the pixels one
 // shading cannot stand for, shaded again on a FACTOR × FACTOR grid.
-//   1 stats:   |c|² and coverage of the first resolve, mipmapped to the object's RMS colour
-//              (RG32F: filterable and renderable with OES_texture_float_linear and
-//              EXT_color_buffer_float, which the page requires);
+//   1 stats:   exact sums of |c|² and of the covered pixels of the first resolve over blocks
+//              of the object's box (RG32F, renderable with EXT_color_buffer_float, which the
+//              page requires), then (stage 5, "total") over the blocks in one texel: the
+//              object's mean |c|²;
 //   2 mask:    contrast > threshold × that RMS, or an occlusion edge by the pixel centres'
 //              depth (a DepthTexture of the single-sample target they were drawn into);
 //   3 per tile of the object's box: a fine target FACTOR × the tile, its depth set to 0
@@ -135,21 +136,22 @@ export class RefinePass {
     this.block = BLOCK;
     this.factor = settings.factor;
     this.maxTile = settings.max_tile;
+    this.statsBlock = settings.stats_block;
     this.worldToClip = worldToClip;
-    this.stats = target(width, height, {
-      format: THREE.RGFormat, minFilter: THREE.LinearMipmapLinearFilter,
-      magFilter: THREE.LinearFilter, generateMipmaps: true,
-    });
+    this.stats = target(1, 1, { format: THREE.RGFormat }); // the block sums (setSize)
+    this.total = target(1, 1, { format: THREE.RGFormat }); // their sum
     this.mask = target(width, height, { format: THREE.RedFormat, type: THREE.UnsignedByteType });
     this.output = target(width, height);
     this.fine = target(1, 1, { depthBuffer: true });
     this.uniforms = {
       color: { value: first },
       stats: { value: this.stats.texture },
+      total: { value: this.total.texture },
+      box: { value: new THREE.Vector4() },
+      count: { value: new THREE.Vector2() },
       depth: { value: depth },
       mask: { value: this.mask.texture },
       fine: { value: this.fine.texture },
-      top_level: { value: 0 },
       threshold: { value: settings.threshold },
       same_surface: { value: settings.same_surface },
       origin: { value: new THREE.Vector2() },
@@ -157,6 +159,7 @@ export class RefinePass {
     const scene = (name, extra) => new THREE.Scene().add(
       fullscreenMesh(fullscreenMaterial(programs[`refine_${name}`], this.uniforms, extra)));
     this.statsScene = scene("stats");
+    this.totalScene = scene("total");
     this.maskScene = scene("mask");
     this.resolveScene = scene("resolve");
     // stage 3 writes every texel's depth (0: not refined, the object's draws rejected)
@@ -171,9 +174,8 @@ export class RefinePass {
   setSize(width, height) {
     this.width = width;
     this.height = height;
-    for (const t of [this.stats, this.mask, this.output]) t.setSize(width, height);
-    // the mipmap level that is 1 × 1
-    this.uniforms.top_level.value = Math.floor(Math.log2(Math.max(width, height)));
+    for (const t of [this.mask, this.output]) t.setSize(width, height);
+    this.stats.setSize(Math.ceil(width / this.statsBlock), Math.ceil(height / this.statsBlock));
     const most = Math.max(this.factor, this.maxTile);
     this.fineSize = [Math.min(this.factor * width, most), Math.min(this.factor * height, most)];
     this.fine.setSize(...this.fineSize);
@@ -203,10 +205,16 @@ export class RefinePass {
   // Refine the frame inside `box` [x, y, w, h] (the object's, objectBox); clip : the frame's
   // world → clip (Matrix4), what worldToClip holds on entry and again on return.
   refine(clip, box) {
-    this.clear(this.stats); // outside the box: nothing
     this.clear(this.output);
     if (box[2] <= 0 || box[3] <= 0) return;
-    this.pass(this.stats, this.statsScene, box); // its mipmaps built by three after the draw
+    // the statistics: block sums over the box, then their sum
+    const blocks = [Math.ceil(box[2] / this.statsBlock), Math.ceil(box[3] / this.statsBlock)];
+    this.uniforms.box.value.set(...box);
+    this.uniforms.count.value.set(...blocks);
+    this.stats.viewport.set(0, 0, ...blocks);
+    this.pass(this.stats, this.statsScene, null);
+    this.stats.viewport.set(0, 0, this.stats.width, this.stats.height);
+    this.pass(this.total, this.totalScene, null);
     this.pass(this.mask, this.maskScene, box);
     let runs = null;
     if (this.sparse) {

@@ -15,8 +15,8 @@ three.js ``RawShaderMaterial``\\ s:
 - ``depth``: depth only (the floor pass's occlusion by the object) and coverage;
 - ``coverage``: coverage anti-aliasing (one shading per pixel, multisampled coverage), what
   the GL renderer does on a software rasteriser;
-- ``refine_stats``, ``refine_mask``, ``refine_depth``, ``refine_resolve``: the adaptive
-  supersampling's four stages (``prtar.render.gl.refine``, ``refine.frag``);
+- ``refine_stats``, ``refine_total``, ``refine_mask``, ``refine_depth``, ``refine_resolve``:
+  the adaptive supersampling's five stages (``prtar.render.gl.refine``, ``refine.frag``);
 - ``display``: composite and sRGB encoding; ``display_photo`` the same over a photo;
   ``display_passthrough`` for WebXR immersive-ar (the camera feed behind, through α).
 """
@@ -28,9 +28,6 @@ import numpy as np
 from prtar.render.gl import refine, shaders
 from prtar.render.gl.floor import floor_sources
 from prtar.render.gl.objects import coefficient_groups, object_sources
-
-#: refine.frag's STAGE 1, 2, 3, 4, as ``refine.RefinePass`` names them
-REFINE_STAGES = ("stats", "mask", "depth", "resolve")
 
 
 def programs(
@@ -61,9 +58,8 @@ def programs(
         out["floor"] = floor_sources("es300")
     for name in ("depth", "coverage", "display"):
         out[name] = shaders.assemble(name, "es300")
-    factor = {"FACTOR": refine.FACTOR}
-    for i, stage in enumerate(REFINE_STAGES, start=1):
-        out[f"refine_{stage}"] = shaders.assemble("refine", "es300", {**factor, "STAGE": i})
+    for stage in refine.STAGES:
+        out[f"refine_{stage}"] = shaders.assemble("refine", "es300", refine.stage_defines(stage))
     out["display_photo"] = shaders.assemble("display", "es300", {"BACKGROUND_MAP": 1})
     out["display_passthrough"] = shaders.assemble("display", "es300", {"PASSTHROUGH": 1})
     return out
@@ -84,6 +80,7 @@ def refine_settings() -> dict[str, float | int]:
         "same_surface": float(refine.SAME_SURFACE),
         "factor": int(refine.FACTOR),
         "max_tile": int(refine.MAX_TILE),
+        "stats_block": int(refine.STATS_BLOCK),
     }
 
 

@@ -9,7 +9,8 @@ object's) but hold nearly all of the error against the supersampled reference
 on a regular ``FACTOR × FACTOR`` grid, exactly the reference's ``samples=FACTOR`` positions
 (``layout.tile_clip``), without specular AA (the sub-samples are the footprint):
 
-1. statistics: the RMS colour of the object's pixels (a mipmapped |c|², no read-back);
+1. statistics: the RMS colour of the object's pixels — exact sums of |c|² and of the covered
+   pixels over blocks of the object's box, then over the blocks (no read-back);
 2. the mask: a pixel whose resolved colour differs from one of its 8 neighbours' by more than
    ``threshold`` × that RMS (the contrast test of adaptive supersampling, Mitchell 1987), or
    whose neighbourhood holds an occlusion edge (the pixel centres' depths, ``SAME_SURFACE``);
@@ -34,18 +35,32 @@ from prtar.render.gl.resources import TextureUnits
 FACTOR = 4
 #: a pixel is refined where its colour differs from a neighbour's by more than THRESHOLD ×
 #: the RMS colour of the object's pixels. Chosen on the bunny's 16 anti-aliasing cases
-#: (benchmarks/accuracy_gl.py --part supersampled): 0.6 brings every case within the goals
-#: (≤ 1 % diffuse, ≤ 5 % glossy) with 3–30 % of the object's pixels refined.
-THRESHOLD = 0.6
+#: (benchmarks/accuracy_gl.py --part supersampled) and the 32 of ``--part tuning`` (Suzanne
+#: too, two more maps and views): 0.5 brings all but one within the goals (≤ 1 % diffuse,
+#: ≤ 5 % glossy; the one is the 4 × 4 reference's own glint, docs/accuracy.md) with 8–42 % of
+#: the object's pixels refined; 0.6 left Suzanne's diffuse at 1.13 %. ``--part held-out``
+#: checks it on cases it was not chosen on.
+THRESHOLD = 0.5
 #: ... or where a neighbour's pixel centre is on another surface: their window depths differ
 #: by more than SAME_SURFACE × the depth change over a pixel (the smaller of the two pixels'
 #: slopes, each from its nearer neighbour per axis) — an occlusion edge where two surfaces of
 #: alike colour meet, as Suzanne's brows before its eye sockets, whose diffuse shading the
-#: contrast test alone left at 1.9 % (benchmarks/accuracy_gl.py --part held-out); 4 takes it
-#: to 0.98 % (and 8 leaves 1.40 %). 0: no depth test.
+#: contrast test alone left at 1.9 % (benchmarks/accuracy_gl.py --part tuning); 4 took it to
+#: 0.98 % (and 8 left 1.40 %), before the threshold went from 0.6 to 0.5. 0: no depth test.
 SAME_SURFACE = 4.0
 #: the largest fine target per axis (texels): larger boxes are refined tile by tile
 MAX_TILE = 2048
+#: pixels a side of the blocks the statistics sum first (refine.frag's STAGE 1; STAGE 5 sums
+#: the ⌈w/16⌉ × ⌈h/16⌉ block sums in one texel)
+STATS_BLOCK = 16
+#: refine.frag's stages by name, STAGE 1 … 5 (the order they are run: stats, total, mask,
+#: then per tile depth and resolve)
+STAGES = ("stats", "mask", "depth", "resolve", "total")
+
+
+def stage_defines(stage: str, factor: int = FACTOR) -> dict[str, int]:
+    """The defines of one of refine.frag's stages (the desktop's and the web page's)."""
+    return {"STAGE": STAGES.index(stage) + 1, "FACTOR": int(factor), "STATS_BLOCK": STATS_BLOCK}
 
 
 class RefinePass:
@@ -73,10 +88,12 @@ class RefinePass:
         self.factor = int(factor)
         self.first = color_texture
         w, h = self.size
-        self.stats_texture = resources.texture(self.size, 2, nearest=True)
+        blocks = (-(-w // STATS_BLOCK), -(-h // STATS_BLOCK))
+        self.stats_texture = resources.texture(blocks, 2, nearest=True)
         self.stats_fbo = resources.framebuffer([self.stats_texture])
-        #: the mipmap level that is 1 × 1
-        self.top_level = int(np.floor(np.log2(max(w, h))))
+        #: (Σ|c|², N covered) over the object's box, one texel
+        self.total_texture = resources.texture((1, 1), 2, nearest=True)
+        self.total_fbo = resources.framebuffer([self.total_texture])
         #: the centres' depth: the renderer's, or drawn by :meth:`refine` into ``depth_fbo``
         self.depth_fbo = None
         if depth_texture is None:
@@ -94,32 +111,37 @@ class RefinePass:
         self.fine_fbo = resources.framebuffer(
             [self.fine_texture], resources.depth_renderbuffer(self.fine_size)
         )
-        defines = {"FACTOR": self.factor}
         self.programs = {
-            stage: resources.program(shaders.assemble("refine", defines={**defines, "STAGE": i}))
-            for i, stage in enumerate(("stats", "mask", "depth", "resolve"), start=1)
+            stage: resources.program(
+                shaders.assemble("refine", defines=stage_defines(stage, self.factor))
+            )
+            for stage in STAGES
         }
         self.programs["mask"]["threshold"].value = self.threshold
-        self.programs["mask"]["top_level"].value = float(self.top_level)
         self.programs["mask"]["same_surface"].value = float(
             SAME_SURFACE if same_surface is None else same_surface
         )
         self.vaos = {k: resources.vertex_array(p, []) for k, p in self.programs.items()}
         self.units = {
             "stats": _units(color=color_texture),
-            "mask": _units(color=color_texture, stats=self.stats_texture, depth=depth_texture),
+            "total": _units(stats=self.stats_texture),
+            "mask": _units(color=color_texture, total=self.total_texture, depth=depth_texture),
             "depth": _units(mask=self.mask_texture),
             "resolve": _units(color=color_texture, mask=self.mask_texture, fine=self.fine_texture),
         }
 
-    def _pass(self, stage: str, fbo, box) -> None:
+    def _pass(self, stage: str, fbo, box, viewport=None) -> None:
         import moderngl
 
+        if viewport is not None:
+            fbo.viewport = viewport
         fbo.scissor = None if box is None else tuple(int(v) for v in box)
         fbo.use()
         self.units[stage].bind(self.programs[stage])
         self.vaos[stage].render(moderngl.TRIANGLES, vertices=3)
         fbo.scissor = None
+        if viewport is not None:
+            fbo.viewport = (0, 0, *fbo.size)
 
     def refine(self, clip: np.ndarray, box, draw_depth, draw_shading) -> None:
         """Refine the frame inside ``box`` (x, y, w, h) pixels (None: the whole image).
@@ -134,8 +156,6 @@ class RefinePass:
         w, h = self.size
         box = (0, 0, w, h) if box is None else tuple(int(v) for v in box)
         ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
-        self.stats_fbo.scissor = None
-        self.stats_fbo.clear(0.0, 0.0, 0.0, 0.0)  # outside the box: nothing
         self.object_fbo.scissor = None
         self.object_fbo.clear(0.0, 0.0, 0.0, 0.0)
         if box[2] <= 0 or box[3] <= 0:
@@ -147,8 +167,12 @@ class RefinePass:
             ctx.enable(moderngl.DEPTH_TEST)
             draw_depth(tuple(np.asarray(clip, np.float32).T.ravel()))
             ctx.disable(moderngl.DEPTH_TEST)
-        self._pass("stats", self.stats_fbo, box)
-        self.stats_texture.build_mipmaps()
+        # the statistics: block sums over the box, then their sum
+        blocks = (-(-box[2] // STATS_BLOCK), -(-box[3] // STATS_BLOCK))
+        self.programs["stats"]["box"].value = box
+        self._pass("stats", self.stats_fbo, None, (0, 0, *blocks))
+        self.programs["total"]["count"].value = blocks
+        self._pass("total", self.total_fbo, None)
         self._pass("mask", self.mask_fbo, box)
         for tile in layout.tiles(box, self.factor, min(self.fine_size)):
             self._fine_tile(clip, tile, draw_depth, draw_shading)

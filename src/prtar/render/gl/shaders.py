@@ -51,7 +51,7 @@ PROGRAMS: dict[str, dict[str, tuple[str, ...]]] = {
     "floor": {"vertex": ("floor.vert",), "fragment": ("floor.frag",)},
     # coverage AA resolve: one shading per pixel × multisampled coverage
     "coverage": {"vertex": ("fullscreen.vert",), "fragment": ("coverage.frag",)},
-    # adaptive supersampling: statistics, mask, fine depth, resolve (STAGE 1–4)
+    # adaptive supersampling: statistics, mask, fine depth, resolve, total (STAGE 1–5)
     "refine": {"vertex": ("fullscreen.vert",), "fragment": ("refine.frag",)},
     # the sRGB composite into a window
     "display": {"vertex": ("fullscreen.vert",), "fragment": ("display.frag",)},
@@ -84,7 +84,7 @@ DEFINES: dict[str, tuple[str, ...]] = {
     "floor": ("FLOOR_FADE",),
     "depth": (),
     "coverage": ("OCCLUSION_EDGES", "COVER_SAMPLES"),  # 0 unless given; 1 needs sampler2DMS
-    "refine": ("STAGE", "FACTOR"),
+    "refine": ("STAGE", "FACTOR", "STATS_BLOCK"),  # refine.stage_defines
     # optional: a photo texture instead of a colour; a passthrough (WebXR) output
     "display": ("BACKGROUND_MAP", "PASSTHROUGH"),
 }

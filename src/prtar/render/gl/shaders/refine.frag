@@ -1,6 +1,9 @@
 // Adaptive supersampling (refine.py): the pixels one shading cannot stand for, shaded again
-// on an f × f grid. Four stages of full-screen passes (STAGE):
-//   1 stats   (pixels): r = |c|², g = 1 where covered — mipmapped to the object's RMS colour
+// on an f × f grid. Five stages of full-screen passes (STAGE), run 1, 5, 2, 3, 4:
+//   1 stats   (blocks): the sums of |c|² and of the covered pixels over each STATS_BLOCK ×
+//                       STATS_BLOCK block of the object's box
+//   5 total   (one texel): those sums summed — (Σ|c|², N covered), exact: the object's mean
+//                       |c|² is their ratio
 //   2 mask    (pixels): r = 1 where the resolved colour differs from a neighbour's by more
 //                       than threshold × that RMS (a highlight, an occlusion edge, the rim),
 //                       or where a neighbour's centre lies on another surface (its depth off
@@ -14,14 +17,31 @@ out vec4 frag_color;
 
 #if STAGE == 1
 uniform sampler2D color;   // the first resolve: premultiplied rgb, α
+uniform ivec4 box;         // the object's box: x, y, w, h (pixels)
 void main() {
-    vec4 c = texelFetch(color, ivec2(gl_FragCoord.xy), 0);
-    frag_color = vec4(dot(c.rgb, c.rgb), c.a > 0.0 ? 1.0 : 0.0, 0.0, 0.0);
+    ivec2 first = ivec2(gl_FragCoord.xy) * STATS_BLOCK;
+    vec2 sum = vec2(0.0);
+    for (int j = 0; j < STATS_BLOCK; ++j)
+        for (int i = 0; i < STATS_BLOCK; ++i) {
+            ivec2 o = first + ivec2(i, j);
+            if (o.x >= box.z || o.y >= box.w) continue;
+            vec4 c = texelFetch(color, box.xy + o, 0);
+            sum += vec2(dot(c.rgb, c.rgb), c.a > 0.0 ? 1.0 : 0.0);
+        }
+    frag_color = vec4(sum, 0.0, 0.0);
+}
+#elif STAGE == 5
+uniform sampler2D stats;   // STAGE 1's block sums
+uniform ivec2 count;       // how many blocks a side hold them
+void main() {
+    vec2 sum = vec2(0.0);
+    for (int j = 0; j < count.y; ++j)
+        for (int i = 0; i < count.x; ++i) sum += texelFetch(stats, ivec2(i, j), 0).rg;
+    frag_color = vec4(sum, 0.0, 0.0);
 }
 #elif STAGE == 2
 uniform sampler2D color;
-uniform sampler2D stats;   // STAGE 1's output, mipmapped
-uniform float top_level;   // its 1 × 1 level
+uniform sampler2D total;   // STAGE 5's one texel
 uniform float threshold;   // refine.THRESHOLD
 uniform sampler2D depth;   // window depth at the pixel centres (1 = the centre missed)
 uniform float same_surface;   // refine.SAME_SURFACE (0: no depth test)
@@ -60,8 +80,8 @@ bool edge_at(ivec2 p, ivec2 last) {
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     ivec2 last = textureSize(color, 0) - 1;
-    vec2 mean = textureLod(stats, vec2(0.5), top_level).rg;   // (Σ|c|², Σ covered) / N
-    float limit = mean.y > 0.0 ? threshold * threshold * mean.x / mean.y : 0.0;
+    vec2 sums = texelFetch(total, ivec2(0), 0).rg;   // (Σ|c|², N covered)
+    float limit = sums.y > 0.0 ? threshold * threshold * sums.x / sums.y : 0.0;
     vec3 c = texelFetch(color, p, 0).rgb;
     float most = 0.0;
     for (int dy = -1; dy <= 1; ++dy)

@@ -95,7 +95,7 @@ def register(sub) -> None:
         metavar="T",
         help="GL: shade again on a 4×4 grid each pixel whose colour differs from a "
         "neighbour's by more than T × the object's RMS colour, or that holds an occlusion "
-        f"edge (default {REFINE_THRESHOLD}; 0: off, about 1.7× the frame rate on a CPU "
+        f"edge (default {REFINE_THRESHOLD}; 0: off, about 1.6× the frame rate on a CPU "
         "rasteriser). The numpy renderer supersamples every pixel",
     )
     p.add_argument(

@@ -3,11 +3,12 @@
 One shading per pixel — even with its lobes widened by the normal's spread (specular AA) and
 its coverage multisampled — misses wherever the shading changes faster than the pixel:
 a lamp's highlight on triangles smaller than the pixel, a rim where one part of the object
-passes in front of another, the silhouette. Those pixels are few (a few to 30 % of the
-object's) but hold nearly all of the error against the supersampled reference
-(docs/accuracy.md, "Anti-aliasing"). :class:`RefinePass` finds them and shades them again
-on a regular ``FACTOR × FACTOR`` grid, exactly the reference's ``samples=FACTOR`` positions
-(``layout.tile_clip``), without specular AA (the sub-samples are the footprint):
+passes in front of another, the silhouette. Those pixels are a minority (5 % of the object's
+on a 640×480 view, 8–40 % at 256×192) but hold nearly all of the error against the
+supersampled reference (docs/accuracy.md, "Anti-aliasing"). :class:`RefinePass` finds them
+and shades them again on a regular ``FACTOR × FACTOR`` grid, exactly the reference's
+``samples=FACTOR`` positions (``layout.tile_clip``), without specular AA (the sub-samples
+are the footprint):
 
 1. statistics: the RMS colour of the object's pixels — exact sums of |c|² and of the covered
    pixels over blocks of the object's box, then over the blocks (no read-back);
@@ -37,9 +38,9 @@ FACTOR = 4
 #: the RMS colour of the object's pixels. Chosen on the bunny's 16 anti-aliasing cases
 #: (benchmarks/accuracy_gl.py --part supersampled) and the 32 of ``--part tuning`` (Suzanne
 #: too, two more maps and views): 0.5 brings all but one within the goals (≤ 1 % diffuse,
-#: ≤ 5 % glossy; the one is the 4 × 4 reference's own glint, docs/accuracy.md) with 8–42 % of
+#: ≤ 5 % glossy; the one is the 4 × 4 reference's own glint, docs/accuracy.md) with 8–40 % of
 #: the object's pixels refined; 0.6 left Suzanne's diffuse at 1.13 %. ``--part held-out``
-#: checks it on cases it was not chosen on.
+#: checks it on 32 cases it was not chosen on: all within the goals.
 THRESHOLD = 0.5
 #: ... or where a neighbour's pixel centre is on another surface: their window depths differ
 #: by more than SAME_SURFACE × the depth change over a pixel (the smaller of the two pixels'

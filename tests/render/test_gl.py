@@ -486,6 +486,41 @@ def test_refinement_changes_only_the_pixels_it_refines_and_tiles_alike(
 
 
 @pytest.mark.gl
+def test_refinement_statistics_follow_an_object_off_the_image_centre(ctx, scene, light, camera):
+    """The object in a corner of the image (the principal point moved, as an AR frame puts
+    it): the statistics are still the exact sums over the object's pixels — a centre-weighted
+    estimate (a mipmap's 1 × 1 level, the first implementation) saw nothing there and
+    refined every pixel with any contrast — and the refined share stays what it is centred."""
+    import dataclasses
+
+    from prtar.materials import from_spec
+    from prtar.render.gl import GLRenderer
+
+    material = from_spec("ggx:roughness=0.3,metallic=1,color=0.9,0.9,0.9")
+    K = camera.K.copy()
+    K[0, 2] += 0.42 * SIZE[0]
+    K[1, 2] += 0.4 * SIZE[1]
+    corner = dataclasses.replace(camera, K=K)
+    shares = {}
+    for name, view in (("centred", camera), ("corner", corner)):
+        with GLRenderer(scene, light, material, *SIZE, ctx=ctx, refine=False) as r:
+            plain = r.render(view)
+        with GLRenderer(scene, light, material, *SIZE, ctx=ctx) as r:
+            r.render(view)
+            mask = np.frombuffer(r.refinement.mask_texture.read(), np.uint8).reshape(SIZE[::-1])
+            totals = np.frombuffer(r.refinement.total_texture.read(), np.float32)
+        covered = plain["alpha"] > 0
+        assert covered.sum() > 100
+        expected = [np.sum(plain["color"].astype(float) ** 2), covered.sum()]
+        np.testing.assert_allclose(totals, expected, rtol=1e-5)
+        shares[name] = (mask[covered] > 0).mean()
+    # a statistic of 0 refines every pixel with any contrast, ~all of the object's; the exact
+    # one refines about what it does centred (measured 0.49 centred, 0.56 in the corner,
+    # which crops the spheres to half their pixels: 398 of 782)
+    assert shares["corner"] < 0.8 and shares["centred"] < 0.8, shares
+
+
+@pytest.mark.gl
 def test_refine_option(ctx, scene, light):
     from prtar.render.gl import GLRenderer, refine
 

@@ -79,6 +79,35 @@ def open_page(browser, server, query):
     return page
 
 
+def site_pixels(browser, site, query):
+    """The canvas of another exported site (served for this call) as (h, w, 3) uint8 RGB; the
+    page must load and draw without a console error."""
+    from prtar.web.browser import Page, serve
+
+    with serve(site) as url:
+        page = Page(browser, f"{url}/index.html?{query}")
+        try:
+            assert page.ready, page.console_errors
+            shown = page.pixels()
+            assert page.console_errors == []
+        finally:
+            page.close()
+    return shown
+
+
+def gl_composite(asset, light, material, camera):
+    """``GLRenderer``'s frame over ``prtar render``'s plain grey, sRGB 8-bit (h, w, 3)."""
+    from prtar.render import composite
+    from prtar.render.gl import GLRenderer
+    from prtar.render.image import to_srgb8
+    from prtar.render.picture import PLAIN_GREY
+
+    with GLRenderer(asset, light, material, camera.width, camera.height) as renderer:
+        out = renderer.render(camera)
+    background = np.full((camera.height, camera.width, 3), PLAIN_GREY, np.float32)
+    return to_srgb8(composite(background, out["color"], out["alpha"], out["floor_ratio"]))
+
+
 def compare(page_rgb, gl_rgb, tmp_path, name):
     import cv2
 
@@ -283,8 +312,6 @@ def test_composite_over_a_photo(web_files, browser, tmp_path):
     background map) as `prtar render --background PHOTO` does."""
     import cv2
 
-    from prtar.web.browser import Page, serve
-
     h, w = 180, 240
     y, x = np.mgrid[0:h, 0:w]
     photo = np.stack([x * 255 // w, y * 255 // h, (x + y) * 127 // (w + h) + 60], -1)
@@ -309,14 +336,7 @@ def test_composite_over_a_photo(web_files, browser, tmp_path):
         == 0
     )
     camera = "orbit:30,25"
-    with serve(site) as url:
-        page = Page(browser, f"{url}/index.html?camera={camera}&size={SIZE}")
-        try:
-            assert page.ready, page.console_errors
-            shown = page.pixels()
-            assert page.console_errors == []
-        finally:
-            page.close()
+    shown = site_pixels(browser, site, f"camera={camera}&size={SIZE}")
     reference = gl_png(web_files, tmp_path, camera, background=str(path))
     value = compare(shown, reference, tmp_path, "photo")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
@@ -347,7 +367,6 @@ def test_asset_without_floor(web_files, browser, tmp_path):
     """An asset precomputed without floor receivers: no floor program, the page draws the
     object alone over the backdrop, as `prtar render` does."""
     from prtar import data
-    from prtar.web.browser import Page, serve
 
     asset = tmp_path / "nofloor.prtar"
     assert (
@@ -371,14 +390,7 @@ def test_asset_without_floor(web_files, browser, tmp_path):
     light = str(web_files["lights"]["city"])
     assert main(["export", str(asset), "--light", light, "-o", str(site), "--quiet"]) == 0
     camera = "orbit:30,25"
-    with serve(site) as url:
-        page = Page(browser, f"{url}/index.html?camera={camera}&size={SIZE}&ui=0")
-        try:
-            assert page.ready, page.console_errors
-            shown = page.pixels()
-            assert page.console_errors == []
-        finally:
-            page.close()
+    shown = site_pixels(browser, site, f"camera={camera}&size={SIZE}&ui=0")
     reference = {**web_files, "asset": asset}
     value = compare(shown, gl_png(reference, tmp_path, camera, light="city"), tmp_path, "nofloor")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
@@ -390,11 +402,7 @@ def test_normal_mapped_material(web_files, browser, tmp_path):
     from prtar import lighting, visibility, web
     from prtar.cli._common import asset_material, frame_object
     from prtar.materials import samples
-    from prtar.render import composite
-    from prtar.render.gl import GLRenderer
-    from prtar.render.image import to_srgb8
     from prtar.render.picture import PLAIN_GREY
-    from prtar.web.browser import Page, serve
 
     asset = visibility.load(web_files["asset"])
     material = asset_material(asset, samples.normal_mapped_ggx())  # projects uvs
@@ -403,18 +411,8 @@ def test_normal_mapped_material(web_files, browser, tmp_path):
     web.export_site(asset, {"studio": light}, material, site, plain_grey=PLAIN_GREY)
     w, h = (int(v) for v in SIZE.split("x"))
     camera = frame_object(asset, 60.0, 20.0, None, w, h, 40.0)
-    with GLRenderer(asset, light, material, w, h) as renderer:
-        out = renderer.render(camera)
-    background = np.full((h, w, 3), PLAIN_GREY, np.float32)
-    reference = to_srgb8(composite(background, out["color"], out["alpha"], out["floor_ratio"]))
-    with serve(site) as url:
-        page = Page(browser, f"{url}/index.html?camera=orbit:60,20&size={SIZE}&ui=0")
-        try:
-            assert page.ready, page.console_errors
-            shown = page.pixels()
-            assert page.console_errors == []
-        finally:
-            page.close()
+    reference = gl_composite(asset, light, material, camera)
+    shown = site_pixels(browser, site, f"camera=orbit:60,20&size={SIZE}&ui=0")
     value = compare(shown, reference, tmp_path, "normal_map")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
 
@@ -426,11 +424,7 @@ def test_an_asset_of_two_parts(web_files, browser, tmp_path):
 
     from prtar import lighting, visibility, web
     from prtar.cli._common import asset_material, frame_object
-    from prtar.render import composite
-    from prtar.render.gl import GLRenderer
-    from prtar.render.image import to_srgb8
     from prtar.render.picture import PLAIN_GREY
-    from prtar.web.browser import Page, serve
     from tests.render.test_parts import _asset_file
 
     folder = tmp_path / "asset"
@@ -449,17 +443,7 @@ def test_an_asset_of_two_parts(web_files, browser, tmp_path):
     assert colours[0] != colours[1]
     w, h = (int(v) for v in SIZE.split("x"))
     camera = frame_object(asset, -70.0, 25.0, None, w, h, 40.0)
-    with GLRenderer(asset, light, material, w, h) as renderer:
-        out = renderer.render(camera)
-    background = np.full((h, w, 3), PLAIN_GREY, np.float32)
-    reference = to_srgb8(composite(background, out["color"], out["alpha"], out["floor_ratio"]))
-    with serve(site) as url:
-        page = Page(browser, f"{url}/index.html?camera=orbit:-70,25&size={SIZE}&ui=0")
-        try:
-            assert page.ready, page.console_errors
-            shown = page.pixels()
-            assert page.console_errors == []
-        finally:
-            page.close()
+    reference = gl_composite(asset, light, material, camera)
+    shown = site_pixels(browser, site, f"camera=orbit:-70,25&size={SIZE}&ui=0")
     value = compare(shown, reference, tmp_path, "parts")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"

@@ -80,26 +80,13 @@ def compare(reference: list, other: list, frames: list) -> dict:
 
 
 def encode_presets(frames: list, folder: Path) -> dict:
-    import imageio_ffmpeg
-
-    from prtar.ar.video import FrameSource
+    from prtar.ar.video import FrameSource, h264_writer
 
     out = {}
     for preset in PRESETS:
         path = folder / f"preset_{preset}.mp4"
         e0, t0 = os.times(), time.perf_counter()
-        gen = imageio_ffmpeg.write_frames(
-            str(path),
-            (frames[0].shape[1], frames[0].shape[0]),
-            fps=30.0,
-            codec="libx264",
-            pix_fmt_out="yuv420p",
-            quality=8,
-            macro_block_size=2,
-            ffmpeg_log_level="error",
-            output_params=["-preset", preset],
-        )
-        gen.send(None)
+        gen = h264_writer(path, (frames[0].shape[1], frames[0].shape[0]), 30.0, preset)
         for f in frames:
             gen.send(np.ascontiguousarray(f, dtype=np.uint8))
         gen.close()

@@ -242,6 +242,27 @@ class ThreadedSource:
 ENCODE_PRESET = "ultrafast"
 
 
+def h264_writer(path, size: tuple[int, int], fps: float, preset: str = ENCODE_PRESET):
+    """imageio-ffmpeg's libx264 writer (yuv420p, plays in browsers) at ``path``, primed: send
+    it (h, w, 3) uint8 RGB frames, then close it. ``size`` (w, h) must be even. Raises where
+    there is no bundled ffmpeg or no libx264."""
+    import imageio_ffmpeg
+
+    gen = imageio_ffmpeg.write_frames(
+        str(path),
+        tuple(size),
+        fps=float(fps),
+        codec="libx264",
+        pix_fmt_out="yuv420p",
+        quality=8,
+        macro_block_size=2,
+        ffmpeg_log_level="error",
+        output_params=["-preset", preset],
+    )
+    gen.send(None)
+    return gen
+
+
 class VideoWriter:
     """mp4 writer that appears at ``path`` only when closed without error.
 
@@ -275,21 +296,7 @@ class VideoWriter:
         w, h = self.size
         if w % 2 == 0 and h % 2 == 0:
             try:
-                import imageio_ffmpeg
-
-                gen = imageio_ffmpeg.write_frames(
-                    str(tmp),
-                    (w, h),
-                    fps=self.fps,
-                    codec="libx264",
-                    pix_fmt_out="yuv420p",
-                    quality=8,
-                    macro_block_size=2,
-                    ffmpeg_log_level="error",
-                    output_params=["-preset", ENCODE_PRESET],
-                )
-                gen.send(None)
-                self._ffmpeg, self.codec = gen, "h264"
+                self._ffmpeg, self.codec = h264_writer(tmp, (w, h), self.fps), "h264"
                 return
             except Exception:  # no bundled ffmpeg / no libx264: OpenCV below
                 self._ffmpeg = None

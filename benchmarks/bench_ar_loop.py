@@ -238,11 +238,11 @@ def floor_pass_cost(scene_path: Path, video: Path, frame: int = 24, repeat: int 
     resolution" lever) and a 1/20-size viewport (next to no pixels: its triangle setup):
     the fastest of ``repeat`` draws each, ms, with ``finish`` around each."""
     import moderngl
-    import numpy as np
 
     from prtar.ar import scene as scene_
     from prtar.ar.session import ARSession
     from prtar.ar.video import FrameSource
+    from prtar.render.gl.layout import glsl_matrix
 
     frames = [f[2] for f in FrameSource(video)]
     session = ARSession(scene_.load(scene_path), diffuse="auto")
@@ -252,7 +252,7 @@ def floor_pass_cost(scene_path: Path, video: Path, frame: int = 24, repeat: int 
         comp = session.compositor
         gl, pose = comp._gl, session.scene.local_to_camera(session.tracker._last)
         clip = gl._clip(comp._camera(pose))
-        matrix = tuple(clip.T.astype(np.float32).ravel())
+        matrix = glsl_matrix(clip)
         target = gl.targets.floor
         target.scissor = None
         w, h = gl.width, gl.height

@@ -183,6 +183,12 @@ def object_box(
     return (int(lo[0]), int(lo[1]), int(max(hi[0] - lo[0], 0)), int(max(hi[1] - lo[1], 0)))
 
 
+def glsl_matrix(matrix: np.ndarray) -> tuple[float, ...]:
+    """A (4, 4) matrix acting on column vectors as a ``mat4`` uniform's 16 floats (GLSL is
+    column-major: the transpose, row by row)."""
+    return tuple(np.asarray(matrix, dtype=np.float32).T.ravel())
+
+
 def tile_clip(clip: np.ndarray, box, width: int, height: int) -> np.ndarray:
     """World → clip of the same camera for a viewport showing only ``box`` of the image.
 

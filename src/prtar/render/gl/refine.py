@@ -87,7 +87,6 @@ class RefinePass:
         self.size = (int(size[0]), int(size[1]))
         self.threshold = float(threshold)
         self.factor = int(factor)
-        self.first = color_texture
         w, h = self.size
         blocks = (-(-w // STATS_BLOCK), -(-h // STATS_BLOCK))
         self.stats_texture = resources.texture(blocks, 2, nearest=True)
@@ -166,7 +165,7 @@ class RefinePass:
             self.depth_fbo.use()
             self.depth_fbo.clear(depth=1.0)
             ctx.enable(moderngl.DEPTH_TEST)
-            draw_depth(tuple(np.asarray(clip, np.float32).T.ravel()))
+            draw_depth(layout.glsl_matrix(clip))
             ctx.disable(moderngl.DEPTH_TEST)
         # the statistics: block sums over the box, then their sum
         blocks = (-(-box[2] // STATS_BLOCK), -(-box[3] // STATS_BLOCK))
@@ -196,9 +195,7 @@ class RefinePass:
         self.programs["depth"]["origin"].value = tile[:2]
         self.units["depth"].bind(self.programs["depth"])
         self.vaos["depth"].render(moderngl.TRIANGLES, vertices=3)
-        matrix = tuple(
-            layout.tile_clip(clip, tile, *self.size).T.astype(np.float32).ravel()
-        )  # GLSL is column-major
+        matrix = layout.glsl_matrix(layout.tile_clip(clip, tile, *self.size))
         ctx.depth_func = "<"
         fbo.color_mask = (False, False, False, False)
         draw_depth(matrix)

@@ -362,7 +362,7 @@ class GLRenderer:
             frame_box = layout.object_box(points, clip, self.width, self.height)
             # without the floor pass nothing is drawn outside the object box
             targets.limit(frame_box if floor else object_box, object_box)
-        matrix = tuple(clip.T.astype(np.float32).ravel())  # GLSL is column-major
+        matrix = layout.glsl_matrix(clip)
         world_to_camera = np.asarray(camera.world_to_camera, float)
         eye = -world_to_camera[:3, :3].T @ world_to_camera[:3, 3]
         ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)

@@ -221,6 +221,10 @@ class ObjectPass:
         }
         #: each part's (first face, stop face, prepared material)
         self._parts = [(a, b, m) for (a, b, _), m in zip(pieces, prepared, strict=True)]
+        #: each part's material textures, uploaded once for every shader variant's draws
+        self._textures = [
+            {name: resources.image(data) for name, data in m["textures"].items()} for m in prepared
+        ]
         self._build = {
             "groups": groups,
             "level_count": level_count,
@@ -254,7 +258,7 @@ class ObjectPass:
         specular_aa, sample_shading = variant
         b = self._build
         draws = []
-        for first, stop, mat in self._parts:
+        for (first, stop, mat), textures in zip(self._parts, self._textures, strict=True):
             sources = object_sources(
                 mat,
                 b["groups"],
@@ -271,8 +275,8 @@ class ObjectPass:
             units = TextureUnits()
             for name, (texture, _) in self.units.items():
                 units.add(name, texture)
-            for name, data in mat["textures"].items():
-                units.add(name, self.resources.image(data))
+            for name, texture in textures.items():
+                units.add(name, texture)
             set_uniforms(program, {**b["shared"], **mat["uniforms"]})
             if self._light is not None:
                 set_uniforms(program, self._light[0])

@@ -50,10 +50,11 @@ float depth_at(ivec2 q, ivec2 last) {
     return texelFetch(depth, clamp(q, ivec2(0), last), 0).r;
 }
 
-// whether a neighbour's centre is on another surface than p's (both on the object; the
-// silhouette is left to the contrast test and the coverage samples): the pair's depth difference against the surface's depth change over one pixel, from the nearer
-// neighbour on each axis, the smaller of the two pixels' (so the test is symmetric: the
-// pixels on both sides of an edge are marked)
+// whether a neighbour's centre is on another surface than p's, p's centre being on the
+// object (a neighbour that missed it is left to the contrast test and the coverage samples:
+// the silhouette): the pair's depth difference against the surface's depth change over one
+// pixel, from the nearer neighbour on each axis, the smaller of the two pixels' (so the test
+// is symmetric: the pixels on both sides of an edge are marked)
 bool edge_at(ivec2 p, ivec2 last) {
     float z[25];   // the 5 × 5 neighbourhood's depths, row-major around p
     for (int j = 0; j < 5; ++j)
@@ -69,7 +70,7 @@ bool edge_at(ivec2 p, ivec2 last) {
     for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 3; ++i) {
             float q = z[5 * (j + 1) + (i + 1)];
-            if (q >= 1.0 || zp >= 1.0) continue;
+            if (q >= 1.0) continue;
             vec2 s = min(slope[4], slope[3 * j + i]);
             float tolerance = same_surface * (float(abs(i - 1)) * s.x + float(abs(j - 1)) * s.y);
             if (abs(q - zp) > tolerance + 1e-6) return true;

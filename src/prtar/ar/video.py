@@ -337,14 +337,28 @@ class ThreadedWriter:
         self._queue: queue.Queue = queue.Queue(maxsize=max(int(depth), 1))
         self._error: BaseException | None = None
         self._writer: VideoWriter | None = None
+        self._closing = False  # set by __exit__: write what is queued, then stop
         self._thread = threading.Thread(target=self._run, name="prtar-encode", daemon=True)
 
     def __enter__(self):
         self._thread.start()
         return self
 
+    def _next(self):
+        """The next frame queued, None once the writer is closing and none is left. Waits in
+        steps: the caller's put can be cut short between queueing a frame and waking this
+        thread (a signal's KeyboardInterrupt raised in the main thread, ``prtar.cli``'s
+        watchdog), and a wait without a timeout then never ended (``prtar ar`` hung after a
+        SIGTERM about once in eight)."""
+        while True:
+            try:
+                return self._queue.get(timeout=0.1)
+            except queue.Empty:
+                if self._closing:
+                    return None
+
     def _run(self) -> None:
-        while (rgb := self._queue.get()) is not None:
+        while (rgb := self._next()) is not None:
             if self._error is not None:
                 continue  # drain: the caller sees the error
             try:
@@ -363,7 +377,7 @@ class ThreadedWriter:
         self._queue.put(rgb)
 
     def __exit__(self, exc_type, exc, tb):
-        self._queue.put(None)
+        self._closing = True
         self._thread.join()
         if exc_type is None and self._error is not None:
             exc_type, exc, tb = type(self._error), self._error, None

@@ -523,8 +523,11 @@ def test_sigterm_in_ar_leaves_no_ffmpeg_and_no_partial_video(files, tmp_path):
     import cv2
 
     video = tmp_path / "in.avi"
+    # long enough that the run is still going when the signal comes: 3,000 marker-less
+    # frames once took seconds, and since the marker search got faster the whole run now
+    # ended before it now and then (exit 2, "marker not found in any of 3000 frames")
     writer = cv2.VideoWriter(str(video), cv2.VideoWriter_fourcc(*"MJPG"), 30, (64, 48))
-    for i in range(3000):
+    for i in range(12000):
         writer.write(np.full((48, 64, 3), i % 200, np.uint8))
     writer.release()
     out = tmp_path / "out.mp4"

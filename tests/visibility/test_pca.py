@@ -78,3 +78,13 @@ def test_compact_coefficients_report_their_true_error(rng):
     between = (fit.rms_error + half.rms_error) / 2
     assert pca.compact(fit, between).coefficients.dtype == np.float32
     assert pca.compact(fit, fit.rms_error / 2) is fit  # already over the target: unchanged
+
+
+def test_sum_of_squares_against_float64_sum(rng):
+    # reference: numpy's float64 sum of the squares; no components (K = 0) sums to 0 exactly
+    a = rng.normal(size=(300, 5)).astype(np.float32)
+    assert pca.sum_of_squares(a) == pytest.approx(float(np.sum(a.astype(np.float64) ** 2)))
+    for _ in range(20):  # freed NaN memory nearby: an empty contraction must not pick it up
+        del_me = np.full(300, np.nan)
+        del del_me
+        assert pca.sum_of_squares(np.zeros((300, 0), np.float32)) == 0.0

@@ -250,7 +250,10 @@ class SSDFTexture:
             (1, 1, fx * fy),
         ):
             texels = self.stack[face, y0 + dy, x0 + dx]  # (m, j, 1 + K)
-            value = texels[..., 0] + np.einsum("mjk,mk->mj", texels[..., 1:], coefficients)
+            value = texels[..., 0]
+            if self.components:  # K = 0: the mean alone (numpy's einsum over an empty k
+                # has returned uninitialised memory, NaN, in CI)
+                value = value + np.einsum("mjk,mk->mj", texels[..., 1:], coefficients)
             out += w * value
         return out
 

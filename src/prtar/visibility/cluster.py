@@ -213,7 +213,7 @@ def fit(client, row_futures, rows, d, dtype, components, error_target, seed=0) -
     flips = ((recon > 0) != (x > 0)).sum()
     coefficients, flips = dask.compute(coefficients, flips)
     coefficients = np.asarray(coefficients, dtype=np.float32)
-    captured = float(np.einsum("ij,ij->", coefficients, coefficients, dtype=np.float64))
+    captured = pca_.sum_of_squares(coefficients)
     return pca_.PCA(
         mean=mean32,
         basis=basis,

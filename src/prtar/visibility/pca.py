@@ -68,6 +68,18 @@ def _chunks(n: int):
         yield slice(start, min(start + CHUNK_ROWS, n))
 
 
+def sum_of_squares(a: np.ndarray) -> float:
+    """Σ a², accumulated in float64.  a : (n, K), possibly empty (0.0 then)
+
+    The empty case is explicit: over an empty contraction (K = 0 PCA components) numpy's
+    einsum has returned uninitialised memory, NaN, in CI.
+    """
+    a = np.asarray(a)
+    if a.size == 0:
+        return 0.0
+    return float(np.einsum("ij,ij->", a, a, dtype=np.float64))
+
+
 def _moments(x: np.ndarray, right: np.ndarray | None = None):
     """Column mean (D,) float64 and ‖X − μ‖²_F, in one chunked pass; with ``right`` (D, l)
     also (X − μ) @ right (n, l) float32 in the same pass (one conversion of X's rows fewer)."""
@@ -80,7 +92,7 @@ def _moments(x: np.ndarray, right: np.ndarray | None = None):
             product[s] = c @ right
         c = c.astype(np.float64)  # float64: the RMS error is a difference of such sums
         total += c.sum(axis=0)
-        square += float(np.einsum("ij,ij->", c, c))
+        square += sum_of_squares(c)
     mean = total / max(len(x), 1)
     if product is not None:
         product -= mean.astype(np.float32) @ right
@@ -224,7 +236,7 @@ def fit(
         recon = coefficients[s] @ basis
         recon += mean32
         flips += int(np.count_nonzero((recon > 0) != (original > 0)))
-    captured = float(np.einsum("ij,ij->", coefficients, coefficients, dtype=np.float64))
+    captured = sum_of_squares(coefficients)
     return PCA(
         mean=mean32,
         basis=basis,
@@ -253,7 +265,7 @@ def compact(fit_: PCA, error_target: float) -> PCA:
     rounding = 0.0
     for s in _chunks(len(c)):
         delta = half[s].astype(np.float64) - c[s]
-        rounding += float(np.einsum("ij,ij->", delta, delta))
+        rounding += sum_of_squares(delta)
     rms = float(np.sqrt(fit_.rms_error**2 + rounding / (len(c) * fit_.basis.shape[1])))
     if rms > error_target:
         return fit_

@@ -3,6 +3,12 @@
 Drag with the left mouse button to orbit, scroll to move closer or farther; the title shows
 frames per second. Parses options and calls ``prtar.render.gl.GLRenderer`` with the window's
 OpenGL context; where no display exists it says so on one line.
+
+While the view moves it draws with the renderer's interactive settings (on a software
+rasteriser: no anti-aliasing, per-vertex diffuse, fewer SSDF components). Once it has rested
+for ``--still`` seconds it draws the view once more as ``prtar render`` would (4-sample
+coverage anti-aliasing with the adaptive supersampling, per-pixel diffuse, every component)
+and keeps that still on screen, drawing nothing more, until the next input.
 """
 
 from __future__ import annotations
@@ -17,6 +23,10 @@ from prtar.errors import PrtarError
 #: budget: at K = 48 (the precompute's default on the sample models) the view's frame costs
 #: twice the CPU of K = 12 (docs/benchmarks.md, "Real-time renderer").
 SOFTWARE_COMPONENTS = 24
+#: seconds of rest before the still frame (``--still``)
+STILL_AFTER_S = 0.3
+#: samples of the still frame's anti-aliasing (``prtar render``'s default)
+STILL_SAMPLES = 4
 
 
 def register(sub) -> None:
@@ -61,7 +71,19 @@ def register(sub) -> None:
         "--background", default="0.5", metavar="GREY", help="floor/background grey (linear)"
     )
     p.add_argument(
-        "--frames", type=int, default=0, help="quit after this many frames (0: run until closed)"
+        "--still",
+        type=float,
+        default=STILL_AFTER_S,
+        metavar="SECONDS",
+        help="once the view has rested this long, draw it once at full quality (as `prtar "
+        "render`: anti-aliased and refined) and keep it until the next input; 0: never "
+        f"(default {STILL_AFTER_S})",
+    )
+    p.add_argument(
+        "--frames",
+        type=int,
+        default=0,
+        help="quit after this many frames, the still included (0: run until closed)",
     )
     p.set_defaults(func=run)
 
@@ -104,7 +126,6 @@ def run(args) -> int:
         asset_material,
         check_exposure,
         check_fov,
-        frame_object,
         load_asset,
         load_light,
         parse_material,
@@ -122,15 +143,14 @@ def run(args) -> int:
         raise PrtarError(f"--background must be a number, got {args.background!r}") from None
     if args.samples is not None and not 0 <= args.samples <= 16:
         raise PrtarError(f"--samples must be in 0..16, got {args.samples}")
+    still_after = finite(args.still, "--still", 0.0, low_open=False)
     asset = load_asset(args.asset)  # bad files are reported before a window opens
     light = load_light(args.light)
     material = asset_material(asset, parse_material(args.material))
     glfw, window = _open_window(width, height)
     try:
         import moderngl
-        import numpy as np
 
-        from prtar.render.camera import Camera
         from prtar.render.gl import GLRenderer
 
         ctx = moderngl.create_context(require=330)
@@ -141,70 +161,58 @@ def run(args) -> int:
         components = args.max_components
         if components is None and software:
             components = SOFTWARE_COMPONENTS
-        renderer = GLRenderer(
-            asset,
-            light,
-            material,
-            width,
-            height,
-            samples=samples,
-            ctx=ctx,
-            diffuse=args.diffuse,
-            max_components=components,
-        )
+        settings = dict(samples=samples, diffuse=args.diffuse, max_components=components)
+        renderer = GLRenderer(asset, light, material, width, height, ctx=ctx, **settings)
         diffuse = renderer.diffuse
-        framing = frame_object(asset, 30.0, 25.0, None, width, height, args.fov)
-        eye = framing.centre  # the framing orbit camera sits at the right distance
-        lo = np.asarray(asset.vertices).min(axis=0)
-        hi = np.asarray(asset.vertices).max(axis=0)
-        centre = (lo + hi) / 2
-        state = {
-            "az": 30.0,
-            "el": 25.0,
-            "dist": float(np.linalg.norm(eye - centre)),
-            "drag": None,
-        }
-
-        def on_button(win, button, action, mods):
-            if button == glfw.MOUSE_BUTTON_LEFT:
-                state["drag"] = glfw.get_cursor_pos(win) if action == glfw.PRESS else None
-
-        def on_move(win, x, y):
-            if state["drag"] is not None:
-                x0, y0 = state["drag"]
-                state["az"] -= 0.4 * (x - x0)
-                state["el"] = float(np.clip(state["el"] + 0.4 * (y - y0), -5.0, 89.0))
-                state["drag"] = (x, y)
-
-        def on_scroll(win, dx, dy):
-            state["dist"] *= 0.9**dy
+        view = Orbit.framing(asset, width, height, args.fov)
+        stills = StillFrames(
+            lambda: GLRenderer(asset, light, material, width, height, ctx=ctx, **STILL),
+            renderer,
+            settings,
+            still_after,
+        )
+        glfw.set_mouse_button_callback(window, view.on_button)
+        glfw.set_cursor_pos_callback(window, view.on_move)
+        glfw.set_scroll_callback(window, view.on_scroll)
 
         def on_key(win, key, scancode, action, mods):
             if action == glfw.PRESS and key in (glfw.KEY_ESCAPE, glfw.KEY_Q):
                 glfw.set_window_should_close(win, True)
 
-        glfw.set_mouse_button_callback(window, on_button)
-        glfw.set_cursor_pos_callback(window, on_move)
-        glfw.set_scroll_callback(window, on_scroll)
         glfw.set_key_callback(window, on_key)
+        glfw.set_window_refresh_callback(window, lambda win: stills.expose())
+
+        def show(drawn) -> None:
+            ctx.screen.use()  # the window's (detect_framebuffer would find the renderer's)
+            fw, fh = glfw.get_framebuffer_size(window)
+            drawn.display((0, 0, fw, fh), background=(background,) * 3, exposure=2.0**args.exposure)
+            glfw.swap_buffers(window)
 
         frames, shown, last = 0, 0, time.perf_counter()
         while not glfw.window_should_close(window):
-            camera = Camera.orbit(
-                state["az"], state["el"], state["dist"], centre, width, height, args.fov
-            )
-            renderer.draw(camera)
-            screen = ctx.detect_framebuffer()
-            screen.use()
-            fw, fh = glfw.get_framebuffer_size(window)
-            renderer.display(
-                (0, 0, fw, fh), background=(background,) * 3, exposure=2.0**args.exposure
-            )
-            glfw.swap_buffers(window)
+            camera = view.camera(width, height, args.fov)
+            now = time.perf_counter()
+            step = stills.step(camera, glfw.get_framebuffer_size(window), now)
+            if step == "rest":  # the still is on screen: nothing to draw until an input
+                if stills.exposed:
+                    show(stills.drawn)
+                    stills.exposed = False
+                glfw.wait_events_timeout(0.1)
+                continue
+            t0 = time.perf_counter()
+            stills.drawn.draw(camera)
+            show(stills.drawn)
             glfw.poll_events()
             frames += 1
             now = time.perf_counter()
-            if now - last >= 0.5:
+            if step == "still":
+                glfw.set_window_title(
+                    window,
+                    f"prtar view — still ({stills.description}, {now - t0:.2f} s) — "
+                    f"{width}×{height}",
+                )
+                shown, last = frames, now
+            elif now - last >= 0.5:
                 fps = (frames - shown) / (now - last)
                 glfw.set_window_title(
                     window,
@@ -214,7 +222,104 @@ def run(args) -> int:
                 shown, last = frames, now
             if args.frames and frames >= args.frames:
                 break
+        stills.release()
         renderer.release()
     finally:
         glfw.terminate()
     return 0
+
+
+#: the still frame's renderer settings: ``prtar render``'s (coverage AA on a software
+#: rasteriser, MSAA on a GPU, each with the adaptive supersampling; per-pixel diffuse; every
+#: SSDF component)
+STILL = dict(samples=STILL_SAMPLES, diffuse="pixel", max_components=None)
+
+
+class Orbit:
+    """The view's orbit camera, moved by the mouse (drag: azimuth and elevation; scroll:
+    distance). Angles in degrees, distance in metres, around ``centre (3,)``."""
+
+    def __init__(self, centre, azimuth: float, elevation: float, distance: float):
+        self.centre, self.azimuth, self.elevation = centre, azimuth, elevation
+        self.distance, self.drag = distance, None
+
+    @classmethod
+    def framing(cls, asset, width: int, height: int, fov: float) -> Orbit:
+        """Where ``prtar render`` looks from by default (orbit:30,25, the object framed)."""
+        from prtar.render.picture import orbit_target
+
+        centre, distance = orbit_target(asset, width, height, fov)
+        return cls(centre, 30.0, 25.0, distance)
+
+    def camera(self, width: int, height: int, fov: float):
+        from prtar.render.camera import Camera
+
+        return Camera.orbit(
+            self.azimuth, self.elevation, self.distance, self.centre, width, height, fov
+        )
+
+    def on_button(self, win, button, action, mods) -> None:
+        import glfw
+
+        if button == glfw.MOUSE_BUTTON_LEFT:
+            self.drag = glfw.get_cursor_pos(win) if action == glfw.PRESS else None
+
+    def on_move(self, win, x, y) -> None:
+        if self.drag is not None:
+            x0, y0 = self.drag
+            self.azimuth -= 0.4 * (x - x0)
+            self.elevation = min(max(self.elevation + 0.4 * (y - y0), -5.0), 89.0)
+            self.drag = (x, y)
+
+    def on_scroll(self, win, dx, dy) -> None:
+        self.distance *= 0.9**dy
+
+
+class StillFrames:
+    """When to draw the still frame, and with which renderer.
+
+    make_still : () → the still's GLRenderer, made at the first rest (None when the
+    interactive renderer already draws with the still's settings, as on a GPU: it is then
+    the still's too, and resting only stops the redraws); rest_s : seconds of an unchanged
+    camera before the still (0: never)
+    """
+
+    def __init__(self, make_still, renderer, settings: dict, rest_s: float):
+        self.renderer, self.rest_s = renderer, float(rest_s)
+        self._make = make_still
+        self._still = None
+        same = renderer.samples >= STILL_SAMPLES and renderer.refine > 0
+        same = same and renderer.diffuse == "pixel" and settings.get("max_components") is None
+        self._own = not same  # the still needs a renderer of its own
+        self.description = (
+            f"{STILL_SAMPLES}× anti-aliasing with refinement, diffuse per pixel"
+            if self._own
+            else "as drawn"
+        )
+        self.drawn = renderer  #: the renderer whose frame is (to be) on screen
+        self.exposed = False  #: the window asked for a redraw while the still was shown
+        self._key, self._since, self._resting = None, 0.0, False
+
+    def expose(self) -> None:
+        self.exposed = True
+
+    def step(self, camera, window_size, now: float) -> str:
+        """ "move" (draw with the interactive renderer), "still" (draw the still now) or
+        "rest" (the still is shown: draw nothing) for this ``camera`` at time ``now``."""
+        key = (camera.world_to_camera.tobytes(), tuple(window_size))
+        if key != self._key:
+            self._key, self._since, self._resting = key, now, False
+        if self._resting:
+            return "rest"
+        if self.rest_s > 0 and now - self._since >= self.rest_s:
+            if self._own and self._still is None:
+                self._still = self._make()
+            self.drawn = self._still if self._own else self.renderer
+            self._resting = True
+            return "still" if self._own else "rest"
+        self.drawn = self.renderer
+        return "move"
+
+    def release(self) -> None:
+        if self._still is not None:
+            self._still.release()

@@ -45,16 +45,21 @@ def frame(
 ) -> Camera:
     """An orbit camera (degrees; metres) around the asset's bounding-box centre; ``distance``
     None frames the whole object in the field of view (``fov`` vertical, degrees)."""
+    target, framed = orbit_target(asset, width, height, fov)
+    distance = framed if distance is None else distance
+    return Camera.orbit(azimuth, elevation, distance, target, width, height, fov)
+
+
+def orbit_target(asset, width: int, height: int, fov: float) -> tuple[np.ndarray, float]:
+    """What :func:`frame` orbits: the asset's bounding-box centre (3,) in the world, and the
+    distance at which the whole object fits the field of view (``fov`` vertical, degrees)."""
     from prtar.render.reference import asset_mesh
 
     vertices = asset_mesh(asset)[0]
     lo, hi = vertices.min(axis=0), vertices.max(axis=0)
-    target = (lo + hi) / 2
-    if distance is None:
-        radius = 0.5 * float(np.linalg.norm(hi - lo))
-        half_fov = np.radians(min(fov, fov * width / height)) / 2
-        distance = 1.25 * radius / np.sin(half_fov)
-    return Camera.orbit(azimuth, elevation, distance, target, width, height, fov)
+    radius = 0.5 * float(np.linalg.norm(hi - lo))
+    half_fov = np.radians(min(fov, fov * width / height)) / 2
+    return (lo + hi) / 2, 1.25 * radius / float(np.sin(half_fov))
 
 
 def _gl(asset, light, material, camera, samples, cosine, refine=None):

@@ -10,6 +10,9 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
+#: the X display fixture (``display``) for window tests
+pytest_plugins = ["tests.x11"]
+
 
 @pytest.fixture
 def rng():

@@ -7,7 +7,6 @@ sphere where the true pose projects it, the camera frame elsewhere.
 
 import json
 import os
-import shutil
 import subprocess
 import sys
 import time
@@ -18,35 +17,14 @@ import pytest
 from prtar.ar.video import FrameSource, VideoWriter
 from prtar.cli import main
 from tests.ar.conftest import SPHERE_RADIUS
+from tests.x11 import WINDOW_WAIT_S, photograph, wait_for_window, x
+from tests.x11 import title as _title
 
 # the sphere's centre must differ from the camera frame by at least this (8-bit levels)
 MIN_DRAWN_LEVELS = 30.0
 # away from the sphere and its shadow the window shows the frame: mean |difference| (mp4v
 # round trip ~1 level, sensor noise between frames of the still segment ~1.5)
 MAX_BACKGROUND_LEVELS = 4.0
-WINDOW_WAIT_S = 60.0
-TOOLS = ("Xvfb", "xdotool", "xwd")
-
-
-def read_xwd(data: bytes) -> np.ndarray:
-    """An X window dump (``xwd``, ZPixmap, 24/32 bits per pixel TrueColor) as RGB uint8."""
-    header = np.frombuffer(data[:100], ">u4")
-    header_size, width, height = int(header[0]), int(header[4]), int(header[5])
-    bits_per_pixel, bytes_per_line, colors = int(header[11]), int(header[12]), int(header[19])
-    masks = header[14:17]  # red, green, blue
-    byte_order = int(header[7])  # 0 LSBFirst
-    if bits_per_pixel != 32:
-        raise ValueError(f"expected 32 bits per pixel, got {bits_per_pixel}")
-    start = header_size + 12 * colors
-    raw = np.frombuffer(
-        data[start : start + bytes_per_line * height], "<u4" if byte_order == 0 else ">u4"
-    )
-    pixels = raw.reshape(height, bytes_per_line // 4)[:, :width]
-    out = []
-    for mask in masks:
-        shift = (int(mask) & -int(mask)).bit_length() - 1
-        out.append(((pixels & mask) >> shift).astype(np.uint8))
-    return np.stack(out, axis=-1)
 
 
 @pytest.fixture(scope="module")
@@ -61,63 +39,6 @@ def still_clip(sequence, ar_inputs):
     return path, still[0]
 
 
-@pytest.fixture
-def display():
-    missing = [t for t in TOOLS if shutil.which(t) is None]
-    if missing:
-        pytest.skip(f"needs {missing} (Debian xvfb xdotool x11-apps; make installs them)")
-    from pathlib import Path
-
-    number = next(
-        n
-        for n in range(90, 200)
-        if not Path(f"/tmp/.X{n}-lock").exists() and not Path(f"/tmp/.X11-unix/X{n}").exists()
-    )
-    server = subprocess.Popen(
-        ["Xvfb", f":{number}", "-screen", "0", "800x600x24", "-nolisten", "tcp"],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
-    )
-    deadline = time.monotonic() + 20
-    while not Path(f"/tmp/.X11-unix/X{number}").exists() and server.poll() is None:
-        if time.monotonic() > deadline:
-            break
-        time.sleep(0.05)
-    yield f":{number}"
-    assert server.poll() is None, server.stderr.read().decode()[-2000:]
-    server.terminate()
-    server.wait(timeout=10)
-
-
-def _x(display, *args, timeout=20.0) -> str:
-    env = {**os.environ, "DISPLAY": display}
-    return subprocess.run(
-        args, env=env, capture_output=True, check=True, timeout=timeout
-    ).stdout.decode(errors="replace")
-
-
-def _wait_for_window(display, app) -> str:
-    """The id of the app's window once it is mapped (fails with the app's error if it exits)."""
-    env = {**os.environ, "DISPLAY": display}
-    deadline = time.monotonic() + WINDOW_WAIT_S
-    while time.monotonic() < deadline:
-        if app.poll() is not None:
-            pytest.fail(f"prtar live exited {app.returncode}: {app.stderr.read().decode()}")
-        found = subprocess.run(
-            ["xdotool", "search", "--onlyvisible", "--name", "prtar live"],
-            env=env,
-            capture_output=True,
-        )
-        if found.returncode == 0 and found.stdout.split():
-            return found.stdout.split()[0].decode()
-        time.sleep(0.2)
-    pytest.fail("no prtar live window appeared")
-
-
-def _title(display, wid: str) -> str:
-    return _x(display, "xdotool", "getwindowname", wid).strip()
-
-
 @pytest.mark.gl
 @pytest.mark.slow
 def test_live_window_shows_the_composite(display, sequence, ar_inputs, still_clip, tmp_path):
@@ -130,27 +51,24 @@ def test_live_window_shows_the_composite(display, sequence, ar_inputs, still_cli
     argv += ["--snapshots", str(tmp_path)]
     app = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
-        wid = _wait_for_window(display, app)
+        wid = wait_for_window(display, app, "prtar live")
         deadline = time.monotonic() + WINDOW_WAIT_S
         while "frame" not in _title(display, wid) and time.monotonic() < deadline:
             time.sleep(0.1)
-        _x(display, "xdotool", "windowfocus", "--sync", wid)
-        _x(display, "xdotool", "key", "--window", wid, "space")  # pause
+        x(display, "xdotool", "windowfocus", "--sync", wid)
+        x(display, "xdotool", "key", "--window", wid, "space")  # pause
         time.sleep(1.0)
-        dump = subprocess.run(
-            ["xwd", "-silent", "-id", wid], env=env, capture_output=True, check=True
-        ).stdout
-        _x(display, "xdotool", "key", "--window", wid, "s")  # snapshot
+        shot = photograph(display, wid)
+        x(display, "xdotool", "key", "--window", wid, "s")  # snapshot
         deadline = time.monotonic() + 20
         while not (tmp_path / "snapshot_000.png").exists() and time.monotonic() < deadline:
             time.sleep(0.1)
-        _x(display, "xdotool", "key", "--window", wid, "q")
+        x(display, "xdotool", "key", "--window", wid, "q")
         out, err = app.communicate(timeout=60)
     finally:
         if app.poll() is None:
             app.kill()
     assert app.returncode == 0, err.decode()
-    shot = read_xwd(dump)
     frame = sequence.frames[frame_index]
     h, w = frame.shape[:2]
     assert shot.shape[:2] == (h, w)

@@ -3,6 +3,7 @@
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -54,3 +55,73 @@ def test_display_pass_is_the_srgb_composite(ctx, scene, light, camera):  # noqa:
     expected = image.linear_to_srgb(exposure * linear)
     assert np.abs(shown - expected).max() <= SRGB_TOL
     assert (out["floor_ratio"] < 0.9).any(), "the composite must show the floor shadow"
+
+
+def _expected_window(renderer, view, grey: float) -> np.ndarray:
+    """What the view's window shows of ``renderer``'s frame: the composite over the grey
+    floor, sRGB-encoded (prtar.render.composite, then image.linear_to_srgb), in [0, 1]."""
+    from prtar.render import image
+    from prtar.render.composite import composite
+
+    out = renderer.render(view)
+    background = np.full((view.height, view.width, 3), grey, np.float32)
+    linear = composite(background, out["color"], out["alpha"], out["floor_ratio"])
+    return image.linear_to_srgb(linear)
+
+
+@pytest.mark.gl
+@pytest.mark.slow
+def test_view_window_rests_on_the_anti_aliased_frame(display, scene, light, ctx, tmp_path):  # noqa: F811
+    # reference: the same camera rendered headless by GLRenderer with prtar render's settings
+    # (cli.view.STILL), composited and sRGB-encoded in numpy; the interactive frame (no AA on
+    # llvmpipe) is the wrong answer the window must have left behind once it rests
+    from prtar.cli._common import asset_material
+    from prtar.cli.view import SOFTWARE_COMPONENTS, STILL, Orbit
+    from prtar.render.gl import GLRenderer
+    from prtar.render.gl.renderer import is_software
+    from tests.x11 import photograph, wait_for_title, wait_for_window, x
+
+    if not is_software(ctx):
+        pytest.skip("the interactive settings differ from the still's only on a software GL")
+    w, h, fov, grey = 160, 120, 40.0, 0.5
+    scene.save(tmp_path / "a.prtar")
+    light.save(tmp_path / "l.light")
+    argv = [sys.executable, "-m", "prtar", "view", str(tmp_path / "a.prtar")]
+    argv += ["--light", str(tmp_path / "l.light"), "--size", f"{w}x{h}", "--still", "0.3"]
+    env = {**os.environ, "DISPLAY": display}
+    app = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    shots = []
+    try:
+        wid = wait_for_window(display, app, "prtar view")
+        wait_for_title(display, wid, "still")
+        shots.append(photograph(display, wid))
+        # drag 40 pixels to the right: the orbit turns 0.4° a pixel, then rests on a new still
+        x(display, "xdotool", "mousemove", "--window", wid, str(w // 2), str(h // 2))
+        x(display, "xdotool", "mousedown", "1")
+        x(display, "xdotool", "mousemove", "--window", wid, str(w // 2 + 40), str(h // 2))
+        x(display, "xdotool", "mouseup", "1")
+        time.sleep(1.5)
+        wait_for_title(display, wid, "still")
+        shots.append(photograph(display, wid))
+        x(display, "xdotool", "key", "--window", wid, "q")
+        out, err = app.communicate(timeout=60)
+    finally:
+        if app.poll() is None:
+            app.kill()
+    assert app.returncode == 0, err.decode()
+    material = asset_material(scene, None)
+    interactive = dict(samples=0, diffuse="auto", max_components=SOFTWARE_COMPONENTS)
+    still = GLRenderer(scene, light, material, w, h, ctx=ctx, **STILL)
+    fast = GLRenderer(scene, light, material, w, h, ctx=ctx, **interactive)
+    orbit = Orbit.framing(scene, w, h, fov)
+    for k, shot in enumerate(shots):
+        view = orbit.camera(w, h, fov)
+        assert shot.shape == (h, w, 3)
+        shown = shot / 255.0
+        err_still = np.abs(shown - _expected_window(still, view, grey))
+        err_fast = np.abs(shown - _expected_window(fast, view, grey))
+        assert err_still.max() <= SRGB_TOL, (k, err_still.max())
+        assert err_fast.max() > 20 * SRGB_TOL, (k, err_fast.max())  # it did leave it behind
+        orbit.azimuth -= 0.4 * 40
+    still.release()
+    fast.release()

@@ -152,11 +152,10 @@ def run(args) -> int:
         import moderngl
 
         from prtar.render.gl import GLRenderer
+        from prtar.render.gl.renderer import is_software
 
         ctx = moderngl.create_context(require=330)
-        software = any(
-            k in ctx.info.get("GL_RENDERER", "").lower() for k in ("llvmpipe", "softpipe")
-        )
+        software = is_software(ctx)
         samples = args.samples if args.samples is not None else (0 if software else 4)
         components = args.max_components
         if components is None and software:

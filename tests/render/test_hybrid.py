@@ -157,3 +157,21 @@ def test_an_asset_without_sample_or_transfer_shades_every_lobe_through_the_ssdf(
     assert hybrid.HybridSample.from_asset(asset) is None
     light = _sky_and_sun()
     assert reference.Scene.from_asset(asset).hybrid_light(light) is light
+
+
+def test_light_splits_are_made_once_per_light_and_the_sample_once_per_asset():
+    import copy
+
+    asset, light = _scene(), _sky_and_sun()
+    splits = hybrid.LightSplits(asset)
+    first = splits(light)
+    assert splits(light) is first  # the same light again: the same split
+    sample = splits.sample()
+    twin = copy.deepcopy(light)  # another light (by identity) with the same content
+    again = splits(twin)
+    assert again is not first and splits.sample() is sample
+    # reference: the split from hybrid_light itself, with a sample built afresh
+    direct = hybrid.hybrid_light(light, hybrid.HybridSample.from_asset(asset))
+    np.testing.assert_allclose(again.source["hybrid_shares"], direct.source["hybrid_shares"])
+    assert splits(light, hybrid=False) is light  # no split, no cut
+    assert len(splits(light, max_lobes=1).lobes) == 1

@@ -194,3 +194,43 @@ def hybrid_light(
     if max_lobes is not None and hasattr(out, "limited"):
         out = out.limited(max_lobes)
     return out
+
+
+class LightSplits:
+    """:func:`hybrid_light` of one asset, once per light: what both renderers shade.
+
+    The asset's :class:`HybridSample` is built at the first light that can be split (its
+    map transfer is the costly part, so once per asset); the last light's result is kept
+    for as long as the same light (by identity) and settings come again.
+
+    asset : the asset as the renderer draws it (``reference.truncated_components`` of it
+    under a component budget);  ssdf : its ``shading.SSDFTexture`` when the caller has one
+    """
+
+    def __init__(self, asset, ssdf: shading.SSDFTexture | None = None):
+        self.asset, self.ssdf = asset, ssdf
+        self._sample: list = []  # [HybridSample | None], once made
+        self._last: tuple | None = None  # (light, settings, result)
+
+    def sample(self) -> HybridSample | None:
+        """The asset's sample (None: it has no visibility sample or SH transfer)."""
+        if not self._sample:
+            self._sample.append(HybridSample.from_asset(self.asset, self.ssdf))
+        return self._sample[0]
+
+    def __call__(
+        self,
+        light,
+        cosine: str = shading.DEFAULT_COSINE,
+        max_lobes: int | None = None,
+        hybrid: bool = shading.DEFAULT_HYBRID,
+    ):
+        """``light`` split for this asset (``hybrid``: else only cut to ``max_lobes``)."""
+        settings = (cosine, max_lobes, hybrid)
+        if self._last is not None and self._last[0] is light and self._last[1] == settings:
+            return self._last[2]
+        splits = hybrid and hasattr(light, "split")
+        splits = splits and getattr(light, "residual_sh", None) is not None
+        out = hybrid_light(light, self.sample() if splits else None, cosine, max_lobes)
+        self._last = (light, settings, out)
+        return out

@@ -170,8 +170,7 @@ class Scene:
     asset: object
     face_parts: np.ndarray | None = None  # (f,) the part of each face (None: one part)
     _floor_cache: list = field(default_factory=list, repr=False)  # [(light, ratio grid)]
-    _hybrid_cache: list = field(default_factory=list, repr=False)  # [(light, key, split)]
-    _hybrid_sample: list = field(default_factory=list, repr=False)  # [HybridSample | None]
+    _splits: list = field(default_factory=list, repr=False)  # [hybrid.LightSplits]
 
     def floor_ratios(self, light) -> np.ndarray:
         """The receivers' RGB ratio for ``light`` (computed once per light).  (gy·gx, 3)"""
@@ -188,20 +187,17 @@ class Scene:
             tangents = asset_tangents(self.asset, self.vertices, self.faces, self.normals, self.uvs)
             self.tangents = tangents.reshape(-1, 4)
 
-    def hybrid_light(self, light, cosine: str = shading.DEFAULT_COSINE, max_lobes=None):
+    def hybrid_light(
+        self, light, cosine: str = shading.DEFAULT_COSINE, max_lobes=None, hybrid: bool = True
+    ):
         """``light`` as the renderers shade it on this asset (``prtar.render.hybrid``:
         split between the SSDF and the SH transfer, then cut to ``max_lobes``; once per
-        light)."""
-        from prtar.render import hybrid
+        light). hybrid False: only the cut."""
+        from prtar.render import hybrid as hybrid_
 
-        cached = self._hybrid_cache
-        key = (cosine, max_lobes)
-        if not cached or cached[0][0] is not light or cached[0][1] != key:
-            if not self._hybrid_sample:  # once per asset: its map transfer is the costly part
-                self._hybrid_sample.append(hybrid.HybridSample.from_asset(self.asset, self.ssdf))
-            sample = self._hybrid_sample[0]
-            cached[:] = [(light, key, hybrid.hybrid_light(light, sample, cosine, max_lobes))]
-        return cached[0][2]
+        if not self._splits:
+            self._splits.append(hybrid_.LightSplits(self.asset, self.ssdf))
+        return self._splits[0](light, cosine, max_lobes, hybrid)
 
     @classmethod
     def from_asset(cls, asset, material=None) -> Scene:
@@ -463,10 +459,7 @@ def render(
         from prtar.materials.parts import face_parts
 
         scene.face_parts = face_parts(material, len(scene.faces))
-    if hybrid:
-        light = scene.hybrid_light(light, cosine, max_lobes)
-    elif max_lobes is not None:
-        light = light.limited(max_lobes)
+    light = scene.hybrid_light(light, cosine, max_lobes, hybrid)
     h, w = camera.height, camera.width
     pixels, pixel_of = sample_pixels(w, h, samples)
     n = len(pixels)

@@ -120,7 +120,7 @@ class GLRenderer:
         occlusion_edges: bool | None = None,
         refine: bool | float | None = None,
     ):
-        from prtar.render import shading
+        from prtar.render import hybrid, shading
         from prtar.render.gl.display import DisplayPass
         from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
         from prtar.render.gl.floor import FloorPass, has_floor
@@ -184,13 +184,12 @@ class GLRenderer:
         self.asset = asset
         self.max_lobes = max_lobes
         # the hybrid split's sample sees the SSDF the object pass draws (max_components)
-        self._sample_asset = asset
+        sample_asset = asset
         if max_components is not None:
             from prtar.render.reference import truncated_components
 
-            self._sample_asset = truncated_components(asset, max_components)
-        self._hybrid_sample: list | None = None
-        self._split: tuple | None = None
+            sample_asset = truncated_components(asset, max_components)
+        self._splits = hybrid.LightSplits(sample_asset)
         #: draw depth first, then shade only visible fragments (saves the overdraw's shading)
         self.depth_prepass = True
         try:
@@ -277,19 +276,7 @@ class GLRenderer:
         """``light`` split between the SSDF and the SH transfer for this asset
         (``prtar.render.hybrid``, as the numpy renderer does), then cut to ``max_lobes``
         (its lamps kept, the rest into its SH residual). Once per light."""
-        from prtar.render import hybrid, shading
-
-        cached = self._split
-        if cached is not None and cached[0] is light:
-            return cached[1]
-        sample = None
-        if shading.DEFAULT_HYBRID and hasattr(light, "split"):
-            if self._hybrid_sample is None:
-                self._hybrid_sample = [hybrid.HybridSample.from_asset(self._sample_asset)]
-            sample = self._hybrid_sample[0]
-        out = hybrid.hybrid_light(light, sample, self.cosine, self.max_lobes)
-        self._split = (light, out)
-        return out
+        return self._splits(light, self.cosine, self.max_lobes)
 
     def prepare_light(self, light) -> dict:
         """The CPU half of :meth:`update_light` (packing the levels, the floor receivers'

@@ -72,9 +72,10 @@ def display():
 def x(display, *args, timeout=20.0) -> str:
     """Run an X client (xdotool, xwd, …) on ``display``; its stdout."""
     env = {**os.environ, "DISPLAY": display}
-    return subprocess.run(
-        args, env=env, capture_output=True, check=True, timeout=timeout
-    ).stdout.decode(errors="replace")
+    done = subprocess.run(args, env=env, capture_output=True, timeout=timeout)
+    if done.returncode != 0:
+        pytest.fail(f"{' '.join(args)} exited {done.returncode}: {done.stderr.decode()[-500:]}")
+    return done.stdout.decode(errors="replace")
 
 
 def wait_for_window(display, app, name: str) -> str:

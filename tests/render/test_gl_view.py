@@ -103,7 +103,8 @@ def test_view_window_rests_on_the_anti_aliased_frame(display, scene, light, ctx,
         time.sleep(1.5)
         wait_for_title(display, wid, "still")
         shots.append(photograph(display, wid))
-        x(display, "xdotool", "key", "--window", wid, "q")
+        # the press alone: the view closes its window on it, before a release could land
+        x(display, "xdotool", "keydown", "--window", wid, "q")
         out, err = app.communicate(timeout=60)
     finally:
         if app.poll() is None:

@@ -115,3 +115,12 @@ def photograph(display, wid: str) -> np.ndarray:
     env = {**os.environ, "DISPLAY": display}
     dump = subprocess.run(["xwd", "-silent", "-id", wid], env=env, capture_output=True, check=True)
     return read_xwd(dump.stdout)
+
+
+def quit_app(display, wid: str, app, key: str = "q", timeout: float = 60.0):
+    """Press ``key`` in the app's window and wait for it to exit: (stdout, stderr) bytes.
+
+    The press alone (no release): an app that closes its window on the press leaves the
+    release nowhere to go (xdotool then fails with BadWindow)."""
+    x(display, "xdotool", "keydown", "--window", wid, key)
+    return app.communicate(timeout=timeout)

@@ -17,7 +17,7 @@ import pytest
 from prtar.ar.video import FrameSource, VideoWriter
 from prtar.cli import main
 from tests.ar.conftest import SPHERE_RADIUS
-from tests.x11 import WINDOW_WAIT_S, photograph, wait_for_window, x
+from tests.x11 import WINDOW_WAIT_S, photograph, quit_app, wait_for_window, x
 from tests.x11 import title as _title
 
 # the sphere's centre must differ from the camera frame by at least this (8-bit levels)
@@ -63,8 +63,7 @@ def test_live_window_shows_the_composite(display, sequence, ar_inputs, still_cli
         deadline = time.monotonic() + 20
         while not (tmp_path / "snapshot_000.png").exists() and time.monotonic() < deadline:
             time.sleep(0.1)
-        x(display, "xdotool", "key", "--window", wid, "q")
-        out, err = app.communicate(timeout=60)
+        out, err = quit_app(display, wid, app)
     finally:
         if app.poll() is None:
             app.kill()

@@ -79,7 +79,7 @@ def test_view_window_rests_on_the_anti_aliased_frame(display, scene, light, ctx,
     from prtar.cli.view import SOFTWARE_COMPONENTS, STILL, Orbit
     from prtar.render.gl import GLRenderer
     from prtar.render.gl.renderer import is_software
-    from tests.x11 import photograph, wait_for_title, wait_for_window, x
+    from tests.x11 import photograph, quit_app, wait_for_title, wait_for_window, x
 
     if not is_software(ctx):
         pytest.skip("the interactive settings differ from the still's only on a software GL")
@@ -103,9 +103,7 @@ def test_view_window_rests_on_the_anti_aliased_frame(display, scene, light, ctx,
         time.sleep(1.5)
         wait_for_title(display, wid, "still")
         shots.append(photograph(display, wid))
-        # the press alone: the view closes its window on it, before a release could land
-        x(display, "xdotool", "keydown", "--window", wid, "q")
-        out, err = app.communicate(timeout=60)
+        out, err = quit_app(display, wid, app)
     finally:
         if app.poll() is None:
             app.kill()

@@ -134,3 +134,41 @@ def test_coloured_light_casts_a_coloured_shadow_in_the_composite(sequence, ar_in
         # 8-bit output over a shadow the numpy reference samples at pixel centres too
         np.testing.assert_allclose([red, blue], expected[[0, 2]], atol=0.03)
         assert blue > red + 0.1, (gl_composite, red, blue)
+
+
+@pytest.mark.gl
+def test_a_still_frame_is_the_renderers_defaults_composited(sequence, ar_inputs):
+    # reference: a compositor whose renderer has GLRenderer's own defaults (prtar render's:
+    # anti-aliased with the adaptive supersampling, per-pixel diffuse, every component) —
+    # SOFTWARE_AA's camera-rate options set back to their defaults — drawing the same frame
+    from prtar import visibility
+    from prtar.ar.session import load_material
+    from prtar.lighting.light import load
+    from prtar.render.gl.renderer import is_software
+
+    d = ar_inputs[0]
+    sc = scene.load(d / "scene.toml")
+    asset = visibility.load(d / "sphere.prtar")
+    light = load(d / "sky.light")
+    args = (asset, load_material(sc, asset), light, *sequence.size, sequence.camera_matrix)
+    try:
+        live = compose.Compositor(*args, sc.exposure, "gl", 4, diffuse="auto")
+    except PrtarError as exc:
+        pytest.skip(f"no GL here: {exc}")
+    defaults = dict.fromkeys(compose.SOFTWARE_AA)  # None: each option's default
+    full = compose.Compositor(
+        *args, sc.exposure, "gl", 4, ctx=live._gl.ctx, max_components=None, **defaults
+    )
+    frame, pose = sequence.frames[0], sequence.marker_to_camera[0]
+    live.draw(frame, pose, still=True)
+    still = live.read(frame).astype(int)
+    full.draw(frame, pose)
+    expected = full.read(frame).astype(int)
+    live.draw(frame, pose)
+    fast = live.read(frame).astype(int)
+    software = is_software(live._gl.ctx)
+    full.release()
+    live.release()
+    assert np.array_equal(still, expected)
+    if software:  # the camera-rate frame differs (on a GPU the two settings can agree)
+        assert np.abs(fast - expected).max() > 10

@@ -17,7 +17,7 @@ import pytest
 from prtar.ar.video import FrameSource, VideoWriter
 from prtar.cli import main
 from tests.ar.conftest import SPHERE_RADIUS
-from tests.x11 import WINDOW_WAIT_S, photograph, quit_app, wait_for_window, x
+from tests.x11 import WINDOW_WAIT_S, photograph, quit_app, wait_for_title, wait_for_window, x
 from tests.x11 import title as _title
 
 # the sphere's centre must differ from the camera frame by at least this (8-bit levels)
@@ -57,7 +57,9 @@ def test_live_window_shows_the_composite(display, sequence, ar_inputs, still_cli
             time.sleep(0.1)
         x(display, "xdotool", "windowfocus", "--sync", wid)
         x(display, "xdotool", "key", "--window", wid, "space")  # pause
-        time.sleep(1.0)
+        # paused: the frame redrawn once as prtar render would (compose.Compositor.draw's still)
+        wait_for_title(display, wid, "paused: still")
+        time.sleep(0.3)
         shot = photograph(display, wid)
         x(display, "xdotool", "key", "--window", wid, "s")  # snapshot
         deadline = time.monotonic() + 20

@@ -72,11 +72,11 @@ def _expected_window(renderer, view, grey: float) -> np.ndarray:
 @pytest.mark.gl
 @pytest.mark.slow
 def test_view_window_rests_on_the_anti_aliased_frame(display, scene, light, ctx, tmp_path):  # noqa: F811
-    # reference: the same camera rendered headless by GLRenderer with prtar render's settings
-    # (cli.view.STILL), composited and sRGB-encoded in numpy; the interactive frame (no AA on
+    # reference: the same camera rendered headless by GLRenderer with its defaults (prtar
+    # render's settings), composited and sRGB-encoded in numpy; the interactive frame (no AA on
     # llvmpipe) is the wrong answer the window must have left behind once it rests
     from prtar.cli._common import asset_material
-    from prtar.cli.view import SOFTWARE_COMPONENTS, STILL, Orbit
+    from prtar.cli.view import SOFTWARE_COMPONENTS, Orbit
     from prtar.render.gl import GLRenderer
     from prtar.render.gl.renderer import is_software
     from tests.x11 import photograph, quit_app, wait_for_title, wait_for_window, x
@@ -110,7 +110,7 @@ def test_view_window_rests_on_the_anti_aliased_frame(display, scene, light, ctx,
     assert app.returncode == 0, err.decode()
     material = asset_material(scene, None)
     interactive = dict(samples=0, diffuse="auto", max_components=SOFTWARE_COMPONENTS)
-    still = GLRenderer(scene, light, material, w, h, ctx=ctx, **STILL)
+    still = GLRenderer(scene, light, material, w, h, ctx=ctx)
     fast = GLRenderer(scene, light, material, w, h, ctx=ctx, **interactive)
     orbit = Orbit.framing(scene, w, h, fov)
     for k, shot in enumerate(shots):

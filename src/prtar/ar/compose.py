@@ -373,6 +373,7 @@ class Compositor:
             self.render_matrix, self.render_size = self.lens.canvas_matrix, self.lens.canvas_size
         self.timings = {"render": 0.0, "readback": 0.0, "composite": 0.0}
         self._gl = None
+        self._still = self._still_light = None  # draw(still=True)'s renderer and its light
         self._composite = None
         self.why_not_gl = None
         if renderer not in ("auto", "gl", "numpy"):
@@ -441,20 +442,34 @@ class Compositor:
         grid = max(1, int(round(np.sqrt(self.samples))))
         return reference.render(self.asset, self.light, self.material, camera, samples=grid)
 
-    def draw(self, rgb: np.ndarray, local_to_camera: np.ndarray, exposure=None, shadow=True):
+    def draw(
+        self,
+        rgb: np.ndarray,
+        local_to_camera: np.ndarray,
+        exposure=None,
+        shadow=True,
+        *,
+        still=False,
+    ):
         """GL composite pass only: render and composite into ``composite_texture`` (a
-        window shows it without a read-back)."""
+        window shows it without a read-back).
+
+        still : render with the GL renderer's own defaults — ``prtar render``'s: anti-aliased
+        with the adaptive supersampling, per-pixel diffuse, every SSDF component — instead of
+        the camera-rate settings (a paused frame; that renderer is made at the first call)
+        """
         import time
 
         if self._composite is None:
             raise PrtarError("draw() needs the GL renderer with gl_composite")
         t0 = time.perf_counter()
+        renderer = self._still_renderer() if still else self._gl
         camera = self._camera(local_to_camera)
-        boxes = self._gl.draw(camera, bounded=self.bounded, floor=self._floor is None)
+        boxes = renderer.draw(camera, bounded=self.bounded, floor=self._floor is None)
         frame_box, object_box = (None, None) if boxes is None else boxes
         t1 = time.perf_counter()
         e = self.exposure if exposure is None else exposure
-        textures = (self._gl.color_texture, self._gl.ratio_texture)
+        textures = (renderer.color_texture, renderer.ratio_texture)
         box = self._output_box(frame_box)
         to_floor = None
         if self._floor is not None:
@@ -462,6 +477,20 @@ class Compositor:
         self._composite.draw(rgb, *textures, e, shadow, box, object_box, to_floor)
         self.timings["render"] = t1 - t0
         self.timings["composite"] = time.perf_counter() - t1
+
+    def _still_renderer(self):
+        """The GLRenderer of :meth:`draw`'s ``still`` frames (its defaults), kept in the
+        compositor's light."""
+        from prtar.render.gl import GLRenderer
+
+        if self._still is None:
+            w, h = self.render_size
+            self._still = GLRenderer(self.asset, self.light, self.material, w, h, ctx=self._gl.ctx)
+            self._still_light = self.light
+        elif self._still_light is not self.light:
+            self._still.update_light(self.light)
+            self._still_light = self.light
+        return self._still
 
     def _output_box(self, render_box):
         """The output rectangle (x, y, w, h) showing the render's ``render_box`` (canvas
@@ -560,6 +589,7 @@ class Compositor:
         if self._composite is not None:
             self._composite.release()
             self._composite = None
-        if self._gl is not None:
-            self._gl.release()
-            self._gl = None
+        for renderer in (self._gl, self._still):
+            if renderer is not None:
+                renderer.release()
+        self._gl = self._still = None

@@ -10,7 +10,10 @@ unless the composite is recorded (``record``) or a snapshot is taken.
 
 Keys: q / Esc quit, space pause, s snapshot (PNG of the window), h the cast shadow on/off,
 l the light update on/off. An overlay shows the frame rate, the latency (frame decoded →
-shown) and the tracking state; the window title says the same.
+shown) and the tracking state; the window title says the same. A paused frame is drawn once
+more as ``prtar render`` would (the renderer's defaults: anti-aliased with the adaptive
+supersampling, per-pixel diffuse, every SSDF component; ``Compositor.draw(still=True)``),
+where the camera-rate settings of a CPU rasteriser leave those out.
 """
 
 from __future__ import annotations
@@ -239,6 +242,8 @@ def run_live(
         start = last_title = time.perf_counter()
         count, paused, item, text = 0, False, first, ""
         shown = None
+        posed = None  # (rgb, pose, exposure) of the frame shown, for a paused still
+        still = False  # the paused frame's still is to be drawn
         latency = []
         try:
             while item is not None:
@@ -247,9 +252,10 @@ def run_live(
                     if key == "quit":
                         item = None
                     elif key == "pause":
-                        paused = not paused
+                        paused = still = not paused
                     elif key == "shadow":
                         session.shadow = not session.shadow
+                        still = paused
                     elif key == "light":
                         session.light_updates = not session.light_updates
                     elif key == "snapshot":
@@ -257,13 +263,25 @@ def run_live(
                 if item is None:
                     break
                 if paused and shown is not None:
+                    if still and gl_composite and posed is not None:
+                        # the paused frame once more as prtar render draws it
+                        t0 = time.perf_counter()
+                        session.compositor.draw(*posed, session.shadow, still=True)
+                        c = session.compositor
+                        shown = (posed[0], c.composite_texture, c.composite_box)
+                        seconds = time.perf_counter() - t0
+                        window.set_title(
+                            f"prtar live - paused: still, anti-aliased with refinement "
+                            f"({seconds:.2f} s) - {text}"
+                        )
+                    still = False
                     shot = window.show(*shown, text=text, snapshot=snapshot)
                     _save_snapshot(shot, snapshot_dir, snapshots)
                     time.sleep(0.02)
                     continue
                 i, t, rgb, decode_s = item
                 arrived = time.perf_counter()
-                shown = _live_frame(session, gl_composite, i, t, rgb, decode_s)
+                shown, posed = _live_frame(session, gl_composite, i, t, rgb, decode_s)
                 if sink is not None:
                     t0 = time.perf_counter()
                     sink.write(shown[0] if shown[1] is None else session.compositor.read(rgb))
@@ -320,7 +338,8 @@ def _save_snapshot(shot, folder, snapshots: list) -> None:
 
 def _live_frame(session, gl_composite: bool, i, t, rgb, decode_s):
     """One frame through the session: (frame rgb, composite texture | None, its box | None)
-    — what :meth:`Window.show` draws."""
+    — what :meth:`Window.show` draws — and (rgb, pose, exposure) when the object was drawn
+    in GL (else None)."""
     from prtar.ar.session import STAGES
 
     timing = dict.fromkeys(STAGES, 0.0)
@@ -328,12 +347,12 @@ def _live_frame(session, gl_composite: bool, i, t, rgb, decode_s):
     pose, exposure, _ = session.track(i, t, rgb, timing)
     session.timings.append(timing)
     if pose is None:
-        return rgb, None, None
+        return (rgb, None, None), None
     c = session.compositor
     if gl_composite:
         c.draw(rgb, pose, exposure, session.shadow)
         timing.update(render=c.timings["render"], composite=c.timings["composite"])
-        return rgb, c.composite_texture, c.composite_box
+        return (rgb, c.composite_texture, c.composite_box), (rgb, pose, exposure)
     out = c.frame(rgb, pose, exposure, session.shadow)
     timing.update(c.timings)
-    return out, None, None
+    return (out, None, None), None

@@ -13,8 +13,9 @@ def register(sub) -> None:
         "Open the user camera, track the marker, render the scene's object on the window's "
         "OpenGL context and show the composite. CAMERA may be a device index, a video file, "
         "an image folder, or a URL / GStreamer pipeline that OpenCV opens. Keys: q or Esc "
-        "quit, space pause, s snapshot (snapshot_NNN.png), h shadow on/off, l light update "
-        "on/off. With --fisheye-camera the light follows an upward fisheye camera.",
+        "quit, space pause (the paused frame is redrawn at prtar render's quality), s "
+        "snapshot (snapshot_NNN.png), h shadow on/off, l light update on/off. With "
+        "--fisheye-camera the light follows an upward fisheye camera.",
     )
     p.add_argument("--scene", required=True, help="scene file (prtar init-scene)")
     p.add_argument("--camera", default="0", help="user camera: index, video, folder or URL")

@@ -25,8 +25,6 @@ from prtar.errors import PrtarError
 SOFTWARE_COMPONENTS = 24
 #: seconds of rest before the still frame (``--still``)
 STILL_AFTER_S = 0.3
-#: samples of the still frame's anti-aliasing (``prtar render``'s default)
-STILL_SAMPLES = 4
 
 
 def register(sub) -> None:
@@ -165,7 +163,7 @@ def run(args) -> int:
         diffuse = renderer.diffuse
         view = Orbit.framing(asset, width, height, args.fov)
         stills = StillFrames(
-            lambda: GLRenderer(asset, light, material, width, height, ctx=ctx, **STILL),
+            lambda: GLRenderer(asset, light, material, width, height, ctx=ctx),
             renderer,
             settings,
             still_after,
@@ -228,12 +226,6 @@ def run(args) -> int:
     return 0
 
 
-#: the still frame's renderer settings: ``prtar render``'s (coverage AA on a software
-#: rasteriser, MSAA on a GPU, each with the adaptive supersampling; per-pixel diffuse; every
-#: SSDF component)
-STILL = dict(samples=STILL_SAMPLES, diffuse="pixel", max_components=None)
-
-
 class Orbit:
     """The view's orbit camera, moved by the mouse (drag: azimuth and elevation; scroll:
     distance). Angles in degrees, distance in metres, around ``centre (3,)``."""
@@ -277,23 +269,22 @@ class Orbit:
 class StillFrames:
     """When to draw the still frame, and with which renderer.
 
-    make_still : () → the still's GLRenderer, made at the first rest (None when the
-    interactive renderer already draws with the still's settings, as on a GPU: it is then
-    the still's too, and resting only stops the redraws); rest_s : seconds of an unchanged
-    camera before the still (0: never)
+    make_still : () → the still's GLRenderer (its defaults: ``prtar render``'s settings), made
+    at the first rest — unless the interactive renderer already anti-aliases and refines
+    with per-pixel diffuse and every component, as on a GPU: it is then the still's too,
+    and resting only stops the redraws;  rest_s : seconds of an unchanged camera before the
+    still (0: never)
     """
 
     def __init__(self, make_still, renderer, settings: dict, rest_s: float):
         self.renderer, self.rest_s = renderer, float(rest_s)
         self._make = make_still
         self._still = None
-        same = renderer.samples >= STILL_SAMPLES and renderer.refine > 0
+        same = renderer.antialias != "none" and renderer.refine > 0
         same = same and renderer.diffuse == "pixel" and settings.get("max_components") is None
         self._own = not same  # the still needs a renderer of its own
         self.description = (
-            f"{STILL_SAMPLES}× anti-aliasing with refinement, diffuse per pixel"
-            if self._own
-            else "as drawn"
+            "anti-aliased with refinement, diffuse per pixel" if self._own else "as drawn"
         )
         self.drawn = renderer  #: the renderer whose frame is (to be) on screen
         self.exposed = False  #: the window asked for a redraw while the still was shown

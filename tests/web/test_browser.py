@@ -79,15 +79,18 @@ def open_page(browser, server, query):
     return page
 
 
-def site_pixels(browser, site, query):
+def site_pixels(browser, site, query, actions=None):
     """The canvas of another exported site (served for this call) as (h, w, 3) uint8 RGB; the
-    page must load and draw without a console error."""
+    page must load and draw without a console error. actions : optional callable(Page) run
+    before the canvas is read (filling its controls, say)."""
     from prtar.web.browser import Page, serve
 
     with serve(site) as url:
         page = Page(browser, f"{url}/index.html?{query}")
         try:
             assert page.ready, page.console_errors
+            if actions is not None:
+                actions(page)
             shown = page.pixels()
             assert page.console_errors == []
         finally:
@@ -419,7 +422,9 @@ def test_normal_mapped_material(web_files, browser, tmp_path):
 
 def test_an_asset_of_two_parts(web_files, browser, tmp_path):
     """A two-material asset (tests/two_boxes.py): one draw per part on the page, each with its
-    own program and material, drawing what GLRenderer draws with the same parts."""
+    own program and material, drawing what GLRenderer draws with the same parts; its sliders
+    change the part a chooser picks."""
+    import dataclasses
     import json
 
     from prtar import lighting, visibility, web
@@ -447,3 +452,23 @@ def test_an_asset_of_two_parts(web_files, browser, tmp_path):
     shown = site_pixels(browser, site, f"camera=orbit:-70,25&size={SIZE}&ui=0")
     value = compare(shown, reference, tmp_path, "parts")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+
+    # the sliders act on the part the chooser picks: the second box made rough and metal,
+    # against GLRenderer with that part's material changed alike (the first's kept)
+    from prtar.materials.parts import with_factors
+
+    def second_part_rough_metal(page):
+        page.page.select_option("#part", "1")
+        page.page.fill("#roughness", "0.9")
+        page.page.fill("#metallic", "1")
+
+    changed = with_factors(asset, {"roughnessFactor": 0.9, "metallicFactor": 1.0})
+    expected = dataclasses.replace(material, materials=(material.materials[0],
+                                                         changed.materials[1]))  # fmt: skip
+    shown = site_pixels(
+        browser, site, f"camera=orbit:-70,25&size={SIZE}", actions=second_part_rough_metal
+    )
+    reference = gl_composite(asset, light, expected, camera)
+    value = compare(shown, reference, tmp_path, "parts_sliders")
+    assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+    assert psnr(shown, gl_composite(asset, light, material, camera)) < tol.WEB_PSNR_DB

@@ -315,8 +315,9 @@ class Viewer {
     this.floorGrid.needsUpdate = true;
   }
 
-  setMaterial(name, value) {
-    const u = this.objectUniforms[name];
+  // a material uniform of one part (0: the first, or the asset's one material)
+  setMaterial(name, value, part = 0) {
+    const u = this.partUniforms[part][name];
     if (!u) return;
     if (u.value && u.value.isVector4) u.value.set(...value);
     else u.value = value;

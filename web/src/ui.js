@@ -1,6 +1,6 @@
 // The page's controls: a chooser for every exported light, material sliders (base colour,
-// roughness, metallic: uniforms of the ggx material snippet, applied live; none for an asset
-// of several parts, each with its own material), the background
+// roughness, metallic: uniforms of the ggx material snippet, applied live; for an asset of
+// several parts, those of the part a chooser picks), the background
 // (plain, photo, none), a drop zone for another exported light file, and WebXR where offered.
 function el(tag, attrs = {}, ...children) {
   const node = document.createElement(tag);
@@ -42,33 +42,46 @@ export function buildUI(viewer, scene, lights, api) {
   });
   panel.append(row("light", chooser));
 
-  // material sliders (ggx: glTF metallic-roughness)
-  const u = scene.material.uniforms;
-  const parts = (scene.parts || []).length;
-  if (parts > 1) {
-    panel.append(el("div", { text: `material: ${parts} parts, each its own (no sliders)` }));
-  } else if (scene.material.model === "ggx") {
-    const colour = el("input", { type: "color", id: "base_color", value: toHex(u.m_base_color.slice(0, 3)) });
+  // material sliders (ggx: glTF metallic-roughness), for one part at a time when the asset
+  // has several (a chooser picks the part; the sliders show and set that part's uniforms)
+  const parts = (scene.parts || []).length > 1 ? scene.parts : null;
+  const sliders = el("div", { id: "material" });
+  const showPart = (k) => {
+    sliders.replaceChildren();
+    const entry = parts ? parts[k].material : scene.material;
+    if (entry.model !== "ggx") {
+      sliders.append(el("div", { text: `material: ${entry.model} (no sliders)` }));
+      return;
+    }
+    const now = viewer.partUniforms[k];
+    const base = now.m_base_color.value;
+    const colour = el("input", { type: "color", id: "base_color", value: toHex([base.x, base.y, base.z]) });
     colour.addEventListener("input", () => {
-      viewer.setMaterial("m_base_color", [...fromHex(colour.value), 1]);
+      viewer.setMaterial("m_base_color", [...fromHex(colour.value), 1], k);
       viewer.render();
     });
-    panel.append(row("base colour", colour));
-    const [lo, hi] = u.m_ggx_range;
+    sliders.append(row("base colour", colour));
+    const [lo, hi] = entry.uniforms.m_ggx_range;
     for (const [name, key, min, max] of [["roughness", "m_roughness", lo, hi],
                                          ["metallic", "m_metallic", 0, 1]]) {
-      const value = el("output", { text: u[key].toFixed(2) });
-      const slider = el("input", { type: "range", id: name, min, max, step: 0.01, value: u[key] });
+      const value = el("output", { text: now[key].value.toFixed(2) });
+      const slider = el("input", { type: "range", id: name, min, max, step: 0.01, value: now[key].value });
       slider.addEventListener("input", () => {
-        viewer.setMaterial(key, +slider.value);
+        viewer.setMaterial(key, +slider.value, k);
         value.textContent = (+slider.value).toFixed(2);
         viewer.render();
       });
-      panel.append(row(name, el("span", {}, slider, value)));
+      sliders.append(row(name, el("span", {}, slider, value)));
     }
-  } else {
-    panel.append(el("div", { text: `material: ${scene.material.model} (no sliders)` }));
+  };
+  if (parts) {
+    const part = el("select", { id: "part" });
+    parts.forEach((p, k) => part.append(el("option", { value: k, text: p.name || `part ${k}` })));
+    part.addEventListener("change", () => showPart(+part.value));
+    panel.append(row("part", part));
   }
+  panel.append(sliders);
+  showPart(0);
 
   // exposure (stops), display.frag's linear scale before encoding
   const stops = el("output", { text: "0.0" });

@@ -2,7 +2,8 @@
 
 Modules: ``lobes`` (pure kernels: per-model lobes, the warp of eqs. 34–39, analytic BRDFs,
 the GGX SG table), ``material`` (the ``Material`` classes of the contract in
-``docs/architecture.md``), ``texture`` (bilinear wrap lookup, sRGB, tangents, normal maps),
+``docs/architecture.md``), ``texture`` (lookups through glTF samplers — REPEAT,
+CLAMP_TO_EDGE, MIRRORED_REPEAT; bilinear or nearest —, sRGB, tangents, normal maps),
 ``uv`` (projections for meshes without uvs), ``samples`` (a procedural SVBRDF),
 ``quadrature`` (reference integration used by the tests and the accuracy script).
 
@@ -17,7 +18,8 @@ the GGX SG table), ``material`` (the ``Material`` classes of the contract in
     lafortune:kd=0.5,lobe=-1,-1,1,50[,lobe=...]
 
 Values are comma separated; a bare number after a colour key continues it (``color=r,g,b``).
-``from_gltf`` builds a :class:`MetallicRoughness` from a glTF material dict and its textures;
+``from_gltf`` builds a :class:`MetallicRoughness` from a glTF material dict, its textures and
+their samplers;
 ``for_asset`` gives an asset's own material, a :class:`Parts` (``parts``: one material per
 part) when it has several parts.
 """
@@ -221,7 +223,18 @@ def _texture_for(textures: dict, slot: str, info) -> np.ndarray | None:
     return None
 
 
-def from_gltf(material: dict | None, textures: dict | None = None) -> MetallicRoughness:
+#: glTF material texture slot → the :class:`MetallicRoughness` texture (``gpu_textures``) name
+GLTF_TEXTURES = {
+    "baseColorTexture": "base_color",
+    "metallicRoughnessTexture": "metallic_roughness",
+    "normalTexture": "normal",
+    "emissiveTexture": "emissive",
+}
+
+
+def from_gltf(
+    material: dict | None, textures: dict | None = None, samplers: dict | None = None
+) -> MetallicRoughness:
     """A :class:`MetallicRoughness` from a glTF 2.0 material.
 
     material : the glTF material object (``{"pbrMetallicRoughness": {...}, "normalTexture":
@@ -233,6 +246,8 @@ def from_gltf(material: dict | None, textures: dict | None = None) -> MetallicRo
     ``normal``, ``emissiveTexture`` / ``emissive``) or by the glTF texture index the slot
     refers to. ``emissiveFactor`` (linear RGB) times the sRGB emissive texture is emitted
     radiance (glTF: an emissive texture alone emits nothing, its factor defaults to 0).
+    samplers : glTF sampler objects (``wrapS``, ``wrapT``, ``magFilter``) keyed by slot name
+    (``prtar.visibility.mesh.Part.samplers``); a slot without one repeats, bilinear.
     """
     material = dict(material or {})
     pbr = dict(material.get("pbrMetallicRoughness", {}))
@@ -264,6 +279,7 @@ def from_gltf(material: dict | None, textures: dict | None = None) -> MetallicRo
         normal_scale=float((normal_info or {}).get("scale", 1.0)),
         emissive_factor=material.get("emissiveFactor", (0.0, 0.0, 0.0)),
         emissive_texture=_texture_for(textures, "emissiveTexture", material.get("emissiveTexture")),
+        samplers={GLTF_TEXTURES[k]: v for k, v in (samplers or {}).items() if k in GLTF_TEXTURES},
     )
 
 
@@ -279,7 +295,9 @@ def for_asset(asset, material: Material | None = None) -> Material | Parts:
     if material is None:
         from prtar.materials.parts import of_asset
 
-        material = of_asset(asset) or from_gltf(asset.material, asset.textures)
+        material = of_asset(asset) or from_gltf(
+            asset.material, asset.textures, getattr(asset, "samplers", None)
+        )
     if material.needs_uv and asset.uvs is None:
         from prtar.materials import uv as uv_
 

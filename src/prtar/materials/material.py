@@ -14,9 +14,10 @@ Where n·o ≤ 0 (the view behind the shading normal) the specular part is zero,
 Anisotropic models take keyword ``tangents=(n, 3 | 4)``; without them the tangent is
 horizontal (see ``lobes.tangent_frame``). ``views`` point from the surface to the eye.
 
-For the GL renderer each class gives ``gpu_uniforms()`` (plain floats / tuples / small arrays)
-and ``gpu_textures()`` (linear float32 ``(h, w, c)``, uv as in ``texture``); the formulas the
-shader must mirror are in each class's docstring.
+For the GL renderer each class gives ``gpu_uniforms()`` (plain floats / tuples / small arrays),
+``gpu_textures()`` (linear float32 ``(h, w, c)``, uv as in ``texture``) and ``gpu_samplers()``
+(each texture's glTF wrap modes and filter, ``texture.Sampler``: the numpy lookups use the
+same); the formulas the shader must mirror are in each class's docstring.
 """
 
 from __future__ import annotations
@@ -25,7 +26,13 @@ import numpy as np
 
 from prtar.errors import PrtarError
 from prtar.materials import lobes
-from prtar.materials.texture import as_float_texture, luminance, perturb_normals, sample_texture
+from prtar.materials.texture import (
+    Sampler,
+    as_float_texture,
+    luminance,
+    perturb_normals,
+    sample_texture,
+)
 
 
 def _rgb(value, name: str) -> np.ndarray:
@@ -98,6 +105,9 @@ class Material:
     lobe_count: int = 1
     #: Model name as in ``from_spec``.
     model: str = ""
+    #: texture name (as in ``gpu_textures``) → its :class:`~prtar.materials.texture.Sampler`;
+    #: a texture not named here repeats (glTF's default)
+    samplers: dict = {}
 
     @property
     def needs_uv(self) -> bool:
@@ -148,6 +158,29 @@ class Material:
     def gpu_textures(self) -> dict:
         return {}
 
+    def sampler(self, name: str) -> Sampler:
+        """The sampler of texture ``name`` (a ``gpu_textures`` key): wrap modes and filter."""
+        return self.samplers.get(name, Sampler())
+
+    def gpu_samplers(self) -> dict:
+        """The sampler of each of ``gpu_textures()``: name → ``texture.Sampler``."""
+        return {name: self.sampler(name) for name in self.gpu_textures()}
+
+    def _sample(self, name: str, texture: np.ndarray, uv: np.ndarray) -> np.ndarray:
+        """``texture.sample_texture`` of texture ``name`` through its own sampler."""
+        return sample_texture(texture, uv, self.sampler(name))
+
+
+def _samplers(samplers: dict | None, names) -> dict:
+    """``{name: Sampler}`` from ``{name: Sampler | glTF sampler dict}``; PrtarError for a name
+    that is none of the material's textures ``names``."""
+    out = {}
+    for name, value in (samplers or {}).items():
+        if name not in names:
+            raise PrtarError(f"no texture {name!r} to sample (textures: {', '.join(names)})")
+        out[name] = Sampler.from_gltf(value)
+    return out
+
 
 class BlinnPhong(Material):
     """Blinn-Phong: a = kd, ρs = ks (n+2)/(8π) exp(−n(1 − h·n)) (eqs. 18–19).
@@ -197,7 +230,9 @@ class BlinnPhongSVBRDF(Material):
     (decoded before filtering) times the constant kd, ks; a map left out counts as white.
     Then exactly :class:`BlinnPhong` per point. GPU: uniforms kd, ks, n_min, n_max,
     normalization ("energy": M_o = (n+2)/(8π); "thesis": (n+2)/(2π)); textures exponent_map
-    (1 channel linear), kd_map, ks_map (3 channels linear; absent = white).
+    (1 channel linear), kd_map, ks_map (3 channels linear; absent = white). ``samplers``:
+    texture name (``exponent_map``, ``kd_map``, ``ks_map``) → ``texture.Sampler`` or glTF
+    sampler dict (absent: REPEAT, bilinear).
     """
 
     model = "svbrdf"
@@ -212,7 +247,9 @@ class BlinnPhongSVBRDF(Material):
         n_min: float = 5.0,
         n_max: float = 1000.0,
         normalization: str = "energy",
+        samplers: dict | None = None,
     ):
+        self.samplers = _samplers(samplers, ("exponent_map", "kd_map", "ks_map"))
         self.exponent_map = luminance(as_float_texture(exponent_map, srgb=False))[..., None]
         self.kd = _rgb(kd, "kd")
         self.ks = _rgb(ks, "ks")
@@ -227,27 +264,28 @@ class BlinnPhongSVBRDF(Material):
 
     def exponent(self, uv) -> np.ndarray:
         """Per-point exponent n.  uv : (n, 2)  →  (n,)"""
-        lum = np.clip(sample_texture(self.exponent_map, uv)[:, 0], 0.0, 1.0)
+        lum = np.clip(self._sample("exponent_map", self.exponent_map, uv)[:, 0], 0.0, 1.0)
         return self.n_min * (self.n_max / self.n_min) ** lum
 
-    def _colour(self, const, tex, uv):
-        return const if tex is None else sample_texture(tex, uv) * const
+    def _colour(self, const, name, uv):
+        tex = getattr(self, name)
+        return const if tex is None else self._sample(name, tex, uv) * const
 
     def _albedo(self, uv, count):
         if self.kd_map is None:
             return self.kd
-        return self._colour(self.kd, self.kd_map, _need_uv(uv, count, "the kd map"))
+        return self._colour(self.kd, "kd_map", _need_uv(uv, count, "the kd map"))
 
     def _lobes(self, n, o, uv, tangents):
         uv = _need_uv(uv, len(n), "the exponent map")
         axes, sharp, mo = lobes.blinn_phong_lobes(n, o, self.exponent(uv), self.normalization)
-        ks = np.broadcast_to(self._colour(self.ks, self.ks_map, uv), (len(n), 3))
+        ks = np.broadcast_to(self._colour(self.ks, "ks_map", uv), (len(n), 3))
         return axes, sharp, mo[..., None] * ks[:, None, :]
 
     def _specular(self, n, o, i, uv, tangents):
         uv = _need_uv(uv, len(n), "the exponent map")
         s = lobes.blinn_phong_specular(n, o, i, self.exponent(uv), self.normalization)
-        ks = np.broadcast_to(self._colour(self.ks, self.ks_map, uv), (len(n), 3))
+        ks = np.broadcast_to(self._colour(self.ks, "ks_map", uv), (len(n), 3))
         return s[..., None] * ks[:, None, :]
 
     def gpu_uniforms(self) -> dict:
@@ -319,6 +357,8 @@ class MetallicRoughness(Material):
     ``lobe_count``-SG mixture from ``lobes.ggx_table`` (lookup: ``lobes.ggx_ndf_lobes``),
     warped, times F(o·n) · V(n·p_W, n·o, α) at each axis.
     Normal map: :meth:`shading_normals` (needs tangents, e.g. ``texture.vertex_tangents``).
+    ``samplers``: texture name (``base_color``, ``metallic_roughness``, ``normal``,
+    ``emissive``) → ``texture.Sampler`` or glTF sampler dict (absent: REPEAT, bilinear).
     GPU: uniforms base_color (vec4), metallic, roughness, normal_scale, lobe_count and the
     table (ggx_roughness (N,), ggx_scaled_sharpness (N, k), ggx_scaled_amplitude (N, k));
     textures base_color (linear RGBA), metallic_roughness (linear RGB), normal (linear RGB).
@@ -338,7 +378,11 @@ class MetallicRoughness(Material):
         lobe_count: int = 2,
         emissive_factor=(0.0, 0.0, 0.0),
         emissive_texture: np.ndarray | None = None,
+        samplers: dict | None = None,
     ):
+        self.samplers = _samplers(
+            samplers, ("base_color", "metallic_roughness", "normal", "emissive")
+        )
         bc = np.asarray(base_color, dtype=float).ravel()
         if bc.size == 3:
             bc = np.append(bc, 1.0)
@@ -382,16 +426,11 @@ class MetallicRoughness(Material):
         metal = np.full(count, self.metallic)
         rough = np.full(count, self.roughness)
         if self.base_color_texture is not None:
-            base = (
-                base
-                * sample_texture(self.base_color_texture, _need_uv(uv, count, "baseColorTexture"))[
-                    :, :3
-                ]
-            )
+            uv = _need_uv(uv, count, "baseColorTexture")
+            base = base * self._sample("base_color", self.base_color_texture, uv)[:, :3]
         if self.metallic_roughness_texture is not None:
-            mr = sample_texture(
-                self.metallic_roughness_texture, _need_uv(uv, count, "metallicRoughnessTexture")
-            )
+            uv = _need_uv(uv, count, "metallicRoughnessTexture")
+            mr = self._sample("metallic_roughness", self.metallic_roughness_texture, uv)
             metal = metal * mr[:, 2]
             rough = rough * mr[:, 1]
         return base, metal, rough
@@ -415,7 +454,8 @@ class MetallicRoughness(Material):
         """emissiveFactor × the sRGB-decoded emissiveTexture (glTF 2.0).  → (count, 3)"""
         out = np.broadcast_to(self.emissive_factor, (count, 3)).astype(float)
         if self.emissive_texture is not None:
-            texels = sample_texture(self.emissive_texture, _need_uv(uv, count, "emissiveTexture"))
+            uv = _need_uv(uv, count, "emissiveTexture")
+            texels = self._sample("emissive", self.emissive_texture, uv)
             out = out * texels[:, :3]
         return out
 
@@ -425,7 +465,8 @@ class MetallicRoughness(Material):
             return np.asarray(normals, dtype=float)
         if tangents is None:
             raise PrtarError("the normal map needs tangents (see prtar.materials.texture)")
-        texels = sample_texture(self.normal_texture, _need_uv(uv, len(normals), "normalTexture"))
+        uv = _need_uv(uv, len(normals), "normalTexture")
+        texels = self._sample("normal", self.normal_texture, uv)
         return perturb_normals(normals, tangents, texels, self.normal_scale)
 
     def gpu_uniforms(self) -> dict:

@@ -98,14 +98,14 @@ def vertex_parts(material, vertex_count: int) -> np.ndarray:
 
 def of_asset(asset) -> Parts | None:
     """The asset's own materials per part (``prtar.materials.from_gltf`` of each part's glTF
-    material and textures); None for an asset of one part."""
+    material, textures and samplers); None for an asset of one part."""
     from prtar.materials import from_gltf
 
     parts = list(getattr(asset, "parts", None) or [])
     if len(parts) < 2:
         return None
     return Parts(
-        tuple(from_gltf(p.material, p.textures) for p in parts),
+        tuple(from_gltf(p.material, p.textures, p.samplers) for p in parts),
         [p.faces for p in parts],
         [p.vertices for p in parts],
         tuple(p.name for p in parts),
@@ -122,19 +122,19 @@ def with_factors(asset, factors: dict):
     """
     from prtar.materials import from_gltf
 
-    def one(material: dict, textures: dict):
+    def one(material: dict, textures: dict, samplers: dict | None):
         material = dict(material or {})
         pbr = dict(material.get("pbrMetallicRoughness", material))
         pbr.update(factors)
         material = {k: v for k, v in material.items() if k not in factors}
         material["pbrMetallicRoughness"] = pbr
-        return from_gltf(material, textures)
+        return from_gltf(material, textures, samplers)
 
     parts = list(getattr(asset, "parts", None) or [])
     if len(parts) < 2:
-        return one(asset.material, asset.textures)
+        return one(asset.material, asset.textures, getattr(asset, "samplers", None))
     return Parts(
-        tuple(one(p.material, p.textures) for p in parts),
+        tuple(one(p.material, p.textures, p.samplers) for p in parts),
         [p.faces for p in parts],
         [p.vertices for p in parts],
         tuple(p.name for p in parts),

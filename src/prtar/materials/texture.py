@@ -1,11 +1,15 @@
-"""Texture lookup for SVBRDFs: bilinear filtering with wrap, sRGB decoding, normal maps.
+"""Texture lookup for SVBRDFs: bilinear or nearest filtering with glTF's wrap modes, sRGB
+decoding, normal maps.
 
 UV convention (glTF 2.0): u runs right along a row, v runs *down* from the top row, so texel
 ``tex[i, j]`` (row i from the top, column j) has its centre at
-``u = (j + ½) / w``, ``v = (i + ½) / h``. Lookup is bilinear with wrap (GL_REPEAT) in both
-directions — exactly what ``texture()`` in GLSL does with ``GL_LINEAR`` and ``GL_REPEAT`` on a
-texture uploaded row 0 first and sampled at ``(u, v)`` (glTF textures are uploaded unflipped,
-so GL's t coordinate equals v).
+``u = (j + ½) / w``, ``v = (i + ½) / h``. Lookup follows a glTF texture sampler
+(:class:`Sampler`: ``wrapS`` along u, ``wrapT`` along v — REPEAT, the default,
+CLAMP_TO_EDGE or MIRRORED_REPEAT — and ``magFilter`` NEAREST or LINEAR) exactly as OpenGL
+defines it (OpenGL 4.6 core, §8.14.2, "Coordinate Wrapping and Texel Selection", table 8.20):
+what ``texture()`` in GLSL does with those modes on a texture uploaded row 0 first and sampled
+at ``(u, v)`` (glTF textures are uploaded unflipped, so GL's t coordinate equals v). prtar
+builds no mipmaps, so the sampler's filter holds at every scale (``minFilter`` is not read).
 
 Colour textures (base colour, kd, ks maps) store sRGB-encoded values and are decoded to linear
 light *before* filtering, as a GPU does with an ``SRGB8_ALPHA8`` texture. Data textures
@@ -13,6 +17,8 @@ light *before* filtering, as a GPU does with an ``SRGB8_ALPHA8`` texture. Data t
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -58,16 +64,95 @@ def as_float_texture(texture: np.ndarray, srgb: bool) -> np.ndarray:
     return out
 
 
-def sample_texture(texture: np.ndarray, uv: np.ndarray) -> np.ndarray:
-    """Bilinear lookup with wrap at texture coordinates ``uv``.
+#: glTF 2.0 sampler values (the OpenGL enums): ``wrapS`` / ``wrapT`` and ``magFilter``
+REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
+NEAREST, LINEAR = 9728, 9729
+WRAP_MODES = {REPEAT: "REPEAT", CLAMP_TO_EDGE: "CLAMP_TO_EDGE", MIRRORED_REPEAT: "MIRRORED_REPEAT"}
+MAG_FILTERS = {NEAREST: "NEAREST", LINEAR: "LINEAR"}
+
+
+@dataclass(frozen=True)
+class Sampler:
+    """A glTF texture sampler as prtar applies it: ``wrap_s`` (along u) and ``wrap_t`` (along
+    v), each one of :data:`WRAP_MODES`, and ``nearest`` (``magFilter`` NEAREST; else
+    bilinear). The default is glTF's: REPEAT both ways, bilinear."""
+
+    wrap_s: int = REPEAT
+    wrap_t: int = REPEAT
+    nearest: bool = False
+
+    def __post_init__(self):
+        for name in ("wrap_s", "wrap_t"):
+            value = getattr(self, name)
+            if value not in WRAP_MODES:
+                raise PrtarError(
+                    f"texture sampler {name} {value!r} is not a glTF wrap mode "
+                    f"({', '.join(f'{k} {v}' for k, v in WRAP_MODES.items())})"
+                )
+
+    @classmethod
+    def from_gltf(cls, sampler: dict | Sampler | None) -> Sampler:
+        """A glTF ``samplers[i]`` object (``wrapS``, ``wrapT``, ``magFilter``; missing keys take
+        glTF's defaults, ``minFilter`` is not read); a Sampler passes through; None → default.
+        A value glTF does not allow raises PrtarError."""
+        if sampler is None:
+            return cls()
+        if isinstance(sampler, Sampler):
+            return sampler
+        if not isinstance(sampler, dict):
+            raise PrtarError(f"a texture sampler must be a glTF sampler object, got {sampler!r}")
+        mag = sampler.get("magFilter", LINEAR)
+        if mag not in MAG_FILTERS:
+            raise PrtarError(
+                f"texture sampler magFilter {mag!r} is not a glTF filter (9728 NEAREST, "
+                "9729 LINEAR)"
+            )
+        return cls(sampler.get("wrapS", REPEAT), sampler.get("wrapT", REPEAT), mag == NEAREST)
+
+    def gltf(self) -> dict:
+        """The glTF sampler object of this sampler (``wrapS``, ``wrapT``, ``magFilter``)."""
+        return {
+            "wrapS": int(self.wrap_s),
+            "wrapT": int(self.wrap_t),
+            "magFilter": NEAREST if self.nearest else LINEAR,
+        }
+
+
+def wrap_texels(index: np.ndarray, size: int, mode: int) -> np.ndarray:
+    """Integer texel coordinates wrapped into ``[0, size)`` as OpenGL's table 8.20 defines:
+    REPEAT ``i mod size``; CLAMP_TO_EDGE ``clamp(i, 0, size − 1)``; MIRRORED_REPEAT
+    ``(size − 1) − mirror((i mod 2·size) − size)`` with mirror(a) = a for a ≥ 0, else −(1 + a).
+
+    index : (...) int;  returns : (...) int64 in [0, size)
+    """
+    i = np.asarray(index, dtype=np.int64)
+    if mode == REPEAT:
+        return np.mod(i, size)
+    if mode == CLAMP_TO_EDGE:
+        return np.clip(i, 0, size - 1)
+    if mode == MIRRORED_REPEAT:
+        a = np.mod(i, 2 * size) - size
+        return (size - 1) - np.where(a >= 0, a, -(1 + a))
+    raise PrtarError(f"wrap mode {mode!r} is not a glTF wrap mode")
+
+
+def sample_texture(
+    texture: np.ndarray, uv: np.ndarray, sampler: Sampler | None = None
+) -> np.ndarray:
+    """Texture lookup at texture coordinates ``uv`` through a glTF ``sampler`` (None: REPEAT,
+    bilinear), as OpenGL defines it (module docstring).
 
     texture : (h, w, c) float (already linear; see :func:`as_float_texture`)
-    uv : (n, 2) float, glTF convention (v down from the top row), any real values (wrap)
+    uv : (n, 2) float, glTF convention (v down from the top row), any real values
     returns : (n, c) float
 
-    Continuous texel coordinates are x = u·w − ½ (column), y = v·h − ½ (row); the four
-    neighbours are taken modulo the size, so u = 0 blends the last and first columns.
+    Continuous texel coordinates are x = u·w (column), y = v·h (row). Bilinear (GL_LINEAR):
+    the four texels ⌊x − ½⌋, ⌊x − ½⌋ + 1 (and the same in y), each wrapped by
+    :func:`wrap_texels`, weighted by the fractions of x − ½, y − ½ — so with REPEAT u = 0
+    blends the last and first columns, with CLAMP_TO_EDGE it is the first column alone.
+    Nearest (GL_NEAREST): the texel ⌊x⌋, ⌊y⌋, wrapped.
     """
+    sampler = Sampler() if sampler is None else sampler
     tex = np.asarray(texture)
     if tex.ndim == 2:
         tex = tex[..., None]
@@ -75,16 +160,20 @@ def sample_texture(texture: np.ndarray, uv: np.ndarray) -> np.ndarray:
     if uv.ndim != 2 or uv.shape[1] != 2:
         raise ValueError(f"uv must be (n, 2), got {uv.shape}")
     h, w = tex.shape[:2]
-    x = uv[:, 0] * w - 0.5
-    y = uv[:, 1] * h - 0.5
-    x0 = np.floor(x)
-    y0 = np.floor(y)
-    fx = (x - x0)[:, None]
-    fy = (y - y0)[:, None]
-    i0 = np.mod(y0.astype(np.int64), h)
-    j0 = np.mod(x0.astype(np.int64), w)
-    i1 = np.mod(i0 + 1, h)
-    j1 = np.mod(j0 + 1, w)
+    x = uv[:, 0] * w
+    y = uv[:, 1] * h
+    if sampler.nearest:
+        j = wrap_texels(np.floor(x), w, sampler.wrap_s)
+        i = wrap_texels(np.floor(y), h, sampler.wrap_t)
+        return tex[i, j]
+    x0 = np.floor(x - 0.5)
+    y0 = np.floor(y - 0.5)
+    fx = (x - 0.5 - x0)[:, None]
+    fy = (y - 0.5 - y0)[:, None]
+    j0 = wrap_texels(x0, w, sampler.wrap_s)
+    j1 = wrap_texels(x0 + 1, w, sampler.wrap_s)
+    i0 = wrap_texels(y0, h, sampler.wrap_t)
+    i1 = wrap_texels(y0 + 1, h, sampler.wrap_t)
     top = tex[i0, j0] * (1.0 - fx) + tex[i0, j1] * fx
     bottom = tex[i1, j0] * (1.0 - fx) + tex[i1, j1] * fx
     return top * (1.0 - fy) + bottom * fy

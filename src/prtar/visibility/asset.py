@@ -7,15 +7,19 @@ Format: one NumPy ``.npz`` archive (zip, no pickles) holding
   "resolution": R, "directions": 6R², "components": K, "floor_runs": r,
   "vertices": n, "faces": f, "floor_points": p, "floor_shape": [gy, gx], "parts": [{"name":
   str, "faces": [start, stop], "vertices": [start, stop], "material": {...}, "textures":
-  [slot, ...]}, ...], "has_uvs": bool, "has_tangents": bool, "sh_order": 3,
-  "visibility_sample": s, "info": {...}}``
+  [slot, ...], "samplers": {slot: {"wrapS", "wrapT", "magFilter"}}}, ...], "has_uvs": bool,
+  "has_tangents": bool, "sh_order": 3, "visibility_sample": s, "info": {...}}``
   (``info``: source file, placement, error figures, timings — free-form, for people);
 - the arrays of the contract in ``docs/architecture.md`` under their own names, part i's
   textures as ``texture_<i>_<slot>``.
 
 Parts (version 4): each part of the source file (a glTF primitive) keeps its glTF material and
 textures; its faces and vertices are contiguous ranges that together cover the mesh in
-order (``prtar.visibility.mesh.Part``). ``tangents (n, 4)`` is the file's glTF ``TANGENT``
+order (``prtar.visibility.mesh.Part``). A part's ``samplers`` are its textures' glTF samplers
+where the file names one other than glTF's default (wrap modes and filter as glTF numbers,
+``prtar.materials.texture.Sampler``); a part without the key — every asset written before it
+was kept — samples every texture with REPEAT and bilinear filtering, glTF's default.
+``tangents (n, 4)`` is the file's glTF ``TANGENT``
 where it has one (``has_tangents``). A version 3 asset (one material, ``"material"`` and
 ``"textures"`` in its manifest, textures as ``texture_<slot>``) is read as one part.
 
@@ -208,6 +212,7 @@ class Asset(_FirstPart):
                     "vertices": [int(v) for v in part.vertices],
                     "material": part.material,
                     "textures": sorted(part.textures),
+                    "samplers": {k: dict(v) for k, v in sorted(part.samplers.items())},
                 }
                 for part in self.parts
             ],
@@ -329,7 +334,20 @@ def _check_parts(manifest: dict, path) -> None:
         raise PrtarError("the parts table is corrupt (ranges must cover the mesh in order)", path)
 
 
-def _parts(manifest: dict, arrays: dict) -> list[Part]:
+def _samplers(samplers, path) -> dict:
+    """A part's manifest ``samplers`` checked (``prtar.materials.texture.Sampler``) and in
+    glTF's form; PrtarError naming the file when they are not glTF samplers."""
+    from prtar.materials.texture import Sampler
+
+    if not isinstance(samplers, dict):
+        raise PrtarError(f"the parts table is corrupt (samplers {samplers!r})", path)
+    try:
+        return {str(slot): Sampler.from_gltf(value).gltf() for slot, value in samplers.items()}
+    except PrtarError as exc:
+        raise PrtarError(f"the parts table is corrupt ({exc})", path) from None
+
+
+def _parts(manifest: dict, arrays: dict, path=None) -> list[Part]:
     """The manifest's parts with their textures (a v3 asset: one part)."""
     if "parts" not in manifest:
         textures = {slot: arrays[f"texture_{slot}"] for slot in manifest["textures"]}
@@ -341,6 +359,7 @@ def _parts(manifest: dict, arrays: dict) -> list[Part]:
             tuple(p["vertices"]),
             dict(p["material"]),
             {slot: arrays[f"texture_{i}_{slot}"] for slot in p["textures"]},
+            _samplers(p.get("samplers", {}), path),
         )
         for i, p in enumerate(manifest["parts"])
     ]
@@ -451,7 +470,7 @@ def load(path: str | os.PathLike) -> Asset:
     arrays["floor_runs"] = _floor_runs(manifest, arrays, path)
     return Asset(
         **{name: arrays.get(name) for name in ARRAYS},
-        parts=_parts(manifest, arrays),
+        parts=_parts(manifest, arrays, path),
         resolution=int(manifest["resolution"]),
         floor_shape=tuple(manifest["floor_shape"]),
         info=manifest.get("info", {}),

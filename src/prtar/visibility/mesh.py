@@ -79,18 +79,35 @@ class Part:
     """One part of an object: faces ``faces[0]:faces[1]`` and vertices
     ``vertices[0]:vertices[1]`` of the whole mesh, with its glTF metallic-roughness material
     (``baseColorFactor`` (4,) floats in [0, 1], ``metallicFactor``, ``roughnessFactor``,
-    ``emissiveFactor``, ``normalTexture`` info) and textures (slot name → (h, w, c) uint8)."""
+    ``emissiveFactor``, ``normalTexture`` info), textures (slot name → (h, w, c) uint8) and
+    their glTF samplers (slot name → ``{"wrapS", "wrapT", "magFilter"}``, the glTF numbers;
+    a slot not named repeats, bilinear: glTF's default)."""
 
     name: str
     faces: tuple[int, int]
     vertices: tuple[int, int]
     material: dict = field(default_factory=dict)
     textures: dict = field(default_factory=dict)
+    samplers: dict = field(default_factory=dict)
 
 
-def whole(faces: int, vertices: int, material: dict, textures: dict, name: str = "") -> Part:
+def whole(
+    faces: int,
+    vertices: int,
+    material: dict,
+    textures: dict,
+    name: str = "",
+    samplers: dict | None = None,
+) -> Part:
     """One part covering a whole mesh of ``faces`` faces and ``vertices`` vertices."""
-    return Part(name, (0, int(faces)), (0, int(vertices)), dict(material), dict(textures))
+    return Part(
+        name,
+        (0, int(faces)),
+        (0, int(vertices)),
+        dict(material),
+        dict(textures),
+        dict(samplers or {}),
+    )
 
 
 class _FirstPart:
@@ -112,6 +129,14 @@ class _FirstPart:
     @textures.setter
     def textures(self, value: dict) -> None:
         self.parts[0].textures = dict(value)
+
+    @property
+    def samplers(self) -> dict:
+        return self.parts[0].samplers
+
+    @samplers.setter
+    def samplers(self, value: dict) -> None:
+        self.parts[0].samplers = dict(value)
 
 
 @dataclass
@@ -185,38 +210,92 @@ def _material_of(geometry) -> tuple[dict, dict]:
     return material, textures
 
 
-def texture_transforms(path) -> dict[str, np.ndarray]:
+def _glb_json(raw: bytes) -> tuple[dict, int] | None:
+    """A GLB's JSON chunk, parsed, and its length in bytes; None when ``raw`` is no GLB with a
+    JSON first chunk (or it does not parse)."""
+    import json
+    import struct
+
+    if raw[:4] != b"glTF" or len(raw) < 20:
+        return None
+    length, kind = struct.unpack_from("<II", raw, 12)
+    if kind != 0x4E4F534A:
+        return None
+    try:
+        return json.loads(raw[20 : 20 + length]), length
+    except ValueError:
+        return None
+
+
+def gltf_document(path) -> dict:
+    """The glTF JSON of a ``.gltf`` or ``.glb`` file, the one reader of it (trimesh drops what
+    prtar reads here: ``KHR_texture_transform``, samplers, ``TANGENT``); {} when there is none
+    to parse (trimesh's own reading then says what is wrong)."""
+    import json
+
+    raw = open(path, "rb").read()
+    glb = _glb_json(raw)
+    if glb is not None:
+        doc = glb[0]
+    else:
+        try:
+            doc = json.loads(raw)
+        except ValueError:
+            return {}
+    return doc if isinstance(doc, dict) else {}
+
+
+def _material_textures(material: dict) -> list[tuple[str, dict]]:
+    """A glTF material's texture slots that it fills: (slot name, textureInfo), base colour
+    first, in :data:`_TEXTURE_SLOTS`' order."""
+    pbr = material.get("pbrMetallicRoughness", {})
+    out = []
+    for slot in _TEXTURE_SLOTS:
+        info = (pbr if slot in ("baseColorTexture", "metallicRoughnessTexture") else material).get(
+            slot
+        )
+        if isinstance(info, dict):
+            out.append((slot, info))
+    return out
+
+
+def _named(path, material: dict, index: int, what: str) -> bool:
+    """Whether a material has a name its parts can be matched by (trimesh names geometry's
+    materials by the glTF name); warns that ``what`` is not applied when it has none."""
+    import warnings
+
+    from prtar.errors import PrtarWarning
+
+    if "name" in material:
+        return True
+    warnings.warn(
+        f"{path}: unnamed material {index} has {what} prtar cannot match to its parts; "
+        "it is not applied",
+        PrtarWarning,
+        stacklevel=4,
+    )
+    return False
+
+
+def texture_transforms(path, doc: dict | None = None) -> dict[str, np.ndarray]:
     """glTF material name → the (3, 3) ``KHR_texture_transform`` of its base-colour texture
-    (trimesh ignores the extension). Only the glTF JSON is read.
+    (trimesh ignores the extension). Only the glTF JSON is read (``doc``: the file's
+    :func:`gltf_document`, read here when None).
 
     Per the extension: uv' = T R S uv with T the offset, R = [[cos r, sin r], [−sin r, cos r]]
     the rotation r (radians) and S the scale, in glTF's texture space (v down). Materials whose
     textures disagree on the transform warn and use the base colour's.
     """
-    import json
-    import struct
     import warnings
 
     from prtar.errors import PrtarWarning
 
-    raw = open(path, "rb").read()
-    try:
-        if raw[:4] == b"glTF":
-            length, kind = struct.unpack_from("<II", raw, 12)
-            doc = json.loads(raw[20 : 20 + length]) if kind == 0x4E4F534A else {}
-        else:
-            doc = json.loads(raw)
-    except (ValueError, struct.error):
-        return {}
+    doc = gltf_document(path) if doc is None else doc
     out = {}
-    for i, material in enumerate(doc.get("materials", []) if isinstance(doc, dict) else []):
-        pbr = material.get("pbrMetallicRoughness", {})
-        slots = [pbr.get("baseColorTexture"), pbr.get("metallicRoughnessTexture")]
-        slots += [material.get(k) for k in ("normalTexture", "occlusionTexture", "emissiveTexture")]
+    for i, material in enumerate(doc.get("materials", [])):
         found = [
-            (t or {}).get("extensions", {}).get("KHR_texture_transform")
-            for t in slots
-            if t is not None
+            t.get("extensions", {}).get("KHR_texture_transform")
+            for _, t in _material_textures(material)
         ]
         if not found or found[0] is None:
             continue
@@ -227,13 +306,7 @@ def texture_transforms(path) -> dict[str, np.ndarray]:
                 PrtarWarning,
                 stacklevel=3,
             )
-        if "name" not in material:  # trimesh names geometry's materials by the glTF name
-            warnings.warn(
-                f"{path}: unnamed material {i} has a KHR_texture_transform prtar cannot match "
-                "to its parts; it is not applied",
-                PrtarWarning,
-                stacklevel=3,
-            )
+        if not _named(path, material, i, "a KHR_texture_transform"):
             continue
         t = found[0]
         (ox, oy), r, (sx, sy) = (
@@ -246,6 +319,41 @@ def texture_transforms(path) -> dict[str, np.ndarray]:
         matrix = matrix @ np.array([[c, s_, 0], [-s_, c, 0], [0, 0, 1.0]])
         matrix = matrix @ np.diag([sx, sy, 1.0])
         out[material["name"]] = matrix
+    return out
+
+
+def texture_samplers(path, doc: dict | None = None) -> dict[str, dict[str, dict]]:
+    """glTF material name → {texture slot → its sampler} for every slot whose texture names a
+    sampler other than glTF's default (REPEAT both ways, LINEAR): ``{"wrapS", "wrapT",
+    "magFilter"}`` as glTF numbers (``prtar.materials.texture.Sampler``; ``minFilter`` is not
+    read: prtar builds no mipmaps). trimesh keeps no sampler; only the glTF JSON is read
+    (``doc`` as in :func:`texture_transforms`). A wrap mode or filter glTF does not allow, or
+    a texture or sampler index out of range, raises PrtarError naming the file."""
+    from prtar.materials.texture import Sampler
+
+    doc = gltf_document(path) if doc is None else doc
+    textures, samplers = doc.get("textures", []), doc.get("samplers", [])
+    default = Sampler().gltf()
+    out = {}
+    for i, material in enumerate(doc.get("materials", [])):
+        found = {}
+        for slot, info in _material_textures(material):
+            index = info.get("index")
+            if not isinstance(index, int) or not 0 <= index < len(textures):
+                raise PrtarError(f"material {i}'s {slot} names no texture ({index!r})", path)
+            which = textures[index].get("sampler")
+            if which is None:
+                continue
+            if not isinstance(which, int) or not 0 <= which < len(samplers):
+                raise PrtarError(f"texture {index} names no sampler ({which!r})", path)
+            try:
+                sampler = Sampler.from_gltf(samplers[which]).gltf()
+            except PrtarError as exc:
+                raise PrtarError(f"sampler {which}: {exc}", path) from None
+            if sampler != default:
+                found[slot] = sampler
+        if found and _named(path, material, i, "texture samplers (wrap modes, filters)"):
+            out[material["name"]] = found
     return out
 
 
@@ -271,18 +379,17 @@ def _load_scene(path, kind: str):
     if kind == ".glb":
         with open(path, "rb") as f:
             raw = f.read()
-        if raw[:4] == b"glTF" and len(raw) >= 20:
-            length, chunk = struct.unpack_from("<II", raw, 12)
-            if chunk == 0x4E4F534A:
-                doc = json.loads(raw[20 : 20 + length])
-                if _rename_tangents(doc):
-                    text = json.dumps(doc).encode()
-                    text += b" " * (-len(text) % 4)
-                    rest = raw[20 + length :]
-                    body = struct.pack("<II", len(text), 0x4E4F534A) + text + rest
-                    header = struct.pack("<III", 0x46546C67, 2, 12 + len(body))
-                    stream = trimesh.util.wrap_as_stream(header + body)
-                    return trimesh.load(stream, file_type="glb", force="scene", process=False)
+        glb = _glb_json(raw)
+        if glb is not None:
+            doc, length = glb
+            if _rename_tangents(doc):
+                text = json.dumps(doc).encode()
+                text += b" " * (-len(text) % 4)
+                rest = raw[20 + length :]
+                body = struct.pack("<II", len(text), 0x4E4F534A) + text + rest
+                header = struct.pack("<III", 0x46546C67, 2, 12 + len(body))
+                stream = trimesh.util.wrap_as_stream(header + body)
+                return trimesh.load(stream, file_type="glb", force="scene", process=False)
     return trimesh.load(os.fspath(path), force="scene", process=False)
 
 
@@ -367,7 +474,9 @@ def load_mesh(
     if not parts:
         raise PrtarError("mesh has no triangles", path)
 
-    transforms = texture_transforms(path) if kind in (".glb", ".gltf") else {}
+    doc = gltf_document(path) if kind in (".glb", ".gltf") else {}
+    transforms = texture_transforms(path, doc) if doc else {}
+    samplers = texture_samplers(path, doc) if doc else {}
     vertices, faces, normals, uvs, tangents, table = [], [], [], [], [], []
     offset = face_offset = 0
     for index, (transform, geometry) in enumerate(parts):
@@ -388,6 +497,7 @@ def load_mesh(
             tangent = None
         tangents.append(tangent)
         material, textures = _material_of(geometry)
+        material_name = getattr(getattr(geometry.visual, "material", None), "name", None)
         table.append(
             Part(
                 _part_name(geometry, index),
@@ -395,6 +505,7 @@ def load_mesh(
                 (offset, offset + len(v)),
                 material,
                 textures,
+                {k: v for k, v in samplers.get(material_name, {}).items() if k in textures},
             )
         )
         faces.append(np.asarray(geometry.faces, dtype=np.int64) + offset)
@@ -404,9 +515,8 @@ def load_mesh(
             # are looked up in glTF's convention, v down from the top row
             # (prtar.materials.texture.sample_texture): turn them back, as the file has them.
             uv = np.asarray(uv, dtype=float) * [1.0, -1.0] + [0.0, 1.0]
-            name = getattr(getattr(geometry.visual, "material", None), "name", None)
-            if name in transforms:
-                uv = apply_texture_transform(uv, transforms[name])
+            if material_name in transforms:
+                uv = apply_texture_transform(uv, transforms[material_name])
         uvs.append(uv)
         offset += len(v)
         face_offset += len(geometry.faces)

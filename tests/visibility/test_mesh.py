@@ -210,6 +210,52 @@ def test_khr_texture_transform_moves_the_uvs(tmp_path):
     np.testing.assert_allclose(got[:, 1], -u, atol=1e-6)
 
 
+def test_texture_samplers_are_read_per_slot(tmp_path):
+    # reference: the samplers tests/sampled_quad.py wrote into the file, and OpenGL's texel
+    # selection written out in tests/materials/test_texture.py at the quad's uvs (−1 … 2)
+    from prtar.materials import from_gltf
+    from prtar.materials import texture as tx
+    from tests import sampled_quad
+    from tests.materials.test_texture import _gl_lookup
+
+    path = tmp_path / "quad.glb"
+    textures = {
+        "baseColorTexture": sampled_quad.texture(0),
+        "metallicRoughnessTexture": sampled_quad.texture(1),
+    }
+    clamp_mirror = {"wrapS": 33071, "wrapT": 33648, "magFilter": 9728, "minFilter": 9984}
+    samplers = {"baseColorTexture": clamp_mirror, "metallicRoughnessTexture": {"wrapS": 10497}}
+    sampled_quad.write(path, samplers, textures)
+    mesh = load_mesh(path)
+    # the default sampler (REPEAT, LINEAR) is not kept; minFilter is not read
+    assert mesh.parts[0].samplers == {
+        "baseColorTexture": {"wrapS": 33071, "wrapT": 33648, "magFilter": 9728}
+    }
+    np.testing.assert_allclose([mesh.uvs.min(), mesh.uvs.max()], sampled_quad.UV_RANGE, atol=1e-6)
+    material = from_gltf(mesh.material, mesh.textures, mesh.samplers)
+    assert material.sampler("base_color") == tx.Sampler(tx.CLAMP_TO_EDGE, tx.MIRRORED_REPEAT, True)
+    assert material.sampler("metallic_roughness") == tx.Sampler()
+    uv = np.random.default_rng(3).uniform(*sampled_quad.UV_RANGE, (200, 2))
+    base, _, _ = material.parameters(uv, len(uv))
+    linear = tx.srgb_to_linear(textures["baseColorTexture"] / 255.0)
+    expected = [_gl_lookup(linear, u, v, tx.CLAMP_TO_EDGE, tx.MIRRORED_REPEAT, True) for u, v in uv]
+    np.testing.assert_allclose(base, expected, atol=1e-6)
+
+
+def test_a_bad_or_unmatched_sampler_is_said(tmp_path):
+    from prtar.errors import PrtarWarning
+    from tests import sampled_quad
+
+    path = tmp_path / "bad.glb"
+    sampled_quad.write(path, {"baseColorTexture": {"wrapS": 10496}})
+    with pytest.raises(PrtarError, match="bad.glb.*sampler 0.*wrap_s 10496"):
+        load_mesh(path)
+    sampled_quad.write(path, {"baseColorTexture": {"wrapT": 33071}}, named=False)
+    with pytest.warns(PrtarWarning, match="unnamed material 0 has texture samplers"):
+        mesh = load_mesh(path)
+    assert mesh.parts[0].samplers == {}
+
+
 def test_textures_are_not_upside_down(tmp_path):
     # reference: a texture red in its top half, blue below, and a glTF texture coordinate
     # v = 0.25 written in the file (glTF: v runs down from the top row) — that is red

@@ -115,8 +115,10 @@ class Viewer {
         uniforms[name] = { value: Array.isArray(value) ? uniformVector(value) : value };
       }
       const keys = part.material.texture_keys || {};
+      // each texture's glTF sampler (a page exported before samplers: REPEAT, linear)
+      const samplers = part.material.samplers || {};
       for (const name of part.material.textures) {
-        uniforms[name] = { value: dataTexture(t(keys[name] || name)) };
+        uniforms[name] = { value: dataTexture(t(keys[name] || name), samplers[name] || {}) };
       }
       return uniforms;
     });

@@ -50,10 +50,28 @@ export function cubeTexture(entry) {
   return linear(cube);
 }
 
-// 2d: (H, W, C), row 0 at t = 0
-export function dataTexture(entry) {
+// glTF sampler values (the GL enums)
+const GLTF_REPEAT = 10497;
+const GLTF_NEAREST = 9728;
+
+// 2d: (H, W, C), row 0 at t = 0; a material texture's glTF sampler ({wrapS, wrapT, magFilter},
+// scene.json) sets its wrap and filter as prtar.render.gl.materials.gl_wrap does on the
+// desktop: REPEAT repeats, CLAMP_TO_EDGE and MIRRORED_REPEAT clamp (the shaders' mirror_uv
+// reflects the coordinate first); NEAREST both ways, else linear; no mipmaps
+export function dataTexture(entry, sampler = null) {
   const [h, w, c] = entry.shape;
-  return linear(new THREE.DataTexture(toRGBA(entry.data, c), w, h, formatOf(c), typeOf(entry)));
+  const texture = linear(
+    new THREE.DataTexture(toRGBA(entry.data, c), w, h, formatOf(c), typeOf(entry)));
+  if (sampler) {
+    const wrap = (mode) => ((mode ?? GLTF_REPEAT) === GLTF_REPEAT
+      ? THREE.RepeatWrapping : THREE.ClampToEdgeWrapping);
+    texture.wrapS = wrap(sampler.wrapS);
+    texture.wrapT = wrap(sampler.wrapT);
+    const filter = sampler.magFilter === GLTF_NEAREST ? THREE.NearestFilter : THREE.LinearFilter;
+    texture.magFilter = filter;
+    texture.minFilter = filter;
+  }
+  return texture;
 }
 
 // The prefiltered levels (ascending λ, each (6, R+2, R+2, 3) seam-padded) as one 2-D array

@@ -134,13 +134,17 @@ def texture_key(part: int, name: str) -> str:
 
 
 def _material_entry(material, prepared: dict, part: int) -> dict:
-    """scene.json's entry of one part's material: model, uniforms, and its textures as
-    sampler uniform → container texture name."""
+    """scene.json's entry of one part's material: model, uniforms, its textures as sampler
+    uniform → container texture name, and each texture's glTF sampler (``{"wrapS", "wrapT",
+    "magFilter"}``: the page sets three.js's wrapS / wrapT and filters from it as
+    ``prtar.render.gl.materials.gl_wrap`` sets the desktop's; MIRRORED_REPEAT is the shaders'
+    ``mirror_uv`` before a clamped lookup, its flags among the uniforms)."""
     return {
         "model": material.model,
         "uniforms": {**shaders.material_uniforms(prepared), **_specular_aa_uniforms()},
         "textures": sorted(prepared["textures"]),
         "texture_keys": {n: texture_key(part, n) for n in sorted(prepared["textures"])},
+        "samplers": {n: prepared["samplers"][n].gltf() for n in sorted(prepared["textures"])},
     }
 
 

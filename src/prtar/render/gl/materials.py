@@ -6,6 +6,17 @@ Each snippet (``shaders/material_*.glsl``) defines ``material_setup(uv)``,
 ``diffuse_albedo`` / ``specular_lobes`` do (the formulas are in the class docstrings and
 ``prtar.materials.lobes``). Uniform ``m_<key>`` holds ``gpu_uniforms()[key]``; texture
 ``<name>`` is bound to ``m_<name>_map`` with the flag ``m_has_<name>``.
+
+Samplers (glTF ``wrapS`` / ``wrapT``, ``magFilter``; ``material.gpu_samplers()``): each
+texture is uploaded with its own filter and wrap (:func:`gl_wrap`): REPEAT as GL_REPEAT,
+CLAMP_TO_EDGE as GL_CLAMP_TO_EDGE, and MIRRORED_REPEAT as a mirror of the coordinate in the
+shader (``material_common.glsl``'s ``mirror_uv``, flag ``m_<name>_mirror`` per axis) before a
+GL_CLAMP_TO_EDGE lookup. That is GL's MIRRORED_REPEAT texel for texel — both filters are
+symmetric about a texel edge, so reflecting the coordinate about u = 1 (or 0) and clamping
+picks the same texels with the same weights as table 8.20's reflected texel indices — and
+moderngl sets only REPEAT or CLAMP_TO_EDGE (``Texture.repeat_x`` / ``Sampler.repeat_x`` are
+booleans): GL_MIRRORED_REPEAT itself would need a raw ``glTexParameteri`` from outside
+moderngl. The web page runs the same shaders (GLSL ES 3.00) with the same sampler states.
 """
 
 from __future__ import annotations
@@ -13,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.materials.texture import MIRRORED_REPEAT, REPEAT, Sampler
 
 #: models the GL renderer shades, and their snippet
 SNIPPETS = {
@@ -43,8 +55,29 @@ def _flag_name(name: str) -> str:
     return f"m_has_{name}"
 
 
+def mirror_name(glsl_map: str) -> str:
+    """The mirror flag uniform of a sampler uniform: ``m_<name>_map`` → ``m_<name>_mirror``."""
+    return glsl_map.removesuffix("_map") + "_mirror"
+
+
+def gl_wrap(sampler: Sampler) -> dict:
+    """The GL state of a texture sampled through ``sampler`` (module docstring): repeat_x,
+    repeat_y (GL_REPEAT, else GL_CLAMP_TO_EDGE), nearest (GL_NEAREST both ways, else
+    GL_LINEAR: no mipmaps) and mirror (the shader's per-axis mirror flags, 1.0 or 0.0)."""
+    return {
+        "repeat_x": sampler.wrap_s == REPEAT,
+        "repeat_y": sampler.wrap_t == REPEAT,
+        "nearest": bool(sampler.nearest),
+        "mirror": (
+            float(sampler.wrap_s == MIRRORED_REPEAT),
+            float(sampler.wrap_t == MIRRORED_REPEAT),
+        ),
+    }
+
+
 def prepare(material) -> dict:
-    """→ dict(shader, defines, uniforms {glsl name: value}, textures {glsl name: (h, w, c)})."""
+    """→ dict(shader, defines, uniforms {glsl name: value}, textures {glsl name: (h, w, c)},
+    samplers {glsl name: ``texture.Sampler``} — each texture's; a stand-in's the default)."""
     model = getattr(material, "model", None)
     if model not in SNIPPETS:
         raise PrtarError(
@@ -54,6 +87,7 @@ def prepare(material) -> dict:
     shader = SNIPPETS[model]
     params = dict(material.gpu_uniforms())
     textures = {k: np.asarray(v, np.float32) for k, v in material.gpu_textures().items()}
+    gpu_samplers = material.gpu_samplers() if hasattr(material, "gpu_samplers") else {}
     defines = {"SPECULAR_LOBES": int(getattr(material, "lobe_count", 1))}
     uniforms: dict[str, object] = {}
     if model in ("blinn-phong", "svbrdf"):
@@ -108,6 +142,7 @@ def prepare(material) -> dict:
         uniforms["m_lobes"] = np.asarray(params["lobes"], np.float32).reshape(-1, 4)
         defines["SPECULAR_LOBES"] = len(uniforms["m_lobes"])
     glsl_textures = {}
+    glsl_samplers = {}
     # a glTF normal map (MetallicRoughness): material_common.glsl's perturb_normal, the
     # GLSL of prtar.materials.texture.perturb_normals, on the interpolated glTF tangents
     normal_map = getattr(material, "normal_texture", None)
@@ -116,6 +151,7 @@ def prepare(material) -> dict:
         uniforms["m_normal_scale"] = float(material.normal_scale)
         data = np.asarray(normal_map, np.float32)
         glsl_textures["m_normal_map"] = data[..., None] if data.ndim == 2 else data
+        glsl_samplers["m_normal_map"] = gpu_samplers.get("normal", Sampler())
     # glTF emission (MetallicRoughness): material_common.glsl's material_emission
     emissive = np.asarray(params.get("emissive_factor", (0.0, 0.0, 0.0)), dtype=float)
     defines["EMISSIVE"] = int(bool(np.any(emissive > 0)))
@@ -125,6 +161,7 @@ def prepare(material) -> dict:
         uniforms["m_has_emissive"] = int(data is not None)
         data = np.ones((1, 1, 3), np.float32) if data is None else data
         glsl_textures["m_emissive_map"] = data[..., None] if data.ndim == 2 else data
+        glsl_samplers["m_emissive_map"] = gpu_samplers.get("emissive", Sampler())
     for name in SAMPLERS[shader]:
         data = textures.get(name)
         uniforms[_flag_name(name)] = int(data is not None)
@@ -133,4 +170,13 @@ def prepare(material) -> dict:
         elif data.ndim == 2:
             data = data[..., None]
         glsl_textures[_map_name(name)] = data
-    return {"shader": shader, "defines": defines, "uniforms": uniforms, "textures": glsl_textures}
+        glsl_samplers[_map_name(name)] = gpu_samplers.get(name, Sampler())
+    for glsl_map, sampler in glsl_samplers.items():
+        uniforms[mirror_name(glsl_map)] = gl_wrap(sampler)["mirror"]
+    return {
+        "shader": shader,
+        "defines": defines,
+        "uniforms": uniforms,
+        "textures": glsl_textures,
+        "samplers": glsl_samplers,
+    }

@@ -223,7 +223,11 @@ class ObjectPass:
         self._parts = [(a, b, m) for (a, b, _), m in zip(pieces, prepared, strict=True)]
         #: each part's material textures, uploaded once for every shader variant's draws
         self._textures = [
-            {name: resources.image(data) for name, data in m["textures"].items()} for m in prepared
+            {
+                name: resources.image(data, m["samplers"][name])
+                for name, data in m["textures"].items()
+            }
+            for m in prepared
         ]
         self._build = {
             "groups": groups,

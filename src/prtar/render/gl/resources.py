@@ -110,10 +110,18 @@ class Resources:
         tex = self.ctx.texture(size, components, raw, dtype=dtype)
         return self._filtered(tex, nearest, clamp)
 
-    def image(self, data: np.ndarray):
-        """(h, w, c) float → a 2-D texture, row 0 = texture row 0 (``t = v``), repeating."""
+    def image(self, data: np.ndarray, sampler=None):
+        """(h, w, c) float → a 2-D texture, row 0 = texture row 0 (``t = v``), wrapped and
+        filtered as ``sampler`` says (``prtar.materials.texture.Sampler`` through
+        ``materials.gl_wrap``; None: repeating, bilinear)."""
+        from prtar.materials.texture import Sampler
+        from prtar.render.gl.materials import gl_wrap
+
+        state = gl_wrap(Sampler() if sampler is None else sampler)
         h, w, c = data.shape
-        return self.texture((w, h), c, data, clamp=False)
+        tex = self.texture((w, h), c, data, nearest=state["nearest"], clamp=False)
+        tex.repeat_x, tex.repeat_y = state["repeat_x"], state["repeat_y"]
+        return tex
 
     def table(self, values: np.ndarray):
         """A lobe table (n_θ, n_λ) float → R32F, width n_λ, height n_θ (``prtar.sg.table``)."""

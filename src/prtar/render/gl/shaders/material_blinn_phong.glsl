@@ -14,6 +14,9 @@ uniform int m_has_ks_map;
 uniform sampler2D m_exponent_map;   // linear luminance in r
 uniform sampler2D m_kd_map;         // linear RGB
 uniform sampler2D m_ks_map;
+uniform vec2 m_exponent_mirror;     // mirror_uv's flags (MIRRORED_REPEAT axes)
+uniform vec2 m_kd_mirror;
+uniform vec2 m_ks_mirror;
 
 float mat_exponent;
 vec3 mat_kd;
@@ -22,11 +25,11 @@ vec3 mat_ks;
 void material_setup(vec2 uv) {
     mat_exponent = m_exponent;
     if (m_has_exponent_map != 0) {
-        float lum = clamp(texture(m_exponent_map, uv).r, 0.0, 1.0);
+        float lum = clamp(texture(m_exponent_map, mirror_uv(uv, m_exponent_mirror)).r, 0.0, 1.0);
         mat_exponent = m_n_min * pow(m_n_max / m_n_min, lum);
     }
-    mat_kd = m_has_kd_map != 0 ? m_kd * texture(m_kd_map, uv).rgb : m_kd;
-    mat_ks = m_has_ks_map != 0 ? m_ks * texture(m_ks_map, uv).rgb : m_ks;
+    mat_kd = m_has_kd_map != 0 ? m_kd * texture(m_kd_map, mirror_uv(uv, m_kd_mirror)).rgb : m_kd;
+    mat_ks = m_has_ks_map != 0 ? m_ks * texture(m_ks_map, mirror_uv(uv, m_ks_mirror)).rgb : m_ks;
 }
 
 vec3 diffuse_albedo() { return mat_kd; }

@@ -12,6 +12,8 @@ uniform int m_has_base_color;
 uniform int m_has_metallic_roughness;
 uniform sampler2D m_base_color_map;           // linear RGBA
 uniform sampler2D m_metallic_roughness_map;   // linear RGB (G roughness, B metallic)
+uniform vec2 m_base_color_mirror;             // mirror_uv's flags (MIRRORED_REPEAT axes)
+uniform vec2 m_metallic_roughness_mirror;
 
 vec3 mat_base;
 float mat_metal;
@@ -23,9 +25,11 @@ void material_setup(vec2 uv) {
     mat_base = m_base_color.rgb;
     mat_metal = m_metallic;
     mat_rough = m_roughness;
-    if (m_has_base_color != 0) mat_base *= texture(m_base_color_map, uv).rgb;
+    if (m_has_base_color != 0) {
+        mat_base *= texture(m_base_color_map, mirror_uv(uv, m_base_color_mirror)).rgb;
+    }
     if (m_has_metallic_roughness != 0) {
-        vec3 mr = texture(m_metallic_roughness_map, uv).rgb;
+        vec3 mr = texture(m_metallic_roughness_map, mirror_uv(uv, m_metallic_roughness_mirror)).rgb;
         mat_metal *= mr.b;
         mat_rough *= mr.g;
     }

@@ -447,3 +447,40 @@ def test_an_asset_of_two_parts(web_files, browser, tmp_path):
     shown = site_pixels(browser, site, f"camera=orbit:-70,25&size={SIZE}&ui=0")
     value = compare(shown, reference, tmp_path, "parts")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+
+
+def test_a_clamped_and_mirrored_texture(web_files, browser, tmp_path):
+    """A texture through a glTF sampler (tests/sampled_quad.py: uvs from −1 to 2, CLAMP_TO_EDGE
+    along u, MIRRORED_REPEAT along v): scene.json carries the sampler, and the page draws what
+    GLRenderer draws with it — not what it draws when the texture repeats."""
+    import json
+
+    from prtar import lighting, visibility, web
+    from prtar.cli._common import asset_material, frame_object
+    from prtar.render.picture import PLAIN_GREY
+    from tests.render.test_samplers import CASES, _asset_file
+
+    folder = tmp_path / "asset"
+    folder.mkdir()
+    light = lighting.load(web_files["lights"]["city"])
+    w, h = (int(v) for v in SIZE.split("x"))
+    references = {}
+    for case in ("clamp_mirror", "repeat"):
+        asset = visibility.load(_asset_file(str(folder), case))
+        material = asset_material(asset)
+        camera = frame_object(asset, -90.0, 10.0, None, w, h, 40.0)
+        references[case] = gl_composite(asset, light, material, camera)
+    asset = visibility.load(_asset_file(str(folder), "clamp_mirror"))
+    site = tmp_path / "site"
+    web.export_site(asset, {"city": light}, asset_material(asset), site, plain_grey=PLAIN_GREY)
+    scene = json.loads((site / "scene.json").read_text())
+    sampler = scene["material"]["samplers"]["m_base_color_map"]
+    assert sampler == {**CASES["clamp_mirror"], "magFilter": 9729}
+    assert scene["material"]["uniforms"]["m_base_color_mirror"] == [0.0, 1.0]
+    shown = site_pixels(browser, site, f"camera=orbit:-90,10&size={SIZE}&ui=0")
+    value = compare(shown, references["clamp_mirror"], tmp_path, "sampler")
+    # measured 61.2 dB (SwiftShader against llvmpipe, 240 × 180)
+    assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+    # the sampler matters: against the repeating texture's picture the page is far off
+    # (measured 23.7 dB)
+    assert psnr(shown, references["repeat"]) < tol.WEB_PSNR_DB - 10

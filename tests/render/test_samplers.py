@@ -48,11 +48,10 @@ def _asset_file(folder: str, case: str) -> str:
     path = f"{folder}/{case}.glb"
     sampled_quad.write(path, {"baseColorTexture": CASES[case]} if CASES[case] else None)
     mesh = load_mesh(path)
-    # components=4: a flat quad's four SSDFs are one (K = 0 otherwise), and the web page draws
-    # a K = 0 asset black (seen in tests/web/test_browser.py; GLRenderer does not)
-    asset = precompute(
-        mesh, resolution=8, components=4, floor_extent=1.0, floor_resolution=8, progress=False
-    )
+    # K = 0: a flat quad's four vertices see alike (the page drew such an asset black until
+    # it got a basis map of zeros, layout.basis_maps; tests/web/test_browser.py)
+    asset = precompute(mesh, resolution=8, floor_extent=1.0, floor_resolution=8, progress=False)
+    assert asset.components == 0
     out = f"{folder}/{case}.prtar"
     asset.save(out)
     return out

@@ -452,7 +452,8 @@ def test_an_asset_of_two_parts(web_files, browser, tmp_path):
 def test_a_clamped_and_mirrored_texture(web_files, browser, tmp_path):
     """A texture through a glTF sampler (tests/sampled_quad.py: uvs from −1 to 2, CLAMP_TO_EDGE
     along u, MIRRORED_REPEAT along v): scene.json carries the sampler, and the page draws what
-    GLRenderer draws with it — not what it draws when the texture repeats."""
+    GLRenderer draws with it — not what it draws when the texture repeats. The flat quad's
+    asset has K = 0 SSDF components (the page drew those black before layout.basis_maps)."""
     import json
 
     from prtar import lighting, visibility, web
@@ -474,6 +475,7 @@ def test_a_clamped_and_mirrored_texture(web_files, browser, tmp_path):
     site = tmp_path / "site"
     web.export_site(asset, {"city": light}, asset_material(asset), site, plain_grey=PLAIN_GREY)
     scene = json.loads((site / "scene.json").read_text())
+    assert asset.components == 0 and scene["ssdf_groups"] == 1  # one basis map of zeros
     sampler = scene["material"]["samplers"]["m_base_color_map"]
     assert sampler == {**CASES["clamp_mirror"], "magFilter": 9729}
     assert scene["material"]["uniforms"]["m_base_color_mirror"] == [0.0, 1.0]

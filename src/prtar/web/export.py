@@ -37,6 +37,7 @@ from prtar.render.gl import materials as glmat
 from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
 from prtar.render.gl.floor import floor_mesh, has_floor
 from prtar.render.gl.light import MAX_LOBES
+from prtar.render.gl.objects import coefficient_groups
 from prtar.web import container, gltf, shaders
 
 FORMAT = "prtar-web"
@@ -154,7 +155,7 @@ def asset_container(asset, prepared_material: dict | list) -> tuple[dict, dict]:
     runs, and the header entries the page needs to bind them."""
     r = int(asset.resolution)
     mean = layout.cube_maps(np.asarray(asset.ssdf_mean)[None], r)[0]
-    basis = layout.cube_maps(np.asarray(asset.ssdf_basis), r)
+    basis = layout.basis_maps(asset.ssdf_basis, r)
     textures = {"ssdf_at_mean": ("cube", mean)}
     textures.update({f"ssdf_at_basis{i}": ("cube", b) for i, b in enumerate(basis)})
     meta = {}
@@ -312,7 +313,7 @@ def export_site(
                 }
                 for i, (first, stop, m) in enumerate(pieces)
             ],
-            "ssdf_groups": int(-(-coefficients.shape[1] // 4)),
+            "ssdf_groups": coefficient_groups(coefficients.shape[1]),
             "levels": int(level_count),
             "tables": {"fh": meta["fh"], "cosine": meta["cosine"]},
             "floor": meta.get("floor"),

@@ -41,6 +41,20 @@ def cube_maps(values: np.ndarray, resolution: int) -> np.ndarray:
     return pack_rgba(values.reshape(len(values), 6, r, r))
 
 
+def basis_maps(basis: np.ndarray, resolution: int) -> np.ndarray:
+    """An SSDF PCA basis (K, 6R²) as the cube maps the object programs read (``cube_maps``),
+    at least one: K = 0 (an asset whose vertices all see alike) gets one map of zeros, since
+    the programs declare ``ssdf_at_basis0`` for it too (``objects.coefficient_groups``) and a
+    sampler left without a texture reads another unit's (WebGL then refuses the draw).
+
+    returns : (max(1, ceil(K / 4)), 6, R, R, 4) float32
+    """
+    basis = np.asarray(basis, dtype=np.float32)
+    if len(basis) == 0:
+        basis = np.zeros((1, 6 * int(resolution) ** 2), np.float32)
+    return cube_maps(basis, resolution)
+
+
 def opencv_to_clip(
     K: np.ndarray,
     world_to_camera: np.ndarray,

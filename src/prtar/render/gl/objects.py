@@ -47,7 +47,7 @@ def ssdf_textures(units: TextureUnits, resources, name: str, mean, basis, resolu
     """Upload an SSDF mean (6R²,) and basis (K, 6R²) as the cube maps of ``glsl_ssdf(name)``."""
     r = int(resolution)
     units.add(f"{name}_mean", resources.cube(layout.cube_maps(np.asarray(mean)[None], r)[0]))
-    for i, rgba in enumerate(layout.cube_maps(np.asarray(basis), r)):
+    for i, rgba in enumerate(layout.basis_maps(basis, r)):
         units.add(f"{name}_basis{i}", resources.cube(rgba))
 
 

@@ -84,6 +84,14 @@ def test_the_asset_file_keeps_each_textures_sampler(folder, case):
     assert for_asset(asset).sampler("base_color") == written
 
 
+def test_inspect_shows_the_sampler(folder, capsys):
+    from prtar.cli import main
+
+    assert main(["inspect", _asset_file(folder, "mirror_nearest")]) == 0
+    text = " ".join(capsys.readouterr().out.split())
+    assert "baseColorTexture (4, 4, 4) MIRRORED_REPEAT/REPEAT NEAREST" in text
+
+
 def test_an_asset_written_before_samplers_loads_and_repeats(folder, tmp_path):
     # reference: the clamped asset's file with its manifest's part "samplers" taken out: the
     # format before this change

@@ -68,7 +68,11 @@ def run(args) -> int:
         table.add_row(f"material{label}", json.dumps(part.material))
         table.add_row(
             f"textures{label}",
-            ", ".join(f"{k} {v.shape}" for k, v in part.textures.items()) or "none",
+            ", ".join(
+                f"{k} {v.shape}{_sampler_text(part.samplers.get(k))}"
+                for k, v in part.textures.items()
+            )
+            or "none",
         )
     table.add_row("grid", f"cube map R = {asset.resolution}, {asset.directions.shape[0]:,} dirs")
     table.add_row(
@@ -157,3 +161,15 @@ def run(args) -> int:
         )
         console.print(f"wrote {args.png}")
     return 0
+
+
+def _sampler_text(sampler: dict | None) -> str:
+    """A texture's glTF sampler as ``inspect`` shows it ("" for glTF's default, REPEAT and
+    LINEAR, which the asset does not store)."""
+    from prtar.materials.texture import LINEAR, MAG_FILTERS, NEAREST, WRAP_MODES, Sampler
+
+    if not sampler:
+        return ""
+    s = Sampler.from_gltf(sampler)
+    filter_ = MAG_FILTERS[NEAREST if s.nearest else LINEAR]
+    return f" {WRAP_MODES[s.wrap_s]}/{WRAP_MODES[s.wrap_t]} {filter_}"

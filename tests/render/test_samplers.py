@@ -34,6 +34,12 @@ CASES = {
     "clamp_mirror": {"wrapS": tx.CLAMP_TO_EDGE, "wrapT": tx.MIRRORED_REPEAT},
     "mirror_nearest": {"wrapS": tx.MIRRORED_REPEAT, "wrapT": tx.REPEAT, "magFilter": tx.NEAREST},
 }
+#: a case of two textures, each its own sampler: the base colour clamped, the metallic-roughness
+#: map (its own texture) mirrored
+TWO_SLOTS = {
+    "baseColorTexture": CASES["clamp"],
+    "metallicRoughnessTexture": CASES["mirror"],
+}
 #: NEAREST: pixels whose uv lies at a texel edge may pick the neighbour texel in one renderer
 #: (float32 interpolation against float64): the share of covered pixels allowed to differ by
 #: more than REL_MAX_TOL (measured 0 on llvmpipe: every case's largest difference is
@@ -46,7 +52,14 @@ def _asset_file(folder: str, case: str) -> str:
     from prtar.visibility import load_mesh, precompute
 
     path = f"{folder}/{case}.glb"
-    sampled_quad.write(path, {"baseColorTexture": CASES[case]} if CASES[case] else None)
+    if case == "two_slots":
+        textures = {
+            "baseColorTexture": sampled_quad.texture(0),
+            "metallicRoughnessTexture": sampled_quad.texture(1),
+        }
+        sampled_quad.write(path, TWO_SLOTS, textures)
+    else:
+        sampled_quad.write(path, {"baseColorTexture": CASES[case]} if CASES[case] else None)
     mesh = load_mesh(path)
     # K = 0: a flat quad's four vertices see alike (the page drew such an asset black until
     # it got a basis map of zeros, layout.basis_maps; tests/web/test_browser.py)
@@ -154,6 +167,25 @@ def test_gl_samples_each_wrap_mode_as_the_reference(folder, case):
     else:
         assert rel_max < REL_MAX_TOL, (case, rel_max)
     assert rel_mean < REL_MEAN_TOL, (case, rel_mean)
+
+
+@pytest.mark.gl
+def test_each_texture_of_a_material_keeps_its_own_sampler(folder):
+    # reference: the two samplers written into the file; the picture as in the cases above
+    asset = _load(folder, "two_slots")
+    material = for_asset(asset)
+    assert material.sampler("base_color") == tx.Sampler.from_gltf(CASES["clamp"])
+    assert material.sampler("metallic_roughness") == tx.Sampler.from_gltf(CASES["mirror"])
+    ref, gl = _render_both(asset)
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL, (rel_mean, rel_max)
+    # and the second sampler matters: with the roughness map repeating instead, the picture
+    # moves beyond GL's tolerance (measured 5.7e-3 of the mean colour)
+    from prtar.materials import from_gltf
+
+    repeating = from_gltf(asset.material, asset.textures, {"baseColorTexture": CASES["clamp"]})
+    other = reference.render(asset, _light(), repeating, _camera(asset), samples=1)["color"]
+    assert np.abs(other - ref["color"]).mean() / ref["color"].mean() > 4 * REL_MEAN_TOL
 
 
 @pytest.mark.gl

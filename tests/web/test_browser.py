@@ -262,8 +262,12 @@ def test_light_chooser_and_drop_zone(web_files, browser, server, tmp_path):
         studio = page.pixels()
         bad = web_files["root"] / "bad.prtw"
         bad.write_bytes(b"not a light")
+        # the message line already says which light the drop above loaded: wait for a new one
+        before = page.evaluate("document.querySelector('.message').textContent")
         page.page.set_input_files("#light_file", str(bad))
-        page.page.wait_for_function("document.querySelector('.message').textContent !== ''")
+        page.page.wait_for_function(
+            "before => document.querySelector('.message').textContent !== before", arg=before
+        )
         message = page.evaluate("document.querySelector('.message').textContent")
         assert page.console_errors == []
     finally:

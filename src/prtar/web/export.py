@@ -37,6 +37,7 @@ from prtar.render.gl import materials as glmat
 from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
 from prtar.render.gl.floor import floor_mesh, has_floor
 from prtar.render.gl.light import MAX_LOBES
+from prtar.render.gl.objects import coefficient_groups
 from prtar.web import container, gltf, shaders
 
 FORMAT = "prtar-web"
@@ -134,13 +135,17 @@ def texture_key(part: int, name: str) -> str:
 
 
 def _material_entry(material, prepared: dict, part: int) -> dict:
-    """scene.json's entry of one part's material: model, uniforms, and its textures as
-    sampler uniform → container texture name."""
+    """scene.json's entry of one part's material: model, uniforms, its textures as sampler
+    uniform → container texture name, and each texture's glTF sampler (``{"wrapS", "wrapT",
+    "magFilter"}``: the page sets three.js's wrapS / wrapT and filters from it as
+    ``prtar.render.gl.materials.gl_wrap`` sets the desktop's; MIRRORED_REPEAT is the shaders'
+    ``mirror_uv`` before a clamped lookup, its flags among the uniforms)."""
     return {
         "model": material.model,
         "uniforms": {**shaders.material_uniforms(prepared), **_specular_aa_uniforms()},
         "textures": sorted(prepared["textures"]),
         "texture_keys": {n: texture_key(part, n) for n in sorted(prepared["textures"])},
+        "samplers": {n: prepared["samplers"][n].gltf() for n in sorted(prepared["textures"])},
     }
 
 
@@ -150,7 +155,7 @@ def asset_container(asset, prepared_material: dict | list) -> tuple[dict, dict]:
     runs, and the header entries the page needs to bind them."""
     r = int(asset.resolution)
     mean = layout.cube_maps(np.asarray(asset.ssdf_mean)[None], r)[0]
-    basis = layout.cube_maps(np.asarray(asset.ssdf_basis), r)
+    basis = layout.basis_maps(asset.ssdf_basis, r)
     textures = {"ssdf_at_mean": ("cube", mean)}
     textures.update({f"ssdf_at_basis{i}": ("cube", b) for i, b in enumerate(basis)})
     meta = {}
@@ -308,7 +313,7 @@ def export_site(
                 }
                 for i, (first, stop, m) in enumerate(pieces)
             ],
-            "ssdf_groups": int(-(-coefficients.shape[1] // 4)),
+            "ssdf_groups": coefficient_groups(coefficients.shape[1]),
             "levels": int(level_count),
             "tables": {"fh": meta["fh"], "cosine": meta["cosine"]},
             "floor": meta.get("floor"),

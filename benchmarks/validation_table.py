@@ -164,8 +164,20 @@ def main(argv=None) -> int:
         action="store_true",
         help="only fill the cache with Mitsuba's renders (no table)",
     )
-    p.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "validation.json")
-    p.add_argument("--doc", type=Path, default=ROOT / "docs" / "validation.md")
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="write the results as JSON here (--combine: default benchmarks/results/"
+        "validation.json; a rendering run writes none unless asked)",
+    )
+    p.add_argument(
+        "--doc",
+        type=Path,
+        default=None,
+        help="replace the table in this Markdown file (--combine: default docs/validation.md; "
+        "a rendering run, often of a few scenes, touches no doc unless asked)",
+    )
     p.add_argument("--report-dir", type=Path, default=None, help="also write HTML reports here")
     p.add_argument(
         "--combine",
@@ -176,6 +188,8 @@ def main(argv=None) -> int:
     )
     args = p.parse_args(argv)
     if args.combine:
+        args.out = args.out or ROOT / "benchmarks" / "results" / "validation.json"
+        args.doc = args.doc or ROOT / "docs" / "validation.md"
         parts = [json.loads(path.read_text()) for path in args.combine]
         meta = {"combined": [part["meta"] for part in parts]}
         _write(args, meta, _merge([r for part in parts for r in part["results"]]))
@@ -317,7 +331,12 @@ def _runs(meta: dict) -> list[dict]:
 def _write(args, meta: dict, results: list[dict]) -> None:
     from prtar.fileio import atomic_write_bytes
 
-    atomic_write_bytes(args.out, json.dumps({"meta": meta, "results": results}, indent=1).encode())
+    if args.out is not None:
+        data = json.dumps({"meta": meta, "results": results}, indent=1).encode()
+        atomic_write_bytes(args.out, data)
+    if args.doc is None:
+        print(table(results))
+        return
     text = args.doc.read_text(encoding="utf-8") if args.doc.is_file() else f"{BEGIN}\n{END}\n"
     if BEGIN in text and END in text:
         a, rest = text.split(BEGIN, 1)

@@ -95,6 +95,14 @@ from prtar.sg import core as sgc
 #: cosine SG throughout) or "accurate" (accurate unoccluded irradiance × SG shadow ratio).
 DEFAULT_COSINE = "accurate"
 COSINE_MODES = ("sg", "accurate")
+#: The specular term's cosine (:func:`specular_radiance`): "sg", the thesis's product of each
+#: BRDF lobe with the single cosine SG, in both renderers. "accurate" (the lobe × its exact
+#: cosine-weighted fraction, as the diffuse term's cosine; numpy only) takes the lobes' own
+#: error on the metal from 11 % to 2.9 % relative RMS, but the SSDF visibility over-darkens
+#: narrow lobes (13–14 %) and the single SG's error partly cancels it: the bunny's metal
+#: interior scored 22.9 / 29.1 / 22.6 / 28.5 dB against 24.0 / 29.3 / 23.7 / 28.5 (sunset /
+#: sky / park / city; docs/accuracy.md, "Metals: where the error comes from").
+SPECULAR_COSINE = "sg"
 #: Shade the light's SH residual through the asset's SH transfer vectors (module docstring)
 #: when both are there.
 DEFAULT_HYBRID = True
@@ -261,7 +269,7 @@ class SSDFTexture:
 # --------------------------------------------------------------------------- terms
 
 
-def _cosine_products(normals: np.ndarray, axes, sharpness, amplitude):
+def cosine_products(normals: np.ndarray, axes, sharpness, amplitude):
     """G(·; n, 2.133, 1.170) ⊗ lobes, per point.
 
     normals : (m, 3);  axes : (j, 3) or (m, j, 3);  sharpness : (j,) or (m, j);
@@ -300,7 +308,7 @@ def lobe_terms(
         raise ValueError(f"cosine must be one of {COSINE_MODES}, got {cosine!r}")
     normals = np.asarray(normals, dtype=float)
     amplitude = lobes.rgb_amplitude()
-    axes, sharpness, amp = _cosine_products(normals, lobes.axes, lobes.sharpness, amplitude)
+    axes, sharpness, amp = cosine_products(normals, lobes.axes, lobes.sharpness, amplitude)
     theta = ssdf.sample(axes, coefficients)  # (m, j)
     occluded = hemisphere_integral(theta, sharpness)  # (m, j)
     if cosine == "sg":
@@ -406,30 +414,84 @@ def specular_radiance(
     lobe_amplitude: np.ndarray,
     light,
     theta: np.ndarray | None = None,
+    cosine: str = SPECULAR_COSINE,
 ) -> np.ndarray:
-    """R_s = Σ_k μ_k F(V^d(q_k), λ_k) Γ_L(q_k, λ_k) with Q_k = cosine SG ⊗ ρ*_k.
+    """R_s, the specular term (module docstring), with the cosine as ``cosine`` says:
+
+    "sg": R_s = Σ_k μ_k F(V^d(q_k), λ_k) Γ_L(q_k, λ_k), Q_k = cosine SG ⊗ ρ*_k;
+    "accurate": R_s = Σ_k μ_k C(β_k, λ_k) F(V^d(p_k), λ_k) / F(β_k, λ_k) Γ_L(p_k, λ_k) on the
+    lobe ρ*_k = (p_k, λ_k, μ_k) itself, C the exact cosine-weighted fraction of the lobe
+    (:func:`specular_cosine`).
 
     normals : (m, 3);  lobe_axes : (m, k, 3);  lobe_sharpness : (m, k);
     lobe_amplitude : (m, k, 3) (``material.specular_lobes``);  light : has ``specular``;
-    theta : (m, k) V^d to use instead of looking it up at q_k (:func:`lobe_ssdf`; the specular
+    theta : (m, k) V^d to use instead of looking it up (:func:`lobe_ssdf`; the specular
     AA taps share their centre's)
     returns : (m, 3) float outgoing radiance
     """
     m, k = np.shape(lobe_sharpness)
     if k == 0 or m == 0:
         return np.zeros((m, 3))
-    axes, sharpness, amp = _cosine_products(normals, lobe_axes, lobe_sharpness, lobe_amplitude)
+    axes, sharpness, amp, horizon = specular_lobes_shaded(
+        normals, lobe_axes, lobe_sharpness, lobe_amplitude, cosine
+    )
     if theta is None:
         theta = ssdf.sample(axes, coefficients)
     fraction = visible_fraction(theta, sharpness)  # (m, k)
+    if horizon is not None:
+        open_ = visible_fraction(horizon, sharpness)
+        fraction = np.where(open_ > 0, fraction / np.where(open_ > 0, open_, 1.0), 0.0)
     gamma = np.asarray(light.specular(axes.reshape(-1, 3), sharpness.reshape(-1)), dtype=float)
     return np.einsum("mk,mkc->mc", fraction, amp * gamma.reshape(m, k, 3))
 
 
-def lobe_ssdf(normals, ssdf: SSDFTexture, coefficients, lobe_axes, lobe_sharpness, lobe_amplitude):
-    """V^d(q_k) at the product axes q_k of cosine SG ⊗ ρ*_k (what :func:`specular_radiance`
-    looks up).  normals : (m, 3);  lobes as there  →  (m, k) radians"""
-    axes, _, _ = _cosine_products(normals, lobe_axes, lobe_sharpness, lobe_amplitude)
+def specular_cosine(normals: np.ndarray, axes: np.ndarray, sharpness: np.ndarray):
+    """The cosine of the "accurate" specular term: C = ∫ G(v; p, λ, 1) max(0, n·v) dv / ∫G, the
+    lobe's exact cosine-weighted fraction (``prtar.sg.cosine``'s table, the one the accurate
+    diffuse term reads), and β = asin(n·p), the axis' elevation above the tangent plane — the
+    SSDF value the tangent plane alone would give, whose visible fraction the lobe's is
+    divided by (the cosine already holds the horizon).
+
+    normals : (m, 3);  axes : (m, k, 3);  sharpness : (m, k)  →  C (m, k), β (m, k) radians
+    """
+    from prtar.sg import cosine as sg_cosine
+
+    n = np.asarray(normals, dtype=float)
+    beta = np.arcsin(np.clip(np.einsum("mkc,mc->mk", axes, n), -1.0, 1.0))
+    return sg_cosine.default_table().lookup(beta, sharpness), beta
+
+
+def specular_lobes_shaded(normals, lobe_axes, lobe_sharpness, lobe_amplitude, cosine):
+    """The lobes the specular term integrates, their SSDF looked up at the axes returned.
+
+    "sg": the products cosine SG ⊗ ρ*_k, horizon None; "accurate": ρ*_k with μ_k × C_k, and
+    the horizon angles β_k (:func:`specular_cosine`).  →  axes (m, k, 3), sharpness (m, k),
+    amplitude (m, k, 3), horizon (m, k) | None
+    """
+    if cosine not in COSINE_MODES:
+        raise ValueError(f"cosine must be one of {COSINE_MODES}, got {cosine!r}")
+    if cosine == "sg":
+        return (*cosine_products(normals, lobe_axes, lobe_sharpness, lobe_amplitude), None)
+    axes = np.asarray(lobe_axes, dtype=float)
+    sharpness = np.asarray(lobe_sharpness, dtype=float)
+    c, beta = specular_cosine(normals, axes, sharpness)
+    return axes, sharpness, np.asarray(lobe_amplitude, dtype=float) * c[..., None], beta
+
+
+def lobe_ssdf(
+    normals,
+    ssdf: SSDFTexture,
+    coefficients,
+    lobe_axes,
+    lobe_sharpness,
+    lobe_amplitude,
+    cosine: str = SPECULAR_COSINE,
+):
+    """V^d at the axes :func:`specular_radiance` looks up (the products' q_k for "sg", the
+    lobes' own p_k for "accurate").  normals : (m, 3);  lobes as there  →  (m, k) radians"""
+    axes, _, _, _ = specular_lobes_shaded(
+        normals, lobe_axes, lobe_sharpness, lobe_amplitude, cosine
+    )
     return ssdf.sample(axes, coefficients)
 
 

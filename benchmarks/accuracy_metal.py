@@ -180,13 +180,17 @@ def prtar_terms(scene, light, material, n, o, coefficients, cosine) -> dict[str,
         open_ = np.full(sharp.shape, np.pi)  # V^d = π: the whole sphere open, F = 1
     else:
         open_ = shading.specular_cosine(n, axes, sharp)[1]  # V^d = the tangent plane's
+    unshadowed = (open_, np.zeros((*open_.shape, 3)))
     c = shading.specular_radiance(
-        n, scene.ssdf, coefficients, axes, sharp, amp, light, open_, cosine
+        n, scene.ssdf, coefficients, axes, sharp, amp, light, unshadowed, cosine
     )
-    d = shading.specular_radiance(
-        n, scene.ssdf, coefficients, axes, sharp, amp, light, cosine=cosine
-    )
-    return {"c": c, "d": d}
+    d = {
+        key: shading.specular_radiance(
+            n, scene.ssdf, coefficients, axes, sharp, amp, light, cosine=cosine, shift=shift
+        )
+        for key, shift in (("d", True), ("d_unshifted", False))
+    }
+    return {"c": c, **d}
 
 
 def pixel_check(scene, occluder, camera, material, quad, bsdf, mitsuba, px) -> dict:
@@ -270,6 +274,12 @@ def budget(t: dict) -> dict:
         "mean (c) / (b)": float(c.sum() / b.sum()),
         "shadowed share (1 − a/b)": float(1 - a.sum() / b.sum()),
     }
+    out["total, the light read at the lobe's axis (no visible-part shift)"] = rel(
+        t["d_unshifted"], a
+    )
+    out["visibility, no visible-part shift, over ‖a‖"] = float(
+        np.linalg.norm((t["d_unshifted"] - c) - (a - b)) / scale
+    )
     for key in sorted(k for k in t if k.startswith("d_exact_")):
         r = key.rsplit("_", 1)[1]
         out[f"visibility with the exact SSDF at R = {r} (no PCA), over ‖a‖"] = float(

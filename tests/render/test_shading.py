@@ -316,3 +316,124 @@ def test_taps_stand_for_a_box_of_normals_wider_than_the_lobe():
         errors["taps"].append(lobe(taps, light, variance / 4).mean() - truth)
     one, four = (np.linalg.norm(errors[k]) for k in ("one", "taps"))
     assert four < TAPS_GAIN_TOL * one, (four, one)
+
+
+@pytest.mark.parametrize("elevation_deg", [80.0, 45.0, 20.0])
+def test_specular_cosine_modes_against_quadrature(elevation_deg):
+    # reference: ∫ ρ*(v) max(0, n·v) L(v) dv by prtar.sg.quadrature.lobe_quadrature clipped to
+    # the tangent plane (the unoccluded plate closes only that), for a narrow lobe (λ = 300, a
+    # GGX r = 0.3 lobe's) under a smooth SG light of known closed-form Γ_L
+    from prtar.sg import inner_product
+    from prtar.sg.core import evaluate
+    from prtar.sg.quadrature import lobe_quadrature
+
+    tex = _open_plate_ssdf(32)
+    e = np.radians(elevation_deg)
+    p = np.array([np.cos(e), 0.0, np.sin(e)])
+    light_lobe = (p, 4.0, np.array([1.0, 0.5, 0.25]))
+
+    class Light:
+        def specular(self, d, s):
+            return inner_product(d, s, 1.0, light_lobe[0], light_lobe[1], light_lobe[2])
+
+    n = np.array([[0.0, 0.0, 1.0]])
+    axes, sharp, amp = p[None, None], np.array([[300.0]]), np.array([[[0.5, 0.5, 0.5]]])
+    dirs, w = lobe_quadrature(p, 300.0, halfspace=n[0])
+    integrand = (
+        evaluate(dirs, p, 300.0, [0.5])
+        * np.maximum(dirs @ n[0], 0.0)
+        * evaluate(dirs, p, 4.0, [1.0])
+    )
+    truth = float(np.sum(integrand * w)) * light_lobe[2]
+    accurate = shading.specular_radiance(
+        n, tex, np.zeros((1, 0)), axes, sharp, amp, Light(), None, "accurate"
+    )
+    sg = shading.specular_radiance(n, tex, np.zeros((1, 0)), axes, sharp, amp, Light(), None, "sg")
+    # the exact cosine fraction, the f_h ratio (1 on an open plate) and Γ_L at the lobe axis:
+    # left is the light's variation across the lobe against the cosine's (measured ≤ 3e-4)
+    np.testing.assert_allclose(accurate[0], truth, rtol=2e-3)
+    # the single cosine SG (docs/accuracy.md's metal budget): +15 / −11 / −15 % here
+    assert np.max(np.abs(sg[0] / truth - 1)) > 0.1
+    assert shading.SPECULAR_COSINE == "sg"  # what both renderers draw (the constant's note)
+
+
+def test_visible_part_of_a_lobe_cut_by_a_half_space():
+    # reference: ∫ G(v; p, λ) L(v) [v·b > 0] dv by prtar.sg.quadrature.lobe_quadrature clipped
+    # to the half-space, with L an SG light brighter on the open side; the SSDF is the exact
+    # grid SSDF of that half-space (prtar.visibility.ssdf), b = +z
+    from prtar.sg import inner_product
+    from prtar.sg.core import evaluate
+    from prtar.sg.quadrature import lobe_quadrature
+
+    tex = _open_plate_ssdf(32)
+    light_axis, light_sharpness = np.array([0.0, np.cos(0.3), np.sin(0.3)]), 20.0
+
+    class Light:
+        def specular(self, d, s):
+            return inner_product(d, s, 1.0, light_axis, light_sharpness, [[1.0, 1.0, 1.0]])
+
+    sharpness = 300.0
+    for elevation_deg in (-4.0, -1.0, 2.0, 5.0):  # the lobe's axis about the boundary
+        e = np.radians(elevation_deg)
+        p = np.array([0.0, np.cos(e), np.sin(e)])
+        dirs, w = lobe_quadrature(p, sharpness, halfspace=np.array([0.0, 0.0, 1.0]))
+        lobe = evaluate(dirs, p, sharpness, [1.0]) * evaluate(dirs, light_axis, 20.0, [1.0])
+        truth = float(np.sum(lobe * w))
+        got = {}
+        for shift in (True, False):
+            theta, offset = shading.lobe_visibility(
+                tex, np.zeros((1, 0)), p[None, None], np.array([[sharpness]]), shift
+            )
+            seen = (p + offset[0, 0]) / np.linalg.norm(p + offset[0, 0])
+            fraction = shading.visible_fraction(theta, sharpness)[0, 0]
+            got[shift] = fraction * float(Light().specular(seen[None], sharpness)[0, 0])
+        # the light read at the visible part's axis: within 1.5 % (measured ≤ 0.61 %); at the
+        # lobe's own axis the open side's brightness is missed by 3–44 %
+        assert abs(got[True] / truth - 1) < 0.015, (elevation_deg, got, truth)
+        assert abs(got[True] / truth - 1) < 0.5 * abs(got[False] / truth - 1)
+    # far from the boundary nothing moves: a lobe 30° inside the open side
+    p = np.array([[[0.0, np.cos(0.5), np.sin(0.5)]]])
+    _, offset = shading.lobe_visibility(tex, np.zeros((1, 0)), p, np.array([[sharpness]]))
+    assert not offset.any()
+
+
+def test_metal_on_a_sphere_against_ray_cast_quadrature():
+    # reference: prtar.render.ground_truth.shade_points — the analytic GGX, the map by a
+    # 128 × 256 quadrature, Embree visibility (docs/accuracy.md, "Metals: where the error comes
+    # from", the budget's truth (a)). A low glow over a dim sky, so the floor's horizon cuts
+    # the metal's lobes where the light changes fastest.
+    from prtar.materials import MetallicRoughness
+    from prtar.render import ground_truth, reference
+    from prtar.visibility.raycast import Occluder
+    from tests.render import scenes
+
+    asset = scenes.sphere_on_floor(resolution=16)
+    glow = [-np.cos(np.radians(8.0)), 0.0, np.sin(np.radians(8.0))]
+    light = scenes.sg_world(SGArray([glow, [0, 0, 1.0]], [40.0, 1.0], [[4.0] * 3, [0.3] * 3]))
+    metal = MetallicRoughness(base_color=(0.9,) * 3, metallic=1.0, roughness=0.3)
+    scene = reference.Scene.from_asset(asset, metal)
+    occluder = Occluder(scene.vertices, scene.faces, floor=True)
+    v = scene.vertices.astype(float)
+    n = scene.normals / np.linalg.norm(scene.normals, axis=1, keepdims=True)
+    o = np.array([-1.0, 0.0, 0.7]) - v
+    o /= np.linalg.norm(o, axis=1, keepdims=True)
+    front = np.nonzero(np.sum(n * o, axis=1) > 0.3)[0]
+    seen = front[occluder.visible(v[front], o[front][:, None, :], n[front])[:, 0]][::2]
+    quad = ground_truth.environment_quadrature(light.environment, 128, 256)
+    truth = ground_truth.shade_points(occluder, v[seen], n[seen], o[seen], None, metal, *quad)
+    axes, sharpness, amplitude = metal.specular_lobes(n[seen], o[seen])
+    error = {}
+    for shift in (True, False):
+        got = shading.specular_radiance(
+            n[seen],
+            scene.ssdf,
+            scene.coefficients[seen],
+            axes,
+            sharpness,
+            amplitude,
+            light,
+            shift=shift,
+        )
+        error[shift] = np.linalg.norm(got - truth["specular"]) / np.linalg.norm(truth["specular"])
+    # measured 8.9 % relative RMS with the visible part, 13.1 % at the lobes' own axes
+    assert error[True] < 0.10 and error[True] < 0.8 * error[False], error

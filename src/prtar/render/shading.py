@@ -41,8 +41,21 @@ can only add to the SG term what that method would get right. :data:`DEFAULT_HYB
 
 **Specular**: for each warped BRDF lobe ρ*_k (``material.specular_lobes``: incident-domain
 SGs with ks and M_o(p_W) folded in), Q_k = G(·; n, 2.133, 1.170) ⊗ ρ*_k = (q_k, λ_k, μ_k);
-R_s = Σ_k μ_k · F(V^d(q_k), λ_k) · Γ_L(q_k, λ_k) (``light.specular``): the fraction of the
-lobe that is visible times the lobe's integral against the real environment.
+R_s = Σ_k μ_k · F(V^d(q_k), λ_k) · Γ_L(q'_k, λ_k) (``light.specular``): the fraction of the
+lobe that is visible times the lobe's integral against the real environment, read at q'_k.
+
+**Visible part** (:func:`lobe_visibility`): F(V^d, λ) Γ_L(q, λ) would assume the light
+uniform across the lobe, and a specular lobe is narrow enough to be cut where the light
+changes fastest — the floor's horizon under a low sun or a bright sky over a dark ground:
+the part the cut leaves open is the bright part. So Γ_L is read at the axis q' of the
+visible part instead: in the tangent plane at q the lobe is a Gaussian of spread σ = 1/√λ,
+the boundary the SSDF model assumes is a straight line at signed distance θ = V^d(q) across
+the SSDF's gradient g (the direction away from the occluder), and the part beyond it has its
+mean at σ φ(θ/σ) / Φ(θ/σ) along g — a truncated normal's, with Φ(θ/σ) ≈ F(θ, λ), the table's
+exact visible fraction. q' = normalize(q + tan(s) g) with that mean s (at most
+VISIBLE_SHIFT_MAX), for lobes within VISIBLE_SHIFT_RANGE σ of the boundary (4 more SSDF
+lookups each, central differences); the sharpness stays. On the validation's metal it
+halves the visibility's error (docs/accuracy.md, "Metals: where the error comes from").
 
 **Specular anti-aliasing** (optional, ``normal_variance``): one shading sample stands for a
 pixel if each BRDF lobe is widened by the spread of the normal over the pixel (geometric
@@ -98,11 +111,27 @@ COSINE_MODES = ("sg", "accurate")
 #: The specular term's cosine (:func:`specular_radiance`): "sg", the thesis's product of each
 #: BRDF lobe with the single cosine SG, in both renderers. "accurate" (the lobe × its exact
 #: cosine-weighted fraction, as the diffuse term's cosine; numpy only) takes the lobes' own
-#: error on the metal from 11 % to 2.9 % relative RMS, but the SSDF visibility over-darkens
-#: narrow lobes (13–14 %) and the single SG's error partly cancels it: the bunny's metal
-#: interior scored 22.9 / 29.1 / 22.6 / 28.5 dB against 24.0 / 29.3 / 23.7 / 28.5 (sunset /
-#: sky / park / city; docs/accuracy.md, "Metals: where the error comes from").
+#: error on the validation's metal from 11 % to 2.9 % relative RMS (sunset), but the SSDF
+#: visibility's error is larger and the single SG's partly cancels it: the bunny's metal
+#: interior (128², against Mitsuba) scored 22.9 / 29.1 / 22.6 / 28.5 dB against "sg"'s
+#: 24.0 / 29.3 / 23.7 / 28.5 (sunset / sky / park / city) before the visible part
+#: (DEFAULT_VISIBLE_SHIFT), 27.0 / 30.3 / 26.4 / 31.1 against 27.5 / 29.8 / 27.3 / 30.0 with it
+#: (docs/accuracy.md, "Metals: where the error comes from").
 SPECULAR_COSINE = "sg"
+#: The visible part (module docstring): the prefiltered light is read at the axis of the
+#: part of each specular lobe its SSDF leaves open, not at the lobe's axis. On the bunny's
+#: metal interior against Mitsuba (128², 64 spp): 24.0 → 27.5 dB (sunset), 29.3 → 29.8 (sky),
+#: 23.7 → 27.3 (park), 28.5 → 30.0 (city) (docs/accuracy.md, "Metals: where the error comes
+#: from").
+DEFAULT_VISIBLE_SHIFT = True
+#: ... for lobes whose axis lies within this many σ = 1/√λ of the visibility boundary
+#: (|V^d| < 3σ: beyond, the lobe is all open or all shut and the shift vanishes)
+VISIBLE_SHIFT_RANGE = 3.0
+#: ... by at most this angle (radians; a lobe all but shut is weightless anyway)
+VISIBLE_SHIFT_MAX = 0.5
+#: ... the gradient of V^d by central differences of this step (radians, 1.1°: under half the
+#: R = 32 cube texel at a face's centre, 2.8°)
+SSDF_GRADIENT_STEP = 0.02
 #: Shade the light's SH residual through the asset's SH transfer vectors (module docstring)
 #: when both are there.
 DEFAULT_HYBRID = True
@@ -413,20 +442,23 @@ def specular_radiance(
     lobe_sharpness: np.ndarray,
     lobe_amplitude: np.ndarray,
     light,
-    theta: np.ndarray | None = None,
+    visibility: tuple[np.ndarray, np.ndarray] | None = None,
     cosine: str = SPECULAR_COSINE,
+    shift: bool = DEFAULT_VISIBLE_SHIFT,
 ) -> np.ndarray:
     """R_s, the specular term (module docstring), with the cosine as ``cosine`` says:
 
-    "sg": R_s = Σ_k μ_k F(V^d(q_k), λ_k) Γ_L(q_k, λ_k), Q_k = cosine SG ⊗ ρ*_k;
-    "accurate": R_s = Σ_k μ_k C(β_k, λ_k) F(V^d(p_k), λ_k) / F(β_k, λ_k) Γ_L(p_k, λ_k) on the
+    "sg": R_s = Σ_k μ_k F(V^d(q_k), λ_k) Γ_L(q'_k, λ_k), Q_k = cosine SG ⊗ ρ*_k;
+    "accurate": R_s = Σ_k μ_k C(β_k, λ_k) F(V^d(p_k), λ_k) / F(β_k, λ_k) Γ_L(p'_k, λ_k) on the
     lobe ρ*_k = (p_k, λ_k, μ_k) itself, C the exact cosine-weighted fraction of the lobe
-    (:func:`specular_cosine`).
+    (:func:`specular_cosine`);
+    q'_k (p'_k) the axis of the lobe's visible part (:func:`lobe_visibility`; the lobe's own
+    axis with ``shift`` False).
 
     normals : (m, 3);  lobe_axes : (m, k, 3);  lobe_sharpness : (m, k);
     lobe_amplitude : (m, k, 3) (``material.specular_lobes``);  light : has ``specular``;
-    theta : (m, k) V^d to use instead of looking it up (:func:`lobe_ssdf`; the specular
-    AA taps share their centre's)
+    visibility : (V^d (m, k), axis offset (m, k, 3)) to use instead of looking them up
+    (:func:`lobe_visibility`; the specular AA taps share their centre's)
     returns : (m, 3) float outgoing radiance
     """
     m, k = np.shape(lobe_sharpness)
@@ -435,14 +467,71 @@ def specular_radiance(
     axes, sharpness, amp, horizon = specular_lobes_shaded(
         normals, lobe_axes, lobe_sharpness, lobe_amplitude, cosine
     )
-    if theta is None:
-        theta = ssdf.sample(axes, coefficients)
+    if visibility is None:
+        visibility = lobe_visibility(ssdf, coefficients, axes, sharpness, shift)
+    theta, offset = visibility
     fraction = visible_fraction(theta, sharpness)  # (m, k)
     if horizon is not None:
         open_ = visible_fraction(horizon, sharpness)
         fraction = np.where(open_ > 0, fraction / np.where(open_ > 0, open_, 1.0), 0.0)
-    gamma = np.asarray(light.specular(axes.reshape(-1, 3), sharpness.reshape(-1)), dtype=float)
+    seen = axes + offset
+    seen /= np.linalg.norm(seen, axis=-1, keepdims=True)
+    gamma = np.asarray(light.specular(seen.reshape(-1, 3), sharpness.reshape(-1)), dtype=float)
     return np.einsum("mk,mkc->mc", fraction, amp * gamma.reshape(m, k, 3))
+
+
+def lobe_visibility(
+    ssdf: SSDFTexture,
+    coefficients: np.ndarray,
+    axes: np.ndarray,
+    sharpness: np.ndarray,
+    shift: bool = DEFAULT_VISIBLE_SHIFT,
+) -> tuple[np.ndarray, np.ndarray]:
+    """V^d at each lobe's axis and the offset to the axis of its visible part (module
+    docstring, "Visible part"): offset = tan(s) g, g the unit gradient of V^d in the tangent
+    plane at q (central differences of SSDF_GRADIENT_STEP), s = min(σ φ(θ/σ) / F(θ, λ),
+    VISIBLE_SHIFT_MAX), σ = 1/√λ, θ = V^d(q) — the mean of a Gaussian of spread σ cut by a
+    straight boundary at θ — where |θ| < VISIBLE_SHIFT_RANGE σ and |∇V^d| > ½; else 0.
+
+    axes : (m, k, 3) unit, the lobes as the specular term integrates them;  sharpness : (m, k)
+    returns : θ (m, k) radians, offset (m, k, 3)
+    """
+    axes = np.asarray(axes, dtype=float)
+    theta = ssdf.sample(axes, coefficients)
+    offset = np.zeros(axes.shape)
+    sigma = 1.0 / np.sqrt(np.asarray(sharpness, dtype=float))
+    partial = np.abs(theta) < VISIBLE_SHIFT_RANGE * sigma
+    if not shift or not partial.any():
+        return theta, offset
+    # one lookup per tangent step of every lobe (the cut ones matter; others get 0 below)
+    t1, t2 = tangent_basis(axes)
+    h = SSDF_GRADIENT_STEP
+    diff = []
+    for t in (t1, t2):
+        ahead = ssdf.sample(_normalise(axes + h * t), coefficients)
+        behind = ssdf.sample(_normalise(axes - h * t), coefficients)
+        diff.append((ahead - behind) / (2.0 * h))
+    g = diff[0][..., None] * t1 + diff[1][..., None] * t2
+    length = np.linalg.norm(g, axis=-1)
+    a = theta / sigma
+    mills = np.exp(-0.5 * a * a) / np.sqrt(2.0 * np.pi)
+    fraction = visible_fraction(theta, sharpness)
+    s = np.minimum(sigma * mills / np.maximum(fraction, 1e-6), VISIBLE_SHIFT_MAX)
+    s = np.where(partial & (length > 0.5), s, 0.0)
+    offset = (np.tan(s) / np.maximum(length, 1e-12))[..., None] * g
+    return theta, offset
+
+
+def tangent_basis(axes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two unit tangents at each axis: t1 = normalize(ẑ × p) (x̂ × p where |p_z| > 0.9),
+    t2 = p × t1.  axes : (..., 3) unit  →  t1, t2 (..., 3)"""
+    ref = np.where(np.abs(axes[..., 2:3]) < 0.9, [0.0, 0.0, 1.0], [1.0, 0.0, 0.0])
+    t1 = _normalise(np.cross(ref, axes))
+    return t1, np.cross(axes, t1)
+
+
+def _normalise(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
 
 
 def specular_cosine(normals: np.ndarray, axes: np.ndarray, sharpness: np.ndarray):
@@ -486,13 +575,15 @@ def lobe_ssdf(
     lobe_sharpness,
     lobe_amplitude,
     cosine: str = SPECULAR_COSINE,
+    shift: bool = DEFAULT_VISIBLE_SHIFT,
 ):
-    """V^d at the axes :func:`specular_radiance` looks up (the products' q_k for "sg", the
-    lobes' own p_k for "accurate").  normals : (m, 3);  lobes as there  →  (m, k) radians"""
-    axes, _, _, _ = specular_lobes_shaded(
+    """:func:`lobe_visibility` of the lobes :func:`specular_radiance` integrates (the products'
+    q_k for "sg", the lobes' own p_k for "accurate").  normals : (m, 3);  lobes as there
+    →  θ (m, k) radians, offset (m, k, 3)"""
+    axes, sharpness, _, _ = specular_lobes_shaded(
         normals, lobe_axes, lobe_sharpness, lobe_amplitude, cosine
     )
-    return ssdf.sample(axes, coefficients)
+    return lobe_visibility(ssdf, coefficients, axes, sharpness, shift)
 
 
 def floor_light_weights(light, resolution: int, world_to_local: np.ndarray | None = None):
@@ -656,17 +747,18 @@ def shade(
     else:
         dn_dx, dn_dy = normal_derivatives
         variance = normal_variance(dn_dx, dn_dy) / len(taps)  # a tap's share of the pixel
-        # the taps share the centre lobes' V^d (one SSDF lookup per lobe, not four)
-        theta = None
+        # the taps share the centre lobes' V^d and visible part (one set of SSDF lookups per
+        # lobe, not four)
+        visibility = None
         if shared_visibility:
             lobes = material.specular_lobes(normals, views, uvs)
-            theta = lobe_ssdf(normals, ssdf, coefficients, *lobes)
+            visibility = lobe_ssdf(normals, ssdf, coefficients, *lobes)
         specular = np.zeros((m, 3))
         for tap in specular_aa_taps(normals, dn_dx, dn_dy, taps):
             axes, sharpness, amplitude = material.specular_lobes(tap, views, uvs)
             sharpness, amplitude = widen_lobes(views, axes, sharpness, amplitude, variance)
             specular += specular_radiance(
-                tap, ssdf, coefficients, axes, sharpness, amplitude, light, theta
+                tap, ssdf, coefficients, axes, sharpness, amplitude, light, visibility
             )
         specular /= len(taps)
     # glTF emission (material.emission): the surface's own radiance, unshadowed and unlit

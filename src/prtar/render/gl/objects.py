@@ -61,7 +61,7 @@ def object_sources(
     specular_aa: bool | str = False,
     sample_shading: bool = False,
 ) -> dict:
-    from prtar.render.shading import SPECULAR_AA_TAPS
+    from prtar.render import shading
 
     """The object and transfer programs' sources for one material and asset layout.
 
@@ -79,7 +79,11 @@ def object_sources(
         "DIFFUSE_PER_VERTEX": int(diffuse == "vertex"),
         "SPECULAR_AA": int(bool(specular_aa)),
         "SPECULAR_AA_SHARED": int(specular_aa != "full"),
-        "SPECULAR_AA_TAP_COUNT": 1 if specular_aa == "lobe" else len(SPECULAR_AA_TAPS),
+        "SPECULAR_AA_TAP_COUNT": 1 if specular_aa == "lobe" else len(shading.SPECULAR_AA_TAPS),
+        # the specular lobes' visible part (shading.lobe_visibility), floats
+        "VISIBLE_SHIFT_RANGE": float(shading.VISIBLE_SHIFT_RANGE),
+        "VISIBLE_SHIFT_MAX": float(shading.VISIBLE_SHIFT_MAX),
+        "SSDF_GRADIENT_STEP": float(shading.SSDF_GRADIENT_STEP),
         "SAMPLE_SHADING": int(bool(sample_shading)),
         **prepared["defines"],
     }

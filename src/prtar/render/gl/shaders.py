@@ -67,6 +67,9 @@ DEFINES: dict[str, tuple[str, ...]] = {
         "SPECULAR_AA",  # 0 unless given
         "SPECULAR_AA_SHARED",  # 1 unless given: the taps share the centre's SSDF lookup
         "SPECULAR_AA_TAP_COUNT",  # 4 unless given; 1: one widened lobe
+        "VISIBLE_SHIFT_RANGE",  # shading's constants of the lobes' visible part (floats)
+        "VISIBLE_SHIFT_MAX",
+        "SSDF_GRADIENT_STEP",
         "SAMPLE_SHADING",  # 0 unless given; 1 needs GL_ARB_gpu_shader5 (desktop)
         "SPECULAR_LOBES",
         "GGX_ROWS",  # ggx only

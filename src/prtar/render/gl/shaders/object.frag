@@ -1,8 +1,9 @@
 // Object pass: per-pixel PRT shading, mirroring prtar.render.shading line by line.
 //   colour = a/π · (R_d + t · R_lm) + R_s,   R_d: diffuse.glsl; t · R_lm: the hybrid term,
 //   per vertex (objects.py), interpolated in v_transfer
-//   R_s = Σ_k μ_k F(V^d(q_k), λ_k) Γ_L(q_k, λ_k),  (q_k, λ_k, μ_k) = cos ⊗ ρ*_k
-// with F the visible fraction (the f_h table) and Γ_L = prefiltered mean × ∫G.
+//   R_s = Σ_k μ_k F(V^d(q_k), λ_k) Γ_L(q'_k, λ_k),  (q_k, λ_k, μ_k) = cos ⊗ ρ*_k
+// with F the visible fraction (the f_h table), Γ_L = prefiltered mean × ∫G and q'_k the axis
+// of the lobe's visible part (lobe_visibility).
 // DIFFUSE_PER_VERTEX: R_d comes interpolated from the vertices (computed once per light by
 // transfer.vert) instead of being evaluated here — the fast path, not the reference's.
 // SPECULAR_AA: the specular term averaged over four normals across the pixel, each BRDF lobe
@@ -47,10 +48,35 @@ void widen_lobe(vec3 o, vec3 axis, float variance, inout float sharpness, inout 
 }
 #endif
 
+// shading.lobe_visibility: V^d at a lobe's axis and the offset to the axis of the lobe's
+// visible part, tan(s) g: g the unit gradient of V^d in the tangent plane (central
+// differences), s = min(σ φ(θ/σ) / F(θ, λ), VISIBLE_SHIFT_MAX), σ = 1/√λ — the mean of the
+// lobe cut by a straight boundary at V^d — where |θ| < VISIBLE_SHIFT_RANGE σ and |∇V^d| > ½
+void lobe_visibility(vec3 axis, float sharpness, out float theta, out vec3 offset) {
+    theta = ssdf_at(axis);
+    offset = vec3(0.0);
+    float sigma = 1.0 / sqrt(sharpness);
+    if (!(abs(theta) < VISIBLE_SHIFT_RANGE * sigma)) return;
+    vec3 ref = abs(axis.z) < 0.9 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
+    vec3 t1 = normalize(cross(ref, axis));
+    vec3 t2 = cross(axis, t1);
+    float h = SSDF_GRADIENT_STEP;
+    float g1 = ssdf_at(normalize(axis + h * t1)) - ssdf_at(normalize(axis - h * t1));
+    float g2 = ssdf_at(normalize(axis + h * t2)) - ssdf_at(normalize(axis - h * t2));
+    vec3 g = (g1 * t1 + g2 * t2) / (2.0 * h);
+    float len = length(g);
+    if (!(len > 0.5)) return;
+    float a = theta / sigma;
+    float mills = exp(-0.5 * a * a) * 0.3989422804014327;   // φ(a) = e^(−a²/2)/√(2π)
+    float s = min(sigma * mills / max(fh_fraction(theta, sharpness), 1e-6), VISIBLE_SHIFT_MAX);
+    offset = (tan(s) / len) * g;
+}
+
 #if SPECULAR_AA && SPECULAR_AA_SHARED
-// V^d of each lobe looked up once, at the centre normal's lobes (shading.shade: the taps
-// share it; a lookup is most of a lobe's texture fetches)
+// V^d and the visible part of each lobe looked up once, at the centre normal's lobes
+// (shading.shade: the taps share them; a lookup is most of a lobe's texture fetches)
 float tap_theta[SPECULAR_LOBES];
+vec3 tap_offset[SPECULAR_LOBES];
 #endif
 
 // R_s at shading normal n (shading.specular_radiance), each lobe widened by `variance`
@@ -66,11 +92,15 @@ vec3 specular_at(vec3 n, vec3 o, float variance) {
         vec3 axis; float sharpness; float scale;
         sg_product(n, COSINE_SHARPNESS, lobe_axis, lobe_sharpness, axis, sharpness, scale);
 #if SPECULAR_AA && SPECULAR_AA_SHARED
-        float fraction = fh_fraction(tap_theta[k], sharpness);
+        float theta = tap_theta[k];
+        vec3 offset = tap_offset[k];
 #else
-        float fraction = fh_fraction(ssdf_at(axis), sharpness);
+        float theta; vec3 offset;
+        lobe_visibility(axis, sharpness, theta, offset);
 #endif
-        vec3 gamma = prefiltered_mean(axis, sharpness) * sg_integral(sharpness);
+        float fraction = fh_fraction(theta, sharpness);
+        vec3 gamma = prefiltered_mean(normalize(axis + offset), sharpness)
+                     * sg_integral(sharpness);
         specular += lobe_amplitude * (COSINE_AMPLITUDE * scale * fraction) * gamma;
     }
     return dot(n, o) > 0.0 ? specular : vec3(0.0);
@@ -104,7 +134,7 @@ void main() {
         specular_lobe(k, n, o, lobe_axis, lobe_sharpness, lobe_amplitude);
         vec3 axis; float sharpness; float scale;
         sg_product(n, COSINE_SHARPNESS, lobe_axis, lobe_sharpness, axis, sharpness, scale);
-        tap_theta[k] = ssdf_at(axis);
+        lobe_visibility(axis, sharpness, tap_theta[k], tap_offset[k]);
     }
 #endif
     vec3 specular = vec3(0.0);

@@ -211,8 +211,15 @@ def pixel_check(scene, occluder, camera, material, quad, bsdf, mitsuba, px) -> d
             full[frag.on_object] = t[key]
             truth[key, s] = full.reshape(len(px), s * s, 3).mean(axis=1)
     pixels = mitsuba[px[:, 1], px[:, 0]].astype(float)
+    lum = np.array([0.2126, 0.7152, 0.0722])
+
+    def median_ratio(key):  # robust to the one pixel a sun's reflection crosses
+        return float(np.median((pixels @ lum) / np.maximum(truth[key, 4] @ lum, 1e-12)))
+
     return {
         "pixels": len(px),
+        "median over pixels, Mitsuba / (a), 4 × 4": median_ratio("a"),
+        "median over pixels, Mitsuba / (a) with Mitsuba's BSDF, 4 × 4": median_ratio("a_mitsuba"),
         "mean Mitsuba / (a), 4 × 4": float(pixels.sum() / truth["a", 4].sum()),
         "mean Mitsuba / (a) with Mitsuba's BSDF, 4 × 4": float(
             pixels.sum() / truth["a_mitsuba", 4].sum()
@@ -241,6 +248,42 @@ def exact_ssdf_terms(occluder, x, n, o, light, material, cosine, resolutions=(32
         out[f"d_exact_{r}"] = shading.specular_radiance(
             n, texture, one_hot, axes, sharp, amp, light, cosine=cosine
         )
+    return out
+
+
+def albedo_check(material, views_deg=(0, 30, 45, 60, 70, 80, 85), count=400_000) -> dict:
+    """Directional albedo ∫ f(o, v) max(0, n·v) dv of Mitsuba's BSDF over prtar's, per view
+    angle (degrees from the normal), for the validation's export and for Mitsuba's
+    ``principled`` (metallic 1, base colour = F0, roughness r: Schlick on the microfacet
+    normal, as prtar), by a Fibonacci hemisphere of ``count`` directions."""
+    from prtar.sg.quadrature import fibonacci_sphere
+    from prtar.validate.mitsuba_scene import bsdf_dict, load_mitsuba
+
+    mi = load_mitsuba()
+    dirs, w = fibonacci_sphere(2 * count)
+    up = dirs[:, 2] > 0
+    dirs, w = dirs[up], w[up]
+    f0 = material._f0(*material.parameters(None, 1)[:2])[0]
+    exports = {
+        "exported (roughconductor, real η)": mi.load_dict(bsdf_dict(material)),
+        "principled": mi.load_dict(
+            {
+                "type": "principled",
+                "base_color": {"type": "rgb", "value": [float(c) for c in f0]},
+                "metallic": 1.0,
+                "roughness": float(material.roughness),
+            }
+        ),
+    }
+    n = np.array([[0.0, 0.0, 1.0]])
+    out = {}
+    for deg in views_deg:
+        o = np.array([[np.sin(np.radians(deg)), 0.0, np.cos(np.radians(deg))]])
+        ours = (material.specular_brdf(n, o, dirs[None])[0, :, 0] * dirs[:, 2]) @ w
+        out[str(deg)] = {
+            name: float((mitsuba_eval(bsdf, n, o, dirs)[0, :, 0] @ w) / ours)
+            for name, bsdf in exports.items()
+        }
     return out
 
 
@@ -351,6 +394,15 @@ def main(argv=None) -> int:
         terms.update(prtar_terms(scene, light, material, n, o, scene.coefficients[idx], cosine))
         terms.update(exact_ssdf_terms(occluder, x, n, o, light, material, cosine))
         row = {"budget": budget(terms), "points": len(idx)}
+        if name == args.maps[0]:  # the truth's convergence: the quadrature at twice the rows
+            fine = ground_truth.environment_quadrature(
+                light.environment, 2 * args.rows, 4 * args.rows
+            )
+            twice = quadrature_terms(occluder, x, n, o, material, fine, steps=False)
+            row["truth at twice the rows"] = {
+                "(a) moves by": rel(twice["a"], terms["a"]),
+                "(b) moves by": rel(twice["b"], terms["b"]),
+            }
         # the BRDF check: the truth box-filtered over each point's pixel (4 × 4 hits; one hit
         # per pixel is 20 % off a metal's pixels), against Mitsuba's pixels
         if mitsuba_bsdf is not None:
@@ -370,6 +422,9 @@ def main(argv=None) -> int:
             "lobe_count": material.lobe_count,
             "mitsuba": None if args.no_mitsuba else bsdf_dict(material),
         },
+        "albedo, Mitsuba's over prtar's, by view angle": None
+        if args.no_mitsuba
+        else albedo_check(material),
         "quadrature": [args.rows, 2 * args.rows],
         "cosine": cosine,
         "results": results,

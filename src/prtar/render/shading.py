@@ -53,8 +53,9 @@ the boundary the SSDF model assumes is a straight line at signed distance θ = V
 the SSDF's gradient g (the direction away from the occluder), and the part beyond it has its
 mean at σ φ(θ/σ) / Φ(θ/σ) along g — a truncated normal's, with Φ(θ/σ) ≈ F(θ, λ), the table's
 exact visible fraction. q' = normalize(q + tan(s) g) with that mean s (at most
-VISIBLE_SHIFT_MAX), for lobes within VISIBLE_SHIFT_RANGE σ of the boundary (4 more SSDF
-lookups each, central differences); the sharpness stays. On the validation's metal it
+VISIBLE_SHIFT_MAX), for lobes within VISIBLE_SHIFT_RANGE σ of the boundary (the gradient
+once a point, shared by its lobes, by forward differences of the SSDF's leading components);
+the sharpness stays. On the validation's metal it
 halves the visibility's error (docs/accuracy.md, "Metals: where the error comes from").
 
 **Specular anti-aliasing** (optional, ``normal_variance``): one shading sample stands for a
@@ -129,9 +130,14 @@ DEFAULT_VISIBLE_SHIFT = True
 VISIBLE_SHIFT_RANGE = 3.0
 #: ... by at most this angle (radians; a lobe all but shut is weightless anyway)
 VISIBLE_SHIFT_MAX = 0.5
-#: ... the gradient of V^d by central differences of this step (radians, 1.1°: under half the
+#: ... the gradient of V^d by forward differences of this step (radians, 1.1°: under half the
 #: R = 32 cube texel at a face's centre, 2.8°)
 SSDF_GRADIENT_STEP = 0.02
+#: ... from the mean and this many leading PCA components (one vec4 group on the GPU, a
+#: multiple of 4): a direction needs less than the value. The bunny's metal interior (sunset /
+#: sky / park / city, 128²): all 48 components 27.5 / 29.8 / 27.3 / 30.0 dB, 8: 27.4 / 29.8 /
+#: 27.1 / 30.0, 4: 27.5 / 29.9 / 27.4 / 30.0, the mean alone 27.3 / 29.9 / 27.0 / 29.9.
+SSDF_GRADIENT_COMPONENTS = 4
 #: Shade the light's SH residual through the asset's SH transfer vectors (module docstring)
 #: when both are there.
 DEFAULT_HYBRID = True
@@ -251,6 +257,11 @@ class SSDFTexture:
         basis = np.asarray(basis, dtype=np.float32).reshape(-1, 6 * r * r)
         channels = np.concatenate([mean, basis], axis=0).T.reshape(6, r, r, -1)
         return cls(pad_cube(channels))
+
+    def truncated(self, components: int) -> SSDFTexture:
+        """The mean and the first ``components`` basis maps (all when there are fewer)."""
+        k = min(int(components), self.components)
+        return SSDFTexture(self.stack[..., : 1 + k], self.world_to_local)
 
     @property
     def resolution(self) -> int:
@@ -488,10 +499,13 @@ def lobe_visibility(
     shift: bool = DEFAULT_VISIBLE_SHIFT,
 ) -> tuple[np.ndarray, np.ndarray]:
     """V^d at each lobe's axis and the offset to the axis of its visible part (module
-    docstring, "Visible part"): offset = tan(s) g, g the unit gradient of V^d in the tangent
-    plane at q (central differences of SSDF_GRADIENT_STEP), s = min(σ φ(θ/σ) / F(θ, λ),
+    docstring, "Visible part"): offset = tan(s) g, s = min(σ φ(θ/σ) / F(θ, λ),
     VISIBLE_SHIFT_MAX), σ = 1/√λ, θ = V^d(q) — the mean of a Gaussian of spread σ cut by a
-    straight boundary at θ — where |θ| < VISIBLE_SHIFT_RANGE σ and |∇V^d| > ½; else 0.
+    straight boundary at θ — for lobes with |θ| < VISIBLE_SHIFT_RANGE σ, else 0. g is the unit
+    gradient of V^d in the tangent plane, taken once per point (a point's lobes share their
+    mirror direction) at the axis of its first lobe within range, by forward differences of
+    SSDF_GRADIENT_STEP of the SSDF's mean and first SSDF_GRADIENT_COMPONENTS (three cheap
+    lookups); 0 where |∇V^d| ≤ ½.
 
     axes : (m, k, 3) unit, the lobes as the specular term integrates them;  sharpness : (m, k)
     returns : θ (m, k) radians, offset (m, k, 3)
@@ -501,24 +515,29 @@ def lobe_visibility(
     offset = np.zeros(axes.shape)
     sigma = 1.0 / np.sqrt(np.asarray(sharpness, dtype=float))
     partial = np.abs(theta) < VISIBLE_SHIFT_RANGE * sigma
-    if not shift or not partial.any():
+    rows = np.nonzero(partial.any(axis=1))[0]
+    if not shift or not len(rows):
         return theta, offset
-    # one lookup per tangent step of every lobe (the cut ones matter; others get 0 below)
-    t1, t2 = tangent_basis(axes)
+    first = np.argmax(partial[rows], axis=1)  # the first lobe within range
+    q = axes[rows, first][:, None, :]  # (r, 1, 3)
+    t1, t2 = tangent_basis(q)
     h = SSDF_GRADIENT_STEP
-    diff = []
-    for t in (t1, t2):
-        ahead = ssdf.sample(_normalise(axes + h * t), coefficients)
-        behind = ssdf.sample(_normalise(axes - h * t), coefficients)
-        diff.append((ahead - behind) / (2.0 * h))
-    g = diff[0][..., None] * t1 + diff[1][..., None] * t2
+    # the steps read the first SSDF_GRADIENT_COMPONENTS of the PCA only (a direction; the
+    # GPU's lookups are most of the cost), the value at q the full reconstruction's
+    coarse = ssdf.truncated(SSDF_GRADIENT_COMPONENTS)
+    c = np.asarray(coefficients)[rows, : coarse.components]
+    at_q = coarse.sample(q, c)
+    d1 = (coarse.sample(_normalise(q + h * t1), c) - at_q) / h
+    d2 = (coarse.sample(_normalise(q + h * t2), c) - at_q) / h
+    g = (d1[..., None] * t1 + d2[..., None] * t2)[:, 0]  # (r, 3)
     length = np.linalg.norm(g, axis=-1)
-    a = theta / sigma
+    unit = np.where((length > 0.5)[:, None], g / np.maximum(length, 1e-12)[:, None], 0.0)
+    a = theta[rows] / sigma[rows]
     mills = np.exp(-0.5 * a * a) / np.sqrt(2.0 * np.pi)
-    fraction = visible_fraction(theta, sharpness)
-    s = np.minimum(sigma * mills / np.maximum(fraction, 1e-6), VISIBLE_SHIFT_MAX)
-    s = np.where(partial & (length > 0.5), s, 0.0)
-    offset = (np.tan(s) / np.maximum(length, 1e-12))[..., None] * g
+    fraction = visible_fraction(theta[rows], sharpness[rows])
+    s = np.minimum(sigma[rows] * mills / np.maximum(fraction, 1e-6), VISIBLE_SHIFT_MAX)
+    s = np.where(partial[rows], s, 0.0)
+    offset[rows] = np.tan(s)[..., None] * unit[:, None, :]
     return theta, offset
 
 

@@ -116,16 +116,23 @@ def glsl_coefficients(groups: int) -> dict[str, str]:
     }
 
 
-def glsl_ssdf(name: str, groups: int, coefficient: str) -> str:
-    """``float {name}(vec3 d)``: V^d(d) = mean(d) + Σ_i basis_i(d) · c_i (PCA reconstruction)."""
+def glsl_ssdf(name: str, groups: int, coefficient: str, coarse_groups: int | None = None) -> str:
+    """``float {name}(vec3 d)``: V^d(d) = mean(d) + Σ_i basis_i(d) · c_i (PCA reconstruction),
+    and ``float {name}_coarse(vec3 d)``: the same from the first ``coarse_groups`` vec4s only
+    (``shading.SSDF_GRADIENT_COMPONENTS`` / 4 unless given; the visible part's gradient)."""
+    if coarse_groups is None:
+        from prtar.render.shading import SSDF_GRADIENT_COMPONENTS
+
+        coarse_groups = SSDF_GRADIENT_COMPONENTS // 4
     lines = [f"uniform samplerCube {name}_mean;"]
     lines += [f"uniform samplerCube {name}_basis{i};" for i in range(groups)]
-    lines.append(f"float {name}(vec3 d) {{")
-    lines.append(f"    float v = texture({name}_mean, d).r;")
-    lines += [
-        f"    v += dot(texture({name}_basis{i}, d), {coefficient}{i});" for i in range(groups)
-    ]
-    lines.append("    return v;\n}")
+    for suffix, count in (("", groups), ("_coarse", min(groups, coarse_groups))):
+        lines.append(f"float {name}{suffix}(vec3 d) {{")
+        lines.append(f"    float v = texture({name}_mean, d).r;")
+        lines += [
+            f"    v += dot(texture({name}_basis{i}, d), {coefficient}{i});" for i in range(count)
+        ]
+        lines.append("    return v;\n}")
     return "\n".join(lines)
 
 

@@ -49,27 +49,34 @@ void widen_lobe(vec3 o, vec3 axis, float variance, inout float sharpness, inout 
 #endif
 
 // shading.lobe_visibility: V^d at a lobe's axis and the offset to the axis of the lobe's
-// visible part, tan(s) g: g the unit gradient of V^d in the tangent plane (central
-// differences), s = min(σ φ(θ/σ) / F(θ, λ), VISIBLE_SHIFT_MAX), σ = 1/√λ — the mean of the
-// lobe cut by a straight boundary at V^d — where |θ| < VISIBLE_SHIFT_RANGE σ and |∇V^d| > ½
-void lobe_visibility(vec3 axis, float sharpness, out float theta, out vec3 offset) {
+// visible part, tan(s) g, s = min(σ φ(θ/σ) / F(θ, λ), VISIBLE_SHIFT_MAX), σ = 1/√λ — the
+// mean of the lobe cut by a straight boundary at V^d — where |θ| < VISIBLE_SHIFT_RANGE σ.
+// g, the unit gradient of V^d in the tangent plane, is taken once per point (`gradient`:
+// 0 not yet, 1 taken) at its first lobe within range, by forward differences of the SSDF's
+// leading components (ssdf_at_coarse); 0 where |∇V^d| ≤ ½.
+void lobe_visibility(vec3 axis, float sharpness, inout int gradient, inout vec3 g,
+                     out float theta, out vec3 offset) {
     theta = ssdf_at(axis);
     offset = vec3(0.0);
     float sigma = 1.0 / sqrt(sharpness);
     if (!(abs(theta) < VISIBLE_SHIFT_RANGE * sigma)) return;
-    vec3 ref = abs(axis.z) < 0.9 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
-    vec3 t1 = normalize(cross(ref, axis));
-    vec3 t2 = cross(axis, t1);
-    float h = SSDF_GRADIENT_STEP;
-    float g1 = ssdf_at(normalize(axis + h * t1)) - ssdf_at(normalize(axis - h * t1));
-    float g2 = ssdf_at(normalize(axis + h * t2)) - ssdf_at(normalize(axis - h * t2));
-    vec3 g = (g1 * t1 + g2 * t2) / (2.0 * h);
-    float len = length(g);
-    if (!(len > 0.5)) return;
+    if (gradient == 0) {
+        vec3 ref = abs(axis.z) < 0.9 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
+        vec3 t1 = normalize(cross(ref, axis));
+        vec3 t2 = cross(axis, t1);
+        float h = SSDF_GRADIENT_STEP;
+        float at = ssdf_at_coarse(axis);   // the leading components only (a direction)
+        float d1 = (ssdf_at_coarse(normalize(axis + h * t1)) - at) / h;
+        float d2 = (ssdf_at_coarse(normalize(axis + h * t2)) - at) / h;
+        g = d1 * t1 + d2 * t2;
+        float len = length(g);
+        g = len > 0.5 ? g / len : vec3(0.0);
+        gradient = 1;
+    }
     float a = theta / sigma;
     float mills = exp(-0.5 * a * a) * 0.3989422804014327;   // φ(a) = e^(−a²/2)/√(2π)
     float s = min(sigma * mills / max(fh_fraction(theta, sharpness), 1e-6), VISIBLE_SHIFT_MAX);
-    offset = (tan(s) / len) * g;
+    offset = tan(s) * g;
 }
 
 #if SPECULAR_AA && SPECULAR_AA_SHARED
@@ -83,6 +90,10 @@ vec3 tap_offset[SPECULAR_LOBES];
 // under SPECULAR_AA; none where the view is behind n (materials' _front: n·o > 0)
 vec3 specular_at(vec3 n, vec3 o, float variance) {
     vec3 specular = vec3(0.0);
+#if !(SPECULAR_AA && SPECULAR_AA_SHARED)
+    int gradient = 0;
+    vec3 g = vec3(0.0);
+#endif
     for (int k = 0; k < SPECULAR_LOBES; ++k) {
         vec3 lobe_axis; float lobe_sharpness; vec3 lobe_amplitude;
         specular_lobe(k, n, o, lobe_axis, lobe_sharpness, lobe_amplitude);
@@ -96,7 +107,7 @@ vec3 specular_at(vec3 n, vec3 o, float variance) {
         vec3 offset = tap_offset[k];
 #else
         float theta; vec3 offset;
-        lobe_visibility(axis, sharpness, theta, offset);
+        lobe_visibility(axis, sharpness, gradient, g, theta, offset);
 #endif
         float fraction = fh_fraction(theta, sharpness);
         vec3 gamma = prefiltered_mean(normalize(axis + offset), sharpness)
@@ -129,12 +140,14 @@ void main() {
     // (offsets ±¼ pixel, shading.SPECULAR_AA_TAPS), each lobe widened by its quarter's σ²/4
     float variance = normal_variance(dndx, dndy) / float(SPECULAR_AA_TAP_COUNT);
 #if SPECULAR_AA_SHARED
+    int gradient = 0;
+    vec3 g = vec3(0.0);
     for (int k = 0; k < SPECULAR_LOBES; ++k) {
         vec3 lobe_axis; float lobe_sharpness; vec3 lobe_amplitude;
         specular_lobe(k, n, o, lobe_axis, lobe_sharpness, lobe_amplitude);
         vec3 axis; float sharpness; float scale;
         sg_product(n, COSINE_SHARPNESS, lobe_axis, lobe_sharpness, axis, sharpness, scale);
-        lobe_visibility(axis, sharpness, tap_theta[k], tap_offset[k]);
+        lobe_visibility(axis, sharpness, gradient, g, tap_theta[k], tap_offset[k]);
     }
 #endif
     vec3 specular = vec3(0.0);

@@ -242,11 +242,21 @@ def exact_ssdf_terms(occluder, x, n, o, light, material, cosine, resolutions=(32
     axes, sharp, amp = material.specular_lobes(n, o)
     for r in resolutions:
         rows, _ = visibility_ssdf(occluder, x, n, r)
-        # one "component" per point: its own SSDF, picked by a one-hot coefficient
-        texture = shading.SSDFTexture.from_pca(np.zeros(rows.shape[1]), rows, r)
-        one_hot = np.eye(len(x), dtype=np.float32)
-        out[f"d_exact_{r}"] = shading.specular_radiance(
-            n, texture, one_hot, axes, sharp, amp, light, cosine=cosine
+        none = np.zeros((0, rows.shape[1]))
+        out[f"d_exact_{r}"] = np.concatenate(
+            [
+                shading.specular_radiance(
+                    n[i : i + 1],
+                    shading.SSDFTexture.from_pca(rows[i], none, r),  # its SSDF as the mean
+                    np.zeros((1, 0)),
+                    axes[i : i + 1],
+                    sharp[i : i + 1],
+                    amp[i : i + 1],
+                    light,
+                    cosine=cosine,
+                )
+                for i in range(len(x))
+            ]
         )
     return out
 

@@ -116,13 +116,13 @@ COSINE_MODES = ("sg", "accurate")
 #: visibility's error is larger and the single SG's partly cancels it: the bunny's metal
 #: interior (128², against Mitsuba) scored 22.9 / 29.1 / 22.6 / 28.5 dB against "sg"'s
 #: 24.0 / 29.3 / 23.7 / 28.5 (sunset / sky / park / city) before the visible part
-#: (DEFAULT_VISIBLE_SHIFT), 27.0 / 30.3 / 26.4 / 31.1 against 27.5 / 29.8 / 27.3 / 30.0 with it
+#: (DEFAULT_VISIBLE_SHIFT), 27.0 / 30.3 / 26.4 / 31.0 against 27.5 / 29.8 / 27.3 / 29.9 with it
 #: (docs/accuracy.md, "Metals: where the error comes from").
 SPECULAR_COSINE = "sg"
 #: The visible part (module docstring): the prefiltered light is read at the axis of the
 #: part of each specular lobe its SSDF leaves open, not at the lobe's axis. On the bunny's
 #: metal interior against Mitsuba (128², 64 spp): 24.0 → 27.5 dB (sunset), 29.3 → 29.8 (sky),
-#: 23.7 → 27.3 (park), 28.5 → 30.0 (city) (docs/accuracy.md, "Metals: where the error comes
+#: 23.7 → 27.3 (park), 28.5 → 29.9 (city) (docs/accuracy.md, "Metals: where the error comes
 #: from").
 DEFAULT_VISIBLE_SHIFT = True
 #: ... for lobes whose axis lies within this many σ = 1/√λ of the visibility boundary
@@ -133,11 +133,14 @@ VISIBLE_SHIFT_MAX = 0.5
 #: ... the gradient of V^d by forward differences of this step (radians, 1.1°: under half the
 #: R = 32 cube texel at a face's centre, 2.8°)
 SSDF_GRADIENT_STEP = 0.02
-#: ... from the mean and this many leading PCA components (one vec4 group on the GPU, a
-#: multiple of 4): a direction needs less than the value. The bunny's metal interior (sunset /
-#: sky / park / city, 128²): all 48 components 27.5 / 29.8 / 27.3 / 30.0 dB, 8: 27.4 / 29.8 /
-#: 27.1 / 30.0, 4: 27.5 / 29.9 / 27.4 / 30.0, the mean alone 27.3 / 29.9 / 27.0 / 29.9.
-SSDF_GRADIENT_COMPONENTS = 4
+#: ... from the mean and this many leading PCA components (a multiple of 4: vec4 groups on
+#: the GPU): a direction needs less than the value. The bunny's metal interior against
+#: Mitsuba (128², numpy), studio / night / warehouse / sunset / park: all 48 components
+#: 27.9 / 28.0 / 25.5 / 27.5 / 27.3 dB, 16: 27.8 / 27.9 / 25.3 / 27.5 / 27.3, 8: 27.3 / 27.9 /
+#: 25.0 / 27.4 / 27.1, 4: 27.1 / 27.3 / 25.1 / 27.5 / 27.4 (the lamps' shadows need more than
+#: the floor's horizon). Cost: docs/benchmarks.md, "The price of the specular lobes' visible
+#: part".
+SSDF_GRADIENT_COMPONENTS = 16
 #: Shade the light's SH residual through the asset's SH transfer vectors (module docstring)
 #: when both are there.
 DEFAULT_HYBRID = True

@@ -435,5 +435,5 @@ def test_metal_on_a_sphere_against_ray_cast_quadrature():
             shift=shift,
         )
         error[shift] = np.linalg.norm(got - truth["specular"]) / np.linalg.norm(truth["specular"])
-    # measured 8.5 % relative RMS with the visible part, 14.0 % at the lobes' own axes
+    # measured 8.0 % relative RMS with the visible part, 14.0 % at the lobes' own axes
     assert error[True] < 0.10 and error[True] < 0.8 * error[False], error

@@ -226,6 +226,21 @@ def test_normal_map_matches_reference(ctx, scene, light, camera):
 
 
 @pytest.mark.gl
+def test_the_lobes_own_axis_matches_the_reference_too(ctx, scene, light, camera):
+    # visible_part=False (compose.SOFTWARE_AA's: the light at each specular lobe's own axis)
+    # in both renderers; reference: prtar.render.reference with the same switch
+    material = _materials()["ggx"]
+    ref = reference.render(scene, light, material, camera, samples=1, visible_part=False)
+    gl = _render_gl(ctx, scene, light, material, camera, visible_part=False)
+    _, rel_mean, rel_max = _colour_errors(ref, gl)
+    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL, (rel_mean, rel_max)
+    # and the switch matters where lobes meet the SSDF's boundary (the spheres' contact)
+    shifted = _render_gl(ctx, scene, light, material, camera)
+    _, moved, _ = _colour_errors(gl, shifted)
+    assert moved > REL_MEAN_TOL, moved
+
+
+@pytest.mark.gl
 @pytest.mark.parametrize("cosine", ["sg", "accurate"])
 def test_matches_reference_both_cosine_modes(ctx, scene, light, camera, cosine):
     material = _materials()["ggx"]

@@ -393,9 +393,10 @@ def shade_parts(
     hybrid,
     shared_visibility=True,
     taps=shading.SPECULAR_AA_TAPS,
+    visible_part: bool = shading.DEFAULT_VISIBLE_SHIFT,
 ) -> dict:
-    """``shading.shade`` of every hit with its part's material (``shared_visibility`` as
-    there).  →  each (m, 3)"""
+    """``shading.shade`` of every hit with its part's material (``shared_visibility``,
+    ``visible_part`` as there).  →  each (m, 3)"""
     m = len(frag.normals)
     out = {k: np.zeros((m, 3)) for k in ("color", "diffuse", "specular")}
     for rows, mat in by_part(scene, frag, material):
@@ -415,6 +416,7 @@ def shade_parts(
             _take(frag.sh_transfer, rows) if hybrid else None,
             shared_visibility=shared_visibility,
             taps=taps,
+            visible_part=visible_part,
         )
         for k in out:
             out[k][rows] = shaded[k]
@@ -434,6 +436,7 @@ def render(
     specular_aa: bool | str = False,
     hybrid: bool = shading.DEFAULT_HYBRID,
     max_lobes: int | None = None,
+    visible_part: bool = shading.DEFAULT_VISIBLE_SHIFT,
 ) -> dict[str, np.ndarray]:
     """Render ``asset`` lit by ``light`` with ``material`` (module docstring for outputs).
 
@@ -451,6 +454,9 @@ def render(
     fitted to the asset's visibility sample (``prtar.render.hybrid``)
     max_lobes : the light cut to this many lobes after the split (``Light.limited``), as
     ``GLRenderer(max_lobes=…)`` does
+    visible_part : the specular lobes' light read at the axis of their visible part
+    (``shading.lobe_visibility``); False: at the lobe's axis, as ``GLRenderer(visible_part=
+    False)`` (the AR loop's camera-rate setting on a CPU rasteriser)
     returns : dict of float32 images (color, alpha, floor_ratio[, diffuse, specular])
     """
     scene = scene or Scene.from_asset(asset, material)
@@ -479,8 +485,9 @@ def render(
         if frag.on_object.any():
             taps = ((0.0, 0.0),) if specular_aa == "lobe" else shading.SPECULAR_AA_TAPS
             shaded = shade_parts(
-                scene, frag, light, material, cosine, hybrid, specular_aa != "full", taps
-            )
+                scene, frag, light, material, cosine, hybrid, specular_aa != "full", taps,
+                visible_part,
+            )  # fmt: skip
             hit_owner = owner[frag.on_object]
             for k in keys:
                 np.add.at(sums[k], hit_owner, shaded[k])

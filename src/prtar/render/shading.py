@@ -737,6 +737,7 @@ def shade(
     sh_transfer: np.ndarray | None = None,
     shared_visibility: bool = True,
     taps=SPECULAR_AA_TAPS,
+    visible_part: bool = DEFAULT_VISIBLE_SHIFT,
 ) -> dict[str, np.ndarray]:
     """Outgoing radiance of object points: colour = a/π · R_d + R_s (+ the material's
     emission).
@@ -751,7 +752,9 @@ def shade(
     (``specular_aa="full"``, ~2× the frame on llvmpipe's fast path);  taps : the tap offsets
     (``((0, 0),)``: one lobe widened by the whole pixel's spread, ``specular_aa="lobe"``);
     sh_transfer :
-    (m, 9) interpolated SH transfer vectors or None (no hybrid term)
+    (m, 9) interpolated SH transfer vectors or None (no hybrid term);  visible_part : the
+    specular lobes' light read at the axis of their visible part (:func:`lobe_visibility`),
+    or False: at the lobe's own axis (the thesis's form; ``compose.SOFTWARE_AA``'s)
     returns : dict(color, diffuse, specular) each (m, 3) float
     """
     m = len(normals)
@@ -765,7 +768,9 @@ def shade(
     diffuse = albedo / np.pi * transfer
     if normal_derivatives is None:
         axes, sharpness, amplitude = material.specular_lobes(normals, views, uvs)
-        specular = specular_radiance(normals, ssdf, coefficients, axes, sharpness, amplitude, light)
+        specular = specular_radiance(
+            normals, ssdf, coefficients, axes, sharpness, amplitude, light, shift=visible_part
+        )
     else:
         dn_dx, dn_dy = normal_derivatives
         variance = normal_variance(dn_dx, dn_dy) / len(taps)  # a tap's share of the pixel
@@ -774,14 +779,15 @@ def shade(
         visibility = None
         if shared_visibility:
             lobes = material.specular_lobes(normals, views, uvs)
-            visibility = lobe_ssdf(normals, ssdf, coefficients, *lobes)
+            visibility = lobe_ssdf(normals, ssdf, coefficients, *lobes, shift=visible_part)
         specular = np.zeros((m, 3))
         for tap in specular_aa_taps(normals, dn_dx, dn_dy, taps):
             axes, sharpness, amplitude = material.specular_lobes(tap, views, uvs)
             sharpness, amplitude = widen_lobes(views, axes, sharpness, amplitude, variance)
             specular += specular_radiance(
-                tap, ssdf, coefficients, axes, sharpness, amplitude, light, visibility
-            )
+                tap, ssdf, coefficients, axes, sharpness, amplitude, light, visibility,
+                shift=visible_part,
+            )  # fmt: skip
         specular /= len(taps)
     # glTF emission (material.emission): the surface's own radiance, unshadowed and unlit
     emitted = np.asarray(material.emission(uvs, m), dtype=float).reshape(m, 3)

@@ -60,6 +60,7 @@ def object_sources(
     target: str = "gl330",
     specular_aa: bool | str = False,
     sample_shading: bool = False,
+    visible_part: bool = True,
 ) -> dict:
     from prtar.render import shading
 
@@ -69,7 +70,9 @@ def object_sources(
     level_count : prefiltered levels;  cosine : "sg" | "accurate";  diffuse : "pixel" |
     "vertex";  target : ``shaders.TARGETS``;  specular_aa : (True, or "full": each tap its
     own SSDF lookup) specular AA, the lobes widened by the normal's
-    spread over the pixel;  sample_shading : shade every sample (desktop only)
+    spread over the pixel;  sample_shading : shade every sample (desktop only);
+    visible_part : the specular light at each lobe's visible part (``shading.lobe_visibility``)
+    or, False, at its own axis
     returns : dict(object={vertex, fragment}, transfer={vertex}, defines)
     """
     defines = {
@@ -81,6 +84,7 @@ def object_sources(
         "SPECULAR_AA_SHARED": int(specular_aa != "full"),
         "SPECULAR_AA_TAP_COUNT": 1 if specular_aa == "lobe" else len(shading.SPECULAR_AA_TAPS),
         # the specular lobes' visible part (shading.lobe_visibility), floats
+        "VISIBLE_PART": int(bool(visible_part)),
         "VISIBLE_SHIFT_RANGE": float(shading.VISIBLE_SHIFT_RANGE),
         "VISIBLE_SHIFT_MAX": float(shading.VISIBLE_SHIFT_MAX),
         "SSDF_GRADIENT_STEP": float(shading.SSDF_GRADIENT_STEP),
@@ -136,8 +140,8 @@ class ObjectPass:
     each with its own material's program, uniforms and textures);  tables : {"fh": ...,
     "cosine": ...} texture data (``fh.table_texture_data``);  cosine : "sg" | "accurate";
     diffuse : "pixel" | "vertex";  level_count : the light's number of prefiltered levels;
-    specular_aa, sample_shading : as ``object_sources``;  components : draw with only the
-    first so many SSDF PCA components (None: all).
+    specular_aa, sample_shading, visible_part : as ``object_sources``;  components : draw
+    with only the first so many SSDF PCA components (None: all).
 
     The parts share one vertex buffer (position, normal, uv, tangent, coefficients) and one
     index buffer; part i draws its own range of it. A normal-mapped part needs tangents per
@@ -157,6 +161,7 @@ class ObjectPass:
         specular_aa=False,
         sample_shading=False,
         components=None,
+        visible_part=True,
     ):
         from prtar.materials.parts import each
         from prtar.render.reference import asset_mesh, world_sh_transfer
@@ -241,6 +246,7 @@ class ObjectPass:
             "attributes": attributes,
             "ibo": ibo,
             "shared": shared,
+            "visible_part": bool(visible_part),
         }
         self._light = None  # the last update_light's (uniforms, levels texture)
         #: the draws of each shader variant: (specular_aa, sample_shading) → one draw per part
@@ -275,6 +281,7 @@ class ObjectPass:
                 b["diffuse"],
                 specular_aa=specular_aa,
                 sample_shading=sample_shading,
+                visible_part=b["visible_part"],
             )
             program = self.resources.program(sources["object"])
             vao = self.resources.vertex_array(

@@ -98,6 +98,12 @@ class GLRenderer:
         sample takes the shading of the pixel centre on the surface its depth puts it on;
         ``targets.CoverageTargets``); None = on. False: the plain resolve (the web page's).
 
+    visible_part : read each specular lobe's light at the axis of the part of the lobe its
+        SSDF leaves open (``shading.lobe_visibility``: +0.1–3.6 dB on the validation's
+        metals, docs/accuracy.md; None, the default: on); False: at the lobe's own axis, the
+        thesis's form and cheaper (``compose.SOFTWARE_AA``'s, for the AR loop's frame rate
+        on llvmpipe)
+
     A context manager: ``with GLRenderer(...) as r:`` releases its GL objects on leaving.
     """
 
@@ -119,6 +125,7 @@ class GLRenderer:
         max_components: int | None = None,
         occlusion_edges: bool | None = None,
         refine: bool | float | None = None,
+        visible_part: bool | None = None,
     ):
         from prtar.render import hybrid, shading
         from prtar.render.gl.display import DisplayPass
@@ -209,6 +216,7 @@ class GLRenderer:
                 ),
                 sample_shading=sample_shading,
                 components=max_components,
+                visible_part=visible_part is not False,
             )
             self.has_floor = has_floor(asset)
             self.floor = FloorPass(self.resources, asset) if self.has_floor else None

@@ -67,6 +67,7 @@ DEFINES: dict[str, tuple[str, ...]] = {
         "SPECULAR_AA",  # 0 unless given
         "SPECULAR_AA_SHARED",  # 1 unless given: the taps share the centre's SSDF lookup
         "SPECULAR_AA_TAP_COUNT",  # 4 unless given; 1: one widened lobe
+        "VISIBLE_PART",  # 1 unless given; 0: the light at each lobe's own axis
         "VISIBLE_SHIFT_RANGE",  # shading's constants of the lobes' visible part (floats)
         "VISIBLE_SHIFT_MAX",
         "SSDF_GRADIENT_STEP",

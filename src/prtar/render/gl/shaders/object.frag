@@ -53,13 +53,14 @@ void widen_lobe(vec3 o, vec3 axis, float variance, inout float sharpness, inout 
 // mean of the lobe cut by a straight boundary at V^d — where |θ| < VISIBLE_SHIFT_RANGE σ.
 // g, the unit gradient of V^d in the tangent plane, is taken once per point (`gradient`:
 // 0 not yet, 1 taken) at its first lobe within range, by forward differences of the SSDF's
-// leading components (ssdf_at_coarse); 0 where |∇V^d| ≤ ½.
+// leading components (ssdf_at_coarse); 0 where |∇V^d| ≤ ½. VISIBLE_PART 0: no offset (the
+// lobe's own axis, shading's visible_part=False).
 void lobe_visibility(vec3 axis, float sharpness, inout int gradient, inout vec3 g,
                      out float theta, out vec3 offset) {
     theta = ssdf_at(axis);
     offset = vec3(0.0);
     float sigma = 1.0 / sqrt(sharpness);
-    if (!(abs(theta) < VISIBLE_SHIFT_RANGE * sigma)) return;
+    if (VISIBLE_PART == 0 || !(abs(theta) < VISIBLE_SHIFT_RANGE * sigma)) return;
     if (gradient == 0) {
         vec3 ref = abs(axis.z) < 0.9 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
         vec3 t1 = normalize(cross(ref, axis));

@@ -86,6 +86,9 @@ VARIANTS = {
     # the GL renderer's own anti-aliasing defaults (four specular taps, the occlusion-edge
     # resolve) instead of the loop's SOFTWARE_AA on llvmpipe: what they cost the loop
     "preset_full_aa": {"compositor_options": {"specular_aa": True, "occlusion_edges": True}},
+    # the specular light at each lobe's visible part (GLRenderer's default) instead of
+    # SOFTWARE_AA's lobe axis: what it would cost the loop
+    "preset_visible_part": {"compositor_options": {"visible_part": True}},
     "superfast": {"encode_preset": "superfast"},  # the default before ultrafast
     "budget_k24": {"compositor_options": {"max_components": 24}},
     "budget_k16": {"compositor_options": {"max_components": 16}},

@@ -227,7 +227,7 @@ def test_normal_map_matches_reference(ctx, scene, light, camera):
 
 @pytest.mark.gl
 def test_the_lobes_own_axis_matches_the_reference_too(ctx, scene, light, camera):
-    # visible_part=False (compose.SOFTWARE_AA's: the light at each specular lobe's own axis)
+    # visible_part=False (the light at each specular lobe's own axis, the thesis's form)
     # in both renderers; reference: prtar.render.reference with the same switch
     material = _materials()["ggx"]
     ref = reference.render(scene, light, material, camera, samples=1, visible_part=False)

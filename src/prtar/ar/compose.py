@@ -168,9 +168,10 @@ SOFTWARE_COMPONENTS = 32
 #: defaults elsewhere): 27.7 against 24.6 fps end to end on the quiet 2-core machine, the
 #: first pass of issue 15's accuracy (docs/benchmarks.md, "AR loop"; docs/accuracy.md), and no
 #: adaptive supersampling (``refine``: 16 shadings per refined pixel, which a CPU cannot pay at
-#: camera rate), and the specular light at each lobe's own axis (``visible_part``: its SSDF
-#: gradient cost +47 % of this path's CPU, docs/benchmarks.md). On a GPU the renderer's
-#: defaults; a paused live frame (``Compositor.draw(still=True)``) too.
+#: camera rate), and the specular light at each lobe's own axis, not at its visible part
+#: (``visible_part``: +2.8 ms of render, +2.5 ms CPU a frame, 28.6 against 30.0 fps in one run
+#: of the loop; docs/benchmarks.md, "AR loop"). On a GPU the renderer's defaults; a paused
+#: live frame (``Compositor.draw(still=True)``) too.
 SOFTWARE_AA = {
     "specular_aa": "lobe",
     "occlusion_edges": False,

@@ -456,7 +456,7 @@ def render(
     ``GLRenderer(max_lobes=…)`` does
     visible_part : the specular lobes' light read at the axis of their visible part
     (``shading.lobe_visibility``); False: at the lobe's axis, as ``GLRenderer(visible_part=
-    False)`` (the AR loop's camera-rate setting on a CPU rasteriser)
+    False)``
     returns : dict of float32 images (color, alpha, floor_ratio[, diffuse, specular])
     """
     scene = scene or Scene.from_asset(asset, material)

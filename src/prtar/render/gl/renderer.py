@@ -101,8 +101,9 @@ class GLRenderer:
     visible_part : read each specular lobe's light at the axis of the part of the lobe its
         SSDF leaves open (``shading.lobe_visibility``: +0.1–3.6 dB on the validation's
         metals, docs/accuracy.md; None, the default: on); False: at the lobe's own axis, the
-        thesis's form and cheaper (``compose.SOFTWARE_AA``'s, for the AR loop's frame rate
-        on llvmpipe)
+        thesis's form and cheaper (the fast path's CPU +21–47 % with it for a full-frame
+        object at 640×480 on llvmpipe, the AR loop's +5 %: ``compose.SOFTWARE_AA`` leaves it
+        off there; docs/benchmarks.md)
 
     A context manager: ``with GLRenderer(...) as r:`` releases its GL objects on leaving.
     """

@@ -13,8 +13,9 @@ from .conftest import SPHERE_RADIUS
 MAX_LEVELS = 1
 
 
-@pytest.mark.gl
-def test_gl_composite_pass_matches_the_numpy_composite(sequence, ar_inputs):
+def _sphere(sequence, ar_inputs):
+    """The AR fixture's scene and its sphere's Compositor arguments (asset, material, light,
+    width, height, camera matrix)."""
     from prtar import visibility
     from prtar.ar.session import load_material
     from prtar.lighting.light import load
@@ -23,7 +24,12 @@ def test_gl_composite_pass_matches_the_numpy_composite(sequence, ar_inputs):
     sc = scene.load(d / "scene.toml")
     asset = visibility.load(d / "sphere.prtar")
     light = load(d / "sky.light")
-    args = (asset, load_material(sc, asset), light, *sequence.size, sequence.camera_matrix)
+    return sc, (asset, load_material(sc, asset), light, *sequence.size, sequence.camera_matrix)
+
+
+@pytest.mark.gl
+def test_gl_composite_pass_matches_the_numpy_composite(sequence, ar_inputs):
+    sc, args = _sphere(sequence, ar_inputs)
     exposure = np.array([0.9, 1.0, 1.2]) * sc.exposure  # per channel, like a measured one
     out = {}
     for gl_composite in (True, False):
@@ -141,16 +147,9 @@ def test_a_still_frame_is_the_renderers_defaults_composited(sequence, ar_inputs)
     # reference: a compositor whose renderer has GLRenderer's own defaults (prtar render's:
     # anti-aliased with the adaptive supersampling, per-pixel diffuse, every component) —
     # SOFTWARE_AA's camera-rate options set back to their defaults — drawing the same frame
-    from prtar import visibility
-    from prtar.ar.session import load_material
-    from prtar.lighting.light import load
     from prtar.render.gl.renderer import is_software
 
-    d = ar_inputs[0]
-    sc = scene.load(d / "scene.toml")
-    asset = visibility.load(d / "sphere.prtar")
-    light = load(d / "sky.light")
-    args = (asset, load_material(sc, asset), light, *sequence.size, sequence.camera_matrix)
+    sc, args = _sphere(sequence, ar_inputs)
     try:
         live = compose.Compositor(*args, sc.exposure, "gl", 4, diffuse="auto")
     except PrtarError as exc:

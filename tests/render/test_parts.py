@@ -13,6 +13,7 @@ from prtar.materials import Parts, for_asset, from_gltf
 from prtar.render import reference
 from prtar.render.camera import Camera
 from tests import two_boxes
+from tests.asset_files import rewrite
 from tests.render.test_gl import (
     REL_MAX_TOL,
     REL_MEAN_TOL,
@@ -94,20 +95,19 @@ def test_precompute_keeps_every_part_through_the_asset_file(asset_path, asset):
 def test_a_version_3_asset_reads_as_one_part(asset_path, tmp_path):
     # reference: a v3 file written here from the v4 one (manifest "material"/"textures",
     # textures as texture_<slot>): the format before parts
-    import json
-
     from prtar.visibility import load
 
-    with np.load(asset_path) as z:
-        arrays = {k: z[k] for k in z.files}
-    manifest = json.loads(arrays.pop("manifest").tobytes())
-    first = manifest.pop("parts")[0]
-    manifest.pop("has_tangents")
-    manifest.update(version=3, material=first["material"], textures=[])
+    firsts = []
+
+    def to_v3(manifest, arrays):
+        first = manifest.pop("parts")[0]
+        manifest.pop("has_tangents")
+        manifest.update(version=3, material=first["material"], textures=[])
+        firsts.append(first)
+
     old = tmp_path / "v3.prtar"
-    with open(old, "wb") as f:
-        blob = np.frombuffer(json.dumps(manifest).encode(), np.uint8)
-        np.savez(f, manifest=blob, **arrays)
+    rewrite(asset_path, old, to_v3)
+    first = firsts[0]
     back = load(old)
     assert len(back.parts) == 1
     assert back.parts[0].faces == (0, len(back.faces))
@@ -116,18 +116,14 @@ def test_a_version_3_asset_reads_as_one_part(asset_path, tmp_path):
 
 
 def test_a_corrupt_parts_table_is_refused(asset_path, tmp_path):
-    import json
-
     from prtar.errors import PrtarError
     from prtar.visibility import load
 
-    with np.load(asset_path) as z:
-        arrays = {k: z[k] for k in z.files}
-    manifest = json.loads(arrays.pop("manifest").tobytes())
-    manifest["parts"][1]["faces"] = [13, 24]  # a gap after the first part's 12 faces
+    def gap(manifest, arrays):
+        manifest["parts"][1]["faces"] = [13, 24]  # a gap after the first part's 12 faces
+
     bad = tmp_path / "bad.prtar"
-    with open(bad, "wb") as f:
-        np.savez(f, manifest=np.frombuffer(json.dumps(manifest).encode(), np.uint8), **arrays)
+    rewrite(asset_path, bad, gap)
     with pytest.raises(PrtarError, match="parts table is corrupt"):
         load(bad)
 

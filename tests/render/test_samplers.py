@@ -7,7 +7,6 @@ tests/render/test_gl.py), and the wrap modes really differ."""
 from __future__ import annotations
 
 import functools
-import json
 
 import numpy as np
 import pytest
@@ -17,6 +16,7 @@ from prtar.materials import texture as tx
 from prtar.render import reference
 from prtar.render.camera import Camera
 from tests import sampled_quad
+from tests.asset_files import rewrite
 from tests.render.test_gl import (
     REL_MAX_TOL,
     REL_MEAN_TOL,
@@ -110,15 +110,12 @@ def test_an_asset_written_before_samplers_loads_and_repeats(folder, tmp_path):
     # format before this change
     from prtar.visibility import load
 
-    with np.load(_asset_file(folder, "clamp")) as z:
-        arrays = {k: z[k] for k in z.files}
-    manifest = json.loads(arrays.pop("manifest").tobytes())
-    assert manifest["parts"][0].pop("samplers") == {
-        "baseColorTexture": CASES["clamp"] | {"magFilter": tx.LINEAR}
-    }
+    taken = []
     old = tmp_path / "old.prtar"
-    with open(old, "wb") as f:
-        np.savez(f, manifest=np.frombuffer(json.dumps(manifest).encode(), np.uint8), **arrays)
+    rewrite(
+        _asset_file(folder, "clamp"), old, lambda m, a: taken.append(m["parts"][0].pop("samplers"))
+    )
+    assert taken == [{"baseColorTexture": CASES["clamp"] | {"magFilter": tx.LINEAR}}]
     back = load(old)
     assert back.parts[0].samplers == {}
     assert for_asset(back).sampler("base_color") == tx.Sampler()
@@ -128,13 +125,11 @@ def test_a_corrupt_sampler_in_an_asset_is_refused(folder, tmp_path):
     from prtar.errors import PrtarError
     from prtar.visibility import load
 
-    with np.load(_asset_file(folder, "clamp")) as z:
-        arrays = {k: z[k] for k in z.files}
-    manifest = json.loads(arrays.pop("manifest").tobytes())
-    manifest["parts"][0]["samplers"] = {"baseColorTexture": {"wrapS": 7}}
+    def corrupt(manifest, arrays):
+        manifest["parts"][0]["samplers"] = {"baseColorTexture": {"wrapS": 7}}
+
     bad = tmp_path / "bad.prtar"
-    with open(bad, "wb") as f:
-        np.savez(f, manifest=np.frombuffer(json.dumps(manifest).encode(), np.uint8), **arrays)
+    rewrite(_asset_file(folder, "clamp"), bad, corrupt)
     with pytest.raises(PrtarError, match="bad.prtar.*parts table is corrupt.*wrap_s 7"):
         load(bad)
 

@@ -1,4 +1,3 @@
-import json
 import zipfile
 
 import numpy as np
@@ -7,6 +6,7 @@ import pytest
 from prtar.errors import PrtarError
 from prtar.visibility import asset as asset_
 from prtar.visibility import load, load_mesh, precompute
+from tests.asset_files import rewrite
 
 
 @pytest.fixture(scope="module")
@@ -51,16 +51,6 @@ def test_round_trip(small_asset, tmp_path):
     assert back.info["rays"] == small_asset.info["rays"]
 
 
-def _rewrite(path, out, change):
-    with np.load(path) as z:
-        arrays = {k: z[k] for k in z.files}
-    manifest = json.loads(arrays.pop("manifest").tobytes())
-    change(manifest, arrays)
-    blob = np.frombuffer(json.dumps(manifest).encode(), np.uint8)
-    with open(out, "wb") as f:
-        np.savez(f, manifest=blob, **arrays)
-
-
 @pytest.mark.parametrize(
     "change, message",
     [
@@ -77,7 +67,7 @@ def test_wrong_assets_are_refused_saying_why(small_asset, tmp_path, change, mess
     good = tmp_path / "good.npz"
     small_asset.save(good)
     bad = tmp_path / "bad.npz"
-    _rewrite(good, bad, change)
+    rewrite(good, bad, change)
     with pytest.raises(PrtarError, match=message) as info:
         load(bad)
     assert str(bad) in str(info.value)

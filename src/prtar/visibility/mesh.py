@@ -110,33 +110,25 @@ def whole(
     )
 
 
+def _first_part(name: str) -> property:
+    """The first part's ``name`` (a dict), read and set (set: a copy)."""
+
+    def get(self) -> dict:
+        return getattr(self.parts[0], name)
+
+    def put(self, value: dict) -> None:
+        setattr(self.parts[0], name, dict(value))
+
+    return property(get, put)
+
+
 class _FirstPart:
-    """``material`` and ``textures`` of an object with parts: the first part's (what a
-    caller that knows one material gets; the renderers use every part's)."""
+    """``material``, ``textures`` and ``samplers`` of an object with parts: the first part's
+    (what a caller that knows one material gets; the renderers use every part's)."""
 
-    @property
-    def material(self) -> dict:
-        return self.parts[0].material
-
-    @material.setter
-    def material(self, value: dict) -> None:
-        self.parts[0].material = dict(value)
-
-    @property
-    def textures(self) -> dict:
-        return self.parts[0].textures
-
-    @textures.setter
-    def textures(self, value: dict) -> None:
-        self.parts[0].textures = dict(value)
-
-    @property
-    def samplers(self) -> dict:
-        return self.parts[0].samplers
-
-    @samplers.setter
-    def samplers(self, value: dict) -> None:
-        self.parts[0].samplers = dict(value)
+    material = _first_part("material")
+    textures = _first_part("textures")
+    samplers = _first_part("samplers")
 
 
 @dataclass

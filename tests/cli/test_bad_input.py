@@ -370,6 +370,7 @@ OPTIONS = [
     (["render", "{d}/asset.prtar", "--light", "{d}/room.light", "--camera", "orbit:1"], "--camera"),
     (["render", "{d}/asset.prtar", "--light", "{d}/room.light", "--fov", "abc"], "--fov"),
     (["view", "{d}/asset.prtar", "--light", "{d}/room.light", "--exposure", "inf"], "--exposure"),
+    (["view", "{d}/asset.prtar", "--light", "{d}/room.light", "--still", "-1"], "--still"),
     (["board", "--dpi", "0"], "--dpi"),
     (["board", "--marker", "4x4_50:0:100"], "px"),
     (["board", "--marker", "4x4_50:0:inf"], "marker size"),

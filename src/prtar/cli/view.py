@@ -25,6 +25,8 @@ from prtar.errors import PrtarError
 SOFTWARE_COMPONENTS = 24
 #: seconds of rest before the still frame (``--still``)
 STILL_AFTER_S = 0.3
+#: what the window title says the still frame is
+STILL_DESCRIPTION = "anti-aliased with refinement, diffuse per pixel"
 
 
 def register(sub) -> None:
@@ -158,14 +160,16 @@ def run(args) -> int:
         components = args.max_components
         if components is None and software:
             components = SOFTWARE_COMPONENTS
-        settings = dict(samples=samples, diffuse=args.diffuse, max_components=components)
-        renderer = GLRenderer(asset, light, material, width, height, ctx=ctx, **settings)
+        renderer = GLRenderer(
+            asset, light, material, width, height, samples=samples, ctx=ctx,
+            diffuse=args.diffuse, max_components=components,
+        )  # fmt: skip
         diffuse = renderer.diffuse
         view = Orbit.framing(asset, width, height, args.fov)
         stills = StillFrames(
             lambda: GLRenderer(asset, light, material, width, height, ctx=ctx),
             renderer,
-            settings,
+            components,
             still_after,
         )
         glfw.set_mouse_button_callback(window, view.on_button)
@@ -205,7 +209,7 @@ def run(args) -> int:
             if step == "still":
                 glfw.set_window_title(
                     window,
-                    f"prtar view — still ({stills.description}, {now - t0:.2f} s) — "
+                    f"prtar view — still ({STILL_DESCRIPTION}, {now - t0:.2f} s) — "
                     f"{width}×{height}",
                 )
                 shown, last = frames, now
@@ -272,20 +276,17 @@ class StillFrames:
     make_still : () → the still's GLRenderer (its defaults: ``prtar render``'s settings), made
     at the first rest — unless the interactive renderer already anti-aliases and refines
     with per-pixel diffuse and every component, as on a GPU: it is then the still's too,
-    and resting only stops the redraws;  rest_s : seconds of an unchanged camera before the
-    still (0: never)
+    and resting only stops the redraws;  components : the interactive renderer's component
+    budget (None: all);  rest_s : seconds of an unchanged camera before the still (0: never)
     """
 
-    def __init__(self, make_still, renderer, settings: dict, rest_s: float):
+    def __init__(self, make_still, renderer, components: int | None, rest_s: float):
         self.renderer, self.rest_s = renderer, float(rest_s)
         self._make = make_still
         self._still = None
         same = renderer.antialias != "none" and renderer.refine > 0
-        same = same and renderer.diffuse == "pixel" and settings.get("max_components") is None
+        same = same and renderer.diffuse == "pixel" and components is None
         self._own = not same  # the still needs a renderer of its own
-        self.description = (
-            "anti-aliased with refinement, diffuse per pixel" if self._own else "as drawn"
-        )
         self.drawn = renderer  #: the renderer whose frame is (to be) on screen
         self.exposed = False  #: the window asked for a redraw while the still was shown
         self._key, self._since, self._resting = None, 0.0, False

@@ -11,7 +11,7 @@ DEB_PACKAGES := libegl1 libgl1-mesa-dri libgl1 libllvm19 glslang-tools chromium-
 # Mitsuba's LLVM variant needs libLLVM 19; found at recipe time (after `system` may have installed it).
 WITH_LLVM := export DRJIT_LIBLLVM_PATH="$${DRJIT_LIBLLVM_PATH:-$$(ls /usr/lib/x86_64-linux-gnu/libLLVM.so.19.1 /usr/lib/llvm-19/lib/libLLVM.so.19.1 /usr/lib/*/libLLVM.so.19.1 2>/dev/null | head -n 1)}";
 
-.PHONY: demo test lint pytest system venv bench clean web
+.PHONY: demo test lint pytest system venv bench clean web upgrade
 
 demo: venv
 	$(WITH_LLVM) $(VENV)/bin/prtar demo -o $(DEMO_OUT)
@@ -54,12 +54,33 @@ $(WEB_BUNDLE): $(WEB_SOURCES)
 	  cd web && { [ node_modules/.package-lock.json -nt package-lock.json ] || npm ci --no-audit --no-fund --loglevel=error; } && node build.mjs; \
 	else echo "warning: npm not found: using the committed web viewer bundle"; fi
 
-# build-constraints.txt pins what source-only dependencies need to build (pymikktspace: Cython)
-$(VENV)/.stamp-install: pyproject.toml build-constraints.txt
+# The environment is the lock's, not whatever the registry serves today: lock/requirements.txt
+# pins every package (all extras) with its hashes, lock/bootstrap.txt the installers themselves.
+# lock/build-constraints.txt pins what source-only dependencies need to build (pymikktspace).
+LOCK := lock/requirements.txt
+BOOTSTRAP := lock/bootstrap.txt
+BUILD_CONSTRAINTS := lock/build-constraints.txt
+PIP := $(PY) -m pip install -q --disable-pip-version-check
+
+$(VENV)/.stamp-install: pyproject.toml $(LOCK) $(BOOTSTRAP) $(BUILD_CONSTRAINTS)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q --build-constraint build-constraints.txt -e ".[dev,reference,bench,cluster,normalmaps]"
+	$(PIP) --require-hashes -r $(BOOTSTRAP)
+	$(PIP) --require-hashes --build-constraint $(BUILD_CONSTRAINTS) -r $(LOCK)
+	$(PIP) --no-deps --no-build-isolation -e .
+	$(PY) -m pip check
 	touch $@
+
+# A deliberate move to today's newest versions within pyproject.toml's ranges: re-solve both
+# lock files, rebuild .venv from them, and run the tests. Commit the lock only when they pass.
+UV_COMPILE = $(VENV)/bin/uv pip compile --quiet --upgrade --universal --fork-strategy fewest \
+	--python-version 3.11 --generate-hashes --build-constraints $(BUILD_CONSTRAINTS) \
+	--custom-compile-command "make upgrade"
+
+upgrade: venv
+	$(UV_COMPILE) --all-extras pyproject.toml lock/bootstrap.in -o $(LOCK)
+	$(UV_COMPILE) lock/bootstrap.in -c $(LOCK) -o $(BOOTSTRAP)
+	rm -rf $(VENV)
+	$(MAKE) test
 
 clean:
 	rm -rf $(VENV) $(DEMO_OUT) .pytest_cache .ruff_cache web/node_modules

@@ -679,7 +679,8 @@ def test_floor_mesh_is_the_receiver_grid():
     np.testing.assert_array_equal(index[:, 0] + gx * index[:, 1], np.arange(gx * gy))
     # two triangles a cell, covering the grid's rectangle exactly once (areas add up)
     tri = xy[triangles.reshape(-1, 3)].astype(float)
-    area = 0.5 * np.abs(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])).sum()
+    u, v = tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]
+    area = 0.5 * np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]).sum()
     span = xy.max(0) - xy.min(0)
     assert len(tri) == 2 * (gx - 1) * (gy - 1)
     assert area == pytest.approx(span[0] * span[1])

@@ -64,6 +64,18 @@ def test_float16_storage_and_bad_input(rng):
         pca.fit(np.zeros((0, 10), np.float32))
 
 
+def test_fit_reports_the_measured_error_not_rounding_noise(rng):
+    # reference: the RMS error measured directly on the float32 reconstruction. Exact rank 6
+    # with large values: the error is float32 rounding (~1e-5 here), far below the ~1e-2 that
+    # ‖X − μ‖² − ‖C‖² gives from two float32-rounded sums of ~3e8
+    x = _low_rank(rng) * 40
+    fit = pca.fit(x, components=6)
+    recon = pca.reconstruct(fit.mean, fit.basis, fit.coefficients)
+    measured = np.sqrt(np.mean((recon.astype(np.float64) - x) ** 2))
+    assert fit.rms_error == pytest.approx(measured, rel=1e-6)
+    assert fit.rms_error < 1e-4
+
+
 def test_compact_coefficients_report_their_true_error(rng):
     # reference: the RMS error measured directly on the reconstruction from the float16
     # coefficients; compact keeps float16 only where that meets the target

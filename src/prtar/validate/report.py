@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from prtar.errors import PrtarError
 from prtar.fileio import atomic_path, atomic_write_bytes
 from prtar.validate import metrics
 
@@ -20,10 +21,13 @@ def _slug(name: str) -> str:
 
 
 def _write_png(path: Path, rgb01: np.ndarray) -> None:
-    import imageio.v3 as iio
+    """(h, w, 3) display values in [0, 1] → an 8-bit PNG, atomically."""
+    import cv2
 
+    rgb8 = (np.clip(rgb01, 0, 1) * 255 + 0.5).astype(np.uint8)
     with atomic_path(path) as tmp:
-        iio.imwrite(tmp, (np.clip(rgb01, 0, 1) * 255 + 0.5).astype(np.uint8))
+        if not cv2.imwrite(str(tmp), np.ascontiguousarray(rgb8[..., ::-1])):
+            raise PrtarError("could not write image", path)
 
 
 def summary(validation) -> dict:

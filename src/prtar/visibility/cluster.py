@@ -167,7 +167,7 @@ def fit(client, row_futures, rows, d, dtype, components, error_target, seed=0) -
 
     The same steps and rules as the local fit (mean, ‖X − μ‖², randomized SVD of K + 16
     columns without a subspace iteration while K ≤ FAST_COMPONENTS, one above; K from the
-    singular values; coefficients, RMS error and sign flips from the data), with
+    singular values; coefficients, the measured RMS error and sign flips from the data), with
     ``dask.array.linalg.svd_compressed`` for the SVD: its random sketch differs from the local
     one, so the two agree to the SVD's own accuracy, not bit for bit.
     """
@@ -211,15 +211,15 @@ def fit(client, row_futures, rows, d, dtype, components, error_target, seed=0) -
     coefficients = centred @ basis.T
     recon = coefficients @ basis + mean32
     flips = ((recon > 0) != (x > 0)).sum()
-    coefficients, flips = dask.compute(coefficients, flips)
+    residual = ((recon - x).astype(np.float64) ** 2).sum()  # measured, as pca.fit does
+    coefficients, flips, residual = dask.compute(coefficients, flips, residual)
     coefficients = np.asarray(coefficients, dtype=np.float32)
-    captured = pca_.sum_of_squares(coefficients)
     return pca_.PCA(
         mean=mean32,
         basis=basis,
         singular_values=np.asarray(sigma[:k], dtype=float),
         coefficients=coefficients,
-        rms_error=float(np.sqrt(max(float(total) - captured, 0.0) / (n * d))),
+        rms_error=float(np.sqrt(float(residual) / (n * d))),
         sign_flips=int(flips) / (n * d),
     )
 

@@ -199,9 +199,11 @@ def fit(
     """PCA of the rows of X (n, D) with K fixed (``components``) or chosen by ``error_target``
     (RMS radians). Memory: X itself plus O((n + D)(K + OVERSAMPLE)) float32.
 
-    The RMS error is exact without a reconstruction pass: with orthonormal basis rows B and
-    C = (X − μ) Bᵀ, ‖X − μ − C B‖² = ‖X − μ‖² − ‖C‖². Sign flips need the reconstruction,
-    done chunk by chunk together with the projection.
+    The RMS error is measured on the stored (float32) reconstruction, chunk by chunk in the
+    pass that projects the rows and counts sign flips. The identity
+    ‖X − μ − C B‖² = ‖X − μ‖² − ‖C‖² would spare the subtraction, but it is a difference of
+    two large float32-rounded sums: below about √ε₃₂ · RMS(X − μ) it reports rounding noise
+    (a different one for each BLAS build), not the fit's error.
     """
     n, d = x.shape
     if n == 0:
@@ -230,19 +232,21 @@ def fit(
     coefficients = np.empty((n, len(basis)), dtype=np.float32)
     shift = mean32 @ basis.T
     flips = 0
+    residual = 0.0
     for s in _chunks(n):
         original = x[s].astype(np.float32, copy=False)
         coefficients[s] = original @ basis.T - shift
         recon = coefficients[s] @ basis
         recon += mean32
         flips += int(np.count_nonzero((recon > 0) != (original > 0)))
-    captured = sum_of_squares(coefficients)
+        recon -= original
+        residual += sum_of_squares(recon)
     return PCA(
         mean=mean32,
         basis=basis,
         singular_values=np.asarray(sigma, dtype=float),
         coefficients=coefficients,
-        rms_error=float(np.sqrt(max(total - captured, 0.0) / (n * d))),
+        rms_error=float(np.sqrt(residual / (n * d))),
         sign_flips=flips / (n * d),
     )
 

@@ -161,3 +161,15 @@ def test_unreachable_scheduler_is_one_line():
     with pytest.raises(PrtarError, match="cannot reach the Dask scheduler"):
         with cluster.connect(f"tcp://127.0.0.1:{_free_port()}", timeout="1s"):
             pass
+
+
+def test_local_workers_listen_on_loopback_over_tls_only():
+    # reference: distributed itself — a client without this run's credentials is refused
+    from distributed import Client
+
+    with cluster.connect(workers=1) as client:
+        address = client.scheduler.address
+        assert address.startswith("tls://127.0.0.1:"), address
+        assert client.submit(sum, [1, 2]).result() == 3
+        with pytest.raises(OSError):
+            Client(address.replace("tls://", "tcp://"), timeout="2s")

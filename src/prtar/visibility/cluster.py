@@ -14,6 +14,12 @@ What runs where (docs/scaling.md):
 
 ``connect`` opens the client: an existing scheduler's address (``tcp://HOST:PORT``) or a
 ``LocalCluster`` of N worker processes on this machine.
+
+Trust: Dask's protocol carries pickled functions and data, so whoever controls the scheduler
+can run code in this process, and whoever can reach a scheduler can run code on its workers.
+``--cluster`` is for a scheduler the user runs and trusts. The LocalCluster that
+``--workers`` starts listens on 127.0.0.1 only, over TLS with temporary credentials made for
+this run (``distributed.security.Security.temporary``): another local user cannot join it.
 """
 
 from __future__ import annotations
@@ -62,9 +68,13 @@ def connect(
         with client:
             yield client
         return
+    from distributed.security import Security
+
     limit = "auto" if memory is None else int(memory // workers)
     with (
         LocalCluster(
+            host="127.0.0.1",
+            security=Security.temporary(),
             n_workers=int(workers),
             threads_per_worker=1,
             processes=True,

@@ -39,7 +39,7 @@ def main() -> int:
     import warnings
 
     envs = {n: envmap.read_environment(data.path(f"{n}.exr")) for n in data.HDRIS}
-    normals = fit.fibonacci_directions(2000)
+    normals = grids.fibonacci_directions(2000)
     results = {"irradiance": {}, "fisheye_round_trip": {}, "prefilter": {}}
     for name, path in fetch().items():
         with warnings.catch_warnings():

@@ -236,7 +236,7 @@ def exact_ssdf_terms(occluder, x, n, o, light, material, cosine, resolutions=(32
     the asset's PCA: the visibility error split into PCA, grid and the SSDF model itself.
     →  {"d_exact_R": (m, 3)}"""
     from prtar.render import shading
-    from prtar.visibility.precompute import visibility_ssdf
+    from prtar.visibility.rows import visibility_ssdf
 
     out = {}
     axes, sharp, amp = material.specular_lobes(n, o)

@@ -25,7 +25,7 @@ def main() -> int:
     from prtar import data
     from prtar.sg import grids
     from prtar.visibility import Occluder, floor_grid, load_mesh, pca
-    from prtar.visibility.precompute import visibility_ssdf
+    from prtar.visibility.rows import visibility_ssdf
     from prtar.visibility.ssdf import ssdf, ssdf_brute_force
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])

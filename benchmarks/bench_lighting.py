@@ -45,7 +45,7 @@ def sh2_error(env, normals, reference):
 
 def bench_fit(envs: dict) -> dict:
     out = {}
-    normals = fit.fibonacci_directions(2000)
+    normals = grids.fibonacci_directions(2000)
     for name, env in envs.items():
         reference = fit.map_irradiance(env, normals)
         cold = fit.fit_sg(env)
@@ -177,7 +177,7 @@ def bench_fisheye_update(env: np.ndarray, working_height: int) -> dict:
         ),
         "prefilter": _common.timeit(lambda: prefilter.prefilter(first.environment), repeat=5),
     }
-    n = fit.fibonacci_directions(1000)
+    n = grids.fibonacci_directions(1000)
     return {
         "frame": [768, 1024],
         "working_height": working_height,

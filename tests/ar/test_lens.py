@@ -7,6 +7,7 @@ import pytest
 from prtar.ar import lens, synthetic
 from prtar.ar.markers import MarkerTarget
 from prtar.errors import PrtarError
+from prtar.render.camera import look_at
 
 K1 = -0.3
 DISTORTION = np.array([K1, 0.0, 0.0, 0.0, 0.0])
@@ -110,7 +111,7 @@ def test_composite_corners_land_in_the_distorted_image(corner_balls, gl_composit
 
     k = synthetic.default_camera_matrix()
     # the marker in the image's upper-left quarter, where k1 = −0.3 moves it most
-    pose = synthetic.look_at([0.1, -0.42, 0.38], [0.2, 0.12, 0.0])
+    pose = look_at([0.1, -0.42, 0.38], [0.2, 0.12, 0.0])
     centres = np.array([[x, y, BALL] for x, y, _ in MARKER.object_points()[0]])
     # reference: OpenCV's projection of the balls' centres through the distorted lens
     rvec = cv2.Rodrigues(pose[:3, :3])[0]

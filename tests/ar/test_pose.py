@@ -14,7 +14,8 @@ from prtar.ar.pose import (
     rotation_angle,
     solve_pnp,
 )
-from prtar.ar.synthetic import default_camera_matrix, look_at
+from prtar.ar.synthetic import default_camera_matrix
+from prtar.render.camera import look_at
 
 # Targets on the synthetic sequence (reference: its known poses and intrinsics). Measured
 # here: corner error ~0.2 px, pose error ~1.5 mm / ~0.15°, still jitter ~0.02 mm / ~0.01°

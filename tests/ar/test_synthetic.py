@@ -3,6 +3,7 @@ import pytest
 
 from prtar.ar import synthetic
 from prtar.ar.markers import MarkerTarget
+from prtar.render.camera import look_at
 
 EXACT = 1e-9
 
@@ -21,7 +22,7 @@ def test_upward_irradiance_sees_only_the_upper_hemisphere():
 
 def test_look_at_puts_the_target_on_the_optical_axis_and_up_up():
     centre, target = np.array([0.3, -0.4, 0.5]), np.array([0.01, 0.02, 0.0])
-    m = synthetic.look_at(centre, target)
+    m = look_at(centre, target)
     np.testing.assert_allclose(m[:3, :3] @ m[:3, :3].T, np.eye(3), atol=1e-12)
     np.testing.assert_allclose(np.linalg.det(m[:3, :3]), 1.0, atol=1e-12)
     np.testing.assert_allclose(m @ np.append(centre, 1), [0, 0, 0, 1], atol=1e-12)

@@ -50,7 +50,7 @@ def test_gradient_matches_finite_differences():
 
 def test_constant_map_irradiance():
     # reference: ∫ max(0, n·v) dv = π for a unit constant map
-    n = fit.fibonacci_directions(20)
+    n = grids.fibonacci_directions(20)
     np.testing.assert_allclose(fit.map_irradiance(np.ones((32, 64, 3)), n), np.pi, rtol=1e-3)
 
 
@@ -62,7 +62,7 @@ def test_recovers_a_synthetic_sg_light():
     )
     env = truth.evaluate(grids.equirect_directions(128, 256).reshape(-1, 3)).reshape(128, 256, 3)
     result = fit.fit_sg(env, lobes=4)
-    n = fit.fibonacci_directions(400)
+    n = grids.fibonacci_directions(400)
     # reference: brute-force quadrature of the map itself
     reference = fit.map_irradiance(env, n)
     assert (
@@ -77,7 +77,7 @@ def test_recovers_a_synthetic_sg_light():
 @pytest.mark.parametrize("name", ["city", "studio"])
 def test_at_least_as_good_as_sh2(name):
     env = _small(name)
-    n = fit.fibonacci_directions(500)
+    n = grids.fibonacci_directions(500)
     reference = fit.map_irradiance(env, n)
     result = fit.fit_sg(env)
     sg_error = fit.relative_rms(fit.sg_irradiance(result.lobes, n), reference)
@@ -89,7 +89,7 @@ def test_at_least_as_good_as_sh2(name):
 
 def test_warm_start_tracks_a_change():
     env = _small("sunset")
-    n = fit.fibonacci_directions(300)
+    n = grids.fibonacci_directions(300)
     cold = fit.fit_sg(env)
     rotated = np.roll(env, 3, axis=1)  # the light turned by 3 columns (~17°)
     warm = fit.fit_sg(rotated, previous=cold.lobes, previous_lamps=cold.lamps)
@@ -107,7 +107,7 @@ def test_bad_lobe_count():
 
 
 def test_lobe_count_chosen_by_error():
-    n = fit.fibonacci_directions(500)
+    n = grids.fibonacci_directions(500)
     # a map that is two broad lobes: the first count already meets the target
     axes = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
     simple = SGArray(axes, np.array([3.0, 5.0]), np.array([[2.0, 2.0, 2.0], [1.0, 0.8, 0.5]]))
@@ -162,7 +162,7 @@ def test_two_lamps_get_sharp_lobes_of_their_own():
     result = fit.fit_sg(env)
     assert result.lamps == 2
     assert np.all(result.lobes.sharpness[:2] > fit.MAX_SHARPNESS)
-    n = fit.fibonacci_directions(500)
+    n = grids.fibonacci_directions(500)
     # reference: brute-force quadrature of the map
     reference = fit.map_irradiance(env, n)
     error = fit.relative_rms(fit.sg_irradiance(result.lobes, n), reference)

@@ -7,6 +7,7 @@ import prtar.lighting as lighting
 from prtar import data
 from prtar.errors import PrtarError
 from prtar.lighting import envmap, fit, light, prefilter
+from prtar.sg import grids
 from prtar.sg.core import SGArray
 
 # a light cut to a lobe budget: its hybrid irradiance error may grow by at most this much
@@ -27,7 +28,7 @@ def test_contract(small_light):
     assert len(lt.prefiltered_levels) == 7
     assert all(level.dtype == np.float32 for level in lt.prefiltered_levels)
     assert lt.environment.shape == (64, 128, 3)
-    n = fit.fibonacci_directions(30)
+    n = grids.fibonacci_directions(30)
     assert lt.irradiance(n).shape == (30, 3)
     assert lt.specular(n, np.full(30, 100.0)).shape == (30, 3)
     # reference: brute-force quadrature of the map (the SG fit must track it)
@@ -99,7 +100,7 @@ def test_lobe_budget_keeps_lamps_and_energy():
     np.testing.assert_array_equal(limited.lobes.axes[:lamps], light.lobes.axes[:lamps])
     # the hybrid irradiance barely changes: the dropped lobes live on in the SH residual
     # (reference: the full light's own hybrid irradiance; brute force below)
-    n = fit.fibonacci_directions(300)
+    n = grids.fibonacci_directions(300)
     reference = fit.map_irradiance(env, n)
     full = fit.relative_rms(light.irradiance(n), reference)
     cut = fit.relative_rms(limited.irradiance(n), reference)

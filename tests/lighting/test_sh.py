@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 from scipy.special import eval_legendre
 
-from prtar.lighting import fit, sh
+from prtar.lighting import sh
 from prtar.sg import grids
 
 # reference: Gauss–Legendre(cos θ) × uniform-φ product rule, exact for these polynomials
@@ -55,7 +55,7 @@ def test_irradiance_of_constant_and_linear_light():
     wt = grids.equirect_solid_angles(h, w).reshape(-1)
     a = np.array([0.3, -0.2, 0.5])
     light = 1.0 + d @ a  # bands 0 and 1 only: SH-L2 irradiance is exact
-    n = fit.fibonacci_directions(50)
+    n = grids.fibonacci_directions(50)
     got = sh.irradiance(sh.project(light, d, wt, 3), n)
     # reference: E(n) = π + (2π/3) a·n (Funk–Hecke, exact)
     np.testing.assert_allclose(got, np.pi + 2 * np.pi / 3 * n @ a, rtol=2e-3)

@@ -120,7 +120,7 @@ def test_worker_rows_are_the_local_rows(scheduler, sphere3):
     # reference: visibility_ssdf in this process; the worker's rows (before PCA) must be the
     # same numbers, and the scene is built once per worker for all its tasks
     from prtar.visibility import Occluder
-    from prtar.visibility.precompute import visibility_ssdf
+    from prtar.visibility.rows import visibility_ssdf
 
     arrays = {
         "vertices": sphere3.vertices,

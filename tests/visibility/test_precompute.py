@@ -93,11 +93,9 @@ def test_floor_grid_is_fine_near_the_object_and_coarse_far():
 
 def test_float16_storage_for_big_meshes_agrees(sphere, monkeypatch):
     # reference: the float32 path; float16 keeps angles to ~1e-3 rad
-    import importlib
-
-    module = importlib.import_module("prtar.visibility.precompute")  # not the function
+    from prtar.visibility import store
 
     a = precompute(sphere, resolution=R, components=20, floor_resolution=4, progress=False)
-    monkeypatch.setattr(module, "FLOAT32_LIMIT_BYTES", 0)
+    monkeypatch.setattr(store, "FLOAT32_LIMIT_BYTES", 0)
     b = precompute(sphere, resolution=R, components=20, floor_resolution=4, progress=False)
     assert np.abs(a.ssdf() - b.ssdf()).max() < 5e-3

@@ -33,6 +33,7 @@ import numpy as np
 
 from prtar import color
 from prtar.ar.markers import MarkerTarget, marker_image
+from prtar.render.camera import look_at
 from prtar.sg import grids
 
 #: The synthetic user camera (a 640×480 webcam with ~56° horizontal field of view).
@@ -193,21 +194,6 @@ class SyntheticSequence:
 
     def __len__(self) -> int:
         return len(self.frames)
-
-
-def look_at(camera_centre: np.ndarray, target: np.ndarray) -> np.ndarray:
-    """``world_to_camera`` (4, 4), OpenCV axes, for a camera at ``camera_centre`` looking at
-    ``target`` with the world's +Z up appearing up in the image."""
-    c = np.asarray(camera_centre, dtype=float)
-    z = np.asarray(target, dtype=float) - c
-    z /= np.linalg.norm(z)
-    x = np.cross(z, [0.0, 0.0, 1.0])
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    m = np.eye(4)
-    m[:3, :3] = np.stack([x, y, z])
-    m[:3, 3] = -m[:3, :3] @ c
-    return m
 
 
 def exposure_change(

@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.intrinsics import read as read_calibration
 from prtar.lighting.envmap import _pad_equirect
 from prtar.sg import grids
 
@@ -83,7 +84,7 @@ class Lens:
 
 
 def load_lens(spec: str | os.PathLike) -> Lens:
-    """A lens from a model name or a calibration file (``prtar.ar.calibration.read``: OpenCV
+    """A lens from a model name or a calibration file (``prtar.intrinsics.read``: OpenCV
     YAML/XML with K / D or camera_matrix / distortion_coefficients, or ROS camera_info with
     the ``equidistant`` model), whose 4 Kannala-Brandt coefficients drive the θ polynomial."""
     name = str(spec)
@@ -92,11 +93,7 @@ def load_lens(spec: str | os.PathLike) -> Lens:
     path = Path(name)
     if not path.exists() and path.suffix.lower() not in {".yaml", ".yml", ".xml", ".json"}:
         raise PrtarError(f"unknown lens {name!r}: use {', '.join(LENS_MODELS)} or a calib .yaml")
-    # The one calibration reader; imported here, at the call, because prtar.ar sits above
-    # prtar.lighting (it reads files only and pulls nothing else of prtar.ar in).
-    from prtar.ar.calibration import read
-
-    calibration = read(path)
+    calibration = read_calibration(path)
     k, d = calibration.camera_matrix, calibration.distortion
     if d.size != 4:
         raise PrtarError(

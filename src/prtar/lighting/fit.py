@@ -56,6 +56,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from prtar.lighting import sh
 from prtar.lighting.envmap import downsample_equirect
 from prtar.sg import grids
 from prtar.sg.core import SGArray
@@ -102,15 +103,6 @@ MAX_LAMPS = 6
 LAMP_SHARPNESS = (50.0, 1.0e4)
 #: Rec. 709 luminance weights (linear RGB).
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
-
-
-def fibonacci_directions(n: int) -> np.ndarray:
-    """n near-uniform unit directions on the sphere (golden spiral).  →  (n, 3) float"""
-    k = np.arange(int(n)) + 0.5
-    z = 1.0 - 2.0 * k / n
-    r = np.sqrt(np.maximum(0.0, 1.0 - z * z))
-    phi = np.pi * (3.0 - np.sqrt(5.0)) * k
-    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=-1)
 
 
 def map_irradiance(env: np.ndarray, normals: np.ndarray, chunk: int = 256) -> np.ndarray:
@@ -161,7 +153,7 @@ def _fit_geometry(h: int, w: int):
     """Directions, solid angles, normals and the cosine matrix of a fit grid (cached)."""
     dirs = grids.equirect_directions(h, w).reshape(-1, 3)
     wts = grids.equirect_solid_angles(h, w).reshape(-1)
-    normals = fibonacci_directions(IRRADIANCE_NORMALS)
+    normals = grids.fibonacci_directions(IRRADIANCE_NORMALS)
     cosine = np.maximum(normals @ dirs.T, 0.0) * wts[None, :]
     # ‖C r‖² = ‖S Vᵀ r‖² (C = U S Vᵀ): irradiance is smooth, so a few singular vectors carry
     # it; keep those above IRRADIANCE_RANK_CUTOFF · S_0 (the loss's matrix products shrink ~4×).
@@ -417,8 +409,6 @@ class FitResult:
 
 def _sh2_grid_error(problem: FitProblem) -> float:
     """Order-2 SH irradiance error on the fit grid (the adaptive count's yardstick)."""
-    from prtar.lighting import sh
-
     c = sh.project(problem.radiance, problem.directions, problem.weights, 3)
     return relative_rms(sh.irradiance(c, problem.normals), problem.irradiance)
 

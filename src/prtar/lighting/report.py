@@ -26,7 +26,7 @@ def irradiance_errors(light, normals: int = CHECK_NORMALS) -> dict[str, float]:
     Reference: Σ_k w_k max(0, n·v_k) L_k over every pixel of the map (CHECK_HEIGHT rows).
     """
     env = resample_equirect(light.environment, min(CHECK_HEIGHT, light.environment.shape[0]))
-    n = fit.fibonacci_directions(normals)
+    n = grids.fibonacci_directions(normals)
     reference = fit.map_irradiance(env, n)
     coeffs = sh.project_equirect(env, 3)
     return {

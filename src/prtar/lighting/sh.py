@@ -21,6 +21,8 @@ from math import factorial, pi, sqrt
 
 import numpy as np
 
+from prtar.sg import grids
+
 
 def sh_basis(directions: np.ndarray, order: int) -> np.ndarray:
     """Real SH basis functions at unit ``directions (n, 3)``  →  (n, order²) float."""
@@ -71,8 +73,6 @@ def project_equirect(env: np.ndarray, order: int) -> np.ndarray:
 
     env : (H, W, c)  →  (order², c)
     """
-    from prtar.sg import grids
-
     h, w = env.shape[:2]
     return project(
         env.reshape(h * w, -1),
@@ -154,9 +154,7 @@ def rotation_matrix(rotation: np.ndarray, order: int) -> np.ndarray:
     Fibonacci directions (least squares, well posed).
     rotation : (3, 3) proper rotation R
     """
-    from prtar.lighting.fit import fibonacci_directions
-
     rotation = np.asarray(rotation, dtype=float)[:3, :3]
-    d = fibonacci_directions(4 * int(order) ** 2)
+    d = grids.fibonacci_directions(4 * int(order) ** 2)
     dt, *_ = np.linalg.lstsq(sh_basis(d, order), sh_basis(d @ rotation.T, order), rcond=None)
     return dt.T

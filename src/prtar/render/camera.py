@@ -42,6 +42,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.intrinsics import scale_intrinsics
 
 
 def look_at(eye: np.ndarray, target: np.ndarray, up=(0.0, 0.0, 1.0)) -> np.ndarray:
@@ -196,25 +197,12 @@ class Camera:
         return Camera(K, self.world_to_camera, width, height, self.distortion)
 
 
-def scale_intrinsics(K: np.ndarray, size_from: tuple[int, int], size_to: tuple[int, int]):
-    """Rescale K (3, 3) from image size (W, H) to another. Pixel centres sit at integers, so the
-    scaling is about the image corner (−½, −½): u' + ½ = (u + ½) · W'/W."""
-    sx, sy = size_to[0] / size_from[0], size_to[1] / size_from[1]
-    K = np.asarray(K, dtype=float).copy()
-    K[0, 0] *= sx
-    K[0, 1] *= sx
-    K[1, 1] *= sy
-    K[0, 2] = (K[0, 2] + 0.5) * sx - 0.5
-    K[1, 2] = (K[1, 2] + 0.5) * sy - 0.5
-    return K
-
-
 def read_pose(path: str | os.PathLike) -> np.ndarray:
     """``world_to_camera`` (4, 4) from a pose JSON: ``{"world_to_camera": 4×4}`` (or
     ``"marker_to_camera"``, the same thing since world = marker frame; or
     ``"camera_to_world"``, inverted). PrtarError on one line for anything else.
 
-    The intrinsics come from a calibration file (``prtar.ar.calibration.read``).
+    The intrinsics come from a calibration file (``prtar.intrinsics.read``).
     """
     if os.path.isdir(path):
         raise PrtarError("this is a folder, not a pose file", path)

@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prtar.render import shading
+from prtar.render.geometry import asset_mesh, world_sh_transfer, world_to_local_rotation
 
 #: Lobes sharper than this stay whole in the SSDF term: the order-3 SH of a lobe this sharp
 #: is mostly ringing, and a 32² cube's texels (≈ 3°) no longer resolve it for the fit.
@@ -67,8 +68,6 @@ class HybridSample:
     def from_asset(cls, asset, ssdf: shading.SSDFTexture | None = None) -> HybridSample | None:
         """The sample of ``asset`` (None when it keeps no visibility sample or no SH
         transfer: then every lobe stays in the SSDF, as before the split existed)."""
-        from prtar.render.reference import asset_mesh, world_sh_transfer, world_to_local_rotation
-
         visible = asset.sample_visibility() if hasattr(asset, "sample_visibility") else None
         transfer = world_sh_transfer(asset)
         if visible is None or transfer is None or not len(visible):
@@ -203,7 +202,7 @@ class LightSplits:
     map transfer is the costly part, so once per asset); the last light's result is kept
     for as long as the same light (by identity) and settings come again.
 
-    asset : the asset as the renderer draws it (``reference.truncated_components`` of it
+    asset : the asset as the renderer draws it (``geometry.truncated_components`` of it
     under a component budget);  ssdf : its ``shading.SSDFTexture`` when the caller has one
     """
 

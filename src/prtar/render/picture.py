@@ -53,7 +53,7 @@ def frame(
 def orbit_target(asset, width: int, height: int, fov: float) -> tuple[np.ndarray, float]:
     """What :func:`frame` orbits: the asset's bounding-box centre (3,) in the world, and the
     distance at which the whole object fits the field of view (``fov`` vertical, degrees)."""
-    from prtar.render.reference import asset_mesh
+    from prtar.render.geometry import asset_mesh
 
     vertices = asset_mesh(asset)[0]
     lo, hi = vertices.min(axis=0), vertices.max(axis=0)

@@ -25,89 +25,19 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from prtar.render import hybrid as hybrid_
 from prtar.render import raster, shading
 from prtar.render.camera import Camera
+from prtar.render.geometry import (  # noqa: F401 - also reference's API
+    asset_mesh,
+    asset_tangents,
+    truncated_components,
+    world_sh_transfer,
+    world_to_local_rotation,
+)
 
 #: Pixel samples shaded per batch (bounds memory: ~K × lobes × 4 corners × 4 bytes each).
 CHUNK = 8192
-
-
-def asset_mesh(asset) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
-    """World-frame mesh of an asset (``asset.mesh`` or the asset itself holds the arrays).
-
-    returns : vertices (n, 3), faces (f, 3), normals (n, 3) unit, uvs (n, 2) or None
-    """
-    mesh = getattr(asset, "mesh", asset)
-    vertices = np.asarray(mesh.vertices, dtype=float)
-    normals = np.asarray(mesh.normals, dtype=float)
-    local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
-    if not np.allclose(local_to_world, np.eye(4)):
-        linear = local_to_world[:3, :3]
-        vertices = vertices @ linear.T + local_to_world[:3, 3]
-        normals = normals @ np.linalg.inv(linear)
-        normals /= np.linalg.norm(normals, axis=1, keepdims=True)
-    uvs = getattr(mesh, "uvs", None)
-    return vertices, np.asarray(mesh.faces), normals, None if uvs is None else np.asarray(uvs)
-
-
-def asset_tangents(asset, vertices, faces, normals, uvs) -> np.ndarray:
-    """World-frame tangents at every face corner (``prtar.materials.texture.corner_tangents``:
-    the asset's own glTF TANGENT, rotated with it, else MikkTSpace on the world mesh).
-
-    vertices, faces, normals, uvs : :func:`asset_mesh`'s  →  (f, 3, 4) float
-    """
-    from prtar.materials.texture import corner_tangents
-
-    own = getattr(asset, "tangents", None)
-    if own is not None:
-        own = np.asarray(own, dtype=float)
-        linear = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)[:3, :3]
-        xyz = own[:, :3] @ linear.T
-        xyz /= np.maximum(np.linalg.norm(xyz, axis=1, keepdims=True), 1e-12)
-        own = np.column_stack([xyz, own[:, 3]])
-    return corner_tangents(vertices, faces, normals, uvs, own)
-
-
-def world_to_local_rotation(asset) -> np.ndarray:
-    """The rotation (3, 3) from the world into the asset's own frame, where its SSDFs, floor
-    receivers and SH transfer vectors live: ``local_to_world``'s linear part less its uniform
-    scale, transposed (the identity for an asset that is not placed)."""
-    local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
-    linear = local_to_world[:3, :3]
-    return (linear / np.cbrt(np.linalg.det(linear))).T
-
-
-def world_sh_transfer(asset) -> np.ndarray | None:
-    """The asset's SH transfer vectors (``prtar.visibility.transfer``) in the world frame.
-
-    They are projections in the local frame; an asset whose ``local_to_world`` rotates it gets
-    them rotated band by band (``prtar.lighting.sh.rotation_matrix``).  →  (n, 9) float32 | None
-    """
-    sh_transfer = getattr(asset, "sh_transfer", None)
-    if sh_transfer is None:
-        return None
-    sh_transfer = np.asarray(sh_transfer, dtype=np.float32)
-    local_to_world = np.asarray(getattr(asset, "local_to_world", np.eye(4)), dtype=float)
-    if np.allclose(local_to_world, np.eye(4)):
-        return sh_transfer
-    from prtar.lighting.sh import rotation_matrix
-
-    rotation = world_to_local_rotation(asset).T
-    order = int(round(np.sqrt(sh_transfer.shape[1])))
-    return (sh_transfer @ rotation_matrix(rotation, order).T).astype(np.float32)
-
-
-def truncated_components(asset, components: int):
-    """The asset with only its first ``components`` SSDF PCA components (a smaller PCA: they
-    are ordered by variance) — what ``GLRenderer(max_components=…)`` draws."""
-    import dataclasses
-
-    k = max(int(components), 0)
-    return dataclasses.replace(
-        asset,
-        ssdf_basis=np.asarray(asset.ssdf_basis)[:k],
-        coefficients=np.asarray(asset.coefficients)[:, :k],
-    )
 
 
 def sample_offsets(samples: int) -> np.ndarray:
@@ -193,8 +123,6 @@ class Scene:
         """``light`` as the renderers shade it on this asset (``prtar.render.hybrid``:
         split between the SSDF and the SH transfer, then cut to ``max_lobes``; once per
         light). hybrid False: only the cut."""
-        from prtar.render import hybrid as hybrid_
-
         if not self._splits:
             self._splits.append(hybrid_.LightSplits(self.asset, self.ssdf))
         return self._splits[0](light, cosine, max_lobes, hybrid)

@@ -201,3 +201,12 @@ def equirect_pixel_coords(
     # u = ½ − φ/2π with φ = atan2(y, x): the inverse of equirect_direction
     u = np.mod(0.5 - np.arctan2(d[..., 1], d[..., 0]) / (2.0 * np.pi), 1.0)
     return u * width - 0.5, theta / np.pi * height - 0.5
+
+
+def fibonacci_directions(n: int) -> np.ndarray:
+    """n near-uniform unit directions on the sphere (golden spiral).  →  (n, 3) float"""
+    k = np.arange(int(n)) + 0.5
+    z = 1.0 - 2.0 * k / n
+    r = np.sqrt(np.maximum(0.0, 1.0 - z * z))
+    phi = np.pi * (3.0 - np.sqrt(5.0)) * k
+    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=-1)

@@ -194,7 +194,7 @@ def run(
         components), optionally with their own light, that the numpy renderer also draws —
         the ablations
     """
-    from prtar.render.reference import asset_mesh
+    from prtar.render.geometry import asset_mesh
 
     say = progress or (lambda message: None)
     v, f, n, uv = asset_mesh(asset)

@@ -5,7 +5,7 @@ What runs where (docs/scaling.md):
   (``Client.scatter(..., broadcast=True)``); it sends only (start, stop) ranges after that;
 - each worker builds the Embree scene once per mesh (kept in the worker process, keyed by
   the mesh's digest) and turns a range of vertices (or of floor points) into SSDF rows with
-  the same code as the local path (``precompute.visibility_ssdf``); the rows stay in the
+  the same code as the local path (``rows.visibility_ssdf``); the rows stay in the
   workers' memory (spilled to their disks by Dask past its memory limit);
 - the PCA runs on the same workers with dask.array: mean, ‖X − μ‖², the randomized SVD
   (``dask.array.linalg.svd_compressed``: Halko et al.'s algorithm, as ``pca.randomized_svd``)
@@ -33,6 +33,9 @@ import numpy as np
 
 from prtar.errors import PrtarError
 from prtar.visibility import pca as pca_
+from prtar.visibility import store
+from prtar.visibility.raycast import Occluder
+from prtar.visibility.rows import visibility_ssdf
 
 #: Points per task: large enough that the scheduler's ~1 ms per task is lost in the rays
 #: (4,096 vertices at R = 16 are ~1.5M rays, ~0.4 s), small enough to balance two workers.
@@ -99,8 +102,6 @@ def mesh_digest(vertices: np.ndarray, faces: np.ndarray, floor: bool) -> str:
 
 
 def _occluder(digest: str, mesh: dict, floor: bool):
-    from prtar.visibility.raycast import Occluder
-
     occluder = _SCENES.get(digest)
     if occluder is None:
         _SCENES.clear()  # one mesh at a time (a batch moves on to the next)
@@ -112,8 +113,6 @@ def ssdf_task(digest, mesh, floor, kind, start, stop, resolution, dtype):
     """On a worker: SSDF rows of vertices start to stop (kind "vertices", the one kind: the
     floor receivers are ray cast by the caller).  →  ((m, 6R²) dtype radians, stats
     {rays_cast, embree, rays, ssdf, ...})"""
-    from prtar.visibility.precompute import visibility_ssdf
-
     if kind != "vertices":
         raise ValueError(f"kind must be 'vertices', got {kind!r}")
     occluder = _occluder(digest, mesh, floor)
@@ -238,9 +237,6 @@ def passes(client, mesh, floor, resolution, components, error_target, advance):
     """The vertex pass and its PCA on the cluster (``precompute``'s ``_passes_local`` there;
     the floor receivers' occlusion stays in the calling process). returns : vertex fit,
     vertex timings, the wall time after the last ray, rows_info"""
-    from prtar.visibility import store
-    from prtar.visibility.precompute import FLOAT32_LIMIT_BYTES
-
     n, d = len(mesh.vertices), 6 * resolution**2
     arrays = {
         "vertices": np.asarray(mesh.vertices, np.float64),
@@ -250,7 +246,7 @@ def passes(client, mesh, floor, resolution, components, error_target, advance):
     digest = mesh_digest(arrays["vertices"], arrays["faces"], floor)
     mesh_future = client.scatter(arrays, broadcast=True, hash=False)
     workers = len(client.scheduler_info().get("workers", {}))
-    dtype = store.plan(n, d, None, FLOAT32_LIMIT_BYTES).dtype
+    dtype = store.plan(n, d, None, store.FLOAT32_LIMIT_BYTES).dtype
     t = time.perf_counter()
     futures, rows, stats = _pass(
         client, mesh_future, digest, floor, "vertices", n, resolution, dtype, advance

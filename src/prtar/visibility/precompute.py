@@ -17,22 +17,19 @@ and the measured curves: docs/scaling.md.
 from __future__ import annotations
 
 import dataclasses
-import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 from contextlib import ExitStack
 from contextlib import nullcontext as _null
 
 import numpy as np
 
-from prtar.sg import grids
+from prtar.visibility import cluster, store
 from prtar.visibility import pca as pca_
-from prtar.visibility import store
 from prtar.visibility.asset import Asset
 from prtar.visibility.floor import floor_occlusion
 from prtar.visibility.mesh import Mesh
 from prtar.visibility.raycast import Occluder
-from prtar.visibility.ssdf import ssdf as ssdf_of
+from prtar.visibility.rows import CHUNK, visibility_ssdf
 from prtar.visibility.transfer import sh_transfer, visibility_sample
 
 #: Default floor receiver: a square grid reaching FLOOR_EXTENT × the footprint's larger
@@ -52,14 +49,6 @@ FLOOR_RESOLUTION = 128
 #: a × extent / resolution × 2 (a = 1/3 at extent 12 and 128²: the 3/96 × 2 of the uniform
 #: extent-3 grid it replaced) and grows 5× to the edge, where shadows are soft.
 FLOOR_LINEAR_SHARE = 1.0 / 3.0
-#: SSDFs are kept as float32 up to this many bytes, as float16 beyond.
-FLOAT32_LIMIT_BYTES = 1 << 30
-#: SSDF worker threads beside the ray-casting thread. Two: the SSDF costs more CPU than the
-#: rays (measured 1.7× on the 5,734-vertex bunny), so on two cores the second worker takes
-#: the time the ray thread leaves (the kernel releases the GIL; Embree's calls do not).
-SSDF_WORKERS = 2
-#: Points per chunk (bounded memory: a chunk holds chunk × 6R² bools and float32s).
-CHUNK = 256
 
 
 def floor_grid(
@@ -123,67 +112,6 @@ def progress_display(enabled: bool, label: str = "visibility", terminal_only: bo
     )
 
 
-def visibility_ssdf(
-    occluder: Occluder,
-    points: np.ndarray,
-    normals: np.ndarray,
-    resolution: int,
-    chunk: int = CHUNK,
-    on_chunk=None,
-    template: np.ndarray | None = None,
-    out=None,
-) -> tuple[np.ndarray, dict]:
-    """SSDFs of points seen through the occluder: rays here, SSDF kernel in a worker thread.
-
-    points, normals : (m, 3) float  →  (m, 6R²) float32 (float16 if big) radians,
-    or written into ``out`` (an (m, 6R²) array or a :class:`~prtar.visibility.store.RowStore`),
-    which is returned,
-    template : (6R²,) bool, a visibility row the rows are near (speed only, see ``ssdf``);
-    timings {"rays", "ssdf"} (seconds spent in each; they overlap in wall time) and their
-    CPU seconds {"rays_cpu", "ssdf_cpu"} (each stage's own thread: what a loaded machine
-    does not inflate)
-    """
-    directions = grids.cube_directions(resolution).reshape(-1, 3)
-    if out is None:
-        dtype = store.plan(len(points), len(directions), None, FLOAT32_LIMIT_BYTES).dtype
-        out = np.empty((len(points), len(directions)), dtype=dtype)
-    put = out.write if isinstance(out, store.RowStore) else None
-    timing = {"rays": 0.0, "ssdf": 0.0, "rays_cpu": 0.0, "ssdf_cpu": 0.0}
-
-    lock = threading.Lock()
-
-    def job(vis, start):
-        t, c = time.perf_counter(), time.thread_time()
-        rows = ssdf_of(vis, resolution, template=template)
-        if put is None:
-            out[start : start + len(vis)] = rows
-        else:
-            put(start, rows)
-        with lock:  # summed over the workers
-            timing["ssdf"] += time.perf_counter() - t
-            timing["ssdf_cpu"] += time.thread_time() - c
-        return len(vis)
-
-    with ThreadPoolExecutor(max_workers=SSDF_WORKERS) as pool:
-        pending = []
-        for start in range(0, len(points), chunk):
-            stop = min(start + chunk, len(points))
-            t, c = time.perf_counter(), time.thread_time()
-            vis = occluder.visible(points[start:stop], directions, normals[start:stop])
-            timing["rays"] += time.perf_counter() - t
-            timing["rays_cpu"] += time.thread_time() - c
-            pending.append(pool.submit(job, vis, start))
-            while len(pending) > SSDF_WORKERS:  # bounded memory: few chunks in flight
-                done = pending.pop(0).result()
-                if on_chunk:
-                    on_chunk(done)
-        for future in pending:
-            done = future.result()
-            if on_chunk:
-                on_chunk(done)
-    return out, timing
-
-
 def _timed_fit(x, components, error_target):
     t, c = time.perf_counter(), time.thread_time()  # BLAS single-threaded: this thread
     return (
@@ -195,7 +123,7 @@ def _timed_fit(x, components, error_target):
 
 def _rows(n: int, d: int, memory: int | None, scratch: str | None):
     """Where n SSDF rows go under the budget: an array, or a RowStore (closed by the caller)."""
-    holding = store.plan(n, d, memory, FLOAT32_LIMIT_BYTES)
+    holding = store.plan(n, d, memory, store.FLOAT32_LIMIT_BYTES)
     if holding.out_of_core:
         return store.RowStore(n, d, holding.dtype, holding.rows_per_file, scratch)
     return np.empty((n, d), dtype=holding.dtype)
@@ -328,8 +256,6 @@ def precompute(
                 scratch,
             )
         else:
-            from prtar.visibility import cluster
-
             fit, t_vertex, t_tail, rows_info = cluster.passes(
                 client, mesh, floor, resolution, components, error_target, advance
             )

@@ -57,6 +57,10 @@ class Plan:
     rows_per_file: int
 
 
+#: SSDFs are kept as float32 up to this many bytes, as float16 beyond.
+FLOAT32_LIMIT_BYTES = 1 << 30
+
+
 def plan(n: int, d: int, memory: int | None, float32_limit: int) -> Plan:
     """The holding of n rows of d directions under a memory budget (bytes; None: no budget,
     in memory as before). float16 beyond ``float32_limit`` bytes of float32 rows, in memory or

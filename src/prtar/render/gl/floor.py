@@ -62,7 +62,7 @@ class FloorPass:
         self.shadow_corners = _grid_corners(asset.floor_points, asset.floor_shape, None)
         self.units = TextureUnits()
         self.units.add("floor_ratio_grid", self.ratio)
-        from prtar.render.reference import world_to_local_rotation
+        from prtar.render.geometry import world_to_local_rotation
 
         self.world_to_local = world_to_local_rotation(asset)
         #: the receivers (for the depth range)

@@ -105,7 +105,7 @@ def object_sources(
 
 def upload_mesh(asset, normal_mapped: bool) -> dict:
     """The mesh as the GPU draws it (the GL object pass, the web page): world frame
-    (``reference.asset_mesh``), and with ``normal_mapped`` the corner tangents of
+    (``geometry.asset_mesh``), and with ``normal_mapped`` the corner tangents of
     ``reference.asset_tangents`` as per-vertex attributes, vertices split where their corners
     disagree (``prtar.materials.texture.split_corners``).
 
@@ -113,7 +113,7 @@ def upload_mesh(asset, normal_mapped: bool) -> dict:
     normals (m, 3), uvs (m, 2) | None, tangents (m, 4) (zeros without a normal map),
     faces (f, 3) indexing them)
     """
-    from prtar.render.reference import asset_mesh, asset_tangents
+    from prtar.render.geometry import asset_mesh, asset_tangents
 
     vertices, faces, normals, uvs = asset_mesh(asset)
     source = np.arange(len(vertices))
@@ -164,7 +164,7 @@ class ObjectPass:
         visible_part=True,
     ):
         from prtar.materials.parts import each
-        from prtar.render.reference import asset_mesh, world_sh_transfer
+        from prtar.render.geometry import asset_mesh, world_sh_transfer
 
         self.resources = resources
         self.diffuse = diffuse

@@ -194,7 +194,7 @@ class GLRenderer:
         # the hybrid split's sample sees the SSDF the object pass draws (max_components)
         sample_asset = asset
         if max_components is not None:
-            from prtar.render.reference import truncated_components
+            from prtar.render.geometry import truncated_components
 
             sample_asset = truncated_components(asset, max_components)
         self._splits = hybrid.LightSplits(sample_asset)

@@ -18,14 +18,17 @@ Relative paths are relative to the scene file. ``TEMPLATE`` is the commented fil
 
 from __future__ import annotations
 
-import math
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Annotated, Literal
 
+import msgspec
 import numpy as np
+from msgspec import Meta
 
-from prtar.ar.markers import DEFAULT_REFINEMENT, REFINEMENTS, MarkerTarget
+from prtar import checks
+from prtar.ar.markers import DEFAULT_DICTIONARY, DEFAULT_REFINEMENT, REFINEMENTS, MarkerTarget
 from prtar.ar.pose import HOLD_FRAMES
 from prtar.errors import PrtarError
 
@@ -174,8 +177,84 @@ def _resolve(base: Path, value, what: str, path) -> Path:
     return p if p.is_absolute() else base / p
 
 
+_Unit = Annotated[float, Meta(ge=0.0, le=1.0)]
+_Matrix = list[list[checks.Finite]]
+
+
+class _Marker(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    dictionary: str = DEFAULT_DICTIONARY
+    id: Annotated[int, Meta(ge=0, le=2**31 - 1)] = 0
+    size: checks.Positive = 0.15
+    grid: tuple[Annotated[int, Meta(ge=1, le=1000)], Annotated[int, Meta(ge=1, le=1000)]] | None = (
+        None
+    )
+    separation: checks.NonNegative = 0.0
+    refinement: str = DEFAULT_REFINEMENT
+    hold_frames: Annotated[int, Meta(ge=0, le=10**6)] = HOLD_FRAMES
+    paper_albedo: Annotated[float, Meta(gt=0.0, le=1.0)] = 0.8
+
+
+class _Camera(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    calibration: str | None = None
+    exposure: str | checks.Positive | list[checks.Positive] = 1.0
+
+
+class _Transforms(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    local_to_world: _Matrix | None = None
+    world_to_marker: _Matrix | None = None
+    fisheye_to_marker: _Matrix | None = None
+
+
+class _Asset(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    path: str | None = None
+
+
+class _Material(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    """Overrides of the asset's glTF factors (``prtar.ar.session.load_material``)."""
+
+    base_color: Annotated[list[_Unit], Meta(min_length=3, max_length=4)] | None = None
+    roughness: _Unit | None = None
+    metallic: _Unit | None = None
+
+
+class _Lens(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    model: str = "equidistant"
+    fov_deg: Annotated[float, Meta(gt=0.0, le=360.0)] = 185.0
+    centre: tuple[checks.Finite, checks.Finite] | None = None
+    radius: checks.Positive | None = None
+
+
+class _Light(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    kind: Literal[LIGHT_KINDS] = "environment"
+    path: str | None = None
+    images: list[str] = []
+    exposure_times: list[checks.Positive] = []
+    device: Annotated[int, Meta(ge=0, le=1000)] = 1
+    lobes: Annotated[int, Meta(ge=1, le=10)] = 8
+    lens: _Lens = msgspec.field(default_factory=_Lens)
+
+
+class _Scene(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    """The scene file's schema (``TEMPLATE``): every key typed and ranged, unknown keys
+    refused with the nearest known one."""
+
+    marker: _Marker = msgspec.field(default_factory=_Marker)
+    camera: _Camera = msgspec.field(default_factory=_Camera)
+    transforms: _Transforms = msgspec.field(default_factory=_Transforms)
+    asset: _Asset = msgspec.field(default_factory=_Asset)
+    material: _Material = msgspec.field(default_factory=_Material)
+    light: _Light = msgspec.field(default_factory=_Light)
+
+
+def _given(struct) -> dict:
+    """A schema section's keys that the file gave (None: left out), as plain values."""
+    return {k: v for k, v in msgspec.to_builtins(struct).items() if v is not None}
+
+
 def load(path) -> Scene:
-    """Parse and check a scene file. Missing sections take the template's defaults."""
+    """Parse and check a scene file against its schema. Missing keys take the template's
+    defaults; an unknown key, a value of the wrong type or out of range is one PrtarError
+    line naming it."""
     path = Path(path)
     if not path.is_file():
         raise PrtarError("scene file not found (prtar init-scene writes a template)", path)
@@ -184,49 +263,28 @@ def load(path) -> Scene:
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise PrtarError(f"not valid TOML: {exc}", path) from None
     base = path.parent
-    known = {"marker", "camera", "transforms", "asset", "material", "light"}
-    unknown = sorted(set(doc) - known)
-    if unknown:
-        raise PrtarError(f"unknown section(s) {unknown}; known: {sorted(known)}", path)
-    m = doc.get("marker", {})
-    grid = m.get("grid")
+    spec = checks.decode(doc, _Scene, path, "", style="toml")
+    m = spec.marker
     try:
-        target = MarkerTarget(
-            str(m.get("dictionary", "4x4_50")),
-            int(m.get("id", 0)),
-            float(m.get("size", 0.15)),
-            None if grid is None else (int(grid[0]), int(grid[1])),
-            float(m.get("separation", 0.0)),
-        )
+        target = MarkerTarget(m.dictionary, m.id, m.size, m.grid, m.separation)
     except PrtarError as exc:
         raise PrtarError(f"[marker] {exc}", path) from None
-    except (TypeError, ValueError, IndexError) as exc:
-        raise PrtarError(f"[marker] {exc}", path) from None
-    refinement = str(m.get("refinement", DEFAULT_REFINEMENT))
-    if refinement not in REFINEMENTS:
+    if m.refinement not in REFINEMENTS:
         raise PrtarError(f"[marker] refinement must be one of {sorted(REFINEMENTS)}", path)
-    cam = doc.get("camera", {})
-    calibration = cam.get("calibration")
+    calibration = spec.camera.calibration
     scene = Scene(
         target=target,
-        refinement=refinement,
-        hold_frames=int(m.get("hold_frames", HOLD_FRAMES)),
+        refinement=m.refinement,
+        hold_frames=m.hold_frames,
         calibration=None
         if calibration is None
         else _resolve(base, calibration, "[camera] calibration", path),
         path=path,
     )
-    scene.exposure, scene.auto_exposure = _exposure(cam.get("exposure", 1.0), path)
-    scene.paper_albedo = float(m.get("paper_albedo", 0.8))
-    if not 0 < scene.paper_albedo <= 1:
-        raise PrtarError("[marker] paper_albedo must be in (0, 1]", path)
-    t = doc.get("transforms", {})
-    for name in ("local_to_world", "world_to_marker", "fisheye_to_marker"):
-        if name in t:
-            setattr(scene, name, _matrix(t[name], name, path))
-    extra = sorted(set(t) - {"local_to_world", "world_to_marker", "fisheye_to_marker"})
-    if extra:
-        raise PrtarError(f"[transforms] unknown key(s) {extra}", path)
+    scene.exposure, scene.auto_exposure = _exposure(spec.camera.exposure, path)
+    scene.paper_albedo = m.paper_albedo
+    for name, value in _given(spec.transforms).items():
+        setattr(scene, name, _matrix(value, name, path))
     lm = scene.local_to_marker
     if abs(lm[2, 3]) > FLOOR_TOLERANCE or not np.allclose(lm[:3, 2], [0, 0, 1], atol=1e-6):
         raise PrtarError(
@@ -234,56 +292,42 @@ def load(path) -> Scene:
             "(turn about +Z and slide along the floor only)",
             path,
         )
-    a = doc.get("asset", {})
-    if "path" in a:
-        scene.asset = _resolve(base, a["path"], "[asset] path", path)
-    scene.material = dict(doc.get("material", {}))
-    scene.light = _light(doc.get("light", {}), base, path)
+    if spec.asset.path is not None:
+        scene.asset = _resolve(base, spec.asset.path, "[asset] path", path)
+    scene.material = _given(spec.material)
+    scene.light = _light(spec.light, base, path)
     return scene
 
 
 def _exposure(value, path) -> tuple[float | np.ndarray, bool]:
-    """``[camera] exposure``: "auto", a number, or [r, g, b] (all > 0)."""
+    """``[camera] exposure``: "auto", a number, or [r, g, b] (all > 0; the schema checks
+    the numbers)."""
     if isinstance(value, str):
         if value != "auto":
             raise PrtarError(f"[camera] exposure must be 'auto' or a number, got {value!r}", path)
         return 1.0, True
-    try:
-        e = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise PrtarError("[camera] exposure must be 'auto', a number or [r, g, b]", path) from None
-    if e.shape not in ((), (3,)) or not np.all(np.isfinite(e)) or not np.all(e > 0):
-        raise PrtarError("[camera] exposure must be > 0 (a number or [r, g, b])", path)
+    e = np.asarray(value, dtype=float)
+    if e.shape not in ((), (3,)):
+        raise PrtarError("[camera] exposure must be 'auto', a number or [r, g, b]", path)
     return (float(e) if e.shape == () else e), False
 
 
-def _light(d: dict, base: Path, path) -> LightSource:
-    kind = str(d.get("kind", "environment"))
-    if kind not in LIGHT_KINDS:
-        raise PrtarError(f"[light] kind must be one of {list(LIGHT_KINDS)}, got {kind!r}", path)
-    src = LightSource(kind=kind, lobes=int(d.get("lobes", 8)))
-    if not 1 <= src.lobes <= 10:
-        raise PrtarError("[light] lobes must be 1 … 10", path)
-    lens = dict(d.get("lens", {}))
-    src.lens = {"model": "equidistant", "fov_deg": 185.0, **lens}
-    fov = float(src.lens["fov_deg"])
-    if not 0 < fov <= 360 or not math.isfinite(fov):
-        raise PrtarError("[light.lens] fov_deg must be in (0, 360]", path)
-    if kind in ("environment", "image", "video", "light"):
-        if "path" not in d:
-            raise PrtarError(f"[light] kind = {kind!r} needs a path", path)
-        src.path = _resolve(base, d["path"], "[light] path", path)
-    elif kind == "bracketed":
-        images = d.get("images", [])
-        times = d.get("exposure_times", [])
-        if len(images) < 2 or len(images) != len(times):
+def _light(d: _Light, base: Path, path) -> LightSource:
+    src = LightSource(kind=d.kind, lobes=d.lobes)
+    src.lens = _given(d.lens)
+    if src.lens.get("centre") is not None:
+        src.lens["centre"] = list(src.lens["centre"])
+    if d.kind in ("environment", "image", "video", "light"):
+        if d.path is None:
+            raise PrtarError(f"[light] kind = {d.kind!r} needs a path", path)
+        src.path = _resolve(base, d.path, "[light] path", path)
+    elif d.kind == "bracketed":
+        if len(d.images) < 2 or len(d.images) != len(d.exposure_times):
             raise PrtarError(
                 "[light] bracketed needs ≥ 2 images and one exposure time (s) for each", path
             )
-        src.images = [_resolve(base, p, "[light] images", path) for p in images]
-        src.exposure_times = [float(t) for t in times]
-        if min(src.exposure_times) <= 0:
-            raise PrtarError("[light] exposure_times must be > 0 seconds", path)
-    elif kind == "camera":
-        src.device = int(d.get("device", 1))
+        src.images = [_resolve(base, p, "[light] images", path) for p in d.images]
+        src.exposure_times = list(d.exposure_times)
+    elif d.kind == "camera":
+        src.device = d.device
     return src

@@ -19,9 +19,13 @@ import zipfile
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
+from typing import Annotated, Any, Literal
 
+import msgspec
 import numpy as np
+from msgspec import Meta
 
+from prtar import checks, tol
 from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
 from prtar.lighting import fit as _fit
@@ -215,50 +219,121 @@ class Light:
                 np.savez_compressed(f, **arrays)
 
 
+#: Largest prefiltered level a light file may declare (cube face side, pixels).
+MAX_LEVEL_RESOLUTION = 1024
+#: Most prefiltered levels a light file may declare.
+MAX_LEVELS = 16
+#: Largest manifest member, bytes.
+MAX_MANIFEST_BYTES = 16 << 20
+#: Largest departure of a stored lobe axis's norm from 1 (a unit direction written by hand
+#: with a few digits, e.g. [0.3, 0.2, 0.93], is within it; a zero or scaled axis is not).
+AXIS_NORM_TOLERANCE = 1e-2
+
+
+class _Manifest(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    """The light file's manifest (module docstring): counts bounded, so that no array is
+    allocated before its size is known and within reason."""
+
+    format: Literal["prtar-light"]
+    version: int
+    lobes: Annotated[int, Meta(ge=0, le=_fit.MAX_LOBES)]
+    sharpness_levels: Annotated[list[checks.Positive], Meta(min_length=1, max_length=MAX_LEVELS)]
+    level_resolutions: Annotated[
+        list[Annotated[int, Meta(ge=1, le=MAX_LEVEL_RESOLUTION)]],
+        Meta(min_length=1, max_length=MAX_LEVELS),
+    ]
+    source: dict[str, Any] = {}
+
+
+def _read_light_manifest(path) -> dict:
+    raw = checks.read_members(
+        path, {"manifest": ((), ("str",))}, "light file", MAX_MANIFEST_BYTES
+    ).get("manifest")
+    if raw is None:
+        raise PrtarError("corrupt light file (no manifest)", path)
+    try:
+        manifest = json.loads(str(raw))
+    except (json.JSONDecodeError, RecursionError) as exc:
+        raise PrtarError(f"corrupt light file (manifest: {exc})", path) from None
+    if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
+        what = manifest.get("format") if isinstance(manifest, dict) else manifest
+        raise PrtarError(f"not a prtar light file (format {what!r})", path)
+    version = manifest.get("version")
+    if type(version) is int and version < VERSION:
+        raise PrtarError(
+            f"light file version {version} is from an older prtar (this one reads "
+            f"version {VERSION}; version 1 read HDRIs mirrored): run `prtar light` "
+            "again on its source",
+            path,
+        )
+    if type(version) is not int or version != VERSION:
+        raise PrtarError(
+            f"light file version {version!r} is not supported (this prtar reads version {VERSION})",
+            path,
+        )
+    m = msgspec.to_builtins(checks.decode(manifest, _Manifest, path, "light manifest"))
+    if len(m["level_resolutions"]) != len(m["sharpness_levels"]):
+        raise PrtarError(
+            f"light manifest: {len(m['sharpness_levels'])} sharpness_levels but "
+            f"{len(m['level_resolutions'])} level_resolutions",
+            path,
+        )
+    if np.any(np.diff(m["sharpness_levels"]) >= 0):
+        raise PrtarError("light manifest: sharpness_levels must decrease", path)
+    return m
+
+
 def load(path: str | os.PathLike) -> Light:
-    """Read a light file written by :meth:`Light.save`; PrtarError if it is not one."""
+    """Read a light file written by :meth:`Light.save`; PrtarError if it is not one.
+
+    The manifest is checked against its schema, every array's shape and dtype before it is
+    decompressed, then the values: unit lobe axes, sharpness in (0, MAX_SHARPNESS],
+    amplitudes, levels and the map finite and ≥ 0, the SH residual finite.
+    """
     path = Path(path)
     if not path.is_file():
         raise PrtarError("no such light file", path)
     if not zipfile.is_zipfile(path):  # np.load would guess "pickled data" for any other bytes
         raise PrtarError("not a prtar light file (not an .npz archive)", path)
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            manifest = json.loads(str(data["manifest"]))
-            if manifest.get("format") != FORMAT:
-                raise PrtarError(
-                    f"not a prtar light file (format {manifest.get('format')!r})", path
-                )
-            version = manifest.get("version")
-            if isinstance(version, int) and version < VERSION:
-                raise PrtarError(
-                    f"light file version {version} is from an older prtar (this one reads "
-                    f"version {VERSION}; version 1 read HDRIs mirrored): run `prtar light` "
-                    "again on its source",
-                    path,
-                )
-            if version != VERSION:
-                raise PrtarError(
-                    f"light file version {version} is not supported "
-                    f"(this prtar reads version {VERSION})",
-                    path,
-                )
-            levels_s = np.asarray(manifest["sharpness_levels"], dtype=float)
-            levels = [data[f"level_{i}"].astype(np.float32) for i in range(len(levels_s))]
-            lobes = SGArray(data["lobe_axes"], data["lobe_sharpness"], data["lobe_amplitude"])
-            env = data["environment"].astype(np.float32) if "environment" in data else None
-            residual = data["residual_sh"].astype(float) if "residual_sh" in data else None
-            source = manifest.get("source", {})
-    except PrtarError:
-        raise
-    except (OSError, ValueError, KeyError, zipfile.BadZipFile, json.JSONDecodeError) as exc:
-        raise PrtarError(f"corrupt light file ({type(exc).__name__}: {exc})", path) from None
-    for level in levels:
-        if level.ndim != 4 or level.shape[0] != 6 or level.shape[3] != 3:
-            raise PrtarError(f"corrupt light file (level shape {level.shape})", path)
-    if residual is not None and residual.shape != (RESIDUAL_SH_ORDER**2, 3):
-        raise PrtarError(f"corrupt light file (residual_sh shape {residual.shape})", path)
-    return Light(lobes, levels, levels_s, env, source, residual)
+    manifest = _read_light_manifest(path)
+    n = manifest["lobes"]
+    floats = ("float32", "float64")
+    wanted = {
+        "lobe_axes": ((n, 3), floats),
+        "lobe_sharpness": ((n,), floats),
+        "lobe_amplitude": ((n, 3), floats),
+        "environment": ((None, None, 3), floats),
+        "residual_sh": ((RESIDUAL_SH_ORDER**2, 3), floats),
+    }
+    for i, r in enumerate(manifest["level_resolutions"]):
+        wanted[f"level_{i}"] = ((6, r, r, 3), floats)
+    arrays = checks.read_members(path, wanted, "light file", 12 * checks.PIXEL_BUDGET)
+    for name in wanted:
+        if name not in arrays and name not in ("environment", "residual_sh"):
+            raise PrtarError(f"corrupt light file (no array {name!r})", path)
+    axes = checks.finite(arrays["lobe_axes"], "lobe_axes", path)
+    if n and np.any(np.abs(np.linalg.norm(axes, axis=1) - 1.0) > AXIS_NORM_TOLERANCE):
+        raise PrtarError("lobe_axes must be unit vectors", path)
+    sharpness = checks.nonnegative(arrays["lobe_sharpness"], "lobe_sharpness", path, True)
+    if np.any(sharpness > tol.MAX_SHARPNESS):
+        raise PrtarError(f"lobe_sharpness must be ≤ {tol.MAX_SHARPNESS:g}", path)
+    amplitude = checks.nonnegative(arrays["lobe_amplitude"], "lobe_amplitude", path)
+    levels = [
+        checks.nonnegative(arrays[f"level_{i}"], f"level_{i}", path).astype(np.float32)
+        for i in range(len(manifest["level_resolutions"]))
+    ]
+    env = arrays.get("environment")
+    if env is not None:
+        h, w = env.shape[:2]
+        if w != 2 * h or h == 0 or h * w > checks.PIXEL_BUDGET:
+            raise PrtarError(f"corrupt light file (environment shape {env.shape})", path)
+        env = checks.nonnegative(env, "environment", path).astype(np.float32)
+    residual = arrays.get("residual_sh")
+    if residual is not None:
+        residual = checks.finite(residual, "residual_sh", path).astype(float)
+    levels_s = np.asarray(manifest["sharpness_levels"], dtype=float)
+    lobes = SGArray(axes, sharpness, amplitude)
+    return Light(lobes, levels, levels_s, env, manifest["source"], residual)
 
 
 def working_environment(env: np.ndarray, height: int = WORKING_HEIGHT) -> np.ndarray:

@@ -52,12 +52,16 @@ import json
 import os
 import zipfile
 from dataclasses import dataclass, field
+from typing import Annotated, Any, Literal
 
+import msgspec
 import numpy as np
+from msgspec import Meta
 
+from prtar import checks
 from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
-from prtar.visibility.mesh import Part, _FirstPart, whole
+from prtar.visibility.mesh import _TEXTURE_SLOTS, Part, _FirstPart, whole
 
 FORMAT = "prtar-asset"
 VERSION = 4
@@ -365,40 +369,95 @@ def _parts(manifest: dict, arrays: dict, path=None) -> list[Part]:
     ]
 
 
-_REQUIRED_KEYS = (
-    "resolution",
-    "directions",
-    "components",
-    "floor_runs",
-    "vertices",
-    "faces",
-    "floor_points",
-    "floor_shape",
-    "has_uvs",
-)
-#: what each version's manifest holds beyond :data:`_REQUIRED_KEYS`
-_VERSION_KEYS = {3: ("material", "textures"), 4: ("parts",)}
+#: Largest direction-grid resolution R an asset may declare (6R² directions a vertex).
+MAX_RESOLUTION = 1024
+#: Largest SH order of the transfer vectors (``sh_transfer``: order² coefficients).
+MAX_SH_ORDER = 8
+#: Largest texture a part may hold, bytes (a 16K RGBA texture).
+MAX_TEXTURE_BYTES = 4 * checks.PIXEL_BUDGET
+#: Largest manifest member, bytes.
+MAX_MANIFEST_BYTES = 64 << 20
+
+_Unit = Annotated[float, Meta(ge=0.0, le=1.0)]
+_Slot = Literal[_TEXTURE_SLOTS]
+
+
+class _Material(msgspec.Struct):
+    """The glTF factors of a part's material a renderer reads (other keys are kept as they
+    are): colours and factors in [0, 1], emission ≥ 0."""
+
+    baseColorFactor: Annotated[tuple[_Unit, ...], Meta(min_length=3, max_length=4)] = (1.0,) * 4
+    metallicFactor: _Unit = 1.0
+    roughnessFactor: _Unit = 1.0
+    emissiveFactor: tuple[checks.NonNegative, checks.NonNegative, checks.NonNegative] = (0.0,) * 3
+    normalTexture: dict[str, Any] = {}
+
+
+class _Part(msgspec.Struct, forbid_unknown_fields=True):
+    faces: tuple[checks.Count, checks.Count]
+    vertices: tuple[checks.Count, checks.Count]
+    material: _Material
+    textures: list[_Slot]
+    name: str = ""
+    samplers: dict[str, Any] = {}
+
+
+class _Manifest(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    """The manifest's schema (module docstring), common to versions 3 and 4."""
+
+    format: Literal["prtar-asset"]
+    version: int
+    resolution: Annotated[int, Meta(ge=1, le=MAX_RESOLUTION)]
+    directions: Annotated[int, Meta(ge=6, le=6 * MAX_RESOLUTION**2)]
+    components: Annotated[int, Meta(ge=0, le=6 * MAX_RESOLUTION**2)]
+    floor_runs: checks.Count
+    vertices: Annotated[int, Meta(ge=1, le=2**31 - 1)]
+    faces: Annotated[int, Meta(ge=1, le=2**31 - 1)]
+    floor_points: checks.Count
+    floor_shape: tuple[checks.Count, checks.Count]
+    has_uvs: bool
+    has_tangents: bool = False
+    sh_order: Annotated[int, Meta(ge=0, le=MAX_SH_ORDER)] = 0
+    visibility_sample: checks.Count = 0
+    info: dict[str, Any] = {}
+
+
+class _ManifestV4(_Manifest):
+    parts: Annotated[list[_Part], Meta(min_length=1)]
+
+
+class _ManifestV3(_Manifest):
+    material: _Material
+    textures: list[_Slot]
+
+
+_SCHEMAS = {3: _ManifestV3, 4: _ManifestV4}
 
 
 def read_manifest(path: str | os.PathLike) -> dict:
     """The manifest of an asset file without reading its arrays, checked like :func:`load`'s
-    (format, version, required keys) and the archive's member list against the arrays it
-    implies (a batch's "is this output complete and current" test)."""
+    (format, version, schema) and the archive's member list against the arrays it implies (a
+    batch's "is this output complete and current" test)."""
     _check_archive(path)
+    manifest = _read_manifest(path)
     try:
         with zipfile.ZipFile(path) as z:
             names = {n.removesuffix(".npy") for n in z.namelist()}
-            if "manifest" not in names:
-                raise PrtarError("not a prtar asset (no manifest)", path)
-            with z.open("manifest.npy") as f:
-                blob = np.lib.format.read_array(f, allow_pickle=False)
-    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
+    except (OSError, ValueError, zipfile.BadZipFile) as exc:
         raise PrtarError(f"asset archive is corrupt: {exc}", path) from None
-    manifest = _parse_manifest(blob, path)
     wanted = set(_expected(manifest)) | set(_texture_names(manifest))
     if wanted - names:
         raise PrtarError(f"asset has no array {sorted(wanted - names)[0]!r}", path)
     return manifest
+
+
+def _read_manifest(path) -> dict:
+    blob = checks.read_members(
+        path, {"manifest": ((None,), ("uint8",))}, "asset archive", MAX_MANIFEST_BYTES
+    )
+    if "manifest" not in blob:
+        raise PrtarError("not a prtar asset (no manifest)", path)
+    return _parse_manifest(blob["manifest"], path)
 
 
 def _check_archive(path) -> None:
@@ -409,30 +468,37 @@ def _check_archive(path) -> None:
 
 
 def _parse_manifest(blob: np.ndarray, path) -> dict:
+    """The manifest's JSON checked against its version's schema, as a dict with every
+    optional key filled in."""
     try:
         manifest = json.loads(blob.tobytes().decode())
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+    except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
         raise PrtarError(f"asset manifest is not valid JSON: {exc}", path) from None
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
         raise PrtarError(f"not a prtar asset (format is not {FORMAT!r})", path)
     version = manifest.get("version")
-    if isinstance(version, int) and version < min(READABLE_VERSIONS):
+    if type(version) is int and version < min(READABLE_VERSIONS):
         raise PrtarError(
             f"asset format version {version} is from an older prtar (its floor shadows were "
             f"SSDFs; this prtar reads version {VERSION}): run `prtar precompute` again",
             path,
         )
-    if version not in READABLE_VERSIONS:
+    if type(version) is not int or version not in READABLE_VERSIONS:
         raise PrtarError(
             f"asset format version {manifest.get('version')!r} is not supported "
             f"(this prtar reads versions {', '.join(map(str, READABLE_VERSIONS))}); "
             "run `prtar precompute` again",
             path,
         )
-    missing = [k for k in _REQUIRED_KEYS + _VERSION_KEYS[version] if k not in manifest]
-    if missing:
-        raise PrtarError(f"asset manifest lacks {', '.join(missing)}", path)
-    return manifest
+    checked = checks.decode(manifest, _SCHEMAS[version], path, "asset manifest")
+    out = msgspec.to_builtins(checked)
+    # the materials as the file has them (the schema checks the factors a renderer reads)
+    if version == 3:
+        out["material"] = dict(manifest["material"])
+    else:
+        for part, raw in zip(out["parts"], manifest["parts"], strict=True):
+            part["material"] = dict(raw["material"])
+    return out
 
 
 def _floor_runs(manifest: dict, arrays: dict, path) -> np.ndarray:
@@ -451,22 +517,55 @@ def _floor_runs(manifest: dict, arrays: dict, path) -> np.ndarray:
     return runs
 
 
+#: Arrays whose values must be finite (every float array of the contract).
+_FINITE = (
+    "vertices",
+    "normals",
+    "uvs",
+    "tangents",
+    "local_to_world",
+    "ssdf_mean",
+    "ssdf_basis",
+    "coefficients",
+    "floor_points",
+    "sh_transfer",
+)
+
+
+def _check_values(manifest: dict, arrays: dict, path) -> None:
+    """Every array's values: finite floats, indices in range, textures of 1–4 channels."""
+    for name in _FINITE:
+        if name in arrays:
+            checks.finite(arrays[name], name, path)
+    checks.indices(arrays["faces"], manifest["vertices"], "faces", path)
+    if "visibility_sample" in arrays:
+        checks.indices(arrays["visibility_sample"], manifest["vertices"], "visibility_sample", path)
+    for name in _texture_names(manifest):
+        a = arrays[name]
+        if a.ndim != 3 or not 1 <= a.shape[2] <= 4 or 0 in a.shape:
+            raise PrtarError(
+                f"{name} must be (h, w, c) uint8 with 1–4 channels, got {a.shape}", path
+            )
+
+
 def load(path: str | os.PathLike) -> Asset:
-    """Read an asset written by :meth:`Asset.save`, checking it (module docstring)."""
+    """Read an asset written by :meth:`Asset.save`, checking it (module docstring): the
+    manifest against its schema, each member's shape and dtype before it is decompressed,
+    then the values (finite, indices in range)."""
     _check_archive(path)
-    try:
-        archive = np.load(path, allow_pickle=False)
-    except (OSError, ValueError, zipfile.BadZipFile) as exc:
-        raise PrtarError(f"not a prtar asset (unreadable archive: {exc})", path) from None
-    with archive:
-        try:
-            arrays = {name: archive[name] for name in archive.files}
-        except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
-            raise PrtarError(f"asset archive is corrupt: {exc}", path) from None
-    if "manifest" not in arrays:
-        raise PrtarError("not a prtar asset (no manifest)", path)
-    manifest = _parse_manifest(arrays.pop("manifest"), path)
+    manifest = _read_manifest(path)
+    if manifest["directions"] != 6 * manifest["resolution"] ** 2:
+        raise PrtarError(
+            f"manifest says {manifest['directions']} directions for resolution "
+            f"{manifest['resolution']} (expected {6 * manifest['resolution'] ** 2})",
+            path,
+        )
+    wanted = dict(_expected(manifest))
+    for name in _texture_names(manifest):
+        wanted[name] = ((None, None, None), ("uint8",))
+    arrays = checks.read_members(path, wanted, "asset archive", MAX_TEXTURE_BYTES)
     _check_shapes(manifest, arrays, path)
+    _check_values(manifest, arrays, path)
     arrays["floor_runs"] = _floor_runs(manifest, arrays, path)
     return Asset(
         **{name: arrays.get(name) for name in ARRAYS},

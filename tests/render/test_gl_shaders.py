@@ -43,7 +43,8 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
         aa = object_sources(prepared, 12, LEVELS, "accurate", "pixel", target, specular_aa=True)
         programs[f"object-{model}-specular-aa"] = aa["object"]
     programs["floor"] = floor_sources(target)
-    for name in ("depth", "coverage", "display"):
+    # composite and blit: the AR composite over a camera frame and the live window's quads
+    for name in ("depth", "coverage", "display", "composite", "blit"):
         programs[name] = shaders.assemble(name, target)
     # the adaptive supersampling's stages (the web page compiles them too)
     for stage in refine.STAGES:
@@ -80,7 +81,8 @@ def test_both_targets_share_the_sources():
         assert _body(desktop[stage]) == _body(es[stage])
         assert "//@" not in desktop[stage]
     assert "floor_ratio_grid" in desktop["fragment"]
-    assert set(shaders.assemble("transfer")) == {"vertex"}  # transform feedback only
+    transfer = shaders.object_snippets("material_ggx.glsl", 3, program="transfer")
+    assert set(shaders.assemble("transfer", snippets=transfer)) == {"vertex"}  # feedback only
 
 
 def test_bad_input():
@@ -88,6 +90,22 @@ def test_bad_input():
         shaders.assemble("object", "gles2")
     with pytest.raises(ValueError, match="program must be"):
         shaders.assemble("teapot")
+
+
+def test_every_marker_filled_and_every_snippet_used():
+    # reference: the //@ markers written in shaders/object.frag and object.vert
+    snippets = shaders.object_snippets("material_ggx.glsl", 3)
+    assert set(snippets) == shaders.markers("object")
+    assert "//@SSDF" in snippets and "//@COEFFICIENT_ATTRIBUTES" not in snippets
+    assert "//@" not in "".join(shaders.assemble("object", snippets=snippets).values())
+    missing = dict(snippets)
+    del missing["//@SSDF"]
+    with pytest.raises(ValueError, match=r"missing \['//@SSDF'\]"):
+        shaders.assemble("object", snippets=missing)
+    with pytest.raises(ValueError, match=r"not in its modules \['//@SSFD'\]"):
+        shaders.assemble("object", snippets={**snippets, "//@SSFD": ""})  # a misspelt one
+    with pytest.raises(ValueError, match="missing"):
+        shaders.assemble("transfer")
 
 
 @pytest.mark.parametrize("target", shaders.TARGETS)

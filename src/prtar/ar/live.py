@@ -24,26 +24,8 @@ from pathlib import Path
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.render.gl import shaders
 
-_VERTEX = """
-#version 330 core
-uniform vec4 rect;      // x0, y0, x1, y1 in clip space
-uniform vec4 uv_rect;   // u0, v0, u1, v1 of the texture shown there (v0: the top)
-out vec2 uv;
-void main() {
-    vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
-    uv = mix(uv_rect.xy, uv_rect.zw, vec2(corner.x, 1.0 - corner.y));
-    gl_Position = vec4(mix(rect.xy, rect.zw, corner), 0.0, 1.0);
-}
-"""
-_FRAGMENT = """
-#version 330 core
-uniform sampler2D image;   // texel row 0 = the image's top row
-uniform float opacity;
-in vec2 uv;
-out vec4 color;
-void main() { vec4 c = texture(image, uv); color = vec4(c.rgb, c.a * opacity); }
-"""
 #: Overlay text box (pixels) and how often its text is redrawn (seconds).
 OVERLAY_SIZE = (360, 22)
 OVERLAY_PERIOD = 0.25
@@ -92,7 +74,10 @@ class Window:
         self.ctx = moderngl.create_context()
         self.width, self.height = width, height
         self.title = title
-        self.program = self.ctx.program(vertex_shader=_VERTEX, fragment_shader=_FRAGMENT)
+        source = shaders.assemble("blit")  # shaders/blit.vert, blit.frag
+        self.program = self.ctx.program(
+            vertex_shader=source["vertex"], fragment_shader=source["fragment"]
+        )
         self.vao = self.ctx.vertex_array(self.program, [])
         self.frame = self.ctx.texture((width, height), 3, alignment=1)
         self.overlay = self.ctx.texture(OVERLAY_SIZE, 4)

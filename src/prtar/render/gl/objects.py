@@ -92,7 +92,7 @@ def object_sources(
         **prepared["defines"],
     }
     shader = prepared["shader"]
-    transfer = shaders.object_snippets(shader, groups, coefficient="in_c")
+    transfer = shaders.object_snippets(shader, groups, program="transfer")
     extensions = ("GL_ARB_gpu_shader5",) if sample_shading else ()
     return {
         "object": shaders.assemble(

@@ -25,6 +25,7 @@ from the asset, light and material (``prtar.render.gl.objects``, ``prtar.render.
 
 from __future__ import annotations
 
+import re
 from functools import cache
 from pathlib import Path
 
@@ -43,18 +44,25 @@ PROGRAMS: dict[str, dict[str, tuple[str, ...]]] = {
         "fragment": ("object_options.glsl", "common.glsl", "object.frag"),
     },
     # per-vertex diffuse transfer, captured by transform feedback (object_snippets with
-    # coefficient="in_c"); no fragment stage
+    # program="transfer"); no fragment stage
     "transfer": {"vertex": ("common.glsl", "transfer.vert")},
     # depth pre-pass and multisampled coverage
     "depth": {"vertex": ("depth.vert",), "fragment": ("depth.frag",)},
     # the floor quad: the per-light RGB ratio grid looked up bilinearly
-    "floor": {"vertex": ("floor.vert",), "fragment": ("floor.frag",)},
+    "floor": {"vertex": ("floor.vert",), "fragment": ("floor_fade.glsl", "floor.frag")},
     # coverage AA resolve: one shading per pixel × multisampled coverage
     "coverage": {"vertex": ("fullscreen.vert",), "fragment": ("coverage.frag",)},
     # adaptive supersampling: statistics, mask, fine depth, resolve, total (STAGE 1–5)
     "refine": {"vertex": ("fullscreen.vert",), "fragment": ("refine.frag",)},
     # the sRGB composite into a window
-    "display": {"vertex": ("fullscreen.vert",), "fragment": ("display.frag",)},
+    "display": {"vertex": ("fullscreen.vert",), "fragment": ("color.glsl", "display.frag")},
+    # the AR composite over a camera frame (prtar.ar.compose)
+    "composite": {
+        "vertex": ("fullscreen.vert",),
+        "fragment": ("color.glsl", "floor_fade.glsl", "composite.frag"),
+    },
+    # a textured rectangle in a window (prtar.ar.live)
+    "blit": {"vertex": ("blit.vert",), "fragment": ("blit.frag",)},
 }
 
 #: the defines each program's modules read (``#if`` / array sizes)
@@ -91,7 +99,11 @@ DEFINES: dict[str, tuple[str, ...]] = {
     "refine": ("STAGE", "FACTOR", "STATS_BLOCK"),  # refine.stage_defines
     # optional: a photo texture instead of a colour; a passthrough (WebXR) output
     "display": ("BACKGROUND_MAP", "PASSTHROUGH"),
+    "composite": (),
+    "blit": (),
 }
+
+_MARKER = re.compile(r"//@[A-Z][A-Z0-9_]*")
 
 _PRECISION_TYPES = ("float", "int", "sampler2D", "sampler2DArray", "samplerCube")
 
@@ -134,26 +146,45 @@ def assemble(
     if program not in PROGRAMS:
         raise ValueError(f"program must be one of {sorted(PROGRAMS)}, got {program!r}")
     top = header(target, defines, extensions)
+    snippets = snippets or {}
+    wanted = markers(program)
+    if set(snippets) != wanted:
+        missing, unused = sorted(wanted - set(snippets)), sorted(set(snippets) - wanted)
+        raise ValueError(
+            f"{program}: snippets must fill exactly its markers; missing {missing}, "
+            f"not in its modules {unused}"
+        )
     out = {}
     for stage, modules in PROGRAMS[program].items():
         body = "".join(source(m) for m in modules)
-        for marker, code in (snippets or {}).items():
+        for marker, code in snippets.items():
             body = body.replace(marker, code)
         out[stage] = top + body
     return out
 
 
-def object_snippets(material_shader: str, groups: int, coefficient: str = "v_c") -> dict:
-    """Snippets of the object and transfer programs.
+def markers(program: str) -> set[str]:
+    """The ``//@MARKER``s in a program's modules (the snippets :func:`assemble` needs)."""
+    return {
+        m
+        for modules in PROGRAMS[program].values()
+        for name in modules
+        for m in _MARKER.findall(source(name))
+    }
+
+
+def object_snippets(material_shader: str, groups: int, program: str = "object") -> dict:
+    """Snippets of the object or the transfer program (those its modules mark).
 
     material_shader : the material's module (``prtar.render.gl.materials.SNIPPETS``)
-    groups : vec4s of SSDF PCA coefficients (K ≤ 4·groups);  coefficient : the SSDF
-        reconstruction's coefficient variables, ``v_c`` (fragment varyings) or ``in_c``
-        (vertex attributes, the transfer program)
+    groups : vec4s of SSDF PCA coefficients (K ≤ 4·groups)
+    program : "object" (the SSDF from the fragment varyings ``v_c``) or "transfer" (from
+        the vertex attributes ``in_c``)
     """
+    coefficient = {"object": "v_c", "transfer": "in_c"}[program]
     snippets = layout.glsl_coefficients(groups)
     snippets["//@SSDF"] = layout.glsl_ssdf("ssdf_at", groups, coefficient)
     snippets["//@PREFILTERED"] = source("prefiltered.glsl")
     snippets["//@MATERIAL"] = source("material_common.glsl") + source(material_shader)
     snippets["//@DIFFUSE"] = source("diffuse.glsl")
-    return snippets
+    return {k: v for k, v in snippets.items() if k in markers(program)}

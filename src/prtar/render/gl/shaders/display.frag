@@ -14,11 +14,6 @@ uniform float exposure;            // linear scale before encoding
 in vec2 v_uv;
 out vec4 frag_color;
 
-vec3 linear_to_srgb(vec3 c) {
-    c = clamp(c, 0.0, 1.0);
-    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
-}
-
 void main() {
     vec2 st = v_uv;   // fullscreen.vert already puts v = 0 at the window's top
     vec4 object = texture(color_alpha, st);

@@ -7,9 +7,6 @@ out vec4 frag_ratio;
 
 void main() {
     vec3 ratio = texture(floor_ratio_grid, v_grid).rgb;
-    // Fade to 1 over the grid's outer FLOOR_FADE on each side (shading.floor_edge_weight).
     vec2 u = (v_grid * floor_count - 0.5) / max(floor_count - 1.0, vec2(1.0));
-    vec2 e2 = min(u, 1.0 - u);
-    float keep = smoothstep(0.0, FLOOR_FADE, min(e2.x, e2.y));
-    frag_ratio = vec4(vec3(1.0) - keep * (vec3(1.0) - ratio), 1.0);
+    frag_ratio = vec4(floor_faded(ratio, u, FLOOR_FADE), 1.0);
 }

@@ -133,7 +133,8 @@ void main() {
 #if DIFFUSE_PER_VERTEX
     vec3 diffuse = v_transfer;  // R_d + t · R_lm at the vertices
 #else
-    vec3 diffuse = diffuse_transfer(n) + v_transfer;  // v_transfer = t · R_lm
+    // v_transfer = t · R_lm; irradiance ≥ 0 (shading.diffuse_transfer says why)
+    vec3 diffuse = max(diffuse_transfer(n) + v_transfer, 0.0);
 #endif
 
 #if SPECULAR_AA

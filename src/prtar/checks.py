@@ -264,6 +264,13 @@ def image_size(path) -> tuple[int, int] | None:
         return int(x1) - int(x0) + 1, int(y1) - int(y0) + 1
     if suffix in (".hdr", ".pic"):
         return _radiance_size(p)
+    try:
+        with open(p, "rb") as f:
+            head = f.read(24)
+    except OSError:
+        return None
+    if head[:8] == b"\x89PNG\r\n\x1a\n" and head[12:16] == b"IHDR":  # PNG: exact, and 0 too
+        return int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
     from PIL import Image
 
     try:

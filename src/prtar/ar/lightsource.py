@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from prtar import checks
 from prtar.errors import PrtarError
 
 #: Albedo assumed for the floor when filling the directions the upward fisheye cannot see.
@@ -79,10 +80,7 @@ def merge_bracketed(paths: list[Path], exposure_times: list[float]) -> np.ndarra
 
     images = []
     for p in paths:
-        img = cv2.imread(str(p), cv2.IMREAD_COLOR)
-        if img is None:
-            raise PrtarError("cannot read image", p)
-        images.append(cv2.cvtColor(img, cv2.COLOR_BGR2RGB))
+        images.append(cv2.cvtColor(checks.read_image(p, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB))
     radiance, saturated = merge_exposures(images, exposure_times)
     if saturated.any():
         print(
@@ -335,6 +333,6 @@ def cached_light(env: np.ndarray, lobes: int | None, source: dict):
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
             light.save(path)
-        except OSError:
+        except (OSError, PrtarError):  # no room or no right to write: the cache is skipped
             pass
     return light

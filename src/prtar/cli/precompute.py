@@ -163,8 +163,8 @@ def _check(args):
         raise PrtarError(f"--components must be in [0, {pca.MAX_COMPONENTS}]")
     if not args.error_target > 0:
         raise PrtarError(f"--error-target must be > 0 radians, got {args.error_target}")
-    if args.floor_resolution < 1 or not args.floor_extent > 0:
-        raise PrtarError("--floor-resolution must be ≥ 1 and --floor-extent > 0")
+    if args.floor_resolution < 1 or not 0 < args.floor_extent < float("inf"):
+        raise PrtarError("--floor-resolution must be ≥ 1 and --floor-extent finite and > 0")
     if args.workers is not None and args.workers < 1:
         raise PrtarError(f"--workers must be ≥ 1, got {args.workers}")
     memory = None

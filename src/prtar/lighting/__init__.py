@@ -85,12 +85,9 @@ def from_file(
 
         images = []
         for p, _ in exposures:
-            im = cv2.imread(os.fspath(p), cv2.IMREAD_COLOR)
-            if im is None:
-                from prtar.errors import PrtarError
+            from prtar import checks
 
-                raise PrtarError("cannot decode exposure image", p)
-            images.append(im[..., ::-1])
+            images.append(checks.read_image(p, cv2.IMREAD_COLOR)[..., ::-1])
         if all(int(im.max()) == 0 for im in images):
             from prtar.errors import PrtarError
 

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from prtar import color
+from prtar import checks, color
 from prtar.errors import PrtarError, warn
 from prtar.fileio import atomic_path
 from prtar.sg import grids
@@ -130,10 +130,7 @@ def _read_exr(path: Path) -> np.ndarray:
 def _read_cv2(path: Path) -> np.ndarray:
     import cv2
 
-    flags = cv2.IMREAD_ANYDEPTH | cv2.IMREAD_COLOR
-    image = cv2.imread(str(path), flags)
-    if image is None:
-        raise PrtarError("cannot decode image", path)
+    image = checks.read_image(path, cv2.IMREAD_ANYDEPTH | cv2.IMREAD_COLOR)
     rgb = image[..., ::-1]
     if path.suffix.lower() in _LDR_SUFFIXES:
         scale = 65535.0 if rgb.dtype == np.uint16 else 255.0
@@ -150,6 +147,8 @@ def read_image(path: str | os.PathLike) -> np.ndarray:
     if not path.is_file():
         raise PrtarError("no such file", path)
     suffix = path.suffix.lower()
+    if suffix in {".exr", ".hdr", ".pic"} | _LDR_SUFFIXES:
+        checks.check_image_size(path)
     if suffix == ".exr":
         image = _read_exr(path)
     elif suffix in {".hdr", ".pic"} | _LDR_SUFFIXES:

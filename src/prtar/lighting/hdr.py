@@ -36,6 +36,15 @@ def merge_exposures(
     t = np.asarray(times, dtype=np.float32)
     if np.any(~np.isfinite(t)) or np.any(t <= 0):
         raise PrtarError(f"exposure times must be positive seconds, got {list(times)}")
+    h, w = np.shape(images[0])[:2]
+    # the response calibration samples an x_points × y_points grid (OpenCV's calibrate.cpp)
+    x_points = int(np.sqrt(samples * w / h)) if h else 0
+    y_points = samples // x_points if x_points else 0
+    if not (0 < x_points <= w and 0 < y_points <= h):
+        raise PrtarError(
+            f"exposures of {w}×{h} pixels are too small to calibrate the camera's response "
+            f"({samples} sample points)"
+        )
     bgr = [np.ascontiguousarray(np.asarray(im)[..., ::-1]) for im in images]
     response = cv2.createCalibrateDebevec(samples=samples).process(bgr, t)
     radiance = cv2.createMergeDebevec().process(bgr, t, response)[..., ::-1]

@@ -30,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
+from prtar import checks
 from prtar.errors import PrtarError
 from prtar.materials.material import (
     AshikhminShirley,
@@ -156,9 +157,7 @@ def _read_texture(path: str) -> np.ndarray:
     p = Path(path)
     if not p.is_file():
         raise PrtarError("texture file not found", p)
-    img = cv2.imread(str(p), cv2.IMREAD_UNCHANGED)
-    if img is None:
-        raise PrtarError("cannot read this image", p)
+    img = checks.read_image(p, cv2.IMREAD_UNCHANGED)
     if img.ndim == 3 and img.shape[2] >= 3:
         img = np.concatenate([img[..., 2::-1], img[..., 3:]], axis=-1)  # BGR(A) → RGB(A)
     return img

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from prtar import checks
 from prtar.color import linear_to_srgb, srgb_to_linear
 from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
@@ -86,6 +87,7 @@ def read_image_linear(path: str | os.PathLike) -> np.ndarray:
     path = Path(path)
     if not path.is_file():
         raise PrtarError("no such image file", path)
+    checks.check_image_size(path)
     if path.suffix.lower() == ".exr":
         import OpenEXR
 
@@ -102,9 +104,7 @@ def read_image_linear(path: str | os.PathLike) -> np.ndarray:
         return np.asarray(rgb, dtype=np.float32)[..., :3]
     import cv2
 
-    img = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-    if img is None:
-        raise PrtarError("cannot read image", path)
+    img = checks.read_image(path, cv2.IMREAD_UNCHANGED)
     if img.ndim == 2:
         img = np.repeat(img[..., None], 3, axis=2)
     scale = 65535.0 if img.dtype == np.uint16 else 255.0

@@ -386,7 +386,13 @@ def diffuse_transfer(
     residual = 0.0
     if sh_transfer is not None and residual_sh is not None:
         residual = residual_transfer(sh_transfer, residual_sh)
-    return lobe_terms(normals, ssdf, coefficients, lobes, cosine).sum(axis=1) + residual
+    # Irradiance is ≥ 0. The residual L − L* is negative where the lobes outshine the map; it
+    # cancels against the lobes' SSDF term where the SSDF sees the light, but an SSDF that
+    # sees little (few PCA components: K = 0 keeps only the mean of every vertex's signed
+    # distances, which reads as blocked nearly everywhere) leaves it alone and negative.
+    return np.maximum(
+        lobe_terms(normals, ssdf, coefficients, lobes, cosine).sum(axis=1) + residual, 0.0
+    )
 
 
 def residual_transfer(sh_transfer: np.ndarray, residual_sh: np.ndarray) -> np.ndarray:

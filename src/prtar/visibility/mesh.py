@@ -269,6 +269,32 @@ def _named(path, material: dict, index: int, what: str) -> bool:
     return False
 
 
+def _check_textures_loaded(path, doc: dict, material_name, textures: dict) -> None:
+    """PrtarError when the glTF material ``material_name`` names a texture whose image did not
+    load (trimesh drops an image it cannot find or decode without a word, which would draw
+    the part without it)."""
+    if not doc or material_name is None:
+        return
+    for material in doc.get("materials", []):
+        if not isinstance(material, dict) or material.get("name") != material_name:
+            continue
+        for slot, info in _material_textures(material):
+            if slot in textures:
+                continue
+            image = "its image"
+            try:
+                source = doc["textures"][info["index"]]["source"]
+                uri = doc["images"][source].get("uri")
+                image = f"image {uri!r}" if uri and not uri.startswith("data:") else image
+            except (KeyError, IndexError, TypeError, AttributeError):
+                pass
+            raise PrtarError(
+                f"material {material_name!r}: {slot}'s {image} could not be read (missing or "
+                "not a PNG/JPEG file?)",
+                path,
+            )
+
+
 def texture_transforms(path, doc: dict | None = None) -> dict[str, np.ndarray]:
     """glTF material name → the (3, 3) ``KHR_texture_transform`` of its base-colour texture
     (trimesh ignores the extension). Only the glTF JSON is read (``doc``: the file's
@@ -490,6 +516,7 @@ def load_mesh(
         tangents.append(tangent)
         material, textures = _material_of(geometry)
         material_name = getattr(getattr(geometry.visual, "material", None), "name", None)
+        _check_textures_loaded(path, doc, material_name, textures)
         table.append(
             Part(
                 _part_name(geometry, index),

@@ -47,6 +47,7 @@ def test_a_cancelled_run_replaces_nothing(tmp_path):
 
 
 def test_atomic_folder_keeps_the_earlier_folder_until_the_new_one_is_whole(tmp_path):
+    from prtar import fileio
     from prtar.fileio import atomic_folder
 
     out = tmp_path / "report"
@@ -58,7 +59,8 @@ def test_atomic_folder_keeps_the_earlier_folder_until_the_new_one_is_whole(tmp_p
     assert sorted(p.name for p in out.iterdir()) == ["old.txt"]
     with atomic_folder(out) as tmp:
         (tmp / "new.txt").write_text("third run")
-    assert sorted(p.name for p in out.iterdir()) == ["new.txt"]  # not a mix of runs
+    # not a mix of runs, and marked as prtar's own
+    assert sorted(p.name for p in out.iterdir()) == [fileio.FOLDER_MARKER, "new.txt"]
     assert [p.name for p in tmp_path.iterdir()] == ["report"]
 
 

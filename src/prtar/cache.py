@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
 
 
@@ -65,6 +66,6 @@ def cached_arrays(
         try:
             with atomic_path(path) as tmp:
                 np.savez(tmp, **values)
-        except OSError:
+        except (OSError, PrtarError):  # no room or no right to write: the cache is skipped
             pass
     return values

@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 
 from prtar.cli import main
+from prtar.fileio import FOLDER_MARKER, FOLDER_MARKER_TEXT
 
 OLD = b"the earlier output\n"
 
@@ -86,9 +87,10 @@ def _run(argv, capsys, out: Path | None = None, folder_out: bool = False):
     """Run prtar in-process; check the contract; return stderr."""
     parent = out.parent if out is not None else None
     if out is not None and parent.is_dir():
-        if folder_out:
+        if folder_out:  # an earlier output of prtar's (it holds the marker)
             out.mkdir(exist_ok=True)
             (out / "old.txt").write_bytes(OLD)
+            (out / FOLDER_MARKER).write_text(FOLDER_MARKER_TEXT)
         elif not out.exists():
             out.write_bytes(OLD)
         before = sorted(p.name for p in parent.iterdir())
@@ -160,6 +162,16 @@ OUTPUT_COMMANDS = {
         "folder",
     ),
     "demo": (["demo", "-o", "OUT"], "", "folder"),
+    "export": (
+        ["export", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT"],
+        "",
+        "folder",
+    ),
+    "live --record": (
+        ["live", "--scene", "{d}/scene.toml", "--camera", "{d}/image.png", "--record", "OUT"],
+        ".mp4",
+        "recording",
+    ),
 }
 
 
@@ -359,6 +371,7 @@ OPTIONS = [
     (["precompute", "{d}/box.ply", "--height", "1e300"], "m across"),
     (["precompute", "{d}/box.ply", "--resolution", "100000"], "GiB"),
     (["precompute", "{d}/box.ply", "--resolution", "0"], "--resolution"),
+    (["precompute", "{d}/box.ply", "--workers", "1000"], "--workers must be in 1 …"),
     (["render", "{d}/asset.prtar", "--light", "{d}/nan.light"], "NaN"),
     (["render", "{d}/asset.prtar", "--light", "{d}/asset.prtar"], "is an asset"),
     (["render", "{d}/room.light", "--light", "{d}/room.light"], "is a light file"),
@@ -550,3 +563,412 @@ def test_sigterm_in_ar_leaves_no_ffmpeg_and_no_partial_video(files, tmp_path):
     assert out.read_bytes() == OLD
     assert sorted(p.name for p in tmp_path.iterdir()) == ["in.avi", "out.mp4"]
     assert _processes_naming(f"{tmp_path}/.out.") == []  # no encoder left behind
+
+
+# -- writers that cannot lose data ----------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def ar_files(files, tmp_path_factory):
+    """A scene whose marker every frame shows: a 10-frame mp4 and one frame as a PNG."""
+    import cv2
+
+    from prtar.ar import calibration, markers
+    from prtar.ar.video import VideoWriter
+
+    d = tmp_path_factory.mktemp("ar")
+    frame = np.full((240, 320), 200, np.uint8)
+    frame[60:180, 100:220] = markers.marker_image("4x4_50", 0, 120)
+    rgb = cv2.cvtColor(frame, cv2.COLOR_GRAY2RGB)
+    with VideoWriter(d / "clip.mp4", 30.0, (320, 240)) as w:
+        for _ in range(10):
+            w.write(rgb)
+    cv2.imwrite(str(d / "frame.png"), frame)
+    k = np.array([[300.0, 0, 159.5], [0, 300, 119.5], [0, 0, 1]])
+    calibration.save(d / "calib.yaml", calibration.Calibration(k, np.zeros(5), (320, 240)))
+    (d / "scene.toml").write_text(f"""
+[marker]
+dictionary = "4x4_50"
+id = 0
+size = 0.15
+[camera]
+calibration = "calib.yaml"
+exposure = 1.0
+[asset]
+path = "{files / "asset.prtar"}"
+[light]
+kind = "light"
+path = "{files / "room.light"}"
+""")
+    return d
+
+
+def _snapshot(folder: Path) -> dict:
+    """Every file under ``folder`` → its bytes (what a refused run must leave as it was)."""
+    return {p: p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def _refused(argv, capsys, expect: str, folder: Path) -> str:
+    """Run prtar; exit 2, one line holding ``expect``, and ``folder`` exactly as it was."""
+    before = _snapshot(folder)
+    dirs = sorted(p for p in folder.rglob("*") if p.is_dir())
+    try:
+        code = main([str(a) for a in argv])
+    except SystemExit as exc:
+        code = exc.code
+    err = capsys.readouterr().err
+    assert code == 2, (argv, code, err)
+    assert err.count("\n") == 1 and err.startswith("prtar ") and "Traceback" not in err, err
+    assert expect in err, err
+    assert _snapshot(folder) == before
+    assert sorted(p for p in folder.rglob("*") if p.is_dir()) == dirs
+    return err
+
+
+#: the commands that write a folder whole, with OUT for the folder
+FOLDER_COMMANDS = {
+    "export": ["export", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT"],
+    "validate": ["validate", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT"],
+    "demo": ["demo", "-o", "OUT"],
+}
+
+
+@pytest.mark.parametrize("command", sorted(FOLDER_COMMANDS))
+def test_a_folder_output_never_replaces_a_users_folder(files, tmp_path, capsys, command):
+    # export and demo once replaced the whole folder, the user's other files with it
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "notes.txt").write_bytes(OLD)
+    (out / "sub").mkdir()
+    (out / "sub" / "photo.jpg").write_bytes(OLD)
+    start = time.perf_counter()
+    err = _refused(
+        _fill(FOLDER_COMMANDS[command], files, tmp_path, out), capsys, "prtar did not write", out
+    )
+    assert "--force" in err and str(out) in err
+    assert time.perf_counter() - start < 5.0  # at the door
+
+
+@pytest.mark.parametrize("command", ["export", "validate"])
+def test_a_folder_output_never_holds_an_input(files, tmp_path, capsys, command):
+    # -o the folder that holds the asset: replacing it would delete the input, --force or not
+    (tmp_path / "asset.prtar").write_bytes((files / "asset.prtar").read_bytes())
+    (tmp_path / "room.light").write_bytes((files / "room.light").read_bytes())
+    argv = _fill(FOLDER_COMMANDS[command], tmp_path, tmp_path, tmp_path)
+    _refused(argv, capsys, "holds the input", tmp_path)
+    _refused([*argv, "--force"], capsys, "holds the input", tmp_path)
+
+
+def test_a_folder_output_is_not_the_current_folder(tmp_path, capsys, monkeypatch):
+    (tmp_path / "notes.txt").write_bytes(OLD)
+    monkeypatch.chdir(tmp_path)
+    _refused(["demo", "-o", ".", "--force"], capsys, "the current folder", tmp_path)
+    _refused(["demo", "-o", "..", "--force"], capsys, "the current folder", tmp_path)
+
+
+def test_export_replaces_its_own_folder_and_a_users_only_with_force(files, tmp_path, capsys):
+    from prtar.fileio import FOLDER_MARKER
+
+    site = tmp_path / "site"
+    site.mkdir()  # an empty folder is fine
+    argv = ["export", files / "asset.prtar", "--light", files / "room.light", "--quiet"]
+    assert main([*map(str, argv), "-o", str(site)]) == 0
+    assert (site / FOLDER_MARKER).is_file() and (site / "index.html").is_file()
+    (site / "index.html").write_bytes(OLD)
+    assert main([*map(str, argv), "-o", str(site)]) == 0  # prtar's own: replaced
+    assert (site / "index.html").read_bytes() != OLD
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "notes.txt").write_bytes(OLD)
+    assert main([*map(str, argv), "-o", str(mine), "--force"]) == 0
+    assert not (mine / "notes.txt").exists() and (mine / FOLDER_MARKER).is_file()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["mine", "site"]
+
+
+#: an output that is an input, or two outputs that are one file: (argv, what the line says)
+SAME_FILE = [
+    (["light", "{o}/env.exr", "-o", "{o}/env.exr"], "-o is also an input"),
+    (["light", "{o}/env.exr", "-o", "{o}/env-link.exr"], "-o is also an input"),  # a hard link
+    (["light", "{o}/env.exr", "-o", "{o}/../{n}/env.exr"], "-o is also an input"),
+    (["light", "{o}/env.exr", "-o", "{o}/a.png", "--preview", "{o}/a.png"], "the same file"),
+    (["precompute", "{o}/box.ply", "--up", "+Z", "-o", "{o}/box.ply"], "-o is also an input"),
+    (
+        ["render", "{o}/asset.prtar", "--light", "{o}/room.light", "--background", "{o}/bg.png"]
+        + ["-o", "{o}/bg.png"],
+        "-o is also an input",
+    ),
+    (["ar", "--scene", "{o}/scene.toml", "--video", "{o}/v.mp4", "-o", "{o}/v.mp4"], "also an"),
+    (
+        ["ar", "--scene", "{o}/scene.toml", "--video", "{o}/v.mp4", "-o", "{o}/w.mp4"]
+        + ["--fisheye", "{o}/w.mp4"],
+        "-o is also an input",
+    ),
+    (
+        ["ar", "--scene", "{o}/scene.toml", "--video", "{o}/v.mp4", "{o}/w.mp4", "-o", "{o}/"],
+        "-o is also an input",
+    ),
+    (
+        ["track", "{o}/bg.png", "--calib", "{o}/calib.json", "-o", "{o}/calib.json"],
+        "-o is also an input",
+    ),
+]
+
+
+@pytest.mark.parametrize("argv,expect", SAME_FILE, ids=lambda v: v if isinstance(v, str) else None)
+def test_an_output_is_never_an_input(files, tmp_path, capsys, argv, expect):
+    # `prtar light env.exr -o env.exr` once replaced the map by its light file, exit 0
+    for name in ("env.exr", "box.ply", "asset.prtar", "room.light", "scene.toml"):
+        (tmp_path / name).write_bytes((files / name).read_bytes())
+    os.link(tmp_path / "env.exr", tmp_path / "env-link.exr")
+    for name in ("bg.png", "v.mp4", "w.mp4", "calib.json"):
+        (tmp_path / name).write_bytes((files / "image.png").read_bytes())
+    filled = [
+        a.replace("{o}", str(tmp_path)).replace("{n}", tmp_path.name).replace("{d}", str(files))
+        for a in argv
+    ]
+    _refused(filled, capsys, expect, tmp_path)
+
+
+def _limited_run(argv, limit_bytes: int, timeout: float = 120.0):
+    """prtar in a child process whose files may not grow past ``limit_bytes``
+    (RLIMIT_FSIZE, SIGXFSZ ignored, inherited by ffmpeg): each write past it fails with
+    EFBIG, as one on a full disk fails with ENOSPC."""
+    import resource
+
+    def limit():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit_bytes, limit_bytes))
+
+    return subprocess.run(
+        [sys.executable, "-m", "prtar", *map(str, argv)],
+        preexec_fn=limit,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
+
+
+#: command → argv writing OUT (a file, or a folder for export)
+FULL_DISK = {
+    "ar": ["ar", "--scene", "{a}/scene.toml", "--video", "{a}/clip.mp4", "-o", "OUT.mp4"],
+    "ar image": ["ar", "--scene", "{a}/scene.toml", "--video", "{a}/frame.png", "-o", "OUT.png"],
+    "light": ["light", "{d}/env.exr", "-o", "OUT.light"],
+    "render": ["render", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT.png"],
+    "render exr": ["render", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT.exr"],
+    "precompute": ["precompute", "{d}/box.ply", "--up", "+Z", "--resolution", "4", "-o", "OUT"],
+    "board": ["board", "-o", "OUT.pdf"],
+    "export": ["export", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT"],
+}
+
+
+@pytest.mark.parametrize("command", sorted(FULL_DISK))
+def test_a_full_disk_is_one_line_and_keeps_the_earlier_output(files, ar_files, tmp_path, command):
+    # on a full disk `prtar ar` once replaced the video by a cut one, "wrote … 10 frames", exit 0
+    argv = [
+        a.replace("{d}", str(files)).replace("{a}", str(ar_files)).replace("OUT", "out")
+        for a in FULL_DISK[command]
+    ]
+    out = tmp_path / argv[-1]
+    argv[-1] = str(out)
+    if command == "export":
+        out.mkdir()
+        (out / "old.txt").write_bytes(OLD)
+        (out / FOLDER_MARKER).write_text(FOLDER_MARKER_TEXT)
+    else:
+        out.write_bytes(OLD)
+    before = _snapshot(tmp_path)
+    proc = _limited_run(argv, 1024)
+    errors = [line for line in proc.stderr.splitlines() if "warning" not in line]
+    assert proc.returncode == 2, proc.stderr
+    assert len(errors) == 1 and "Traceback" not in proc.stderr, proc.stderr
+    assert str(out) in errors[0], errors
+    assert "file too large" in errors[0] or "file size limit" in errors[0].lower(), errors
+    assert "wrote" not in proc.stdout
+    assert _snapshot(tmp_path) == before  # the earlier output, and no temporary file
+    assert sorted(p.name for p in tmp_path.iterdir()) == [out.name]
+
+
+def test_the_video_writer_checks_the_encoder_and_the_frames(tmp_path):
+    # ffmpeg's exit status and the file's own frame count decide, before the rename
+    from prtar.ar.video import VideoWriter, decoded_frames
+    from prtar.errors import PrtarError
+
+    out = tmp_path / "v.mp4"
+    out.write_bytes(OLD)
+    frame = np.zeros((48, 64, 3), np.uint8)
+    with VideoWriter(out, 30.0, (64, 48)) as w:
+        for _ in range(5):
+            w.write(frame)
+    assert decoded_frames(out) == 5
+    data = out.read_bytes()
+    (tmp_path / "cut.mp4").write_bytes(data[: len(data) // 2])
+    assert decoded_frames(tmp_path / "cut.mp4") == 0
+    (tmp_path / "cut.mp4").unlink()
+    with pytest.raises(PrtarError, match="ffmpeg"):
+        with VideoWriter(out, 30.0, (64, 48)) as w:
+            w.write(frame)
+            w._ffmpeg._proc.kill()  # the encoder dies (as on a full disk)
+            w._ffmpeg._proc.wait()
+    assert out.read_bytes() == data and sorted(p.name for p in tmp_path.iterdir()) == ["v.mp4"]
+
+
+def test_a_batch_redoes_a_damaged_earlier_output(ar_files, tmp_path, capsys):
+    # "current" once meant newer and not empty: a cut video was skipped as current
+    out = tmp_path / "composites"
+    argv = ["ar", "--scene", ar_files / "scene.toml", "--video", ar_files / "clip.mp4"]
+    argv = [*map(str, argv), "-o", f"{out}/"]
+    assert main(argv) == 0
+    assert "1 composited, 0 current" in capsys.readouterr().out
+    assert main(argv) == 0
+    assert "0 composited, 1 current" in capsys.readouterr().out
+    video = out / "clip.mp4"
+    data = video.read_bytes()
+    video.write_bytes(data[: len(data) // 2])  # newer than its inputs, not empty, and cut
+    assert main(argv) == 0
+    assert "1 composited, 0 current" in capsys.readouterr().out
+    from prtar.ar.video import decoded_frames
+
+    assert decoded_frames(video) == 10
+
+
+def test_an_image_input_to_an_image_output_is_an_image(ar_files, tmp_path, capsys):
+    # `prtar ar --video frame.png -o out.png` once wrote H.264 bytes into out.png
+    import cv2
+
+    out = tmp_path / "out.png"
+    argv = ["ar", "--scene", ar_files / "scene.toml", "--video", ar_files / "frame.png"]
+    assert main([*map(str, argv), "-o", str(out)]) == 0
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert cv2.imread(str(out)).shape == (240, 320, 3)
+    assert [p.name for p in tmp_path.iterdir()] == ["out.png"]
+    capsys.readouterr()
+    # a video never goes to an image name: refused at the door, for ar and for live
+    argv[-1] = ar_files / "clip.mp4"
+    _refused([*argv, "-o", tmp_path / "out.png"], capsys, "is a video", tmp_path)
+    live = ["live", "--scene", ar_files / "scene.toml", "--camera", ar_files / "clip.mp4"]
+    _refused([*live, "--record", tmp_path / "rec.png"], capsys, "unknown extension", tmp_path)
+
+
+def test_a_failed_validate_leaves_the_earlier_report_whole(files, tmp_path, capsys, monkeypatch):
+    # the report was written file by file: a failure part-way mixed two runs
+    from prtar.validate import report
+
+    out = tmp_path / "report"
+    argv = ["validate", files / "asset.prtar", "--light", files / "room.light", "-o", out]
+    argv = [*map(str, argv), "--size", "16", "--spp", "2", "--no-gi", "--quadrature", "2", "4"]
+    argv += ["--skip", "gl", "truth", "points", "sh"]
+    assert main(argv) == 0
+    capsys.readouterr()
+    before = _snapshot(out)
+    written = []
+    real = report._write_png
+
+    def fail_on_the_second(path, rgb):
+        if written:
+            raise OSError(5, "Input/output error", str(path))
+        written.append(path)
+        real(path, rgb)
+
+    monkeypatch.setattr(report, "_write_png", fail_on_the_second)
+    with pytest.raises(OSError):
+        main(argv)
+    assert _snapshot(out) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["report"]
+
+
+def test_a_signal_just_after_the_rename_says_what_was_written(tmp_path, capsys, monkeypatch):
+    # the new output was in place, and the line said "no output written"
+    from prtar import fileio
+
+    real = os.replace
+
+    def replace_then_signal(src, dst):
+        real(src, dst)
+        raise KeyboardInterrupt  # the signal's exception, raised just after the rename
+
+    monkeypatch.setattr(fileio.os, "replace", replace_then_signal)
+    out = tmp_path / "scene.toml"
+    assert main(["init-scene", str(out)]) == 130
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"written before the signal: {out}" in err, err
+    assert "no output written" not in err and "[marker]" in out.read_text()
+
+    def signal_then_replace(src, dst):
+        raise KeyboardInterrupt  # just before the rename: nothing of this new run is written
+
+    monkeypatch.setattr(fileio.os, "replace", signal_then_replace)
+    assert main(["init-scene", str(tmp_path / "s.toml")]) == 130
+    assert capsys.readouterr().err.endswith("interrupted; no output written\n")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["scene.toml"]
+
+
+def test_a_signal_between_the_folder_renames_keeps_the_earlier_folder(tmp_path):
+    from prtar import fileio
+
+    out = tmp_path / "site"
+    out.mkdir()
+    (out / "old.txt").write_bytes(OLD)
+    real, calls = os.replace, []
+
+    def second_is_interrupted(src, dst):
+        calls.append(dst)
+        if len(calls) == 2:
+            raise KeyboardInterrupt  # after the earlier folder went aside, before the new one
+        real(src, dst)
+
+    fileio.os.replace = second_is_interrupted
+    try:
+        with pytest.raises(KeyboardInterrupt), fileio.atomic_folder(out) as tmp:
+            (tmp / "new.txt").write_bytes(b"new")
+    finally:
+        fileio.os.replace = real
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["site"]
+    assert sorted(p.name for p in out.iterdir()) == ["old.txt"]
+
+
+def test_view_with_frames_ends_once_it_rests(display, files, tmp_path):
+    # `prtar view --frames 3 --still 0.001` once waited at rest for ever
+    argv = ["view", files / "asset.prtar", "--light", files / "room.light", "--size", "64x48"]
+    proc = subprocess.run(
+        [sys.executable, "-m", "prtar", *map(str, argv), "--frames", "3", "--still", "0.001"],
+        env={**os.environ, "DISPLAY": display},
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert proc.returncode == 0, proc.stderr
+
+
+#: background images the web page must not get: (file name, its bytes, what the line says)
+BACKGROUNDS = [
+    ("passwd", b"root:x:0:0:root:/root:/bin/bash\n", "PNG, JPEG or WebP"),
+    ("page.html", b"<script>alert(document.cookie)</script>", "PNG, JPEG or WebP"),
+    ("page.png", b"<script>alert(document.cookie)</script>", "that decodes"),
+    ("cut.png", b"\x89PNG\r\n\x1a\n" + b"\x00" * 64, "that decodes"),
+]
+
+
+@pytest.mark.parametrize("name,data,expect", BACKGROUNDS, ids=[b[0] for b in BACKGROUNDS])
+def test_export_takes_only_a_decodable_image_as_background(
+    files, tmp_path, capsys, name, data, expect
+):
+    # `--background /etc/passwd` was copied into the site; an .html became site/background.html
+    background = tmp_path / name
+    background.write_bytes(data)
+    argv = ["export", files / "asset.prtar", "--light", files / "room.light"]
+    argv += ["--background", background, "-o", tmp_path / "site"]
+    err = _refused(argv, capsys, expect, tmp_path)
+    assert str(background) in err
+
+
+def test_export_writes_the_background_under_its_formats_name(files, tmp_path):
+    import cv2
+
+    photo = tmp_path / "photo.png"  # a JPEG under a .png name
+    ok, jpeg = cv2.imencode(".jpg", np.full((48, 64, 3), 90, np.uint8))
+    photo.write_bytes(jpeg.tobytes())
+    site = tmp_path / "site"
+    argv = ["export", files / "asset.prtar", "--light", files / "room.light", "--quiet"]
+    assert main([*map(str, argv), "--background", str(photo), "-o", str(site)]) == 0
+    assert (site / "background.jpg").read_bytes() == jpeg.tobytes()
+    assert not any(p.name.startswith("background.") and p.suffix != ".jpg" for p in site.iterdir())

@@ -69,7 +69,7 @@ def test_glb_carries_the_coefficients_in_the_world_frame(web_files):
     import trimesh
 
     from prtar import visibility
-    from prtar.render.reference import asset_mesh
+    from prtar.render.geometry import asset_mesh
 
     asset = visibility.load(web_files["asset"])
     vertices, faces, normals, _ = asset_mesh(asset)
@@ -178,13 +178,16 @@ def test_export_bad_input_is_one_line_and_writes_nothing(web_files, tmp_path, ca
         assert list(tmp_path.glob(".site*")) == []  # no temporary folder left behind
     (tmp_path / "file").write_text("x")
     assert main(["export", asset, "--light", light, "-o", str(tmp_path / "file")]) == 2
-    assert "not a folder" in capsys.readouterr().err
+    assert "this is a file; the output is a folder" in capsys.readouterr().err
 
 
 def test_export_replaces_an_old_site_whole(web_files, tmp_path):
+    from prtar.fileio import FOLDER_MARKER, FOLDER_MARKER_TEXT
+
     asset, light = str(web_files["asset"]), str(web_files["lights"]["city"])
     out = tmp_path / "site"
-    out.mkdir()
+    out.mkdir()  # an earlier site of prtar's (a user's folder is refused: tests/cli)
+    (out / FOLDER_MARKER).write_text(FOLDER_MARKER_TEXT)
     (out / "stale.txt").write_text("old")
     assert main(["export", asset, "--light", light, "-o", str(out), "--quiet"]) == 0
     assert not (out / "stale.txt").exists()

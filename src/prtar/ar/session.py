@@ -20,6 +20,7 @@ import time
 
 import numpy as np
 
+from prtar import suffixes
 from prtar.errors import PrtarError
 
 STAGES = (
@@ -329,7 +330,8 @@ def run_ar(
     started: float | None = None,
 ) -> dict:
     """``prtar ar``: track the marker in ``video``, draw the asset lit by the scene's light,
-    write the composite video to ``output`` (atomically). Returns the session's summary
+    write the composite video to ``output`` (atomically; an image name, for an image
+    ``video``, gets the one composite as that image). Returns the session's summary
     (counts, timings, and under "light" the last Light used).
 
     threads : decode, encode and the light feed on their own threads (False: all inline,
@@ -356,7 +358,12 @@ def run_ar(
     )
     reader = ThreadedSource(source) if threads else source
     try:
-        sink = ThreadedWriter(output, source.fps) if threads else _InlineWriter(output, source.fps)
+        if suffixes.suffix(output) in suffixes.LDR_IMAGE:
+            sink = _ImageWriter(output)
+        elif threads:
+            sink = ThreadedWriter(output, source.fps)
+        else:
+            sink = _InlineWriter(output, source.fps)
         with sink:
             summary = session.run(reader, sink, on_frame, progress, started)
     finally:
@@ -368,6 +375,30 @@ def run_ar(
     if poses_path is not None:
         write_json(poses_path, session.records)
     return summary
+
+
+class _ImageWriter:
+    """The one composite of an image input, written as the image ``path`` names (PNG, JPEG…)
+    when the run ends without error; a second frame is a PrtarError (a video goes to a video
+    name)."""
+
+    def __init__(self, path):
+        self.path, self._frame = path, None
+
+    def __enter__(self):
+        return self
+
+    def write(self, rgb):
+        if self._frame is not None:
+            raise PrtarError("an image holds one frame; write the video to an .mp4", self.path)
+        self._frame = rgb
+
+    def __exit__(self, exc_type, *exc):
+        from prtar.ar.video import write_image
+
+        if exc_type is None and self._frame is not None:
+            write_image(self.path, self._frame)
+        return False
 
 
 class _InlineWriter:

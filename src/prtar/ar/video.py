@@ -242,29 +242,154 @@ class ThreadedSource:
 ENCODE_PRESET = "ultrafast"
 
 
-def h264_writer(path, size: tuple[int, int], fps: float, preset: str = ENCODE_PRESET):
-    """imageio-ffmpeg's libx264 writer (yuv420p, plays in browsers) at ``path``, primed: send
-    it (h, w, 3) uint8 RGB frames, then close it. ``size`` (w, h) must be even. Raises where
-    there is no bundled ffmpeg or no libx264."""
-    import imageio_ffmpeg
+class H264Encoder:
+    """libx264 (yuv420p, plays in browsers) in ffmpeg's own process, imageio-ffmpeg's bundled
+    binary, writing ``path``: :meth:`send` (h, w, 3) uint8 RGB frames, then :meth:`close`,
+    which waits for ffmpeg and raises a one-line PrtarError unless it exited 0. Its stderr
+    goes to a temporary file, whose last line is the error's reason ("No space left on
+    device"); it runs in its own session, so a Ctrl-C on the terminal reaches prtar alone,
+    and :meth:`kill` ends it where the run is interrupted. ``name``: the file the errors
+    name (the output a temporary ``path`` becomes; default ``path``)."""
 
-    gen = imageio_ffmpeg.write_frames(
-        str(path),
-        tuple(size),
-        fps=float(fps),
-        codec="libx264",
-        pix_fmt_out="yuv420p",
-        quality=8,
-        macro_block_size=2,
-        ffmpeg_log_level="error",
-        output_params=["-preset", preset],
-    )
-    gen.send(None)
-    return gen
+    def __init__(
+        self,
+        path,
+        size: tuple[int, int],
+        fps: float,
+        preset: str = ENCODE_PRESET,
+        name=None,
+    ):
+        import subprocess
+        import tempfile
+        from fractions import Fraction
+
+        import imageio_ffmpeg
+
+        self.path = Path(path)
+        self.name = self.path if name is None else Path(name)
+        self.frames = 0
+        w, h = (int(v) for v in size)
+        rate = Fraction(float(fps)).limit_denominator()
+        # imageio-ffmpeg's write_frames(quality=8) command: crf = int((1 - 8 / 10) · 51)
+        cmd = [
+            imageio_ffmpeg.get_ffmpeg_exe(),
+            "-y",
+            "-f",
+            "rawvideo",
+            "-vcodec",
+            "rawvideo",
+            "-s",
+            f"{w}x{h}",
+            "-pix_fmt",
+            "rgb24",
+            "-r",
+            str(rate),
+            "-i",
+            "-",
+            "-an",
+            "-vcodec",
+            "libx264",
+            "-pix_fmt",
+            "yuv420p",
+            "-crf",
+            "10",
+            "-v",
+            "error",
+            "-preset",
+            preset,
+            str(self.path),
+        ]
+        self._log = tempfile.TemporaryFile()
+        self._proc = subprocess.Popen(
+            cmd,
+            stdin=subprocess.PIPE,
+            stdout=subprocess.DEVNULL,
+            stderr=self._log,
+            start_new_session=True,
+        )
+
+    def _reason(self) -> str:
+        """ffmpeg's last line on stderr, else how it ended (a signal: a file size limit)."""
+        import signal
+
+        self._log.seek(0)
+        lines = [t.strip() for t in self._log.read().decode(errors="replace").splitlines()]
+        lines = [t for t in lines if t]
+        code = self._proc.returncode
+        if lines:
+            return lines[-1]
+        if code is not None and code < 0:
+            return f"killed by signal {-code} ({signal.strsignal(-code)})"
+        return f"exit status {code}"
+
+    def send(self, rgb: np.ndarray) -> None:
+        try:
+            self._proc.stdin.write(np.ascontiguousarray(rgb, dtype=np.uint8))
+        except (BrokenPipeError, OSError):
+            self._proc.wait()
+            raise PrtarError(f"the encoder (ffmpeg) stopped: {self._reason()}", self.name) from None
+        self.frames += 1
+
+    def close(self) -> None:
+        """Finish the file; PrtarError unless ffmpeg exited 0."""
+        try:
+            try:
+                self._proc.stdin.close()
+            except OSError:
+                pass
+            code = self._proc.wait()
+        except BaseException:
+            self.kill()
+            raise
+        if code != 0:
+            reason = self._reason()
+            self._log.close()
+            raise PrtarError(f"the encoder (ffmpeg) failed: {reason}", self.name)
+        self._log.close()
+
+    def kill(self) -> None:
+        """Stop ffmpeg at once (an interrupted or failed run: its file is thrown away)."""
+        if self._proc.poll() is None:
+            self._proc.kill()
+        self._proc.wait()
+        self._log.close()
+
+
+def h264_writer(path, size: tuple[int, int], fps: float, preset: str = ENCODE_PRESET, name=None):
+    """An :class:`H264Encoder` at ``path``: send it (h, w, 3) uint8 RGB frames, then close
+    it. ``size`` (w, h) must be even. Raises where there is no bundled ffmpeg."""
+    return H264Encoder(path, size, fps, preset, name)
+
+
+def decoded_frames(path) -> int:
+    """How many frames the video at ``path`` holds, 0 where it does not open: its
+    container's count, once its last frame decodes and none follows it (a file cut short,
+    or with no index (moov atom), is 0 or its frames counted one by one)."""
+    import cv2
+
+    cap = cv2.VideoCapture(str(path))
+    try:
+        if not cap.isOpened():
+            return 0
+        count = int(cap.get(cv2.CAP_PROP_FRAME_COUNT) or 0)
+        if count > 0 and cap.set(cv2.CAP_PROP_POS_FRAMES, count - 1):
+            if cap.grab() and not cap.grab():
+                return count
+        cap.release()
+        cap = cv2.VideoCapture(str(path))
+        count = 0
+        while cap.grab():
+            count += 1
+        return count
+    finally:
+        cap.release()
 
 
 class VideoWriter:
-    """mp4 writer that appears at ``path`` only when closed without error.
+    """mp4 writer that appears at ``path`` only when closed without error, and only once
+    the written file decodes with every frame sent (:func:`decoded_frames`): an encoder that
+    failed (its exit status) or a file cut short (a full disk) is a PrtarError, and an
+    earlier file at ``path`` stays as it was.
 
     H.264 (yuv420p, plays in browsers) through imageio-ffmpeg's bundled ffmpeg when it is
     there and the size is even (libx264 at :data:`ENCODE_PRESET`); otherwise OpenCV's
@@ -272,19 +397,26 @@ class VideoWriter:
     """
 
     def __init__(self, path, fps: float, size: tuple[int, int]):
+        from prtar import suffixes
+
         self.path, self.fps, self.size = Path(path), float(fps), tuple(int(s) for s in size)
+        if suffixes.suffix(self.path) not in suffixes.VIDEO:
+            allowed = ", ".join(sorted(suffixes.VIDEO))
+            raise PrtarError(f"a video needs a video name ({allowed})", self.path)
         self._writer = None
         self._ffmpeg = None
         self._ctx = None
+        self._tmp = None
+        self.frames = 0
         self.codec = None
 
     def __enter__(self):
         from prtar.fileio import atomic_path
 
         self._ctx = atomic_path(self.path)
-        tmp = self._ctx.__enter__()
+        self._tmp = self._ctx.__enter__()
         try:
-            self._open(tmp)
+            self._open(self._tmp)
         except BaseException as exc:
             self._ctx.__exit__(type(exc), exc, None)
             raise
@@ -296,9 +428,10 @@ class VideoWriter:
         w, h = self.size
         if w % 2 == 0 and h % 2 == 0:
             try:
-                self._ffmpeg, self.codec = h264_writer(tmp, (w, h), self.fps), "h264"
+                self._ffmpeg = h264_writer(tmp, (w, h), self.fps, name=self.path)
+                self.codec = "h264"
                 return
-            except Exception:  # no bundled ffmpeg / no libx264: OpenCV below
+            except Exception:  # no bundled ffmpeg: OpenCV below
                 self._ffmpeg = None
         self._writer = cv2.VideoWriter(
             str(tmp), cv2.VideoWriter_fourcc(*"mp4v"), self.fps, self.size
@@ -313,16 +446,42 @@ class VideoWriter:
         if rgb.shape[1::-1] != self.size:
             raise ValueError(f"frame size {rgb.shape[1::-1]} ≠ video size {self.size}")
         if self._ffmpeg is not None:
-            self._ffmpeg.send(np.ascontiguousarray(rgb, dtype=np.uint8))
+            self._ffmpeg.send(rgb)
         else:
             self._writer.write(cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
+        self.frames += 1
 
-    def __exit__(self, *exc):
+    def _finish(self) -> None:
+        """Close the encoder; PrtarError unless it succeeded and the file holds every frame."""
         if self._ffmpeg is not None:
-            self._ffmpeg.close()
+            encoder, self._ffmpeg = self._ffmpeg, None
+            encoder.close()
         if self._writer is not None:
             self._writer.release()
-        return self._ctx.__exit__(*exc)
+            self._writer = None
+        if self.frames and (got := decoded_frames(self._tmp)) != self.frames:
+            raise PrtarError(
+                f"the written video decodes with {got} of its {self.frames} frames (a full "
+                "disk?); the earlier output is kept",
+                self.path,
+            )
+
+    def __exit__(self, *exc):
+        if exc[0] is not None:  # the run failed: throw the file away, the encoder with it
+            if self._ffmpeg is not None:
+                self._ffmpeg.kill()
+                self._ffmpeg = None
+            if self._writer is not None:
+                self._writer.release()
+            return self._ctx.__exit__(*exc)
+        try:
+            self._finish()
+        except BaseException as error:
+            if self._ffmpeg is not None:
+                self._ffmpeg.kill()
+            self._ctx.__exit__(type(error), error, error.__traceback__)
+            raise
+        return self._ctx.__exit__(None, None, None)
 
 
 class ThreadedWriter:
@@ -393,11 +552,9 @@ def write_image(path, rgb: np.ndarray) -> None:
     """Write an RGB uint8 image (PNG/JPEG by suffix) atomically."""
     import cv2
 
-    from prtar.fileio import atomic_path
+    from prtar.render.image import write_encoded
 
-    with atomic_path(path) as tmp:
-        if not cv2.imwrite(str(tmp), cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR)):
-            raise PrtarError("cannot write image", path)
+    write_encoded(path, cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
 
 
 def write_json(path, obj) -> None:

@@ -157,6 +157,18 @@ def _quiet_stdout() -> None:
         pass
 
 
+def _interrupted(signum: int | None) -> str:
+    """What a signal-ended run says: which outputs were renamed into place before it came
+    (``prtar.fileio.written``; a signal can land just after the last rename), else none."""
+    from prtar import fileio
+
+    name = "terminated" if signum is not None and signum != 2 else "interrupted"
+    done = fileio.written()
+    if not done:
+        return f"{name}; no output written"
+    return f"{name}; written before the signal: {', '.join(map(str, done))}; nothing else"
+
+
 def main(argv: list[str] | None = None) -> int:
     # A bad input is reported once, by prtar, on one line: keep OpenCV's and FFmpeg's own
     # warnings about the same file or camera off the terminal (set before cv2 loads).
@@ -204,19 +216,24 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except KeyboardInterrupt:
         sig = signals.signum
-        name = "terminated" if sig is not None and sig != 2 else "interrupted"
-        print(f"{command}: {name}; no output written", file=sys.stderr)
+        print(f"{command}: {_interrupted(sig)}", file=sys.stderr)
         return 128 + (sig or 2)
     except BrokenPipeError:
         _quiet_stdout()
         return 141
-    except Exception:
+    except Exception as exc:
         if signals.signum is None:
-            raise  # a bug: the traceback is for the developers
+            from prtar.fileio import no_room
+
+            error = no_room(exc, getattr(exc, "filename", None))
+            if error is None:
+                raise  # a bug: the traceback is for the developers
+            # a full disk outside prtar.fileio's writers (a cache, a scratch file)
+            print(f"{command}: error: {error}", file=sys.stderr)
+            return 2
         # Interrupted inside a library's import: trimesh keeps the KeyboardInterrupt as an
         # "ExceptionWrapper" module that then fails on use. The signal, not a bug, ended it.
-        name = "terminated" if signals.signum != 2 else "interrupted"
-        print(f"{command}: {name}; no output written", file=sys.stderr)
+        print(f"{command}: {_interrupted(signals.signum)}", file=sys.stderr)
         return 128 + signals.signum
     finally:
         warnings.showwarning = previous_show

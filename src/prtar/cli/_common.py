@@ -20,8 +20,10 @@ OUTPUT_SUFFIXES: dict[str, frozenset[str] | None] = {
     "json": frozenset({".json"}),
     "calibration": suffixes.CALIBRATION,
     "toml": frozenset({".toml"}),
+    "recording": suffixes.VIDEO,  # prtar live --record: a video, never an image
     "file": None,  # light files and assets: binary archives under any name
-    "folder": None,
+    "folder": None,  # a folder prtar writes whole (prtar.fileio.atomic_folder)
+    "batch": None,  # a folder a batch writes its files into, one by one
 }
 
 
@@ -80,18 +82,28 @@ def declare_outputs(p: argparse.ArgumentParser, **kinds: str) -> None:
     p.set_defaults(_outputs={dest: (kind, labels[dest]) for dest, kind in kinds.items()})
 
 
-def check_output(path: str | os.PathLike, kind: str = "file", option: str = "-o") -> Path:
+def check_output(
+    path: str | os.PathLike,
+    kind: str = "file",
+    option: str = "-o",
+    force: bool = False,
+    check_replaceable: bool = True,
+) -> Path:
     """PrtarError (one line naming the path and the option) unless ``path`` can be written.
 
-    Refused before any work: a name that is a folder (or, for ``kind="folder"``, a file), a
+    Refused before any work: a name that is a folder (or, for a folder kind, a file), a
     suffix the writer does not know, a parent that is a file, a folder we may not write in.
+    A ``"folder"`` output replaces the whole folder, so an existing one must be empty or
+    prtar's own (it holds ``prtar.fileio.FOLDER_MARKER``) unless ``force``; the current
+    folder, one above it and the home folder are refused even then (:func:`check_outputs`
+    asks first whether the folder holds an input, the more precise reason).
     """
     text = os.fspath(path)
     path = Path(path)
-    if not text or (text.endswith(("/", os.sep)) and kind != "folder"):
+    if not text or (text.endswith(("/", os.sep)) and kind not in ("folder", "batch")):
         raise PrtarError(f"{option}: give a file name, not a folder", text)
     allowed = OUTPUT_SUFFIXES[kind]
-    if kind == "folder":
+    if kind in ("folder", "batch"):
         if path.exists() and not path.is_dir():
             raise PrtarError(f"{option}: this is a file; the output is a folder", path)
     else:
@@ -112,15 +124,103 @@ def check_output(path: str | os.PathLike, kind: str = "file", option: str = "-o"
     except OSError as exc:
         why = exc.strerror or type(exc).__name__
         raise PrtarError(f"{option}: cannot write in {parent} ({why.lower()})", path) from None
+    if kind == "folder" and check_replaceable:
+        _check_replaceable(path, option, force)
     return path
 
 
+def _check_replaceable(path: Path, option: str, force: bool) -> None:
+    """PrtarError unless the folder ``path`` may be replaced whole (see :func:`check_output`)."""
+    from prtar.fileio import FOLDER_MARKER
+
+    where = path.resolve()
+    cwd = Path.cwd().resolve()
+    if where == cwd or where in cwd.parents or where == Path.home().resolve():
+        what = "the home folder" if where == Path.home().resolve() else "the current folder"
+        raise PrtarError(
+            f"{option}: this is {what} or holds it, and the output replaces the whole "
+            "folder: give a folder of its own",
+            path,
+        )
+    if not path.is_dir() or force or (path / FOLDER_MARKER).is_file():
+        return
+    if any(path.iterdir()):
+        raise PrtarError(
+            f"{option}: this folder holds files prtar did not write, and the output replaces "
+            "the whole folder: give a new or empty folder, or --force to replace it",
+            path,
+        )
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    """Whether two paths name one file (or folder): the same inode where both exist (hard
+    links, symbolic links, ``./x`` and ``x``), else the same resolved path."""
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return a.resolve() == b.resolve()
+
+
+def input_paths(args: argparse.Namespace, outputs=()) -> list[Path]:
+    """Every argument of the command, other than the ``outputs`` (dests), that names an
+    existing file or folder: what the command reads."""
+    found = []
+    for dest, value in vars(args).items():
+        if dest.startswith("_") or dest in outputs or dest in ("func", "command"):
+            continue
+        for v in value if isinstance(value, (list, tuple)) else [value]:
+            if isinstance(v, (str, os.PathLike)) and os.fspath(v) and os.path.exists(v):
+                found.append(Path(v))
+    return found
+
+
+def check_distinct(outputs, inputs) -> None:
+    """PrtarError when an output is an input, two outputs are one file, or a ``"folder"``
+    output (replaced whole) holds an input. ``outputs``: (option, path, kind) triples."""
+    outputs = [(option, Path(path), kind) for option, path, kind in outputs]
+    for option, out, kind in outputs:
+        for given in inputs:
+            if _same_file(out, Path(given)):
+                raise PrtarError(f"{option} is also an input: write the output elsewhere", out)
+            if kind == "folder" and out.resolve() in Path(given).resolve().parents:
+                raise PrtarError(
+                    f"{option}: this folder holds the input {given}, and the output replaces "
+                    "the whole folder: give a folder of its own",
+                    out,
+                )
+    for i, (option, out, _) in enumerate(outputs):
+        for other, out2, _ in outputs[i + 1 :]:
+            if _same_file(out, out2):
+                raise PrtarError(f"{option} and {other} name the same file", out)
+
+
 def check_outputs(args: argparse.Namespace) -> None:
-    """:func:`check_output` for every output :func:`declare_outputs` named and that was given."""
-    for dest, (kind, option) in getattr(args, "_outputs", {}).items():
+    """:func:`check_output` for every output :func:`declare_outputs` named and that was
+    given, then :func:`check_distinct` against the command's :func:`input_paths`."""
+    declared = getattr(args, "_outputs", {})
+    force = bool(getattr(args, "force", False))
+    given = []
+    for dest, (kind, option) in declared.items():
         value = getattr(args, dest, None)
         if value:
-            check_output(value, kind, option)
+            check_output(value, kind, option, force, check_replaceable=False)
+            given.append((option, value, kind))
+    if given:
+        check_distinct(given, input_paths(args, declared))
+    for option, value, kind in given:
+        if kind == "folder":
+            _check_replaceable(Path(value), option, force)
+
+
+def add_force(p: argparse.ArgumentParser) -> None:
+    """``--force`` of the commands that write a folder whole (``export``, ``validate``,
+    ``demo``): replace an existing folder that prtar did not write."""
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help="replace the output folder even if it holds files prtar did not write (they "
+        "are deleted)",
+    )
 
 
 def check_input(path: str | os.PathLike, what: str = "file", option: str | None = None) -> Path:

@@ -3,8 +3,10 @@
 Several videos (or ``-o`` ending in ``/``) are a batch: each ``--video V`` goes to
 ``OUTPUT/<stem of V>.mp4`` (its poses to ``POSES/<stem>.json`` when ``--poses`` names a
 folder), under one progress display; a video that fails is named and the rest finish (exit 2
-at the end); an output newer than its video, the scene file and the fisheye input is current
-and skipped unless ``--force``.
+at the end); an output newer than its video, the scene file and the fisheye input, that
+decodes with as many frames as the video has, is current and skipped unless ``--force``.
+An image ``--video`` with an image ``-o`` writes the one composite as that image; a video
+never goes to an image name.
 """
 
 from __future__ import annotations
@@ -14,8 +16,10 @@ import os
 from prtar.cli._common import (
     add_command,
     add_component_budget,
+    check_distinct,
     check_input,
     check_output,
+    input_paths,
     warn_if_truncated,
 )
 from prtar.suffixes import is_image as suffixes_is_image
@@ -160,28 +164,48 @@ def run(args) -> int:
     if len(videos) == 1 and not str(args.output).endswith(("/", os.sep)):
         args.video = videos[0]
         check_output(args.output, "video", "-o")
+        outputs = [("-o", args.output, "video")]
         if args.poses:
             check_output(args.poses, "json", "--poses")
+            outputs.append(("--poses", args.poses, "json"))
+        check_distinct(outputs, input_paths(args, ("output", "poses")))
         from prtar.cli import STARTED
 
         _one(args, started=STARTED)  # its first frame counted from the command's start
         return 0
-    check_output(args.output, "folder", "-o")
+    check_output(args.output, "batch", "-o")
     if args.poses:
-        check_output(args.poses, "folder", "--poses")
+        check_output(args.poses, "batch", "--poses")
     stems = [os.path.splitext(os.path.basename(str(v)))[0] for v in videos]
     twice = sorted({s for s in stems if stems.count(s) > 1})
     if twice:
         raise PrtarError(f"two videos would write {twice[0]}.mp4: rename one", args.output)
+    outputs = [("-o", os.path.join(args.output, s + ".mp4"), "video") for s in stems]
+    if args.poses:
+        outputs += [("--poses", os.path.join(args.poses, s + ".json"), "json") for s in stems]
+    check_distinct(outputs, input_paths(args, ("output", "poses")))
     return _batch(args, videos, stems)
 
 
-def _current(output: str, inputs: list[str]) -> bool:
-    """An output that exists, is not empty, and is newer than every input file."""
+def _current(output: str, inputs: list[str], video: str) -> bool:
+    """An output newer than every input file that decodes with as many frames as ``video``
+    (its header's count; one for an image): a damaged or cut earlier output is not current."""
+    from prtar.ar.video import FrameSource, decoded_frames
+
     if not os.path.isfile(output) or os.path.getsize(output) == 0:
         return False
     newest = max((os.path.getmtime(p) for p in inputs if p and os.path.isfile(p)), default=0.0)
-    return os.path.getmtime(output) >= newest
+    if os.path.getmtime(output) < newest:
+        return False
+    try:
+        source = FrameSource(video)
+    except Exception:  # an unreadable video is the run's to report, not this check's
+        return False
+    try:
+        expected = len(source)
+    finally:
+        source.close()
+    return expected > 0 and decoded_frames(output) == expected
 
 
 def _batch(args, videos: list[str], stems: list[str]) -> int:
@@ -203,7 +227,7 @@ def _batch(args, videos: list[str], stems: list[str]) -> int:
             one.video = video
             one.output = os.path.join(args.output, stem + ".mp4")
             one.poses = os.path.join(args.poses, stem + ".json") if args.poses else None
-            if not args.force and _current(one.output, [video, args.scene, args.fisheye]):
+            if not args.force and _current(one.output, [video, args.scene, args.fisheye], video):
                 skipped.append(video)
             else:
                 try:

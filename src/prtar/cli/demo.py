@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, declare_outputs
+from prtar.cli._common import add_command, add_force, declare_outputs
 
 
 def register(sub) -> None:
@@ -16,6 +16,7 @@ def register(sub) -> None:
     )
     p.add_argument("-o", "--output", default="demo_out", help="output folder")
     p.add_argument("--short", action="store_true", help="a short sequence (for a quick check)")
+    add_force(p)
     declare_outputs(p, output="folder")
     p.set_defaults(func=run)
 

@@ -7,7 +7,14 @@ from __future__ import annotations
 
 import sys
 
-from prtar.cli._common import add_command, add_material, asset_material, load_light
+from prtar.cli._common import (
+    add_command,
+    add_force,
+    add_material,
+    asset_material,
+    declare_outputs,
+    load_light,
+)
 from prtar.errors import PrtarError
 
 
@@ -37,7 +44,11 @@ def register(sub) -> None:
         "material for every part (default: each part's own glTF material); the page's sliders "
         "edit base colour, roughness and metallic of a ggx material of one part",
     )
-    p.add_argument("--background", metavar="IMG", help="photo to composite over (optional)")
+    p.add_argument(
+        "--background",
+        metavar="IMG",
+        help="photo to composite over (optional; PNG, JPEG or WebP, which browsers show)",
+    )
     p.add_argument(
         "--cosine",
         choices=("accurate", "sg"),
@@ -46,6 +57,8 @@ def register(sub) -> None:
     )
     p.add_argument("-o", "--output", required=True, metavar="SITE", help="folder to write")
     p.add_argument("--quiet", action="store_true", help="no summary")
+    add_force(p)
+    declare_outputs(p, output="folder")
     p.set_defaults(func=run)
 
 
@@ -66,12 +79,15 @@ def run(args) -> int:
     from prtar import suffixes, visibility, web
     from prtar.cli._common import parse_material
     from prtar.render.picture import PLAIN_GREY
+    from prtar.web.export import background_image
 
     if suffixes.is_mesh(args.asset):
         raise PrtarError(
             f"this is a mesh; make an asset first: prtar precompute {args.asset} -o ASSET",
             args.asset,
         )
+    if args.background is not None:
+        background_image(args.background)  # before the loading: a bad one fails at once
     material = parse_material(args.material)
     asset = visibility.load(args.asset)
     material = asset_material(asset, material)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, add_component_budget, check_input
+from prtar.cli._common import add_command, add_component_budget, check_input, declare_outputs
 
 
 def register(sub) -> None:
@@ -24,11 +24,12 @@ def register(sub) -> None:
         default=None,
         help="fisheye camera (index, video, folder or URL; default: the scene's light)",
     )
-    p.add_argument("--record", help="also write the composite as an mp4 here")
+    p.add_argument("--record", help="also write the composite as a video (.mp4) here")
     p.add_argument("--poses", help="write the per-frame poses as JSON here")
     p.add_argument("--max-frames", type=int, default=None, help="stop after N frames")
     p.add_argument("--snapshots", default=".", help="folder for the s key's snapshots")
     add_component_budget(p)
+    declare_outputs(p, record="recording", poses="json")
     p.set_defaults(func=run)
 
 

@@ -139,6 +139,16 @@ RESULT_OPTIONS = (
 SUFFIX = ".prtar"
 
 
+#: ``--workers`` at most this many per CPU: each worker is a single-threaded process, so more
+#: than a few per core only adds start-up time and memory
+WORKERS_PER_CPU = 4
+
+
+def max_workers() -> int:
+    """The most local Dask workers ``--workers`` may start on this machine."""
+    return WORKERS_PER_CPU * (os.cpu_count() or 1)
+
+
 def memory_needed(points: int, resolution: int) -> int:
     """Bytes the SSDF matrix of ``points`` points on the 6R² grid takes (float32), the part
     of an in-memory precompute that grows with both: a lower bound on its peak memory."""
@@ -165,8 +175,11 @@ def _check(args):
         raise PrtarError(f"--error-target must be > 0 radians, got {args.error_target}")
     if args.floor_resolution < 1 or not 0 < args.floor_extent < float("inf"):
         raise PrtarError("--floor-resolution must be ≥ 1 and --floor-extent finite and > 0")
-    if args.workers is not None and args.workers < 1:
-        raise PrtarError(f"--workers must be ≥ 1, got {args.workers}")
+    if args.workers is not None and not 1 <= args.workers <= max_workers():
+        raise PrtarError(
+            f"--workers must be in 1 … {max_workers()} ({WORKERS_PER_CPU} per CPU of this "
+            f"machine), got {args.workers}"
+        )
     memory = None
     if args.memory is not None:
         try:
@@ -283,7 +296,7 @@ def run(args) -> int:
 
     from rich.console import Console
 
-    from prtar.cli._common import check_output
+    from prtar.cli._common import check_distinct, check_output, input_paths
     from prtar.errors import PrtarError
     from prtar.visibility import cluster
 
@@ -291,8 +304,12 @@ def run(args) -> int:
     paths = outputs(args.model, args.output)
     options = {k: getattr(args, k) for k in RESULT_OPTIONS}
     batch = len(paths) > 1 or paths[0] != args.output
-    # before any work: the output folder (a batch) or file can be written
-    check_output(args.output, "folder" if batch else "file")
+    # before any work: the output folder (a batch) or file can be written, and no output is
+    # an input
+    check_output(args.output, "batch" if batch else "file")
+    check_distinct(
+        [("-o", path, "file") for path in paths], input_paths(args, ("output", "scratch"))
+    )
     if batch:
         os.makedirs(args.output, exist_ok=True)
     args.digests = {}

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from prtar import suffixes
 from prtar.cli import _common
-from prtar.cli._common import add_command, declare_outputs, finite, load_asset
+from prtar.cli._common import add_command, add_force, declare_outputs, finite, load_asset
 from prtar.errors import PrtarError
 
 MATERIALS = ("diffuse", "glossy", "metal", "model")
@@ -79,6 +79,7 @@ def register(sub) -> None:
     )
     p.add_argument("--variant", default=None, help="Mitsuba variant (default: llvm_ad_rgb)")
     p.add_argument("-o", "--output", required=True, help="report folder")
+    add_force(p)
     declare_outputs(p, output="folder")
     p.set_defaults(func=run)
 
@@ -180,7 +181,12 @@ def run(args) -> int:
             progress=lambda message: status.update(message),
         )
     title = f"prtar validate: {os.path.basename(args.scene)} under {args.light}, {args.material}"
-    index = report.write(result, args.output, title)
+    from prtar.fileio import atomic_folder
+
+    # the report is built beside the output and swapped in whole: a failure part-way leaves
+    # the earlier report as it was, never a mix of two runs
+    with atomic_folder(args.output) as folder:
+        index = Path(args.output) / report.write(result, folder, title).name
     for name, problem in result.errors.items():
         console.print(f"[red]{name} failed:[/] {problem}")
     for row in result.metrics:

@@ -83,7 +83,8 @@ def register(sub) -> None:
         "--frames",
         type=int,
         default=0,
-        help="quit after this many frames, the still included (0: run until closed)",
+        help="quit after this many frames, the still included, or once the view rests on its "
+        "still (0: run until closed)",
     )
     p.set_defaults(func=run)
 
@@ -195,6 +196,8 @@ def run(args) -> int:
             now = time.perf_counter()
             step = stills.step(camera, glfw.get_framebuffer_size(window), now)
             if step == "rest":  # the still is on screen: nothing to draw until an input
+                if args.frames:  # a bounded run ends here: no frame comes without an input
+                    break
                 if stills.exposed:
                     show(stills.drawn)
                     stills.exposed = False

@@ -11,8 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from prtar.errors import PrtarError
-from prtar.fileio import atomic_path, atomic_write_bytes
+from prtar.fileio import atomic_write_bytes
 from prtar.validate import metrics
 
 
@@ -22,12 +21,10 @@ def _slug(name: str) -> str:
 
 def _write_png(path: Path, rgb01: np.ndarray) -> None:
     """(h, w, 3) display values in [0, 1] → an 8-bit PNG, atomically."""
-    import cv2
+    from prtar.render.image import write_encoded
 
     rgb8 = (np.clip(rgb01, 0, 1) * 255 + 0.5).astype(np.uint8)
-    with atomic_path(path) as tmp:
-        if not cv2.imwrite(str(tmp), np.ascontiguousarray(rgb8[..., ::-1])):
-            raise PrtarError("could not write image", path)
+    write_encoded(path, rgb8[..., ::-1])
 
 
 def summary(validation) -> dict:

@@ -14,10 +14,11 @@ The folder it writes works from any static server (``python -m http.server``)::
     lights/NAME.prtw    one per light: the lobes (JSON header), the prefiltered levels
                         (seam-padded cube maps) and the floor weights T(ω) = L ω_z dΩ on the
                         asset's direction grid; the page's drop zone takes these files
-    background.*        the photo to composite over, when one is given
+    background.*        the photo to composite over, when one is given: a PNG, JPEG or WebP
+                        that decodes, under this fixed name with its format's extension
 
 Everything is written under a temporary folder beside the output, which then replaces it
-whole (no half-written site).
+whole (``prtar.fileio.atomic_folder``: no half-written site).
 """
 
 from __future__ import annotations
@@ -25,13 +26,13 @@ from __future__ import annotations
 import json
 import os
 import shutil
-import tempfile
 from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.fileio import atomic_folder
 from prtar.render.gl import layout
 from prtar.render.gl import materials as glmat
 from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
@@ -47,6 +48,42 @@ LIGHT_FORMAT = "prtar-web-light"
 #: when every value fits: half the download of float32 for ≤ 2⁻¹¹ relative rounding
 HALF_MAX = 65000.0
 STATIC_FILES = ("index.html", "prtar-viewer.js")
+#: The backdrops the page takes (formats every browser shows), by the suffix a user's file
+#: may have, and the signature its first bytes must carry → the site's file's extension.
+BACKGROUND_SUFFIXES = frozenset({".png", ".jpg", ".jpeg", ".webp"})
+BACKGROUND_SIGNATURES = ((b"\x89PNG\r\n\x1a\n", ".png"), (b"\xff\xd8\xff", ".jpg"))
+
+
+def background_image(path: str | os.PathLike) -> tuple[bytes, str]:
+    """A backdrop's bytes and the extension its site file gets: PrtarError unless ``path``
+    is a PNG, JPEG or WebP image (by suffix and by its first bytes) that decodes. Only an
+    image reaches the site, under a fixed name: a page or a script cannot."""
+    import cv2
+
+    path = Path(path)
+    if path.is_dir():
+        raise PrtarError("--background: this is a folder, not an image", path)
+    if not path.is_file():
+        raise PrtarError("--background: no such background image", path)
+    if path.suffix.lower() not in BACKGROUND_SUFFIXES:
+        raise PrtarError(
+            f"--background must be a PNG, JPEG or WebP image, got {path.suffix or 'no'!s} "
+            "extension",
+            path,
+        )
+    data = path.read_bytes()
+    suffix = next((s for sig, s in BACKGROUND_SIGNATURES if data.startswith(sig)), None)
+    if suffix is None and data[:4] == b"RIFF" and data[8:12] == b"WEBP":
+        suffix = ".webp"
+    # decoded at an eighth of its size: a check that it is an image, not a full decode
+    decoded = (
+        None
+        if suffix is None
+        else cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_REDUCED_GRAYSCALE_8)
+    )
+    if decoded is None or decoded.size == 0:
+        raise PrtarError("--background: not a PNG, JPEG or WebP image that decodes", path)
+    return data, suffix
 
 
 def light_container(
@@ -70,7 +107,7 @@ def light_container(
     residual = None
     if asset is not None:
         from prtar.render import hybrid
-        from prtar.render.reference import world_sh_transfer
+        from prtar.render.geometry import world_sh_transfer
         from prtar.render.shading import residual_transfer
 
         if sample is None:
@@ -95,7 +132,7 @@ def light_container(
     floor_resolution = None
     if asset is not None and has_floor(asset):
         from prtar.render import shading
-        from prtar.render.reference import world_to_local_rotation
+        from prtar.render.geometry import world_to_local_rotation
 
         floor_resolution = int(asset.resolution)
         weights = shading.floor_light_weights(
@@ -209,18 +246,20 @@ def export_site(
     """Write the static site for ``asset`` lit by ``lights`` (name → Light) in ``material``.
 
     background : an image file copied beside the page as the default composite backdrop
+        (:func:`background_image`: PNG, JPEG or WebP, checked before any work)
     cosine : the diffuse cosine treatment (default ``prtar.render.shading.DEFAULT_COSINE``)
     plain_grey : linear radiance of the page's ``background=plain`` backdrop (`prtar render`'s)
     returns : dict(files {name: bytes}, total bytes, vertices, components)
     """
     from prtar.render import shading
-    from prtar.render.reference import asset_mesh
+    from prtar.render.geometry import asset_mesh
 
     if not lights:
         raise PrtarError("export needs at least one light")
     cosine = shading.DEFAULT_COSINE if cosine is None else cosine
     if cosine not in shading.COSINE_MODES:
         raise PrtarError(f"cosine must be one of {shading.COSINE_MODES}, got {cosine!r}")
+    backdrop = None if background is None else background_image(background)
     static = _static_dir()
     missing = [f for f in STATIC_FILES if not (static / f).is_file()]
     if missing:
@@ -236,8 +275,8 @@ def export_site(
     normal_mapped = any(p["defines"].get("NORMAL_MAP") for p in prepared_parts)
     if normal_mapped:
         # as the GL object pass: the tangent takes the 16th vertex input, 11 vec4s are left
+        from prtar.render.geometry import truncated_components
         from prtar.render.gl.objects import NORMAL_MAP_MAX_COMPONENTS
-        from prtar.render.reference import truncated_components
 
         if np.shape(asset.coefficients)[1] > NORMAL_MAP_MAX_COMPONENTS:
             asset = truncated_components(asset, NORMAL_MAP_MAX_COMPONENTS)
@@ -255,12 +294,7 @@ def export_site(
     out_dir = Path(out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise PrtarError("output exists and is not a folder", out_dir)
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
-    umask = os.umask(0)  # mkdtemp makes the folder private (0700); a site is for serving
-    os.umask(umask)
-    os.chmod(tmp, 0o777 & ~umask)
-    try:
+    with atomic_folder(out_dir) as tmp:
         for name in STATIC_FILES:
             shutil.copyfile(static / name, tmp / name)
         from prtar.render.gl.objects import upload_mesh
@@ -287,12 +321,9 @@ def export_site(
             (tmp / "lights" / f"{name}.prtw").write_bytes(container.pack(lmeta, ltex))
             light_names.append(name)
         background_name = None
-        if background is not None:
-            background = Path(background)
-            if not background.is_file():
-                raise PrtarError("no such background image", background)
-            background_name = "background" + background.suffix.lower()
-            shutil.copyfile(background, tmp / background_name)
+        if backdrop is not None:
+            background_name = "background" + backdrop[1]
+            (tmp / background_name).write_bytes(backdrop[0])
         lo, hi = vertices.min(axis=0), vertices.max(axis=0)
         names = material.names if isinstance(material, Parts) else ()
         scene = {
@@ -330,16 +361,6 @@ def export_site(
         files = {
             str(p.relative_to(tmp)): p.stat().st_size for p in sorted(tmp.rglob("*")) if p.is_file()
         }
-        if out_dir.exists():
-            old = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.old.", dir=out_dir.parent))
-            os.replace(out_dir, old / "site")
-            os.replace(tmp, out_dir)
-            shutil.rmtree(old)
-        else:
-            os.replace(tmp, out_dir)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     return {
         "files": files,
         "total": sum(files.values()),

@@ -88,7 +88,7 @@ def decode(data: Any, schema: type, path, what: str, style: str = "dotted"):
     except msgspec.ValidationError as exc:
         message, _, at = str(exc).partition(" - at `")
         text, keys = _where(at.rstrip("`")) if at else ("", [])
-        unknown = re.fullmatch(r"Object contains unknown field `(.*)`", message)
+        unknown = re.fullmatch(r"Object contains unknown field `(.*)`", message, re.DOTALL)
         if unknown:
             name = unknown.group(1)
             known = _fields_at(schema, keys)
@@ -101,14 +101,15 @@ def decode(data: Any, schema: type, path, what: str, style: str = "dotted"):
                 problem = f"{prefix}unknown section [{name}]{hint}"
             else:
                 problem = f"{prefix}unknown key {_name(text, name, style)!r}{hint}"
-        elif missing := re.fullmatch(r"Object missing required field `(.*)`", message):
+        elif missing := re.fullmatch(r"Object missing required field `(.*)`", message, re.DOTALL):
             problem = f"{what or 'the file'} lacks {_name(text, missing.group(1), style)}"
         else:
             message = message.replace("`", "")
             message = message[:1].lower() + message[1:]
             where = f"{_name(text, '', style)}: " if text else ""
             problem = f"{prefix}{where}{message}"
-        raise PrtarError(problem, path) from None
+        # one line whatever the file's keys hold
+        raise PrtarError(problem.replace("\r", "\\r").replace("\n", "\\n"), path) from None
 
 
 def _name(text: str, key: str, style: str) -> str:

@@ -329,16 +329,18 @@ def archive_format(path: str | os.PathLike) -> str | None:
 
     import numpy as np
 
+    from prtar import checks
+
     if not zipfile.is_zipfile(path):
         return None
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            raw = data["manifest"] if "manifest" in data.files else None
-            if raw is None:
-                return None
-            text = raw.tobytes().decode() if raw.dtype == np.uint8 else str(raw)
+    try:  # the manifest member alone, its size checked before it is decompressed
+        members = checks.read_members(path, {"manifest": (None, ("uint8", "str"))}, "", 64 << 20)
+        raw = members.get("manifest")
+        if raw is None:
+            return None
+        text = raw.tobytes().decode() if raw.dtype == np.uint8 else str(raw)
         manifest = json.loads(text)
-    except (OSError, ValueError, KeyError, zipfile.BadZipFile, UnicodeDecodeError):
+    except (PrtarError, ValueError, UnicodeDecodeError, RecursionError):
         return None
     return manifest.get("format") if isinstance(manifest, dict) else None
 

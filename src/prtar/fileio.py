@@ -231,3 +231,17 @@ def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
     """Write ``data`` to ``path`` atomically."""
     with atomic_path(path) as tmp:
         tmp.write_bytes(data)
+
+
+def atomic_write_image(path: str | os.PathLike, bgr) -> None:
+    """Write an 8- or 16-bit BGR(A) image (OpenCV's order) atomically, in the format
+    ``path``'s suffix names. Encoded in memory (``cv2.imencode``) and written by Python, so
+    that a failed write is an OSError (one line: :func:`no_room`), not libpng's own words on
+    stderr and a bare False."""
+    import cv2
+    import numpy as np
+
+    ok, data = cv2.imencode(Path(path).suffix.lower(), np.ascontiguousarray(bgr))
+    if not ok:
+        raise PrtarError("could not encode the image", path)
+    atomic_write_bytes(path, data.tobytes())

@@ -208,9 +208,14 @@ def load(path) -> Calibration:
 
 
 def save(path, calibration: Calibration) -> None:
-    """Write OpenCV-compatible YAML atomically."""
+    """Write OpenCV-compatible YAML (or the XML / JSON the suffix names) atomically.
+
+    Written to memory first and then by Python: ``cv2.FileStorage`` writing a file says
+    nothing when the disk is full and leaves it cut short.
+    """
+    suffix = {".xml": ".xml", ".json": ".json"}.get(os.path.splitext(str(path))[1].lower())
     with atomic_path(path) as tmp:
-        fs = cv2.FileStorage(str(tmp), cv2.FILE_STORAGE_WRITE)
+        fs = cv2.FileStorage(suffix or ".yml", cv2.FILE_STORAGE_WRITE | cv2.FILE_STORAGE_MEMORY)
         fs.write("model", calibration.model)
         if calibration.image_size is not None:
             fs.write("image_width", int(calibration.image_size[0]))
@@ -224,7 +229,7 @@ def save(path, calibration: Calibration) -> None:
             fs.write("D", np.asarray(calibration.distortion, float).reshape(-1, 1))
         fs.write("rms", float(calibration.rms))
         fs.write("views", int(calibration.views))
-        fs.release()
+        tmp.write_text(fs.releaseAndGetString())
 
 
 def scale_intrinsics(K: np.ndarray, size_from: tuple[int, int], size_to: tuple[int, int]):

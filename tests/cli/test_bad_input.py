@@ -730,9 +730,10 @@ def test_an_output_is_never_an_input(files, tmp_path, capsys, argv, expect):
 
 
 def _limited_run(argv, limit_bytes: int, timeout: float = 120.0):
-    """prtar in a child process whose files may not grow past ``limit_bytes``
-    (RLIMIT_FSIZE, SIGXFSZ ignored, inherited by ffmpeg): each write past it fails with
-    EFBIG, as one on a full disk fails with ENOSPC."""
+    """``python ARGV…`` in a child process whose files may not grow past ``limit_bytes``
+    (RLIMIT_FSIZE, SIGXFSZ ignored): each write past it fails with EFBIG, as one on a full
+    disk fails with ENOSPC; ffmpeg, its child, is killed by SIGXFSZ instead (Python's
+    subprocess restores that signal), as it would stop on ENOSPC."""
     import resource
 
     def limit():
@@ -740,7 +741,7 @@ def _limited_run(argv, limit_bytes: int, timeout: float = 120.0):
         resource.setrlimit(resource.RLIMIT_FSIZE, (limit_bytes, limit_bytes))
 
     return subprocess.run(
-        [sys.executable, "-m", "prtar", *map(str, argv)],
+        [sys.executable, *map(str, argv)],
         preexec_fn=limit,
         capture_output=True,
         text=True,
@@ -748,36 +749,50 @@ def _limited_run(argv, limit_bytes: int, timeout: float = 120.0):
     )
 
 
-#: command → argv writing OUT (a file, or a folder for export)
+#: command → (argv writing OUT: a file, or a folder for export; the file size limit, bytes)
 FULL_DISK = {
-    "ar": ["ar", "--scene", "{a}/scene.toml", "--video", "{a}/clip.mp4", "-o", "OUT.mp4"],
-    "ar image": ["ar", "--scene", "{a}/scene.toml", "--video", "{a}/frame.png", "-o", "OUT.png"],
-    "light": ["light", "{d}/env.exr", "-o", "OUT.light"],
-    "render": ["render", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT.png"],
-    "render exr": ["render", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT.exr"],
-    "precompute": ["precompute", "{d}/box.ply", "--up", "+Z", "--resolution", "4", "-o", "OUT"],
-    "board": ["board", "-o", "OUT.pdf"],
-    "export": ["export", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT"],
+    "ar": (["ar", "--scene", "{a}/scene.toml", "--video", "{a}/clip.mp4", "-o", "OUT.mp4"], 1024),
+    "ar image": (
+        ["ar", "--scene", "{a}/scene.toml", "--video", "{a}/frame.png", "-o", "OUT.png"],
+        1024,
+    ),
+    "light": (["light", "{d}/env.exr", "-o", "OUT.light"], 1024),
+    "render": (["render", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT.png"], 1024),
+    "render exr": (
+        ["render", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT.exr"],
+        1024,
+    ),
+    "precompute": (
+        ["precompute", "{d}/box.ply", "--up", "+Z", "--resolution", "4", "-o", "OUT"],
+        1024,
+    ),
+    "inspect --png": (["inspect", "{d}/asset.prtar", "--vertex", "0", "--png", "OUT.png"], 1024),
+    "board": (["board", "-o", "OUT.pdf"], 1024),
+    "init-scene": (["init-scene", "OUT.toml"], 1024),  # it never replaces a file: none before
+    "track": (
+        ["track", "{a}/frame.png", "--calib", "{a}/calib.yaml", "--marker", "4x4_50:0:0.15"]
+        + ["-o", "OUT.json"],
+        128,
+    ),
+    "export": (["export", "{d}/asset.prtar", "--light", "{d}/room.light", "-o", "OUT"], 1024),
 }
 
 
 @pytest.mark.parametrize("command", sorted(FULL_DISK))
 def test_a_full_disk_is_one_line_and_keeps_the_earlier_output(files, ar_files, tmp_path, command):
     # on a full disk `prtar ar` once replaced the video by a cut one, "wrote … 10 frames", exit 0
-    argv = [
-        a.replace("{d}", str(files)).replace("{a}", str(ar_files)).replace("OUT", "out")
-        for a in FULL_DISK[command]
-    ]
-    out = tmp_path / argv[-1]
-    argv[-1] = str(out)
+    argv, limit = FULL_DISK[command]
+    out = tmp_path / argv[-1].replace("OUT", "out")
+    argv = [a.replace("{d}", str(files)).replace("{a}", str(ar_files)) for a in argv[:-1]]
+    argv.append(str(out))
     if command == "export":
         out.mkdir()
         (out / "old.txt").write_bytes(OLD)
         (out / FOLDER_MARKER).write_text(FOLDER_MARKER_TEXT)
-    else:
+    elif command != "init-scene":
         out.write_bytes(OLD)
-    before = _snapshot(tmp_path)
-    proc = _limited_run(argv, 1024)
+    before, names = _snapshot(tmp_path), sorted(p.name for p in tmp_path.iterdir())
+    proc = _limited_run(["-m", "prtar", *argv], limit)
     errors = [line for line in proc.stderr.splitlines() if "warning" not in line]
     assert proc.returncode == 2, proc.stderr
     assert len(errors) == 1 and "Traceback" not in proc.stderr, proc.stderr
@@ -785,7 +800,26 @@ def test_a_full_disk_is_one_line_and_keeps_the_earlier_output(files, ar_files, t
     assert "file too large" in errors[0] or "file size limit" in errors[0].lower(), errors
     assert "wrote" not in proc.stdout
     assert _snapshot(tmp_path) == before  # the earlier output, and no temporary file
-    assert sorted(p.name for p in tmp_path.iterdir()) == [out.name]
+    assert sorted(p.name for p in tmp_path.iterdir()) == names
+
+
+def test_a_full_disk_never_cuts_a_calibration_file(tmp_path):
+    # cv2.FileStorage writing a file says nothing on a full disk and leaves it cut short
+    out = tmp_path / "calib.yaml"
+    out.write_bytes(OLD)
+    code = (
+        "import numpy as np\n"
+        "from prtar import intrinsics\n"
+        "from prtar.errors import PrtarError\n"
+        "c = intrinsics.Calibration(np.eye(3), np.zeros(5), (64, 48))\n"
+        "try:\n"
+        f"    intrinsics.save({str(out)!r}, c)\n"
+        "except PrtarError as exc:\n"
+        "    print(exc)\n"
+    )
+    proc = _limited_run(["-c", code], 128)
+    assert "file too large" in proc.stdout, (proc.stdout, proc.stderr)
+    assert out.read_bytes() == OLD and [p.name for p in tmp_path.iterdir()] == ["calib.yaml"]
 
 
 def test_the_video_writer_checks_the_encoder_and_the_frames(tmp_path):

@@ -2,10 +2,11 @@
 GStreamer pipelines) and sinks (mp4 files, images, JSON), each optionally on its own thread.
 
 Frames inside prtar are RGB uint8 (OpenCV's BGR stays at this boundary). Video is read with
-``cv2.VideoCapture`` and written as H.264 through imageio-ffmpeg (or ``cv2.VideoWriter``
-mp4v where that is missing) to a temporary file that is renamed into place when complete
-(``prtar.fileio.atomic_path``). Nothing here knows about markers, light or rendering: the
-loop (``prtar.ar.session``) and the light feed (``prtar.ar.lightsource``) both read from here.
+``cv2.VideoCapture`` and written as H.264 by imageio-ffmpeg's bundled ffmpeg (or
+``cv2.VideoWriter`` mp4v where that is missing) to a temporary file that is renamed into
+place when complete and checked (``prtar.fileio.atomic_path``, :class:`VideoWriter`).
+Nothing here knows about markers, light or rendering: the loop (``prtar.ar.session``) and the
+light feed (``prtar.ar.lightsource``) both read from here.
 """
 
 from __future__ import annotations
@@ -552,9 +553,9 @@ def write_image(path, rgb: np.ndarray) -> None:
     """Write an RGB uint8 image (PNG/JPEG by suffix) atomically."""
     import cv2
 
-    from prtar.render.image import write_encoded
+    from prtar.fileio import atomic_write_image
 
-    write_encoded(path, cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
+    atomic_write_image(path, cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
 
 
 def write_json(path, obj) -> None:

@@ -7,7 +7,7 @@ import os
 
 import numpy as np
 
-from prtar.fileio import atomic_path
+from prtar.fileio import atomic_write_image
 from prtar.lighting import fit, sh
 from prtar.lighting.envmap import linear_to_srgb, resample_equirect
 from prtar.sg import grids
@@ -45,8 +45,6 @@ def tonemap(image: np.ndarray, exposure: float) -> np.ndarray:
 def write_preview(path: str | os.PathLike, light, height: int = 128) -> None:
     """PNG of three equirect panels: the map, the SG mixture's radiance, and the irradiance
     seen by a white Lambertian surface facing each direction (E/π, from the SG fit)."""
-    import cv2
-
     env = resample_equirect(light.environment, height)
     d = grids.equirect_directions(height, 2 * height).reshape(-1, 3)
     recon = light.lobes.evaluate(d).reshape(env.shape)
@@ -55,6 +53,4 @@ def write_preview(path: str | os.PathLike, light, height: int = 128) -> None:
     gap = np.full((height, 4, 3), 255, np.uint8)
     panels = [tonemap(env, exposure), gap, tonemap(recon, exposure), gap, tonemap(irr, exposure)]
     picture = np.concatenate(panels, axis=1)
-    with atomic_path(path) as tmp:
-        if not cv2.imwrite(str(tmp), picture[..., ::-1]):
-            raise OSError(f"could not write {path}")
+    atomic_write_image(path, picture[..., ::-1])

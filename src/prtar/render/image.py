@@ -13,7 +13,7 @@ import numpy as np
 from prtar import checks
 from prtar.color import linear_to_srgb, srgb_to_linear
 from prtar.errors import PrtarError
-from prtar.fileio import atomic_path, atomic_write_bytes, no_room_in_words
+from prtar.fileio import atomic_path, atomic_write_image, no_room_in_words
 from prtar.suffixes import LDR_IMAGE as LDR_SUFFIXES  # what OpenCV writes
 
 __all__ = ["linear_to_srgb", "srgb_to_linear"]  # prtar.color's, float64, clipped (re-exported)
@@ -81,22 +81,8 @@ def write_image(
     if alpha is not None and suffix in {".png", ".tif", ".tiff"}:
         a8 = np.round(np.clip(alpha, 0, 1) * 255).astype(np.uint8)
         bgr = np.concatenate([bgr, a8[..., None]], axis=-1)
-    write_encoded(path, bgr)
+    atomic_write_image(path, bgr)
     return path
-
-
-def write_encoded(path: str | os.PathLike, bgr: np.ndarray) -> None:
-    """Write an 8- or 16-bit BGR(A) image atomically in the format ``path``'s suffix names.
-
-    Encoded in memory (``cv2.imencode``) and written by Python, so that a failed write is an
-    OSError (``prtar.fileio``'s one line for a full disk), not libpng's own words on stderr.
-    """
-    import cv2
-
-    ok, data = cv2.imencode(Path(path).suffix.lower(), np.ascontiguousarray(bgr))
-    if not ok:
-        raise PrtarError("could not encode the image", path)
-    atomic_write_bytes(path, data.tobytes())
 
 
 def read_image_linear(path: str | os.PathLike) -> np.ndarray:

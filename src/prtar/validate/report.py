@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from prtar.fileio import atomic_write_bytes
+from prtar.fileio import atomic_write_bytes, atomic_write_image
 from prtar.validate import metrics
 
 
@@ -21,10 +21,8 @@ def _slug(name: str) -> str:
 
 def _write_png(path: Path, rgb01: np.ndarray) -> None:
     """(h, w, 3) display values in [0, 1] → an 8-bit PNG, atomically."""
-    from prtar.render.image import write_encoded
-
     rgb8 = (np.clip(rgb01, 0, 1) * 255 + 0.5).astype(np.uint8)
-    write_encoded(path, rgb8[..., ::-1])
+    atomic_write_image(path, rgb8[..., ::-1])
 
 
 def summary(validation) -> dict:

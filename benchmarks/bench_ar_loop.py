@@ -24,7 +24,8 @@ Variants, one lever added at a time, all timed in the same run:
   projected bounds (scissor);
 - ``floor_lookup``: + the floor ratio looked up in the composite pass instead of drawn by the
   floor pass (``prtar.ar.compose.FloorLookup``);
-- ``budget``: + the SSDF component budget on llvmpipe (``compose.SOFTWARE_COMPONENTS``);
+- ``budget``: + the SSDF component budget on llvmpipe
+  (``settings.CPU_CAMERA_RATE``'s ``max_components``);
 - ``preset``: + libx264 at ``video.ENCODE_PRESET`` instead of ffmpeg's default (medium) —
   the ``prtar ar`` default; from here on every variant has it; ``budget_k24``,
   ``budget_k16``: smaller budgets;
@@ -84,10 +85,10 @@ VARIANTS = {
     "budget": {**_MEDIUM},
     "preset": {},
     # the GL renderer's own anti-aliasing defaults (four specular taps, the occlusion-edge
-    # resolve) instead of the loop's SOFTWARE_AA on llvmpipe: what they cost the loop
+    # resolve) instead of the loop's settings.CPU_CAMERA_RATE on llvmpipe: what they cost the loop
     "preset_full_aa": {"compositor_options": {"specular_aa": True, "occlusion_edges": True}},
     # the specular light at each lobe's visible part (GLRenderer's default) instead of
-    # SOFTWARE_AA's lobe axis: what it would cost the loop
+    # CPU_CAMERA_RATE's lobe axis: what it would cost the loop
     "preset_visible_part": {"compositor_options": {"visible_part": True}},
     "superfast": {"encode_preset": "superfast"},  # the default before ultrafast
     "budget_k24": {"compositor_options": {"max_components": 24}},

@@ -146,7 +146,8 @@ def test_coloured_light_casts_a_coloured_shadow_in_the_composite(sequence, ar_in
 def test_a_still_frame_is_the_renderers_defaults_composited(sequence, ar_inputs):
     # reference: a compositor whose renderer has GLRenderer's own defaults (prtar render's:
     # anti-aliased with the adaptive supersampling, per-pixel diffuse, every component) —
-    # SOFTWARE_AA's camera-rate options set back to their defaults — drawing the same frame
+    # settings.STILL instead of the camera-rate preset — drawing the same frame
+    from prtar.render import settings
     from prtar.render.gl.renderer import is_software
 
     sc, args = _sphere(sequence, ar_inputs)
@@ -154,10 +155,7 @@ def test_a_still_frame_is_the_renderers_defaults_composited(sequence, ar_inputs)
         live = compose.Compositor(*args, sc.exposure, "gl", 4, diffuse="auto")
     except PrtarError as exc:
         pytest.skip(f"no GL here: {exc}")
-    defaults = dict.fromkeys(compose.SOFTWARE_AA)  # None: each option's default
-    full = compose.Compositor(
-        *args, sc.exposure, "gl", 4, ctx=live._gl.ctx, max_components=None, **defaults
-    )
+    full = compose.Compositor(*args, sc.exposure, "gl", 4, ctx=live._gl.ctx, preset=settings.STILL)
     frame, pose = sequence.frames[0], sequence.marker_to_camera[0]
     live.draw(frame, pose, still=True)
     still = live.read(frame).astype(int)

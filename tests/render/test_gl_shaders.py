@@ -8,6 +8,7 @@ import subprocess
 import numpy as np
 import pytest
 
+from prtar.render import settings
 from prtar.render.gl import shaders
 
 GLSLANG = shutil.which("glslangValidator")
@@ -32,16 +33,20 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
     materials["ggx-normal-emissive"] = textured
     for model, material in materials.items():
         prepared = glmat.prepare(material)
+        vertex = settings.Sampling(diffuse="vertex")
         for cosine in ("sg", "accurate"):
             # K = 48 SSDF components, the most a pass takes
-            sources = object_sources(prepared, 12, LEVELS, cosine, "vertex", target)
+            plain = settings.Shading(cosine=cosine, specular_aa="off")
+            sources = object_sources(prepared, 12, LEVELS, plain, vertex, target)
             programs[f"object-{model}-{cosine}"] = sources["object"]
             programs[f"transfer-{model}-{cosine}"] = sources["transfer"]
-        # specular anti-aliasing (both targets). Per-sample shading (GL_ARB_gpu_shader5's
-        # `sample` qualifier) is desktop-only and beyond glslang's partial support of that
-        # extension: Mesa compiles it in tests/render/test_gl.py.
-        aa = object_sources(prepared, 12, LEVELS, "accurate", "pixel", target, specular_aa=True)
-        programs[f"object-{model}-specular-aa"] = aa["object"]
+        # specular anti-aliasing (both targets), each variant. Per-sample shading
+        # (GL_ARB_gpu_shader5's `sample` qualifier) is desktop-only and beyond glslang's
+        # partial support of that extension: Mesa compiles it in tests/render/test_gl.py.
+        for aa in ("taps", "full", "lobe"):
+            shading = settings.Shading(cosine="accurate", specular_aa=aa)
+            sources = object_sources(prepared, 12, LEVELS, shading, settings.Sampling(), target)
+            programs[f"object-{model}-specular-aa-{aa}"] = sources["object"]
     programs["floor"] = floor_sources(target)
     # composite and blit: the AR composite over a camera frame and the live window's quads
     for name in ("depth", "coverage", "display", "composite", "blit"):

@@ -5,6 +5,7 @@ PRT images against the brute-force ground truth."""
 import numpy as np
 import pytest
 
+from prtar.errors import PrtarError
 from prtar.render import ground_truth, reference, shading
 from prtar.render.camera import Camera
 from prtar.sg import SGArray
@@ -174,7 +175,7 @@ def test_render_options(plate):
     cam = Camera.orbit(0.0, 60.0, 1.2, width=8, height=6)
     with pytest.raises(ValueError, match="samples"):
         reference.render(plate, scenes.constant_light(), _lambert(0.5), cam, samples=0)
-    with pytest.raises(ValueError, match="cosine"):
+    with pytest.raises(PrtarError, match="cosine must be one of sg, accurate"):  # as GL's
         reference.render(plate, scenes.constant_light(), _lambert(0.5), cam, cosine="x")
     calls = []
     out = reference.render(

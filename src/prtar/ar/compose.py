@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.render import settings
 from prtar.render.gl import shaders
 
 
@@ -71,31 +72,6 @@ def floor_axis_tables(floor_points: np.ndarray, floor_shape, samples: int = FLOO
     at = np.zeros((len(t), 3))
     at[:, :2] = lo + t[:, None] * (hi - lo)
     return lo, hi, floor_grid_coords(at, points, floor_shape)
-
-
-#: SSDF components ``prtar ar``/``live`` draw on a CPU rasteriser (llvmpipe): a frame budget.
-#: On the demo's bunny (K = 48, 640×480) the loop's CPU was 62.4 / 55.3 / 52.5 / 53.1 ms a
-#: frame at K = 48 / 32 / 24 / 16 (one run, load 6–8, benchmarks/bench_ar_loop.py), and the
-#: object's pixels scored 45.4 / 39.5 / 34.4 / 34.9 / 31.2 dB PSNR against K = 48 at K = 40 /
-#: 32 / 24 / 16 / 12 (benchmarks/accuracy_ar_loop.py): 32 takes most of the saving at the
-#: smallest cost (docs/benchmarks.md, "AR loop"). A GPU draws them all.
-SOFTWARE_COMPONENTS = 32
-#: The anti-aliasing ``prtar ar`` / ``prtar live`` use on a CPU rasteriser, unless given: still
-#: coverage AA and geometric specular AA, but one widened lobe instead of the four specular
-#: taps and the plain coverage resolve instead of the occlusion-edge one (the GL renderer's
-#: defaults elsewhere): 27.7 against 24.6 fps end to end on the quiet 2-core machine, the
-#: first pass of issue 15's accuracy (docs/benchmarks.md, "AR loop"; docs/accuracy.md), and no
-#: adaptive supersampling (``refine``: 16 shadings per refined pixel, which a CPU cannot pay at
-#: camera rate), and the specular light at each lobe's own axis, not at its visible part
-#: (``visible_part``: +2.8 ms of render, +2.5 ms CPU a frame, 28.6 against 30.0 fps in one run
-#: of the loop; docs/benchmarks.md, "AR loop"). On a GPU the renderer's defaults; a paused
-#: live frame (``Compositor.draw(still=True)``) too.
-SOFTWARE_AA = {
-    "specular_aa": "lobe",
-    "occlusion_edges": False,
-    "refine": False,
-    "visible_part": False,
-}
 
 
 class FloorLookup:
@@ -256,8 +232,12 @@ class Compositor:
     floor_lookup : with ``gl_composite``, the floor ratio computed in the composite pass
         (:class:`FloorLookup`) instead of by the renderer's floor pass
     max_components : the GL renderer's frame budget in SSDF components
-        (``GLRenderer(max_components=…)``); "auto": :data:`SOFTWARE_COMPONENTS` on a CPU
-        rasteriser (llvmpipe), all of them on a GPU; None: all
+        (``GLRenderer(max_components=…)``); "auto": the camera-rate preset's for the device
+        (``prtar.render.settings.camera_rate``: fewer on a CPU rasteriser, all on a GPU);
+        None: all
+    preset : the GL renderer's settings (``prtar.render.settings``); None: the camera-rate
+        preset for the device and ``samples`` (``settings.camera_rate``)
+    **gl_options : single settings over that preset (``prtar.render.settings`` field names)
     ``timings`` holds the last frame's render / readback / composite seconds.
     """
 
@@ -279,6 +259,7 @@ class Compositor:
         bounded: bool = True,
         floor_lookup: bool = True,
         max_components="auto",
+        preset: settings.Preset | None = None,
         **gl_options,
     ):
         from prtar.ar import lens as lens_
@@ -308,15 +289,13 @@ class Compositor:
         if renderer in ("auto", "gl"):
             try:
                 from prtar.render.gl import GLRenderer
-                from prtar.render.gl.renderer import create_context, is_software
+                from prtar.render.gl.renderer import create_context
 
                 ctx = create_context() if ctx is None else ctx
-                components = max_components
-                if components == "auto":
-                    components = SOFTWARE_COMPONENTS if is_software(ctx) else None
-                if is_software(ctx) and samples > 1:
-                    # the camera-rate anti-aliasing on a CPU rasteriser (SOFTWARE_AA)
-                    gl_options = {**SOFTWARE_AA, **gl_options}
+                if preset is None:
+                    preset = settings.camera_rate(settings.Device.of_context(ctx), samples)
+                if max_components != "auto":
+                    gl_options = {"max_components": max_components, **gl_options}
                 self._gl = GLRenderer(
                     asset,
                     light,
@@ -325,7 +304,8 @@ class Compositor:
                     samples=samples,
                     ctx=ctx,
                     diffuse=diffuse,
-                    max_components=components,
+                    shading=preset.shading,
+                    sampling=preset.sampling,
                     **gl_options,
                 )
             except Exception as exc:  # moderngl raises plain Exceptions without a context

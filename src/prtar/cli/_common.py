@@ -270,15 +270,16 @@ def add_asset_and_light(p: argparse.ArgumentParser) -> None:
 
 
 def add_component_budget(p: argparse.ArgumentParser) -> None:
-    """``--max-components`` of the AR commands (``prtar.ar.compose.SOFTWARE_COMPONENTS``)."""
-    from prtar.ar.compose import SOFTWARE_COMPONENTS
+    """``--max-components`` of the AR commands (``settings.camera_rate``'s budget)."""
+    from prtar.render.settings import CPU_CAMERA_RATE
 
     p.add_argument(
         "--max-components",
         type=int,
         default=None,
         help="draw only the first K SSDF PCA components, a frame budget (default: "
-        f"{SOFTWARE_COMPONENTS} on a CPU rasteriser such as llvmpipe, all on a GPU)",
+        f"{CPU_CAMERA_RATE.shading.max_components} on a CPU rasteriser such as llvmpipe, all "
+        "on a GPU)",
     )
 
 

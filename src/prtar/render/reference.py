@@ -21,12 +21,13 @@ and with ``terms=True`` also ``diffuse`` and ``specular`` (h, w, 3), premultipli
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from prtar.render import hybrid as hybrid_
-from prtar.render import raster, shading
+from prtar.render import raster, settings, shading
 from prtar.render.camera import Camera
 from prtar.render.geometry import (  # noqa: F401 - also reference's API
     asset_mesh,
@@ -35,6 +36,7 @@ from prtar.render.geometry import (  # noqa: F401 - also reference's API
     world_sh_transfer,
     world_to_local_rotation,
 )
+from prtar.render.shading import SPECULAR_AA_TAPS
 
 #: Pixel samples shaded per batch (bounds memory: ~K × lobes × 4 corners × 4 bytes each).
 CHUNK = 8192
@@ -357,36 +359,61 @@ def render(
     material,
     camera: Camera,
     samples: int = 1,
-    cosine: str = shading.DEFAULT_COSINE,
+    cosine: str | None = None,
     terms: bool = False,
     scene: Scene | None = None,
     progress=None,
-    specular_aa: bool | str = False,
-    hybrid: bool = shading.DEFAULT_HYBRID,
+    specular_aa: bool | str | None = None,
+    hybrid: bool | None = None,
     max_lobes: int | None = None,
-    visible_part: bool = shading.DEFAULT_VISIBLE_SHIFT,
+    visible_part: bool | None = None,
+    *,
+    shading: settings.Shading | None = None,
 ) -> dict[str, np.ndarray]:
     """Render ``asset`` lit by ``light`` with ``material`` (module docstring for outputs).
 
-    samples : sub-pixel grid per axis (samples² rays per pixel) for anti-aliased coverage
-    specular_aa : specular anti-aliasing over one sample's footprint (1/samples pixel;
-        ``prtar.render.shading``, "Specular anti-aliasing": four taps, lobes widened, sharing
-        the centre's visibility lookup) — what the GL renderer does by default when it
-        anti-aliases; "full": each tap looks its own visibility up, "lobe": one lobe widened
-        by the whole footprint's spread (``GLRenderer``'s ``specular_aa`` of the same names)
-    cosine : diffuse cosine treatment, see ``prtar.render.shading``
-    scene : a cached :class:`Scene` of the asset (built when None)
-    progress : optional callable(done, total) after each batch
-    hybrid : add the light's SH residual through the asset's SH transfer vectors when both
-    have them (``prtar.render.shading``), with each lobe's share between the SSDF and the SH
-    fitted to the asset's visibility sample (``prtar.render.hybrid``)
-    max_lobes : the light cut to this many lobes after the split (``Light.limited``), as
-    ``GLRenderer(max_lobes=…)`` does
-    visible_part : the specular lobes' light read at the axis of their visible part
-    (``shading.lobe_visibility``); False: at the lobe's axis, as ``GLRenderer(visible_part=
-    False)``
-    returns : dict of float32 images (color, alpha, floor_ratio[, diffuse, specular])
+    Parameters
+    ----------
+    samples : int
+        Sub-pixel grid per axis (samples² rays per pixel) for anti-aliased coverage.
+    terms : bool
+        Also return the diffuse and specular terms.
+    scene : Scene, optional
+        A cached :class:`Scene` of the asset (built when None).
+    progress : callable, optional
+        ``progress(done, total)`` after each batch.
+    shading : prtar.render.settings.Shading, optional
+        What the rendering equation evaluates, as the GL renderer takes it (default: the
+        still's, without specular AA: the reference supersamples instead). Its
+        ``specular_aa`` works over one sample's footprint (1/samples pixel; "auto" is off
+        here); ``max_components`` renders ``geometry.truncated_components`` of the asset.
+    cosine, specular_aa, hybrid, max_lobes, visible_part
+        Single fields of ``shading`` given directly (None: ``shading``'s own).
+
+    Returns
+    -------
+    dict
+        float32 images: color, alpha, floor_ratio[, diffuse, specular].
     """
+    given = {
+        "cosine": cosine,
+        "specular_aa": specular_aa,
+        "hybrid": hybrid,
+        "max_lobes": max_lobes,
+        "visible_part": visible_part,
+    }
+    chosen = dataclasses.replace(
+        shading or settings.Shading(specular_aa=settings.SpecularAA.OFF),
+        **{k: v for k, v in given.items() if v is not None},
+    )
+    aa = chosen.specular_aa
+    if aa == settings.SpecularAA.AUTO:
+        aa = settings.SpecularAA.OFF
+    if chosen.max_components is not None:
+        asset = truncated_components(asset, chosen.max_components)
+        scene = None if scene is None or scene.asset is not asset else scene
+    cosine, hybrid, visible_part = chosen.cosine, chosen.hybrid, chosen.visible_part
+    max_lobes = chosen.max_lobes
     scene = scene or Scene.from_asset(asset, material)
     scene.ensure_tangents(material)
     if scene.face_parts is None or len(scene.face_parts) != len(scene.faces):
@@ -404,17 +431,18 @@ def render(
     for start in range(0, n, CHUNK):
         sl = slice(start, min(start + CHUNK, n))
         origins, directions = camera.pixel_rays(pixels[sl])
-        if specular_aa:
+        if aa != settings.SpecularAA.OFF:
             frag = fragments(scene, origins, directions, camera, pixels[sl], 1.0 / int(samples))
         else:
             frag = fragments(scene, origins, directions)
         owner = pixel_of[sl]
         ratio = np.ones((len(owner), 3))
         if frag.on_object.any():
-            taps = ((0.0, 0.0),) if specular_aa == "lobe" else shading.SPECULAR_AA_TAPS
+            lobe = aa == settings.SpecularAA.LOBE
+            taps = ((0.0, 0.0),) if lobe else SPECULAR_AA_TAPS
             shaded = shade_parts(
-                scene, frag, light, material, cosine, hybrid, specular_aa != "full", taps,
-                visible_part,
+                scene, frag, light, material, cosine, hybrid, aa != settings.SpecularAA.FULL,
+                taps, visible_part,
             )  # fmt: skip
             hit_owner = owner[frag.on_object]
             for k in keys:

@@ -760,7 +760,7 @@ def shade(
     sh_transfer :
     (m, 9) interpolated SH transfer vectors or None (no hybrid term);  visible_part : the
     specular lobes' light read at the axis of their visible part (:func:`lobe_visibility`),
-    or False: at the lobe's own axis (the thesis's form, cheaper; ``compose.SOFTWARE_AA``'s)
+    or False: at the lobe's own axis (the thesis's form, cheaper; ``settings.CPU_CAMERA_RATE``'s)
     returns : dict(color, diffuse, specular) each (m, 3) float
     """
     m = len(normals)

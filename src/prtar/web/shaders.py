@@ -23,8 +23,11 @@ three.js ``RawShaderMaterial``\\ s:
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
+from prtar.render import settings
 from prtar.render.gl import refine, shaders
 from prtar.render.gl.floor import floor_sources
 from prtar.render.gl.objects import coefficient_groups, object_sources
@@ -47,13 +50,21 @@ def programs(
     groups = coefficient_groups(int(coefficient_count))
     prepared = prepared_material if isinstance(prepared_material, list) else [prepared_material]
     out = {}
+    # the page's settings (settings.WEB: it always anti-aliases, widening the lobes as
+    # GLRenderer does then), resolved as for a GPU: the browser decides coverage or MSAA
+    web, sampling = settings.resolve(
+        dataclasses.replace(settings.WEB.shading, cosine=cosine),
+        settings.WEB.sampling,
+        settings.Device(software=False),
+    )
+    # the refinement's sub-samples are the footprint: no specular AA (RefinePass.refine)
+    plain = dataclasses.replace(web, specular_aa=settings.SpecularAA.OFF)
     for i, mat in enumerate(prepared):
-        # the page always anti-aliases (4 samples): it widens the lobes as GLRenderer does then
-        objects = object_sources(mat, groups, levels, cosine, "pixel", "es300", specular_aa=True)
+        objects = object_sources(mat, groups, levels, web, sampling, "es300")
         out[object_program(i)] = objects["object"]
-        # the refinement's sub-samples are the footprint: no specular AA (RefinePass.refine)
-        plain = object_sources(mat, groups, levels, cosine, "pixel", "es300", specular_aa=False)
-        out[object_program(i, plain=True)] = plain["object"]
+        out[object_program(i, plain=True)] = object_sources(
+            mat, groups, levels, plain, sampling, "es300"
+        )["object"]
     if with_floor:
         out["floor"] = floor_sources("es300")
     for name in ("depth", "coverage", "display"):

@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.render import settings
 from prtar.render.gl import layout, shaders
 from prtar.render.gl import materials as glmat
 from prtar.render.gl.light import MAX_LOBES
@@ -55,44 +56,37 @@ def object_sources(
     prepared: dict,
     groups: int,
     level_count: int,
-    cosine: str = "sg",
-    diffuse: str = "pixel",
+    shading: settings.Shading,
+    sampling: settings.Sampling,
     target: str = "gl330",
-    specular_aa: bool | str = False,
-    sample_shading: bool = False,
-    visible_part: bool = True,
 ) -> dict:
-    from prtar.render import shading
-
     """The object and transfer programs' sources for one material and asset layout.
 
-    prepared : ``materials.prepare(material)``;  groups : vec4s of SSDF coefficients;
-    level_count : prefiltered levels;  cosine : "sg" | "accurate";  diffuse : "pixel" |
-    "vertex";  target : ``shaders.TARGETS``;  specular_aa : (True, or "full": each tap its
-    own SSDF lookup) specular AA, the lobes widened by the normal's
-    spread over the pixel;  sample_shading : shade every sample (desktop only);
-    visible_part : the specular light at each lobe's visible part (``shading.lobe_visibility``)
-    or, False, at its own axis
-    returns : dict(object={vertex, fragment}, transfer={vertex}, defines)
+    Parameters
+    ----------
+    prepared : dict
+        ``materials.prepare(material)``.
+    groups : int
+        vec4s of SSDF coefficients.
+    level_count : int
+        The light's prefiltered levels.
+    shading, sampling : prtar.render.settings.Shading, Sampling
+        Resolved settings (``settings.resolve``): their ``glsl_defines``.
+    target : str
+        ``shaders.TARGETS``.
+
+    Returns
+    -------
+    dict
+        ``object`` {vertex, fragment}, ``transfer`` {vertex}, ``defines``.
     """
     defines = {
-        "MAX_LOBES": MAX_LOBES,
-        "LEVELS": int(level_count),
-        "COSINE_ACCURATE": int(cosine == "accurate"),
-        "DIFFUSE_PER_VERTEX": int(diffuse == "vertex"),
-        "SPECULAR_AA": int(bool(specular_aa)),
-        "SPECULAR_AA_SHARED": int(specular_aa != "full"),
-        "SPECULAR_AA_TAP_COUNT": 1 if specular_aa == "lobe" else len(shading.SPECULAR_AA_TAPS),
-        # the specular lobes' visible part (shading.lobe_visibility), floats
-        "VISIBLE_PART": int(bool(visible_part)),
-        "VISIBLE_SHIFT_RANGE": float(shading.VISIBLE_SHIFT_RANGE),
-        "VISIBLE_SHIFT_MAX": float(shading.VISIBLE_SHIFT_MAX),
-        "SSDF_GRADIENT_STEP": float(shading.SSDF_GRADIENT_STEP),
-        "SAMPLE_SHADING": int(bool(sample_shading)),
+        **settings.glsl_defines(shading, sampling, MAX_LOBES, level_count),
         **prepared["defines"],
     }
     shader = prepared["shader"]
     transfer = shaders.object_snippets(shader, groups, program="transfer")
+    sample_shading = sampling.antialias == settings.Antialias.SAMPLE
     extensions = ("GL_ARB_gpu_shader5",) if sample_shading else ()
     return {
         "object": shaders.assemble(
@@ -138,10 +132,9 @@ def upload_mesh(asset, normal_mapped: bool) -> dict:
 class ObjectPass:
     """asset, material : the layer contracts (a ``prtar.materials.Parts``: one draw per part,
     each with its own material's program, uniforms and textures);  tables : {"fh": ...,
-    "cosine": ...} texture data (``fh.table_texture_data``);  cosine : "sg" | "accurate";
-    diffuse : "pixel" | "vertex";  level_count : the light's number of prefiltered levels;
-    specular_aa, sample_shading, visible_part : as ``object_sources``;  components : draw
-    with only the first so many SSDF PCA components (None: all).
+    "cosine": ...} texture data (``fh.table_texture_data``);  shading, sampling : resolved
+    settings (``prtar.render.settings``; ``max_components`` draws only the first so many SSDF
+    PCA components);  level_count : the light's number of prefiltered levels.
 
     The parts share one vertex buffer (position, normal, uv, tangent, coefficients) and one
     index buffer; part i draws its own range of it. A normal-mapped part needs tangents per
@@ -155,19 +148,17 @@ class ObjectPass:
         asset,
         material,
         tables,
-        cosine,
-        diffuse,
+        shading: settings.Shading,
+        sampling: settings.Sampling,
         level_count,
-        specular_aa=False,
-        sample_shading=False,
-        components=None,
-        visible_part=True,
     ):
         from prtar.materials.parts import each
         from prtar.render.geometry import asset_mesh, world_sh_transfer
 
         self.resources = resources
-        self.diffuse = diffuse
+        self.shading, self.sampling = shading, sampling
+        self.diffuse = diffuse = sampling.diffuse
+        components = shading.max_components
         vertices, faces, normals, uvs = asset_mesh(asset)  # world frame, as the reference
         pieces = each(material, len(faces))
         prepared = [glmat.prepare(m) for _, _, m in pieces]
@@ -241,48 +232,34 @@ class ObjectPass:
         self._build = {
             "groups": groups,
             "level_count": level_count,
-            "cosine": cosine,
-            "diffuse": diffuse,
             "attributes": attributes,
             "ibo": ibo,
             "shared": shared,
-            "visible_part": bool(visible_part),
         }
         self._light = None  # the last update_light's (uniforms, levels texture)
-        #: the draws of each shader variant: (specular_aa, sample_shading) → one draw per part
+        #: the draws of each shader variant, by its Shading → one draw per part
         self._variants = {}
-        self.variant = (specular_aa, sample_shading)
         #: one draw per part: (first index, index count, program, vertex array, units)
-        self.draws = self._draws(self.variant)
+        self.draws = self._draws(shading)
         self.program = self.draws[0][2]
         self.transfer_program = None
-        if diffuse == "vertex":
+        if diffuse == settings.Diffuse.VERTEX:
             transfer_sources = object_sources(
-                self._parts[0][2], groups, level_count, cosine, diffuse
+                self._parts[0][2], groups, level_count, shading, sampling
             )["transfer"]
             # R_d does not depend on the material: one capture over every part's vertices
             self.transfer_program = resources.program(transfer_sources, varyings=["out_transfer"])
             self.transfer_vao = resources.vertex_array(self.transfer_program, [attributes])
             set_uniforms(self.transfer_program, shared)
 
-    def _draws(self, variant: tuple) -> list:
-        """The draws of one shader variant (specular_aa, sample_shading), made once."""
+    def _draws(self, variant: settings.Shading) -> list:
+        """The draws of one shader variant (the pass's Shading, or another), made once."""
         if variant in self._variants:
             return self._variants[variant]
-        specular_aa, sample_shading = variant
         b = self._build
         draws = []
         for (first, stop, mat), textures in zip(self._parts, self._textures, strict=True):
-            sources = object_sources(
-                mat,
-                b["groups"],
-                b["level_count"],
-                b["cosine"],
-                b["diffuse"],
-                specular_aa=specular_aa,
-                sample_shading=sample_shading,
-                visible_part=b["visible_part"],
-            )
+            sources = object_sources(mat, b["groups"], b["level_count"], variant, self.sampling)
             program = self.resources.program(sources["object"])
             vao = self.resources.vertex_array(
                 program, [b["attributes"], (self.transfer, "3f", "in_transfer")], b["ibo"]
@@ -297,7 +274,7 @@ class ObjectPass:
                 set_uniforms(program, self._light[0])
                 units.add("prefiltered_levels", self._light[1])
             draws.append((3 * first, 3 * (stop - first), program, vao, units))
-            if first == 0 and variant == self.variant:
+            if first == 0 and variant == self.shading:
                 self.defines = sources["defines"]
         self._variants[variant] = draws
         return draws
@@ -356,16 +333,14 @@ class ObjectPass:
         self.depth_program["world_to_clip"].value = matrix
         self.depth_vao.render(moderngl.TRIANGLES)
 
-    def draw(self, matrix, eye, specular_aa=None) -> None:
+    def draw(self, matrix, eye, shading: settings.Shading | None = None) -> None:
         """The shaded mesh, part by part; ``matrix`` world → clip (16 floats, column-major),
-        ``eye`` (3,); ``specular_aa``: another shader variant's setting than the pass's
-        (``object_sources``; e.g. False for the refinement's plain sub-pixel shading)."""
+        ``eye`` (3,); ``shading``: another shader variant than the pass's (e.g. without
+        specular AA for the refinement's plain sub-pixel shading)."""
         import moderngl
 
         eye = tuple(float(v) for v in eye)
-        draws = self.draws
-        if specular_aa is not None and specular_aa != self.variant[0]:
-            draws = self._draws((specular_aa, self.variant[1]))
+        draws = self.draws if shading is None else self._draws(shading)
         for first, count, program, vao, units in draws:
             program["world_to_clip"].value = matrix
             program["eye"].value = eye

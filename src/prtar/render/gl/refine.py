@@ -31,17 +31,13 @@ import numpy as np
 
 from prtar.render.gl import layout, shaders
 from prtar.render.gl.resources import TextureUnits
+from prtar.render.settings import REFINE_THRESHOLD
 
 #: sub-samples per axis of a refined pixel (4 × 4: the supersampled reference's samples=4)
 FACTOR = 4
 #: a pixel is refined where its colour differs from a neighbour's by more than THRESHOLD ×
-#: the RMS colour of the object's pixels. Chosen on the bunny's 16 anti-aliasing cases
-#: (benchmarks/accuracy_gl.py --part supersampled) and the 32 of ``--part tuning`` (Suzanne
-#: too, two more maps and views): 0.5 brings all but one within the goals (≤ 1 % diffuse,
-#: ≤ 5 % glossy; the one is the 4 × 4 reference's own glint, docs/accuracy.md) with 8–40 % of
-#: the object's pixels refined; 0.6 left Suzanne's diffuse at 1.13 %. ``--part held-out``
-#: checks it on 32 cases it was not chosen on: all within the goals.
-THRESHOLD = 0.5
+#: the RMS colour of the object's pixels (``prtar.render.settings.REFINE_THRESHOLD``).
+THRESHOLD = REFINE_THRESHOLD
 #: ... or where a neighbour's pixel centre is on another surface: their window depths differ
 #: by more than SAME_SURFACE × the depth change over a pixel (the smaller of the two pixels'
 #: slopes, each from its nearer neighbour per axis) — an occlusion edge where two surfaces of

@@ -26,9 +26,12 @@ order (row 0 at the top, OpenCV's convention; ``Camera.gl_projection``).
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.render import settings
 from prtar.render.gl import layout
 from prtar.render.gl.light import LightUpload
 from prtar.render.gl.resources import GL_TEXTURE_CUBE_MAP_SEAMLESS, Resources
@@ -60,50 +63,28 @@ def is_software(ctx) -> bool:
 class GLRenderer:
     """Render an :class:`~prtar.visibility.Asset` lit by a :class:`~prtar.lighting.Light`.
 
-    asset, light, material : the layer contracts (docs/architecture.md)
-    width, height : pixels;  samples : MSAA samples (clamped to what the driver allows)
-    ctx : an existing moderngl context (a window's), else a headless EGL one is made
-    fh_table : the f_h table (``prtar.sg.visibility``); default: the module's standard table
-    diffuse : "pixel" evaluates R_d per pixel from the interpolated normal and coefficients
-        (the reference's definition); "vertex" evaluates it once per light at the vertices
-        (transform feedback) and interpolates it — the fast path, ~half the pixel work
-        (0.4–0.5 % mean error against the reference, docs/accuracy.md); "auto": vertex on a
-        software rasteriser (llvmpipe), pixel on a GPU or for a normal-mapped material — what
-        the real-time paths (``prtar view``, ``prtar live``) use
-    antialias : with samples > 1: "msaa" (GL multisampling of everything) or "coverage"
-        (shade once per pixel centre, multisample the coverage and the floor, combine as a
-        one-shading-per-pixel MSAA resolve would); "auto": coverage on a software rasteriser
-        (llvmpipe shades every sample under MSAA, ~4× the work), msaa on a GPU; "sample":
-        MSAA with the object shaded at every sample (per-sample interpolation, needs
-        GL_ARB_gpu_shader5): the exact supersampling, at samples × the shading cost
-    specular_aa : widen each BRDF lobe by the normal's spread over the pixel (geometric
-        specular anti-aliasing, ``prtar.render.shading``), so that one shading per pixel
-        stands for the pixel's footprint (four taps of the specular term across the pixel,
-        sharing the centre's visibility lookup); "full": each tap looks its own up (closer
-        to the supersampled reference, ~2× the frame on llvmpipe's fast path,
-        docs/accuracy.md and docs/benchmarks.md); "lobe": one lobe widened by the whole
-        pixel's spread (issue 15's first form: the cheapest, farther from the reference);
-        None (default): on whenever the pixel is shaded once but anti-aliased (samples > 1
-        with "msaa" or "coverage"), off otherwise
-    cosine : the diffuse cosine treatment, "sg" or "accurate" (``prtar.render.shading``;
-        default ``shading.DEFAULT_COSINE``)
-    max_lobes : a frame budget in light lobes: each light is cut to it by
-        ``Light.limited`` (lamps kept, the weakest other lobes moved into the SH residual);
-        None = every lobe (docs/benchmarks.md, "Real-time renderer", for the cost per lobe)
-    max_components : a frame budget in SSDF PCA components: only the first so many are drawn
-        (the best smaller PCA; ``prtar.render.reference.truncated_components`` is the same
-        asset for the reference); None = all. Each 4 components cost one more cube-map fetch
-        per lobe per pixel.
-    occlusion_edges : with "coverage", resolve the object's own occlusion edges (each covered
-        sample takes the shading of the pixel centre on the surface its depth puts it on;
-        ``targets.CoverageTargets``); None = on. False: the plain resolve (the web page's).
-
-    visible_part : read each specular lobe's light at the axis of the part of the lobe its
-        SSDF leaves open (``shading.lobe_visibility``: +0.1–3.6 dB on the validation's
-        metals, docs/accuracy.md; None, the default: on); False: at the lobe's own axis, the
-        thesis's form and cheaper (the fast path's CPU +21–47 % with it for a full-frame
-        object at 640×480 on llvmpipe, the AR loop's +5 %: ``compose.SOFTWARE_AA`` leaves it
-        off there; docs/benchmarks.md)
+    Parameters
+    ----------
+    asset, light, material
+        The layer contracts (docs/architecture.md).
+    width, height : int
+        The frame's size in pixels.
+    samples : int, optional
+        Multisamples (``Sampling.samples``; clamped to what the driver allows).
+    ctx : moderngl.Context, optional
+        An existing context (a window's); else a headless EGL one is made.
+    fh_table : optional
+        The f_h table (``prtar.sg.visibility``); default: the module's standard table.
+    shading : prtar.render.settings.Shading, optional
+        What the rendering equation evaluates (default ``settings.STILL``'s).
+    sampling : prtar.render.settings.Sampling, optional
+        How each pixel is sampled (default ``settings.STILL``'s).
+    **overrides
+        Any single field of :class:`~prtar.render.settings.Shading` or
+        :class:`~prtar.render.settings.Sampling` by name (``cosine="accurate"``,
+        ``max_components=24``, ``specular_aa="lobe"``, ``refine=False``…), applied over
+        ``shading`` and ``sampling``. Every "auto" is then decided for this context by
+        ``settings.resolve``; :attr:`shading` and :attr:`sampling` hold the result.
 
     A context manager: ``with GLRenderer(...) as r:`` releases its GL objects on leaving.
     """
@@ -115,80 +96,64 @@ class GLRenderer:
         material,
         width: int,
         height: int,
-        samples: int = 4,
+        samples: int | None = None,
         ctx=None,
         fh_table=None,
-        cosine: str | None = None,
-        diffuse: str = "pixel",
-        antialias: str = "auto",
-        specular_aa: bool | str | None = None,
-        max_lobes: int | None = None,
-        max_components: int | None = None,
-        occlusion_edges: bool | None = None,
-        refine: bool | float | None = None,
-        visible_part: bool | None = None,
+        *,
+        shading: settings.Shading | None = None,
+        sampling: settings.Sampling | None = None,
+        **overrides,
     ):
-        from prtar.render import hybrid, shading
+        from prtar.materials.parts import has_normal_map
+        from prtar.render import hybrid
         from prtar.render.gl.display import DisplayPass
         from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
         from prtar.render.gl.floor import FloorPass, has_floor
         from prtar.render.gl.objects import ObjectPass
-        from prtar.render.gl.refine import THRESHOLD, RefinePass
+        from prtar.render.gl.refine import RefinePass
         from prtar.render.gl.targets import CoverageTargets, MsaaTargets
 
         if width < 1 or height < 1:
             raise PrtarError(f"image size must be positive, got {width}x{height}")
-        if antialias not in ("auto", "msaa", "coverage", "sample"):
-            raise PrtarError(f"antialias must be auto, msaa, coverage or sample, got {antialias!r}")
-        if diffuse not in ("pixel", "vertex", "auto"):
-            raise PrtarError(f"diffuse must be 'pixel', 'vertex' or 'auto', got {diffuse!r}")
-        self.cosine = shading.DEFAULT_COSINE if cosine is None else cosine
-        if self.cosine not in shading.COSINE_MODES:
-            raise PrtarError(f"cosine must be one of {shading.COSINE_MODES}, got {cosine!r}")
+        if samples is not None:
+            overrides["samples"] = samples
+        # None spelled "the default" for these before the settings were typed
+        overrides = {
+            k: v
+            for k, v in overrides.items()
+            if not (v is None and k in ("cosine", "occlusion_edges", "visible_part"))
+        }
+        base = settings.Preset(
+            "custom", shading or settings.STILL.shading, sampling or settings.STILL.sampling
+        )
+        try:
+            wanted = base.replace(**overrides)
+        except TypeError as exc:
+            raise TypeError(f"GLRenderer: {exc}") from None
         self.ctx = ctx if ctx is not None else create_context()
         self.ctx.enable_direct(GL_TEXTURE_CUBE_MAP_SEAMLESS)
+        #: the settings drawn with, every "auto" decided for this context
+        self.shading, self.sampling = settings.resolve(
+            wanted.shading,
+            wanted.sampling,
+            settings.Device.of_context(self.ctx),
+            normal_map=has_normal_map(material),
+        )
         self.resources = Resources(self.ctx)
         self.width, self.height = int(width), int(height)
-        self.samples = int(min(max(samples, 0), self.ctx.max_samples))
-        if antialias == "auto":
-            antialias = "coverage" if self.software else "msaa"
+        self.samples = self.sampling.samples
+        self.antialias = self.sampling.antialias
+        self.cosine = self.shading.cosine
+        self.diffuse = self.sampling.diffuse
         #: coverage AA: shade once per pixel, multisample only the coverage (and the floor)
-        self.coverage_aa = antialias == "coverage" and self.samples > 1
-        self.antialias = antialias if self.samples > 1 else "none"
-        sample_shading = self.antialias == "sample"
-        if sample_shading and "GL_ARB_gpu_shader5" not in self.ctx.extensions:
-            raise PrtarError(
-                "antialias='sample' needs per-sample shading (GL_ARB_gpu_shader5), "
-                f"which {self.ctx.info.get('GL_RENDERER', 'this driver')} lacks"
-            )
-        if specular_aa is None:
-            specular_aa = self.antialias in ("msaa", "coverage")
-        if specular_aa not in (True, False, "full", "lobe"):
-            raise PrtarError(
-                f"specular_aa must be True, False, 'full' or 'lobe', got {specular_aa!r}"
-            )
+        self.coverage_aa = self.antialias == settings.Antialias.COVERAGE
         #: lobes widened by the normal's spread over the pixel (geometric specular AA)
-        self.specular_aa = bool(specular_aa)
-        if refine is None:
-            refine = self.antialias in ("msaa", "coverage")
-        if isinstance(refine, bool):
-            refine = THRESHOLD if refine else 0.0
-        if not isinstance(refine, int | float) or not refine >= 0:
-            raise PrtarError(f"refine must be a threshold ≥ 0, True or False, got {refine!r}")
+        self.specular_aa = self.shading.specular_aa != settings.SpecularAA.OFF
         #: the adaptive supersampling's threshold (0: off; ``refine.RefinePass``)
-        self.refine = float(refine)
-        #: the variant: "taps" (True), "full" or "lobe" (None: off)
-        self.specular_aa_mode = (
-            None if not specular_aa else ("taps" if specular_aa is True else specular_aa)
-        )
-        if diffuse == "auto":
-            # vertex R_d cannot follow a normal map (22 % off on the bumpy GGX sample,
-            # benchmarks/accuracy_gl.py --materials ggx-normal-map): per pixel then
-            from prtar.materials.parts import has_normal_map
-
-            normal_map = has_normal_map(material)
-            diffuse = "vertex" if self.software and not normal_map else "pixel"
-        self.diffuse = diffuse
+        self.refine = self.sampling.refine
+        max_lobes, max_components = self.shading.max_lobes, self.shading.max_components
+        #: the refinement's sub-samples are the footprint: shaded without specular AA
+        self._plain = dataclasses.replace(self.shading, specular_aa=settings.SpecularAA.OFF)
         self.asset = asset
         self.max_lobes = max_lobes
         # the hybrid split's sample sees the SSDF the object pass draws (max_components)
@@ -209,21 +174,15 @@ class GLRenderer:
                 asset,
                 material,
                 tables,
-                self.cosine,
-                self.diffuse,
+                self.shading,
+                self.sampling,
                 len(self.light_upload.sharpness),
-                specular_aa={"taps": True, None: False}.get(
-                    self.specular_aa_mode, self.specular_aa_mode
-                ),
-                sample_shading=sample_shading,
-                components=max_components,
-                visible_part=visible_part is not False,
             )
             self.has_floor = has_floor(asset)
             self.floor = FloorPass(self.resources, asset) if self.has_floor else None
             size = (self.width, self.height)
             make = CoverageTargets if self.coverage_aa else MsaaTargets
-            self.targets = make(self.resources, size, self.samples, occlusion_edges)
+            self.targets = make(self.resources, size, self.samples, self.sampling.occlusion_edges)
             self.refinement = None
             if self.refine > 0:
                 self.refinement = RefinePass(
@@ -285,7 +244,7 @@ class GLRenderer:
         """``light`` split between the SSDF and the SH transfer for this asset
         (``prtar.render.hybrid``, as the numpy renderer does), then cut to ``max_lobes``
         (its lamps kept, the rest into its SH residual). Once per light."""
-        return self._splits(light, self.cosine, self.max_lobes)
+        return self._splits(light, self.cosine, self.max_lobes, self.shading.hybrid)
 
     def prepare_light(self, light) -> dict:
         """The CPU half of :meth:`update_light` (packing the levels, the floor receivers'
@@ -394,7 +353,7 @@ class GLRenderer:
                 clip,
                 object_box,
                 self.objects.draw_depth,
-                lambda m: self.objects.draw(m, eye, specular_aa=False),
+                lambda m: self.objects.draw(m, eye, self._plain),
             )
         return None if frame_box is None else (frame_box, object_box)
 

@@ -76,7 +76,8 @@ def test_view_window_rests_on_the_anti_aliased_frame(display, scene, light, ctx,
     # render's settings), composited and sRGB-encoded in numpy; the interactive frame (no AA on
     # llvmpipe) is the wrong answer the window must have left behind once it rests
     from prtar.cli._common import asset_material
-    from prtar.cli.view import SOFTWARE_COMPONENTS, Orbit
+    from prtar.cli.view import Orbit
+    from prtar.render import settings
     from prtar.render.gl import GLRenderer
     from prtar.render.gl.renderer import is_software
     from tests.x11 import photograph, quit_app, wait_for_title, wait_for_window, x
@@ -109,9 +110,11 @@ def test_view_window_rests_on_the_anti_aliased_frame(display, scene, light, ctx,
             app.kill()
     assert app.returncode == 0, err.decode()
     material = asset_material(scene, None)
-    interactive = dict(samples=0, diffuse="auto", max_components=SOFTWARE_COMPONENTS)
     still = GLRenderer(scene, light, material, w, h, ctx=ctx)
-    fast = GLRenderer(scene, light, material, w, h, ctx=ctx, **interactive)
+    moving = settings.CPU_INTERACTIVE
+    fast = GLRenderer(
+        scene, light, material, w, h, ctx=ctx, shading=moving.shading, sampling=moving.sampling
+    )
     orbit = Orbit.framing(scene, w, h, fov)
     for k, shot in enumerate(shots):
         view = orbit.camera(w, h, fov)

@@ -18,11 +18,8 @@ import sys
 
 from prtar.cli._common import add_asset_and_light, add_command, add_material, add_size, finite
 from prtar.errors import PrtarError
+from prtar.render import settings
 
-#: SSDF components ``prtar view`` draws on a software rasteriser (llvmpipe), as a frame
-#: budget: at K = 48 (the precompute's default on the sample models) the view's frame costs
-#: twice the CPU of K = 12 (docs/benchmarks.md, "Real-time renderer").
-SOFTWARE_COMPONENTS = 24
 #: seconds of rest before the still frame (``--still``)
 STILL_AFTER_S = 0.3
 #: what the window title says the still frame is
@@ -63,7 +60,8 @@ def register(sub) -> None:
         "--max-components",
         type=int,
         default=None,
-        help=f"draw only the first K SSDF PCA components (default: {SOFTWARE_COMPONENTS} on a "
+        help="draw only the first K SSDF PCA components (default: "
+        f"{settings.CPU_INTERACTIVE.shading.max_components} on a "
         "software rasteriser, all on a GPU)",
     )
     p.add_argument("--exposure", type=float, default=0.0, help="exposure in stops")
@@ -153,18 +151,21 @@ def run(args) -> int:
         import moderngl
 
         from prtar.render.gl import GLRenderer
-        from prtar.render.gl.renderer import is_software
 
         ctx = moderngl.create_context(require=330)
-        software = is_software(ctx)
-        samples = args.samples if args.samples is not None else (0 if software else 4)
-        components = args.max_components
-        if components is None and software:
-            components = SOFTWARE_COMPONENTS
+        preset = settings.interactive(settings.Device.of_context(ctx))
+        given = {
+            "samples": args.samples,
+            "max_components": args.max_components,
+            "diffuse": args.diffuse,
+        }
+        preset = preset.replace(**{k: v for k, v in given.items() if v is not None})
+        components = preset.shading.max_components
         renderer = GLRenderer(
-            asset, light, material, width, height, samples=samples, ctx=ctx,
-            diffuse=args.diffuse, max_components=components,
+            asset, light, material, width, height, ctx=ctx,
+            shading=preset.shading, sampling=preset.sampling,
         )  # fmt: skip
+        samples = renderer.samples
         diffuse = renderer.diffuse
         view = Orbit.framing(asset, width, height, args.fov)
         stills = StillFrames(

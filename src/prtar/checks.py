@@ -221,9 +221,18 @@ def finite(array, name: str, path) -> np.ndarray:
     return a
 
 
-def nonnegative(array, name: str, path, positive: bool = False) -> np.ndarray:
-    """``array`` if finite and ≥ 0 (``positive``: > 0); PrtarError naming ``name``."""
+def nonnegative(
+    array, name: str, path, positive: bool = False, rounding: float = 0.0
+) -> np.ndarray:
+    """``array`` if finite and ≥ 0 (``positive``: > 0); PrtarError naming ``name``.
+
+    rounding : negative values down to −rounding × the array's largest magnitude are a
+    computation's rounding (a prefilter's sums), set to 0 in the array returned
+    """
     a = finite(array, name, path)
+    if rounding and a.size:
+        floor = -rounding * float(np.max(np.abs(a)))
+        a = np.where((a < 0) & (a >= floor), 0, a).astype(a.dtype, copy=False)
     bad = a <= 0 if positive else a < 0
     if np.any(bad):
         low = float(np.min(a))

@@ -225,6 +225,9 @@ MAX_LEVEL_RESOLUTION = 1024
 MAX_LEVELS = 16
 #: Largest manifest member, bytes.
 MAX_MANIFEST_BYTES = 16 << 20
+#: Negative values in a level or the map down to this share of its largest are the
+#: prefilter's rounding (its sums of positive kernels over positive radiance), read as 0.
+LEVEL_ROUNDING = 1e-6
 #: Largest departure of a stored lobe axis's norm from 1 (a unit direction written by hand
 #: with a few digits, e.g. [0.3, 0.2, 0.93], is within it; a zero or scaled axis is not).
 AXIS_NORM_TOLERANCE = 1e-2
@@ -319,7 +322,9 @@ def load(path: str | os.PathLike) -> Light:
         raise PrtarError(f"lobe_sharpness must be ≤ {tol.MAX_SHARPNESS:g}", path)
     amplitude = checks.nonnegative(arrays["lobe_amplitude"], "lobe_amplitude", path)
     levels = [
-        checks.nonnegative(arrays[f"level_{i}"], f"level_{i}", path).astype(np.float32)
+        checks.nonnegative(
+            arrays[f"level_{i}"], f"level_{i}", path, rounding=LEVEL_ROUNDING
+        ).astype(np.float32)
         for i in range(len(manifest["level_resolutions"]))
     ]
     env = arrays.get("environment")
@@ -327,7 +332,8 @@ def load(path: str | os.PathLike) -> Light:
         h, w = env.shape[:2]
         if w != 2 * h or h == 0 or h * w > checks.PIXEL_BUDGET:
             raise PrtarError(f"corrupt light file (environment shape {env.shape})", path)
-        env = checks.nonnegative(env, "environment", path).astype(np.float32)
+        env = checks.nonnegative(env, "environment", path, rounding=LEVEL_ROUNDING)
+        env = env.astype(np.float32)
     residual = arrays.get("residual_sh")
     if residual is not None:
         residual = checks.finite(residual, "residual_sh", path).astype(float)

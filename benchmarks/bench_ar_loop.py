@@ -59,6 +59,7 @@ from pathlib import Path
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import _common  # noqa: E402
+from prtar.render import settings  # noqa: E402
 
 OUT = _common.RESULTS / "ar_loop.json"
 
@@ -86,10 +87,16 @@ VARIANTS = {
     "preset": {},
     # the GL renderer's own anti-aliasing defaults (four specular taps, the occlusion-edge
     # resolve) instead of the loop's settings.CPU_CAMERA_RATE on llvmpipe: what they cost the loop
-    "preset_full_aa": {"compositor_options": {"specular_aa": True, "occlusion_edges": True}},
+    "preset_full_aa": {
+        "compositor_options": {
+            "preset": settings.CPU_CAMERA_RATE.replace(specular_aa="taps", occlusion_edges=True)
+        }
+    },
     # the specular light at each lobe's visible part (GLRenderer's default) instead of
     # CPU_CAMERA_RATE's lobe axis: what it would cost the loop
-    "preset_visible_part": {"compositor_options": {"visible_part": True}},
+    "preset_visible_part": {
+        "compositor_options": {"preset": settings.CPU_CAMERA_RATE.replace(visible_part=True)}
+    },
     "superfast": {"encode_preset": "superfast"},  # the default before ultrafast
     "budget_k24": {"compositor_options": {"max_components": 24}},
     "budget_k16": {"compositor_options": {"max_components": 16}},

@@ -221,7 +221,9 @@ class GLComposite:
 class Compositor:
     """Renders ``asset`` with ``material`` and ``light`` into frames of one size.
 
-    renderer : "auto" (OpenGL when a headless context works, else numpy), "gl" or "numpy"
+    renderer : a ``prtar.render.backend.Renderer`` made for the canvas (:attr:`render_size`),
+        or its kind for ``backend.open_renderer``: "auto" (OpenGL when a headless context
+        works, else numpy), "gl" or "numpy"
     exposure : scalar or (3,) radiance → display-linear (``prtar.ar.exposure`` measures it)
     distortion : OpenCV coefficients of the camera; the object is rendered undistorted on a
         larger canvas and warped into the distorted image (``prtar.ar.lens``)
@@ -231,13 +233,10 @@ class Compositor:
         projected bounds of the object and its floor (``GLRenderer.draw(bounded=True)``)
     floor_lookup : with ``gl_composite``, the floor ratio computed in the composite pass
         (:class:`FloorLookup`) instead of by the renderer's floor pass
-    max_components : the GL renderer's frame budget in SSDF components
-        (``GLRenderer(max_components=…)``); "auto": the camera-rate preset's for the device
-        (``prtar.render.settings.camera_rate``: fewer on a CPU rasteriser, all on a GPU);
-        None: all
-    preset : the GL renderer's settings (``prtar.render.settings``); None: the camera-rate
+    preset : the renderer's settings (``prtar.render.settings``); None: the camera-rate
         preset for the device and ``samples`` (``settings.camera_rate``)
-    **gl_options : single settings over that preset (``prtar.render.settings`` field names)
+    max_components : the frame budget in SSDF components over the preset's (None: all;
+        "auto": the preset's own)
     ``timings`` holds the last frame's render / readback / composite seconds.
     """
 
@@ -250,7 +249,7 @@ class Compositor:
         height: int,
         camera_matrix: np.ndarray,
         exposure=1.0,
-        renderer: str = "auto",
+        renderer="auto",
         samples: int = 4,
         ctx=None,
         diffuse: str = "pixel",
@@ -260,9 +259,9 @@ class Compositor:
         floor_lookup: bool = True,
         max_components="auto",
         preset: settings.Preset | None = None,
-        **gl_options,
     ):
         from prtar.ar import lens as lens_
+        from prtar.render import backend
 
         self.asset, self.material, self.light = asset, material, light
         self.width, self.height = int(width), int(height)
@@ -280,40 +279,37 @@ class Compositor:
         else:
             self.render_matrix, self.render_size = self.lens.canvas_matrix, self.lens.canvas_size
         self.timings = {"render": 0.0, "readback": 0.0, "composite": 0.0}
-        self._gl = None
         self._still = self._still_light = None  # draw(still=True)'s renderer and its light
         self._composite = None
         self.why_not_gl = None
-        if renderer not in ("auto", "gl", "numpy"):
-            raise PrtarError(f"renderer must be auto, gl or numpy, got {renderer!r}")
-        if renderer in ("auto", "gl"):
-            try:
-                from prtar.render.gl import GLRenderer
-                from prtar.render.gl.renderer import create_context
+        if isinstance(renderer, str):
+            if ctx is None and renderer != "numpy":
+                try:  # the context the GL renderer draws on, and whose device picks the preset
+                    from prtar.render.gl.renderer import create_context
 
-                ctx = create_context() if ctx is None else ctx
-                if preset is None:
+                    ctx = create_context()
+                except PrtarError:
+                    ctx = None  # open_renderer says why
+            if preset is None:  # without a context: numpy, which draws the still's shading
+                preset = settings.STILL
+                if ctx is not None:
                     preset = settings.camera_rate(settings.Device.of_context(ctx), samples)
-                if max_components != "auto":
-                    gl_options = {"max_components": max_components, **gl_options}
-                self._gl = GLRenderer(
-                    asset,
-                    light,
-                    material,
-                    *self.render_size,
-                    samples=samples,
-                    ctx=ctx,
-                    diffuse=diffuse,
-                    shading=preset.shading,
-                    sampling=preset.sampling,
-                    **gl_options,
-                )
-            except Exception as exc:  # moderngl raises plain Exceptions without a context
-                self.why_not_gl = f"{type(exc).__name__}: {exc}".splitlines()[0]
-                if renderer == "gl":
-                    raise PrtarError(
-                        f"the GL renderer cannot run here: {self.why_not_gl}"
-                    ) from None
+            renderer, self.why_not_gl = backend.open_renderer(
+                asset,
+                light,
+                material,
+                *self.render_size,
+                renderer,
+                samples=samples,
+                ctx=ctx,
+                preset=preset,
+                diffuse=diffuse,
+                **({} if max_components == "auto" else {"max_components": max_components}),
+            )
+        #: the renderer (``prtar.render.backend.Renderer``)
+        self.renderer = renderer
+        #: the GL renderer when it is one (its passes drawn here directly), else None
+        self._gl = renderer if renderer.name == "gl" else None
         self._floor = None
         if self._gl is not None and gl_composite:
             if floor_lookup and self._gl.has_floor:
@@ -321,33 +317,26 @@ class Compositor:
             self._composite = GLComposite(
                 self._gl.ctx, self.width, self.height, self.lens, self._floor
             )
-        self.name = "gl" if self._gl is not None else "numpy"
+        self.name = renderer.name
 
     def prepare_light(self, light):
-        """The CPU half of a light swap (``GLRenderer.prepare_light``; any thread), or None."""
-        return None if self._gl is None else self._gl.prepare_light(light)
+        """The CPU half of a light swap (``Renderer.prepare_light``; any thread), or None."""
+        return self.renderer.prepare_light(light)
 
     def update_light(self, light, prepared=None) -> None:
         """Swap in ``light`` (``prepared``: its :meth:`prepare_light`, made beforehand)."""
         self.light = light
-        if self._gl is not None:
-            self._gl.update_light(light, prepared)
+        self.renderer.update_light(light, prepared)
 
     def _camera(self, local_to_camera):
         from prtar.render.camera import Camera
 
         return Camera(self.render_matrix, local_to_camera, *self.render_size)
 
-    def render(self, local_to_camera: np.ndarray) -> dict[str, np.ndarray]:
+    def render(self, local_to_camera: np.ndarray):
         """The renderer contract's color / alpha / floor_ratio for one pose, undistorted
         (canvas size: ``render_size`` with intrinsics ``render_matrix``)."""
-        camera = self._camera(local_to_camera)
-        if self._gl is not None:
-            return self._gl.render(camera)
-        from prtar.render import reference
-
-        grid = max(1, int(round(np.sqrt(self.samples))))
-        return reference.render(self.asset, self.light, self.material, camera, samples=grid)
+        return self.renderer.render(self._camera(local_to_camera))
 
     def draw(
         self,
@@ -464,7 +453,7 @@ class Compositor:
         if self._gl is not None:
             self._gl.draw(self._camera(local_to_camera))
             t1 = time.perf_counter()
-            out = self._read_gl()
+            out = self._gl.read_frame()
         else:
             out = self.render(local_to_camera)
             t1 = time.perf_counter()
@@ -484,19 +473,11 @@ class Compositor:
         }
         return result
 
-    def _read_gl(self) -> dict[str, np.ndarray]:
-        """The float targets after ``draw`` (what ``GLRenderer.render`` returns)."""
-        w, h = self.render_size
-        rgba = np.frombuffer(self._gl.color_texture.read(), np.float32).reshape(h, w, 4)
-        ratio = np.frombuffer(self._gl.ratio_texture.read(), np.float32).reshape(h, w, 4)
-        # RGB: coloured light casts coloured shadows
-        return {"color": rgba[..., :3], "alpha": rgba[..., 3], "floor_ratio": ratio[..., :3]}
-
     def release(self) -> None:
         if self._composite is not None:
             self._composite.release()
             self._composite = None
-        for renderer in (self._gl, self._still):
+        for renderer in (self.renderer, self._still):
             if renderer is not None:
                 renderer.release()
-        self._gl = self._still = None
+        self.renderer = self._gl = self._still = None

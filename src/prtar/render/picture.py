@@ -14,7 +14,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from prtar.errors import PrtarError
 from prtar.render.camera import Camera
 
 #: Linear radiance of the plain backdrop (``background="plain"``; sRGB ≈ 0.8).
@@ -62,29 +61,6 @@ def orbit_target(asset, width: int, height: int, fov: float) -> tuple[np.ndarray
     return (lo + hi) / 2, 1.25 * radius / float(np.sin(half_fov))
 
 
-def _gl(asset, light, material, camera, samples, cosine, refine=None):
-    """Render with OpenGL; (None, why) when it cannot run here."""
-    try:
-        from prtar.render.gl import GLRenderer
-    except ImportError as exc:
-        return None, f"prtar.render.gl unavailable ({exc})"
-    try:
-        renderer = GLRenderer(
-            asset,
-            light,
-            material,
-            camera.width,
-            camera.height,
-            samples=samples,
-            cosine=cosine,
-            refine=refine,
-        )
-    except PrtarError as exc:
-        return None, str(exc)
-    with renderer:
-        return renderer.render(camera), None
-
-
 def picture(
     asset,
     light,
@@ -114,7 +90,7 @@ def picture(
       default); the numpy renderer supersamples every pixel
     """
     from prtar import lighting, materials, visibility
-    from prtar.render import composite, reference, shading
+    from prtar.render import backend, composite
 
     if isinstance(asset, (str, os.PathLike)):
         asset = visibility.load(asset)
@@ -128,21 +104,21 @@ def picture(
         material = materials.from_spec(material)
     material = materials.for_asset(asset, material)
     camera = camera or frame(asset)
-    if renderer not in ("auto", "gl", "numpy"):
-        raise ValueError(f"renderer must be auto, gl or numpy, got {renderer!r}")
-    cosine = cosine or shading.DEFAULT_COSINE
     start = time.perf_counter()
-    out, why = None, "numpy requested"
-    if renderer in ("auto", "gl"):
-        out, why = _gl(asset, light, material, camera, samples, cosine, refine)
-        if out is None and renderer == "gl":
-            raise PrtarError(f"the GL renderer cannot run here: {why}")
-    used = "gl" if out is not None else "numpy"
-    if out is None:
-        grid = max(1, int(round(np.sqrt(samples))))
-        out = reference.render(
-            asset, light, material, camera, samples=grid, cosine=cosine, progress=progress
-        )
+    overrides = {"cosine": cosine, "refine": refine}
+    drawer, why = backend.open_renderer(
+        asset,
+        light,
+        material,
+        camera.width,
+        camera.height,
+        renderer,
+        samples=samples,
+        **{k: v for k, v in overrides.items() if v is not None},
+    )
+    with drawer:
+        out = drawer.render(camera) if why is None else drawer.render(camera, progress)
+    used = drawer.name
     seconds = time.perf_counter() - start
     h, w = camera.height, camera.width
     if background is None:

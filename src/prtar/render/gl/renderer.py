@@ -32,6 +32,7 @@ import numpy as np
 
 from prtar.errors import PrtarError
 from prtar.render import settings
+from prtar.render.frame import Frame
 from prtar.render.gl import layout
 from prtar.render.gl.light import LightUpload
 from prtar.render.gl.resources import GL_TEXTURE_CUBE_MAP_SEAMLESS, Resources
@@ -88,6 +89,9 @@ class GLRenderer:
 
     A context manager: ``with GLRenderer(...) as r:`` releases its GL objects on leaving.
     """
+
+    #: the renderer's kind (``prtar.render.backend.Renderer``)
+    name = "gl"
 
     def __init__(
         self,
@@ -357,26 +361,30 @@ class GLRenderer:
             )
         return None if frame_box is None else (frame_box, object_box)
 
-    def render(self, camera) -> dict[str, np.ndarray]:
-        """One frame as numpy arrays (the renderer contract).
+    def render(self, camera) -> Frame:
+        """One frame (the renderer contract, ``prtar.render.backend.Frame``): :meth:`draw`,
+        then :meth:`read_frame`.
 
         camera : a Camera (``K (3, 3)``, ``world_to_camera (4, 4)``, ``width``, ``height``)
-        returns : dict(color (h, w, 3) float32 linear, premultiplied by alpha,
-                       alpha (h, w) float32, floor_ratio (h, w, 3) float32, 1 = unshadowed)
         """
         self.draw(camera)
+        return self.read_frame()
+
+    def read_frame(self) -> Frame:
+        """The last :meth:`draw`'s targets read back: color (h, w, 3) float32 linear,
+        premultiplied by alpha, alpha (h, w) float32, floor_ratio (h, w, 3) float32,
+        1 = unshadowed (and where the object covers the whole pixel: no floor is seen)."""
         h, w = self.height, self.width
         rgba = np.frombuffer(self.object_fbo.read(components=4, dtype="f4"), np.float32)
         rgba = rgba.reshape(h, w, 4)
         ratio = np.frombuffer(self.targets.floor_fbo.read(components=4, dtype="f4"), np.float32)
         ratio = ratio.reshape(h, w, 4)[..., :3]
-        # no floor seen where the object covers the whole pixel: 1 (the contract)
         ratio = np.where((rgba[..., 3] >= 1.0)[..., None], np.float32(1.0), ratio)
-        return {
-            "color": np.ascontiguousarray(rgba[..., :3]),
-            "alpha": np.ascontiguousarray(rgba[..., 3]),
-            "floor_ratio": np.ascontiguousarray(ratio),
-        }
+        return Frame(
+            np.ascontiguousarray(rgba[..., :3]),
+            np.ascontiguousarray(rgba[..., 3]),
+            np.ascontiguousarray(ratio),
+        )
 
     def display(
         self, viewport: tuple[int, int, int, int], background=(0.5, 0.5, 0.5), exposure=1.0

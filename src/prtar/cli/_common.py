@@ -196,7 +196,8 @@ def check_distinct(outputs, inputs) -> None:
 
 def check_outputs(args: argparse.Namespace) -> None:
     """:func:`check_output` for every output :func:`declare_outputs` named and that was
-    given, then :func:`check_distinct` against the command's :func:`input_paths`."""
+    given, then :func:`check_distinct` against the command's :func:`input_paths`, then
+    whether each folder output may be replaced whole (``--force``)."""
     declared = getattr(args, "_outputs", {})
     force = bool(getattr(args, "force", False))
     given = []

@@ -145,13 +145,14 @@ def _dtype_ok(dtype: np.dtype, accepted) -> bool:
 
 def read_members(
     path,
-    expected: dict[str, tuple[tuple[int | None, ...] | None, tuple[str, ...] | None]],
+    expected: dict[str, tuple[tuple[int | range | None, ...] | None, tuple[str, ...] | None]],
     what: str = "archive",
     max_bytes: int | None = None,
 ) -> dict[str, np.ndarray]:
     """Read the members ``expected`` (name → (shape, accepted dtype names)) of an ``.npz``
     archive, each checked before its data is decompressed: its ``.npy`` header's shape
-    (``None`` in a shape: any length on that axis; a shape of None: any shape) and dtype
+    (``None`` in a shape: any length on that axis, a ``range``: a length in it; a shape of
+    None: any shape) and dtype
     ("str": any unicode string), and the zip entry's declared uncompressed size against the
     header's. Members not named are never read. ``max_bytes`` bounds any one member whose
     shape is not fully declared, and any string. PrtarError on anything else; a name absent
@@ -171,12 +172,16 @@ def read_members(
                         raise PrtarError(f"{name} has dtype {dtype}, expected {want}", path)
                     if shape is not None and (
                         len(got) != len(shape)
-                        or any(s is not None and s != g for s, g in zip(shape, got, strict=True))
+                        or not all(_axis_ok(s, g) for s, g in zip(shape, got, strict=True))
                     ):
-                        want = tuple("any" if s is None else s for s in shape)
+                        want = tuple(_axis_text(s) for s in shape)
                         raise PrtarError(f"{name} has shape {got}, expected {want}", path)
                     nbytes = int(np.prod(got, dtype=object)) * dtype.itemsize
-                    open_shape = shape is None or None in shape or dtype.kind == "U"
+                    open_shape = (
+                        shape is None
+                        or any(s is None or isinstance(s, range) for s in shape)
+                        or dtype.kind == "U"
+                    )
                     if open_shape and max_bytes is not None and nbytes > max_bytes:
                         raise PrtarError(
                             f"{name} declares {nbytes / 2**20:.0f} MiB (shape {got}); at most "
@@ -195,6 +200,22 @@ def read_members(
     except (OSError, ValueError, EOFError, zipfile.BadZipFile, zipfile.LargeZipFile) as exc:
         raise PrtarError(f"{what} is corrupt: {exc}", path) from None
     return out
+
+
+def _axis_ok(want, got: int) -> bool:
+    if want is None:
+        return True
+    if isinstance(want, range):
+        return got in want
+    return want == got
+
+
+def _axis_text(want) -> str | int:
+    if want is None:
+        return "any"
+    if isinstance(want, range):
+        return f"{want.start}–{want.stop - 1}"
+    return want
 
 
 def _read_data(f, shape, dtype, fortran) -> np.ndarray:

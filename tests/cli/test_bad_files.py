@@ -84,7 +84,8 @@ ASSETS = [
     (_nan("local_to_world"), "local_to_world"),
     (_faces_out_of_range, "faces index vertices out of range"),
     (_sample_out_of_range, "visibility_sample index out of range"),
-    (_texture(7), "1–4 channels"),
+    (_texture(7), "has shape (4, 4, 7), expected ('any', 'any', '1–4')"),
+    (_texture(0), "has shape (4, 4, 0)"),
     (lambda m, a: m["parts"][0].update(textures=["baseColorTexture"]), "no array"),
     (lambda m, a: a.update(coefficients=a["coefficients"][:-1]), "coefficients has shape"),
     (lambda m, a: a.update(faces=a["faces"].astype(np.float32)), "faces has dtype"),
@@ -233,6 +234,12 @@ LIGHTS = [
     (lambda m, a: m.update(level_resolutions=[10**7] * 7), "level_resolutions[0]"),
     (lambda m, a: m.update(level_resolutions=[16] * 3), "level_resolutions"),
     (_light_level_bomb, "level_0 has shape"),
+    (
+        lambda m, a: m.update(
+            sharpness_levels=[256.0 / 2**i for i in range(9)], level_resolutions=[1304] * 9
+        ),
+        "GiB of levels",
+    ),
     (lambda m, a: a.pop("level_2"), "no array 'level_2'"),
     (lambda m, a: a.update(residual_sh=np.zeros((4, 3))), "residual_sh has shape"),
     (lambda m, a: a.update(environment=np.ones((8, 8, 3), np.float32)), "environment shape"),

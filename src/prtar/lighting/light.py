@@ -219,10 +219,14 @@ class Light:
                 np.savez_compressed(f, **arrays)
 
 
-#: Largest prefiltered level a light file may declare (cube face side, pixels).
-MAX_LEVEL_RESOLUTION = 1024
-#: Most prefiltered levels a light file may declare.
+#: Most rows of a light file's map (its working resolution; ``WORKING_HEIGHT`` is written).
+MAX_WORKING_HEIGHT = 2048
+#: Largest prefiltered level a light file may declare (cube face side, pixels): the
+#: prefilter's for the largest map.
+MAX_LEVEL_RESOLUTION = _prefilter.cube_resolution(MAX_WORKING_HEIGHT)
+#: Most prefiltered levels a light file may declare, and most bytes they may take together.
 MAX_LEVELS = 16
+MAX_LEVEL_BYTES = 1 << 30
 #: Largest manifest member, bytes.
 MAX_MANIFEST_BYTES = 16 << 20
 #: Negative values in a level or the map down to this share of its largest are the
@@ -283,6 +287,13 @@ def _read_light_manifest(path) -> dict:
         )
     if np.any(np.diff(m["sharpness_levels"]) >= 0):
         raise PrtarError("light manifest: sharpness_levels must decrease", path)
+    declared = sum(6 * r * r * 3 * 4 for r in m["level_resolutions"])
+    if declared > MAX_LEVEL_BYTES:
+        raise PrtarError(
+            f"light manifest: level_resolutions {m['level_resolutions']} declare "
+            f"{declared / 2**30:.1f} GiB of levels (at most {MAX_LEVEL_BYTES / 2**30:.0f})",
+            path,
+        )
     return m
 
 
@@ -310,7 +321,9 @@ def load(path: str | os.PathLike) -> Light:
     }
     for i, r in enumerate(manifest["level_resolutions"]):
         wanted[f"level_{i}"] = ((6, r, r, 3), floats)
-    arrays = checks.read_members(path, wanted, "light file", 12 * checks.PIXEL_BUDGET)
+    # the map is the one member of open shape: at most MAX_WORKING_HEIGHT rows of float32
+    map_bytes = 2 * MAX_WORKING_HEIGHT**2 * 3 * 4
+    arrays = checks.read_members(path, wanted, "light file", map_bytes)
     for name in wanted:
         if name not in arrays and name not in ("environment", "residual_sh"):
             raise PrtarError(f"corrupt light file (no array {name!r})", path)
@@ -330,7 +343,7 @@ def load(path: str | os.PathLike) -> Light:
     env = arrays.get("environment")
     if env is not None:
         h, w = env.shape[:2]
-        if w != 2 * h or h == 0 or h * w > checks.PIXEL_BUDGET:
+        if w != 2 * h or not 0 < h <= MAX_WORKING_HEIGHT:
             raise PrtarError(f"corrupt light file (environment shape {env.shape})", path)
         env = checks.nonnegative(env, "environment", path, rounding=LEVEL_ROUNDING)
         env = env.astype(np.float32)

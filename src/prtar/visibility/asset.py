@@ -562,7 +562,7 @@ def load(path: str | os.PathLike) -> Asset:
         )
     wanted = dict(_expected(manifest))
     for name in _texture_names(manifest):
-        wanted[name] = ((None, None, None), ("uint8",))
+        wanted[name] = ((None, None, range(1, 5)), ("uint8",))
     arrays = checks.read_members(path, wanted, "asset archive", MAX_TEXTURE_BYTES)
     _check_shapes(manifest, arrays, path)
     _check_values(manifest, arrays, path)

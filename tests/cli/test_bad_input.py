@@ -822,6 +822,20 @@ def test_a_full_disk_never_cuts_a_calibration_file(tmp_path):
     assert out.read_bytes() == OLD and [p.name for p in tmp_path.iterdir()] == ["calib.yaml"]
 
 
+def test_a_full_disk_outside_the_writers_is_one_line(tmp_path, capsys, monkeypatch):
+    # a scratch or cache file that finds no room: the CLI's last resort names it
+    import errno
+
+    from prtar.cli import init_scene
+
+    def no_room(args):
+        raise OSError(errno.ENOSPC, "No space left on device", "/scratch/chunk_3.npy")
+
+    monkeypatch.setattr(init_scene, "run", no_room)
+    err = _run(["init-scene", tmp_path / "s.toml"], capsys)
+    assert "/scratch/chunk_3.npy: cannot write: no space left on device" in err, err
+
+
 def test_the_video_writer_checks_the_encoder_and_the_frames(tmp_path):
     # ffmpeg's exit status and the file's own frame count decide, before the rename
     from prtar.ar.video import VideoWriter, decoded_frames

@@ -20,7 +20,7 @@ Settings per size (640×480, 1280×720):
 - ``no-specular-aa``: ``no-refine`` without the geometric specular anti-aliasing
   (``specular_aa=False``: no widening, no taps), to price it;
 - ``plain-coverage``: ``no-specular-aa`` with the coverage resolve of before issue 15's
-  occlusion edges (``targets.CoverageTargets.occlusion_edges = False``, the web page's):
+  occlusion edges (``occlusion_edges=False``, the web page's):
   coverage AA as it was before issue 15;
 - ``fast-no-specular-aa``: ``fast-no-refine`` without specular AA (its price where the
   diffuse term is cheap, as in ``prtar ar`` on llvmpipe);
@@ -137,7 +137,6 @@ def main(argv=None) -> int:
     from prtar.render import reference
     from prtar.render.camera import Camera
     from prtar.render.gl import GLRenderer, create_context
-    from prtar.render.gl.targets import CoverageTargets
 
     ctx = create_context()
     result = {"benchmark": "render", "machine": metadata(ctx), "cases": []}
@@ -179,8 +178,6 @@ def main(argv=None) -> int:
                 return Camera.orbit(30 + 2 * i, 25, 2.4 * size, centre, width, height)
 
             for name, options in settings.items():
-                options = dict(options)
-                CoverageTargets.occlusion_edges = options.pop("occlusion_edges", True)
                 r = GLRenderer(
                     asset,
                     light,
@@ -191,7 +188,6 @@ def main(argv=None) -> int:
                     max_components=args.max_components,
                     **options,
                 )
-                CoverageTargets.occlusion_edges = True
                 run = {
                     "size": [width, height],
                     "setting": name,

@@ -33,9 +33,9 @@ def plain_coverage_resolve(monkeypatch):
     """The page's coverage resolve has no occlusion edges (WebGL2 cannot read a multisampled
     depth; coverage.frag): the GL renderer is compared with the same resolve. Both refine
     (``prtar.render.gl.refine``, the page's ``web/src/refine.js``) with their defaults."""
-    from prtar.render.gl.targets import CoverageTargets
+    from prtar.render import settings
 
-    monkeypatch.setattr(CoverageTargets, "occlusion_edges", False)
+    monkeypatch.setattr(settings, "STILL", settings.STILL.replace(occlusion_edges=False))
 
 
 def gl_png(

@@ -75,15 +75,12 @@ class MsaaTargets:
 
 
 class CoverageTargets:
-    #: the resolve's occlusion edges (coverage.frag, OCCLUSION_EDGES); False gives the web
-    #: page's resolve (WebGL2 cannot read a multisampled depth), for comparisons with it
-    occlusion_edges = True
-
     def __init__(
-        self, resources, size: tuple[int, int], samples: int, occlusion_edges: bool | None = None
+        self, resources, size: tuple[int, int], samples: int, occlusion_edges: bool = True
     ):
-        if occlusion_edges is not None:
-            self.occlusion_edges = bool(occlusion_edges)
+        #: the resolve's occlusion edges (coverage.frag, OCCLUSION_EDGES); False gives the web
+        #: page's resolve (WebGL2 cannot read a multisampled depth)
+        self.occlusion_edges = bool(occlusion_edges)
         self.ctx = resources.ctx
         self.shade_texture = resources.texture(size, 4, nearest=True, clamp=False)
         # the shading's depth, read back by coverage.frag (which surface each centre is on)

@@ -124,11 +124,6 @@ def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
     return found
 
 
-#: Circles still to be cut, each named here so that a new one fails: the ``materials``
-#: package's ``__init__`` defines ``from_gltf``, which ``materials.parts`` calls back.
-KNOWN_CYCLES = [["prtar.materials", "prtar.materials.parts"]]
-
-
 def test_no_import_goes_up_a_layer():
     graph = import_graph()
     up = sorted(
@@ -138,7 +133,7 @@ def test_no_import_goes_up_a_layer():
 
 
 def test_no_modules_import_each_other_in_a_circle():
-    found = [c for c in cycles(import_graph()) if c not in KNOWN_CYCLES]
+    found = cycles(import_graph())
     assert not found, "import circles:\n" + "\n".join(" ↔ ".join(c) for c in found)
 
 

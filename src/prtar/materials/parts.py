@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.materials.gltf import from_gltf
 
 
 @dataclass(frozen=True)
@@ -99,8 +100,6 @@ def vertex_parts(material, vertex_count: int) -> np.ndarray:
 def of_asset(asset) -> Parts | None:
     """The asset's own materials per part (``prtar.materials.from_gltf`` of each part's glTF
     material, textures and samplers); None for an asset of one part."""
-    from prtar.materials import from_gltf
-
     parts = list(getattr(asset, "parts", None) or [])
     if len(parts) < 2:
         return None
@@ -120,7 +119,6 @@ def with_factors(asset, factors: dict):
 
     returns : a ``MetallicRoughness`` (one part) or a :class:`Parts`
     """
-    from prtar.materials import from_gltf
 
     def one(material: dict, textures: dict, samplers: dict | None):
         material = dict(material or {})

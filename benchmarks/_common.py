@@ -1,6 +1,8 @@
 """What every benchmark and accuracy script shares: machine metadata, timing, JSON output.
 
-Imported as ``import _common`` (each script runs from this folder, so it is on ``sys.path``).
+Imported as ``import _common`` (each script runs from this folder, so it is on ``sys.path``);
+it puts the repository's root there too, for the test suite's browser harness
+(``tests/web/browser.py``).
 """
 
 from __future__ import annotations
@@ -10,10 +12,14 @@ import json
 import os
 import platform
 import statistics
+import sys
 import time
 from pathlib import Path
 
 RESULTS = Path(__file__).resolve().parent / "results"
+ROOT = RESULTS.parent.parent
+if str(ROOT) not in sys.path:
+    sys.path.append(str(ROOT))
 
 
 def cpu_model() -> str:

@@ -7,7 +7,7 @@ each with its adaptive supersampling (the default, ``web/src/refine.js``) and wi
 Asset: the bunny precomputed at R = 32 (``bench_precompute.make_mesh("bunny")``, floor
 receiver), lights from the city and studio HDRIs (``prtar.lighting.from_environment``),
 the asset's glTF material. Page: Debian's chromium-headless-shell, SwiftShader WebGL2
-(``prtar.web.browser``). Reference: ``prtar render --renderer gl`` (moderngl on llvmpipe,
+(``tests/web/browser.py``). Reference: ``prtar render --renderer gl`` (moderngl on llvmpipe,
 its defaults: 4 samples, coverage AA with occlusion edges on a software rasteriser, specular
 AA, the refinement).
 
@@ -46,12 +46,12 @@ def main() -> int:
     args = parser.parse_args()
 
     import cv2
+    from tests.web.browser import Page, chromium, serve
 
     from bench_web import make_asset
     from prtar import data, lighting
     from prtar.cli import main as prtar
     from prtar.lighting.envmap import read_environment
-    from prtar.web.browser import Page, chromium, serve
 
     rows = []
     with tempfile.TemporaryDirectory() as tmp, chromium() as browser:

@@ -9,7 +9,7 @@ vertices; its asset is made once and kept, ``--big-asset``). Light: the city HDR
 asset's glTF material (GGX).
 
 Browser: Debian's chromium-headless-shell, WebGL2 on SwiftShader (the CPU: this machine has
-no GPU), via playwright from a loopback http.server (``prtar.web.browser``).
+no GPU), via playwright from a loopback http.server (``tests/web/browser.py``).
 
 - ``load_s``: from the page's script start to its first frame drawn (fetching and parsing
   the glTF and the textures, uploads, shader compilation, the floor ratio map), read from
@@ -86,7 +86,7 @@ def gl_baseline(asset, light, material, refine=None) -> dict:
 
 
 def page_figures(browser, url: str, loads: int, runs: int, seconds: float) -> dict:
-    from prtar.web.browser import Page
+    from tests.web.browser import Page
 
     w, h = SIZE
     load, ready = [], []
@@ -129,10 +129,11 @@ def main() -> int:
     args = parser.parse_args()
     loads, runs, seconds = (1, 1, 2.0) if args.quick else (3, 3, 3.0)
 
+    from tests.web.browser import chromium, chromium_path, serve
+
     from prtar import data, lighting, visibility, web
     from prtar.cli._common import asset_material
     from prtar.lighting.envmap import read_environment
-    from prtar.web.browser import chromium, chromium_path, serve
 
     light = lighting.from_environment(read_environment(data.path("city.exr")))
     paths = {"bunny": Path(tempfile.gettempdir()) / "bench_web_bunny.prtar"}

@@ -63,7 +63,7 @@ def web_files(tmp_path_factory):
 @pytest.fixture(scope="session")
 def browser():
     from prtar.errors import PrtarError
-    from prtar.web import browser as web_browser
+    from tests.web import browser as web_browser
 
     if web_browser.chromium_path() is None:
         pytest.skip("no headless Chromium (make installs Debian's chromium-headless-shell)")
@@ -80,7 +80,7 @@ def browser():
 
 @pytest.fixture(scope="session")
 def server(web_files):
-    from prtar.web.browser import serve
+    from tests.web.browser import serve
 
     with serve(web_files["site"]) as url:
         yield url

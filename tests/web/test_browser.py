@@ -72,7 +72,7 @@ def gl_png(
 
 
 def open_page(browser, server, query):
-    from prtar.web.browser import Page
+    from tests.web.browser import Page
 
     page = Page(browser, f"{server}/index.html?{query}")
     assert page.ready, page.console_errors
@@ -83,7 +83,7 @@ def site_pixels(browser, site, query, actions=None):
     """The canvas of another exported site (served for this call) as (h, w, 3) uint8 RGB; the
     page must load and draw without a console error. actions : optional callable(Page) run
     before the canvas is read (filling its controls, say)."""
-    from prtar.web.browser import Page, serve
+    from tests.web.browser import Page, serve
 
     with serve(site) as url:
         page = Page(browser, f"{url}/index.html?{query}")
@@ -293,7 +293,7 @@ def test_light_chooser_and_drop_zone(web_files, browser, server, tmp_path):
     ],
 )
 def test_bad_query_says_what_is_wrong(browser, server, query, message):
-    from prtar.web.browser import Page
+    from tests.web.browser import Page
 
     page = Page(browser, f"{server}/index.html?{query}")
     try:

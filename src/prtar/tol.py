@@ -15,13 +15,11 @@ MIN_SHARPNESS = 0.1
 WEB_PSNR_DB = 40.0
 #: Least gain (dB, the same PSNR) of the page's adaptive supersampling against `prtar
 #: render`'s default, which refines too, over the page without it (``?refine=0``), on a
-#: glossy metal (GGX, roughness 0.1) under the studio's lamps at 240×180, orbit:60,20:
-#: measured 2026-12-16 at 20.1 dB (53.6 against 33.5) when the threshold was 0.6 × a
-#: mipmapped estimate of the RMS colour, 7.5 dB (42.0 against 34.5) with 0.5 × the exact RMS
-#: (tests/web/test_browser.py, docs/web.md). What limits it is the pixels at the threshold:
-#: the page's first resolve (SwiftShader) and llvmpipe's differ by roundings, and the two
-#: masks disagree on 37 of ~450 refined pixels here (intersection over union 0.92), a few of
-#: them bright highlights that one side shades 16 times and the other once.
+#: glossy metal (GGX, roughness 0.1) under the studio's lamps at 240×180, orbit:60,20
+#: (tests/web/test_browser.py; the measured gains: docs/web.md). What limits it is the pixels
+#: at the threshold: the page's first resolve (SwiftShader) and llvmpipe's differ by
+#: roundings, so the two refinement masks disagree on a few pixels, some of them bright
+#: highlights that one side shades 16 times and the other once.
 WEB_REFINE_GAIN_DB = 5.0
 #: Least share of the pixels either refines that both the page and ``GLRenderer`` refine
 #: (intersection over union of the two masks), 240×180, the studio light: measured

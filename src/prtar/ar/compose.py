@@ -48,9 +48,8 @@ def linear_to_srgb8(linear: np.ndarray) -> np.ndarray:
 #: Samples of the floor's per-axis index tables (``FloorLookup``): the position → grid index
 #: map is piecewise linear between receivers; sampled this finely and interpolated linearly
 #: it stays within 2e-3 of a grid cell of the floor pass's exact one on the default 128² grid
-#: (measured 1.9e-3; 3.7e-3 at 1024 samples; tests/ar/test_compose.py). The demo's bunny
-#: composites with it and with the floor pass: 83.8 dB PSNR over the pixels they change, at
-#: most 1 level apart (24 frames, benchmarks/accuracy_ar_loop.py).
+#: (tests/ar/test_compose.py; the composites it gives against the floor pass's:
+#: docs/benchmarks.md, "Figures behind the code's constants").
 FLOOR_AXIS_SAMPLES = 2048
 
 

@@ -33,7 +33,7 @@ RESOLUTION = 32
 FISHEYE_SIZE = 640
 STILLS = (8, 20, 40)
 #: Camera path: orbit, still, pan away and back (frames); a shorter one when only the numpy
-#: renderer can run (~5 s a frame on 2 cores instead of ~0.1–0.4 s with OpenGL).
+#: renderer can run (seconds a frame instead of a fraction of one with OpenGL).
 FRAMES = (40, 12, 20)
 FRAMES_NUMPY = (12, 4, 8)
 #: The demo bunny is clay-coloured (the glTF's 0.8 grey looks flat under a white lamp).

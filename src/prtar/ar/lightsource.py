@@ -93,9 +93,9 @@ def merge_bracketed(paths: list[Path], exposure_times: list[float]) -> np.ndarra
 
 #: Least time (seconds, the loop's clock: video time for a file, wall time for a device)
 #: between two light updates from a fisheye feed. Each update costs the fit on the light's
-#: thread (~31 ms at the live working size) and, on the loop's thread, the swap into the
-#: renderer (levels upload + floor ratio map: 0.25–1.3 s on the loaded 2-core llvmpipe
-#: machine, docs/benchmarks.md "AR loop"); a room's light changes slower than 2 Hz.
+#: thread and, on the loop's thread, the swap into the renderer (levels upload and floor
+#: ratio map; their times: docs/benchmarks.md, "AR loop"); a room's light changes slower
+#: than 2 Hz.
 LIGHT_PERIOD = 0.5
 
 

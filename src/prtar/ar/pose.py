@@ -29,9 +29,9 @@ AMBIGUITY_RATIO = 0.15
 HOLD_FRAMES = 5
 #: The next frame's marker search runs inside the last frame's corners' box grown by this
 #: share of its size on each side (at least ``ROI_MIN_PIXELS``); where the marker is not
-#: found there the whole frame is searched the same frame. On the demo's 640×480 sequence
-#: ``update`` took 2.04 ms a frame instead of 2.76 (medians of 216 frames, load ~9,
-#: benchmarks/bench_ar_loop.py --tracker), the same corners to 1.5e-5 px (tests/ar/test_pose.py).
+#: found there the whole frame is searched the same frame. It finds the same corners as the
+#: whole-frame search (tests/ar/test_pose.py) in less time (docs/benchmarks.md, "Figures
+#: behind the code's constants").
 ROI_MARGIN = 0.5
 ROI_MIN_PIXELS = 24
 

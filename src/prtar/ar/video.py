@@ -232,14 +232,9 @@ class ThreadedSource:
         self.source.close()
 
 
-#: libx264's preset for every mp4 prtar writes. The encoder is ffmpeg's own process, so its
-#: CPU is not the loop's, but it shares the two cores: the demo's 72 frames at 640×480 took
-#: 38.1 / 12.4 / 9.4 / 4.4 ms of CPU a frame at medium (ffmpeg's default) / veryfast /
-#: superfast / ultrafast, for 43.07 / 42.46 / 43.00 / 42.53 dB PSNR against the frames sent
-#: and 2.4 / 2.3 / 3.8 / 3.9 MB (load ~11, benchmarks/accuracy_ar_loop.py; docs/benchmarks.md
-#: "AR loop"): ultrafast is within 0.5 dB of medium at an eighth of its CPU (1.6× the file),
-#: and the 5 ms a frame it saves over superfast is what brings ``prtar ar`` near 30 fps on
-#: two cores (quiet machine: 28.2 against 25.3 fps, benchmarks/bench_ar_loop.py).
+#: libx264's preset for every mp4 prtar writes. The encoder is ffmpeg's own process, but it
+#: shares the cores with the loop: ultrafast keeps nearly medium's quality at a fraction of its
+#: CPU, for a larger file (docs/benchmarks.md, "Figures behind the code's constants").
 ENCODE_PRESET = "ultrafast"
 
 

@@ -175,10 +175,10 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("OPENCV_LOG_LEVEL", "ERROR")
     os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")
     # OpenBLAS's worker threads make prtar's many small products (the SG fit, shading chunks)
-    # up to 13× slower on 2 cores (`prtar light city.exr`: fit 3.2 s with 2 threads, 0.25 s
-    # with 1) and gain nothing on its large ones (the PCA: 2.5 s vs 2.2 s). One thread for
-    # the command line, unless the user says otherwise; it takes effect only if numpy is not
-    # loaded yet, so a program importing prtar as a library keeps its own setting.
+    # much slower and gain nothing on its large ones (docs/benchmarks.md, "Figures behind
+    # the code's constants"). One thread for the command line, unless the user says
+    # otherwise; it takes effect only if numpy is not loaded yet, so a program importing
+    # prtar as a library keeps its own setting.
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     import warnings
 

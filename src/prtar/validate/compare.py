@@ -1,4 +1,4 @@
-"""One validation run: every renderer on one scene, every pair measured (issue 7).
+"""One validation run: every renderer on one scene, every pair measured.
 
 The AR image is what is compared: ``composite = color + (1 − alpha) · floor_ratio · B``
 (``prtar.render.composite``), where B is Mitsuba's render of the floor and environment without

@@ -16,7 +16,7 @@ WEB_PSNR_DB = 40.0
 #: Least gain (dB, the same PSNR) of the page's adaptive supersampling against `prtar
 #: render`'s default, which refines too, over the page without it (``?refine=0``), on a
 #: glossy metal (GGX, roughness 0.1) under the studio's lamps at 240×180, orbit:60,20
-#: (tests/web/test_browser.py; the measured gains: docs/web.md). What limits it is the pixels
+#: (tests/web/test_browser.py; the measured gains: docs/benchmarks.md). What limits it is the pixels
 #: at the threshold: the page's first resolve (SwiftShader) and llvmpipe's differ by
 #: roundings, so the two refinement masks disagree on a few pixels, some of them bright
 #: highlights that one side shades 16 times and the other once.

@@ -180,3 +180,41 @@ def test_threaded_source_and_writer_keep_every_frame_in_order(tmp_path):
         for f in frames:
             w.write(f)
     assert not broken.exists()
+
+
+def test_a_container_without_a_frame_count_reads_as_zero_frames_known(tmp_path):
+    # reference: OpenCV reports a frame count of -1 for an EXR opened as a video, which
+    # len() refused with a traceback (``prtar track one.exr``)
+    from prtar.lighting.envmap import write_environment
+
+    write_environment(tmp_path / "one.exr", np.ones((8, 16, 3), np.float32))
+    try:
+        source = FrameSource(str(tmp_path / "one.exr"))
+    except PrtarError:
+        return  # refused as a video here: one line, which is right too
+    try:
+        assert len(source) >= 0
+    finally:
+        source.close()
+
+
+def test_an_image_folder_checks_each_frame_before_decoding(tmp_path):
+    # reference: prtar.checks' pixel budget (2^27), read from the PNG's header: a 16384²
+    # frame in a folder is refused without decoding it
+    import struct
+    import zlib
+
+    cv2.imwrite(str(tmp_path / "f0.png"), np.zeros((4, 4, 3), np.uint8))
+    w = h = 16384
+    ihdr = struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)
+    chunk = b"IHDR" + ihdr
+    png = b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + chunk
+    png += struct.pack(">I", zlib.crc32(chunk)) + b"\0\0\0\0IEND\xaeB`\x82"
+    (tmp_path / "f1.png").write_bytes(png)
+    source = FrameSource(str(tmp_path))
+    try:
+        assert source.read().shape == (4, 4, 3)
+        with pytest.raises(PrtarError, match="f1.png"):
+            source.read()
+    finally:
+        source.close()

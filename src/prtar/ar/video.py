@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from prtar.checks import read_image
 from prtar.errors import PrtarError
 from prtar.suffixes import LDR_IMAGE as IMAGE_SUFFIXES  # frames OpenCV reads
 
@@ -113,7 +114,8 @@ class FrameSource:
                 "cannot read video (not a video, or no decodable frame)",
                 p,
             )
-            self._count = int(self._cap.get(cv2.CAP_PROP_FRAME_COUNT) or 0)
+            # OpenCV says -1 where a container does not tell (an EXR read as a video)
+            self._count = max(int(self._cap.get(cv2.CAP_PROP_FRAME_COUNT) or 0), 0)
             return
         for f in self._files:
             if not f.is_file():
@@ -141,9 +143,7 @@ class FrameSource:
                 return None
             f = self._files[self._next_file]
             self._next_file += 1
-            img = cv2.imread(str(f), cv2.IMREAD_COLOR)
-            if img is None:
-                raise PrtarError("cannot read image", f)
+            img = read_image(f, cv2.IMREAD_COLOR)  # its size checked before decoding
             return cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
         if self._first is not None:
             frame, self._first = self._first, None

@@ -131,7 +131,7 @@ void main() {
     material_setup(v_uv);
 
 #if DIFFUSE_PER_VERTEX
-    vec3 diffuse = v_transfer;  // R_d + t · R_lm at the vertices
+    vec3 diffuse = max(v_transfer, 0.0);  // R_d + t · R_lm at the vertices; irradiance ≥ 0
 #else
     // v_transfer = t · R_lm; irradiance ≥ 0 (shading.diffuse_transfer says why)
     vec3 diffuse = max(diffuse_transfer(n) + v_transfer, 0.0);

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from prtar.materials import Parts, for_asset, from_gltf
-from prtar.visibility.mesh import apply_texture_transform, load_mesh, texture_transforms
+from prtar.visibility.gltf import apply_texture_transform, texture_transforms
+from prtar.visibility.mesh import load_mesh
 
 SAMPLE = Path(__file__).parents[1] / "data" / "texture_transform_test" / "TextureTransformTest.gltf"
 #: the quarters of UV.png the "Offset" quads must show (the model's README): linear RGB

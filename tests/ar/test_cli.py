@@ -9,6 +9,7 @@ import pytest
 from prtar.ar import calibration, markers
 from prtar.ar.video import FrameSource
 from prtar.cli import main
+from prtar.cli.board import DEFAULT_BOARD
 
 # mp4v compression moves corners a little: pose from the video vs. truth (measured ~2 mm).
 MAX_VIDEO_TRANSLATION_MM = 10.0
@@ -18,7 +19,7 @@ def test_board_and_marker_print_files_are_detectable(tmp_path):
     out = tmp_path / "board.png"
     assert main(["board", "-o", str(out), "--dpi", "150"]) == 0
     img = cv2.imread(str(out))
-    spec = calibration.parse_board("charuco:7x5,0.04,0.03,4x4_50")
+    spec = calibration.parse_board(DEFAULT_BOARD)
     corners, ids = calibration.detect_board(img, spec)
     assert len(ids) == (7 - 1) * (5 - 1)  # every inner corner
     out = tmp_path / "marker.png"
@@ -26,8 +27,9 @@ def test_board_and_marker_print_files_are_detectable(tmp_path):
     img = cv2.imread(str(out))
     _, ids = markers.detect(img, markers.make_detector("apriltag_36h11"))
     assert list(ids) == [3]
-    # 0.1 m at 150 dpi = 590.6 px for the marker itself (the caption band adds height)
-    assert img.shape[1] == pytest.approx(591 + 2 * (591 // 4), abs=1)
+    # 0.1 m at 150 dpi = 590.6 px for the marker itself, on an A4 page of 1240 px across
+    ink = np.flatnonzero(img[: img.shape[1]].min(axis=(0, 2)) < 128)
+    assert img.shape[1] == 1240 and ink[-1] - ink[0] + 1 == pytest.approx(591, abs=1)
     out = tmp_path / "grid.png"
     assert main(["board", "-o", str(out), "--marker", "4x4_50:grid:3x2:0.04:0.01:4"]) == 0
     _, ids = markers.detect(cv2.imread(str(out)), markers.make_detector("4x4_50"))

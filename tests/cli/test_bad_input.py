@@ -390,6 +390,9 @@ OPTIONS = [
     (["board", "--marker", "4x4_50:grid:0x0:0.05:0.01"], "1×1"),
     (["board", "--marker", "4x4_50:99:0.1"], "marker id 99"),
     (["board", "--board", "charuco:2x2,0.04,0.03,4x4_50"], "bad board"),
+    (["board", "--paper", "a5"], "--paper"),
+    (["board", "--paper", "10x20mm"], "--paper"),
+    (["board", "--paper", "nanxnanmm"], "--paper"),
     (
         ["track", "{d}/image.png", "--calib", "{d}/calib.yaml", "--marker", "4x4_50:0:inf"],
         "marker size",

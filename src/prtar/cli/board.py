@@ -1,4 +1,5 @@
-"""``prtar board``: write a ChArUco board or a single marker to print, at true scale."""
+"""``prtar board``: write a ChArUco board or a single marker to print, at true scale, on a
+page of real paper (:mod:`prtar.ar.prints`)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,9 @@ from prtar.cli._common import add_command, declare_outputs, finite, parse_marker
 MAX_SIDE_PX = 30000
 #: Printers and PDF viewers that honour a resolution go up to here (dots per inch).
 MAX_DPI = 4800.0
+#: The default board: 7 × 5 squares of 35 mm (245 × 175 mm) fit A4 and US Letter inside
+#: their margins, turned a quarter turn. ``prtar calibrate`` takes the same default.
+DEFAULT_BOARD = "charuco:7x5,0.035,0.026,4x4_50"
 
 
 def register(sub) -> None:
@@ -16,19 +20,22 @@ def register(sub) -> None:
         sub,
         "board",
         "write a ChArUco calibration board or a marker (PNG or PDF) to print",
-        "Write a ChArUco calibration board (--board) or a single marker (--marker) as a "
-        "PNG that carries its DPI (pHYs) or a PDF whose page is the board's true size, with "
-        "a caption naming the dictionary, ids and printed size. Print at 100 % scale (no "
-        "'fit to page') and measure the printed square to check.",
+        "Write a ChArUco calibration board (--board) or a single marker (--marker) on a page "
+        "of --paper: a PDF whose page is the paper's true size, or a PNG of the page that "
+        "carries its DPI (pHYs). The pattern sits inside a 10 mm margin (shrunk, with a "
+        "warning, when it cannot fit at the size asked), and a caption in small print names "
+        "the dictionary, ids and printed size. Print at 100 % scale (no 'fit to page') and "
+        "measure the printed square to check.",
     )
     p.add_argument("-o", "--output", required=True, help="output file (.png or .pdf)")
     g = p.add_mutually_exclusive_group()
     g.add_argument(
         "--board",
-        default="charuco:7x5,0.04,0.03,4x4_50",
+        default=DEFAULT_BOARD,
         help="charuco:COLSxROWS,SQUARE,MARKER,DICT (metres)",
     )
     g.add_argument("--marker", help="a single marker DICT:ID:SIZE instead (e.g. 4x4_50:0:0.15)")
+    p.add_argument("--paper", default="a4", help="paper: a4, letter or WxHmm (e.g. 200x250mm)")
     p.add_argument("--dpi", type=float, default=300.0, help="print resolution (dots per inch)")
     declare_outputs(p, output="board")
     p.set_defaults(func=run)
@@ -50,99 +57,128 @@ def _pixels(metres: float, ppm: float, what: str) -> int:
     return px
 
 
+def _mm(metres: float) -> str:
+    return f"{metres * 1000:.4g} mm"
+
+
 def render_board(args):
-    """The image to print ((h, w) uint8, white margins) and its caption."""
+    """The pattern to print and its page: ``(paper, placement, image, caption lines, dpi)``,
+    ``image`` (h, w) uint8 already turned as the placement says. A pattern that cannot fit
+    the paper's printable area is shrunk (to a tenth of a millimetre) with a warning that
+    names the size it has."""
     import numpy as np
 
-    from prtar.ar import calibration, markers
+    from prtar.ar import calibration, markers, prints
+    from prtar.errors import warn
 
     dpi = finite(args.dpi, "--dpi", 0.0, MAX_DPI)
     ppm = dpi / 0.0254
+    paper = prints.parse_paper(args.paper)
+    _pixels(max(paper.width_mm, paper.height_mm) / 1000, ppm, f"a {paper.name} page")
+    margin = f"{paper.name} inside its {prints.MARGIN_MM:g} mm margins"
     if args.marker:
         t = parse_marker(args.marker)
         if t.grid is None:
+            _pixels(t.size, ppm, "the marker")  # a size in the wrong unit, before any fit
+            place = prints.fit(paper, t.size * 1000, t.size * 1000)
+            if place.scale < 1:
+                size = prints.shrunk(t.size, place.scale)
+                warn(
+                    f"a {_mm(t.size)} marker does not fit {margin}: printed at {_mm(size)} "
+                    f"(the scene's marker is then {t.dictionary}:{t.marker_id}:{size:g})"
+                )
+                t = markers.MarkerTarget(t.dictionary, t.marker_id, size)
             px = _pixels(t.size, ppm, "the marker")
             img = markers.marker_image(t.dictionary, t.marker_id, px)
-            img = np.pad(img, max(px // 4, 8), constant_values=255)  # white quiet zone
-            caption = (
-                f"{t.dictionary} id {t.marker_id}: black square {t.size * 1000:g} mm at {dpi:g} dpi"
-            )
+            what = f"ArUco marker, dictionary {t.dictionary}, id {t.marker_id}"
+            printed = f"black square {_mm(t.size)} a side"
+            size_mm = (t.size * 1000, t.size * 1000)
         else:
             c, r = t.grid
+
+            def extent(t):
+                return c * t.size + (c - 1) * t.separation, r * t.size + (r - 1) * t.separation
+
+            w_m, h_m = extent(t)
+            _pixels(max(w_m, h_m), ppm, "the grid")
+            place = prints.fit(paper, w_m * 1000, h_m * 1000)
+            if place.scale < 1:
+                size = prints.shrunk(t.size, place.scale)
+                gap = prints.shrunk(t.separation, place.scale)
+                t = markers.MarkerTarget(t.dictionary, t.marker_id, size, t.grid, gap)
+                warn(
+                    f"the {c}x{r} grid ({w_m * 1000:.4g} x {h_m * 1000:.4g} mm) does not fit "
+                    f"{margin}: printed with {_mm(size)} markers and {_mm(gap)} gaps "
+                    f"(the scene's marker is then {t.spec()})"
+                )
             # whole pixels per marker and per gap, so OpenCV's layout fits exactly
             m = _pixels(t.size, ppm, "a grid marker")
-            gap = int(round(t.separation * ppm))
-            w, h = c * m + (c - 1) * gap, r * m + (r - 1) * gap
+            gap_px = int(round(t.separation * ppm))
+            w, h = c * m + (c - 1) * gap_px, r * m + (r - 1) * gap_px
             _pixels(max(w, h) / ppm, ppm, "the grid")
-            img = np.pad(t.board().generateImage((w, h)), 40, constant_values=255)
-            caption = (
-                f"{t.dictionary} grid {c}x{r}, ids {t.ids[0]}-{t.ids[-1]}: markers "
-                f"{t.size * 1000:g} mm, gaps {t.separation * 1000:g} mm at {dpi:g} dpi"
+            img = t.board().generateImage((w, h))
+            what = (
+                f"ArUco grid {c}x{r}, dictionary {t.dictionary}, ids {t.ids[0]}-{t.ids[-1]}"
+                f": markers {_mm(t.size)}, gaps {_mm(t.separation)}"
             )
+            w_m, h_m = extent(t)
+            printed = f"{w_m * 1000:.4g} x {h_m * 1000:.4g} mm"
+            size_mm = (w_m * 1000, h_m * 1000)
     else:
         spec = calibration.parse_board(args.board)
+        _pixels(max(spec.cols, spec.rows) * spec.square, ppm, "the board")
+        place = prints.fit(paper, spec.cols * spec.square * 1000, spec.rows * spec.square * 1000)
+        if place.scale < 1:
+            square = prints.shrunk(spec.square, place.scale)
+            marker = prints.shrunk(spec.marker, place.scale)
+            old = spec
+            spec = calibration.BoardSpec(spec.cols, spec.rows, square, marker, spec.dictionary)
+            warn(
+                f"the {old.cols}x{old.rows} board of {_mm(old.square)} squares "
+                f"({old.cols * old.square * 1000:.4g} x {old.rows * old.square * 1000:.4g} mm)"
+                f" does not fit {margin}: printed with {_mm(square)} squares and "
+                f"{_mm(marker)} markers (calibrate with --board {spec.spec()})"
+            )
         square = _pixels(spec.square, ppm, "a board square")
         _pixels(max(spec.cols, spec.rows) * square / ppm, ppm, "the board")
-        img = calibration.board_image(spec, ppm)
-        caption = (
-            f"ChArUco {spec.cols}x{spec.rows} {spec.dictionary}: squares "
-            f"{spec.square * 1000:g} mm, markers {spec.marker * 1000:g} mm at {dpi:g} dpi"
+        img = calibration.board_image(spec, ppm, margin=0)
+        n = len(spec.board().getIds())
+        what = (
+            f"ChArUco board {spec.cols}x{spec.rows}, dictionary {spec.dictionary}, ids "
+            f"0-{n - 1}: squares {_mm(spec.square)}, markers {_mm(spec.marker)}"
         )
-    return img, caption + " - print at 100 %, measure to check", dpi
+        size_mm = (spec.cols * spec.square * 1000, spec.rows * spec.square * 1000)
+        printed = f"{size_mm[0]:.4g} x {size_mm[1]:.4g} mm"
+    # the (possibly shrunk) pattern placed at its exact size, whatever its pixels round to
+    place = prints.fit(paper, *size_mm)
+    if place.turned:
+        img = np.ascontiguousarray(np.rot90(img))
+    return paper, place, img, prints.caption_lines(what, printed, paper), dpi
 
 
-def with_caption(img, caption: str):
-    """``img`` with a white band below holding ``caption`` (OpenCV's Hershey font, sized to
-    the image width); the band keeps clear of the board's quiet zone."""
-    import cv2
-    import numpy as np
-
-    h, w = img.shape
-    font = cv2.FONT_HERSHEY_SIMPLEX
-    (tw, th), _ = cv2.getTextSize(caption, font, 1.0, 1)
-    scale = max(0.3, min(2.0, 0.9 * w / tw))
-    (tw, th), base = cv2.getTextSize(caption, font, scale, 1)
-    band = np.full((th + base + 2 * max(8, th // 2), w), 255, np.uint8)
-    x = max(0, (w - tw) // 2)
-    cv2.putText(
-        band,
-        caption,
-        (x, band.shape[0] - base - max(8, th // 2)),
-        font,
-        scale,
-        0,
-        1,
-        cv2.LINE_AA,
-    )
-    return np.vstack([img, band])
-
-
-def write_print_file(path, img, caption: str, dpi: float) -> None:
-    """PNG with pHYs (its DPI) and a Description text chunk, or a PDF whose page is the
-    image's true size at ``dpi`` (Pillow's writers); atomic."""
+def write_print_file(path, paper, place, img, lines, dpi: float) -> None:
+    """A PDF of the page at the paper's true size, or a PNG of the page at ``dpi`` with pHYs
+    and a Description text chunk (the caption); atomic."""
     from pathlib import Path
 
     from PIL import Image, PngImagePlugin
 
+    from prtar.ar import prints
     from prtar.fileio import atomic_path
 
-    page = Image.fromarray(img, mode="L")
     with atomic_path(path) as tmp:
         if Path(path).suffix.lower() == ".pdf":
-            page.save(tmp, "PDF", resolution=dpi, title=caption)
+            Path(tmp).write_bytes(prints.pdf_bytes(paper, place, img, lines))
         else:
+            page = prints.page_raster(paper, place, img, lines, dpi)
             info = PngImagePlugin.PngInfo()
-            info.add_text("Description", caption)
-            page.save(tmp, "PNG", dpi=(dpi, dpi), pnginfo=info)
+            info.add_text("Description", " ".join(lines))
+            Image.fromarray(page, mode="L").save(tmp, "PNG", dpi=(dpi, dpi), pnginfo=info)
 
 
 def run(args) -> int:
-    img, caption, dpi = render_board(args)
-    img = with_caption(img, caption)
-    write_print_file(args.output, img, caption, dpi)
-    h, w = img.shape
-    print(
-        f"wrote {args.output}: {caption} ({w}×{h} px = {w / dpi * 25.4:.0f}×"
-        f"{h / dpi * 25.4:.0f} mm)"
-    )
+    paper, place, img, lines, dpi = render_board(args)
+    write_print_file(args.output, paper, place, img, lines, dpi)
+    turned = ", turned a quarter turn" if place.turned else ""
+    print(f"wrote {args.output}: {lines[0]}{turned}, on {paper.name} - print at 100 %")
     return 0

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from prtar.cli._common import add_command, declare_outputs
+from prtar.cli.board import DEFAULT_BOARD
 
 
 def register(sub) -> None:
@@ -18,7 +19,7 @@ def register(sub) -> None:
     p.add_argument("-o", "--output", required=True, help="calibration YAML to write")
     p.add_argument(
         "--board",
-        default="charuco:7x5,0.04,0.03,4x4_50",
+        default=DEFAULT_BOARD,
         help="charuco:COLSxROWS,SQUARE,MARKER,DICT (metres)",
     )
     p.add_argument("--fisheye", action="store_true", help="Kannala-Brandt fisheye model")

@@ -838,3 +838,33 @@ def test_hull_vertices_keep_every_cameras_depth_range():
         assert layout.depth_range(hull, m) == layout.depth_range(points, m)
     flat = floor  # all on z = 0: no volume, every point kept
     assert len(layout.hull_vertices(flat)) == len(flat)
+
+
+#: The floor's albedo of the floor-bounce comparisons (RGB: the channels must not mix).
+FLOOR_ALBEDO = (0.5, 0.4, 0.3)
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("diffuse", ["pixel", "vertex"])
+def test_floor_bounce_matches_reference(ctx, scene, light, camera, diffuse):
+    # reference: prtar.render.reference with the same floor albedo (the bounce irradiance at
+    # the vertices, interpolated per pixel as the SH transfer is); GL carries it per vertex in
+    # in_transfer, so the tolerances are the ones without it
+    material = _materials()["blinn-phong"]
+    ref = reference.render(scene, light, material, camera, samples=1, floor_albedo=FLOOR_ALBEDO)
+    gl = _render_gl(ctx, scene, light, material, camera, diffuse=diffuse, floor_albedo=FLOOR_ALBEDO)
+    both, rel_mean, rel_max = _colour_errors(ref, gl)
+    if diffuse == "pixel":
+        assert rel_mean < REL_MEAN_TOL, rel_mean
+        assert rel_max < REL_MAX_TOL, rel_max
+    else:
+        assert rel_mean < VERTEX_REL_MEAN_TOL, rel_mean
+    # the bounce is there (the camera sees the spheres' lower halves from 30° up) …
+    black = reference.render(scene, light, material, camera, samples=1)
+    assert ref["color"][both].mean() > 1.01 * black["color"][both].mean()
+    # … and a black floor is today's image exactly
+    today = _render_gl(ctx, scene, light, material, camera, diffuse=diffuse)
+    for albedo in (None, 0.0):
+        got = _render_gl(ctx, scene, light, material, camera, diffuse=diffuse, floor_albedo=albedo)
+        np.testing.assert_array_equal(got["color"], today["color"])
+        np.testing.assert_array_equal(got["floor_ratio"], today["floor_ratio"])

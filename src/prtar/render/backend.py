@@ -54,14 +54,19 @@ class NumpyRenderer:
         Anti-aliasing samples per pixel: the reference shades the nearest s × s grid.
     shading : prtar.render.settings.Shading, optional
         What the rendering equation evaluates (``reference.render``'s default when None).
+    floor_albedo : float or (3,) float, optional
+        The floor's albedo (``reference.render``'s): None or 0, a black floor.
     """
 
     name = "numpy"
 
-    def __init__(self, asset, light, material, width, height, samples=1, shading=None):
+    def __init__(
+        self, asset, light, material, width, height, samples=1, shading=None, floor_albedo=None
+    ):
         from prtar.render import reference
 
         self.asset, self.light, self.material = asset, light, material
+        self.floor_albedo = floor_albedo
         self.width, self.height = int(width), int(height)
         self.grid = max(1, int(round(np.sqrt(max(int(samples), 1)))))
         self.shading = shading
@@ -79,6 +84,7 @@ class NumpyRenderer:
             scene=self._scene,
             progress=progress,
             shading=self.shading,
+            floor_albedo=self.floor_albedo,
         )
         return Frame.of(images)
 
@@ -109,6 +115,7 @@ def open_renderer(
     samples: int = 4,
     ctx=None,
     preset: settings.Preset | None = None,
+    floor_albedo=None,
     **overrides,
 ) -> tuple[Renderer, str | None]:
     """The GL renderer where a context can be made, else the numpy reference.
@@ -125,6 +132,9 @@ def open_renderer(
     preset : prtar.render.settings.Preset, optional
         The GL renderer's settings (default ``settings.STILL``); the numpy renderer takes its
         shading, with ``specular_aa`` "auto" off (it supersamples instead).
+    floor_albedo : float or (3,) float, optional
+        The floor's albedo, to either renderer (scene data, not a setting): None or 0, a
+        black floor.
     **overrides
         Single settings over the preset (``prtar.render.settings`` field names).
 
@@ -151,6 +161,7 @@ def open_renderer(
                 ctx=ctx,
                 shading=preset.shading,
                 sampling=preset.sampling,
+                floor_albedo=floor_albedo,
             )
             return renderer, None
         except (PrtarError, ImportError) as exc:
@@ -162,4 +173,5 @@ def open_renderer(
     shading = preset.shading
     if shading.specular_aa == settings.SpecularAA.AUTO:
         shading = settings.Shading(**{**vars(shading), "specular_aa": settings.SpecularAA.OFF})
-    return NumpyRenderer(asset, light, material, width, height, samples, shading), why
+    renderer = NumpyRenderer(asset, light, material, width, height, samples, shading, floor_albedo)
+    return renderer, why

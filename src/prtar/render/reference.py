@@ -101,15 +101,34 @@ class Scene:
     world_to_local: np.ndarray  # (3, 3) rotation: receivers and SSDFs live in the local frame
     asset: object
     face_parts: np.ndarray | None = None  # (f,) the part of each face (None: one part)
-    _floor_cache: list = field(default_factory=list, repr=False)  # [(light, ratio grid)]
+    _floor_cache: list = field(default_factory=list, repr=False)  # [(light, floor lighting)]
+    _bounce_cache: list = field(default_factory=list, repr=False)  # [(light, albedo, bounce)]
     _splits: list = field(default_factory=list, repr=False)  # [hybrid.LightSplits]
+
+    def floor_lighting(self, light) -> tuple[np.ndarray, np.ndarray]:
+        """``shading.floor_lighting`` of ``light`` (computed once per light): the receivers'
+        RGB ratio (gy·gx, 3) and the floor's unshadowed irradiance (3,)."""
+        if not self._floor_cache or self._floor_cache[0][0] is not light:
+            lighting = shading.floor_lighting(self.asset, light, self.world_to_local)
+            self._floor_cache[:] = [(light, lighting)]
+        return self._floor_cache[0][1]
 
     def floor_ratios(self, light) -> np.ndarray:
         """The receivers' RGB ratio for ``light`` (computed once per light).  (gy·gx, 3)"""
-        if not self._floor_cache or self._floor_cache[0][0] is not light:
-            grid = shading.floor_ratio_grid(self.asset, light, self.world_to_local)
-            self._floor_cache[:] = [(light, grid)]
-        return self._floor_cache[0][1]
+        return self.floor_lighting(light)[0]
+
+    def floor_bounce(self, light, albedo) -> np.ndarray | None:
+        """The floor's bounce irradiance at every vertex (``shading.asset_floor_bounce``;
+        once per light and albedo), or None: a black floor, or an asset without the weights.
+        →  (n, 3) | None"""
+        rgb = shading.floor_albedo_rgb(albedo)
+        if rgb is None or not self.has_floor:
+            return None
+        cached = self._bounce_cache[0] if self._bounce_cache else None
+        if cached is None or cached[0] is not light or not np.array_equal(cached[1], rgb):
+            bounce = shading.asset_floor_bounce(self.asset, self.floor_lighting(light), rgb)
+            self._bounce_cache[:] = [(light, rgb, bounce)]
+        return self._bounce_cache[0][2]
 
     def ensure_tangents(self, material) -> None:
         """Compute the corner tangents (once) when ``material`` has a normal map."""
@@ -185,6 +204,7 @@ class Fragments:
     on_floor: np.ndarray  # (s,) bool (missed the object, met z = 0)
     floor_points: np.ndarray  # (f, 3)
     normal_derivatives: tuple | None = None  # ∂n/∂x, ∂n/∂y (m, 3) each, for specular AA
+    bounce: np.ndarray | None = None  # (m, 3) the floor's bounce irradiance, interpolated
 
 
 def normal_derivatives(
@@ -229,10 +249,12 @@ def fragments(
     camera: Camera | None = None,
     pixels: np.ndarray | None = None,
     aa_step: float | None = None,
+    bounce: np.ndarray | None = None,
 ) -> Fragments:
     """Primary visibility and interpolated attributes of rays (s, 3); with ``camera``,
     ``pixels`` (s, 2) and ``aa_step`` (pixels per sample) also the normal's derivatives per
-    sample step, for specular anti-aliasing (``shading.shade``)."""
+    sample step, for specular anti-aliasing (``shading.shade``); with ``bounce`` (n, 3) per
+    vertex (``Scene.floor_bounce``) its interpolation at the hits, as the SH transfer's."""
     hits = scene.intersector.intersect(origins, directions)
     faces = scene.faces
     positions = raster.interpolate(scene.vertices, faces, hits)
@@ -252,6 +274,7 @@ def fragments(
     sh_transfer = None
     if scene.sh_transfer is not None:
         sh_transfer = raster.interpolate(scene.sh_transfer, faces, hits)
+    hit_bounce = None if bounce is None else raster.interpolate(bounce, faces, hits)
     floor_points, t = raster.floor_hits(origins, directions)
     on_floor = ~hits.hit & np.isfinite(t)
     derivatives = None
@@ -270,6 +293,7 @@ def fragments(
         on_floor,
         floor_points[on_floor],
         derivatives,
+        hit_bounce,
     )
 
 
@@ -347,6 +371,7 @@ def shade_parts(
             shared_visibility=shared_visibility,
             taps=taps,
             visible_part=visible_part,
+            floor_bounce=_take(frag.bounce, rows),
         )
         for k in out:
             out[k][rows] = shaded[k]
@@ -369,6 +394,7 @@ def render(
     visible_part: bool | None = None,
     *,
     shading: settings.Shading | None = None,
+    floor_albedo=None,
 ) -> dict[str, np.ndarray]:
     """Render ``asset`` lit by ``light`` with ``material`` (module docstring for outputs).
 
@@ -389,6 +415,10 @@ def render(
         here); ``max_components`` renders ``geometry.truncated_components`` of the asset.
     cosine, specular_aa, hybrid, max_lobes, visible_part
         Single fields of ``shading`` given directly (None: ``shading``'s own).
+    floor_albedo : float or (3,) float, optional
+        The floor's albedo ρ_f: its bounce light (``prtar.visibility.bounce``) joins the
+        diffuse term where the asset keeps the floor-bounce weights. None or 0: a black
+        floor (the images as without it).
 
     Returns
     -------
@@ -421,6 +451,7 @@ def render(
 
         scene.face_parts = face_parts(material, len(scene.faces))
     light = scene.hybrid_light(light, cosine, max_lobes, hybrid)
+    bounce = scene.floor_bounce(light, floor_albedo)
     h, w = camera.height, camera.width
     pixels, pixel_of = sample_pixels(w, h, samples)
     n = len(pixels)
@@ -432,9 +463,11 @@ def render(
         sl = slice(start, min(start + CHUNK, n))
         origins, directions = camera.pixel_rays(pixels[sl])
         if aa != settings.SpecularAA.OFF:
-            frag = fragments(scene, origins, directions, camera, pixels[sl], 1.0 / int(samples))
+            frag = fragments(
+                scene, origins, directions, camera, pixels[sl], 1.0 / int(samples), bounce
+            )
         else:
-            frag = fragments(scene, origins, directions)
+            frag = fragments(scene, origins, directions, bounce=bounce)
         owner = pixel_of[sl]
         ratio = np.ones((len(owner), 3))
         if frag.on_object.any():

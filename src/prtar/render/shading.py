@@ -375,10 +375,12 @@ def diffuse_transfer(
     cosine: str = DEFAULT_COSINE,
     sh_transfer: np.ndarray | None = None,
     residual_sh: np.ndarray | None = None,
+    bounce: np.ndarray | None = None,
 ) -> np.ndarray:
     """R_d: visibility-masked, cosine-weighted irradiance from the SG light (module docstring),
     plus the hybrid term t · R_lm when ``sh_transfer (m, 9)`` and ``residual_sh (9, 3)`` are
-    given.
+    given, plus the floor's bounce irradiance ``bounce (m, 3)`` (:func:`floor_bounce`,
+    interpolated from the vertices as t is) when given.
 
     normals : (m, 3) unit;  coefficients : (m, K);  lobes : the light's L* (RGB amplitudes)
     returns : (m, 3) float — multiply by a/π for outgoing radiance
@@ -386,6 +388,8 @@ def diffuse_transfer(
     residual = 0.0
     if sh_transfer is not None and residual_sh is not None:
         residual = residual_transfer(sh_transfer, residual_sh)
+    if bounce is not None:
+        residual = residual + np.asarray(bounce, dtype=float)
     # Irradiance is ≥ 0. The residual L − L* is negative where the lobes outshine the map; it
     # cancels against the lobes' SSDF term where the SSDF sees the light, but an SSDF that
     # sees little (few PCA components: K = 0 keeps only the mean of every vertex's signed
@@ -646,15 +650,139 @@ def floor_light_weights(light, resolution: int, world_to_local: np.ndarray | Non
     return floor.floor_light_weights(cube, r)
 
 
-def floor_ratio_grid(asset, light, world_to_local: np.ndarray | None = None) -> np.ndarray:
-    """The RGB shadow ratio at every floor receiver for one light (module docstring).
+def floor_lighting(
+    asset, light, world_to_local: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """The floor's light for one light: the RGB shadow ratio at every floor receiver
+    (module docstring) and the unshadowed irradiance E = ∫ L ω_z dω over the upper
+    hemisphere that the ratio divides by (the same at every point of the floor).
 
-    returns : (gy·gx, 3) float32, 1 = unshadowed
+    returns : ratio (gy·gx, 3) float32, 1 = unshadowed;  irradiance (3,) float64
     """
     from prtar.visibility import floor
 
     weights = floor_light_weights(light, asset.resolution, world_to_local)
-    return floor.floor_shadow_ratio(asset.floor_run_indptr, asset.floor_runs, weights)
+    ratio = floor.floor_shadow_ratio(asset.floor_run_indptr, asset.floor_runs, weights)
+    return ratio, weights.sum(axis=0)
+
+
+def floor_ratio_grid(asset, light, world_to_local: np.ndarray | None = None) -> np.ndarray:
+    """The RGB shadow ratio at every floor receiver for one light (:func:`floor_lighting`).
+
+    returns : (gy·gx, 3) float32, 1 = unshadowed
+    """
+    return floor_lighting(asset, light, world_to_local)[0]
+
+
+# --------------------------------------------------------------------------- floor bounce
+
+
+def floor_albedo_rgb(albedo) -> np.ndarray | None:
+    """The floor's albedo ρ_f as RGB (a float or an RGB triple), or None for a black floor
+    (None or 0: no bounce light, today's images exactly).  →  (3,) float | None"""
+    if albedo is None:
+        return None
+    rgb = np.asarray(albedo, dtype=float).reshape(-1)
+    if rgb.size == 1:
+        rgb = np.repeat(rgb, 3)
+    if rgb.shape != (3,) or not np.all(np.isfinite(rgb)) or np.any(rgb < 0) or np.any(rgb > 1):
+        raise ValueError(f"floor_albedo must be a float or an RGB triple in [0, 1], got {albedo!r}")
+    return None if not np.any(rgb > 0) else rgb
+
+
+def floor_cell_radiance(
+    ratio: np.ndarray,
+    irradiance: np.ndarray,
+    albedo: np.ndarray,
+    floor_points: np.ndarray,
+    floor_shape,
+    stride: int,
+) -> np.ndarray:
+    """L_f = ρ_f/π · E · r per floor cell of ``prtar.visibility.bounce``: r the cell's mean
+    shadow ratio over its receivers (each weighted by the floor area it stands for, faded
+    to 1 towards the grid's edge as the renderers show it: :func:`floor_edge_weight`), 1 in
+    the last cell, beyond the grid.
+
+    Parameters
+    ----------
+    ratio : (gy·gx, 3) float
+        The receivers' shadow ratio (:func:`floor_lighting`).
+    irradiance : (3,) float
+        The floor's unshadowed irradiance E (:func:`floor_lighting`).
+    albedo : (3,) float
+        ρ_f (:func:`floor_albedo_rgb`).
+    floor_points : (gy·gx, 3) float
+        The receivers, row-major; ``floor_shape`` (gy, gx); ``stride`` receivers a cell.
+
+    Returns
+    -------
+    (cy·cx + 1, 3) float
+        Radiance (W m⁻² sr⁻¹ when E is W m⁻²).
+    """
+    from prtar.visibility import bounce
+
+    gy, gx = (int(v) for v in floor_shape)
+    grid = np.asarray(floor_points, dtype=float).reshape(gy, gx, 3)
+    width_x = np.gradient(grid[0, :, 0]) if gx > 1 else np.ones(1)
+    width_y = np.gradient(grid[:, 0, 1]) if gy > 1 else np.ones(1)
+    area = np.outer(width_y, width_x).ravel()
+    rows, cols = np.meshgrid(np.arange(gy), np.arange(gx), indexing="ij")
+    coords = np.stack([cols.ravel(), rows.ravel()], axis=1).astype(float)
+    fade = floor_edge_weight(coords, floor_shape)[:, None]
+    shown = 1.0 - fade * (1.0 - np.asarray(ratio, dtype=float))
+    cells = bounce.cell_of_receivers(floor_shape, stride)
+    cy, cx = bounce.cell_shape(floor_shape, stride)
+    total = np.bincount(cells, weights=area, minlength=cy * cx)
+    mean = (
+        np.stack(
+            [np.bincount(cells, weights=area * shown[:, c], minlength=cy * cx) for c in range(3)],
+            axis=1,
+        )
+        / np.maximum(total, 1e-300)[:, None]
+    )
+    mean = np.vstack([mean, np.ones((1, 3))])
+    return mean * (np.asarray(albedo, dtype=float) / np.pi * np.asarray(irradiance, float))
+
+
+def floor_bounce(weights, floor_radiance: np.ndarray) -> np.ndarray:
+    """E_b = W · L_f: the irradiance every vertex receives from the floor
+    (``prtar.visibility.bounce``).
+
+    Parameters
+    ----------
+    weights : scipy.sparse matrix or array, (n, c)
+        Each vertex's cosine-weighted solid angle of each floor cell (sr).
+    floor_radiance : (c, 3) float
+        Each cell's radiance (:func:`floor_cell_radiance`).
+
+    Returns
+    -------
+    (n, 3) float
+        Irradiance; a Lambertian surface of albedo a adds a/π times it to its radiance.
+    """
+    return np.asarray(weights @ np.asarray(floor_radiance, dtype=float), dtype=float)
+
+
+def asset_floor_bounce(asset, lighting, albedo) -> np.ndarray | None:
+    """The floor's bounce irradiance at every vertex of ``asset`` for one light, or None
+    (a black floor, or an asset without floor-bounce weights: the diffuse term as before).
+
+    lighting : :func:`floor_lighting`'s (ratio, irradiance) of the light;  albedo : ρ_f
+    (:func:`floor_albedo_rgb`'s input)  →  (n, 3) float | None
+    """
+    rgb = floor_albedo_rgb(albedo)
+    weights = asset.floor_bounce() if hasattr(asset, "floor_bounce") else None
+    if rgb is None or weights is None or lighting is None:
+        return None
+    radiance = floor_cell_radiance(
+        lighting[0],
+        lighting[1],
+        rgb,
+        asset.floor_points,
+        asset.floor_shape,
+        asset.floor_bounce_stride,
+    )
+    return floor_bounce(weights, radiance)
 
 
 # --------------------------------------------------------------------------- floor grid
@@ -744,6 +872,7 @@ def shade(
     shared_visibility: bool = True,
     taps=SPECULAR_AA_TAPS,
     visible_part: bool = DEFAULT_VISIBLE_SHIFT,
+    floor_bounce: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
     """Outgoing radiance of object points: colour = a/π · R_d + R_s (+ the material's
     emission).
@@ -760,7 +889,9 @@ def shade(
     sh_transfer :
     (m, 9) interpolated SH transfer vectors or None (no hybrid term);  visible_part : the
     specular lobes' light read at the axis of their visible part (:func:`lobe_visibility`),
-    or False: at the lobe's own axis (the thesis's form, cheaper; ``settings.CPU_CAMERA_RATE``'s)
+    or False: at the lobe's own axis (the thesis's form, cheaper; ``settings.CPU_CAMERA_RATE``'s);
+    floor_bounce : (m, 3) the floor's bounce irradiance interpolated from the vertices
+    (:func:`asset_floor_bounce`), added to R_d, or None (a black floor)
     returns : dict(color, diffuse, specular) each (m, 3) float
     """
     m = len(normals)
@@ -769,7 +900,7 @@ def shade(
     albedo = np.asarray(material.diffuse_albedo(uvs, m), dtype=float).reshape(m, 3)
     residual = getattr(light, "residual_sh", None)
     transfer = diffuse_transfer(
-        normals, ssdf, coefficients, light.lobes, cosine, sh_transfer, residual
+        normals, ssdf, coefficients, light.lobes, cosine, sh_transfer, residual, floor_bounce
     )
     diffuse = albedo / np.pi * transfer
     if normal_derivatives is None:

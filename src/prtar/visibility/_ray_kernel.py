@@ -65,3 +65,40 @@ def select_rays(
             index[count] = i * d + j
             count += 1
     return count
+
+
+@numba.njit(nogil=True, cache=True)
+def select_floor_rays(
+    points, normals, dirs, solid, offset, origins, ray_dirs, lengths, weights, owner
+):  # pragma: no cover - compiled
+    """The rays of ``prtar.visibility.bounce``: from each point along every grid direction
+    below the horizon in front of its tangent plane (dirs (l, 3) with ω_z < 0), each ending
+    on the floor z = 0 → origins, ray_dirs (cap, 3) float32, lengths (cap,) float32, the
+    cosine-weighted solid angle weights (cap,) float64 and the point each belongs to
+    owner (cap,) int64; returns the count."""
+    m, l = points.shape[0], dirs.shape[0]
+    count = 0
+    for i in range(m):
+        nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
+        ox, oy, oz = (
+            points[i, 0] + offset * nx,
+            points[i, 1] + offset * ny,
+            points[i, 2] + offset * nz,
+        )
+        height = max(oz, 0.0)
+        for j in range(l):
+            dx, dy, dz = dirs[j, 0], dirs[j, 1], dirs[j, 2]
+            cos = dx * nx + dy * ny + dz * nz
+            if cos <= 0.0:
+                continue
+            origins[count, 0] = ox
+            origins[count, 1] = oy
+            origins[count, 2] = oz
+            ray_dirs[count, 0] = dx
+            ray_dirs[count, 1] = dy
+            ray_dirs[count, 2] = dz
+            lengths[count] = max(height / -dz, 1e-12)
+            weights[count] = cos * solid[j]
+            owner[count] = i
+            count += 1
+    return count

@@ -36,6 +36,13 @@ names up to 512 vertices whose exact ray-cast visibility ``visibility_sample_bit
 ⌈6R²/8⌉) uint8`` (``np.packbits`` of each row, 1 = open) the asset keeps: the renderers fit
 the per-lobe split between the SSDF and the SH transfer against it (``prtar.render.hybrid``).
 An asset without them (written before) is read as before: every lobe through the SSDF.
+``floor_bounce_indptr (n + 1,) int64``, ``floor_bounce_indices (z,)`` (uint16, or int32
+beyond 65,536 cells) and ``floor_bounce_weights (z,)`` (float16 or float32; manifest
+``floor_bounce`` = z and ``floor_bounce_stride``, 0 = none) are the CSR rows of W, each
+vertex's cosine-weighted solid angle of every floor cell it sees below its horizon, for the
+floor's bounce light (``prtar.visibility.bounce``; cells of ``floor_bounce_stride`` ×
+``floor_bounce_stride`` receivers and one beyond the grid). An asset without them renders a
+black floor, as before them.
 
 All SSDF values are radians. Writing is atomic; :func:`load` checks the format, the version
 and every array's shape and dtype and says exactly what is wrong.
@@ -92,6 +99,9 @@ ARRAYS: dict[str, tuple[tuple[str | int, ...], tuple[str, ...]]] = {
     "sh_transfer": (("n", "t"), ("float32",)),
     "visibility_sample": (("s",), ("int32",)),
     "visibility_sample_bits": (("s", "b"), ("uint8",)),
+    "floor_bounce_indptr": (("n1",), ("int64",)),
+    "floor_bounce_indices": (("z",), ("uint16", "int32")),
+    "floor_bounce_weights": (("z",), ("float16", "float32")),
 }
 
 
@@ -107,7 +117,9 @@ class Asset(_FirstPart):
     floor_points (p, 3), floor_shape (gy, gx), floor_run_indptr (p + 1,) int64 and
     floor_runs (r, 2) int — the upper-hemisphere directions the object blocks from each floor
     point (``prtar.visibility.floor``) — SSDFs in radians, float32 (the coefficients float16
-    where they meet the error target: ``ARRAYS``).
+    where they meet the error target: ``ARRAYS``); floor_bounce_indptr / _indices / _weights
+    and floor_bounce_stride, the floor-bounce weights as CSR arrays (:meth:`floor_bounce`;
+    None and 0 when the asset has none).
     """
 
     vertices: np.ndarray
@@ -129,6 +141,26 @@ class Asset(_FirstPart):
     tangents: np.ndarray | None = None
     visibility_sample: np.ndarray | None = None
     visibility_sample_bits: np.ndarray | None = None
+    floor_bounce_indptr: np.ndarray | None = None
+    floor_bounce_indices: np.ndarray | None = None
+    floor_bounce_weights: np.ndarray | None = None
+    floor_bounce_stride: int = 0
+
+    def floor_bounce(self):
+        """W, each vertex's cosine-weighted solid angle of every floor cell it sees
+        (``prtar.visibility.bounce``), or None when the asset keeps none.
+        →  scipy.sparse CSR (n, cells + 1) float32"""
+        if self.floor_bounce_indptr is None or not self.floor_bounce_stride:
+            return None
+        from prtar.visibility.bounce import weight_matrix
+
+        return weight_matrix(
+            self.floor_bounce_indptr,
+            self.floor_bounce_indices,
+            self.floor_bounce_weights,
+            self.floor_shape,
+            self.floor_bounce_stride,
+        )
 
     @property
     def sh_order(self) -> int:
@@ -209,6 +241,12 @@ class Asset(_FirstPart):
             "visibility_sample": 0
             if self.visibility_sample is None
             else int(len(self.visibility_sample)),
+            "floor_bounce": 0
+            if self.floor_bounce_indptr is None
+            else int(len(self.floor_bounce_weights)),
+            "floor_bounce_stride": int(self.floor_bounce_stride)
+            if self.floor_bounce_indptr is not None
+            else 0,
             "parts": [
                 {
                     "name": part.name,
@@ -257,6 +295,8 @@ def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], tuple[str, ...
         "t": manifest.get("sh_order", 0) ** 2,
         "s": manifest.get("visibility_sample", 0),
         "b": (manifest["directions"] + 7) // 8,
+        "n1": manifest["vertices"] + 1,
+        "z": manifest.get("floor_bounce", 0),
     }
     out = {}
     for name, (shape, dtypes) in ARRAYS.items():
@@ -267,6 +307,8 @@ def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], tuple[str, ...
         if name == "sh_transfer" and not manifest.get("sh_order", 0):
             continue
         if name.startswith("visibility_sample") and not manifest.get("visibility_sample", 0):
+            continue
+        if name.startswith("floor_bounce") and not manifest.get("floor_bounce_stride", 0):
             continue
         out[name] = (
             tuple(counts[s] if isinstance(s, str) else s for s in shape),
@@ -419,6 +461,8 @@ class _Manifest(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
     has_tangents: bool = False
     sh_order: Annotated[int, Meta(ge=0, le=MAX_SH_ORDER)] = 0
     visibility_sample: checks.Count = 0
+    floor_bounce: checks.Count = 0
+    floor_bounce_stride: Annotated[int, Meta(ge=0, le=MAX_RESOLUTION)] = 0
     info: dict[str, Any] = {}
 
 
@@ -529,6 +573,7 @@ _FINITE = (
     "coefficients",
     "floor_points",
     "sh_transfer",
+    "floor_bounce_weights",
 )
 
 
@@ -540,12 +585,29 @@ def _check_values(manifest: dict, arrays: dict, path) -> None:
     checks.indices(arrays["faces"], manifest["vertices"], "faces", path)
     if "visibility_sample" in arrays:
         checks.indices(arrays["visibility_sample"], manifest["vertices"], "visibility_sample", path)
+    if "floor_bounce_indptr" in arrays:
+        _check_floor_bounce(manifest, arrays, path)
     for name in _texture_names(manifest):
         a = arrays[name]
         if a.ndim != 3 or not 1 <= a.shape[2] <= 4 or 0 in a.shape:
             raise PrtarError(
                 f"{name} must be (h, w, c) uint8 with 1–4 channels, got {a.shape}", path
             )
+
+
+def _check_floor_bounce(manifest: dict, arrays: dict, path) -> None:
+    """The floor-bounce CSR arrays: an index that runs from 0 to the nonzeros, cells in
+    range, weights ≥ 0 (solid angles)."""
+    from prtar.visibility.bounce import cell_shape
+
+    indptr = arrays["floor_bounce_indptr"]
+    if indptr[0] != 0 or indptr[-1] != manifest["floor_bounce"] or np.any(np.diff(indptr) < 0):
+        raise PrtarError(
+            "floor_bounce_indptr is corrupt (it must run from 0 to the nonzeros)", path
+        )
+    cy, cx = cell_shape(manifest["floor_shape"], manifest["floor_bounce_stride"])
+    checks.indices(arrays["floor_bounce_indices"], cy * cx + 1, "floor_bounce_indices", path)
+    checks.nonnegative(arrays["floor_bounce_weights"], "floor_bounce_weights", path)
 
 
 def load(path: str | os.PathLike) -> Asset:
@@ -573,4 +635,5 @@ def load(path: str | os.PathLike) -> Asset:
         resolution=int(manifest["resolution"]),
         floor_shape=tuple(manifest["floor_shape"]),
         info=manifest.get("info", {}),
+        floor_bounce_stride=int(manifest.get("floor_bounce_stride", 0)),
     )

@@ -23,7 +23,7 @@ from contextlib import nullcontext as _null
 
 import numpy as np
 
-from prtar.visibility import cluster, store
+from prtar.visibility import bounce, cluster, store
 from prtar.visibility import pca as pca_
 from prtar.visibility.asset import Asset
 from prtar.visibility.floor import floor_occlusion
@@ -144,12 +144,16 @@ def _passes_local(
     advance,
     memory,
     scratch,
+    floor_points=None,
+    floor_shape=None,
 ):
     """The vertex pass and its PCA in this process (module docstring).
 
+    floor_points, floor_shape : the receiver grid, for the floor-bounce weights (None: none)
     returns : vertex fit, (SH transfer vectors (n, 9), the visibility sample: indices, bits)
     (``prtar.visibility.transfer``, both from the exact SSDF rows), timings (see
-    ``precompute``), wall seconds after the last ray, rows_info
+    ``precompute``), wall seconds after the last ray, rows_info, the floor-bounce weights
+    (``prtar.visibility.bounce``: CSR (n, cells + 1), or None)
     """
     n = len(mesh.vertices)
     d = 6 * resolution**2
@@ -158,8 +162,36 @@ def _passes_local(
         t = time.perf_counter()
         vertex_rows = _rows(n, d, memory, scratch)
         cleanup.callback(_close, vertex_rows)
+        pieces = []  # the floor-bounce weights of each chunk
+        bounce_rays = [0]
+        also = None
+        if floor_points is not None and len(floor_points):
+            r_bounce = bounce.resolution_for(resolution)
+
+            def also(start, stop):
+                before = occluder.rays_cast
+                sl = slice(start, stop)
+                pieces.append(
+                    bounce.floor_bounce_weights(
+                        occluder,
+                        mesh.vertices[sl],
+                        mesh.normals[sl],
+                        r_bounce,
+                        floor_points,
+                        floor_shape,
+                    )
+                )
+                bounce_rays[0] += occluder.rays_cast - before
+
         _, t_vertex = visibility_ssdf(
-            occluder, mesh.vertices, mesh.normals, resolution, chunk, advance, out=vertex_rows
+            occluder,
+            mesh.vertices,
+            mesh.normals,
+            resolution,
+            chunk,
+            advance,
+            out=vertex_rows,
+            also=also,
         )
         t_vertex["wall"] = time.perf_counter() - t
         t_last = time.perf_counter()
@@ -171,7 +203,8 @@ def _passes_local(
         t_tail = time.perf_counter() - t_last
     t_vertex.update(
         embree=occluder.embree_seconds - embree0,
-        rays_cast=occluder.rays_cast - rays0,
+        rays_cast=occluder.rays_cast - rays0 - bounce_rays[0],
+        floor_bounce_rays=bounce_rays[0],
         pca=t_pca,
         pca_cpu=c_pca,
         sh_transfer=t_transfer,
@@ -181,7 +214,12 @@ def _passes_local(
         "ssdf_dtype": str(vertex_rows.dtype),
         "chunk_files": vertex_rows.files if isinstance(vertex_rows, store.RowStore) else 0,
     }
-    return fit, (transfer, sample), t_vertex, t_tail, rows_info
+    weights = None
+    if pieces:
+        from scipy import sparse
+
+        weights = sparse.vstack(pieces, format="csr")
+    return fit, (transfer, sample), t_vertex, t_tail, rows_info, weights
 
 
 def precompute(
@@ -244,7 +282,7 @@ def precompute(
         )
         current[0] = "vertices"
         if client is None:
-            fit, (transfer, sample), t_vertex, t_tail, rows_info = _passes_local(
+            fit, (transfer, sample), t_vertex, t_tail, rows_info, weights = _passes_local(
                 occluder,
                 mesh,
                 resolution,
@@ -254,13 +292,15 @@ def precompute(
                 advance,
                 memory,
                 scratch,
+                floor_points if floor else None,
+                floor_shape,
             )
         else:
             fit, t_vertex, t_tail, rows_info = cluster.passes(
                 client, mesh, floor, resolution, components, error_target, advance
             )
             # the rows stay on the workers: no SH transfer (no hybrid term) for such an asset
-            transfer, sample = None, (None, None)
+            transfer, sample, weights = None, (None, None), None
             t_vertex["sh_transfer"] = 0.0
     # float16 coefficients where they still meet the target (pca.compact)
     fit = pca_.compact(fit, error_target)
@@ -276,11 +316,13 @@ def precompute(
         "rms_error_rad": fit.rms_error,
         "sign_flips": fit.sign_flips,
         "floor_runs": int(len(floor_runs)),
+        "floor_bounce_nonzeros": 0 if weights is None else int(weights.nnz),
         "coefficient_dtype": str(fit.coefficients.dtype),
         "memory_budget_bytes": memory,
         **rows_info,
         "rays": int(t_vertex["rays_cast"] + t_floor["rays_cast"]),
         "vertex_rays": int(t_vertex["rays_cast"]),
+        "floor_bounce_rays": int(t_vertex.get("floor_bounce_rays", 0)),
         "directions_total": int((n + p) * d),
         "timings_s": {
             "rays": t_vertex["rays"] + t_floor["rays"],
@@ -296,7 +338,9 @@ def precompute(
         },
         # the same split for the two passes (the vertex pass's wall = its rays + the last
         # SSDF chunk; the floor pass, first, is rays only)
-        "vertex_timings_s": {k: v for k, v in t_vertex.items() if k != "rays_cast"},
+        "vertex_timings_s": {
+            k: v for k, v in t_vertex.items() if k not in ("rays_cast", "floor_bounce_rays")
+        },
         "floor_timings_s": {k: v for k, v in t_floor.items() if k != "rays_cast"},
     }
     return Asset(
@@ -319,4 +363,5 @@ def precompute(
         sh_transfer=transfer,
         visibility_sample=sample[0],
         visibility_sample_bits=sample[1],
+        **bounce.asset_arrays(weights),
     )

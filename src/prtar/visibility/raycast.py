@@ -54,10 +54,13 @@ class Occluder:
         self.rays_cast = 0
         self.embree_seconds = 0.0  # time inside Embree, for the raw-Embree peer figure
 
-    def cast(self, origins: np.ndarray, directions: np.ndarray) -> np.ndarray:
+    def cast(
+        self, origins: np.ndarray, directions: np.ndarray, lengths: np.ndarray | None = None
+    ) -> np.ndarray:
         """Raw occlusion query: True where the ray hits the mesh.
 
-        origins, directions : (r, 3) float  →  (r,) bool
+        origins, directions : (r, 3) float;  lengths : (r,) float, where each ray ends
+        (in units of its direction's length; None: at infinity)  →  (r,) bool
         """
         if len(origins) == 0:
             return np.zeros(0, dtype=bool)
@@ -65,6 +68,7 @@ class Occluder:
         hit = self.scene.run(
             np.ascontiguousarray(origins, dtype=np.float32),
             np.ascontiguousarray(directions, dtype=np.float32),
+            None if lengths is None else np.ascontiguousarray(lengths, dtype=np.float32),
             query="OCCLUDED",
         )
         self.embree_seconds += time.perf_counter() - start

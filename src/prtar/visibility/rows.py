@@ -33,6 +33,7 @@ def visibility_ssdf(
     on_chunk=None,
     template: np.ndarray | None = None,
     out=None,
+    also=None,
 ) -> tuple[np.ndarray, dict]:
     """SSDFs of points seen through the occluder: rays here, SSDF kernel in a worker thread.
 
@@ -40,6 +41,8 @@ def visibility_ssdf(
     or written into ``out`` (an (m, 6R²) array or a :class:`~prtar.visibility.store.RowStore`),
     which is returned,
     template : (6R²,) bool, a visibility row the rows are near (speed only, see ``ssdf``);
+    also : a callable ``(start, stop)`` run in the ray thread after each chunk's rays (more
+    rays of the same points, overlapping the SSDF workers: ``prtar.visibility.bounce``);
     timings {"rays", "ssdf"} (seconds spent in each; they overlap in wall time) and their
     CPU seconds {"rays_cpu", "ssdf_cpu"} (each stage's own thread: what a loaded machine
     does not inflate)
@@ -74,6 +77,11 @@ def visibility_ssdf(
             timing["rays"] += time.perf_counter() - t
             timing["rays_cpu"] += time.thread_time() - c
             pending.append(pool.submit(job, vis, start))
+            if also is not None:
+                t, c = time.perf_counter(), time.thread_time()
+                also(start, stop)
+                timing["rays"] += time.perf_counter() - t
+                timing["rays_cpu"] += time.thread_time() - c
             while len(pending) > SSDF_WORKERS:  # bounded memory: few chunks in flight
                 done = pending.pop(0).result()
                 if on_chunk:

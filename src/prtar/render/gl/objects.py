@@ -204,6 +204,7 @@ class ObjectPass:
         self.transfer = resources.buffer(reserve=self.vertex_count * 12)  # R_d per vertex
         sh_transfer = world_sh_transfer(asset)  # (n, 9) or None
         self.sh_transfer = None if sh_transfer is None else sh_transfer[source]
+        self._source = source  # the asset's vertex of each uploaded vertex
 
         self.depth_program = resources.program(shaders.assemble("depth"))
         self.depth_vao = resources.vertex_array(self.depth_program, [attributes], ibo)
@@ -286,16 +287,25 @@ class ObjectPass:
         )
 
     def update_light(
-        self, light_uniforms: dict, levels_texture, residual_sh: np.ndarray | None = None
+        self,
+        light_uniforms: dict,
+        levels_texture,
+        residual_sh: np.ndarray | None = None,
+        bounce: np.ndarray | None = None,
     ) -> None:
         """New light: its uniforms into every program, its levels texture bound by name;
         ``diffuse="vertex"``: R_d at every vertex again (transform feedback); the hybrid term
-        from ``residual_sh (9, 3)`` (None: no term) at every vertex."""
+        from ``residual_sh (9, 3)`` (None: no term) at every vertex, plus the floor's bounce
+        irradiance ``bounce (n, 3)`` per asset vertex (``shading.asset_floor_bounce``; None:
+        none) — both ride ``in_transfer``."""
         from prtar.render.shading import DEFAULT_HYBRID, residual_transfer
 
         residual = None
         if DEFAULT_HYBRID and residual_sh is not None and self.sh_transfer is not None:
             residual = residual_transfer(self.sh_transfer, residual_sh).astype(np.float32)
+        if bounce is not None:
+            extra = np.asarray(bounce, dtype=np.float32)[self._source]
+            residual = extra if residual is None else residual + extra
         self._light = (light_uniforms, levels_texture)
         self.units.add("prefiltered_levels", levels_texture)
         for draws in self._variants.values():

@@ -80,6 +80,10 @@ class GLRenderer:
         What the rendering equation evaluates (default ``settings.STILL``'s).
     sampling : prtar.render.settings.Sampling, optional
         How each pixel is sampled (default ``settings.STILL``'s).
+    floor_albedo : float or (3,) float, optional
+        The floor's albedo ρ_f: its bounce light joins the diffuse term where the asset keeps
+        the floor-bounce weights (``prtar.visibility.bounce``), per vertex in ``in_transfer``
+        as the reference interpolates it. None or 0: a black floor (the images as without it).
     **overrides
         Any single field of :class:`~prtar.render.settings.Shading` or
         :class:`~prtar.render.settings.Sampling` by name (``cosine="accurate"``,
@@ -106,6 +110,7 @@ class GLRenderer:
         *,
         shading: settings.Shading | None = None,
         sampling: settings.Sampling | None = None,
+        floor_albedo=None,
         **overrides,
     ):
         from prtar.materials.parts import has_normal_map
@@ -116,6 +121,7 @@ class GLRenderer:
         from prtar.render.gl.objects import ObjectPass
         from prtar.render.gl.refine import RefinePass
         from prtar.render.gl.targets import CoverageTargets, MsaaTargets
+        from prtar.render.shading import floor_albedo_rgb
 
         if width < 1 or height < 1:
             raise PrtarError(f"image size must be positive, got {width}x{height}")
@@ -143,6 +149,8 @@ class GLRenderer:
             settings.Device.of_context(self.ctx),
             normal_map=has_normal_map(material),
         )
+        #: the floor's albedo as RGB, or None (a black floor: no bounce light)
+        self.floor_albedo = floor_albedo_rgb(floor_albedo)
         self.resources = Resources(self.ctx)
         self.width, self.height = int(width), int(height)
         self.samples = self.sampling.samples
@@ -256,12 +264,21 @@ class GLRenderer:
         light = self._within_budget(light)
         prepared = self.light_upload.prepare(light)
         if self.has_floor:
-            from prtar.render import shading
-
-            prepared["floor_ratio"] = shading.floor_ratio_grid(
-                self.asset, light, self.floor.world_to_local
-            )
+            prepared.update(self._floor_light(light))
         return prepared
+
+    def _floor_light(self, light) -> dict:
+        """The floor's ratio grid for ``light`` and, with a floor albedo, the bounce
+        irradiance at every vertex (``shading.asset_floor_bounce``)."""
+        from prtar.render import shading
+
+        lighting = shading.floor_lighting(self.asset, light, self.floor.world_to_local)
+        out = {"floor_ratio": lighting[0]}
+        if self.floor_albedo is not None:
+            out["floor_bounce"] = shading.asset_floor_bounce(
+                self.asset, lighting, self.floor_albedo
+            )
+        return out
 
     def update_light(self, light, prepared: dict | None = None) -> None:
         """Replace the light: lobes → uniforms, prefiltered levels → a texture (cheap per frame).
@@ -270,11 +287,18 @@ class GLRenderer:
         """
         light = self._within_budget(light)
         uniforms = self.light_upload.update(light, prepared)
+        floor = {}
+        if self.has_floor:
+            floor = prepared if prepared and "floor_ratio" in prepared else None
+            floor = floor or self._floor_light(light)
         self.objects.update_light(
-            uniforms, self.light_upload.texture, getattr(light, "residual_sh", None)
+            uniforms,
+            self.light_upload.texture,
+            getattr(light, "residual_sh", None),
+            floor.get("floor_bounce"),
         )
         if self.has_floor:
-            self.floor.update_light(light, (prepared or {}).get("floor_ratio"))
+            self.floor.update_light(light, floor["floor_ratio"])
 
     # ---- frames --------------------------------------------------------------------------
 

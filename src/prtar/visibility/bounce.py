@@ -1,0 +1,198 @@
+"""The floor seen from the object: which floor regions each vertex sees, and how much
+(``docs/method.md`` §10 "Floor → object", ``/work/shared/SPEC.md`` §10).
+
+A Lambertian floor z = 0 of albedo ρ_f, lit by the room and shadowed by the object, has
+radiance L_f(x) = ρ_f/π · E · r(x) (E the unshadowed irradiance, the same at every floor
+point under distant light; r the object's shadow ratio, ``prtar.visibility.floor``). A vertex
+x with normal n receives from it the irradiance
+
+    E_b(x) = ∫_{ω_z < 0} V_x(ω) max(0, n·ω) L_f(hit(x, ω)) dω
+           ≈ Σ_c W[x, c] L_f(c)                                                   (n, 3)
+
+where hit(x, ω) is where the ray meets the floor and W[x, c] is the cosine-weighted solid
+angle of the open directions of the asset's cube-map grid whose rays land in floor cell c
+(:func:`floor_bounce_weights`). The vertex pass's visibility closes every direction below
+the horizon without a ray (the floor rule of ``raycast.Occluder``), so these directions get
+their own occlusion rays, each ending where it meets the floor: the object's own occlusion is
+respected, and the floor's hit point is the ray's end.
+
+The cells are blocks of ``stride`` × ``stride`` floor receivers (the receiver grid of
+``prtar.visibility.floor``), so that a cell's radiance is the mean of its receivers' ratio
+(:func:`cell_of_receivers`); hits beyond the receiver grid go to one last cell, where the
+floor is unshadowed (the renderers fade the ratio to 1 towards the grid's edge). W is sparse,
+kept as CSR arrays in the asset (``floor_bounce_*``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from prtar.sg import grids
+
+#: Receivers per floor cell along each axis: 128² receivers → 64² cells (and the one beyond
+#: the grid); a cell near the object is ~1/16 of its footprint across. Against brute-force
+#: quadrature (tests/render/test_floor_bounce.py) the cells' piecewise-constant radiance is
+#: the weights' main error, near the contact shadow; 2 halves 4's, 1 halves 2's again for
+#: 1.4× the nonzeros (the figures: docs/accuracy.md).
+STRIDE = 2
+#: The floor rays' direction grid is this share of the asset's R (at least 4): the bounce is
+#: a cosine-weighted integral of a smooth radiance, which a coarser grid than the vertex
+#: pass's resolves (against brute force the cells' binning, not the grid, is the larger
+#: error), for (3/8)² of its rays a direction: R = 32 → 12.
+RESOLUTION_SHARE = 3 / 8
+
+
+def resolution_for(resolution: int) -> int:
+    """The floor rays' grid R for an asset of grid R (:data:`RESOLUTION_SHARE`)."""
+    return max(4, int(round(int(resolution) * RESOLUTION_SHARE)))
+
+
+def asset_arrays(weights, stride: int = STRIDE) -> dict:
+    """The asset's fields of a weight matrix (CSR (n, cells + 1), or None: an asset without
+    the floor bounce).  →  floor_bounce_indptr (n + 1,) int64, floor_bounce_indices (z,)
+    int32, floor_bounce_weights (z,) float32, floor_bounce_stride"""
+    if weights is None:
+        return {}
+    weights = weights.tocsr()
+    weights.sort_indices()
+    return {
+        "floor_bounce_indptr": np.asarray(weights.indptr, np.int64),
+        "floor_bounce_indices": np.asarray(
+            weights.indices, np.uint16 if weights.shape[1] <= 1 << 16 else np.int32
+        ),
+        "floor_bounce_weights": np.asarray(weights.data, np.float16),
+        "floor_bounce_stride": int(stride),
+    }
+
+
+def weight_matrix(indptr, indices, weights, floor_shape, stride: int = STRIDE):
+    """The CSR matrix of an asset's arrays (:func:`asset_arrays`).  →  (n, cells + 1)"""
+    from scipy import sparse
+
+    cy, cx = cell_shape(floor_shape, stride)
+    n = len(indptr) - 1
+    return sparse.csr_matrix(
+        (
+            np.asarray(weights, np.float32),
+            np.asarray(indices, np.int32),
+            np.asarray(indptr, np.int64),
+        ),
+        shape=(n, cy * cx + 1),
+    )
+
+
+def cell_shape(floor_shape, stride: int = STRIDE) -> tuple[int, int]:
+    """(cy, cx) floor cells over a (gy, gx) receiver grid."""
+    gy, gx = (int(v) for v in floor_shape)
+    s = int(stride)
+    return -(-gy // s), -(-gx // s)
+
+
+def cell_of_receivers(floor_shape, stride: int = STRIDE) -> np.ndarray:
+    """The floor cell of each receiver, row-major.  →  (gy·gx,) int64 in [0, cy·cx)"""
+    gy, gx = (int(v) for v in floor_shape)
+    _, cx = cell_shape(floor_shape, stride)
+    rows, cols = np.meshgrid(np.arange(gy), np.arange(gx), indexing="ij")
+    return ((rows // stride) * cx + cols // stride).ravel().astype(np.int64)
+
+
+def _axis_nearest(x: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """Index of the receiver nearest ``x`` along one axis, −1 beyond half a spacing out."""
+    g = len(positions)
+    if g == 1:
+        return np.zeros(len(x), np.int64)
+    edges = np.concatenate(
+        [
+            [positions[0] - (positions[1] - positions[0]) / 2],
+            (positions[1:] + positions[:-1]) / 2,
+            [positions[-1] + (positions[-1] - positions[-2]) / 2],
+        ]
+    )
+    index = np.searchsorted(edges, x, side="right") - 1
+    return np.where((index >= 0) & (index < g), index, -1)
+
+
+def hit_cells(
+    hits: np.ndarray, floor_points: np.ndarray, floor_shape, stride: int = STRIDE
+) -> np.ndarray:
+    """The floor cell of floor points: their nearest receiver's, or cy·cx (the cell
+    beyond the grid) outside it.
+
+    hits : (m, 2 or 3) floor points (x, y[, 0]);  floor_points : (gy·gx, 3) row-major
+    returns : (m,) int64
+    """
+    gy, gx = (int(v) for v in floor_shape)
+    cy, cx = cell_shape(floor_shape, stride)
+    grid = np.asarray(floor_points, dtype=float).reshape(gy, gx, 3)
+    col = _axis_nearest(np.asarray(hits[:, 0], float), grid[0, :, 0])
+    row = _axis_nearest(np.asarray(hits[:, 1], float), grid[:, 0, 1])
+    inside = (col >= 0) & (row >= 0)
+    return np.where(inside, (row // stride) * cx + col // stride, cy * cx).astype(np.int64)
+
+
+def lower_directions(resolution: int) -> tuple[np.ndarray, np.ndarray]:
+    """The grid directions below the horizon and their solid angles.
+
+    →  indices (l,) int64 into the flat grid, solid angles (l,) float64
+    """
+    directions = grids.cube_directions(resolution).reshape(-1, 3)
+    index = np.flatnonzero(directions[:, 2] < 0)
+    return index, grids.cube_solid_angles(resolution).reshape(-1)[index].astype(np.float64)
+
+
+def floor_bounce_weights(
+    occluder,
+    points: np.ndarray,
+    normals: np.ndarray,
+    resolution: int,
+    floor_points: np.ndarray,
+    floor_shape,
+    stride: int = STRIDE,
+):
+    """W for points on the object (module docstring): rays along the open grid directions
+    below the horizon (ω_z < 0, n·ω > 0), each ending on the floor.
+
+    Parameters
+    ----------
+    occluder : prtar.visibility.raycast.Occluder
+        The object's Embree scene.
+    points, normals : (m, 3) float
+        Vertices on or above the floor, unit normals.
+    resolution : int
+        The cube-map grid's R (6R² directions).
+    floor_points : (gy·gx, 3) float
+        The floor receivers, row-major; ``floor_shape`` (gy, gx).
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix
+        (m, cy·cx + 1) float32, steradians (cosine-weighted).
+    """
+    from scipy import sparse
+
+    from prtar.visibility._ray_kernel import select_floor_rays
+
+    points = np.ascontiguousarray(points, dtype=np.float64)
+    normals = np.ascontiguousarray(normals, dtype=np.float64)
+    cy, cx = cell_shape(floor_shape, stride)
+    columns = cy * cx + 1
+    index, solid = lower_directions(resolution)
+    dirs = np.ascontiguousarray(grids.cube_directions(resolution).reshape(-1, 3)[index])
+    cap = len(points) * len(dirs)
+    origins, ray_dirs = np.empty((cap, 3), np.float32), np.empty((cap, 3), np.float32)
+    lengths, weights = np.empty(cap, np.float32), np.empty(cap, np.float64)
+    owner = np.empty(cap, np.int64)
+    count = select_floor_rays(
+        points, normals, dirs, solid, float(occluder.offset), origins, ray_dirs, lengths,
+        weights, owner,
+    )  # fmt: skip
+    keep = ~occluder.cast(origins[:count], ray_dirs[:count], lengths[:count])
+    ends = origins[:count][keep, :2] + lengths[:count][keep, None] * ray_dirs[:count][keep, :2]
+    cells = hit_cells(ends, floor_points, floor_shape, stride)
+    matrix = sparse.coo_matrix(
+        (weights[:count][keep], (owner[:count][keep], cells)),
+        shape=(len(points), columns),
+        dtype=np.float64,
+    ).tocsr()  # duplicates summed
+    matrix.sum_duplicates()
+    return matrix.astype(np.float32)

@@ -54,19 +54,25 @@ def test_srgb_round_trip_and_known_values():
     # reference: IEC 61966-2-1 — linear 0.5 ↔ sRGB 0.735357, sRGB 0.5 ↔ linear 0.214041
     np.testing.assert_allclose(linear_to_srgb(0.5), 0.735357, atol=1e-6)
     np.testing.assert_allclose(srgb_to_linear(0.5), 0.214041, atol=1e-6)
-    assert to_srgb8(np.array([[[2.0, -1.0, 0.5]]]), exposure=-1.0).tolist() == [[[255, 0, 137]]]
+    clipped = to_srgb8(np.array([[[2.0, -1.0, 0.5]]]), exposure=-1.0, operator="clip")
+    assert clipped.tolist() == [[[255, 0, 137]]]
 
 
 def test_png_and_exr_files(tmp_path):
+    from prtar.render import tone
+
     img = np.zeros((6, 7, 3), np.float32)
     img[..., 0] = np.linspace(0, 1, 7)
     img[2, 3] = [4.0, 0.25, 0.0]
     write_image(tmp_path / "a.exr", img)
     back = read_image_linear(tmp_path / "a.exr")
     np.testing.assert_allclose(back, img, rtol=1e-3, atol=1e-3)  # half floats
-    write_image(tmp_path / "a.png", img, alpha=np.ones((6, 7)))
+    write_image(tmp_path / "a.png", img, alpha=np.ones((6, 7)), operator="clip")
     png = read_image_linear(tmp_path / "a.png")
     np.testing.assert_allclose(png, np.clip(img, 0, 1), atol=0.01)  # 8-bit sRGB steps
+    # the default operator (PBR Neutral) in the PNG, never in the EXR
+    write_image(tmp_path / "n.png", img)
+    np.testing.assert_allclose(read_image_linear(tmp_path / "n.png"), tone.neutral(img), atol=0.01)
     assert not list(tmp_path.glob(".*"))  # the atomic temporaries are gone
     with pytest.raises(PrtarError, match="unknown image type"):
         write_image(tmp_path / "a.xyz", img)

@@ -57,16 +57,44 @@ def test_display_pass_is_the_srgb_composite(ctx, scene, light, camera):  # noqa:
     assert (out["floor_ratio"] < 0.9).any(), "the composite must show the floor shadow"
 
 
+@pytest.mark.gl
+@pytest.mark.parametrize("operator", ["neutral", "clip", "reinhard"])
+def test_display_pass_tone_maps_as_numpy(ctx, scene, light, camera, operator):  # noqa: F811
+    # reference: prtar.render.image.to_srgb8 (numpy) on the same composite; exposures from
+    # dark to deep in the shoulder, so every branch of each curve is drawn
+    from prtar.render import image
+    from prtar.render.composite import composite
+    from prtar.render.gl import GLRenderer
+
+    renderer = GLRenderer(scene, light, _materials()["ggx"], *SIZE, samples=0, ctx=ctx)
+    out = renderer.render(camera)
+    target = ctx.simple_framebuffer(SIZE, components=4)
+    target.use()
+    grey = 0.4
+    background = np.full((SIZE[1], SIZE[0], 3), grey, np.float32)
+    linear = composite(background, out["color"], out["alpha"], out["floor_ratio"])
+    renderer.display_pass.operator = operator
+    worst = 0
+    for stops in (-3.0, 0.0, 1.5, 4.0):
+        renderer.display((0, 0, *SIZE), background=(grey,) * 3, exposure=2.0**stops)
+        shown = np.frombuffer(target.read(components=3), np.uint8).reshape(SIZE[1], SIZE[0], 3)
+        expected = image.to_srgb8(linear, stops, operator)
+        worst = max(worst, int(np.abs(shown[::-1].astype(int) - expected).max()))
+    renderer.release()
+    assert worst <= 1, f"{operator}: GLSL and numpy differ by {worst} of 255"
+
+
 def _expected_window(renderer, view, grey: float) -> np.ndarray:
     """What the view's window shows of ``renderer``'s frame: the composite over the grey
-    floor, sRGB-encoded (prtar.render.composite, then image.linear_to_srgb), in [0, 1]."""
-    from prtar.render import image
+    floor, tone-mapped by the view's default (PBR Neutral) and sRGB-encoded
+    (prtar.render.composite, tone.neutral, then image.linear_to_srgb), in [0, 1]."""
+    from prtar.render import image, tone
     from prtar.render.composite import composite
 
     out = renderer.render(view)
     background = np.full((view.height, view.width, 3), grey, np.float32)
     linear = composite(background, out["color"], out["alpha"], out["floor_ratio"])
-    return image.linear_to_srgb(linear)
+    return image.linear_to_srgb(tone.neutral(linear))
 
 
 @pytest.mark.gl
@@ -89,6 +117,7 @@ def test_view_window_rests_on_the_anti_aliased_frame(display, scene, light, ctx,
     light.save(tmp_path / "l.light")
     argv = [sys.executable, "-m", "prtar", "view", str(tmp_path / "a.prtar")]
     argv += ["--light", str(tmp_path / "l.light"), "--size", f"{w}x{h}", "--still", "0.3"]
+    argv += ["--exposure", "0"]  # the default operator (PBR Neutral) at a fixed exposure
     env = {**os.environ, "DISPLAY": display}
     app = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     shots = []

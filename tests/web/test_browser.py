@@ -39,9 +39,17 @@ def plain_coverage_resolve(monkeypatch):
 
 
 def gl_png(
-    web_files, tmp_path, camera, background="plain", light="studio", material=None, refine=None
+    web_files,
+    tmp_path,
+    camera,
+    background="plain",
+    light="studio",
+    material=None,
+    refine=None,
+    exposure=None,
 ):
-    """`prtar render` with the GL renderer → (h, w, 3) uint8 RGB (``refine``: its --refine)."""
+    """`prtar render` with the GL renderer → (h, w, 3) uint8 RGB (``refine``: its --refine;
+    ``exposure``: its --exposure, default auto)."""
     import cv2
 
     tag = camera.replace(":", "_").replace(",", "_") + "_" + Path(background).stem
@@ -67,6 +75,8 @@ def gl_png(
         args += ["--material", material]
     if refine is not None:
         args += ["--refine", str(refine)]
+    if exposure is not None:
+        args += ["--exposure", str(exposure)]
     assert main(args) == 0
     return cv2.imread(str(out), cv2.IMREAD_COLOR)[..., ::-1].copy()
 
@@ -152,12 +162,14 @@ def test_sliders_apply_the_material_live(web_files, browser, server, tmp_path):
         page.page.fill("#base_color", "#d8a040")  # sRGB-ish hex, decoded with γ 2.2
         after = page.pixels()
         colour = page.evaluate("window.prtar.viewer.objectUniforms.m_base_color.value.toArray()")
+        # the page keeps the stops metered at export for the exported material
+        stops = page.evaluate("window.prtar.viewer.stops")
         assert page.console_errors == []
     finally:
         page.close()
     assert psnr(before, after) < 30  # the object changed visibly
     spec = "ggx:roughness=0.2,metallic=1,color=" + ",".join(f"{c:.6f}" for c in colour[:3])
-    reference = gl_png(web_files, tmp_path, camera, material=spec)
+    reference = gl_png(web_files, tmp_path, camera, material=spec, exposure=stops)
     value = compare(after, reference, tmp_path, "sliders")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
 
@@ -179,17 +191,18 @@ def test_refinement_takes_the_page_to_prtar_render(web_files, browser, server, t
             colour = page.evaluate(
                 "window.prtar.viewer.objectUniforms.m_base_color.value.toArray()"
             )
+            stops = page.evaluate("window.prtar.viewer.stops")  # metered at export
             assert page.console_errors == []
         finally:
             page.close()
         assert refining == (query == "")
     spec = "ggx:roughness=0.1,metallic=1,color=" + ",".join(f"{c:.6f}" for c in colour[:3])
-    desktop = gl_png(web_files, tmp_path, camera, material=spec)
+    desktop = gl_png(web_files, tmp_path, camera, material=spec, exposure=stops)
     refined = compare(shown[""], desktop, tmp_path, "refined")
     plain = psnr(shown["&refine=0"], desktop)
     assert refined >= tol.WEB_PSNR_DB, f"{refined:.1f} dB (images in {tmp_path})"
     assert refined - plain >= tol.WEB_REFINE_GAIN_DB, f"{refined:.1f} against {plain:.1f} dB"
-    off = gl_png(web_files, tmp_path, camera, material=spec, refine=0)
+    off = gl_png(web_files, tmp_path, camera, material=spec, refine=0, exposure=stops)
     value = compare(shown["&refine=0"], off, tmp_path, "unrefined")
     assert value >= tol.WEB_PSNR_DB, f"?refine=0 against --refine 0: {value:.1f} dB"
 

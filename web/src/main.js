@@ -18,7 +18,7 @@ import { fullscreenMaterial, fullscreenMesh, material } from "./passes.js";
 import { objectBox, RefinePass } from "./refine.js";
 import { floorShadowRatio } from "./floor.js";
 import { cubeTexture, dataTexture, levelStack } from "./textures.js";
-import { parseQuery } from "./query.js";
+import { parseQuery, toneOf } from "./query.js";
 import { buildUI } from "./ui.js";
 import { startXR, xrSupported } from "./xr.js";
 
@@ -222,7 +222,11 @@ class Viewer {
       floor_ratio: { value: this.ratioTarget.texture },
       background: { value: new THREE.Vector3() },
       exposure: { value: 1.0 },
+      tone_operator: { value: toneOf(scene).operators[options.tonemap] },
     };
+    // --exposure auto: each light's metered stops (setLight); a number: those stops
+    this.exposureAuto = options.exposure === null;
+    this.stops = this.exposureAuto ? 0 : options.exposure;
     const displayProgram = options.background === "photo" && scene.programs.display_photo
       ? scene.programs.display_photo : scene.programs.display;
     if (options.photo) this.display.background_map = { value: options.photo };
@@ -231,6 +235,7 @@ class Viewer {
     this.xrDisplayScene = new THREE.Scene().add(fullscreenMesh(fullscreenMaterial(
       scene.programs.display_passthrough, this.display,
       { transparent: true, blending: THREE.NoBlending })));
+    this.setExposure(this.stops);
     this.setBackground(options.background);
     this.dummyCamera = new THREE.Camera();
   }
@@ -246,8 +251,17 @@ class Viewer {
   setBackground(mode) {
     this.backgroundMode = mode;
     const grey = this.scene.plain_grey;
-    this.display.background.value.set(...(mode === "none" ? [0, 0, 0] : [grey, grey, grey]));
+    // the plain backdrop is a display grey: the exposure moves the object, not it
+    const g = grey * Math.pow(2, -this.stops);
+    this.display.background.value.set(...(mode === "none" ? [0, 0, 0] : [g, g, g]));
     this.floorVisible = mode !== "none";
+  }
+
+  // exposure in stops (display.frag's linear scale 2^stops before the tone map)
+  setExposure(stops) {
+    this.stops = stops;
+    this.display.exposure.value = Math.pow(2, stops);
+    if (this.backgroundMode !== undefined) this.setBackground(this.backgroundMode);
   }
 
   setLight(light) {
@@ -283,6 +297,8 @@ class Viewer {
     this.objectUniforms.level_resolution.value.set(header.level_resolution);
     this.objectUniforms.level_padded_size.value = size;
     this.lightName = header.name;
+    const metered = toneOf(this.scene).exposure[header.name];
+    if (this.exposureAuto && metered !== undefined) this.setExposure(metered);
     if (this.floorRuns) this.updateFloor(light);
   }
 

@@ -1,6 +1,7 @@
 // The page's query, the grammar of `prtar render`:
 //   ?camera=orbit:AZ,EL[,DIST]&size=WxH&background=plain|none|photo&light=NAME
-//   &antialias=auto|msaa|coverage&refine=T&ui=0
+//   &antialias=auto|msaa|coverage&refine=T&exposure=auto|STOPS&tonemap=neutral|clip|reinhard&ui=0
+// exposure auto: the stops `prtar export` metered for each light (scene.json's tone.exposure)
 export function parseQuery(search, scene) {
   const q = new URLSearchParams(search);
   const out = { orbit: [30, 25, null], background: scene.background ? "photo" : "plain" };
@@ -60,6 +61,27 @@ export function parseQuery(search, scene) {
     }
     out.refine = +refine;
   }
+  // prtar render --exposure auto|STOPS, --tonemap OPERATOR
+  const exposure = q.get("exposure");
+  out.exposure = null; // auto
+  if (exposure !== null && exposure !== "auto") {
+    const stops = Number(exposure);
+    if (exposure.trim() === "" || !Number.isFinite(stops) || Math.abs(stops) > 64) {
+      throw new Error(`exposure must be auto or a number of stops within ±64, got ${exposure}`);
+    }
+    out.exposure = stops;
+  }
+  const operators = Object.keys(toneOf(scene).operators);
+  out.tonemap = q.get("tonemap") || toneOf(scene).operator;
+  if (!operators.includes(out.tonemap)) {
+    throw new Error(`tonemap must be ${operators.join(", ")}, got ${out.tonemap}`);
+  }
   out.bare = q.get("ui") === "0";
   return out;
+}
+
+// scene.json's tone (prtar.web.export: the operator, display.frag's index of each, and each
+// light's metered exposure in stops); a site without one is clipped at 0 stops
+export function toneOf(scene) {
+  return scene.tone || { operator: "clip", operators: { clip: 0, reinhard: 1 }, exposure: {} };
 }

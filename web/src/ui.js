@@ -2,6 +2,8 @@
 // roughness, metallic: uniforms of the ggx material snippet, applied live; for an asset of
 // several parts, those of the part a chooser picks), the background
 // (plain, photo, none), a drop zone for another exported light file, and WebXR where offered.
+import { toneOf } from "./query.js";
+
 function el(tag, attrs = {}, ...children) {
   const node = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {
@@ -37,6 +39,7 @@ export function buildUI(viewer, scene, lights, api) {
   chooser.addEventListener("change", async () => {
     try {
       await window.prtar.setLight(chooser.value);
+      showStops();
       say(`light: ${chooser.value}`);
     } catch (e) { say(e.message); }
   });
@@ -83,15 +86,33 @@ export function buildUI(viewer, scene, lights, api) {
   panel.append(sliders);
   showPart(0);
 
-  // exposure (stops), display.frag's linear scale before encoding
-  const stops = el("output", { text: "0.0" });
-  const exposure = el("input", { type: "range", id: "exposure", min: -4, max: 4, step: 0.1, value: 0 });
+  // exposure (stops; display.frag's linear scale 2^stops before the tone map): the metered
+  // stops of each light until the slider moves, then the slider's
+  const stops = el("output", { text: viewer.stops.toFixed(2) });
+  const exposure = el("input", { type: "range", id: "exposure", min: -16, max: 16, step: 0.05,
+                                 value: viewer.stops });
   exposure.addEventListener("input", () => {
-    viewer.display.exposure.value = Math.pow(2, +exposure.value);
-    stops.textContent = (+exposure.value).toFixed(1);
+    viewer.exposureAuto = false;
+    viewer.setExposure(+exposure.value);
+    stops.textContent = (+exposure.value).toFixed(2);
     viewer.render();
   });
+  const showStops = () => {
+    exposure.value = viewer.stops;
+    stops.textContent = viewer.stops.toFixed(2);
+  };
   panel.append(row("exposure", el("span", {}, exposure, stops)));
+
+  // tone mapping (prtar render --tonemap)
+  const operators = toneOf(scene).operators;
+  const tonemap = el("select", { id: "tonemap" });
+  for (const name of Object.keys(operators)) tonemap.append(el("option", { value: name, text: name }));
+  tonemap.value = Object.keys(operators).find((k) => operators[k] === viewer.display.tone_operator.value);
+  tonemap.addEventListener("change", () => {
+    viewer.display.tone_operator.value = operators[tonemap.value];
+    viewer.render();
+  });
+  panel.append(row("tone", tonemap));
 
   // background
   const background = el("select", { id: "background" });

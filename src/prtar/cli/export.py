@@ -27,7 +27,8 @@ def register(sub) -> None:
             "Write a self-contained folder (index.html, the JS bundle, the asset as glTF 2.0 "
             "binary with its SSDF coefficients, textures, lights) that any static server "
             "shows: `python -m http.server -d SITE`. The page draws what `prtar render` draws; "
-            "it takes ?camera=orbit:AZ,EL[,DIST]&size=WxH&background=plain|none|photo&light=NAME."
+            "it takes ?camera=orbit:AZ,EL[,DIST]&size=WxH&background=plain|none|photo&light=NAME"
+            "&exposure=auto|STOPS&tonemap=neutral|clip|reinhard."
         ),
     )
     p.add_argument("asset", metavar="ASSET", help="asset file (prtar precompute)")
@@ -55,6 +56,9 @@ def register(sub) -> None:
         default=None,
         help="diffuse cosine treatment (prtar.render.shading; default: its DEFAULT_COSINE)",
     )
+    from prtar.cli.render import add_tone_options
+
+    add_tone_options(p, "the page (its default; ?exposure= and ?tonemap= override it)")
     p.add_argument("-o", "--output", required=True, metavar="SITE", help="folder to write")
     p.add_argument("--quiet", action="store_true", help="no summary")
     add_force(p)
@@ -78,6 +82,7 @@ def run(args) -> int:
 
     from prtar import suffixes, visibility, web
     from prtar.cli._common import parse_material
+    from prtar.cli.render import auto_exposure, parse_exposure
     from prtar.render.picture import PLAIN_GREY
     from prtar.web.export import background_image
 
@@ -86,6 +91,7 @@ def run(args) -> int:
             f"this is a mesh; make an asset first: prtar precompute {args.asset} -o ASSET",
             args.asset,
         )
+    exposure = parse_exposure(args.exposure)
     if args.background is not None:
         background_image(args.background)  # before the loading: a bad one fails at once
     material = parse_material(args.material)
@@ -94,6 +100,24 @@ def run(args) -> int:
     lights = {}
     for path in args.light:
         lights[_light_name(path, set(lights))] = load_light(path)
+    if exposure is None:  # auto: metered on the photo, else on each light's object
+        photo = None
+        if args.background is not None:
+            from prtar.render.image import read_image_linear
+
+            photo = read_image_linear(args.background)
+        exposure = {
+            name: auto_exposure(asset, light, material, photo, quiet=True)
+            for name, light in lights.items()
+        }
+        if not args.quiet:
+            stops = ", ".join(f"{name} {v:+.2f}" for name, v in exposure.items())
+            what = "the background photo" if photo is not None else "the object"
+            print(
+                f"exposure auto: {stops} stops (log-average luminance of {what} at middle "
+                "grey 0.18)",
+                file=sys.stderr,
+            )
     start = time.perf_counter()
     report = web.export_site(
         asset,
@@ -103,6 +127,8 @@ def run(args) -> int:
         background=args.background,
         cosine=args.cosine,
         plain_grey=PLAIN_GREY,
+        exposure=exposure,
+        tonemap=args.tonemap,
     )
     seconds = time.perf_counter() - start
     if not args.quiet:

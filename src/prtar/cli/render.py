@@ -104,16 +104,61 @@ def register(sub) -> None:
         default=None,
         help="diffuse cosine treatment (prtar.render.shading; default: its DEFAULT_COSINE)",
     )
-    p.add_argument("--exposure", type=float, default=0.0, help="exposure in stops")
-    p.add_argument(
-        "--tonemap",
-        choices=("clip", "reinhard"),
-        default="clip",
-        help="mapping of linear light to [0, 1] for PNG/JPG output",
+    add_tone_options(
+        p,
+        "PNG/JPG output (an EXR stays linear: exposure only when a number "
+        "is given, never a tone map)",
     )
     p.add_argument("--quiet", action="store_true", help="no progress or summary")
     declare_outputs(p, output="image")
     p.set_defaults(func=run)
+
+
+def add_tone_options(parser, what: str) -> None:
+    """``--exposure auto|STOPS`` and ``--tonemap`` (``prtar.render.tone``) for ``what``."""
+    from prtar.render import tone
+
+    parser.add_argument(
+        "--exposure",
+        default="auto",
+        metavar="auto|STOPS",
+        help="exposure in stops, or auto: the log-average luminance of the object at its "
+        "default framing (or of the background photo) shown at middle grey 0.18, the same at "
+        "every view; the stops chosen are printed (default auto)",
+    )
+    parser.add_argument(
+        "--tonemap",
+        choices=tone.OPERATORS,
+        default=tone.DEFAULT_OPERATOR,
+        help=f"mapping of linear light to [0, 1] for {what}: neutral (Khronos PBR Neutral), "
+        f"clip, reinhard (default {tone.DEFAULT_OPERATOR})",
+    )
+
+
+def parse_exposure(text: str) -> float | None:
+    """``--exposure``: None for auto, else finite stops within ±64."""
+    if str(text).strip().lower() == "auto":
+        return None
+    try:
+        stops = float(text)
+    except ValueError:
+        raise PrtarError(f"--exposure must be auto or a number of stops, got {text!r}") from None
+    return check_exposure(stops)
+
+
+def auto_exposure(asset, light, material, background=None, quiet: bool = False, ctx=None) -> float:
+    """``--exposure auto``'s stops (``prtar.render.metering.meter``), printed on one line."""
+    from prtar.render import metering, tone
+
+    stops = metering.meter(asset, light, material, background, ctx=ctx)
+    if not quiet:
+        what = "the background photo" if background is not None else "the object"
+        print(
+            f"exposure auto: {stops:+.2f} stops (log-average luminance of {what} at "
+            f"middle grey {tone.KEY})",
+            file=sys.stderr,
+        )
+    return stops
 
 
 def parse_orbit(text: str) -> tuple[float, float, float | None]:
@@ -130,13 +175,15 @@ def parse_orbit(text: str) -> tuple[float, float, float | None]:
 
 def run(args) -> int:
 
+    import numpy as np
+
     from prtar.render import image, shading
     from prtar.render.camera import Camera
-    from prtar.render.picture import picture
+    from prtar.render.picture import PLAIN_GREY, picture
 
     width, height = parse_size(args.size or DEFAULT_SIZE)
     check_fov(args.fov)
-    check_exposure(args.exposure)
+    exposure = parse_exposure(args.exposure)
     if (args.pose is None) != (args.calib is None):
         raise PrtarError("--pose and --calib go together")
     if args.samples < 1 or args.samples > 16:
@@ -162,11 +209,18 @@ def run(args) -> int:
     else:
         camera = frame_object(asset, *orbit, width, height, args.fov)
     background = None
-    if args.background == "plain":
-        background = "plain"
-    elif args.background != "none":
+    photo = None
+    if args.background not in ("plain", "none"):
         check_input(args.background, "background image", "--background")
-        background = image.read_image_linear(args.background)
+        photo = background = image.read_image_linear(args.background)
+    linear_output = args.output.lower().endswith(".exr")
+    if exposure is None:  # auto: an EXR keeps its radiance unscaled
+        exposure = (
+            0.0 if linear_output else auto_exposure(asset, light, material, photo, args.quiet)
+        )
+    if args.background == "plain":
+        # the plain backdrop is a display grey: the exposure moves the object, not it
+        background = np.full((height, width, 3), PLAIN_GREY * 2.0**-exposure, np.float32)
     cosine = args.cosine or shading.DEFAULT_COSINE
     with contextlib.ExitStack() as stack:
         progress = None
@@ -189,9 +243,7 @@ def run(args) -> int:
             refine=args.refine,
         )
     alpha = pic.alpha if background is None else None
-    image.write_image(
-        args.output, pic.image, alpha=alpha, exposure=args.exposure, operator=args.tonemap
-    )
+    image.write_image(args.output, pic.image, alpha=alpha, exposure=exposure, operator=args.tonemap)
     if not args.quiet:
         reason = f" ({pic.why_not_gl})" if pic.why_not_gl else ""
         print(

@@ -64,7 +64,9 @@ def register(sub) -> None:
         f"{settings.CPU_INTERACTIVE.shading.max_components} on a "
         "software rasteriser, all on a GPU)",
     )
-    p.add_argument("--exposure", type=float, default=0.0, help="exposure in stops")
+    from prtar.cli.render import add_tone_options
+
+    add_tone_options(p, "the window")
     p.add_argument(
         "--background", default="0.5", metavar="GREY", help="floor/background grey (linear)"
     )
@@ -123,7 +125,6 @@ def run(args) -> int:
 
     from prtar.cli._common import (
         asset_material,
-        check_exposure,
         check_fov,
         load_asset,
         load_light,
@@ -133,7 +134,9 @@ def run(args) -> int:
 
     width, height = parse_size(args.size)
     check_fov(args.fov)
-    check_exposure(args.exposure)
+    from prtar.cli.render import auto_exposure, parse_exposure
+
+    exposure = parse_exposure(args.exposure)
     if args.frames < 0:
         raise PrtarError(f"--frames must be ≥ 0, got {args.frames}")
     try:
@@ -153,6 +156,10 @@ def run(args) -> int:
         from prtar.render.gl import GLRenderer
 
         ctx = moderngl.create_context(require=330)
+        if exposure is None:  # metered in the window's context (a second one may not open)
+            exposure = auto_exposure(asset, light, material, ctx=ctx)
+        # the floor grey is a display grey: the exposure moves the object, not it
+        floor_grey = background * 2.0**-exposure
         preset = settings.interactive(settings.Device.of_context(ctx))
         given = {
             "samples": args.samples,
@@ -188,7 +195,8 @@ def run(args) -> int:
         def show(drawn) -> None:
             ctx.screen.use()  # the window's (detect_framebuffer would find the renderer's)
             fw, fh = glfw.get_framebuffer_size(window)
-            drawn.display((0, 0, fw, fh), background=(background,) * 3, exposure=2.0**args.exposure)
+            drawn.display_pass.operator = args.tonemap
+            drawn.display((0, 0, fw, fh), background=(floor_grey,) * 3, exposure=2.0**exposure)
             glfw.swap_buffers(window)
 
         frames, shown, last = 0, 0, time.perf_counter()

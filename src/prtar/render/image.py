@@ -14,26 +14,26 @@ from prtar import checks
 from prtar.color import linear_to_srgb, srgb_to_linear
 from prtar.errors import PrtarError
 from prtar.fileio import atomic_path, atomic_write_image, no_room_in_words
+from prtar.render import tone
 from prtar.suffixes import LDR_IMAGE as LDR_SUFFIXES  # what OpenCV writes
 
 __all__ = ["linear_to_srgb", "srgb_to_linear"]  # prtar.color's, float64, clipped (re-exported)
 
 
-def tonemap(linear: np.ndarray, exposure: float = 0.0, operator: str = "clip") -> np.ndarray:
-    """Scale by 2^exposure (stops), then map to [0, 1]: ``clip`` or ``reinhard`` (x / (1 + x)).
+def tonemap(
+    linear: np.ndarray, exposure: float = 0.0, operator: str = tone.DEFAULT_OPERATOR
+) -> np.ndarray:
+    """Scale by 2^exposure (stops), then map to [0, 1] by ``operator`` (``prtar.render.tone``:
+    ``neutral``, Khronos PBR Neutral; ``clip``; ``reinhard``, x / (1 + x)).
 
     linear : (..., 3) float  →  (..., 3) float in [0, 1], still linear
     """
-    x = np.asarray(linear, dtype=float) * (2.0**exposure)
-    if operator == "clip":
-        return np.clip(x, 0.0, 1.0)
-    if operator == "reinhard":
-        x = np.maximum(x, 0.0)
-        return x / (1.0 + x)
-    raise ValueError(f"unknown tone-mapping operator {operator!r} (clip, reinhard)")
+    return tone.apply(np.asarray(linear, dtype=float) * (2.0**exposure), operator)
 
 
-def to_srgb8(linear: np.ndarray, exposure: float = 0.0, operator: str = "clip") -> np.ndarray:
+def to_srgb8(
+    linear: np.ndarray, exposure: float = 0.0, operator: str = tone.DEFAULT_OPERATOR
+) -> np.ndarray:
     """Linear float image → 8-bit sRGB.  (h, w, c) float → (h, w, c) uint8"""
     return np.round(linear_to_srgb(tonemap(linear, exposure, operator)) * 255.0).astype(np.uint8)
 
@@ -43,11 +43,12 @@ def write_image(
     linear: np.ndarray,
     alpha: np.ndarray | None = None,
     exposure: float = 0.0,
-    operator: str = "clip",
+    operator: str = tone.DEFAULT_OPERATOR,
 ) -> Path:
-    """Write a linear image atomically: ``.exr`` keeps linear float (half), anything OpenCV
-    writes (``.png``, ``.jpg``…) gets exposure, tone mapping and sRGB. Optional ``alpha``
-    (h, w) becomes a fourth channel (PNG/EXR).
+    """Write a linear image atomically: ``.exr`` keeps linear float (half), scaled by the
+    exposure alone (no tone mapping: the numbers stay radiance); anything OpenCV writes
+    (``.png``, ``.jpg``…) gets exposure, tone mapping and sRGB. Optional ``alpha`` (h, w)
+    becomes a fourth channel (PNG/EXR).
 
     linear : (h, w, 3) float
     """

@@ -242,6 +242,8 @@ def export_site(
     background: str | os.PathLike | None = None,
     cosine: str | None = None,
     plain_grey: float = 0.6,
+    exposure: float | dict | None = None,
+    tonemap: str | None = None,
 ) -> dict:
     """Write the static site for ``asset`` lit by ``lights`` (name → Light) in ``material``.
 
@@ -249,13 +251,24 @@ def export_site(
         (:func:`background_image`: PNG, JPEG or WebP, checked before any work)
     cosine : the diffuse cosine treatment (default ``prtar.render.shading.DEFAULT_COSINE``)
     plain_grey : linear radiance of the page's ``background=plain`` backdrop (`prtar render`'s)
+    exposure : the page's default exposure in stops, one for every light or {name: stops}
+        (``prtar export``: ``--exposure auto``'s, ``prtar.render.tone.meter``); None: 0
+    tonemap : the page's default tone-mapping operator (``prtar.render.tone.OPERATORS``;
+        None: ``tone.DEFAULT_OPERATOR``); ``?tonemap=`` and ``?exposure=`` override both
     returns : dict(files {name: bytes}, total bytes, vertices, components)
     """
-    from prtar.render import shading
+    from prtar.render import shading, tone
     from prtar.render.geometry import asset_mesh
 
     if not lights:
         raise PrtarError("export needs at least one light")
+    tonemap = tone.DEFAULT_OPERATOR if tonemap is None else tonemap
+    if tonemap not in tone.OPERATORS:
+        raise PrtarError(f"tonemap must be one of {tone.OPERATORS}, got {tonemap!r}")
+    if not isinstance(exposure, dict):
+        exposure = {name: 0.0 if exposure is None else float(exposure) for name in lights}
+    if set(exposure) != set(lights):
+        raise PrtarError(f"exposure names {sorted(exposure)} are not the lights' {sorted(lights)}")
     cosine = shading.DEFAULT_COSINE if cosine is None else cosine
     if cosine not in shading.COSINE_MODES:
         raise PrtarError(f"cosine must be one of {shading.COSINE_MODES}, got {cosine!r}")
@@ -354,6 +367,12 @@ def export_site(
             "cosine": cosine,
             "fov_deg": 40.0,
             "plain_grey": float(plain_grey),
+            # the default tone: the operator and each light's exposure in stops (display.frag)
+            "tone": {
+                "operator": tonemap,
+                "operators": {k: int(v) for k, v in tone.GLSL_INDEX.items()},
+                "exposure": {k: float(v) for k, v in exposure.items()},
+            },
             # the adaptive supersampling's constants (the page's default; ?refine=T)
             "refine": shaders.refine_settings(),
         }

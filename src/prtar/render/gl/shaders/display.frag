@@ -1,4 +1,5 @@
-// Display pass: composite in linear light, then encode sRGB (prtar.render.composite):
+// Display pass: composite in linear light, expose, tone-map, then encode sRGB
+// (prtar.render.composite, prtar.render.tone):
 //   out = background × floor_ratio × (1 − α) + color   (color is premultiplied by α).
 // The render targets hold image row 0 at texture row 0 (see GLRenderer).
 uniform sampler2D color_alpha;     // resolved object colour (premultiplied, linear) and α
@@ -9,10 +10,37 @@ uniform vec3 background;           // linear RGB behind everything
 // sampling), its top row at t = 0 like the targets' image rows
 uniform sampler2D background_map;
 #endif
-uniform float exposure;            // linear scale before encoding
+uniform float exposure;            // linear scale before the tone mapping
+uniform int tone_operator;         // prtar.render.tone.GLSL_INDEX: 0 clip, 1 reinhard, 2 neutral
 
 in vec2 v_uv;
 out vec4 frag_color;
+
+// Khronos PBR Neutral (its reference implementation; prtar.render.tone.neutral)
+vec3 tone_neutral(vec3 color) {
+    const float start_compression = 0.8 - 0.04;
+    const float desaturation = 0.15;
+    color = max(color, 0.0);
+    float x = min(color.r, min(color.g, color.b));
+    float offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
+    color -= offset;
+    float peak = max(color.r, max(color.g, color.b));
+    if (peak < start_compression) return color;
+    const float d = 1.0 - start_compression;
+    float new_peak = 1.0 - d * d / (peak + d - start_compression);
+    color *= new_peak / peak;
+    float g = 1.0 - 1.0 / (desaturation * (peak - new_peak) + 1.0);
+    return mix(color, vec3(new_peak), g);
+}
+
+vec3 tone_map(vec3 linear) {
+    if (tone_operator == 2) return tone_neutral(linear);
+    if (tone_operator == 1) {
+        vec3 x = max(linear, 0.0);
+        return x / (1.0 + x);
+    }
+    return clamp(linear, 0.0, 1.0);
+}
 
 void main() {
     vec2 st = v_uv;   // fullscreen.vert already puts v = 0 at the window's top
@@ -30,8 +58,8 @@ void main() {
     // colour + (1 − α_object) · ratio · feed, the composite above — with one α for the three
     // channels, the ratio's Rec. 709 luminance (a coloured shadow cannot tint the feed)
     float grey = dot(ratio, vec3(0.2126, 0.7152, 0.0722));
-    frag_color = vec4(linear_to_srgb(exposure * object.rgb), 1.0 - grey * (1.0 - object.a));
+    frag_color = vec4(linear_to_srgb(tone_map(exposure * object.rgb)), 1.0 - grey * (1.0 - object.a));
 #else
-    frag_color = vec4(linear_to_srgb(exposure * linear), 1.0);
+    frag_color = vec4(linear_to_srgb(tone_map(exposure * linear)), 1.0);
 #endif
 }

@@ -1,0 +1,89 @@
+"""Tone: the exposure (stops) and the tone-mapping operator that turn linear light into display
+values in [0, 1] before sRGB encoding.
+
+Operators (``OPERATORS``; the same curves in ``display.frag`` for the window and the page):
+
+* ``neutral`` (the default) — Khronos PBR Neutral (Khronos 3D Formats Working Group, "PBR
+  Neutral Tone Mapping", 2024; three.js ``NeutralToneMapping``): identity up to 0.76 except a
+  small toe offset, then a rational shoulder that reaches 1 only at infinity and desaturates
+  what it compresses. Base colours under a white light stay the colours the material says.
+* ``clip`` — min(1, x);  ``reinhard`` — x / (1 + x).
+
+Exposure ``auto`` meters the way a camera's average metering does: the log-average luminance
+of what is metered is mapped to middle grey (``KEY``, ``stops_for``); what is metered is
+``prtar.render.metering``'s choice.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: the tone-mapping operators, the default first
+OPERATORS = ("neutral", "clip", "reinhard")
+DEFAULT_OPERATOR = "neutral"
+#: the index of each operator in ``display.frag``'s ``tone_operator`` uniform
+GLSL_INDEX = {"clip": 0, "reinhard": 1, "neutral": 2}
+#: middle grey: the display value the metered log-average luminance is exposed to
+KEY = 0.18
+#: luminance added before the logarithm (keeps black pixels finite), linear
+LOG_FLOOR = 1e-4
+#: Rec. 709 luminance weights (linear RGB)
+LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
+#: auto exposure is limited to ±this many stops (``check_exposure``'s range is ±64)
+MAX_AUTO_STOPS = 24.0
+
+# Khronos PBR Neutral's constants (its reference implementation)
+_START_COMPRESSION = 0.8 - 0.04
+_DESATURATION = 0.15
+
+
+def neutral(linear: np.ndarray) -> np.ndarray:
+    """Khronos PBR Neutral.  (..., 3) float ≥ 0 → (..., 3) float in [0, 1)"""
+    c = np.maximum(np.asarray(linear, dtype=float), 0.0)
+    x = c.min(axis=-1, keepdims=True)
+    offset = np.where(x < 0.08, x - 6.25 * x * x, 0.04)
+    c = c - offset
+    peak = c.max(axis=-1, keepdims=True)
+    d = 1.0 - _START_COMPRESSION
+    new_peak = 1.0 - d * d / (peak + d - _START_COMPRESSION)
+    safe = np.where(peak > 0, peak, 1.0)
+    scaled = c * (new_peak / safe)
+    g = 1.0 - 1.0 / (_DESATURATION * (peak - new_peak) + 1.0)
+    compressed = scaled * (1.0 - g) + new_peak * g
+    return np.where(peak < _START_COMPRESSION, c, compressed)
+
+
+def apply(linear: np.ndarray, operator: str = DEFAULT_OPERATOR) -> np.ndarray:
+    """One operator on linear light.  (..., 3) float → (..., 3) float in [0, 1], linear"""
+    x = np.asarray(linear, dtype=float)
+    if operator == "clip":
+        return np.clip(x, 0.0, 1.0)
+    if operator == "reinhard":
+        x = np.maximum(x, 0.0)
+        return x / (1.0 + x)
+    if operator == "neutral":
+        return neutral(x)
+    raise ValueError(f"unknown tone-mapping operator {operator!r} ({', '.join(OPERATORS)})")
+
+
+def log_average(linear: np.ndarray, weight: np.ndarray | None = None) -> float:
+    """exp(mean(log(δ + Y))) of the luminance Y, weighted (``weight`` (h, w), e.g. α); None
+    where nothing has weight.  linear : (h, w, 3) float"""
+    y = np.asarray(linear, dtype=float)[..., :3] @ LUMINANCE
+    w = np.ones_like(y) if weight is None else np.asarray(weight, dtype=float)
+    if w.shape != y.shape:
+        raise ValueError(f"weight must be {y.shape}, got {w.shape}")
+    total = float(w.sum())
+    if not total > 0:
+        return None
+    return float(np.exp((w * np.log(LOG_FLOOR + np.maximum(y, 0.0))).sum() / total))
+
+
+def stops_for(linear: np.ndarray, weight: np.ndarray | None = None) -> float:
+    """The exposure (stops, to 0.01) that shows the log-average luminance at ``KEY``; 0 where
+    nothing is metered.  linear : (h, w, 3) float;  weight : (h, w) or None"""
+    average = log_average(linear, weight)
+    if average is None:
+        return 0.0
+    stops = float(np.log2(KEY / average))
+    return round(float(np.clip(stops, -MAX_AUTO_STOPS, MAX_AUTO_STOPS)), 2)

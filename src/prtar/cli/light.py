@@ -58,6 +58,15 @@ def register(sub) -> None:
         help="exposure time of each INPUT: merge them to HDR (Debevec)",
     )
     p.add_argument(
+        "--scale",
+        default="auto",
+        metavar="auto|FACTOR",
+        help="multiply the radiance by FACTOR (1: the camera's own units); auto: an 8-bit "
+        "fisheye photo or bracketed exposures, which have no absolute scale, are scaled so "
+        "that a white diffuse card reads 1 (incident-light metering, prtar.lighting.scale), "
+        "with a warning; an HDR input keeps its values (default auto)",
+    )
+    p.add_argument(
         "--lobes",
         type=int,
         default=None,
@@ -93,6 +102,29 @@ def rotation_matrix(values: list[float] | None):
     return rz @ ry @ rx
 
 
+def parse_scale(text: str) -> float | None:
+    """``--scale``: None for auto, else a finite factor > 0."""
+    if str(text).strip().lower() == "auto":
+        return None
+    try:
+        value = float(text)
+    except ValueError:
+        from prtar.errors import PrtarError
+
+        raise PrtarError(f"--scale must be auto or a number > 0, got {text!r}") from None
+    return finite(value, "--scale", 0.0)
+
+
+def unscaled_input(args) -> bool:
+    """The input has no absolute scale: an 8-bit (display-referred) fisheye photo or
+    bracketed exposures."""
+    from prtar import suffixes
+
+    return bool(args.exposures) or (
+        args.fisheye and suffixes.suffix(args.input[0]) not in suffixes.HDR_IMAGE
+    )
+
+
 def check_light_options(args) -> None:
     """The fisheye and HDR options: finite, in range, the inputs there (before any work)."""
     from prtar.errors import PrtarError
@@ -109,11 +141,13 @@ def check_light_options(args) -> None:
         finite(args.floor_albedo, "--floor-albedo", 0.0, 1.0, low_open=False)
     for t in args.exposures or ():
         finite(t, "--exposures (seconds)", 0.0)
+    parse_scale(args.scale)
     if not args.fisheye and (args.radius is not None or args.center is not None):
         raise PrtarError("--center and --radius describe a fisheye image: add --fisheye")
 
 
 def run(args) -> int:
+    import sys
     import time
 
     from rich.console import Console
@@ -121,6 +155,7 @@ def run(args) -> int:
     from prtar import lighting
     from prtar.errors import PrtarError
     from prtar.lighting import report
+    from prtar.lighting.scale import default_scale, scaled
 
     console = Console(stderr=True)
     from prtar.lighting.fit import MAX_LOBES
@@ -150,6 +185,13 @@ def run(args) -> int:
             exposures=exposures,
             lobes=args.lobes,
         )
+        factor = parse_scale(args.scale)
+        warn = factor is None and unscaled_input(args)
+        if factor is None:
+            factor = default_scale(light) if warn else 1.0
+        if factor != 1.0:
+            light = scaled(light, factor)
+            light.source["radiance_scale"] = factor
         elapsed = time.perf_counter() - start
         errors = report.irradiance_errors(light)
         light.source.update({k: round(v, 5) for k, v in errors.items()})
@@ -168,6 +210,14 @@ def run(args) -> int:
         f"lobes on lamps), SG + SH residual {errors['irradiance_error_hybrid']:.2%}, SH-L2 "
         f"{errors['irradiance_error_sh2']:.2%}"
     )
+    if warn:
+        print(
+            f"warning: {'bracketed exposures' if args.exposures else 'an 8-bit fisheye photo'} "
+            f"has no absolute scale: radiance ×{factor:.4g}, so that a white card reads 1 "
+            "(incident metering); for true scale add --scale FACTOR from a reference of "
+            "known radiance, or let `prtar ar` meter the marker's white paper",
+            file=sys.stderr,
+        )
     if "saturated_pixels" in light.source:
         print(f"saturated in every exposure: {light.source['saturated_pixels']} pixels")
     if args.preview:

@@ -169,3 +169,34 @@ def test_a_still_frame_is_the_renderers_defaults_composited(sequence, ar_inputs)
     assert np.array_equal(still, expected)
     if software:  # the camera-rate frame differs (on a GPU the two settings can agree)
         assert np.abs(fast - expected).max() > 10
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("distortion", [None, [-0.2, 0.05, 0.0, 0.0, 0.0]])
+def test_a_bounded_frame_owes_nothing_to_earlier_frames(sequence, ar_inputs, distortion):
+    # reference: the same compositor unbounded (it clears, draws and composites the whole
+    # frame every time). The bounded one draws only inside the object's box, and outside it
+    # its targets hold an earlier frame's object: the composite must not read them. The
+    # poses jump by the sphere's radius, so that each new box's edge runs through where the
+    # last frame's sphere was (as when a lost marker's object stood still while the video
+    # moved on, and a 1-pixel line of the old object showed at the new box's edge)
+    sc, args = _sphere(sequence, ar_inputs)
+    start = sequence.marker_to_camera[0]
+    poses = []
+    for shift in ([-1, 0], [0, -1], [1, 0], [0, 1], [-0.7, 0.7]):
+        moved = start.copy()
+        moved[:2, 3] += SPHERE_RADIUS * np.asarray(shift)  # camera frame, metres
+        poses += [start, moved]
+    frame = sequence.frames[0]
+    out = {}
+    for bounded in (True, False):
+        try:
+            c = compose.Compositor(*args, sc.exposure, "gl", 4, bounded=bounded,
+                                   distortion=distortion)  # fmt: skip
+        except PrtarError as exc:
+            pytest.skip(f"no GL here: {exc}")
+        out[bounded] = [c.frame(frame, p).astype(int) for p in poses]
+        c.release()
+    for i, (a, b) in enumerate(zip(out[True], out[False], strict=True)):
+        diff = np.abs(a - b).max(axis=2)
+        assert diff.max() <= MAX_LEVELS, (i, np.argwhere(diff > MAX_LEVELS)[:5].tolist())

@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from prtar.ar import evaluate
+from prtar.ar import evaluate, synthetic
 from prtar.ar.markers import square_object_points
 from prtar.ar.pose import (
     HOLD_FRAMES,
@@ -63,15 +63,61 @@ def test_marker_leaving_the_view_holds_then_stops_then_returns(sequence, tracked
     assert list(status[first : first + HOLD_FRAMES]) == ["held"] * HOLD_FRAMES
     assert status[first + HOLD_FRAMES] == "lost"
     assert status[away[-1]] == "tracked"  # reacquired
-    # held frames draw exactly the last tracked pose: no jump
+    # held frames are drawn (at a predicted pose), the first lost one is not
     tracker = evaluate.MarkerTracker(sequence.target, sequence.camera_matrix)
     drawn = [
         tracker.update(f, t).marker_to_camera
         for f, t in zip(sequence.frames, sequence.timestamps, strict=True)
     ]
-    for i in range(first, first + HOLD_FRAMES):
-        np.testing.assert_array_equal(drawn[i], drawn[first - 1])
+    assert all(drawn[i] is not None for i in range(first, first + HOLD_FRAMES))
     assert drawn[first + HOLD_FRAMES] is None
+
+
+def test_extrapolate_continues_a_steady_motion_exactly():
+    # reference: poses turning at a constant rate about the camera (a pan) and sliding at a
+    # constant velocity (a dolly): k steps of it are the k-th pose
+    from prtar.ar.pose import extrapolate, pose_matrix
+
+    start = look_at([0.2, -0.3, 0.4], [0.0, 0.0, 0.0])
+    pan = pose_matrix([0.0, 0.03, 0.01], [0.0, 0.0, 0.0])
+    dolly = pose_matrix([0.0, 0.0, 0.0], [0.01, 0.0, -0.02])
+    for step in (pan, dolly):
+        poses = [np.linalg.matrix_power(step, k) @ start for k in range(6)]
+        for k in (1, 2, 3):
+            np.testing.assert_allclose(extrapolate(poses[0], poses[1], k), poses[1 + k], atol=1e-12)
+        np.testing.assert_allclose(extrapolate(poses[0], poses[1], 0), poses[1], atol=1e-12)
+
+
+def test_held_frames_follow_the_video_as_the_camera_pans():
+    # reference: the true poses of a synthetic pan that takes the marker out of view; the
+    # object's centre (4 cm above the marker) as seen along the drawn pose against the true
+    # one, in degrees from the camera, for each held frame: predicted from the last motion
+    # against the last pose kept still (the object then stands still on the screen and the
+    # room slides past it)
+    poses, segments = synthetic.trajectory(n_orbit=4, n_still=4, n_away=60)
+    seq = synthetic.generate(
+        "city", poses=poses[:22], segments=segments[:22], seed=1, width=320, height=240
+    )
+    centre = np.array([0.0, 0.0, 0.04, 1.0])
+
+    def angle_deg(a, b):
+        a, b = (a @ centre)[:3], (b @ centre)[:3]
+        return np.degrees(np.arccos(np.clip(a @ b / np.linalg.norm(a) / np.linalg.norm(b), -1, 1)))
+
+    errors = {}
+    for predicted in (True, False):
+        tracker = evaluate.MarkerTracker(seq.target, seq.camera_matrix)
+        if not predicted:
+            tracker.predict = lambda t, tracker=tracker: tracker._last.copy()
+        errors[predicted] = []
+        for i, (f, t) in enumerate(zip(seq.frames, seq.timestamps, strict=True)):
+            r = tracker.update(f, t)
+            if r.status == "held" and seq.segments[i] == "away":
+                errors[predicted].append(angle_deg(r.marker_to_camera, seq.marker_to_camera[i]))
+    assert len(errors[True]) == HOLD_FRAMES
+    # each held frame at most half as far off as the still pose, which slides away
+    assert all(p <= 0.5 * s for p, s in zip(errors[True], errors[False], strict=True)), errors
+    assert errors[False][-1] > 10  # the pan is fast enough for the still pose to slide
 
 
 def test_ippe_square_recovers_an_exact_pose():

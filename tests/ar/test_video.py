@@ -37,17 +37,48 @@ def test_ar_draws_the_object_where_the_marker_is(sequence, ar_inputs):
         if rec["status"] == "lost":
             assert diff.mean() < MAX_CODEC_LEVELS  # nothing drawn
             continue
-        if rec["status"] == "held":  # drawn at the last pose: somewhere, not at the truth
-            assert diff.max() > MIN_DRAWN_LEVELS
-            continue
-        # reference: the sphere's centre projected with the TRUE pose
+        # reference: the sphere's centre projected with the TRUE pose; a held frame's
+        # (predicted from the last motion) is checked where it puts the sphere in view
         truth = sequence.marker_to_camera[i]
+        if rec["status"] == "held":
+            truth = np.asarray(rec["marker_to_camera"])
         c = truth[:3, :3] @ [0, 0, SPHERE_RADIUS] + truth[:3, 3]
         u, v = (k @ c)[:2] / c[2]
+        if rec["status"] == "held" and not (2 <= u < a.shape[1] - 3 and 2 <= v < a.shape[0] - 3):
+            continue  # the prediction carries the sphere out of the frame, as the pan does
         patch = diff[int(v) - 2 : int(v) + 3, int(u) - 2 : int(u) + 3]
-        assert patch.mean() > MIN_DRAWN_LEVELS, (i, rec["status"])
+        # a held frame's sphere stands on another part of the floor: a lower contrast, still
+        # well above the codec's
+        least = MIN_DRAWN_LEVELS if rec["status"] == "tracked" else 3 * MAX_CODEC_LEVELS
+        assert patch.mean() > least, (i, rec["status"])
     statuses = [r["status"] for r in records]
     assert statuses[:4] == ["tracked"] * 4 and "held" in statuses and "lost" in statuses
+
+
+@pytest.mark.gl
+def test_held_frames_draw_no_line_of_an_earlier_frame(ar_inputs, tmp_path):
+    # reference: the same run unbounded (every frame cleared and composited whole): the
+    # bounded run's held frames, where the marker has left the view, are the same pixels
+    # (no stale 1-pixel line at the object box's edge)
+    d, clip, _, _ = ar_inputs
+    out = {}
+    for bounded in (True, False):
+        frames = {}
+        run_ar(
+            scene.load(d / "scene.toml"),
+            clip,
+            tmp_path / f"{bounded}.mp4",
+            renderer="gl",
+            compositor_options={"bounded": bounded},
+            on_frame=lambda i, rgb, comp, status, frames=frames: frames.update(
+                {i: (status, comp.astype(int))}
+            ),
+        )
+        out[bounded] = frames
+    held = [i for i, (status, _) in out[True].items() if status == "held"]
+    assert held
+    for i in held:
+        assert np.abs(out[True][i][1] - out[False][i][1]).max() <= 1, i
 
 
 def test_ar_command_and_clean_failures(ar_inputs, tmp_path, capsys):

@@ -45,6 +45,10 @@ def linear_to_srgb8(linear: np.ndarray) -> np.ndarray:
     return _ENCODE[index]
 
 
+#: Pixels the composite pass may read beyond the object rectangle it is given: one of the
+#: rectangle's own slack (composite.frag's ``on_object``) and one of a lens's bilinear fetch.
+OBJECT_READ_MARGIN = 2
+
 #: Samples of the floor's per-axis index tables (``FloorLookup``): the position → grid index
 #: map is piecewise linear between receivers; sampled this finely and interpolated linearly
 #: it stays within 2e-3 of a grid cell of the floor pass's exact one on the default 128² grid
@@ -196,8 +200,22 @@ class GLComposite:
             set_uniforms(prog, {name: unit})
         prog["exposure"].value = tuple(float(e) for e in np.broadcast_to(exposure, (3,)))
         prog["shadow"].value = bool(shadow)
-        x, y, w, h = (0, 0, *prog["canvas"].value) if object_box is None else object_box
-        prog["object_rect"].value = (float(x), float(y), float(x + w), float(y + h))
+        if object_box is None:
+            rect = (0.0, 0.0, *prog["canvas"].value)
+        else:
+            # composite.frag takes the object within object_rect grown by a pixel, and with a
+            # lens samples it bilinearly (a texel further): inside the object box only, since
+            # color_alpha outside it holds an earlier frame's object (the renderer clears and
+            # resolves inside the box alone). The box's own margin (layout.object_box) keeps
+            # the whole object inside the rect. A side on the canvas's edge stays (nothing
+            # lies beyond it to read).
+            x, y, w, h = object_box
+            cw, ch = prog["canvas"].value
+            m = OBJECT_READ_MARGIN
+            x0, y0 = x + (m if x > 0 else 0), y + (m if y > 0 else 0)
+            x1, y1 = x + w - (m if x + w < cw else 0), y + h - (m if y + h < ch else 0)
+            rect = (x0, y0, max(x0, x1), max(y0, y1))
+        prog["object_rect"].value = tuple(float(v) for v in rect)
         self.vao.render(moderngl.TRIANGLES, vertices=3)
 
     def read(self, rgb: np.ndarray) -> np.ndarray:

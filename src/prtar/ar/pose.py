@@ -25,7 +25,8 @@ from prtar.ar.markers import MarkerTarget, detect, make_detector
 #: 5 cm marker 1.5 m away, tilted 20°): lowest-error picks the mirrored pose in 86 of 200
 #: draws; this rule at 0.6 in 23, at 0.3 in 3, at 0.15 in 1.
 AMBIGUITY_RATIO = 0.15
-#: Frames a lost marker's last pose is held before the object stops being drawn.
+#: Frames a lost marker is held (drawn at the pose its last motion predicts,
+#: :func:`extrapolate`) before the object stops being drawn.
 HOLD_FRAMES = 5
 #: The next frame's marker search runs inside the last frame's corners' box grown by this
 #: share of its size on each side (at least ``ROI_MIN_PIXELS``); where the marker is not
@@ -218,11 +219,29 @@ class PoseFilter:
         return out
 
 
+def extrapolate(previous: np.ndarray, last: np.ndarray, steps: float) -> np.ndarray:
+    """``last`` moved on by ``steps`` times the motion from ``previous`` to ``last``.
+
+    previous, last : (4, 4) marker_to_camera of two frames. The motion between them is
+    taken in the camera frame, ``delta = last · previous⁻¹`` (a camera pan is a pure
+    rotation there, a dolly a pure translation); ``steps`` of it are its rotation vector and
+    translation scaled by ``steps`` (the constant-velocity model), applied before ``last``.
+    returns : (4, 4) float64
+    """
+    import cv2
+
+    delta = np.asarray(last, float) @ np.linalg.inv(np.asarray(previous, float))
+    rvec = cv2.Rodrigues(delta[:3, :3])[0].ravel()
+    step = pose_matrix(rvec * float(steps), delta[:3, 3] * float(steps))
+    return step @ np.asarray(last, float)
+
+
 @dataclass
 class TrackResult:
     """One frame's answer.
 
-    status : "tracked" (seen this frame), "held" (lost, last pose kept), "lost" (not drawn)
+    status : "tracked" (seen this frame), "held" (lost, drawn at the pose predicted from the
+        last motion), "lost" (not drawn)
     marker_to_camera : (4, 4) filtered pose to draw with, or None when lost
     raw : (4, 4) unfiltered PnP pose of this frame, or None
     reprojection_error : RMS pixels of the chosen PnP solution (nan if not seen)
@@ -248,6 +267,13 @@ class MarkerTracker:
     Thin state around :func:`detect`, :func:`solve_pnp`, :func:`choose_pose` and
     :class:`PoseFilter`. ``filtered=False`` gives the raw PnP poses (still with the
     ambiguity rule and the hold policy).
+
+    The hold policy: for up to ``hold_frames`` frames after the marker is lost, the pose is
+    the last drawn pose moved on at the velocity of the last two tracked frames
+    (:func:`extrapolate`, by the time since the last one), so that the object stays on the
+    floor where the video moves it (the marker leaves the view mostly as the camera pans),
+    instead of standing still on the screen while the room slides past. With one tracked
+    frame only, the last pose itself is kept.
     """
 
     def __init__(
@@ -273,6 +299,7 @@ class MarkerTracker:
         self.filter = (pose_filter or PoseFilter()) if filtered else None
         self._object = target.object_points()
         self._last = None  # last drawn pose
+        self._history: list[tuple[float, np.ndarray]] = []  # the last two tracked (t, pose)
         self._last_raw = None
         self._missed = 0
         #: search near the last frame's corners first (``ROI_MARGIN``)
@@ -326,8 +353,9 @@ class MarkerTracker:
             self._missed += 1
             self._last_raw = None if self._missed > self.hold_frames else self._last_raw
             if self._last is not None and self._missed <= self.hold_frames:
-                return TrackResult("held", self._last.copy(), None, math.nan, False, img)
+                return TrackResult("held", self.predict(timestamp), None, math.nan, False, img)
             self._last = None
+            self._history = []
             if self.filter is not None:
                 self.filter.reset()
             return TrackResult("lost", None, None, math.nan, False, img)
@@ -336,4 +364,15 @@ class MarkerTracker:
         self._last_raw = raw
         pose = raw if self.filter is None else self.filter(raw, timestamp)
         self._last = pose
+        self._history = [*self._history[-1:], (float(timestamp), pose.copy())]
         return TrackResult("tracked", pose.copy(), raw, chosen.error, ambiguous, img)
+
+    def predict(self, timestamp: float) -> np.ndarray:
+        """The pose at ``timestamp`` seconds continued from the last two tracked frames'
+        motion (:func:`extrapolate`); the last pose where there is no motion to continue."""
+        if len(self._history) < 2:
+            return self._last.copy()
+        (t0, p0), (t1, p1) = self._history
+        if not t1 > t0 or not math.isfinite(timestamp):
+            return self._last.copy()
+        return extrapolate(p0, p1, (float(timestamp) - t1) / (t1 - t0))

@@ -48,7 +48,7 @@ size = 0.15              # side of the black square, metres
 # grid = [3, 2]          # a cv2.aruco GridBoard instead: columns, rows (id = its first id)
 # separation = 0.01      # gap between grid markers, metres
 refinement = "subpix"    # corner refinement: none | subpix | contour | apriltag
-hold_frames = 5          # frames to keep the last pose when the marker is lost
+hold_frames = 5          # frames drawn at the pose the last motion predicts once the marker is lost
 paper_albedo = 0.8       # albedo of the white paper around the marker (exposure = "auto")
 
 [camera]

@@ -73,6 +73,35 @@ def test_ringing_is_clamped_with_one_warning():
     assert len(record) == 1 and "ring.exr" in str(record[0].message)
 
 
+@pytest.mark.parametrize("name", ["city.exr", "studio.exr", "sunset.exr"])
+def test_the_bundled_maps_load_in_silence_and_a_copy_of_one_warns(name, tmp_path):
+    import shutil
+    import warnings
+
+    from prtar.errors import PrtarWarning
+
+    bundled = data.path(name)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # any warning at all fails
+        image = envmap.read_environment(bundled)
+    assert image.min() >= 0.0
+    # the same file as a user's own: clamped the same, and said so when it rings
+    copy = tmp_path / name
+    shutil.copyfile(bundled, copy)
+    with warnings.catch_warnings(record=True) as record:
+        warnings.simplefilter("always")
+        again = envmap.read_environment(copy)
+    np.testing.assert_array_equal(again, image)
+    raw = envmap._read_exr(bundled)
+    rings = [w for w in record if issubclass(w.category, PrtarWarning)]
+    if (raw < 0).any() and -raw[raw < 0].sum() / raw[raw > 0].sum() > envmap.NEGATIVE_ENERGY_QUIET:
+        assert len(rings) == 1 and "compression ringing" in str(rings[0].message)
+    else:
+        assert not rings
+    if name == "studio.exr":
+        assert rings  # the map whose ringing a user saw: the test checks both sides
+
+
 @pytest.mark.parametrize(
     ("case", "message"),
     [("black", "holds no light"), ("negative", "holds no light"), ("mostly", "energy is negative")],

@@ -49,7 +49,8 @@ def validate_radiance(image: np.ndarray, path: str | os.PathLike | None = None) 
 
     Raises PrtarError (naming ``path``) for a wrong shape, zero size, NaN/Inf, a map with no
     positive radiance, or a map whose energy is mostly negative; warns (one line, with the
-    clamped share) when it clamps ringing.
+    clamped share) when it clamps ringing, except for the package's own sample maps
+    (:func:`_bundled`).
     """
     image = np.asarray(image)
     if image.ndim != 3 or image.shape[2] != 3:
@@ -73,7 +74,7 @@ def validate_radiance(image: np.ndarray, path: str | os.PathLike | None = None) 
                 "absolute energy); not a radiance map",
                 path,
             )
-        if clamped / positive > NEGATIVE_ENERGY_QUIET:
+        if clamped / positive > NEGATIVE_ENERGY_QUIET and not _bundled(path):
             warn(
                 f"clamped negative radiance (compression ringing) to zero: "
                 f"{clamped / positive:.3%} of the positive energy",
@@ -81,6 +82,23 @@ def validate_radiance(image: np.ndarray, path: str | os.PathLike | None = None) 
             )
         image = np.maximum(image, 0.0)
     return image
+
+
+#: The package's sample data (``prtar.data``): Poly Haven's CC0 maps as published, whose
+#: lossy EXR compression rings below zero. They are clamped as any map, in silence: the
+#: warning is for a user's own file, and on the bundled maps it reads as a fault in the
+#: user's set-up. The files stay as published (their figures in docs/ come from them).
+_DATA_FOLDER = Path(__file__).resolve().parent.parent / "data"
+
+
+def _bundled(path: str | os.PathLike | None) -> bool:
+    """Whether ``path`` is one of the package's own sample files."""
+    if path is None:
+        return False
+    try:
+        return Path(path).resolve().parent == _DATA_FOLDER
+    except (OSError, RuntimeError):
+        return False
 
 
 @contextlib.contextmanager

@@ -360,6 +360,7 @@ def run(args) -> int:
                 bar.advance(models)
     for _model, output, asset, write in done:
         _summary(console, args, output, asset, write)
+        _missed_target(args, output, asset)
     for model, problem in failed:
         print(f"prtar precompute: {model}: {problem}", file=sys.stderr)
     if batch:
@@ -367,6 +368,23 @@ def run(args) -> int:
             f"{len(done)} computed, {len(skipped)} current (skipped), {len(failed)} failed"
         )
     return 2 if failed else 0
+
+
+def _missed_target(args, output, asset) -> None:
+    """Warn (one line) where the PCA chose K by the error target and still misses it: the
+    asset is then less exact than asked, which the summary's RMS alone does not flag."""
+    from prtar.errors import warn
+
+    info = asset.info
+    target, rms = info.get("error_target_rad"), info.get("rms_error_rad")
+    if args.components is not None or target is None or rms is None or not rms > target:
+        return
+    warn(
+        f"the PCA misses its error target: RMS {rms:.4g} rad against {target:g} rad with "
+        f"K = {asset.components} (a larger --error-target, or --components to "
+        "choose K)",
+        output,
+    )
 
 
 def _summary(console, args, output, asset, write) -> None:

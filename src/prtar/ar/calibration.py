@@ -49,6 +49,17 @@ class BoardSpec:
         return f"charuco:{self.cols}x{self.rows},{self.square:g},{self.marker:g},{self.dictionary}"
 
 
+@dataclass
+class ViewReport:
+    """One calibration view: its index in the input, the board corners found, and either
+    its RMS reprojection error under the fitted model (pixels) or why it was not used."""
+
+    index: int
+    corners: int
+    rms_px: float | None = None
+    rejected: str | None = None
+
+
 def parse_board(spec: str) -> BoardSpec:
     """Parse ``charuco:COLSxROWS,SQUARE,MARKER,DICT`` (metres).
 
@@ -90,11 +101,17 @@ def detect_board(image: np.ndarray, spec: BoardSpec, detector=None):
     return np.asarray(corners, float).reshape(-1, 2), np.asarray(ids).ravel().astype(int)
 
 
-def calibrate(images, spec: BoardSpec, fisheye: bool = False, progress=None) -> Calibration:
+def calibrate(
+    images, spec: BoardSpec, fisheye: bool = False, progress=None, views: list | None = None
+) -> Calibration:
     """Calibrate from board views (an iterable of images of one size).
 
     Views with fewer than ``MIN_CORNERS`` corners are skipped; fewer than ``MIN_VIEWS``
     usable views raise :class:`PrtarError`.
+
+    views : a list to append one :class:`ViewReport` per image to, in order (each used
+        view's RMS reprojection error under the fitted model, or why it was rejected), as
+        OpenCV's calibration samples report them
     """
     import cv2
 
@@ -102,6 +119,7 @@ def calibrate(images, spec: BoardSpec, fisheye: bool = False, progress=None) -> 
     detector = cv2.aruco.CharucoDetector(board)
     chess = np.asarray(board.getChessboardCorners(), dtype=np.float64)
     object_points, image_points, size, seen = [], [], None, 0
+    reports = []
     for image in images:
         seen += 1
         h, w = image.shape[:2]
@@ -113,8 +131,14 @@ def calibrate(images, spec: BoardSpec, fisheye: bool = False, progress=None) -> 
         if len(ids) >= MIN_CORNERS:
             object_points.append(chess[ids])
             image_points.append(corners)
+            reports.append(ViewReport(seen - 1, len(ids)))
+        else:
+            why = "no board found" if len(ids) == 0 else f"{len(ids)} corners (< {MIN_CORNERS})"
+            reports.append(ViewReport(seen - 1, len(ids), rejected=why))
         if progress is not None:
             progress(seen)
+    if views is not None:
+        views.extend(reports)
     if len(object_points) < MIN_VIEWS:
         raise PrtarError(
             f"only {len(object_points)} of {seen} views show the board ({spec.spec()}) with "
@@ -122,7 +146,7 @@ def calibrate(images, spec: BoardSpec, fisheye: bool = False, progress=None) -> 
         )
     if fisheye:
         flags = cv2.fisheye.CALIB_RECOMPUTE_EXTRINSIC | cv2.fisheye.CALIB_FIX_SKEW
-        rms, k, d, _, _ = cv2.fisheye.calibrate(
+        rms, k, d, rvecs, tvecs = cv2.fisheye.calibrate(
             [p.reshape(-1, 1, 3) for p in object_points],
             [p.reshape(-1, 1, 2) for p in image_points],
             size,
@@ -132,13 +156,22 @@ def calibrate(images, spec: BoardSpec, fisheye: bool = False, progress=None) -> 
             criteria=(cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 100, 1e-9),
         )
     else:
-        rms, k, d, _, _ = cv2.calibrateCamera(
+        rms, k, d, rvecs, tvecs = cv2.calibrateCamera(
             [p.astype(np.float32) for p in object_points],
             [p.astype(np.float32) for p in image_points],
             size,
             None,
             None,
         )
+    used = [r for r in reports if r.rejected is None]
+    for r, obj, img, rvec, tvec in zip(
+        used, object_points, image_points, rvecs, tvecs, strict=True
+    ):
+        if fisheye:
+            seen_at = cv2.fisheye.projectPoints(obj.reshape(-1, 1, 3), rvec, tvec, k, d)[0]
+        else:
+            seen_at = cv2.projectPoints(obj, rvec, tvec, k, d)[0]
+        r.rms_px = float(np.sqrt(np.mean(np.sum((seen_at.reshape(-1, 2) - img) ** 2, axis=1))))
     return Calibration(
         np.asarray(k, float),
         np.asarray(d, float).ravel(),

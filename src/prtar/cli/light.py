@@ -212,8 +212,9 @@ def run(args) -> int:
     )
     if warn:
         print(
-            f"warning: {'bracketed exposures' if args.exposures else 'an 8-bit fisheye photo'} "
-            f"has no absolute scale: radiance ×{factor:.4g}, so that a white card reads 1 "
+            f"prtar light: warning: "
+            f"{'bracketed exposures have' if args.exposures else 'an 8-bit fisheye photo has'} "
+            f"no absolute scale: radiance ×{factor:.4g}, so that a white card reads 1 "
             "(incident metering); for true scale add --scale FACTOR from a reference of "
             "known radiance, or let `prtar ar` meter the marker's white paper",
             file=sys.stderr,

@@ -56,7 +56,8 @@ $(WEB_BUNDLE): $(WEB_SOURCES)
 
 # The environment is the lock's, not whatever the registry serves today: lock/requirements.txt
 # pins every package (all extras) with its hashes, lock/bootstrap.txt the installers themselves.
-# lock/build-constraints.txt pins what source-only dependencies need to build (pymikktspace).
+# lock/build-constraints.txt pins what source-only dependencies need to build (pymikktspace:
+# a stable Cython told to regenerate the package's C, CYTHON_FORCE_REGEN=1).
 LOCK := lock/requirements.txt
 BOOTSTRAP := lock/bootstrap.txt
 BUILD_CONSTRAINTS := lock/build-constraints.txt
@@ -65,14 +66,14 @@ PIP := $(PY) -m pip install -q --disable-pip-version-check
 $(VENV)/.stamp-install: pyproject.toml $(LOCK) $(BOOTSTRAP) $(BUILD_CONSTRAINTS)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PIP) --require-hashes -r $(BOOTSTRAP)
-	$(PIP) --require-hashes --build-constraint $(BUILD_CONSTRAINTS) -r $(LOCK)
+	CYTHON_FORCE_REGEN=1 $(PIP) --require-hashes --build-constraint $(BUILD_CONSTRAINTS) -r $(LOCK)
 	$(PIP) --no-deps --no-build-isolation -e .
 	$(PY) -m pip check
 	touch $@
 
 # A deliberate move to today's newest versions within pyproject.toml's ranges: re-solve both
 # lock files, rebuild .venv from them, and run the tests. Commit the lock only when they pass.
-UV_COMPILE = $(VENV)/bin/uv pip compile --quiet --upgrade --universal --fork-strategy fewest \
+UV_COMPILE = CYTHON_FORCE_REGEN=1 $(VENV)/bin/uv pip compile --quiet --upgrade --universal --fork-strategy fewest \
 	--python-version 3.11 --generate-hashes --build-constraints $(BUILD_CONSTRAINTS) \
 	--custom-compile-command "make upgrade"
 

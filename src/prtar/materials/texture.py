@@ -223,7 +223,8 @@ def corner_tangents(
     except ImportError:
         raise PrtarError(
             "a normal map without the file's TANGENT needs MikkTSpace tangents: "
-            "pip install --build-constraint lock/build-constraints.txt 'prtar[normalmaps]' "
+            "CYTHON_FORCE_REGEN=1 pip install --build-constraint lock/build-constraints.txt "
+            "'prtar[normalmaps]' "
             "(or `make`)"
         ) from None
 

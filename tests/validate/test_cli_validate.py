@@ -21,7 +21,7 @@ def test_missing_scene_is_a_one_line_error(tmp_path, capsys):
     assert "no such asset" in capsys.readouterr().err
 
 
-def test_validate_writes_the_report(tmp_path):
+def test_validate_writes_the_report(tmp_path, capsys):
     from tests.validate import scenes
 
     asset = scenes.sphere_asset(radius=0.1, subdivisions=2, resolution=8)
@@ -63,6 +63,14 @@ def test_validate_writes_the_report(tmp_path):
     } <= methods
     assert not data["errors"]
     assert (out / "index.html").is_file() and (out / "mitsuba_direct.png").is_file()
+    # off a terminal (stderr captured): one line per finished step, with percent and ETA;
+    # the steps: the light, Mitsuba direct, three methods and numpy's other cosine
+    lines = [x for x in capsys.readouterr().err.splitlines() if x.startswith("prtar validate: ")]
+    assert len(lines) == 6, lines
+    assert "loading the light" in lines[0] and "Mitsuba: mitsuba direct" in lines[1]
+    for k, line in enumerate(lines, start=1):
+        assert f"done, {k}/6 ({100 * k / 6:.0f} %)" in line, line
+        assert (" ETA " in line) == (k < 6), line
 
 
 def test_method_names_cover_the_compare_methods():

@@ -144,6 +144,7 @@ def load_light(arg: str):
 def run(args) -> int:
     from rich.console import Console
 
+    from prtar.progress import display
     from prtar.validate import compare, report
     from prtar.validate.mitsuba_scene import load_mitsuba
 
@@ -161,7 +162,9 @@ def run(args) -> int:
     console = Console(stderr=True)
     load_mitsuba(args.variant)  # fail early, with the install hint, before any precompute
     asset = load_scene(args.scene, args.height, progress=True)  # precompute shows its progress
-    with console.status("loading the light (a map is fitted and prefiltered)") as status:
+    with display("prtar validate") as bar:
+        # one task over the whole run: loading the light, then each of compare.run's steps
+        task = bar.add_task("loading the light (a map is fitted and prefiltered)", total=None)
         light = load_light(args.light)
         material = material_for(args.material, getattr(asset, "material", None), asset)
         camera = compare.default_camera(asset.vertices, args.size)
@@ -178,7 +181,9 @@ def run(args) -> int:
             methods=methods,
             quadrature=tuple(args.quadrature),
             variant=args.variant,
-            progress=lambda message: status.update(message),
+            progress=lambda message, done, total: bar.update(
+                task, completed=done + 1, total=total + 1, description=message
+            ),
         )
     title = f"prtar validate: {os.path.basename(args.scene)} under {args.light}, {args.material}"
     from prtar.fileio import atomic_folder

@@ -188,15 +188,31 @@ def run(
     asset : prtar.visibility.Asset;  light : prtar.lighting.Light (``environment`` is the map
     Mitsuba and the baselines use);  camera : prtar.render.camera.Camera
     samples : sub-pixel grid per axis for the numpy renderers (s² rays per pixel)
-    progress : optional callable(message) between steps
+    progress : optional callable(message, done, total) as each step starts (``done`` of
+        ``total`` steps finished: each Mitsuba render and each method's), and once more
+        with ``done == total`` at the end
     cache : a folder to keep Mitsuba's renders in (keyed by every input), or None
     variants : {label: asset or (asset, light)} more assets of the same mesh (e.g. more PCA
         components), optionally with their own light, that the numpy renderer also draws —
         the ablations
     """
+    from prtar.materials import Parts
     from prtar.render.geometry import asset_mesh
 
-    say = progress or (lambda message: None)
+    baselines_only = (POINT_LIGHTS, SH_PRT)
+    steps = (
+        (2 if gi else 1)
+        + sum(1 for m in methods if not (isinstance(material, Parts) and m in baselines_only))
+        + (1 if PRTAR_NUMPY in methods else 0)
+        + len(variants or {})
+    )
+    done = [0]
+
+    def say(message):
+        if progress is not None:
+            progress(message, done[0], steps)
+        done[0] += 1
+
     v, f, n, uv = asset_mesh(asset)
     env = np.asarray(light.environment, dtype=np.float32)
     seconds: dict[str, float] = {}
@@ -290,10 +306,8 @@ def run(
             floor_half_size=half,
         ),
     }
-    from prtar.materials import Parts
-
     for name in methods:
-        if isinstance(material, Parts) and name in (POINT_LIGHTS, SH_PRT):
+        if isinstance(material, Parts) and name in baselines_only:
             errors[name] = f"the baselines take one material; this asset has {len(material)} parts"
             continue
         r = timed(name, table[name])
@@ -321,6 +335,8 @@ def run(
         if r is not None:
             renderings[label] = r
 
+    if progress is not None:
+        progress("comparing", steps, steps)
     from prtar.render.composite import composite
 
     composites = {name: ref.composite for name, ref in references.items()}

@@ -22,10 +22,11 @@ MAX_LINES = 20
 
 
 def display(command: str, enabled: bool = True, transient: bool = False, console=None):
-    """The progress display of ``command`` (e.g. ``"prtar validate"``) on stderr.
+    """The progress display of ``command`` (e.g. ``"prtar validate"``): a bar on stderr
+    where stderr is a terminal, else lines on stdout.
 
     enabled : False shows nothing;  transient : the terminal bar leaves no trace when done
-    console : a ``rich.console.Console`` to draw on (default: stderr's)
+    console : a ``rich.console.Console`` to draw on, lines too (default: stderr's)
     """
     from rich.console import Console
     from rich.progress import (
@@ -38,9 +39,12 @@ def display(command: str, enabled: bool = True, transient: bool = False, console
         TimeRemainingColumn,
     )
 
+    given = console is not None
     console = console or Console(stderr=True)
     if enabled and not console.is_terminal:
-        return LineProgress(command, console.file)
+        # the lines go with the command's results (stdout), so that stderr keeps its one
+        # line of a failure (and the warnings)
+        return LineProgress(command, console.file if given else sys.stdout)
     return Progress(
         TextColumn("{task.description}"),
         BarColumn(),

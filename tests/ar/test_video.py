@@ -87,7 +87,10 @@ def test_ar_command_and_clean_failures(ar_inputs, tmp_path, capsys):
     assert (
         main(["ar", "--scene", str(d / "scene.toml"), "--video", str(short), "-o", str(out)]) == 0
     )
-    assert "frames" in capsys.readouterr().out and out.is_file()
+    text = capsys.readouterr().out
+    assert "frames" in text and out.is_file()
+    # off a terminal the progress is a line per finished step (prtar.progress): one frame
+    assert "prtar ar: compositing short.mp4 done, 1/1 (100 %)" in text, text
     blank = tmp_path / "blank.mp4"
     with VideoWriter(blank, 30.0, (320, 240)) as w:
         for _ in range(3):

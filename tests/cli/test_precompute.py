@@ -35,3 +35,14 @@ def test_a_met_or_forced_target_says_nothing(tmp_path, capsys):
     assert capsys.readouterr().err == ""
     rc, out = _run(tmp_path, "--components", "1", "--error-target", "1e-9")  # K chosen by hand
     assert rc == 0 and capsys.readouterr().err == ""
+
+
+def test_progress_off_a_terminal_is_lines(tmp_path, capsys):
+    mesh = tmp_path / "ball.ply"
+    trimesh.creation.icosphere(subdivisions=2, radius=0.1).export(mesh)
+    out = tmp_path / "ball.prtar"
+    args = ["precompute", str(mesh), "-o", str(out), "--resolution", "6", "--up", "+Z"]
+    assert main([*args, "--floor-resolution", "4"]) == 0
+    lines = [x for x in capsys.readouterr().out.splitlines() if x.startswith("prtar precompute")]
+    assert lines and all("%" in x for x in lines), lines
+    assert "(100 %)" in lines[-1]

@@ -63,9 +63,9 @@ def test_validate_writes_the_report(tmp_path, capsys):
     } <= methods
     assert not data["errors"]
     assert (out / "index.html").is_file() and (out / "mitsuba_direct.png").is_file()
-    # off a terminal (stderr captured): one line per finished step, with percent and ETA;
+    # off a terminal (captured): one line per finished step, on stdout, with percent and ETA;
     # the steps: the light, Mitsuba direct, three methods and numpy's other cosine
-    lines = [x for x in capsys.readouterr().err.splitlines() if x.startswith("prtar validate: ")]
+    lines = [x for x in capsys.readouterr().out.splitlines() if x.startswith("prtar validate: ")]
     assert len(lines) == 6, lines
     assert "loading the light" in lines[0] and "Mitsuba: mitsuba direct" in lines[1]
     for k, line in enumerate(lines, start=1):

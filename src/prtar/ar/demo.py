@@ -90,7 +90,6 @@ def lobe_image(lobes, height: int = 128) -> np.ndarray:
 def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> dict:
     """Run the demo into ``out_dir``; returns the timings dict (also in report.json)."""
     from rich.console import Console
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
     from prtar import data, visibility
     from prtar.ar import calibration, markers, scene, synthetic
@@ -98,6 +97,7 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     from prtar.ar.video import VideoWriter, write_image, write_json
     from prtar.fileio import atomic_write_bytes
     from prtar.lighting.envmap import write_environment
+    from prtar.progress import display
 
     console = console or Console()
     out = Path(out_dir)
@@ -136,13 +136,7 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
             f"  no OpenGL context here ({gl}): the numpy renderer draws a shorter sequence"
         )
     poses, segments = synthetic.trajectory(*(frames or (FRAMES if gl is True else FRAMES_NUMPY)))
-    with Progress(
-        TextColumn("{task.description}"),
-        BarColumn(),
-        TimeElapsedColumn(),
-        console=console,
-        transient=True,
-    ) as bar:
+    with display("prtar demo", transient=True, console=console) as bar:
         task = bar.add_task("frames", total=None)
         seq = synthetic.generate(
             env,
@@ -183,7 +177,7 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
         if i in wanted:
             stills[i] = (rgb, composite)
 
-    with Progress(console=console, transient=True) as bar:
+    with display("prtar demo", transient=True, console=console) as bar:
         task = bar.add_task("compositing", total=len(seq))
         summary = run_ar(
             sc,

@@ -100,7 +100,7 @@ def _one(args, bar=None, started=None) -> dict:
     """One video through the AR session; the summary (PrtarError on bad input)."""
     import threading
 
-    from rich.progress import Progress
+    from prtar.progress import display
 
     # the first light's hybrid split needs scipy.optimize (0.25 s to import): import it beside
     # the session's start-up (asset, video, GL context) instead of after it
@@ -111,7 +111,7 @@ def _one(args, bar=None, started=None) -> dict:
 
     check_ar_inputs(args)
     scene = scene_.load(args.scene)
-    with Progress() if bar is None else _kept(bar) as shown:
+    with display("prtar ar") if bar is None else _kept(bar) as shown:
         task = shown.add_task(f"compositing {os.path.basename(str(args.video))}", total=None)
         summary = run_ar(
             scene,
@@ -212,15 +212,14 @@ def _batch(args, videos: list[str], stems: list[str]) -> int:
     import copy
     import sys
 
-    from rich.progress import Progress
-
     from prtar.errors import PrtarError
+    from prtar.progress import display
 
     os.makedirs(args.output, exist_ok=True)
     if args.poses:
         os.makedirs(args.poses, exist_ok=True)
     done, skipped, failed = [], [], []
-    with Progress() as bar:
+    with display("prtar ar") as bar:
         overall = bar.add_task("videos", total=len(videos))
         for video, stem in zip(videos, stems, strict=True):
             one = copy.copy(args)

@@ -29,11 +29,10 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from rich.progress import Progress
-
     from prtar.ar import calibration
     from prtar.ar.video import FrameSource
     from prtar.errors import PrtarError
+    from prtar.progress import display
 
     if args.step < 1:
         raise PrtarError(f"--step must be ≥ 1, got {args.step}")
@@ -43,7 +42,7 @@ def run(args) -> int:
     frames = (rgb for i, _, rgb in source if i % step == 0)
     files = getattr(source, "_files", None) or []
     views: list = []
-    with Progress(transient=True) as bar:
+    with display("prtar calibrate", transient=True) as bar:
         task = bar.add_task("detecting the board", total=(len(source) // step) or None)
         try:
             result = calibration.calibrate(

@@ -285,10 +285,10 @@ def _one(args, model, output, memory, client, advance, total):
 
 
 def _progress(enabled: bool):
-    """The batch's one display: no label, on a terminal only."""
-    from prtar.visibility.precompute import progress_display
+    """The batch's one display (``prtar.progress``: a bar on a terminal, lines off one)."""
+    from prtar.progress import display
 
-    return progress_display(enabled, label="", terminal_only=True)
+    return display("prtar precompute", enabled)
 
 
 def run(args) -> int:

@@ -1,5 +1,6 @@
-"""The floor seen from the object: which floor regions each vertex sees, and how much
-(``docs/method.md`` §10 "Floor → object", ``/work/shared/SPEC.md`` §10).
+"""The floor seen from the object: which floor regions each vertex sees, and how much (the
+floor's bounce light onto the object; its accuracy and cost: docs/accuracy.md, "The floor's
+bounce light onto the object", docs/benchmarks.md, "The floor-bounce rays").
 
 A Lambertian floor z = 0 of albedo ρ_f, lit by the room and shadowed by the object, has
 radiance L_f(x) = ρ_f/π · E · r(x) (E the unshadowed irradiance, the same at every floor
@@ -30,15 +31,15 @@ import numpy as np
 from prtar.sg import grids
 
 #: Receivers per floor cell along each axis: 128² receivers → 64² cells (and the one beyond
-#: the grid); a cell near the object is ~1/16 of its footprint across. Against brute-force
-#: quadrature (tests/render/test_floor_bounce.py) the cells' piecewise-constant radiance is
-#: the weights' main error, near the contact shadow; 2 halves 4's, 1 halves 2's again for
-#: 1.4× the nonzeros (the figures: docs/accuracy.md).
+#: the grid); a cell near the object is ~1/16 of its footprint across. The cells'
+#: piecewise-constant radiance is the weights' main error against brute-force quadrature, near
+#: the contact shadow, and shrinks with the cell as the nonzeros grow (the trade:
+#: docs/accuracy.md, "The floor's bounce light onto the object").
 STRIDE = 2
 #: The floor rays' direction grid is this share of the asset's R (at least 4): the bounce is
 #: a cosine-weighted integral of a smooth radiance, which a coarser grid than the vertex
 #: pass's resolves (against brute force the cells' binning, not the grid, is the larger
-#: error), for (3/8)² of its rays a direction: R = 32 → 12.
+#: error), with (3/8)² as many directions: R = 32 → 12.
 RESOLUTION_SHARE = 3 / 8
 
 

@@ -52,13 +52,20 @@ def test_live_window_shows_the_composite(display, sequence, ar_inputs, still_cli
     app = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
         wid = wait_for_window(display, app, "prtar live")
+        # the window opens saying it is starting, before the scene and GL load
+        titles, starting = [_title(display, wid)], None
+        if "starting" in titles[0]:
+            starting = photograph(display, wid)
+            titles.append(_title(display, wid))  # still starting when photographed?
         deadline = time.monotonic() + WINDOW_WAIT_S
-        while "frame" not in _title(display, wid) and time.monotonic() < deadline:
+        while "frame" not in titles[-1] and time.monotonic() < deadline:
             time.sleep(0.1)
+            titles.append(_title(display, wid))
+        assert "starting" in titles[0], titles
         x(display, "xdotool", "windowfocus", "--sync", wid)
         x(display, "xdotool", "key", "--window", wid, "space")  # pause
         # paused: the frame redrawn once as prtar render would (compose.Compositor.draw's still)
-        wait_for_title(display, wid, "paused: still")
+        paused_title = wait_for_title(display, wid, "paused: still")
         time.sleep(0.3)
         shot = photograph(display, wid)
         x(display, "xdotool", "key", "--window", wid, "s")  # snapshot
@@ -87,6 +94,27 @@ def test_live_window_shows_the_composite(display, sequence, ar_inputs, still_cli
         # far from the sphere (and below the overlay box): the camera frame itself
         far = diff[h // 2 :, : w // 6] if u > w / 2 else diff[h // 2 :, -w // 6 :]
         assert far.mean() < MAX_BACKGROUND_LEVELS, far.mean()
+    # paused: the overlay says so (its text drawn where the overlay box is)
+    from prtar.ar.live import OVERLAY_SIZE, overlay_image
+
+    overlay = paused_title.rsplit(" - ", 1)[1]
+    assert overlay.startswith("paused")
+    ow, oh = OVERLAY_SIZE
+
+    # reference: the overlay drawn here with that text; the window's box against it (its
+    # letters over a blended box), and against the running overlay's text (other letters)
+    def likeness(text):
+        ref = overlay_image(text)[..., 0].astype(float)
+        box = shot[:oh, :ow].astype(float).mean(axis=2)
+        return np.corrcoef(ref.ravel(), box.ravel())[0, 1]
+
+    assert likeness(overlay) > 0.9
+    assert likeness(overlay) > likeness(" 30.0 fps   12.0 ms  frame 0  marker tracked") + 0.2
+    if starting is not None and "starting" in titles[1]:
+        # reference: the first frame, dimmed, under "starting..." in white
+        first = sequence.frames[frame_index].astype(float)
+        assert starting[oh:].mean() < 0.5 * first[oh:].mean()
+        assert (starting[h // 3 : 2 * h // 3].min(axis=2) > 200).sum() > 100
     records = json.loads(poses.read_text())
     recorded = sum(1 for _ in FrameSource(record))
     assert len(records) == recorded > 0  # every frame shown was recorded

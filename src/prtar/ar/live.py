@@ -9,8 +9,10 @@ rendered on the window's OpenGL context and composited in a GL pass
 unless the composite is recorded (``record``) or a snapshot is taken.
 
 Keys: q / Esc quit, space pause, s snapshot (PNG of the window), h the cast shadow on/off,
-l the light update on/off. An overlay shows the frame rate, the latency (frame decoded →
-shown) and the tracking state; the window title says the same. A paused frame is drawn once
+l the light update on/off. The window opens at once with the first frame dimmed and
+"starting..." (the scene, asset, light and GL start-up load after it). An overlay shows the
+frame rate, the latency (frame decoded → shown) and the tracking state, or "paused"; the
+window title says the same. A paused frame is drawn once
 more as ``prtar render`` would (the renderer's defaults: anti-aliased with the adaptive
 supersampling, per-pixel diffuse, every SSDF component; ``Compositor.draw(still=True)``),
 where the camera-rate settings of a CPU rasteriser leave those out.
@@ -62,6 +64,29 @@ def overlay_image(text: str, size: tuple[int, int] = OVERLAY_SIZE) -> np.ndarray
     img[..., 3] = 150
     cv2.putText(img, text, (6, h - 7), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255, 255), 1)
     return img
+
+
+def starting_image(rgb: np.ndarray) -> np.ndarray:
+    """The first camera frame dimmed, with "starting..." across its middle: what the
+    window shows at once, while the scene, asset, light and GL start-up load (seconds).
+    returns (h, w, 3) uint8"""
+    import cv2
+
+    img = (np.asarray(rgb, np.float32) * 0.3).astype(np.uint8)
+    h, w = img.shape[:2]
+    text, font = "starting...", cv2.FONT_HERSHEY_SIMPLEX
+    scale = max(0.5, w / 640)
+    thick = max(1, round(2 * scale))
+    (tw, th), _ = cv2.getTextSize(text, font, scale, thick)
+    cv2.putText(img, text, ((w - tw) // 2, (h + th) // 2), font, scale, (255,) * 3, thick)
+    return img
+
+
+def paused_text(text: str) -> str:
+    """The overlay while paused: the last frame's line with its rates replaced by
+    "paused"."""
+    rest = text.split("frame", 1)
+    return "paused  (space resumes)" + (f"  frame{rest[1]}" if len(rest) == 2 else "")
 
 
 class Window:
@@ -209,7 +234,10 @@ def run_live(
         if first is None:
             raise PrtarError("the camera gives no frames", source.name)
         h, w = first[2].shape[:2]
-        window = Window(w, h, "prtar live")
+        # the window at once, saying it is starting, before the seconds of loading below
+        window = Window(w, h, "prtar live - starting…")
+        window.show(starting_image(first[2]), text="starting: scene, asset, light, GL")
+        window.poll()
         session = ARSession(
             scene,
             fisheye_camera,
@@ -226,6 +254,7 @@ def run_live(
             sink.__enter__()
         start = last_title = time.perf_counter()
         count, paused, item, text = 0, False, first, ""
+        resumed = False  # the overlay's "paused" is to be replaced at once
         shown = None
         posed = None  # (rgb, pose, exposure) of the frame shown, for a paused still
         still = False  # the paused frame's still is to be drawn
@@ -238,6 +267,7 @@ def run_live(
                         item = None
                     elif key == "pause":
                         paused = still = not paused
+                        resumed = not paused
                     elif key == "shadow":
                         session.shadow = not session.shadow
                         still = paused
@@ -248,6 +278,9 @@ def run_live(
                 if item is None:
                     break
                 if paused and shown is not None:
+                    overlay = paused_text(text)
+                    if still and not (gl_composite and posed is not None):
+                        window.set_title(f"prtar live - paused - {overlay}")
                     if still and gl_composite and posed is not None:
                         # the paused frame once more as prtar render draws it
                         t0 = time.perf_counter()
@@ -257,10 +290,10 @@ def run_live(
                         seconds = time.perf_counter() - t0
                         window.set_title(
                             f"prtar live - paused: still, anti-aliased with refinement "
-                            f"({seconds:.2f} s) - {text}"
+                            f"({seconds:.2f} s) - {overlay}"
                         )
                     still = False
-                    shot = window.show(*shown, text=text, snapshot=snapshot)
+                    shot = window.show(*shown, text=overlay, snapshot=snapshot)
                     _save_snapshot(shot, snapshot_dir, snapshots)
                     time.sleep(0.02)
                     continue
@@ -272,13 +305,13 @@ def run_live(
                     sink.write(shown[0] if shown[1] is None else session.compositor.read(rgb))
                     session.timings[-1]["sink"] = time.perf_counter() - t0
                 now = time.perf_counter()
-                if now - last_title > OVERLAY_PERIOD or count == 0:
+                if now - last_title > OVERLAY_PERIOD or count == 0 or resumed:
                     fps = count / max(now - start, 1e-9)
                     lat = 1e3 * _median(latency[-30:]) if latency else 0.0
                     status = session.records[-1]["status"]
                     text = f"{fps:5.1f} fps  {lat:5.1f} ms  frame {i}  marker {status}"
                     window.set_title(f"prtar live - {text}")
-                    last_title = now
+                    last_title, resumed = now, False
                 shot = window.show(*shown, text=text, snapshot=snapshot)
                 _save_snapshot(shot, snapshot_dir, snapshots)
                 latency.append(time.perf_counter() - arrived + decode_s)

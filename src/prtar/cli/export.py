@@ -82,7 +82,7 @@ def run(args) -> int:
 
     from prtar import suffixes, visibility, web
     from prtar.cli._common import parse_material
-    from prtar.cli.render import auto_exposure, parse_exposure
+    from prtar.cli.render import auto_exposure, exposure_line, parse_exposure
     from prtar.render.picture import PLAIN_GREY
     from prtar.web.export import background_image
 
@@ -92,6 +92,7 @@ def run(args) -> int:
             args.asset,
         )
     exposure = parse_exposure(args.exposure)
+    metered = exposure is None
     if args.background is not None:
         background_image(args.background)  # before the loading: a bad one fails at once
     material = parse_material(args.material)
@@ -107,17 +108,8 @@ def run(args) -> int:
 
             photo = read_image_linear(args.background)
         exposure = {
-            name: auto_exposure(asset, light, material, photo, quiet=True)
-            for name, light in lights.items()
+            name: auto_exposure(asset, light, material, photo) for name, light in lights.items()
         }
-        if not args.quiet:
-            stops = ", ".join(f"{name} {v:+.2f}" for name, v in exposure.items())
-            what = "the background photo" if photo is not None else "the object"
-            print(
-                f"exposure auto: {stops} stops (log-average luminance of {what} at middle "
-                "grey 0.18)",
-                file=sys.stderr,
-            )
     start = time.perf_counter()
     report = web.export_site(
         asset,
@@ -139,4 +131,7 @@ def run(args) -> int:
             f"{seconds:.2f} s",
             file=sys.stderr,
         )
+        if metered:
+            stops = ", ".join(f"{name} {v:+.2f}" for name, v in exposure.items())
+            print(exposure_line(stops, args.background is not None), file=sys.stderr)
     return 0

@@ -146,19 +146,22 @@ def parse_exposure(text: str) -> float | None:
     return check_exposure(stops)
 
 
-def auto_exposure(asset, light, material, background=None, quiet: bool = False, ctx=None) -> float:
-    """``--exposure auto``'s stops (``prtar.render.metering.meter``), printed on one line."""
-    from prtar.render import metering, tone
+def auto_exposure(asset, light, material, background=None, ctx=None) -> float:
+    """``--exposure auto``'s stops (``prtar.render.metering.meter``)."""
+    from prtar.render import metering
 
-    stops = metering.meter(asset, light, material, background, ctx=ctx)
-    if not quiet:
-        what = "the background photo" if background is not None else "the object"
-        print(
-            f"exposure auto: {stops:+.2f} stops (log-average luminance of {what} at "
-            f"middle grey {tone.KEY})",
-            file=sys.stderr,
-        )
-    return stops
+    return metering.meter(asset, light, material, background, ctx=ctx)
+
+
+def exposure_line(stops: str, photo: bool) -> str:
+    """The one line that says which stops ``--exposure auto`` chose (after the output is
+    written, so that a failure stays one line)."""
+    from prtar.render import tone
+
+    what = "the background photo" if photo else "the object"
+    return (
+        f"exposure auto: {stops} stops (log-average luminance of {what} at middle grey {tone.KEY})"
+    )
 
 
 def parse_orbit(text: str) -> tuple[float, float, float | None]:
@@ -213,11 +216,11 @@ def run(args) -> int:
     if args.background not in ("plain", "none"):
         check_input(args.background, "background image", "--background")
         photo = background = image.read_image_linear(args.background)
-    linear_output = args.output.lower().endswith(".exr")
-    if exposure is None:  # auto: an EXR keeps its radiance unscaled
-        exposure = (
-            0.0 if linear_output else auto_exposure(asset, light, material, photo, args.quiet)
-        )
+    metered = exposure is None and not args.output.lower().endswith(".exr")
+    if metered:
+        exposure = auto_exposure(asset, light, material, photo)
+    elif exposure is None:  # auto: an EXR keeps its radiance unscaled
+        exposure = 0.0
     if args.background == "plain":
         # the plain backdrop is a display grey: the exposure moves the object, not it
         background = np.full((height, width, 3), PLAIN_GREY * 2.0**-exposure, np.float32)
@@ -251,4 +254,6 @@ def run(args) -> int:
             f"{pic.seconds:.2f} s, cosine {cosine}",
             file=sys.stderr,
         )
+        if metered:
+            print(exposure_line(f"{exposure:+.2f}", photo is not None), file=sys.stderr)
     return 0

@@ -134,7 +134,7 @@ def run(args) -> int:
 
     width, height = parse_size(args.size)
     check_fov(args.fov)
-    from prtar.cli.render import auto_exposure, parse_exposure
+    from prtar.cli.render import auto_exposure, exposure_line, parse_exposure
 
     exposure = parse_exposure(args.exposure)
     if args.frames < 0:
@@ -158,6 +158,7 @@ def run(args) -> int:
         ctx = moderngl.create_context(require=330)
         if exposure is None:  # metered in the window's context (a second one may not open)
             exposure = auto_exposure(asset, light, material, ctx=ctx)
+            print(exposure_line(f"{exposure:+.2f}", False), file=sys.stderr)
         # the floor grey is a display grey: the exposure moves the object, not it
         floor_grey = background * 2.0**-exposure
         preset = settings.interactive(settings.Device.of_context(ctx))

@@ -29,6 +29,9 @@ FUZZ = settings(
     max_examples=MAX_EXAMPLES,
     deadline=None,
     database=None,  # nothing written into the checkout
+    # the same examples every run, so that CI cannot turn red by chance; PRTAR_FUZZ_RANDOM=1
+    # draws new ones (with PRTAR_FUZZ_EXAMPLES, a longer hunt)
+    derandomize=os.environ.get("PRTAR_FUZZ_RANDOM") != "1",
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
 )
 

@@ -61,9 +61,13 @@ def write_image(
         import OpenEXR
 
         data = linear * np.float32(2.0**exposure)
-        channels = {"RGB": data.astype(np.float16)}
+        # half floats where they hold the radiance (OpenEXR's usual output, half the size);
+        # full floats where a value is beyond half's range, which would turn it into inf
+        half = bool(np.all(np.abs(data[np.isfinite(data)]) <= np.finfo(np.float16).max))
+        kind = np.float16 if half else np.float32
+        channels = {"RGB": data.astype(kind)}
         if alpha is not None:
-            channels["A"] = np.asarray(alpha, dtype=np.float16)
+            channels["A"] = np.asarray(alpha, dtype=kind)
         header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
         with atomic_path(path) as tmp:
             try:

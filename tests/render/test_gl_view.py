@@ -58,7 +58,7 @@ def test_display_pass_is_the_srgb_composite(ctx, scene, light, camera):  # noqa:
 
 
 @pytest.mark.gl
-@pytest.mark.parametrize("operator", ["neutral", "clip", "reinhard"])
+@pytest.mark.parametrize("operator", ["neutral", "agx", "clip", "reinhard"])
 def test_display_pass_tone_maps_as_numpy(ctx, scene, light, camera, operator):  # noqa: F811
     # reference: prtar.render.image.to_srgb8 (numpy) on the same composite; exposures from
     # dark to deep in the shoulder, so every branch of each curve is drawn

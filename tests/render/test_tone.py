@@ -54,6 +54,50 @@ def test_neutral_known_values_and_invariants():
     assert tone.neutral(np.array([-1.0, 0.5, 0.5])).min() >= 0  # negatives clamp at 0
 
 
+def _agx_reference(rgb):
+    """Minimal AgX (B. Wrensch, "Minimal AgX Implementation", 2023), one colour at a time:
+    the matrices as rows of v ↦ M v, written out from the post's column-major GLSL."""
+    inset = [
+        [0.842479062253094, 0.0784335999999992, 0.0792237451477643],
+        [0.0423282422610123, 0.878468636469772, 0.0791661274605434],
+        [0.0423756549057051, 0.0784336, 0.879142973793104],
+    ]
+    outset = [
+        [1.19687900512017, -0.0980208811401368, -0.0990297440797205],
+        [-0.0528968517574562, 1.15190312990417, -0.0989611768448433],
+        [-0.0529716355144438, -0.0980434501171241, 1.15107367264116],
+    ]
+    lo, hi = -12.47393, 4.026069
+    v = [max(float(c), 0.0) for c in rgb]
+    v = [sum(row[k] * v[k] for k in range(3)) for row in inset]
+    t = [(min(max(np.log2(max(c, 1e-10)), lo), hi) - lo) / (hi - lo) for c in v]
+    poly = [
+        15.5 * x**6
+        - 40.14 * x**5
+        + 31.96 * x**4
+        - 6.868 * x**3
+        + 0.4298 * x**2
+        + 0.1191 * x
+        - 0.00232
+        for x in t
+    ]
+    out = [sum(row[k] * poly[k] for k in range(3)) for row in outset]
+    return [min(max(max(c, 0.0) ** 2.2, 0.0), 1.0) for c in out]
+
+
+@pytest.mark.parametrize("rgb", CASES)
+def test_agx_is_the_minimal_agx_definition(rgb):
+    np.testing.assert_allclose(tone.agx(np.array(rgb)), _agx_reference(rgb), atol=1e-12)
+
+
+def test_agx_invariants():
+    x = np.linspace(0, 50, 2001)[:, None].repeat(3, axis=1)
+    y = tone.agx(x)[:, 0]
+    assert np.all(np.diff(y) >= -1e-12) and y.max() <= 1.0
+    # middle grey lands near the middle of the display range, as AgX's base look places it
+    assert 0.1 < tone.agx(np.array([0.18] * 3))[0] < 0.3
+
+
 def test_clip_and_reinhard():
     x = np.array([[-1.0, 0.5, 3.0]])
     np.testing.assert_allclose(tone.apply(x, "clip"), [[0.0, 0.5, 1.0]])

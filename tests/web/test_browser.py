@@ -47,6 +47,7 @@ def gl_png(
     material=None,
     refine=None,
     exposure=None,
+    tonemap=None,
 ):
     """`prtar render` with the GL renderer → (h, w, 3) uint8 RGB (``refine``: its --refine;
     ``exposure``: its --exposure, default auto)."""
@@ -77,6 +78,8 @@ def gl_png(
         args += ["--refine", str(refine)]
     if exposure is not None:
         args += ["--exposure", str(exposure)]
+    if tonemap is not None:
+        args += ["--tonemap", tonemap]
     assert main(args) == 0
     return cv2.imread(str(out), cv2.IMREAD_COLOR)[..., ::-1].copy()
 
@@ -147,6 +150,22 @@ def test_page_draws_what_prtar_render_draws(
     finally:
         page.close()
     value = compare(shown, gl_png(web_files, tmp_path, camera, background), tmp_path, "view")
+    assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+
+
+@pytest.mark.parametrize("tonemap,exposure", [("agx", "-1.5"), ("reinhard", "auto"), ("clip", "0")])
+def test_page_tone_query_is_prtar_render_s(web_files, browser, server, tmp_path, tonemap, exposure):
+    """?tonemap= and ?exposure= draw what `prtar render --tonemap --exposure` draws."""
+    camera = "orbit:200,40,0.6"
+    query = f"camera={camera}&size={SIZE}&ui=0&tonemap={tonemap}&exposure={exposure}"
+    page = open_page(browser, server, query)
+    try:
+        shown = page.pixels()
+        assert page.console_errors == []
+    finally:
+        page.close()
+    reference = gl_png(web_files, tmp_path, camera, exposure=exposure, tonemap=tonemap)
+    value = compare(shown, reference, tmp_path, f"tone_{tonemap}")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
 
 
@@ -303,6 +322,8 @@ def test_light_chooser_and_drop_zone(web_files, browser, server, tmp_path):
         ("background=photo", "exported without --background"),
         ("light=nowhere", "light nowhere is not one of studio, city"),
         ("refine=-1", "refine must be a number ≥ 0 (0: off), got -1"),
+        ("exposure=bright", "exposure must be auto or a number of stops"),
+        ("tonemap=aces", "tonemap must be neutral, agx, clip, reinhard, got aces"),
     ],
 )
 def test_bad_query_says_what_is_wrong(browser, server, query, message):

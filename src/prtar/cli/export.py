@@ -28,7 +28,7 @@ def register(sub) -> None:
             "binary with its SSDF coefficients, textures, lights) that any static server "
             "shows: `python -m http.server -d SITE`. The page draws what `prtar render` draws; "
             "it takes ?camera=orbit:AZ,EL[,DIST]&size=WxH&background=plain|none|photo&light=NAME"
-            "&exposure=auto|STOPS&tonemap=neutral|clip|reinhard."
+            "&exposure=auto|STOPS&tonemap=neutral|agx|clip|reinhard."
         ),
     )
     p.add_argument("asset", metavar="ASSET", help="asset file (prtar precompute)")

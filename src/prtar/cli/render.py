@@ -131,7 +131,7 @@ def add_tone_options(parser, what: str) -> None:
         choices=tone.OPERATORS,
         default=tone.DEFAULT_OPERATOR,
         help=f"mapping of linear light to [0, 1] for {what}: neutral (Khronos PBR Neutral), "
-        f"clip, reinhard (default {tone.DEFAULT_OPERATOR})",
+        f"agx (minimal AgX), clip, reinhard (default {tone.DEFAULT_OPERATOR})",
     )
 
 

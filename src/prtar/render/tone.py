@@ -7,6 +7,10 @@ Operators (``OPERATORS``; the same curves in ``display.frag`` for the window and
   Neutral Tone Mapping", 2024; three.js ``NeutralToneMapping``): identity up to 0.76 except a
   small toe offset, then a rational shoulder that reaches 1 only at infinity and desaturates
   what it compresses. Base colours under a white light stay the colours the material says.
+* ``agx`` — AgX's base look in the minimal form of B. Wrensch ("Minimal AgX Implementation",
+  iolite engine, 2023: Blender's AgX inset matrix, a log2 encoding over [−12.47, 4.03] EV,
+  the 6th-order fit of its contrast curve, the inverse matrix, then a 2.2 power back to
+  linear). three.js' ``AgXToneMapping`` adds Rec. 2020 conversions and differs slightly.
 * ``clip`` — min(1, x);  ``reinhard`` — x / (1 + x).
 
 Exposure ``auto`` meters the way a camera's average metering does: the log-average luminance
@@ -19,10 +23,10 @@ from __future__ import annotations
 import numpy as np
 
 #: the tone-mapping operators, the default first
-OPERATORS = ("neutral", "clip", "reinhard")
+OPERATORS = ("neutral", "agx", "clip", "reinhard")
 DEFAULT_OPERATOR = "neutral"
 #: the index of each operator in ``display.frag``'s ``tone_operator`` uniform
-GLSL_INDEX = {"clip": 0, "reinhard": 1, "neutral": 2}
+GLSL_INDEX = {"clip": 0, "reinhard": 1, "neutral": 2, "agx": 3}
 #: middle grey: the display value the metered log-average luminance is exposed to
 KEY = 0.18
 #: luminance added before the logarithm (keeps black pixels finite), linear
@@ -53,6 +57,36 @@ def neutral(linear: np.ndarray) -> np.ndarray:
     return np.where(peak < _START_COMPRESSION, c, compressed)
 
 
+# minimal AgX's constants, as GLSL writes them (mat3 column by column; M · v)
+_AGX_INSET = np.array(
+    [
+        [0.842479062253094, 0.0423282422610123, 0.0423756549057051],
+        [0.0784335999999992, 0.878468636469772, 0.0784336],
+        [0.0792237451477643, 0.0791661274605434, 0.879142973793104],
+    ]
+).T
+_AGX_OUTSET = np.array(
+    [
+        [1.19687900512017, -0.0528968517574562, -0.0529716355144438],
+        [-0.0980208811401368, 1.15190312990417, -0.0980434501171241],
+        [-0.0990297440797205, -0.0989611768448433, 1.15107367264116],
+    ]
+).T
+_AGX_MIN_EV, _AGX_MAX_EV = -12.47393, 4.026069
+
+
+def agx(linear: np.ndarray) -> np.ndarray:
+    """AgX, minimal form (module docstring).  (..., 3) float → (..., 3) float in [0, 1]"""
+    c = np.maximum(np.asarray(linear, dtype=float), 0.0) @ _AGX_INSET.T
+    c = np.clip(np.log2(np.maximum(c, 1e-10)), _AGX_MIN_EV, _AGX_MAX_EV)
+    t = (c - _AGX_MIN_EV) / (_AGX_MAX_EV - _AGX_MIN_EV)
+    t2 = t * t
+    t4 = t2 * t2
+    x = 15.5 * t4 * t2 - 40.14 * t4 * t + 31.96 * t4 - 6.868 * t2 * t + 0.4298 * t2 + 0.1191 * t
+    x = x - 0.00232
+    return np.clip(np.maximum(x @ _AGX_OUTSET.T, 0.0) ** 2.2, 0.0, 1.0)
+
+
 def apply(linear: np.ndarray, operator: str = DEFAULT_OPERATOR) -> np.ndarray:
     """One operator on linear light.  (..., 3) float → (..., 3) float in [0, 1], linear"""
     x = np.asarray(linear, dtype=float)
@@ -63,6 +97,8 @@ def apply(linear: np.ndarray, operator: str = DEFAULT_OPERATOR) -> np.ndarray:
         return x / (1.0 + x)
     if operator == "neutral":
         return neutral(x)
+    if operator == "agx":
+        return agx(x)
     raise ValueError(f"unknown tone-mapping operator {operator!r} ({', '.join(OPERATORS)})")
 
 

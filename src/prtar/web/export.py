@@ -370,7 +370,7 @@ def export_site(
             # the default tone: the operator and each light's exposure in stops (display.frag)
             "tone": {
                 "operator": tonemap,
-                "operators": {k: int(v) for k, v in tone.GLSL_INDEX.items()},
+                "operators": {k: tone.GLSL_INDEX[k] for k in tone.OPERATORS},
                 "exposure": {k: float(v) for k, v in exposure.items()},
             },
             # the adaptive supersampling's constants (the page's default; ?refine=T)

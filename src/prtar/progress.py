@@ -14,6 +14,7 @@ and percent, the time so far and the estimated time left:
 
 from __future__ import annotations
 
+import contextlib
 import sys
 import time
 
@@ -154,3 +155,20 @@ class LineProgress:
 
 def _seconds(task: _Task) -> str:
     return f"{time.perf_counter() - task.started:.0f} s"
+
+
+@contextlib.contextmanager
+def status(command: str, description: str, console=None):
+    """One step without a count (``rich``'s spinner on a terminal): off a terminal, a line
+    when it finishes, ``prtar light: building the light done, 2 s``."""
+    from rich.console import Console
+
+    console = console or Console(stderr=True)
+    if console.is_terminal:
+        with console.status(f"{description}…"):
+            yield
+        return
+    bar = LineProgress(command, sys.stdout)
+    task = bar.add_task(description)
+    yield
+    bar.remove_task(task)

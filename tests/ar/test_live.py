@@ -54,9 +54,14 @@ def test_live_window_shows_the_composite(display, sequence, ar_inputs, still_cli
         wid = wait_for_window(display, app, "prtar live")
         # the window opens saying it is starting, before the scene and GL load
         titles, starting = [_title(display, wid)], None
-        if "starting" in titles[0]:
+        deadline = time.monotonic() + WINDOW_WAIT_S
+        while "starting" in titles[-1] and (starting is None or starting.max() == 0):
+            # (a window just mapped is black until its next frame)
             starting = photograph(display, wid)
             titles.append(_title(display, wid))  # still starting when photographed?
+            if time.monotonic() > deadline:
+                break
+        photographed_starting = starting is not None and "starting" in titles[-1]
         deadline = time.monotonic() + WINDOW_WAIT_S
         while "frame" not in titles[-1] and time.monotonic() < deadline:
             time.sleep(0.1)
@@ -110,7 +115,7 @@ def test_live_window_shows_the_composite(display, sequence, ar_inputs, still_cli
 
     assert likeness(overlay) > 0.9
     assert likeness(overlay) > likeness(" 30.0 fps   12.0 ms  frame 0  marker tracked") + 0.2
-    if starting is not None and "starting" in titles[1]:
+    if photographed_starting:
         # reference: the first frame, dimmed, under "starting..." in white
         first = sequence.frames[frame_index].astype(float)
         assert starting[oh:].mean() < 0.5 * first[oh:].mean()

@@ -14,6 +14,8 @@ def test_light_on_a_sample_map(tmp_path, capsys):
     text = capsys.readouterr().out
     light = load(out)
     assert f"{len(light.lobes)} SG lobes" in text and "SH-L2" in text
+    # off a terminal (captured) the fit is one progress line when it finishes
+    assert text.splitlines()[0].startswith("prtar light: building the light (fit + prefilter) done")
     assert 1 <= len(light.lobes) <= 16  # the count chosen by fit error
     # the summary's claim, re-checked from the file: SG beats SH-L2 on irradiance, and the
     # SH residual only helps

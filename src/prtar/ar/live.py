@@ -236,8 +236,10 @@ def run_live(
         h, w = first[2].shape[:2]
         # the window at once, saying it is starting, before the seconds of loading below
         window = Window(w, h, "prtar live - starting…")
-        window.show(starting_image(first[2]), text="starting: scene, asset, light, GL")
-        window.poll()
+        starting = starting_image(first[2])
+        for _ in range(2):  # twice: the first swap can come before the window is mapped
+            window.show(starting, text="starting: scene, asset, light, GL")
+            window.poll()
         session = ARSession(
             scene,
             fisheye_camera,

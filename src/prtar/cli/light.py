@@ -156,6 +156,7 @@ def run(args) -> int:
     from prtar.errors import PrtarError
     from prtar.lighting import report
     from prtar.lighting.scale import default_scale, scaled
+    from prtar.progress import status
 
     console = Console(stderr=True)
     from prtar.lighting.fit import MAX_LOBES
@@ -171,7 +172,7 @@ def run(args) -> int:
     elif len(args.input) != 1:
         raise PrtarError("several INPUTs need --exposures (one time each)")
     start = time.perf_counter()
-    with console.status("building the light (fit + prefilter)…"):
+    with status("prtar light", "building the light (fit + prefilter)", console):
         light = lighting.from_file(
             args.input[0],
             fisheye=args.fisheye,

@@ -74,7 +74,7 @@ def render_board(args):
     dpi = finite(args.dpi, "--dpi", 0.0, MAX_DPI)
     ppm = dpi / 0.0254
     paper = prints.parse_paper(args.paper)
-    _pixels(max(paper.width_mm, paper.height_mm) / 1000, ppm, f"a {paper.name} page")
+    _pixels(max(paper.width_mm, paper.height_mm) / 1000, ppm, f"the {paper.name} page")
     margin = f"{paper.name} inside its {prints.MARGIN_MM:g} mm margins"
     if args.marker:
         t = parse_marker(args.marker)

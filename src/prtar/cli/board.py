@@ -74,7 +74,8 @@ def render_board(args):
     dpi = finite(args.dpi, "--dpi", 0.0, MAX_DPI)
     ppm = dpi / 0.0254
     paper = prints.parse_paper(args.paper)
-    _pixels(max(paper.width_mm, paper.height_mm) / 1000, ppm, f"the {paper.name} page")
+    if not str(args.output).lower().endswith(".pdf"):  # a PNG holds the whole page's pixels
+        _pixels(max(paper.width_mm, paper.height_mm) / 1000, ppm, f"the {paper.name} page")
     margin = f"{paper.name} inside its {prints.MARGIN_MM:g} mm margins"
     if args.marker:
         t = parse_marker(args.marker)

@@ -259,6 +259,31 @@ def finite(
     return v
 
 
+def add_floor_albedo(p: argparse.ArgumentParser) -> None:
+    """``--floor-albedo A|R,G,B``: the real floor's bounce light onto the object."""
+    p.add_argument(
+        "--floor-albedo",
+        default=None,
+        metavar="A|R,G,B",
+        help="albedo of the floor the object stands on, 0–1 (one value or R,G,B): its bounce "
+        "light onto the object's diffuse term (docs/method.md §5; default: a black floor)",
+    )
+
+
+def floor_albedo(text: str | None):
+    """``--floor-albedo``'s value: None, a float or an RGB triple, each in [0, 1]."""
+    if text is None:
+        return None
+    parts = [t for t in str(text).split(",") if t.strip()]
+    try:
+        values = [float(t) for t in parts]
+    except ValueError:
+        raise PrtarError(f"--floor-albedo must be A or R,G,B in [0, 1], got {text!r}") from None
+    if len(values) not in (1, 3) or not all(math.isfinite(v) and 0 <= v <= 1 for v in values):
+        raise PrtarError(f"--floor-albedo must be A or R,G,B in [0, 1], got {text!r}")
+    return values[0] if len(values) == 1 else tuple(values)
+
+
 def add_asset_and_light(p: argparse.ArgumentParser) -> None:
     """The ``ASSET`` positional and ``--light LIGHT`` (``prtar render``, ``prtar view``)."""
     p.add_argument("asset", metavar="ASSET", help="asset file (prtar precompute)")

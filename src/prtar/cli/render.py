@@ -13,12 +13,14 @@ import sys
 from prtar.cli._common import (
     add_asset_and_light,
     add_command,
+    add_floor_albedo,
     add_material,
     asset_material,
     check_exposure,
     check_fov,
     check_input,
     declare_outputs,
+    floor_albedo,
     frame_object,
     load_asset,
     load_light,
@@ -109,6 +111,7 @@ def register(sub) -> None:
         "PNG/JPG output (an EXR stays linear: exposure only when a number "
         "is given, never a tone map)",
     )
+    add_floor_albedo(p)
     p.add_argument("--quiet", action="store_true", help="no progress or summary")
     declare_outputs(p, output="image")
     p.set_defaults(func=run)
@@ -146,11 +149,11 @@ def parse_exposure(text: str) -> float | None:
     return check_exposure(stops)
 
 
-def auto_exposure(asset, light, material, background=None, ctx=None) -> float:
+def auto_exposure(asset, light, material, background=None, ctx=None, floor_albedo=None) -> float:
     """``--exposure auto``'s stops (``prtar.render.metering.meter``)."""
     from prtar.render import metering
 
-    return metering.meter(asset, light, material, background, ctx=ctx)
+    return metering.meter(asset, light, material, background, ctx=ctx, floor_albedo=floor_albedo)
 
 
 def exposure_line(stops: str, photo: bool) -> str:
@@ -187,6 +190,7 @@ def run(args) -> int:
     width, height = parse_size(args.size or DEFAULT_SIZE)
     check_fov(args.fov)
     exposure = parse_exposure(args.exposure)
+    albedo = floor_albedo(args.floor_albedo)
     if (args.pose is None) != (args.calib is None):
         raise PrtarError("--pose and --calib go together")
     if args.samples < 1 or args.samples > 16:
@@ -218,7 +222,7 @@ def run(args) -> int:
         photo = background = image.read_image_linear(args.background)
     metered = exposure is None and not args.output.lower().endswith(".exr")
     if metered:
-        exposure = auto_exposure(asset, light, material, photo)
+        exposure = auto_exposure(asset, light, material, photo, floor_albedo=albedo)
     elif exposure is None:  # auto: an EXR keeps its radiance unscaled
         exposure = 0.0
     if args.background == "plain":
@@ -244,6 +248,7 @@ def run(args) -> int:
             cosine=cosine,
             progress=progress,
             refine=args.refine,
+            floor_albedo=albedo,
         )
     alpha = pic.alpha if background is None else None
     image.write_image(args.output, pic.image, alpha=alpha, exposure=exposure, operator=args.tonemap)

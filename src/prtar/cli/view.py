@@ -16,7 +16,15 @@ from __future__ import annotations
 import os
 import sys
 
-from prtar.cli._common import add_asset_and_light, add_command, add_material, add_size, finite
+from prtar.cli._common import (
+    add_asset_and_light,
+    add_command,
+    add_floor_albedo,
+    add_material,
+    add_size,
+    finite,
+    floor_albedo,
+)
 from prtar.errors import PrtarError
 from prtar.render import settings
 
@@ -67,6 +75,7 @@ def register(sub) -> None:
     from prtar.cli.render import add_tone_options
 
     add_tone_options(p, "the window")
+    add_floor_albedo(p)
     p.add_argument(
         "--background", default="0.5", metavar="GREY", help="floor/background grey (linear)"
     )
@@ -137,6 +146,7 @@ def run(args) -> int:
     from prtar.cli.render import auto_exposure, exposure_line, parse_exposure
 
     exposure = parse_exposure(args.exposure)
+    albedo = floor_albedo(args.floor_albedo)
     if args.frames < 0:
         raise PrtarError(f"--frames must be ≥ 0, got {args.frames}")
     try:
@@ -157,7 +167,7 @@ def run(args) -> int:
 
         ctx = moderngl.create_context(require=330)
         if exposure is None:  # metered in the window's context (a second one may not open)
-            exposure = auto_exposure(asset, light, material, ctx=ctx)
+            exposure = auto_exposure(asset, light, material, ctx=ctx, floor_albedo=albedo)
             print(exposure_line(f"{exposure:+.2f}", False), file=sys.stderr)
         # the floor grey is a display grey: the exposure moves the object, not it
         floor_grey = background * 2.0**-exposure
@@ -171,13 +181,13 @@ def run(args) -> int:
         components = preset.shading.max_components
         renderer = GLRenderer(
             asset, light, material, width, height, ctx=ctx,
-            shading=preset.shading, sampling=preset.sampling,
+            shading=preset.shading, sampling=preset.sampling, floor_albedo=albedo,
         )  # fmt: skip
         samples = renderer.samples
         diffuse = renderer.diffuse
         view = Orbit.framing(asset, width, height, args.fov)
         stills = StillFrames(
-            lambda: GLRenderer(asset, light, material, width, height, ctx=ctx),
+            lambda: GLRenderer(asset, light, material, width, height, ctx=ctx, floor_albedo=albedo),
             renderer,
             components,
             still_after,

@@ -73,6 +73,7 @@ def picture(
     cosine: str | None = None,
     progress=None,
     refine: float | bool | None = None,
+    floor_albedo=None,
 ) -> Picture:
     """Render and composite in one call.
 
@@ -88,6 +89,8 @@ def picture(
     progress : callable(done, total) for the numpy renderer
     refine : the GL renderer's adaptive supersampling (``GLRenderer(refine=...)``; None: its
       default); the numpy renderer supersamples every pixel
+    floor_albedo : the real floor's albedo (a float or an RGB triple) for its bounce light onto
+      the object (``docs/method.md`` §5); None or 0: a black floor
     """
     from prtar import lighting, materials, visibility
     from prtar.render import backend, composite
@@ -114,6 +117,7 @@ def picture(
         camera.height,
         renderer,
         samples=samples,
+        floor_albedo=floor_albedo,
         **{k: v for k, v in overrides.items() if v is not None},
     )
     with drawer:

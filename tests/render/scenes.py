@@ -45,6 +45,22 @@ def sphere_on_floor(radius=0.1, subdivisions=3, resolution=16, **kw):
     return build_asset(vertices, np.asarray(mesh.faces), normals, resolution, **kw)
 
 
+def two_spheres() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A big sphere (r = 0.1) resting on the floor and a small one (r = 0.05) beside it, which
+    shadows the big one and the floor and hides part of the floor from the big one's lower
+    side.  →  vertices (n, 3), faces (f, 3) int64, normals (n, 3) unit"""
+    import trimesh
+
+    big = trimesh.creation.icosphere(subdivisions=3, radius=0.1)
+    small = trimesh.creation.icosphere(subdivisions=2, radius=0.05)
+    vertices = np.vstack(
+        [np.asarray(big.vertices) + [0, 0, 0.1], np.asarray(small.vertices) + [0.13, 0.06, 0.05]]
+    )
+    normals = np.vstack([np.asarray(big.vertices) / 0.1, np.asarray(small.vertices) / 0.05])
+    faces = np.vstack([big.faces, np.asarray(small.faces) + len(big.vertices)])
+    return vertices, faces.astype(np.int64), normals
+
+
 def flat_plate(half_size=0.3, count=9, height=1e-3, resolution=16):
     """A horizontal square plate just above the floor, facing up: nothing but its tangent
     plane (and the floor, the same plane) closes any vertex's sphere."""

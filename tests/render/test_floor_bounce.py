@@ -9,7 +9,7 @@ import pytest
 
 from prtar.render import reference, shading
 from prtar.sg import SGArray, grids
-from tests.render.scenes import build_asset, sg_world, sphere_on_floor
+from tests.render.scenes import build_asset, sg_world, sphere_on_floor, two_spheres
 
 #: The bounce irradiance of the precomputed weights (R = 32 asset: floor rays on the R = 12
 #: grid, 2 × 2 receivers a floor cell) against brute-force quadrature (R = 96 grid, every
@@ -30,17 +30,8 @@ TOP_GAIN_MAX = 0.06
 
 @functools.cache
 def _two_spheres():
-    """A big sphere on the floor and a small one beside it, which hides part of the floor
-    from the big one's lower side (and shadows the floor)."""
-    import trimesh
-
-    big = trimesh.creation.icosphere(subdivisions=3, radius=0.1)
-    small = trimesh.creation.icosphere(subdivisions=2, radius=0.05)
-    vertices = np.vstack(
-        [np.asarray(big.vertices) + [0, 0, 0.1], np.asarray(small.vertices) + [0.13, 0.06, 0.05]]
-    )
-    normals = np.vstack([np.asarray(big.vertices) / 0.1, np.asarray(small.vertices) / 0.05])
-    faces = np.vstack([big.faces, np.asarray(small.faces) + len(big.vertices)])
+    """The two spheres of ``scenes.two_spheres``, the floor's bounce weights kept."""
+    vertices, faces, normals = two_spheres()
     return build_asset(vertices, faces, normals, resolution=32, floor_extent=6.0, floor_count=64)
 
 

@@ -98,20 +98,13 @@ def scene():
 
 @functools.cache
 def _scene():
-    """Two spheres on the floor (the small one shadows the big one and the floor), with uvs;
-    cached so that every test module of the session shares one precompute."""
-    import trimesh
-
+    """Two spheres on the floor (``scenes.two_spheres``), with uvs; cached so that every test
+    module of the session shares one precompute."""
     from prtar.materials.uv import spherical_uv
     from prtar.visibility import Mesh, precompute
+    from tests.render.scenes import two_spheres
 
-    big = trimesh.creation.icosphere(subdivisions=3, radius=0.1)
-    small = trimesh.creation.icosphere(subdivisions=2, radius=0.05)
-    vertices = np.vstack(
-        [np.asarray(big.vertices) + [0, 0, 0.1], np.asarray(small.vertices) + [0.13, 0.06, 0.05]]
-    )
-    normals = np.vstack([np.asarray(big.vertices) / 0.1, np.asarray(small.vertices) / 0.05])
-    faces = np.vstack([big.faces, np.asarray(small.faces) + len(big.vertices)])
+    vertices, faces, normals = two_spheres()
     uvs = spherical_uv(vertices)
     mesh = Mesh(vertices, faces.astype(np.int64), normals, uvs)
     asset = precompute(mesh, resolution=16, floor_extent=2.5, floor_resolution=24, progress=False)

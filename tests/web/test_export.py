@@ -211,3 +211,12 @@ def test_demo_writes_the_web_page_and_links_it(web_files, tmp_path):
     assert scene["material"]["uniforms"]["m_roughness"] == pytest.approx(demo.MATERIAL["roughness"])
     assert 'href="web/index.html"' in demo._web_paragraph(web)
     assert demo._web_paragraph(None) == ""
+    # the page is exposed as the AR run metered: log2 of the median exposure's luminance
+    # (reference: 0.25 of radiance to display-linear in every channel is -2 stops)
+    assert demo._stops([[0.25, 0.25, 0.25], [0.2, 0.3, 0.25], [0.3, 0.2, 0.25]]) == pytest.approx(
+        -2.0
+    )
+    assert demo._stops([]) is None
+    demo._web_page(tmp_path / "web2", asset, light, -2.0)
+    scene = json.loads((tmp_path / "web2" / "scene.json").read_text())
+    assert scene["tone"]["exposure"] == {"fisheye": -2.0}

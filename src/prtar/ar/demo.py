@@ -206,18 +206,19 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     write_image(out / "sg_light.png", _srgb8(lobe_image(light.lobes), seq.exposure))
     timings["report_s"] = time.perf_counter() - t
 
-    # 6. the same bunny and light as a web page (prtar export; docs/web.md)
+    # 6. the same bunny and light as a web page (prtar export; docs/web.md), exposed as the AR
+    # run metered the marker's paper, so that the page shows the bunny the composite shows
+    tracked = json.loads((out / "poses.json").read_text())
+    measured = [r["exposure"] for r in tracked if r.get("exposure") is not None]
     t = step("web page: prtar export of the bunny in the fisheye's light")
-    web = _web_page(out / "web", asset, light)
+    web = _web_page(out / "web", asset, light, _stops(measured))
     timings["web_s"] = time.perf_counter() - t
     timings["total_s"] = time.perf_counter() - wall
-    tracked = json.loads((out / "poses.json").read_text())
     errors_mm = [
         1e3 * float(np.linalg.norm(np.array(r["marker_to_camera"])[:3, 3] - truth[:3, 3]))
         for r, truth in zip(tracked, seq.marker_to_camera, strict=True)
         if r["status"] == "tracked"
     ]
-    measured = [r["exposure"] for r in tracked if r.get("exposure") is not None]
     report = {
         "timings_s": {k: round(v, 2) for k, v in timings.items()},
         "exposure": {
@@ -253,9 +254,18 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     return report
 
 
-def _web_page(site, asset, light) -> dict | None:
-    """``prtar export`` of the demo's asset and light in the demo's material into ``site``;
-    None (and no page) where the viewer bundle is missing."""
+def _stops(exposures: list) -> float | None:
+    """The AR run's metered exposure as the page's stops: log2 of the Rec. 709 luminance of the
+    median per-frame (3,) exposure; None when no frame was metered."""
+    if not exposures:
+        return None
+    median = np.median(np.asarray(exposures, dtype=float), axis=0)
+    return float(np.log2(max(float(median @ [0.2126, 0.7152, 0.0722]), 1e-12)))
+
+
+def _web_page(site, asset, light, stops: float | None = None) -> dict | None:
+    """``prtar export`` of the demo's asset and light in the demo's material into ``site``, at
+    ``stops`` of exposure (None: 0); None (and no page) where the viewer bundle is missing."""
     from prtar.errors import PrtarError
     from prtar.materials import from_gltf
     from prtar.web import export_site
@@ -268,7 +278,7 @@ def _web_page(site, asset, light) -> dict | None:
         }
     )
     try:
-        report = export_site(asset, {"fisheye": light}, material, site)
+        report = export_site(asset, {"fisheye": light}, material, site, exposure=stops)
     except PrtarError:
         return None
     return {"bytes": report["total"], "files": len(report["files"])}

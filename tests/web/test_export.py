@@ -220,3 +220,13 @@ def test_demo_writes_the_web_page_and_links_it(web_files, tmp_path):
     demo._web_page(tmp_path / "web2", asset, light, -2.0)
     scene = json.loads((tmp_path / "web2" / "scene.json").read_text())
     assert scene["tone"]["exposure"] == {"fisheye": -2.0}
+
+
+def test_export_says_when_the_site_is_written_off_a_terminal(web_files, tmp_path, capsys):
+    # reference: prtar.progress's off-terminal line (pytest's captured stdout is no terminal)
+    asset, light = str(web_files["asset"]), str(web_files["lights"]["city"])
+    assert main(["export", asset, "--light", light, "-o", str(tmp_path / "site")]) == 0
+    out = capsys.readouterr().out
+    assert "prtar export: writing the site done" in out
+    assert main(["export", asset, "--light", light, "-o", str(tmp_path / "q"), "--quiet"]) == 0
+    assert capsys.readouterr().out == ""

@@ -5,6 +5,7 @@ Parses options and calls ``prtar.web.export_site``; the page is described in ``d
 
 from __future__ import annotations
 
+import contextlib
 import sys
 
 from prtar.cli._common import (
@@ -80,7 +81,7 @@ def _light_name(path: str, taken: set[str]) -> str:
 def run(args) -> int:
     import time
 
-    from prtar import suffixes, visibility, web
+    from prtar import progress, suffixes, visibility, web
     from prtar.cli._common import parse_material
     from prtar.cli.render import auto_exposure, exposure_line, parse_exposure
     from prtar.render.picture import PLAIN_GREY
@@ -111,17 +112,24 @@ def run(args) -> int:
             name: auto_exposure(asset, light, material, photo) for name, light in lights.items()
         }
     start = time.perf_counter()
-    report = web.export_site(
-        asset,
-        lights,
-        material,
-        args.output,
-        background=args.background,
-        cosine=args.cosine,
-        plain_grey=PLAIN_GREY,
-        exposure=exposure,
-        tonemap=args.tonemap,
+    # a spinner on a terminal, one line when done off one (prtar.progress)
+    writing = (
+        contextlib.nullcontext()
+        if args.quiet
+        else progress.status("prtar export", "writing the site")
     )
+    with writing:
+        report = web.export_site(
+            asset,
+            lights,
+            material,
+            args.output,
+            background=args.background,
+            cosine=args.cosine,
+            plain_grey=PLAIN_GREY,
+            exposure=exposure,
+            tonemap=args.tonemap,
+        )
     seconds = time.perf_counter() - start
     if not args.quiet:
         sizes = ", ".join(f"{k} {v / 1e6:.2f} MB" for k, v in report["files"].items())

@@ -92,10 +92,9 @@ class HybridSample:
 
 #: Rows of the equirect grid the exact irradiance is summed over, per cube-face texel row: its
 #: pixels (≈ 5.6° at R = 32) average the map (lamps' energy kept) and see the visibility of the
-#: grid direction they fall in. 2 (pixels ≈ the texels) gave the same shares to within the
-#: bunny's per-vertex error (3.31 / 6.58 / 3.25 / 5.74 % vs 3.31 / 6.56 / 3.24 / 5.82 % under
-#: city / studio / sunset / sky) for 4× the sample's matrix (its build is the first frame's
-#: cost in ``prtar ar``).
+#: grid direction they fall in. 2 (pixels ≈ the texels) gives the same shares to within the
+#: bunny's per-vertex error for 4× the sample's matrix, whose build is the first frame's cost
+#: in ``prtar ar`` (docs/accuracy.md, "Figures behind the shading constants").
 MAP_ROWS_PER_TEXEL = 1
 
 

@@ -111,19 +111,14 @@ DEFAULT_COSINE = "accurate"
 COSINE_MODES = ("sg", "accurate")
 #: The specular term's cosine (:func:`specular_radiance`): "sg", the thesis's product of each
 #: BRDF lobe with the single cosine SG, in both renderers. "accurate" (the lobe × its exact
-#: cosine-weighted fraction, as the diffuse term's cosine; numpy only) takes the lobes' own
-#: error on the validation's metal from 11 % to 2.9 % relative RMS (sunset), but the SSDF
-#: visibility's error is larger and the single SG's partly cancels it: the bunny's metal
-#: interior (128², against Mitsuba) scored 22.9 / 29.1 / 22.6 / 28.5 dB against "sg"'s
-#: 24.0 / 29.3 / 23.7 / 28.5 (sunset / sky / park / city) before the visible part
-#: (DEFAULT_VISIBLE_SHIFT), 27.0 / 30.3 / 26.4 / 31.0 against 27.5 / 29.8 / 27.3 / 29.9 with it
-#: (docs/accuracy.md, "Metals: where the error comes from").
+#: cosine-weighted fraction, as the diffuse term's cosine; numpy only) makes the lobes
+#: themselves more accurate, but the SSDF visibility's error is larger and the single SG's
+#: partly cancels it, so the pictures do not improve (docs/accuracy.md, "Metals: where the
+#: error comes from", and "Figures behind the shading constants").
 SPECULAR_COSINE = "sg"
 #: The visible part (module docstring): the prefiltered light is read at the axis of the
-#: part of each specular lobe its SSDF leaves open, not at the lobe's axis. On the bunny's
-#: metal interior against Mitsuba (128², 64 spp): 24.0 → 27.5 dB (sunset), 29.3 → 29.8 (sky),
-#: 23.7 → 27.3 (park), 28.5 → 29.9 (city) (docs/accuracy.md, "Metals: where the error comes
-#: from").
+#: part of each specular lobe its SSDF leaves open, not at the lobe's axis (its gain on the
+#: metals: docs/accuracy.md, "Metals: where the error comes from").
 DEFAULT_VISIBLE_SHIFT = True
 #: ... for lobes whose axis lies within this many σ = 1/√λ of the visibility boundary
 #: (|V^d| < 3σ: beyond, the lobe is all open or all shut and the shift vanishes)
@@ -134,12 +129,10 @@ VISIBLE_SHIFT_MAX = 0.5
 #: R = 32 cube texel at a face's centre, 2.8°)
 SSDF_GRADIENT_STEP = 0.02
 #: ... from the mean and this many leading PCA components (a multiple of 4: vec4 groups on
-#: the GPU): a direction needs less than the value. The bunny's metal interior against
-#: Mitsuba (128², numpy), studio / night / warehouse / sunset / park: all 48 components
-#: 27.9 / 28.0 / 25.5 / 27.5 / 27.3 dB, 16: 27.8 / 27.9 / 25.3 / 27.5 / 27.3, 8: 27.3 / 27.9 /
-#: 25.0 / 27.4 / 27.1, 4: 27.1 / 27.3 / 25.1 / 27.5 / 27.4 (the lamps' shadows need more than
-#: the floor's horizon). Cost: docs/benchmarks.md, "The price of the specular lobes' visible
-#: part".
+#: the GPU): a direction needs less than the value, and 16 keep nearly all of the full
+#: SSDF's accuracy (the lamps' shadows need more than the floor's horizon; docs/accuracy.md,
+#: "Figures behind the shading constants"; the cost: docs/benchmarks.md, "The price of the
+#: specular lobes' visible part").
 SSDF_GRADIENT_COMPONENTS = 16
 #: Shade the light's SH residual through the asset's SH transfer vectors (module docstring)
 #: when both are there.
@@ -152,29 +145,22 @@ FLOOR_FADE = 0.0625
 
 #: Specular AA (module docstring): σ² = SPECULAR_AA_VARIANCE · (|∂n/∂x|² + |∂n/∂y|²). A
 #: normal varying linearly over a box pixel has total variance (|∂n/∂x|² + |∂n/∂y|²)/12,
-#: i.e. 1/24 per axis; the value here is the one measured best against the 4 × 4
-#: supersampled reference (benchmarks/accuracy_gl.py, docs/accuracy.md), with one widened
-#: lobe per pixel, before the taps; 0.5× and 2× of it were worse again on 5 of 5 cases when
-#: re-measured on today's scene (docs/accuracy.md, "Anti-aliasing").
+#: i.e. 1/24 per axis, which is also the value measured best against the 4 × 4
+#: supersampled reference (docs/accuracy.md, "Anti-aliasing" and "Figures behind the shading
+#: constants").
 SPECULAR_AA_VARIANCE = 1.0 / 24.0
-#: (Measured against the 4 × 4 supersampled reference on the bunny at 256 × 192, 5 cases of
-#: studio/sunset × Blinn-Phong n = 200 / GGX metal r = 0.1, 0.3, pixels ≥ 1 px from the
-#: silhouette: 1/24, the box-pixel value, was best on 4; on the fifth, Blinn-Phong under
-#: studio, 1/64 … 1/8 gave 10.5 / 9.4 / 7.9 / 7.1 / 6.8 / 7.3 / 9.1 % relative RMS.)
 #: ... clamped to this per-axis variance (rad²), so a triangle seen edge-on (huge
-#: derivatives) cannot flatten a lobe into a uniform one (Filament clamps likewise); 0.01–0.1
-#: give the same figures within 0.01 %, 0.003 starts to cut real spread (7.1 → 10.4 %).
+#: derivatives) cannot flatten a lobe into a uniform one (Filament clamps likewise); the
+#: figures do not depend on it until it cuts real spread (same section).
 SPECULAR_AA_THRESHOLD = 0.1
 
 #: Specular AA taps: offsets (a, b) in pixels of the normals n + a ∂n/∂x + b ∂n/∂y the
 #: specular term is averaged over, each with the variance σ²/4 of its quarter pixel (module
-#: docstring). Measured against the 4 × 4 supersampled reference (benchmarks/accuracy_aa.py,
-#: bunny at 256 × 192, 12 cases of studio/sunset × 2 views × Blinn-Phong n = 200 / GGX metal
-#: r = 0.1, 0.3): one widened lobe 2.6–50 % relative RMS; these four taps sharing the centre's
-#: SSDF lookup 2.5–26 % (studio −14 to −52 %, sunset +2 to −42 %), each with its own 1.8–24 %
-#: (4–57 % less); the 16 true sub-sample normals (no widening) 0.4–8.5 %, which says the
+#: docstring). Four taps sharing the centre's SSDF lookup come closer to the supersampled
+#: reference than one widened lobe, and the true sub-sample normals closer still: the
 #: normal's spread is the whole error; the quarters' normals extrapolated from one
-#: triangle's derivative miss where triangles are smaller than a pixel.
+#: triangle's derivative miss where triangles are smaller than a pixel (docs/accuracy.md,
+#: "Figures behind the shading constants").
 SPECULAR_AA_TAPS = ((-0.25, -0.25), (0.25, -0.25), (-0.25, 0.25), (0.25, 0.25))
 
 #: Rec. 709 luminance weights (linear RGB), for the scalar floor ratio.

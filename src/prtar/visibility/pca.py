@@ -33,12 +33,10 @@ import numpy as np
 #: Most components kept (docs/method.md §1: K ≤ 48).
 MAX_COMPONENTS = 48
 #: Default error target: RMS SSDF error (radians), a third of the texel pitch at R = 32
-#: (0.049 rad at a face centre). Measured against Mitsuba (benchmarks/accuracy_levers.py,
-#: bunny diffuse, 128²; docs/validation.md, "Levers"): from the old 0.05 (K = 12 on both
-#: sample models), K = 24 / 32 / 48 (RMS 0.029 / 0.023 / 0.016 rad) gain +1.0 / +2.3 / +3.2 dB
-#: on the object's interior under the studio's lamps (+2.6 / +3.8 / +3.6 dB object + floor)
-#: and lose 0.4 / 0.7 / 0.7 dB there under the overcast city. This target gives K = 48 on both
-#: models; the GL cost is 4× the SSDF fetches (docs/benchmarks.md, "Real-time renderer").
+#: (0.049 rad at a face centre): more components pay under lamps and cost little under an
+#: overcast sky (docs/accuracy.md, "Figures behind the shading constants"; docs/validation.md,
+#: "Levers"). It gives K = 48 on both sample models; the GL cost is 4× the SSDF fetches of the
+#: old 0.05 (docs/benchmarks.md, "Real-time renderer").
 DEFAULT_ERROR_TARGET = 0.016
 OVERSAMPLE = 16
 POWER_ITERATIONS = 1

@@ -41,9 +41,9 @@ THRESHOLD = REFINE_THRESHOLD
 #: ... or where a neighbour's pixel centre is on another surface: their window depths differ
 #: by more than SAME_SURFACE × the depth change over a pixel (the smaller of the two pixels'
 #: slopes, each from its nearer neighbour per axis) — an occlusion edge where two surfaces of
-#: alike colour meet, as Suzanne's brows before its eye sockets, whose diffuse shading the
-#: contrast test alone left at 1.9 % (benchmarks/accuracy_gl.py --part tuning); 4 took it to
-#: 0.98 % (and 8 left 1.40 %), before the threshold went from 0.6 to 0.5. 0: no depth test.
+#: alike colour meet, as Suzanne's brows before its eye sockets, which the contrast test
+#: alone leaves unrefined (how 4 was chosen: docs/accuracy.md, "Figures behind the shading
+#: constants"). 0: no depth test.
 SAME_SURFACE = 4.0
 #: the largest fine target per axis (texels): larger boxes are refined tile by tile
 MAX_TILE = 2048

@@ -48,9 +48,10 @@ def gl_png(
     refine=None,
     exposure=None,
     tonemap=None,
+    extra=(),
 ):
     """`prtar render` with the GL renderer → (h, w, 3) uint8 RGB (``refine``: its --refine;
-    ``exposure``: its --exposure, default auto)."""
+    ``exposure``: its --exposure, default auto; ``extra``: more of its options)."""
     import cv2
 
     tag = camera.replace(":", "_").replace(",", "_") + "_" + Path(background).stem
@@ -80,6 +81,7 @@ def gl_png(
         args += ["--exposure", str(exposure)]
     if tonemap is not None:
         args += ["--tonemap", tonemap]
+    args += list(extra)
     assert main(args) == 0
     return cv2.imread(str(out), cv2.IMREAD_COLOR)[..., ::-1].copy()
 
@@ -167,6 +169,24 @@ def test_page_tone_query_is_prtar_render_s(web_files, browser, server, tmp_path,
     reference = gl_png(web_files, tmp_path, camera, exposure=exposure, tonemap=tonemap)
     value = compare(shown, reference, tmp_path, f"tone_{tonemap}")
     assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+
+
+def test_page_draws_the_floor_bounce_as_prtar_render(web_files, browser, tmp_path):
+    """`prtar export --floor-albedo` bakes the floor's bounce into each light's per-vertex term
+    (the GL renderer's in_transfer), and the page then draws what `prtar render
+    --floor-albedo` draws; the bounce changes the picture."""
+    camera = "orbit:200,10,0.6"
+    site = tmp_path / "bounce"
+    args = ["export", str(web_files["asset"]), "--light", str(web_files["lights"]["studio"])]
+    assert main([*args, "-o", str(site), "--floor-albedo", "0.8", "--quiet"]) == 0
+    query = f"camera={camera}&size={SIZE}&ui=0&exposure=0"
+    shown = site_pixels(browser, site, query)
+    bounce = gl_png(web_files, tmp_path, camera, exposure="0", extra=["--floor-albedo", "0.8"])
+    value = compare(shown, bounce, tmp_path, "floor_bounce")
+    assert value >= tol.WEB_PSNR_DB, f"{value:.1f} dB (images in {tmp_path})"
+    black = gl_png(web_files, tmp_path, camera, exposure="0")
+    assert psnr(bounce, black) < tol.WEB_PSNR_DB  # the bounce is there to see
+    assert bounce.astype(float).mean() > black.astype(float).mean()
 
 
 def test_sliders_apply_the_material_live(web_files, browser, server, tmp_path):

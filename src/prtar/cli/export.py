@@ -10,10 +10,12 @@ import sys
 
 from prtar.cli._common import (
     add_command,
+    add_floor_albedo,
     add_force,
     add_material,
     asset_material,
     declare_outputs,
+    floor_albedo,
     load_light,
 )
 from prtar.errors import PrtarError
@@ -61,6 +63,7 @@ def register(sub) -> None:
 
     add_tone_options(p, "the page (its default; ?exposure= and ?tonemap= override it)")
     p.add_argument("-o", "--output", required=True, metavar="SITE", help="folder to write")
+    add_floor_albedo(p)
     p.add_argument("--quiet", action="store_true", help="no summary")
     add_force(p)
     declare_outputs(p, output="folder")
@@ -93,6 +96,7 @@ def run(args) -> int:
             args.asset,
         )
     exposure = parse_exposure(args.exposure)
+    albedo = floor_albedo(args.floor_albedo)
     metered = exposure is None
     if args.background is not None:
         background_image(args.background)  # before the loading: a bad one fails at once
@@ -109,7 +113,8 @@ def run(args) -> int:
 
             photo = read_image_linear(args.background)
         exposure = {
-            name: auto_exposure(asset, light, material, photo) for name, light in lights.items()
+            name: auto_exposure(asset, light, material, photo, floor_albedo=albedo)
+            for name, light in lights.items()
         }
     start = time.perf_counter()
     # a spinner on a terminal, one line when done off one (prtar.progress)
@@ -129,6 +134,7 @@ def run(args) -> int:
             plain_grey=PLAIN_GREY,
             exposure=exposure,
             tonemap=args.tonemap,
+            floor_albedo=albedo,
         )
     seconds = time.perf_counter() - start
     if not args.quiet:

@@ -87,7 +87,12 @@ def background_image(path: str | os.PathLike) -> tuple[bytes, str]:
 
 
 def light_container(
-    light, name: str, asset=None, vertex_source: np.ndarray | None = None, sample=None
+    light,
+    name: str,
+    asset=None,
+    vertex_source: np.ndarray | None = None,
+    sample=None,
+    floor_albedo=None,
 ) -> tuple[dict, dict]:
     """A light as the page's light file: header (lobes, levels) and textures.
 
@@ -103,6 +108,8 @@ def light_container(
     vertex the page draws (``prtar.render.gl.objects.upload_mesh``'s ``source``: a normal map
     splits vertices), the residual then given for those m. ``sample``: the asset's
     ``hybrid.HybridSample`` when the caller has it (one per asset, for several lights).
+    ``floor_albedo``: the floor's bounce light onto the object joins the residual, as the GL
+    renderer adds it to ``in_transfer`` (``shading.asset_floor_bounce``; None: a black floor).
     """
     residual = None
     if asset is not None:
@@ -116,8 +123,18 @@ def light_container(
         transfer = world_sh_transfer(asset)
         if transfer is not None and getattr(light, "residual_sh", None) is not None:
             residual = residual_transfer(transfer, light.residual_sh).astype(np.float32)
-            if vertex_source is not None:
-                residual = np.ascontiguousarray(residual[vertex_source])
+        bounce = None
+        if floor_albedo is not None and has_floor(asset):
+            from prtar.render import shading
+            from prtar.render.geometry import world_to_local_rotation
+
+            lighting = shading.floor_lighting(asset, light, world_to_local_rotation(asset))
+            bounce = shading.asset_floor_bounce(asset, lighting, floor_albedo)
+        if bounce is not None:
+            residual = bounce if residual is None else residual + bounce
+            residual = np.asarray(residual, dtype=np.float32)
+        if residual is not None and vertex_source is not None:
+            residual = np.ascontiguousarray(residual[vertex_source])
     lobes = light.lobes
     count = len(lobes)
     if count > MAX_LOBES:
@@ -244,6 +261,7 @@ def export_site(
     plain_grey: float = 0.6,
     exposure: float | dict | None = None,
     tonemap: str | None = None,
+    floor_albedo=None,
 ) -> dict:
     """Write the static site for ``asset`` lit by ``lights`` (name → Light) in ``material``.
 
@@ -255,6 +273,8 @@ def export_site(
         (``prtar export``: ``--exposure auto``'s, ``prtar.render.tone.meter``); None: 0
     tonemap : the page's default tone-mapping operator (``prtar.render.tone.OPERATORS``;
         None: ``tone.DEFAULT_OPERATOR``); ``?tonemap=`` and ``?exposure=`` override both
+    floor_albedo : the floor's bounce light onto the object, baked into each light's file
+        (:func:`light_container`); None: a black floor
     returns : dict(files {name: bytes}, total bytes, vertices, components)
     """
     from prtar.render import shading, tone
@@ -330,7 +350,7 @@ def export_site(
 
         sample = HybridSample.from_asset(asset)  # once for every light
         for name, light in lights.items():
-            lmeta, ltex = light_container(light, name, asset, mesh["source"], sample)
+            lmeta, ltex = light_container(light, name, asset, mesh["source"], sample, floor_albedo)
             (tmp / "lights" / f"{name}.prtw").write_bytes(container.pack(lmeta, ltex))
             light_names.append(name)
         background_name = None

@@ -1,3 +1,3 @@
-from prtar.cli import main
+from prtar.cli import entry
 
-raise SystemExit(main())
+entry()

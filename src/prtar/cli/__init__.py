@@ -169,6 +169,25 @@ def _interrupted(signum: int | None) -> str:
     return f"{name}; written before the signal: {', '.join(map(str, done))}; nothing else"
 
 
+def entry() -> None:
+    """The ``prtar`` program (console script and ``python -m prtar``): :func:`main`, then exit.
+
+    A run a signal ended exits at once with its code, after flushing: its pending outputs are
+    already removed, and the interpreter's own shutdown would wait for worker threads still
+    in their kernels (and could be ended by the signal's default action instead, which shows
+    as a kill, not as exit 128 + N).
+    """
+    code = main()
+    if code in (128 + 2, 128 + 15):  # SIGINT, SIGTERM
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):
+                pass
+        os._exit(code)
+    raise SystemExit(code)
+
+
 def main(argv: list[str] | None = None) -> int:
     # A bad input is reported once, by prtar, on one line: keep OpenCV's and FFmpeg's own
     # warnings about the same file or camera off the terminal (set before cv2 loads).

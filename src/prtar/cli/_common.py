@@ -259,6 +259,17 @@ def finite(
     return v
 
 
+def auto_or_number(text, option: str, expected: str) -> float | None:
+    """An option that takes ``auto`` or a number: None for auto, else the number (its range
+    is the caller's to check); PrtarError ``OPTION must be auto or EXPECTED`` otherwise."""
+    if str(text).strip().lower() == "auto":
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise PrtarError(f"{option} must be auto or {expected}, got {text!r}") from None
+
+
 def add_floor_albedo(p: argparse.ArgumentParser) -> None:
     """``--floor-albedo A|R,G,B``: the real floor's bounce light onto the object."""
     p.add_argument(

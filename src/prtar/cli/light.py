@@ -3,7 +3,7 @@ specular levels), with a summary and an optional preview picture."""
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, check_input, declare_outputs, finite
+from prtar.cli._common import add_command, auto_or_number, check_input, declare_outputs, finite
 
 
 def register(sub) -> None:
@@ -104,15 +104,8 @@ def rotation_matrix(values: list[float] | None):
 
 def parse_scale(text: str) -> float | None:
     """``--scale``: None for auto, else a finite factor > 0."""
-    if str(text).strip().lower() == "auto":
-        return None
-    try:
-        value = float(text)
-    except ValueError:
-        from prtar.errors import PrtarError
-
-        raise PrtarError(f"--scale must be auto or a number > 0, got {text!r}") from None
-    return finite(value, "--scale", 0.0)
+    value = auto_or_number(text, "--scale", "a number > 0")
+    return None if value is None else finite(value, "--scale", 0.0)
 
 
 def unscaled_input(args) -> bool:

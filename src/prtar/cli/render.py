@@ -16,6 +16,7 @@ from prtar.cli._common import (
     add_floor_albedo,
     add_material,
     asset_material,
+    auto_or_number,
     check_exposure,
     check_fov,
     check_input,
@@ -140,13 +141,8 @@ def add_tone_options(parser, what: str) -> None:
 
 def parse_exposure(text: str) -> float | None:
     """``--exposure``: None for auto, else finite stops within ±64."""
-    if str(text).strip().lower() == "auto":
-        return None
-    try:
-        stops = float(text)
-    except ValueError:
-        raise PrtarError(f"--exposure must be auto or a number of stops, got {text!r}") from None
-    return check_exposure(stops)
+    stops = auto_or_number(text, "--exposure", "a number of stops")
+    return None if stops is None else check_exposure(stops)
 
 
 def auto_exposure(asset, light, material, background=None, ctx=None, floor_albedo=None) -> float:

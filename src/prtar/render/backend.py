@@ -10,6 +10,7 @@ else numpy" is decided.
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -172,6 +173,6 @@ def open_renderer(
             raise PrtarError(f"the GL renderer cannot run here: {why}")
     shading = preset.shading
     if shading.specular_aa == settings.SpecularAA.AUTO:
-        shading = settings.Shading(**{**vars(shading), "specular_aa": settings.SpecularAA.OFF})
+        shading = dataclasses.replace(shading, specular_aa=settings.SpecularAA.OFF)
     renderer = NumpyRenderer(asset, light, material, width, height, samples, shading, floor_albedo)
     return renderer, why

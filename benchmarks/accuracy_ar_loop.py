@@ -47,7 +47,7 @@ def composites(folder: Path, frames: list, options: dict, shadow: bool = True) -
     )
     session.shadow = shadow
     try:
-        return [session.process(i, i / 30.0, f)[0].astype(int) for i, f in enumerate(frames)]
+        return [session.step(i, i / 30.0, f).image.astype(int) for i, f in enumerate(frames)]
     finally:
         session.close()
 

@@ -259,7 +259,7 @@ def floor_pass_cost(scene_path: Path, video: Path, frame: int = 24, repeat: int 
     session = ARSession(scene_.load(scene_path), diffuse="auto")
     try:
         for i in range(frame + 1):
-            session.process(i, i / 30.0, frames[i])
+            session.step(i, i / 30.0, frames[i])
         comp = session.compositor
         gl, pose = comp._gl, session.scene.local_to_camera(session.tracker._last)
         clip = gl._clip(comp._camera(pose))

@@ -1,12 +1,14 @@
 """``prtar live``: the AR session in a window, as frames arrive.
 
-The same :class:`prtar.ar.session.ARSession` as ``prtar ar``; only the source and the sink
-differ. The source is any ``prtar.ar.video.FrameSource`` (a device index, a video file, an
-image folder, a URL or GStreamer pipeline), decoded on its own thread (a live device drops
-stale frames, so latency stays one frame). The sink is a glfw window: the object is
-rendered on the window's OpenGL context and composited in a GL pass
-(``prtar.ar.compose.GLComposite``), and the window shows that target directly: no read-back
-unless the composite is recorded (``record``) or a snapshot is taken.
+The same :class:`prtar.ar.session.ARSession` as ``prtar ar``: each frame is one
+``ARSession.step`` (pose, held frames, light, exposure, render, composite); only the source
+and the sink differ. The source is any ``prtar.ar.video.FrameSource`` (a device index, a
+video file, an image folder, a URL or GStreamer pipeline), decoded on its own thread (a
+live device drops stale frames, so latency stays one frame). The sink is a glfw window: the
+object is rendered on the window's OpenGL context and composited in a GL pass
+(``prtar.ar.compose.GLComposite``; ``step(read_back=False)``), and the window shows that
+target directly: no read-back unless the composite is recorded (``record``) or a snapshot
+is taken.
 
 Keys: q / Esc quit, space pause, s snapshot (PNG of the window), h the cast shadow on/off,
 l the light update on/off. The window opens at once with the first frame dimmed and
@@ -250,15 +252,13 @@ def run_live(
         )
         session.start(w, h)
         session.make_compositor()  # GL start-up now, on the window's context
-        gl_composite = session.compositor.composite_texture is not None
         sink = ThreadedWriter(record, source.fps) if record is not None else None
         if sink is not None:
             sink.__enter__()
         start = last_title = time.perf_counter()
         count, paused, item, text = 0, False, first, ""
         resumed = False  # the overlay's "paused" is to be replaced at once
-        shown = None
-        posed = None  # (rgb, pose, exposure) of the frame shown, for a paused still
+        step = None  # the frame shown (``ARSession.step``)
         still = False  # the paused frame's still is to be drawn
         latency = []
         try:
@@ -279,45 +279,43 @@ def run_live(
                         snapshot = True
                 if item is None:
                     break
-                if paused and shown is not None:
+                if paused and step is not None:
                     overlay = paused_text(text)
-                    if still and not (gl_composite and posed is not None):
-                        window.set_title(f"prtar live - paused - {overlay}")
-                    if still and gl_composite and posed is not None:
-                        # the paused frame once more as prtar render draws it
+                    if still and step.image is None:
+                        # drawn in GL: the paused frame once more as prtar render draws it
                         t0 = time.perf_counter()
-                        session.compositor.draw(*posed, session.shadow, still=True)
-                        c = session.compositor
-                        shown = (posed[0], c.composite_texture, c.composite_box)
+                        session.draw_still(step)
                         seconds = time.perf_counter() - t0
                         window.set_title(
                             f"prtar live - paused: still, anti-aliased with refinement "
                             f"({seconds:.2f} s) - {overlay}"
                         )
+                    elif still:
+                        window.set_title(f"prtar live - paused - {overlay}")
                     still = False
-                    shot = window.show(*shown, text=overlay, snapshot=snapshot)
+                    shot = window.show(*_shown(session, step), text=overlay, snapshot=snapshot)
                     _save_snapshot(shot, snapshot_dir, snapshots)
                     time.sleep(0.02)
                     continue
                 i, t, rgb, decode_s = item
                 arrived = time.perf_counter()
-                shown, posed = _live_frame(session, gl_composite, i, t, rgb, decode_s)
+                step = session.step(i, t, rgb, decode_s, read_back=False)
                 if sink is not None:
                     t0 = time.perf_counter()
-                    sink.write(shown[0] if shown[1] is None else session.compositor.read(rgb))
-                    session.timings[-1]["sink"] = time.perf_counter() - t0
+                    sink.write(session.read(step))
+                    step.timing["sink"] = time.perf_counter() - t0
                 now = time.perf_counter()
                 if now - last_title > OVERLAY_PERIOD or count == 0 or resumed:
                     fps = count / max(now - start, 1e-9)
                     lat = 1e3 * _median(latency[-30:]) if latency else 0.0
-                    status = session.records[-1]["status"]
+                    status = step.result.status
                     text = f"{fps:5.1f} fps  {lat:5.1f} ms  frame {i}  marker {status}"
                     window.set_title(f"prtar live - {text}")
                     last_title, resumed = now, False
-                shot = window.show(*shown, text=text, snapshot=snapshot)
+                shot = window.show(*_shown(session, step), text=text, snapshot=snapshot)
                 _save_snapshot(shot, snapshot_dir, snapshots)
                 latency.append(time.perf_counter() - arrived + decode_s)
-                session.timings[-1]["loop"] = time.perf_counter() - arrived
+                step.timing["loop"] = time.perf_counter() - arrived
                 count += 1
                 if max_frames is not None and count >= max_frames:
                     break
@@ -356,23 +354,10 @@ def _save_snapshot(shot, folder, snapshots: list) -> None:
         snapshots.append(str(path))
 
 
-def _live_frame(session, gl_composite: bool, i, t, rgb, decode_s):
-    """One frame through the session: (frame rgb, composite texture | None, its box | None)
-    — what :meth:`Window.show` draws — and (rgb, pose, exposure) when the object was drawn
-    in GL (else None)."""
-    from prtar.ar.session import STAGES
-
-    timing = dict.fromkeys(STAGES, 0.0)
-    timing["decode"] = decode_s
-    pose, exposure, _ = session.track(i, t, rgb, timing)
-    session.timings.append(timing)
-    if pose is None:
-        return (rgb, None, None), None
+def _shown(session, step):
+    """What :meth:`Window.show` draws for ``step``: its composite image, or the camera frame
+    under the compositor's GL target and the box last drawn into it."""
+    if step.image is not None:
+        return step.image, None, None
     c = session.compositor
-    if gl_composite:
-        c.draw(rgb, pose, exposure, session.shadow)
-        timing.update(render=c.timings["render"], composite=c.timings["composite"])
-        return (rgb, c.composite_texture, c.composite_box), (rgb, pose, exposure)
-    out = c.frame(rgb, pose, exposure, session.shadow)
-    timing.update(c.timings)
-    return (out, None, None), None
+    return step.rgb, c.composite_texture, c.composite_box

@@ -2,11 +2,11 @@
 compositor → sink.
 
 ``prtar ar`` (a video in, an mp4 out), ``prtar live`` (a camera in, a window out) and the
-demo run the same :class:`ARSession`; they differ only in their source and sink. Frame I/O
-is below it (``prtar.ar.video``), the light that follows a fisheye camera beside it
-(``prtar.ar.lightsource.LightFeed``, on its own thread), the exposure measured on the
-marker's paper inside it (``prtar.ar.exposure``). Per-frame records and the "marker not
-found" rule are here, once, for ``prtar track`` too.
+demo run the same :class:`ARSession`, each frame one :meth:`ARSession.step`; they differ
+only in their source and sink. Frame I/O is below it (``prtar.ar.video``), the light that
+follows a fisheye camera beside it (``prtar.ar.lightsource.LightFeed``, on its own thread),
+the exposure measured on the marker's paper inside it (``prtar.ar.exposure``). Per-frame
+records and the "marker not found" rule are here, once, for ``prtar track`` too.
 
 Stage timings (seconds, per frame): decode (on the decoding thread), track, light (taking
 over a new light), exposure, render, readback, composite, sink (handing the frame to the
@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import statistics
 import time
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -114,6 +115,26 @@ def load_material(scene, asset):
                 value = [float(v) for v in value] + [1.0] * (4 - len(value))
             factors[gltf] = value
     return with_factors(asset, factors)
+
+
+@dataclass
+class Step:
+    """One frame through :meth:`ARSession.step`.
+
+    rgb : the camera frame;  result : its ``prtar.ar.pose.TrackResult``
+    pose : the local-to-camera transform the object is drawn at (None: not drawn)
+    exposure : (3,) this frame's exposure;  timing : its stage seconds (:data:`STAGES`)
+    image : the composite, (h, w, 3) uint8 (the camera frame itself where nothing is drawn),
+        or None where it is left in the compositor's GL target (``read_back=False``)
+    """
+
+    index: int
+    rgb: np.ndarray
+    result: object
+    pose: np.ndarray | None
+    exposure: np.ndarray
+    image: np.ndarray | None
+    timing: dict
 
 
 class ARSession:
@@ -231,27 +252,52 @@ class ARSession:
         )
         return pose, exposure, r
 
-    def process(self, index: int, time_s: float, rgb: np.ndarray, decode_s: float = 0.0):
-        """One frame through tracker, light, exposure, renderer and compositor.
+    def step(
+        self,
+        index: int,
+        time_s: float,
+        rgb: np.ndarray,
+        decode_s: float = 0.0,
+        read_back: bool = True,
+    ) -> Step:
+        """One frame through tracker, light, exposure, renderer and compositor: the frame
+        loop's body, for ``prtar ar`` (:meth:`run`) and ``prtar live`` alike. Its timing
+        joins :attr:`timings` (its ``loop`` is this call; a caller with a sink adds to it).
 
-        returns : (composite (h, w, 3) uint8, TrackResult, timing dict)
+        read_back : False leaves the composite in the compositor's GL target where it has
+            one (a window shows that texture; :meth:`read` reads it back)
         """
         timing = dict.fromkeys(STAGES, 0.0)
         timing["decode"] = decode_s
         t0 = time.perf_counter()
         pose, exposure, r = self.track(index, time_s, rgb, timing)
+        image = rgb
         if pose is not None:
-            out = self.make_compositor().frame(rgb, pose, exposure, self.shadow)
-            timing.update(self.compositor.timings)
-        else:
-            out = rgb
+            c = self.make_compositor()
+            if read_back or c.composite_texture is None:
+                image = c.frame(rgb, pose, exposure, self.shadow)
+                timing.update(c.timings)
+            else:  # drawn only: no read-back stage
+                c.draw(rgb, pose, exposure, self.shadow)
+                timing.update(render=c.timings["render"], composite=c.timings["composite"])
+                image = None
         timing["loop"] = time.perf_counter() - t0
         self.timings.append(timing)
-        return out, r, timing
+        return Step(index, rgb, r, pose, exposure, image, timing)
+
+    def read(self, step: Step) -> np.ndarray:
+        """``step``'s composite, (h, w, 3) uint8: its image, or read back from the GL target
+        it was left in (the last one drawn)."""
+        return step.image if step.image is not None else self.compositor.read(step.rgb)
+
+    def draw_still(self, step: Step) -> None:
+        """``step``'s object drawn once more into the GL target as ``prtar render`` draws it
+        (``Compositor.draw(still=True)``), with the shadow as it is now: a paused frame."""
+        self.compositor.draw(step.rgb, step.pose, step.exposure, self.shadow, still=True)
 
     def run(self, source, sink, on_frame=None, progress=None, started=None) -> dict:
         """Every frame of ``source`` (iterating ``(index, t, rgb[, decode_s])``) through
-        :meth:`process` into ``sink.write``; frames in = frames out. Returns the summary;
+        :meth:`step` into ``sink.write``; frames in = frames out. Returns the summary;
         its ``first_frame_seconds`` counts from ``started`` (a ``perf_counter`` time, e.g.
         before loading the session; default: this call)."""
         wall = time.perf_counter()
@@ -259,15 +305,15 @@ class ARSession:
         first_frame_s = None
         for item in source:
             i, t, rgb = item[:3]
-            out, r, timing = self.process(i, t, rgb, item[3] if len(item) > 3 else 0.0)
+            step = self.step(i, t, rgb, item[3] if len(item) > 3 else 0.0)
             t0 = time.perf_counter()
-            sink.write(out)
-            timing["sink"] = time.perf_counter() - t0
-            timing["loop"] += timing["sink"]
+            sink.write(step.image)
+            step.timing["sink"] = time.perf_counter() - t0
+            step.timing["loop"] += step.timing["sink"]
             if first_frame_s is None:
                 first_frame_s = time.perf_counter() - started
             if on_frame is not None:
-                on_frame(i, rgb, out, r.status)
+                on_frame(i, rgb, step.image, step.result.status)
             if progress is not None:
                 progress(i + 1, len(source))
         require_marker(self.records, self.scene.target, source.name)

@@ -5,10 +5,10 @@ is straight up, azimuth from +X towards +Y; cube maps ``(6, R, R, 3)`` in OpenGL
 Everything here is linear RGB ``float32``; sRGB only at the PNG/JPEG boundary.
 
 Negative radiance. Lossy EXR compression (Poly Haven's DWAB and PIZ files) rings around
-bright lamps and leaves negative pixels: 0.004–2.2 % of the positive energy on the maps
-tried. Such ringing is clamped to zero with one warning giving the clamped energy. Only what
-is clearly not radiance is refused: a map whose energy is mostly negative
-(:data:`NEGATIVE_ENERGY_LIMIT`), an all-black map, NaN and Inf.
+bright lamps and leaves negative pixels, a small share of the positive energy (how much on
+the sample maps: docs/accuracy.md, "Lighting"). Such ringing is clamped to zero with one
+warning giving the clamped energy. Only what is clearly not radiance is refused: a map whose
+energy is mostly negative (:data:`NEGATIVE_ENERGY_LIMIT`), an all-black map, NaN and Inf.
 """
 
 from __future__ import annotations
@@ -26,7 +26,8 @@ from prtar.fileio import atomic_path
 from prtar.sg import grids
 
 #: Largest share of a map's absolute energy that may be negative and still be clamped as
-#: compression ringing (the worst real HDRI measured rings at 2.2 % of its positive energy).
+#: compression ringing: real ringing is far below it (docs/accuracy.md, "Lighting"), a map
+#: past it is mostly not radiance.
 NEGATIVE_ENERGY_LIMIT = 0.5
 #: Below this share nothing is said (float noise in an exact file).
 NEGATIVE_ENERGY_QUIET = 1e-6

@@ -8,7 +8,8 @@ v_k with solid angles w_k (``FIT_HEIGHT`` × 2·``FIT_HEIGHT``),
 F_k = Σ_j μ_j exp(λ_j (v_k·p_j − 1)) the mixture's radiance and E_i = Σ_k w_k max(0, n_i·v_k) L_k
 the irradiance at ``IRRADIANCE_NORMALS`` Fibonacci normals (E*_i the same sum over F),
 evaluated as ‖S_k V_kᵀ (F − L)‖² through the leading singular vectors of the cosine matrix
-(irradiance is smooth: 31 of 256 carry it to 1 %; the fit's error is unchanged). The
+(irradiance is smooth: the few above ``IRRADIANCE_RANK_CUTOFF`` of the largest carry it; how
+many, and what that saves: docs/benchmarks.md, "Lighting"). The
 first term keeps the lobes where the light is (directional detail for shadows); the second
 is what a diffuse surface sees, which a pure radiance fit gets wrong (docs/method.md §8). Both are
 quadratic in F, so with R = ∂f/∂F the analytic gradient is
@@ -156,7 +157,8 @@ def _fit_geometry(h: int, w: int):
     normals = grids.fibonacci_directions(IRRADIANCE_NORMALS)
     cosine = np.maximum(normals @ dirs.T, 0.0) * wts[None, :]
     # ‖C r‖² = ‖S Vᵀ r‖² (C = U S Vᵀ): irradiance is smooth, so a few singular vectors carry
-    # it; keep those above IRRADIANCE_RANK_CUTOFF · S_0 (the loss's matrix products shrink ~4×).
+    # it; keep those above IRRADIANCE_RANK_CUTOFF · S_0 (the saving: docs/benchmarks.md,
+    # "Lighting").
     _, sv, vt = np.linalg.svd(cosine, full_matrices=False)
     k = int(np.sum(sv > IRRADIANCE_RANK_CUTOFF * sv[0]))
     reduced = sv[:k, None] * vt[:k]
@@ -303,8 +305,9 @@ def polish_amplitudes(
     return amp
 
 
-# scipy.optimize is imported where a fit runs, not with the module: its import (0.25 s) is a
-# quarter of a new ``prtar ar`` process's first frame, which a cached light does not fit.
+# scipy.optimize is imported where a fit runs, not with the module: its import is a large
+# part of a new ``prtar ar`` process's first frame (docs/benchmarks.md, "AR loop"), which a
+# cached light does not fit.
 def nnls(a, b):
     """``scipy.optimize.nnls``."""
     from scipy.optimize import nnls as _nnls

@@ -42,7 +42,7 @@ VERSION = 2
 #: Working resolution of the map (rows; columns twice that): the fit and prefilter run on it.
 WORKING_HEIGHT = 256
 #: Working rows for a live fisheye feed: the whole per-frame update (convert + warm fit +
-#: prefilter) then fits in 100 ms on 2 cores (docs/benchmarks.md, "Lighting"), at the cost of
+#: prefilter) then fits the live-update target (docs/benchmarks.md, "Lighting"), at the cost of
 #: 1.4° instead of 0.7° detail in the two sharpest specular levels.
 LIVE_WORKING_HEIGHT = 128
 #: SH order of the residual light (3 bands, 9 coefficients: "order-2 SH" in docs/accuracy.md).

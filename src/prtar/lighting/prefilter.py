@@ -169,8 +169,7 @@ def _level_kernels(sharpness: float, height: int, source_height: int) -> dict:
     matrix (wide bands), the block-banded one (narrow bands on the source's grid) or the band
     spectra themselves. They depend only on (λ, grid), so they are kept in the process and
     on disk (``prtar.cache``): a fresh ``prtar ar`` or ``prtar light`` reads them instead of
-    building them (1–2.5 s on 2 cores; 116 MB for the 7 levels of a 256-row working map, 14 MB
-    at the live feed's 128 rows, docs/benchmarks.md "AR loop").
+    building them (the time and the size: docs/benchmarks.md, "Lighting").
     """
     from prtar.cache import cached_arrays
 

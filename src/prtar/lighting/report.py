@@ -14,7 +14,8 @@ from prtar.sg import grids
 
 #: Normals at which the irradiance error is measured (Fibonacci sphere).
 CHECK_NORMALS = 1000
-#: Map rows used for the brute-force irradiance (averaging down changes it by < 0.05 %).
+#: Map rows used for the brute-force irradiance (what averaging down changes:
+#: docs/accuracy.md, "Lighting").
 CHECK_HEIGHT = 128
 
 

@@ -20,7 +20,8 @@ TWO_PI = 2.0 * np.pi
 HALF_PI = 0.5 * np.pi
 
 #: max(0, cos θ) ≈ G(·; n, 2.133, 1.170) — the single-lobe cosine fit used by the thesis
-#: (Wang et al. 2009). About 18 % relative L2 error; see ``prtar.sg.cosine`` for better.
+#: (Wang et al. 2009). Its error: docs/accuracy.md, "Spherical Gaussians"; ``prtar.sg.cosine``
+#: computes the integral accurately.
 COSINE_SHARPNESS = 2.133
 COSINE_AMPLITUDE = 1.170
 

@@ -1,8 +1,9 @@
 """Irradiance from SG lights: Σ_j ∫ G_j(v) max(0, n·v) dv, accurately (docs/method.md §8).
 
 The single cosine SG of the thesis, G(·; n, 2.133, 1.170) (``prtar.sg.core.cosine_lobe``
-then ``inner_product``), overshoots the irradiance of a sharp light by 17 % at normal
-incidence. This module computes the integral exactly and tabulates it.
+then ``inner_product``), overshoots the irradiance of a sharp light at normal incidence by
+its amplitude's excess (1.170 where the clamped cosine is 1). This module computes the
+integral exactly and tabulates it.
 
 Exact value. Let β be the signed elevation of the light axis p above the tangent plane
 (n·p = sin β). Rings of polar angle θ around p keep the arc above the plane,
@@ -17,7 +18,7 @@ error ≲ 1e-9). At normal incidence E(π/2, λ) = 2π/λ · (1 − (1 − e^(�
 Table. The *cosine-weighted visible fraction* E(β, λ) / ∫G ∈ [0, 1] is tabulated over
 β ∈ [−π/2, π/2] and ln λ ∈ [ln 0.1, ln 1e5] with the same layout and GPU convention as the
 f_h table (``prtar.sg.table``); :func:`irradiance` looks it up (bilinear) and multiplies by
-∫G. Its measured error is in the :class:`CosineTable` docstring and ``docs/accuracy.md``.
+∫G. Its accuracy: docs/accuracy.md, "Spherical Gaussians".
 
 Also here, for comparison and for GPU code that wants no texture: Stephen Hill's fitted
 normalised irradiance (used in BakingLab; M. Pettineo, "SG Series part 3", 2016),
@@ -36,7 +37,8 @@ from prtar.sg.core import unit_integral as _sphere
 from prtar.sg.quadrature import halfspace_lobe_integral
 from prtar.tol import MAX_SHARPNESS, MIN_SHARPNESS
 
-#: Default table layout (rows β, columns ln λ), chosen by measurement (CosineTable).
+#: Default table layout (rows β, columns ln λ), chosen by measuring the lookup's error
+#: (docs/accuracy.md, "Spherical Gaussians").
 COSINE_TABLE_SHAPE = (129, 96)
 #: ε and δ of the β warp asinh(β/ε) + β/δ (radians); see ``prtar.sg.table``.
 COSINE_WARP_WIDTH = 0.004
@@ -64,13 +66,10 @@ class CosineTable(_table.LobeTable):
     ``theta_range = (−π/2, π/2)`` (β: the light axis' elevation above the tangent plane),
     ``log_sharpness_range = (ln 0.1, ln 1e5)``.
 
-    Measured accuracy of the default table (129 × 96) against :func:`cosine_fraction_exact`
-    over 20 000 random (β, λ ∈ [0.1, 1e4]) (``benchmarks/accuracy_sg.py``): max abs error of
-    the fraction 7e-4 (RMS 1.3e-4); relative error of the irradiance ≤ 0.32 % (RMS 0.04 %)
-    wherever the axis is above the plane (β ≥ 0), ≤ 0.4 % at λ = 1e5. Below the plane the
-    irradiance falls to 0 faster than bilinear interpolation follows, so there only the
-    absolute error (relative to the lobe's power ∫G) is small. Compare the single cosine SG:
-    +17 % at normal incidence for sharp lights, 17 % of ∫G max abs error.
+    Below the plane the irradiance falls to 0 faster than bilinear interpolation follows, so
+    there only the absolute error (relative to the lobe's power ∫G) is small. The default
+    table's accuracy against :func:`cosine_fraction_exact`, and the single cosine SG's beside
+    it: docs/accuracy.md, "Spherical Gaussians" (``benchmarks/accuracy_sg.py``).
     """
 
     @classmethod
@@ -150,7 +149,7 @@ def _wide_lobe_fraction(beta: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
     ∫ (v·p)² max(0, n·v) dv = π (1 + c²) / 4, so
     E ≈ e^(−λ) [π + λ 2π c / 3 + λ² π (1 + c²) / 8]; the next term is below λ³ π / 6
     (relative error < 2e-4 at λ = 0.1). Clamping λ to the table instead would give a
-    near-constant light 6.7 % too much irradiance.
+    near-constant light too much irradiance (docs/accuracy.md, "Spherical Gaussians").
     """
     c = np.sin(beta)
     lam = np.broadcast_to(sharpness, beta.shape)
@@ -191,9 +190,8 @@ def hill_fraction(cos_angle: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
     *approximate* SG integral 2πμ/λ, as in the source). Returned here is that irradiance
     divided by the exact ∫G, to compare with the table's fraction.
 
-    Meant for λ ≳ 1: measured against the exact integral (``docs/accuracy.md``) it is within
-    2.6 % RMS, 21 % max (near grazing) for λ ∈ [1, 1e4] with the axis above the plane, but
-    goes negative for λ = 0.1 (scale = 1 + 2e^(−2λ) − 1/λ < 0).
+    Meant for λ ≳ 1 (its error against the exact integral: docs/accuracy.md, "Spherical
+    Gaussians"); it goes negative for wide lobes, e.g. λ = 0.1 (scale = 1 + 2e^(−2λ) − 1/λ < 0).
     returns : (...) float
     """
     t = np.asarray(cos_angle, dtype=float)

@@ -49,8 +49,8 @@ from prtar.sg.core import unit_integral as _sphere
 from prtar.sg.quadrature import halfspace_lobe_integral
 from prtar.tol import MAX_SHARPNESS, MIN_SHARPNESS
 
-#: Default table layout (rows θd, columns ln λ). Chosen by measurement so the bilinear
-#: lookup's max abs error in the visible fraction is ≤ 1e-3 (see FhTable).
+#: Default table layout (rows θd, columns ln λ), chosen so the bilinear lookup's max abs
+#: error in the visible fraction is ≤ 1e-3 (measured: docs/accuracy.md, "Spherical Gaussians").
 FH_TABLE_SHAPE = (257, 96)
 #: Nominal ε of the θd warp asinh(θd/ε) + θd/δ (radians); the table nudges it so that
 #: θd = ±π/2 (where the cap extension makes f_h's slope jump) are nodes.
@@ -99,11 +99,8 @@ class FhTable(_table.LobeTable):
     layout, the texel-centre convention and the GLSL sampling code are in
     ``prtar.sg.table``. Outside the ranges the lookup clamps (λ < 0.1 uses λ = 0.1, etc.).
 
-    Measured accuracy of the default table (257 × 96, ε ≈ 0.0018 rad, δ = 0.5 rad) against
-    :func:`visible_fraction_exact` (``benchmarks/accuracy_sg.py``): max abs error of the
-    fraction 7.7e-4 (RMS 1.5e-4) at the centres of all cells, where bilinear error peaks;
-    7.2e-4 (RMS 1.0e-4) at 20 000 random (θd, λ). The largest errors sit near θd ≈ ±π/2 at
-    λ ≈ 3 and near θd ≈ 0 at λ ≈ 1e5.
+    The default table's accuracy against :func:`visible_fraction_exact`, and where its
+    largest errors sit: docs/accuracy.md, "Spherical Gaussians" (``benchmarks/accuracy_sg.py``).
     """
 
     @classmethod
@@ -114,7 +111,8 @@ class FhTable(_table.LobeTable):
         warp_linear: float = FH_WARP_LINEAR,
         sharpness_range: tuple[float, float] = (MIN_SHARPNESS, MAX_SHARPNESS),
     ) -> FhTable:
-        """Tabulate :func:`visible_fraction_exact` (a few seconds for the default shape)."""
+        """Tabulate :func:`visible_fraction_exact` (its time: docs/benchmarks.md, "Spherical
+        Gaussians")."""
         eps = _table.matched_warp_width(shape[0], np.pi, HALF_PI, warp_width, warp_linear)
         return cls.tabulate(
             visible_fraction_exact, shape, (-np.pi, np.pi), sharpness_range, eps, warp_linear

@@ -213,15 +213,84 @@ def check_outputs(args: argparse.Namespace) -> None:
             _check_replaceable(Path(value), option, force)
 
 
-def add_force(p: argparse.ArgumentParser) -> None:
-    """``--force`` of the commands that write a folder whole (``export``, ``validate``,
-    ``demo``): replace an existing folder that prtar did not write."""
-    p.add_argument(
-        "--force",
-        action="store_true",
-        help="replace the output folder even if it holds files prtar did not write (they "
-        "are deleted)",
-    )
+#: ``--force`` of a command whose outputs are files, which are always replaced: accepted, so
+#: that every command that writes takes it, and changes nothing.
+FORCE_FILES = "replace existing outputs (an output file is replaced with or without it)"
+#: ``--force`` of the commands that write a folder whole (``export``, ``validate``, ``demo``).
+FORCE_FOLDER = (
+    "replace the output folder even if it holds files prtar did not write (they are deleted)"
+)
+
+
+def add_force(p: argparse.ArgumentParser, help: str = FORCE_FOLDER) -> None:
+    """``--force``, of every command that writes an output: replace what is there (a folder
+    prtar did not write, a batch's current outputs, an existing scene file; an output file
+    is replaced anyway: :data:`FORCE_FILES`)."""
+    p.add_argument("--force", action="store_true", help=help)
+
+
+def add_quiet(p: argparse.ArgumentParser, help: str = "no progress display") -> None:
+    """``--quiet``, of every command that shows progress: no progress bar or lines (the
+    results, warnings and errors still print)."""
+    p.add_argument("--quiet", action="store_true", help=help)
+
+
+#: What a deprecated spelling's warning says will happen to it.
+DEPRECATED_UNTIL = "the old name goes in the next release"
+
+
+class _DeprecatedAlias(argparse.Action):
+    """An old spelling of an option: warns (one line on stderr naming the new option), then
+    does what the new option does with the same values, or stores ``value`` (a flag that
+    stood for ``NEW VALUE``)."""
+
+    def __init__(self, option_strings, dest, target=None, value=None, **kwargs):
+        super().__init__(option_strings, dest, **kwargs)
+        self.target, self.value = target, value
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        import sys
+
+        new = self.target.option_strings[-1]
+        use = new if self.value is None else f"{new} {self.value}"
+        sys.stderr.write(
+            f"{parser.prog}: warning: {option_string} is deprecated, use {use} "
+            f"({DEPRECATED_UNTIL})\n"
+        )
+        if self.value is None:
+            self.target(parser, namespace, values, new)
+        else:
+            setattr(namespace, self.dest, self.value)
+
+
+def add_option(p, *names: str, deprecated=(), **kwargs) -> argparse.Action:
+    """``p.add_argument(*names, **kwargs)``, and each old spelling in ``deprecated`` kept for
+    one release: it works as before, warns on stderr naming the new option, and is hidden
+    from ``--help`` (the new option's help names it).
+
+    deprecated : old option strings, each taking what the new one takes; or ``(OLD, VALUE)``:
+    a flag that stands for ``NEW VALUE`` (``calibrate --fisheye`` = ``--lens-model fisheye``)
+    """
+    olds = [(d, None) if isinstance(d, str) else tuple(d) for d in deprecated]
+    if olds and kwargs.get("help") not in (None, argparse.SUPPRESS):
+        named = ", ".join(o if v is None else f"{o} (= {names[-1]} {v})" for o, v in olds)
+        kwargs["help"] = f"{kwargs['help']} (deprecated name: {named})"
+    action = p.add_argument(*names, **kwargs)
+    for old, value in olds:
+        p.add_argument(
+            old,
+            action=_DeprecatedAlias,
+            dest=action.dest,
+            target=action,
+            value=value,
+            nargs=0 if value is not None else action.nargs,
+            type=None if value is not None else action.type,
+            choices=None if value is not None else action.choices,
+            metavar=action.metavar,
+            default=argparse.SUPPRESS,
+            help=argparse.SUPPRESS,
+        )
+    return action
 
 
 def check_input(path: str | os.PathLike, what: str = "file", option: str | None = None) -> Path:
@@ -306,17 +375,20 @@ def add_asset_and_light(p: argparse.ArgumentParser) -> None:
     )
 
 
-def add_component_budget(p: argparse.ArgumentParser) -> None:
-    """``--max-components`` of the AR commands (``settings.camera_rate``'s budget)."""
+def add_component_budget(p: argparse.ArgumentParser, preset=None, what: str = "") -> None:
+    """``--max-components``: the SSDF component budget on a CPU rasteriser, by default the
+    ``preset``'s (``settings.CPU_CAMERA_RATE``, the AR commands' ``camera_rate``; ``prtar
+    view`` passes ``settings.CPU_INTERACTIVE``); all components on a GPU."""
     from prtar.render.settings import CPU_CAMERA_RATE
 
+    preset = preset or CPU_CAMERA_RATE
     p.add_argument(
         "--max-components",
         type=int,
         default=None,
-        help="draw only the first K SSDF PCA components, a frame budget (default: "
-        f"{CPU_CAMERA_RATE.shading.max_components} on a CPU rasteriser such as llvmpipe, all "
-        "on a GPU)",
+        help=f"draw only the first K SSDF PCA components{what} (default: "
+        f"{preset.shading.max_components} on a CPU rasteriser such as llvmpipe, the "
+        f"{preset.name} preset; all on a GPU)",
     )
 
 

@@ -3,7 +3,7 @@
 Several videos (or ``-o`` ending in ``/``) are a batch: each ``--video V`` goes to
 ``OUTPUT/<stem of V>.mp4`` (its poses to ``POSES/<stem>.json`` when ``--poses`` names a
 folder), under one progress display; a video that fails is named and the rest finish (exit 2
-at the end); an output newer than its video, the scene file and the fisheye input, that
+at the end); an output newer than its video, the scene file and the ``--fisheye-video``, that
 decodes with as many frames as the video has, is current and skipped unless ``--force``.
 An image ``--video`` with an image ``-o`` writes the one composite as that image; a video
 never goes to an image name.
@@ -16,6 +16,9 @@ import os
 from prtar.cli._common import (
     add_command,
     add_component_budget,
+    add_force,
+    add_option,
+    add_quiet,
     check_distinct,
     check_input,
     check_output,
@@ -31,7 +34,7 @@ def register(sub) -> None:
         "ar",
         "draw the scene's object into a video at the marker, lit by the fisheye's light",
         "Track the marker in every frame, render the asset (lit by the scene's light source, "
-        "or --fisheye) with its shadow on the floor, composite in linear light, and write "
+        "or --fisheye-video) with its shadow on the floor, composite in linear light, and write "
         "an mp4. A fisheye video updates the light as its frames arrive.",
     )
     p.add_argument("--scene", required=True, help="scene file (prtar init-scene)")
@@ -47,9 +50,17 @@ def register(sub) -> None:
         required=True,
         help="output video (.mp4); for a batch, a folder (several videos, or a name ending in /)",
     )
-    p.add_argument("--fisheye", help="fisheye image or video overriding the scene's light")
+    add_option(
+        p,
+        "--fisheye-video",
+        dest="fisheye",
+        metavar="VIDEO",
+        help="fisheye video or image (or camera index) overriding the scene's light",
+        deprecated=["--fisheye"],
+    )
     p.add_argument("--poses", help="write the per-frame poses as JSON here (a folder for a batch)")
-    p.add_argument("--force", action="store_true", help="a batch: redo current outputs too")
+    add_force(p, "a batch: redo current outputs too (a single -o is replaced anyway)")
+    add_quiet(p)
     p.add_argument(
         "--diffuse",
         choices=("auto", "pixel", "vertex"),
@@ -89,7 +100,7 @@ def check_ar_inputs(args) -> None:
     if not str(args.video).isdigit():
         check_input(args.video, "video or image", "--video")
     if args.fisheye is not None and not str(args.fisheye).isdigit():
-        check_input(args.fisheye, "fisheye image or video", "--fisheye")
+        check_input(args.fisheye, "fisheye image or video", "--fisheye-video")
     if suffixes.suffix(args.output) in suffixes.LDR_IMAGE and not suffixes.is_image(args.video):
         raise PrtarError(
             f"-o is an image but --video {args.video} is a video: write an .mp4", args.output
@@ -111,7 +122,8 @@ def _one(args, bar=None, started=None) -> dict:
 
     check_ar_inputs(args)
     scene = scene_.load(args.scene)
-    with display("prtar ar") if bar is None else _kept(bar) as shown:
+    shown_bar = display("prtar ar", not args.quiet) if bar is None else _kept(bar)
+    with shown_bar as shown:
         task = shown.add_task(f"compositing {os.path.basename(str(args.video))}", total=None)
         summary = run_ar(
             scene,
@@ -219,7 +231,7 @@ def _batch(args, videos: list[str], stems: list[str]) -> int:
     if args.poses:
         os.makedirs(args.poses, exist_ok=True)
     done, skipped, failed = [], [], []
-    with display("prtar ar") as bar:
+    with display("prtar ar", not args.quiet) as bar:
         overall = bar.add_task("videos", total=len(videos))
         for video, stem in zip(videos, stems, strict=True):
             one = copy.copy(args)

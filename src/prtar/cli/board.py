@@ -3,7 +3,14 @@ page of real paper (:mod:`prtar.ar.prints`)."""
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, declare_outputs, finite, parse_marker
+from prtar.cli._common import (
+    FORCE_FILES,
+    add_command,
+    add_force,
+    declare_outputs,
+    finite,
+    parse_marker,
+)
 
 #: A side longer than this (pixels) is refused: 30,000 px is 2.5 m at 300 dpi, more than
 #: any printer takes, and a mistaken size in metres (100 for 0.1) would need gigabytes.
@@ -37,6 +44,7 @@ def register(sub) -> None:
     g.add_argument("--marker", help="a single marker DICT:ID:SIZE instead (e.g. 4x4_50:0:0.15)")
     p.add_argument("--paper", default="a4", help="paper: a4, letter or WxHmm (e.g. 200x250mm)")
     p.add_argument("--dpi", type=float, default=300.0, help="print resolution (dots per inch)")
+    add_force(p, FORCE_FILES)
     declare_outputs(p, output="board")
     p.set_defaults(func=run)
 

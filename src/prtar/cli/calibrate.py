@@ -2,7 +2,14 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, declare_outputs
+from prtar.cli._common import (
+    FORCE_FILES,
+    add_command,
+    add_force,
+    add_option,
+    add_quiet,
+    declare_outputs,
+)
 from prtar.cli.board import DEFAULT_BOARD
 
 
@@ -12,8 +19,8 @@ def register(sub) -> None:
         "calibrate",
         "calibrate a camera from ChArUco board views (images, a folder or a video)",
         "Detect a ChArUco board in every view, fit the intrinsics with cv2.calibrateCamera "
-        "(or cv2.fisheye.calibrate with --fisheye: lenses below ~160°; a 185° lens needs "
-        "the θ-based model of the scene file's [light.lens]) and write OpenCV YAML.",
+        "(or cv2.fisheye.calibrate with --lens-model fisheye: lenses below ~160°; a 185° "
+        "lens needs the θ-based model of the scene file's [light.lens]) and write OpenCV YAML.",
     )
     p.add_argument("inputs", nargs="+", help="images, a folder of images, or one video")
     p.add_argument("-o", "--output", required=True, help="calibration YAML to write")
@@ -22,8 +29,18 @@ def register(sub) -> None:
         default=DEFAULT_BOARD,
         help="charuco:COLSxROWS,SQUARE,MARKER,DICT (metres)",
     )
-    p.add_argument("--fisheye", action="store_true", help="Kannala-Brandt fisheye model")
+    add_option(
+        p,
+        "--lens-model",
+        choices=("pinhole", "fisheye"),
+        default="pinhole",
+        help="pinhole: OpenCV's pinhole model with radial-tangential distortion; fisheye: "
+        "Kannala-Brandt (cv2.fisheye)",
+        deprecated=[("--fisheye", "fisheye")],
+    )
     p.add_argument("--step", type=int, default=1, help="use every STEP-th video frame")
+    add_force(p, FORCE_FILES)
+    add_quiet(p)
     declare_outputs(p, output="calibration")
     p.set_defaults(func=run)
 
@@ -42,13 +59,13 @@ def run(args) -> int:
     frames = (rgb for i, _, rgb in source if i % step == 0)
     files = getattr(source, "_files", None) or []
     views: list = []
-    with display("prtar calibrate", transient=True) as bar:
+    with display("prtar calibrate", not args.quiet, transient=True) as bar:
         task = bar.add_task("detecting the board", total=(len(source) // step) or None)
         try:
             result = calibration.calibrate(
                 frames,
                 spec,
-                args.fisheye,
+                args.lens_model == "fisheye",
                 progress=lambda n: bar.update(task, completed=n),
                 views=views,
             )

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, add_force, declare_outputs
+from prtar.cli._common import add_command, add_force, add_quiet, declare_outputs
 
 
 def register(sub) -> None:
@@ -17,6 +17,7 @@ def register(sub) -> None:
     p.add_argument("-o", "--output", default="demo_out", help="output folder")
     p.add_argument("--short", action="store_true", help="a short sequence (for a quick check)")
     add_force(p)
+    add_quiet(p, "no progress display (the report's path still prints)")
     declare_outputs(p, output="folder")
     p.set_defaults(func=run)
 
@@ -28,6 +29,13 @@ def run(args) -> int:
     # Built beside the output and swapped in when complete: an interrupted run leaves the
     # earlier folder whole, never a mix of two runs.
     with atomic_folder(args.output) as folder:
-        demo.run(folder, frames=(16, 6, 10) if args.short else None)
+        console = None
+        if args.quiet:  # the demo's steps and progress go nowhere
+            import io
+
+            from rich.console import Console
+
+            console = Console(file=io.StringIO())
+        demo.run(folder, console=console, frames=(16, 6, 10) if args.short else None)
     print(f"report: {args.output}/report.html")
     return 0

@@ -13,6 +13,7 @@ from prtar.cli._common import (
     add_floor_albedo,
     add_force,
     add_material,
+    add_quiet,
     asset_material,
     declare_outputs,
     floor_albedo,
@@ -64,7 +65,7 @@ def register(sub) -> None:
     add_tone_options(p, "the page (its default; ?exposure= and ?tonemap= override it)")
     p.add_argument("-o", "--output", required=True, metavar="SITE", help="folder to write")
     add_floor_albedo(p)
-    p.add_argument("--quiet", action="store_true", help="no summary")
+    add_quiet(p, "no progress or summary")
     add_force(p)
     declare_outputs(p, output="folder")
     p.set_defaults(func=run)

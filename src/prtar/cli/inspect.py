@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, declare_outputs
+from prtar.cli._common import FORCE_FILES, add_command, add_force, declare_outputs
 
 
 def register(sub) -> None:
@@ -26,6 +26,7 @@ def register(sub) -> None:
         metavar="OUT",
         help="draw the examined point's visibility, exact SSDF and PCA SSDF as cube crosses",
     )
+    add_force(p, FORCE_FILES)
     declare_outputs(p, png="png")
     p.set_defaults(func=run)
 

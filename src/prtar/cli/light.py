@@ -3,7 +3,17 @@ specular levels), with a summary and an optional preview picture."""
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, auto_or_number, check_input, declare_outputs, finite
+from prtar.cli._common import (
+    FORCE_FILES,
+    add_command,
+    add_force,
+    add_option,
+    add_quiet,
+    auto_or_number,
+    check_input,
+    declare_outputs,
+    finite,
+)
 
 
 def register(sub) -> None:
@@ -14,18 +24,30 @@ def register(sub) -> None:
         description=(
             "Fit the diffuse SG light and prefilter the specular levels of an environment map "
             "(EXR, HDR, PNG/JPEG as sRGB; equirectangular, +Z up) or of a circular fisheye image "
-            "(--fisheye), or of bracketed 8-bit fisheye exposures (several INPUTs with "
+            "(--fisheye-input), or of bracketed 8-bit fisheye exposures (several INPUTs with "
             "--exposures). Prints the lobes, the time and the irradiance error against "
             "brute-force quadrature of the map, beside order-2 spherical harmonics."
         ),
     )
     p.add_argument("input", nargs="+", metavar="INPUT", help="map or fisheye image(s)")
     p.add_argument("-o", "--output", required=True, metavar="OUT", help="light file (.npz)")
-    p.add_argument("--fisheye", action="store_true", help="INPUT is a circular fisheye image")
-    p.add_argument(
-        "--lens",
+    add_option(
+        p,
+        "--fisheye-input",
+        dest="fisheye",
+        action="store_true",
+        help="INPUT is a circular fisheye image (not an equirectangular map)",
+        deprecated=["--fisheye"],
+    )
+    add_option(
+        p,
+        "--lens-model",
+        dest="lens",
         default="equidistant",
-        help="equidistant | equisolid | stereographic | an OpenCV calib .yaml with K and D",
+        metavar="MODEL|CALIB",
+        help="the fisheye's lens model: equidistant | equisolid | stereographic | an OpenCV "
+        "calib .yaml with K and D",
+        deprecated=["--lens"],
     )
     p.add_argument("--fov", type=float, default=185.0, help="fisheye field of view, degrees")
     p.add_argument(
@@ -74,6 +96,8 @@ def register(sub) -> None:
         "sharp lobes of their own; up to 16)",
     )
     p.add_argument("--preview", metavar="PNG", help="write map | SG reconstruction | irradiance")
+    add_force(p, FORCE_FILES)
+    add_quiet(p)
     declare_outputs(p, output="file", preview="png")
     p.set_defaults(func=run)
 
@@ -136,10 +160,11 @@ def check_light_options(args) -> None:
         finite(t, "--exposures (seconds)", 0.0)
     parse_scale(args.scale)
     if not args.fisheye and (args.radius is not None or args.center is not None):
-        raise PrtarError("--center and --radius describe a fisheye image: add --fisheye")
+        raise PrtarError("--center and --radius describe a fisheye image: add --fisheye-input")
 
 
 def run(args) -> int:
+    import contextlib
     import sys
     import time
 
@@ -165,7 +190,12 @@ def run(args) -> int:
     elif len(args.input) != 1:
         raise PrtarError("several INPUTs need --exposures (one time each)")
     start = time.perf_counter()
-    with status("prtar light", "building the light (fit + prefilter)", console):
+    building = (
+        contextlib.nullcontext()
+        if args.quiet
+        else status("prtar light", "building the light (fit + prefilter)", console)
+    )
+    with building:
         light = lighting.from_file(
             args.input[0],
             fisheye=args.fisheye,

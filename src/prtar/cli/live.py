@@ -2,7 +2,14 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, add_component_budget, check_input, declare_outputs
+from prtar.cli._common import (
+    FORCE_FILES,
+    add_command,
+    add_component_budget,
+    add_force,
+    check_input,
+    declare_outputs,
+)
 
 
 def register(sub) -> None:
@@ -29,6 +36,7 @@ def register(sub) -> None:
     p.add_argument("--max-frames", type=int, default=None, help="stop after N frames")
     p.add_argument("--snapshots", default=".", help="folder for the s key's snapshots")
     add_component_budget(p)
+    add_force(p, FORCE_FILES)
     declare_outputs(p, record="recording", poses="json")
     p.set_defaults(func=run)
 

@@ -14,7 +14,7 @@ import hashlib
 import os
 import time
 
-from prtar.cli._common import add_command
+from prtar.cli._common import add_command, add_force, add_quiet
 
 
 def register(sub) -> None:
@@ -116,10 +116,8 @@ def register(sub) -> None:
         metavar="N",
         help="run on a local Dask cluster of N worker processes",
     )
-    p.add_argument(
-        "--force", action="store_true", help="recompute outputs that are complete and current"
-    )
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_force(p, "recompute outputs that are complete and current")
+    add_quiet(p, "no progress bar")
     p.set_defaults(func=run)
 
 

@@ -11,10 +11,14 @@ import contextlib
 import sys
 
 from prtar.cli._common import (
+    FORCE_FILES,
     add_asset_and_light,
     add_command,
     add_floor_albedo,
+    add_force,
     add_material,
+    add_option,
+    add_quiet,
     asset_material,
     auto_or_number,
     check_exposure,
@@ -90,7 +94,16 @@ def register(sub) -> None:
     )
     from prtar.render.gl.refine import THRESHOLD as REFINE_THRESHOLD
 
-    p.add_argument("--samples", type=int, default=4, help="anti-aliasing samples per pixel")
+    add_option(
+        p,
+        "--aa-samples",
+        dest="samples",
+        type=int,
+        default=4,
+        metavar="N",
+        help="anti-aliasing samples per pixel",
+        deprecated=["--samples"],
+    )
     p.add_argument(
         "--refine",
         type=float,
@@ -113,7 +126,8 @@ def register(sub) -> None:
         "is given, never a tone map)",
     )
     add_floor_albedo(p)
-    p.add_argument("--quiet", action="store_true", help="no progress or summary")
+    add_quiet(p, "no progress or summary")
+    add_force(p, FORCE_FILES)
     declare_outputs(p, output="image")
     p.set_defaults(func=run)
 
@@ -190,7 +204,7 @@ def run(args) -> int:
     if (args.pose is None) != (args.calib is None):
         raise PrtarError("--pose and --calib go together")
     if args.samples < 1 or args.samples > 16:
-        raise PrtarError(f"--samples must be in 1..16, got {args.samples}")
+        raise PrtarError(f"--aa-samples must be in 1..16, got {args.samples}")
     if args.refine is not None and not (0.0 <= args.refine < float("inf")):
         raise PrtarError(f"--refine must be a number ≥ 0, got {args.refine}")
     orbit = None if args.pose else parse_orbit(args.camera)

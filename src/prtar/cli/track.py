@@ -2,7 +2,15 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, declare_outputs, parse_marker, warn_if_truncated
+from prtar.cli._common import (
+    FORCE_FILES,
+    add_command,
+    add_force,
+    add_quiet,
+    declare_outputs,
+    parse_marker,
+    warn_if_truncated,
+)
 
 
 def register(sub) -> None:
@@ -31,6 +39,8 @@ def register(sub) -> None:
     p.add_argument("--raw", action="store_true", help="no temporal filter")
     p.add_argument("--json", action="store_true", help="print JSON (one list of frames)")
     p.add_argument("-o", "--output", help="also write the JSON here")
+    add_force(p, FORCE_FILES)
+    add_quiet(p)
     declare_outputs(p, output="json")
     p.set_defaults(func=run)
 
@@ -56,7 +66,7 @@ def run(args) -> int:
             target, c.camera_matrix, c.distortion, args.refinement, filtered=not args.raw
         )
 
-    with Progress(transient=True, disable=args.json) as bar:
+    with Progress(transient=True, disable=args.json or args.quiet) as bar:
         task = bar.add_task("tracking", total=len(source) or None)
         records = track_records(
             source, make_tracker, progress=lambda n: bar.update(task, completed=n)

@@ -7,7 +7,15 @@ from pathlib import Path
 
 from prtar import suffixes
 from prtar.cli import _common
-from prtar.cli._common import add_command, add_force, declare_outputs, finite, load_asset
+from prtar.cli._common import (
+    add_command,
+    add_force,
+    add_option,
+    add_quiet,
+    declare_outputs,
+    finite,
+    load_asset,
+)
 from prtar.errors import PrtarError
 
 MATERIALS = ("diffuse", "glossy", "metal", "model")
@@ -58,8 +66,15 @@ def register(sub) -> None:
     p.add_argument(
         "--height", type=float, default=0.2, help="object height (metres) when given a mesh"
     )
-    p.add_argument(
-        "--samples", type=int, default=2, help="sub-pixel grid per axis of the numpy renderers"
+    add_option(
+        p,
+        "--aa-grid",
+        dest="samples",
+        type=int,
+        default=2,
+        metavar="N",
+        help="anti-aliasing grid per axis of the numpy renderers (N² rays per pixel)",
+        deprecated=["--samples"],
     )
     p.add_argument(
         "--quadrature",
@@ -80,6 +95,7 @@ def register(sub) -> None:
     p.add_argument("--variant", default=None, help="Mitsuba variant (default: llvm_ad_rgb)")
     p.add_argument("-o", "--output", required=True, help="report folder")
     add_force(p)
+    add_quiet(p)
     declare_outputs(p, output="folder")
     p.set_defaults(func=run)
 
@@ -153,7 +169,7 @@ def run(args) -> int:
     if args.size > 4096:
         raise PrtarError(f"--size must be at most 4096, got {args.size}")
     if not 1 <= args.samples <= 16:
-        raise PrtarError(f"--samples must be in 1..16, got {args.samples}")
+        raise PrtarError(f"--aa-grid must be in 1..16, got {args.samples}")
     if min(args.quadrature) < 2:
         raise PrtarError(
             f"--quadrature H W must both be ≥ 2, got {' '.join(map(str, args.quadrature))}"
@@ -161,8 +177,8 @@ def run(args) -> int:
     finite(args.height, "--height (metres)", 0.0)
     console = Console(stderr=True)
     load_mitsuba(args.variant)  # fail early, with the install hint, before any precompute
-    asset = load_scene(args.scene, args.height, progress=True)  # precompute shows its progress
-    with display("prtar validate") as bar:
+    asset = load_scene(args.scene, args.height, progress=not args.quiet)  # precompute's own
+    with display("prtar validate", not args.quiet) as bar:
         # one task over the whole run: loading the light, then each of compare.run's steps
         task = bar.add_task("loading the light (a map is fitted and prefiltered)", total=None)
         light = load_light(args.light)

@@ -19,8 +19,10 @@ import sys
 from prtar.cli._common import (
     add_asset_and_light,
     add_command,
+    add_component_budget,
     add_floor_albedo,
     add_material,
+    add_option,
     add_size,
     finite,
     floor_albedo,
@@ -51,11 +53,18 @@ def register(sub) -> None:
     )
     add_size(p, "960x720", "window")
     p.add_argument("--fov", type=float, default=40.0, help="vertical field of view (degrees)")
-    p.add_argument(
-        "--samples",
+    add_option(
+        p,
+        "--aa-samples",
+        dest="samples",
         type=int,
         default=None,
-        help="MSAA samples (default: 4 on a GPU, 0 on a software rasteriser such as llvmpipe)",
+        metavar="N",
+        help="anti-aliasing (MSAA) samples per pixel while the view moves (default: "
+        f"{settings.STILL.sampling.samples} on a GPU, "
+        f"{settings.CPU_INTERACTIVE.sampling.samples} on a software rasteriser such as "
+        "llvmpipe)",
+        deprecated=["--samples"],
     )
     p.add_argument(
         "--diffuse",
@@ -64,20 +73,19 @@ def register(sub) -> None:
         help="diffuse transfer per pixel (exact) or per vertex (fast); auto: per vertex on a "
         "software rasteriser",
     )
-    p.add_argument(
-        "--max-components",
-        type=int,
-        default=None,
-        help="draw only the first K SSDF PCA components (default: "
-        f"{settings.CPU_INTERACTIVE.shading.max_components} on a "
-        "software rasteriser, all on a GPU)",
-    )
+    add_component_budget(p, settings.CPU_INTERACTIVE, " while the view moves")
     from prtar.cli.render import add_tone_options
 
     add_tone_options(p, "the window")
     add_floor_albedo(p)
-    p.add_argument(
-        "--background", default="0.5", metavar="GREY", help="floor/background grey (linear)"
+    add_option(
+        p,
+        "--background-grey",
+        dest="background",
+        default="0.5",
+        metavar="GREY",
+        help="floor/background grey (linear)",
+        deprecated=["--background"],
     )
     p.add_argument(
         "--still",
@@ -150,11 +158,11 @@ def run(args) -> int:
     if args.frames < 0:
         raise PrtarError(f"--frames must be ≥ 0, got {args.frames}")
     try:
-        background = finite(float(args.background), "--background", 0.0, low_open=False)
+        background = finite(float(args.background), "--background-grey", 0.0, low_open=False)
     except ValueError:
-        raise PrtarError(f"--background must be a number, got {args.background!r}") from None
+        raise PrtarError(f"--background-grey must be a number, got {args.background!r}") from None
     if args.samples is not None and not 0 <= args.samples <= 16:
-        raise PrtarError(f"--samples must be in 0..16, got {args.samples}")
+        raise PrtarError(f"--aa-samples must be in 0..16, got {args.samples}")
     still_after = finite(args.still, "--still", 0.0, low_open=False)
     asset = load_asset(args.asset)  # bad files are reported before a window opens
     light = load_light(args.light)

@@ -81,6 +81,36 @@ def test_held_frames_draw_no_line_of_an_earlier_frame(ar_inputs, tmp_path):
         assert np.abs(out[True][i][1] - out[False][i][1]).max() <= 1, i
 
 
+@pytest.mark.gl
+def test_a_step_left_in_gl_reads_back_as_the_offline_step(ar_inputs):
+    # reference: the offline step (prtar ar's: composited and read back in one call); the
+    # live window's step (left in the GL target, read back only to record or snapshot)
+    # gives the same records, drawn poses and pixels, over tracked, held and lost frames
+    from prtar.ar.session import ARSession
+
+    d, clip, _, _ = ar_inputs
+    runs = {}
+    for read_back in (True, False):
+        session = ARSession(scene.load(d / "scene.toml"), renderer="gl", diffuse="auto")
+        try:
+            poses, images = [], []
+            for i, t, rgb in FrameSource(clip):
+                step = session.step(i, t, rgb, read_back=read_back)
+                assert (step.image is None) == (not read_back and step.pose is not None)
+                poses.append(step.pose)
+                images.append(session.read(step).copy())
+            runs[read_back] = (session.records, poses, images)
+        finally:
+            session.close()
+    (records, poses, images), (live_records, live_poses, live_images) = runs[True], runs[False]
+    assert {r["status"] for r in records} == {"tracked", "held", "lost"}
+    assert live_records == records
+    for a, b in zip(poses, live_poses, strict=True):
+        assert (a is None) == (b is None) and (a is None or np.array_equal(a, b))
+    for a, b in zip(images, live_images, strict=True):
+        np.testing.assert_array_equal(a, b)
+
+
 def test_ar_command_and_clean_failures(ar_inputs, tmp_path, capsys):
     d, _, _, short = ar_inputs
     out = tmp_path / "o.mp4"

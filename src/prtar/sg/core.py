@@ -36,7 +36,23 @@ def _amp(amplitude: np.ndarray, like: np.ndarray) -> np.ndarray:
 
 
 def normalize(v: np.ndarray) -> np.ndarray:
-    """Unit vectors along ``v`` ``(..., 3)``; raises on zero-length input."""
+    """Unit vectors along ``v``.
+
+    Parameters
+    ----------
+    v : (..., 3) float
+        Directions, any non-zero length.
+
+    Returns
+    -------
+    (..., 3) float
+        ``v`` divided by its length.
+
+    Raises
+    ------
+    ValueError
+        If any direction has zero length.
+    """
     v = np.asarray(v, dtype=float)
     norm = np.linalg.norm(v, axis=-1, keepdims=True)
     if np.any(norm < ZERO_NORM):
@@ -49,9 +65,21 @@ def evaluate(
 ) -> np.ndarray:
     """Sum of SG lobes at ``directions``.
 
-    directions : (m, 3) float, unit
-    axes : (n, 3) float, unit;  sharpness : (n,) float;  amplitude : (n,) or (n, c) float
-    returns : (m,) or (m, c) float
+    Parameters
+    ----------
+    directions : (m, 3) float
+        Unit directions to evaluate at.
+    axes : (n, 3) float
+        Unit lobe axes p.
+    sharpness : (n,) float
+        Lobe sharpness λ.
+    amplitude : (n,) or (n, c) float
+        Lobe amplitude μ (``c = 3`` for RGB).
+
+    Returns
+    -------
+    (m,) or (m, c) float
+        Σ_j G(v; p_j, λ_j, μ_j) at each direction.
     """
     directions = np.asarray(directions, dtype=float)
     axes = np.atleast_2d(np.asarray(axes, dtype=float))
@@ -67,7 +95,17 @@ def evaluate(
 def integral(sharpness: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
     """∫_S² G dv = 2π μ / λ · (1 − e^(−2λ)), per lobe.
 
-    sharpness : (n,) float;  amplitude : (n,) or (n, c)  →  same shape as amplitude
+    Parameters
+    ----------
+    sharpness : (n,) float
+        Lobe sharpness λ.
+    amplitude : (n,) or (n, c) float
+        Lobe amplitude μ.
+
+    Returns
+    -------
+    (n,) or (n, c) float
+        Each lobe's integral over the sphere, the shape of ``amplitude``.
     """
     sharpness = np.asarray(sharpness, dtype=float)
     factor = TWO_PI * _sphere_factor(sharpness)
@@ -75,7 +113,18 @@ def integral(sharpness: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
 
 
 def unit_integral(sharpness: np.ndarray) -> np.ndarray:
-    """∫G for unit amplitude: 2π/λ (1 − e^(−2λ)), finite as λ → 0.  (...) → (...)"""
+    """∫G for unit amplitude: 2π/λ (1 − e^(−2λ)), finite as λ → 0.
+
+    Parameters
+    ----------
+    sharpness : (...) float
+        Lobe sharpness λ ≥ 0.
+
+    Returns
+    -------
+    (...) float
+        The integral, the shape of ``sharpness`` (4π at λ = 0).
+    """
     return TWO_PI * _sphere_factor(sharpness)
 
 
@@ -101,8 +150,23 @@ def product(
     Where λm = 0 (equal sharpness, anti-parallel axes) the product is the constant
     μ1 μ2 e^(−2λ1); its axis is then arbitrary and set to p1.
 
-    axes : (..., 3);  sharpness : (...);  amplitude : (...) or (..., c), broadcast together
-    returns : (axes (..., 3), sharpness (...), amplitude (...) or (..., c))
+    Parameters
+    ----------
+    axes1, axes2 : (..., 3) float
+        Unit axes of the two lobes (broadcast together with the other arguments).
+    sharpness1, sharpness2 : (...) float
+        Their sharpness.
+    amplitude1, amplitude2 : (...) or (..., c) float
+        Their amplitudes; if either has a channel axis, so does the product.
+
+    Returns
+    -------
+    axes : (..., 3) float
+        The product's unit axis pm.
+    sharpness : (...) float
+        Its sharpness λm.
+    amplitude : (...) or (..., c) float
+        Its amplitude μm.
     """
     axes1 = np.asarray(axes1, dtype=float)
     axes2 = np.asarray(axes2, dtype=float)
@@ -140,14 +204,38 @@ def inner_product(
     """∫_S² G1 G2 dv = 2π μ1 μ2 exp(λm − λ1 − λ2) (1 − e^(−2λm)) / λm, broadcast.
 
     Finite for λ up to 1e5 and for anti-parallel axes (λm → 0 gives the limit 4π μ1 μ2 e^(−2λ)).
-    returns : (...) or (..., c)
+
+    Parameters
+    ----------
+    axes1, sharpness1, amplitude1, axes2, sharpness2, amplitude2
+        The two lobes, as for :func:`product`.
+
+    Returns
+    -------
+    (...) or (..., c) float
+        The integral of the product over the sphere.
     """
     _, sm, amp = product(axes1, sharpness1, amplitude1, axes2, sharpness2, amplitude2)
     return integral(sm, amp)
 
 
 def cosine_lobe(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The single clamped-cosine SG G(i; n, 2.133, 1.170) for each normal ``(n, 3)``."""
+    """The single clamped-cosine SG G(i; n, 2.133, 1.170) for each normal.
+
+    Parameters
+    ----------
+    normals : (..., 3) float
+        Unit surface normals, the lobes' axes.
+
+    Returns
+    -------
+    axes : (..., 3) float
+        ``normals``.
+    sharpness : (...) float
+        ``COSINE_SHARPNESS`` everywhere.
+    amplitude : (...) float
+        ``COSINE_AMPLITUDE`` everywhere.
+    """
     normals = np.asarray(normals, dtype=float)
     shape = normals.shape[:-1]
     return (
@@ -158,7 +246,20 @@ def cosine_lobe(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray
 
 
 def rotate(axes: np.ndarray, rotation: np.ndarray) -> np.ndarray:
-    """Rotate lobe axes ``(..., 3)`` by a 3×3 (or the upper-left of a 4×4) matrix ``R``: R p."""
+    """Rotate lobe axes: R p.
+
+    Parameters
+    ----------
+    axes : (..., 3) float
+        Lobe axes.
+    rotation : (3, 3) or (4, 4) float
+        The rotation R (of a 4×4, its upper-left 3×3).
+
+    Returns
+    -------
+    (..., 3) float
+        The rotated axes.
+    """
     rotation = np.asarray(rotation, dtype=float)[:3, :3]
     return np.asarray(axes, dtype=float) @ rotation.T
 
@@ -167,7 +268,14 @@ def rotate(axes: np.ndarray, rotation: np.ndarray) -> np.ndarray:
 class SGArray:
     """A thin holder for a set of lobes; the math lives in the functions above.
 
-    axes : (n, 3) float unit;  sharpness : (n,) float;  amplitude : (n,) or (n, 3) float
+    Parameters
+    ----------
+    axes : (n, 3) float
+        Unit lobe axes.
+    sharpness : (n,) float
+        Lobe sharpness λ.
+    amplitude : (n,) or (n, c) float
+        Lobe amplitude μ (grey, or ``c`` channels; RGB is ``c = 3``).
     """
 
     axes: np.ndarray
@@ -192,18 +300,50 @@ class SGArray:
         return len(self.axes)
 
     def rgb_amplitude(self) -> np.ndarray:
-        """The amplitudes as RGB, (n, 3) float: a scalar (grey) lobe is repeated into all
-        three channels. The one place that broadcast is written."""
+        """The amplitudes as RGB: a scalar (grey) lobe is repeated into all three channels.
+        The one place that broadcast is written.
+
+        Returns
+        -------
+        (n, 3) float
+        """
         if self.amplitude.ndim == 1:
             return np.repeat(self.amplitude[:, None], 3, axis=1)
         return self.amplitude
 
     def evaluate(self, directions: np.ndarray) -> np.ndarray:
+        """The lobes' sum at ``directions`` (:func:`evaluate`).
+
+        Parameters
+        ----------
+        directions : (m, 3) float
+            Unit directions.
+
+        Returns
+        -------
+        (m,) or (m, c) float
+        """
         return evaluate(directions, self.axes, self.sharpness, self.amplitude)
 
     def integral(self) -> np.ndarray:
-        """Per-lobe integral over the sphere, (n,) or (n, c)."""
+        """Per-lobe integral over the sphere.
+
+        Returns
+        -------
+        (n,) or (n, c) float
+        """
         return integral(self.sharpness, self.amplitude)
 
     def rotated(self, rotation: np.ndarray) -> SGArray:
+        """A copy with the axes rotated (:func:`rotate`).
+
+        Parameters
+        ----------
+        rotation : (3, 3) or (4, 4) float
+            The rotation (of a 4×4, its upper-left 3×3).
+
+        Returns
+        -------
+        SGArray
+        """
         return SGArray(rotate(self.axes, rotation), self.sharpness.copy(), self.amplitude.copy())

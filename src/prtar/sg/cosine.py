@@ -48,8 +48,16 @@ COSINE_WARP_LINEAR = 0.5
 def cosine_fraction_exact(elevation: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
     """E(β, λ) / ∫G: exact cosine-weighted fraction of a unit SG above a plane, in [0, 1].
 
-    elevation : β (...) radians, clamped to [−π/2, π/2];  sharpness : (...) > 0, broadcast
-    returns : (...) float
+    Parameters
+    ----------
+    elevation : (...) float
+        β, radians, clamped to [−π/2, π/2].
+    sharpness : (...) float
+        λ > 0, broadcast against ``elevation``.
+
+    Returns
+    -------
+    (...) float
     """
     beta, lam = np.broadcast_arrays(
         np.clip(np.asarray(elevation, dtype=float), -HALF_PI, HALF_PI),
@@ -80,6 +88,21 @@ class CosineTable(_table.LobeTable):
         warp_linear: float = COSINE_WARP_LINEAR,
         sharpness_range: tuple[float, float] = (MIN_SHARPNESS, MAX_SHARPNESS),
     ) -> CosineTable:
+        """Tabulate :func:`cosine_fraction_exact` (cached on disk: ``prtar.sg.table.build``).
+
+        Parameters
+        ----------
+        shape : (int, int)
+            (n_beta, n_lambda).
+        warp_width, warp_linear : float
+            ε and δ of the β warp, radians.
+        sharpness_range : (float, float)
+            (λ_lo, λ_hi).
+
+        Returns
+        -------
+        CosineTable
+        """
         return cls.tabulate(
             cosine_fraction_exact,
             shape,
@@ -92,7 +115,13 @@ class CosineTable(_table.LobeTable):
 
 @lru_cache(maxsize=1)
 def default_table() -> CosineTable:
-    """The module-wide cosine table (computed once per process)."""
+    """The module-wide cosine table (computed once per process).
+
+    Returns
+    -------
+    CosineTable
+        The default layout (``COSINE_TABLE_SHAPE``).
+    """
     return CosineTable.compute()
 
 
@@ -128,8 +157,22 @@ def irradiance_per_lobe(
 ) -> np.ndarray:
     """∫ G_j(v) max(0, n_i·v) dv for every (normal, lobe) pair, by table lookup.
 
-    normals : (m, 3) unit;  axes : (n, 3) unit;  sharpness : (n,);  amplitude : (n,) | (n, c)
-    returns : (m, n) or (m, n, c)
+    Parameters
+    ----------
+    normals : (m, 3) float
+        Unit surface normals.
+    axes : (n, 3) float
+        Unit lobe axes.
+    sharpness : (n,) float
+        Lobe sharpness λ (below the table's range: a series, :func:`_wide_lobe_fraction`).
+    amplitude : (n,) or (n, c) float
+        Lobe amplitude μ.
+    table : CosineTable, optional
+        The table to look up (default: :func:`default_table`).
+
+    Returns
+    -------
+    (m, n) or (m, n, c) float
     """
     normals, axes, sharpness, amplitude = _check(normals, axes, sharpness, amplitude)
     table = default_table() if table is None else table
@@ -164,7 +207,17 @@ def irradiance(
     amplitude: np.ndarray,
     table: CosineTable | None = None,
 ) -> np.ndarray:
-    """Σ_j ∫ G_j(v) max(0, n·v) dv (table lookup).  returns : (m,) or (m, c)"""
+    """Σ_j ∫ G_j(v) max(0, n·v) dv (table lookup).
+
+    Parameters
+    ----------
+    normals, axes, sharpness, amplitude, table
+        As for :func:`irradiance_per_lobe`.
+
+    Returns
+    -------
+    (m,) or (m, c) float
+    """
     return irradiance_per_lobe(normals, axes, sharpness, amplitude, table).sum(axis=1)
 
 
@@ -173,7 +226,20 @@ def irradiance_exact(
 ) -> np.ndarray:
     """As :func:`irradiance` but by the exact 1-D integral (slow; ground truth).
 
-    returns : (m,) or (m, c)
+    Parameters
+    ----------
+    normals : (m, 3) float
+        Unit surface normals.
+    axes : (n, 3) float
+        Unit lobe axes.
+    sharpness : (n,) float
+        Lobe sharpness λ.
+    amplitude : (n,) or (n, c) float
+        Lobe amplitude μ.
+
+    Returns
+    -------
+    (m,) or (m, c) float
     """
     normals, axes, sharpness, amplitude = _check(normals, axes, sharpness, amplitude)
     beta = np.arcsin(np.clip(normals @ axes.T, -1.0, 1.0))
@@ -192,7 +258,18 @@ def hill_fraction(cos_angle: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
 
     Meant for λ ≳ 1 (its error against the exact integral: docs/accuracy.md, "Spherical
     Gaussians"); it goes negative for wide lobes, e.g. λ = 0.1 (scale = 1 + 2e^(−2λ) − 1/λ < 0).
-    returns : (...) float
+
+    Parameters
+    ----------
+    cos_angle : (...) float
+        t = n·p.
+    sharpness : (...) float
+        λ > 0, broadcast against ``cos_angle``.
+
+    Returns
+    -------
+    (...) float
+        Hill's irradiance over the exact ∫G of a unit lobe.
     """
     t = np.asarray(cos_angle, dtype=float)
     lam = np.asarray(sharpness, dtype=float)
@@ -211,7 +288,17 @@ def hill_fraction(cos_angle: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
 def irradiance_hill(
     normals: np.ndarray, axes: np.ndarray, sharpness: np.ndarray, amplitude: np.ndarray
 ) -> np.ndarray:
-    """Σ_j irradiance by Hill's fit (no table; a few flops per pair).  returns : (m,) | (m, c)"""
+    """Σ_j irradiance by Hill's fit (no table; a few flops per pair).
+
+    Parameters
+    ----------
+    normals, axes, sharpness, amplitude
+        As for :func:`irradiance_exact`.
+
+    Returns
+    -------
+    (m,) or (m, c) float
+    """
     normals, axes, sharpness, amplitude = _check(normals, axes, sharpness, amplitude)
     frac = hill_fraction(normals @ axes.T, sharpness[None])
     return _per_lobe(frac, sharpness, amplitude).sum(axis=1)
@@ -222,7 +309,14 @@ def irradiance_cosine_sg(
 ) -> np.ndarray:
     """The thesis's route: Σ_j ⟨G(·; n, 2.133, 1.170), G_j⟩ (for comparison).
 
-    returns : (m,) or (m, c)
+    Parameters
+    ----------
+    normals, axes, sharpness, amplitude
+        As for :func:`irradiance_exact`.
+
+    Returns
+    -------
+    (m,) or (m, c) float
     """
     from prtar.sg.core import cosine_lobe, inner_product
 

@@ -49,8 +49,15 @@ def _face_directions(face: int, sc: np.ndarray, tc: np.ndarray) -> np.ndarray:
 def cube_directions(resolution: int) -> np.ndarray:
     """Unit direction of every cube-map texel centre.
 
-    resolution : R, texels per face edge
-    returns : (6, R, R, 3) float
+    Parameters
+    ----------
+    resolution : int
+        R, texels per face edge (≥ 1).
+
+    Returns
+    -------
+    (6, R, R, 3) float
+        Indexed ``[face, row, col]`` (module docstring).
     """
     r = int(resolution)
     if r < 1:
@@ -66,9 +73,17 @@ def _area_element(x: np.ndarray, y: np.ndarray) -> np.ndarray:
 
 
 def cube_solid_angles(resolution: int) -> np.ndarray:
-    """Exact solid angle of every cube-map texel (steradians); they sum to 4π.
+    """Exact solid angle of every cube-map texel; they sum to 4π.
 
-    returns : (6, R, R) float
+    Parameters
+    ----------
+    resolution : int
+        R, texels per face edge.
+
+    Returns
+    -------
+    (6, R, R) float
+        Steradians.
     """
     r = int(resolution)
     edges = np.linspace(-1.0, 1.0, r + 1)
@@ -86,8 +101,17 @@ def cube_solid_angles(resolution: int) -> np.ndarray:
 def cube_face_coords(directions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Face index and continuous texture coordinates (s, t) ∈ [0, 1] of directions.
 
-    directions : (..., 3) float (need not be unit)
-    returns : face (...) int, s (...) float, t (...) float
+    Parameters
+    ----------
+    directions : (..., 3) float
+        Directions (need not be unit).
+
+    Returns
+    -------
+    face : (...) int
+        Cube face, in the order of ``FACE_NAMES``.
+    s, t : (...) float
+        Texture coordinates on that face.
     """
     d = np.asarray(directions, dtype=float)
     x, y, z = d[..., 0], d[..., 1], d[..., 2]
@@ -116,9 +140,19 @@ def cube_border(resolution: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np
     in ``prtar.lighting.envmap``, the containing texel in ``prtar.render.shading``) is the
     caller's choice.
 
-    returns : ring (m, 2) int (row, col) in the padded face, m = 4R + 4, corners included;
-    face (6, m) int, s (6, m), t (6, m) float: :func:`cube_face_coords` of each border
-    texel's direction, per padded face
+    Parameters
+    ----------
+    resolution : int
+        R, texels per face edge.
+
+    Returns
+    -------
+    ring : (m, 2) int
+        (row, col) of each border texel in the padded face, m = 4R + 4, corners included.
+    face : (6, m) int
+        Per padded face, the face each border texel's direction falls on.
+    s, t : (6, m) float
+        Its texture coordinates there (:func:`cube_face_coords`).
     """
     r = int(resolution)
     n = r + 2
@@ -141,7 +175,17 @@ def average_cube_corners(padded: np.ndarray) -> np.ndarray:
 
     Three faces meet at a cube corner, so a corner pad has no single source texel; the mean
     of the face's own corner texel and the two edge pads beside it is the rule Mesa's
-    seamless filtering uses. padded : (6, R + 2, R + 2, ...)  →  the same array
+    seamless filtering uses.
+
+    Parameters
+    ----------
+    padded : (6, R + 2, R + 2, ...) array
+        Padded faces, their edge pads already filled.
+
+    Returns
+    -------
+    (6, R + 2, R + 2, ...) array
+        ``padded`` itself.
     """
     for row, col, dr, dc in ((0, 0, 1, 1), (0, -1, 1, -1), (-1, 0, -1, 1), (-1, -1, -1, -1)):
         padded[:, row, col] = (
@@ -153,7 +197,16 @@ def average_cube_corners(padded: np.ndarray) -> np.ndarray:
 def cube_texel_index(directions: np.ndarray, resolution: int) -> np.ndarray:
     """Flat index k = (face · R + row) · R + col of the texel containing each direction.
 
-    directions : (..., 3) float  →  (...) int
+    Parameters
+    ----------
+    directions : (..., 3) float
+        Directions (need not be unit).
+    resolution : int
+        R, texels per face edge.
+
+    Returns
+    -------
+    (...) int
     """
     r = int(resolution)
     face, s, t = cube_face_coords(directions)
@@ -163,7 +216,17 @@ def cube_texel_index(directions: np.ndarray, resolution: int) -> np.ndarray:
 
 
 def equirect_directions(height: int, width: int) -> np.ndarray:
-    """Unit direction of every equirectangular pixel centre.  returns : (H, W, 3) float"""
+    """Unit direction of every equirectangular pixel centre.
+
+    Parameters
+    ----------
+    height, width : int
+        H rows and W columns.
+
+    Returns
+    -------
+    (H, W, 3) float
+    """
     theta = np.pi * (np.arange(height) + 0.5) / height
     u = (np.arange(width) + 0.5) / width
     return equirect_direction(theta[:, None], u[None, :])
@@ -173,7 +236,17 @@ def equirect_direction(theta: np.ndarray, u: np.ndarray) -> np.ndarray:
     """The direction at polar angle ``theta`` (radians from +Z) and horizontal image
     coordinate ``u`` ∈ [0, 1) of an equirectangular map (the module's convention).
 
-    theta, u : broadcastable float arrays  →  (..., 3) float unit
+    Parameters
+    ----------
+    theta : (...) float
+        Polar angle, radians from +Z.
+    u : (...) float
+        Horizontal image coordinate (broadcast against ``theta``).
+
+    Returns
+    -------
+    (..., 3) float
+        Unit directions.
     """
     theta, u = np.broadcast_arrays(np.asarray(theta, float), np.asarray(u, float))
     st = np.sin(theta)
@@ -183,7 +256,18 @@ def equirect_direction(theta: np.ndarray, u: np.ndarray) -> np.ndarray:
 
 
 def equirect_solid_angles(height: int, width: int) -> np.ndarray:
-    """Exact solid angle of every equirectangular pixel; they sum to 4π.  returns : (H, W)"""
+    """Exact solid angle of every equirectangular pixel; they sum to 4π.
+
+    Parameters
+    ----------
+    height, width : int
+        H rows and W columns.
+
+    Returns
+    -------
+    (H, W) float
+        Steradians.
+    """
     edges = np.cos(np.pi * np.arange(height + 1) / height)
     rows = (2.0 * np.pi / width) * (edges[:-1] - edges[1:])
     return np.broadcast_to(rows[:, None], (height, width)).copy()
@@ -194,7 +278,17 @@ def equirect_pixel_coords(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Continuous pixel coordinates (x = column, y = row; pixel centres at integers).
 
-    directions : (..., 3) float unit  →  x (...), y (...) float, for bilinear lookup
+    Parameters
+    ----------
+    directions : (..., 3) float
+        Unit directions.
+    height, width : int
+        The map's H rows and W columns.
+
+    Returns
+    -------
+    x, y : (...) float
+        Column and row, for bilinear lookup.
     """
     d = np.asarray(directions, dtype=float)
     theta = np.arccos(np.clip(d[..., 2], -1.0, 1.0))
@@ -204,7 +298,17 @@ def equirect_pixel_coords(
 
 
 def fibonacci_directions(n: int) -> np.ndarray:
-    """n near-uniform unit directions on the sphere (golden spiral).  →  (n, 3) float"""
+    """Near-uniform unit directions on the sphere (golden spiral).
+
+    Parameters
+    ----------
+    n : int
+        How many.
+
+    Returns
+    -------
+    (n, 3) float
+    """
     k = np.arange(int(n)) + 0.5
     z = 1.0 - 2.0 * k / n
     r = np.sqrt(np.maximum(0.0, 1.0 - z * z))

@@ -43,8 +43,17 @@ def panel_rule(breakpoints: np.ndarray, order: int = 12) -> tuple[np.ndarray, np
     (b − a)/2 · π sin(π s) — integrands with √ behaviour at panel ends become smooth.
     Zero-length panels get zero weight, so breakpoint sets may contain duplicates.
 
-    breakpoints : (..., k) float, sorted along the last axis
-    returns : nodes (..., (k − 1)·order), weights (..., (k − 1)·order)
+    Parameters
+    ----------
+    breakpoints : (..., k) float
+        Panel ends, sorted along the last axis.
+    order : int
+        Gauss–Legendre nodes per panel.
+
+    Returns
+    -------
+    nodes : (..., (k − 1)·order) float
+    weights : (..., (k − 1)·order) float
     """
     b = np.asarray(breakpoints, dtype=float)
     s, w = _gauss_legendre01(order)
@@ -59,7 +68,17 @@ def panel_rule(breakpoints: np.ndarray, order: int = 12) -> tuple[np.ndarray, np
 def fibonacci_sphere(n: int) -> tuple[np.ndarray, np.ndarray]:
     """Fibonacci (golden-angle spiral) points, equal area per point.
 
-    returns : directions (n, 3) float unit, weights (n,) float (each 4π/n)
+    Parameters
+    ----------
+    n : int
+        Number of points (≥ 1).
+
+    Returns
+    -------
+    directions : (n, 3) float
+        Unit directions.
+    weights : (n,) float
+        Each 4π/n.
     """
     n = int(n)
     if n < 1:
@@ -76,7 +95,19 @@ def gauss_sphere(n_polar: int, n_azimuth: int | None = None) -> tuple[np.ndarray
     """Product rule: Gauss–Legendre in z = cos θ × uniform trapezoid in azimuth.
 
     Exact for polynomials in (x, y, z) of degree ≤ min(2·n_polar − 1, n_azimuth − 1).
-    returns : directions (n_polar · n_azimuth, 3), weights (n_polar · n_azimuth,)
+
+    Parameters
+    ----------
+    n_polar : int
+        Gauss–Legendre nodes in cos θ.
+    n_azimuth : int, optional
+        Azimuth samples (default 2 · ``n_polar``).
+
+    Returns
+    -------
+    directions : (n_polar · n_azimuth, 3) float
+        Unit directions.
+    weights : (n_polar · n_azimuth,) float
     """
     n_azimuth = 2 * int(n_polar) if n_azimuth is None else int(n_azimuth)
     z, wz = np.polynomial.legendre.leggauss(int(n_polar))
@@ -93,7 +124,17 @@ def gauss_sphere(n_polar: int, n_azimuth: int | None = None) -> tuple[np.ndarray
 
 
 def orthonormal_frame(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Two unit tangents t1, t2 with (t1, t2, axis) right-handed.  axis : (3,) unit."""
+    """Two unit tangents t1, t2 with (t1, t2, axis) right-handed.
+
+    Parameters
+    ----------
+    axis : (3,) float
+        The frame's third axis (normalised here).
+
+    Returns
+    -------
+    t1, t2 : (3,) float
+    """
     p = np.asarray(axis, dtype=float)
     p = p / np.linalg.norm(p)
     helper = np.array([1.0, 0.0, 0.0]) if abs(p[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
@@ -109,7 +150,18 @@ def lobe_breakpoints(sharpness: float, tangency: float | None = None) -> np.ndar
     rings at θ = |β| and π − |β| touch the boundary circle): a and 2 − a, a + 2^k/λ (the decay
     just past the boundary), and a·(1 + 2^k), 2 − a·(1 + 2^k) (the arc φ0 changes on a
     θ-scale ~ |β| there, i.e. a u-scale ~ a).
-    returns : (k,) float, sorted, in [0, 2]
+
+    Parameters
+    ----------
+    sharpness : float
+        λ of the lobe.
+    tangency : float, optional
+        a = 1 − cos β of a half-space clip; None for the whole sphere.
+
+    Returns
+    -------
+    (k,) float
+        Sorted, in [0, 2].
     """
     lam = float(sharpness)
     steps = 2.0 ** np.arange(-4, 24) / lam
@@ -140,8 +192,24 @@ def lobe_quadrature(
     θ < |β| or θ > π − |β| are wholly in or out. Azimuth: trapezoid on full rings,
     Gauss–Legendre (``n_azimuth`` nodes) on arcs.
 
-    axis : (3,) unit;  sharpness : λ;  halfspace : (3,) unit normal b or None
-    returns : directions (m, 3), weights (m,)
+    Parameters
+    ----------
+    axis : (3,) float
+        The lobe axis p (normalised here).
+    sharpness : float
+        λ.
+    halfspace : (3,) float, optional
+        The half-space's unit normal b; None integrates over the whole sphere.
+    order : int
+        Gauss–Legendre nodes per u-panel.
+    n_azimuth : int
+        Azimuth nodes per ring.
+
+    Returns
+    -------
+    directions : (m, 3) float
+        Unit directions.
+    weights : (m,) float
     """
     p = np.asarray(axis, dtype=float)
     p = p / np.linalg.norm(p)
@@ -194,7 +262,21 @@ def lobe_quadrature(
 
 
 def integrate(f, directions: np.ndarray, weights: np.ndarray) -> np.ndarray:
-    """Σ_k w_k f(v_k) for ``f(directions (m, 3)) -> (m,) or (m, c)``."""
+    """Σ_k w_k f(v_k).
+
+    Parameters
+    ----------
+    f : callable
+        ``f(directions (m, 3)) -> (m,) or (m, c)``.
+    directions : (m, 3) float
+        The rule's directions.
+    weights : (m,) float
+        Its weights.
+
+    Returns
+    -------
+    float or (c,) float
+    """
     values = np.asarray(f(directions), dtype=float)
     return np.tensordot(weights, values, axes=(0, 0))
 
@@ -214,8 +296,20 @@ def halfspace_lobe_integral(
     Inputs are processed in chunks sorted by (λ, β); panels of zero length in a whole chunk
     are dropped (exact: they carry no weight).
 
-    elevation : β (...) radians in [−π/2, π/2];  sharpness : λ (...) > 0, broadcast
-    returns : (...) float
+    Parameters
+    ----------
+    elevation : (...) float
+        β, radians in [−π/2, π/2].
+    sharpness : (...) float
+        λ > 0, broadcast against ``elevation``.
+    weight : {"one", "cosine"}
+        w(v) = 1, or the clamped cosine max(0, b·v).
+    order : int
+        Gauss–Legendre nodes per panel.
+
+    Returns
+    -------
+    (...) float
     """
     beta, lam = np.broadcast_arrays(
         np.asarray(elevation, dtype=float), np.asarray(sharpness, dtype=float)

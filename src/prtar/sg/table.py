@@ -40,8 +40,18 @@ from prtar.cache import cached_arrays
 class LobeTable:
     """Bilinear table over (warped angle, ln sharpness).
 
-    values : (n_theta, n_lambda) float32;  theta_range : (θ_lo, θ_hi) radians;
-    log_sharpness_range : (ln λ_lo, ln λ_hi);  warp_width : ε, warp_linear : δ radians
+    Parameters
+    ----------
+    values : (n_theta, n_lambda) float32
+        The tabulated function at the nodes (row i: θ_i, column j: λ_j).
+    theta_range : (float, float)
+        (θ_lo, θ_hi), radians.
+    log_sharpness_range : (float, float)
+        (ln λ_lo, ln λ_hi).
+    warp_width : float
+        ε of the angle warp, radians.
+    warp_linear : float
+        δ of the angle warp, radians (∞: asinh alone).
     """
 
     values: np.ndarray
@@ -66,7 +76,25 @@ class LobeTable:
         warp_width: float,
         warp_linear: float = np.inf,
     ):
-        """:func:`build` over ln λ ∈ [ln λ_lo, ln λ_hi] of ``sharpness_range``, as ``cls``."""
+        """:func:`build` over ln λ ∈ [ln λ_lo, ln λ_hi] of ``sharpness_range``, as ``cls``.
+
+        Parameters
+        ----------
+        function : callable
+            ``function(theta (n_theta, 1), sharpness (1, n_lambda)) -> (n_theta, n_lambda)``.
+        shape : (int, int)
+            (n_theta, n_lambda).
+        theta_range : (float, float)
+            (θ_lo, θ_hi), radians.
+        sharpness_range : (float, float)
+            (λ_lo, λ_hi).
+        warp_width, warp_linear : float
+            ε and δ of the angle warp, radians.
+
+        Returns
+        -------
+        cls
+        """
         t = build(
             function,
             shape[0],
@@ -83,21 +111,55 @@ class LobeTable:
         return self.values.shape
 
     def warp(self, theta: np.ndarray) -> np.ndarray:
-        """w(θ) = asinh(θ / ε) + θ / δ."""
+        """w(θ) = asinh(θ / ε) + θ / δ with this table's ε and δ.
+
+        Parameters
+        ----------
+        theta : (...) float
+            Angles, radians.
+
+        Returns
+        -------
+        (...) float
+        """
         return warp(theta, self.warp_width, self.warp_linear)
 
     def theta_nodes(self) -> np.ndarray:
-        """Angle of each row, radians.  returns : (n_theta,)"""
+        """Angle of each row.
+
+        Returns
+        -------
+        (n_theta,) float
+            Radians.
+        """
         return node_angles(self.shape[0], self.theta_range, self.warp_width, self.warp_linear)
 
     def sharpness_nodes(self) -> np.ndarray:
-        """Sharpness of each column.  returns : (n_lambda,)"""
+        """Sharpness of each column.
+
+        Returns
+        -------
+        (n_lambda,) float
+        """
         return np.exp(np.linspace(*self.log_sharpness_range, self.shape[1]))
 
     def coordinates(
         self, theta: np.ndarray, sharpness: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray]:
-        """Continuous (row, column) node coordinates, clamped.  (...) → (...), (...)"""
+        """Continuous (row, column) node coordinates, clamped to the table.
+
+        Parameters
+        ----------
+        theta : (...) float
+            Angles, radians.
+        sharpness : (...) float
+            Sharpness λ, the shape of ``theta``.
+
+        Returns
+        -------
+        x, y : (...) float
+            Row and column coordinates (node centres at integers).
+        """
         n_theta, n_lambda = self.shape
         w_lo, w_hi = self.warp(self.theta_range[0]), self.warp(self.theta_range[1])
         x = (self.warp(theta) - w_lo) / (w_hi - w_lo) * (n_theta - 1)
@@ -107,9 +169,18 @@ class LobeTable:
         return np.clip(x, 0.0, n_theta - 1), np.clip(y, 0.0, n_lambda - 1)
 
     def lookup(self, theta: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
-        """Bilinear lookup, broadcast over ``theta (...)`` and ``sharpness (...)``.
+        """Bilinear lookup.
 
-        returns : (...) float64
+        Parameters
+        ----------
+        theta : (...) float
+            Angles, radians.
+        sharpness : (...) float
+            Sharpness λ, broadcast against ``theta``.
+
+        Returns
+        -------
+        (...) float64
         """
         x, y = self.coordinates(*np.broadcast_arrays(theta, sharpness))
         n_theta, n_lambda = self.shape
@@ -123,7 +194,21 @@ class LobeTable:
 
 
 def warp(theta: np.ndarray, warp_width: float, warp_linear: float = np.inf) -> np.ndarray:
-    """w(θ) = asinh(θ / ε) + θ / δ, strictly increasing.  (...) → (...)"""
+    """w(θ) = asinh(θ / ε) + θ / δ, strictly increasing.
+
+    Parameters
+    ----------
+    theta : (...) float
+        Angles, radians.
+    warp_width : float
+        ε, radians.
+    warp_linear : float
+        δ, radians (∞: asinh alone).
+
+    Returns
+    -------
+    (...) float
+    """
     theta = np.asarray(theta, dtype=float)
     return np.arcsinh(theta / warp_width) + theta / warp_linear
 
@@ -131,7 +216,22 @@ def warp(theta: np.ndarray, warp_width: float, warp_linear: float = np.inf) -> n
 def node_angles(
     n_theta: int, theta_range: tuple[float, float], warp_width: float, warp_linear: float = np.inf
 ) -> np.ndarray:
-    """Row angles θ_i: w(θ_i) uniform in [w(θ_lo), w(θ_hi)] (bisection).  returns : (n_theta,)"""
+    """Row angles θ_i: w(θ_i) uniform in [w(θ_lo), w(θ_hi)] (bisection).
+
+    Parameters
+    ----------
+    n_theta : int
+        Number of rows.
+    theta_range : (float, float)
+        (θ_lo, θ_hi), radians.
+    warp_width, warp_linear : float
+        ε and δ of the warp, radians.
+
+    Returns
+    -------
+    (n_theta,) float
+        Radians, from θ_lo to θ_hi exactly.
+    """
     lo, hi = float(theta_range[0]), float(theta_range[1])
     target = np.linspace(
         warp(lo, warp_width, warp_linear), warp(hi, warp_width, warp_linear), int(n_theta)
@@ -151,7 +251,24 @@ def matched_warp_width(
 ) -> float:
     """ε near ``warp_width`` for which ±``knot`` falls exactly on a node of a symmetric
     table over [−θ_max, θ_max] with odd ``n_theta`` (so a kink of the tabulated function at
-    ±knot is reproduced exactly by linear interpolation)."""
+    ±knot is reproduced exactly by linear interpolation).
+
+    Parameters
+    ----------
+    n_theta : int
+        Number of rows (odd).
+    theta_max : float
+        Half-range of the table, radians.
+    knot : float
+        The angle that must be a node, radians.
+    warp_width, warp_linear : float
+        The nominal ε and the δ of the warp, radians.
+
+    Returns
+    -------
+    float
+        The matched ε.
+    """
     from scipy.optimize import brentq
 
     half = (int(n_theta) - 1) // 2
@@ -172,9 +289,26 @@ def build(
     warp_width: float,
     warp_linear: float = np.inf,
 ) -> LobeTable:
-    """Tabulate ``function(theta (n_theta, 1), sharpness (1, n_lambda)) -> (n_theta, n_lambda)``.
+    """Tabulate a function at the nodes of a :class:`LobeTable`.
 
     Tables cost seconds to build, so the values are cached on disk (``prtar.cache``).
+
+    Parameters
+    ----------
+    function : callable
+        ``function(theta (n_theta, 1), sharpness (1, n_lambda)) -> (n_theta, n_lambda)``.
+    n_theta, n_lambda : int
+        The table's shape.
+    theta_range : (float, float)
+        (θ_lo, θ_hi), radians.
+    log_sharpness_range : (float, float)
+        (ln λ_lo, ln λ_hi).
+    warp_width, warp_linear : float
+        ε and δ of the angle warp, radians.
+
+    Returns
+    -------
+    LobeTable
     """
     theta = node_angles(n_theta, theta_range, warp_width, warp_linear)
     sharpness = np.exp(np.linspace(*log_sharpness_range, int(n_lambda)))

@@ -62,8 +62,16 @@ FH_WARP_LINEAR = 0.5
 def fh_exact(theta_d: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
     """Exact f_h(θd, λ) (module docstring), with the cap model beyond |θd| > π/2.
 
-    theta_d : (...) radians (clamped to [−π, π]);  sharpness : (...) > 0;  broadcast
-    returns : (...) float
+    Parameters
+    ----------
+    theta_d : (...) float
+        θd, radians (clamped to [−π, π]).
+    sharpness : (...) float
+        λ > 0, broadcast against ``theta_d``.
+
+    Returns
+    -------
+    (...) float
     """
     theta_d, lam = np.broadcast_arrays(
         np.clip(np.asarray(theta_d, dtype=float), -np.pi, np.pi),
@@ -84,7 +92,19 @@ def fh_exact(theta_d: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
 
 
 def visible_fraction_exact(theta_d: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
-    """f_h(θd, λ) / ∫G ∈ [0, 1], exact (slow: ~1000 integrand evaluations per point)."""
+    """f_h(θd, λ) / ∫G ∈ [0, 1], exact (slow: ~1000 integrand evaluations per point).
+
+    Parameters
+    ----------
+    theta_d : (...) float
+        θd, radians.
+    sharpness : (...) float
+        λ > 0, broadcast against ``theta_d``.
+
+    Returns
+    -------
+    (...) float
+    """
     theta_d, lam = np.broadcast_arrays(
         np.asarray(theta_d, dtype=float), np.asarray(sharpness, dtype=float)
     )
@@ -112,7 +132,21 @@ class FhTable(_table.LobeTable):
         sharpness_range: tuple[float, float] = (MIN_SHARPNESS, MAX_SHARPNESS),
     ) -> FhTable:
         """Tabulate :func:`visible_fraction_exact` (its time: docs/benchmarks.md, "Spherical
-        Gaussians")."""
+        Gaussians"), ε matched so that θd = ±π/2 are nodes.
+
+        Parameters
+        ----------
+        shape : (int, int)
+            (n_theta, n_lambda); n_theta odd.
+        warp_width, warp_linear : float
+            The nominal ε and the δ of the θd warp, radians.
+        sharpness_range : (float, float)
+            (λ_lo, λ_hi).
+
+        Returns
+        -------
+        FhTable
+        """
         eps = _table.matched_warp_width(shape[0], np.pi, HALF_PI, warp_width, warp_linear)
         return cls.tabulate(
             visible_fraction_exact, shape, (-np.pi, np.pi), sharpness_range, eps, warp_linear
@@ -121,12 +155,31 @@ class FhTable(_table.LobeTable):
 
 @lru_cache(maxsize=1)
 def default_table() -> FhTable:
-    """The module-wide f_h table (computed once per process)."""
+    """The module-wide f_h table (computed once per process).
+
+    Returns
+    -------
+    FhTable
+        The default layout (``FH_TABLE_SHAPE``).
+    """
     return FhTable.compute()
 
 
 def visible_fraction(theta_d: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
-    """f_h(θd, λ) / ∫G by table lookup, broadcast.  returns : (...) float in [0, 1]"""
+    """f_h(θd, λ) / ∫G by table lookup.
+
+    Parameters
+    ----------
+    theta_d : (...) float
+        θd, radians.
+    sharpness : (...) float
+        λ, broadcast against ``theta_d``.
+
+    Returns
+    -------
+    (...) float
+        In [0, 1].
+    """
     return default_table().lookup(theta_d, sharpness)
 
 
@@ -135,9 +188,25 @@ def ssdf_product(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """G ⊗ V (eq. 30, prtar's normalisation): the same lobe, amplitude × visible fraction.
 
-    axes : (..., 3);  sharpness : (...);  amplitude : (...) or (..., c);
-    theta_d : (...) the SSDF at the axis, radians
-    returns : (axes, sharpness, amplitude · f_h(θd, λ)/∫G)
+    Parameters
+    ----------
+    axes : (..., 3) float
+        Unit lobe axes.
+    sharpness : (...) float
+        Lobe sharpness λ.
+    amplitude : (...) or (..., c) float
+        Lobe amplitude μ.
+    theta_d : (...) float
+        The SSDF at each axis, radians.
+
+    Returns
+    -------
+    axes : (..., 3) float
+        Unchanged.
+    sharpness : (...) float
+        Unchanged.
+    amplitude : (...) or (..., c) float
+        μ · f_h(θd, λ)/∫G.
     """
     frac = visible_fraction(theta_d, sharpness)
     amplitude = np.asarray(amplitude, dtype=float)
@@ -151,14 +220,39 @@ def ssdf_product(
 def ssdf_inner_product(
     sharpness: np.ndarray, amplitude: np.ndarray, theta_d: np.ndarray
 ) -> np.ndarray:
-    """G · V ≈ μ f_h(θd, λ) (eq. 26), via the table.  returns : shape of amplitude"""
+    """G · V ≈ μ f_h(θd, λ) (eq. 26), via the table.
+
+    Parameters
+    ----------
+    sharpness : (...) float
+        Lobe sharpness λ.
+    amplitude : (...) or (..., c) float
+        Lobe amplitude μ.
+    theta_d : (...) float
+        The SSDF at each axis, radians.
+
+    Returns
+    -------
+    (...) or (..., c) float
+        The shape of ``amplitude``.
+    """
     frac = visible_fraction(theta_d, sharpness) * _sphere(np.asarray(sharpness, dtype=float))
     amplitude = np.asarray(amplitude, dtype=float)
     return amplitude * _amp(amplitude, frac)
 
 
 def thesis_sigmoid_k(sharpness: np.ndarray) -> np.ndarray:
-    """k_λ ≈ 0.204λ³ − 0.892λ² + 2.995λ + 0.067 (thesis eq. 29)."""
+    """k_λ ≈ 0.204λ³ − 0.892λ² + 2.995λ + 0.067 (thesis eq. 29).
+
+    Parameters
+    ----------
+    sharpness : (...) float
+        λ.
+
+    Returns
+    -------
+    (...) float
+    """
     lam = np.asarray(sharpness, dtype=float)
     return ((0.204 * lam - 0.892) * lam + 2.995) * lam + 0.067
 
@@ -172,7 +266,20 @@ def fh_thesis_sigmoid(
     literally (``reading="literal"``) it *decreases* with θd, so the intended form is
     surely the logistic ``reading="sigmoid"``: 1.05 / (1 + e^(−k_λ θd)) − 0.025 (= ½ at
     θd = 0). Neither is clamped; both are compared in ``docs/accuracy.md``.
-    returns : (...) float
+
+    Parameters
+    ----------
+    theta_d : (...) float
+        θd, radians.
+    sharpness : (...) float
+        λ, broadcast against ``theta_d``.
+    reading : {"sigmoid", "literal"}
+        Which reading of eq. 28.
+
+    Returns
+    -------
+    (...) float
+        The fitted f_h.
     """
     theta_d = np.asarray(theta_d, dtype=float)
     lam = np.asarray(sharpness, dtype=float)

@@ -391,7 +391,7 @@ def _png(path: Path, width: int, height: int, data: bytes = b"") -> Path:
 
 IMAGE_COMMANDS = {
     "light": ["light", "IN", "--lobes", "2", "-o", "OUT.light"],
-    "light --fisheye": ["light", "IN", "--fisheye", "--lobes", "2", "-o", "OUT.light"],
+    "light --fisheye": ["light", "IN", "--fisheye-input", "--lobes", "2", "-o", "OUT.light"],
     "render --background": [
         "render",
         "{d}/asset.prtar",
@@ -481,7 +481,7 @@ def test_bracketed_exposures_too_small_to_calibrate_are_one_line(
         cv2.imwrite(str(tmp_path / name), np.full((1, 1, 3), 128, np.uint8))
     out = tmp_path / "out.light"
     argv = ["light", tmp_path / "a.png", tmp_path / "b.png", "--exposures", "0.1", "0.01"]
-    err = _run([*argv, "--fisheye", "-o", out], capsys, out)
+    err = _run([*argv, "--fisheye-input", "-o", out], capsys, out)
     assert "too small to calibrate" in err, err
 
 

@@ -240,7 +240,7 @@ INPUTS = [
     (["light", "IN", "-o", "{o}/a.light"], "garbage.exr", ""),
     (["light", "IN", "-o", "{o}/a.light"], "garbage.png", ""),
     (
-        ["light", "{d}/image.png", "--fisheye", "--lens", "IN", "-o", "{o}/a.light"],
+        ["light", "{d}/image.png", "--fisheye-input", "--lens-model", "IN", "-o", "{o}/a.light"],
         "garbage.yaml",
         "calibration",
     ),
@@ -338,20 +338,31 @@ OPTIONS = [
     (["render", "{d}/asset.prtar", "--light", "{d}/huge.exr"], "beyond"),
     # two black exposures once merged into a bright light, exit 0
     (
-        ["light", "{d}/black1.jpg", "{d}/black2.jpg", "--exposures", "0.1", "0.01", "--fisheye"],
+        [
+            "light",
+            "{d}/black1.jpg",
+            "{d}/black2.jpg",
+            "--exposures",
+            "0.1",
+            "0.01",
+            "--fisheye-input",
+        ],
         "black",
     ),
-    (["light", "{d}/image.png", "--fisheye", "--fov", "400"], "--fov"),
-    (["light", "{d}/image.png", "--fisheye", "--fov", "0"], "--fov"),
-    (["light", "{d}/image.png", "--fisheye", "--fov", "nan"], "--fov"),
-    (["light", "{d}/image.png", "--fisheye", "--radius", "0"], "--radius"),
-    (["light", "{d}/image.png", "--fisheye", "--radius", "-50"], "--radius"),
-    (["light", "{d}/image.png", "--fisheye", "--lens", "{d}/missing.yaml"], "no such calibration"),
+    (["light", "{d}/image.png", "--fisheye-input", "--fov", "400"], "--fov"),
+    (["light", "{d}/image.png", "--fisheye-input", "--fov", "0"], "--fov"),
+    (["light", "{d}/image.png", "--fisheye-input", "--fov", "nan"], "--fov"),
+    (["light", "{d}/image.png", "--fisheye-input", "--radius", "0"], "--radius"),
+    (["light", "{d}/image.png", "--fisheye-input", "--radius", "-50"], "--radius"),
+    (
+        ["light", "{d}/image.png", "--fisheye-input", "--lens-model", "{d}/missing.yaml"],
+        "no such calibration",
+    ),
     (
         [
             "light",
             "{d}/image.png",
-            "--fisheye",
+            "--fisheye-input",
             "--rotation",
             "1",
             "2",
@@ -403,7 +414,7 @@ OPTIONS = [
         ["validate", "{d}/asset.prtar", "--light", "{d}/room.light", "--quadrature", "0", "0"],
         "--quadrature",
     ),
-    (["validate", "{d}/asset.prtar", "--light", "{d}/room.light", "--samples", "0"], "--samples"),
+    (["validate", "{d}/asset.prtar", "--light", "{d}/room.light", "--aa-grid", "0"], "--aa-grid"),
     (["validate", "{d}/asset.prtar", "--light", "{d}/room.light", "--height", "nan"], "--height"),
     (["ar", "--scene", "{d}/scene.toml", "--video", "{d}/garbage.mp4"], "is a video"),
     (["live", "--scene", "{d}/scene.toml", "--camera", "-1"], "--camera"),
@@ -703,7 +714,7 @@ SAME_FILE = [
     (["ar", "--scene", "{o}/scene.toml", "--video", "{o}/v.mp4", "-o", "{o}/v.mp4"], "also an"),
     (
         ["ar", "--scene", "{o}/scene.toml", "--video", "{o}/v.mp4", "-o", "{o}/w.mp4"]
-        + ["--fisheye", "{o}/w.mp4"],
+        + ["--fisheye-video", "{o}/w.mp4"],
         "-o is also an input",
     ),
     (

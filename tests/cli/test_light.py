@@ -33,7 +33,7 @@ def test_light_on_a_fisheye_frame(tmp_path, capsys):
     env = envmap.resample_equirect(envmap.read_environment(data.path("studio.exr")), 64)
     frame = tmp_path / "frame.exr"
     envmap.write_environment(frame, environment_to_fisheye(env, size=(320, 240)))
-    args = ["light", str(frame), "-o", str(tmp_path / "f.npz"), "--fisheye", "--lobes", "5"]
+    args = ["light", str(frame), "-o", str(tmp_path / "f.npz"), "--fisheye-input", "--lobes", "5"]
     assert main([*args, "--rotation", "0", "0", "30", "--floor-albedo", "0.2"]) == 0
     assert "5 SG lobes" in capsys.readouterr().out
 

@@ -128,7 +128,18 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--size", type=int, default=512)
     p.add_argument("--spp", type=int, default=256)
-    p.add_argument("--samples", type=int, default=2)
+    from prtar.cli._common import add_option
+
+    add_option(
+        p,
+        "--aa-grid",
+        dest="samples",
+        type=int,
+        default=2,
+        metavar="N",
+        help="anti-aliasing grid per axis of the numpy renderers, as prtar validate's",
+        deprecated=["--samples"],
+    )
     p.add_argument("--quadrature", type=int, nargs=2, default=(32, 64))
     p.add_argument("--models", nargs="*", default=None)
     p.add_argument("--hdris", nargs="*", default=None)

@@ -197,3 +197,30 @@ def test_a_usage_error_exits_2_with_one_line(argv, capsys):
 def test_no_command_prints_the_help_and_exits_2(capsys):
     assert main([]) == 2
     assert "usage:" in capsys.readouterr().out
+
+
+def test_old_and_new_spellings_make_the_same_light_and_quiet_drops_the_progress(tmp_path, capsys):
+    import numpy as np
+
+    from prtar import data
+    from prtar.lighting import environment_to_fisheye, envmap, load
+
+    env = envmap.resample_equirect(envmap.read_environment(data.path("studio.exr")), 32)
+    frame = tmp_path / "frame.exr"
+    envmap.write_environment(frame, environment_to_fisheye(env, size=(160, 120)))
+    base = ["light", str(frame), "--lobes", "2", "--fov", "180"]
+    old, new = tmp_path / "old.light", tmp_path / "new.light"
+    assert main([*base, "--fisheye", "--lens", "equisolid", "-o", str(old)]) == 0
+    captured = capsys.readouterr()
+    assert "prtar light: building the light" in captured.out  # progress, off a terminal
+    assert "--fisheye is deprecated, use --fisheye-input" in captured.err
+    assert "--lens is deprecated, use --lens-model" in captured.err
+    argv = [*base, "--fisheye-input", "--lens-model", "equisolid", "-o", str(new), "--quiet"]
+    assert main(argv) == 0
+    captured = capsys.readouterr()
+    assert "deprecated" not in captured.err
+    assert "building the light" not in captured.out  # --quiet: no progress
+    assert "2 SG lobes" in captured.out  # the result still prints
+    a, b = load(old), load(new)
+    np.testing.assert_array_equal(a.lobes.amplitude, b.lobes.amplitude)
+    np.testing.assert_array_equal(a.lobes.axes, b.lobes.axes)

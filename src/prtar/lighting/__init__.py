@@ -30,8 +30,16 @@ def from_environment(env, *args, **kwargs) -> Light:
     """The Light of an equirectangular environment map (marker frame, +Z up): the diffuse SG
     fit and the prefiltered specular levels.
 
-    env : (H, W, 3) float linear radiance, or the path of an EXR/HDR/PNG/JPEG map
-    (``read_environment``); the other arguments are ``prtar.lighting.light.from_environment``'s.
+    Parameters
+    ----------
+    env : (H, 2H, 3) float, or str or os.PathLike
+        Linear radiance, or the path of an EXR/HDR/PNG/JPEG map (``read_environment``).
+    *args, **kwargs
+        ``prtar.lighting.light.from_environment``'s other arguments.
+
+    Returns
+    -------
+    Light
     """
     if isinstance(env, (str, os.PathLike)):
         kwargs.setdefault("source", {"input": os.fspath(env)})
@@ -47,7 +55,20 @@ MAX_RADIANCE = 1e20
 
 
 def check_radiance_range(env, path=None):
-    """``env`` unchanged, or PrtarError when its largest value is beyond :data:`MAX_RADIANCE`."""
+    """``env`` unchanged, or PrtarError when its largest value is beyond :data:`MAX_RADIANCE`.
+
+    Parameters
+    ----------
+    env : (H, W, 3) array
+        Radiance.
+    path : str or os.PathLike, optional
+        Where it came from, for the message.
+
+    Returns
+    -------
+    (H, W, 3) array
+        ``env`` itself.
+    """
     from prtar.errors import PrtarError
 
     peak = float(np.nanmax(np.abs(env))) if np.size(env) else 0.0
@@ -76,8 +97,29 @@ def from_file(
 ) -> Light:
     """Build a Light from an equirect map, a fisheye image, or bracketed fisheye exposures.
 
-    exposures : [(path, seconds), …] 8-bit images merged to HDR (then ``path`` is ignored);
-    detect : find the image circle (else ``center``/``radius`` or the image's inscribed circle)
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The map or fisheye image (ignored with ``exposures``).
+    fisheye : bool
+        ``path`` is a circular fisheye image, not an equirectangular map.
+    lens, fov, center, radius, fisheye_to_marker
+        The fisheye's geometry, as for ``prtar.lighting.fisheye.fisheye_to_environment``.
+    detect : bool
+        Find the image circle (else ``center`` / ``radius``, or the image's inscribed circle).
+    floor_albedo : float, optional
+        The fisheye's unseen lower hemisphere as a floor of this albedo (None: black).
+    exposures : list of (path, seconds), optional
+        Bracketed 8-bit fisheye images merged to HDR (:func:`merge_exposures`).
+    lobes : int, optional
+        Smooth-lobe count; None chooses it by fit error (``prtar.lighting.fit``).
+    previous : Light, optional
+        An earlier light, for a warm-started fit.
+
+    Returns
+    -------
+    Light
+        With what it was made from in ``source``.
     """
     source: dict = {"input": os.fspath(path)}
     if exposures:

@@ -36,12 +36,34 @@ _LDR_SUFFIXES = {".png", ".jpg", ".jpeg"}
 
 
 def srgb_to_linear(values: np.ndarray) -> np.ndarray:
-    """IEC 61966-2-1 sRGB decoding of values in [0, 1]  →  linear, same shape."""
+    """IEC 61966-2-1 sRGB decoding.
+
+    Parameters
+    ----------
+    values : array
+        sRGB-encoded values in [0, 1], any shape.
+
+    Returns
+    -------
+    float32 array
+        Linear values, the same shape.
+    """
     return color.srgb_to_linear(values, np.float32, clip=False)
 
 
 def linear_to_srgb(values: np.ndarray) -> np.ndarray:
-    """sRGB encoding of linear values (clipped to [0, 1])  →  [0, 1], same shape."""
+    """sRGB encoding of linear values (clipped to [0, 1]).
+
+    Parameters
+    ----------
+    values : array
+        Linear values, any shape.
+
+    Returns
+    -------
+    float32 array
+        sRGB-encoded values in [0, 1], the same shape.
+    """
     return color.linear_to_srgb(values, np.float32)
 
 
@@ -52,6 +74,18 @@ def validate_radiance(image: np.ndarray, path: str | os.PathLike | None = None) 
     positive radiance, or a map whose energy is mostly negative; warns (one line, with the
     clamped share) when it clamps ringing, except for the package's own sample maps
     (:func:`_bundled`).
+
+    Parameters
+    ----------
+    image : (H, W, 3) array
+        Linear radiance.
+    path : str or os.PathLike, optional
+        Where it came from, for the messages.
+
+    Returns
+    -------
+    (H, W, 3) float32
+        The image, negative values clamped to 0.
     """
     image = np.asarray(image)
     if image.ndim != 3 or image.shape[2] != 3:
@@ -160,7 +194,15 @@ def _read_cv2(path: Path) -> np.ndarray:
 def read_image(path: str | os.PathLike) -> np.ndarray:
     """Read a linear-light RGB image: OpenEXR (any compression), Radiance .hdr, PNG/JPEG (sRGB).
 
-    returns : (H, W, 3) float32, validated by :func:`validate_radiance`
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The image file.
+
+    Returns
+    -------
+    (H, W, 3) float32
+        Linear radiance, validated by :func:`validate_radiance`.
     """
     path = Path(path)
     if not path.is_file():
@@ -180,7 +222,15 @@ def read_image(path: str | os.PathLike) -> np.ndarray:
 def read_environment(path: str | os.PathLike) -> np.ndarray:
     """Read an equirectangular environment map (width = 2 × height).
 
-    returns : (H, W, 3) float32 linear radiance, layout of :mod:`prtar.sg.grids`
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The map file (as :func:`read_image` reads).
+
+    Returns
+    -------
+    (H, W, 3) float32
+        Linear radiance, in the layout of :mod:`prtar.sg.grids`.
     """
     env = read_image(path)
     if env.shape[1] != 2 * env.shape[0]:
@@ -193,7 +243,15 @@ def read_environment(path: str | os.PathLike) -> np.ndarray:
 
 
 def write_environment(path: str | os.PathLike, env: np.ndarray) -> None:
-    """Write ``env (H, W, 3)`` as a float32 ZIP-compressed OpenEXR, atomically."""
+    """Write a map as a float32 ZIP-compressed OpenEXR, atomically.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to write.
+    env : (H, W, 3) array
+        Linear radiance.
+    """
     import OpenEXR
 
     env = np.ascontiguousarray(env, dtype=np.float32)
@@ -211,7 +269,16 @@ def write_environment(path: str | os.PathLike, env: np.ndarray) -> None:
 def downsample_equirect(env: np.ndarray, factor: int) -> np.ndarray:
     """Average ``factor × factor`` blocks weighted by solid angle (preserves ∫ L dω).
 
-    env : (H, W, C) with H, W divisible by ``factor``  →  (H/f, W/f, C) float32
+    Parameters
+    ----------
+    env : (H, W, C) array
+        Equirectangular map, H and W divisible by ``factor``.
+    factor : int
+        f, the block size.
+
+    Returns
+    -------
+    (H/f, W/f, C) float32
     """
     env = np.asarray(env, dtype=np.float32)
     f = int(factor)
@@ -246,7 +313,16 @@ def _pad_equirect(env: np.ndarray) -> np.ndarray:
 def sample_equirect(env: np.ndarray, directions: np.ndarray) -> np.ndarray:
     """Bilinear lookup of an equirectangular map (wrapping in azimuth, across the poles).
 
-    env : (H, W, C) float;  directions : (..., 3) unit  →  (..., C) float32
+    Parameters
+    ----------
+    env : (H, W, C) float
+        Equirectangular map.
+    directions : (..., 3) float
+        Unit directions.
+
+    Returns
+    -------
+    (..., C) float32
     """
     import cv2
 
@@ -275,8 +351,20 @@ def sample_equirect(env: np.ndarray, directions: np.ndarray) -> np.ndarray:
 
 
 def resample_equirect(env: np.ndarray, height: int) -> np.ndarray:
-    """Resample an equirect map to ``(height, 2·height, C)``: solid-angle averaging by 2 while
-    that stays at or above ``height``, then bilinear.  →  float32"""
+    """Resample an equirect map: solid-angle averaging by 2 while that stays at or above
+    ``height``, then bilinear.
+
+    Parameters
+    ----------
+    env : (H, 2H, C) array
+        Equirectangular map.
+    height : int
+        Rows of the result.
+
+    Returns
+    -------
+    (height, 2·height, C) float32
+    """
     env = np.asarray(env, dtype=np.float32)
     h = int(height)
     while env.shape[0] >= 2 * h and env.shape[0] % 2 == 0 and env.shape[1] % 2 == 0:
@@ -289,7 +377,16 @@ def resample_equirect(env: np.ndarray, height: int) -> np.ndarray:
 def equirect_to_cube(env: np.ndarray, resolution: int) -> np.ndarray:
     """Resample an equirectangular map to a cube map (area-averaged down, then bilinear).
 
-    env : (H, W, C)  →  (6, R, R, C) float32
+    Parameters
+    ----------
+    env : (H, W, C) array
+        Equirectangular map.
+    resolution : int
+        R, texels per face edge.
+
+    Returns
+    -------
+    (6, R, R, C) float32
     """
     env = np.asarray(env, dtype=np.float32)
     r = int(resolution)
@@ -338,8 +435,18 @@ def _pad_cube(cube: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
 def sample_cube(cube: np.ndarray, directions: np.ndarray, padded: np.ndarray | None = None):
     """Bilinear lookup of a cube map, filtering across face edges (seamless, like the GPU).
 
-    cube : (6, R, R, C);  directions : (..., 3)  →  (..., C) float32.
-    ``padded`` may pass a cached :func:`_pad_cube` of ``cube``.
+    Parameters
+    ----------
+    cube : (6, R, R, C) array
+        Cube map (``prtar.sg.grids`` layout).
+    directions : (..., 3) float
+        Directions.
+    padded : (6, R + 2, R + 2, C) array, optional
+        A cached :func:`_pad_cube` of ``cube``.
+
+    Returns
+    -------
+    (..., C) float32
     """
     cube = np.asarray(cube, dtype=np.float32)
     r = cube.shape[1]
@@ -365,5 +472,17 @@ def sample_cube(cube: np.ndarray, directions: np.ndarray, padded: np.ndarray | N
 
 
 def cube_to_equirect(cube: np.ndarray, height: int, width: int) -> np.ndarray:
-    """Resample a cube map ``(6, R, R, C)`` to an equirectangular map ``(H, W, C)`` (bilinear)."""
+    """Resample a cube map to an equirectangular map (bilinear).
+
+    Parameters
+    ----------
+    cube : (6, R, R, C) array
+        Cube map.
+    height, width : int
+        H rows and W columns of the result.
+
+    Returns
+    -------
+    (H, W, C) float32
+    """
     return sample_cube(cube, grids.equirect_directions(height, width))

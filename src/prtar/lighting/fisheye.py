@@ -45,14 +45,35 @@ DEFAULT_FOV_DEGREES = 185.0
 
 @dataclass(frozen=True)
 class Lens:
-    """A fisheye projection: ``model`` in LENS_MODELS or "calibrated" with K (3×3) and D (4)."""
+    """A fisheye projection.
+
+    Parameters
+    ----------
+    model : str
+        One of ``LENS_MODELS``, or "calibrated".
+    K : (fx, fy, cx, cy), optional
+        The calibrated camera matrix's entries (pixels); "calibrated" only.
+    D : (k1, k2, k3, k4), optional
+        The Kannala–Brandt coefficients; "calibrated" only.
+    """
 
     model: str = "equidistant"
     K: tuple | None = None  # (fx, fy, cx, cy) for "calibrated"
     D: tuple | None = None  # (k1, k2, k3, k4)
 
     def radius(self, theta: np.ndarray) -> np.ndarray:
-        """Unit-focal image radius r(θ) (radians → focal lengths)."""
+        """Unit-focal image radius r(θ).
+
+        Parameters
+        ----------
+        theta : (...) float
+            Angle from the optical axis, radians.
+
+        Returns
+        -------
+        (...) float
+            Radius in focal lengths.
+        """
         t = np.asarray(theta, dtype=float)
         if self.model == "equidistant":
             return t
@@ -65,7 +86,18 @@ class Lens:
         return t * (1 + t2 * (k1 + t2 * (k2 + t2 * (k3 + t2 * k4))))
 
     def theta(self, radius: np.ndarray) -> np.ndarray:
-        """Inverse of :meth:`radius` (Newton for the calibrated polynomial)."""
+        """Inverse of :meth:`radius` (Newton for the calibrated polynomial).
+
+        Parameters
+        ----------
+        radius : (...) float
+            Radius in focal lengths.
+
+        Returns
+        -------
+        (...) float
+            Angle from the optical axis, radians.
+        """
         r = np.asarray(radius, dtype=float)
         if self.model == "equidistant":
             return r
@@ -86,7 +118,17 @@ class Lens:
 def load_lens(spec: str | os.PathLike) -> Lens:
     """A lens from a model name or a calibration file (``prtar.intrinsics.read``: OpenCV
     YAML/XML with K / D or camera_matrix / distortion_coefficients, or ROS camera_info with
-    the ``equidistant`` model), whose 4 Kannala-Brandt coefficients drive the θ polynomial."""
+    the ``equidistant`` model), whose 4 Kannala-Brandt coefficients drive the θ polynomial.
+
+    Parameters
+    ----------
+    spec : str or os.PathLike
+        A name in ``LENS_MODELS``, or a calibration file.
+
+    Returns
+    -------
+    Lens
+    """
     name = str(spec)
     if name in LENS_MODELS:
         return Lens(name)
@@ -108,7 +150,19 @@ def detect_circle(image: np.ndarray, threshold: float = 0.02) -> tuple[float, fl
     """Centre (x, y) and radius (pixels) of the bright image circle of a circular fisheye.
 
     Pixels brighter than ``threshold`` × the 99th-percentile luminance, largest contour,
-    ``cv2.minEnclosingCircle``.  image : (H, W, 3) linear
+    ``cv2.minEnclosingCircle``.
+
+    Parameters
+    ----------
+    image : (H, W, 3) float
+        Linear RGB fisheye image.
+    threshold : float
+        Share of the 99th-percentile luminance that counts as inside the circle.
+
+    Returns
+    -------
+    x, y, radius : float
+        Pixels.
     """
     import cv2
 
@@ -174,10 +228,32 @@ def fisheye_to_environment(
 ) -> np.ndarray:
     """Equirect environment map (marker frame, +Z up) from a circular fisheye image.
 
-    image : (h, w, 3) linear;  fov : degrees;  center, radius : image circle in pixels
-    (default: the image centre and half its shorter side; :func:`detect_circle` finds them);
-    lower_fill : None (black) or the floor albedo (module docstring)
-    returns : (height, 2·height, 3) float32
+    Parameters
+    ----------
+    image : (h, w, 3) float
+        Linear RGB fisheye image.
+    lens : Lens or str
+        The projection, or a name / calibration file for :func:`load_lens`.
+    fov : float
+        Field of view, degrees.
+    center : (float, float), optional
+        Image-circle centre (x, y), pixels (default: the image centre;
+        :func:`detect_circle` finds it).
+    radius : float, optional
+        Image-circle radius, pixels (default: half the shorter side).
+    fisheye_to_marker : (3, 3) or (4, 4) float, optional
+        M_fm, whose rotation part takes camera directions to the marker frame (default
+        identity).
+    lower_fill : float, optional
+        None: the unseen lower hemisphere is black; a float: the floor albedo (module
+        docstring).
+    height : int
+        Rows of the map.
+
+    Returns
+    -------
+    (height, 2·height, 3) float32
+        Equirectangular map in the marker frame.
     """
     import cv2
 
@@ -229,9 +305,20 @@ def environment_to_fisheye(
     size: tuple[int, int] = (1024, 768),
 ) -> np.ndarray:
     """Render the circular fisheye view of an equirect map (the synthetic camera; inverse of
-    :func:`fisheye_to_environment`). size = (width, height) pixels; outside the circle is 0.
+    :func:`fisheye_to_environment`); outside the circle is 0.
 
-    env : (H, 2H, 3) marker frame  →  (height, width, 3) float32
+    Parameters
+    ----------
+    env : (H, 2H, 3) float
+        Equirectangular map in the marker frame.
+    lens, fov, center, radius, fisheye_to_marker
+        As for :func:`fisheye_to_environment`.
+    size : (int, int)
+        (width, height) of the image, pixels.
+
+    Returns
+    -------
+    (height, width, 3) float32
     """
     import cv2
 

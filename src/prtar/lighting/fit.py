@@ -109,7 +109,18 @@ LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
 def map_irradiance(env: np.ndarray, normals: np.ndarray, chunk: int = 256) -> np.ndarray:
     """Brute-force irradiance E(n) = Σ_k w_k max(0, n·v_k) L_k over every pixel of ``env``.
 
-    env : (H, W, 3) equirect;  normals : (m, 3)  →  (m, 3) float
+    Parameters
+    ----------
+    env : (H, W, 3) array
+        Equirectangular radiance.
+    normals : (m, 3) float
+        Unit normals.
+    chunk : int
+        Normals per matrix product (memory).
+
+    Returns
+    -------
+    (m, 3) float
     """
     h, w = env.shape[:2]
     dirs = grids.equirect_directions(h, w).reshape(-1, 3)
@@ -125,7 +136,19 @@ def lobe_irradiance(normals: np.ndarray, axes: np.ndarray, sharpness: np.ndarray
     """Irradiance of unit-amplitude SG lobes: ∫ G(v; p_j, λ_j, 1) max(0, n_i·v) dv.
 
     By ``prtar.sg.cosine`` (the exact SG × clamped-cosine integral, tabulated; docs/method.md §8).
-    normals : (m, 3);  axes : (j, 3);  sharpness : (j,)  →  (m, j) float
+
+    Parameters
+    ----------
+    normals : (m, 3) float
+        Unit normals.
+    axes : (j, 3) float
+        Unit lobe axes.
+    sharpness : (j,) float
+        Lobe sharpness λ.
+
+    Returns
+    -------
+    (m, j) float
     """
     normals = np.asarray(normals, dtype=float)
     axes = np.asarray(axes, dtype=float)
@@ -135,7 +158,31 @@ def lobe_irradiance(normals: np.ndarray, axes: np.ndarray, sharpness: np.ndarray
 
 @dataclass
 class FitProblem:
-    """The downsampled map and the fixed matrices of the loss (built once per resolution)."""
+    """The downsampled map and the fixed matrices of the loss (built once per resolution).
+
+    Attributes
+    ----------
+    directions : (P, 3) float
+        The fit grid's unit directions v_k.
+    weights : (P,) float
+        Their solid angles w_k.
+    radiance : (P, 3) float
+        L_k, divided by ``scale``.
+    normals : (M, 3) float
+        The irradiance term's normals n_i.
+    cosine : (M, P) float
+        w_k max(0, n_i·v_k).
+    irradiance : (M, 3) float
+        E_i of the scaled map.
+    scale : float
+        The mean radiance the map was divided by, for conditioning.
+    reduced : (k, P) float
+        S Vᵀ of the cosine matrix, ‖reduced r‖ = ‖cosine r‖.
+    reduced_t : (P, k) float
+        Its contiguous transpose.
+    irradiance_norm : float
+        ‖reduced · radiance‖².
+    """
 
     directions: np.ndarray  # (P, 3)
     weights: np.ndarray  # (P,)
@@ -166,7 +213,19 @@ def _fit_geometry(h: int, w: int):
 
 
 def prepare(env: np.ndarray, fit_height: int = FIT_HEIGHT) -> FitProblem:
-    """Downsample ``env (H, W, 3)`` to the fit grid and build the loss matrices."""
+    """Downsample a map to the fit grid and build the loss matrices.
+
+    Parameters
+    ----------
+    env : (H, 2H, 3) array
+        Equirectangular radiance.
+    fit_height : int
+        Rows of the fit grid.
+
+    Returns
+    -------
+    FitProblem
+    """
     env = np.asarray(env, dtype=np.float32)
     factor = 1
     while (
@@ -215,8 +274,24 @@ def _unpack(x: np.ndarray, n: int):
 def loss_and_gradient(x: np.ndarray, problem: FitProblem, n: int, beta: float = IRRADIANCE_WEIGHT):
     """The loss f of the module docstring and its analytic gradient, for packed parameters.
 
-    x : (7n,) = per lobe [q (3), ln λ, c (3)] with c = ∫G the lobe's power (μ = c k(λ), which
-    decouples power from sharpness and conditions the problem)  →  (f float, ∂f/∂x (7n,))
+    Parameters
+    ----------
+    x : (7n,) float
+        Per lobe [q (3), ln λ, c (3)] with c = ∫G the lobe's power (μ = c k(λ), which
+        decouples power from sharpness and conditions the problem).
+    problem : FitProblem
+        The fit grid and the loss matrices.
+    n : int
+        Number of lobes.
+    beta : float
+        β, the irradiance term's weight.
+
+    Returns
+    -------
+    f : float
+        The loss.
+    gradient : (7n,) float
+        ∂f/∂x.
     """
     _, qn, axes, sharpness, amp, k, dk = _unpack(x, n)
     cos = problem.directions @ axes.T  # (P, n)
@@ -238,7 +313,19 @@ def loss_and_gradient(x: np.ndarray, problem: FitProblem, n: int, beta: float = 
 
 
 def initial_lobes(problem: FitProblem, n: int) -> np.ndarray:
-    """Greedy start from the brightest regions of the residual → packed x (7n,)."""
+    """Greedy start from the brightest regions of the residual.
+
+    Parameters
+    ----------
+    problem : FitProblem
+    n : int
+        Number of lobes.
+
+    Returns
+    -------
+    (7n,) float
+        Packed parameters, as :func:`loss_and_gradient` takes them.
+    """
     residual = problem.radiance.copy()
     dirs, wts = problem.directions, problem.weights
     blocked = np.zeros(len(dirs), dtype=bool)
@@ -284,9 +371,24 @@ def _bounds(n: int):
 def polish_amplitudes(
     problem: FitProblem, axes: np.ndarray, sharpness: np.ndarray, beta: float
 ) -> np.ndarray:
-    """Non-negative least-squares amplitudes (n, 3) for fixed axes and sharpness.
+    """Non-negative least-squares amplitudes for fixed axes and sharpness.
 
     Rows: √(w_k / N_r) g_kj (radiance) and √(β / N_e) · analytic lobe irradiance (normals).
+
+    Parameters
+    ----------
+    problem : FitProblem
+    axes : (n, 3) float
+        Unit lobe axes.
+    sharpness : (n,) float
+        Lobe sharpness λ.
+    beta : float
+        Weight of the irradiance rows.
+
+    Returns
+    -------
+    (n, 3) float
+        RGB amplitudes, in the problem's scaled units.
     """
     g = np.exp(sharpness[None, :] * (problem.directions @ axes.T - 1.0))
     irr = lobe_irradiance(problem.normals, axes, sharpness)
@@ -331,9 +433,22 @@ def detect_lamps(
 ) -> tuple[SGArray, np.ndarray]:
     """Bright compact sources of a map as sharp SG lobes, and the map without them.
 
-    env : (H, 2H, 3) equirect radiance  →  lamps (SGArray, k ≤ ``max_lamps`` lobes, RGB
-    amplitude in radiance units, brightest first), the map (H, 2H, 3) float32 with each
-    lamp's pixels set to its local background (module docstring, "Lamps").
+    Parameters
+    ----------
+    env : (H, 2H, 3) array
+        Equirectangular radiance.
+    max_lamps : int
+        The most lamps to take out.
+    contrast : float
+        Brightness over the map's mean luminance that a lamp's pixels exceed.
+
+    Returns
+    -------
+    lamps : SGArray
+        k ≤ ``max_lamps`` lobes, RGB amplitude in radiance units, brightest first.
+    smooth : (H, 2H, 3) float32
+        The map with each lamp's pixels set to its local background (module docstring,
+        "Lamps").
     """
     from scipy import ndimage
 
@@ -401,6 +516,24 @@ def detect_lamps(
 
 @dataclass
 class FitResult:
+    """What :func:`fit_sg` returns.
+
+    Attributes
+    ----------
+    lobes : SGArray
+        Axes (n, 3), sharpness (n,), amplitude (n, 3), in radiance units.
+    loss : float
+        The final loss f.
+    iterations, evaluations : int
+        L-BFGS-B's iterations and loss evaluations.
+    lamps : int
+        The first ``lamps`` lobes are detected lamps (module docstring).
+    irradiance_error : float
+        Relative RMS irradiance error on the fit grid (the stopping rule).
+    sh2_error : float
+        Order-2 SH's on the same grid.
+    """
+
     lobes: SGArray  # axes (n, 3), sharpness (n,), amplitude (n, 3), in radiance units
     loss: float
     iterations: int
@@ -441,14 +574,36 @@ def fit_sg(
     previous_lamps: int = 0,
     max_lobes: int = MAX_LOBES,
 ) -> FitResult:
-    """Fit an SG mixture to an equirectangular map ``env (H, W, 3)`` (module docstring).
+    """Fit an SG mixture to an equirectangular map (module docstring).
 
-    lobes : a fixed total lobe count (1 … ``MAX_LOBES``); None picks it by fit error, up to
-    ``max_lobes``.  lamps : take bright compact sources out first as sharp lobes.
-    previous : lobes of an earlier fit for a warm start (its smooth-lobe count wins; lamps are
-    detected afresh), whose first ``previous_lamps`` lobes were lamps.
-    problem : a prepared :class:`FitProblem` (skips the downsampling and the lamps).
-    numerical_gradient : use L-BFGS-B's finite differences instead (the benchmark baseline).
+    Parameters
+    ----------
+    env : (H, 2H, 3) array
+        Equirectangular radiance.
+    lobes : int, optional
+        A fixed total lobe count (1 … ``MAX_LOBES``); None picks it by fit error, up to
+        ``max_lobes``.
+    previous : SGArray, optional
+        Lobes of an earlier fit for a warm start (its smooth-lobe count wins; lamps are
+        detected afresh).
+    problem : FitProblem, optional
+        A prepared problem (skips the downsampling and the lamps).
+    max_iterations : int, optional
+        L-BFGS-B's iteration cap (default ``COLD_ITERATIONS``, ``WARM_ITERATIONS`` or
+        ``GROW_ITERATIONS`` as the fit starts).
+    numerical_gradient : bool
+        Use L-BFGS-B's finite differences instead (the benchmark baseline).
+    lamps : bool
+        Take bright compact sources out first as sharp lobes (:func:`detect_lamps`).
+    previous_lamps : int
+        How many of ``previous``'s first lobes were lamps.
+    max_lobes : int
+        The adaptive count's cap (at most ``MAX_LOBES``).
+
+    Returns
+    -------
+    FitResult
+        Lamps first, in radiance units.
     """
     if lobes is not None and not 1 <= int(lobes) <= MAX_LOBES:
         raise ValueError(f"lobes must be 1 … {MAX_LOBES}, got {lobes}")
@@ -517,7 +672,19 @@ def fit_sg(
 
 
 def sg_irradiance(lobes: SGArray, normals: np.ndarray) -> np.ndarray:
-    """∫ L*(v) max(0, n·v) dv of an SG mixture at ``normals (m, 3)``  →  (m, 3)."""
+    """∫ L*(v) max(0, n·v) dv of an SG mixture.
+
+    Parameters
+    ----------
+    lobes : SGArray
+        The mixture (grey or RGB amplitudes).
+    normals : (m, 3) float
+        Unit normals.
+
+    Returns
+    -------
+    (m, 3) float
+    """
     amp = np.asarray(lobes.amplitude, dtype=float)
     amp = np.repeat(amp[:, None], 3, axis=1) if amp.ndim == 1 else amp
     return lobe_irradiance(normals, lobes.axes, lobes.sharpness) @ amp
@@ -525,5 +692,15 @@ def sg_irradiance(lobes: SGArray, normals: np.ndarray) -> np.ndarray:
 
 def relative_rms(estimate: np.ndarray, reference: np.ndarray) -> float:
     """‖estimate − reference‖ / ‖reference‖ over all entries (the irradiance error of
-    docs/method.md §8)."""
+    docs/method.md §8).
+
+    Parameters
+    ----------
+    estimate, reference : array
+        The same shape.
+
+    Returns
+    -------
+    float
+    """
     return float(np.sqrt(np.sum((estimate - reference) ** 2) / np.sum(reference**2)))

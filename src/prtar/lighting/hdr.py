@@ -20,9 +20,21 @@ def merge_exposures(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Merge bracketed exposures into linear radiance (relative units).
 
-    images : k × (h, w, 3) uint8 RGB, the same scene;  times : k exposure times, seconds
-    returns : radiance (h, w, 3) float32 RGB, saturated (h, w) bool — saturated in every
-    exposure
+    Parameters
+    ----------
+    images : list of k (h, w, 3) uint8
+        RGB exposures of the same scene (k ≥ 2).
+    times : list of k float
+        Their exposure times, seconds.
+    samples : int
+        Sample points of Debevec's response calibration.
+
+    Returns
+    -------
+    radiance : (h, w, 3) float32
+        Linear RGB.
+    saturated : (h, w) bool
+        Pixels saturated in every exposure.
     """
     import cv2
 

@@ -72,7 +72,17 @@ def _equirect_sh_weights(h: int, w: int) -> np.ndarray:
 def residual_sh(env: np.ndarray, lobes: SGArray) -> np.ndarray:
     """SH coefficients of L − L*: the map's projection less the lobes' closed-form one.
 
-    env : (H, 2H, 3) equirect;  lobes : the SG light (RGB amplitudes)  →  (9, 3) float
+    Parameters
+    ----------
+    env : (H, 2H, 3) array
+        Equirectangular radiance L.
+    lobes : SGArray
+        The SG light L* (grey or RGB amplitudes).
+
+    Returns
+    -------
+    (9, 3) float
+        Order-3 SH coefficients (``RESIDUAL_SH_ORDER`` bands).
     """
     h, w = env.shape[:2]
     mapped = _equirect_sh_weights(h, w).T @ np.asarray(env, dtype=float).reshape(-1, 3)
@@ -87,13 +97,21 @@ def residual_sh(env: np.ndarray, lobes: SGArray) -> np.ndarray:
 class Light:
     """Diffuse SG lobes + normalised prefiltered cube maps + the source map (world frame, +Z up).
 
-    lobes : SGArray, ≤ 16 lobes (``prtar.lighting.fit.MAX_LOBES``), amplitude (n, 3)
-    prefiltered_levels : list of (6, R_l, R_l, 3) float32 — Γ_L(p, λ_l) / ∫G(·; p, λ_l, 1)
-    sharpness_levels : (7,) float — 21000 … 5
-    environment : (H, 2H, 3) float32 equirect
-    source : dict of metadata (input file, lens, timings, fit error; ``lamp_lobes``: the
-    first so many lobes are detected lamps, ``prtar.lighting.fit.detect_lamps``)
-    residual_sh : (9, 3) float or None — SH of L − L* (module docstring)
+    Parameters
+    ----------
+    lobes : SGArray
+        The diffuse lobes, at most ``prtar.lighting.fit.MAX_LOBES``, amplitude (n, 3).
+    prefiltered_levels : list of (6, R_l, R_l, 3) float32
+        Γ_L(p, λ_l) / ∫G(·; p, λ_l, 1), one cube map per level.
+    sharpness_levels : (L,) float
+        λ_l of each level (``prtar.lighting.prefilter.SHARPNESS_LEVELS``, sharpest first).
+    environment : (H, 2H, 3) float32, optional
+        The equirectangular map at the working resolution.
+    source : dict
+        Metadata: input file, lens, timings, fit error; ``lamp_lobes``: the first so many
+        lobes are detected lamps (``prtar.lighting.fit.detect_lamps``).
+    residual_sh : (9, 3) float, optional
+        SH of L − L* (module docstring); None for a lobes-only light.
     """
 
     lobes: SGArray
@@ -106,7 +124,19 @@ class Light:
 
     def irradiance(self, normals: np.ndarray, hybrid: bool = True) -> np.ndarray:
         """∫ L(v) max(0, n·v) dv: the SG fit's, plus (``hybrid``, when the light has it) the
-        order-3 SH irradiance of the residual L − L*.  normals (n, 3) unit → (n, 3)"""
+        order-3 SH irradiance of the residual L − L*.
+
+        Parameters
+        ----------
+        normals : (n, 3) float
+            Unit normals.
+        hybrid : bool
+            Add the SH residual's irradiance.
+
+        Returns
+        -------
+        (n, 3) float
+        """
         normals = np.asarray(normals, dtype=float)
         if normals.ndim != 2 or normals.shape[1] != 3:
             raise ValueError(f"normals must be (n, 3), got {normals.shape}")
@@ -122,6 +152,15 @@ class Light:
         lobes; a dropped lobe's closed-form SH projection moves into ``residual_sh``, so its
         energy and low-frequency shape stay in the hybrid diffuse term (only its sharp detail
         is lost). A light without a residual, or within the budget, comes back as it is.
+
+        Parameters
+        ----------
+        max_lobes : int
+            The renderer's lobe budget.
+
+        Returns
+        -------
+        Light
         """
         n = len(self.lobes)
         if n <= max_lobes or self.residual_sh is None:
@@ -141,10 +180,19 @@ class Light:
     def split(self, moved: np.ndarray) -> Light:
         """This light with the share ``moved[j]`` of lobe j shaded through the SH residual.
 
-        moved : (n,) in [0, 1] — lobe j keeps amplitude (1 − moved[j]) as a lobe and adds
-        moved[j] × its closed-form SH projection to ``residual_sh`` (the light's total is
-        unchanged to order 3). A lobe moved whole leaves the lobe list (the lamps' count
-        follows). Needs a residual (a light without one comes back as it is).
+        Lobe j keeps amplitude (1 − moved[j]) as a lobe and adds moved[j] × its closed-form
+        SH projection to ``residual_sh`` (the light's total is unchanged to order 3). A lobe
+        moved whole leaves the lobe list (the lamps' count follows). Needs a residual (a light
+        without one comes back as it is).
+
+        Parameters
+        ----------
+        moved : (n,) float
+            Each lobe's share to move, in [0, 1].
+
+        Returns
+        -------
+        Light
         """
         moved = np.clip(np.asarray(moved, dtype=float).reshape(-1), 0.0, 1.0)
         n = len(self.lobes)
@@ -177,8 +225,18 @@ class Light:
     def specular(self, directions: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
         """Γ_L(p, λ) = ∫ G(v; p, λ, 1) L(v) dv from the prefiltered levels.
 
-        directions : (n, 3) unit;  sharpness : (n,) or scalar  →  (n, 3) float;
-        bilinear in direction, linear in ln λ, clamped to the level range.
+        Bilinear in direction, linear in ln λ, clamped to the level range.
+
+        Parameters
+        ----------
+        directions : (n, 3) float
+            Unit lobe axes p.
+        sharpness : (n,) float or float
+            λ.
+
+        Returns
+        -------
+        (n, 3) float
         """
         directions = np.asarray(directions, dtype=float)
         if directions.ndim != 2 or directions.shape[1] != 3:
@@ -190,7 +248,13 @@ class Light:
         )
 
     def save(self, path: str | os.PathLike) -> None:
-        """Write the light file atomically (format in the module docstring)."""
+        """Write the light file atomically (format in the module docstring).
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file to write.
+        """
         amp = np.asarray(self.lobes.amplitude, dtype=np.float64)
         if amp.ndim == 1:
             amp = np.repeat(amp[:, None], 3, axis=1)
@@ -303,6 +367,15 @@ def load(path: str | os.PathLike) -> Light:
     The manifest is checked against its schema, every array's shape and dtype before it is
     decompressed, then the values: unit lobe axes, sharpness in (0, MAX_SHARPNESS],
     amplitudes, levels and the map finite and ≥ 0, the SH residual finite.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The light file.
+
+    Returns
+    -------
+    Light
     """
     path = Path(path)
     if not path.is_file():
@@ -356,8 +429,20 @@ def load(path: str | os.PathLike) -> Light:
 
 
 def working_environment(env: np.ndarray, height: int = WORKING_HEIGHT) -> np.ndarray:
-    """The map at the working resolution: (height, 2·height, 3), or the largest power-of-two
-    height below a smaller map's (at least 16)."""
+    """The map at the working resolution, validated (:func:`validate_radiance`).
+
+    Parameters
+    ----------
+    env : (H, 2H, 3) array
+        Equirectangular radiance.
+    height : int
+        The working rows; a smaller map gets the largest power-of-two height below its own
+        (at least 16).
+
+    Returns
+    -------
+    (h, 2h, 3) float32
+    """
     env = validate_radiance(env)
     h = env.shape[0]
     target = int(height)
@@ -375,11 +460,25 @@ def from_environment(
 ) -> Light:
     """Fit the diffuse lobes and prefilter the specular levels of an equirect map.
 
-    env : (H, 2H, 3) linear radiance, world frame;  lobes : a fixed lobe count, or None to
-    choose it by fit error (``prtar.lighting.fit``);  previous : an earlier Light (or its lobes)
-    for a warm start of the fit (a live feed);  working_height : rows of the map the fit and
-    prefilter run on (256; 128 quarters the prefilter's cost for a live feed, at the price of
-    1.4° instead of 0.7° detail in the sharpest specular levels)
+    Parameters
+    ----------
+    env : (H, 2H, 3) array
+        Linear radiance, world frame.
+    lobes : int, optional
+        A fixed lobe count, or None to choose it by fit error (``prtar.lighting.fit``).
+    previous : Light or SGArray, optional
+        An earlier light (or its lobes) for a warm start of the fit (a live feed).
+    source : dict, optional
+        Metadata to keep in the light's ``source``.
+    working_height : int
+        Rows of the map the fit and prefilter run on: ``WORKING_HEIGHT``, or
+        ``LIVE_WORKING_HEIGHT`` for a live feed (cheaper, at the price of 1.4° instead of
+        0.7° detail in the sharpest specular levels; its cost: docs/benchmarks.md,
+        "Lighting").
+
+    Returns
+    -------
+    Light
     """
     import time
 

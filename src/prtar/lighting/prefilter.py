@@ -51,7 +51,19 @@ MIN_LEVEL_HEIGHT = 16
 
 def level_height(sharpness: float, source_height: int) -> int:
     """Equirect grid height of a level: a power of two with pixel π/H ≤ σ/PIXELS_PER_SIGMA,
-    at most the source's height."""
+    at most the source's height.
+
+    Parameters
+    ----------
+    sharpness : float
+        The level's λ.
+    source_height : int
+        Rows of the source map.
+
+    Returns
+    -------
+    int
+    """
     want = PIXELS_PER_SIGMA * np.pi * np.sqrt(sharpness)
     h = MIN_LEVEL_HEIGHT
     while h < want and h < source_height:
@@ -61,7 +73,18 @@ def level_height(sharpness: float, source_height: int) -> int:
 
 def cube_resolution(height: int) -> int:
     """Cube-map edge for a level on an equirect of ``height`` rows: a face-centre texel
-    (2/R rad) no larger than a grid pixel (π/H), rounded up to a multiple of 8."""
+    (2/R rad) no larger than a grid pixel (π/H), rounded up to a multiple of 8.
+
+    Parameters
+    ----------
+    height : int
+        H, rows of the level's equirect grid.
+
+    Returns
+    -------
+    int
+        R, texels per face edge.
+    """
     return max(8, int(np.ceil(2.0 * height / np.pi / 8.0)) * 8)
 
 
@@ -195,10 +218,21 @@ def prefilter_level(
 ) -> np.ndarray:
     """Normalised prefiltered radiance Γ̄ on an equirect grid of ``height`` rows.
 
-    env : (Hs, 2Hs, 3) source (every pixel contributes);  height : target rows (≤ Hs; the
-    default Hs gives the exact discrete convolution);  spectrum : a cached
-    ``_source_spectrum(env)``
-    returns : (H, 2H, 3) float32 — the kernel-weighted mean radiance at each grid direction
+    Parameters
+    ----------
+    env : (Hs, 2Hs, 3) array
+        Equirectangular source (every pixel contributes).
+    sharpness : float
+        The level's λ.
+    height : int, optional
+        H, target rows (≤ Hs; the default Hs gives the exact discrete convolution).
+    spectrum : array, optional
+        A cached ``_source_spectrum(env)``.
+
+    Returns
+    -------
+    (H, 2H, 3) float32
+        The kernel-weighted mean radiance at each grid direction.
     """
     import scipy.fft
 
@@ -264,8 +298,17 @@ def _grid_to_cube(grid: np.ndarray, resolution: int) -> np.ndarray:
 def prefilter(env: np.ndarray, levels: np.ndarray = SHARPNESS_LEVELS) -> list[np.ndarray]:
     """All prefiltered levels as normalised cube maps.
 
-    env : (H, 2H, 3) equirect (any H; every source pixel contributes to every level)
-    returns : list of (6, R_l, R_l, 3) float32, one per entry of ``levels``
+    Parameters
+    ----------
+    env : (H, 2H, 3) array
+        Equirectangular radiance (any H; every source pixel contributes to every level).
+    levels : (L,) float
+        λ of each level.
+
+    Returns
+    -------
+    list of (6, R_l, R_l, 3) float32
+        One per entry of ``levels``.
     """
     env = np.asarray(env, dtype=np.float32)
     h = env.shape[0]
@@ -288,8 +331,22 @@ def lookup(
 ) -> np.ndarray:
     """Normalised Γ̄(p, λ): bilinear in direction, linear in ln λ, clamped to the range.
 
-    levels : list of (6, R_l, R_l, 3);  directions : (n, 3);  sharpness : (n,) or scalar
-    returns : (n, 3) float32
+    Parameters
+    ----------
+    levels : list of (6, R_l, R_l, 3) float32
+        The prefiltered cube maps.
+    directions : (n, 3) float
+        Lobe axes p.
+    sharpness : (n,) float or float
+        λ.
+    level_sharpness : (L,) float
+        λ_l of each level.
+    padded : list of (6, R_l + 2, R_l + 2, 3) float32, optional
+        :func:`pad_levels` of ``levels``, cached by the caller.
+
+    Returns
+    -------
+    (n, 3) float32
     """
     directions = np.asarray(directions, dtype=float).reshape(-1, 3)
     n = len(directions)
@@ -314,7 +371,17 @@ def lookup(
 
 
 def specular(levels, directions, sharpness, level_sharpness=SHARPNESS_LEVELS, padded=None):
-    """Γ_L(p, λ) = ∫ G(v; p, λ, 1) L(v) dv = Γ̄(p, λ) · ∫G.  →  (n, 3) float"""
+    """Γ_L(p, λ) = ∫ G(v; p, λ, 1) L(v) dv = Γ̄(p, λ) · ∫G.
+
+    Parameters
+    ----------
+    levels, directions, sharpness, level_sharpness, padded
+        As for :func:`lookup`.
+
+    Returns
+    -------
+    (n, 3) float
+    """
     directions = np.asarray(directions, dtype=float).reshape(-1, 3)
     s = np.broadcast_to(np.asarray(sharpness, dtype=float), (len(directions),))
     mean = lookup(levels, directions, s, level_sharpness, padded)
@@ -322,14 +389,36 @@ def specular(levels, directions, sharpness, level_sharpness=SHARPNESS_LEVELS, pa
 
 
 def pad_levels(levels: list[np.ndarray]) -> list[np.ndarray]:
-    """Seam-padded copies of the levels, to pass as ``padded`` to repeated lookups."""
+    """Seam-padded copies of the levels, to pass as ``padded`` to repeated lookups.
+
+    Parameters
+    ----------
+    levels : list of (6, R_l, R_l, 3) float32
+
+    Returns
+    -------
+    list of (6, R_l + 2, R_l + 2, 3) float32
+    """
     return [_pad_cube(level) for level in levels]
 
 
 def brute_force(env: np.ndarray, directions: np.ndarray, sharpness: float, chunk: int = 64):
     """Reference Γ̄: Σ_k w_k G(v_k; p) L_k / Σ_k w_k G(v_k; p) over every pixel of ``env``.
 
-    env : (H, W, 3);  directions : (n, 3)  →  (n, 3) float
+    Parameters
+    ----------
+    env : (H, W, 3) array
+        Equirectangular radiance.
+    directions : (n, 3) float
+        Unit lobe axes p.
+    sharpness : float
+        λ.
+    chunk : int
+        Directions per matrix product (memory).
+
+    Returns
+    -------
+    (n, 3) float
     """
     h, w = env.shape[:2]
     dirs = grids.equirect_directions(h, w).reshape(-1, 3)

@@ -25,6 +25,18 @@ def irradiance_errors(light, normals: int = CHECK_NORMALS) -> dict[str, float]:
     and of SH-L2 projection of the same map.
 
     Reference: Σ_k w_k max(0, n·v_k) L_k over every pixel of the map (CHECK_HEIGHT rows).
+
+    Parameters
+    ----------
+    light : Light
+        A light that keeps its map (``environment``).
+    normals : int
+        Number of Fibonacci normals.
+
+    Returns
+    -------
+    dict of str to float
+        ``irradiance_error_sg``, ``irradiance_error_hybrid``, ``irradiance_error_sh2``.
     """
     env = resample_equirect(light.environment, min(CHECK_HEIGHT, light.environment.shape[0]))
     n = grids.fibonacci_directions(normals)
@@ -38,14 +50,36 @@ def irradiance_errors(light, normals: int = CHECK_NORMALS) -> dict[str, float]:
 
 
 def tonemap(image: np.ndarray, exposure: float) -> np.ndarray:
-    """Reinhard x/(1+x) after scaling by ``exposure``, then sRGB → uint8, same shape."""
+    """Reinhard x/(1+x) after scaling by ``exposure``, then sRGB.
+
+    Parameters
+    ----------
+    image : (..., 3) float
+        Linear radiance.
+    exposure : float
+        Scale before the tone curve.
+
+    Returns
+    -------
+    (..., 3) uint8
+    """
     x = np.maximum(image, 0.0) * exposure
     return (linear_to_srgb(x / (1.0 + x)) * 255.0 + 0.5).astype(np.uint8)
 
 
 def write_preview(path: str | os.PathLike, light, height: int = 128) -> None:
     """PNG of three equirect panels: the map, the SG mixture's radiance, and the irradiance
-    seen by a white Lambertian surface facing each direction (E/π, from the SG fit)."""
+    seen by a white Lambertian surface facing each direction (E/π, from the SG fit).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The PNG to write.
+    light : Light
+        A light that keeps its map (``environment``).
+    height : int
+        Rows of each panel.
+    """
     env = resample_equirect(light.environment, height)
     d = grids.equirect_directions(height, 2 * height).reshape(-1, 3)
     recon = light.lobes.evaluate(d).reshape(env.shape)

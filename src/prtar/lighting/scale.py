@@ -30,13 +30,35 @@ WHITE_CARD = 1.0
 
 
 def card_reading(light: Light) -> float:
-    """The radiance of a white diffuse card in ``light``, averaged over ``CARD_NORMALS``."""
+    """The radiance of a white diffuse card in ``light``, averaged over ``CARD_NORMALS``.
+
+    Parameters
+    ----------
+    light : Light
+
+    Returns
+    -------
+    float
+        Luminance (Rec. 709) of E/π, the light's units.
+    """
     irradiance = light.irradiance(CARD_NORMALS)
     return float(np.mean(irradiance @ LUMINANCE) / np.pi)
 
 
 def scaled(light: Light, factor: float) -> Light:
-    """``light`` with its radiance × ``factor`` (every part of it is linear in the radiance)."""
+    """``light`` with its radiance × ``factor`` (every part of it is linear in the radiance).
+
+    Parameters
+    ----------
+    light : Light
+    factor : float
+        A positive scale.
+
+    Returns
+    -------
+    Light
+        A new light; ``light`` is unchanged.
+    """
     k = float(factor)
     if not (np.isfinite(k) and k > 0):
         raise ValueError(f"factor must be a positive number, got {factor}")
@@ -55,6 +77,15 @@ def scaled(light: Light, factor: float) -> Light:
 
 
 def default_scale(light: Light) -> float:
-    """The factor that makes a white card read ``WHITE_CARD``; 1 for a black light."""
+    """The factor that makes a white card read ``WHITE_CARD``; 1 for a black light.
+
+    Parameters
+    ----------
+    light : Light
+
+    Returns
+    -------
+    float
+    """
     reading = card_reading(light)
     return WHITE_CARD / reading if reading > 0 else 1.0

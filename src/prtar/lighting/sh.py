@@ -25,7 +25,19 @@ from prtar.sg import grids
 
 
 def sh_basis(directions: np.ndarray, order: int) -> np.ndarray:
-    """Real SH basis functions at unit ``directions (n, 3)``  →  (n, order²) float."""
+    """Real SH basis functions.
+
+    Parameters
+    ----------
+    directions : (n, 3) float
+        Unit directions.
+    order : int
+        Number of bands (order² functions).
+
+    Returns
+    -------
+    (n, order²) float
+    """
     d = np.asarray(directions, dtype=float)
     if d.ndim != 2 or d.shape[1] != 3:
         raise ValueError(f"directions must be (n, 3), got {d.shape}")
@@ -61,8 +73,20 @@ def project(
 ) -> np.ndarray:
     """SH coefficients L_lm = Σ_k w_k L(v_k) Y_lm(v_k) (quadrature with solid-angle weights).
 
-    values : (n,) or (n, c);  directions : (n, 3);  weights : (n,) steradians
-    returns : (order²,) or (order², c)
+    Parameters
+    ----------
+    values : (n,) or (n, c) float
+        L at the quadrature directions.
+    directions : (n, 3) float
+        Unit directions.
+    weights : (n,) float
+        Solid angles, steradians.
+    order : int
+        Number of bands.
+
+    Returns
+    -------
+    (order²,) or (order², c) float
     """
     basis = sh_basis(directions, order)
     return (basis * np.asarray(weights, dtype=float)[:, None]).T @ np.asarray(values, dtype=float)
@@ -71,7 +95,16 @@ def project(
 def project_equirect(env: np.ndarray, order: int) -> np.ndarray:
     """:func:`project` of an equirectangular map over all its pixels (``prtar.sg.grids``).
 
-    env : (H, W, c)  →  (order², c)
+    Parameters
+    ----------
+    env : (H, W, c) array
+        Equirectangular map.
+    order : int
+        Number of bands.
+
+    Returns
+    -------
+    (order², c) float
     """
     h, w = env.shape[:2]
     return project(
@@ -83,7 +116,17 @@ def project_equirect(env: np.ndarray, order: int) -> np.ndarray:
 
 
 def cosine_zonal(order: int) -> np.ndarray:
-    """Â_l of max(0, cos θ) for l = 0 … order − 1 (module docstring).  →  (order,) float"""
+    """Â_l of max(0, cos θ) for l = 0 … order − 1 (module docstring).
+
+    Parameters
+    ----------
+    order : int
+        Number of bands.
+
+    Returns
+    -------
+    (order,) float
+    """
     out = np.zeros(int(order))
     for l in range(int(order)):
         if l == 0:
@@ -104,9 +147,18 @@ def cosine_zonal(order: int) -> np.ndarray:
 
 
 def irradiance(coefficients: np.ndarray, normals: np.ndarray) -> np.ndarray:
-    """E(n) = Σ Â_l L_lm Y_lm(n) from SH radiance ``(order², c)`` at ``normals (n, 3)``.
+    """E(n) = Σ Â_l L_lm Y_lm(n) from SH radiance.
 
-    returns : (n,) or (n, c)
+    Parameters
+    ----------
+    coefficients : (order²,) or (order², c) float
+        SH radiance L_lm.
+    normals : (n, 3) float
+        Unit normals.
+
+    Returns
+    -------
+    (n,) or (n, c) float
     """
     coefficients = np.asarray(coefficients, dtype=float)
     order = int(round(sqrt(coefficients.shape[0])))
@@ -127,8 +179,20 @@ def sg_coefficients(
     I_0 = (1 − e)/λ,  I_1 = 1/λ − 1/λ² + e (1/λ + 1/λ²),
     I_2 = (3 J_2 − I_0)/2,  J_2 = ∫ t² e^(λ(t−1)) dt = 1/λ − 2/λ² + 2/λ³ − e (1/λ + 2/λ² + 2/λ³).
 
-    axes : (j, 3) unit;  sharpness : (j,);  amplitude : (j,) or (j, c)  →  (order², c) or
-    (order²,)
+    Parameters
+    ----------
+    axes : (j, 3) float
+        Unit lobe axes.
+    sharpness : (j,) float
+        Lobe sharpness λ.
+    amplitude : (j,) or (j, c) float
+        Lobe amplitude μ.
+    order : int
+        Number of bands, ≤ 3.
+
+    Returns
+    -------
+    (order²,) or (order², c) float
     """
     order = int(order)
     if not 1 <= order <= 3:
@@ -152,7 +216,18 @@ def rotation_matrix(rotation: np.ndarray, order: int) -> np.ndarray:
     c'_j = ∫ f(Rᵀω) Y_j(ω) dω = ∫ f(u) Y_j(R u) du, and each band spans a rotation-invariant
     space, so Y(R u) = Y(u) M exactly and D = Mᵀ; M is solved from the basis at 4·order²
     Fibonacci directions (least squares, well posed).
-    rotation : (3, 3) proper rotation R
+
+    Parameters
+    ----------
+    rotation : (3, 3) or (4, 4) float
+        A proper rotation R (of a 4×4, its upper-left 3×3).
+    order : int
+        Number of bands.
+
+    Returns
+    -------
+    (order², order²) float
+        D.
     """
     rotation = np.asarray(rotation, dtype=float)[:3, :3]
     d = grids.fibonacci_directions(4 * int(order) ** 2)

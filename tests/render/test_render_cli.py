@@ -43,7 +43,7 @@ def test_render_numpy_png_and_composite(asset_file, light_file, tmp_path, capsys
             "numpy",
             "--camera",
             "orbit:30,30,0.9",
-            "--samples",
+            "--aa-samples",
             "1",
         ]
     )
@@ -88,7 +88,7 @@ def test_render_numpy_png_and_composite(asset_file, light_file, tmp_path, capsys
         (["--camera", "orbit:1"], "--camera"),
         (["--camera", "pinhole:1,2"], "--camera"),
         (["--pose", "p.json"], "--pose and --calib"),
-        (["--samples", "0"], "--samples"),
+        (["--aa-samples", "0"], "--aa-samples"),
         (["--refine", "-1"], "--refine"),
         (["--refine", "nan"], "--refine"),
     ],

@@ -59,6 +59,21 @@ def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def check_directions(name: str, v: np.ndarray, ndim: int = 2) -> np.ndarray:
+    """``v`` as a float array, or ValueError naming ``name`` if it is not (n, 3) / (n, m, 3).
+
+    Parameters
+    ----------
+    name : str
+        The argument's name, for the message.
+    v : array
+        Directions.
+    ndim : int
+        2 for (n, 3), 3 for (n, m, 3).
+
+    Returns
+    -------
+    (n, 3) or (n, m, 3) float
+    """
     v = np.asarray(v, dtype=float)
     if v.ndim != ndim or v.shape[-1] != 3:
         want = "(n, 3)" if ndim == 2 else "(n, m, 3)"
@@ -71,9 +86,19 @@ def tangent_frame(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Orthonormal (t, b, n) per point.
 
-    normals : (n, 3) unit;  tangents : (n, 3) or (n, 4) (glTF, w = handedness) or None
-    returns : t, b, n each (n, 3); b = w · n × t. Without tangents t = normalize(ẑ × n),
-    or normalize(x̂ × n) where n is within ~8° of ±ẑ.
+    Without tangents t = normalize(ẑ × n), or normalize(x̂ × n) where n is within ~8° of ±ẑ.
+
+    Parameters
+    ----------
+    normals : (n, 3) float
+        Surface normals (normalised here).
+    tangents : (n, 3) or (n, 4) float, optional
+        Tangents; a fourth column is glTF's handedness w.
+
+    Returns
+    -------
+    t, b, n : (n, 3) float
+        Tangent, bitangent b = w · n × t, and the unit normal.
     """
     n = _unit(np.asarray(normals, dtype=float))
     if tangents is None:
@@ -89,7 +114,19 @@ def tangent_frame(
 
 
 def to_world(local: np.ndarray, t: np.ndarray, b: np.ndarray, n: np.ndarray) -> np.ndarray:
-    """Local-frame vectors ``(k, 3)`` or ``(n, k, 3)`` → world ``(n, k, 3)`` per point frame."""
+    """Local-frame vectors to world, in each point's frame.
+
+    Parameters
+    ----------
+    local : (k, 3) or (n, k, 3) float
+        Vectors in (t, b, n) coordinates (one set for all points, or one per point).
+    t, b, n : (n, 3) float
+        Each point's frame (:func:`tangent_frame`).
+
+    Returns
+    -------
+    (n, k, 3) float
+    """
     local = np.asarray(local, dtype=float)
     if local.ndim == 2:
         local = local[None]
@@ -101,7 +138,19 @@ def to_world(local: np.ndarray, t: np.ndarray, b: np.ndarray, n: np.ndarray) -> 
 
 
 def to_local(v: np.ndarray, t: np.ndarray, b: np.ndarray, n: np.ndarray) -> np.ndarray:
-    """World vectors ``(n, m, 3)`` → local-frame ``(n, m, 3)`` in each point's (t, b, n)."""
+    """World vectors to local-frame coordinates in each point's (t, b, n).
+
+    Parameters
+    ----------
+    v : (n, m, 3) float
+        World vectors.
+    t, b, n : (n, 3) float
+        Each point's frame.
+
+    Returns
+    -------
+    (n, m, 3) float
+    """
     return np.stack([_dot(v, t[:, None]), _dot(v, b[:, None]), _dot(v, n[:, None])], axis=-1)
 
 
@@ -110,10 +159,21 @@ def warp(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Half-vector lobes → incident-direction lobes (eqs. 34–39).
 
-    views : (n, 3) unit o (from the surface towards the eye)
-    axes : (n, k, 3) unit p_D;  sharpness : (n, k) λ_D
-    returns : p_W (n, k, 3) = 2(o·p_D)p_D − o, λ_W (n, k) = λ_D / (4 |p_D·o|)
-    (|p_D·o| is clamped at GRAZING_COS so λ_W stays finite)
+    Parameters
+    ----------
+    views : (n, 3) float
+        Unit o, from the surface towards the eye.
+    axes : (n, k, 3) float
+        Unit half-vector lobe axes p_D.
+    sharpness : (n, k) float
+        Their sharpness λ_D.
+
+    Returns
+    -------
+    axes : (n, k, 3) float
+        p_W = 2(o·p_D)p_D − o.
+    sharpness : (n, k) float
+        λ_W = λ_D / (4 |p_D·o|) (|p_D·o| clamped at GRAZING_COS so λ_W stays finite).
     """
     o = np.asarray(views, dtype=float)[:, None, :]
     cos = _dot(o, axes)
@@ -122,7 +182,19 @@ def warp(
 
 
 def schlick_fresnel(f0: np.ndarray, cos: np.ndarray) -> np.ndarray:
-    """F = F0 + (1 − F0)(1 − cos)^5.  f0 : scalar, (c,), or (..., c);  cos : (...) → (..., c)"""
+    """Schlick's Fresnel F = F0 + (1 − F0)(1 − cos)^5.
+
+    Parameters
+    ----------
+    f0 : float, (c,) or (..., c) float
+        Reflectance at normal incidence.
+    cos : (...) float
+        Cosine of the angle of incidence.
+
+    Returns
+    -------
+    (..., c) float
+    """
     f0 = np.asarray(f0, dtype=float)
     x = (1.0 - np.clip(cos, 0.0, 1.0)) ** 5
     if f0.ndim == 0:
@@ -134,6 +206,17 @@ def smith_ggx_visibility(cos_i: np.ndarray, cos_o: np.ndarray, alpha: np.ndarray
     """Height-correlated Smith G2 / (4 (n·i)(n·o)) for GGX (Heitz 2014), cosines clamped ≥ 0.
 
     V = ½ / ((n·o) √((n·i)²(1−α²) + α²) + (n·i) √((n·o)²(1−α²) + α²))
+
+    Parameters
+    ----------
+    cos_i, cos_o : (...) float
+        n·i and n·o.
+    alpha : (...) float
+        α = roughness², broadcast against the cosines.
+
+    Returns
+    -------
+    (...) float
     """
     ci = np.maximum(cos_i, 0.0)
     co = np.maximum(cos_o, GRAZING_COS)
@@ -148,8 +231,20 @@ def vcavity_over_cosines(
 ) -> np.ndarray:
     """Cook-Torrance's V-cavity shadowing S divided by (n·i)(n·o), finite at grazing angles.
 
-    S = min(1, 2(n·h)(n·o)/(o·h), 2(n·h)(n·i)/(o·h));  returns S / ((n·i)(n·o)) =
+    S = min(1, 2(n·h)(n·o)/(o·h), 2(n·h)(n·i)/(o·h)), so S / ((n·i)(n·o)) =
     min(1/((n·i)(n·o)), 2(n·h)/((o·h)(n·i)), 2(n·h)/((o·h)(n·o))).
+
+    Parameters
+    ----------
+    cos_h, cos_i, cos_o : (...) float
+        n·h, n·i and n·o.
+    o_dot_h : (...) float
+        o·h.
+
+    Returns
+    -------
+    (...) float
+        S / ((n·i)(n·o)).
     """
     ci = np.maximum(cos_i, 1e-6)
     co = np.maximum(cos_o, GRAZING_COS)
@@ -164,7 +259,18 @@ def _half(views: np.ndarray, incident: np.ndarray) -> np.ndarray:
 
 # ------------------------------------------------------------------------ Blinn-Phong
 def blinn_phong_normalization(exponent: np.ndarray, normalization: str = "energy") -> np.ndarray:
-    """M_o for Blinn-Phong: (n+2)/(8π) ("energy") or (n+2)/(2π) ("thesis", eq. 18)."""
+    """M_o for Blinn-Phong: (n+2)/(8π) ("energy") or (n+2)/(2π) ("thesis", eq. 18).
+
+    Parameters
+    ----------
+    exponent : float or (...) float
+        The Blinn-Phong exponent n.
+    normalization : {"energy", "thesis"}
+
+    Returns
+    -------
+    float or (...) float
+    """
     exponent = np.asarray(exponent, dtype=float)
     if normalization == "energy":
         return (exponent + 2.0) / (8.0 * np.pi)
@@ -182,7 +288,19 @@ def blinn_phong_specular(
 ) -> np.ndarray:
     """Analytic ρs = M_o exp(−n(1 − h·n)) (eqs. 18–19).
 
-    normals, views : (n, 3);  incident : (n, m, 3);  exponent : scalar or (n,)  →  (n, m)
+    Parameters
+    ----------
+    normals, views : (n, 3) float
+        Unit normals and unit directions towards the eye.
+    incident : (n, m, 3) float
+        Unit incident directions per point.
+    exponent : float or (n,) float
+        The Blinn-Phong exponent.
+    normalization : {"energy", "thesis"}
+
+    Returns
+    -------
+    (n, m) float
     """
     h = _half(views, incident)
     e = np.broadcast_to(np.asarray(exponent, dtype=float), (len(normals),))[:, None]
@@ -196,7 +314,19 @@ def blinn_phong_lobes(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Blinn-Phong as one warped SG: D(h) = G(h; n, n_exp, 1) exactly, M_o constant.
 
-    returns : axes (n, 1, 3), sharpness (n, 1), amplitude (n, 1)
+    Parameters
+    ----------
+    normals, views : (n, 3) float
+        Unit normals and unit directions towards the eye.
+    exponent : float or (n,) float
+        The Blinn-Phong exponent.
+    normalization : {"energy", "thesis"}
+
+    Returns
+    -------
+    axes : (n, 1, 3) float
+    sharpness : (n, 1) float
+    amplitude : (n, 1) float
     """
     n = np.asarray(normals, dtype=float)
     e = np.broadcast_to(np.asarray(exponent, dtype=float), (len(n),))
@@ -206,7 +336,17 @@ def blinn_phong_lobes(
 
 # ----------------------------------------------------------------------- Cook-Torrance
 def sg_hemisphere_cosine_moment(sharpness: np.ndarray) -> np.ndarray:
-    """∫_{h·n>0} exp(λ(h·n − 1)) (h·n) dω_h = 2π (1/λ − (1 − e^(−λ))/λ²), closed form."""
+    """∫_{h·n>0} exp(λ(h·n − 1)) (h·n) dω_h = 2π (1/λ − (1 − e^(−λ))/λ²), closed form.
+
+    Parameters
+    ----------
+    sharpness : (...) float
+        λ > 0.
+
+    Returns
+    -------
+    (...) float
+    """
     lam = np.asarray(sharpness, dtype=float)
     return 2.0 * np.pi * (1.0 / lam + np.expm1(-lam) / lam**2)
 
@@ -214,7 +354,16 @@ def sg_hemisphere_cosine_moment(sharpness: np.ndarray) -> np.ndarray:
 def cook_torrance_ndf_scale(m: np.ndarray, normalization: str = "energy") -> np.ndarray:
     """Constant c in D(h) = c·exp(−(θ_h/m)²) ≈ G(h; n, 2/m², c) and the matching M_o factor.
 
-    returns c: 1/∫G(h·n)dω_h ("energy"), 1 ("thesis")
+    Parameters
+    ----------
+    m : float or (...) float
+        Cook-Torrance roughness.
+    normalization : {"energy", "thesis"}
+
+    Returns
+    -------
+    float or (...) float
+        c: 1/∫G(h·n)dω_h ("energy"), 1 ("thesis").
     """
     m = np.asarray(m, dtype=float)
     if normalization == "energy":
@@ -226,7 +375,16 @@ def cook_torrance_ndf_scale(m: np.ndarray, normalization: str = "energy") -> np.
 
 def cook_torrance_denominator(normalization: str) -> float:
     """The constant in M_o = F S / (c (n·i)(n·o)): 4 ("energy", the microfacet form) or π
-    ("thesis", eq. 7). The one definition, for the analytic BRDF, its lobes and the GPU."""
+    ("thesis", eq. 7). The one definition, for the analytic BRDF, its lobes and the GPU.
+
+    Parameters
+    ----------
+    normalization : {"energy", "thesis"}
+
+    Returns
+    -------
+    float
+    """
     if normalization == "energy":
         return 4.0
     if normalization == "thesis":
@@ -245,7 +403,22 @@ def cook_torrance_specular(
     """Analytic Cook-Torrance (eqs. 6–7): c·exp(−(θ_h/m)²) F(o·h) S / (d (n·i)(n·o)).
 
     d = 4 ("energy") or π ("thesis"); F Schlick; S the V-cavity term.
-    normals, views : (n, 3);  incident : (n, m, 3);  f0 : (3,)  →  (n, m, 3)
+
+    Parameters
+    ----------
+    normals, views : (n, 3) float
+        Unit normals and unit directions towards the eye.
+    incident : (n, m, 3) float
+        Unit incident directions per point.
+    m : float
+        Roughness.
+    f0 : (3,) float
+        RGB reflectance at normal incidence.
+    normalization : {"energy", "thesis"}
+
+    Returns
+    -------
+    (n, m, 3) float
     """
     n = normals[:, None, :]
     h = _half(views, incident)
@@ -266,7 +439,21 @@ def cook_torrance_lobes(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """One warped SG: D ≈ G(h; n, 2/m², c), times F S / (d (n·i)(n·o)) at the lobe axis.
 
-    returns : axes (n, 1, 3), sharpness (n, 1), amplitude (n, 1, 3)
+    Parameters
+    ----------
+    normals, views : (n, 3) float
+        Unit normals and unit directions towards the eye.
+    m : float
+        Roughness.
+    f0 : (3,) float
+        RGB reflectance at normal incidence.
+    normalization : {"energy", "thesis"}
+
+    Returns
+    -------
+    axes : (n, 1, 3) float
+    sharpness : (n, 1) float
+    amplitude : (n, 1, 3) float
     """
     n = np.asarray(normals, dtype=float)
     o = np.asarray(views, dtype=float)
@@ -285,7 +472,19 @@ def _cook_torrance_mo(n, o, h, i, f0, normalization):
 
 # ------------------------------------------------------------------------------- GGX
 def ggx_ndf(cos_h: np.ndarray, alpha: np.ndarray) -> np.ndarray:
-    """Trowbridge-Reitz / GGX NDF D(h) = α² / (π ((n·h)²(α² − 1) + 1)²), 0 below the horizon."""
+    """Trowbridge-Reitz / GGX NDF D(h) = α² / (π ((n·h)²(α² − 1) + 1)²), 0 below the horizon.
+
+    Parameters
+    ----------
+    cos_h : (...) float
+        n·h.
+    alpha : (...) float
+        α = roughness², broadcast against ``cos_h``.
+
+    Returns
+    -------
+    (...) float
+    """
     a2 = np.asarray(alpha, dtype=float) ** 2
     c = np.asarray(cos_h, dtype=float)
     d = a2 / (np.pi * (c * c * (a2 - 1.0) + 1.0) ** 2)
@@ -347,7 +546,19 @@ def ggx_table(lobe_count: int = 2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     ∫ D (h·n) dω_h = 1 held, row by row from smooth to rough, each row warm-started from the
     last so the table is continuous. Lobes are ordered sharpest first.
 
-    returns : roughness (N,), scaled_sharpness s (N, k), scaled_amplitude a (N, k)
+    Parameters
+    ----------
+    lobe_count : int
+        k, lobes per row.
+
+    Returns
+    -------
+    roughness : (N,) float
+        The rows' roughness.
+    scaled_sharpness : (N, k) float
+        s.
+    scaled_amplitude : (N, k) float
+        a.
     """
     if lobe_count not in (1, 2, 3):
         raise PrtarError(f"GGX lobe count must be 1, 2 or 3, got {lobe_count}")
@@ -380,8 +591,21 @@ def ggx_ndf_lobes(
 
     r = clamp(roughness, 0.1, 1); x = (r − r_0)/(r_1 − r_0)·(N − 1); row i = floor(x), f = x − i;
     s = mix(s[i], s[i+1], f), a = mix(a[i], a[i+1], f); α = r²; λ = s/α²; c = a/(πα²).
-    normals : (n, 3);  roughness : scalar or (n,)
-    returns : axes (n, k, 3), sharpness (n, k), amplitude (n, k)
+
+    Parameters
+    ----------
+    normals : (n, 3) float
+        Unit normals, the lobes' axis.
+    roughness : float or (n,) float
+        GGX roughness r.
+    lobe_count : int
+        k, lobes per point (a table of :func:`ggx_table`).
+
+    Returns
+    -------
+    axes : (n, k, 3) float
+    sharpness : (n, k) float
+    amplitude : (n, k) float
     """
     n = np.asarray(normals, dtype=float)
     rough, s_tab, a_tab = ggx_table(lobe_count)
@@ -398,7 +622,18 @@ def ggx_ndf_lobes(
 
 def ggx_roughness(roughness, count: int) -> np.ndarray:
     """Per-point GGX roughness clamped to the table's range ``[GGX_ROUGHNESS_MIN,
-    GGX_ROUGHNESS_MAX]``.  roughness : scalar or (count,)  →  (count,)"""
+    GGX_ROUGHNESS_MAX]``.
+
+    Parameters
+    ----------
+    roughness : float or (count,) float
+    count : int
+        Number of points.
+
+    Returns
+    -------
+    (count,) float
+    """
     r = np.broadcast_to(np.asarray(roughness, dtype=float), (count,))
     return np.clip(r, GGX_ROUGHNESS_MIN, GGX_ROUGHNESS_MAX)
 
@@ -414,8 +649,20 @@ def ggx_specular(
 ) -> np.ndarray:
     """Analytic GGX microfacet BRDF D F V (glTF 2.0 metallic-roughness specular).
 
-    normals, views : (n, 3);  incident : (n, m, 3);  roughness : scalar or (n,) (α = r²,
-    clamped to the table's range like the lobes);  f0 : (3,) or (n, 3)  →  (n, m, 3)
+    Parameters
+    ----------
+    normals, views : (n, 3) float
+        Unit normals and unit directions towards the eye.
+    incident : (n, m, 3) float
+        Unit incident directions per point.
+    roughness : float or (n,) float
+        r (α = r²), clamped to the table's range like the lobes.
+    f0 : (3,) or (n, 3) float
+        RGB reflectance at normal incidence.
+
+    Returns
+    -------
+    (n, m, 3) float
     """
     nrm = normals[:, None, :]
     r = ggx_roughness(roughness, len(normals))
@@ -435,7 +682,22 @@ def ggx_lobes(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Warped GGX lobes with F(o·n) and the Smith visibility at each lobe axis.
 
-    f0 : (3,) or (n, 3)  →  axes (n, k, 3), sharpness (n, k), amplitude (n, k, 3)
+    Parameters
+    ----------
+    normals, views : (n, 3) float
+        Unit normals and unit directions towards the eye.
+    roughness : float or (n,) float
+        GGX roughness r.
+    f0 : (3,) or (n, 3) float
+        RGB reflectance at normal incidence.
+    lobe_count : int
+        k, lobes per point.
+
+    Returns
+    -------
+    axes : (n, k, 3) float
+    sharpness : (n, k) float
+    amplitude : (n, k, 3) float
     """
     n = np.asarray(normals, dtype=float)
     o = np.asarray(views, dtype=float)
@@ -451,14 +713,38 @@ def ggx_lobes(
 
 # ------------------------------------------------------------------ anisotropic models
 def ward_ndf_local(local_h: np.ndarray, alpha_x: float, alpha_y: float) -> np.ndarray:
-    """Ward's exp(−tan²θ_h (cos²φ/αx² + sin²φ/αy²)) for local half vectors (..., 3)."""
+    """Ward's exp(−tan²θ_h (cos²φ/αx² + sin²φ/αy²)).
+
+    Parameters
+    ----------
+    local_h : (..., 3) float
+        Unit half vectors in (t, b, n) coordinates.
+    alpha_x, alpha_y : float
+        Roughness along t and b.
+
+    Returns
+    -------
+    (...) float
+    """
     hz = np.maximum(local_h[..., 2], 1e-12)
     e = ((local_h[..., 0] / alpha_x) ** 2 + (local_h[..., 1] / alpha_y) ** 2) / hz**2
     return np.where(local_h[..., 2] > 0, np.exp(-e), 0.0)
 
 
 def ashikhmin_shirley_ndf_local(local_h: np.ndarray, nu: float, nv: float) -> np.ndarray:
-    """Ashikhmin-Shirley's (n·h)^((nu cos²φ + nv sin²φ)) for local half vectors (..., 3)."""
+    """Ashikhmin-Shirley's (n·h)^((nu cos²φ + nv sin²φ)).
+
+    Parameters
+    ----------
+    local_h : (..., 3) float
+        Unit half vectors in (t, b, n) coordinates.
+    nu, nv : float
+        Exponents along t and b.
+
+    Returns
+    -------
+    (...) float
+    """
     hx, hy, hz = local_h[..., 0], local_h[..., 1], np.clip(local_h[..., 2], 1e-12, 1.0)
     s2 = np.maximum(hx * hx + hy * hy, 1e-300)
     e = (nu * hx * hx + nv * hy * hy) / s2
@@ -470,13 +756,28 @@ def fit_anisotropic_ndf(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
     """Fit isotropic SGs, placed along the wider tangent axis, to an anisotropic NDF.
 
-    ndf : callable(local_h (..., 3)) → (...), peaked at +z with Gaussian-like widths
-    width_x, width_y : its angular widths (radians) along t and b, for the grid and start
     The 2M + 1 lobes sit at gnomonic offsets j·δ (j = −M … M) along the wider axis, all with
     one sharpness λ; M = min(max_pairs, ⌈1.5 (ratio − 1)⌉). (δ, λ) are found by Nelder-Mead,
     the amplitudes (equal for ±j) by non-negative least squares for each (δ, λ) — variable
     projection — on a gnomonic grid of ±5 widths weighted by dω_h (trapezoid).
-    returns : local axes (k, 3), sharpness (k,), amplitude (k,), relative L2 error over dω_h
+
+    Parameters
+    ----------
+    ndf : callable
+        ``ndf(local_h (..., 3)) -> (...)``, peaked at +z with Gaussian-like widths.
+    width_x, width_y : float
+        Its angular widths along t and b, radians, for the grid and the start.
+    max_pairs : int
+        The most lobe pairs ±j.
+
+    Returns
+    -------
+    axes : (k, 3) float
+        Local-frame lobe axes.
+    sharpness : (k,) float
+    amplitude : (k,) float
+    error : float
+        Relative L2 error of the fit over dω_h.
     """
     from scipy.optimize import minimize, nnls
 
@@ -528,20 +829,56 @@ def fit_anisotropic_ndf(
 
 
 def ward_mo(alpha_x: float, alpha_y: float, ci: np.ndarray, co: np.ndarray) -> np.ndarray:
-    """Ward's M_o = 1 / (4π αx αy √((n·i)(n·o))), cosines already clamped above 0."""
+    """Ward's M_o = 1 / (4π αx αy √((n·i)(n·o))).
+
+    Parameters
+    ----------
+    alpha_x, alpha_y : float
+        Roughness along t and b.
+    ci, co : (...) float
+        n·i and n·o, already clamped above 0.
+
+    Returns
+    -------
+    (...) float
+    """
     return 1.0 / (4 * np.pi * alpha_x * alpha_y * np.sqrt(ci * co))
 
 
 def ashikhmin_shirley_mo(nu: float, nv: float, hi, ci, co) -> np.ndarray:
-    """Ashikhmin-Shirley's M_o without Fresnel: √((nu+1)(nv+1)) / (8π (h·i) max(n·i, n·o)),
-    cosines already clamped above 0."""
+    """Ashikhmin-Shirley's M_o without Fresnel: √((nu+1)(nv+1)) / (8π (h·i) max(n·i, n·o)).
+
+    Parameters
+    ----------
+    nu, nv : float
+        Exponents along t and b.
+    hi, ci, co : (...) float
+        h·i, n·i and n·o, already clamped above 0.
+
+    Returns
+    -------
+    (...) float
+    """
     return np.sqrt((nu + 1) * (nv + 1)) / (8 * np.pi * hi * np.maximum(ci, co))
 
 
 def ward_specular(normals, views, incident, alpha_x, alpha_y, tangents=None) -> np.ndarray:
     """Analytic Ward: exp(−tan²θ_h(cos²φ/αx² + sin²φ/αy²)) / (4π αx αy √((n·i)(n·o))).
 
-    normals, views : (n, 3);  incident : (n, m, 3)  →  (n, m)
+    Parameters
+    ----------
+    normals, views : (n, 3) float
+        Unit normals and unit directions towards the eye.
+    incident : (n, m, 3) float
+        Unit incident directions per point.
+    alpha_x, alpha_y : float
+        Roughness along t and b.
+    tangents : (n, 3) or (n, 4) float, optional
+        As for :func:`tangent_frame`.
+
+    Returns
+    -------
+    (n, m) float
     """
     t, b, n = tangent_frame(normals, tangents)
     h = to_local(_half(views, incident), t, b, n)
@@ -555,7 +892,23 @@ def ashikhmin_shirley_specular(normals, views, incident, nu, nv, f0, tangents=No
     """Analytic Ashikhmin-Shirley specular term (2000):
 
     √((nu+1)(nv+1)) / (8π) · (n·h)^(nu cos²φ + nv sin²φ) / ((h·i) max(n·i, n·o)) · F(h·i)
-    normals, views : (n, 3);  incident : (n, m, 3);  f0 : (3,)  →  (n, m, 3)
+
+    Parameters
+    ----------
+    normals, views : (n, 3) float
+        Unit normals and unit directions towards the eye.
+    incident : (n, m, 3) float
+        Unit incident directions per point.
+    nu, nv : float
+        Exponents along t and b.
+    f0 : (3,) float
+        RGB reflectance at normal incidence.
+    tangents : (n, 3) or (n, 4) float, optional
+        As for :func:`tangent_frame`.
+
+    Returns
+    -------
+    (n, m, 3) float
     """
     t, b, n = tangent_frame(normals, tangents)
     hw = _half(views, incident)
@@ -578,8 +931,24 @@ def anisotropic_lobes(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Warp fitted local lobes (from :func:`fit_anisotropic_ndf`) and apply M_o at each axis.
 
-    model : "ward" (params alpha_x, alpha_y) or "ashikhmin-shirley" (nu, nv, f0)
-    returns : axes (n, k, 3), sharpness (n, k), amplitude (n, k, 3)
+    Parameters
+    ----------
+    model : {"ward", "ashikhmin-shirley"}
+        The BRDF.
+    local_lobes : (axes (k, 3), sharpness (k,), amplitude (k,))
+        :func:`fit_anisotropic_ndf`'s lobes, in the local frame.
+    normals, views : (n, 3) float
+        Unit normals and unit directions towards the eye.
+    params : dict
+        ``alpha_x``, ``alpha_y`` (Ward) or ``nu``, ``nv``, ``f0`` (Ashikhmin-Shirley).
+    tangents : (n, 3) or (n, 4) float, optional
+        As for :func:`tangent_frame`.
+
+    Returns
+    -------
+    axes : (n, k, 3) float
+    sharpness : (n, k) float
+    amplitude : (n, k, 3) float
     """
     t, b, n = tangent_frame(normals, tangents)
     o = np.asarray(views, dtype=float)
@@ -605,7 +974,20 @@ def anisotropic_lobes(
 def lafortune_specular(normals, views, incident, lobes, tangents=None) -> np.ndarray:
     """Analytic Lafortune: Σ_j max(0, Cx o_x i_x + Cy o_y i_y + Cz o_z i_z)^n_j (local frame).
 
-    lobes : (L, 4) rows (Cx, Cy, Cz, n);  returns (n, m)
+    Parameters
+    ----------
+    normals, views : (n, 3) float
+        Unit normals and unit directions towards the eye.
+    incident : (n, m, 3) float
+        Unit incident directions per point.
+    lobes : (L, 4) float
+        Rows (Cx, Cy, Cz, n).
+    tangents : (n, 3) or (n, 4) float, optional
+        As for :func:`tangent_frame`.
+
+    Returns
+    -------
+    (n, m) float
     """
     t, b, n = tangent_frame(normals, tangents)
     lo = to_local(np.asarray(views, float)[:, None, :], t, b, n)  # (n, 1, 3)
@@ -628,7 +1010,20 @@ def lafortune_lobes(
 
     With w = Cx o_x t + Cy o_y b + Cz o_z n, the lobe is (w·i)^n = |w|^n (ŵ·i)^n ≈
     G(i; ŵ, n, |w|^n) (cosⁿ ≈ exp(n(cos − 1)), exact in the small-angle limit).
-    lobes : (L, 4);  returns axes (n, L, 3), sharpness (n, L), amplitude (n, L)
+    Parameters
+    ----------
+    normals, views : (n, 3) float
+        Unit normals and unit directions towards the eye.
+    lobes : (L, 4) float
+        Rows (Cx, Cy, Cz, n).
+    tangents : (n, 3) or (n, 4) float, optional
+        As for :func:`tangent_frame`.
+
+    Returns
+    -------
+    axes : (n, L, 3) float
+    sharpness : (n, L) float
+    amplitude : (n, L) float
     """
     t, b, n = tangent_frame(normals, tangents)
     lo = to_local(np.asarray(views, float)[:, None, :], t, b, n)[:, 0, :]  # (n, 3)

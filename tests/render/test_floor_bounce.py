@@ -99,16 +99,30 @@ def test_black_floor_renders_todays_pixels():
         for key in today:
             np.testing.assert_array_equal(got[key], today[key])
     # an asset without the weights (written before them) renders as before, whatever the
-    # albedo
+    # albedo, and so does any asset with no bounce gathered
     import dataclasses
 
-    bare = dataclasses.replace(asset, floor_bounce_indptr=None, floor_bounce_stride=0)
+    from prtar.render.settings import Shading
+
+    bare = dataclasses.replace(
+        asset,
+        floor_bounce_indptr=None,
+        floor_bounce_stride=0,
+        object_bounce_indptr=None,
+        floor_object_indptr=None,
+    )
     got = reference.render(bare, light, material, camera, floor_albedo=0.5)
     np.testing.assert_array_equal(got["color"], today["color"])
+    none = Shading(specular_aa="off", bounces=0)
+    got = reference.render(asset, light, material, camera, floor_albedo=0.5, shading=none)
+    for key in today:
+        np.testing.assert_array_equal(got[key], today[key])
     lit = reference.render(asset, light, material, camera, floor_albedo=0.5)
     assert (lit["color"] > today["color"] + 1e-6).any()
     assert (lit["color"] >= today["color"] - 1e-6).all()
-    np.testing.assert_array_equal(lit["floor_ratio"], today["floor_ratio"])
+    # the object's light only adds to the floor's
+    assert (lit["floor_ratio"] > today["floor_ratio"] + 1e-4).any()
+    assert (lit["floor_ratio"] >= today["floor_ratio"] - 1e-6).all()
 
 
 @pytest.mark.parametrize("albedo", [-0.1, 1.5, (0.5, 0.5), float("nan")])

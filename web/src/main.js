@@ -324,6 +324,15 @@ class Viewer {
   updateFloor(light) {
     const weights = light.textures.floor_weights.data;
     const ratio = floorShadowRatio(this.floorRuns.indptr, this.floorRuns.runs, weights);
+    // the object's bounce light on the floor (prtar.render.indirect), when exported with it
+    const added = light.textures.floor_light;
+    if (added) {
+      if (added.data.length !== ratio.length) {
+        throw new Error(`${light.header.name}: its floor light is for ${added.data.length / 3} ` +
+          `receivers, this asset has ${ratio.length / 3}; export the light with this asset`);
+      }
+      for (let k = 0; k < ratio.length; k++) ratio[k] = Math.max(ratio[k] + added.data[k], 0);
+    }
     this.floorRatio = ratio;
     const data = this.floorGrid.image.data;
     for (let k = 0; k < ratio.length / 3; k++) {

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prtar.render import hybrid as hybrid_
+from prtar.render import indirect as indirect_
 from prtar.render import raster, settings, shading
 from prtar.render.camera import Camera
 from prtar.render.geometry import (  # noqa: F401 - also reference's API
@@ -102,7 +103,7 @@ class Scene:
     asset: object
     face_parts: np.ndarray | None = None  # (f,) the part of each face (None: one part)
     _floor_cache: list = field(default_factory=list, repr=False)  # [(light, floor lighting)]
-    _bounce_cache: list = field(default_factory=list, repr=False)  # [(light, albedo, bounce)]
+    _bounce_cache: list = field(default_factory=list, repr=False)  # [(light, material, key, gi)]
     _splits: list = field(default_factory=list, repr=False)  # [hybrid.LightSplits]
 
     def floor_lighting(self, light) -> tuple[np.ndarray, np.ndarray]:
@@ -117,18 +118,27 @@ class Scene:
         """The receivers' RGB ratio for ``light`` (computed once per light).  (gy·gx, 3)"""
         return self.floor_lighting(light)[0]
 
-    def floor_bounce(self, light, albedo) -> np.ndarray | None:
-        """The floor's bounce irradiance at every vertex (``shading.asset_floor_bounce``;
-        once per light and albedo), or None: a black floor, or an asset without the weights.
-        →  (n, 3) | None"""
+    def indirect(
+        self, light, albedo, material, bounces: int, cosine=shading.DEFAULT_COSINE
+    ) -> indirect_.Indirect:
+        """The floor's and the object's bounce light (``prtar.render.indirect.solve``; once
+        per light, albedo, material and bounce count): the irradiance it adds at every
+        vertex, None without global illumination, and the receivers' ratio."""
         rgb = shading.floor_albedo_rgb(albedo)
-        if rgb is None or not self.has_floor:
-            return None
+        key = (None if rgb is None else tuple(rgb), int(bounces), str(cosine))
         cached = self._bounce_cache[0] if self._bounce_cache else None
-        if cached is None or cached[0] is not light or not np.array_equal(cached[1], rgb):
-            bounce = shading.asset_floor_bounce(self.asset, self.floor_lighting(light), rgb)
-            self._bounce_cache[:] = [(light, rgb, bounce)]
-        return self._bounce_cache[0][2]
+        if (
+            cached is None
+            or cached[0] is not light
+            or cached[1] is not material
+            or cached[2] != key
+        ):
+            lighting = self.floor_lighting(light) if self.has_floor else None
+            solved = indirect_.solve(
+                self.asset, light, material, rgb, bounces, cosine, self.ssdf, lighting
+            )
+            self._bounce_cache[:] = [(light, material, key, solved)]
+        return self._bounce_cache[0][3]
 
     def ensure_tangents(self, material) -> None:
         """Compute the corner tangents (once) when ``material`` has a normal map."""
@@ -297,8 +307,12 @@ def fragments(
     )
 
 
-def floor_ratio_at(scene: Scene, points: np.ndarray, light) -> np.ndarray:
-    """RGB shadow ratio at floor points (m, 3): 1 off the receiver grid.  returns : (m, 3)"""
+def floor_ratio_at(scene: Scene, points: np.ndarray, light, ratios=None) -> np.ndarray:
+    """RGB shadow ratio at floor points (m, 3): 1 off the receiver grid.
+
+    ratios : (p, 3) the receivers' ratio (default: the light's direct one,
+    :meth:`Scene.floor_ratios`; ``prtar.render.indirect`` gives the one with the object's
+    light)  →  (m, 3)"""
     ratio = np.ones((len(points), 3))
     if not scene.has_floor or len(points) == 0:
         return ratio
@@ -308,7 +322,10 @@ def floor_ratio_at(scene: Scene, points: np.ndarray, light) -> np.ndarray:
         world_to_local = np.linalg.inv(local_to_world)
         points = points @ world_to_local[:3, :3].T + world_to_local[:3, 3]
     inside, values = shading.floor_grid_interpolate(
-        points, a.floor_points, a.floor_shape, scene.floor_ratios(light)
+        points,
+        a.floor_points,
+        a.floor_shape,
+        scene.floor_ratios(light) if ratios is None else ratios,
     )
     if inside.any():
         coords = shading.floor_grid_coords(points[inside], a.floor_points, a.floor_shape)
@@ -416,9 +433,10 @@ def render(
     cosine, specular_aa, hybrid, max_lobes, visible_part
         Single fields of ``shading`` given directly (None: ``shading``'s own).
     floor_albedo : float or (3,) float, optional
-        The floor's albedo ρ_f: its bounce light (``prtar.visibility.bounce``) joins the
-        diffuse term where the asset keeps the floor-bounce weights. None or 0: a black
-        floor (the images as without it).
+        The real floor's albedo ρ_f; giving it turns global illumination on
+        (``prtar.render.indirect``: the floor's and the object's bounce light on the object,
+        per vertex as the SH residual, and the object's light in the floor's ratio, over
+        ``shading.bounces`` bounces). None or 0: the direct light alone.
 
     Returns
     -------
@@ -451,7 +469,8 @@ def render(
 
         scene.face_parts = face_parts(material, len(scene.faces))
     light = scene.hybrid_light(light, cosine, max_lobes, hybrid)
-    bounce = scene.floor_bounce(light, floor_albedo)
+    gi = scene.indirect(light, floor_albedo, material, chosen.bounces, cosine)
+    bounce = gi.vertex
     h, w = camera.height, camera.width
     pixels, pixel_of = sample_pixels(w, h, samples)
     n = len(pixels)
@@ -482,7 +501,7 @@ def render(
                 np.add.at(sums[k], hit_owner, shaded[k])
             np.add.at(coverage, hit_owner, 1.0)
         if frag.on_floor.any():
-            ratio[frag.on_floor] = floor_ratio_at(scene, frag.floor_points, light)
+            ratio[frag.on_floor] = floor_ratio_at(scene, frag.floor_points, light, gi.floor_ratio)
         np.add.at(ratio_sum, owner, ratio)
         if progress is not None:
             progress(sl.stop, n)

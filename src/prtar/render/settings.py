@@ -23,6 +23,7 @@ from dataclasses import dataclass, fields, replace
 from enum import StrEnum
 
 from prtar.errors import PrtarError
+from prtar.render import indirect as indirect_
 from prtar.render import shading as shading_
 
 #: The adaptive supersampling's threshold when it is on: a pixel is refined where its colour
@@ -104,6 +105,9 @@ class Shading:
     max_components : int or None
         A frame budget in SSDF PCA components (the first ones, the best smaller PCA);
         None: all.
+    bounces : int
+        Bounces of indirect light gathered when the floor has an albedo
+        (``prtar.render.indirect``; 0: the direct light alone).
     """
 
     cosine: Cosine = Cosine(shading_.DEFAULT_COSINE)
@@ -112,6 +116,7 @@ class Shading:
     hybrid: bool = shading_.DEFAULT_HYBRID
     max_lobes: int | None = None
     max_components: int | None = None
+    bounces: int = indirect_.DEFAULT_BOUNCES
 
     def __post_init__(self):
         set_ = object.__setattr__
@@ -122,6 +127,9 @@ class Shading:
         set_(self, "hybrid", bool(self.hybrid))
         set_(self, "max_lobes", _budget(self.max_lobes, "max_lobes"))
         set_(self, "max_components", _budget(self.max_components, "max_components"))
+        if isinstance(self.bounces, bool) or int(self.bounces) != self.bounces or self.bounces < 0:
+            raise ValueError(f"bounces must be an integer ≥ 0, got {self.bounces!r}")
+        set_(self, "bounces", int(self.bounces))
 
 
 @dataclass(frozen=True)

@@ -68,14 +68,14 @@ def select_rays(
 
 
 @numba.njit(nogil=True, cache=True)
-def select_floor_rays(
-    points, normals, dirs, solid, offset, origins, ray_dirs, lengths, weights, owner
+def select_hemisphere_rays(
+    points, normals, dirs, solid, offset, floor, origins, ray_dirs, lengths, weights, owner, which
 ):  # pragma: no cover - compiled
-    """The rays of ``prtar.visibility.bounce``: from each point along every grid direction
-    below the horizon in front of its tangent plane (dirs (l, 3) with ω_z < 0), each ending
-    on the floor z = 0 → origins, ray_dirs (cap, 3) float32, lengths (cap,) float32, the
-    cosine-weighted solid angle weights (cap,) float64 and the point each belongs to
-    owner (cap,) int64; returns the count."""
+    """The rays of ``prtar.visibility.bounce.bounce_weights``: from each point along every
+    grid direction in front of its tangent plane, those below the horizon ending on the floor
+    z = 0 when ``floor`` (the rest at infinity) → origins, ray_dirs (cap, 3) float32, lengths
+    (cap,) float32, the cosine-weighted solid angle weights (cap,) float64, the point each
+    belongs to owner (cap,) int64 and its direction which (cap,) int64; returns the count."""
     m, l = points.shape[0], dirs.shape[0]
     count = 0
     for i in range(m):
@@ -97,8 +97,12 @@ def select_floor_rays(
             ray_dirs[count, 0] = dx
             ray_dirs[count, 1] = dy
             ray_dirs[count, 2] = dz
-            lengths[count] = max(height / -dz, 1e-12)
+            if floor and dz < 0.0:
+                lengths[count] = max(height / -dz, 1e-12)
+            else:
+                lengths[count] = np.inf
             weights[count] = cos * solid[j]
             owner[count] = i
+            which[count] = j
             count += 1
     return count

@@ -68,6 +68,7 @@ from msgspec import Meta
 from prtar import checks
 from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
+from prtar.visibility import bounce
 from prtar.visibility.mesh import _TEXTURE_SLOTS, Part, _FirstPart, whole
 
 FORMAT = "prtar-asset"
@@ -102,6 +103,12 @@ ARRAYS: dict[str, tuple[tuple[str | int, ...], tuple[str, ...]]] = {
     "floor_bounce_indptr": (("n1",), ("int64",)),
     "floor_bounce_indices": (("z",), ("uint16", "int32")),
     "floor_bounce_weights": (("z",), ("float16", "float32")),
+    "object_bounce_indptr": (("n1",), ("int64",)),
+    "object_bounce_indices": (("zo",), ("uint16", "int32")),
+    "object_bounce_weights": (("zo",), ("float16", "float32")),
+    "floor_object_indptr": (("p1",), ("int64",)),
+    "floor_object_indices": (("zf",), ("uint16", "int32")),
+    "floor_object_weights": (("zf",), ("float16", "float32")),
 }
 
 
@@ -145,6 +152,38 @@ class Asset(_FirstPart):
     floor_bounce_indices: np.ndarray | None = None
     floor_bounce_weights: np.ndarray | None = None
     floor_bounce_stride: int = 0
+    object_bounce_indptr: np.ndarray | None = None
+    object_bounce_indices: np.ndarray | None = None
+    object_bounce_weights: np.ndarray | None = None
+    floor_object_indptr: np.ndarray | None = None
+    floor_object_indices: np.ndarray | None = None
+    floor_object_weights: np.ndarray | None = None
+
+    def object_bounce(self):
+        """F, each vertex's cosine-weighted solid angle of every vertex it sees on the object
+        (``prtar.visibility.bounce``), or None when the asset keeps none.
+        →  scipy.sparse CSR (n, n) float32"""
+        if self.object_bounce_indptr is None:
+            return None
+        return bounce.vertex_matrix(
+            self.object_bounce_indptr,
+            self.object_bounce_indices,
+            self.object_bounce_weights,
+            len(self.vertices),
+        )
+
+    def floor_object(self):
+        """G, each floor receiver's cosine-weighted solid angle of every vertex it sees
+        (``prtar.visibility.floor.floor_pass``), or None when the asset keeps none.
+        →  scipy.sparse CSR (p, n) float32"""
+        if self.floor_object_indptr is None:
+            return None
+        return bounce.vertex_matrix(
+            self.floor_object_indptr,
+            self.floor_object_indices,
+            self.floor_object_weights,
+            len(self.vertices),
+        )
 
     def floor_bounce(self):
         """W, each vertex's cosine-weighted solid angle of every floor cell it sees
@@ -152,9 +191,7 @@ class Asset(_FirstPart):
         →  scipy.sparse CSR (n, cells + 1) float32"""
         if self.floor_bounce_indptr is None or not self.floor_bounce_stride:
             return None
-        from prtar.visibility.bounce import weight_matrix
-
-        return weight_matrix(
+        return bounce.weight_matrix(
             self.floor_bounce_indptr,
             self.floor_bounce_indices,
             self.floor_bounce_weights,
@@ -247,6 +284,14 @@ class Asset(_FirstPart):
             "floor_bounce_stride": int(self.floor_bounce_stride)
             if self.floor_bounce_indptr is not None
             else 0,
+            "object_bounce": 0
+            if self.object_bounce_indptr is None
+            else int(len(self.object_bounce_weights)),
+            "has_object_bounce": self.object_bounce_indptr is not None,
+            "floor_object": 0
+            if self.floor_object_indptr is None
+            else int(len(self.floor_object_weights)),
+            "has_floor_object": self.floor_object_indptr is not None,
             "parts": [
                 {
                     "name": part.name,
@@ -297,6 +342,8 @@ def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], tuple[str, ...
         "b": (manifest["directions"] + 7) // 8,
         "n1": manifest["vertices"] + 1,
         "z": manifest.get("floor_bounce", 0),
+        "zo": manifest.get("object_bounce", 0),
+        "zf": manifest.get("floor_object", 0),
     }
     out = {}
     for name, (shape, dtypes) in ARRAYS.items():
@@ -309,6 +356,10 @@ def _expected(manifest: dict) -> dict[str, tuple[tuple[int, ...], tuple[str, ...
         if name.startswith("visibility_sample") and not manifest.get("visibility_sample", 0):
             continue
         if name.startswith("floor_bounce") and not manifest.get("floor_bounce_stride", 0):
+            continue
+        if name.startswith("object_bounce") and not manifest.get("has_object_bounce", False):
+            continue
+        if name.startswith("floor_object") and not manifest.get("has_floor_object", False):
             continue
         out[name] = (
             tuple(counts[s] if isinstance(s, str) else s for s in shape),
@@ -463,6 +514,10 @@ class _Manifest(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
     visibility_sample: checks.Count = 0
     floor_bounce: checks.Count = 0
     floor_bounce_stride: Annotated[int, Meta(ge=0, le=MAX_RESOLUTION)] = 0
+    object_bounce: checks.Count = 0
+    has_object_bounce: bool = False
+    floor_object: checks.Count = 0
+    has_floor_object: bool = False
     info: dict[str, Any] = {}
 
 
@@ -574,6 +629,8 @@ _FINITE = (
     "floor_points",
     "sh_transfer",
     "floor_bounce_weights",
+    "object_bounce_weights",
+    "floor_object_weights",
 )
 
 
@@ -587,6 +644,9 @@ def _check_values(manifest: dict, arrays: dict, path) -> None:
         checks.indices(arrays["visibility_sample"], manifest["vertices"], "visibility_sample", path)
     if "floor_bounce_indptr" in arrays:
         _check_floor_bounce(manifest, arrays, path)
+    for prefix in ("object_bounce", "floor_object"):
+        if f"{prefix}_indptr" in arrays:
+            _check_csr(arrays, prefix, manifest[prefix], manifest["vertices"], path)
     for name in _texture_names(manifest):
         a = arrays[name]
         if a.ndim != 3 or not 1 <= a.shape[2] <= 4 or 0 in a.shape:
@@ -595,19 +655,20 @@ def _check_values(manifest: dict, arrays: dict, path) -> None:
             )
 
 
-def _check_floor_bounce(manifest: dict, arrays: dict, path) -> None:
-    """The floor-bounce CSR arrays: an index that runs from 0 to the nonzeros, cells in
-    range, weights ≥ 0 (solid angles)."""
-    from prtar.visibility.bounce import cell_shape
+def _check_csr(arrays: dict, prefix: str, nonzeros: int, columns: int, path) -> None:
+    """A CSR matrix's arrays ``prefix``_indptr / _indices / _weights: an index that runs from
+    0 to the nonzeros, columns in range, weights ≥ 0 (solid angles)."""
+    indptr = arrays[f"{prefix}_indptr"]
+    if indptr[0] != 0 or indptr[-1] != nonzeros or np.any(np.diff(indptr) < 0):
+        raise PrtarError(f"{prefix}_indptr is corrupt (it must run from 0 to the nonzeros)", path)
+    checks.indices(arrays[f"{prefix}_indices"], columns, f"{prefix}_indices", path)
+    checks.nonnegative(arrays[f"{prefix}_weights"], f"{prefix}_weights", path)
 
-    indptr = arrays["floor_bounce_indptr"]
-    if indptr[0] != 0 or indptr[-1] != manifest["floor_bounce"] or np.any(np.diff(indptr) < 0):
-        raise PrtarError(
-            "floor_bounce_indptr is corrupt (it must run from 0 to the nonzeros)", path
-        )
-    cy, cx = cell_shape(manifest["floor_shape"], manifest["floor_bounce_stride"])
-    checks.indices(arrays["floor_bounce_indices"], cy * cx + 1, "floor_bounce_indices", path)
-    checks.nonnegative(arrays["floor_bounce_weights"], "floor_bounce_weights", path)
+
+def _check_floor_bounce(manifest: dict, arrays: dict, path) -> None:
+    """The floor-bounce CSR arrays (:func:`_check_csr`), columns the floor cells."""
+    cy, cx = bounce.cell_shape(manifest["floor_shape"], manifest["floor_bounce_stride"])
+    _check_csr(arrays, "floor_bounce", manifest["floor_bounce"], cy * cx + 1, path)
 
 
 def load(path: str | os.PathLike) -> Asset:

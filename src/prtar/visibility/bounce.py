@@ -82,6 +82,43 @@ def weight_matrix(indptr, indices, weights, floor_shape, stride: int = STRIDE):
     )
 
 
+def object_arrays(object_weights, floor_object_weights) -> dict:
+    """The asset's fields of the object's interreflection weights F (CSR (n, n)) and of the
+    receivers' weights G (CSR (p, n)), each None when not computed.
+
+    →  object_bounce_indptr (n + 1,) int64, object_bounce_indices (z,) uint16 (int32 beyond
+    65,536 vertices), object_bounce_weights (z,) float16 (a ray's weight is ≥ 1e-4 sr at the
+    bounce grids' R, well inside float16's normal range), and floor_object_* the same for G"""
+    out = {}
+    for prefix, matrix in (
+        ("object_bounce", object_weights),
+        ("floor_object", floor_object_weights),
+    ):
+        if matrix is None:
+            continue
+        matrix = matrix.tocsr()
+        matrix.sort_indices()
+        out[f"{prefix}_indptr"] = np.asarray(matrix.indptr, np.int64)
+        wide = matrix.shape[1] > 1 << 16
+        out[f"{prefix}_indices"] = np.asarray(matrix.indices, np.int32 if wide else np.uint16)
+        out[f"{prefix}_weights"] = np.asarray(matrix.data, np.float16)
+    return out
+
+
+def vertex_matrix(indptr, indices, weights, vertices: int):
+    """The CSR matrix of :func:`object_arrays`' arrays.  →  (rows, vertices) float32"""
+    from scipy import sparse
+
+    return sparse.csr_matrix(
+        (
+            np.asarray(weights, np.float32),
+            np.asarray(indices, np.int32),
+            np.asarray(indptr, np.int64),
+        ),
+        shape=(len(indptr) - 1, int(vertices)),
+    )
+
+
 def cell_shape(floor_shape, stride: int = STRIDE) -> tuple[int, int]:
     """(cy, cx) floor cells over a (gy, gx) receiver grid."""
     gy, gx = (int(v) for v in floor_shape)
@@ -141,17 +178,79 @@ def lower_directions(resolution: int) -> tuple[np.ndarray, np.ndarray]:
     return index, grids.cube_solid_angles(resolution).reshape(-1)[index].astype(np.float64)
 
 
-def floor_bounce_weights(
+def corner_weights(
+    owner: np.ndarray,
+    face: np.ndarray,
+    barycentric: np.ndarray,
+    weight: np.ndarray,
+    directions: np.ndarray,
+    faces: np.ndarray,
+    vertex_normals: np.ndarray,
+    shape: tuple[int, int],
+):
+    """The sparse matrix that gathers the object's radiance along rays that hit it.
+
+    A ray of weight w (its cosine-weighted solid angle) from point ``owner`` that meets face
+    f at barycentric (b0, b1, b2) sees the radiance interpolated from f's corners, so it adds
+    w·b_k to entry (owner, corner k). A ray that meets a face from behind (the interpolated
+    vertex normal facing away from the ray's origin) sees the inside of the surface and adds
+    nothing.
+
+    Parameters
+    ----------
+    owner : (h,) int
+        The row (point) each hit ray belongs to.
+    face : (h,) int
+        The face it meets.
+    barycentric : (h, 3) float
+        Where on the face.
+    weight : (h,) float
+        Its cosine-weighted solid angle (sr).
+    directions : (h, 3) float
+        Its direction.
+    faces : (f, 3) int
+        The mesh's faces.
+    vertex_normals : (n, 3) float
+        The mesh's unit vertex normals.
+    shape : (rows, n)
+        The matrix's shape.
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix
+        ``shape`` float32 (sr), duplicates summed.
+    """
+    from scipy import sparse
+
+    corners = np.asarray(faces, np.int64)[np.asarray(face, np.int64)]  # (h, 3)
+    bary = np.asarray(barycentric, np.float64)
+    normal = np.einsum("hk,hkc->hc", bary, np.asarray(vertex_normals, np.float64)[corners])
+    front = np.einsum("hc,hc->h", normal, np.asarray(directions, np.float64)) < 0
+    values = (np.asarray(weight, np.float64)[front, None] * bary[front]).ravel()
+    rows = np.repeat(np.asarray(owner, np.int64)[front], 3)
+    matrix = sparse.coo_matrix(
+        (values, (rows, corners[front].ravel())), shape=shape, dtype=np.float64
+    ).tocsr()
+    matrix.sum_duplicates()
+    matrix.eliminate_zeros()
+    return matrix.astype(np.float32)
+
+
+def bounce_weights(
     occluder,
     points: np.ndarray,
     normals: np.ndarray,
     resolution: int,
-    floor_points: np.ndarray,
+    floor_points: np.ndarray | None,
     floor_shape,
+    faces: np.ndarray | None = None,
+    vertex_normals: np.ndarray | None = None,
     stride: int = STRIDE,
 ):
-    """W for points on the object (module docstring): rays along the open grid directions
-    below the horizon (ω_z < 0, n·ω > 0), each ending on the floor.
+    """W and F for points on the object (module docstring): one intersection ray along every
+    open grid direction in front of the point's tangent plane, those below the horizon ending
+    on the floor. A ray that meets the object feeds F (:func:`corner_weights`), one below the
+    horizon that reaches the floor feeds W.
 
     Parameters
     ----------
@@ -161,39 +260,79 @@ def floor_bounce_weights(
         Vertices on or above the floor, unit normals.
     resolution : int
         The cube-map grid's R (6R² directions).
-    floor_points : (gy·gx, 3) float
-        The floor receivers, row-major; ``floor_shape`` (gy, gx).
+    floor_points : (gy·gx, 3) float or None
+        The floor receivers, row-major; ``floor_shape`` (gy, gx). None: no floor (no W, and
+        the rays below the horizon go on to infinity).
+    faces : (f, 3) int, optional
+        The object's faces (None: no F).
+    vertex_normals : (n, 3) float, optional
+        The object's vertex normals, with ``faces``.
+
+    Returns
+    -------
+    W : scipy.sparse.csr_matrix or None
+        (m, cy·cx + 1) float32, steradians (cosine-weighted).
+    F : scipy.sparse.csr_matrix or None
+        (m, n) float32, steradians (cosine-weighted) per object vertex.
+    """
+    from scipy import sparse
+
+    from prtar.visibility._ray_kernel import select_hemisphere_rays
+
+    floor = floor_points is not None and len(floor_points) > 0
+    points = np.ascontiguousarray(points, dtype=np.float64)
+    normals = np.ascontiguousarray(normals, dtype=np.float64)
+    dirs = np.ascontiguousarray(grids.cube_directions(resolution).reshape(-1, 3))
+    solid = grids.cube_solid_angles(resolution).reshape(-1).astype(np.float64)
+    cap = len(points) * len(dirs)
+    origins, ray_dirs = np.empty((cap, 3), np.float32), np.empty((cap, 3), np.float32)
+    lengths, weights = np.empty(cap, np.float32), np.empty(cap, np.float64)
+    owner, which = np.empty(cap, np.int64), np.empty(cap, np.int64)
+    count = select_hemisphere_rays(
+        points, normals, dirs, solid, float(occluder.offset), floor, origins, ray_dirs,
+        lengths, weights, owner, which,
+    )  # fmt: skip
+    origins, ray_dirs, lengths = origins[:count], ray_dirs[:count], lengths[:count]
+    weights, owner, which = weights[:count], owner[:count], which[:count]
+    face, bary = occluder.intersect(origins, ray_dirs, lengths)
+    hit = face >= 0
+    floor_matrix = object_matrix = None
+    if floor:
+        cy, cx = cell_shape(floor_shape, stride)
+        down = ~hit & (ray_dirs[:, 2] < 0)
+        ends = origins[down, :2] + lengths[down, None] * ray_dirs[down, :2]
+        cells = hit_cells(ends, floor_points, floor_shape, stride)
+        floor_matrix = sparse.coo_matrix(
+            (weights[down], (owner[down], cells)),
+            shape=(len(points), cy * cx + 1),
+            dtype=np.float64,
+        ).tocsr()  # duplicates summed
+        floor_matrix.sum_duplicates()
+        floor_matrix = floor_matrix.astype(np.float32)
+    if faces is not None:
+        object_matrix = corner_weights(
+            owner[hit], face[hit], bary[hit], weights[hit], ray_dirs[hit], faces,
+            vertex_normals, (len(points), len(vertex_normals)),
+        )  # fmt: skip
+    return floor_matrix, object_matrix
+
+
+def floor_bounce_weights(
+    occluder,
+    points: np.ndarray,
+    normals: np.ndarray,
+    resolution: int,
+    floor_points: np.ndarray,
+    floor_shape,
+    stride: int = STRIDE,
+):
+    """W alone (:func:`bounce_weights` without the object's faces).
 
     Returns
     -------
     scipy.sparse.csr_matrix
         (m, cy·cx + 1) float32, steradians (cosine-weighted).
     """
-    from scipy import sparse
-
-    from prtar.visibility._ray_kernel import select_floor_rays
-
-    points = np.ascontiguousarray(points, dtype=np.float64)
-    normals = np.ascontiguousarray(normals, dtype=np.float64)
-    cy, cx = cell_shape(floor_shape, stride)
-    columns = cy * cx + 1
-    index, solid = lower_directions(resolution)
-    dirs = np.ascontiguousarray(grids.cube_directions(resolution).reshape(-1, 3)[index])
-    cap = len(points) * len(dirs)
-    origins, ray_dirs = np.empty((cap, 3), np.float32), np.empty((cap, 3), np.float32)
-    lengths, weights = np.empty(cap, np.float32), np.empty(cap, np.float64)
-    owner = np.empty(cap, np.int64)
-    count = select_floor_rays(
-        points, normals, dirs, solid, float(occluder.offset), origins, ray_dirs, lengths,
-        weights, owner,
-    )  # fmt: skip
-    keep = ~occluder.cast(origins[:count], ray_dirs[:count], lengths[:count])
-    ends = origins[:count][keep, :2] + lengths[:count][keep, None] * ray_dirs[:count][keep, :2]
-    cells = hit_cells(ends, floor_points, floor_shape, stride)
-    matrix = sparse.coo_matrix(
-        (weights[:count][keep], (owner[:count][keep], cells)),
-        shape=(len(points), columns),
-        dtype=np.float64,
-    ).tocsr()  # duplicates summed
-    matrix.sum_duplicates()
-    return matrix.astype(np.float32)
+    return bounce_weights(
+        occluder, points, normals, resolution, floor_points, floor_shape, stride=stride
+    )[0]

@@ -27,6 +27,7 @@ from __future__ import annotations
 import numpy as np
 
 from prtar.sg import grids
+from prtar.visibility.bounce import corner_weights
 
 
 def upper_directions(resolution: int) -> np.ndarray:
@@ -71,21 +72,91 @@ def floor_occlusion(
     occluder : ``prtar.visibility.raycast.Occluder``;  points : (p, 3) float on z = 0
     returns : indptr (p + 1,) int64, runs (r, 2) int64 (see :func:`occlusion_runs`)
     """
+    indptr, runs, _ = floor_pass(occluder, points, resolution, chunk, on_chunk)
+    return indptr, runs
+
+
+def floor_pass(
+    occluder,
+    points: np.ndarray,
+    resolution: int,
+    chunk: int = 1024,
+    on_chunk=None,
+    faces: np.ndarray | None = None,
+    vertex_normals: np.ndarray | None = None,
+):
+    """The receivers' occlusion (:func:`floor_occlusion`) and, given the object's faces, the
+    weights G with which each receiver sees the object's vertices.
+
+    G[x, y] is the cosine-weighted solid angle (ω_z dΩ) of the directions from receiver x
+    whose rays meet the object near vertex y (``prtar.visibility.bounce.corner_weights``): a
+    diffuse object of radiance L_o adds (G L_o)[x] to receiver x's irradiance (its bounce
+    light onto the floor). The same rays answer both: intersection rays instead of occlusion
+    ones.
+
+    Parameters
+    ----------
+    occluder : prtar.visibility.raycast.Occluder
+    points : (p, 3) float
+        Receivers on z = 0.
+    resolution : int
+        The grid's R.
+    faces : (f, 3) int, optional
+        The object's faces (None: occlusion only, G is None).
+    vertex_normals : (n, 3) float, optional
+        Its unit vertex normals, with ``faces``.
+
+    Returns
+    -------
+    indptr : (p + 1,) int64
+    runs : (r, 2) int64
+        The occlusion (:func:`occlusion_runs`).
+    G : scipy.sparse.csr_matrix or None
+        (p, n) float32 (sr).
+    """
+    from scipy import sparse
+
     directions = grids.cube_directions(resolution).reshape(-1, 3)
     upper = directions[:, 2] > 0
+    weight = np.maximum(directions[:, 2], 0.0) * grids.cube_solid_angles(resolution).reshape(-1)
     points = np.asarray(points, dtype=float)
     up = np.broadcast_to([0.0, 0.0, 1.0], points.shape)
     counts, runs = [np.zeros(0, np.int64)], [np.zeros((0, 2), np.int64)]
+    pieces = []
     for start in range(0, len(points), chunk):
         stop = min(start + chunk, len(points))
-        vis = occluder.visible(points[start:stop], directions, up[start:stop])
+        if faces is None:
+            vis = occluder.visible(points[start:stop], directions, up[start:stop])
+        else:
+            vis, (owner, which, face, bary) = occluder.visible_hits(
+                points[start:stop], directions, up[start:stop]
+            )
+            pieces.append(
+                corner_weights(
+                    owner,
+                    face,
+                    bary,
+                    weight[which],
+                    directions[which],
+                    faces,
+                    vertex_normals,
+                    (stop - start, len(vertex_normals)),
+                )  # fmt: skip
+            )
         c, r = occlusion_runs(vis, upper)
         counts.append(c)
         runs.append(r)
         if on_chunk:
             on_chunk(stop - start)
     indptr = np.concatenate([[0], np.cumsum(np.concatenate(counts))]).astype(np.int64)
-    return indptr, np.concatenate(runs)
+    matrix = None
+    if faces is not None:
+        matrix = (
+            sparse.vstack(pieces, format="csr")
+            if pieces
+            else sparse.csr_matrix((0, len(vertex_normals)), dtype=np.float32)
+        )
+    return indptr, np.concatenate(runs), matrix
 
 
 def floor_light_weights(environment: np.ndarray, resolution: int) -> np.ndarray:

@@ -26,7 +26,7 @@ import numpy as np
 from prtar.visibility import bounce, cluster, store
 from prtar.visibility import pca as pca_
 from prtar.visibility.asset import Asset
-from prtar.visibility.floor import floor_occlusion
+from prtar.visibility.floor import floor_pass
 from prtar.visibility.mesh import Mesh
 from prtar.visibility.raycast import Occluder
 from prtar.visibility.rows import CHUNK, visibility_ssdf
@@ -153,7 +153,8 @@ def _passes_local(
     returns : vertex fit, (SH transfer vectors (n, 9), the visibility sample: indices, bits)
     (``prtar.visibility.transfer``, both from the exact SSDF rows), timings (see
     ``precompute``), wall seconds after the last ray, rows_info, the floor-bounce weights
-    (``prtar.visibility.bounce``: CSR (n, cells + 1), or None)
+    and the interreflection weights (``prtar.visibility.bounce``: W CSR (n, cells + 1) or None
+    without a floor, F CSR (n, n))
     """
     n = len(mesh.vertices)
     d = 6 * resolution**2
@@ -162,26 +163,27 @@ def _passes_local(
         t = time.perf_counter()
         vertex_rows = _rows(n, d, memory, scratch)
         cleanup.callback(_close, vertex_rows)
-        pieces = []  # the floor-bounce weights of each chunk
+        pieces = []  # the floor-bounce and interreflection weights of each chunk
         bounce_rays = [0]
-        also = None
-        if floor_points is not None and len(floor_points):
-            r_bounce = bounce.resolution_for(resolution)
+        r_bounce = bounce.resolution_for(resolution)
+        with_floor = floor_points is not None and len(floor_points)
 
-            def also(start, stop):
-                before = occluder.rays_cast
-                sl = slice(start, stop)
-                pieces.append(
-                    bounce.floor_bounce_weights(
-                        occluder,
-                        mesh.vertices[sl],
-                        mesh.normals[sl],
-                        r_bounce,
-                        floor_points,
-                        floor_shape,
-                    )
+        def also(start, stop):
+            before = occluder.rays_cast
+            sl = slice(start, stop)
+            pieces.append(
+                bounce.bounce_weights(
+                    occluder,
+                    mesh.vertices[sl],
+                    mesh.normals[sl],
+                    r_bounce,
+                    floor_points if with_floor else None,
+                    floor_shape,
+                    mesh.faces,
+                    mesh.normals,
                 )
-                bounce_rays[0] += occluder.rays_cast - before
+            )
+            bounce_rays[0] += occluder.rays_cast - before
 
         _, t_vertex = visibility_ssdf(
             occluder,
@@ -214,12 +216,14 @@ def _passes_local(
         "ssdf_dtype": str(vertex_rows.dtype),
         "chunk_files": vertex_rows.files if isinstance(vertex_rows, store.RowStore) else 0,
     }
-    weights = None
+    weights = object_weights = None
     if pieces:
         from scipy import sparse
 
-        weights = sparse.vstack(pieces, format="csr")
-    return fit, (transfer, sample), t_vertex, t_tail, rows_info, weights
+        if with_floor:
+            weights = sparse.vstack([p[0] for p in pieces], format="csr")
+        object_weights = sparse.vstack([p[1] for p in pieces], format="csr")
+    return fit, (transfer, sample), t_vertex, t_tail, rows_info, (weights, object_weights)
 
 
 def precompute(
@@ -273,34 +277,52 @@ def precompute(
         # from the floor is a small cone)
         occluder = Occluder(mesh.vertices, mesh.faces, floor=floor)
         t, c = time.perf_counter(), time.thread_time()
-        floor_indptr, floor_runs = floor_occlusion(
+        floor_indptr, floor_runs, _ = floor_pass(
             occluder, floor_points, resolution, 4 * chunk, advance
         )
+        # the object's bounce light onto the receivers: G on the bounce rays' coarser grid
+        # (a smooth cosine-weighted integral, as the floor's bounce onto the object)
+        floor_object, object_rays = None, occluder.rays_cast
+        if client is None:
+            _, _, floor_object = floor_pass(
+                occluder,
+                floor_points,
+                bounce.resolution_for(resolution),
+                4 * chunk,
+                None,
+                mesh.faces,
+                mesh.normals,
+            )
+        object_rays = occluder.rays_cast - object_rays
         t_floor = {"rays": time.perf_counter() - t, "rays_cpu": time.thread_time() - c}
         t_floor.update(
-            wall=t_floor["rays"], embree=occluder.embree_seconds, rays_cast=occluder.rays_cast
+            wall=t_floor["rays"],
+            embree=occluder.embree_seconds,
+            rays_cast=occluder.rays_cast - object_rays,
         )
         current[0] = "vertices"
         if client is None:
-            fit, (transfer, sample), t_vertex, t_tail, rows_info, weights = _passes_local(
-                occluder,
-                mesh,
-                resolution,
-                components,
-                error_target,
-                chunk,
-                advance,
-                memory,
-                scratch,
-                floor_points if floor else None,
-                floor_shape,
+            fit, (transfer, sample), t_vertex, t_tail, rows_info, (weights, object_weights) = (
+                _passes_local(
+                    occluder,
+                    mesh,
+                    resolution,
+                    components,
+                    error_target,
+                    chunk,
+                    advance,
+                    memory,
+                    scratch,
+                    floor_points if floor else None,
+                    floor_shape,
+                )
             )
         else:
             fit, t_vertex, t_tail, rows_info = cluster.passes(
                 client, mesh, floor, resolution, components, error_target, advance
             )
             # the rows stay on the workers: no SH transfer (no hybrid term) for such an asset
-            transfer, sample, weights = None, (None, None), None
+            transfer, sample, weights, object_weights = None, (None, None), None, None
             t_vertex["sh_transfer"] = 0.0
     # float16 coefficients where they still meet the target (pca.compact)
     fit = pca_.compact(fit, error_target)
@@ -317,12 +339,15 @@ def precompute(
         "sign_flips": fit.sign_flips,
         "floor_runs": int(len(floor_runs)),
         "floor_bounce_nonzeros": 0 if weights is None else int(weights.nnz),
+        "object_bounce_nonzeros": 0 if object_weights is None else int(object_weights.nnz),
+        "floor_object_nonzeros": 0 if floor_object is None else int(floor_object.nnz),
         "coefficient_dtype": str(fit.coefficients.dtype),
         "memory_budget_bytes": memory,
         **rows_info,
         "rays": int(t_vertex["rays_cast"] + t_floor["rays_cast"]),
         "vertex_rays": int(t_vertex["rays_cast"]),
         "floor_bounce_rays": int(t_vertex.get("floor_bounce_rays", 0)),
+        "floor_object_rays": int(object_rays),
         "directions_total": int((n + p) * d),
         "timings_s": {
             "rays": t_vertex["rays"] + t_floor["rays"],
@@ -364,4 +389,5 @@ def precompute(
         visibility_sample=sample[0],
         visibility_sample_bits=sample[1],
         **bounce.asset_arrays(weights),
+        **bounce.object_arrays(object_weights, floor_object),
     )

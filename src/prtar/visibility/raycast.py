@@ -75,6 +75,44 @@ class Occluder:
         self.rays_cast += len(origins)
         return hit != -1  # embreex answers -1 for a ray that reaches infinity
 
+    def intersect(
+        self, origins: np.ndarray, directions: np.ndarray, lengths: np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Raw intersection query: the first triangle each ray meets, and where on it.
+
+        Parameters
+        ----------
+        origins, directions : (r, 3) float
+            The rays.
+        lengths : (r,) float, optional
+            Where each ray ends, in units of its direction's length (None: at infinity).
+
+        Returns
+        -------
+        face : (r,) int64
+            The face hit (an index into the mesh's faces), −1 for a miss.
+        barycentric : (r, 3) float32
+            The hit point's weights of the face's three corners (zeros for a miss).
+        """
+        if len(origins) == 0:
+            return np.zeros(0, np.int64), np.zeros((0, 3), np.float32)
+        start = time.perf_counter()
+        out = self.scene.run(
+            np.ascontiguousarray(origins, dtype=np.float32),
+            np.ascontiguousarray(directions, dtype=np.float32),
+            None if lengths is None else np.ascontiguousarray(lengths, dtype=np.float32),
+            query="INTERSECT",
+            output=1,
+        )
+        self.embree_seconds += time.perf_counter() - start
+        self.rays_cast += len(origins)
+        face = np.asarray(out["primID"], np.int64)
+        u, v = np.asarray(out["u"], np.float32), np.asarray(out["v"], np.float32)
+        # Embree's (u, v) weigh the face's second and third corners
+        barycentric = np.stack([1 - u - v, u, v], axis=1)
+        barycentric[face < 0] = 0
+        return face, barycentric
+
     def visible(
         self,
         points: np.ndarray,
@@ -143,8 +181,13 @@ class Occluder:
         open_[cast] = ~self.cast(origins, ray_dirs)  # boolean order = nonzero order
         return open_
 
-    def _visible_shared(self, points, directions, normals) -> np.ndarray:
-        """The (d, 3) case in one compiled pass (``_ray_kernel``); same answer."""
+    def _visible_shared(self, points, directions, normals, hits=None) -> np.ndarray:
+        """The (d, 3) case in one compiled pass (``_ray_kernel``); same answer.
+
+        hits : a list that, when given, receives one (flat index into the (m, d) answer
+        (h,) int64, face (h,) int64, barycentric (h, 3) float32) per block for the rays that
+        hit (:meth:`visible_hits`); the rays are then intersection rays, not occlusion ones
+        """
         from prtar.visibility._ray_kernel import select_rays
 
         m, d = len(points), len(directions)
@@ -174,9 +217,51 @@ class Occluder:
                 ray_dirs,
                 index,
             )
-            hit = self.cast(origins[:count], ray_dirs[:count])
+            if hits is None:
+                hit = self.cast(origins[:count], ray_dirs[:count])
+            else:
+                face, barycentric = self.intersect(origins[:count], ray_dirs[:count])
+                hit = face >= 0
+                hits.append((index[:count][hit] + start * d, face[hit], barycentric[hit]))
             part.reshape(-1)[index[:count]] = ~hit
         return open_
+
+    def visible_hits(
+        self, points: np.ndarray, directions: np.ndarray, normals: np.ndarray | None = None
+    ) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+        """:meth:`visible` for shared directions, with where each closed ray meets the mesh.
+
+        Parameters
+        ----------
+        points : (m, 3) float
+        directions : (d, 3) float unit
+        normals : (m, 3) float unit, optional
+
+        Returns
+        -------
+        open : (m, d) bool
+            As :meth:`visible` answers.
+        hits : tuple
+            point (h,) int64, direction (h,) int64, face (h,) int64 and barycentric
+            (h, 3) float32 of every ray cast that hits the mesh (the floor and tangent-plane
+            rules close directions without a hit).
+        """
+        points = np.asarray(points, dtype=float)
+        directions = np.asarray(directions, dtype=float)
+        if points.ndim != 2 or points.shape[1] != 3 or directions.ndim != 2:
+            raise ValueError(
+                f"points must be (m, 3) and directions (d, 3), got {points.shape}, "
+                f"{directions.shape}"
+            )
+        if normals is not None:
+            normals = np.asarray(normals, dtype=float)
+        blocks: list = []
+        open_ = self._visible_shared(points, directions, normals, blocks)
+        flat = np.concatenate([b[0] for b in blocks]) if blocks else np.zeros(0, np.int64)
+        face = np.concatenate([b[1] for b in blocks]) if blocks else np.zeros(0, np.int64)
+        bary = np.concatenate([b[2] for b in blocks]) if blocks else np.zeros((0, 3), np.float32)
+        d = len(directions)
+        return open_, (flat // d, flat % d, face, bary)
 
     def occluded(
         self,

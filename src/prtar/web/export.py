@@ -93,6 +93,7 @@ def light_container(
     vertex_source: np.ndarray | None = None,
     sample=None,
     floor_albedo=None,
+    material=None,
 ) -> tuple[dict, dict]:
     """A light as the page's light file: header (lobes, levels) and textures.
 
@@ -108,10 +109,13 @@ def light_container(
     vertex the page draws (``prtar.render.gl.objects.upload_mesh``'s ``source``: a normal map
     splits vertices), the residual then given for those m. ``sample``: the asset's
     ``hybrid.HybridSample`` when the caller has it (one per asset, for several lights).
-    ``floor_albedo``: the floor's bounce light onto the object joins the residual, as the GL
-    renderer adds it to ``in_transfer`` (``shading.asset_floor_bounce``; None: a black floor).
+    ``floor_albedo`` (with the asset's ``material``): global illumination
+    (``prtar.render.indirect``), as the GL renderer draws it: the indirect irradiance at every
+    vertex joins the residual, as the GL renderer adds it to ``in_transfer``, and texture
+    ``floor_light`` (p, 3) holds what the object's light adds to each receiver's ratio
+    (None: the direct light alone).
     """
-    residual = None
+    residual = floor_light = None
     if asset is not None:
         from prtar.render import hybrid
         from prtar.render.geometry import world_sh_transfer
@@ -124,12 +128,17 @@ def light_container(
         if transfer is not None and getattr(light, "residual_sh", None) is not None:
             residual = residual_transfer(transfer, light.residual_sh).astype(np.float32)
         bounce = None
-        if floor_albedo is not None and has_floor(asset):
-            from prtar.render import shading
-            from prtar.render.geometry import world_to_local_rotation
+        if floor_albedo is not None and material is not None:
+            from prtar.render import indirect
 
-            lighting = shading.floor_lighting(asset, light, world_to_local_rotation(asset))
-            bounce = shading.asset_floor_bounce(asset, lighting, floor_albedo)
+            gi = indirect.solve(asset, light, material, floor_albedo)
+            bounce = gi.vertex
+            if has_floor(asset) and gi.floor_ratio is not None:
+                from prtar.render import shading
+                from prtar.render.geometry import world_to_local_rotation
+
+                direct = shading.floor_ratio_grid(asset, light, world_to_local_rotation(asset))
+                floor_light = np.asarray(gi.floor_ratio - direct, np.float32)
         if bounce is not None:
             residual = bounce if residual is None else residual + bounce
             residual = np.asarray(residual, dtype=np.float32)
@@ -158,6 +167,8 @@ def light_container(
         textures["floor_weights"] = ("data", np.asarray(weights, np.float32))
     if residual is not None:
         textures["residual"] = ("data", residual)
+    if asset is not None and floor_light is not None:
+        textures["floor_light"] = ("data", floor_light)
     meta = {
         "format": LIGHT_FORMAT,
         "version": VERSION,
@@ -350,7 +361,9 @@ def export_site(
 
         sample = HybridSample.from_asset(asset)  # once for every light
         for name, light in lights.items():
-            lmeta, ltex = light_container(light, name, asset, mesh["source"], sample, floor_albedo)
+            lmeta, ltex = light_container(
+                light, name, asset, mesh["source"], sample, floor_albedo, material
+            )
             (tmp / "lights" / f"{name}.prtw").write_bytes(container.pack(lmeta, ltex))
             light_names.append(name)
         background_name = None

@@ -81,9 +81,10 @@ class GLRenderer:
     sampling : prtar.render.settings.Sampling, optional
         How each pixel is sampled (default ``settings.STILL``'s).
     floor_albedo : float or (3,) float, optional
-        The floor's albedo ρ_f: its bounce light joins the diffuse term where the asset keeps
-        the floor-bounce weights (``prtar.visibility.bounce``), per vertex in ``in_transfer``
-        as the reference interpolates it. None or 0: a black floor (the images as without it).
+        The real floor's albedo ρ_f; giving it turns global illumination on
+        (``prtar.render.indirect``: the floor's and the object's bounce light on the object,
+        per vertex as the SH residual, and the object's light in the floor's ratio, over
+        ``shading.bounces`` bounces). None or 0: the direct light alone.
     **overrides
         Any single field of :class:`~prtar.render.settings.Shading` or
         :class:`~prtar.render.settings.Sampling` by name (``cosine="accurate"``,
@@ -175,6 +176,8 @@ class GLRenderer:
 
             sample_asset = truncated_components(asset, max_components)
         self._splits = hybrid.LightSplits(sample_asset)
+        #: what the indirect light is gathered on (``prtar.render.indirect``)
+        self._indirect = (sample_asset, material)
         #: draw depth first, then shade only visible fragments (saves the overdraw's shading)
         self.depth_prepass = True
         try:
@@ -268,17 +271,23 @@ class GLRenderer:
         return prepared
 
     def _floor_light(self, light) -> dict:
-        """The floor's ratio grid for ``light`` and, with a floor albedo, the bounce
-        irradiance at every vertex (``shading.asset_floor_bounce``)."""
-        from prtar.render import shading
+        """The floor's ratio grid for ``light`` and, with a floor albedo, the indirect
+        irradiance at every vertex (``prtar.render.indirect``: the floor's and the object's
+        bounce light, and the object's light in the floor's ratio)."""
+        from prtar.render import indirect, shading
 
         lighting = shading.floor_lighting(self.asset, light, self.floor.world_to_local)
-        out = {"floor_ratio": lighting[0]}
-        if self.floor_albedo is not None:
-            out["floor_bounce"] = shading.asset_floor_bounce(
-                self.asset, lighting, self.floor_albedo
-            )
-        return out
+        asset, material = self._indirect
+        gi = indirect.solve(
+            asset,
+            light,
+            material,
+            self.floor_albedo,
+            self.shading.bounces,
+            self.cosine,
+            lighting=lighting,
+        )
+        return {"floor_ratio": gi.floor_ratio, "floor_bounce": gi.vertex}
 
     def update_light(self, light, prepared: dict | None = None) -> None:
         """Replace the light: lobes → uniforms, prefiltered levels → a texture (cheap per frame).

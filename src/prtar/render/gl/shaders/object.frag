@@ -80,40 +80,69 @@ void lobe_visibility(vec3 axis, float sharpness, inout int gradient, inout vec3 
     offset = tan(s) * g;
 }
 
+// ---- the lobe loop --------------------------------------------------------------------------
+// One loop (specular_at) calls one evaluation per lobe; what the modes change sits in the two
+// small functions it calls, chosen by the defines (Filament's brdf.fs dispatch):
+//   cosine_lobe: lobe k ⊗ cos, each lobe widened under SPECULAR_AA (widen_lobe)
+//   lobe_light:  V^d and the visible part's offset, looked up (lobe_visibility), or under
+//                SPECULAR_AA_SHARED the centre normal's, looked up once per pixel
+// `pass` is a constant at each call, so each call compiles to its own part of the loop:
+const int EVALUATE = 0;   // R_s at the normal
+const int LOOK_UP = 1;    // SPECULAR_AA_SHARED's centre pass: the lookups only, kept for the taps
+
 #if SPECULAR_AA && SPECULAR_AA_SHARED
 // V^d and the visible part of each lobe looked up once, at the centre normal's lobes
 // (shading.shade: the taps share them; a lookup is most of a lobe's texture fetches)
-float tap_theta[SPECULAR_LOBES];
-vec3 tap_offset[SPECULAR_LOBES];
+float centre_theta[SPECULAR_LOBES];
+vec3 centre_offset[SPECULAR_LOBES];
 #endif
 
-// R_s at shading normal n (shading.specular_radiance), each lobe widened by `variance`
-// under SPECULAR_AA; none where the view is behind n (materials' _front: n·o > 0)
-vec3 specular_at(vec3 n, vec3 o, float variance) {
-    vec3 specular = vec3(0.0);
-#if !(SPECULAR_AA && SPECULAR_AA_SHARED)
-    int gradient = 0;
-    vec3 g = vec3(0.0);
-#endif
-    for (int k = 0; k < SPECULAR_LOBES; ++k) {
-        vec3 lobe_axis; float lobe_sharpness; vec3 lobe_amplitude;
-        specular_lobe(k, n, o, lobe_axis, lobe_sharpness, lobe_amplitude);
+// The product of the BRDF's lobe k at n (amplitude: its μ) with the cosine: axis, sharpness
+// and scale (sg_product); under SPECULAR_AA the lobe widened by `variance` first, except in
+// the LOOK_UP pass (the centre's own lobes).
+void cosine_lobe(int k, vec3 n, vec3 o, float variance, int pass, out vec3 axis,
+                 out float sharpness, out vec3 amplitude, out float scale) {
+    vec3 lobe_axis; float lobe_sharpness;
+    specular_lobe(k, n, o, lobe_axis, lobe_sharpness, amplitude);
 #if SPECULAR_AA
-        widen_lobe(o, lobe_axis, variance, lobe_sharpness, lobe_amplitude);
+    if (pass == EVALUATE) widen_lobe(o, lobe_axis, variance, lobe_sharpness, amplitude);
 #endif
-        vec3 axis; float sharpness; float scale;
-        sg_product(n, COSINE_SHARPNESS, lobe_axis, lobe_sharpness, axis, sharpness, scale);
+    sg_product(n, COSINE_SHARPNESS, lobe_axis, lobe_sharpness, axis, sharpness, scale);
+}
+
+// V^d at lobe k's axis and the offset to its visible part (lobe_visibility); under
+// SPECULAR_AA_SHARED the centre's, which the LOOK_UP pass looks up and keeps.
+void lobe_light(int k, vec3 axis, float sharpness, int pass, inout int gradient, inout vec3 g,
+                out float theta, out vec3 offset) {
 #if SPECULAR_AA && SPECULAR_AA_SHARED
-        float theta = tap_theta[k];
-        vec3 offset = tap_offset[k];
+    if (pass == LOOK_UP) {
+        lobe_visibility(axis, sharpness, gradient, g, centre_theta[k], centre_offset[k]);
+    }
+    theta = centre_theta[k];
+    offset = centre_offset[k];
 #else
-        float theta; vec3 offset;
-        lobe_visibility(axis, sharpness, gradient, g, theta, offset);
+    lobe_visibility(axis, sharpness, gradient, g, theta, offset);
 #endif
-        float fraction = fh_fraction(theta, sharpness);
-        vec3 gamma = prefiltered_mean(normalize(axis + offset), sharpness)
-                     * sg_integral(sharpness);
-        specular += lobe_amplitude * (COSINE_AMPLITUDE * scale * fraction) * gamma;
+}
+
+// R_s at shading normal n (shading.specular_radiance), each lobe widened by `variance` under
+// SPECULAR_AA; none where the view is behind n (materials' _front: n·o > 0). The LOOK_UP pass
+// returns nothing of use: it only fills centre_theta / centre_offset.
+vec3 specular_at(vec3 n, vec3 o, float variance, int pass) {
+    vec3 specular = vec3(0.0);
+    int gradient = 0;   // lobe_visibility's gradient of V^d: taken once per point
+    vec3 g = vec3(0.0);
+    for (int k = 0; k < SPECULAR_LOBES; ++k) {
+        vec3 axis; float sharpness; vec3 amplitude; float scale;
+        cosine_lobe(k, n, o, variance, pass, axis, sharpness, amplitude, scale);
+        float theta; vec3 offset;
+        lobe_light(k, axis, sharpness, pass, gradient, g, theta, offset);
+        if (pass == EVALUATE) {
+            float fraction = fh_fraction(theta, sharpness);
+            vec3 gamma = prefiltered_mean(normalize(axis + offset), sharpness)
+                         * sg_integral(sharpness);
+            specular += amplitude * (COSINE_AMPLITUDE * scale * fraction) * gamma;
+        }
     }
     return dot(n, o) > 0.0 ? specular : vec3(0.0);
 }
@@ -142,15 +171,7 @@ void main() {
     // (offsets ±¼ pixel, shading.SPECULAR_AA_TAPS), each lobe widened by its quarter's σ²/4
     float variance = normal_variance(dndx, dndy) / float(SPECULAR_AA_TAP_COUNT);
 #if SPECULAR_AA_SHARED
-    int gradient = 0;
-    vec3 g = vec3(0.0);
-    for (int k = 0; k < SPECULAR_LOBES; ++k) {
-        vec3 lobe_axis; float lobe_sharpness; vec3 lobe_amplitude;
-        specular_lobe(k, n, o, lobe_axis, lobe_sharpness, lobe_amplitude);
-        vec3 axis; float sharpness; float scale;
-        sg_product(n, COSINE_SHARPNESS, lobe_axis, lobe_sharpness, axis, sharpness, scale);
-        lobe_visibility(axis, sharpness, gradient, g, tap_theta[k], tap_offset[k]);
-    }
+    specular_at(n, o, 0.0, LOOK_UP);   // the centre's lookups, shared by the taps
 #endif
     vec3 specular = vec3(0.0);
     for (int t = 0; t < SPECULAR_AA_TAP_COUNT; ++t) {
@@ -158,10 +179,10 @@ void main() {
         float a = SPECULAR_AA_TAP_COUNT == 1 ? 0.0 : ((t == 0 || t == 2) ? -0.25 : 0.25);
         float b = SPECULAR_AA_TAP_COUNT == 1 ? 0.0 : (t < 2 ? -0.25 : 0.25);
         vec3 tap = normalize(n + a * dndx + b * dndy);
-        specular += specular_at(tap, o, variance) / float(SPECULAR_AA_TAP_COUNT);
+        specular += specular_at(tap, o, variance, EVALUATE) / float(SPECULAR_AA_TAP_COUNT);
     }
 #else
-    vec3 specular = specular_at(n, o, 0.0);
+    vec3 specular = specular_at(n, o, 0.0, EVALUATE);
 #endif
     vec3 colour = diffuse_albedo() / PI * diffuse + specular;
 #if EMISSIVE

@@ -115,16 +115,59 @@ class Material:
         return bool(self.gpu_textures())
 
     def diffuse_albedo(self, uv: np.ndarray | None, count: int) -> np.ndarray:
-        """Diffuse albedo a per point.  returns : (count, 3) float"""
+        """Diffuse albedo a per point.
+
+        Parameters
+        ----------
+        uv : (count, 2) float, optional
+            Texture coordinates (needed by textured materials).
+        count : int
+            Number of points.
+
+        Returns
+        -------
+        (count, 3) float
+        """
         return np.broadcast_to(self._albedo(uv, count), (count, 3)).astype(float)
 
     def emission(self, uv: np.ndarray | None, count: int) -> np.ndarray:
         """Emitted radiance per point (glTF emissive), added to the reflected light.
-        returns : (count, 3) float; zeros for materials that do not emit"""
+
+        Parameters
+        ----------
+        uv : (count, 2) float, optional
+            Texture coordinates.
+        count : int
+            Number of points.
+
+        Returns
+        -------
+        (count, 3) float
+            Zeros for materials that do not emit.
+        """
         return np.zeros((count, 3))
 
     def specular_lobes(self, normals, views, uv=None, *, tangents=None):
-        """Warped specular SG lobes over incident directions (see module docstring)."""
+        """Warped specular SG lobes over incident directions (see module docstring).
+
+        Parameters
+        ----------
+        normals : (n, 3) float
+            Unit shading normals.
+        views : (n, 3) float
+            Unit directions from the surface to the eye.
+        uv : (n, 2) float, optional
+            Texture coordinates.
+        tangents : (n, 3) or (n, 4) float, optional
+            For anisotropic models (``lobes.tangent_frame``).
+
+        Returns
+        -------
+        axes : (n, k, 3) float
+        sharpness : (n, k) float
+        amplitude : (n, k, 3) float
+            ks and M_o at the lobe axis included; zero where n·o ≤ 0.
+        """
         n, o = _check_normals_views(normals, views)
         axes, sharp, amp = self._lobes(n, o, uv, tangents)
         amp = np.asarray(amp, dtype=float)
@@ -134,7 +177,19 @@ class Material:
         return axes, sharp, amp
 
     def specular_brdf(self, normals, views, incident, uv=None, *, tangents=None):
-        """The analytic specular part alone.  incident : (n, m, 3)  →  (n, m, 3)"""
+        """The analytic specular part alone.
+
+        Parameters
+        ----------
+        normals, views, uv, tangents
+            As for :meth:`specular_lobes`.
+        incident : (n, m, 3) float
+            Unit incident directions per point.
+
+        Returns
+        -------
+        (n, m, 3) float
+        """
         n, o = _check_normals_views(normals, views)
         i = lobes.check_directions("incident", incident, ndim=3)
         s = np.asarray(self._specular(n, o, i, uv, tangents), dtype=float)
@@ -142,28 +197,85 @@ class Material:
         return s * _front(n, o)[:, None, None]
 
     def brdf(self, normals, views, incident, uv=None, *, tangents=None):
-        """The analytic BRDF a/π + ρ_spec, 0 where n·i ≤ 0.  returns : (n, m, 3)"""
+        """The analytic BRDF a/π + ρ_spec, 0 where n·i ≤ 0.
+
+        Parameters
+        ----------
+        normals, views, uv, tangents
+            As for :meth:`specular_lobes`.
+        incident : (n, m, 3) float
+            Unit incident directions per point.
+
+        Returns
+        -------
+        (n, m, 3) float
+        """
         spec = self.specular_brdf(normals, views, incident, uv, tangents=tangents)
         up = np.sum(np.asarray(incident) * np.asarray(normals)[:, None, :], axis=-1) > 0
         diffuse = self.diffuse_albedo(uv, len(normals))[:, None, :] / np.pi
         return spec + np.where(up[..., None], diffuse, 0.0)
 
     def shading_normals(self, normals, tangents=None, uv=None) -> np.ndarray:
-        """Normals after normal mapping; the geometric normals where the material has none."""
+        """Normals after normal mapping; the geometric normals where the material has none.
+
+        Parameters
+        ----------
+        normals : (n, 3) float
+            Geometric (interpolated) normals.
+        tangents : (n, 4) float, optional
+            glTF tangents with handedness, for a normal map.
+        uv : (n, 2) float, optional
+            Texture coordinates, for a normal map.
+
+        Returns
+        -------
+        (n, 3) float
+        """
         return np.asarray(normals, dtype=float)
 
     def gpu_uniforms(self) -> dict:
+        """The shader's uniforms (formulas in each class's docstring).
+
+        Returns
+        -------
+        dict
+            Name → float, tuple or small array; ``model`` names the shading branch.
+        """
         return {"model": self.model}
 
     def gpu_textures(self) -> dict:
+        """The shader's textures.
+
+        Returns
+        -------
+        dict
+            Name → linear float32 (h, w, c) array (uv as in ``texture``).
+        """
         return {}
 
     def sampler(self, name: str) -> Sampler:
-        """The sampler of texture ``name`` (a ``gpu_textures`` key): wrap modes and filter."""
+        """The sampler of a texture: wrap modes and filter.
+
+        Parameters
+        ----------
+        name : str
+            A ``gpu_textures`` key.
+
+        Returns
+        -------
+        Sampler
+            REPEAT and bilinear where none was given.
+        """
         return self.samplers.get(name, Sampler())
 
     def gpu_samplers(self) -> dict:
-        """The sampler of each of ``gpu_textures()``: name → ``texture.Sampler``."""
+        """The sampler of each of ``gpu_textures()``.
+
+        Returns
+        -------
+        dict
+            Name → ``texture.Sampler``.
+        """
         return {name: self.sampler(name) for name in self.gpu_textures()}
 
     def _sample(self, name: str, texture: np.ndarray, uv: np.ndarray) -> np.ndarray:
@@ -188,6 +300,14 @@ class BlinnPhong(Material):
     ``normalization="thesis"`` uses eq. 18's (n+2)/(2π) instead (4× brighter; see ``lobes``).
     One lobe: axis 2(o·n)n − o, sharpness n/(4|n·o|), amplitude ks·M_o.
     GPU: uniforms kd, ks (vec3), exponent, norm_factor (M_o).
+
+    Parameters
+    ----------
+    kd, ks : float or (3,) float
+        Diffuse albedo and specular scale, grey or RGB.
+    exponent : float
+        The Blinn-Phong exponent n > 0.
+    normalization : {"energy", "thesis"}
     """
 
     model = "blinn-phong"
@@ -233,6 +353,20 @@ class BlinnPhongSVBRDF(Material):
     (1 channel linear), kd_map, ks_map (3 channels linear; absent = white). ``samplers``:
     texture name (``exponent_map``, ``kd_map``, ``ks_map``) → ``texture.Sampler`` or glTF
     sampler dict (absent: REPEAT, bilinear).
+
+    Parameters
+    ----------
+    exponent_map : (h, w) or (h, w, c) array
+        The greyscale exponent texture (linear).
+    kd, ks : float or (3,) float
+        Constant factors of the colour maps.
+    kd_map, ks_map : (h, w) or (h, w, c) array, optional
+        sRGB colour maps (absent: white).
+    n_min, n_max : float
+        The exponent at black and at white.
+    normalization : {"energy", "thesis"}
+    samplers : dict, optional
+        Texture name → ``texture.Sampler`` or glTF sampler dict.
     """
 
     model = "svbrdf"
@@ -263,7 +397,17 @@ class BlinnPhongSVBRDF(Material):
         self.normalization = normalization
 
     def exponent(self, uv) -> np.ndarray:
-        """Per-point exponent n.  uv : (n, 2)  →  (n,)"""
+        """Per-point exponent n.
+
+        Parameters
+        ----------
+        uv : (n, 2) float
+            Texture coordinates.
+
+        Returns
+        -------
+        (n,) float
+        """
         lum = np.clip(self._sample("exponent_map", self.exponent_map, uv)[:, 0], 0.0, 1.0)
         return self.n_min * (self.n_max / self.n_min) ** lum
 
@@ -313,6 +457,18 @@ class CookTorrance(Material):
     default) or M_o = F S / (π (n·i)(n·o)), c = 1 ("thesis", eq. 7). One lobe; F and S at the
     lobe axis (h = n, i = 2(o·n)n − o). ks multiplies the specular term (default 1).
     GPU: kd, ks, f0 (vec3), m, ndf_scale (c), denominator (4 or π).
+
+    Parameters
+    ----------
+    kd : float or (3,) float
+        Diffuse albedo.
+    m : float
+        Roughness.
+    f0 : float or (3,) float
+        Reflectance at normal incidence.
+    ks : float or (3,) float
+        Scale of the specular term.
+    normalization : {"energy", "thesis"}
     """
 
     model = "cook-torrance"
@@ -362,6 +518,25 @@ class MetallicRoughness(Material):
     GPU: uniforms base_color (vec4), metallic, roughness, normal_scale, lobe_count and the
     table (ggx_roughness (N,), ggx_scaled_sharpness (N, k), ggx_scaled_amplitude (N, k));
     textures base_color (linear RGBA), metallic_roughness (linear RGB), normal (linear RGB).
+
+    Parameters
+    ----------
+    base_color : (4,) float
+        glTF baseColorFactor (RGBA).
+    metallic, roughness : float
+        metallicFactor and roughnessFactor.
+    base_color_texture, metallic_roughness_texture, normal_texture : (h, w, c) array, optional
+        glTF's textures.
+    normal_scale : float
+        The normal map's scale.
+    lobe_count : int
+        SG lobes of the GGX NDF.
+    emissive_factor : (3,) float
+        glTF emissiveFactor.
+    emissive_texture : (h, w, c) array, optional
+        sRGB emissive texture.
+    samplers : dict, optional
+        Texture name → ``texture.Sampler`` or glTF sampler dict.
     """
 
     model = "ggx"
@@ -421,7 +596,22 @@ class MetallicRoughness(Material):
         self.lobe_count = lobe_count
 
     def parameters(self, uv, count: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Per-point base colour (n, 3), metallic (n,), roughness (n,)."""
+        """Per-point glTF parameters, textures applied.
+
+        Parameters
+        ----------
+        uv : (count, 2) float, optional
+            Texture coordinates (needed with textures).
+        count : int
+            Number of points.
+
+        Returns
+        -------
+        base : (count, 3) float
+            Linear base colour.
+        metallic : (count,) float
+        roughness : (count,) float
+        """
         base = np.broadcast_to(self.base_color[:3], (count, 3))
         metal = np.full(count, self.metallic)
         rough = np.full(count, self.roughness)
@@ -451,7 +641,19 @@ class MetallicRoughness(Material):
         return lobes.ggx_specular(n, o, i, rough, self._f0(base, metal))
 
     def emission(self, uv, count: int) -> np.ndarray:
-        """emissiveFactor × the sRGB-decoded emissiveTexture (glTF 2.0).  → (count, 3)"""
+        """emissiveFactor × the sRGB-decoded emissiveTexture (glTF 2.0).
+
+        Parameters
+        ----------
+        uv : (count, 2) float, optional
+            Texture coordinates (needed with a texture).
+        count : int
+            Number of points.
+
+        Returns
+        -------
+        (count, 3) float
+        """
         out = np.broadcast_to(self.emissive_factor, (count, 3)).astype(float)
         if self.emissive_texture is not None:
             uv = _need_uv(uv, count, "emissiveTexture")
@@ -460,7 +662,21 @@ class MetallicRoughness(Material):
         return out
 
     def shading_normals(self, normals, tangents=None, uv=None) -> np.ndarray:
-        """Normal-mapped normals (glTF tangent space); needs ``tangents (n, 4)`` and ``uv``."""
+        """Normal-mapped normals (glTF tangent space).
+
+        Parameters
+        ----------
+        normals : (n, 3) float
+            Geometric (interpolated) normals.
+        tangents : (n, 4) float
+            glTF tangents with handedness (needed with a normal map).
+        uv : (n, 2) float
+            Texture coordinates (needed with a normal map).
+
+        Returns
+        -------
+        (n, 3) float
+        """
         if self.normal_texture is None:
             return np.asarray(normals, dtype=float)
         if tangents is None:
@@ -541,6 +757,15 @@ class Ward(_Anisotropic):
     The NDF part is fitted once by 2M+1 isotropic SGs along the wider tangent axis
     (``lobes.fit_anisotropic_ndf``); per point the local lobes are rotated into (t, b, n),
     warped, and multiplied by 1/(4π αx αy √((n·p_W)(n·o))). GPU: the local lobes.
+
+    Parameters
+    ----------
+    kd, ks : float or (3,) float
+        Diffuse albedo and specular scale.
+    alpha_x, alpha_y : float
+        Roughness along t and b.
+    max_pairs : int
+        The most lobe pairs of the NDF fit.
     """
 
     model = "ward"
@@ -572,6 +797,19 @@ class AshikhminShirley(_Anisotropic):
     √((nu+1)(nv+1))/(8π) (n·h)^(nu cos²φ + nv sin²φ) F(h·i) / ((h·i) max(n·i, n·o)); the NDF
     part fitted like :class:`Ward` (widths √(2/nu), √(2/nv)). (The paper's coupled diffuse
     term is replaced by a/π with a = kd, as every material here.)
+
+    Parameters
+    ----------
+    kd : float or (3,) float
+        Diffuse albedo.
+    nu, nv : float
+        Exponents along t and b.
+    f0 : float or (3,) float
+        Rs, the reflectance at normal incidence.
+    ks : float or (3,) float
+        Scale of the specular term.
+    max_pairs : int
+        The most lobe pairs of the NDF fit.
     """
 
     model = "ashikhmin-shirley"
@@ -616,6 +854,13 @@ class Lafortune(Material):
     ``cosine_lobes`` : (L, 4) rows (Cx, Cy, Cz, n); the default is one Phong-like lobe
     (−1, −1, 1, 50) scaled to directional albedo ≈ 1 at normal incidence.
     GPU: kd, ks, lobes (L, 4).
+
+    Parameters
+    ----------
+    kd, ks : float or (3,) float
+        Diffuse albedo and specular scale.
+    cosine_lobes : (L, 4) float, optional
+        Rows (Cx, Cy, Cz, n > 0).
     """
 
     model = "lafortune"

@@ -165,7 +165,17 @@ def _read_texture(path: str) -> np.ndarray:
 
 
 def from_spec(spec: str) -> Material:
-    """A material from a ``--material`` string (grammar in the module docstring)."""
+    """A material from a ``--material`` string.
+
+    Parameters
+    ----------
+    spec : str
+        The model and its parameters (grammar in the module docstring).
+
+    Returns
+    -------
+    Material
+    """
     model, p = _parse(spec)
     if model == "blinn-phong":
         return BlinnPhong(**{k: p[k] for k in ("kd", "ks", "exponent", "normalization") if k in p})
@@ -207,6 +217,17 @@ def for_asset(asset, material: Material | None = None) -> Material | Parts:
     A textured material on an asset without texture coordinates gets the documented
     projection (``prtar.materials.uv.ensure_uv``) written into ``asset.uvs``, so that every
     renderer sees the same texture layout.
+
+    Parameters
+    ----------
+    asset
+        A loaded asset (``prtar.visibility.mesh``).
+    material : Material, optional
+        A material for every part.
+
+    Returns
+    -------
+    Material or Parts
     """
     if material is None:
         from prtar.materials.parts import of_asset

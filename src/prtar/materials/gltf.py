@@ -46,17 +46,28 @@ def from_gltf(
 ) -> MetallicRoughness:
     """A :class:`MetallicRoughness` from a glTF 2.0 material.
 
-    material : the glTF material object (``{"pbrMetallicRoughness": {...}, "normalTexture":
-    {...}}``) or its ``pbrMetallicRoughness`` part flattened into the top level; missing
-    factors take glTF's defaults (base colour 1, metallic 1, roughness 1). None → glTF's
-    default material.
-    textures : images (h, w, c) uint8 keyed by slot name (``baseColorTexture`` /
-    ``baseColor``, ``metallicRoughnessTexture`` / ``metallicRoughness``, ``normalTexture`` /
-    ``normal``, ``emissiveTexture`` / ``emissive``) or by the glTF texture index the slot
-    refers to. ``emissiveFactor`` (linear RGB) times the sRGB emissive texture is emitted
-    radiance (glTF: an emissive texture alone emits nothing, its factor defaults to 0).
-    samplers : glTF sampler objects (``wrapS``, ``wrapT``, ``magFilter``) keyed by slot name
-    (``prtar.visibility.mesh.Part.samplers``); a slot without one repeats, bilinear.
+    ``emissiveFactor`` (linear RGB) times the sRGB emissive texture is emitted radiance
+    (glTF: an emissive texture alone emits nothing, its factor defaults to 0).
+
+    Parameters
+    ----------
+    material : dict, optional
+        The glTF material object (``{"pbrMetallicRoughness": {...}, "normalTexture":
+        {...}}``) or its ``pbrMetallicRoughness`` part flattened into the top level; missing
+        factors take glTF's defaults (base colour 1, metallic 1, roughness 1). None: glTF's
+        default material.
+    textures : dict, optional
+        Images (h, w, c) uint8 keyed by slot name (``baseColorTexture`` / ``baseColor``,
+        ``metallicRoughnessTexture`` / ``metallicRoughness``, ``normalTexture`` /
+        ``normal``, ``emissiveTexture`` / ``emissive``) or by the glTF texture index the
+        slot refers to.
+    samplers : dict, optional
+        glTF sampler objects (``wrapS``, ``wrapT``, ``magFilter``) keyed by slot name
+        (``prtar.visibility.mesh.Part.samplers``); a slot without one repeats, bilinear.
+
+    Returns
+    -------
+    MetallicRoughness
     """
     material = dict(material or {})
     pbr = dict(material.get("pbrMetallicRoughness", {}))

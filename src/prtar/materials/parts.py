@@ -20,8 +20,17 @@ from prtar.materials.gltf import from_gltf
 
 @dataclass(frozen=True)
 class Parts:
-    """materials : one Material per part;  faces, vertices : (p, 2) int ``[start, stop)``
-    ranges of the asset's faces and vertices (contiguous, in order);  names : (p,) str."""
+    """The materials of an asset of several parts, each over its own faces and vertices.
+
+    Parameters
+    ----------
+    materials : tuple of Material
+        One per part.
+    faces, vertices : (p, 2) int
+        ``[start, stop)`` ranges of the asset's faces and vertices (contiguous, in order).
+    names : tuple of str
+        The parts' names (p of them, or none).
+    """
 
     materials: tuple
     faces: np.ndarray
@@ -60,14 +69,35 @@ class Parts:
 
 
 def has_normal_map(material) -> bool:
-    """Whether a material (or any part of a :class:`Parts`) has a glTF normal map."""
+    """Whether a material (or any part of a :class:`Parts`) has a glTF normal map.
+
+    Parameters
+    ----------
+    material : Material or Parts
+
+    Returns
+    -------
+    bool
+    """
     if isinstance(material, Parts):
         return any(has_normal_map(m) for m in material.materials)
     return getattr(material, "normal_texture", None) is not None
 
 
 def each(material, face_count: int) -> list[tuple[int, int, object]]:
-    """``(first face, stop face, Material)`` per part; a plain material covers all faces."""
+    """Each part's faces and material; a plain material covers all faces.
+
+    Parameters
+    ----------
+    material : Material or Parts
+    face_count : int
+        The mesh's faces (the parts must cover them).
+
+    Returns
+    -------
+    list of (int, int, Material)
+        (first face, stop face, material) per part.
+    """
     if isinstance(material, Parts):
         if int(material.faces[-1, 1]) != int(face_count):
             raise PrtarError(
@@ -81,7 +111,19 @@ def each(material, face_count: int) -> list[tuple[int, int, object]]:
 
 
 def face_parts(material, face_count: int) -> np.ndarray:
-    """The part index of every face.  →  (f,) int64 (zeros for a plain material)"""
+    """The part index of every face.
+
+    Parameters
+    ----------
+    material : Material or Parts
+    face_count : int
+        f, the mesh's faces.
+
+    Returns
+    -------
+    (f,) int64
+        Zeros for a plain material.
+    """
     out = np.zeros(int(face_count), dtype=np.int64)
     for i, (a, b, _) in enumerate(each(material, face_count)):
         out[a:b] = i
@@ -89,7 +131,19 @@ def face_parts(material, face_count: int) -> np.ndarray:
 
 
 def vertex_parts(material, vertex_count: int) -> np.ndarray:
-    """The part index of every vertex.  →  (n,) int64 (zeros for a plain material)"""
+    """The part index of every vertex.
+
+    Parameters
+    ----------
+    material : Material or Parts
+    vertex_count : int
+        n, the mesh's vertices.
+
+    Returns
+    -------
+    (n,) int64
+        Zeros for a plain material.
+    """
     out = np.zeros(int(vertex_count), dtype=np.int64)
     if isinstance(material, Parts):
         for i, (a, b) in enumerate(material.vertices):
@@ -99,7 +153,18 @@ def vertex_parts(material, vertex_count: int) -> np.ndarray:
 
 def of_asset(asset) -> Parts | None:
     """The asset's own materials per part (``prtar.materials.from_gltf`` of each part's glTF
-    material, textures and samplers); None for an asset of one part."""
+    material, textures and samplers).
+
+    Parameters
+    ----------
+    asset
+        A loaded asset (``prtar.visibility.mesh``) with ``parts``.
+
+    Returns
+    -------
+    Parts or None
+        None for an asset of one part.
+    """
     parts = list(getattr(asset, "parts", None) or [])
     if len(parts) < 2:
         return None
@@ -117,7 +182,17 @@ def with_factors(asset, factors: dict):
     b, a], "roughnessFactor": r, "metallicFactor": m}``, any subset) — an AR scene's
     ``[material]`` overrides applied to each part, its textures kept.
 
-    returns : a ``MetallicRoughness`` (one part) or a :class:`Parts`
+    Parameters
+    ----------
+    asset
+        A loaded asset (``prtar.visibility.mesh``).
+    factors : dict
+        glTF ``pbrMetallicRoughness`` factors, any subset.
+
+    Returns
+    -------
+    MetallicRoughness or Parts
+        One material for an asset of one part, else a :class:`Parts`.
     """
 
     def one(material: dict, textures: dict, samplers: dict | None):

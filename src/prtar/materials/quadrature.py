@@ -24,8 +24,23 @@ def peak_quadrature(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Nodes and weights over the whole sphere, dense near ``center``.
 
-    center : (3,) unit;  width : radians (> 0);  n_theta : Gauss points per θ' segment
-    returns : directions (q, 3) unit, weights (q,) steradians
+    Parameters
+    ----------
+    center : (3,) float
+        The peak's direction (normalised here).
+    width : float
+        The peak's width, radians (> 0): θ' panels double from it.
+    n_theta : int
+        Gauss points per θ' panel.
+    n_phi : int
+        Azimuth samples.
+
+    Returns
+    -------
+    directions : (q, 3) float
+        Unit directions.
+    weights : (q,) float
+        Steradians.
     """
     c = np.asarray(center, dtype=float)
     c = c / np.linalg.norm(c)
@@ -53,15 +68,35 @@ def evaluate_lobes(
 ) -> np.ndarray:
     """Σ_k G(i; p_k, λ_k, μ_k) per point.
 
-    directions : (n, m, 3);  axes : (n, k, 3);  sharpness : (n, k);  amplitude : (n, k, c)
-    returns : (n, m, c)
+    Parameters
+    ----------
+    directions : (n, m, 3) float
+        Unit directions per point.
+    axes : (n, k, 3) float
+        Unit lobe axes per point.
+    sharpness : (n, k) float
+    amplitude : (n, k, c) float
+
+    Returns
+    -------
+    (n, m, c) float
     """
     cos = np.einsum("nmd,nkd->nmk", directions, axes)
     return np.einsum("nmk,nkc->nmc", np.exp(sharpness[:, None, :] * (cos - 1.0)), amplitude)
 
 
 def mirror(normal: np.ndarray, view: np.ndarray) -> np.ndarray:
-    """2(o·n)n − o for single vectors (3,)."""
+    """The mirror direction 2(o·n)n − o.
+
+    Parameters
+    ----------
+    normal, view : (3,) float
+        Unit n and o.
+
+    Returns
+    -------
+    (3,) float
+    """
     return 2.0 * np.dot(view, normal) * normal - view
 
 
@@ -74,11 +109,26 @@ def lobe_fit_errors(
     relative L2 = √( ∫ |ρ*_s cos − ρ_s cos|² di / ∫ |ρ_s cos|² di )   (the shape)
     albedo error = ∫ ρ*_s cos di / ∫ ρ_s cos di − 1                   (the energy, signed)
 
-    normal, view : (3,) unit;  uv : (2,) or None;  tangent : (3,) / (4,) or None
-    width : quadrature width (radians); default 1/√(max lobe sharpness), the sharpest lobe.
-    rule : optional callable(mirror (3,), max sharpness) → (directions, weights) replacing
-    :func:`peak_quadrature` (e.g. ``prtar.sg.quadrature.lobe_quadrature``, for a cross-check)
-    returns : (relative L2, albedo error)
+    Parameters
+    ----------
+    material : Material
+    normal, view : (3,) float
+        Unit n and o.
+    uv : (2,) float, optional
+        Texture coordinates.
+    tangent : (3,) or (4,) float, optional
+        For anisotropic models.
+    width : float, optional
+        Quadrature width, radians; default 1/√(max lobe sharpness), the sharpest lobe.
+    rule : callable, optional
+        ``rule(mirror (3,), max sharpness) -> (directions, weights)`` replacing
+        :func:`peak_quadrature` (e.g. ``prtar.sg.quadrature.lobe_quadrature``, for a
+        cross-check).
+
+    Returns
+    -------
+    relative_l2 : float
+    albedo_error : float
     """
     n = np.asarray(normal, dtype=float)[None]
     o = np.asarray(view, dtype=float)[None]
@@ -103,17 +153,43 @@ def lobe_fit_errors(
 
 
 def lobe_fit_error(material, normal, view, uv=None, tangent=None, width=None, rule=None):
-    """The relative L2 part of :func:`lobe_fit_errors`."""
+    """The relative L2 part of :func:`lobe_fit_errors`.
+
+    Parameters
+    ----------
+    material, normal, view, uv, tangent, width, rule
+        As for :func:`lobe_fit_errors`.
+
+    Returns
+    -------
+    float
+    """
     return lobe_fit_errors(material, normal, view, uv, tangent, width, rule)[0]
 
 
 def directional_albedo(
     material, normal, view, uv=None, width=0.05, specular_only=False, center=None
 ):
-    """∫ ρ(o, i) cos θ_i di over the upper hemisphere (the white-furnace reflectance), (3,).
+    """∫ ρ(o, i) cos θ_i di over the upper hemisphere (the white-furnace reflectance).
 
-    center : quadrature centre, default the mirror direction; the normal makes the horizon a
-    node boundary (exact for a diffuse BRDF).
+    Parameters
+    ----------
+    material : Material
+    normal, view : (3,) float
+        Unit n and o.
+    uv : (2,) float, optional
+        Texture coordinates.
+    width : float
+        :func:`peak_quadrature`'s width, radians.
+    specular_only : bool
+        The specular term alone (no a/π).
+    center : (3,) float, optional
+        Quadrature centre, default the mirror direction; the normal makes the horizon a
+        node boundary (exact for a diffuse BRDF).
+
+    Returns
+    -------
+    (3,) float
     """
     n = np.asarray(normal, dtype=float)[None]
     o = np.asarray(view, dtype=float)[None]

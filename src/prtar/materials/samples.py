@@ -19,7 +19,19 @@ import numpy as np
 
 
 def sample_textures(size: int = 128) -> dict[str, np.ndarray]:
-    """returns : {"exponent_map": (size, 2·size) uint8, "kd_map": (size, 2·size, 3) uint8}"""
+    """The sample SVBRDF's textures: three bands of exponent (rough, checker, sharp) and a
+    two-colour checker of albedo.
+
+    Parameters
+    ----------
+    size : int
+        Rows of each texture (columns twice that).
+
+    Returns
+    -------
+    dict of str to array
+        ``exponent_map`` (size, 2·size) uint8 and ``kd_map`` (size, 2·size, 3) uint8.
+    """
     h, w = int(size), 2 * int(size)
     v = (np.arange(h) + 0.5) / h
     u = (np.arange(w) + 0.5) / w
@@ -39,7 +51,19 @@ def sample_textures(size: int = 128) -> dict[str, np.ndarray]:
 
 
 def sample_svbrdf(size: int = 128, **kwargs):
-    """The sample as a :class:`~prtar.materials.BlinnPhongSVBRDF` (kwargs: kd, ks, n_min, …)."""
+    """The sample as a :class:`~prtar.materials.BlinnPhongSVBRDF`.
+
+    Parameters
+    ----------
+    size : int
+        As for :func:`sample_textures`.
+    **kwargs
+        The material's other arguments (kd 0.8 and ks 0.3 unless given).
+
+    Returns
+    -------
+    BlinnPhongSVBRDF
+    """
     from prtar.materials.material import BlinnPhongSVBRDF
 
     tex = sample_textures(size)
@@ -50,7 +74,18 @@ def sample_svbrdf(size: int = 128, **kwargs):
 
 def one_of_each(svbrdf_size: int = 32) -> dict:
     """One material of every model, with the parameters the GL-vs-reference checks use
-    (``tests/render/test_gl.py``, ``benchmarks/accuracy_gl.py``): name → material."""
+    (``tests/render/test_gl.py``, ``benchmarks/accuracy_gl.py``).
+
+    Parameters
+    ----------
+    svbrdf_size : int
+        The SVBRDF's texture rows.
+
+    Returns
+    -------
+    dict of str to Material
+        Name → material.
+    """
     from prtar.materials.material import (
         AshikhminShirley,
         BlinnPhong,
@@ -74,8 +109,16 @@ def one_of_each(svbrdf_size: int = 32) -> dict:
 def bumpy_normal_map(size: int = 64) -> np.ndarray:
     """A tangent-space normal map of a sinusoidal bump field, glTF-encoded.
 
-    returns : (size, size, 3) uint8, texel = round(255 (n / 2 + ½)) with n the unit normal of
-    slopes (0.6 cos 12πx, 0.6 sin 8πy) — 6 × 4 bumps over the texture.
+    Parameters
+    ----------
+    size : int
+        Texels along each side.
+
+    Returns
+    -------
+    (size, size, 3) uint8
+        Texel = round(255 (n / 2 + ½)) with n the unit normal of slopes
+        (0.6 cos 12πx, 0.6 sin 8πy) — 6 × 4 bumps over the texture.
     """
     y, x = np.mgrid[0:size, 0:size] / size
     dx = 0.6 * np.cos(2 * np.pi * 6 * x)
@@ -86,7 +129,17 @@ def bumpy_normal_map(size: int = 64) -> np.ndarray:
 
 
 def normal_mapped_ggx(size: int = 64):
-    """glTF GGX (base 0.7, 0.6, 0.5; roughness 0.35) with :func:`bumpy_normal_map`."""
+    """glTF GGX (base 0.7, 0.6, 0.5; roughness 0.35) with :func:`bumpy_normal_map`.
+
+    Parameters
+    ----------
+    size : int
+        The normal map's size.
+
+    Returns
+    -------
+    MetallicRoughness
+    """
     from prtar.materials.material import MetallicRoughness
 
     return MetallicRoughness(

@@ -30,20 +30,50 @@ LUMINANCE_WEIGHTS = np.array([0.2126, 0.7152, 0.0722])
 
 
 def srgb_to_linear(c: np.ndarray) -> np.ndarray:
-    """IEC 61966-2-1 sRGB decoding of values in [0, 1]: (...) → (...) float."""
+    """IEC 61966-2-1 sRGB decoding.
+
+    Parameters
+    ----------
+    c : (...) float
+        sRGB-encoded values in [0, 1].
+
+    Returns
+    -------
+    (...) float
+        Linear values.
+    """
     return color.srgb_to_linear(c, clip=False)
 
 
 def linear_to_srgb(c: np.ndarray) -> np.ndarray:
-    """Inverse of :func:`srgb_to_linear` (values clipped to [0, 1] first)."""
+    """Inverse of :func:`srgb_to_linear` (values clipped to [0, 1] first).
+
+    Parameters
+    ----------
+    c : (...) float
+        Linear values.
+
+    Returns
+    -------
+    (...) float
+        sRGB-encoded values in [0, 1].
+    """
     return color.linear_to_srgb(c)
 
 
 def as_float_texture(texture: np.ndarray, srgb: bool) -> np.ndarray:
-    """A texture as linear float32 ``(h, w, c)``.
+    """A texture as linear float32.
 
-    texture : (h, w) or (h, w, c) uint8 (÷255), uint16 (÷65535) or float (taken as is)
-    srgb : decode sRGB → linear (colour textures); the alpha channel (c = 4) stays linear
+    Parameters
+    ----------
+    texture : (h, w) or (h, w, c) array
+        uint8 (÷255), uint16 (÷65535) or float (taken as is).
+    srgb : bool
+        Decode sRGB → linear (colour textures); the alpha channel (c = 4) stays linear.
+
+    Returns
+    -------
+    (h, w, c) float32
     """
     tex = np.asarray(texture)
     if tex.ndim == 2:
@@ -73,9 +103,16 @@ MAG_FILTERS = {NEAREST: "NEAREST", LINEAR: "LINEAR"}
 
 @dataclass(frozen=True)
 class Sampler:
-    """A glTF texture sampler as prtar applies it: ``wrap_s`` (along u) and ``wrap_t`` (along
-    v), each one of :data:`WRAP_MODES`, and ``nearest`` (``magFilter`` NEAREST; else
-    bilinear). The default is glTF's: REPEAT both ways, bilinear."""
+    """A glTF texture sampler as prtar applies it. The default is glTF's: REPEAT both ways,
+    bilinear.
+
+    Parameters
+    ----------
+    wrap_s, wrap_t : int
+        Wrap mode along u and along v, each one of :data:`WRAP_MODES`.
+    nearest : bool
+        ``magFilter`` NEAREST; else bilinear.
+    """
 
     wrap_s: int = REPEAT
     wrap_t: int = REPEAT
@@ -92,9 +129,20 @@ class Sampler:
 
     @classmethod
     def from_gltf(cls, sampler: dict | Sampler | None) -> Sampler:
-        """A glTF ``samplers[i]`` object (``wrapS``, ``wrapT``, ``magFilter``; missing keys take
-        glTF's defaults, ``minFilter`` is not read); a Sampler passes through; None → default.
-        A value glTF does not allow raises PrtarError."""
+        """A Sampler from a glTF ``samplers[i]`` object. A value glTF does not allow raises
+        PrtarError.
+
+        Parameters
+        ----------
+        sampler : dict, Sampler or None
+            The glTF object (``wrapS``, ``wrapT``, ``magFilter``; missing keys take glTF's
+            defaults, ``minFilter`` is not read); a Sampler passes through; None: the
+            default.
+
+        Returns
+        -------
+        Sampler
+        """
         if sampler is None:
             return cls()
         if isinstance(sampler, Sampler):
@@ -110,7 +158,13 @@ class Sampler:
         return cls(sampler.get("wrapS", REPEAT), sampler.get("wrapT", REPEAT), mag == NEAREST)
 
     def gltf(self) -> dict:
-        """The glTF sampler object of this sampler (``wrapS``, ``wrapT``, ``magFilter``)."""
+        """The glTF sampler object of this sampler.
+
+        Returns
+        -------
+        dict
+            ``wrapS``, ``wrapT``, ``magFilter``.
+        """
         return {
             "wrapS": int(self.wrap_s),
             "wrapT": int(self.wrap_t),
@@ -123,7 +177,19 @@ def wrap_texels(index: np.ndarray, size: int, mode: int) -> np.ndarray:
     REPEAT ``i mod size``; CLAMP_TO_EDGE ``clamp(i, 0, size − 1)``; MIRRORED_REPEAT
     ``(size − 1) − mirror((i mod 2·size) − size)`` with mirror(a) = a for a ≥ 0, else −(1 + a).
 
-    index : (...) int;  returns : (...) int64 in [0, size)
+    Parameters
+    ----------
+    index : (...) int
+        Texel coordinates, any integers.
+    size : int
+        Texels along the axis.
+    mode : int
+        One of :data:`WRAP_MODES`.
+
+    Returns
+    -------
+    (...) int64
+        In [0, size).
     """
     i = np.asarray(index, dtype=np.int64)
     if mode == REPEAT:
@@ -142,15 +208,24 @@ def sample_texture(
     """Texture lookup at texture coordinates ``uv`` through a glTF ``sampler`` (None: REPEAT,
     bilinear), as OpenGL defines it (module docstring).
 
-    texture : (h, w, c) float (already linear; see :func:`as_float_texture`)
-    uv : (n, 2) float, glTF convention (v down from the top row), any real values
-    returns : (n, c) float
-
     Continuous texel coordinates are x = u·w (column), y = v·h (row). Bilinear (GL_LINEAR):
     the four texels ⌊x − ½⌋, ⌊x − ½⌋ + 1 (and the same in y), each wrapped by
     :func:`wrap_texels`, weighted by the fractions of x − ½, y − ½ — so with REPEAT u = 0
     blends the last and first columns, with CLAMP_TO_EDGE it is the first column alone.
     Nearest (GL_NEAREST): the texel ⌊x⌋, ⌊y⌋, wrapped.
+
+    Parameters
+    ----------
+    texture : (h, w, c) float
+        Already linear (see :func:`as_float_texture`).
+    uv : (n, 2) float
+        glTF convention (v down from the top row), any real values.
+    sampler : Sampler, optional
+        Wrap modes and filter (None: REPEAT, bilinear).
+
+    Returns
+    -------
+    (n, c) float
     """
     sampler = Sampler() if sampler is None else sampler
     tex = np.asarray(texture)
@@ -180,7 +255,17 @@ def sample_texture(
 
 
 def luminance(rgb: np.ndarray) -> np.ndarray:
-    """Rec. 709 luminance of (..., 3) values; (..., 1) or (...,) greyscale passes through."""
+    """Rec. 709 luminance of linear RGB; a single channel passes through.
+
+    Parameters
+    ----------
+    rgb : (..., 1) or (..., c ≥ 3) float
+        Linear values (channels after the third are ignored).
+
+    Returns
+    -------
+    (...) float
+    """
     rgb = np.asarray(rgb, dtype=float)
     if rgb.shape[-1] == 1:
         return rgb[..., 0]
@@ -200,18 +285,33 @@ def corner_tangents(
     ``TANGENT`` when it has one, else MikkTSpace (Mikkelsen 2008, through ``pymikktspace``),
     which glTF names for files without.
 
-    vertices : (n, 3) float;  faces : (f, 3) int;  normals : (n, 3) float unit;  uvs : (n, 2)
-    glTF convention (v down);  tangents : (n, 4) the file's TANGENT or None
-    returns : (f, 3, 4) float — xyz unit tangent along +u, w = ±1 so that
-    ``bitangent = w · cross(normal, tangent)`` points along −v (up in the image), glTF's
-    tangent-space +Y. Corners, not vertices: MikkTSpace may give one vertex different
-    tangents in different faces (a mirrored uv seam); :func:`split_corners` turns them into
-    per-vertex attributes for a GPU.
+    Corners, not vertices: MikkTSpace may give one vertex different tangents in different
+    faces (a mirrored uv seam); :func:`split_corners` turns them into per-vertex attributes
+    for a GPU.
 
     MikkTSpace is run on the unindexed corners (its own welding decides which corners share a
     tangent, as the reference implementation requires) with texture coordinates v up
     (t = 1 − v), the frame it and Blender's glTF exporter use: its bitangent ∂p/∂t is then
     ∂p/∂(−v), the image-up direction glTF's normal maps encode as +Y.
+
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        Mesh vertices.
+    faces : (f, 3) int
+        Triangles.
+    normals : (n, 3) float
+        Unit vertex normals.
+    uvs : (n, 2) float
+        Texture coordinates, glTF convention (v down).
+    tangents : (n, 4) float, optional
+        The file's TANGENT.
+
+    Returns
+    -------
+    (f, 3, 4) float
+        xyz the unit tangent along +u, w = ±1 so that ``bitangent = w · cross(normal,
+        tangent)`` points along −v (up in the image), glTF's tangent-space +Y.
     """
     f = np.asarray(faces, dtype=np.int64)
     if tangents is not None:
@@ -247,9 +347,23 @@ def split_corners(
     """Per-corner values as per-vertex attributes: a vertex whose corners disagree (to
     ``decimals``) is split into one vertex per distinct value.
 
-    faces : (f, 3) int;  corner_values : (f, 3, c) float (e.g. :func:`corner_tangents`)
-    returns : source (m,) int64 — the original vertex of each new vertex, m ≥ the vertices
-    used —, values (m, c), faces (f, 3) int64 indexing the new vertices
+    Parameters
+    ----------
+    faces : (f, 3) int
+        Triangles.
+    corner_values : (f, 3, c) float
+        A value per face corner (e.g. :func:`corner_tangents`).
+    decimals : int
+        Rounding before values are compared.
+
+    Returns
+    -------
+    source : (m,) int64
+        The original vertex of each new vertex (m ≥ the vertices used).
+    values : (m, c) float
+        Each new vertex's value.
+    faces : (f, 3) int64
+        The triangles, indexing the new vertices.
     """
     f = np.asarray(faces, dtype=np.int64)
     values = np.asarray(corner_values, dtype=float).reshape(f.size, -1)
@@ -263,12 +377,24 @@ def perturb_normals(
 ) -> np.ndarray:
     """Shading normals from a tangent-space normal map (glTF ``normalTexture``).
 
-    normals : (n, 3) unit;  tangents : (n, 4) (xyz, handedness w) as from
-    :func:`corner_tangents` (glTF's TANGENT convention)
-    normal_texels : (n, 3) float in [0, 1], the *linear* sampled normal-map values
-    scale : glTF ``normalTexture.scale`` (multiplies the tangent-space x and y)
-    returns : (n, 3) unit:  normalize(t·x + b·y + n·z) with (x, y, z) = (2c − 1)·(s, s, 1),
+    The result is normalize(t·x + b·y + n·z) with (x, y, z) = (2c − 1)·(s, s, 1),
     b = w · cross(n, t), t first re-orthogonalised against n.
+
+    Parameters
+    ----------
+    normals : (n, 3) float
+        Unit geometric normals.
+    tangents : (n, 4) float
+        xyz and handedness w, as from :func:`corner_tangents` (glTF's TANGENT convention).
+    normal_texels : (n, 3) float
+        c, the *linear* sampled normal-map values in [0, 1].
+    scale : float
+        s, glTF ``normalTexture.scale`` (multiplies the tangent-space x and y).
+
+    Returns
+    -------
+    (n, 3) float
+        Unit shading normals.
     """
     n = np.asarray(normals, dtype=float)
     tg = np.asarray(tangents, dtype=float)

@@ -34,7 +34,20 @@ def _check(vertices) -> np.ndarray:
 
 
 def spherical_uv(vertices: np.ndarray, centre=None) -> np.ndarray:
-    """Spherical projection.  vertices : (n, 3) float  →  uv (n, 2) float32"""
+    """Spherical projection about the centre.
+
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        Mesh vertices.
+    centre : (3,) float, optional
+        Default: the centre of the bounding box.
+
+    Returns
+    -------
+    (n, 2) float32
+        uv.
+    """
     v = _check(vertices)
     d = v - _centre(v, centre)
     r = np.linalg.norm(d, axis=1)
@@ -45,7 +58,20 @@ def spherical_uv(vertices: np.ndarray, centre=None) -> np.ndarray:
 
 
 def cylindrical_uv(vertices: np.ndarray, centre=None) -> np.ndarray:
-    """Cylindrical projection about the vertical axis through the centre.  →  (n, 2) float32"""
+    """Cylindrical projection about the vertical axis through the centre.
+
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        Mesh vertices.
+    centre : (3,) float, optional
+        Default: the centre of the bounding box.
+
+    Returns
+    -------
+    (n, 2) float32
+        uv.
+    """
     v = _check(vertices)
     d = v - _centre(v, centre)
     u = 0.5 + np.arctan2(d[:, 1], d[:, 0]) / (2.0 * np.pi)
@@ -55,7 +81,20 @@ def cylindrical_uv(vertices: np.ndarray, centre=None) -> np.ndarray:
 
 
 def project_uv(vertices: np.ndarray, method: str = "spherical", centre=None) -> np.ndarray:
-    """``spherical_uv`` or ``cylindrical_uv`` by name."""
+    """``spherical_uv`` or ``cylindrical_uv`` by name.
+
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        Mesh vertices.
+    method : {"spherical", "cylindrical"}
+    centre : (3,) float, optional
+        Default: the centre of the bounding box.
+
+    Returns
+    -------
+    (n, 2) float32
+    """
     if method == "spherical":
         return spherical_uv(vertices, centre)
     if method == "cylindrical":
@@ -68,7 +107,18 @@ def ensure_uv(
 ) -> np.ndarray:
     """The mesh's own uvs when it has them, else a projection (``project_uv``).
 
-    vertices : (n, 3);  uvs : (n, 2) or None  →  (n, 2) float32
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        Mesh vertices.
+    uvs : (n, 2) float, optional
+        The mesh's own texture coordinates.
+    method, centre
+        As for :func:`project_uv`.
+
+    Returns
+    -------
+    (n, 2) float32
     """
     if uvs is not None:
         return np.asarray(uvs, dtype=np.float32)

@@ -14,6 +14,17 @@ import pytest  # noqa: E402
 pytest_plugins = ["tests.x11"]
 
 
+def pytest_addoption(parser):
+    # here, at the tests' root, so that pytest knows it however the tests are picked
+    parser.addoption(
+        "--prtar-failures",
+        metavar="DIR",
+        default=None,
+        help="write the images of failed render comparisons (tests/render/conftest.py) "
+        "under DIR, one folder per test (default: the test's tmp_path)",
+    )
+
+
 @pytest.fixture
 def rng():
     return np.random.default_rng(12345)

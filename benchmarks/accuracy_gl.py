@@ -18,6 +18,10 @@ Three parts (``--part``, default all):
   the default, no refinement, and neither specular AA nor refinement.
 - ``held-out``: the same on cases nothing was chosen on: both models, the lab (ceiling
   lamps) and dawn (low sun) maps, views from 45° / 40° and 250° / 30°.
+- ``presets``: each named preset of ``prtar.render.settings`` (still, cpu-camera-rate,
+  gpu-camera-rate, cpu-interactive, web) as GL draws it, against the 4 × 4 reference: the
+  sample bunny, the studio HDRI, the front view, 160×120, the four materials above — every
+  object-shader variant the commands draw with, on one small case.
 - ``temporal``: a slow orbit of 60 frames (0.25° a frame) at 160×120 under studio: mean
   frame-to-frame change of the object's interior pixels, relative to their RMS colour, and
   the mean over the 1 % of pixels that change most (where sparkle shows), for each GL
@@ -29,7 +33,7 @@ all pixels covered in both: relative RMS ‖a − r‖/‖r‖, the mean of the 
 per-pixel errors ‖a_p − r_p‖ / RMS(r), and the bias Σa/Σr − 1 (the mean error).
 
 Usage: .venv/bin/python benchmarks/accuracy_gl.py
-       [--part per-pixel|supersampled|tuning|held-out|temporal]
+       [--part per-pixel|supersampled|tuning|held-out|presets|temporal]
        [--json benchmarks/results/accuracy_gl.json]
 """
 
@@ -269,6 +273,30 @@ def other_cases(ctx, cases, width=256, height=192) -> list[dict]:
     return _aa_rows(ctx, each(), OTHER_SETTINGS, width, height)
 
 
+#: the named presets the commands draw with (``presets``)
+PRESET_NAMES = ("still", "cpu-camera-rate", "gpu-camera-rate", "cpu-interactive", "web")
+
+
+def presets(ctx, width=160, height=120) -> list[dict]:
+    """Each of ``PRESET_NAMES`` in GL against the 4 × 4 reference (bunny, studio, front)."""
+    from prtar import data
+    from prtar.lighting import from_environment, read_environment
+    from prtar.render import settings
+
+    asset = _bunny()
+    light = from_environment(read_environment(data.path("studio.exr")))
+    camera = _orbit(asset, *AA_VIEWS["front"], width, height)
+    chosen = {
+        name: {
+            "shading": settings.PRESETS[name].shading,
+            "sampling": settings.PRESETS[name].sampling,
+        }
+        for name in PRESET_NAMES
+    }
+    case = ({"hdri": "studio", "view": "front"}, asset, light, camera)
+    return _aa_rows(ctx, [case], chosen, width, height)
+
+
 def temporal(ctx, width=160, height=120, frames=60, step_deg=0.25) -> list[dict]:
     """Mean |frame_t − frame_{t−1}| over the object's interior, / its RMS colour."""
     from prtar import data
@@ -320,7 +348,7 @@ def main(argv=None) -> int:
     parser.add_argument("--json", default=str(HERE / "results" / "accuracy_gl.json"))
     parser.add_argument(
         "--part",
-        choices=("all", "per-pixel", "supersampled", "tuning", "held-out", "temporal"),
+        choices=("all", "per-pixel", "supersampled", "tuning", "held-out", "presets", "temporal"),
         default="all",
     )
     parser.add_argument(
@@ -346,6 +374,8 @@ def main(argv=None) -> int:
         result["tuning"] = other_cases(ctx, TUNING_CASES)
     if args.part in ("all", "held-out"):
         result["held_out"] = other_cases(ctx, HELD_OUT_CASES)
+    if args.part in ("all", "presets"):
+        result["presets"] = presets(ctx)
     if args.part in ("all", "temporal"):
         result["temporal"] = temporal(ctx)
     out = _common.write_json(args.json, result, indent=2)

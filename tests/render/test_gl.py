@@ -228,26 +228,32 @@ def test_matches_reference_per_pixel(request, renderer, scene, light, camera, mo
         _assert_matches(renderer, ref, got, material)
 
 
-@pytest.mark.gl
-def test_normal_map_matches_reference(ctx, scene, light, camera):
+def test_normal_map_matches_reference(request, renderer, scene, light, camera):
     # the GL object pass perturbs the normal like material.shading_normals (it once ignored
-    # the map: only the numpy path used it)
+    # the map: only the numpy path used it); each backend and preset (conftest.py)
     from prtar.materials import MetallicRoughness
     from prtar.materials.samples import normal_mapped_ggx
+    from prtar.render import settings
 
     flat = MetallicRoughness(base_color=(0.7, 0.6, 0.5), metallic=0.0, roughness=0.35)
     bumpy = normal_mapped_ggx()
+    shading, _ = renderer.settings_for(bumpy, diffuse="pixel")
+    if renderer.kind == "gl" and shading.specular_aa != settings.SpecularAA.OFF:
+        # specular AA (the camera-rate and web presets) over a normal map: GL differences the
+        # mapped normal (object.frag: dFdx/dFdy after perturb_normal), the reference the
+        # interpolated one (reference.normal_derivatives), so the widening and the taps
+        # differ all over the bumps, beyond AA_REL_MEAN_TOL
+        request.applymarker(pytest.mark.xfail(strict=True, reason="specular AA x normal map"))
     # reference: prtar.render.reference with the same material (glTF tangents of
     # prtar.materials.texture.vertex_tangents, interpolated per pixel)
-    ref = reference.render(scene, light, bumpy, camera, samples=1)
-    gl = _render_gl(ctx, scene, light, bumpy, camera, diffuse="pixel")
-    _, rel_mean, rel_max = _colour_errors(ref, gl)
-    assert rel_mean < REL_MEAN_TOL, rel_mean
-    assert rel_max < REL_MAX_TOL, rel_max
+    ref = renderer.reference(scene, light, bumpy, camera, diffuse="pixel")
+    got = renderer.render(scene, light, bumpy, camera, diffuse="pixel")
     # and the map matters: against the flat material the picture moves far beyond that
-    plain = _render_gl(ctx, scene, light, flat, camera, diffuse="pixel")
-    _, moved, _ = _colour_errors(gl, plain)
-    assert moved > 20 * REL_MEAN_TOL, moved
+    plain = renderer.render(scene, light, flat, camera, diffuse="pixel")
+    with renderer.images_on_failure(reference=ref, **{renderer.kind: got}, flat=plain):
+        _assert_matches(renderer, ref, got, bumpy, diffuse="pixel")
+        _, moved, _ = _colour_errors(got, plain)
+        assert moved > 20 * REL_MEAN_TOL, moved
 
 
 @pytest.mark.gl
@@ -727,9 +733,9 @@ def test_level_layers_hold_the_padded_levels():
         np.testing.assert_array_equal(stack[6 * i : 6 * i + 6, :n, :n, :3], padded)
 
 
-@pytest.mark.gl
-def test_emission_matches_reference(ctx, scene, light, camera):
-    # glTF emission in the GL object pass, as material.emission in the reference
+def test_emission_matches_reference(renderer, scene, light, camera):
+    # glTF emission in the GL object pass, as material.emission in the reference; each
+    # backend and preset (conftest.py)
     from prtar.materials import MetallicRoughness
 
     checker = np.zeros((8, 8, 3), np.uint8)
@@ -740,15 +746,14 @@ def test_emission_matches_reference(ctx, scene, light, camera):
         emissive_factor=(3.0, 2.0, 1.0),
         emissive_texture=checker,
     )
-    ref = reference.render(scene, light, glowing, camera, samples=1)
-    gl = _render_gl(ctx, scene, light, glowing, camera, diffuse="pixel")
-    _, rel_mean, rel_max = _colour_errors(ref, gl)
-    assert rel_mean < REL_MEAN_TOL, rel_mean
-    assert rel_max < REL_MAX_TOL, rel_max
+    ref = renderer.reference(scene, light, glowing, camera, diffuse="pixel")
+    got = renderer.render(scene, light, glowing, camera, diffuse="pixel")
     dark = MetallicRoughness(base_color=(0.5, 0.5, 0.5), roughness=0.5)
-    plain = _render_gl(ctx, scene, light, dark, camera, diffuse="pixel")
-    _, moved, _ = _colour_errors(gl, plain)
-    assert moved > 20 * REL_MEAN_TOL, moved
+    plain = renderer.render(scene, light, dark, camera, diffuse="pixel")
+    with renderer.images_on_failure(reference=ref, **{renderer.kind: got}, dark=plain):
+        _assert_matches(renderer, ref, got, glowing, diffuse="pixel")
+        _, moved, _ = _colour_errors(got, plain)
+        assert moved > 20 * REL_MEAN_TOL, moved
 
 
 @pytest.mark.gl

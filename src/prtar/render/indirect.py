@@ -42,6 +42,7 @@ import numpy as np
 
 from prtar.render import shading
 from prtar.render.geometry import asset_mesh, world_sh_transfer, world_to_local_rotation
+from prtar.visibility import floor
 
 #: Bounces gathered by default (docs/accuracy.md, "Global illumination": what each bounce
 #: adds on the sample models; the furnace's tail after two is the albedo-weighted square of
@@ -248,10 +249,17 @@ def solve(
     object_weights = asset.object_bounce() if hasattr(asset, "object_bounce") else None
     floor_object = asset.floor_object() if has_floor and hasattr(asset, "floor_object") else None
 
+    under = (
+        floor.buried(asset.floor_run_indptr, asset.floor_runs, asset.resolution)
+        if has_floor
+        else None
+    )
+
     def floor_radiance(r):
         return shading.floor_cell_radiance(
-            r, lighting[1], rgb, asset.floor_points, asset.floor_shape, asset.floor_bounce_stride
-        )
+            r, lighting[1], rgb, asset.floor_points, asset.floor_shape, asset.floor_bounce_stride,
+            under,
+        )  # fmt: skip
 
     total, floor_ratio = gather(
         direct,

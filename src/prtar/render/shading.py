@@ -683,11 +683,14 @@ def floor_cell_radiance(
     floor_points: np.ndarray,
     floor_shape,
     stride: int,
+    buried: np.ndarray | None = None,
 ) -> np.ndarray:
     """L_f = ρ_f/π · E · r per floor cell of ``prtar.visibility.bounce``: r the cell's mean
     shadow ratio over its receivers (each weighted by the floor area it stands for, faded
     to 1 towards the grid's edge as the renderers show it: :func:`floor_edge_weight`), 1 in
-    the last cell, beyond the grid.
+    the last cell, beyond the grid. Receivers ``buried`` under the object's footprint are
+    left out of a cell that has others: a ray that lands in a cell at the object's foot
+    lands beside it, where the floor is seen.
 
     Parameters
     ----------
@@ -699,6 +702,9 @@ def floor_cell_radiance(
         ρ_f (:func:`floor_albedo_rgb`).
     floor_points : (gy·gx, 3) float
         The receivers, row-major; ``floor_shape`` (gy, gx); ``stride`` receivers a cell.
+    buried : (gy·gx,) bool, optional
+        The receivers the object closes in every upper direction
+        (``prtar.visibility.floor.buried``).
 
     Returns
     -------
@@ -718,6 +724,10 @@ def floor_cell_radiance(
     shown = 1.0 - fade * (1.0 - np.asarray(ratio, dtype=float))
     cells = bounce.cell_of_receivers(floor_shape, stride)
     cy, cx = bounce.cell_shape(floor_shape, stride)
+    if buried is not None:
+        seen = np.where(np.asarray(buried, bool), 0.0, area)
+        has_seen = np.bincount(cells, weights=seen, minlength=cy * cx) > 0
+        area = np.where(has_seen[cells], seen, area)
     total = np.bincount(cells, weights=area, minlength=cy * cx)
     mean = (
         np.stack(

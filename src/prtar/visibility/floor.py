@@ -64,6 +64,30 @@ def runs_to_mask(indptr: np.ndarray, runs: np.ndarray, directions: int) -> np.nd
     return np.cumsum(delta, axis=1)[:, :directions] > 0
 
 
+def buried(indptr: np.ndarray, runs: np.ndarray, resolution: int) -> np.ndarray:
+    """Which receivers the object closes in every upper direction: those under its
+    footprint where it stands on the floor (no gap to see out through).
+
+    Parameters
+    ----------
+    indptr : (p + 1,) int
+    runs : (r, 2) int
+        The receivers' occlusion (:func:`occlusion_runs`).
+    resolution : int
+        The grid's R.
+
+    Returns
+    -------
+    (p,) bool
+    """
+    runs = np.asarray(runs, dtype=np.int64).reshape(-1, 2)
+    closed = np.add.reduceat(
+        np.concatenate([runs[:, 1] - runs[:, 0], [0]]), np.asarray(indptr[:-1], np.int64)
+    )
+    closed = np.where(np.diff(indptr) > 0, closed, 0)
+    return closed >= int(upper_directions(resolution).sum())
+
+
 def floor_occlusion(
     occluder, points: np.ndarray, resolution: int, chunk: int = 1024, on_chunk=None
 ) -> tuple[np.ndarray, np.ndarray]:

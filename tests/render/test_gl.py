@@ -256,19 +256,19 @@ def test_normal_map_matches_reference(request, renderer, scene, light, camera):
         assert moved > 20 * REL_MEAN_TOL, moved
 
 
-@pytest.mark.gl
-def test_the_lobes_own_axis_matches_the_reference_too(ctx, scene, light, camera):
+def test_the_lobes_own_axis_matches_the_reference_too(renderer, scene, light, camera):
     # visible_part=False (the light at each specular lobe's own axis, the thesis's form)
-    # in both renderers; reference: prtar.render.reference with the same switch
+    # in each backend and preset (conftest.py); reference: prtar.render.reference with the
+    # same switch
     material = _materials()["ggx"]
-    ref = reference.render(scene, light, material, camera, samples=1, visible_part=False)
-    gl = _render_gl(ctx, scene, light, material, camera, visible_part=False)
-    _, rel_mean, rel_max = _colour_errors(ref, gl)
-    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL, (rel_mean, rel_max)
+    ref = renderer.reference(scene, light, material, camera, visible_part=False)
+    got = renderer.render(scene, light, material, camera, visible_part=False)
     # and the switch matters where lobes meet the SSDF's boundary (the spheres' contact)
-    shifted = _render_gl(ctx, scene, light, material, camera)
-    _, moved, _ = _colour_errors(gl, shifted)
-    assert moved > REL_MEAN_TOL, moved
+    shifted = renderer.render(scene, light, material, camera, visible_part=True)
+    with renderer.images_on_failure(reference=ref, **{renderer.kind: got}, shifted=shifted):
+        _assert_matches(renderer, ref, got, material, visible_part=False)
+        _, moved, _ = _colour_errors(got, shifted)
+        assert moved > REL_MEAN_TOL, moved
 
 
 @pytest.mark.parametrize("cosine", ["sg", "accurate"])
@@ -281,14 +281,14 @@ def test_matches_reference_both_cosine_modes(renderer, scene, light, camera, cos
         _assert_matches(renderer, ref, got, material, cosine=cosine)
 
 
-@pytest.mark.gl
-def test_fast_paths_stay_close(ctx, scene, light, camera):
-    """diffuse="vertex" against the per-pixel reference."""
+def test_fast_paths_stay_close(renderer, scene, light, camera):
+    """diffuse="vertex" against the per-pixel reference, in each backend and preset (the
+    numpy renderer has no per-vertex diffuse: it is the reference there)."""
     material = _materials()["blinn-phong"]
-    ref = reference.render(scene, light, material, camera, samples=1)
-    gl = _render_gl(ctx, scene, light, material, camera, diffuse="vertex")
-    _, rel_mean, _ = _colour_errors(ref, gl)
-    assert rel_mean < VERTEX_REL_MEAN_TOL
+    ref = renderer.reference(scene, light, material, camera)
+    got = renderer.render(scene, light, material, camera, diffuse="vertex")
+    with renderer.images_on_failure(reference=ref, **{renderer.kind: got}):
+        _assert_matches(renderer, ref, got, material, diffuse="vertex")
 
 
 @pytest.mark.gl
@@ -797,18 +797,18 @@ def test_bounded_draw_matches_the_whole_frame_inside_its_boxes(
     assert np.all(full["floor_ratio"][outside] >= 1.0 - SHADOW_BOUND)
 
 
-@pytest.mark.gl
-def test_lobe_budget_matches_the_limited_light(ctx, scene, light, camera):
+def test_lobe_budget_matches_the_limited_light(renderer, scene, light, camera):
     material = _materials()["blinn-phong"]
     # one lobe fewer than the renderers shade after the hybrid split (prtar.render.hybrid)
     budget = len(reference.Scene.from_asset(scene).hybrid_light(light).lobes) - 1
-    # reference: the numpy renderer with the light cut to the same budget
-    ref = reference.render(scene, light, material, camera, samples=1, max_lobes=budget)
-    gl = _render_gl(ctx, scene, light, material, camera, max_lobes=budget)
-    _, rel_mean, rel_max = _colour_errors(ref, gl)
-    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL
-    full = _render_gl(ctx, scene, light, material, camera)
-    assert np.abs(full["color"] - gl["color"]).max() > 1e-3, "the budget must change the image"
+    # reference: the numpy renderer with the light cut to the same budget; each backend and
+    # preset (conftest.py)
+    ref = renderer.reference(scene, light, material, camera, max_lobes=budget)
+    got = renderer.render(scene, light, material, camera, max_lobes=budget)
+    full = renderer.render(scene, light, material, camera)
+    with renderer.images_on_failure(reference=ref, **{renderer.kind: got}, full=full):
+        _assert_matches(renderer, ref, got, material, max_lobes=budget)
+        assert np.abs(full["color"] - got["color"]).max() > 1e-3, "the budget must matter"
 
 
 @pytest.mark.gl
@@ -836,19 +836,24 @@ def test_largest_k_fits_the_vertex_inputs(ctx, light, camera):
     assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL
 
 
-@pytest.mark.gl
-def test_component_budget_matches_the_truncated_asset(ctx, scene, light, camera):
+def test_component_budget_matches_the_truncated_asset(renderer, scene, light, camera):
     material = _materials()["blinn-phong"]
     k = max(scene.components // 2, 1)
-    # reference: the numpy renderer on the asset cut to its first k components
+    # reference: the numpy renderer on the asset cut to its first k components (the
+    # preset's budget replaced by k); each backend and preset (conftest.py)
     ref = reference.render(
-        reference.truncated_components(scene, k), light, material, camera, samples=1
+        reference.truncated_components(scene, k),
+        light,
+        material,
+        camera,
+        samples=1,
+        shading=renderer.settings_for(material, max_components=None)[0],
     )
-    gl = _render_gl(ctx, scene, light, material, camera, max_components=k)
-    _, rel_mean, rel_max = _colour_errors(ref, gl)
-    assert rel_mean < REL_MEAN_TOL and rel_max < REL_MAX_TOL
-    full = _render_gl(ctx, scene, light, material, camera)
-    assert np.abs(full["color"] - gl["color"]).max() > 1e-3, "the budget must change the image"
+    got = renderer.render(scene, light, material, camera, max_components=k)
+    full = renderer.render(scene, light, material, camera, max_components=None)
+    with renderer.images_on_failure(reference=ref, **{renderer.kind: got}, full=full):
+        _assert_matches(renderer, ref, got, material, max_components=k)
+        assert np.abs(full["color"] - got["color"]).max() > 1e-3, "the budget must matter"
 
 
 def test_hull_vertices_keep_every_cameras_depth_range():

@@ -32,7 +32,7 @@ from functools import lru_cache
 import numpy as np
 
 from prtar.sg import table as _table
-from prtar.sg.core import HALF_PI, TWO_PI, integral
+from prtar.sg.core import HALF_PI, TWO_PI, cosine_lobe, inner_product, integral
 from prtar.sg.core import unit_integral as _sphere
 from prtar.sg.quadrature import halfspace_lobe_integral
 from prtar.tol import MAX_SHARPNESS, MIN_SHARPNESS
@@ -318,8 +318,6 @@ def irradiance_cosine_sg(
     -------
     (m,) or (m, c) float
     """
-    from prtar.sg.core import cosine_lobe, inner_product
-
     normals, axes, sharpness, amplitude = _check(normals, axes, sharpness, amplitude)
     cn, cs, ca = cosine_lobe(normals[:, None, :])
     amp = amplitude[None]

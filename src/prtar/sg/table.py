@@ -32,6 +32,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import brentq
 
 from prtar.cache import cached_arrays
 
@@ -269,8 +270,6 @@ def matched_warp_width(
     float
         The matched ε.
     """
-    from scipy.optimize import brentq
-
     half = (int(n_theta) - 1) // 2
 
     def ratio(e):

@@ -28,10 +28,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from prtar import checks
 from prtar.errors import PrtarError
+from prtar.materials import samples
+from prtar.materials import uv as uv_
 from prtar.materials.gltf import from_gltf
 from prtar.materials.material import (
     AshikhminShirley,
@@ -43,7 +46,7 @@ from prtar.materials.material import (
     MetallicRoughness,
     Ward,
 )
-from prtar.materials.parts import Parts
+from prtar.materials.parts import Parts, of_asset
 
 __all__ = [
     "AshikhminShirley",
@@ -153,8 +156,6 @@ def _parse(spec: str) -> tuple[str, dict[str, list[str]]]:
 
 def _read_texture(path: str) -> np.ndarray:
     """An 8/16-bit image file as (h, w, c) uint array in file (RGB) order."""
-    import cv2
-
     p = Path(path)
     if not p.is_file():
         raise PrtarError("texture file not found", p)
@@ -180,8 +181,6 @@ def from_spec(spec: str) -> Material:
     if model == "blinn-phong":
         return BlinnPhong(**{k: p[k] for k in ("kd", "ks", "exponent", "normalization") if k in p})
     if model == "svbrdf":
-        from prtar.materials import samples
-
         src = p.get("exponent_map", "sample")
         if src == "sample":
             sample = samples.sample_textures()
@@ -230,13 +229,9 @@ def for_asset(asset, material: Material | None = None) -> Material | Parts:
     Material or Parts
     """
     if material is None:
-        from prtar.materials.parts import of_asset
-
         material = of_asset(asset) or from_gltf(
             asset.material, asset.textures, getattr(asset, "samplers", None)
         )
     if material.needs_uv and asset.uvs is None:
-        from prtar.materials import uv as uv_
-
         asset.uvs = uv_.ensure_uv(asset.vertices, None)
     return material

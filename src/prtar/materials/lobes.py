@@ -34,6 +34,7 @@ from __future__ import annotations
 import functools
 
 import numpy as np
+from scipy.optimize import least_squares, minimize, nnls
 
 from prtar.cache import cached_arrays
 from prtar.errors import PrtarError
@@ -511,8 +512,6 @@ def _ggx_fit_one(alpha: float, start: np.ndarray) -> np.ndarray:
     A weak pull towards ``start`` (the previous row) keeps the table continuous where the
     mixture is redundant (near α = 1 the NDF is the constant 1/π).
     """
-    from scipy.optimize import least_squares
-
     a2 = alpha * alpha
     t, w = _ggx_fit_nodes(alpha)
     target = ggx_ndf(1.0 - t, alpha) * np.pi * a2  # scaled: 1 at the peak for small α
@@ -779,8 +778,6 @@ def fit_anisotropic_ndf(
     error : float
         Relative L2 error of the fit over dω_h.
     """
-    from scipy.optimize import minimize, nnls
-
     swap = width_y > width_x
     wide, narrow = (width_y, width_x) if swap else (width_x, width_y)
     pairs = int(min(max_pairs, max(0, np.ceil((wide / narrow - 1.0) * 1.5 - 1e-9))))

@@ -17,6 +17,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from prtar.materials.material import (
+    AshikhminShirley,
+    BlinnPhong,
+    BlinnPhongSVBRDF,
+    CookTorrance,
+    Lafortune,
+    MetallicRoughness,
+    Ward,
+)
+
 
 def sample_textures(size: int = 128) -> dict[str, np.ndarray]:
     """The sample SVBRDF's textures: three bands of exponent (rough, checker, sharp) and a
@@ -64,8 +74,6 @@ def sample_svbrdf(size: int = 128, **kwargs):
     -------
     BlinnPhongSVBRDF
     """
-    from prtar.materials.material import BlinnPhongSVBRDF
-
     tex = sample_textures(size)
     kwargs.setdefault("kd", 0.8)
     kwargs.setdefault("ks", 0.3)
@@ -86,15 +94,6 @@ def one_of_each(svbrdf_size: int = 32) -> dict:
     dict of str to Material
         Name → material.
     """
-    from prtar.materials.material import (
-        AshikhminShirley,
-        BlinnPhong,
-        CookTorrance,
-        Lafortune,
-        MetallicRoughness,
-        Ward,
-    )
-
     return {
         "blinn-phong": BlinnPhong(kd=0.6, ks=0.3, exponent=200.0),
         "svbrdf": sample_svbrdf(svbrdf_size),
@@ -140,8 +139,6 @@ def normal_mapped_ggx(size: int = 64):
     -------
     MetallicRoughness
     """
-    from prtar.materials.material import MetallicRoughness
-
     return MetallicRoughness(
         base_color=(0.7, 0.6, 0.5),
         metallic=0.0,

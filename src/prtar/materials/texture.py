@@ -18,6 +18,7 @@ light *before* filtering, as a GPU does with an ``SRGB8_ALPHA8`` texture. Data t
 
 from __future__ import annotations
 
+import array
 from dataclasses import dataclass
 
 import numpy as np
@@ -316,7 +317,6 @@ def corner_tangents(
     f = np.asarray(faces, dtype=np.int64)
     if tangents is not None:
         return np.asarray(tangents, dtype=float)[f]
-    import array
 
     try:
         import mikktspace

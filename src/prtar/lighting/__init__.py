@@ -11,8 +11,11 @@ from __future__ import annotations
 
 import os
 
+import cv2
 import numpy as np
 
+from prtar import checks
+from prtar.errors import PrtarError
 from prtar.lighting.envmap import read_environment, read_image, write_environment
 from prtar.lighting.fisheye import (
     Lens,
@@ -69,8 +72,6 @@ def check_radiance_range(env, path=None):
     (H, W, 3) array
         ``env`` itself.
     """
-    from prtar.errors import PrtarError
-
     peak = float(np.nanmax(np.abs(env))) if np.size(env) else 0.0
     if peak > MAX_RADIANCE:
         raise PrtarError(
@@ -123,16 +124,10 @@ def from_file(
     """
     source: dict = {"input": os.fspath(path)}
     if exposures:
-        import cv2
-
         images = []
         for p, _ in exposures:
-            from prtar import checks
-
             images.append(checks.read_image(p, cv2.IMREAD_COLOR)[..., ::-1])
         if all(int(im.max()) == 0 for im in images):
-            from prtar.errors import PrtarError
-
             # Debevec's merge has no light to calibrate on and once returned a bright map
             raise PrtarError(
                 f"all {len(images)} exposures are black: no light to merge (lens cap on?)",
@@ -169,8 +164,6 @@ def from_file(
     else:
         env = image
         if env.shape[1] != 2 * env.shape[0]:
-            from prtar.errors import PrtarError
-
             raise PrtarError(
                 f"an equirectangular map must be twice as wide as high, got "
                 f"{env.shape[1]}×{env.shape[0]} (a fisheye image needs --fisheye)",

@@ -18,7 +18,9 @@ import os
 import sys
 from pathlib import Path
 
+import cv2
 import numpy as np
+import OpenEXR
 
 from prtar import checks, color
 from prtar.errors import PrtarError, warn
@@ -160,8 +162,6 @@ def _quiet_c_output():
 
 
 def _read_exr(path: Path) -> np.ndarray:
-    import OpenEXR
-
     try:
         with _quiet_c_output(), OpenEXR.File(str(path)) as f:
             channels = {k: v.pixels for k, v in f.channels().items()}
@@ -181,8 +181,6 @@ def _read_exr(path: Path) -> np.ndarray:
 
 
 def _read_cv2(path: Path) -> np.ndarray:
-    import cv2
-
     image = checks.read_image(path, cv2.IMREAD_ANYDEPTH | cv2.IMREAD_COLOR)
     rgb = image[..., ::-1]
     if path.suffix.lower() in _LDR_SUFFIXES:
@@ -252,8 +250,6 @@ def write_environment(path: str | os.PathLike, env: np.ndarray) -> None:
     env : (H, W, 3) array
         Linear radiance.
     """
-    import OpenEXR
-
     env = np.ascontiguousarray(env, dtype=np.float32)
     if env.ndim != 3 or env.shape[2] != 3:
         raise ValueError(f"env must be (H, W, 3), got {env.shape}")
@@ -287,7 +283,6 @@ def downsample_equirect(env: np.ndarray, factor: int) -> np.ndarray:
     h, w = env.shape[:2]
     if h % f or w % f:
         raise ValueError(f"equirect {h}×{w} is not divisible by {f}")
-    import cv2
 
     weights = grids.equirect_solid_angles(h, 1)[:, 0].astype(np.float32)  # (H,)
     weighted = env * weights.reshape(h, 1, *([1] * (env.ndim - 2)))
@@ -324,8 +319,6 @@ def sample_equirect(env: np.ndarray, directions: np.ndarray) -> np.ndarray:
     -------
     (..., C) float32
     """
-    import cv2
-
     env = np.asarray(env, dtype=np.float32)
     h, w = env.shape[:2]
     d = np.asarray(directions, dtype=float)

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from prtar.errors import PrtarError
@@ -164,8 +165,6 @@ def detect_circle(image: np.ndarray, threshold: float = 0.02) -> tuple[float, fl
     x, y, radius : float
         Pixels.
     """
-    import cv2
-
     lum = np.asarray(image, dtype=np.float32).mean(axis=2)
     ref = float(np.percentile(lum, 99))
     if ref <= 0:
@@ -255,8 +254,6 @@ def fisheye_to_environment(
     (height, 2·height, 3) float32
         Equirectangular map in the marker frame.
     """
-    import cv2
-
     lens = load_lens(lens) if isinstance(lens, str) else lens
     image = np.asarray(image, dtype=np.float32)
     size = (image.shape[1], image.shape[0])
@@ -320,8 +317,6 @@ def environment_to_fisheye(
     -------
     (height, width, 3) float32
     """
-    import cv2
-
     lens = load_lens(lens) if isinstance(lens, str) else lens
     env = np.asarray(env, dtype=np.float32)
     rot = _rotation(fisheye_to_marker)

@@ -56,11 +56,14 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
+from scipy import ndimage
+from scipy.optimize import fmin_l_bfgs_b as _fmin
+from scipy.optimize import nnls as _nnls
 
 from prtar.lighting import sh
 from prtar.lighting.envmap import downsample_equirect
 from prtar.sg import grids
-from prtar.sg.core import SGArray
+from prtar.sg.core import SGArray, unit_integral
 from prtar.sg.cosine import irradiance_per_lobe
 
 #: Fit grid height (width is twice this); 32 → 5.6° pixels, 2,048 directions.
@@ -412,15 +415,11 @@ def polish_amplitudes(
 # cached light does not fit.
 def nnls(a, b):
     """``scipy.optimize.nnls``."""
-    from scipy.optimize import nnls as _nnls
-
     return _nnls(a, b)
 
 
 def fmin_l_bfgs_b(*args, **kwargs):
     """``scipy.optimize.fmin_l_bfgs_b``."""
-    from scipy.optimize import fmin_l_bfgs_b as _fmin
-
     return _fmin(*args, **kwargs)
 
 
@@ -450,10 +449,6 @@ def detect_lamps(
         The map with each lamp's pixels set to its local background (module docstring,
         "Lamps").
     """
-    from scipy import ndimage
-
-    from prtar.sg.core import unit_integral
-
     env = np.asarray(env, dtype=np.float32)
     h, w = env.shape[:2]
     omega = grids.equirect_solid_angles(h, w)

@@ -7,6 +7,7 @@ bound; they are flagged so callers can report or treat them.
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 
 from prtar.errors import PrtarError
@@ -36,8 +37,6 @@ def merge_exposures(
     saturated : (h, w) bool
         Pixels saturated in every exposure.
     """
-    import cv2
-
     if len(images) != len(times) or len(images) < 2:
         raise PrtarError(f"need ≥ 2 exposures with one time each, got {len(images)}/{len(times)}")
     shapes = {np.shape(im) for im in images}

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import os
+import time
 import zipfile
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -33,7 +34,7 @@ from prtar.lighting import prefilter as _prefilter
 from prtar.lighting import sh as _sh
 from prtar.lighting.envmap import resample_equirect, validate_radiance
 from prtar.sg import grids
-from prtar.sg.core import SGArray
+from prtar.sg.core import SGArray, unit_integral
 
 FORMAT = "prtar-light"
 #: 2: equirectangular maps read in Blender's orientation (version 1 read them mirrored, so its
@@ -53,8 +54,6 @@ MOVED_WHOLE = 1e-6
 
 def _sg_power(lobes: SGArray) -> np.ndarray:
     """∫ G of each lobe, per channel.  →  (n, 3)"""
-    from prtar.sg.core import unit_integral
-
     return (
         np.asarray(lobes.amplitude, dtype=float).reshape(len(lobes), -1)
         * unit_integral(lobes.sharpness)[:, None]
@@ -480,8 +479,6 @@ def from_environment(
     -------
     Light
     """
-    import time
-
     env = working_environment(env, working_height)
     start = time.perf_counter()
     prev = previous.lobes if isinstance(previous, Light) else previous

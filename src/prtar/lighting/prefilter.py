@@ -34,11 +34,15 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+import cv2
 import numpy as np
+import scipy.fft
 
-from prtar.lighting.envmap import _pad_cube, sample_cube
+from prtar.cache import cached_arrays
+from prtar.lighting.envmap import _pad_cube, _pad_equirect, sample_cube
 from prtar.sg import grids
 from prtar.sg.core import integral
+from prtar.sg.grids import equirect_pixel_coords
 
 SHARPNESS_LEVELS = np.array([21000.0, 5250.0, 1312.0, 328.0, 82.0, 20.0, 5.0])
 #: Kernel values below this (relative to the peak) are dropped: rows beyond Δ do not contribute.
@@ -194,8 +198,6 @@ def _level_kernels(sharpness: float, height: int, source_height: int) -> dict:
     on disk (``prtar.cache``): a fresh ``prtar ar`` or ``prtar light`` reads them instead of
     building them (the time and the size: docs/benchmarks.md, "Lighting").
     """
-    from prtar.cache import cached_arrays
-
     parameters = (float(sharpness), int(height), int(source_height), KERNEL_CUTOFF, BLOCK_ROWS)
     return cached_arrays(
         "prefilter",
@@ -208,8 +210,6 @@ def _level_kernels(sharpness: float, height: int, source_height: int) -> dict:
 def _source_spectrum(env: np.ndarray) -> np.ndarray:
     """Row-wise real FFT of the source, (Hs, Ws/2 + 1, 3) complex128 (float64: a lamp 10⁴×
     brighter than its surroundings must not drown them in round-off)."""
-    import scipy.fft
-
     return scipy.fft.rfft(np.asarray(env, dtype=np.float64), axis=1)
 
 
@@ -234,8 +234,6 @@ def prefilter_level(
     (H, 2H, 3) float32
         The kernel-weighted mean radiance at each grid direction.
     """
-    import scipy.fft
-
     hs = env.shape[0]
     h = hs if height is None else int(height)
     kernels = _level_kernels(float(sharpness), h, hs)
@@ -275,8 +273,6 @@ def prefilter_level(
 @lru_cache(maxsize=16)
 def _cube_maps(resolution: int, height: int) -> tuple[np.ndarray, np.ndarray]:
     """cv2.remap maps from cube texels (6R, R) into a padded (H, 2H) equirect (cached)."""
-    from prtar.sg.grids import equirect_pixel_coords
-
     d = grids.cube_directions(resolution).reshape(-1, 3)
     x, y = equirect_pixel_coords(d, height, 2 * height)
     shape = (6 * resolution, resolution)
@@ -284,10 +280,6 @@ def _cube_maps(resolution: int, height: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _grid_to_cube(grid: np.ndarray, resolution: int) -> np.ndarray:
-    import cv2
-
-    from prtar.lighting.envmap import _pad_equirect
-
     mx, my = _cube_maps(resolution, grid.shape[0])
     out = cv2.remap(
         _pad_equirect(grid), mx, my, interpolation=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE

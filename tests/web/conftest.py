@@ -53,6 +53,10 @@ def web_files(tmp_path_factory):
             str(lights["city"]),
             "-o",
             str(site),
+            # the direct light alone, as the desktop renders the tests compare with
+            # (test_page_draws_the_floor_bounce_as_prtar_render: global illumination)
+            "--floor-albedo",
+            "0",
             "--quiet",
         ]
     )

@@ -82,6 +82,8 @@ def gl_png(
     if tonemap is not None:
         args += ["--tonemap", tonemap]
     args += list(extra)
+    if "--floor-albedo" not in args:  # the direct light alone, as web_files' site
+        args += ["--floor-albedo", "0"]
     assert main(args) == 0
     return cv2.imread(str(out), cv2.IMREAD_COLOR)[..., ::-1].copy()
 
@@ -391,6 +393,8 @@ def test_composite_over_a_photo(web_files, browser, tmp_path):
                 str(path),
                 "-o",
                 str(site),
+                "--floor-albedo",
+                "0",
                 "--quiet",
             ]
         )
@@ -449,7 +453,8 @@ def test_asset_without_floor(web_files, browser, tmp_path):
     )
     site = tmp_path / "site"
     light = str(web_files["lights"]["city"])
-    assert main(["export", str(asset), "--light", light, "-o", str(site), "--quiet"]) == 0
+    args = ["export", str(asset), "--light", light, "-o", str(site), "--floor-albedo", "0"]
+    assert main([*args, "--quiet"]) == 0
     camera = "orbit:30,25"
     shown = site_pixels(browser, site, f"camera={camera}&size={SIZE}&ui=0")
     reference = {**web_files, "asset": asset}

@@ -339,29 +339,54 @@ def auto_or_number(text, option: str, expected: str) -> float | None:
         raise PrtarError(f"{option} must be auto or {expected}, got {text!r}") from None
 
 
-def add_floor_albedo(p: argparse.ArgumentParser) -> None:
-    """``--floor-albedo A|R,G,B``: the real floor's bounce light onto the object."""
+def add_floor_albedo(p: argparse.ArgumentParser, auto: str = "a black floor") -> None:
+    """``--floor-albedo A|R,G,B|auto`` and ``--bounces N``: the real floor's albedo, which
+    turns global illumination on (``prtar.render.indirect``), and the bounces gathered.
+
+    auto : what ``auto`` (the default) means for this command, in words
+    """
+    from prtar.render import indirect
+
     p.add_argument(
         "--floor-albedo",
-        default=None,
-        metavar="A|R,G,B",
-        help="albedo of the floor the object stands on, 0–1 (one value or R,G,B): its bounce "
-        "light onto the object's diffuse term (docs/method.md §5; default: a black floor)",
+        default="auto",
+        metavar="A|R,G,B|auto",
+        help="albedo of the floor the object stands on, 0–1 (one value or R,G,B): global "
+        "illumination, the floor's and the object's bounce light (docs/method.md, 'Global "
+        f"illumination'); 0: the direct light alone; auto (default): {auto}",
+    )
+    p.add_argument(
+        "--bounces",
+        type=int,
+        default=indirect.DEFAULT_BOUNCES,
+        metavar="N",
+        help="bounces of indirect light gathered with a floor albedo (0: the direct light "
+        f"alone; default {indirect.DEFAULT_BOUNCES})",
     )
 
 
-def floor_albedo(text: str | None):
-    """``--floor-albedo``'s value: None, a float or an RGB triple, each in [0, 1]."""
-    if text is None:
-        return None
+def floor_albedo(text: str | None, auto=None):
+    """``--floor-albedo``'s value: None, a float or an RGB triple, each in [0, 1]; ``auto``
+    (the option's default) gives ``auto``."""
+    if text is None or str(text).strip().lower() == "auto":
+        return auto
     parts = [t for t in str(text).split(",") if t.strip()]
     try:
         values = [float(t) for t in parts]
     except ValueError:
-        raise PrtarError(f"--floor-albedo must be A or R,G,B in [0, 1], got {text!r}") from None
+        raise PrtarError(
+            f"--floor-albedo must be auto, A or R,G,B in [0, 1], got {text!r}"
+        ) from None
     if len(values) not in (1, 3) or not all(math.isfinite(v) and 0 <= v <= 1 for v in values):
-        raise PrtarError(f"--floor-albedo must be A or R,G,B in [0, 1], got {text!r}")
+        raise PrtarError(f"--floor-albedo must be auto, A or R,G,B in [0, 1], got {text!r}")
     return values[0] if len(values) == 1 else tuple(values)
+
+
+def bounces(value: int) -> int:
+    """``--bounces``' value, checked: 0..64."""
+    if not 0 <= int(value) <= 64:
+        raise PrtarError(f"--bounces must be in 0..64, got {value}")
+    return int(value)
 
 
 def add_asset_and_light(p: argparse.ArgumentParser) -> None:

@@ -15,6 +15,7 @@ from prtar.cli._common import (
     add_material,
     add_quiet,
     asset_material,
+    bounces,
     declare_outputs,
     floor_albedo,
     load_light,
@@ -64,7 +65,7 @@ def register(sub) -> None:
 
     add_tone_options(p, "the page (its default; ?exposure= and ?tonemap= override it)")
     p.add_argument("-o", "--output", required=True, metavar="SITE", help="folder to write")
-    add_floor_albedo(p)
+    add_floor_albedo(p, "the plain floor's own grey without --background, else a black floor")
     add_quiet(p, "no progress or summary")
     add_force(p)
     declare_outputs(p, output="folder")
@@ -97,7 +98,8 @@ def run(args) -> int:
             args.asset,
         )
     exposure = parse_exposure(args.exposure)
-    albedo = floor_albedo(args.floor_albedo)
+    albedo = floor_albedo(args.floor_albedo, PLAIN_GREY if args.background is None else None)
+    gathered = bounces(args.bounces)
     metered = exposure is None
     if args.background is not None:
         background_image(args.background)  # before the loading: a bad one fails at once
@@ -114,7 +116,9 @@ def run(args) -> int:
 
             photo = read_image_linear(args.background)
         exposure = {
-            name: auto_exposure(asset, light, material, photo, floor_albedo=albedo)
+            name: auto_exposure(
+                asset, light, material, photo, floor_albedo=albedo, bounces=gathered
+            )
             for name, light in lights.items()
         }
     start = time.perf_counter()
@@ -136,6 +140,7 @@ def run(args) -> int:
             exposure=exposure,
             tonemap=args.tonemap,
             floor_albedo=albedo,
+            bounces=gathered,
         )
     seconds = time.perf_counter() - start
     if not args.quiet:

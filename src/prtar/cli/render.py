@@ -21,6 +21,7 @@ from prtar.cli._common import (
     add_quiet,
     asset_material,
     auto_or_number,
+    bounces,
     check_exposure,
     check_fov,
     check_input,
@@ -125,7 +126,7 @@ def register(sub) -> None:
         "PNG/JPG output (an EXR stays linear: exposure only when a number "
         "is given, never a tone map)",
     )
-    add_floor_albedo(p)
+    add_floor_albedo(p, "the plain backdrop's own grey with --background plain, else a black floor")
     add_quiet(p, "no progress or summary")
     add_force(p, FORCE_FILES)
     declare_outputs(p, output="image")
@@ -159,11 +160,15 @@ def parse_exposure(text: str) -> float | None:
     return None if stops is None else check_exposure(stops)
 
 
-def auto_exposure(asset, light, material, background=None, ctx=None, floor_albedo=None) -> float:
+def auto_exposure(
+    asset, light, material, background=None, ctx=None, floor_albedo=None, bounces=None
+) -> float:
     """``--exposure auto``'s stops (``prtar.render.metering.meter``)."""
     from prtar.render import metering
 
-    return metering.meter(asset, light, material, background, ctx=ctx, floor_albedo=floor_albedo)
+    return metering.meter(
+        asset, light, material, background, ctx=ctx, floor_albedo=floor_albedo, bounces=bounces
+    )
 
 
 def exposure_line(stops: str, photo: bool) -> str:
@@ -200,7 +205,8 @@ def run(args) -> int:
     width, height = parse_size(args.size or DEFAULT_SIZE)
     check_fov(args.fov)
     exposure = parse_exposure(args.exposure)
-    albedo = floor_albedo(args.floor_albedo)
+    albedo = floor_albedo(args.floor_albedo, PLAIN_GREY if args.background == "plain" else None)
+    gathered = bounces(args.bounces)
     if (args.pose is None) != (args.calib is None):
         raise PrtarError("--pose and --calib go together")
     if args.samples < 1 or args.samples > 16:
@@ -232,7 +238,9 @@ def run(args) -> int:
         photo = background = image.read_image_linear(args.background)
     metered = exposure is None and not args.output.lower().endswith(".exr")
     if metered:
-        exposure = auto_exposure(asset, light, material, photo, floor_albedo=albedo)
+        exposure = auto_exposure(
+            asset, light, material, photo, floor_albedo=albedo, bounces=gathered
+        )
     elif exposure is None:  # auto: an EXR keeps its radiance unscaled
         exposure = 0.0
     if args.background == "plain":
@@ -259,6 +267,7 @@ def run(args) -> int:
             progress=progress,
             refine=args.refine,
             floor_albedo=albedo,
+            bounces=gathered,
         )
     alpha = pic.alpha if background is None else None
     image.write_image(args.output, pic.image, alpha=alpha, exposure=exposure, operator=args.tonemap)

@@ -24,6 +24,7 @@ from prtar.cli._common import (
     add_material,
     add_option,
     add_size,
+    bounces,
     finite,
     floor_albedo,
 )
@@ -77,7 +78,7 @@ def register(sub) -> None:
     from prtar.cli.render import add_tone_options
 
     add_tone_options(p, "the window")
-    add_floor_albedo(p)
+    add_floor_albedo(p, "the floor's own grey (--background-grey)")
     add_option(
         p,
         "--background-grey",
@@ -154,13 +155,14 @@ def run(args) -> int:
     from prtar.cli.render import auto_exposure, exposure_line, parse_exposure
 
     exposure = parse_exposure(args.exposure)
-    albedo = floor_albedo(args.floor_albedo)
+    gathered = bounces(args.bounces)
     if args.frames < 0:
         raise PrtarError(f"--frames must be ≥ 0, got {args.frames}")
     try:
         background = finite(float(args.background), "--background-grey", 0.0, low_open=False)
     except ValueError:
         raise PrtarError(f"--background-grey must be a number, got {args.background!r}") from None
+    albedo = floor_albedo(args.floor_albedo, min(background, 1.0))
     if args.samples is not None and not 0 <= args.samples <= 16:
         raise PrtarError(f"--aa-samples must be in 0..16, got {args.samples}")
     still_after = finite(args.still, "--still", 0.0, low_open=False)
@@ -175,7 +177,9 @@ def run(args) -> int:
 
         ctx = moderngl.create_context(require=330)
         if exposure is None:  # metered in the window's context (a second one may not open)
-            exposure = auto_exposure(asset, light, material, ctx=ctx, floor_albedo=albedo)
+            exposure = auto_exposure(
+                asset, light, material, ctx=ctx, floor_albedo=albedo, bounces=gathered
+            )
             print(exposure_line(f"{exposure:+.2f}", False), file=sys.stderr)
         # the floor grey is a display grey: the exposure moves the object, not it
         floor_grey = background * 2.0**-exposure
@@ -184,6 +188,7 @@ def run(args) -> int:
             "samples": args.samples,
             "max_components": args.max_components,
             "diffuse": args.diffuse,
+            "bounces": gathered,
         }
         preset = preset.replace(**{k: v for k, v in given.items() if v is not None})
         components = preset.shading.max_components
@@ -195,7 +200,16 @@ def run(args) -> int:
         diffuse = renderer.diffuse
         view = Orbit.framing(asset, width, height, args.fov)
         stills = StillFrames(
-            lambda: GLRenderer(asset, light, material, width, height, ctx=ctx, floor_albedo=albedo),
+            lambda: GLRenderer(
+                asset,
+                light,
+                material,
+                width,
+                height,
+                ctx=ctx,
+                floor_albedo=albedo,
+                bounces=gathered,
+            ),  # fmt: skip
             renderer,
             components,
             still_after,

@@ -16,14 +16,21 @@ METER_SIZE = (128, 96)
 
 
 def meter(
-    asset, light, material, background: np.ndarray | None = None, ctx=None, floor_albedo=None
+    asset,
+    light,
+    material,
+    background: np.ndarray | None = None,
+    ctx=None,
+    floor_albedo=None,
+    bounces: int | None = None,
 ) -> float:
     """Stops from the background photo (linear (h, w, 3)) when there is
     one, else from the object alone (its pixels of α ≥ ½) drawn at its default framing
     (``prtar render``'s orbit:30,25 at ``METER_SIZE``), whatever the view.
 
     ctx : a moderngl context to draw in (a window's), else ``picture``'s choice of renderer
-    floor_albedo : the floor's bounce light onto the object, as the picture is drawn with
+    floor_albedo, bounces : the global illumination the picture is drawn with
+    (``prtar.render.indirect``; bounces None: the default count)
     """
     if background is not None:
         return stops_for(background)
@@ -33,15 +40,18 @@ def meter(
     camera = picture.frame(asset, azimuth=30.0, elevation=25.0, width=width, height=height)
     if ctx is None:
         shot = picture.picture(
-            asset, light, material, camera, background=None, samples=1, floor_albedo=floor_albedo
-        )
+            asset, light, material, camera, background=None, samples=1,
+            floor_albedo=floor_albedo, bounces=bounces,
+        )  # fmt: skip
         colour, alpha = shot.image, shot.alpha
     else:
         from prtar.render.gl import GLRenderer
 
+        extra = {} if bounces is None else {"bounces": int(bounces)}
         with GLRenderer(
-            asset, light, material, width, height, ctx=ctx, samples=1, floor_albedo=floor_albedo
-        ) as renderer:
+            asset, light, material, width, height, ctx=ctx, samples=1,
+            floor_albedo=floor_albedo, **extra,
+        ) as renderer:  # fmt: skip
             out = renderer.render(camera)
         colour, alpha = out["color"], out["alpha"]
     alpha = np.asarray(alpha, dtype=float)

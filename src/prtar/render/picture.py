@@ -74,6 +74,7 @@ def picture(
     progress=None,
     refine: float | bool | None = None,
     floor_albedo=None,
+    bounces: int | None = None,
 ) -> Picture:
     """Render and composite in one call.
 
@@ -89,8 +90,10 @@ def picture(
     progress : callable(done, total) for the numpy renderer
     refine : the GL renderer's adaptive supersampling (``GLRenderer(refine=...)``; None: its
       default); the numpy renderer supersamples every pixel
-    floor_albedo : the real floor's albedo (a float or an RGB triple) for its bounce light onto
-      the object (``docs/method.md`` §5); None or 0: a black floor
+    floor_albedo : the real floor's albedo (a float or an RGB triple): global illumination
+      (``prtar.render.indirect``; docs/method.md, "Global illumination"); None or 0: the
+      direct light alone
+    bounces : the bounces gathered (None: ``indirect.DEFAULT_BOUNCES``)
     """
     from prtar import lighting, materials, visibility
     from prtar.render import backend, composite
@@ -108,7 +111,7 @@ def picture(
     material = materials.for_asset(asset, material)
     camera = camera or frame(asset)
     start = time.perf_counter()
-    overrides = {"cosine": cosine, "refine": refine}
+    overrides = {"cosine": cosine, "refine": refine, "bounces": bounces}
     drawer, why = backend.open_renderer(
         asset,
         light,

@@ -94,6 +94,7 @@ def light_container(
     sample=None,
     floor_albedo=None,
     material=None,
+    bounces: int | None = None,
 ) -> tuple[dict, dict]:
     """A light as the page's light file: header (lobes, levels) and textures.
 
@@ -131,7 +132,13 @@ def light_container(
         if floor_albedo is not None and material is not None:
             from prtar.render import indirect
 
-            gi = indirect.solve(asset, light, material, floor_albedo)
+            gi = indirect.solve(
+                asset,
+                light,
+                material,
+                floor_albedo,
+                indirect.DEFAULT_BOUNCES if bounces is None else bounces,
+            )
             bounce = gi.vertex
             if has_floor(asset) and gi.floor_ratio is not None:
                 from prtar.render import shading
@@ -273,6 +280,7 @@ def export_site(
     exposure: float | dict | None = None,
     tonemap: str | None = None,
     floor_albedo=None,
+    bounces: int | None = None,
 ) -> dict:
     """Write the static site for ``asset`` lit by ``lights`` (name → Light) in ``material``.
 
@@ -284,8 +292,8 @@ def export_site(
         (``prtar export``: ``--exposure auto``'s, ``prtar.render.tone.meter``); None: 0
     tonemap : the page's default tone-mapping operator (``prtar.render.tone.OPERATORS``;
         None: ``tone.DEFAULT_OPERATOR``); ``?tonemap=`` and ``?exposure=`` override both
-    floor_albedo : the floor's bounce light onto the object, baked into each light's file
-        (:func:`light_container`); None: a black floor
+    floor_albedo, bounces : global illumination, baked into each light's file
+        (:func:`light_container`); floor_albedo None: the direct light alone
     returns : dict(files {name: bytes}, total bytes, vertices, components)
     """
     from prtar.render import shading, tone
@@ -362,7 +370,7 @@ def export_site(
         sample = HybridSample.from_asset(asset)  # once for every light
         for name, light in lights.items():
             lmeta, ltex = light_container(
-                light, name, asset, mesh["source"], sample, floor_albedo, material
+                light, name, asset, mesh["source"], sample, floor_albedo, material, bounces
             )
             (tmp / "lights" / f"{name}.prtw").write_bytes(container.pack(lmeta, ltex))
             light_names.append(name)

@@ -22,9 +22,12 @@ import re
 import zipfile
 from typing import Annotated, Any
 
+import cv2
 import msgspec
 import numpy as np
+import OpenEXR
 from msgspec import Meta
+from PIL import Image
 
 from prtar.errors import PrtarError
 
@@ -285,8 +288,6 @@ def image_size(path) -> tuple[int, int] | None:
     p = os.fspath(path)
     suffix = os.path.splitext(p)[1].lower()
     if suffix == ".exr":
-        import OpenEXR
-
         try:
             window = OpenEXR.File(p, header_only=True).header()["dataWindow"]
         except Exception:  # the binding raises plain exceptions; the decoder says what is wrong
@@ -302,7 +303,6 @@ def image_size(path) -> tuple[int, int] | None:
         return None
     if head[:8] == b"\x89PNG\r\n\x1a\n" and head[12:16] == b"IHDR":  # PNG: exact, and 0 too
         return int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
-    from PIL import Image
 
     try:
         with Image.open(p) as im:
@@ -347,8 +347,6 @@ def check_image_size(path, budget: int = PIXEL_BUDGET) -> None:
 def read_image(path, flags: int) -> np.ndarray:
     """``cv2.imread(path, flags)`` after :func:`check_image_size`; PrtarError when OpenCV
     cannot decode it. →  (h, w) or (h, w, c) array as OpenCV gives it (BGR order)"""
-    import cv2
-
     check_image_size(path)
     try:
         image = cv2.imread(os.fspath(path), flags)

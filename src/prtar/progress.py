@@ -18,6 +18,17 @@ import contextlib
 import sys
 import time
 
+from rich.console import Console
+from rich.progress import (
+    BarColumn,
+    MofNCompleteColumn,
+    Progress,
+    TaskProgressColumn,
+    TextColumn,
+    TimeElapsedColumn,
+    TimeRemainingColumn,
+)
+
 #: A task with at most this many units prints a line for each; a longer one a line per tenth.
 MAX_LINES = 20
 
@@ -29,17 +40,6 @@ def display(command: str, enabled: bool = True, transient: bool = False, console
     enabled : False shows nothing;  transient : the terminal bar leaves no trace when done
     console : a ``rich.console.Console`` to draw on, lines too (default: stderr's)
     """
-    from rich.console import Console
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TaskProgressColumn,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
-
     given = console is not None
     console = console or Console(stderr=True)
     if enabled and not console.is_terminal:
@@ -161,8 +161,6 @@ def _seconds(task: _Task) -> str:
 def status(command: str, description: str, console=None):
     """One step without a count (``rich``'s spinner on a terminal): off a terminal, a line
     when it finishes, ``prtar light: building the light done, 2 s``."""
-    from rich.console import Console
-
     console = console or Console(stderr=True)
     if console.is_terminal:
         with console.status(f"{description}…"):

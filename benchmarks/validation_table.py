@@ -29,6 +29,8 @@ PCA_ABLATION_K = 48
 BEFORE = "prtar (numpy), before issue 10"
 BEGIN = "<!-- validation-table:begin -->"
 END = "<!-- validation-table:end -->"
+GI_BEGIN = "<!-- validation-gi-table:begin -->"
+GI_END = "<!-- validation-gi-table:end -->"
 
 
 def _asset(
@@ -116,6 +118,43 @@ def table(results: list[dict]) -> str:
             f"| {res['model']} | {res['hdri']} | {res['material']} | "
             + " | ".join(_psnr(_pick(rows, c, region="interior")) for c in icols)
             + f" | {_pct(terms.get('diffuse'))} | {_pct(terms.get('specular'))} |"
+        )
+    return "\n".join(lines)
+
+
+def gi_table(results: list[dict]) -> str:
+    """The global-illumination table: prtar with the scenes' floor albedo against Mitsuba GI
+    (object: linear relative RMS, Mitsuba's noise included; floor: the ratio's MAE, mean of
+    the channels, beside Mitsuba's own), and prtar's direct light against the same."""
+    from prtar.validate import compare
+
+    cols = [compare.PRTAR_GL_GI, compare.PRTAR_NUMPY_GI, compare.PRTAR_GL]
+    lines = [
+        "| model | HDRI | material | "
+        + " | ".join(f"{c}: object / floor" for c in cols)
+        + " | Mitsuba GI's floor noise |",
+        "|" + "---|" * (len(cols) + 4),
+    ]
+    for res in results:
+        rows = res["metrics"]
+        if _pick(rows, compare.PRTAR_GL_GI, "mitsuba GI") is None:
+            continue
+        cells = []
+        noise = "—"
+        for c in cols:
+            obj = _pick(rows, c, "mitsuba GI", "object")
+            floor = _pick(rows, c, "mitsuba GI", "floor")
+            if obj is None:
+                cells.append("—")
+                continue
+            mae = "—" if floor is None else f"{np.mean(floor['floor_ratio_mae_rgb']):.4f}"
+            if floor is not None:
+                noise = f"{np.mean(floor['floor_ratio_noise_mae_rgb']):.4f}"
+            cells.append(f"{_pct(obj['rel_rmse'])} / {mae}")
+        lines.append(
+            f"| {res['model']} | {res['hdri']} | {res['material']} | "
+            + " | ".join(cells)
+            + f" | {noise} |"
         )
     return "\n".join(lines)
 
@@ -347,6 +386,7 @@ def _write(args, meta: dict, results: list[dict]) -> None:
         atomic_write_bytes(args.out, data)
     if args.doc is None:
         print(table(results))
+        print(gi_table(results))
         return
     text = args.doc.read_text(encoding="utf-8") if args.doc.is_file() else f"{BEGIN}\n{END}\n"
     if BEGIN in text and END in text:
@@ -359,8 +399,13 @@ def _write(args, meta: dict, results: list[dict]) -> None:
             for m in runs
         )
         text = a + BEGIN + note + "\n" + table(results) + "\n" + END + b
+        if GI_BEGIN in text and GI_END in text:
+            a, rest = text.split(GI_BEGIN, 1)
+            _, b = rest.split(GI_END, 1)
+            text = a + GI_BEGIN + note + "\n" + gi_table(results) + "\n" + GI_END + b
         atomic_write_bytes(args.doc, text.encode("utf-8"))
     print(table(results))
+    print(gi_table(results))
 
 
 if __name__ == "__main__":

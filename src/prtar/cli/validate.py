@@ -210,10 +210,14 @@ def run(args) -> int:
         index = Path(args.output) / report.write(result, folder, title).name
     for name, problem in result.errors.items():
         console.print(f"[red]{name} failed:[/] {problem}")
+    gi_methods = set(compare.GI_METHODS.values())
     for row in result.metrics:
-        if row["reference"] == "mitsuba direct" and row["region"] == "all":
+        # each method against the reference it models: the direct light's or Mitsuba GI
+        wanted = "mitsuba GI" if row["method"] in gi_methods else "mitsuba direct"
+        if row["reference"] == wanted and row["region"] == "all":
             console.print(
-                f"{row['method']:<40} PSNR {row['psnr_db']:6.2f} dB  SSIM {row['ssim']:.4f}"
+                f"{row['method']:<26} vs {wanted:<15} PSNR {row['psnr_db']:6.2f} dB  "
+                f"SSIM {row['ssim']:.4f}"
             )
     console.print(f"report: {index}")
     if result.errors:  # a report whose methods failed is no validation: say so in the status

@@ -36,7 +36,14 @@ GROUND_TRUTH = "ground truth (quadrature)"
 POINT_LIGHTS = "point lights + shadows [13]"
 SH_PRT = "SH PRT order 3 (Sloan 2002)"
 PRTAR_SG_COSINE = "prtar (numpy), single-SG cosine"
+#: prtar with global illumination (``prtar.render.indirect``), given the scenes' floor albedo
+#: (``mitsuba_scene.FLOOR_ALBEDO``): what is compared with Mitsuba GI
+PRTAR_NUMPY_GI = "prtar (numpy), GI"
+PRTAR_GL_GI = "prtar (GL), GI"
 METHODS = (PRTAR_NUMPY, PRTAR_GL, GROUND_TRUTH, POINT_LIGHTS, SH_PRT)
+#: The methods that draw global illumination, and the direct method each adds to (a run with
+#: ``gi`` renders them with their direct method)
+GI_METHODS = {PRTAR_NUMPY: PRTAR_NUMPY_GI, PRTAR_GL: PRTAR_GL_GI}
 REFERENCES = ("mitsuba direct", "mitsuba GI")
 
 
@@ -203,6 +210,7 @@ def run(
     steps = (
         (2 if gi else 1)
         + sum(1 for m in methods if not (isinstance(material, Parts) and m in baselines_only))
+        + (sum(1 for m in methods if m in GI_METHODS) if gi else 0)
         + (1 if PRTAR_NUMPY in methods else 0)
         + len(variants or {})
     )
@@ -258,16 +266,21 @@ def run(
         out.seconds = seconds[name]
         return out
 
-    def numpy_prtar(cosine=None):
+    def numpy_prtar(cosine=None, floor_albedo=None):
         from prtar.render import reference
 
         kwargs = {} if cosine is None else {"cosine": cosine}
-        return reference.render(asset, light, material, camera, samples=samples, **kwargs)
+        return reference.render(
+            asset, light, material, camera, samples=samples, floor_albedo=floor_albedo, **kwargs
+        )
 
-    def gl_prtar():
+    def gl_prtar(floor_albedo=None):
         from prtar.render.gl.renderer import GLRenderer
 
-        renderer = GLRenderer(asset, light, material, camera.width, camera.height, samples=4)
+        renderer = GLRenderer(
+            asset, light, material, camera.width, camera.height, samples=4,
+            floor_albedo=floor_albedo,
+        )  # fmt: skip
         try:
             return renderer.render(camera)
         finally:
@@ -313,6 +326,11 @@ def run(
         r = timed(name, table[name])
         if r is not None:
             renderings[name] = r
+        if gi and name in GI_METHODS:
+            render = numpy_prtar if name == PRTAR_NUMPY else gl_prtar
+            r = timed(GI_METHODS[name], lambda f=render: f(floor_albedo=ms.FLOOR_ALBEDO))
+            if r is not None:
+                renderings[GI_METHODS[name]] = r
     if PRTAR_NUMPY in methods:
         from prtar.render import shading
 

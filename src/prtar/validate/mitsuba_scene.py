@@ -58,6 +58,9 @@ LIBLLVM_CANDIDATES = (
 #: Mitsuba's ``max_depth`` for direct lighting only, and for full global illumination.
 DIRECT_DEPTH = 2
 GI_DEPTH = -1
+#: The floor's albedo in every scene (Lambert): what prtar's global illumination is given to
+#: be compared with Mitsuba's (``prtar.validate.compare``).
+FLOOR_ALBEDO = 0.5
 
 _MI = None
 
@@ -351,7 +354,7 @@ def render(
     spp: int = 256,
     max_depth: int = DIRECT_DEPTH,
     floor_half_size: float = 50.0,
-    floor_albedo: float = 0.5,
+    floor_albedo: float = FLOOR_ALBEDO,
     seed: int = 0,
     variant: str | None = None,
 ) -> MitsubaImages:

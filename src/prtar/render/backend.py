@@ -16,8 +16,9 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from prtar.errors import PrtarError
-from prtar.render import settings
+from prtar.render import reference, settings
 from prtar.render.frame import Frame
+from prtar.render.gl import GLRenderer
 
 __all__ = ["Frame", "NumpyRenderer", "Renderer", "open_renderer"]
 
@@ -64,8 +65,6 @@ class NumpyRenderer:
     def __init__(
         self, asset, light, material, width, height, samples=1, shading=None, floor_albedo=None
     ):
-        from prtar.render import reference
-
         self.asset, self.light, self.material = asset, light, material
         self.floor_albedo = floor_albedo
         self.width, self.height = int(width), int(height)
@@ -74,8 +73,6 @@ class NumpyRenderer:
         self._scene = reference.Scene.from_asset(asset, material)
 
     def render(self, camera, progress=None) -> Frame:
-        from prtar.render import reference
-
         images = reference.render(
             self.asset,
             self.light,
@@ -150,8 +147,6 @@ def open_renderer(
     why = "numpy requested"
     if kind in ("auto", "gl"):
         try:
-            from prtar.render.gl import GLRenderer
-
             renderer = GLRenderer(
                 asset,
                 light,

@@ -29,9 +29,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from prtar.lighting.envmap import downsample_equirect, sample_equirect
 from prtar.render import reference
 from prtar.render.camera import Camera
 from prtar.sg import grids
+from prtar.visibility.raycast import Occluder
 
 #: Default quadrature grid (H, W), equirectangular.
 QUADRATURE = (64, 128)
@@ -46,8 +48,6 @@ def environment_quadrature(environment: np.ndarray, height: int, width: int):
     map is sampled bilinearly at the grid's pixel centres instead.
     returns : directions (k, 3), weights (k,) steradians, radiance (k, 3)
     """
-    from prtar.lighting.envmap import downsample_equirect, sample_equirect
-
     env = np.asarray(environment, dtype=np.float32)
     he, we = env.shape[:2]
     dirs = grids.equirect_directions(height, width)
@@ -132,8 +132,6 @@ def render(
     returns : dict of float32 images color, diffuse, specular (h, w, 3) premultiplied,
     alpha (h, w), floor_ratio (h, w, 3)
     """
-    from prtar.visibility.raycast import Occluder
-
     scene = reference.Scene.from_asset(asset, material)
     scene.ensure_tangents(material)
     # the floor closes the lower hemisphere unless the asset was precomputed without one

@@ -34,9 +34,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.optimize import lsq_linear
 
+from prtar.lighting import sh as _sh
+from prtar.lighting.envmap import resample_equirect
 from prtar.render import shading
 from prtar.render.geometry import asset_mesh, world_sh_transfer, world_to_local_rotation
+from prtar.sg import grids
 
 #: Lobes sharper than this stay whole in the SSDF term: the order-3 SH of a lobe this sharp
 #: is mostly ringing, and a 32² cube's texels (≈ 3°) no longer resolve it for the fit.
@@ -105,8 +109,6 @@ def map_transfer(sample: HybridSample) -> np.ndarray:
 
     returns : (s, m · 2m) float32, m = MAP_ROWS_PER_TEXEL · R
     """
-    from prtar.sg import grids
-
     if sample._map_transfer is None:
         rows = MAP_ROWS_PER_TEXEL * sample.resolution
         directions = grids.equirect_directions(rows, 2 * rows).reshape(-1, 3)
@@ -124,8 +126,6 @@ def exact_irradiance(sample: HybridSample, environment: np.ndarray) -> np.ndarra
 
     environment : (H, 2H, 3) equirect  →  (s, 3) float
     """
-    from prtar.lighting.envmap import resample_equirect
-
     rows = MAP_ROWS_PER_TEXEL * sample.resolution
     env = resample_equirect(np.asarray(environment, dtype=np.float32), rows)
     return (map_transfer(sample) @ env.reshape(-1, 3)).astype(float)
@@ -137,10 +137,6 @@ def split_shares(sample: HybridSample, light, cosine: str = shading.DEFAULT_COSI
     light : a ``prtar.lighting.light.Light`` with an environment map and a residual
     returns : (j,) float in [0, 1] (zeros when nothing can move)
     """
-    from scipy.optimize import lsq_linear
-
-    from prtar.lighting import sh as _sh
-
     lobes = light.lobes
     j = len(lobes)
     shares = np.zeros(j)

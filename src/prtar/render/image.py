@@ -8,7 +8,9 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import cv2
 import numpy as np
+import OpenEXR
 
 from prtar import checks
 from prtar.color import linear_to_srgb, srgb_to_linear
@@ -58,8 +60,6 @@ def write_image(
         raise ValueError(f"image must be (h, w, 3), got {linear.shape}")
     suffix = path.suffix.lower()
     if suffix == ".exr":
-        import OpenEXR
-
         data = linear * np.float32(2.0**exposure)
         # half floats where they hold the radiance (OpenEXR's usual output, half the size);
         # full floats where a value is beyond half's range, which would turn it into inf
@@ -97,8 +97,6 @@ def read_image_linear(path: str | os.PathLike) -> np.ndarray:
         raise PrtarError("no such image file", path)
     checks.check_image_size(path)
     if path.suffix.lower() == ".exr":
-        import OpenEXR
-
         try:
             channels = OpenEXR.File(str(path)).channels()
         except Exception as exc:  # OpenEXR raises plain exceptions on bad files
@@ -110,7 +108,6 @@ def read_image_linear(path: str | os.PathLike) -> np.ndarray:
         else:
             raise PrtarError(f"EXR has no RGB channels (has {sorted(channels)})", path)
         return np.asarray(rgb, dtype=np.float32)[..., :3]
-    import cv2
 
     img = checks.read_image(path, cv2.IMREAD_UNCHANGED)
     if img.ndim == 2:

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from prtar.render import picture
+from prtar.render.gl import GLRenderer
 from prtar.render.tone import stops_for
 
 #: the metering picture: size in pixels (width, height) at the default framing
@@ -34,7 +36,6 @@ def meter(
     """
     if background is not None:
         return stops_for(background)
-    from prtar.render import picture
 
     width, height = METER_SIZE
     camera = picture.frame(asset, azimuth=30.0, elevation=25.0, width=width, height=height)
@@ -45,8 +46,6 @@ def meter(
         )  # fmt: skip
         colour, alpha = shot.image, shot.alpha
     else:
-        from prtar.render.gl import GLRenderer
-
         extra = {} if bounces is None else {"bounces": int(bounces)}
         with GLRenderer(
             asset, light, material, width, height, ctx=ctx, samples=1,

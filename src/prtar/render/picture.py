@@ -12,9 +12,14 @@ import os
 import time
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
+from prtar import lighting, materials, visibility
+from prtar.render import backend, composite
 from prtar.render.camera import Camera
+from prtar.render.geometry import asset_mesh
+from prtar.suffixes import is_image
 
 #: Linear radiance of the plain backdrop (``background="plain"``; sRGB ≈ 0.8).
 PLAIN_GREY = 0.6
@@ -52,8 +57,6 @@ def frame(
 def orbit_target(asset, width: int, height: int, fov: float) -> tuple[np.ndarray, float]:
     """What :func:`frame` orbits: the asset's bounding-box centre (3,) in the world, and the
     distance at which the whole object fits the field of view (``fov`` vertical, degrees)."""
-    from prtar.render.geometry import asset_mesh
-
     vertices = asset_mesh(asset)[0]
     lo, hi = vertices.min(axis=0), vertices.max(axis=0)
     radius = 0.5 * float(np.linalg.norm(hi - lo))
@@ -95,14 +98,9 @@ def picture(
       direct light alone
     bounces : the bounces gathered (None: ``indirect.DEFAULT_BOUNCES``)
     """
-    from prtar import lighting, materials, visibility
-    from prtar.render import backend, composite
-
     if isinstance(asset, (str, os.PathLike)):
         asset = visibility.load(asset)
     if isinstance(light, (str, os.PathLike)):
-        from prtar.suffixes import is_image
-
         light = lighting.from_environment(light) if is_image(light) else lighting.load(light)
     elif isinstance(light, np.ndarray):
         light = lighting.from_environment(light)
@@ -140,8 +138,6 @@ def picture(
         else:
             bg = np.asarray(background, dtype=np.float32)
             if bg.shape[:2] != (h, w):
-                import cv2
-
                 bg = cv2.resize(bg, (w, h), interpolation=cv2.INTER_AREA)
         image = composite(bg, out["color"], out["alpha"], out["floor_ratio"])
     return Picture(image, out["alpha"], used, None if used == "gl" else why, seconds)

@@ -7,6 +7,8 @@ tone-mapped (``operator``, ``prtar.render.tone``) and sRGB-encoded (the rule of
 
 from __future__ import annotations
 
+import moderngl
+
 from prtar.render import tone
 from prtar.render.gl import shaders
 from prtar.render.gl.resources import TextureUnits
@@ -42,8 +44,6 @@ class DisplayPass:
     def draw(self, viewport, background, exposure: float) -> None:
         """Into the bound framebuffer; viewport (x, y, w, h) pixels, background linear RGB,
         exposure a linear scale."""
-        import moderngl
-
         self.ctx.viewport = viewport
         self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
         self.units.bind(self.program)

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from prtar.sg import cosine, visibility
+
 
 def table_texture_data(table) -> dict:
     """What the shaders' ``table_lookup`` needs.
@@ -30,16 +32,12 @@ def table_texture_data(table) -> dict:
 def fh_texture_data(table=None) -> dict:
     """The f_h table (default: ``prtar.sg.visibility.default_table()``)."""
     if table is None:
-        from prtar.sg.visibility import default_table
-
-        table = default_table()
+        table = visibility.default_table()
     return table_texture_data(table)
 
 
 def cosine_texture_data(table=None) -> dict:
     """The cosine table (default: ``prtar.sg.cosine.default_table()``)."""
     if table is None:
-        from prtar.sg.cosine import default_table
-
-        table = default_table()
+        table = cosine.default_table()
     return table_texture_data(table)

@@ -11,10 +11,14 @@ lobe work per pixel.
 
 from __future__ import annotations
 
+import moderngl
 import numpy as np
 
+from prtar.render import shading
+from prtar.render.geometry import world_to_local_rotation
 from prtar.render.gl import shaders
 from prtar.render.gl.resources import TextureUnits, set_uniforms
+from prtar.render.shading import FLOOR_FADE
 
 #: Receivers whose ratio is above 1 − this in every channel count as unshadowed when
 #: bounding where the shadow can be (``FloorPass.shadow_corners``). Outside those bounds a
@@ -31,8 +35,6 @@ def has_floor(asset) -> bool:
 
 def floor_sources(target: str = "gl330") -> dict:
     """The floor program's source for ``target`` (``shaders.TARGETS``)."""
-    from prtar.render.shading import FLOOR_FADE
-
     return shaders.assemble("floor", target, {"FLOOR_FADE": repr(float(FLOOR_FADE))})
 
 
@@ -62,7 +64,6 @@ class FloorPass:
         self.shadow_corners = _grid_corners(asset.floor_points, asset.floor_shape, None)
         self.units = TextureUnits()
         self.units.add("floor_ratio_grid", self.ratio)
-        from prtar.render.geometry import world_to_local_rotation
 
         self.world_to_local = world_to_local_rotation(asset)
         #: the receivers (for the depth range)
@@ -74,8 +75,6 @@ class FloorPass:
         ratio : (gy·gx, 3) from ``shading.floor_ratio_grid`` when the caller has it (a light
         feed computes it beside the render loop), else computed here
         """
-        from prtar.render import shading
-
         if ratio is None:
             ratio = shading.floor_ratio_grid(self.asset, light, self.world_to_local)
         gx, gy = self.count
@@ -89,8 +88,6 @@ class FloorPass:
     def draw(self, matrix) -> None:
         """The receivers' mesh into the bound target (the caller turns the depth test off: the
         floor's ratio is wanted behind the object's silhouette too)."""
-        import moderngl
-
         self.program["world_to_clip"].value = matrix
         self.units.bind(self.program)
         self.vao.render(moderngl.TRIANGLES)

@@ -13,6 +13,10 @@ Nothing here touches OpenGL, so it is tested on any machine. Conventions:
 from __future__ import annotations
 
 import numpy as np
+from scipy.spatial import ConvexHull, QhullError
+
+from prtar.lighting.envmap import _pad_cube
+from prtar.render.shading import SSDF_GRADIENT_COMPONENTS
 
 
 def pack_rgba(channels: np.ndarray) -> np.ndarray:
@@ -92,8 +96,6 @@ def hull_vertices(points: np.ndarray) -> np.ndarray:
     """The points of ``points (n, 3)`` on their convex hull, (m, 3): a linear function (a
     camera's depth) and each axis's range take the same extremes on them as on all points.
     All the points when they do not span a volume."""
-    from scipy.spatial import ConvexHull, QhullError
-
     points = np.asarray(points, dtype=float)
     if len(points) < 5:
         return points
@@ -135,8 +137,6 @@ def glsl_ssdf(name: str, groups: int, coefficient: str, coarse_groups: int | Non
     and ``float {name}_coarse(vec3 d)``: the same from the first ``coarse_groups`` vec4s only
     (``shading.SSDF_GRADIENT_COMPONENTS`` / 4 unless given; the visible part's gradient)."""
     if coarse_groups is None:
-        from prtar.render.shading import SSDF_GRADIENT_COMPONENTS
-
         coarse_groups = SSDF_GRADIENT_COMPONENTS // 4
     lines = [f"uniform samplerCube {name}_mean;"]
     lines += [f"uniform samplerCube {name}_basis{i};" for i in range(groups)]
@@ -156,8 +156,6 @@ def pad_cube_border(cube: np.ndarray, out: np.ndarray | None = None) -> np.ndarr
 
     cube : (6, R, R, C)  →  (6, R + 2, R + 2, C) float32 (written into ``out`` if given)
     """
-    from prtar.lighting.envmap import _pad_cube
-
     return _pad_cube(cube, out)
 
 

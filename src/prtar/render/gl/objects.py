@@ -15,14 +15,24 @@ attribute (with ``diffuse="vertex"`` added to the R_d the transform feedback wro
 
 from __future__ import annotations
 
+import moderngl
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.materials.parts import each
+from prtar.materials.texture import split_corners
 from prtar.render import settings
+from prtar.render.geometry import asset_mesh, asset_tangents, world_sh_transfer
 from prtar.render.gl import layout, shaders
 from prtar.render.gl import materials as glmat
 from prtar.render.gl.light import MAX_LOBES
 from prtar.render.gl.resources import TextureUnits, set_uniforms
+from prtar.render.shading import (
+    DEFAULT_HYBRID,
+    SPECULAR_AA_THRESHOLD,
+    SPECULAR_AA_VARIANCE,
+    residual_transfer,
+)
 
 #: most SSDF components a pass takes (12 RGBA cube maps)
 MAX_GROUPS = 12
@@ -107,15 +117,12 @@ def upload_mesh(asset, normal_mapped: bool) -> dict:
     normals (m, 3), uvs (m, 2) | None, tangents (m, 4) (zeros without a normal map),
     faces (f, 3) indexing them)
     """
-    from prtar.render.geometry import asset_mesh, asset_tangents
-
     vertices, faces, normals, uvs = asset_mesh(asset)
     source = np.arange(len(vertices))
     tangents = np.zeros((len(vertices), 4))
     if normal_mapped:
         if uvs is None:
             raise PrtarError("the normal map needs texture coordinates; the mesh has none")
-        from prtar.materials.texture import split_corners
 
         corners = asset_tangents(asset, vertices, faces, normals, uvs)  # as the reference
         source, tangents, faces = split_corners(faces, corners)
@@ -152,9 +159,6 @@ class ObjectPass:
         sampling: settings.Sampling,
         level_count,
     ):
-        from prtar.materials.parts import each
-        from prtar.render.geometry import asset_mesh, world_sh_transfer
-
         self.resources = resources
         self.shading, self.sampling = shading, sampling
         self.diffuse = diffuse = sampling.diffuse
@@ -212,7 +216,6 @@ class ObjectPass:
         ssdf_textures(self.units, resources, "ssdf_at", asset.ssdf_mean, basis, asset.resolution)
         self.units.add("fh_table", resources.table(tables["fh"]["values"]))
         self.units.add("cosine_table", resources.table(tables["cosine"]["values"]))
-        from prtar.render.shading import SPECULAR_AA_THRESHOLD, SPECULAR_AA_VARIANCE
 
         shared = {
             "specular_aa_variance": SPECULAR_AA_VARIANCE,
@@ -298,8 +301,6 @@ class ObjectPass:
         from ``residual_sh (9, 3)`` (None: no term) at every vertex, plus the floor's bounce
         irradiance ``bounce (n, 3)`` per asset vertex (``shading.asset_floor_bounce``; None:
         none) — both ride ``in_transfer``."""
-        from prtar.render.shading import DEFAULT_HYBRID, residual_transfer
-
         residual = None
         if DEFAULT_HYBRID and residual_sh is not None and self.sh_transfer is not None:
             residual = residual_transfer(self.sh_transfer, residual_sh).astype(np.float32)
@@ -324,8 +325,6 @@ class ObjectPass:
             self.transfer.write(np.ascontiguousarray(residual).tobytes())
 
     def _update_transfer(self) -> None:
-        import moderngl
-
         # a headless context has no default framebuffer, and a draw (even one that only
         # captures vertices) needs a complete one bound
         if getattr(self, "_scratch_fbo", None) is None:
@@ -338,8 +337,6 @@ class ObjectPass:
 
     def draw_depth(self, matrix) -> None:
         """Depth (and α = 1 in a colour target) of the mesh; ``matrix`` world → clip."""
-        import moderngl
-
         self.depth_program["world_to_clip"].value = matrix
         self.depth_vao.render(moderngl.TRIANGLES)
 
@@ -347,8 +344,6 @@ class ObjectPass:
         """The shaded mesh, part by part; ``matrix`` world → clip (16 floats, column-major),
         ``eye`` (3,); ``shading``: another shader variant than the pass's (e.g. without
         specular AA for the refinement's plain sub-pixel shading)."""
-        import moderngl
-
         eye = tuple(float(v) for v in eye)
         draws = self.draws if shading is None else self._draws(shading)
         for first, count, program, vao, units in draws:

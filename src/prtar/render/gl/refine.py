@@ -27,6 +27,7 @@ frame's shading, plus the rasterisation of the rejected texels (docs/benchmarks.
 
 from __future__ import annotations
 
+import moderngl
 import numpy as np
 
 from prtar.render.gl import layout, shaders
@@ -127,8 +128,6 @@ class RefinePass:
         }
 
     def _pass(self, stage: str, fbo, box, viewport=None) -> None:
-        import moderngl
-
         if viewport is not None:
             fbo.viewport = viewport
         fbo.scissor = None if box is None else tuple(int(v) for v in box)
@@ -146,8 +145,6 @@ class RefinePass:
         draw the object's depth / its plain shading (no specular AA) with a world → clip
         matrix (16 floats, column-major) into the bound framebuffer
         """
-        import moderngl
-
         ctx = self.ctx
         w, h = self.size
         box = (0, 0, w, h) if box is None else tuple(int(v) for v in box)
@@ -177,8 +174,6 @@ class RefinePass:
             self._pass("resolve", self.object_fbo, tile)
 
     def _fine_tile(self, clip, tile, draw_depth, draw_shading) -> None:
-        import moderngl
-
         ctx, fbo, f = self.ctx, self.fine_fbo, self.factor
         viewport = (0, 0, f * tile[2], f * tile[3])
         fbo.viewport = viewport

@@ -12,7 +12,11 @@
 
 from __future__ import annotations
 
+import moderngl
 import numpy as np
+
+from prtar.materials.texture import Sampler
+from prtar.render.gl.materials import gl_wrap
 
 GL_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
 
@@ -85,8 +89,6 @@ class Resources:
     def depth_texture(self, size, samples=0):
         """A depth attachment a shader can read (``texelFetch``: window depth, 1 = cleared):
         no comparison, nearest; multisampled (``sampler2DMS``) with ``samples`` > 1."""
-        import moderngl
-
         tex = self.ctx.depth_texture(size, samples=samples)
         if samples <= 1:
             tex.compare_func = ""
@@ -96,8 +98,6 @@ class Resources:
     # ---- textures (float32, linear filtering unless nearest) -----------------------------
 
     def _filtered(self, tex, nearest=False, clamp=True):
-        import moderngl
-
         f = moderngl.NEAREST if nearest else moderngl.LINEAR
         tex.filter = (f, f)
         if clamp:
@@ -114,9 +114,6 @@ class Resources:
         """(h, w, c) float → a 2-D texture, row 0 = texture row 0 (``t = v``), wrapped and
         filtered as ``sampler`` says (``prtar.materials.texture.Sampler`` through
         ``materials.gl_wrap``; None: repeating, bilinear)."""
-        from prtar.materials.texture import Sampler
-        from prtar.render.gl.materials import gl_wrap
-
         state = gl_wrap(Sampler() if sampler is None else sampler)
         h, w, c = data.shape
         tex = self.texture((w, h), c, data, nearest=state["nearest"], clamp=False)

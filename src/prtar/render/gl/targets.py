@@ -26,6 +26,8 @@ shading target, its depth (which the floor pass tests against) over the whole fr
 
 from __future__ import annotations
 
+import moderngl
+
 from prtar.render.gl import shaders
 from prtar.render.gl.resources import TextureUnits
 
@@ -132,8 +134,6 @@ class CoverageTargets:
 
     def resolve(self, box: tuple[int, int, int, int]) -> None:
         """Shading × coverage into ``color_texture``, only inside ``box`` (x, y, w, h) pixels."""
-        import moderngl
-
         if self.cover_fbo is not None:
             self.ctx.copy_framebuffer(self.cover_fbo, self.coverage)
         self.object_fbo.use()

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from prtar.cli import main
-from prtar.web import container
+from prtar.web import container, export
 
 
 def test_site_has_every_file(web_files):
@@ -102,7 +102,8 @@ def test_textures_are_the_gl_renderers_uploads(web_files):
     header, textures = container.read(web_files["site"] / "asset.prtw")
     basis = layout.cube_maps(asset.ssdf_basis, asset.resolution)
     for i, b in enumerate(basis):
-        np.testing.assert_array_equal(textures[f"ssdf_at_basis{i}"], b)
+        # half floats: GLRenderer's float32 maps rounded to half
+        np.testing.assert_array_equal(textures[f"ssdf_at_basis{i}"], b.astype(np.float16))
     np.testing.assert_array_equal(textures["fh_table"][..., 0], fh_texture_data()["values"])
     np.testing.assert_array_equal(textures["floor_run_indptr"], asset.floor_run_indptr)
     np.testing.assert_array_equal(textures["floor_runs"], asset.floor_runs)
@@ -115,9 +116,11 @@ def test_textures_are_the_gl_renderers_uploads(web_files):
     for i in range(len(order)):
         n = int(resolution[i]) + 2
         level = ltex[f"level{i}"].astype(np.float32)
-        # float16 storage: within half precision of the float32 stack the GL renderer uses
+        # float16 storage, the mantissa rounded to export.LEVEL_MANTISSA_BITS: within
+        # 2^-(bits + 1) of the float32 stack the GL renderer uses
+        bits = export.LEVEL_MANTISSA_BITS
         np.testing.assert_allclose(
-            level, stack[6 * i : 6 * i + 6, :n, :n, :3], rtol=2**-10, atol=1e-6
+            level, stack[6 * i : 6 * i + 6, :n, :n, :3], rtol=2.0 ** -(bits + 1), atol=1e-6
         )
     # the lobes and the per-vertex hybrid term of the light as the GL renderer shades it on
     # this asset (its split between the SSDF and the SH transfer, prtar.render.hybrid)
@@ -149,6 +152,19 @@ def test_container_round_trip_and_bad_files(tmp_path):
     assert header["note"] == "x"
     np.testing.assert_array_equal(textures["c"], cube)
     np.testing.assert_array_equal(textures["t"], flat)
+    # the codec is lossless for every dtype and kind; a raw container reads the same
+    runs = rng.integers(-(2**31), 2**31 - 1, size=(50, 2)).astype(np.int32)
+    for compress in (True, False):
+        data2 = container.pack({}, {"c": ("cube", cube), "r": ("data", runs)}, compress)
+        assert (container.unpack(data2)[0]["textures"]["r"].get("codec") is not None) == compress
+        np.testing.assert_array_equal(container.unpack(data2)[1]["r"], runs)
+        np.testing.assert_array_equal(container.unpack(data2)[1]["c"], cube)
+    # round_half: the mantissa's low bits dropped, within 2^-(bits + 1), sign kept
+    values = np.array([1.0, 1.001, -3.3, 6.1e4, 1e-4], np.float32)
+    rounded = container.round_half(values, 7)
+    assert rounded.dtype == np.float16
+    assert not np.any(rounded.view(np.uint16) & 0b111)
+    np.testing.assert_allclose(rounded.astype(np.float32), values, rtol=2.0**-8)
     with pytest.raises(PrtarError, match="no PRTW header"):
         container.unpack(b"not a container")
     with pytest.raises(PrtarError, match="truncated"):

@@ -496,7 +496,7 @@ async function loadGeometry(url, groups) {
 }
 
 async function loadLight(url) {
-  const light = parseContainer(await fetchBuffer(url), url);
+  const light = await parseContainer(await fetchBuffer(url), url);
   if (light.header.format !== "prtar-web-light") throw new Error(`${url}: not a prtar light`);
   return light;
 }
@@ -520,7 +520,7 @@ async function main() {
     const query = parseQuery(window.location.search, scene);
     const [assetBuffer, geometry] = await Promise.all([
       fetchBuffer("asset.prtw"), loadGeometry("asset.glb", scene.ssdf_groups)]);
-    const asset = parseContainer(assetBuffer, "asset.prtw");
+    const asset = await parseContainer(assetBuffer, "asset.prtw");
     const lights = {};
     const first = query.light || scene.lights[0];
     lights[first] = await loadLight(`lights/${first}.prtw`);

@@ -136,7 +136,7 @@ export function buildUI(viewer, scene, lights, api) {
   const zone = el("div", { id: "drop", class: "drop", text: "drop a light file (.prtw) here" });
   const accept = async (file) => {
     try {
-      const light = api.parseContainer(await file.arrayBuffer(), file.name);
+      const light = await api.parseContainer(await file.arrayBuffer(), file.name);
       if (light.header.format !== "prtar-web-light") throw new Error(`${file.name}: not a light`);
       const name = light.header.name || file.name.replace(/\.prtw$/, "");
       lights[name] = light;

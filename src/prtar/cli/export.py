@@ -144,7 +144,12 @@ def run(args) -> int:
         )
     seconds = time.perf_counter() - start
     if not args.quiet:
-        sizes = ", ".join(f"{k} {v / 1e6:.2f} MB" for k, v in report["files"].items())
+        # each file on disk (the containers compressed) and what the page decodes it to
+        sizes = ", ".join(
+            f"{k} {v / 1e6:.2f} MB"
+            + (f" (decoded {report['decoded'][k] / 1e6:.2f})" if report["decoded"][k] != v else "")
+            for k, v in report["files"].items()
+        )
         print(
             f"wrote {args.output}: {report['total'] / 1e6:.2f} MB in {len(report['files'])} "
             f"files ({sizes}), {report['vertices']} vertices, K = {report['components']}, "

@@ -23,6 +23,7 @@ whole (``prtar.fileio.atomic_folder``: no half-written site).
 
 from __future__ import annotations
 
+import gzip
 import json
 import os
 import shutil
@@ -47,6 +48,10 @@ LIGHT_FORMAT = "prtar-web-light"
 #: half floats (IEEE binary16, WebGL2's filterable HALF_FLOAT) for the prefiltered levels
 #: when every value fits: half the download of float32 for ≤ 2⁻¹¹ relative rounding
 HALF_MAX = 65000.0
+#: the prefiltered levels' mantissa bits (of half's 10; ``container.round_half``): a relative
+#: rounding error ≤ 2⁻⁸, below what an 8-bit sRGB pixel shows, and zero low bits the
+#: container's delta codec stores in fewer bytes (docs/web.md: the size and the pixels)
+LEVEL_MANTISSA_BITS = 7
 STATIC_FILES = ("index.html", "prtar-viewer.js")
 #: The backdrops the page takes (formats every browser shows), by the suffix a user's file
 #: may have, and the signature its first bytes must carry → the site's file's extension.
@@ -160,8 +165,10 @@ def light_container(
     order = np.argsort(sharpness)
     padded = [layout.pad_cube_border(np.asarray(light.prefiltered_levels[i])) for i in order]
     half = all(float(np.abs(p).max(initial=0.0)) < HALF_MAX for p in padded)
-    dtype = np.float16 if half else np.float32
-    textures = {f"level{i}": ("cube", p.astype(dtype)) for i, p in enumerate(padded)}
+    textures = {
+        f"level{i}": ("cube", container.round_half(p, LEVEL_MANTISSA_BITS) if half else p)
+        for i, p in enumerate(padded)
+    }
     floor_resolution = None
     if asset is not None and has_floor(asset):
         from prtar.render import shading
@@ -224,12 +231,15 @@ def _material_entry(material, prepared: dict, part: int) -> dict:
 def asset_container(asset, prepared_material: dict | list) -> tuple[dict, dict]:
     """The asset's textures (SSDF cube maps, lobe tables, material maps — a list of prepared
     materials: each part's, named by :func:`texture_key`), its floor receivers' occlusion
-    runs, and the header entries the page needs to bind them."""
+    runs, and the header entries the page needs to bind them. The SSDF maps are half floats
+    (WebGL2's filterable HALF_FLOAT; the GL renderer's float32 maps to ≤ 2⁻¹¹ relative)."""
     r = int(asset.resolution)
     mean = layout.cube_maps(np.asarray(asset.ssdf_mean)[None], r)[0]
     basis = layout.basis_maps(asset.ssdf_basis, r)
-    textures = {"ssdf_at_mean": ("cube", mean)}
-    textures.update({f"ssdf_at_basis{i}": ("cube", b) for i, b in enumerate(basis)})
+    textures = {"ssdf_at_mean": ("cube", mean.astype(np.float16))}
+    textures.update(
+        {f"ssdf_at_basis{i}": ("cube", b.astype(np.float16)) for i, b in enumerate(basis)}
+    )
     meta = {}
     meta["fh"], textures["fh_table"] = _table(fh_texture_data())
     meta["cosine"], textures["cosine_table"] = _table(cosine_texture_data())
@@ -265,6 +275,15 @@ def _specular_aa_uniforms() -> dict[str, float]:
     }
 
 
+def _decoded_size(path: Path) -> int:
+    """A site file's size once the page has decoded it: a container's header and its
+    textures' raw bytes, any other file's own size."""
+    if path.suffix != ".prtw":
+        return path.stat().st_size
+    header, textures = container.read(path)
+    return 12 + len(json.dumps(header)) + sum(t.nbytes for t in textures.values())
+
+
 def _static_dir() -> Path:
     return Path(str(resources.files("prtar.web") / "static"))
 
@@ -294,7 +313,9 @@ def export_site(
         None: ``tone.DEFAULT_OPERATOR``); ``?tonemap=`` and ``?exposure=`` override both
     floor_albedo, bounces : global illumination, baked into each light's file
         (:func:`light_container`); floor_albedo None: the direct light alone
-    returns : dict(files {name: bytes}, total bytes, vertices, components)
+    returns : dict(files {name: bytes on disk}, decoded {name: bytes the page holds once
+        it has inflated the containers}, gzip {name: bytes with HTTP gzip, level 6}, total
+        bytes on disk, vertices, components)
     """
     from prtar.render import shading, tone
     from prtar.render.geometry import asset_mesh
@@ -418,11 +439,14 @@ def export_site(
             "refine": shaders.refine_settings(),
         }
         (tmp / "scene.json").write_text(json.dumps(scene, indent=1))
-        files = {
-            str(p.relative_to(tmp)): p.stat().st_size for p in sorted(tmp.rglob("*")) if p.is_file()
-        }
+        paths = {str(p.relative_to(tmp)): p for p in sorted(tmp.rglob("*")) if p.is_file()}
+        files = {name: p.stat().st_size for name, p in paths.items()}
+        decoded = {name: _decoded_size(p) for name, p in paths.items()}
+        gzipped = {name: len(gzip.compress(p.read_bytes(), 6)) for name, p in paths.items()}
     return {
         "files": files,
+        "decoded": decoded,
+        "gzip": gzipped,
         "total": sum(files.values()),
         "vertices": len(vertices),
         "components": int(coefficients.shape[1]),

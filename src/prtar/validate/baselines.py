@@ -33,7 +33,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from prtar.lighting.sh import irradiance, project, sh_basis
+from prtar.render.raster import MeshIntersector, floor_hits, interpolate
 from prtar.sg import grids
+from prtar.visibility.raycast import Occluder
 
 #: SH order of the low-frequency baseline (Sloan 2002): 3 bands, 9 coefficients.
 SH_ORDER = 3
@@ -72,8 +75,6 @@ class SampleBuffer:
 
 def sample_rays(camera, vertices: np.ndarray, faces: np.ndarray, samples: int) -> SampleBuffer:
     """``samples²`` stratified rays per pixel, traced against the mesh and the floor z = 0."""
-    from prtar.render.raster import MeshIntersector, floor_hits
-
     s = int(samples)
     offsets = (np.arange(s) + 0.5) / s - 0.5
     ou, ov = np.meshgrid(offsets, offsets, indexing="xy")
@@ -113,8 +114,6 @@ def resolve(buf: SampleBuffer, camera, object_radiance: np.ndarray, floor_ratio:
 
 
 def _object_samples(buf: SampleBuffer, vertices, faces, normals, uvs):
-    from prtar.render.raster import interpolate
-
     points = interpolate(vertices, faces, buf.hits)
     n = interpolate(normals, faces, buf.hits)
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
@@ -186,8 +185,6 @@ def point_light_render(
 
     material : a prtar.materials Material (``brdf(normals, views, incident, uv)``)
     """
-    from prtar.visibility.raycast import Occluder
-
     t0 = time.perf_counter()
     light_dirs, power = median_cut_lights(environment, levels)
     buf = sample_rays(camera, vertices, faces, samples)
@@ -219,8 +216,6 @@ def point_light_render(
 
 def sh_light(environment: np.ndarray, order: int = SH_ORDER) -> np.ndarray:
     """L_lm of the map by pixel quadrature.  environment (H, W, 3)  →  (order², 3)"""
-    from prtar.lighting.sh import project
-
     env = np.asarray(environment, dtype=float)
     h, w = env.shape[:2]
     return project(
@@ -252,8 +247,6 @@ def sh_transfer(
     returns : t (n, order²) = ∫ V max(0, n·ω) Y dω, and with ``matrix`` also
     T (n, order², order²) = ∫ V Y_i Y_j dω (V includes the tangent-plane rule)
     """
-    from prtar.lighting.sh import sh_basis
-
     dirs, weights = _transfer_quadrature(resolution)
     basis = sh_basis(dirs, order)  # (d, c)
     c = order * order
@@ -282,8 +275,6 @@ def sh_specular_vectors(
 
     returns : (n, order², 3)
     """
-    from prtar.lighting.sh import sh_basis
-
     dirs, weights = _transfer_quadrature(resolution)
     basis = sh_basis(dirs, order)
     out = np.zeros((len(normals), order * order, 3))
@@ -315,9 +306,6 @@ def sh_prt_render(
     floor_half_size: float | None = None,
 ) -> Rendering:
     """Baseline 2 (module docstring): Sloan 2002 order-3 SH PRT, per vertex, Gouraud."""
-    from prtar.render.raster import interpolate
-    from prtar.visibility.raycast import Occluder
-
     t0 = time.perf_counter()
     vertices = np.asarray(vertices, dtype=float)
     normals = np.asarray(normals, dtype=float)
@@ -348,7 +336,6 @@ def sh_prt_render(
     grid = np.stack([gx.ravel(), gy.ravel(), np.zeros(gx.size)], axis=-1)
     up = np.broadcast_to([0.0, 0.0, 1.0], grid.shape).copy()
     t_floor = sh_transfer(occ, grid, up, order, resolution)
-    from prtar.lighting.sh import irradiance
 
     open_e = irradiance(light, up[:1]).mean()  # unoccluded upper hemisphere, same SH light
     lit = (t_floor @ light).mean(axis=1)

@@ -20,11 +20,23 @@ dB, reported as ``noise_floor_db``: no method can be measured better than that.
 
 from __future__ import annotations
 
+import hashlib
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
+from scipy.ndimage import binary_erosion
 
+from prtar.fileio import atomic_path
+from prtar.materials import Parts
+from prtar.render import ground_truth as gt
+from prtar.render import reference, shading
+from prtar.render.camera import Camera
+from prtar.render.composite import composite
+from prtar.render.geometry import asset_mesh
+from prtar.render.gl.renderer import GLRenderer
+from prtar.render.raster import MeshIntersector, floor_hits
 from prtar.validate import baselines, metrics
 from prtar.validate import mitsuba_scene as ms
 from prtar.validate.baselines import Rendering
@@ -65,8 +77,6 @@ class Validation:
 
 def default_camera(vertices: np.ndarray, size: int, azimuth=-60.0, elevation=30.0, fov=35.0):
     """A square camera on an orbit that frames the object's bounding sphere with margin."""
-    from prtar.render.camera import Camera
-
     v = np.asarray(vertices, dtype=float)
     lo, hi = v.min(0), v.max(0)
     centre = 0.5 * (lo + hi)
@@ -83,15 +93,12 @@ def floor_half_size_for(vertices: np.ndarray) -> float:
 
 def regions_for(camera, vertices, faces, alpha_ref: np.ndarray, half_size: float) -> dict:
     """The comparison regions (module docstring), each (h, w) bool."""
-    from prtar.render.raster import MeshIntersector, floor_hits
-
     origins, dirs = camera.pixel_rays()
     hits = MeshIntersector(vertices, faces).intersect(origins, dirs)
     points, t = floor_hits(origins, dirs)
     on_floor = np.isfinite(t) & ~(hits.hit & (hits.distance < t))
     inside = on_floor & (np.abs(points[:, 0]) <= half_size) & (np.abs(points[:, 1]) <= half_size)
     shape = (camera.height, camera.width)
-    from scipy.ndimage import binary_erosion
 
     obj = alpha_ref >= 0.5
     floor = inside.reshape(shape) & (alpha_ref <= 0.0)
@@ -106,8 +113,6 @@ def regions_for(camera, vertices, faces, alpha_ref: np.ndarray, half_size: float
 
 
 def _cache_key(camera, v, f, env, material, spp, depth) -> str:
-    import hashlib
-
     h = hashlib.sha256()
     for a in (v, f, env, camera.K, camera.world_to_camera):
         h.update(np.ascontiguousarray(a).tobytes())
@@ -118,8 +123,6 @@ def _cache_key(camera, v, f, env, material, spp, depth) -> str:
 
 def _mitsuba_pair(camera, v, f, n, env, material, spp, depth, variant, cache=None):
     """Two half-spp Mitsuba renders (seeds 0, 1) and their mean; cached as .npz when asked."""
-    from pathlib import Path
-
     path = None
     if cache is not None:
         path = Path(cache) / f"mitsuba_{_cache_key(camera, v, f, env, material, spp, depth)}.npz"
@@ -146,8 +149,6 @@ def _mitsuba_pair(camera, v, f, n, env, material, spp, depth, variant, cache=Non
             for s in (0, 1)
         ]
         if path is not None:
-            from prtar.fileio import atomic_path
-
             arrays = {"variant": np.array(runs[0].variant)}
             for s, r in enumerate(runs):
                 arrays.update(
@@ -203,9 +204,6 @@ def run(
         components), optionally with their own light, that the numpy renderer also draws —
         the ablations
     """
-    from prtar.materials import Parts
-    from prtar.render.geometry import asset_mesh
-
     baselines_only = (POINT_LIGHTS, SH_PRT)
     steps = (
         (2 if gi else 1)
@@ -267,16 +265,12 @@ def run(
         return out
 
     def numpy_prtar(cosine=None, floor_albedo=None):
-        from prtar.render import reference
-
         kwargs = {} if cosine is None else {"cosine": cosine}
         return reference.render(
             asset, light, material, camera, samples=samples, floor_albedo=floor_albedo, **kwargs
         )
 
     def gl_prtar(floor_albedo=None):
-        from prtar.render.gl.renderer import GLRenderer
-
         renderer = GLRenderer(
             asset, light, material, camera.width, camera.height, samples=4,
             floor_albedo=floor_albedo,
@@ -287,13 +281,9 @@ def run(
             renderer.release()
 
     def ground_truth():
-        from prtar.render import ground_truth as gt
-
         out = gt.render(asset, light, material, camera, samples=1, quadrature=quadrature)
         terms_images[GROUND_TRUTH] = out
         if PRTAR_NUMPY in methods:  # the same single centre sample per pixel, term by term
-            from prtar.render import reference
-
             terms_images[PRTAR_NUMPY] = reference.render(
                 asset, light, material, camera, samples=1, terms=True
             )
@@ -332,8 +322,6 @@ def run(
             if r is not None:
                 renderings[GI_METHODS[name]] = r
     if PRTAR_NUMPY in methods:
-        from prtar.render import shading
-
         other = "sg" if shading.DEFAULT_COSINE != "sg" else "accurate"
         label = f"prtar (numpy), cosine={other}"
         r = timed(label, lambda: numpy_prtar(other))
@@ -341,8 +329,6 @@ def run(
             renderings[label] = r
 
     for label, other in (variants or {}).items():
-        from prtar.render import reference
-
         other_asset, other_light = other if isinstance(other, tuple) else (other, light)
         r = timed(
             label,
@@ -355,7 +341,6 @@ def run(
 
     if progress is not None:
         progress("comparing", steps, steps)
-    from prtar.render.composite import composite
 
     composites = {name: ref.composite for name, ref in references.items()}
     for name, r in renderings.items():

@@ -15,7 +15,11 @@ Also the linear relative RMS error ‖a − r‖ / ‖r‖ over the region (no c
 
 from __future__ import annotations
 
+import matplotlib
 import numpy as np
+from scipy.ndimage import binary_erosion
+
+from prtar.render.image import linear_to_srgb
 
 #: The reference's 99th-percentile luminance inside the region is shown at this display level.
 EXPOSURE_PERCENTILE = 99.0
@@ -32,8 +36,6 @@ def exposure(reference: np.ndarray, region: np.ndarray) -> float:
 
 def display(linear: np.ndarray, scale: float) -> np.ndarray:
     """linear (h, w, 3) × scale → clipped sRGB display values in [0, 1]."""
-    from prtar.render.image import linear_to_srgb
-
     return linear_to_srgb(np.asarray(linear, dtype=float) * scale)
 
 
@@ -73,8 +75,6 @@ def compare(image: np.ndarray, reference: np.ndarray, region: np.ndarray) -> dic
 def error_image(image: np.ndarray, reference: np.ndarray, region: np.ndarray) -> np.ndarray:
     """Per-pixel display-space error |a − r| (max over channels) as a heat map (h, w, 3) in
     [0, 1] (black = 0, white = 0.1 display units or more), grey outside the region."""
-    import matplotlib
-
     scale = exposure(reference, region)
     err = np.abs(display(image, scale) - display(reference, scale)).max(axis=-1)
     rgb = matplotlib.colormaps["inferno"](np.clip(err / 0.1, 0.0, 1.0))[..., :3]
@@ -109,8 +109,6 @@ def interior(*alphas: np.ndarray, margin: int = 2) -> np.ndarray:
 
     alphas : (h, w) coverage in [0, 1]  →  (h, w) bool
     """
-    from scipy.ndimage import binary_erosion
-
     covered = np.logical_and.reduce([np.asarray(a) >= 1.0 for a in alphas])
     if margin <= 0:
         return covered

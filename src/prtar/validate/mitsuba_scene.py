@@ -37,11 +37,16 @@ Conventions matched (each one verified in ``tests/validate/test_mitsuba_scene.py
 from __future__ import annotations
 
 import os
+import time
 from dataclasses import dataclass
 
 import numpy as np
 
 from prtar.errors import PrtarError
+from prtar.lighting.envmap import sample_equirect
+from prtar.materials.lobes import DIELECTRIC_F0, GGX_ROUGHNESS_MIN
+from prtar.materials.parts import Parts, each
+from prtar.sg.grids import equirect_direction
 
 #: Mitsuba envmap local frame → prtar world (see the module docstring).
 ENV_TO_WORLD = np.array(
@@ -108,9 +113,6 @@ def envmap_bitmap(environment: np.ndarray) -> np.ndarray:
 
     environment : (H, W, 3) float, prtar layout  →  (2H + 1, W, 3) float32
     """
-    from prtar.lighting.envmap import sample_equirect
-    from prtar.sg.grids import equirect_direction
-
     env = np.asarray(environment, dtype=np.float32)
     if env.ndim != 3 or env.shape[2] != 3:
         raise ValueError(f"environment must be (H, W, 3), got {env.shape}")
@@ -231,7 +233,6 @@ def bsdf_dict(material) -> dict:
     if model == "ggx":
         if material.base_color_texture is not None or material.metallic_roughness_texture:
             raise PrtarError("Mitsuba export of textured metallic-roughness is not supported")
-        from prtar.materials.lobes import DIELECTRIC_F0, GGX_ROUGHNESS_MIN
 
         base = np.asarray(material.base_color[:3], float)
         metal = float(material.metallic)
@@ -269,8 +270,6 @@ def part_shapes(vertices: np.ndarray, faces: np.ndarray, normals: np.ndarray, ma
     returns : list of dict(name, vertices (m, 3), faces (g, 3) indexing them, normals (m, 3),
     bsdf :func:`bsdf_dict`)
     """
-    from prtar.materials.parts import Parts, each
-
     faces = np.asarray(faces)
     names = material.names if isinstance(material, Parts) else ()
     out = []
@@ -365,8 +364,6 @@ def render(
     environment : (H, W, 3) prtar equirect;  material : see :func:`bsdf_dict`, or a
         ``prtar.materials.Parts`` (one shape and BSDF per part, :func:`part_shapes`)
     """
-    import time
-
     mi = load_mitsuba(variant)
     t0 = time.perf_counter()
     emitter = envmap_dict(mi, environment)

@@ -30,16 +30,27 @@ import shutil
 from importlib import resources
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from prtar.errors import PrtarError
 from prtar.fileio import atomic_folder
+from prtar.materials.parts import Parts, each
+from prtar.render import hybrid, indirect, shading, tone
+from prtar.render.geometry import (
+    asset_mesh,
+    truncated_components,
+    world_sh_transfer,
+    world_to_local_rotation,
+)
 from prtar.render.gl import layout
 from prtar.render.gl import materials as glmat
 from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
 from prtar.render.gl.floor import floor_mesh, has_floor
 from prtar.render.gl.light import MAX_LOBES
-from prtar.render.gl.objects import coefficient_groups
+from prtar.render.gl.objects import NORMAL_MAP_MAX_COMPONENTS, coefficient_groups, upload_mesh
+from prtar.render.hybrid import HybridSample
+from prtar.render.shading import SPECULAR_AA_THRESHOLD, SPECULAR_AA_VARIANCE, residual_transfer
 from prtar.web import container, gltf, shaders
 
 FORMAT = "prtar-web"
@@ -63,8 +74,6 @@ def background_image(path: str | os.PathLike) -> tuple[bytes, str]:
     """A backdrop's bytes and the extension its site file gets: PrtarError unless ``path``
     is a PNG, JPEG or WebP image (by suffix and by its first bytes) that decodes. Only an
     image reaches the site, under a fixed name: a page or a script cannot."""
-    import cv2
-
     path = Path(path)
     if path.is_dir():
         raise PrtarError("--background: this is a folder, not an image", path)
@@ -123,10 +132,6 @@ def light_container(
     """
     residual = floor_light = None
     if asset is not None:
-        from prtar.render import hybrid
-        from prtar.render.geometry import world_sh_transfer
-        from prtar.render.shading import residual_transfer
-
         if sample is None:
             sample = hybrid.HybridSample.from_asset(asset)
         light = hybrid.hybrid_light(light, sample)
@@ -135,8 +140,6 @@ def light_container(
             residual = residual_transfer(transfer, light.residual_sh).astype(np.float32)
         bounce = None
         if floor_albedo is not None and material is not None:
-            from prtar.render import indirect
-
             gi = indirect.solve(
                 asset,
                 light,
@@ -146,9 +149,6 @@ def light_container(
             )
             bounce = gi.vertex
             if has_floor(asset) and gi.floor_ratio is not None:
-                from prtar.render import shading
-                from prtar.render.geometry import world_to_local_rotation
-
                 direct = shading.floor_ratio_grid(asset, light, world_to_local_rotation(asset))
                 floor_light = np.asarray(gi.floor_ratio - direct, np.float32)
         if bounce is not None:
@@ -171,9 +171,6 @@ def light_container(
     }
     floor_resolution = None
     if asset is not None and has_floor(asset):
-        from prtar.render import shading
-        from prtar.render.geometry import world_to_local_rotation
-
         floor_resolution = int(asset.resolution)
         weights = shading.floor_light_weights(
             light, floor_resolution, world_to_local_rotation(asset)
@@ -267,8 +264,6 @@ def asset_container(asset, prepared_material: dict | list) -> tuple[dict, dict]:
 
 def _specular_aa_uniforms() -> dict[str, float]:
     """The specular anti-aliasing constants the object program reads (as GLRenderer sets)."""
-    from prtar.render.shading import SPECULAR_AA_THRESHOLD, SPECULAR_AA_VARIANCE
-
     return {
         "specular_aa_variance": float(SPECULAR_AA_VARIANCE),
         "specular_aa_threshold": float(SPECULAR_AA_THRESHOLD),
@@ -317,9 +312,6 @@ def export_site(
         it has inflated the containers}, gzip {name: bytes with HTTP gzip, level 6}, total
         bytes on disk, vertices, components)
     """
-    from prtar.render import shading, tone
-    from prtar.render.geometry import asset_mesh
-
     if not lights:
         raise PrtarError("export needs at least one light")
     tonemap = tone.DEFAULT_OPERATOR if tonemap is None else tonemap
@@ -340,7 +332,6 @@ def export_site(
             f"the viewer bundle is missing ({', '.join(missing)}); build it with `make web`",
             static,
         )
-    from prtar.materials.parts import Parts, each
 
     pieces = each(material, len(asset.faces))
     prepared_parts = [glmat.prepare(m) for _, _, m in pieces]
@@ -348,9 +339,6 @@ def export_site(
     normal_mapped = any(p["defines"].get("NORMAL_MAP") for p in prepared_parts)
     if normal_mapped:
         # as the GL object pass: the tangent takes the 16th vertex input, 11 vec4s are left
-        from prtar.render.geometry import truncated_components
-        from prtar.render.gl.objects import NORMAL_MAP_MAX_COMPONENTS
-
         if np.shape(asset.coefficients)[1] > NORMAL_MAP_MAX_COMPONENTS:
             asset = truncated_components(asset, NORMAL_MAP_MAX_COMPONENTS)
     coefficients = np.asarray(asset.coefficients)
@@ -370,7 +358,6 @@ def export_site(
     with atomic_folder(out_dir) as tmp:
         for name in STATIC_FILES:
             shutil.copyfile(static / name, tmp / name)
-        from prtar.render.gl.objects import upload_mesh
 
         mesh = upload_mesh(asset, normal_mapped)  # as GLRenderer's vertex buffer
         glb = gltf.asset_glb(
@@ -386,7 +373,6 @@ def export_site(
         (tmp / "asset.prtw").write_bytes(container.pack({"format": FORMAT}, textures))
         (tmp / "lights").mkdir()
         light_names = []
-        from prtar.render.hybrid import HybridSample
 
         sample = HybridSample.from_asset(asset)  # once for every light
         for name, light in lights.items():

@@ -15,6 +15,7 @@ names them ``_ssdf0`` ….
 from __future__ import annotations
 
 import numpy as np
+import trimesh
 
 #: +Z up (prtar's world) → +Y up (glTF's): a rotation of −90° about x
 Z_UP_TO_Y_UP = np.array(
@@ -49,8 +50,6 @@ def asset_glb(
         glTF's TANGENT convention), written as ``_TANGENT`` (trimesh writes application
         attributes only)
     """
-    import trimesh
-
     vertices = np.asarray(vertices, dtype=np.float32)
     n = len(vertices)
     if np.shape(coefficients)[0] != n:

@@ -24,7 +24,7 @@ STARTED = time.perf_counter()
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from prtar.cli._common import OneLineParser
+    from prtar.cli._parser import OneLineParser
 
     parser = OneLineParser(
         prog="prtar",
@@ -201,7 +201,7 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     import warnings
 
-    from prtar.cli._common import check_outputs
+    from prtar.cli._parser import check_outputs
     from prtar.errors import PrtarWarning
 
     command = "prtar"

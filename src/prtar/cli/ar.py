@@ -19,12 +19,10 @@ from prtar.cli._common import (
     add_force,
     add_option,
     add_quiet,
-    check_distinct,
     check_input,
-    check_output,
-    input_paths,
     warn_if_truncated,
 )
+from prtar.cli._parser import check_distinct, check_output, input_paths
 from prtar.suffixes import is_image as suffixes_is_image
 
 
@@ -151,9 +149,17 @@ def _one(args, bar=None, started=None) -> dict:
         f"wrote {args.output}: {summary['frames']} frames, marker tracked in "
         f"{summary['tracked']}, held {summary['held']}, lost {summary['lost']}; renderer "
         f"{summary['renderer']}{why}; {summary['fps']:.1f} fps end to end, first frame after "
-        f"{summary['first_frame_seconds']} s"
+        f"{summary['first_frame_seconds']} s; {_floor_words(summary)}"
     )
     return summary
+
+
+def _floor_words(summary: dict) -> str:
+    """The floor's albedo the run drew with, in words."""
+    albedo = summary.get("floor_albedo")
+    if albedo is None or not any(albedo) or not summary.get("bounces"):
+        return "direct light only (no floor albedo)"
+    return f"floor albedo {','.join(f'{v:.2f}' for v in albedo)}, {summary['bounces']} bounces"
 
 
 class _kept:

@@ -294,7 +294,7 @@ def run(args) -> int:
 
     from rich.console import Console
 
-    from prtar.cli._common import check_distinct, check_output, input_paths
+    from prtar.cli._parser import check_distinct, check_output, input_paths
     from prtar.errors import PrtarError
     from prtar.visibility import cluster
 

@@ -18,7 +18,7 @@ import { fullscreenMaterial, fullscreenMesh, material } from "./passes.js";
 import { objectBox, RefinePass } from "./refine.js";
 import { floorShadowRatio } from "./floor.js";
 import { cubeTexture, dataTexture, levelStack } from "./textures.js";
-import { parseQuery, toneOf } from "./query.js";
+import { GRAMMAR, parseQuery, QueryError, toneOf } from "./query.js";
 import { buildUI } from "./ui.js";
 import { startXR, xrSupported } from "./xr.js";
 
@@ -60,7 +60,7 @@ class Viewer {
     this.height = Math.round(options.height * options.pixelRatio);
     this.canvasWidth = this.width;
     this.canvasHeight = this.height;
-    const canvas = document.getElementById("view");
+    const canvas = options.canvas;
     this.canvas = canvas;
     this.renderer = new THREE.WebGLRenderer({
       canvas, antialias: false, alpha: true, preserveDrawingBuffer: true,
@@ -227,17 +227,62 @@ class Viewer {
     // --exposure auto: each light's metered stops (setLight); a number: those stops
     this.exposureAuto = options.exposure === null;
     this.stops = this.exposureAuto ? 0 : options.exposure;
-    const displayProgram = options.background === "photo" && scene.programs.display_photo
-      ? scene.programs.display_photo : scene.programs.display;
-    if (options.photo) this.display.background_map = { value: options.photo };
-    this.displayScene = new THREE.Scene().add(fullscreenMesh(fullscreenMaterial(displayProgram,
-      this.display)));
+    // one display pass per backdrop: a uniform grey (plain, none), the photo, or the light's
+    // own map drawn per pixel by the backdrop pass (hdri); both maps through BACKGROUND_MAP
+    this.photo = options.photo || null;
+    this.blur = options.blur ?? 0;
+    this.displayScenes = {};
     this.xrDisplayScene = new THREE.Scene().add(fullscreenMesh(fullscreenMaterial(
       scene.programs.display_passthrough, this.display,
       { transparent: true, blending: THREE.NoBlending })));
     this.setExposure(this.stops);
     this.setBackground(options.background);
     this.dummyCamera = new THREE.Camera();
+  }
+
+  displayScene(mode) {
+    const key = mode === "photo" || mode === "hdri" ? mode : "plain";
+    if (!this.displayScenes[key]) {
+      const uniforms = { ...this.display };
+      let program = this.scene.programs.display;
+      if (key !== "plain") {
+        program = this.scene.programs.display_photo;
+        const map = key === "photo" ? this.photo : this.backdropTarget().texture;
+        uniforms.background_map = { value: map };
+      }
+      this.displayScenes[key] = new THREE.Scene().add(fullscreenMesh(fullscreenMaterial(
+        program, uniforms)));
+    }
+    return this.displayScenes[key];
+  }
+
+  // The light's map behind the object (?background=hdri): its prefiltered levels looked up
+  // along each pixel's view ray, at ln λ between the sharpest level (blur 0) and the
+  // broadest (blur 1), as prefiltered.glsl interpolates them
+  backdropTarget() {
+    if (!this.backdrop) {
+      const target = new THREE.WebGLRenderTarget(this.width, this.height, {
+        type: THREE.HalfFloatType, format: THREE.RGBAFormat, depthBuffer: false,
+        minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, generateMipmaps: false,
+      });
+      const u = this.objectUniforms;
+      this.backdropUniforms = {
+        clip_to_world: { value: new THREE.Matrix4() },
+        eye_position: u.eye,
+        prefiltered_levels: u.prefiltered_levels,
+        level_log_sharpness: u.level_log_sharpness,
+        level_resolution: u.level_resolution,
+        level_padded_size: u.level_padded_size,
+        blur: { value: this.blur },
+      };
+      const mat = new THREE.RawShaderMaterial({
+        glslVersion: THREE.GLSL3, vertexShader: BACKDROP_VERTEX,
+        fragmentShader: `#define LEVELS ${this.scene.levels}\n${BACKDROP_FRAGMENT}`,
+        uniforms: this.backdropUniforms, depthTest: false, depthWrite: false,
+      });
+      this.backdrop = { target, scene: new THREE.Scene().add(fullscreenMesh(mat)) };
+    }
+    return this.backdrop.target;
   }
 
   depthMesh(geometry, color) {
@@ -249,6 +294,7 @@ class Viewer {
   }
 
   setBackground(mode) {
+    if (mode === "photo" && !this.photo) throw new Error("this site has no background photo");
     this.backgroundMode = mode;
     const grey = this.scene.plain_grey;
     // the plain backdrop is a display grey: the exposure moves the object, not it
@@ -274,12 +320,27 @@ class Viewer {
       throw new Error(`${header.name}: ${levels} prefiltered levels, the page was made for ` +
         `${this.scene.levels}`);
     }
+    // a light exported with another asset (docs/web.md, "A light from another asset"):
+    // its lobes and levels are the light's own; the per-vertex hybrid term is recomputed
+    // from its SH residual and this asset's transfer vectors; the floor weights need the
+    // same direction grid; the floor-bounce light (global illumination) is the other asset's
+    const foreign = header.asset_id !== undefined && this.scene.asset_id !== undefined
+      ? header.asset_id !== this.scene.asset_id
+      : light.textures.residual !== undefined &&
+        header.vertices !== this.object.geometry.attributes.in_position.count;
+    const run = `prtar export ${this.scene.asset_name || "ASSET.prtar"} --light LIGHT.npz ` +
+      "-o SITE (LIGHT.npz: the light this file was exported from)";
     if (this.floorRuns) {
       const r = header.floor_resolution;
       if (!light.textures.floor_weights || r !== this.scene.floor.resolution) {
         throw new Error(`${header.name}: its floor weights are for a direction grid of R = ${r}, ` +
-          `this asset's is R = ${this.scene.floor.resolution}; export the light with this asset`);
+          `this asset's is R = ${this.scene.floor.resolution}; export the light with this ` +
+          `asset: ${run}`);
       }
+    }
+    if (foreign && !header.residual_sh && light.textures.residual) {
+      throw new Error(`${header.name}: exported with another asset by an older prtar (no SH ` +
+        `residual to recompute its hybrid term from); export it with this asset: ${run}`);
     }
     const axes = this.light.light_lobes.value.fill(0);
     const amp = this.light.light_amplitude.value.fill(0);
@@ -288,7 +349,7 @@ class Viewer {
       amp.set(lobes.amplitude[j], 3 * j);
     }
     this.light.light_count.value = count;
-    this.setResidual(light);
+    const note = this.setResidual(light, foreign);
     const { texture, size } = levelStack(light);
     const old = this.objectUniforms.prefiltered_levels.value;
     this.objectUniforms.prefiltered_levels.value = texture;
@@ -299,33 +360,56 @@ class Viewer {
     this.lightName = header.name;
     const metered = toneOf(this.scene).exposure[header.name];
     if (this.exposureAuto && metered !== undefined) this.setExposure(metered);
-    if (this.floorRuns) this.updateFloor(light);
+    if (this.floorRuns) this.updateFloor(light, foreign);
+    this.foreignLight = foreign;
+    return note;
   }
 
   // The hybrid diffuse term t · R_lm at every vertex (prtar.web.export.light_container's
-  // "residual", the GL renderer's in_transfer attribute); zero for a light without one.
-  setResidual(light) {
+  // "residual", the GL renderer's in_transfer attribute); zero for a light without one. A
+  // light of another asset: t · R_lm from this asset's transfer vectors (asset.prtw's
+  // sh_transfer) and the light's SH residual (its header's residual_sh, truncated to the
+  // asset's order as shading.residual_transfer does). → a note for the page, or ""
+  setResidual(light, foreign) {
     const geometry = this.object.geometry;
     const count = geometry.attributes.in_position.count;
     const residual = light.textures.residual;
     let data = new Float32Array(3 * count);
-    if (residual) {
-      if (light.header.vertices !== count) {
-        throw new Error(`${light.header.name}: its hybrid term is for ${light.header.vertices} ` +
-          `vertices, this asset has ${count}; export the light with this asset`);
-      }
+    let note = "";
+    if (residual && !foreign) {
       data = residual.data;
+    } else if (foreign && light.header.residual_sh) {
+      const transfer = this.assetTextures && this.assetTextures.sh_transfer;
+      if (!transfer) {
+        throw new Error(`${light.header.name}: this site has no SH transfer to recompute the ` +
+          `light's hybrid term with; export the light with this asset`);
+      }
+      const [m, c] = transfer.shape;
+      const t = transfer.dtype === "float16" ? halfToFloat(transfer.data) : transfer.data;
+      const r = light.header.residual_sh;
+      for (let i = 0; i < m; i++) {
+        for (let k = 0; k < Math.min(c, r.length); k++) {
+          const w = t[i * c + k];
+          data[3 * i] += w * r[k][0];
+          data[3 * i + 1] += w * r[k][1];
+          data[3 * i + 2] += w * r[k][2];
+        }
+      }
+      note = "exported with another asset: its hybrid term recomputed for this one" +
+        (light.textures.floor_light ? ", the floor's bounce light left out" : "");
     }
     geometry.setAttribute("in_transfer", new THREE.BufferAttribute(data, 3));
+    return note;
   }
 
   // The receivers' ratio for this light (floor.js) into the grid texture (gx, gy), row j =
   // grid row j, as prtar.render.gl.floor.FloorPass.update_light writes it.
-  updateFloor(light) {
+  updateFloor(light, foreign = false) {
     const weights = light.textures.floor_weights.data;
     const ratio = floorShadowRatio(this.floorRuns.indptr, this.floorRuns.runs, weights);
     // the object's bounce light on the floor (prtar.render.indirect), when exported with it
-    const added = light.textures.floor_light;
+    // (another asset's is that asset's: left out)
+    const added = foreign ? null : light.textures.floor_light;
     if (added) {
       if (added.data.length !== ratio.length) {
         throw new Error(`${light.header.name}: its floor light is for ${added.data.length / 3} ` +
@@ -393,10 +477,17 @@ class Viewer {
     camera.updateProjectionMatrix();
     this.passes(camera.projectionMatrix, camera.matrixWorldInverse, camera.position);
     const r = this.renderer;
+    if (this.backgroundMode === "hdri") {
+      const target = this.backdropTarget();
+      this.backdropUniforms.clip_to_world.value.copy(this.worldToClip.value).invert();
+      this.backdropUniforms.blur.value = this.blur;
+      r.setRenderTarget(target);
+      r.render(this.backdrop.scene, this.dummyCamera);
+    }
     r.setRenderTarget(null);
     r.setClearColor(0x000000, 0);
     r.clear(true, true, false);
-    r.render(this.displayScene, this.dummyCamera);
+    r.render(this.displayScene(this.backgroundMode), this.dummyCamera);
   }
 
   // The offscreen passes for a camera: projection and world → eye (4×4, three.js/OpenGL
@@ -435,7 +526,7 @@ class Viewer {
     this.width = width;
     this.height = height;
     for (const t of [this.objectTarget, this.ratioTarget, this.shadeTarget, this.coverTarget,
-                     this.centreTarget]) {
+                     this.centreTarget, this.backdrop && this.backdrop.target]) {
       if (t) t.setSize(width, height);
     }
     if (this.refinement) this.refinement.setSize(width, height);
@@ -456,11 +547,77 @@ class Viewer {
   }
 }
 
+// the backdrop pass: one full-screen triangle, the world direction of each pixel's ray from
+// the inverse of the frame's world → clip (its rows in image order, as every target's)
+const BACKDROP_VERTEX = `
+out vec2 ndc;
+void main() {
+  vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+  ndc = p;
+  gl_Position = vec4(p, 0.0, 1.0);
+}`;
+// prefiltered.glsl's cube_face and level lookup (prtar.sg.grids' faces, seam-padded levels)
+const BACKDROP_FRAGMENT = `
+precision highp float;
+precision highp sampler2DArray;
+in vec2 ndc;
+out vec4 frag_color;
+uniform mat4 clip_to_world;
+uniform vec3 eye_position;
+uniform sampler2DArray prefiltered_levels;
+uniform float level_log_sharpness[LEVELS];
+uniform float level_resolution[LEVELS];
+uniform float level_padded_size;
+uniform float blur;
+void cube_face(vec3 d, out int face, out vec2 st) {
+  vec3 a = abs(d);
+  float sc; float tc; float ma;
+  if (a.x >= a.y && a.x >= a.z) {
+    face = d.x >= 0.0 ? 0 : 1; sc = d.x >= 0.0 ? -d.z : d.z; tc = -d.y; ma = a.x;
+  } else if (a.y >= a.z) {
+    face = d.y >= 0.0 ? 2 : 3; sc = d.x; tc = d.y >= 0.0 ? d.z : -d.z; ma = a.y;
+  } else {
+    face = d.z >= 0.0 ? 4 : 5; sc = d.z >= 0.0 ? d.x : -d.x; tc = -d.y; ma = a.z;
+  }
+  st = 0.5 * (vec2(sc, tc) / max(ma, 1e-30) + 1.0);
+}
+vec3 level_sample(int level, int face, vec2 st) {
+  vec2 uv = (st * level_resolution[level] + 1.0) / level_padded_size;
+  return textureLod(prefiltered_levels, vec3(uv, float(6 * level + face)), 0.0).rgb;
+}
+void main() {
+  vec4 far = clip_to_world * vec4(ndc, 1.0, 1.0);
+  vec3 d = normalize(far.xyz / far.w - eye_position);
+  float t = mix(level_log_sharpness[LEVELS - 1], level_log_sharpness[0], clamp(blur, 0.0, 1.0));
+  int upper = 0;
+  for (int i = 0; i < LEVELS; ++i) upper += level_log_sharpness[i] <= t ? 1 : 0;
+  upper = clamp(upper, 1, LEVELS - 1);
+  int lower = upper - 1;
+  float frac = clamp((t - level_log_sharpness[lower])
+                     / (level_log_sharpness[upper] - level_log_sharpness[lower]), 0.0, 1.0);
+  int face; vec2 st;
+  cube_face(d, face, st);
+  frag_color = vec4(mix(level_sample(lower, face, st), level_sample(upper, face, st), frac), 1.0);
+}`;
+
 // Mesa's or ANGLE's CPU rasterisers (prtar.render.gl.GLRenderer.software)
 function softwareRenderer(gl) {
   const info = gl.getExtension("WEBGL_debug_renderer_info");
   const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
   return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+}
+
+// IEEE half bits (Uint16Array) → Float32Array
+function halfToFloat(bits) {
+  const out = new Float32Array(bits.length);
+  for (let i = 0; i < bits.length; i++) {
+    const h = bits[i];
+    const e = (h >> 10) & 0x1f;
+    const f = h & 0x3ff;
+    const v = e === 0 ? f * 2 ** -24 : e === 31 ? (f ? NaN : Infinity) : (1 + f / 1024) * 2 ** (e - 15);
+    out[i] = h & 0x8000 ? -v : v;
+  }
+  return out;
 }
 
 function uniformVector(values) {
@@ -495,9 +652,9 @@ async function loadGeometry(url, groups) {
   return geometry;
 }
 
-async function loadLight(url) {
-  const light = await parseContainer(await fetchBuffer(url), url);
-  if (light.header.format !== "prtar-web-light") throw new Error(`${url}: not a prtar light`);
+async function readLight(buffer, where) {
+  const light = await parseContainer(buffer, where);
+  if (light.header.format !== "prtar-web-light") throw new Error(`${where}: not a prtar light`);
   return light;
 }
 
@@ -512,62 +669,288 @@ function loadImage(url) {
   });
 }
 
-async function main() {
-  const status = document.getElementById("status");
+// the viewer's own DOM inside `host`: the canvas, the control panel, the status line and
+// the error box (styles in STYLE, once per document); the page's own carry ids
+function viewerDom(host, page) {
+  if (!document.getElementById("prtar-style")) {
+    const style = document.createElement("style");
+    style.id = "prtar-style";
+    style.textContent = STYLE;
+    document.head.append(style);
+  }
+  host.classList.add("prtar-viewer");
+  if (getComputedStyle(host).position === "static") host.style.position = "relative";
+  const make = (tag, attrs) => {
+    const node = document.createElement(tag);
+    if (page) node.id = attrs.class.replace("prtar-", "").replace("canvas", "view");
+    for (const [k, v] of Object.entries(attrs)) node.setAttribute(k, v);
+    host.append(node);
+    return node;
+  };
+  return {
+    canvas: make("canvas", { class: "prtar-canvas", tabindex: "0", role: "img",
+                             "aria-label": "3-D view (loading)" }),
+    panel: make("div", { class: "prtar-panel" }),
+    status: make("div", { class: "prtar-status", role: "status", "aria-live": "polite" }),
+    error: make("div", { class: "prtar-error", role: "alert", hidden: "" }),
+  };
+}
+
+const STYLE = `
+.prtar-viewer { overflow: hidden; background: #222; color: #eee;
+                font: 13px/1.4 system-ui, sans-serif; }
+.prtar-canvas { display: block; outline-offset: -3px; }
+.prtar-canvas:focus-visible { outline: 2px solid #fc6; }
+.prtar-panel { position: absolute; top: 8px; right: 8px; width: 230px; max-height: calc(100% - 56px);
+               overflow: auto; padding: 6px 8px; background: rgba(16, 16, 16, 0.88);
+               border-radius: 6px; box-sizing: border-box; }
+.prtar-panel.collapsed { width: auto; }
+.prtar-panel.collapsed > :not(.prtar-toggle) { display: none; }
+.prtar-panel .row { display: flex; justify-content: space-between; align-items: center;
+                    margin: 4px 0; gap: 6px; }
+.prtar-panel input[type=range] { width: 110px; vertical-align: middle; }
+.prtar-panel button { font: inherit; color: #eee; background: #444; border: 1px solid #777;
+                      border-radius: 4px; padding: 3px 8px; cursor: pointer; }
+.prtar-panel .prtar-toggle { width: 100%; }
+.prtar-viewer .drop { margin: 8px 0 4px; padding: 12px 6px; border: 2px dashed #999;
+                      border-radius: 6px; text-align: center; color: #ddd; }
+.prtar-viewer .drop.over { border-color: #fc6; color: #fc6; }
+.prtar-viewer .note, .prtar-viewer .message { color: #ddd; margin-top: 6px; }
+.prtar-status { position: absolute; left: 8px; bottom: 6px; padding: 2px 6px; color: #fff;
+                background: rgba(0, 0, 0, 0.7); border-radius: 4px; }
+.prtar-error { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%);
+               width: min(560px, calc(100% - 32px)); max-height: calc(100% - 32px); overflow: auto;
+               box-sizing: border-box; padding: 16px 20px; background: #fff; color: #111;
+               border-radius: 8px; box-shadow: 0 4px 24px rgba(0, 0, 0, 0.5); }
+.prtar-error h2 { margin: 0 0 8px; font-size: 16px; }
+.prtar-error table { border-collapse: collapse; margin-top: 8px; font-size: 12px; }
+.prtar-error td { padding: 2px 8px 2px 0; vertical-align: top; }
+.prtar-error code { font-family: ui-monospace, monospace; }
+.prtar-viewer.bare .prtar-panel, .prtar-viewer.bare .prtar-status { display: none; }
+`;
+
+// a bad query or option, in the page's centre: what is wrong and the grammar
+function showError(dom, error, where) {
+  dom.error.replaceChildren();
+  const h = document.createElement("h2");
+  const p = document.createElement("p");
+  if (error instanceof QueryError) {
+    h.textContent = `The ${where} has a setting the viewer does not understand`;
+    p.textContent = error.message;
+    const table = document.createElement("table");
+    for (const [key, value, what] of GRAMMAR) {
+      const tr = table.insertRow();
+      const code = document.createElement("code");
+      code.textContent = `${key}=${value}`;
+      tr.insertCell().append(code);
+      tr.insertCell().textContent = what;
+    }
+    dom.error.append(h, p, table);
+  } else {
+    h.textContent = "The viewer could not show this scene";
+    p.textContent = error.message;
+    dom.error.append(h, p);
+  }
+  dom.error.hidden = false;
+}
+
+// options (createViewer) → the query's grammar: {camera: "orbit:30,25", …} or a query string
+function optionsQuery(options) {
+  if (typeof options.query === "string") return options.query;
+  const q = new URLSearchParams();
+  for (const [key] of GRAMMAR) {
+    if (options[key] !== undefined && options[key] !== null) q.set(key, String(options[key]));
+  }
+  return q.toString();
+}
+
+// Keyboard orbit and zoom on the focused canvas: ← → azimuth, ↑ ↓ elevation (5° a press),
+// + − (or PageUp PageDown) distance (×0.9, ÷0.9), Home the start view
+function keyboardOrbit(viewer, controls, home) {
+  const offset = new THREE.Vector3();
+  viewer.canvas.addEventListener("keydown", (e) => {
+    offset.copy(viewer.camera.position).sub(controls.target);
+    let distance = offset.length();
+    let azimuth = Math.atan2(offset.y, offset.x);
+    let elevation = Math.asin(Math.min(Math.max(offset.z / distance, -1), 1));
+    const step = THREE.MathUtils.degToRad(5);
+    const keys = {
+      ArrowLeft: () => { azimuth -= step; },
+      ArrowRight: () => { azimuth += step; },
+      ArrowUp: () => { elevation = Math.min(elevation + step, 1.5); },
+      ArrowDown: () => { elevation = Math.max(elevation - step, -1.5); },
+      "+": () => { distance *= 0.9; }, "=": () => { distance *= 0.9; },
+      PageUp: () => { distance *= 0.9; },
+      "-": () => { distance /= 0.9; }, PageDown: () => { distance /= 0.9; },
+    };
+    if (e.key === "Home") {
+      viewer.setOrbit(...home);
+      controls.target.copy(viewer.target);
+    } else if (keys[e.key]) {
+      keys[e.key]();
+      offset.set(Math.cos(elevation) * Math.cos(azimuth), Math.cos(elevation) * Math.sin(azimuth),
+                 Math.sin(elevation)).multiplyScalar(distance);
+      viewer.camera.position.copy(controls.target).add(offset);
+    } else {
+      return;
+    }
+    e.preventDefault();
+    controls.update();
+    viewer.render();
+  });
+}
+
+// The viewer inside `element`, as an embedding page calls it (docs/web.md):
+//   createViewer(element, { site: "path/to/site/", camera: "orbit:30,25", light: "city",
+//                           background: "hdri", material: { roughness: 0.3 }, ui: 0, … })
+// options: site (the folder `prtar export` wrote; default the page's own), `query` (a query
+// string instead of the keys), any key of GRAMMAR, `material` ({base_color: [r, g, b],
+// roughness, metallic}: the first part's uniforms), `page` (the exported page itself: sizes
+// follow the window, the controls take their ids). → Promise of the handle (window.prtar's
+// shape): {viewer, setLight, screenshot, pixels, render, loadSeconds, …}; on an error the
+// element shows it and the promise rejects.
+export async function createViewer(element, options = {}) {
   const t0 = performance.now();
+  const base = options.site ? String(options.site).replace(/\/?$/, "/") : "";
+  const page = !!options.page;
+  const dom = viewerDom(element, page);
+  const timings = {};
+  const mark = (name, since) => { timings[name] = (performance.now() - since) / 1000; };
+  dom.status.textContent = "loading…";
   try {
-    const scene = await (await fetch("scene.json")).json();
-    const query = parseQuery(window.location.search, scene);
-    const [assetBuffer, geometry] = await Promise.all([
-      fetchBuffer("asset.prtw"), loadGeometry("asset.glb", scene.ssdf_groups)]);
-    const asset = await parseContainer(assetBuffer, "asset.prtw");
-    const lights = {};
+    const sceneStart = performance.now();
+    const scene = await (await fetch(`${base}scene.json`)).json();
+    const box = page ? null : { width: element.clientWidth || 640,
+                                height: element.clientHeight || 480 };
+    const query = parseQuery(page ? window.location.search : optionsQuery(options), scene, box);
+    if (query.bare) element.classList.add("bare");
     const first = query.light || scene.lights[0];
-    lights[first] = await loadLight(`lights/${first}.prtw`);
-    const photo = scene.background ? await loadImage(scene.background) : null;
-    const viewer = new Viewer(scene, asset.textures, geometry, { ...query, photo });
+    // every file at once: the asset's geometry and textures, the first light, the photo
+    const fetchStart = performance.now();
+    const [assetBuffer, geometry, lightBuffer, photo] = await Promise.all([
+      fetchBuffer(`${base}asset.prtw`),
+      loadGeometry(`${base}asset.glb`, scene.ssdf_groups),
+      fetchBuffer(`${base}lights/${first}.prtw`),
+      scene.background ? loadImage(`${base}${scene.background}`) : null,
+    ]);
+    mark("fetch_s", fetchStart);
+    const decodeStart = performance.now();
+    const [asset, firstLight] = await Promise.all([
+      parseContainer(assetBuffer, "asset.prtw"), readLight(lightBuffer, `lights/${first}.prtw`)]);
+    mark("decode_s", decodeStart);
+    const lights = { [first]: firstLight };
+    const drawStart = performance.now();
+    const viewer = new Viewer(scene, asset.textures, geometry, { ...query, photo,
+                                                                   canvas: dom.canvas });
+    viewer.assetTextures = asset.textures;
     viewer.setLight(lights[first]);
     viewer.setOrbit(...query.orbit);
+    if (options.material) {
+      const m = options.material;
+      if (m.base_color) viewer.setMaterial("m_base_color", [...m.base_color.slice(0, 3), 1]);
+      if (m.roughness !== undefined) viewer.setMaterial("m_roughness", +m.roughness);
+      if (m.metallic !== undefined) viewer.setMaterial("m_metallic", +m.metallic);
+    }
     const controls = new OrbitControls(viewer.camera, viewer.canvas);
     controls.target.copy(viewer.target);
     controls.update();
     controls.addEventListener("change", () => viewer.render());
+    keyboardOrbit(viewer, controls, query.orbit);
     if (!query.fixedSize) {
-      window.addEventListener("resize", () => {
+      const resize = () => {
+        const width = page ? window.innerWidth : element.clientWidth;
+        const height = page ? window.innerHeight : element.clientHeight;
+        if (!width || !height) return;
         const ratio = query.pixelRatio;
-        viewer.renderer.setSize(window.innerWidth, window.innerHeight);
-        viewer.canvasWidth = Math.round(window.innerWidth * ratio);
-        viewer.canvasHeight = Math.round(window.innerHeight * ratio);
+        viewer.renderer.setSize(width, height);
+        viewer.canvasWidth = Math.round(width * ratio);
+        viewer.canvasHeight = Math.round(height * ratio);
         viewer.setSize(viewer.canvasWidth, viewer.canvasHeight);
         viewer.camera.aspect = viewer.width / viewer.height;
         viewer.render();
-      });
+      };
+      if (page) window.addEventListener("resize", resize);
+      else new ResizeObserver(resize).observe(element);
     }
     viewer.render();
+    mark("first_draw_s", drawStart);
+    timings.scene_s = (fetchStart - sceneStart) / 1000;
     const loadSeconds = (performance.now() - t0) / 1000;
-    window.prtar = {
+    const describe = () => {
+      dom.canvas.setAttribute("aria-label", `3-D view of the exported asset lit by the light ` +
+        `${viewer.lightName}. Drag, or focus it and use the arrow keys, to orbit; scroll or ` +
+        `+ and − to zoom.`);
+    };
+    const handle = {
       viewer,
+      element,
       loadSeconds,
+      timings,
       // from the navigation's start (the page, the bundle and all of the above)
       readySeconds: performance.now() / 1000,
+      render: () => viewer.render(),
       pixels: () => viewer.canvas.toDataURL("image/png"),
+      // the canvas at its size as a PNG Blob
+      screenshot: () => new Promise((resolve) => viewer.canvas.toBlob(resolve, "image/png")),
       fps: (seconds = 3) => measureFps(viewer, seconds),
+      lights,
       setLight: async (name) => {
-        lights[name] = lights[name] || await loadLight(`lights/${name}.prtw`);
+        lights[name] = lights[name] ||
+          await readLight(await fetchBuffer(`${base}lights/${name}.prtw`), `lights/${name}.prtw`);
         viewer.setLight(lights[name]);
         viewer.render();
+        handle.status();
+      },
+      // the status line: the light shown, how many the page has, how long it took to load
+      status: (note = "") => {
+        const count = Object.keys(lights).length;
+        const others = scene.lights.filter((n) => !(n in lights)).length;
+        dom.status.textContent = `light: ${viewer.lightName} · ${count + others} light(s) · ` +
+          `loaded in ${loadSeconds.toFixed(2)} s${note ? ` · ${note}` : ""}`;
+        describe();
       },
     };
+    if (page) window.prtar = handle;
     if (!query.bare) {
-      buildUI(viewer, scene, lights, { loadLight, parseContainer, xrSupported, startXR });
+      buildUI(viewer, scene, lights, dom, handle, {
+        readLight, parseContainer, xrSupported, startXR, ids: page,
+      });
     }
-    status.textContent = `${scene.lights.length} light(s), loaded in ${loadSeconds.toFixed(2)} s`;
-    document.body.dataset.ready = "1";
+    handle.status();
+    element.dataset.ready = "1";
+    if (page) document.body.dataset.ready = "1";
+    element.dispatchEvent(new CustomEvent("load", { detail: handle }));
+    return handle;
   } catch (error) {
-    status.textContent = `error: ${error.message}`;
-    document.body.dataset.ready = "error";
+    dom.status.textContent = `error: ${error.message}`;
+    showError(dom, error, page ? "page's address (after the ?)" : "viewer's settings");
+    element.dataset.ready = "error";
+    if (page) document.body.dataset.ready = "error";
     console.error(error);
+    element.dispatchEvent(new CustomEvent("error", { detail: error }));
+    throw error;
   }
+}
+
+// <prtar-viewer src="site/" light="city" camera="orbit:30,25" background="hdri" …>: the
+// viewer in an element of its own size (default 640 × 480), its attributes the query's keys;
+// `viewer.ready` is the promise of createViewer's handle
+class PrtarViewerElement extends HTMLElement {
+  connectedCallback() {
+    if (this.ready) return;
+    if (!this.style.display) this.style.display = "block";
+    if (!this.style.width && !this.clientWidth) this.style.width = "640px";
+    if (!this.style.height && !this.clientHeight) this.style.height = "480px";
+    const options = { site: this.getAttribute("src") || "" };
+    for (const [key] of GRAMMAR) {
+      if (this.hasAttribute(key)) options[key] = this.getAttribute(key);
+    }
+    this.ready = createViewer(this, options);
+    this.ready.catch(() => {}); // shown in the element; the caller may await ready
+  }
+}
+if (typeof customElements !== "undefined" && !customElements.get("prtar-viewer")) {
+  customElements.define("prtar-viewer", PrtarViewerElement);
 }
 
 // requestAnimationFrame timing: frames drawn (each a full render) over `seconds`. Each frame
@@ -595,4 +978,7 @@ function measureFps(viewer, seconds) {
   });
 }
 
-main();
+
+// the exported page itself (index.html's <div id="prtar-page">)
+const pageHost = typeof document !== "undefined" && document.getElementById("prtar-page");
+if (pageHost) createViewer(pageHost, { page: true }).catch(() => {});

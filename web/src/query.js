@@ -1,8 +1,34 @@
-// The page's query, the grammar of `prtar render`:
-//   ?camera=orbit:AZ,EL[,DIST]&size=WxH&background=plain|none|photo&light=NAME
-//   &antialias=auto|msaa|coverage&refine=T&exposure=auto|STOPS&tonemap=neutral|clip|reinhard&ui=0
-// exposure auto: the stops `prtar export` metered for each light (scene.json's tone.exposure)
-export function parseQuery(search, scene) {
+// The page's query, the grammar of `prtar render` (GRAMMAR, shown with a bad query's error):
+//   ?camera=orbit:AZ,EL[,DIST]&size=WxH&background=plain|none|photo|hdri&blur=B&light=NAME
+//   &antialias=auto|msaa|coverage&refine=T&exposure=auto|STOPS&tonemap=neutral|agx|clip|reinhard
+//   &ui=0
+// exposure auto: the stops `prtar export` metered for each light (scene.json's tone.exposure).
+// An embedding page (createViewer, <prtar-viewer>) gives the same keys as options or
+// attributes; `box` is then its element's size in CSS pixels (the window's for the page).
+export const GRAMMAR = [
+  ["camera", "orbit:AZ,EL[,DIST]", "azimuth and elevation in degrees, distance in metres"],
+  ["size", "WxH", "a fixed canvas of W × H pixels, e.g. 640x480 (default: the window)"],
+  ["background", "plain | none | photo | hdri", "backdrop (hdri: the light's own map)"],
+  ["blur", "0 … 1", "the hdri backdrop's blur: 0 the light's sharpest level, 1 its broadest"],
+  ["light", "NAME", "one of the exported lights"],
+  ["antialias", "auto | msaa | coverage", "anti-aliasing"],
+  ["refine", "T ≥ 0", "adaptive supersampling threshold (0: off)"],
+  ["exposure", "auto | STOPS", "auto: the metered exposure; else stops within ±64"],
+  ["tonemap", "neutral | agx | clip | reinhard", "tone mapping (default: the export's)"],
+  ["ui", "0", "hide the controls"],
+];
+
+export class QueryError extends Error {}
+
+export function parseQuery(search, scene, box = null) {
+  try {
+    return parse(search, scene, box);
+  } catch (e) {
+    throw new QueryError(e.message);
+  }
+}
+
+function parse(search, scene, box) {
   const q = new URLSearchParams(search);
   const out = { orbit: [30, 25, null], background: scene.background ? "photo" : "plain" };
   const camera = q.get("camera");
@@ -26,20 +52,28 @@ export function parseQuery(search, scene) {
     out.fixedSize = true;
     out.pixelRatio = 1; // WxH canvas pixels, as `prtar render --size`
   } else {
-    out.width = window.innerWidth;
-    out.height = window.innerHeight;
+    out.width = box ? box.width : window.innerWidth;
+    out.height = box ? box.height : window.innerHeight;
     out.fixedSize = false; // follows the window
     out.pixelRatio = window.devicePixelRatio || 1;
   }
   const background = q.get("background");
   if (background !== null) {
-    if (!["plain", "none", "photo"].includes(background)) {
-      throw new Error(`background must be plain, none or photo, got ${background}`);
+    if (!["plain", "none", "photo", "hdri"].includes(background)) {
+      throw new Error(`background must be plain, none, photo or hdri, got ${background}`);
     }
     if (background === "photo" && !scene.background) {
       throw new Error("background=photo: the site was exported without --background");
     }
     out.background = background;
+  }
+  const blur = q.get("blur");
+  out.blur = 0;
+  if (blur !== null) {
+    if (!/^\d+(\.\d*)?$|^\.\d+$/.test(blur) || +blur > 1) {
+      throw new Error(`blur must be a number from 0 to 1, got ${blur}`);
+    }
+    out.blur = +blur;
   }
   const light = q.get("light");
   if (light !== null) {

@@ -1,17 +1,46 @@
-// The page's controls: a chooser for every exported light, material sliders (base colour,
-// roughness, metallic: uniforms of the ggx material snippet, applied live; for an asset of
-// several parts, those of the part a chooser picks), the background
-// (plain, photo, none), a drop zone for another exported light file, and WebXR where offered.
+// The viewer's controls, in a panel that collapses (collapsed at first on a narrow screen):
+// a chooser for every exported light, material sliders (base colour, roughness, metallic:
+// uniforms of the ggx material snippet, applied live; for an asset of several parts, those
+// of the part a chooser picks), exposure, tone mapping, the background (plain, photo, none,
+// hdri: the light's own map, with its blur), a screenshot button, a drop zone for another
+// light file, and WebXR where offered.
 import { toneOf } from "./query.js";
+
+// the page's controls carry ids (its tests and links use them); an embedded viewer's a
+// data-control attribute only, so that two viewers on one page do not share ids
+let useIds = true;
 
 function el(tag, attrs = {}, ...children) {
   const node = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {
     if (k === "text") node.textContent = v;
-    else node.setAttribute(k, v);
+    else if (k === "id") {
+      node.dataset.control = v;
+      if (useIds) node.id = v;
+    } else node.setAttribute(k, v);
   }
   node.append(...children);
   return node;
+}
+
+// the first bytes of a dropped file that is not a light in its web form → what to run
+const HDR_MAGIC = ["#?RADIANCE", "#?RGBE"];
+function notALight(bytes, name, scene) {
+  const text = String.fromCharCode(...bytes.subarray(0, 10));
+  const stem = name.replace(/\.[^.]*$/, "") || "light";
+  const asset = scene.asset_name || "ASSET.prtar";
+  const exportIt = (light) => `prtar export ${asset} --light ${light} -o SITE, then drop ` +
+    `SITE/lights/${stem}.prtw here`;
+  if (HDR_MAGIC.some((m) => text.startsWith(m)) ||
+      (bytes[0] === 0x76 && bytes[1] === 0x2f && bytes[2] === 0x31 && bytes[3] === 0x01)) {
+    return `${name} is an HDR image, not a light yet: run prtar light ${name} -o ${stem}.npz, ` +
+      `then ${exportIt(`${stem}.npz`)}`;
+  }
+  if (bytes[0] === 0x50 && bytes[1] === 0x4b && bytes[2] === 0x03 && bytes[3] === 0x04) {
+    return `${name} is a prtar light file; the page takes its web form: run ${exportIt(name)}` +
+      " (any asset's export works)";
+  }
+  return null;
 }
 
 function row(label, control) {
@@ -23,10 +52,24 @@ const toHex = (rgb) => "#" + rgb.map((v) =>
 ).join("");
 const fromHex = (hex) => [1, 3, 5].map((i) => Math.pow(parseInt(hex.slice(i, i + 2), 16) / 255, 2.2));
 
-export function buildUI(viewer, scene, lights, api) {
-  const panel = document.getElementById("panel");
-  const message = el("div", { class: "message" });
+export function buildUI(viewer, scene, lights, dom, handle, api) {
+  useIds = api.ids !== false;
+  const panel = dom.panel;
+  const message = el("div", { class: "message", "aria-live": "polite" });
   const say = (text) => { message.textContent = text; };
+
+  // the panel's toggle: open on a wide screen, collapsed on a narrow one (a phone)
+  const body = el("div", { class: "prtar-body", id: "panel_body" });
+  const toggle = el("button", { class: "prtar-toggle", id: "panel_toggle", type: "button",
+                                "aria-controls": "panel_body" });
+  const setOpen = (open) => {
+    panel.classList.toggle("collapsed", !open);
+    toggle.setAttribute("aria-expanded", String(open));
+    toggle.textContent = open ? "hide controls" : "controls";
+  };
+  toggle.addEventListener("click", () => setOpen(panel.classList.contains("collapsed")));
+  setOpen(!window.matchMedia("(max-width: 600px)").matches);
+  panel.append(toggle, body);
 
   // lights
   const chooser = el("select", { id: "light" });
@@ -38,12 +81,12 @@ export function buildUI(viewer, scene, lights, api) {
   chooser.value = viewer.lightName;
   chooser.addEventListener("change", async () => {
     try {
-      await window.prtar.setLight(chooser.value);
+      await handle.setLight(chooser.value);
       showStops();
       say(`light: ${chooser.value}`);
     } catch (e) { say(e.message); }
   });
-  panel.append(row("light", chooser));
+  body.append(row("light", chooser));
 
   // material sliders (ggx: glTF metallic-roughness), for one part at a time when the asset
   // has several (a chooser picks the part; the sliders show and set that part's uniforms)
@@ -81,9 +124,9 @@ export function buildUI(viewer, scene, lights, api) {
     const part = el("select", { id: "part" });
     parts.forEach((p, k) => part.append(el("option", { value: k, text: p.name || `part ${k}` })));
     part.addEventListener("change", () => showPart(+part.value));
-    panel.append(row("part", part));
+    body.append(row("part", part));
   }
-  panel.append(sliders);
+  body.append(sliders);
   showPart(0);
 
   // exposure (stops; display.frag's linear scale 2^stops before the tone map): the metered
@@ -101,7 +144,7 @@ export function buildUI(viewer, scene, lights, api) {
     exposure.value = viewer.stops;
     stops.textContent = viewer.stops.toFixed(2);
   };
-  panel.append(row("exposure", el("span", {}, exposure, stops)));
+  body.append(row("exposure", el("span", {}, exposure, stops)));
 
   // tone mapping (prtar render --tonemap)
   const operators = toneOf(scene).operators;
@@ -112,39 +155,66 @@ export function buildUI(viewer, scene, lights, api) {
     viewer.display.tone_operator.value = operators[tonemap.value];
     viewer.render();
   });
-  panel.append(row("tone", tonemap));
+  body.append(row("tone", tonemap));
 
-  // background
+  // background, and the hdri backdrop's blur (shown with it)
   const background = el("select", { id: "background" });
-  for (const mode of ["plain", ...(scene.background ? ["photo"] : []), "none"]) {
+  for (const mode of ["plain", ...(scene.background ? ["photo"] : []), "hdri", "none"]) {
     background.append(el("option", { value: mode, text: mode }));
   }
   background.value = viewer.backgroundMode;
+  const blur = el("input", { type: "range", id: "blur", min: 0, max: 1, step: 0.01,
+                             value: viewer.blur, "aria-label": "backdrop blur" });
+  const blurRow = row("blur", blur);
+  blurRow.hidden = viewer.backgroundMode !== "hdri";
   background.addEventListener("change", () => {
-    if ((background.value === "photo") !== (viewer.backgroundMode === "photo")) {
-      const q = new URLSearchParams(window.location.search);
-      q.set("background", background.value);
-      window.location.search = q.toString(); // another display program: reload
-      return;
-    }
     viewer.setBackground(background.value);
+    blurRow.hidden = background.value !== "hdri";
     viewer.render();
   });
-  panel.append(row("background", background));
+  blur.addEventListener("input", () => {
+    viewer.blur = +blur.value;
+    viewer.render();
+  });
+  body.append(row("background", background), blurRow);
 
-  // drop zone: another light file written by `prtar export` (lights/NAME.prtw)
+  // screenshot: the canvas at its size as a PNG download
+  const shot = el("button", { id: "screenshot", type: "button", text: "screenshot (PNG)" });
+  shot.addEventListener("click", async () => {
+    const blob = await handle.screenshot();
+    const link = el("a", { href: URL.createObjectURL(blob),
+                           download: `prtar-${viewer.lightName}.png` });
+    document.body.append(link);
+    link.click();
+    link.remove();
+    setTimeout(() => URL.revokeObjectURL(link.href), 10000);
+    say(`screenshot: ${viewer.canvas.width} × ${viewer.canvas.height} PNG`);
+  });
+  body.append(shot);
+
+  // drop zone: a light file written by `prtar export` (lights/NAME.prtw), this asset's or
+  // another's (viewer.setLight says what it recomputes); other files get what to run
   const zone = el("div", { id: "drop", class: "drop", text: "drop a light file (.prtw) here" });
   const accept = async (file) => {
     try {
-      const light = await api.parseContainer(await file.arrayBuffer(), file.name);
-      if (light.header.format !== "prtar-web-light") throw new Error(`${file.name}: not a light`);
+      const buffer = await file.arrayBuffer();
+      const advice = notALight(new Uint8Array(buffer, 0, Math.min(16, buffer.byteLength)),
+                               file.name, scene);
+      if (advice) throw new Error(advice);
+      const light = await api.parseContainer(buffer, file.name);
+      if (light.header.format !== "prtar-web-light") {
+        throw new Error(`${file.name} is a prtar web file but not a light (a site's ` +
+          "lights/NAME.prtw is one)");
+      }
       const name = light.header.name || file.name.replace(/\.prtw$/, "");
+      const note = viewer.setLight(light);
       lights[name] = light;
-      viewer.setLight(light);
       viewer.render();
       addOption(name);
       chooser.value = name;
-      say(`light: ${name} (from ${file.name})`);
+      showStops();
+      say(`light: ${name} (from ${file.name})${note ? `; ${note}` : ""}`);
+      handle.status(`dropped ${file.name}`);
     } catch (e) { say(e.message); }
   };
   for (const target of [zone, document.body]) {
@@ -156,20 +226,21 @@ export function buildUI(viewer, scene, lights, api) {
       if (e.dataTransfer.files.length) accept(e.dataTransfer.files[0]);
     });
   }
-  const picker = el("input", { type: "file", accept: ".prtw", id: "light_file" });
+  const picker = el("input", { type: "file", id: "light_file",
+                               "aria-label": "light file (.prtw)" });
   picker.addEventListener("change", () => picker.files.length && accept(picker.files[0]));
-  panel.append(zone, picker);
-  window.prtar.acceptLight = accept;
+  body.append(zone, picker);
+  handle.acceptLight = accept;
 
   // WebXR immersive-ar, only where the browser offers it
   api.xrSupported().then((ok) => {
     if (!ok) {
-      panel.append(el("div", { class: "note", text: "WebXR immersive-ar: not offered here" }));
+      body.append(el("div", { class: "note", text: "WebXR immersive-ar: not offered here" }));
       return;
     }
-    const button = el("button", { id: "xr", text: "view in AR" });
+    const button = el("button", { id: "xr", type: "button", text: "view in AR" });
     button.addEventListener("click", () => api.startXR(viewer).catch((e) => say(e.message)));
-    panel.append(button);
+    body.insertBefore(button, message);
   });
-  panel.append(message);
+  body.append(message);
 }

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import contextlib
 import sys
+from pathlib import Path
 
 from prtar.cli._common import (
     add_command,
@@ -141,6 +142,7 @@ def run(args) -> int:
             tonemap=args.tonemap,
             floor_albedo=albedo,
             bounces=gathered,
+            asset_name=Path(args.asset).name,
         )
     seconds = time.perf_counter() - start
     if not args.quiet:

@@ -24,6 +24,7 @@ whole (``prtar.fileio.atomic_folder``: no half-written site).
 from __future__ import annotations
 
 import gzip
+import hashlib
 import json
 import os
 import shutil
@@ -109,6 +110,7 @@ def light_container(
     floor_albedo=None,
     material=None,
     bounces: int | None = None,
+    asset_id: str | None = None,
 ) -> tuple[dict, dict]:
     """A light as the page's light file: header (lobes, levels) and textures.
 
@@ -128,7 +130,10 @@ def light_container(
     (``prtar.render.indirect``), as the GL renderer draws it: the indirect irradiance at every
     vertex joins the residual, as the GL renderer adds it to ``in_transfer``, and texture
     ``floor_light`` (p, 3) holds what the object's light adds to each receiver's ratio
-    (None: the direct light alone).
+    (None: the direct light alone). Header ``residual_sh`` (c, 3): the split light's SH
+    residual, from which a page of another asset recomputes its own hybrid term (with its
+    ``sh_transfer``); ``asset_id``: the site's :func:`asset_id`, which tells a page whether
+    the per-vertex textures are its own.
     """
     residual = floor_light = None
     if asset is not None:
@@ -193,8 +198,19 @@ def light_container(
         "level_resolution": [int(np.shape(light.prefiltered_levels[i])[1]) for i in order],
         "floor_resolution": floor_resolution,
         "vertices": None if residual is None else int(len(residual)),
+        "residual_sh": None
+        if getattr(light, "residual_sh", None) is None
+        else np.asarray(light.residual_sh, float).round(7).tolist(),
     }
+    if asset_id is not None:
+        meta["asset_id"] = asset_id
     return meta, textures
+
+
+def asset_id(glb: bytes) -> str:
+    """The site's asset, named by its glTF's bytes (the vertices every per-vertex texture of
+    a light file follows): the first 16 hex digits of their SHA-1."""
+    return hashlib.sha1(glb).hexdigest()[:16]
 
 
 def _table(data: dict) -> tuple[dict, tuple[str, np.ndarray]]:
@@ -295,6 +311,7 @@ def export_site(
     tonemap: str | None = None,
     floor_albedo=None,
     bounces: int | None = None,
+    asset_name: str | None = None,
 ) -> dict:
     """Write the static site for ``asset`` lit by ``lights`` (name → Light) in ``material``.
 
@@ -308,6 +325,7 @@ def export_site(
         None: ``tone.DEFAULT_OPERATOR``); ``?tonemap=`` and ``?exposure=`` override both
     floor_albedo, bounces : global illumination, baked into each light's file
         (:func:`light_container`); floor_albedo None: the direct light alone
+    asset_name : the asset file's name, for the commands the page tells its user to run
     returns : dict(files {name: bytes on disk}, decoded {name: bytes the page holds once
         it has inflated the containers}, gzip {name: bytes with HTTP gzip, level 6}, total
         bytes on disk, vertices, components)
@@ -370,6 +388,14 @@ def export_site(
         )
         (tmp / "asset.glb").write_bytes(glb)
         meta, textures = asset_container(asset, prepared_parts)
+        from prtar.render.geometry import world_sh_transfer
+
+        # the SH transfer vectors of the vertices the page draws (a light file of another
+        # asset gets its hybrid term from them, light_container's residual_sh)
+        transfer = world_sh_transfer(asset)
+        if transfer is not None:
+            textures["sh_transfer"] = ("data", np.asarray(transfer)[mesh["source"]])
+        site_id = asset_id(glb)
         (tmp / "asset.prtw").write_bytes(container.pack({"format": FORMAT}, textures))
         (tmp / "lights").mkdir()
         light_names = []
@@ -377,7 +403,15 @@ def export_site(
         sample = HybridSample.from_asset(asset)  # once for every light
         for name, light in lights.items():
             lmeta, ltex = light_container(
-                light, name, asset, mesh["source"], sample, floor_albedo, material, bounces
+                light,
+                name,
+                asset,
+                mesh["source"],
+                sample,
+                floor_albedo,
+                material,
+                bounces,
+                asset_id=site_id,
             )
             (tmp / "lights" / f"{name}.prtw").write_bytes(container.pack(lmeta, ltex))
             light_names.append(name)
@@ -411,6 +445,8 @@ def export_site(
             "floor": meta.get("floor"),
             "bounds": {"min": lo.tolist(), "max": hi.tolist()},
             "lights": light_names,
+            "asset_id": site_id,
+            "asset_name": asset_name,
             "background": background_name,
             "cosine": cosine,
             "fov_deg": 40.0,

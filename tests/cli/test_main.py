@@ -70,3 +70,43 @@ def test_help_shows_each_default_once_and_none_on_flags(capsys):
         # one option's help, from its flag to the next: "default:" at most once
         for option in re.split(r" (?=--?[a-z])", text):
             assert option.count("default:") <= 1, (name, option)
+
+
+def test_the_command_table_lists_every_command_module_with_its_help():
+    # reference: prtar.cli.COMMANDS, which `prtar --help` shows without importing a command
+    import argparse
+    import pkgutil
+
+    import prtar.cli
+
+    modules = {m.name for m in pkgutil.iter_modules(prtar.cli.__path__)}
+    assert {module for module, _ in prtar.cli.COMMANDS.values()} == {
+        m for m in modules if not m.startswith("_")
+    }
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    registered = {a.dest: a.help for a in sub._choices_actions}
+    assert registered == {name: help for name, (_, help) in prtar.cli.COMMANDS.items()}
+    lazy = build_parser([])
+    assert lazy.format_help() == build_parser().format_help()
+    assert build_parser(["render", "--help"]).format_help() == lazy.format_help()
+
+
+def test_the_command_line_loads_only_the_command_it_runs():
+    # `prtar --help` imports no command module and no numpy (main() sets OPENBLAS_NUM_THREADS
+    # before numpy loads); `prtar board --help` imports board's module and no other command's
+    code = (
+        "import sys\n"
+        "from prtar.cli import COMMANDS, main\n"
+        "commands = {f'prtar.cli.{m}' for m, _ in COMMANDS.values()}\n"
+        "assert 'numpy' not in sys.modules, 'numpy'\n"
+        "try:\n"
+        "    main(sys.argv[1:])\n"
+        "except SystemExit:\n"
+        "    pass\n"
+        "print(sorted(commands & set(sys.modules)))\n"
+    )
+    for argv, loaded in ((["--help"], "[]"), (["board", "--help"], "['prtar.cli.board']")):
+        out = subprocess.run(
+            [sys.executable, "-c", code, *argv], capture_output=True, text=True, check=True
+        )
+        assert out.stdout.strip().splitlines()[-1] == loaded, argv

@@ -2,41 +2,101 @@
 
 Each command lives in its own module in this package and defines
 ``register(subparsers)``, which adds a sub-parser and sets ``func`` (called with the parsed
-arguments, returning an exit code). Modules are discovered, so adding a command is adding a
-file. Commands parse options and call the library; they hold no math.
+arguments, returning an exit code); :data:`COMMANDS` names it, so adding a command is adding
+a file and its line there. Commands parse options and call the library; they hold no math.
+
+A command's module imports the library at module level (about a second): it is loaded only
+when that command is run or asked for its help (:func:`command_module`, the command line's one
+lazy import), so ``prtar --help`` and ``prtar COMMAND --help`` stay fast. This module itself
+imports no numpy: :func:`main` sets ``OPENBLAS_NUM_THREADS`` before numpy loads.
 """
 
 from __future__ import annotations
 
 import argparse
+import ctypes
 import importlib
 import os
-import pkgutil
+import signal
 import sys
+import threading
 import time
+import warnings
 
-from prtar import __version__
-from prtar.errors import PrtarError
+from prtar import __version__, fileio
+from prtar.cli._parser import OneLineParser, check_outputs
+from prtar.errors import PrtarError, PrtarWarning
+from prtar.fileio import no_room
 
 #: When the command line started (``time.perf_counter``): a command's "first frame after"
 #: counts from here, the command modules' imports included.
 STARTED = time.perf_counter()
 
 
-def build_parser() -> argparse.ArgumentParser:
-    from prtar.cli._parser import OneLineParser
+#: Every command: its name → (its module in this package, its one-line help as its
+#: ``register`` gives it; tests/cli/test_main.py checks that the two agree).
+COMMANDS: dict[str, tuple[str, str]] = {
+    "ar": ("ar", "draw the scene's object into a video at the marker, lit by the fisheye's light"),
+    "board": ("board", "write a ChArUco calibration board or a marker (PNG or PDF) to print"),
+    "calibrate": (
+        "calibrate",
+        "calibrate a camera from ChArUco board views (images, a folder or a video)",
+    ),
+    "demo": ("demo", "run the whole pipeline on the embedded sample data and write an HTML report"),
+    "export": (
+        "export",
+        "write a static web page (three.js, WebGL2) showing an asset in its lights",
+    ),
+    "init-scene": ("init_scene", "write a commented scene file (TOML) template"),
+    "inspect": (
+        "inspect",
+        "show what a precomputed asset holds, and one vertex's visibility/SSDF/PCA",
+    ),
+    "light": ("light", "build a light file from an HDR environment map or an upward fisheye image"),
+    "live": (
+        "live",
+        "show the composite live from a camera in a window, with an fps/latency overlay",
+    ),
+    "precompute": (
+        "precompute",
+        "precompute a model's SSDF visibility (ray casting, SSDF, PCA) into an asset",
+    ),
+    "render": (
+        "render",
+        "render an asset lit by a light (optionally composited over a background)",
+    ),
+    "track": ("track", "print the marker pose per frame of a video or image"),
+    "validate": (
+        "validate",
+        "compare prtar with a Mitsuba 3 path tracer and the SH / point-light baselines",
+    ),
+    "view": ("view", "look at an asset in a light interactively (orbit with the mouse, fps shown)"),
+}
 
+
+def command_module(name: str):
+    """The module of the command ``name`` (:data:`COMMANDS`), imported on first use: the
+    command line's one lazy import, so that a command loads the library only when it runs."""
+    return importlib.import_module(f"{__name__}.{COMMANDS[name][0]}")
+
+
+def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
+    """The ``prtar`` parser. ``argv``: the arguments it will parse, of which only the command
+    they name gets its module loaded and its full sub-parser (the others: their name and help,
+    all ``prtar --help`` shows); None loads every command."""
     parser = OneLineParser(
         prog="prtar",
         description="Photorealistic AR: PRT with SSDF visibility and spherical Gaussian light.",
     )
     parser.add_argument("--version", action="version", version=f"prtar {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
-        if info.name.startswith("_"):
-            continue
-        module = importlib.import_module(f"{__name__}.{info.name}")
-        module.register(sub)
+    # the command is the first argument that is not an option (prtar's own take no value)
+    named = next((a for a in argv if not a.startswith("-")), None) if argv is not None else None
+    for name, (_, help) in COMMANDS.items():
+        if argv is None or name == named:
+            command_module(name).register(sub)
+        else:
+            sub.add_parser(name, help=help)
     return parser
 
 
@@ -58,18 +118,12 @@ class _Signals:
         self._previous = {}
         self._watchdog = None
         self._closing = False
-        import threading
 
         self._main = threading.main_thread().ident
         self._stop = threading.Event()
         self._lock = threading.Lock()
 
     def __enter__(self):
-        import signal
-        import threading
-
-        from prtar import fileio
-
         fileio.clear_cancel()
         # Raised inside a weakref or __del__ callback, the KeyboardInterrupt is "ignored" with
         # a traceback on stderr: keep it quiet (the watchdog raises it again in real code).
@@ -86,10 +140,6 @@ class _Signals:
         return self
 
     def _handle(self, signum, frame):
-        import threading
-
-        from prtar import fileio
-
         fileio.request_cancel()
         if self._closing:  # the command is over; nothing left to stop
             return
@@ -103,8 +153,6 @@ class _Signals:
 
     def _raise_in_main(self, exc) -> None:
         """Set (``exc``) or withdraw (None) an exception pending on the main thread."""
-        import ctypes
-
         ctypes.pythonapi.PyThreadState_SetAsyncExc(
             ctypes.c_ulong(self._main), None if exc is None else ctypes.py_object(exc)
         )
@@ -129,10 +177,6 @@ class _Signals:
                 continue
 
     def _shut_down(self) -> None:
-        import signal
-
-        from prtar import fileio
-
         with self._lock:
             self._stop.set()
             self._closing = True
@@ -160,8 +204,6 @@ def _quiet_stdout() -> None:
 def _interrupted(signum: int | None) -> str:
     """What a signal-ended run says: which outputs were renamed into place before it came
     (``prtar.fileio.written``; a signal can land just after the last rename), else none."""
-    from prtar import fileio
-
     name = "terminated" if signum is not None and signum != 2 else "interrupted"
     done = fileio.written()
     if not done:
@@ -199,10 +241,6 @@ def main(argv: list[str] | None = None) -> int:
     # otherwise; it takes effect only if numpy is not loaded yet, so a program importing
     # prtar as a library keeps its own setting.
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-    import warnings
-
-    from prtar.cli._parser import check_outputs
-    from prtar.errors import PrtarWarning
 
     command = "prtar"
 
@@ -217,7 +255,8 @@ def main(argv: list[str] | None = None) -> int:
     signals = _Signals()
     try:
         with signals:  # from the start: the imports of the command modules take a second
-            parser = build_parser()
+            argv = sys.argv[1:] if argv is None else list(argv)
+            parser = build_parser(argv)
             args = parser.parse_args(argv)
             if not getattr(args, "func", None):
                 parser.print_help()
@@ -225,7 +264,6 @@ def main(argv: list[str] | None = None) -> int:
             command = f"prtar {args.command}"
             check_outputs(args)
             code = int(args.func(args) or 0)
-            from prtar import fileio
 
             fileio.check_cancelled()  # a swallowed Ctrl-C still ends the run as interrupted
             sys.stdout.flush()  # a closed pipe shows here, not in the interpreter's last flush
@@ -242,8 +280,6 @@ def main(argv: list[str] | None = None) -> int:
         return 141
     except Exception as exc:
         if signals.signum is None:
-            from prtar.fileio import no_room
-
             error = no_room(exc, getattr(exc, "filename", None))
             if error is None:
                 raise  # a bug: the traceback is for the developers

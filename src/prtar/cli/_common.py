@@ -3,13 +3,24 @@
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
+import sys
+import warnings
+import zipfile
 from pathlib import Path
 
-from prtar import suffixes
+import numpy as np
+
+from prtar import checks, lighting, suffixes, visibility
+from prtar.ar import markers
 from prtar.cli._parser import OUTPUT_SUFFIXES
-from prtar.errors import PrtarError
+from prtar.errors import PrtarError, PrtarWarning
+from prtar.materials import for_asset, from_spec
+from prtar.render import indirect
+from prtar.render.picture import frame
+from prtar.render.settings import CPU_CAMERA_RATE
 
 
 class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
@@ -92,8 +103,6 @@ class _DeprecatedAlias(argparse.Action):
         self.target, self.value = target, value
 
     def __call__(self, parser, namespace, values, option_string=None):
-        import sys
-
         new = self.target.option_strings[-1]
         use = new if self.value is None else f"{new} {self.value}"
         sys.stderr.write(
@@ -188,8 +197,6 @@ def add_floor_albedo(p: argparse.ArgumentParser, auto: str = "a black floor") ->
 
     auto : what ``auto`` (the default) means for this command, in words
     """
-    from prtar.render import indirect
-
     p.add_argument(
         "--floor-albedo",
         default="auto",
@@ -247,8 +254,6 @@ def add_component_budget(p: argparse.ArgumentParser, preset=None, what: str = ""
     """``--max-components``: the SSDF component budget on a CPU rasteriser, by default the
     ``preset``'s (``settings.CPU_CAMERA_RATE``, the AR commands' ``camera_rate``; ``prtar
     view`` passes ``settings.CPU_INTERACTIVE``); all components on a GPU."""
-    from prtar.render.settings import CPU_CAMERA_RATE
-
     preset = preset or CPU_CAMERA_RATE
     p.add_argument(
         "--max-components",
@@ -272,8 +277,6 @@ def add_size(p: argparse.ArgumentParser, default: str, what: str = "image") -> N
 
 def parse_size(text: str) -> tuple[int, int]:
     """``"640x480"`` → ``(640, 480)``; PrtarError unless both are positive, ≤ 8192²."""
-    from prtar.errors import PrtarError
-
     try:
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:
@@ -287,28 +290,18 @@ def parse_material(spec: str | None):
     """The material a ``--material`` SPEC names, or None (the asset's own) when not given."""
     if not spec:
         return None
-    from prtar.materials import from_spec
 
     return from_spec(spec)
 
 
 def asset_material(asset, material=None):
     """``prtar.materials.for_asset``: ``material``, else the asset's glTF material."""
-    from prtar.materials import for_asset
-
     return for_asset(asset, material)
 
 
 def archive_format(path: str | os.PathLike) -> str | None:
     """The ``format`` a prtar archive's manifest names (``"prtar-asset"``, ``"prtar-light"``),
     or None when ``path`` is no such archive. Reads only the manifest."""
-    import json
-    import zipfile
-
-    import numpy as np
-
-    from prtar import checks
-
     if not zipfile.is_zipfile(path):
         return None
     try:  # the manifest member alone, its size checked before it is decompressed
@@ -325,8 +318,6 @@ def archive_format(path: str | os.PathLike) -> str | None:
 
 def load_asset(path: str, option: str = "ASSET"):
     """An Asset from an asset file; a mesh, a light file or a folder is named as such."""
-    from prtar import visibility
-
     check_input(path, "asset file", option)
     if suffixes.is_mesh(path):
         raise PrtarError(
@@ -343,10 +334,6 @@ def load_light(path: str, option: str = "--light"):
 
     A light whose lobes or levels are not finite is refused: it would render NaN pixels.
     """
-    import numpy as np
-
-    from prtar import lighting
-
     check_input(path, "light file", option)
     if suffixes.is_image(path):
         light = lighting.from_environment(path)
@@ -380,8 +367,6 @@ def check_fov(degrees: float, option: str = "--fov") -> float:
 def parse_marker(spec: str, option: str = "--marker"):
     """``prtar.ar.markers.parse_target`` with the sizes checked: finite and positive metres,
     a grid of at least 1×1 markers."""
-    from prtar.ar import markers
-
     target = markers.parse_target(spec)
     finite(target.size, f"{option} marker size (metres)", 0.0)
     if target.grid is not None:
@@ -400,10 +385,6 @@ def parse_marker(spec: str, option: str = "--marker"):
 
 def warn_if_truncated(source, frames_read: int) -> None:
     """Warn (one line) when a video decoded fewer frames than its header promised."""
-    import warnings
-
-    from prtar.errors import PrtarWarning
-
     promised = len(source)
     if getattr(source, "_cap", None) is not None and promised and frames_read < promised:
         warnings.warn(
@@ -416,6 +397,4 @@ def warn_if_truncated(source, frames_read: int) -> None:
 
 def frame_object(asset, azimuth, elevation, distance, width, height, fov):
     """``prtar.render.picture.frame``: an orbit Camera framing the asset."""
-    from prtar.render.picture import frame
-
     return frame(asset, azimuth, elevation, distance, width, height, fov)

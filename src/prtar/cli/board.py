@@ -3,6 +3,12 @@ page of real paper (:mod:`prtar.ar.prints`)."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
+import numpy as np
+from PIL import Image, PngImagePlugin
+
+from prtar.ar import calibration, markers, prints
 from prtar.cli._common import (
     FORCE_FILES,
     add_command,
@@ -11,6 +17,8 @@ from prtar.cli._common import (
     finite,
     parse_marker,
 )
+from prtar.errors import PrtarError, warn
+from prtar.fileio import atomic_path
 
 #: A side longer than this (pixels) is refused: 30,000 px is 2.5 m at 300 dpi, more than
 #: any printer takes, and a mistaken size in metres (100 for 0.1) would need gigabytes.
@@ -51,8 +59,6 @@ def register(sub) -> None:
 
 def _pixels(metres: float, ppm: float, what: str) -> int:
     """Whole pixels for a length in metres, PrtarError beyond :data:`MAX_SIDE_PX`."""
-    from prtar.errors import PrtarError
-
     px = metres * ppm
     if px > MAX_SIDE_PX:
         raise PrtarError(
@@ -74,11 +80,6 @@ def render_board(args):
     ``image`` (h, w) uint8 already turned as the placement says. A pattern that cannot fit
     the paper's printable area is shrunk (to a tenth of a millimetre) with a warning that
     names the size it has."""
-    import numpy as np
-
-    from prtar.ar import calibration, markers, prints
-    from prtar.errors import warn
-
     dpi = finite(args.dpi, "--dpi", 0.0, MAX_DPI)
     ppm = dpi / 0.0254
     paper = prints.parse_paper(args.paper)
@@ -168,13 +169,6 @@ def render_board(args):
 def write_print_file(path, paper, place, img, lines, dpi: float) -> None:
     """A PDF of the page at the paper's true size, or a PNG of the page at ``dpi`` with pHYs
     and a Description text chunk (the caption); atomic."""
-    from pathlib import Path
-
-    from PIL import Image, PngImagePlugin
-
-    from prtar.ar import prints
-    from prtar.fileio import atomic_path
-
     with atomic_path(path) as tmp:
         if Path(path).suffix.lower() == ".pdf":
             Path(tmp).write_bytes(prints.pdf_bytes(paper, place, img, lines))

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from prtar.ar import calibration
+from prtar.ar.video import FrameSource
 from prtar.cli._common import (
     FORCE_FILES,
     add_command,
@@ -11,6 +13,8 @@ from prtar.cli._common import (
     declare_outputs,
 )
 from prtar.cli.board import DEFAULT_BOARD
+from prtar.errors import PrtarError
+from prtar.progress import display
 
 
 def register(sub) -> None:
@@ -46,11 +50,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from prtar.ar import calibration
-    from prtar.ar.video import FrameSource
-    from prtar.errors import PrtarError
-    from prtar.progress import display
-
     if args.step < 1:
         raise PrtarError(f"--step must be ≥ 1, got {args.step}")
     spec = calibration.parse_board(args.board)

@@ -2,7 +2,13 @@
 
 from __future__ import annotations
 
+import io
+
+from rich.console import Console
+
+from prtar.ar import demo
 from prtar.cli._common import add_command, add_force, add_quiet, declare_outputs
+from prtar.fileio import atomic_folder
 
 
 def register(sub) -> None:
@@ -23,18 +29,11 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from prtar.ar import demo
-    from prtar.fileio import atomic_folder
-
     # Built beside the output and swapped in when complete: an interrupted run leaves the
     # earlier folder whole, never a mix of two runs.
     with atomic_folder(args.output) as folder:
         console = None
         if args.quiet:  # the demo's steps and progress go nowhere
-            import io
-
-            from rich.console import Console
-
             console = Console(file=io.StringIO())
         demo.run(folder, console=console, frames=(16, 6, 10) if args.short else None)
     print(f"report: {args.output}/report.html")

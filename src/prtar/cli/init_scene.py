@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from prtar.ar import scene
 from prtar.cli._common import add_command, add_force, declare_outputs
+from prtar.fileio import atomic_write_bytes
 
 
 def register(sub) -> None:
@@ -14,11 +16,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from prtar.ar import scene
-
     if args.force:
-        from prtar.fileio import atomic_write_bytes
-
         atomic_write_bytes(args.output, scene.TEMPLATE.encode())
     else:
         scene.write_template(args.output)  # refuses an existing file

@@ -2,7 +2,18 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import FORCE_FILES, add_command, add_force, declare_outputs
+import json
+
+import numpy as np
+from rich.console import Console
+from rich.table import Table
+
+from prtar.cli._common import FORCE_FILES, add_command, add_force, declare_outputs, load_asset
+from prtar.errors import PrtarError
+from prtar.materials.texture import LINEAR, MAG_FILTERS, NEAREST, WRAP_MODES, Sampler
+from prtar.visibility import Occluder
+from prtar.visibility.figures import plot_vertex
+from prtar.visibility.ssdf import ssdf
 
 
 def register(sub) -> None:
@@ -32,18 +43,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    import json
-
-    import numpy as np
-    from rich.console import Console
-    from rich.table import Table
-
-    from prtar.cli._common import load_asset
-    from prtar.errors import PrtarError
-    from prtar.visibility import Occluder
-    from prtar.visibility.figures import plot_vertex
-    from prtar.visibility.ssdf import ssdf
-
     if args.png and args.vertex is None and args.floor_point is None:
         raise PrtarError("--png needs --vertex I or --floor-point J")
     if args.vertex is not None and args.floor_point is not None:
@@ -167,8 +166,6 @@ def run(args) -> int:
 def _sampler_text(sampler: dict | None) -> str:
     """A texture's glTF sampler as ``inspect`` shows it ("" for glTF's default, REPEAT and
     LINEAR, which the asset does not store)."""
-    from prtar.materials.texture import LINEAR, MAG_FILTERS, NEAREST, WRAP_MODES, Sampler
-
     if not sampler:
         return ""
     s = Sampler.from_gltf(sampler)

@@ -3,6 +3,14 @@ specular levels), with a summary and an optional preview picture."""
 
 from __future__ import annotations
 
+import contextlib
+import sys
+import time
+
+import numpy as np
+from rich.console import Console
+
+from prtar import lighting, suffixes
 from prtar.cli._common import (
     FORCE_FILES,
     add_command,
@@ -14,6 +22,11 @@ from prtar.cli._common import (
     declare_outputs,
     finite,
 )
+from prtar.errors import PrtarError
+from prtar.lighting import report
+from prtar.lighting.fit import MAX_LOBES
+from prtar.lighting.scale import default_scale, scaled
+from prtar.progress import status
 
 
 def register(sub) -> None:
@@ -104,10 +117,6 @@ def register(sub) -> None:
 
 def rotation_matrix(values: list[float] | None):
     """3 angles (degrees, R = Rz Ry Rx) or 9 row-major numbers → (3, 3); None → None."""
-    import numpy as np
-
-    from prtar.errors import PrtarError
-
     if values is None:
         return None
     if not np.all(np.isfinite(values)):
@@ -135,8 +144,6 @@ def parse_scale(text: str) -> float | None:
 def unscaled_input(args) -> bool:
     """The input has no absolute scale: an 8-bit (display-referred) fisheye photo or
     bracketed exposures."""
-    from prtar import suffixes
-
     return bool(args.exposures) or (
         args.fisheye and suffixes.suffix(args.input[0]) not in suffixes.HDR_IMAGE
     )
@@ -144,8 +151,6 @@ def unscaled_input(args) -> bool:
 
 def check_light_options(args) -> None:
     """The fisheye and HDR options: finite, in range, the inputs there (before any work)."""
-    from prtar.errors import PrtarError
-
     for path in args.input:
         check_input(path, "image", "INPUT")
     finite(args.fov, "--fov (degrees)", 0.0, 360.0)
@@ -164,20 +169,7 @@ def check_light_options(args) -> None:
 
 
 def run(args) -> int:
-    import contextlib
-    import sys
-    import time
-
-    from rich.console import Console
-
-    from prtar import lighting
-    from prtar.errors import PrtarError
-    from prtar.lighting import report
-    from prtar.lighting.scale import default_scale, scaled
-    from prtar.progress import status
-
     console = Console(stderr=True)
-    from prtar.lighting.fit import MAX_LOBES
 
     if args.lobes is not None and not 1 <= args.lobes <= MAX_LOBES:
         raise PrtarError(f"--lobes must be 1 … {MAX_LOBES}, got {args.lobes}")

@@ -12,9 +12,17 @@ from __future__ import annotations
 
 import hashlib
 import os
+import sys
 import time
 
+from rich.console import Console
+from rich.table import Table
+
 from prtar.cli._common import add_command, add_force, add_quiet
+from prtar.cli._parser import check_distinct, check_output, input_paths
+from prtar.errors import PrtarError, warn
+from prtar.progress import display
+from prtar.visibility import asset, cluster, load_mesh, pca, precompute, store
 
 
 def register(sub) -> None:
@@ -162,9 +170,6 @@ def physical_memory() -> int:
 
 
 def _check(args):
-    from prtar.errors import PrtarError
-    from prtar.visibility import pca, store
-
     if args.resolution < 1:
         raise PrtarError(f"--resolution must be ≥ 1, got {args.resolution}")
     if args.components is not None and not 0 <= args.components <= pca.MAX_COMPONENTS:
@@ -195,8 +200,6 @@ def outputs(models: list[str], output: str) -> list[str]:
     """The asset path of each model: ``output`` itself for one model unless it ends in a
     separator (a folder), else ``output/<stem>.prtar``. One model and an existing folder
     without the separator is refused: a file was meant, or the ``/`` forgotten."""
-    from prtar.errors import PrtarError
-
     folder = len(models) > 1 or output.endswith(os.sep)
     if not folder and os.path.isdir(output):
         raise PrtarError(
@@ -223,9 +226,6 @@ def file_digest(path: str) -> str:
 def is_current(output: str, digest: str, options: dict) -> bool:
     """The asset at ``output`` is whole, of this format version, and was made from a model
     with this digest and these options."""
-    from prtar.errors import PrtarError
-    from prtar.visibility import asset
-
     if not os.path.isfile(output):
         return False
     try:
@@ -243,9 +243,6 @@ def is_current(output: str, digest: str, options: dict) -> bool:
 def _one(args, model, output, memory, client, advance, total):
     """Load, precompute and write one model's asset; ``total(points)`` is told the points
     to come once the mesh is loaded.  →  (asset, seconds to write)"""
-    from prtar.errors import PrtarError
-    from prtar.visibility import load_mesh, precompute
-
     mesh = load_mesh(
         model, place_on_floor=args.place, up=args.up, scale=args.scale, height=args.height
     )
@@ -284,20 +281,10 @@ def _one(args, model, output, memory, client, advance, total):
 
 def _progress(enabled: bool):
     """The batch's one display (``prtar.progress``: a bar on a terminal, lines off one)."""
-    from prtar.progress import display
-
     return display("prtar precompute", enabled)
 
 
 def run(args) -> int:
-    import sys
-
-    from rich.console import Console
-
-    from prtar.cli._parser import check_distinct, check_output, input_paths
-    from prtar.errors import PrtarError
-    from prtar.visibility import cluster
-
     memory = _check(args)
     paths = outputs(args.model, args.output)
     options = {k: getattr(args, k) for k in RESULT_OPTIONS}
@@ -371,8 +358,6 @@ def run(args) -> int:
 def _missed_target(args, output, asset) -> None:
     """Warn (one line) where the PCA chose K by the error target and still misses it: the
     asset is then less exact than asked, which the summary's RMS alone does not flag."""
-    from prtar.errors import warn
-
     info = asset.info
     target, rms = info.get("error_target_rad"), info.get("rms_error_rad")
     if args.components is not None or target is None or rms is None or not rms > target:
@@ -386,8 +371,6 @@ def _missed_target(args, output, asset) -> None:
 
 
 def _summary(console, args, output, asset, write) -> None:
-    from rich.table import Table
-
     info, times = asset.info, asset.info["timings_s"]
     table = Table(title=f"prtar precompute → {output}", show_header=False)
     table.add_row("vertices", f"{len(asset.vertices):,} ({len(asset.faces):,} triangles)")

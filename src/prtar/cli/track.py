@@ -2,6 +2,15 @@
 
 from __future__ import annotations
 
+import json
+import sys
+
+from rich.progress import Progress
+
+from prtar.ar import calibration
+from prtar.ar.pose import MarkerTracker
+from prtar.ar.session import track_records
+from prtar.ar.video import FrameSource, write_json
 from prtar.cli._common import (
     FORCE_FILES,
     add_command,
@@ -46,16 +55,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    import json
-    import sys
-
-    from rich.progress import Progress
-
-    from prtar.ar import calibration
-    from prtar.ar.pose import MarkerTracker
-    from prtar.ar.session import track_records
-    from prtar.ar.video import FrameSource, write_json
-
     target = parse_marker(args.marker)
     calib = calibration.load(args.calib)
     source = FrameSource(args.input)

@@ -254,6 +254,9 @@ class Compositor:
         preset for the device and ``samples`` (``settings.camera_rate``)
     max_components : the frame budget in SSDF components over the preset's (None: all;
         "auto": the preset's own)
+    floor_albedo, bounces : the real floor's albedo (global illumination,
+        ``prtar.render.indirect``; None: the direct light alone; :meth:`set_floor_albedo`
+        changes it) and the bounces gathered (None: the preset's)
     ``timings`` holds the last frame's render / readback / composite seconds.
     """
 
@@ -276,6 +279,8 @@ class Compositor:
         floor_lookup: bool = True,
         max_components="auto",
         preset: settings.Preset | None = None,
+        floor_albedo=None,
+        bounces: int | None = None,
     ):
         from prtar.ar import lens as lens_
         from prtar.render import backend
@@ -297,6 +302,9 @@ class Compositor:
             self.render_matrix, self.render_size = self.lens.canvas_matrix, self.lens.canvas_size
         self.timings = {"render": 0.0, "readback": 0.0, "composite": 0.0}
         self._still = self._still_light = None  # draw(still=True)'s renderer and its light
+        self.floor_albedo = floor_albedo
+        extra = {} if bounces is None else {"bounces": int(bounces)}
+        self._still_options = extra
         self._composite = None
         self.why_not_gl = None
         if isinstance(renderer, str):
@@ -321,6 +329,8 @@ class Compositor:
                 ctx=ctx,
                 preset=preset,
                 diffuse=diffuse,
+                floor_albedo=floor_albedo,
+                **extra,
                 **({} if max_components == "auto" else {"max_components": max_components}),
             )
         #: the renderer (``prtar.render.backend.Renderer``)
@@ -344,6 +354,14 @@ class Compositor:
         """Swap in ``light`` (``prepared``: its :meth:`prepare_light`, made beforehand)."""
         self.light = light
         self.renderer.update_light(light, prepared)
+
+    def set_floor_albedo(self, albedo) -> None:
+        """A new floor albedo (``prtar.ar.floor`` measures it): the indirect light gathered
+        again (``Renderer.set_floor_albedo``)."""
+        self.floor_albedo = albedo
+        self.renderer.set_floor_albedo(albedo)
+        if self._still is not None:
+            self._still.set_floor_albedo(albedo)
 
     def _camera(self, local_to_camera):
         from prtar.render.camera import Camera
@@ -398,7 +416,10 @@ class Compositor:
 
         if self._still is None:
             w, h = self.render_size
-            self._still = GLRenderer(self.asset, self.light, self.material, w, h, ctx=self._gl.ctx)
+            self._still = GLRenderer(
+                self.asset, self.light, self.material, w, h, ctx=self._gl.ctx,
+                floor_albedo=self.floor_albedo, **self._still_options,
+            )  # fmt: skip
             self._still_light = self.light
         elif self._still_light is not self.light:
             self._still.update_light(self.light)

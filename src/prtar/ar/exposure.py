@@ -68,19 +68,22 @@ def sample_pixels(
     marker_to_camera: np.ndarray,
     camera_matrix: np.ndarray,
     distortion: np.ndarray | None = None,
-) -> np.ndarray:
+    return_index: bool = False,
+):
     """The 8-bit pixels under marker-frame ``points`` (nearest pixel; off-image dropped).
 
     rgb : (h, w, 3) uint8;  points : (m, 3);  marker_to_camera : (4, 4)
-    returns : (k, 3) uint8, k ≤ m
+    returns : (k, 3) uint8, k ≤ m; with ``return_index``, also which point each came from,
+    (k,) int
     """
     import cv2
 
     m = np.asarray(marker_to_camera, float)
     cam = points @ m[:3, :3].T + m[:3, 3]
-    front = cam[:, 2] > 1e-6
-    if not np.any(front):
-        return np.zeros((0, 3), np.uint8)
+    front = np.flatnonzero(cam[:, 2] > 1e-6)
+    if not len(front):
+        empty = np.zeros((0, 3), np.uint8)
+        return (empty, np.zeros(0, np.intp)) if return_index else empty
     uv, _ = cv2.projectPoints(
         cam[front],
         np.zeros(3),
@@ -91,7 +94,8 @@ def sample_pixels(
     ij = np.rint(uv.reshape(-1, 2)).astype(int)
     h, w = rgb.shape[:2]
     inside = (ij[:, 0] >= 0) & (ij[:, 0] < w) & (ij[:, 1] >= 0) & (ij[:, 1] < h)
-    return rgb[ij[inside, 1], ij[inside, 0]]
+    pixels = rgb[ij[inside, 1], ij[inside, 0]]
+    return (pixels, front[inside]) if return_index else pixels
 
 
 def measure_exposure(pixels: np.ndarray, paper_radiance: np.ndarray) -> np.ndarray | None:

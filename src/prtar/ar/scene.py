@@ -31,6 +31,7 @@ from prtar import checks
 from prtar.ar.markers import DEFAULT_DICTIONARY, DEFAULT_REFINEMENT, REFINEMENTS, MarkerTarget
 from prtar.ar.pose import HOLD_FRAMES
 from prtar.errors import PrtarError
+from prtar.render.indirect import DEFAULT_BOUNCES
 
 LIGHT_KINDS = ("environment", "image", "bracketed", "video", "camera", "light")
 #: Largest departure (metres, radians) of M_wm · M_lw from a floor-preserving transform.
@@ -66,6 +67,14 @@ world_to_marker = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
 # fisheye_to_marker (M_fm): the upward fisheye's OpenCV frame (z = optical axis) in marker
 # coordinates. Identity = lens pointing straight up, its image x along the marker's +X.
 fisheye_to_marker = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+
+[floor]
+# The real floor's albedo, for global illumination (the floor's and the object's bounce
+# light, and the object's light on the floor): "auto" measures it on the camera image against
+# the marker's paper (prtar.ar.floor); a number or [r, g, b] fixes it; 0 = the direct light
+# alone.
+albedo = "auto"
+bounces = 2              # bounces of indirect light gathered (0: the direct light alone)
 
 [asset]
 path = "bunny.prtar"     # from `prtar precompute`
@@ -123,6 +132,9 @@ class Scene:
     exposure: float | np.ndarray = 1.0
     auto_exposure: bool = False
     paper_albedo: float = 0.8
+    #: the floor's albedo, (3,) or a scalar; None: measured (``[floor] albedo = "auto"``)
+    floor_albedo: float | np.ndarray | None = None
+    bounces: int = DEFAULT_BOUNCES
     local_to_world: np.ndarray = field(default_factory=lambda: np.eye(4))
     world_to_marker: np.ndarray = field(default_factory=lambda: np.eye(4))
     fisheye_to_marker: np.ndarray = field(default_factory=lambda: np.eye(4))
@@ -234,12 +246,20 @@ class _Light(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
     lens: _Lens = msgspec.field(default_factory=_Lens)
 
 
+class _Floor(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    albedo: Literal["auto"] | _Unit | Annotated[list[_Unit], Meta(min_length=3, max_length=3)] = (
+        "auto"
+    )
+    bounces: Annotated[int, Meta(ge=0, le=64)] = DEFAULT_BOUNCES
+
+
 class _Scene(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
     """The scene file's schema (``TEMPLATE``): every key typed and ranged, unknown keys
     refused with the nearest known one."""
 
     marker: _Marker = msgspec.field(default_factory=_Marker)
     camera: _Camera = msgspec.field(default_factory=_Camera)
+    floor: _Floor = msgspec.field(default_factory=_Floor)
     transforms: _Transforms = msgspec.field(default_factory=_Transforms)
     asset: _Asset = msgspec.field(default_factory=_Asset)
     material: _Material = msgspec.field(default_factory=_Material)
@@ -283,6 +303,9 @@ def load(path) -> Scene:
     )
     scene.exposure, scene.auto_exposure = _exposure(spec.camera.exposure, path)
     scene.paper_albedo = m.paper_albedo
+    albedo = spec.floor.albedo
+    scene.floor_albedo = None if albedo == "auto" else np.asarray(albedo, float)
+    scene.bounces = spec.floor.bounces
     for name, value in _given(spec.transforms).items():
         setattr(scene, name, _matrix(value, name, path))
     lm = scene.local_to_marker

@@ -177,7 +177,9 @@ class ARSession:
         self.compositor_options = dict(compositor_options or {})
         self.shadow = True
         self.light_updates = True
-        self.tracker = self.compositor = self.exposure = None
+        self.tracker = self.compositor = self.exposure = self.floor = None
+        #: the floor's albedo the renderer draws with: the scene's, or measured (``floor``)
+        self.floor_albedo = scene.floor_albedo
         self.size = None
         self.counts = {"tracked": 0, "held": 0, "lost": 0}
         self.records: list[dict] = []
@@ -197,6 +199,10 @@ class ARSession:
         )
         if s.auto_exposure:
             self.exposure = ExposureTracker(s.target, self.light, s.paper_albedo, s.exposure)
+        if s.floor_albedo is None and s.bounces > 0:
+            from prtar.ar.floor import FloorAlbedoTracker
+
+            self.floor = FloorAlbedoTracker(s.target, self.asset, self.light, s.local_to_marker)
 
     def make_compositor(self):
         """The compositor (GL start-up); made at the first pose, or at once for a window."""
@@ -215,6 +221,8 @@ class ARSession:
                 ctx=self.ctx,
                 diffuse=self.diffuse,
                 distortion=self.distortion,
+                floor_albedo=self.floor_albedo,
+                bounces=self.scene.bounces,
                 **self.compositor_options,
             )
             if self.feed is not None:  # pack each new light's levels on the feed's thread
@@ -237,11 +245,19 @@ class ARSession:
                     self.compositor.update_light(new, self.feed.prepared(new))
                 if self.exposure is not None:
                     self.exposure.set_light(new)
+                if self.floor is not None:
+                    self.floor.set_light(new)
         t2 = time.perf_counter()
         exposure = np.broadcast_to(np.asarray(self.scene.exposure, float), (3,))
+        seen = r.marker_to_camera if r.status == "tracked" else None
         if self.exposure is not None:
-            seen = r.marker_to_camera if r.status == "tracked" else None
             exposure = self.exposure.update(rgb, seen, self.camera_matrix, self.distortion)
+        if self.floor is not None and (self.exposure is None or self.exposure.measured):
+            albedo = self.floor.update(rgb, seen, exposure, self.camera_matrix, self.distortion)
+            if albedo is not None:
+                self.floor_albedo = albedo
+                if self.compositor is not None:
+                    self.compositor.set_floor_albedo(albedo)
         timing.update(track=t1 - t0, light=t2 - t1, exposure=time.perf_counter() - t2)
         self.counts[r.status] += 1
         self.records.append(
@@ -341,6 +357,10 @@ class ARSession:
             "light_updates": 0 if self.feed is None else self.feed.updates,
             "light_max_ms": round(1e3 * max((t["light"] for t in self.timings), default=0), 3),
             "light": self.light,
+            "floor_albedo": None
+            if self.floor_albedo is None
+            else [round(float(v), 4) for v in np.broadcast_to(self.floor_albedo, (3,))],
+            "bounces": self.scene.bounces,
             "render_seconds_per_frame": round(render / max(n, 1), 4),
             "stage_median_ms": stages,
             "drawn_frames": sum(1 for t in self.timings if t["render"] > 0),

@@ -40,6 +40,8 @@ class Renderer(Protocol):
 
     def update_light(self, light, prepared=None) -> None: ...
 
+    def set_floor_albedo(self, albedo) -> None: ...
+
     def release(self) -> None: ...
 
 
@@ -57,7 +59,8 @@ class NumpyRenderer:
     shading : prtar.render.settings.Shading, optional
         What the rendering equation evaluates (``reference.render``'s default when None).
     floor_albedo : float or (3,) float, optional
-        The floor's albedo (``reference.render``'s): None or 0, a black floor.
+        The floor's albedo (``reference.render``'s): global illumination; None or 0, the
+        direct light alone.
     """
 
     name = "numpy"
@@ -91,6 +94,9 @@ class NumpyRenderer:
 
     def update_light(self, light, prepared=None) -> None:
         self.light = light
+
+    def set_floor_albedo(self, albedo) -> None:
+        self.floor_albedo = albedo
 
     def release(self) -> None:
         self._scene = None

@@ -313,25 +313,19 @@ def floor_ratio_at(scene: Scene, points: np.ndarray, light, ratios=None) -> np.n
     ratios : (p, 3) the receivers' ratio (default: the light's direct one,
     :meth:`Scene.floor_ratios`; ``prtar.render.indirect`` gives the one with the object's
     light)  →  (m, 3)"""
-    ratio = np.ones((len(points), 3))
     if not scene.has_floor or len(points) == 0:
-        return ratio
+        return np.ones((len(points), 3))
     a = scene.asset
     local_to_world = np.asarray(getattr(a, "local_to_world", np.eye(4)), dtype=float)
     if not np.allclose(local_to_world, np.eye(4)):
         world_to_local = np.linalg.inv(local_to_world)
         points = points @ world_to_local[:3, :3].T + world_to_local[:3, 3]
-    inside, values = shading.floor_grid_interpolate(
+    return shading.floor_ratio_points(
         points,
         a.floor_points,
         a.floor_shape,
         scene.floor_ratios(light) if ratios is None else ratios,
     )
-    if inside.any():
-        coords = shading.floor_grid_coords(points[inside], a.floor_points, a.floor_shape)
-        weight = shading.floor_edge_weight(coords, a.floor_shape)[:, None]
-        ratio[inside] = 1.0 - weight * (1.0 - values)
-    return ratio
 
 
 def _take(values, rows):

@@ -823,6 +823,37 @@ def floor_edge_weight(coords: np.ndarray, floor_shape, fade: float = FLOOR_FADE)
     return edge * edge * (3.0 - 2.0 * edge)
 
 
+def floor_ratio_points(
+    points: np.ndarray, floor_points: np.ndarray, floor_shape, ratios: np.ndarray
+) -> np.ndarray:
+    """The receivers' ratio at floor points as the renderers show it: interpolated on the
+    grid (:func:`floor_grid_interpolate`), faded to 1 towards its edge
+    (:func:`floor_edge_weight`), 1 off it.
+
+    Parameters
+    ----------
+    points : (m, 3) float
+        Points on z = 0, in the receivers' (the asset's local) frame.
+    floor_points : (gy·gx, 3) float
+        The receivers; ``floor_shape`` (gy, gx).
+    ratios : (gy·gx, 3) float
+        Their ratio.
+
+    Returns
+    -------
+    (m, 3) float
+    """
+    ratio = np.ones((len(points), 3))
+    if len(points) == 0:
+        return ratio
+    inside, values = floor_grid_interpolate(points, floor_points, floor_shape, ratios)
+    if inside.any():
+        coords = floor_grid_coords(np.asarray(points)[inside], floor_points, floor_shape)
+        weight = floor_edge_weight(coords, floor_shape)[:, None]
+        ratio[inside] = 1.0 - weight * (1.0 - values)
+    return ratio
+
+
 def floor_grid_interpolate(
     points: np.ndarray, floor_points: np.ndarray, floor_shape, values: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:

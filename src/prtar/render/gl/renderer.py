@@ -294,6 +294,8 @@ class GLRenderer:
 
         prepared : :meth:`prepare_light` of this light, made beforehand (e.g. on another thread)
         """
+        #: the light as given (before the split), for :meth:`set_floor_albedo`
+        self.light = light
         light = self._within_budget(light)
         uniforms = self.light_upload.update(light, prepared)
         floor = {}
@@ -308,6 +310,14 @@ class GLRenderer:
         )
         if self.has_floor:
             self.floor.update_light(light, floor["floor_ratio"])
+
+    def set_floor_albedo(self, albedo) -> None:
+        """A new floor albedo (``floor_albedo``'s forms; None or 0: the direct light alone):
+        the indirect light gathered again for the current light."""
+        from prtar.render.shading import floor_albedo_rgb
+
+        self.floor_albedo = floor_albedo_rgb(albedo)
+        self.update_light(self.light)
 
     # ---- frames --------------------------------------------------------------------------
 

@@ -17,6 +17,9 @@ no GPU), via playwright from a loopback http.server (``tests/web/browser.py``).
   cache); median of ``--loads``;
 - ``navigation_to_first_frame_s``: the same from the navigation's start (the HTML and the
   bundle too);
+- ``navigation_to_complete_s``: to the refined frame, where the page draws its first frame
+  without the adaptive supersampling and the refined one next (``timings`` on pages that
+  have them: ``fetch_s``, ``decode_s``, ``first_draw_s``, ``refined_draw_s``, per load);
 - ``fps``: ``requestAnimationFrame`` timing on the page (``window.prtar.fps``): every frame
   a full render (object, coverage, floor, the refinement, display) and a one-pixel read of
   the canvas (so that each frame is drawn before the next is timed: without it the browser
@@ -29,13 +32,20 @@ no GPU), via playwright from a loopback http.server (``tests/web/browser.py``).
   ``refine=False``, ``draw`` + ``finish`` per frame (no read-back, as the page), median of
   15 frames after 3.
 
+- sizes: each file on disk (``files_bytes``: what a plain static server sends), with HTTP
+  gzip (``gzip_bytes``, level 6: what a compressing server sends) and decoded
+  (``decoded_bytes``: a container's raw textures, what the page holds once it inflated
+  them), from ``export_site``'s report when it gives them (else gzip measured here).
+
 Usage: .venv/bin/python benchmarks/bench_web.py [--json OUT] [--quick] [--big-asset PATH]
-[--models bunny,big] (``--quick``: bunny only, 1 load, 1 run of 2 s).
+[--models bunny,big] [--loads N] [--no-fps] (``--quick``: bunny only, 1 load, 1 run of 2 s;
+``--no-fps``: sizes and first-frame times only).
 """
 
 from __future__ import annotations
 
 import argparse
+import gzip
 import statistics
 import sys
 import tempfile
@@ -85,23 +95,30 @@ def gl_baseline(asset, light, material, refine=None) -> dict:
         return {"fps": 1.0 / timing["median_s"], **timing, "antialias": renderer.antialias}
 
 
-def page_figures(browser, url: str, loads: int, runs: int, seconds: float) -> dict:
+def page_figures(browser, url: str, loads: int, runs: int, seconds: float, fps=True) -> dict:
     from tests.web.browser import Page
 
     w, h = SIZE
-    load, ready = [], []
+    load, ready, timings = [], [], []
     for _ in range(loads):
         page = Page(browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0")
         assert page.ready, page.evaluate("document.getElementById('status').textContent")
         load.append(page.evaluate("window.prtar.loadSeconds"))
         ready.append(page.evaluate("window.prtar.readySeconds"))
+        timings.append(page.evaluate("window.prtar.timings || null"))
         page.close()
     out = {
         "load_s": statistics.median(load),
         "load_runs_s": load,
         "navigation_to_first_frame_s": statistics.median(ready),
+        "navigation_runs_s": ready,
+        # before the page drew its first frame unrefined, that frame was the complete one
+        "navigation_to_complete_s": statistics.median(
+            t["navigation_complete_s"] if t else r for t, r in zip(timings, ready, strict=True)
+        ),
+        "timings": timings,
     }
-    for variant, query in VARIANTS.items():
+    for variant, query in VARIANTS.items() if fps else ():
         page = Page(browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0&{query}")
         assert page.ready, page.evaluate("document.getElementById('status').textContent")
         page.evaluate("window.prtar.fps(1)")  # warm-up
@@ -126,8 +143,11 @@ def main() -> int:
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--big-asset", default=str(Path(tempfile.gettempdir()) / "big.prtar"))
     parser.add_argument("--models", default="bunny,big", help="comma-separated: bunny, big")
+    parser.add_argument("--loads", type=int, default=None, help="page loads timed (default 3)")
+    parser.add_argument("--no-fps", action="store_true", help="sizes and first frame only")
     args = parser.parse_args()
     loads, runs, seconds = (1, 1, 2.0) if args.quick else (3, 3, 3.0)
+    loads = args.loads or loads
 
     from tests.web.browser import chromium, chromium_path, serve
 
@@ -151,26 +171,43 @@ def main() -> int:
             report = web.export_site(asset, {"city": light}, material, site)
             export_s = time.perf_counter() - t
             with serve(site) as url:
-                figures = page_figures(browser, url, loads, runs, seconds)
+                figures = page_figures(browser, url, loads, runs, seconds, not args.no_fps)
+            gzipped = report.get("gzip") or {
+                name: len(gzip.compress((site / name).read_bytes(), 6)) for name in report["files"]
+            }
             results[case] = {
                 "vertices": report["vertices"],
                 "components": report["components"],
                 "site_bytes": report["total"],
+                "site_gzip_bytes": sum(gzipped.values()),
                 "files_bytes": report["files"],
+                "gzip_bytes": gzipped,
+                "decoded_bytes": report.get("decoded"),
                 "export_s": export_s,
                 **figures,
-                "baseline_gl": gl_baseline(asset, light, material),
-                "baseline_gl_no_refine": gl_baseline(asset, light, material, refine=False),
             }
+            if not args.no_fps:
+                results[case]["baseline_gl"] = gl_baseline(asset, light, material)
+                results[case]["baseline_gl_no_refine"] = gl_baseline(
+                    asset, light, material, refine=False
+                )
             r = results[case]
-            print(
-                f"{case}: {r['vertices']} vertices, site {r['site_bytes'] / 1e6:.2f} MB, "
-                f"export {export_s:.2f} s, load {r['load_s']:.2f} s, page "
-                + ", ".join(f"{k} {r[f'fps_{k}']['median']:.1f}" for k in VARIANTS)
-                + f" fps; GL {r['baseline_gl']['fps']:.1f} fps ({r['baseline_gl']['antialias']}),"
-                f" without the refinement {r['baseline_gl_no_refine']['fps']:.1f}",
-                flush=True,
+            line = (
+                f"{case}: {r['vertices']} vertices, site {r['site_bytes'] / 1e6:.2f} MB "
+                f"(gzip {r['site_gzip_bytes'] / 1e6:.2f} MB), export {export_s:.2f} s, "
+                f"load {r['load_s']:.2f} s, navigation to first frame "
+                f"{r['navigation_to_first_frame_s']:.2f} s, to the complete frame "
+                f"{r['navigation_to_complete_s']:.2f} s"
             )
+            if not args.no_fps:
+                line += (
+                    ", page "
+                    + ", ".join(f"{k} {r[f'fps_{k}']['median']:.1f}" for k in VARIANTS)
+                    + f" fps; GL {r['baseline_gl']['fps']:.1f} fps "
+                    f"({r['baseline_gl']['antialias']}), without the refinement "
+                    f"{r['baseline_gl_no_refine']['fps']:.1f}"
+                )
+            print(line, flush=True)
     from importlib.metadata import version as package_version
 
     meta = _common.machine(

@@ -235,9 +235,19 @@ class Viewer {
     this.xrDisplayScene = new THREE.Scene().add(fullscreenMesh(fullscreenMaterial(
       scene.programs.display_passthrough, this.display,
       { transparent: true, blending: THREE.NoBlending })));
+    this.refining = this.refinement !== null;
     this.setExposure(this.stops);
     this.setBackground(options.background);
     this.dummyCamera = new THREE.Camera();
+  }
+
+  // the adaptive supersampling on or off for the frames to come (createViewer draws the
+  // first frame without it: its programs' compilation is most of a software rasteriser's
+  // first-frame time, and the refined frame follows at once)
+  setRefining(on) {
+    this.refining = on && this.refinement !== null;
+    this.display.color_alpha.value = this.refining ? this.refinement.texture
+                                                   : this.objectTarget.texture;
   }
 
   displayScene(mode) {
@@ -514,7 +524,7 @@ class Viewer {
       pass(this.objectTarget, this.objectScene, 0x000000, 0);
     }
     pass(this.ratioTarget, this.floorVisible ? this.floorScene : null, 0xffffff, 1);
-    if (this.refinement) {
+    if (this.refinement && this.refining) {
       if (this.centreTarget) pass(this.centreTarget, this.centreScene, 0x000000, 0);
       const clip = this.worldToClip.value.clone();
       this.refinement.refine(clip, objectBox(this.corners, clip, this.width, this.height));
@@ -843,7 +853,9 @@ export async function createViewer(element, options = {}) {
     const viewer = new Viewer(scene, asset.textures, geometry, { ...query, photo,
                                                                    canvas: dom.canvas });
     viewer.assetTextures = asset.textures;
+    mark("viewer_s", drawStart);
     viewer.setLight(lights[first]);
+    mark("light_s", drawStart);
     viewer.setOrbit(...query.orbit);
     if (options.material) {
       const m = options.material;
@@ -872,10 +884,24 @@ export async function createViewer(element, options = {}) {
       if (page) window.addEventListener("resize", resize);
       else new ResizeObserver(resize).observe(element);
     }
+    // the first frame without the refinement, then the refined one (setRefining)
+    const refine = viewer.refining;
+    viewer.setRefining(false);
     viewer.render();
     mark("first_draw_s", drawStart);
     timings.scene_s = (fetchStart - sceneStart) / 1000;
     const loadSeconds = (performance.now() - t0) / 1000;
+    timings.first_frame_s = loadSeconds;
+    timings.navigation_first_frame_s = performance.now() / 1000;
+    if (refine) {
+      await new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+      const refineStart = performance.now();
+      viewer.setRefining(true);
+      viewer.render();
+      mark("refined_draw_s", refineStart);
+    }
+    timings.complete_s = (performance.now() - t0) / 1000;
+    timings.navigation_complete_s = performance.now() / 1000;
     const describe = () => {
       dom.canvas.setAttribute("aria-label", `3-D view of the exported asset lit by the light ` +
         `${viewer.lightName}. Drag, or focus it and use the arrow keys, to orbit; scroll or ` +
@@ -886,8 +912,9 @@ export async function createViewer(element, options = {}) {
       element,
       loadSeconds,
       timings,
-      // from the navigation's start (the page, the bundle and all of the above)
-      readySeconds: performance.now() / 1000,
+      // from the navigation's start (the page, the bundle and all of the above) to the
+      // first frame; timings.navigation_complete_s to the refined one
+      readySeconds: timings.navigation_first_frame_s,
       render: () => viewer.render(),
       pixels: () => viewer.canvas.toDataURL("image/png"),
       // the canvas at its size as a PNG Blob

@@ -20,18 +20,12 @@ import os
 import signal
 import sys
 import threading
-import time
 import warnings
 
 from prtar import __version__, fileio
 from prtar.cli._parser import OneLineParser, check_outputs
 from prtar.errors import PrtarError, PrtarWarning
 from prtar.fileio import no_room
-
-#: When the command line started (``time.perf_counter``): a command's "first frame after"
-#: counts from here, the command modules' imports included.
-STARTED = time.perf_counter()
-
 
 #: Every command: its name → (its module in this package, its one-line help as its
 #: ``register`` gives it; tests/cli/test_main.py checks that the two agree).

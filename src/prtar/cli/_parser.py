@@ -7,11 +7,16 @@ import argparse
 import os
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 from prtar import suffixes
 from prtar.errors import PrtarError
 from prtar.fileio import FOLDER_MARKER
+
+#: When the command line started (``time.perf_counter``, as ``prtar.cli`` loads): a command's
+#: "first frame after" counts from here, the command modules' imports included.
+STARTED = time.perf_counter()
 
 #: What each kind of output may be called (None: any name). Checked before any work starts.
 OUTPUT_SUFFIXES: dict[str, frozenset[str] | None] = {

@@ -187,7 +187,7 @@ def run(args) -> int:
             check_output(args.poses, "json", "--poses")
             outputs.append(("--poses", args.poses, "json"))
         check_distinct(outputs, input_paths(args, ("output", "poses")))
-        from prtar.cli import STARTED
+        from prtar.cli._parser import STARTED
 
         _one(args, started=STARTED)  # its first frame counted from the command's start
         return 0

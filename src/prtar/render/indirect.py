@@ -40,6 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from prtar.materials.parts import Parts
 from prtar.render import shading
 from prtar.render.geometry import asset_mesh, world_sh_transfer, world_to_local_rotation
 from prtar.visibility import floor
@@ -84,8 +85,6 @@ def vertex_albedo(asset, material, count: int) -> tuple[np.ndarray, np.ndarray]:
     emission : (n, 3) float
         e, the emitted radiance.
     """
-    from prtar.materials.parts import Parts
-
     uvs = getattr(asset, "uvs", None)
     uvs = None if uvs is None else np.asarray(uvs, dtype=float)
     albedo, emission = np.zeros((count, 3)), np.zeros((count, 3))

@@ -26,6 +26,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from prtar.materials import for_asset
+from prtar.materials.parts import each, face_parts, has_normal_map
 from prtar.render import hybrid as hybrid_
 from prtar.render import indirect as indirect_
 from prtar.render import raster, settings, shading
@@ -142,8 +144,6 @@ class Scene:
 
     def ensure_tangents(self, material) -> None:
         """Compute the corner tangents (once) when ``material`` has a normal map."""
-        from prtar.materials.parts import has_normal_map
-
         if self.tangents is None and self.uvs is not None and has_normal_map(material):
             tangents = asset_tangents(self.asset, self.vertices, self.faces, self.normals, self.uvs)
             self.tangents = tangents.reshape(-1, 4)
@@ -162,8 +162,6 @@ class Scene:
     def from_asset(cls, asset, material=None) -> Scene:
         """The scene of ``asset``, its faces assigned to ``material``'s parts (None: the
         asset's own, ``prtar.materials.for_asset``); tangents: :meth:`ensure_tangents`."""
-        from prtar.materials.parts import face_parts
-
         vertices, faces, normals, uvs = asset_mesh(asset)
         r = int(asset.resolution)
         ssdf = shading.SSDFTexture.from_pca(asset.ssdf_mean, asset.ssdf_basis, r)
@@ -176,8 +174,6 @@ class Scene:
             # SSDFs and floor receivers live in the local frame: rotate lookups into it
             ssdf.world_to_local = world_to_local
         if material is None:
-            from prtar.materials import for_asset
-
             material = for_asset(asset)
         tangents = None
         sh_transfer = world_sh_transfer(asset)
@@ -335,8 +331,6 @@ def _take(values, rows):
 def by_part(scene: Scene, frag: Fragments, material):
     """``(rows, Material)`` per part with hits: which of ``frag``'s hits are on each part
     (``prtar.materials.parts.each``; a plain material: every hit)."""
-    from prtar.materials.parts import each
-
     pieces = each(material, len(scene.faces))
     if len(pieces) == 1:
         return [(slice(None), pieces[0][2])]
@@ -459,8 +453,6 @@ def render(
     scene = scene or Scene.from_asset(asset, material)
     scene.ensure_tangents(material)
     if scene.face_parts is None or len(scene.face_parts) != len(scene.faces):
-        from prtar.materials.parts import face_parts
-
         scene.face_parts = face_parts(material, len(scene.faces))
     light = scene.hybrid_light(light, cosine, max_lobes, hybrid)
     gi = scene.indirect(light, floor_albedo, material, chosen.bounces, cosine)

@@ -103,7 +103,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from prtar.lighting.envmap import equirect_to_cube, sample_cube
+from prtar.lighting.fit import lobe_irradiance
+from prtar.materials.lobes import GRAZING_COS
 from prtar.sg import core as sgc
+from prtar.sg import cosine as sg_cosine
+from prtar.sg import grids, visibility
+from prtar.visibility import bounce, floor
 
 #: The diffuse cosine treatment used unless a caller picks one: "sg" (the thesis's single
 #: cosine SG throughout) or "accurate" (accurate unoccluded irradiance × SG shadow ratio).
@@ -176,8 +182,6 @@ def visible_fraction(theta: np.ndarray, sharpness: np.ndarray) -> np.ndarray:
     theta : (...) radians (signed angle from the lobe axis to the visibility boundary)
     sharpness : (...) — broadcast together; returns (...) float in [0, 1]
     """
-    from prtar.sg import visibility
-
     return visibility.visible_fraction(theta, sharpness)
 
 
@@ -195,8 +199,6 @@ def pad_cube(cube: np.ndarray) -> np.ndarray:
 
     cube : (6, R, R, ...) float  →  (6, R + 2, R + 2, ...) float32
     """
-    from prtar.sg import grids
-
     cube = np.asarray(cube)
     r = cube.shape[1]
     if cube.ndim < 3 or cube.shape[:3] != (6, r, r):
@@ -220,8 +222,6 @@ def cube_lookup_coords(directions: np.ndarray, resolution: int):
     directions : (...) × 3  →  face (...) int, x (...) float (column), y (...) float (row),
     both in [½, R + ½]
     """
-    from prtar.sg import grids
-
     face, s, t = grids.cube_face_coords(directions)
     return face, s * resolution + 0.5, t * resolution + 0.5
 
@@ -342,7 +342,6 @@ def lobe_terms(
     occluded = hemisphere_integral(theta, sharpness)  # (m, j)
     if cosine == "sg":
         return occluded[..., None] * amp
-    from prtar.lighting.fit import lobe_irradiance
 
     horizon = np.arcsin(np.clip(np.einsum("mjk,mk->mj", axes, normals), -1.0, 1.0))
     open_ = hemisphere_integral(horizon, sharpness)
@@ -434,8 +433,6 @@ def widen_lobes(
     docstring). views : (m, 3);  axes : (m, k, 3);  sharpness : (m, k);  amplitude :
     (m, k, 3);  variance : (m,) σ²  →  sharpness (m, k), amplitude (m, k, 3)
     """
-    from prtar.materials.lobes import GRAZING_COS
-
     cos_o = np.einsum("mc,mkc->mk", np.asarray(views, dtype=float), axes)
     c = np.maximum(np.sqrt(np.clip(0.5 * (1.0 + cos_o), 0.0, 1.0)), GRAZING_COS)
     sharpness = np.asarray(sharpness, dtype=float)
@@ -561,8 +558,6 @@ def specular_cosine(normals: np.ndarray, axes: np.ndarray, sharpness: np.ndarray
 
     normals : (m, 3);  axes : (m, k, 3);  sharpness : (m, k)  →  C (m, k), β (m, k) radians
     """
-    from prtar.sg import cosine as sg_cosine
-
     n = np.asarray(normals, dtype=float)
     beta = np.arcsin(np.clip(np.einsum("mkc,mc->mk", axes, n), -1.0, 1.0))
     return sg_cosine.default_table().lookup(beta, sharpness), beta
@@ -611,10 +606,6 @@ def floor_light_weights(light, resolution: int, world_to_local: np.ndarray | Non
     world_to_local : (3, 3) rotation of the asset's frame (receivers live in the local frame)
     returns : (6R², 3) float64 (``prtar.visibility.floor.floor_light_weights``)
     """
-    from prtar.lighting.envmap import equirect_to_cube, sample_cube
-    from prtar.sg import grids
-    from prtar.visibility import floor
-
     r = int(resolution)
     env = getattr(light, "environment", None)
     if env is None:
@@ -645,8 +636,6 @@ def floor_lighting(
 
     returns : ratio (gy·gx, 3) float32, 1 = unshadowed;  irradiance (3,) float64
     """
-    from prtar.visibility import floor
-
     weights = floor_light_weights(light, asset.resolution, world_to_local)
     ratio = floor.floor_shadow_ratio(asset.floor_run_indptr, asset.floor_runs, weights)
     return ratio, weights.sum(axis=0)
@@ -711,8 +700,6 @@ def floor_cell_radiance(
     (cy·cx + 1, 3) float
         Radiance (W m⁻² sr⁻¹ when E is W m⁻²).
     """
-    from prtar.visibility import bounce
-
     gy, gx = (int(v) for v in floor_shape)
     grid = np.asarray(floor_points, dtype=float).reshape(gy, gx, 3)
     width_x = np.gradient(grid[0, :, 0]) if gx > 1 else np.ones(1)

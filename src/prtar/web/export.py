@@ -388,7 +388,6 @@ def export_site(
         )
         (tmp / "asset.glb").write_bytes(glb)
         meta, textures = asset_container(asset, prepared_parts)
-        from prtar.render.geometry import world_sh_transfer
 
         # the SH transfer vectors of the vertices the page draws (a light file of another
         # asset gets its hybrid term from them, light_container's residual_sh)

@@ -28,22 +28,28 @@ from __future__ import annotations
 
 import dataclasses
 
+import moderngl
 import numpy as np
 
 from prtar.errors import PrtarError
-from prtar.render import settings
+from prtar.materials.parts import has_normal_map
+from prtar.render import hybrid, indirect, settings, shading
 from prtar.render.frame import Frame
+from prtar.render.geometry import truncated_components
 from prtar.render.gl import layout
+from prtar.render.gl.display import DisplayPass
+from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
+from prtar.render.gl.floor import FloorPass, has_floor
 from prtar.render.gl.light import LightUpload
+from prtar.render.gl.objects import ObjectPass
+from prtar.render.gl.refine import RefinePass
 from prtar.render.gl.resources import GL_TEXTURE_CUBE_MAP_SEAMLESS, Resources
+from prtar.render.gl.targets import CoverageTargets, MsaaTargets
+from prtar.render.shading import floor_albedo_rgb
 
 
 def create_context(backend: str = "egl"):
     """A headless OpenGL ≥ 3.3 context (Mesa llvmpipe without a GPU); one-line error if none."""
-    try:
-        import moderngl
-    except ImportError as exc:  # pragma: no cover - moderngl is a dependency
-        raise PrtarError("the GL renderer needs moderngl: pip install moderngl") from exc
     try:
         ctx = moderngl.create_standalone_context(backend=backend, require=330)
     except Exception as exc:
@@ -114,16 +120,6 @@ class GLRenderer:
         floor_albedo=None,
         **overrides,
     ):
-        from prtar.materials.parts import has_normal_map
-        from prtar.render import hybrid
-        from prtar.render.gl.display import DisplayPass
-        from prtar.render.gl.fh import cosine_texture_data, fh_texture_data
-        from prtar.render.gl.floor import FloorPass, has_floor
-        from prtar.render.gl.objects import ObjectPass
-        from prtar.render.gl.refine import RefinePass
-        from prtar.render.gl.targets import CoverageTargets, MsaaTargets
-        from prtar.render.shading import floor_albedo_rgb
-
         if width < 1 or height < 1:
             raise PrtarError(f"image size must be positive, got {width}x{height}")
         if samples is not None:
@@ -172,8 +168,6 @@ class GLRenderer:
         # the hybrid split's sample sees the SSDF the object pass draws (max_components)
         sample_asset = asset
         if max_components is not None:
-            from prtar.render.geometry import truncated_components
-
             sample_asset = truncated_components(asset, max_components)
         self._splits = hybrid.LightSplits(sample_asset)
         #: what the indirect light is gathered on (``prtar.render.indirect``)
@@ -274,8 +268,6 @@ class GLRenderer:
         """The floor's ratio grid for ``light`` and, with a floor albedo, the indirect
         irradiance at every vertex (``prtar.render.indirect``: the floor's and the object's
         bounce light, and the object's light in the floor's ratio)."""
-        from prtar.render import indirect, shading
-
         lighting = shading.floor_lighting(self.asset, light, self.floor.world_to_local)
         asset, material = self._indirect
         gi = indirect.solve(
@@ -314,8 +306,6 @@ class GLRenderer:
     def set_floor_albedo(self, albedo) -> None:
         """A new floor albedo (``floor_albedo``'s forms; None or 0: the direct light alone):
         the indirect light gathered again for the current light."""
-        from prtar.render.shading import floor_albedo_rgb
-
         self.floor_albedo = floor_albedo_rgb(albedo)
         self.update_light(self.light)
 
@@ -343,8 +333,6 @@ class GLRenderer:
         returns : (frame box, object box), each (x, y, w, h) framebuffer pixels (= image
             columns, rows), when bounded; else None
         """
-        import moderngl
-
         if (camera.width, camera.height) != (self.width, self.height):
             raise PrtarError(
                 f"camera is {camera.width}x{camera.height}, renderer {self.width}x{self.height}"

@@ -87,6 +87,8 @@ class Viewer {
       light_lobes: { value: new Float32Array(4 * MAX_LOBES) },
       light_amplitude: { value: new Float32Array(3 * MAX_LOBES) },
       light_count: { value: 0 },
+      // what the specular lobes below the horizon reflect (prtar.render.indirect; 0: black)
+      floor_radiance: { value: new THREE.Vector3(0, 0, 0) },
     };
     const fh = table("fh");
     this.worldToClip = { value: new THREE.Matrix4() };
@@ -244,6 +246,12 @@ class Viewer {
   // the adaptive supersampling on or off for the frames to come (createViewer draws the
   // first frame without it: its programs' compilation is most of a software rasteriser's
   // first-frame time, and the refined frame follows at once)
+  // wait for the GPU to finish what was drawn (a one-pixel read of the canvas)
+  finish() {
+    const gl = this.renderer.getContext();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+  }
+
   setRefining(on) {
     this.refining = on && this.refinement !== null;
     this.display.color_alpha.value = this.refining ? this.refinement.texture
@@ -359,6 +367,7 @@ class Viewer {
       amp.set(lobes.amplitude[j], 3 * j);
     }
     this.light.light_count.value = count;
+    this.light.floor_radiance.value.fromArray(header.floor_radiance || [0, 0, 0]);
     const note = this.setResidual(light, foreign);
     const { texture, size } = levelStack(light);
     const old = this.objectUniforms.prefiltered_levels.value;
@@ -885,19 +894,24 @@ export async function createViewer(element, options = {}) {
       else new ResizeObserver(resize).observe(element);
     }
     // the first frame without the refinement, then the refined one (setRefining)
+    // (each timed to a one-pixel read, which waits for the GPU process to finish the frame:
+    // the draw calls only queue it)
     const refine = viewer.refining;
     viewer.setRefining(false);
     viewer.render();
     mark("first_draw_s", drawStart);
+    viewer.finish();
+    mark("first_finish_s", drawStart);
     timings.scene_s = (fetchStart - sceneStart) / 1000;
     const loadSeconds = (performance.now() - t0) / 1000;
     timings.first_frame_s = loadSeconds;
     timings.navigation_first_frame_s = performance.now() / 1000;
     if (refine) {
-      await new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+      await new Promise((resolve) => setTimeout(resolve, 0)); // the page may show it
       const refineStart = performance.now();
       viewer.setRefining(true);
       viewer.render();
+      viewer.finish();
       mark("refined_draw_s", refineStart);
     }
     timings.complete_s = (performance.now() - t0) / 1000;

@@ -32,6 +32,11 @@ is diffuse only: a glossy lobe's reflection of the object is not gathered (docs/
 
 The direct irradiance E_d at the vertices is the renderers' own diffuse term evaluated at
 each vertex (:func:`vertex_direct`), so the bounce sees the same shadows the pixels show.
+
+The specular lobes reflect the floor too: the part of each lobe below the horizon sees the
+floor's mean radiance as the object sees it (``Indirect.floor_radiance``, the W-weighted mean
+of L_f), so a metal's lower half mirrors a lit floor, not a black one
+(``shading.specular_radiance``).
 """
 
 from __future__ import annotations
@@ -62,10 +67,14 @@ class Indirect:
         to the diffuse term as they add the SH residual (None: none).
     floor_ratio : (p, 3) float32
         The receivers' RGB ratio with the object's light on the floor (≥ 0; may exceed 1).
+    floor_radiance : (3,) float or None
+        The floor's mean radiance as the object sees it (W-weighted over every vertex): what
+        the specular lobes below the horizon reflect (``shading.specular_radiance``).
     """
 
     vertex: np.ndarray | None
     floor_ratio: np.ndarray | None
+    floor_radiance: np.ndarray | None = None
 
 
 def vertex_albedo(asset, material, count: int) -> tuple[np.ndarray, np.ndarray]:
@@ -273,6 +282,11 @@ def solve(
         floor_radiance if weights is not None else None,
     )
     vertex = total - direct
-    return Indirect(
-        vertex, None if floor_ratio is None else np.maximum(floor_ratio, 0).astype(np.float32)
-    )
+    floor_ratio = None if floor_ratio is None else np.maximum(floor_ratio, 0).astype(np.float32)
+    seen = None
+    if weights is not None and floor_ratio is not None:
+        # the floor the object sees, its shadow and the object's light on it included
+        solid = float(weights.sum())
+        if solid > 0:
+            seen = np.asarray(weights @ floor_radiance(floor_ratio)).sum(axis=0) / solid
+    return Indirect(vertex, floor_ratio, seen)

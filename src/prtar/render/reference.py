@@ -353,9 +353,10 @@ def shade_parts(
     shared_visibility=True,
     taps=shading.SPECULAR_AA_TAPS,
     visible_part: bool = shading.DEFAULT_VISIBLE_SHIFT,
+    floor_radiance=None,
 ) -> dict:
     """``shading.shade`` of every hit with its part's material (``shared_visibility``,
-    ``visible_part`` as there).  →  each (m, 3)"""
+    ``visible_part``, ``floor_radiance`` as there).  →  each (m, 3)"""
     m = len(frag.normals)
     out = {k: np.zeros((m, 3)) for k in ("color", "diffuse", "specular")}
     for rows, mat in by_part(scene, frag, material):
@@ -377,6 +378,7 @@ def shade_parts(
             taps=taps,
             visible_part=visible_part,
             floor_bounce=_take(frag.bounce, rows),
+            floor_radiance=floor_radiance,
         )
         for k in out:
             out[k][rows] = shaded[k]
@@ -480,7 +482,7 @@ def render(
             taps = ((0.0, 0.0),) if lobe else SPECULAR_AA_TAPS
             shaded = shade_parts(
                 scene, frag, light, material, cosine, hybrid, aa != settings.SpecularAA.FULL,
-                taps, visible_part,
+                taps, visible_part, gi.floor_radiance,
             )  # fmt: skip
             hit_owner = owner[frag.on_object]
             for k in keys:

@@ -452,6 +452,7 @@ def specular_radiance(
     visibility: tuple[np.ndarray, np.ndarray] | None = None,
     cosine: str = SPECULAR_COSINE,
     shift: bool = DEFAULT_VISIBLE_SHIFT,
+    floor_radiance: np.ndarray | None = None,
 ) -> np.ndarray:
     """R_s, the specular term (module docstring), with the cosine as ``cosine`` says:
 
@@ -465,7 +466,10 @@ def specular_radiance(
     normals : (m, 3);  lobe_axes : (m, k, 3);  lobe_sharpness : (m, k);
     lobe_amplitude : (m, k, 3) (``material.specular_lobes``);  light : has ``specular``;
     visibility : (V^d (m, k), axis offset (m, k, 3)) to use instead of looking them up
-    (:func:`lobe_visibility`; the specular AA taps share their centre's)
+    (:func:`lobe_visibility`; the specular AA taps share their centre's);
+    floor_radiance : (3,) the floor's radiance (``prtar.render.indirect``), which the part of
+    each lobe below the horizon, 1 − F(elevation of its axis, λ), reflects (None: a black
+    floor, closed as the SSDF closes it)
     returns : (m, 3) float outgoing radiance
     """
     m, k = np.shape(lobe_sharpness)
@@ -484,7 +488,45 @@ def specular_radiance(
     seen = axes + offset
     seen /= np.linalg.norm(seen, axis=-1, keepdims=True)
     gamma = np.asarray(light.specular(seen.reshape(-1, 3), sharpness.reshape(-1)), dtype=float)
-    return np.einsum("mk,mkc->mc", fraction, amp * gamma.reshape(m, k, 3))
+    out = np.einsum("mk,mkc->mc", fraction, amp * gamma.reshape(m, k, 3))
+    if floor_radiance is not None:
+        out += floor_reflection(axes, sharpness, amp, horizon, floor_radiance)
+    return out
+
+
+def floor_reflection(axes, sharpness, amplitude, horizon, floor_radiance) -> np.ndarray:
+    """The floor's share of the specular term: each lobe's part below the horizon times the
+    floor's radiance, μ_k (1 − F(asin(p_k,z), λ_k)) ∫G(·; λ_k) L_f (the visible fraction F
+    of a lobe cut by the horizon's great circle, :func:`visible_fraction`; with the accurate
+    cosine, over the part above the tangent plane as the light's term is).
+
+    Parameters
+    ----------
+    axes : (m, k, 3) float
+    sharpness : (m, k) float
+    amplitude : (m, k, 3) float
+        The lobes as ``specular_lobes_shaded`` gives them.
+    horizon : (m, k) float or None
+        Their tangent-plane boundary angle (the accurate cosine), else None.
+    floor_radiance : (3,) float
+
+    Returns
+    -------
+    (m, 3) float
+    """
+    elevation = np.arcsin(np.clip(np.asarray(axes)[..., 2], -1.0, 1.0))
+    above = visible_fraction(elevation, sharpness)
+    if horizon is None:
+        below = 1.0 - above
+    else:
+        open_ = visible_fraction(horizon, sharpness)
+        below = np.where(
+            open_ > 0, np.maximum(open_ - above, 0.0) / np.where(open_ > 0, open_, 1.0), 0.0
+        )
+    gamma = sgc.unit_integral(np.asarray(sharpness, float))[..., None] * np.asarray(
+        floor_radiance, float
+    )
+    return np.einsum("mk,mkc->mc", below, np.asarray(amplitude, float) * gamma)
 
 
 def lobe_visibility(
@@ -887,6 +929,7 @@ def shade(
     taps=SPECULAR_AA_TAPS,
     visible_part: bool = DEFAULT_VISIBLE_SHIFT,
     floor_bounce: np.ndarray | None = None,
+    floor_radiance: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
     """Outgoing radiance of object points: colour = a/π · R_d + R_s (+ the material's
     emission).
@@ -905,7 +948,9 @@ def shade(
     specular lobes' light read at the axis of their visible part (:func:`lobe_visibility`),
     or False: at the lobe's own axis (the thesis's form, cheaper; ``settings.CPU_CAMERA_RATE``'s);
     floor_bounce : (m, 3) the floor's bounce irradiance interpolated from the vertices
-    (:func:`asset_floor_bounce`), added to R_d, or None (a black floor)
+    (:func:`asset_floor_bounce`), added to R_d, or None (a black floor);
+    floor_radiance : (3,) what the specular lobes below the horizon reflect
+    (:func:`floor_reflection`), or None (a black floor)
     returns : dict(color, diffuse, specular) each (m, 3) float
     """
     m = len(normals)
@@ -920,8 +965,9 @@ def shade(
     if normal_derivatives is None:
         axes, sharpness, amplitude = material.specular_lobes(normals, views, uvs)
         specular = specular_radiance(
-            normals, ssdf, coefficients, axes, sharpness, amplitude, light, shift=visible_part
-        )
+            normals, ssdf, coefficients, axes, sharpness, amplitude, light, shift=visible_part,
+            floor_radiance=floor_radiance,
+        )  # fmt: skip
     else:
         dn_dx, dn_dy = normal_derivatives
         variance = normal_variance(dn_dx, dn_dy) / len(taps)  # a tap's share of the pixel
@@ -937,7 +983,7 @@ def shade(
             sharpness, amplitude = widen_lobes(views, axes, sharpness, amplitude, variance)
             specular += specular_radiance(
                 tap, ssdf, coefficients, axes, sharpness, amplitude, light, visibility,
-                shift=visible_part,
+                shift=visible_part, floor_radiance=floor_radiance,
             )  # fmt: skip
         specular /= len(taps)
     # glTF emission (material.emission): the surface's own radiance, unshadowed and unlit

@@ -64,7 +64,7 @@ HALF_MAX = 65000.0
 #: rounding error ≤ 2⁻⁸, below what an 8-bit sRGB pixel shows, and zero low bits the
 #: container's delta codec stores in fewer bytes (docs/web.md: the size and the pixels)
 LEVEL_MANTISSA_BITS = 7
-STATIC_FILES = ("index.html", "prtar-viewer.js")
+STATIC_FILES = ("index.html", "embed.html", "prtar-viewer.js")
 #: The backdrops the page takes (formats every browser shows), by the suffix a user's file
 #: may have, and the signature its first bytes must carry → the site's file's extension.
 BACKGROUND_SUFFIXES = frozenset({".png", ".jpg", ".jpeg", ".webp"})
@@ -129,13 +129,14 @@ def light_container(
     ``floor_albedo`` (with the asset's ``material``): global illumination
     (``prtar.render.indirect``), as the GL renderer draws it: the indirect irradiance at every
     vertex joins the residual, as the GL renderer adds it to ``in_transfer``, and texture
-    ``floor_light`` (p, 3) holds what the object's light adds to each receiver's ratio
-    (None: the direct light alone). Header ``residual_sh`` (c, 3): the split light's SH
+    ``floor_light`` (p, 3) holds what the object's light adds to each receiver's ratio, and
+    header ``floor_radiance`` (3,) what the specular lobes below the horizon reflect (None:
+    the direct light alone). Header ``residual_sh`` (c, 3): the split light's SH
     residual, from which a page of another asset recomputes its own hybrid term (with its
     ``sh_transfer``); ``asset_id``: the site's :func:`asset_id`, which tells a page whether
     the per-vertex textures are its own.
     """
-    residual = floor_light = None
+    residual = floor_light = floor_radiance = None
     if asset is not None:
         if sample is None:
             sample = hybrid.HybridSample.from_asset(asset)
@@ -153,6 +154,7 @@ def light_container(
                 indirect.DEFAULT_BOUNCES if bounces is None else bounces,
             )
             bounce = gi.vertex
+            floor_radiance = gi.floor_radiance
             if has_floor(asset) and gi.floor_ratio is not None:
                 direct = shading.floor_ratio_grid(asset, light, world_to_local_rotation(asset))
                 floor_light = np.asarray(gi.floor_ratio - direct, np.float32)
@@ -198,6 +200,10 @@ def light_container(
         "level_resolution": [int(np.shape(light.prefiltered_levels[i])[1]) for i in order],
         "floor_resolution": floor_resolution,
         "vertices": None if residual is None else int(len(residual)),
+        # what the specular lobes below the horizon reflect (prtar.render.indirect)
+        "floor_radiance": None
+        if floor_radiance is None
+        else np.asarray(floor_radiance, float).round(7).tolist(),
         "residual_sh": None
         if getattr(light, "residual_sh", None) is None
         else np.asarray(light.residual_sh, float).round(7).tolist(),

@@ -279,7 +279,12 @@ class GLRenderer:
             self.cosine,
             lighting=lighting,
         )
-        return {"floor_ratio": gi.floor_ratio, "floor_bounce": gi.vertex}
+        radiance = np.zeros(3) if gi.floor_radiance is None else gi.floor_radiance
+        return {
+            "floor_ratio": gi.floor_ratio,
+            "floor_bounce": gi.vertex,
+            "floor_radiance": np.asarray(radiance, np.float32),
+        }
 
     def update_light(self, light, prepared: dict | None = None) -> None:
         """Replace the light: lobes → uniforms, prefiltered levels → a texture (cheap per frame).
@@ -294,6 +299,7 @@ class GLRenderer:
         if self.has_floor:
             floor = prepared if prepared and "floor_ratio" in prepared else None
             floor = floor or self._floor_light(light)
+        uniforms = {**uniforms, "floor_radiance": floor.get("floor_radiance", np.zeros(3))}
         self.objects.update_light(
             uniforms,
             self.light_upload.texture,

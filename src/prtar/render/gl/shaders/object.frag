@@ -13,6 +13,9 @@
 // GL_ARB_gpu_shader5; the exact anti-aliasing where the budget allows).
 
 uniform vec3 eye;                         // camera centre, world (metres)
+// the floor's radiance that each lobe's part below the horizon reflects (prtar.render.indirect:
+// the floor as the object sees it; 0: a black floor, closed as the SSDF closes it)
+uniform vec3 floor_radiance;
 
 PER_SAMPLE in vec3 v_position;
 PER_SAMPLE in vec3 v_normal;
@@ -142,6 +145,10 @@ vec3 specular_at(vec3 n, vec3 o, float variance, int pass) {
             vec3 gamma = prefiltered_mean(normalize(axis + offset), sharpness)
                          * sg_integral(sharpness);
             specular += amplitude * (COSINE_AMPLITUDE * scale * fraction) * gamma;
+            // shading.floor_reflection: the lobe's part below the horizon sees the floor
+            float below = 1.0 - fh_fraction(asin(clamp(axis.z, -1.0, 1.0)), sharpness);
+            specular += amplitude * (COSINE_AMPLITUDE * scale * below * sg_integral(sharpness))
+                        * floor_radiance;
         }
     }
     return dot(n, o) > 0.0 ? specular : vec3(0.0);

@@ -68,7 +68,10 @@ from msgspec import Meta
 from prtar import checks
 from prtar.errors import PrtarError
 from prtar.fileio import atomic_path
+from prtar.materials.texture import Sampler
+from prtar.sg import grids
 from prtar.visibility import bounce
+from prtar.visibility.floor import runs_to_mask, upper_directions
 from prtar.visibility.mesh import _TEXTURE_SLOTS, Part, _FirstPart, whole
 
 FORMAT = "prtar-asset"
@@ -209,8 +212,6 @@ class Asset(_FirstPart):
     @property
     def directions(self) -> np.ndarray:
         """The direction grid, ``sg.grids.cube_directions(R)`` flattened.  (6R², 3) float"""
-        from prtar.sg import grids
-
         return grids.cube_directions(self.resolution).reshape(-1, 3)
 
     @property
@@ -234,8 +235,6 @@ class Asset(_FirstPart):
 
         →  (m, 6R²) bool
         """
-        from prtar.visibility.floor import runs_to_mask, upper_directions
-
         rows = np.atleast_1d(np.arange(len(self.floor_points))[indices])
         ptr = self.floor_run_indptr
         runs = [self.floor_runs[ptr[i] : ptr[i + 1]] for i in rows]
@@ -434,8 +433,6 @@ def _check_parts(manifest: dict, path) -> None:
 def _samplers(samplers, path) -> dict:
     """A part's manifest ``samplers`` checked (``prtar.materials.texture.Sampler``) and in
     glTF's form; PrtarError naming the file when they are not glTF samplers."""
-    from prtar.materials.texture import Sampler
-
     if not isinstance(samplers, dict):
         raise PrtarError(f"the parts table is corrupt (samplers {samplers!r})", path)
     try:

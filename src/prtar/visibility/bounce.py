@@ -27,6 +27,7 @@ kept as CSR arrays in the asset (``floor_bounce_*``).
 from __future__ import annotations
 
 import numpy as np
+from scipy import sparse
 
 from prtar.sg import grids
 
@@ -68,8 +69,6 @@ def asset_arrays(weights, stride: int = STRIDE) -> dict:
 
 def weight_matrix(indptr, indices, weights, floor_shape, stride: int = STRIDE):
     """The CSR matrix of an asset's arrays (:func:`asset_arrays`).  →  (n, cells + 1)"""
-    from scipy import sparse
-
     cy, cx = cell_shape(floor_shape, stride)
     n = len(indptr) - 1
     return sparse.csr_matrix(
@@ -107,8 +106,6 @@ def object_arrays(object_weights, floor_object_weights) -> dict:
 
 def vertex_matrix(indptr, indices, weights, vertices: int):
     """The CSR matrix of :func:`object_arrays`' arrays.  →  (rows, vertices) float32"""
-    from scipy import sparse
-
     return sparse.csr_matrix(
         (
             np.asarray(weights, np.float32),
@@ -220,8 +217,6 @@ def corner_weights(
     scipy.sparse.csr_matrix
         ``shape`` float32 (sr), duplicates summed.
     """
-    from scipy import sparse
-
     corners = np.asarray(faces, np.int64)[np.asarray(face, np.int64)]  # (h, 3)
     bary = np.asarray(barycentric, np.float64)
     normal = np.einsum("hk,hkc->hc", bary, np.asarray(vertex_normals, np.float64)[corners])
@@ -275,8 +270,6 @@ def bounce_weights(
     F : scipy.sparse.csr_matrix or None
         (m, n) float32, steradians (cosine-weighted) per object vertex.
     """
-    from scipy import sparse
-
     from prtar.visibility._ray_kernel import select_hemisphere_rays
 
     floor = floor_points is not None and len(floor_points) > 0

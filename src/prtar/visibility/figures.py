@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from prtar.fileio import atomic_path
 from prtar.sg.grids import FACE_NAMES
 
 #: (cross row, cross column) of each face, in ``sg.grids`` face order +X −X +Y −Y +Z −Z.
@@ -33,8 +34,6 @@ def plot_vertex(path, resolution: int, panels: list[tuple[str, np.ndarray, str]]
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from prtar.fileio import atomic_path
 
     fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), squeeze=False)
     r = int(resolution)

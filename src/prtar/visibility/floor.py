@@ -25,7 +25,9 @@ pixel.
 from __future__ import annotations
 
 import numpy as np
+from scipy import sparse
 
+from prtar.lighting.envmap import equirect_to_cube
 from prtar.sg import grids
 from prtar.visibility.bounce import corner_weights
 
@@ -138,8 +140,6 @@ def floor_pass(
     G : scipy.sparse.csr_matrix or None
         (p, n) float32 (sr).
     """
-    from scipy import sparse
-
     directions = grids.cube_directions(resolution).reshape(-1, 3)
     upper = directions[:, 2] > 0
     weight = np.maximum(directions[:, 2], 0.0) * grids.cube_solid_angles(resolution).reshape(-1)
@@ -194,8 +194,6 @@ def floor_light_weights(environment: np.ndarray, resolution: int) -> np.ndarray:
     if env.ndim == 4:
         cube = env
     else:
-        from prtar.lighting.envmap import equirect_to_cube
-
         cube = equirect_to_cube(env, resolution)
     if cube.shape[:3] != (6, resolution, resolution):
         raise ValueError(f"cube must be (6, {resolution}, {resolution}, 3), got {cube.shape}")

@@ -26,10 +26,14 @@ vertices); the stored vertices are the object's local frame, which the asset's
 
 from __future__ import annotations
 
+import json
+import math
 import os
+import struct
 from dataclasses import dataclass, field
 
 import numpy as np
+import trimesh
 
 from prtar.errors import PrtarError
 from prtar.visibility.gltf import (
@@ -65,8 +69,6 @@ MIN_SIZE, MAX_SIZE = 1e-4, 1e4
 
 def _check_placement(scale, height, path) -> None:
     """``scale`` (metres per file unit) and ``height`` (metres, or None) finite and > 0."""
-    import math
-
     if height is not None and not (math.isfinite(height) and height > 0):
         raise PrtarError(f"--height must be a finite number > 0 metres, got {height}", path)
     if not (math.isfinite(scale) and scale > 0):
@@ -205,11 +207,6 @@ def _load_scene(path, kind: str):
     """trimesh's scene of a mesh file, a glTF's ``TANGENT`` attributes kept (renamed to
     :data:`_TANGENT_ATTRIBUTE`: trimesh drops TANGENT). Draco-compressed primitives keep
     their attribute names (the extension maps them itself): their tangents are recomputed."""
-    import json
-    import struct
-
-    import trimesh
-
     if kind == ".glb":
         with open(path, "rb") as f:
             raw = f.read()
@@ -260,8 +257,6 @@ def load_mesh(
     up : the file's up axis, one of ``UP_AXES`` (glTF: "+Y")
     scale : metres per file unit; ignored when ``height`` (metres) is given
     """
-    import trimesh
-
     if up not in _UP_TO_Z:
         raise PrtarError(f"up axis must be one of {', '.join(UP_AXES)}, got {up!r}", path)
     if os.path.isdir(path):

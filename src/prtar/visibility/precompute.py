@@ -22,6 +22,16 @@ from contextlib import ExitStack
 from contextlib import nullcontext as _null
 
 import numpy as np
+from rich.console import Console
+from rich.progress import (
+    BarColumn,
+    MofNCompleteColumn,
+    Progress,
+    TextColumn,
+    TimeElapsedColumn,
+    TimeRemainingColumn,
+)
+from scipy import sparse
 
 from prtar.visibility import bounce, cluster, store
 from prtar.visibility import pca as pca_
@@ -85,16 +95,6 @@ def progress_display(enabled: bool, label: str = "visibility", terminal_only: bo
     label : a bold word before each task's description;  terminal_only : show it only when
     stderr is a terminal (a log, or a failed run's one-line error, then gets no frozen bar)
     """
-    from rich.console import Console
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
-
     console = Console(stderr=True)
     enabled = enabled and (console.is_terminal or not terminal_only)
     return Progress(
@@ -218,8 +218,6 @@ def _passes_local(
     }
     weights = object_weights = None
     if pieces:
-        from scipy import sparse
-
         if with_floor:
             weights = sparse.vstack([p[0] for p in pieces], format="csr")
         object_weights = sparse.vstack([p[1] for p in pieces], format="csr")

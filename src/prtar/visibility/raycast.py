@@ -24,6 +24,8 @@ from __future__ import annotations
 import time
 
 import numpy as np
+from embreex import rtcore_scene
+from embreex.mesh_construction import TriangleMesh
 
 #: Ray origin offset along the normal, as a fraction of the bounding-box diagonal.
 OFFSET_FRACTION = 1e-4
@@ -36,9 +38,6 @@ class Occluder:
     """
 
     def __init__(self, vertices: np.ndarray, faces: np.ndarray, floor: bool = True):
-        from embreex import rtcore_scene
-        from embreex.mesh_construction import TriangleMesh
-
         vertices = np.asarray(vertices, dtype=np.float32)
         faces = np.asarray(faces, dtype=np.int64)
         self.scene = rtcore_scene.EmbreeScene()

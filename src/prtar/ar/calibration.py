@@ -15,8 +15,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
+from prtar.ar.markers import dictionary, dictionary_attribute, to_gray
 from prtar.errors import PrtarError
 from prtar.intrinsics import Calibration, load, read, save  # noqa: F401 - this module's API
 from prtar.render.camera import look_at
@@ -37,10 +39,6 @@ class BoardSpec:
     dictionary: str = "4x4_50"
 
     def board(self):
-        import cv2
-
-        from prtar.ar.markers import dictionary
-
         return cv2.aruco.CharucoBoard(
             (self.cols, self.rows), self.square, self.marker, dictionary(self.dictionary)
         )
@@ -78,7 +76,6 @@ def parse_board(spec: str) -> BoardSpec:
         ) from None
     if cols < 3 or rows < 3 or not 0 < out.marker < out.square:
         raise PrtarError(f"bad board {spec!r}: need ≥ 3×3 squares and 0 < MARKER < SQUARE")
-    from prtar.ar.markers import dictionary_attribute
 
     dictionary_attribute(out.dictionary)
     return out
@@ -90,10 +87,6 @@ def detect_board(image: np.ndarray, spec: BoardSpec, detector=None):
     image : (h, w, 3) RGB or (h, w) grey uint8
     returns : corners (n, 2) float pixels, ids (n,) int — possibly empty
     """
-    import cv2
-
-    from prtar.ar.markers import to_gray
-
     detector = detector or cv2.aruco.CharucoDetector(spec.board())
     corners, ids, _, _ = detector.detectBoard(to_gray(image, linearize=False))
     if ids is None or len(ids) == 0:
@@ -113,8 +106,6 @@ def calibrate(
         view's RMS reprojection error under the fitted model, or why it was rejected), as
         OpenCV's calibration samples report them
     """
-    import cv2
-
     board = spec.board()
     detector = cv2.aruco.CharucoDetector(board)
     chess = np.asarray(board.getChessboardCorners(), dtype=np.float64)
@@ -210,8 +201,6 @@ def synthetic_views(
     returns : images (grey uint8 (h, w)), board_to_camera poses (count, 4, 4) (OpenCV's
     board frame: origin at the top-left corner, x right, y down)
     """
-    import cv2
-
     rng = np.random.default_rng(seed)
     ppm = 3000.0
     margin = 0.02

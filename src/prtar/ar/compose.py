@@ -8,16 +8,24 @@ radiance to the frame's display-linear values (the camera's exposure).
 
 from __future__ import annotations
 
+import time
+
+import moderngl
 import numpy as np
 
+from prtar.ar import lens as lens_
+from prtar.color import linear_to_srgb, srgb_to_linear
 from prtar.errors import PrtarError
-from prtar.render import settings
-from prtar.render.gl import shaders
+from prtar.render import backend, settings
+from prtar.render.camera import Camera
+from prtar.render.composite import composite
+from prtar.render.gl import GLRenderer, shaders
+from prtar.render.gl.renderer import create_context
+from prtar.render.gl.resources import set_uniforms
+from prtar.render.shading import FLOOR_FADE, floor_grid_coords
 
 
 def _tables() -> tuple[np.ndarray, np.ndarray]:
-    from prtar.color import linear_to_srgb, srgb_to_linear
-
     decode = srgb_to_linear(np.arange(256, dtype=np.float32) / 255.0, np.float32, clip=False)
     levels = (np.arange(ENCODE_LEVELS, dtype=np.float32) + 0.5) / ENCODE_LEVELS
     encode = np.clip(np.rint(linear_to_srgb(levels, np.float32) * 255.0), 0, 255).astype(np.uint8)
@@ -65,8 +73,6 @@ def floor_axis_tables(floor_points: np.ndarray, floor_shape, samples: int = FLOO
     and last receivers), index (samples, 2) float: column at x = lo + t (hi − lo) in [:, 0],
     row at that y in [:, 1], t = 0 … 1
     """
-    from prtar.render.shading import floor_grid_coords
-
     points = np.asarray(floor_points, dtype=float)
     gy, gx = (int(v) for v in floor_shape)
     grid = points.reshape(gy, gx, 3)
@@ -90,10 +96,6 @@ class FloorLookup:
     """
 
     def __init__(self, ctx, floor):
-        import moderngl
-
-        from prtar.render.shading import FLOOR_FADE
-
         gy, gx = (int(v) for v in floor.asset.floor_shape)
         n = FLOOR_AXIS_SAMPLES
         lo, hi, index = floor_axis_tables(floor.asset.floor_points, floor.asset.floor_shape, n)
@@ -131,10 +133,6 @@ class GLComposite:
     """
 
     def __init__(self, ctx, width: int, height: int, lens=None, floor=None):
-        import moderngl
-
-        from prtar.render.gl.resources import set_uniforms
-
         self.ctx, self.width, self.height = ctx, int(width), int(height)
         source = shaders.assemble("composite")  # shaders/composite.frag
         self.program = ctx.program(
@@ -175,10 +173,6 @@ class GLComposite:
         ``color_alpha`` is valid (None: everywhere). ``floor_ratio``: the renderer's ratio
         target (unused with a :class:`FloorLookup`, which takes ``pixel_to_floor`` (3, 3)
         instead: :meth:`FloorLookup.pixel_to_floor` of the canvas camera)."""
-        import moderngl
-
-        from prtar.render.gl.resources import set_uniforms
-
         self.frame.write(np.ascontiguousarray(rgb, dtype=np.uint8))
         self.box = (0, 0, self.width, self.height) if box is None else tuple(box)
         self.fbo.scissor = self.box
@@ -282,9 +276,6 @@ class Compositor:
         floor_albedo=None,
         bounces: int | None = None,
     ):
-        from prtar.ar import lens as lens_
-        from prtar.render import backend
-
         self.asset, self.material, self.light = asset, material, light
         self.width, self.height = int(width), int(height)
         self.camera_matrix = np.asarray(camera_matrix, float)
@@ -310,8 +301,6 @@ class Compositor:
         if isinstance(renderer, str):
             if ctx is None and renderer != "numpy":
                 try:  # the context the GL renderer draws on, and whose device picks the preset
-                    from prtar.render.gl.renderer import create_context
-
                     ctx = create_context()
                 except PrtarError:
                     ctx = None  # open_renderer says why
@@ -364,8 +353,6 @@ class Compositor:
             self._still.set_floor_albedo(albedo)
 
     def _camera(self, local_to_camera):
-        from prtar.render.camera import Camera
-
         return Camera(self.render_matrix, local_to_camera, *self.render_size)
 
     def render(self, local_to_camera: np.ndarray):
@@ -389,8 +376,6 @@ class Compositor:
         with the adaptive supersampling, per-pixel diffuse, every SSDF component — instead of
         the camera-rate settings (a paused frame; that renderer is made at the first call)
         """
-        import time
-
         if self._composite is None:
             raise PrtarError("draw() needs the GL renderer with gl_composite")
         t0 = time.perf_counter()
@@ -412,8 +397,6 @@ class Compositor:
     def _still_renderer(self):
         """The GLRenderer of :meth:`draw`'s ``still`` frames (its defaults), kept in the
         compositor's light."""
-        from prtar.render.gl import GLRenderer
-
         if self._still is None:
             w, h = self.render_size
             self._still = GLRenderer(
@@ -467,10 +450,6 @@ class Compositor:
         exposure : this frame's (3,) or scalar exposure (default: the compositor's)
         shadow : False leaves the background undarkened (no cast shadow)
         """
-        import time
-
-        from prtar.render.composite import composite
-
         self.timings = {"render": 0.0, "readback": 0.0, "composite": 0.0}
         if local_to_camera is None:
             return rgb

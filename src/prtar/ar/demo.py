@@ -21,6 +21,21 @@ import time
 from pathlib import Path
 
 import numpy as np
+from rich.console import Console
+
+from prtar import data, visibility
+from prtar.ar import calibration, markers, scene, synthetic
+from prtar.ar.compose import linear_to_srgb8
+from prtar.ar.session import run_ar
+from prtar.ar.video import VideoWriter, write_image, write_json
+from prtar.errors import PrtarError
+from prtar.fileio import atomic_write_bytes
+from prtar.lighting.envmap import write_environment
+from prtar.materials import from_gltf
+from prtar.progress import display
+from prtar.render.gl import create_context
+from prtar.sg import evaluate, grids
+from prtar.web import export_site
 
 #: The demo's HDRI, marker and object size (metres): a 15 cm marker, a 13 cm tall bunny.
 HDRI = "studio"
@@ -72,15 +87,11 @@ fov_deg = 185.0
 
 
 def _srgb8(linear: np.ndarray, exposure: float = 1.0) -> np.ndarray:
-    from prtar.ar.compose import linear_to_srgb8
-
     return linear_to_srgb8(np.asarray(linear, np.float32) * np.float32(exposure))
 
 
 def lobe_image(lobes, height: int = 128) -> np.ndarray:
     """The SG light L*(ω) on an equirect grid (for looking at).  returns (h, 2h, 3) linear"""
-    from prtar.sg import evaluate, grids
-
     d = grids.equirect_directions(height, 2 * height).reshape(-1, 3)
     amp = np.asarray(lobes.amplitude, float)
     amp = amp if amp.ndim == 2 else amp[:, None].repeat(3, 1)
@@ -89,16 +100,6 @@ def lobe_image(lobes, height: int = 128) -> np.ndarray:
 
 def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> dict:
     """Run the demo into ``out_dir``; returns the timings dict (also in report.json)."""
-    from rich.console import Console
-
-    from prtar import data, visibility
-    from prtar.ar import calibration, markers, scene, synthetic
-    from prtar.ar.session import run_ar
-    from prtar.ar.video import VideoWriter, write_image, write_json
-    from prtar.fileio import atomic_write_bytes
-    from prtar.lighting.envmap import write_environment
-    from prtar.progress import display
-
     console = console or Console()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -266,10 +267,6 @@ def _stops(exposures: list) -> float | None:
 def _web_page(site, asset, light, stops: float | None = None) -> dict | None:
     """``prtar export`` of the demo's asset and light in the demo's material into ``site``, at
     ``stops`` of exposure (None: 0); None (and no page) where the viewer bundle is missing."""
-    from prtar.errors import PrtarError
-    from prtar.materials import from_gltf
-    from prtar.web import export_site
-
     material = from_gltf(
         {
             "baseColorFactor": list(MATERIAL["base_color"]) + [1.0],
@@ -287,8 +284,6 @@ def _web_page(site, asset, light, stops: float | None = None) -> dict | None:
 def _gl_available():
     """True when a headless OpenGL context can be made here, else the reason (a string)."""
     try:
-        from prtar.render.gl import create_context
-
         create_context().release()
         return True
     except Exception as exc:  # moderngl raises plain Exceptions

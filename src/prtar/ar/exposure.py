@@ -19,7 +19,10 @@ are dropped. Frames are smoothed in log space (``ExposureTracker``).
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
+
+from prtar.ar.compose import srgb8_to_linear
 
 #: Ring of paper sampled, as distances beyond the marker's black edge in marker sizes. Inner
 #: 0.05: clear of the black edge's blur (~2 px); outer 0.17: inside the 0.25 printed margin.
@@ -76,8 +79,6 @@ def sample_pixels(
     returns : (k, 3) uint8, k ≤ m; with ``return_index``, also which point each came from,
     (k,) int
     """
-    import cv2
-
     m = np.asarray(marker_to_camera, float)
     cam = points @ m[:3, :3].T + m[:3, 3]
     front = np.flatnonzero(cam[:, 2] > 1e-6)
@@ -104,8 +105,6 @@ def measure_exposure(pixels: np.ndarray, paper_radiance: np.ndarray) -> np.ndarr
     pixels : (k, 3) uint8 sRGB samples of the paper;  paper_radiance : (3,) a · E / π
     returns : (3,) display-linear value per unit radiance
     """
-    from prtar.ar.compose import srgb8_to_linear
-
     pixels = np.asarray(pixels)
     pixels = pixels[np.all(pixels < SATURATED, axis=1) & np.all(pixels > 0, axis=1)]
     if len(pixels) < MIN_SAMPLES:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 #: Extra canvas margin (pixels) beyond the farthest mapped pixel, for bilinear lookups.
@@ -41,8 +42,6 @@ class LensMap:
 
     def warp(self, image: np.ndarray, border: float = 0.0) -> np.ndarray:
         """A canvas-sized image (ch, cw[, c]) resampled into the distorted frame (h, w[, c])."""
-        import cv2
-
         return cv2.remap(
             np.ascontiguousarray(image),
             self.map[..., 0],
@@ -55,8 +54,6 @@ class LensMap:
 
 def lens_map(camera_matrix: np.ndarray, distortion, width: int, height: int) -> LensMap:
     """The :class:`LensMap` of a camera (K (3, 3), OpenCV coefficients) at width × height."""
-    import cv2
-
     k = np.asarray(camera_matrix, float)
     v, u = np.mgrid[0:height, 0:width].astype(np.float64)
     pts = np.stack([u.ravel(), v.ravel()], axis=-1).reshape(-1, 1, 2)

@@ -13,13 +13,26 @@ map arrives directly in the frame the asset was precomputed in.
 
 from __future__ import annotations
 
+import hashlib
+import sys
 import threading
+import time
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from prtar import checks
+from prtar.ar.compose import srgb8_to_linear
+from prtar.ar.video import FrameSource
+from prtar.cache import entry_path
 from prtar.errors import PrtarError
+from prtar.lighting.envmap import read_environment, read_image, sample_equirect
+from prtar.lighting.fisheye import fisheye_to_environment
+from prtar.lighting.hdr import merge_exposures
+from prtar.lighting.light import LIVE_WORKING_HEIGHT, from_environment, load
+from prtar.sg import grids
+from prtar.suffixes import is_image
 
 #: Albedo assumed for the floor when filling the directions the upward fisheye cannot see.
 FLOOR_FILL_ALBEDO = 0.3
@@ -27,9 +40,6 @@ FLOOR_FILL_ALBEDO = 0.3
 
 def rotate_environment(env: np.ndarray, rotation: np.ndarray) -> np.ndarray:
     """Resample an equirect map given in frame a into frame b, ``rotation`` = R_a→b (3, 3)."""
-    from prtar.lighting.envmap import sample_equirect
-    from prtar.sg import grids
-
     rotation = np.asarray(rotation, float)[:3, :3]
     if np.allclose(rotation, np.eye(3)):
         return np.asarray(env, np.float32)
@@ -51,8 +61,6 @@ def lens_arguments(lens: dict) -> dict:
 
 def fisheye_environment(fisheye_linear: np.ndarray, scene) -> np.ndarray:
     """Equirect map (local frame) from a linear fisheye image (h, w, 3)."""
-    from prtar.lighting.fisheye import fisheye_to_environment
-
     return fisheye_to_environment(
         fisheye_linear,
         fisheye_to_marker=scene.fisheye_to_local,
@@ -63,8 +71,6 @@ def fisheye_environment(fisheye_linear: np.ndarray, scene) -> np.ndarray:
 
 def read_fisheye(path: Path) -> np.ndarray:
     """A fisheye photo as linear RGB (8-bit files are sRGB-decoded; EXR/HDR kept)."""
-    from prtar.lighting.envmap import read_image
-
     return np.asarray(read_image(path), np.float32)
 
 
@@ -72,12 +78,6 @@ def merge_bracketed(paths: list[Path], exposure_times: list[float]) -> np.ndarra
     """Radiance (relative, linear) from bracketed 8-bit exposures (Debevec merge of
     ``prtar.lighting.hdr``). Pixels saturated in every exposure (a lamp, the sun) have only
     a lower bound: they are reported on stderr and kept at the merge's value."""
-    import sys
-
-    import cv2
-
-    from prtar.lighting.hdr import merge_exposures
-
     images = []
     for p in paths:
         images.append(cv2.cvtColor(checks.read_image(p, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB))
@@ -106,18 +106,12 @@ def initial_environment(scene, fisheye=None) -> tuple[np.ndarray, object]:
     fisheye : overrides the scene's light — a still (by suffix), or a video file, device
         index, folder, URL or GStreamer pipeline (``prtar.ar.video.source_kind``)
     """
-    from prtar.ar.video import FrameSource
-
     src = scene.light
     kind, path = src.kind, src.path
     if fisheye is not None:  # --fisheye on the command line overrides the scene
-        from prtar.suffixes import is_image
-
         kind = "image" if is_image(fisheye) else "video"  # a .tiff once became a "video"
         path = Path(fisheye)
     if kind == "environment":
-        from prtar.lighting.envmap import read_environment
-
         env = read_environment(path)
         return rotate_environment(env, np.linalg.inv(scene.local_to_marker)), None
     if kind == "image":
@@ -130,7 +124,6 @@ def initial_environment(scene, fisheye=None) -> tuple[np.ndarray, object]:
     first = feed.read()
     if first is None:
         raise PrtarError("fisheye source gives no frames", feed.name)
-    from prtar.ar.compose import srgb8_to_linear
 
     return fisheye_environment(srgb8_to_linear(first), scene), feed
 
@@ -188,11 +181,6 @@ class LightFeed:
             skipped = frame
 
     def _update(self, frame):
-        import time
-
-        from prtar.ar.compose import srgb8_to_linear
-        from prtar.lighting.light import LIVE_WORKING_HEIGHT, from_environment
-
         t0 = time.perf_counter()
         env = fisheye_environment(srgb8_to_linear(frame), self.scene)
         light = from_environment(
@@ -266,11 +254,7 @@ class LightFeed:
 
 def build_light(scene, fisheye=None, threaded: bool = True):
     """(Light, LightFeed | None) for a scene; ``fisheye`` as in :func:`initial_environment`."""
-    from prtar.lighting.light import from_environment
-
     if scene.light.kind == "light" and fisheye is None:
-        from prtar.lighting.light import load
-
         if not np.allclose(scene.local_to_marker, np.eye(4)):
             raise PrtarError(
                 "[light] kind = 'light' needs identity local_to_world and world_to_marker "
@@ -312,11 +296,6 @@ def cached_light(env: np.ndarray, lobes: int | None, source: dict):
 
     env : (H, 2H, 3) float32 equirect, the asset's local frame
     """
-    import hashlib
-
-    from prtar.cache import entry_path
-    from prtar.lighting.light import from_environment, load
-
     env = np.ascontiguousarray(env, dtype=np.float32)
     digest = hashlib.sha256(env.tobytes()).hexdigest()
     parameters = (env.shape, digest, lobes, sorted(source.items()))

@@ -22,11 +22,16 @@ where the camera-rate settings of a CPU rasteriser leave those out.
 
 from __future__ import annotations
 
+import statistics
 import time
 from pathlib import Path
 
+import cv2
+import moderngl
 import numpy as np
 
+from prtar.ar.session import ARSession
+from prtar.ar.video import FrameSource, ThreadedSource, ThreadedWriter, write_image, write_json
 from prtar.errors import PrtarError
 from prtar.render.gl import shaders
 
@@ -59,8 +64,6 @@ def open_window(width: int, height: int, title: str, visible: bool = True):
 
 def overlay_image(text: str, size: tuple[int, int] = OVERLAY_SIZE) -> np.ndarray:
     """White text on a half-transparent black box.  returns (h, w, 4) uint8 RGBA"""
-    import cv2
-
     w, h = size
     img = np.zeros((h, w, 4), np.uint8)
     img[..., 3] = 150
@@ -72,8 +75,6 @@ def starting_image(rgb: np.ndarray) -> np.ndarray:
     """The first camera frame dimmed, with "starting..." across its middle: what the
     window shows at once, while the scene, asset, light and GL start-up load (seconds).
     returns (h, w, 3) uint8"""
-    import cv2
-
     img = (np.asarray(rgb, np.float32) * 0.3).astype(np.uint8)
     h, w = img.shape[:2]
     text, font = "starting...", cv2.FONT_HERSHEY_SIMPLEX
@@ -95,8 +96,6 @@ class Window:
     """The live sink: shows a GL texture (the composite) and the overlay; handles keys."""
 
     def __init__(self, width: int, height: int, title: str = "prtar live"):
-        import moderngl
-
         self.glfw, self.handle = open_window(width, height, title)
         self.ctx = moderngl.create_context()
         self.width, self.height = width, height
@@ -137,8 +136,6 @@ class Window:
         snapshot : also return what was drawn, (h, w, 3) uint8 RGB top row first, read from
         the window's back buffer before the swap (glReadPixels)
         """
-        import moderngl
-
         self.ctx.screen.use()
         fw, fh = self.glfw.get_framebuffer_size(self.handle)
         self.ctx.viewport = (0, 0, fw, fh)
@@ -172,8 +169,6 @@ class Window:
     def _quad(self, texture, box) -> None:
         """``texture``'s pixels ``box`` (x, y, w, h; image rows from the top) at the same
         place of the window."""
-        import moderngl
-
         x, y, w, h = box
         W, H = self.width, self.height
         texture.use(0)
@@ -223,9 +218,6 @@ def run_live(
     compositor_options : ``prtar.ar.compose.Compositor`` keywords (e.g. ``max_components``)
     Returns the session summary (frames, fps, median stage timings, snapshots written).
     """
-    from prtar.ar.session import ARSession
-    from prtar.ar.video import FrameSource, ThreadedSource, ThreadedWriter, write_json
-
     source = FrameSource(camera)  # a bad camera fails here, before any window or loading
     reader = ThreadedSource(source)
     window = session = None
@@ -340,14 +332,10 @@ def run_live(
 
 
 def _median(values) -> float:
-    import statistics
-
     return float(statistics.median(values))
 
 
 def _save_snapshot(shot, folder, snapshots: list) -> None:
-    from prtar.ar.video import write_image
-
     if shot is not None:
         path = Path(folder) / f"snapshot_{len(snapshots):03d}.png"
         write_image(path, shot)

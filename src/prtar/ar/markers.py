@@ -17,8 +17,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
+from prtar.color import srgb_to_linear
 from prtar.errors import PrtarError
 
 #: Corner refinement methods by name → the ``cv2.aruco.CORNER_REFINE_*`` attribute.
@@ -38,8 +40,6 @@ def dictionary_attribute(name: str) -> str:
 
     Accepts ``4x4_50``, ``DICT_4X4_50``, ``apriltag_36h11``, ``aruco_original`` (any case).
     """
-    import cv2
-
     key = str(name).strip().upper()
     if not key.startswith("DICT_"):
         key = "DICT_" + key
@@ -55,8 +55,6 @@ def dictionary_attribute(name: str) -> str:
 
 def dictionary(name: str):
     """The OpenCV ``cv2.aruco.Dictionary`` for ``name`` (see :func:`dictionary_attribute`)."""
-    import cv2
-
     return cv2.aruco.getPredefinedDictionary(getattr(cv2.aruco, dictionary_attribute(name)))
 
 
@@ -116,8 +114,6 @@ class MarkerTarget:
 
     def board(self):
         """The ``cv2.aruco.GridBoard`` (grid targets only)."""
-        import cv2
-
         if self.grid is None:
             raise ValueError("a single-marker target has no board")
         ids = self.ids.astype(np.int32)
@@ -160,8 +156,6 @@ def parse_target(spec: str) -> MarkerTarget:
 
 def make_detector(dictionary_name: str, refinement: str = DEFAULT_REFINEMENT):
     """A ``cv2.aruco.ArucoDetector`` for the dictionary with the named corner refinement."""
-    import cv2
-
     if refinement not in REFINEMENTS:
         raise PrtarError(f"unknown corner refinement {refinement!r}; known: {sorted(REFINEMENTS)}")
     params = cv2.aruco.DetectorParameters()
@@ -175,8 +169,6 @@ def make_detector(dictionary_name: str, refinement: str = DEFAULT_REFINEMENT):
 #: Decode 8-bit sRGB to linear 8-bit grey: corner refinement on gamma-encoded edges is
 #: pulled towards the dark side (measured on the synthetic sequence, docs/accuracy.md).
 def _srgb_to_linear_table() -> np.ndarray:
-    from prtar.color import srgb_to_linear
-
     linear = srgb_to_linear(np.arange(256) / 255.0)
     return np.clip(np.rint(255.0 * linear), 0, 255).astype(np.uint8)
 
@@ -190,8 +182,6 @@ def to_gray(image: np.ndarray, linearize: bool = True) -> np.ndarray:
     linearize : undo the sRGB encoding (so edges are where the light steps, not where the
     encoded values do)
     """
-    import cv2
-
     image = np.asarray(image)
     if image.ndim == 3 and image.shape[2] in (3, 4):
         code = cv2.COLOR_RGB2GRAY if image.shape[2] == 3 else cv2.COLOR_RGBA2GRAY
@@ -217,8 +207,6 @@ def detect(image: np.ndarray, detector, linearize: bool = True) -> tuple[np.ndar
 
 def marker_image(dictionary_name: str, marker_id: int, pixels: int, border_bits: int = 1):
     """The printable marker (black bits, no white margin).  returns : (pixels, pixels) uint8"""
-    import cv2
-
     d = dictionary(dictionary_name)
     if not 0 <= marker_id < d.bytesList.shape[0]:
         raise PrtarError(

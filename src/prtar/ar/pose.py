@@ -16,9 +16,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
+from scipy.spatial.transform import Rotation
 
-from prtar.ar.markers import MarkerTarget, detect, make_detector
+from prtar.ar.markers import DEFAULT_REFINEMENT, MarkerTarget, detect, make_detector
 
 #: Error ratio (best / second) above which the two IPPE solutions are called ambiguous and
 #: continuity decides. Measured (tests/ar/test_pose.py setting, 0.3 px corner noise on a
@@ -52,8 +54,6 @@ class PoseCandidate:
 
 def pose_matrix(rvec: np.ndarray, tvec: np.ndarray) -> np.ndarray:
     """4×4 ``marker_to_camera`` from a Rodrigues vector (3,) and translation (3,) metres."""
-    import cv2
-
     m = np.eye(4)
     m[:3, :3] = cv2.Rodrigues(np.asarray(rvec, dtype=float).reshape(3))[0]
     m[:3, 3] = np.asarray(tvec, dtype=float).reshape(3)
@@ -62,8 +62,6 @@ def pose_matrix(rvec: np.ndarray, tvec: np.ndarray) -> np.ndarray:
 
 def rotation_vector(matrix: np.ndarray) -> np.ndarray:
     """Rodrigues vector (3,) of a 4×4 or 3×3 transform's rotation."""
-    import cv2
-
     return cv2.Rodrigues(np.asarray(matrix, dtype=float)[:3, :3])[0].ravel()
 
 
@@ -87,8 +85,6 @@ def solve_pnp(
     image_points : (n, 2) pixels
     camera_matrix : (3, 3);  distortion : OpenCV coefficients or None
     """
-    import cv2
-
     flag = cv2.SOLVEPNP_IPPE_SQUARE if square else cv2.SOLVEPNP_IPPE  # by name: 4.x ≠ 5.x
     dist = np.zeros(5) if distortion is None else np.asarray(distortion, dtype=float).ravel()
     ok, rvecs, tvecs, errors = cv2.solvePnPGeneric(
@@ -169,15 +165,11 @@ class OneEuroFilter:
 
 def _quaternion(r: np.ndarray) -> np.ndarray:
     """Unit quaternion (w, x, y, z) of a 3×3 rotation (Shepperd's method, vectorless)."""
-    from scipy.spatial.transform import Rotation
-
     x, y, z, w = Rotation.from_matrix(r).as_quat()
     return np.array([w, x, y, z])
 
 
 def _rotation(q: np.ndarray) -> np.ndarray:
-    from scipy.spatial.transform import Rotation
-
     q = q / np.linalg.norm(q)
     return Rotation.from_quat([q[1], q[2], q[3], q[0]]).as_matrix()
 
@@ -228,8 +220,6 @@ def extrapolate(previous: np.ndarray, last: np.ndarray, steps: float) -> np.ndar
     translation scaled by ``steps`` (the constant-velocity model), applied before ``last``.
     returns : (4, 4) float64
     """
-    import cv2
-
     delta = np.asarray(last, float) @ np.linalg.inv(np.asarray(previous, float))
     rvec = cv2.Rodrigues(delta[:3, :3])[0].ravel()
     step = pose_matrix(rvec * float(steps), delta[:3, 3] * float(steps))
@@ -288,8 +278,6 @@ class MarkerTracker:
         linearize: bool = True,
         region: bool = True,
     ):
-        from prtar.ar.markers import DEFAULT_REFINEMENT
-
         self.target = target
         self.camera_matrix = np.asarray(camera_matrix, dtype=float)
         self.distortion = None if distortion is None else np.asarray(distortion, dtype=float)

@@ -19,6 +19,7 @@ import re
 import zlib
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from prtar.errors import PrtarError
@@ -190,8 +191,6 @@ def page_raster(
 ) -> np.ndarray:
     """The whole page at ``dpi``: (h, w) uint8, ``image`` resized to ``place``'s size in
     whole pixels, the caption in OpenCV's Hershey font below it."""
-    import cv2
-
     px = dpi / 25.4
     page = np.full((round(paper.height_mm * px), round(paper.width_mm * px)), 255, np.uint8)
     x_mm, y_mm = _origin_mm(paper, place)

@@ -31,6 +31,7 @@ from prtar import checks
 from prtar.ar.markers import DEFAULT_DICTIONARY, DEFAULT_REFINEMENT, REFINEMENTS, MarkerTarget
 from prtar.ar.pose import HOLD_FRAMES
 from prtar.errors import PrtarError
+from prtar.fileio import atomic_write_bytes
 from prtar.render.indirect import DEFAULT_BOUNCES
 
 LIGHT_KINDS = ("environment", "image", "bracketed", "video", "camera", "light")
@@ -159,8 +160,6 @@ class Scene:
 
 def write_template(path) -> None:
     """Write the commented template (atomically); refuses to overwrite an existing file."""
-    from prtar.fileio import atomic_write_bytes
-
     path = Path(path)
     if path.exists():
         raise PrtarError("exists; not overwriting it (remove it first)", path)

@@ -21,8 +21,23 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from prtar import suffixes
+from prtar import suffixes, visibility
+from prtar.ar import calibration
+from prtar.ar.compose import Compositor
+from prtar.ar.exposure import ExposureTracker
+from prtar.ar.floor import FloorAlbedoTracker
+from prtar.ar.lightsource import build_light
+from prtar.ar.pose import MarkerTracker, rotation_vector
+from prtar.ar.video import (
+    FrameSource,
+    ThreadedSource,
+    ThreadedWriter,
+    VideoWriter,
+    write_image,
+    write_json,
+)
 from prtar.errors import PrtarError
+from prtar.materials.parts import with_factors
 
 STAGES = (
     "decode",
@@ -45,8 +60,6 @@ def frame_record(index: int, time_s: float, result, exposure=None) -> dict:
     (filtered) pose or null, reprojection_error_px of this frame's PnP (null when not
     seen), ambiguous, and exposure (3,) when measured.
     """
-    from prtar.ar.pose import rotation_vector
-
     pose = result.marker_to_camera
     record = {
         "frame": int(index),
@@ -96,8 +109,6 @@ def load_material(scene, asset):
 
     Keys: base_color [r, g, b] (linear), roughness, metallic — glTF metallic-roughness factors.
     """
-    from prtar.materials.parts import with_factors
-
     over = dict(scene.material)
     known = {
         "base_color": "baseColorFactor",
@@ -158,10 +169,6 @@ class ARSession:
         threaded_light: bool = True,
         compositor_options: dict | None = None,
     ):
-        from prtar import visibility
-        from prtar.ar import calibration
-        from prtar.ar.lightsource import build_light
-
         if scene.calibration is None:
             raise PrtarError("[camera] calibration is not set", scene.path)
         if scene.asset is None:
@@ -187,9 +194,6 @@ class ARSession:
 
     def start(self, width: int, height: int) -> None:
         """Set up for frames of this size (the calibration is scaled to it)."""
-        from prtar.ar.exposure import ExposureTracker
-        from prtar.ar.pose import MarkerTracker
-
         self.size = (int(width), int(height))
         c = self.calibration.scaled_to(*self.size)
         self.camera_matrix, self.distortion = c.camera_matrix, c.distortion
@@ -200,14 +204,10 @@ class ARSession:
         if s.auto_exposure:
             self.exposure = ExposureTracker(s.target, self.light, s.paper_albedo, s.exposure)
         if s.floor_albedo is None and s.bounces > 0:
-            from prtar.ar.floor import FloorAlbedoTracker
-
             self.floor = FloorAlbedoTracker(s.target, self.asset, self.light, s.local_to_marker)
 
     def make_compositor(self):
         """The compositor (GL start-up); made at the first pose, or at once for a window."""
-        from prtar.ar.compose import Compositor
-
         if self.compositor is None:
             self.compositor = Compositor(
                 self.asset,
@@ -409,8 +409,6 @@ def run_ar(
     started : a ``time.perf_counter`` time the summary's ``first_frame_seconds`` counts
         from (default: this call; ``prtar ar`` gives the command's start)
     """
-    from prtar.ar.video import FrameSource, ThreadedSource, ThreadedWriter, write_json
-
     started = time.perf_counter() if started is None else started
     source = FrameSource(video)  # a missing/bad video fails before any loading
     session = ARSession(
@@ -460,8 +458,6 @@ class _ImageWriter:
         self._frame = rgb
 
     def __exit__(self, exc_type, *exc):
-        from prtar.ar.video import write_image
-
         if exc_type is None and self._frame is not None:
             write_image(self.path, self._frame)
         return False
@@ -478,8 +474,6 @@ class _InlineWriter:
         return self
 
     def write(self, rgb):
-        from prtar.ar.video import VideoWriter
-
         if self._w is None:
             self._w = VideoWriter(self.path, self.fps, (rgb.shape[1], rgb.shape[0])).__enter__()
         self._w.write(rgb)

@@ -29,10 +29,13 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass, field
 
+import cv2
 import numpy as np
 
-from prtar import color
-from prtar.ar.markers import MarkerTarget, marker_image
+from prtar import color, data
+from prtar.ar.markers import MarkerTarget, dictionary, marker_image
+from prtar.lighting.envmap import read_environment
+from prtar.lighting.fisheye import environment_to_fisheye
 from prtar.render.camera import look_at
 from prtar.sg import grids
 
@@ -60,10 +63,7 @@ def srgb_decode(encoded: np.ndarray) -> np.ndarray:
 
 def load_environment(name_or_path: str = "city") -> np.ndarray:
     """An equirectangular HDR map (H, W, 3) float32, linear; a sample name or an EXR path."""
-    from prtar import data
-
     path = data.path(f"{name_or_path}.exr") if name_or_path in data.HDRIS else name_or_path
-    from prtar.lighting.envmap import read_environment
 
     return np.asarray(read_environment(path), dtype=np.float32)
 
@@ -97,8 +97,6 @@ def floor_texture(extent: float = 2.0, ppm: float = 400.0, seed: int = 7) -> np.
     Planks 0.14 m wide along x, 1.1 m long with staggered joints, per-plank tone, grain from
     smoothed noise stretched along the plank, dark 2 mm gaps.  returns : (n, n, 3) float32
     """
-    import cv2
-
     rng = np.random.default_rng(seed)
     n = int(round(2 * extent * ppm))
     coords = -extent + (np.arange(n) + 0.5) / ppm
@@ -140,8 +138,6 @@ def paper_texture(target: MarkerTarget, ppm: float = 4000.0, margin: float = 0.2
     margin : paper border each side, as a fraction of the marker size
     returns : albedo (n, n, 3) float32, top-left corner (x0, y0) metres, exact ppm
     """
-    from prtar.ar.markers import dictionary
-
     cells = dictionary(target.dictionary).markerSize + 2  # bits + one border cell each side
     cell_px = max(int(round(target.size * ppm / cells)), 1)
     marker_px = cell_px * cells
@@ -355,8 +351,6 @@ def render_frame(
 ) -> np.ndarray:
     """One sRGB uint8 frame (h, w, 3) of the floor seen with ``pose`` (marker_to_camera);
     ``gain`` (3,): the camera's exposure × white balance on top of ``scene.exposure``."""
-    import cv2
-
     env, exposure = scene.environment, scene.exposure
     floor, floor_s, paper_rgba, paper_s = scene.floor, scene.floor_s, scene.paper, scene.paper_s
 
@@ -417,8 +411,6 @@ def fisheye_view(
 
     returns : (size, size, 3) float32 linear radiance (0 outside the image circle)
     """
-    from prtar.lighting.fisheye import environment_to_fisheye
-
     env = getattr(sequence_or_environment, "environment", sequence_or_environment)
     return environment_to_fisheye(
         env, fov=fov, fisheye_to_marker=fisheye_to_marker, size=(int(size), int(size))

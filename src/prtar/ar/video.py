@@ -11,17 +11,26 @@ light feed (``prtar.ar.lightsource``) both read from here.
 
 from __future__ import annotations
 
+import json
 import os
 import queue
+import signal
+import subprocess
+import tempfile
 import threading
 import time
 from collections.abc import Iterator
+from fractions import Fraction
 from pathlib import Path
 
+import cv2
+import imageio_ffmpeg
 import numpy as np
 
+from prtar import suffixes
 from prtar.checks import read_image
 from prtar.errors import PrtarError
+from prtar.fileio import atomic_path, atomic_write_bytes, atomic_write_image
 from prtar.suffixes import LDR_IMAGE as IMAGE_SUFFIXES  # frames OpenCV reads
 
 #: Frames decoded ahead by :class:`ThreadedSource` (and queued by :class:`ThreadedWriter`):
@@ -72,8 +81,6 @@ class FrameSource:
     live = False
 
     def __init__(self, source, fps: float | None = None):
-        import cv2
-
         self._cap = None
         self._first = None
         self._files: list[Path] = []
@@ -122,8 +129,6 @@ class FrameSource:
                 raise PrtarError("file not found", f)
 
     def _open(self, cap, message: str, path=None) -> None:
-        import cv2
-
         ok, first = cap.read() if cap.isOpened() else (False, None)
         if not ok:
             cap.release()
@@ -136,8 +141,6 @@ class FrameSource:
 
     def read(self) -> np.ndarray | None:
         """The next frame (RGB uint8), or None at the end."""
-        import cv2
-
         if self._cap is None:
             if self._next_file >= len(self._files):
                 return None
@@ -255,12 +258,6 @@ class H264Encoder:
         preset: str = ENCODE_PRESET,
         name=None,
     ):
-        import subprocess
-        import tempfile
-        from fractions import Fraction
-
-        import imageio_ffmpeg
-
         self.path = Path(path)
         self.name = self.path if name is None else Path(name)
         self.frames = 0
@@ -306,8 +303,6 @@ class H264Encoder:
 
     def _reason(self) -> str:
         """ffmpeg's last line on stderr, else how it ended (a signal: a file size limit)."""
-        import signal
-
         self._log.seek(0)
         lines = [t.strip() for t in self._log.read().decode(errors="replace").splitlines()]
         lines = [t for t in lines if t]
@@ -361,8 +356,6 @@ def decoded_frames(path) -> int:
     """How many frames the video at ``path`` holds, 0 where it does not open: its
     container's count, once its last frame decodes and none follows it (a file cut short,
     or with no index (moov atom), is 0 or its frames counted one by one)."""
-    import cv2
-
     cap = cv2.VideoCapture(str(path))
     try:
         if not cap.isOpened():
@@ -393,8 +386,6 @@ class VideoWriter:
     """
 
     def __init__(self, path, fps: float, size: tuple[int, int]):
-        from prtar import suffixes
-
         self.path, self.fps, self.size = Path(path), float(fps), tuple(int(s) for s in size)
         if suffixes.suffix(self.path) not in suffixes.VIDEO:
             allowed = ", ".join(sorted(suffixes.VIDEO))
@@ -407,8 +398,6 @@ class VideoWriter:
         self.codec = None
 
     def __enter__(self):
-        from prtar.fileio import atomic_path
-
         self._ctx = atomic_path(self.path)
         self._tmp = self._ctx.__enter__()
         try:
@@ -419,8 +408,6 @@ class VideoWriter:
         return self
 
     def _open(self, tmp) -> None:
-        import cv2
-
         w, h = self.size
         if w % 2 == 0 and h % 2 == 0:
             try:
@@ -437,8 +424,6 @@ class VideoWriter:
         self.codec = "mp4v"
 
     def write(self, rgb: np.ndarray) -> None:
-        import cv2
-
         if rgb.shape[1::-1] != self.size:
             raise ValueError(f"frame size {rgb.shape[1::-1]} ≠ video size {self.size}")
         if self._ffmpeg is not None:
@@ -546,16 +531,8 @@ class ThreadedWriter:
 
 def write_image(path, rgb: np.ndarray) -> None:
     """Write an RGB uint8 image (PNG/JPEG by suffix) atomically."""
-    import cv2
-
-    from prtar.fileio import atomic_write_image
-
     atomic_write_image(path, cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
 
 
 def write_json(path, obj) -> None:
-    import json
-
-    from prtar.fileio import atomic_write_bytes
-
     atomic_write_bytes(path, (json.dumps(obj, indent=1) + os.linesep).encode())

@@ -2,7 +2,8 @@
 
 One pass over (point, direction) pairs applies the tangent-plane, floor and
 bounding-sphere-cone rules and writes the rays left to cast as float32 arrays, which the
-numpy version built with several full-size temporaries (measured: as much CPU as Embree).
+numpy version built with several full-size temporaries (what that cost: docs/benchmarks.md,
+"Visibility precompute").
 """
 
 import numba

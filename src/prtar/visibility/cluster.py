@@ -37,8 +37,9 @@ from prtar.visibility import store
 from prtar.visibility.raycast import Occluder
 from prtar.visibility.rows import visibility_ssdf
 
-#: Points per task: large enough that the scheduler's ~1 ms per task is lost in the rays
-#: (4,096 vertices at R = 16 are ~1.5M rays, ~0.4 s), small enough to balance two workers.
+#: Points per task: large enough that the scheduler's per-task overhead is lost in the rays
+#: (4,096 vertices at R = 16 are ~1.5M rays: a quarter of 6R² directions each), small enough
+#: to balance two workers.
 TASK_POINTS = 4096
 
 #: The Embree scene of the mesh in use, per worker process: {digest: Occluder}.

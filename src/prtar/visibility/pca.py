@@ -5,9 +5,9 @@ X − μ = U Σ Wᵀ, the basis is the first K rows of Wᵀ and a row's coeffici
 (x − μ) Wᵀ_K. The SVD is randomized (Halko, Martinsson & Tropp 2011, alg. 4.4: a Gaussian
 sketch of K + OVERSAMPLE columns, then subspace iterations re-orthonormalised by
 CholeskyQR2), over row chunks, so X may be float16 and larger than the float32 working set.
-Subspace iterations: none while K ≤ FAST_COMPONENTS, one above — measured on the bunny's
-SSDFs, skipping the iteration leaves the K = 12 error unchanged (0.04825 vs 0.04824 rad) and
-halves the PCA time, but costs 4.5 % at K = 48 (0.0168 vs 0.0161 rad).
+Subspace iterations: none while K ≤ FAST_COMPONENTS, one above — at small K the sketch
+alone is as accurate and the iteration would double the PCA's passes over X; at large K it
+is not (the figures: docs/accuracy.md and docs/benchmarks.md, "Visibility precompute").
 
 X is any (n, D) float array, or anything with ``shape`` and row slices ``x[a:b]`` (an
 out-of-core :class:`prtar.visibility.store.RowStore`): every pass over X reads CHUNK_ROWS
@@ -35,14 +35,15 @@ MAX_COMPONENTS = 48
 #: Default error target: RMS SSDF error (radians), a third of the texel pitch at R = 32
 #: (0.049 rad at a face centre): more components pay under lamps and cost little under an
 #: overcast sky (docs/accuracy.md, "Figures behind the shading constants"; docs/validation.md,
-#: "Levers"). It gives K = 48 on both sample models; the GL cost is 4× the SSDF fetches of the
-#: old 0.05 (docs/benchmarks.md, "Real-time renderer").
+#: "Levers"). It gives K = 48 on both sample models; its GL cost: docs/benchmarks.md,
+#: "Real-time renderer".
 DEFAULT_ERROR_TARGET = 0.016
 OVERSAMPLE = 16
 POWER_ITERATIONS = 1
 #: Up to this K the sketch is used without a subspace iteration (module docstring).
 FAST_COMPONENTS = 24
-#: Rows converted to float32 at a time (256: a chunk stays in cache; 4096 was 1.5× slower).
+#: Rows converted to float32 at a time (256: a chunk stays in cache; larger chunks were
+#: slower: docs/benchmarks.md, "Visibility precompute").
 CHUNK_ROWS = 256
 #: Rows of the thin (n, l) blocks orthonormalised at a time (float64 copies of this many).
 ORTHO_ROWS = 1 << 14
@@ -122,7 +123,8 @@ def _transpose_times(x, mean, left):
 
 def _orthonormalise(y: np.ndarray) -> np.ndarray:
     """Orthonormal basis of y's columns by Cholesky-QR, twice (CholeskyQR2; LAPACK's
-    Householder QR is ~20× slower on these tall, thin blocks here).  (m, l) → (m, l) float32
+    Householder QR is much slower on these tall, thin blocks: docs/benchmarks.md, "Visibility
+    precompute").  (m, l) → (m, l) float32
 
     The Gram matrices are summed in float64 over row blocks and the triangular solve applied
     block by block, so beside the float32 result only a block is held in float64 (the (n, l)

@@ -14,7 +14,8 @@ origin is moved off the surface by ``OFFSET_FRACTION`` × the model's bounding-b
 along the normal when one is given (else along the ray), so that a vertex does not hit its
 own triangles.
 
-embreex's ``run`` holds the GIL (measured: two threads over chunks are slower than one), so
+embreex's ``run`` holds the GIL (so two threads over chunks gain nothing: docs/benchmarks.md,
+"Visibility precompute"), so
 ray casting runs in the calling thread and :mod:`prtar.visibility.precompute` overlaps it
 with the SSDF kernel, which releases the GIL, on the second core.
 """

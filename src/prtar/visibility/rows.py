@@ -17,8 +17,9 @@ from prtar.visibility.raycast import Occluder
 from prtar.visibility.ssdf import ssdf as ssdf_of
 
 #: SSDF worker threads beside the ray-casting thread. Two: the SSDF costs more CPU than the
-#: rays (measured 1.7× on the 5,734-vertex bunny), so on two cores the second worker takes
-#: the time the ray thread leaves (the kernel releases the GIL; Embree's calls do not).
+#: rays (how much more: docs/benchmarks.md, "Visibility precompute"), so on two cores the
+#: second worker takes the time the ray thread leaves (the kernel releases the GIL; Embree's
+#: calls do not).
 SSDF_WORKERS = 2
 #: Points per chunk (bounded memory: a chunk holds chunk × 6R² bools and float32s).
 CHUNK = 256

@@ -23,8 +23,7 @@ import numpy as np
 
 #: Share of the memory budget the SSDF matrix may take in memory; beyond it rows go to disk.
 #: The rest is for the mesh, the Embree scene, the PCA's (n, K + 16) float32 blocks and the
-#: interpreter (measured: the 1.5M-vertex bunny at R = 16 holds ~2 GB besides the rows,
-#: docs/scaling.md).
+#: interpreter (what they hold for the 1.5M-vertex bunny at R = 16: docs/scaling.md).
 IN_MEMORY_SHARE = 0.25
 #: Largest chunk file: big enough that the PCA's passes stream from disk at full speed, small
 #: enough that two open chunks (one being filled out of order, one being read) stay far below

@@ -3,11 +3,11 @@
 The diffuse term has two visibility models (``prtar.render.shading``, docs/method.md): the
 SSDF lookup per lobe (the thesis's model: sharp shadows, a half-space picture of what blocks
 a lobe) and the order-3 SH transfer vectors (Sloan 2002: exact ray-cast visibility, but only
-the light's lowest 9 SH coefficients). Each is right where the other is wrong. Measured on
-the sample models (docs/validation.md, "The hybrid split"), the SSDF model is 18–26 %
-(relative RMS over the vertices) off for a broad lobe (λ ≤ 2) — one distance to the nearest
-blocked direction cannot tell a small ear from a wall — where the SH transfer is within
-0.1–4 %; for lobes sharper than λ ≈ 8 the order is reversed. Where the crossover lies depends
+the light's lowest 9 SH coefficients). Each is right where the other is wrong: the SSDF
+model is far off for a broad lobe (λ ≤ 2) — one distance to the nearest blocked direction
+cannot tell a small ear from a wall — where the SH transfer is close; for lobes sharper than
+λ ≈ 8 the order is reversed (the errors on the sample models: docs/method.md, the hybrid
+diffuse; docs/validation.md, "Two fixes under this table"). Where the crossover lies depends
 on the object and on the lobe's elevation (the floor's horizon is a half-space, the SSDF's
 best case), and lobes' errors partly cancel, so no fixed threshold is right everywhere.
 
@@ -25,8 +25,8 @@ sharper than :data:`MAX_SHARPNESS` stay whole in the SSDF (the SH cannot hold th
 direction grid does not resolve them). The renderers then shade ``light.split(m)``
 (``prtar.lighting.light.Light.split``): numpy and GL the same light, so they agree.
 
-Cost per light: 5–20 ms on the bunny (512 vertices, ≤ 16 lobes), done once per light
-update, off the frame loop.
+Done once per light update, off the frame loop (its cost on the bunny, 512 vertices:
+docs/benchmarks.md, "Lighting", the live update).
 """
 
 from __future__ import annotations

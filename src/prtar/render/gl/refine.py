@@ -3,12 +3,12 @@
 One shading per pixel — even with its lobes widened by the normal's spread (specular AA) and
 its coverage multisampled — misses wherever the shading changes faster than the pixel:
 a lamp's highlight on triangles smaller than the pixel, a rim where one part of the object
-passes in front of another, the silhouette. Those pixels are a minority (5 % of the object's
-on a 640×480 view, 8–40 % at 256×192) but hold nearly all of the error against the
-supersampled reference (docs/accuracy.md, "Anti-aliasing"). :class:`RefinePass` finds them
-and shades them again on a regular ``FACTOR × FACTOR`` grid, exactly the reference's
-``samples=FACTOR`` positions (``layout.tile_clip``), without specular AA (the sub-samples
-are the footprint):
+passes in front of another, the silhouette. Those pixels are a minority of the object's
+but hold nearly all of the error against the supersampled reference (their share and the
+error: docs/accuracy.md, "Anti-aliasing"; docs/benchmarks.md, "The price of
+anti-aliasing"). :class:`RefinePass` finds them and shades them again on a regular
+``FACTOR × FACTOR`` grid, exactly the reference's ``samples=FACTOR`` positions
+(``layout.tile_clip``), without specular AA (the sub-samples are the footprint):
 
 1. statistics: the RMS colour of the object's pixels — exact sums of |c|² and of the covered
    pixels over blocks of the object's box, then over the blocks (no read-back);

@@ -210,8 +210,8 @@ class GLRenderer:
             raise
         points = self.objects.world_vertices
         #: what the depth range must enclose: the object and the floor receivers, as the
-        #: vertices of their convex hull (the same extremes for every camera, ~100× fewer
-        #: points: the per-frame depth range was 3.6 ms of numpy on the loop at load ~8)
+        #: vertices of their convex hull (the same extremes for every camera, far fewer
+        #: points; what that saves a frame: docs/benchmarks.md, "AR loop", the depth range)
         enclosed = np.vstack([points, self.floor.points]) if self.has_floor else points
         self._depth_points = layout.hull_vertices(enclosed)
         #: what a bounded frame must enclose: the corners of the object's bounding box

@@ -30,7 +30,8 @@ RING = (0.05, 0.17)
 #: Samples per side of the ring (×4 sides × 3 rows).
 RING_SAMPLES = 24
 #: A sample darker than this fraction of the bright end is taken as shadowed and dropped.
-#: The object's cast shadow darkens the paper by 10–60 %; noise (σ ≈ 1.5 levels) by ≤ 3 %.
+#: The object's cast shadow darkens the paper by more, sensor noise by less (the figures:
+#: docs/accuracy.md, "AR", exposure and white balance).
 SHADOW_REJECT = 0.9
 #: 8-bit levels at or above which a sample is saturated (its value is a lower bound).
 SATURATED = 250

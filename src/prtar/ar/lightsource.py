@@ -292,7 +292,7 @@ def cached_light(env: np.ndarray, lobes: int | None, source: dict):
     """``prtar.lighting.from_environment(env, lobes, source=source)``, kept on disk
     (``prtar.cache``, keyed by the map's bytes and the lighting code): a scene whose light
     is a still image, map or bracket set gets the same Light in a new process without the fit
-    and the prefilter (0.3–1 s of the first frame on 2 cores, docs/benchmarks.md "AR loop").
+    and the prefilter (their share of the first frame: docs/benchmarks.md, "AR loop").
 
     env : (H, 2H, 3) float32 equirect, the asset's local frame
     """

@@ -101,7 +101,7 @@ class _Signals:
     result is renamed into place from then on) and raises ``KeyboardInterrupt``, so that
     ``finally`` blocks run (temporary files go, an ffmpeg child gets its stdin closed). A
     library may swallow that exception (trimesh's optional imports catch ``BaseException``,
-    which made Ctrl-C in a command's first ~2 s do nothing): a watchdog raises it again every
+    which made Ctrl-C do nothing while a command's imports ran): a watchdog raises it again every
     half second until the command is gone — an exception set on the main thread
     (``PyThreadState_SetAsyncExc``), not a simulated signal, so that one still pending when the
     command ends can be withdrawn. A second signal removes what is pending and exits at once.

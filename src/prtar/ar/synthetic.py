@@ -74,7 +74,16 @@ def upward_irradiance(environment: np.ndarray) -> np.ndarray:
     Each pixel's weight is its exact cosine-weighted solid angle,
     Δφ ∫ max(0, cos θ) sin θ dθ = Δφ (sin² θ₁ − sin² θ₀)/2 over its row's θ range (upper
     hemisphere), so a constant sky of 1 gives exactly π.
-    environment : (H, W, 3) float  →  (3,) float
+
+    Parameters
+    ----------
+    environment : (H, W, 3) float
+        Equirectangular radiance, linear RGB.
+
+    Returns
+    -------
+    (3,) float
+        The irradiance E on an upward-facing surface, per channel.
     """
     h, w = environment.shape[:2]
     edges = np.minimum(np.pi * np.arange(h + 1) / h, np.pi / 2)
@@ -95,7 +104,21 @@ def floor_texture(extent: float = 2.0, ppm: float = 400.0, seed: int = 7) -> np.
     """Procedural wood planks over [−extent, extent]² as linear albedo.
 
     Planks 0.14 m wide along x, 1.1 m long with staggered joints, per-plank tone, grain from
-    smoothed noise stretched along the plank, dark 2 mm gaps.  returns : (n, n, 3) float32
+    smoothed noise stretched along the plank, dark 2 mm gaps.
+
+    Parameters
+    ----------
+    extent : float
+        Half-width of the textured square, metres.
+    ppm : float
+        Texels per metre.
+    seed : int
+        Seed of the plank tones and the grain noise.
+
+    Returns
+    -------
+    (n, n, 3) float32
+        Linear albedo, n = 2 · extent · ppm texels a side.
     """
     rng = np.random.default_rng(seed)
     n = int(round(2 * extent * ppm))
@@ -134,9 +157,23 @@ def _hash01(k: np.ndarray) -> np.ndarray:
 def paper_texture(target: MarkerTarget, ppm: float = 4000.0, margin: float = 0.25):
     """White paper (albedo 0.8) with the black marker (0.03) centred on it.
 
-    ppm : texels per metre (rounded so the marker's cell edges fall on texel boundaries)
-    margin : paper border each side, as a fraction of the marker size
-    returns : albedo (n, n, 3) float32, top-left corner (x0, y0) metres, exact ppm
+    Parameters
+    ----------
+    target : MarkerTarget
+        The marker printed on the sheet.
+    ppm : float
+        Texels per metre (rounded so the marker's cell edges fall on texel boundaries).
+    margin : float
+        Paper border each side, as a fraction of the marker size.
+
+    Returns
+    -------
+    albedo : (n, n, 3) float32
+        Linear albedo of the sheet.
+    corner : (2,) tuple of float
+        Its top-left corner (x0, y0), metres.
+    ppm : float
+        The texels per metre actually used.
     """
     cells = dictionary(target.dictionary).markerSize + 2  # bits + one border cell each side
     cell_px = max(int(round(target.size * ppm / cells)), 1)
@@ -158,15 +195,33 @@ def paper_texture(target: MarkerTarget, ppm: float = 4000.0, margin: float = 0.2
 class SyntheticSequence:
     """A rendered test sequence with its ground truth.
 
-    frames : list of (h, w, 3) uint8 sRGB RGB images
-    camera_matrix : (3, 3);  distortion : (5,) zeros
-    marker_to_camera : (n, 4, 4) true poses (world = marker frame, metres)
-    timestamps : (n,) seconds;  segments : (n,) "orbit" | "still" | "away"
-    marker_visible : (n,) bool — all four marker corners inside the image by ≥ 4 px
-    target : the marker;  environment : (H, W, 3) float32 HDRI in the world frame
-    irradiance : (3,) E on the floor;  exposure : radiance → display-linear factor
-    gains : (n, 3) the camera's per-frame gain on top of ``exposure`` (exposure and white
-    balance; ones when it never changes): frame i shows radiance × exposure × gains[i]
+    Attributes
+    ----------
+    frames : list of (h, w, 3) uint8
+        The sRGB RGB images.
+    camera_matrix : (3, 3) float
+        Pinhole intrinsics.
+    distortion : (5,) float
+        Lens distortion coefficients (zeros).
+    marker_to_camera : (n, 4, 4) float
+        True poses (world = marker frame, metres).
+    timestamps : (n,) float
+        Seconds.
+    segments : (n,) str
+        "orbit", "still" or "away".
+    marker_visible : (n,) bool
+        All four marker corners inside the image by ≥ 4 px.
+    target : MarkerTarget
+        The marker.
+    environment : (H, W, 3) float32
+        HDRI in the world frame.
+    irradiance : (3,) float
+        E on the floor.
+    exposure : float
+        Radiance → display-linear factor.
+    gains : (n, 3) float
+        The camera's per-frame gain on top of ``exposure`` (exposure and white balance;
+        ones when it never changes): frame i shows radiance × exposure × gains[i].
     """
 
     frames: list
@@ -195,8 +250,25 @@ class SyntheticSequence:
 def exposure_change(
     count: int, at: int, stops: float = 1.0, white_balance=(1.0, 1.0, 1.0)
 ) -> np.ndarray:
-    """Per-frame camera gains (count, 3): ones, then from frame ``at`` on 2^stops times the
-    per-channel ``white_balance`` (e.g. a camera that re-exposes and re-balances)."""
+    """Per-frame camera gains: ones, then from frame ``at`` on 2^stops times the per-channel
+    ``white_balance`` (e.g. a camera that re-exposes and re-balances).
+
+    Parameters
+    ----------
+    count : int
+        Frames.
+    at : int
+        First frame with the new gain.
+    stops : float
+        Exposure change, in stops.
+    white_balance : (3,) float
+        Per-channel factor of the new gain.
+
+    Returns
+    -------
+    (count, 3) float
+        The gains.
+    """
     gains = np.ones((int(count), 3))
     gains[int(at) :] = 2.0 ** float(stops) * np.asarray(white_balance, float)
     return gains
@@ -205,7 +277,19 @@ def exposure_change(
 def trajectory(n_orbit: int = 48, n_still: int = 16, n_away: int = 24):
     """Camera poses: a smooth partial orbit (azimuth −50°…+50°, elevation 35°…70°,
     0.45…0.6 m from the marker), a still segment, then a pan that takes the marker out of
-    view and back.  returns : poses (n, 4, 4) world_to_camera, segments (n,) str
+    view and back.
+
+    Parameters
+    ----------
+    n_orbit, n_still, n_away : int
+        Frames of each segment.
+
+    Returns
+    -------
+    poses : (n, 4, 4) float
+        world_to_camera of each frame, n = n_orbit + n_still + n_away.
+    segments : (n,) str
+        "orbit", "still" or "away".
     """
     poses, segments = [], []
     s = np.linspace(0.0, 1.0, n_orbit)
@@ -248,12 +332,39 @@ def generate(
 ) -> SyntheticSequence:
     """Render the ground-truth marker sequence.
 
-    environment : sample HDRI name or (H, W, 3) float map in the world frame
-    camera_matrix : (3, 3), default :func:`default_camera_matrix`
-    poses : (n, 4, 4) marker_to_camera, default :func:`trajectory`
-    noise : sensor noise σ in 8-bit sRGB levels;  blur : lens blur σ in pixels
-    progress : optional callable(i, n);  gains : (n, 3) per-frame camera gains
-    (:func:`exposure_change`), default ones
+    Parameters
+    ----------
+    environment : str or (H, W, 3) float
+        A sample HDRI name, or a map in the world frame.
+    target : MarkerTarget, optional
+        The marker (default ``MarkerTarget()``).
+    width, height : int
+        Image size, pixels.
+    camera_matrix : (3, 3) float, optional
+        Intrinsics, default :func:`default_camera_matrix`.
+    poses : (n, 4, 4) float, optional
+        marker_to_camera, default :func:`trajectory`.
+    segments : (n,) str, optional
+        Each frame's segment (default: all "orbit"; with the default poses, theirs).
+    fps : float
+        Frame rate of the timestamps.
+    supersample : int
+        Samples per pixel side.
+    noise : float
+        Sensor noise σ in 8-bit sRGB levels.
+    blur : float
+        Lens blur σ in pixels.
+    seed : int
+        Seed of the noise.
+    progress : callable(i, n), optional
+        Called after each frame.
+    gains : (n, 3) float, optional
+        Per-frame camera gains (:func:`exposure_change`), default ones.
+
+    Returns
+    -------
+    SyntheticSequence
+        The frames and their ground truth.
     """
     target = target or MarkerTarget()
     env = load_environment(environment) if isinstance(environment, str) else environment
@@ -333,9 +444,20 @@ def supersampled_matrix(camera_matrix: np.ndarray, factor: int) -> np.ndarray:
 class FloorScene:
     """What every frame of a sequence shares (textures premultiplied by E/π · exposure).
 
-    environment : (H, W, 3) linear;  exposure : display-linear per unit radiance;
-    floor : (h, w, 4) RGBA floor texture, floor_s : (3, 3) its texture → floor map;
-    paper : (h', w', 4) RGBA marker sheet, paper_s : (3, 3) its texture → floor map
+    Attributes
+    ----------
+    environment : (H, W, 3) float
+        Linear radiance.
+    exposure : float
+        Display-linear value per unit radiance.
+    floor : (h, w, 4) float
+        RGBA floor texture.
+    floor_s : (3, 3) float
+        Its texture → floor map.
+    paper : (h', w', 4) float
+        RGBA marker sheet.
+    paper_s : (3, 3) float
+        Its texture → floor map.
     """
 
     environment: np.ndarray
@@ -349,8 +471,34 @@ class FloorScene:
 def render_frame(
     pose, k, width, height, scene: FloorScene, supersample, blur, noise, rng, gain=None
 ) -> np.ndarray:
-    """One sRGB uint8 frame (h, w, 3) of the floor seen with ``pose`` (marker_to_camera);
-    ``gain`` (3,): the camera's exposure × white balance on top of ``scene.exposure``."""
+    """One sRGB frame of the floor seen with ``pose``.
+
+    Parameters
+    ----------
+    pose : (4, 4) float
+        marker_to_camera.
+    k : (3, 3) float
+        Intrinsics.
+    width, height : int
+        Image size, pixels.
+    scene : FloorScene
+        The textures and exposure.
+    supersample : int
+        Samples per pixel side.
+    blur : float
+        Lens blur σ, pixels.
+    noise : float
+        Sensor noise σ, 8-bit levels.
+    rng : numpy.random.Generator
+        Source of the noise.
+    gain : (3,) float, optional
+        The camera's exposure × white balance on top of ``scene.exposure``.
+
+    Returns
+    -------
+    (height, width, 3) uint8
+        The frame, sRGB.
+    """
     env, exposure = scene.environment, scene.exposure
     floor, floor_s, paper_rgba, paper_s = scene.floor, scene.floor_s, scene.paper, scene.paper_s
 
@@ -409,7 +557,21 @@ def fisheye_view(
     """The matching upward fisheye photo (equidistant, ``fov`` degrees): what a room camera
     at the marker would see of the same light (``prtar.lighting.environment_to_fisheye``).
 
-    returns : (size, size, 3) float32 linear radiance (0 outside the image circle)
+    Parameters
+    ----------
+    sequence_or_environment : SyntheticSequence or (H, W, 3) float
+        A sequence (its ``environment``) or an equirectangular map.
+    size : int
+        Image side, pixels.
+    fov : float
+        Field of view, degrees.
+    fisheye_to_marker : (4, 4) float, optional
+        The fisheye's pose in the marker frame (default: at the marker, looking up).
+
+    Returns
+    -------
+    (size, size, 3) float32
+        Linear radiance (0 outside the image circle).
     """
     env = getattr(sequence_or_environment, "environment", sequence_or_environment)
     return environment_to_fisheye(

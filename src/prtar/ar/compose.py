@@ -39,7 +39,18 @@ _DECODE, _ENCODE = _tables()
 
 
 def srgb8_to_linear(rgb: np.ndarray) -> np.ndarray:
-    """(h, w, 3) uint8 sRGB → float32 linear [0, 1] (exact, a 256-entry table)."""
+    """sRGB bytes to linear values (exact, a 256-entry table).
+
+    Parameters
+    ----------
+    rgb : (h, w, 3) uint8
+        sRGB image.
+
+    Returns
+    -------
+    (h, w, 3) float32
+        Linear values in [0, 1].
+    """
     rgb = np.asarray(rgb)
     if rgb.dtype != np.uint8:
         raise ValueError(f"expected uint8 sRGB, got {rgb.dtype}")
@@ -47,7 +58,18 @@ def srgb8_to_linear(rgb: np.ndarray) -> np.ndarray:
 
 
 def linear_to_srgb8(linear: np.ndarray) -> np.ndarray:
-    """float linear (h, w, 3) → uint8 sRGB (clipped to [0, 1]; via a 4096-level table)."""
+    """Linear values to sRGB bytes (clipped to [0, 1]; via a 4096-level table).
+
+    Parameters
+    ----------
+    linear : (h, w, 3) float
+        Linear image.
+
+    Returns
+    -------
+    (h, w, 3) uint8
+        sRGB image.
+    """
     x = np.asarray(linear, dtype=np.float32) * np.float32(ENCODE_LEVELS)
     index = np.clip(x, 0, ENCODE_LEVELS - 1).astype(np.int32)
     return _ENCODE[index]
@@ -69,9 +91,21 @@ def floor_axis_tables(floor_points: np.ndarray, floor_shape, samples: int = FLOO
     """The receivers' grid index along each axis, sampled uniformly between the first and
     the last receiver (``prtar.render.shading.floor_grid_coords``, the reference's map).
 
-    floor_points : (gy·gx, 3) row-major;  returns : lo (2,), hi (2,) metres (x, y of the first
-    and last receivers), index (samples, 2) float: column at x = lo + t (hi − lo) in [:, 0],
-    row at that y in [:, 1], t = 0 … 1
+    Parameters
+    ----------
+    floor_points : (gy·gx, 3) float
+        The receivers, row-major.
+    floor_shape : (2,) int
+        (gy, gx).
+    samples : int
+        Table entries per axis.
+
+    Returns
+    -------
+    lo, hi : (2,) float
+        x, y of the first and last receivers, metres.
+    index : (samples, 2) float
+        Column at x = lo + t (hi − lo) in [:, 0], row at that y in [:, 1], t = 0 … 1.
     """
     points = np.asarray(floor_points, dtype=float)
     gy, gx = (int(v) for v in floor_shape)
@@ -92,7 +126,12 @@ class FloorLookup:
     grid index found from two per-axis tables (``prtar.render.shading.floor_grid_coords``
     sampled ``FLOOR_AXIS_SAMPLES`` times), then the same ratio grid texture is read.
 
-    ctx : the renderer's context;  floor : its ``prtar.render.gl.floor.FloorPass``
+    Parameters
+    ----------
+    ctx : moderngl.Context
+        The renderer's context.
+    floor : prtar.render.gl.floor.FloorPass
+        Its floor pass (the receivers and their ratio grid texture).
     """
 
     def __init__(self, ctx, floor):
@@ -112,9 +151,24 @@ class FloorLookup:
 
     @staticmethod
     def pixel_to_floor(camera_matrix, world_to_camera) -> np.ndarray:
-        """(3, 3): OpenCV pixel (u, v, 1) → world floor point (x, y, 1) up to scale, positive
-        in the third coordinate in front of the camera. A floor point (x, y, 0) is seen at
-        K [r1 r2 t] (x, y, 1)ᵀ, whose third coordinate is its depth."""
+        """The homography from OpenCV pixels to the world floor.
+
+        A floor point (x, y, 0) is seen at K [r1 r2 t] (x, y, 1)ᵀ, whose third coordinate is
+        its depth.
+
+        Parameters
+        ----------
+        camera_matrix : (3, 3) float
+            Intrinsics K.
+        world_to_camera : (4, 4) float
+            The camera's pose.
+
+        Returns
+        -------
+        (3, 3) float
+            Pixel (u, v, 1) → world floor point (x, y, 1) up to scale, positive in the third
+            coordinate in front of the camera.
+        """
         m = np.asarray(world_to_camera, dtype=float)[:3][:, [0, 1, 3]]
         return np.linalg.inv(np.asarray(camera_matrix, dtype=float) @ m)
 
@@ -128,8 +182,16 @@ class GLComposite:
     floor are; elsewhere the output is the frame itself), read back that box once (or show
     the target's ``texture`` in a window without reading it at all).
 
-    lens : a ``prtar.ar.lens`` map (render on a larger undistorted canvas, warp here)
-    floor : a :class:`FloorLookup` (the floor ratio computed here, no floor pass), or None
+    Parameters
+    ----------
+    ctx : moderngl.Context
+        The renderer's context.
+    width, height : int
+        The frame's size, pixels.
+    lens : prtar.ar.lens.LensMap, optional
+        Render on a larger undistorted canvas, warp here.
+    floor : FloorLookup, optional
+        The floor ratio computed here (no floor pass).
     """
 
     def __init__(self, ctx, width: int, height: int, lens=None, floor=None):
@@ -232,26 +294,55 @@ class GLComposite:
 class Compositor:
     """Renders ``asset`` with ``material`` and ``light`` into frames of one size.
 
-    renderer : a ``prtar.render.backend.Renderer`` made for the canvas (:attr:`render_size`),
-        or its kind for ``backend.open_renderer``: "auto" (OpenGL when a headless context
-        works, else numpy), "gl" or "numpy"
-    exposure : scalar or (3,) radiance → display-linear (``prtar.ar.exposure`` measures it)
-    distortion : OpenCV coefficients of the camera; the object is rendered undistorted on a
-        larger canvas and warped into the distorted image (``prtar.ar.lens``)
-    gl_composite : with the GL renderer, composite in a GL pass and read back the 8-bit
-        result once, instead of reading the float targets and compositing in numpy
-    bounded : with ``gl_composite``, render, composite and read back only inside the
-        projected bounds of the object and its floor (``GLRenderer.draw(bounded=True)``)
-    floor_lookup : with ``gl_composite``, the floor ratio computed in the composite pass
-        (:class:`FloorLookup`) instead of by the renderer's floor pass
-    preset : the renderer's settings (``prtar.render.settings``); None: the camera-rate
-        preset for the device and ``samples`` (``settings.camera_rate``)
-    max_components : the frame budget in SSDF components over the preset's (None: all;
-        "auto": the preset's own)
-    floor_albedo, bounces : the real floor's albedo (global illumination,
-        ``prtar.render.indirect``; None: the direct light alone; :meth:`set_floor_albedo`
-        changes it) and the bounces gathered (None: the preset's)
     ``timings`` holds the last frame's render / readback / composite seconds.
+
+    Parameters
+    ----------
+    asset : prtar.visibility.Asset
+        The precomputed object.
+    material : prtar.materials.Material
+        Its material.
+    light : prtar.lighting.Light
+        The light.
+    width, height : int
+        The frames' size, pixels.
+    camera_matrix : (3, 3) float
+        The camera's intrinsics.
+    exposure : float or (3,) float
+        Radiance → display-linear (``prtar.ar.exposure`` measures it).
+    renderer : prtar.render.backend.Renderer or str
+        A renderer made for the canvas (:attr:`render_size`), or its kind for
+        ``backend.open_renderer``: "auto" (OpenGL when a headless context works, else
+        numpy), "gl" or "numpy".
+    samples : int
+        Coverage samples per pixel of the camera-rate preset.
+    ctx : moderngl.Context, optional
+        A GL context to render on.
+    diffuse : str
+        Where the diffuse term is shaded ("pixel" or "vertex").
+    distortion : (k,) float, optional
+        OpenCV coefficients of the camera; the object is rendered undistorted on a larger
+        canvas and warped into the distorted image (``prtar.ar.lens``).
+    gl_composite : bool
+        With the GL renderer, composite in a GL pass and read back the 8-bit result once,
+        instead of reading the float targets and compositing in numpy.
+    bounded : bool
+        With ``gl_composite``, render, composite and read back only inside the projected
+        bounds of the object and its floor (``GLRenderer.draw(bounded=True)``).
+    floor_lookup : bool
+        With ``gl_composite``, the floor ratio computed in the composite pass
+        (:class:`FloorLookup`) instead of by the renderer's floor pass.
+    max_components : int, None or "auto"
+        The frame budget in SSDF components over the preset's (None: all; "auto": the
+        preset's own).
+    preset : prtar.render.settings.Preset, optional
+        The renderer's settings; None: the camera-rate preset for the device and
+        ``samples`` (``settings.camera_rate``).
+    floor_albedo : float or (3,) float, optional
+        The real floor's albedo (global illumination, ``prtar.render.indirect``; None: the
+        direct light alone; :meth:`set_floor_albedo` changes it).
+    bounces : int, optional
+        The bounces gathered (None: the preset's).
     """
 
     def __init__(
@@ -372,9 +463,21 @@ class Compositor:
         """GL composite pass only: render and composite into ``composite_texture`` (a
         window shows it without a read-back).
 
-        still : render with the GL renderer's own defaults — ``prtar render``'s: anti-aliased
-        with the adaptive supersampling, per-pixel diffuse, every SSDF component — instead of
-        the camera-rate settings (a paused frame; that renderer is made at the first call)
+        Parameters
+        ----------
+        rgb : (h, w, 3) uint8
+            The camera frame.
+        local_to_camera : (4, 4) float
+            The object's pose in the camera.
+        exposure : float or (3,) float, optional
+            This frame's exposure (default: the compositor's).
+        shadow : bool
+            False leaves the background undarkened (no cast shadow).
+        still : bool
+            Render with the GL renderer's own defaults — ``prtar render``'s: anti-aliased
+            with the adaptive supersampling, per-pixel diffuse, every SSDF component —
+            instead of the camera-rate settings (a paused frame; that renderer is made at
+            the first call).
         """
         if self._composite is None:
             raise PrtarError("draw() needs the GL renderer with gl_composite")
@@ -445,10 +548,23 @@ class Compositor:
     def frame(
         self, rgb: np.ndarray, local_to_camera: np.ndarray | None, exposure=None, shadow=True
     ):
-        """Composite one camera frame (RGB uint8); unchanged when there is no pose.
+        """Composite one camera frame; unchanged when there is no pose.
 
-        exposure : this frame's (3,) or scalar exposure (default: the compositor's)
-        shadow : False leaves the background undarkened (no cast shadow)
+        Parameters
+        ----------
+        rgb : (h, w, 3) uint8
+            The camera frame, RGB.
+        local_to_camera : (4, 4) float or None
+            The object's pose in the camera; None: the frame is returned as it is.
+        exposure : float or (3,) float, optional
+            This frame's exposure (default: the compositor's).
+        shadow : bool
+            False leaves the background undarkened (no cast shadow).
+
+        Returns
+        -------
+        (h, w, 3) uint8
+            The composite.
         """
         self.timings = {"render": 0.0, "readback": 0.0, "composite": 0.0}
         if local_to_camera is None:

@@ -50,9 +50,21 @@ def resolution_for(resolution: int) -> int:
 
 
 def asset_arrays(weights, stride: int = STRIDE) -> dict:
-    """The asset's fields of a weight matrix (CSR (n, cells + 1), or None: an asset without
-    the floor bounce).  →  floor_bounce_indptr (n + 1,) int64, floor_bounce_indices (z,)
-    int32, floor_bounce_weights (z,) float32, floor_bounce_stride"""
+    """The asset's fields of a floor-bounce weight matrix.
+
+    Parameters
+    ----------
+    weights : scipy.sparse.csr_matrix (n, cells + 1) or None
+        The weights; None: an asset without the floor bounce.
+    stride : int
+        Receivers per floor cell along each axis.
+
+    Returns
+    -------
+    dict
+        ``floor_bounce_indptr`` (n + 1,) int64, ``floor_bounce_indices`` (z,) int32,
+        ``floor_bounce_weights`` (z,) float32 and ``floor_bounce_stride``.
+    """
     if weights is None:
         return {}
     weights = weights.tocsr()
@@ -68,7 +80,26 @@ def asset_arrays(weights, stride: int = STRIDE) -> dict:
 
 
 def weight_matrix(indptr, indices, weights, floor_shape, stride: int = STRIDE):
-    """The CSR matrix of an asset's arrays (:func:`asset_arrays`).  →  (n, cells + 1)"""
+    """The CSR matrix of an asset's arrays (:func:`asset_arrays`).
+
+    Parameters
+    ----------
+    indptr : (n + 1,) int
+        CSR row pointers.
+    indices : (z,) int
+        Column (cell) indices.
+    weights : (z,) float
+        The weights.
+    floor_shape : (2,) int
+        The receiver grid (gy, gx).
+    stride : int
+        Receivers per floor cell along each axis.
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix (n, cells + 1)
+        The weight matrix (the last column: the cell beyond the grid).
+    """
     cy, cx = cell_shape(floor_shape, stride)
     n = len(indptr) - 1
     return sparse.csr_matrix(
@@ -82,12 +113,24 @@ def weight_matrix(indptr, indices, weights, floor_shape, stride: int = STRIDE):
 
 
 def object_arrays(object_weights, floor_object_weights) -> dict:
-    """The asset's fields of the object's interreflection weights F (CSR (n, n)) and of the
-    receivers' weights G (CSR (p, n)), each None when not computed.
+    """The asset's fields of the object's interreflection weights F and of the receivers'
+    weights G.
 
-    →  object_bounce_indptr (n + 1,) int64, object_bounce_indices (z,) uint16 (int32 beyond
-    65,536 vertices), object_bounce_weights (z,) float16 (a ray's weight is ≥ 1e-4 sr at the
-    bounce grids' R, well inside float16's normal range), and floor_object_* the same for G"""
+    Parameters
+    ----------
+    object_weights : scipy.sparse.csr_matrix (n, n) or None
+        F; None when not computed.
+    floor_object_weights : scipy.sparse.csr_matrix (p, n) or None
+        G; None when not computed.
+
+    Returns
+    -------
+    dict
+        ``object_bounce_indptr`` (n + 1,) int64, ``object_bounce_indices`` (z,) uint16
+        (int32 beyond 65,536 vertices), ``object_bounce_weights`` (z,) float16 (a ray's
+        weight is ≥ 1e-4 sr at the bounce grids' R, well inside float16's normal range), and
+        ``floor_object_*`` the same for G.
+    """
     out = {}
     for prefix, matrix in (
         ("object_bounce", object_weights),
@@ -105,7 +148,24 @@ def object_arrays(object_weights, floor_object_weights) -> dict:
 
 
 def vertex_matrix(indptr, indices, weights, vertices: int):
-    """The CSR matrix of :func:`object_arrays`' arrays.  →  (rows, vertices) float32"""
+    """The CSR matrix of :func:`object_arrays`' arrays.
+
+    Parameters
+    ----------
+    indptr : (rows + 1,) int
+        CSR row pointers.
+    indices : (z,) int
+        Vertex indices.
+    weights : (z,) float
+        The weights.
+    vertices : int
+        Columns.
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix (rows, vertices) float32
+        The weight matrix.
+    """
     return sparse.csr_matrix(
         (
             np.asarray(weights, np.float32),
@@ -124,7 +184,20 @@ def cell_shape(floor_shape, stride: int = STRIDE) -> tuple[int, int]:
 
 
 def cell_of_receivers(floor_shape, stride: int = STRIDE) -> np.ndarray:
-    """The floor cell of each receiver, row-major.  →  (gy·gx,) int64 in [0, cy·cx)"""
+    """The floor cell of each receiver, row-major.
+
+    Parameters
+    ----------
+    floor_shape : (2,) int
+        The receiver grid (gy, gx).
+    stride : int
+        Receivers per floor cell along each axis.
+
+    Returns
+    -------
+    (gy·gx,) int64
+        Cell indices in [0, cy·cx).
+    """
     gy, gx = (int(v) for v in floor_shape)
     _, cx = cell_shape(floor_shape, stride)
     rows, cols = np.meshgrid(np.arange(gy), np.arange(gx), indexing="ij")
@@ -153,8 +226,21 @@ def hit_cells(
     """The floor cell of floor points: their nearest receiver's, or cy·cx (the cell
     beyond the grid) outside it.
 
-    hits : (m, 2 or 3) floor points (x, y[, 0]);  floor_points : (gy·gx, 3) row-major
-    returns : (m,) int64
+    Parameters
+    ----------
+    hits : (m, 2) or (m, 3) float
+        Floor points (x, y[, 0]).
+    floor_points : (gy·gx, 3) float
+        The receivers, row-major.
+    floor_shape : (2,) int
+        The receiver grid (gy, gx).
+    stride : int
+        Receivers per floor cell along each axis.
+
+    Returns
+    -------
+    (m,) int64
+        Cell indices in [0, cy·cx].
     """
     gy, gx = (int(v) for v in floor_shape)
     cy, cx = cell_shape(floor_shape, stride)
@@ -168,7 +254,17 @@ def hit_cells(
 def lower_directions(resolution: int) -> tuple[np.ndarray, np.ndarray]:
     """The grid directions below the horizon and their solid angles.
 
-    →  indices (l,) int64 into the flat grid, solid angles (l,) float64
+    Parameters
+    ----------
+    resolution : int
+        The cube grid's R.
+
+    Returns
+    -------
+    indices : (l,) int64
+        Into the flat grid (6R² directions).
+    solid_angles : (l,) float64
+        Their solid angles, sr.
     """
     directions = grids.cube_directions(resolution).reshape(-1, 3)
     index = np.flatnonzero(directions[:, 2] < 0)

@@ -62,7 +62,15 @@ def square_object_points(size: float) -> np.ndarray:
     """Corners of a square marker of side ``size`` metres in the order
     ``SOLVEPNP_IPPE_SQUARE`` requires: (−s/2, s/2), (s/2, s/2), (s/2, −s/2), (−s/2, −s/2).
 
-    returns : (4, 3) float64
+    Parameters
+    ----------
+    size : float
+        Side, metres.
+
+    Returns
+    -------
+    (4, 3) float64
+        The corners (z = 0).
     """
     h = 0.5 * float(size)
     return np.array([[-h, h, 0.0], [h, h, 0.0], [h, -h, 0.0], [-h, -h, 0.0]])
@@ -72,11 +80,18 @@ def square_object_points(size: float) -> np.ndarray:
 class MarkerTarget:
     """What to track: one square marker, or a grid board of markers.
 
-    dictionary : name (``4x4_50``, ``apriltag_36h11`` …)
-    marker_id : the single marker's id, or the grid's first id
-    size : marker side, metres
-    grid : (cols, rows) for a ``cv2.aruco.GridBoard``, or None for a single marker
-    separation : gap between grid markers, metres
+    Attributes
+    ----------
+    dictionary : str
+        The dictionary's name (``4x4_50``, ``apriltag_36h11`` …).
+    marker_id : int
+        The single marker's id, or the grid's first id.
+    size : float
+        Marker side, metres.
+    grid : (2,) tuple of int or None
+        (cols, rows) for a ``cv2.aruco.GridBoard``, or None for a single marker.
+    separation : float
+        Gap between grid markers, metres.
     """
 
     dictionary: str = DEFAULT_DICTIONARY
@@ -92,7 +107,13 @@ class MarkerTarget:
 
     @property
     def ids(self) -> np.ndarray:
-        """Marker ids that belong to the target.  returns : (k,) int"""
+        """Marker ids that belong to the target.
+
+        Returns
+        -------
+        (k,) int
+            The ids.
+        """
         count = 1 if self.grid is None else self.grid[0] * self.grid[1]
         return np.arange(self.marker_id, self.marker_id + count)
 
@@ -101,7 +122,12 @@ class MarkerTarget:
         :func:`square_object_points`.
 
         A grid board is centred, +Y up, +Z up (OpenCV's board frame has y down and z into
-        the board; it is turned 180° about x).  returns : {id: (4, 3) float64}
+        the board; it is turned 180° about x).
+
+        Returns
+        -------
+        dict of int to (4, 3) float64
+            Each marker id's corners.
         """
         if self.grid is None:
             return {self.marker_id: square_object_points(self.size)}
@@ -177,10 +203,20 @@ _LINEARIZE = _srgb_to_linear_table()
 
 
 def to_gray(image: np.ndarray, linearize: bool = True) -> np.ndarray:
-    """8-bit grey from an RGB ``(h, w, 3)`` or grey ``(h, w)`` uint8 image.
+    """8-bit grey from an RGB or grey image.
 
-    linearize : undo the sRGB encoding (so edges are where the light steps, not where the
-    encoded values do)
+    Parameters
+    ----------
+    image : (h, w, 3) or (h, w) uint8
+        RGB or grey, sRGB-encoded.
+    linearize : bool
+        Undo the sRGB encoding (so edges are where the light steps, not where the encoded
+        values do).
+
+    Returns
+    -------
+    (h, w) uint8
+        The grey image.
     """
     image = np.asarray(image)
     if image.ndim == 3 and image.shape[2] in (3, 4):
@@ -196,8 +232,21 @@ def to_gray(image: np.ndarray, linearize: bool = True) -> np.ndarray:
 def detect(image: np.ndarray, detector, linearize: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """Detect markers.
 
-    image : (h, w, 3) RGB or (h, w) grey uint8 (sRGB-encoded, as cameras deliver)
-    returns : corners (k, 4, 2) float64 pixels (OpenCV order), ids (k,) int
+    Parameters
+    ----------
+    image : (h, w, 3) or (h, w) uint8
+        RGB or grey, sRGB-encoded (as cameras deliver).
+    detector : cv2.aruco.ArucoDetector
+        From :func:`make_detector`.
+    linearize : bool
+        Detect on the linearised grey image (:func:`to_gray`).
+
+    Returns
+    -------
+    corners : (k, 4, 2) float64
+        Pixels, OpenCV's corner order.
+    ids : (k,) int
+        The markers' ids.
     """
     corners, ids, _ = detector.detectMarkers(to_gray(image, linearize))
     if ids is None or len(ids) == 0:
@@ -206,7 +255,24 @@ def detect(image: np.ndarray, detector, linearize: bool = True) -> tuple[np.ndar
 
 
 def marker_image(dictionary_name: str, marker_id: int, pixels: int, border_bits: int = 1):
-    """The printable marker (black bits, no white margin).  returns : (pixels, pixels) uint8"""
+    """The printable marker (black bits, no white margin).
+
+    Parameters
+    ----------
+    dictionary_name : str
+        The dictionary (``4x4_50`` …).
+    marker_id : int
+        The marker's id.
+    pixels : int
+        Image side.
+    border_bits : int
+        Width of the black border, in bits.
+
+    Returns
+    -------
+    (pixels, pixels) uint8
+        The marker image.
+    """
     d = dictionary(dictionary_name)
     if not 0 <= marker_id < d.bytesList.shape[0]:
         raise PrtarError(

@@ -19,8 +19,14 @@ from embreex.mesh_construction import TriangleMesh
 class Hits:
     """First hits of n rays on a mesh.
 
-    triangle : (n,) int (−1 = miss);  barycentric : (n, 3) float (weights of v0, v1, v2);
-    distance : (n,) float (inf on a miss)
+    Attributes
+    ----------
+    triangle : (n,) int
+        The triangle hit (−1 = miss).
+    barycentric : (n, 3) float
+        Weights of v0, v1, v2.
+    distance : (n,) float
+        Along the ray (inf on a miss).
     """
 
     triangle: np.ndarray
@@ -35,7 +41,12 @@ class Hits:
 class MeshIntersector:
     """An Embree scene over one triangle mesh, built once and queried many times.
 
-    vertices : (n, 3) float;  faces : (f, 3) int
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        Vertex positions.
+    faces : (f, 3) int
+        Triangles' vertex indices.
     """
 
     def __init__(self, vertices: np.ndarray, faces: np.ndarray):
@@ -49,7 +60,18 @@ class MeshIntersector:
         self._mesh = TriangleMesh(self.scene, np.ascontiguousarray(vertices[faces]))
 
     def intersect(self, origins: np.ndarray, directions: np.ndarray) -> Hits:
-        """First hit along each ray (t > 0).  origins, directions : (n, 3) float"""
+        """First hit along each ray (t > 0).
+
+        Parameters
+        ----------
+        origins, directions : (n, 3) float
+            The rays.
+
+        Returns
+        -------
+        Hits
+            The first hits.
+        """
         o = np.ascontiguousarray(origins, dtype=np.float32)
         d = np.ascontiguousarray(directions, dtype=np.float32)
         res = self.scene.run(o, d, query="INTERSECT", output=1)
@@ -62,7 +84,18 @@ class MeshIntersector:
         return Hits(tri, bary, dist)
 
     def occluded(self, origins: np.ndarray, directions: np.ndarray) -> np.ndarray:
-        """Whether each ray (t > 0) hits the mesh at all.  → (n,) bool"""
+        """Whether each ray (t > 0) hits the mesh at all.
+
+        Parameters
+        ----------
+        origins, directions : (n, 3) float
+            The rays.
+
+        Returns
+        -------
+        (n,) bool
+            True where the ray hits.
+        """
         o = np.ascontiguousarray(origins, dtype=np.float32)
         d = np.ascontiguousarray(directions, dtype=np.float32)
         return self.scene.run(o, d, query="OCCLUDED") >= 0
@@ -71,8 +104,17 @@ class MeshIntersector:
 def floor_hits(origins: np.ndarray, directions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Where rays meet the floor z = 0 in front of their origin.
 
+    Parameters
+    ----------
     origins, directions : (n, 3) float
-    returns : points (n, 3) (NaN where missed), distance (n,) (inf where missed)
+        The rays.
+
+    Returns
+    -------
+    points : (n, 3) float
+        The floor points (NaN where missed).
+    distance : (n,) float
+        Along the ray (inf where missed).
     """
     o = np.asarray(origins, dtype=float)
     d = np.asarray(directions, dtype=float)
@@ -86,8 +128,23 @@ def floor_hits(origins: np.ndarray, directions: np.ndarray) -> tuple[np.ndarray,
 
 
 def interpolate(values: np.ndarray, faces: np.ndarray, hits: Hits) -> np.ndarray:
-    """Barycentric interpolation of per-vertex ``values (n, c)`` at the hit points of rays
-    that hit (``hits.hit``).  returns : (m, c) for the m hitting rays"""
+    """Barycentric interpolation of per-vertex values at the hit points of the rays that
+    hit (``hits.hit``).
+
+    Parameters
+    ----------
+    values : (n, c) float
+        Per-vertex values.
+    faces : (f, 3) int
+        Triangles' vertex indices.
+    hits : Hits
+        The rays' hits.
+
+    Returns
+    -------
+    (m, c) float
+        The values at the m hitting rays.
+    """
     sel = hits.hit
     corners = np.asarray(faces)[hits.triangle[sel]]  # (m, 3)
     values = np.asarray(values)
@@ -107,8 +164,21 @@ def plane_barycentric(
     """Barycentrics where rays meet the *plane* of given triangles, extrapolated outside them
     (what a rasteriser's perspective-correct interpolants give a helper pixel of the quad).
 
-    vertices : (n, 3);  faces : (f, 3);  triangle : (m,) int;  origins, directions : (m, 3)
-    returns : (m, 3) float weights of v0, v1, v2 (NaN where a ray is parallel to the plane)
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        Vertex positions.
+    faces : (f, 3) int
+        Triangles' vertex indices.
+    triangle : (m,) int
+        The triangle of each ray.
+    origins, directions : (m, 3) float
+        The rays.
+
+    Returns
+    -------
+    (m, 3) float
+        Weights of v0, v1, v2 (NaN where a ray is parallel to the plane).
     """
     corners = np.asarray(vertices, dtype=float)[np.asarray(faces)[triangle]]  # (m, 3, 3)
     v0 = corners[:, 0]

@@ -22,7 +22,15 @@ from prtar.render.shading import SSDF_GRADIENT_COMPONENTS
 def pack_rgba(channels: np.ndarray) -> np.ndarray:
     """Group channels four at a time for RGBA float textures, zero-padding the last group.
 
-    channels : (c, ...) float  →  (ceil(c / 4), ..., 4) float32
+    Parameters
+    ----------
+    channels : (c, ...) float
+        The channels, first axis.
+
+    Returns
+    -------
+    (ceil(c / 4), ..., 4) float32
+        The groups.
     """
     channels = np.asarray(channels, dtype=np.float32)
     c = channels.shape[0]
@@ -36,7 +44,17 @@ def pack_rgba(channels: np.ndarray) -> np.ndarray:
 def cube_maps(values: np.ndarray, resolution: int) -> np.ndarray:
     """Flat direction-grid values → RGBA cube maps, four channels per map.
 
-    values : (c, 6R²) float (e.g. the SSDF basis)  →  (ceil(c / 4), 6, R, R, 4) float32
+    Parameters
+    ----------
+    values : (c, 6R²) float
+        Values on the direction grid (e.g. the SSDF basis).
+    resolution : int
+        The grid's R.
+
+    Returns
+    -------
+    (ceil(c / 4), 6, R, R, 4) float32
+        The cube maps.
     """
     values = np.asarray(values, dtype=np.float32)
     r = int(resolution)
@@ -51,7 +69,17 @@ def basis_maps(basis: np.ndarray, resolution: int) -> np.ndarray:
     the programs declare ``ssdf_at_basis0`` for it too (``objects.coefficient_groups``) and a
     sampler left without a texture reads another unit's (WebGL then refuses the draw).
 
-    returns : (max(1, ceil(K / 4)), 6, R, R, 4) float32
+    Parameters
+    ----------
+    basis : (K, 6R²) float
+        The basis.
+    resolution : int
+        The grid's R.
+
+    Returns
+    -------
+    (max(1, ceil(K / 4)), 6, R, R, 4) float32
+        The cube maps.
     """
     basis = np.asarray(basis, dtype=np.float32)
     if len(basis) == 0:
@@ -75,7 +103,21 @@ def opencv_to_clip(
         ndc_x = 2 (u + ½) / W − 1,   ndc_y = 2 (v + ½) / H − 1,
         ndc_z = (f + n)/(f − n) − 2 f n / ((f − n) z)   (−1 at z = n, +1 at z = f).
 
-    K : (3, 3);  world_to_camera : (4, 4)  →  (4, 4) float64, acting on column vectors
+    Parameters
+    ----------
+    K : (3, 3) float
+        OpenCV intrinsics.
+    world_to_camera : (4, 4) float
+        The camera's pose.
+    width, height : int
+        Image size W, H, pixels.
+    near, far : float
+        Clip distances n, f.
+
+    Returns
+    -------
+    (4, 4) float64
+        World → clip, acting on column vectors.
     """
     K = np.asarray(K, dtype=float)
     fx, s, cx = K[0]
@@ -154,7 +196,17 @@ def pad_cube_border(cube: np.ndarray, out: np.ndarray | None = None) -> np.ndarr
     """``prtar.lighting.envmap._pad_cube`` (the CPU lookup's seam padding), which computes
     only the one-texel border (~4R lookups per face), so a live light's update stays cheap.
 
-    cube : (6, R, R, C)  →  (6, R + 2, R + 2, C) float32 (written into ``out`` if given)
+    Parameters
+    ----------
+    cube : (6, R, R, C) float
+        The faces.
+    out : (6, R + 2, R + 2, C) float32, optional
+        Written into if given.
+
+    Returns
+    -------
+    (6, R + 2, R + 2, C) float32
+        The padded faces.
     """
     return _pad_cube(cube, out)
 
@@ -170,9 +222,23 @@ def level_layers(
     level i = the i-th *smallest* sharpness, P = max R_l + 2; a level of resolution R uses the
     top-left (R + 2)² texels.
 
-    levels : list of (6, R_l, R_l, 3);  sharpness : (L,);  out : a stack to reuse
-    returns : stack (6L, P, P, 4) float32, order (L,) (stack level i = input level order[i]),
-              resolution (L,) R per stack level
+    Parameters
+    ----------
+    levels : list of (6, R_l, R_l, 3) float
+        The prefiltered levels.
+    sharpness : (L,) float
+        Their sharpness.
+    out : (6L, P, P, 4) float32, optional
+        A stack to reuse.
+
+    Returns
+    -------
+    stack : (6L, P, P, 4) float32
+        The layers.
+    order : (L,) int
+        Stack level i = input level order[i].
+    resolution : (L,) int
+        R per stack level.
     """
     sharpness = np.asarray(sharpness, dtype=float)
     order = np.argsort(sharpness)
@@ -211,11 +277,24 @@ def glsl_matrix(matrix: np.ndarray) -> tuple[float, ...]:
 def tile_clip(clip: np.ndarray, box, width: int, height: int) -> np.ndarray:
     """World → clip of the same camera for a viewport showing only ``box`` of the image.
 
-    clip : (4, 4) world → clip of the whole ``width`` × ``height`` image;  box : (x, y, w, h)
-    framebuffer pixels. The returned matrix maps ``box`` onto the whole viewport, so a target
-    of ``f·w`` × ``f·h`` texels puts its texel centres at the image positions
-    ``x + (i + ½)/f``, ``y + (j + ½)/f`` (an ``f × f`` regular grid in each pixel, the
-    reference's ``sample_offsets(f)``).  →  (4, 4) float64
+    The returned matrix maps ``box`` onto the whole viewport, so a target of ``f·w`` ×
+    ``f·h`` texels puts its texel centres at the image positions ``x + (i + ½)/f``,
+    ``y + (j + ½)/f`` (an ``f × f`` regular grid in each pixel, the reference's
+    ``sample_offsets(f)``).
+
+    Parameters
+    ----------
+    clip : (4, 4) float
+        World → clip of the whole ``width`` × ``height`` image.
+    box : (4,) int
+        (x, y, w, h), framebuffer pixels.
+    width, height : int
+        The image's size, pixels.
+
+    Returns
+    -------
+    (4, 4) float64
+        World → clip of the box's viewport.
     """
     x, y, w, h = (float(v) for v in box)
     cx, hx = (2.0 * x + w) / width - 1.0, w / width

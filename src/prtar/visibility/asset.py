@@ -164,8 +164,13 @@ class Asset(_FirstPart):
 
     def object_bounce(self):
         """F, each vertex's cosine-weighted solid angle of every vertex it sees on the object
-        (``prtar.visibility.bounce``), or None when the asset keeps none.
-        →  scipy.sparse CSR (n, n) float32"""
+        (``prtar.visibility.bounce``).
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix (n, n) float32 or None
+            None when the asset keeps none.
+        """
         if self.object_bounce_indptr is None:
             return None
         return bounce.vertex_matrix(
@@ -177,8 +182,13 @@ class Asset(_FirstPart):
 
     def floor_object(self):
         """G, each floor receiver's cosine-weighted solid angle of every vertex it sees
-        (``prtar.visibility.floor.floor_pass``), or None when the asset keeps none.
-        →  scipy.sparse CSR (p, n) float32"""
+        (``prtar.visibility.floor.floor_pass``).
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix (p, n) float32 or None
+            None when the asset keeps none.
+        """
         if self.floor_object_indptr is None:
             return None
         return bounce.vertex_matrix(
@@ -190,8 +200,13 @@ class Asset(_FirstPart):
 
     def floor_bounce(self):
         """W, each vertex's cosine-weighted solid angle of every floor cell it sees
-        (``prtar.visibility.bounce``), or None when the asset keeps none.
-        →  scipy.sparse CSR (n, cells + 1) float32"""
+        (``prtar.visibility.bounce``).
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix (n, cells + 1) float32 or None
+            None when the asset keeps none.
+        """
         if self.floor_bounce_indptr is None or not self.floor_bounce_stride:
             return None
         return bounce.weight_matrix(
@@ -219,21 +234,45 @@ class Asset(_FirstPart):
         return int(self.ssdf_basis.shape[0])
 
     def sample_visibility(self) -> np.ndarray | None:
-        """Exact ray-cast visibility of the sample vertices ``visibility_sample`` (1 = open),
-        or None when the asset keeps none.  →  (s, 6R²) bool"""
+        """Exact ray-cast visibility of the sample vertices ``visibility_sample``.
+
+        Returns
+        -------
+        (s, 6R²) bool or None
+            True = open; None when the asset keeps none.
+        """
         if self.visibility_sample is None or self.visibility_sample_bits is None:
             return None
         d = 6 * int(self.resolution) ** 2
         return np.unpackbits(self.visibility_sample_bits, axis=1, count=d).astype(bool)
 
     def ssdf(self, indices=slice(None)) -> np.ndarray:
-        """Reconstructed SSDF of vertices ``indices``.  →  (m, 6R²) float32 radians"""
+        """Reconstructed SSDF of vertices ``indices``.
+
+        Parameters
+        ----------
+        indices : slice or (m,) int
+            The vertices.
+
+        Returns
+        -------
+        (m, 6R²) float32
+            Radians.
+        """
         return self.ssdf_mean + self.coefficients[indices] @ self.ssdf_basis
 
     def floor_visibility(self, indices=slice(None)) -> np.ndarray:
-        """Binary visibility of floor points ``indices`` (1 = open; below the floor closed).
+        """Binary visibility of floor points ``indices``.
 
-        →  (m, 6R²) bool
+        Parameters
+        ----------
+        indices : slice or (m,) int
+            The floor points.
+
+        Returns
+        -------
+        (m, 6R²) bool
+            True = open; below the floor closed.
         """
         rows = np.atleast_1d(np.arange(len(self.floor_points))[indices])
         ptr = self.floor_run_indptr

@@ -33,16 +33,37 @@ from prtar.visibility.bounce import corner_weights
 
 
 def upper_directions(resolution: int) -> np.ndarray:
-    """Which directions of the cube grid lie above the floor (ω_z > 0).  →  (6R²,) bool"""
+    """Which directions of the cube grid lie above the floor (ω_z > 0).
+
+    Parameters
+    ----------
+    resolution : int
+        The grid's R.
+
+    Returns
+    -------
+    (6R²,) bool
+        True above the floor.
+    """
     return grids.cube_directions(resolution).reshape(-1, 3)[:, 2] > 0
 
 
 def occlusion_runs(visible: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The occluded upper directions of receivers, as runs of direction indices.
 
-    visible : (m, 6R²) bool, True = open (``Occluder.visible`` with normal +Z);
-    upper : (6R²,) bool (:func:`upper_directions`)
-    returns : counts (m,) int64 runs per receiver, runs (r, 2) int64 ``[start, stop)``
+    Parameters
+    ----------
+    visible : (m, 6R²) bool
+        True = open (``Occluder.visible`` with normal +Z).
+    upper : (6R²,) bool
+        The upper directions (:func:`upper_directions`).
+
+    Returns
+    -------
+    counts : (m,) int64
+        Runs per receiver.
+    runs : (r, 2) int64
+        ``[start, stop)`` of each run.
     """
     blocked = ~np.asarray(visible, dtype=bool) & np.asarray(upper, dtype=bool)[None, :]
     m, d = blocked.shape
@@ -56,7 +77,19 @@ def occlusion_runs(visible: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, 
 def runs_to_mask(indptr: np.ndarray, runs: np.ndarray, directions: int) -> np.ndarray:
     """Expand receivers' runs to a dense mask (tests, inspection).
 
-    indptr : (m + 1,) int;  runs : (r, 2) int  →  (m, directions) bool, True = blocked
+    Parameters
+    ----------
+    indptr : (m + 1,) int
+        Each receiver's first run.
+    runs : (r, 2) int
+        ``[start, stop)`` of each run.
+    directions : int
+        Columns of the mask (6R²).
+
+    Returns
+    -------
+    (m, directions) bool
+        True = blocked.
     """
     m = len(indptr) - 1
     delta = np.zeros((m, directions + 1), np.int32)
@@ -95,8 +128,25 @@ def floor_occlusion(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Ray-cast occlusion of floor receiver points by the object, as runs.
 
-    occluder : ``prtar.visibility.raycast.Occluder``;  points : (p, 3) float on z = 0
-    returns : indptr (p + 1,) int64, runs (r, 2) int64 (see :func:`occlusion_runs`)
+    Parameters
+    ----------
+    occluder : prtar.visibility.raycast.Occluder
+        The object's ray caster.
+    points : (p, 3) float
+        Receivers on z = 0.
+    resolution : int
+        The direction grid's R.
+    chunk : int
+        Receivers ray cast at a time.
+    on_chunk : callable, optional
+        Called after each chunk (progress).
+
+    Returns
+    -------
+    indptr : (p + 1,) int64
+        Each receiver's first run.
+    runs : (r, 2) int64
+        The runs (see :func:`occlusion_runs`).
     """
     indptr, runs, _ = floor_pass(occluder, points, resolution, chunk, on_chunk)
     return indptr, runs
@@ -187,8 +237,17 @@ def floor_light_weights(environment: np.ndarray, resolution: int) -> np.ndarray:
     """T(ω) = L(ω) max(0, ω_z) dΩ(ω) on the cube grid: the light a floor point would receive
     from each direction with nothing in the way.
 
-    environment : (H, 2H, 3) float equirect radiance (``Light.environment``), or (6, R, R, 3)
-    a cube map already at ``resolution``  →  (6R², 3) float64
+    Parameters
+    ----------
+    environment : (H, 2H, 3) or (6, R, R, 3) float
+        Equirect radiance (``Light.environment``), or a cube map already at ``resolution``.
+    resolution : int
+        The grid's R.
+
+    Returns
+    -------
+    (6R², 3) float64
+        T per direction.
     """
     env = np.asarray(environment, dtype=np.float32)
     if env.ndim == 4:
@@ -205,9 +264,19 @@ def floor_light_weights(environment: np.ndarray, resolution: int) -> np.ndarray:
 def floor_shadow_ratio(indptr: np.ndarray, runs: np.ndarray, weights: np.ndarray) -> np.ndarray:
     """The RGB shadow ratio of every receiver (module docstring).
 
-    indptr : (p + 1,) int;  runs : (r, 2) int;  weights : (6R², c) from
-    :func:`floor_light_weights`  →  (p, c) float32 in [0, 1], 1 = unshadowed (and under a
-    black sky)
+    Parameters
+    ----------
+    indptr : (p + 1,) int
+        Each receiver's first run.
+    runs : (r, 2) int
+        ``[start, stop)`` of each run of blocked directions.
+    weights : (6R², c) float
+        From :func:`floor_light_weights`.
+
+    Returns
+    -------
+    (p, c) float32
+        In [0, 1], 1 = unshadowed (and under a black sky).
     """
     weights = np.asarray(weights, dtype=np.float64)
     total = weights.sum(axis=0)

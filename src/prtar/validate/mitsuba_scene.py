@@ -111,7 +111,15 @@ def load_mitsuba(variant: str | None = None):
 def envmap_bitmap(environment: np.ndarray) -> np.ndarray:
     """prtar equirect map → the bitmap Mitsuba's envmap needs (with :data:`ENV_TO_WORLD`).
 
-    environment : (H, W, 3) float, prtar layout  →  (2H + 1, W, 3) float32
+    Parameters
+    ----------
+    environment : (H, W, 3) float
+        Equirect radiance, prtar's layout.
+
+    Returns
+    -------
+    (2H + 1, W, 3) float32
+        The bitmap.
     """
     env = np.asarray(environment, dtype=np.float32)
     if env.ndim != 3 or env.shape[2] != 3:
@@ -138,7 +146,17 @@ def floor_ratio_of(composite: np.ndarray, background: np.ndarray, alpha: np.ndar
     """The RGB shadow ratio composite / background where the floor is seen (alpha = 0 and
     the background lit in every channel), 1 elsewhere.
 
-    composite, background : (h, w, 3);  alpha : (h, w)  →  (h, w, 3) float32
+    Parameters
+    ----------
+    composite, background : (h, w, 3) float
+        The renders with and without the object.
+    alpha : (h, w) float
+        The object's coverage.
+
+    Returns
+    -------
+    (h, w, 3) float32
+        The ratio.
     """
     ratio = np.ones(composite.shape, np.float32)
     floor_px = (alpha <= 0.0) & (background > 0).all(axis=-1)
@@ -154,7 +172,25 @@ def sensor_dict(
 ) -> dict:
     """Mitsuba ``perspective`` sensor equal to an OpenCV camera (box pixel filter).
 
-    K : (3, 3) with fx = fy and no skew;  world_to_camera : (4, 4)
+    Parameters
+    ----------
+    mi : module
+        The imported ``mitsuba``, its variant set.
+    K : (3, 3) float
+        OpenCV intrinsics with fx = fy and no skew.
+    world_to_camera : (4, 4) float
+        The camera's pose.
+    width, height : int
+        Image size, pixels.
+    spp : int
+        Samples per pixel.
+    seed : int
+        The sampler's seed.
+
+    Returns
+    -------
+    dict
+        The sensor's scene dictionary.
     """
     K = np.asarray(K, dtype=float)
     fx, fy, s = K[0, 0], K[1, 1], K[0, 1]
@@ -266,9 +302,22 @@ def part_shapes(vertices: np.ndarray, faces: np.ndarray, normals: np.ndarray, ma
     """One Mitsuba shape per part of ``material`` (a ``prtar.materials.Parts``: each part its
     own BSDF; a plain material: one shape), as plain arrays.
 
-    vertices (n, 3), faces (f, 3), normals (n, 3): the placed mesh, world frame
-    returns : list of dict(name, vertices (m, 3), faces (g, 3) indexing them, normals (m, 3),
-    bsdf :func:`bsdf_dict`)
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        The placed mesh's vertices, world frame.
+    faces : (f, 3) int
+        Its triangles.
+    normals : (n, 3) float
+        Its vertex normals.
+    material : prtar.materials.Material
+        The material, or a ``prtar.materials.Parts``.
+
+    Returns
+    -------
+    list of dict
+        Each with ``name``, ``vertices`` (m, 3), ``faces`` (g, 3) indexing them, ``normals``
+        (m, 3) and ``bsdf`` (:func:`bsdf_dict`).
     """
     faces = np.asarray(faces)
     names = material.names if isinstance(material, Parts) else ()
@@ -326,12 +375,18 @@ def floor_dict(mi, half_size: float, albedo: float) -> dict:
 
 @dataclass
 class MitsubaImages:
-    """One Mitsuba rendering of a prtar scene (all linear, (h, w, ...) float32).
+    """One Mitsuba rendering of a prtar scene (all linear).
 
-    composite : object + floor + environment, the path tracer's answer to the AR image
-    background : the same without the object (the "real" background of the AR composite)
-    alpha : the object's pixel coverage (box filter), from an object-only render
-    floor_ratio : composite / background on the floor where alpha = 0, 1 elsewhere
+    Attributes
+    ----------
+    composite : (h, w, 3) float32
+        Object + floor + environment, the path tracer's answer to the AR image.
+    background : (h, w, 3) float32
+        The same without the object (the "real" background of the AR composite).
+    alpha : (h, w) float32
+        The object's pixel coverage (box filter), from an object-only render.
+    floor_ratio : (h, w, 3) float32
+        composite / background on the floor where alpha = 0, 1 elsewhere.
     """
 
     composite: np.ndarray
@@ -359,10 +414,38 @@ def render(
 ) -> MitsubaImages:
     """Render a prtar scene in Mitsuba: with the object, without it, and its coverage.
 
-    camera : prtar.render.camera.Camera (K, world_to_camera, width, height)
-    vertices (n, 3), faces (f, 3), normals (n, 3): the placed mesh, world frame, metres
-    environment : (H, W, 3) prtar equirect;  material : see :func:`bsdf_dict`, or a
-        ``prtar.materials.Parts`` (one shape and BSDF per part, :func:`part_shapes`)
+    Parameters
+    ----------
+    camera : prtar.render.camera.Camera
+        K, world_to_camera, width, height.
+    vertices : (n, 3) float
+        The placed mesh's vertices, world frame, metres.
+    faces : (f, 3) int
+        Its triangles.
+    normals : (n, 3) float
+        Its vertex normals.
+    environment : (H, W, 3) float
+        prtar equirect radiance.
+    material : prtar.materials.Material
+        See :func:`bsdf_dict`, or a ``prtar.materials.Parts`` (one shape and BSDF per
+        part, :func:`part_shapes`).
+    spp : int
+        Samples per pixel.
+    max_depth : int
+        Mitsuba's path depth (:data:`DIRECT_DEPTH`: direct lighting only).
+    floor_half_size : float
+        Half-width of the floor square, metres.
+    floor_albedo : float
+        The floor's diffuse reflectance.
+    seed : int
+        The samplers' seed.
+    variant : str, optional
+        Mitsuba variant (default: ``llvm_ad_rgb``, else ``scalar_rgb``; :func:`load_mitsuba`).
+
+    Returns
+    -------
+    MitsubaImages
+        The three renders and the floor ratio.
     """
     mi = load_mitsuba(variant)
     t0 = time.perf_counter()

@@ -90,10 +90,27 @@ def sample_rays(camera, vertices: np.ndarray, faces: np.ndarray, samples: int) -
 
 
 def resolve(buf: SampleBuffer, camera, object_radiance: np.ndarray, floor_ratio: np.ndarray):
-    """Box-filter samples into (color premultiplied, alpha, floor_ratio) images.
+    """Box-filter samples into images.
 
-    object_radiance : (m, 3) for the samples that hit the object (``buf.hits.hit``)
-    floor_ratio : (q,) for the samples whose first hit is the floor
+    Parameters
+    ----------
+    buf : SampleBuffer
+        The camera's samples and their hits.
+    camera : prtar.render.camera.Camera
+        The image's camera (its width and height).
+    object_radiance : (m, 3) float
+        For the samples that hit the object (``buf.hits.hit``).
+    floor_ratio : (q,) float
+        For the samples whose first hit is the floor.
+
+    Returns
+    -------
+    color : (h, w, 3) float32
+        Premultiplied by alpha.
+    alpha : (h, w) float32
+        The object's coverage.
+    floor_ratio : (h, w) float32
+        The mean ratio of each pixel's floor samples (1 where it has none).
     """
     n_px = camera.height * camera.width
     hit = buf.hits.hit
@@ -128,8 +145,19 @@ def _object_samples(buf: SampleBuffer, vertices, faces, normals, uvs):
 def median_cut_lights(environment: np.ndarray, levels: int = MEDIAN_CUT_LEVELS):
     """Debevec's median cut: ``2^levels`` directional lights carrying the map's energy.
 
-    environment : (H, W, 3) prtar equirect
-    returns : directions (k, 3) unit, power (k, 3) = Σ_region L dω (so Σ power = ∫ L dω)
+    Parameters
+    ----------
+    environment : (H, W, 3) float
+        prtar equirect radiance.
+    levels : int
+        Cuts; k = 2^levels lights.
+
+    Returns
+    -------
+    directions : (k, 3) float
+        Unit directions.
+    power : (k, 3) float
+        Σ_region L dω (so Σ power = ∫ L dω).
     """
     env = np.asarray(environment, dtype=float)
     h, w = env.shape[:2]
@@ -183,7 +211,31 @@ def point_light_render(
 ) -> Rendering:
     """Baseline 1 (module docstring): median-cut point lights, local shading, shadow rays.
 
-    material : a prtar.materials Material (``brdf(normals, views, incident, uv)``)
+    Parameters
+    ----------
+    camera : prtar.render.camera.Camera
+        The view.
+    vertices : (n, 3) float
+        The placed mesh's vertices, world frame.
+    faces : (f, 3) int
+        Its triangles.
+    normals : (n, 3) float
+        Its vertex normals.
+    uvs : (n, 2) float or None
+        Its texture coordinates.
+    material : prtar.materials.Material
+        Its BRDF (``brdf(normals, views, incident, uv)``).
+    environment : (H, W, 3) float
+        prtar equirect radiance.
+    levels : int
+        Median-cut levels (2^levels lights).
+    samples : int
+        Samples per pixel side.
+
+    Returns
+    -------
+    Rendering
+        Colour, alpha, floor ratio and wall time.
     """
     t0 = time.perf_counter()
     light_dirs, power = median_cut_lights(environment, levels)
@@ -215,7 +267,20 @@ def point_light_render(
 
 
 def sh_light(environment: np.ndarray, order: int = SH_ORDER) -> np.ndarray:
-    """L_lm of the map by pixel quadrature.  environment (H, W, 3)  →  (order², 3)"""
+    """L_lm of the map by pixel quadrature.
+
+    Parameters
+    ----------
+    environment : (H, W, 3) float
+        prtar equirect radiance.
+    order : int
+        SH bands.
+
+    Returns
+    -------
+    (order², 3) float
+        The coefficients.
+    """
     env = np.asarray(environment, dtype=float)
     h, w = env.shape[:2]
     return project(
@@ -243,9 +308,29 @@ def sh_transfer(
 ):
     """Per-point SH transfer by quadrature with ray-cast visibility.
 
-    points (n, 3), normals (n, 3) (for the floor: +Z)
-    returns : t (n, order²) = ∫ V max(0, n·ω) Y dω, and with ``matrix`` also
-    T (n, order², order²) = ∫ V Y_i Y_j dω (V includes the tangent-plane rule)
+    Parameters
+    ----------
+    occluder : prtar.visibility.raycast.Occluder
+        The object's ray caster.
+    points : (n, 3) float
+        The points (vertices or floor receivers).
+    normals : (n, 3) float or None
+        Their normals (for the floor: +Z).
+    order : int
+        SH bands.
+    resolution : int
+        The quadrature's direction grid R.
+    matrix : bool
+        Also return the transfer matrices.
+    chunk : int
+        Points at a time.
+
+    Returns
+    -------
+    t : (n, order²) float
+        ∫ V max(0, n·ω) Y dω.
+    T : (n, order², order²) float
+        ∫ V Y_i Y_j dω (V includes the tangent-plane rule); only with ``matrix``.
     """
     dirs, weights = _transfer_quadrature(resolution)
     basis = sh_basis(dirs, order)  # (d, c)
@@ -273,7 +358,25 @@ def sh_specular_vectors(
 ):
     """b_i(o) = ∫ Y_i(ω) (f(o, ω) − a/π) max(0, n·ω) dω: the BRDF's non-diffuse part projected.
 
-    returns : (n, order², 3)
+    Parameters
+    ----------
+    material : prtar.materials.Material
+        The BRDF f and its diffuse albedo a.
+    normals, views : (n, 3) float
+        Unit normals and view directions o.
+    uvs : (n, 2) float or None
+        Texture coordinates.
+    order : int
+        SH bands.
+    resolution : int
+        The quadrature's direction grid R.
+    chunk : int
+        Points at a time.
+
+    Returns
+    -------
+    (n, order², 3) float
+        The vectors.
     """
     dirs, weights = _transfer_quadrature(resolution)
     basis = sh_basis(dirs, order)

@@ -55,10 +55,24 @@ STAGES = (
 def frame_record(index: int, time_s: float, result, exposure=None) -> dict:
     """The JSON-ready record of one tracked frame.
 
-    result : a ``prtar.ar.pose.TrackResult``. Keys: frame, time_s, status (tracked | held |
-    lost), rvec (Rodrigues, radians), tvec (metres), marker_to_camera (4×4) of the drawn
-    (filtered) pose or null, reprojection_error_px of this frame's PnP (null when not
-    seen), ambiguous, and exposure (3,) when measured.
+    Parameters
+    ----------
+    index : int
+        The frame's index.
+    time_s : float
+        Its time, seconds.
+    result : prtar.ar.pose.TrackResult
+        What the tracker found.
+    exposure : (3,) float, optional
+        The frame's measured exposure.
+
+    Returns
+    -------
+    dict
+        Keys: frame, time_s, status (tracked | held | lost), rvec (Rodrigues, radians), tvec
+        (metres), marker_to_camera (4×4) of the drawn (filtered) pose or null,
+        reprojection_error_px of this frame's PnP (null when not seen), ambiguous, and
+        exposure (3,) when measured.
     """
     pose = result.marker_to_camera
     record = {
@@ -88,9 +102,24 @@ def require_marker(records: list[dict], target, source_name) -> None:
 def track_records(source, make_tracker, progress=None) -> list[dict]:
     """Track every frame of ``source`` (``prtar track``); per-frame :func:`frame_record`.
 
-    make_tracker : callable(width, height) → a ``MarkerTracker``, called at the first frame
-    (so the calibration can be scaled to the video's size).
-    Raises :class:`PrtarError` when the marker is seen in no frame at all.
+    Parameters
+    ----------
+    source : iterable of (h, w, 3) uint8
+        The frames (a ``prtar.ar.video`` reader).
+    make_tracker : callable(width, height) -> MarkerTracker
+        Called at the first frame (so the calibration can be scaled to the video's size).
+    progress : callable(done), optional
+        Called after each frame with the frames done.
+
+    Returns
+    -------
+    list of dict
+        One :func:`frame_record` per frame.
+
+    Raises
+    ------
+    PrtarError
+        When the marker is seen in no frame at all.
     """
     records, tracker = [], None
     for i, t, rgb in source:
@@ -132,11 +161,21 @@ def load_material(scene, asset):
 class Step:
     """One frame through :meth:`ARSession.step`.
 
-    rgb : the camera frame;  result : its ``prtar.ar.pose.TrackResult``
-    pose : the local-to-camera transform the object is drawn at (None: not drawn)
-    exposure : (3,) this frame's exposure;  timing : its stage seconds (:data:`STAGES`)
-    image : the composite, (h, w, 3) uint8 (the camera frame itself where nothing is drawn),
-        or None where it is left in the compositor's GL target (``read_back=False``)
+    Attributes
+    ----------
+    rgb : (h, w, 3) uint8
+        The camera frame.
+    result : prtar.ar.pose.TrackResult
+        Its tracking result.
+    pose : (4, 4) float or None
+        The local-to-camera transform the object is drawn at (None: not drawn).
+    exposure : (3,) float
+        This frame's exposure.
+    timing : dict of str to float
+        Its stage seconds (:data:`STAGES`).
+    image : (h, w, 3) uint8 or None
+        The composite (the camera frame itself where nothing is drawn), or None where it is
+        left in the compositor's GL target (``read_back=False``).
     """
 
     index: int
@@ -151,11 +190,27 @@ class Step:
 class ARSession:
     """The AR frame loop's state: tracker, light (and its feed), exposure, compositor.
 
-    scene : a ``prtar.ar.scene.Scene``;  fisheye : overrides the scene's light (a still, a
-    video, a device index or a stream; ``prtar.ar.lightsource.initial_environment``)
-    renderer, samples : as ``prtar.ar.compose.Compositor``;  ctx : a window's GL context
-    compositor_options : further ``Compositor`` keywords (``gl_composite``, GL options)
     Toggles: ``shadow`` (the cast shadow on the floor), ``light_updates`` (the feed).
+
+    Parameters
+    ----------
+    scene : prtar.ar.scene.Scene
+        The scene file's contents.
+    fisheye : str or int, optional
+        Overrides the scene's light (a still, a video, a device index or a stream;
+        ``prtar.ar.lightsource.initial_environment``).
+    renderer : str
+        As ``prtar.ar.compose.Compositor``.
+    samples : int
+        As ``prtar.ar.compose.Compositor``.
+    ctx : moderngl.Context, optional
+        A window's GL context.
+    diffuse : str
+        The GL renderer's diffuse mode (``Compositor``'s ``diffuse``).
+    threaded_light : bool
+        Run a light feed's updates on their own thread.
+    compositor_options : dict, optional
+        Further ``Compositor`` keywords (``gl_composite``, GL options).
     """
 
     def __init__(
@@ -280,8 +335,24 @@ class ARSession:
         loop's body, for ``prtar ar`` (:meth:`run`) and ``prtar live`` alike. Its timing
         joins :attr:`timings` (its ``loop`` is this call; a caller with a sink adds to it).
 
-        read_back : False leaves the composite in the compositor's GL target where it has
-            one (a window shows that texture; :meth:`read` reads it back)
+        Parameters
+        ----------
+        index : int
+            The frame's index.
+        time_s : float
+            Its time, seconds.
+        rgb : (h, w, 3) uint8
+            The camera frame.
+        decode_s : float
+            Seconds its decoding took (joins the timing).
+        read_back : bool
+            False leaves the composite in the compositor's GL target where it has one (a
+            window shows that texture; :meth:`read` reads it back).
+
+        Returns
+        -------
+        Step
+            The frame's result.
         """
         timing = dict.fromkeys(STAGES, 0.0)
         timing["decode"] = decode_s
@@ -400,14 +471,42 @@ def run_ar(
     ``video``, gets the one composite as that image). Returns the session's summary
     (counts, timings, and under "light" the last Light used).
 
-    threads : decode, encode and the light feed on their own threads (False: all inline,
-        for measuring what the threads save)
-    diffuse : the GL renderer's diffuse mode ("auto": per vertex on llvmpipe, per pixel on a
-        GPU; ``prtar.render.gl.GLRenderer``)
-    progress : optional callable(done, total);  on_frame : optional callable(index, input
-    rgb, composite rgb, status) — e.g. to keep stills
-    started : a ``time.perf_counter`` time the summary's ``first_frame_seconds`` counts
-        from (default: this call; ``prtar ar`` gives the command's start)
+    Parameters
+    ----------
+    scene : prtar.ar.scene.Scene
+        The scene file's contents.
+    video : str or path
+        The input video or image.
+    output : str or path
+        The composite video (or image).
+    fisheye : str or int, optional
+        Overrides the scene's light (as :class:`ARSession`).
+    poses_path : str or path, optional
+        Where to write the per-frame records (:func:`frame_record`) as JSON.
+    renderer : str
+        As ``prtar.ar.compose.Compositor``.
+    progress : callable(done, total), optional
+        Called after each frame.
+    on_frame : callable(index, input rgb, composite rgb, status), optional
+        E.g. to keep stills.
+    samples : int
+        As ``prtar.ar.compose.Compositor``.
+    threads : bool
+        Decode, encode and the light feed on their own threads (False: all inline, for
+        measuring what the threads save).
+    compositor_options : dict, optional
+        Further ``Compositor`` keywords.
+    diffuse : str
+        The GL renderer's diffuse mode ("auto": per vertex on llvmpipe, per pixel on a GPU;
+        ``prtar.render.gl.GLRenderer``).
+    started : float, optional
+        A ``time.perf_counter`` time the summary's ``first_frame_seconds`` counts from
+        (default: this call; ``prtar ar`` gives the command's start).
+
+    Returns
+    -------
+    dict
+        The session's summary.
     """
     started = time.perf_counter() if started is None else started
     source = FrameSource(video)  # a missing/bad video fails before any loading

@@ -111,9 +111,21 @@ class Resources:
         return self._filtered(tex, nearest, clamp)
 
     def image(self, data: np.ndarray, sampler=None):
-        """(h, w, c) float → a 2-D texture, row 0 = texture row 0 (``t = v``), wrapped and
-        filtered as ``sampler`` says (``prtar.materials.texture.Sampler`` through
-        ``materials.gl_wrap``; None: repeating, bilinear)."""
+        """A 2-D texture of an image, row 0 = texture row 0 (``t = v``).
+
+        Parameters
+        ----------
+        data : (h, w, c) float
+            The texels.
+        sampler : prtar.materials.texture.Sampler, optional
+            Its wrapping and filtering (through ``materials.gl_wrap``; None: repeating,
+            bilinear).
+
+        Returns
+        -------
+        moderngl.Texture
+            The texture, kept until the resources are released.
+        """
         state = gl_wrap(Sampler() if sampler is None else sampler)
         h, w, c = data.shape
         tex = self.texture((w, h), c, data, nearest=state["nearest"], clamp=False)
@@ -121,19 +133,52 @@ class Resources:
         return tex
 
     def table(self, values: np.ndarray):
-        """A lobe table (n_θ, n_λ) float → R32F, width n_λ, height n_θ (``prtar.sg.table``)."""
+        """A lobe table as an R32F texture (``prtar.sg.table``).
+
+        Parameters
+        ----------
+        values : (n_θ, n_λ) float
+            The table.
+
+        Returns
+        -------
+        moderngl.Texture
+            Width n_λ, height n_θ.
+        """
         n_theta, n_lambda = values.shape
         return self.texture((n_lambda, n_theta), 1, values)
 
     def cube(self, data: np.ndarray):
-        """(6, R, R, c) float (``prtar.sg.grids`` layout) → a cube map, seamless filtering."""
+        """A cube map with seamless filtering.
+
+        Parameters
+        ----------
+        data : (6, R, R, c) float
+            The faces, ``prtar.sg.grids`` layout.
+
+        Returns
+        -------
+        moderngl.TextureCube
+            The cube map.
+        """
         r = data.shape[1]
         raw = np.ascontiguousarray(data, np.float32).tobytes()
         tex = self.ctx.texture_cube((r, r), data.shape[-1], raw, dtype="f4")
         return self._filtered(tex, clamp=False)
 
     def array(self, data: np.ndarray):
-        """(layers, h, w, c) float → a 2-D array texture."""
+        """A 2-D array texture.
+
+        Parameters
+        ----------
+        data : (layers, h, w, c) float
+            The layers.
+
+        Returns
+        -------
+        moderngl.TextureArray
+            The texture.
+        """
         layers, h, w, c = data.shape
         raw = np.ascontiguousarray(data, np.float32).tobytes()
         return self._filtered(self.ctx.texture_array((w, h, layers), c, raw, dtype="f4"))
@@ -165,7 +210,12 @@ class TextureUnits:
 def set_uniforms(program, values: dict[str, object]) -> None:
     """Write ``values`` into ``program``'s uniforms; names it lacks are skipped.
 
-    values : name → a number, a tuple, or a numpy array (written as float32 bytes)
+    Parameters
+    ----------
+    program : moderngl.Program
+        The program.
+    values : dict of str to number, tuple or numpy.ndarray
+        Uniform name → value (arrays written as float32 bytes).
     """
     for name, value in values.items():
         if name not in program:

@@ -107,7 +107,15 @@ def map_transfer(sample: HybridSample) -> np.ndarray:
     MAP_ROWS_PER_TEXEL · R rows, each pixel
     seen through the visibility of the grid direction it falls in (once per sample).
 
-    returns : (s, m · 2m) float32, m = MAP_ROWS_PER_TEXEL · R
+    Parameters
+    ----------
+    sample : HybridSample
+        The asset's sample vertices and their visibility.
+
+    Returns
+    -------
+    (s, m · 2m) float32
+        Per sample vertex and pixel, m = MAP_ROWS_PER_TEXEL · R.
     """
     if sample._map_transfer is None:
         rows = MAP_ROWS_PER_TEXEL * sample.resolution
@@ -124,7 +132,17 @@ def exact_irradiance(sample: HybridSample, environment: np.ndarray) -> np.ndarra
     solid-angle averaged to the grid of :func:`map_transfer` (each pixel's energy kept,
     lamps included).
 
-    environment : (H, 2H, 3) equirect  →  (s, 3) float
+    Parameters
+    ----------
+    sample : HybridSample
+        The asset's sample vertices and their visibility.
+    environment : (H, 2H, 3) float
+        Equirect radiance.
+
+    Returns
+    -------
+    (s, 3) float
+        t_i per sample vertex.
     """
     rows = MAP_ROWS_PER_TEXEL * sample.resolution
     env = resample_equirect(np.asarray(environment, dtype=np.float32), rows)
@@ -134,8 +152,19 @@ def exact_irradiance(sample: HybridSample, environment: np.ndarray) -> np.ndarra
 def split_shares(sample: HybridSample, light, cosine: str = shading.DEFAULT_COSINE):
     """The share of each lobe that the SH residual shades (module docstring).
 
-    light : a ``prtar.lighting.light.Light`` with an environment map and a residual
-    returns : (j,) float in [0, 1] (zeros when nothing can move)
+    Parameters
+    ----------
+    sample : HybridSample
+        The asset's sample vertices and their visibility.
+    light : prtar.lighting.light.Light
+        With an environment map and a residual.
+    cosine : str
+        The diffuse cosine model (``shading.DEFAULT_COSINE``).
+
+    Returns
+    -------
+    (j,) float
+        Shares in [0, 1] (zeros when nothing can move).
     """
     lobes = light.lobes
     j = len(lobes)
@@ -178,7 +207,24 @@ def hybrid_light(
 ):
     """The light as both renderers shade it: split between the SSDF and the SH residual for
     this asset's sample (as it is when there is no sample or no residual), then cut to
-    ``max_lobes`` (``Light.limited``: the lamps kept, the rest into the residual).  →  Light"""
+    ``max_lobes`` (``Light.limited``: the lamps kept, the rest into the residual).
+
+    Parameters
+    ----------
+    light : prtar.lighting.light.Light
+        The light.
+    sample : HybridSample or None
+        The asset's sample (None: no split).
+    cosine : str
+        The diffuse cosine model.
+    max_lobes : int, optional
+        Most lobes kept (None: all).
+
+    Returns
+    -------
+    prtar.lighting.light.Light
+        The light to shade.
+    """
     out = light
     if sample is not None and getattr(light, "residual_sh", None) is not None:
         shares = split_shares(sample, light, cosine)
@@ -197,8 +243,13 @@ class LightSplits:
     map transfer is the costly part, so once per asset); the last light's result is kept
     for as long as the same light (by identity) and settings come again.
 
-    asset : the asset as the renderer draws it (``geometry.truncated_components`` of it
-    under a component budget);  ssdf : its ``shading.SSDFTexture`` when the caller has one
+    Parameters
+    ----------
+    asset : prtar.visibility.Asset
+        The asset as the renderer draws it (``geometry.truncated_components`` of it under
+        a component budget).
+    ssdf : shading.SSDFTexture, optional
+        Its SSDF texture when the caller has one.
     """
 
     def __init__(self, asset, ssdf: shading.SSDFTexture | None = None):

@@ -35,14 +35,37 @@ def exposure(reference: np.ndarray, region: np.ndarray) -> float:
 
 
 def display(linear: np.ndarray, scale: float) -> np.ndarray:
-    """linear (h, w, 3) × scale → clipped sRGB display values in [0, 1]."""
+    """Scaled linear values to clipped sRGB display values.
+
+    Parameters
+    ----------
+    linear : (h, w, 3) float
+        Linear image.
+    scale : float
+        Exposure factor applied first.
+
+    Returns
+    -------
+    (h, w, 3) float
+        sRGB display values in [0, 1].
+    """
     return linear_to_srgb(np.asarray(linear, dtype=float) * scale)
 
 
 def compare(image: np.ndarray, reference: np.ndarray, region: np.ndarray) -> dict:
     """PSNR (dB), SSIM, max error (display units) and linear relative RMSE over ``region``.
 
-    image, reference : (h, w, 3) linear float;  region : (h, w) bool
+    Parameters
+    ----------
+    image, reference : (h, w, 3) float
+        Linear images.
+    region : (h, w) bool
+        The pixels compared.
+
+    Returns
+    -------
+    dict
+        ``psnr_db``, ``ssim``, ``max_error`` and ``rel_rmse``.
     """
     from skimage.metrics import structural_similarity
 
@@ -85,8 +108,17 @@ def error_image(image: np.ndarray, reference: np.ndarray, region: np.ndarray) ->
 def floor_ratio_mae(ratio: np.ndarray, reference: np.ndarray, region: np.ndarray) -> np.ndarray:
     """Mean absolute error of a floor shadow ratio per colour channel over a region.
 
-    ratio, reference : (h, w, 3) or (h, w) (grey: the same in every channel);
-    region : (h, w) bool  →  (3,) float (NaN where the region is empty)
+    Parameters
+    ----------
+    ratio, reference : (h, w, 3) or (h, w) float
+        The ratios (grey: the same in every channel).
+    region : (h, w) bool
+        The pixels compared.
+
+    Returns
+    -------
+    (3,) float
+        The error per channel (NaN where the region is empty).
     """
     r = np.asarray(ratio, dtype=float)
     q = np.asarray(reference, dtype=float)
@@ -107,7 +139,17 @@ def interior(*alphas: np.ndarray, margin: int = 2) -> np.ndarray:
     """Pixels fully covered in every image and at least ``margin`` pixels from any pixel
     that is not (the silhouette and its anti-aliased rim excluded).
 
-    alphas : (h, w) coverage in [0, 1]  →  (h, w) bool
+    Parameters
+    ----------
+    *alphas : (h, w) float
+        Coverage in [0, 1].
+    margin : int
+        Pixels kept clear of any not fully covered one.
+
+    Returns
+    -------
+    (h, w) bool
+        The interior.
     """
     covered = np.logical_and.reduce([np.asarray(a) >= 1.0 for a in alphas])
     if margin <= 0:
@@ -120,10 +162,19 @@ def pixel_errors(image: np.ndarray, reference: np.ndarray, region: np.ndarray) -
     """Linear-light errors per pixel over ``region``, relative to the reference's RMS colour
     s = ‖r‖ / √N (N pixels): e_p = ‖a_p − r_p‖ / s (RGB norm).
 
-    image, reference : (h, w, 3);  region : (h, w) bool
-    returns : dict(rel_rms = √mean e_p² (= ‖a − r‖ / ‖r‖), worst_1pct = mean e_p over the
-              WORST_SHARE largest, p99 = 99th percentile of e_p, bias = Σa / Σr − 1 (the
-              mean error), pixels)
+    Parameters
+    ----------
+    image, reference : (h, w, 3) float
+        Linear images a and r.
+    region : (h, w) bool
+        The pixels compared.
+
+    Returns
+    -------
+    dict
+        ``rel_rms`` = √mean e_p² (= ‖a − r‖ / ‖r‖), ``worst_1pct`` = mean e_p over the
+        WORST_SHARE largest, ``p99`` = 99th percentile of e_p, ``bias`` = Σa / Σr − 1 (the
+        mean error), ``pixels``.
     """
     a = np.asarray(image, dtype=float)[region]
     r = np.asarray(reference, dtype=float)[region]

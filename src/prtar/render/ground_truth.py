@@ -44,9 +44,22 @@ POINTS_PER_BATCH = 64
 def environment_quadrature(environment: np.ndarray, height: int, width: int):
     """Directions, solid angles and radiance of the quadrature grid.
 
-    environment : (He, We, 3) equirectangular; (height, width) must divide it evenly, or the
-    map is sampled bilinearly at the grid's pixel centres instead.
-    returns : directions (k, 3), weights (k,) steradians, radiance (k, 3)
+    Parameters
+    ----------
+    environment : (He, We, 3) float
+        Equirectangular radiance.
+    height, width : int
+        The grid; it must divide the map evenly, or the map is sampled bilinearly at the
+        grid's pixel centres instead.
+
+    Returns
+    -------
+    directions : (k, 3) float
+        Unit directions, k = height · width.
+    weights : (k,) float
+        Solid angles, steradians.
+    radiance : (k, 3) float
+        The map's radiance there.
     """
     env = np.asarray(environment, dtype=np.float32)
     he, we = env.shape[:2]
@@ -73,10 +86,30 @@ def shade_points(
 ) -> dict[str, np.ndarray]:
     """Ground-truth diffuse and specular radiance of surface points (module docstring).
 
-    positions, normals, views : (m, 3);  uvs : (m, 2) or None;  directions : (k, 3);
-    shading_normals : (m, 3) normal-mapped normals for the cosine and the BRDF (the
-    geometric ``normals`` still close the tangent plane); None = ``normals``
-    returns : dict(diffuse (m, 3), specular (m, 3), color (m, 3))
+    Parameters
+    ----------
+    occluder : prtar.visibility.raycast.Occluder
+        The object's ray caster.
+    positions, normals, views : (m, 3) float
+        The points, their geometric normals and unit view directions.
+    uvs : (m, 2) float or None
+        Texture coordinates.
+    material : prtar.materials.Material
+        The BRDF.
+    directions : (k, 3) float
+        The quadrature's directions (:func:`environment_quadrature`).
+    weights : (k,) float
+        Their solid angles.
+    radiance : (k, 3) float
+        The light's radiance along them.
+    shading_normals : (m, 3) float, optional
+        Normal-mapped normals for the cosine and the BRDF (the geometric ``normals`` still
+        close the tangent plane); None = ``normals``.
+
+    Returns
+    -------
+    dict of str to (m, 3) float
+        ``diffuse``, ``specular`` and ``color``.
     """
     m = len(positions)
     shading_normals = normals if shading_normals is None else shading_normals
@@ -102,7 +135,22 @@ def shade_points(
 
 
 def floor_ratio_points(occluder, points: np.ndarray, directions, weights, radiance):
-    """Ground-truth RGB shadow ratio at floor points (m, 3).  returns : (m, 3)"""
+    """Ground-truth RGB shadow ratio at floor points.
+
+    Parameters
+    ----------
+    occluder : prtar.visibility.raycast.Occluder
+        The object's ray caster.
+    points : (m, 3) float
+        Floor points.
+    directions, weights, radiance
+        The quadrature (:func:`environment_quadrature`).
+
+    Returns
+    -------
+    (m, 3) float
+        The ratio.
+    """
     m = len(points)
     if m == 0:
         return np.ones((0, 3))
@@ -129,8 +177,28 @@ def render(
 ) -> dict[str, np.ndarray]:
     """Ground-truth images of the scene ``prtar.render.reference.render`` draws, term by term.
 
-    returns : dict of float32 images color, diffuse, specular (h, w, 3) premultiplied,
-    alpha (h, w), floor_ratio (h, w, 3)
+    Parameters
+    ----------
+    asset : prtar.visibility.Asset
+        The object.
+    light : prtar.lighting.light.Light
+        The light (its environment map is the truth's).
+    material : prtar.materials.Material
+        The object's material.
+    camera : Camera
+        The view.
+    samples : int
+        Samples per pixel side.
+    quadrature : (2,) int
+        The environment quadrature's (height, width).
+    progress : callable(done, total), optional
+        Called as pixels are shaded.
+
+    Returns
+    -------
+    dict of str to float32 images
+        ``color``, ``diffuse``, ``specular`` (h, w, 3) premultiplied, ``alpha`` (h, w),
+        ``floor_ratio`` (h, w, 3).
     """
     scene = reference.Scene.from_asset(asset, material)
     scene.ensure_tangents(material)
@@ -183,7 +251,22 @@ def render(
 
 def psnr(estimate: np.ndarray, reference_image: np.ndarray, mask: np.ndarray | None = None):
     """Peak signal-to-noise ratio (dB) with the reference's maximum as the peak, and the max
-    absolute error, over ``mask`` (all pixels when None).  returns : (psnr, max_error)"""
+    absolute error, over ``mask`` (all pixels when None).
+
+    Parameters
+    ----------
+    estimate, reference_image : (h, w, ...) float
+        The images.
+    mask : (h, w) bool, optional
+        The pixels compared.
+
+    Returns
+    -------
+    psnr : float
+        dB.
+    max_error : float
+        The largest absolute difference.
+    """
     est = np.asarray(estimate, dtype=float)
     ref = np.asarray(reference_image, dtype=float)
     if mask is not None:

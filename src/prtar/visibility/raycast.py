@@ -35,7 +35,14 @@ OFFSET_FRACTION = 1e-4
 class Occluder:
     """An Embree scene of a triangle mesh, answering "is direction d open from point x".
 
-    vertices : (n, 3) float (metres), faces : (f, 3) int; floor : the plane z = 0 occludes.
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        Vertex positions, metres.
+    faces : (f, 3) int
+        Triangles' vertex indices.
+    floor : bool
+        The plane z = 0 occludes too.
     """
 
     def __init__(self, vertices: np.ndarray, faces: np.ndarray, floor: bool = True):
@@ -59,8 +66,17 @@ class Occluder:
     ) -> np.ndarray:
         """Raw occlusion query: True where the ray hits the mesh.
 
-        origins, directions : (r, 3) float;  lengths : (r,) float, where each ray ends
-        (in units of its direction's length; None: at infinity)  →  (r,) bool
+        Parameters
+        ----------
+        origins, directions : (r, 3) float
+            The rays.
+        lengths : (r,) float, optional
+            Where each ray ends, in units of its direction's length (None: at infinity).
+
+        Returns
+        -------
+        (r,) bool
+            True where the ray is blocked.
         """
         if len(origins) == 0:
             return np.zeros(0, dtype=bool)
@@ -121,9 +137,19 @@ class Occluder:
     ) -> np.ndarray:
         """V(x, ω) for every point and direction (module docstring rules).
 
-        points : (m, 3) float; directions : (d, 3) or (m, d, 3) float unit;
-        normals : (m, 3) float unit or None (no tangent-plane rule, offset along the ray)
-        returns : (m, d) bool, True = open
+        Parameters
+        ----------
+        points : (m, 3) float
+            The points.
+        directions : (d, 3) or (m, d, 3) float
+            Unit directions, shared or per point.
+        normals : (m, 3) float, optional
+            Unit normals (None: no tangent-plane rule, the offset along the ray).
+
+        Returns
+        -------
+        (m, d) bool
+            True = open.
         """
         points = np.asarray(points, dtype=float)
         if points.ndim != 2 or points.shape[1] != 3:
@@ -269,5 +295,16 @@ class Occluder:
         directions: np.ndarray,
         normals: np.ndarray | None = None,
     ) -> np.ndarray:
-        """1 − V(x, ω): the complement of :meth:`visible`.  returns : (m, d) bool"""
+        """1 − V(x, ω): the complement of :meth:`visible`.
+
+        Parameters
+        ----------
+        points, directions, normals
+            As :meth:`visible`.
+
+        Returns
+        -------
+        (m, d) bool
+            True = blocked.
+        """
         return ~self.visible(points, directions, normals)

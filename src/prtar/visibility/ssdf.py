@@ -47,8 +47,17 @@ def cube_neighbours(resolution: int) -> np.ndarray:
     """The 8 neighbours of every texel, across face seams (flat indices, see ``sg.grids``).
 
     A neighbour off the face is the texel containing the point one texel step away on the
-    face's plane extended past its edge. returns : (6R², 8) int32 (entries may repeat at
-    the cube's corners)
+    face's plane extended past its edge.
+
+    Parameters
+    ----------
+    resolution : int
+        The grid's R.
+
+    Returns
+    -------
+    (6R², 8) int32
+        Flat indices (entries may repeat at the cube's corners).
     """
     r = int(resolution)
     face, row, col = np.meshgrid(np.arange(6), np.arange(r), np.arange(r), indexing="ij")
@@ -69,7 +78,15 @@ def cube_neighbours(resolution: int) -> np.ndarray:
 def half_pitch(resolution: int) -> np.ndarray:
     """h_k: half the angle from each texel centre to its nearest other texel centre.
 
-    returns : (6R²,) float64 radians
+    Parameters
+    ----------
+    resolution : int
+        The grid's R.
+
+    Returns
+    -------
+    (6R²,) float64
+        Radians.
     """
     dirs = grids.cube_directions(resolution).reshape(-1, 3)
     nbr = cube_neighbours(resolution)
@@ -81,7 +98,17 @@ def half_pitch(resolution: int) -> np.ndarray:
 def ssdf_brute_force(visibility: np.ndarray, directions: np.ndarray) -> np.ndarray:
     """The definition, every direction against every other (for tests; O(D²) memory).
 
-    visibility : (m, D) bool, directions : (D, 3) unit  →  (m, D) float64 radians
+    Parameters
+    ----------
+    visibility : (m, D) bool
+        True = open.
+    directions : (D, 3) float
+        Unit directions of the columns.
+
+    Returns
+    -------
+    (m, D) float64
+        The SSDF, radians.
     """
     visibility = np.asarray(visibility, dtype=bool)
     angle = np.arccos(np.clip(directions @ directions.T, -1.0, 1.0))
@@ -220,10 +247,24 @@ def ssdf(
 ) -> np.ndarray:
     """Exact SSDF of each row of binary visibility on the cube grid (module docstring).
 
-    visibility : (m, 6R²) bool, True = open  →  (m, 6R²) float32 radians in [−π, π]
-    template : (6R²,) bool or None — a row the rows are expected to be near (a hint for
-    speed only: the result is the same)
     Releases the GIL while it runs, so it can overlap ray casting in another thread.
+
+    Parameters
+    ----------
+    visibility : (m, 6R²) bool
+        True = open.
+    resolution : int
+        The grid's R.
+    out : (m, 6R²) float32, optional
+        Written into if given.
+    template : (6R²,) bool, optional
+        A row the rows are expected to be near (a hint for speed only: the result is the
+        same).
+
+    Returns
+    -------
+    (m, 6R²) float32
+        Radians in [−π, π].
     """
     r = int(resolution)
     d = 6 * r * r

@@ -42,7 +42,18 @@ _DESATURATION = 0.15
 
 
 def neutral(linear: np.ndarray) -> np.ndarray:
-    """Khronos PBR Neutral.  (..., 3) float ≥ 0 → (..., 3) float in [0, 1)"""
+    """Khronos PBR Neutral.
+
+    Parameters
+    ----------
+    linear : (..., 3) float
+        Linear light, ≥ 0.
+
+    Returns
+    -------
+    (..., 3) float
+        In [0, 1).
+    """
     c = np.maximum(np.asarray(linear, dtype=float), 0.0)
     x = c.min(axis=-1, keepdims=True)
     offset = np.where(x < 0.08, x - 6.25 * x * x, 0.04)
@@ -76,7 +87,18 @@ _AGX_MIN_EV, _AGX_MAX_EV = -12.47393, 4.026069
 
 
 def agx(linear: np.ndarray) -> np.ndarray:
-    """AgX, minimal form (module docstring).  (..., 3) float → (..., 3) float in [0, 1]"""
+    """AgX, minimal form (module docstring).
+
+    Parameters
+    ----------
+    linear : (..., 3) float
+        Linear light.
+
+    Returns
+    -------
+    (..., 3) float
+        In [0, 1].
+    """
     c = np.maximum(np.asarray(linear, dtype=float), 0.0) @ _AGX_INSET.T
     c = np.clip(np.log2(np.maximum(c, 1e-10)), _AGX_MIN_EV, _AGX_MAX_EV)
     t = (c - _AGX_MIN_EV) / (_AGX_MAX_EV - _AGX_MIN_EV)
@@ -88,7 +110,20 @@ def agx(linear: np.ndarray) -> np.ndarray:
 
 
 def apply(linear: np.ndarray, operator: str = DEFAULT_OPERATOR) -> np.ndarray:
-    """One operator on linear light.  (..., 3) float → (..., 3) float in [0, 1], linear"""
+    """One operator on linear light.
+
+    Parameters
+    ----------
+    linear : (..., 3) float
+        Linear light.
+    operator : str
+        One of ``OPERATORS``.
+
+    Returns
+    -------
+    (..., 3) float
+        In [0, 1], linear.
+    """
     x = np.asarray(linear, dtype=float)
     if operator == "clip":
         return np.clip(x, 0.0, 1.0)
@@ -103,8 +138,20 @@ def apply(linear: np.ndarray, operator: str = DEFAULT_OPERATOR) -> np.ndarray:
 
 
 def log_average(linear: np.ndarray, weight: np.ndarray | None = None) -> float:
-    """exp(mean(log(δ + Y))) of the luminance Y, weighted (``weight`` (h, w), e.g. α); None
-    where nothing has weight.  linear : (h, w, 3) float"""
+    """exp(mean(log(δ + Y))) of the luminance Y, weighted.
+
+    Parameters
+    ----------
+    linear : (h, w, 3) float
+        Linear light.
+    weight : (h, w) float, optional
+        Per-pixel weight, e.g. α (None: all pixels alike).
+
+    Returns
+    -------
+    float or None
+        The log-average; None where nothing has weight.
+    """
     y = np.asarray(linear, dtype=float)[..., :3] @ LUMINANCE
     w = np.ones_like(y) if weight is None else np.asarray(weight, dtype=float)
     if w.shape != y.shape:
@@ -116,8 +163,20 @@ def log_average(linear: np.ndarray, weight: np.ndarray | None = None) -> float:
 
 
 def stops_for(linear: np.ndarray, weight: np.ndarray | None = None) -> float:
-    """The exposure (stops, to 0.01) that shows the log-average luminance at ``KEY``; 0 where
-    nothing is metered.  linear : (h, w, 3) float;  weight : (h, w) or None"""
+    """The exposure that shows the log-average luminance at ``KEY``.
+
+    Parameters
+    ----------
+    linear : (h, w, 3) float
+        Linear light.
+    weight : (h, w) float, optional
+        Per-pixel weight (:func:`log_average`).
+
+    Returns
+    -------
+    float
+        Stops, to 0.01; 0 where nothing is metered.
+    """
     average = log_average(linear, weight)
     if average is None:
         return 0.0

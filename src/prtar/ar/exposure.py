@@ -49,8 +49,19 @@ JUMP = 0.15
 def ring_points(target, ring: tuple[float, float] = RING, count: int = RING_SAMPLES):
     """Points on the paper around the target, on the floor of the marker frame.
 
-    target : a ``prtar.ar.markers.MarkerTarget`` (its outer bounding square is used)
-    returns : (m, 3) float, metres, z = 0
+    Parameters
+    ----------
+    target : prtar.ar.markers.MarkerTarget
+        The marker (its outer bounding square is used).
+    ring : (2,) float
+        Inner and outer distance beyond the black edge, in marker sizes.
+    count : int
+        Samples per side of the ring (×4 sides × 3 rows).
+
+    Returns
+    -------
+    (m, 3) float
+        Metres, z = 0.
     """
     corners = np.concatenate(list(target.object_points().values()))
     lo, hi = corners[:, :2].min(axis=0), corners[:, :2].max(axis=0)
@@ -76,9 +87,27 @@ def sample_pixels(
 ):
     """The 8-bit pixels under marker-frame ``points`` (nearest pixel; off-image dropped).
 
-    rgb : (h, w, 3) uint8;  points : (m, 3);  marker_to_camera : (4, 4)
-    returns : (k, 3) uint8, k ≤ m; with ``return_index``, also which point each came from,
-    (k,) int
+    Parameters
+    ----------
+    rgb : (h, w, 3) uint8
+        The camera frame.
+    points : (m, 3) float
+        Marker-frame points.
+    marker_to_camera : (4, 4) float
+        The marker's pose.
+    camera_matrix : (3, 3) float
+        Intrinsics.
+    distortion : (k,) float, optional
+        OpenCV coefficients.
+    return_index : bool
+        Also return which point each pixel came from.
+
+    Returns
+    -------
+    pixels : (k, 3) uint8
+        k ≤ m.
+    index : (k,) int
+        Only with ``return_index``.
     """
     m = np.asarray(marker_to_camera, float)
     cam = points @ m[:3, :3].T + m[:3, 3]
@@ -103,8 +132,17 @@ def sample_pixels(
 def measure_exposure(pixels: np.ndarray, paper_radiance: np.ndarray) -> np.ndarray | None:
     """Per-channel exposure from paper samples, robust to shadow; None when too few.
 
-    pixels : (k, 3) uint8 sRGB samples of the paper;  paper_radiance : (3,) a · E / π
-    returns : (3,) display-linear value per unit radiance
+    Parameters
+    ----------
+    pixels : (k, 3) uint8
+        sRGB samples of the paper.
+    paper_radiance : (3,) float
+        a · E / π.
+
+    Returns
+    -------
+    (3,) float or None
+        Display-linear value per unit radiance; None when too few samples are usable.
     """
     pixels = np.asarray(pixels)
     pixels = pixels[np.all(pixels < SATURATED, axis=1) & np.all(pixels > 0, axis=1)]
@@ -122,8 +160,16 @@ def measure_exposure(pixels: np.ndarray, paper_radiance: np.ndarray) -> np.ndarr
 class ExposureTracker:
     """Per-frame exposure and white balance from the paper, smoothed (module docstring).
 
-    light : the current ``Light`` (in the asset's local frame; the floor normal is +Z)
-    albedo : the paper's albedo;  initial : (3,) or scalar exposure before any measurement
+    Parameters
+    ----------
+    target : prtar.ar.markers.MarkerTarget
+        The marker the paper surrounds.
+    light : prtar.lighting.light.Light
+        The current light (in the asset's local frame; the floor normal is +Z).
+    albedo : float
+        The paper's albedo.
+    initial : float or (3,) float
+        Exposure before any measurement.
     """
 
     def __init__(self, target, light, albedo: float = PAPER_ALBEDO, initial=1.0):

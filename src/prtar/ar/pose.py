@@ -80,10 +80,24 @@ def solve_pnp(
 ) -> list[PoseCandidate]:
     """All PnP solutions, best (lowest RMS error) first.
 
-    object_points : (4, 3) in the order of ``markers.square_object_points`` for ``square``
-    (``SOLVEPNP_IPPE_SQUARE``), else (n, 3) coplanar on z = 0 (``SOLVEPNP_IPPE``)
-    image_points : (n, 2) pixels
-    camera_matrix : (3, 3);  distortion : OpenCV coefficients or None
+    Parameters
+    ----------
+    object_points : (4, 3) or (n, 3) float
+        (4, 3) in the order of ``markers.square_object_points`` for ``square``
+        (``SOLVEPNP_IPPE_SQUARE``), else (n, 3) coplanar on z = 0 (``SOLVEPNP_IPPE``).
+    image_points : (n, 2) float
+        Pixels.
+    camera_matrix : (3, 3) float
+        Intrinsics.
+    distortion : (k,) float, optional
+        OpenCV coefficients.
+    square : bool
+        The points are one square marker's corners.
+
+    Returns
+    -------
+    list of PoseCandidate
+        Best first.
     """
     flag = cv2.SOLVEPNP_IPPE_SQUARE if square else cv2.SOLVEPNP_IPPE  # by name: 4.x ≠ 5.x
     dist = np.zeros(5) if distortion is None else np.asarray(distortion, dtype=float).ravel()
@@ -218,7 +232,18 @@ def extrapolate(previous: np.ndarray, last: np.ndarray, steps: float) -> np.ndar
     taken in the camera frame, ``delta = last · previous⁻¹`` (a camera pan is a pure
     rotation there, a dolly a pure translation); ``steps`` of it are its rotation vector and
     translation scaled by ``steps`` (the constant-velocity model), applied before ``last``.
-    returns : (4, 4) float64
+
+    Parameters
+    ----------
+    previous, last : (4, 4) float
+        marker_to_camera of two frames.
+    steps : float
+        How many of the motions between them to move on.
+
+    Returns
+    -------
+    (4, 4) float64
+        The extrapolated marker_to_camera.
     """
     delta = np.asarray(last, float) @ np.linalg.inv(np.asarray(previous, float))
     rvec = cv2.Rodrigues(delta[:3, :3])[0].ravel()
@@ -230,13 +255,21 @@ def extrapolate(previous: np.ndarray, last: np.ndarray, steps: float) -> np.ndar
 class TrackResult:
     """One frame's answer.
 
-    status : "tracked" (seen this frame), "held" (lost, drawn at the pose predicted from the
-        last motion), "lost" (not drawn)
-    marker_to_camera : (4, 4) filtered pose to draw with, or None when lost
-    raw : (4, 4) unfiltered PnP pose of this frame, or None
-    reprojection_error : RMS pixels of the chosen PnP solution (nan if not seen)
-    ambiguous : the two IPPE solutions were nearly equally good
-    corners : (n, 2) detected image points used (pixels), empty when not seen
+    Attributes
+    ----------
+    status : str
+        "tracked" (seen this frame), "held" (lost, drawn at the pose predicted from the
+        last motion) or "lost" (not drawn).
+    marker_to_camera : (4, 4) float or None
+        Filtered pose to draw with, None when lost.
+    raw : (4, 4) float or None
+        Unfiltered PnP pose of this frame.
+    reprojection_error : float
+        RMS pixels of the chosen PnP solution (nan if not seen).
+    ambiguous : bool
+        The two IPPE solutions were nearly equally good.
+    corners : (n, 2) float
+        Detected image points used (pixels), empty when not seen.
     """
 
     status: str

@@ -46,9 +46,21 @@ from prtar.intrinsics import scale_intrinsics
 
 
 def look_at(eye: np.ndarray, target: np.ndarray, up=(0.0, 0.0, 1.0)) -> np.ndarray:
-    """world_to_camera (4, 4) of an OpenCV camera at ``eye`` looking at ``target``.
+    """The pose of an OpenCV camera at ``eye`` looking at ``target``.
 
-    The camera's y (down) axis is −``up`` projected onto the image plane. eye, target : (3,).
+    The camera's y (down) axis is −``up`` projected onto the image plane.
+
+    Parameters
+    ----------
+    eye, target : (3,) float
+        The camera's centre and the point it looks at, world frame.
+    up : (3,) float
+        The world's up.
+
+    Returns
+    -------
+    (4, 4) float
+        world_to_camera.
     """
     eye = np.asarray(eye, dtype=float)
     forward = np.asarray(target, dtype=float) - eye
@@ -136,13 +148,34 @@ class Camera:
         return -R.T @ t
 
     def to_camera(self, points: np.ndarray) -> np.ndarray:
-        """World points (n, 3) → camera-frame points (n, 3)."""
+        """World points to the camera frame.
+
+        Parameters
+        ----------
+        points : (n, 3) float
+            World points.
+
+        Returns
+        -------
+        (n, 3) float
+            Camera-frame points.
+        """
         points = np.asarray(points, dtype=float)
         return points @ self.world_to_camera[:3, :3].T + self.world_to_camera[:3, 3]
 
     def project(self, points: np.ndarray) -> np.ndarray:
-        """World points (n, 3) → pixel coordinates (n, 2) as (u, v) = (col, row), OpenCV
-        convention (pixel centres at integers). Points behind the camera give NaN."""
+        """World points to pixel coordinates, OpenCV convention (pixel centres at integers).
+
+        Parameters
+        ----------
+        points : (n, 3) float
+            World points.
+
+        Returns
+        -------
+        (n, 2) float
+            (u, v) = (col, row); NaN for points behind the camera.
+        """
         xc = self.to_camera(points)
         uvw = xc @ self.K.T
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -153,9 +186,18 @@ class Camera:
     def pixel_rays(self, pixels: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """World-space rays through image points.
 
-        pixels : (n, 2) float (u, v), or None for every pixel centre in row-major order
-        (n = H·W, pixel (i, j) at index i·W + j).
-        returns : origins (n, 3) (all the camera centre), directions (n, 3) unit
+        Parameters
+        ----------
+        pixels : (n, 2) float, optional
+            (u, v), or None for every pixel centre in row-major order (n = H·W, pixel
+            (i, j) at index i·W + j).
+
+        Returns
+        -------
+        origins : (n, 3) float
+            All the camera centre.
+        directions : (n, 3) float
+            Unit directions.
         """
         if pixels is None:
             v, u = np.meshgrid(np.arange(self.height), np.arange(self.width), indexing="ij")

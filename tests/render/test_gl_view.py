@@ -139,11 +139,14 @@ def test_view_window_rests_on_the_anti_aliased_frame(display, scene, light, ctx,
             app.kill()
     assert app.returncode == 0, err.decode()
     material = asset_material(scene, None)
-    still = GLRenderer(scene, light, material, w, h, ctx=ctx)
+    # the window's floor: its grey, which is also the floor's albedo by default (global
+    # illumination, --floor-albedo auto)
+    still = GLRenderer(scene, light, material, w, h, ctx=ctx, floor_albedo=grey)
     moving = settings.CPU_INTERACTIVE
     fast = GLRenderer(
-        scene, light, material, w, h, ctx=ctx, shading=moving.shading, sampling=moving.sampling
-    )
+        scene, light, material, w, h, ctx=ctx, shading=moving.shading, sampling=moving.sampling,
+        floor_albedo=grey,
+    )  # fmt: skip
     orbit = Orbit.framing(scene, w, h, fov)
     for k, shot in enumerate(shots):
         view = orbit.camera(w, h, fov)

@@ -212,7 +212,7 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     tracked = json.loads((out / "poses.json").read_text())
     measured = [r["exposure"] for r in tracked if r.get("exposure") is not None]
     t = step("web page: prtar export of the bunny in the fisheye's light")
-    web = _web_page(out / "web", asset, light, _stops(measured))
+    web = _web_page(out / "web", asset, light, _stops(measured), summary.get("floor_albedo"))
     timings["web_s"] = time.perf_counter() - t
     timings["total_s"] = time.perf_counter() - wall
     errors_mm = [
@@ -229,6 +229,12 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
             else None,
         },
         "ar": summary,
+        # the floor's albedo: the synthetic floor texture's mean, and what the AR run measured
+        # on the camera image (prtar.ar.floor; it samples a ring near the marker)
+        "floor_albedo": {
+            "texture_mean_rgb": np.asarray(seq.floor_albedo_mean, float).round(4).tolist(),
+            "measured_rgb": summary.get("floor_albedo"),
+        },
         "light": light_info,
         "tracking": {
             "frames": len(seq),
@@ -264,9 +270,11 @@ def _stops(exposures: list) -> float | None:
     return float(np.log2(max(float(median @ [0.2126, 0.7152, 0.0722]), 1e-12)))
 
 
-def _web_page(site, asset, light, stops: float | None = None) -> dict | None:
+def _web_page(site, asset, light, stops: float | None = None, floor_albedo=None) -> dict | None:
     """``prtar export`` of the demo's asset and light in the demo's material into ``site``, at
-    ``stops`` of exposure (None: 0); None (and no page) where the viewer bundle is missing."""
+    ``stops`` of exposure (None: 0), with the floor albedo the AR run measured (global
+    illumination; None: the direct light alone); None (and no page) where the viewer bundle
+    is missing."""
     material = from_gltf(
         {
             "baseColorFactor": list(MATERIAL["base_color"]) + [1.0],
@@ -275,7 +283,9 @@ def _web_page(site, asset, light, stops: float | None = None) -> dict | None:
         }
     )
     try:
-        report = export_site(asset, {"fisheye": light}, material, site, exposure=stops)
+        report = export_site(
+            asset, {"fisheye": light}, material, site, exposure=stops, floor_albedo=floor_albedo
+        )
     except PrtarError:
         return None
     return {"bytes": report["total"], "files": len(report["files"])}

@@ -17,6 +17,9 @@ no GPU), via playwright from a loopback http.server (``tests/web/browser.py``).
   cache); median of ``--loads``;
 - ``navigation_to_first_frame_s``: the same from the navigation's start (the HTML and the
   bundle too);
+- ``navigation_to_pixels_s``: to the moment a one-pixel read of the canvas returns after the
+  page says it is ready (the complete frame drawn, not only queued: comparable across
+  versions of the page);
 - ``navigation_to_complete_s``: to the refined frame, where the page draws its first frame
   without the adaptive supersampling and the refined one next (``timings`` on pages that
   have them: ``fetch_s``, ``decode_s``, ``first_draw_s``, ``refined_draw_s``, per load);
@@ -95,17 +98,27 @@ def gl_baseline(asset, light, material, refine=None) -> dict:
         return {"fps": 1.0 / timing["median_s"], **timing, "antialias": renderer.antialias}
 
 
+#: the page's clock once a one-pixel read of the canvas returns: the GPU process (SwiftShader)
+#: has then drawn the frame the page queued (its draw calls return before it is drawn)
+PIXELS_READ = """(() => {
+  const gl = window.prtar.viewer.renderer.getContext();
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+  return performance.now() / 1000;
+})()"""
+
+
 def page_figures(browser, url: str, loads: int, runs: int, seconds: float, fps=True) -> dict:
     from tests.web.browser import Page
 
     w, h = SIZE
-    load, ready, timings = [], [], []
+    load, ready, timings, pixels = [], [], [], []
     for _ in range(loads):
         page = Page(browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0")
         assert page.ready, page.evaluate("document.getElementById('status').textContent")
         load.append(page.evaluate("window.prtar.loadSeconds"))
         ready.append(page.evaluate("window.prtar.readySeconds"))
         timings.append(page.evaluate("window.prtar.timings || null"))
+        pixels.append(page.evaluate(PIXELS_READ))
         page.close()
     out = {
         "load_s": statistics.median(load),
@@ -116,6 +129,8 @@ def page_figures(browser, url: str, loads: int, runs: int, seconds: float, fps=T
         "navigation_to_complete_s": statistics.median(
             t["navigation_complete_s"] if t else r for t, r in zip(timings, ready, strict=True)
         ),
+        "navigation_to_pixels_s": statistics.median(pixels),
+        "navigation_pixels_runs_s": pixels,
         "timings": timings,
     }
     for variant, query in VARIANTS.items() if fps else ():
@@ -197,7 +212,8 @@ def main() -> int:
                 f"(gzip {r['site_gzip_bytes'] / 1e6:.2f} MB), export {export_s:.2f} s, "
                 f"load {r['load_s']:.2f} s, navigation to first frame "
                 f"{r['navigation_to_first_frame_s']:.2f} s, to the complete frame "
-                f"{r['navigation_to_complete_s']:.2f} s"
+                f"{r['navigation_to_complete_s']:.2f} s, to its pixels read "
+                f"{r['navigation_to_pixels_s']:.2f} s"
             )
             if not args.no_fps:
                 line += (

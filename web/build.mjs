@@ -17,4 +17,6 @@ await build({
   outfile: `${out}prtar-viewer.js`,
   logLevel: "warning",
 });
-copyFileSync(new URL("src/index.html", import.meta.url).pathname, `${out}index.html`);
+for (const page of ["index.html", "embed.html"]) {
+  copyFileSync(new URL(`src/${page}`, import.meta.url).pathname, `${out}${page}`);
+}

@@ -346,15 +346,25 @@ def test_light_chooser_and_drop_zone(web_files, browser, server, tmp_path):
         ("refine=-1", "refine must be a number ≥ 0 (0: off), got -1"),
         ("exposure=bright", "exposure must be auto or a number of stops"),
         ("tonemap=aces", "tonemap must be neutral, agx, clip, reinhard, got aces"),
+        ("background=sky", "background must be plain, none, photo or hdri, got sky"),
     ],
 )
 def test_bad_query_says_what_is_wrong(browser, server, query, message):
+    """The status line and, in the page's centre, a box with the error and the grammar."""
     from tests.web.browser import Page
 
     page = Page(browser, f"{server}/index.html?{query}")
     try:
         assert not page.ready
         assert message in page.evaluate("document.getElementById('status').textContent")
+        box = page.evaluate(
+            "(() => { const e = document.getElementById('error'); const r = "
+            "e.getBoundingClientRect(); return {text: e.textContent, visible: "
+            "e.checkVisibility(), x: r.x + r.width / 2, y: r.y + r.height / 2}; })()"
+        )
+        assert box["visible"] and message in box["text"]
+        assert "camera=orbit:AZ,EL[,DIST]" in box["text"] and "tonemap=" in box["text"]
+        assert box["x"] == pytest.approx(400, abs=2) and box["y"] == pytest.approx(300, abs=2)
     finally:
         page.close()
 

@@ -17,7 +17,7 @@ def test_committed_bundle_is_built_from_the_sources(tmp_path):
     if shutil.which("node") is None or not (ROOT / "web" / "node_modules" / "three").is_dir():
         pytest.skip("node or web/node_modules absent (make web installs them with npm ci)")
     subprocess.run(["node", "build.mjs", str(tmp_path)], cwd=ROOT / "web", check=True, timeout=120)
-    for name in ("prtar-viewer.js", "index.html"):
+    for name in ("prtar-viewer.js", "index.html", "embed.html"):
         assert (tmp_path / name).read_bytes() == (STATIC / name).read_bytes(), (
             f"{name} is stale: run `make web` and commit src/prtar/web/static"
         )

@@ -17,7 +17,7 @@ import { parseContainer } from "./container.js";
 import { fullscreenMaterial, fullscreenMesh, material } from "./passes.js";
 import { objectBox, RefinePass } from "./refine.js";
 import { floorShadowRatio } from "./floor.js";
-import { cubeTexture, dataTexture, levelStack } from "./textures.js";
+import { cubeTexture, dataTexture, halfToFloat, levelStack } from "./textures.js";
 import { GRAMMAR, parseQuery, QueryError, toneOf } from "./query.js";
 import { buildUI } from "./ui.js";
 import { startXR, xrSupported } from "./xr.js";
@@ -624,19 +624,6 @@ function softwareRenderer(gl) {
   const info = gl.getExtension("WEBGL_debug_renderer_info");
   const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
   return /swiftshader|llvmpipe|softpipe|software/i.test(name);
-}
-
-// IEEE half bits (Uint16Array) → Float32Array
-function halfToFloat(bits) {
-  const out = new Float32Array(bits.length);
-  for (let i = 0; i < bits.length; i++) {
-    const h = bits[i];
-    const e = (h >> 10) & 0x1f;
-    const f = h & 0x3ff;
-    const v = e === 0 ? f * 2 ** -24 : e === 31 ? (f ? NaN : Infinity) : (1 + f / 1024) * 2 ** (e - 15);
-    out[i] = h & 0x8000 ? -v : v;
-  }
-  return out;
 }
 
 function uniformVector(values) {

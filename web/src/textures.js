@@ -5,6 +5,30 @@ function typeOf(entry) {
   return entry.dtype === "float16" ? THREE.HalfFloatType : THREE.FloatType;
 }
 
+// IEEE half bits → float32: the SSDF maps and the prefiltered levels travel as half floats
+// and are uploaded as FLOAT (SwiftShader samples half-float textures markedly slower)
+let HALF_TABLE = null;
+export function halfToFloat(bits) {
+  if (!HALF_TABLE) {
+    HALF_TABLE = new Float32Array(1 << 16);
+    for (let h = 0; h < 1 << 16; h++) {
+      const e = (h >> 10) & 0x1f;
+      const f = h & 0x3ff;
+      const v = e === 0 ? f * 2 ** -24
+        : e === 31 ? (f ? NaN : Infinity) : (1 + f / 1024) * 2 ** (e - 15);
+      HALF_TABLE[h] = h & 0x8000 ? -v : v;
+    }
+  }
+  const out = new Float32Array(bits.length);
+  for (let i = 0; i < bits.length; i++) out[i] = HALF_TABLE[bits[i]];
+  return out;
+}
+
+function asFloat(entry) {
+  return entry.dtype === "float16" ? { ...entry, dtype: "float32", data: halfToFloat(entry.data) }
+                                   : entry;
+}
+
 function linear(texture) {
   texture.minFilter = THREE.LinearFilter;
   texture.magFilter = THREE.LinearFilter;
@@ -35,6 +59,7 @@ function formatOf(channels) {
 
 // cube: (6, R, R, C), faces +X −X +Y −Y +Z −Z, row 0 first (texImage2D's order)
 export function cubeTexture(entry) {
+  entry = asFloat(entry);
   const [, r, , c] = entry.shape;
   const data = toRGBA(entry.data, c);
   const per = data.length / 6;
@@ -83,19 +108,20 @@ export function levelStack(light) {
   const levels = [];
   for (let i = 0; i < count; i++) levels.push(light.textures[`level${i}`]);
   const size = Math.max(...levels.map((e) => e.shape[1]));
-  const half = levels[0].dtype === "float16";
+  const half = false; // uploaded as FLOAT (asFloat)
   const stack = half ? new Uint16Array(6 * count * size * size * 4)
                      : new Float32Array(6 * count * size * size * 4);
   levels.forEach((entry, i) => {
     const n = entry.shape[1];
     const c = entry.shape[3];
+    const values = entry.dtype === "float16" ? halfToFloat(entry.data) : entry.data;
     for (let f = 0; f < 6; f++) {
       const layer = 6 * i + f;
       for (let row = 0; row < n; row++) {
         for (let col = 0; col < n; col++) {
           const src = ((f * n + row) * n + col) * c;
           const dst = ((layer * size + row) * size + col) * 4;
-          for (let k = 0; k < c; k++) stack[dst + k] = entry.data[src + k];
+          for (let k = 0; k < c; k++) stack[dst + k] = values[src + k];
         }
       }
     }

@@ -42,9 +42,6 @@ HDRI = "studio"
 MARKER = "4x4_50:0:0.15"
 BUNNY_HEIGHT = 0.13
 RESOLUTION = 32
-#: Floor receiver grid: half-width in object sizes, and points across. Wider than the
-#: precompute's default so the lamp's long soft shadow fades out inside the grid (the ratio
-#: jumps to 1 at the grid's edge: at the default extent, a ~3 % step shows as a faint square).
 FISHEYE_SIZE = 640
 STILLS = (8, 20, 40)
 #: Camera path: orbit, still, pan away and back (frames); a shorter one when only the numpy

@@ -11,8 +11,15 @@ never goes to an image name.
 
 from __future__ import annotations
 
+import copy
 import os
+import sys
+import threading
 
+from prtar import suffixes
+from prtar.ar import scene as scene_
+from prtar.ar.session import run_ar
+from prtar.ar.video import FrameSource, decoded_frames
 from prtar.cli._common import (
     add_command,
     add_component_budget,
@@ -22,7 +29,9 @@ from prtar.cli._common import (
     check_input,
     warn_if_truncated,
 )
-from prtar.cli._parser import check_distinct, check_output, input_paths
+from prtar.cli._parser import STARTED, check_distinct, check_output, input_paths
+from prtar.errors import PrtarError
+from prtar.progress import display
 from prtar.suffixes import is_image as suffixes_is_image
 
 
@@ -79,8 +88,6 @@ def register(sub) -> None:
 
 def components_option(max_components: int | None) -> dict:
     """The compositor's ``max_components`` from ``--max-components`` (None: "auto")."""
-    from prtar.errors import PrtarError
-
     if max_components is None:
         return {}
     if max_components < 1:
@@ -91,9 +98,6 @@ def components_option(max_components: int | None) -> dict:
 def check_ar_inputs(args) -> None:
     """Before any work: the inputs exist, and an image output goes with a one-image input
     (an mp4 for a video: an image output once kept only the last of its frames)."""
-    from prtar import suffixes
-    from prtar.errors import PrtarError
-
     check_input(args.scene, "scene file", "--scene")
     if not str(args.video).isdigit():
         check_input(args.video, "video or image", "--video")
@@ -107,16 +111,9 @@ def check_ar_inputs(args) -> None:
 
 def _one(args, bar=None, started=None) -> dict:
     """One video through the AR session; the summary (PrtarError on bad input)."""
-    import threading
-
-    from prtar.progress import display
-
     # the first light's hybrid split needs scipy.optimize (0.25 s to import): import it beside
     # the session's start-up (asset, video, GL context) instead of after it
     threading.Thread(target=__import__, args=("scipy.optimize",), daemon=True).start()
-
-    from prtar.ar import scene as scene_
-    from prtar.ar.session import run_ar
 
     check_ar_inputs(args)
     scene = scene_.load(args.scene)
@@ -139,8 +136,6 @@ def _one(args, bar=None, started=None) -> dict:
             shown.remove_task(task)
     summary.pop("light")
     if not suffixes_is_image(args.video) and not str(args.video).isdigit():
-        from prtar.ar.video import FrameSource
-
         source = FrameSource(args.video)
         warn_if_truncated(source, summary["frames"])
         source.close()
@@ -176,8 +171,6 @@ class _kept:
 
 
 def run(args) -> int:
-    from prtar.errors import PrtarError
-
     videos = list(args.video)
     if len(videos) == 1 and not str(args.output).endswith(("/", os.sep)):
         args.video = videos[0]
@@ -187,7 +180,6 @@ def run(args) -> int:
             check_output(args.poses, "json", "--poses")
             outputs.append(("--poses", args.poses, "json"))
         check_distinct(outputs, input_paths(args, ("output", "poses")))
-        from prtar.cli._parser import STARTED
 
         _one(args, started=STARTED)  # its first frame counted from the command's start
         return 0
@@ -208,8 +200,6 @@ def run(args) -> int:
 def _current(output: str, inputs: list[str], video: str) -> bool:
     """An output newer than every input file that decodes with as many frames as ``video``
     (its header's count; one for an image): a damaged or cut earlier output is not current."""
-    from prtar.ar.video import FrameSource, decoded_frames
-
     if not os.path.isfile(output) or os.path.getsize(output) == 0:
         return False
     newest = max((os.path.getmtime(p) for p in inputs if p and os.path.isfile(p)), default=0.0)
@@ -227,12 +217,6 @@ def _current(output: str, inputs: list[str], video: str) -> bool:
 
 
 def _batch(args, videos: list[str], stems: list[str]) -> int:
-    import copy
-    import sys
-
-    from prtar.errors import PrtarError
-    from prtar.progress import display
-
     os.makedirs(args.output, exist_ok=True)
     if args.poses:
         os.makedirs(args.poses, exist_ok=True)

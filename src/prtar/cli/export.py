@@ -6,9 +6,12 @@ Parses options and calls ``prtar.web.export_site``; the page is described in ``d
 from __future__ import annotations
 
 import contextlib
+import re
 import sys
+import time
 from pathlib import Path
 
+from prtar import progress, suffixes, visibility, web
 from prtar.cli._common import (
     add_command,
     add_floor_albedo,
@@ -20,8 +23,13 @@ from prtar.cli._common import (
     declare_outputs,
     floor_albedo,
     load_light,
+    parse_material,
 )
+from prtar.cli.render import add_tone_options, auto_exposure, exposure_line, parse_exposure
 from prtar.errors import PrtarError
+from prtar.render.image import read_image_linear
+from prtar.render.picture import PLAIN_GREY
+from prtar.web.export import background_image
 
 
 def register(sub) -> None:
@@ -62,7 +70,6 @@ def register(sub) -> None:
         default=None,
         help="diffuse cosine treatment (prtar.render.shading; default: its DEFAULT_COSINE)",
     )
-    from prtar.cli.render import add_tone_options
 
     add_tone_options(p, "the page (its default; ?exposure= and ?tonemap= override it)")
     p.add_argument("-o", "--output", required=True, metavar="SITE", help="folder to write")
@@ -74,9 +81,6 @@ def register(sub) -> None:
 
 
 def _light_name(path: str, taken: set[str]) -> str:
-    import re
-    from pathlib import Path
-
     base = re.sub(r"[^A-Za-z0-9_-]+", "-", Path(path).stem).strip("-") or "light"
     name, i = base, 2
     while name in taken:
@@ -85,14 +89,6 @@ def _light_name(path: str, taken: set[str]) -> str:
 
 
 def run(args) -> int:
-    import time
-
-    from prtar import progress, suffixes, visibility, web
-    from prtar.cli._common import parse_material
-    from prtar.cli.render import auto_exposure, exposure_line, parse_exposure
-    from prtar.render.picture import PLAIN_GREY
-    from prtar.web.export import background_image
-
     if suffixes.is_mesh(args.asset):
         raise PrtarError(
             f"this is a mesh; make an asset first: prtar precompute {args.asset} -o ASSET",
@@ -113,8 +109,6 @@ def run(args) -> int:
     if exposure is None:  # auto: metered on the photo, else on each light's object
         photo = None
         if args.background is not None:
-            from prtar.render.image import read_image_linear
-
             photo = read_image_linear(args.background)
         exposure = {
             name: auto_exposure(

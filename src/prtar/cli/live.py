@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from prtar.ar import scene as scene_
+from prtar.ar import video
+from prtar.ar.live import run_live
 from prtar.cli._common import (
     FORCE_FILES,
     add_command,
@@ -10,6 +13,8 @@ from prtar.cli._common import (
     check_input,
     declare_outputs,
 )
+from prtar.cli.ar import components_option
+from prtar.errors import PrtarError
 
 
 def register(sub) -> None:
@@ -42,11 +47,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from prtar.ar import scene as scene_
-    from prtar.ar import video
-    from prtar.ar.live import run_live
-    from prtar.errors import PrtarError
-
     check_input(args.scene, "scene file", "--scene")
     if args.max_frames is not None and args.max_frames < 1:
         raise PrtarError(f"--max-frames must be ≥ 1, got {args.max_frames}")
@@ -57,8 +57,6 @@ def run(args) -> int:
                 video.check_device_index(source)
             except PrtarError as exc:
                 raise PrtarError(f"{option}: {exc.problem}") from None
-
-    from prtar.cli.ar import components_option
 
     options = components_option(args.max_components)  # before the window opens
     summary = run_live(

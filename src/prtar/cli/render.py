@@ -10,6 +10,10 @@ from __future__ import annotations
 import contextlib
 import sys
 
+import numpy as np
+from rich.progress import Progress
+
+from prtar.ar import calibration
 from prtar.cli._common import (
     FORCE_FILES,
     add_asset_and_light,
@@ -34,6 +38,10 @@ from prtar.cli._common import (
     parse_size,
 )
 from prtar.errors import PrtarError
+from prtar.render import image, metering, shading, tone
+from prtar.render.camera import Camera, read_pose
+from prtar.render.gl.refine import THRESHOLD as REFINE_THRESHOLD
+from prtar.render.picture import PLAIN_GREY, picture
 
 DEFAULT_SIZE = "640x480"
 
@@ -93,7 +101,6 @@ def register(sub) -> None:
         default="auto",
         help="auto: OpenGL when a headless context can be made, else the numpy reference",
     )
-    from prtar.render.gl.refine import THRESHOLD as REFINE_THRESHOLD
 
     add_option(
         p,
@@ -135,8 +142,6 @@ def register(sub) -> None:
 
 def add_tone_options(parser, what: str) -> None:
     """``--exposure auto|STOPS`` and ``--tonemap`` (``prtar.render.tone``) for ``what``."""
-    from prtar.render import tone
-
     parser.add_argument(
         "--exposure",
         default="auto",
@@ -164,8 +169,6 @@ def auto_exposure(
     asset, light, material, background=None, ctx=None, floor_albedo=None, bounces=None
 ) -> float:
     """``--exposure auto``'s stops (``prtar.render.metering.meter``)."""
-    from prtar.render import metering
-
     return metering.meter(
         asset, light, material, background, ctx=ctx, floor_albedo=floor_albedo, bounces=bounces
     )
@@ -174,8 +177,6 @@ def auto_exposure(
 def exposure_line(stops: str, photo: bool) -> str:
     """The one line that says which stops ``--exposure auto`` chose (after the output is
     written, so that a failure stays one line)."""
-    from prtar.render import tone
-
     what = "the background photo" if photo else "the object"
     return (
         f"exposure auto: {stops} stops (log-average luminance of {what} at middle grey {tone.KEY})"
@@ -196,12 +197,6 @@ def parse_orbit(text: str) -> tuple[float, float, float | None]:
 
 def run(args) -> int:
 
-    import numpy as np
-
-    from prtar.render import image, shading
-    from prtar.render.camera import Camera
-    from prtar.render.picture import PLAIN_GREY, picture
-
     width, height = parse_size(args.size or DEFAULT_SIZE)
     check_fov(args.fov)
     exposure = parse_exposure(args.exposure)
@@ -219,9 +214,6 @@ def run(args) -> int:
     light = load_light(args.light)
     material = asset_material(asset, material)
     if args.pose:
-        from prtar.ar import calibration
-        from prtar.render.camera import read_pose
-
         calib = calibration.load(args.calib)
         if args.size is None and calib.image_size is None:
             raise PrtarError("--size WxH is needed: the calibration has no image size", args.calib)
@@ -250,8 +242,6 @@ def run(args) -> int:
     with contextlib.ExitStack() as stack:
         progress = None
         if not args.quiet:
-            from rich.progress import Progress
-
             bar = stack.enter_context(Progress(transient=True))
             task = bar.add_task("numpy reference", total=None)
             progress = lambda done, total: bar.update(task, completed=done, total=total)  # noqa: E731

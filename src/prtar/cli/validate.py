@@ -5,7 +5,9 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from prtar import suffixes
+from rich.console import Console
+
+from prtar import data, suffixes, visibility
 from prtar.cli import _common
 from prtar.cli._common import (
     add_command,
@@ -17,6 +19,12 @@ from prtar.cli._common import (
     load_asset,
 )
 from prtar.errors import PrtarError
+from prtar.fileio import atomic_folder
+from prtar.materials import Parts
+from prtar.materials.material import BlinnPhong, MetallicRoughness
+from prtar.progress import display
+from prtar.validate import compare, report
+from prtar.validate.mitsuba_scene import load_mitsuba
 
 MATERIALS = ("diffuse", "glossy", "metal", "model")
 #: --skip / --only names of the methods (``prtar.validate.compare``).
@@ -103,12 +111,8 @@ def register(sub) -> None:
 def material_for(choice: str, mesh_material: dict | None, asset=None):
     """The named validation material (prtar.materials classes); "model" of an ``asset`` of
     several parts: each part's own glTF factors (``prtar.materials.Parts``)."""
-    from prtar.materials.material import BlinnPhong, MetallicRoughness
-
     parts = list(getattr(asset, "parts", None) or [])
     if choice not in ("diffuse", "glossy", "metal") and len(parts) > 1:
-        from prtar.materials import Parts
-
         return Parts(
             tuple(material_for(choice, p.material) for p in parts),
             [p.faces for p in parts],
@@ -132,8 +136,6 @@ def material_for(choice: str, mesh_material: dict | None, asset=None):
 
 def load_scene(arg: str, height: float, progress: bool = False):
     """An Asset from an asset file, a mesh file or a sample model name."""
-    from prtar import data, visibility
-
     path = Path(arg)
     if not path.exists() and arg in data.MODELS:
         path = data.path(f"{arg}.glb")
@@ -147,8 +149,6 @@ def load_scene(arg: str, height: float, progress: bool = False):
 
 def load_light(arg: str):
     """A Light from a light file, an environment map, or a sample HDRI name."""
-    from prtar import data
-
     path = Path(arg)
     if not path.exists() and arg in data.HDRIS:
         path = data.path(f"{arg}.exr")
@@ -158,12 +158,6 @@ def load_light(arg: str):
 
 
 def run(args) -> int:
-    from rich.console import Console
-
-    from prtar.progress import display
-    from prtar.validate import compare, report
-    from prtar.validate.mitsuba_scene import load_mitsuba
-
     if args.size < 8 or args.spp < 2:
         raise PrtarError(f"need --size ≥ 8 and --spp ≥ 2, got {args.size} and {args.spp}")
     if args.size > 4096:
@@ -202,7 +196,6 @@ def run(args) -> int:
             ),
         )
     title = f"prtar validate: {os.path.basename(args.scene)} under {args.light}, {args.material}"
-    from prtar.fileio import atomic_folder
 
     # the report is built beside the output and swapped in whole: a failure part-way leaves
     # the earlier report as it was, never a mix of two runs

@@ -15,6 +15,9 @@ from __future__ import annotations
 
 import os
 import sys
+import time
+
+import moderngl
 
 from prtar.cli._common import (
     add_asset_and_light,
@@ -24,12 +27,22 @@ from prtar.cli._common import (
     add_material,
     add_option,
     add_size,
+    asset_material,
     bounces,
+    check_fov,
     finite,
     floor_albedo,
+    load_asset,
+    load_light,
+    parse_material,
+    parse_size,
 )
+from prtar.cli.render import add_tone_options, auto_exposure, exposure_line, parse_exposure
 from prtar.errors import PrtarError
 from prtar.render import settings
+from prtar.render.camera import Camera
+from prtar.render.gl import GLRenderer
+from prtar.render.picture import orbit_target
 
 #: seconds of rest before the still frame (``--still``)
 STILL_AFTER_S = 0.3
@@ -75,7 +88,6 @@ def register(sub) -> None:
         "software rasteriser",
     )
     add_component_budget(p, settings.CPU_INTERACTIVE, " while the view moves")
-    from prtar.cli.render import add_tone_options
 
     add_tone_options(p, "the window")
     add_floor_albedo(p, "the floor's own grey (--background-grey)")
@@ -139,20 +151,8 @@ def _open_window(width: int, height: int):
 
 
 def run(args) -> int:
-    import time
-
-    from prtar.cli._common import (
-        asset_material,
-        check_fov,
-        load_asset,
-        load_light,
-        parse_material,
-        parse_size,
-    )
-
     width, height = parse_size(args.size)
     check_fov(args.fov)
-    from prtar.cli.render import auto_exposure, exposure_line, parse_exposure
 
     exposure = parse_exposure(args.exposure)
     gathered = bounces(args.bounces)
@@ -171,10 +171,6 @@ def run(args) -> int:
     material = asset_material(asset, parse_material(args.material))
     glfw, window = _open_window(width, height)
     try:
-        import moderngl
-
-        from prtar.render.gl import GLRenderer
-
         ctx = moderngl.create_context(require=330)
         if exposure is None:  # metered in the window's context (a second one may not open)
             exposure = auto_exposure(
@@ -286,14 +282,10 @@ class Orbit:
     @classmethod
     def framing(cls, asset, width: int, height: int, fov: float) -> Orbit:
         """Where ``prtar render`` looks from by default (orbit:30,25, the object framed)."""
-        from prtar.render.picture import orbit_target
-
         centre, distance = orbit_target(asset, width, height, fov)
         return cls(centre, 30.0, 25.0, distance)
 
     def camera(self, width: int, height: int, fov: float):
-        from prtar.render.camera import Camera
-
         return Camera.orbit(
             self.azimuth, self.elevation, self.distance, self.centre, width, height, fov
         )

@@ -5,7 +5,12 @@ Layers, lowest first (docs/architecture.md): the shared modules at the package's
 (``prtar.errors``, ``prtar.fileio``, ``prtar.intrinsics``…); ``sg`` and ``materials``;
 ``lighting``; ``visibility``; ``render``; ``web`` and ``validate``; ``ar``; ``cli``. The graph
 is read from the source with ``ast`` (every ``import`` statement, wherever it stands), so a
-function-level import cannot hide an arrow.
+function-level import cannot hide an arrow; the command line's lazy loader
+(``prtar.cli.command_module``) counts with the arrows of its table, ``prtar.cli.COMMANDS``.
+
+Imports stand at module level, where they show the graph. A function imports only an optional
+dependency (:data:`LAZY_MODULES`) or a deliberate lazy load (:data:`LAZY_LOADS`, each with its
+reason).
 """
 
 from __future__ import annotations
@@ -15,8 +20,41 @@ from collections import defaultdict
 from pathlib import Path
 
 import prtar
+import prtar.cli
 
 PACKAGE = Path(prtar.__file__).parent
+
+#: What a function may import: pyproject.toml's optional dependencies (a user may not have
+#: installed them; mitsuba brings drjit), and glfw, which needs a display when it loads on
+#: some systems.
+LAZY_MODULES = {
+    "mitsuba",
+    "drjit",
+    "skimage",
+    "mikktspace",
+    "fast_simplification",
+    "dask",
+    "distributed",
+    "psutil",
+    "cryptography",
+    "playwright",
+    "glfw",
+}
+#: Deliberate lazy loads: importing module → the modules its functions may import.
+LAZY_LOADS = {
+    # prtar.cli imports fileio before main() sets OPENBLAS_NUM_THREADS and OPENCV_LOG_LEVEL,
+    # which numpy and cv2 read when they load
+    "prtar.fileio": {"cv2", "numpy"},
+    # numba's import (0.3 s) for the compiled kernels: a precompute's, not every render's
+    "prtar.visibility.raycast": {"prtar.visibility._ray_kernel"},
+    "prtar.visibility.bounce": {"prtar.visibility._ray_kernel"},
+    "prtar.visibility.ssdf": {"prtar.visibility._ssdf_kernel"},
+    # pyplot loads after matplotlib.use("Agg"), which a library may not call at its import
+    "prtar.visibility.figures": {"matplotlib", "matplotlib.pyplot"},
+}
+#: The functions that may import a module by name (importlib): the command line's loader,
+#: which imports a command's module only when that command runs (``prtar --help`` stays fast).
+LAZY_LOADERS = {("prtar.cli", "command_module")}
 
 #: Sub-package → layer (higher imports lower). Modules at the package's top are layer 0.
 LAYERS = {
@@ -70,7 +108,8 @@ def _targets(module: str, path: Path, node, modules) -> list[str]:
 
 
 def import_graph() -> dict[str, set[str]]:
-    """module → the prtar modules it imports anywhere in its source."""
+    """module → the prtar modules it imports anywhere in its source (and the command line →
+    the command modules its loader imports)."""
     modules = _modules()
     graph: dict[str, set[str]] = defaultdict(set)
     for module, path in modules.items():
@@ -79,7 +118,65 @@ def import_graph() -> dict[str, set[str]]:
                 graph[module].update(
                     t for t in _targets(module, path, node, modules) if t != module
                 )
+    graph["prtar.cli"].update(f"prtar.cli.{m}" for m, _ in prtar.cli.COMMANDS.values())
     return graph
+
+
+def _function_imports(tree: ast.AST):
+    """(function's qualified name, node) for every import statement inside a function, and
+    every call of ``importlib.import_module`` or ``__import__`` there."""
+    out = []
+
+    def visit(node, scope: list[str], in_function: bool):
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+                visit(
+                    child,
+                    [*scope, child.name],
+                    in_function or not isinstance(child, ast.ClassDef),
+                )
+                continue
+            if in_function and isinstance(child, (ast.Import, ast.ImportFrom)):
+                out.append((".".join(scope), child))
+            if in_function and isinstance(child, ast.Call):
+                name = ast.unparse(child.func)
+                if name in ("importlib.import_module", "import_module", "__import__"):
+                    out.append((".".join(scope), child))
+            visit(child, scope, in_function or isinstance(child, ast.Lambda))
+
+    visit(tree, [], False)
+    return out
+
+
+def _imported(module: str, path: Path, node) -> list[str]:
+    """The module names an import statement inside a function names (relative ones made
+    absolute)."""
+    if isinstance(node, ast.Import):
+        return [a.name for a in node.names]
+    if node.level:
+        base = module.split(".") if path.name == "__init__.py" else module.split(".")[:-1]
+        base = base[: len(base) - node.level + 1] + ([node.module] if node.module else [])
+        return [".".join(base)]
+    return [node.module or ""]
+
+
+def unexpected_function_imports() -> list[str]:
+    """``file:line: statement`` for each function-level import that is neither an optional
+    dependency nor a deliberate lazy load."""
+    found = []
+    for module, path in sorted(_modules().items()):
+        for function, node in _function_imports(ast.parse(path.read_text(), str(path))):
+            if isinstance(node, ast.Call):
+                ok = (module, function) in LAZY_LOADERS
+            else:
+                ok = all(
+                    name.split(".")[0] in LAZY_MODULES or name in LAZY_LOADS.get(module, ())
+                    for name in _imported(module, path, node)
+                )
+            if not ok:
+                where = path.relative_to(PACKAGE.parent.parent)
+                found.append(f"{where}:{node.lineno}: {ast.unparse(node)} (in {function})")
+    return found
 
 
 def layer(module: str) -> int:
@@ -137,10 +234,31 @@ def test_no_modules_import_each_other_in_a_circle():
     assert not found, "import circles:\n" + "\n".join(" ↔ ".join(c) for c in found)
 
 
+def test_imports_stand_at_module_level():
+    found = unexpected_function_imports()
+    assert not found, (
+        "function-level imports (move them to module level, or name an optional dependency "
+        "in LAZY_MODULES or a deliberate lazy load, with its reason, in LAZY_LOADS):\n"
+        + "\n".join(found)
+    )
+
+
 def test_the_graph_sees_function_level_imports():
-    # reference: prtar.cli's main() imports prtar.cli._common inside the function, and the
-    # layer test would pass vacuously if such arrows were missed
-    assert "prtar.cli._common" in import_graph()["prtar.cli"]
+    # reference: prtar.visibility.ssdf imports its numba kernel inside a function, and the
+    # layer test would pass vacuously if such arrows were missed; the command line's loader
+    # imports the command modules by name
+    graph = import_graph()
+    assert "prtar.visibility._ssdf_kernel" in graph["prtar.visibility.ssdf"]
+    assert {"prtar.cli.render", "prtar.cli.init_scene"} <= graph["prtar.cli"]
+    source = "import os\n\ndef f():\n    import numpy\n    class C:\n        def g(self):\n" + (
+        "            from prtar.sg import core\n            importlib.import_module('x')\n"
+    )
+    found = [(f, ast.unparse(n)) for f, n in _function_imports(ast.parse(source))]
+    assert found == [
+        ("f", "import numpy"),
+        ("f.C.g", "from prtar.sg import core"),
+        ("f.C.g", "importlib.import_module('x')"),
+    ]
     assert layer("prtar.cli.render") > layer("prtar.render.reference") > layer("prtar.sg.core")
     assert layer("prtar.intrinsics") == layer("prtar") == 0
     assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]

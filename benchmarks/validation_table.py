@@ -132,8 +132,8 @@ def gi_table(results: list[dict]) -> str:
     lines = [
         "| model | HDRI | material | "
         + " | ".join(f"{c}: object / floor" for c in cols)
-        + " | Mitsuba GI's floor noise |",
-        "|" + "---|" * (len(cols) + 4),
+        + " | Mitsuba GI's floor noise | the direct light: prtar (GL) vs Mitsuba direct |",
+        "|" + "---|" * (len(cols) + 5),
     ]
     for res in results:
         rows = res["metrics"]
@@ -151,10 +151,17 @@ def gi_table(results: list[dict]) -> str:
             if floor is not None:
                 noise = f"{np.mean(floor['floor_ratio_noise_mae_rgb']):.4f}"
             cells.append(f"{_pct(obj['rel_rmse'])} / {mae}")
+        direct = _pick(rows, compare.PRTAR_GL, "mitsuba direct", "object")
+        direct_floor = _pick(rows, compare.PRTAR_GL, "mitsuba direct", "floor")
+        plain = "—"
+        if direct is not None:
+            plain = _pct(direct["rel_rmse"])
+            if direct_floor is not None:
+                plain += f" / {np.mean(direct_floor['floor_ratio_mae_rgb']):.4f}"
         lines.append(
             f"| {res['model']} | {res['hdri']} | {res['material']} | "
             + " | ".join(cells)
-            + f" | {noise} |"
+            + f" | {noise} | {plain} |"
         )
     return "\n".join(lines)
 
@@ -389,21 +396,19 @@ def _write(args, meta: dict, results: list[dict]) -> None:
         print(gi_table(results))
         return
     text = args.doc.read_text(encoding="utf-8") if args.doc.is_file() else f"{BEGIN}\n{END}\n"
-    if BEGIN in text and END in text:
-        a, rest = text.split(BEGIN, 1)
-        _, b = rest.split(END, 1)
-        runs = _runs(meta)
-        note = "".join(
-            f"\n_`{m['command']}` — {m['size']}×{m['size']}, {m['spp']} spp, "
-            f"{m['wall_s'] / 60:.0f} min_\n"
-            for m in runs
-        )
-        text = a + BEGIN + note + "\n" + table(results) + "\n" + END + b
-        if GI_BEGIN in text and GI_END in text:
-            a, rest = text.split(GI_BEGIN, 1)
-            _, b = rest.split(GI_END, 1)
-            text = a + GI_BEGIN + note + "\n" + gi_table(results) + "\n" + GI_END + b
-        atomic_write_bytes(args.doc, text.encode("utf-8"))
+    runs = _runs(meta)
+    note = "".join(
+        f"\n_`{m['command']}` — {m['size']}×{m['size']}, {m['spp']} spp, "
+        f"{m['wall_s'] / 60:.0f} min_\n"
+        for m in runs
+    )
+    # each table between its own markers, where the document has them
+    for begin, end, make in ((BEGIN, END, table), (GI_BEGIN, GI_END, gi_table)):
+        if begin in text and end in text:
+            a, rest = text.split(begin, 1)
+            _, b = rest.split(end, 1)
+            text = a + begin + note + "\n" + make(results) + "\n" + end + b
+    atomic_write_bytes(args.doc, text.encode("utf-8"))
     print(table(results))
     print(gi_table(results))
 

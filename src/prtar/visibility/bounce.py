@@ -1,6 +1,7 @@
-"""The floor seen from the object: which floor regions each vertex sees, and how much (the
-floor's bounce light onto the object; its accuracy and cost: docs/accuracy.md, "The floor's
-bounce light onto the object", docs/benchmarks.md, "The floor-bounce rays").
+"""The floor and the object seen from the object: which floor regions and which parts of the
+object each vertex sees, and how much (the bounce light of global illumination,
+``prtar.render.indirect``; its accuracy and cost: docs/accuracy.md, "Global illumination",
+docs/benchmarks.md, "The floor-bounce rays").
 
 A Lambertian floor z = 0 of albedo ρ_f, lit by the room and shadowed by the object, has
 radiance L_f(x) = ρ_f/π · E · r(x) (E the unshadowed irradiance, the same at every floor
@@ -11,17 +12,24 @@ x with normal n receives from it the irradiance
            ≈ Σ_c W[x, c] L_f(c)                                                   (n, 3)
 
 where hit(x, ω) is where the ray meets the floor and W[x, c] is the cosine-weighted solid
-angle of the open directions of the asset's cube-map grid whose rays land in floor cell c
-(:func:`floor_bounce_weights`). The vertex pass's visibility closes every direction below
-the horizon without a ray (the floor rule of ``raycast.Occluder``), so these directions get
-their own occlusion rays, each ending where it meets the floor: the object's own occlusion is
-respected, and the floor's hit point is the ray's end.
+angle of the open directions of the asset's cube-map grid whose rays land in floor cell c.
+Likewise it receives from the object's own surface, of radiance L_o at its vertices,
+
+    E_o(x) ≈ Σ_y F[x, y] L_o(y)                                                   (n, 3)
+
+F[x, y] the cosine-weighted solid angle of the directions whose rays meet a face with corner
+y, weighted by the hit's barycentric coordinate of y (:func:`corner_weights`). One
+intersection ray per grid direction in front of the vertex's tangent plane answers both
+(:func:`bounce_weights`): a ray that meets the object feeds F, one below the horizon that
+reaches the floor (its length ends there) feeds W. The vertex pass's visibility closes every
+direction below the horizon without a ray (the floor rule of ``raycast.Occluder``), so these
+rays are their own.
 
 The cells are blocks of ``stride`` × ``stride`` floor receivers (the receiver grid of
 ``prtar.visibility.floor``), so that a cell's radiance is the mean of its receivers' ratio
 (:func:`cell_of_receivers`); hits beyond the receiver grid go to one last cell, where the
-floor is unshadowed (the renderers fade the ratio to 1 towards the grid's edge). W is sparse,
-kept as CSR arrays in the asset (``floor_bounce_*``).
+floor is unshadowed (the renderers fade the ratio to 1 towards the grid's edge). W and F are
+sparse, kept as CSR arrays in the asset (``floor_bounce_*``, ``object_bounce_*``).
 """
 
 from __future__ import annotations

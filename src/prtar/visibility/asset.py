@@ -41,8 +41,15 @@ beyond 65,536 cells) and ``floor_bounce_weights (z,)`` (float16 or float32; mani
 ``floor_bounce`` = z and ``floor_bounce_stride``, 0 = none) are the CSR rows of W, each
 vertex's cosine-weighted solid angle of every floor cell it sees below its horizon, for the
 floor's bounce light (``prtar.visibility.bounce``; cells of ``floor_bounce_stride`` ×
-``floor_bounce_stride`` receivers and one beyond the grid). An asset without them renders a
-black floor, as before them.
+``floor_bounce_stride`` receivers and one beyond the grid). ``object_bounce_indptr (n + 1,)
+int64``, ``object_bounce_indices (z,)`` (uint16, or int32 beyond 65,536 vertices) and
+``object_bounce_weights (z,)`` (float16; manifest ``object_bounce`` = z,
+``has_object_bounce``) are the CSR rows of F, each vertex's cosine-weighted solid angle of
+the object around every vertex it sees (its interreflection, ``prtar.visibility.bounce``);
+``floor_object_*`` (manifest ``floor_object``, ``has_floor_object``) the same of G, each floor
+receiver's view of the object (``prtar.visibility.floor.floor_pass``). An asset without them
+gathers the paths it has (``prtar.render.indirect``); one without any renders the direct
+light alone, as before them.
 
 All SSDF values are radians. Writing is atomic; :func:`load` checks the format, the version
 and every array's shape and dtype and says exactly what is wrong.

@@ -165,6 +165,14 @@ def parse_exposure(text: str) -> float | None:
     return None if stops is None else check_exposure(stops)
 
 
+def gi_words(albedo, count: int) -> str:
+    """What a picture's global illumination was, in words."""
+    if albedo is None or count <= 0 or not np.any(np.asarray(albedo, float) > 0):
+        return "direct light only"
+    values = ",".join(f"{v:g}" for v in np.atleast_1d(np.asarray(albedo, float)))
+    return f"global illumination (floor albedo {values}, {count} bounces)"
+
+
 def auto_exposure(
     asset, light, material, background=None, ctx=None, floor_albedo=None, bounces=None
 ) -> float:
@@ -265,7 +273,7 @@ def run(args) -> int:
         reason = f" ({pic.why_not_gl})" if pic.why_not_gl else ""
         print(
             f"wrote {args.output}: {width}×{height}, renderer {pic.renderer}{reason}, "
-            f"{pic.seconds:.2f} s, cosine {cosine}",
+            f"{pic.seconds:.2f} s, cosine {cosine}, {gi_words(albedo, gathered)}",
             file=sys.stderr,
         )
         if metered:

@@ -225,3 +225,128 @@ def test_light_from_another_asset(web_files, browser, server, tmp_path):
     assert "recomputed" in message
     assert "dropped studio.prtw" in status
     assert value >= tol.WEB_PSNR_DB - 10.0, f"{value:.1f} dB"
+
+
+#: A stand-in for an Android phone's WebXR (installed before the page's scripts run):
+#: isSessionSupported("immersive-ar") true; a session whose viewer sits at the local-floor
+#: origin, 0.3 m up, looking along −Z with a 60° vertical field of view; every hit test
+#: returns one pose, the floor 1 m ahead (y = 0, z = −1). It records what the page asks for.
+XR_MOCK = """
+(() => {
+  const log = window.xrLog = { requests: [], spaces: [], hitSources: [], frames: 0 };
+  const translation = (x, y, z) => new Float32Array([1,0,0,0, 0,1,0,0, 0,0,1,0, x,y,z,1]);
+  const eye = translation(0, 0.3, 0);
+  const eyeInverse = translation(0, -0.3, 0);
+  const f = 1 / Math.tan(Math.PI / 6), near = 0.05, far = 100;
+  const projection = (aspect) => new Float32Array([f / aspect,0,0,0, 0,f,0,0,
+    0,0,(far + near) / (near - far),-1, 0,0,(2 * far * near) / (near - far),0]);
+  const hitPose = { transform: { matrix: translation(0, 0, -1) } };
+  class Session extends EventTarget {
+    constructor(options) {
+      super();
+      this.options = options;
+      this.renderState = { baseLayer: null, depthNear: near, depthFar: far };
+      this.inputSources = [];
+      this.environmentBlendMode = "alpha-blend";
+      this.enabledFeatures = options.requiredFeatures || [];
+      this.visibilityState = "visible";
+      this.callbacks = new Map();
+      this.next = 1;
+    }
+    updateRenderState(state) { Object.assign(this.renderState, state); }
+    async requestReferenceSpace(type) { log.spaces.push(type); return { type }; }
+    async requestHitTestSource(options) { log.hitSources.push(options.space.type); return {}; }
+    requestAnimationFrame(callback) {
+      const id = this.next++;
+      this.callbacks.set(id, window.requestAnimationFrame((time) => {
+        this.callbacks.delete(id);
+        log.frames++;
+        const layer = this.renderState.baseLayer;
+        const view = { eye: "none", projectionMatrix: projection(layer.framebufferWidth /
+          layer.framebufferHeight), transform: { matrix: eye, inverse: { matrix: eyeInverse },
+          position: { x: 0, y: 0.3, z: 0 }, orientation: { x: 0, y: 0, z: 0, w: 1 } } };
+        callback(time, {
+          session: this,
+          getViewerPose: () => ({ transform: view.transform, views: [view] }),
+          getHitTestResults: () => [{ getPose: () => hitPose }],
+        });
+      }));
+      return id;
+    }
+    cancelAnimationFrame(id) {
+      window.cancelAnimationFrame(this.callbacks.get(id));
+      this.callbacks.delete(id);
+    }
+    async end() { this.dispatchEvent(new Event("end")); }
+  }
+  window.XRWebGLLayer = class {
+    constructor(session, gl) {
+      this.framebuffer = null;
+      this.framebufferWidth = gl.drawingBufferWidth;
+      this.framebufferHeight = gl.drawingBufferHeight;
+      this.ignoreDepthValues = true;
+    }
+    getViewport() { return { x: 0, y: 0, width: this.framebufferWidth,
+                             height: this.framebufferHeight }; }
+  };
+  // Chromium's own binding and layer take only its own sessions: three.js then uses the
+  // XRWebGLLayer above
+  Object.defineProperty(window, "XRWebGLBinding", { value: undefined });
+  // Chromium's own waits for an XR device that is not there
+  WebGL2RenderingContext.prototype.makeXRCompatible = async () => {};
+  Object.defineProperty(navigator, "xr", { value: {
+    isSessionSupported: async (mode) => mode === "immersive-ar",
+    requestSession: async (mode, options) => {
+      log.requests.push({ mode, options });
+      return (window.xrSession = new Session(options));
+    },
+  }});
+})();
+"""
+
+
+def test_webxr_session_and_hit_test_with_a_mocked_device(browser, server):
+    """With a mocked navigator.xr (XR_MOCK), the AR button runs xr.js's flow: an
+    immersive-ar session asking for hit-test and local-floor, a hit-test source on the viewer
+    space, the object drawn at the hit pose (1 m ahead on the floor, below the view's centre)
+    into the XR layer with the passthrough α (opaque on the object, clear elsewhere), placed
+    on select, and the page's own view back after the session ends. Not a device: what the
+    mock cannot say (ARCore's tracking, the camera feed, real poses) is in docs/web.md."""
+    import base64
+
+    import cv2
+
+    page = browser.new_page(viewport={"width": 320, "height": 240})
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.on("console", lambda m: m.type == "error" and errors.append(m.text))
+    page.add_init_script(XR_MOCK)
+    try:
+        page.goto(f"{server}/index.html?camera=orbit:30,25")
+        page.wait_for_function("document.body.dataset.ready", timeout=120_000)
+        page.wait_for_selector("#xr", state="attached")
+        if not page.is_visible("#xr"):  # a narrow window: the panel starts collapsed
+            page.click("#panel_toggle")
+        page.click("#xr")
+        page.wait_for_function("window.xrLog && window.xrLog.frames >= 3", timeout=120_000)
+        log = page.evaluate("window.xrLog")
+        assert log["requests"][0]["mode"] == "immersive-ar"
+        assert set(log["requests"][0]["options"]["requiredFeatures"]) == {"hit-test", "local-floor"}
+        assert "viewer" in log["hitSources"] and "local-floor" in log["spaces"]
+        shown = page.evaluate("document.getElementById('view').toDataURL('image/png')")
+        page.evaluate("window.xrSession.dispatchEvent(new Event('select'))")
+        page.evaluate("window.xrSession.end()")
+        page.wait_for_function("!window.prtar.viewer.renderer.xr.isPresenting")
+        assert errors == []
+    finally:
+        page.close()
+    rgba = cv2.imdecode(
+        np.frombuffer(base64.b64decode(shown.split(",", 1)[1]), np.uint8), cv2.IMREAD_UNCHANGED
+    )
+    alpha = rgba[..., 3]
+    opaque = np.argwhere(alpha > 200)
+    assert len(opaque) > 50, "the object is not in the XR layer"
+    h = alpha.shape[0]
+    # 1 m ahead and 0.3 m down: below the centre; nothing opaque in the top third
+    assert opaque[:, 0].mean() > h / 2 and not (alpha[: h // 3] > 200).any()
+    assert (alpha == 0).mean() > 0.5  # the feed shows through elsewhere

@@ -283,3 +283,20 @@ def test_gl_draws_the_floor_numpy_draws_with_global_illumination(ctx):
     assert (gl["floor_ratio"][floor] >= direct["floor_ratio"][floor] - 1e-4).all()
     inside = gl["alpha"] > 0.99
     assert gl["color"][inside].mean() > 1.2 * direct["color"][inside].mean()
+
+
+def test_the_bounce_paths_carry_a_metals_reflectance():
+    # reference: a metal's specular reflectance along the normal is its base colour (F0,
+    # glTF's metallic-roughness), a dielectric's its diffuse albedo plus F0 = 0.04; the SG
+    # lobes' integral reproduces them to the lobes' fit (measured 0.908 for 0.9)
+    from prtar.materials import MetallicRoughness
+
+    asset = _tube()
+    n = len(asset.vertices)
+    metal = MetallicRoughness(base_color=(0.9, 0.6, 0.3), metallic=1.0, roughness=0.3)
+    albedo, emission = indirect.vertex_albedo(asset, metal, n)
+    np.testing.assert_allclose(albedo.mean(axis=0), [0.9, 0.6, 0.3], rtol=0.03)
+    assert not emission.any()
+    plastic = MetallicRoughness(base_color=(0.8, 0.8, 0.8), metallic=0.0, roughness=0.3)
+    albedo, _ = indirect.vertex_albedo(asset, plastic, n)
+    np.testing.assert_allclose(albedo.mean(axis=0), 0.84, atol=0.02)

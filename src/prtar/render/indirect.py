@@ -48,6 +48,7 @@ import numpy as np
 from prtar.materials.parts import Parts
 from prtar.render import shading
 from prtar.render.geometry import asset_mesh, world_sh_transfer, world_to_local_rotation
+from prtar.sg import core as sgc
 from prtar.visibility import floor
 
 #: Bounces gathered by default (docs/accuracy.md, "Global illumination": what each bounce
@@ -78,7 +79,13 @@ class Indirect:
 
 
 def vertex_albedo(asset, material, count: int) -> tuple[np.ndarray, np.ndarray]:
-    """The diffuse albedo and the emission at every vertex, each part with its material.
+    """The albedo the bounce paths carry and the emission at every vertex, each part with
+    its material.
+
+    The albedo is the diffuse albedo plus the specular lobes' reflectance seen along the
+    normal, Σ_k μ_k ∫G_k (a metal's F0, a dielectric's few per cent), clipped to 1: the paths
+    carry the object's radiance as if it were diffuse, so its total reflected energy, not its
+    direction, reaches the floor and the object's other parts.
 
     Parameters
     ----------
@@ -90,7 +97,7 @@ def vertex_albedo(asset, material, count: int) -> tuple[np.ndarray, np.ndarray]:
     Returns
     -------
     albedo : (n, 3) float
-        a, the diffuse albedo (a texture sampled at each vertex's uv).
+        a, in [0, 1] (textures sampled at each vertex's uv).
     emission : (n, 3) float
         e, the emitted radiance.
     """
@@ -104,11 +111,18 @@ def vertex_albedo(asset, material, count: int) -> tuple[np.ndarray, np.ndarray]:
         ]
     else:
         pieces = [(0, count, material)]
+    _, _, normals, _ = asset_mesh(asset)
     for start, stop, part in pieces:
         uv = None if uvs is None else uvs[start:stop]
         albedo[start:stop] = np.asarray(part.diffuse_albedo(uv, stop - start), float)
+        n = normals[start:stop]
+        _, sharpness, amplitude = part.specular_lobes(n, n, uv)
+        if np.size(sharpness):
+            albedo[start:stop] += np.einsum(
+                "mk,mkc->mc", sgc.unit_integral(np.asarray(sharpness, float)), amplitude
+            )
         emission[start:stop] = np.asarray(part.emission(uv, stop - start), float)
-    return albedo, emission
+    return np.clip(albedo, 0.0, 1.0), emission
 
 
 def vertex_direct(asset, light, cosine=shading.DEFAULT_COSINE, ssdf=None) -> np.ndarray:

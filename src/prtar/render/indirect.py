@@ -26,8 +26,9 @@ iteration of the radiosity equations restricted to the object's vertices and the
 
 after ``bounces`` steps the object's irradiance is E_k and the floor's ratio r_{k+1}. Each
 step adds one more bounce; the light left out after k steps is the geometric tail of the
-series, which a furnace test measures (tests/render/test_indirect.py). The object's radiance
-is diffuse only: a glossy lobe's reflection of the object is not gathered (docs/accuracy.md,
+series, which a furnace test measures (tests/render/test_indirect.py). The paths carry the
+object's radiance as if it were diffuse (:func:`vertex_albedo`): its reflected energy, not
+its direction, so a glossy object's mirror image of itself is not gathered (docs/accuracy.md,
 "Global illumination").
 
 The direct irradiance E_d at the vertices is the renderers' own diffuse term evaluated at

@@ -35,6 +35,8 @@ Variants, one lever added at a time, all timed in the same run:
 - ``budget_lens``: the default with a k1 = −0.3 calibration (the cost of rendering the
   larger undistorted canvas and warping it in the composite pass; the frames themselves are
   not distorted, so tracking is slightly off — only the time is read here).
+``--floor-albedo 0|A`` (issue 20) draws every variant with that [floor] albedo instead of the
+scene's ("auto": measured on the clip, the global illumination on; 0: the direct light alone).
 Each variant's ``first_frame_s``: in this process, every table and kernel cached. ``--fresh``
 adds ``prtar ar`` run as a new process (the command line, twice: the second with every disk
 cache warm), its "first frame after" (from the command's start, imports included).
@@ -169,7 +171,9 @@ def make_inputs(folder: Path, frames: int, size: tuple[int, int]) -> Path:
     return folder / "scene.toml"
 
 
-def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: dict) -> dict:
+def run_variant(
+    scene_path: Path, video: Path, out: Path, passes: int, options: dict, floor_albedo=None
+) -> dict:
     from prtar.ar import scene as scene_
     from prtar.ar import video as video_
     from prtar.ar.session import run_ar
@@ -180,6 +184,8 @@ def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: 
     runs = []
     for k in range(passes + 1):  # the first pass is the warm-up
         sc = scene_.load(scene_path)
+        if floor_albedo is not None:  # else the scene's [floor] albedo
+            sc.floor_albedo = floor_albedo
         kept, video_.ENCODE_PRESET = video_.ENCODE_PRESET, preset
         t0, c0, e0 = time.perf_counter(), time.process_time(), os.times()
         try:
@@ -221,6 +227,8 @@ def run_variant(scene_path: Path, video: Path, out: Path, passes: int, options: 
         "frames": runs[0]["frames"],
         "tracked": runs[0]["tracked"],
         "renderer": runs[0]["renderer"],
+        "floor_albedo": [r["floor_albedo"] for r in runs],
+        "bounces": runs[0]["bounces"],
         "passes": passes,
     }
 
@@ -335,6 +343,9 @@ def main() -> None:
     ap.add_argument("--floor-pass", action="store_true", help="also time the floor pass")
     ap.add_argument("--tracker", action="store_true", help="also time the marker search")
     ap.add_argument(
+        "--floor-albedo", default="auto", help="the [floor] albedo: auto (the scene's), 0, A"
+    )
+    ap.add_argument(
         "--inputs",
         help="a folder for the inputs: made there when it has no scene.toml, else reused "
         "(another process, e.g. under LP_NUM_THREADS=1, times the same files)",
@@ -347,6 +358,8 @@ def main() -> None:
         "size": list(size),
     }
     result["lp_num_threads"] = os.environ.get("LP_NUM_THREADS")
+    albedo = None if args.floor_albedo == "auto" else float(args.floor_albedo)
+    result["floor_albedo_option"] = args.floor_albedo
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp) if args.inputs is None else Path(args.inputs)
         folder.mkdir(parents=True, exist_ok=True)
@@ -369,7 +382,12 @@ def main() -> None:
             print("fresh_process", json.dumps(result["fresh_process"]), flush=True)
         for name in args.variants:
             result[name] = run_variant(
-                scene_path, folder / "input.mp4", folder / "out.mp4", args.passes, VARIANTS[name]
+                scene_path,
+                folder / "input.mp4",
+                folder / "out.mp4",
+                args.passes,
+                VARIANTS[name],
+                albedo,
             )
             print(name, json.dumps(result[name]), flush=True)
     result["machine"]["load_average_after"] = list(__import__("os").getloadavg())

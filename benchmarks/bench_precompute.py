@@ -150,6 +150,11 @@ def child(case: str, repeats: int) -> dict:
                 "sign_flips": info["sign_flips"],
                 "rays": info["rays"],
                 "vertex_rays": info["vertex_rays"],
+                # the bounce rays (the floor-bounce W and, with global illumination, the
+                # interreflection F in the vertex pass; the receivers' G in the floor pass)
+                "floor_bounce_rays": info.get("floor_bounce_rays", 0),
+                "floor_object_rays": info.get("floor_object_rays", 0),
+                "timings_s": info["timings_s"],
                 "asset_bytes": size,
             }
         )
@@ -200,7 +205,7 @@ def child(case: str, repeats: int) -> dict:
     # thread is one thread), then the vertices' PCA and the write follow: the wall estimate
     # is max(rays, (rays + SSDF + floor PCA) / 2) + vertex PCA + write
     pca_v = summary["median_vertex_pass"]["pca_cpu"]
-    pca_f = summary["median_floor_pass"]["pca_cpu"]
+    pca_f = summary["median_floor_pass"].get("pca_cpu", 0.0)  # the floor pass has no PCA now
     summary["two_free_cores_estimate_s"] = (
         max(m["rays_cpu_s"], (m["rays_cpu_s"] + m["ssdf_cpu_s"] + pca_f) / 2) + pca_v + m["write_s"]
     )

@@ -252,6 +252,15 @@ class Viewer {
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
   }
 
+  // the refinement's programs compiled without blocking (KHR_parallel_shader_compile where
+  // the browser has it), while the first frame is drawn
+  compileRefinement() {
+    if (!this.refinement) return Promise.resolve();
+    const f = this.refinement;
+    return Promise.all([f.fineScene, f.statsScene, f.totalScene, f.maskScene, f.resolveScene]
+      .map((scene) => this.renderer.compileAsync(scene, this.dummyCamera)));
+  }
+
   setRefining(on) {
     this.refining = on && this.refinement !== null;
     this.display.color_alpha.value = this.refining ? this.refinement.texture
@@ -487,14 +496,16 @@ class Viewer {
     return [near, far];
   }
 
-  render() {
+  // base false: the object and floor targets are this camera's already (the refined frame
+  // after the first): only the refinement and the display run
+  render(base = true) {
     const camera = this.camera;
     camera.updateMatrixWorld();
     const [near, far] = this.depthRange();
     camera.near = near;
     camera.far = far;
     camera.updateProjectionMatrix();
-    this.passes(camera.projectionMatrix, camera.matrixWorldInverse, camera.position);
+    this.passes(camera.projectionMatrix, camera.matrixWorldInverse, camera.position, base);
     const r = this.renderer;
     if (this.backgroundMode === "hdri") {
       const target = this.backdropTarget();
@@ -512,7 +523,7 @@ class Viewer {
   // The offscreen passes for a camera: projection and world → eye (4×4, three.js/OpenGL
   // conventions), eye position (world, metres). The targets end up holding the object
   // (premultiplied linear colour, coverage) and the floor ratio, image row 0 first.
-  passes(projection, worldToEye, eye) {
+  passes(projection, worldToEye, eye, base = true) {
     // the GL renderer's rows-in-image-order projection: y flipped (prtar.render.camera)
     const flip = new THREE.Matrix4().makeScale(1, -1, 1);
     this.worldToClip.value.copy(flip).multiply(projection).multiply(worldToEye);
@@ -525,14 +536,14 @@ class Viewer {
       r.clear(true, true, false);
       if (scene) r.render(scene, camera);
     };
-    if (this.antialias === "coverage") {
+    if (base && this.antialias === "coverage") {
       pass(this.coverTarget, this.coverScene, 0x000000, 0);
       pass(this.shadeTarget, this.objectScene, 0x000000, 0);
       pass(this.objectTarget, this.combineScene, 0x000000, 0);
-    } else {
+    } else if (base) {
       pass(this.objectTarget, this.objectScene, 0x000000, 0);
     }
-    pass(this.ratioTarget, this.floorVisible ? this.floorScene : null, 0xffffff, 1);
+    if (base) pass(this.ratioTarget, this.floorVisible ? this.floorScene : null, 0xffffff, 1);
     if (this.refinement && this.refining) {
       if (this.centreTarget) pass(this.centreTarget, this.centreScene, 0x000000, 0);
       const clip = this.worldToClip.value.clone();
@@ -887,6 +898,7 @@ export async function createViewer(element, options = {}) {
     viewer.setRefining(false);
     viewer.render();
     mark("first_draw_s", drawStart);
+    const compiled = refine ? viewer.compileRefinement() : null;
     viewer.finish();
     mark("first_finish_s", drawStart);
     timings.scene_s = (fetchStart - sceneStart) / 1000;
@@ -896,8 +908,10 @@ export async function createViewer(element, options = {}) {
     if (refine) {
       await new Promise((resolve) => setTimeout(resolve, 0)); // the page may show it
       const refineStart = performance.now();
+      await compiled;
+      mark("refine_compiled_s", refineStart);
       viewer.setRefining(true);
-      viewer.render();
+      viewer.render(false);
       viewer.finish();
       mark("refined_draw_s", refineStart);
     }

@@ -40,9 +40,13 @@ no GPU), via playwright from a loopback http.server (``tests/web/browser.py``).
   (``decoded_bytes``: a container's raw textures, what the page holds once it inflated
   them), from ``export_site``'s report when it gives them (else gzip measured here).
 
+``--sites NAME=DIR,NAME=DIR``: no export, no fps: the first-frame times of sites already
+exported (say, one by an older prtar and one by this one), their loads interleaved round by
+round so that a shared machine's changing load falls on each alike, and each site's sizes.
+
 Usage: .venv/bin/python benchmarks/bench_web.py [--json OUT] [--quick] [--big-asset PATH]
-[--models bunny,big] [--loads N] [--no-fps] (``--quick``: bunny only, 1 load, 1 run of 2 s;
-``--no-fps``: sizes and first-frame times only).
+[--models bunny,big] [--loads N] [--no-fps] [--sites NAME=DIR,…] (``--quick``: bunny only, 1
+load, 1 run of 2 s; ``--no-fps``: sizes and first-frame times only).
 """
 
 from __future__ import annotations
@@ -83,7 +87,7 @@ def make_asset(case: str, path: Path) -> Path:
 
 
 def gl_baseline(asset, light, material, refine=None) -> dict:
-    from prtar.cli._common import frame_object
+    from prtar.cli._load import frame_object
     from prtar.render.gl import GLRenderer
 
     w, h = SIZE
@@ -152,6 +156,79 @@ def page_figures(browser, url: str, loads: int, runs: int, seconds: float, fps=T
     return out
 
 
+def load_once(browser, url: str) -> dict:
+    """One cold load of a site's page: the page's own figures and the pixels-read time."""
+    from tests.web.browser import Page
+
+    w, h = SIZE
+    page = Page(browser, f"{url}/index.html?camera={CAMERA}&size={w}x{h}&ui=0")
+    try:
+        assert page.ready, page.evaluate("document.getElementById('status').textContent")
+        timings = page.evaluate("window.prtar.timings || null")
+        return {
+            "load_s": page.evaluate("window.prtar.loadSeconds"),
+            "navigation_first_frame_s": page.evaluate("window.prtar.readySeconds"),
+            "navigation_pixels_s": page.evaluate(PIXELS_READ),
+            "navigation_complete_s": None if timings is None else timings["navigation_complete_s"],
+            "timings": timings,
+        }
+    finally:
+        page.close()
+
+
+def compare_sites(sites: dict, loads: int, out: str) -> int:
+    """--sites: interleaved loads of exported sites, and their sizes."""
+    import contextlib
+
+    from tests.web.browser import chromium, chromium_path, serve
+
+    results = {
+        name: {
+            "files_bytes": {
+                str(p.relative_to(d)): p.stat().st_size for p in sorted(d.rglob("*")) if p.is_file()
+            },
+            "loads": [],
+        }
+        for name, d in sites.items()
+    }
+    for name, d in sites.items():
+        files = results[name]["files_bytes"]
+        results[name]["gzip_bytes"] = {
+            f: len(gzip.compress((d / f).read_bytes(), 6)) for f in files
+        }
+        results[name]["site_bytes"] = sum(files.values())
+        results[name]["site_gzip_bytes"] = sum(results[name]["gzip_bytes"].values())
+    with chromium() as browser, contextlib.ExitStack() as stack:
+        urls = {name: stack.enter_context(serve(d)) for name, d in sites.items()}
+        for _ in range(loads):
+            for name, url in urls.items():
+                results[name]["loads"].append(load_once(browser, url))
+        version = browser.version
+    for name, r in results.items():
+        first = [x["navigation_first_frame_s"] for x in r["loads"]]
+        pixels = [x["navigation_pixels_s"] for x in r["loads"]]
+        complete = [x["navigation_complete_s"] or x["navigation_pixels_s"] for x in r["loads"]]
+        # a page without timings draws one (complete) frame: its first frame is on screen
+        # when its pixels read back
+        if r["loads"][0]["timings"] is None:
+            first = pixels
+        r["navigation_to_first_frame_s"] = statistics.median(first)
+        r["navigation_to_complete_s"] = statistics.median(complete)
+        r["navigation_to_pixels_s"] = statistics.median(pixels)
+        print(
+            f"{name}: site {r['site_bytes'] / 1e6:.2f} MB (gzip {r['site_gzip_bytes'] / 1e6:.2f}"
+            f" MB), navigation to first frame {r['navigation_to_first_frame_s']:.2f} s, to the "
+            f"complete frame {r['navigation_to_complete_s']:.2f} s "
+            f"(medians of {loads}, interleaved)",
+            flush=True,
+        )
+    meta = _common.machine(chromium=version, chromium_path=chromium_path(), size=list(SIZE))
+    meta["camera"] = CAMERA
+    written = _common.write_json(out, {"machine": meta, "sites": results})
+    print(f"wrote {written}")
+    return 0
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", default="web.json")
@@ -160,14 +237,18 @@ def main() -> int:
     parser.add_argument("--models", default="bunny,big", help="comma-separated: bunny, big")
     parser.add_argument("--loads", type=int, default=None, help="page loads timed (default 3)")
     parser.add_argument("--no-fps", action="store_true", help="sizes and first frame only")
+    parser.add_argument("--sites", help="NAME=DIR,…: time exported sites, interleaved")
     args = parser.parse_args()
+    if args.sites:
+        sites = dict(item.split("=", 1) for item in args.sites.split(","))
+        return compare_sites({k: Path(v) for k, v in sites.items()}, args.loads or 7, args.json)
     loads, runs, seconds = (1, 1, 2.0) if args.quick else (3, 3, 3.0)
     loads = args.loads or loads
 
     from tests.web.browser import chromium, chromium_path, serve
 
     from prtar import data, lighting, visibility, web
-    from prtar.cli._common import asset_material
+    from prtar.cli._load import asset_material
     from prtar.lighting.envmap import read_environment
 
     light = lighting.from_environment(read_environment(data.path("city.exr")))

@@ -5,8 +5,9 @@ Layers, lowest first (docs/architecture.md): the shared modules at the package's
 (``prtar.errors``, ``prtar.fileio``, ``prtar.intrinsics``…); ``sg`` and ``materials``;
 ``lighting``; ``visibility``; ``render``; ``web`` and ``validate``; ``ar``; ``cli``. The graph
 is read from the source with ``ast`` (every ``import`` statement, wherever it stands), so a
-function-level import cannot hide an arrow; the command line's lazy loader
-(``prtar.cli.command_module``) counts with the arrows of its table, ``prtar.cli.COMMANDS``.
+function-level import cannot hide an arrow; the command line's lazy loaders
+(``prtar.cli.command_module``, ``options_module``) count with the arrows of their table,
+``prtar.cli.COMMANDS``.
 
 Imports stand at module level, where they show the graph. A function imports only an optional
 dependency (:data:`LAZY_MODULES`) or a deliberate lazy load (:data:`LAZY_LOADS`, each with its
@@ -52,9 +53,10 @@ LAZY_LOADS = {
     # pyplot loads after matplotlib.use("Agg"), which a library may not call at its import
     "prtar.visibility.figures": {"matplotlib", "matplotlib.pyplot"},
 }
-#: The functions that may import a module by name (importlib): the command line's loader,
-#: which imports a command's module only when that command runs (``prtar --help`` stays fast).
-LAZY_LOADERS = {("prtar.cli", "command_module")}
+#: The functions that may import a module by name (importlib): the command line's loaders,
+#: which import a command's run module only when that command runs and its parser module only
+#: when it is named (``prtar --help`` and ``prtar COMMAND --help`` stay fast).
+LAZY_LOADERS = {("prtar.cli", "command_module"), ("prtar.cli", "options_module")}
 
 #: Sub-package → layer (higher imports lower). Modules at the package's top are layer 0.
 LAYERS = {
@@ -109,7 +111,7 @@ def _targets(module: str, path: Path, node, modules) -> list[str]:
 
 def import_graph() -> dict[str, set[str]]:
     """module → the prtar modules it imports anywhere in its source (and the command line →
-    the command modules its loader imports)."""
+    the command modules its loaders import)."""
     modules = _modules()
     graph: dict[str, set[str]] = defaultdict(set)
     for module, path in modules.items():
@@ -118,7 +120,8 @@ def import_graph() -> dict[str, set[str]]:
                 graph[module].update(
                     t for t in _targets(module, path, node, modules) if t != module
                 )
-    graph["prtar.cli"].update(f"prtar.cli.{m}" for m, _ in prtar.cli.COMMANDS.values())
+    for m, _ in prtar.cli.COMMANDS.values():
+        graph["prtar.cli"].update((f"prtar.cli.{m}", f"prtar.cli.options.{m}"))
     return graph
 
 
@@ -249,7 +252,7 @@ def test_the_graph_sees_function_level_imports():
     # imports the command modules by name
     graph = import_graph()
     assert "prtar.visibility._ssdf_kernel" in graph["prtar.visibility.ssdf"]
-    assert {"prtar.cli.render", "prtar.cli.init_scene"} <= graph["prtar.cli"]
+    assert {"prtar.cli.render", "prtar.cli.options.render"} <= graph["prtar.cli"]
     source = "import os\n\ndef f():\n    import numpy\n    class C:\n        def g(self):\n" + (
         "            from prtar.sg import core\n            importlib.import_module('x')\n"
     )

@@ -9,7 +9,7 @@ import pytest
 from prtar.ar import calibration, markers
 from prtar.ar.video import FrameSource
 from prtar.cli import main
-from prtar.cli.board import DEFAULT_BOARD
+from prtar.cli.options.board import DEFAULT_BOARD
 
 # mp4v compression moves corners a little: pose from the video vs. truth (measured ~2 mm).
 MAX_VIDEO_TRANSLATION_MM = 10.0

@@ -103,7 +103,7 @@ def test_view_window_rests_on_the_anti_aliased_frame(display, scene, light, ctx,
     # reference: the same camera rendered headless by GLRenderer with its defaults (prtar
     # render's settings), composited and sRGB-encoded in numpy; the interactive frame (no AA on
     # llvmpipe) is the wrong answer the window must have left behind once it rests
-    from prtar.cli._common import asset_material
+    from prtar.cli._load import asset_material
     from prtar.cli.view import Orbit
     from prtar.render import settings
     from prtar.render.gl import GLRenderer

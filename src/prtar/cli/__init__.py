@@ -1,14 +1,17 @@
 """The ``prtar`` command line.
 
-Each command lives in its own module in this package and defines
-``register(subparsers)``, which adds a sub-parser and sets ``func`` (called with the parsed
-arguments, returning an exit code); :data:`COMMANDS` names it, so adding a command is adding
-a file and its line there. Commands parse options and call the library; they hold no math.
+Each command is two modules of the same name: its parser in ``prtar.cli.options``, whose
+``register(subparsers)`` adds the command's sub-parser (options, defaults, help), and its run
+in this package, whose ``run(args)`` is called with the parsed arguments and returns an exit
+code; :data:`COMMANDS` names them, so adding a command is adding the two files and its line
+there. Commands parse options and call the library; they hold no math.
 
-A command's module imports the library at module level (about a second): it is loaded only
-when that command is run or asked for its help (:func:`command_module`, the command line's one
-lazy import), so ``prtar --help`` and ``prtar COMMAND --help`` stay fast. This module itself
-imports no numpy: :func:`main` sets ``OPENBLAS_NUM_THREADS`` before numpy loads.
+A command's run module imports the library at module level (about a second): it is loaded only
+when that command runs (:func:`command_module`). Its parser imports neither numpy nor the
+library (``prtar.cli._common``), and only the named command's parser is loaded
+(:func:`options_module`): the command line's two lazy imports, so that ``prtar --help`` and
+``prtar COMMAND --help`` stay fast. This module itself imports no numpy: :func:`main` sets
+``OPENBLAS_NUM_THREADS`` before numpy loads.
 """
 
 from __future__ import annotations
@@ -27,8 +30,9 @@ from prtar.cli._parser import OneLineParser, check_outputs
 from prtar.errors import PrtarError, PrtarWarning
 from prtar.fileio import no_room
 
-#: Every command: its name → (its module in this package, its one-line help as its
-#: ``register`` gives it; tests/cli/test_main.py checks that the two agree).
+#: Every command: its name → (its modules' name: its run in this package, its parser in
+#: ``prtar.cli.options``; its one-line help as its ``register`` gives it;
+#: tests/cli/test_main.py checks that the two agree).
 COMMANDS: dict[str, tuple[str, str]] = {
     "ar": ("ar", "draw the scene's object into a video at the marker, lit by the fisheye's light"),
     "board": ("board", "write a ChArUco calibration board or a marker (PNG or PDF) to print"),
@@ -69,15 +73,23 @@ COMMANDS: dict[str, tuple[str, str]] = {
 
 
 def command_module(name: str):
-    """The module of the command ``name`` (:data:`COMMANDS`), imported on first use: the
-    command line's one lazy import, so that a command loads the library only when it runs."""
+    """The run module of the command ``name`` (:data:`COMMANDS`), imported on first use: one
+    of the command line's two lazy imports, so that a command loads the library only when it
+    runs."""
     return importlib.import_module(f"{__name__}.{COMMANDS[name][0]}")
+
+
+def options_module(name: str):
+    """The parser module of the command ``name`` (``prtar.cli.options``), imported on first
+    use: the other lazy import, so that only the command named gets its parser built."""
+    return importlib.import_module(f"{__name__}.options.{COMMANDS[name][0]}")
 
 
 def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
     """The ``prtar`` parser. ``argv``: the arguments it will parse, of which only the command
-    they name gets its module loaded and its full sub-parser (the others: their name and help,
-    all ``prtar --help`` shows); None loads every command."""
+    they name gets its parser module loaded and its full sub-parser (the others: their name
+    and help, all ``prtar --help`` shows); None loads every command's parser (and no run
+    module)."""
     parser = OneLineParser(
         prog="prtar",
         description="Photorealistic AR: PRT with SSDF visibility and spherical Gaussian light.",
@@ -88,7 +100,7 @@ def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
     named = next((a for a in argv if not a.startswith("-")), None) if argv is not None else None
     for name, (_, help) in COMMANDS.items():
         if argv is None or name == named:
-            command_module(name).register(sub)
+            options_module(name).register(sub)
         else:
             sub.add_parser(name, help=help)
     return parser
@@ -248,16 +260,16 @@ def main(argv: list[str] | None = None) -> int:
     warnings.showwarning = show
     signals = _Signals()
     try:
-        with signals:  # from the start: the imports of the command modules take a second
+        with signals:  # from the start: the import of a command's run module takes a second
             argv = sys.argv[1:] if argv is None else list(argv)
             parser = build_parser(argv)
             args = parser.parse_args(argv)
-            if not getattr(args, "func", None):
+            if args.command is None:
                 parser.print_help()
                 return 2
             command = f"prtar {args.command}"
             check_outputs(args)
-            code = int(args.func(args) or 0)
+            code = int(command_module(args.command).run(args) or 0)
 
             fileio.check_cancelled()  # a swallowed Ctrl-C still ends the run as interrupted
             sys.stdout.flush()  # a closed pipe shows here, not in the interpreter's last flush

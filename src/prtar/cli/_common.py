@@ -1,26 +1,41 @@
-"""Helpers shared by CLI commands (not a command: the leading underscore hides it)."""
+"""Helpers shared by CLI commands' parsers and runs (not a command: the leading underscore
+hides it): argparse additions, the option parsers and the input checks.
+
+It imports neither numpy nor the library, so that a command's parser
+(``prtar.cli.options``) builds without them: ``prtar COMMAND --help`` stays fast. The
+loaders of the library's files and objects are :mod:`prtar.cli._load`'s.
+"""
 
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import sys
 import warnings
-import zipfile
 from pathlib import Path
 
-import numpy as np
-
-from prtar import checks, lighting, suffixes, visibility
-from prtar.ar import markers
 from prtar.cli._parser import OUTPUT_SUFFIXES
 from prtar.errors import PrtarError, PrtarWarning
-from prtar.materials import for_asset, from_spec
-from prtar.render import indirect
-from prtar.render.picture import frame
-from prtar.render.settings import CPU_CAMERA_RATE
+
+# The library's figures that the options' defaults and help quote, copied here because their
+# modules load numpy and the renderers (tests/cli/test_main.py holds each equal to the
+# library's).
+#: ``prtar.render.indirect.DEFAULT_BOUNCES``.
+DEFAULT_BOUNCES = 2
+#: ``prtar.render.settings.REFINE_THRESHOLD``.
+REFINE_THRESHOLD = 0.5
+#: ``prtar.render.tone.OPERATORS`` and ``DEFAULT_OPERATOR``.
+TONE_OPERATORS = ("neutral", "agx", "clip", "reinhard")
+DEFAULT_TONE = "neutral"
+#: ``prtar.render.settings.PRESETS``: a preset's name → its SSDF component budget and its
+#: multisamples (``shading.max_components``, ``sampling.samples``), for the presets the
+#: options' help names.
+PRESET_FIGURES = {
+    "still": (None, 4),
+    "cpu-camera-rate": (32, 4),
+    "cpu-interactive": (24, 0),
+}
 
 
 class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
@@ -208,10 +223,10 @@ def add_floor_albedo(p: argparse.ArgumentParser, auto: str = "a black floor") ->
     p.add_argument(
         "--bounces",
         type=int,
-        default=indirect.DEFAULT_BOUNCES,
+        default=DEFAULT_BOUNCES,
         metavar="N",
         help="bounces of indirect light gathered with a floor albedo (0: the direct light "
-        f"alone; default {indirect.DEFAULT_BOUNCES})",
+        f"alone; default {DEFAULT_BOUNCES})",
     )
 
 
@@ -250,18 +265,19 @@ def add_asset_and_light(p: argparse.ArgumentParser) -> None:
     )
 
 
-def add_component_budget(p: argparse.ArgumentParser, preset=None, what: str = "") -> None:
+def add_component_budget(
+    p: argparse.ArgumentParser, preset: str = "cpu-camera-rate", what: str = ""
+) -> None:
     """``--max-components``: the SSDF component budget on a CPU rasteriser, by default the
-    ``preset``'s (``settings.CPU_CAMERA_RATE``, the AR commands' ``camera_rate``; ``prtar
-    view`` passes ``settings.CPU_INTERACTIVE``); all components on a GPU."""
-    preset = preset or CPU_CAMERA_RATE
+    ``preset``'s (a name in ``settings.PRESETS``: ``cpu-camera-rate``, the AR commands'
+    ``camera_rate``; ``prtar view`` passes ``cpu-interactive``); all components on a GPU."""
     p.add_argument(
         "--max-components",
         type=int,
         default=None,
         help=f"draw only the first K SSDF PCA components{what} (default: "
-        f"{preset.shading.max_components} on a CPU rasteriser such as llvmpipe, the "
-        f"{preset.name} preset; all on a GPU)",
+        f"{PRESET_FIGURES[preset][0]} on a CPU rasteriser such as llvmpipe, the "
+        f"{preset} preset; all on a GPU)",
     )
 
 
@@ -286,68 +302,6 @@ def parse_size(text: str) -> tuple[int, int]:
     return w, h
 
 
-def parse_material(spec: str | None):
-    """The material a ``--material`` SPEC names, or None (the asset's own) when not given."""
-    if not spec:
-        return None
-
-    return from_spec(spec)
-
-
-def asset_material(asset, material=None):
-    """``prtar.materials.for_asset``: ``material``, else the asset's glTF material."""
-    return for_asset(asset, material)
-
-
-def archive_format(path: str | os.PathLike) -> str | None:
-    """The ``format`` a prtar archive's manifest names (``"prtar-asset"``, ``"prtar-light"``),
-    or None when ``path`` is no such archive. Reads only the manifest."""
-    if not zipfile.is_zipfile(path):
-        return None
-    try:  # the manifest member alone, its size checked before it is decompressed
-        members = checks.read_members(path, {"manifest": (None, ("uint8", "str"))}, "", 64 << 20)
-        raw = members.get("manifest")
-        if raw is None:
-            return None
-        text = raw.tobytes().decode() if raw.dtype == np.uint8 else str(raw)
-        manifest = json.loads(text)
-    except (PrtarError, ValueError, UnicodeDecodeError, RecursionError):
-        return None
-    return manifest.get("format") if isinstance(manifest, dict) else None
-
-
-def load_asset(path: str, option: str = "ASSET"):
-    """An Asset from an asset file; a mesh, a light file or a folder is named as such."""
-    check_input(path, "asset file", option)
-    if suffixes.is_mesh(path):
-        raise PrtarError(
-            f"{option} is a mesh; make an asset first: prtar precompute {path} -o ASSET.prtar",
-            path,
-        )
-    if archive_format(path) == "prtar-light":
-        raise PrtarError(f"{option} is a light file (prtar light), not an asset", path)
-    return visibility.load(path)
-
-
-def load_light(path: str, option: str = "--light"):
-    """A Light from a light file, or built from an environment map (fit + prefilter).
-
-    A light whose lobes or levels are not finite is refused: it would render NaN pixels.
-    """
-    check_input(path, "light file", option)
-    if suffixes.is_image(path):
-        light = lighting.from_environment(path)
-    else:
-        if archive_format(path) == "prtar-asset":
-            raise PrtarError(f"{option} is an asset (prtar precompute), not a light file", path)
-        light = lighting.load(path)
-    arrays = [light.lobes.axes, light.lobes.sharpness, light.lobes.amplitude]
-    arrays += list(light.prefiltered_levels)
-    if not all(np.all(np.isfinite(a)) for a in arrays):
-        raise PrtarError("light file holds NaN or infinite values (lobes or levels)", path)
-    return light
-
-
 def check_exposure(stops: float, option: str = "--exposure") -> float:
     """Exposure in stops: finite and within ±64 (2^64 already saturates any image)."""
     v = finite(stops, option)
@@ -364,25 +318,6 @@ def check_fov(degrees: float, option: str = "--fov") -> float:
     return v
 
 
-def parse_marker(spec: str, option: str = "--marker"):
-    """``prtar.ar.markers.parse_target`` with the sizes checked: finite and positive metres,
-    a grid of at least 1×1 markers."""
-    target = markers.parse_target(spec)
-    finite(target.size, f"{option} marker size (metres)", 0.0)
-    if target.grid is not None:
-        cols, rows = target.grid
-        if cols < 1 or rows < 1:
-            raise PrtarError(f"{option}: a grid needs at least 1×1 markers, got {cols}x{rows}")
-        finite(target.separation, f"{option} grid separation (metres)", 0.0, low_open=False)
-    count = len(markers.dictionary(target.dictionary).bytesList)
-    if not (0 <= target.ids.min() and target.ids.max() < count):
-        raise PrtarError(
-            f"{option}: marker id {target.ids.max()} is not in {target.dictionary} "
-            f"(ids 0 … {count - 1})"
-        )
-    return target
-
-
 def warn_if_truncated(source, frames_read: int) -> None:
     """Warn (one line) when a video decoded fewer frames than its header promised."""
     promised = len(source)
@@ -393,8 +328,3 @@ def warn_if_truncated(source, frames_read: int) -> None:
             PrtarWarning,
             stacklevel=2,
         )
-
-
-def frame_object(asset, azimuth, elevation, distance, width, height, fov):
-    """``prtar.render.picture.frame``: an orbit Camera framing the asset."""
-    return frame(asset, azimuth, elevation, distance, width, height, fov)

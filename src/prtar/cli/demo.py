@@ -7,25 +7,7 @@ import io
 from rich.console import Console
 
 from prtar.ar import demo
-from prtar.cli._common import add_command, add_force, add_quiet, declare_outputs
 from prtar.fileio import atomic_folder
-
-
-def register(sub) -> None:
-    p = add_command(
-        sub,
-        "demo",
-        "run the whole pipeline on the embedded sample data and write an HTML report",
-        "Precompute the bunny, light it from a synthetic fisheye view of a sample HDRI, "
-        "composite it into a synthetic marker video, and write the video, stills and "
-        "report.html (opens offline).",
-    )
-    p.add_argument("-o", "--output", default="demo_out", help="output folder")
-    p.add_argument("--short", action="store_true", help="a short sequence (for a quick check)")
-    add_force(p)
-    add_quiet(p, "no progress display (the report's path still prints)")
-    declare_outputs(p, output="folder")
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

@@ -8,38 +8,12 @@ import numpy as np
 from rich.console import Console
 from rich.table import Table
 
-from prtar.cli._common import FORCE_FILES, add_command, add_force, declare_outputs, load_asset
+from prtar.cli._load import load_asset
 from prtar.errors import PrtarError
 from prtar.materials.texture import LINEAR, MAG_FILTERS, NEAREST, WRAP_MODES, Sampler
 from prtar.visibility import Occluder
 from prtar.visibility.figures import plot_vertex
 from prtar.visibility.ssdf import ssdf
-
-
-def register(sub) -> None:
-    p = add_command(
-        sub,
-        "inspect",
-        help="show what a precomputed asset holds, and one vertex's visibility/SSDF/PCA",
-    )
-    p.add_argument("asset", metavar="ASSET", help="asset file from `prtar precompute`")
-    p.add_argument("--vertex", type=int, default=None, metavar="I", help="vertex to examine")
-    p.add_argument(
-        "--floor-point",
-        type=int,
-        default=None,
-        metavar="J",
-        help="floor receiver point to examine instead of a vertex",
-    )
-    p.add_argument(
-        "--png",
-        default=None,
-        metavar="OUT",
-        help="draw the examined point's visibility, exact SSDF and PCA SSDF as cube crosses",
-    )
-    add_force(p, FORCE_FILES)
-    declare_outputs(p, png="png")
-    p.set_defaults(func=run)
 
 
 def run(args) -> int:

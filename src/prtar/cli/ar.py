@@ -55,8 +55,9 @@ def check_ar_inputs(args) -> None:
 
 def _one(args, bar=None, started=None) -> dict:
     """One video through the AR session; the summary (PrtarError on bad input)."""
-    # the first light's hybrid split needs scipy.optimize (0.25 s to import): import it beside
-    # the session's start-up (asset, video, GL context) instead of after it
+    # the first light's hybrid split needs scipy.optimize (its import time: docs/benchmarks.md,
+    # "AR loop"): import it beside the session's start-up (asset, video, GL context) instead
+    # of after it
     threading.Thread(target=__import__, args=("scipy.optimize",), daemon=True).start()
 
     check_ar_inputs(args)

@@ -113,9 +113,19 @@ def upload_mesh(asset, normal_mapped: bool) -> dict:
     ``reference.asset_tangents`` as per-vertex attributes, vertices split where their corners
     disagree (``prtar.materials.texture.split_corners``).
 
-    returns : dict(source (m,) int — each vertex's vertex in the asset —, vertices (m, 3),
-    normals (m, 3), uvs (m, 2) | None, tangents (m, 4) (zeros without a normal map),
-    faces (f, 3) indexing them)
+    Parameters
+    ----------
+    asset : prtar.visibility.Asset
+        The precomputed asset.
+    normal_mapped : bool
+        Whether a part's material has a normal map (tangents are computed and corners split).
+
+    Returns
+    -------
+    dict
+        ``source`` (m,) int, each vertex's vertex in the asset; ``vertices`` (m, 3) float;
+        ``normals`` (m, 3) float; ``uvs`` (m, 2) float or None; ``tangents`` (m, 4) float
+        (zeros without a normal map); ``faces`` (f, 3) int indexing them.
     """
     vertices, faces, normals, uvs = asset_mesh(asset)
     source = np.arange(len(vertices))
@@ -137,12 +147,26 @@ def upload_mesh(asset, normal_mapped: bool) -> dict:
 
 
 class ObjectPass:
-    """asset, material : the layer contracts (a ``prtar.materials.Parts``: one draw per part,
-    each with its own material's program, uniforms and textures);  tables : {"fh": ...,
-    "cosine": ...} texture data (``fh.table_texture_data``);  shading, sampling : resolved
-    settings (``prtar.render.settings``; ``max_components`` draws only the first so many SSDF
-    PCA components);  level_count : the light's number of prefiltered levels.
+    """The GL object pass: the asset's mesh shaded by the PRT programs, one draw per part.
 
+    Parameters
+    ----------
+    resources : prtar.render.gl.resources.Resources
+        The renderer's GL objects, which this pass's buffers and textures join.
+    asset : prtar.visibility.Asset
+        The layer contract.
+    material : Material or prtar.materials.Parts
+        One draw per part, each with its own material's program, uniforms and textures.
+    tables : dict
+        ``{"fh": ..., "cosine": ...}`` texture data (``fh.table_texture_data``).
+    shading, sampling : prtar.render.settings.Shading, Sampling
+        Resolved settings (``max_components`` draws only the first so many SSDF PCA
+        components).
+    level_count : int
+        The light's number of prefiltered levels.
+
+    Notes
+    -----
     The parts share one vertex buffer (position, normal, uv, tangent, coefficients) and one
     index buffer; part i draws its own range of it. A normal-mapped part needs tangents per
     face corner (``prtar.materials.texture.corner_tangents``); vertices whose corners
@@ -336,14 +360,29 @@ class ObjectPass:
         self.transfer_vao.transform(self.transfer, moderngl.POINTS, vertices=self.vertex_count)
 
     def draw_depth(self, matrix) -> None:
-        """Depth (and α = 1 in a colour target) of the mesh; ``matrix`` world → clip."""
+        """Depth (and α = 1 in a colour target) of the mesh.
+
+        Parameters
+        ----------
+        matrix : (16,) float
+            World → clip, column-major.
+        """
         self.depth_program["world_to_clip"].value = matrix
         self.depth_vao.render(moderngl.TRIANGLES)
 
     def draw(self, matrix, eye, shading: settings.Shading | None = None) -> None:
-        """The shaded mesh, part by part; ``matrix`` world → clip (16 floats, column-major),
-        ``eye`` (3,); ``shading``: another shader variant than the pass's (e.g. without
-        specular AA for the refinement's plain sub-pixel shading)."""
+        """The shaded mesh, part by part.
+
+        Parameters
+        ----------
+        matrix : (16,) float
+            World → clip, column-major.
+        eye : (3,) float
+            The camera's position, world frame.
+        shading : prtar.render.settings.Shading, optional
+            Another shader variant than the pass's (e.g. without specular AA for the
+            refinement's plain sub-pixel shading).
+        """
         eye = tuple(float(v) for v in eye)
         draws = self.draws if shading is None else self._draws(shading)
         for first, count, program, vao, units in draws:

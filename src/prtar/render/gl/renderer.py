@@ -289,7 +289,12 @@ class GLRenderer:
     def update_light(self, light, prepared: dict | None = None) -> None:
         """Replace the light: lobes → uniforms, prefiltered levels → a texture (cheap per frame).
 
-        prepared : :meth:`prepare_light` of this light, made beforehand (e.g. on another thread)
+        Parameters
+        ----------
+        light : prtar.lighting.Light
+            The new light.
+        prepared : dict, optional
+            :meth:`prepare_light` of this light, made beforehand (e.g. on another thread).
         """
         #: the light as given (before the split), for :meth:`set_floor_albedo`
         self.light = light
@@ -329,15 +334,25 @@ class GLRenderer:
     def draw(self, camera, bounded: bool = False, floor: bool = True):
         """Render into the targets and resolve them (no read-back).
 
-        bounded : clear, draw and resolve only inside the projected bounds of the object (its
+        Parameters
+        ----------
+        camera : prtar.render.camera.Camera
+            The view; its size must be the renderer's.
+        bounded : bool
+            Clear, draw and resolve only inside the projected bounds of the object (its
             targets) and of the object with the floor it can shadow (the floor's; GL scissor,
             the AR case where they cover part of the frame): ``color_texture`` is then valid
             only inside the object box, ``ratio_texture`` inside the frame box — outside them
             a consumer takes colour 0, α 0, ratio 1.
-        floor : False skips the floor pass (``ratio_texture`` is then stale): for a consumer
-            that looks the ratio up itself (``prtar.ar.compose.FloorLookup``)
-        returns : (frame box, object box), each (x, y, w, h) framebuffer pixels (= image
-            columns, rows), when bounded; else None
+        floor : bool
+            False skips the floor pass (``ratio_texture`` is then stale): for a consumer
+            that looks the ratio up itself (``prtar.ar.compose.FloorLookup``).
+
+        Returns
+        -------
+        (frame box, object box) or None
+            Each box (x, y, w, h) framebuffer pixels (= image columns, rows), when bounded;
+            else None.
         """
         if (camera.width, camera.height) != (self.width, self.height):
             raise PrtarError(
@@ -402,7 +417,16 @@ class GLRenderer:
         """One frame (the renderer contract, ``prtar.render.backend.Frame``): :meth:`draw`,
         then :meth:`read_frame`.
 
-        camera : a Camera (``K (3, 3)``, ``world_to_camera (4, 4)``, ``width``, ``height``)
+        Parameters
+        ----------
+        camera : prtar.render.camera.Camera
+            ``K (3, 3)``, ``world_to_camera (4, 4)``, ``width``, ``height``.
+
+        Returns
+        -------
+        prtar.render.backend.Frame
+            color (h, w, 3) float32 linear premultiplied, alpha (h, w) float32, floor_ratio
+            (h, w, 3) float32 (:meth:`read_frame`).
         """
         self.draw(camera)
         return self.read_frame()
@@ -430,7 +454,15 @@ class GLRenderer:
 
         out = background × floor_ratio × (1 − α) + colour (premultiplied), linear, × exposure,
         then sRGB-encoded (the rule of ``prtar.render.composite``).
-        viewport : (x, y, width, height) pixels of the target;  background : linear RGB
+
+        Parameters
+        ----------
+        viewport : (4,) int
+            (x, y, width, height) pixels of the target.
+        background : (3,) float
+            Linear RGB.
+        exposure : float
+            Linear scale applied before the sRGB encoding.
         """
         self.display_pass.draw(viewport, background, exposure)
 

@@ -66,8 +66,16 @@ def add_command(
 
 
 def declare_outputs(p: argparse.ArgumentParser, **kinds: str) -> None:
-    """Name the parser's outputs (dest → a kind of :data:`OUTPUT_SUFFIXES`), so that
-    :func:`check_outputs` checks them before the command does any work."""
+    """Name the parser's outputs, so that :func:`check_outputs` checks them before the
+    command does any work.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser, its output arguments already added.
+    **kinds : str
+        Each output's ``dest`` → its kind, a key of :data:`OUTPUT_SUFFIXES`.
+    """
     for kind in kinds.values():
         if kind not in OUTPUT_SUFFIXES:
             raise ValueError(f"unknown output kind {kind!r}")
@@ -135,8 +143,22 @@ def add_option(p, *names: str, deprecated=(), **kwargs) -> argparse.Action:
     one release: it works as before, warns on stderr naming the new option, and is hidden
     from ``--help`` (the new option's help names it).
 
-    deprecated : old option strings, each taking what the new one takes; or ``(OLD, VALUE)``:
-    a flag that stands for ``NEW VALUE`` (``calibrate --fisheye`` = ``--lens-model fisheye``)
+    Parameters
+    ----------
+    p : argparse.ArgumentParser or argument group
+        Where the option goes.
+    *names : str
+        The option's strings, as ``add_argument`` takes them.
+    deprecated : sequence of str or (str, str)
+        Old option strings, each taking what the new one takes; or ``(OLD, VALUE)``: a flag
+        that stands for ``NEW VALUE`` (``calibrate --fisheye`` = ``--lens-model fisheye``).
+    **kwargs
+        ``add_argument``'s keywords for the new option.
+
+    Returns
+    -------
+    argparse.Action
+        The new option's action.
     """
     olds = [(d, None) if isinstance(d, str) else tuple(d) for d in deprecated]
     if olds and kwargs.get("help") not in (None, argparse.SUPPRESS):
@@ -210,7 +232,12 @@ def add_floor_albedo(p: argparse.ArgumentParser, auto: str = "a black floor") ->
     """``--floor-albedo A|R,G,B|auto`` and ``--bounces N``: the real floor's albedo, which
     turns global illumination on (``prtar.render.indirect``), and the bounces gathered.
 
-    auto : what ``auto`` (the default) means for this command, in words
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    auto : str
+        What ``auto`` (the default) means for this command, in words.
     """
     p.add_argument(
         "--floor-albedo",
@@ -292,7 +319,18 @@ def add_size(p: argparse.ArgumentParser, default: str, what: str = "image") -> N
 
 
 def parse_size(text: str) -> tuple[int, int]:
-    """``"640x480"`` → ``(640, 480)``; PrtarError unless both are positive, ≤ 8192²."""
+    """``--size WxH``'s value: ``"640x480"`` → ``(640, 480)``.
+
+    Parameters
+    ----------
+    text : str
+        ``WxH`` in pixels.
+
+    Returns
+    -------
+    (int, int)
+        Width and height; PrtarError unless both are positive and w × h ≤ 8192².
+    """
     try:
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:

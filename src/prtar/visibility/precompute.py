@@ -69,7 +69,26 @@ def floor_grid(
 ) -> tuple[np.ndarray, tuple[int, int]]:
     """Floor receiver points on z = 0 around the footprint (a rectilinear square grid).
 
-    vertices : (n, 3) float metres  →  points (g², 3) float, row-major over (y, x); shape (g, g)
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        The mesh's vertices, metres.
+    extent : float
+        How far the square reaches, in the footprint's larger half-size.
+    resolution : int
+        g, the points along each side.
+    linear_share : float
+        a, the share of the half-size the spacing at the centre stands for.
+
+    Returns
+    -------
+    points : (g², 3) float
+        Row-major over (y, x), z = 0.
+    shape : (int, int)
+        (g, g).
+
+    Notes
+    -----
     The square is centred on the footprint's bounding box and reaches ``extent`` × its larger
     half-size from the centre on each side. Along each axis the points sit at
     t = s (a + (1 − a)|s|) of the half-size for the cell centres s of a uniform grid over
@@ -92,8 +111,15 @@ def floor_grid(
 def progress_display(enabled: bool, label: str = "visibility", terminal_only: bool = False):
     """The rich progress display of precompute runs (stderr: stdout keeps the summaries).
 
-    label : a bold word before each task's description;  terminal_only : show it only when
-    stderr is a terminal (a log, or a failed run's one-line error, then gets no frozen bar)
+    Parameters
+    ----------
+    enabled : bool
+        False: a display that shows nothing.
+    label : str
+        A bold word before each task's description.
+    terminal_only : bool
+        Show it only when stderr is a terminal (a log, or a failed run's one-line error,
+        then gets no frozen bar).
     """
     console = Console(stderr=True)
     enabled = enabled and (console.is_terminal or not terminal_only)
@@ -242,13 +268,39 @@ def precompute(
     split (seconds: rays, ssdf, pca — ssdf overlaps rays; pca_tail is the wall time after
     the last ray — and wall).
 
-    progress : True (a progress bar on stderr), False, or a callable ``(points_done)``
-    called as points finish (a batch's shared display);
-    memory : budget in bytes for the SSDF rows (None: all in memory, as before): rows that
-    would take more than ``store.IN_MEMORY_SHARE`` of it go to chunk files in ``scratch``
-    (a folder; default the system's temporary folder), removed at the end;
-    client : a ``distributed.Client``: the passes and PCAs run on its cluster
-    (:mod:`prtar.visibility.cluster`); ``memory`` and ``scratch`` are then the workers' own.
+    Parameters
+    ----------
+    mesh : Mesh
+        The placed mesh (``load_mesh``).
+    resolution : int
+        The visibility cube map's resolution per face.
+    components : int, optional
+        The PCA's K fixed; None: chosen by ``error_target``.
+    error_target : float
+        The PCA's target SSDF error, radians.
+    floor : bool
+        Also precompute the floor receiver grid's visibility.
+    floor_extent, floor_resolution : float, int
+        The floor grid (:func:`floor_grid`).
+    chunk : int
+        Vertices per chunk of the ray casting and SSDF passes.
+    progress : bool or callable
+        True (a progress bar on stderr), False, or a callable ``(points_done)`` called as
+        points finish (a batch's shared display).
+    memory : int, optional
+        Budget in bytes for the SSDF rows (None: all in memory, as before): rows that would
+        take more than ``store.IN_MEMORY_SHARE`` of it go to chunk files in ``scratch``.
+    scratch : str, optional
+        A folder for the chunk files (default the system's temporary folder), removed at the
+        end.
+    client : distributed.Client, optional
+        The passes and PCAs run on its cluster (:mod:`prtar.visibility.cluster`); ``memory``
+        and ``scratch`` are then the workers' own.
+
+    Returns
+    -------
+    Asset
+        With ``info`` as above.
     """
     wall = time.perf_counter()
     if floor:

@@ -68,8 +68,19 @@ def _chunks(n: int):
 
 
 def sum_of_squares(a: np.ndarray) -> float:
-    """Σ a², accumulated in float64.  a : (n, K), possibly empty (0.0 then)
+    """Σ a², accumulated in float64.
 
+    Parameters
+    ----------
+    a : (n, K) float
+        Possibly empty (0.0 then).
+
+    Returns
+    -------
+    float
+
+    Notes
+    -----
     The empty case is explicit: over an empty contraction (K = 0 PCA components) numpy's
     einsum has returned uninitialised memory, NaN, in CI.
     """
@@ -152,11 +163,30 @@ def randomized_svd(
     iterations: int = POWER_ITERATIONS,
     sketch: np.ndarray | None = None,
 ):
-    """Top ``rank`` singular triplets of X − μ (X (n, D) any float dtype, μ (D,)).
+    """Top ``rank`` singular triplets of X − μ (randomized: a sketch and power iterations).
 
-    sketch : (n, width) float32 (X − μ) Ω for this seed's Ω (``_sketch_matrix``), if already
-    made (``_moments``), width = min(rank + OVERSAMPLE, n, D)
-    returns : singular values (rank,), right vectors (rank, D) float32 orthonormal rows
+    Parameters
+    ----------
+    x : (n, D) float
+        X, any float dtype.
+    mean : (D,) float
+        μ.
+    rank : int
+        The singular triplets wanted.
+    seed : int
+        The random sketch Ω's seed.
+    iterations : int
+        Power iterations.
+    sketch : (n, width) float32, optional
+        (X − μ) Ω for this seed's Ω (``_sketch_matrix``), if already made (``_moments``),
+        width = min(rank + OVERSAMPLE, n, D).
+
+    Returns
+    -------
+    values : (rank,) float
+        The singular values.
+    vectors : (rank, D) float32
+        The right singular vectors, orthonormal rows.
     """
     n, d = x.shape
     width = min(rank + OVERSAMPLE, n, d)
@@ -277,5 +307,16 @@ def compact(fit_: PCA, error_target: float) -> PCA:
 
 
 def reconstruct(mean: np.ndarray, basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
-    """mean (D,) + coefficients (m, K) @ basis (K, D)  →  (m, D) float32"""
+    """The rows the PCA stands for: mean + coefficients @ basis.
+
+    Parameters
+    ----------
+    mean : (D,) float
+    basis : (K, D) float
+    coefficients : (m, K) float
+
+    Returns
+    -------
+    (m, D) float32
+    """
     return mean + coefficients @ basis

@@ -265,7 +265,7 @@ def test_page_refines_the_pixels_the_desktop_refines(web_files, browser, server,
     ``GLRenderer``'s (``RefinePass.mask_texture``) at the same camera: they agree but for a
     few pixels where the two first resolves differ by a rounding."""
     from prtar import lighting, visibility
-    from prtar.cli._common import asset_material, frame_object
+    from prtar.cli._load import asset_material, frame_object
     from prtar.render.gl import GLRenderer
 
     w, h = (int(v) for v in SIZE.split("x"))
@@ -476,7 +476,7 @@ def test_normal_mapped_material(web_files, browser, tmp_path):
     """A glTF normal map (the sample bumpy GGX): the export carries the GL renderer's
     tangents, and the page draws what GLRenderer draws with that material."""
     from prtar import lighting, visibility, web
-    from prtar.cli._common import asset_material, frame_object
+    from prtar.cli._load import asset_material, frame_object
     from prtar.materials import samples
     from prtar.render.picture import PLAIN_GREY
 
@@ -501,7 +501,7 @@ def test_an_asset_of_two_parts(web_files, browser, tmp_path):
     import json
 
     from prtar import lighting, visibility, web
-    from prtar.cli._common import asset_material, frame_object
+    from prtar.cli._load import asset_material, frame_object
     from prtar.render.picture import PLAIN_GREY
     from tests.render.test_parts import _asset_file
 
@@ -555,7 +555,7 @@ def test_a_clamped_and_mirrored_texture(web_files, browser, tmp_path):
     import json
 
     from prtar import lighting, visibility, web
-    from prtar.cli._common import asset_material, frame_object
+    from prtar.cli._load import asset_material, frame_object
     from prtar.render.picture import PLAIN_GREY
     from tests.render.test_samplers import CASES, _asset_file
 

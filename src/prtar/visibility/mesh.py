@@ -77,12 +77,26 @@ def _check_placement(scale, height, path) -> None:
 
 @dataclass
 class Part:
-    """One part of an object: faces ``faces[0]:faces[1]`` and vertices
-    ``vertices[0]:vertices[1]`` of the whole mesh, with its glTF metallic-roughness material
-    (``baseColorFactor`` (4,) floats in [0, 1], ``metallicFactor``, ``roughnessFactor``,
-    ``emissiveFactor``, ``normalTexture`` info), textures (slot name → (h, w, c) uint8) and
-    their glTF samplers (slot name → ``{"wrapS", "wrapT", "magFilter"}``, the glTF numbers;
-    a slot not named repeats, bilinear: glTF's default)."""
+    """One part of an object: a range of the whole mesh's faces and vertices, with its glTF
+    metallic-roughness material, textures and samplers.
+
+    Attributes
+    ----------
+    name : str
+        The part's name (its node's geometry's).
+    faces : (int, int)
+        Its faces ``faces[0]:faces[1]`` of the whole mesh.
+    vertices : (int, int)
+        Its vertices ``vertices[0]:vertices[1]`` of the whole mesh.
+    material : dict
+        The glTF material: ``baseColorFactor`` (4,) floats in [0, 1], ``metallicFactor``,
+        ``roughnessFactor``, ``emissiveFactor``, ``normalTexture`` info.
+    textures : dict
+        Slot name → (h, w, c) uint8.
+    samplers : dict
+        Slot name → ``{"wrapS", "wrapT", "magFilter"}``, the glTF numbers; a slot not named
+        repeats, bilinear: glTF's default.
+    """
 
     name: str
     faces: tuple[int, int]
@@ -136,11 +150,22 @@ class _FirstPart:
 class Mesh(_FirstPart):
     """A triangle mesh placed in its local frame (metres, +Z up, standing on z = 0).
 
-    vertices : (n, 3) float64, faces : (f, 3) int64, normals : (n, 3) float64 unit,
-    uvs : (n, 2) float64 or None, parts : the :class:`Part` list (contiguous vertex and face
-    ranges in order, covering everything), tangents : (n, 4) float64 glTF ``TANGENT`` (xyz,
-    handedness w) or None, source_to_local : (4, 4) placement applied. ``material`` and
-    ``textures`` are the first part's.
+    Attributes
+    ----------
+    vertices : (n, 3) float64
+    faces : (f, 3) int64
+    normals : (n, 3) float64
+        Unit.
+    uvs : (n, 2) float64 or None
+    parts : list of Part
+        Contiguous vertex and face ranges in order, covering everything; ``material`` and
+        ``textures`` are the first part's.
+    tangents : (n, 4) float64 or None
+        glTF ``TANGENT`` (xyz, handedness w).
+    source_to_local : (4, 4) float
+        The placement applied.
+    source : str
+        The file it was read from.
     """
 
     vertices: np.ndarray
@@ -254,8 +279,22 @@ def load_mesh(
 ) -> Mesh:
     """Read a mesh file and place it (module docstring). Bad files raise PrtarError.
 
-    up : the file's up axis, one of ``UP_AXES`` (glTF: "+Y")
-    scale : metres per file unit; ignored when ``height`` (metres) is given
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The mesh file.
+    place_on_floor : bool
+        Put the lowest point at z = 0 and centre the bounding box on the origin in x and y.
+    up : str
+        The file's up axis, one of ``UP_AXES`` (glTF: "+Y").
+    scale : float
+        Metres per file unit; ignored when ``height`` is given.
+    height : float, optional
+        Scale the mesh to this height, metres.
+
+    Returns
+    -------
+    Mesh
     """
     if up not in _UP_TO_Z:
         raise PrtarError(f"up axis must be one of {', '.join(UP_AXES)}, got {up!r}", path)

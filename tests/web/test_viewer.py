@@ -73,7 +73,7 @@ def test_hdri_backdrop_is_the_lights_own_map(web_files, browser, server):
     level along each pixel's ray (prtar.lighting.prefilter.lookup), clipped at 0 stops;
     &blur=1 shows its broadest, a smoother backdrop."""
     from prtar import lighting, visibility
-    from prtar.cli._common import frame_object
+    from prtar.cli._load import frame_object
     from prtar.lighting.prefilter import lookup
     from prtar.render.image import to_srgb8
 

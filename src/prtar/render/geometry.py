@@ -15,7 +15,19 @@ from prtar.materials.texture import corner_tangents
 def asset_mesh(asset) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
     """World-frame mesh of an asset (``asset.mesh`` or the asset itself holds the arrays).
 
-    returns : vertices (n, 3), faces (f, 3), normals (n, 3) unit, uvs (n, 2) or None
+    Parameters
+    ----------
+    asset : prtar.visibility.Asset or object
+        The asset, or any object with ``vertices``, ``faces``, ``normals``, ``uvs`` (and
+        optionally ``mesh``, ``local_to_world``).
+
+    Returns
+    -------
+    vertices : (n, 3) float
+    faces : (f, 3) int
+    normals : (n, 3) float
+        Unit.
+    uvs : (n, 2) float or None
     """
     mesh = getattr(asset, "mesh", asset)
     vertices = np.asarray(mesh.vertices, dtype=float)
@@ -34,7 +46,17 @@ def asset_tangents(asset, vertices, faces, normals, uvs) -> np.ndarray:
     """World-frame tangents at every face corner (``prtar.materials.texture.corner_tangents``:
     the asset's own glTF TANGENT, rotated with it, else MikkTSpace on the world mesh).
 
-    vertices, faces, normals, uvs : :func:`asset_mesh`'s  →  (f, 3, 4) float
+    Parameters
+    ----------
+    asset : prtar.visibility.Asset
+        The asset (its own tangents and ``local_to_world``).
+    vertices, faces, normals, uvs : arrays
+        :func:`asset_mesh`'s: (n, 3), (f, 3), (n, 3), (n, 2) or None.
+
+    Returns
+    -------
+    (f, 3, 4) float
+        Per corner: xyz and the handedness w.
     """
     own = getattr(asset, "tangents", None)
     if own is not None:
@@ -59,7 +81,16 @@ def world_sh_transfer(asset) -> np.ndarray | None:
     """The asset's SH transfer vectors (``prtar.visibility.transfer``) in the world frame.
 
     They are projections in the local frame; an asset whose ``local_to_world`` rotates it gets
-    them rotated band by band (``prtar.lighting.sh.rotation_matrix``).  →  (n, 9) float32 | None
+    them rotated band by band (``prtar.lighting.sh.rotation_matrix``).
+
+    Parameters
+    ----------
+    asset : prtar.visibility.Asset
+
+    Returns
+    -------
+    (n, 9) float32 or None
+        None when the asset has no SH transfer.
     """
     sh_transfer = getattr(asset, "sh_transfer", None)
     if sh_transfer is None:

@@ -28,7 +28,19 @@ def tonemap(
     """Scale by 2^exposure (stops), then map to [0, 1] by ``operator`` (``prtar.render.tone``:
     ``neutral``, Khronos PBR Neutral; ``clip``; ``reinhard``, x / (1 + x)).
 
-    linear : (..., 3) float  →  (..., 3) float in [0, 1], still linear
+    Parameters
+    ----------
+    linear : (..., 3) float
+        Linear light.
+    exposure : float
+        Stops.
+    operator : str
+        One of ``prtar.render.tone.OPERATORS``.
+
+    Returns
+    -------
+    (..., 3) float
+        In [0, 1], still linear.
     """
     return tone.apply(np.asarray(linear, dtype=float) * (2.0**exposure), operator)
 
@@ -36,7 +48,21 @@ def tonemap(
 def to_srgb8(
     linear: np.ndarray, exposure: float = 0.0, operator: str = tone.DEFAULT_OPERATOR
 ) -> np.ndarray:
-    """Linear float image → 8-bit sRGB.  (h, w, c) float → (h, w, c) uint8"""
+    """Linear float image → 8-bit sRGB (:func:`tonemap`, then the sRGB encoding).
+
+    Parameters
+    ----------
+    linear : (h, w, c) float
+        Linear light.
+    exposure : float
+        Stops.
+    operator : str
+        One of ``prtar.render.tone.OPERATORS``.
+
+    Returns
+    -------
+    (h, w, c) uint8
+    """
     return np.round(linear_to_srgb(tonemap(linear, exposure, operator)) * 255.0).astype(np.uint8)
 
 
@@ -52,7 +78,23 @@ def write_image(
     (``.png``, ``.jpg``…) gets exposure, tone mapping and sRGB. Optional ``alpha`` (h, w)
     becomes a fourth channel (PNG/EXR).
 
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file; its suffix picks the format.
     linear : (h, w, 3) float
+        Linear light.
+    alpha : (h, w) float, optional
+        Coverage, a fourth channel.
+    exposure : float
+        Stops.
+    operator : str
+        The tone mapping of an 8-bit format (``prtar.render.tone.OPERATORS``).
+
+    Returns
+    -------
+    Path
+        The file written.
     """
     path = Path(path)
     linear = np.asarray(linear, dtype=np.float32)

@@ -17,7 +17,19 @@ from prtar.ar.synthetic import SyntheticSequence
 
 
 def true_corners(sequence: SyntheticSequence, index: int) -> np.ndarray:
-    """The marker's true image corners in frame ``index``.  returns : (4, 2) pixels"""
+    """The marker's true image corners in frame ``index``.
+
+    Parameters
+    ----------
+    sequence : SyntheticSequence
+    index : int
+        The frame.
+
+    Returns
+    -------
+    (4, 2) float
+        Pixels.
+    """
     pts = sequence.target.object_points()[sequence.target.marker_id]
     pose = sequence.marker_to_camera[index]
     cam = pts @ pose[:3, :3].T + pose[:3, 3]
@@ -28,8 +40,19 @@ def true_corners(sequence: SyntheticSequence, index: int) -> np.ndarray:
 def corner_errors(sequence: SyntheticSequence, refinement: str, linearize: bool = True) -> dict:
     """Detected vs. true corners over frames where the marker is fully visible.
 
-    returns : {"mean_px", "max_px", "inward_px" (mean signed shift towards the marker's
-    centre), "detected" (fraction of visible frames where the marker was found)}
+    Parameters
+    ----------
+    sequence : SyntheticSequence
+    refinement : str
+        The ArUco corner refinement (``prtar.ar.markers``).
+    linearize : bool
+        Detect on the linearised grey image.
+
+    Returns
+    -------
+    dict
+        ``"mean_px"``, ``"max_px"``, ``"inward_px"`` (mean signed shift towards the marker's
+        centre), ``"detected"`` (fraction of visible frames where the marker was found).
     """
     detector = make_detector(sequence.target.dictionary, refinement)
     errs, inward, found = [], [], 0
@@ -64,10 +87,26 @@ def tracking_errors(
 ) -> dict:
     """Run a :class:`MarkerTracker` over the sequence and compare with the truth.
 
-    returns : per-frame arrays "status", "translation_mm", "rotation_deg" (drawn pose vs.
-    truth, nan when not drawn), "raw_translation_mm", "raw_rotation_deg", "reprojection_px";
-    and scalars "still_jitter_mm", "still_jitter_deg" (std of the drawn pose's translation
-    norm deviation and rotation about its mean over the still segment).
+    Parameters
+    ----------
+    sequence : SyntheticSequence
+    refinement : str, optional
+        The ArUco corner refinement (None: the tracker's default).
+    filtered : bool
+        Filter the pose (:class:`PoseFilter`); False: the raw PnP poses.
+    pose_filter : PoseFilter, optional
+        The filter to use instead of the tracker's own.
+    linearize : bool
+        Detect on the linearised grey image.
+
+    Returns
+    -------
+    dict
+        Per-frame (frames,) arrays ``"status"``, ``"translation_mm"``, ``"rotation_deg"``
+        (drawn pose vs. truth, nan when not drawn), ``"raw_translation_mm"``,
+        ``"raw_rotation_deg"``, ``"reprojection_px"``; and scalars ``"still_jitter_mm"``,
+        ``"still_jitter_deg"`` (std of the drawn pose's translation norm deviation and
+        rotation about its mean over the still segment).
     """
     tracker = MarkerTracker(
         sequence.target,

@@ -39,7 +39,20 @@ FLOOR_FILL_ALBEDO = 0.3
 
 
 def rotate_environment(env: np.ndarray, rotation: np.ndarray) -> np.ndarray:
-    """Resample an equirect map given in frame a into frame b, ``rotation`` = R_a→b (3, 3)."""
+    """Resample an equirect map given in frame a into frame b.
+
+    Parameters
+    ----------
+    env : (h, w, 3) float
+        The equirect map, frame a.
+    rotation : (3, 3) or (4, 4) float
+        R_a→b (a 4 × 4's linear part).
+
+    Returns
+    -------
+    (h, w, 3) float32
+        The map in frame b.
+    """
     rotation = np.asarray(rotation, float)[:3, :3]
     if np.allclose(rotation, np.eye(3)):
         return np.asarray(env, np.float32)
@@ -103,8 +116,20 @@ def initial_environment(scene, fisheye=None) -> tuple[np.ndarray, object]:
     """The first environment map (local frame) and, for video/camera light, the open
     ``FrameSource`` of fisheye frames (else None).
 
-    fisheye : overrides the scene's light — a still (by suffix), or a video file, device
-        index, folder, URL or GStreamer pipeline (``prtar.ar.video.source_kind``)
+    Parameters
+    ----------
+    scene : prtar.ar.scene.Scene
+        The scene (its light and ``local_to_marker``).
+    fisheye : str or int, optional
+        Overrides the scene's light — a still (by suffix), or a video file, device index,
+        folder, URL or GStreamer pipeline (``prtar.ar.video.source_kind``).
+
+    Returns
+    -------
+    env : (H, 2H, 3) float32
+        The environment map, the asset's local frame.
+    feed : prtar.ar.video.FrameSource or None
+        The open fisheye frames for video/camera light.
     """
     src = scene.light
     kind, path = src.kind, src.path
@@ -294,7 +319,18 @@ def cached_light(env: np.ndarray, lobes: int | None, source: dict):
     is a still image, map or bracket set gets the same Light in a new process without the fit
     and the prefilter (their share of the first frame: docs/benchmarks.md, "AR loop").
 
-    env : (H, 2H, 3) float32 equirect, the asset's local frame
+    Parameters
+    ----------
+    env : (H, 2H, 3) float32
+        The equirect map, the asset's local frame.
+    lobes : int, optional
+        The SG lobes to fit (None: the fit's default).
+    source : dict
+        What the light came from (kept in the light, and in the cache key).
+
+    Returns
+    -------
+    prtar.lighting.Light
     """
     env = np.ascontiguousarray(env, dtype=np.float32)
     digest = hashlib.sha256(env.tobytes()).hexdigest()

@@ -324,7 +324,7 @@ def cached_light(env: np.ndarray, lobes: int | None, source: dict):
     env : (H, 2H, 3) float32
         The equirect map, the asset's local frame.
     lobes : int, optional
-        The SG lobes to fit (None: the fit's default).
+        A fixed lobe count, or None to choose it by fit error (``prtar.lighting.fit``).
     source : dict
         What the light came from (kept in the light, and in the cache key).
 

@@ -84,8 +84,21 @@ def parse_board(spec: str) -> BoardSpec:
 def detect_board(image: np.ndarray, spec: BoardSpec, detector=None):
     """ChArUco corners of one view.
 
-    image : (h, w, 3) RGB or (h, w) grey uint8
-    returns : corners (n, 2) float pixels, ids (n,) int — possibly empty
+    Parameters
+    ----------
+    image : (h, w, 3) or (h, w) uint8
+        RGB or grey.
+    spec : BoardSpec
+        The printed board.
+    detector : cv2.aruco.CharucoDetector, optional
+        One made beforehand for ``spec`` (default: a new one).
+
+    Returns
+    -------
+    corners : (n, 2) float
+        Pixels; possibly empty.
+    ids : (n,) int
+        The corners' ids.
     """
     detector = detector or cv2.aruco.CharucoDetector(spec.board())
     corners, ids, _, _ = detector.detectBoard(to_gray(image, linearize=False))
@@ -102,9 +115,24 @@ def calibrate(
     Views with fewer than ``MIN_CORNERS`` corners are skipped; fewer than ``MIN_VIEWS``
     usable views raise :class:`PrtarError`.
 
-    views : a list to append one :class:`ViewReport` per image to, in order (each used
-        view's RMS reprojection error under the fitted model, or why it was rejected), as
-        OpenCV's calibration samples report them
+    Parameters
+    ----------
+    images : iterable of (h, w, 3) or (h, w) uint8
+        The views, RGB or grey, all of one size.
+    spec : BoardSpec
+        The printed board.
+    fisheye : bool
+        Fit OpenCV's fisheye model instead of the pinhole one.
+    progress : callable, optional
+        Called with the number of views seen after each.
+    views : list, optional
+        A list to append one :class:`ViewReport` per image to, in order (each used view's
+        RMS reprojection error under the fitted model, or why it was rejected), as OpenCV's
+        calibration samples report them.
+
+    Returns
+    -------
+    Calibration
     """
     board = spec.board()
     detector = cv2.aruco.CharucoDetector(board)
@@ -198,8 +226,35 @@ def synthetic_views(
     ray (``cv2.undistortPoints`` or ``cv2.fisheye.undistortPoints``, iterative) → the
     board plane through the inverse of the homography [r₁ r₂ t] → the board texture
     (``cv2.remap``). Box-filtered down, mild noise.
-    returns : images (grey uint8 (h, w)), board_to_camera poses (count, 4, 4) (OpenCV's
-    board frame: origin at the top-left corner, x right, y down)
+
+    Parameters
+    ----------
+    spec : BoardSpec
+        The printed board.
+    camera_matrix : (3, 3) float
+        The true intrinsics.
+    distortion : (k,) float or None
+        The true OpenCV distortion coefficients (fisheye: 4).
+    size : (int, int)
+        (w, h) pixels.
+    count : int
+        Views.
+    seed : int
+        The random poses' and the noise's seed.
+    supersample : int
+        Samples per pixel along each axis, box-filtered down.
+    noise : float
+        Gaussian noise, 8-bit levels (standard deviation).
+    fisheye : bool
+        Distort with OpenCV's fisheye model.
+
+    Returns
+    -------
+    images : list of (h, w) uint8
+        Grey views.
+    poses : (count, 4, 4) float
+        board_to_camera (OpenCV's board frame: origin at the top-left corner, x right,
+        y down).
     """
     rng = np.random.default_rng(seed)
     ppm = 3000.0

@@ -83,7 +83,24 @@ def decode(data: Any, schema: type, path, what: str, style: str = "dotted"):
     """``data`` (parsed JSON/TOML) as an instance of the msgspec Struct ``schema``, strictly
     (no "8" for 8, no 8.0 for an int); PrtarError naming ``what`` and the key otherwise.
 
-    style : "dotted" names a key ``parts[0].faces``; "toml" names it ``[light.lens] radius``.
+    Parameters
+    ----------
+    data : Any
+        Parsed JSON or TOML.
+    schema : type
+        A msgspec Struct.
+    path : str or os.PathLike
+        The file it came from (named in the error).
+    what : str
+        What the file is, in words (named in the error).
+    style : str
+        ``"dotted"`` names a key ``parts[0].faces``; ``"toml"`` names it
+        ``[light.lens] radius``.
+
+    Returns
+    -------
+    schema
+        The instance.
     """
     prefix = f"{what}: " if what else ""
     try:
@@ -159,7 +176,24 @@ def read_members(
     ("str": any unicode string), and the zip entry's declared uncompressed size against the
     header's. Members not named are never read. ``max_bytes`` bounds any one member whose
     shape is not fully declared, and any string. PrtarError on anything else; a name absent
-    from the archive is absent from the result (the caller decides whether it is required)."""
+    from the archive is absent from the result (the caller decides whether it is required).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The archive.
+    expected : dict
+        Member name → (shape, accepted dtype names), as above.
+    what : str
+        What the archive is, in words (named in the error).
+    max_bytes : int, optional
+        The bound on a member whose shape is not fully declared, and on any string.
+
+    Returns
+    -------
+    dict
+        Member name → its array, for the members present.
+    """
     out = {}
     try:
         with zipfile.ZipFile(path) as z:
@@ -250,8 +284,23 @@ def nonnegative(
 ) -> np.ndarray:
     """``array`` if finite and ≥ 0 (``positive``: > 0); PrtarError naming ``name``.
 
-    rounding : negative values down to −rounding × the array's largest magnitude are a
-    computation's rounding (a prefilter's sums), set to 0 in the array returned
+    Parameters
+    ----------
+    array : array_like
+    name : str
+        What the array is (named in the error).
+    path : str or os.PathLike
+        The file it came from (named in the error).
+    positive : bool
+        Require > 0.
+    rounding : float
+        Negative values down to −rounding × the array's largest magnitude are a
+        computation's rounding (a prefilter's sums), set to 0 in the array returned.
+
+    Returns
+    -------
+    ndarray
+        ``array``, its rounding negatives set to 0.
     """
     a = finite(array, name, path)
     if rounding and a.size:
@@ -346,7 +395,19 @@ def check_image_size(path, budget: int = PIXEL_BUDGET) -> None:
 
 def read_image(path, flags: int) -> np.ndarray:
     """``cv2.imread(path, flags)`` after :func:`check_image_size`; PrtarError when OpenCV
-    cannot decode it. →  (h, w) or (h, w, c) array as OpenCV gives it (BGR order)"""
+    cannot decode it.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+    flags : int
+        ``cv2.IMREAD_*``.
+
+    Returns
+    -------
+    (h, w) or (h, w, c) ndarray
+        As OpenCV gives it (BGR order).
+    """
     check_image_size(path)
     try:
         image = cv2.imread(os.fspath(path), flags)

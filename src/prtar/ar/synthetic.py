@@ -52,12 +52,30 @@ def default_camera_matrix(width: int = WIDTH, height: int = HEIGHT, focal: float
 
 
 def srgb_encode(linear: np.ndarray) -> np.ndarray:
-    """Linear [0, 1] → sRGB [0, 1] (IEC 61966-2-1), clipped."""
+    """Linear [0, 1] → sRGB [0, 1] (IEC 61966-2-1), clipped.
+
+    Parameters
+    ----------
+    linear : (...) float
+
+    Returns
+    -------
+    (...) float32
+    """
     return color.linear_to_srgb(linear, np.float32)
 
 
 def srgb_decode(encoded: np.ndarray) -> np.ndarray:
-    """sRGB [0, 1] → linear [0, 1]."""
+    """sRGB [0, 1] → linear [0, 1] (not clipped).
+
+    Parameters
+    ----------
+    encoded : (...) float
+
+    Returns
+    -------
+    (...) float32
+    """
     return color.srgb_to_linear(encoded, np.float32, clip=False)
 
 
@@ -92,8 +110,21 @@ def upward_irradiance(environment: np.ndarray) -> np.ndarray:
 
 
 def texture_to_floor(ppm: float, x0: float, y0: float) -> np.ndarray:
-    """S (3, 3): texel (u, v, 1) → floor (x, y, 1) metres for a texture whose top-left
-    corner is at (x0, y0) (row 0 at the largest y, so it reads as seen from above)."""
+    """S: texel (u, v, 1) → floor (x, y, 1) metres for a texture whose top-left corner is at
+    (x0, y0) (row 0 at the largest y, so it reads as seen from above).
+
+    Parameters
+    ----------
+    ppm : float
+        Texels per metre.
+    x0, y0 : float
+        The texture's top-left corner on the floor, metres.
+
+    Returns
+    -------
+    (3, 3) float
+        S.
+    """
     return np.array(
         [[1.0 / ppm, 0.0, x0 + 0.5 / ppm], [0.0, -1.0 / ppm, y0 - 0.5 / ppm], [0.0, 0.0, 1.0]]
     )

@@ -39,8 +39,15 @@ def floor_sources(target: str = "gl330") -> dict:
 
 
 class FloorPass:
-    """resources : the renderer's ``Resources``;  asset : with floor receivers
-    (:func:`has_floor`)."""
+    """The floor pass: the receivers' shadow-ratio grid drawn as the floor's mesh.
+
+    Parameters
+    ----------
+    resources : prtar.render.gl.resources.Resources
+        The renderer's.
+    asset : prtar.visibility.Asset
+        With floor receivers (:func:`has_floor`).
+    """
 
     def __init__(self, resources, asset):
         self.resources = resources
@@ -72,8 +79,13 @@ class FloorPass:
     def update_light(self, light, ratio: np.ndarray | None = None) -> None:
         """New light: the receivers' ratio grid into the texture.
 
-        ratio : (gy·gx, 3) from ``shading.floor_ratio_grid`` when the caller has it (a light
-        feed computes it beside the render loop), else computed here
+        Parameters
+        ----------
+        light : prtar.lighting.Light
+            The new light.
+        ratio : (gy·gx, 3) float, optional
+            From ``shading.floor_ratio_grid`` when the caller has it (a light feed computes
+            it beside the render loop), else computed here.
         """
         if ratio is None:
             ratio = shading.floor_ratio_grid(self.asset, light, self.world_to_local)

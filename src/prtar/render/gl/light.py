@@ -20,9 +20,16 @@ MAX_LOBES = _fit.MAX_LOBES
 def lobe_uniforms(lobes) -> dict[str, object]:
     """The diffuse SG mixture as the shaders' ``light_*`` uniforms (``diffuse.glsl``).
 
-    lobes : an ``SGArray`` (axes (n, 3), sharpness (n,), amplitude (n, 3) or (n,))
-    returns : light_lobes (MAX_LOBES, 4) float32 (axis, sharpness), light_amplitude
-              (MAX_LOBES, 3) float32, light_count int
+    Parameters
+    ----------
+    lobes : prtar.sg.SGArray
+        Axes (n, 3), sharpness (n,), amplitude (n, 3) or (n,).
+
+    Returns
+    -------
+    dict
+        ``light_lobes`` (MAX_LOBES, 4) float32 (axis, sharpness), ``light_amplitude``
+        (MAX_LOBES, 3) float32, ``light_count`` int.
     """
     count = len(lobes)
     if count > MAX_LOBES:
@@ -38,8 +45,12 @@ def lobe_uniforms(lobes) -> dict[str, object]:
 class LightUpload:
     """The prefiltered levels texture and the uniforms that index it (``prefiltered.glsl``).
 
-    resources : the renderer's ``Resources``;  sharpness_levels : (L,) the levels' λ, fixed
-    for this renderer's programs (``LEVELS``)
+    Parameters
+    ----------
+    resources : prtar.render.gl.resources.Resources
+        The renderer's.
+    sharpness_levels : (L,) float
+        The levels' λ, fixed for this renderer's programs (``LEVELS``).
     """
 
     def __init__(self, resources, sharpness_levels):

@@ -56,7 +56,18 @@ def _flag_name(name: str) -> str:
 
 
 def mirror_name(glsl_map: str) -> str:
-    """The mirror flag uniform of a sampler uniform: ``m_<name>_map`` → ``m_<name>_mirror``."""
+    """The mirror flag uniform of a sampler uniform.
+
+    Parameters
+    ----------
+    glsl_map : str
+        ``m_<name>_map``.
+
+    Returns
+    -------
+    str
+        ``m_<name>_mirror``.
+    """
     return glsl_map.removesuffix("_map") + "_mirror"
 
 
@@ -76,8 +87,21 @@ def gl_wrap(sampler: Sampler) -> dict:
 
 
 def prepare(material) -> dict:
-    """→ dict(shader, defines, uniforms {glsl name: value}, textures {glsl name: (h, w, c)},
-    samplers {glsl name: ``texture.Sampler``} — each texture's; a stand-in's the default)."""
+    """What the GL object pass needs of a material: its shader module, defines, uniforms and
+    textures.
+
+    Parameters
+    ----------
+    material : Material
+        A material the GL renderer shades (its ``model`` in :data:`SNIPPETS`).
+
+    Returns
+    -------
+    dict
+        ``shader``, ``defines``, ``uniforms`` {glsl name: value}, ``textures``
+        {glsl name: (h, w, c) array}, ``samplers`` {glsl name: ``texture.Sampler``} — each
+        texture's; a stand-in's the default.
+    """
     model = getattr(material, "model", None)
     if model not in SNIPPETS:
         raise PrtarError(

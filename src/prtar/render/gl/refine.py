@@ -62,12 +62,25 @@ def stage_defines(stage: str, factor: int = FACTOR) -> dict[str, int]:
 
 
 class RefinePass:
-    """resources : the renderer's ``Resources``;  size : (w, h) pixels;  color_texture : the
-    first resolve (``targets``), premultiplied;  depth_texture : the window depth at the pixel
-    centres (``CoverageTargets.depth_texture``), or None: drawn here (one depth pass);
-    threshold, factor, max_tile, same_surface : as the module's constants. Leaves
-    ``color_texture`` (read back by ``object_fbo``) and ``mask_texture`` (r = 1 where refined)
-    valid inside the box of the last :meth:`refine`."""
+    """The adaptive supersampling pass (the module's steps). Leaves ``color_texture`` (read
+    back by ``object_fbo``) and ``mask_texture`` (r = 1 where refined) valid inside the box of
+    the last :meth:`refine`.
+
+    Parameters
+    ----------
+    resources : prtar.render.gl.resources.Resources
+        The renderer's.
+    size : (int, int)
+        (w, h) pixels.
+    color_texture : moderngl.Texture
+        The first resolve (``targets``), premultiplied.
+    threshold, factor, max_tile, same_surface : float, int, int or None, float or None
+        As the module's constants (``THRESHOLD``, ``FACTOR``, ``MAX_TILE``,
+        ``SAME_SURFACE``).
+    depth_texture : moderngl.Texture, optional
+        The window depth at the pixel centres (``CoverageTargets.depth_texture``), or None:
+        drawn here (one depth pass).
+    """
 
     def __init__(
         self,
@@ -141,9 +154,15 @@ class RefinePass:
     def refine(self, clip: np.ndarray, box, draw_depth, draw_shading) -> None:
         """Refine the frame inside ``box`` (x, y, w, h) pixels (None: the whole image).
 
-        clip : (4, 4) world → clip of the frame;  draw_depth(matrix), draw_shading(matrix) :
-        draw the object's depth / its plain shading (no specular AA) with a world → clip
-        matrix (16 floats, column-major) into the bound framebuffer
+        Parameters
+        ----------
+        clip : (4, 4) float
+            World → clip of the frame.
+        box : (4,) int or None
+            (x, y, w, h) pixels.
+        draw_depth, draw_shading : callable
+            ``f(matrix)``: draw the object's depth / its plain shading (no specular AA) with
+            a world → clip matrix (16 floats, column-major) into the bound framebuffer.
         """
         ctx = self.ctx
         w, h = self.size

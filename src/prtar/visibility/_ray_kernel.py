@@ -26,8 +26,41 @@ def select_rays(
     ray_dirs,
     index,
 ):  # pragma: no cover - compiled
-    """open_ (m, d) bool ← the rules' answer; rays to cast → origins, ray_dirs (cap, 3)
-    float32 and their flat index into open_; returns the count."""
+    """The rules' answer for every (point, direction) pair, and the rays left to cast.
+
+    Parameters
+    ----------
+    points : (m, 3) float
+        The receivers.
+    normals : (m, 3) float
+        Their unit normals (read only with ``use_normals``).
+    use_normals : bool
+        Apply the tangent-plane rule and offset the origins along the normal (else along
+        each direction).
+    dirs : (d, 3) float
+        The directions.
+    floor : bool
+        Directions below the horizon are blocked (the floor).
+    cull : bool
+        Open, without a ray, a direction that misses the bounding sphere.
+    centre : (3,) float
+        The bounding sphere's centre.
+    radius : float
+        Its radius.
+    offset : float
+        The origins' offset, metres.
+    open_ : (m, d) bool
+        Written: the rules' answer (True: open unless a ray cast says otherwise).
+    origins, ray_dirs : (cap, 3) float32
+        Written: the rays to cast.
+    index : (cap,) int
+        Written: each ray's flat index into ``open_``.
+
+    Returns
+    -------
+    int
+        The number of rays written.
+    """
     m, d = open_.shape
     count = 0
     for i in range(m):
@@ -74,9 +107,38 @@ def select_hemisphere_rays(
 ):  # pragma: no cover - compiled
     """The rays of ``prtar.visibility.bounce.bounce_weights``: from each point along every
     grid direction in front of its tangent plane, those below the horizon ending on the floor
-    z = 0 when ``floor`` (the rest at infinity) → origins, ray_dirs (cap, 3) float32, lengths
-    (cap,) float32, the cosine-weighted solid angle weights (cap,) float64, the point each
-    belongs to owner (cap,) int64 and its direction which (cap,) int64; returns the count."""
+    z = 0 when ``floor`` (the rest at infinity).
+
+    Parameters
+    ----------
+    points : (m, 3) float
+        The ray origins before the offset.
+    normals : (m, 3) float
+        Their unit normals.
+    dirs : (l, 3) float
+        The grid directions.
+    solid : (l,) float
+        Their solid angles.
+    offset : float
+        The origins' offset along the normal, metres.
+    floor : bool
+        Rays below the horizon end on the floor z = 0.
+    origins, ray_dirs : (cap, 3) float32
+        Written: the rays.
+    lengths : (cap,) float32
+        Written: each ray's length (inf: none).
+    weights : (cap,) float64
+        Written: the cosine-weighted solid angles.
+    owner : (cap,) int64
+        Written: the point each ray belongs to.
+    which : (cap,) int64
+        Written: its direction.
+
+    Returns
+    -------
+    int
+        The number of rays written.
+    """
     m, l = points.shape[0], dirs.shape[0]
     count = 0
     for i in range(m):

@@ -137,11 +137,23 @@ def assemble(
 ) -> dict[str, str]:
     """The complete sources of one program for one language.
 
-    program : a key of :data:`PROGRAMS`;  target : "gl330" or "es300"
-    defines : name → value, written as ``#define name value`` after the version line
-    snippets : ``//@MARKER`` → GLSL text substituted into the modules
-    extensions : GLSL extensions the program requires (``#extension … : require``)
-    returns : dict stage ("vertex", "fragment") → source text
+    Parameters
+    ----------
+    program : str
+        A key of :data:`PROGRAMS`.
+    target : str
+        ``"gl330"`` or ``"es300"``.
+    defines : dict, optional
+        Name → value, written as ``#define name value`` after the version line.
+    snippets : dict, optional
+        ``//@MARKER`` → GLSL text substituted into the modules.
+    extensions : tuple of str
+        GLSL extensions the program requires (``#extension … : require``).
+
+    Returns
+    -------
+    dict
+        Stage (``"vertex"``, ``"fragment"``) → source text.
     """
     if program not in PROGRAMS:
         raise ValueError(f"program must be one of {sorted(PROGRAMS)}, got {program!r}")
@@ -176,10 +188,20 @@ def markers(program: str) -> set[str]:
 def object_snippets(material_shader: str, groups: int, program: str = "object") -> dict:
     """Snippets of the object or the transfer program (those its modules mark).
 
-    material_shader : the material's module (``prtar.render.gl.materials.SNIPPETS``)
-    groups : vec4s of SSDF PCA coefficients (K ≤ 4·groups)
-    program : "object" (the SSDF from the fragment varyings ``v_c``) or "transfer" (from
-        the vertex attributes ``in_c``)
+    Parameters
+    ----------
+    material_shader : str
+        The material's module (``prtar.render.gl.materials.SNIPPETS``).
+    groups : int
+        vec4s of SSDF PCA coefficients (K ≤ 4·groups).
+    program : str
+        ``"object"`` (the SSDF from the fragment varyings ``v_c``) or ``"transfer"`` (from
+        the vertex attributes ``in_c``).
+
+    Returns
+    -------
+    dict
+        ``//@MARKER`` → GLSL text, for :func:`assemble`.
     """
     coefficient = {"object": "v_c", "transfer": "in_c"}[program]
     snippets = layout.glsl_coefficients(groups)

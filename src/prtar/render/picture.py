@@ -27,9 +27,21 @@ PLAIN_GREY = 0.6
 
 @dataclass
 class Picture:
-    """image : (h, w, 3) float32 linear (composited; the object alone when there was no
-    background), alpha : (h, w) float32 coverage, renderer : "gl" | "numpy",
-    why_not_gl : why GL was not used (None when it was), seconds : render time."""
+    """A rendered picture (:func:`picture`).
+
+    Attributes
+    ----------
+    image : (h, w, 3) float32
+        Linear (composited; the object alone when there was no background).
+    alpha : (h, w) float32
+        Coverage.
+    renderer : str
+        ``"gl"`` or ``"numpy"``.
+    why_not_gl : str or None
+        Why GL was not used (None when it was).
+    seconds : float
+        Render time.
+    """
 
     image: np.ndarray
     alpha: np.ndarray
@@ -81,22 +93,40 @@ def picture(
 ) -> Picture:
     """Render and composite in one call.
 
-    asset : an ``Asset`` or the path of an asset file
-    light : a ``Light``, a light file, or an environment map (path or (H, W, 3) array)
-    material : a ``prtar.materials`` material, a ``--material`` spec string, or None (the
-      asset's own glTF material)
-    camera : a ``Camera``, or None for :func:`frame` at 640×480
-    background : "plain" (a light-grey floor and backdrop that shows the shadow), None (the
-      object alone, with alpha), or a linear (h, w, 3) image resized to the camera
-    renderer : "auto" (GL where it runs, else numpy), "gl" or "numpy"
-    samples : anti-aliasing samples per pixel (the numpy renderer uses the nearest s × s grid)
-    progress : callable(done, total) for the numpy renderer
-    refine : the GL renderer's adaptive supersampling (``GLRenderer(refine=...)``; None: its
-      default); the numpy renderer supersamples every pixel
-    floor_albedo : the real floor's albedo (a float or an RGB triple): global illumination
-      (``prtar.render.indirect``; docs/method.md, "Global illumination"); None or 0: the
-      direct light alone
-    bounces : the bounces gathered (None: ``indirect.DEFAULT_BOUNCES``)
+    Parameters
+    ----------
+    asset : Asset or str
+        An ``Asset`` or the path of an asset file.
+    light : Light, str or (H, W, 3) float
+        A ``Light``, a light file, or an environment map (path or array).
+    material : Material, str or None
+        A ``prtar.materials`` material, a ``--material`` spec string, or None (the asset's
+        own glTF material).
+    camera : Camera, optional
+        None: :func:`frame` at 640×480.
+    background : str, None or (h, w, 3) float
+        ``"plain"`` (a light-grey floor and backdrop that shows the shadow), None (the
+        object alone, with alpha), or a linear image resized to the camera.
+    renderer : str
+        ``"auto"`` (GL where it runs, else numpy), ``"gl"`` or ``"numpy"``.
+    samples : int
+        Anti-aliasing samples per pixel (the numpy renderer uses the nearest s × s grid).
+    cosine : str, optional
+        The diffuse cosine (``settings.Cosine``; None: the default).
+    progress : callable, optional
+        ``progress(done, total)`` for the numpy renderer.
+    refine : float or bool, optional
+        The GL renderer's adaptive supersampling (``GLRenderer(refine=...)``; None: its
+        default); the numpy renderer supersamples every pixel.
+    floor_albedo : float or (3,) float, optional
+        The real floor's albedo: global illumination (``prtar.render.indirect``;
+        docs/method.md, "Global illumination"); None or 0: the direct light alone.
+    bounces : int, optional
+        The bounces gathered (None: ``indirect.DEFAULT_BOUNCES``).
+
+    Returns
+    -------
+    Picture
     """
     if isinstance(asset, (str, os.PathLike)):
         asset = visibility.load(asset)

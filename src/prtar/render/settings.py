@@ -179,8 +179,14 @@ class Sampling:
 class Device:
     """What a rasteriser can do, as :func:`resolve` needs it.
 
-    software : a CPU rasteriser (Mesa llvmpipe), not a GPU;  max_samples : the most
-    multisamples it allows;  sample_shading : per-sample shading (GL_ARB_gpu_shader5)
+    Attributes
+    ----------
+    software : bool
+        A CPU rasteriser (Mesa llvmpipe), not a GPU.
+    max_samples : int
+        The most multisamples it allows.
+    sample_shading : bool
+        Per-sample shading (GL_ARB_gpu_shader5).
     """
 
     software: bool
@@ -230,8 +236,22 @@ def resolve(
 
 def glsl_defines(shading: Shading, sampling: Sampling, max_lobes: int, levels: int) -> dict:
     """The object and transfer programs' ``#define``s for resolved settings (the only producer
-    of them). max_lobes : the light lobes the program's arrays hold;  levels : the light's
-    prefiltered levels."""
+    of them).
+
+    Parameters
+    ----------
+    shading, sampling : Shading, Sampling
+        Resolved (:func:`resolve`).
+    max_lobes : int
+        The light lobes the program's arrays hold.
+    levels : int
+        The light's prefiltered levels.
+
+    Returns
+    -------
+    dict
+        Define name → value.
+    """
     if shading.specular_aa == SpecularAA.AUTO or sampling.diffuse == Diffuse.AUTO:
         raise ValueError("glsl_defines needs resolved settings (settings.resolve)")
     aa = shading.specular_aa

@@ -118,6 +118,18 @@ def texture_transforms(path, doc: dict | None = None) -> dict[str, np.ndarray]:
     Per the extension: uv' = T R S uv with T the offset, R = [[cos r, sin r], [−sin r, cos r]]
     the rotation r (radians) and S the scale, in glTF's texture space (v down). Materials whose
     textures disagree on the transform warn and use the base colour's.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The glTF or GLB file.
+    doc : dict, optional
+        Its :func:`gltf_document` (read here when None).
+
+    Returns
+    -------
+    dict
+        Material name → (3, 3) float.
     """
     doc = gltf_document(path) if doc is None else doc
     out = {}
@@ -157,7 +169,20 @@ def texture_samplers(path, doc: dict | None = None) -> dict[str, dict[str, dict]
     "magFilter"}`` as glTF numbers (``prtar.materials.texture.Sampler``; ``minFilter`` is not
     read: prtar builds no mipmaps). trimesh keeps no sampler; only the glTF JSON is read
     (``doc`` as in :func:`texture_transforms`). A wrap mode or filter glTF does not allow, or
-    a texture or sampler index out of range, raises PrtarError naming the file."""
+    a texture or sampler index out of range, raises PrtarError naming the file.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The glTF or GLB file.
+    doc : dict, optional
+        Its :func:`gltf_document` (read here when None).
+
+    Returns
+    -------
+    dict
+        Material name → {slot → ``{"wrapS", "wrapT", "magFilter"}``}.
+    """
     doc = gltf_document(path) if doc is None else doc
     textures, samplers = doc.get("textures", []), doc.get("samplers", [])
     default = Sampler().gltf()

@@ -37,7 +37,18 @@ _BINARY = {"ki": 1 << 10, "mi": 1 << 20, "gi": 1 << 30, "ti": 1 << 40}
 
 
 def parse_bytes(text: str) -> int:
-    """ "4GB" → 4·10⁹, "512MiB" → 512·2²⁰, "3e9" → 3·10⁹ (bytes). Raises ValueError."""
+    """A size in bytes: ``"4GB"`` → 4·10⁹, ``"512MiB"`` → 512·2²⁰, ``"3e9"`` → 3·10⁹.
+
+    Parameters
+    ----------
+    text : str
+        A number with an optional SI or binary unit.
+
+    Returns
+    -------
+    int
+        Bytes; ValueError when ``text`` is no size.
+    """
     m = re.fullmatch(r"\s*([0-9]*\.?[0-9]+(?:e[0-9]+)?)\s*([kmgt]i?)?b?\s*", str(text).lower())
     if not m:
         raise ValueError(f"not a memory size: {text!r} (e.g. 4GB, 512MiB)")
@@ -105,7 +116,15 @@ class RowStore:
         return min(self.rows_per_file, self.shape[0] - index * self.rows_per_file)
 
     def write(self, start: int, rows: np.ndarray) -> None:
-        """Rows ``start : start + len(rows)`` (m, d), any float dtype (cast to the store's)."""
+        """Write rows ``start : start + len(rows)``.
+
+        Parameters
+        ----------
+        start : int
+            The first row's index.
+        rows : (m, d) float
+            Any float dtype (cast to the store's).
+        """
         stop = start + len(rows)
         while start < stop:
             index = start // self.rows_per_file

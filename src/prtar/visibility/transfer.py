@@ -25,9 +25,22 @@ def sh_transfer(
 ) -> np.ndarray:
     """Transfer vectors of points from their SSDFs.
 
-    ssdf : (n, 6R²) float radians (> 0 = visible), an array or a
-    ``prtar.visibility.store.RowStore`` (rows on disk);  normals : (n, 3) unit
-    returns : (n, order²) float32
+    Parameters
+    ----------
+    ssdf : (n, 6R²) float or prtar.visibility.store.RowStore
+        Radians (> 0 = visible); a RowStore keeps the rows on disk.
+    normals : (n, 3) float
+        Unit.
+    resolution : int
+        R, the SSDF cube map's resolution per face.
+    order : int
+        The SH bands (order² coefficients).
+    chunk : int
+        Points per chunk.
+
+    Returns
+    -------
+    (n, order²) float32
     """
     if not hasattr(ssdf, "shape"):  # an array, or a RowStore (read chunk by chunk below)
         ssdf = np.asarray(ssdf)
@@ -57,8 +70,19 @@ def visibility_sample(ssdf, count: int = SAMPLE_VERTICES) -> tuple[np.ndarray, n
     """Up to ``count`` vertices spread evenly over the vertex order, and their exact
     visibility as packed bits.
 
-    ssdf : (n, D) float radians (> 0 = visible), an array or a
-    ``prtar.visibility.store.RowStore``  →  indices (s,) int32, bits (s, ⌈D/8⌉) uint8
+    Parameters
+    ----------
+    ssdf : (n, D) float or prtar.visibility.store.RowStore
+        Radians (> 0 = visible).
+    count : int
+        The most vertices sampled.
+
+    Returns
+    -------
+    indices : (s,) int32
+        The vertices sampled.
+    bits : (s, ⌈D/8⌉) uint8
+        Their visibility, packed.
     """
     n = int(ssdf.shape[0])
     if n == 0:

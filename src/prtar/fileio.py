@@ -183,7 +183,7 @@ def atomic_folder(path: str | os.PathLike) -> Iterator[Path]:
     one renamed into place, and only then removed; an exception between the two renames
     moves it back. The new folder holds :data:`FOLDER_MARKER` from the start. Whether
     ``path`` may be replaced at all (a user's folder) is the caller's question
-    (``prtar.cli._common``).
+    (``prtar.cli._parser.check_output``).
     """
     path = Path(path)
     with _room_for(path):

@@ -11,7 +11,11 @@ the asset's glTF material. Page: Debian's chromium-headless-shell, SwiftShader W
 its defaults: 4 samples, coverage AA with occlusion edges on a software rasteriser, specular
 AA, the refinement).
 
+``--tonemap OP --exposure STOPS``: both sides drawn with them (the page's ``?tonemap=`` and
+``?exposure=``, ``prtar render``'s options); default each one's own (PBR Neutral, metered).
+
 Usage: .venv/bin/python benchmarks/accuracy_web.py [--json OUT] [--size 640x480]
+[--tonemap OP] [--exposure STOPS]
 """
 
 from __future__ import annotations
@@ -43,7 +47,16 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", default="accuracy_web.json")
     parser.add_argument("--size", default="640x480")
+    parser.add_argument("--tonemap", default=None)
+    parser.add_argument("--exposure", default=None)
     args = parser.parse_args()
+    tone_args, tone_query = [], ""
+    if args.tonemap is not None:
+        tone_args += ["--tonemap", args.tonemap]
+        tone_query += f"&tonemap={args.tonemap}"
+    if args.exposure is not None:
+        tone_args += ["--exposure", args.exposure]
+        tone_query += f"&exposure={args.exposure}"
 
     import cv2
     from tests.web.browser import Page, chromium, serve
@@ -85,6 +98,7 @@ def main() -> int:
                             "--renderer",
                             "gl",
                             "--quiet",
+                            *tone_args,
                         ]
                     )
                     == 0
@@ -95,7 +109,7 @@ def main() -> int:
                         browser,
                         f"{url}/index.html?camera={camera}&size={args.size}"
                         f"&background={background}&light={light}&ui=0"
-                        f"&antialias={antialias}{refine}",
+                        f"&antialias={antialias}{refine}{tone_query}",
                     )
                     status = page.evaluate("document.getElementById('status').textContent")
                     assert page.ready, status
@@ -124,7 +138,9 @@ def main() -> int:
                     )
                     print(rows[-1], flush=True)
         version = browser.version
-    meta = _common.machine("moderngl", chromium=version, size=args.size)
+    meta = _common.machine(
+        "moderngl", chromium=version, size=args.size, tonemap=args.tonemap, exposure=args.exposure
+    )
     print(f"wrote {_common.write_json(args.json, {'machine': meta, 'rows': rows})}")
     return 0
 

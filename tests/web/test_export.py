@@ -17,6 +17,7 @@ def test_site_has_every_file(web_files):
     site = web_files["site"]
     for name in (
         "index.html",
+        "embed.html",
         "prtar-viewer.js",
         "asset.glb",
         "asset.prtw",

@@ -49,6 +49,54 @@ def test_gl_composite_pass_matches_the_numpy_composite(sequence, ar_inputs):
     assert drawn.sum() > 500  # the sphere is there
 
 
+@pytest.mark.gl
+def test_a_tone_map_rolls_off_the_bright_object_alone_in_gl_as_in_numpy(sequence, ar_inputs):
+    # the sphere exposed 8× brighter than the scene says: clipped it saturates; PBR Neutral
+    # (--tonemap neutral) rolls its highlights off (short of 255 below a display-linear
+    # 14), on the object only (the camera's pixels,
+    # display-referred already, stay as they are); the GL pass and numpy agree on both
+    sc, args = _sphere(sequence, ar_inputs)
+    exposure = 8.0 * np.array([0.9, 1.0, 1.2]) * sc.exposure
+    pose, frame = sequence.marker_to_camera[0], sequence.frames[0]
+    out, alpha = {}, None
+    for operator in ("clip", "neutral"):
+        for gl_composite in (True, False):
+            try:
+                c = compose.Compositor(
+                    *args, 1.0, "gl", 4, gl_composite=gl_composite, tonemap=operator
+                )
+            except PrtarError as exc:
+                pytest.skip(f"no GL here: {exc}")
+            out[operator, gl_composite] = c.frame(frame, pose, exposure).astype(int)
+            if alpha is None:
+                alpha = c.render(pose)["alpha"]
+            c.release()
+        assert np.abs(out[operator, True] - out[operator, False]).max() <= MAX_LEVELS, operator
+    solid = alpha >= 1.0
+    clipped = (out["clip", False][solid] >= 255).any(axis=-1).mean()
+    rolled = (out["neutral", False][solid] >= 255).any(axis=-1).mean()
+    # measured: 44 % of the solid sphere's pixels at 255 clipped, 0.06 % (its sharpest
+    # highlight) with neutral
+    assert clipped > 0.2 and rolled < 0.01, (clipped, rolled)
+    for gl_composite in (True, False):
+        away = out["clip", gl_composite][alpha == 0] - out["neutral", gl_composite][alpha == 0]
+        assert not away.any()  # the frame (and the floor's shadow on it) unchanged
+    with pytest.raises(PrtarError, match="tone-mapping operator"):
+        compose.Compositor(*args, 1.0, "numpy", 1, tonemap="filmic")
+
+
+def test_tone_object_is_the_operator_on_the_unpremultiplied_colour():
+    from prtar.render import tone
+
+    color = np.array([[[0.5, 0.25, 0.1], [0.0, 0.0, 0.0], [3.0, 1.0, 0.5]]])
+    alpha = np.array([[0.5, 0.0, 1.0]])
+    assert np.array_equal(compose.tone_object(color, alpha, 2.0, "clip"), np.float32(2 * color))
+    got = compose.tone_object(color, alpha, 2.0, "neutral")
+    want = alpha[..., None] * tone.neutral(2.0 * color / np.maximum(alpha, 1e-9)[..., None])
+    np.testing.assert_allclose(got, want, atol=1e-6)
+    assert not got[0, 1].any()
+
+
 #: FloorLookup's per-axis tables interpolated linearly against the exact piecewise-linear
 #: index map, in grid cells (compose.FLOOR_AXIS_SAMPLES's promise; measured 1.9e-3)
 AXIS_INDEX_TOL = 3e-3

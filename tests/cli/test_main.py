@@ -126,6 +126,7 @@ def test_the_command_line_loads_only_the_command_it_runs(tmp_path):
 def test_the_figures_the_options_quote_are_the_library_s():
     # reference: the library's own constants, which prtar.cli._common copies so that a
     # command's parser loads no numpy
+    from prtar.ar import compose
     from prtar.cli import _common
     from prtar.render import indirect, settings, tone
 
@@ -133,6 +134,7 @@ def test_the_figures_the_options_quote_are_the_library_s():
     assert _common.REFINE_THRESHOLD == settings.REFINE_THRESHOLD
     assert _common.TONE_OPERATORS == tuple(tone.OPERATORS)
     assert _common.DEFAULT_TONE == tone.DEFAULT_OPERATOR
+    assert _common.AR_TONE == compose.AR_TONEMAP
     for name, (components, samples) in _common.PRESET_FIGURES.items():
         preset = settings.PRESETS[name]
         assert (preset.shading.max_components, preset.sampling.samples) == (components, samples)

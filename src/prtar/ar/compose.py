@@ -3,7 +3,9 @@
 In linear light (``prtar.render.composite``): the camera frame is decoded from sRGB, the
 floor's shadow ratio multiplies it, the object (premultiplied, anti-aliased coverage) goes
 over it, and the result is encoded back to sRGB. ``exposure`` maps the renderer's scene
-radiance to the frame's display-linear values (the camera's exposure).
+radiance to the frame's display-linear values (the camera's exposure). ``tonemap``
+(``prtar.render.tone``; default ``AR_TONEMAP``, clip) applies to the object alone: the frame
+is display-referred already and stays as the camera took it.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import numpy as np
 from prtar.ar import lens as lens_
 from prtar.color import linear_to_srgb, srgb_to_linear
 from prtar.errors import PrtarError
-from prtar.render import backend, settings
+from prtar.render import backend, settings, tone
 from prtar.render.camera import Camera
 from prtar.render.composite import composite
 from prtar.render.gl import GLRenderer, shaders
@@ -30,6 +32,42 @@ def _tables() -> tuple[np.ndarray, np.ndarray]:
     levels = (np.arange(ENCODE_LEVELS, dtype=np.float32) + 0.5) / ENCODE_LEVELS
     encode = np.clip(np.rint(linear_to_srgb(levels, np.float32) * 255.0), 0, 255).astype(np.uint8)
     return decode, encode
+
+
+#: The AR composite's default tone map: clip, so that the object exposed to the paper's
+#: display-linear value (``prtar.ar.exposure``) matches the camera's own pixels; PBR Neutral's
+#: toe and shoulder would darken it against the paper (docs/accuracy.md, "Tone and exposure").
+AR_TONEMAP = "clip"
+
+
+def tone_object(color: np.ndarray, alpha: np.ndarray, exposure, operator: str = AR_TONEMAP):
+    """The object's premultiplied colour exposed to display-linear and tone-mapped, as the
+    composite pass does it (composite.frag): clip leaves it to the composite's final clip;
+    another operator maps the un-premultiplied colour (α > 0) and premultiplies it again.
+
+    Parameters
+    ----------
+    color : (h, w, 3) float
+        Premultiplied linear radiance.
+    alpha : (h, w) float
+        Coverage.
+    exposure : float or (3,) float
+        Radiance → display-linear.
+    operator : str
+        One of ``prtar.render.tone.OPERATORS``.
+
+    Returns
+    -------
+    (h, w, 3) float32
+        Premultiplied display-linear colour.
+    """
+    shown = np.asarray(color, dtype=np.float32) * np.asarray(exposure, dtype=np.float32)
+    if operator == "clip":
+        return shown
+    a = np.asarray(alpha, dtype=np.float32)[..., None]
+    inside = a > 0
+    mapped = tone.apply(np.where(inside, shown / np.where(inside, a, 1.0), 0.0), operator)
+    return np.where(inside, a * mapped, 0.0).astype(np.float32)
 
 
 #: Linear [0, 1] is quantised to this many levels before the sRGB table: the step,
@@ -192,9 +230,13 @@ class GLComposite:
         Render on a larger undistorted canvas, warp here.
     floor : FloorLookup, optional
         The floor ratio computed here (no floor pass).
+    tonemap : str
+        The object's tone map (:func:`tone_object`; ``prtar.render.tone.OPERATORS``).
     """
 
-    def __init__(self, ctx, width: int, height: int, lens=None, floor=None):
+    def __init__(
+        self, ctx, width: int, height: int, lens=None, floor=None, tonemap: str = AR_TONEMAP
+    ):
         self.ctx, self.width, self.height = ctx, int(width), int(height)
         source = shaders.assemble("composite")  # shaders/composite.frag
         self.program = ctx.program(
@@ -215,6 +257,9 @@ class GLComposite:
         self.program["use_lens"].value = self.lens is not None
         self.floor = floor
         self.program["floor_in_pass"].value = floor is not None
+        if tonemap not in tone.GLSL_INDEX:
+            raise ValueError(f"unknown tone-mapping operator {tonemap!r}")
+        self.program["tone_operator"].value = tone.GLSL_INDEX[tonemap]
         if floor is not None:
             set_uniforms(self.program, floor.uniforms)
         self.box = None
@@ -343,6 +388,8 @@ class Compositor:
         direct light alone; :meth:`set_floor_albedo` changes it).
     bounces : int, optional
         The bounces gathered (None: the preset's).
+    tonemap : str
+        The object's tone map (:func:`tone_object`; default ``AR_TONEMAP``).
     """
 
     def __init__(
@@ -366,7 +413,13 @@ class Compositor:
         preset: settings.Preset | None = None,
         floor_albedo=None,
         bounces: int | None = None,
+        tonemap: str = AR_TONEMAP,
     ):
+        if tonemap not in tone.OPERATORS:
+            raise PrtarError(
+                f"unknown tone-mapping operator {tonemap!r} ({', '.join(tone.OPERATORS)})"
+            )
+        self.tonemap = tonemap
         self.asset, self.material, self.light = asset, material, light
         self.width, self.height = int(width), int(height)
         self.camera_matrix = np.asarray(camera_matrix, float)
@@ -422,7 +475,7 @@ class Compositor:
             if floor_lookup and self._gl.has_floor:
                 self._floor = FloorLookup(self._gl.ctx, self._gl.floor)
             self._composite = GLComposite(
-                self._gl.ctx, self.width, self.height, self.lens, self._floor
+                self._gl.ctx, self.width, self.height, self.lens, self._floor, tonemap
             )
         self.name = renderer.name
 
@@ -597,7 +650,8 @@ class Compositor:
             ratio = self.lens.warp(ratio, border=1.0)
         if not shadow:
             ratio = np.ones_like(alpha)
-        linear = composite(srgb8_to_linear(rgb), color * e, alpha, ratio)
+        shown = tone_object(color, alpha, e, self.tonemap)
+        linear = composite(srgb8_to_linear(rgb), shown, alpha, ratio)
         result = linear_to_srgb8(linear)
         self.timings = {
             "render": t1 - t0,

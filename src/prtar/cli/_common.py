@@ -28,6 +28,8 @@ REFINE_THRESHOLD = 0.5
 #: ``prtar.render.tone.OPERATORS`` and ``DEFAULT_OPERATOR``.
 TONE_OPERATORS = ("neutral", "agx", "clip", "reinhard")
 DEFAULT_TONE = "neutral"
+#: ``prtar.ar.compose.AR_TONEMAP``: the AR composite's (``prtar ar``, ``prtar live``).
+AR_TONE = "clip"
 #: ``prtar.render.settings.PRESETS``: a preset's name → its SSDF component budget and its
 #: multisamples (``shading.max_components``, ``sampling.samples``), for the presets the
 #: options' help names.

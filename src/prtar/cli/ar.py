@@ -73,7 +73,10 @@ def _one(args, bar=None, started=None) -> dict:
             args.poses,
             args.renderer,
             diffuse=args.diffuse,
-            compositor_options=components_option(args.max_components),
+            compositor_options={
+                **components_option(args.max_components),
+                "tonemap": args.tonemap,
+            },
             started=started,
             progress=lambda done, total: shown.update(task, completed=done, total=total or None),
         )

@@ -24,7 +24,8 @@ def run(args) -> int:
             except PrtarError as exc:
                 raise PrtarError(f"{option}: {exc.problem}") from None
 
-    options = components_option(args.max_components)  # before the window opens
+    # before the window opens
+    options = {**components_option(args.max_components), "tonemap": args.tonemap}
     summary = run_live(
         scene,
         args.camera,

@@ -1,7 +1,8 @@
 """Tone: the exposure (stops) and the tone-mapping operator that turn linear light into display
 values in [0, 1] before sRGB encoding.
 
-Operators (``OPERATORS``; the same curves in ``display.frag`` for the window and the page):
+Operators (``OPERATORS``; the same curves in ``tone.glsl`` for the window, the page and the AR
+composite pass):
 
 * ``neutral`` (the default) — Khronos PBR Neutral (Khronos 3D Formats Working Group, "PBR
   Neutral Tone Mapping", 2024; three.js ``NeutralToneMapping``): identity up to 0.76 except a
@@ -25,7 +26,7 @@ import numpy as np
 #: the tone-mapping operators, the default first
 OPERATORS = ("neutral", "agx", "clip", "reinhard")
 DEFAULT_OPERATOR = "neutral"
-#: the index of each operator in ``display.frag``'s ``tone_operator`` uniform
+#: the index of each operator in ``tone.glsl``'s ``tone_operator`` uniform
 GLSL_INDEX = {"clip": 0, "reinhard": 1, "neutral": 2, "agx": 3}
 #: middle grey: the display value the metered log-average luminance is exposed to
 KEY = 0.18

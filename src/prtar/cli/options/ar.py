@@ -3,7 +3,28 @@
 
 from __future__ import annotations
 
-from prtar.cli._common import add_command, add_component_budget, add_force, add_option, add_quiet
+from prtar.cli._common import (
+    AR_TONE,
+    TONE_OPERATORS,
+    add_command,
+    add_component_budget,
+    add_force,
+    add_option,
+    add_quiet,
+)
+
+
+def add_ar_tonemap(parser) -> None:
+    """``--tonemap`` of the object in an AR composite (``prtar.ar.compose.tone_object``)."""
+    parser.add_argument(
+        "--tonemap",
+        choices=TONE_OPERATORS,
+        default=AR_TONE,
+        help="tone map of the object only (the camera's pixels are display-referred already "
+        "and stay as they are): clip keeps the object, exposed to the paper's measured "
+        "value, matching the camera; neutral (Khronos PBR Neutral), agx, reinhard roll off "
+        f"its highlights (default {AR_TONE})",
+    )
 
 
 def register(sub) -> None:
@@ -47,6 +68,7 @@ def register(sub) -> None:
         "on a GPU; pixel = the reference's definition",
     )
     add_component_budget(p)
+    add_ar_tonemap(p)
     p.add_argument(
         "--renderer",
         choices=("auto", "gl", "numpy"),

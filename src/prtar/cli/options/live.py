@@ -10,6 +10,7 @@ from prtar.cli._common import (
     add_force,
     declare_outputs,
 )
+from prtar.cli.options.ar import add_ar_tonemap
 
 
 def register(sub) -> None:
@@ -36,5 +37,6 @@ def register(sub) -> None:
     p.add_argument("--max-frames", type=int, default=None, help="stop after N frames")
     p.add_argument("--snapshots", default=".", help="folder for the s key's snapshots")
     add_component_budget(p)
+    add_ar_tonemap(p)
     add_force(p, FORCE_FILES)
     declare_outputs(p, record="recording", poses="json")

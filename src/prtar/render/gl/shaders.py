@@ -55,11 +55,14 @@ PROGRAMS: dict[str, dict[str, tuple[str, ...]]] = {
     # adaptive supersampling: statistics, mask, fine depth, resolve, total (STAGE 1–5)
     "refine": {"vertex": ("fullscreen.vert",), "fragment": ("refine.frag",)},
     # the sRGB composite into a window
-    "display": {"vertex": ("fullscreen.vert",), "fragment": ("color.glsl", "display.frag")},
+    "display": {
+        "vertex": ("fullscreen.vert",),
+        "fragment": ("color.glsl", "tone.glsl", "display.frag"),
+    },
     # the AR composite over a camera frame (prtar.ar.compose)
     "composite": {
         "vertex": ("fullscreen.vert",),
-        "fragment": ("color.glsl", "floor_fade.glsl", "composite.frag"),
+        "fragment": ("color.glsl", "tone.glsl", "floor_fade.glsl", "composite.frag"),
     },
     # a textured rectangle in a window (prtar.ar.live)
     "blit": {"vertex": ("blit.vert",), "fragment": ("blit.frag",)},

@@ -1,6 +1,7 @@
 // AR composite pass (prtar.ar.compose): the camera frame, the object and the floor's shadow
 // ratio, each canvas pixel shown where the lens puts it (prtar.ar.lens), composited by the
-// rule of prtar.render.composite with the exposure on the object only, and sRGB-encoded.
+// rule of prtar.render.composite with the exposure (and tone_operator, tone.glsl) on the
+// object only, and sRGB-encoded.
 // Output row 0 (GL's bottom row, the first row read back) is image row 0, as in the
 // renderer's targets.
 uniform sampler2D frame;        // camera frame, sRGB 8-bit, texel row 0 = image row 0
@@ -56,6 +57,12 @@ void main() {
     }
     // the floor's own ratio behind the object's silhouette too, as the floor pass draws it
     if (shadow && floor_in_pass) ratio = floor_ratio_at(p);
-    vec3 linear = exposure * object.rgb + (1.0 - object.a) * ratio * background;
+    // the object exposed to display-linear; a tone map other than clip (tone.glsl) on its
+    // un-premultiplied colour only, so that the camera's own pixels stay as they are
+    vec3 shown = exposure * object.rgb;
+    if (tone_operator != 0) {
+        shown = object.a > 0.0 ? object.a * tone_map(shown / object.a) : vec3(0.0);
+    }
+    vec3 linear = shown + (1.0 - object.a) * ratio * background;
     frag_color = vec4(linear_to_srgb(linear), 1.0);
 }

@@ -9,6 +9,7 @@ import json
 import numpy as np
 import pytest
 
+from prtar.ar.exposure import run_stops
 from prtar.cli import main
 from prtar.web import container, export
 
@@ -230,13 +231,45 @@ def test_demo_writes_the_web_page_and_links_it(web_files, tmp_path):
     assert demo._web_paragraph(None) == ""
     # the page is exposed as the AR run metered: log2 of the median exposure's luminance
     # (reference: 0.25 of radiance to display-linear in every channel is -2 stops)
-    assert demo._stops([[0.25, 0.25, 0.25], [0.2, 0.3, 0.25], [0.3, 0.2, 0.25]]) == pytest.approx(
+    assert run_stops([[0.25, 0.25, 0.25], [0.2, 0.3, 0.25], [0.3, 0.2, 0.25]]) == pytest.approx(
         -2.0
     )
-    assert demo._stops([]) is None
+    assert run_stops([]) is None
     demo._web_page(tmp_path / "web2", asset, light, -2.0)
     scene = json.loads((tmp_path / "web2" / "scene.json").read_text())
     assert scene["tone"]["exposure"] == {"fisheye": -2.0}
+
+
+def test_export_takes_the_exposure_an_ar_run_measured(web_files, tmp_path, capsys):
+    """``prtar export --exposure FROM_AR_RUN``: the page carries the stops of the run's
+    ``--poses`` JSON (``run_stops`` of its frames' measured exposures, as the demo's page)."""
+    asset, light = str(web_files["asset"]), str(web_files["lights"]["city"])
+    # frame records as prtar.ar.session.frame_record writes them; a lost frame has none
+    records = [
+        {"frame": i, "status": "tracked", "exposure": e}
+        for i, e in enumerate([[0.5, 0.5, 0.5], [0.4, 0.45, 0.6], [0.6, 0.55, 0.4]])
+    ] + [{"frame": 3, "status": "lost"}]
+    run = tmp_path / "poses.json"
+    run.write_text(json.dumps(records))
+    stops = run_stops([r["exposure"] for r in records if "exposure" in r])
+    # reference: the median exposure (0.5, 0.5, 0.5) has luminance 0.5, −1 stop
+    assert stops == pytest.approx(-1.0)
+    site = tmp_path / "site"
+    assert main(["export", asset, "--light", light, "-o", str(site), "--exposure", str(run)]) == 0
+    assert json.loads((site / "scene.json").read_text())["tone"]["exposure"] == {"city": stops}
+    assert f"exposure -1.00 stops, as the AR run {run} metered" in capsys.readouterr().err
+    # a run with no metered frame, a file that is no run, a missing one: said, exit 2
+    (tmp_path / "unmetered.json").write_text(json.dumps(records[3:]))
+    (tmp_path / "other.json").write_text(json.dumps({"frames": 4}))
+    for name, words in (
+        ("unmetered.json", "no frame of this AR run has a measured exposure"),
+        ("other.json", "not a prtar ar run's --poses JSON"),
+        ("missing.json", "no such prtar ar run"),
+    ):
+        out = tmp_path / f"site_{name}"
+        argv = ["export", asset, "--light", light, "-o", str(out), "--exposure"]
+        assert main([*argv, str(tmp_path / name), "--quiet"]) == 2, name
+        assert words in capsys.readouterr().err, name
 
 
 def test_export_says_when_the_site_is_written_off_a_terminal(web_files, tmp_path, capsys):

@@ -26,6 +26,7 @@ from rich.console import Console
 from prtar import data, visibility
 from prtar.ar import calibration, markers, scene, synthetic
 from prtar.ar.compose import linear_to_srgb8
+from prtar.ar.exposure import run_stops
 from prtar.ar.session import run_ar
 from prtar.ar.video import VideoWriter, write_image, write_json
 from prtar.errors import PrtarError
@@ -209,7 +210,7 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     tracked = json.loads((out / "poses.json").read_text())
     measured = [r["exposure"] for r in tracked if r.get("exposure") is not None]
     t = step("web page: prtar export of the bunny in the fisheye's light")
-    web = _web_page(out / "web", asset, light, _stops(measured), summary.get("floor_albedo"))
+    web = _web_page(out / "web", asset, light, run_stops(measured), summary.get("floor_albedo"))
     timings["web_s"] = time.perf_counter() - t
     timings["total_s"] = time.perf_counter() - wall
     errors_mm = [
@@ -256,15 +257,6 @@ def run(out_dir, console=None, frames: tuple[int, int, int] | None = None) -> di
     # (no path here: ``out`` may be the temporary folder the CLI renames into place)
     console.print(f"[bold green]done[/bold green] in {timings['total_s']:.1f} s")
     return report
-
-
-def _stops(exposures: list) -> float | None:
-    """The AR run's metered exposure as the page's stops: log2 of the Rec. 709 luminance of the
-    median per-frame (3,) exposure; None when no frame was metered."""
-    if not exposures:
-        return None
-    median = np.median(np.asarray(exposures, dtype=float), axis=0)
-    return float(np.log2(max(float(median @ [0.2126, 0.7152, 0.0722]), 1e-12)))
 
 
 def _web_page(site, asset, light, stops: float | None = None, floor_albedo=None) -> dict | None:

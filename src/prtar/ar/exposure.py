@@ -19,10 +19,13 @@ are dropped. Frames are smoothed in log space (``ExposureTracker``).
 
 from __future__ import annotations
 
+import json
+
 import cv2
 import numpy as np
 
 from prtar.ar.compose import srgb8_to_linear
+from prtar.errors import PrtarError
 
 #: Ring of paper sampled, as distances beyond the marker's black edge in marker sizes. Inner
 #: 0.05: clear of the black edge's blur (~2 px); outer 0.17: inside the 0.25 printed margin.
@@ -198,3 +201,54 @@ class ExposureTracker:
             self.exposure = np.exp(log_old + SMOOTHING * (log_new - log_old))
         self.measured = True
         return self.exposure
+
+
+def run_stops(exposures) -> float | None:
+    """An AR run's metered exposure as a page's stops (``prtar export --exposure RUN``, the
+    demo's page): log2 of the Rec. 709 luminance of the median per-frame (3,) exposure.
+
+    Parameters
+    ----------
+    exposures : sequence of (3,) float
+        The frames' measured exposures (radiance → display-linear).
+
+    Returns
+    -------
+    float or None
+        Stops; None when no frame was metered.
+    """
+    if not len(exposures):
+        return None
+    median = np.median(np.asarray(exposures, dtype=float), axis=0)
+    return float(np.log2(max(float(median @ [0.2126, 0.7152, 0.0722]), 1e-12)))
+
+
+def measured_exposures(path) -> list:
+    """The per-frame measured exposures of a ``prtar ar`` / ``prtar live --poses`` JSON (its
+    frame records, ``prtar.ar.session.frame_record``: "exposure" where measured).
+
+    Parameters
+    ----------
+    path : str or path
+        The run's ``--poses`` file.
+
+    Returns
+    -------
+    list of (3,) float
+        One per metered frame (PrtarError where the file is no such run or none was metered).
+    """
+    try:
+        with open(path, encoding="utf-8") as f:
+            records = json.load(f)
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise PrtarError(f"not a prtar ar run's --poses JSON: {exc}", path) from None
+    if not isinstance(records, list) or not all(isinstance(r, dict) for r in records):
+        raise PrtarError("not a prtar ar run's --poses JSON (a list of frame records)", path)
+    measured = [r["exposure"] for r in records if r.get("exposure") is not None]
+    if not measured:
+        raise PrtarError(
+            "no frame of this AR run has a measured exposure (its scene's [camera] exposure is "
+            "not 'auto', or the marker's paper was never seen)",
+            path,
+        )
+    return measured

@@ -6,14 +6,18 @@ Parses options and calls ``prtar.web.export_site``; the page is described in ``d
 from __future__ import annotations
 
 import contextlib
+import os
 import re
 import sys
 import time
 from pathlib import Path
 
 from prtar import progress, suffixes, visibility, web
+from prtar.ar.exposure import measured_exposures, run_stops
 from prtar.cli._common import (
     bounces,
+    check_exposure,
+    check_input,
     floor_albedo,
 )
 from prtar.cli._load import asset_material, load_light, parse_material
@@ -32,13 +36,27 @@ def _light_name(path: str, taken: set[str]) -> str:
     return name
 
 
+def ar_run_exposure(text: str) -> tuple[float, int] | None:
+    """``--exposure FROM_AR_RUN``: the stops an AR run metered on the marker's paper
+    (``prtar.ar.exposure.run_stops`` of its ``--poses`` JSON) and its metered frames; None
+    where ``text`` names no such file (auto or a number of stops)."""
+    if text.strip().lower() == "auto" or not (
+        os.path.isfile(text) or suffixes.suffix(text) == ".json"
+    ):
+        return None
+    path = check_input(text, "prtar ar run (its --poses JSON)", "--exposure")
+    measured = measured_exposures(path)
+    return check_exposure(run_stops(measured)), len(measured)
+
+
 def run(args) -> int:
     if suffixes.is_mesh(args.asset):
         raise PrtarError(
             f"this is a mesh; make an asset first: prtar precompute {args.asset} -o ASSET",
             args.asset,
         )
-    exposure = parse_exposure(args.exposure)
+    from_run = ar_run_exposure(args.exposure)
+    exposure = parse_exposure(args.exposure) if from_run is None else from_run[0]
     albedo = floor_albedo(args.floor_albedo, PLAIN_GREY if args.background is None else None)
     gathered = bounces(args.bounces)
     metered = exposure is None
@@ -99,4 +117,10 @@ def run(args) -> int:
         if metered:
             stops = ", ".join(f"{name} {v:+.2f}" for name, v in exposure.items())
             print(exposure_line(stops, args.background is not None), file=sys.stderr)
+        elif from_run is not None:
+            print(
+                f"exposure {from_run[0]:+.2f} stops, as the AR run {args.exposure} metered the "
+                f"marker's paper (median of {from_run[1]} frames)",
+                file=sys.stderr,
+            )
     return 0

@@ -53,7 +53,9 @@ def register(sub) -> None:
         help="diffuse cosine treatment (prtar.render.shading; default: its DEFAULT_COSINE)",
     )
 
-    add_tone_options(p, "the page (its default; ?exposure= and ?tonemap= override it)")
+    add_tone_options(
+        p, "the page (its default; ?exposure= and ?tonemap= override it)", from_ar_run=True
+    )
     p.add_argument("-o", "--output", required=True, metavar="SITE", help="folder to write")
     add_floor_albedo(p, "the plain floor's own grey without --background, else a black floor")
     add_quiet(p, "no progress or summary")

@@ -114,15 +114,22 @@ def register(sub) -> None:
     declare_outputs(p, output="image")
 
 
-def add_tone_options(parser, what: str) -> None:
-    """``--exposure auto|STOPS`` and ``--tonemap`` (``prtar.render.tone``) for ``what``."""
+def add_tone_options(parser, what: str, from_ar_run: bool = False) -> None:
+    """``--exposure auto|STOPS`` (``from_ar_run``: or an AR run's ``--poses`` JSON) and
+    ``--tonemap`` (``prtar.render.tone``) for ``what``."""
+    run = (
+        "; or FROM_AR_RUN, a prtar ar (or live) run's --poses JSON: the exposure it measured "
+        "on the marker's paper (log2 of the luminance of the frames' median)"
+        if from_ar_run
+        else ""
+    )
     parser.add_argument(
         "--exposure",
         default="auto",
-        metavar="auto|STOPS",
+        metavar="auto|STOPS" + ("|FROM_AR_RUN" if from_ar_run else ""),
         help="exposure in stops, or auto: the log-average luminance of the object at its "
         "default framing (or of the background photo) shown at middle grey 0.18, the same at "
-        "every view; the stops chosen are printed (default auto)",
+        f"every view; the stops chosen are printed{run} (default auto)",
     )
     parser.add_argument(
         "--tonemap",

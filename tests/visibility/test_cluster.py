@@ -114,6 +114,13 @@ def test_cluster_precompute_matches_the_local_one(scheduler, sphere3):
     assert np.abs(remote.ssdf() - local.ssdf()).max() <= CLUSTER_SSDF_TOLERANCE
     assert abs(remote.info["rms_error_rad"] - local.info["rms_error_rad"]) < 1e-3
     assert remote.floor_shape == local.floor_shape
+    # global illumination's weights (cast in the client's process): the local path's exactly
+    # (a sphere does not see itself: F is empty, and still kept)
+    for name in ("floor_bounce", "object_bounce", "floor_object"):
+        mine, theirs = getattr(remote, name)(), getattr(local, name)()
+        assert mine is not None and mine.shape == theirs.shape, name
+        assert (mine != theirs).nnz == 0, name
+    assert remote.floor_bounce().nnz > 0 and remote.floor_object().nnz > 0
 
 
 def test_worker_rows_are_the_local_rows(scheduler, sphere3):

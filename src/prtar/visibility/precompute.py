@@ -160,6 +160,33 @@ def _close(rows) -> None:
         rows.close()
 
 
+def _bounce_chunk(occluder, mesh, resolution, floor_points, floor_shape, start, stop):
+    """W and F of vertices ``start:stop`` (``bounce.bounce_weights`` on the bounce grid;
+    W None without a floor)."""
+    with_floor = floor_points is not None and len(floor_points) > 0
+    sl = slice(start, stop)
+    return bounce.bounce_weights(
+        occluder,
+        mesh.vertices[sl],
+        mesh.normals[sl],
+        bounce.resolution_for(resolution),
+        floor_points if with_floor else None,
+        floor_shape,
+        mesh.faces,
+        mesh.normals,
+    )
+
+
+def _stack_bounce(pieces):
+    """The chunks' (W, F) stacked into the whole mesh's: CSR each, or None."""
+    if not pieces:
+        return None, None
+    weights = None
+    if pieces[0][0] is not None:
+        weights = sparse.vstack([p[0] for p in pieces], format="csr")
+    return weights, sparse.vstack([p[1] for p in pieces], format="csr")
+
+
 def _passes_local(
     occluder,
     mesh,
@@ -191,23 +218,11 @@ def _passes_local(
         cleanup.callback(_close, vertex_rows)
         pieces = []  # the floor-bounce and interreflection weights of each chunk
         bounce_rays = [0]
-        r_bounce = bounce.resolution_for(resolution)
-        with_floor = floor_points is not None and len(floor_points)
 
         def also(start, stop):
             before = occluder.rays_cast
-            sl = slice(start, stop)
             pieces.append(
-                bounce.bounce_weights(
-                    occluder,
-                    mesh.vertices[sl],
-                    mesh.normals[sl],
-                    r_bounce,
-                    floor_points if with_floor else None,
-                    floor_shape,
-                    mesh.faces,
-                    mesh.normals,
-                )
+                _bounce_chunk(occluder, mesh, resolution, floor_points, floor_shape, start, stop)
             )
             bounce_rays[0] += occluder.rays_cast - before
 
@@ -242,11 +257,7 @@ def _passes_local(
         "ssdf_dtype": str(vertex_rows.dtype),
         "chunk_files": vertex_rows.files if isinstance(vertex_rows, store.RowStore) else 0,
     }
-    weights = object_weights = None
-    if pieces:
-        if with_floor:
-            weights = sparse.vstack([p[0] for p in pieces], format="csr")
-        object_weights = sparse.vstack([p[1] for p in pieces], format="csr")
+    weights, object_weights = _stack_bounce(pieces)
     return fit, (transfer, sample), t_vertex, t_tail, rows_info, (weights, object_weights)
 
 
@@ -332,17 +343,16 @@ def precompute(
         )
         # the object's bounce light onto the receivers: G on the bounce rays' coarser grid
         # (a smooth cosine-weighted integral, as the floor's bounce onto the object)
-        floor_object, object_rays = None, occluder.rays_cast
-        if client is None:
-            _, _, floor_object = floor_pass(
-                occluder,
-                floor_points,
-                bounce.resolution_for(resolution),
-                4 * chunk,
-                None,
-                mesh.faces,
-                mesh.normals,
-            )
+        object_rays = occluder.rays_cast
+        _, _, floor_object = floor_pass(
+            occluder,
+            floor_points,
+            bounce.resolution_for(resolution),
+            4 * chunk,
+            None,
+            mesh.faces,
+            mesh.normals,
+        )
         object_rays = occluder.rays_cast - object_rays
         t_floor = {"rays": time.perf_counter() - t, "rays_cpu": time.thread_time() - c}
         t_floor.update(
@@ -372,8 +382,26 @@ def precompute(
                 client, mesh, floor, resolution, components, error_target, advance
             )
             # the rows stay on the workers: no SH transfer (no hybrid term) for such an asset
-            transfer, sample, weights, object_weights = None, (None, None), None, None
+            transfer, sample = None, (None, None)
             t_vertex["sh_transfer"] = 0.0
+            # the bounce rays here, in this process's Embree scene (a fifth of the vertex
+            # pass's rays, on the coarser grid)
+            before, pieces = occluder.rays_cast, []
+            for start in range(0, n, chunk):
+                stop = min(start + chunk, n)
+                pieces.append(
+                    _bounce_chunk(
+                        occluder,
+                        mesh,
+                        resolution,
+                        floor_points if floor else None,
+                        floor_shape,
+                        start,
+                        stop,
+                    )  # fmt: skip
+                )
+            weights, object_weights = _stack_bounce(pieces)
+            t_vertex["floor_bounce_rays"] = occluder.rays_cast - before
     # float16 coefficients where they still meet the target (pca.compact)
     fit = pca_.compact(fit, error_target)
 

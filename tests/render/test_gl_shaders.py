@@ -63,6 +63,7 @@ def _every_program(target: str) -> dict[str, dict[str, str]]:
         programs["coverage-occlusion-edges"] = shaders.assemble("coverage", target, edges)
     programs["display-photo"] = shaders.assemble("display", target, {"BACKGROUND_MAP": 1})
     programs["display-passthrough"] = shaders.assemble("display", target, {"PASSTHROUGH": 1})
+    programs["backdrop"] = shaders.assemble("backdrop", target, {"LEVELS": LEVELS})
     return programs
 
 

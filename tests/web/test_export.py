@@ -43,6 +43,7 @@ def test_site_has_every_file(web_files):
         "display",
         "display_photo",
         "display_passthrough",
+        "backdrop",
     }
     # the refinement's sub-pixel shading: the object program without specular AA
     assert "#define SPECULAR_AA 1\n" in scene["programs"]["object"]["fragment"]

@@ -302,11 +302,7 @@ class Viewer {
         level_padded_size: u.level_padded_size,
         blur: { value: this.blur },
       };
-      const mat = new THREE.RawShaderMaterial({
-        glslVersion: THREE.GLSL3, vertexShader: BACKDROP_VERTEX,
-        fragmentShader: `#define LEVELS ${this.scene.levels}\n${BACKDROP_FRAGMENT}`,
-        uniforms: this.backdropUniforms, depthTest: false, depthWrite: false,
-      });
+      const mat = fullscreenMaterial(this.scene.programs.backdrop, this.backdropUniforms);
       this.backdrop = { target, scene: new THREE.Scene().add(fullscreenMesh(mat)) };
     }
     return this.backdrop.target;
@@ -576,59 +572,6 @@ class Viewer {
     r.render(this.xrDisplayScene, this.dummyCamera);
   }
 }
-
-// the backdrop pass: one full-screen triangle, the world direction of each pixel's ray from
-// the inverse of the frame's world → clip (its rows in image order, as every target's)
-const BACKDROP_VERTEX = `
-out vec2 ndc;
-void main() {
-  vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
-  ndc = p;
-  gl_Position = vec4(p, 0.0, 1.0);
-}`;
-// prefiltered.glsl's cube_face and level lookup (prtar.sg.grids' faces, seam-padded levels)
-const BACKDROP_FRAGMENT = `
-precision highp float;
-precision highp sampler2DArray;
-in vec2 ndc;
-out vec4 frag_color;
-uniform mat4 clip_to_world;
-uniform vec3 eye_position;
-uniform sampler2DArray prefiltered_levels;
-uniform float level_log_sharpness[LEVELS];
-uniform float level_resolution[LEVELS];
-uniform float level_padded_size;
-uniform float blur;
-void cube_face(vec3 d, out int face, out vec2 st) {
-  vec3 a = abs(d);
-  float sc; float tc; float ma;
-  if (a.x >= a.y && a.x >= a.z) {
-    face = d.x >= 0.0 ? 0 : 1; sc = d.x >= 0.0 ? -d.z : d.z; tc = -d.y; ma = a.x;
-  } else if (a.y >= a.z) {
-    face = d.y >= 0.0 ? 2 : 3; sc = d.x; tc = d.y >= 0.0 ? d.z : -d.z; ma = a.y;
-  } else {
-    face = d.z >= 0.0 ? 4 : 5; sc = d.z >= 0.0 ? d.x : -d.x; tc = -d.y; ma = a.z;
-  }
-  st = 0.5 * (vec2(sc, tc) / max(ma, 1e-30) + 1.0);
-}
-vec3 level_sample(int level, int face, vec2 st) {
-  vec2 uv = (st * level_resolution[level] + 1.0) / level_padded_size;
-  return textureLod(prefiltered_levels, vec3(uv, float(6 * level + face)), 0.0).rgb;
-}
-void main() {
-  vec4 far = clip_to_world * vec4(ndc, 1.0, 1.0);
-  vec3 d = normalize(far.xyz / far.w - eye_position);
-  float t = mix(level_log_sharpness[LEVELS - 1], level_log_sharpness[0], clamp(blur, 0.0, 1.0));
-  int upper = 0;
-  for (int i = 0; i < LEVELS; ++i) upper += level_log_sharpness[i] <= t ? 1 : 0;
-  upper = clamp(upper, 1, LEVELS - 1);
-  int lower = upper - 1;
-  float frac = clamp((t - level_log_sharpness[lower])
-                     / (level_log_sharpness[upper] - level_log_sharpness[lower]), 0.0, 1.0);
-  int face; vec2 st;
-  cube_face(d, face, st);
-  frag_color = vec4(mix(level_sample(lower, face, st), level_sample(upper, face, st), frac), 1.0);
-}`;
 
 // Mesa's or ANGLE's CPU rasterisers (prtar.render.gl.GLRenderer.software)
 function softwareRenderer(gl) {

@@ -73,6 +73,7 @@ def programs(
         out[f"refine_{stage}"] = shaders.assemble("refine", "es300", refine.stage_defines(stage))
     out["display_photo"] = shaders.assemble("display", "es300", {"BACKGROUND_MAP": 1})
     out["display_passthrough"] = shaders.assemble("display", "es300", {"PASSTHROUGH": 1})
+    out["backdrop"] = shaders.assemble("backdrop", "es300", {"LEVELS": int(levels)})
     return out
 
 

@@ -66,6 +66,8 @@ PROGRAMS: dict[str, dict[str, tuple[str, ...]]] = {
     },
     # a textured rectangle in a window (prtar.ar.live)
     "blit": {"vertex": ("blit.vert",), "fragment": ("blit.frag",)},
+    # the light's own map behind the object (the web page's ?background=hdri)
+    "backdrop": {"vertex": ("fullscreen.vert",), "fragment": ("prefiltered.glsl", "backdrop.frag")},
 }
 
 #: the defines each program's modules read (``#if`` / array sizes)
@@ -104,6 +106,7 @@ DEFINES: dict[str, tuple[str, ...]] = {
     "display": ("BACKGROUND_MAP", "PASSTHROUGH"),
     "composite": (),
     "blit": (),
+    "backdrop": ("LEVELS",),
 }
 
 _MARKER = re.compile(r"//@[A-Z][A-Z0-9_]*")

@@ -242,21 +242,8 @@ def test_a_white_sphere_brightens_the_floor_beside_it():
     assert img["floor_ratio"][img["alpha"] == 0].max() > 1.0
 
 
-@pytest.fixture(scope="module")
-def ctx():
-    from prtar.errors import PrtarError
-    from prtar.render.gl import create_context
-
-    try:
-        context = create_context()
-    except PrtarError as exc:
-        pytest.skip(f"no OpenGL context: {exc}")
-    yield context
-    context.release()
-
-
 @pytest.mark.gl
-def test_gl_draws_the_floor_numpy_draws_with_global_illumination(ctx):
+def test_gl_draws_the_floor_numpy_draws_with_global_illumination(gl_context):
     # the object's colours with global illumination: tests/render/test_gl.py's
     # test_floor_bounce_matches_reference (GL = numpy to its tolerances); here the floor's
     # ratio with the object's light in it, above 1 beside the tube, through GL's textures
@@ -273,9 +260,11 @@ def test_gl_draws_the_floor_numpy_draws_with_global_illumination(ctx):
     material = BlinnPhong(kd=0.8, ks=0.0)
     camera = Camera.orbit(30, 40, 0.5, target=(0.0, 0.0, 0.04), width=64, height=64)
     ref = reference.render(asset, light, material, camera, samples=1, floor_albedo=0.5)
-    with GLRenderer(asset, light, material, 64, 64, ctx=ctx, samples=1, floor_albedo=0.5) as r:
+    with GLRenderer(
+        asset, light, material, 64, 64, ctx=gl_context, samples=1, floor_albedo=0.5
+    ) as r:
         gl = r.render(camera)
-    with GLRenderer(asset, light, material, 64, 64, ctx=ctx, samples=1) as r:
+    with GLRenderer(asset, light, material, 64, 64, ctx=gl_context, samples=1) as r:
         direct = r.render(camera)
     floor = (ref["alpha"] == 0) & (gl["alpha"] == 0)
     assert np.abs(gl["floor_ratio"][floor] - ref["floor_ratio"][floor]).mean() < 1e-3

@@ -80,15 +80,7 @@ class Occluder:
         """
         if len(origins) == 0:
             return np.zeros(0, dtype=bool)
-        start = time.perf_counter()
-        hit = self.scene.run(
-            np.ascontiguousarray(origins, dtype=np.float32),
-            np.ascontiguousarray(directions, dtype=np.float32),
-            None if lengths is None else np.ascontiguousarray(lengths, dtype=np.float32),
-            query="OCCLUDED",
-        )
-        self.embree_seconds += time.perf_counter() - start
-        self.rays_cast += len(origins)
+        hit = self._run(origins, directions, lengths, query="OCCLUDED")
         return hit != -1  # embreex answers -1 for a ray that reaches infinity
 
     def intersect(
@@ -112,22 +104,26 @@ class Occluder:
         """
         if len(origins) == 0:
             return np.zeros(0, np.int64), np.zeros((0, 3), np.float32)
-        start = time.perf_counter()
-        out = self.scene.run(
-            np.ascontiguousarray(origins, dtype=np.float32),
-            np.ascontiguousarray(directions, dtype=np.float32),
-            None if lengths is None else np.ascontiguousarray(lengths, dtype=np.float32),
-            query="INTERSECT",
-            output=1,
-        )
-        self.embree_seconds += time.perf_counter() - start
-        self.rays_cast += len(origins)
+        out = self._run(origins, directions, lengths, query="INTERSECT", output=1)
         face = np.asarray(out["primID"], np.int64)
         u, v = np.asarray(out["u"], np.float32), np.asarray(out["v"], np.float32)
         # Embree's (u, v) weigh the face's second and third corners
         barycentric = np.stack([1 - u - v, u, v], axis=1)
         barycentric[face < 0] = 0
         return face, barycentric
+
+    def _run(self, origins, directions, lengths, **query):
+        """embreex's ``run`` on float32 copies of the rays, timed and counted."""
+        start = time.perf_counter()
+        out = self.scene.run(
+            np.ascontiguousarray(origins, dtype=np.float32),
+            np.ascontiguousarray(directions, dtype=np.float32),
+            None if lengths is None else np.ascontiguousarray(lengths, dtype=np.float32),
+            **query,
+        )
+        self.embree_seconds += time.perf_counter() - start
+        self.rays_cast += len(origins)
+        return out
 
     def visible(
         self,

@@ -276,6 +276,20 @@ def floor_albedo(text: str | None, auto=None):
     return values[0] if len(values) == 1 else tuple(values)
 
 
+def gi_words(albedo, count: int) -> str:
+    """What a run's global illumination was, in words: the floor albedo (a number, an RGB
+    triple or None) and the bounces gathered."""
+    values = (
+        []
+        if albedo is None
+        else [float(v) for v in (albedo if hasattr(albedo, "__len__") else [albedo])]
+    )
+    if count <= 0 or not any(v > 0 for v in values):
+        return "direct light only"
+    shown = ",".join(f"{v:.3g}" for v in values)
+    return f"global illumination (floor albedo {shown}, {count} bounces)"
+
+
 def bounces(value: int) -> int:
     """``--bounces``' value, checked: 0..64."""
     if not 0 <= int(value) <= 64:

@@ -22,6 +22,7 @@ from prtar.ar.session import run_ar
 from prtar.ar.video import FrameSource, decoded_frames
 from prtar.cli._common import (
     check_input,
+    gi_words,
     warn_if_truncated,
 )
 from prtar.cli._parser import STARTED, check_distinct, check_output, input_paths
@@ -87,22 +88,15 @@ def _one(args, bar=None, started=None) -> dict:
         source = FrameSource(args.video)
         warn_if_truncated(source, summary["frames"])
         source.close()
+    gi = gi_words(summary.get("floor_albedo"), summary.get("bounces") or 0)
     why = f" ({summary['why_not_gl']})" if summary["why_not_gl"] else ""
     print(
         f"wrote {args.output}: {summary['frames']} frames, marker tracked in "
         f"{summary['tracked']}, held {summary['held']}, lost {summary['lost']}; renderer "
         f"{summary['renderer']}{why}; {summary['fps']:.1f} fps end to end, first frame after "
-        f"{summary['first_frame_seconds']} s; {_floor_words(summary)}"
+        f"{summary['first_frame_seconds']} s; {gi}"
     )
     return summary
-
-
-def _floor_words(summary: dict) -> str:
-    """The floor's albedo the run drew with, in words."""
-    albedo = summary.get("floor_albedo")
-    if albedo is None or not any(albedo) or not summary.get("bounces"):
-        return "direct light only (no floor albedo)"
-    return f"floor albedo {','.join(f'{v:.2f}' for v in albedo)}, {summary['bounces']} bounces"
 
 
 class _kept:

@@ -21,6 +21,7 @@ from prtar.cli._common import (
     check_fov,
     check_input,
     floor_albedo,
+    gi_words,
     parse_size,
 )
 from prtar.cli._load import asset_material, frame_object, load_asset, load_light, parse_material
@@ -35,14 +36,6 @@ def parse_exposure(text: str) -> float | None:
     """``--exposure``: None for auto, else finite stops within ±64."""
     stops = auto_or_number(text, "--exposure", "a number of stops")
     return None if stops is None else check_exposure(stops)
-
-
-def gi_words(albedo, count: int) -> str:
-    """What a picture's global illumination was, in words."""
-    if albedo is None or count <= 0 or not np.any(np.asarray(albedo, float) > 0):
-        return "direct light only"
-    values = ",".join(f"{v:g}" for v in np.atleast_1d(np.asarray(albedo, float)))
-    return f"global illumination (floor albedo {values}, {count} bounces)"
 
 
 def auto_exposure(

@@ -7,7 +7,7 @@ import functools
 import numpy as np
 import pytest
 
-from prtar.render import reference, shading
+from prtar.render import indirect, reference, shading
 from prtar.sg import SGArray, grids
 from tests.render.scenes import build_asset, sg_world, sphere_on_floor, two_spheres
 
@@ -42,6 +42,14 @@ def _sky_and_sun():
     return sg_world(SGArray([[0.0, 0.0, 1.0], sun], [1e-7, 300.0], [[0.5] * 3, [40.0] * 3]))
 
 
+def _floor_bounce(asset, lighting, albedo):
+    """E_b = W · L_f of the floor's direct light alone (one bounce, no object light)."""
+    rgb = shading.floor_albedo_rgb(albedo)
+    return shading.floor_bounce(
+        asset.floor_bounce(), indirect.floor_cells(asset, lighting[0], lighting[1], rgb)
+    )
+
+
 def test_floor_bounce_against_brute_force():
     from prtar.visibility.raycast import Occluder
 
@@ -50,7 +58,7 @@ def test_floor_bounce_against_brute_force():
     albedo = np.array([0.5, 0.4, 0.3])
     scene = reference.Scene.from_asset(asset)
     lighting = scene.floor_lighting(light)
-    fast = shading.asset_floor_bounce(asset, lighting, albedo)
+    fast = _floor_bounce(asset, lighting, albedo)
 
     # brute force: every grid direction below the horizon in front of the vertex, ray cast
     # against the object alone (every point of it is above the floor, so a ray that meets it
@@ -135,7 +143,7 @@ def test_bounce_brightens_the_underside_not_the_top():
     asset = sphere_on_floor(radius=0.1, subdivisions=3, resolution=32)
     light = _sky_and_sun()
     scene = reference.Scene.from_asset(asset)
-    bounce = shading.asset_floor_bounce(asset, scene.floor_lighting(light), 1.0)
+    bounce = _floor_bounce(asset, scene.floor_lighting(light), 1.0)
     normals = np.asarray(asset.normals, float)
     direct = shading.diffuse_transfer(
         normals, scene.ssdf, scene.coefficients, light.lobes, sh_transfer=None

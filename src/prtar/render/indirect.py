@@ -218,11 +218,39 @@ def gather(
         radiance = reflect * total + emission
         step = direct.copy()
         if floor_weights is not None and floor_radiance is not None:
-            step += np.asarray(floor_weights @ floor_radiance(floor_ratio(radiance)))
+            step += shading.floor_bounce(floor_weights, floor_radiance(floor_ratio(radiance)))
         if object_weights is not None:
             step += np.asarray(object_weights @ radiance)
         total = step
     return total, floor_ratio(reflect * total + emission)
+
+
+def floor_cells(asset, ratio, irradiance, albedo, buried=None) -> np.ndarray:
+    """L_f of the asset's floor cells (``shading.floor_cell_radiance`` on its receivers).
+
+    Parameters
+    ----------
+    asset : the asset (its receivers and ``floor_bounce_stride``)
+    ratio : (p, 3) float
+        The receivers' ratio.
+    irradiance : (3,) float
+        The floor's unshadowed irradiance E.
+    albedo : (3,) float
+        ρ_f.
+    buried : (p,) bool, optional
+        The receivers under the object's foot (``prtar.visibility.floor.buried``; None:
+        found from the asset's occlusion runs).
+
+    Returns
+    -------
+    (cells + 1, 3) float
+    """
+    if buried is None:
+        buried = floor.buried(asset.floor_run_indptr, asset.floor_runs, asset.resolution)
+    return shading.floor_cell_radiance(
+        ratio, irradiance, albedo, asset.floor_points, asset.floor_shape,
+        asset.floor_bounce_stride, buried,
+    )  # fmt: skip
 
 
 def solve(
@@ -279,10 +307,7 @@ def solve(
     )
 
     def floor_radiance(r):
-        return shading.floor_cell_radiance(
-            r, lighting[1], rgb, asset.floor_points, asset.floor_shape, asset.floor_bounce_stride,
-            under,
-        )  # fmt: skip
+        return floor_cells(asset, r, lighting[1], rgb, under)
 
     total, floor_ratio = gather(
         direct,

@@ -788,28 +788,6 @@ def floor_bounce(weights, floor_radiance: np.ndarray) -> np.ndarray:
     return np.asarray(weights @ np.asarray(floor_radiance, dtype=float), dtype=float)
 
 
-def asset_floor_bounce(asset, lighting, albedo) -> np.ndarray | None:
-    """The floor's bounce irradiance at every vertex of ``asset`` for one light, or None
-    (a black floor, or an asset without floor-bounce weights: the diffuse term as before).
-
-    lighting : :func:`floor_lighting`'s (ratio, irradiance) of the light;  albedo : ρ_f
-    (:func:`floor_albedo_rgb`'s input)  →  (n, 3) float | None
-    """
-    rgb = floor_albedo_rgb(albedo)
-    weights = asset.floor_bounce() if hasattr(asset, "floor_bounce") else None
-    if rgb is None or weights is None or lighting is None:
-        return None
-    radiance = floor_cell_radiance(
-        lighting[0],
-        lighting[1],
-        rgb,
-        asset.floor_points,
-        asset.floor_shape,
-        asset.floor_bounce_stride,
-    )
-    return floor_bounce(weights, radiance)
-
-
 # --------------------------------------------------------------------------- floor grid
 
 
@@ -948,7 +926,7 @@ def shade(
     specular lobes' light read at the axis of their visible part (:func:`lobe_visibility`),
     or False: at the lobe's own axis (the thesis's form, cheaper; ``settings.CPU_CAMERA_RATE``'s);
     floor_bounce : (m, 3) the floor's bounce irradiance interpolated from the vertices
-    (:func:`asset_floor_bounce`), added to R_d, or None (a black floor);
+    (``prtar.render.indirect``), added to R_d, or None (a black floor);
     floor_radiance : (3,) what the specular lobes below the horizon reflect
     (:func:`floor_reflection`), or None (a black floor)
     returns : dict(color, diffuse, specular) each (m, 3) float

@@ -323,7 +323,7 @@ class ObjectPass:
         """New light: its uniforms into every program, its levels texture bound by name;
         ``diffuse="vertex"``: R_d at every vertex again (transform feedback); the hybrid term
         from ``residual_sh (9, 3)`` (None: no term) at every vertex, plus the floor's bounce
-        irradiance ``bounce (n, 3)`` per asset vertex (``shading.asset_floor_bounce``; None:
+        irradiance ``bounce (n, 3)`` per asset vertex (``prtar.render.indirect``; None:
         none) — both ride ``in_transfer``."""
         residual = None
         if DEFAULT_HYBRID and residual_sh is not None and self.sh_transfer is not None:

@@ -146,18 +146,22 @@ def light_container(
             residual = residual_transfer(transfer, light.residual_sh).astype(np.float32)
         bounce = None
         if floor_albedo is not None and material is not None:
+            lighting = None
+            if has_floor(asset):
+                lighting = shading.floor_lighting(asset, light, world_to_local_rotation(asset))
             gi = indirect.solve(
                 asset,
                 light,
                 material,
                 floor_albedo,
                 indirect.DEFAULT_BOUNCES if bounces is None else bounces,
+                lighting=lighting,
             )
             bounce = gi.vertex
             floor_radiance = gi.floor_radiance
-            if has_floor(asset) and gi.floor_ratio is not None:
-                direct = shading.floor_ratio_grid(asset, light, world_to_local_rotation(asset))
-                floor_light = np.asarray(gi.floor_ratio - direct, np.float32)
+            if lighting is not None and gi.floor_ratio is not None:
+                # what the object's light adds to the direct ratio the page computes itself
+                floor_light = np.asarray(gi.floor_ratio - lighting[0], np.float32)
         if bounce is not None:
             residual = bounce if residual is None else residual + bounce
             residual = np.asarray(residual, dtype=np.float32)

@@ -270,6 +270,7 @@ class GLRenderer:
         bounce light, and the object's light in the floor's ratio)."""
         lighting = shading.floor_lighting(self.asset, light, self.floor.world_to_local)
         asset, material = self._indirect
+        sample = self._splits.sample() if self.floor_albedo is not None else None
         gi = indirect.solve(
             asset,
             light,
@@ -277,6 +278,7 @@ class GLRenderer:
             self.floor_albedo,
             self.shading.bounces,
             self.cosine,
+            ssdf=None if sample is None else sample.ssdf,  # the split's, made once
             lighting=lighting,
         )
         radiance = np.zeros(3) if gi.floor_radiance is None else gi.floor_radiance

@@ -35,10 +35,17 @@ def _grid(half=1.0, count=16):
     return floor_grid(corners, extent=1.0, resolution=count, linear_share=1.0)
 
 
+def _floor_weights(occluder, points, normals, resolution, floor_points, floor_shape):
+    """W alone: bounce_weights without the object's faces (no F)."""
+    return bounce.bounce_weights(occluder, points, normals, resolution, floor_points, floor_shape)[
+        0
+    ]
+
+
 def test_an_open_point_sees_the_cosine_weighted_lower_hemisphere(far_occluder):
     # reference: ∫ max(0, n·ω) dω over ω_z < 0 is π for n = −z, π/2 for a horizontal n
     points, shape = _grid()
-    weights = bounce.floor_bounce_weights(
+    weights = _floor_weights(
         far_occluder,
         np.array([[0.0, 0.0, 0.2], [0.0, 0.0, 0.2]]),
         np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0]]),
@@ -61,7 +68,7 @@ def test_hits_beyond_the_grid_go_to_the_last_cell(far_occluder):
     points, shape = _grid(half=1.0)
     heights = np.array([[0.0, 0.0, 1e-4], [0.0, 0.0, 100.0]])
     down = np.tile([0.0, 0.0, -1.0], (2, 1))
-    weights = bounce.floor_bounce_weights(far_occluder, heights, down, 32, points, shape)
+    weights = _floor_weights(far_occluder, heights, down, 32, points, shape)
     dense = weights.toarray()
     outside = dense[:, -1] / dense.sum(axis=1)
     assert outside[0] < NEAR_OUTSIDE_MAX and outside[1] > FAR_OUTSIDE_MIN, outside
@@ -76,15 +83,13 @@ def test_the_object_hides_the_floor_behind_it():
     occluder = Occluder(vertices, np.asarray(plate.faces))
     points, shape = _grid()
     below = np.array([[0.0, 0.0, 0.2]])  # above the plate: facing down, it sees the plate
-    above = bounce.floor_bounce_weights(
-        occluder, below, np.array([[0, 0, -1.0]]), 32, points, shape
-    )
+    above = _floor_weights(occluder, below, np.array([[0, 0, -1.0]]), 32, points, shape)
     # reference: the plate's top (half-size 2, 0.095 below) leaves only rays within
     # atan(0.095/2) = 2.7° of the horizon, a cosine-weighted solid angle of π sin²(2.7°) ≈
     # 0.007 (0.010 on the R = 32 grid)
     assert above.sum() < 0.01 * np.pi
     # … and under it, the same point sees the whole floor
-    under = bounce.floor_bounce_weights(
+    under = _floor_weights(
         occluder, np.array([[0.0, 0.0, 0.05]]), np.array([[0, 0, -1.0]]), 32, points, shape
     )
     np.testing.assert_allclose(under.sum(), np.pi, rtol=HEMISPHERE_REL_TOL)

@@ -87,7 +87,7 @@ def test_two_lamps_cast_two_separate_shadows():
     # sample the floor on a circle of radius 0.2 m around the post
     angles = np.radians(np.arange(0.0, 360.0, 2.0))
     points = np.stack([0.2 * np.cos(angles), 0.2 * np.sin(angles), np.zeros_like(angles)], 1)
-    indptr, runs = floor.floor_occlusion(occluder, points, r)
+    indptr, runs, _ = floor.floor_pass(occluder, points, r)
     ratio = floor.floor_shadow_ratio(indptr, runs, weights)[:, 0]
     dark = ratio < 0.75
     # reference: geometry — the shadow of lamp k lies at azimuth (lamp azimuth + 180°)

@@ -412,24 +412,3 @@ def bounce_weights(
             vertex_normals, (len(points), len(vertex_normals)),
         )  # fmt: skip
     return floor_matrix, object_matrix
-
-
-def floor_bounce_weights(
-    occluder,
-    points: np.ndarray,
-    normals: np.ndarray,
-    resolution: int,
-    floor_points: np.ndarray,
-    floor_shape,
-    stride: int = STRIDE,
-):
-    """W alone (:func:`bounce_weights` without the object's faces).
-
-    Returns
-    -------
-    scipy.sparse.csr_matrix
-        (m, cy·cx + 1) float32, steradians (cosine-weighted).
-    """
-    return bounce_weights(
-        occluder, points, normals, resolution, floor_points, floor_shape, stride=stride
-    )[0]

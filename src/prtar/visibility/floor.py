@@ -123,35 +123,6 @@ def buried(indptr: np.ndarray, runs: np.ndarray, resolution: int) -> np.ndarray:
     return closed >= int(upper_directions(resolution).sum())
 
 
-def floor_occlusion(
-    occluder, points: np.ndarray, resolution: int, chunk: int = 1024, on_chunk=None
-) -> tuple[np.ndarray, np.ndarray]:
-    """Ray-cast occlusion of floor receiver points by the object, as runs.
-
-    Parameters
-    ----------
-    occluder : prtar.visibility.raycast.Occluder
-        The object's ray caster.
-    points : (p, 3) float
-        Receivers on z = 0.
-    resolution : int
-        The direction grid's R.
-    chunk : int
-        Receivers ray cast at a time.
-    on_chunk : callable, optional
-        Called after each chunk (progress).
-
-    Returns
-    -------
-    indptr : (p + 1,) int64
-        Each receiver's first run.
-    runs : (r, 2) int64
-        The runs (see :func:`occlusion_runs`).
-    """
-    indptr, runs, _ = floor_pass(occluder, points, resolution, chunk, on_chunk)
-    return indptr, runs
-
-
 def floor_pass(
     occluder,
     points: np.ndarray,
@@ -161,7 +132,7 @@ def floor_pass(
     faces: np.ndarray | None = None,
     vertex_normals: np.ndarray | None = None,
 ):
-    """The receivers' occlusion (:func:`floor_occlusion`) and, given the object's faces, the
+    """The receivers' occlusion as runs (:func:`occlusion_runs`) and, given the object's faces, the
     weights G with which each receiver sees the object's vertices.
 
     G[x, y] is the cosine-weighted solid angle (ω_z dΩ) of the directions from receiver x
